@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.21)
+project(fxr VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FXR_CORE_ONLY "Build only the core library (bare-metal cross builds)" OFF)
+option(FXR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(FXR_WERROR "Treat warnings as errors" OFF)
+
+# Warnings for the project's own code (not for dependencies).
+add_library(fxr_warnings INTERFACE)
+target_compile_options(fxr_warnings INTERFACE -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow
+                       $<$<BOOL:${FXR_WERROR}>:-Werror>)
+
+if(FXR_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+
+if(NOT FXR_CORE_ONLY)
+    add_subdirectory(host)
+    include(CTest)
+    if(BUILD_TESTING)
+        add_subdirectory(tests)
+    endif()
+    add_subdirectory(bench)
+endif()

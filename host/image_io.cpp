@@ -1,0 +1,69 @@
+#include "image_io.hpp"
+
+#include <png.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "color.hpp"
+
+namespace fxr::host {
+
+std::vector<unsigned char> to_rgb888(std::span<const std::uint16_t> rgb565) {
+    std::vector<unsigned char> rgb;
+    rgb.reserve(rgb565.size() * 3);
+    for (const std::uint16_t p : rgb565) {
+        const Rgb888 c = expand_rgb565(p);
+        rgb.insert(rgb.end(), {c.r, c.g, c.b});
+    }
+    return rgb;
+}
+
+std::vector<unsigned char> encode_ppm(std::span<const std::uint16_t> rgb565, int width, int height) {
+    const std::string header = "P6\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
+    std::vector<unsigned char> out(header.begin(), header.end());
+    const std::vector<unsigned char> rgb = to_rgb888(rgb565);
+    out.insert(out.end(), rgb.begin(), rgb.end());
+    return out;
+}
+
+namespace {
+
+void append_to_vector(png_structp png, png_bytep data, png_size_t length) {
+    auto* out = static_cast<std::vector<unsigned char>*>(png_get_io_ptr(png));
+    out->insert(out->end(), data, data + length);
+}
+
+// libpng reports errors by longjmp to here; nothing between has a destructor to skip.
+bool write_png(png_structp png, png_infop info, const unsigned char* rgb, int width, int height) {
+    if (setjmp(png_jmpbuf(png))) return false;
+    png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, PNG_COLOR_TYPE_RGB,
+                 PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_write_info(png, info);
+    const std::size_t stride = static_cast<std::size_t>(width) * 3;
+    for (int y = 0; y < height; ++y) png_write_row(png, rgb + static_cast<std::size_t>(y) * stride);
+    png_write_end(png, nullptr);
+    return true;
+}
+
+} // namespace
+
+std::vector<unsigned char> encode_png_rgb888(std::span<const unsigned char> rgb, int width, int height) {
+    std::vector<unsigned char> out;
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
+    bool ok = info != nullptr;
+    if (ok) {
+        png_set_write_fn(png, &out, append_to_vector, nullptr);
+        ok = write_png(png, info, rgb.data(), width, height);
+    }
+    png_destroy_write_struct(&png, &info);
+    if (!ok) throw std::runtime_error("PNG encoding failed");
+    return out;
+}
+
+std::vector<unsigned char> encode_png(std::span<const std::uint16_t> rgb565, int width, int height) {
+    return encode_png_rgb888(to_rgb888(rgb565), width, height);
+}
+
+} // namespace fxr::host

@@ -1,0 +1,32 @@
+#include "loaded_body.hpp"
+
+#include "obj_parse.hpp"
+
+namespace fxr::host {
+
+bool LoadedBody::load(std::string_view text, const std::string& source, std::string& error) {
+    const ObjCounts counts = count_obj(text);
+    raw_vertices_.assign(counts.vertices, {});
+    triangles_.assign(counts.triangles, {});
+    const ObjResult parsed = parse_obj(text, {raw_vertices_, triangles_});
+    if (parsed.status != Status::ok) {
+        error = source + (parsed.line != 0 ? ":" + std::to_string(parsed.line) : "") + ": " + status_text(parsed.status);
+        return false;
+    }
+    raw_vertices_.resize(parsed.vertex_count);
+    triangles_.resize(parsed.triangle_count);
+
+    positions_.assign(raw_vertices_.size(), {});
+    face_normals_.assign(triangles_.size(), {});
+    vertex_normals_.assign(raw_vertices_.size(), {});
+    std::vector<Vec3<std::int64_t>> normal_sums(raw_vertices_.size());
+    const Status prepared = prepare_body({raw_vertices_, triangles_},
+                                         {positions_, face_normals_, vertex_normals_, normal_sums}, body_);
+    if (prepared != Status::ok) {
+        error = source + ": " + status_text(prepared);
+        return false;
+    }
+    return true;
+}
+
+} // namespace fxr::host

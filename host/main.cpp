@@ -1,0 +1,45 @@
+// fxr: the host simulator. Subcommands live in their own files (render_command.cpp, ...).
+#include <iostream>
+#include <string_view>
+#include <vector>
+
+#include "render_command.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: fxr COMMAND [ARGS]\n"
+    "  render    render a body to a PPM/PNG image (fxr render --help)\n"
+    "  --help    this text\n"
+    "  --version the version\n";
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const std::vector<std::string_view> args(argv + 1, argv + argc);
+    if (args.empty()) {
+        std::cerr << kUsage;
+        return 2;
+    }
+    const std::string_view command = args[0];
+    if (command == "--help" || command == "-h") {
+        std::cout << kUsage;
+        return 0;
+    }
+    if (command == "--version") {
+        std::cout << "fxr " << FXR_VERSION << "\n";
+        return 0;
+    }
+    const std::span<const std::string_view> rest(args.begin() + 1, args.end());
+    if (command == "render") {
+        for (const std::string_view arg : rest) {
+            if (arg == "--help" || arg == "-h") {
+                std::cout << fxr::host::kRenderUsage;
+                return 0;
+            }
+        }
+        return fxr::host::run_render(rest, std::cout, std::cerr);
+    }
+    std::cerr << "fxr: unknown command '" << command << "'\n" << kUsage;
+    return 2;
+}

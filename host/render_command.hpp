@@ -1,0 +1,52 @@
+// `fxr render`: one frame of a body to a PPM (and PNG) file.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "color.hpp"
+#include "loaded_body.hpp"
+#include "render.hpp"
+
+namespace fxr::host {
+
+struct RenderOptions {
+    std::optional<std::string> model_path;  // none: the built-in body
+    std::string output = "fxr.ppm";
+    bool png_beside = false;  // also write OUTPUT with .png in place of .ppm
+    int width = 240;
+    int height = 240;
+    Scene scene = default_scene();
+    Rgb888 color{0xE8, 0xB0, 0x6A};
+    Rgb888 background{0x1C, 0x22, 0x2E};
+
+    // Eye (1,1,3) looking at the origin as the lab suggests, up +y, light above and to the left of
+    // the eye, Ia*ka = 255*0.2 and Ii*kd = 255*0.8, Gouraud, culling in the scene.
+    static Scene default_scene();
+};
+
+// Parses the arguments after `render`. Returns an error message, or nothing on success.
+std::optional<std::string> parse_render_options(std::span<const std::string_view> args, RenderOptions& options);
+
+struct Frame {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint16_t> pixels;  // RGB565, row-major
+    RenderStats stats{};
+};
+
+// Renders the scene of `options` (size, colours, scene) of `body` into `frame`. Returns an error
+// message, or nothing on success.
+std::optional<std::string> render_frame(const LoadedBody& body, const RenderOptions& options, Frame& frame);
+
+// The whole command: exit status 0 on success, 1 on a runtime failure, 2 on bad usage.
+int run_render(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+
+extern const char* const kRenderUsage;
+
+} // namespace fxr::host

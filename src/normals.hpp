@@ -1,0 +1,30 @@
+// Face normals (lab 4.4, 4.9) and vertex normals (6.4).
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "mesh.hpp"
+#include "status.hpp"
+#include "vec.hpp"
+
+namespace fxr {
+
+// The face plane's normal (A, B, C) = (V2 - V1) x (V3 - V1) (4.9), unit length in Q2.30. It is
+// taken from the raw Q32.32 coordinates, each edge pair rescaled to 30 significant bits, so that a
+// tiny face of a large body keeps the same relative precision as a large one. Placement (6.2) is a
+// uniform scale and a translation, so the direction is also the placed body's. Degenerate faces
+// (zero area) get the zero vector.
+Vec3q30 face_normal_q30(std::span<const Vec3q32> raw, const Triangle& t);
+
+// Unit face normals, Q1.14, one per triangle.
+Status compute_face_normals(std::span<const Vec3q32> raw, std::span<const Triangle> triangles,
+                            std::span<Vec3q14> face_normals);
+
+// Vertex normals (6.4): the average of the unit normals of the faces around each vertex, then
+// normalised; Q1.14. `sums` is the caller's scratch, one int64 vector per vertex, for the Q2.30 sums.
+// A vertex with no non-degenerate face (or whose normals cancel) gets the zero vector.
+Status compute_vertex_normals(std::span<const Vec3q32> raw, std::span<const Triangle> triangles,
+                              std::span<Vec3<std::int64_t>> sums, std::span<Vec3q14> vertex_normals);
+
+} // namespace fxr

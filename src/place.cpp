@@ -1,0 +1,55 @@
+#include "place.hpp"
+
+#include "fixed.hpp"
+
+namespace fxr {
+namespace {
+
+struct Box {
+    Vec3q32 min, max;
+};
+
+Box bounding_box(std::span<const Vec3q32> raw) {
+    Box box{raw[0], raw[0]};
+    for (const Vec3q32& v : raw) {
+        if (v.x < box.min.x) box.min.x = v.x;
+        if (v.y < box.min.y) box.min.y = v.y;
+        if (v.z < box.min.z) box.min.z = v.z;
+        if (v.x > box.max.x) box.max.x = v.x;
+        if (v.y > box.max.y) box.max.y = v.y;
+        if (v.z > box.max.z) box.max.z = v.z;
+    }
+    return box;
+}
+
+} // namespace
+
+Status place_in_work_space(std::span<const Vec3q32> raw, std::span<Vec3q16> placed) {
+    if (raw.empty()) return Status::no_vertices;
+    if (placed.size() < raw.size()) return Status::storage_too_small;
+    const Box box = bounding_box(raw);
+    // |raw| < 2^62 (kMaxRawQ32), so sizes and offsets from the centre stay below 2^63.
+    const Vec3q32 size = box.max - box.min;
+    std::int64_t extent = size.x;
+    if (size.y > extent) extent = size.y;
+    if (size.z > extent) extent = size.z;
+    if (extent == 0) return Status::zero_extent;
+    const Vec3q32 centre{box.min.x + size.x / 2, box.min.y + size.y / 2, box.min.z + size.z / 2};
+
+    // placed = (v - centre) * 2 / extent, in Q16.16: ((v - centre) << 17) / extent. Both operands
+    // are first shifted so that extent < 2^31; then |v - centre| <= extent/2 + 1 < 2^30 and the
+    // shifted numerator stays below 2^47. Relative precision: 2^-30 of the extent.
+    const int shift = bit_length(static_cast<std::uint64_t>(extent)) > 31
+                          ? bit_length(static_cast<std::uint64_t>(extent)) - 31 : 0;
+    const std::int64_t extent_s = shift_round(extent, shift);
+    const auto to_unit = [&](std::int64_t offset) {
+        return static_cast<std::int32_t>(div_round(shift_round(offset, shift) * (std::int64_t{2} << kQ16), extent_s));
+    };
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+        const Vec3q32 offset = raw[i] - centre;
+        placed[i] = {to_unit(offset.x), to_unit(offset.y), to_unit(offset.z)};
+    }
+    return Status::ok;
+}
+
+} // namespace fxr

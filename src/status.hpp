@@ -1,0 +1,32 @@
+// Errors are values: every fallible stage of the core returns a Status (and, for the parser, the
+// 1-based line where it stopped). The host turns them into messages with status_text().
+#pragma once
+
+#include <cstdint>
+
+namespace fxr {
+
+enum class Status : std::uint8_t {
+    ok,
+    // parsing
+    bad_number,         // a coordinate is not a decimal number
+    number_out_of_range,// |coordinate| >= 2^30, the raw format's limit (see fixed.hpp)
+    bad_index,          // a face index is 0, past the vertices read so far, or not a number
+    too_few_corners,    // a face with fewer than 3 corners
+    too_many_vertices,  // more vertices than the caller's storage holds
+    too_many_faces,     // more triangles than the caller's storage holds
+    no_vertices,
+    no_faces,
+    // placement
+    zero_extent,        // all vertices at one point: the body cannot be scaled to [-1,1]
+    // scene and frame
+    bad_camera,         // eye equals the view point, or view-up parallel to the view direction
+    out_of_range,       // a scene value outside the range its fixed-point format holds
+    bad_frame_size,     // width or height 0 or above kMaxFrameSide
+    storage_too_small,  // a span the caller passed is shorter than the mesh needs
+};
+
+// A short English description, for error messages.
+const char* status_text(Status status);
+
+} // namespace fxr

@@ -1,0 +1,66 @@
+// Targets: where the rasteriser's pixels go. A target holds a colour plane and a 16-bit depth
+// buffer of width x height, row-major, in the caller's storage. The rasteriser needs only:
+//   width, height                   the frame in pixels
+//   bool depth_closer(i, depth16)   depth test (less) and, when it passes, the depth write
+//   void put(i, level)              the pixel at index i = y * width + x gets intensity 0-255
+#pragma once
+
+#include <cstdint>
+#include <span>
+
+#include "color.hpp"
+
+namespace fxr {
+
+// Depth buffer, Q0.16: 0 at the near plane, 0xFFFF at the far plane, linear in 1/z. Sixteen bits
+// halve the memory of 32 (115 KB at 240x240, the budget of a small board) and resolve, for the
+// default scene (near 1.59, far 5.05 units), 1.7e-5 units at the near end and 1.7e-4 at the far
+// end: 1/6000 of the body, well below any feature of the shipped bodies at 240 pixels.
+inline constexpr std::uint16_t kDepthFar = 0xFFFF;
+
+struct DepthBuffer {
+    std::span<std::uint16_t> depth;
+
+    bool closer(std::size_t i, std::uint16_t depth16) {
+        if (depth16 >= depth[i]) return false;
+        depth[i] = depth16;
+        return true;
+    }
+    void clear() {
+        for (std::uint16_t& d : depth) d = kDepthFar;
+    }
+};
+
+// The RGB565 frame: each level is looked up in the surface colour's palette.
+struct Rgb565Target {
+    std::span<std::uint16_t> pixels;
+    DepthBuffer depth_buffer;
+    int width;
+    int height;
+    const Palette* palette;
+
+    bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_buffer.closer(i, depth16); }
+    void put(std::size_t i, std::uint8_t level) { pixels[i] = palette->entries[level]; }
+    void clear(std::uint16_t background) {
+        for (std::uint16_t& p : pixels) p = background;
+        depth_buffer.clear();
+    }
+};
+
+// The 8-bit intensity frame: the levels themselves, before colour and RGB565 rounding (used to
+// measure the core's accuracy). 0 also marks background.
+struct Intensity8Target {
+    std::span<std::uint8_t> levels;
+    DepthBuffer depth_buffer;
+    int width;
+    int height;
+
+    bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_buffer.closer(i, depth16); }
+    void put(std::size_t i, std::uint8_t level) { levels[i] = level; }
+    void clear() {
+        for (std::uint8_t& l : levels) l = 0;
+        depth_buffer.clear();
+    }
+};
+
+} // namespace fxr
