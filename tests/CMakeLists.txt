@@ -1,10 +1,30 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(fxr_unit_tests
+# Unit tests of the core, one file per stage, and integration tests through the host library.
+add_executable(fxr_tests
+    unit/fixed_test.cpp
+    unit/normalize_test.cpp
     unit/decimal_test.cpp
     unit/obj_parse_test.cpp
+    unit/place_test.cpp
+    unit/normals_test.cpp
+    unit/trig_test.cpp
+    unit/camera_test.cpp
+    unit/light_test.cpp
+    unit/color_test.cpp
+    unit/raster_test.cpp
+    unit/line_test.cpp
+    integration/cull_test.cpp
+    integration/golden_test.cpp
+    integration/models_test.cpp
 )
-target_link_libraries(fxr_unit_tests PRIVATE fxr::core fxr_warnings GTest::gtest_main)
-target_compile_definitions(fxr_unit_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-gtest_discover_tests(fxr_unit_tests DISCOVERY_TIMEOUT 60)
+target_link_libraries(fxr_tests PRIVATE fxr_host fxr_warnings GTest::gtest_main)
+target_include_directories(fxr_tests PRIVATE integration)
+target_compile_definitions(fxr_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+                                             FXR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+gtest_discover_tests(fxr_tests DISCOVERY_TIMEOUT 60)
+
+# The CLI as a user runs it: exit codes, messages, files written or not.
+add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+include(integer_rule.cmake)

@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# The fxr CLI as a user runs it: exit codes, messages on stderr, and files written whole or not at
+# all. Usage: cli_test.sh PATH/TO/fxr TEST_DATA_DIR
+set -u
+fxr=$1
+data=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+failures=0
+passes=0
+
+check() {  # check DESCRIPTION CONDITION...
+    local what=$1
+    shift
+    if "$@"; then
+        passes=$((passes + 1))
+    else
+        echo "FAIL: $what" >&2
+        failures=$((failures + 1))
+    fi
+}
+
+# run EXPECTED_STATUS ARGS...: runs fxr, keeps stdout/stderr in out/err, checks the exit status.
+run() {
+    local expected=$1
+    shift
+    "$fxr" "$@" >out 2>err
+    local status=$?
+    check "fxr $* exits $expected (got $status: $(head -c 300 err))" test "$status" -eq "$expected"
+}
+
+no_files_but() {  # the directory holds exactly the named files (besides out/err)
+    local expected actual
+    expected=$(printf '%s\n' out err "$@" | sort)
+    actual=$(ls -A | sort)
+    [ "$expected" = "$actual" ]
+}
+
+run 0 --help
+check "--help lists render" grep -q render out
+run 0 --version
+check "--version prints a version" grep -Eq '^fxr [0-9]+\.[0-9]+\.[0-9]+$' out
+run 2
+run 2 frobnicate
+check "unknown command named" grep -q frobnicate err
+run 0 render --help
+check "render --help shows options" grep -q -- --mode out
+
+# The built-in body, default output name, and a PPM of the right size.
+run 0 render
+check "default output fxr.ppm" test -f fxr.ppm
+check "PPM header 240x240" test "$(head -c 15 fxr.ppm | tr '\n' ' ')" = "P6 240 240 255 "
+check "PPM size" test "$(stat -c %s fxr.ppm)" -eq $((15 + 240 * 240 * 3))
+rm -f fxr.ppm
+
+run 0 render "$data/models/fer/teddy.obj" --size 320x240 --mode flat -o teddy.ppm --png
+check "PPM and PNG beside it" no_files_but teddy.ppm teddy.png
+check "PNG signature" test "$(head -c 8 teddy.png | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a
+rm -f teddy.ppm teddy.png
+run 0 render "$data/models/real/bunny.obj" -o bunny.png --mode wire --fov 40 --eye 0,0.5,3.5
+check "PNG by extension only" no_files_but bunny.png
+rm -f bunny.png
+
+# Bad usage: exit 2, a message naming the problem, no file.
+for args in "--mode shiny" "--size 0x240" "--size 5000x10" "--size 240" "--eye 1,2" "--eye 1,2,x" \
+            "--eye 2000,0,0" "--fov 180" "--fov 0" "--ambient 300,0.5" "--ambient 100,1.5" "--diffuse 100" \
+            "--color 12345" "--color gggggg" "--cull sometimes" "--bogus 1" "-o" "a.obj b.obj"; do
+    # shellcheck disable=SC2086
+    run 2 render $args
+    check "usage error for '$args' leaves no file" no_files_but
+    check "usage error for '$args' says why" grep -q "fxr render:" err
+done
+
+# Runtime failures: exit 1, a message with the path (and line), no file.
+run 1 render no-such-file.obj
+check "missing file named" grep -q "no-such-file.obj" err
+check "missing file leaves nothing" no_files_but
+mkdir adir
+run 1 render adir
+check "directory refused" grep -q "adir: not a regular file" err
+rmdir adir
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n' >bad.obj
+run 1 render bad.obj
+check "bad index reported with file:line" grep -q "bad.obj:5:" err
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1.2.3 0 0\nf 1 2 3\n' >num.obj
+run 1 render num.obj
+check "bad number reported with file:line" grep -q "num.obj:4:" err
+printf 'v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n' >point.obj
+run 1 render point.obj
+check "zero extent reported" grep -q "point.obj: .*zero extent" err
+check "failures leave no image" no_files_but bad.obj num.obj point.obj
+rm -f bad.obj num.obj point.obj
+run 1 render --eye 0,0,0
+check "eye at the view point refused" grep -q "view point" err
+run 1 render -o no-such-dir/out.ppm
+check "unwritable output reported" grep -q "no-such-dir/out.ppm" err
+check "unwritable output leaves nothing" no_files_but
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]

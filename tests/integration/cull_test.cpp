@@ -1,0 +1,111 @@
+// Back-face removal (6.1 in the scene, 6.3 on the screen) on real bodies.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "camera.hpp"
+#include "cull.hpp"
+#include "fixed.hpp"
+#include "test_bodies.hpp"
+
+namespace fxr {
+namespace {
+
+Vec3q16 q16(double x, double y, double z) {
+    return {static_cast<std::int32_t>(std::lround(x * 65536)), static_cast<std::int32_t>(std::lround(y * 65536)),
+            static_cast<std::int32_t>(std::lround(z * 65536))};
+}
+
+struct Survivors {
+    int scene = 0, screen = 0;
+};
+
+RasterVertex raster(const ScreenVertex& s) { return {s.x_q4, s.y_q4, s.depth_q30, 0}; }
+
+Survivors count_survivors(const Body& body, const Vec3q16& eye) {
+    View view{};
+    EXPECT_EQ(make_view({eye, {0, 0, 0}, q16(0, 1, 0), 0}, {240, 240}, kWorkSpaceBounds, view), Status::ok);
+    Survivors n;
+    for (std::size_t i = 0; i < body.triangles.size(); ++i) {
+        const Triangle& t = body.triangles[i];
+        if (faces_eye(body.face_normals[i], body.positions[t.a], eye)) ++n.scene;
+        const ScreenVertex a = project(view, body.positions[t.a]), b = project(view, body.positions[t.b]),
+                           c = project(view, body.positions[t.c]);
+        EXPECT_TRUE(a.drawable && b.drawable && c.drawable);
+        if (faces_viewer(raster(a), raster(b), raster(c))) ++n.screen;
+    }
+    return n;
+}
+
+TEST(Cull, CubeFromACornerShowsThreeFaces) {
+    host::LoadedBody cube;
+    test::load_body("fer/kocka.obj", cube);
+    const Survivors n = count_survivors(cube.body(), q16(3, 2.5, 2));
+    EXPECT_EQ(n.scene, 6);
+    EXPECT_EQ(n.screen, 6);
+    // And they are the +x, +y and +z faces.
+    for (std::size_t i = 0; i < cube.body().triangles.size(); ++i) {
+        const Vec3q14 nrm = cube.body().face_normals[i];
+        const bool outward_positive = nrm.x == kOneQ14 || nrm.y == kOneQ14 || nrm.z == kOneQ14;
+        EXPECT_EQ(faces_eye(nrm, cube.body().positions[cube.body().triangles[i].a], q16(3, 2.5, 2)), outward_positive);
+    }
+}
+
+TEST(Cull, CubeFromTheFrontShowsOneFace) {
+    host::LoadedBody cube;
+    test::load_body("fer/kocka.obj", cube);
+    const Survivors n = count_survivors(cube.body(), q16(0.2, -0.3, 3));
+    EXPECT_EQ(n.scene, 2);
+    EXPECT_EQ(n.screen, 2);
+}
+
+// On a closed body the two tests must agree face by face; they may differ only on faces seen so
+// nearly edge-on that rounding decides: rounding each corner to 1/16 pixel moves it by at most
+// sqrt(2)/32 px, which changes the projected area by at most (perimeter / 2) * (sqrt(2) / 32) px^2.
+double rounding_bound_area2(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c) {
+    const auto length_px = [](const RasterVertex& p, const RasterVertex& q) {
+        return std::hypot(p.x_q4 - q.x_q4, p.y_q4 - q.y_q4) / 16;
+    };
+    const double perimeter = length_px(a, b) + length_px(b, c) + length_px(c, a);
+    return 2 * 256 * perimeter / 2 * std::sqrt(2.0) / 32;  // area2 counts 2 * 256 units per px^2
+}
+
+class CullAgreement : public testing::TestWithParam<const char*> {};
+
+TEST_P(CullAgreement, SceneAndScreenTestsAgreeOnClosedBodies) {
+    host::LoadedBody loaded;
+    test::load_body(GetParam(), loaded);
+    const Body& body = loaded.body();
+    int edge_on = 0;
+    for (int k = 0; k < 24; ++k) {
+        const double azimuth = 2 * M_PI * k / 24, elevation = 0.9 * std::sin(3.0 * k);
+        const Vec3q16 eye = q16(3.2 * std::cos(azimuth) * std::cos(elevation), 3.2 * std::sin(elevation),
+                                3.2 * std::sin(azimuth) * std::cos(elevation));
+        View view{};
+        ASSERT_EQ(make_view({eye, {0, 0, 0}, q16(0, 1, 0), 0}, {240, 240}, kWorkSpaceBounds, view), Status::ok);
+        for (std::size_t i = 0; i < body.triangles.size(); ++i) {
+            const Triangle& t = body.triangles[i];
+            const RasterVertex a = raster(project(view, body.positions[t.a]));
+            const RasterVertex b = raster(project(view, body.positions[t.b]));
+            const RasterVertex c = raster(project(view, body.positions[t.c]));
+            const bool scene = faces_eye(body.face_normals[i], body.positions[t.a], eye);
+            const bool screen = faces_viewer(a, b, c);
+            if (scene == screen) continue;
+            ++edge_on;
+            EXPECT_LE(static_cast<double>(std::llabs(signed_area2(a, b, c))), rounding_bound_area2(a, b, c)) << GetParam() << " face " << i << " view " << k;
+        }
+    }
+    RecordProperty("edge_on_disagreements", edge_on);
+}
+
+INSTANTIATE_TEST_SUITE_P(Bodies, CullAgreement,
+                         testing::Values("fer/kocka.obj", "fer/tetrahedron.obj", "fer/teddy.obj", "fer/bird.obj",
+                                         "fer/frog.obj", "real/bunny.obj", "real/cow.obj", "real/icosahedron.obj"),
+                         [](const testing::TestParamInfo<const char*>& param_info) {
+                             std::string name = param_info.param;
+                             for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return name;
+                         });
+
+} // namespace
+} // namespace fxr

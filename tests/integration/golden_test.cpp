@@ -1,0 +1,69 @@
+// Golden images: the default scene (fxr render's defaults, 240x240) of six bodies in each mode,
+// checked by the hash of the RGB565 frame. Each hash sits in tests/golden/NAME_MODE.txt beside the
+// PNG it was reviewed as. After a deliberate change, run with FXR_UPDATE_GOLDEN=1 to rewrite both,
+// then look at every PNG before committing.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+#include <tuple>
+
+#include "file_io.hpp"
+#include "frame_hash.hpp"
+#include "image_io.hpp"
+#include "render_command.hpp"
+#include "test_bodies.hpp"
+
+namespace fxr {
+namespace {
+
+using Case = std::tuple<const char*, ShadeMode>;
+
+std::string mode_name(ShadeMode mode) {
+    return mode == ShadeMode::wire ? "wire" : mode == ShadeMode::flat ? "flat" : "gouraud";
+}
+
+std::string case_name(const Case& c) {
+    std::string model = std::get<0>(c);
+    model = model.substr(model.find('/') + 1);
+    return model.substr(0, model.find('.')) + "_" + mode_name(std::get<1>(c));
+}
+
+class Golden : public testing::TestWithParam<Case> {};
+
+TEST_P(Golden, FrameMatchesReviewedImage) {
+    host::LoadedBody body;
+    test::load_body(std::get<0>(GetParam()), body);
+    host::RenderOptions options;
+    options.scene.mode = std::get<1>(GetParam());
+    host::Frame frame;
+    ASSERT_FALSE(host::render_frame(body, options, frame));
+    const std::string actual = "fnv1a64 " + test::hex64(test::fnv1a64(frame.pixels)) + "\n";
+
+    const std::string stem = std::string(FXR_GOLDEN_DIR) + "/" + case_name(GetParam());
+    std::string error;
+    if (std::getenv("FXR_UPDATE_GOLDEN") != nullptr) {
+        const auto png = host::encode_png(frame.pixels, frame.width, frame.height);
+        ASSERT_TRUE(host::write_file_atomic(stem + ".png", png, error)) << error;
+        ASSERT_TRUE(host::write_file_atomic(stem + ".txt", {reinterpret_cast<const unsigned char*>(actual.data()), actual.size()}, error)) << error;
+        return;
+    }
+    std::string expected;
+    ASSERT_TRUE(host::read_file(stem + ".txt", expected, error)) << error;
+    if (expected != actual) {
+        const std::string review = testing::TempDir() + case_name(GetParam()) + ".actual.png";
+        const auto png = host::encode_png(frame.pixels, frame.width, frame.height);
+        host::write_file_atomic(review, png, error);
+        FAIL() << case_name(GetParam()) << ": frame " << actual << "differs from the reviewed " << expected
+               << "the new frame is in " << review;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Bodies, Golden,
+                         testing::Combine(testing::Values("fer/kocka.obj", "fer/tetrahedron.obj", "fer/teddy.obj",
+                                                          "fer/bird.obj", "fer/frog.obj", "real/bunny.obj"),
+                                          testing::Values(ShadeMode::wire, ShadeMode::flat, ShadeMode::gouraud)),
+                         [](const testing::TestParamInfo<Case>& param_info) { return case_name(param_info.param); });
+
+} // namespace
+} // namespace fxr

@@ -1,0 +1,183 @@
+// The view transform and projection (exercise 5), against values worked out by hand and against
+// gluLookAt + gluPerspective evaluated in double.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "camera.hpp"
+#include "fixed.hpp"
+
+namespace fxr {
+namespace {
+
+constexpr Vec3q16 q16(double x, double y, double z) {
+    return {static_cast<std::int32_t>(x * 65536), static_cast<std::int32_t>(y * 65536),
+            static_cast<std::int32_t>(z * 65536)};
+}
+
+View make(const Camera& camera, Viewport viewport = {240, 240}) {
+    View view{};
+    EXPECT_EQ(make_view(camera, viewport, kWorkSpaceBounds, view), Status::ok);
+    return view;
+}
+
+TEST(Camera, BasisLookingDownMinusZ) {
+    // Eye on +z looking at the origin, up +y: right = f x up = (0,0,-1) x (0,1,0) = (1,0,0).
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0});
+    EXPECT_EQ(view.forward, (Vec3q30{0, 0, -kOneQ30}));
+    EXPECT_EQ(view.right, (Vec3q30{kOneQ30, 0, 0}));
+    EXPECT_EQ(view.up, (Vec3q30{0, kOneQ30, 0}));
+    EXPECT_EQ(to_view_space(view, q16(1, 0.5, 0)), q16(1, 0.5, 3));
+}
+
+TEST(Camera, UpNeedNotBePerpendicular) {
+    // Up (0,1,1) is tilted towards the eye; only its part perpendicular to the view direction counts.
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 1), 0});
+    EXPECT_EQ(view.up, (Vec3q30{0, kOneQ30, 0}));
+}
+
+TEST(Camera, LabProjectionMapsPlaneSquareOntoViewport) {
+    // H = |O - G| = 3; the plane square [-1.5,1.5]^2 spans the 240 pixels, so 80 px per unit on the
+    // plane; a point at view (x, y, z) lands at 120 + 80 * x * H / z.
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0});
+    const ScreenVertex on_plane = project(view, q16(1.5, 0, 0));  // x*H/z = 1.5 -> right edge
+    EXPECT_TRUE(on_plane.drawable);
+    EXPECT_EQ(on_plane.x_q4, 240 * 16);
+    EXPECT_EQ(on_plane.y_q4, 120 * 16);
+    const ScreenVertex nearer = project(view, q16(0, 1, 1));  // z = 2: y*H/z = 1.5 -> top edge
+    EXPECT_EQ(nearer.x_q4, 120 * 16);
+    EXPECT_EQ(nearer.y_q4, 0);
+}
+
+TEST(Camera, LabProjectionUsesShorterSide) {
+    // 320x240: 240 / 3 = 80 px per plane unit both ways, centre (160, 120).
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0}, {320, 240});
+    const ScreenVertex p = project(view, q16(1.5, -1.5, 0));
+    EXPECT_EQ(p.x_q4, (160 + 120) * 16);
+    EXPECT_EQ(p.y_q4, 240 * 16);
+}
+
+TEST(Camera, FieldOfViewNinetyDegrees) {
+    // cot(45 deg) = 1: y/z = 1 reaches the top edge, 120 px above the centre.
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 90 << 16});
+    const ScreenVertex p = project(view, q16(1, 1, 1));  // view (1, 1, 2): x/z = y/z = 0.5
+    EXPECT_EQ(p.x_q4, (120 + 60) * 16);
+    EXPECT_EQ(p.y_q4, (120 - 60) * 16);
+}
+
+TEST(Camera, DepthIsLinearInInverseZBetweenNearAndFar) {
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0});
+    // The depth range is the work-space sphere's extent along z: 3 -+ r, r = sqrt(3) as Q16.16.
+    const double r = kWorkSpaceBounds.radius_q16 / 65536.0;
+    EXPECT_NEAR(r, std::sqrt(3.0), 1.0 / 65536);
+    const double n = 3 - r, f = 3 + r;
+    for (double z_world : {1.5, 1.0, 0.0, -1.0, -1.5}) {
+        const double z = 3 - z_world;
+        const double expected = (1 / n - 1 / z) / (1 / n - 1 / f) * (1 << 30);
+        EXPECT_NEAR(project(view, q16(0, 0, z_world)).depth_q30, expected, 1 << 12) << z_world;
+    }
+}
+
+// gluLookAt(eye, target, up) followed by gluPerspective(fov, w/h) and the viewport transform, in
+// double, with y flipped to rows going down.
+struct GluReference {
+    double eye[3], s[3], u[3], f[3], focal;
+    double cx, cy;
+
+    GluReference(const double e[3], const double t[3], const double up[3], double fov_deg, int w, int h) {
+        double len = 0;
+        for (int i = 0; i < 3; ++i) {
+            eye[i] = e[i];
+            f[i] = t[i] - e[i];
+            len += f[i] * f[i];
+        }
+        for (double& c : f) c /= std::sqrt(len);
+        s[0] = f[1] * up[2] - f[2] * up[1];
+        s[1] = f[2] * up[0] - f[0] * up[2];
+        s[2] = f[0] * up[1] - f[1] * up[0];
+        len = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+        for (double& c : s) c /= len;
+        u[0] = s[1] * f[2] - s[2] * f[1];
+        u[1] = s[2] * f[0] - s[0] * f[2];
+        u[2] = s[0] * f[1] - s[1] * f[0];
+        focal = 1 / std::tan(fov_deg * M_PI / 360) * h / 2;
+        cx = w / 2.0;
+        cy = h / 2.0;
+    }
+    void project(const double p[3], double& x, double& y) const {
+        double vx = 0, vy = 0, vz = 0;
+        for (int i = 0; i < 3; ++i) {
+            vx += s[i] * (p[i] - eye[i]);
+            vy += u[i] * (p[i] - eye[i]);
+            vz += f[i] * (p[i] - eye[i]);
+        }
+        x = cx + focal * vx / vz;
+        y = cy - focal * vy / vz;
+    }
+};
+
+TEST(Camera, MatchesGluWithinOneSixteenthPixel) {
+    const double eye[3] = {1.25, -0.75, 2.5}, target[3] = {0.1, 0.2, -0.3}, up[3] = {0.2, 1, 0.1};
+    const Camera camera{q16(eye[0], eye[1], eye[2]), q16(target[0], target[1], target[2]), q16(up[0], up[1], up[2]),
+                        60 << 16};
+    // The test's inputs are the exact Q16.16 values, so both sides see the same scene.
+    const auto exact = [](std::int32_t c) { return c / 65536.0; };
+    const double e[3] = {exact(camera.eye.x), exact(camera.eye.y), exact(camera.eye.z)};
+    const double t[3] = {exact(camera.target.x), exact(camera.target.y), exact(camera.target.z)};
+    const double u[3] = {exact(camera.up.x), exact(camera.up.y), exact(camera.up.z)};
+    const GluReference glu(e, t, u, 60, 320, 240);
+    const View view = make(camera, {320, 240});
+    std::uint32_t seed = 12345;
+    const auto next = [&seed] { return (seed = seed * 1664525u + 1013904223u) >> 8; };
+    for (int i = 0; i < 2000; ++i) {
+        const Vec3q16 p{static_cast<std::int32_t>(next() % 131072) - 65536, static_cast<std::int32_t>(next() % 131072) - 65536,
+                        static_cast<std::int32_t>(next() % 131072) - 65536};
+        const double pd[3] = {exact(p.x), exact(p.y), exact(p.z)};
+        double x = 0, y = 0;
+        glu.project(pd, x, y);
+        const ScreenVertex s = project(view, p);
+        ASSERT_TRUE(s.drawable);
+        EXPECT_NEAR(s.x_q4 / 16.0, x, 1.0 / 16) << i;
+        EXPECT_NEAR(s.y_q4 / 16.0, y, 1.0 / 16) << i;
+    }
+}
+
+TEST(Camera, PointsBehindOrAtTheEyeAreNotDrawable) {
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0});
+    EXPECT_FALSE(project(view, q16(0, 0, 3)).drawable);
+    EXPECT_FALSE(project(view, q16(0.5, 0.5, 4)).drawable);
+    EXPECT_FALSE(project(view, q16(0, 0, 3.0 - 1.0 / 128)).drawable);  // nearer than 1/64
+    EXPECT_TRUE(project(view, q16(0, 0, 3.0 - 1.0 / 32)).drawable);
+}
+
+TEST(Camera, PointsFarOutsideTheGuardBandAreNotDrawable) {
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0});
+    // x/z = 1000 / (1/16): 1.3 million pixels off the centre.
+    EXPECT_FALSE(project(view, q16(1000, 0, 3 - 1.0 / 16)).drawable);
+    EXPECT_FALSE(project(view, q16(0, -1000, 3 - 1.0 / 16)).drawable);
+}
+
+TEST(Camera, RejectsBadCameras) {
+    View view{};
+    EXPECT_EQ(make_view({q16(1, 1, 1), q16(1, 1, 1), q16(0, 1, 0), 0}, {240, 240}, kWorkSpaceBounds, view),
+              Status::bad_camera);
+    EXPECT_EQ(make_view({q16(0, 3, 0), q16(0, 0, 0), q16(0, 1, 0), 0}, {240, 240}, kWorkSpaceBounds, view),
+              Status::bad_camera);
+    EXPECT_EQ(make_view({q16(1, 2, 3), q16(0, 0, 0), q16(1, 2, 3), 0}, {240, 240}, kWorkSpaceBounds, view),
+              Status::bad_camera);
+    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 0, 0), 0}, {240, 240}, kWorkSpaceBounds, view),
+              Status::bad_camera);
+    EXPECT_EQ(make_view({q16(0, 0, 1025), q16(0, 0, 0), q16(0, 1, 0), 0}, {240, 240}, kWorkSpaceBounds, view),
+              Status::out_of_range);
+    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 180 << 16}, {240, 240}, kWorkSpaceBounds, view),
+              Status::out_of_range);
+    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0}, {0, 240}, kWorkSpaceBounds, view),
+              Status::bad_frame_size);
+    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0}, {4097, 240}, kWorkSpaceBounds, view),
+              Status::bad_frame_size);
+    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0}, {4096, 4096}, kWorkSpaceBounds, view),
+              Status::ok);
+}
+
+} // namespace
+} // namespace fxr

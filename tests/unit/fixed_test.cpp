@@ -1,0 +1,286 @@
+// fixed.hpp: isqrt64 (exhaustive below 2^24, dense around perfect squares over the whole 64-bit
+// range, extremes), shift_round and div_round (half away from zero, checked against exact
+// references), bit_length, abs_u64 and clamp_i32. Expected values are worked out by hand or from
+// an independent exact computation in the test (unsigned __int128, long double).
+
+#include "fixed.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+
+namespace fxr {
+namespace {
+
+using u128 = unsigned __int128;
+
+// r == floor(sqrt(v)) exactly when r^2 <= v < (r + 1)^2 (in 128 bits: (2^32)^2 overflows 64).
+bool is_floor_sqrt(std::uint64_t v, std::uint32_t r) {
+    const u128 root = r;
+    return root * root <= v && (root + 1) * (root + 1) > v;
+}
+
+TEST(Isqrt64, ExhaustiveBelow2To24) {
+    // The expected root is tracked incrementally: it steps up exactly when v reaches (r + 1)^2.
+    constexpr std::uint64_t kLimit = std::uint64_t{1} << 24;
+    std::uint64_t expected = 0;
+    std::uint64_t failures = 0, first_failure = 0;
+    for (std::uint64_t v = 0; v < kLimit; ++v) {
+        if ((expected + 1) * (expected + 1) == v) ++expected;
+        if (isqrt64(v) != expected) {
+            if (failures == 0) first_failure = v;
+            ++failures;
+        }
+    }
+    EXPECT_EQ(expected, 4095u);  // floor(sqrt(2^24 - 1)) = 2^12 - 1
+    EXPECT_EQ(failures, 0u) << "first failing v = " << first_failure;
+}
+
+TEST(Isqrt64, SmallValuesByHand) {
+    EXPECT_EQ(isqrt64(0), 0u);
+    EXPECT_EQ(isqrt64(1), 1u);
+    EXPECT_EQ(isqrt64(2), 1u);
+    EXPECT_EQ(isqrt64(3), 1u);
+    EXPECT_EQ(isqrt64(4), 2u);
+    EXPECT_EQ(isqrt64(8), 2u);
+    EXPECT_EQ(isqrt64(9), 3u);
+    EXPECT_EQ(isqrt64(99), 9u);
+    EXPECT_EQ(isqrt64(100), 10u);
+    EXPECT_EQ(isqrt64(1000000), 1000u);
+    EXPECT_EQ(isqrt64(999999), 999u);
+}
+
+TEST(Isqrt64, AroundPerfectSquaresOverTheWholeRange) {
+    std::mt19937_64 rng(20240611);
+    std::uint64_t failures = 0, first_k = 0;
+    const auto check_k = [&](std::uint64_t k) {
+        const std::uint64_t square = k * k;  // k < 2^32: fits 64 bits
+        bool ok = isqrt64(square) == k && is_floor_sqrt(square, isqrt64(square));
+        if (k > 0) ok = ok && isqrt64(square - 1) == k - 1 && is_floor_sqrt(square - 1, isqrt64(square - 1));
+        // (k + 1)^2 - k^2 = 2k + 1 > 1, so k^2 + 1 still has root k (k^2 + 1 <= 2^64 - 2^33 + 2).
+        if (k > 0) ok = ok && isqrt64(square + 1) == k && is_floor_sqrt(square + 1, isqrt64(square + 1));
+        if (!ok) {
+            if (failures == 0) first_k = k;
+            ++failures;
+        }
+    };
+    for (int i = 0; i < 1000000; ++i) check_k(rng() >> 32);
+    for (std::uint64_t k = 0; k < 4096; ++k) check_k(k);  // every small root
+    for (int b = 1; b <= 32; ++b) {                         // around every power of two
+        const std::uint64_t p = std::uint64_t{1} << b;
+        check_k(p - 1);
+        if (b < 32) check_k(p);
+        if (b < 32) check_k(p + 1);
+    }
+    check_k(0xFFFFFFFFu);
+    EXPECT_EQ(failures, 0u) << "first failing k = " << first_k;
+}
+
+TEST(Isqrt64, RandomValuesOfEveryBitLength) {
+    std::mt19937_64 rng(7);
+    std::uint64_t failures = 0, first_v = 0;
+    for (int bits = 1; bits <= 64; ++bits) {
+        for (int i = 0; i < 20000; ++i) {
+            std::uint64_t v = rng();
+            if (bits < 64) v = (v >> (64 - bits)) | (std::uint64_t{1} << (bits - 1));
+            if (!is_floor_sqrt(v, isqrt64(v))) {
+                if (failures == 0) first_v = v;
+                ++failures;
+            }
+        }
+    }
+    EXPECT_EQ(failures, 0u) << "first failing v = " << first_v;
+}
+
+TEST(Isqrt64, Extremes) {
+    constexpr std::uint64_t kMax = std::numeric_limits<std::uint64_t>::max();
+    // (2^32 - 1)^2 = 2^64 - 2^33 + 1 <= 2^64 - 1 < (2^32)^2.
+    EXPECT_EQ(isqrt64(kMax), 0xFFFFFFFFu);
+    EXPECT_EQ(isqrt64(kMax - 1), 0xFFFFFFFFu);
+    EXPECT_EQ(isqrt64(0xFFFFFFFE00000001u), 0xFFFFFFFFu);      // (2^32 - 1)^2
+    EXPECT_EQ(isqrt64(0xFFFFFFFE00000000u), 0xFFFFFFFEu);      // (2^32 - 1)^2 - 1
+    EXPECT_EQ(isqrt64(std::uint64_t{1} << 62), 1u << 31);      // 2^62 = (2^31)^2
+    EXPECT_EQ(isqrt64((std::uint64_t{1} << 62) - 1), (1u << 31) - 1);
+    EXPECT_EQ(isqrt64(std::uint64_t{1} << 63), 3037000499u);   // floor(2^31.5)
+    EXPECT_TRUE(is_floor_sqrt(std::uint64_t{1} << 63, 3037000499u));
+    EXPECT_EQ(isqrt64(std::uint64_t{1} << 60), 1u << 30);
+    EXPECT_EQ(isqrt64(3ull << 60), 1859775393u);  // floor(sqrt(3) * 2^30) = floor(1859775393.06)
+}
+
+TEST(Isqrt64, UsableAtCompileTime) {
+    static_assert(isqrt64(144) == 12);
+    static_assert(isqrt64(std::uint64_t{1} << 62) == (1u << 31));
+    SUCCEED();
+}
+
+// Exact reference for v / 2^s rounded half away from zero: long double has a 64-bit mantissa on
+// x86-64, so v (|v| < 2^63) and v / 2^s are exact, and roundl rounds halves away from zero.
+std::int64_t reference_shift_round(std::int64_t v, int s) {
+    return static_cast<std::int64_t>(std::roundl(std::ldexp(static_cast<long double>(v), -s)));
+}
+
+TEST(ShiftRound, TiesGoAwayFromZero) {
+    EXPECT_EQ(shift_round(1, 1), 1);    // 0.5
+    EXPECT_EQ(shift_round(-1, 1), -1);  // -0.5
+    EXPECT_EQ(shift_round(3, 1), 2);    // 1.5
+    EXPECT_EQ(shift_round(-3, 1), -2);  // -1.5
+    EXPECT_EQ(shift_round(5, 1), 3);    // 2.5
+    EXPECT_EQ(shift_round(-5, 1), -3);  // -2.5
+    EXPECT_EQ(shift_round(6, 2), 2);    // 1.5
+    EXPECT_EQ(shift_round(-6, 2), -2);  // -1.5
+    EXPECT_EQ(shift_round(2, 2), 1);    // 0.5
+    EXPECT_EQ(shift_round(-2, 2), -1);  // -0.5
+    EXPECT_EQ(shift_round(std::int64_t{3} << 31, 32), 2);    // 1.5
+    EXPECT_EQ(shift_round(-(std::int64_t{3} << 31), 32), -2);
+}
+
+TEST(ShiftRound, NonTiesGoToNearest) {
+    EXPECT_EQ(shift_round(5, 2), 1);    // 1.25
+    EXPECT_EQ(shift_round(-5, 2), -1);  // -1.25
+    EXPECT_EQ(shift_round(7, 2), 2);    // 1.75
+    EXPECT_EQ(shift_round(-7, 2), -2);  // -1.75
+    EXPECT_EQ(shift_round(1, 2), 0);    // 0.25
+    EXPECT_EQ(shift_round(-1, 2), 0);   // -0.25
+    EXPECT_EQ(shift_round(3, 2), 1);    // 0.75
+    EXPECT_EQ(shift_round(-3, 2), -1);  // -0.75
+    EXPECT_EQ(shift_round(0, 5), 0);
+    EXPECT_EQ(shift_round(1000, 3), 125);  // exact
+    EXPECT_EQ(shift_round(-1000, 3), -125);
+    EXPECT_EQ(shift_round(kOneQ32 - 1, 32), 1);   // just below 1
+    EXPECT_EQ(shift_round(kOneQ32 / 2 - 1, 32), 0);  // just below 0.5
+}
+
+TEST(ShiftRound, ZeroAndNegativeShiftsLeaveTheValue) {
+    EXPECT_EQ(shift_round(12345, 0), 12345);
+    EXPECT_EQ(shift_round(-12345, 0), -12345);
+    EXPECT_EQ(shift_round(-7, -3), -7);
+}
+
+TEST(ShiftRound, MatchesExactReferenceForRandomValues) {
+    std::mt19937_64 rng(99);
+    int failures = 0;
+    for (int s = 1; s <= 40; ++s) {
+        for (int i = 0; i < 5000; ++i) {
+            // |v| < 2^62, so v + 2^(s-1) cannot overflow.
+            const std::int64_t v = static_cast<std::int64_t>(rng() >> 2) * ((i & 1) ? 1 : -1);
+            if (shift_round(v, s) != reference_shift_round(v, s)) ++failures;
+            // Force a tie: the dropped bits are exactly 100...0.
+            const std::int64_t tie = static_cast<std::int64_t>((((rng() >> 30) << 1) | 1) << (s - 1)) *
+                                     ((i & 2) ? 1 : -1);
+            if (shift_round(tie, s) != reference_shift_round(tie, s)) ++failures;
+        }
+    }
+    EXPECT_EQ(failures, 0);
+}
+
+// n/d correctly rounded, half away from zero: |n - r*d| * 2 <= d, and at equality |r*d| > |n|.
+bool is_round_half_away(std::int64_t n, std::int64_t d, std::int64_t r) {
+    const __int128 diff = static_cast<__int128>(n) - static_cast<__int128>(r) * d;
+    const __int128 twice = diff < 0 ? -2 * diff : 2 * diff;
+    if (twice > d) return false;
+    if (twice == d) {
+        const __int128 rd = static_cast<__int128>(r) * d;
+        return (rd < 0 ? -rd : rd) > (n < 0 ? -static_cast<__int128>(n) : static_cast<__int128>(n));
+    }
+    return true;
+}
+
+TEST(DivRound, ByHand) {
+    EXPECT_EQ(div_round(0, 7), 0);
+    EXPECT_EQ(div_round(1, 2), 1);    // 0.5
+    EXPECT_EQ(div_round(-1, 2), -1);  // -0.5
+    EXPECT_EQ(div_round(7, 2), 4);    // 3.5
+    EXPECT_EQ(div_round(-7, 2), -4);  // -3.5
+    EXPECT_EQ(div_round(9, 6), 2);    // 1.5
+    EXPECT_EQ(div_round(-9, 6), -2);  // -1.5
+    EXPECT_EQ(div_round(3, 6), 1);    // 0.5
+    EXPECT_EQ(div_round(4, 3), 1);    // 1.33
+    EXPECT_EQ(div_round(5, 3), 2);    // 1.67
+    EXPECT_EQ(div_round(-4, 3), -1);  // -1.33
+    EXPECT_EQ(div_round(-5, 3), -2);  // -1.67
+    EXPECT_EQ(div_round(1, 3), 0);    // 0.33
+    EXPECT_EQ(div_round(-1, 3), 0);   // -0.33
+    EXPECT_EQ(div_round(100, 10), 10);
+    EXPECT_EQ(div_round(-100, 10), -10);
+    EXPECT_EQ(div_round(5, 1), 5);
+    EXPECT_EQ(div_round(-5, 1), -5);
+}
+
+TEST(DivRound, MatchesExactReferenceForRandomValues) {
+    std::mt19937_64 rng(1234);
+    int failures = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const int num_bits = static_cast<int>(rng() % 62) + 1;
+        const int den_bits = static_cast<int>(rng() % 40) + 1;
+        std::int64_t n = static_cast<std::int64_t>(rng() >> (64 - num_bits));
+        if (rng() & 1) n = -n;
+        const std::int64_t d = static_cast<std::int64_t>(rng() >> (64 - den_bits)) | 1;
+        if (!is_round_half_away(n, d, div_round(n, d))) ++failures;
+        // An exact tie: n = (2m + 1) * d / 2 with d even.
+        const std::int64_t even_d = 2 * static_cast<std::int64_t>(rng() % 100000 + 1);
+        const std::int64_t m = static_cast<std::int64_t>(rng() % 100000);
+        const std::int64_t tie = (2 * m + 1) * (even_d / 2) * ((i & 1) ? 1 : -1);
+        const std::int64_t expected_tie = (m + 1) * ((i & 1) ? 1 : -1);  // |tie/d| = m + 0.5
+        if (div_round(tie, even_d) != expected_tie) ++failures;
+    }
+    EXPECT_EQ(failures, 0);
+}
+
+TEST(BitLength, ByHand) {
+    EXPECT_EQ(bit_length(0), 0);
+    EXPECT_EQ(bit_length(1), 1);
+    EXPECT_EQ(bit_length(2), 2);
+    EXPECT_EQ(bit_length(3), 2);
+    EXPECT_EQ(bit_length(4), 3);
+    EXPECT_EQ(bit_length(255), 8);
+    EXPECT_EQ(bit_length(256), 9);
+    EXPECT_EQ(bit_length(std::uint64_t{1} << 63), 64);
+    EXPECT_EQ(bit_length(std::numeric_limits<std::uint64_t>::max()), 64);
+    static_assert(bit_length(0x80000000u) == 32);
+}
+
+TEST(BitLength, EveryPowerOfTwoAndItsNeighbours) {
+    for (int k = 0; k < 64; ++k) {
+        const std::uint64_t p = std::uint64_t{1} << k;
+        EXPECT_EQ(bit_length(p), k + 1) << "2^" << k;
+        EXPECT_EQ(bit_length(p - 1), k) << "2^" << k << " - 1";
+        if (k > 0) {
+            EXPECT_EQ(bit_length(p + 1), k + 1) << "2^" << k << " + 1";
+        }
+        EXPECT_EQ(bit_length(p | (p - 1)), k + 1) << "2^" << (k + 1) << " - 1";
+    }
+}
+
+TEST(AbsU64, IncludingTheMostNegativeValue) {
+    EXPECT_EQ(abs_u64(0), 0u);
+    EXPECT_EQ(abs_u64(5), 5u);
+    EXPECT_EQ(abs_u64(-5), 5u);
+    EXPECT_EQ(abs_u64(std::numeric_limits<std::int64_t>::max()), (std::uint64_t{1} << 63) - 1);
+    EXPECT_EQ(abs_u64(std::numeric_limits<std::int64_t>::min()), std::uint64_t{1} << 63);
+}
+
+TEST(ClampI32, InsideAndOutside) {
+    EXPECT_EQ(clamp_i32(5, -10, 10), 5);
+    EXPECT_EQ(clamp_i32(-10, -10, 10), -10);
+    EXPECT_EQ(clamp_i32(10, -10, 10), 10);
+    EXPECT_EQ(clamp_i32(11, -10, 10), 10);
+    EXPECT_EQ(clamp_i32(-11, -10, 10), -10);
+    EXPECT_EQ(clamp_i32(std::int64_t{1} << 40, 0, 100), 100);
+    EXPECT_EQ(clamp_i32(-(std::int64_t{1} << 40), 0, 100), 0);
+}
+
+TEST(Formats, ConstantsMatchTheirDefinitions) {
+    EXPECT_EQ(kOneQ16, 65536);
+    EXPECT_EQ(kOneQ30, 1073741824);
+    EXPECT_EQ(kOneQ14, 16384);
+    EXPECT_EQ(kOneQ15, 32768);
+    EXPECT_EQ(kOneQ32, 4294967296);
+    EXPECT_EQ(kMaxRawQ32, 4611686018427387903);  // 2^62 - 1: just below 2^30 units
+    EXPECT_EQ(kMaxSceneQ16, 1024 * 65536);
+}
+
+} // namespace
+} // namespace fxr

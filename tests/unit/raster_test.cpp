@@ -1,0 +1,199 @@
+// Triangle filling: coverage by the top-left rule, shared edges, interpolation and the depth test.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "raster.hpp"
+
+namespace fxr {
+namespace {
+
+// Counts the writes per pixel and keeps the last level; every depth test passes.
+struct CountingTarget {
+    int width, height;
+    std::vector<int> writes;
+    std::vector<int> levels;
+    CountingTarget(int w, int h) : width(w), height(h), writes(static_cast<std::size_t>(w * h)), levels(writes.size(), -1) {}
+    bool depth_closer(std::size_t, std::uint16_t) { return true; }
+    void put(std::size_t i, std::uint8_t level) {
+        ++writes[i];
+        levels[i] = level;
+    }
+    int at(int x, int y) const { return writes[static_cast<std::size_t>(y * width + x)]; }
+    int total() const {
+        int n = 0;
+        for (int w : writes) n += w;
+        return n;
+    }
+};
+
+RasterVertex px(double x, double y, std::int32_t intensity_q22 = 0) {
+    return {static_cast<std::int32_t>(std::lround(x * 16)), static_cast<std::int32_t>(std::lround(y * 16)), 0,
+            intensity_q22};
+}
+
+TEST(Raster, SignedAreaIsPositiveForCounterClockwiseOnScreen) {
+    // On the screen (y down) going right, then up, is counter-clockwise as the viewer sees it.
+    EXPECT_GT(signed_area2(px(0, 0), px(1, 0), px(0, -1)), 0);
+    EXPECT_LT(signed_area2(px(0, 0), px(0, -1), px(1, 0)), 0);
+    EXPECT_EQ(signed_area2(px(0, 0), px(1, 1), px(2, 2)), 0);
+}
+
+TEST(Raster, PixelAlignedSquareOfTwoTrianglesCoversEachPixelOnce) {
+    // Square [2,12) x [3,8): pixel centres 2.5..11.5 and 3.5..7.5, 10 x 5 pixels.
+    CountingTarget t(16, 16);
+    fill_triangle<false>(t, px(2, 8), px(12, 8), px(12, 3), 1);
+    fill_triangle<false>(t, px(2, 8), px(12, 3), px(2, 3), 1);
+    for (int y = 0; y < 16; ++y) {
+        for (int x = 0; x < 16; ++x) {
+            const bool inside = x >= 2 && x < 12 && y >= 3 && y < 8;
+            EXPECT_EQ(t.at(x, y), inside ? 1 : 0) << x << "," << y;
+        }
+    }
+}
+
+TEST(Raster, TopLeftRuleOwnsCentresOnTopAndLeftEdgesOnly) {
+    // A triangle whose edges pass exactly through pixel centres: top edge y = 2.5 (owned), left
+    // edge x = 1.5 (owned), and the diagonal from (1.5, 6.5) to (5.5, 2.5) (a right edge, not owned).
+    CountingTarget t(8, 8);
+    fill_triangle<false>(t, px(1.5, 2.5), px(1.5, 6.5), px(5.5, 2.5), 1);
+    // Row y=2 (centre 2.5): x = 1..4 lie on the top edge; x = 5 is the corner on the diagonal.
+    for (int x = 1; x <= 4; ++x) EXPECT_EQ(t.at(x, 2), 1) << x;
+    EXPECT_EQ(t.at(5, 2), 0);
+    // Row y=4 (centre 4.5): the diagonal passes x = 3.5, so x = 1, 2 only.
+    EXPECT_EQ(t.at(1, 4), 1);
+    EXPECT_EQ(t.at(2, 4), 1);
+    EXPECT_EQ(t.at(3, 4), 0);
+    // Row y=6: only the corner (1.5, 6.5), on the diagonal: not owned.
+    EXPECT_EQ(t.at(1, 6), 0);
+    EXPECT_EQ(t.total(), 4 + 3 + 2 + 1);
+}
+
+TEST(Raster, DegenerateAndBackwardTrianglesDrawNothing) {
+    CountingTarget t(8, 8);
+    fill_triangle<false>(t, px(1, 1), px(4, 4), px(7, 7), 1);  // collinear
+    fill_triangle<false>(t, px(1, 1), px(1, 1), px(7, 2), 1);  // repeated corner
+    fill_triangle<false>(t, px(1, 1), px(7, 1), px(1, 7), 1);  // clockwise on the screen
+    EXPECT_EQ(t.total(), 0);
+}
+
+// A convex polygon cut into a fan around an inner point, corners at sub-pixel positions: the fan's
+// triangles share edges, and every pixel must be written exactly as often as the polygon covers it.
+TEST(Raster, FanWithSharedEdgesHasNoGapsAndNoDoubleWrites) {
+    const int size = 64;
+    for (int trial = 0; trial < 50; ++trial) {
+        CountingTarget t(size, size);
+        const double cx = 32 + 0.37 * trial / 50, cy = 31.7 - 0.21 * trial / 50;
+        const int corners = 5 + trial % 13;
+        std::vector<RasterVertex> ring;
+        for (int k = 0; k < corners; ++k) {
+            const double a = -2 * M_PI * k / corners + 0.1 * trial;  // decreasing angle, y down: counter-clockwise
+            ring.push_back(px(cx + 27 * std::cos(a), cy + 25 * std::sin(a)));
+        }
+        const RasterVertex centre = px(cx + 0.3, cy - 0.45);
+        for (int k = 0; k < corners; ++k) {
+            const RasterVertex& a = ring[static_cast<std::size_t>(k)];
+            const RasterVertex& b = ring[static_cast<std::size_t>((k + 1) % corners)];
+            ASSERT_GT(signed_area2(centre, a, b), 0);
+            fill_triangle<false>(t, centre, a, b, 1);
+        }
+        // Pixel centres strictly inside the polygon (by a margin) are covered exactly once.
+        for (int y = 0; y < size; ++y) {
+            for (int x = 0; x < size; ++x) {
+                ASSERT_LE(t.at(x, y), 1) << trial << ": " << x << "," << y;
+                bool inside = true;
+                for (int k = 0; k < corners; ++k) {
+                    const RasterVertex& a = ring[static_cast<std::size_t>(k)];
+                    const RasterVertex& b = ring[static_cast<std::size_t>((k + 1) % corners)];
+                    const double ex = (b.x_q4 - a.x_q4) / 16.0, ey = (b.y_q4 - a.y_q4) / 16.0;
+                    const double cross = (x + 0.5 - a.x_q4 / 16.0) * ey - (y + 0.5 - a.y_q4 / 16.0) * ex;
+                    if (cross > -0.01 * std::hypot(ex, ey)) inside = false;
+                }
+                if (inside) {
+                    ASSERT_EQ(t.at(x, y), 1) << trial << ": " << x << "," << y;
+                }
+            }
+        }
+    }
+}
+
+TEST(Raster, ClipsToTheFrameWithoutWrapping) {
+    // A triangle far larger than the frame, corners near the guard band: every pixel once.
+    CountingTarget t(40, 30);
+    fill_triangle<false>(t, px(-16000, -16000), px(-16000, 16000), px(16000, 0), 1);
+    for (int w : t.writes) ASSERT_EQ(w, 1);
+}
+
+TEST(Raster, GouraudInterpolatesLinearly) {
+    // Intensity 0 at (0,0) and 200 at x = 64 along a right triangle; level grows by 200/64 per pixel.
+    CountingTarget t(64, 64);
+    const std::int32_t full = 200 << 22;
+    fill_triangle<true>(t, px(0, 0), px(0, 64), px(64, 0, full), 0);
+    for (int x = 0; x < 60; x += 7) {
+        const double expected = 200.0 * (x + 0.5) / 64;
+        EXPECT_NEAR(t.levels[static_cast<std::size_t>(2 * 64 + x)], expected, 0.51) << x;
+    }
+}
+
+TEST(Raster, ConstantCornersGiveConstantShade) {
+    CountingTarget t(64, 64);
+    const std::int32_t level = 97 << 22;
+    fill_triangle<true>(t, px(3.3, 60.1, level), px(61.2, 50.7, level), px(20.9, 1.4, level), 0);
+    int drawn = 0;
+    for (std::size_t i = 0; i < t.levels.size(); ++i) {
+        if (t.writes[i] == 0) continue;
+        ++drawn;
+        ASSERT_EQ(t.levels[i], 97);
+    }
+    EXPECT_GT(drawn, 1000);
+}
+
+// A real depth buffer: the nearer of two overlapping triangles wins whatever the drawing order.
+struct DepthTarget {
+    int width = 16, height = 16;
+    std::vector<std::uint16_t> depth = std::vector<std::uint16_t>(256, 0xFFFF);
+    std::vector<int> levels = std::vector<int>(256, 0);
+    bool depth_closer(std::size_t i, std::uint16_t d) {
+        if (d >= depth[i]) return false;
+        depth[i] = d;
+        return true;
+    }
+    void put(std::size_t i, std::uint8_t level) { levels[i] = level; }
+};
+
+TEST(Raster, DepthTestKeepsTheNearerSurface) {
+    for (bool near_first : {true, false}) {
+        DepthTarget t;
+        RasterVertex a = px(0, 16), b = px(16, 16), c = px(8, 0);
+        const auto draw = [&](std::int32_t depth_q30, std::uint8_t level) {
+            a.depth_q30 = b.depth_q30 = c.depth_q30 = depth_q30;
+            fill_triangle<false>(t, a, b, c, level);
+        };
+        if (near_first) {
+            draw(1 << 28, 1);
+            draw(1 << 29, 2);
+        } else {
+            draw(1 << 29, 2);
+            draw(1 << 28, 1);
+        }
+        EXPECT_EQ(t.levels[8 * 16 + 8], 1);
+        EXPECT_EQ(t.depth[8 * 16 + 8], (1 << 28) >> 14);
+    }
+}
+
+TEST(Raster, DepthIsInterpolatedAcrossTheTriangle) {
+    DepthTarget t;
+    RasterVertex a = px(0, 0), b = px(0, 16), c = px(16, 0);
+    a.depth_q30 = 0;
+    b.depth_q30 = 0;
+    c.depth_q30 = 1 << 30;  // depth grows with x: at pixel centre x + 0.5, (x + 0.5) / 16
+    fill_triangle<false>(t, a, b, c, 1);
+    for (int x = 0; x < 7; ++x) {
+        const double expected = (x + 0.5) / 16 * 65536;
+        EXPECT_NEAR(t.depth[static_cast<std::size_t>(16 * 4 + x)], expected, 1.0) << x;
+    }
+}
+
+} // namespace
+} // namespace fxr
