@@ -10,7 +10,12 @@ bool LoadedBody::load(std::string_view text, const std::string& source, std::str
     triangles_.assign(counts.triangles, {});
     const ObjResult parsed = parse_obj(text, {raw_vertices_, triangles_});
     if (parsed.status != Status::ok) {
-        error = source + (parsed.line != 0 ? ":" + std::to_string(parsed.line) : "") + ": " + status_text(parsed.status);
+        error = source;
+        if (parsed.line != 0) {
+            error += ':';
+            error += std::to_string(parsed.line);
+        }
+        error += std::string(": ") + status_text(parsed.status);
         return false;
     }
     raw_vertices_.resize(parsed.vertex_count);

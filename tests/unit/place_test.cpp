@@ -12,6 +12,9 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "fixed.hpp"
@@ -27,6 +30,12 @@ constexpr std::int64_t micro(std::int64_t millionths) {
     const __int128 scaled = static_cast<__int128>(millionths < 0 ? -millionths : millionths) << 32;
     const std::int64_t r = static_cast<std::int64_t>((scaled + 500000) / 1000000);
     return millionths < 0 ? -r : r;
+}
+
+// Vectors as tuples, so that gtest prints their components when a comparison fails.
+std::tuple<std::int32_t, std::int32_t, std::int32_t> t(const Vec3q16& v) { return {v.x, v.y, v.z}; }
+std::tuple<std::int32_t, std::int32_t, std::int32_t> t(std::int32_t x, std::int32_t y, std::int32_t z) {
+    return {x, y, z};
 }
 
 std::vector<Vec3q32> box_corners(const Vec3q32& lo, const Vec3q32& hi) {
@@ -45,10 +54,10 @@ std::vector<Vec3q16> place(const std::vector<Vec3q32>& raw, Status expected = St
 
 // The reference of every placed coordinate, compared to within `tolerance` Q16.16 units:
 // 2 * (v - centre) = 2v - min - max exactly in 128 bits, then divided by the extent in long double
-// (64-bit mantissa: the quotient is good to ~2^-63 relative, far below a Q16.16 unit).
-void expect_near_reference(const std::vector<Vec3q32>& raw, const std::vector<Vec3q16>& placed,
-                           long double tolerance = 1.0L) {
-    ASSERT_EQ(raw.size(), placed.size());
+// (64-bit mantissa: the quotient is good to ~2^-63 relative, far below a Q16.16 unit). Returns one
+// message per coordinate off by more than the tolerance.
+std::vector<std::string> reference_violations(const std::vector<Vec3q32>& raw, const std::vector<Vec3q16>& placed,
+                                              long double tolerance) {
     const auto axis = [](const Vec3q32& v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); };
     const auto placed_axis = [](const Vec3q16& v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); };
     std::int64_t lo[3], hi[3];
@@ -61,18 +70,30 @@ void expect_near_reference(const std::vector<Vec3q32>& raw, const std::vector<Ve
     }
     __int128 extent = 0;
     for (int k = 0; k < 3; ++k) extent = std::max(extent, static_cast<__int128>(hi[k]) - lo[k]);
+    std::vector<std::string> violations;
     for (std::size_t i = 0; i < raw.size(); ++i) {
         for (int k = 0; k < 3; ++k) {
             const __int128 twice_offset = 2 * static_cast<__int128>(axis(raw[i], k)) - lo[k] - hi[k];
             // placed = 2 (v - centre) / extent = twice_offset / extent, in units of 2^-16.
             const long double expected =
                 static_cast<long double>(twice_offset) / static_cast<long double>(extent) * 65536.0L;
-            const long double error = std::fabs(static_cast<long double>(placed_axis(placed[i], k)) - expected);
-            EXPECT_LE(error, tolerance) << "vertex " << i << " axis " << k << ": placed "
-                                        << placed_axis(placed[i], k) << ", reference "
-                                        << static_cast<double>(expected);
+            const std::int32_t got = placed_axis(placed[i], k);
+            if (std::fabs(static_cast<long double>(got) - expected) > tolerance) {
+                violations.push_back("vertex " + std::to_string(i) + " axis " + std::to_string(k) + ": placed " +
+                                     std::to_string(got) + ", reference " +
+                                     std::to_string(static_cast<double>(expected)));
+            }
         }
     }
+    return violations;
+}
+
+void expect_near_reference(const std::vector<Vec3q32>& raw, const std::vector<Vec3q16>& placed,
+                           long double tolerance = 1.0L) {
+    ASSERT_EQ(raw.size(), placed.size());
+    const std::vector<std::string> violations = reference_violations(raw, placed, tolerance);
+    EXPECT_TRUE(violations.empty()) << violations.size() << " coordinates off by more than "
+                                    << static_cast<double>(tolerance) << ", first: " << violations.front();
 }
 
 TEST(Place, BoxByHand) {
@@ -97,9 +118,9 @@ TEST(Place, InteriorPointsByHand) {
     raw.push_back({q(7) / 4, q(5) / 2, q(4)});
     raw.push_back({q(5) / 4, q(3) / 2, q(3) / 2});
     const std::vector<Vec3q16> placed = place(raw);
-    EXPECT_EQ(placed[8], (Vec3q16{0, 0, 0}));
-    EXPECT_EQ(placed[9], (Vec3q16{8192, 16384, 32768}));
-    EXPECT_EQ(placed[10], (Vec3q16{-8192, -16384, -49152}));
+    EXPECT_EQ(t(placed[8]), t(0, 0, 0));
+    EXPECT_EQ(t(placed[9]), t(8192, 16384, 32768));
+    EXPECT_EQ(t(placed[10]), t(-8192, -16384, -49152));
 }
 
 TEST(Place, LongestAxisCanBeAnyAxis) {
@@ -107,10 +128,10 @@ TEST(Place, LongestAxisCanBeAnyAxis) {
     const std::vector<Vec3q32> raw = {{q(-4), q(0), q(-1)}, {q(4), q(1), q(-1)}, {q(0), q(0), q(-2)},
                                       {q(0), q(1), q(0)}};
     const std::vector<Vec3q16> placed = place(raw);
-    EXPECT_EQ(placed[0], (Vec3q16{-65536, -8192, 0}));
-    EXPECT_EQ(placed[1], (Vec3q16{65536, 8192, 0}));
-    EXPECT_EQ(placed[2], (Vec3q16{0, -8192, -16384}));
-    EXPECT_EQ(placed[3], (Vec3q16{0, 8192, 16384}));
+    EXPECT_EQ(t(placed[0]), t(-65536, -8192, 0));
+    EXPECT_EQ(t(placed[1]), t(65536, 8192, 0));
+    EXPECT_EQ(t(placed[2]), t(0, -8192, -16384));
+    EXPECT_EQ(t(placed[3]), t(0, 8192, 16384));
 }
 
 TEST(Place, HalfUnitCoordinates) {
@@ -119,7 +140,7 @@ TEST(Place, HalfUnitCoordinates) {
     raw.push_back({micro(100000), micro(-250000), micro(333333)});
     const std::vector<Vec3q16> placed = place(raw);
     for (std::size_t i = 0; i < 8; ++i) {
-        EXPECT_EQ(placed[i], (Vec3q16{(i & 1) ? 65536 : -65536, (i & 2) ? 65536 : -65536, (i & 4) ? 65536 : -65536}));
+        EXPECT_EQ(t(placed[i]), t((i & 1) ? 65536 : -65536, (i & 2) ? 65536 : -65536, (i & 4) ? 65536 : -65536));
     }
     // 0.1 * 2 * 65536 = 13107.2 -> 13107; -0.25 * 2 = -0.5 -> -32768; 0.333333 * 2 * 65536 = 43690.6
     EXPECT_EQ(placed[8].x, 13107);
@@ -153,19 +174,24 @@ TEST(Place, BullRangeKeepsPrecision) {
     expect_near_reference(raw, placed);
 }
 
+// 50 random vertices in a cube of 2^scale_bits raw units, anywhere in the raw range.
+std::vector<Vec3q32> random_body(std::mt19937_64& rng, int scale_bits) {
+    const std::int64_t span = std::int64_t{1} << scale_bits;
+    const std::int64_t room = kMaxRawQ32 - span;
+    const std::int64_t offset = static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(room)) - room / 2;
+    std::vector<Vec3q32> raw;
+    for (int i = 0; i < 50; ++i) {
+        const auto c = [&] { return offset + static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(span)); };
+        raw.push_back({c(), c(), c()});
+    }
+    return raw;
+}
+
 TEST(Place, RandomBodiesOfEveryScale) {
-    // Bodies from 2^-20 units (4096 raw) up to 2^29 units across, anywhere in the raw range.
+    // Bodies from 2^-12 units (2^20 raw) up to 2^29 units across.
     std::mt19937_64 rng(61);
-    for (int scale_bits = 12; scale_bits <= 61; ++scale_bits) {
-        const std::int64_t span = std::int64_t{1} << scale_bits;
-        const std::int64_t room = kMaxRawQ32 - span;
-        const std::int64_t offset =
-            static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(room)) - room / 2;
-        std::vector<Vec3q32> raw;
-        for (int i = 0; i < 50; ++i) {
-            const auto c = [&] { return offset + static_cast<std::int64_t>(rng() % static_cast<std::uint64_t>(span)); };
-            raw.push_back({c(), c(), c()});
-        }
+    for (int scale_bits = 20; scale_bits <= 61; ++scale_bits) {
+        const std::vector<Vec3q32> raw = random_body(rng, scale_bits);
         const std::vector<Vec3q16> placed = place(raw);
         SCOPED_TRACE(scale_bits);
         expect_near_reference(raw, placed);
@@ -177,24 +203,53 @@ TEST(Place, RandomBodiesOfEveryScale) {
     }
 }
 
+TEST(Place, SmallRandomBodiesKeepPrecision) {
+    // Bodies 2^8..2^19 raw units across (6e-8..1.2e-4 units): the result must still be within one
+    // Q16.16 unit of 2 (v - centre) / extent, centre = (min + max) / 2.
+    std::mt19937_64 rng(62);
+    for (int scale_bits = 8; scale_bits < 20; ++scale_bits) {
+        SCOPED_TRACE(scale_bits);
+        const std::vector<Vec3q32> raw = random_body(rng, scale_bits);
+        expect_near_reference(raw, place(raw));
+    }
+}
+
+TEST(Place, LargeBody) {
+    // h = 2^61 raw (2^29 units): x and y span [-h, h], z [-h/2, h/2]: centre 0, extent 2h, so
+    // placed = c / h: h/4 -> 0.25 -> 16384, -h/2 -> -32768.
+    const std::int64_t h = std::int64_t{1} << 61;
+    const std::vector<Vec3q16> placed = place({{-h, -h, 0}, {h, h, h / 2}, {h / 4, -h / 2, -h / 2}});
+    EXPECT_EQ(t(placed[0]), t(-65536, -65536, 0));
+    EXPECT_EQ(t(placed[1]), t(65536, 65536, 32768));
+    EXPECT_EQ(t(placed[2]), t(16384, -32768, -32768));
+}
+
 TEST(Place, RawRangeExtremes) {
-    // The largest raw coordinates allowed (2^62 - 1, just below 2^30 units) on both sides.
+    // The largest raw coordinates the parser accepts (2^62 - 1, just below 2^30 units) on both
+    // sides: the extent is 2^63 - 2, the largest there can be.
     const std::vector<Vec3q32> raw = {{-kMaxRawQ32, -kMaxRawQ32, 0}, {kMaxRawQ32, kMaxRawQ32, 0},
                                       {0, -kMaxRawQ32, kMaxRawQ32 / 2}, {kMaxRawQ32 / 2, 0, -kMaxRawQ32 / 2}};
     const std::vector<Vec3q16> placed = place(raw);
     // Centre (0, 0, 0), extent 2^63 - 2 along x and y, so each coordinate maps to c / 2^62 * 65536.
-    EXPECT_EQ(placed[0], (Vec3q16{-65536, -65536, 0}));
-    EXPECT_EQ(placed[1], (Vec3q16{65536, 65536, 0}));
-    EXPECT_EQ(placed[2], (Vec3q16{0, -65536, 32768}));
-    EXPECT_EQ(placed[3], (Vec3q16{32768, 0, -32768}));
+    EXPECT_EQ(t(placed[0]), t(-65536, -65536, 0));
+    EXPECT_EQ(t(placed[1]), t(65536, 65536, 0));
+    EXPECT_EQ(t(placed[2]), t(0, -65536, 32768));
+    EXPECT_EQ(t(placed[3]), t(32768, 0, -32768));
 }
 
 TEST(Place, OneVertexOffTheCentreByARawUnit) {
     // Small bodies: the longest side must still span [-1, 1] exactly (place.hpp). Two vertices
     // 1 and 3 raw units apart along x, centre half-way between them.
-    EXPECT_EQ(place({{0, 0, 0}, {1, 0, 0}}), (std::vector<Vec3q16>{{-65536, 0, 0}, {65536, 0, 0}}));
-    EXPECT_EQ(place({{0, 0, 0}, {3, 0, 0}}), (std::vector<Vec3q16>{{-65536, 0, 0}, {65536, 0, 0}}));
-    EXPECT_EQ(place({{5, 7, 0}, {-4, -2, 0}}), (std::vector<Vec3q16>{{65536, 65536, 0}, {-65536, -65536, 0}}));
+    const std::vector<Vec3q16> one = place({{0, 0, 0}, {1, 0, 0}});
+    EXPECT_EQ(t(one[0]), t(-65536, 0, 0));
+    EXPECT_EQ(t(one[1]), t(65536, 0, 0));
+    const std::vector<Vec3q16> three = place({{0, 0, 0}, {3, 0, 0}});
+    EXPECT_EQ(t(three[0]), t(-65536, 0, 0));
+    EXPECT_EQ(t(three[1]), t(65536, 0, 0));
+    // Extent 9 along both x and y.
+    const std::vector<Vec3q16> nine = place({{5, 7, 0}, {-4, -2, 0}});
+    EXPECT_EQ(t(nine[0]), t(65536, 65536, 0));
+    EXPECT_EQ(t(nine[1]), t(-65536, -65536, 0));
 }
 
 TEST(Place, OddExtentOfAnySize) {
@@ -229,7 +284,7 @@ TEST(Place, StorageTooSmall) {
     // Larger storage is fine.
     std::vector<Vec3q16> larger(9);
     EXPECT_EQ(place_in_work_space(raw, larger), Status::ok);
-    EXPECT_EQ(larger[7], (Vec3q16{16384, 32768, 65536}));
+    EXPECT_EQ(t(larger[7]), t(16384, 32768, 65536));
 }
 
 } // namespace
