@@ -58,11 +58,11 @@ constexpr std::uint64_t abs_u64(std::int64_t v) {
     return v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
 }
 
-// Arithmetic shift right by s >= 0, rounding half away from zero.
+// Arithmetic shift right by s >= 0, rounding half away from zero; no overflow for any int64.
 constexpr std::int64_t shift_round(std::int64_t v, int s) {
     if (s <= 0) return v;
-    const std::int64_t half = std::int64_t{1} << (s - 1);
-    return v >= 0 ? (v + half) >> s : -((-v + half) >> s);
+    const std::uint64_t magnitude = ((abs_u64(v) >> (s - 1)) + 1) >> 1;
+    return v < 0 ? -static_cast<std::int64_t>(magnitude) : static_cast<std::int64_t>(magnitude);
 }
 
 // Division rounded to nearest, half away from zero. den > 0.

@@ -17,7 +17,12 @@ Vec3q30 face_normal_q30(std::span<const Vec3q32> raw, const Triangle& t) {
         return Vec3q32{shift_round(e.x, shift), shift_round(e.y, shift), shift_round(e.z, shift)};
     };
     // Components below 2^30 after the shift, so each cross product term is below 2^60.
-    return normalize_q30(cross64(down(e1), down(e2)));
+    const Vec3<std::int64_t> n = cross64(down(e1), down(e2));
+    // Rounding each shifted component by up to 1/2 moves the cross product by at most 2^32 per
+    // component: below that (sin of the corner angle < 2^-27) the face counts as degenerate.
+    const std::int64_t rounding = std::int64_t{1} << 33;
+    if (shift > 0 && abs_u64(n.x) < rounding && abs_u64(n.y) < rounding && abs_u64(n.z) < rounding) return {0, 0, 0};
+    return normalize_q30(n);
 }
 
 Status compute_face_normals(std::span<const Vec3q32> raw, std::span<const Triangle> triangles,

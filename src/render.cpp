@@ -63,9 +63,10 @@ Status render(const Body& body, const Scene& scene, const FrameScratch& scratch,
             ++stats.rejected;
             continue;
         }
-        RasterVertex a = raster_vertex(sa, scratch.intensity_q8[t.a]);
-        RasterVertex b = raster_vertex(sb, scratch.intensity_q8[t.b]);
-        RasterVertex c = raster_vertex(sc, scratch.intensity_q8[t.c]);
+        const auto shade = [&](std::uint32_t v) { return gouraud ? scratch.intensity_q8[v] : std::uint16_t{0}; };
+        RasterVertex a = raster_vertex(sa, shade(t.a));
+        RasterVertex b = raster_vertex(sb, shade(t.b));
+        RasterVertex c = raster_vertex(sc, shade(t.c));
         if (scene.cull == CullMode::none) {
             if (!faces_viewer(a, b, c)) {
                 const RasterVertex swap = b;

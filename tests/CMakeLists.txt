@@ -18,8 +18,10 @@ add_executable(fxr_tests
     integration/cull_test.cpp
     integration/golden_test.cpp
     integration/models_test.cpp
+    integration/image_io_test.cpp
 )
-target_link_libraries(fxr_tests PRIVATE fxr_host fxr_warnings GTest::gtest_main)
+find_package(PNG REQUIRED)
+target_link_libraries(fxr_tests PRIVATE fxr_host fxr_warnings GTest::gtest_main PNG::PNG)
 target_include_directories(fxr_tests PRIVATE integration)
 target_compile_definitions(fxr_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              FXR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

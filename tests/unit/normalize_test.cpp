@@ -160,7 +160,7 @@ TEST(Normalize, PythagoreanQuadruplesByHand) {
 }
 
 TEST(Normalize, DiagonalByHand) {
-    // 1/sqrt(3) = 0.57735026919: * 16384 = 9459.43 -> 9459 (within the promised 2^-14 + 2^-28).
+    // 1/sqrt(3) = 0.57735026919: * 16384 = 9459.31 -> 9459 (within the promised 2^-14 + 2^-28).
     const Vec3q14 n = normalize_q14(V64{5, 5, 5});
     EXPECT_NEAR(n.x, 9459, 1);
     EXPECT_EQ(n.x, n.y);

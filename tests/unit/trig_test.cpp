@@ -1,9 +1,9 @@
 // trig.hpp: sin_cos_deg (CORDIC) against the C library's sin/cos.
 //
-// The header promises an error below 2^-26 per result for any Q16.16 angle (reduced modulo 360).
-// In Q2.30 that is 16 raw units. The reference reduces the angle exactly in integers (360 degrees
+// The header promises an error below 2^-28 per result for any Q16.16 angle (reduced modulo 360).
+// In Q2.30 that is 4 raw units. The reference reduces the angle exactly in integers (360 degrees
 // is the integer 360 * 2^16 in Q16.16), then evaluates std::sin/std::cos in long double, whose
-// own error (~1e-19) is negligible against 2^-26 = 1.5e-8.
+// own error (~1e-19) is negligible against 2^-28 = 3.7e-9.
 
 #include "trig.hpp"
 
@@ -21,7 +21,7 @@ namespace fxr {
 namespace {
 
 constexpr std::int64_t kFullTurnQ16 = std::int64_t{360} << 16;
-constexpr long double kBoundRaw = 16.0L;  // 2^-26 in Q2.30 units
+constexpr long double kBoundRaw = 4.0L;  // 2^-28 in Q2.30 units
 const long double kPi = std::acos(-1.0L);
 
 struct Expected {
@@ -57,7 +57,7 @@ TEST(SinCosDeg, DenseSweepEverySixteenthDegreeFromMinus720To720) {
         if ((e.sin_error >= kBoundRaw || e.cos_error >= kBoundRaw) && ++failures <= 5) {
             ADD_FAILURE() << "angle " << static_cast<double>(a) / 65536.0 << " deg: sin error "
                           << static_cast<double>(e.sin_error) << ", cos error "
-                          << static_cast<double>(e.cos_error) << " raw Q2.30 units (bound 16)";
+                          << static_cast<double>(e.cos_error) << " raw Q2.30 units (bound 4)";
         }
     }
     EXPECT_EQ(failures, 0);
@@ -114,8 +114,8 @@ constexpr std::int32_t kHalfSqrt3 = 929887698;
 
 void expect_sin_cos(std::int32_t degrees_q16, std::int32_t sin_raw, std::int32_t cos_raw) {
     const SinCos sc = sin_cos_deg(degrees_q16);
-    EXPECT_NEAR(sc.sin_q30, sin_raw, 16) << "sin of " << static_cast<double>(degrees_q16) / 65536.0;
-    EXPECT_NEAR(sc.cos_q30, cos_raw, 16) << "cos of " << static_cast<double>(degrees_q16) / 65536.0;
+    EXPECT_NEAR(sc.sin_q30, sin_raw, 4) << "sin of " << static_cast<double>(degrees_q16) / 65536.0;
+    EXPECT_NEAR(sc.cos_q30, cos_raw, 4) << "cos of " << static_cast<double>(degrees_q16) / 65536.0;
 }
 
 TEST(SinCosDeg, KnownAngles) {
