@@ -1,4 +1,5 @@
 find_package(PNG REQUIRED)
+find_package(glm REQUIRED)  # the float reference only; never linked into the core
 
 set(default_body ${PROJECT_SOURCE_DIR}/tests/data/models/real/cow.obj)
 add_custom_command(
@@ -14,11 +15,12 @@ add_library(fxr_host STATIC
     image_io.cpp
     loaded_body.cpp
     options.cpp
+    reference.cpp
     render_command.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
 )
 target_include_directories(fxr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fxr_host PUBLIC fxr::core PRIVATE fxr_warnings PNG::PNG)
+target_link_libraries(fxr_host PUBLIC fxr::core glm::glm PRIVATE fxr_warnings PNG::PNG)
 
 add_executable(fxr main.cpp)
 target_link_libraries(fxr PRIVATE fxr_host fxr_warnings)

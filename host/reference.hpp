@@ -82,15 +82,17 @@ ReferenceVertex project(const ReferenceCamera& camera, const glm::dvec3& p);
 struct ReferenceFrame {
     int width = 0, height = 0;
     std::vector<float> intensity;   // 0..255 unquantised (6.7); NaN where background
-    std::vector<float> depth;       // the depth buffer, 0 near .. 1 far; 1 where nothing was drawn
+    std::vector<float> depth;       // the depth buffer, 0 near .. 1 far; 1 where nothing was filled (and in wire)
     std::vector<std::uint8_t> rgb888;   // 3 bytes a pixel: colour * I / 255 rounded once
     std::vector<std::uint16_t> rgb565;  // I rounded to the nearest level, then the core's palette
     std::vector<glm::dvec2> projected;  // per vertex, pixels; NaN when not drawable
     RenderStats stats{};
 };
 
-// Renders `body` with the core's scene (its fixed-point values converted exactly). Errors as
-// make_reference_camera.
+// Renders `body` with the core's scene (its fixed-point values converted exactly), in render.cpp's
+// order: scene test, near/guard rejection, screen test (or orientation swap for cull none), then
+// wire / flat / Gouraud. Wire lines are walked unclipped (pixels off the frame skipped), where the
+// core clips first and rounds the new ends. Errors as make_reference_camera.
 Status render_reference(const ReferenceBody& body, const Scene& scene, int width, int height, Rgb888 color,
                         Rgb888 background, ReferenceFrame& frame);
 Status render_reference(const ReferenceBody& body, const RenderOptions& options, ReferenceFrame& frame);

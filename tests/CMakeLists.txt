@@ -15,6 +15,7 @@ add_executable(fxr_tests
     unit/color_test.cpp
     unit/raster_test.cpp
     unit/line_test.cpp
+    unit/reference_test.cpp
     integration/cull_test.cpp
     integration/golden_test.cpp
     integration/models_test.cpp

@@ -176,6 +176,31 @@ TEST(ShiftRound, MatchesExactReferenceForRandomValues) {
     EXPECT_EQ(failures, 0);
 }
 
+TEST(ShiftRound, NoOverflowForAnyInt64) {
+    // fixed.hpp: "no overflow for any int64". (2^63 - 1) / 2 = 2^62 - 0.5 -> 2^62; -2^63 / 2 = -2^62;
+    // (2^63 - 1) / 2^63 = 0.99999 -> 1; -2^63 / 2^63 = -1; (2^63 - 1) / 2^33 = 2^30 - 2^-33 -> 2^30.
+    constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
+    constexpr std::int64_t kMin = std::numeric_limits<std::int64_t>::min();
+    EXPECT_EQ(shift_round(kMax, 1), std::int64_t{1} << 62);
+    EXPECT_EQ(shift_round(kMin, 1), -(std::int64_t{1} << 62));
+    EXPECT_EQ(shift_round(kMax, 63), 1);
+    EXPECT_EQ(shift_round(kMin, 63), -1);
+    EXPECT_EQ(shift_round(kMax, 33), std::int64_t{1} << 30);
+    EXPECT_EQ(shift_round(kMin, 33), -(std::int64_t{1} << 30));
+    EXPECT_EQ(shift_round(kMin + 1, 62), -2);  // -1.99999... -> -2
+    EXPECT_EQ(shift_round(std::int64_t{3} << 61, 62), 2);             // 1.5 -> 2 (tie)
+    EXPECT_EQ(shift_round((std::int64_t{3} << 61) - 1, 62), 1);       // 1.5 - 2^-62 -> 1
+    EXPECT_EQ(shift_round(-(std::int64_t{3} << 61), 62), -2);         // -1.5 -> -2
+    std::mt19937_64 rng(64);
+    int failures = 0;
+    for (int i = 0; i < 100000; ++i) {
+        const std::int64_t v = static_cast<std::int64_t>(rng());  // the whole int64 range
+        const int s = static_cast<int>(rng() % 63) + 1;
+        if (shift_round(v, s) != reference_shift_round(v, s)) ++failures;
+    }
+    EXPECT_EQ(failures, 0);
+}
+
 // n/d correctly rounded, half away from zero: |n - r*d| * 2 <= d, and at equality |r*d| > |n|.
 bool is_round_half_away(std::int64_t n, std::int64_t d, std::int64_t r) {
     const __int128 diff = static_cast<__int128>(n) - static_cast<__int128>(r) * d;

@@ -214,17 +214,21 @@ TEST(Normalize, ExtremeComponents) {
     }
 }
 
-// The header promises "any magnitude that fits an int64 component", but shift_round(v, 33) in
-// scale_to_30_bits overflows for |v| > 2^63 - 2^32 - 1 (v + 2^32, and -v for INT64_MIN): signed
-// overflow (UB) that in practice flips the sign, (INT64_MAX, 0, 0) -> (-16384, 0, 0). No caller of
-// the core gets there (cross products stay below 2^61, normal sums below 2^62), so this is left
-// disabled, as a record of the gap between the promise and the code; see the report.
-TEST(Normalize, DISABLED_FullInt64Range) {
+// The header promises "any magnitude that fits an int64 component": the extremes INT64_MAX and
+// INT64_MIN (beyond the 2^62 the rest of the core uses), where rounding the dropped bits must not
+// overflow.
+TEST(Normalize, FullInt64Range) {
     const std::int64_t max = std::numeric_limits<std::int64_t>::max();
     const std::int64_t min = std::numeric_limits<std::int64_t>::min();
     EXPECT_EQ(normalize_q14(V64{max, 0, 0}), (Vec3q14{16384, 0, 0}));
     EXPECT_EQ(normalize_q14(V64{min, 0, 0}), (Vec3q14{-16384, 0, 0}));
-    EXPECT_EQ(normalize_q30(V64{0, max, min}), (Vec3q30{0, 759250125, -759250125}));  // 2^29.5 = 759250124.99
+    EXPECT_EQ(normalize_q30(V64{0, min, 0}), (Vec3q30{0, -kOneQ30, 0}));
+    EXPECT_EQ(normalize_q30(V64{0, 0, max}), (Vec3q30{0, 0, kOneQ30}));
+    for (const V64& v : {V64{0, max, min}, V64{max, max, max}, V64{min, min, min}, V64{min, max, 1},
+                         V64{max, -1, min}}) {
+        EXPECT_LT(max_error(normalize_q14(v), v, kQ14), promised_bound(kQ14)) << v.x << " " << v.y << " " << v.z;
+        EXPECT_LT(max_error(normalize_q30(v), v, kQ30), promised_bound(kQ30)) << v.x << " " << v.y << " " << v.z;
+    }
 }
 
 TEST(Widen, CopiesComponents) {

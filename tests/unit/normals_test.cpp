@@ -174,6 +174,43 @@ TEST(FaceNormals, RandomWellShapedTrianglesOfEveryScale) {
     EXPECT_GT(checked, 3000);
 }
 
+TEST(FaceNormals, ThinSliversOfLargeTriangles) {
+    // Long thin triangles (corner sine 2^-12..2^-6, edges ~2^41 raw = 512 units, so the edges are
+    // rescaled by 2^12): rounding each edge component by 1/2 after the shift moves the cross
+    // product by about 2^31 against |e1' x e2'| ~ sin * 2^59, a direction error of ~2^-28 / sin.
+    // They are not degenerate and must keep their normal to within that plus the rounding.
+    std::mt19937_64 rng(1212);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    for (int i = 0; i < 3000; ++i) {
+        Ref u{uniform(rng), uniform(rng), uniform(rng)}, w{uniform(rng), uniform(rng), uniform(rng)};
+        u = unit(u);
+        const long double along = w.x * u.x + w.y * u.y + w.z * u.z;
+        w = unit(Ref{w.x - along * u.x, w.y - along * u.y, w.z - along * u.z});  // perpendicular to u
+        const long double length = std::ldexp(1.0L, 41);
+        const long double thin = std::ldexp(1.0L, -13 + static_cast<int>(i % 7));
+        const auto r = [](long double v) { return static_cast<std::int64_t>(std::llroundl(v)); };
+        const Vec3q32 a{r(std::ldexp(uniform(rng), 58)), r(std::ldexp(uniform(rng), 58)), r(std::ldexp(uniform(rng), 58))};
+        const std::vector<Vec3q32> raw = {
+            a,
+            {a.x + r(u.x * length), a.y + r(u.y * length), a.z + r(u.z * length)},
+            {a.x + r((u.x / 2 + w.x * thin) * length), a.y + r((u.y / 2 + w.y * thin) * length),
+             a.z + r((u.z / 2 + w.z * thin) * length)},
+        };
+        const Triangle tri{0, 1, 2};
+        const Ref e1 = sub(raw[1], raw[0]), e2 = sub(raw[2], raw[0]), c = cross(e1, e2);
+        const long double sine = std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z) /
+                                 std::sqrt(e1.x * e1.x + e1.y * e1.y + e1.z * e1.z) /
+                                 std::sqrt(e2.x * e2.x + e2.y * e2.y + e2.z * e2.z);
+        const Ref expected = reference_face_normal(raw, tri);
+        const Vec3q30 n = face_normal_q30(raw, tri);
+        ASSERT_LT(error(n, expected, kQ30), std::ldexp(1.0L, -26) / sine + std::ldexp(1.0L, -28))
+            << "sine " << static_cast<double>(sine) << ": (" << n.x << ", " << n.y << ", " << n.z << ")";
+        std::vector<Vec3q14> n14(1);
+        ASSERT_EQ(compute_face_normals(raw, std::vector<Triangle>{tri}, n14), Status::ok);
+        ASSERT_LT(error(n14[0], expected, kQ14), std::ldexp(1.0L, -14)) << "sine " << static_cast<double>(sine);
+    }
+}
+
 TEST(FaceNormals, TinyTrianglesOnALargeBody) {
     // Coordinates ~3000 units, edges ~1e-3 units (~4.3e6 raw): the normal keeps its precision.
     const auto r = [](long double units) { return static_cast<std::int64_t>(std::llroundl(units * 4294967296.0L)); };
