@@ -82,13 +82,13 @@ ScreenVertex project(const View& view, const Vec3q16& p) {
     const Vec3q16 v = to_view_space(view, p);
     ScreenVertex out{0, 0, 0, false};
     if (v.z < kNearMinQ16) return out;
-    // Guard band: |x| * f <= z * kGuardPx (both sides below 2^62), so that 28.4 stays below 2^19.
+    // Guard band: |x| * f <= z * kGuardPx (both sides below 2^62), so that 24.8 stays below 2^22.
     const std::int64_t guard = std::int64_t{v.z} * kGuardPx * kOneQ16;
     if (static_cast<std::int64_t>(abs_u64(v.x)) * view.focal_q16 > guard ||
         static_cast<std::int64_t>(abs_u64(v.y)) * view.focal_q16 > guard) {
         return out;
     }
-    // x' = x * f / z (exercise 5), from Q16.16 * Q16.16 / Q16.16 to 28.4: divide by z * 2^12.
+    // x' = x * f / z (exercise 5), from Q16.16 * Q16.16 / Q16.16 to 24.8: divide by z * 2^8.
     const std::int64_t z_to_q4 = std::int64_t{v.z} << (kQ16 - kSubpixelBits);
     out.x_q4 = view.centre_x_q4 + static_cast<std::int32_t>(div_round(v.x * view.focal_q16, z_to_q4));
     out.y_q4 = view.centre_y_q4 - static_cast<std::int32_t>(div_round(v.y * view.focal_q16, z_to_q4));

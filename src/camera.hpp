@@ -8,7 +8,7 @@
 
 namespace fxr {
 
-inline constexpr int kMaxFrameSide = 4096;  // pixels; keeps 28.4 screen coordinates below 2^18
+inline constexpr int kMaxFrameSide = 4096;  // pixels; with the guard band, 24.8 stays below 2^22
 
 // Eye O, view point G and view-up, Q16.16, each within +-kMaxSceneQ16 (1024 units).
 struct Camera {
@@ -42,7 +42,7 @@ struct View {
     // the eye has z > 0.
     Vec3q30 right, up, forward;
     std::int64_t focal_q16;    // pixels per unit of x/z, Q16.16
-    std::int32_t centre_x_q4;  // viewport centre, 28.4 (pixel i covers [i, i+1); centres at i+0.5)
+    std::int32_t centre_x_q4;  // viewport centre, 24.8 (pixel i covers [i, i+1); centres at i+0.5)
     std::int32_t centre_y_q4;
     std::int32_t near_q16;     // depth range [near, far] of the depth buffer, Q16.16
     std::int32_t far_q16;
@@ -61,8 +61,8 @@ Vec3q16 to_view_space(const View& view, const Vec3q16& p);
 
 // A vertex on the screen.
 struct ScreenVertex {
-    std::int32_t x_q4;      // 28.4 pixels, x to the right
-    std::int32_t y_q4;      // 28.4 pixels, y down
+    std::int32_t x_q4;      // 24.8 pixels, x to the right
+    std::int32_t y_q4;      // 24.8 pixels, y down
     std::int32_t depth_q30; // 0 at near ... 2^30 at far, linear in 1/z (so linear on the screen)
     bool drawable;          // in front of the near plane and inside the guard band
 };
@@ -70,7 +70,7 @@ struct ScreenVertex {
 // Nearest view depth a vertex may have; closer vertices make their triangles undrawable (they are
 // rejected, not clipped), as are vertices beyond kGuardPx from the viewport centre.
 inline constexpr std::int32_t kNearMinQ16 = 1 << 10;  // 1/64 unit
-inline constexpr std::int64_t kGuardPx = 1 << 14;
+inline constexpr std::int64_t kGuardPx = 1 << 13;
 
 // The projection x' = x*f/z, y' = y*f/z onto the viewport, and the depth 1/z mapped to [0, 2^30].
 ScreenVertex project(const View& view, const Vec3q16& p);

@@ -14,7 +14,8 @@
 //   Q1.14    int16    [-2, 2), |n| <= 1    6.1e-5       unit normals and unit light vectors
 //   Q8.8     uint16   [0, 256)             0.0039       intensities per face/vertex (0-255 levels)
 //   Q1.15    int32    [0, 1]               3.1e-5       material/light coefficients ka, kd
-//   28.4     int32    +-2^27 px            1/16 px      screen positions (sub-pixel raster input)
+//   24.8     int32    +-2^23 px            1/256 px     screen positions (sub-pixel raster input);
+//                                                       used within a +-2^13 px guard band
 //   Q0.16    uint16   [0, 1)               1.5e-5       depth buffer: 1/z mapped from near to far
 //
 // Products that can exceed 32 bits are formed in int64; where even that could overflow, the inputs
@@ -30,7 +31,7 @@ inline constexpr int kQ16 = 16;  // fractional bits of Q16.16
 inline constexpr int kQ30 = 30;  // fractional bits of Q2.30
 inline constexpr int kQ14 = 14;  // fractional bits of Q1.14
 inline constexpr int kQ15 = 15;  // fractional bits of Q1.15
-inline constexpr int kSubpixelBits = 4;  // 28.4 screen coordinates
+inline constexpr int kSubpixelBits = 8;  // 24.8 screen coordinates
 
 inline constexpr std::int32_t kOneQ16 = std::int32_t{1} << kQ16;
 inline constexpr std::int32_t kOneQ30 = std::int32_t{1} << kQ30;

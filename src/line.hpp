@@ -18,7 +18,7 @@ constexpr bool less(Fraction a, Fraction b) { return a.num * b.den < b.num * a.d
 
 // Liang-Barsky: the part of (x0,y0)+t(dx,dy), t in [0,1], that lies in [0,w-1] x [0,h-1] (pixel
 // centres) is t in [enter, exit]. Each border contributes p t <= q. Coordinates are within the
-// guard band (|c| < 2^15), so every product below stays under 2^33.
+// guard band (|c| < 2^14 px), so every product below stays under 2^31.
 struct ClipRange {
     Fraction enter{0, 1}, exit{1, 1};
 
@@ -37,7 +37,7 @@ struct ClipRange {
 
 } // namespace detail
 
-// A line from (x0, y0) to (x1, y1), 28.4, of one level, clipped to the target (no depth test).
+// A line from (x0, y0) to (x1, y1), 24.8, of one level, clipped to the target (no depth test).
 // Bresenham between the pixels that hold the end points, always walked from the end point with the
 // smaller (y, x), so that an edge shared by two faces is drawn with the same pixels both times. The
 // part outside the frame is cut off first (Liang-Barsky, each new end rounded to the nearest pixel).

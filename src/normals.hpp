@@ -14,7 +14,8 @@ namespace fxr {
 // taken from the raw Q32.32 coordinates, each edge pair rescaled to 30 significant bits, so that a
 // tiny face of a large body keeps the same relative precision as a large one. Placement (6.2) is a
 // uniform scale and a translation, so the direction is also the placed body's. Degenerate faces
-// (zero area) get the zero vector.
+// get the zero vector: zero area, or (when the edges had to be rescaled) a corner angle whose sine
+// is below 2^-27, where the rescaling's rounding could decide the direction.
 Vec3q30 face_normal_q30(std::span<const Vec3q32> raw, const Triangle& t);
 
 // Unit face normals, Q1.14, one per triangle.

@@ -1,9 +1,9 @@
 // Triangle filling with integer edge functions and the top-left rule.
 //
-// Screen coordinates are 28.4 (1/16 pixel), y down; pixel (x, y) covers [x, x+1) x [y, y+1) and is
-// sampled at its centre (16x + 8, 16y + 8). Inputs come from project(), so every coordinate lies
-// within the guard band (|c| < 2^19 in 28.4): edge-function values stay below 2^40 and attribute
-// products below 2^63, all in int64.
+// Screen coordinates are 24.8 (1/256 pixel), y down; pixel (x, y) covers [x, x+1) x [y, y+1) and is
+// sampled at its centre (256x + 128, 256y + 128). Inputs come from project(), so every coordinate
+// lies within the guard band (|c| < 2^22 in 24.8, differences < 2^23): edge-function values stay
+// below 2^47, their per-pixel steps below 2^31, and attribute products below 2^62, all in int64.
 #pragma once
 
 #include <cstdint>
@@ -13,12 +13,12 @@
 namespace fxr {
 
 struct RasterVertex {
-    std::int32_t x_q4, y_q4;     // 28.4
+    std::int32_t x_q4, y_q4;     // 24.8
     std::int32_t depth_q30;      // 0 (near) .. 2^30 (far), linear on the screen
     std::int32_t intensity_q22;  // Gouraud intensity, Q8.22 (0 .. 255 * 2^22 < 2^30)
 };
 
-// Twice the signed area, in 1/256 pixel^2: positive when the corners run counter-clockwise as
+// Twice the signed area, in 2^-16 pixel^2: positive when the corners run counter-clockwise as
 // the viewer sees them (y down on the screen), which is the orientation of a front face (6.3).
 constexpr std::int64_t signed_area2(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c) {
     return std::int64_t{c.x_q4 - a.x_q4} * (b.y_q4 - a.y_q4) - std::int64_t{c.y_q4 - a.y_q4} * (b.x_q4 - a.x_q4);
@@ -50,7 +50,7 @@ constexpr std::int64_t at(const Edge& e, std::int64_t x, std::int64_t y) {
     return e.origin + e.step_x * x + e.step_y * y;
 }
 
-// First pixel whose centre is at or right of / below `q4`: ceil((q4 - 8) / 16).
+// First pixel whose centre is at or right of / below `q4`: ceil((q4 - 128) / 256).
 constexpr std::int64_t first_pixel(std::int64_t q4) {
     const std::int64_t v = q4 - (1 << (kSubpixelBits - 1)) + (1 << kSubpixelBits) - 1;
     return v >> kSubpixelBits;  // arithmetic shift: floor division
@@ -68,11 +68,11 @@ struct Attribute {
     static constexpr Attribute make(std::int32_t a0, std::int32_t a1, std::int32_t a2, const Edge& e1,
                                     const Edge& e2, std::int64_t area2) {
         const std::int64_t d1 = a1 - a0, d2 = a2 - a0;
-        // |step| <= 2^24 and |d| <= 2^30: the sum stays below 2^56.
+        // |step| < 2^31 and |d| <= 2^30: the sum stays below 2^62.
         return {a0, d1, d2, div_round(e1.step_x * d1 + e2.step_x * d2, area2)};
     }
 
-    // w1, w2 >= 0 and w1 + w2 <= area2 inside the triangle; area2 < 2^40, reduced below 2^32 so the
+    // w1, w2 >= 0 and w1 + w2 <= area2 inside the triangle; area2 < 2^47, reduced below 2^32 so the
     // products stay below 2^62.
     constexpr std::int64_t value(std::int64_t w1, std::int64_t w2, std::int64_t area2, int shift) const {
         return base + div_round((w1 >> shift) * delta1 + (w2 >> shift) * delta2, area2 >> shift);

@@ -60,14 +60,17 @@ TEST(Cull, CubeFromTheFrontShowsOneFace) {
 }
 
 // On a closed body the two tests must agree face by face; they may differ only on faces seen so
-// nearly edge-on that rounding decides: rounding each corner to 1/16 pixel moves it by at most
-// sqrt(2)/32 px, which changes the projected area by at most (perimeter / 2) * (sqrt(2) / 32) px^2.
+// nearly edge-on that rounding decides: rounding each corner to 1/2^kSubpixelBits pixel moves it
+// by at most sqrt(2)/(2 kSub) px, which changes the projected area by at most
+// (perimeter / 2) * sqrt(2)/(2 kSub) px^2.
+constexpr double kSub = 1 << kSubpixelBits;  // screen units per pixel
+
 double rounding_bound_area2(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c) {
     const auto length_px = [](const RasterVertex& p, const RasterVertex& q) {
-        return std::hypot(p.x_q4 - q.x_q4, p.y_q4 - q.y_q4) / 16;
+        return std::hypot(p.x_q4 - q.x_q4, p.y_q4 - q.y_q4) / kSub;
     };
     const double perimeter = length_px(a, b) + length_px(b, c) + length_px(c, a);
-    return 2 * 256 * perimeter / 2 * std::sqrt(2.0) / 32;  // area2 counts 2 * 256 units per px^2
+    return 2 * kSub * kSub * perimeter / 2 * std::sqrt(2.0) / (2 * kSub);  // area2: 2 kSub^2 per px^2
 }
 
 class CullAgreement : public testing::TestWithParam<const char*> {};

@@ -164,12 +164,12 @@ TEST(ShiftRound, MatchesExactReferenceForRandomValues) {
     int failures = 0;
     for (int s = 1; s <= 40; ++s) {
         for (int i = 0; i < 5000; ++i) {
-            // |v| < 2^62, so v + 2^(s-1) cannot overflow.
+            // |v| < 2^62, the range the core uses (the whole int64 range is tested below).
             const std::int64_t v = static_cast<std::int64_t>(rng() >> 2) * ((i & 1) ? 1 : -1);
             if (shift_round(v, s) != reference_shift_round(v, s)) ++failures;
-            // Force a tie: the dropped bits are exactly 100...0.
-            const std::int64_t tie = static_cast<std::int64_t>((((rng() >> 30) << 1) | 1) << (s - 1)) *
-                                     ((i & 2) ? 1 : -1);
+            // Force a tie: the dropped bits are exactly 100...0 (an odd multiple of 2^(s-1), below 2^62).
+            const std::uint64_t odd = ((rng() >> (s + 3)) << 1) | 1;  // below 2^(62 - s)
+            const std::int64_t tie = static_cast<std::int64_t>(odd << (s - 1)) * ((i & 2) ? 1 : -1);
             if (shift_round(tie, s) != reference_shift_round(tie, s)) ++failures;
         }
     }

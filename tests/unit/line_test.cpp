@@ -27,8 +27,8 @@ struct PixelSet {
     }
 };
 
-// Pixel (x, y) as a 28.4 point at its centre.
-constexpr std::int32_t c(int v) { return v * 16 + 8; }
+// Pixel (x, y) as a screen point (kSubpixelBits fractional bits) at its centre.
+constexpr std::int32_t c(int v) { return (v << kSubpixelBits) + (1 << (kSubpixelBits - 1)); }
 
 TEST(Line, HorizontalVerticalAndDiagonal) {
     PixelSet t(10, 10);

@@ -256,6 +256,21 @@ TEST(FaceNormals, ExactlyCollinearWithOddLowBitsGivesZero) {
     const std::vector<Vec3q32> raw = {{0, 0, 0}, {(std::int64_t{1} << 33) + 1, 17, 0},
                                       {(std::int64_t{1} << 34) + 2, 34, 0}};
     EXPECT_EQ(t(face_normal_q30(raw, {0, 1, 2})), t(0, 0, 0));
+    // Random exactly collinear triples V1, V1 + d, V1 + k d with edges of 31..61 bits.
+    std::mt19937_64 rng(31);
+    for (int i = 0; i < 3000; ++i) {
+        const int bits = 28 + static_cast<int>(rng() % 31);  // |d| < 2^bits, |k d| < 2^(bits + 2)
+        const auto component = [&](int b) {
+            const std::int64_t m = static_cast<std::int64_t>(rng() >> (64 - b));
+            return (rng() & 1) ? m : -m;
+        };
+        const Vec3q32 d{component(bits), component(bits), component(bits)};
+        const std::int64_t k = static_cast<std::int64_t>(rng() % 7) - 3;  // -3..3
+        const Vec3q32 a{component(59), component(59), component(59)};
+        const std::vector<Vec3q32> line = {a, {a.x + d.x, a.y + d.y, a.z + d.z}, {a.x + k * d.x, a.y + k * d.y, a.z + k * d.z}};
+        ASSERT_EQ(t(face_normal_q30(line, {0, 1, 2})), t(0, 0, 0)) << "bits " << bits << " k " << k;
+        ASSERT_EQ(t(face_normal_q30(line, {2, 1, 0})), t(0, 0, 0)) << "bits " << bits << " k " << k;
+    }
 }
 
 TEST(FaceNormals, StorageTooSmall) {

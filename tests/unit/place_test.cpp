@@ -94,7 +94,8 @@ void expect_near_reference(const std::vector<Vec3q32>& raw, const std::vector<Ve
     ASSERT_EQ(raw.size(), placed.size());
     const std::vector<std::string> violations = reference_violations(raw, placed, tolerance);
     EXPECT_TRUE(violations.empty()) << violations.size() << " coordinates off by more than "
-                                    << static_cast<double>(tolerance) << ", first: " << violations.front();
+                                    << static_cast<double>(tolerance) << ", first: "
+                                    << (violations.empty() ? std::string() : violations.front());
 }
 
 TEST(Place, BoxByHand) {

@@ -28,8 +28,10 @@ struct CountingTarget {
     }
 };
 
+constexpr double kSub = 1 << kSubpixelBits;  // screen units per pixel
+
 RasterVertex px(double x, double y, std::int32_t intensity_q22 = 0) {
-    return {static_cast<std::int32_t>(std::lround(x * 16)), static_cast<std::int32_t>(std::lround(y * 16)), 0,
+    return {static_cast<std::int32_t>(std::lround(x * kSub)), static_cast<std::int32_t>(std::lround(y * kSub)), 0,
             intensity_q22};
 }
 
@@ -106,8 +108,8 @@ TEST(Raster, FanWithSharedEdgesHasNoGapsAndNoDoubleWrites) {
                 for (int k = 0; k < corners; ++k) {
                     const RasterVertex& a = ring[static_cast<std::size_t>(k)];
                     const RasterVertex& b = ring[static_cast<std::size_t>((k + 1) % corners)];
-                    const double ex = (b.x_q4 - a.x_q4) / 16.0, ey = (b.y_q4 - a.y_q4) / 16.0;
-                    const double cross = (x + 0.5 - a.x_q4 / 16.0) * ey - (y + 0.5 - a.y_q4 / 16.0) * ex;
+                    const double ex = (b.x_q4 - a.x_q4) / kSub, ey = (b.y_q4 - a.y_q4) / kSub;
+                    const double cross = (x + 0.5 - a.x_q4 / kSub) * ey - (y + 0.5 - a.y_q4 / kSub) * ex;
                     if (cross > -0.01 * std::hypot(ex, ey)) inside = false;
                 }
                 if (inside) {
