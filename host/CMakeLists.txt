@@ -17,6 +17,7 @@ add_library(fxr_host STATIC
     options.cpp
     reference.cpp
     render_command.cpp
+    compare_command.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
 )
 target_include_directories(fxr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -3,6 +3,7 @@
 #include <string_view>
 #include <vector>
 
+#include "compare_command.hpp"
 #include "render_command.hpp"
 
 namespace {
@@ -10,6 +11,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: fxr COMMAND [ARGS]\n"
     "  render    render a body to a PPM/PNG image (fxr render --help)\n"
+    "  compare   measure the integer core against the float reference, as JSON (fxr compare --help)\n"
     "  --help    this text\n"
     "  --version the version\n";
 
@@ -39,6 +41,15 @@ int main(int argc, char** argv) {
             }
         }
         return fxr::host::run_render(rest, std::cout, std::cerr);
+    }
+    if (command == "compare") {
+        for (const std::string_view arg : rest) {
+            if (arg == "--help" || arg == "-h") {
+                std::cout << fxr::host::kCompareUsage;
+                return 0;
+            }
+        }
+        return fxr::host::run_compare(rest, std::cout, std::cerr);
     }
     std::cerr << "fxr: unknown command '" << command << "'\n" << kUsage;
     return 2;

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "fixed.hpp"
+#include "line.hpp"
 #include "obj_parse.hpp"
 #include "render_command.hpp"
 
@@ -99,6 +100,7 @@ struct Canvas {
     int width, height;
     std::vector<double> depth;      // cleared to far (1)
     std::vector<double> intensity;  // NaN: background
+    std::vector<std::uint32_t> face;  // kNoFace: background
 
     std::size_t index(long x, long y) const { return static_cast<std::size_t>(y * width + x); }
 };
@@ -110,7 +112,8 @@ std::pair<long, long> pixel_span(double lo, double hi, int size) {
 
 // Fills a triangle of positive signed area: edge functions at pixel centres, depth test LESS,
 // depth and (without a flat intensity: Gouraud) intensity interpolated linearly on the screen.
-void fill_triangle(Canvas& canvas, const Corner& a, const Corner& b, const Corner& c, std::optional<double> flat) {
+void fill_triangle(Canvas& canvas, std::uint32_t face, const Corner& a, const Corner& b, const Corner& c,
+                   std::optional<double> flat) {
     const double area2 = signed_area2(a.p, b.p, c.p);
     if (area2 <= 0) return;
     const auto [x0, x1] = pixel_span(std::min({a.p.x, b.p.x, c.p.x}), std::max({a.p.x, b.p.x, c.p.x}), canvas.width);
@@ -126,34 +129,24 @@ void fill_triangle(Canvas& canvas, const Corner& a, const Corner& b, const Corne
             if (!(depth < canvas.depth[i])) continue;
             canvas.depth[i] = depth;
             canvas.intensity[i] = flat ? *flat : (wa * a.shade + wb * b.shade + wc * c.shade) / area2;
+            canvas.face[i] = face;
         }
     }
 }
 
-// Bresenham between the pixels holding the end points, walked from the end with the smaller
-// (y, x) as line.hpp does; pixels outside the frame are skipped (not clipped). No depth test.
-void draw_line(Canvas& canvas, const glm::dvec2& p, const glm::dvec2& q) {
-    long x = std::lround(std::floor(p.x)), y = std::lround(std::floor(p.y));
-    long x_end = std::lround(std::floor(q.x)), y_end = std::lround(std::floor(q.y));
-    if (y_end < y || (y_end == y && x_end < x)) {
-        std::swap(x, x_end);
-        std::swap(y, y_end);
-    }
-    const long run = std::abs(x_end - x), rise = y_end - y, step_x = x_end >= x ? 1 : -1;
-    long error = run - rise;
-    for (;;) {
-        if (x >= 0 && y >= 0 && x < canvas.width && y < canvas.height) canvas.intensity[canvas.index(x, y)] = 255;
-        if (x == x_end && y == y_end) return;
-        const long twice = 2 * error;
-        if (twice >= -rise) {
-            error -= rise;
-            x += step_x;
+// The core's line rule (line.hpp) between the pixels holding the end points; no depth test.
+void draw_line(Canvas& canvas, std::uint32_t face, const glm::dvec2& p, const glm::dvec2& q) {
+    struct LineTarget {
+        Canvas& canvas;
+        std::uint32_t face;
+        int width, height;
+        void put(std::size_t i, std::uint8_t level) {
+            canvas.intensity[i] = level;
+            canvas.face[i] = face;
         }
-        if (twice <= run) {
-            error += run;
-            ++y;
-        }
-    }
+    } target{canvas, face, canvas.width, canvas.height};
+    const auto pixel = [](double c) { return static_cast<std::int64_t>(std::floor(c)); };
+    draw_line_px(target, pixel(p.x), pixel(p.y), pixel(q.x), pixel(q.y), 255);
 }
 
 // ---- the final colours ----
@@ -169,6 +162,7 @@ void write_colours(const Canvas& canvas, Rgb888 color, Rgb888 background, Refere
     frame.depth.resize(pixels);
     frame.rgb888.resize(3 * pixels);
     frame.rgb565.resize(pixels);
+    frame.face = canvas.face;
     for (std::size_t i = 0; i < pixels; ++i) {
         const double level = canvas.intensity[i];
         frame.intensity[i] = static_cast<float>(level);
@@ -316,7 +310,8 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
     const Status status = make_reference_camera(spec, width, height, camera);
     if (status != Status::ok) return status;
     const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    Canvas canvas{width, height, std::vector<double>(pixels, 1.0), std::vector<double>(pixels, kNaN)};
+    Canvas canvas{width, height, std::vector<double>(pixels, 1.0), std::vector<double>(pixels, kNaN),
+                  std::vector<std::uint32_t>(pixels, kNoFace)};
     frame.width = width;
     frame.height = height;
     frame.stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0};
@@ -355,20 +350,21 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
             std::swap(b, c);  // cull none: both orientations drawn
         }
         ++frame.stats.drawn;
+        const auto face = static_cast<std::uint32_t>(i);
         switch (scene.mode) {
         case ShadeMode::wire:
-            draw_line(canvas, a.p, b.p);
-            draw_line(canvas, b.p, c.p);
-            draw_line(canvas, c.p, a.p);
+            draw_line(canvas, face, a.p, b.p);
+            draw_line(canvas, face, b.p, c.p);
+            draw_line(canvas, face, c.p, a.p);
             break;
         case ShadeMode::flat: {
             // Constant shading: (6.7) once per face, L from the face's centroid.
             const glm::dvec3 centroid = (body.positions[t.a] + body.positions[t.b] + body.positions[t.c]) / 3.0;
-            fill_triangle(canvas, a, b, c, intensity(light, body.face_normals[i], centroid));
+            fill_triangle(canvas, face, a, b, c, intensity(light, body.face_normals[i], centroid));
             break;
         }
         case ShadeMode::gouraud:
-            fill_triangle(canvas, a, b, c, std::nullopt);
+            fill_triangle(canvas, face, a, b, c, std::nullopt);
             break;
         }
     }

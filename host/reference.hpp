@@ -16,6 +16,7 @@
 #include "mesh.hpp"
 #include "render.hpp"
 #include "status.hpp"
+#include "target.hpp"
 
 namespace fxr::host {
 
@@ -86,6 +87,7 @@ struct ReferenceFrame {
     std::vector<std::uint8_t> rgb888;   // 3 bytes a pixel: colour * I / 255 rounded once
     std::vector<std::uint16_t> rgb565;  // I rounded to the nearest level, then the core's palette
     std::vector<glm::dvec2> projected;  // per vertex, pixels; NaN when not drawable
+    std::vector<std::uint32_t> face;    // the triangle shown at each pixel; kNoFace where background
     RenderStats stats{};
 };
 

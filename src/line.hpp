@@ -1,4 +1,4 @@
-// Line drawing for the wireframe mode: Bresenham on whole pixels, clipped to the frame.
+// Line drawing for the wireframe mode, clipped to the frame without changing a single pixel.
 #pragma once
 
 #include <cstdint>
@@ -7,80 +7,77 @@
 
 namespace fxr {
 
-namespace detail {
-
-// A parameter t = num / den along a segment, den > 0.
-struct Fraction {
-    std::int64_t num, den;
-};
-
-constexpr bool less(Fraction a, Fraction b) { return a.num * b.den < b.num * a.den; }
-
-// Liang-Barsky: the part of (x0,y0)+t(dx,dy), t in [0,1], that lies in [0,w-1] x [0,h-1] (pixel
-// centres) is t in [enter, exit]. Each border contributes p t <= q. Coordinates are within the
-// guard band (|c| < 2^14 px), so every product below stays under 2^31.
-struct ClipRange {
-    Fraction enter{0, 1}, exit{1, 1};
-
-    // Returns false when the line misses the frame.
-    constexpr bool border(std::int64_t p, std::int64_t q) {
-        if (p == 0) return q >= 0;  // parallel to this border: inside or wholly outside
-        const Fraction t = p < 0 ? Fraction{-q, -p} : Fraction{q, p};
-        if (p < 0) {
-            if (less(enter, t)) enter = t;
-        } else if (less(t, exit)) {
-            exit = t;
-        }
-        return !less(exit, enter);
-    }
-};
-
-} // namespace detail
-
-// A line from (x0, y0) to (x1, y1), 24.8, of one level, clipped to the target (no depth test).
-// Bresenham between the pixels that hold the end points, always walked from the end point with the
-// smaller (y, x), so that an edge shared by two faces is drawn with the same pixels both times. The
-// part outside the frame is cut off first (Liang-Barsky, each new end rounded to the nearest pixel).
+// The pixels of the line from pixel (x0, y0) to pixel (x1, y1): along the major axis every pixel
+// from one end to the other; along the minor axis the pixel nearest to the exact line, ties to the
+// larger coordinate. With t the distance along the major axis from (x0, y0),
+//     minor(t) = minor0 + floor((2 t d_minor + d_major) / (2 d_major))         (midpoint rule)
+// which is what Bresenham's algorithm draws, written so that a clipped line can start at any t:
+// the pixels inside the frame are exactly those of the unclipped line. Ends are ordered by (y, x)
+// first, so an edge shared by two faces is drawn with the same pixels both times. Coordinates are
+// within the guard band (|c| < 2^14 px), so every product stays below 2^31.
 template <typename Target>
-void draw_line(Target& target, std::int32_t x0_q4, std::int32_t y0_q4, std::int32_t x1_q4, std::int32_t y1_q4,
-               std::uint8_t level) {
-    std::int64_t x0 = x0_q4 >> kSubpixelBits, y0 = y0_q4 >> kSubpixelBits;
-    std::int64_t x1 = x1_q4 >> kSubpixelBits, y1 = y1_q4 >> kSubpixelBits;
+void draw_line_px(Target& target, std::int64_t x0, std::int64_t y0, std::int64_t x1, std::int64_t y1,
+                  std::uint8_t level) {
     if (y1 < y0 || (y1 == y0 && x1 < x0)) {
         const std::int64_t tx = x0, ty = y0;
         x0 = x1, y0 = y1, x1 = tx, y1 = ty;
     }
-    const std::int64_t dx = x1 - x0, dy = y1 - y0;
-    const std::int64_t last_x = target.width - 1, last_y = target.height - 1;
-    detail::ClipRange clip;
-    if (!clip.border(-dx, x0) || !clip.border(dx, last_x - x0) || !clip.border(-dy, y0) ||
-        !clip.border(dy, last_y - y0)) {
+    const std::int64_t width = target.width, height = target.height;
+    const bool x_major = (x1 > x0 ? x1 - x0 : x0 - x1) >= y1 - y0;
+    // Major and minor axes as (position, direction, length, frame size); y runs down, x either way.
+    const std::int64_t major0 = x_major ? x0 : y0, minor0 = x_major ? y0 : x0;
+    const std::int64_t major_step = x_major ? (x1 >= x0 ? 1 : -1) : 1;
+    const std::int64_t minor_step = x_major ? 1 : (x1 >= x0 ? 1 : -1);
+    const std::int64_t d_major = x_major ? (x1 > x0 ? x1 - x0 : x0 - x1) : y1 - y0;
+    const std::int64_t d_minor = x_major ? y1 - y0 : (x1 > x0 ? x1 - x0 : x0 - x1);
+    const std::int64_t major_size = x_major ? width : height, minor_size = x_major ? height : width;
+    if (d_major == 0) {  // a single pixel
+        if (x0 >= 0 && x0 < width && y0 >= 0 && y0 < height) target.put(static_cast<std::size_t>(y0 * width + x0), level);
         return;
     }
-    const auto along = [](std::int64_t start, std::int64_t delta, detail::Fraction t, std::int64_t last) {
-        const std::int64_t c = start + div_round(delta * t.num, t.den);
-        return c < 0 ? 0 : (c > last ? last : c);
+    // The range of t whose major coordinate is inside the frame...
+    const auto t_of_major = [&](std::int64_t major) { return (major - major0) * major_step; };
+    std::int64_t t_begin = major_step > 0 ? t_of_major(0) : t_of_major(major_size - 1);
+    std::int64_t t_end = major_step > 0 ? t_of_major(major_size - 1) : t_of_major(0);
+    if (t_begin < 0) t_begin = 0;
+    if (t_end > d_major) t_end = d_major;
+    // ... and whose minor coordinate is: minor(t) moves by minor_step, monotonically. The first t
+    // with minor offset >= k is ceil((2 k d_major - d_major) / (2 d_minor)).
+    const auto first_t_reaching = [&](std::int64_t k) {
+        if (k <= 0) return std::int64_t{0};
+        if (d_minor == 0) return d_major + 1;
+        const std::int64_t num = 2 * k * d_major - d_major, den = 2 * d_minor;
+        return (num + den - 1) / den;
     };
-    std::int64_t x = along(x0, dx, clip.enter, last_x), y = along(y0, dy, clip.enter, last_y);
-    const std::int64_t x_end = along(x0, dx, clip.exit, last_x), y_end = along(y0, dy, clip.exit, last_y);
+    const std::int64_t low = minor_step > 0 ? -minor0 : minor0 - (minor_size - 1);       // offset to enter
+    const std::int64_t high = minor_step > 0 ? minor_size - minor0 : minor0 + 1;         // offset to leave
+    if (first_t_reaching(low) > t_begin) t_begin = first_t_reaching(low);
+    if (first_t_reaching(high) - 1 < t_end) t_end = first_t_reaching(high) - 1;
+    if (t_begin > t_end) return;
 
-    const std::int64_t run = x_end > x ? x_end - x : x - x_end;
-    const std::int64_t rise = y_end - y;  // >= 0: the walk goes down the screen
-    const std::int64_t step_x = x_end >= x ? 1 : -1;
-    std::int64_t error = run - rise;
-    for (;;) {
-        target.put(static_cast<std::size_t>(y * target.width + x), level);
-        if (x == x_end && y == y_end) return;
-        const std::int64_t twice = 2 * error;
-        if (twice >= -rise) {
-            error -= rise;
-            x += step_x;
-        }
-        if (twice <= run) {
-            error += run;
-            ++y;
+    // Walk t_begin..t_end with the remainder of the midpoint rule.
+    const std::int64_t twice_major = 2 * d_major;
+    const std::int64_t numerator = 2 * t_begin * d_minor + d_major;
+    std::int64_t minor = minor0 + minor_step * (numerator / twice_major);
+    std::int64_t remainder = numerator % twice_major;
+    std::int64_t major = major0 + major_step * t_begin;
+    for (std::int64_t t = t_begin; t <= t_end; ++t) {
+        const std::int64_t x = x_major ? major : minor, y = x_major ? minor : major;
+        target.put(static_cast<std::size_t>(y * width + x), level);
+        major += major_step;
+        remainder += 2 * d_minor;
+        if (remainder >= twice_major) {
+            remainder -= twice_major;
+            minor += minor_step;
         }
     }
+}
+
+// A line between two screen points (kSubpixelBits fractional bits): the pixels that hold them,
+// joined by draw_line_px.
+template <typename Target>
+void draw_line(Target& target, std::int32_t x0, std::int32_t y0, std::int32_t x1, std::int32_t y1, std::uint8_t level) {
+    draw_line_px(target, x0 >> kSubpixelBits, y0 >> kSubpixelBits, x1 >> kSubpixelBits, y1 >> kSubpixelBits, level);
 }
 
 } // namespace fxr

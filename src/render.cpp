@@ -79,6 +79,7 @@ Status render(const Body& body, const Scene& scene, const FrameScratch& scratch,
             continue;
         }
         ++stats.drawn;
+        target.begin_face(static_cast<std::uint32_t>(i));
         switch (scene.mode) {
         case ShadeMode::wire:
             draw_line(target, a.x_q4, a.y_q4, b.x_q4, b.y_q4, 255);
@@ -101,5 +102,6 @@ Status render(const Body& body, const Scene& scene, const FrameScratch& scratch,
 
 template Status render(const Body&, const Scene&, const FrameScratch&, Rgb565Target&, RenderStats&);
 template Status render(const Body&, const Scene&, const FrameScratch&, Intensity8Target&, RenderStats&);
+template Status render(const Body&, const Scene&, const FrameScratch&, FaceIdTarget&, RenderStats&);
 
 } // namespace fxr

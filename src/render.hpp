@@ -43,7 +43,8 @@ struct RenderStats {
     std::uint32_t drawn;      // handed to the rasteriser
 };
 
-// Renders `body` into `target` (Rgb565Target or Intensity8Target), which the caller has cleared.
+// Renders `body` into `target` (Rgb565Target, Intensity8Target or FaceIdTarget), which the caller
+// has cleared.
 // Filled modes test and write the target's depth buffer; wire draws without it.
 template <typename Target>
 Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target, RenderStats& stats);

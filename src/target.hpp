@@ -3,6 +3,8 @@
 //   width, height                   the frame in pixels
 //   bool depth_closer(i, depth16)   depth test (less) and, when it passes, the depth write
 //   void put(i, level)              the pixel at index i = y * width + x gets intensity 0-255
+// and render() tells it which face the next pixels belong to:
+//   void begin_face(face)           index of the triangle in the body
 #pragma once
 
 #include <cstdint>
@@ -40,6 +42,7 @@ struct Rgb565Target {
     const Palette* palette;
 
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_buffer.closer(i, depth16); }
+    void begin_face(std::uint32_t) {}
     void put(std::size_t i, std::uint8_t level) { pixels[i] = palette->entries[level]; }
     void clear(std::uint16_t background) {
         for (std::uint16_t& p : pixels) p = background;
@@ -48,7 +51,7 @@ struct Rgb565Target {
 };
 
 // The 8-bit intensity frame: the levels themselves, before colour and RGB565 rounding (used to
-// measure the core's accuracy). 0 also marks background.
+// measure the core's accuracy). Coverage is where the depth buffer is nearer than kDepthFar.
 struct Intensity8Target {
     std::span<std::uint8_t> levels;
     DepthBuffer depth_buffer;
@@ -56,9 +59,30 @@ struct Intensity8Target {
     int height;
 
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_buffer.closer(i, depth16); }
+    void begin_face(std::uint32_t) {}
     void put(std::size_t i, std::uint8_t level) { levels[i] = level; }
     void clear() {
         for (std::uint8_t& l : levels) l = 0;
+        depth_buffer.clear();
+    }
+};
+
+// Which face covers each pixel (kNoFace where none): for picking, and for telling apart, when
+// comparing with a float renderer, pixels that show another face from pixels shaded differently.
+inline constexpr std::uint32_t kNoFace = 0xFFFFFFFF;
+
+struct FaceIdTarget {
+    std::span<std::uint32_t> faces;
+    DepthBuffer depth_buffer;
+    int width;
+    int height;
+    std::uint32_t current_face = kNoFace;
+
+    bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_buffer.closer(i, depth16); }
+    void begin_face(std::uint32_t face) { current_face = face; }
+    void put(std::size_t i, std::uint8_t) { faces[i] = current_face; }
+    void clear() {
+        for (std::uint32_t& f : faces) f = kNoFace;
         depth_buffer.clear();
     }
 };

@@ -9,6 +9,7 @@ add_executable(fxr_tests
     unit/obj_parse_test.cpp
     unit/place_test.cpp
     unit/normals_test.cpp
+    unit/body_test.cpp
     unit/trig_test.cpp
     unit/camera_test.cpp
     unit/light_test.cpp
@@ -20,6 +21,8 @@ add_executable(fxr_tests
     integration/golden_test.cpp
     integration/models_test.cpp
     integration/image_io_test.cpp
+    integration/compare_test.cpp
+    integration/accuracy_test.cpp
 )
 find_package(PNG REQUIRED)
 target_link_libraries(fxr_tests PRIVATE fxr_host fxr_warnings GTest::gtest_main PNG::PNG)

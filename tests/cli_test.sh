@@ -97,5 +97,47 @@ run 1 render -o no-such-dir/out.ppm
 check "unwritable output reported" grep -q "no-such-dir/out.ppm" err
 check "unwritable output leaves nothing" no_files_but
 
+# fxr compare: one JSON line on stdout, the heat map written whole, usage errors leave nothing.
+run 0 compare --help
+check "compare --help shows --grid" grep -q -- --grid out
+run 0 compare --size 64x48
+check "compare prints one line" test "$(wc -l <out)" -eq 1
+check "compare prints a JSON object" grep -q '^{.*}$' out
+check "compare names the built-in body" grep -q '"model":"<built-in cow>"' out
+check "compare writes no file" no_files_but
+run 0 compare "$data/models/fer/kocka.obj" --mode flat --size 64x64 --diff heat.ppm
+check "compare --diff writes the PPM" test "$(head -c 13 heat.ppm | tr '\n' ' ')" = "P6 64 64 255 "
+check "compare --diff PPM size" test "$(stat -c %s heat.ppm)" -eq $((13 + 64 * 64 * 3))
+check "compare --diff writes only the map" no_files_but heat.ppm
+rm -f heat.ppm
+run 0 compare --mode wire --size 48x48 --grid 3 --diff heat.png
+check "compare --diff by extension: PNG" test "$(head -c 8 heat.png | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a
+check "compare --grid reports worst eyes" grep -q '"positions":3,.*"worst_eye":{' out
+rm -f heat.png
+for args in "--bogus 1" "--grid 0" "--grid x" "--diff heat.bmp" "--diff" "-o x.ppm" "--png" "--mode shiny --diff heat.ppm"; do
+    # shellcheck disable=SC2086
+    run 2 compare $args
+    check "compare usage error for '$args' leaves no file" no_files_but
+    check "compare usage error for '$args' says why" grep -q "fxr compare:" err
+    check "compare usage error for '$args' prints nothing on stdout" test ! -s out
+done
+run 1 compare no-such-file.obj --diff heat.ppm
+check "compare: missing file named" grep -q "no-such-file.obj" err
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n' >bad.obj
+run 1 compare bad.obj --diff heat.ppm
+check "compare: bad index reported with file:line" grep -q "bad.obj:5:" err
+rm -f bad.obj
+run 1 compare --eye 0,0,0 --diff heat.ppm
+check "compare: eye at the view point refused" grep -q "view point" err
+run 1 compare --size 16x16 --diff no-such-dir/heat.ppm
+check "compare: unwritable map reported" grep -q "no-such-dir/heat.ppm" err
+check "compare failures leave nothing" no_files_but
+
+# compare --panels: three pictures side by side
+run 0 compare "$data/models/fer/kocka.obj" --mode flat --diff panels.png --panels
+check "panels PNG written" test -s panels.png
+check "panels are three frames wide" test "$(od -An -tu1 -j16 -N4 panels.png | awk '{print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4}')" -eq 720
+rm -f panels.png
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

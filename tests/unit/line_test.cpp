@@ -71,6 +71,27 @@ TEST(Line, ClippedLinesStayInsideAndKeepTheirCourse) {
     EXPECT_EQ(d.pixels().size(), 10u);
 }
 
+// Clipping changes no pixel: in a small frame, a line draws exactly the pixels of the same line in
+// a frame big enough to hold it whole, minus those outside the small one.
+TEST(Line, ClippingKeepsExactlyThePixelsOfTheWholeLine) {
+    std::uint32_t seed = 2024;
+    const auto next = [&seed](int range) {
+        seed = seed * 1664525u + 1013904223u;
+        return static_cast<int>((seed >> 8) % static_cast<std::uint32_t>(range)) - range / 2;
+    };
+    for (int k = 0; k < 3000; ++k) {
+        const int x0 = next(120), y0 = next(120), x1 = next(120), y1 = next(120);
+        PixelSet whole(256, 256), clipped(24, 16);
+        draw_line_px(whole, x0 + 128, y0 + 128, x1 + 128, y1 + 128, 255);
+        draw_line_px(clipped, x0, y0, x1, y1, 255);
+        std::set<std::pair<int, int>> expected;
+        for (const auto& [x, y] : whole.pixels()) {
+            if (x - 128 >= 0 && x - 128 < 24 && y - 128 >= 0 && y - 128 < 16) expected.insert({x - 128, y - 128});
+        }
+        ASSERT_EQ(clipped.pixels(), expected) << x0 << "," << y0 << " -> " << x1 << "," << y1;
+    }
+}
+
 TEST(Line, LinesOutsideTheFrameDrawNothing) {
     PixelSet t(20, 10);
     draw_line(t, c(-50), c(3), c(-1), c(8), 255);

@@ -1,0 +1,577 @@
+#include "compare_command.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <limits>
+#include <ostream>
+
+#include "camera.hpp"
+#include "file_io.hpp"
+#include "fixed.hpp"
+#include "image_io.hpp"
+#include "options.hpp"
+#include "target.hpp"
+
+namespace fxr::host {
+
+const char* const kCompareUsage =
+    "usage: fxr compare [MODEL.obj] [scene options] [--diff FILE [--panels]] [--grid N]\n"
+    "Renders MODEL.obj (default: the built-in cow) with the integer core and with the float reference\n"
+    "(the same pipeline in double) and prints one line of JSON comparing them:\n"
+    "  covered_int, covered_float, coverage_mismatch (pixels covered by exactly one), mismatch_ratio\n"
+    "    (coverage_mismatch / covered_int); coverage: the depth buffer in flat/gouraud, the lines in wire\n"
+    "  max_abs_err, mean_abs_err, within_1: the core's 0-255 levels against the reference's intensities\n"
+    "    rounded to the nearest level, over the pixels both cover (bad_pixels: mismatches + pixels > 1 off)\n"
+    "  face_mismatch: pixels both cover that show another face in each (an edge on the other side of\n"
+    "    the pixel centre, or two surfaces ordered the other way); max_abs_err_same_face and\n"
+    "    within_1_same_face: the level figures over the pixels that show the same face (the shading);\n"
+    "    max_abs_err_shading, within_1_shading: the same without faces thinner than half a pixel\n"
+    "  coverage_mismatch_1px: coverage mismatches with nothing of the other within one pixel (wire)\n"
+    "  within_565: fraction of all pixels whose RGB565 fields are equal or one step apart (core against\n"
+    "    the reference's RGB565 image); psnr_db: the core's image against the reference's unrounded\n"
+    "    8-bit image, null when they are identical\n"
+    "  vertex_err_px: the largest distance between a vertex projected by the core and by the reference\n"
+    "Scene options, as for fxr render:\n"
+    "  --size WxH            frame size in pixels, 1..4096 each (default 240x240)\n"
+    "  --mode MODE           wire | flat | gouraud (default gouraud)\n"
+    "  --cull METHOD         scene | screen | none (default scene)\n"
+    "  --eye X,Y,Z           eye O (default 1,1,3)\n"
+    "  --target X,Y,Z        view point G (default 0,0,0)\n"
+    "  --up X,Y,Z            view-up vector (default 0,1,0)\n"
+    "  --fov DEG             vertical field of view as gluPerspective, instead of the lab's H = |O-G|\n"
+    "  --light X,Y,Z         point light position (default -2,4,5)\n"
+    "  --ambient IA,KA       ambient intensity 0-255 and coefficient 0-1 (default 255,0.2)\n"
+    "  --diffuse II,KD       light intensity 0-255 and coefficient 0-1 (default 255,0.8)\n"
+    "  --color RRGGBB        surface colour (default e8b06a)\n"
+    "  --background RRGGBB   background colour (default 1c222e)\n"
+    "Compare options:\n"
+    "  --diff FILE           write a heat map (.ppm or .png): black equal, grey brighter with the level\n"
+    "                        error (64 a level), magenta where only one of the two covers the pixel\n"
+    "  --grid N              N eyes (1..1024) orbiting the target at the distance of --eye: azimuths\n"
+    "                        360k/N degrees about up, elevation sines 0.9(1-(2k+1)/N); prints the worst\n"
+    "                        of each figure (covered_*: the fewest) and worst_eye, the eye of each;\n"
+    "                        --diff then maps the position with the most bad pixels\n"
+    "  --panels              the --diff file shows core | float reference | heat map side by side\n";
+
+namespace {
+
+constexpr int kMaxGrid = 1024;
+
+bool ends_with(std::string_view text, std::string_view suffix) {
+    return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
+}
+
+std::uint8_t nearest_level(float intensity) {
+    return static_cast<std::uint8_t>(std::clamp(std::floor(static_cast<double>(intensity) + 0.5), 0.0, 255.0));
+}
+
+double from_q16(std::int32_t v) { return std::ldexp(static_cast<double>(v), -kQ16); }
+glm::dvec3 from_q16(const Vec3q16& v) { return {from_q16(v.x), from_q16(v.y), from_q16(v.z)}; }
+
+std::int32_t to_q16(double v) {
+    const double limit = static_cast<double>(kMaxSceneQ16) + 1;
+    return static_cast<std::int32_t>(std::lround(std::clamp(v * kOneQ16, -limit, limit)));
+}
+
+std::string eye_text(const Vec3q16& v) {
+    return q16_decimal(v.x) + "," + q16_decimal(v.y) + "," + q16_decimal(v.z);
+}
+
+std::string json_string(std::string_view text) {
+    std::string out = "\"";
+    for (const char c : text) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char escape[8];
+            std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+            out += escape;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string json_number(double v) {
+    if (!std::isfinite(v)) return "null";
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", v);
+    return text;
+}
+
+const char* mode_name(ShadeMode mode) {
+    switch (mode) {
+    case ShadeMode::wire: return "wire";
+    case ShadeMode::flat: return "flat";
+    case ShadeMode::gouraud: return "gouraud";
+    }
+    return "?";
+}
+
+const char* cull_name(CullMode cull) {
+    switch (cull) {
+    case CullMode::scene: return "scene";
+    case CullMode::screen: return "screen";
+    case CullMode::none: return "none";
+    }
+    return "?";
+}
+
+std::vector<unsigned char> encode_ppm_rgb888(std::span<const std::uint8_t> rgb, int width, int height) {
+    const std::string header = "P6\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
+    std::vector<unsigned char> out(header.begin(), header.end());
+    out.insert(out.end(), rgb.begin(), rgb.end());
+    return out;
+}
+
+} // namespace
+
+// ---- the core's levels ----
+
+std::optional<std::string> render_levels(const LoadedBody& body, const RenderOptions& options, LevelFrame& frame) {
+    const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
+    frame.width = options.width;
+    frame.height = options.height;
+    frame.levels.assign(pixels, 0);
+    std::vector<std::uint16_t> depth(pixels);
+    std::vector<ScreenVertex> screen(body.vertex_count());
+    std::vector<std::uint16_t> intensities(body.vertex_count());
+    Intensity8Target target{frame.levels, {depth}, options.width, options.height};
+    target.clear();
+    const Status status = render(body.body(), options.scene, {screen, intensities}, target, frame.stats);
+    if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
+    frame.faces.assign(pixels, kNoFace);
+    FaceIdTarget faces{frame.faces, {depth}, options.width, options.height};
+    faces.clear();
+    RenderStats face_stats{};
+    const Status face_status = render(body.body(), options.scene, {screen, intensities}, faces, face_stats);
+    if (face_status != Status::ok) return std::string("cannot render: ") + status_text(face_status);
+    frame.covered.assign(pixels, 0);
+    const bool wire = options.scene.mode == ShadeMode::wire;
+    for (std::size_t i = 0; i < pixels; ++i) {
+        frame.covered[i] = (wire ? frame.levels[i] != 0 : depth[i] != kDepthFar) ? 1 : 0;
+    }
+    return std::nullopt;
+}
+
+void reference_levels(const ReferenceFrame& frame, std::vector<std::uint8_t>& levels, std::vector<std::uint8_t>& covered) {
+    levels.assign(frame.intensity.size(), 0);
+    covered.assign(frame.intensity.size(), 0);
+    for (std::size_t i = 0; i < frame.intensity.size(); ++i) {
+        if (std::isnan(frame.intensity[i])) continue;
+        covered[i] = 1;
+        levels[i] = nearest_level(frame.intensity[i]);
+    }
+}
+
+// ---- the metrics ----
+
+namespace {
+
+// Whether any pixel in the 3x3 neighbourhood of pixel i (itself included) is covered.
+bool covered_near(std::span<const std::uint8_t> covered, int width, int height, std::size_t i) {
+    const long x = static_cast<long>(i % static_cast<std::size_t>(width));
+    const long y = static_cast<long>(i / static_cast<std::size_t>(width));
+    for (long ny = std::max(0L, y - 1); ny <= std::min(long{height} - 1, y + 1); ++ny) {
+        for (long nx = std::max(0L, x - 1); nx <= std::min(long{width} - 1, x + 1); ++nx) {
+            if (covered[static_cast<std::size_t>(ny * width + nx)] != 0) return true;
+        }
+    }
+    return false;
+}
+
+} // namespace
+
+LevelMetrics compare_levels(int width, int height, const LevelView& core, const LevelView& reference,
+                            std::span<const std::uint8_t> thin_faces) {
+    LevelMetrics m;
+    std::size_t within = 0, same_face = 0, within_same_face = 0, shading = 0, within_shading = 0;
+    std::uint64_t error_sum = 0;
+    const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    for (const LevelView* view : {&core, &reference}) {
+        if (view->levels.size() < n || view->covered.size() < n || view->faces.size() < n) return m;
+    }
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool a = core.covered[i] != 0, b = reference.covered[i] != 0;
+        m.covered_int += a ? 1 : 0;
+        m.covered_float += b ? 1 : 0;
+        if (a != b) {
+            ++m.coverage_mismatch;
+            const LevelView& other = a ? reference : core;
+            if (!covered_near(other.covered, width, height, i)) ++m.coverage_mismatch_1px;
+            continue;
+        }
+        if (!a) continue;
+        ++m.both_covered;
+        const int error = std::abs(int{core.levels[i]} - int{reference.levels[i]});
+        m.max_abs_err = std::max(m.max_abs_err, error);
+        error_sum += static_cast<std::uint64_t>(error);
+        within += error <= 1 ? 1 : 0;
+        if (core.faces[i] != reference.faces[i]) {
+            ++m.face_mismatch;
+            continue;
+        }
+        ++same_face;
+        m.max_abs_err_same_face = std::max(m.max_abs_err_same_face, error);
+        within_same_face += error <= 1 ? 1 : 0;
+        const std::uint32_t face = core.faces[i];
+        if (face < thin_faces.size() && thin_faces[face] != 0) continue;
+        ++shading;
+        m.max_abs_err_shading = std::max(m.max_abs_err_shading, error);
+        within_shading += error <= 1 ? 1 : 0;
+    }
+    if (m.both_covered > 0) {
+        m.mean_abs_err = static_cast<double>(error_sum) / static_cast<double>(m.both_covered);
+        m.within_1 = static_cast<double>(within) / static_cast<double>(m.both_covered);
+    }
+    if (same_face > 0) m.within_1_same_face = static_cast<double>(within_same_face) / static_cast<double>(same_face);
+    if (shading > 0) m.within_1_shading = static_cast<double>(within_shading) / static_cast<double>(shading);
+    m.bad_pixels = m.coverage_mismatch + (m.both_covered - within);
+    return m;
+}
+
+std::vector<std::uint8_t> thin_faces(const ReferenceBody& body, const ReferenceFrame& frame) {
+    std::vector<std::uint8_t> thin(body.triangles.size(), 0);
+    for (std::size_t i = 0; i < body.triangles.size(); ++i) {
+        const Triangle& t = body.triangles[i];
+        const glm::dvec2 a = frame.projected[t.a], b = frame.projected[t.b], c = frame.projected[t.c];
+        // The smallest altitude: twice the area over the longest side.
+        const double area2 = std::abs((b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y));
+        const double longest = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+        thin[i] = area2 < 0.5 * longest ? 1 : 0;  // NaN corners (not drawable) compare false: not drawn
+    }
+    return thin;
+}
+
+ImageMetrics compare_images(std::span<const std::uint16_t> core565, std::span<const std::uint16_t> ref565,
+                            std::span<const std::uint8_t> ref888) {
+    ImageMetrics m;
+    const std::size_t n = std::min({core565.size(), ref565.size(), ref888.size() / 3});
+    if (n == 0) return m;
+    std::size_t within = 0;
+    std::uint64_t squared = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const auto step = [&](int shift, int mask) {
+            return std::abs(((core565[i] >> shift) & mask) - ((ref565[i] >> shift) & mask));
+        };
+        if (step(11, 0x1F) <= 1 && step(5, 0x3F) <= 1 && step(0, 0x1F) <= 1) ++within;
+        const Rgb888 c = expand_rgb565(core565[i]);
+        for (int k = 0; k < 3; ++k) {
+            const int d = int{k == 0 ? c.r : k == 1 ? c.g : c.b} - int{ref888[3 * i + static_cast<std::size_t>(k)]};
+            squared += static_cast<std::uint64_t>(d * d);
+        }
+    }
+    m.within_565 = static_cast<double>(within) / static_cast<double>(n);
+    if (squared > 0) {
+        const double mse = static_cast<double>(squared) / (3.0 * static_cast<double>(n));
+        m.psnr_db = 10 * std::log10(255.0 * 255.0 / mse);
+    }
+    return m;
+}
+
+double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, int height, const ReferenceFrame& frame,
+                       std::size_t& compared, std::size_t& drawable_mismatch) {
+    compared = 0;
+    drawable_mismatch = 0;
+    View view{};
+    if (make_view(scene.camera, {width, height}, kWorkSpaceBounds, view) != Status::ok) return 0;
+    double worst = 0;
+    const std::span<const Vec3q16> positions = body.body().positions;
+    for (std::size_t v = 0; v < positions.size() && v < frame.projected.size(); ++v) {
+        const ScreenVertex s = project(view, positions[v]);
+        const glm::dvec2 r = frame.projected[v];
+        const bool reference_drawable = !std::isnan(r.x) && !std::isnan(r.y);
+        if (s.drawable != reference_drawable) ++drawable_mismatch;
+        if (!s.drawable || !reference_drawable) continue;
+        ++compared;
+        // Screen coordinates carry kSubpixelBits fractional bits (the field names say q4 from 28.4 days).
+        worst = std::max(worst, std::hypot(std::ldexp(s.x_q4, -kSubpixelBits) - r.x, std::ldexp(s.y_q4, -kSubpixelBits) - r.y));
+    }
+    return worst;
+}
+
+std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels, std::span<const std::uint8_t> int_covered,
+                                     std::span<const std::uint8_t> float_levels,
+                                     std::span<const std::uint8_t> float_covered) {
+    const std::size_t n = std::min({int_levels.size(), int_covered.size(), float_levels.size(), float_covered.size()});
+    std::vector<std::uint8_t> rgb(3 * n, 0);
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool a = int_covered[i] != 0, b = float_covered[i] != 0;
+        if (a != b) {
+            rgb[3 * i] = 0xFF;
+            rgb[3 * i + 2] = 0xFF;
+        } else if (a) {
+            const int error = std::abs(int{int_levels[i]} - int{float_levels[i]});
+            const auto grey = static_cast<std::uint8_t>(std::min(255, 64 * error));
+            rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = grey;
+        }
+    }
+    return rgb;
+}
+
+// ---- one scene, a grid of scenes ----
+
+std::optional<std::string> compare_scene(const LoadedBody& body, const ReferenceBody& reference,
+                                         const RenderOptions& options, CompareResult& result,
+                                         std::vector<std::uint8_t>* diff, bool panels) {
+    Frame frame;
+    if (const auto problem = render_frame(body, options, frame)) return problem;
+    LevelFrame levels;
+    if (const auto problem = render_levels(body, options, levels)) return problem;
+    ReferenceFrame ref;
+    const Status status = render_reference(reference, options, ref);
+    if (status != Status::ok) return std::string("cannot render the reference: ") + status_text(status);
+    std::vector<std::uint8_t> ref_levels, ref_covered;
+    reference_levels(ref, ref_levels, ref_covered);
+    result.levels = compare_levels(options.width, options.height, {levels.levels, levels.covered, levels.faces},
+                                   {ref_levels, ref_covered, ref.face}, thin_faces(reference, ref));
+    result.image = compare_images(frame.pixels, ref.rgb565, ref.rgb888);
+    result.vertex_err_px = vertex_error_px(body, options.scene, options.width, options.height, ref,
+                                           result.vertices_compared, result.vertex_drawable_mismatch);
+    if (diff == nullptr) return std::nullopt;
+    const std::vector<std::uint8_t> heat = diff_image(levels.levels, levels.covered, ref_levels, ref_covered);
+    if (!panels) {
+        *diff = heat;
+        return std::nullopt;
+    }
+    const std::vector<unsigned char> core_rgb = to_rgb888(frame.pixels);
+    const std::size_t row = 3 * static_cast<std::size_t>(options.width);
+    const std::vector<std::uint8_t>* const pictures[] = {&core_rgb, &ref.rgb888, &heat};
+    diff->clear();
+    for (std::size_t y = 0; y < static_cast<std::size_t>(options.height); ++y) {
+        for (const std::vector<std::uint8_t>* picture : pictures) {
+            diff->insert(diff->end(), picture->begin() + static_cast<long>(y * row),
+                         picture->begin() + static_cast<long>((y + 1) * row));
+        }
+    }
+    return std::nullopt;
+}
+
+std::vector<Vec3q16> grid_eyes(const Camera& camera, int n) {
+    const glm::dvec3 eye = from_q16(camera.eye), target = from_q16(camera.target);
+    glm::dvec3 up = from_q16(camera.up);
+    up = glm::length(up) > 0 ? glm::normalize(up) : glm::dvec3(0, 1, 0);
+    const glm::dvec3 offset = eye - target;
+    const double distance = glm::length(offset);
+    // The azimuth origin: the eye's offset with its component along up removed, or any
+    // perpendicular to up when the eye sits on the up axis.
+    glm::dvec3 a = offset - glm::dot(offset, up) * up;
+    if (glm::length(a) <= 1e-9 * std::max(distance, 1.0)) {
+        a = glm::cross(up, std::abs(up.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0));
+    }
+    a = glm::normalize(a);
+    const glm::dvec3 b = glm::cross(up, a);
+    const double pi = std::acos(-1.0);
+    std::vector<Vec3q16> eyes;
+    for (int k = 0; k < n; ++k) {
+        const double azimuth = 2 * pi * k / n;
+        const double sine = 0.9 * (1 - (2.0 * k + 1) / n);
+        const double cosine = std::sqrt(1 - sine * sine);
+        const glm::dvec3 p =
+            target + distance * (cosine * (std::cos(azimuth) * a + std::sin(azimuth) * b) + sine * up);
+        eyes.push_back({to_q16(p.x), to_q16(p.y), to_q16(p.z)});
+    }
+    return eyes;
+}
+
+std::optional<std::string> parse_compare_options(std::span<const std::string_view> args, CompareOptions& options) {
+    std::vector<std::string_view> scene_args;
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string_view arg = args[i];
+        if (arg == "--panels") {
+            options.panels = true;
+            continue;
+        }
+        if (arg == "--diff" || arg == "--grid") {
+            if (i + 1 == args.size()) return "option " + std::string(arg) + " needs a value";
+            const std::string_view value = args[++i];
+            const std::string bad = "bad value for " + std::string(arg) + ": '" + std::string(value) + "'";
+            if (arg == "--diff") {
+                if (!ends_with(value, ".ppm") && !ends_with(value, ".png")) return bad + " (a .ppm or .png file)";
+                options.diff = std::string(value);
+            } else {
+                const auto n = parse_count(value);
+                if (!n || *n < 1 || *n > kMaxGrid) return bad + " (a count, 1.." + std::to_string(kMaxGrid) + ")";
+                options.grid = *n;
+            }
+            continue;
+        }
+        if (arg == "-o" || arg == "--output" || arg == "--png") {
+            return "unknown option " + std::string(arg) + " (compare writes no frame; see --diff)";
+        }
+        scene_args.push_back(arg);
+        // Every other option takes a value (render's parser sees the pair as it would).
+        if (!arg.empty() && arg[0] == '-' && i + 1 < args.size()) scene_args.push_back(args[++i]);
+    }
+    return parse_render_options(scene_args, options.render);
+}
+
+std::optional<std::string> run_comparison(const LoadedBody& body, const ReferenceBody& reference,
+                                          const CompareOptions& options, CompareSummary& summary,
+                                          std::vector<std::uint8_t>* diff) {
+    const std::vector<Vec3q16> eyes = options.grid > 0 ? grid_eyes(options.render.scene.camera, options.grid)
+                                                       : std::vector<Vec3q16>{options.render.scene.camera.eye};
+    summary = CompareSummary{};
+    summary.positions = static_cast<int>(eyes.size());
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    double psnr = kInf;
+    CompareSummary::Eyes& at = summary.worst_eye;
+    for (std::size_t k = 0; k < eyes.size(); ++k) {
+        RenderOptions position = options.render;
+        position.scene.camera.eye = eyes[k];
+        CompareResult r;
+        std::vector<std::uint8_t> heat;
+        if (const auto problem =
+                compare_scene(body, reference, position, r, diff != nullptr ? &heat : nullptr, options.panels)) {
+            return options.grid > 0 ? "at eye " + eye_text(eyes[k]) + ": " + *problem : *problem;
+        }
+        const bool first = k == 0;
+        const Vec3q16& eye = eyes[k];
+        const auto most = [&](auto value, auto& worst, Vec3q16& where) {
+            if (first || value > worst) {
+                worst = value;
+                where = eye;
+            }
+        };
+        const auto least = [&](double value, double& worst, Vec3q16& where) {
+            if (first || value < worst) {
+                worst = value;
+                where = eye;
+            }
+        };
+        const double ratio = static_cast<double>(r.levels.coverage_mismatch) /
+                             static_cast<double>(std::max<std::size_t>(r.levels.covered_int, 1));
+        summary.covered_int = first ? r.levels.covered_int : std::min(summary.covered_int, r.levels.covered_int);
+        summary.covered_float = first ? r.levels.covered_float : std::min(summary.covered_float, r.levels.covered_float);
+        most(r.levels.coverage_mismatch, summary.coverage_mismatch, at.coverage_mismatch);
+        most(ratio, summary.mismatch_ratio, at.mismatch_ratio);
+        most(r.levels.max_abs_err, summary.max_abs_err, at.max_abs_err);
+        most(r.levels.mean_abs_err, summary.mean_abs_err, at.mean_abs_err);
+        least(r.levels.within_1, summary.within_1, at.within_1);
+        most(r.levels.face_mismatch, summary.face_mismatch, at.face_mismatch);
+        most(r.levels.max_abs_err_same_face, summary.max_abs_err_same_face, at.max_abs_err_same_face);
+        most(r.levels.max_abs_err_shading, summary.max_abs_err_shading, at.max_abs_err_shading);
+        least(r.levels.within_1_shading, summary.within_1_shading, at.within_1_shading);
+        least(r.levels.within_1_same_face, summary.within_1_same_face, at.within_1_same_face);
+        most(r.levels.coverage_mismatch_1px, summary.coverage_mismatch_1px, at.coverage_mismatch_1px);
+        least(r.image.within_565, summary.within_565, at.within_565);
+        least(r.image.psnr_db.value_or(kInf), psnr, at.psnr_db);
+        most(r.vertex_err_px, summary.vertex_err_px, at.vertex_err_px);
+        summary.vertex_drawable_mismatch = std::max(summary.vertex_drawable_mismatch, r.vertex_drawable_mismatch);
+        if (first || r.levels.bad_pixels > summary.bad_pixels) {
+            summary.bad_pixels = r.levels.bad_pixels;
+            at.bad_pixels = eye;
+            if (diff != nullptr) *diff = std::move(heat);
+        }
+    }
+    if (psnr < kInf) summary.psnr_db = psnr;
+    return std::nullopt;
+}
+
+std::string q16_decimal(std::int32_t v) {
+    const std::int64_t magnitude = std::abs(std::int64_t{v});
+    std::string text;
+    if (v < 0) text.push_back('-');
+    text.append(std::to_string(magnitude >> kQ16));
+    // The fraction f / 2^16 = f * 152587890625 / 10^16 exactly (5^16 = 152587890625).
+    const std::int64_t fraction = (magnitude & (kOneQ16 - 1)) * 152587890625LL;
+    if (fraction != 0) {
+        std::string digits = std::to_string(fraction);
+        digits.insert(0, 16 - digits.size(), '0');
+        while (digits.back() == '0') digits.pop_back();
+        text.push_back('.');
+        text.append(digits);
+    }
+    return text;
+}
+
+std::string summary_json(const std::string& model, const CompareOptions& options, const CompareSummary& s) {
+    const RenderOptions& r = options.render;
+    const auto count = [](std::size_t v) { return std::to_string(v); };
+    std::string j = "{";
+    j += "\"model\":" + json_string(model);
+    j += ",\"mode\":\"" + std::string(mode_name(r.scene.mode)) + "\"";
+    j += ",\"cull\":\"" + std::string(cull_name(r.scene.cull)) + "\"";
+    j += ",\"size\":\"" + std::to_string(r.width) + "x" + std::to_string(r.height) + "\"";
+    j += ",\"eye\":\"" + eye_text(r.scene.camera.eye) + "\"";
+    j += ",\"positions\":" + std::to_string(s.positions);
+    j += ",\"covered_int\":" + count(s.covered_int);
+    j += ",\"covered_float\":" + count(s.covered_float);
+    j += ",\"coverage_mismatch\":" + count(s.coverage_mismatch);
+    j += ",\"mismatch_ratio\":" + json_number(s.mismatch_ratio);
+    j += ",\"max_abs_err\":" + std::to_string(s.max_abs_err);
+    j += ",\"mean_abs_err\":" + json_number(s.mean_abs_err);
+    j += ",\"within_1\":" + json_number(s.within_1);
+    j += ",\"face_mismatch\":" + count(s.face_mismatch);
+    j += ",\"max_abs_err_same_face\":" + std::to_string(s.max_abs_err_same_face);
+    j += ",\"max_abs_err_shading\":" + std::to_string(s.max_abs_err_shading);
+    j += ",\"within_1_same_face\":" + json_number(s.within_1_same_face);
+    j += ",\"within_1_shading\":" + json_number(s.within_1_shading);
+    j += ",\"coverage_mismatch_1px\":" + count(s.coverage_mismatch_1px);
+    j += ",\"bad_pixels\":" + count(s.bad_pixels);
+    j += ",\"within_565\":" + json_number(s.within_565);
+    j += ",\"psnr_db\":" + (s.psnr_db ? json_number(*s.psnr_db) : std::string("null"));
+    j += ",\"vertex_err_px\":" + json_number(s.vertex_err_px);
+    j += ",\"vertex_drawable_mismatch\":" + count(s.vertex_drawable_mismatch);
+    if (options.grid > 0) {
+        const CompareSummary::Eyes& e = s.worst_eye;
+        const auto eye = [&](const char* key, const Vec3q16& v, bool more) {
+            return std::string(more ? "," : "") + "\"" + key + "\":\"" + eye_text(v) + "\"";
+        };
+        j += ",\"worst_eye\":{" + eye("coverage_mismatch", e.coverage_mismatch, false) +
+             eye("mismatch_ratio", e.mismatch_ratio, true) + eye("max_abs_err", e.max_abs_err, true) +
+             eye("mean_abs_err", e.mean_abs_err, true) + eye("within_1", e.within_1, true) +
+             eye("face_mismatch", e.face_mismatch, true) +
+             eye("max_abs_err_same_face", e.max_abs_err_same_face, true) +
+             eye("max_abs_err_shading", e.max_abs_err_shading, true) +
+             eye("within_1_same_face", e.within_1_same_face, true) +
+             eye("within_1_shading", e.within_1_shading, true) +
+             eye("coverage_mismatch_1px", e.coverage_mismatch_1px, true) +
+             eye("bad_pixels", e.bad_pixels, true) + eye("within_565", e.within_565, true) +
+             eye("psnr_db", e.psnr_db, true) + eye("vertex_err_px", e.vertex_err_px, true) + "}";
+    }
+    return j + "}";
+}
+
+int run_compare(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+    CompareOptions options;
+    if (const auto problem = parse_compare_options(args, options)) {
+        err << "fxr compare: " << *problem << "\n" << kCompareUsage;
+        return 2;
+    }
+    std::string text, error;
+    if (options.render.model_path && !read_file(*options.render.model_path, text, error)) {
+        err << "fxr compare: " << error << "\n";
+        return 1;
+    }
+    const std::string source = options.render.model_path.value_or(kDefaultBodyName);
+    const std::string_view body_text = options.render.model_path ? std::string_view(text) : default_body_text();
+    LoadedBody body;
+    ReferenceBody reference;
+    if (!body.load(body_text, source, error) || !load_reference_body(body_text, source, reference, error)) {
+        err << "fxr compare: " << error << "\n";
+        return 1;
+    }
+    CompareSummary summary;
+    std::vector<std::uint8_t> heat;
+    if (const auto problem = run_comparison(body, reference, options, summary, options.diff ? &heat : nullptr)) {
+        err << "fxr compare: " << source << ": " << *problem << "\n";
+        return 1;
+    }
+    if (options.diff) {
+        const int w = options.render.width * (options.panels ? 3 : 1), h = options.render.height;
+        const auto encoded = ends_with(*options.diff, ".png") ? encode_png_rgb888(heat, w, h) : encode_ppm_rgb888(heat, w, h);
+        if (!write_file_atomic(*options.diff, encoded, error)) {
+            err << "fxr compare: cannot write " << error << "\n";
+            return 1;
+        }
+    }
+    out << summary_json(source, options, summary) << "\n";
+    return 0;
+}
+
+} // namespace fxr::host

@@ -1,0 +1,198 @@
+// `fxr compare`: the integer core against the float reference (reference.hpp) on the same scene,
+// as one line of JSON. The pieces are pure functions so that tests can drive them in-process.
+//
+// Coverage. Filled modes: a core pixel is covered when its depth buffer entry is not kDepthFar (a
+// write needs depth16 < the stored value, so a drawn pixel is always below kDepthFar, whatever its
+// level, even level 0). Wire mode has no depth buffer; the core draws every line at level 255 into
+// an Intensity8Target cleared to 0, so there a pixel is covered when its level is not 0. (Comparing
+// the RGB565 frame with the background would fail when the surface colour equals the background.)
+// A reference pixel is covered when its intensity is not NaN, in every mode.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "loaded_body.hpp"
+#include "reference.hpp"
+#include "render_command.hpp"
+
+namespace fxr::host {
+
+// ---- the core's levels ---------------------------------------------------------------------------
+
+// The core's own 0-255 levels (Intensity8Target), before colour and RGB565 rounding.
+struct LevelFrame {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> levels;   // row-major; 0 where not covered
+    std::vector<std::uint8_t> covered;  // 1 where the core drew (see the coverage note above)
+    std::vector<std::uint32_t> faces;   // the face shown at each pixel; kNoFace where none
+    RenderStats stats{};
+};
+
+// Renders the scene of `options` (size and scene; colours play no part) of `body` into `frame`.
+// Returns an error message ("cannot render: ..."), or nothing on success.
+std::optional<std::string> render_levels(const LoadedBody& body, const RenderOptions& options, LevelFrame& frame);
+
+// The reference's intensities rounded to the nearest level (as its rgb565 image does), and its coverage.
+void reference_levels(const ReferenceFrame& frame, std::vector<std::uint8_t>& levels, std::vector<std::uint8_t>& covered);
+
+// ---- the metrics (pure) --------------------------------------------------------------------------
+
+struct LevelMetrics {
+    std::size_t covered_int = 0;        // pixels the core covers
+    std::size_t covered_float = 0;      // pixels the reference covers
+    std::size_t coverage_mismatch = 0;  // pixels covered by exactly one of them
+    std::size_t both_covered = 0;       // the pixels the level figures are over
+    int max_abs_err = 0;                // levels, pixel against the same pixel
+    double mean_abs_err = 0;            // levels; 0 when no pixel is covered by both
+    double within_1 = 1;                // fraction of both_covered within one level; 1 when there are none
+    std::size_t bad_pixels = 0;         // coverage_mismatch + both-covered pixels more than one level apart
+    // The pixels both cover, split by what they show. An edge whose corners the core rounds to
+    // 1/256 pixel can fall on the other side of a pixel centre than in the reference, and two
+    // surfaces closer than a depth step can be ordered the other way: such a pixel shows another
+    // face (face_mismatch) and its error is the step between two faces, not an error of shading.
+    // The *_same_face figures are over the pixels that show the same face in both: the shading.
+    std::size_t face_mismatch = 0;
+    int max_abs_err_same_face = 0;
+    double within_1_same_face = 1;
+    // The same-face maximum without the faces thinner than half a pixel (smallest altitude in the
+    // reference): a sliver's interpolated intensity changes by its whole range across a fraction
+    // of a pixel, so the 1/256 px rounding of its corners moves a pixel's level by many steps
+    // there, an ill-conditioned spot rather than a shading error.
+    int max_abs_err_shading = 0;
+    double within_1_shading = 1;
+    // Coverage mismatches with no pixel of the other renderer's in their 3x3 neighbourhood: for
+    // wire, where a line one pixel over makes its whole length a mismatch.
+    std::size_t coverage_mismatch_1px = 0;
+};
+
+// One renderer's frame as the metrics see it: width x height levels, coverage (nonzero = covered)
+// and the face shown at each pixel. Levels and faces of uncovered pixels are ignored.
+struct LevelView {
+    std::span<const std::uint8_t> levels;
+    std::span<const std::uint8_t> covered;
+    std::span<const std::uint32_t> faces;
+};
+
+// `thin_faces` (optional, one entry a face, nonzero = thin) marks the faces left out of
+// max_abs_err_shading.
+LevelMetrics compare_levels(int width, int height, const LevelView& core, const LevelView& reference,
+                            std::span<const std::uint8_t> thin_faces = {});
+
+// Marks the faces whose projection in the reference frame is thinner than half a pixel.
+std::vector<std::uint8_t> thin_faces(const ReferenceBody& body, const ReferenceFrame& frame);
+
+struct ImageMetrics {
+    // Over ALL pixels of the frame (background included): the fraction whose R5, G6 and B5 fields
+    // (core RGB565 against the reference's rgb565) are each equal or one step apart.
+    double within_565 = 1;
+    // The core's RGB565 expanded to 8 bits (expand_rgb565) against the reference's unquantised
+    // rgb888, over all pixels and channels: 10 log10(255^2 / MSE). Nothing when the two images are
+    // identical (MSE 0); the JSON prints null.
+    std::optional<double> psnr_db;
+};
+
+// core565 and ref565 one entry a pixel, ref888 three bytes a pixel.
+ImageMetrics compare_images(std::span<const std::uint16_t> core565, std::span<const std::uint16_t> ref565,
+                            std::span<const std::uint8_t> ref888);
+
+// The largest distance in pixels between a vertex as the core projects it (make_view + project on
+// the body's placed Q16.16 positions, kSubpixelBits fractional bits) and as the reference does (frame.projected),
+// over the vertices drawable in both. `compared` gets their number, `drawable_mismatch` the number
+// of vertices drawable in exactly one.
+double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, int height, const ReferenceFrame& frame,
+                       std::size_t& compared, std::size_t& drawable_mismatch);
+
+// The heat map, 3 bytes a pixel: magenta (ff00ff) where exactly one covers; where both cover, black
+// when the levels are equal and grey min(255, 64 |error|) otherwise (1 level: 64, 2: 128, 3: 192,
+// 4 and more: white); black where neither covers.
+std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels, std::span<const std::uint8_t> int_covered,
+                                     std::span<const std::uint8_t> float_levels,
+                                     std::span<const std::uint8_t> float_covered);
+
+// ---- one scene, a grid of scenes -----------------------------------------------------------------
+
+struct CompareResult {
+    LevelMetrics levels;
+    ImageMetrics image;
+    double vertex_err_px = 0;
+    std::size_t vertices_compared = 0;
+    std::size_t vertex_drawable_mismatch = 0;
+};
+
+// Renders the scene of `options` with the core (render_frame and render_levels) and the reference,
+// and measures. `diff`, when given, gets the heat map, or with `panels` three pictures side by
+// side (3 width x height): the core's frame | the reference's unquantised frame | the heat map.
+// Returns an error message, or nothing.
+std::optional<std::string> compare_scene(const LoadedBody& body, const ReferenceBody& reference,
+                                         const RenderOptions& options, CompareResult& result,
+                                         std::vector<std::uint8_t>* diff = nullptr, bool panels = false);
+
+// `n` eyes orbiting camera.target at the distance |eye - target|: azimuths 360k/n degrees around
+// the up axis (k = 0 at the azimuth of camera.eye), and the sine of the elevation over the plane
+// perpendicular to up going from +0.9 to -0.9 in n equal steps, (0.9 (1 - (2k + 1) / n)): one turn
+// of a spiral, from above to below. Computed in double, rounded to Q16.16 (clamped just beyond
+// +-1024 units so that the core reports out_of_range rather than the host overflowing).
+std::vector<Vec3q16> grid_eyes(const Camera& camera, int n);
+
+struct CompareOptions {
+    RenderOptions render;               // -o/--output and --png are refused: compare writes no frame
+    std::optional<std::string> diff;    // heat map, .ppm or .png
+    bool panels = false;                // the diff file holds core | reference | heat map
+    int grid = 0;                       // 0: the one scene of the options
+};
+
+// Parses the arguments after `compare`. Returns an error message, or nothing on success.
+std::optional<std::string> parse_compare_options(std::span<const std::string_view> args, CompareOptions& options);
+
+// The worst of each figure over the positions (one without --grid), and the eye where it occurred
+// (the first such position on ties).
+struct CompareSummary {
+    int positions = 0;
+    std::size_t covered_int = 0, covered_float = 0;  // the fewest over the positions
+    std::size_t coverage_mismatch = 0;               // the most
+    double mismatch_ratio = 0;                       // the most coverage_mismatch / max(covered_int, 1)
+    int max_abs_err = 0;
+    double mean_abs_err = 0;
+    double within_1 = 1, within_565 = 1;             // the least
+    std::size_t face_mismatch = 0;                   // the most
+    int max_abs_err_same_face = 0;                   // the most
+    int max_abs_err_shading = 0;                     // the most
+    double within_1_shading = 1;                     // the least
+    double within_1_same_face = 1;                   // the least
+    std::size_t coverage_mismatch_1px = 0;           // the most
+    std::optional<double> psnr_db;                   // the least; nothing only if every position is identical
+    double vertex_err_px = 0;
+    std::size_t vertex_drawable_mismatch = 0;
+    struct Eyes {
+        Vec3q16 coverage_mismatch, mismatch_ratio, max_abs_err, mean_abs_err, within_1, face_mismatch,
+            max_abs_err_same_face, max_abs_err_shading, within_1_same_face, within_1_shading, coverage_mismatch_1px, within_565, psnr_db, vertex_err_px,
+            bad_pixels;
+    } worst_eye{};
+    std::size_t bad_pixels = 0;  // the most: the position whose heat map --diff writes
+};
+
+// Runs compare_scene over the positions; `diff` gets the heat map of the position with the most
+// bad pixels (coverage mismatches plus pixels more than one level apart).
+std::optional<std::string> run_comparison(const LoadedBody& body, const ReferenceBody& reference,
+                                          const CompareOptions& options, CompareSummary& summary,
+                                          std::vector<std::uint8_t>* diff = nullptr);
+
+// The JSON object, one line without the newline.
+std::string summary_json(const std::string& model, const CompareOptions& options, const CompareSummary& summary);
+
+// A Q16.16 value as its exact decimal ("1.5", "-0.0000152587890625").
+std::string q16_decimal(std::int32_t v);
+
+// The whole command: exit status 0 on success, 1 on a runtime failure, 2 on bad usage.
+int run_compare(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
+
+extern const char* const kCompareUsage;
+
+} // namespace fxr::host

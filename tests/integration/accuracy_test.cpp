@@ -1,0 +1,81 @@
+// The integer core against the float reference on every shipped body, all three modes, 240x240
+// and 320x240, each over 16 eyes orbiting the body (fxr compare --grid 16): the accuracy bounds.
+//
+// Per pixel the bounds are on what the core controls: coverage; the shading of pixels that show
+// the same face in both renderers, left aside faces thinner than half a pixel (whose interpolated
+// levels change by their whole range within a fraction of a pixel); and, by count, the pixels that
+// show another face because an edge or a depth order fell the other way by less than the rounding.
+// docs/accuracy.md (docs/make_accuracy.sh) tabulates every figure, the all-pixel ones included.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <tuple>
+
+#include "compare_command.hpp"
+#include "file_io.hpp"
+#include "test_bodies.hpp"
+
+namespace fxr::host {
+namespace {
+
+constexpr const char* kModels[] = {
+    "fer/all.obj",   "fer/bird.obj",   "fer/bull.obj",   "fer/dragon.obj", "fer/frog.obj",    "fer/kocka.obj",
+    "fer/porsche.obj", "fer/skull.obj", "fer/teapot.obj", "fer/teddy.obj", "fer/tetrahedron.obj", "fer/tsd00.obj",
+    "real/bunny.obj", "real/cow.obj",  "real/cube.obj",  "real/icosahedron.obj", "real/snowden.obj",
+    "real/spider.obj", "real/teapot.obj"};
+
+using Case = std::tuple<const char*, std::pair<int, int>>;
+
+class Accuracy : public testing::TestWithParam<Case> {};
+
+TEST_P(Accuracy, WithinBoundsOverSixteenEyes) {
+    const auto& [name, size] = GetParam();
+    LoadedBody core;
+    test::load_body(name, core);
+    std::string text, error;
+    ASSERT_TRUE(read_file(test::model_path(name), text, error)) << error;
+    ReferenceBody reference;
+    ASSERT_TRUE(load_reference_body(text, name, reference, error)) << error;
+    for (const ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::wire}) {
+        CompareOptions options;
+        options.render.width = size.first;
+        options.render.height = size.second;
+        options.render.scene.mode = mode;
+        options.grid = 16;
+        CompareSummary s;
+        ASSERT_FALSE(run_comparison(core, reference, options, s));
+        const std::string what = std::string(name) + " " + std::to_string(size.first) + "x" +
+                                 std::to_string(size.second) + (mode == ShadeMode::flat      ? " flat"
+                                                                : mode == ShadeMode::gouraud ? " gouraud"
+                                                                                             : " wire");
+        const double covered = static_cast<double>(s.covered_int);
+        EXPECT_GT(s.covered_int, 100u) << what;
+        EXPECT_LE(s.vertex_err_px, 1.0 / 64) << what;
+        EXPECT_EQ(s.vertex_drawable_mismatch, 0u) << what;
+        if (mode == ShadeMode::wire) {
+            // A line one pixel over (an end point on the other side of a pixel border) is no error
+            // of the line. Further off are only the lines of faces seen edge-on, which the two cull
+            // decisions may take either way (snowden: 1 pixel).
+            EXPECT_LE(static_cast<double>(s.coverage_mismatch_1px), 0.001 * covered) << what;
+            continue;
+        }
+        EXPECT_LE(static_cast<double>(s.coverage_mismatch), 0.001 * covered) << what;
+        EXPECT_LE(s.max_abs_err_shading, 3) << what;
+        EXPECT_GE(s.within_1_shading, 0.999) << what;
+        EXPECT_LE(static_cast<double>(s.face_mismatch), 0.015 * covered) << what;
+        EXPECT_GE(s.within_565, 0.998) << what;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, Accuracy,
+                         testing::Combine(testing::ValuesIn(kModels),
+                                          testing::Values(std::pair{240, 240}, std::pair{320, 240})),
+                         [](const testing::TestParamInfo<Case>& param_info) {
+                             std::string name = std::get<0>(param_info.param);
+                             for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return name + "_" + std::to_string(std::get<1>(param_info.param).first) + "x" +
+                                    std::to_string(std::get<1>(param_info.param).second);
+                         });
+
+} // namespace
+} // namespace fxr::host

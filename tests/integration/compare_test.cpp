@@ -1,0 +1,370 @@
+// `fxr compare` (host/compare_command.*): the metric functions on hand-made buffers whose figures
+// are known, the JSON line, option errors, and the integer core against the float reference on the
+// shipped bodies within the bounds the core promises.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "compare_command.hpp"
+#include "file_io.hpp"
+#include "fixed.hpp"
+#include "test_bodies.hpp"
+
+namespace fxr::host {
+namespace {
+
+// ---- the metrics on hand-made 3x2 buffers ----
+
+// Core:      10 20 22 | -- 50 60      (-- not covered)   faces 1 1 2 | - 3 4
+// Reference: 10 21 33 | 7  -- 60                         faces 1 1 5 | 6 - 4
+// Both cover 0, 1, 2, 5 with errors 0, 1, 11, 0; pixel 3 only the reference, pixel 4 only the core.
+// Pixel 2 shows face 2 in the core and face 5 in the reference: a face mismatch, so the same-face
+// figures are over pixels 0, 1, 5 (errors 0, 1, 0). Both coverage mismatches have covered pixels of
+// the other renderer next to them.
+const std::vector<std::uint8_t> kIntLevels{10, 20, 22, 0, 50, 60};
+const std::vector<std::uint8_t> kIntCovered{1, 1, 1, 0, 1, 1};
+const std::vector<std::uint32_t> kIntFaces{1, 1, 2, kNoFace, 3, 4};
+const std::vector<std::uint8_t> kFloatLevels{10, 21, 33, 7, 0, 60};
+const std::vector<std::uint8_t> kFloatCovered{1, 1, 1, 1, 0, 1};
+const std::vector<std::uint32_t> kFloatFaces{1, 1, 5, 6, kNoFace, 4};
+const LevelView kInt{kIntLevels, kIntCovered, kIntFaces};
+const LevelView kFloat{kFloatLevels, kFloatCovered, kFloatFaces};
+
+TEST(CompareMetrics, HandMadeLevels) {
+    const LevelMetrics m = compare_levels(3, 2, kInt, kFloat);
+    EXPECT_EQ(m.covered_int, 5u);
+    EXPECT_EQ(m.covered_float, 5u);
+    EXPECT_EQ(m.coverage_mismatch, 2u);
+    EXPECT_EQ(m.coverage_mismatch_1px, 0u);
+    EXPECT_EQ(m.both_covered, 4u);
+    EXPECT_EQ(m.max_abs_err, 11);
+    EXPECT_DOUBLE_EQ(m.mean_abs_err, 3.0);
+    EXPECT_DOUBLE_EQ(m.within_1, 0.75);
+    EXPECT_EQ(m.bad_pixels, 3u);  // two mismatches and the pixel eleven levels off
+    EXPECT_EQ(m.face_mismatch, 1u);
+    EXPECT_EQ(m.max_abs_err_same_face, 1);
+    EXPECT_DOUBLE_EQ(m.within_1_same_face, 1.0);
+}
+
+TEST(CompareMetrics, SameFaceErrorsCountAsShading) {
+    // The same faces everywhere: pixel 2's eleven levels are a shading error now.
+    const LevelView same_faces{kFloatLevels, kFloatCovered, kIntFaces};
+    const LevelMetrics m = compare_levels(3, 2, kInt, same_faces);
+    EXPECT_EQ(m.face_mismatch, 0u);
+    EXPECT_EQ(m.max_abs_err_same_face, 11);
+    EXPECT_DOUBLE_EQ(m.within_1_same_face, 0.75);
+}
+
+TEST(CompareMetrics, ThinFacesAreLeftOutOfTheShadingFigures) {
+    // As above, the same faces everywhere, but face 2 (pixel 2, eleven levels off) is a sliver.
+    const LevelView same_faces{kFloatLevels, kFloatCovered, kIntFaces};
+    const std::vector<std::uint8_t> thin{0, 0, 1, 0, 0};
+    const LevelMetrics m = compare_levels(3, 2, kInt, same_faces, thin);
+    EXPECT_EQ(m.max_abs_err_same_face, 11);
+    EXPECT_EQ(m.max_abs_err_shading, 1);
+    EXPECT_DOUBLE_EQ(m.within_1_shading, 1.0);
+    EXPECT_DOUBLE_EQ(m.within_1_same_face, 0.75);
+}
+
+TEST(CompareMetrics, CoverageMismatchFarFromTheOtherRenderer) {
+    // 4x3: the core covers pixel (0,0), the reference pixels (3,2) and (2,2): no neighbours of
+    // each other except (2,2)-(3,2), which are the reference's own.
+    const std::vector<std::uint8_t> levels(12, 9);
+    std::vector<std::uint8_t> core_covered(12, 0), ref_covered(12, 0);
+    core_covered[0] = 1;
+    ref_covered[11] = 1;
+    ref_covered[10] = 1;
+    const std::vector<std::uint32_t> faces(12, 0);
+    const LevelMetrics m = compare_levels(4, 3, {levels, core_covered, faces}, {levels, ref_covered, faces});
+    EXPECT_EQ(m.coverage_mismatch, 3u);
+    EXPECT_EQ(m.coverage_mismatch_1px, 3u);
+    // Move the core's pixel next to the reference's: (1,1) touches (2,2).
+    core_covered[0] = 0;
+    core_covered[5] = 1;
+    const LevelMetrics near = compare_levels(4, 3, {levels, core_covered, faces}, {levels, ref_covered, faces});
+    EXPECT_EQ(near.coverage_mismatch, 3u);
+    EXPECT_EQ(near.coverage_mismatch_1px, 1u);  // (3,2) has no core pixel within one
+}
+
+TEST(CompareMetrics, AFrameAgainstItselfHasNoError) {
+    const LevelMetrics m = compare_levels(3, 2, kInt, kInt);
+    EXPECT_EQ(m.covered_int, 5u);
+    EXPECT_EQ(m.covered_float, 5u);
+    EXPECT_EQ(m.coverage_mismatch, 0u);
+    EXPECT_EQ(m.both_covered, 5u);
+    EXPECT_EQ(m.max_abs_err, 0);
+    EXPECT_EQ(m.mean_abs_err, 0.0);
+    EXPECT_EQ(m.within_1, 1.0);
+    EXPECT_EQ(m.bad_pixels, 0u);
+    EXPECT_EQ(m.face_mismatch, 0u);
+    EXPECT_EQ(m.max_abs_err_same_face, 0);
+}
+
+TEST(CompareMetrics, LevelsOfUncoveredPixelsAreIgnored) {
+    std::vector<std::uint8_t> other = kIntLevels;
+    other[3] = 200;  // not covered by either
+    const LevelMetrics m = compare_levels(3, 2, kInt, {other, kIntCovered, kIntFaces});
+    EXPECT_EQ(m.max_abs_err, 0);
+}
+
+TEST(CompareMetrics, HandMadeImages) {
+    // Pixel 0 equal; pixel 1 blue one step apart (within); pixel 2 green two steps apart (not).
+    const std::vector<std::uint16_t> core{0x0000, 0x0001, 0x0040};
+    const std::vector<std::uint16_t> ref565{0x0000, 0x0000, 0x0000};
+    // rgb888: pixel 0 off by 3 in red; pixels 1 and 2 against the core's expansions 0,0,8 and 0,8,0.
+    const std::vector<std::uint8_t> ref888{3, 0, 0, 0, 0, 8, 0, 8, 0};
+    const ImageMetrics m = compare_images(core, ref565, ref888);
+    EXPECT_DOUBLE_EQ(m.within_565, 2.0 / 3);
+    ASSERT_TRUE(m.psnr_db.has_value());
+    EXPECT_NEAR(*m.psnr_db, 10 * std::log10(255.0 * 255.0 / (9.0 / 9)), 1e-9);  // squared errors 9, 0, 0 over 9
+
+    const std::vector<std::uint8_t> off{0, 0, 0, 0, 0, 9, 0, 8, 0};  // only pixel 1's blue off, by 1
+    const ImageMetrics n = compare_images(core, ref565, off);
+    EXPECT_NEAR(*n.psnr_db, 10 * std::log10(255.0 * 255.0 * 9), 1e-9);
+}
+
+TEST(CompareMetrics, IdenticalImagesHaveNoPsnr) {
+    const std::vector<std::uint16_t> core{0x0000, 0xFFFF};
+    const std::vector<std::uint8_t> rgb{0, 0, 0, 255, 255, 255};
+    const ImageMetrics m = compare_images(core, core, rgb);
+    EXPECT_EQ(m.within_565, 1.0);
+    EXPECT_FALSE(m.psnr_db.has_value());
+}
+
+TEST(CompareMetrics, HeatMap) {
+    const std::vector<std::uint8_t> rgb = diff_image(kIntLevels, kIntCovered, kFloatLevels, kFloatCovered);
+    ASSERT_EQ(rgb.size(), 18u);
+    const auto pixel = [&](std::size_t i) { return std::vector<int>{rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]}; };
+    EXPECT_EQ(pixel(0), (std::vector<int>{0, 0, 0}));          // equal
+    EXPECT_EQ(pixel(1), (std::vector<int>{64, 64, 64}));       // one level
+    EXPECT_EQ(pixel(2), (std::vector<int>{255, 255, 255}));    // eleven levels: saturated
+    EXPECT_EQ(pixel(3), (std::vector<int>{255, 0, 255}));      // only the reference
+    EXPECT_EQ(pixel(4), (std::vector<int>{255, 0, 255}));      // only the core
+    EXPECT_EQ(pixel(5), (std::vector<int>{0, 0, 0}));
+}
+
+TEST(CompareMetrics, Q16Decimals) {
+    EXPECT_EQ(q16_decimal(0), "0");
+    EXPECT_EQ(q16_decimal(3 * kOneQ16), "3");
+    EXPECT_EQ(q16_decimal(-kOneQ16 / 2 - kOneQ16), "-1.5");
+    EXPECT_EQ(q16_decimal(1), "0.0000152587890625");
+    EXPECT_EQ(q16_decimal(-1), "-0.0000152587890625");
+    EXPECT_EQ(q16_decimal(kMaxSceneQ16), "1024");
+}
+
+// ---- the grid ----
+
+TEST(CompareGrid, EyesOrbitAtTheSameDistance) {
+    const Camera camera = RenderOptions::default_scene().camera;
+    const std::vector<Vec3q16> eyes = grid_eyes(camera, 16);
+    ASSERT_EQ(eyes.size(), 16u);
+    const double distance = std::sqrt(11.0);  // |(1,1,3)|
+    double highest = -10, lowest = 10;
+    for (std::size_t k = 0; k < eyes.size(); ++k) {
+        const double x = eyes[k].x / 65536.0, y = eyes[k].y / 65536.0, z = eyes[k].z / 65536.0;
+        EXPECT_NEAR(std::sqrt(x * x + y * y + z * z), distance, 1e-4) << k;
+        for (std::size_t j = 0; j < k; ++j) EXPECT_FALSE(eyes[j] == eyes[k]) << j << " " << k;
+        highest = std::max(highest, y);
+        lowest = std::min(lowest, y);
+    }
+    // Elevation sines 0.9 (1 - 1/16) down to -0.9 (1 - 1/16).
+    EXPECT_NEAR(highest, distance * 0.84375, 1e-4);
+    EXPECT_NEAR(lowest, -distance * 0.84375, 1e-4);
+    // The first azimuth is the eye's own: x and z in the proportion 1 : 3.
+    EXPECT_NEAR(eyes[0].z / static_cast<double>(eyes[0].x), 3.0, 1e-3);
+    EXPECT_EQ(grid_eyes(camera, 16), eyes);  // deterministic
+}
+
+// ---- options and the JSON line ----
+
+std::vector<std::string_view> views(const std::vector<std::string>& args) {
+    return std::vector<std::string_view>(args.begin(), args.end());
+}
+
+TEST(CompareOptions, ParsesSceneAndCompareOptions) {
+    CompareOptions options;
+    const std::vector<std::string> args{"--mode", "flat", "--grid", "4", "--eye", "-1,2,3", "--diff", "d.png", "m.obj"};
+    const auto argv = views(args);
+    ASSERT_FALSE(parse_compare_options(argv, options));
+    EXPECT_EQ(options.render.scene.mode, ShadeMode::flat);
+    EXPECT_EQ(options.grid, 4);
+    EXPECT_EQ(options.render.scene.camera.eye, (Vec3q16{-kOneQ16, 2 * kOneQ16, 3 * kOneQ16}));
+    EXPECT_EQ(options.diff, "d.png");
+    EXPECT_EQ(options.render.model_path, "m.obj");
+}
+
+TEST(CompareOptions, RefusesBadValuesAndFrameOutput) {
+    for (const std::vector<std::string>& args :
+         std::vector<std::vector<std::string>>{{"--grid", "0"}, {"--grid", "x"}, {"--grid", "5000"}, {"--grid"},
+                                               {"--diff", "d.bmp"}, {"--diff"}, {"-o", "x.ppm"}, {"--png"},
+                                               {"--mode", "shiny"}, {"--bogus", "1"}}) {
+        CompareOptions options;
+        const auto argv = views(args);
+        EXPECT_TRUE(parse_compare_options(argv, options)) << args[0];
+    }
+}
+
+// Splits the one JSON line and checks for every key.
+void expect_json_line(const std::string& text, bool grid) {
+    ASSERT_FALSE(text.empty());
+    EXPECT_EQ(text.find('\n'), text.size() - 1) << "exactly one line";
+    EXPECT_EQ(text.front(), '{');
+    EXPECT_EQ(text[text.size() - 2], '}');
+    for (const char* key : {"model", "mode", "cull", "size", "eye", "positions", "covered_int", "covered_float",
+                            "coverage_mismatch", "mismatch_ratio", "max_abs_err", "mean_abs_err", "within_1",
+                            "bad_pixels", "within_565", "psnr_db", "vertex_err_px", "vertex_drawable_mismatch"}) {
+        std::string quoted = "\"";
+        quoted.append(key).append("\":");
+        EXPECT_NE(text.find(quoted), std::string::npos) << key;
+    }
+    EXPECT_EQ(text.find("\"worst_eye\":{") != std::string::npos, grid);
+    EXPECT_EQ(text.find("nan"), std::string::npos);
+    EXPECT_EQ(text.find("inf"), std::string::npos);
+}
+
+TEST(CompareCommand, PrintsOneJsonLine) {
+    std::ostringstream out, err;
+    const std::vector<std::string> args{"--size", "64x48", "--mode", "flat"};
+    const auto argv = views(args);
+    ASSERT_EQ(run_compare(argv, out, err), 0) << err.str();
+    EXPECT_EQ(err.str(), "");
+    ASSERT_NO_FATAL_FAILURE(expect_json_line(out.str(), false));
+    EXPECT_NE(out.str().find("\"model\":\"<built-in cow>\""), std::string::npos);
+    EXPECT_NE(out.str().find("\"mode\":\"flat\""), std::string::npos);
+    EXPECT_NE(out.str().find("\"size\":\"64x48\""), std::string::npos);
+    EXPECT_NE(out.str().find("\"positions\":1,"), std::string::npos);
+}
+
+TEST(CompareCommand, GridPrintsOneJsonLineWithWorstEyes) {
+    std::ostringstream out, err;
+    const std::vector<std::string> args{"--size", "48x48", "--grid", "3", "--mode", "wire"};
+    const auto argv = views(args);
+    ASSERT_EQ(run_compare(argv, out, err), 0) << err.str();
+    ASSERT_NO_FATAL_FAILURE(expect_json_line(out.str(), true));
+    EXPECT_NE(out.str().find("\"positions\":3,"), std::string::npos);
+    EXPECT_NE(out.str().find("\"mode\":\"wire\""), std::string::npos);
+}
+
+TEST(CompareCommand, UsageAndModelErrors) {
+    {
+        std::ostringstream out, err;
+        const std::vector<std::string> args{"--grid", "0"};
+        const auto argv = views(args);
+        EXPECT_EQ(run_compare(argv, out, err), 2);
+        EXPECT_EQ(out.str(), "");
+        EXPECT_NE(err.str().find("usage: fxr compare"), std::string::npos);
+    }
+    {
+        std::ostringstream out, err;
+        const std::vector<std::string> args{test::model_path("no-such.obj")};
+        const auto argv = views(args);
+        EXPECT_EQ(run_compare(argv, out, err), 1);
+        EXPECT_EQ(out.str(), "");
+        EXPECT_NE(err.str().find("no-such.obj"), std::string::npos);
+    }
+    {
+        std::ostringstream out, err;
+        const std::vector<std::string> args{"--eye", "0,0,0"};
+        const auto argv = views(args);
+        EXPECT_EQ(run_compare(argv, out, err), 1);
+        EXPECT_NE(err.str().find("cannot render"), std::string::npos);
+    }
+}
+
+// ---- the core against the reference on shipped bodies ----
+
+void load_both(const std::string& name, LoadedBody& core, ReferenceBody& reference) {
+    test::load_body(name, core);
+    std::string text, error;
+    ASSERT_TRUE(read_file(test::model_path(name), text, error)) << error;
+    ASSERT_TRUE(load_reference_body(text, name, reference, error)) << error;
+}
+
+// The bounds the core promises against the reference in filled modes: coverage and the shading of
+// pixels that show the same face; pixels that show another face (an edge on the other side of a
+// pixel centre) are bounded by count. The all-pixel figures are bounded as the accuracy issue
+// states on the scenes where they hold (the default ones), and only reported on the grids.
+void expect_within_bounds(const CompareSummary& s, const std::string& what, bool all_pixel_bounds = true) {
+    std::cout << what << ": covered " << s.covered_int << ", mismatch " << s.coverage_mismatch << " (ratio "
+              << s.mismatch_ratio << "), faces " << s.face_mismatch << ", max " << s.max_abs_err << " (same face "
+              << s.max_abs_err_same_face << "), within_1 " << s.within_1 << " (same face " << s.within_1_same_face
+              << "), within_565 " << s.within_565 << ", psnr " << s.psnr_db.value_or(-1) << ", vertex "
+              << s.vertex_err_px << " px\n";
+    EXPECT_GT(s.covered_int, 1000u) << what;
+    EXPECT_LE(s.mismatch_ratio, 0.001) << what;
+    EXPECT_LE(static_cast<double>(s.face_mismatch), 0.005 * static_cast<double>(s.covered_int)) << what;
+    EXPECT_GE(s.within_1_same_face, 0.999) << what;
+    EXPECT_LE(s.max_abs_err_same_face, 3) << what;
+    if (all_pixel_bounds) {
+        EXPECT_GE(s.within_1, 0.999) << what;
+        EXPECT_LE(s.mean_abs_err, 0.05) << what;
+    }
+    EXPECT_GE(s.within_565, 0.999) << what;
+    EXPECT_LE(s.vertex_err_px, 1.0 / 64) << what;
+    EXPECT_EQ(s.vertex_drawable_mismatch, 0u) << what;
+}
+
+class CompareModels : public testing::TestWithParam<std::tuple<const char*, ShadeMode>> {};
+
+TEST_P(CompareModels, DefaultSceneWithinBounds) {
+    const auto [name, mode] = GetParam();
+    LoadedBody core;
+    ReferenceBody reference;
+    ASSERT_NO_FATAL_FAILURE(load_both(name, core, reference));
+    CompareOptions options;
+    options.render.scene.mode = mode;
+    CompareSummary summary;
+    std::vector<std::uint8_t> heat;
+    ASSERT_FALSE(run_comparison(core, reference, options, summary, &heat));
+    EXPECT_EQ(summary.positions, 1);
+    EXPECT_EQ(heat.size(), 240u * 240u * 3u);
+    expect_within_bounds(summary, std::string(name) + (mode == ShadeMode::flat ? " flat" : " gouraud"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Fer, CompareModels,
+                         testing::Combine(testing::Values("fer/kocka.obj", "fer/teddy.obj"),
+                                          testing::Values(ShadeMode::flat, ShadeMode::gouraud)),
+                         [](const testing::TestParamInfo<CompareModels::ParamType>& param_info) {
+                             std::string name = std::get<0>(param_info.param);
+                             for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return name + (std::get<1>(param_info.param) == ShadeMode::flat ? "_flat" : "_gouraud");
+                         });
+
+TEST(CompareModels, BunnyGouraudGridOf16WithinBounds) {
+    LoadedBody core;
+    ReferenceBody reference;
+    ASSERT_NO_FATAL_FAILURE(load_both("real/bunny.obj", core, reference));
+    CompareOptions options;
+    options.grid = 16;
+    CompareSummary summary;
+    ASSERT_FALSE(run_comparison(core, reference, options, summary));
+    EXPECT_EQ(summary.positions, 16);
+    expect_within_bounds(summary, "real/bunny.obj gouraud, grid 16");
+}
+
+// The metrics can fail: a frame against the reference of a different scene is far off.
+TEST(CompareModels, AnotherSceneIsFarOff) {
+    LoadedBody core;
+    ReferenceBody reference;
+    ASSERT_NO_FATAL_FAILURE(load_both("fer/teddy.obj", core, reference));
+    RenderOptions options;
+    LevelFrame levels;
+    ASSERT_FALSE(render_levels(core, options, levels));
+    RenderOptions moved = options;
+    moved.scene.camera.eye.x += kOneQ16 / 4;
+    ReferenceFrame frame;
+    ASSERT_EQ(render_reference(reference, moved, frame), Status::ok);
+    std::vector<std::uint8_t> ref_levels, ref_covered;
+    reference_levels(frame, ref_levels, ref_covered);
+    const LevelMetrics m = compare_levels(240, 240, {levels.levels, levels.covered, levels.faces},
+                                          {ref_levels, ref_covered, frame.face});
+    EXPECT_GT(static_cast<double>(m.coverage_mismatch), 0.01 * static_cast<double>(m.covered_int));
+    EXPECT_GT(m.max_abs_err, 3);
+}
+
+} // namespace
+} // namespace fxr::host
