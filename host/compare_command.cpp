@@ -16,7 +16,7 @@
 
 namespace fxr::host {
 
-const char* const kCompareUsage =
+const char* const kCompareHeadUsage =
     "usage: fxr compare [MODEL.obj] [scene options] [--diff FILE [--panels]] [--grid N]\n"
     "Renders MODEL.obj (default: the built-in cow) with the integer core and with the float reference\n"
     "(the same pipeline in double) and prints one line of JSON comparing them:\n"
@@ -33,19 +33,9 @@ const char* const kCompareUsage =
     "    the reference's RGB565 image); psnr_db: the core's image against the reference's unrounded\n"
     "    8-bit image, null when they are identical\n"
     "  vertex_err_px: the largest distance between a vertex projected by the core and by the reference\n"
-    "Scene options, as for fxr render:\n"
-    "  --size WxH            frame size in pixels, 1..4096 each (default 240x240)\n"
-    "  --mode MODE           wire | flat | gouraud (default gouraud)\n"
-    "  --cull METHOD         scene | screen | none (default scene)\n"
-    "  --eye X,Y,Z           eye O (default 1,1,3)\n"
-    "  --target X,Y,Z        view point G (default 0,0,0)\n"
-    "  --up X,Y,Z            view-up vector (default 0,1,0)\n"
-    "  --fov DEG             vertical field of view as gluPerspective, instead of the lab's H = |O-G|\n"
-    "  --light X,Y,Z         point light position (default -2,4,5)\n"
-    "  --ambient IA,KA       ambient intensity 0-255 and coefficient 0-1 (default 255,0.2)\n"
-    "  --diffuse II,KD       light intensity 0-255 and coefficient 0-1 (default 255,0.8)\n"
-    "  --color RRGGBB        surface colour (default e8b06a)\n"
-    "  --background RRGGBB   background colour (default 1c222e)\n"
+    "Scene options, as for fxr render:\n";
+
+const char* const kCompareOptionsUsage =
     "Compare options:\n"
     "  --diff FILE           write a heat map (.ppm or .png): black equal, grey brighter with the level\n"
     "                        error (64 a level), magenta where only one of the two covers the pixel\n"
@@ -54,6 +44,8 @@ const char* const kCompareUsage =
     "                        of each figure (covered_*: the fewest) and worst_eye, the eye of each;\n"
     "                        --diff then maps the position with the most bad pixels\n"
     "  --panels              the --diff file shows core | float reference | heat map side by side\n";
+
+std::string compare_usage() { return std::string(kCompareHeadUsage) + kSceneUsage + kCompareOptionsUsage; }
 
 namespace {
 
@@ -540,7 +532,7 @@ std::string summary_json(const std::string& model, const CompareOptions& options
 int run_compare(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     CompareOptions options;
     if (const auto problem = parse_compare_options(args, options)) {
-        err << "fxr compare: " << *problem << "\n" << kCompareUsage;
+        err << "fxr compare: " << *problem << "\n" << compare_usage();
         return 2;
     }
     std::string text, error;

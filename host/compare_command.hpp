@@ -193,6 +193,6 @@ std::string q16_decimal(std::int32_t v);
 // The whole command: exit status 0 on success, 1 on a runtime failure, 2 on bad usage.
 int run_compare(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
-extern const char* const kCompareUsage;
+std::string compare_usage();
 
 } // namespace fxr::host

@@ -33,23 +33,22 @@ int main(int argc, char** argv) {
         return 0;
     }
     const std::span<const std::string_view> rest(args.begin() + 1, args.end());
-    if (command == "render") {
+    struct Command {
+        std::string_view name;
+        std::string (*usage)();
+        int (*run)(std::span<const std::string_view>, std::ostream&, std::ostream&);
+    };
+    const Command commands[] = {{"render", fxr::host::render_usage, fxr::host::run_render},
+                                {"compare", fxr::host::compare_usage, fxr::host::run_compare}};
+    for (const Command& c : commands) {
+        if (command != c.name) continue;
         for (const std::string_view arg : rest) {
             if (arg == "--help" || arg == "-h") {
-                std::cout << fxr::host::kRenderUsage;
+                std::cout << c.usage();
                 return 0;
             }
         }
-        return fxr::host::run_render(rest, std::cout, std::cerr);
-    }
-    if (command == "compare") {
-        for (const std::string_view arg : rest) {
-            if (arg == "--help" || arg == "-h") {
-                std::cout << fxr::host::kCompareUsage;
-                return 0;
-            }
-        }
-        return fxr::host::run_compare(rest, std::cout, std::cerr);
+        return c.run(rest, std::cout, std::cerr);
     }
     std::cerr << "fxr: unknown command '" << command << "'\n" << kUsage;
     return 2;

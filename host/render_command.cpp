@@ -10,11 +10,7 @@
 
 namespace fxr::host {
 
-const char* const kRenderUsage =
-    "usage: fxr render [MODEL.obj] [options]\n"
-    "Renders MODEL.obj (default: a built-in cow) placed in [-1,1] to a PPM image.\n"
-    "  -o, --output FILE     image to write (default fxr.ppm; a name ending in .png writes PNG)\n"
-    "  --png                 also write a PNG beside the PPM (FILE with .png)\n"
+const char* const kSceneUsage =
     "  --size WxH            frame size in pixels, 1..4096 each (default 240x240)\n"
     "  --mode MODE           wire | flat | gouraud (default gouraud)\n"
     "  --cull METHOD         scene (plane test, 6.1) | screen (orientation, 6.3) | none (default scene)\n"
@@ -28,6 +24,14 @@ const char* const kRenderUsage =
     "  --color RRGGBB        surface colour (default e8b06a)\n"
     "  --background RRGGBB   background colour (default 1c222e)\n"
     "Scene coordinates must lie within +-1024.\n";
+
+std::string render_usage() {
+    return std::string("usage: fxr render [MODEL.obj] [options]\n"
+                       "Renders MODEL.obj (default: a built-in cow) placed in [-1,1] to a PPM image.\n"
+                       "  -o, --output FILE     image to write (default fxr.ppm; a name ending in .png writes PNG)\n"
+                       "  --png                 also write a PNG beside the PPM (FILE with .png)\n") +
+           kSceneUsage;
+}
 
 Scene RenderOptions::default_scene() {
     Scene scene{};
@@ -141,7 +145,7 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
 int run_render(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     RenderOptions options;
     if (const auto problem = parse_render_options(args, options)) {
-        err << "fxr render: " << *problem << "\n" << kRenderUsage;
+        err << "fxr render: " << *problem << "\n" << render_usage();
         return 2;
     }
     std::string text, error;

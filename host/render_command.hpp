@@ -47,6 +47,8 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
 // The whole command: exit status 0 on success, 1 on a runtime failure, 2 on bad usage.
 int run_render(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
-extern const char* const kRenderUsage;
+// The help texts: the scene options (shared by every command that renders) and render's own.
+extern const char* const kSceneUsage;
+std::string render_usage();
 
 } // namespace fxr::host

@@ -19,21 +19,15 @@
 #include <vector>
 
 #include "fixed.hpp"
+#include "vector_testing.hpp"
 #include "normals.hpp"
 #include "place.hpp"
 
 namespace fxr {
 namespace {
 
-constexpr std::int64_t q(std::int64_t units) { return units * kOneQ32; }
-
-template <typename T>
-std::tuple<std::int64_t, std::int64_t, std::int64_t> t(const Vec3<T>& v) {
-    return {v.x, v.y, v.z};
-}
-std::tuple<std::int64_t, std::int64_t, std::int64_t> t(std::int64_t x, std::int64_t y, std::int64_t z) {
-    return {x, y, z};
-}
+using testing_helpers::q;
+using testing_helpers::t;
 
 const std::vector<Vec3q32> kVertices = {{0, 0, 0}, {q(1), 0, 0}, {0, q(1), 0}, {0, 0, q(1)}};
 const std::vector<Triangle> kTriangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};

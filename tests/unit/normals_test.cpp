@@ -22,19 +22,13 @@
 #include <vector>
 
 #include "fixed.hpp"
+#include "vector_testing.hpp"
 
 namespace fxr {
 namespace {
 
-constexpr std::int64_t q(std::int64_t units) { return units * kOneQ32; }
-
-template <typename T>
-std::tuple<std::int64_t, std::int64_t, std::int64_t> t(const Vec3<T>& v) {
-    return {v.x, v.y, v.z};
-}
-std::tuple<std::int64_t, std::int64_t, std::int64_t> t(std::int64_t x, std::int64_t y, std::int64_t z) {
-    return {x, y, z};
-}
+using testing_helpers::q;
+using testing_helpers::t;
 
 struct Ref {
     long double x, y, z;
