@@ -130,18 +130,15 @@ std::optional<std::string> render_levels(const LoadedBody& body, const RenderOpt
     frame.height = options.height;
     frame.levels.assign(pixels, 0);
     std::vector<std::uint16_t> depth(pixels);
-    std::vector<ScreenVertex> screen(body.vertex_count());
-    std::vector<std::uint16_t> intensities(body.vertex_count());
-    Intensity8Target target{frame.levels, {depth}, options.width, options.height};
-    target.clear();
-    const Status status = render(body.body(), options.scene, {screen, intensities}, target, frame.stats);
-    if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
     frame.faces.assign(pixels, kNoFace);
     FaceIdTarget faces{frame.faces, {depth}, options.width, options.height};
     faces.clear();
     RenderStats face_stats{};
-    const Status face_status = render(body.body(), options.scene, {screen, intensities}, faces, face_stats);
-    if (face_status != Status::ok) return std::string("cannot render: ") + status_text(face_status);
+    if (auto problem = render_into(body, options.scene, faces, face_stats)) return problem;
+    // The levels last, so that `depth` is theirs for the coverage below.
+    Intensity8Target target{frame.levels, {depth}, options.width, options.height};
+    target.clear();
+    if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
     frame.covered.assign(pixels, 0);
     const bool wire = options.scene.mode == ShadeMode::wire;
     for (std::size_t i = 0; i < pixels; ++i) {

@@ -132,14 +132,10 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
     frame.height = options.height;
     frame.pixels.assign(pixels, 0);
     std::vector<std::uint16_t> depth(pixels);
-    std::vector<ScreenVertex> screen(body.vertex_count());
-    std::vector<std::uint16_t> intensities(body.vertex_count());
     const Palette palette = make_palette(options.color);
     Rgb565Target target{frame.pixels, {depth}, options.width, options.height, &palette};
     target.clear(pack_rgb565(options.background));
-    const Status status = render(body.body(), options.scene, {screen, intensities}, target, frame.stats);
-    if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
-    return std::nullopt;
+    return render_into(body, options.scene, target, frame.stats);
 }
 
 int run_render(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {

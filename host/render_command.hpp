@@ -40,6 +40,17 @@ struct Frame {
     RenderStats stats{};
 };
 
+// Renders `body` into `target` (cleared by the caller) with per-frame scratch of its own. Returns
+// an error message, or nothing on success.
+template <typename Target>
+std::optional<std::string> render_into(const LoadedBody& body, const Scene& scene, Target& target, RenderStats& stats) {
+    std::vector<ScreenVertex> screen(body.vertex_count());
+    std::vector<std::uint16_t> intensities(body.vertex_count());
+    const Status status = render(body.body(), scene, {screen, intensities}, target, stats);
+    if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
+    return std::nullopt;
+}
+
 // Renders the scene of `options` (size, colours, scene) of `body` into `frame`. Returns an error
 // message, or nothing on success.
 std::optional<std::string> render_frame(const LoadedBody& body, const RenderOptions& options, Frame& frame);
