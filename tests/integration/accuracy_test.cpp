@@ -8,6 +8,8 @@
 // docs/accuracy.md (docs/make_accuracy.sh) tabulates every figure, the all-pixel ones included.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <tuple>
 
@@ -66,6 +68,34 @@ TEST_P(Accuracy, WithinBoundsOverSixteenEyes) {
         EXPECT_GE(s.within_565, 0.998) << what;
     }
 }
+
+// The core's vertex normals (Q1.14, from Q2.30 sums) against the reference's in double.
+class VertexNormals : public testing::TestWithParam<const char*> {};
+
+TEST_P(VertexNormals, WithinTwoToTheMinusTwelvePerComponent) {
+    LoadedBody core;
+    test::load_body(GetParam(), core);
+    std::string text, error;
+    ASSERT_TRUE(read_file(test::model_path(GetParam()), text, error)) << error;
+    ReferenceBody reference;
+    ASSERT_TRUE(load_reference_body(text, GetParam(), reference, error)) << error;
+    const auto normals = core.body().vertex_normals;
+    ASSERT_EQ(normals.size(), reference.vertex_normals.size());
+    double worst = 0;
+    for (std::size_t v = 0; v < normals.size(); ++v) {
+        const glm::dvec3 n{normals[v].x / 16384.0, normals[v].y / 16384.0, normals[v].z / 16384.0};
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(n[c] - reference.vertex_normals[v][c]));
+    }
+    RecordProperty("worst_component_error", std::to_string(worst));
+    EXPECT_LE(worst, 1.0 / 4096) << GetParam();
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, VertexNormals, testing::ValuesIn(kModels),
+                         [](const testing::TestParamInfo<const char*>& param_info) {
+                             std::string name = param_info.param;
+                             for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             return name;
+                         });
 
 INSTANTIATE_TEST_SUITE_P(Shipped, Accuracy,
                          testing::Combine(testing::ValuesIn(kModels),
