@@ -9,6 +9,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(FXR_CORE_ONLY "Build only the core library (bare-metal cross builds)" OFF)
 option(FXR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FXR_WERROR "Treat warnings as errors" OFF)
+option(FXR_FUZZ "Build only the core and the libFuzzer targets (needs clang)" OFF)
 
 # Warnings for the project's own code (not for dependencies).
 add_library(fxr_warnings INTERFACE)
@@ -22,7 +23,9 @@ endif()
 
 add_subdirectory(src)
 
-if(NOT FXR_CORE_ONLY)
+if(FXR_FUZZ)
+    add_subdirectory(tests/fuzz)
+elseif(NOT FXR_CORE_ONLY)
     add_subdirectory(host)
     include(CTest)
     if(BUILD_TESTING)

@@ -9,6 +9,7 @@
 
 #include "fixed.hpp"
 #include "line.hpp"
+#include "normals.hpp"
 #include "obj_parse.hpp"
 #include "render_command.hpp"
 
@@ -204,7 +205,12 @@ Status make_reference_body(const RawMesh& raw, ReferenceBody& body) {
         for (std::uint32_t corner : {t.a, t.b, t.c}) sums[corner] += body.face_normals.back();
     }
     body.vertex_normals.clear();
-    for (const glm::dvec3& s : sums) body.vertex_normals.push_back(unit_or_zero(s));
+    // As the core: a sum whose every component is below kMinNormalSumQ30 (2^-16) has no direction.
+    const double min_sum = std::ldexp(static_cast<double>(kMinNormalSumQ30), -kQ30);
+    for (const glm::dvec3& s : sums) {
+        const bool cancels = std::abs(s.x) < min_sum && std::abs(s.y) < min_sum && std::abs(s.z) < min_sum;
+        body.vertex_normals.push_back(cancels ? glm::dvec3(0) : unit_or_zero(s));
+    }
     return Status::ok;
 }
 

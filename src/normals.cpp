@@ -43,7 +43,12 @@ Status compute_vertex_normals(std::span<const Vec3q32> raw, std::span<const Tria
         const Vec3<std::int64_t> n = widen(face_normal_q30(raw, t));
         for (std::uint32_t corner : {t.a, t.b, t.c}) sums[corner] = sums[corner] + n;
     }
-    for (std::size_t v = 0; v < raw.size(); ++v) vertex_normals[v] = normalize_q14(sums[v]);
+    for (std::size_t v = 0; v < raw.size(); ++v) {
+        const Vec3<std::int64_t>& s = sums[v];
+        const bool cancels = abs_u64(s.x) < kMinNormalSumQ30 && abs_u64(s.y) < kMinNormalSumQ30 &&
+                             abs_u64(s.z) < kMinNormalSumQ30;
+        vertex_normals[v] = cancels ? Vec3q14{0, 0, 0} : normalize_q14(s);
+    }
     return Status::ok;
 }
 

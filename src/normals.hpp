@@ -24,7 +24,11 @@ Status compute_face_normals(std::span<const Vec3q32> raw, std::span<const Triang
 
 // Vertex normals (6.4): the average of the unit normals of the faces around each vertex, then
 // normalised; Q1.14. `sums` is the caller's scratch, one int64 vector per vertex, for the Q2.30 sums.
-// A vertex with no non-degenerate face (or whose normals cancel) gets the zero vector.
+// A vertex with no non-degenerate face, or whose face normals cancel (every component of the sum
+// below kMinNormalSum, 2^-16: opposite faces sharing it, as in a two-sided sheet), has no defined
+// normal: it gets the zero vector, and the ambient term alone. Normalising such a sum would turn
+// its rounding into a direction.
+inline constexpr std::int64_t kMinNormalSumQ30 = std::int64_t{1} << 14;
 Status compute_vertex_normals(std::span<const Vec3q32> raw, std::span<const Triangle> triangles,
                               std::span<Vec3<std::int64_t>> sums, std::span<Vec3q14> vertex_normals);
 

@@ -23,6 +23,7 @@ add_executable(fxr_tests
     integration/image_io_test.cpp
     integration/compare_test.cpp
     integration/accuracy_test.cpp
+    integration/random_scenes_test.cpp
 )
 find_package(PNG REQUIRED)
 target_link_libraries(fxr_tests PRIVATE fxr_host fxr_warnings GTest::gtest_main PNG::PNG)
@@ -34,3 +35,7 @@ gtest_discover_tests(fxr_tests DISCOVERY_TIMEOUT 60)
 # The CLI as a user runs it: exit codes, messages, files written or not.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 include(integer_rule.cmake)
+
+# Fuzzing (libFuzzer, clang, ASan + UBSan): each target for a bounded time on its seed corpus.
+add_test(NAME fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz 45)
+set_tests_properties(fuzz PROPERTIES TIMEOUT 900)
