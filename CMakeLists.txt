@@ -15,6 +15,10 @@ option(FXR_FUZZ "Build only the core and the libFuzzer targets (needs clang)" OF
 add_library(fxr_warnings INTERFACE)
 target_compile_options(fxr_warnings INTERFACE -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow
                        $<$<BOOL:${FXR_WERROR}>:-Werror>)
+# GCC 12 at -O3 reports a false -Wrestrict inside std::string's operator+ (GCC bug 105651).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(fxr_warnings INTERFACE -Wno-restrict)
+endif()
 
 if(FXR_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

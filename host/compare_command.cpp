@@ -560,6 +560,10 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         }
     }
     out << summary_json(source, options, summary) << "\n";
+    if (!out.flush()) {
+        err << "fxr compare: cannot write to standard output\n";
+        return 1;
+    }
     return 0;
 }
 

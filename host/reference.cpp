@@ -61,16 +61,17 @@ struct Light {
     glm::dvec3 position;
     double ambient;  // Ia * ka
     double diffuse;  // Ii * kd
+    bool directional;  // position is the direction towards the light
 };
 
 Light to_reference(const Lighting& l) {
     return {from_q16(l.light_position), l.ambient_level * from_q15(l.ambient_k_q15),
-            l.diffuse_level * from_q15(l.diffuse_k_q15)};
+            l.diffuse_level * from_q15(l.diffuse_k_q15), l.directional};
 }
 
 // (6.7) I = Ia*ka + Ii*kd*max(0, L.N), L the unit vector from `point` to the light; saturated at 255.
 double intensity(const Light& light, const glm::dvec3& normal, const glm::dvec3& point) {
-    const glm::dvec3 to_light = unit_or_zero(light.position - point);
+    const glm::dvec3 to_light = unit_or_zero(light.directional ? light.position : light.position - point);
     return std::min(255.0, light.ambient + light.diffuse * std::max(0.0, glm::dot(to_light, normal)));
 }
 

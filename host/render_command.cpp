@@ -1,5 +1,8 @@
 #include "render_command.hpp"
 
+#include <algorithm>
+#include <iterator>
+
 #include <ostream>
 
 #include "file_io.hpp"
@@ -29,7 +32,9 @@ std::string render_usage() {
     return std::string("usage: fxr render [MODEL.obj] [options]\n"
                        "Renders MODEL.obj (default: a built-in cow) placed in [-1,1] to a PPM image.\n"
                        "  -o, --output FILE     image to write (default fxr.ppm; a name ending in .png writes PNG)\n"
-                       "  --png                 also write a PNG beside the PPM (FILE with .png)\n") +
+                       "  --png                 also write a PNG beside the PPM (FILE with .png)\n"
+                       "  --preset bench        the reference scene for comparisons (options after it still apply)\n"
+                       "  --frames N            render the frame N times (for profilers), write the last\n") +
            kSceneUsage;
 }
 
@@ -40,6 +45,16 @@ Scene RenderOptions::default_scene() {
     scene.mode = ShadeMode::gouraud;
     scene.cull = CullMode::scene;
     return scene;
+}
+
+void RenderOptions::apply_bench_preset() {
+    width = 240;
+    height = 240;
+    scene.camera = {{0, 0, 3 * kOneQ16}, {0, 0, 0}, {0, kOneQ16, 0}, 2733436};  // 41.709 degrees
+    scene.lighting = {{kOneQ16, kOneQ16, kOneQ16}, 255, kOneQ15 * 3 / 10, 255, kOneQ15 * 7 / 10, true};
+    scene.cull = CullMode::scene;
+    color = {255, 255, 255};
+    background = {40, 40, 40};
 }
 
 namespace {
@@ -76,11 +91,26 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
             options.model_path = std::string(arg);
             continue;
         }
+        constexpr std::string_view kValueOptions[] = {"-o",      "--output",  "--size",    "--mode",    "--cull",
+                                                      "--eye",   "--target",  "--up",      "--light",   "--fov",
+                                                      "--ambient", "--diffuse", "--color", "--background",
+                                                      "--preset", "--frames"};
+        if (std::find(std::begin(kValueOptions), std::end(kValueOptions), arg) == std::end(kValueOptions)) {
+            return "unknown option " + std::string(arg);
+        }
         if (i + 1 == args.size()) return "option " + std::string(arg) + " needs a value";
         const std::string_view value = args[++i];
         const auto bad = [&] { return "bad value for " + std::string(arg) + ": '" + std::string(value) + "'"; };
         if (arg == "-o" || arg == "--output") {
+            if (value.empty()) return bad() + " (a file name)";
             options.output = std::string(value);
+        } else if (arg == "--preset") {
+            if (value != "bench") return bad() + " (bench)";
+            options.apply_bench_preset();
+        } else if (arg == "--frames") {
+            const auto frames = parse_count(value);
+            if (!frames || *frames < 1 || *frames > 1000000) return bad() + " (1..1000000)";
+            options.frames = *frames;
         } else if (arg == "--size") {
             const auto size = parse_size(value);
             if (!size || size->first < 1 || size->second < 1 || size->first > kMaxFrameSide ||
@@ -107,7 +137,7 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
                             : arg == "--up" ? scene.camera.up : scene.lighting.light_position) = *v;
         } else if (arg == "--fov") {
             const auto fov = parse_q16(value);
-            if (!fov || *fov <= 0 || *fov >= 180 * kOneQ16) return bad() + " (degrees, between 0 and 180)";
+            if (!fov || *fov < kMinFovQ16 || *fov >= 180 * kOneQ16) return bad() + " (degrees, 0.0625 up to 180)";
             scene.camera.fov_deg_q16 = *fov;
         } else if (arg == "--ambient" || arg == "--diffuse") {
             const auto pair = parse_pair(value);
@@ -134,8 +164,11 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
     std::vector<std::uint16_t> depth(pixels);
     const Palette palette = make_palette(options.color);
     Rgb565Target target{frame.pixels, {depth}, options.width, options.height, &palette};
-    target.clear(pack_rgb565(options.background));
-    return render_into(body, options.scene, target, frame.stats);
+    for (int k = 0; k < options.frames; ++k) {
+        target.clear(pack_rgb565(options.background));
+        if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
+    }
+    return std::nullopt;
 }
 
 int run_render(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
@@ -161,11 +194,12 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
         return 1;
     }
     const bool png_only = ends_with(options.output, ".png");
-    const auto encoded = png_only ? encode_png(frame.pixels, frame.width, frame.height)
-                                  : encode_ppm(frame.pixels, frame.width, frame.height);
-    if (!write_file_atomic(options.output, encoded, error) ||
-        (options.png_beside && !png_only &&
-         !write_file_atomic(png_name_beside(options.output), encode_png(frame.pixels, frame.width, frame.height), error))) {
+    std::vector<OutputFile> files{{options.output, png_only ? encode_png(frame.pixels, frame.width, frame.height)
+                                                            : encode_ppm(frame.pixels, frame.width, frame.height)}};
+    if (options.png_beside && !png_only) {
+        files.push_back({png_name_beside(options.output), encode_png(frame.pixels, frame.width, frame.height)});
+    }
+    if (!write_files_atomic(files, error)) {
         err << "fxr render: cannot write " << error << "\n";
         return 1;
     }
@@ -173,6 +207,10 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
         << ": " << source << ", " << frame.width << "x" << frame.height << ", " << frame.stats.triangles
         << " faces: " << frame.stats.culled << " culled, " << frame.stats.rejected << " rejected (near/guard), "
         << frame.stats.drawn << " drawn\n";
+    if (!out.flush()) {
+        err << "fxr render: cannot write to standard output\n";
+        return 1;
+    }
     return 0;
 }
 

@@ -24,6 +24,13 @@ struct RenderOptions {
     Scene scene = default_scene();
     Rgb888 color{0xE8, 0xB0, 0x6A};
     Rgb888 background{0x1C, 0x22, 0x2E};
+    int frames = 1;  // render the frame this many times (for profilers); the last one is written
+
+    // The reference scene for comparisons with other renderers (--preset bench): eye (0,0,3)
+    // looking at the origin, up +y, the frustum +-(1/3)(8/7) at near 1 (a vertical field of view
+    // of 2 atan(8/21) = 41.709 degrees), a directional light from (1,1,1), white, intensity
+    // 0.3 + 0.7 max(0, N.L), back faces culled, 240x240, grey 40 background. The mode is kept.
+    void apply_bench_preset();
 
     // Eye (1,1,3) looking at the origin as the lab suggests, up +y, light above and to the left of
     // the eye, Ia*ka = 255*0.2 and Ii*kd = 255*0.8, Gouraud, culling in the scene.

@@ -29,7 +29,9 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
         !in_scene_range(bounds.centre) || bounds.radius_q16 < 0 || bounds.radius_q16 > kMaxSceneQ16) {
         return Status::out_of_range;
     }
-    if (camera.fov_deg_q16 < 0 || camera.fov_deg_q16 >= 180 * kOneQ16) return Status::out_of_range;
+    if (camera.fov_deg_q16 != 0 && (camera.fov_deg_q16 < kMinFovQ16 || camera.fov_deg_q16 >= 180 * kOneQ16)) {
+        return Status::out_of_range;
+    }
 
     // View basis: z along G - O, x = z x up (right-handed world, so x points right on the screen),
     // y = x x z, the view-up vector made perpendicular to z.
@@ -56,6 +58,7 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
         const SinCos half = sin_cos_deg(camera.fov_deg_q16 / 2);
         view.focal_q16 = div_round(std::int64_t{half.cos_q30} * viewport.height * (kOneQ16 / 2), half.sin_q30);
     }
+    if (view.focal_q16 < 1) view.focal_q16 = 1;  // an eye within a few 2^-16 of G: all at the centre
     view.centre_x_q4 = viewport.width * (1 << kSubpixelBits) / 2;
     view.centre_y_q4 = viewport.height * (1 << kSubpixelBits) / 2;
 
@@ -82,12 +85,11 @@ ScreenVertex project(const View& view, const Vec3q16& p) {
     const Vec3q16 v = to_view_space(view, p);
     ScreenVertex out{0, 0, 0, false};
     if (v.z < kNearMinQ16) return out;
-    // Guard band: |x| * f <= z * kGuardPx (both sides below 2^62), so that 24.8 stays below 2^22.
-    const std::int64_t guard = std::int64_t{v.z} * kGuardPx * kOneQ16;
-    if (static_cast<std::int64_t>(abs_u64(v.x)) * view.focal_q16 > guard ||
-        static_cast<std::int64_t>(abs_u64(v.y)) * view.focal_q16 > guard) {
-        return out;
-    }
+    // Guard band: |x| * f <= z * kGuardPx, so that 24.8 stays below 2^22. Tested as
+    // |x| <= z * kGuardPx / f (below 2^56 / f), which cannot overflow for any focal length; after it,
+    // |x| * f <= 2^56 as the projection below needs.
+    const std::int64_t limit = std::int64_t{v.z} * kGuardPx * kOneQ16 / view.focal_q16;
+    if (static_cast<std::int64_t>(abs_u64(v.x)) > limit || static_cast<std::int64_t>(abs_u64(v.y)) > limit) return out;
     // x' = x * f / z (exercise 5), from Q16.16 * Q16.16 / Q16.16 to 24.8: divide by z * 2^8.
     const std::int64_t z_to_q4 = std::int64_t{v.z} << (kQ16 - kSubpixelBits);
     out.x_q4 = view.centre_x_q4 + static_cast<std::int32_t>(div_round(v.x * view.focal_q16, z_to_q4));

@@ -16,7 +16,7 @@ struct Camera {
     Vec3q16 target;
     Vec3q16 up;
     // 0: the lab's projection, x*H/z and y*H/z with H = |O - G| (see make_view for the pixel
-    // mapping). Otherwise the vertical field of view in degrees, Q16.16, in (0, 180): the projection
+    // mapping). Otherwise the vertical field of view in degrees, Q16.16, in [1/16, 180): the projection
     // of gluPerspective(fov, width/height) with gluLookAt(eye, target, up).
     std::int32_t fov_deg_q16;
 };
@@ -53,7 +53,7 @@ struct View {
 // a placed body (extent 2) seen from any distance fills about two thirds of the shorter side. The
 // field-of-view form is gluPerspective's: the viewport height spans the vertical field of view.
 // Errors: bad_camera (O = G, or up parallel to G - O), out_of_range (a value beyond 1024 units, fov
-// not in (0,180)), bad_frame_size.
+// not in [1/16, 180)), bad_frame_size.
 Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& view);
 
 // View-space coordinates of a scene point, Q16.16: rotation of p - O by the view basis.
@@ -71,6 +71,7 @@ struct ScreenVertex {
 // rejected, not clipped), as are vertices beyond kGuardPx from the viewport centre.
 inline constexpr std::int32_t kNearMinQ16 = 1 << 10;  // 1/64 unit
 inline constexpr std::int64_t kGuardPx = 1 << 13;
+inline constexpr std::int32_t kMinFovQ16 = 1 << 12;  // 1/16 degree: focal below 2^31 px at 4096 px
 
 // The projection x' = x*f/z, y' = y*f/z onto the viewport, and the depth 1/z mapped to [0, 2^30].
 ScreenVertex project(const View& view, const Vec3q16& p);

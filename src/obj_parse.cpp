@@ -151,7 +151,7 @@ struct Corner {
 Corner parse_corner(std::string_view token, std::uint32_t vertex_count) {
     const SignedInteger index = scan_integer(token);
     token.remove_prefix(index.length);
-    if (!index.ok || !valid_corner_references(token)) return {Status::bad_index, 0};
+    if (!index.ok || !valid_corner_references(token)) return {Status::bad_corner, 0};
     if (index.magnitude == 0 || index.magnitude > vertex_count) return {Status::bad_index, 0};
     const auto magnitude = static_cast<std::uint32_t>(index.magnitude);
     return {Status::ok, index.negative ? vertex_count - magnitude : magnitude - 1};
@@ -179,7 +179,7 @@ public:
             ++count;
             arguments.remove_prefix(number.length);
         }
-        if (count < xyz.size()) return Status::bad_number;
+        if (count < xyz.size()) return Status::missing_coordinate;
         if (vertex_count_ == vertex_capacity_) return Status::too_many_vertices;
         storage_.vertices[vertex_count_++] = {xyz[0], xyz[1], xyz[2]};
         return Status::ok;

@@ -6,6 +6,8 @@ const char* status_text(Status status) {
     switch (status) {
     case Status::ok: return "ok";
     case Status::bad_number: return "malformed number";
+    case Status::missing_coordinate: return "vertex with fewer than 3 coordinates";
+    case Status::bad_corner: return "face corner is not an index (i, i/t, i/t/n or i//n)";
     case Status::number_out_of_range: return "number out of range (|x| must be below 2^30)";
     case Status::bad_index: return "face index out of range";
     case Status::too_few_corners: return "face with fewer than 3 corners";

@@ -10,6 +10,8 @@ enum class Status : std::uint8_t {
     ok,
     // parsing
     bad_number,         // a coordinate is not a decimal number
+    missing_coordinate, // a vertex with fewer than three coordinates
+    bad_corner,         // a face corner that is not i, i/t, i/t/n or i//n with integers
     number_out_of_range,// |coordinate| >= 2^30, the raw format's limit (see fixed.hpp)
     bad_index,          // a face index is 0, past the vertices read so far, or not a number
     too_few_corners,    // a face with fewer than 3 corners

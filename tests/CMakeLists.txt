@@ -34,6 +34,7 @@ gtest_discover_tests(fxr_tests DISCOVERY_TIMEOUT 60)
 
 # The CLI as a user runs it: exit codes, messages, files written or not.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/errors_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 include(integer_rule.cmake)
 
 # Fuzzing (libFuzzer, clang, ASan + UBSan): each target for a bounded time on its seed corpus.

@@ -124,7 +124,7 @@ TEST(ObjParse, CrLfLineEnds) {
     EXPECT_EQ(p.vertices[1], (Vec3q32{q(1), 0, 0}));
     EXPECT_EQ(p.triangles, (std::vector<Triangle>{{0, 1, 2}}));
     // Line numbers count CRLF lines too.
-    expect_error("v 0 0 0\r\nv 1 0 0\r\nv 0 1\r\n", Status::bad_number, 3);
+    expect_error("v 0 0 0\r\nv 1 0 0\r\nv 0 1\r\n", Status::missing_coordinate, 3);
 }
 
 TEST(ObjParse, NoFinalNewline) {
@@ -196,8 +196,8 @@ TEST(ObjParse, NegativeIndicesCountBackFromTheLastVertexRead) {
 }
 
 TEST(ObjParse, VertexErrorsWithTheirLine) {
-    expect_error("v 1 2\n", Status::bad_number, 1);
-    expect_error("v\n", Status::bad_number, 1);
+    expect_error("v 1 2\n", Status::missing_coordinate, 1);
+    expect_error("v\n", Status::missing_coordinate, 1);
     expect_error("# c\nv 0 0 0\nv 1 2 x\n", Status::bad_number, 3);
     expect_error("v 1 2 3/4\n", Status::bad_number, 1);
     expect_error("v 1 2 3 x\n", Status::bad_number, 1);
@@ -216,36 +216,22 @@ TEST(ObjParse, VertexErrorsWithTheirLine) {
 
 TEST(ObjParse, FaceErrorsWithTheirLine) {
     const std::string v3(kTriangleVertices);  // lines 1-3
-    for (const std::string_view face : {"f 0 1 2",
-                                        "f 1 2 4",
-                                        "f 1 2 -4",
-                                        "f 1 2 -0",
-                                        "f 1 2 99999999999999999999",
-                                        "f 1 2 -99999999999999999999",
-                                        "f 1 2 4294967296",
-                                        "f 1 2 4294967297",
-                                        "f 1 2 x",
-                                        "f 1 2 3x",
-                                        "f 1 2 3.0",
-                                        "f 1 2 3/",
-                                        "f 1 2 3//",
-                                        "f 1 2 3/x",
-                                        "f 1 2 3/1/",
-                                        "f 1 2 3/1/x",
-                                        "f 1 2 3/1/1/1",
-                                        "f 1 2 3///1",
-                                        "f 1 2 /3",
-                                        "f 1 2 +",
-                                        "f 1 2 -",
-                                        "f 1 2 3/-/1",
-                                        "f 1 2 3/1.5",
+    // Indices that name no vertex read so far.
+    for (const std::string_view face : {"f 0 1 2", "f 1 2 4", "f 1 2 -4", "f 1 2 -0", "f 1 2 99999999999999999999",
+                                        "f 1 2 -99999999999999999999", "f 1 2 4294967296", "f 1 2 4294967297",
                                         "f 1 2 3 4"}) {
         expect_error(v3 + std::string(face) + "\n", Status::bad_index, 4);
     }
+    // Corners that are not of the forms i, i/t, i/t/n, i//n with integers.
+    for (const std::string_view face : {"f 1 2 x", "f 1 2 3x", "f 1 2 3.0", "f 1 2 3/", "f 1 2 3//", "f 1 2 3/x",
+                                        "f 1 2 3/1/", "f 1 2 3/1/x", "f 1 2 3/1/1/1", "f 1 2 3///1", "f 1 2 /3",
+                                        "f 1 2 +", "f 1 2 -", "f 1 2 3/-/1", "f 1 2 3/1.5"}) {
+        expect_error(v3 + std::string(face) + "\n", Status::bad_corner, 4);
+    }
     // A forward reference is an error even when the vertex comes later.
     expect_error("v 0 0 0\nv 1 0 0\nf 1 2 3\nv 0 1 0\n", Status::bad_index, 3);
-    expect_error(v3 + std::string("f 1 2\0 3\n", 9), Status::bad_index, 4);
-    expect_error(v3 + std::string("f 1 2 3\0", 8), Status::bad_index, 4);
+    expect_error(v3 + std::string("f 1 2\0 3\n", 9), Status::bad_corner, 4);
+    expect_error(v3 + std::string("f 1 2 3\0", 8), Status::bad_corner, 4);
     expect_error(v3 + "f 1 2\n", Status::too_few_corners, 4);
     expect_error(v3 + "f\n", Status::too_few_corners, 4);
     expect_error(v3 + "f 1 2 # 3\n", Status::too_few_corners, 4);

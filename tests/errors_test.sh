@@ -1,0 +1,435 @@
+#!/usr/bin/env bash
+# shellcheck disable=SC2012  # ls -A, as in cli_test.sh: the names here are plain
+# Bad inputs and what fxr does with each: every row of docs/errors.md, run through the real CLI.
+# Each check looks at the exit status (2 usage, 1 failure, 0 renders), a distinctive part of the
+# message on stderr (with file:line where one applies), that nothing is printed on stdout on
+# failure, and that no file is left behind (neither the output nor a temporary OUT.tmp-PID).
+# Usage: errors_test.sh PATH/TO/fxr TEST_DATA_DIR
+#
+set -u
+fxr=$(realpath "$1")
+data=$(realpath "$2")
+work=$(mktemp -d)
+trap 'chmod -R u+rwx "$work" 2>/dev/null; rm -rf "$work"' EXIT
+in=$work/in    # the inputs; the commands run in $work/run, which must hold nothing but out and err
+mkdir "$in" "$work/run"
+cd "$work/run" || exit 1
+failures=0
+passes=0
+
+check() {  # check DESCRIPTION CONDITION...
+    local what=$1
+    shift
+    if "$@"; then
+        passes=$((passes + 1))
+    else
+        echo "FAIL: $what" >&2
+        failures=$((failures + 1))
+    fi
+}
+
+
+# run EXPECTED_STATUS ARGS...: runs fxr (60 s at most), keeps stdout/stderr in out/err, checks the
+# exit status and that no sanitizer spoke.
+run() {
+    local expected=$1
+    shift
+    timeout "${run_timeout:-60}" "$fxr" "$@" >out 2>err
+    local status=$?
+    check "fxr $(printf '%.200s' "$*") exits $expected (got $status: $(head -c 300 err))" test "$status" -eq "$expected"
+    check "fxr $(printf '%.200s' "$*"): no sanitizer report" not grep -qE 'runtime error|AddressSanitizer|LeakSanitizer' err
+}
+
+not() { ! "$@"; }  # for check: check WHAT not grep ...
+
+no_files_but() {  # the directory holds exactly the named files (besides out/err)
+    local expected actual
+    expected=$(printf '%s\n' out err "$@" | sort)
+    actual=$(ls -A | sort)
+    [ "$expected" = "$actual" ]
+}
+
+clean() {  # removes whatever a run left, so that the next check starts from an empty directory
+    find . -mindepth 1 -maxdepth 1 ! -name out ! -name err -exec rm -rf {} +
+}
+
+# fails STATUS MESSAGE ARGS...: fxr ARGS exits STATUS, stderr holds MESSAGE (a fixed string),
+# stdout is empty and the directory is left as it was (besides out/err).
+fails() {
+    local status=$1 message=$2
+    shift 2
+    run "$status" "$@"
+    check "fxr $(printf '%.200s' "$*"): says '$message' (got: $(head -c 300 err))" grep -qF -- "$message" err
+    check "fxr $(printf '%.200s' "$*"): nothing on stdout" test ! -s out
+    check "fxr $(printf '%.200s' "$*"): leaves no file (found: $(ls -A | tr '\n' ' '))" no_files_but
+    clean
+}
+
+usage() {  # usage MESSAGE ARGS...: a usage error of `fxr ARGS`, exit 2
+    local message=$1
+    shift
+    fails 2 "fxr $1: $message" "$@"
+}
+
+ppm_ok() {  # ppm_ok FILE W H: a whole binary PPM of W x H pixels
+    local header="P6 $2 $3 255 "
+    [ "$(head -c ${#header} "$1" | tr '\n' ' ')" = "$header" ] &&
+        [ "$(stat -c %s "$1")" -eq $((${#header} + $2 * $3 * 3)) ]
+}
+
+png_ok() {  # png_ok FILE W H: a PNG whose header says W x H
+    [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ] &&
+        [ "$(od -An -tu1 -j16 -N8 "$1" | awk '{print ($1 * 16777216 + $2 * 65536 + $3 * 256 + $4) "x" ($5 * 16777216 + $6 * 65536 + $7 * 256 + $8)}')" = "$2x$3" ]
+}
+
+# renders ARGS...: `fxr render ARGS -o img.ppm` exits 0 and writes a whole 240x240 PPM, nothing else.
+renders() {
+    run 0 render "$@" -o img.ppm
+    check "fxr render $(printf '%.200s' "$*"): writes img.ppm only (found: $(ls -A | tr '\n' ' '))" no_files_but img.ppm
+    check "fxr render $(printf '%.200s' "$*"): img.ppm is a whole 240x240 PPM" ppm_ok img.ppm 240 240
+    check "fxr render $(printf '%.200s' "$*"): reports the frame" grep -q '^wrote img.ppm: ' out
+    clean
+}
+
+body() {  # body NAME TEXT: writes $in/NAME with printf's interpretation of TEXT
+    # shellcheck disable=SC2059
+    printf "$2" >"$in/$1"
+}
+
+junk() {  # junk N: N bytes of a fixed pseudo-random pattern (LCG, seed 12345), the same on every run
+    local n=$1 x=12345 i h fmt=''
+    for ((i = 0; i < n; i++)); do
+        x=$(((x * 1103515245 + 12345) & 0x7fffffff))
+        printf -v h '\\x%02x' $(((x >> 16) & 255))
+        fmt+=$h
+    done
+    # shellcheck disable=SC2059
+    printf "$fmt"
+}
+
+repeat() {  # repeat N CHAR: CHAR N times
+    head -c "$1" /dev/zero | tr '\0' "$2"
+}
+
+tri='v 0 0 0\nv 1 0 0\nv 0 1 0\n'  # placed at (-1,-1,0), (1,-1,0), (-1,1,0)
+kocka=$data/models/fer/kocka.obj   # the unit cube, placed as [-1,1]^3
+
+# ---- the OBJ text ----
+
+body empty.obj ''
+fails 1 "empty.obj: no vertices" render "$in/empty.obj"
+body comments.obj '# only\n\n   # comments\n\t\n'
+fails 1 "comments.obj: no vertices" render "$in/comments.obj"
+junk 4096 >"$in/junk.obj"
+check "junk.obj is 4096 bytes" test "$(stat -c %s "$in/junk.obj")" -eq 4096
+fails 1 "junk.obj: no vertices" render "$in/junk.obj"
+{ printf 'v '; junk 4096; } >"$in/junk-v.obj"
+fails 1 "junk-v.obj:1: malformed number" render "$in/junk-v.obj"
+{ printf '%b' "$tri"; printf 'f 1 2 3\n'; junk 4096; } >"$in/tri-junk.obj"
+renders "$in/tri-junk.obj"
+body nofaces.obj "$tri"
+fails 1 "nofaces.obj: no faces" render "$in/nofaces.obj"
+
+body index0.obj "${tri}f 0 1 2\n"
+fails 1 "index0.obj:4: face index out of range" render "$in/index0.obj"
+body index-past.obj "${tri}f 1 2 3\nf 1 2 4\n"
+fails 1 "index-past.obj:5: face index out of range" render "$in/index-past.obj"
+body index-ahead.obj "f 1 2 3\n${tri}"
+fails 1 "index-ahead.obj:1: face index out of range" render "$in/index-ahead.obj"
+body index-negative.obj "${tri}f -1 -2 -4\n"
+fails 1 "index-negative.obj:4: face index out of range" render "$in/index-negative.obj"
+body index-huge.obj "${tri}f 1 2 99999999999999999999999\n"
+fails 1 "index-huge.obj:4: face index out of range" render "$in/index-huge.obj"
+body index-back.obj "${tri}f -3 -2 -1\n"
+renders "$in/index-back.obj"
+body corners.obj "${tri}f 1/1 2/2/2 3//3\n"
+renders "$in/corners.obj"
+body corner-slash.obj "${tri}f 1/ 2 3\n"
+fails 1 "corner-slash.obj:4: face corner is not an index" render "$in/corner-slash.obj"
+body corner-word.obj "${tri}f 1 2 x\n"
+run 1 render "$in/corner-word.obj"
+check "a corner that is no number reported with file:line" grep -qF "corner-word.obj:4: " err
+check "a corner that is no number is not called out of range" not grep -q "out of range" err
+check "corner-word: leaves no file" no_files_but
+clean
+body corners2.obj "${tri}f 1 2\n"
+fails 1 "corners2.obj:4: face with fewer than 3 corners" render "$in/corners2.obj"
+body corners0.obj "${tri}f\n"
+fails 1 "corners0.obj:4: face with fewer than 3 corners" render "$in/corners0.obj"
+body corners-comment.obj "${tri}f 1 2 # 3\n"
+fails 1 "corners-comment.obj:4: face with fewer than 3 corners" render "$in/corners-comment.obj"
+
+for number in 1.2.3 --1 1e nan inf 1,5 0x10 . - +; do
+    body number.obj "${tri}v $number 0 0\nf 1 2 3\n"
+    fails 1 "number.obj:4: malformed number" render "$in/number.obj"
+done
+body two.obj "${tri}v 1 2\nf 1 2 3\n"
+run 1 render "$in/two.obj"
+check "v with two numbers reported with file:line" grep -qF "two.obj:4: " err
+check "v with two numbers is not called a malformed number" not grep -q "malformed number" err
+check "two.obj: leaves no file" no_files_but
+clean
+body digits400.obj "${tri}v $(repeat 400 9) 0 0\nf 1 2 3\n"
+fails 1 "digits400.obj:4: number out of range (|x| must be below 2^30)" render "$in/digits400.obj"
+body fraction400.obj "v 0.$(repeat 400 3) 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+renders "$in/fraction400.obj"
+body 2e9.obj "v 2e9 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
+fails 1 "2e9.obj:1: number out of range" render "$in/2e9.obj"
+body 2pow30.obj "v 0 0 0\nv -1073741824 0 0\nv 0 1 0\nf 1 2 3\n"
+fails 1 "2pow30.obj:2: number out of range" render "$in/2pow30.obj"
+body 1e400.obj "v 0 0 0\nv 1e400 0 0\nv 0 1 0\nf 1 2 3\n"
+fails 1 "1e400.obj:2: number out of range" render "$in/1e400.obj"
+# Just inside the range, opposite corners of the widest box the raw format holds.
+big=1073741823.99
+body widest.obj "v -$big -$big -$big\nv $big $big $big\nv $big -$big $big\nf 1 2 3\nf 1 3 2\n"
+renders "$in/widest.obj"
+check "widest: one face drawn" grep -q ' 1 drawn' out
+# A tetrahedron 1e-9 across: the placement scales it up to [-1,1] like any other.
+body tiny.obj "v 0 0 0\nv 1e-9 0 0\nv 0 1e-9 0\nv 0 0 1e-9\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+renders "$in/tiny.obj"
+check "tiny: faces drawn" test -z "$(grep ' 0 drawn' out)"
+# 1e-10 is below the raw resolution (2^-32 = 2.3e-10): every coordinate rounds to 0.
+body tinier.obj "v 0 0 0\nv 1e-10 0 0\nv 0 1e-10 0\nv 0 0 1e-10\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+fails 1 "tinier.obj: all vertices are at one point (zero extent)" render "$in/tinier.obj"
+body point.obj "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n"
+fails 1 "point.obj: all vertices are at one point (zero extent)" render "$in/point.obj"
+body degenerate.obj "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 1 1\nf 2 2 4\nf 1 2 4\nf 1 2 4\nf 4 2 1\n"
+for mode in wire flat gouraud; do renders "$in/degenerate.obj" --mode "$mode" --cull none; done
+body segment.obj "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\nf 3 2 1\n"
+renders "$in/segment.obj"
+check "segment: both faces zero-area, culled" grep -q ' 2 faces: 2 culled' out
+{ printf '%b' "$tri"; printf 'f'; for ((i = 0; i < 20000; i++)); do printf ' 1 2 3 3 2 1'; done; printf '\n'; } >"$in/fan.obj"
+run 0 render "$in/fan.obj" -o img.ppm
+check "a face of 120000 corners: storage sized from the file" grep -q ' 119998 faces: ' out
+clean
+
+{ printf '%b' "$tri"; printf '# '; repeat 1048576 x; printf '\nf 1 2 3\n'; } >"$in/long-comment.obj"
+renders "$in/long-comment.obj"
+{ printf '%b' "$tri"; printf 'v 1'; repeat 1048576 ' '; printf '0 0\nf 1 2 4\n'; } >"$in/long-blanks.obj"
+renders "$in/long-blanks.obj"
+{ printf '%b' "$tri"; printf 'v 0.'; repeat 1048576 5; printf ' 0 0\nf 1 2 3\n'; } >"$in/long-fraction.obj"
+renders "$in/long-fraction.obj"
+{ printf '%b' "$tri"; printf 'v 1e-'; repeat 1048576 9; printf ' 0 0\nf 1 2 3\n'; } >"$in/long-exponent.obj"
+renders "$in/long-exponent.obj"
+{ printf '%b' "$tri"; printf 'v '; repeat 1048576 5; printf ' 0 0\nf 1 2 3\n'; } >"$in/long-integer.obj"
+fails 1 "long-integer.obj:4: number out of range" render "$in/long-integer.obj"
+{ printf '%b' "$tri"; printf 'f 1 2 3'; repeat 1048576 ' '; printf '\n'; } >"$in/long-face.obj"
+renders "$in/long-face.obj"
+
+body nul-v.obj 'v 0 0 0\nv 1\0 0 0\nv 0 1 0\nf 1 2 3\n'
+fails 1 "nul-v.obj:2: malformed number" render "$in/nul-v.obj"
+body nul-v-end.obj 'v 0 0 0\nv 1 0 0 \0\nv 0 1 0\nf 1 2 3\n'
+fails 1 "nul-v-end.obj:2: malformed number" render "$in/nul-v-end.obj"
+body nul-comment.obj 'v 0 0 0\nv 1 0 0\n# a\0b\nv 0 1 0\nf 1 2 3\n'
+renders "$in/nul-comment.obj"
+body crlf.obj 'v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n'
+renders "$in/crlf.obj"
+body crlf-bad.obj 'v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 5\r\n'
+fails 1 "crlf-bad.obj:4: face index out of range" render "$in/crlf-bad.obj"
+body no-newline.obj "${tri}f 1 2 3"
+renders "$in/no-newline.obj"
+
+# ---- the model's path ----
+
+body tri.obj "${tri}f 1 2 3\n"
+fails 1 "missing.obj: No such file or directory" render "$in/missing.obj"
+body locked.obj "${tri}f 1 2 3\n"
+chmod 000 "$in/locked.obj"
+if [ "$(id -u)" -eq 0 ]; then
+    echo "NOTE: running as root, where chmod 000 does not stop reading: the chmod 000 model renders"
+    renders "$in/locked.obj"
+else
+    fails 1 "locked.obj: Permission denied" render "$in/locked.obj"
+fi
+chmod 644 "$in/locked.obj"
+touch "$in/afile"
+fails 1 "afile/x.obj: Not a directory" render "$in/afile/x.obj"
+if [ -r /proc/self/mem ]; then  # Linux: open and fstat succeed, read fails with EIO
+    fails 1 "/proc/self/mem: Input/output error" render /proc/self/mem
+fi
+mkdir "$in/adir.obj"
+fails 1 "adir.obj: not a regular file" render "$in/adir.obj"
+fails 1 "/dev/null: not a regular file" render /dev/null
+mkfifo "$in/fifo.obj"
+run_timeout=10 fails 1 "fifo.obj: not a regular file" render "$in/fifo.obj"
+fails 1 "$(repeat 300 n).obj: File name too long" render "$in/$(repeat 300 n).obj"
+usage "more than one model given: $in/tri.obj" render "$in/tri.obj" "$in/tri.obj"
+usage "more than one model given: $in/b.obj" render "$in/tri.obj" "$in/b.obj"
+
+# ---- the output's path ----
+
+fails 1 "cannot write nodir/x.ppm: No such file or directory" render "$in/tri.obj" -o nodir/x.ppm
+mkdir outdir
+run 1 render "$in/tri.obj" -o outdir
+check "a directory as output reported" grep -qF "cannot write outdir: not a regular file" err
+check "a directory as output: no file beside it" no_files_but outdir
+check "a directory as output: nothing inside it" test -z "$(ls -A outdir)"
+clean
+touch afile
+run 1 render "$in/tri.obj" -o afile/x.ppm
+check "output under a file reported" grep -qF "cannot write afile/x.ppm: Not a directory" err
+check "output under a file: nothing left" no_files_but afile
+clean
+run 1 compare --size 16x16 --diff nodir/h.ppm
+check "compare: a map in a missing directory reported" grep -qF "cannot write nodir/h.ppm: No such file or directory" err
+check "compare: nothing on stdout" test ! -s out
+check "compare: nothing left" no_files_but
+mkdir h.png
+run 1 compare --size 16x16 --diff h.png
+check "compare: a directory as the map reported" grep -qF "cannot write h.png: not a regular file" err
+check "compare: a directory as the map: nothing left" no_files_but h.png
+check "compare: a directory as the map: nothing inside it" test -z "$(ls -A h.png)"
+clean
+# A file size limit (SIGXFSZ ignored, so write() fails with EFBIG): the temporary file is removed.
+(trap '' XFSZ && ulimit -f 16 && exec "$fxr" render --size 240x240 -o big.ppm) >out 2>err
+check "a write that fails midway exits 1" test $? -eq 1
+check "a write that fails midway reported" grep -qF "cannot write big.ppm: File too large" err
+check "a write that fails midway leaves no file (found: $(ls -A | tr '\n' ' '))" no_files_but
+clean
+echo keep >kept.ppm
+ln -s kept.ppm link.ppm
+run 0 render "$in/tri.obj" -o link.ppm
+check "-o SYMLINK replaces the link by the image" test ! -L link.ppm
+check "-o SYMLINK writes a whole image" ppm_ok link.ppm 240 240
+check "-o SYMLINK leaves the file it pointed to" test "$(cat kept.ppm)" = keep
+clean
+mkfifo fifo.ppm
+run 1 render "$in/tri.obj" -o fifo.ppm
+check "-o FIFO refused" grep -qF "fifo.ppm: not a regular file" err
+check "-o FIFO is still a FIFO" test -p fifo.ppm
+check "-o FIFO: nothing else left" no_files_but fifo.ppm
+clean
+mkdir x.png
+run 1 render "$in/tri.obj" -o x.ppm --png
+check "--png beside, unwritable: reported" grep -qF "cannot write x.png: not a regular file" err
+check "--png beside, unwritable: the PPM is not left either" no_files_but x.png
+clean
+name=$(repeat 251 l).ppm  # 255 bytes, the longest name the file system takes
+run 0 render "$in/tri.obj" -o "$name"
+check "a 255-byte output name is written" ppm_ok "$name" 240 240
+check "a 255-byte output name: nothing else" no_files_but "$name"
+clean
+usage "bad value for -o: ''" render "$in/tri.obj" -o ''
+if [ -c /dev/full ]; then
+    timeout 60 "$fxr" compare --size 16x16 >/dev/full 2>err
+    check "compare >/dev/full exits 1" test $? -eq 1
+    check "compare >/dev/full says so" grep -q "fxr compare: " err
+fi
+
+# ---- the scene ----
+
+cam="cannot render: eye equals view point, or view-up is parallel to the view direction"
+fails 1 "fxr render: <built-in cow>: $cam" render --eye 0,0,0
+fails 1 "tri.obj: $cam" render "$in/tri.obj" --eye 1,2,3 --target 1,2,3
+fails 1 "$cam" render --eye 0,5,0
+fails 1 "$cam" render --eye 0,5,0 --up 0,-3,0
+fails 1 "$cam" render --up 1,1,3
+fails 1 "$cam" render --up 0,0,0
+fails 1 "fxr compare: <built-in cow>: $cam" compare --size 16x16 --eye 0,0,0 --diff h.ppm
+renders --eye 0,5,0 --up 0.02,1,0
+for cull in scene screen none; do
+    renders "$kocka" --eye 0,0,0.5 --cull "$cull"
+done
+renders "$kocka" --eye 0,0,0 --target 0,0,1 --cull none --mode flat
+for mode in wire flat gouraud; do
+    renders "$in/tri.obj" --light -1,-1,0 --mode "$mode"    # the light at a vertex
+    renders "$in/tri.obj" --light 1,1,3 --eye 1,1,3 --mode "$mode"  # the light at the eye
+done
+renders --light 0,0,0
+renders --light 1,1,3
+renders --eye 1024,1024,1024 --target -1024,-1024,-1024
+renders --eye 0,0,0.00002
+renders --ambient 255,1 --diffuse 255,1
+renders --ambient 0,0 --diffuse 0,0
+renders --fov 179.99
+# raw Q16.16 fov 1: half of it is 0, sin 0. Either refused or rendered, but not a crash.
+timeout 60 "$fxr" render --fov 0.00002 -o img.ppm >out 2>err
+status=$?
+check "--fov 0.00002: exit 0, 1 or 2 (got $status)" test "$status" -le 2
+check "--fov 0.00002: no sanitizer report ($(head -c 200 err))" not grep -qE 'runtime error|AddressSanitizer' err
+check "--fov 0.00002: a message when it fails" test "$status" -eq 0 -o -n "$(grep 'fxr render: ' err)"
+clean
+for args in "--fov 0.001 --eye -1024,0,0 --target -1024,0,1" \
+            "--fov 0.1 --size 4096x4096 --eye -1024,-1024,0 --target -1024,-1024,-1024"; do
+    # shellcheck disable=SC2086
+    timeout 60 "$fxr" render $args -o img.ppm >out 2>err
+    status=$?
+    check "render $args: exit 0, 1 or 2 (got $status)" test "$status" -le 2
+    check "render $args: no sanitizer report ($(head -c 200 err))" not grep -qE 'runtime error|AddressSanitizer' err
+    clean
+done
+
+# ---- the frame size ----
+
+for size in 0x0 0x240 240x0 4097x10 10x4097 99999999999x1 -1x10; do
+    usage "bad value for --size: '$size' (WxH, each 1..4096)" render --size "$size"
+done
+for size in 240 10x x10 1x1x1 +5x5 " 5x5" ""; do
+    usage "bad value for --size: '$size'" render --size "$size"
+done
+run 0 render --size 1x1 -o one.ppm
+check "1x1 renders" ppm_ok one.ppm 1 1
+clean
+run 0 render --size 4096x4096 -o big.png
+check "4096x4096 renders" png_ok big.png 4096 4096
+check "4096x4096 writes only big.png" no_files_but big.png
+clean
+run 0 render --size 4096x1 -o wide.ppm
+check "4096x1 renders" ppm_ok wide.ppm 4096 1
+clean
+
+# ---- the options of fxr render ----
+
+for mode in shiny FLAT ''; do usage "bad value for --mode: '$mode' (wire, flat or gouraud)" render --mode "$mode"; done
+for cull in sometimes Scene ''; do usage "bad value for --cull: '$cull' (scene, screen or none)" render --cull "$cull"; done
+for option in --eye --target --up --light; do
+    for value in 1,2 1,2,3,4 1,2,x 1,,2 "1, 2, 3" 1025,0,0 -1024.00001,0,0 1e4,0,0 nan,0,0 ''; do
+        usage "bad value for $option: '$value' (X,Y,Z within +-1024)" render "$option" "$value"
+    done
+    renders "$option" 1024,-1024,0.5
+done
+for value in 0 -1 180 1e3 90x nan 1e-400 0.000001 ''; do
+    usage "bad value for --fov: '$value' (degrees, 0.0625 up to 180)" render --fov "$value"
+done
+for option in --ambient --diffuse; do
+    for value in 256,0.5 -1,0.5 1.5,0.5 100,-0.1 100,1.00001 100 100,0.5,1 0x10,0.5 ''; do
+        usage "bad value for $option: '$value' (LEVEL,K: an integer 0-255 and a coefficient 0-1)" render "$option" "$value"
+    done
+done
+for option in --color --background; do
+    for value in 12345 1234567 gggggg -12345 +12345 '##12345' 0x1234 ' 12345' ''; do
+        usage "bad value for $option: '$value' (RRGGBB in hexadecimal)" render "$option" "$value"
+    done
+    renders "$option" '#abcdef'
+    renders "$option" FFFFFF
+done
+for option in -o --output --size --mode --cull --eye --target --up --fov --light --ambient --diffuse --color --background; do
+    usage "option $option needs a value" render "$option"
+done
+usage "unknown option --bogus" render --bogus 1
+usage "unknown option -x" render -x 1
+usage "unknown option --bogus" render --bogus
+usage "unknown option --bogus" compare --bogus
+
+# ---- the options of fxr compare ----
+
+for grid in 0 2000 1025 x -1 1.5 ''; do
+    usage "bad value for --grid: '$grid' (a count, 1..1024)" compare --grid "$grid"
+done
+for diff in heat.bmp heat heat.PNG heat.ppm.txt ''; do
+    usage "bad value for --diff: '$diff' (a .ppm or .png file)" compare --diff "$diff"
+done
+usage "option --grid needs a value" compare --grid
+usage "option --diff needs a value" compare --diff
+usage "unknown option -o (compare writes no frame; see --diff)" compare -o x.ppm
+usage "unknown option --png (compare writes no frame; see --diff)" compare --png
+usage "bad value for --size: '4097x10'" compare --size 4097x10 --diff h.ppm
+usage "more than one model given: $in/b.obj" compare "$in/tri.obj" "$in/b.obj"
+fails 1 "index-past.obj:5: face index out of range" compare "$in/index-past.obj" --diff h.ppm
+fails 1 "missing.obj: No such file or directory" compare "$in/missing.obj" --diff h.ppm
+run 0 compare --size 8x8 --grid 1024
+check "compare --grid 1024 (the largest) runs" grep -q '"positions":1024' out
+clean
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]
