@@ -22,6 +22,7 @@
 // are first shifted down (see normalize_q14) so that the result is proven in range.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 
 namespace fxr {
@@ -46,14 +47,7 @@ inline constexpr std::int64_t kMaxRawQ32 = (std::int64_t{1} << 62) - 1;
 inline constexpr std::int32_t kMaxSceneQ16 = 1024 * kOneQ16;
 
 // Number of significant bits of v (0 for 0): the position of the highest set bit plus one.
-constexpr int bit_length(std::uint64_t v) {
-    int n = 0;
-    while (v != 0) {
-        v >>= 1;
-        ++n;
-    }
-    return n;
-}
+constexpr int bit_length(std::uint64_t v) { return static_cast<int>(std::bit_width(v)); }
 
 constexpr std::uint64_t abs_u64(std::int64_t v) {
     return v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
