@@ -532,19 +532,16 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         err << "fxr compare: " << *problem << "\n" << compare_usage();
         return 2;
     }
-    std::string text, error;
-    if (options.render.model_path && !read_file(*options.render.model_path, text, error)) {
-        err << "fxr compare: " << error << "\n";
-        return 1;
-    }
-    const std::string source = options.render.model_path.value_or(kDefaultBodyName);
-    const std::string_view body_text = options.render.model_path ? std::string_view(text) : default_body_text();
+    std::string storage, error;
+    ModelText model;
     LoadedBody body;
     ReferenceBody reference;
-    if (!body.load(body_text, source, error) || !load_reference_body(body_text, source, reference, error)) {
+    if (!read_model(options.render, storage, model, error) || !body.load(model.text, model.source, error) ||
+        !load_reference_body(model.text, model.source, reference, error)) {
         err << "fxr compare: " << error << "\n";
         return 1;
     }
+    const std::string& source = model.source;
     CompareSummary summary;
     std::vector<std::uint8_t> heat;
     if (const auto problem = run_comparison(body, reference, options, summary, options.diff ? &heat : nullptr)) {

@@ -171,23 +171,30 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
     return std::nullopt;
 }
 
+bool read_model(const RenderOptions& options, std::string& storage, ModelText& model, std::string& error) {
+    if (!options.model_path) {
+        model = {default_body_text(), kDefaultBodyName};
+        return true;
+    }
+    if (!read_file(*options.model_path, storage, error)) return false;
+    model = {storage, *options.model_path};
+    return true;
+}
+
 int run_render(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     RenderOptions options;
     if (const auto problem = parse_render_options(args, options)) {
         err << "fxr render: " << *problem << "\n" << render_usage();
         return 2;
     }
-    std::string text, error;
-    if (options.model_path && !read_file(*options.model_path, text, error)) {
-        err << "fxr render: " << error << "\n";
-        return 1;
-    }
+    std::string storage, error;
+    ModelText model;
     LoadedBody body;
-    const std::string source = options.model_path.value_or(kDefaultBodyName);
-    if (!body.load(options.model_path ? std::string_view(text) : default_body_text(), source, error)) {
+    if (!read_model(options, storage, model, error) || !body.load(model.text, model.source, error)) {
         err << "fxr render: " << error << "\n";
         return 1;
     }
+    const std::string& source = model.source;
     Frame frame;
     if (const auto problem = render_frame(body, options, frame)) {
         err << "fxr render: " << source << ": " << *problem << "\n";

@@ -47,6 +47,14 @@ struct Frame {
     RenderStats stats{};
 };
 
+// The model the options name: its OBJ text (read into `storage`) and its name for messages, or the
+// built-in body's. On failure returns false and sets `error`.
+struct ModelText {
+    std::string_view text;
+    std::string source;
+};
+bool read_model(const RenderOptions& options, std::string& storage, ModelText& model, std::string& error);
+
 // Renders `body` into `target` (cleared by the caller) with per-frame scratch of its own. Returns
 // an error message, or nothing on success.
 template <typename Target>

@@ -2,40 +2,13 @@
 # The fxr CLI as a user runs it: exit codes, messages on stderr, and files written whole or not at
 # all. Usage: cli_test.sh PATH/TO/fxr TEST_DATA_DIR
 set -u
-fxr=$1
-data=$2
+# shellcheck source=cli_checks.sh
+source "$(dirname "$0")/cli_checks.sh"
+fxr=$(realpath "$1")
+data=$(realpath "$2")
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
-failures=0
-passes=0
-
-check() {  # check DESCRIPTION CONDITION...
-    local what=$1
-    shift
-    if "$@"; then
-        passes=$((passes + 1))
-    else
-        echo "FAIL: $what" >&2
-        failures=$((failures + 1))
-    fi
-}
-
-# run EXPECTED_STATUS ARGS...: runs fxr, keeps stdout/stderr in out/err, checks the exit status.
-run() {
-    local expected=$1
-    shift
-    "$fxr" "$@" >out 2>err
-    local status=$?
-    check "fxr $* exits $expected (got $status: $(head -c 300 err))" test "$status" -eq "$expected"
-}
-
-no_files_but() {  # the directory holds exactly the named files (besides out/err)
-    local expected actual
-    expected=$(printf '%s\n' out err "$@" | sort)
-    actual=$(ls -A | sort)
-    [ "$expected" = "$actual" ]
-}
 
 run 0 --help
 check "--help lists render" grep -q render out
@@ -139,5 +112,4 @@ check "panels PNG written" test -s panels.png
 check "panels are three frames wide" test "$(od -An -tu1 -j16 -N4 panels.png | awk '{print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4}')" -eq 720
 rm -f panels.png
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# shellcheck disable=SC2012  # ls -A, as in cli_test.sh: the names here are plain
 # Bad inputs and what fxr does with each: every row of docs/errors.md, run through the real CLI.
 # Each check looks at the exit status (2 usage, 1 failure, 0 renders), a distinctive part of the
 # message on stderr (with file:line where one applies), that nothing is printed on stdout on
-# failure, and that no file is left behind (neither the output nor a temporary OUT.tmp-PID).
+# failure, and that no file is left behind (neither the output nor a temporary .fxr-XXXXXX).
 # Usage: errors_test.sh PATH/TO/fxr TEST_DATA_DIR
-#
 set -u
+# shellcheck source=cli_checks.sh
+source "$(dirname "$0")/cli_checks.sh"
 fxr=$(realpath "$1")
 data=$(realpath "$2")
 work=$(mktemp -d)
@@ -14,40 +14,6 @@ trap 'chmod -R u+rwx "$work" 2>/dev/null; rm -rf "$work"' EXIT
 in=$work/in    # the inputs; the commands run in $work/run, which must hold nothing but out and err
 mkdir "$in" "$work/run"
 cd "$work/run" || exit 1
-failures=0
-passes=0
-
-check() {  # check DESCRIPTION CONDITION...
-    local what=$1
-    shift
-    if "$@"; then
-        passes=$((passes + 1))
-    else
-        echo "FAIL: $what" >&2
-        failures=$((failures + 1))
-    fi
-}
-
-
-# run EXPECTED_STATUS ARGS...: runs fxr (60 s at most), keeps stdout/stderr in out/err, checks the
-# exit status and that no sanitizer spoke.
-run() {
-    local expected=$1
-    shift
-    timeout "${run_timeout:-60}" "$fxr" "$@" >out 2>err
-    local status=$?
-    check "fxr $(printf '%.200s' "$*") exits $expected (got $status: $(head -c 300 err))" test "$status" -eq "$expected"
-    check "fxr $(printf '%.200s' "$*"): no sanitizer report" not grep -qE 'runtime error|AddressSanitizer|LeakSanitizer' err
-}
-
-not() { ! "$@"; }  # for check: check WHAT not grep ...
-
-no_files_but() {  # the directory holds exactly the named files (besides out/err)
-    local expected actual
-    expected=$(printf '%s\n' out err "$@" | sort)
-    actual=$(ls -A | sort)
-    [ "$expected" = "$actual" ]
-}
 
 clean() {  # removes whatever a run left, so that the next check starts from an empty directory
     find . -mindepth 1 -maxdepth 1 ! -name out ! -name err -exec rm -rf {} +
@@ -431,5 +397,4 @@ run 0 compare --size 8x8 --grid 1024
 check "compare --grid 1024 (the largest) runs" grep -q '"positions":1024' out
 clean
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish
