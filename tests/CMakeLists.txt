@@ -38,5 +38,5 @@ add_test(NAME errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/errors_test.sh $<TARGET
 include(integer_rule.cmake)
 
 # Fuzzing (libFuzzer, clang, ASan + UBSan): each target for a bounded time on its seed corpus.
-add_test(NAME fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz 45)
+add_test(NAME fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz 60)
 set_tests_properties(fuzz PROPERTIES TIMEOUT 900)

@@ -274,6 +274,23 @@ TEST(FaceNormals, StorageTooSmall) {
     EXPECT_EQ(compute_face_normals(kCube, {}, {}), Status::ok);
 }
 
+// Found by the random scenes: a triangle and its reverse (a two-sided sheet) share corners whose
+// face normals cancel. Their sum is the rounding residue, whose direction means nothing: such a
+// corner gets no normal, while a corner with one more face keeps that face's direction.
+TEST(VertexNormals, CancellingFaceNormalsGiveZero) {
+    const std::vector<Vec3q32> raw = {{0, 0, 0}, {q(3), q(1), 0}, {q(1), q(2), q(1)}, {0, 0, q(-2)}};
+    const std::vector<Triangle> triangles = {{0, 1, 2}, {1, 0, 2}, {0, 1, 3}};
+    std::vector<Vec3<std::int64_t>> sums(raw.size());
+    std::vector<Vec3q14> normals(raw.size());
+    ASSERT_EQ(compute_vertex_normals(raw, triangles, sums, normals), Status::ok);
+    EXPECT_EQ(t(normals[2]), t(0, 0, 0));  // only the sheet's two faces
+    // Vertices 0 and 1 also touch face (0,1,3), whose direction they take:
+    // (V1-V0) x (V3-V0) = (3,1,0) x (0,0,-2) = (-2, 6, 0) / sqrt(40).
+    EXPECT_NEAR(normals[0].x / 16384.0, -2 / std::sqrt(40.0), 1.0 / 16384);
+    EXPECT_NEAR(normals[0].y / 16384.0, 6 / std::sqrt(40.0), 1.0 / 16384);
+    EXPECT_EQ(normals[0].z, 0);
+}
+
 TEST(VertexNormals, UnitCubeCornersByHand) {
     // Vertex 1 of kocka.obj, (0,0,0), is a corner of triangles f1 (y = 0 face), f7 and f8 (x = 0)
     // and f9 and f10 (z = 0): sum (-2, -1, -2), length 3, so (-2/3, -1/3, -2/3) ->
