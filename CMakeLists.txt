@@ -25,6 +25,11 @@ if(FXR_SANITIZE)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(FXR_FUZZ)
+    # Coverage instrumentation for everything, so that libFuzzer is guided by the core's branches.
+    add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 add_subdirectory(src)
 
 if(FXR_FUZZ)
