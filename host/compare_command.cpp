@@ -277,8 +277,8 @@ double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, in
         if (s.drawable != reference_drawable) ++drawable_mismatch;
         if (!s.drawable || !reference_drawable) continue;
         ++compared;
-        // Screen coordinates carry kSubpixelBits fractional bits (the field names say q4 from 28.4 days).
-        worst = std::max(worst, std::hypot(std::ldexp(s.x_q4, -kSubpixelBits) - r.x, std::ldexp(s.y_q4, -kSubpixelBits) - r.y));
+        // Screen coordinates carry kSubpixelBits fractional bits (24.8).
+        worst = std::max(worst, std::hypot(std::ldexp(s.x_q8, -kSubpixelBits) - r.x, std::ldexp(s.y_q8, -kSubpixelBits) - r.y));
     }
     return worst;
 }

@@ -59,8 +59,8 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
         view.focal_q16 = div_round(std::int64_t{half.cos_q30} * viewport.height * (kOneQ16 / 2), half.sin_q30);
     }
     if (view.focal_q16 < 1) view.focal_q16 = 1;  // an eye within a few 2^-16 of G: all at the centre
-    view.centre_x_q4 = viewport.width * (1 << kSubpixelBits) / 2;
-    view.centre_y_q4 = viewport.height * (1 << kSubpixelBits) / 2;
+    view.centre_x_q8 = viewport.width * (1 << kSubpixelBits) / 2;
+    view.centre_y_q8 = viewport.height * (1 << kSubpixelBits) / 2;
 
     // Depth range: the bounding sphere's extent along z, with near no closer than kNearMinQ16.
     const std::int32_t centre_z = to_view_space(view, bounds.centre).z;
@@ -91,9 +91,9 @@ ScreenVertex project(const View& view, const Vec3q16& p) {
     const std::int64_t limit = std::int64_t{v.z} * kGuardPx * kOneQ16 / view.focal_q16;
     if (static_cast<std::int64_t>(abs_u64(v.x)) > limit || static_cast<std::int64_t>(abs_u64(v.y)) > limit) return out;
     // x' = x * f / z (exercise 5), from Q16.16 * Q16.16 / Q16.16 to 24.8: divide by z * 2^8.
-    const std::int64_t z_to_q4 = std::int64_t{v.z} << (kQ16 - kSubpixelBits);
-    out.x_q4 = view.centre_x_q4 + static_cast<std::int32_t>(div_round(v.x * view.focal_q16, z_to_q4));
-    out.y_q4 = view.centre_y_q4 - static_cast<std::int32_t>(div_round(v.y * view.focal_q16, z_to_q4));
+    const std::int64_t z_to_q8 = std::int64_t{v.z} << (kQ16 - kSubpixelBits);
+    out.x_q8 = view.centre_x_q8 + static_cast<std::int32_t>(div_round(v.x * view.focal_q16, z_to_q8));
+    out.y_q8 = view.centre_y_q8 - static_cast<std::int32_t>(div_round(v.y * view.focal_q16, z_to_q8));
     // depth = (1/n - 1/z) / (1/n - 1/f) = (z - n)/(f - n) * f/z, each factor in [0, 1].
     const std::int64_t z = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
     const std::int64_t along_q30 = ((z - view.near_q16) << kQ30) / (view.far_q16 - view.near_q16);

@@ -42,8 +42,8 @@ struct View {
     // the eye has z > 0.
     Vec3q30 right, up, forward;
     std::int64_t focal_q16;    // pixels per unit of x/z, Q16.16
-    std::int32_t centre_x_q4;  // viewport centre, 24.8 (pixel i covers [i, i+1); centres at i+0.5)
-    std::int32_t centre_y_q4;
+    std::int32_t centre_x_q8;  // viewport centre, 24.8 (pixel i covers [i, i+1); centres at i+0.5)
+    std::int32_t centre_y_q8;
     std::int32_t near_q16;     // depth range [near, far] of the depth buffer, Q16.16
     std::int32_t far_q16;
 };
@@ -61,8 +61,8 @@ Vec3q16 to_view_space(const View& view, const Vec3q16& p);
 
 // A vertex on the screen.
 struct ScreenVertex {
-    std::int32_t x_q4;      // 24.8 pixels, x to the right
-    std::int32_t y_q4;      // 24.8 pixels, y down
+    std::int32_t x_q8;      // 24.8 pixels, x to the right
+    std::int32_t y_q8;      // 24.8 pixels, y down
     std::int32_t depth_q30; // 0 at near ... 2^30 at far, linear in 1/z (so linear on the screen)
     bool drawable;          // in front of the near plane and inside the guard band
 };

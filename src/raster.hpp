@@ -13,7 +13,7 @@
 namespace fxr {
 
 struct RasterVertex {
-    std::int32_t x_q4, y_q4;     // 24.8
+    std::int32_t x_q8, y_q8;     // 24.8
     std::int32_t depth_q30;      // 0 (near) .. 2^30 (far), linear on the screen
     std::int32_t intensity_q22;  // Gouraud intensity, Q8.22 (0 .. 255 * 2^22 < 2^30)
 };
@@ -21,7 +21,7 @@ struct RasterVertex {
 // Twice the signed area, in 2^-16 pixel^2: positive when the corners run counter-clockwise as
 // the viewer sees them (y down on the screen), which is the orientation of a front face (6.3).
 constexpr std::int64_t signed_area2(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c) {
-    return std::int64_t{c.x_q4 - a.x_q4} * (b.y_q4 - a.y_q4) - std::int64_t{c.y_q4 - a.y_q4} * (b.x_q4 - a.x_q4);
+    return std::int64_t{c.x_q8 - a.x_q8} * (b.y_q8 - a.y_q8) - std::int64_t{c.y_q8 - a.y_q8} * (b.x_q8 - a.x_q8);
 }
 
 namespace detail {
@@ -35,14 +35,14 @@ struct Edge {
 };
 
 constexpr Edge make_edge(const RasterVertex& a, const RasterVertex& b) {
-    const std::int64_t dx = b.x_q4 - a.x_q4;
-    const std::int64_t dy = b.y_q4 - a.y_q4;
+    const std::int64_t dx = b.x_q8 - a.x_q8;
+    const std::int64_t dy = b.y_q8 - a.y_q8;
     // Top-left rule: a pixel centre exactly on an edge belongs to the triangle only if the edge is
     // a left edge (going down, dy > 0, for this orientation) or a top edge (horizontal, going left).
     // Triangles that share an edge see it with opposite directions, so exactly one of them owns it.
     const bool top_left = dy > 0 || (dy == 0 && dx < 0);
     const std::int64_t centre = 1 << (kSubpixelBits - 1);
-    const std::int64_t at_origin = (centre - a.x_q4) * dy - (centre - a.y_q4) * dx;
+    const std::int64_t at_origin = (centre - a.x_q8) * dy - (centre - a.y_q8) * dx;
     return {dy << kSubpixelBits, -(dx << kSubpixelBits), top_left ? at_origin : at_origin - 1};
 }
 
@@ -50,9 +50,9 @@ constexpr std::int64_t at(const Edge& e, std::int64_t x, std::int64_t y) {
     return e.origin + e.step_x * x + e.step_y * y;
 }
 
-// First pixel whose centre is at or right of / below `q4`: ceil((q4 - 128) / 256).
-constexpr std::int64_t first_pixel(std::int64_t q4) {
-    const std::int64_t v = q4 - (1 << (kSubpixelBits - 1)) + (1 << kSubpixelBits) - 1;
+// First pixel whose centre is at or right of / below `q8`: ceil((q8 - 128) / 256).
+constexpr std::int64_t first_pixel(std::int64_t q8) {
+    const std::int64_t v = q8 - (1 << (kSubpixelBits - 1)) + (1 << kSubpixelBits) - 1;
     return v >> kSubpixelBits;  // arithmetic shift: floor division
 }
 
@@ -93,10 +93,10 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
 
     const auto min3 = [](std::int64_t a, std::int64_t b, std::int64_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); };
     const auto max3 = [](std::int64_t a, std::int64_t b, std::int64_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); };
-    std::int64_t x_begin = first_pixel(min3(v0.x_q4, v1.x_q4, v2.x_q4));
-    std::int64_t x_end = first_pixel(max3(v0.x_q4, v1.x_q4, v2.x_q4) + 1);
-    std::int64_t y_begin = first_pixel(min3(v0.y_q4, v1.y_q4, v2.y_q4));
-    std::int64_t y_end = first_pixel(max3(v0.y_q4, v1.y_q4, v2.y_q4) + 1);
+    std::int64_t x_begin = first_pixel(min3(v0.x_q8, v1.x_q8, v2.x_q8));
+    std::int64_t x_end = first_pixel(max3(v0.x_q8, v1.x_q8, v2.x_q8) + 1);
+    std::int64_t y_begin = first_pixel(min3(v0.y_q8, v1.y_q8, v2.y_q8));
+    std::int64_t y_end = first_pixel(max3(v0.y_q8, v1.y_q8, v2.y_q8) + 1);
     if (x_begin < 0) x_begin = 0;
     if (y_begin < 0) y_begin = 0;
     if (x_end > target.width) x_end = target.width;

@@ -17,7 +17,7 @@ bool lighting_in_range(const Lighting& l) {
 }
 
 RasterVertex raster_vertex(const ScreenVertex& s, std::uint16_t intensity_q8) {
-    return {s.x_q4, s.y_q4, s.depth_q30, std::int32_t{intensity_q8} << 14};  // Q8.8 -> Q8.22
+    return {s.x_q8, s.y_q8, s.depth_q30, std::int32_t{intensity_q8} << 14};  // Q8.8 -> Q8.22
 }
 
 Vec3q16 centroid(const Vec3q16& a, const Vec3q16& b, const Vec3q16& c) {
@@ -82,9 +82,9 @@ Status render(const Body& body, const Scene& scene, const FrameScratch& scratch,
         target.begin_face(static_cast<std::uint32_t>(i));
         switch (scene.mode) {
         case ShadeMode::wire:
-            draw_line(target, a.x_q4, a.y_q4, b.x_q4, b.y_q4, 255);
-            draw_line(target, b.x_q4, b.y_q4, c.x_q4, c.y_q4, 255);
-            draw_line(target, c.x_q4, c.y_q4, a.x_q4, a.y_q4, 255);
+            draw_line(target, a.x_q8, a.y_q8, b.x_q8, b.y_q8, 255);
+            draw_line(target, b.x_q8, b.y_q8, c.x_q8, c.y_q8, 255);
+            draw_line(target, c.x_q8, c.y_q8, a.x_q8, a.y_q8, 255);
             break;
         case ShadeMode::flat: {
             // Constant shading: (6.7) once per face, L from the face's centre.

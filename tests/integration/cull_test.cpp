@@ -20,7 +20,7 @@ struct Survivors {
     int scene = 0, screen = 0;
 };
 
-RasterVertex raster(const ScreenVertex& s) { return {s.x_q4, s.y_q4, s.depth_q30, 0}; }
+RasterVertex raster(const ScreenVertex& s) { return {s.x_q8, s.y_q8, s.depth_q30, 0}; }
 
 Survivors count_survivors(const Body& body, const Vec3q16& eye) {
     View view{};
@@ -67,7 +67,7 @@ constexpr double kSub = 1 << kSubpixelBits;  // screen units per pixel
 
 double rounding_bound_area2(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c) {
     const auto length_px = [](const RasterVertex& p, const RasterVertex& q) {
-        return std::hypot(p.x_q4 - q.x_q4, p.y_q4 - q.y_q4) / kSub;
+        return std::hypot(p.x_q8 - q.x_q8, p.y_q8 - q.y_q8) / kSub;
     };
     const double perimeter = length_px(a, b) + length_px(b, c) + length_px(c, a);
     return 2 * kSub * kSub * perimeter / 2 * std::sqrt(2.0) / (2 * kSub);  // area2: 2 kSub^2 per px^2

@@ -44,27 +44,27 @@ TEST(Camera, LabProjectionMapsPlaneSquareOntoViewport) {
     const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0});
     const ScreenVertex on_plane = project(view, q16(1.5, 0, 0));  // x*H/z = 1.5 -> right edge
     EXPECT_TRUE(on_plane.drawable);
-    EXPECT_EQ(on_plane.x_q4, 240 * kSub);
-    EXPECT_EQ(on_plane.y_q4, 120 * kSub);
+    EXPECT_EQ(on_plane.x_q8, 240 * kSub);
+    EXPECT_EQ(on_plane.y_q8, 120 * kSub);
     const ScreenVertex nearer = project(view, q16(0, 1, 1));  // z = 2: y*H/z = 1.5 -> top edge
-    EXPECT_EQ(nearer.x_q4, 120 * kSub);
-    EXPECT_EQ(nearer.y_q4, 0);
+    EXPECT_EQ(nearer.x_q8, 120 * kSub);
+    EXPECT_EQ(nearer.y_q8, 0);
 }
 
 TEST(Camera, LabProjectionUsesShorterSide) {
     // 320x240: 240 / 3 = 80 px per plane unit both ways, centre (160, 120).
     const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0}, {320, 240});
     const ScreenVertex p = project(view, q16(1.5, -1.5, 0));
-    EXPECT_EQ(p.x_q4, (160 + 120) * kSub);
-    EXPECT_EQ(p.y_q4, 240 * kSub);
+    EXPECT_EQ(p.x_q8, (160 + 120) * kSub);
+    EXPECT_EQ(p.y_q8, 240 * kSub);
 }
 
 TEST(Camera, FieldOfViewNinetyDegrees) {
     // cot(45 deg) = 1: y/z = 1 reaches the top edge, 120 px above the centre.
     const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 90 << 16});
     const ScreenVertex p = project(view, q16(1, 1, 1));  // view (1, 1, 2): x/z = y/z = 0.5
-    EXPECT_EQ(p.x_q4, (120 + 60) * kSub);
-    EXPECT_EQ(p.y_q4, (120 - 60) * kSub);
+    EXPECT_EQ(p.x_q8, (120 + 60) * kSub);
+    EXPECT_EQ(p.y_q8, (120 - 60) * kSub);
 }
 
 TEST(Camera, DepthIsLinearInInverseZBetweenNearAndFar) {
@@ -139,8 +139,8 @@ TEST(Camera, MatchesGluWithinOneSixtyFourthPixel) {
         glu.project(pd, x, y);
         const ScreenVertex s = project(view, p);
         ASSERT_TRUE(s.drawable);
-        EXPECT_NEAR(s.x_q4 / double{kSub}, x, 1.0 / 64) << i;
-        EXPECT_NEAR(s.y_q4 / double{kSub}, y, 1.0 / 64) << i;
+        EXPECT_NEAR(s.x_q8 / double{kSub}, x, 1.0 / 64) << i;
+        EXPECT_NEAR(s.y_q8 / double{kSub}, y, 1.0 / 64) << i;
     }
 }
 

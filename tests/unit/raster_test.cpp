@@ -108,8 +108,8 @@ TEST(Raster, FanWithSharedEdgesHasNoGapsAndNoDoubleWrites) {
                 for (int k = 0; k < corners; ++k) {
                     const RasterVertex& a = ring[static_cast<std::size_t>(k)];
                     const RasterVertex& b = ring[static_cast<std::size_t>((k + 1) % corners)];
-                    const double ex = (b.x_q4 - a.x_q4) / kSub, ey = (b.y_q4 - a.y_q4) / kSub;
-                    const double cross = (x + 0.5 - a.x_q4 / kSub) * ey - (y + 0.5 - a.y_q4 / kSub) * ex;
+                    const double ex = (b.x_q8 - a.x_q8) / kSub, ey = (b.y_q8 - a.y_q8) / kSub;
+                    const double cross = (x + 0.5 - a.x_q8 / kSub) * ey - (y + 0.5 - a.y_q8 / kSub) * ex;
                     if (cross > -0.01 * std::hypot(ex, ey)) inside = false;
                 }
                 if (inside) {

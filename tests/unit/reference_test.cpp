@@ -160,7 +160,7 @@ void compare_projection(const Camera& core_camera, int width, int height, const 
         const ReferenceVertex r = project(camera, points[i]);
         ASSERT_EQ(s.drawable, r.drawable) << i;
         if (!s.drawable) continue;
-        worst.screen = std::max({worst.screen, std::abs(std::ldexp(s.x_q4, -kSubpixelBits) - r.screen.x), std::abs(std::ldexp(s.y_q4, -kSubpixelBits) - r.screen.y)});
+        worst.screen = std::max({worst.screen, std::abs(std::ldexp(s.x_q8, -kSubpixelBits) - r.screen.x), std::abs(std::ldexp(s.y_q8, -kSubpixelBits) - r.screen.y)});
         worst.depth = std::max(worst.depth, std::abs(s.depth_q30 / 1073741824.0 - r.depth));
     }
 }
