@@ -95,31 +95,6 @@ std::string json_number(double v) {
     return text;
 }
 
-const char* mode_name(ShadeMode mode) {
-    switch (mode) {
-    case ShadeMode::wire: return "wire";
-    case ShadeMode::flat: return "flat";
-    case ShadeMode::gouraud: return "gouraud";
-    }
-    return "?";
-}
-
-const char* cull_name(CullMode cull) {
-    switch (cull) {
-    case CullMode::scene: return "scene";
-    case CullMode::screen: return "screen";
-    case CullMode::none: return "none";
-    }
-    return "?";
-}
-
-std::vector<unsigned char> encode_ppm_rgb888(std::span<const std::uint8_t> rgb, int width, int height) {
-    const std::string header = "P6\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
-    std::vector<unsigned char> out(header.begin(), header.end());
-    out.insert(out.end(), rgb.begin(), rgb.end());
-    return out;
-}
-
 } // namespace
 
 // ---- the core's levels ----
@@ -483,8 +458,8 @@ std::string summary_json(const std::string& model, const CompareOptions& options
     const auto count = [](std::size_t v) { return std::to_string(v); };
     std::string j = "{";
     j += "\"model\":" + json_string(model);
-    j += ",\"mode\":\"" + std::string(mode_name(r.scene.mode)) + "\"";
-    j += ",\"cull\":\"" + std::string(cull_name(r.scene.cull)) + "\"";
+    j += ",\"mode\":\"" + std::string(kModeNames[static_cast<std::size_t>(r.scene.mode)]) + "\"";
+    j += ",\"cull\":\"" + std::string(kCullNames[static_cast<std::size_t>(r.scene.cull)]) + "\"";
     j += ",\"size\":\"" + std::to_string(r.width) + "x" + std::to_string(r.height) + "\"";
     j += ",\"eye\":\"" + eye_text(r.scene.camera.eye) + "\"";
     j += ",\"positions\":" + std::to_string(s.positions);

@@ -19,12 +19,15 @@ std::vector<unsigned char> to_rgb888(std::span<const std::uint16_t> rgb565) {
     return rgb;
 }
 
-std::vector<unsigned char> encode_ppm(std::span<const std::uint16_t> rgb565, int width, int height) {
+std::vector<unsigned char> encode_ppm_rgb888(std::span<const unsigned char> rgb, int width, int height) {
     const std::string header = "P6\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
     std::vector<unsigned char> out(header.begin(), header.end());
-    const std::vector<unsigned char> rgb = to_rgb888(rgb565);
     out.insert(out.end(), rgb.begin(), rgb.end());
     return out;
+}
+
+std::vector<unsigned char> encode_ppm(std::span<const std::uint16_t> rgb565, int width, int height) {
+    return encode_ppm_rgb888(to_rgb888(rgb565), width, height);
 }
 
 namespace {

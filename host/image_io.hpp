@@ -14,5 +14,6 @@ std::vector<unsigned char> encode_png(std::span<const std::uint16_t> rgb565, int
 // An 8-bit RGB image, for the PNG writer and for comparisons on the host.
 std::vector<unsigned char> to_rgb888(std::span<const std::uint16_t> rgb565);
 std::vector<unsigned char> encode_png_rgb888(std::span<const unsigned char> rgb, int width, int height);
+std::vector<unsigned char> encode_ppm_rgb888(std::span<const unsigned char> rgb, int width, int height);
 
 } // namespace fxr::host

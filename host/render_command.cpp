@@ -120,15 +120,13 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
             options.width = size->first;
             options.height = size->second;
         } else if (arg == "--mode") {
-            if (value == "wire") scene.mode = ShadeMode::wire;
-            else if (value == "flat") scene.mode = ShadeMode::flat;
-            else if (value == "gouraud") scene.mode = ShadeMode::gouraud;
-            else return bad() + " (wire, flat or gouraud)";
+            const auto name = std::find(kModeNames.begin(), kModeNames.end(), value);
+            if (name == kModeNames.end()) return bad() + " (wire, flat or gouraud)";
+            scene.mode = static_cast<ShadeMode>(name - kModeNames.begin());
         } else if (arg == "--cull") {
-            if (value == "scene") scene.cull = CullMode::scene;
-            else if (value == "screen") scene.cull = CullMode::screen;
-            else if (value == "none") scene.cull = CullMode::none;
-            else return bad() + " (scene, screen or none)";
+            const auto name = std::find(kCullNames.begin(), kCullNames.end(), value);
+            if (name == kCullNames.end()) return bad() + " (scene, screen or none)";
+            scene.cull = static_cast<CullMode>(name - kCullNames.begin());
         } else if (arg == "--eye" || arg == "--target" || arg == "--up" || arg == "--light") {
             const auto v = parse_vec3(value);
             const auto in_range = [](std::int32_t c) { return c >= -kMaxSceneQ16 && c <= kMaxSceneQ16; };

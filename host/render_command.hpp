@@ -1,6 +1,7 @@
 // `fxr render`: one frame of a body to a PPM (and PNG) file.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
@@ -14,6 +15,10 @@
 #include "render.hpp"
 
 namespace fxr::host {
+
+// The command-line names of the shading modes and culling methods, in the enums' order.
+inline constexpr std::array<std::string_view, 3> kModeNames{"wire", "flat", "gouraud"};
+inline constexpr std::array<std::string_view, 3> kCullNames{"scene", "screen", "none"};
 
 struct RenderOptions {
     std::optional<std::string> model_path;  // none: the built-in body

@@ -19,14 +19,10 @@ namespace {
 
 using Case = std::tuple<const char*, ShadeMode>;
 
-std::string mode_name(ShadeMode mode) {
-    return mode == ShadeMode::wire ? "wire" : mode == ShadeMode::flat ? "flat" : "gouraud";
-}
-
 std::string case_name(const Case& c) {
     std::string model = std::get<0>(c);
     model = model.substr(model.find('/') + 1);
-    return model.substr(0, model.find('.')) + "_" + mode_name(std::get<1>(c));
+    return model.substr(0, model.find('.')) + "_" + std::string(host::kModeNames[static_cast<std::size_t>(std::get<1>(c))]);
 }
 
 class Golden : public testing::TestWithParam<Case> {};
