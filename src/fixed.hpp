@@ -17,6 +17,10 @@
 //   24.8     int32    +-2^23 px            1/256 px     screen positions (sub-pixel raster input);
 //                                                       used within a +-2^13 px guard band
 //   Q0.16    uint16   [0, 1)               1.5e-5       depth buffer: 1/z mapped from near to far
+//   Q.38     int64    [0, 2^38]            2^-38        rasteriser accumulators: a Q30 attribute
+//                                                       (depth Q0.30, intensity Q8.22) times 2^8, so
+//                                                       that stepping it along a span drifts little
+//   1/v      uint32 + exponent             2^-30 rel.   reciprocals of triangle areas (Reciprocal)
 //
 // Products that can exceed 32 bits are formed in int64; where even that could overflow, the inputs
 // are first shifted down (see normalize_q14) so that the result is proven in range.
@@ -67,6 +71,132 @@ constexpr std::int64_t div_round(std::int64_t num, std::int64_t den) {
 
 constexpr std::int32_t clamp_i32(std::int64_t v, std::int32_t lo, std::int32_t hi) {
     return v < lo ? lo : (v > hi ? hi : static_cast<std::int32_t>(v));
+}
+
+// floor((2^63 - 1) / d) for d in [2^31, 2^32); the result lies in [2^31, 2^32). Two 32-bit
+// divisions by d's top 16 bits plus one (an under-estimate of d / 2^16), each quotient digit then
+// corrected by a few subtractions: a 32-bit CPU with a 32-bit divider never calls a 64-bit library
+// division.
+constexpr std::uint32_t reciprocal_digits_portable(std::uint32_t d) {
+    const std::uint32_t divisor_estimate = (d >> 16) + 1;  // <= 2^16
+    std::uint64_t remainder = (std::uint64_t{1} << 63) - 1;
+    const std::uint64_t d_high = std::uint64_t{d} << 16;
+    // High digit: remainder / (d * 2^16) is below 2^16.
+    std::uint32_t high = static_cast<std::uint32_t>(remainder >> 32) / divisor_estimate;
+    remainder -= high * d_high;
+    while (remainder >= d_high) {
+        remainder -= d_high;
+        ++high;
+    }
+    // Low digit: remainder < d * 2^16 < 2^48, so remainder >> 16 fits 32 bits.
+    std::uint32_t low = static_cast<std::uint32_t>(remainder >> 16) / divisor_estimate;
+    remainder -= std::uint64_t{low} * d;
+    while (remainder >= d) {
+        remainder -= d;
+        ++low;
+    }
+    return (high << 16) + low;
+}
+
+// The same value, by the native 64-bit division where the CPU has one. Both are the exact floor,
+// so frames are bit-identical on every CPU.
+constexpr std::uint32_t reciprocal_digits(std::uint32_t d) {
+    if constexpr (sizeof(void*) >= 8) {
+        return static_cast<std::uint32_t>(((std::uint64_t{1} << 63) - 1) / d);
+    } else {
+        return reciprocal_digits_portable(d);
+    }
+}
+
+// A reciprocal as a 32-bit mantissa and a binary exponent: 1/v ~ mantissa / 2^shift with a
+// relative error below 2^-30. It turns a triangle's divisions into multiplications.
+struct Reciprocal {
+    std::uint32_t mantissa;  // in [2^31, 2^32)
+    int shift;               // in [32, 95]
+};
+
+// For v in [1, 2^64).
+constexpr Reciprocal reciprocal(std::uint64_t v) {
+    const int bits = bit_length(v);
+    // d: the top 32 bits of v (a relative error below 2^-31); 1/v = (2^63 / d) / 2^(bits + 31).
+    const std::uint32_t d = static_cast<std::uint32_t>(bits <= 32 ? v << (32 - bits) : v >> (bits - 32));
+    return {reciprocal_digits(d), bits + 31};
+}
+
+// round(a * mantissa / 2^shift) with halves rounded up, i.e. floor((a m + 2^(shift-1)) / 2^shift),
+// for |a| < 2^62 and shift in [1, 95], saturated at +-2^62. The product has up to 96 bits: formed
+// from 32 x 32-bit partial products (a 32-bit CPU needs no library call), or as __int128 where the
+// compiler has it, which is the same value.
+constexpr std::int64_t mul_shift_portable(std::int64_t a, std::uint32_t mantissa, int shift) {
+    const std::uint64_t magnitude = abs_u64(a);
+    const std::uint64_t low = (magnitude & 0xFFFFFFFF) * mantissa;
+    const std::uint64_t high = (magnitude >> 32) * mantissa;
+    // |a| m = high * 2^32 + low, as two 64-bit halves top:bottom.
+    const std::uint64_t middle = (high & 0xFFFFFFFF) + (low >> 32);
+    std::uint64_t top = (high >> 32) + (middle >> 32);
+    std::uint64_t bottom = (middle << 32) | (low & 0xFFFFFFFF);
+    // a >= 0: floor((P + h) / 2^s); a < 0: -floor((P + h - 1) / 2^s), with P = |a| m, h = 2^(s-1).
+    if (shift <= 64) {
+        const std::uint64_t add = (std::uint64_t{1} << (shift - 1)) - (a < 0 ? 1 : 0);
+        bottom += add;
+        if (bottom < add) ++top;
+    } else {
+        const std::uint64_t add_top = std::uint64_t{1} << (shift - 65);
+        if (a >= 0) {
+            top += add_top;
+        } else {  // + 2^(s-1) - 1: add_top - 1 to the top half and 2^64 - 1 to the bottom one
+            top += add_top - 1;
+            if (bottom != 0) ++top;
+            bottom -= 1;
+        }
+    }
+    constexpr std::uint64_t kLimit = std::uint64_t{1} << 62;
+    std::uint64_t result = kLimit;
+    if (shift >= 64) {
+        result = top >> (shift - 64);
+    } else if ((top >> shift) == 0) {
+        result = (bottom >> shift) | (top << (64 - shift));
+    }
+    if (result > kLimit) result = kLimit;
+    return a < 0 ? -static_cast<std::int64_t>(result) : static_cast<std::int64_t>(result);
+}
+
+constexpr std::int64_t mul_shift(std::int64_t a, std::uint32_t mantissa, int shift) {
+#if defined(__SIZEOF_INT128__)
+    const __int128 product = __int128{a} * mantissa;
+    if (shift > 32) {
+        // floor((p + 2^(s-1)) / 2^s) = floor((floor(p / 2^32) + 2^(s-33)) / 2^(s-32)), and
+        // |p| / 2^32 < 2^63: two 64-bit steps, no saturation needed (the result is below 2^62).
+        const std::int64_t high = static_cast<std::int64_t>(product >> 32);
+        return (high + (std::int64_t{1} << (shift - 33))) >> (shift - 32);
+    }
+    constexpr __int128 kLimit = __int128{1} << 62;
+    const __int128 rounded = (product + (__int128{1} << (shift - 1))) >> shift;
+    return static_cast<std::int64_t>(rounded > kLimit ? kLimit : (rounded < -kLimit ? -kLimit : rounded));
+#else
+    return mul_shift_portable(a, mantissa, shift);
+#endif
+}
+
+// floor(n / d) for d in [1, 2^31] and |n| < 2^48. On 64-bit targets the native division; elsewhere
+// the reciprocal of d, refined once by the remainder and corrected by at most a step or two, so a
+// 32-bit CPU never calls a 64-bit library division. Both are the exact floor.
+constexpr std::int64_t floor_div_portable(std::int64_t n, std::int64_t d) {
+    const Reciprocal inverse = reciprocal(static_cast<std::uint64_t>(d));
+    std::int64_t q = mul_shift(n, inverse.mantissa, inverse.shift);  // relative error < 2^-29
+    q += mul_shift(n - q * d, inverse.mantissa, inverse.shift);      // |n - q d| < 2^19 d: error < 2
+    while (q * d > n) --q;
+    while ((q + 1) * d <= n) ++q;
+    return q;
+}
+
+constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) {
+    if constexpr (sizeof(void*) >= 8) {
+        const std::int64_t q = n / d;
+        return (n % d != 0 && n < 0) ? q - 1 : q;
+    } else {
+        return floor_div_portable(n, d);
+    }
 }
 
 // floor(sqrt(v)) for any 64-bit v, bit by bit (no division, no floating point).

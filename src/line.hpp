@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "band.hpp"
 #include "fixed.hpp"
 
 namespace fxr {
@@ -22,7 +23,13 @@ void draw_line_px(Target& target, std::int64_t x0, std::int64_t y0, std::int64_t
         const std::int64_t tx = x0, ty = y0;
         x0 = x1, y0 = y1, x1 = tx, y1 = ty;
     }
-    const std::int64_t width = target.width, height = target.height;
+    // The rows the target holds (band.hpp): the pixel set is the same after translating both ends
+    // by a whole number of rows, so a band draws exactly its rows of the whole frame's line.
+    const RowRange rows = rows_held(target);
+    y0 -= rows.begin;
+    y1 -= rows.begin;
+    const std::int64_t width = target.width, height = rows.end - rows.begin;
+    if (height <= 0) return;
     const bool x_major = (x1 > x0 ? x1 - x0 : x0 - x1) >= y1 - y0;
     // Major and minor axes as (position, direction, length, frame size); y runs down, x either way.
     const std::int64_t major0 = x_major ? x0 : y0, minor0 = x_major ? y0 : x0;
@@ -35,40 +42,50 @@ void draw_line_px(Target& target, std::int64_t x0, std::int64_t y0, std::int64_t
         if (x0 >= 0 && x0 < width && y0 >= 0 && y0 < height) target.put(static_cast<std::size_t>(y0 * width + x0), level);
         return;
     }
-    // The range of t whose major coordinate is inside the frame...
-    const auto t_of_major = [&](std::int64_t major) { return (major - major0) * major_step; };
-    std::int64_t t_begin = major_step > 0 ? t_of_major(0) : t_of_major(major_size - 1);
-    std::int64_t t_end = major_step > 0 ? t_of_major(major_size - 1) : t_of_major(0);
-    if (t_begin < 0) t_begin = 0;
-    if (t_end > d_major) t_end = d_major;
-    // ... and whose minor coordinate is: minor(t) moves by minor_step, monotonically. The first t
-    // with minor offset >= k is ceil((2 k d_major - d_major) / (2 d_minor)).
-    const auto first_t_reaching = [&](std::int64_t k) {
-        if (k <= 0) return std::int64_t{0};
-        if (d_minor == 0) return d_major + 1;
-        const std::int64_t num = 2 * k * d_major - d_major, den = 2 * d_minor;
-        return (num + den - 1) / den;
-    };
-    const std::int64_t low = minor_step > 0 ? -minor0 : minor0 - (minor_size - 1);       // offset to enter
-    const std::int64_t high = minor_step > 0 ? minor_size - minor0 : minor0 + 1;         // offset to leave
-    if (first_t_reaching(low) > t_begin) t_begin = first_t_reaching(low);
-    if (first_t_reaching(high) - 1 < t_end) t_end = first_t_reaching(high) - 1;
-    if (t_begin > t_end) return;
+    // The range of t whose pixels are inside the frame: all of it when both ends are.
+    std::int64_t t_begin = 0, t_end = d_major;
+    const bool ends_inside = x0 >= 0 && x0 < width && x1 >= 0 && x1 < width && y0 >= 0 && y1 < height;  // y0 <= y1
+    if (!ends_inside) {
+        // The major coordinate inside the frame...
+        const auto t_of_major = [&](std::int64_t major) { return (major - major0) * major_step; };
+        t_begin = major_step > 0 ? t_of_major(0) : t_of_major(major_size - 1);
+        t_end = major_step > 0 ? t_of_major(major_size - 1) : t_of_major(0);
+        if (t_begin < 0) t_begin = 0;
+        if (t_end > d_major) t_end = d_major;
+        // ... and the minor one: minor(t) moves by minor_step, monotonically. The first t with minor
+        // offset >= k is ceil((2 k d_major - d_major) / (2 d_minor)).
+        const auto first_t_reaching = [&](std::int64_t k) {
+            if (k <= 0) return std::int64_t{0};
+            if (d_minor == 0) return d_major + 1;
+            const std::int64_t num = 2 * k * d_major - d_major, den = 2 * d_minor;
+            return (num + den - 1) / den;
+        };
+        const std::int64_t low = minor_step > 0 ? -minor0 : minor0 - (minor_size - 1);  // offset to enter
+        const std::int64_t high = minor_step > 0 ? minor_size - minor0 : minor0 + 1;    // offset to leave
+        if (first_t_reaching(low) > t_begin) t_begin = first_t_reaching(low);
+        if (first_t_reaching(high) - 1 < t_end) t_end = first_t_reaching(high) - 1;
+        if (t_begin > t_end) return;
+    }
 
-    // Walk t_begin..t_end with the remainder of the midpoint rule.
+    // Walk t_begin..t_end with the remainder of the midpoint rule, stepping the pixel index.
     const std::int64_t twice_major = 2 * d_major;
-    const std::int64_t numerator = 2 * t_begin * d_minor + d_major;
-    std::int64_t minor = minor0 + minor_step * (numerator / twice_major);
-    std::int64_t remainder = numerator % twice_major;
-    std::int64_t major = major0 + major_step * t_begin;
+    std::int64_t minor = minor0, remainder = d_major;  // at t = 0
+    if (t_begin > 0) {
+        const std::int64_t numerator = 2 * t_begin * d_minor + d_major;
+        minor += minor_step * (numerator / twice_major);
+        remainder = numerator % twice_major;
+    }
+    const std::int64_t major = major0 + major_step * t_begin;
+    std::int64_t index = (x_major ? minor : major) * width + (x_major ? major : minor);
+    const std::int64_t major_index_step = x_major ? major_step : width;
+    const std::int64_t minor_index_step = x_major ? width : minor_step;
     for (std::int64_t t = t_begin; t <= t_end; ++t) {
-        const std::int64_t x = x_major ? major : minor, y = x_major ? minor : major;
-        target.put(static_cast<std::size_t>(y * width + x), level);
-        major += major_step;
+        target.put(static_cast<std::size_t>(index), level);
+        index += major_index_step;
         remainder += 2 * d_minor;
         if (remainder >= twice_major) {
             remainder -= twice_major;
-            minor += minor_step;
+            index += minor_index_step;
         }
     }
 }

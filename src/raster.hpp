@@ -3,19 +3,33 @@
 // Screen coordinates are 24.8 (1/256 pixel), y down; pixel (x, y) covers [x, x+1) x [y, y+1) and is
 // sampled at its centre (256x + 128, 256y + 128). Inputs come from project(), so every coordinate
 // lies within the guard band (|c| < 2^22 in 24.8, differences < 2^23): edge-function values stay
-// below 2^47, their per-pixel steps below 2^31, and attribute products below 2^62, all in int64.
+// below 2^47 and their per-pixel steps below 2^31, in int64.
+//
+// Per triangle: three edge functions, where each crosses the first row (one division each, exact
+// and library-free on 32-bit CPUs), the reciprocal of the area and the attributes' gradients.
+// Per row: the span's ends, carried down the rows by DDAs (exactly the pixels whose centres pass
+// all three edge functions), and the attributes at its first pixel. Per pixel: the depth test and
+// the write, the attributes stepped by their gradients.
 #pragma once
 
 #include <cstdint>
+#include <initializer_list>
 
+#include "band.hpp"
 #include "fixed.hpp"
 
 namespace fxr {
 
+// Margins that keep interpolated values inside their formats without a clamp per pixel: values at
+// pixels inside a triangle are convex combinations of its corners' values, off by far less than
+// the margins (at most a few 2^-30 of the range after rounding and stepping).
+inline constexpr std::int32_t kDepthMarginQ30 = 1 << 15;                // 2 steps of the Q0.16 buffer
+inline constexpr std::int32_t kMaxRasterIntensityQ22 = (255 << 22) + (1 << 21) - (1 << 12);  // 255.5 - 2^-10
+
 struct RasterVertex {
     std::int32_t x_q8, y_q8;     // 24.8
-    std::int32_t depth_q30;      // 0 (near) .. 2^30 (far), linear on the screen
-    std::int32_t intensity_q22;  // Gouraud intensity, Q8.22 (0 .. 255 * 2^22 < 2^30)
+    std::int32_t depth_q30;      // kDepthMarginQ30 (near) .. 2^30 - kDepthMarginQ30 (far), linear on the screen
+    std::int32_t intensity_q22;  // Gouraud intensity, Q8.22, 0 .. kMaxRasterIntensityQ22 (rounds to 255 at most)
 };
 
 // Twice the signed area, in 2^-16 pixel^2: positive when the corners run counter-clockwise as
@@ -56,32 +70,120 @@ constexpr std::int64_t first_pixel(std::int64_t q8) {
     return v >> kSubpixelBits;  // arithmetic shift: floor division
 }
 
-// An attribute interpolated linearly over the triangle: a = a0 + (w1 (a1 - a0) + w2 (a2 - a0)) / area,
-// with w1, w2 the edge functions opposite v1 and v2. It is evaluated exactly at the first pixel of
-// each row's span and stepped along the span by its x gradient.
-struct Attribute {
-    std::int64_t base;      // a0
-    std::int64_t delta1;    // a1 - a0, |.| <= 2^30
-    std::int64_t delta2;    // a2 - a0
-    std::int64_t step_x;    // per-pixel gradient, rounded
+// Where one sloped edge crosses each row, exactly. With M(y) = E(0, y) = origin + step_y y, the
+// pixels of row y inside the edge are x >= -floor(M / step_x) for a left edge (step_x > 0: E grows
+// with x) and x <= floor(M / -step_x) for a right edge (step_x < 0). floor(M / |step_x|) is carried
+// from row to row as a quotient and a remainder (a DDA): no division after the first row.
+struct EdgeCrossing {
+    std::int64_t quotient;        // floor(M(y) / den)
+    std::int64_t remainder;       // M(y) - quotient * den, in [0, den)
+    std::int64_t den;             // |step_x| = |dy| * 256, in [256, 2^31)
+    std::int64_t row_quotient;    // floor(step_y / den)
+    std::int64_t row_remainder;   // step_y - row_quotient * den, in [0, den)
 
-    static constexpr Attribute make(std::int32_t a0, std::int32_t a1, std::int32_t a2, const Edge& e1,
-                                    const Edge& e2, std::int64_t area2) {
-        const std::int64_t d1 = a1 - a0, d2 = a2 - a0;
-        // |step| < 2^31 and |d| <= 2^30: the sum stays below 2^62.
-        return {a0, d1, d2, div_round(e1.step_x * d1 + e2.step_x * d2, area2)};
+    static constexpr EdgeCrossing make(const Edge& e, std::int64_t y) {
+        const std::int64_t den = e.step_x < 0 ? -e.step_x : e.step_x;
+        const std::int64_t m = e.origin + e.step_y * y;  // |.| < 2^48
+        const std::int64_t quotient = floor_div(m, den);
+        // step_y / den = -dx / |dy|: 24-bit operands, a 32-bit division.
+        const std::int32_t dx = static_cast<std::int32_t>(-(e.step_y >> kSubpixelBits));
+        const std::int32_t dy = static_cast<std::int32_t>(den >> kSubpixelBits);
+        std::int32_t row_quotient = -dx / dy;
+        if (row_quotient * dy > -dx) --row_quotient;  // towards minus infinity
+        return {quotient, m - quotient * den, den, row_quotient,
+                e.step_y - std::int64_t{row_quotient} * den};
     }
 
-    // w1, w2 >= 0 and w1 + w2 <= area2 inside the triangle; area2 < 2^47, reduced below 2^32 so the
-    // products stay below 2^62.
-    constexpr std::int64_t value(std::int64_t w1, std::int64_t w2, std::int64_t area2, int shift) const {
-        return base + div_round((w1 >> shift) * delta1 + (w2 >> shift) * delta2, area2 >> shift);
+    constexpr void next_row() {
+        quotient += row_quotient;
+        remainder += row_remainder;
+        const bool carry = remainder >= den;
+        remainder -= carry ? den : 0;
+        quotient += carry ? 1 : 0;
     }
 };
 
+// The accumulator format of interpolated attributes: the Q30 attribute (depth Q0.30, intensity
+// Q8.22) times 2^8, |value| <= 2^38, so that stepping a span of 4096 pixels by a gradient rounded
+// to 2^-38 drifts by less than 2^-14 of the attribute's unit.
+inline constexpr int kAttributeExtraBits = 8;
+
+// An attribute interpolated linearly over the triangle (6.4's shading, the depth):
+//   a(p) = a0 + (w1 (a1 - a0) + w2 (a2 - a0)) / area2
+// with w1, w2 the edge functions opposite v1 and v2 (w1, w2 >= 0, w1 + w2 <= area2 inside). Its
+// gradients are formed once; where they are moderate it is extrapolated to the bounding box's
+// corner and carried from there down the rows and along each span, else (slivers) it is evaluated
+// exactly at each row's first pixel, so that no value leaves the int64 range.
+struct Attribute {
+    std::int64_t base;    // a0 in the accumulator format
+    std::int64_t delta1;  // a1 - a0, Q30, |.| <= 2^30
+    std::int64_t delta2;  // a2 - a0
+    std::int64_t step_x;  // per-pixel gradients in the accumulator format, saturated at 2^62
+    std::int64_t step_y;
+
+    static constexpr Attribute make(std::int32_t a0, std::int32_t a1, std::int32_t a2, const Edge& e1,
+                                    const Edge& e2, Reciprocal inverse_area) {
+        const std::int64_t d1 = a1 - a0, d2 = a2 - a0;
+        // |step| < 2^31 and |d| <= 2^30: the sums stay below 2^62.
+        const auto gradient = [&](std::int64_t step1, std::int64_t step2) {
+            return mul_shift(step1 * d1 + step2 * d2, inverse_area.mantissa, inverse_area.shift - kAttributeExtraBits);
+        };
+        return {std::int64_t{a0} << kAttributeExtraBits, d1, d2, gradient(e1.step_x, e2.step_x),
+                gradient(e1.step_y, e2.step_y)};
+    }
+
+    // Gradients below 2^39 acc units (two whole ranges) per pixel: extrapolating from a corner to
+    // the bounding box (offsets below 2^23 in 24.8) stays below 2^62. Steeper ones belong to slivers
+    // less than half a pixel thick, which are evaluated exactly in every row instead.
+    constexpr bool steppable() const {
+        constexpr std::int64_t kMaxStep = std::int64_t{1} << 39;
+        const auto small = [](std::int64_t v) { return static_cast<std::uint64_t>(v + kMaxStep) < 2 * kMaxStep; };
+        return small(step_x) && small(step_y);
+    }
+
+    // The plane's value at the centre of pixel (x, y), extrapolated from corner 0 at (x0, y0) (24.8)
+    // by the gradients; for steppable attributes.
+    constexpr std::int64_t at_pixel(std::int64_t x, std::int64_t y, std::int32_t x0_q8, std::int32_t y0_q8) const {
+        const std::int64_t half = 1 << (kSubpixelBits - 1);
+        const std::int64_t dx_q8 = x * (1 << kSubpixelBits) + half - x0_q8;
+        const std::int64_t dy_q8 = y * (1 << kSubpixelBits) + half - y0_q8;
+        return base + ((step_x * dx_q8 + step_y * dy_q8 + (1 << (kSubpixelBits - 1))) >> kSubpixelBits);
+    }
+
+    // The value at a pixel of weights w1, w2 (inside the triangle), with `inverse` the reciprocal
+    // of area2 >> shift, which is below 2^31: the products stay below 2^61.
+    constexpr std::int64_t value(std::int64_t w1, std::int64_t w2, int shift, Reciprocal inverse) const {
+        const std::int64_t numerator = (w1 >> shift) * delta1 + (w2 >> shift) * delta2;
+        return base + mul_shift(numerator, inverse.mantissa, inverse.shift - kAttributeExtraBits);
+    }
+};
+
+// Depth in the accumulator format to the depth buffer's Q0.16. Within the margins of RasterVertex
+// the result lies in [2, 0xFFFE].
+constexpr std::uint16_t depth16_of(std::int64_t z) {
+    return static_cast<std::uint16_t>(z >> (kQ30 + kAttributeExtraBits - 16));
+}
+
+// Intensity in the accumulator format (Q8.30) to the nearest 0-255 level: below 255.5, so at most 255.
+constexpr std::uint8_t level_of_accumulator(std::int64_t shade) {
+    constexpr int kFraction = 22 + kAttributeExtraBits;
+    return static_cast<std::uint8_t>((shade + (std::int64_t{1} << (kFraction - 1))) >> kFraction);
+}
+
+// The target's writer() where it has one (target.hpp), else the target itself.
+template <typename Target>
+constexpr decltype(auto) writer_of(Target& target) {
+    if constexpr (requires { target.writer(); }) {
+        return target.writer();
+    } else {
+        return (target);
+    }
+}
+
 } // namespace detail
 
-// Fills the triangle v0 v1 v2 if its signed_area2 is positive (callers orient or cull first).
+// Fills the triangle v0 v1 v2 if its signed_area2 is positive (callers orient or cull first), in
+// the rows the target holds (see band.hpp): a band gets exactly the pixels of the whole frame's.
 // With kGouraud the intensity is interpolated from the corners (6.4's shading), otherwise every
 // pixel gets `flat_level`. Each pixel passes the target's depth test first.
 template <bool kGouraud, typename Target>
@@ -91,6 +193,7 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
     const std::int64_t area2 = signed_area2(v0, v1, v2);
     if (area2 <= 0) return;
 
+    const RowRange rows = rows_held(target);
     const auto min3 = [](std::int64_t a, std::int64_t b, std::int64_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); };
     const auto max3 = [](std::int64_t a, std::int64_t b, std::int64_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); };
     std::int64_t x_begin = first_pixel(min3(v0.x_q8, v1.x_q8, v2.x_q8));
@@ -98,47 +201,131 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
     std::int64_t y_begin = first_pixel(min3(v0.y_q8, v1.y_q8, v2.y_q8));
     std::int64_t y_end = first_pixel(max3(v0.y_q8, v1.y_q8, v2.y_q8) + 1);
     if (x_begin < 0) x_begin = 0;
-    if (y_begin < 0) y_begin = 0;
+    if (y_begin < rows.begin) y_begin = rows.begin;
     if (x_end > target.width) x_end = target.width;
-    if (y_end > target.height) y_end = target.height;
+    if (y_end > rows.end) y_end = rows.end;
     if (x_begin >= x_end || y_begin >= y_end) return;
 
     const Edge e0 = make_edge(v1, v2);  // w0: weight of v0
     const Edge e1 = make_edge(v2, v0);  // w1: weight of v1
     const Edge e2 = make_edge(v0, v1);  // w2: weight of v2
-    const int shift = bit_length(static_cast<std::uint64_t>(area2)) > 32 ? bit_length(static_cast<std::uint64_t>(area2)) - 32 : 0;
-    const Attribute depth = Attribute::make(v0.depth_q30, v1.depth_q30, v2.depth_q30, e1, e2, area2);
-    const Attribute intensity = Attribute::make(v0.intensity_q22, v1.intensity_q22, v2.intensity_q22, e1, e2, area2);
+    const Reciprocal inverse_area = reciprocal(static_cast<std::uint64_t>(area2));
+    const Attribute depth = Attribute::make(v0.depth_q30, v1.depth_q30, v2.depth_q30, e1, e2, inverse_area);
+    const Attribute intensity = kGouraud ? Attribute::make(v0.intensity_q22, v1.intensity_q22, v2.intensity_q22, e1, e2, inverse_area)
+                                         : Attribute{};
 
-    for (std::int64_t y = y_begin; y < y_end; ++y) {
-        std::int64_t w0 = at(e0, x_begin, y), w1 = at(e1, x_begin, y), w2 = at(e2, x_begin, y);
-        std::int64_t x = x_begin;
-        while (x < x_end && (w0 | w1 | w2) < 0) {  // skip to the span: all three non-negative
-            w0 += e0.step_x;
-            w1 += e1.step_x;
-            w2 += e2.step_x;
-            ++x;
-        }
-        if (x == x_end) continue;
-        std::int64_t z = depth.value(w1, w2, area2, shift);
-        std::int64_t shade = kGouraud ? intensity.value(w1, w2, area2, shift) : 0;
-        std::size_t index = static_cast<std::size_t>(y * target.width + x);
-        for (; x < x_end && (w0 | w1 | w2) >= 0; ++x, ++index) {
-            const std::int64_t z_clamped = z < 0 ? 0 : (z > kOneQ30 ? kOneQ30 : z);
-            const std::int64_t depth16 = z_clamped >> (kQ30 - 16);
-            if (target.depth_closer(index, static_cast<std::uint16_t>(depth16 > 0xFFFF ? 0xFFFF : depth16))) {
-                if constexpr (kGouraud) {
-                    const std::int64_t level = (shade + (1 << 21)) >> 22;
-                    target.put(index, static_cast<std::uint8_t>(level < 0 ? 0 : (level > 255 ? 255 : level)));
-                } else {
-                    target.put(index, flat_level);
-                }
+    // A horizontal edge (at most one) lies at the top or the bottom of the bounding box, so it can
+    // only exclude the box's first or last row.
+    for (const Edge* e : {&e0, &e1, &e2}) {
+        if (e->step_x != 0) continue;
+        if (at(*e, 0, y_begin) < 0) ++y_begin;
+        if (at(*e, 0, y_end - 1) < 0) --y_end;
+    }
+
+    // Each row's span is [left, right). The corners by height: the long edge, from the top corner
+    // to the bottom one, bounds every row on its side; on the other side the upper short edge bounds
+    // the rows above the middle corner and the lower one those below, and a row level with the
+    // middle corner takes both. (Inside a convex polygon's horizontal strip between two corners only
+    // the two edges crossing the strip can exclude a point, so this is the three-edge test.)
+    const std::int32_t corner_y[3] = {v0.y_q8, v1.y_q8, v2.y_q8};
+    const Edge* const opposite[3] = {&e0, &e1, &e2};
+    int top = 0, bottom = 0;
+    for (int k = 1; k < 3; ++k) {
+        if (corner_y[k] < corner_y[top]) top = k;
+        if (corner_y[k] >= corner_y[bottom]) bottom = k;
+    }
+    const int middle = 3 - top - bottom;
+    const Edge& long_edge = *opposite[middle];
+    const Edge& upper_edge = *opposite[bottom];
+    const Edge& lower_edge = *opposite[top];
+    const bool long_on_left = long_edge.step_x > 0;
+    const std::int64_t split = first_pixel(corner_y[middle]);  // first row at or below the middle corner
+    const bool level_row = split * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1)) == corner_y[middle];
+
+    auto&& out = writer_of(target);
+    // The attributes at the left end of each row (x_begin): carried down the rows by the gradients,
+    // or, for slivers, nothing: their rows are evaluated exactly at the span's first pixel.
+    const bool stepping = depth.steppable() && (!kGouraud || intensity.steppable());
+    std::int64_t z_row = stepping ? depth.at_pixel(x_begin, y_begin, v0.x_q8, v0.y_q8) : 0;
+    std::int64_t shade_row = kGouraud && stepping ? intensity.at_pixel(x_begin, y_begin, v0.x_q8, v0.y_q8) : 0;
+    const auto fill_row = [&](std::int64_t y, std::size_t row_index, std::int64_t left, std::int64_t right) {
+        if (left < x_begin) left = x_begin;
+        if (right > x_end) right = x_end;
+        if (left < right) {
+            std::int64_t z, shade = 0;
+            if (stepping) {
+                z = z_row + depth.step_x * (left - x_begin);
+                if constexpr (kGouraud) shade = shade_row + intensity.step_x * (left - x_begin);
+            } else {
+                // A sliver: exactly, from the weights, scaled so that area2 >> shift < 2^31.
+                const int bits = bit_length(static_cast<std::uint64_t>(area2));
+                const int shift = bits > 31 ? bits - 31 : 0;
+                const Reciprocal inverse_scaled = reciprocal(static_cast<std::uint64_t>(area2 >> shift));
+                const std::int64_t w1 = at(e1, left, y), w2 = at(e2, left, y);
+                z = depth.value(w1, w2, shift, inverse_scaled);
+                if constexpr (kGouraud) shade = intensity.value(w1, w2, shift, inverse_scaled);
             }
-            w0 += e0.step_x;
-            w1 += e1.step_x;
-            w2 += e2.step_x;
-            z += depth.step_x;
-            if constexpr (kGouraud) shade += intensity.step_x;
+            const std::size_t end = row_index + static_cast<std::size_t>(right);
+            for (std::size_t index = row_index + static_cast<std::size_t>(left); index < end; ++index) {
+                if (out.depth_closer(index, depth16_of(z))) {
+                    if constexpr (kGouraud) {
+                        out.put(index, level_of_accumulator(shade));
+                    } else {
+                        out.put(index, flat_level);
+                    }
+                }
+                z += depth.step_x;
+                if constexpr (kGouraud) shade += intensity.step_x;
+            }
+        }
+        z_row += depth.step_y;
+        if constexpr (kGouraud) shade_row += intensity.step_y;
+    };
+    // Bounds: a left edge admits x >= -quotient, a right edge x < quotient + 1.
+    const auto left_bound = [](const EdgeCrossing& c) { return -c.quotient; };
+    const auto right_bound = [](const EdgeCrossing& c) { return c.quotient + 1; };
+
+    std::int64_t y = y_begin;
+    std::size_t row_index = static_cast<std::size_t>((y_begin - rows.begin) * target.width);
+    EdgeCrossing along = EdgeCrossing::make(long_edge, y);
+    const std::int64_t upper_end = split < y_end ? split : y_end;
+    if (y < upper_end) {
+        EdgeCrossing upper = EdgeCrossing::make(upper_edge, y);
+        for (; y < upper_end; ++y, row_index += static_cast<std::size_t>(target.width)) {
+            fill_row(y, row_index, long_on_left ? left_bound(along) : left_bound(upper),
+                     long_on_left ? right_bound(upper) : right_bound(along));
+            along.next_row(), upper.next_row();
+        }
+        if (level_row && y == split && y < y_end) {
+            // Level with the middle corner: the upper edge ends here, the lower one begins.
+            const EdgeCrossing lower = EdgeCrossing::make(lower_edge, y);
+            const auto tighter_left = [&](const EdgeCrossing& a, const EdgeCrossing& b) {
+                return left_bound(a) > left_bound(b) ? left_bound(a) : left_bound(b);
+            };
+            const auto tighter_right = [&](const EdgeCrossing& a, const EdgeCrossing& b) {
+                return right_bound(a) < right_bound(b) ? right_bound(a) : right_bound(b);
+            };
+            // A horizontal short edge has no crossing; it was applied to the bounding box above.
+            const bool upper_sloped = upper_edge.step_x != 0, lower_sloped = lower_edge.step_x != 0;
+            std::int64_t left = 0, right = 0;
+            if (long_on_left) {
+                left = left_bound(along);
+                right = upper_sloped && lower_sloped ? tighter_right(upper, lower) : right_bound(upper_sloped ? upper : lower);
+            } else {
+                right = right_bound(along);
+                left = upper_sloped && lower_sloped ? tighter_left(upper, lower) : left_bound(upper_sloped ? upper : lower);
+            }
+            fill_row(y, row_index, left, right);
+            along.next_row();
+            ++y, row_index += static_cast<std::size_t>(target.width);
+        }
+    }
+    if (y < y_end && lower_edge.step_x != 0) {
+        EdgeCrossing lower = EdgeCrossing::make(lower_edge, y);
+        for (; y < y_end; ++y, row_index += static_cast<std::size_t>(target.width)) {
+            fill_row(y, row_index, long_on_left ? left_bound(along) : left_bound(lower),
+                     long_on_left ? right_bound(lower) : right_bound(along));
+            along.next_row(), lower.next_row();
         }
     }
 }

@@ -8,6 +8,7 @@
 #include "camera.hpp"
 #include "light.hpp"
 #include "status.hpp"
+#include "target.hpp"
 
 namespace fxr {
 
@@ -48,5 +49,33 @@ struct RenderStats {
 // Filled modes test and write the target's depth buffer; wire draws without it.
 template <typename Target>
 Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target, RenderStats& stats);
+
+// Strip rendering for small RAM: the frame in bands of `band_rows` rows, each drawn into one
+// band-sized colour and depth buffer and handed to a sink (a PPM writer, a panel) when finished.
+// Every band is bit-identical to the same rows of the whole frame. Triangles are binned by band
+// once per frame, so each band draws only the triangles that touch it.
+struct BandStorage {
+    int width, height;   // the frame
+    int band_rows;       // rows per band, 1 .. height (the last band may be shorter)
+    std::span<std::uint16_t> pixels;  // width * band_rows RGB565 pixels
+    std::span<std::uint16_t> depth;   // width * band_rows depth values
+    std::span<std::uint32_t> bins;    // band_bin_entries(...) entries
+    const Palette* palette;
+    std::uint16_t background;         // RGB565 each band is cleared to
+};
+
+// Entries of BandStorage::bins for a body of `triangles` triangles: 3 per triangle plus one per band
+// and one (bucket offsets, buckets, two active lists). 4 bytes each.
+std::size_t band_bin_entries(std::size_t triangles, int height, int band_rows);
+
+// Receives each finished band: `band.band` says which frame rows it holds, row-major from
+// `band.pixels[0]`. A status other than ok stops the frame and is returned.
+struct BandSink {
+    void* context;
+    Status (*deliver)(void* context, const Rgb565Target& band);
+};
+
+Status render_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, const BandStorage& storage,
+                    const BandSink& sink, RenderStats& stats);
 
 } // namespace fxr

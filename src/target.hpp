@@ -1,15 +1,22 @@
 // Targets: where the rasteriser's pixels go. A target holds a colour plane and a 16-bit depth
-// buffer of width x height, row-major, in the caller's storage. The rasteriser needs only:
+// buffer of width x rows, row-major, in the caller's storage: the whole frame, or the band of its
+// rows given by `band` (strip rendering, band.hpp). The rasteriser needs only:
 //   width, height                   the frame in pixels
+//   band                            the frame rows held (optional: every row)
 //   bool depth_closer(i, depth16)   depth test (less) and, when it passes, the depth write
-//   void put(i, level)              the pixel at index i = y * width + x gets intensity 0-255
+//   void put(i, level)              the pixel at index i = (y - band.begin) * width + x gets
+//                                   intensity 0-255
 // and render() tells it which face the next pixels belong to:
 //   void begin_face(face)           index of the triangle in the body
+// A target may also offer writer(): a small copy with the same depth_closer and put over raw
+// pointers, which the rasteriser's inner loops use. As a local it keeps the pointers in registers;
+// through the target's spans they would be loaded again after every 16-bit store.
 #pragma once
 
 #include <cstdint>
 #include <span>
 
+#include "band.hpp"
 #include "color.hpp"
 
 namespace fxr {
@@ -20,14 +27,17 @@ namespace fxr {
 // end: 1/6000 of the body, well below any feature of the shipped bodies at 240 pixels.
 inline constexpr std::uint16_t kDepthFar = 0xFFFF;
 
+// The depth test on a raw pointer: less passes, and writes.
+inline bool depth_test_and_write(std::uint16_t* depth, std::size_t i, std::uint16_t depth16) {
+    if (depth16 >= depth[i]) return false;
+    depth[i] = depth16;
+    return true;
+}
+
 struct DepthBuffer {
     std::span<std::uint16_t> depth;
 
-    bool closer(std::size_t i, std::uint16_t depth16) {
-        if (depth16 >= depth[i]) return false;
-        depth[i] = depth16;
-        return true;
-    }
+    bool closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth.data(), i, depth16); }
     void clear() {
         for (std::uint16_t& d : depth) d = kDepthFar;
     }
@@ -40,10 +50,20 @@ struct Rgb565Target {
     int width;
     int height;
     const Palette* palette;
+    RowRange band = kEveryRow;
 
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_buffer.closer(i, depth16); }
     void begin_face(std::uint32_t) {}
     void put(std::size_t i, std::uint8_t level) { pixels[i] = palette->entries[level]; }
+
+    struct Writer {
+        std::uint16_t* pixels;
+        std::uint16_t* depth;
+        const std::uint16_t* palette;
+        bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth, i, depth16); }
+        void put(std::size_t i, std::uint8_t level) { pixels[i] = palette[level]; }
+    };
+    Writer writer() const { return {pixels.data(), depth_buffer.depth.data(), palette->entries.data()}; }
     void clear(std::uint16_t background) {
         for (std::uint16_t& p : pixels) p = background;
         depth_buffer.clear();
@@ -57,10 +77,19 @@ struct Intensity8Target {
     DepthBuffer depth_buffer;
     int width;
     int height;
+    RowRange band = kEveryRow;
 
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_buffer.closer(i, depth16); }
     void begin_face(std::uint32_t) {}
     void put(std::size_t i, std::uint8_t level) { levels[i] = level; }
+
+    struct Writer {
+        std::uint8_t* levels;
+        std::uint16_t* depth;
+        bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth, i, depth16); }
+        void put(std::size_t i, std::uint8_t level) { levels[i] = level; }
+    };
+    Writer writer() const { return {levels.data(), depth_buffer.depth.data()}; }
     void clear() {
         for (std::uint8_t& l : levels) l = 0;
         depth_buffer.clear();
@@ -76,11 +105,21 @@ struct FaceIdTarget {
     DepthBuffer depth_buffer;
     int width;
     int height;
+    RowRange band = kEveryRow;
     std::uint32_t current_face = kNoFace;
 
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_buffer.closer(i, depth16); }
     void begin_face(std::uint32_t face) { current_face = face; }
     void put(std::size_t i, std::uint8_t) { faces[i] = current_face; }
+
+    struct Writer {
+        std::uint32_t* faces;
+        std::uint16_t* depth;
+        std::uint32_t face;
+        bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth, i, depth16); }
+        void put(std::size_t i, std::uint8_t) { faces[i] = face; }
+    };
+    Writer writer() const { return {faces.data(), depth_buffer.depth.data(), current_face}; }
     void clear() {
         for (std::uint32_t& f : faces) f = kNoFace;
         depth_buffer.clear();

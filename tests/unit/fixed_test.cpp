@@ -297,6 +297,85 @@ TEST(ClampI32, InsideAndOutside) {
     EXPECT_EQ(clamp_i32(-(std::int64_t{1} << 40), 0, 100), 0);
 }
 
+// The 32-bit CPU paths (no 64-bit division, no __int128) against exact 128-bit arithmetic, and the
+// host paths against them: frames are bit-identical only if both give the same values.
+TEST(ReciprocalDigits, PortableIsTheExactFloorForEveryDivisorShape) {
+    std::mt19937_64 random(2026);
+    const auto check = [](std::uint32_t d) {
+        const std::uint64_t exact = ((std::uint64_t{1} << 63) - 1) / d;
+        ASSERT_EQ(reciprocal_digits_portable(d), exact) << d;
+        ASSERT_EQ(reciprocal_digits(d), exact) << d;
+    };
+    for (std::uint32_t d : {0x80000000u, 0x80000001u, 0xFFFFFFFFu, 0xFFFF0000u, 0x8000FFFFu, 0xC0000000u}) check(d);
+    for (int i = 0; i < 200000; ++i) check(static_cast<std::uint32_t>(random()) | 0x80000000u);
+    for (std::uint32_t top = 0x8000; top <= 0xFFFF; ++top) {  // every 16-bit estimate, both ends
+        check(top << 16);
+        check((top << 16) | 0xFFFF);
+    }
+}
+
+TEST(Reciprocal, RelativeErrorBelow2ToMinus30) {
+    std::mt19937_64 random(7);
+    for (int i = 0; i < 100000; ++i) {
+        const std::uint64_t v = (random() >> (random() % 63)) | 1;
+        const Reciprocal r = reciprocal(v);
+        ASSERT_GE(r.mantissa, 0x80000000u);
+        const long double approx = static_cast<long double>(r.mantissa) / std::ldexp(1.0L, r.shift);
+        const long double exact = 1.0L / static_cast<long double>(v);
+        ASSERT_LT(std::fabs(approx / exact - 1), std::ldexp(1.0L, -30)) << v;
+    }
+}
+
+__int128 round_half_up_shift(__int128 product, int shift) {
+    // floor((p + 2^(s-1)) / 2^s) with an arithmetic shift of a 128-bit value.
+    return (product + (__int128{1} << (shift - 1))) >> shift;
+}
+
+TEST(MulShift, PortableAndHostPathsAgreeWithExactArithmetic) {
+    std::mt19937_64 random(99);
+    const auto check = [](std::int64_t a, std::uint32_t m, int shift) {
+        __int128 exact = round_half_up_shift(__int128{a} * m, shift);
+        const __int128 limit = __int128{1} << 62;
+        if (exact > limit) exact = limit;
+        if (exact < -limit) exact = -limit;
+        ASSERT_EQ(mul_shift_portable(a, m, shift), static_cast<std::int64_t>(exact)) << a << " " << m << " " << shift;
+        ASSERT_EQ(mul_shift(a, m, shift), static_cast<std::int64_t>(exact)) << a << " " << m << " " << shift;
+    };
+    for (int i = 0; i < 300000; ++i) {
+        const int bits = static_cast<int>(random() % 62);
+        std::int64_t a = static_cast<std::int64_t>(random() >> (63 - bits));
+        if (random() & 1) a = -a;
+        const std::uint32_t m = static_cast<std::uint32_t>(random()) | 0x80000000u;
+        check(a, m, 1 + static_cast<int>(random() % 95));
+    }
+    for (int shift : {1, 31, 32, 33, 63, 64, 65, 95}) {  // exact halves, both signs, around the shift splits
+        for (std::int64_t a : {std::int64_t{1}, std::int64_t{-1}, std::int64_t{3}, std::int64_t{-3}, (std::int64_t{1} << 61) + 1,
+                               -(std::int64_t{1} << 61) - 1, std::int64_t{0}}) {
+            check(a, 0x80000000u, shift);
+            check(a, 0xFFFFFFFFu, shift);
+        }
+    }
+}
+
+TEST(FloorDiv, PortableAndHostPathsAreTheExactFloor) {
+    std::mt19937_64 random(5);
+    const auto check = [](std::int64_t n, std::int64_t d) {
+        std::int64_t exact = n / d;
+        if (n % d != 0 && n < 0) --exact;
+        ASSERT_EQ(floor_div_portable(n, d), exact) << n << " / " << d;
+        ASSERT_EQ(floor_div(n, d), exact) << n << " / " << d;
+    };
+    for (int i = 0; i < 300000; ++i) {
+        std::int64_t n = static_cast<std::int64_t>(random() >> (16 + random() % 48));  // |n| < 2^48
+        if (random() & 1) n = -n;
+        const std::int64_t d = static_cast<std::int64_t>(random() >> (33 + random() % 31)) + 1;  // 1 .. 2^31
+        check(n, d);
+    }
+    for (std::int64_t d : {std::int64_t{1}, std::int64_t{256}, std::int64_t{1} << 31}) {
+        for (std::int64_t n : {std::int64_t{0}, d, -d, d - 1, 1 - d, (std::int64_t{1} << 48) - 1, 1 - (std::int64_t{1} << 48)}) check(n, d);
+    }
+}
+
 TEST(Formats, ConstantsMatchTheirDefinitions) {
     EXPECT_EQ(kOneQ16, 65536);
     EXPECT_EQ(kOneQ30, 1073741824);

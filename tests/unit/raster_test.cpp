@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <utility>
 #include <vector>
 
 #include "raster.hpp"
@@ -194,6 +196,43 @@ TEST(Raster, DepthIsInterpolatedAcrossTheTriangle) {
     for (int x = 0; x < 7; ++x) {
         const double expected = (x + 0.5) / 16 * 65536;
         EXPECT_NEAR(t.depth[static_cast<std::size_t>(16 * 4 + x)], expected, 1.0) << x;
+    }
+}
+
+// The rows' spans come from DDAs that carry each edge's crossing down the rows; they must give
+// exactly the pixels whose centres pass the three edge functions (the top-left rule included),
+// for random triangles of every size, on and off the frame, and in any band of rows.
+struct BandCounting : CountingTarget {
+    RowRange band;
+    BandCounting(int w, int h, RowRange rows) : CountingTarget(w, rows.end - rows.begin), band(rows) { height = h; }
+};
+
+TEST(Raster, SpansAreExactlyTheEdgeFunctionTest) {
+    std::mt19937 random(11);
+    const int width = 48, height = 40;
+    for (int trial = 0; trial < 4000; ++trial) {
+        const int scale = trial % 4 == 0 ? 1 << 22 : (trial % 4 == 1 ? 256 * 60 : (trial % 4 == 2 ? 256 * 8 : 256 * 2));
+        std::uniform_int_distribution<int> coordinate(-scale / 2, scale / 2 + width * 256);
+        RasterVertex a{coordinate(random), coordinate(random), 1 << 20, 0};
+        RasterVertex b{coordinate(random), coordinate(random), 1 << 20, 0};
+        RasterVertex c{coordinate(random), coordinate(random), 1 << 20, 0};
+        if (trial % 7 == 0) b.y_q8 = a.y_q8;                                   // a horizontal edge
+        if (trial % 11 == 0) c.y_q8 = (c.y_q8 & ~255) + 128, a.y_q8 = c.y_q8;  // on pixel centres
+        if (signed_area2(a, b, c) < 0) std::swap(b, c);
+        if (signed_area2(a, b, c) <= 0) continue;
+        std::uniform_int_distribution<int> row(0, height - 1);
+        const int first = trial % 3 == 0 ? 0 : row(random);
+        const int last = trial % 3 == 0 ? height - 1 : first + row(random) % (height - first);
+        const RowRange rows{first, last + 1};
+        BandCounting t(width, height, rows);
+        fill_triangle<false>(t, a, b, c, 1);
+        const detail::Edge e0 = detail::make_edge(b, c), e1 = detail::make_edge(c, a), e2 = detail::make_edge(a, b);
+        for (int y = rows.begin; y < rows.end; ++y) {
+            for (int x = 0; x < width; ++x) {
+                const bool inside = (detail::at(e0, x, y) | detail::at(e1, x, y) | detail::at(e2, x, y)) >= 0;
+                ASSERT_EQ(t.at(x, y - rows.begin), inside ? 1 : 0) << trial << ": " << x << "," << y;
+            }
+        }
     }
 }
 
