@@ -178,25 +178,61 @@ constexpr std::int64_t mul_shift(std::int64_t a, std::uint32_t mantissa, int shi
 #endif
 }
 
-// floor(n / d) for d in [1, 2^31] and |n| < 2^48. On 64-bit targets the native division; elsewhere
-// the reciprocal of d, refined once by the remainder and corrected by at most a step or two, so a
-// 32-bit CPU never calls a 64-bit library division. Both are the exact floor.
-constexpr std::int64_t floor_div_portable(std::int64_t n, std::int64_t d) {
-    const Reciprocal inverse = reciprocal(static_cast<std::uint64_t>(d));
-    std::int64_t q = mul_shift(n, inverse.mantissa, inverse.shift);  // relative error < 2^-29
-    q += mul_shift(n - q * d, inverse.mantissa, inverse.shift);      // |n - q d| < 2^19 d: error < 2
+// floor(n / d) for d > 0, given r = reciprocal(d), for |n| < 2^62 and |n / d| < 2^62: a rounded
+// product (relative error below 2^-29), refined once by the remainder (then off by less than 2)
+// and corrected by a step or two. Multiplications only.
+constexpr std::int64_t floor_div_by_reciprocal(std::int64_t n, std::int64_t d, Reciprocal r) {
+    std::int64_t q = mul_shift(n, r.mantissa, r.shift);
+    q += mul_shift(n - q * d, r.mantissa, r.shift);
     while (q * d > n) --q;
     while ((q + 1) * d <= n) ++q;
     return q;
 }
 
-constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) {
-    if constexpr (sizeof(void*) >= 8) {
-        const std::int64_t q = n / d;
-        return (n % d != 0 && n < 0) ? q - 1 : q;
+// A divisor, possibly used several times. Where the CPU has no 64-bit divider (32-bit ARM: a
+// library call of some hundred cycles) it carries its reciprocal and each division is a few
+// multiplications; on 64-bit CPUs the native division. Both give the exact floor: bit-identical
+// frames everywhere.
+inline constexpr bool kNativeDivision64 = sizeof(void*) >= 8;
+
+struct Divisor {
+    std::int64_t value;  // > 0
+    Reciprocal inverse;  // of value, where !kNativeDivision64
+
+    // value * 2^k (the reciprocal needs no new division).
+    constexpr Divisor scaled(int k) const { return {value << k, {inverse.mantissa, inverse.shift + k}}; }
+};
+
+constexpr Divisor make_divisor(std::int64_t d) {
+    return {d, kNativeDivision64 ? Reciprocal{0, 0} : reciprocal(static_cast<std::uint64_t>(d))};
+}
+
+// floor(n / d) exactly; |n| < 2^62.
+constexpr std::int64_t floor_div(std::int64_t n, const Divisor& d) {
+    if constexpr (kNativeDivision64) {
+        const std::int64_t q = n / d.value;
+        return (n % d.value != 0 && n < 0) ? q - 1 : q;
     } else {
-        return floor_div_portable(n, d);
+        return floor_div_by_reciprocal(n, d.value, d.inverse);
     }
+}
+
+// div_round(n, d): halves away from zero; |n| + d/2 < 2^62.
+constexpr std::int64_t div_round(std::int64_t n, const Divisor& d) {
+    return n >= 0 ? floor_div(n + d.value / 2, d) : -floor_div(-n + d.value / 2, d);
+}
+
+// floor(n / d) for a divisor used once.
+constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) { return floor_div(n, make_divisor(d)); }
+
+// The 32-bit path on any CPU (for tests).
+constexpr std::int64_t floor_div_portable(std::int64_t n, std::int64_t d) {
+    return floor_div_by_reciprocal(n, d, reciprocal(static_cast<std::uint64_t>(d)));
+}
+
+// shift_round for |v| < 2^62, without branches: (v + 2^(s-1) - [v < 0]) >> s is the same value.
+constexpr std::int64_t shift_round_bounded(std::int64_t v, int s) {
+    return (v + (std::int64_t{1} << (s - 1)) - (v < 0 ? 1 : 0)) >> s;
 }
 
 // floor(sqrt(v)) for any 64-bit v, bit by bit (no division, no floating point).

@@ -84,7 +84,7 @@ struct EdgeCrossing {
     static constexpr EdgeCrossing make(const Edge& e, std::int64_t y) {
         const std::int64_t den = e.step_x < 0 ? -e.step_x : e.step_x;
         const std::int64_t m = e.origin + e.step_y * y;  // |.| < 2^48
-        const std::int64_t quotient = floor_div(m, den);
+        const std::int64_t quotient = floor_div(m, den);  // |m| < 2^48, den < 2^31
         // step_y / den = -dx / |dy|: 24-bit operands, a 32-bit division.
         const std::int32_t dx = static_cast<std::int32_t>(-(e.step_y >> kSubpixelBits));
         const std::int32_t dy = static_cast<std::int32_t>(den >> kSubpixelBits);
@@ -158,6 +158,21 @@ struct Attribute {
     }
 };
 
+// Boxes of at most this many pixel centres are filled by testing each (see fill_triangle).
+inline constexpr std::int64_t kSmallBoxPixels = 16;
+
+// Exact evaluation of attributes from the weights: area2 scaled below 2^31 and its reciprocal.
+struct ExactAttributes {
+    int shift;
+    Reciprocal inverse;
+    explicit constexpr ExactAttributes(std::int64_t area2)
+        : shift(bit_length(static_cast<std::uint64_t>(area2)) > 31 ? bit_length(static_cast<std::uint64_t>(area2)) - 31 : 0),
+          inverse(reciprocal(static_cast<std::uint64_t>(area2 >> shift))) {}
+    constexpr std::int64_t value(const Attribute& a, std::int64_t w1, std::int64_t w2) const {
+        return a.value(w1, w2, shift, inverse);
+    }
+};
+
 // Depth in the accumulator format to the depth buffer's Q0.16. Within the margins of RasterVertex
 // the result lies in [2, 0xFFFE].
 constexpr std::uint16_t depth16_of(std::int64_t z) {
@@ -200,6 +215,11 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
     std::int64_t x_end = first_pixel(max3(v0.x_q8, v1.x_q8, v2.x_q8) + 1);
     std::int64_t y_begin = first_pixel(min3(v0.y_q8, v1.y_q8, v2.y_q8));
     std::int64_t y_end = first_pixel(max3(v0.y_q8, v1.y_q8, v2.y_q8) + 1);
+    // Small triangles (a box of at most kSmallBoxPixels pixel centres, the common case in dense
+    // meshes) test every centre of the box and evaluate the attributes exactly where one is inside:
+    // cheaper than setting up the rows' DDAs and gradients. Decided on the unclipped box, so that a
+    // band takes the same path as the whole frame.
+    const bool small = (x_end - x_begin) * (y_end - y_begin) <= kSmallBoxPixels;
     if (x_begin < 0) x_begin = 0;
     if (y_begin < rows.begin) y_begin = rows.begin;
     if (x_end > target.width) x_end = target.width;
@@ -209,6 +229,27 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
     const Edge e0 = make_edge(v1, v2);  // w0: weight of v0
     const Edge e1 = make_edge(v2, v0);  // w1: weight of v1
     const Edge e2 = make_edge(v0, v1);  // w2: weight of v2
+    if (small) {
+        const ExactAttributes exact(area2);
+        auto&& out = writer_of(target);
+        const Attribute depth{std::int64_t{v0.depth_q30} << kAttributeExtraBits, v1.depth_q30 - v0.depth_q30,
+                              v2.depth_q30 - v0.depth_q30, 0, 0};
+        const Attribute intensity{std::int64_t{v0.intensity_q22} << kAttributeExtraBits, v1.intensity_q22 - v0.intensity_q22,
+                                  v2.intensity_q22 - v0.intensity_q22, 0, 0};
+        std::int64_t w0_row = at(e0, x_begin, y_begin), w1_row = at(e1, x_begin, y_begin), w2_row = at(e2, x_begin, y_begin);
+        std::size_t row_index = static_cast<std::size_t>((y_begin - rows.begin) * target.width);
+        for (std::int64_t y = y_begin; y < y_end; ++y, row_index += static_cast<std::size_t>(target.width),
+                          w0_row += e0.step_y, w1_row += e1.step_y, w2_row += e2.step_y) {
+            std::int64_t w0 = w0_row, w1 = w1_row, w2 = w2_row;
+            for (std::int64_t x = x_begin; x < x_end; ++x, w0 += e0.step_x, w1 += e1.step_x, w2 += e2.step_x) {
+                if ((w0 | w1 | w2) < 0) continue;
+                const std::size_t index = row_index + static_cast<std::size_t>(x);
+                if (!out.depth_closer(index, depth16_of(exact.value(depth, w1, w2)))) continue;
+                out.put(index, kGouraud ? level_of_accumulator(exact.value(intensity, w1, w2)) : flat_level);
+            }
+        }
+        return;
+    }
     const Reciprocal inverse_area = reciprocal(static_cast<std::uint64_t>(area2));
     const Attribute depth = Attribute::make(v0.depth_q30, v1.depth_q30, v2.depth_q30, e1, e2, inverse_area);
     const Attribute intensity = kGouraud ? Attribute::make(v0.intensity_q22, v1.intensity_q22, v2.intensity_q22, e1, e2, inverse_area)
@@ -256,14 +297,11 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
             if (stepping) {
                 z = z_row + depth.step_x * (left - x_begin);
                 if constexpr (kGouraud) shade = shade_row + intensity.step_x * (left - x_begin);
-            } else {
-                // A sliver: exactly, from the weights, scaled so that area2 >> shift < 2^31.
-                const int bits = bit_length(static_cast<std::uint64_t>(area2));
-                const int shift = bits > 31 ? bits - 31 : 0;
-                const Reciprocal inverse_scaled = reciprocal(static_cast<std::uint64_t>(area2 >> shift));
+            } else {  // a sliver: exactly, from the weights
+                const ExactAttributes exact(area2);
                 const std::int64_t w1 = at(e1, left, y), w2 = at(e2, left, y);
-                z = depth.value(w1, w2, shift, inverse_scaled);
-                if constexpr (kGouraud) shade = intensity.value(w1, w2, shift, inverse_scaled);
+                z = exact.value(depth, w1, w2);
+                if constexpr (kGouraud) shade = exact.value(intensity, w1, w2);
             }
             const std::size_t end = row_index + static_cast<std::size_t>(right);
             for (std::size_t index = row_index + static_cast<std::size_t>(left); index < end; ++index) {

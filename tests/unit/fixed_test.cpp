@@ -376,6 +376,35 @@ TEST(FloorDiv, PortableAndHostPathsAreTheExactFloor) {
     }
 }
 
+TEST(ShiftRoundBounded, EqualsShiftRoundBelow2To62) {
+    std::mt19937_64 random(3);
+    for (int i = 0; i < 200000; ++i) {
+        std::int64_t v = static_cast<std::int64_t>(random() >> (2 + random() % 62));
+        if (random() & 1) v = -v;
+        const int s = 1 + static_cast<int>(random() % 40);
+        ASSERT_EQ(shift_round_bounded(v, s), shift_round(v, s)) << v << " >> " << s;
+    }
+    for (int s : {1, 2, 30}) {  // exact halves of both signs
+        const std::int64_t half = std::int64_t{1} << (s - 1);
+        for (std::int64_t v : {half, -half, 3 * half, -3 * half, half - 1, 1 - half}) {
+            EXPECT_EQ(shift_round_bounded(v, s), shift_round(v, s)) << v << " >> " << s;
+        }
+    }
+}
+
+TEST(Divisor, ScaledReciprocalAndRoundingMatchPlainDivision) {
+    std::mt19937_64 random(8);
+    for (int i = 0; i < 100000; ++i) {
+        const std::int64_t d = static_cast<std::int64_t>(random() >> (34 + random() % 30)) + 1;
+        const Divisor divisor = make_divisor(d).scaled(8);
+        std::int64_t n = static_cast<std::int64_t>(random() >> (8 + random() % 56));
+        if (random() & 1) n = -n;
+        ASSERT_EQ(div_round(n, divisor), div_round(n, d << 8)) << n << " / " << (d << 8);
+        const Reciprocal r = reciprocal(static_cast<std::uint64_t>(d));
+        ASSERT_EQ(floor_div_by_reciprocal(n, d << 8, {r.mantissa, r.shift + 8}), floor_div(n, d << 8));
+    }
+}
+
 TEST(Formats, ConstantsMatchTheirDefinitions) {
     EXPECT_EQ(kOneQ16, 65536);
     EXPECT_EQ(kOneQ30, 1073741824);
