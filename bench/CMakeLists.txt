@@ -1,5 +1,37 @@
 find_package(benchmark REQUIRED)
 
+# The float twin, the bench's bodies and cases: shared by the bench, the instruction counter and
+# the tests (tests/bench).
+add_library(fxr_bench_support STATIC
+    float_view.cpp
+    float_renderer.cpp
+    uv_sphere.cpp
+    bench_body.cpp
+    bench_frame.cpp
+)
+target_include_directories(fxr_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fxr_bench_support PUBLIC fxr_host PRIVATE fxr_warnings)
+# As a float build for an MCU is compiled: sqrtf and lrintf become single instructions.
+target_compile_options(fxr_bench_support PRIVATE -fno-math-errno)
+
+# The console report with the ratios of one run.
+add_library(fxr_bench_report STATIC ratio_reporter.cpp)
+target_include_directories(fxr_bench_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fxr_bench_report PUBLIC benchmark::benchmark PRIVATE fxr_warnings)
+
+# Google Benchmark: time per frame of the core, the twin and the GLM reference, and their ratios.
 add_executable(fxr_bench render_bench.cpp)
-target_link_libraries(fxr_bench PRIVATE fxr_host fxr_warnings benchmark::benchmark)
+target_link_libraries(fxr_bench PRIVATE fxr_bench_support fxr_bench_report fxr_warnings)
 target_compile_definitions(fxr_bench PRIVATE FXR_MODELS="${PROJECT_SOURCE_DIR}/tests/data/models")
+
+# Frames for callgrind (count_instructions.sh): each case once, its instructions dumped apart. It
+# needs valgrind's client-request header (package valgrind); without it only this target is left out.
+find_path(FXR_CALLGRIND_INCLUDE_DIR valgrind/callgrind.h)
+if(FXR_CALLGRIND_INCLUDE_DIR)
+    add_executable(fxr_count_frames count_frames.cpp)
+    target_include_directories(fxr_count_frames PRIVATE ${FXR_CALLGRIND_INCLUDE_DIR})
+    target_link_libraries(fxr_count_frames PRIVATE fxr_bench_support fxr_warnings)
+    target_compile_definitions(fxr_count_frames PRIVATE FXR_MODELS="${PROJECT_SOURCE_DIR}/tests/data/models")
+else()
+    message(STATUS "valgrind/callgrind.h not found: fxr_count_frames (bench/count_instructions.sh) not built")
+endif()

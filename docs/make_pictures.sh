@@ -14,4 +14,8 @@ done
 "$fxr" render -o "$out/default.png" >/dev/null
 "$fxr" render "$models/fer/teddy.obj" --size 320x240 --eye -1.5,0.8,2.5 --light 3,3,2 --color 9fc3e8 -o "$out/teddy_320x240.png" >/dev/null
 "$fxr" render "$models/fer/dragon.obj" --eye 0.4,0.6,2.4 --color c8e0a0 --fov 45 -o "$out/dragon_fov45.png" >/dev/null
+# Winding repair: the course's tsd00.obj as the file winds it (inside out) and repaired.
+for winding in trust repair; do
+    "$fxr" render "$models/fer/tsd00.obj" --size 320x240 --mode flat --winding "$winding" -o "$out/tsd00_$winding.png" >/dev/null
+done
 echo "pictures written to $out"

@@ -18,6 +18,8 @@ add_library(fxr_host STATIC
     reference.cpp
     render_command.cpp
     compare_command.cpp
+    info_command.cpp
+    bake_command.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
 )
 target_include_directories(fxr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -71,6 +71,8 @@ std::string eye_text(const Vec3q16& v) {
     return q16_decimal(v.x) + "," + q16_decimal(v.y) + "," + q16_decimal(v.z);
 }
 
+} // namespace
+
 std::string json_string(std::string_view text) {
     std::string out = "\"";
     for (const char c : text) {
@@ -87,6 +89,8 @@ std::string json_string(std::string_view text) {
     }
     return out + "\"";
 }
+
+namespace {
 
 std::string json_number(double v) {
     if (!std::isfinite(v)) return "null";
@@ -460,6 +464,7 @@ std::string summary_json(const std::string& model, const CompareOptions& options
     j += "\"model\":" + json_string(model);
     j += ",\"mode\":\"" + std::string(kModeNames[static_cast<std::size_t>(r.scene.mode)]) + "\"";
     j += ",\"cull\":\"" + std::string(kCullNames[static_cast<std::size_t>(r.scene.cull)]) + "\"";
+    j += ",\"winding\":\"" + std::string(kWindingNames[static_cast<std::size_t>(r.winding)]) + "\"";
     j += ",\"size\":\"" + std::to_string(r.width) + "x" + std::to_string(r.height) + "\"";
     j += ",\"eye\":\"" + eye_text(r.scene.camera.eye) + "\"";
     j += ",\"positions\":" + std::to_string(s.positions);
@@ -511,9 +516,14 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
     ModelText model;
     LoadedBody body;
     ReferenceBody reference;
-    if (!read_model(options.render, storage, model, error) || !body.load(model.text, model.source, error) ||
-        !load_reference_body(model.text, model.source, reference, error)) {
+    if (!read_model(options.render, storage, model, error) ||
+        !body.load(model.text, model.source, error, options.render.winding)) {
         err << "fxr compare: " << error << "\n";
+        return 1;
+    }
+    // The reference renders the very triangles the core does, after the winding policy.
+    if (const Status status = make_reference_body(body.raw_mesh(), reference); status != Status::ok) {
+        err << "fxr compare: " << model.source << ": " << status_text(status) << "\n";
         return 1;
     }
     const std::string& source = model.source;

@@ -190,6 +190,9 @@ std::string summary_json(const std::string& model, const CompareOptions& options
 // A Q16.16 value as its exact decimal ("1.5", "-0.0000152587890625").
 std::string q16_decimal(std::int32_t v);
 
+// `text` as a JSON string, quoted, with quotes, backslashes and control characters escaped.
+std::string json_string(std::string_view text);
+
 // The whole command: exit status 0 on success, 1 on a runtime failure, 2 on bad usage.
 int run_compare(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 

@@ -4,7 +4,22 @@
 
 namespace fxr::host {
 
-bool LoadedBody::load(std::string_view text, const std::string& source, std::string& error) {
+Status apply_winding(std::span<const Vec3q32> vertices, std::span<Triangle> triangles, WindingPolicy policy,
+                     WindingAnalysis& analysis) {
+    const WindingSizes sizes = winding_scratch_sizes(triangles.size());
+    std::vector<WindingHalfEdge> half_edges(sizes.half_edges);
+    std::vector<WindingFace> faces(sizes.faces);
+    std::vector<WindingPartSums> part_sums(sizes.part_sums);
+    analysis.parts.assign(sizes.parts, {});
+    const WindingScratch scratch{half_edges, faces, part_sums};
+    const Status status = policy == WindingPolicy::repair
+                              ? repair_winding(vertices, triangles, scratch, analysis.parts, analysis.report)
+                              : analyze_winding({vertices, triangles}, scratch, analysis.parts, analysis.report);
+    analysis.parts.resize(status == Status::ok ? analysis.report.parts : 0);
+    return status;
+}
+
+bool LoadedBody::load(std::string_view text, const std::string& source, std::string& error, WindingPolicy winding) {
     const ObjCounts counts = count_obj(text);
     raw_vertices_.assign(counts.vertices, {});
     triangles_.assign(counts.triangles, {});
@@ -20,6 +35,11 @@ bool LoadedBody::load(std::string_view text, const std::string& source, std::str
     }
     raw_vertices_.resize(parsed.vertex_count);
     triangles_.resize(parsed.triangle_count);
+    const Status wound = apply_winding(raw_vertices_, triangles_, winding, winding_);
+    if (wound != Status::ok) {
+        error = source + ": " + status_text(wound);
+        return false;
+    }
 
     positions_.assign(raw_vertices_.size(), {});
     face_normals_.assign(triangles_.size(), {});

@@ -2,22 +2,44 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "body.hpp"
+#include "winding.hpp"
 
 namespace fxr::host {
 
+// What happens to the file's winding (winding.hpp): turned outward and made consistent, or kept.
+enum class WindingPolicy : std::uint8_t { repair, trust };
+
+// The core's winding analysis of a mesh as the file has it, in owning storage.
+struct WindingAnalysis {
+    WindingReport report{};
+    std::vector<WindingPart> parts;
+};
+
+// Analyses the winding of `triangles` into `analysis` and, under repair, turns over in place the
+// faces repair_winding marks. Fails only as analyze_winding does (bad_index).
+Status apply_winding(std::span<const Vec3q32> vertices, std::span<Triangle> triangles, WindingPolicy policy,
+                     WindingAnalysis& analysis);
+
 class LoadedBody {
 public:
-    // Parses and prepares `text`. On failure returns false and sets `error` to
+    // Parses `text`, applies the winding policy (so that face and vertex normals follow the repaired
+    // winding) and prepares the body. On failure returns false and sets `error` to
     // "SOURCE:LINE: message" (or "SOURCE: message" where no line applies).
-    bool load(std::string_view text, const std::string& source, std::string& error);
+    bool load(std::string_view text, const std::string& source, std::string& error,
+              WindingPolicy winding = WindingPolicy::repair);
 
     const Body& body() const { return body_; }
     std::size_t vertex_count() const { return raw_vertices_.size(); }
+    // The mesh as rendered: raw coordinates and the triangles after the winding policy.
+    RawMesh raw_mesh() const { return {raw_vertices_, triangles_}; }
+    // The file's winding before repair, and what repair changed (or would change, under trust).
+    const WindingAnalysis& winding() const { return winding_; }
 
 private:
     std::vector<Vec3q32> raw_vertices_;
@@ -25,6 +47,7 @@ private:
     std::vector<Vec3q16> positions_;
     std::vector<Vec3q14> face_normals_;
     std::vector<Vec3q14> vertex_normals_;
+    WindingAnalysis winding_;
     Body body_{};
 };
 

@@ -3,7 +3,9 @@
 #include <string_view>
 #include <vector>
 
+#include "bake_command.hpp"
 #include "compare_command.hpp"
+#include "info_command.hpp"
 #include "render_command.hpp"
 
 namespace {
@@ -12,6 +14,8 @@ constexpr const char* kUsage =
     "usage: fxr COMMAND [ARGS]\n"
     "  render    render a body to a PPM/PNG image (fxr render --help)\n"
     "  compare   measure the integer core against the float reference, as JSON (fxr compare --help)\n"
+    "  bake      write a body as a C++ header for firmware (fxr bake --help)\n"
+    "  info      counts, bounds, parts and winding of a model, and what repair changes (fxr info --help)\n"
     "  --help    this text\n"
     "  --version the version\n";
 
@@ -39,7 +43,9 @@ int main(int argc, char** argv) {
         int (*run)(std::span<const std::string_view>, std::ostream&, std::ostream&);
     };
     const Command commands[] = {{"render", fxr::host::render_usage, fxr::host::run_render},
-                                {"compare", fxr::host::compare_usage, fxr::host::run_compare}};
+                                {"compare", fxr::host::compare_usage, fxr::host::run_compare},
+                                {"info", fxr::host::info_usage, fxr::host::run_info},
+                                {"bake", fxr::host::bake_usage, fxr::host::run_bake}};
     for (const Command& c : commands) {
         if (command != c.name) continue;
         for (const std::string_view arg : rest) {

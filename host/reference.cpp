@@ -215,7 +215,8 @@ Status make_reference_body(const RawMesh& raw, ReferenceBody& body) {
     return Status::ok;
 }
 
-bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error) {
+bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
+                         WindingPolicy winding) {
     const ObjCounts counts = count_obj(text);
     std::vector<Vec3q32> vertices(counts.vertices);
     std::vector<Triangle> triangles(counts.triangles);
@@ -224,6 +225,10 @@ bool load_reference_body(std::string_view text, const std::string& source, Refer
     if (status == Status::ok) {
         vertices.resize(parsed.vertex_count);
         triangles.resize(parsed.triangle_count);
+        WindingAnalysis analysis;
+        status = apply_winding(vertices, triangles, winding, analysis);
+    }
+    if (status == Status::ok) {
         status = make_reference_body({vertices, triangles}, body);
     }
     if (status == Status::ok) return true;

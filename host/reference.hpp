@@ -13,6 +13,7 @@
 
 #include "camera.hpp"
 #include "color.hpp"
+#include "loaded_body.hpp"
 #include "mesh.hpp"
 #include "render.hpp"
 #include "status.hpp"
@@ -35,9 +36,11 @@ struct ReferenceBody {
 // bad_index or zero_extent, as prepare_body does.
 Status make_reference_body(const RawMesh& raw, ReferenceBody& body);
 
-// Parses OBJ text with the core's parser, then make_reference_body. On failure `error` is
+// Parses OBJ text with the core's parser, applies the winding policy as LoadedBody::load does (so
+// both render the same triangles), then make_reference_body. On failure `error` is
 // "SOURCE:LINE: message" (or "SOURCE: message"), as LoadedBody::load writes it.
-bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error);
+bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
+                         WindingPolicy winding = WindingPolicy::repair);
 
 // ---- the camera (exercise 5) -------------------------------------------------------------------
 

@@ -26,6 +26,8 @@ const char* const kSceneUsage =
     "  --diffuse II,KD       light intensity 0-255 and coefficient 0-1 (default 255,0.8)\n"
     "  --color RRGGBB        surface colour (default e8b06a)\n"
     "  --background RRGGBB   background colour (default 1c222e)\n"
+    "  --winding POLICY      repair (turn each closed part outward, make each part consistent) | trust\n"
+    "                        (the faces as the file winds them) (default repair; see fxr info)\n"
     "Scene coordinates must lie within +-1024.\n";
 
 std::string render_usage() {
@@ -34,7 +36,9 @@ std::string render_usage() {
                        "  -o, --output FILE     image to write (default fxr.ppm; a name ending in .png writes PNG)\n"
                        "  --png                 also write a PNG beside the PPM (FILE with .png)\n"
                        "  --preset bench        the reference scene for comparisons (options after it still apply)\n"
-                       "  --frames N            render the frame N times (for profilers), write the last\n") +
+                       "  --frames N            render the frame N times (for profilers), write the last\n"
+                       "  --band-rows N         render in bands of N rows, each with band-sized colour and depth\n"
+                       "                        buffers (strip rendering for small RAM; the same image)\n") +
            kSceneUsage;
 }
 
@@ -94,7 +98,7 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
         constexpr std::string_view kValueOptions[] = {"-o",      "--output",  "--size",    "--mode",    "--cull",
                                                       "--eye",   "--target",  "--up",      "--light",   "--fov",
                                                       "--ambient", "--diffuse", "--color", "--background",
-                                                      "--preset", "--frames"};
+                                                      "--preset", "--frames", "--winding", "--band-rows"};
         if (std::find(std::begin(kValueOptions), std::end(kValueOptions), arg) == std::end(kValueOptions)) {
             return "unknown option " + std::string(arg);
         }
@@ -111,6 +115,10 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
             const auto frames = parse_count(value);
             if (!frames || *frames < 1 || *frames > 1000000) return bad() + " (1..1000000)";
             options.frames = *frames;
+        } else if (arg == "--band-rows") {
+            const auto rows = parse_count(value);
+            if (!rows || *rows < 1 || *rows > kMaxFrameSide) return bad() + " (1.." + std::to_string(kMaxFrameSide) + ")";
+            options.band_rows = *rows;
         } else if (arg == "--size") {
             const auto size = parse_size(value);
             if (!size || size->first < 1 || size->second < 1 || size->first > kMaxFrameSide ||
@@ -123,6 +131,10 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
             const auto name = std::find(kModeNames.begin(), kModeNames.end(), value);
             if (name == kModeNames.end()) return bad() + " (wire, flat or gouraud)";
             scene.mode = static_cast<ShadeMode>(name - kModeNames.begin());
+        } else if (arg == "--winding") {
+            const auto name = std::find(kWindingNames.begin(), kWindingNames.end(), value);
+            if (name == kWindingNames.end()) return bad() + " (repair or trust)";
+            options.winding = static_cast<WindingPolicy>(name - kWindingNames.begin());
         } else if (arg == "--cull") {
             const auto name = std::find(kCullNames.begin(), kCullNames.end(), value);
             if (name == kCullNames.end()) return bad() + " (scene, screen or none)";
@@ -154,13 +166,52 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
     return std::nullopt;
 }
 
+namespace {
+
+// Strip rendering: each finished band is copied into its rows of the whole frame.
+struct BandCopy {
+    std::vector<std::uint16_t>& frame;
+    static Status deliver(void* context, const Rgb565Target& band) {
+        auto& self = *static_cast<BandCopy*>(context);
+        const std::size_t first = static_cast<std::size_t>(band.band.begin) * static_cast<std::size_t>(band.width);
+        const std::size_t count = static_cast<std::size_t>(band.band.end - band.band.begin) * static_cast<std::size_t>(band.width);
+        std::copy_n(band.pixels.begin(), count, self.frame.begin() + static_cast<std::ptrdiff_t>(first));
+        return Status::ok;
+    }
+};
+
+std::optional<std::string> render_in_bands(const LoadedBody& body, const RenderOptions& options, const Palette& palette,
+                                           Frame& frame) {
+    const int band_rows = options.band_rows < options.height ? options.band_rows : options.height;
+    const std::size_t band_pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(band_rows);
+    std::vector<std::uint16_t> band_pixels_storage(band_pixels), band_depth(band_pixels);
+    std::vector<std::uint32_t> bins(band_bin_entries(body.body().triangles.size(), options.height, band_rows));
+    std::vector<ScreenVertex> screen(body.vertex_count());
+    std::vector<std::uint16_t> intensities(body.vertex_count());
+    const BandStorage storage{options.width, options.height, band_rows, band_pixels_storage, band_depth, bins,
+                              &palette, pack_rgb565(options.background)};
+    BandCopy copy{frame.pixels};
+    const Status status = render_bands(body.body(), options.scene, {screen, intensities}, storage,
+                                       {&copy, &BandCopy::deliver}, frame.stats);
+    if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
+    return std::nullopt;
+}
+
+} // namespace
+
 std::optional<std::string> render_frame(const LoadedBody& body, const RenderOptions& options, Frame& frame) {
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
     frame.width = options.width;
     frame.height = options.height;
     frame.pixels.assign(pixels, 0);
-    std::vector<std::uint16_t> depth(pixels);
     const Palette palette = make_palette(options.color);
+    if (options.band_rows > 0) {
+        for (int k = 0; k < options.frames; ++k) {
+            if (auto problem = render_in_bands(body, options, palette, frame)) return problem;
+        }
+        return std::nullopt;
+    }
+    std::vector<std::uint16_t> depth(pixels);
     Rgb565Target target{frame.pixels, {depth}, options.width, options.height, &palette};
     for (int k = 0; k < options.frames; ++k) {
         target.clear(pack_rgb565(options.background));
@@ -188,7 +239,7 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
     std::string storage, error;
     ModelText model;
     LoadedBody body;
-    if (!read_model(options, storage, model, error) || !body.load(model.text, model.source, error)) {
+    if (!read_model(options, storage, model, error) || !body.load(model.text, model.source, error, options.winding)) {
         err << "fxr render: " << error << "\n";
         return 1;
     }

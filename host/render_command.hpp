@@ -19,6 +19,8 @@ namespace fxr::host {
 // The command-line names of the shading modes and culling methods, in the enums' order.
 inline constexpr std::array<std::string_view, 3> kModeNames{"wire", "flat", "gouraud"};
 inline constexpr std::array<std::string_view, 3> kCullNames{"scene", "screen", "none"};
+// The names of the winding policies (--winding), in WindingPolicy's order.
+inline constexpr std::array<std::string_view, 2> kWindingNames{"repair", "trust"};
 
 struct RenderOptions {
     std::optional<std::string> model_path;  // none: the built-in body
@@ -30,6 +32,8 @@ struct RenderOptions {
     Rgb888 color{0xE8, 0xB0, 0x6A};
     Rgb888 background{0x1C, 0x22, 0x2E};
     int frames = 1;  // render the frame this many times (for profilers); the last one is written
+    int band_rows = 0;  // > 0: strip rendering in bands of this many rows (render_bands)
+    WindingPolicy winding = WindingPolicy::repair;  // --winding: turn the file's faces outward, or trust it
 
     // The reference scene for comparisons with other renderers (--preset bench): eye (0,0,3)
     // looking at the origin, up +y, the frustum +-(1/3)(8/7) at near 1 (a vertical field of view

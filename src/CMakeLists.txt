@@ -4,6 +4,7 @@ add_library(fxr_core STATIC
     status.cpp
     decimal.cpp
     obj_parse.cpp
+    winding.cpp
     place.cpp
     normals.cpp
     body.cpp

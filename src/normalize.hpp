@@ -31,7 +31,8 @@ constexpr Vec3<T> normalize(const Vec3<std::int64_t>& v, int frac_bits) {
                                     static_cast<std::uint64_t>(s.y * s.y) +
                                     static_cast<std::uint64_t>(s.z * s.z);
     // |s| >= 2^29 because one component has 30 bits; |c| <= |s|, so |c| << frac_bits / |s| <= 2^frac_bits.
-    const std::int64_t length = isqrt64(length_sq);
+    // One Divisor for the three components: on 32-bit CPUs one reciprocal, no library division.
+    const Divisor length = make_divisor(isqrt64(length_sq));
     const auto unit = [&](std::int64_t c) { return static_cast<T>(div_round(c * (std::int64_t{1} << frac_bits), length)); };
     return {unit(s.x), unit(s.y), unit(s.z)};
 }

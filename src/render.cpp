@@ -24,9 +24,12 @@ RasterVertex raster_vertex(const ScreenVertex& s, std::uint16_t intensity_q8) {
             intensity_q22 < kMaxRasterIntensityQ22 ? intensity_q22 : kMaxRasterIntensityQ22};
 }
 
+// The mean of three placed positions (|c| <= 2^16, so the sums fit 32 bits and a 32-bit CPU
+// divides them itself), rounded half away from zero.
 Vec3q16 centroid(const Vec3q16& a, const Vec3q16& b, const Vec3q16& c) {
     const auto mean = [](std::int32_t p, std::int32_t q, std::int32_t r) {
-        return static_cast<std::int32_t>(div_round(std::int64_t{p} + q + r, 3));
+        const std::int32_t sum = p + q + r;
+        return sum >= 0 ? (sum + 1) / 3 : -((-sum + 1) / 3);
     };
     return {mean(a.x, b.x, c.x), mean(a.y, b.y, c.y), mean(a.z, b.z, c.z)};
 }

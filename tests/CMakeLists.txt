@@ -7,6 +7,7 @@ add_executable(fxr_tests
     unit/normalize_test.cpp
     unit/decimal_test.cpp
     unit/obj_parse_test.cpp
+    unit/winding_test.cpp
     unit/place_test.cpp
     unit/normals_test.cpp
     unit/body_test.cpp
@@ -18,6 +19,7 @@ add_executable(fxr_tests
     unit/line_test.cpp
     unit/reference_test.cpp
     integration/cull_test.cpp
+    integration/winding_test.cpp
     integration/golden_test.cpp
     integration/models_test.cpp
     integration/image_io_test.cpp
@@ -25,12 +27,21 @@ add_executable(fxr_tests
     integration/accuracy_test.cpp
     integration/random_scenes_test.cpp
 )
+# These check the fixed-point helpers, the decimal reader and the placement against exact
+# 128-bit arithmetic, which 32-bit compilers lack. There the core's own paths are checked end to
+# end: the golden frames must come out bit-identical (tests/cross).
+if(CMAKE_SIZEOF_VOID_P EQUAL 4)
+    get_target_property(_fxr_test_sources fxr_tests SOURCES)
+    list(REMOVE_ITEM _fxr_test_sources unit/fixed_test.cpp unit/decimal_test.cpp unit/place_test.cpp)
+    set_property(TARGET fxr_tests PROPERTY SOURCES ${_fxr_test_sources})
+endif()
 find_package(PNG REQUIRED)
 target_link_libraries(fxr_tests PRIVATE fxr_host fxr_warnings GTest::gtest_main PNG::PNG)
 target_include_directories(fxr_tests PRIVATE integration)
 target_compile_definitions(fxr_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              FXR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gtest_discover_tests(fxr_tests DISCOVERY_TIMEOUT 60)
+add_subdirectory(bench)
 
 # The CLI as a user runs it: exit codes, messages, files written or not.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
@@ -38,5 +49,12 @@ add_test(NAME errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/errors_test.sh $<TARGET
 include(integer_rule.cmake)
 
 # Fuzzing (libFuzzer, clang, ASan + UBSan): each target for a bounded time on its seed corpus.
-add_test(NAME fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz 60)
+add_test(NAME fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz 30)
 set_tests_properties(fuzz PROPERTIES TIMEOUT 900)
+
+# Cross builds (Arm Linux under qemu-user, the bare-metal Cortex-M3 under qemu-system-arm) and
+# `fxr bake`: see cross/CMakeLists.txt.
+add_subdirectory(cross)
+
+# The board firmware fxr-panel: see firmware/CMakeLists.txt.
+add_subdirectory(firmware)

@@ -112,4 +112,41 @@ check "panels PNG written" test -s panels.png
 check "panels are three frames wide" test "$(od -An -tu1 -j16 -N4 panels.png | awk '{print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4}')" -eq 720
 rm -f panels.png
 
+# Winding: fxr info reports, render and compare repair by default, --winding trust keeps the file.
+run 0 --help
+check "--help lists info" grep -q "info " out
+run 0 info --help
+check "info --help shows --json" grep -q -- --json out
+run 0 render --help
+check "render --help shows --winding" grep -q -- --winding out
+run 0 info "$data/models/fer/kocka.obj"
+check "info: the cube's counts" grep -q "^vertices: 8$" out
+check "info: the cube's bounds" grep -qF "bounds: x 0 .. 1, y 0 .. 1, z 0 .. 1" out
+check "info: the cube is one closed part" grep -qF "parts: 1 (1 closed, 0 open), 0 inward" out
+check "info: the cube needs nothing" grep -qF "repair: 0 faces turned over" out
+check "info writes no file" no_files_but
+awk '$1 == "f" { print "f", $2, $4, $3; next } { print }' "$data/models/fer/kocka.obj" >inward.obj
+run 0 info inward.obj
+check "info: an inward cube" grep -qF "parts: 1 (1 closed, 0 open), 1 inward" out
+check "info: an inward cube is turned over" grep -qF "repair: 12 faces turned over" out
+run 0 info inward.obj --json
+check "info --json prints one line" test "$(wc -l <out)" -eq 1
+check "info --json: the part" grep -qF '"part_list":[{"first_face":0,"faces":12,"closed":true,"orientable":true,"volume":"inward"' out
+run 0 render inward.obj --mode flat -o repaired.ppm
+run 0 render "$data/models/fer/kocka.obj" --mode flat -o outward.ppm
+run 0 render inward.obj --mode flat --winding trust -o trusted.ppm
+check "render repairs an inward cube to the outward one's frame" cmp -s repaired.ppm outward.ppm
+check "render --winding trust keeps the file's winding" not cmp -s trusted.ppm outward.ppm
+rm -f repaired.ppm outward.ppm trusted.ppm
+run 0 compare inward.obj --size 32x32
+check "compare reports the winding policy" grep -qF '"winding":"repair"' out
+run 0 compare inward.obj --size 32x32 --winding trust
+check "compare --winding trust" grep -qF '"winding":"trust"' out
+check "compare with the file's winding: the reference draws the same faces" grep -q '"coverage_mismatch":0,' out
+rm -f inward.obj
+run 1 info bad.obj
+check "info: a missing file named" grep -q "fxr info: bad.obj" err
+run 2 info a.obj b.obj
+check "info: two models refused" grep -q "more than one model" err
+
 finish

@@ -397,4 +397,26 @@ run 0 compare --size 8x8 --grid 1024
 check "compare --grid 1024 (the largest) runs" grep -q '"positions":1024' out
 clean
 
+# ---- --winding and fxr info ----
+
+for value in sideways Repair ''; do
+    usage "bad value for --winding: '$value' (repair or trust)" render --winding "$value"
+    usage "bad value for --winding: '$value' (repair or trust)" compare --winding "$value"
+done
+usage "option --winding needs a value" render --winding
+usage "unknown option --bogus" info --bogus
+usage "unknown option --winding" info "$in/tri.obj" --winding trust
+usage "more than one model given: $in/b.obj" info "$in/tri.obj" "$in/b.obj"
+fails 1 "fxr info: $in/index-past.obj:5: face index out of range" info "$in/index-past.obj"
+fails 1 "fxr info: $in/number.obj:4: malformed number" info "$in/number.obj"
+fails 1 "missing.obj: No such file or directory" info "$in/missing.obj"
+fails 1 "adir.obj: not a regular file" info "$in/adir.obj"
+fails 1 "point.obj: all vertices are at one point (zero extent)" info "$in/point.obj"
+fails 1 "nofaces.obj: no faces" info "$in/nofaces.obj" --json
+run 0 info "$in/degenerate.obj"
+check "info: degenerate faces counted" grep -qF "degenerate faces: 2 repeated index, 1 zero area" out
+run 0 info "$in/segment.obj" --json
+check "info: a closed part of zero volume" grep -qF '"closed":true,"orientable":true,"volume":"zero"' out
+clean
+
 finish

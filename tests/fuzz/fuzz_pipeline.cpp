@@ -14,6 +14,7 @@
 #include "obj_parse.hpp"
 #include "render.hpp"
 #include "target.hpp"
+#include "winding.hpp"
 
 namespace {
 
@@ -43,6 +44,17 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (parsed.status != fxr::Status::ok) return 0;
     raw.resize(parsed.vertex_count);
     triangles.resize(parsed.triangle_count);
+
+    // The winding repair, as fxr render does by default (bit 6 of the choice byte: trust the file).
+    if ((data[0] & 0x40) == 0) {
+        const fxr::WindingSizes sizes = fxr::winding_scratch_sizes(triangles.size());
+        std::vector<fxr::WindingHalfEdge> half_edges(sizes.half_edges);
+        std::vector<fxr::WindingFace> faces(sizes.faces);
+        std::vector<fxr::WindingPartSums> part_sums(sizes.part_sums);
+        std::vector<fxr::WindingPart> parts(sizes.parts);
+        fxr::WindingReport report{};
+        if (fxr::repair_winding(raw, triangles, {half_edges, faces, part_sums}, parts, report) != fxr::Status::ok) std::abort();
+    }
 
     std::vector<fxr::Vec3q16> positions(raw.size());
     std::vector<fxr::Vec3q14> face_normals(triangles.size()), vertex_normals(raw.size());

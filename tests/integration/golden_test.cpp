@@ -1,4 +1,5 @@
-// Golden images: the default scene (fxr render's defaults, 240x240) of six bodies in each mode,
+// Golden images: the default scene (fxr render's defaults, 240x240) of six bodies in each mode (and
+// the repaired tsd00 filled),
 // checked by the hash of the RGB565 frame. Each hash sits in tests/golden/NAME_MODE.txt beside the
 // PNG it was reviewed as. After a deliberate change, run with FXR_UPDATE_GOLDEN=1 to rewrite both,
 // then look at every PNG before committing.
@@ -55,10 +56,34 @@ TEST_P(Golden, FrameMatchesReviewedImage) {
     }
 }
 
+// Strip rendering gives the same frame: bands of 16 rows (15 KB of buffers at 240 wide), of 7 rows
+// (bands that do not divide the height) and of one row.
+TEST_P(Golden, BandsAreBitIdenticalToTheWholeFrame) {
+    host::LoadedBody body;
+    test::load_body(std::get<0>(GetParam()), body);
+    host::RenderOptions options;
+    options.scene.mode = std::get<1>(GetParam());
+    host::Frame whole;
+    ASSERT_FALSE(host::render_frame(body, options, whole));
+    for (const int rows : {16, 7, 1}) {
+        options.band_rows = rows;
+        host::Frame banded;
+        ASSERT_FALSE(host::render_frame(body, options, banded));
+        ASSERT_EQ(banded.pixels, whole.pixels) << rows << "-row bands";
+        EXPECT_EQ(banded.stats.drawn, whole.stats.drawn);
+        EXPECT_EQ(banded.stats.culled, whole.stats.culled);
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Bodies, Golden,
                          testing::Combine(testing::Values("fer/kocka.obj", "fer/tetrahedron.obj", "fer/teddy.obj",
                                                           "fer/bird.obj", "fer/frog.obj", "real/bunny.obj"),
                                           testing::Values(ShadeMode::wire, ShadeMode::flat, ShadeMode::gouraud)),
+                         [](const testing::TestParamInfo<Case>& param_info) { return case_name(param_info.param); });
+
+// The course's temple, wound inward in the file: repaired by default, so culling shows its front faces.
+INSTANTIATE_TEST_SUITE_P(Repaired, Golden,
+                         testing::Combine(testing::Values("fer/tsd00.obj"), testing::Values(ShadeMode::flat, ShadeMode::gouraud)),
                          [](const testing::TestParamInfo<Case>& param_info) { return case_name(param_info.param); });
 
 } // namespace

@@ -93,7 +93,7 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
     int in_range = 0;
     for (int scene_index = 0; scene_index < 1000; ++scene_index) {
         SCOPED_TRACE("chunk " + std::to_string(chunk) + " scene " + std::to_string(scene_index));
-        const std::size_t b = random() % bodies.core.size();
+        const std::size_t b = static_cast<std::size_t>(random() % bodies.core.size());
         RenderOptions options;
         options.width = 1 + static_cast<int>(random() % 96);
         options.height = 1 + static_cast<int>(random() % 96);

@@ -1,0 +1,139 @@
+#include "float_renderer.hpp"
+
+#include <cmath>
+
+#include "float_raster.hpp"
+#include "float_target.hpp"
+#include "float_view.hpp"
+#include "line.hpp"
+
+namespace fxr::bench {
+namespace {
+
+Float3 to_float(const glm::dvec3& v) { return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)}; }
+
+float dot(const Float3& a, const Float3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+Float3 sub(const Float3& a, const Float3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+Float3 unit_or_zero(const Float3& v) {
+    const float length = std::sqrt(dot(v, v));
+    if (length == 0) return {0, 0, 0};
+    const float inv = 1 / length;
+    return {v.x * inv, v.y * inv, v.z * inv};
+}
+
+// (6.7) with Ia*ka and Ii*kd as 0..255 floats.
+struct FloatLight {
+    Float3 position;   // a point light, or for a directional one the unit direction towards it
+    bool directional;
+    float ambient;     // Ia * ka
+    float diffuse;     // Ii * kd
+};
+
+FloatLight float_light(const Lighting& l) {
+    const auto q16 = [](std::int32_t v) { return static_cast<float>(v) * (1.0f / 65536.0f); };
+    const Float3 position{q16(l.light_position.x), q16(l.light_position.y), q16(l.light_position.z)};
+    const auto term = [](std::int32_t level, std::int32_t k_q15) {
+        return static_cast<float>(level) * static_cast<float>(k_q15) * (1.0f / 32768.0f);
+    };
+    return {l.directional ? unit_or_zero(position) : position, l.directional,
+            term(l.ambient_level, l.ambient_k_q15), term(l.diffuse_level, l.diffuse_k_q15)};
+}
+
+// I = Ia*ka + Ii*kd*max(0, L.N), L the unit vector from `point` to the light; at most 255.
+float intensity(const FloatLight& light, const Float3& normal, const Float3& point) {
+    const Float3 to_light = light.directional ? light.position : unit_or_zero(sub(light.position, point));
+    const float cosine = dot(to_light, normal);
+    const float i = light.ambient + (cosine > 0 ? light.diffuse * cosine : 0.0f);
+    return i < 255.0f ? i : 255.0f;
+}
+
+std::uint8_t level_of(float intensity) { return static_cast<std::uint8_t>(intensity + 0.5f); }  // 0..255 in
+
+Float3 centroid(const Float3& a, const Float3& b, const Float3& c) {
+    return {(a.x + b.x + c.x) * (1.0f / 3), (a.y + b.y + c.y) * (1.0f / 3), (a.z + b.z + c.z) * (1.0f / 3)};
+}
+
+} // namespace
+
+FloatBody make_float_body(const host::ReferenceBody& body) {
+    FloatBody out;
+    for (const glm::dvec3& p : body.positions) out.positions.push_back(to_float(p));
+    for (const glm::dvec3& n : body.face_normals) out.face_normals.push_back(to_float(n));
+    for (const glm::dvec3& n : body.vertex_normals) out.vertex_normals.push_back(to_float(n));
+    out.triangles = body.triangles;
+    return out;
+}
+
+template <typename Target>
+Status render_float(const FloatBody& body, const Scene& scene, const FloatScratch& scratch, Target& target,
+                    RenderStats& stats) {
+    stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0};
+    const std::size_t vertices = body.positions.size();
+    if (scratch.screen.size() < vertices || scratch.intensity.size() < vertices) return Status::storage_too_small;
+    FloatView view;
+    const Status status = make_float_view(scene.camera, target.width, target.height, view);
+    if (status != Status::ok) return status;
+    if (target.depth.size() < static_cast<std::size_t>(target.width) * static_cast<std::size_t>(target.height)) {
+        return Status::storage_too_small;
+    }
+
+    const FloatLight light = float_light(scene.lighting);
+    const bool gouraud = scene.mode == ShadeMode::gouraud;
+    for (std::size_t v = 0; v < vertices; ++v) {
+        scratch.screen[v] = project(view, body.positions[v]);
+        if (gouraud) scratch.intensity[v] = intensity(light, body.vertex_normals[v], body.positions[v]);
+    }
+
+    for (std::size_t i = 0; i < body.triangles.size(); ++i) {
+        const Triangle& t = body.triangles[i];
+        // The scene test (6.1): N.(O - V1) > 0.
+        if (scene.cull == CullMode::scene && !(dot(body.face_normals[i], sub(view.eye, body.positions[t.a])) > 0)) {
+            ++stats.culled;
+            continue;
+        }
+        const FloatScreenVertex& sa = scratch.screen[t.a];
+        const FloatScreenVertex& sb = scratch.screen[t.b];
+        const FloatScreenVertex& sc = scratch.screen[t.c];
+        if (!sa.drawable || !sb.drawable || !sc.drawable) {
+            ++stats.rejected;
+            continue;
+        }
+        const auto corner = [&](const FloatScreenVertex& s, std::uint32_t v) {
+            return FloatCorner{s.x_q8, s.y_q8, s.depth, gouraud ? scratch.intensity[v] : 0.0f};
+        };
+        const FloatCorner a = corner(sa, t.a);
+        FloatCorner b = corner(sb, t.b), c = corner(sc, t.c);
+        if (!(signed_area2(a, b, c) > 0)) {
+            if (scene.cull != CullMode::none) {  // the screen test (6.3)
+                ++stats.culled;
+                continue;
+            }
+            const FloatCorner swap = b;  // cull none: both orientations drawn
+            b = c;
+            c = swap;
+        }
+        ++stats.drawn;
+        target.begin_face(static_cast<std::uint32_t>(i));
+        switch (scene.mode) {
+        case ShadeMode::wire:
+            draw_line(target, a.x_q8, a.y_q8, b.x_q8, b.y_q8, 255);
+            draw_line(target, b.x_q8, b.y_q8, c.x_q8, c.y_q8, 255);
+            draw_line(target, c.x_q8, c.y_q8, a.x_q8, a.y_q8, 255);
+            break;
+        case ShadeMode::flat: {
+            const Float3 centre = centroid(body.positions[t.a], body.positions[t.b], body.positions[t.c]);
+            fill_float_triangle<false>(target, a, b, c, level_of(intensity(light, body.face_normals[i], centre)));
+            break;
+        }
+        case ShadeMode::gouraud:
+            fill_float_triangle<true>(target, a, b, c, 0);
+            break;
+        }
+    }
+    return Status::ok;
+}
+
+template Status render_float(const FloatBody&, const Scene&, const FloatScratch&, FloatRgb565Target&, RenderStats&);
+template Status render_float(const FloatBody&, const Scene&, const FloatScratch&, FloatLevelTarget&, RenderStats&);
+
+} // namespace fxr::bench

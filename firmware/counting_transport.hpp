@@ -1,0 +1,37 @@
+// A Transport in front of another that counts what goes over the bus: bytes, writes, and spidev
+// transfers (a write is split into transfers of at most bufsiz bytes).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "transport.hpp"
+
+namespace fxr::panel {
+
+struct BusCounts {
+    std::uint64_t bytes = 0;
+    std::uint64_t transfers = 0;
+};
+
+class CountingTransport final : public Transport {
+public:
+    CountingTransport(Transport& inner, std::size_t bufsiz) : inner_(inner), bufsiz_(bufsiz) {}
+
+    Problem write(std::span<const std::uint8_t> bytes) override {
+        counts_.bytes += bytes.size();
+        counts_.transfers += (bytes.size() + bufsiz_ - 1) / bufsiz_;
+        return inner_.write(bytes);
+    }
+    Problem set_line(Line line, bool high) override { return inner_.set_line(line, high); }
+    void delay_us(std::uint32_t microseconds) override { inner_.delay_us(microseconds); }
+
+    const BusCounts& counts() const { return counts_; }
+
+private:
+    Transport& inner_;
+    std::size_t bufsiz_;
+    BusCounts counts_;
+};
+
+} // namespace fxr::panel

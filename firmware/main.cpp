@@ -1,0 +1,34 @@
+// fxr-panel: the board program. SIGINT and SIGTERM ask the frame loop to stop; the panel is then
+// switched off and the lines released before exit.
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <string_view>
+#include <vector>
+
+#include "panel_program.hpp"
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler needs a lock-free flag");
+
+extern "C" void request_stop(int) { stop_requested.store(true); }
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const std::vector<std::string_view> args(argv + 1, argv + argc);
+    for (const std::string_view arg : args) {
+        if (arg == "--help" || arg == "-h") {
+            std::cout << fxr::panel::panel_usage();
+            return 0;
+        }
+    }
+    struct sigaction action{};
+    action.sa_handler = request_stop;
+    sigemptyset(&action.sa_mask);
+    sigaction(SIGINT, &action, nullptr);
+    sigaction(SIGTERM, &action, nullptr);
+    return fxr::panel::run_panel(args, std::cout, std::cerr, stop_requested);
+}

@@ -1,0 +1,62 @@
+// What the driver needs to know about a module: controller, visible glass, rotation, colour order
+// and inversion; and what follows from it: the frame size, MADCTL and the GRAM offsets.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+
+#include "transport.hpp"
+
+namespace fxr::panel {
+
+enum class Controller : std::uint8_t { st7789, ili9341 };
+inline constexpr std::array<std::string_view, 2> kControllerNames{"st7789", "ili9341"};
+
+// Both controllers hold a frame memory (GRAM) of 240 columns x 320 rows in their native portrait
+// orientation. A smaller glass (the 240x240 ST7789 modules) shows GRAM rows 0..239.
+inline constexpr int kGramColumns = 240;
+inline constexpr int kGramRows = 320;
+
+// MADCTL (0x36) bits, the same on both controllers.
+inline constexpr std::uint8_t kMadctlMY = 0x80;   // row address order: bottom to top
+inline constexpr std::uint8_t kMadctlMX = 0x40;   // column address order: right to left
+inline constexpr std::uint8_t kMadctlMV = 0x20;   // row/column exchange
+inline constexpr std::uint8_t kMadctlBGR = 0x08;  // colour filter order B,G,R
+
+struct PanelSpec {
+    Controller controller = Controller::st7789;
+    int glass_width = 240;   // visible columns in the native orientation (rotation 0)
+    int glass_height = 240;  // visible rows in the native orientation
+    int rotation = 0;        // quarter turns: the frame appears turned this many times clockwise on the glass
+    bool bgr = false;        // set MADCTL BGR: the module's colour filter is B,G,R
+    bool invert = true;      // send INVON: the glass shows inverted levels (normally-black IPS)
+    // Column and row added to every CASET / RASET address; none: where the glass sits in GRAM for
+    // this rotation (see geometry()).
+    std::optional<std::array<int, 2>> offset;
+};
+
+// The usual module for each controller: a 240x240 IPS ST7789 (RGB, inverted) and a 240x320 TN
+// ILI9341 (BGR, not inverted).
+PanelSpec default_spec(Controller controller);
+
+struct Geometry {
+    int width;          // frame columns (the glass's, turned by the rotation)
+    int height;         // frame rows
+    int column_offset;  // added to frame x in CASET
+    int row_offset;     // added to frame y in RASET
+    std::uint8_t madctl;
+};
+
+// Rotation r uses MADCTL 0, MX|MV, MX|MY, MY|MV. The glass sits at GRAM columns 0..glass_width-1,
+// rows 0..glass_height-1; a mirrored address runs from the far end of GRAM, so a mirrored axis
+// needs the offset (GRAM extent - glass extent): 80 rows in rotation 2 and 80 columns in
+// rotation 3 for a 240x240 glass, none for 240x320.
+Geometry geometry(const PanelSpec& spec);
+
+// A message if the spec cannot work: a glass larger than GRAM, a rotation outside 0..3, or an
+// offset that puts the frame outside GRAM.
+Problem check_spec(const PanelSpec& spec);
+
+} // namespace fxr::panel

@@ -1,0 +1,243 @@
+#include "panel_options.hpp"
+
+#include <algorithm>
+#include <charconv>
+
+#include "file_io.hpp"
+#include "options.hpp"
+
+namespace fxr::panel {
+
+const char* const kPanelUsage =
+    "Panel (also as NAME = VALUE lines in --config FILE; the command line wins):\n"
+    "  --panel st7789|ili9341    controller (default st7789)\n"
+    "  --panel-size WxH          glass in its native portrait orientation (default 240x240 for st7789,\n"
+    "                            240x320 for ili9341)\n"
+    "  --rotation 0..3           quarter turns clockwise on the glass (default 0; 1 is landscape)\n"
+    "  --bgr yes|no              colour filter B,G,R (default no for st7789, yes for ili9341)\n"
+    "  --invert yes|no           INVON for IPS glass (default yes for st7789, no for ili9341)\n"
+    "  --offset X,Y              CASET/RASET offset (default: where the glass sits in GRAM)\n"
+    "  --spidev PATH             SPI device (default /dev/spidev0.0)\n"
+    "  --speed HZ                SPI clock, e.g. 32000000 or 62.5M (default 32M)\n"
+    "  --spi-mode 0..3           SPI mode (default 0; 3 for modules without chip select)\n"
+    "  --gpiochip NAME           GPIO chip (default gpiochip0)\n"
+    "  --dc N  --reset N|none  --backlight N|none   line offsets (default 25, 27, 24)\n"
+    "  --full-refresh-every K    send every K-th frame whole (default 0: only the first)\n"
+    "  --turn DEG                the eye's turn about the vertical axis per frame (default 2)\n"
+    "Run:\n"
+    "  --config FILE             settings file\n"
+    "  --emulate OUT.ppm         drive an emulated panel instead and write what it shows\n"
+    "  --frames N                stop after N frames (default: at SIGINT / SIGTERM)\n"
+    "  --stats                   print bytes, windows and transfers per frame at the end\n";
+
+std::string gpiochip_path(std::string_view name) {
+    if (!name.empty() && name.front() == '/') return std::string(name);
+    if (!name.empty() && std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+        return "/dev/gpiochip" + std::string(name);
+    }
+    return "/dev/" + std::string(name);
+}
+
+PanelSpec PanelOptions::spec() const {
+    PanelSpec spec = default_spec(controller);
+    if (panel_size) {
+        spec.glass_width = (*panel_size)[0];
+        spec.glass_height = (*panel_size)[1];
+    }
+    spec.rotation = rotation;
+    if (bgr) spec.bgr = *bgr;
+    if (invert) spec.invert = *invert;
+    spec.offset = offset;
+    return spec;
+}
+
+namespace {
+
+std::optional<bool> parse_yes_no(std::string_view v) {
+    if (v == "yes" || v == "on" || v == "true" || v == "1") return true;
+    if (v == "no" || v == "off" || v == "false" || v == "0") return false;
+    return std::nullopt;
+}
+
+std::optional<unsigned> parse_unsigned(std::string_view v, unsigned max) {
+    const auto n = host::parse_count(v);
+    if (!n || static_cast<unsigned>(*n) > max) return std::nullopt;
+    return static_cast<unsigned>(*n);
+}
+
+// "32000000", "32M", "62.5M", "400k" -> Hz.
+std::optional<std::uint32_t> parse_hz(std::string_view v) {
+    std::uint64_t scale = 1;
+    if (!v.empty() && (v.back() == 'M' || v.back() == 'k')) {
+        scale = v.back() == 'M' ? 1'000'000 : 1'000;
+        v.remove_suffix(1);
+    }
+    const std::size_t dot = v.find('.');
+    const auto whole = host::parse_count(v.substr(0, dot));
+    if (!whole) return std::nullopt;
+    std::uint64_t hz = static_cast<std::uint64_t>(*whole) * scale;
+    if (dot != std::string_view::npos) {
+        const std::string_view fraction = v.substr(dot + 1);
+        if (fraction.empty() || fraction.size() > 3 || !host::parse_count(fraction)) return std::nullopt;
+        std::uint64_t digits = static_cast<std::uint64_t>(*host::parse_count(fraction)), divisor = 1;
+        for (std::size_t i = 0; i < fraction.size(); ++i) divisor *= 10;
+        if (scale % divisor != 0) return std::nullopt;
+        hz += digits * (scale / divisor);
+    }
+    if (hz < 1'000 || hz > 125'000'000) return std::nullopt;
+    return static_cast<std::uint32_t>(hz);
+}
+
+std::optional<std::array<int, 2>> parse_two(std::string_view v, char separator) {
+    const std::size_t at = v.find(separator);
+    if (at == std::string_view::npos) return std::nullopt;
+    const auto a = host::parse_count(v.substr(0, at)), b = host::parse_count(v.substr(at + 1));
+    if (!a || !b || *a > 4096 || *b > 4096) return std::nullopt;
+    return std::array<int, 2>{*a, *b};
+}
+
+std::string_view trim(std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+    return s;
+}
+
+// Options that take a value and are not settings.
+constexpr std::string_view kRunOptions[] = {"--config", "--emulate", "--frames"};
+constexpr std::string_view kSettingNames[] = {"panel", "panel-size", "rotation", "bgr", "invert", "offset",
+                                              "spidev", "speed", "spi-mode", "gpiochip", "dc", "reset",
+                                              "backlight", "full-refresh-every", "turn"};
+
+bool is_setting_option(std::string_view arg) {
+    return arg.size() > 2 && arg.substr(0, 2) == "--" &&
+           std::find(std::begin(kSettingNames), std::end(kSettingNames), arg.substr(2)) != std::end(kSettingNames);
+}
+
+} // namespace
+
+Problem apply_setting(std::string_view name, std::string_view value, PanelOptions& o) {
+    const auto bad = [&](const char* expected) {
+        return "bad value for " + std::string(name) + ": '" + std::string(value) + "' (" + expected + ")";
+    };
+    if (name == "panel") {
+        const auto it = std::find(kControllerNames.begin(), kControllerNames.end(), value);
+        if (it == kControllerNames.end()) return bad("st7789 or ili9341");
+        o.controller = static_cast<Controller>(it - kControllerNames.begin());
+    } else if (name == "panel-size") {
+        const auto size = parse_two(value, 'x');
+        if (!size || (*size)[0] < 1 || (*size)[1] < 1) return bad("WxH, e.g. 240x240");
+        o.panel_size = size;
+    } else if (name == "rotation") {
+        const auto r = parse_unsigned(value, 3);
+        if (!r) return bad("0, 1, 2 or 3");
+        o.rotation = static_cast<int>(*r);
+    } else if (name == "bgr" || name == "invert") {
+        const auto yes = parse_yes_no(value);
+        if (!yes) return bad("yes or no");
+        (name == "bgr" ? o.bgr : o.invert) = yes;
+    } else if (name == "offset") {
+        const auto offset = parse_two(value, ',');
+        if (!offset) return bad("X,Y, non-negative");
+        o.offset = offset;
+    } else if (name == "spidev") {
+        if (value.empty()) return bad("a device path such as /dev/spidev0.0");
+        o.spidev = std::string(value);
+    } else if (name == "speed") {
+        const auto hz = parse_hz(value);
+        if (!hz) return bad("1000 to 125000000 Hz, e.g. 32000000 or 62.5M");
+        o.speed_hz = *hz;
+    } else if (name == "spi-mode") {
+        const auto mode = parse_unsigned(value, 3);
+        if (!mode) return bad("0, 1, 2 or 3");
+        o.spi_mode = static_cast<std::uint8_t>(*mode);
+    } else if (name == "gpiochip") {
+        if (value.empty()) return bad("a chip such as gpiochip0");
+        o.gpiochip = gpiochip_path(value);
+    } else if (name == "dc" || name == "reset" || name == "backlight") {
+        const auto line = parse_unsigned(value, 1023);
+        if (name == "dc") {
+            if (!line) return bad("a line offset 0-1023");
+            o.dc_line = *line;
+        } else {
+            if (!line && value != "none") return bad("a line offset 0-1023 or none");
+            (name == "reset" ? o.reset_line : o.backlight_line) = line;
+        }
+    } else if (name == "full-refresh-every") {
+        const auto k = parse_unsigned(value, 1'000'000);
+        if (!k) return bad("0 to 1000000 frames");
+        o.full_refresh_every = static_cast<int>(*k);
+    } else if (name == "turn") {
+        const auto deg = host::parse_q16(value);
+        if (!deg || *deg < -360 * (1 << 16) || *deg > 360 * (1 << 16)) return bad("degrees, -360 to 360");
+        o.turn_deg_q16 = *deg;
+    } else {
+        return "unknown setting '" + std::string(name) + "'";
+    }
+    return std::nullopt;
+}
+
+Problem apply_config_text(std::string_view text, const std::string& source, PanelOptions& options) {
+    int line_number = 0;
+    while (!text.empty()) {
+        ++line_number;
+        const std::size_t end = text.find('\n');
+        std::string_view line = text.substr(0, end);
+        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+        line = trim(line.substr(0, line.find('#')));
+        if (line.empty()) continue;
+        const auto where = source + ":" + std::to_string(line_number) + ": ";
+        const std::size_t equals = line.find('=');
+        if (equals == std::string_view::npos) return where + "expected NAME = VALUE";
+        if (auto problem = apply_setting(trim(line.substr(0, equals)), trim(line.substr(equals + 1)), options)) {
+            return where + *problem;
+        }
+    }
+    return std::nullopt;
+}
+
+Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& options,
+                         std::vector<std::string_view>& scene_args) {
+    // The file first, so that every command-line setting overrides it.
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        if (args[i] != "--config") continue;
+        if (i + 1 == args.size()) return "option --config needs a value";
+        const std::string path(args[i + 1]);
+        std::string text, error;
+        if (!host::read_file(path, text, error)) return "cannot read config: " + error;
+        if (auto problem = apply_config_text(text, path, options)) return problem;
+    }
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const std::string_view arg = args[i];
+        if (arg == "--stats") {
+            options.stats = true;
+            continue;
+        }
+        if (arg == "--size" || arg == "-o" || arg == "--output" || arg == "--png") {
+            return "option " + std::string(arg) + " is not for fxr-panel: the panel sets the size and is the output "
+                   "(--emulate OUT.ppm writes what it shows)";
+        }
+        const bool is_run_option = std::find(std::begin(kRunOptions), std::end(kRunOptions), arg) != std::end(kRunOptions);
+        if (!is_run_option && !is_setting_option(arg)) {
+            // The model, a scene option and its value, or an unknown option for the scene parser to name.
+            scene_args.push_back(arg);
+            if (arg.size() > 1 && arg[0] == '-' && i + 1 < args.size()) scene_args.push_back(args[++i]);
+            continue;
+        }
+        if (i + 1 == args.size()) return "option " + std::string(arg) + " needs a value";
+        const std::string_view value = args[++i];
+        if (arg == "--config") continue;
+        if (arg == "--emulate") {
+            if (value.empty()) return "bad value for --emulate: '' (a PPM file name)";
+            options.emulate = std::string(value);
+        } else if (arg == "--frames") {
+            const auto n = host::parse_count(value);
+            if (!n || *n < 1) return "bad value for --frames: '" + std::string(value) + "' (1 or more)";
+            options.frames = *n;
+        } else if (auto problem = apply_setting(arg.substr(2), value, options)) {
+            return problem;
+        }
+    }
+    return std::nullopt;
+}
+
+} // namespace fxr::panel

@@ -1,0 +1,60 @@
+// fxr-panel's settings: the panel, the bus and lines, the run. Each setting has one name, used as
+// `--NAME VALUE` on the command line and as `NAME = VALUE` in the config file (--config FILE:
+// one setting a line, '#' starts a comment, blank lines ignored). The command line overrides the file.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "panel_geometry.hpp"
+#include "transport.hpp"
+
+namespace fxr::panel {
+
+struct PanelOptions {
+    // Panel: the controller's defaults (default_spec) unless set.
+    Controller controller = Controller::st7789;
+    std::optional<std::array<int, 2>> panel_size;  // native glass columns x rows
+    int rotation = 0;
+    std::optional<bool> bgr, invert;
+    std::optional<std::array<int, 2>> offset;
+    // Bus and lines (Raspberry Pi defaults: SPI0 CE0, DC on GPIO25, RESET on GPIO27, backlight on GPIO24).
+    std::string spidev = "/dev/spidev0.0";
+    std::uint32_t speed_hz = 32'000'000;
+    std::uint8_t spi_mode = 0;
+    std::string gpiochip = "/dev/gpiochip0";
+    unsigned dc_line = 25;
+    std::optional<unsigned> reset_line = 27;      // none: not wired
+    std::optional<unsigned> backlight_line = 24;  // none: not wired (always lit)
+    // The run (command line only, except full-refresh-every and turn).
+    std::optional<std::string> emulate;  // write what the emulated panel shows to this PPM
+    std::optional<int> frames;           // stop after this many; none: until SIGINT/SIGTERM
+    int full_refresh_every = 0;
+    std::int32_t turn_deg_q16 = 2 << 16;  // eye's turn per frame, degrees Q16.16
+    bool stats = false;
+
+    PanelSpec spec() const;
+};
+
+// Applies one setting. Returns a message for an unknown name or a bad value.
+Problem apply_setting(std::string_view name, std::string_view value, PanelOptions& options);
+
+// Applies the settings of a config file's text; messages are "SOURCE:LINE: ...".
+Problem apply_config_text(std::string_view text, const std::string& source, PanelOptions& options);
+
+// Splits fxr-panel's arguments: panel settings, --config FILE (read first, whatever its
+// position), --emulate, --frames, --stats go into `options`; the rest (model and scene options)
+// into `scene_args`. Returns a message for bad usage.
+Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& options,
+                         std::vector<std::string_view>& scene_args);
+
+// "gpiochip0", "0" or "/dev/gpiochip0" -> "/dev/gpiochip0".
+std::string gpiochip_path(std::string_view name);
+
+extern const char* const kPanelUsage;
+
+} // namespace fxr::panel

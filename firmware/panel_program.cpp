@@ -1,0 +1,179 @@
+#include "panel_program.hpp"
+
+#include <chrono>
+#include <memory>
+#include <ostream>
+
+#include "file_io.hpp"
+#include "image_io.hpp"
+#include "panel_emulator.hpp"
+#include "spidev_transport.hpp"
+
+namespace fxr::panel {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr auto kProgressEvery = std::chrono::seconds(2);
+
+// "12.3": tenths from a count of thousandths.
+std::string tenths(std::uint64_t thousandths) {
+    const std::uint64_t t = (thousandths + 50) / 100;
+    return std::to_string(t / 10) + "." + std::to_string(t % 10);
+}
+
+struct Interval {
+    std::uint64_t frames = 0, render_us = 0, send_us = 0, bytes = 0, windows = 0;
+};
+
+void print_progress(std::ostream& out, std::uint64_t frame, const Interval& i) {
+    const std::uint64_t frame_us = (i.render_us + i.send_us) / i.frames;
+    out << "frame " << frame << ": " << tenths(frame_us) << " ms/frame (render " << tenths(i.render_us / i.frames)
+        << " ms, send " << tenths(i.send_us / i.frames) << " ms), "
+        << tenths(frame_us == 0 ? 0 : 1'000'000'000 / frame_us) << " fps, " << i.bytes / i.frames << " bytes in "
+        << tenths(i.windows * 1000 / i.frames) << " windows/frame\n"
+        << std::flush;
+}
+
+std::uint64_t micros(Clock::duration d) {
+    return static_cast<std::uint64_t>(std::chrono::duration_cast<std::chrono::microseconds>(d).count());
+}
+
+void print_totals(std::ostream& out, const RunTotals& t, const Geometry& g, std::size_t bufsiz) {
+    const std::size_t full = window_bytes({0, 0, g.width - 1, g.height - 1});
+    // Five transfers open the window (CASET, its data, RASET, its data, RAMWR), the pixels take bufsiz each.
+    const std::size_t full_transfers = 5 + (full - kWindowOpenBytes + bufsiz - 1) / bufsiz;
+    out << "frames: " << t.frames << " (" << g.width << "x" << g.height << ", bufsiz " << bufsiz << ")\n"
+        << "full frame: " << full << " bytes, 1 window, " << full_transfers << " transfers\n";
+    if (t.frames < 2) return;
+    const std::uint64_t n = t.frames - 1;
+    out << "changed spans, mean over frames 2.." << t.frames << ": " << t.later.bytes / n << " bytes/frame ("
+        << tenths(t.later.bytes * 100'000 / (n * full)) << " % of full), " << tenths(t.later_windows * 1000 / n)
+        << " windows/frame, " << tenths(t.later.transfers * 1000 / n) << " transfers/frame, "
+        << t.later_full_frames << " sent whole\n";
+}
+
+} // namespace
+
+std::string panel_usage() {
+    return std::string("usage: fxr-panel [MODEL.obj] [scene options] [panel options]\n"
+                       "Renders MODEL.obj (default: a built-in cow) turning about the vertical axis through the view\n"
+                       "point and streams the frames to an ST7789 / ILI9341 SPI panel (spidev + libgpiod).\n"
+                       "Scene options, as in fxr render (the panel sets the size):\n") +
+           host::kSceneUsage + kPanelUsage;
+}
+
+Problem show_frames(PanelDriver& driver, const CountingTransport& counter, TurningBody& body, const PanelOptions& options,
+                    const std::atomic<bool>& stop, std::ostream& progress, RunTotals& totals) {
+    const auto fail = [&driver](std::string message) {
+        driver.force_off();
+        return Problem(std::move(message));
+    };
+    if (auto problem = driver.start()) return fail(*problem);
+    FrameSender sender(driver, options.full_refresh_every);
+    Interval interval;
+    Clock::time_point last_report = Clock::now();
+    for (std::uint64_t k = 0; !options.frames || k < static_cast<std::uint64_t>(*options.frames); ++k) {
+        if (stop.load()) break;
+        const Clock::time_point begin = Clock::now();
+        if (auto problem = body.render(k)) return fail(*problem);
+        const Clock::time_point rendered = Clock::now();
+        const BusCounts before = counter.counts();
+        SendStats sent;
+        if (auto problem = sender.send(body.pixels(), sent)) return fail(*problem);
+        if (k == 0) {
+            if (auto problem = driver.display_on()) return fail(*problem);
+        }
+        const Clock::time_point done = Clock::now();
+        const BusCounts frame{counter.counts().bytes - before.bytes, counter.counts().transfers - before.transfers};
+        ++totals.frames;
+        if (k > 0) {
+            totals.later.bytes += frame.bytes;
+            totals.later.transfers += frame.transfers;
+            totals.later_windows += sent.windows;
+            totals.later_full_frames += sent.full ? 1 : 0;
+        }
+        interval.frames += 1;
+        interval.render_us += micros(rendered - begin);
+        interval.send_us += micros(done - rendered);
+        interval.bytes += frame.bytes;
+        interval.windows += sent.windows;
+        if (done - last_report >= kProgressEvery) {
+            print_progress(progress, k + 1, interval);
+            interval = {};
+            last_report = done;
+        }
+    }
+    return std::nullopt;
+}
+
+int run_panel(std::span<const std::string_view> args, std::ostream& out, std::ostream& err, const std::atomic<bool>& stop) {
+    PanelOptions options;
+    std::vector<std::string_view> scene_args;
+    host::RenderOptions scene;
+    Problem usage_problem = parse_panel_args(args, options, scene_args);
+    if (!usage_problem) {
+        if (auto problem = host::parse_render_options(scene_args, scene)) usage_problem = *problem;
+    }
+    const PanelSpec spec = options.spec();
+    if (!usage_problem) usage_problem = check_spec(spec);
+    if (usage_problem) {
+        err << "fxr-panel: " << *usage_problem << "\n" << panel_usage();
+        return 2;
+    }
+    std::string storage, error;
+    host::ModelText model;
+    host::LoadedBody body;
+    if (!host::read_model(scene, storage, model, error) || !body.load(model.text, model.source, error, scene.winding)) {
+        err << "fxr-panel: " << error << "\n";
+        return 1;
+    }
+    // The transport: the emulated module the settings describe, or the board's spidev and lines.
+    std::unique_ptr<PanelEmulator> emulator;
+    std::unique_ptr<SpidevTransport> spidev;
+    Transport* transport = nullptr;
+    std::size_t bufsiz = kDefaultSpidevBufsiz;
+    if (options.emulate) {
+        emulator = std::make_unique<PanelEmulator>(module_for(spec));
+        transport = emulator.get();
+    } else {
+        const SpidevSettings settings{options.spidev, options.speed_hz, options.spi_mode, options.gpiochip,
+                                      {options.dc_line, options.reset_line, options.backlight_line}};
+        if (auto problem = SpidevTransport::open(settings, spidev)) {
+            err << "fxr-panel: " << *problem << "\n";
+            return 1;
+        }
+        transport = spidev.get();
+        bufsiz = spidev->bufsiz();
+    }
+    CountingTransport counter(*transport, bufsiz);
+    PanelDriver driver(counter, spec);
+    const Geometry& g = driver.geometry();
+    TurningBody frames(body, scene, g.width, g.height, options.turn_deg_q16);
+    RunTotals totals;
+    if (auto problem = show_frames(driver, counter, frames, options, stop, out, totals)) {
+        err << "fxr-panel: " << model.source << ": " << *problem << "\n";
+        return 1;
+    }
+    // What the panel shows, upright as the viewer holds it, before it is switched off.
+    std::vector<std::uint16_t> shown;
+    if (emulator) shown = turn_clockwise(emulator->visible(), spec.glass_width, spec.glass_height, 4 - spec.rotation);
+    if (auto problem = driver.stop()) {
+        driver.force_off();
+        err << "fxr-panel: " << *problem << "\n";
+        return 1;
+    }
+    if (emulator && !host::write_file_atomic(*options.emulate, host::encode_ppm(shown, g.width, g.height), error)) {
+        err << "fxr-panel: cannot write " << error << "\n";
+        return 1;
+    }
+    if (stop.load()) out << "stopped by signal after " << totals.frames << " frames\n";
+    if (options.stats) print_totals(out, totals, g, bufsiz);
+    if (!out.flush()) {
+        err << "fxr-panel: cannot write to standard output\n";
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace fxr::panel

@@ -1,0 +1,38 @@
+// fxr-panel as a function: options, the body, the transport (spidev + libgpiod, or the emulator
+// with --emulate), the frame loop, the orderly stop.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <iosfwd>
+#include <span>
+#include <string_view>
+
+#include "counting_transport.hpp"
+#include "frame_sender.hpp"
+#include "panel_driver.hpp"
+#include "panel_options.hpp"
+#include "turning_body.hpp"
+
+namespace fxr::panel {
+
+struct RunTotals {
+    std::uint64_t frames = 0;
+    BusCounts later;  // every frame after the first (which is sent whole), summed
+    std::uint64_t later_windows = 0;
+    std::uint64_t later_full_frames = 0;
+};
+
+// Starts the panel, sends frames of `body` until options.frames are shown or `stop` is set, and
+// leaves the panel showing the last one. `counter` must be the driver's transport. On failure the
+// panel is forced off (PanelDriver::force_off) and the message returned.
+Problem show_frames(PanelDriver& driver, const CountingTransport& counter, TurningBody& body, const PanelOptions& options,
+                    const std::atomic<bool>& stop, std::ostream& progress, RunTotals& totals);
+
+// The whole program: exit status 0 on success (also when stopped by `stop`), 1 on a runtime
+// failure, 2 on bad usage.
+int run_panel(std::span<const std::string_view> args, std::ostream& out, std::ostream& err, const std::atomic<bool>& stop);
+
+std::string panel_usage();
+
+} // namespace fxr::panel

@@ -1,0 +1,80 @@
+#include "spidev_transport.hpp"
+
+#include <fcntl.h>
+#include <linux/spi/spidev.h>
+#include <sys/ioctl.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+
+namespace fxr::panel {
+
+namespace {
+
+std::string device_error(const std::string& what, int error_number) {
+    std::string text = what + ": " + std::strerror(error_number);
+    if (error_number == ENOENT) text += " (is SPI enabled? dtparam=spi=on in config.txt, then reboot)";
+    if (error_number == EACCES || error_number == EPERM) text += " (add the user to the spi group, or run as root)";
+    if (error_number == ENOTTY || error_number == EINVAL) text += " (not a spidev device)";
+    return text;
+}
+
+} // namespace
+
+std::size_t read_spidev_bufsiz(const char* path) {
+    std::ifstream file(path);
+    std::size_t bufsiz = 0;
+    if (file >> bufsiz && bufsiz > 0) return bufsiz;
+    return kDefaultSpidevBufsiz;
+}
+
+Problem open_spidev(const std::string& device, std::uint32_t speed_hz, std::uint8_t mode, UniqueFd& fd) {
+    UniqueFd opened(::open(device.c_str(), O_RDWR | O_CLOEXEC));
+    if (!opened) return device_error("cannot open " + device, errno);
+    std::uint8_t bits = 8;
+    if (::ioctl(opened.get(), SPI_IOC_WR_MODE, &mode) != 0) return device_error("cannot set SPI mode on " + device, errno);
+    if (::ioctl(opened.get(), SPI_IOC_WR_BITS_PER_WORD, &bits) != 0) {
+        return device_error("cannot set 8 bits per word on " + device, errno);
+    }
+    if (::ioctl(opened.get(), SPI_IOC_WR_MAX_SPEED_HZ, &speed_hz) != 0) {
+        return device_error("cannot set " + std::to_string(speed_hz) + " Hz on " + device, errno);
+    }
+    fd = std::move(opened);
+    return std::nullopt;
+}
+
+Problem SpidevTransport::open(const SpidevSettings& settings, std::unique_ptr<SpidevTransport>& transport) {
+    UniqueFd fd;
+    if (auto problem = open_spidev(settings.device, settings.speed_hz, settings.mode, fd)) return problem;
+    std::unique_ptr<SpidevTransport> opened(
+        new SpidevTransport(std::move(fd), settings.device, settings.speed_hz, read_spidev_bufsiz()));
+    if (auto problem = GpioLines::open(settings.gpiochip, settings.lines, opened->lines_)) return problem;
+    transport = std::move(opened);
+    return std::nullopt;
+}
+
+Problem SpidevTransport::write(std::span<const std::uint8_t> bytes) {
+    while (!bytes.empty()) {
+        const std::size_t length = std::min(bytes.size(), bufsiz_);
+        spi_ioc_transfer transfer{};
+        transfer.tx_buf = reinterpret_cast<std::uintptr_t>(bytes.data());
+        transfer.len = static_cast<std::uint32_t>(length);
+        transfer.speed_hz = speed_hz_;
+        transfer.bits_per_word = 8;
+        if (::ioctl(fd_.get(), SPI_IOC_MESSAGE(1), &transfer) < 0) {
+            return device_error("SPI transfer of " + std::to_string(length) + " bytes on " + device_ + " failed", errno);
+        }
+        bytes = bytes.subspan(length);
+    }
+    return std::nullopt;
+}
+
+void SpidevTransport::delay_us(std::uint32_t microseconds) {
+    timespec left{static_cast<std::time_t>(microseconds / 1'000'000), static_cast<long>(microseconds % 1'000'000) * 1000};
+    while (::nanosleep(&left, &left) != 0 && errno == EINTR) {
+    }
+}
+
+} // namespace fxr::panel

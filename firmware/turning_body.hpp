@@ -1,0 +1,35 @@
+// Frames of the body turning: frame k is the scene with the eye orbited by k times the turn step
+// (orbit.hpp), rendered by the core into an RGB565 frame with per-frame scratch held here.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "loaded_body.hpp"
+#include "render_command.hpp"
+#include "transport.hpp"
+
+namespace fxr::panel {
+
+class TurningBody {
+public:
+    // `scene` gives the scene and colours; the frame is width x height.
+    TurningBody(const host::LoadedBody& body, const host::RenderOptions& scene, int width, int height,
+                std::int32_t turn_deg_q16);
+
+    Problem render(std::uint64_t frame_index);
+    std::span<const std::uint16_t> pixels() const { return pixels_; }
+
+private:
+    const host::LoadedBody& body_;
+    Scene scene_;
+    int width_, height_;
+    std::int32_t turn_deg_q16_;
+    Palette palette_;
+    std::uint16_t background_;
+    std::vector<std::uint16_t> pixels_, depth_, intensities_;
+    std::vector<ScreenVertex> screen_;
+};
+
+} // namespace fxr::panel

@@ -1,0 +1,217 @@
+#include "info_command.hpp"
+
+#include <algorithm>
+#include <iterator>
+#include <ostream>
+
+#include "compare_command.hpp"
+#include "decimal.hpp"
+#include "fixed.hpp"
+#include "render_command.hpp"
+
+namespace fxr::host {
+
+std::string info_usage() {
+    return "usage: fxr info [MODEL.obj] [--json]\n"
+           "Reports what MODEL.obj (default: the built-in cow) holds and what winding repair (the default\n"
+           "of fxr render and fxr compare, --winding repair) does to it:\n"
+           "  vertices, triangles, bounds (the file's coordinates)\n"
+           "  degenerate faces: a repeated corner index (in no part), or zero area (collinear corners)\n"
+           "  edges: boundary (one face), non-manifold (three or more faces), inconsistent (two faces of\n"
+           "    a part that run it the same way whichever way the part is turned)\n"
+           "  parts: faces connected through edges that two faces share; each closed (every edge used\n"
+           "    by two of its faces) or open, and wound outward / inward / zero (signed volume of a\n"
+           "    closed part), consistent (open), non-orientable, or mixed (faces of the file disagree)\n"
+           "  repair: faces turned over; inward closed parts turned outward, mixed parts made consistent\n"
+           "  --json                one line of JSON listing every part (the text lists the first 20)\n";
+}
+
+std::optional<std::string> parse_info_options(std::span<const std::string_view> args, InfoOptions& options) {
+    for (const std::string_view arg : args) {
+        if (arg == "--json") {
+            options.json = true;
+        } else if (!arg.empty() && arg[0] == '-') {
+            return "unknown option " + std::string(arg);
+        } else if (options.model_path) {
+            return "more than one model given: " + std::string(arg);
+        } else {
+            options.model_path = std::string(arg);
+        }
+    }
+    return std::nullopt;
+}
+
+std::string q32_decimal(std::int64_t raw) {
+    const std::uint64_t magnitude = abs_u64(raw);
+    const std::uint64_t fraction_mask = (std::uint64_t{1} << kQ32) - 1;
+    // The exact decimal digits of the fraction f / 2^32 (at most 32: 2^-32 = 5^32 / 10^32).
+    std::string exact;
+    for (std::uint64_t f = magnitude & fraction_mask; f != 0; f &= fraction_mask) {
+        f *= 10;
+        exact.push_back(static_cast<char>('0' + (f >> kQ32)));
+    }
+    for (std::size_t digits = 0;; ++digits) {
+        // Rounded to `digits` places, half up; the exact expansion (digits = size) always reads back.
+        std::string kept = exact.substr(0, digits);
+        std::uint64_t integer = magnitude >> kQ32;
+        if (digits < exact.size() && exact[digits] >= '5') {
+            std::size_t i = kept.size();
+            while (i > 0 && kept[i - 1] == '9') kept[--i] = '0';
+            if (i == 0) ++integer;
+            else ++kept[i - 1];
+        }
+        while (!kept.empty() && kept.back() == '0') kept.pop_back();
+        std::string text = (raw < 0 && (integer != 0 || !kept.empty()) ? "-" : "") + std::to_string(integer);
+        if (!kept.empty()) text += "." + kept;
+        const DecimalResult back = parse_decimal_q32(text);
+        if (back.status == Status::ok && back.value_q32 == raw) return text;
+    }
+}
+
+std::string part_winding_text(const WindingPart& part) {
+    if (!part.orientable) return "non-orientable";
+    std::string text = !part.closed                           ? "consistent"
+                       : part.volume == VolumeSign::positive ? "outward"
+                       : part.volume == VolumeSign::negative ? "inward"
+                                                             : "zero";
+    return part.disagreeing_faces != 0 ? text + ", mixed" : text;
+}
+
+namespace {
+
+struct Bounds {
+    Vec3q32 lo, hi;
+};
+
+Bounds raw_bounds(const RawMesh& mesh) {
+    Bounds b{mesh.vertices[0], mesh.vertices[0]};
+    for (const Vec3q32& v : mesh.vertices) {
+        b.lo = {std::min(b.lo.x, v.x), std::min(b.lo.y, v.y), std::min(b.lo.z, v.z)};
+        b.hi = {std::max(b.hi.x, v.x), std::max(b.hi.y, v.y), std::max(b.hi.z, v.z)};
+    }
+    return b;
+}
+
+std::string decimal_list(const Vec3q32& v) {
+    return q32_decimal(v.x) + "," + q32_decimal(v.y) + "," + q32_decimal(v.z);
+}
+
+std::string n(std::uint32_t v) { return std::to_string(v); }
+
+// The columns of the part table: each value right-aligned to its heading's width, the winding left.
+struct Column {
+    const char* heading;
+    bool left;
+};
+constexpr Column kPartColumns[] = {{"part", false},     {"first_face", false}, {"faces", false},
+                                   {"closed", false},   {"winding          ", true}, {"boundary", false},
+                                   {"non-manifold", false}, {"zero-area", false}, {"flipped", false}};
+
+std::string table_row(const std::string (&cells)[std::size(kPartColumns)]) {
+    std::string row;
+    for (std::size_t i = 0; i < std::size(kPartColumns); ++i) {
+        const std::size_t width = std::string_view(kPartColumns[i].heading).size();
+        const std::string pad(cells[i].size() < width ? width - cells[i].size() : 0, ' ');
+        row += (i == 0 ? "" : "  ") + (kPartColumns[i].left ? cells[i] + pad : pad + cells[i]);
+    }
+    while (!row.empty() && row.back() == ' ') row.pop_back();
+    return row + "\n";
+}
+
+// The JSON value of a part's volume sign: null where it is undefined (open or non-orientable).
+std::string volume_json(VolumeSign sign) {
+    switch (sign) {
+    case VolumeSign::positive: return "\"outward\"";
+    case VolumeSign::negative: return "\"inward\"";
+    case VolumeSign::zero: return "\"zero\"";
+    case VolumeSign::undefined: break;
+    }
+    return "null";
+}
+
+} // namespace
+
+std::string info_text(const LoadedBody& body, const std::string& source, std::size_t listed_parts) {
+    const RawMesh mesh = body.raw_mesh();
+    const WindingReport& r = body.winding().report;
+    const std::span<const WindingPart> parts = body.winding().parts;
+    const Bounds b = raw_bounds(mesh);
+    std::string t = "model: " + source + "\n";
+    t += "vertices: " + std::to_string(mesh.vertices.size()) + "\ntriangles: " + n(r.triangles) + "\n";
+    t += "bounds: x " + q32_decimal(b.lo.x) + " .. " + q32_decimal(b.hi.x) + ", y " + q32_decimal(b.lo.y) + " .. " +
+         q32_decimal(b.hi.y) + ", z " + q32_decimal(b.lo.z) + " .. " + q32_decimal(b.hi.z) + "\n";
+    t += "degenerate faces: " + n(r.repeated_index_faces) + " repeated index, " + n(r.zero_area_faces) + " zero area\n";
+    t += "edges: " + n(r.boundary_edges) + " boundary, " + n(r.nonmanifold_edges) + " non-manifold, " +
+         n(r.inconsistent_edges) + " inconsistent\n";
+    t += "parts: " + n(r.parts) + " (" + n(r.closed_parts) + " closed, " + n(r.parts - r.closed_parts) + " open), " +
+         n(r.inward_parts) + " inward, " + n(r.mixed_parts) + " mixed, " + n(r.nonorientable_parts) +
+         " non-orientable\n";
+    t += "repair: " + n(r.flipped_faces) + " faces turned over (" + n(r.inward_parts) + " inward parts turned outward, " +
+         n(r.mixed_parts) + " mixed parts made consistent, " + n(r.nonorientable_parts) + " non-orientable parts left)\n";
+    std::string headings[std::size(kPartColumns)];
+    for (std::size_t i = 0; i < std::size(kPartColumns); ++i) headings[i] = kPartColumns[i].heading;
+    t += table_row(headings);
+    for (std::size_t i = 0; i < std::min(listed_parts, parts.size()); ++i) {
+        const WindingPart& p = parts[i];
+        t += table_row({std::to_string(i), n(p.first_face), n(p.faces), p.closed ? "yes" : "no", part_winding_text(p),
+                        n(p.boundary_edges), n(p.nonmanifold_edges), n(p.zero_area_faces), n(p.flipped_faces)});
+    }
+    if (parts.size() > listed_parts) t += "... " + std::to_string(parts.size() - listed_parts) + " more parts (--json lists every part)\n";
+    return t;
+}
+
+std::string info_json(const LoadedBody& body, const std::string& source) {
+    const RawMesh mesh = body.raw_mesh();
+    const WindingReport& r = body.winding().report;
+    const Bounds b = raw_bounds(mesh);
+    std::string j = "{\"model\":" + json_string(source);
+    j += ",\"vertices\":" + std::to_string(mesh.vertices.size()) + ",\"triangles\":" + n(r.triangles);
+    j += ",\"bounds\":{\"min\":[" + decimal_list(b.lo) + "],\"max\":[" + decimal_list(b.hi) + "]}";
+    j += ",\"degenerate\":{\"repeated_index\":" + n(r.repeated_index_faces) + ",\"zero_area\":" + n(r.zero_area_faces) + "}";
+    j += ",\"edges\":{\"boundary\":" + n(r.boundary_edges) + ",\"nonmanifold\":" + n(r.nonmanifold_edges) +
+         ",\"inconsistent\":" + n(r.inconsistent_edges) + "}";
+    j += ",\"parts\":{\"count\":" + n(r.parts) + ",\"closed\":" + n(r.closed_parts) + ",\"open\":" +
+         n(r.parts - r.closed_parts) + ",\"inward\":" + n(r.inward_parts) + ",\"mixed\":" + n(r.mixed_parts) +
+         ",\"nonorientable\":" + n(r.nonorientable_parts) + "}";
+    j += ",\"repair\":{\"flipped_faces\":" + n(r.flipped_faces) + ",\"inward_parts_turned\":" + n(r.inward_parts) +
+         ",\"mixed_parts_made_consistent\":" + n(r.mixed_parts) + "}";
+    j += ",\"part_list\":[";
+    const std::span<const WindingPart> parts = body.winding().parts;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const WindingPart& p = parts[i];
+        j += std::string(i == 0 ? "" : ",") + "{\"first_face\":" + n(p.first_face) + ",\"faces\":" + n(p.faces) +
+             ",\"closed\":" + (p.closed ? "true" : "false") + ",\"orientable\":" + (p.orientable ? "true" : "false") +
+             ",\"volume\":" + volume_json(p.volume) + ",\"winding\":" + json_string(part_winding_text(p)) +
+             ",\"boundary_edges\":" + n(p.boundary_edges) + ",\"nonmanifold_edges\":" + n(p.nonmanifold_edges) +
+             ",\"inconsistent_edges\":" + n(p.inconsistent_edges) + ",\"zero_area_faces\":" + n(p.zero_area_faces) +
+             ",\"disagreeing_faces\":" + n(p.disagreeing_faces) + ",\"flipped_faces\":" + n(p.flipped_faces) + "}";
+    }
+    return j + "]}";
+}
+
+int run_info(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
+    InfoOptions options;
+    if (const auto problem = parse_info_options(args, options)) {
+        err << "fxr info: " << *problem << "\n" << info_usage();
+        return 2;
+    }
+    RenderOptions model_options;
+    model_options.model_path = options.model_path;
+    std::string storage, error;
+    ModelText model;
+    LoadedBody body;
+    if (!read_model(model_options, storage, model, error) ||
+        !body.load(model.text, model.source, error, WindingPolicy::repair)) {
+        err << "fxr info: " << error << "\n";
+        return 1;
+    }
+    constexpr std::size_t kListedParts = 20;
+    out << (options.json ? info_json(body, model.source) + "\n" : info_text(body, model.source, kListedParts));
+    if (!out.flush()) {
+        err << "fxr info: cannot write to standard output\n";
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace fxr::host

@@ -1,0 +1,135 @@
+// A frame streamed through the driver appears on the emulated glass bit-identical to the core's
+// framebuffer, for every panel type, size and rotation (with the 240x240 offsets).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "commands.hpp"
+#include "loaded_body.hpp"
+#include "panel_driver.hpp"
+#include "panel_emulator.hpp"
+#include "panel_test_support.hpp"
+#include "turning_body.hpp"
+
+namespace fxr::panel {
+namespace {
+
+std::vector<std::uint16_t> stream_full_frame(const PanelSpec& spec, const std::vector<std::uint16_t>& frame,
+                                             PanelEmulator& emulator) {
+    PanelDriver driver(emulator, spec);
+    const Geometry& g = driver.geometry();
+    EXPECT_FALSE(driver.start());
+    EXPECT_FALSE(driver.write_window({0, 0, g.width - 1, g.height - 1}, frame));
+    EXPECT_FALSE(driver.display_on());
+    return emulator.visible();
+}
+
+class EveryPanel : public ::testing::TestWithParam<std::tuple<int, int>> {};
+
+TEST_P(EveryPanel, RenderedFrameIsBitIdenticalOnTheGlass) {
+    const auto& [panel, rotation] = GetParam();
+    const test::PanelCase& c = test::kPanelCases[panel];
+    const PanelSpec spec = test::spec_for(c, rotation);
+    ASSERT_FALSE(check_spec(spec));
+    const Geometry g = geometry(spec);
+    host::LoadedBody body;
+    std::string error;
+    ASSERT_TRUE(body.load(host::default_body_text(), "cow", error)) << error;
+    TurningBody frames(body, host::RenderOptions{}, g.width, g.height, 7 << 16);
+    ASSERT_FALSE(frames.render(3));
+    const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
+
+    PanelEmulator emulator(module_for(spec));
+    const auto glass = stream_full_frame(spec, frame, emulator);
+    EXPECT_EQ(glass, test::expected_glass(frame, c.glass_width, c.glass_height, rotation));
+    EXPECT_TRUE(emulator.lit());
+    EXPECT_EQ(emulator.violations(), std::vector<std::string>{});
+}
+
+TEST_P(EveryPanel, EveryPixelValueSurvivesTheWire) {
+    const auto& [panel, rotation] = GetParam();
+    const test::PanelCase& c = test::kPanelCases[panel];
+    const PanelSpec spec = test::spec_for(c, rotation);
+    std::vector<std::uint16_t> frame(static_cast<std::size_t>(c.glass_width * c.glass_height));
+    std::mt19937 random(static_cast<unsigned>(panel * 4 + rotation));
+    for (std::uint16_t& p : frame) p = static_cast<std::uint16_t>(random());
+    PanelEmulator emulator(module_for(spec));
+    EXPECT_EQ(stream_full_frame(spec, frame, emulator), test::expected_glass(frame, c.glass_width, c.glass_height, rotation));
+}
+
+INSTANTIATE_TEST_SUITE_P(Panels, EveryPanel, ::testing::Combine(::testing::Range(0, 3), ::testing::Range(0, 4)),
+                         [](const auto& test_info) {
+                             const test::PanelCase& c = test::kPanelCases[std::get<0>(test_info.param)];
+                             return std::string(kControllerNames[static_cast<int>(c.controller)]) + "_" +
+                                    std::to_string(c.glass_width) + "x" + std::to_string(c.glass_height) + "_rotation" +
+                                    std::to_string(std::get<1>(test_info.param));
+                         });
+
+TEST(PanelGeometry, OffsetsOf240x240GlassInRotations2And3) {
+    PanelSpec spec = default_spec(Controller::st7789);
+    const int expected[4][2] = {{0, 0}, {0, 0}, {0, 80}, {80, 0}};
+    for (int r = 0; r < 4; ++r) {
+        spec.rotation = r;
+        EXPECT_EQ(geometry(spec).column_offset, expected[r][0]) << r;
+        EXPECT_EQ(geometry(spec).row_offset, expected[r][1]) << r;
+    }
+}
+
+TEST(PanelGeometry, IliLandscapeIs320x240) {
+    PanelSpec spec = default_spec(Controller::ili9341);
+    spec.rotation = 1;
+    const Geometry g = geometry(spec);
+    EXPECT_EQ(g.width, 320);
+    EXPECT_EQ(g.height, 240);
+    EXPECT_EQ(g.madctl, kMadctlMX | kMadctlMV | kMadctlBGR);
+}
+
+TEST(PanelEmulator, WrongColourOrderOrInversionShowsOnTheGlass) {
+    const PanelSpec spec = default_spec(Controller::st7789);
+    const std::vector<std::uint16_t> frame(240 * 240, 0xF800);  // pure red
+    Module bgr_module = module_for(spec);
+    bgr_module.bgr_filter = true;
+    PanelEmulator bgr(bgr_module);
+    EXPECT_EQ(stream_full_frame(spec, frame, bgr)[0], 0x001F);  // shows blue
+    Module plain_module = module_for(spec);
+    plain_module.inverted_glass = false;
+    PanelEmulator plain(plain_module);
+    EXPECT_EQ(stream_full_frame(spec, frame, plain)[0], static_cast<std::uint16_t>(~0xF800));
+}
+
+TEST(PanelEmulator, MemoryWriteWrapsInsideTheWindow) {
+    PanelSpec spec = default_spec(Controller::st7789);
+    PanelEmulator emulator(module_for(spec));
+    PanelDriver driver(emulator, spec);
+    ASSERT_FALSE(driver.start());
+    ASSERT_FALSE(driver.display_on());
+    // A 2x2 window at (10, 20) gets 5 pixels: the fifth wraps to the window's first pixel.
+    const auto send = [&](std::uint8_t code, std::vector<std::uint8_t> bytes) {
+        ASSERT_FALSE(emulator.set_line(Line::dc, false));
+        ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{code}));
+        ASSERT_FALSE(emulator.set_line(Line::dc, true));
+        ASSERT_FALSE(emulator.write(bytes));
+    };
+    send(cmd::kColumnSet, {0, 10, 0, 11});
+    send(cmd::kRowSet, {0, 20, 0, 21});
+    send(cmd::kMemoryWrite, {0x11, 0x11, 0x22, 0x22, 0x33, 0x33, 0x44, 0x44, 0x55, 0x55});
+    const auto glass = emulator.visible();
+    // INVON on inverted glass: levels as sent.
+    EXPECT_EQ(glass[20 * 240 + 10], 0x5555);
+    EXPECT_EQ(glass[20 * 240 + 11], 0x2222);
+    EXPECT_EQ(glass[21 * 240 + 10], 0x3333);
+    EXPECT_EQ(glass[21 * 240 + 11], 0x4444);
+}
+
+TEST(PanelEmulator, UprightViewUndoesTheRotation) {
+    const std::vector<std::uint16_t> frame{1, 2, 3, 4, 5, 6};  // 3x2
+    for (int r = 0; r < 4; ++r) {
+        const int gw = r % 2 == 0 ? 3 : 2, gh = r % 2 == 0 ? 2 : 3;
+        const auto glass = test::expected_glass(frame, gw, gh, r);
+        EXPECT_EQ(turn_clockwise(glass, gw, gh, 4 - r), frame) << r;
+        EXPECT_EQ(turn_clockwise(frame, 3, 2, r), glass) << r;
+    }
+}
+
+} // namespace
+} // namespace fxr::panel

@@ -1,0 +1,130 @@
+// The init sequence against the datasheets: the reset pulse, the command order, the parameters and
+// the delays (on the emulator's virtual clock), and the emulator's own timing checks.
+#include <gtest/gtest.h>
+
+#include "commands.hpp"
+#include "panel_driver.hpp"
+#include "panel_emulator.hpp"
+
+namespace fxr::panel {
+namespace {
+
+std::vector<std::uint8_t> codes(const PanelEmulator& emulator) {
+    std::vector<std::uint8_t> out;
+    for (const auto& c : emulator.commands()) out.push_back(c.code);
+    return out;
+}
+
+std::uint64_t time_of(const PanelEmulator& emulator, std::uint8_t code) {
+    for (const auto& c : emulator.commands()) {
+        if (c.code == code) return c.time_us;
+    }
+    ADD_FAILURE() << "no command " << int{code};
+    return 0;
+}
+
+TEST(InitSequence, St7789CommandsParametersAndDelays) {
+    PanelSpec spec = default_spec(Controller::st7789);
+    spec.rotation = 3;
+    PanelEmulator emulator(module_for(spec));
+    PanelDriver driver(emulator, spec);
+    ASSERT_FALSE(driver.start());
+    ASSERT_FALSE(driver.display_on());
+    using namespace cmd;
+    EXPECT_EQ(codes(emulator), (std::vector<std::uint8_t>{kSwReset, kSleepOut, kColmod, kMadctl, kInvertOn, kNormalOn,
+                                                          kDisplayOn}));
+    const auto& commands = emulator.commands();
+    EXPECT_EQ(commands[2].parameters, std::vector<std::uint8_t>{0x55});
+    EXPECT_EQ(commands[3].parameters, std::vector<std::uint8_t>{0xA0});  // MY | MV, RGB
+    // Reset pulse: backlight off first, then RESX low for at least 10 us, high again.
+    const auto& lines = emulator.line_changes();
+    std::vector<std::pair<Line, bool>> line_order;
+    for (const auto& l : lines) line_order.emplace_back(l.line, l.high);
+    ASSERT_GE(lines.size(), 4u);
+    EXPECT_EQ(line_order[0], std::pair(Line::backlight, false));
+    std::size_t low = 0;
+    while (low < lines.size() && !(lines[low].line == Line::reset && !lines[low].high)) ++low;
+    ASSERT_LT(low + 1, lines.size());
+    EXPECT_EQ(lines[low + 1].line, Line::reset);
+    EXPECT_TRUE(lines[low + 1].high);
+    EXPECT_GE(lines[low + 1].time_us - lines[low].time_us, kResetPulseMinUs);
+    const std::uint64_t reset_done = lines[low + 1].time_us;
+    // 120 ms from the reset to SWRESET, from SWRESET to SLPOUT and from SLPOUT to the next command.
+    EXPECT_GE(time_of(emulator, kSwReset) - reset_done, 120000u);
+    EXPECT_GE(time_of(emulator, kSleepOut) - time_of(emulator, kSwReset), 120000u);
+    EXPECT_GE(time_of(emulator, kColmod) - time_of(emulator, kSleepOut), 120000u);
+    // The backlight comes on after DISPON, last.
+    EXPECT_EQ(line_order.back(), std::pair(Line::backlight, true));
+    EXPECT_EQ(emulator.violations(), std::vector<std::string>{});
+    EXPECT_TRUE(emulator.lit());
+}
+
+TEST(InitSequence, Ili9341HasNoInversionAndSetsBgr) {
+    const PanelSpec spec = default_spec(Controller::ili9341);
+    PanelEmulator emulator(module_for(spec));
+    PanelDriver driver(emulator, spec);
+    ASSERT_FALSE(driver.start());
+    using namespace cmd;
+    EXPECT_EQ(codes(emulator), (std::vector<std::uint8_t>{kSwReset, kSleepOut, kColmod, kMadctl, kInvertOff, kNormalOn}));
+    EXPECT_EQ(emulator.commands()[3].parameters, std::vector<std::uint8_t>{kMadctlBGR});
+    EXPECT_FALSE(emulator.lit());  // display stays off until display_on()
+    EXPECT_EQ(emulator.violations(), std::vector<std::string>{});
+}
+
+TEST(InitSequence, StopIsBacklightOffDisplayOffSleepIn) {
+    const PanelSpec spec = default_spec(Controller::st7789);
+    PanelEmulator emulator(module_for(spec));
+    PanelDriver driver(emulator, spec);
+    ASSERT_FALSE(driver.start());
+    ASSERT_FALSE(driver.display_on());
+    const std::size_t before = emulator.commands().size();
+    ASSERT_FALSE(driver.stop());
+    const auto all = codes(emulator);
+    EXPECT_EQ(std::vector<std::uint8_t>(all.begin() + static_cast<std::ptrdiff_t>(before), all.end()),
+              (std::vector<std::uint8_t>{cmd::kDisplayOff, cmd::kSleepIn}));
+    EXPECT_FALSE(emulator.backlight_on());
+    EXPECT_FALSE(emulator.lit());
+    EXPECT_EQ(emulator.violations(), std::vector<std::string>{});
+}
+
+// The emulator catches a sequence without the datasheet delays.
+TEST(EmulatorTiming, ReportsMissingDelays) {
+    PanelEmulator emulator(module_for(default_spec(Controller::st7789)));
+    const auto command = [&](std::uint8_t code) {
+        ASSERT_FALSE(emulator.set_line(Line::dc, false));
+        ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{code}));
+    };
+    ASSERT_FALSE(emulator.set_line(Line::reset, false));
+    emulator.delay_us(2);
+    ASSERT_FALSE(emulator.set_line(Line::reset, true));
+    command(cmd::kSwReset);
+    emulator.delay_us(6000);
+    command(cmd::kSleepOut);
+    command(cmd::kSleepIn);
+    const std::vector<std::string>& v = emulator.violations();
+    const auto has = [&](const char* text) {
+        return std::any_of(v.begin(), v.end(), [&](const std::string& s) { return s.find(text) != std::string::npos; });
+    };
+    EXPECT_TRUE(has("reset pulse shorter than tRW"));
+    EXPECT_TRUE(has("command within 5 ms of the reset"));
+    EXPECT_TRUE(has("SLPOUT within 120 ms of SWRESET"));
+    EXPECT_TRUE(has("command within 5 ms of SLPOUT"));
+    EXPECT_TRUE(has("SLPIN within 120 ms of SLPOUT"));
+}
+
+TEST(EmulatorTiming, BytesDuringResetAndUnknownCommandsAreReported) {
+    PanelEmulator emulator(module_for(default_spec(Controller::st7789)));
+    ASSERT_FALSE(emulator.set_line(Line::reset, false));
+    ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{0x00}));
+    emulator.delay_us(200000);
+    ASSERT_FALSE(emulator.set_line(Line::reset, true));
+    emulator.delay_us(200000);
+    ASSERT_FALSE(emulator.set_line(Line::dc, false));
+    ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{0xB2}));
+    ASSERT_EQ(emulator.violations().size(), 2u);
+    EXPECT_NE(emulator.violations()[0].find("while RESX is low"), std::string::npos);
+    EXPECT_NE(emulator.violations()[1].find("unsupported command 0xB2"), std::string::npos);
+}
+
+} // namespace
+} // namespace fxr::panel

@@ -1,0 +1,62 @@
+#!/usr/bin/env bash
+# fxr-panel as a user runs it, against the emulator and against a missing device: exit codes,
+# messages, files written whole or not at all. Usage: panel_cli_test.sh PATH/TO/fxr-panel PATH/TO/fxr TEST_DATA_DIR
+set -u
+# shellcheck source=../cli_checks.sh
+source "$(dirname "$0")/../cli_checks.sh"
+panel=$(realpath "$1")
+render=$(realpath "$2")
+data=$(realpath "$3")
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+fxr=$panel  # the binary cli_checks.sh's run() starts
+
+run 0 --help
+check "--help lists the panel options" grep -q -- --full-refresh-every out
+
+# One frame on the emulated panel is the frame fxr render makes of the same scene, bit for bit.
+run 0 --emulate shown.ppm --frames 1
+fxr=$render
+run 0 render -o rendered.ppm
+fxr=$panel
+check "emulated 240x240 ST7789 shows what fxr render writes" cmp -s shown.ppm rendered.ppm
+rm -f shown.ppm rendered.ppm
+
+# Landscape ILI9341: a 320x240 picture, upright, equal to fxr render at 320x240.
+run 0 "$data/models/fer/teddy.obj" --mode flat --panel ili9341 --rotation 1 --emulate shown.ppm --frames 1
+check "ILI9341 rotation 1 is 320x240" test "$(head -c 15 shown.ppm | tr '\n' ' ')" = "P6 320 240 255 "
+fxr=$render
+run 0 render "$data/models/fer/teddy.obj" --mode flat --size 320x240 -o rendered.ppm
+fxr=$panel
+check "emulated ILI9341 in landscape shows what fxr render writes" cmp -s shown.ppm rendered.ppm
+rm -f shown.ppm rendered.ppm
+
+# The turning bunny with statistics; the config file gives the panel.
+printf 'panel = st7789  # 240x240 module\nrotation = 2\nfull-refresh-every = 0\n' >panel.conf
+run 0 "$data/models/real/bunny.obj" --config panel.conf --emulate bunny.ppm --frames 12 --stats
+check "stats: the full frame" grep -q '^full frame: 115211 bytes, 1 window, 34 transfers$' out
+check "stats: changed spans" grep -Eq '^changed spans, mean over frames 2..12: [0-9]+ bytes/frame' out
+check "bunny.ppm written" test "$(stat -c %s bunny.ppm)" -eq $((15 + 240 * 240 * 3))
+rm -f bunny.ppm
+
+# Bad usage: exit 2, nothing written.
+run 2 --emulate x.ppm --rotation 5
+check "bad rotation named" grep -q "bad value for rotation: '5'" err
+run 2 --emulate x.ppm --size 100x100
+check "--size refused" grep -q "not for fxr-panel" err
+printf 'speed = fast\n' >bad.conf
+run 2 --emulate x.ppm --config bad.conf
+check "config error with file:line" grep -q "^fxr-panel: bad.conf:1: bad value for speed: 'fast'" err
+check "nothing written after bad usage" no_files_but panel.conf bad.conf
+rm -f bad.conf
+
+# A missing device: a clear message, exit 1, nothing written.
+run 1 --spidev /dev/spidev9.9 --frames 1
+check "missing device named" grep -q '^fxr-panel: cannot open /dev/spidev9.9: No such file or directory' err
+check "nothing written for a missing device" no_files_but panel.conf
+# A missing model with --emulate: no image left behind.
+run 1 missing.obj --emulate x.ppm --frames 1
+check "missing model: nothing written" no_files_but panel.conf
+
+finish

@@ -1,0 +1,153 @@
+// Winding repair on the shipped bodies: the closed ones (tests/data/models/*/README*) are closed
+// and outward and survive being turned inside out; tsd00.obj (the course's temple, wound inward) is
+// repaired, and then shows its front faces when back faces are culled.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "compare_command.hpp"
+#include "file_io.hpp"
+#include "loaded_body.hpp"
+#include "render_command.hpp"
+#include "test_bodies.hpp"
+
+namespace fxr {
+namespace {
+
+const char* const kClosedBodies[] = {"fer/kocka.obj", "fer/tetrahedron.obj", "fer/teddy.obj", "fer/bird.obj",
+                                     "fer/frog.obj",  "real/bunny.obj",      "real/cow.obj",   "real/cube.obj",
+                                     "real/icosahedron.obj"};
+
+const char* const kAllBodies[] = {"fer/all.obj",    "fer/bird.obj",   "fer/bull.obj",    "fer/dragon.obj",
+                                  "fer/frog.obj",   "fer/kocka.obj",  "fer/porsche.obj", "fer/skull.obj",
+                                  "fer/teapot.obj", "fer/teddy.obj",  "fer/tetrahedron.obj", "fer/tsd00.obj",
+                                  "real/bunny.obj", "real/cow.obj",   "real/cube.obj",   "real/icosahedron.obj",
+                                  "real/snowden.obj", "real/spider.obj", "real/teapot.obj"};
+
+void load(const std::string& name, host::LoadedBody& body, host::WindingPolicy policy) {
+    std::string text, error;
+    ASSERT_TRUE(host::read_file(test::model_path(name), text, error)) << error;
+    ASSERT_TRUE(body.load(text, name, error, policy)) << error;
+}
+
+class ClosedBody : public testing::TestWithParam<const char*> {};
+
+TEST_P(ClosedBody, IsClosedOutwardAndLeftAsItIs) {
+    host::LoadedBody body;
+    load(GetParam(), body, host::WindingPolicy::trust);
+    const WindingReport& r = body.winding().report;
+    EXPECT_EQ(r.parts, 1u);
+    EXPECT_EQ(r.closed_parts, r.parts);
+    EXPECT_EQ(r.inward_parts, 0u);
+    EXPECT_EQ(r.mixed_parts, 0u);
+    EXPECT_EQ(r.nonmanifold_edges, 0u);
+    EXPECT_EQ(r.repeated_index_faces + r.zero_area_faces, 0u);
+    EXPECT_EQ(r.flipped_faces, 0u);
+    for (const WindingPart& p : body.winding().parts) EXPECT_EQ(p.volume, VolumeSign::positive);
+}
+
+TEST_P(ClosedBody, TurnedInsideOutIsRepairedBackToTheSameTriangles) {
+    host::LoadedBody body;
+    load(GetParam(), body, host::WindingPolicy::repair);
+    const RawMesh mesh = body.raw_mesh();
+    std::vector<Triangle> turned;
+    for (const Triangle& t : mesh.triangles) turned.push_back({t.a, t.c, t.b});
+    host::WindingAnalysis analysis;
+    ASSERT_EQ(host::apply_winding(mesh.vertices, turned, host::WindingPolicy::repair, analysis), Status::ok);
+    EXPECT_EQ(analysis.report.inward_parts, analysis.report.parts);
+    EXPECT_EQ(analysis.report.flipped_faces, mesh.triangles.size());
+    EXPECT_TRUE(std::equal(turned.begin(), turned.end(), mesh.triangles.begin(), mesh.triangles.end()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, ClosedBody, testing::ValuesIn(kClosedBodies));
+
+class AnyBody : public testing::TestWithParam<const char*> {};
+
+// Repair is idempotent: a repaired body needs nothing more, and its closed parts face outward.
+TEST_P(AnyBody, RepairedOnceNeedsNoMore) {
+    host::LoadedBody body;
+    load(GetParam(), body, host::WindingPolicy::repair);
+    const RawMesh mesh = body.raw_mesh();
+    std::vector<Triangle> again(mesh.triangles.begin(), mesh.triangles.end());
+    host::WindingAnalysis analysis;
+    ASSERT_EQ(host::apply_winding(mesh.vertices, again, host::WindingPolicy::repair, analysis), Status::ok);
+    EXPECT_EQ(analysis.report.flipped_faces, 0u);
+    EXPECT_EQ(analysis.report.inward_parts, 0u);
+    EXPECT_EQ(analysis.report.mixed_parts, 0u);
+    // The same parts as the file's own analysis: repair turns faces, it does not reconnect them.
+    EXPECT_EQ(analysis.report.parts, body.winding().report.parts);
+    EXPECT_EQ(analysis.report.closed_parts, body.winding().report.closed_parts);
+}
+
+INSTANTIATE_TEST_SUITE_P(Shipped, AnyBody, testing::ValuesIn(kAllBodies));
+
+TEST(Tsd00, IsWoundInwardAndRepaired) {
+    host::LoadedBody body;
+    load("fer/tsd00.obj", body, host::WindingPolicy::repair);
+    const WindingReport& r = body.winding().report;
+    EXPECT_GT(r.closed_parts, 2000u);  // the SOURCES.md survey counts 2009 closed parts by vertices
+    EXPECT_EQ(r.inward_parts, r.closed_parts);
+    EXPECT_GT(r.flipped_faces, r.triangles / 2);
+    EXPECT_EQ(r.nonorientable_parts, 0u);
+}
+
+// The face each pixel shows (kNoFace where none), culling as `cull`.
+std::vector<std::uint32_t> faces_shown(const host::LoadedBody& body, CullMode cull) {
+    host::RenderOptions options;
+    options.scene.mode = ShadeMode::flat;
+    options.scene.cull = cull;
+    host::LevelFrame frame;
+    EXPECT_FALSE(host::render_levels(body, options, frame));
+    return frame.faces;
+}
+
+// Per face: whether it belongs to a closed part (the core's own analysis of the body's triangles).
+std::vector<bool> in_closed_part(const host::LoadedBody& body) {
+    const RawMesh mesh = body.raw_mesh();
+    const WindingSizes sizes = winding_scratch_sizes(mesh.triangles.size());
+    std::vector<WindingHalfEdge> half_edges(sizes.half_edges);
+    std::vector<WindingFace> faces(sizes.faces);
+    std::vector<WindingPartSums> sums(sizes.part_sums);
+    std::vector<WindingPart> parts(sizes.parts);
+    WindingReport report{};
+    EXPECT_EQ(analyze_winding(mesh, {half_edges, faces, sums}, parts, report), Status::ok);
+    std::vector<bool> closed(mesh.triangles.size(), false);
+    for (std::size_t f = 0; f < closed.size(); ++f) closed[f] = faces[f].part != kNoPart && parts[faces[f].part].closed;
+    return closed;
+}
+
+// Of the pixels where `nearest` shows a face (of a closed part, when `closed_only`), the fraction
+// where `shown` shows the same face.
+double same_face_fraction(const std::vector<std::uint32_t>& shown, const std::vector<std::uint32_t>& nearest,
+                          const std::vector<bool>& closed, bool closed_only) {
+    std::size_t counted = 0, same = 0;
+    for (std::size_t i = 0; i < nearest.size(); ++i) {
+        if (nearest[i] == kNoFace || (closed_only && !closed[nearest[i]])) continue;
+        ++counted;
+        if (shown[i] == nearest[i]) ++same;
+    }
+    return counted == 0 ? 0.0 : static_cast<double>(same) / static_cast<double>(counted);
+}
+
+// Without culling the depth buffer alone shows the nearest face, whatever the winding. Culling the
+// repaired body's back faces must show the same faces wherever they belong to closed parts (measured:
+// all of them); culling the file's shows what lies behind them (measured: none the same). The open
+// parts (the roof's sheets) are only made consistent, and about 15 % of the pixels show a face of
+// one that faces away: those need two-sided rendering (measured: 85.1 % the same overall).
+TEST(Tsd00, RepairedShowsItsFrontFacesWhenCulled) {
+    host::LoadedBody repaired, trusted;
+    load("fer/tsd00.obj", repaired, host::WindingPolicy::repair);
+    load("fer/tsd00.obj", trusted, host::WindingPolicy::trust);
+    const std::vector<std::uint32_t> nearest = faces_shown(repaired, CullMode::none);
+    ASSERT_EQ(faces_shown(trusted, CullMode::none), nearest);
+    const std::vector<bool> closed = in_closed_part(repaired);
+    const std::vector<std::uint32_t> repaired_shown = faces_shown(repaired, CullMode::scene);
+    const std::vector<std::uint32_t> trusted_shown = faces_shown(trusted, CullMode::scene);
+    EXPECT_GE(same_face_fraction(repaired_shown, nearest, closed, true), 0.99);
+    EXPECT_LE(same_face_fraction(trusted_shown, nearest, closed, true), 0.05);
+    EXPECT_GE(same_face_fraction(repaired_shown, nearest, closed, false), 0.8);
+}
+
+} // namespace
+} // namespace fxr
