@@ -70,8 +70,6 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
     if (far_q16 < near_q16 + kNearMinQ16) far_q16 = near_q16 + kNearMinQ16;
     view.near_q16 = near_q16;
     view.far_q16 = far_q16;
-    view.focal = make_divisor(view.focal_q16);
-    view.depth_range = make_divisor(far_q16 - near_q16);
     return Status::ok;
 }
 
@@ -87,21 +85,21 @@ ScreenVertex project(const View& view, const Vec3q16& p) {
     const Vec3q16 v = to_view_space(view, p);
     ScreenVertex out{0, 0, 0, false};
     if (v.z < kNearMinQ16) return out;
-    // Every division below is exact; through Divisors, a 32-bit CPU needs one reciprocal per vertex.
+    // Five 64-bit divisions per vertex: on 32-bit CPUs libgcc's (per vertex, never per triangle or
+    // pixel; measured cheaper there than exact division by a reciprocal).
     // Guard band: |x| * f <= z * kGuardPx, so that 24.8 stays below 2^22. Tested as
     // |x| <= z * kGuardPx / f (below 2^56 / f), which cannot overflow for any focal length; after it,
     // |x| * f <= 2^56 as the projection below needs.
-    const std::int64_t limit = floor_div(std::int64_t{v.z} * kGuardPx * kOneQ16, view.focal);
+    const std::int64_t limit = std::int64_t{v.z} * kGuardPx * kOneQ16 / view.focal_q16;
     if (static_cast<std::int64_t>(abs_u64(v.x)) > limit || static_cast<std::int64_t>(abs_u64(v.y)) > limit) return out;
     // x' = x * f / z (exercise 5), from Q16.16 * Q16.16 / Q16.16 to 24.8: divide by z * 2^8.
-    const Divisor z_divisor = make_divisor(v.z);
-    const Divisor z_to_q8 = z_divisor.scaled(kQ16 - kSubpixelBits);
+    const std::int64_t z_to_q8 = std::int64_t{v.z} << (kQ16 - kSubpixelBits);
     out.x_q8 = view.centre_x_q8 + static_cast<std::int32_t>(div_round(v.x * view.focal_q16, z_to_q8));
     out.y_q8 = view.centre_y_q8 - static_cast<std::int32_t>(div_round(v.y * view.focal_q16, z_to_q8));
     // depth = (1/n - 1/z) / (1/n - 1/f) = (z - n)/(f - n) * f/z, each factor in [0, 1].
     const std::int64_t z = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
-    const std::int64_t along_q30 = floor_div((z - view.near_q16) << kQ30, view.depth_range);
-    out.depth_q30 = static_cast<std::int32_t>(floor_div(along_q30 * view.far_q16, z == v.z ? z_divisor : make_divisor(z)));
+    const std::int64_t along_q30 = ((z - view.near_q16) << kQ30) / (view.far_q16 - view.near_q16);
+    out.depth_q30 = static_cast<std::int32_t>(along_q30 * view.far_q16 / z);
     out.drawable = true;
     return out;
 }

@@ -47,9 +47,6 @@ struct View {
     std::int32_t centre_y_q8;
     std::int32_t near_q16;     // depth range [near, far] of the depth buffer, Q16.16
     std::int32_t far_q16;
-    // The per-frame divisors of project() (see Divisor): a vertex then needs one more, its z.
-    Divisor focal;        // focal_q16
-    Divisor depth_range;  // far_q16 - near_q16
 };
 
 // Builds the frame's view. The lab form maps the square [-1.5, 1.5]^2 of the projection plane

@@ -54,11 +54,13 @@ void draw_line_px(Target& target, std::int64_t x0, std::int64_t y0, std::int64_t
         if (t_end > d_major) t_end = d_major;
         // ... and the minor one: minor(t) moves by minor_step, monotonically. The first t with minor
         // offset >= k is ceil((2 k d_major - d_major) / (2 d_minor)).
+        // Below 2^31 (coordinates within 2^14 px): a 32-bit CPU divides it itself.
         const auto first_t_reaching = [&](std::int64_t k) {
             if (k <= 0) return std::int64_t{0};
             if (d_minor == 0) return d_major + 1;
-            const std::int64_t num = 2 * k * d_major - d_major, den = 2 * d_minor;
-            return (num + den - 1) / den;
+            const auto num = static_cast<std::int32_t>(2 * k * d_major - d_major);
+            const auto den = static_cast<std::int32_t>(2 * d_minor);
+            return std::int64_t{(num + den - 1) / den};
         };
         const std::int64_t low = minor_step > 0 ? -minor0 : minor0 - (minor_size - 1);  // offset to enter
         const std::int64_t high = minor_step > 0 ? minor_size - minor0 : minor0 + 1;    // offset to leave
@@ -71,9 +73,9 @@ void draw_line_px(Target& target, std::int64_t x0, std::int64_t y0, std::int64_t
     const std::int64_t twice_major = 2 * d_major;
     std::int64_t minor = minor0, remainder = d_major;  // at t = 0
     if (t_begin > 0) {
-        const std::int64_t numerator = 2 * t_begin * d_minor + d_major;
-        minor += minor_step * (numerator / twice_major);
-        remainder = numerator % twice_major;
+        const auto numerator = static_cast<std::int32_t>(2 * t_begin * d_minor + d_major);  // < 2^31
+        minor += minor_step * (numerator / static_cast<std::int32_t>(twice_major));
+        remainder = numerator % static_cast<std::int32_t>(twice_major);
     }
     const std::int64_t major = major0 + major_step * t_begin;
     std::int64_t index = (x_major ? minor : major) * width + (x_major ? major : minor);
