@@ -121,10 +121,9 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
         err << "fxr-panel: " << *usage_problem << "\n" << panel_usage();
         return 2;
     }
-    std::string storage, error;
-    host::ModelText model;
+    std::string source, error;
     host::LoadedBody body;
-    if (!host::read_model(scene, storage, model, error) || !body.load(model.text, model.source, error, scene.winding)) {
+    if (!host::load_model(scene, body, source, error)) {
         err << "fxr-panel: " << error << "\n";
         return 1;
     }
@@ -152,7 +151,7 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     TurningBody frames(body, scene, g.width, g.height, options.turn_deg_q16);
     RunTotals totals;
     if (auto problem = show_frames(driver, counter, frames, options, stop, out, totals)) {
-        err << "fxr-panel: " << model.source << ": " << *problem << "\n";
+        err << "fxr-panel: " << source << ": " << *problem << "\n";
         return 1;
     }
     // What the panel shows, upright as the viewer holds it, before it is switched off.

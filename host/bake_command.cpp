@@ -127,26 +127,25 @@ int run_bake(std::span<const std::string_view> args, std::ostream& out, std::ost
         err << "fxr bake: " << *problem << "\n" << bake_usage();
         return 2;
     }
-    RenderOptions model_options;
+    RenderOptions model_options;  // the model, repaired as fxr render draws it
     model_options.model_path = options.model_path;
-    std::string storage, error;
-    ModelText model;
+    std::string source, error;
     LoadedBody body;
-    if (!read_model(model_options, storage, model, error) || !body.load(model.text, model.source, error)) {
+    if (!load_model(model_options, body, source, error)) {
         err << "fxr bake: " << error << "\n";
         return 1;
     }
     if (body.body().triangles.empty()) {
-        err << "fxr bake: " << model.source << ": no triangles to bake\n";
+        err << "fxr bake: " << source << ": no triangles to bake\n";
         return 1;
     }
-    const std::string header = baked_header(body.body(), options.name, model.source);
+    const std::string header = baked_header(body.body(), options.name, source);
     const std::vector<unsigned char> bytes(header.begin(), header.end());
     if (!write_file_atomic(options.output, bytes, error)) {
         err << "fxr bake: cannot write " << error << "\n";
         return 1;
     }
-    out << "wrote " << options.output << ": " << model.source << ", " << body.body().positions.size() << " vertices, "
+    out << "wrote " << options.output << ": " << source << ", " << body.body().positions.size() << " vertices, "
         << body.body().triangles.size() << " triangles as fxr::baked::" << options.name << "::body\n";
     if (!out.flush()) {
         err << "fxr bake: cannot write to standard output\n";

@@ -512,21 +512,18 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         err << "fxr compare: " << *problem << "\n" << compare_usage();
         return 2;
     }
-    std::string storage, error;
-    ModelText model;
+    std::string source, error;
     LoadedBody body;
     ReferenceBody reference;
-    if (!read_model(options.render, storage, model, error) ||
-        !body.load(model.text, model.source, error, options.render.winding)) {
+    if (!load_model(options.render, body, source, error)) {
         err << "fxr compare: " << error << "\n";
         return 1;
     }
     // The reference renders the very triangles the core does, after the winding policy.
     if (const Status status = make_reference_body(body.raw_mesh(), reference); status != Status::ok) {
-        err << "fxr compare: " << model.source << ": " << status_text(status) << "\n";
+        err << "fxr compare: " << source << ": " << status_text(status) << "\n";
         return 1;
     }
-    const std::string& source = model.source;
     CompareSummary summary;
     std::vector<std::uint8_t> heat;
     if (const auto problem = run_comparison(body, reference, options, summary, options.diff ? &heat : nullptr)) {

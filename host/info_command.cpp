@@ -195,18 +195,17 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
         err << "fxr info: " << *problem << "\n" << info_usage();
         return 2;
     }
-    RenderOptions model_options;
+    RenderOptions model_options;  // the repair policy: info reports what it changes
     model_options.model_path = options.model_path;
-    std::string storage, error;
-    ModelText model;
+    model_options.winding = WindingPolicy::repair;
+    std::string source, error;
     LoadedBody body;
-    if (!read_model(model_options, storage, model, error) ||
-        !body.load(model.text, model.source, error, WindingPolicy::repair)) {
+    if (!load_model(model_options, body, source, error)) {
         err << "fxr info: " << error << "\n";
         return 1;
     }
     constexpr std::size_t kListedParts = 20;
-    out << (options.json ? info_json(body, model.source) + "\n" : info_text(body, model.source, kListedParts));
+    out << (options.json ? info_json(body, source) + "\n" : info_text(body, source, kListedParts));
     if (!out.flush()) {
         err << "fxr info: cannot write to standard output\n";
         return 1;

@@ -220,14 +220,16 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
     return std::nullopt;
 }
 
-bool read_model(const RenderOptions& options, std::string& storage, ModelText& model, std::string& error) {
-    if (!options.model_path) {
-        model = {default_body_text(), kDefaultBodyName};
-        return true;
+bool load_model(const RenderOptions& options, LoadedBody& body, std::string& source, std::string& error) {
+    std::string storage;
+    std::string_view text = default_body_text();
+    source = kDefaultBodyName;
+    if (options.model_path) {
+        if (!read_file(*options.model_path, storage, error)) return false;
+        text = storage;
+        source = *options.model_path;
     }
-    if (!read_file(*options.model_path, storage, error)) return false;
-    model = {storage, *options.model_path};
-    return true;
+    return body.load(text, source, error, options.winding);
 }
 
 int run_render(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
@@ -236,14 +238,12 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
         err << "fxr render: " << *problem << "\n" << render_usage();
         return 2;
     }
-    std::string storage, error;
-    ModelText model;
+    std::string source, error;
     LoadedBody body;
-    if (!read_model(options, storage, model, error) || !body.load(model.text, model.source, error, options.winding)) {
+    if (!load_model(options, body, source, error)) {
         err << "fxr render: " << error << "\n";
         return 1;
     }
-    const std::string& source = model.source;
     Frame frame;
     if (const auto problem = render_frame(body, options, frame)) {
         err << "fxr render: " << source << ": " << *problem << "\n";

@@ -56,13 +56,10 @@ struct Frame {
     RenderStats stats{};
 };
 
-// The model the options name: its OBJ text (read into `storage`) and its name for messages, or the
-// built-in body's. On failure returns false and sets `error`.
-struct ModelText {
-    std::string_view text;
-    std::string source;
-};
-bool read_model(const RenderOptions& options, std::string& storage, ModelText& model, std::string& error);
+// Reads and loads the model the options name (or the built-in body) under their winding policy;
+// `source` names it for messages. On failure returns false and sets `error` ("SOURCE:LINE: message"
+// where a line applies).
+bool load_model(const RenderOptions& options, LoadedBody& body, std::string& source, std::string& error);
 
 // Renders `body` into `target` (cleared by the caller) with per-frame scratch of its own. Returns
 // an error message, or nothing on success.
