@@ -18,4 +18,6 @@ done
 for winding in trust repair; do
     "$fxr" render "$models/fer/tsd00.obj" --size 320x240 --mode flat --winding "$winding" -o "$out/tsd00_$winding.png" >/dev/null
 done
+# Near-plane clipping: the eye inside teddy.
+"$fxr" render "$models/fer/teddy.obj" --eye 0,0,0.1 --target 0,0,1 --cull none --mode flat -o "$out/teddy_inside.png" >/dev/null
 echo "pictures written to $out"

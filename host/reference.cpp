@@ -88,6 +88,52 @@ double signed_area2(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& 
     return (c.x - a.x) * (b.y - a.y) - (c.y - a.y) * (b.x - a.x);
 }
 
+// A face as it is filled: a convex polygon of 3 or 4 corners (clipped), a fan from corners[0].
+struct Polygon {
+    Corner corners[4];
+    int count = 0;
+};
+
+double polygon_area2(const Polygon& polygon) {
+    double area2 = 0;
+    for (int k = 1; k + 1 < polygon.count; ++k) {
+        area2 += signed_area2(polygon.corners[0].p, polygon.corners[k].p, polygon.corners[k + 1].p);
+    }
+    return area2;
+}
+
+// corners[0] kept, the rest in reverse order (a triangle: b and c swapped).
+void reverse_polygon(Polygon& polygon) { std::reverse(polygon.corners + 1, polygon.corners + polygon.count); }
+
+// A view-space corner and its Gouraud intensity.
+struct ViewPoint {
+    glm::dvec3 v;
+    double shade;
+};
+
+// clip.hpp's clip_to_near in double: Sutherland-Hodgman against z = near, corners on the plane
+// kept, new corners where an edge crosses it strictly, interpolated from the corner in front.
+int clip_to_near(const ViewPoint (&in)[3], double near, ViewPoint (&out)[4]) {
+    int count = 0;
+    const auto cross = [near](const ViewPoint& front, const ViewPoint& behind) {
+        const double t = (front.v.z - near) / (front.v.z - behind.v.z);
+        glm::dvec3 v = front.v + (behind.v - front.v) * t;
+        v.z = near;
+        return ViewPoint{v, front.shade + (behind.shade - front.shade) * t};
+    };
+    for (int k = 0; k < 3; ++k) {
+        const ViewPoint& p = in[k];
+        const ViewPoint& q = in[(k + 1) % 3];
+        if (p.v.z >= near) out[count++] = p;
+        if (p.v.z > near && q.v.z < near) {
+            out[count++] = cross(p, q);
+        } else if (p.v.z < near && q.v.z > near) {
+            out[count++] = cross(q, p);
+        }
+    }
+    return count;
+}
+
 // E(p) for the edge a -> b: positive inside a triangle of positive signed area.
 double edge_function(const glm::dvec2& a, const glm::dvec2& b, const glm::dvec2& p) { return signed_area2(a, b, p); }
 
@@ -289,7 +335,10 @@ Status make_reference_camera(const ReferenceCameraSpec& spec, int width, int hei
 }
 
 ReferenceVertex project(const ReferenceCamera& camera, const glm::dvec3& p) {
-    const glm::dvec3 v = to_view_space(camera, p);
+    return project_view_point(camera, to_view_space(camera, p));
+}
+
+ReferenceVertex project_view_point(const ReferenceCamera& camera, const glm::dvec3& v) {
     ReferenceVertex out{{kNaN, kNaN}, v.z, kNaN, false};
     if (v.z < kNearMin) return out;
     const double cx = camera.width / 2.0, cy = camera.height / 2.0;
@@ -302,7 +351,8 @@ ReferenceVertex project(const ReferenceCamera& camera, const glm::dvec3& p) {
         out.depth = (1 / camera.near_z - 1 / z) / (1 / camera.near_z - 1 / camera.far_z);
     } else {
         // gluPerspective, then the viewport with y flipped: NDC [-1, 1] onto [0, W] x [H, 0].
-        const glm::dvec4 clip = camera.projection * camera.view * glm::dvec4(p, 1);
+        // Back from the core's view space (z forward) to glm::lookAt's (z backward).
+        const glm::dvec4 clip = camera.projection * glm::dvec4(v.x, v.y, -v.z, 1);
         const glm::dvec3 ndc = glm::dvec3(clip) / clip.w;
         out.screen = {(ndc.x + 1) * cx, (1 - ndc.y) * cy};
         out.depth = std::clamp((ndc.z + 1) / 2, 0.0, 1.0);  // glm's default depth range is [-1, 1]
@@ -326,7 +376,7 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
                   std::vector<std::uint32_t>(pixels, kNoFace)};
     frame.width = width;
     frame.height = height;
-    frame.stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0};
+    frame.stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0, 0};
 
     const Light light = to_reference(scene.lighting);
     const bool gouraud = scene.mode == ShadeMode::gouraud;
@@ -347,36 +397,65 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
             ++frame.stats.culled;
             continue;
         }
-        if (!screen[t.a].drawable || !screen[t.b].drawable || !screen[t.c].drawable) {
-            ++frame.stats.rejected;
-            continue;
+        Polygon polygon;
+        const bool clipped = !screen[t.a].drawable || !screen[t.b].drawable || !screen[t.c].drawable;
+        if (clipped) {
+            // A corner behind the near plane: the part in front (clip.hpp); a corner only outside
+            // the guard band, or a clipped corner outside it: rejected.
+            const ViewPoint view[3] = {{to_view_space(camera, body.positions[t.a]), shade[t.a]},
+                                       {to_view_space(camera, body.positions[t.b]), shade[t.b]},
+                                       {to_view_space(camera, body.positions[t.c]), shade[t.c]}};
+            if (view[0].v.z >= kNearMin && view[1].v.z >= kNearMin && view[2].v.z >= kNearMin) {
+                ++frame.stats.rejected;
+                continue;
+            }
+            ViewPoint front[4];
+            polygon.count = clip_to_near(view, kNearMin, front);
+            if (polygon.count < 3) {
+                ++frame.stats.culled;  // nothing in front of the eye
+                continue;
+            }
+            bool drawable = true;
+            for (int k = 0; k < polygon.count; ++k) {
+                const ReferenceVertex s = project_view_point(camera, front[k].v);
+                drawable = drawable && s.drawable;
+                polygon.corners[k] = Corner{s.screen, s.depth, front[k].shade};
+            }
+            if (!drawable) {
+                ++frame.stats.rejected;
+                continue;
+            }
+        } else {
+            const auto corner = [&](std::uint32_t v) { return Corner{screen[v].screen, screen[v].depth, shade[v]}; };
+            polygon.corners[0] = corner(t.a);
+            polygon.corners[1] = corner(t.b);
+            polygon.corners[2] = corner(t.c);
+            polygon.count = 3;
         }
-        const auto corner = [&](std::uint32_t v) { return Corner{screen[v].screen, screen[v].depth, shade[v]}; };
-        const Corner a = corner(t.a);
-        Corner b = corner(t.b), c = corner(t.c);
-        if (!(signed_area2(a.p, b.p, c.p) > 0)) {
+        if (!(polygon_area2(polygon) > 0)) {
             if (scene.cull != CullMode::none) {  // the screen test (6.3)
                 ++frame.stats.culled;
                 continue;
             }
-            std::swap(b, c);  // cull none: both orientations drawn
+            reverse_polygon(polygon);  // cull none: both orientations drawn
         }
         ++frame.stats.drawn;
+        if (clipped) ++frame.stats.clipped;
         const auto face = static_cast<std::uint32_t>(i);
+        const Corner* const v = polygon.corners;
         switch (scene.mode) {
         case ShadeMode::wire:
-            draw_line(canvas, face, a.p, b.p);
-            draw_line(canvas, face, b.p, c.p);
-            draw_line(canvas, face, c.p, a.p);
+            for (int k = 0; k < polygon.count; ++k) draw_line(canvas, face, v[k].p, v[(k + 1) % polygon.count].p);
             break;
         case ShadeMode::flat: {
             // Constant shading: (6.7) once per face, L from the face's centroid.
             const glm::dvec3 centroid = (body.positions[t.a] + body.positions[t.b] + body.positions[t.c]) / 3.0;
-            fill_triangle(canvas, face, a, b, c, intensity(light, body.face_normals[i], centroid));
+            const double level = intensity(light, body.face_normals[i], centroid);
+            for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(canvas, face, v[0], v[k], v[k + 1], level);
             break;
         }
         case ShadeMode::gouraud:
-            fill_triangle(canvas, face, a, b, c, std::nullopt);
+            for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(canvas, face, v[0], v[k], v[k + 1], std::nullopt);
             break;
         }
     }

@@ -80,6 +80,8 @@ struct ReferenceVertex {
 // The core convention for the view space: x right, y up, z forward.
 glm::dvec3 to_view_space(const ReferenceCamera& camera, const glm::dvec3& p);
 ReferenceVertex project(const ReferenceCamera& camera, const glm::dvec3& p);
+// The same for a point given in the core's view space (a corner made by near-plane clipping).
+ReferenceVertex project_view_point(const ReferenceCamera& camera, const glm::dvec3& v);
 
 // ---- the frame ---------------------------------------------------------------------------------
 
@@ -95,9 +97,10 @@ struct ReferenceFrame {
 };
 
 // Renders `body` with the core's scene (its fixed-point values converted exactly), in render.cpp's
-// order: scene test, near/guard rejection, screen test (or orientation swap for cull none), then
-// wire / flat / Gouraud. Wire lines are walked unclipped (pixels off the frame skipped), where the
-// core clips first and rounds the new ends. Errors as make_reference_camera.
+// order: scene test, near-plane clipping (clip.hpp, in double) or guard-band rejection, screen test
+// (or orientation swap for cull none), then wire / flat / Gouraud, clipped faces as fans. Wire
+// lines are walked unclipped (pixels off the frame skipped), where the core clips first and rounds
+// the new ends. Errors as make_reference_camera.
 Status render_reference(const ReferenceBody& body, const Scene& scene, int width, int height, Rgb888 color,
                         Rgb888 background, ReferenceFrame& frame);
 Status render_reference(const ReferenceBody& body, const RenderOptions& options, ReferenceFrame& frame);

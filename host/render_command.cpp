@@ -261,8 +261,8 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
     }
     out << "wrote " << options.output << (options.png_beside && !png_only ? " and " + png_name_beside(options.output) : "")
         << ": " << source << ", " << frame.width << "x" << frame.height << ", " << frame.stats.triangles
-        << " faces: " << frame.stats.culled << " culled, " << frame.stats.rejected << " rejected (near/guard), "
-        << frame.stats.drawn << " drawn\n";
+        << " faces: " << frame.stats.culled << " culled, " << frame.stats.rejected << " rejected (guard band), "
+        << frame.stats.clipped << " clipped at the near plane, " << frame.stats.drawn << " drawn\n";
     if (!out.flush()) {
         err << "fxr render: cannot write to standard output\n";
         return 1;

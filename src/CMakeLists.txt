@@ -11,6 +11,7 @@ add_library(fxr_core STATIC
     trig.cpp
     camera.cpp
     light.cpp
+    clip.cpp
     render.cpp
 )
 add_library(fxr::core ALIAS fxr_core)

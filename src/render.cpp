@@ -1,5 +1,6 @@
 #include "render.hpp"
 
+#include "clip.hpp"
 #include "cull.hpp"
 #include "line.hpp"
 #include "raster.hpp"
@@ -34,21 +35,22 @@ Vec3q16 centroid(const Vec3q16& a, const Vec3q16& b, const Vec3q16& c) {
     return {mean(a.x, b.x, c.x), mean(a.y, b.y, c.y), mean(a.z, b.z, c.z)};
 }
 
-// What one frame shares between its triangles: the body, the scene and the projected vertices.
+// What one frame shares between its triangles: the body, the scene, the view and the projected
+// vertices.
 struct Frame {
     const Body& body;
     const Scene& scene;
     const FrameScratch& scratch;
     LightTerms light;
+    View view;
 };
 
 // Checks the inputs, projects every vertex and (Gouraud) lights it (6.7 with the normals of 6.4).
 Status prepare_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, Viewport viewport,
-                     LightTerms& light) {
+                     LightTerms& light, View& view) {
     const std::size_t vertices = body.positions.size();
     if (scratch.screen.size() < vertices || scratch.intensity_q8.size() < vertices) return Status::storage_too_small;
     if (!lighting_in_range(scene.lighting)) return Status::out_of_range;
-    View view;
     const Status status = make_view(scene.camera, viewport, kWorkSpaceBounds, view);
     if (status != Status::ok) return status;
     light = light_terms(scene.lighting);
@@ -60,66 +62,136 @@ Status prepare_frame(const Body& body, const Scene& scene, const FrameScratch& s
     return Status::ok;
 }
 
-enum class Verdict : std::uint8_t { culled, rejected, drawn };
+// culled: a back face, or nothing of it in front of the near plane; clipped: drawn in part.
+enum class Verdict : std::uint8_t { culled, rejected, drawn, clipped };
+
+// A face as the rasteriser takes it: a convex polygon, counter-clockwise on the screen, filled as a
+// fan from corners[0]: corners 0 1 2, and 0 2 3 where near-plane clipping left four.
+struct FacePolygon {
+    RasterVertex corners[kMaxClippedCorners];
+    int count;
+};
+static_assert(kMaxClippedCorners == 4, "draw() fills and outlines three or four corners");
+
+std::uint16_t vertex_shade(const Frame& f, std::uint32_t v) {
+    return f.scene.mode == ShadeMode::gouraud ? f.scratch.intensity_q8[v] : std::uint16_t{0};
+}
 
 // The corners of triangle i as the rasteriser takes them. Returns whether they run
 // counter-clockwise on the screen (the orientation test, 6.3).
-bool corners(const Frame& f, std::size_t i, RasterVertex& a, RasterVertex& b, RasterVertex& c) {
+bool corners(const Frame& f, std::size_t i, FacePolygon& polygon) {
     const Triangle& t = f.body.triangles[i];
-    const bool gouraud = f.scene.mode == ShadeMode::gouraud;
-    const auto shade = [&](std::uint32_t v) { return gouraud ? f.scratch.intensity_q8[v] : std::uint16_t{0}; };
-    a = raster_vertex(f.scratch.screen[t.a], shade(t.a));
-    b = raster_vertex(f.scratch.screen[t.b], shade(t.b));
-    c = raster_vertex(f.scratch.screen[t.c], shade(t.c));
-    return faces_viewer(a, b, c);
+    polygon.count = 3;
+    polygon.corners[0] = raster_vertex(f.scratch.screen[t.a], vertex_shade(f, t.a));
+    polygon.corners[1] = raster_vertex(f.scratch.screen[t.b], vertex_shade(f, t.b));
+    polygon.corners[2] = raster_vertex(f.scratch.screen[t.c], vertex_shade(f, t.c));
+    return faces_viewer(polygon.corners[0], polygon.corners[1], polygon.corners[2]);
 }
 
-// With culling off a face seen from behind is drawn with its corners swapped.
-void face_the_viewer(RasterVertex& b, RasterVertex& c) {
-    const RasterVertex swap = b;
-    b = c;
-    c = swap;
+// With culling off a face seen from behind is drawn with its corners in reverse order (corners[0]
+// kept first: for a triangle, b and c swapped).
+void face_the_viewer(FacePolygon& polygon) {
+    for (int k = 1, m = polygon.count - 1; k < m; ++k, --m) {
+        const RasterVertex swap = polygon.corners[k];
+        polygon.corners[k] = polygon.corners[m];
+        polygon.corners[m] = swap;
+    }
 }
 
-// Back-face removal (6.1 in the scene, 6.3 on the screen) and the corners as the rasteriser takes
-// them: counter-clockwise on the screen.
-Verdict classify(const Frame& f, std::size_t i, RasterVertex& a, RasterVertex& b, RasterVertex& c) {
+// Twice the polygon's signed area on the screen (6.3 for the clipped face): the sum over its fan.
+std::int64_t polygon_area2(const FacePolygon& polygon) {
+    std::int64_t area2 = 0;
+    for (int k = 1; k + 1 < polygon.count; ++k) {
+        area2 += signed_area2(polygon.corners[0], polygon.corners[k], polygon.corners[k + 1]);
+    }
+    return area2;
+}
+
+// A face with a corner that project() did not accept. If a corner is behind the near plane the
+// face is clipped there (clip.hpp) and the part in front projected: `clipped`, or `culled` when no
+// part is in front or it faces away on the screen (6.3, as for whole faces). A face that only
+// leaves the guard band, or whose clipped part does, is `rejected`.
+Verdict clip_face(const Frame& f, std::size_t i, FacePolygon& polygon) {
+    const Triangle& t = f.body.triangles[i];
+    const auto corner = [&](std::uint32_t v) {
+        return ViewCorner{to_view_space(f.view, f.body.positions[v]), vertex_shade(f, v)};
+    };
+    const ViewCorner a = corner(t.a), b = corner(t.b), c = corner(t.c);
+    if (a.position.z >= kNearMinQ16 && b.position.z >= kNearMinQ16 && c.position.z >= kNearMinQ16) {
+        return Verdict::rejected;
+    }
+    const ClippedPolygon clipped = clip_to_near(a, b, c, kNearMinQ16);
+    if (clipped.count < 3) return Verdict::culled;
+    polygon.count = clipped.count;
+    for (int k = 0; k < clipped.count; ++k) {
+        const ScreenVertex s = project_view_point(f.view, clipped.corners[k].position);
+        if (!s.drawable) return Verdict::rejected;
+        polygon.corners[k] = raster_vertex(s, clipped.corners[k].intensity_q8);
+    }
+    if (polygon_area2(polygon) > 0) return Verdict::clipped;
+    if (f.scene.cull != CullMode::none) return Verdict::culled;
+    face_the_viewer(polygon);
+    return Verdict::clipped;
+}
+
+bool corners_drawable(const Frame& f, const Triangle& t) {
+    const ScreenVertex* const s = f.scratch.screen.data();
+    return s[t.a].drawable && s[t.b].drawable && s[t.c].drawable;
+}
+
+// Back-face removal (6.1 in the scene, 6.3 on the screen), near-plane clipping, and the polygon as
+// the rasteriser takes it: counter-clockwise on the screen.
+Verdict classify(const Frame& f, std::size_t i, FacePolygon& polygon) {
     const Triangle& t = f.body.triangles[i];
     if (f.scene.cull == CullMode::scene && !faces_eye(f.body.face_normals[i], f.body.positions[t.a], f.scene.camera.eye)) {
         return Verdict::culled;
     }
-    const ScreenVertex* const s = f.scratch.screen.data();
-    if (!s[t.a].drawable || !s[t.b].drawable || !s[t.c].drawable) return Verdict::rejected;
-    if (corners(f, i, a, b, c)) return Verdict::drawn;
+    if (!corners_drawable(f, t)) return clip_face(f, i, polygon);
+    if (corners(f, i, polygon)) return Verdict::drawn;
     if (f.scene.cull != CullMode::none) return Verdict::culled;  // after the scene test: edge-on faces
-    face_the_viewer(b, c);
+    face_the_viewer(polygon);
     return Verdict::drawn;
 }
 
-// The corners of a triangle classify() found drawn.
-void drawn_corners(const Frame& f, std::size_t i, RasterVertex& a, RasterVertex& b, RasterVertex& c) {
-    if (!corners(f, i, a, b, c)) face_the_viewer(b, c);
+bool is_drawn(Verdict verdict) { return verdict == Verdict::drawn || verdict == Verdict::clipped; }
+
+// The polygon of a face classify() found drawn or clipped (the same one: clipping is deterministic).
+void drawn_polygon(const Frame& f, std::size_t i, FacePolygon& polygon) {
+    if (!corners_drawable(f, f.body.triangles[i])) {
+        clip_face(f, i, polygon);
+    } else if (!corners(f, i, polygon)) {
+        face_the_viewer(polygon);
+    }
 }
 
 template <typename Target>
-void draw(Target& target, const Frame& f, std::size_t i, const RasterVertex& a, const RasterVertex& b,
-          const RasterVertex& c) {
+void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon) {
     target.begin_face(static_cast<std::uint32_t>(i));
+    const RasterVertex* const v = polygon.corners;
     switch (f.scene.mode) {
     case ShadeMode::wire:
-        draw_line(target, a.x_q8, a.y_q8, b.x_q8, b.y_q8, 255);
-        draw_line(target, b.x_q8, b.y_q8, c.x_q8, c.y_q8, 255);
-        draw_line(target, c.x_q8, c.y_q8, a.x_q8, a.y_q8, 255);
+        // The polygon's outline: a clipped face shows its edge along the near plane.
+        draw_line(target, v[0].x_q8, v[0].y_q8, v[1].x_q8, v[1].y_q8, 255);
+        draw_line(target, v[1].x_q8, v[1].y_q8, v[2].x_q8, v[2].y_q8, 255);
+        if (polygon.count == 4) {
+            draw_line(target, v[2].x_q8, v[2].y_q8, v[3].x_q8, v[3].y_q8, 255);
+            draw_line(target, v[3].x_q8, v[3].y_q8, v[0].x_q8, v[0].y_q8, 255);
+        } else {
+            draw_line(target, v[2].x_q8, v[2].y_q8, v[0].x_q8, v[0].y_q8, 255);
+        }
         break;
     case ShadeMode::flat: {
         // Constant shading: (6.7) once per face, L from the face's centre.
         const Triangle& t = f.body.triangles[i];
         const Vec3q16 centre = centroid(f.body.positions[t.a], f.body.positions[t.b], f.body.positions[t.c]);
-        fill_triangle<false>(target, a, b, c, level_of(intensity_q8(f.light, f.body.face_normals[i], centre)));
+        const std::uint8_t level = level_of(intensity_q8(f.light, f.body.face_normals[i], centre));
+        fill_triangle<false>(target, v[0], v[1], v[2], level);
+        if (polygon.count == 4) fill_triangle<false>(target, v[0], v[2], v[3], level);
         break;
     }
     case ShadeMode::gouraud:
-        fill_triangle<true>(target, a, b, c, 0);
+        fill_triangle<true>(target, v[0], v[1], v[2], 0);
+        if (polygon.count == 4) fill_triangle<true>(target, v[0], v[2], v[3], 0);
         break;
     }
 }
@@ -129,18 +201,23 @@ void count(RenderStats& stats, Verdict verdict) {
     case Verdict::culled: ++stats.culled; break;
     case Verdict::rejected: ++stats.rejected; break;
     case Verdict::drawn: ++stats.drawn; break;
+    case Verdict::clipped:
+        ++stats.drawn;
+        ++stats.clipped;
+        break;
     }
 }
 
-// The bands a drawn triangle touches: the rows of its corners' pixels (which hold every pixel its
+// The bands a drawn face touches: the rows of its corners' pixels (which hold every pixel its
 // fill or its edges can write), clipped to the frame.
 struct BandSpan {
     std::uint32_t first, last;  // last < first: no row of the frame
 };
-BandSpan band_span(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c, int height, int band_rows) {
+BandSpan band_span(const FacePolygon& polygon, int height, int band_rows) {
     const auto row = [](std::int32_t y_q8) { return y_q8 >> kSubpixelBits; };
-    std::int32_t top = row(a.y_q8), bottom = top;
-    for (const std::int32_t y : {row(b.y_q8), row(c.y_q8)}) {
+    std::int32_t top = row(polygon.corners[0].y_q8), bottom = top;
+    for (int k = 1; k < polygon.count; ++k) {
+        const std::int32_t y = row(polygon.corners[k].y_q8);
         if (y < top) top = y;
         if (y > bottom) bottom = y;
     }
@@ -154,21 +231,22 @@ BandSpan band_span(const RasterVertex& a, const RasterVertex& b, const RasterVer
 
 template <typename Target>
 Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target, RenderStats& stats) {
-    stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0};
+    stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0, 0};
     LightTerms light;
-    const Status status = prepare_frame(body, scene, scratch, {target.width, target.height}, light);
+    View view;
+    const Status status = prepare_frame(body, scene, scratch, {target.width, target.height}, light, view);
     if (status != Status::ok) return status;
     const RowRange rows = rows_held(target);
     if (rows.begin < 0 || target.depth_buffer.depth.size() < static_cast<std::size_t>(target.width) *
                                                                  static_cast<std::size_t>(rows.end > rows.begin ? rows.end - rows.begin : 0)) {
         return Status::storage_too_small;
     }
-    const Frame frame{body, scene, scratch, light};
+    const Frame frame{body, scene, scratch, light, view};
     for (std::size_t i = 0; i < body.triangles.size(); ++i) {
-        RasterVertex a, b, c;
-        const Verdict verdict = classify(frame, i, a, b, c);
+        FacePolygon polygon;
+        const Verdict verdict = classify(frame, i, polygon);
         count(stats, verdict);
-        if (verdict == Verdict::drawn) draw(target, frame, i, a, b, c);
+        if (is_drawn(verdict)) draw(target, frame, i, polygon);
     }
     return Status::ok;
 }
@@ -180,11 +258,12 @@ std::size_t band_bin_entries(std::size_t triangles, int height, int band_rows) {
 
 Status render_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, const BandStorage& storage,
                     const BandSink& sink, RenderStats& stats) {
-    stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0};
+    stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0, 0};
     const int width = storage.width, height = storage.height, band_rows = storage.band_rows;
     if (band_rows < 1 || band_rows > height) return Status::bad_frame_size;
     LightTerms light;
-    Status status = prepare_frame(body, scene, scratch, {width, height}, light);
+    View view;
+    Status status = prepare_frame(body, scene, scratch, {width, height}, light, view);
     if (status != Status::ok) return status;
     const std::size_t band_pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(band_rows);
     const std::size_t triangles = body.triangles.size();
@@ -192,7 +271,7 @@ Status render_bands(const Body& body, const Scene& scene, const FrameScratch& sc
         storage.bins.size() < band_bin_entries(triangles, height, band_rows) || triangles > 0xFFFFFFFEu) {
         return Status::storage_too_small;
     }
-    const Frame frame{body, scene, scratch, light};
+    const Frame frame{body, scene, scratch, light, view};
     const std::uint32_t bands = static_cast<std::uint32_t>((height + band_rows - 1) / band_rows);
 
     // Binning: the drawn triangles by their first band (a counting sort, so each bucket keeps the
@@ -206,12 +285,12 @@ Status render_bands(const Body& body, const Scene& scene, const FrameScratch& sc
     constexpr std::uint32_t kNotBinned = 0xFFFFFFFF;
     for (std::uint32_t& o : offsets) o = 0;
     for (std::size_t i = 0; i < triangles; ++i) {
-        RasterVertex a, b, c;
-        const Verdict verdict = classify(frame, i, a, b, c);
+        FacePolygon polygon;
+        const Verdict verdict = classify(frame, i, polygon);
         count(stats, verdict);
         active[i] = kNotBinned;
-        if (verdict != Verdict::drawn) continue;
-        const BandSpan span = band_span(a, b, c, height, band_rows);
+        if (!is_drawn(verdict)) continue;
+        const BandSpan span = band_span(polygon, height, band_rows);
         if (span.first > span.last) continue;
         active[i] = span.first;
         ++offsets[span.first + 1];
@@ -246,10 +325,10 @@ Status render_bands(const Body& body, const Scene& scene, const FrameScratch& sc
         std::size_t still_active = 0;
         for (std::size_t k = 0; k < active_count; ++k) {
             const std::uint32_t i = active[k];
-            RasterVertex a, b, c;
-            drawn_corners(frame, i, a, b, c);
-            draw(target, frame, i, a, b, c);
-            if (band_span(a, b, c, height, band_rows).last > band) active[still_active++] = i;
+            FacePolygon polygon;
+            drawn_polygon(frame, i, polygon);
+            draw(target, frame, i, polygon);
+            if (band_span(polygon, height, band_rows).last > band) active[still_active++] = i;
         }
         active_count = still_active;
         status = sink.deliver(sink.context, target);

@@ -39,9 +39,10 @@ struct FrameScratch {
 
 struct RenderStats {
     std::uint32_t triangles;  // faces of the body
-    std::uint32_t culled;     // removed as back faces
-    std::uint32_t rejected;   // a corner behind the near plane or outside the guard band
-    std::uint32_t drawn;      // handed to the rasteriser
+    std::uint32_t culled;     // removed as back faces, or wholly behind the near plane (clip.hpp)
+    std::uint32_t rejected;   // a corner outside the guard band (after near-plane clipping)
+    std::uint32_t drawn;      // handed to the rasteriser: culled + rejected + drawn == triangles
+    std::uint32_t clipped = 0;  // of the drawn, those cut at the near plane and drawn in part
 };
 
 // Renders `body` into `target` (Rgb565Target, Intensity8Target or FaceIdTarget), which the caller

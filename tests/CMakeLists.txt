@@ -17,6 +17,7 @@ add_executable(fxr_tests
     unit/color_test.cpp
     unit/raster_test.cpp
     unit/line_test.cpp
+    unit/clip_test.cpp
     unit/reference_test.cpp
     integration/cull_test.cpp
     integration/winding_test.cpp
@@ -26,6 +27,7 @@ add_executable(fxr_tests
     integration/compare_test.cpp
     integration/accuracy_test.cpp
     integration/random_scenes_test.cpp
+    integration/clip_test.cpp
 )
 # These check the fixed-point helpers, the decimal reader and the placement against exact
 # 128-bit arithmetic, which 32-bit compilers lack. There the core's own paths are checked end to

@@ -64,7 +64,8 @@ TEST(Scenes, EyeInsideTheBodyDrawsWhatIsInFront) {
     options.scene.camera.target = {0, 0, -kOneQ16};
     host::Frame frame;
     ASSERT_FALSE(host::render_frame(body, options, frame));
-    EXPECT_GT(frame.stats.rejected, 0u);
+    EXPECT_EQ(frame.stats.rejected, 0u);
+    EXPECT_GT(frame.stats.clipped, 0u);  // the faces around the eye, cut at the near plane
 }
 
 TEST(Scenes, BodyBehindTheEyeDrawsNothing) {
