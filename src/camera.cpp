@@ -81,8 +81,7 @@ Vec3q16 to_view_space(const View& view, const Vec3q16& p) {
             static_cast<std::int32_t>(shift_round_bounded(dot64(view.forward, d), kQ30))};
 }
 
-ScreenVertex project(const View& view, const Vec3q16& p) {
-    const Vec3q16 v = to_view_space(view, p);
+ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
     ScreenVertex out{0, 0, 0, false};
     if (v.z < kNearMinQ16) return out;
     // Five 64-bit divisions per vertex: on 32-bit CPUs libgcc's (per vertex, never per triangle or
@@ -103,5 +102,7 @@ ScreenVertex project(const View& view, const Vec3q16& p) {
     out.drawable = true;
     return out;
 }
+
+ScreenVertex project(const View& view, const Vec3q16& p) { return project_view_point(view, to_view_space(view, p)); }
 
 } // namespace fxr

@@ -74,7 +74,11 @@ inline constexpr std::int32_t kNearMinQ16 = 1 << 10;  // 1/64 unit
 inline constexpr std::int64_t kGuardPx = 1 << 13;
 inline constexpr std::int32_t kMinFovQ16 = 1 << 12;  // 1/16 degree: focal below 2^31 px at 4096 px
 
-// The projection x' = x*f/z, y' = y*f/z onto the viewport, and the depth 1/z mapped to [0, 2^30].
+// The projection x' = x*f/z, y' = y*f/z onto the viewport, and the depth 1/z mapped to [0, 2^30],
+// of a scene point: project_view_point(view, to_view_space(view, p)).
 ScreenVertex project(const View& view, const Vec3q16& p);
+
+// The same of a point given in view space (the clipper's new corners, clip.hpp).
+ScreenVertex project_view_point(const View& view, const Vec3q16& v);
 
 } // namespace fxr

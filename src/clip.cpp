@@ -40,22 +40,4 @@ ClippedPolygon clip_to_near(const ViewCorner& a, const ViewCorner& b, const View
     return polygon;
 }
 
-ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
-    // camera.cpp's project() after its to_view_space, step for step (the test pins them together).
-    ScreenVertex out{0, 0, 0, false};
-    if (v.z < kNearMinQ16) return out;
-    const std::int64_t limit = std::int64_t{v.z} * kGuardPx * kOneQ16 / view.focal_q16;
-    if (static_cast<std::int64_t>(abs_u64(v.x)) > limit || static_cast<std::int64_t>(abs_u64(v.y)) > limit) return out;
-    // x' = x * f / z (exercise 5), from Q16.16 * Q16.16 / Q16.16 to 24.8: divide by z * 2^8.
-    const std::int64_t z_to_q8 = std::int64_t{v.z} << (kQ16 - kSubpixelBits);
-    out.x_q8 = view.centre_x_q8 + static_cast<std::int32_t>(div_round(v.x * view.focal_q16, z_to_q8));
-    out.y_q8 = view.centre_y_q8 - static_cast<std::int32_t>(div_round(v.y * view.focal_q16, z_to_q8));
-    // depth = (1/n - 1/z) / (1/n - 1/f) = (z - n)/(f - n) * f/z, each factor in [0, 1].
-    const std::int64_t z = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
-    const std::int64_t along_q30 = ((z - view.near_q16) << kQ30) / (view.far_q16 - view.near_q16);
-    out.depth_q30 = static_cast<std::int32_t>(along_q30 * view.far_q16 / z);
-    out.drawable = true;
-    return out;
-}
-
 } // namespace fxr

@@ -40,8 +40,6 @@ struct ClippedPolygon {
 // get the same new corner. View coordinates within +-2^27 (1024-unit scene values) and near_q16 > 0.
 ClippedPolygon clip_to_near(const ViewCorner& a, const ViewCorner& b, const ViewCorner& c, std::int32_t near_q16);
 
-// project() of a point given in view space: project(view, p) == project_view_point(view,
-// to_view_space(view, p)) for every p (tested).
-ScreenVertex project_view_point(const View& view, const Vec3q16& v);
+// The clipped corners are projected by camera.hpp's project_view_point.
 
 } // namespace fxr
