@@ -198,9 +198,6 @@ inline constexpr bool kNativeDivision64 = sizeof(void*) >= 8;
 struct Divisor {
     std::int64_t value;  // > 0
     Reciprocal inverse;  // of value, where !kNativeDivision64
-
-    // value * 2^k (the reciprocal needs no new division).
-    constexpr Divisor scaled(int k) const { return {value << k, {inverse.mantissa, inverse.shift + k}}; }
 };
 
 constexpr Divisor make_divisor(std::int64_t d) {

@@ -163,8 +163,9 @@ inline constexpr std::int64_t kSmallBoxPixels = 16;
 
 // Exact evaluation of attributes from the weights: area2 scaled below 2^31 and its reciprocal.
 struct ExactAttributes {
-    int shift;
-    Reciprocal inverse;
+    int shift = 0;
+    Reciprocal inverse{0, 0};
+    constexpr ExactAttributes() = default;  // unused: the triangle steps its attributes
     explicit constexpr ExactAttributes(std::int64_t area2)
         : shift(bit_length(static_cast<std::uint64_t>(area2)) > 31 ? bit_length(static_cast<std::uint64_t>(area2)) - 31 : 0),
           inverse(reciprocal(static_cast<std::uint64_t>(area2 >> shift))) {}
@@ -289,6 +290,7 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
     const bool stepping = depth.steppable() && (!kGouraud || intensity.steppable());
     std::int64_t z_row = stepping ? depth.at_pixel(x_begin, y_begin, v0.x_q8, v0.y_q8) : 0;
     std::int64_t shade_row = kGouraud && stepping ? intensity.at_pixel(x_begin, y_begin, v0.x_q8, v0.y_q8) : 0;
+    const ExactAttributes exact = stepping ? ExactAttributes{} : ExactAttributes(area2);
     const auto fill_row = [&](std::int64_t y, std::size_t row_index, std::int64_t left, std::int64_t right) {
         if (left < x_begin) left = x_begin;
         if (right > x_end) right = x_end;
@@ -298,7 +300,6 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
                 z = z_row + depth.step_x * (left - x_begin);
                 if constexpr (kGouraud) shade = shade_row + intensity.step_x * (left - x_begin);
             } else {  // a sliver: exactly, from the weights
-                const ExactAttributes exact(area2);
                 const std::int64_t w1 = at(e1, left, y), w2 = at(e2, left, y);
                 z = exact.value(depth, w1, w2);
                 if constexpr (kGouraud) shade = exact.value(intensity, w1, w2);

@@ -71,7 +71,6 @@ struct FacePolygon {
     RasterVertex corners[kMaxClippedCorners];
     int count;
 };
-static_assert(kMaxClippedCorners == 4, "draw() fills and outlines three or four corners");
 
 std::uint16_t vertex_shade(const Frame& f, std::uint32_t v) {
     return f.scene.mode == ShadeMode::gouraud ? f.scratch.intensity_q8[v] : std::uint16_t{0};
@@ -171,13 +170,10 @@ void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& poly
     switch (f.scene.mode) {
     case ShadeMode::wire:
         // The polygon's outline: a clipped face shows its edge along the near plane.
-        draw_line(target, v[0].x_q8, v[0].y_q8, v[1].x_q8, v[1].y_q8, 255);
-        draw_line(target, v[1].x_q8, v[1].y_q8, v[2].x_q8, v[2].y_q8, 255);
-        if (polygon.count == 4) {
-            draw_line(target, v[2].x_q8, v[2].y_q8, v[3].x_q8, v[3].y_q8, 255);
-            draw_line(target, v[3].x_q8, v[3].y_q8, v[0].x_q8, v[0].y_q8, 255);
-        } else {
-            draw_line(target, v[2].x_q8, v[2].y_q8, v[0].x_q8, v[0].y_q8, 255);
+        for (int k = 0; k < polygon.count; ++k) {
+            const RasterVertex& from = v[k];
+            const RasterVertex& to = v[k + 1 < polygon.count ? k + 1 : 0];
+            draw_line(target, from.x_q8, from.y_q8, to.x_q8, to.y_q8, 255);
         }
         break;
     case ShadeMode::flat: {
@@ -185,13 +181,11 @@ void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& poly
         const Triangle& t = f.body.triangles[i];
         const Vec3q16 centre = centroid(f.body.positions[t.a], f.body.positions[t.b], f.body.positions[t.c]);
         const std::uint8_t level = level_of(intensity_q8(f.light, f.body.face_normals[i], centre));
-        fill_triangle<false>(target, v[0], v[1], v[2], level);
-        if (polygon.count == 4) fill_triangle<false>(target, v[0], v[2], v[3], level);
+        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle<false>(target, v[0], v[k], v[k + 1], level);
         break;
     }
     case ShadeMode::gouraud:
-        fill_triangle<true>(target, v[0], v[1], v[2], 0);
-        if (polygon.count == 4) fill_triangle<true>(target, v[0], v[2], v[3], 0);
+        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle<true>(target, v[0], v[k], v[k + 1], 0);
         break;
     }
 }

@@ -1,5 +1,6 @@
-# Helpers for the CLI tests (sourced by cli_test.sh and errors_test.sh): each check counts as a
-# pass or prints FAIL; `finish` prints the "N passed, N failed" line and sets the exit status.
+# Helpers for the CLI tests (sourced by cli_test.sh, errors_test.sh, tests/cross/bake_cli_test.sh and
+# tests/firmware/panel_cli_test.sh): each check counts as a pass or prints FAIL; `finish` prints the
+# "N passed, N failed" line and sets the exit status.
 # shellcheck shell=bash disable=SC2012  # ls -A: the names in the work directory are plain
 failures=0
 passes=0
@@ -16,6 +17,15 @@ check() {  # check DESCRIPTION CONDITION...
 }
 
 not() { ! "$@"; }  # for check: check WHAT not grep ...
+
+# start PROGRAM TEST_DATA_DIR: $fxr (the program run() starts) and $data as absolute paths, and a
+# fresh work directory $work, removed on exit (made writable first: tests may lock files in it).
+start() {
+    fxr=$(realpath "$1")
+    data=$(realpath "$2")
+    work=$(mktemp -d)
+    trap 'chmod -R u+rwx "$work" 2>/dev/null; rm -rf "$work"' EXIT
+}
 
 # run EXPECTED_STATUS ARGS...: runs $fxr (60 s at most), keeps stdout/stderr in out/err, checks the
 # exit status and that no sanitizer spoke.

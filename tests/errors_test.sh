@@ -7,10 +7,7 @@
 set -u
 # shellcheck source=cli_checks.sh
 source "$(dirname "$0")/cli_checks.sh"
-fxr=$(realpath "$1")
-data=$(realpath "$2")
-work=$(mktemp -d)
-trap 'chmod -R u+rwx "$work" 2>/dev/null; rm -rf "$work"' EXIT
+start "$1" "$2"
 in=$work/in    # the inputs; the commands run in $work/run, which must hold nothing but out and err
 mkdir "$in" "$work/run"
 cd "$work/run" || exit 1

@@ -5,10 +5,7 @@
 set -u
 # shellcheck source=../cli_checks.sh
 source "$(dirname "$0")/../cli_checks.sh"
-fxr=$(realpath "$1")
-data=$(realpath "$2")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+start "$1" "$2"
 cd "$work" || exit 1
 
 run 0 bake --help

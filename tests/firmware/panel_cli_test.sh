@@ -4,13 +4,10 @@
 set -u
 # shellcheck source=../cli_checks.sh
 source "$(dirname "$0")/../cli_checks.sh"
-panel=$(realpath "$1")
+start "$1" "$3"  # $fxr: fxr-panel, the binary run() starts
+panel=$fxr
 render=$(realpath "$2")
-data=$(realpath "$3")
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
-fxr=$panel  # the binary cli_checks.sh's run() starts
 
 run 0 --help
 check "--help lists the panel options" grep -q -- --full-refresh-every out

@@ -26,13 +26,18 @@ std::string case_name(const Case& c) {
     return model.substr(0, model.find('.')) + "_" + std::string(host::kModeNames[static_cast<std::size_t>(std::get<1>(c))]);
 }
 
-class Golden : public testing::TestWithParam<Case> {};
+// The case's body and fxr render's default scene in the case's mode.
+class Golden : public testing::TestWithParam<Case> {
+protected:
+    void SetUp() override {
+        test::load_body(std::get<0>(GetParam()), body);
+        options.scene.mode = std::get<1>(GetParam());
+    }
+    host::LoadedBody body;
+    host::RenderOptions options;
+};
 
 TEST_P(Golden, FrameMatchesReviewedImage) {
-    host::LoadedBody body;
-    test::load_body(std::get<0>(GetParam()), body);
-    host::RenderOptions options;
-    options.scene.mode = std::get<1>(GetParam());
     host::Frame frame;
     ASSERT_FALSE(host::render_frame(body, options, frame));
     const std::string actual = "fnv1a64 " + test::hex64(test::fnv1a64(frame.pixels)) + "\n";
@@ -59,10 +64,6 @@ TEST_P(Golden, FrameMatchesReviewedImage) {
 // Strip rendering gives the same frame: bands of 16 rows (15 KB of buffers at 240 wide), of 7 rows
 // (bands that do not divide the height) and of one row.
 TEST_P(Golden, BandsAreBitIdenticalToTheWholeFrame) {
-    host::LoadedBody body;
-    test::load_body(std::get<0>(GetParam()), body);
-    host::RenderOptions options;
-    options.scene.mode = std::get<1>(GetParam());
     host::Frame whole;
     ASSERT_FALSE(host::render_frame(body, options, whole));
     for (const int rows : {16, 7, 1}) {

@@ -396,7 +396,7 @@ TEST(Divisor, ScaledReciprocalAndRoundingMatchPlainDivision) {
     std::mt19937_64 random(8);
     for (int i = 0; i < 100000; ++i) {
         const std::int64_t d = static_cast<std::int64_t>(random() >> (34 + random() % 30)) + 1;
-        const Divisor divisor = make_divisor(d).scaled(8);
+        const Divisor divisor = make_divisor(d << 8);
         std::int64_t n = static_cast<std::int64_t>(random() >> (8 + random() % 56));
         if (random() & 1) n = -n;
         ASSERT_EQ(div_round(n, divisor), div_round(n, d << 8)) << n << " / " << (d << 8);
