@@ -31,12 +31,14 @@ struct FloatLight {
 
 FloatLight float_light(const Lighting& l) {
     const auto q16 = [](std::int32_t v) { return static_cast<float>(v) * (1.0f / 65536.0f); };
-    const Float3 position{q16(l.light_position.x), q16(l.light_position.y), q16(l.light_position.z)};
+    // The twin renders the lab's model (6.7): channel 0 of the first light.
+    const LightSource& source = l.lights[0];
+    const Float3 position{q16(source.position.x), q16(source.position.y), q16(source.position.z)};
     const auto term = [](std::int32_t level, std::int32_t k_q15) {
         return static_cast<float>(level) * static_cast<float>(k_q15) * (1.0f / 32768.0f);
     };
-    return {l.directional ? unit_or_zero(position) : position, l.directional,
-            term(l.ambient_level, l.ambient_k_q15), term(l.diffuse_level, l.diffuse_k_q15)};
+    return {source.directional ? unit_or_zero(position) : position, source.directional,
+            term(l.ambient_level[0], l.ambient_k_q15[0]), term(source.level[0], l.diffuse_k_q15[0])};
 }
 
 // I = Ia*ka + Ii*kd*max(0, L.N), L the unit vector from `point` to the light; at most 255.
@@ -70,6 +72,8 @@ Status render_float(const FloatBody& body, const Scene& scene, const FloatScratc
     stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0};
     const std::size_t vertices = body.positions.size();
     if (scratch.screen.size() < vertices || scratch.intensity.size() < vertices) return Status::storage_too_small;
+    // The twin is the lab's model for the bench: one white light, wire, flat and Gouraud.
+    if (scene.mode == ShadeMode::phong || scene.lighting.rgb || scene.lighting.light_count != 1) return Status::out_of_range;
     FloatView view;
     const Status status = make_float_view(scene.camera, target.width, target.height, view);
     if (status != Status::ok) return status;
@@ -127,6 +131,8 @@ Status render_float(const FloatBody& body, const Scene& scene, const FloatScratc
         }
         case ShadeMode::gouraud:
             fill_float_triangle<true>(target, a, b, c, 0);
+            break;
+        case ShadeMode::phong:  // rejected above
             break;
         }
     }

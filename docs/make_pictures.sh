@@ -20,4 +20,16 @@ for winding in trust repair; do
 done
 # Near-plane clipping: the eye inside teddy.
 "$fxr" render "$models/fer/teddy.obj" --eye 0,0,0.1 --target 0,0,1 --cull none --mode flat -o "$out/teddy_inside.png" >/dev/null
+# The full lighting model and Phong shading (the same scenes as tests/golden/ LightingGolden).
+two_lights=(--light -2,4,5:ff8040 --light 3,1,2:4080ff --specular 0.6,32 --ambient 255,0.1)
+"$fxr" render "$models/real/bunny.obj" --mode phong "${two_lights[@]}" -o "$out/bunny_phong_two_lights.png" >/dev/null
+"$fxr" render "$models/real/bunny.obj" --mode gouraud "${two_lights[@]}" -o "$out/bunny_gouraud_two_lights.png" >/dev/null
+"$fxr" render "$models/fer/teddy.obj" --mode phong --diffuse 255,0.5 --specular 0.3,64 -o "$out/teddy_phong_specular.png" >/dev/null
+"$fxr" render "$models/fer/teddy.obj" --mode flat --light -2,4,5:ff0000 --light 2,4,5:00ff00 --sun 0,-1,1:0000ff \
+    --sun 0,1,0:ffffff --ambient 255,0.3 --range frame-max -o "$out/teddy_flat_four_lights_frame_max.png" >/dev/null
+"$fxr" render "$models/fer/frog.obj" --distance 0.25 --eye 0.6,0.8,1.8 -o "$out/frog_gouraud_distance.png" >/dev/null
+for interpolation in screen perspective; do
+    "$fxr" render "$models/fer/kocka.obj" --mode phong $([ "$interpolation" = perspective ] && echo --perspective) \
+        --eye 0.9,1.2,1.7 --light 0.3,0.4,1.4 --specular 0.7,128 -o "$out/kocka_phong_$interpolation.png" >/dev/null
+done
 echo "pictures written to $out"

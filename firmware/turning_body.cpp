@@ -10,7 +10,7 @@ TurningBody::TurningBody(const host::LoadedBody& body, const host::RenderOptions
     : body_(body), scene_(scene.scene), width_(width), height_(height), turn_deg_q16_(turn_deg_q16),
       palette_(make_palette(scene.color)), background_(pack_rgb565(scene.background)),
       pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height)), depth_(pixels_.size()),
-      intensities_(body.vertex_count()), screen_(body.vertex_count()) {}
+      intensities_(intensity_entries(body.vertex_count(), scene.scene.lighting)), screen_(body.vertex_count()) {}
 
 Problem TurningBody::render(std::uint64_t frame_index) {
     // The angle k * step reduced modulo 360 degrees (Q16.16) before it could overflow.

@@ -20,6 +20,8 @@ add_library(fxr_host STATIC
     compare_command.cpp
     info_command.cpp
     bake_command.cpp
+    scene_file.cpp
+    reference_scene.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
 )
 target_include_directories(fxr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -27,12 +27,14 @@ const char* const kCompareHeadUsage =
     "  face_mismatch: pixels both cover that show another face in each (an edge on the other side of\n"
     "    the pixel centre, or two surfaces ordered the other way); max_abs_err_same_face and\n"
     "    within_1_same_face: the level figures over the pixels that show the same face (the shading);\n"
-    "    max_abs_err_shading, within_1_shading: the same without faces thinner than half a pixel\n"
+    "    max_abs_err_shading, within_1_shading, mean_abs_err_shading: the same without faces thinner\n"
+    "    than half a pixel and pixels lit within 2^-9 of a terminator with a specular term\n"
     "  coverage_mismatch_1px: coverage mismatches with nothing of the other within one pixel (wire)\n"
     "  within_565: fraction of all pixels whose RGB565 fields are equal or one step apart (core against\n"
     "    the reference's RGB565 image); psnr_db: the core's image against the reference's unrounded\n"
     "    8-bit image, null when they are identical\n"
     "  vertex_err_px: the largest distance between a vertex projected by the core and by the reference\n"
+    "  rgb lighting: the level figures take each pixel's worst channel; channels: R, G, B each alone\n"
     "Scene options, as for fxr render:\n";
 
 const char* const kCompareOptionsUsage =
@@ -107,7 +109,8 @@ std::optional<std::string> render_levels(const LoadedBody& body, const RenderOpt
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
     frame.width = options.width;
     frame.height = options.height;
-    frame.levels.assign(pixels, 0);
+    frame.channels = options.scene.lighting.rgb ? kChannels : 1;
+    frame.levels.assign(pixels * static_cast<std::size_t>(frame.channels), 0);
     std::vector<std::uint16_t> depth(pixels);
     frame.faces.assign(pixels, kNoFace);
     FaceIdTarget faces{frame.faces, {depth}, options.width, options.height};
@@ -115,24 +118,38 @@ std::optional<std::string> render_levels(const LoadedBody& body, const RenderOpt
     RenderStats face_stats{};
     if (auto problem = render_into(body, options.scene, faces, face_stats)) return problem;
     // The levels last, so that `depth` is theirs for the coverage below.
-    Intensity8Target target{frame.levels, {depth}, options.width, options.height};
-    target.clear();
-    if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
+    if (options.scene.lighting.rgb) {
+        Levels888Target target{frame.levels, {depth}, options.width, options.height};
+        target.clear();
+        if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
+    } else {
+        Intensity8Target target{frame.levels, {depth}, options.width, options.height};
+        target.clear();
+        if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
+    }
     frame.covered.assign(pixels, 0);
     const bool wire = options.scene.mode == ShadeMode::wire;
+    const auto channels = static_cast<std::size_t>(frame.channels);
     for (std::size_t i = 0; i < pixels; ++i) {
-        frame.covered[i] = (wire ? frame.levels[i] != 0 : depth[i] != kDepthFar) ? 1 : 0;
+        // Wire lines are level 255 in every channel.
+        frame.covered[i] = (wire ? frame.levels[channels * i] != 0 : depth[i] != kDepthFar) ? 1 : 0;
     }
     return std::nullopt;
 }
 
 void reference_levels(const ReferenceFrame& frame, std::vector<std::uint8_t>& levels, std::vector<std::uint8_t>& covered) {
-    levels.assign(frame.intensity.size(), 0);
-    covered.assign(frame.intensity.size(), 0);
-    for (std::size_t i = 0; i < frame.intensity.size(); ++i) {
+    const std::size_t pixels = frame.intensity.size();
+    const std::size_t channels = frame.rgb ? kChannels : 1;
+    levels.assign(channels * pixels, 0);
+    covered.assign(pixels, 0);
+    for (std::size_t i = 0; i < pixels; ++i) {
         if (std::isnan(frame.intensity[i])) continue;
         covered[i] = 1;
-        levels[i] = nearest_level(frame.intensity[i]);
+        if (!frame.rgb) {
+            levels[i] = nearest_level(frame.intensity[i]);
+            continue;
+        }
+        for (std::size_t c = 0; c < channels; ++c) levels[channels * i + c] = nearest_level(frame.channels[channels * i + c]);
     }
 }
 
@@ -154,14 +171,33 @@ bool covered_near(std::span<const std::uint8_t> covered, int width, int height, 
 
 } // namespace
 
+namespace {
+
+// The error of pixel i: the largest over the channels, or one channel's.
+int level_error(const LevelView& core, const LevelView& reference, std::size_t i, std::optional<int> channel) {
+    const auto channels = static_cast<std::size_t>(core.channels);
+    int error = 0;
+    for (std::size_t c = 0; c < channels; ++c) {
+        if (channel && static_cast<std::size_t>(*channel) != c) continue;
+        const std::size_t k = channels * i + c;
+        error = std::max(error, std::abs(int{core.levels[k]} - int{reference.levels[k]}));
+    }
+    return error;
+}
+
+} // namespace
+
 LevelMetrics compare_levels(int width, int height, const LevelView& core, const LevelView& reference,
-                            std::span<const std::uint8_t> thin_faces) {
+                            const IllConditioned& left_out, std::optional<int> channel) {
     LevelMetrics m;
     std::size_t within = 0, same_face = 0, within_same_face = 0, shading = 0, within_shading = 0;
-    std::uint64_t error_sum = 0;
+    std::uint64_t error_sum = 0, shading_error_sum = 0;
     const std::size_t n = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
+    if (core.channels < 1 || core.channels != reference.channels) return m;
+    if (channel && (*channel < 0 || *channel >= core.channels)) return m;
+    const std::size_t levels = n * static_cast<std::size_t>(core.channels);
     for (const LevelView* view : {&core, &reference}) {
-        if (view->levels.size() < n || view->covered.size() < n || view->faces.size() < n) return m;
+        if (view->levels.size() < levels || view->covered.size() < n || view->faces.size() < n) return m;
     }
     for (std::size_t i = 0; i < n; ++i) {
         const bool a = core.covered[i] != 0, b = reference.covered[i] != 0;
@@ -175,7 +211,7 @@ LevelMetrics compare_levels(int width, int height, const LevelView& core, const 
         }
         if (!a) continue;
         ++m.both_covered;
-        const int error = std::abs(int{core.levels[i]} - int{reference.levels[i]});
+        const int error = level_error(core, reference, i, channel);
         m.max_abs_err = std::max(m.max_abs_err, error);
         error_sum += static_cast<std::uint64_t>(error);
         within += error <= 1 ? 1 : 0;
@@ -187,17 +223,22 @@ LevelMetrics compare_levels(int width, int height, const LevelView& core, const 
         m.max_abs_err_same_face = std::max(m.max_abs_err_same_face, error);
         within_same_face += error <= 1 ? 1 : 0;
         const std::uint32_t face = core.faces[i];
-        if (face < thin_faces.size() && thin_faces[face] != 0) continue;
+        if (face < left_out.faces.size() && left_out.faces[face] != 0) continue;
+        if (i < left_out.pixels.size() && left_out.pixels[i] != 0) continue;
         ++shading;
         m.max_abs_err_shading = std::max(m.max_abs_err_shading, error);
         within_shading += error <= 1 ? 1 : 0;
+        shading_error_sum += static_cast<std::uint64_t>(error);
     }
     if (m.both_covered > 0) {
         m.mean_abs_err = static_cast<double>(error_sum) / static_cast<double>(m.both_covered);
         m.within_1 = static_cast<double>(within) / static_cast<double>(m.both_covered);
     }
     if (same_face > 0) m.within_1_same_face = static_cast<double>(within_same_face) / static_cast<double>(same_face);
-    if (shading > 0) m.within_1_shading = static_cast<double>(within_shading) / static_cast<double>(shading);
+    if (shading > 0) {
+        m.within_1_shading = static_cast<double>(within_shading) / static_cast<double>(shading);
+        m.mean_abs_err_shading = static_cast<double>(shading_error_sum) / static_cast<double>(shading);
+    }
     m.bad_pixels = m.coverage_mismatch + (m.both_covered - within);
     return m;
 }
@@ -213,6 +254,12 @@ std::vector<std::uint8_t> thin_faces(const ReferenceBody& body, const ReferenceF
         thin[i] = area2 < 0.5 * longest ? 1 : 0;  // NaN corners (not drawable) compare false: not drawn
     }
     return thin;
+}
+
+std::vector<std::uint8_t> terminator_pixels(const ReferenceFrame& frame) {
+    std::vector<std::uint8_t> marked(frame.terminator.size(), 0);
+    for (std::size_t i = 0; i < marked.size(); ++i) marked[i] = frame.terminator[i] < kTerminatorMargin ? 1 : 0;
+    return marked;
 }
 
 ImageMetrics compare_images(std::span<const std::uint16_t> core565, std::span<const std::uint16_t> ref565,
@@ -264,8 +311,10 @@ double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, in
 
 std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels, std::span<const std::uint8_t> int_covered,
                                      std::span<const std::uint8_t> float_levels,
-                                     std::span<const std::uint8_t> float_covered) {
-    const std::size_t n = std::min({int_levels.size(), int_covered.size(), float_levels.size(), float_covered.size()});
+                                     std::span<const std::uint8_t> float_covered, int channels) {
+    const auto per_pixel = static_cast<std::size_t>(std::max(channels, 1));
+    const std::size_t n = std::min({int_levels.size() / per_pixel, int_covered.size(), float_levels.size() / per_pixel,
+                                    float_covered.size()});
     std::vector<std::uint8_t> rgb(3 * n, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const bool a = int_covered[i] != 0, b = float_covered[i] != 0;
@@ -273,7 +322,11 @@ std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels, s
             rgb[3 * i] = 0xFF;
             rgb[3 * i + 2] = 0xFF;
         } else if (a) {
-            const int error = std::abs(int{int_levels[i]} - int{float_levels[i]});
+            int error = 0;
+            for (std::size_t c = 0; c < per_pixel; ++c) {
+                const std::size_t k = per_pixel * i + c;
+                error = std::max(error, std::abs(int{int_levels[k]} - int{float_levels[k]}));
+            }
             const auto grey = static_cast<std::uint8_t>(std::min(255, 64 * error));
             rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = grey;
         }
@@ -295,13 +348,21 @@ std::optional<std::string> compare_scene(const LoadedBody& body, const Reference
     if (status != Status::ok) return std::string("cannot render the reference: ") + status_text(status);
     std::vector<std::uint8_t> ref_levels, ref_covered;
     reference_levels(ref, ref_levels, ref_covered);
-    result.levels = compare_levels(options.width, options.height, {levels.levels, levels.covered, levels.faces},
-                                   {ref_levels, ref_covered, ref.face}, thin_faces(reference, ref));
+    const int channels = levels.channels;
+    const LevelView core_view{levels.levels, levels.covered, levels.faces, channels};
+    const LevelView reference_view{ref_levels, ref_covered, ref.face, ref.rgb ? kChannels : 1};
+    const std::vector<std::uint8_t> thin = thin_faces(reference, ref), terminator = terminator_pixels(ref);
+    const IllConditioned left_out{thin, terminator};
+    result.levels = compare_levels(options.width, options.height, core_view, reference_view, left_out);
+    result.channel_levels.clear();
+    for (int c = 0; channels > 1 && c < channels; ++c) {
+        result.channel_levels.push_back(compare_levels(options.width, options.height, core_view, reference_view, left_out, c));
+    }
     result.image = compare_images(frame.pixels, ref.rgb565, ref.rgb888);
     result.vertex_err_px = vertex_error_px(body, options.scene, options.width, options.height, ref,
                                            result.vertices_compared, result.vertex_drawable_mismatch);
     if (diff == nullptr) return std::nullopt;
-    const std::vector<std::uint8_t> heat = diff_image(levels.levels, levels.covered, ref_levels, ref_covered);
+    const std::vector<std::uint8_t> heat = diff_image(levels.levels, levels.covered, ref_levels, ref_covered, channels);
     if (!panels) {
         *diff = heat;
         return std::nullopt;
@@ -372,8 +433,9 @@ std::optional<std::string> parse_compare_options(std::span<const std::string_vie
             return "unknown option " + std::string(arg) + " (compare writes no frame; see --diff)";
         }
         scene_args.push_back(arg);
-        // Every other option takes a value (render's parser sees the pair as it would).
-        if (!arg.empty() && arg[0] == '-' && i + 1 < args.size()) scene_args.push_back(args[++i]);
+        // Every other option but render's flags takes a value (render's parser sees the pair as it would).
+        const bool flag = arg == "--rgb" || arg == "--perspective";
+        if (!flag && !arg.empty() && arg[0] == '-' && i + 1 < args.size()) scene_args.push_back(args[++i]);
     }
     return parse_render_options(scene_args, options.render);
 }
@@ -424,12 +486,25 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
         most(r.levels.max_abs_err_same_face, summary.max_abs_err_same_face, at.max_abs_err_same_face);
         most(r.levels.max_abs_err_shading, summary.max_abs_err_shading, at.max_abs_err_shading);
         least(r.levels.within_1_shading, summary.within_1_shading, at.within_1_shading);
+        most(r.levels.mean_abs_err_shading, summary.mean_abs_err_shading, at.mean_abs_err_shading);
         least(r.levels.within_1_same_face, summary.within_1_same_face, at.within_1_same_face);
         most(r.levels.coverage_mismatch_1px, summary.coverage_mismatch_1px, at.coverage_mismatch_1px);
         least(r.image.within_565, summary.within_565, at.within_565);
         least(r.image.psnr_db.value_or(kInf), psnr, at.psnr_db);
         most(r.vertex_err_px, summary.vertex_err_px, at.vertex_err_px);
         summary.vertex_drawable_mismatch = std::max(summary.vertex_drawable_mismatch, r.vertex_drawable_mismatch);
+        summary.channels = r.channel_levels.empty() ? 1 : static_cast<int>(r.channel_levels.size());
+        for (std::size_t c = 0; c < r.channel_levels.size() && c < summary.channel.size(); ++c) {
+            const LevelMetrics& m = r.channel_levels[c];
+            CompareSummary::Channel& worst = summary.channel[c];
+            worst.max_abs_err = std::max(worst.max_abs_err, m.max_abs_err);
+            worst.mean_abs_err = std::max(worst.mean_abs_err, m.mean_abs_err);
+            worst.within_1 = std::min(worst.within_1, m.within_1);
+            worst.max_abs_err_same_face = std::max(worst.max_abs_err_same_face, m.max_abs_err_same_face);
+            worst.max_abs_err_shading = std::max(worst.max_abs_err_shading, m.max_abs_err_shading);
+            worst.within_1_shading = std::min(worst.within_1_shading, m.within_1_shading);
+            worst.mean_abs_err_shading = std::max(worst.mean_abs_err_shading, m.mean_abs_err_shading);
+        }
         if (first || r.levels.bad_pixels > summary.bad_pixels) {
             summary.bad_pixels = r.levels.bad_pixels;
             at.bad_pixels = eye;
@@ -466,6 +541,11 @@ std::string summary_json(const std::string& model, const CompareOptions& options
     j += ",\"cull\":\"" + std::string(kCullNames[static_cast<std::size_t>(r.scene.cull)]) + "\"";
     j += ",\"winding\":\"" + std::string(kWindingNames[static_cast<std::size_t>(r.winding)]) + "\"";
     j += ",\"size\":\"" + std::to_string(r.width) + "x" + std::to_string(r.height) + "\"";
+    const Lighting& lighting = r.scene.lighting;
+    j += std::string(",\"rgb\":") + (lighting.rgb ? "true" : "false");
+    j += ",\"lights\":" + std::to_string(lighting.light_count);
+    j += std::string(",\"range\":\"") + (lighting.range == RangePolicy::frame_max ? "frame-max" : "clamp") + "\"";
+    j += std::string(",\"perspective_correct\":") + (r.scene.perspective_correct ? "true" : "false");
     j += ",\"eye\":\"" + eye_text(r.scene.camera.eye) + "\"";
     j += ",\"positions\":" + std::to_string(s.positions);
     j += ",\"covered_int\":" + count(s.covered_int);
@@ -480,12 +560,26 @@ std::string summary_json(const std::string& model, const CompareOptions& options
     j += ",\"max_abs_err_shading\":" + std::to_string(s.max_abs_err_shading);
     j += ",\"within_1_same_face\":" + json_number(s.within_1_same_face);
     j += ",\"within_1_shading\":" + json_number(s.within_1_shading);
+    j += ",\"mean_abs_err_shading\":" + json_number(s.mean_abs_err_shading);
     j += ",\"coverage_mismatch_1px\":" + count(s.coverage_mismatch_1px);
     j += ",\"bad_pixels\":" + count(s.bad_pixels);
     j += ",\"within_565\":" + json_number(s.within_565);
     j += ",\"psnr_db\":" + (s.psnr_db ? json_number(*s.psnr_db) : std::string("null"));
     j += ",\"vertex_err_px\":" + json_number(s.vertex_err_px);
     j += ",\"vertex_drawable_mismatch\":" + count(s.vertex_drawable_mismatch);
+    if (s.channels > 1) {
+        j += ",\"channels\":[";
+        for (std::size_t c = 0; c < s.channel.size(); ++c) {
+            const CompareSummary::Channel& m = s.channel[c];
+            j += std::string(c == 0 ? "" : ",") + "{\"max_abs_err\":" + std::to_string(m.max_abs_err) +
+                 ",\"mean_abs_err\":" + json_number(m.mean_abs_err) + ",\"within_1\":" + json_number(m.within_1) +
+                 ",\"max_abs_err_same_face\":" + std::to_string(m.max_abs_err_same_face) +
+                 ",\"max_abs_err_shading\":" + std::to_string(m.max_abs_err_shading) +
+                 ",\"within_1_shading\":" + json_number(m.within_1_shading) +
+                 ",\"mean_abs_err_shading\":" + json_number(m.mean_abs_err_shading) + "}";
+        }
+        j += "]";
+    }
     if (options.grid > 0) {
         const CompareSummary::Eyes& e = s.worst_eye;
         const auto eye = [&](const char* key, const Vec3q16& v, bool more) {
@@ -499,6 +593,7 @@ std::string summary_json(const std::string& model, const CompareOptions& options
              eye("max_abs_err_shading", e.max_abs_err_shading, true) +
              eye("within_1_same_face", e.within_1_same_face, true) +
              eye("within_1_shading", e.within_1_shading, true) +
+             eye("mean_abs_err_shading", e.mean_abs_err_shading, true) +
              eye("coverage_mismatch_1px", e.coverage_mismatch_1px, true) +
              eye("bad_pixels", e.bad_pixels, true) + eye("within_565", e.within_565, true) +
              eye("psnr_db", e.psnr_db, true) + eye("vertex_err_px", e.vertex_err_px, true) + "}";

@@ -7,8 +7,14 @@
 // an Intensity8Target cleared to 0, so there a pixel is covered when its level is not 0. (Comparing
 // the RGB565 frame with the background would fail when the surface colour equals the background.)
 // A reference pixel is covered when its intensity is not NaN, in every mode.
+//
+// Channels. A one-channel scene compares the core's levels with the reference's intensities. A scene
+// with rgb lighting compares R, G and B: the core renders into a Levels888Target, the reference gives
+// its per-channel values; a pixel's error is the largest of its three channels' errors, and each
+// channel is also measured alone.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <iosfwd>
 #include <optional>
@@ -25,11 +31,13 @@ namespace fxr::host {
 
 // ---- the core's levels ---------------------------------------------------------------------------
 
-// The core's own 0-255 levels (Intensity8Target), before colour and RGB565 rounding.
+// The core's own 0-255 levels (Intensity8Target; Levels888Target for rgb lighting), before colour and
+// RGB565 rounding.
 struct LevelFrame {
     int width = 0;
     int height = 0;
-    std::vector<std::uint8_t> levels;   // row-major; 0 where not covered
+    int channels = 1;                   // levels a pixel: 1, or 3 (R, G, B) for rgb lighting
+    std::vector<std::uint8_t> levels;   // row-major, `channels` a pixel; 0 where not covered
     std::vector<std::uint8_t> covered;  // 1 where the core drew (see the coverage note above)
     std::vector<std::uint32_t> faces;   // the face shown at each pixel; kNoFace where none
     RenderStats stats{};
@@ -39,7 +47,8 @@ struct LevelFrame {
 // Returns an error message ("cannot render: ..."), or nothing on success.
 std::optional<std::string> render_levels(const LoadedBody& body, const RenderOptions& options, LevelFrame& frame);
 
-// The reference's intensities rounded to the nearest level (as its rgb565 image does), and its coverage.
+// The reference's intensities rounded to the nearest level (as its rgb565 image does), and its
+// coverage: one level a pixel, or three (R, G, B) when frame.rgb.
 void reference_levels(const ReferenceFrame& frame, std::vector<std::uint8_t>& levels, std::vector<std::uint8_t>& covered);
 
 // ---- the metrics (pure) --------------------------------------------------------------------------
@@ -64,29 +73,52 @@ struct LevelMetrics {
     // The same-face maximum without the faces thinner than half a pixel (smallest altitude in the
     // reference): a sliver's interpolated intensity changes by its whole range across a fraction
     // of a pixel, so the 1/256 px rounding of its corners moves a pixel's level by many steps
-    // there, an ill-conditioned spot rather than a shading error.
+    // there, an ill-conditioned spot rather than a shading error. Left out too: the pixels lit
+    // where the model itself jumps (terminator_pixels).
     int max_abs_err_shading = 0;
     double within_1_shading = 1;
+    double mean_abs_err_shading = 0;  // a bias of the rounding shows here first: 0.5 where every level is one off
     // Coverage mismatches with no pixel of the other renderer's in their 3x3 neighbourhood: for
     // wire, where a line one pixel over makes its whole length a mismatch.
     std::size_t coverage_mismatch_1px = 0;
 };
 
-// One renderer's frame as the metrics see it: width x height levels, coverage (nonzero = covered)
-// and the face shown at each pixel. Levels and faces of uncovered pixels are ignored.
+// One renderer's frame as the metrics see it: width x height pixels of `channels` levels each,
+// coverage (nonzero = covered) and the face shown at each pixel. Levels and faces of uncovered
+// pixels are ignored.
 struct LevelView {
     std::span<const std::uint8_t> levels;
     std::span<const std::uint8_t> covered;
     std::span<const std::uint32_t> faces;
+    int channels = 1;
 };
 
-// `thin_faces` (optional, one entry a face, nonzero = thin) marks the faces left out of
-// max_abs_err_shading.
+// What the *_shading figures leave out, each optional (nonzero = left out).
+struct IllConditioned {
+    std::span<const std::uint8_t> faces;   // one entry a face: thin_faces
+    std::span<const std::uint8_t> pixels;  // one entry a pixel: terminator_pixels
+};
+
+// The two views have the same channels; a pixel's error is the largest over them, or with
+// `channel` that channel's alone. Views of other sizes or channels give no figures (the defaults).
 LevelMetrics compare_levels(int width, int height, const LevelView& core, const LevelView& reference,
-                            std::span<const std::uint8_t> thin_faces = {});
+                            const IllConditioned& left_out = {}, std::optional<int> channel = std::nullopt);
 
 // Marks the faces whose projection in the reference frame is thinner than half a pixel.
 std::vector<std::uint8_t> thin_faces(const ReferenceBody& body, const ReferenceFrame& frame);
+
+// With a specular term the model jumps by f Ii ks (R.V)^n where L.N passes 0 (reference.hpp,
+// terminator_margin): a pixel lit within the core's error of L.N from a terminator may take the
+// other side there, a discontinuity of the model rather than a shading error. That error: unit
+// vectors of Q1.14 (about 2^-13), and in Phong the per-pixel normal, whose interpolation weights
+// come from corners rounded to 1/256 px: on a face of a few pixels whose vertex normals differ by
+// most of a radian that moves the normal by up to 1e-3 (measured on bunny: a flip at L.N = -0.0010).
+// Measured over 16 eyes on bunny and teddy with four lights, 2^-9 leaves out 0.2-0.7 % of the
+// same-face pixels.
+inline constexpr double kTerminatorMargin = 1.0 / 512;
+
+// Marks the pixels whose reference value was lit within kTerminatorMargin of a terminator.
+std::vector<std::uint8_t> terminator_pixels(const ReferenceFrame& frame);
 
 struct ImageMetrics {
     // Over ALL pixels of the frame (background included): the fraction whose R5, G6 and B5 fields
@@ -111,15 +143,17 @@ double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, in
 
 // The heat map, 3 bytes a pixel: magenta (ff00ff) where exactly one covers; where both cover, black
 // when the levels are equal and grey min(255, 64 |error|) otherwise (1 level: 64, 2: 128, 3: 192,
-// 4 and more: white); black where neither covers.
+// 4 and more: white), the error the largest over the `channels` levels of a pixel; black where
+// neither covers.
 std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels, std::span<const std::uint8_t> int_covered,
                                      std::span<const std::uint8_t> float_levels,
-                                     std::span<const std::uint8_t> float_covered);
+                                     std::span<const std::uint8_t> float_covered, int channels = 1);
 
 // ---- one scene, a grid of scenes -----------------------------------------------------------------
 
 struct CompareResult {
-    LevelMetrics levels;
+    LevelMetrics levels;                      // rgb: each pixel's worst channel
+    std::vector<LevelMetrics> channel_levels;  // rgb: R, G, B each alone; empty for one channel
     ImageMetrics image;
     double vertex_err_px = 0;
     std::size_t vertices_compared = 0;
@@ -165,6 +199,7 @@ struct CompareSummary {
     int max_abs_err_same_face = 0;                   // the most
     int max_abs_err_shading = 0;                     // the most
     double within_1_shading = 1;                     // the least
+    double mean_abs_err_shading = 0;                 // the most
     double within_1_same_face = 1;                   // the least
     std::size_t coverage_mismatch_1px = 0;           // the most
     std::optional<double> psnr_db;                   // the least; nothing only if every position is identical
@@ -172,10 +207,22 @@ struct CompareSummary {
     std::size_t vertex_drawable_mismatch = 0;
     struct Eyes {
         Vec3q16 coverage_mismatch, mismatch_ratio, max_abs_err, mean_abs_err, within_1, face_mismatch,
-            max_abs_err_same_face, max_abs_err_shading, within_1_same_face, within_1_shading, coverage_mismatch_1px, within_565, psnr_db, vertex_err_px,
-            bad_pixels;
+            max_abs_err_same_face, max_abs_err_shading, within_1_same_face, within_1_shading, mean_abs_err_shading,
+            coverage_mismatch_1px, within_565, psnr_db, vertex_err_px, bad_pixels;
     } worst_eye{};
     std::size_t bad_pixels = 0;  // the most: the position whose heat map --diff writes
+    // rgb lighting: the figures of each channel alone (R, G, B), the worst over the positions.
+    int channels = 1;
+    struct Channel {
+        int max_abs_err = 0;
+        double mean_abs_err = 0;
+        double within_1 = 1;
+        int max_abs_err_same_face = 0;
+        int max_abs_err_shading = 0;
+        double within_1_shading = 1;
+        double mean_abs_err_shading = 0;
+    };
+    std::array<Channel, kChannels> channel{};
 };
 
 // Runs compare_scene over the positions; `diff` gets the heat map of the position with the most

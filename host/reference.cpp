@@ -55,32 +55,30 @@ glm::dvec3 face_normal(const std::vector<glm::dvec3>& v, const Triangle& t) {
     return unit_or_zero(glm::cross(v[t.b] - v[t.a], v[t.c] - v[t.a]));
 }
 
-// ---- lighting (6.7) ----
+// ---- rasterisation ----
 
-struct Light {
-    glm::dvec3 position;
-    double ambient;  // Ia * ka
-    double diffuse;  // Ii * kd
-    bool directional;  // position is the direction towards the light
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// What a corner carries to the pixels, interpolated over the face: Gouraud's intensities (after the
+// range policy) and terminator margin, Phong's normal and scene position.
+struct Attributes {
+    glm::dvec3 shade{0};
+    glm::dvec3 normal{0};
+    glm::dvec3 position{0};
+    double margin = kInfinity;  // Gouraud: terminator_margin at the vertex; a mix of two: the smaller
 };
 
-Light to_reference(const Lighting& l) {
-    return {from_q16(l.light_position), l.ambient_level * from_q15(l.ambient_k_q15),
-            l.diffuse_level * from_q15(l.diffuse_k_q15), l.directional};
+// from + (to - from) t, member by member.
+Attributes lerp(const Attributes& from, const Attributes& to, double t) {
+    return {from.shade + (to.shade - from.shade) * t, from.normal + (to.normal - from.normal) * t,
+            from.position + (to.position - from.position) * t, std::min(from.margin, to.margin)};
 }
-
-// (6.7) I = Ia*ka + Ii*kd*max(0, L.N), L the unit vector from `point` to the light; saturated at 255.
-double intensity(const Light& light, const glm::dvec3& normal, const glm::dvec3& point) {
-    const glm::dvec3 to_light = unit_or_zero(light.directional ? light.position : light.position - point);
-    return std::min(255.0, light.ambient + light.diffuse * std::max(0.0, glm::dot(to_light, normal)));
-}
-
-// ---- rasterisation ----
 
 struct Corner {
     glm::dvec2 p;
     double depth;
-    double shade;  // Gouraud intensity
+    double view_z;  // for perspective-correct weights
+    Attributes attributes;
 };
 
 // Twice the signed area, positive for a front face (raster.hpp's signed_area2, y down).
@@ -105,10 +103,10 @@ double polygon_area2(const Polygon& polygon) {
 // corners[0] kept, the rest in reverse order (a triangle: b and c swapped).
 void reverse_polygon(Polygon& polygon) { std::reverse(polygon.corners + 1, polygon.corners + polygon.count); }
 
-// A view-space corner and its Gouraud intensity.
+// A view-space corner and its attributes.
 struct ViewPoint {
     glm::dvec3 v;
-    double shade;
+    Attributes attributes;
 };
 
 // clip.hpp's clip_to_near in double: Sutherland-Hodgman against z = near, corners on the plane
@@ -119,7 +117,7 @@ int clip_to_near(const ViewPoint (&in)[3], double near, ViewPoint (&out)[4]) {
         const double t = (front.v.z - near) / (front.v.z - behind.v.z);
         glm::dvec3 v = front.v + (behind.v - front.v) * t;
         v.z = near;
-        return ViewPoint{v, front.shade + (behind.shade - front.shade) * t};
+        return ViewPoint{v, lerp(front.attributes, behind.attributes, t)};
     };
     for (int k = 0; k < 3; ++k) {
         const ViewPoint& p = in[k];
@@ -144,13 +142,26 @@ bool inside_edge(double e, const glm::dvec2& a, const glm::dvec2& b) {
     return e > 0 || (e == 0 && (dy > 0 || (dy == 0 && dx < 0)));
 }
 
+const glm::dvec3 kBackgroundShade(kNaN);
+
 struct Canvas {
     int width, height;
-    std::vector<double> depth;      // cleared to far (1)
-    std::vector<double> intensity;  // NaN: background
+    std::vector<double> depth;        // cleared to far (1)
+    std::vector<glm::dvec3> shade;    // per channel, after the range policy; NaN: background
     std::vector<std::uint32_t> face;  // kNoFace: background
+    std::vector<double> margin;       // ReferenceFrame::terminator
 
     std::size_t index(long x, long y) const { return static_cast<std::size_t>(y * width + x); }
+};
+
+// How a face's pixels get their shade.
+struct Shading {
+    ShadeMode mode;                     // flat, gouraud or phong
+    glm::dvec3 flat;                    // flat: the face's shade
+    double margin;                      // flat: the face's terminator margin; Gouraud: its corners'
+    bool perspective_correct;
+    const ReferenceLighting* lighting;  // phong: the model per pixel
+    double scale;                       // phong: the range policy's
 };
 
 // First and last pixel whose centre (i + 0.5) lies in [lo, hi], clipped to [0, size).
@@ -159,9 +170,10 @@ std::pair<long, long> pixel_span(double lo, double hi, int size) {
 }
 
 // Fills a triangle of positive signed area: edge functions at pixel centres, depth test LESS,
-// depth and (without a flat intensity: Gouraud) intensity interpolated linearly on the screen.
+// depth interpolated linearly on the screen, the attributes linearly on the screen (weights w_i
+// over their sum, twice the area) or perspective-correct (w_i / z_i over their sum).
 void fill_triangle(Canvas& canvas, std::uint32_t face, const Corner& a, const Corner& b, const Corner& c,
-                   std::optional<double> flat) {
+                   const Shading& shading) {
     const double area2 = signed_area2(a.p, b.p, c.p);
     if (area2 <= 0) return;
     const auto [x0, x1] = pixel_span(std::min({a.p.x, b.p.x, c.p.x}), std::max({a.p.x, b.p.x, c.p.x}), canvas.width);
@@ -176,8 +188,29 @@ void fill_triangle(Canvas& canvas, std::uint32_t face, const Corner& a, const Co
             const std::size_t i = canvas.index(x, y);
             if (!(depth < canvas.depth[i])) continue;
             canvas.depth[i] = depth;
-            canvas.intensity[i] = flat ? *flat : (wa * a.shade + wb * b.shade + wc * c.shade) / area2;
             canvas.face[i] = face;
+            canvas.margin[i] = shading.margin;
+            if (shading.mode == ShadeMode::flat) {
+                canvas.shade[i] = shading.flat;
+                continue;
+            }
+            double ka = wa, kb = wb, kc = wc, sum = area2;
+            if (shading.perspective_correct) {
+                ka = wa / a.view_z;
+                kb = wb / b.view_z;
+                kc = wc / c.view_z;
+                sum = ka + kb + kc;
+            }
+            const auto mix = [&](glm::dvec3 Attributes::*member) {
+                return (ka * (a.attributes.*member) + kb * (b.attributes.*member) + kc * (c.attributes.*member)) / sum;
+            };
+            if (shading.mode == ShadeMode::gouraud) {
+                canvas.shade[i] = mix(&Attributes::shade);
+            } else {
+                const glm::dvec3 normal = unit_or_zero(mix(&Attributes::normal)), position = mix(&Attributes::position);
+                canvas.shade[i] = ranged(shade(*shading.lighting, normal, position), shading.scale);
+                canvas.margin[i] = terminator_margin(*shading.lighting, normal, position);
+            }
         }
     }
 }
@@ -189,12 +222,30 @@ void draw_line(Canvas& canvas, std::uint32_t face, const glm::dvec2& p, const gl
         std::uint32_t face;
         int width, height;
         void put(std::size_t i, std::uint8_t level) {
-            canvas.intensity[i] = level;
+            canvas.shade[i] = glm::dvec3(level);
             canvas.face[i] = face;
         }
     } target{canvas, face, canvas.width, canvas.height};
     const auto pixel = [](double c) { return static_cast<std::int64_t>(std::floor(c)); };
     draw_line_px(target, pixel(p.x), pixel(p.y), pixel(q.x), pixel(q.y), 255);
+}
+
+// The largest channel value of the model over the body (see ReferenceFrame::peak).
+double frame_peak(const ReferenceBody& body, const ReferenceLighting& lighting, ShadeMode mode) {
+    double peak = 0;
+    const auto take = [&peak](const glm::dvec3& s) { peak = std::max({peak, s.x, s.y, s.z}); };
+    if (mode == ShadeMode::flat) {
+        for (std::size_t i = 0; i < body.triangles.size(); ++i) {
+            const Triangle& t = body.triangles[i];
+            take(shade(lighting, body.face_normals[i],
+                       (body.positions[t.a] + body.positions[t.b] + body.positions[t.c]) / 3.0));
+        }
+    } else if (mode == ShadeMode::gouraud || mode == ShadeMode::phong) {
+        for (std::size_t v = 0; v < body.positions.size(); ++v) {
+            take(shade(lighting, body.vertex_normals[v], body.positions[v]));
+        }
+    }
+    return peak;
 }
 
 // ---- the final colours ----
@@ -203,19 +254,34 @@ std::uint8_t nearest_level(double intensity) {
     return static_cast<std::uint8_t>(std::clamp(std::floor(intensity + 0.5), 0.0, 255.0));
 }
 
-void write_colours(const Canvas& canvas, Rgb888 color, Rgb888 background, ReferenceFrame& frame) {
+// One channel (and wire): the surface colour's palette at the nearest level of channel 0, and
+// colour * I / 255 rounded once; `levels_are_colour` (rgb lighting): each channel's nearest level.
+void write_colours(const Canvas& canvas, Rgb888 color, Rgb888 background, bool levels_are_colour,
+                   ReferenceFrame& frame) {
     const Palette palette = make_palette(color);
-    const std::size_t pixels = canvas.intensity.size();
+    const std::size_t pixels = canvas.shade.size();
     frame.intensity.resize(pixels);
+    frame.channels.resize(3 * pixels);
     frame.depth.resize(pixels);
+    frame.terminator.assign(canvas.margin.begin(), canvas.margin.end());
     frame.rgb888.resize(3 * pixels);
     frame.rgb565.resize(pixels);
     frame.face = canvas.face;
     for (std::size_t i = 0; i < pixels; ++i) {
-        const double level = canvas.intensity[i];
+        const glm::dvec3& shade = canvas.shade[i];
+        const double level = shade.x;
         frame.intensity[i] = static_cast<float>(level);
+        for (int k = 0; k < 3; ++k) frame.channels[3 * i + static_cast<std::size_t>(k)] = static_cast<float>(shade[k]);
         frame.depth[i] = static_cast<float>(canvas.depth[i]);
         const bool covered = !std::isnan(level);
+        if (covered && levels_are_colour) {
+            const Rgb888 levels{nearest_level(shade.x), nearest_level(shade.y), nearest_level(shade.z)};
+            frame.rgb888[3 * i] = levels.r;
+            frame.rgb888[3 * i + 1] = levels.g;
+            frame.rgb888[3 * i + 2] = levels.b;
+            frame.rgb565[i] = pack_rgb565(levels);
+            continue;
+        }
         const auto channel = [&](std::uint8_t surface, std::uint8_t back) {
             return covered ? static_cast<std::uint8_t>(std::lround(surface * level / 255)) : back;
         };
@@ -363,6 +429,68 @@ ReferenceVertex project_view_point(const ReferenceCamera& camera, const glm::dve
     return out;
 }
 
+// ---- the lighting model ----
+
+ReferenceLighting to_reference(const Lighting& lighting, const glm::dvec3& eye, const glm::dvec3& view_point) {
+    // A one-channel scene: channel 0 in all three.
+    const auto channels = [&](const ChannelLevels& levels, const ChannelK& k_q15) {
+        const auto product = [&](std::size_t c) {
+            const std::size_t from = lighting.rgb ? c : 0;
+            return levels[from] * from_q15(k_q15[from]);
+        };
+        return glm::dvec3(product(0), product(1), product(2));
+    };
+    ReferenceLighting out{channels(lighting.ambient_level, lighting.ambient_k_q15), {}, lighting.shininess, eye,
+                          std::nullopt, glm::length(eye - view_point), lighting.rgb, lighting.range};
+    for (int l = 0; l < lighting.light_count; ++l) {
+        const LightSource& source = lighting.lights[static_cast<std::size_t>(l)];
+        out.lights.push_back({from_q16(source.position), source.directional,
+                              channels(source.level, lighting.diffuse_k_q15),
+                              channels(source.level, lighting.specular_k_q15)});
+    }
+    if (lighting.distance_k_q16 != kNoDistanceTerm) out.distance_k = from_q16(lighting.distance_k_q16);
+    return out;
+}
+
+double distance_factor(const ReferenceLighting& lighting, const glm::dvec3& point) {
+    if (!lighting.distance_k) return 1;
+    const double k = *lighting.distance_k;
+    // r + k = 0 (the eye on the point, k = 0) divides to infinity: the bound.
+    return std::min(static_cast<double>(kMaxDistanceFactor), (lighting.r0 + k) / (glm::length(lighting.eye - point) + k));
+}
+
+glm::dvec3 shade(const ReferenceLighting& lighting, const glm::dvec3& normal, const glm::dvec3& point) {
+    const glm::dvec3 to_eye = unit_or_zero(lighting.eye - point);  // V
+    glm::dvec3 lit(0);
+    for (const ReferenceLight& light : lighting.lights) {
+        const glm::dvec3 to_light = unit_or_zero(light.directional ? light.position : light.position - point);  // L
+        const double cosine = glm::dot(to_light, normal);  // L.N
+        if (!(cosine > 0)) continue;
+        lit += light.diffuse * cosine;
+        // (6.9): R = 2 (L.N) N - L; max(0, R.V)^n (0^0 = 1, as power_q30).
+        const glm::dvec3 reflected = 2 * cosine * normal - to_light;
+        lit += light.specular * std::pow(std::max(0.0, glm::dot(reflected, to_eye)), lighting.shininess);
+    }
+    return lighting.ambient + lit * distance_factor(lighting, point);
+}
+
+double terminator_margin(const ReferenceLighting& lighting, const glm::dvec3& normal, const glm::dvec3& point) {
+    double margin = kInfinity;
+    const auto positive = [](const glm::dvec3& v) { return v.x > 0 || v.y > 0 || v.z > 0; };
+    for (const ReferenceLight& light : lighting.lights) {
+        if (!positive(light.specular)) continue;
+        const glm::dvec3 to_light = unit_or_zero(light.directional ? light.position : light.position - point);
+        margin = std::min(margin, std::abs(glm::dot(to_light, normal)));
+    }
+    return margin;
+}
+
+double range_scale(RangePolicy range, double peak) {
+    return range == RangePolicy::frame_max && peak > 255 ? 255 / peak : 1;
+}
+
+glm::dvec3 ranged(const glm::dvec3& shade, double scale) { return glm::min(shade * scale, glm::dvec3(255)); }
+
 // ---- the frame (render.cpp's order) ----
 
 Status render_reference(const ReferenceBody& body, const Scene& scene, int width, int height, Rgb888 color,
@@ -372,22 +500,31 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
     const Status status = make_reference_camera(spec, width, height, camera);
     if (status != Status::ok) return status;
     const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    Canvas canvas{width, height, std::vector<double>(pixels, 1.0), std::vector<double>(pixels, kNaN),
-                  std::vector<std::uint32_t>(pixels, kNoFace)};
+    Canvas canvas{width, height, std::vector<double>(pixels, 1.0), std::vector<glm::dvec3>(pixels, kBackgroundShade),
+                  std::vector<std::uint32_t>(pixels, kNoFace), std::vector<double>(pixels, kInfinity)};
     frame.width = width;
     frame.height = height;
+    frame.rgb = scene.lighting.rgb;
     frame.stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0, 0};
 
-    const Light light = to_reference(scene.lighting);
-    const bool gouraud = scene.mode == ShadeMode::gouraud;
+    const ReferenceLighting lighting = to_reference(scene.lighting, spec.eye, spec.target);
+    frame.peak = frame_peak(body, lighting, scene.mode);
+    frame.range_scale = range_scale(lighting.range, frame.peak);
+    // What each vertex carries: Gouraud its ranged intensities (with its normal, 6.4), Phong its
+    // normal and position.
     std::vector<ReferenceVertex> screen;
-    std::vector<double> shade(body.positions.size(), 0.0);
+    std::vector<Attributes> attributes(body.positions.size());
     frame.projected.clear();
     for (std::size_t v = 0; v < body.positions.size(); ++v) {
         screen.push_back(project(camera, body.positions[v]));
         frame.projected.push_back(screen.back().screen);
-        // Vertex intensities (6.7) with L from each vertex and its normal (6.4).
-        if (gouraud) shade[v] = intensity(light, body.vertex_normals[v], body.positions[v]);
+        if (scene.mode == ShadeMode::gouraud) {
+            attributes[v].shade = ranged(shade(lighting, body.vertex_normals[v], body.positions[v]), frame.range_scale);
+            attributes[v].margin = terminator_margin(lighting, body.vertex_normals[v], body.positions[v]);
+        } else if (scene.mode == ShadeMode::phong) {
+            attributes[v].normal = body.vertex_normals[v];
+            attributes[v].position = body.positions[v];
+        }
     }
 
     for (std::size_t i = 0; i < body.triangles.size(); ++i) {
@@ -402,9 +539,9 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
         if (clipped) {
             // A corner behind the near plane: the part in front (clip.hpp); a corner only outside
             // the guard band, or a clipped corner outside it: rejected.
-            const ViewPoint view[3] = {{to_view_space(camera, body.positions[t.a]), shade[t.a]},
-                                       {to_view_space(camera, body.positions[t.b]), shade[t.b]},
-                                       {to_view_space(camera, body.positions[t.c]), shade[t.c]}};
+            const ViewPoint view[3] = {{to_view_space(camera, body.positions[t.a]), attributes[t.a]},
+                                       {to_view_space(camera, body.positions[t.b]), attributes[t.b]},
+                                       {to_view_space(camera, body.positions[t.c]), attributes[t.c]}};
             if (view[0].v.z >= kNearMin && view[1].v.z >= kNearMin && view[2].v.z >= kNearMin) {
                 ++frame.stats.rejected;
                 continue;
@@ -419,14 +556,16 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
             for (int k = 0; k < polygon.count; ++k) {
                 const ReferenceVertex s = project_view_point(camera, front[k].v);
                 drawable = drawable && s.drawable;
-                polygon.corners[k] = Corner{s.screen, s.depth, front[k].shade};
+                polygon.corners[k] = Corner{s.screen, s.depth, s.view_z, front[k].attributes};
             }
             if (!drawable) {
                 ++frame.stats.rejected;
                 continue;
             }
         } else {
-            const auto corner = [&](std::uint32_t v) { return Corner{screen[v].screen, screen[v].depth, shade[v]}; };
+            const auto corner = [&](std::uint32_t v) {
+                return Corner{screen[v].screen, screen[v].depth, screen[v].view_z, attributes[v]};
+            };
             polygon.corners[0] = corner(t.a);
             polygon.corners[1] = corner(t.b);
             polygon.corners[2] = corner(t.c);
@@ -443,23 +582,22 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
         if (clipped) ++frame.stats.clipped;
         const auto face = static_cast<std::uint32_t>(i);
         const Corner* const v = polygon.corners;
-        switch (scene.mode) {
-        case ShadeMode::wire:
+        if (scene.mode == ShadeMode::wire) {
             for (int k = 0; k < polygon.count; ++k) draw_line(canvas, face, v[k].p, v[(k + 1) % polygon.count].p);
-            break;
-        case ShadeMode::flat: {
-            // Constant shading: (6.7) once per face, L from the face's centroid.
+            continue;
+        }
+        Shading shading{scene.mode, glm::dvec3(0), kInfinity, scene.perspective_correct, &lighting, frame.range_scale};
+        if (scene.mode == ShadeMode::flat) {
+            // Constant shading: the model once per face, at the face's centroid.
             const glm::dvec3 centroid = (body.positions[t.a] + body.positions[t.b] + body.positions[t.c]) / 3.0;
-            const double level = intensity(light, body.face_normals[i], centroid);
-            for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(canvas, face, v[0], v[k], v[k + 1], level);
-            break;
+            shading.flat = ranged(shade(lighting, body.face_normals[i], centroid), frame.range_scale);
+            shading.margin = terminator_margin(lighting, body.face_normals[i], centroid);
+        } else if (scene.mode == ShadeMode::gouraud) {
+            for (int k = 0; k < polygon.count; ++k) shading.margin = std::min(shading.margin, v[k].attributes.margin);
         }
-        case ShadeMode::gouraud:
-            for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(canvas, face, v[0], v[k], v[k + 1], std::nullopt);
-            break;
-        }
+        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(canvas, face, v[0], v[k], v[k + 1], shading);
     }
-    write_colours(canvas, color, background, frame);
+    write_colours(canvas, color, background, scene.lighting.rgb && scene.mode != ShadeMode::wire, frame);
     return Status::ok;
 }
 

@@ -17,7 +17,7 @@
 namespace fxr::host {
 
 // The command-line names of the shading modes and culling methods, in the enums' order.
-inline constexpr std::array<std::string_view, 3> kModeNames{"wire", "flat", "gouraud"};
+inline constexpr std::array<std::string_view, 4> kModeNames{"wire", "flat", "gouraud", "phong"};
 inline constexpr std::array<std::string_view, 3> kCullNames{"scene", "screen", "none"};
 // The names of the winding policies (--winding), in WindingPolicy's order.
 inline constexpr std::array<std::string_view, 2> kWindingNames{"repair", "trust"};
@@ -66,7 +66,7 @@ bool load_model(const RenderOptions& options, LoadedBody& body, std::string& sou
 template <typename Target>
 std::optional<std::string> render_into(const LoadedBody& body, const Scene& scene, Target& target, RenderStats& stats) {
     std::vector<ScreenVertex> screen(body.vertex_count());
-    std::vector<std::uint16_t> intensities(body.vertex_count());
+    std::vector<std::uint16_t> intensities(intensity_entries(body.vertex_count(), scene.lighting));
     const Status status = render(body.body(), scene, {screen, intensities}, target, stats);
     if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
     return std::nullopt;

@@ -13,6 +13,9 @@ add_library(fxr_core STATIC
     light.cpp
     clip.cpp
     render.cpp
+    arrange.cpp
+    minimax.cpp
+    scene_render.cpp
 )
 add_library(fxr::core ALIAS fxr_core)
 target_include_directories(fxr_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -11,17 +11,20 @@
 // and project() clamps its depth to the far end.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "camera.hpp"
+#include "raster.hpp"
 #include "vec.hpp"
 
 namespace fxr {
 
-// A triangle corner in view space (Q16.16, z forward) with its Gouraud intensity (Q8.8).
+// A triangle corner in view space (Q16.16, z forward) with the attributes the shading mode
+// interpolates (raster.hpp's RasterVertex::attribute, before any perspective weighting).
 struct ViewCorner {
     Vec3q16 position;
-    std::uint16_t intensity_q8;
+    std::array<std::int32_t, kMaxRasterAttributes> attribute;
 };
 
 // The part of a triangle in front of the plane: a convex polygon of 0, 3 or 4 corners in the
@@ -35,10 +38,12 @@ struct ClippedPolygon {
 
 // Sutherland-Hodgman against z = near_q16: corners with z >= near_q16 are kept; where an edge runs
 // from z > near to z < near a corner is put at the intersection, z = near exactly, x, y and the
-// intensity interpolated along the edge by (z_in - near) / (z_in - z_out) and rounded to nearest.
+// first `attributes` attributes interpolated along the edge by (z_in - near) / (z_in - z_out) and
+// rounded to nearest (attributes within +-2^30).
 // The intersection is always computed from the corner in front, so the two faces sharing an edge
 // get the same new corner. View coordinates within +-2^27 (1024-unit scene values) and near_q16 > 0.
-ClippedPolygon clip_to_near(const ViewCorner& a, const ViewCorner& b, const ViewCorner& c, std::int32_t near_q16);
+ClippedPolygon clip_to_near(const ViewCorner& a, const ViewCorner& b, const ViewCorner& c, std::int32_t near_q16,
+                            int attributes);
 
 // The clipped corners are projected by camera.hpp's project_view_point.
 

@@ -12,7 +12,9 @@
 //                                                       scene values are limited to |x| <= 1024
 //   Q2.30    int32    [-2, 2)              9.3e-10      unit vectors of the camera basis, sin/cos
 //   Q1.14    int16    [-2, 2), |n| <= 1    6.1e-5       unit normals and unit light vectors
-//   Q8.8     uint16   [0, 256)             0.0039       intensities per face/vertex (0-255 levels)
+//   Q8.8     uint16   [0, 256)             0.0039       intensities per face/vertex (0-255 levels);
+//                                                       int32 before the range policy (light.hpp)
+//   Q0.32    uint32   [0, 1)               2.3e-10      the running power in power_q30 (power.hpp)
 //   Q1.15    int32    [0, 1]               3.1e-5       material/light coefficients ka, kd
 //   24.8     int32    +-2^23 px            1/256 px     screen positions (sub-pixel raster input);
 //                                                       used within a +-2^13 px guard band

@@ -1,39 +1,115 @@
-// Intensity of a point lit by one light (lab 6.7): ambient + diffuse, as 0-255 levels.
+// The lighting model (lab 6.7-6.10): ambient light plus, for each of up to kMaxLights lights, a
+// diffuse and a specular term, optionally weakened with the distance from the eye,
+//   I = Ia ka + sum over lights of  Ii f(r) (kd max(0, L.N) + ks max(0, R.V)^n)      (6.8)/(6.9)
+//   R = 2 (L.N) N - L                                                                    (6.9)
+//   f(r) = (r0 + k) / (r + k)   (the lab's Ii / (r + k), normalised at r0)             (6.10)
+// evaluated on one channel (the lab's intensity, turned into colour by the surface's palette) or on
+// three (RGB: per-channel light colours and material coefficients). L is the unit vector from the
+// point to the light, N the unit normal, V the unit vector from the point to the eye, r = |O - P|
+// the point's distance from the eye and r0 = |O - G| the view point's, so that a light keeps its
+// level Ii at the view point's distance.
 #pragma once
 
+#include <array>
 #include <cstdint>
 
 #include "vec.hpp"
 
 namespace fxr {
 
-// Light intensities Ia, Ii are levels 0-255; reflection coefficients ka, kd are Q1.15 in [0, 1].
+inline constexpr int kMaxLights = 8;
+inline constexpr int kChannels = 3;  // red, green, blue; a monochrome scene uses channel 0 alone
+using ChannelLevels = std::array<std::int32_t, kChannels>;  // 0-255 levels per channel
+using ChannelK = std::array<std::int32_t, kChannels>;       // coefficients per channel, Q1.15 in [0, 1]
+
+struct LightSource {
+    Vec3q16 position;          // a point light's scene position (within 1024 units), or, for a
+    bool directional = false;  // directional light (at infinity), the direction towards it
+    ChannelLevels level{255, 255, 255};  // Ii
+};
+
+// Where the sum of the terms exceeds 255 (several lights, specular highlights):
+enum class RangePolicy : std::uint8_t {
+    clamp,      // each channel saturates at 255 (the default)
+    frame_max,  // the whole frame is scaled by 255 / its largest intensity when that exceeds 255,
+                // taken over the vertices (Gouraud, Phong) or the face centres (flat) of the body;
+                // Phong's highlights between vertices saturate. The scale changes from frame to
+                // frame with the view, so an animation flickers: meant for still images.
+};
+
+inline constexpr std::int32_t kNoDistanceTerm = -1;
+
 struct Lighting {
-    Vec3q16 light_position;        // in the scene, Q16.16 (within 1024 units)
-    std::int32_t ambient_level;    // Ia, 0-255
-    std::int32_t ambient_k_q15;    // ka
-    std::int32_t diffuse_level;    // Ii, 0-255
-    std::int32_t diffuse_k_q15;    // kd
-    // A directional light: light_position is then the direction towards the light (the light at
-    // infinity), the same L for every point.
-    bool directional = false;
+    ChannelLevels ambient_level;  // Ia
+    ChannelK ambient_k_q15;       // ka
+    ChannelK diffuse_k_q15;       // kd
+    ChannelK specular_k_q15{};    // ks (0: no specular term)
+    std::int32_t shininess = 1;   // n, 0 .. kMaxShininess (power.hpp)
+    std::array<LightSource, kMaxLights> lights{};
+    std::int32_t light_count = 1;  // 0 .. kMaxLights
+    std::int32_t distance_k_q16 = kNoDistanceTerm;  // (6.10)'s k >= 0 in scene units (Q16.16), or off
+    bool rgb = false;              // three channels; false: channel 0 alone, through the palette
+    RangePolicy range = RangePolicy::clamp;
 };
 
-// Per-frame constants of (6.7): Ia*ka and Ii*kd in Q8.8.
-struct LightTerms {
-    Vec3q16 light_position;
+// The lab's single light on one channel: I = Ia ka + Ii kd max(0, L.N)  (6.7).
+Lighting monochrome_lighting(const Vec3q16& light, bool directional, std::int32_t ia, std::int32_t ka_q15,
+                             std::int32_t ii, std::int32_t kd_q15);
+
+// Whether every value lies in its range (levels 0-255, coefficients [0, 1], n, the light count,
+// positions within 1024 units, k within 1024 units).
+bool lighting_in_range(const Lighting& lighting);
+
+// Intensities of one point, per channel, Q8.8 before the range policy: 0 .. kMaxShadeQ8.
+struct Shade {
+    std::array<std::int32_t, kChannels> q8;
+};
+// Bound of a Shade channel: ambient 255 plus kMaxLights lights of (255 + 255) times a distance
+// factor of at most kMaxDistanceFactor, in Q8.8: below 2^25.
+inline constexpr std::int32_t kMaxDistanceFactor = 16;
+
+// Per-frame constants: the products Ia ka, Ii kd, Ii ks in Q8.8, unit directions of the
+// directional lights, the eye and (6.10)'s r0 + k.
+struct LightTerm {
+    Vec3q16 position;
     bool directional;
-    Vec3q14 direction;        // unit L of a directional light
-    std::int32_t ambient_q8;  // Ia * ka, 0..255 in Q8.8
-    std::int32_t diffuse_q8;  // Ii * kd, 0..255 in Q8.8
+    Vec3q14 direction;  // unit L of a directional light
+    std::array<std::int32_t, kChannels> diffuse_q8;   // Ii kd, 0..255 in Q8.8
+    std::array<std::int32_t, kChannels> specular_q8;  // Ii ks
 };
-LightTerms light_terms(const Lighting& lighting);
+struct LightTerms {
+    std::array<LightTerm, kMaxLights> lights;
+    int light_count;
+    std::size_t channels;                             // 1 or 3
+    std::array<std::int32_t, kChannels> ambient_q8;   // Ia ka
+    bool specular;                                    // some ks > 0
+    std::int32_t shininess;
+    Vec3q16 eye;
+    bool distance;                                    // (6.10) on
+    std::int32_t distance_k_q16;                      // k
+    std::int32_t reference_q16;                       // r0 + k, > 0 when distance is on
+};
+// `eye` and `view_point` are the camera's O and G (for V, r and r0).
+LightTerms light_terms(const Lighting& lighting, const Vec3q16& eye, const Vec3q16& view_point);
 
-inline constexpr std::uint16_t kMaxIntensityQ8 = 0xFFFF;  // 255.996: full scale of Q8.8
+// The model at `point` with unit normal `normal`: every channel in use, before the range policy.
+// A zero normal (a degenerate face) gives the ambient term alone, a light at the point none of its
+// terms.
+Shade shade_q8(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point);
 
-// (6.7) I = Ia*ka + Ii*kd*max(0, L.N), L the unit vector from `point` to the light (or the
-// directional light's direction), N a unit normal; Q8.8, saturated at 255.996. A zero normal (degenerate face) or a light at the point
-// gives the ambient term alone.
+inline constexpr std::uint16_t kMaxIntensityQ8 = 255 << 8;  // level 255 exactly: the clamp policy
+
+// The range policy's scale, Q16.16 in (0, 1]: 1 for clamp, 255 / max(255, peak) for frame_max
+// with `peak_q8` the frame's largest channel value (Q8.8), rounded down.
+std::int32_t range_scale_q16(RangePolicy range, std::int32_t peak_q8);
+
+// A channel after the range policy: value * scale, saturated at level 255 (Q8.8).
+constexpr std::uint16_t ranged_q8(std::int32_t shade_q8, std::int32_t scale_q16) {
+    const std::int64_t scaled = scale_q16 == (1 << 16) ? shade_q8 : (std::int64_t{shade_q8} * scale_q16) >> 16;
+    return static_cast<std::uint16_t>(scaled > kMaxIntensityQ8 ? kMaxIntensityQ8 : scaled);
+}
+
+// Channel 0 under the clamp policy: the lab's intensity (6.7), Q8.8.
 std::uint16_t intensity_q8(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point);
 
 // Rounds a Q8.8 intensity to the nearest 0-255 level.

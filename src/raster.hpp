@@ -12,10 +12,12 @@
 // the write, the attributes stepped by their gradients.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <initializer_list>
 
 #include "band.hpp"
+#include "color.hpp"
 #include "fixed.hpp"
 
 namespace fxr {
@@ -23,13 +25,20 @@ namespace fxr {
 // Margins that keep interpolated values inside their formats without a clamp per pixel: values at
 // pixels inside a triangle are convex combinations of its corners' values, off by far less than
 // the margins (at most a few 2^-30 of the range after rounding and stepping).
+// Intensities at the corners are at most level 255 (light.hpp's ranged_q8), half a level below
+// where rounding would give 256.
 inline constexpr std::int32_t kDepthMarginQ30 = 1 << 15;                // 2 steps of the Q0.16 buffer
-inline constexpr std::int32_t kMaxRasterIntensityQ22 = (255 << 22) + (1 << 21) - (1 << 12);  // 255.5 - 2^-10
+
+// Attributes interpolated over a triangle besides depth: what the shader needs (Gouraud: one or
+// three intensities, Q8.22 in 0 .. 255 << 22, which round to 255 at most; Phong: the
+// normal and the position; perspective-correct shading adds a weight, see shading.hpp). Each
+// within [-2^29, 2^29] or [0, 2^30): differences below 2^30.
+inline constexpr int kMaxRasterAttributes = 7;
 
 struct RasterVertex {
     std::int32_t x_q8, y_q8;     // 24.8
     std::int32_t depth_q30;      // kDepthMarginQ30 (near) .. 2^30 - kDepthMarginQ30 (far), linear on the screen
-    std::int32_t intensity_q22;  // Gouraud intensity, Q8.22, 0 .. kMaxRasterIntensityQ22 (rounds to 255 at most)
+    std::array<std::int32_t, kMaxRasterAttributes> attribute;
 };
 
 // Twice the signed area, in 2^-16 pixel^2: positive when the corners run counter-clockwise as
@@ -81,7 +90,7 @@ struct EdgeCrossing {
     std::int64_t row_quotient;    // floor(step_y / den)
     std::int64_t row_remainder;   // step_y - row_quotient * den, in [0, den)
 
-    static constexpr EdgeCrossing make(const Edge& e, std::int64_t y) {
+    [[gnu::always_inline]] static constexpr EdgeCrossing make(const Edge& e, std::int64_t y) {
         const std::int64_t den = e.step_x < 0 ? -e.step_x : e.step_x;
         const std::int64_t m = e.origin + e.step_y * y;  // |.| < 2^48
         const std::int64_t quotient = floor_div(m, den);  // |m| < 2^48, den < 2^31
@@ -121,15 +130,14 @@ struct Attribute {
     std::int64_t step_x;  // per-pixel gradients in the accumulator format, saturated at 2^62
     std::int64_t step_y;
 
-    static constexpr Attribute make(std::int32_t a0, std::int32_t a1, std::int32_t a2, const Edge& e1,
+    [[gnu::always_inline]] static constexpr Attribute make(std::int32_t a0, std::int32_t a1, std::int32_t a2, const Edge& e1,
                                     const Edge& e2, Reciprocal inverse_area) {
         const std::int64_t d1 = a1 - a0, d2 = a2 - a0;
         // |step| < 2^31 and |d| <= 2^30: the sums stay below 2^62.
-        const auto gradient = [&](std::int64_t step1, std::int64_t step2) {
-            return mul_shift(step1 * d1 + step2 * d2, inverse_area.mantissa, inverse_area.shift - kAttributeExtraBits);
-        };
-        return {std::int64_t{a0} << kAttributeExtraBits, d1, d2, gradient(e1.step_x, e2.step_x),
-                gradient(e1.step_y, e2.step_y)};
+        const int shift = inverse_area.shift - kAttributeExtraBits;
+        return {std::int64_t{a0} << kAttributeExtraBits, d1, d2,
+                mul_shift(e1.step_x * d1 + e2.step_x * d2, inverse_area.mantissa, shift),
+                mul_shift(e1.step_y * d1 + e2.step_y * d2, inverse_area.mantissa, shift)};
     }
 
     // Gradients below 2^39 acc units (two whole ranges) per pixel: extrapolating from a corner to
@@ -198,14 +206,47 @@ constexpr decltype(auto) writer_of(Target& target) {
 
 } // namespace detail
 
+// Shaders: what each covered pixel that passes the depth test gets, from the triangle's
+// interpolated attributes (RasterVertex::attribute[0 .. kAttributes), in the accumulator format).
+// A shader has `static constexpr std::size_t kAttributes` and `void shade(Writer&, index, attributes)`.
+
+// Constant shading: one level for the whole face.
+struct FlatShader {
+    static constexpr std::size_t kAttributes = 0;
+    std::uint8_t level;
+    template <typename Writer>
+    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, 0>&) const { out.put(index, level); }
+};
+
+// Gouraud shading of one channel: attribute 0 is the intensity, Q8.22 at the corners.
+struct GouraudShader {
+    static constexpr std::size_t kAttributes = 1;
+    template <typename Writer>
+    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, 1>& a) const {
+        out.put(index, detail::level_of_accumulator(a[0]));
+    }
+};
+
+// Gouraud shading of three channels: attributes 0-2 are the R, G, B intensities, Q8.22.
+struct GouraudRgbShader {
+    static constexpr std::size_t kAttributes = 3;
+    template <typename Writer>
+    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, 3>& a) const {
+        using detail::level_of_accumulator;
+        out.put_color(index, {level_of_accumulator(a[0]), level_of_accumulator(a[1]), level_of_accumulator(a[2])});
+    }
+};
+
 // Fills the triangle v0 v1 v2 if its signed_area2 is positive (callers orient or cull first), in
 // the rows the target holds (see band.hpp): a band gets exactly the pixels of the whole frame's.
-// With kGouraud the intensity is interpolated from the corners (6.4's shading), otherwise every
-// pixel gets `flat_level`. Each pixel passes the target's depth test first.
-template <bool kGouraud, typename Target>
+// Each pixel passes the target's depth test first; then `shader` colours it from the attributes
+// interpolated linearly on the screen (6.4's shading).
+template <typename Shader, typename Target>
 void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
-                   std::uint8_t flat_level) {
+                   const Shader& shader) {
     using namespace detail;
+    constexpr std::size_t kCount = Shader::kAttributes;
+    static_assert(kCount <= kMaxRasterAttributes);
     const std::int64_t area2 = signed_area2(v0, v1, v2);
     if (area2 <= 0) return;
 
@@ -233,10 +274,14 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
     if (small) {
         const ExactAttributes exact(area2);
         auto&& out = writer_of(target);
-        const Attribute depth{std::int64_t{v0.depth_q30} << kAttributeExtraBits, v1.depth_q30 - v0.depth_q30,
-                              v2.depth_q30 - v0.depth_q30, 0, 0};
-        const Attribute intensity{std::int64_t{v0.intensity_q22} << kAttributeExtraBits, v1.intensity_q22 - v0.intensity_q22,
-                                  v2.intensity_q22 - v0.intensity_q22, 0, 0};
+        const auto exact_attribute = [&](std::int32_t a0, std::int32_t a1, std::int32_t a2) {
+            return Attribute{std::int64_t{a0} << kAttributeExtraBits, a1 - a0, a2 - a0, 0, 0};
+        };
+        const Attribute depth = exact_attribute(v0.depth_q30, v1.depth_q30, v2.depth_q30);
+        std::array<Attribute, kCount> attributes;
+        for (std::size_t k = 0; k < kCount; ++k) {
+            attributes[k] = exact_attribute(v0.attribute[k], v1.attribute[k], v2.attribute[k]);
+        }
         std::int64_t w0_row = at(e0, x_begin, y_begin), w1_row = at(e1, x_begin, y_begin), w2_row = at(e2, x_begin, y_begin);
         std::size_t row_index = static_cast<std::size_t>((y_begin - rows.begin) * target.width);
         for (std::int64_t y = y_begin; y < y_end; ++y, row_index += static_cast<std::size_t>(target.width),
@@ -246,15 +291,21 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
                 if ((w0 | w1 | w2) < 0) continue;
                 const std::size_t index = row_index + static_cast<std::size_t>(x);
                 if (!out.depth_closer(index, depth16_of(exact.value(depth, w1, w2)))) continue;
-                out.put(index, kGouraud ? level_of_accumulator(exact.value(intensity, w1, w2)) : flat_level);
+                std::array<std::int64_t, kCount> values;
+                for (std::size_t k = 0; k < kCount; ++k) values[k] = exact.value(attributes[k], w1, w2);
+                shader.shade(out, index, values);
             }
         }
         return;
     }
     const Reciprocal inverse_area = reciprocal(static_cast<std::uint64_t>(area2));
     const Attribute depth = Attribute::make(v0.depth_q30, v1.depth_q30, v2.depth_q30, e1, e2, inverse_area);
-    const Attribute intensity = kGouraud ? Attribute::make(v0.intensity_q22, v1.intensity_q22, v2.intensity_q22, e1, e2, inverse_area)
-                                         : Attribute{};
+    std::array<Attribute, kCount> attributes;
+    bool stepping = depth.steppable();
+    for (std::size_t k = 0; k < kCount; ++k) {
+        attributes[k] = Attribute::make(v0.attribute[k], v1.attribute[k], v2.attribute[k], e1, e2, inverse_area);
+        stepping = stepping && attributes[k].steppable();
+    }
 
     // A horizontal edge (at most one) lies at the top or the bottom of the bounding box, so it can
     // only exclude the box's first or last row.
@@ -287,38 +338,33 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
     auto&& out = writer_of(target);
     // The attributes at the left end of each row (x_begin): carried down the rows by the gradients,
     // or, for slivers, nothing: their rows are evaluated exactly at the span's first pixel.
-    const bool stepping = depth.steppable() && (!kGouraud || intensity.steppable());
     std::int64_t z_row = stepping ? depth.at_pixel(x_begin, y_begin, v0.x_q8, v0.y_q8) : 0;
-    std::int64_t shade_row = kGouraud && stepping ? intensity.at_pixel(x_begin, y_begin, v0.x_q8, v0.y_q8) : 0;
+    std::array<std::int64_t, kCount> rows_start;
+    for (std::size_t k = 0; k < kCount; ++k) rows_start[k] = stepping ? attributes[k].at_pixel(x_begin, y_begin, v0.x_q8, v0.y_q8) : 0;
     const ExactAttributes exact = stepping ? ExactAttributes{} : ExactAttributes(area2);
-    const auto fill_row = [&](std::int64_t y, std::size_t row_index, std::int64_t left, std::int64_t right) {
+    const auto fill_row = [&](std::int64_t y, std::size_t row_index, std::int64_t left, std::int64_t right) __attribute__((always_inline)) {
         if (left < x_begin) left = x_begin;
         if (right > x_end) right = x_end;
         if (left < right) {
-            std::int64_t z, shade = 0;
+            std::int64_t z;
+            std::array<std::int64_t, kCount> values;
             if (stepping) {
                 z = z_row + depth.step_x * (left - x_begin);
-                if constexpr (kGouraud) shade = shade_row + intensity.step_x * (left - x_begin);
+                for (std::size_t k = 0; k < kCount; ++k) values[k] = rows_start[k] + attributes[k].step_x * (left - x_begin);
             } else {  // a sliver: exactly, from the weights
                 const std::int64_t w1 = at(e1, left, y), w2 = at(e2, left, y);
                 z = exact.value(depth, w1, w2);
-                if constexpr (kGouraud) shade = exact.value(intensity, w1, w2);
+                for (std::size_t k = 0; k < kCount; ++k) values[k] = exact.value(attributes[k], w1, w2);
             }
             const std::size_t end = row_index + static_cast<std::size_t>(right);
             for (std::size_t index = row_index + static_cast<std::size_t>(left); index < end; ++index) {
-                if (out.depth_closer(index, depth16_of(z))) {
-                    if constexpr (kGouraud) {
-                        out.put(index, level_of_accumulator(shade));
-                    } else {
-                        out.put(index, flat_level);
-                    }
-                }
+                if (out.depth_closer(index, depth16_of(z))) shader.shade(out, index, values);
                 z += depth.step_x;
-                if constexpr (kGouraud) shade += intensity.step_x;
+                for (std::size_t k = 0; k < kCount; ++k) values[k] += attributes[k].step_x;
             }
         }
         z_row += depth.step_y;
-        if constexpr (kGouraud) shade_row += intensity.step_y;
+        for (std::size_t k = 0; k < kCount; ++k) rows_start[k] += attributes[k].step_y;
     };
     // Bounds: a left edge admits x >= -quotient, a right edge x < quotient + 1.
     const auto left_bound = [](const EdgeCrossing& c) { return -c.quotient; };

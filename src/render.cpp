@@ -4,29 +4,14 @@
 #include "cull.hpp"
 #include "line.hpp"
 #include "raster.hpp"
+#include "shading.hpp"
 #include "target.hpp"
 
 namespace fxr {
 namespace {
 
-bool lighting_in_range(const Lighting& l) {
-    const auto level = [](std::int32_t v) { return v >= 0 && v <= 255; };
-    const auto k = [](std::int32_t v) { return v >= 0 && v <= kOneQ15; };
-    const auto coordinate = [](std::int32_t c) { return c >= -kMaxSceneQ16 && c <= kMaxSceneQ16; };
-    return level(l.ambient_level) && level(l.diffuse_level) && k(l.ambient_k_q15) && k(l.diffuse_k_q15) &&
-           coordinate(l.light_position.x) && coordinate(l.light_position.y) && coordinate(l.light_position.z);
-}
-
-// The rasteriser's corner: depth 0 .. 2^30 into its margins (d - d / 2^14 + 2^15, monotonic), the
-// intensity Q8.8 -> Q8.22 below 255.5 (levels from 255.5 up round to 255 all the same).
-RasterVertex raster_vertex(const ScreenVertex& s, std::uint16_t intensity_q8) {
-    const std::int32_t intensity_q22 = std::int32_t{intensity_q8} << 14;
-    return {s.x_q8, s.y_q8, s.depth_q30 - (s.depth_q30 >> 14) + kDepthMarginQ30,
-            intensity_q22 < kMaxRasterIntensityQ22 ? intensity_q22 : kMaxRasterIntensityQ22};
-}
-
-// The mean of three placed positions (|c| <= 2^16, so the sums fit 32 bits and a 32-bit CPU
-// divides them itself), rounded half away from zero.
+// The mean of three placed positions (|c| <= 2^26 in a scene of 1024 units, so the sums fit 32
+// bits and a 32-bit CPU divides them itself), rounded half away from zero.
 Vec3q16 centroid(const Vec3q16& a, const Vec3q16& b, const Vec3q16& c) {
     const auto mean = [](std::int32_t p, std::int32_t q, std::int32_t r) {
         const std::int32_t sum = p + q + r;
@@ -35,31 +20,116 @@ Vec3q16 centroid(const Vec3q16& a, const Vec3q16& b, const Vec3q16& c) {
     return {mean(a.x, b.x, c.x), mean(a.y, b.y, c.y), mean(a.z, b.z, c.z)};
 }
 
-// What one frame shares between its triangles: the body, the scene, the view and the projected
-// vertices.
+using Attributes = std::array<std::int32_t, kMaxRasterAttributes>;
+
+// What one frame shares between its triangles: the body, the scene, the view, the lighting and
+// how the mode interpolates.
 struct Frame {
     const Body& body;
     const Scene& scene;
     const FrameScratch& scratch;
     LightTerms light;
     View view;
+    std::int32_t range_scale_q16;  // the range policy's scale (light.hpp)
+    int channels;                  // 1, or 3 with rgb lighting
+    int attributes;                // per vertex: Gouraud one per channel, Phong kPhongAttributes
+    bool perspective;              // perspective-correct interpolation of the attributes
+    std::int32_t one_minus_near_over_far_q30;  // for perspective-correct weights, Q2.30
 };
 
-// Checks the inputs, projects every vertex and (Gouraud) lights it (6.7 with the normals of 6.4).
+Frame make_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, const LightTerms& light,
+                 const View& view, std::int32_t scale_q16) {
+    const int channels = scene.lighting.rgb ? kChannels : 1;
+    const int attributes = scene.mode == ShadeMode::gouraud ? channels
+                           : scene.mode == ShadeMode::phong ? static_cast<int>(kPhongAttributes) : 0;
+    // 1 - near / far, Q2.30: once a frame.
+    const std::int32_t one_minus = static_cast<std::int32_t>(
+        kOneQ30 - floor_div(std::int64_t{view.near_q16} << kQ30, std::int64_t{view.far_q16}));
+    return {body, scene, scratch, light, view, scale_q16, channels, attributes, scene.perspective_correct && attributes > 0,
+            one_minus};
+}
+
+// The largest channel value of the model over the body: at the vertices (Gouraud, Phong) or at the
+// face centres (flat), for the frame_max range policy.
+std::int32_t peak_q8(const Body& body, const LightTerms& light, ShadeMode mode) {
+    std::int32_t peak = 0;
+    const auto take = [&](const Shade& s) {
+        for (std::size_t c = 0; c < light.channels; ++c) peak = s.q8[static_cast<std::size_t>(c)] > peak ? s.q8[static_cast<std::size_t>(c)] : peak;
+    };
+    if (mode == ShadeMode::flat) {
+        for (std::size_t i = 0; i < body.triangles.size(); ++i) {
+            const Triangle& t = body.triangles[i];
+            take(shade_q8(light, body.face_normals[i], centroid(body.positions[t.a], body.positions[t.b], body.positions[t.c])));
+        }
+    } else {
+        for (std::size_t v = 0; v < body.positions.size(); ++v) take(shade_q8(light, body.vertex_normals[v], body.positions[v]));
+    }
+    return peak;
+}
+
+// Checks the inputs, projects every vertex and (Gouraud) lights it (6.7-6.10 with the normals of
+// 6.4), under the range policy.
 Status prepare_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, Viewport viewport,
-                     LightTerms& light, View& view) {
+                     LightTerms& light, View& view, std::int32_t& scale_q16) {
     const std::size_t vertices = body.positions.size();
-    if (scratch.screen.size() < vertices || scratch.intensity_q8.size() < vertices) return Status::storage_too_small;
-    if (!lighting_in_range(scene.lighting)) return Status::out_of_range;
-    const Status status = make_view(scene.camera, viewport, kWorkSpaceBounds, view);
-    if (status != Status::ok) return status;
-    light = light_terms(scene.lighting);
     const bool gouraud = scene.mode == ShadeMode::gouraud;
+    const std::size_t channels = scene.lighting.rgb ? kChannels : 1;
+    if (scratch.screen.size() < vertices || (gouraud && scratch.intensity_q8.size() < vertices * channels)) {
+        return Status::storage_too_small;
+    }
+    if (!lighting_in_range(scene.lighting)) return Status::out_of_range;
+    const Status status = make_view(scene.camera, viewport, scene.bounds, view);
+    if (status != Status::ok) return status;
+    light = light_terms(scene.lighting, scene.camera.eye, scene.camera.target);
+    scale_q16 = scene.mode == ShadeMode::wire || scene.lighting.range == RangePolicy::clamp
+                    ? kOneQ16
+                    : range_scale_q16(scene.lighting.range, peak_q8(body, light, scene.mode));
     for (std::size_t v = 0; v < vertices; ++v) {
         scratch.screen[v] = project(view, body.positions[v]);
-        if (gouraud) scratch.intensity_q8[v] = intensity_q8(light, body.vertex_normals[v], body.positions[v]);
+        if (!gouraud) continue;
+        const Shade shade = shade_q8(light, body.vertex_normals[v], body.positions[v]);
+        for (std::size_t c = 0; c < channels; ++c) scratch.intensity_q8[v * channels + c] = ranged_q8(shade.q8[c], scale_q16);
     }
     return Status::ok;
+}
+
+void phong_attributes(const Frame& f, std::uint32_t v, Attributes& a) {
+    const Vec3q14& n = f.body.vertex_normals[v];
+    const Vec3q16& p = f.body.positions[v];
+    a = {n.x * (1 << kPhongNormalShift), n.y * (1 << kPhongNormalShift), n.z * (1 << kPhongNormalShift), p.x, p.y, p.z, 0};
+}
+
+// The attributes the mode interpolates at vertex v (RasterVertex::attribute's formats) into `a`;
+// wire and flat have none.
+[[gnu::always_inline]] inline void vertex_attributes(const Frame& f, std::uint32_t v, Attributes& a) {
+    if (f.scene.mode == ShadeMode::gouraud) {
+        // Q8.8 -> Q8.22: at most level 255 (ranged_q8).
+        const auto raster_intensity = [](std::uint16_t intensity_q8) { return std::int32_t{intensity_q8} << 14; };
+        const std::uint16_t* const intensity = f.scratch.intensity_q8.data();
+        if (f.channels == 1) {
+            a[0] = raster_intensity(intensity[v]);
+        } else {
+            for (std::size_t c = 0; c < kChannels; ++c) a[c] = raster_intensity(intensity[std::size_t{v} * kChannels + c]);
+        }
+    } else if (f.scene.mode == ShadeMode::phong) {
+        phong_attributes(f, v, a);
+    }
+}
+
+// The rasteriser's corner at `s`, whose attributes vertex_attributes() put in place: depth 0 ..
+// 2^30 into its margins (d - d / 2^14 + 2^15, monotonic), the attributes as they are or,
+// perspective-correct, times w = near / z = 1 - d (1 - near / far) (the depth d is linear in 1/z)
+// followed by w itself.
+void place_corner(const Frame& f, const ScreenVertex& s, RasterVertex& r) {
+    r.x_q8 = s.x_q8;
+    r.y_q8 = s.y_q8;
+    r.depth_q30 = s.depth_q30 - (s.depth_q30 >> 14) + kDepthMarginQ30;
+    if (!f.perspective) return;
+    const std::int64_t w_q30 = kOneQ30 - ((std::int64_t{s.depth_q30} * f.one_minus_near_over_far_q30) >> kQ30);
+    for (std::size_t k = 0; k < static_cast<std::size_t>(f.attributes); ++k) {
+        r.attribute[k] = static_cast<std::int32_t>(shift_round_bounded(r.attribute[k] * w_q30, kQ30));
+    }
+    r.attribute[static_cast<std::size_t>(f.attributes)] = static_cast<std::int32_t>(w_q30);
 }
 
 // culled: a back face, or nothing of it in front of the near plane; clipped: drawn in part.
@@ -72,18 +142,16 @@ struct FacePolygon {
     int count;
 };
 
-std::uint16_t vertex_shade(const Frame& f, std::uint32_t v) {
-    return f.scene.mode == ShadeMode::gouraud ? f.scratch.intensity_q8[v] : std::uint16_t{0};
-}
-
 // The corners of triangle i as the rasteriser takes them. Returns whether they run
 // counter-clockwise on the screen (the orientation test, 6.3).
 bool corners(const Frame& f, std::size_t i, FacePolygon& polygon) {
     const Triangle& t = f.body.triangles[i];
     polygon.count = 3;
-    polygon.corners[0] = raster_vertex(f.scratch.screen[t.a], vertex_shade(f, t.a));
-    polygon.corners[1] = raster_vertex(f.scratch.screen[t.b], vertex_shade(f, t.b));
-    polygon.corners[2] = raster_vertex(f.scratch.screen[t.c], vertex_shade(f, t.c));
+    const std::uint32_t vertex[3] = {t.a, t.b, t.c};
+    for (int k = 0; k < 3; ++k) {
+        if (f.attributes > 0) vertex_attributes(f, vertex[k], polygon.corners[k].attribute);
+        place_corner(f, f.scratch.screen[vertex[k]], polygon.corners[k]);
+    }
     return faces_viewer(polygon.corners[0], polygon.corners[1], polygon.corners[2]);
 }
 
@@ -113,19 +181,22 @@ std::int64_t polygon_area2(const FacePolygon& polygon) {
 Verdict clip_face(const Frame& f, std::size_t i, FacePolygon& polygon) {
     const Triangle& t = f.body.triangles[i];
     const auto corner = [&](std::uint32_t v) {
-        return ViewCorner{to_view_space(f.view, f.body.positions[v]), vertex_shade(f, v)};
+        ViewCorner view_corner{to_view_space(f.view, f.body.positions[v]), {}};
+        vertex_attributes(f, v, view_corner.attribute);
+        return view_corner;
     };
     const ViewCorner a = corner(t.a), b = corner(t.b), c = corner(t.c);
     if (a.position.z >= kNearMinQ16 && b.position.z >= kNearMinQ16 && c.position.z >= kNearMinQ16) {
         return Verdict::rejected;
     }
-    const ClippedPolygon clipped = clip_to_near(a, b, c, kNearMinQ16);
+    const ClippedPolygon clipped = clip_to_near(a, b, c, kNearMinQ16, f.attributes);
     if (clipped.count < 3) return Verdict::culled;
     polygon.count = clipped.count;
     for (int k = 0; k < clipped.count; ++k) {
         const ScreenVertex s = project_view_point(f.view, clipped.corners[k].position);
         if (!s.drawable) return Verdict::rejected;
-        polygon.corners[k] = raster_vertex(s, clipped.corners[k].intensity_q8);
+        polygon.corners[k].attribute = clipped.corners[k].attribute;
+        place_corner(f, s, polygon.corners[k]);
     }
     if (polygon_area2(polygon) > 0) return Verdict::clipped;
     if (f.scene.cull != CullMode::none) return Verdict::culled;
@@ -163,10 +234,24 @@ void drawn_polygon(const Frame& f, std::size_t i, FacePolygon& polygon) {
     }
 }
 
+// The polygon as a fan from corner 0, each triangle through `shader`, or through the perspective
+// correction around it.
+template <typename Target, typename Shader>
+void fill_polygon(Target& target, const Frame& f, const FacePolygon& polygon, const Shader& shader) {
+    const RasterVertex* const v = polygon.corners;
+    if (f.perspective) {
+        const PerspectiveShader<Shader> corrected{shader};
+        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], corrected);
+    } else {
+        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], shader);
+    }
+}
+
 template <typename Target>
 void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon) {
     target.begin_face(static_cast<std::uint32_t>(i));
     const RasterVertex* const v = polygon.corners;
+    const bool rgb = f.channels == kChannels;
     switch (f.scene.mode) {
     case ShadeMode::wire:
         // The polygon's outline: a clipped face shows its edge along the near plane.
@@ -177,15 +262,31 @@ void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& poly
         }
         break;
     case ShadeMode::flat: {
-        // Constant shading: (6.7) once per face, L from the face's centre.
+        // Constant shading: the model once per face, at the face's centre.
         const Triangle& t = f.body.triangles[i];
         const Vec3q16 centre = centroid(f.body.positions[t.a], f.body.positions[t.b], f.body.positions[t.c]);
-        const std::uint8_t level = level_of(intensity_q8(f.light, f.body.face_normals[i], centre));
-        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle<false>(target, v[0], v[k], v[k + 1], level);
+        const Shade shade = shade_q8(f.light, f.body.face_normals[i], centre);
+        const auto level = [&](std::size_t c) { return level_of(ranged_q8(shade.q8[c], f.range_scale_q16)); };
+        if (rgb) {
+            fill_polygon(target, f, polygon, FlatColorShader{{level(0), level(1), level(2)}});
+        } else {
+            fill_polygon(target, f, polygon, FlatShader{level(0)});
+        }
         break;
     }
     case ShadeMode::gouraud:
-        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle<true>(target, v[0], v[k], v[k + 1], 0);
+        if (rgb) {
+            fill_polygon(target, f, polygon, GouraudRgbShader{});
+        } else {
+            fill_polygon(target, f, polygon, GouraudShader{});
+        }
+        break;
+    case ShadeMode::phong:
+        if (rgb) {
+            fill_polygon(target, f, polygon, PhongShader<true>{&f.light, f.range_scale_q16});
+        } else {
+            fill_polygon(target, f, polygon, PhongShader<false>{&f.light, f.range_scale_q16});
+        }
         break;
     }
 }
@@ -228,14 +329,15 @@ Status render(const Body& body, const Scene& scene, const FrameScratch& scratch,
     stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0, 0};
     LightTerms light;
     View view;
-    const Status status = prepare_frame(body, scene, scratch, {target.width, target.height}, light, view);
+    std::int32_t scale_q16 = kOneQ16;
+    const Status status = prepare_frame(body, scene, scratch, {target.width, target.height}, light, view, scale_q16);
     if (status != Status::ok) return status;
     const RowRange rows = rows_held(target);
     if (rows.begin < 0 || target.depth_buffer.depth.size() < static_cast<std::size_t>(target.width) *
                                                                  static_cast<std::size_t>(rows.end > rows.begin ? rows.end - rows.begin : 0)) {
         return Status::storage_too_small;
     }
-    const Frame frame{body, scene, scratch, light, view};
+    const Frame frame = make_frame(body, scene, scratch, light, view, scale_q16);
     for (std::size_t i = 0; i < body.triangles.size(); ++i) {
         FacePolygon polygon;
         const Verdict verdict = classify(frame, i, polygon);
@@ -257,7 +359,8 @@ Status render_bands(const Body& body, const Scene& scene, const FrameScratch& sc
     if (band_rows < 1 || band_rows > height) return Status::bad_frame_size;
     LightTerms light;
     View view;
-    Status status = prepare_frame(body, scene, scratch, {width, height}, light, view);
+    std::int32_t scale_q16 = kOneQ16;
+    Status status = prepare_frame(body, scene, scratch, {width, height}, light, view, scale_q16);
     if (status != Status::ok) return status;
     const std::size_t band_pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(band_rows);
     const std::size_t triangles = body.triangles.size();
@@ -265,7 +368,7 @@ Status render_bands(const Body& body, const Scene& scene, const FrameScratch& sc
         storage.bins.size() < band_bin_entries(triangles, height, band_rows) || triangles > 0xFFFFFFFEu) {
         return Status::storage_too_small;
     }
-    const Frame frame{body, scene, scratch, light, view};
+    const Frame frame = make_frame(body, scene, scratch, light, view, scale_q16);
     const std::uint32_t bands = static_cast<std::uint32_t>((height + band_rows - 1) / band_rows);
 
     // Binning: the drawn triangles by their first band (a counting sort, so each bucket keeps the
@@ -334,5 +437,6 @@ Status render_bands(const Body& body, const Scene& scene, const FrameScratch& sc
 template Status render(const Body&, const Scene&, const FrameScratch&, Rgb565Target&, RenderStats&);
 template Status render(const Body&, const Scene&, const FrameScratch&, Intensity8Target&, RenderStats&);
 template Status render(const Body&, const Scene&, const FrameScratch&, FaceIdTarget&, RenderStats&);
+template Status render(const Body&, const Scene&, const FrameScratch&, Levels888Target&, RenderStats&);
 
 } // namespace fxr

@@ -16,6 +16,8 @@ enum class ShadeMode : std::uint8_t {
     wire,     // edges of the faces that survive culling, in the full surface colour
     flat,     // constant shading: one intensity (6.7) per face, from its centre
     gouraud,  // intensities (6.7) at the vertices, interpolated over each face
+    phong,    // normals (6.4) at the vertices, interpolated and renormalised per pixel, where the
+              // lighting model is evaluated (6.5)
 };
 
 enum class CullMode : std::uint8_t {
@@ -29,13 +31,24 @@ struct Scene {
     Lighting lighting;
     ShadeMode mode;
     CullMode cull;
+    // Gouraud and Phong: interpolate intensities / normals and positions linearly in view space
+    // (perspective-correct, by 1/z) instead of linearly on the screen.
+    bool perspective_correct = false;
+    // A sphere holding everything drawn (it sets the depth range): the work space of one placed
+    // body, or the scene of several (scene_render.hpp).
+    Bounds bounds = kWorkSpaceBounds;
 };
 
-// Per-frame scratch from the caller, one entry per vertex of the body.
+// Per-frame scratch from the caller, per vertex of the body.
 struct FrameScratch {
-    std::span<ScreenVertex> screen;
-    std::span<std::uint16_t> intensity_q8;  // vertex intensities, used by gouraud
+    std::span<ScreenVertex> screen;          // one per vertex
+    std::span<std::uint16_t> intensity_q8;   // Gouraud: one per vertex, three (R, G, B) with rgb lighting
 };
+
+// Entries of FrameScratch::intensity_q8 a body of `vertices` vertices needs under `lighting`.
+constexpr std::size_t intensity_entries(std::size_t vertices, const Lighting& lighting) {
+    return vertices * (lighting.rgb ? kChannels : 1u);
+}
 
 struct RenderStats {
     std::uint32_t triangles;  // faces of the body

@@ -5,7 +5,8 @@
 //   band                            the frame rows held (optional: every row)
 //   bool depth_closer(i, depth16)   depth test (less) and, when it passes, the depth write
 //   void put(i, level)              the pixel at index i = (y - band.begin) * width + x gets
-//                                   intensity 0-255
+//                                   intensity 0-255 (one channel: the surface's palette)
+//   void put_color(i, Rgb888)       ... gets per-channel levels (rgb lighting)
 // and render() tells it which face the next pixels belong to:
 //   void begin_face(face)           index of the triangle in the body
 // A target may also offer writer(): a small copy with the same depth_closer and put over raw
@@ -55,6 +56,7 @@ struct Rgb565Target {
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_buffer.closer(i, depth16); }
     void begin_face(std::uint32_t) {}
     void put(std::size_t i, std::uint8_t level) { pixels[i] = palette->entries[level]; }
+    void put_color(std::size_t i, Rgb888 levels) { pixels[i] = pack_rgb565(levels); }
 
     struct Writer {
         std::uint16_t* pixels;
@@ -62,6 +64,7 @@ struct Rgb565Target {
         const std::uint16_t* palette;
         bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth, i, depth16); }
         void put(std::size_t i, std::uint8_t level) { pixels[i] = palette[level]; }
+        void put_color(std::size_t i, Rgb888 levels) { pixels[i] = pack_rgb565(levels); }
     };
     Writer writer() const { return {pixels.data(), depth_buffer.depth.data(), palette->entries.data()}; }
     void clear(std::uint16_t background) {
@@ -82,14 +85,39 @@ struct Intensity8Target {
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_buffer.closer(i, depth16); }
     void begin_face(std::uint32_t) {}
     void put(std::size_t i, std::uint8_t level) { levels[i] = level; }
+    void put_color(std::size_t i, Rgb888 c) { levels[i] = c.r; }  // channel 0
 
     struct Writer {
         std::uint8_t* levels;
         std::uint16_t* depth;
         bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth, i, depth16); }
         void put(std::size_t i, std::uint8_t level) { levels[i] = level; }
+        void put_color(std::size_t i, Rgb888 c) { levels[i] = c.r; }
     };
     Writer writer() const { return {levels.data(), depth_buffer.depth.data()}; }
+    void clear() {
+        for (std::uint8_t& l : levels) l = 0;
+        depth_buffer.clear();
+    }
+};
+
+// The three channels' levels before RGB565 rounding (rgb lighting), for measuring accuracy: pixel i
+// at levels[3i .. 3i+2] = R, G, B. A one-channel level is stored in all three.
+struct Levels888Target {
+    std::span<std::uint8_t> levels;  // 3 * width * rows
+    DepthBuffer depth_buffer;
+    int width;
+    int height;
+    RowRange band = kEveryRow;
+
+    bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_buffer.closer(i, depth16); }
+    void begin_face(std::uint32_t) {}
+    void put(std::size_t i, std::uint8_t level) { put_color(i, {level, level, level}); }
+    void put_color(std::size_t i, Rgb888 c) {
+        levels[3 * i] = c.r;
+        levels[3 * i + 1] = c.g;
+        levels[3 * i + 2] = c.b;
+    }
     void clear() {
         for (std::uint8_t& l : levels) l = 0;
         depth_buffer.clear();
@@ -111,6 +139,7 @@ struct FaceIdTarget {
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_buffer.closer(i, depth16); }
     void begin_face(std::uint32_t face) { current_face = face; }
     void put(std::size_t i, std::uint8_t) { faces[i] = current_face; }
+    void put_color(std::size_t i, Rgb888) { faces[i] = current_face; }
 
     struct Writer {
         std::uint32_t* faces;
@@ -118,6 +147,7 @@ struct FaceIdTarget {
         std::uint32_t face;
         bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth, i, depth16); }
         void put(std::size_t i, std::uint8_t) { faces[i] = face; }
+        void put_color(std::size_t i, Rgb888) { faces[i] = face; }
     };
     Writer writer() const { return {faces.data(), depth_buffer.depth.data(), current_face}; }
     void clear() {

@@ -14,10 +14,14 @@ add_executable(fxr_tests
     unit/trig_test.cpp
     unit/camera_test.cpp
     unit/light_test.cpp
+    unit/light_model_test.cpp
+    unit/power_test.cpp
     unit/color_test.cpp
     unit/raster_test.cpp
     unit/line_test.cpp
     unit/clip_test.cpp
+    unit/arrange_test.cpp
+    unit/minimax_test.cpp
     unit/reference_test.cpp
     integration/cull_test.cpp
     integration/winding_test.cpp
@@ -26,8 +30,10 @@ add_executable(fxr_tests
     integration/image_io_test.cpp
     integration/compare_test.cpp
     integration/accuracy_test.cpp
+    integration/lighting_accuracy_test.cpp
     integration/random_scenes_test.cpp
     integration/clip_test.cpp
+    integration/scene_test.cpp
 )
 # These check the fixed-point helpers, the decimal reader and the placement against exact
 # 128-bit arithmetic, which 32-bit compilers lack. There the core's own paths are checked end to
@@ -48,6 +54,7 @@ add_subdirectory(bench)
 # The CLI as a user runs it: exit codes, messages, files written or not.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/errors_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+add_test(NAME scene_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 include(integer_rule.cmake)
 
 # Fuzzing (libFuzzer, clang, ASan + UBSan): each target for a bounded time on its seed corpus.

@@ -343,14 +343,36 @@ clean
 
 # ---- the options of fxr render ----
 
-for mode in shiny FLAT ''; do usage "bad value for --mode: '$mode' (wire, flat or gouraud)" render --mode "$mode"; done
+for mode in shiny FLAT ''; do usage "bad value for --mode: '$mode' (wire, flat, gouraud or phong)" render --mode "$mode"; done
 for cull in sometimes Scene ''; do usage "bad value for --cull: '$cull' (scene, screen or none)" render --cull "$cull"; done
-for option in --eye --target --up --light; do
+for option in --eye --target --up --light --sun; do
+    case $option in
+        --light) expected="X,Y,Z within +-1024, optionally :RRGGBB" ;;
+        --sun) expected="X,Y,Z within +-1024, optionally :RRGGBB; not 0,0,0" ;;
+        *) expected="X,Y,Z within +-1024" ;;
+    esac
     for value in 1,2 1,2,3,4 1,2,x 1,,2 "1, 2, 3" 1025,0,0 -1024.00001,0,0 1e4,0,0 nan,0,0 ''; do
-        usage "bad value for $option: '$value' (X,Y,Z within +-1024)" render "$option" "$value"
+        usage "bad value for $option: '$value' ($expected)" render "$option" "$value"
     done
     renders "$option" 1024,-1024,0.5
 done
+# Light colours, the number of lights, the model's coefficients and policies.
+for value in 1,2,3: 1,2,3:12345 1,2,3:gggggg 1,2,3:ff0000:1 :ff0000; do
+    usage "bad value for --light: '$value' (X,Y,Z within +-1024, optionally :RRGGBB)" render --light "$value"
+done
+usage "bad value for --sun: '0,0,0' (X,Y,Z within +-1024, optionally :RRGGBB; not 0,0,0)" render --sun 0,0,0
+renders --light 1,2,3:ff8040 --sun 0,1,0:4080ff --mode phong
+eight=(); for k in 1 2 3 4 5 6 7 8; do eight+=(--light "$k,1,1"); done
+renders "${eight[@]}"
+usage "at most 8 lights (--light, --sun)" render "${eight[@]}" --sun 0,1,0
+for value in -0.1,8 1.00001,8 0.5,-1 0.5,1025 0.5,8.5 0.5 ''; do
+    usage "bad value for --specular: '$value' (KS,N: a coefficient 0-1 and an integer 0-1024)" render --specular "$value"
+done
+renders --specular 1,1024 --mode phong
+for value in -1 1024.00001 x ''; do usage "bad value for --distance: '$value' (K: a distance 0-1024)" render --distance "$value"; done
+renders --distance 0
+for value in Clamp frame_max ''; do usage "bad value for --range: '$value' (clamp or frame-max)" render --range "$value"; done
+renders --range frame-max --rgb
 for value in 0 -1 180 1e3 90x nan 1e-400 0.000001 ''; do
     usage "bad value for --fov: '$value' (degrees, 0.0625 up to 180)" render --fov "$value"
 done
@@ -366,7 +388,7 @@ for option in --color --background; do
     renders "$option" '#abcdef'
     renders "$option" FFFFFF
 done
-for option in -o --output --size --mode --cull --eye --target --up --fov --light --ambient --diffuse --color --background; do
+for option in -o --output --size --mode --cull --eye --target --up --fov --light --sun --ambient --diffuse --specular --distance --range --color --background; do
     usage "option $option needs a value" render "$option"
 done
 usage "unknown option --bogus" render --bogus 1

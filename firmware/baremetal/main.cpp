@@ -41,7 +41,7 @@ std::uint16_t vertex_intensities_q8[baremetal::kMaxBakedVertices];
 Scene bench_scene(ShadeMode mode) {
     Scene scene{};
     scene.camera = {{0, 0, 3 * kOneQ16}, {0, 0, 0}, {0, kOneQ16, 0}, 2733436};
-    scene.lighting = {{kOneQ16, kOneQ16, kOneQ16}, 255, kOneQ15 * 3 / 10, 255, kOneQ15 * 7 / 10, true};
+    scene.lighting = monochrome_lighting({kOneQ16, kOneQ16, kOneQ16}, true, 255, kOneQ15 * 3 / 10, 255, kOneQ15 * 7 / 10);
     scene.mode = mode;
     scene.cull = CullMode::scene;
     return scene;

@@ -72,7 +72,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     scene.camera.eye = point(0);
     scene.camera.target = point(1);
     scene.camera.up = point(2);
-    scene.lighting = {point(3), 255, 6554, 255, 26214};
+    scene.lighting = monochrome_lighting(point(3), false, 255, 6554, 255, 26214);
     const std::uint8_t choice = data[0];
     scene.camera.fov_deg_q16 = (choice & 0x80) != 0 ? (data[1] % 180) << 16 : 0;
     scene.mode = static_cast<fxr::ShadeMode>(choice % 3);

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
+#include <utility>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -63,7 +65,7 @@ TEST(CompareMetrics, ThinFacesAreLeftOutOfTheShadingFigures) {
     // As above, the same faces everywhere, but face 2 (pixel 2, eleven levels off) is a sliver.
     const LevelView same_faces{kFloatLevels, kFloatCovered, kIntFaces};
     const std::vector<std::uint8_t> thin{0, 0, 1, 0, 0};
-    const LevelMetrics m = compare_levels(3, 2, kInt, same_faces, thin);
+    const LevelMetrics m = compare_levels(3, 2, kInt, same_faces, {thin, {}});
     EXPECT_EQ(m.max_abs_err_same_face, 11);
     EXPECT_EQ(m.max_abs_err_shading, 1);
     EXPECT_DOUBLE_EQ(m.within_1_shading, 1.0);
@@ -147,6 +149,60 @@ TEST(CompareMetrics, HeatMap) {
     EXPECT_EQ(pixel(5), (std::vector<int>{0, 0, 0}));
 }
 
+// RGB, 2x1: core (10, 20, 30) (100, 100, 100), reference (10, 22, 30) (101, 100, 96), both
+// covered, the same face. A pixel's error is its worst channel's: 2 and 4.
+const std::vector<std::uint8_t> kIntRgb{10, 20, 30, 100, 100, 100};
+const std::vector<std::uint8_t> kFloatRgb{10, 22, 30, 101, 100, 96};
+const std::vector<std::uint8_t> kBothCovered{1, 1};
+const std::vector<std::uint32_t> kOneFace{7, 7};
+
+TEST(CompareMetrics, RgbPixelsTakeTheirWorstChannel) {
+    const LevelView core{kIntRgb, kBothCovered, kOneFace, 3}, reference{kFloatRgb, kBothCovered, kOneFace, 3};
+    const LevelMetrics m = compare_levels(2, 1, core, reference);
+    EXPECT_EQ(m.both_covered, 2u);
+    EXPECT_EQ(m.max_abs_err, 4);
+    EXPECT_DOUBLE_EQ(m.mean_abs_err, 3.0);
+    EXPECT_DOUBLE_EQ(m.within_1, 0.0);
+    EXPECT_EQ(m.bad_pixels, 2u);
+    EXPECT_DOUBLE_EQ(m.mean_abs_err_shading, 3.0);
+    // Each channel alone: errors (0, 1), (2, 0), (0, 4).
+    const LevelMetrics red = compare_levels(2, 1, core, reference, {}, 0);
+    const LevelMetrics green = compare_levels(2, 1, core, reference, {}, 1);
+    const LevelMetrics blue = compare_levels(2, 1, core, reference, {}, 2);
+    EXPECT_EQ(red.max_abs_err, 1);
+    EXPECT_DOUBLE_EQ(red.within_1, 1.0);
+    EXPECT_DOUBLE_EQ(red.mean_abs_err, 0.5);
+    EXPECT_EQ(green.max_abs_err_shading, 2);
+    EXPECT_DOUBLE_EQ(green.within_1_shading, 0.5);
+    EXPECT_EQ(blue.max_abs_err_same_face, 4);
+    EXPECT_DOUBLE_EQ(blue.mean_abs_err_shading, 2.0);
+    // No figures for a channel that is not there, or views of different channels.
+    EXPECT_EQ(compare_levels(2, 1, core, reference, {}, 3).both_covered, 0u);
+    EXPECT_EQ(compare_levels(2, 1, core, {kFloatRgb, kBothCovered, kOneFace, 1}).both_covered, 0u);
+}
+
+TEST(CompareMetrics, TerminatorPixelsAreLeftOutOfTheShadingFigures) {
+    // As SameFaceErrorsCountAsShading, pixel 2 (eleven levels off) lit at a terminator.
+    const LevelView same_faces{kFloatLevels, kFloatCovered, kIntFaces};
+    const std::vector<std::uint8_t> terminator{0, 0, 1, 0, 0, 0};
+    const LevelMetrics all = compare_levels(3, 2, kInt, same_faces);
+    EXPECT_DOUBLE_EQ(all.mean_abs_err_shading, 3.0);  // errors 0, 1, 11, 0
+    const LevelMetrics m = compare_levels(3, 2, kInt, same_faces, {{}, terminator});
+    EXPECT_EQ(m.max_abs_err_same_face, 11);
+    EXPECT_EQ(m.max_abs_err_shading, 1);
+    EXPECT_DOUBLE_EQ(m.within_1_shading, 1.0);
+    EXPECT_DOUBLE_EQ(m.mean_abs_err_shading, 1.0 / 3);
+    // The mask from the reference's margins: below kTerminatorMargin only.
+    ReferenceFrame frame;
+    frame.terminator = {std::numeric_limits<float>::infinity(), 1e-4f, 0.01f, static_cast<float>(kTerminatorMargin)};
+    EXPECT_EQ(terminator_pixels(frame), (std::vector<std::uint8_t>{0, 1, 0, 0}));
+}
+
+TEST(CompareMetrics, RgbHeatMapShowsTheWorstChannel) {
+    const std::vector<std::uint8_t> rgb = diff_image(kIntRgb, kBothCovered, kFloatRgb, kBothCovered, 3);
+    EXPECT_EQ(rgb, (std::vector<std::uint8_t>{128, 128, 128, 255, 255, 255}));
+}
+
 TEST(CompareMetrics, Q16Decimals) {
     EXPECT_EQ(q16_decimal(0), "0");
     EXPECT_EQ(q16_decimal(3 * kOneQ16), "3");
@@ -206,6 +262,39 @@ TEST(CompareOptions, RefusesBadValuesAndFrameOutput) {
         const auto argv = views(args);
         EXPECT_TRUE(parse_compare_options(argv, options)) << args[0];
     }
+}
+
+TEST(CompareOptions, SceneFlagsTakeNoValue) {
+    CompareOptions options;
+    const std::vector<std::string> args{"--rgb", "--grid", "4", "--perspective", "--mode", "phong", "--panels"};
+    const auto argv = views(args);
+    ASSERT_FALSE(parse_compare_options(argv, options));
+    EXPECT_TRUE(options.render.scene.lighting.rgb);
+    EXPECT_TRUE(options.render.scene.perspective_correct);
+    EXPECT_EQ(options.render.scene.mode, ShadeMode::phong);
+    EXPECT_EQ(options.grid, 4);
+    EXPECT_TRUE(options.panels);
+}
+
+TEST(CompareOptions, JsonNamesTheLightingAndEachChannel) {
+    CompareOptions options;
+    options.render.scene.lighting.rgb = true;
+    options.render.scene.lighting.light_count = 4;
+    options.render.scene.lighting.range = RangePolicy::frame_max;
+    options.render.scene.perspective_correct = true;
+    options.render.scene.mode = ShadeMode::phong;
+    CompareSummary summary;
+    summary.channels = 3;
+    summary.channel[2].max_abs_err_shading = 7;
+    const std::string json = summary_json("m.obj", options, summary);
+    for (const char* part : {"\"mode\":\"phong\"", "\"rgb\":true", "\"lights\":4", "\"range\":\"frame-max\"",
+                             "\"perspective_correct\":true", "\"mean_abs_err_shading\":0", "\"channels\":[{"}) {
+        EXPECT_NE(json.find(part), std::string::npos) << part;
+    }
+    EXPECT_NE(json.find("\"max_abs_err_shading\":7,"), std::string::npos);  // the blue channel's
+    summary.channels = 1;
+    options.render.scene.lighting.rgb = false;
+    EXPECT_EQ(summary_json("m.obj", options, summary).find("\"channels\""), std::string::npos);
 }
 
 // Splits the one JSON line and checks for every key.
@@ -364,6 +453,62 @@ TEST(CompareModels, AnotherSceneIsFarOff) {
                                           {ref_levels, ref_covered, frame.face});
     EXPECT_GT(static_cast<double>(m.coverage_mismatch), 0.01 * static_cast<double>(m.covered_int));
     EXPECT_GT(m.max_abs_err, 3);
+}
+
+// Two coloured lights (the default one reddish, a blue one from the right) on teddy.
+Lighting two_coloured_lights() {
+    Lighting lighting = RenderOptions::default_scene().lighting;
+    lighting.rgb = true;
+    lighting.diffuse_k_q15 = {kOneQ15 * 3 / 5, kOneQ15 * 3 / 5, kOneQ15 * 3 / 5};
+    lighting.lights[0].level = {255, 160, 120};
+    lighting.lights[1] = {{3 * kOneQ16, kOneQ16, kOneQ16}, false, {60, 90, 255}};
+    lighting.light_count = 2;
+    return lighting;
+}
+
+TEST(CompareModels, RgbPhongWithinBoundsOnEveryChannel) {
+    LoadedBody core;
+    ReferenceBody reference;
+    ASSERT_NO_FATAL_FAILURE(load_both("fer/teddy.obj", core, reference));
+    CompareOptions options;
+    options.render.scene.mode = ShadeMode::phong;
+    options.render.scene.lighting = two_coloured_lights();
+    CompareSummary summary;
+    std::vector<std::uint8_t> heat;
+    ASSERT_FALSE(run_comparison(core, reference, options, summary, &heat));
+    EXPECT_EQ(summary.channels, 3);
+    EXPECT_EQ(heat.size(), 240u * 240u * 3u);
+    expect_within_bounds(summary, "fer/teddy.obj phong, two coloured lights");
+    for (const CompareSummary::Channel& channel : summary.channel) {
+        EXPECT_LE(channel.max_abs_err, summary.max_abs_err);  // the worst channel of each pixel bounds each
+        EXPECT_GE(channel.within_1_shading, summary.within_1_shading);
+        EXPECT_LE(channel.max_abs_err_shading, 3);
+    }
+}
+
+// The per-channel figures can fail: the reference of the scene with red and blue swapped is far off
+// in those channels and exact in green.
+TEST(CompareModels, SwappedChannelsAreFarOff) {
+    LoadedBody core;
+    ReferenceBody reference;
+    ASSERT_NO_FATAL_FAILURE(load_both("fer/teddy.obj", core, reference));
+    RenderOptions options;
+    options.scene.mode = ShadeMode::flat;
+    options.scene.lighting = two_coloured_lights();
+    LevelFrame levels;
+    ASSERT_FALSE(render_levels(core, options, levels));
+    ASSERT_EQ(levels.channels, 3);
+    RenderOptions swapped = options;
+    for (int l = 0; l < 2; ++l) std::swap(swapped.scene.lighting.lights[static_cast<std::size_t>(l)].level[0],
+                                          swapped.scene.lighting.lights[static_cast<std::size_t>(l)].level[2]);
+    ReferenceFrame frame;
+    ASSERT_EQ(render_reference(reference, swapped, frame), Status::ok);
+    std::vector<std::uint8_t> ref_levels, ref_covered;
+    reference_levels(frame, ref_levels, ref_covered);
+    const LevelView core_view{levels.levels, levels.covered, levels.faces, 3}, reference_view{ref_levels, ref_covered, frame.face, 3};
+    EXPECT_GT(compare_levels(240, 240, core_view, reference_view, {}, 0).max_abs_err_same_face, 50);
+    EXPECT_LE(compare_levels(240, 240, core_view, reference_view, {}, 1).max_abs_err_same_face, 1);
+    EXPECT_GT(compare_levels(240, 240, core_view, reference_view, {}, 2).max_abs_err_same_face, 50);
 }
 
 } // namespace

@@ -7,7 +7,9 @@
 
 #include <cstdlib>
 #include <string>
+#include <string_view>
 #include <tuple>
+#include <vector>
 
 #include "file_io.hpp"
 #include "frame_hash.hpp"
@@ -37,12 +39,11 @@ protected:
     host::RenderOptions options;
 };
 
-TEST_P(Golden, FrameMatchesReviewedImage) {
-    host::Frame frame;
-    ASSERT_FALSE(host::render_frame(body, options, frame));
+// The frame's hash against tests/golden/NAME.txt (or, with FXR_UPDATE_GOLDEN set, rewrites it and
+// NAME.png); on a mismatch the new frame is left in the test's temporary directory for review.
+void expect_golden(const host::Frame& frame, const std::string& name) {
     const std::string actual = "fnv1a64 " + test::hex64(test::fnv1a64(frame.pixels)) + "\n";
-
-    const std::string stem = std::string(FXR_GOLDEN_DIR) + "/" + case_name(GetParam());
+    const std::string stem = std::string(FXR_GOLDEN_DIR) + "/" + name;
     std::string error;
     if (std::getenv("FXR_UPDATE_GOLDEN") != nullptr) {
         const auto png = host::encode_png(frame.pixels, frame.width, frame.height);
@@ -53,17 +54,16 @@ TEST_P(Golden, FrameMatchesReviewedImage) {
     std::string expected;
     ASSERT_TRUE(host::read_file(stem + ".txt", expected, error)) << error;
     if (expected != actual) {
-        const std::string review = testing::TempDir() + case_name(GetParam()) + ".actual.png";
+        const std::string review = testing::TempDir() + name + ".actual.png";
         const auto png = host::encode_png(frame.pixels, frame.width, frame.height);
         host::write_file_atomic(review, png, error);
-        FAIL() << case_name(GetParam()) << ": frame " << actual << "differs from the reviewed " << expected
-               << "the new frame is in " << review;
+        FAIL() << name << ": frame " << actual << "differs from the reviewed " << expected << "the new frame is in " << review;
     }
 }
 
 // Strip rendering gives the same frame: bands of 16 rows (15 KB of buffers at 240 wide), of 7 rows
 // (bands that do not divide the height) and of one row.
-TEST_P(Golden, BandsAreBitIdenticalToTheWholeFrame) {
+void expect_bands_identical(const host::LoadedBody& body, host::RenderOptions options) {
     host::Frame whole;
     ASSERT_FALSE(host::render_frame(body, options, whole));
     for (const int rows : {16, 7, 1}) {
@@ -76,6 +76,14 @@ TEST_P(Golden, BandsAreBitIdenticalToTheWholeFrame) {
     }
 }
 
+TEST_P(Golden, FrameMatchesReviewedImage) {
+    host::Frame frame;
+    ASSERT_FALSE(host::render_frame(body, options, frame));
+    expect_golden(frame, case_name(GetParam()));
+}
+
+TEST_P(Golden, BandsAreBitIdenticalToTheWholeFrame) { expect_bands_identical(body, options); }
+
 INSTANTIATE_TEST_SUITE_P(Bodies, Golden,
                          testing::Combine(testing::Values("fer/kocka.obj", "fer/tetrahedron.obj", "fer/teddy.obj",
                                                           "fer/bird.obj", "fer/frog.obj", "real/bunny.obj"),
@@ -86,6 +94,50 @@ INSTANTIATE_TEST_SUITE_P(Bodies, Golden,
 INSTANTIATE_TEST_SUITE_P(Repaired, Golden,
                          testing::Combine(testing::Values("fer/tsd00.obj"), testing::Values(ShadeMode::flat, ShadeMode::gouraud)),
                          [](const testing::TestParamInfo<Case>& param_info) { return case_name(param_info.param); });
+
+// The full lighting model (light.hpp) and Phong shading: fxr render's default scene with the
+// case's options, each image reviewed like the others.
+struct LightingCase {
+    const char* name;
+    const char* model;
+    std::vector<std::string_view> options;
+};
+
+void PrintTo(const LightingCase& c, std::ostream* out) { *out << c.name; }
+
+class LightingGolden : public testing::TestWithParam<LightingCase> {
+protected:
+    void SetUp() override {
+        test::load_body(GetParam().model, body);
+        ASSERT_FALSE(host::parse_render_options(GetParam().options, options));
+    }
+    host::LoadedBody body;
+    host::RenderOptions options;
+};
+
+TEST_P(LightingGolden, FrameMatchesReviewedImage) {
+    host::Frame frame;
+    ASSERT_FALSE(host::render_frame(body, options, frame));
+    expect_golden(frame, GetParam().name);
+}
+
+TEST_P(LightingGolden, BandsAreBitIdenticalToTheWholeFrame) { expect_bands_identical(body, options); }
+
+// Two coloured lights with specular highlights, the look-at-it case, in Phong and Gouraud.
+#define FXR_TWO_LIGHTS "--light", "-2,4,5:ff8040", "--light", "3,1,2:4080ff", "--specular", "0.6,32", "--ambient", "255,0.1"
+INSTANTIATE_TEST_SUITE_P(
+    Lights, LightingGolden,
+    testing::Values(LightingCase{"bunny_phong_two_lights", "real/bunny.obj", {"--mode", "phong", FXR_TWO_LIGHTS}},
+                    LightingCase{"bunny_gouraud_two_lights", "real/bunny.obj", {"--mode", "gouraud", FXR_TWO_LIGHTS}},
+                    LightingCase{"teddy_phong_specular", "fer/teddy.obj", {"--mode", "phong", "--diffuse", "255,0.5", "--specular", "0.3,64"}},
+                    LightingCase{"teddy_flat_four_lights_frame_max", "fer/teddy.obj",
+                                 {"--mode", "flat", "--light", "-2,4,5:ff0000", "--light", "2,4,5:00ff00", "--sun", "0,-1,1:0000ff",
+                                  "--sun", "0,1,0:ffffff", "--ambient", "255,0.3", "--range", "frame-max"}},
+                    LightingCase{"frog_gouraud_distance", "fer/frog.obj", {"--distance", "0.25", "--eye", "0.6,0.8,1.8"}},
+                    LightingCase{"kocka_phong_perspective", "fer/kocka.obj",
+                                 {"--mode", "phong", "--perspective", "--eye", "0.9,1.2,1.7", "--light", "0.3,0.4,1.4", "--specular", "0.7,128"}}),
+    [](const testing::TestParamInfo<LightingCase>& param_info) { return std::string(param_info.param.name); });
+#undef FXR_TWO_LIGHTS
 
 } // namespace
 } // namespace fxr

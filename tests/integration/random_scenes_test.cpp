@@ -104,7 +104,7 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
         scene.camera.target = random_point(random, 0.5);
         scene.camera.up = random_point(random, 1.0);
         scene.camera.fov_deg_q16 = random() % 2 == 0 ? 0 : static_cast<std::int32_t>((10 + random() % 150) << 16);
-        scene.lighting.light_position = random_point(random, 8.0);
+        scene.lighting.lights[0].position = random_point(random, 8.0);
 
         const auto text = [](const Vec3q16& v) {
             return q16_decimal(v.x) + "," + q16_decimal(v.y) + "," + q16_decimal(v.z);
@@ -113,7 +113,7 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
                      std::to_string(options.height) + ", mode " + std::to_string(static_cast<int>(scene.mode)) +
                      ", cull " + std::to_string(static_cast<int>(scene.cull)) + ", --eye " + text(scene.camera.eye) +
                      " --target " + text(scene.camera.target) + " --up " + text(scene.camera.up) + " --fov " +
-                     q16_decimal(scene.camera.fov_deg_q16) + " --light " + text(scene.lighting.light_position));
+                     q16_decimal(scene.camera.fov_deg_q16) + " --light " + text(scene.lighting.lights[0].position));
         // Invariants, on a frame with canaries around it.
         const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
         constexpr std::size_t kCanary = 64;

@@ -1,4 +1,5 @@
-// light.hpp: light_terms, intensity_q8 (lab 6.7: I = Ia*ka + Ii*kd*max(0, L.N)) and level_of.
+// light.hpp for the lab's model: light_terms, intensity_q8 (6.7: I = Ia*ka + Ii*kd*max(0, L.N)) and
+// level_of. The full model (specular, distance, lights, RGB, range) is in light_model_test.cpp.
 //
 // Expected values by hand (Q8.8: level * 256; Q1.15: k * 32768), and for random cases from a
 // double evaluation of (6.7) with the exact unit vector L. Tolerance of the random cases: L is
@@ -23,8 +24,11 @@ namespace {
 constexpr std::int32_t q16(std::int32_t units) { return units * kOneQ16; }
 
 Lighting lighting(Vec3q16 light, std::int32_t ia, std::int32_t ka, std::int32_t ii, std::int32_t kd) {
-    return {light, ia, ka, ii, kd};
+    return monochrome_lighting(light, false, ia, ka, ii, kd);
 }
+
+// The lab's model needs no eye: no specular, no distance term.
+LightTerms terms_of(const Lighting& l) { return light_terms(l, {0, 0, q16(3)}, {0, 0, 0}); }
 
 constexpr std::int32_t kHalfQ15 = 16384;
 constexpr std::int32_t kOneK = 32768;  // 1.0 in Q1.15
@@ -32,27 +36,27 @@ constexpr Vec3q14 kUp{0, 0, 16384};
 
 // The example of the brief: Ia = 100, ka = 0.5, Ii = 200, kd = 0.5: Ia*ka = 50 -> 12800,
 // Ii*kd = 100 -> 25600 in Q8.8.
-LightTerms example_terms(Vec3q16 light) { return light_terms(lighting(light, 100, kHalfQ15, 200, kHalfQ15)); }
+LightTerms example_terms(Vec3q16 light) { return terms_of(lighting(light, 100, kHalfQ15, 200, kHalfQ15)); }
 
 TEST(LightTerms, ByHand) {
     const LightTerms t = example_terms({q16(1), q16(2), q16(3)});
-    EXPECT_EQ(t.ambient_q8, 50 * 256);
-    EXPECT_EQ(t.diffuse_q8, 100 * 256);
-    EXPECT_EQ(t.light_position, (Vec3q16{q16(1), q16(2), q16(3)}));
+    EXPECT_EQ(t.ambient_q8[0], 50 * 256);
+    EXPECT_EQ(t.lights[0].diffuse_q8[0], 100 * 256);
+    EXPECT_EQ(t.lights[0].position, (Vec3q16{q16(1), q16(2), q16(3)}));
     // Full scale: 255 * 1.0 = 255 -> 65280.
-    const LightTerms full = light_terms(lighting({0, 0, 0}, 255, kOneK, 255, kOneK));
-    EXPECT_EQ(full.ambient_q8, 255 * 256);
-    EXPECT_EQ(full.diffuse_q8, 255 * 256);
+    const LightTerms full = terms_of(lighting({0, 0, 0}, 255, kOneK, 255, kOneK));
+    EXPECT_EQ(full.ambient_q8[0], 255 * 256);
+    EXPECT_EQ(full.lights[0].diffuse_q8[0], 255 * 256);
     // Zero coefficients.
-    const LightTerms none = light_terms(lighting({0, 0, 0}, 255, 0, 0, kOneK));
-    EXPECT_EQ(none.ambient_q8, 0);
-    EXPECT_EQ(none.diffuse_q8, 0);
+    const LightTerms none = terms_of(lighting({0, 0, 0}, 255, 0, 0, kOneK));
+    EXPECT_EQ(none.ambient_q8[0], 0);
+    EXPECT_EQ(none.lights[0].diffuse_q8[0], 0);
     // 1 * (1/32768) = 1/32768 of a level = 1/128 raw Q8.8 -> 0; 64/32768 -> 0.5 raw -> 1 (half up).
-    EXPECT_EQ(light_terms(lighting({0, 0, 0}, 1, 1, 1, 64)).ambient_q8, 0);
-    EXPECT_EQ(light_terms(lighting({0, 0, 0}, 1, 1, 1, 64)).diffuse_q8, 1);
-    EXPECT_EQ(light_terms(lighting({0, 0, 0}, 1, 63, 1, 191)).ambient_q8, 0);   // 0.49 raw
-    EXPECT_EQ(light_terms(lighting({0, 0, 0}, 1, 63, 1, 191)).diffuse_q8, 1);   // 1.49 raw
-    EXPECT_EQ(light_terms(lighting({0, 0, 0}, 1, 63, 1, 192)).diffuse_q8, 2);   // 1.5 raw
+    EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 1, 1, 64)).ambient_q8[0], 0);
+    EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 1, 1, 64)).lights[0].diffuse_q8[0], 1);
+    EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 63, 1, 191)).ambient_q8[0], 0);   // 0.49 raw
+    EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 63, 1, 191)).lights[0].diffuse_q8[0], 1);   // 1.49 raw
+    EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 63, 1, 192)).lights[0].diffuse_q8[0], 2);   // 1.5 raw
 }
 
 TEST(LightTerms, EveryLevelAgainstReference) {
@@ -61,11 +65,11 @@ TEST(LightTerms, EveryLevelAgainstReference) {
     int failures = 0;
     for (std::int32_t level = 0; level <= 255; ++level) {
         for (std::int32_t k = 0; k <= kOneK; k += (level % 17 == 0 ? 1 : 61)) {
-            const LightTerms t = light_terms(lighting({0, 0, 0}, level, k, 255 - level, kOneK - k));
+            const LightTerms t = terms_of(lighting({0, 0, 0}, level, k, 255 - level, kOneK - k));
             const auto expected = [](std::int32_t l, std::int32_t c) {
                 return static_cast<std::int32_t>(std::round(static_cast<double>(l) * c / 128.0));
             };
-            if (t.ambient_q8 != expected(level, k) || t.diffuse_q8 != expected(255 - level, kOneK - k)) ++failures;
+            if (t.ambient_q8[0] != expected(level, k) || t.lights[0].diffuse_q8[0] != expected(255 - level, kOneK - k)) ++failures;
         }
     }
     EXPECT_EQ(failures, 0);
@@ -85,7 +89,7 @@ TEST(Intensity, StraightOnGivesAmbientPlusDiffuse) {
 TEST(Intensity, Lab67Coefficients) {
     // Ia = Ii = 255, ka = 0.2, kd = 0.8: 51 + 204 = 255 levels -> 65280 (Q1.15 0.2 = 6554 and
     // 0.8 = 26214 after rounding, so within a unit: 13056.8 -> 13057, 52223.2 -> 52223).
-    const LightTerms t = light_terms(lighting({0, 0, q16(5)}, 255, 6554, 255, 26214));
+    const LightTerms t = terms_of(lighting({0, 0, q16(5)}, 255, 6554, 255, 26214));
     const std::uint16_t i = intensity_q8(t, kUp, {0, 0, 0});
     EXPECT_NEAR(i, 65280, 1);
     EXPECT_EQ(level_of(i), 255);
@@ -95,15 +99,15 @@ TEST(Intensity, Lab67Coefficients) {
 }
 
 TEST(Intensity, SaturatesAtFullScale) {
-    // 255 * 1.0 + 255 * 1.0 = 510 levels: saturated at 0xFFFF (255.996).
-    const LightTerms t = light_terms(lighting({0, 0, q16(5)}, 255, kOneK, 255, kOneK));
-    EXPECT_EQ(intensity_q8(t, kUp, {0, 0, 0}), 0xFFFF);
+    // 255 * 1.0 + 255 * 1.0 = 510 levels: saturated at level 255 (0xFF00).
+    const LightTerms t = terms_of(lighting({0, 0, q16(5)}, 255, kOneK, 255, kOneK));
+    EXPECT_EQ(intensity_q8(t, kUp, {0, 0, 0}), 0xFF00);
     EXPECT_EQ(level_of(intensity_q8(t, kUp, {0, 0, 0})), 255);
     // 200 + 100 = 300 levels: also saturated.
-    const LightTerms u = light_terms(lighting({0, 0, q16(5)}, 200, kOneK, 100, kOneK));
-    EXPECT_EQ(intensity_q8(u, kUp, {0, 0, 0}), 0xFFFF);
+    const LightTerms u = terms_of(lighting({0, 0, q16(5)}, 200, kOneK, 100, kOneK));
+    EXPECT_EQ(intensity_q8(u, kUp, {0, 0, 0}), 0xFF00);
     // But 200 + 55 = 255 is not: 65280.
-    const LightTerms v = light_terms(lighting({0, 0, q16(5)}, 200, kOneK, 55, kOneK));
+    const LightTerms v = terms_of(lighting({0, 0, q16(5)}, 200, kOneK, 55, kOneK));
     EXPECT_EQ(intensity_q8(v, kUp, {0, 0, 0}), 65280);
 }
 
@@ -164,7 +168,7 @@ TEST(Intensity, RandomCasesAgainstDoubleFormula) {
         const Vec3q16 light{q16_of(light_scale), q16_of(light_scale), q16_of(light_scale)};
         const std::int32_t ia = static_cast<std::int32_t>(rng() % 256), ii = static_cast<std::int32_t>(rng() % 256);
         const std::int32_t ka = static_cast<std::int32_t>(rng() % 32769), kd = static_cast<std::int32_t>(rng() % 32769);
-        const LightTerms terms = light_terms(lighting(light, ia, ka, ii, kd));
+        const LightTerms terms = terms_of(lighting(light, ia, ka, ii, kd));
         const std::uint16_t got = intensity_q8(terms, n, point);
 
         const double dx = light.x - point.x, dy = light.y - point.y, dz = light.z - point.z;
@@ -172,7 +176,7 @@ TEST(Intensity, RandomCasesAgainstDoubleFormula) {
         const double cos_ln = dl == 0 ? 0 : (dx * n.x + dy * n.y + dz * n.z) / dl / 16384.0;
         const double ambient = std::round(ia * static_cast<double>(ka) / 128.0);
         const double diffuse = std::round(ii * static_cast<double>(kd) / 128.0);
-        const double expected = std::min(65535.0, ambient + diffuse * std::max(0.0, cos_ln));
+        const double expected = std::min(65280.0, ambient + diffuse * std::max(0.0, cos_ln));
         const double tolerance = diffuse * std::sqrt(3.0) * (std::ldexp(1.0, -14) + std::ldexp(1.0, -28)) + 0.5 + 1e-9;
         const double error = std::fabs(got - expected);
         worst = std::max(worst, error);

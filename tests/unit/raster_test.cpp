@@ -47,8 +47,8 @@ TEST(Raster, SignedAreaIsPositiveForCounterClockwiseOnScreen) {
 TEST(Raster, PixelAlignedSquareOfTwoTrianglesCoversEachPixelOnce) {
     // Square [2,12) x [3,8): pixel centres 2.5..11.5 and 3.5..7.5, 10 x 5 pixels.
     CountingTarget t(16, 16);
-    fill_triangle<false>(t, px(2, 8), px(12, 8), px(12, 3), 1);
-    fill_triangle<false>(t, px(2, 8), px(12, 3), px(2, 3), 1);
+    fill_triangle(t, px(2, 8), px(12, 8), px(12, 3), FlatShader{1});
+    fill_triangle(t, px(2, 8), px(12, 3), px(2, 3), FlatShader{1});
     for (int y = 0; y < 16; ++y) {
         for (int x = 0; x < 16; ++x) {
             const bool inside = x >= 2 && x < 12 && y >= 3 && y < 8;
@@ -61,7 +61,7 @@ TEST(Raster, TopLeftRuleOwnsCentresOnTopAndLeftEdgesOnly) {
     // A triangle whose edges pass exactly through pixel centres: top edge y = 2.5 (owned), left
     // edge x = 1.5 (owned), and the diagonal from (1.5, 6.5) to (5.5, 2.5) (a right edge, not owned).
     CountingTarget t(8, 8);
-    fill_triangle<false>(t, px(1.5, 2.5), px(1.5, 6.5), px(5.5, 2.5), 1);
+    fill_triangle(t, px(1.5, 2.5), px(1.5, 6.5), px(5.5, 2.5), FlatShader{1});
     // Row y=2 (centre 2.5): x = 1..4 lie on the top edge; x = 5 is the corner on the diagonal.
     for (int x = 1; x <= 4; ++x) EXPECT_EQ(t.at(x, 2), 1) << x;
     EXPECT_EQ(t.at(5, 2), 0);
@@ -76,9 +76,9 @@ TEST(Raster, TopLeftRuleOwnsCentresOnTopAndLeftEdgesOnly) {
 
 TEST(Raster, DegenerateAndBackwardTrianglesDrawNothing) {
     CountingTarget t(8, 8);
-    fill_triangle<false>(t, px(1, 1), px(4, 4), px(7, 7), 1);  // collinear
-    fill_triangle<false>(t, px(1, 1), px(1, 1), px(7, 2), 1);  // repeated corner
-    fill_triangle<false>(t, px(1, 1), px(7, 1), px(1, 7), 1);  // clockwise on the screen
+    fill_triangle(t, px(1, 1), px(4, 4), px(7, 7), FlatShader{1});  // collinear
+    fill_triangle(t, px(1, 1), px(1, 1), px(7, 2), FlatShader{1});  // repeated corner
+    fill_triangle(t, px(1, 1), px(7, 1), px(1, 7), FlatShader{1});  // clockwise on the screen
     EXPECT_EQ(t.total(), 0);
 }
 
@@ -100,7 +100,7 @@ TEST(Raster, FanWithSharedEdgesHasNoGapsAndNoDoubleWrites) {
             const RasterVertex& a = ring[static_cast<std::size_t>(k)];
             const RasterVertex& b = ring[static_cast<std::size_t>((k + 1) % corners)];
             ASSERT_GT(signed_area2(centre, a, b), 0);
-            fill_triangle<false>(t, centre, a, b, 1);
+            fill_triangle(t, centre, a, b, FlatShader{1});
         }
         // Pixel centres strictly inside the polygon (by a margin) are covered exactly once.
         for (int y = 0; y < size; ++y) {
@@ -125,7 +125,7 @@ TEST(Raster, FanWithSharedEdgesHasNoGapsAndNoDoubleWrites) {
 TEST(Raster, ClipsToTheFrameWithoutWrapping) {
     // A triangle far larger than the frame, corners near the guard band: every pixel once.
     CountingTarget t(40, 30);
-    fill_triangle<false>(t, px(-16000, -16000), px(-16000, 16000), px(16000, 0), 1);
+    fill_triangle(t, px(-16000, -16000), px(-16000, 16000), px(16000, 0), FlatShader{1});
     for (int w : t.writes) ASSERT_EQ(w, 1);
 }
 
@@ -133,7 +133,7 @@ TEST(Raster, GouraudInterpolatesLinearly) {
     // Intensity 0 at (0,0) and 200 at x = 64 along a right triangle; level grows by 200/64 per pixel.
     CountingTarget t(64, 64);
     const std::int32_t full = 200 << 22;
-    fill_triangle<true>(t, px(0, 0), px(0, 64), px(64, 0, full), 0);
+    fill_triangle(t, px(0, 0), px(0, 64), px(64, 0, full), GouraudShader{});
     for (int x = 0; x < 60; x += 7) {
         const double expected = 200.0 * (x + 0.5) / 64;
         EXPECT_NEAR(t.levels[static_cast<std::size_t>(2 * 64 + x)], expected, 0.51) << x;
@@ -143,7 +143,7 @@ TEST(Raster, GouraudInterpolatesLinearly) {
 TEST(Raster, ConstantCornersGiveConstantShade) {
     CountingTarget t(64, 64);
     const std::int32_t level = 97 << 22;
-    fill_triangle<true>(t, px(3.3, 60.1, level), px(61.2, 50.7, level), px(20.9, 1.4, level), 0);
+    fill_triangle(t, px(3.3, 60.1, level), px(61.2, 50.7, level), px(20.9, 1.4, level), GouraudShader{});
     int drawn = 0;
     for (std::size_t i = 0; i < t.levels.size(); ++i) {
         if (t.writes[i] == 0) continue;
@@ -172,7 +172,7 @@ TEST(Raster, DepthTestKeepsTheNearerSurface) {
         RasterVertex a = px(0, 16), b = px(16, 16), c = px(8, 0);
         const auto draw = [&](std::int32_t depth_q30, std::uint8_t level) {
             a.depth_q30 = b.depth_q30 = c.depth_q30 = depth_q30;
-            fill_triangle<false>(t, a, b, c, level);
+            fill_triangle(t, a, b, c, FlatShader{level});
         };
         if (near_first) {
             draw(1 << 28, 1);
@@ -192,7 +192,7 @@ TEST(Raster, DepthIsInterpolatedAcrossTheTriangle) {
     a.depth_q30 = 0;
     b.depth_q30 = 0;
     c.depth_q30 = 1 << 30;  // depth grows with x: at pixel centre x + 0.5, (x + 0.5) / 16
-    fill_triangle<false>(t, a, b, c, 1);
+    fill_triangle(t, a, b, c, FlatShader{1});
     for (int x = 0; x < 7; ++x) {
         const double expected = (x + 0.5) / 16 * 65536;
         EXPECT_NEAR(t.depth[static_cast<std::size_t>(16 * 4 + x)], expected, 1.0) << x;
@@ -225,7 +225,7 @@ TEST(Raster, SpansAreExactlyTheEdgeFunctionTest) {
         const int last = trial % 3 == 0 ? height - 1 : first + row(random) % (height - first);
         const RowRange rows{first, last + 1};
         BandCounting t(width, height, rows);
-        fill_triangle<false>(t, a, b, c, 1);
+        fill_triangle(t, a, b, c, FlatShader{1});
         const detail::Edge e0 = detail::make_edge(b, c), e1 = detail::make_edge(c, a), e2 = detail::make_edge(a, b);
         for (int y = rows.begin; y < rows.end; ++y) {
             for (int x = 0; x < width; ++x) {

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
+#include <optional>
 #include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -278,7 +280,7 @@ Scene scene_of(const ReferenceCameraSpec& c, ShadeMode mode, CullMode cull, cons
             lighting, mode, cull};
 }
 
-const Lighting kLighting = {q16(-2, 4, 5), 255, kOneQ15 / 5, 255, kOneQ15 * 4 / 5};
+const Lighting kLighting = monochrome_lighting(q16(-2, 4, 5), false, 255, kOneQ15 / 5, 255, kOneQ15 * 4 / 5);
 constexpr Rgb888 kColor{200, 100, 50};
 constexpr Rgb888 kBackground{0x1C, 0x22, 0x2E};
 
@@ -344,14 +346,14 @@ TEST(ReferenceRender, CubeFromACornerByRayCasting) {
 constexpr const char* kSquare = "v 1 -1 0\nv -1 -1 0\nv -1 1 0\nv 1 1 0\nf 1 2 4\nf 2 3 4\n";  // A B D C
 const ReferenceCameraSpec kSquareCamera{{0, 0, -3}, {0, 0, 0}, {0, 1, 0}, 0};
 // Light at view (1, 1) two units in front of the plane; Ia ka = 200 * 0.25, Ii kd = 200 * 0.75.
-const Lighting kSquareLighting = {q16(-1, 1, -2), 200, kOneQ15 / 4, 200, kOneQ15 * 3 / 4};
+const Lighting kSquareLighting = monochrome_lighting(q16(-1, 1, -2), false, 200, kOneQ15 / 4, 200, kOneQ15 * 3 / 4);
 
-ReferenceFrame render_square(ShadeMode mode) {
+ReferenceFrame render_square(ShadeMode mode, const Lighting& lighting = kSquareLighting) {
     ReferenceBody body;
     std::string error;
     EXPECT_TRUE(load_reference_body(kSquare, "square", body, error)) << error;
     ReferenceFrame frame;
-    EXPECT_EQ(render_reference(body, scene_of(kSquareCamera, mode, CullMode::scene, kSquareLighting), 240, 240, kColor,
+    EXPECT_EQ(render_reference(body, scene_of(kSquareCamera, mode, CullMode::scene, lighting), 240, 240, kColor,
                                kBackground, frame), Status::ok);
     return frame;
 }
@@ -441,6 +443,328 @@ TEST(ReferenceRender, CoreMatchesTheSquareWithinOneLevel) {
             }
         }
     }
+}
+
+// ---- the lighting model (6.8-6.10) ----
+
+std::int32_t k15(double k) { return static_cast<std::int32_t>(std::lround(k * kOneQ15)); }
+
+// One light of level `ii` on every channel, no ambient term, kd and ks, shininess n.
+Lighting one_light(const Vec3q16& light, bool directional, int ii, double kd, double ks, int n) {
+    Lighting lighting = monochrome_lighting(light, directional, 0, 0, ii, k15(kd));
+    lighting.specular_k_q15 = {k15(ks), k15(ks), k15(ks)};
+    lighting.shininess = n;
+    return lighting;
+}
+
+const glm::dvec3 kUp{0, 0, 1};  // the surface normal N of the hand cases
+
+TEST(ReferenceLighting, SpecularHeadOnIsKsTimesIi) {
+    // Light and eye straight above the point: L = R = V = N, so R.V = 1 and (R.V)^n = 1 for every n:
+    // I = Ii kd + Ii ks = 200 (0.25 + 0.5), exactly.
+    const glm::dvec3 point{0.25, -0.5, 0};
+    for (const int n : {0, 1, 8, 128, 1024}) {
+        const Lighting lighting = one_light(q16(0.25, -0.5, 2), false, 200, 0.25, 0.5, n);
+        const ReferenceLighting reference = to_reference(lighting, {0.25, -0.5, 3}, {0, 0, 0});
+        EXPECT_EQ(shade(reference, kUp, point), glm::dvec3(150)) << n;
+    }
+}
+
+TEST(ReferenceLighting, SpecularFallsOffAsRDotVToTheN) {
+    // Light along N (directional): R = N. The eye along (3, 0, 4) / 5 from the point: R.V = 0.8.
+    for (const int n : {1, 8, 32, 128}) {
+        const Lighting lighting = one_light(q16(0, 0, 1), true, 200, 0.25, 0.5, n);
+        const ReferenceLighting reference = to_reference(lighting, {3, 0, 4}, {0, 0, 0});
+        EXPECT_NEAR(shade(reference, kUp, {0, 0, 0}).x, 50 + 100 * std::pow(0.8, n), 1e-12) << n;
+        // The eye beyond the reflection's half-space (R.V = -0.8): diffuse alone.
+        EXPECT_NEAR(shade(to_reference(lighting, {3, 0, -4}, {0, 0, 0}), kUp, {0, 0, 0}).x, 50, 1e-12) << n;
+    }
+    // A light just below the surface (L.N < 0) and the eye along its R = 2 (L.N) N - L: R.V = 1, but
+    // the specular term needs L.N > 0; with no diffuse either, the ambient term alone is left.
+    const glm::dvec3 to_light = glm::normalize(glm::dvec3(1, 0, -0.1));
+    const glm::dvec3 reflected = 2 * glm::dot(to_light, kUp) * kUp - to_light;
+    Lighting below = one_light(q16(1, 0, -0.1), true, 200, 0.25, 0.5, 1);
+    below.ambient_level = {100, 100, 100};
+    below.ambient_k_q15 = {k15(0.5), k15(0.5), k15(0.5)};
+    EXPECT_EQ(shade(to_reference(below, 3.0 * reflected, {0, 0, 0}), kUp, {0, 0, 0}), glm::dvec3(50));
+}
+
+TEST(ReferenceLighting, TerminatorMarginIsTheSmallestLDotNWithASpecularTerm) {
+    // Lights at 60 and 80 degrees from N: L.N = 0.5 and cos 80; with no specular term no margin.
+    const double c80 = std::cos(80 * std::acos(-1.0) / 180), s80 = std::sin(80 * std::acos(-1.0) / 180);
+    Lighting lighting = one_light(q16(std::sqrt(0.75), 0, 0.5), true, 200, 0.5, 0.5, 8);
+    lighting.lights[1] = {q16(s80, 0, c80), true, {200, 200, 200}};
+    lighting.light_count = 2;
+    EXPECT_NEAR(terminator_margin(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}), c80, 1e-4);
+    lighting.lights[1].position = q16(s80, 0, -c80);  // as far below the surface
+    EXPECT_NEAR(terminator_margin(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}), c80, 1e-4);
+    lighting.specular_k_q15 = {0, 0, 0};
+    EXPECT_EQ(terminator_margin(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}),
+              std::numeric_limits<double>::infinity());
+}
+
+TEST(ReferenceLighting, DistanceFactorIsOneAtTheViewPointsDistance) {
+    // O = (0, 0, 3), G = 0: r0 = 3. f(r) = (3 + k) / (r + k), at most kMaxDistanceFactor.
+    Lighting lighting = one_light(q16(0, 0, 1), true, 200, 0.5, 0.5, 4);
+    lighting.distance_k_q16 = kOneQ16;  // k = 1
+    const glm::dvec3 eye{0, 0, 3};
+    ReferenceLighting reference = to_reference(lighting, eye, {0, 0, 0});
+    EXPECT_EQ(distance_factor(reference, {0, 0, 0}), 1.0);   // r = r0
+    EXPECT_EQ(distance_factor(reference, {0, 0, -1}), 0.8);  // r = 4: 4 / 5
+    EXPECT_EQ(distance_factor(reference, {0, 0, 2}), 2.0);   // r = 1: 4 / 2
+    // Diffuse and specular weakened, not the ambient term: at (0, 0, -1), V = L = R = N, so
+    // I = 50 + 0.8 (100 + 100).
+    reference.ambient = glm::dvec3(50);
+    EXPECT_NEAR(shade(reference, kUp, {0, 0, -1}).x, 210, 1e-12);
+    lighting.distance_k_q16 = 0;  // k = 0: f = r0 / r, bounded near the eye
+    reference = to_reference(lighting, eye, {0, 0, 0});
+    EXPECT_NEAR(distance_factor(reference, {0, 0, 1.5}), 2.0, 1e-15);
+    EXPECT_EQ(distance_factor(reference, {0, 0, 2.9}), static_cast<double>(kMaxDistanceFactor));  // 30
+    EXPECT_EQ(distance_factor(reference, eye), static_cast<double>(kMaxDistanceFactor));           // r + k = 0
+    lighting.distance_k_q16 = kNoDistanceTerm;
+    EXPECT_EQ(distance_factor(to_reference(lighting, eye, {0, 0, 0}), {0, 0, 2.9}), 1.0);
+}
+
+TEST(ReferenceLighting, LightsAdd) {
+    // Two directional lights 45 degrees either side of N: L.N = 1 / sqrt 2 each.
+    Lighting lighting = one_light(q16(1, 0, 1), true, 200, 0.5, 0, 1);
+    lighting.lights[1] = {q16(-1, 0, 1), true, {200, 200, 200}};
+    lighting.light_count = 2;
+    const ReferenceLighting both = to_reference(lighting, {0, 0, 3}, {0, 0, 0});
+    EXPECT_NEAR(shade(both, kUp, {0, 0, 0}).x, 2 * 100 / std::sqrt(2.0), 1e-12);
+    // A point light at (0.5, 0, 1) added, and eight lights, each alone and together.
+    lighting.lights[2] = {q16(0.5, 0, 1), false, {100, 100, 100}};
+    lighting.light_count = 3;
+    EXPECT_NEAR(shade(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}).x,
+                2 * 100 / std::sqrt(2.0) + 50 / std::sqrt(1.25), 1e-12);
+    for (int l = 3; l < kMaxLights; ++l) lighting.lights[static_cast<std::size_t>(l)] = {q16(0, 0, 1), true, {10, 10, 10}};
+    lighting.light_count = kMaxLights;
+    EXPECT_NEAR(shade(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}).x,
+                2 * 100 / std::sqrt(2.0) + 50 / std::sqrt(1.25) + 5 * 5, 1e-12);
+    lighting.light_count = 0;
+    EXPECT_EQ(shade(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}), glm::dvec3(0));
+}
+
+TEST(ReferenceLighting, RgbChannelsAndOneChannel) {
+    // Ia (100, 50, 0) ka (0.5, 1, 1): (50, 50, 0); Ii (255, 0, 128) kd (1, 0.5, 0.25) at L.N = 1:
+    // (255, 0, 32).
+    Lighting lighting = one_light(q16(0, 0, 1), true, 255, 1, 0, 1);
+    lighting.ambient_level = {100, 50, 0};
+    lighting.ambient_k_q15 = {k15(0.5), k15(1), k15(1)};
+    lighting.diffuse_k_q15 = {k15(1), k15(0.5), k15(0.25)};
+    lighting.lights[0].level = {255, 0, 128};
+    lighting.rgb = true;
+    const glm::dvec3 rgb = shade(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0});
+    EXPECT_EQ(rgb, glm::dvec3(305, 50, 32));
+    EXPECT_EQ(ranged(rgb, 1), glm::dvec3(255, 50, 32));
+    // One channel: channel 0 alone, repeated.
+    lighting.rgb = false;
+    EXPECT_EQ(shade(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}), glm::dvec3(305));
+}
+
+TEST(ReferenceLighting, RangePolicy) {
+    EXPECT_EQ(range_scale(RangePolicy::clamp, 510), 1.0);
+    EXPECT_EQ(range_scale(RangePolicy::frame_max, 510), 0.5);
+    EXPECT_EQ(range_scale(RangePolicy::frame_max, 255), 1.0);
+    EXPECT_EQ(range_scale(RangePolicy::frame_max, 100), 1.0);
+    EXPECT_EQ(ranged({510, 100, 300}, 0.5), glm::dvec3(255, 50, 150));
+    EXPECT_EQ(ranged({510, 100, 300}, 1), glm::dvec3(255, 100, 255));
+}
+
+// kSquareLighting's light twice: Ia ka = 50, 2 Ii kd = 300 at the same place.
+Lighting square_two_lights(RangePolicy range) {
+    Lighting lighting = kSquareLighting;
+    lighting.lights[1] = lighting.lights[0];
+    lighting.light_count = 2;
+    lighting.range = range;
+    return lighting;
+}
+
+TEST(ReferenceRender, SquareFrameMaxScalesThePeakTo255) {
+    // Gouraud: the vertices A, B (= C), D at 50 + 300 / sqrt 3, 50 + 300 / sqrt 2, 350. The peak is
+    // D's 350: every vertex scaled by 255 / 350, none clamped.
+    const double ia = 50 + 300 / std::sqrt(3.0), ib = 50 + 300 / std::sqrt(2.0), id = 350;
+    const double w_d = (0.50625 + 0.74375) / 2, x_abc = (1 - 0.50625) / 2 + (1 - 0.49375) / 2;
+    const ReferenceFrame scaled = render_square(ShadeMode::gouraud, square_two_lights(RangePolicy::frame_max));
+    EXPECT_NEAR(scaled.peak, 350, 1e-12);
+    EXPECT_NEAR(scaled.range_scale, 255.0 / 350, 1e-15);
+    EXPECT_NEAR(scaled.intensity[at(160, 60)], (ib * (1 - w_d) + id * w_d) * 255 / 350, 1e-4);
+    EXPECT_NEAR(scaled.intensity[at(79, 159)], (ia + (ib - ia) * x_abc) * 255 / 350, 1e-4);
+    float brightest = 0;
+    for (const float v : scaled.intensity) brightest = std::isnan(v) ? brightest : std::max(brightest, v);
+    EXPECT_LE(brightest, 255.0f);
+    EXPECT_GT(brightest, 254.0f);  // the pixel at D
+    // Clamp: B, C and D saturate at 255 before interpolation, so B D C is 255 throughout.
+    const ReferenceFrame clamped = render_square(ShadeMode::gouraud, square_two_lights(RangePolicy::clamp));
+    EXPECT_EQ(clamped.range_scale, 1.0);
+    EXPECT_NEAR(clamped.peak, 350, 1e-12);
+    EXPECT_NEAR(clamped.intensity[at(160, 60)], 255, 1e-4);
+    EXPECT_NEAR(clamped.intensity[at(79, 159)], ia + (255 - ia) * x_abc, 1e-4);
+    // Flat: the face centres' values 50 + 300 * 6 / sqrt 68 and 50 + 300 * 6 / sqrt 44; the second
+    // is the peak and becomes 255.
+    const double abc = 50 + 1800 / std::sqrt(68.0), bdc = 50 + 1800 / std::sqrt(44.0);
+    const ReferenceFrame flat = render_square(ShadeMode::flat, square_two_lights(RangePolicy::frame_max));
+    EXPECT_NEAR(flat.peak, bdc, 1e-12);
+    EXPECT_NEAR(flat.intensity[at(101, 100)], 255, 1e-4);
+    EXPECT_NEAR(flat.intensity[at(100, 101)], abc * 255 / bdc, 1e-4);
+}
+
+// View (X, Y) of the pixel centre (x, y) on the square's plane, 80 px a unit about (120, 120).
+glm::dvec2 square_point(int x, int y) { return {(x + 0.5 - 120) / 80, (120 - y - 0.5) / 80}; }
+
+TEST(ReferenceRender, SquarePhongByHand) {
+    // The model per pixel at the plane point (world (-X, Y, 0)) with N towards the eye: L.N is
+    // 2 / |(1 - X, 1 - Y, 2)|, the light being at view (1, 1) two units in front. The plane is at
+    // one depth, so perspective-correct interpolation changes nothing.
+    for (const bool perspective : {false, true}) {
+        ReferenceBody body;
+        std::string error;
+        ASSERT_TRUE(load_reference_body(kSquare, "square", body, error)) << error;
+        Scene scene = scene_of(kSquareCamera, ShadeMode::phong, CullMode::scene, kSquareLighting);
+        scene.perspective_correct = perspective;
+        ReferenceFrame frame;
+        ASSERT_EQ(render_reference(body, scene, 240, 240, kColor, kBackground, frame), Status::ok);
+        for (const auto& [x, y] : {std::pair{79, 159}, {160, 60}, {40, 40}, {199, 199}, {120, 120}}) {
+            const glm::dvec2 p = square_point(x, y);
+            const double expected = 50 + 150 * 2 / glm::length(glm::dvec3(1 - p.x, 1 - p.y, 2));
+            EXPECT_NEAR(frame.intensity[at(x, y)], expected, 1e-4) << x << "," << y << " perspective " << perspective;
+        }
+        EXPECT_NEAR(frame.peak, 200, 1e-12);  // D, under the light
+    }
+}
+
+TEST(ReferenceRender, PhongOfAPlaneUnderADirectionalLightIsFlat) {
+    // The same normal everywhere and the same L: one value over the whole square, in every mode.
+    const Lighting directional = monochrome_lighting(q16(-1, 1, -2), true, 200, kOneQ15 / 4, 200, kOneQ15 * 3 / 4);
+    const ReferenceFrame flat = render_square(ShadeMode::flat, directional);
+    const ReferenceFrame phong = render_square(ShadeMode::phong, directional);
+    const ReferenceFrame gouraud = render_square(ShadeMode::gouraud, directional);
+    int covered = 0;
+    for (std::size_t i = 0; i < flat.intensity.size(); ++i) {
+        ASSERT_EQ(std::isnan(flat.intensity[i]), std::isnan(phong.intensity[i])) << i;
+        if (std::isnan(flat.intensity[i])) continue;
+        ++covered;
+        EXPECT_NEAR(phong.intensity[i], 50 + 150 * 2 / std::sqrt(6.0), 1e-4) << i;
+        EXPECT_NEAR(phong.intensity[i], flat.intensity[i], 1e-5) << i;
+        EXPECT_NEAR(gouraud.intensity[i], flat.intensity[i], 1e-5) << i;
+    }
+    EXPECT_EQ(covered, 160 * 160);
+    // A point light with a highlight does vary over the face: Phong differs from flat.
+    Lighting shiny = kSquareLighting;
+    shiny.specular_k_q15 = {k15(0.5), k15(0.5), k15(0.5)};
+    shiny.shininess = 16;
+    const ReferenceFrame highlight = render_square(ShadeMode::phong, shiny), plain = render_square(ShadeMode::flat, shiny);
+    float largest = 0;
+    for (std::size_t i = 0; i < plain.intensity.size(); ++i) {
+        if (!std::isnan(plain.intensity[i])) largest = std::max(largest, std::abs(highlight.intensity[i] - plain.intensity[i]));
+    }
+    EXPECT_GT(largest, 20.0f);
+}
+
+// A floor, the square y = 0 of side 2 facing +y (placement leaves it as it is), seen obliquely.
+constexpr const char* kFloor = "v -1 0 -1\nv 1 0 -1\nv 1 0 1\nv -1 0 1\nf 1 3 2\nf 1 4 3\n";
+const ReferenceCameraSpec kFloorCamera{{0.3, 1.2, -2.5}, {0, 0, 0}, {0, 1, 0}, 0};
+
+// The floor point seen through the centre of pixel (x, y) (as ray_cast_cube), or nothing.
+std::optional<glm::dvec3> floor_point(int x, int y) {
+    const ReferenceCameraSpec& c = kFloorCamera;
+    const glm::dvec3 forward = glm::normalize(c.target - c.eye);
+    const glm::dvec3 right = glm::normalize(glm::cross(forward, c.up));
+    const glm::dvec3 up = glm::cross(right, forward);
+    const double focal = glm::length(c.eye - c.target) * 240 / 3;
+    const glm::dvec3 dir = forward + (x + 0.5 - 120) / focal * right - (y + 0.5 - 120) / focal * up;
+    const glm::dvec3 p = c.eye + (-c.eye.y / dir.y) * dir;
+    if (std::abs(p.x) > 1 || std::abs(p.z) > 1) return std::nullopt;
+    return p;
+}
+
+// The barycentric weights of p in the triangle a b c (all in the plane y = 0).
+glm::dvec3 weights_in(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const glm::dvec3& p) {
+    const auto area = [](const glm::dvec3& u, const glm::dvec3& v, const glm::dvec3& w) {
+        return (v.x - u.x) * (w.z - u.z) - (w.x - u.x) * (v.z - u.z);
+    };
+    const double whole = area(a, b, c);
+    return {area(p, b, c) / whole, area(a, p, c) / whole, area(a, b, p) / whole};
+}
+
+TEST(ReferenceRender, PerspectiveCorrectInterpolationFollowsTheSurface) {
+    ReferenceBody floor;
+    std::string error;
+    ASSERT_TRUE(load_reference_body(kFloor, "floor", floor, error)) << error;
+    ASSERT_EQ(floor.vertex_normals[0], glm::dvec3(0, 1, 0));
+    Lighting lighting = monochrome_lighting(q16(0.4, 0.6, 0.2), false, 255, kOneQ15 / 10, 255, kOneQ15 * 6 / 10);
+    lighting.specular_k_q15 = {k15(0.3), k15(0.3), k15(0.3)};
+    lighting.shininess = 8;
+    const ReferenceLighting model = to_reference(lighting, kFloorCamera.eye, kFloorCamera.target);
+    for (const ShadeMode mode : {ShadeMode::phong, ShadeMode::gouraud}) {
+        double worst_correct = 0, worst_linear = 0;
+        int compared = 0;
+        for (const bool perspective : {true, false}) {
+            Scene scene = scene_of(kFloorCamera, mode, CullMode::scene, lighting);
+            scene.perspective_correct = perspective;
+            ReferenceFrame frame;
+            ASSERT_EQ(render_reference(floor, scene, 240, 240, kColor, kBackground, frame), Status::ok);
+            for (int y = 0; y < 240; ++y) {
+                for (int x = 0; x < 240; ++x) {
+                    const std::optional<glm::dvec3> p = floor_point(x, y);
+                    const float got = frame.intensity[at(x, y)];
+                    if (!p || std::isnan(got)) continue;
+                    // Phong: the model at the surface point; Gouraud: the vertices' values mixed by
+                    // the point's weights in its triangle.
+                    double expected = ranged(shade(model, {0, 1, 0}, *p), 1).x;
+                    if (mode == ShadeMode::gouraud) {
+                        const Triangle& t = floor.triangles[frame.face[at(x, y)]];
+                        const glm::dvec3 w = weights_in(floor.positions[t.a], floor.positions[t.b], floor.positions[t.c], *p);
+                        const auto vertex = [&](std::uint32_t v) { return ranged(shade(model, {0, 1, 0}, floor.positions[v]), 1).x; };
+                        expected = w.x * vertex(t.a) + w.y * vertex(t.b) + w.z * vertex(t.c);
+                    }
+                    const double error_levels = std::abs(got - expected);
+                    (perspective ? worst_correct : worst_linear) = std::max(perspective ? worst_correct : worst_linear, error_levels);
+                    compared += perspective ? 1 : 0;
+                }
+            }
+        }
+        EXPECT_GT(compared, 10000);
+        EXPECT_LE(worst_correct, 1e-3) << (mode == ShadeMode::phong ? "phong" : "gouraud");
+        EXPECT_GT(worst_linear, 2.0) << (mode == ShadeMode::phong ? "phong" : "gouraud");  // the option matters here
+    }
+}
+
+TEST(ReferenceRender, RgbColoursAreTheChannelLevels) {
+    // A directional light straight at the square (L.N = 1): ambient (40, 20, 0) plus diffuse
+    // (200, 0, 100) kd (0.5, 0.5, 0.25): (140, 20, 25) on every pixel.
+    Lighting lighting = monochrome_lighting(q16(0, 0, -1), true, 0, 0, 200, kOneQ15 / 2);
+    lighting.rgb = true;
+    lighting.ambient_level = {80, 40, 0};
+    lighting.ambient_k_q15 = {k15(0.5), k15(0.5), k15(0.5)};
+    lighting.lights[0].level = {200, 0, 100};
+    lighting.diffuse_k_q15 = {k15(0.5), k15(0.5), k15(0.25)};
+    for (const ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::phong}) {
+        const ReferenceFrame frame = render_square(mode, lighting);
+        EXPECT_TRUE(frame.rgb);
+        const std::size_t i = at(100, 120);
+        EXPECT_NEAR(frame.intensity[i], 140, 1e-4);
+        EXPECT_NEAR(frame.channels[3 * i], 140, 1e-4);
+        EXPECT_NEAR(frame.channels[3 * i + 1], 20, 1e-4);
+        EXPECT_NEAR(frame.channels[3 * i + 2], 25, 1e-4);
+        EXPECT_EQ(frame.rgb888[3 * i], 140);
+        EXPECT_EQ(frame.rgb888[3 * i + 1], 20);
+        EXPECT_EQ(frame.rgb888[3 * i + 2], 25);
+        EXPECT_EQ(frame.rgb565[i], pack_rgb565({140, 20, 25}));
+        EXPECT_EQ(frame.rgb565[at(0, 0)], pack_rgb565(kBackground));
+        EXPECT_TRUE(std::isnan(frame.channels[3 * at(0, 0) + 2]));
+    }
+    // Wire draws the surface colour at level 255, without lighting, as in one channel.
+    const ReferenceFrame wire = render_square(ShadeMode::wire, lighting);
+    EXPECT_EQ(wire.rgb565[at(40, 40)], make_palette(kColor).entries[255]);
+    EXPECT_EQ(wire.rgb888[3 * at(40, 40)], kColor.r);
+    EXPECT_EQ(wire.channels[3 * at(40, 40) + 1], 255.0f);
+    // One channel: channel 0 through the palette, and repeated in `channels`.
+    lighting.rgb = false;
+    const ReferenceFrame mono = render_square(ShadeMode::flat, lighting);
+    EXPECT_FALSE(mono.rgb);
+    EXPECT_EQ(mono.rgb565[at(100, 120)], make_palette(kColor).entries[140]);
+    EXPECT_EQ(mono.channels[3 * at(100, 120) + 2], mono.intensity[at(100, 120)]);
 }
 
 } // namespace

@@ -1,0 +1,83 @@
+#include "reference_scene.hpp"
+
+#include <cmath>
+
+#include "compare_command.hpp"
+#include "file_io.hpp"
+#include "fixed.hpp"
+
+namespace fxr::host {
+
+void arrange_reference(const ReferenceBody& placed, const Placement& placement, ReferenceBody& arranged) {
+    const double s = std::ldexp(static_cast<double>(placement.scale_q16), -kQ16);
+    const glm::dvec3 t{std::ldexp(static_cast<double>(placement.offset.x), -kQ16),
+                       std::ldexp(static_cast<double>(placement.offset.y), -kQ16),
+                       std::ldexp(static_cast<double>(placement.offset.z), -kQ16)};
+    arranged = placed;
+    for (glm::dvec3& p : arranged.positions) p = s * p + t;
+}
+
+bool load_reference_scene(const std::vector<SceneFileBody>& lines, Rgb888 color, WindingPolicy winding,
+                          std::vector<ReferenceSceneBody>& bodies, std::string& error) {
+    bodies.clear();
+    for (const SceneFileBody& line : lines) {
+        std::string text;
+        ReferenceBody placed;
+        if (!read_file(line.model, text, error) || !load_reference_body(text, line.model, placed, error, winding)) {
+            return false;
+        }
+        ReferenceSceneBody body{{}, line.color.value_or(color)};
+        arrange_reference(placed, line.placement, body.body);
+        bodies.push_back(std::move(body));
+    }
+    return true;
+}
+
+Status render_reference_scene(const std::vector<ReferenceSceneBody>& bodies, const Scene& scene, int width, int height,
+                              Rgb888 background, ReferenceSceneFrame& out) {
+    if (bodies.empty()) return Status::no_vertices;
+    ReferenceFrame& composite = out.frame;
+    composite = {};
+    out.thin_faces.clear();
+    const bool wire = scene.mode == ShadeMode::wire;
+    std::uint32_t first_face = 0;
+    for (std::size_t k = 0; k < bodies.size(); ++k) {
+        ReferenceFrame frame;
+        const Status status = render_reference(bodies[k].body, scene, width, height, bodies[k].color, background, frame);
+        if (status != Status::ok) return status;
+        const std::vector<std::uint8_t> thin = thin_faces(bodies[k].body, frame);
+        out.thin_faces.insert(out.thin_faces.end(), thin.begin(), thin.end());
+        composite.projected.insert(composite.projected.end(), frame.projected.begin(), frame.projected.end());
+        composite.stats.triangles += frame.stats.triangles;
+        composite.stats.culled += frame.stats.culled;
+        composite.stats.rejected += frame.stats.rejected;
+        composite.stats.drawn += frame.stats.drawn;
+        composite.stats.clipped += frame.stats.clipped;
+        if (k == 0) {
+            // The first body's frame as it is (its background where it draws nothing), faces renumbered below.
+            const std::vector<glm::dvec2> projected = composite.projected;
+            const RenderStats stats = composite.stats;
+            composite = std::move(frame);
+            composite.projected = projected;
+            composite.stats = stats;
+        } else {
+            for (std::size_t i = 0; i < frame.intensity.size(); ++i) {
+                if (std::isnan(frame.intensity[i])) continue;
+                // Filled: depth below the composite's (1 where nothing is yet); wire: drawn last.
+                if (!wire && !(frame.depth[i] < composite.depth[i])) continue;
+                composite.intensity[i] = frame.intensity[i];
+                composite.depth[i] = frame.depth[i];
+                for (std::size_t c = 0; c < 3; ++c) {
+                    composite.channels[3 * i + c] = frame.channels[3 * i + c];
+                    composite.rgb888[3 * i + c] = frame.rgb888[3 * i + c];
+                }
+                composite.rgb565[i] = frame.rgb565[i];
+                composite.face[i] = first_face + frame.face[i];
+            }
+        }
+        first_face += static_cast<std::uint32_t>(bodies[k].body.triangles.size());
+    }
+    return Status::ok;
+}
+
+} // namespace fxr::host

@@ -1,0 +1,210 @@
+#include "scene_file.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "file_io.hpp"
+#include "fixed.hpp"
+#include "minimax.hpp"
+#include "options.hpp"
+#include "target.hpp"
+
+namespace fxr::host {
+namespace {
+
+constexpr const char* kLineForm = "body PATH [scale S] [at X,Y,Z] [color RRGGBB]";
+
+// The blank-separated words of a line, without its comment.
+std::vector<std::string_view> words_of(std::string_view line) {
+    line = line.substr(0, line.find('#'));
+    std::vector<std::string_view> words;
+    std::size_t i = 0;
+    const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+    while (i < line.size()) {
+        while (i < line.size() && blank(line[i])) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && !blank(line[i])) ++i;
+        if (i > start) words.push_back(line.substr(start, i - start));
+    }
+    return words;
+}
+
+bool in_scene(std::int32_t c) { return c >= -kMaxSceneQ16 && c <= kMaxSceneQ16; }
+
+// The settings after PATH on a body line. Returns an error message, or nothing.
+std::optional<std::string> parse_settings(std::span<const std::string_view> words, SceneFileBody& body) {
+    bool scale = false, at = false, color = false;
+    for (std::size_t i = 0; i < words.size(); i += 2) {
+        const std::string_view key = words[i];
+        bool* const seen = key == "scale" ? &scale : key == "at" ? &at : key == "color" ? &color : nullptr;
+        if (seen == nullptr) return "unknown setting '" + std::string(key) + "' (a line is: " + kLineForm + ")";
+        if (*seen) return std::string(key) + " given twice";
+        *seen = true;
+        if (i + 1 == words.size()) return std::string(key) + " needs a value";
+        const std::string_view value = words[i + 1];
+        const auto bad = [&] { return "bad value for " + std::string(key) + ": '" + std::string(value) + "'"; };
+        if (key == "scale") {
+            const auto s = parse_q16(value);
+            if (!s || *s <= 0 || *s > kMaxSceneQ16) return bad() + " (a decimal above 0, at most 1024)";
+            body.placement.scale_q16 = *s;
+        } else if (key == "at") {
+            const auto t = parse_vec3(value);
+            if (!t || !in_scene(t->x) || !in_scene(t->y) || !in_scene(t->z)) return bad() + " (X,Y,Z within +-1024)";
+            body.placement.offset = *t;
+        } else {
+            const auto c = parse_color(value);
+            if (!c) return bad() + " (RRGGBB in hexadecimal)";
+            body.color = *c;
+        }
+    }
+    return std::nullopt;
+}
+
+std::string located(const std::string& file, int line, const std::string& message) {
+    return file + ":" + std::to_string(line) + ": " + message;
+}
+
+} // namespace
+
+bool parse_scene(std::string_view text, const std::string& file, std::vector<SceneFileBody>& bodies, std::string& error) {
+    bodies.clear();
+    const std::filesystem::path directory = std::filesystem::path(file).parent_path();
+    int line_number = 0;
+    while (!text.empty()) {
+        ++line_number;
+        const std::size_t end = text.find('\n');
+        const std::string_view line = text.substr(0, end);
+        text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
+        const std::vector<std::string_view> words = words_of(line);
+        if (words.empty()) continue;
+        if (words[0] != "body") {
+            error = located(file, line_number, "unknown statement '" + std::string(words[0]) + "' (a line is: " + kLineForm + ")");
+            return false;
+        }
+        if (words.size() < 2) {
+            error = located(file, line_number, std::string("body needs a model path (") + kLineForm + ")");
+            return false;
+        }
+        if (bodies.size() == kMaxSceneBodies) {
+            error = located(file, line_number, "more than " + std::to_string(kMaxSceneBodies) + " bodies");
+            return false;
+        }
+        SceneFileBody body;
+        body.path = std::string(words[1]);
+        const std::filesystem::path model(body.path);
+        body.model = model.is_absolute() ? body.path : (directory / model).string();
+        body.line = line_number;
+        if (auto problem = parse_settings(std::span(words).subspan(2), body)) {
+            error = located(file, line_number, *problem);
+            return false;
+        }
+        bodies.push_back(std::move(body));
+    }
+    if (bodies.empty()) {
+        error = file + ": no body in the scene (a line is: " + kLineForm + ")";
+        return false;
+    }
+    return true;
+}
+
+bool LoadedScene::load(const std::string& file, Rgb888 color, WindingPolicy winding, std::string& error) {
+    std::string text;
+    if (!read_file(file, text, error)) return false;
+    if (!parse_scene(text, file, lines_, error)) return false;
+    entries_.clear();
+    bodies_.clear();
+    for (const SceneFileBody& line : lines_) {
+        auto entry = std::make_unique<Entry>();
+        std::string model_text;
+        if (!read_file(line.model, model_text, error) || !entry->placed.load(model_text, line.model, error, winding)) {
+            error = located(file, line.line, error);
+            return false;
+        }
+        const Body& placed = entry->placed.body();
+        entry->positions.resize(placed.positions.size());
+        Body arranged{};
+        if (arrange_body(placed, line.placement, entry->positions, arranged) != Status::ok) {
+            error = located(file, line.line, "the body reaches beyond +-1024 units");
+            return false;
+        }
+        const Box3 box = bounding_box(arranged.positions);
+        entry->palette = make_palette(line.color.value_or(color));
+        bodies_.push_back({arranged, box, &entry->palette});
+        entries_.push_back(std::move(entry));
+    }
+    if (scene_bounds(bodies_).radius_q16 > kMaxSceneQ16) {
+        error = file + ": the bodies lie too far apart: the sphere about them (which sets the depth range) must "
+                       "have a radius within 1024 units";
+        return false;
+    }
+    return true;
+}
+
+std::size_t LoadedScene::max_vertices() const {
+    std::size_t most = 0;
+    for (const SceneBody& b : bodies_) most = std::max(most, b.body.positions.size());
+    return most;
+}
+
+std::size_t LoadedScene::triangles() const {
+    std::size_t sum = 0;
+    for (const SceneBody& b : bodies_) sum += b.body.triangles.size();
+    return sum;
+}
+
+namespace {
+
+// Strip rendering: each finished band copied into its rows of the whole frame.
+struct BandRows {
+    std::vector<std::uint16_t>& frame;
+    static Status deliver(void* context, const Rgb565Target& band) {
+        auto& self = *static_cast<BandRows*>(context);
+        const std::size_t width = static_cast<std::size_t>(band.width);
+        const std::size_t first = static_cast<std::size_t>(band.band.begin) * width;
+        const std::size_t count = static_cast<std::size_t>(band.band.end - band.band.begin) * width;
+        std::copy_n(band.pixels.begin(), count, self.frame.begin() + static_cast<std::ptrdiff_t>(first));
+        return Status::ok;
+    }
+};
+
+} // namespace
+
+std::optional<std::string> render_scene_frame(const LoadedScene& scene, const RenderOptions& options, DrawOrder order,
+                                              bool count_writes, Frame& frame, SceneStats& stats) {
+    const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
+    frame.width = options.width;
+    frame.height = options.height;
+    frame.pixels.assign(pixels, 0);
+    const std::size_t bodies = scene.bodies().size();
+    std::vector<ScreenVertex> screen(scene.max_vertices());
+    std::vector<std::uint16_t> intensities(kChannels * scene.max_vertices());  // three with rgb lighting
+    std::vector<SceneBodyState> states(bodies);
+    std::vector<std::uint32_t> drawing_order(bodies);
+    const int band_rows = options.band_rows < options.height ? options.band_rows : options.height;
+    const std::size_t target_pixels =
+        options.band_rows > 0 ? static_cast<std::size_t>(options.width) * static_cast<std::size_t>(band_rows) : pixels;
+    std::vector<std::uint16_t> depth_before(count_writes ? target_pixels : 0);
+    const SceneScratch scratch{{screen, intensities}, states, drawing_order, depth_before};
+    const Palette palette = make_palette(options.color);
+    std::vector<std::uint16_t> depth(target_pixels);
+    for (int k = 0; k < options.frames; ++k) {
+        Status status;
+        if (options.band_rows > 0) {
+            std::vector<std::uint16_t> band_pixels(target_pixels);
+            const SceneBandStorage storage{options.width, options.height, band_rows, band_pixels, depth,
+                                           &palette, pack_rgb565(options.background)};
+            BandRows copy{frame.pixels};
+            status = render_scene_bands(scene.bodies(), options.scene, order, scratch, storage,
+                                        {&copy, &BandRows::deliver}, stats);
+        } else {
+            Rgb565Target target{frame.pixels, {depth}, options.width, options.height, &palette};
+            target.clear(pack_rgb565(options.background));
+            status = render_scene(scene.bodies(), options.scene, order, scratch, target, stats);
+        }
+        if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
+    }
+    frame.stats = stats.faces;
+    return std::nullopt;
+}
+
+} // namespace fxr::host

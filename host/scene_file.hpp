@@ -1,0 +1,75 @@
+// Scenes of several bodies for `fxr render --scene FILE`: the scene file's text, the bodies it names
+// loaded, placed in [-1,1] and arranged into the scene (src/arrange.hpp), and the frame rendered by
+// the core (src/scene_render.hpp). The format is in docs/scenes.md:
+//
+//   # comment (from '#' to the end of the line)
+//   body PATH [scale S] [at X,Y,Z] [color RRGGBB]
+//
+// one body a line, PATH relative to the scene file's directory (or absolute, without blanks), S in
+// (0, 1024] (default 1), X,Y,Z within +-1024 (default 0,0,0), the colour by default --color.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "arrange.hpp"
+#include "color.hpp"
+#include "loaded_body.hpp"
+#include "render_command.hpp"
+#include "scene_render.hpp"
+
+namespace fxr::host {
+
+inline constexpr std::size_t kMaxSceneBodies = 256;
+
+// One `body` line.
+struct SceneFileBody {
+    std::string path;    // as the line gives it
+    std::string model;   // the file to read: relative paths from the scene file's directory
+    int line = 0;        // 1-based, in the scene file
+    Placement placement = kUnitPlacement;
+    std::optional<Rgb888> color;
+};
+
+// Parses the text of a scene file; `file` names it in messages and gives the directory of relative
+// model paths. On failure returns false and sets `error` to "FILE:LINE: message" ("FILE: message"
+// for a scene without bodies).
+bool parse_scene(std::string_view text, const std::string& file, std::vector<SceneFileBody>& bodies, std::string& error);
+
+// The bodies of a scene file, loaded and arranged, owning the storage the core's spans point into.
+class LoadedScene {
+public:
+    // Reads and parses `file`, loads each model under the winding policy (the colour of a body
+    // without one: `color`) and arranges it. On failure returns false and sets `error`
+    // ("FILE:LINE: message", a model's own error after the line).
+    bool load(const std::string& file, Rgb888 color, WindingPolicy winding, std::string& error);
+
+    std::span<const SceneBody> bodies() const { return bodies_; }
+    const std::vector<SceneFileBody>& lines() const { return lines_; }
+    std::size_t max_vertices() const;
+    std::size_t triangles() const;
+
+private:
+    struct Entry {
+        LoadedBody placed;
+        std::vector<Vec3q16> positions;  // arranged
+        Palette palette;
+    };
+    std::vector<std::unique_ptr<Entry>> entries_;  // stable addresses: bodies_ points into them
+    std::vector<SceneBody> bodies_;
+    std::vector<SceneFileBody> lines_;
+};
+
+// Renders the scene with the size, mode, camera and lighting of `options` (its --band-rows through
+// render_scene_bands, its --frames times) into `frame` (frame.stats: the faces of the bodies drawn).
+// `count_writes` gives SceneScratch::depth_before, for SceneStats' pixel writes. Returns an error
+// message, or nothing.
+std::optional<std::string> render_scene_frame(const LoadedScene& scene, const RenderOptions& options, DrawOrder order,
+                                              bool count_writes, Frame& frame, SceneStats& stats);
+
+} // namespace fxr::host
