@@ -32,4 +32,12 @@ for interpolation in screen perspective; do
     "$fxr" render "$models/fer/kocka.obj" --mode phong $([ "$interpolation" = perspective ] && echo --perspective) \
         --eye 0.9,1.2,1.7 --light 0.3,0.4,1.4 --specular 0.7,128 -o "$out/kocka_phong_$interpolation.png" >/dev/null
 done
+# Open parts: the course's teapot from above, two-sided (the default) and one-sided.
+for open in two-sided one-sided; do
+    "$fxr" render "$models/fer/teapot.obj" --eye 0.6,2.2,1.2 --open "$open" -o "$out/teapot_$open.png" >/dev/null
+done
+# Scenes of several bodies (docs/scenes.md).
+"$fxr" render --scene tests/data/scenes/four.scene -o "$out/scene_four.png" >/dev/null
+"$fxr" render --scene tests/data/scenes/ring.scene --eye 0,0.25,0 --target 1.2,0,0 --fov 70 --size 320x240 --mode flat \
+    -o "$out/scene_ring.png" >/dev/null
 echo "pictures written to $out"

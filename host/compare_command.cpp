@@ -619,6 +619,7 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         err << "fxr compare: " << source << ": " << status_text(status) << "\n";
         return 1;
     }
+    reference.two_sided.assign(body.body().two_sided.begin(), body.body().two_sided.end());
     CompareSummary summary;
     std::vector<std::uint8_t> heat;
     if (const auto problem = run_comparison(body, reference, options, summary, options.diff ? &heat : nullptr)) {

@@ -16,10 +16,24 @@ Status apply_winding(std::span<const Vec3q32> vertices, std::span<Triangle> tria
                               ? repair_winding(vertices, triangles, scratch, analysis.parts, analysis.report)
                               : analyze_winding({vertices, triangles}, scratch, analysis.parts, analysis.report);
     analysis.parts.resize(status == Status::ok ? analysis.report.parts : 0);
+    analysis.face_part.clear();
+    if (status == Status::ok) {
+        for (const WindingFace& face : faces) analysis.face_part.push_back(face.part);
+    }
     return status;
 }
 
-bool LoadedBody::load(std::string_view text, const std::string& source, std::string& error, WindingPolicy winding) {
+std::vector<std::uint8_t> two_sided_faces(const WindingAnalysis& analysis) {
+    std::vector<std::uint8_t> two_sided(analysis.face_part.size(), 0);
+    for (std::size_t i = 0; i < two_sided.size(); ++i) {
+        const std::uint32_t part = analysis.face_part[i];
+        if (part != kNoPart && (!analysis.parts[part].closed || !analysis.parts[part].orientable)) two_sided[i] = 1;
+    }
+    return two_sided;
+}
+
+bool LoadedBody::load(std::string_view text, const std::string& source, std::string& error, WindingPolicy winding,
+                      OpenParts open) {
     const ObjCounts counts = count_obj(text);
     raw_vertices_.assign(counts.vertices, {});
     triangles_.assign(counts.triangles, {});
@@ -51,6 +65,8 @@ bool LoadedBody::load(std::string_view text, const std::string& source, std::str
         error = source + ": " + status_text(prepared);
         return false;
     }
+    two_sided_ = two_sided_faces(winding_);
+    if (open == OpenParts::two_sided) body_.two_sided = two_sided_;
     return true;
 }
 

@@ -15,11 +15,20 @@ namespace fxr::host {
 // What happens to the file's winding (winding.hpp): turned outward and made consistent, or kept.
 enum class WindingPolicy : std::uint8_t { repair, trust };
 
+// How the faces of open parts are drawn (Body::two_sided): from both sides, or culled from behind
+// like the faces of closed bodies.
+enum class OpenParts : std::uint8_t { two_sided, one_sided };
+
 // The core's winding analysis of a mesh as the file has it, in owning storage.
 struct WindingAnalysis {
     WindingReport report{};
     std::vector<WindingPart> parts;
+    std::vector<std::uint32_t> face_part;  // per triangle: its part, or kNoPart (a repeated index)
 };
+
+// Per triangle, 1 where the face belongs to an open or non-orientable part (which can be seen from
+// behind), else 0.
+std::vector<std::uint8_t> two_sided_faces(const WindingAnalysis& analysis);
 
 // Analyses the winding of `triangles` into `analysis` and, under repair, turns over in place the
 // faces repair_winding marks. Fails only as analyze_winding does (bad_index).
@@ -32,7 +41,7 @@ public:
     // winding) and prepares the body. On failure returns false and sets `error` to
     // "SOURCE:LINE: message" (or "SOURCE: message" where no line applies).
     bool load(std::string_view text, const std::string& source, std::string& error,
-              WindingPolicy winding = WindingPolicy::repair);
+              WindingPolicy winding = WindingPolicy::repair, OpenParts open = OpenParts::two_sided);
 
     const Body& body() const { return body_; }
     std::size_t vertex_count() const { return raw_vertices_.size(); }
@@ -47,6 +56,7 @@ private:
     std::vector<Vec3q16> positions_;
     std::vector<Vec3q14> face_normals_;
     std::vector<Vec3q14> vertex_normals_;
+    std::vector<std::uint8_t> two_sided_;
     WindingAnalysis winding_;
     Body body_{};
 };

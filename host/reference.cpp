@@ -18,7 +18,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kNearMin = 1.0 / 64;           // the core's kNearMinQ16
-const double kWorkSpaceRadius = std::sqrt(3.0);  // the placed body fits this sphere about the origin
 
 double from_q16(std::int32_t v) { return std::ldexp(static_cast<double>(v), -kQ16); }
 double from_q15(std::int32_t v) { return std::ldexp(static_cast<double>(v), -kQ15); }
@@ -328,20 +327,21 @@ Status make_reference_body(const RawMesh& raw, ReferenceBody& body) {
 }
 
 bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
-                         WindingPolicy winding) {
+                         WindingPolicy winding, OpenParts open) {
     const ObjCounts counts = count_obj(text);
     std::vector<Vec3q32> vertices(counts.vertices);
     std::vector<Triangle> triangles(counts.triangles);
     const ObjResult parsed = parse_obj(text, {vertices, triangles});
     Status status = parsed.status;
+    WindingAnalysis analysis;
     if (status == Status::ok) {
         vertices.resize(parsed.vertex_count);
         triangles.resize(parsed.triangle_count);
-        WindingAnalysis analysis;
         status = apply_winding(vertices, triangles, winding, analysis);
     }
     if (status == Status::ok) {
         status = make_reference_body({vertices, triangles}, body);
+        if (open == OpenParts::two_sided) body.two_sided = two_sided_faces(analysis);
     }
     if (status == Status::ok) return true;
     error = source;
@@ -390,10 +390,10 @@ Status make_reference_camera(const ReferenceCameraSpec& spec, int width, int hei
     camera.height = height;
     camera.h = glm::length(spec.target - spec.eye);
     camera.view = camera.lab ? lab_view_matrix(spec.eye, spec.target, spec.up) : glm::lookAt(spec.eye, spec.target, spec.up);
-    // The depth range: the work-space sphere's extent along the view direction, near >= 1/64.
-    const double centre_z = to_view_space(camera, glm::dvec3(0)).z;
-    camera.near_z = std::max(centre_z - kWorkSpaceRadius, kNearMin);
-    camera.far_z = std::max(centre_z + kWorkSpaceRadius, camera.near_z + kNearMin);
+    // The depth range: the bounding sphere's extent along the view direction, near >= 1/64.
+    const double centre_z = to_view_space(camera, spec.bounds_centre).z;
+    camera.near_z = std::max(centre_z - spec.bounds_radius, kNearMin);
+    camera.far_z = std::max(centre_z + spec.bounds_radius, camera.near_z + kNearMin);
     camera.projection = camera.lab ? glm::dmat4(1.0)
                                    : glm::perspective(glm::radians(spec.fov_deg), double(width) / height,
                                                       camera.near_z, camera.far_z);
@@ -495,7 +495,14 @@ glm::dvec3 ranged(const glm::dvec3& shade, double scale) { return glm::min(shade
 
 Status render_reference(const ReferenceBody& body, const Scene& scene, int width, int height, Rgb888 color,
                         Rgb888 background, ReferenceFrame& frame) {
-    const ReferenceCameraSpec spec = to_reference(scene.camera);
+    ReferenceCameraSpec spec = to_reference(scene.camera);
+    // A scene's own sphere (scene_render.hpp); the work space keeps its exact radius sqrt 3.
+    const Bounds& b = scene.bounds;
+    if (b.radius_q16 != kWorkSpaceBounds.radius_q16 || !(b.centre == kWorkSpaceBounds.centre)) {
+        const auto q16 = [](std::int32_t v) { return v / 65536.0; };
+        spec.bounds_centre = {q16(b.centre.x), q16(b.centre.y), q16(b.centre.z)};
+        spec.bounds_radius = q16(b.radius_q16);
+    }
     ReferenceCamera camera{};
     const Status status = make_reference_camera(spec, width, height, camera);
     if (status != Status::ok) return status;
@@ -527,57 +534,77 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
         }
     }
 
+    // A two-sided face seen from behind is lit with its normals turned: its corners' attributes.
+    const auto back_attributes = [&](std::uint32_t v) {
+        Attributes a = attributes[v];
+        if (scene.mode == ShadeMode::gouraud) {
+            a.shade = ranged(shade(lighting, -body.vertex_normals[v], body.positions[v]), frame.range_scale);
+            a.margin = terminator_margin(lighting, -body.vertex_normals[v], body.positions[v]);
+        } else if (scene.mode == ShadeMode::phong) {
+            a.normal = -body.vertex_normals[v];
+        }
+        return a;
+    };
     for (std::size_t i = 0; i < body.triangles.size(); ++i) {
         const Triangle& t = body.triangles[i];
-        // The scene test (6.1): N.(O - V1) > 0.
-        if (scene.cull == CullMode::scene && !(glm::dot(body.face_normals[i], spec.eye - body.positions[t.a]) > 0)) {
+        const bool two_sided = !body.two_sided.empty() && body.two_sided[i] != 0;
+        // The scene test (6.1): N.(O - V1) > 0; a two-sided face failing it is drawn from behind.
+        const bool behind = scene.cull == CullMode::scene && !(glm::dot(body.face_normals[i], spec.eye - body.positions[t.a]) > 0);
+        if (behind && !two_sided) {
             ++frame.stats.culled;
             continue;
         }
+        const auto attributes_of = [&](std::uint32_t v, bool lit_back) { return lit_back ? back_attributes(v) : attributes[v]; };
         Polygon polygon;
         const bool clipped = !screen[t.a].drawable || !screen[t.b].drawable || !screen[t.c].drawable;
-        if (clipped) {
-            // A corner behind the near plane: the part in front (clip.hpp); a corner only outside
-            // the guard band, or a clipped corner outside it: rejected.
-            const ViewPoint view[3] = {{to_view_space(camera, body.positions[t.a]), attributes[t.a]},
-                                       {to_view_space(camera, body.positions[t.b]), attributes[t.b]},
-                                       {to_view_space(camera, body.positions[t.c]), attributes[t.c]}};
-            if (view[0].v.z >= kNearMin && view[1].v.z >= kNearMin && view[2].v.z >= kNearMin) {
-                ++frame.stats.rejected;
-                continue;
+        // The face's polygon with its corners lit from the front or the back; false: rejected.
+        const auto build = [&](bool lit_back) {
+            if (clipped) {
+                // A corner behind the near plane: the part in front (clip.hpp); a corner only outside
+                // the guard band, or a clipped corner outside it: rejected.
+                const ViewPoint view[3] = {{to_view_space(camera, body.positions[t.a]), attributes_of(t.a, lit_back)},
+                                           {to_view_space(camera, body.positions[t.b]), attributes_of(t.b, lit_back)},
+                                           {to_view_space(camera, body.positions[t.c]), attributes_of(t.c, lit_back)}};
+                if (view[0].v.z >= kNearMin && view[1].v.z >= kNearMin && view[2].v.z >= kNearMin) return false;
+                ViewPoint front[4];
+                polygon.count = clip_to_near(view, kNearMin, front);
+                bool drawable = true;
+                for (int k = 0; k < polygon.count; ++k) {
+                    const ReferenceVertex s = project_view_point(camera, front[k].v);
+                    drawable = drawable && s.drawable;
+                    polygon.corners[k] = Corner{s.screen, s.depth, s.view_z, front[k].attributes};
+                }
+                return drawable || polygon.count < 3;
             }
-            ViewPoint front[4];
-            polygon.count = clip_to_near(view, kNearMin, front);
-            if (polygon.count < 3) {
-                ++frame.stats.culled;  // nothing in front of the eye
-                continue;
-            }
-            bool drawable = true;
-            for (int k = 0; k < polygon.count; ++k) {
-                const ReferenceVertex s = project_view_point(camera, front[k].v);
-                drawable = drawable && s.drawable;
-                polygon.corners[k] = Corner{s.screen, s.depth, s.view_z, front[k].attributes};
-            }
-            if (!drawable) {
-                ++frame.stats.rejected;
-                continue;
-            }
-        } else {
             const auto corner = [&](std::uint32_t v) {
-                return Corner{screen[v].screen, screen[v].depth, screen[v].view_z, attributes[v]};
+                return Corner{screen[v].screen, screen[v].depth, screen[v].view_z, attributes_of(v, lit_back)};
             };
             polygon.corners[0] = corner(t.a);
             polygon.corners[1] = corner(t.b);
             polygon.corners[2] = corner(t.c);
             polygon.count = 3;
+            return true;
+        };
+        if (!build(behind)) {
+            ++frame.stats.rejected;
+            continue;
         }
-        if (!(polygon_area2(polygon) > 0)) {
-            if (scene.cull != CullMode::none) {  // the screen test (6.3)
+        if (polygon.count < 3) {
+            ++frame.stats.culled;  // nothing in front of the eye
+            continue;
+        }
+        const bool from_behind = behind || !(polygon_area2(polygon) > 0);
+        if (from_behind) {
+            // The screen test (6.3): culled, unless two-sided or culling is off.
+            const bool drawn = behind || scene.cull == CullMode::none || (scene.cull == CullMode::screen && two_sided);
+            if (!drawn) {
                 ++frame.stats.culled;
                 continue;
             }
-            reverse_polygon(polygon);  // cull none: both orientations drawn
+            if (!behind && two_sided) build(true);  // found facing away on the screen: lit from behind
+            reverse_polygon(polygon);  // corners[0] kept, the rest reversed
         }
+        const bool lit_back = from_behind && two_sided;
         ++frame.stats.drawn;
         if (clipped) ++frame.stats.clipped;
         const auto face = static_cast<std::uint32_t>(i);
@@ -590,8 +617,9 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
         if (scene.mode == ShadeMode::flat) {
             // Constant shading: the model once per face, at the face's centroid.
             const glm::dvec3 centroid = (body.positions[t.a] + body.positions[t.b] + body.positions[t.c]) / 3.0;
-            shading.flat = ranged(shade(lighting, body.face_normals[i], centroid), frame.range_scale);
-            shading.margin = terminator_margin(lighting, body.face_normals[i], centroid);
+            const glm::dvec3 normal = lit_back ? -body.face_normals[i] : body.face_normals[i];
+            shading.flat = ranged(shade(lighting, normal, centroid), frame.range_scale);
+            shading.margin = terminator_margin(lighting, normal, centroid);
         } else if (scene.mode == ShadeMode::gouraud) {
             for (int k = 0; k < polygon.count; ++k) shading.margin = std::min(shading.margin, v[k].attributes.margin);
         }

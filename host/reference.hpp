@@ -33,6 +33,7 @@ struct ReferenceBody {
     std::vector<Triangle> triangles;
     std::vector<glm::dvec3> face_normals;    // unit (4.9); zero for degenerate faces
     std::vector<glm::dvec3> vertex_normals;  // unit (6.4); zero where the face normals cancel or are none
+    std::vector<std::uint8_t> two_sided;     // as Body::two_sided: empty, or per triangle
 };
 
 // From raw Q32.32 coordinates (each raw / 2^32 as a double). Fails with no_vertices, no_faces,
@@ -40,16 +41,19 @@ struct ReferenceBody {
 Status make_reference_body(const RawMesh& raw, ReferenceBody& body);
 
 // Parses OBJ text with the core's parser, applies the winding policy as LoadedBody::load does (so
-// both render the same triangles), then make_reference_body. On failure `error` is
-// "SOURCE:LINE: message" (or "SOURCE: message"), as LoadedBody::load writes it.
+// both render the same triangles, open parts two-sided or not), then make_reference_body. On
+// failure `error` is "SOURCE:LINE: message" (or "SOURCE: message"), as LoadedBody::load writes it.
 bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
-                         WindingPolicy winding = WindingPolicy::repair);
+                         WindingPolicy winding = WindingPolicy::repair, OpenParts open = OpenParts::two_sided);
 
 // ---- the camera (exercise 5) -------------------------------------------------------------------
 
 struct ReferenceCameraSpec {
     glm::dvec3 eye, target, up;
     double fov_deg;  // 0: the lab's H = |O - G| form; otherwise gluPerspective's vertical fov
+    // The sphere that sets the depth range (the core's Scene::bounds): the work space by default.
+    glm::dvec3 bounds_centre{0.0};
+    double bounds_radius = 1.7320508075688772;  // sqrt 3
 };
 
 // The core's Q16.16 camera as exact doubles.

@@ -40,6 +40,8 @@ const char* const kSceneUsage =
     "  --background RRGGBB   background colour (default 1c222e)\n"
     "  --winding POLICY      repair (turn each closed part outward, make each part consistent) | trust\n"
     "                        (the faces as the file winds them) (default repair; see fxr info)\n"
+    "  --open POLICY         two-sided (faces of open parts seen from behind are drawn, lit from\n"
+    "                        behind) | one-sided (culled like a closed body's) (default two-sided)\n"
     "Scene coordinates must lie within +-1024.\n";
 
 std::string render_usage() {
@@ -173,7 +175,7 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
                                                       "--eye",   "--target",  "--up",      "--light",   "--fov",
                                                       "--ambient", "--diffuse", "--color", "--background",
                                                       "--preset", "--frames", "--winding", "--band-rows",
-                                                      "--sun", "--specular", "--distance", "--range"};
+                                                      "--sun", "--specular", "--distance", "--range", "--open"};
         if (std::find(std::begin(kValueOptions), std::end(kValueOptions), arg) == std::end(kValueOptions)) {
             return "unknown option " + std::string(arg);
         }
@@ -210,6 +212,10 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
             const auto name = std::find(kWindingNames.begin(), kWindingNames.end(), value);
             if (name == kWindingNames.end()) return bad() + " (repair or trust)";
             options.winding = static_cast<WindingPolicy>(name - kWindingNames.begin());
+        } else if (arg == "--open") {
+            const auto name = std::find(kOpenNames.begin(), kOpenNames.end(), value);
+            if (name == kOpenNames.end()) return bad() + " (two-sided or one-sided)";
+            options.open = static_cast<OpenParts>(name - kOpenNames.begin());
         } else if (arg == "--cull") {
             const auto name = std::find(kCullNames.begin(), kCullNames.end(), value);
             if (name == kCullNames.end()) return bad() + " (scene, screen or none)";
@@ -330,7 +336,7 @@ bool load_model(const RenderOptions& options, LoadedBody& body, std::string& sou
         text = storage;
         source = *options.model_path;
     }
-    return body.load(text, source, error, options.winding);
+    return body.load(text, source, error, options.winding, options.open);
 }
 
 // ---- scenes of several bodies: fxr render --scene FILE (scene_file.hpp, docs/scenes.md) ----

@@ -21,6 +21,8 @@ inline constexpr std::array<std::string_view, 4> kModeNames{"wire", "flat", "gou
 inline constexpr std::array<std::string_view, 3> kCullNames{"scene", "screen", "none"};
 // The names of the winding policies (--winding), in WindingPolicy's order.
 inline constexpr std::array<std::string_view, 2> kWindingNames{"repair", "trust"};
+// The names of the open-part policies (--open), in OpenParts' order.
+inline constexpr std::array<std::string_view, 2> kOpenNames{"two-sided", "one-sided"};
 
 struct RenderOptions {
     std::optional<std::string> model_path;  // none: the built-in body
@@ -34,6 +36,7 @@ struct RenderOptions {
     int frames = 1;  // render the frame this many times (for profilers); the last one is written
     int band_rows = 0;  // > 0: strip rendering in bands of this many rows (render_bands)
     WindingPolicy winding = WindingPolicy::repair;  // --winding: turn the file's faces outward, or trust it
+    OpenParts open = OpenParts::two_sided;          // --open: open parts seen from both sides, or culled
 
     // The reference scene for comparisons with other renderers (--preset bench): eye (0,0,3)
     // looking at the origin, up +y, the frustum +-(1/3)(8/7) at near 1 (a vertical field of view

@@ -16,6 +16,10 @@ struct Body {
     std::span<const Triangle> triangles;
     std::span<const Vec3q14> face_normals;    // one per triangle, Q1.14
     std::span<const Vec3q14> vertex_normals;  // one per vertex, Q1.14
+    // Two-sided faces (the faces of open parts, which can be seen from either side): one flag per
+    // triangle, nonzero where a face seen from behind is drawn, lit with its normals turned, instead
+    // of culled. Empty: every face one-sided.
+    std::span<const std::uint8_t> two_sided = {};
 };
 
 // Where prepare_body writes: each span at least as long as the raw mesh needs.

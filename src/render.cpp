@@ -93,38 +93,56 @@ Status prepare_frame(const Body& body, const Scene& scene, const FrameScratch& s
     return Status::ok;
 }
 
-void phong_attributes(const Frame& f, std::uint32_t v, Attributes& a) {
-    const Vec3q14& n = f.body.vertex_normals[v];
+Vec3q14 negated(const Vec3q14& n) {
+    return {static_cast<std::int16_t>(-n.x), static_cast<std::int16_t>(-n.y), static_cast<std::int16_t>(-n.z)};
+}
+
+// A face drawn from behind (a two-sided face, Body::two_sided) is lit with its normals turned.
+void phong_attributes(const Frame& f, std::uint32_t v, bool back, Attributes& a) {
+    const Vec3q14 n = back ? negated(f.body.vertex_normals[v]) : f.body.vertex_normals[v];
     const Vec3q16& p = f.body.positions[v];
     a = {n.x * (1 << kPhongNormalShift), n.y * (1 << kPhongNormalShift), n.z * (1 << kPhongNormalShift), p.x, p.y, p.z, 0};
 }
 
-// The attributes the mode interpolates at vertex v (RasterVertex::attribute's formats) into `a`;
-// wire and flat have none.
-[[gnu::always_inline]] inline void vertex_attributes(const Frame& f, std::uint32_t v, Attributes& a) {
+// Q8.8 -> Q8.22: at most level 255 (ranged_q8).
+constexpr std::int32_t raster_intensity(std::uint16_t intensity_q8) { return std::int32_t{intensity_q8} << 14; }
+
+// Gouraud intensities of vertex v lit from behind: not in the scratch, evaluated here.
+void back_intensities(const Frame& f, std::uint32_t v, Attributes& a) {
+    const Shade shade = shade_q8(f.light, negated(f.body.vertex_normals[v]), f.body.positions[v]);
+    for (std::size_t c = 0; c < static_cast<std::size_t>(f.channels); ++c) {
+        a[c] = raster_intensity(ranged_q8(shade.q8[c], f.range_scale_q16));
+    }
+}
+
+// The attributes the mode interpolates at vertex v (RasterVertex::attribute's formats) into `a`,
+// for the face's front or back; wire and flat have none.
+[[gnu::always_inline]] inline void vertex_attributes(const Frame& f, std::uint32_t v, bool back, Attributes& a) {
     if (f.scene.mode == ShadeMode::gouraud) {
-        // Q8.8 -> Q8.22: at most level 255 (ranged_q8).
-        const auto raster_intensity = [](std::uint16_t intensity_q8) { return std::int32_t{intensity_q8} << 14; };
         const std::uint16_t* const intensity = f.scratch.intensity_q8.data();
-        if (f.channels == 1) {
+        if (back) {
+            back_intensities(f, v, a);
+        } else if (f.channels == 1) {
             a[0] = raster_intensity(intensity[v]);
         } else {
             for (std::size_t c = 0; c < kChannels; ++c) a[c] = raster_intensity(intensity[std::size_t{v} * kChannels + c]);
         }
     } else if (f.scene.mode == ShadeMode::phong) {
-        phong_attributes(f, v, a);
+        phong_attributes(f, v, back, a);
     }
 }
 
-// The rasteriser's corner at `s`, whose attributes vertex_attributes() put in place: depth 0 ..
-// 2^30 into its margins (d - d / 2^14 + 2^15, monotonic), the attributes as they are or,
-// perspective-correct, times w = near / z = 1 - d (1 - near / far) (the depth d is linear in 1/z)
-// followed by w itself.
-void place_corner(const Frame& f, const ScreenVertex& s, RasterVertex& r) {
+// The rasteriser's corner at `s`: depth 0 .. 2^30 into its margins (d - d / 2^14 + 2^15,
+// monotonic).
+void place_corner(const ScreenVertex& s, RasterVertex& r) {
     r.x_q8 = s.x_q8;
     r.y_q8 = s.y_q8;
     r.depth_q30 = s.depth_q30 - (s.depth_q30 >> 14) + kDepthMarginQ30;
-    if (!f.perspective) return;
+}
+
+// Perspective-correct interpolation: the corner's attributes (already in place) times w = near / z
+// = 1 - d (1 - near / far) (the depth d is linear in 1/z), followed by w itself.
+void weight_attributes(const Frame& f, const ScreenVertex& s, RasterVertex& r) {
     const std::int64_t w_q30 = kOneQ30 - ((std::int64_t{s.depth_q30} * f.one_minus_near_over_far_q30) >> kQ30);
     for (std::size_t k = 0; k < static_cast<std::size_t>(f.attributes); ++k) {
         r.attribute[k] = static_cast<std::int32_t>(shift_round_bounded(r.attribute[k] * w_q30, kQ30));
@@ -136,27 +154,17 @@ void place_corner(const Frame& f, const ScreenVertex& s, RasterVertex& r) {
 enum class Verdict : std::uint8_t { culled, rejected, drawn, clipped };
 
 // A face as the rasteriser takes it: a convex polygon, counter-clockwise on the screen, filled as a
-// fan from corners[0]: corners 0 1 2, and 0 2 3 where near-plane clipping left four.
+// fan from corners[0]: corners 0 1 2, and 0 2 3 where near-plane clipping left four. `back`: the
+// face is seen from behind (two-sided faces, and any face with culling off) and its corners were
+// put in reverse order (corners[0] kept first); two-sided ones are lit from behind.
 struct FacePolygon {
     RasterVertex corners[kMaxClippedCorners];
     int count;
+    bool back;
 };
 
-// The corners of triangle i as the rasteriser takes them. Returns whether they run
-// counter-clockwise on the screen (the orientation test, 6.3).
-bool corners(const Frame& f, std::size_t i, FacePolygon& polygon) {
-    const Triangle& t = f.body.triangles[i];
-    polygon.count = 3;
-    const std::uint32_t vertex[3] = {t.a, t.b, t.c};
-    for (int k = 0; k < 3; ++k) {
-        if (f.attributes > 0) vertex_attributes(f, vertex[k], polygon.corners[k].attribute);
-        place_corner(f, f.scratch.screen[vertex[k]], polygon.corners[k]);
-    }
-    return faces_viewer(polygon.corners[0], polygon.corners[1], polygon.corners[2]);
-}
+bool two_sided(const Frame& f, std::size_t i) { return !f.body.two_sided.empty() && f.body.two_sided[i] != 0; }
 
-// With culling off a face seen from behind is drawn with its corners in reverse order (corners[0]
-// kept first: for a triangle, b and c swapped).
 void face_the_viewer(FacePolygon& polygon) {
     for (int k = 1, m = polygon.count - 1; k < m; ++k, --m) {
         const RasterVertex swap = polygon.corners[k];
@@ -174,15 +182,28 @@ std::int64_t polygon_area2(const FacePolygon& polygon) {
     return area2;
 }
 
+// How a face whose corners run clockwise on the screen is treated (`seen_from_behind`: the scene
+// test, 6.1, said so already): culled, or drawn from behind.
+bool draw_from_behind(const Frame& f, std::size_t i, bool seen_from_behind) {
+    if (seen_from_behind) return true;  // a two-sided face the scene test found facing away
+    switch (f.scene.cull) {
+    case CullMode::scene: return false;  // it passed the scene test: edge-on, within rounding
+    case CullMode::screen: return two_sided(f, i);
+    case CullMode::none: return true;
+    }
+    return false;
+}
+
 // A face with a corner that project() did not accept. If a corner is behind the near plane the
 // face is clipped there (clip.hpp) and the part in front projected: `clipped`, or `culled` when no
 // part is in front or it faces away on the screen (6.3, as for whole faces). A face that only
-// leaves the guard band, or whose clipped part does, is `rejected`.
-Verdict clip_face(const Frame& f, std::size_t i, FacePolygon& polygon) {
+// leaves the guard band, or whose clipped part does, is `rejected`. `lit_back`: light the face from
+// behind (the scene test found a two-sided face facing away).
+Verdict clip_face(const Frame& f, std::size_t i, bool lit_back, FacePolygon& polygon) {
     const Triangle& t = f.body.triangles[i];
     const auto corner = [&](std::uint32_t v) {
         ViewCorner view_corner{to_view_space(f.view, f.body.positions[v]), {}};
-        vertex_attributes(f, v, view_corner.attribute);
+        vertex_attributes(f, v, lit_back, view_corner.attribute);
         return view_corner;
     };
     const ViewCorner a = corner(t.a), b = corner(t.b), c = corner(t.c);
@@ -192,15 +213,24 @@ Verdict clip_face(const Frame& f, std::size_t i, FacePolygon& polygon) {
     const ClippedPolygon clipped = clip_to_near(a, b, c, kNearMinQ16, f.attributes);
     if (clipped.count < 3) return Verdict::culled;
     polygon.count = clipped.count;
+    polygon.back = false;
+    ScreenVertex screen[kMaxClippedCorners];
     for (int k = 0; k < clipped.count; ++k) {
-        const ScreenVertex s = project_view_point(f.view, clipped.corners[k].position);
-        if (!s.drawable) return Verdict::rejected;
-        polygon.corners[k].attribute = clipped.corners[k].attribute;
-        place_corner(f, s, polygon.corners[k]);
+        screen[k] = project_view_point(f.view, clipped.corners[k].position);
+        if (!screen[k].drawable) return Verdict::rejected;
+        place_corner(screen[k], polygon.corners[k]);
     }
-    if (polygon_area2(polygon) > 0) return Verdict::clipped;
-    if (f.scene.cull != CullMode::none) return Verdict::culled;
-    face_the_viewer(polygon);
+    if (polygon_area2(polygon) <= 0) {
+        if (!draw_from_behind(f, i, lit_back)) return Verdict::culled;
+        // Found facing away on the screen only now: a two-sided face is lit from behind after all.
+        if (!lit_back && two_sided(f, i)) return clip_face(f, i, true, polygon);
+        polygon.back = true;
+    }
+    for (int k = 0; k < clipped.count; ++k) {
+        polygon.corners[k].attribute = clipped.corners[k].attribute;
+        if (f.perspective) weight_attributes(f, screen[k], polygon.corners[k]);
+    }
+    if (polygon.back) face_the_viewer(polygon);
     return Verdict::clipped;
 }
 
@@ -210,29 +240,33 @@ bool corners_drawable(const Frame& f, const Triangle& t) {
 }
 
 // Back-face removal (6.1 in the scene, 6.3 on the screen), near-plane clipping, and the polygon as
-// the rasteriser takes it: counter-clockwise on the screen.
+// the rasteriser takes it: counter-clockwise on the screen. A two-sided face (an open part) that
+// faces away is drawn from behind, lit with its normals turned.
 Verdict classify(const Frame& f, std::size_t i, FacePolygon& polygon) {
     const Triangle& t = f.body.triangles[i];
+    bool behind = false;
     if (f.scene.cull == CullMode::scene && !faces_eye(f.body.face_normals[i], f.body.positions[t.a], f.scene.camera.eye)) {
-        return Verdict::culled;
+        if (!two_sided(f, i)) return Verdict::culled;
+        behind = true;
     }
-    if (!corners_drawable(f, t)) return clip_face(f, i, polygon);
-    if (corners(f, i, polygon)) return Verdict::drawn;
-    if (f.scene.cull != CullMode::none) return Verdict::culled;  // after the scene test: edge-on faces
-    face_the_viewer(polygon);
+    if (!corners_drawable(f, t)) return clip_face(f, i, behind, polygon);
+    const std::uint32_t vertex[3] = {t.a, t.b, t.c};
+    polygon.count = 3;
+    for (int k = 0; k < 3; ++k) place_corner(f.scratch.screen[vertex[k]], polygon.corners[k]);
+    polygon.back = !faces_viewer(polygon.corners[0], polygon.corners[1], polygon.corners[2]) || behind;
+    if (polygon.back && !draw_from_behind(f, i, behind)) return Verdict::culled;
+    if (f.attributes > 0) {
+        const bool lit_back = polygon.back && two_sided(f, i);
+        for (int k = 0; k < 3; ++k) {
+            vertex_attributes(f, vertex[k], lit_back, polygon.corners[k].attribute);
+            if (f.perspective) weight_attributes(f, f.scratch.screen[vertex[k]], polygon.corners[k]);
+        }
+    }
+    if (polygon.back) face_the_viewer(polygon);
     return Verdict::drawn;
 }
 
 bool is_drawn(Verdict verdict) { return verdict == Verdict::drawn || verdict == Verdict::clipped; }
-
-// The polygon of a face classify() found drawn or clipped (the same one: clipping is deterministic).
-void drawn_polygon(const Frame& f, std::size_t i, FacePolygon& polygon) {
-    if (!corners_drawable(f, f.body.triangles[i])) {
-        clip_face(f, i, polygon);
-    } else if (!corners(f, i, polygon)) {
-        face_the_viewer(polygon);
-    }
-}
 
 // The polygon as a fan from corner 0, each triangle through `shader`, or through the perspective
 // correction around it.
@@ -265,7 +299,8 @@ void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& poly
         // Constant shading: the model once per face, at the face's centre.
         const Triangle& t = f.body.triangles[i];
         const Vec3q16 centre = centroid(f.body.positions[t.a], f.body.positions[t.b], f.body.positions[t.c]);
-        const Shade shade = shade_q8(f.light, f.body.face_normals[i], centre);
+        const Vec3q14& normal = f.body.face_normals[i];
+        const Shade shade = shade_q8(f.light, polygon.back && two_sided(f, i) ? negated(normal) : normal, centre);
         const auto level = [&](std::size_t c) { return level_of(ranged_q8(shade.q8[c], f.range_scale_q16)); };
         if (rgb) {
             fill_polygon(target, f, polygon, FlatColorShader{{level(0), level(1), level(2)}});
@@ -423,7 +458,7 @@ Status render_bands(const Body& body, const Scene& scene, const FrameScratch& sc
         for (std::size_t k = 0; k < active_count; ++k) {
             const std::uint32_t i = active[k];
             FacePolygon polygon;
-            drawn_polygon(frame, i, polygon);
+            classify(frame, i, polygon);  // the same polygon as when it was binned
             draw(target, frame, i, polygon);
             if (band_span(polygon, height, band_rows).last > band) active[still_active++] = i;
         }

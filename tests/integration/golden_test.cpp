@@ -95,17 +95,18 @@ INSTANTIATE_TEST_SUITE_P(Repaired, Golden,
                          testing::Combine(testing::Values("fer/tsd00.obj"), testing::Values(ShadeMode::flat, ShadeMode::gouraud)),
                          [](const testing::TestParamInfo<Case>& param_info) { return case_name(param_info.param); });
 
-// The full lighting model (light.hpp) and Phong shading: fxr render's default scene with the
-// case's options, each image reviewed like the others.
-struct LightingCase {
+// fxr render's default scene with the case's options: the full lighting model (light.hpp), Phong
+// shading, perspective-correct interpolation, open parts drawn from both sides. Each image is
+// reviewed like the others.
+struct OptionCase {
     const char* name;
     const char* model;
     std::vector<std::string_view> options;
 };
 
-void PrintTo(const LightingCase& c, std::ostream* out) { *out << c.name; }
+void PrintTo(const OptionCase& c, std::ostream* out) { *out << c.name; }
 
-class LightingGolden : public testing::TestWithParam<LightingCase> {
+class OptionGolden : public testing::TestWithParam<OptionCase> {
 protected:
     void SetUp() override {
         test::load_body(GetParam().model, body);
@@ -115,29 +116,38 @@ protected:
     host::RenderOptions options;
 };
 
-TEST_P(LightingGolden, FrameMatchesReviewedImage) {
+TEST_P(OptionGolden, FrameMatchesReviewedImage) {
     host::Frame frame;
     ASSERT_FALSE(host::render_frame(body, options, frame));
     expect_golden(frame, GetParam().name);
 }
 
-TEST_P(LightingGolden, BandsAreBitIdenticalToTheWholeFrame) { expect_bands_identical(body, options); }
+TEST_P(OptionGolden, BandsAreBitIdenticalToTheWholeFrame) { expect_bands_identical(body, options); }
 
 // Two coloured lights with specular highlights, the look-at-it case, in Phong and Gouraud.
 #define FXR_TWO_LIGHTS "--light", "-2,4,5:ff8040", "--light", "3,1,2:4080ff", "--specular", "0.6,32", "--ambient", "255,0.1"
 INSTANTIATE_TEST_SUITE_P(
-    Lights, LightingGolden,
-    testing::Values(LightingCase{"bunny_phong_two_lights", "real/bunny.obj", {"--mode", "phong", FXR_TWO_LIGHTS}},
-                    LightingCase{"bunny_gouraud_two_lights", "real/bunny.obj", {"--mode", "gouraud", FXR_TWO_LIGHTS}},
-                    LightingCase{"teddy_phong_specular", "fer/teddy.obj", {"--mode", "phong", "--diffuse", "255,0.5", "--specular", "0.3,64"}},
-                    LightingCase{"teddy_flat_four_lights_frame_max", "fer/teddy.obj",
+    Lights, OptionGolden,
+    testing::Values(OptionCase{"bunny_phong_two_lights", "real/bunny.obj", {"--mode", "phong", FXR_TWO_LIGHTS}},
+                    OptionCase{"bunny_gouraud_two_lights", "real/bunny.obj", {"--mode", "gouraud", FXR_TWO_LIGHTS}},
+                    OptionCase{"teddy_phong_specular", "fer/teddy.obj", {"--mode", "phong", "--diffuse", "255,0.5", "--specular", "0.3,64"}},
+                    OptionCase{"teddy_flat_four_lights_frame_max", "fer/teddy.obj",
                                  {"--mode", "flat", "--light", "-2,4,5:ff0000", "--light", "2,4,5:00ff00", "--sun", "0,-1,1:0000ff",
                                   "--sun", "0,1,0:ffffff", "--ambient", "255,0.3", "--range", "frame-max"}},
-                    LightingCase{"frog_gouraud_distance", "fer/frog.obj", {"--distance", "0.25", "--eye", "0.6,0.8,1.8"}},
-                    LightingCase{"kocka_phong_perspective", "fer/kocka.obj",
+                    OptionCase{"frog_gouraud_distance", "fer/frog.obj", {"--distance", "0.25", "--eye", "0.6,0.8,1.8"}},
+                    OptionCase{"kocka_phong_perspective", "fer/kocka.obj",
                                  {"--mode", "phong", "--perspective", "--eye", "0.9,1.2,1.7", "--light", "0.3,0.4,1.4", "--specular", "0.7,128"}}),
-    [](const testing::TestParamInfo<LightingCase>& param_info) { return std::string(param_info.param.name); });
+    [](const testing::TestParamInfo<OptionCase>& param_info) { return std::string(param_info.param.name); });
 #undef FXR_TWO_LIGHTS
+
+// The course's teapot is open patches: from above, the inside of the spout and the gap under the lid
+// show lit from behind (two-sided, the default), or the background through them (one-sided).
+INSTANTIATE_TEST_SUITE_P(
+    OpenParts, OptionGolden,
+    testing::Values(OptionCase{"teapot_two_sided", "fer/teapot.obj", {"--eye", "0.6,2.2,1.2"}},
+                    OptionCase{"teapot_one_sided", "fer/teapot.obj", {"--eye", "0.6,2.2,1.2", "--open", "one-sided"}},
+                    OptionCase{"teapot_phong_two_sided", "fer/teapot.obj", {"--eye", "0.6,2.2,1.2", "--mode", "phong", "--specular", "0.4,32"}}),
+    [](const testing::TestParamInfo<OptionCase>& param_info) { return std::string(param_info.param.name); });
 
 } // namespace
 } // namespace fxr

@@ -194,5 +194,23 @@ INSTANTIATE_TEST_SUITE_P(Lighting, LightingAccuracy,
                              return name + "_" + std::get<1>(param_info.param).name;
                          });
 
+// Open parts drawn from both sides (Body::two_sided): the course's teapot is 19 open patches, seen
+// from behind through the spout, under the lid and from below, lit with the normals turned.
+std::vector<LightingCase> two_sided_cases() {
+    std::vector<LightingCase> chosen;
+    for (const LightingCase& c : cases()) {
+        for (const char* name : {"specular_n32_flat", "specular_n32_gouraud", "specular_n32_phong", "rgb4_clamp_phong",
+                                 "perspective_specular_n32_phong"}) {
+            if (c.name == name) chosen.push_back(c);
+        }
+    }
+    return chosen;
+}
+
+INSTANTIATE_TEST_SUITE_P(TwoSided, LightingAccuracy, testing::Combine(testing::Values("fer/teapot.obj"), testing::ValuesIn(two_sided_cases())),
+                         [](const testing::TestParamInfo<Param>& param_info) {
+                             return "teapot_" + std::get<1>(param_info.param).name;
+                         });
+
 } // namespace
 } // namespace fxr::host
