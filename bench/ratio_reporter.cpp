@@ -47,8 +47,10 @@ void RatioReporter::print_summary(std::ostream& out) const {
         << "| case | core | float twin | GLM reference | core / twin | core / GLM |\n"
         << "|---|---|---|---|---|---|\n";
     for (const CaseFigures* c : rows) {
-        out << "| " << c->name << " | " << fixed(c->core_us, 1) << " | " << fixed(c->twin_us, 1) << " | "
-            << fixed(c->glm_us, 1) << " | " << fixed(c->core_over_twin, 2) << " | " << fixed(c->core_over_glm, 2) << " |\n";
+        const bool twin = c->twin_us > 0;  // none for Phong
+        out << "| " << c->name << " | " << fixed(c->core_us, 1) << " | " << (twin ? fixed(c->twin_us, 1) : "-") << " | "
+            << fixed(c->glm_us, 1) << " | " << (twin ? fixed(c->core_over_twin, 2) : "-") << " | " << fixed(c->core_over_glm, 2)
+            << " |\n";
     }
 }
 

@@ -90,7 +90,7 @@ void side_by_side(benchmark::State& state, Case c) {
         benchmark::ClobberMemory();
         const double core_end = thread_cpu_seconds();
         frame.clear();
-        if (status == fxr::Status::ok) status = frame.render_twin(stats);
+        if (status == fxr::Status::ok && c.mode != fxr::ShadeMode::phong) status = frame.render_twin(stats);
         benchmark::DoNotOptimize(frame.colour().data());
         benchmark::ClobberMemory();
         const double twin_end = thread_cpu_seconds();
@@ -103,7 +103,7 @@ void side_by_side(benchmark::State& state, Case c) {
             return;
         }
         core += core_end - start;
-        twin += twin_end - core_end;
+        twin += c.mode == fxr::ShadeMode::phong ? 0 : twin_end - core_end;
         glm += glm_end - twin_end;
     }
     const double frames = static_cast<double>(state.iterations());
@@ -144,8 +144,10 @@ void strip_overhead(benchmark::State& state, Case c) {
 // Registers every case; returns their names in order.
 std::vector<std::string> register_all(const std::deque<BenchBody>& bodies) {
     std::vector<std::string> cases;
-    const std::pair<const char*, fxr::ShadeMode> modes[] = {
-        {"wire", fxr::ShadeMode::wire}, {"flat", fxr::ShadeMode::flat}, {"gouraud", fxr::ShadeMode::gouraud}};
+    const std::pair<const char*, fxr::ShadeMode> modes[] = {{"wire", fxr::ShadeMode::wire},
+                                                            {"flat", fxr::ShadeMode::flat},
+                                                            {"gouraud", fxr::ShadeMode::gouraud},
+                                                            {"phong", fxr::ShadeMode::phong}};
     const std::pair<const char*, Renderer> renderers[] = {
         {"core", Renderer::core}, {"twin", Renderer::twin}, {"glm", Renderer::glm}};
     for (const BenchBody& body : bodies) {
@@ -154,6 +156,7 @@ std::vector<std::string> register_all(const std::deque<BenchBody>& bodies) {
                 const std::string name = body.name + "/" + std::to_string(size.width) + "x" +
                                          std::to_string(size.height) + "/" + mode_name;
                 for (const auto& [renderer_name, renderer] : renderers) {
+                    if (renderer == Renderer::twin && mode == fxr::ShadeMode::phong) continue;  // the twin has none
                     benchmark::RegisterBenchmark((name + "/" + renderer_name).c_str(), render_frames,
                                                  Case{&body, mode, size}, renderer)
                         ->Unit(benchmark::kMicrosecond);

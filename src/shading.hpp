@@ -36,8 +36,8 @@ struct PhongShader {
 
     template <typename Writer>
     void shade(Writer& out, std::size_t index, const std::array<std::int64_t, kAttributes>& a) const {
-        // Any length will do for the normal: normalize rescales it first.
-        const Vec3q14 normal = normalize_q14({a[0], a[1], a[2]});
+        // Any length will do for the normal: it is rescaled first.
+        const Vec3q14 normal = renormalize_q14({a[0], a[1], a[2]});
         const auto coordinate = [](std::int64_t acc) {
             return static_cast<std::int32_t>(shift_round_bounded(acc, detail::kAttributeExtraBits));
         };

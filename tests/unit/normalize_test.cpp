@@ -238,3 +238,43 @@ TEST(Widen, CopiesComponents) {
 
 } // namespace
 } // namespace fxr
+
+namespace fxr {
+namespace {
+
+// renormalize_q14 (per-pixel normals): against double over random vectors of every magnitude, and
+// the inverse square root over its whole domain's table cells.
+TEST(Renormalize, MatchesDoubleWithinItsBound) {
+    std::mt19937_64 rng(65);
+    std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+    double worst = 0;
+    for (int i = 0; i < 200000; ++i) {
+        const double scale = std::ldexp(1.0, static_cast<int>(rng() % 50));
+        const Vec3<std::int64_t> v{std::llround(uniform(rng) * scale), std::llround(uniform(rng) * scale),
+                                   std::llround(uniform(rng) * scale)};
+        if (v.x == 0 && v.y == 0 && v.z == 0) continue;
+        const Vec3q14 n = renormalize_q14(v);
+        const double x = static_cast<double>(v.x), y = static_cast<double>(v.y), z = static_cast<double>(v.z);
+        const double length = std::sqrt(x * x + y * y + z * z);
+        for (const auto& [got, c] : {std::pair{n.x, v.x}, std::pair{n.y, v.y}, std::pair{n.z, v.z}}) {
+            worst = std::max(worst, std::fabs(got / 16384.0 - static_cast<double>(c) / length));
+        }
+    }
+    // Rounding to Q1.14 (2^-15), scaling to 20 bits and the inverse square root (2^-19 together).
+    EXPECT_LE(worst, std::ldexp(1.0, -15) + std::ldexp(1.0, -19));
+    EXPECT_EQ(renormalize_q14({0, 0, 0}), (Vec3q14{0, 0, 0}));
+    EXPECT_EQ(renormalize_q14({0, 0, 5}), (Vec3q14{0, 0, 16384}));
+    EXPECT_EQ(renormalize_q14({-(std::int64_t{1} << 40), 0, 0}), (Vec3q14{-16384, 0, 0}));
+}
+
+TEST(Renormalize, InverseSqrtOverItsDomain) {
+    double worst = 0;
+    for (std::uint64_t m = std::uint64_t{1} << 30; m < (std::uint64_t{1} << 32); m += 4099) {
+        const double exact = 1 / std::sqrt(static_cast<double>(m) / (1 << 30));
+        worst = std::max(worst, std::fabs(inverse_sqrt_q30(static_cast<std::uint32_t>(m)) / double(1 << 30) - exact) / exact);
+    }
+    EXPECT_LE(worst, std::ldexp(1.0, -22));
+}
+
+} // namespace
+} // namespace fxr
