@@ -54,7 +54,7 @@ Frame make_frame(const Body& body, const Scene& scene, const FrameScratch& scrat
 std::int32_t peak_q8(const Body& body, const LightTerms& light, ShadeMode mode) {
     std::int32_t peak = 0;
     const auto take = [&](const Shade& s) {
-        for (std::size_t c = 0; c < light.channels; ++c) peak = s.q8[static_cast<std::size_t>(c)] > peak ? s.q8[static_cast<std::size_t>(c)] : peak;
+        for (std::size_t c = 0; c < light.channels; ++c) peak = s.q8[c] > peak ? s.q8[c] : peak;
     };
     if (mode == ShadeMode::flat) {
         for (std::size_t i = 0; i < body.triangles.size(); ++i) {
@@ -74,7 +74,7 @@ Status prepare_frame(const Body& body, const Scene& scene, const FrameScratch& s
     const std::size_t vertices = body.positions.size();
     const bool gouraud = scene.mode == ShadeMode::gouraud;
     const std::size_t channels = scene.lighting.rgb ? kChannels : 1;
-    if (scratch.screen.size() < vertices || (gouraud && scratch.intensity_q8.size() < vertices * channels)) {
+    if (scratch.screen.size() < vertices || (gouraud && scratch.intensity_q8.size() < intensity_entries(vertices, scene.lighting))) {
         return Status::storage_too_small;
     }
     if (!lighting_in_range(scene.lighting)) return Status::out_of_range;
