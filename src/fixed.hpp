@@ -224,6 +224,23 @@ constexpr std::int64_t div_round(std::int64_t n, const Divisor& d) {
 // floor(n / d) for a divisor used once.
 constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) { return floor_div(n, make_divisor(d)); }
 
+// floor(n / d) and the remainder n - floor(n / d) d, in [0, d), for a divisor used once; |n| < 2^62,
+// d > 0. One native division gives both where the CPU has it.
+struct FloorDivision {
+    std::int64_t quotient;
+    std::int64_t remainder;
+};
+
+constexpr FloorDivision floor_divmod(std::int64_t n, std::int64_t d) {
+    if constexpr (kNativeDivision64) {
+        const std::int64_t q = n / d, r = n % d;
+        return r < 0 ? FloorDivision{q - 1, r + d} : FloorDivision{q, r};
+    } else {
+        const std::int64_t q = floor_div(n, d);
+        return {q, n - q * d};
+    }
+}
+
 // The 32-bit path on any CPU (for tests).
 constexpr std::int64_t floor_div_portable(std::int64_t n, std::int64_t d) {
     return floor_div_by_reciprocal(n, d, reciprocal(static_cast<std::uint64_t>(d)));

@@ -81,7 +81,7 @@ void draw_line_px(Target& target, std::int64_t x0, std::int64_t y0, std::int64_t
     std::int64_t index = (x_major ? minor : major) * width + (x_major ? major : minor);
     const std::int64_t major_index_step = x_major ? major_step : width;
     const std::int64_t minor_index_step = x_major ? width : minor_step;
-    for (std::int64_t t = t_begin; t <= t_end; ++t) {
+    for (std::int64_t count = t_end - t_begin + 1; count > 0; --count) {  // t = t_begin .. t_end
         target.put(static_cast<std::size_t>(index), level);
         index += major_index_step;
         remainder += 2 * d_minor;

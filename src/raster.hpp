@@ -15,6 +15,7 @@
 #include <array>
 #include <cstdint>
 #include <initializer_list>
+#include <type_traits>
 
 #include "band.hpp"
 #include "color.hpp"
@@ -57,7 +58,7 @@ struct Edge {
     std::int64_t origin;  // E at the centre of pixel (0, 0), minus 1 unless the edge is top or left
 };
 
-constexpr Edge make_edge(const RasterVertex& a, const RasterVertex& b) {
+[[gnu::always_inline]] constexpr Edge make_edge(const RasterVertex& a, const RasterVertex& b) {
     const std::int64_t dx = b.x_q8 - a.x_q8;
     const std::int64_t dy = b.y_q8 - a.y_q8;
     // Top-left rule: a pixel centre exactly on an edge belongs to the triangle only if the edge is
@@ -92,16 +93,18 @@ struct EdgeCrossing {
 
     [[gnu::always_inline]] static constexpr EdgeCrossing make(const Edge& e, std::int64_t y) {
         const std::int64_t den = e.step_x < 0 ? -e.step_x : e.step_x;
-        const std::int64_t m = e.origin + e.step_y * y;  // |.| < 2^48
-        const std::int64_t quotient = floor_div(m, den);  // |m| < 2^48, den < 2^31
-        // step_y / den = -dx / |dy|: 24-bit operands, a 32-bit division.
-        const std::int32_t dx = static_cast<std::int32_t>(-(e.step_y >> kSubpixelBits));
+        const FloorDivision first = floor_divmod(e.origin + e.step_y * y, den);  // |M| < 2^48, den < 2^31
+        // step_y / den = -dx / |dy|: 24-bit operands, a 32-bit division; the remainder times 256.
+        const std::int32_t minus_dx = static_cast<std::int32_t>(e.step_y >> kSubpixelBits);
         const std::int32_t dy = static_cast<std::int32_t>(den >> kSubpixelBits);
-        std::int32_t row_quotient = -dx / dy;
-        if (row_quotient * dy > -dx) --row_quotient;  // towards minus infinity
-        return {quotient, m - quotient * den, den, row_quotient,
-                e.step_y - std::int64_t{row_quotient} * den};
+        std::int32_t row_quotient = minus_dx / dy, row_remainder = minus_dx % dy;
+        if (row_remainder < 0) --row_quotient, row_remainder += dy;  // towards minus infinity
+        return {first.quotient, first.remainder, den, row_quotient, std::int64_t{row_remainder} << kSubpixelBits};
     }
+
+    // The bounds of the row: a left edge admits x >= left(), a right edge x < right().
+    constexpr std::int64_t left() const { return -quotient; }
+    constexpr std::int64_t right() const { return quotient + 1; }
 
     constexpr void next_row() {
         quotient += row_quotient;
@@ -237,6 +240,221 @@ struct GouraudRgbShader {
     }
 };
 
+namespace detail {
+
+// The pixels a triangle may cover: [x_begin, x_end) x [y_begin, y_end), within the target.
+struct PixelBox {
+    std::int64_t x_begin, x_end, y_begin, y_end;
+};
+
+// Small triangles (a box of at most kSmallBoxPixels pixel centres, the common case in dense
+// meshes) test every centre of the box and evaluate the attributes exactly where one is inside:
+// cheaper than setting up the rows' DDAs and gradients.
+template <typename Shader, typename Target>
+void fill_small_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+                         const Shader& shader, std::int64_t area2, const PixelBox& box, int first_row) {
+    constexpr std::size_t kCount = Shader::kAttributes;
+    const Edge e0 = make_edge(v1, v2);  // w0: weight of v0
+    const Edge e1 = make_edge(v2, v0);  // w1: weight of v1
+    const Edge e2 = make_edge(v0, v1);  // w2: weight of v2
+    const ExactAttributes exact(area2);
+    auto&& out = writer_of(target);
+    const auto exact_attribute = [&](std::int32_t a0, std::int32_t a1, std::int32_t a2) {
+        return Attribute{std::int64_t{a0} << kAttributeExtraBits, a1 - a0, a2 - a0, 0, 0};
+    };
+    const Attribute depth = exact_attribute(v0.depth_q30, v1.depth_q30, v2.depth_q30);
+    std::array<Attribute, kCount> attributes;
+    for (std::size_t k = 0; k < kCount; ++k) {
+        attributes[k] = exact_attribute(v0.attribute[k], v1.attribute[k], v2.attribute[k]);
+    }
+    std::int64_t w0_row = at(e0, box.x_begin, box.y_begin), w1_row = at(e1, box.x_begin, box.y_begin),
+                 w2_row = at(e2, box.x_begin, box.y_begin);
+    std::size_t row_index = static_cast<std::size_t>((box.y_begin - first_row) * target.width);
+    for (std::int64_t y = box.y_begin; y < box.y_end; ++y, row_index += static_cast<std::size_t>(target.width),
+                      w0_row += e0.step_y, w1_row += e1.step_y, w2_row += e2.step_y) {
+        std::int64_t w0 = w0_row, w1 = w1_row, w2 = w2_row;
+        for (std::int64_t x = box.x_begin; x < box.x_end; ++x, w0 += e0.step_x, w1 += e1.step_x, w2 += e2.step_x) {
+            if ((w0 | w1 | w2) < 0) continue;
+            const std::size_t index = row_index + static_cast<std::size_t>(x);
+            if (!out.depth_closer(index, depth16_of(exact.value(depth, w1, w2)))) continue;
+            std::array<std::int64_t, kCount> values;
+            for (std::size_t k = 0; k < kCount; ++k) values[k] = exact.value(attributes[k], w1, w2);
+            shader.shade(out, index, values);
+        }
+    }
+}
+
+// The interpolated values over a triangle: depth and the shader's attributes.
+template <std::size_t kCount>
+struct Planes {
+    Attribute depth;
+    std::array<Attribute, kCount> attributes;
+};
+
+// The rows of a triangle whose corners, from the top one p on in the triangle's order, are p q r
+// (v0 v1 v2 rotated): counter-clockwise, so the edge p -> q bounds the rows above the middle corner
+// on the left and r -> p on the right; q -> r takes over below the middle corner (q when
+// kMiddleIsQ, else r) on its side. (Inside a convex polygon's horizontal strip between two corners
+// only the two edges crossing the strip can exclude a point, so this is the three-edge test.)
+// kStepping: the attributes are carried by their gradients, else (slivers) evaluated exactly at
+// each row's first pixel.
+template <bool kMiddleIsQ, bool kStepping, typename Shader, typename Target>
+void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+               const RasterVertex& p, const RasterVertex& q, const RasterVertex& r, const Shader& shader_ref,
+               const Planes<Shader::kAttributes>& planes, std::int64_t area2, const PixelBox& box, int first_row) {
+    constexpr std::size_t kCount = Shader::kAttributes;
+    const Shader shader = shader_ref;  // a local: the pixel writes cannot change it
+    auto&& out = writer_of(target);
+    const Attribute& depth = planes.depth;
+    const std::array<Attribute, kCount>& attributes = planes.attributes;
+    // The attributes at pixel 0 of each row (the plane extrapolated there: a pixel's value is the
+    // row's plus x gradients, exactly), carried down the rows by the gradients; slivers have none:
+    // their rows are evaluated exactly at the span's first pixel.
+    std::int64_t z_row = kStepping ? depth.at_pixel(0, box.y_begin, v0.x_q8, v0.y_q8) : 0;
+    std::array<std::int64_t, kCount> rows_start;
+    for (std::size_t k = 0; k < kCount; ++k) {
+        rows_start[k] = kStepping ? attributes[k].at_pixel(0, box.y_begin, v0.x_q8, v0.y_q8) : 0;
+    }
+    const ExactAttributes exact = kStepping ? ExactAttributes{} : ExactAttributes(area2);
+    const std::int64_t z_step_x = depth.step_x, z_step_y = depth.step_y;
+    const std::int64_t width = target.width;
+    // The span [left, right) of row y (its pixels at row_index + x), clipped to the frame: the
+    // exact span lies within the bounding box, so this is the clipped box's limit too.
+    const auto fill_row = [&](std::int64_t y, std::size_t row_index, std::int64_t left, std::int64_t right) __attribute__((always_inline)) {
+        if (left < 0) left = 0;
+        if (right > width) right = width;
+        if (left < right) {
+            std::int64_t z;
+            std::array<std::int64_t, kCount> values;
+            if constexpr (kStepping) {
+                z = z_row + z_step_x * left;
+                for (std::size_t k = 0; k < kCount; ++k) values[k] = rows_start[k] + attributes[k].step_x * left;
+            } else {  // a sliver: exactly, from the weights
+                const std::int64_t w1 = at(make_edge(v2, v0), left, y), w2 = at(make_edge(v0, v1), left, y);
+                z = exact.value(depth, w1, w2);
+                for (std::size_t k = 0; k < kCount; ++k) values[k] = exact.value(attributes[k], w1, w2);
+            }
+            std::size_t index = row_index + static_cast<std::size_t>(left);
+            const std::size_t end = row_index + static_cast<std::size_t>(right);
+            do {
+                if (out.depth_closer(index, depth16_of(z))) shader.shade(out, index, values);
+                z += z_step_x;
+                for (std::size_t k = 0; k < kCount; ++k) values[k] += attributes[k].step_x;
+            } while (++index != end);
+        }
+        if constexpr (kStepping) {
+            z_row += z_step_y;
+            for (std::size_t k = 0; k < kCount; ++k) rows_start[k] += attributes[k].step_y;
+        }
+    };
+
+    std::int64_t y = box.y_begin;
+    const std::int64_t y_end = box.y_end;
+    std::size_t row_index = static_cast<std::size_t>((y - first_row) * target.width);
+    const std::size_t row_step = static_cast<std::size_t>(target.width);
+    const std::int32_t middle_y = kMiddleIsQ ? q.y_q8 : r.y_q8;
+    // The rows' bounds: x >= left.left() and x < right.right(). The long edge (r p when the
+    // middle corner is q, else p q) is sloped and bounds every row; the others only where used.
+    EdgeCrossing left{}, right{};
+    if constexpr (kMiddleIsQ) {
+        right = EdgeCrossing::make(make_edge(r, p), y);
+    } else {
+        left = EdgeCrossing::make(make_edge(p, q), y);
+    }
+    // Rows [y, end), end > y.
+    const auto sweep = [&](std::int64_t end) __attribute__((always_inline)) {
+        const std::size_t end_index = row_index + static_cast<std::size_t>(end - y) * row_step;
+        for (; row_index != end_index; row_index += row_step) {
+            fill_row(y, row_index, left.left(), right.right());
+            if constexpr (!kStepping) ++y;  // only slivers need the row
+            left.next_row(), right.next_row();
+        }
+        y = end;
+    };
+    // Rows above the middle corner.
+    const std::int64_t split = first_pixel(middle_y);  // first row at or below the middle corner
+    if (y < split) {
+        if constexpr (kMiddleIsQ) {
+            left = EdgeCrossing::make(make_edge(p, q), y);
+        } else {
+            right = EdgeCrossing::make(make_edge(r, p), y);
+        }
+        sweep(split < y_end ? split : y_end);
+        if (y == y_end) return;
+    }
+    const Edge lower = make_edge(q, r);
+    if (y == split && split * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1)) == middle_y) {
+        // Level with the middle corner: both edges that meet there bound the row on its side,
+        // the tighter wins (a horizontal one has no crossing; it was applied to the box).
+        const Edge upper = kMiddleIsQ ? make_edge(p, q) : make_edge(r, p);
+        std::int64_t left_bound = kMiddleIsQ ? 0 : left.left(), right_bound = kMiddleIsQ ? right.right() : width;
+        for (const Edge* e : {&upper, &lower}) {
+            if (e->step_x == 0) continue;
+            const EdgeCrossing c = EdgeCrossing::make(*e, y);
+            if (kMiddleIsQ && c.left() > left_bound) left_bound = c.left();
+            if (!kMiddleIsQ && c.right() < right_bound) right_bound = c.right();
+        }
+        fill_row(y, row_index, left_bound, right_bound);
+        (kMiddleIsQ ? right : left).next_row();
+        ++y, row_index += row_step;
+    }
+    // Rows below the middle corner: q -> r replaces the bound on its side.
+    if (y < y_end && lower.step_x != 0) {
+        if constexpr (kMiddleIsQ) {
+            left = EdgeCrossing::make(lower, y);
+        } else {
+            right = EdgeCrossing::make(lower, y);
+        }
+        sweep(y_end);
+    }
+}
+
+// Triangles larger than the small ones: spans bounded by the edges' crossings, attributes stepped.
+template <typename Shader, typename Target>
+void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+                         const Shader& shader, std::int64_t area2, PixelBox box, int first_row) {
+    constexpr std::size_t kCount = Shader::kAttributes;
+    const Reciprocal inverse_area = reciprocal(static_cast<std::uint64_t>(area2));
+    const Edge e1 = make_edge(v2, v0), e2 = make_edge(v0, v1);  // the gradients take their steps only
+    Planes<kCount> planes{Attribute::make(v0.depth_q30, v1.depth_q30, v2.depth_q30, e1, e2, inverse_area), {}};
+    bool stepping = planes.depth.steppable();
+    for (std::size_t k = 0; k < kCount; ++k) {
+        planes.attributes[k] = Attribute::make(v0.attribute[k], v1.attribute[k], v2.attribute[k], e1, e2, inverse_area);
+        stepping = stepping && planes.attributes[k].steppable();
+    }
+
+    // p: the top corner; q and r follow it in the triangle's order.
+    const bool top_is_1 = v1.y_q8 < v0.y_q8 && v1.y_q8 <= v2.y_q8;
+    const bool top_is_2 = !top_is_1 && v2.y_q8 < v0.y_q8 && v2.y_q8 < v1.y_q8;
+    const RasterVertex& p = top_is_1 ? v1 : (top_is_2 ? v2 : v0);
+    const RasterVertex& q = top_is_1 ? v2 : (top_is_2 ? v0 : v1);
+    const RasterVertex& r = top_is_1 ? v0 : (top_is_2 ? v1 : v2);
+
+    // A horizontal edge, at most one, lies at the top (p q or r p) or the bottom (q r) of the
+    // bounding box, so it can only exclude the box's first or last row.
+    if (p.y_q8 == q.y_q8 || p.y_q8 == r.y_q8) {
+        if (at(p.y_q8 == q.y_q8 ? make_edge(p, q) : make_edge(r, p), 0, box.y_begin) < 0) ++box.y_begin;
+    } else if (q.y_q8 == r.y_q8 && at(make_edge(q, r), 0, box.y_end - 1) < 0) {
+        --box.y_end;
+    }
+    if (box.y_begin >= box.y_end) return;
+
+    const bool middle_is_q = q.y_q8 <= r.y_q8;
+    if (stepping) {
+        if (middle_is_q) {
+            fill_rows<true, true>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, first_row);
+        } else {
+            fill_rows<false, true>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, first_row);
+        }
+    } else if (middle_is_q) {
+        fill_rows<true, false>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, first_row);
+    } else {
+        fill_rows<false, false>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, first_row);
+    }
+}
+
+} // namespace detail
+
 // Fills the triangle v0 v1 v2 if its signed_area2 is positive (callers orient or cull first), in
 // the rows the target holds (see band.hpp): a band gets exactly the pixels of the whole frame's.
 // Each pixel passes the target's depth test first; then `shader` colours it from the attributes
@@ -245,173 +463,26 @@ template <typename Shader, typename Target>
 void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                    const Shader& shader) {
     using namespace detail;
-    constexpr std::size_t kCount = Shader::kAttributes;
-    static_assert(kCount <= kMaxRasterAttributes);
+    static_assert(Shader::kAttributes <= kMaxRasterAttributes);
     const std::int64_t area2 = signed_area2(v0, v1, v2);
     if (area2 <= 0) return;
 
     const RowRange rows = rows_held(target);
     const auto min3 = [](std::int64_t a, std::int64_t b, std::int64_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); };
     const auto max3 = [](std::int64_t a, std::int64_t b, std::int64_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); };
-    std::int64_t x_begin = first_pixel(min3(v0.x_q8, v1.x_q8, v2.x_q8));
-    std::int64_t x_end = first_pixel(max3(v0.x_q8, v1.x_q8, v2.x_q8) + 1);
-    std::int64_t y_begin = first_pixel(min3(v0.y_q8, v1.y_q8, v2.y_q8));
-    std::int64_t y_end = first_pixel(max3(v0.y_q8, v1.y_q8, v2.y_q8) + 1);
-    // Small triangles (a box of at most kSmallBoxPixels pixel centres, the common case in dense
-    // meshes) test every centre of the box and evaluate the attributes exactly where one is inside:
-    // cheaper than setting up the rows' DDAs and gradients. Decided on the unclipped box, so that a
-    // band takes the same path as the whole frame.
-    const bool small = (x_end - x_begin) * (y_end - y_begin) <= kSmallBoxPixels;
-    if (x_begin < 0) x_begin = 0;
-    if (y_begin < rows.begin) y_begin = rows.begin;
-    if (x_end > target.width) x_end = target.width;
-    if (y_end > rows.end) y_end = rows.end;
-    if (x_begin >= x_end || y_begin >= y_end) return;
-
-    const Edge e0 = make_edge(v1, v2);  // w0: weight of v0
-    const Edge e1 = make_edge(v2, v0);  // w1: weight of v1
-    const Edge e2 = make_edge(v0, v1);  // w2: weight of v2
+    PixelBox box{first_pixel(min3(v0.x_q8, v1.x_q8, v2.x_q8)), first_pixel(max3(v0.x_q8, v1.x_q8, v2.x_q8) + 1),
+                 first_pixel(min3(v0.y_q8, v1.y_q8, v2.y_q8)), first_pixel(max3(v0.y_q8, v1.y_q8, v2.y_q8) + 1)};
+    // Decided on the unclipped box, so that a band takes the same path as the whole frame.
+    const bool small = (box.x_end - box.x_begin) * (box.y_end - box.y_begin) <= kSmallBoxPixels;
+    if (box.x_begin < 0) box.x_begin = 0;
+    if (box.y_begin < rows.begin) box.y_begin = rows.begin;
+    if (box.x_end > target.width) box.x_end = target.width;
+    if (box.y_end > rows.end) box.y_end = rows.end;
+    if (box.x_begin >= box.x_end || box.y_begin >= box.y_end) return;
     if (small) {
-        const ExactAttributes exact(area2);
-        auto&& out = writer_of(target);
-        const auto exact_attribute = [&](std::int32_t a0, std::int32_t a1, std::int32_t a2) {
-            return Attribute{std::int64_t{a0} << kAttributeExtraBits, a1 - a0, a2 - a0, 0, 0};
-        };
-        const Attribute depth = exact_attribute(v0.depth_q30, v1.depth_q30, v2.depth_q30);
-        std::array<Attribute, kCount> attributes;
-        for (std::size_t k = 0; k < kCount; ++k) {
-            attributes[k] = exact_attribute(v0.attribute[k], v1.attribute[k], v2.attribute[k]);
-        }
-        std::int64_t w0_row = at(e0, x_begin, y_begin), w1_row = at(e1, x_begin, y_begin), w2_row = at(e2, x_begin, y_begin);
-        std::size_t row_index = static_cast<std::size_t>((y_begin - rows.begin) * target.width);
-        for (std::int64_t y = y_begin; y < y_end; ++y, row_index += static_cast<std::size_t>(target.width),
-                          w0_row += e0.step_y, w1_row += e1.step_y, w2_row += e2.step_y) {
-            std::int64_t w0 = w0_row, w1 = w1_row, w2 = w2_row;
-            for (std::int64_t x = x_begin; x < x_end; ++x, w0 += e0.step_x, w1 += e1.step_x, w2 += e2.step_x) {
-                if ((w0 | w1 | w2) < 0) continue;
-                const std::size_t index = row_index + static_cast<std::size_t>(x);
-                if (!out.depth_closer(index, depth16_of(exact.value(depth, w1, w2)))) continue;
-                std::array<std::int64_t, kCount> values;
-                for (std::size_t k = 0; k < kCount; ++k) values[k] = exact.value(attributes[k], w1, w2);
-                shader.shade(out, index, values);
-            }
-        }
-        return;
-    }
-    const Reciprocal inverse_area = reciprocal(static_cast<std::uint64_t>(area2));
-    const Attribute depth = Attribute::make(v0.depth_q30, v1.depth_q30, v2.depth_q30, e1, e2, inverse_area);
-    std::array<Attribute, kCount> attributes;
-    bool stepping = depth.steppable();
-    for (std::size_t k = 0; k < kCount; ++k) {
-        attributes[k] = Attribute::make(v0.attribute[k], v1.attribute[k], v2.attribute[k], e1, e2, inverse_area);
-        stepping = stepping && attributes[k].steppable();
-    }
-
-    // A horizontal edge (at most one) lies at the top or the bottom of the bounding box, so it can
-    // only exclude the box's first or last row.
-    for (const Edge* e : {&e0, &e1, &e2}) {
-        if (e->step_x != 0) continue;
-        if (at(*e, 0, y_begin) < 0) ++y_begin;
-        if (at(*e, 0, y_end - 1) < 0) --y_end;
-    }
-
-    // Each row's span is [left, right). The corners by height: the long edge, from the top corner
-    // to the bottom one, bounds every row on its side; on the other side the upper short edge bounds
-    // the rows above the middle corner and the lower one those below, and a row level with the
-    // middle corner takes both. (Inside a convex polygon's horizontal strip between two corners only
-    // the two edges crossing the strip can exclude a point, so this is the three-edge test.)
-    const std::int32_t corner_y[3] = {v0.y_q8, v1.y_q8, v2.y_q8};
-    const Edge* const opposite[3] = {&e0, &e1, &e2};
-    int top = 0, bottom = 0;
-    for (int k = 1; k < 3; ++k) {
-        if (corner_y[k] < corner_y[top]) top = k;
-        if (corner_y[k] >= corner_y[bottom]) bottom = k;
-    }
-    const int middle = 3 - top - bottom;
-    const Edge& long_edge = *opposite[middle];
-    const Edge& upper_edge = *opposite[bottom];
-    const Edge& lower_edge = *opposite[top];
-    const bool long_on_left = long_edge.step_x > 0;
-    const std::int64_t split = first_pixel(corner_y[middle]);  // first row at or below the middle corner
-    const bool level_row = split * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1)) == corner_y[middle];
-
-    auto&& out = writer_of(target);
-    // The attributes at the left end of each row (x_begin): carried down the rows by the gradients,
-    // or, for slivers, nothing: their rows are evaluated exactly at the span's first pixel.
-    std::int64_t z_row = stepping ? depth.at_pixel(x_begin, y_begin, v0.x_q8, v0.y_q8) : 0;
-    std::array<std::int64_t, kCount> rows_start;
-    for (std::size_t k = 0; k < kCount; ++k) rows_start[k] = stepping ? attributes[k].at_pixel(x_begin, y_begin, v0.x_q8, v0.y_q8) : 0;
-    const ExactAttributes exact = stepping ? ExactAttributes{} : ExactAttributes(area2);
-    const auto fill_row = [&](std::int64_t y, std::size_t row_index, std::int64_t left, std::int64_t right) __attribute__((always_inline)) {
-        if (left < x_begin) left = x_begin;
-        if (right > x_end) right = x_end;
-        if (left < right) {
-            std::int64_t z;
-            std::array<std::int64_t, kCount> values;
-            if (stepping) {
-                z = z_row + depth.step_x * (left - x_begin);
-                for (std::size_t k = 0; k < kCount; ++k) values[k] = rows_start[k] + attributes[k].step_x * (left - x_begin);
-            } else {  // a sliver: exactly, from the weights
-                const std::int64_t w1 = at(e1, left, y), w2 = at(e2, left, y);
-                z = exact.value(depth, w1, w2);
-                for (std::size_t k = 0; k < kCount; ++k) values[k] = exact.value(attributes[k], w1, w2);
-            }
-            const std::size_t end = row_index + static_cast<std::size_t>(right);
-            for (std::size_t index = row_index + static_cast<std::size_t>(left); index < end; ++index) {
-                if (out.depth_closer(index, depth16_of(z))) shader.shade(out, index, values);
-                z += depth.step_x;
-                for (std::size_t k = 0; k < kCount; ++k) values[k] += attributes[k].step_x;
-            }
-        }
-        z_row += depth.step_y;
-        for (std::size_t k = 0; k < kCount; ++k) rows_start[k] += attributes[k].step_y;
-    };
-    // Bounds: a left edge admits x >= -quotient, a right edge x < quotient + 1.
-    const auto left_bound = [](const EdgeCrossing& c) { return -c.quotient; };
-    const auto right_bound = [](const EdgeCrossing& c) { return c.quotient + 1; };
-
-    std::int64_t y = y_begin;
-    std::size_t row_index = static_cast<std::size_t>((y_begin - rows.begin) * target.width);
-    EdgeCrossing along = EdgeCrossing::make(long_edge, y);
-    const std::int64_t upper_end = split < y_end ? split : y_end;
-    if (y < upper_end) {
-        EdgeCrossing upper = EdgeCrossing::make(upper_edge, y);
-        for (; y < upper_end; ++y, row_index += static_cast<std::size_t>(target.width)) {
-            fill_row(y, row_index, long_on_left ? left_bound(along) : left_bound(upper),
-                     long_on_left ? right_bound(upper) : right_bound(along));
-            along.next_row(), upper.next_row();
-        }
-        if (level_row && y == split && y < y_end) {
-            // Level with the middle corner: the upper edge ends here, the lower one begins.
-            const EdgeCrossing lower = EdgeCrossing::make(lower_edge, y);
-            const auto tighter_left = [&](const EdgeCrossing& a, const EdgeCrossing& b) {
-                return left_bound(a) > left_bound(b) ? left_bound(a) : left_bound(b);
-            };
-            const auto tighter_right = [&](const EdgeCrossing& a, const EdgeCrossing& b) {
-                return right_bound(a) < right_bound(b) ? right_bound(a) : right_bound(b);
-            };
-            // A horizontal short edge has no crossing; it was applied to the bounding box above.
-            const bool upper_sloped = upper_edge.step_x != 0, lower_sloped = lower_edge.step_x != 0;
-            std::int64_t left = 0, right = 0;
-            if (long_on_left) {
-                left = left_bound(along);
-                right = upper_sloped && lower_sloped ? tighter_right(upper, lower) : right_bound(upper_sloped ? upper : lower);
-            } else {
-                right = right_bound(along);
-                left = upper_sloped && lower_sloped ? tighter_left(upper, lower) : left_bound(upper_sloped ? upper : lower);
-            }
-            fill_row(y, row_index, left, right);
-            along.next_row();
-            ++y, row_index += static_cast<std::size_t>(target.width);
-        }
-    }
-    if (y < y_end && lower_edge.step_x != 0) {
-        EdgeCrossing lower = EdgeCrossing::make(lower_edge, y);
-        for (; y < y_end; ++y, row_index += static_cast<std::size_t>(target.width)) {
-            fill_row(y, row_index, long_on_left ? left_bound(along) : left_bound(lower),
-                     long_on_left ? right_bound(lower) : right_bound(along));
-            along.next_row(), lower.next_row();
-        }
+        fill_small_triangle(target, v0, v1, v2, shader, area2, box, rows.begin);
+    } else {
+        fill_large_triangle(target, v0, v1, v2, shader, area2, box, rows.begin);
     }
 }
 

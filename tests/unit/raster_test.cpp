@@ -236,5 +236,82 @@ TEST(Raster, SpansAreExactlyTheEdgeFunctionTest) {
     }
 }
 
+// Every case of the row walk (the middle corner after the top one or before it, a row level with
+// it, horizontal edges, slivers whose attributes are evaluated exactly per row, clipping by the
+// frame and by bands) against the three edge functions, and the depth written at each covered
+// pixel against the plane through the corners (rounded down to Q0.16; slivers, where a fraction
+// of a pixel spans the whole range, are checked for coverage only).
+struct DepthRecording : BandCounting {
+    std::vector<int> depth;
+    DepthRecording(int w, int h, RowRange rows) : BandCounting(w, h, rows), depth(writes.size(), -1) {}
+    bool depth_closer(std::size_t i, std::uint16_t d) {
+        depth[i] = d;
+        return true;
+    }
+};
+
+TEST(Raster, EveryRowCaseIsExactAndInterpolatesDepth) {
+    std::mt19937 random(23);
+    const int width = 40, height = 32;
+    std::uniform_int_distribution<std::int32_t> depth_q30(kDepthMarginQ30, (1 << 30) - kDepthMarginQ30);
+    int slivers = 0, level_rows = 0, middle_after_top = 0, middle_before_top = 0;
+    for (int trial = 0; trial < 6000; ++trial) {
+        const int scale = trial % 3 == 0 ? 256 * 50 : (trial % 3 == 1 ? 256 * 6 : 256 * 2);
+        std::uniform_int_distribution<int> coordinate(-scale / 4, width * 256 + scale / 4);
+        std::uniform_int_distribution<int> offset(-scale, scale);
+        RasterVertex v[3];
+        const int cx = coordinate(random), cy = coordinate(random);
+        for (RasterVertex& c : v) c = {cx + offset(random), cy + offset(random), depth_q30(random), {}};
+        if (trial % 5 == 0) v[1].y_q8 = (v[1].y_q8 & ~255) + 128;  // corner 1 level with a row
+        if (trial % 9 == 0) v[2].y_q8 = v[0].y_q8;                  // a horizontal edge
+        if (trial % 13 == 0) v[2] = {v[0].x_q8 + (v[1].x_q8 - v[0].x_q8) / 64 + 1, v[0].y_q8 + (v[1].y_q8 - v[0].y_q8) / 64,
+                                     depth_q30(random), {}};  // nearly on the edge v0 v1: a sliver
+        if (signed_area2(v[0], v[1], v[2]) < 0) std::swap(v[1], v[2]);
+        const std::int64_t area2 = signed_area2(v[0], v[1], v[2]);
+        if (area2 <= 0) continue;
+        // The plane depth(x, y) = d0 + gx (x - x0) + gy (y - y0), pixels and Q30.
+        const double ax = v[1].x_q8 - v[0].x_q8, ay = v[1].y_q8 - v[0].y_q8, bx = v[2].x_q8 - v[0].x_q8,
+                     by = v[2].y_q8 - v[0].y_q8;
+        const double da = v[1].depth_q30 - v[0].depth_q30, db = v[2].depth_q30 - v[0].depth_q30;
+        const double det = ax * by - ay * bx;
+        const double gx = (da * by - db * ay) / det * kSub, gy = (db * ax - da * bx) / det * kSub;
+        const bool sliver = std::abs(gx) >= std::ldexp(1.0, 31) || std::abs(gy) >= std::ldexp(1.0, 31);
+        slivers += sliver ? 1 : 0;
+        const int top = v[1].y_q8 < v[0].y_q8 && v[1].y_q8 <= v[2].y_q8 ? 1 : (v[2].y_q8 < v[0].y_q8 && v[2].y_q8 < v[1].y_q8 ? 2 : 0);
+        const bool after = v[(top + 1) % 3].y_q8 <= v[(top + 2) % 3].y_q8;
+        (after ? middle_after_top : middle_before_top) += 1;
+        const std::int32_t middle_y = after ? v[(top + 1) % 3].y_q8 : v[(top + 2) % 3].y_q8;
+        level_rows += (middle_y & 255) == 128 ? 1 : 0;
+
+        std::uniform_int_distribution<int> row(0, height - 1);
+        const int first = trial % 4 == 0 ? row(random) : 0;
+        const RowRange rows{first, trial % 4 == 0 ? first + 1 + row(random) % (height - first) : height};
+        DepthRecording t(width, height, rows);
+        fill_triangle(t, v[0], v[1], v[2], FlatShader{1});
+        const detail::Edge e0 = detail::make_edge(v[1], v[2]), e1 = detail::make_edge(v[2], v[0]), e2 = detail::make_edge(v[0], v[1]);
+        for (int y = rows.begin; y < rows.end; ++y) {
+            for (int x = 0; x < width; ++x) {
+                const bool inside = (detail::at(e0, x, y) | detail::at(e1, x, y) | detail::at(e2, x, y)) >= 0;
+                const std::size_t i = static_cast<std::size_t>((y - rows.begin) * width + x);
+                ASSERT_EQ(t.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
+                if (!inside || sliver) continue;
+                const double plane_q30 = v[0].depth_q30 + gx * (x + 0.5 - v[0].x_q8 / kSub) + gy * (y + 0.5 - v[0].y_q8 / kSub);
+                // depth16_of truncates: the plane's value rounded down, give or take the gradients'
+                // rounding and, where the weights are the edge functions (small triangles), their
+                // top-left bias of 1: (|da| + |db|) / area2 in Q30.
+                const double plane_q16 = plane_q30 / (1 << 14);
+                const double slack = 0.05 + (std::abs(da) + std::abs(db)) / static_cast<double>(area2) / (1 << 14);
+                ASSERT_GE(t.depth[i], plane_q16 - 1 - slack) << trial << ": " << x << "," << y;
+                ASSERT_LE(t.depth[i], plane_q16 + slack) << trial << ": " << x << "," << y;
+            }
+        }
+    }
+    // Each case was met (the counts depend only on the seed).
+    EXPECT_GT(slivers, 20);
+    EXPECT_GT(level_rows, 100);
+    EXPECT_GT(middle_after_top, 1000);
+    EXPECT_GT(middle_before_top, 1000);
+}
+
 } // namespace
 } // namespace fxr
