@@ -19,8 +19,12 @@ bool load_bench_body(std::string_view name, const std::string& models_dir, Bench
         source = models_dir + "/" + body.name + ".obj";
         if (!host::read_file(source, text, error)) return false;
     }
-    if (!body.core.load(text, source, error)) return false;
-    if (!host::load_reference_body(text, source, body.reference, error)) return false;
+    // The reference scene culls every back face (open parts too), as the renderers compared with do.
+    if (!body.core.load(text, source, error, host::WindingPolicy::repair, host::OpenParts::one_sided)) return false;
+    if (!host::load_reference_body(text, source, body.reference, error, host::WindingPolicy::repair,
+                                   host::OpenParts::one_sided)) {
+        return false;
+    }
     body.twin = make_float_body(body.reference);
     return true;
 }

@@ -73,6 +73,7 @@ void RenderOptions::apply_bench_preset() {
     scene.camera = {{0, 0, 3 * kOneQ16}, {0, 0, 0}, {0, kOneQ16, 0}, 2733436};  // 41.709 degrees
     scene.lighting = monochrome_lighting({kOneQ16, kOneQ16, kOneQ16}, true, 255, kOneQ15 * 3 / 10, 255, kOneQ15 * 7 / 10);
     scene.cull = CullMode::scene;
+    open = OpenParts::one_sided;
     color = {255, 255, 255};
     background = {40, 40, 40};
 }

@@ -41,7 +41,8 @@ struct RenderOptions {
     // The reference scene for comparisons with other renderers (--preset bench): eye (0,0,3)
     // looking at the origin, up +y, the frustum +-(1/3)(8/7) at near 1 (a vertical field of view
     // of 2 atan(8/21) = 41.709 degrees), a directional light from (1,1,1), white, intensity
-    // 0.3 + 0.7 max(0, N.L), back faces culled, 240x240, grey 40 background. The mode is kept.
+    // 0.3 + 0.7 max(0, N.L), back faces culled (open parts' too), 240x240, grey 40 background.
+    // The mode is kept.
     void apply_bench_preset();
 
     // Eye (1,1,3) looking at the origin as the lab suggests, up +y, light above and to the left of

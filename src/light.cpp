@@ -84,7 +84,24 @@ LightTerms light_terms(const Lighting& lighting, const Vec3q16& eye, const Vec3q
     return terms;
 }
 
+namespace {
+
+// The lab's model (6.7) alone, the common case on a small board: one channel, diffuse terms only.
+Shade diffuse_only(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point) {
+    std::int64_t sum_q8 = terms.ambient_q8[0];
+    for (int i = 0; i < terms.light_count; ++i) {
+        const LightTerm& light = terms.lights[static_cast<std::size_t>(i)];
+        const Vec3q14 to_light = light.directional ? light.direction : normalize_q14(widen(light.position - point));
+        const std::int64_t cos_q28 = dot64(to_light, normal);
+        if (cos_q28 > 0) sum_q8 += (light.diffuse_q8[0] * cos_q28 + (std::int64_t{1} << 27)) >> 28;  // rounded as below
+    }
+    return {{static_cast<std::int32_t>(sum_q8), 0, 0}};
+}
+
+} // namespace
+
 Shade shade_q8(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point) {
+    if (terms.channels == 1 && !terms.specular && !terms.distance) return diffuse_only(terms, normal, point);
     Shade shade{terms.ambient_q8};
     if (normal.x == 0 && normal.y == 0 && normal.z == 0) return shade;
     const Vec3q14 to_eye = terms.specular ? normalize_q14(widen(terms.eye - point)) : Vec3q14{0, 0, 0};
