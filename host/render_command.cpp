@@ -156,6 +156,24 @@ std::string png_name_beside(const std::string& ppm) {
     return (ends_with(ppm, ".ppm") ? ppm.substr(0, ppm.size() - 4) : ppm) + ".png";
 }
 
+// The frame as the options ask: OUTPUT as PPM (or PNG by its name), and with --png a PNG beside it,
+// all or nothing (write_files_atomic). False with `error` naming the file on failure.
+bool write_frame(const Frame& frame, const RenderOptions& options, std::string& error) {
+    const bool png_only = ends_with(options.output, ".png");
+    std::vector<OutputFile> files{{options.output, png_only ? encode_png(frame.pixels, frame.width, frame.height)
+                                                            : encode_ppm(frame.pixels, frame.width, frame.height)}};
+    if (options.png_beside && !png_only) {
+        files.push_back({png_name_beside(options.output), encode_png(frame.pixels, frame.width, frame.height)});
+    }
+    return write_files_atomic(files, error);
+}
+
+// "OUTPUT" or "OUTPUT and OUTPUT.png": what write_frame wrote.
+std::string written_names(const RenderOptions& options) {
+    const bool beside = options.png_beside && !ends_with(options.output, ".png");
+    return options.output + (beside ? " and " + png_name_beside(options.output) : "");
+}
+
 } // namespace
 
 std::optional<std::string> parse_render_options(std::span<const std::string_view> args, RenderOptions& options) {
@@ -413,19 +431,12 @@ int run_render_scene(const SceneArgs& scene_args, std::ostream& out, std::ostrea
         err << "fxr render: " << file << ": " << *problem << "\n";
         return 1;
     }
-    const bool png_only = ends_with(options.output, ".png");
-    std::vector<OutputFile> files{{options.output, png_only ? encode_png(frame.pixels, frame.width, frame.height)
-                                                            : encode_ppm(frame.pixels, frame.width, frame.height)}};
-    if (options.png_beside && !png_only) {
-        files.push_back({png_name_beside(options.output), encode_png(frame.pixels, frame.width, frame.height)});
-    }
-    if (!write_files_atomic(files, error)) {
+    if (!write_frame(frame, options, error)) {
         err << "fxr render: cannot write " << error << "\n";
         return 1;
     }
     const RenderStats& f = stats.faces;
-    out << "wrote " << options.output << (options.png_beside && !png_only ? " and " + png_name_beside(options.output) : "")
-        << ": " << file << " (" << stats.bodies << " bodies), " << frame.width << "x" << frame.height << ", "
+    out << "wrote " << written_names(options) << ": " << file << " (" << stats.bodies << " bodies), " << frame.width << "x" << frame.height << ", "
         << f.triangles + stats.faces_skipped << " faces: " << stats.faces_skipped << " skipped (" << stats.bodies_skipped
         << " bodies outside the view, " << stats.vertices_skipped << " vertices not projected), " << f.culled
         << " culled, " << f.rejected << " rejected (guard band), " << f.clipped << " clipped at the near plane, "
@@ -474,18 +485,11 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
         err << "fxr render: " << source << ": " << *problem << "\n";
         return 1;
     }
-    const bool png_only = ends_with(options.output, ".png");
-    std::vector<OutputFile> files{{options.output, png_only ? encode_png(frame.pixels, frame.width, frame.height)
-                                                            : encode_ppm(frame.pixels, frame.width, frame.height)}};
-    if (options.png_beside && !png_only) {
-        files.push_back({png_name_beside(options.output), encode_png(frame.pixels, frame.width, frame.height)});
-    }
-    if (!write_files_atomic(files, error)) {
+    if (!write_frame(frame, options, error)) {
         err << "fxr render: cannot write " << error << "\n";
         return 1;
     }
-    out << "wrote " << options.output << (options.png_beside && !png_only ? " and " + png_name_beside(options.output) : "")
-        << ": " << source << ", " << frame.width << "x" << frame.height << ", " << frame.stats.triangles
+    out << "wrote " << written_names(options) << ": " << source << ", " << frame.width << "x" << frame.height << ", " << frame.stats.triangles
         << " faces: " << frame.stats.culled << " culled, " << frame.stats.rejected << " rejected (guard band), "
         << frame.stats.clipped << " clipped at the near plane, " << frame.stats.drawn << " drawn\n";
     if (!out.flush()) {
