@@ -27,19 +27,7 @@ struct ScreenBounds {
 
 } // namespace
 
-Box3 bounding_box(std::span<const Vec3q16> points) {
-    if (points.empty()) return {};
-    Box3 box{points[0], points[0]};
-    for (const Vec3q16& p : points) {
-        if (p.x < box.min.x) box.min.x = p.x;
-        if (p.y < box.min.y) box.min.y = p.y;
-        if (p.z < box.min.z) box.min.z = p.z;
-        if (p.x > box.max.x) box.max.x = p.x;
-        if (p.y > box.max.y) box.max.y = p.y;
-        if (p.z > box.max.z) box.max.z = p.z;
-    }
-    return box;
-}
+Box3 bounding_box(std::span<const Vec3q16> points) { return bounding_box_of(points); }
 
 Box3 box_union(const Box3& a, const Box3& b) {
     const auto lo = [](std::int32_t p, std::int32_t q) { return p < q ? p : q; };

@@ -18,9 +18,7 @@
 namespace fxr {
 
 // An axis-aligned box in the scene, Q16.16.
-struct Box3 {
-    Vec3q16 min, max;
-};
+using Box3 = Box<std::int32_t>;  // Q16.16
 
 // The smallest box holding `points`; all zero for none.
 Box3 bounding_box(std::span<const Vec3q16> points);

@@ -3,31 +3,11 @@
 #include "fixed.hpp"
 
 namespace fxr {
-namespace {
-
-struct Box {
-    Vec3q32 min, max;
-};
-
-Box bounding_box(std::span<const Vec3q32> raw) {
-    Box box{raw[0], raw[0]};
-    for (const Vec3q32& v : raw) {
-        if (v.x < box.min.x) box.min.x = v.x;
-        if (v.y < box.min.y) box.min.y = v.y;
-        if (v.z < box.min.z) box.min.z = v.z;
-        if (v.x > box.max.x) box.max.x = v.x;
-        if (v.y > box.max.y) box.max.y = v.y;
-        if (v.z > box.max.z) box.max.z = v.z;
-    }
-    return box;
-}
-
-} // namespace
 
 Status place_in_work_space(std::span<const Vec3q32> raw, std::span<Vec3q16> placed) {
     if (raw.empty()) return Status::no_vertices;
     if (placed.size() < raw.size()) return Status::storage_too_small;
-    const Box box = bounding_box(raw);
+    const Box<std::int64_t> box = bounding_box_of(raw);
     // |raw| < 2^62 (kMaxRawQ32), so sizes and offsets from the centre stay below 2^63.
     const Vec3q32 size = box.max - box.min;
     std::int64_t extent = size.x;

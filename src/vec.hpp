@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 namespace fxr {
 
@@ -25,6 +26,28 @@ constexpr Vec3<T> operator-(const Vec3<T>& a, const Vec3<T>& b) {
 template <typename T>
 constexpr Vec3<T> operator+(const Vec3<T>& a, const Vec3<T>& b) {
     return {static_cast<T>(a.x + b.x), static_cast<T>(a.y + b.y), static_cast<T>(a.z + b.z)};
+}
+
+// An axis-aligned box, in the components' format.
+template <typename T>
+struct Box {
+    Vec3<T> min, max;
+};
+
+// The smallest box holding `points`; all zero for none.
+template <typename T>
+constexpr Box<T> bounding_box_of(std::span<const Vec3<T>> points) {
+    if (points.empty()) return {};
+    Box<T> box{points[0], points[0]};
+    for (const Vec3<T>& p : points) {
+        if (p.x < box.min.x) box.min.x = p.x;
+        if (p.y < box.min.y) box.min.y = p.y;
+        if (p.z < box.min.z) box.min.z = p.z;
+        if (p.x > box.max.x) box.max.x = p.x;
+        if (p.y > box.max.y) box.max.y = p.y;
+        if (p.z > box.max.z) box.max.z = p.z;
+    }
+    return box;
 }
 
 // Dot product of any two integer vectors, summed in int64. The caller proves |a|*|b|*3 < 2^63.
