@@ -22,6 +22,7 @@ BenchFrame::BenchFrame(const BenchBody& body, const host::RenderOptions& options
       depth_(colour_.size()),
       core_screen_(body.vertices()),
       core_intensity_(body.vertices()),
+      core_drawn_faces_(drawn_face_words(body.core.body().triangles.size())),
       twin_screen_(body.vertices()),
       twin_intensity_(body.vertices()),
       core_target_{colour_, {depth_}, options.width, options.height, &palette_},
@@ -33,7 +34,7 @@ void BenchFrame::clear() {
 }
 
 Status BenchFrame::render_core(RenderStats& stats) {
-    return render(body_.core.body(), options_.scene, {core_screen_, core_intensity_}, core_target_, stats);
+    return render(body_.core.body(), options_.scene, {core_screen_, core_intensity_, core_drawn_faces_}, core_target_, stats);
 }
 
 Status BenchFrame::render_twin(RenderStats& stats) {

@@ -42,6 +42,7 @@ private:
     std::vector<std::uint16_t> colour_, depth_;
     std::vector<ScreenVertex> core_screen_;
     std::vector<std::uint16_t> core_intensity_;
+    std::vector<std::uint32_t> core_drawn_faces_;
     std::vector<FloatScreenVertex> twin_screen_;
     std::vector<float> twin_intensity_;
     Rgb565Target core_target_;

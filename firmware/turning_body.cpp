@@ -10,7 +10,8 @@ TurningBody::TurningBody(const host::LoadedBody& body, const host::RenderOptions
     : body_(body), scene_(scene.scene), width_(width), height_(height), turn_deg_q16_(turn_deg_q16),
       palette_(make_palette(scene.color)), background_(pack_rgb565(scene.background)),
       pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height)), depth_(pixels_.size()),
-      intensities_(intensity_entries(body.vertex_count(), scene.scene.lighting)), screen_(body.vertex_count()) {}
+      intensities_(intensity_entries(body.vertex_count(), scene.scene.lighting)), screen_(body.vertex_count()),
+      drawn_faces_(drawn_face_words(body.body().triangles.size())) {}
 
 Problem TurningBody::render(std::uint64_t frame_index) {
     // The angle k * step reduced modulo 360 degrees (Q16.16) before it could overflow.
@@ -22,7 +23,7 @@ Problem TurningBody::render(std::uint64_t frame_index) {
     Rgb565Target target{pixels_, {depth_}, width_, height_, &palette_};
     target.clear(background_);
     RenderStats stats{};
-    const Status status = fxr::render(body_.body(), scene, {screen_, intensities_}, target, stats);
+    const Status status = fxr::render(body_.body(), scene, {screen_, intensities_, drawn_faces_}, target, stats);
     if (status != Status::ok) return std::string("cannot render frame ") + std::to_string(frame_index) + ": " + status_text(status);
     return std::nullopt;
 }

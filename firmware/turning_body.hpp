@@ -30,6 +30,7 @@ private:
     std::uint16_t background_;
     std::vector<std::uint16_t> pixels_, depth_, intensities_;
     std::vector<ScreenVertex> screen_;
+    std::vector<std::uint32_t> drawn_faces_;
 };
 
 } // namespace fxr::panel

@@ -1,5 +1,6 @@
 #include "loaded_body.hpp"
 
+#include "edges.hpp"
 #include "obj_parse.hpp"
 
 namespace fxr::host {
@@ -67,6 +68,14 @@ bool LoadedBody::load(std::string_view text, const std::string& source, std::str
     }
     two_sided_ = two_sided_faces(winding_);
     if (open == OpenParts::two_sided) body_.two_sided = two_sided_;
+    std::vector<EdgeKey> edge_keys(3 * triangles_.size());
+    neighbours_.assign(3 * triangles_.size(), kNoNeighbour);
+    const Status paired = find_neighbours(triangles_, edge_keys, neighbours_);
+    if (paired != Status::ok) {
+        error = source + ": " + status_text(paired);
+        return false;
+    }
+    body_.neighbours = neighbours_;
     return true;
 }
 

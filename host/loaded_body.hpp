@@ -57,6 +57,7 @@ private:
     std::vector<Vec3q14> face_normals_;
     std::vector<Vec3q14> vertex_normals_;
     std::vector<std::uint8_t> two_sided_;
+    std::vector<std::uint32_t> neighbours_;  // Body::neighbours
     WindingAnalysis winding_;
     Body body_{};
 };

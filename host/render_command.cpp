@@ -314,10 +314,11 @@ std::optional<std::string> render_in_bands(const LoadedBody& body, const RenderO
     std::vector<std::uint32_t> bins(band_bin_entries(body.body().triangles.size(), options.height, band_rows));
     std::vector<ScreenVertex> screen(body.vertex_count());
     std::vector<std::uint16_t> intensities(intensity_entries(body.vertex_count(), options.scene.lighting));
+    std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.body().triangles.size()));
     const BandStorage storage{options.width, options.height, band_rows, band_pixels_storage, band_depth, bins,
                               &palette, pack_rgb565(options.background)};
     BandCopy copy{frame.pixels};
-    const Status status = render_bands(body.body(), options.scene, {screen, intensities}, storage,
+    const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces}, storage,
                                        {&copy, &BandCopy::deliver}, frame.stats);
     if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
     return std::nullopt;

@@ -5,6 +5,7 @@ add_library(fxr_core STATIC
     decimal.cpp
     obj_parse.cpp
     winding.cpp
+    edges.cpp
     place.cpp
     normals.cpp
     body.cpp

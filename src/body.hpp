@@ -20,6 +20,9 @@ struct Body {
     // triangle, nonzero where a face seen from behind is drawn, lit with its normals turned, instead
     // of culled. Empty: every face one-sided.
     std::span<const std::uint8_t> two_sided = {};
+    // The face across each edge (edges.hpp: 3 per triangle, kNoNeighbour where none), with which
+    // the wireframe draws a shared edge once. Empty: each face draws its whole outline.
+    std::span<const std::uint32_t> neighbours = {};
 };
 
 // Where prepare_body writes: each span at least as long as the raw mesh needs.

@@ -22,7 +22,8 @@ constexpr bool faces_eye(const Vec3q14& normal, const Vec3q16& point_on_face, co
 
 // In the projection plane (6.3): the projected corners run counter-clockwise as the viewer sees
 // them (positive signed area), as the outside of a counter-clockwise face does.
-constexpr bool faces_viewer(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c) {
+template <typename Point>
+constexpr bool faces_viewer(const Point& a, const Point& b, const Point& c) {
     return signed_area2(a, b, c) > 0;
 }
 

@@ -5,6 +5,7 @@
 
 #include "band.hpp"
 #include "fixed.hpp"
+#include "target.hpp"
 
 namespace fxr {
 
@@ -39,7 +40,7 @@ void draw_line_px(Target& target, std::int64_t x0, std::int64_t y0, std::int64_t
     const std::int64_t d_minor = x_major ? y1 - y0 : (x1 > x0 ? x1 - x0 : x0 - x1);
     const std::int64_t major_size = x_major ? width : height, minor_size = x_major ? height : width;
     if (d_major == 0) {  // a single pixel
-        if (x0 >= 0 && x0 < width && y0 >= 0 && y0 < height) target.put(static_cast<std::size_t>(y0 * width + x0), level);
+        if (x0 >= 0 && x0 < width && y0 >= 0 && y0 < height) pen_of(target, level).put(static_cast<std::size_t>(y0 * width + x0));
         return;
     }
     // The range of t whose pixels are inside the frame: all of it when both ends are.
@@ -81,8 +82,10 @@ void draw_line_px(Target& target, std::int64_t x0, std::int64_t y0, std::int64_t
     std::int64_t index = (x_major ? minor : major) * width + (x_major ? major : minor);
     const std::int64_t major_index_step = x_major ? major_step : width;
     const std::int64_t minor_index_step = x_major ? width : minor_step;
+    auto&& out = writer_of(target);
+    const auto pen = pen_of(out, level);
     for (std::int64_t count = t_end - t_begin + 1; count > 0; --count) {  // t = t_begin .. t_end
-        target.put(static_cast<std::size_t>(index), level);
+        pen.put(static_cast<std::size_t>(index));
         index += major_index_step;
         remainder += 2 * d_minor;
         if (remainder >= twice_major) {

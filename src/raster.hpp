@@ -20,6 +20,7 @@
 #include "band.hpp"
 #include "color.hpp"
 #include "fixed.hpp"
+#include "target.hpp"
 
 namespace fxr {
 
@@ -44,7 +45,9 @@ struct RasterVertex {
 
 // Twice the signed area, in 2^-16 pixel^2: positive when the corners run counter-clockwise as
 // the viewer sees them (y down on the screen), which is the orientation of a front face (6.3).
-constexpr std::int64_t signed_area2(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c) {
+// For any points with 24.8 members x_q8, y_q8 (RasterVertex, ScreenVertex).
+template <typename Point>
+constexpr std::int64_t signed_area2(const Point& a, const Point& b, const Point& c) {
     return std::int64_t{c.x_q8 - a.x_q8} * (b.y_q8 - a.y_q8) - std::int64_t{c.y_q8 - a.y_q8} * (b.x_q8 - a.x_q8);
 }
 
@@ -195,16 +198,6 @@ constexpr std::uint16_t depth16_of(std::int64_t z) {
 constexpr std::uint8_t level_of_accumulator(std::int64_t shade) {
     constexpr int kFraction = 22 + kAttributeExtraBits;
     return static_cast<std::uint8_t>((shade + (std::int64_t{1} << (kFraction - 1))) >> kFraction);
-}
-
-// The target's writer() where it has one (target.hpp), else the target itself.
-template <typename Target>
-constexpr decltype(auto) writer_of(Target& target) {
-    if constexpr (requires { target.writer(); }) {
-        return target.writer();
-    } else {
-        return (target);
-    }
 }
 
 } // namespace detail

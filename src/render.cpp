@@ -2,6 +2,7 @@
 
 #include "clip.hpp"
 #include "cull.hpp"
+#include "edges.hpp"
 #include "line.hpp"
 #include "raster.hpp"
 #include "shading.hpp"
@@ -35,6 +36,7 @@ struct Frame {
     int attributes;                // per vertex: Gouraud one per channel, Phong kPhongAttributes
     bool perspective;              // perspective-correct interpolation of the attributes
     std::int32_t one_minus_near_over_far_q30;  // for perspective-correct weights, Q2.30
+    std::uint32_t* drawn_faces;    // wire: the faces drawn whole (FrameScratch), or null
 };
 
 Frame make_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, const LightTerms& light,
@@ -45,8 +47,9 @@ Frame make_frame(const Body& body, const Scene& scene, const FrameScratch& scrat
     // 1 - near / far, Q2.30: once a frame.
     const std::int32_t one_minus = static_cast<std::int32_t>(
         kOneQ30 - floor_div(std::int64_t{view.near_q16} << kQ30, std::int64_t{view.far_q16}));
-    return {body, scene, scratch, light, view, scale_q16, channels, attributes, scene.perspective_correct && attributes > 0,
-            one_minus};
+    const bool shared_edges = scene.mode == ShadeMode::wire && !body.neighbours.empty() && !scratch.drawn_faces.empty();
+    return {body,     scene, scratch, light, view, scale_q16, channels, attributes, scene.perspective_correct && attributes > 0,
+            one_minus, shared_edges ? scratch.drawn_faces.data() : nullptr};
 }
 
 // The largest channel value of the model over the body: at the vertices (Gouraud, Phong) or at the
@@ -76,6 +79,12 @@ Status prepare_frame(const Body& body, const Scene& scene, const FrameScratch& s
     const std::size_t channels = scene.lighting.rgb ? kChannels : 1;
     if (scratch.screen.size() < vertices || (gouraud && scratch.intensity_q8.size() < intensity_entries(vertices, scene.lighting))) {
         return Status::storage_too_small;
+    }
+    const std::size_t triangles = body.triangles.size();
+    if (!body.neighbours.empty() && body.neighbours.size() < 3 * triangles) return Status::storage_too_small;
+    if (!scratch.drawn_faces.empty()) {
+        if (scratch.drawn_faces.size() < drawn_face_words(triangles)) return Status::storage_too_small;
+        for (std::uint32_t& word : scratch.drawn_faces.first(drawn_face_words(triangles))) word = 0;
     }
     if (!lighting_in_range(scene.lighting)) return Status::out_of_range;
     const Status status = make_view(scene.camera, viewport, scene.bounds, view);
@@ -162,6 +171,28 @@ struct FacePolygon {
     int count;
     bool back;
 };
+
+// Wire with shared edges: the faces drawn whole (not clipped) so far, a bit each.
+void note_drawn_whole(const Frame& f, std::size_t i, Verdict verdict) {
+    if (f.drawn_faces != nullptr && verdict == Verdict::drawn) f.drawn_faces[i / 32] |= std::uint32_t{1} << (i % 32);
+}
+bool drawn_whole(const Frame& f, std::uint32_t i) { return ((f.drawn_faces[i / 32] >> (i % 32)) & 1u) != 0; }
+
+// The edges of face i (drawn whole) but those a face drawn whole before it shares, which drew them:
+// each edge of the mesh once, with the pixels of either face's (draw_line orders its ends).
+template <typename Target>
+void draw_shared_outline(Target& target, const Frame& f, std::size_t i) {
+    const Triangle& t = f.body.triangles[i];
+    const std::uint32_t corner[3] = {t.a, t.b, t.c};
+    const ScreenVertex* const screen = f.scratch.screen.data();
+    for (std::size_t k = 0; k < 3; ++k) {
+        const std::uint32_t across = f.body.neighbours[3 * i + k];
+        if (across < i && drawn_whole(f, across)) continue;
+        const ScreenVertex& from = screen[corner[k]];
+        const ScreenVertex& to = screen[corner[k == 2 ? 0 : k + 1]];
+        draw_line(target, from.x_q8, from.y_q8, to.x_q8, to.y_q8, 255);
+    }
+}
 
 bool two_sided(const Frame& f, std::size_t i) { return !f.body.two_sided.empty() && f.body.two_sided[i] != 0; }
 
@@ -250,6 +281,11 @@ Verdict classify(const Frame& f, std::size_t i, FacePolygon& polygon) {
         behind = true;
     }
     if (!corners_drawable(f, t)) return clip_face(f, i, behind, polygon);
+    if (f.drawn_faces != nullptr) {  // wire with shared edges: drawn from the screen vertices, no polygon
+        const ScreenVertex* const s = f.scratch.screen.data();
+        const bool back = !faces_viewer(s[t.a], s[t.b], s[t.c]) || behind;
+        return back && !draw_from_behind(f, i, behind) ? Verdict::culled : Verdict::drawn;
+    }
     const std::uint32_t vertex[3] = {t.a, t.b, t.c};
     polygon.count = 3;
     for (int k = 0; k < 3; ++k) place_corner(f.scratch.screen[vertex[k]], polygon.corners[k]);
@@ -282,12 +318,16 @@ void fill_polygon(Target& target, const Frame& f, const FacePolygon& polygon, co
 }
 
 template <typename Target>
-void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon) {
+void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon, Verdict verdict) {
     target.begin_face(static_cast<std::uint32_t>(i));
     const RasterVertex* const v = polygon.corners;
     const bool rgb = f.channels == kChannels;
     switch (f.scene.mode) {
     case ShadeMode::wire:
+        if (f.drawn_faces != nullptr && verdict == Verdict::drawn) {
+            draw_shared_outline(target, f, i);
+            break;
+        }
         // The polygon's outline: a clipped face shows its edge along the near plane.
         for (int k = 0; k < polygon.count; ++k) {
             const RasterVertex& from = v[k];
@@ -339,15 +379,26 @@ void count(RenderStats& stats, Verdict verdict) {
 }
 
 // The bands a drawn face touches: the rows of its corners' pixels (which hold every pixel its
-// fill or its edges can write), clipped to the frame.
+// fill or its edges can write), clipped to the frame. The corners are the polygon's, or the
+// screen vertices' where classify() left no polygon (wire with shared edges).
 struct BandSpan {
     std::uint32_t first, last;  // last < first: no row of the frame
 };
-BandSpan band_span(const FacePolygon& polygon, int height, int band_rows) {
+BandSpan band_span(const Frame& f, std::size_t i, const FacePolygon& polygon, Verdict verdict, int height, int band_rows) {
+    std::int32_t corner_y_q8[kMaxClippedCorners] = {};
+    int corners = 3;
+    if (f.drawn_faces != nullptr && verdict == Verdict::drawn) {
+        const Triangle& t = f.body.triangles[i];
+        corner_y_q8[0] = f.scratch.screen[t.a].y_q8, corner_y_q8[1] = f.scratch.screen[t.b].y_q8,
+        corner_y_q8[2] = f.scratch.screen[t.c].y_q8;
+    } else {
+        corners = polygon.count;
+        for (int k = 0; k < corners; ++k) corner_y_q8[k] = polygon.corners[k].y_q8;
+    }
     const auto row = [](std::int32_t y_q8) { return y_q8 >> kSubpixelBits; };
-    std::int32_t top = row(polygon.corners[0].y_q8), bottom = top;
-    for (int k = 1; k < polygon.count; ++k) {
-        const std::int32_t y = row(polygon.corners[k].y_q8);
+    std::int32_t top = row(corner_y_q8[0]), bottom = top;
+    for (int k = 1; k < corners; ++k) {
+        const std::int32_t y = row(corner_y_q8[k]);
         if (y < top) top = y;
         if (y > bottom) bottom = y;
     }
@@ -377,7 +428,8 @@ Status render(const Body& body, const Scene& scene, const FrameScratch& scratch,
         FacePolygon polygon;
         const Verdict verdict = classify(frame, i, polygon);
         count(stats, verdict);
-        if (is_drawn(verdict)) draw(target, frame, i, polygon);
+        note_drawn_whole(frame, i, verdict);
+        if (is_drawn(verdict)) draw(target, frame, i, polygon, verdict);
     }
     return Status::ok;
 }
@@ -420,9 +472,10 @@ Status render_bands(const Body& body, const Scene& scene, const FrameScratch& sc
         FacePolygon polygon;
         const Verdict verdict = classify(frame, i, polygon);
         count(stats, verdict);
+        note_drawn_whole(frame, i, verdict);
         active[i] = kNotBinned;
         if (!is_drawn(verdict)) continue;
-        const BandSpan span = band_span(polygon, height, band_rows);
+        const BandSpan span = band_span(frame, i, polygon, verdict, height, band_rows);
         if (span.first > span.last) continue;
         active[i] = span.first;
         ++offsets[span.first + 1];
@@ -458,9 +511,9 @@ Status render_bands(const Body& body, const Scene& scene, const FrameScratch& sc
         for (std::size_t k = 0; k < active_count; ++k) {
             const std::uint32_t i = active[k];
             FacePolygon polygon;
-            classify(frame, i, polygon);  // the same polygon as when it was binned
-            draw(target, frame, i, polygon);
-            if (band_span(polygon, height, band_rows).last > band) active[still_active++] = i;
+            const Verdict verdict = classify(frame, i, polygon);  // the same polygon as when it was binned
+            draw(target, frame, i, polygon, verdict);
+            if (band_span(frame, i, polygon, verdict, height, band_rows).last > band) active[still_active++] = i;
         }
         active_count = still_active;
         status = sink.deliver(sink.context, target);

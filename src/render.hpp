@@ -43,7 +43,13 @@ struct Scene {
 struct FrameScratch {
     std::span<ScreenVertex> screen;          // one per vertex
     std::span<std::uint16_t> intensity_q8;   // Gouraud: one per vertex, three (R, G, B) with rgb lighting
+    // Wire, with Body::neighbours: a bit per triangle (drawn_face_words), the faces drawn whole so
+    // far, so that an edge two drawn faces share is drawn once. Empty: every face draws each edge.
+    std::span<std::uint32_t> drawn_faces = {};
 };
+
+// Words of FrameScratch::drawn_faces a body of `triangles` triangles needs.
+constexpr std::size_t drawn_face_words(std::size_t triangles) { return (triangles + 31) / 32; }
 
 // Entries of FrameScratch::intensity_q8 a body of `vertices` vertices needs under `lighting`.
 constexpr std::size_t intensity_entries(std::size_t vertices, const Lighting& lighting) {

@@ -11,7 +11,8 @@
 //   void begin_face(face)           index of the triangle in the body
 // A target may also offer writer(): a small copy with the same depth_closer and put over raw
 // pointers, which the rasteriser's inner loops use. As a local it keeps the pointers in registers;
-// through the target's spans they would be loaded again after every 16-bit store.
+// through the target's spans they would be loaded again after every 16-bit store. A writer may
+// offer pen(level) too: an object whose put(i) writes that level, its colour looked up once.
 #pragma once
 
 #include <cstdint>
@@ -58,6 +59,11 @@ struct Rgb565Target {
     void put(std::size_t i, std::uint8_t level) { pixels[i] = palette->entries[level]; }
     void put_color(std::size_t i, Rgb888 levels) { pixels[i] = pack_rgb565(levels); }
 
+    struct Pen {
+        std::uint16_t* pixels;
+        std::uint16_t colour;
+        void put(std::size_t i) const { pixels[i] = colour; }
+    };
     struct Writer {
         std::uint16_t* pixels;
         std::uint16_t* depth;
@@ -65,6 +71,7 @@ struct Rgb565Target {
         bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth, i, depth16); }
         void put(std::size_t i, std::uint8_t level) { pixels[i] = palette[level]; }
         void put_color(std::size_t i, Rgb888 levels) { pixels[i] = pack_rgb565(levels); }
+        Pen pen(std::uint8_t level) const { return {pixels, palette[level]}; }
     };
     Writer writer() const { return {pixels.data(), depth_buffer.depth.data(), palette->entries.data()}; }
     void clear(std::uint16_t background) {
@@ -155,5 +162,32 @@ struct FaceIdTarget {
         depth_buffer.clear();
     }
 };
+
+// The target's writer() where it has one, else the target itself.
+template <typename Target>
+constexpr decltype(auto) writer_of(Target& target) {
+    if constexpr (requires { target.writer(); }) {
+        return target.writer();
+    } else {
+        return (target);
+    }
+}
+
+// A pen for `level` from `out` (a writer or a target): its own where it has one, else one that
+// calls out.put(i, level).
+template <typename Out>
+struct LevelPen {
+    Out* out;
+    std::uint8_t level;
+    void put(std::size_t i) const { out->put(i, level); }
+};
+template <typename Out>
+constexpr auto pen_of(Out& out, std::uint8_t level) {
+    if constexpr (requires { out.pen(level); }) {
+        return out.pen(level);
+    } else {
+        return LevelPen<Out>{&out, level};
+    }
+}
 
 } // namespace fxr

@@ -8,6 +8,7 @@ add_executable(fxr_tests
     unit/decimal_test.cpp
     unit/obj_parse_test.cpp
     unit/winding_test.cpp
+    unit/edges_test.cpp
     unit/place_test.cpp
     unit/normals_test.cpp
     unit/body_test.cpp
@@ -34,6 +35,7 @@ add_executable(fxr_tests
     integration/random_scenes_test.cpp
     integration/clip_test.cpp
     integration/scene_test.cpp
+    integration/shared_edges_test.cpp
 )
 # These check the fixed-point helpers, the decimal reader and the placement against exact
 # 128-bit arithmetic, which 32-bit compilers lack. There the core's own paths are checked end to

@@ -40,8 +40,9 @@ TEST(FrameRam, AddsUpTheBuffers) {
     const FrameRam core = core_frame_ram(8, 12, 240, 240);
     EXPECT_EQ(core.colour, 115200u);  // 240 * 240 RGB565
     EXPECT_EQ(core.depth, 115200u);   // 16 bits a pixel
-    EXPECT_EQ(core.scratch, 8 * (sizeof(ScreenVertex) + 2));
-    EXPECT_EQ(core.body, 8u * (12 + 6) + 12u * (12 + 6));  // Q16.16 position + Q1.14 normal; indices + normal
+    EXPECT_EQ(core.scratch, 8 * (sizeof(ScreenVertex) + 2) + 4);  // + one word of drawn-face bits
+    // Q16.16 position + Q1.14 normal; indices + normal + neighbours + two-sided flag
+    EXPECT_EQ(core.body, 8u * (12 + 6) + 12u * (12 + 6 + 12 + 1));
     EXPECT_EQ(core.total(), core.colour + core.depth + core.scratch + core.body);
     const FrameRam twin = twin_frame_ram(8, 12, 320, 240);
     EXPECT_EQ(twin.colour, 153600u);
