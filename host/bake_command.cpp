@@ -102,21 +102,24 @@ std::string baked_header(const Body& body, std::string_view name, std::string_vi
                        "//   triangles       0-based vertex indices, counter-clockwise seen from outside\n"
                        "//   face_normals    Q1.14 (int16) unit normals, one per triangle\n"
                        "//   vertex_normals  Q1.14 (int16) unit normals, one per vertex\n"
+                       "//   neighbours      the face across each edge, three per triangle (edges.hpp)\n"
                        "// " + std::to_string(body.positions.size()) + " vertices, " +
                        std::to_string(body.triangles.size()) + " triangles, " +
                        std::to_string(body.positions.size() * (sizeof(Vec3q16) + sizeof(Vec3q14)) +
-                                      body.triangles.size() * (sizeof(Triangle) + sizeof(Vec3q14))) +
+                                      body.triangles.size() * (sizeof(Triangle) + sizeof(Vec3q14) + 3 * sizeof(std::uint32_t))) +
                        " bytes of constant data.\n"
-                       "#pragma once\n\n#include <cstddef>\n\n#include \"body.hpp\"\n\n"
+                       "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n#include \"body.hpp\"\n\n"
                        "namespace fxr::baked::" + std::string(name) + " {\n\n"
                        "inline constexpr std::size_t vertex_count = " + std::to_string(body.positions.size()) + ";\n"
                        "inline constexpr std::size_t triangle_count = " + std::to_string(body.triangles.size()) +
-                       ";\n\n";
+                       ";\ninline constexpr std::size_t edge_count = 3 * triangle_count;\n\n";
     append_array(text, "Vec3q16", "positions", "vertex_count", body.positions, append_vec3<std::int32_t>);
     append_array(text, "Triangle", "triangles", "triangle_count", body.triangles, append_triangle);
     append_array(text, "Vec3q14", "face_normals", "triangle_count", body.face_normals, append_vec3<std::int16_t>);
     append_array(text, "Vec3q14", "vertex_normals", "vertex_count", body.vertex_normals, append_vec3<std::int16_t>);
-    text += "inline constexpr Body body{positions, triangles, face_normals, vertex_normals};\n\n"
+    append_array(text, "std::uint32_t", "neighbours", "edge_count", body.neighbours,
+                 [](std::string& t, std::uint32_t n) { t += std::to_string(n) + "u,"; });
+    text += "inline constexpr Body body{positions, triangles, face_normals, vertex_normals, {}, neighbours};\n\n"
             "} // namespace fxr::baked::" + std::string(name) + "\n";
     return text;
 }

@@ -61,16 +61,17 @@ struct Edge {
     std::int64_t origin;  // E at the centre of pixel (0, 0), minus 1 unless the edge is top or left
 };
 
+// Top-left rule: a pixel centre exactly on an edge belongs to the triangle only if the edge is a
+// left edge (going down, dy > 0, for this orientation) or a top edge (horizontal, going left).
+// Triangles that share an edge see it with opposite directions, so exactly one of them owns it.
+constexpr bool is_top_left(std::int64_t dx, std::int64_t dy) { return dy > 0 || (dy == 0 && dx < 0); }
+
 [[gnu::always_inline]] constexpr Edge make_edge(const RasterVertex& a, const RasterVertex& b) {
     const std::int64_t dx = b.x_q8 - a.x_q8;
     const std::int64_t dy = b.y_q8 - a.y_q8;
-    // Top-left rule: a pixel centre exactly on an edge belongs to the triangle only if the edge is
-    // a left edge (going down, dy > 0, for this orientation) or a top edge (horizontal, going left).
-    // Triangles that share an edge see it with opposite directions, so exactly one of them owns it.
-    const bool top_left = dy > 0 || (dy == 0 && dx < 0);
     const std::int64_t centre = 1 << (kSubpixelBits - 1);
     const std::int64_t at_origin = (centre - a.x_q8) * dy - (centre - a.y_q8) * dx;
-    return {dy << kSubpixelBits, -(dx << kSubpixelBits), top_left ? at_origin : at_origin - 1};
+    return {dy << kSubpixelBits, -(dx << kSubpixelBits), is_top_left(dx, dy) ? at_origin : at_origin - 1};
 }
 
 constexpr std::int64_t at(const Edge& e, std::int64_t x, std::int64_t y) {
@@ -163,13 +164,11 @@ struct Attribute {
         const std::int64_t dy_q8 = y * (1 << kSubpixelBits) + half - y0_q8;
         return base + ((step_x * dx_q8 + step_y * dy_q8 + (1 << (kSubpixelBits - 1))) >> kSubpixelBits);
     }
+};
 
-    // The value at a pixel of weights w1, w2 (inside the triangle), with `inverse` the reciprocal
-    // of area2 >> shift, which is below 2^31: the products stay below 2^61.
-    constexpr std::int64_t value(std::int64_t w1, std::int64_t w2, int shift, Reciprocal inverse) const {
-        const std::int64_t numerator = (w1 >> shift) * delta1 + (w2 >> shift) * delta2;
-        return base + mul_shift(numerator, inverse.mantissa, inverse.shift - kAttributeExtraBits);
-    }
+// What the exact evaluation of an attribute needs: Attribute's base, delta1 and delta2.
+struct ExactPlane {
+    std::int64_t base, delta1, delta2;
 };
 
 // Boxes of at most this many pixel centres are filled by testing each (see fill_triangle).
@@ -183,8 +182,19 @@ struct ExactAttributes {
     explicit constexpr ExactAttributes(std::int64_t area2)
         : shift(bit_length(static_cast<std::uint64_t>(area2)) > 31 ? bit_length(static_cast<std::uint64_t>(area2)) - 31 : 0),
           inverse(reciprocal(static_cast<std::uint64_t>(area2 >> shift))) {}
-    constexpr std::int64_t value(const Attribute& a, std::int64_t w1, std::int64_t w2) const {
-        return a.value(w1, w2, shift, inverse);
+    // For area2 below 2^31 (small triangles): no scaling.
+    static constexpr ExactAttributes below_2_31(std::int64_t area2) {
+        ExactAttributes exact;
+        exact.inverse = reciprocal(static_cast<std::uint64_t>(area2));
+        return exact;
+    }
+    // The value of plane `a` (Attribute or ExactPlane) at a pixel of weights w1, w2 (inside the
+    // triangle): inverse is the reciprocal of area2 >> shift, which is below 2^31, so the products
+    // stay below 2^61.
+    template <typename Plane>
+    constexpr std::int64_t value(const Plane& a, std::int64_t w1, std::int64_t w2) const {
+        const std::int64_t numerator = (w1 >> shift) * a.delta1 + (w2 >> shift) * a.delta2;
+        return a.base + mul_shift(numerator, inverse.mantissa, inverse.shift - kAttributeExtraBits);
     }
 };
 
@@ -240,6 +250,20 @@ struct PixelBox {
     std::int64_t x_begin, x_end, y_begin, y_end;
 };
 
+// An edge function over a small triangle's box, in 32 bits: its value at the centre of the box's
+// first pixel and its steps. A small box is at most kSmallBoxPixels pixels wide or high, so the
+// triangle's corners lie within 17 * 256 < 2^13 of each centre of the box in 24.8 and the edge's
+// extent is below that too: |E| < 2 * 2^13 * 2^13 = 2^27 over the box (the same value as Edge's,
+// exactly), and the area below 2^27.
+struct SmallEdge {
+    std::int32_t at_box, step_x, step_y;
+};
+constexpr SmallEdge small_edge(const RasterVertex& a, const RasterVertex& b, std::int32_t x_q8, std::int32_t y_q8) {
+    const std::int32_t dx = b.x_q8 - a.x_q8, dy = b.y_q8 - a.y_q8;
+    const std::int32_t e = (x_q8 - a.x_q8) * dy - (y_q8 - a.y_q8) * dx;
+    return {is_top_left(dx, dy) ? e : e - 1, dy * (1 << kSubpixelBits), -dx * (1 << kSubpixelBits)};
+}
+
 // Small triangles (a box of at most kSmallBoxPixels pixel centres, the common case in dense
 // meshes) test every centre of the box and evaluate the attributes exactly where one is inside:
 // cheaper than setting up the rows' DDAs and gradients.
@@ -247,25 +271,26 @@ template <typename Shader, typename Target>
 void fill_small_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                          const Shader& shader, std::int64_t area2, const PixelBox& box, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
-    const Edge e0 = make_edge(v1, v2);  // w0: weight of v0
-    const Edge e1 = make_edge(v2, v0);  // w1: weight of v1
-    const Edge e2 = make_edge(v0, v1);  // w2: weight of v2
-    const ExactAttributes exact(area2);
+    const std::int32_t x_q8 = static_cast<std::int32_t>(box.x_begin) * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1));
+    const std::int32_t y_q8 = static_cast<std::int32_t>(box.y_begin) * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1));
+    const SmallEdge e0 = small_edge(v1, v2, x_q8, y_q8);  // w0: weight of v0
+    const SmallEdge e1 = small_edge(v2, v0, x_q8, y_q8);  // w1: weight of v1
+    const SmallEdge e2 = small_edge(v0, v1, x_q8, y_q8);  // w2: weight of v2
+    const ExactAttributes exact = ExactAttributes::below_2_31(area2);
     auto&& out = writer_of(target);
     const auto exact_attribute = [&](std::int32_t a0, std::int32_t a1, std::int32_t a2) {
-        return Attribute{std::int64_t{a0} << kAttributeExtraBits, a1 - a0, a2 - a0, 0, 0};
+        return ExactPlane{std::int64_t{a0} << kAttributeExtraBits, a1 - a0, a2 - a0};
     };
-    const Attribute depth = exact_attribute(v0.depth_q30, v1.depth_q30, v2.depth_q30);
-    std::array<Attribute, kCount> attributes;
+    const ExactPlane depth = exact_attribute(v0.depth_q30, v1.depth_q30, v2.depth_q30);
+    std::array<ExactPlane, kCount> attributes;
     for (std::size_t k = 0; k < kCount; ++k) {
         attributes[k] = exact_attribute(v0.attribute[k], v1.attribute[k], v2.attribute[k]);
     }
-    std::int64_t w0_row = at(e0, box.x_begin, box.y_begin), w1_row = at(e1, box.x_begin, box.y_begin),
-                 w2_row = at(e2, box.x_begin, box.y_begin);
+    std::int32_t w0_row = e0.at_box, w1_row = e1.at_box, w2_row = e2.at_box;
     std::size_t row_index = static_cast<std::size_t>((box.y_begin - first_row) * target.width);
     for (std::int64_t y = box.y_begin; y < box.y_end; ++y, row_index += static_cast<std::size_t>(target.width),
                       w0_row += e0.step_y, w1_row += e1.step_y, w2_row += e2.step_y) {
-        std::int64_t w0 = w0_row, w1 = w1_row, w2 = w2_row;
+        std::int32_t w0 = w0_row, w1 = w1_row, w2 = w2_row;
         for (std::int64_t x = box.x_begin; x < box.x_end; ++x, w0 += e0.step_x, w1 += e1.step_x, w2 += e2.step_x) {
             if ((w0 | w1 | w2) < 0) continue;
             const std::size_t index = row_index + static_cast<std::size_t>(x);
@@ -451,13 +476,13 @@ void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVer
 // Fills the triangle v0 v1 v2 if its signed_area2 is positive (callers orient or cull first), in
 // the rows the target holds (see band.hpp): a band gets exactly the pixels of the whole frame's.
 // Each pixel passes the target's depth test first; then `shader` colours it from the attributes
-// interpolated linearly on the screen (6.4's shading).
+// interpolated linearly on the screen (6.4's shading). `area2` must be signed_area2(v0, v1, v2)
+// (the caller's orientation test has it already).
 template <typename Shader, typename Target>
 void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
-                   const Shader& shader) {
+                   const Shader& shader, std::int64_t area2) {
     using namespace detail;
     static_assert(Shader::kAttributes <= kMaxRasterAttributes);
-    const std::int64_t area2 = signed_area2(v0, v1, v2);
     if (area2 <= 0) return;
 
     const RowRange rows = rows_held(target);
@@ -477,6 +502,12 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
     } else {
         fill_large_triangle(target, v0, v1, v2, shader, area2, box, rows.begin);
     }
+}
+
+template <typename Shader, typename Target>
+void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+                   const Shader& shader) {
+    fill_triangle(target, v0, v1, v2, shader, signed_area2(v0, v1, v2));
 }
 
 } // namespace fxr

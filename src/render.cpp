@@ -163,11 +163,13 @@ void weight_attributes(const Frame& f, const ScreenVertex& s, RasterVertex& r) {
 enum class Verdict : std::uint8_t { culled, rejected, drawn, clipped };
 
 // A face as the rasteriser takes it: a convex polygon, counter-clockwise on the screen, filled as a
-// fan from corners[0]: corners 0 1 2, and 0 2 3 where near-plane clipping left four. `back`: the
-// face is seen from behind (two-sided faces, and any face with culling off) and its corners were
-// put in reverse order (corners[0] kept first); two-sided ones are lit from behind.
+// fan from corners[0]: corners 0 1 2, and 0 2 3 where near-plane clipping left four, of twice the
+// signed areas fan_area2 (the orientation test's, kept for the rasteriser). `back`: the face is
+// seen from behind (two-sided faces, and any face with culling off) and its corners were put in
+// reverse order (corners[0] kept first); two-sided ones are lit from behind.
 struct FacePolygon {
     RasterVertex corners[kMaxClippedCorners];
+    std::int64_t fan_area2[kMaxClippedCorners - 2];
     int count;
     bool back;
 };
@@ -196,19 +198,26 @@ void draw_shared_outline(Target& target, const Frame& f, std::size_t i) {
 
 bool two_sided(const Frame& f, std::size_t i) { return !f.body.two_sided.empty() && f.body.two_sided[i] != 0; }
 
+// Reverses corners 1 .. count-1, so the fan's triangles come in reverse order, each turned over.
 void face_the_viewer(FacePolygon& polygon) {
     for (int k = 1, m = polygon.count - 1; k < m; ++k, --m) {
         const RasterVertex swap = polygon.corners[k];
         polygon.corners[k] = polygon.corners[m];
         polygon.corners[m] = swap;
     }
+    const int fan = polygon.count - 2;
+    std::int64_t reversed[kMaxClippedCorners - 2];
+    for (int k = 0; k < fan; ++k) reversed[k] = -polygon.fan_area2[fan - 1 - k];
+    for (int k = 0; k < fan; ++k) polygon.fan_area2[k] = reversed[k];
 }
 
-// Twice the polygon's signed area on the screen (6.3 for the clipped face): the sum over its fan.
-std::int64_t polygon_area2(const FacePolygon& polygon) {
+// Twice the polygon's signed area on the screen (6.3 for the clipped face): the sum over its fan,
+// whose triangles' areas it keeps.
+std::int64_t polygon_area2(FacePolygon& polygon) {
     std::int64_t area2 = 0;
     for (int k = 1; k + 1 < polygon.count; ++k) {
-        area2 += signed_area2(polygon.corners[0], polygon.corners[k], polygon.corners[k + 1]);
+        polygon.fan_area2[k - 1] = signed_area2(polygon.corners[0], polygon.corners[k], polygon.corners[k + 1]);
+        area2 += polygon.fan_area2[k - 1];
     }
     return area2;
 }
@@ -289,7 +298,8 @@ Verdict classify(const Frame& f, std::size_t i, FacePolygon& polygon) {
     const std::uint32_t vertex[3] = {t.a, t.b, t.c};
     polygon.count = 3;
     for (int k = 0; k < 3; ++k) place_corner(f.scratch.screen[vertex[k]], polygon.corners[k]);
-    polygon.back = !faces_viewer(polygon.corners[0], polygon.corners[1], polygon.corners[2]) || behind;
+    polygon.fan_area2[0] = signed_area2(polygon.corners[0], polygon.corners[1], polygon.corners[2]);
+    polygon.back = polygon.fan_area2[0] <= 0 || behind;  // faces_viewer (6.3)
     if (polygon.back && !draw_from_behind(f, i, behind)) return Verdict::culled;
     if (f.attributes > 0) {
         const bool lit_back = polygon.back && two_sided(f, i);
@@ -311,9 +321,9 @@ void fill_polygon(Target& target, const Frame& f, const FacePolygon& polygon, co
     const RasterVertex* const v = polygon.corners;
     if (f.perspective) {
         const PerspectiveShader<Shader> corrected{shader};
-        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], corrected);
+        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], corrected, polygon.fan_area2[k - 1]);
     } else {
-        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], shader);
+        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
     }
 }
 

@@ -33,6 +33,7 @@ std::uint16_t frame_pixels[kPixels];
 std::uint16_t depth_q16[kPixels];
 ScreenVertex screen_vertices[baremetal::kMaxBakedVertices];
 std::uint16_t vertex_intensities_q8[baremetal::kMaxBakedVertices];
+std::uint32_t drawn_faces[drawn_face_words(baremetal::kMaxBakedTriangles)];
 
 // The bench preset's scene (RenderOptions::apply_bench_preset): eye (0,0,3) looking at the
 // origin, up +y, a vertical field of view of 41.709 degrees (Q16.16), a directional light from
@@ -73,7 +74,9 @@ bool render_and_report(const baremetal::BakedBody& baked, ShadeMode mode) {
     const Body& body = *baked.body;
     Rgb565Target target{frame_pixels, {depth_q16}, kWidth, kHeight, &kWhite};
     target.clear(kBackground);
-    const FrameScratch scratch{{screen_vertices, body.positions.size()}, {vertex_intensities_q8, body.positions.size()}};
+    const FrameScratch scratch{{screen_vertices, body.positions.size()},
+                               {vertex_intensities_q8, body.positions.size()},
+                               {drawn_faces, drawn_face_words(body.triangles.size())}};
     RenderStats stats{};
     fxr_frame_begin();
     const Status status = render(body, bench_scene(mode), scratch, target, stats);

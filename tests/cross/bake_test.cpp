@@ -47,6 +47,7 @@ TEST(BakedBody, HoldsTheArraysOfTheLoadedObj) {
     EXPECT_TRUE(same(baked.triangles, loaded.body().triangles));
     EXPECT_TRUE(same(baked.face_normals, loaded.body().face_normals));
     EXPECT_TRUE(same(baked.vertex_normals, loaded.body().vertex_normals));
+    EXPECT_TRUE(same(baked.neighbours, loaded.body().neighbours));
 }
 
 TEST(BakedBody, RendersBitIdenticalToTheLoadedObj) {
