@@ -282,7 +282,7 @@ bool corners_drawable(const Frame& f, const Triangle& t) {
 // Back-face removal (6.1 in the scene, 6.3 on the screen), near-plane clipping, and the polygon as
 // the rasteriser takes it: counter-clockwise on the screen. A two-sided face (an open part) that
 // faces away is drawn from behind, lit with its normals turned.
-Verdict classify(const Frame& f, std::size_t i, FacePolygon& polygon) {
+[[gnu::always_inline]] inline Verdict classify(const Frame& f, std::size_t i, FacePolygon& polygon) {
     const Triangle& t = f.body.triangles[i];
     bool behind = false;
     if (f.scene.cull == CullMode::scene && !faces_eye(f.body.face_normals[i], f.body.positions[t.a], f.scene.camera.eye)) {
