@@ -182,8 +182,10 @@ bool drawn_whole(const Frame& f, std::uint32_t i) { return ((f.drawn_faces[i / 3
 
 // The edges of face i (drawn whole) but those a face drawn whole before it shares, which drew them:
 // each edge of the mesh once, with the pixels of either face's (draw_line orders its ends).
+// Flattened: the lines' set-up inlined, without a call per line.
 template <typename Target>
-void draw_shared_outline(Target& target, const Frame& f, std::size_t i) {
+[[gnu::flatten]] void draw_shared_outline(Target& target, const Frame& f, std::size_t i) {
+    target.begin_face(static_cast<std::uint32_t>(i));
     const Triangle& t = f.body.triangles[i];
     const std::uint32_t corner[3] = {t.a, t.b, t.c};
     const ScreenVertex* const screen = f.scratch.screen.data();
@@ -328,16 +330,12 @@ void fill_polygon(Target& target, const Frame& f, const FacePolygon& polygon, co
 }
 
 template <typename Target>
-void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon, Verdict verdict) {
+void draw_polygon(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon) {
     target.begin_face(static_cast<std::uint32_t>(i));
     const RasterVertex* const v = polygon.corners;
     const bool rgb = f.channels == kChannels;
     switch (f.scene.mode) {
     case ShadeMode::wire:
-        if (f.drawn_faces != nullptr && verdict == Verdict::drawn) {
-            draw_shared_outline(target, f, i);
-            break;
-        }
         // The polygon's outline: a clipped face shows its edge along the near plane.
         for (int k = 0; k < polygon.count; ++k) {
             const RasterVertex& from = v[k];
@@ -373,6 +371,17 @@ void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& poly
             fill_polygon(target, f, polygon, PhongShader<false>{&f.light, f.range_scale_q16});
         }
         break;
+    }
+}
+
+// A drawn face: its polygon, or (wire with shared edges, a face drawn whole) its edges.
+template <typename Target>
+[[gnu::always_inline]] inline void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon,
+                                        Verdict verdict) {
+    if (f.drawn_faces != nullptr && verdict == Verdict::drawn) {
+        draw_shared_outline(target, f, i);
+    } else {
+        draw_polygon(target, f, i, polygon);
     }
 }
 
