@@ -284,6 +284,8 @@ bool corners_drawable(const Frame& f, const Triangle& t) {
 // Back-face removal (6.1 in the scene, 6.3 on the screen), near-plane clipping, and the polygon as
 // the rasteriser takes it: counter-clockwise on the screen. A two-sided face (an open part) that
 // faces away is drawn from behind, lit with its normals turned.
+// kAttributes: also the corners' attributes (not needed to bin a face by band).
+template <bool kAttributes = true>
 [[gnu::always_inline]] inline Verdict classify(const Frame& f, std::size_t i, FacePolygon& polygon) {
     const Triangle& t = f.body.triangles[i];
     bool behind = false;
@@ -303,7 +305,7 @@ bool corners_drawable(const Frame& f, const Triangle& t) {
     polygon.fan_area2[0] = signed_area2(polygon.corners[0], polygon.corners[1], polygon.corners[2]);
     polygon.back = polygon.fan_area2[0] <= 0 || behind;  // faces_viewer (6.3)
     if (polygon.back && !draw_from_behind(f, i, behind)) return Verdict::culled;
-    if (f.attributes > 0) {
+    if (kAttributes && f.attributes > 0) {
         const bool lit_back = polygon.back && two_sided(f, i);
         for (int k = 0; k < 3; ++k) {
             vertex_attributes(f, vertex[k], lit_back, polygon.corners[k].attribute);
@@ -403,24 +405,31 @@ void count(RenderStats& stats, Verdict verdict) {
 struct BandSpan {
     std::uint32_t first, last;  // last < first: no row of the frame
 };
-BandSpan band_span(const Frame& f, std::size_t i, const FacePolygon& polygon, Verdict verdict, int height, int band_rows) {
-    std::int32_t corner_y_q8[kMaxClippedCorners] = {};
-    int corners = 3;
+struct RowSpan {
+    std::int32_t top, bottom;  // frame rows, not clipped
+};
+[[gnu::always_inline]] inline RowSpan row_span(const Frame& f, std::size_t i, const FacePolygon& polygon, Verdict verdict) {
+    const auto row = [](std::int32_t y_q8) { return y_q8 >> kSubpixelBits; };
+    const auto take = [&](RowSpan& span, std::int32_t y_q8) {
+        const std::int32_t y = row(y_q8);
+        span.top = y < span.top ? y : span.top;
+        span.bottom = y > span.bottom ? y : span.bottom;
+    };
     if (f.drawn_faces != nullptr && verdict == Verdict::drawn) {
         const Triangle& t = f.body.triangles[i];
-        corner_y_q8[0] = f.scratch.screen[t.a].y_q8, corner_y_q8[1] = f.scratch.screen[t.b].y_q8,
-        corner_y_q8[2] = f.scratch.screen[t.c].y_q8;
-    } else {
-        corners = polygon.count;
-        for (int k = 0; k < corners; ++k) corner_y_q8[k] = polygon.corners[k].y_q8;
+        const ScreenVertex* const screen = f.scratch.screen.data();
+        RowSpan span{row(screen[t.a].y_q8), row(screen[t.a].y_q8)};
+        take(span, screen[t.b].y_q8);
+        take(span, screen[t.c].y_q8);
+        return span;
     }
-    const auto row = [](std::int32_t y_q8) { return y_q8 >> kSubpixelBits; };
-    std::int32_t top = row(corner_y_q8[0]), bottom = top;
-    for (int k = 1; k < corners; ++k) {
-        const std::int32_t y = row(corner_y_q8[k]);
-        if (y < top) top = y;
-        if (y > bottom) bottom = y;
-    }
+    RowSpan span{row(polygon.corners[0].y_q8), row(polygon.corners[0].y_q8)};
+    for (int k = 1; k < polygon.count; ++k) take(span, polygon.corners[k].y_q8);
+    return span;
+}
+BandSpan band_span(const Frame& f, std::size_t i, const FacePolygon& polygon, Verdict verdict, int height, int band_rows) {
+    const RowSpan rows = row_span(f, i, polygon, verdict);
+    std::int32_t top = rows.top, bottom = rows.bottom;
     if (top < 0) top = 0;
     if (bottom >= height) bottom = height - 1;
     if (bottom < top) return {1, 0};
@@ -489,7 +498,7 @@ Status render_bands(const Body& body, const Scene& scene, const FrameScratch& sc
     for (std::uint32_t& o : offsets) o = 0;
     for (std::size_t i = 0; i < triangles; ++i) {
         FacePolygon polygon;
-        const Verdict verdict = classify(frame, i, polygon);
+        const Verdict verdict = classify<false>(frame, i, polygon);
         count(stats, verdict);
         note_drawn_whole(frame, i, verdict);
         active[i] = kNotBinned;
@@ -529,10 +538,13 @@ Status render_bands(const Body& body, const Scene& scene, const FrameScratch& sc
         std::size_t still_active = 0;
         for (std::size_t k = 0; k < active_count; ++k) {
             const std::uint32_t i = active[k];
+            // The same verdict and polygon as when it was binned; a face drawn whole with shared
+            // edges needs no polygon.
             FacePolygon polygon;
-            const Verdict verdict = classify(frame, i, polygon);  // the same polygon as when it was binned
+            const Verdict verdict =
+                frame.drawn_faces != nullptr && drawn_whole(frame, i) ? Verdict::drawn : classify(frame, i, polygon);
             draw(target, frame, i, polygon, verdict);
-            if (band_span(frame, i, polygon, verdict, height, band_rows).last > band) active[still_active++] = i;
+            if (row_span(frame, i, polygon, verdict).bottom >= target.band.end) active[still_active++] = i;  // a band below
         }
         active_count = still_active;
         status = sink.deliver(sink.context, target);
