@@ -214,7 +214,9 @@ constexpr std::uint8_t level_of_accumulator(std::int64_t shade) {
 
 // Shaders: what each covered pixel that passes the depth test gets, from the triangle's
 // interpolated attributes (RasterVertex::attribute[0 .. kAttributes), in the accumulator format).
-// A shader has `static constexpr std::size_t kAttributes` and `void shade(Writer&, index, attributes)`.
+// A shader has `static constexpr std::size_t kAttributes` and `void shade(Writer&, index, attributes)`,
+// and may have bind(Writer&): an object whose shade(index, attributes) does the same with what it
+// writes prepared once per triangle.
 
 // Constant shading: one level for the whole face.
 struct FlatShader {
@@ -222,6 +224,14 @@ struct FlatShader {
     std::uint8_t level;
     template <typename Writer>
     void shade(Writer& out, std::size_t index, const std::array<std::int64_t, 0>&) const { out.put(index, level); }
+    template <typename Writer>
+    auto bind(Writer& out) const {
+        struct Painter {
+            decltype(pen_of(out, std::uint8_t{})) pen;  // the level's colour, looked up once
+            void shade(std::size_t index, const std::array<std::int64_t, 0>&) const { pen.put(index); }
+        };
+        return Painter{pen_of(out, level)};
+    }
 };
 
 // Gouraud shading of one channel: attribute 0 is the intensity, Q8.22 at the corners.
@@ -244,6 +254,23 @@ struct GouraudRgbShader {
 };
 
 namespace detail {
+
+// `shader` bound to `out` for one triangle: its bind() where it has one, else a forwarder.
+template <typename Shader, typename Out>
+struct BoundShader {
+    const Shader& shader;
+    Out& out;
+    template <typename Values>
+    void shade(std::size_t index, const Values& values) const { shader.shade(out, index, values); }
+};
+template <typename Shader, typename Out>
+constexpr auto bind_shader(const Shader& shader, Out& out) {
+    if constexpr (requires { shader.bind(out); }) {
+        return shader.bind(out);
+    } else {
+        return BoundShader<Shader, Out>{shader, out};
+    }
+}
 
 // The pixels a triangle may cover: [x_begin, x_end) x [y_begin, y_end), within the target.
 struct PixelBox {
@@ -278,6 +305,7 @@ void fill_small_triangle(Target& target, const RasterVertex& v0, const RasterVer
     const SmallEdge e2 = small_edge(v0, v1, x_q8, y_q8);  // w2: weight of v2
     const ExactAttributes exact = ExactAttributes::below_2_31(area2);
     auto&& out = writer_of(target);
+    const auto paint = bind_shader(shader, out);
     const auto exact_attribute = [&](std::int32_t a0, std::int32_t a1, std::int32_t a2) {
         return ExactPlane{std::int64_t{a0} << kAttributeExtraBits, a1 - a0, a2 - a0};
     };
@@ -297,7 +325,7 @@ void fill_small_triangle(Target& target, const RasterVertex& v0, const RasterVer
             if (!out.depth_closer(index, depth16_of(exact.value(depth, w1, w2)))) continue;
             std::array<std::int64_t, kCount> values;
             for (std::size_t k = 0; k < kCount; ++k) values[k] = exact.value(attributes[k], w1, w2);
-            shader.shade(out, index, values);
+            paint.shade(index, values);
         }
     }
 }
@@ -323,6 +351,7 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
     constexpr std::size_t kCount = Shader::kAttributes;
     const Shader shader = shader_ref;  // a local: the pixel writes cannot change it
     auto&& out = writer_of(target);
+    const auto paint = bind_shader(shader, out);
     const Attribute& depth = planes.depth;
     const std::array<Attribute, kCount>& attributes = planes.attributes;
     // The attributes at pixel 0 of each row (the plane extrapolated there: a pixel's value is the
@@ -355,7 +384,7 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
             std::size_t index = row_index + static_cast<std::size_t>(left);
             const std::size_t end = row_index + static_cast<std::size_t>(right);
             do {
-                if (out.depth_closer(index, depth16_of(z))) shader.shade(out, index, values);
+                if (out.depth_closer(index, depth16_of(z))) paint.shade(index, values);
                 z += z_step_x;
                 for (std::size_t k = 0; k < kCount; ++k) values[k] += attributes[k].step_x;
             } while (++index != end);
