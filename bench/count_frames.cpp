@@ -1,5 +1,5 @@
 // Frames for callgrind: every case (body x size x mode x renderer: core render() or the float
-// twin's render_float()) rendered once uncounted, then once with callgrind collecting, and its
+// twin's render_float(), which has no Phong) rendered once uncounted, then once with callgrind collecting, and its
 // counts dumped apart under the case's name. Run it under
 //     valgrind --tool=callgrind --collect-atstart=no fxr_count_frames [BODY ...]
 // (bench/count_instructions.sh does, and reads the dumps). Clearing the frame is not counted.
@@ -22,7 +22,7 @@ namespace {
 using fxr::bench::BenchBody;
 using fxr::bench::BenchFrame;
 
-constexpr std::string_view kModeNames[] = {"wire", "flat", "gouraud"};
+constexpr std::string_view kModeNames[] = {"wire", "flat", "gouraud", "phong"};
 
 // Renders one case and dumps its count; returns false when a renderer fails.
 bool count_case(const BenchBody& body, fxr::bench::FrameSize size, fxr::ShadeMode mode, bool twin) {
@@ -63,8 +63,10 @@ int main(int argc, char** argv) {
             return 1;
         }
         for (const fxr::bench::FrameSize size : fxr::bench::kBenchSizes) {
-            for (const fxr::ShadeMode mode : {fxr::ShadeMode::wire, fxr::ShadeMode::flat, fxr::ShadeMode::gouraud}) {
+            for (const fxr::ShadeMode mode :
+                 {fxr::ShadeMode::wire, fxr::ShadeMode::flat, fxr::ShadeMode::gouraud, fxr::ShadeMode::phong}) {
                 for (const bool twin : {false, true}) {
+                    if (twin && mode == fxr::ShadeMode::phong) continue;
                     if (!count_case(body, size, mode, twin)) {
                         std::fprintf(stderr, "fxr_count_frames: %s: cannot render\n", name.c_str());
                         return 1;

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Instructions per frame on the reference scene (fxr render --preset bench), counted by callgrind:
 # a figure that does not depend on the machine's load. For each body, 240x240 and 320x240, wire,
-# flat and Gouraud, it counts the core's render() and the float twin's render_float() (clearing
-# the frame not included), then prints
+# flat, Gouraud and Phong, it counts the core's render() and (but Phong) the float twin's
+# render_float() (clearing the frame not included), then prints
 #   1. instructions per frame of both and the ratio core / twin,
 #   2. the RAM a frame of the core needs (and the twin's for comparison),
 #   3. the cost fit: instructions = a x triangles + b x drawn triangles + c x covered pixels, least
@@ -63,18 +63,18 @@ function kib(v) { return sprintf("%.1f", v / 1024) }
     pt[mode " " renderer, n] = $5; pd[mode " " renderer, n] = $7; pp[mode " " renderer, n] = $8; pi[mode " " renderer, n] = $12
 }
 END {
-    split("wire flat gouraud", modes, " ")
+    split("wire flat gouraud phong", modes, " ")
     print "Instructions per frame (render() only, the frame cleared before), and core / twin"
     print ""
-    print "| body (triangles) | size | wire core | wire twin | ratio | flat core | flat twin | ratio | gouraud core | gouraud twin | ratio |"
-    print "|---|---|---|---|---|---|---|---|---|---|---|"
+    print "| body (triangles) | size | wire core | wire twin | ratio | flat core | flat twin | ratio | gouraud core | gouraud twin | ratio | phong core |"
+    print "|---|---|---|---|---|---|---|---|---|---|---|---|"
     for (b = 1; b <= nb; ++b) for (s = 1; s <= ns; ++s) {
         row = "| " bodies[b] " (" triangles[bodies[b]] ") | " sizes[s]
         for (m = 1; m <= 3; ++m) {
             k = bodies[b] " " sizes[s] " " modes[m]
             row = row " | " millions(instr[k " core"]) " | " millions(instr[k " twin"]) " | " sprintf("%.2f", instr[k " core"] / instr[k " twin"])
         }
-        print row " |"
+        print row " | " millions(instr[bodies[b] " " sizes[s] " phong core"]) " |"
     }
     print ""
     print "RAM per frame of the core, KiB: colour (RGB565) + depth (16 bit), per-vertex scratch"
@@ -97,7 +97,7 @@ END {
     print "| renderer | mode | per triangle a | per drawn triangle b | per covered pixel c | worst | sphere slope per triangle |"
     print "|---|---|---|---|---|---|---|"
     split("core twin", renderers, " ")
-    for (r = 1; r <= 2; ++r) for (m = 1; m <= 3; ++m) {
+    for (r = 1; r <= 2; ++r) for (m = 1; m <= (renderers[r] == "twin" ? 3 : 4); ++m) {
         g = modes[m] " " renderers[r]; n = points[g]
         for (i = 1; i <= 3; ++i) { rhs[i] = 0; for (j = 1; j <= 3; ++j) A[i, j] = 0 }
         for (k = 1; k <= n; ++k) {
