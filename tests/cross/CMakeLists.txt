@@ -31,14 +31,15 @@ add_test(NAME bake_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bake_cli_test.sh $<TA
                                ${PROJECT_SOURCE_DIR}/tests/data)
 
 # Each cross test configures and builds a project of its own with -j2 (about a minute on two
-# cores), so it claims both processors from CTest.
+# cores), then runs it under qemu on one: each claims one processor from CTest, so that one test's
+# emulation overlaps another's build.
 set(_fxr_cross_dir ${CMAKE_BINARY_DIR}/cross)
 function(fxr_cross_test name compiler qemu)
     find_program(_fxr_${name}_compiler ${compiler})
     find_program(_fxr_${name}_qemu ${qemu})
     if(_fxr_${name}_compiler AND _fxr_${name}_qemu)
         add_test(NAME ${name} COMMAND ${ARGN})
-        set_tests_properties(${name} PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" TIMEOUT 900 PROCESSORS 2)
+        set_tests_properties(${name} PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" TIMEOUT 900 PROCESSORS 1)
     else()
         set(_fxr_missing "${compiler} or ${qemu} not found: run scripts/install-deps.sh as root, then re-run cmake")
         message(WARNING "${_fxr_missing} (${name} will fail until then)")
