@@ -174,9 +174,11 @@ struct FacePolygon {
     bool back;
 };
 
-// Wire with shared edges: the faces drawn whole (not clipped) so far, a bit each.
+// Wire with shared edges: a face drawn whole (not clipped) is drawn from its screen vertices, edge
+// by edge, without a polygon; a bit each records those drawn so far.
+bool drawn_as_edges(const Frame& f, Verdict verdict) { return f.drawn_faces != nullptr && verdict == Verdict::drawn; }
 void note_drawn_whole(const Frame& f, std::size_t i, Verdict verdict) {
-    if (f.drawn_faces != nullptr && verdict == Verdict::drawn) f.drawn_faces[i / 32] |= std::uint32_t{1} << (i % 32);
+    if (drawn_as_edges(f, verdict)) f.drawn_faces[i / 32] |= std::uint32_t{1} << (i % 32);
 }
 bool drawn_whole(const Frame& f, std::uint32_t i) { return ((f.drawn_faces[i / 32] >> (i % 32)) & 1u) != 0; }
 
@@ -380,7 +382,7 @@ void draw_polygon(Target& target, const Frame& f, std::size_t i, const FacePolyg
 template <typename Target>
 [[gnu::always_inline]] inline void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon,
                                         Verdict verdict) {
-    if (f.drawn_faces != nullptr && verdict == Verdict::drawn) {
+    if (drawn_as_edges(f, verdict)) {
         draw_shared_outline(target, f, i);
     } else {
         draw_polygon(target, f, i, polygon);
@@ -399,12 +401,8 @@ void count(RenderStats& stats, Verdict verdict) {
     }
 }
 
-// The bands a drawn face touches: the rows of its corners' pixels (which hold every pixel its
-// fill or its edges can write), clipped to the frame. The corners are the polygon's, or the
-// screen vertices' where classify() left no polygon (wire with shared edges).
-struct BandSpan {
-    std::uint32_t first, last;  // last < first: no row of the frame
-};
+// The rows of a drawn face's corners' pixels, which hold every pixel its fill or its edges can
+// write: the polygon's corners, or the screen vertices' where classify() left no polygon.
 struct RowSpan {
     std::int32_t top, bottom;  // frame rows, not clipped
 };
@@ -415,7 +413,7 @@ struct RowSpan {
         span.top = y < span.top ? y : span.top;
         span.bottom = y > span.bottom ? y : span.bottom;
     };
-    if (f.drawn_faces != nullptr && verdict == Verdict::drawn) {
+    if (drawn_as_edges(f, verdict)) {
         const Triangle& t = f.body.triangles[i];
         const ScreenVertex* const screen = f.scratch.screen.data();
         RowSpan span{row(screen[t.a].y_q8), row(screen[t.a].y_q8)};
@@ -427,6 +425,10 @@ struct RowSpan {
     for (int k = 1; k < polygon.count; ++k) take(span, polygon.corners[k].y_q8);
     return span;
 }
+// The bands a drawn face touches: its rows clipped to the frame.
+struct BandSpan {
+    std::uint32_t first, last;  // last < first: no row of the frame
+};
 BandSpan band_span(const Frame& f, std::size_t i, const FacePolygon& polygon, Verdict verdict, int height, int band_rows) {
     const RowSpan rows = row_span(f, i, polygon, verdict);
     std::int32_t top = rows.top, bottom = rows.bottom;
