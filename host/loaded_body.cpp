@@ -69,7 +69,7 @@ bool LoadedBody::load(std::string_view text, const std::string& source, std::str
     two_sided_ = two_sided_faces(winding_);
     if (open == OpenParts::two_sided) body_.two_sided = two_sided_;
     std::vector<EdgeKey> edge_keys(3 * triangles_.size());
-    neighbours_.assign(3 * triangles_.size(), kNoNeighbour);
+    neighbours_.resize(3 * triangles_.size());  // find_neighbours writes every entry
     const Status paired = find_neighbours(triangles_, edge_keys, neighbours_);
     if (paired != Status::ok) {
         error = source + ": " + status_text(paired);

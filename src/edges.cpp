@@ -23,10 +23,12 @@ Status find_neighbours(std::span<const Triangle> triangles, std::span<EdgeKey> s
     for (std::size_t run = 0; run < edges;) {
         std::size_t end = run + 1;
         while (end < edges && sorted[end].lo == sorted[run].lo && sorted[end].hi == sorted[run].hi) ++end;
-        const std::uint32_t face = sorted[run].slot / 3, other = sorted[run + 1 < edges ? run + 1 : run].slot / 3;
-        if (end - run == 2 && sorted[run].lo != sorted[run].hi && face != other) {  // not a degenerate face's own
-            neighbours[sorted[run].slot] = other;
-            neighbours[sorted[run + 1].slot] = face;
+        if (end - run == 2 && sorted[run].lo != sorted[run].hi) {
+            const std::uint32_t face = sorted[run].slot / 3, other = sorted[run + 1].slot / 3;
+            if (face != other) {  // not a degenerate face's edge used twice by itself
+                neighbours[sorted[run].slot] = other;
+                neighbours[sorted[run + 1].slot] = face;
+            }
         }
         run = end;
     }

@@ -15,7 +15,6 @@
 #include <array>
 #include <cstdint>
 #include <initializer_list>
-#include <type_traits>
 
 #include "band.hpp"
 #include "color.hpp"
