@@ -10,6 +10,10 @@ option(FXR_CORE_ONLY "Build only the core library (bare-metal cross builds)" OFF
 option(FXR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(FXR_WERROR "Treat warnings as errors" OFF)
 option(FXR_FUZZ "Build only the core and the libFuzzer targets (needs clang)" OFF)
+option(FXR_RECORD_LINK_INPUTS "Record every file each link reads in NAME.link.d (tests/deps)" OFF)
+if(FXR_RECORD_LINK_INPUTS)
+    add_link_options("LINKER:--dependency-file=$<TARGET_PROPERTY:NAME>.link.d")
+endif()
 
 # Warnings for the project's own code (not for dependencies).
 add_library(fxr_warnings INTERFACE)

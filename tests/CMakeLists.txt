@@ -69,3 +69,11 @@ add_subdirectory(cross)
 
 # The board firmware fxr-panel: see firmware/CMakeLists.txt.
 add_subdirectory(firmware)
+
+# Every header, library and program the builds above used comes from a package that
+# scripts/install-deps.sh names (or one it pulls in): runs after the builds it reads.
+set(_fxr_deps_builds ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/cross/arm64/build ${CMAKE_BINARY_DIR}/cross/armhf/build
+                     ${CMAKE_BINARY_DIR}/cross/m3/build ${CMAKE_BINARY_DIR}/core-m0plus/build ${CMAKE_BINARY_DIR}/fuzz/build)
+add_test(NAME deps_named COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deps/check_deps.sh ${PROJECT_SOURCE_DIR} ${_fxr_deps_builds})
+set_tests_properties(deps_named PROPERTIES
+    DEPENDS "cross_linux_arm64;cross_linux_armhf;cross_cortex_m3;core_integer_rule_cortex_m0plus;fuzz")

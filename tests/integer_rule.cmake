@@ -12,6 +12,9 @@ if(FXR_ARM_NONE_EABI_GXX)
     if(FXR_WERROR)
         list(APPEND _fxr_m0_args -DFXR_WERROR=ON)  # same warning policy as the host build
     endif()
+    if(FXR_RECORD_LINK_INPUTS)
+        list(APPEND _fxr_m0_args -DFXR_RECORD_LINK_INPUTS=ON)  # tests/deps reads its build
+    endif()
     add_test(NAME core_integer_rule_cortex_m0plus
              COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_core_symbols.sh
                      ${_fxr_source_dir} ${_fxr_m0_dir}/build ${_fxr_m0_args})

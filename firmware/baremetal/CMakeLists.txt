@@ -24,6 +24,10 @@ if(NOT FXR_BODY_HEADERS)
                         "`fxr bake MODEL.obj -o NAME.h --name NAME` and pass -DFXR_BODY_HEADERS=/path/NAME.h")
 endif()
 option(FXR_WERROR "Treat warnings as errors" OFF)
+option(FXR_RECORD_LINK_INPUTS "Record every file each link reads in NAME.link.d (tests/deps)" OFF)
+if(FXR_RECORD_LINK_INPUTS)
+    add_link_options("LINKER:--dependency-file=$<TARGET_PROPERTY:NAME>.link.d")
+endif()
 
 cmake_path(GET CMAKE_CURRENT_SOURCE_DIR PARENT_PATH _fxr_firmware_dir)
 cmake_path(GET _fxr_firmware_dir PARENT_PATH _fxr_root)
@@ -62,4 +66,9 @@ target_include_directories(fxr-m3 PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${_fxr_roo
 target_link_options(fxr-m3 PRIVATE -T ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385.ld
                     -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/fxr-m3.map)
 set_target_properties(fxr-m3 PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385.ld)
-target_link_libraries(fxr-m3 PRIVATE fxr::core fxr_warnings)
+# Linked without libstdc++ (-nodefaultlibs): the program and the core use no exceptions, RTTI,
+# heap or iostreams, so no C++ runtime is needed; newlib's libc gives memcpy/memset and libgcc the
+# 64-bit division helpers. Debian's arm-none-eabi libstdc++.a is a package of its own
+# (libstdc++-arm-none-eabi-newlib, 1.5 GB installed) that a firmware build need not install.
+target_link_options(fxr-m3 PRIVATE -nodefaultlibs)
+target_link_libraries(fxr-m3 PRIVATE fxr::core fxr_warnings c gcc)

@@ -31,7 +31,7 @@ done
 build=$work/build
 mkdir -p "$work" || fail "cannot create $work"
 "$cmake" -S "$source_dir" -B "$build" -G Ninja --toolchain "$source_dir/toolchain/$toolchain.cmake" \
-    -DCMAKE_BUILD_TYPE=Release -DFXR_WERROR=ON -DFXR_SANITIZE=OFF >"$work/configure.log" 2>&1 ||
+    -DCMAKE_BUILD_TYPE=Release -DFXR_WERROR=ON -DFXR_SANITIZE=OFF -DFXR_RECORD_LINK_INPUTS=ON >"$work/configure.log" 2>&1 ||
     { tail -n 30 "$work/configure.log"; fail "configure failed (log: $work/configure.log)"; }
 # Only what the checks run, and the board program (firmware/) where the tree has it: the bench
 # would double the build time.

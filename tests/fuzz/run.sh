@@ -11,7 +11,7 @@ if [ -z "$clang" ]; then
     exit 1
 fi
 CC=${clang/clang++/clang} CXX=$clang cmake -S "$source_dir" -B "$work/build" -G Ninja -DFXR_FUZZ=ON -DFXR_SANITIZE=ON \
-    -DFXR_WERROR=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+    -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
 cmake --build "$work/build" >/dev/null
 for target in obj_parse pipeline; do
     corpus_name=${target%_parse}
