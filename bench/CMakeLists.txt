@@ -36,7 +36,6 @@ else()
     message(STATUS "valgrind/callgrind.h not found: fxr_count_frames (bench/count_instructions.sh) not built")
 endif()
 
-# Google Benchmark of the specular power alone (src/power.hpp is header-only).
+# Google Benchmark of the specular power alone (src/light/power.hpp is header-only).
 add_executable(fxr_power_bench power_bench.cpp)
-target_include_directories(fxr_power_bench PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fxr_power_bench PRIVATE benchmark::benchmark fxr_warnings)
+target_link_libraries(fxr_power_bench PRIVATE fxr::internals benchmark::benchmark fxr_warnings)

@@ -20,9 +20,9 @@ bool load_bench_body(std::string_view name, const std::string& models_dir, Bench
         if (!host::read_file(source, text, error)) return false;
     }
     // The reference scene culls every back face (open parts too), as the renderers compared with do.
-    if (!body.core.load(text, source, error, host::WindingPolicy::repair, host::OpenParts::one_sided)) return false;
-    if (!host::load_reference_body(text, source, body.reference, error, host::WindingPolicy::repair,
-                                   host::OpenParts::one_sided)) {
+    const BodyOptions one_sided{.open = OpenParts::one_sided};
+    if (!body.core.load(text, source, error, one_sided)) return false;
+    if (!host::load_reference_body(text, source, body.reference, error, one_sided)) {
         return false;
     }
     body.twin = make_float_body(body.reference);

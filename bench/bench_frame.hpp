@@ -9,7 +9,7 @@
 #include "bench_body.hpp"
 #include "float_target.hpp"
 #include "render_command.hpp"
-#include "target.hpp"
+#include <fxr/target.hpp>
 
 namespace fxr::bench {
 

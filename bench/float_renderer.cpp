@@ -5,7 +5,7 @@
 #include "float_raster.hpp"
 #include "float_target.hpp"
 #include "float_view.hpp"
-#include "line.hpp"
+#include <fxr/detail/line.hpp>
 
 namespace fxr::bench {
 namespace {
@@ -34,11 +34,12 @@ FloatLight float_light(const Lighting& l) {
     // The twin renders the lab's model (6.7): channel 0 of the first light.
     const LightSource& source = l.lights[0];
     const Float3 position{q16(source.position.x), q16(source.position.y), q16(source.position.z)};
-    const auto term = [](std::int32_t level, std::int32_t k_q15) {
-        return static_cast<float>(level) * static_cast<float>(k_q15) * (1.0f / 32768.0f);
+    const auto term = [](std::int32_t level, Q15 k) {
+        return static_cast<float>(level) * static_cast<float>(k.raw) * (1.0f / 32768.0f);
     };
-    return {source.directional ? unit_or_zero(position) : position, source.directional,
-            term(l.ambient_level[0], l.ambient_k_q15[0]), term(source.level[0], l.diffuse_k_q15[0])};
+    const bool directional = source.kind == LightSource::Kind::directional;
+    return {directional ? unit_or_zero(position) : position, directional, term(l.ambient_level[0], l.ambient_k[0]),
+            term(source.level[0], l.diffuse_k[0])};
 }
 
 // I = Ia*ka + Ii*kd*max(0, L.N), L the unit vector from `point` to the light; at most 255.

@@ -22,10 +22,10 @@
 #include <span>
 #include <vector>
 
-#include "mesh.hpp"
+#include "mesh/raw_mesh.hpp"
 #include "reference.hpp"
-#include "render.hpp"
-#include "status.hpp"
+#include <fxr/render.hpp>
+#include <fxr/status.hpp>
 
 namespace fxr::bench {
 

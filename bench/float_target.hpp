@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <span>
 
-#include "color.hpp"
+#include <fxr/color.hpp>
 
 namespace fxr::bench {
 

@@ -2,7 +2,8 @@
 
 #include <cmath>
 
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 
 namespace fxr::bench {
 namespace {
@@ -39,9 +40,9 @@ void set_row(float (&row)[4], const Float3& a, float w) {
 
 Status make_float_view(const Camera& camera, int width, int height, FloatView& view) {
     if (width < 1 || height < 1 || width > kMaxFrameSide || height > kMaxFrameSide) return Status::bad_frame_size;
-    if (camera.fov_deg_q16 != 0 && (camera.fov_deg_q16 < kMinFovQ16 || camera.fov_deg_q16 >= 180 * kOneQ16)) {
-        return Status::out_of_range;
-    }
+    const bool lab = camera.projection.kind == Projection::Kind::lab;
+    const std::int32_t fov_deg_q16 = camera.projection.vertical_degrees.raw;
+    if (!lab && (fov_deg_q16 < kMinFovQ16 || fov_deg_q16 >= 180 * kOneQ16)) return Status::out_of_range;
     const Float3 eye = from_q16(camera.eye);
     const Float3 to_target = sub(from_q16(camera.target), eye);
     // The basis of make_view: z along G - O, x = z x up (right on the screen), y = x x z.
@@ -55,10 +56,10 @@ Status make_float_view(const Camera& camera, int width, int height, FloatView& v
 
     const float shorter_side = static_cast<float>(width < height ? width : height);
     float focal = 0;
-    if (camera.fov_deg_q16 == 0) {
+    if (lab) {
         focal = std::sqrt(dot(to_target, to_target)) * shorter_side / 3;  // H (shorter / 2) / 1.5
     } else {
-        const float half_rad = from_q16(camera.fov_deg_q16) * (3.14159265f / 360);
+        const float half_rad = from_q16(fov_deg_q16) * (3.14159265f / 360);
         focal = static_cast<float>(height) / 2 / std::tan(half_rad);
     }
     view.centre_x = static_cast<float>(width) / 2;

@@ -2,9 +2,9 @@
 // into one float 4x4 matrix, applied to each vertex with one reciprocal.
 #pragma once
 
-#include "camera.hpp"
+#include <fxr/detail/view.hpp>
 #include "float_renderer.hpp"
-#include "status.hpp"
+#include <fxr/status.hpp>
 
 namespace fxr::bench {
 

@@ -4,11 +4,11 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "camera.hpp"
+#include <fxr/detail/view.hpp>
 #include "float_renderer.hpp"
-#include "mesh.hpp"
-#include "render.hpp"
-#include "vec.hpp"
+#include "mesh/raw_mesh.hpp"
+#include <fxr/render.hpp>
+#include <fxr/vec.hpp>
 
 namespace fxr::bench {
 

@@ -8,8 +8,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "fixed.hpp"
-#include "power.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
+#include "light/power.hpp"
 
 namespace {
 

@@ -5,7 +5,6 @@ include(gpiod.cmake)
 add_library(fxr_panel_lib STATIC
     changed_spans.cpp
     frame_sender.cpp
-    orbit.cpp
     panel_driver.cpp
     panel_emulator.cpp
     panel_geometry.cpp
@@ -15,7 +14,7 @@ add_library(fxr_panel_lib STATIC
     turning_body.cpp
 )
 target_include_directories(fxr_panel_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fxr_panel_lib PUBLIC fxr_host fxr_gpio_lines PRIVATE fxr_warnings)
+target_link_libraries(fxr_panel_lib PUBLIC fxr_platform fxr_gpio_lines PRIVATE fxr_warnings)
 
 add_executable(fxr-panel main.cpp)
 target_link_libraries(fxr-panel PRIVATE fxr_panel_lib fxr_warnings)

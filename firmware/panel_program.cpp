@@ -5,7 +5,7 @@
 #include <ostream>
 
 #include "file_io.hpp"
-#include "image_io.hpp"
+#include "ppm.hpp"
 #include "panel_emulator.hpp"
 #include "spidev_transport.hpp"
 
@@ -110,10 +110,10 @@ Problem show_frames(PanelDriver& driver, const CountingTransport& counter, Turni
 int run_panel(std::span<const std::string_view> args, std::ostream& out, std::ostream& err, const std::atomic<bool>& stop) {
     PanelOptions options;
     std::vector<std::string_view> scene_args;
-    host::RenderOptions scene;
+    host::SceneOptions scene;
     Problem usage_problem = parse_panel_args(args, options, scene_args);
     if (!usage_problem) {
-        if (auto problem = host::parse_render_options(scene_args, scene)) usage_problem = *problem;
+        if (auto problem = host::parse_scene_options(scene_args, scene)) usage_problem = *problem;
     }
     const PanelSpec spec = options.spec();
     if (!usage_problem) usage_problem = check_spec(spec);
@@ -123,7 +123,7 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     }
     std::string source, error;
     host::LoadedBody body;
-    if (!host::load_model(scene, body, source, error)) {
+    if (!host::load_model(scene.model_path, scene.body, body, source, error)) {
         err << "fxr-panel: " << error << "\n";
         return 1;
     }

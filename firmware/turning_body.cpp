@@ -1,11 +1,10 @@
 #include "turning_body.hpp"
 
-#include "orbit.hpp"
-#include "target.hpp"
+#include <fxr/target.hpp>
 
 namespace fxr::panel {
 
-TurningBody::TurningBody(const host::LoadedBody& body, const host::RenderOptions& scene, int width, int height,
+TurningBody::TurningBody(const host::LoadedBody& body, const host::SceneOptions& scene, int width, int height,
                          std::int32_t turn_deg_q16)
     : body_(body), scene_(scene.scene), width_(width), height_(height), turn_deg_q16_(turn_deg_q16),
       palette_(make_palette(scene.color)), background_(pack_rgb565(scene.background)),
@@ -19,9 +18,9 @@ Problem TurningBody::render(std::uint64_t frame_index) {
     const std::int64_t angle = static_cast<std::int64_t>(frame_index % static_cast<std::uint64_t>(kFullTurnQ16)) *
                                turn_deg_q16_ % kFullTurnQ16;
     Scene scene = scene_;
-    scene.camera.eye = orbit_eye(scene_.camera, static_cast<std::int32_t>(angle));
-    Rgb565Target target{pixels_, {depth_}, width_, height_, &palette_};
-    target.clear(background_);
+    scene.camera = orbited(scene_.camera, Q16{static_cast<std::int32_t>(angle)});
+    Rgb565Target target{pixels_, depth_, width_, height_, &palette_, kEveryRow, background_};
+    target.clear();
     RenderStats stats{};
     const Status status = fxr::render(body_.body(), scene, {screen_, intensities_, drawn_faces_}, target, stats);
     if (status != Status::ok) return std::string("cannot render frame ") + std::to_string(frame_index) + ": " + status_text(status);

@@ -6,8 +6,10 @@
 #include <span>
 #include <vector>
 
+#include <fxr/fxr.hpp>
+
 #include "loaded_body.hpp"
-#include "render_command.hpp"
+#include "scene_options.hpp"
 #include "transport.hpp"
 
 namespace fxr::panel {
@@ -15,7 +17,7 @@ namespace fxr::panel {
 class TurningBody {
 public:
     // `scene` gives the scene and colours; the frame is width x height.
-    TurningBody(const host::LoadedBody& body, const host::RenderOptions& scene, int width, int height,
+    TurningBody(const host::LoadedBody& body, const host::SceneOptions& scene, int width, int height,
                 std::int32_t turn_deg_q16);
 
     Problem render(std::uint64_t frame_index);

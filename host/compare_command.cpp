@@ -7,12 +7,13 @@
 #include <limits>
 #include <ostream>
 
-#include "camera.hpp"
+#include <fxr/detail/view.hpp>
 #include "file_io.hpp"
-#include "fixed.hpp"
-#include "image_io.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
+#include "png.hpp"
 #include "options.hpp"
-#include "target.hpp"
+#include <fxr/target.hpp>
 
 namespace fxr::host {
 
@@ -113,17 +114,17 @@ std::optional<std::string> render_levels(const LoadedBody& body, const RenderOpt
     frame.levels.assign(pixels * static_cast<std::size_t>(frame.channels), 0);
     std::vector<std::uint16_t> depth(pixels);
     frame.faces.assign(pixels, kNoFace);
-    FaceIdTarget faces{frame.faces, {depth}, options.width, options.height};
+    FaceIdTarget faces{frame.faces, depth, options.width, options.height};
     faces.clear();
     RenderStats face_stats{};
     if (auto problem = render_into(body, options.scene, faces, face_stats)) return problem;
     // The levels last, so that `depth` is theirs for the coverage below.
     if (options.scene.lighting.rgb) {
-        Levels888Target target{frame.levels, {depth}, options.width, options.height};
+        Levels888Target target{frame.levels, depth, options.width, options.height};
         target.clear();
         if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
     } else {
-        Intensity8Target target{frame.levels, {depth}, options.width, options.height};
+        Intensity8Target target{frame.levels, depth, options.width, options.height};
         target.clear();
         if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
     }
@@ -539,7 +540,7 @@ std::string summary_json(const std::string& model, const CompareOptions& options
     j += "\"model\":" + json_string(model);
     j += ",\"mode\":\"" + std::string(kModeNames[static_cast<std::size_t>(r.scene.mode)]) + "\"";
     j += ",\"cull\":\"" + std::string(kCullNames[static_cast<std::size_t>(r.scene.cull)]) + "\"";
-    j += ",\"winding\":\"" + std::string(kWindingNames[static_cast<std::size_t>(r.winding)]) + "\"";
+    j += ",\"winding\":\"" + std::string(kWindingNames[static_cast<std::size_t>(r.body.winding)]) + "\"";
     j += ",\"size\":\"" + std::to_string(r.width) + "x" + std::to_string(r.height) + "\"";
     const Lighting& lighting = r.scene.lighting;
     j += std::string(",\"rgb\":") + (lighting.rgb ? "true" : "false");
@@ -610,12 +611,12 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
     std::string source, error;
     LoadedBody body;
     ReferenceBody reference;
-    if (!load_model(options.render, body, source, error)) {
+    if (!load_model(options.render.model_path, options.render.body, body, source, error)) {
         err << "fxr compare: " << error << "\n";
         return 1;
     }
     // The reference renders the very triangles the core does, after the winding policy.
-    if (const Status status = make_reference_body(body.raw_mesh(), reference); status != Status::ok) {
+    if (const Status status = make_reference_body({body.raw_positions(), body.body().triangles}, reference); status != Status::ok) {
         err << "fxr compare: " << source << ": " << status_text(status) << "\n";
         return 1;
     }

@@ -5,8 +5,9 @@
 #include <ostream>
 
 #include "compare_command.hpp"
-#include "decimal.hpp"
-#include "fixed.hpp"
+#include "mesh/decimal.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include "render_command.hpp"
 
 namespace fxr::host {
@@ -79,19 +80,6 @@ std::string part_winding_text(const WindingPart& part) {
 
 namespace {
 
-struct Bounds {
-    Vec3q32 lo, hi;
-};
-
-Bounds raw_bounds(const RawMesh& mesh) {
-    Bounds b{mesh.vertices[0], mesh.vertices[0]};
-    for (const Vec3q32& v : mesh.vertices) {
-        b.lo = {std::min(b.lo.x, v.x), std::min(b.lo.y, v.y), std::min(b.lo.z, v.z)};
-        b.hi = {std::max(b.hi.x, v.x), std::max(b.hi.y, v.y), std::max(b.hi.z, v.z)};
-    }
-    return b;
-}
-
 std::string decimal_list(const Vec3q32& v) {
     return q32_decimal(v.x) + "," + q32_decimal(v.y) + "," + q32_decimal(v.z);
 }
@@ -132,14 +120,13 @@ std::string volume_json(VolumeSign sign) {
 } // namespace
 
 std::string info_text(const LoadedBody& body, const std::string& source, std::size_t listed_parts) {
-    const RawMesh mesh = body.raw_mesh();
-    const WindingReport& r = body.winding().report;
-    const std::span<const WindingPart> parts = body.winding().parts;
-    const Bounds b = raw_bounds(mesh);
+    const WindingReport& r = body.winding();
+    const std::span<const WindingPart> parts = body.parts();
+    const Box<std::int64_t, kQ32> b = bounding_box_of(body.raw_positions());
     std::string t = "model: " + source + "\n";
-    t += "vertices: " + std::to_string(mesh.vertices.size()) + "\ntriangles: " + n(r.triangles) + "\n";
-    t += "bounds: x " + q32_decimal(b.lo.x) + " .. " + q32_decimal(b.hi.x) + ", y " + q32_decimal(b.lo.y) + " .. " +
-         q32_decimal(b.hi.y) + ", z " + q32_decimal(b.lo.z) + " .. " + q32_decimal(b.hi.z) + "\n";
+    t += "vertices: " + std::to_string(body.vertex_count()) + "\ntriangles: " + n(r.triangles) + "\n";
+    t += "bounds: x " + q32_decimal(b.min.x) + " .. " + q32_decimal(b.max.x) + ", y " + q32_decimal(b.min.y) + " .. " +
+         q32_decimal(b.max.y) + ", z " + q32_decimal(b.min.z) + " .. " + q32_decimal(b.max.z) + "\n";
     t += "degenerate faces: " + n(r.repeated_index_faces) + " repeated index, " + n(r.zero_area_faces) + " zero area\n";
     t += "edges: " + n(r.boundary_edges) + " boundary, " + n(r.nonmanifold_edges) + " non-manifold, " +
          n(r.inconsistent_edges) + " inconsistent\n";
@@ -161,12 +148,11 @@ std::string info_text(const LoadedBody& body, const std::string& source, std::si
 }
 
 std::string info_json(const LoadedBody& body, const std::string& source) {
-    const RawMesh mesh = body.raw_mesh();
-    const WindingReport& r = body.winding().report;
-    const Bounds b = raw_bounds(mesh);
+    const WindingReport& r = body.winding();
+    const Box<std::int64_t, kQ32> b = bounding_box_of(body.raw_positions());
     std::string j = "{\"model\":" + json_string(source);
-    j += ",\"vertices\":" + std::to_string(mesh.vertices.size()) + ",\"triangles\":" + n(r.triangles);
-    j += ",\"bounds\":{\"min\":[" + decimal_list(b.lo) + "],\"max\":[" + decimal_list(b.hi) + "]}";
+    j += ",\"vertices\":" + std::to_string(body.vertex_count()) + ",\"triangles\":" + n(r.triangles);
+    j += ",\"bounds\":{\"min\":[" + decimal_list(b.min) + "],\"max\":[" + decimal_list(b.max) + "]}";
     j += ",\"degenerate\":{\"repeated_index\":" + n(r.repeated_index_faces) + ",\"zero_area\":" + n(r.zero_area_faces) + "}";
     j += ",\"edges\":{\"boundary\":" + n(r.boundary_edges) + ",\"nonmanifold\":" + n(r.nonmanifold_edges) +
          ",\"inconsistent\":" + n(r.inconsistent_edges) + "}";
@@ -176,7 +162,7 @@ std::string info_json(const LoadedBody& body, const std::string& source) {
     j += ",\"repair\":{\"flipped_faces\":" + n(r.flipped_faces) + ",\"inward_parts_turned\":" + n(r.inward_parts) +
          ",\"mixed_parts_made_consistent\":" + n(r.mixed_parts) + "}";
     j += ",\"part_list\":[";
-    const std::span<const WindingPart> parts = body.winding().parts;
+    const std::span<const WindingPart> parts = body.parts();
     for (std::size_t i = 0; i < parts.size(); ++i) {
         const WindingPart& p = parts[i];
         j += std::string(i == 0 ? "" : ",") + "{\"first_face\":" + n(p.first_face) + ",\"faces\":" + n(p.faces) +
@@ -195,12 +181,9 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
         err << "fxr info: " << *problem << "\n" << info_usage();
         return 2;
     }
-    RenderOptions model_options;  // the repair policy: info reports what it changes
-    model_options.model_path = options.model_path;
-    model_options.winding = WindingPolicy::repair;
     std::string source, error;
-    LoadedBody body;
-    if (!load_model(model_options, body, source, error)) {
+    LoadedBody body;  // repaired, open parts two-sided (the defaults): info reports what repair changes
+    if (!load_model(options.model_path, BodyOptions{}, body, source, error)) {
         err << "fxr info: " << error << "\n";
         return 1;
     }

@@ -7,10 +7,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "fixed.hpp"
-#include "line.hpp"
-#include "normals.hpp"
-#include "obj_parse.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
+#include <fxr/detail/line.hpp>
+#include "mesh/normals.hpp"
+#include "mesh/obj_parse.hpp"
 #include "render_command.hpp"
 
 namespace fxr::host {
@@ -327,33 +328,22 @@ Status make_reference_body(const RawMesh& raw, ReferenceBody& body) {
 }
 
 bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
-                         WindingPolicy winding, OpenParts open) {
-    const ObjCounts counts = count_obj(text);
-    std::vector<Vec3q32> vertices(counts.vertices);
-    std::vector<Triangle> triangles(counts.triangles);
-    const ObjResult parsed = parse_obj(text, {vertices, triangles});
-    Status status = parsed.status;
-    WindingAnalysis analysis;
-    if (status == Status::ok) {
-        vertices.resize(parsed.vertex_count);
-        triangles.resize(parsed.triangle_count);
-        status = apply_winding(vertices, triangles, winding, analysis);
-    }
-    if (status == Status::ok) {
-        status = make_reference_body({vertices, triangles}, body);
-        if (open == OpenParts::two_sided) body.two_sided = two_sided_faces(analysis);
-    }
+                         const BodyOptions& options) {
+    LoadedBody core;  // the core's own preparation: the same triangles, wound and two-sided as it draws them
+    if (!core.load(text, source, error, options)) return false;
+    const Status status = make_reference_body({core.raw_positions(), core.body().triangles}, body);
+    body.two_sided.assign(core.body().two_sided.begin(), core.body().two_sided.end());
     if (status == Status::ok) return true;
-    error = source;
-    if (parsed.line != 0) error += ':' + std::to_string(parsed.line);
-    error += std::string(": ") + status_text(status);
+    error = source + ": " + status_text(status);
     return false;
 }
 
 // ---- the camera ----
 
 ReferenceCameraSpec to_reference(const Camera& camera) {
-    return {from_q16(camera.eye), from_q16(camera.target), from_q16(camera.up), from_q16(camera.fov_deg_q16)};
+    const bool lab = camera.projection.kind == Projection::Kind::lab;
+    return {from_q16(camera.eye), from_q16(camera.target), from_q16(camera.up),
+            lab ? 0.0 : from_q16(camera.projection.vertical_degrees.raw)};
 }
 
 glm::dmat4 lab_view_matrix(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up) {
@@ -436,19 +426,18 @@ ReferenceLighting to_reference(const Lighting& lighting, const glm::dvec3& eye, 
     const auto channels = [&](const ChannelLevels& levels, const ChannelK& k_q15) {
         const auto product = [&](std::size_t c) {
             const std::size_t from = lighting.rgb ? c : 0;
-            return levels[from] * from_q15(k_q15[from]);
+            return levels[from] * from_q15(k_q15[from].raw);
         };
         return glm::dvec3(product(0), product(1), product(2));
     };
-    ReferenceLighting out{channels(lighting.ambient_level, lighting.ambient_k_q15), {}, lighting.shininess, eye,
+    ReferenceLighting out{channels(lighting.ambient_level, lighting.ambient_k), {}, lighting.shininess, eye,
                           std::nullopt, glm::length(eye - view_point), lighting.rgb, lighting.range};
     for (int l = 0; l < lighting.light_count; ++l) {
         const LightSource& source = lighting.lights[static_cast<std::size_t>(l)];
-        out.lights.push_back({from_q16(source.position), source.directional,
-                              channels(source.level, lighting.diffuse_k_q15),
-                              channels(source.level, lighting.specular_k_q15)});
+        out.lights.push_back({from_q16(source.position), source.kind == LightSource::Kind::directional,
+                              channels(source.level, lighting.diffuse_k), channels(source.level, lighting.specular_k)});
     }
-    if (lighting.distance_k_q16 != kNoDistanceTerm) out.distance_k = from_q16(lighting.distance_k_q16);
+    if (lighting.distance_k) out.distance_k = from_q16(lighting.distance_k->raw);
     return out;
 }
 

@@ -14,13 +14,13 @@
 
 #include <glm/glm.hpp>
 
-#include "camera.hpp"
-#include "color.hpp"
+#include <fxr/fxr.hpp>
+#include <fxr/detail/shade.hpp>
+#include <fxr/detail/view.hpp>
+
 #include "loaded_body.hpp"
-#include "mesh.hpp"
-#include "render.hpp"
-#include "status.hpp"
-#include "target.hpp"
+#include "measure/measure_targets.hpp"
+#include "mesh/raw_mesh.hpp"
 
 namespace fxr::host {
 
@@ -40,11 +40,11 @@ struct ReferenceBody {
 // bad_index or zero_extent, as prepare_body does.
 Status make_reference_body(const RawMesh& raw, ReferenceBody& body);
 
-// Parses OBJ text with the core's parser, applies the winding policy as LoadedBody::load does (so
-// both render the same triangles, open parts two-sided or not), then make_reference_body. On
+// Prepares OBJ text with the core (LoadedBody: the same triangles, wound and two-sided as the core
+// draws them), then make_reference_body of its raw positions. On
 // failure `error` is "SOURCE:LINE: message" (or "SOURCE: message"), as LoadedBody::load writes it.
 bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
-                         WindingPolicy winding = WindingPolicy::repair, OpenParts open = OpenParts::two_sided);
+                         const BodyOptions& options = {});
 
 // ---- the camera (exercise 5) -------------------------------------------------------------------
 

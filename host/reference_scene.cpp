@@ -4,12 +4,13 @@
 
 #include "compare_command.hpp"
 #include "file_io.hpp"
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 
 namespace fxr::host {
 
 void arrange_reference(const ReferenceBody& placed, const Placement& placement, ReferenceBody& arranged) {
-    const double s = std::ldexp(static_cast<double>(placement.scale_q16), -kQ16);
+    const double s = std::ldexp(static_cast<double>(placement.scale.raw), -kQ16);
     const glm::dvec3 t{std::ldexp(static_cast<double>(placement.offset.x), -kQ16),
                        std::ldexp(static_cast<double>(placement.offset.y), -kQ16),
                        std::ldexp(static_cast<double>(placement.offset.z), -kQ16)};
@@ -17,13 +18,13 @@ void arrange_reference(const ReferenceBody& placed, const Placement& placement, 
     for (glm::dvec3& p : arranged.positions) p = s * p + t;
 }
 
-bool load_reference_scene(const std::vector<SceneFileBody>& lines, Rgb888 color, WindingPolicy winding,
+bool load_reference_scene(const std::vector<SceneFileBody>& lines, Rgb888 color, const BodyOptions& options,
                           std::vector<ReferenceSceneBody>& bodies, std::string& error) {
     bodies.clear();
     for (const SceneFileBody& line : lines) {
         std::string text;
         ReferenceBody placed;
-        if (!read_file(line.model, text, error) || !load_reference_body(text, line.model, placed, error, winding)) {
+        if (!read_file(line.model, text, error) || !load_reference_body(text, line.model, placed, error, options)) {
             return false;
         }
         ReferenceSceneBody body{{}, line.color.value_or(color)};

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "arrange.hpp"
-#include "color.hpp"
+#include "frame/arrange.hpp"
+#include <fxr/color.hpp>
 #include "reference.hpp"
 #include "scene_file.hpp"
 
@@ -27,7 +27,7 @@ void arrange_reference(const ReferenceBody& placed, const Placement& placement, 
 // The reference bodies of a parsed scene file: each model read and loaded as load_reference_body
 // does (under the winding policy) and arranged; colours as LoadedScene gives them (`color` where a
 // line has none). On failure returns false and sets `error` ("MODEL:LINE: message").
-bool load_reference_scene(const std::vector<SceneFileBody>& lines, Rgb888 color, WindingPolicy winding,
+bool load_reference_scene(const std::vector<SceneFileBody>& lines, Rgb888 color, const BodyOptions& options,
                           std::vector<ReferenceSceneBody>& bodies, std::string& error);
 
 struct ReferenceSceneFrame {

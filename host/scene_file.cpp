@@ -4,10 +4,9 @@
 #include <filesystem>
 
 #include "file_io.hpp"
-#include "fixed.hpp"
-#include "minimax.hpp"
+#include <fxr/fixed.hpp>
 #include "options.hpp"
-#include "target.hpp"
+#include <fxr/target.hpp>
 
 namespace fxr::host {
 namespace {
@@ -46,7 +45,7 @@ std::optional<std::string> parse_settings(std::span<const std::string_view> word
         if (key == "scale") {
             const auto s = parse_q16(value);
             if (!s || *s <= 0 || *s > kMaxSceneQ16) return bad() + " (a decimal above 0, at most 1024)";
-            body.placement.scale_q16 = *s;
+            body.placement.scale = Q16{*s};
         } else if (key == "at") {
             const auto t = parse_vec3(value);
             if (!t || !in_scene(t->x) || !in_scene(t->y) || !in_scene(t->z)) return bad() + " (X,Y,Z within +-1024)";
@@ -107,7 +106,7 @@ bool parse_scene(std::string_view text, const std::string& file, std::vector<Sce
     return true;
 }
 
-bool LoadedScene::load(const std::string& file, Rgb888 color, WindingPolicy winding, std::string& error) {
+bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions& options, std::string& error) {
     std::string text;
     if (!read_file(file, text, error)) return false;
     if (!parse_scene(text, file, lines_, error)) return false;
@@ -116,7 +115,7 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, WindingPolicy wind
     for (const SceneFileBody& line : lines_) {
         auto entry = std::make_unique<Entry>();
         std::string model_text;
-        if (!read_file(line.model, model_text, error) || !entry->placed.load(model_text, line.model, error, winding)) {
+        if (!read_file(line.model, model_text, error) || !entry->placed.load(model_text, line.model, error, options)) {
             error = located(file, line.line, error);
             return false;
         }
@@ -127,7 +126,7 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, WindingPolicy wind
             error = located(file, line.line, "the body reaches beyond +-1024 units");
             return false;
         }
-        const Box3 box = bounding_box(arranged.positions);
+        const Box3 box = bounding_box_of(arranged.positions);
         entry->palette = make_palette(line.color.value_or(color));
         bodies_.push_back({arranged, box, &entry->palette});
         entries_.push_back(std::move(entry));
@@ -191,14 +190,15 @@ std::optional<std::string> render_scene_frame(const LoadedScene& scene, const Re
         Status status;
         if (options.band_rows > 0) {
             std::vector<std::uint16_t> band_pixels(target_pixels);
-            const SceneBandStorage storage{options.width, options.height, band_rows, band_pixels, depth,
-                                           &palette, pack_rgb565(options.background)};
+            Rgb565Target band{band_pixels, depth, options.width, options.height, &palette, kEveryRow,
+                              pack_rgb565(options.background)};
             BandRows copy{frame.pixels};
-            status = render_scene_bands(scene.bodies(), options.scene, order, scratch, storage,
+            status = render_scene_bands(scene.bodies(), options.scene, order, scratch, band, band_rows,
                                         {&copy, &BandRows::deliver}, stats);
         } else {
-            Rgb565Target target{frame.pixels, {depth}, options.width, options.height, &palette};
-            target.clear(pack_rgb565(options.background));
+            Rgb565Target target{frame.pixels, depth, options.width, options.height, &palette, kEveryRow,
+                                pack_rgb565(options.background)};
+            target.clear();
             status = render_scene(scene.bodies(), options.scene, order, scratch, target, stats);
         }
         if (status != Status::ok) return std::string("cannot render: ") + status_text(status);

@@ -1,6 +1,6 @@
 // Scenes of several bodies for `fxr render --scene FILE`: the scene file's text, the bodies it names
-// loaded, placed in [-1,1] and arranged into the scene (src/arrange.hpp), and the frame rendered by
-// the core (src/scene_render.hpp). The format is in docs/scenes.md:
+// loaded, placed in [-1,1] and arranged into the scene (arrange_body), and the frame rendered by
+// the core (render_scene, scenes.hpp). The format is in docs/scenes.md:
 //
 //   # comment (from '#' to the end of the line)
 //   body PATH [scale S] [at X,Y,Z] [color RRGGBB]
@@ -17,11 +17,10 @@
 #include <string_view>
 #include <vector>
 
-#include "arrange.hpp"
-#include "color.hpp"
+#include <fxr/fxr.hpp>
+
 #include "loaded_body.hpp"
 #include "render_command.hpp"
-#include "scene_render.hpp"
 
 namespace fxr::host {
 
@@ -32,7 +31,7 @@ struct SceneFileBody {
     std::string path;    // as the line gives it
     std::string model;   // the file to read: relative paths from the scene file's directory
     int line = 0;        // 1-based, in the scene file
-    Placement placement = kUnitPlacement;
+    Placement placement{};
     std::optional<Rgb888> color;
 };
 
@@ -44,10 +43,10 @@ bool parse_scene(std::string_view text, const std::string& file, std::vector<Sce
 // The bodies of a scene file, loaded and arranged, owning the storage the core's spans point into.
 class LoadedScene {
 public:
-    // Reads and parses `file`, loads each model under the winding policy (the colour of a body
-    // without one: `color`) and arranges it. On failure returns false and sets `error`
+    // Reads and parses `file`, prepares each model with `options` (the colour of a body without one:
+    // `color`) and arranges it. On failure returns false and sets `error`
     // ("FILE:LINE: message", a model's own error after the line).
-    bool load(const std::string& file, Rgb888 color, WindingPolicy winding, std::string& error);
+    bool load(const std::string& file, Rgb888 color, const BodyOptions& options, std::string& error);
 
     std::span<const SceneBody> bodies() const { return bodies_; }
     const std::vector<SceneFileBody>& lines() const { return lines_; }

@@ -13,6 +13,7 @@ add_executable(fxr_tests
     unit/normals_test.cpp
     unit/body_test.cpp
     unit/trig_test.cpp
+    unit/orbit_test.cpp
     unit/camera_test.cpp
     unit/light_test.cpp
     unit/light_model_test.cpp
@@ -46,7 +47,7 @@ if(CMAKE_SIZEOF_VOID_P EQUAL 4)
     set_property(TARGET fxr_tests PROPERTY SOURCES ${_fxr_test_sources})
 endif()
 find_package(PNG REQUIRED)
-target_link_libraries(fxr_tests PRIVATE fxr_host fxr_warnings GTest::gtest_main PNG::PNG)
+target_link_libraries(fxr_tests PRIVATE fxr_host fxr::internals fxr_warnings GTest::gtest_main)
 target_include_directories(fxr_tests PRIVATE integration)
 target_compile_definitions(fxr_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              FXR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

@@ -32,15 +32,15 @@ endif()
 cmake_path(GET CMAKE_CURRENT_SOURCE_DIR PARENT_PATH _fxr_firmware_dir)
 cmake_path(GET _fxr_firmware_dir PARENT_PATH _fxr_root)
 
-# The project's warning policy (the top-level CMakeLists.txt defines the same target).
-add_library(fxr_warnings INTERFACE)
-target_compile_options(fxr_warnings INTERFACE -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow
-                       $<$<BOOL:${FXR_WERROR}>:-Werror>)
+# The warnings of the project's own code (the core applies them itself).
+set(FXR_WARNING_FLAGS -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow $<$<BOOL:${FXR_WERROR}>:-Werror>)
 
 # -g everywhere, core included: count_m3.sh names the source line of each 64-bit division call
 # (addr2line). Debug information changes no instruction.
 add_compile_options(-g)
-add_subdirectory(${_fxr_root}/src ${CMAKE_CURRENT_BINARY_DIR}/core)
+# The core as a program adds it: the repository's top level inside this project builds fxr::core
+# alone (not the top-level project, and a Generic system).
+add_subdirectory(${_fxr_root} ${CMAKE_CURRENT_BINARY_DIR}/fxr)
 
 # baked_bodies.hpp: one #include and one table entry per baked header.
 set(FXR_BAKED_INCLUDES "")
@@ -71,4 +71,5 @@ set_target_properties(fxr-m3 PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 # 64-bit division helpers. Debian's arm-none-eabi libstdc++.a is a package of its own
 # (libstdc++-arm-none-eabi-newlib, 1.5 GB installed) that a firmware build need not install.
 target_link_options(fxr-m3 PRIVATE -nodefaultlibs)
-target_link_libraries(fxr-m3 PRIVATE fxr::core fxr_warnings c gcc)
+target_compile_options(fxr-m3 PRIVATE ${FXR_WARNING_FLAGS})
+target_link_libraries(fxr-m3 PRIVATE fxr::core c gcc)

@@ -3,19 +3,18 @@
 // prints over semihosting one line per frame:
 //   BODY MODE fnv1a64 HASH drawn N
 // with the same hash as the host's tests (tests/integration/frame_hash.hpp). The scene is the
-// host's reference scene, `fxr render --preset bench` (RenderOptions::apply_bench_preset);
+// host's reference scene, `fxr render --preset bench` (fxr::bench_scene);
 // tests/cross/m3_test.sh asserts that every hash equals the host's.
 //
 // fxr_frame_begin() and fxr_frame_end() bracket each render() call and nothing else, so that
 // count_m3.sh can count the instructions of render() from qemu's execution log.
 #include <cstdint>
 
+#include <fxr/fxr.hpp>
+
 #include "baked_bodies.hpp"
-#include "fixed.hpp"
 #include "frame_hash.hpp"
-#include "render.hpp"
 #include "semihosting.hpp"
-#include "target.hpp"
 
 extern "C" [[gnu::noinline, gnu::used]] void fxr_frame_begin() { asm volatile(""); }
 extern "C" [[gnu::noinline, gnu::used]] void fxr_frame_end() { asm volatile(""); }
@@ -35,20 +34,8 @@ ScreenVertex screen_vertices[baremetal::kMaxBakedVertices];
 std::uint16_t vertex_intensities_q8[baremetal::kMaxBakedVertices];
 std::uint32_t drawn_faces[drawn_face_words(baremetal::kMaxBakedTriangles)];
 
-// The bench preset's scene (RenderOptions::apply_bench_preset): eye (0,0,3) looking at the
-// origin, up +y, a vertical field of view of 41.709 degrees (Q16.16), a directional light from
-// (1,1,1) with Ia*ka = 255*0.3 and Ii*kd = 255*0.7 (Q1.15), back faces culled in the scene; a
-// white surface on grey 40.
-Scene bench_scene(ShadeMode mode) {
-    Scene scene{};
-    scene.camera = {{0, 0, 3 * kOneQ16}, {0, 0, 0}, {0, kOneQ16, 0}, 2733436};
-    scene.lighting = monochrome_lighting({kOneQ16, kOneQ16, kOneQ16}, true, 255, kOneQ15 * 3 / 10, 255, kOneQ15 * 7 / 10);
-    scene.mode = mode;
-    scene.cull = CullMode::scene;
-    return scene;
-}
-constexpr Palette kWhite = make_palette({255, 255, 255});
-constexpr std::uint16_t kBackground = pack_rgb565({40, 40, 40});
+// The bench scene (fxr::bench_scene, `fxr render --preset bench`): white on grey 40.
+constexpr Palette kSurface = make_palette(kBenchSurface);
 
 constexpr const char* kModeNames[] = {"wire", "flat", "gouraud"};
 
@@ -72,8 +59,8 @@ void decimal(std::uint32_t value, char* text) {
 
 bool render_and_report(const baremetal::BakedBody& baked, ShadeMode mode) {
     const Body& body = *baked.body;
-    Rgb565Target target{frame_pixels, {depth_q16}, kWidth, kHeight, &kWhite};
-    target.clear(kBackground);
+    Rgb565Target target{frame_pixels, depth_q16, kWidth, kHeight, &kSurface, kEveryRow, pack_rgb565(kBenchBackground)};
+    target.clear();
     const FrameScratch scratch{{screen_vertices, body.positions.size()},
                                {vertex_intensities_q8, body.positions.size()},
                                {drawn_faces, drawn_face_words(body.triangles.size())}};

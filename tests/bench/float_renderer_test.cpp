@@ -11,7 +11,8 @@
 
 #include "bench_body.hpp"
 #include "compare_command.hpp"
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include "float_target.hpp"
 
 namespace fxr::bench {
@@ -124,7 +125,7 @@ TEST(TwinErrors, AsTheCoreReportsThem) {
     options.scene.camera.target = options.scene.camera.eye;
     EXPECT_EQ(render_twin_levels(body, options, twin), Status::bad_camera);
     options = {};
-    options.scene.camera.fov_deg_q16 = 180 * kOneQ16;
+    options.scene.camera.projection = Projection::field_of_view(180_q16);
     EXPECT_EQ(render_twin_levels(body, options, twin), Status::out_of_range);
 
     options = {};

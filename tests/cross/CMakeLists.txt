@@ -15,14 +15,19 @@ add_executable(fxr_ppm_hash ppm_hash.cpp)
 target_link_libraries(fxr_ppm_hash PRIVATE fxr_host fxr_warnings)
 target_include_directories(fxr_ppm_hash PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../integration)
 
-# The teddy baked by this build's fxr, compiled into a test.
-add_custom_command(
-    OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/baked_teddy.hpp
-    COMMAND fxr bake ${PROJECT_SOURCE_DIR}/tests/data/models/fer/teddy.obj
-            -o ${CMAKE_CURRENT_BINARY_DIR}/baked_teddy.hpp --name teddy
-    DEPENDS fxr ${PROJECT_SOURCE_DIR}/tests/data/models/fer/teddy.obj
-    COMMENT "Baking teddy.obj")
-add_executable(fxr_bake_tests bake_test.cpp ${CMAKE_CURRENT_BINARY_DIR}/baked_teddy.hpp)
+# Bodies baked by this build's fxr, compiled into a test: teddy, the teapot and tsd00.
+set(_fxr_baked_headers)
+foreach(_fxr_model fer/teddy fer/teapot fer/tsd00)
+    get_filename_component(_fxr_name ${_fxr_model} NAME)
+    set(_fxr_header ${CMAKE_CURRENT_BINARY_DIR}/baked_${_fxr_name}.hpp)
+    add_custom_command(
+        OUTPUT ${_fxr_header}
+        COMMAND fxr bake ${PROJECT_SOURCE_DIR}/tests/data/models/${_fxr_model}.obj -o ${_fxr_header} --name ${_fxr_name}
+        DEPENDS fxr ${PROJECT_SOURCE_DIR}/tests/data/models/${_fxr_model}.obj
+        COMMENT "Baking ${_fxr_model}.obj")
+    list(APPEND _fxr_baked_headers ${_fxr_header})
+endforeach()
+add_executable(fxr_bake_tests bake_test.cpp ${_fxr_baked_headers})
 target_link_libraries(fxr_bake_tests PRIVATE fxr_host fxr_warnings GTest::gtest_main)
 target_include_directories(fxr_bake_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../integration)
 target_compile_definitions(fxr_bake_tests PRIVATE FXR_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")

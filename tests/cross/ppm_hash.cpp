@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "color.hpp"
+#include <fxr/color.hpp>
 #include "file_io.hpp"
 #include "frame_hash.hpp"
 

@@ -87,7 +87,7 @@ TEST_P(TurningBunny, DisplayEqualsTheFrameAfterEveryUpdate) {
     PanelEmulator emulator(module_for(spec));
     PanelDriver driver(emulator, spec);
     const Geometry g = driver.geometry();
-    TurningBody frames(body, host::RenderOptions{}, g.width, g.height, 3 << 16);
+    TurningBody frames(body, host::SceneOptions{}, g.width, g.height, 3 << 16);
     FrameSender sender(driver, refresh_every);
     ASSERT_FALSE(driver.start());
     std::size_t partial_updates = 0;

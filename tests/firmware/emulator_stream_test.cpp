@@ -35,7 +35,7 @@ TEST_P(EveryPanel, RenderedFrameIsBitIdenticalOnTheGlass) {
     host::LoadedBody body;
     std::string error;
     ASSERT_TRUE(body.load(host::default_body_text(), "cow", error)) << error;
-    TurningBody frames(body, host::RenderOptions{}, g.width, g.height, 7 << 16);
+    TurningBody frames(body, host::SceneOptions{}, g.width, g.height, 7 << 16);
     ASSERT_FALSE(frames.render(3));
     const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
 

@@ -29,7 +29,7 @@ RunOutcome run_with_failure(PanelEmulator& emulator, const PanelSpec& spec, int 
     test::FailingTransport failing(emulator, fail_at, stays_broken);
     CountingTransport counter(failing, kDefaultSpidevBufsiz);
     PanelDriver driver(counter, spec);
-    TurningBody frames(body, host::RenderOptions{}, driver.geometry().width, driver.geometry().height, 5 << 16);
+    TurningBody frames(body, host::SceneOptions{}, driver.geometry().width, driver.geometry().height, 5 << 16);
     PanelOptions options;
     options.frames = 2;
     const std::atomic<bool> stop{false};

@@ -1,6 +1,6 @@
 // libFuzzer target: the whole pipeline. The first 52 bytes choose the scene: 4 control bytes (mode
 // and culling, field of view, width, height), then eye, view point, up and light as 12 little-endian
-// int32 Q16.16 coordinates; the rest is OBJ text. Checks: every stage returns a
+// int32 Q16.16 coordinates; the rest is OBJ text, prepared by prepare_body. Checks: every stage returns a
 // status instead of misbehaving (the sanitizers watch memory and arithmetic), and the frame's
 // depth buffer holds only depths of drawn pixels.
 #include <cstddef>
@@ -10,11 +10,9 @@
 #include <string_view>
 #include <vector>
 
-#include "body.hpp"
-#include "obj_parse.hpp"
-#include "render.hpp"
-#include "target.hpp"
-#include "winding.hpp"
+#include <fxr/fxr.hpp>
+
+#include "measure/measure_targets.hpp"
 
 namespace {
 
@@ -37,32 +35,15 @@ std::int32_t coordinate(const std::uint8_t* p) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     if (size < kHeader) return 0;
     const std::string_view text(reinterpret_cast<const char*>(data + kHeader), size - kHeader);
-    const fxr::ObjCounts counts = fxr::count_obj(text);
-    std::vector<fxr::Vec3q32> raw(counts.vertices);
-    std::vector<fxr::Triangle> triangles(counts.triangles);
-    const fxr::ObjResult parsed = fxr::parse_obj(text, {raw, triangles});
-    if (parsed.status != fxr::Status::ok) return 0;
-    raw.resize(parsed.vertex_count);
-    triangles.resize(parsed.triangle_count);
-
-    // The winding repair, as fxr render does by default (bit 6 of the choice byte: trust the file).
-    if ((data[0] & 0x40) == 0) {
-        const fxr::WindingSizes sizes = fxr::winding_scratch_sizes(triangles.size());
-        std::vector<fxr::WindingHalfEdge> half_edges(sizes.half_edges);
-        std::vector<fxr::WindingFace> faces(sizes.faces);
-        std::vector<fxr::WindingPartSums> part_sums(sizes.part_sums);
-        std::vector<fxr::WindingPart> parts(sizes.parts);
-        fxr::WindingReport report{};
-        if (fxr::repair_winding(raw, triangles, {half_edges, faces, part_sums}, parts, report) != fxr::Status::ok) std::abort();
-    }
-
-    std::vector<fxr::Vec3q16> positions(raw.size());
-    std::vector<fxr::Vec3q14> face_normals(triangles.size()), vertex_normals(raw.size());
-    std::vector<fxr::Vec3<std::int64_t>> sums(raw.size());
+    // The one body-preparation path, as fxr render takes it (bit 6 of the choice byte: trust the
+    // file's winding; bit 5: open parts one-sided).
+    const fxr::BodyOptions options{.winding = (data[0] & 0x40) != 0 ? fxr::Winding::trust : fxr::Winding::repair,
+                                   .open = (data[0] & 0x20) != 0 ? fxr::OpenParts::one_sided : fxr::OpenParts::two_sided};
+    const fxr::BodyNeeds needs = fxr::body_needs(text, options);
+    if (needs.status != fxr::Status::ok) return 0;
+    std::vector<std::byte> arena(needs.arena_bytes);
     fxr::Body body{};
-    if (fxr::prepare_body({raw, triangles}, {positions, face_normals, vertex_normals, sums}, body) != fxr::Status::ok) {
-        return 0;
-    }
+    if (fxr::prepare_body(text, arena, body, options).status != fxr::Status::ok) return 0;
 
     fxr::Scene scene{};
     const auto point = [data](std::size_t k) {
@@ -72,9 +53,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     scene.camera.eye = point(0);
     scene.camera.target = point(1);
     scene.camera.up = point(2);
-    scene.lighting = monochrome_lighting(point(3), false, 255, 6554, 255, 26214);
+    scene.lighting.lights[0] = fxr::point_light(point(3));
     const std::uint8_t choice = data[0];
-    scene.camera.fov_deg_q16 = (choice & 0x80) != 0 ? (data[1] % 180) << 16 : 0;
+    if ((choice & 0x80) != 0) scene.camera.projection = fxr::Projection::field_of_view(fxr::Q16{(data[1] % 180) << 16});
     scene.mode = static_cast<fxr::ShadeMode>(choice % 3);
     scene.cull = static_cast<fxr::CullMode>((choice / 3) % 3);
     const int width = 1 + data[2] % 48, height = 1 + data[3] % 48;
@@ -82,9 +63,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     std::vector<std::uint8_t> levels(pixels);
     std::vector<std::uint16_t> depth(pixels);
-    std::vector<fxr::ScreenVertex> screen(raw.size());
-    std::vector<std::uint16_t> intensities(raw.size());
-    fxr::Intensity8Target target{levels, {depth}, width, height};
+    std::vector<fxr::ScreenVertex> screen(body.positions.size());
+    std::vector<std::uint16_t> intensities(body.positions.size());
+    fxr::Intensity8Target target{levels, depth, width, height};
     target.clear();
     fxr::RenderStats stats{};
     const fxr::Status status = fxr::render(body, scene, {screen, intensities}, target, stats);

@@ -9,9 +9,10 @@
 
 #include "compare_command.hpp"
 #include "file_io.hpp"
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include "frame_hash.hpp"
-#include "image_io.hpp"
+#include "png.hpp"
 #include "render_command.hpp"
 #include "test_bodies.hpp"
 

@@ -3,6 +3,8 @@
 // shipped bodies within the bounds the core promises.
 #include <gtest/gtest.h>
 
+#include "measure/measure_targets.hpp"
+
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -13,7 +15,8 @@
 
 #include "compare_command.hpp"
 #include "file_io.hpp"
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include "test_bodies.hpp"
 
 namespace fxr::host {
@@ -215,7 +218,7 @@ TEST(CompareMetrics, Q16Decimals) {
 // ---- the grid ----
 
 TEST(CompareGrid, EyesOrbitAtTheSameDistance) {
-    const Camera camera = RenderOptions::default_scene().camera;
+    const Camera camera = Scene{}.camera;
     const std::vector<Vec3q16> eyes = grid_eyes(camera, 16);
     ASSERT_EQ(eyes.size(), 16u);
     const double distance = std::sqrt(11.0);  // |(1,1,3)|
@@ -457,11 +460,11 @@ TEST(CompareModels, AnotherSceneIsFarOff) {
 
 // Two coloured lights (the default one reddish, a blue one from the right) on teddy.
 Lighting two_coloured_lights() {
-    Lighting lighting = RenderOptions::default_scene().lighting;
+    Lighting lighting = Scene{}.lighting;
     lighting.rgb = true;
-    lighting.diffuse_k_q15 = {kOneQ15 * 3 / 5, kOneQ15 * 3 / 5, kOneQ15 * 3 / 5};
+    lighting.diffuse_k = same_k(Q15{kOneQ15 * 3 / 5});
     lighting.lights[0].level = {255, 160, 120};
-    lighting.lights[1] = {{3 * kOneQ16, kOneQ16, kOneQ16}, false, {60, 90, 255}};
+    lighting.lights[1] = point_light({3 * kOneQ16, kOneQ16, kOneQ16}, {60, 90, 255});
     lighting.light_count = 2;
     return lighting;
 }

@@ -3,9 +3,10 @@
 
 #include <cmath>
 
-#include "camera.hpp"
-#include "cull.hpp"
-#include "fixed.hpp"
+#include <fxr/detail/view.hpp>
+#include <fxr/detail/cull.hpp>
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include "test_bodies.hpp"
 
 namespace fxr {
@@ -24,7 +25,7 @@ RasterVertex raster(const ScreenVertex& s) { return {s.x_q8, s.y_q8, s.depth_q30
 
 Survivors count_survivors(const Body& body, const Vec3q16& eye) {
     View view{};
-    EXPECT_EQ(make_view({eye, {0, 0, 0}, q16(0, 1, 0), 0}, {240, 240}, kWorkSpaceBounds, view), Status::ok);
+    EXPECT_EQ(make_view({eye, {0, 0, 0}, q16(0, 1, 0)}, {240, 240}, kWorkSpaceBounds, view), Status::ok);
     Survivors n;
     for (std::size_t i = 0; i < body.triangles.size(); ++i) {
         const Triangle& t = body.triangles[i];
@@ -85,7 +86,7 @@ TEST_P(CullAgreement, SceneAndScreenTestsAgreeOnClosedBodies) {
         const Vec3q16 eye = q16(3.2 * std::cos(azimuth) * std::cos(elevation), 3.2 * std::sin(elevation),
                                 3.2 * std::sin(azimuth) * std::cos(elevation));
         View view{};
-        ASSERT_EQ(make_view({eye, {0, 0, 0}, q16(0, 1, 0), 0}, {240, 240}, kWorkSpaceBounds, view), Status::ok);
+        ASSERT_EQ(make_view({eye, {0, 0, 0}, q16(0, 1, 0)}, {240, 240}, kWorkSpaceBounds, view), Status::ok);
         for (std::size_t i = 0; i < body.triangles.size(); ++i) {
             const Triangle& t = body.triangles[i];
             const RasterVertex a = raster(project(view, body.positions[t.a]));

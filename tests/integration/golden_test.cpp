@@ -13,7 +13,7 @@
 
 #include "file_io.hpp"
 #include "frame_hash.hpp"
-#include "image_io.hpp"
+#include "png.hpp"
 #include "render_command.hpp"
 #include "test_bodies.hpp"
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "image_io.hpp"
+#include "png.hpp"
 
 namespace fxr {
 namespace {

@@ -19,13 +19,14 @@
 
 #include "compare_command.hpp"
 #include "file_io.hpp"
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include "test_bodies.hpp"
 
 namespace fxr::host {
 namespace {
 
-std::int32_t k15(double k) { return static_cast<std::int32_t>(std::lround(k * kOneQ15)); }
+Q15 k15(double k) { return {static_cast<std::int32_t>(std::lround(k * kOneQ15))}; }
 ChannelK k15(double r, double g, double b) { return {k15(r), k15(g), k15(b)}; }
 Vec3q16 q16(double x, double y, double z) {
     return {static_cast<std::int32_t>(std::lround(x * kOneQ16)), static_cast<std::int32_t>(std::lround(y * kOneQ16)),
@@ -36,10 +37,10 @@ Vec3q16 q16(double x, double y, double z) {
 // the three terms reach 260 together. (Not ka = 0.1: Ia ka = 25.502 is 25.500 in Q8.8, a tie of
 // the rounding to levels, which the slightest error of either side turns into a level.)
 Lighting specular(int n) {
-    Lighting lighting = RenderOptions::default_scene().lighting;
-    lighting.ambient_k_q15 = k15(0.12, 0.12, 0.12);
-    lighting.diffuse_k_q15 = k15(0.5, 0.5, 0.5);
-    lighting.specular_k_q15 = k15(0.4, 0.4, 0.4);
+    Lighting lighting = Scene{}.lighting;
+    lighting.ambient_k = k15(0.12, 0.12, 0.12);
+    lighting.diffuse_k = k15(0.5, 0.5, 0.5);
+    lighting.specular_k = k15(0.4, 0.4, 0.4);
     lighting.shininess = n;
     return lighting;
 }
@@ -47,24 +48,24 @@ Lighting specular(int n) {
 // (6.10) with k in scene units on the default light with a highlight (n = 16).
 Lighting distance(double k) {
     Lighting lighting = specular(16);
-    lighting.distance_k_q16 = static_cast<std::int32_t>(std::lround(k * kOneQ16));
+    lighting.distance_k = Q16{static_cast<std::int32_t>(std::lround(k * kOneQ16))};
     return lighting;
 }
 
 // Four coloured lights, two point and two directional, whose sum exceeds 255 on parts of the body.
 Lighting four_lights(RangePolicy range) {
-    Lighting lighting = RenderOptions::default_scene().lighting;
+    Lighting lighting = Scene{}.lighting;
     lighting.rgb = true;
     lighting.range = range;
     lighting.ambient_level = {255, 255, 255};
-    lighting.ambient_k_q15 = k15(0.15, 0.12, 0.2);
-    lighting.diffuse_k_q15 = k15(0.6, 0.5, 0.55);
-    lighting.specular_k_q15 = k15(0.35, 0.35, 0.35);
+    lighting.ambient_k = k15(0.15, 0.12, 0.2);
+    lighting.diffuse_k = k15(0.6, 0.5, 0.55);
+    lighting.specular_k = k15(0.35, 0.35, 0.35);
     lighting.shininess = 24;
-    lighting.lights[0] = {q16(-2, 4, 5), false, {255, 80, 60}};
-    lighting.lights[1] = {q16(1, 1, 1), true, {60, 220, 90}};
-    lighting.lights[2] = {q16(2, -1, 3), false, {40, 90, 255}};
-    lighting.lights[3] = {q16(-1, -0.5, 2), true, {120, 120, 120}};
+    lighting.lights[0] = point_light(q16(-2, 4, 5), {255, 80, 60});
+    lighting.lights[1] = directional_light(q16(1, 1, 1), {60, 220, 90});
+    lighting.lights[2] = point_light(q16(2, -1, 3), {40, 90, 255});
+    lighting.lights[3] = directional_light(q16(-1, -0.5, 2), {120, 120, 120});
     lighting.light_count = 4;
     return lighting;
 }
@@ -105,7 +106,7 @@ std::vector<LightingCase> cases() {
     // move by one. Measured: mean up to 0.32 (teddy, four lights, flat), within one everywhere.
     const Bounds scaled{3, 0.999, 0.4};
     Lighting frame_max = specular(8);  // kd 0.8: the peak exceeds 255 (0.12 + 0.8 + 0.4)
-    frame_max.diffuse_k_q15 = k15(0.8, 0.8, 0.8);
+    frame_max.diffuse_k = k15(0.8, 0.8, 0.8);
     frame_max.range = RangePolicy::frame_max;
     all.push_back({"specular_n8_frame_max_gouraud", ShadeMode::gouraud, frame_max, false, scaled});
     all.push_back({"specular_n8_frame_max_phong", ShadeMode::phong, frame_max, false, scaled});

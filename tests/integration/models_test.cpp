@@ -5,7 +5,8 @@
 #include <string>
 #include <tuple>
 
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include "frame_hash.hpp"
 #include "render_command.hpp"
 #include "test_bodies.hpp"

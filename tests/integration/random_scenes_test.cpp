@@ -14,7 +14,8 @@
 
 #include "compare_command.hpp"
 #include "file_io.hpp"
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include "test_bodies.hpp"
 
 namespace fxr::host {
@@ -103,7 +104,7 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
         scene.camera.eye = random_point(random, random() % 4 == 0 ? 1.5 : 6.0);
         scene.camera.target = random_point(random, 0.5);
         scene.camera.up = random_point(random, 1.0);
-        scene.camera.fov_deg_q16 = random() % 2 == 0 ? 0 : static_cast<std::int32_t>((10 + random() % 150) << 16);
+        if (random() % 2 == 1) scene.camera.projection = Projection::field_of_view(Q16{static_cast<std::int32_t>((10 + random() % 150) << 16)});
         scene.lighting.lights[0].position = random_point(random, 8.0);
 
         const auto text = [](const Vec3q16& v) {
@@ -113,15 +114,15 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
                      std::to_string(options.height) + ", mode " + std::to_string(static_cast<int>(scene.mode)) +
                      ", cull " + std::to_string(static_cast<int>(scene.cull)) + ", --eye " + text(scene.camera.eye) +
                      " --target " + text(scene.camera.target) + " --up " + text(scene.camera.up) + " --fov " +
-                     q16_decimal(scene.camera.fov_deg_q16) + " --light " + text(scene.lighting.lights[0].position));
+                     q16_decimal(scene.camera.projection.vertical_degrees.raw) + " --light " + text(scene.lighting.lights[0].position));
         // Invariants, on a frame with canaries around it.
         const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
         constexpr std::size_t kCanary = 64;
         std::vector<std::uint16_t> colour(pixels + 2 * kCanary, 0xA5A5), depth(pixels + 2 * kCanary, 0xA5A5);
         const Palette palette = make_palette(options.color);
-        Rgb565Target target{std::span(colour).subspan(kCanary, pixels), {std::span(depth).subspan(kCanary, pixels)},
+        Rgb565Target target{std::span(colour).subspan(kCanary, pixels), std::span(depth).subspan(kCanary, pixels),
                             options.width, options.height, &palette};
-        target.clear(0x0000);
+        target.clear();
         RenderStats stats{};
         const auto problem = render_into(bodies.core[b], scene, target, stats);
         if (problem) {

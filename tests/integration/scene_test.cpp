@@ -5,6 +5,10 @@
 // tests/integration/accuracy_test.cpp, and golden frames.
 #include <gtest/gtest.h>
 
+#include "test_scenes.hpp"
+
+#include "measure/measure_targets.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -15,13 +19,14 @@
 
 #include "compare_command.hpp"
 #include "file_io.hpp"
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include "frame_hash.hpp"
-#include "image_io.hpp"
+#include "png.hpp"
 #include "options.hpp"
 #include "reference_scene.hpp"
 #include "scene_file.hpp"
-#include "target.hpp"
+#include <fxr/target.hpp>
 #include "test_bodies.hpp"
 
 namespace fxr::host {
@@ -31,7 +36,7 @@ std::string scene_path(const std::string& name) { return std::string(FXR_TEST_DA
 
 void load_scene(const std::string& name, LoadedScene& scene) {
     std::string error;
-    ASSERT_TRUE(scene.load(scene_path(name), RenderOptions{}.color, WindingPolicy::repair, error)) << error;
+    ASSERT_TRUE(scene.load(scene_path(name), RenderOptions{}.color, BodyOptions{}, error)) << error;
 }
 
 std::int32_t q16(std::string_view decimal) { return *parse_q16(decimal); }
@@ -48,16 +53,16 @@ TEST(SceneFile, BodiesDefaultsAndComments) {
     ASSERT_EQ(bodies.size(), 3u);
     EXPECT_EQ(bodies[0].model, "dir/a.obj");
     EXPECT_EQ(bodies[0].line, 3);
-    EXPECT_EQ(bodies[0].placement.scale_q16, kOneQ16);
+    EXPECT_EQ(bodies[0].placement.scale.raw, kOneQ16);
     EXPECT_EQ(bodies[0].placement.offset, (Vec3q16{0, 0, 0}));
     EXPECT_FALSE(bodies[0].color);
     EXPECT_EQ(bodies[1].model, "dir/sub/b.obj");
     EXPECT_EQ(bodies[1].line, 4);
-    EXPECT_EQ(bodies[1].placement.scale_q16, kOneQ16 / 2);
+    EXPECT_EQ(bodies[1].placement.scale.raw, kOneQ16 / 2);
     EXPECT_EQ(bodies[1].placement.offset, (Vec3q16{kOneQ16, -2 * kOneQ16, kOneQ16 / 4}));
     EXPECT_EQ(bodies[1].color, (Rgb888{0x00, 0xFF, 0x80}));
     EXPECT_EQ(bodies[2].model, "/abs/c.obj");
-    EXPECT_EQ(bodies[2].placement.scale_q16, 2 * kOneQ16);
+    EXPECT_EQ(bodies[2].placement.scale.raw, 2 * kOneQ16);
     EXPECT_EQ(bodies[2].color, (Rgb888{0xFF, 0xFF, 0xFF}));
 }
 
@@ -108,12 +113,12 @@ TEST(SceneFile, LoadErrorsCarryTheSceneLine) {
         write_text(dir + "load.scene", text);
         LoadedScene scene;
         std::string error;
-        EXPECT_FALSE(scene.load(dir + "load.scene", {255, 255, 255}, WindingPolicy::repair, error));
+        EXPECT_FALSE(scene.load(dir + "load.scene", {255, 255, 255}, BodyOptions{}, error));
         EXPECT_EQ(error.find(dir + message), 0u) << error;
     }
     LoadedScene scene;
     std::string error;
-    EXPECT_FALSE(scene.load(dir + "no-such.scene", {255, 255, 255}, WindingPolicy::repair, error));
+    EXPECT_FALSE(scene.load(dir + "no-such.scene", {255, 255, 255}, BodyOptions{}, error));
     EXPECT_NE(error.find("no-such.scene"), std::string::npos) << error;
 }
 
@@ -152,8 +157,8 @@ struct Frame565 {
     Rgb565Target target;
     Frame565(int width, int height, const Palette& palette)
         : pixels(static_cast<std::size_t>(width * height)), depth(pixels.size()),
-          target{pixels, {depth}, width, height, &palette} {
-        target.clear(0x1234);
+          target{pixels, depth, width, height, &palette, kEveryRow, 0x1234} {
+        target.clear();
     }
 };
 
@@ -192,7 +197,7 @@ struct Shot {
 };
 
 Scene camera_scene(const Shot& shot, ShadeMode mode) {
-    Scene scene = RenderOptions::default_scene();
+    Scene scene = Scene{};
     scene.camera = shot.camera;
     scene.cull = shot.cull;
     scene.mode = mode;
@@ -203,7 +208,7 @@ Scene camera_scene(const Shot& shot, ShadeMode mode) {
 Camera inside_ring(double azimuth_deg, std::int32_t fov_q16) {
     const double a = azimuth_deg * std::acos(-1.0) / 180;
     const auto to = [](double v) { return static_cast<std::int32_t>(std::lround(v * kOneQ16)); };
-    return {{0, to(0.2), 0}, {to(1.2 * std::cos(a)), 0, to(1.2 * std::sin(a))}, {0, kOneQ16, 0}, fov_q16};
+    return test::camera_of({0, to(0.2), 0}, {to(1.2 * std::cos(a)), 0, to(1.2 * std::sin(a))}, {0, kOneQ16, 0}, fov_q16);
 }
 
 struct SceneCase {
@@ -214,13 +219,13 @@ struct SceneCase {
 
 std::vector<SceneCase> scene_cases() {
     std::vector<Shot> outside;
-    const Camera standard = RenderOptions::default_scene().camera;
-    for (const Vec3q16& eye : grid_eyes(standard, 6)) outside.push_back({{eye, standard.target, standard.up, 0}});
+    const Camera standard = Scene{}.camera;
+    for (const Vec3q16& eye : grid_eyes(standard, 6)) outside.push_back({{eye, standard.target, standard.up}});
     std::vector<Shot> inside;
     for (int k = 0; k < 6; ++k) inside.push_back({inside_ring(60.0 * k + 7, k % 2 == 0 ? q16("70") : 0)});
     // Inside the bunny, looking out past its faces (cull none: they are seen from behind), which
     // near-plane clipping cuts.
-    inside.push_back({{{q16("1.2"), q16("0.05"), 0}, {q16("1.2"), q16("0.05"), kOneQ16}, {0, kOneQ16, 0}, q16("90")},
+    inside.push_back({test::camera_of({q16("1.2"), q16("0.05"), 0}, {q16("1.2"), q16("0.05"), kOneQ16}, {0, kOneQ16, 0}, q16("90")),
                       CullMode::none});
     return {{"four.scene", outside, false}, {"ring.scene", inside, true}};
 }
@@ -288,8 +293,8 @@ TEST(SceneRender, BandsAreBitIdenticalToTheWholeFrame) {
             } copy{frame};
             Scratch scratch(scene);
             SceneStats banded{};
-            const SceneBandStorage storage{240, 240, rows, band_pixels, band_depth, &kGrey, 0x1234};
-            ASSERT_EQ(render_scene_bands(scene.bodies(), s, DrawOrder::nearest_first, scratch.view, storage,
+            Rgb565Target band{band_pixels, band_depth, 240, 240, &kGrey, kEveryRow, 0x1234};
+            ASSERT_EQ(render_scene_bands(scene.bodies(), s, DrawOrder::nearest_first, scratch.view, band, rows,
                                          {&copy, &Copy::deliver}, banded),
                       Status::ok);
             EXPECT_EQ(frame, expected) << c.file << " " << rows << "-row bands";
@@ -313,7 +318,7 @@ TEST(SceneRender, FaceNumbersAreTheScenes) {
         const std::size_t pixels = 160 * 120;
         std::vector<std::uint32_t> faces(pixels);
         std::vector<std::uint16_t> depth(pixels);
-        FaceIdTarget target{faces, {depth}, 160, 120};
+        FaceIdTarget target{faces, depth, 160, 120};
         target.clear();
         Scratch scratch(scene);
         SceneStats stats{};
@@ -330,7 +335,7 @@ TEST(SceneRender, FaceNumbersAreTheScenes) {
         for (const std::uint32_t k : scratch.order) {
             std::vector<std::uint32_t> own(pixels);
             std::vector<std::uint16_t> own_depth(pixels);
-            FaceIdTarget alone{own, {own_depth}, 160, 120};
+            FaceIdTarget alone{own, own_depth, 160, 120};
             alone.clear();
             RenderStats body_stats{};
             ASSERT_EQ(render(scene.bodies()[k].body, bounded, scratch.view.frame, alone, body_stats), Status::ok);
@@ -349,7 +354,7 @@ TEST(SceneRender, FaceNumbersAreTheScenes) {
 TEST(SceneRender, PixelWritesCountedAsEachBodyWrites) {
     LoadedScene scene;
     load_scene("four.scene", scene);
-    const Scene s = camera_scene({RenderOptions::default_scene().camera}, ShadeMode::gouraud);
+    const Scene s = camera_scene({Scene{}.camera}, ShadeMode::gouraud);
     SceneStats stats[2]{};
     const DrawOrder orders[2] = {DrawOrder::as_given, DrawOrder::nearest_first};
     for (int o = 0; o < 2; ++o) {
@@ -382,7 +387,7 @@ TEST(SceneRender, PixelWritesCountedAsEachBodyWrites) {
 TEST(SceneRender, Errors) {
     LoadedScene scene;
     load_scene("four.scene", scene);
-    const Scene s = RenderOptions::default_scene();
+    const Scene s = Scene{};
     Frame565 frame(64, 64, kGrey);
     SceneStats stats{};
     {
@@ -404,7 +409,7 @@ TEST(SceneRender, Errors) {
     EXPECT_EQ(render_scene(far, s, DrawOrder::nearest_first, scratch.view, frame.target, stats), Status::out_of_range);
     // Lighting out of range fails as render() fails, even when every body is skipped (behind the eye).
     Scene bad = s;
-    bad.camera = {{0, 0, 5 * kOneQ16}, {0, 0, 10 * kOneQ16}, {0, kOneQ16, 0}, 0};
+    bad.camera = {{0, 0, 5 * kOneQ16}, {0, 0, 10 * kOneQ16}, {0, kOneQ16, 0}};
     EXPECT_EQ(render_scene(scene.bodies(), bad, DrawOrder::nearest_first, scratch.view, frame.target, stats), Status::ok);
     EXPECT_EQ(stats.bodies_skipped, 4u);
     bad.lighting.ambient_level[0] = 256;
@@ -429,10 +434,10 @@ LevelFrame scene_levels(const LoadedScene& scene, const Scene& s, int width, int
     std::vector<std::uint16_t> depth(pixels);
     Scratch scratch(scene);
     SceneStats stats{};
-    FaceIdTarget faces{frame.faces, {depth}, width, height};
+    FaceIdTarget faces{frame.faces, depth, width, height};
     faces.clear();
     EXPECT_EQ(render_scene(scene.bodies(), s, DrawOrder::nearest_first, scratch.view, faces, stats), Status::ok);
-    Intensity8Target levels{frame.levels, {depth}, width, height};
+    Intensity8Target levels{frame.levels, depth, width, height};
     levels.clear();
     EXPECT_EQ(render_scene(scene.bodies(), s, DrawOrder::nearest_first, scratch.view, levels, stats), Status::ok);
     frame.covered.assign(pixels, 0);
@@ -449,7 +454,7 @@ TEST(SceneAccuracy, WithinTheBoundsOfOneBody) {
         const RenderOptions defaults;
         std::vector<ReferenceSceneBody> reference;
         std::string error;
-        ASSERT_TRUE(load_reference_scene(scene.lines(), defaults.color, WindingPolicy::repair, reference, error)) << error;
+        ASSERT_TRUE(load_reference_scene(scene.lines(), defaults.color, BodyOptions{}, reference, error)) << error;
         // The reference maps depth over the work space's sphere (reference.cpp), the core over the
         // scene's: the same order of depths wherever both hold the scene.
         for (const SceneBody& body : scene.bodies()) {
@@ -561,9 +566,9 @@ TEST_P(SceneGolden, FrameMatchesReviewedImage) {
 
 INSTANTIATE_TEST_SUITE_P(Scenes, SceneGolden,
                          testing::Values(GoldenScene{"scene_four_gouraud", "four.scene", ShadeMode::gouraud,
-                                                     RenderOptions::default_scene().camera, 240, 240},
+                                                     Scene{}.camera, 240, 240},
                                          GoldenScene{"scene_ring_flat", "ring.scene", ShadeMode::flat,
-                                                     {{0, 16384, 0}, {78643, 0, 0}, {0, kOneQ16, 0}, 70 * kOneQ16}, 320, 240}),
+                                                     test::camera_of({0, 16384, 0}, {78643, 0, 0}, {0, kOneQ16, 0}, 70 * kOneQ16), 320, 240}),
                          [](const testing::TestParamInfo<GoldenScene>& param_info) { return std::string(param_info.param.name); });
 
 } // namespace

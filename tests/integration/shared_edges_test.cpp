@@ -5,12 +5,14 @@
 // bench/count_instructions.sh.)
 #include <gtest/gtest.h>
 
+#include "measure/measure_targets.hpp"
+
 #include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "render.hpp"
+#include <fxr/render.hpp>
 #include "render_command.hpp"
 #include "test_bodies.hpp"
 
@@ -31,7 +33,7 @@ WireFrame render_wire(const Body& body, const Scene& scene, bool shared_edges) {
     std::vector<std::uint32_t> drawn(shared_edges ? drawn_face_words(body.triangles.size()) : 0);
     std::vector<std::uint16_t> depth(kSide * kSide);
     std::vector<std::uint8_t> levels(kSide * kSide, 0);
-    Intensity8Target target{levels, {depth}, kSide, kSide};
+    Intensity8Target target{levels, depth, kSide, kSide};
     RenderStats stats{};
     EXPECT_EQ(render(body, scene, {screen, {}, drawn}, target, stats), Status::ok);
     return {levels, stats};
@@ -56,8 +58,8 @@ std::vector<std::uint16_t> render_wire_bands(const Body& body, const Scene& scen
         }
     } copy;
     RenderStats stats{};
-    EXPECT_EQ(render_bands(body, scene, {screen, {}, drawn}, {kSide, kSide, rows, pixels, depth, bins, &palette, 0},
-                           {&copy, &Copy::deliver}, stats),
+    Rgb565Target band{pixels, depth, kSide, kSide, &palette};
+    EXPECT_EQ(render_bands(body, scene, {screen, {}, drawn}, band, {rows, bins}, {&copy, &Copy::deliver}, stats),
               Status::ok);
     return copy.frame;
 }
@@ -83,7 +85,7 @@ TEST(SharedEdges, SameFrameAsEveryOutline) {
         every_outline.neighbours = {};
         for (const CullMode cull : {CullMode::scene, CullMode::screen, CullMode::none}) {
             for (const Vec3q16& eye : eyes) {
-                Scene scene = host::RenderOptions::default_scene();
+                Scene scene = Scene{};
                 scene.mode = ShadeMode::wire;
                 scene.cull = cull;
                 scene.camera.eye = eye;
@@ -107,13 +109,13 @@ TEST(SharedEdges, SameFrameAsEveryOutline) {
 TEST(SharedEdges, ShortStorageIsRefused) {
     host::LoadedBody loaded;
     load_body("fer/kocka.obj", loaded);
-    Scene scene = host::RenderOptions::default_scene();
+    Scene scene = Scene{};
     scene.mode = ShadeMode::wire;
     std::vector<ScreenVertex> screen(loaded.body().positions.size());
     std::vector<std::uint32_t> drawn(1);
     std::vector<std::uint16_t> depth(kSide * kSide);
     std::vector<std::uint8_t> levels(kSide * kSide, 0);
-    Intensity8Target target{levels, {depth}, kSide, kSide};
+    Intensity8Target target{levels, depth, kSide, kSide};
     RenderStats stats{};
     Body short_neighbours = loaded.body();
     short_neighbours.neighbours = short_neighbours.neighbours.first(35);  // 12 triangles need 36

@@ -3,6 +3,8 @@
 // repaired, and then shows its front faces when back faces are culled.
 #include <gtest/gtest.h>
 
+#include "measure/measure_targets.hpp"
+
 #include <string>
 #include <vector>
 
@@ -10,6 +12,7 @@
 #include "file_io.hpp"
 #include "loaded_body.hpp"
 #include "render_command.hpp"
+#include "mesh/winding.hpp"
 #include "test_bodies.hpp"
 
 namespace fxr {
@@ -25,18 +28,39 @@ const char* const kAllBodies[] = {"fer/all.obj",    "fer/bird.obj",   "fer/bull.
                                   "real/bunny.obj", "real/cow.obj",   "real/cube.obj",   "real/icosahedron.obj",
                                   "real/snowden.obj", "real/spider.obj", "real/teapot.obj"};
 
-void load(const std::string& name, host::LoadedBody& body, host::WindingPolicy policy) {
+void load(const std::string& name, host::LoadedBody& body, Winding winding) {
     std::string text, error;
     ASSERT_TRUE(host::read_file(test::model_path(name), text, error)) << error;
-    ASSERT_TRUE(body.load(text, name, error, policy)) << error;
+    ASSERT_TRUE(body.load(text, name, error, {.winding = winding})) << error;
+}
+
+// The core's winding stage on its own: analysed and, with `repair`, repaired in place.
+struct Analysis {
+    WindingReport report{};
+    std::vector<WindingPart> parts;
+    std::vector<WindingFace> faces;
+};
+Analysis wind(std::span<const Vec3q32> vertices, std::span<Triangle> triangles, bool repair) {
+    const WindingSizes sizes = winding_scratch_sizes(triangles.size());
+    std::vector<WindingHalfEdge> half_edges(sizes.half_edges);
+    std::vector<WindingPartSums> sums(sizes.part_sums);
+    Analysis a;
+    a.faces.resize(sizes.faces);
+    a.parts.resize(sizes.parts);
+    const WindingScratch scratch{half_edges, a.faces, sums};
+    const Status status = repair ? repair_winding(vertices, triangles, scratch, a.parts, a.report)
+                                 : analyze_winding({vertices, triangles}, scratch, a.parts, a.report);
+    EXPECT_EQ(status, Status::ok);
+    a.parts.resize(a.report.parts);
+    return a;
 }
 
 class ClosedBody : public testing::TestWithParam<const char*> {};
 
 TEST_P(ClosedBody, IsClosedOutwardAndLeftAsItIs) {
     host::LoadedBody body;
-    load(GetParam(), body, host::WindingPolicy::trust);
-    const WindingReport& r = body.winding().report;
+    load(GetParam(), body, Winding::trust);
+    const WindingReport& r = body.winding();
     EXPECT_EQ(r.parts, 1u);
     EXPECT_EQ(r.closed_parts, r.parts);
     EXPECT_EQ(r.inward_parts, 0u);
@@ -44,20 +68,19 @@ TEST_P(ClosedBody, IsClosedOutwardAndLeftAsItIs) {
     EXPECT_EQ(r.nonmanifold_edges, 0u);
     EXPECT_EQ(r.repeated_index_faces + r.zero_area_faces, 0u);
     EXPECT_EQ(r.flipped_faces, 0u);
-    for (const WindingPart& p : body.winding().parts) EXPECT_EQ(p.volume, VolumeSign::positive);
+    for (const WindingPart& p : body.parts()) EXPECT_EQ(p.volume, VolumeSign::positive);
 }
 
 TEST_P(ClosedBody, TurnedInsideOutIsRepairedBackToTheSameTriangles) {
     host::LoadedBody body;
-    load(GetParam(), body, host::WindingPolicy::repair);
-    const RawMesh mesh = body.raw_mesh();
+    load(GetParam(), body, Winding::repair);
+    const std::span<const Triangle> triangles = body.body().triangles;
     std::vector<Triangle> turned;
-    for (const Triangle& t : mesh.triangles) turned.push_back({t.a, t.c, t.b});
-    host::WindingAnalysis analysis;
-    ASSERT_EQ(host::apply_winding(mesh.vertices, turned, host::WindingPolicy::repair, analysis), Status::ok);
+    for (const Triangle& t : triangles) turned.push_back({t.a, t.c, t.b});
+    const Analysis analysis = wind(body.raw_positions(), turned, true);
     EXPECT_EQ(analysis.report.inward_parts, analysis.report.parts);
-    EXPECT_EQ(analysis.report.flipped_faces, mesh.triangles.size());
-    EXPECT_TRUE(std::equal(turned.begin(), turned.end(), mesh.triangles.begin(), mesh.triangles.end()));
+    EXPECT_EQ(analysis.report.flipped_faces, triangles.size());
+    EXPECT_TRUE(std::equal(turned.begin(), turned.end(), triangles.begin(), triangles.end()));
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, ClosedBody, testing::ValuesIn(kClosedBodies));
@@ -67,25 +90,23 @@ class AnyBody : public testing::TestWithParam<const char*> {};
 // Repair is idempotent: a repaired body needs nothing more, and its closed parts face outward.
 TEST_P(AnyBody, RepairedOnceNeedsNoMore) {
     host::LoadedBody body;
-    load(GetParam(), body, host::WindingPolicy::repair);
-    const RawMesh mesh = body.raw_mesh();
-    std::vector<Triangle> again(mesh.triangles.begin(), mesh.triangles.end());
-    host::WindingAnalysis analysis;
-    ASSERT_EQ(host::apply_winding(mesh.vertices, again, host::WindingPolicy::repair, analysis), Status::ok);
+    load(GetParam(), body, Winding::repair);
+    std::vector<Triangle> again(body.body().triangles.begin(), body.body().triangles.end());
+    const Analysis analysis = wind(body.raw_positions(), again, true);
     EXPECT_EQ(analysis.report.flipped_faces, 0u);
     EXPECT_EQ(analysis.report.inward_parts, 0u);
     EXPECT_EQ(analysis.report.mixed_parts, 0u);
     // The same parts as the file's own analysis: repair turns faces, it does not reconnect them.
-    EXPECT_EQ(analysis.report.parts, body.winding().report.parts);
-    EXPECT_EQ(analysis.report.closed_parts, body.winding().report.closed_parts);
+    EXPECT_EQ(analysis.report.parts, body.winding().parts);
+    EXPECT_EQ(analysis.report.closed_parts, body.winding().closed_parts);
 }
 
 INSTANTIATE_TEST_SUITE_P(Shipped, AnyBody, testing::ValuesIn(kAllBodies));
 
 TEST(Tsd00, IsWoundInwardAndRepaired) {
     host::LoadedBody body;
-    load("fer/tsd00.obj", body, host::WindingPolicy::repair);
-    const WindingReport& r = body.winding().report;
+    load("fer/tsd00.obj", body, Winding::repair);
+    const WindingReport& r = body.winding();
     EXPECT_GT(r.closed_parts, 2000u);  // the SOURCES.md survey counts 2009 closed parts by vertices
     EXPECT_EQ(r.inward_parts, r.closed_parts);
     EXPECT_GT(r.flipped_faces, r.triangles / 2);
@@ -104,16 +125,10 @@ std::vector<std::uint32_t> faces_shown(const host::LoadedBody& body, CullMode cu
 
 // Per face: whether it belongs to a closed part (the core's own analysis of the body's triangles).
 std::vector<bool> in_closed_part(const host::LoadedBody& body) {
-    const RawMesh mesh = body.raw_mesh();
-    const WindingSizes sizes = winding_scratch_sizes(mesh.triangles.size());
-    std::vector<WindingHalfEdge> half_edges(sizes.half_edges);
-    std::vector<WindingFace> faces(sizes.faces);
-    std::vector<WindingPartSums> sums(sizes.part_sums);
-    std::vector<WindingPart> parts(sizes.parts);
-    WindingReport report{};
-    EXPECT_EQ(analyze_winding(mesh, {half_edges, faces, sums}, parts, report), Status::ok);
-    std::vector<bool> closed(mesh.triangles.size(), false);
-    for (std::size_t f = 0; f < closed.size(); ++f) closed[f] = faces[f].part != kNoPart && parts[faces[f].part].closed;
+    std::vector<Triangle> triangles(body.body().triangles.begin(), body.body().triangles.end());
+    const Analysis a = wind(body.raw_positions(), triangles, false);
+    std::vector<bool> closed(triangles.size(), false);
+    for (std::size_t f = 0; f < closed.size(); ++f) closed[f] = a.faces[f].part != kNoPart && a.parts[a.faces[f].part].closed;
     return closed;
 }
 
@@ -137,8 +152,8 @@ double same_face_fraction(const std::vector<std::uint32_t>& shown, const std::ve
 // one that faces away: those need two-sided rendering (measured: 85.1 % the same overall).
 TEST(Tsd00, RepairedShowsItsFrontFacesWhenCulled) {
     host::LoadedBody repaired, trusted;
-    load("fer/tsd00.obj", repaired, host::WindingPolicy::repair);
-    load("fer/tsd00.obj", trusted, host::WindingPolicy::trust);
+    load("fer/tsd00.obj", repaired, Winding::repair);
+    load("fer/tsd00.obj", trusted, Winding::trust);
     const std::vector<std::uint32_t> nearest = faces_shown(repaired, CullMode::none);
     ASSERT_EQ(faces_shown(trusted, CullMode::none), nearest);
     const std::vector<bool> closed = in_closed_part(repaired);

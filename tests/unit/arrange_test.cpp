@@ -1,7 +1,7 @@
 // arrange.hpp: p' = s p + t (end of lab 6.2), a placed body moved into a scene. Expected values are
 // exact binary fractions worked out by hand; the normals are checked against normals recomputed from
 // the arranged positions.
-#include "arrange.hpp"
+#include "frame/arrange.hpp"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,9 @@
 #include <cstdlib>
 #include <vector>
 
-#include "fixed.hpp"
-#include "normals.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
+#include "mesh/normals.hpp"
 #include "test_bodies.hpp"
 #include "vector_testing.hpp"
 
@@ -56,7 +57,7 @@ TEST(Arrange, RangesChecked) {
     EXPECT_EQ(arrange_positions(placed, {kMaxSceneQ16, {kOneQ16, 0, 0}}, arranged), Status::out_of_range);
     EXPECT_EQ(arrange_positions(placed, {kMaxSceneQ16, {0, -1, 0}}, arranged), Status::out_of_range);
     std::vector<Vec3q16> none;
-    EXPECT_EQ(arrange_positions(placed, kUnitPlacement, none), Status::storage_too_small);
+    EXPECT_EQ(arrange_positions(placed, Placement{}, none), Status::storage_too_small);
 }
 
 // The arranged body shares triangles and normals with the placed one; normals recomputed from the

@@ -1,5 +1,6 @@
-// body.hpp: prepare_body: placed positions (6.2), face normals (4.9) and vertex normals (6.4) of a
-// small mesh, all in the caller's storage, and its errors.
+// body.hpp: body_needs and prepare_body, from a mesh and from OBJ text: placed positions (6.2),
+// face normals (4.9) and vertex normals (6.4) of a small mesh, winding repair, two-sided flags and
+// shared edges, all in one arena of the caller's storage, and the errors.
 //
 // The mesh is the tetrahedron (0,0,0), (1,0,0), (0,1,0), (0,0,1) with its faces counter-clockwise
 // from outside. By hand: the bounding box is [0,1]^3, centre 0.5, extent 1, so each coordinate c
@@ -8,45 +9,45 @@
 // origin averages -x, -y, -z: (-1,-1,-1)/sqrt(3) -> -9459 each; (1,0,0) averages -y, -z and
 // (a,a,a), a = 1/sqrt(3): (a, a-1, a-1) / |.| = (0.694747, -0.508593, -0.508593) ->
 // (11382.73, -8332.74, -8332.74) -> (11383, -8333, -8333); the others by symmetry.
-
-#include "body.hpp"
+#include <fxr/body.hpp>
 
 #include <gtest/gtest.h>
 
+#include <cstddef>
 #include <cstdint>
-#include <cstdlib>
-#include <tuple>
+#include <string_view>
 #include <vector>
 
-#include "fixed.hpp"
+#include "mesh/normals.hpp"
+#include "mesh/place.hpp"
 #include "vector_testing.hpp"
-#include "normals.hpp"
-#include "place.hpp"
 
 namespace fxr {
 namespace {
 
-using testing_helpers::q;
 using testing_helpers::t;
 
-const std::vector<Vec3q32> kVertices = {{0, 0, 0}, {q(1), 0, 0}, {0, q(1), 0}, {0, 0, q(1)}};
+constexpr std::int32_t kOne = kOneQ16;
+const std::vector<Vec3q16> kVertices = {{0, 0, 0}, {kOne, 0, 0}, {0, kOne, 0}, {0, 0, kOne}};
 const std::vector<Triangle> kTriangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+constexpr std::string_view kTetrahedronObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
 
-struct Storage {
-    std::vector<Vec3q16> positions;
-    std::vector<Vec3q14> face_normals;
-    std::vector<Vec3q14> vertex_normals;
-    std::vector<Vec3<std::int64_t>> sums;
-    Storage(std::size_t vertices, std::size_t triangles, std::size_t extra = 0)
-        : positions(vertices + extra), face_normals(triangles + extra), vertex_normals(vertices + extra),
-          sums(vertices + extra) {}
-    BodyStorage spans() { return {positions, face_normals, vertex_normals, sums}; }
+// An arena of exactly what body_needs says, at an odd address (prepare_body aligns for itself).
+struct Arena {
+    std::vector<std::byte> bytes;
+    std::span<std::byte> span;
+    explicit Arena(std::size_t size) : bytes(size + 1), span(bytes.data() + 1, size) {}
 };
 
-TEST(PrepareBody, TetrahedronByHand) {
-    Storage storage(kVertices.size(), kTriangles.size());
-    Body body{};
-    ASSERT_EQ(prepare_body({kVertices, kTriangles}, storage.spans(), body), Status::ok);
+BodyReport prepare(const Mesh& mesh, Body& body, const BodyOptions& options = {}) {
+    const BodyNeeds needs = body_needs(mesh.positions.size(), mesh.triangles.size(), options);
+    EXPECT_EQ(needs.status, Status::ok);
+    static std::vector<Arena> arenas;  // the bodies of a test outlive this call
+    arenas.emplace_back(needs.arena_bytes);
+    return prepare_body(mesh, arenas.back().span, body, options);
+}
+
+void expect_tetrahedron(const Body& body) {
     ASSERT_EQ(body.positions.size(), 4u);
     EXPECT_EQ(t(body.positions[0]), t(-65536, -65536, -65536));
     EXPECT_EQ(t(body.positions[1]), t(65536, -65536, -65536));
@@ -62,109 +63,156 @@ TEST(PrepareBody, TetrahedronByHand) {
     EXPECT_EQ(t(body.vertex_normals[1]), t(11383, -8333, -8333));
     EXPECT_EQ(t(body.vertex_normals[2]), t(-8333, 11383, -8333));
     EXPECT_EQ(t(body.vertex_normals[3]), t(-8333, -8333, 11383));
-    // The body refers to the raw triangles as they are.
-    EXPECT_EQ(body.triangles.data(), kTriangles.data());
-    EXPECT_EQ(body.triangles.size(), kTriangles.size());
+    ASSERT_EQ(body.triangles.size(), kTriangles.size());
+    for (std::size_t i = 0; i < kTriangles.size(); ++i) EXPECT_EQ(body.triangles[i], kTriangles[i]) << i;
 }
 
-TEST(PrepareBody, MovedAndScaledTetrahedronGivesTheSameBody) {
-    // The same shape 250 units across at (-3000, 1000, 42.5): placement and normals are invariant.
-    std::vector<Vec3q32> moved;
-    for (const Vec3q32& v : kVertices) moved.push_back({v.x * 250 - q(3000), v.y * 250 + q(1000), v.z * 250 + q(85) / 2});
-    Storage a(4, 4), b(4, 4);
-    Body original{}, copy{};
-    ASSERT_EQ(prepare_body({kVertices, kTriangles}, a.spans(), original), Status::ok);
-    ASSERT_EQ(prepare_body({moved, kTriangles}, b.spans(), copy), Status::ok);
-    for (std::size_t i = 0; i < 4; ++i) {
-        EXPECT_EQ(t(original.positions[i]), t(copy.positions[i])) << i;
-        EXPECT_EQ(t(original.face_normals[i]), t(copy.face_normals[i])) << i;
-        EXPECT_EQ(t(original.vertex_normals[i]), t(copy.vertex_normals[i])) << i;
-    }
+TEST(PrepareBody, TetrahedronByHand) {
+    Body body{};
+    const BodyReport report = prepare({kVertices, kTriangles}, body);
+    ASSERT_EQ(report.status, Status::ok);
+    expect_tetrahedron(body);
+    // One closed part, nothing turned over; no face two-sided; every edge shared by two faces.
+    EXPECT_EQ(report.winding.parts, 1u);
+    EXPECT_EQ(report.winding.closed_parts, 1u);
+    EXPECT_EQ(report.winding.flipped_faces, 0u);
+    ASSERT_EQ(report.parts.size(), 1u);
+    EXPECT_EQ(report.parts[0].volume, VolumeSign::positive);
+    ASSERT_EQ(body.two_sided.size(), 4u);
+    for (const std::uint8_t f : body.two_sided) EXPECT_EQ(f, 0);
+    ASSERT_EQ(body.neighbours.size(), 12u);
+    for (const std::uint32_t n : body.neighbours) EXPECT_LT(n, 4u);
+    // The positions as given, in Q32.32.
+    ASSERT_EQ(report.raw_positions.size(), 4u);
+    EXPECT_EQ(report.raw_positions[1].x, kOneQ32);
+}
+
+TEST(PrepareBody, ObjTextGivesTheSameBodyAsTheMesh) {
+    const BodyNeeds needs = body_needs(kTetrahedronObj);
+    EXPECT_EQ(needs.vertices, 4u);
+    EXPECT_EQ(needs.triangles, 4u);
+    Arena arena(needs.arena_bytes);
+    Body body{};
+    ASSERT_EQ(prepare_body(kTetrahedronObj, arena.span, body).status, Status::ok);
+    expect_tetrahedron(body);
+}
+
+TEST(PrepareBody, InwardWindingRepairedOrTrusted) {
+    std::vector<Triangle> inward;
+    for (const Triangle& f : kTriangles) inward.push_back({f.a, f.c, f.b});
+    Body repaired{}, trusted{};
+    const BodyReport report = prepare({kVertices, inward}, repaired);
+    ASSERT_EQ(report.status, Status::ok);
+    EXPECT_EQ(report.winding.inward_parts, 1u);
+    EXPECT_EQ(report.winding.flipped_faces, 4u);
+    expect_tetrahedron(repaired);  // turned outward: the faces (a, c, b) back to (a, b, c)
+    ASSERT_EQ(prepare({kVertices, inward}, trusted, {.winding = Winding::trust}).status, Status::ok);
+    EXPECT_EQ(trusted.triangles[3], inward[3]);
+    EXPECT_EQ(t(trusted.face_normals[3]), t(-9459, -9459, -9459));
+}
+
+TEST(PrepareBody, OpenPartsAreTwoSidedUnlessAskedOtherwise) {
+    // Three faces of the tetrahedron: an open part.
+    const std::vector<Triangle> open(kTriangles.begin(), kTriangles.begin() + 3);
+    Body two{}, one{}, plain{};
+    ASSERT_EQ(prepare({kVertices, open}, two).status, Status::ok);
+    ASSERT_EQ(two.two_sided.size(), 3u);
+    for (const std::uint8_t f : two.two_sided) EXPECT_EQ(f, 1);
+    ASSERT_EQ(prepare({kVertices, open}, one, {.open = OpenParts::one_sided}).status, Status::ok);
+    EXPECT_TRUE(one.two_sided.empty());
+    // Neither repair nor flags: no winding analysis at all, and no neighbours when not asked for.
+    const BodyOptions bare{.winding = Winding::trust, .open = OpenParts::one_sided, .shared_edges = false};
+    const BodyReport report = prepare({kVertices, open}, plain, bare);
+    ASSERT_EQ(report.status, Status::ok);
+    EXPECT_EQ(report.winding.parts, 0u);
+    EXPECT_TRUE(plain.neighbours.empty());
+    EXPECT_LT(body_needs(4, 3, bare).arena_bytes, body_needs(4, 3).arena_bytes);
 }
 
 TEST(PrepareBody, ConsistentWithTheStages) {
     // An irregular mesh: what prepare_body returns is what the stages compute on their own.
-    const std::vector<Vec3q32> raw = {{q(3), -q(1) / 3, q(2)}, {-q(7) / 2, q(5), q(1)}, {q(1) / 7, q(2), -q(4)},
-                                      {q(1), q(1), q(1)},       {-q(2), -q(3), q(5) / 4}};
+    const std::vector<Vec3q16> given = {{3 * kOne, -kOne / 3, 2 * kOne}, {-7 * kOne / 2, 5 * kOne, kOne},
+                                        {kOne / 7, 2 * kOne, -4 * kOne}, {kOne, kOne, kOne},
+                                        {-2 * kOne, -3 * kOne, 5 * kOne / 4}};
     const std::vector<Triangle> triangles = {{0, 1, 2}, {0, 2, 3}, {1, 3, 4}, {4, 3, 2}, {0, 4, 1}};
-    Storage storage(raw.size(), triangles.size(), 3);  // larger than needed
     Body body{};
-    ASSERT_EQ(prepare_body({raw, triangles}, storage.spans(), body), Status::ok);
+    const BodyReport report = prepare({given, triangles}, body, {.winding = Winding::trust});
+    ASSERT_EQ(report.status, Status::ok);
+    std::vector<Vec3q32> raw;
+    for (const Vec3q16& p : given) raw.push_back({std::int64_t{p.x} << 16, std::int64_t{p.y} << 16, std::int64_t{p.z} << 16});
     std::vector<Vec3q16> positions(raw.size());
     std::vector<Vec3q14> face_normals(triangles.size()), vertex_normals(raw.size());
-    std::vector<Vec3<std::int64_t>> sums(raw.size());
+    std::vector<Vec3<std::int64_t, kQ30>> sums(raw.size());
     ASSERT_EQ(place_in_work_space(raw, positions), Status::ok);
     ASSERT_EQ(compute_face_normals(raw, triangles, face_normals), Status::ok);
     ASSERT_EQ(compute_vertex_normals(raw, triangles, sums, vertex_normals), Status::ok);
-    // Exactly as many as the mesh has, in the caller's storage.
     ASSERT_EQ(body.positions.size(), raw.size());
     ASSERT_EQ(body.face_normals.size(), triangles.size());
-    ASSERT_EQ(body.vertex_normals.size(), raw.size());
-    EXPECT_EQ(body.positions.data(), storage.positions.data());
-    EXPECT_EQ(body.face_normals.data(), storage.face_normals.data());
-    EXPECT_EQ(body.vertex_normals.data(), storage.vertex_normals.data());
     for (std::size_t i = 0; i < raw.size(); ++i) {
         EXPECT_EQ(t(body.positions[i]), t(positions[i])) << i;
         EXPECT_EQ(t(body.vertex_normals[i]), t(vertex_normals[i])) << i;
     }
     for (std::size_t i = 0; i < triangles.size(); ++i) EXPECT_EQ(t(body.face_normals[i]), t(face_normals[i])) << i;
-    // By hand: x spans -3.5..3 (centre -0.25), y -3..5 (centre 1), z -4..2 (centre -1); the
-    // extent is 8 (y), scale 2/8 = 0.25. The longest side spans [-1, 1] exactly.
+    // By hand: x spans -3.5..3 (centre -0.25), y -3..5 (centre 1), z -4..2 (centre -1); the extent
+    // is 8 (y), scale 2/8 = 0.25. The longest side spans [-1, 1] exactly.
     EXPECT_EQ(body.positions[1].y, 65536);
     EXPECT_EQ(body.positions[4].y, -65536);
-    EXPECT_EQ(body.positions[0].x, 53248);                    // (3 + 0.25) * 0.25 = 0.8125
-    EXPECT_EQ(t(body.positions[3]), t(20480, 0, 32768));      // (1.25, 0, 2) * 0.25
-    EXPECT_EQ(body.positions[2].z, -49152);                   // (-4 + 1) * 0.25 = -0.75
+    EXPECT_EQ(t(body.positions[3]), t(20480, 0, 32768));  // (1.25, 0, 2) * 0.25
+}
+
+TEST(PrepareBody, TheBodyKeepsTheArenasFirstBytesOnly) {
+    const BodyNeeds needs = body_needs(4, 4);
+    ASSERT_LT(needs.body_bytes, needs.arena_bytes);
+    Arena arena(needs.arena_bytes);
+    Body body{};
+    ASSERT_EQ(prepare_body({kVertices, kTriangles}, arena.span, body).status, Status::ok);
+    const std::byte* const end = arena.span.data() + needs.body_bytes + 7;  // + the alignment skipped
+    for (const void* p : {static_cast<const void*>(body.positions.data() + 4), static_cast<const void*>(body.triangles.data() + 4),
+                          static_cast<const void*>(body.neighbours.data() + 12)}) {
+        EXPECT_LE(static_cast<const std::byte*>(p), end);
+    }
+    // Wiping the rest leaves the body as it was.
+    for (std::byte* b = arena.span.data() + needs.body_bytes + 7; b < arena.span.data() + arena.span.size(); ++b) *b = std::byte{0xA5};
+    expect_tetrahedron(body);
 }
 
 TEST(PrepareBody, BadTriangleIndex) {
-    Storage storage(4, 4);
     Body body{};
     for (const Triangle bad : {Triangle{4, 1, 2}, Triangle{0, 4, 2}, Triangle{0, 1, 4}, Triangle{0, 1, 0xFFFFFFFFu}}) {
         const std::vector<Triangle> triangles = {{0, 2, 1}, bad};
-        EXPECT_EQ(prepare_body({kVertices, triangles}, storage.spans(), body), Status::bad_index)
-            << bad.a << " " << bad.b << " " << bad.c;
+        EXPECT_EQ(prepare({kVertices, triangles}, body).status, Status::bad_index) << bad.a << " " << bad.b << " " << bad.c;
+        EXPECT_TRUE(body.positions.empty());
     }
-    // No vertices at all: every index is bad.
-    EXPECT_EQ(prepare_body({{}, kTriangles}, storage.spans(), body), Status::bad_index);
 }
 
-TEST(PrepareBody, NoFaces) {
-    Storage storage(4, 4);
+TEST(PrepareBody, NoVerticesNoFacesZeroExtent) {
     Body body{};
-    EXPECT_EQ(prepare_body({kVertices, {}}, storage.spans(), body), Status::no_faces);
+    EXPECT_EQ(prepare({{}, kTriangles}, body).status, Status::no_vertices);
+    EXPECT_EQ(prepare({kVertices, {}}, body).status, Status::no_faces);
+    const std::vector<Vec3q16> point(3, Vec3q16{kOne, 2 * kOne, 3 * kOne});
+    EXPECT_EQ(prepare({point, std::vector<Triangle>{{0, 1, 2}}}, body).status, Status::zero_extent);
 }
 
-TEST(PrepareBody, ZeroExtent) {
-    const std::vector<Vec3q32> point = {{q(1), q(2), q(3)}, {q(1), q(2), q(3)}, {q(1), q(2), q(3)}};
-    Storage storage(3, 1);
+TEST(PrepareBody, ObjErrorsCarryTheirLine) {
+    constexpr std::string_view text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n";
+    Arena arena(body_needs(text).arena_bytes);
     Body body{};
-    EXPECT_EQ(prepare_body({point, std::vector<Triangle>{{0, 1, 2}}}, storage.spans(), body), Status::zero_extent);
+    const BodyReport report = prepare_body(text, arena.span, body);
+    EXPECT_EQ(report.status, Status::bad_index);
+    EXPECT_EQ(report.line, 5u);
+    EXPECT_TRUE(body.triangles.empty());
 }
 
-TEST(PrepareBody, StorageTooSmall) {
-    Body body{};
-    {
-        Storage s(4, 4);
-        s.positions.pop_back();
-        EXPECT_EQ(prepare_body({kVertices, kTriangles}, s.spans(), body), Status::storage_too_small);
+TEST(PrepareBody, AnArenaBelowTheNeedsIsRefusedBeforeAnyWrite) {
+    const BodyNeeds needs = body_needs(kTetrahedronObj);
+    for (const std::size_t size : {std::size_t{0}, needs.body_bytes, needs.arena_bytes - 8}) {
+        std::vector<std::byte> bytes(size + 8, std::byte{0x5A});
+        Body body{};
+        // An 8-aligned arena of `size` bytes: what a 7-byte alignment slack does not cover.
+        EXPECT_EQ(prepare_body(kTetrahedronObj, std::span(bytes.data(), size), body).status, Status::storage_too_small) << size;
+        for (const std::byte b : bytes) ASSERT_EQ(b, std::byte{0x5A});
+        EXPECT_TRUE(body.positions.empty());
     }
-    {
-        Storage s(4, 4);
-        s.face_normals.pop_back();
-        EXPECT_EQ(prepare_body({kVertices, kTriangles}, s.spans(), body), Status::storage_too_small);
-    }
-    {
-        Storage s(4, 4);
-        s.vertex_normals.pop_back();
-        EXPECT_EQ(prepare_body({kVertices, kTriangles}, s.spans(), body), Status::storage_too_small);
-    }
-    {
-        Storage s(4, 4);
-        s.sums.pop_back();
-        EXPECT_EQ(prepare_body({kVertices, kTriangles}, s.spans(), body), Status::storage_too_small);
-    }
-    EXPECT_EQ(prepare_body({kVertices, kTriangles}, BodyStorage{}, body), Status::storage_too_small);
 }
 
 } // namespace

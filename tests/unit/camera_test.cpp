@@ -4,8 +4,9 @@
 
 #include <cmath>
 
-#include "camera.hpp"
-#include "fixed.hpp"
+#include <fxr/detail/view.hpp>
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 
 namespace fxr {
 namespace {
@@ -25,7 +26,7 @@ View make(const Camera& camera, Viewport viewport = {240, 240}) {
 
 TEST(Camera, BasisLookingDownMinusZ) {
     // Eye on +z looking at the origin, up +y: right = f x up = (0,0,-1) x (0,1,0) = (1,0,0).
-    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0});
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)});
     EXPECT_EQ(view.forward, (Vec3q30{0, 0, -kOneQ30}));
     EXPECT_EQ(view.right, (Vec3q30{kOneQ30, 0, 0}));
     EXPECT_EQ(view.up, (Vec3q30{0, kOneQ30, 0}));
@@ -34,14 +35,14 @@ TEST(Camera, BasisLookingDownMinusZ) {
 
 TEST(Camera, UpNeedNotBePerpendicular) {
     // Up (0,1,1) is tilted towards the eye; only its part perpendicular to the view direction counts.
-    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 1), 0});
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 1)});
     EXPECT_EQ(view.up, (Vec3q30{0, kOneQ30, 0}));
 }
 
 TEST(Camera, LabProjectionMapsPlaneSquareOntoViewport) {
     // H = |O - G| = 3; the plane square [-1.5,1.5]^2 spans the 240 pixels, so 80 px per unit on the
     // plane; a point at view (x, y, z) lands at 120 + 80 * x * H / z.
-    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0});
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)});
     const ScreenVertex on_plane = project(view, q16(1.5, 0, 0));  // x*H/z = 1.5 -> right edge
     EXPECT_TRUE(on_plane.drawable);
     EXPECT_EQ(on_plane.x_q8, 240 * kSub);
@@ -53,7 +54,7 @@ TEST(Camera, LabProjectionMapsPlaneSquareOntoViewport) {
 
 TEST(Camera, LabProjectionUsesShorterSide) {
     // 320x240: 240 / 3 = 80 px per plane unit both ways, centre (160, 120).
-    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0}, {320, 240});
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)}, {320, 240});
     const ScreenVertex p = project(view, q16(1.5, -1.5, 0));
     EXPECT_EQ(p.x_q8, (160 + 120) * kSub);
     EXPECT_EQ(p.y_q8, 240 * kSub);
@@ -61,14 +62,14 @@ TEST(Camera, LabProjectionUsesShorterSide) {
 
 TEST(Camera, FieldOfViewNinetyDegrees) {
     // cot(45 deg) = 1: y/z = 1 reaches the top edge, 120 px above the centre.
-    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 90 << 16});
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), Projection::field_of_view(Q16{90 << 16})});
     const ScreenVertex p = project(view, q16(1, 1, 1));  // view (1, 1, 2): x/z = y/z = 0.5
     EXPECT_EQ(p.x_q8, (120 + 60) * kSub);
     EXPECT_EQ(p.y_q8, (120 - 60) * kSub);
 }
 
 TEST(Camera, DepthIsLinearInInverseZBetweenNearAndFar) {
-    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0});
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)});
     // The depth range is the work-space sphere's extent along z: 3 -+ r, r = sqrt(3) as Q16.16.
     const double r = kWorkSpaceBounds.radius_q16 / 65536.0;
     EXPECT_NEAR(r, std::sqrt(3.0), 1.0 / 65536);
@@ -120,8 +121,7 @@ struct GluReference {
 
 TEST(Camera, MatchesGluWithinOneSixtyFourthPixel) {
     const double eye[3] = {1.25, -0.75, 2.5}, target[3] = {0.1, 0.2, -0.3}, up[3] = {0.2, 1, 0.1};
-    const Camera camera{q16(eye[0], eye[1], eye[2]), q16(target[0], target[1], target[2]), q16(up[0], up[1], up[2]),
-                        60 << 16};
+    const Camera camera{q16(eye[0], eye[1], eye[2]), q16(target[0], target[1], target[2]), q16(up[0], up[1], up[2]), Projection::field_of_view(Q16{60 << 16})};
     // The test's inputs are the exact Q16.16 values, so both sides see the same scene.
     const auto exact = [](std::int32_t c) { return c / 65536.0; };
     const double e[3] = {exact(camera.eye.x), exact(camera.eye.y), exact(camera.eye.z)};
@@ -145,7 +145,7 @@ TEST(Camera, MatchesGluWithinOneSixtyFourthPixel) {
 }
 
 TEST(Camera, PointsBehindOrAtTheEyeAreNotDrawable) {
-    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0});
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)});
     EXPECT_FALSE(project(view, q16(0, 0, 3)).drawable);
     EXPECT_FALSE(project(view, q16(0.5, 0.5, 4)).drawable);
     EXPECT_FALSE(project(view, q16(0, 0, 3.0 - 1.0 / 128)).drawable);  // nearer than 1/64
@@ -153,7 +153,7 @@ TEST(Camera, PointsBehindOrAtTheEyeAreNotDrawable) {
 }
 
 TEST(Camera, PointsFarOutsideTheGuardBandAreNotDrawable) {
-    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0});
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)});
     // x/z = 1000 / (1/16): 1.3 million pixels off the centre.
     EXPECT_FALSE(project(view, q16(1000, 0, 3 - 1.0 / 16)).drawable);
     EXPECT_FALSE(project(view, q16(0, -1000, 3 - 1.0 / 16)).drawable);
@@ -161,23 +161,23 @@ TEST(Camera, PointsFarOutsideTheGuardBandAreNotDrawable) {
 
 TEST(Camera, RejectsBadCameras) {
     View view{};
-    EXPECT_EQ(make_view({q16(1, 1, 1), q16(1, 1, 1), q16(0, 1, 0), 0}, {240, 240}, kWorkSpaceBounds, view),
+    EXPECT_EQ(make_view({q16(1, 1, 1), q16(1, 1, 1), q16(0, 1, 0)}, {240, 240}, kWorkSpaceBounds, view),
               Status::bad_camera);
-    EXPECT_EQ(make_view({q16(0, 3, 0), q16(0, 0, 0), q16(0, 1, 0), 0}, {240, 240}, kWorkSpaceBounds, view),
+    EXPECT_EQ(make_view({q16(0, 3, 0), q16(0, 0, 0), q16(0, 1, 0)}, {240, 240}, kWorkSpaceBounds, view),
               Status::bad_camera);
-    EXPECT_EQ(make_view({q16(1, 2, 3), q16(0, 0, 0), q16(1, 2, 3), 0}, {240, 240}, kWorkSpaceBounds, view),
+    EXPECT_EQ(make_view({q16(1, 2, 3), q16(0, 0, 0), q16(1, 2, 3)}, {240, 240}, kWorkSpaceBounds, view),
               Status::bad_camera);
-    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 0, 0), 0}, {240, 240}, kWorkSpaceBounds, view),
+    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 0, 0)}, {240, 240}, kWorkSpaceBounds, view),
               Status::bad_camera);
-    EXPECT_EQ(make_view({q16(0, 0, 1025), q16(0, 0, 0), q16(0, 1, 0), 0}, {240, 240}, kWorkSpaceBounds, view),
+    EXPECT_EQ(make_view({q16(0, 0, 1025), q16(0, 0, 0), q16(0, 1, 0)}, {240, 240}, kWorkSpaceBounds, view),
               Status::out_of_range);
-    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 180 << 16}, {240, 240}, kWorkSpaceBounds, view),
+    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), Projection::field_of_view(Q16{180 << 16})}, {240, 240}, kWorkSpaceBounds, view),
               Status::out_of_range);
-    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0}, {0, 240}, kWorkSpaceBounds, view),
+    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)}, {0, 240}, kWorkSpaceBounds, view),
               Status::bad_frame_size);
-    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0}, {4097, 240}, kWorkSpaceBounds, view),
+    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)}, {4097, 240}, kWorkSpaceBounds, view),
               Status::bad_frame_size);
-    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), 0}, {4096, 4096}, kWorkSpaceBounds, view),
+    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)}, {4096, 4096}, kWorkSpaceBounds, view),
               Status::ok);
 }
 

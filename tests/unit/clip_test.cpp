@@ -2,9 +2,10 @@
 // their interpolated intensities, the winding, and the projection of view-space points.
 #include <gtest/gtest.h>
 
-#include "clip.hpp"
-#include "fixed.hpp"
-#include "raster.hpp"
+#include <fxr/detail/clip.hpp>
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
+#include <fxr/detail/raster.hpp>
 
 namespace fxr {
 namespace {
@@ -92,7 +93,7 @@ TEST(ClipToNear, DegenerateTrianglesStayInBounds) {
 
 View test_view() {
     View view;
-    const Camera camera{{0, 0, kOneQ16 / 10}, {0, 0, kOneQ16}, {0, kOneQ16, 0}, 0};
+    const Camera camera{{0, 0, kOneQ16 / 10}, {0, 0, kOneQ16}, {0, kOneQ16, 0}};
     EXPECT_EQ(make_view(camera, {240, 240}, kWorkSpaceBounds, view), Status::ok);
     return view;
 }

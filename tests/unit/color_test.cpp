@@ -6,7 +6,7 @@
 // c * 63 * 2 are never an odd multiple of 255, nor c * I * 62 or c * I * 126 an odd multiple of
 // 255^2, for c, I in 0..255), so std::lround's tie rule does not matter.
 
-#include "color.hpp"
+#include <fxr/color.hpp>
 
 #include <gtest/gtest.h>
 

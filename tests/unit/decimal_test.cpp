@@ -2,7 +2,7 @@
 // Expected raw values are worked out by hand: raw = round(value * 2^32); the decimal expansions
 // of k/2^32 used below are exact (2^-32 = 5^32 / 10^32).
 
-#include "decimal.hpp"
+#include "mesh/decimal.hpp"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,8 @@
 #include <string>
 #include <string_view>
 
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 
 namespace fxr {
 namespace {

@@ -1,4 +1,4 @@
-#include "edges.hpp"
+#include "mesh/edges.hpp"
 
 #include <gtest/gtest.h>
 

@@ -3,7 +3,8 @@
 // references), bit_length, abs_u64 and clamp_i32. Expected values are worked out by hand or from
 // an independent exact computation in the test (unsigned __int128, long double).
 
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 
 #include <gtest/gtest.h>
 

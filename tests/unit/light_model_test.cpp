@@ -8,7 +8,7 @@
 // larger end of R.V's interval, plus power_q30's 2^-20; each term is rounded once (half a raw unit)
 // and the distance factor is Q16.16 from a Q16.16 distance (relative 2^-15).
 
-#include "light.hpp"
+#include <fxr/detail/shade.hpp>
 
 #include <gtest/gtest.h>
 
@@ -17,8 +17,9 @@
 #include <cstdint>
 #include <random>
 
-#include "fixed.hpp"
-#include "power.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
+#include "light/power.hpp"
 
 namespace fxr {
 namespace {
@@ -27,10 +28,15 @@ constexpr std::int32_t q16(double units) { return static_cast<std::int32_t>(unit
 constexpr Vec3q14 kUp{0, 0, 16384};
 constexpr std::int32_t kOneK = 32768;
 
+// One point light of level ii at `light`, ambient ia * ka and diffuse kd (raw Q1.15): the lab's model (6.7).
+Lighting one_light(Vec3q16 light, std::int32_t ia, std::int32_t ka, std::int32_t ii, std::int32_t kd) {
+    return lab_lighting({.light = point_light(light, same_level(ii)), .ambient_level = ia, .ambient_k = Q15{ka}, .diffuse_k = Q15{kd}});
+}
+
 // White light at level ii from `light`, ka = 0, kd, ks, n.
 Lighting single(Vec3q16 light, std::int32_t ii, std::int32_t kd, std::int32_t ks, std::int32_t n) {
-    Lighting l = monochrome_lighting(light, false, 0, 0, ii, kd);
-    l.specular_k_q15 = {ks, ks, ks};
+    Lighting l = one_light(light, 0, 0, ii, kd);
+    l.specular_k = same_k(Q15{ks});
     l.shininess = n;
     return l;
 }
@@ -62,24 +68,25 @@ TEST(LightModel, DistanceFactorIsOneAtTheViewPointAndHalvesAtTwiceTheDistancePlu
     // r0 = |O - G| = 3, k = 1: f(r) = 4 / (r + 1). At G f = 1; at r = 7 f = 1/2.
     Lighting l = single({0, 0, q16(100)}, 200, kOneK, 0, 1);
     const LightTerms without = light_terms(l, {0, 0, q16(3)}, {0, 0, 0});
-    l.distance_k_q16 = q16(1);
+    l.distance_k = Q16{q16(1)};
     const LightTerms with = light_terms(l, {0, 0, q16(3)}, {0, 0, 0});
     EXPECT_EQ(shade_q8(with, kUp, {0, 0, 0}).q8[0], shade_q8(without, kUp, {0, 0, 0}).q8[0]);
     EXPECT_NEAR(shade_q8(with, kUp, {0, 0, -q16(4)}).q8[0], 100 * 256, 1);
     // Nearer than G: brighter, up to kMaxDistanceFactor.
     EXPECT_NEAR(shade_q8(with, kUp, {0, 0, q16(2)}).q8[0], 400 * 256, 1);  // r = 1: f = 2
-    l.distance_k_q16 = 0;
+    l.distance_k = Q16{0};
     const LightTerms no_k = light_terms(l, {0, 0, q16(3)}, {0, 0, 0});
     EXPECT_EQ(shade_q8(no_k, kUp, {0, 0, q16(3)}).q8[0], 200 * 256 * kMaxDistanceFactor);  // r = 0: saturated factor
 }
 
 TEST(LightModel, LightsAddAndChannelsAreIndependent) {
-    Lighting l = monochrome_lighting({0, 0, q16(10)}, false, 10, kOneK, 0, kOneK);
+    Lighting l = one_light({0, 0, q16(10)}, 10, kOneK, 0, kOneK);
     l.rgb = true;
     l.ambient_level = {10, 20, 30};
     l.light_count = kMaxLights;
     for (int i = 0; i < kMaxLights; ++i) {
-        l.lights[static_cast<std::size_t>(i)] = {{0, 0, q16(10 + i)}, i % 2 == 1, {i, 2 * i, 3 * i}};
+        l.lights[static_cast<std::size_t>(i)] = {i % 2 == 1 ? LightSource::Kind::directional : LightSource::Kind::point,
+                                                  {0, 0, q16(10 + i)}, {i, 2 * i, 3 * i}};
     }
     const LightTerms t = light_terms(l, {0, 0, q16(3)}, {0, 0, 0});
     const Shade s = shade_q8(t, kUp, {0, 0, 0});
@@ -121,13 +128,13 @@ TEST(LightModel, OutOfRangeValuesAreRejected) {
     l.light_count = kMaxLights + 1;
     EXPECT_FALSE(lighting_in_range(l));
     l = good;
-    l.specular_k_q15[2] = kOneK + 1;
+    l.specular_k[2] = Q15{kOneK + 1};
     EXPECT_FALSE(lighting_in_range(l));
     l = good;
     l.lights[0].level[1] = 256;
     EXPECT_FALSE(lighting_in_range(l));
     l = good;
-    l.distance_k_q16 = -2;
+    l.distance_k = Q16{-2};
     EXPECT_FALSE(lighting_in_range(l));
     l = good;
     l.lights[0].position.x = kMaxSceneQ16 + 1;
@@ -162,11 +169,11 @@ TEST(LightModel, RandomCasesAgainstDoubleFormula) {
         l.light_count = 1 + static_cast<std::int32_t>(rng() % 4);
         for (int k = 0; k < l.light_count; ++k) {
             LightSource& s = l.lights[static_cast<std::size_t>(k)];
-            s.directional = rng() % 3 == 0;
-            s.position = point_of(s.directional ? 1.0 : 6.0);
+            s.kind = rng() % 3 == 0 ? LightSource::Kind::directional : LightSource::Kind::point;
+            s.position = point_of(s.kind == LightSource::Kind::directional ? 1.0 : 6.0);
             s.level = {static_cast<std::int32_t>(rng() % 256), static_cast<std::int32_t>(rng() % 256), static_cast<std::int32_t>(rng() % 256)};
         }
-        if (i % 3 == 0) l.distance_k_q16 = static_cast<std::int32_t>(rng() % (4 * 65536));
+        if (i % 3 == 0) l.distance_k = Q16{static_cast<std::int32_t>(rng() % (4 * 65536))};
         const Vec3q16 eye = point_of(5.0), target = point_of(0.5), point = point_of(1.0);
         const LightTerms terms = light_terms(l, eye, target);
         const Shade got = shade_q8(terms, n, point);
@@ -176,18 +183,18 @@ TEST(LightModel, RandomCasesAgainstDoubleFormula) {
         const D3 v = unit({o.x - p.x, o.y - p.y, o.z - p.z});
         const double r = std::sqrt(dot({o.x - p.x, o.y - p.y, o.z - p.z}, {o.x - p.x, o.y - p.y, o.z - p.z}));
         const D3 og{o.x - of(target).x, o.y - of(target).y, o.z - of(target).z};
-        const double k = l.distance_k_q16 / 65536.0;
-        const double f = l.distance_k_q16 == kNoDistanceTerm ? 1.0 : std::min<double>(kMaxDistanceFactor, (std::sqrt(dot(og, og)) + k) / (r + k));
+        const double k = (l.distance_k ? l.distance_k->raw : 0) / 65536.0;
+        const double f = !l.distance_k ? 1.0 : std::min<double>(kMaxDistanceFactor, (std::sqrt(dot(og, og)) + k) / (r + k));
         const double e = std::sqrt(3.0) * std::ldexp(1.0, -13);
         for (std::size_t c = 0; c < (l.rgb ? 3u : 1u); ++c) {
             double expected = 0, tolerance = 0.5;
             for (int m = 0; m < l.light_count; ++m) {
                 const LightSource& s = l.lights[static_cast<std::size_t>(m)];
                 const D3 to = of(s.position);
-                const D3 ld = s.directional ? unit(to) : unit({to.x - p.x, to.y - p.y, to.z - p.z});
+                const D3 ld = s.kind == LightSource::Kind::directional ? unit(to) : unit({to.x - p.x, to.y - p.y, to.z - p.z});
                 const double ln = dot(ld, nn);
-                const double ii_kd = std::round(s.level[c] * l.diffuse_k_q15[c] / 128.0);
-                const double ii_ks = std::round(s.level[c] * l.specular_k_q15[c] / 128.0);
+                const double ii_kd = std::round(s.level[c] * l.diffuse_k[c].raw / 128.0);
+                const double ii_ks = std::round(s.level[c] * l.specular_k[c].raw / 128.0);
                 const double step = (ii_kd + ii_ks) * f * 2 * e + 2;  // a light near the edge L.N = 0 may be in or out
                 tolerance += std::fabs(ln) < 2 * e ? step : 1.5;
                 if (ln <= 0) continue;

@@ -7,7 +7,7 @@
 // sqrt(3) (2^-14 + 2^-28) |N|; times Ii*kd (at most 255 * 256 raw) that is below 7 raw Q8.8
 // units, plus half a unit of rounding.
 
-#include "light.hpp"
+#include <fxr/detail/shade.hpp>
 
 #include <gtest/gtest.h>
 
@@ -16,15 +16,17 @@
 #include <cstdint>
 #include <random>
 
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 
 namespace fxr {
 namespace {
 
 constexpr std::int32_t q16(std::int32_t units) { return units * kOneQ16; }
 
+// One point light of level ii at `light`, ambient ia * ka and diffuse kd (raw Q1.15): the lab's model (6.7).
 Lighting lighting(Vec3q16 light, std::int32_t ia, std::int32_t ka, std::int32_t ii, std::int32_t kd) {
-    return monochrome_lighting(light, false, ia, ka, ii, kd);
+    return lab_lighting({.light = point_light(light, same_level(ii)), .ambient_level = ia, .ambient_k = Q15{ka}, .diffuse_k = Q15{kd}});
 }
 
 // The lab's model needs no eye: no specular, no distance term.

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "line.hpp"
+#include <fxr/detail/line.hpp>
 
 namespace fxr {
 namespace {

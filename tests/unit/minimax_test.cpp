@@ -1,7 +1,7 @@
 // minimax.hpp (lab 6.1.2): boxes, their spheres, and the projected rectangles and frustum planes that
 // let a scene skip bodies. Hand-made cases whose answers are plain, and random boxes and cameras
 // against what project() does to points of the box (the vertices render() would project).
-#include "minimax.hpp"
+#include <fxr/detail/minimax.hpp>
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,8 @@
 #include <random>
 #include <vector>
 
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include "vector_testing.hpp"
 
 namespace fxr {
@@ -93,7 +94,7 @@ TEST(Minimax, VertexRectangle) {
 }
 
 // Eye at the origin looking along +x, the lab's form at 1 unit: f = 1 * 240 / 3 = 80 px a unit.
-const Camera kAlongX{{0, 0, 0}, v16(1, 0, 0), v16(0, 1, 0), 0};
+const Camera kAlongX{{0, 0, 0}, v16(1, 0, 0), v16(0, 1, 0)};
 
 TEST(Minimax, BoxAheadBehindAndBeside) {
     const View view = make(kAlongX, {240, 240}, {{0, 0, 0}, 10 * kOneQ16});
@@ -130,9 +131,9 @@ TEST(Minimax, RectanglesAndPlanesHoldEveryProjectedPoint) {
     const auto point = [&](double scale) { return v16(scale * unit(random), scale * unit(random), scale * unit(random)); };
     int bounded = 0, beyond = 0, checked = 0;
     for (int i = 0; i < 3000; ++i) {
-        Camera camera{point(4), point(1), point(1), 0};
-        if (i % 3 == 1) camera.fov_deg_q16 = q16(10 + 150 * (unit(random) + 1) / 2);
-        if (i % 7 == 0) camera.fov_deg_q16 = q16(0.5);  // a long focal length
+        Camera camera{point(4), point(1), point(1)};
+        if (i % 3 == 1) camera.projection = Projection::field_of_view(Q16{q16(10 + 150 * (unit(random) + 1) / 2)});
+        if (i % 7 == 0) camera.projection = Projection::field_of_view(Q16{q16(0.5)});  // a long focal length
         const Viewport viewport{i % 2 == 0 ? 240 : 320, i % 5 == 0 ? 17 : 240};
         View view{};
         if (make_view(camera, viewport, {{0, 0, 0}, 8 * kOneQ16}, view) != Status::ok) continue;

@@ -7,7 +7,7 @@
 // ||n| - 1| <= |n - v/|v|| < sqrt(3) * (2^-f + 2^-28). Exact values are worked out by hand from
 // Pythagorean quadruples (|(3,4,0)| = 5, |(1,2,2)| = 3, |(2,3,6)| = 7).
 
-#include "normalize.hpp"
+#include <fxr/detail/normalize.hpp>
 
 #include <gtest/gtest.h>
 
@@ -34,8 +34,8 @@ Reference unit_reference(const V64& v) {
 }
 
 // Largest component error of n (with `frac_bits` fractional bits) against the exact direction.
-template <typename T>
-long double max_error(const Vec3<T>& n, const V64& v, int frac_bits) {
+template <typename T, int F>
+long double max_error(const Vec3<T, F>& n, const V64& v, int frac_bits) {
     const Reference r = unit_reference(v);
     const long double scale = std::ldexp(1.0L, -frac_bits);
     const long double ex = std::fabs(static_cast<long double>(n.x) * scale - r.x);
@@ -44,8 +44,8 @@ long double max_error(const Vec3<T>& n, const V64& v, int frac_bits) {
     return std::fmax(ex, std::fmax(ey, ez));
 }
 
-template <typename T>
-long double length_of(const Vec3<T>& n, int frac_bits) {
+template <typename T, int F>
+long double length_of(const Vec3<T, F>& n, int frac_bits) {
     const long double x = std::ldexp(static_cast<long double>(n.x), -frac_bits);
     const long double y = std::ldexp(static_cast<long double>(n.y), -frac_bits);
     const long double z = std::ldexp(static_cast<long double>(n.z), -frac_bits);
@@ -167,8 +167,8 @@ TEST(Normalize, DiagonalByHand) {
     EXPECT_EQ(n.y, n.z);
 }
 
-template <typename T>
-void check_random_vectors(Vec3<T> (*normalize_fn)(const V64&), int frac_bits) {
+template <typename T, int F>
+void check_random_vectors(Vec3<T, F> (*normalize_fn)(const V64&), int frac_bits) {
     std::mt19937_64 rng(static_cast<std::uint64_t>(frac_bits) * 1000003u);
     const long double bound = promised_bound(frac_bits);
     const long double length_bound = std::sqrt(3.0L) * bound;
@@ -178,7 +178,7 @@ void check_random_vectors(Vec3<T> (*normalize_fn)(const V64&), int frac_bits) {
     for (int top_bits = 1; top_bits <= 63; ++top_bits) {
         for (int i = 0; i < 3000; ++i) {
             const V64 v = random_vector(rng, top_bits);
-            const Vec3<T> n = normalize_fn(v);
+            const Vec3<T, F> n = normalize_fn(v);
             const long double error = max_error(n, v, frac_bits);
             worst = std::fmax(worst, error);
             const bool ok = error < bound && std::fabs(length_of(n, frac_bits) - 1.0L) < length_bound &&
@@ -196,9 +196,9 @@ void check_random_vectors(Vec3<T> (*normalize_fn)(const V64&), int frac_bits) {
     ::testing::Test::RecordProperty("worst_error_in_ulps", std::to_string(static_cast<double>(std::ldexp(worst, frac_bits))));
 }
 
-TEST(Normalize, Q14RandomVectorsOfEveryMagnitude) { check_random_vectors<std::int16_t>(normalize_q14, kQ14); }
+TEST(Normalize, Q14RandomVectorsOfEveryMagnitude) { check_random_vectors<std::int16_t, kQ14>(normalize_q14<0>, kQ14); }
 
-TEST(Normalize, Q30RandomVectorsOfEveryMagnitude) { check_random_vectors<std::int32_t>(normalize_q30, kQ30); }
+TEST(Normalize, Q30RandomVectorsOfEveryMagnitude) { check_random_vectors<std::int32_t, kQ30>(normalize_q30<0>, kQ30); }
 
 TEST(Normalize, ExtremeComponents) {
     const std::int64_t p62 = std::int64_t{1} << 62;
@@ -231,9 +231,9 @@ TEST(Normalize, FullInt64Range) {
     }
 }
 
-TEST(Widen, CopiesComponents) {
-    EXPECT_EQ(widen(Vec3q14{-16384, 5, 16384}), (V64{-16384, 5, 16384}));
-    EXPECT_EQ(widen(Vec3q30{kOneQ30, -kOneQ30, 0}), (V64{kOneQ30, -kOneQ30, 0}));
+TEST(Widen, CopiesComponentsAndKeepsTheFormat) {
+    EXPECT_EQ(widen(Vec3q14{-16384, 5, 16384}), (Vec3<std::int64_t, kQ14>{-16384, 5, 16384}));
+    EXPECT_EQ(widen(Vec3q30{kOneQ30, -kOneQ30, 0}), (Vec3<std::int64_t, kQ30>{kOneQ30, -kOneQ30, 0}));
 }
 
 } // namespace
@@ -262,9 +262,9 @@ TEST(Renormalize, MatchesDoubleWithinItsBound) {
     }
     // Rounding to Q1.14 (2^-15), scaling to 20 bits and the inverse square root (2^-19 together).
     EXPECT_LE(worst, std::ldexp(1.0, -15) + std::ldexp(1.0, -19));
-    EXPECT_EQ(renormalize_q14({0, 0, 0}), (Vec3q14{0, 0, 0}));
-    EXPECT_EQ(renormalize_q14({0, 0, 5}), (Vec3q14{0, 0, 16384}));
-    EXPECT_EQ(renormalize_q14({-(std::int64_t{1} << 40), 0, 0}), (Vec3q14{-16384, 0, 0}));
+    EXPECT_EQ(renormalize_q14(V64{0, 0, 0}), (Vec3q14{0, 0, 0}));
+    EXPECT_EQ(renormalize_q14(V64{0, 0, 5}), (Vec3q14{0, 0, 16384}));
+    EXPECT_EQ(renormalize_q14(V64{-(std::int64_t{1} << 40), 0, 0}), (Vec3q14{-16384, 0, 0}));
 }
 
 TEST(Renormalize, InverseSqrtOverItsDomain) {

@@ -11,7 +11,7 @@
 // (promise: 2^-30 + 2^-28) turn into a few 2^-29); Q1.14 results within 2^-14 per component (half
 // a unit of rounding from Q2.30 plus the Q2.30 error, well below 2^-15 more).
 
-#include "normals.hpp"
+#include "mesh/normals.hpp"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +21,8 @@
 #include <tuple>
 #include <vector>
 
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include "vector_testing.hpp"
 
 namespace fxr {
@@ -51,8 +52,8 @@ Ref reference_face_normal(const std::vector<Vec3q32>& raw, const Triangle& tri) 
 }
 
 // Largest component difference between n (frac_bits fractional bits) and the reference.
-template <typename T>
-long double error(const Vec3<T>& n, const Ref& r, int frac_bits) {
+template <typename T, int F>
+long double error(const Vec3<T, F>& n, const Ref& r, int frac_bits) {
     const auto e = [frac_bits](T c, long double ref) {
         return std::fabs(std::ldexp(static_cast<long double>(c), -frac_bits) - ref);
     };
@@ -280,7 +281,7 @@ TEST(FaceNormals, StorageTooSmall) {
 TEST(VertexNormals, CancellingFaceNormalsGiveZero) {
     const std::vector<Vec3q32> raw = {{0, 0, 0}, {q(3), q(1), 0}, {q(1), q(2), q(1)}, {0, 0, q(-2)}};
     const std::vector<Triangle> triangles = {{0, 1, 2}, {1, 0, 2}, {0, 1, 3}};
-    std::vector<Vec3<std::int64_t>> sums(raw.size());
+    std::vector<Vec3<std::int64_t, kQ30>> sums(raw.size());
     std::vector<Vec3q14> normals(raw.size());
     ASSERT_EQ(compute_vertex_normals(raw, triangles, sums, normals), Status::ok);
     EXPECT_EQ(t(normals[2]), t(0, 0, 0));  // only the sheet's two faces
@@ -296,7 +297,7 @@ TEST(VertexNormals, UnitCubeCornersByHand) {
     // and f9 and f10 (z = 0): sum (-2, -1, -2), length 3, so (-2/3, -1/3, -2/3) ->
     // (-10922.67, -5461.33, -10922.67) -> (-10923, -5461, -10923).
     // Vertex 2, (0,0,1): f1, f2 (y = 0), f8 (x = 0), f11, f12 (z = 1): (-1, -2, 2) / 3.
-    std::vector<Vec3<std::int64_t>> sums(kCube.size());
+    std::vector<Vec3<std::int64_t, kQ30>> sums(kCube.size());
     std::vector<Vec3q14> normals(kCube.size());
     ASSERT_EQ(compute_vertex_normals(kCube, kCubeTriangles, sums, normals), Status::ok);
     EXPECT_EQ(t(normals[0]), t(-10923, -5461, -10923));
@@ -306,7 +307,7 @@ TEST(VertexNormals, UnitCubeCornersByHand) {
 TEST(VertexNormals, UnitCubeAllCornersFromTheTriangleCounts) {
     // For every vertex: the sum of the axis normals of the triangles touching it (from geometry),
     // normalised in long double.
-    std::vector<Vec3<std::int64_t>> sums(kCube.size());
+    std::vector<Vec3<std::int64_t, kQ30>> sums(kCube.size());
     std::vector<Vec3q14> normals(kCube.size());
     ASSERT_EQ(compute_vertex_normals(kCube, kCubeTriangles, sums, normals), Status::ok);
     for (std::uint32_t v = 0; v < kCube.size(); ++v) {
@@ -348,7 +349,7 @@ TEST(VertexNormals, TetrahedronAgainstReference) {
         ASSERT_GT(n.x * out.x + n.y * out.y + n.z * out.z, 0) << "test data: winding";
         for (const std::uint32_t v : {tri.a, tri.b, tri.c}) sum[v] = {sum[v].x + n.x, sum[v].y + n.y, sum[v].z + n.z};
     }
-    std::vector<Vec3<std::int64_t>> sums(raw.size());
+    std::vector<Vec3<std::int64_t, kQ30>> sums(raw.size());
     std::vector<Vec3q14> normals(raw.size());
     ASSERT_EQ(compute_vertex_normals(raw, triangles, sums, normals), Status::ok);
     for (std::size_t v = 0; v < raw.size(); ++v) {
@@ -366,7 +367,7 @@ TEST(VertexNormals, WeightsEachTriangleOnce) {
     };
     const std::vector<Triangle> triangles = {{0, 1, 2}, {0, 2, 3}, {0, 3, 4}, {0, 4, 1}, {0, 2, 5}};
     // (0,2,5): (0,1,0) x (0,0,1) = (1,0,0).
-    std::vector<Vec3<std::int64_t>> sums(raw.size());
+    std::vector<Vec3<std::int64_t, kQ30>> sums(raw.size());
     std::vector<Vec3q14> normals(raw.size());
     ASSERT_EQ(compute_vertex_normals(raw, triangles, sums, normals), Status::ok);
     EXPECT_EQ(t(normals[0]), t(3974, 0, 15895));
@@ -385,7 +386,7 @@ TEST(VertexNormals, UnusedVertexDegenerateFacesAndCancellingNormals) {
         {q(2), 0, 0}, {q(3), 0, 0},             // collinear with vertex 1: degenerate with it
     };
     const std::vector<Triangle> triangles = {{0, 1, 2}, {0, 2, 1}, {1, 4, 5}, {4, 5, 2}};
-    std::vector<Vec3<std::int64_t>> sums(raw.size());
+    std::vector<Vec3<std::int64_t, kQ30>> sums(raw.size());
     std::vector<Vec3q14> normals(raw.size(), Vec3q14{1, 2, 3});
     ASSERT_EQ(compute_vertex_normals(raw, triangles, sums, normals), Status::ok);
     EXPECT_EQ(t(normals[0]), t(0, 0, 0));  // +z and -z cancel
@@ -400,7 +401,7 @@ TEST(VertexNormals, UnusedVertexDegenerateFacesAndCancellingNormals) {
 }
 
 TEST(VertexNormals, StorageTooSmall) {
-    std::vector<Vec3<std::int64_t>> sums(kCube.size()), short_sums(kCube.size() - 1);
+    std::vector<Vec3<std::int64_t, kQ30>> sums(kCube.size()), short_sums(kCube.size() - 1);
     std::vector<Vec3q14> normals(kCube.size()), short_normals(kCube.size() - 1);
     EXPECT_EQ(compute_vertex_normals(kCube, kCubeTriangles, short_sums, normals), Status::storage_too_small);
     EXPECT_EQ(compute_vertex_normals(kCube, kCubeTriangles, sums, short_normals), Status::storage_too_small);

@@ -1,7 +1,7 @@
 // count_obj and parse_obj: line kinds, corner forms, fan splitting, every error with its line, and
 // the course's and third-party sample files (counts from their README tables).
 
-#include "obj_parse.hpp"
+#include "mesh/obj_parse.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,8 @@
 #include <string_view>
 #include <vector>
 
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 
 namespace fxr {
 namespace {

@@ -4,7 +4,7 @@
 // an exact computation in the test (128-bit integers and long double, see expect_near_reference),
 // compared with the Q16.16 output to within one unit.
 
-#include "place.hpp"
+#include "mesh/place.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,8 @@
 #include <utility>
 #include <vector>
 
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 
 namespace fxr {
 namespace {

@@ -7,7 +7,7 @@
 // x86-64) is far below one raw unit and is absorbed by kReferenceSlack. Exact values follow from
 // powers of two, which every Q0.32 product represents exactly while they stay above 2^-32.
 
-#include "power.hpp"
+#include "light/power.hpp"
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,8 @@
 #include <string>
 #include <vector>
 
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 
 namespace fxr {
 namespace {

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "raster.hpp"
+#include <fxr/detail/raster.hpp>
 
 namespace fxr {
 namespace {

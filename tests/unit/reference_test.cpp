@@ -3,6 +3,10 @@
 // values worked out by hand or by ray casting.
 #include <gtest/gtest.h>
 
+#include "test_scenes.hpp"
+
+#include "measure/measure_targets.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -12,12 +16,13 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "camera.hpp"
+#include <fxr/detail/view.hpp>
 #include "file_io.hpp"
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include "reference.hpp"
 #include "render_command.hpp"
-#include "target.hpp"
+#include <fxr/target.hpp>
 #include "test_bodies.hpp"
 
 namespace fxr::host {
@@ -171,8 +176,8 @@ std::vector<Camera> core_cameras() {
     std::vector<Camera> cameras;
     for (const ReferenceCameraSpec& c : kCameras) {
         for (std::int32_t fov : {0, 45 << 16, 60 << 16, 100 << 16}) {
-            cameras.push_back({q16(c.eye.x, c.eye.y, c.eye.z), q16(c.target.x, c.target.y, c.target.z),
-                               q16(c.up.x, c.up.y, c.up.z), fov});
+            cameras.push_back(test::camera_of(q16(c.eye.x, c.eye.y, c.eye.z), q16(c.target.x, c.target.y, c.target.z),
+                                              q16(c.up.x, c.up.y, c.up.z), fov));
         }
     }
     return cameras;
@@ -236,9 +241,9 @@ TEST_P(ReferenceModels, CoreNormalsPositionsAndProjectionMatch) {
     // Each side projects its own placed positions: the error includes the core's placement.
     const std::vector<Vec3q16> core_points(core.body().positions.begin(), core.body().positions.end());
     ProjectionError lab, fov;
-    const Camera default_camera = RenderOptions::default_scene().camera;
+    const Camera default_camera = Scene{}.camera;
     compare_projection(default_camera, 240, 240, core_points, reference.positions, lab);
-    compare_projection({q16(0, 0.5, 3.5), {0, 0, 0}, q16(0, 1, 0), 40 << 16}, 320, 240, core_points, reference.positions, fov);
+    compare_projection(test::camera_of(q16(0, 0.5, 3.5), {0, 0, 0}, q16(0, 1, 0), 40 << 16), 320, 240, core_points, reference.positions, fov);
     std::cout << GetParam() << ": worst vertex normal component error " << vertex_normals << " (2^"
               << std::log2(vertex_normals) << "), face normal " << face_normals << ", placed position "
               << positions << ", projected lab " << lab.screen << " px, fov " << fov.screen << " px\n";
@@ -275,12 +280,12 @@ TEST(ReferenceBody, PlacementAndNormalsByHand) {
 // ---- frames ----
 
 Scene scene_of(const ReferenceCameraSpec& c, ShadeMode mode, CullMode cull, const Lighting& lighting) {
-    return {{q16(c.eye.x, c.eye.y, c.eye.z), q16(c.target.x, c.target.y, c.target.z), q16(c.up.x, c.up.y, c.up.z),
-             static_cast<std::int32_t>(std::lround(c.fov_deg * 65536))},
+    return {test::camera_of(q16(c.eye.x, c.eye.y, c.eye.z), q16(c.target.x, c.target.y, c.target.z),
+                            q16(c.up.x, c.up.y, c.up.z), static_cast<std::int32_t>(std::lround(c.fov_deg * 65536))),
             lighting, mode, cull};
 }
 
-const Lighting kLighting = monochrome_lighting(q16(-2, 4, 5), false, 255, kOneQ15 / 5, 255, kOneQ15 * 4 / 5);
+const Lighting kLighting = test::lab_light(q16(-2, 4, 5), false, 255, kOneQ15 / 5, 255, kOneQ15 * 4 / 5);
 constexpr Rgb888 kColor{200, 100, 50};
 constexpr Rgb888 kBackground{0x1C, 0x22, 0x2E};
 
@@ -346,7 +351,7 @@ TEST(ReferenceRender, CubeFromACornerByRayCasting) {
 constexpr const char* kSquare = "v 1 -1 0\nv -1 -1 0\nv -1 1 0\nv 1 1 0\nf 1 2 4\nf 2 3 4\n";  // A B D C
 const ReferenceCameraSpec kSquareCamera{{0, 0, -3}, {0, 0, 0}, {0, 1, 0}, 0};
 // Light at view (1, 1) two units in front of the plane; Ia ka = 200 * 0.25, Ii kd = 200 * 0.75.
-const Lighting kSquareLighting = monochrome_lighting(q16(-1, 1, -2), false, 200, kOneQ15 / 4, 200, kOneQ15 * 3 / 4);
+const Lighting kSquareLighting = test::lab_light(q16(-1, 1, -2), false, 200, kOneQ15 / 4, 200, kOneQ15 * 3 / 4);
 
 ReferenceFrame render_square(ShadeMode mode, const Lighting& lighting = kSquareLighting) {
     ReferenceBody body;
@@ -429,7 +434,7 @@ TEST(ReferenceRender, CoreMatchesTheSquareWithinOneLevel) {
         const Scene scene = scene_of(kSquareCamera, mode, CullMode::scene, kSquareLighting);
         std::vector<std::uint8_t> levels(240 * 240);
         std::vector<std::uint16_t> depth(240 * 240);
-        Intensity8Target target{levels, {depth}, 240, 240};
+        Intensity8Target target{levels, depth, 240, 240};
         target.clear();
         std::vector<ScreenVertex> screen(4);
         std::vector<std::uint16_t> shades(4);
@@ -447,12 +452,12 @@ TEST(ReferenceRender, CoreMatchesTheSquareWithinOneLevel) {
 
 // ---- the lighting model (6.8-6.10) ----
 
-std::int32_t k15(double k) { return static_cast<std::int32_t>(std::lround(k * kOneQ15)); }
+Q15 k15(double k) { return {static_cast<std::int32_t>(std::lround(k * kOneQ15))}; }
 
 // One light of level `ii` on every channel, no ambient term, kd and ks, shininess n.
 Lighting one_light(const Vec3q16& light, bool directional, int ii, double kd, double ks, int n) {
-    Lighting lighting = monochrome_lighting(light, directional, 0, 0, ii, k15(kd));
-    lighting.specular_k_q15 = {k15(ks), k15(ks), k15(ks)};
+    Lighting lighting = test::lab_light(light, directional, 0, 0, ii, k15(kd).raw);
+    lighting.specular_k = {k15(ks), k15(ks), k15(ks)};
     lighting.shininess = n;
     return lighting;
 }
@@ -485,7 +490,7 @@ TEST(ReferenceLighting, SpecularFallsOffAsRDotVToTheN) {
     const glm::dvec3 reflected = 2 * glm::dot(to_light, kUp) * kUp - to_light;
     Lighting below = one_light(q16(1, 0, -0.1), true, 200, 0.25, 0.5, 1);
     below.ambient_level = {100, 100, 100};
-    below.ambient_k_q15 = {k15(0.5), k15(0.5), k15(0.5)};
+    below.ambient_k = {k15(0.5), k15(0.5), k15(0.5)};
     EXPECT_EQ(shade(to_reference(below, 3.0 * reflected, {0, 0, 0}), kUp, {0, 0, 0}), glm::dvec3(50));
 }
 
@@ -493,12 +498,12 @@ TEST(ReferenceLighting, TerminatorMarginIsTheSmallestLDotNWithASpecularTerm) {
     // Lights at 60 and 80 degrees from N: L.N = 0.5 and cos 80; with no specular term no margin.
     const double c80 = std::cos(80 * std::acos(-1.0) / 180), s80 = std::sin(80 * std::acos(-1.0) / 180);
     Lighting lighting = one_light(q16(std::sqrt(0.75), 0, 0.5), true, 200, 0.5, 0.5, 8);
-    lighting.lights[1] = {q16(s80, 0, c80), true, {200, 200, 200}};
+    lighting.lights[1] = directional_light(q16(s80, 0, c80), {200, 200, 200});
     lighting.light_count = 2;
     EXPECT_NEAR(terminator_margin(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}), c80, 1e-4);
     lighting.lights[1].position = q16(s80, 0, -c80);  // as far below the surface
     EXPECT_NEAR(terminator_margin(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}), c80, 1e-4);
-    lighting.specular_k_q15 = {0, 0, 0};
+    lighting.specular_k = {};
     EXPECT_EQ(terminator_margin(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}),
               std::numeric_limits<double>::infinity());
 }
@@ -506,7 +511,7 @@ TEST(ReferenceLighting, TerminatorMarginIsTheSmallestLDotNWithASpecularTerm) {
 TEST(ReferenceLighting, DistanceFactorIsOneAtTheViewPointsDistance) {
     // O = (0, 0, 3), G = 0: r0 = 3. f(r) = (3 + k) / (r + k), at most kMaxDistanceFactor.
     Lighting lighting = one_light(q16(0, 0, 1), true, 200, 0.5, 0.5, 4);
-    lighting.distance_k_q16 = kOneQ16;  // k = 1
+    lighting.distance_k = Q16{kOneQ16};  // k = 1
     const glm::dvec3 eye{0, 0, 3};
     ReferenceLighting reference = to_reference(lighting, eye, {0, 0, 0});
     EXPECT_EQ(distance_factor(reference, {0, 0, 0}), 1.0);   // r = r0
@@ -516,28 +521,28 @@ TEST(ReferenceLighting, DistanceFactorIsOneAtTheViewPointsDistance) {
     // I = 50 + 0.8 (100 + 100).
     reference.ambient = glm::dvec3(50);
     EXPECT_NEAR(shade(reference, kUp, {0, 0, -1}).x, 210, 1e-12);
-    lighting.distance_k_q16 = 0;  // k = 0: f = r0 / r, bounded near the eye
+    lighting.distance_k = Q16{0};  // k = 0: f = r0 / r, bounded near the eye
     reference = to_reference(lighting, eye, {0, 0, 0});
     EXPECT_NEAR(distance_factor(reference, {0, 0, 1.5}), 2.0, 1e-15);
     EXPECT_EQ(distance_factor(reference, {0, 0, 2.9}), static_cast<double>(kMaxDistanceFactor));  // 30
     EXPECT_EQ(distance_factor(reference, eye), static_cast<double>(kMaxDistanceFactor));           // r + k = 0
-    lighting.distance_k_q16 = kNoDistanceTerm;
+    lighting.distance_k.reset();
     EXPECT_EQ(distance_factor(to_reference(lighting, eye, {0, 0, 0}), {0, 0, 2.9}), 1.0);
 }
 
 TEST(ReferenceLighting, LightsAdd) {
     // Two directional lights 45 degrees either side of N: L.N = 1 / sqrt 2 each.
     Lighting lighting = one_light(q16(1, 0, 1), true, 200, 0.5, 0, 1);
-    lighting.lights[1] = {q16(-1, 0, 1), true, {200, 200, 200}};
+    lighting.lights[1] = directional_light(q16(-1, 0, 1), {200, 200, 200});
     lighting.light_count = 2;
     const ReferenceLighting both = to_reference(lighting, {0, 0, 3}, {0, 0, 0});
     EXPECT_NEAR(shade(both, kUp, {0, 0, 0}).x, 2 * 100 / std::sqrt(2.0), 1e-12);
     // A point light at (0.5, 0, 1) added, and eight lights, each alone and together.
-    lighting.lights[2] = {q16(0.5, 0, 1), false, {100, 100, 100}};
+    lighting.lights[2] = point_light(q16(0.5, 0, 1), {100, 100, 100});
     lighting.light_count = 3;
     EXPECT_NEAR(shade(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}).x,
                 2 * 100 / std::sqrt(2.0) + 50 / std::sqrt(1.25), 1e-12);
-    for (int l = 3; l < kMaxLights; ++l) lighting.lights[static_cast<std::size_t>(l)] = {q16(0, 0, 1), true, {10, 10, 10}};
+    for (int l = 3; l < kMaxLights; ++l) lighting.lights[static_cast<std::size_t>(l)] = directional_light(q16(0, 0, 1), {10, 10, 10});
     lighting.light_count = kMaxLights;
     EXPECT_NEAR(shade(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}).x,
                 2 * 100 / std::sqrt(2.0) + 50 / std::sqrt(1.25) + 5 * 5, 1e-12);
@@ -550,8 +555,8 @@ TEST(ReferenceLighting, RgbChannelsAndOneChannel) {
     // (255, 0, 32).
     Lighting lighting = one_light(q16(0, 0, 1), true, 255, 1, 0, 1);
     lighting.ambient_level = {100, 50, 0};
-    lighting.ambient_k_q15 = {k15(0.5), k15(1), k15(1)};
-    lighting.diffuse_k_q15 = {k15(1), k15(0.5), k15(0.25)};
+    lighting.ambient_k = {k15(0.5), k15(1), k15(1)};
+    lighting.diffuse_k = {k15(1), k15(0.5), k15(0.25)};
     lighting.lights[0].level = {255, 0, 128};
     lighting.rgb = true;
     const glm::dvec3 rgb = shade(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0});
@@ -635,7 +640,7 @@ TEST(ReferenceRender, SquarePhongByHand) {
 
 TEST(ReferenceRender, PhongOfAPlaneUnderADirectionalLightIsFlat) {
     // The same normal everywhere and the same L: one value over the whole square, in every mode.
-    const Lighting directional = monochrome_lighting(q16(-1, 1, -2), true, 200, kOneQ15 / 4, 200, kOneQ15 * 3 / 4);
+    const Lighting directional = test::lab_light(q16(-1, 1, -2), true, 200, kOneQ15 / 4, 200, kOneQ15 * 3 / 4);
     const ReferenceFrame flat = render_square(ShadeMode::flat, directional);
     const ReferenceFrame phong = render_square(ShadeMode::phong, directional);
     const ReferenceFrame gouraud = render_square(ShadeMode::gouraud, directional);
@@ -651,7 +656,7 @@ TEST(ReferenceRender, PhongOfAPlaneUnderADirectionalLightIsFlat) {
     EXPECT_EQ(covered, 160 * 160);
     // A point light with a highlight does vary over the face: Phong differs from flat.
     Lighting shiny = kSquareLighting;
-    shiny.specular_k_q15 = {k15(0.5), k15(0.5), k15(0.5)};
+    shiny.specular_k = {k15(0.5), k15(0.5), k15(0.5)};
     shiny.shininess = 16;
     const ReferenceFrame highlight = render_square(ShadeMode::phong, shiny), plain = render_square(ShadeMode::flat, shiny);
     float largest = 0;
@@ -692,8 +697,8 @@ TEST(ReferenceRender, PerspectiveCorrectInterpolationFollowsTheSurface) {
     std::string error;
     ASSERT_TRUE(load_reference_body(kFloor, "floor", floor, error)) << error;
     ASSERT_EQ(floor.vertex_normals[0], glm::dvec3(0, 1, 0));
-    Lighting lighting = monochrome_lighting(q16(0.4, 0.6, 0.2), false, 255, kOneQ15 / 10, 255, kOneQ15 * 6 / 10);
-    lighting.specular_k_q15 = {k15(0.3), k15(0.3), k15(0.3)};
+    Lighting lighting = test::lab_light(q16(0.4, 0.6, 0.2), false, 255, kOneQ15 / 10, 255, kOneQ15 * 6 / 10);
+    lighting.specular_k = {k15(0.3), k15(0.3), k15(0.3)};
     lighting.shininess = 8;
     const ReferenceLighting model = to_reference(lighting, kFloorCamera.eye, kFloorCamera.target);
     for (const ShadeMode mode : {ShadeMode::phong, ShadeMode::gouraud}) {
@@ -733,12 +738,12 @@ TEST(ReferenceRender, PerspectiveCorrectInterpolationFollowsTheSurface) {
 TEST(ReferenceRender, RgbColoursAreTheChannelLevels) {
     // A directional light straight at the square (L.N = 1): ambient (40, 20, 0) plus diffuse
     // (200, 0, 100) kd (0.5, 0.5, 0.25): (140, 20, 25) on every pixel.
-    Lighting lighting = monochrome_lighting(q16(0, 0, -1), true, 0, 0, 200, kOneQ15 / 2);
+    Lighting lighting = test::lab_light(q16(0, 0, -1), true, 0, 0, 200, kOneQ15 / 2);
     lighting.rgb = true;
     lighting.ambient_level = {80, 40, 0};
-    lighting.ambient_k_q15 = {k15(0.5), k15(0.5), k15(0.5)};
+    lighting.ambient_k = {k15(0.5), k15(0.5), k15(0.5)};
     lighting.lights[0].level = {200, 0, 100};
-    lighting.diffuse_k_q15 = {k15(0.5), k15(0.5), k15(0.25)};
+    lighting.diffuse_k = {k15(0.5), k15(0.5), k15(0.25)};
     for (const ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::phong}) {
         const ReferenceFrame frame = render_square(mode, lighting);
         EXPECT_TRUE(frame.rgb);

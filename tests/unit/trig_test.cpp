@@ -5,7 +5,7 @@
 // is the integer 360 * 2^16 in Q16.16), then evaluates std::sin/std::cos in long double, whose
 // own error (~1e-19) is negligible against 2^-28 = 3.7e-9.
 
-#include "trig.hpp"
+#include "view/trig.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,8 @@
 #include <random>
 #include <string>
 
-#include "fixed.hpp"
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
 
 namespace fxr {
 namespace {

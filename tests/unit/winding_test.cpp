@@ -1,7 +1,7 @@
 // winding.hpp: parts, closed or open, consistent orientation, signed volume and repair on hand-made
 // meshes. The unit cube has its corners at index x + 2y + 4z and its 12 faces counter-clockwise
 // from outside (each normal (V2-V1)x(V3-V1) checked by hand to point out of the cube).
-#include "winding.hpp"
+#include "mesh/winding.hpp"
 
 #include <gtest/gtest.h>
 

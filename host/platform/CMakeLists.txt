@@ -1,0 +1,22 @@
+# fxr_platform: what the CLI (host/) and the panel program (firmware/) share: whole-file reading and
+# all-or-nothing writing, command-line numbers, the scene options, the body loaded from a file (or
+# the built-in cow) and PPM images. No GLM, no libpng.
+set(default_body ${PROJECT_SOURCE_DIR}/tests/data/models/real/cow.obj)
+add_custom_command(
+    OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${default_body} -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
+            -DFUNCTION=default_body_text -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_file.cmake
+    DEPENDS ${default_body} ${CMAKE_CURRENT_SOURCE_DIR}/embed_file.cmake
+    COMMENT "Embedding the default body")
+
+add_library(fxr_platform STATIC
+    file_io.cpp
+    options.cpp
+    scene_options.cpp
+    loaded_body.cpp
+    ppm.cpp
+    ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
+)
+target_include_directories(fxr_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fxr_platform PUBLIC fxr::core PRIVATE fxr::internals)
+target_link_libraries(fxr_platform PRIVATE fxr_warnings)

@@ -1,0 +1,28 @@
+// Parsing of command-line values. Decimals go through the core's exact decimal reader, so a scene
+// given on the command line is the same bits on every machine.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <utility>
+
+#include <fxr/color.hpp>
+#include <fxr/vec.hpp>
+
+namespace fxr::host {
+
+// "1.5" -> Q16.16, rounded to nearest; nullopt if malformed or beyond +-32767.
+std::optional<std::int32_t> parse_q16(std::string_view text);
+// "X,Y,Z" -> Q16.16 components.
+std::optional<Vec3q16> parse_vec3(std::string_view text);
+// "A,B" -> two decimals, Q16.16.
+std::optional<std::pair<std::int32_t, std::int32_t>> parse_pair(std::string_view text);
+// "WxH" -> positive integers.
+std::optional<std::pair<int, int>> parse_size(std::string_view text);
+// "RRGGBB" (optionally with a leading '#') -> colour.
+std::optional<Rgb888> parse_color(std::string_view text);
+// A non-negative decimal integer below 2^31.
+std::optional<int> parse_count(std::string_view text);
+
+} // namespace fxr::host

@@ -1,0 +1,242 @@
+#include "scene_options.hpp"
+
+#include <algorithm>
+#include <iterator>
+
+#include <fxr/fixed.hpp>
+
+#include "options.hpp"
+
+namespace fxr::host {
+
+const char* const kSceneUsage =
+    "  --size WxH            frame size in pixels, 1..4096 each (default 240x240)\n"
+    "  --mode MODE           wire | flat | gouraud | phong (default gouraud)\n"
+    "  --cull METHOD         scene (plane test, 6.1) | screen (orientation, 6.3) | none (default scene)\n"
+    "  --eye X,Y,Z           eye O (default 1,1,3)\n"
+    "  --target X,Y,Z        view point G (default 0,0,0)\n"
+    "  --up X,Y,Z            view-up vector (default 0,1,0)\n"
+    "  --fov DEG             vertical field of view as gluPerspective, instead of the lab's H = |O-G|\n"
+    "  --light X,Y,Z[:RRGGBB] a point light (default -2,4,5); repeat for up to 8 lights. A colour\n"
+    "                        makes the lighting RGB; without one the light is white at level II\n"
+    "  --sun X,Y,Z[:RRGGBB]  a directional light shining from X,Y,Z (counts among the 8)\n"
+    "  --ambient IA,KA       ambient intensity 0-255 and coefficient 0-1 (default 255,0.2)\n"
+    "  --diffuse II,KD       light intensity 0-255 and coefficient 0-1 (default 255,0.8)\n"
+    "  --specular KS,N       specular coefficient 0-1 and exponent n 0-1024 (6.8; default 0,1: none)\n"
+    "  --distance K          weaken the lights with the distance r from the eye: (r0+K)/(r+K) (6.10)\n"
+    "  --range POLICY        clamp (each channel at 255) | frame-max (scale the frame by its maximum;\n"
+    "                        for still images: it flickers in animation) (default clamp)\n"
+    "  --rgb                 light in three channels even if no light has a colour\n"
+    "  --perspective         perspective-correct interpolation (gouraud, phong)\n"
+    "  --color RRGGBB        surface colour (default e8b06a)\n"
+    "  --background RRGGBB   background colour (default 1c222e)\n"
+    "  --winding POLICY      repair (turn each closed part outward, make each part consistent) | trust\n"
+    "                        (the faces as the file winds them) (default repair; see fxr info)\n"
+    "  --open POLICY         two-sided (faces of open parts seen from behind are drawn, lit from\n"
+    "                        behind) | one-sided (culled like a closed body's) (default two-sided)\n"
+    "  --preset bench        the reference scene for comparisons (options after it still apply)\n"
+    "Scene coordinates must lie within +-1024.\n";
+
+void SceneOptions::apply_bench_preset() {
+    width = 240;
+    height = 240;
+    const Scene bench = bench_scene(scene.mode);
+    scene.camera = bench.camera;
+    scene.lighting = bench.lighting;
+    scene.cull = bench.cull;
+    body.open = OpenParts::one_sided;
+    color = kBenchSurface;
+    background = kBenchBackground;
+}
+
+namespace {
+
+bool in_scene(const Vec3q16& v) {
+    const auto ok = [](std::int32_t c) { return c >= -kMaxSceneQ16 && c <= kMaxSceneQ16; };
+    return ok(v.x) && ok(v.y) && ok(v.z);
+}
+
+// A coefficient given as Q16.16, rounded to Q1.15.
+Q15 to_q15(std::int32_t value_q16) { return {static_cast<std::int32_t>((value_q16 + 1) >> 1)}; }
+
+// Level 0-255 and coefficient 0-1 from a Q16.16 pair.
+bool to_light_term(std::pair<std::int32_t, std::int32_t> pair, std::int32_t& level, Q15& k) {
+    if (pair.first < 0 || pair.first > 255 * kOneQ16 || (pair.first & (kOneQ16 - 1)) != 0) return false;
+    if (pair.second < 0 || pair.second > kOneQ16) return false;
+    level = pair.first >> kQ16;
+    k = to_q15(pair.second);
+    return true;
+}
+
+// "X,Y,Z" or "X,Y,Z:RRGGBB".
+std::optional<SceneOptions::GivenLight> parse_light(std::string_view value, bool directional) {
+    const std::size_t colon = value.find(':');
+    const auto position = parse_vec3(value.substr(0, colon));
+    if (!position || !in_scene(*position)) return std::nullopt;
+    if (directional && position->x == 0 && position->y == 0 && position->z == 0) return std::nullopt;
+    SceneOptions::GivenLight light{*position, directional, std::nullopt};
+    if (colon != std::string_view::npos) {
+        light.color = parse_color(value.substr(colon + 1));
+        if (!light.color) return std::nullopt;
+    }
+    return light;
+}
+
+// k * c / 255 rounded: a material coefficient tinted by a surface channel.
+Q15 tinted(Q15 k, std::uint8_t channel) { return {(k.raw * channel + 127) / 255}; }
+
+template <typename Enum, std::size_t N>
+std::optional<Enum> named(const std::array<std::string_view, N>& names, std::string_view value) {
+    const auto name = std::find(names.begin(), names.end(), value);
+    if (name == names.end()) return std::nullopt;
+    return static_cast<Enum>(name - names.begin());
+}
+
+constexpr std::string_view kFlagOptions[] = {"--rgb", "--perspective"};
+constexpr std::string_view kValueOptions[] = {"--size",  "--mode",    "--cull",    "--eye",      "--target",
+                                              "--up",    "--fov",     "--light",   "--sun",      "--ambient",
+                                              "--diffuse", "--specular", "--distance", "--range", "--color",
+                                              "--background", "--winding", "--open", "--preset"};
+
+template <std::size_t N>
+bool is_one_of(const std::string_view (&names)[N], std::string_view arg) {
+    return std::find(std::begin(names), std::end(names), arg) != std::end(names);
+}
+
+// One option and its value; an error message, or nothing.
+std::optional<std::string> parse_value(std::string_view arg, std::string_view value, SceneOptions& options) {
+    Scene& scene = options.scene;
+    Lighting& l = scene.lighting;
+    const auto bad = [&] { return "bad value for " + std::string(arg) + ": '" + std::string(value) + "'"; };
+    if (arg == "--preset") {
+        if (value != "bench") return bad() + " (bench)";
+        options.apply_bench_preset();
+    } else if (arg == "--size") {
+        const auto size = parse_size(value);
+        if (!size || size->first < 1 || size->second < 1 || size->first > kMaxFrameSide || size->second > kMaxFrameSide) {
+            return bad() + " (WxH, each 1.." + std::to_string(kMaxFrameSide) + ")";
+        }
+        options.width = size->first;
+        options.height = size->second;
+    } else if (arg == "--mode") {
+        const auto mode = named<ShadeMode>(kModeNames, value);
+        if (!mode) return bad() + " (wire, flat, gouraud or phong)";
+        scene.mode = *mode;
+    } else if (arg == "--winding") {
+        const auto winding = named<Winding>(kWindingNames, value);
+        if (!winding) return bad() + " (repair or trust)";
+        options.body.winding = *winding;
+    } else if (arg == "--open") {
+        const auto open = named<OpenParts>(kOpenNames, value);
+        if (!open) return bad() + " (two-sided or one-sided)";
+        options.body.open = *open;
+    } else if (arg == "--cull") {
+        const auto cull = named<CullMode>(kCullNames, value);
+        if (!cull) return bad() + " (scene, screen or none)";
+        scene.cull = *cull;
+    } else if (arg == "--light" || arg == "--sun") {
+        const auto light = parse_light(value, arg == "--sun");
+        if (!light) return bad() + " (X,Y,Z within +-1024, optionally :RRGGBB" + (arg == "--sun" ? "; not 0,0,0)" : ")");
+        if (options.given.lights.size() == static_cast<std::size_t>(kMaxLights)) {
+            return "at most " + std::to_string(kMaxLights) + " lights (--light, --sun)";
+        }
+        options.given.lights.push_back(*light);
+    } else if (arg == "--specular") {
+        const auto pair = parse_pair(value);
+        if (!pair || pair->first < 0 || pair->first > kOneQ16 || pair->second < 0 ||
+            pair->second > kMaxShininess * kOneQ16 || (pair->second & (kOneQ16 - 1)) != 0) {
+            return bad() + " (KS,N: a coefficient 0-1 and an integer 0-" + std::to_string(kMaxShininess) + ")";
+        }
+        options.given.specular_k = to_q15(pair->first);
+        l.shininess = pair->second >> kQ16;
+    } else if (arg == "--distance") {
+        const auto k = parse_q16(value);
+        if (!k || *k < 0 || *k > kMaxSceneQ16) return bad() + " (K: a distance 0-1024)";
+        l.distance_k = Q16{*k};
+    } else if (arg == "--range") {
+        if (value != "clamp" && value != "frame-max") return bad() + " (clamp or frame-max)";
+        l.range = value == "clamp" ? RangePolicy::clamp : RangePolicy::frame_max;
+    } else if (arg == "--eye" || arg == "--target" || arg == "--up") {
+        const auto v = parse_vec3(value);
+        if (!v || !in_scene(*v)) return bad() + " (X,Y,Z within +-1024)";
+        (arg == "--eye" ? scene.camera.eye : arg == "--target" ? scene.camera.target : scene.camera.up) = *v;
+    } else if (arg == "--fov") {
+        const auto fov = parse_q16(value);
+        if (!fov || *fov < kMinFovQ16 || *fov >= 180 * kOneQ16) return bad() + " (degrees, 0.0625 up to 180)";
+        scene.camera.projection = Projection::field_of_view(Q16{*fov});
+    } else if (arg == "--ambient" || arg == "--diffuse") {
+        const auto pair = parse_pair(value);
+        std::int32_t level = 0;
+        Q15 k{};
+        if (!pair || !to_light_term(*pair, level, k)) return bad() + " (LEVEL,K: an integer 0-255 and a coefficient 0-1)";
+        if (arg == "--ambient") {
+            l.ambient_level = same_level(level);
+            l.ambient_k = same_k(k);
+        } else {  // the level of every light without a colour of its own, and kd
+            for (LightSource& source : l.lights) source.level = same_level(level);
+            l.diffuse_k = same_k(k);
+        }
+    } else if (arg == "--color" || arg == "--background") {
+        const auto color = parse_color(value);
+        if (!color) return bad() + " (RRGGBB in hexadecimal)";
+        (arg == "--color" ? options.color : options.background) = *color;
+    }
+    return std::nullopt;
+}
+
+} // namespace
+
+OptionResult parse_scene_option(std::span<const std::string_view> args, std::size_t& i, SceneOptions& options) {
+    const std::string_view arg = args[i];
+    if (arg == "--rgb" || arg == "--perspective") {
+        (arg == "--rgb" ? options.given.rgb : options.scene.perspective_correct) = true;
+        return {OptionResult::Kind::parsed, {}};
+    }
+    if (arg.empty() || arg[0] != '-') {
+        if (options.model_path) return {OptionResult::Kind::error, "more than one model given: " + std::string(arg)};
+        options.model_path = std::string(arg);
+        return {OptionResult::Kind::parsed, {}};
+    }
+    if (!is_one_of(kValueOptions, arg)) return {OptionResult::Kind::not_mine, {}};
+    if (i + 1 == args.size()) return {OptionResult::Kind::error, "option " + std::string(arg) + " needs a value"};
+    if (auto problem = parse_value(arg, args[++i], options)) return {OptionResult::Kind::error, *problem};
+    return {OptionResult::Kind::parsed, {}};
+}
+
+void finish_scene_options(SceneOptions& options) {
+    Lighting& l = options.scene.lighting;
+    const SceneOptions::GivenLighting& given = options.given;
+    const std::int32_t ii = l.lights[0].level[0];
+    if (!given.lights.empty()) {
+        l.light_count = static_cast<std::int32_t>(given.lights.size());
+        for (std::size_t i = 0; i < given.lights.size(); ++i) {
+            const SceneOptions::GivenLight& g = given.lights[i];
+            const ChannelLevels level = g.color ? levels_of(*g.color) : same_level(ii);
+            l.lights[i] = g.directional ? directional_light(g.position, level) : point_light(g.position, level);
+        }
+    }
+    bool any_color = false;
+    for (const SceneOptions::GivenLight& g : given.lights) any_color = any_color || g.color.has_value();
+    l.rgb = given.rgb || any_color;
+    if (given.specular_k) l.specular_k = same_k(*given.specular_k);
+    if (l.rgb) {
+        const std::uint8_t surface[kChannels] = {options.color.r, options.color.g, options.color.b};
+        const Q15 ka = l.ambient_k[0], kd = l.diffuse_k[0];
+        for (std::size_t c = 0; c < kChannels; ++c) {
+            l.ambient_k[c] = tinted(ka, surface[c]);
+            l.diffuse_k[c] = tinted(kd, surface[c]);
+        }
+    }
+}
+
+std::optional<std::string> parse_scene_options(std::span<const std::string_view> args, SceneOptions& options) {
+    for (std::size_t i = 0; i < args.size(); ++i) {
+        const OptionResult result = parse_scene_option(args, i, options);
+        if (result.kind == OptionResult::Kind::error) return result.message;
+        if (result.kind == OptionResult::Kind::not_mine) return "unknown option " + std::string(args[i]);
+    }
+    finish_scene_options(options);
+    return std::nullopt;
+}
+
+} // namespace fxr::host

@@ -1,0 +1,70 @@
+// The scene options that `fxr render`, `fxr compare` and `fxr-panel` share: the model, the frame
+// size, the camera, the lights and the lighting model, the shading mode, culling, colours and how
+// the body is prepared (winding, open parts). Parsed from the command line into an fxr::Scene.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fxr/body.hpp>
+#include <fxr/color.hpp>
+#include <fxr/scene.hpp>
+
+namespace fxr::host {
+
+// The command-line names of the shading modes, culling methods, winding and open-part policies, in
+// their enums' order.
+inline constexpr std::array<std::string_view, 4> kModeNames{"wire", "flat", "gouraud", "phong"};
+inline constexpr std::array<std::string_view, 3> kCullNames{"scene", "screen", "none"};
+inline constexpr std::array<std::string_view, 2> kWindingNames{"repair", "trust"};
+inline constexpr std::array<std::string_view, 2> kOpenNames{"two-sided", "one-sided"};
+
+struct SceneOptions {
+    std::optional<std::string> model_path;  // none: the built-in body
+    int width = 240;
+    int height = 240;
+    Scene scene{};  // the core's defaults: eye (1,1,3), a light at (-2,4,5), Gouraud, culled in the scene
+    Rgb888 color{0xE8, 0xB0, 0x6A};
+    Rgb888 background{0x1C, 0x22, 0x2E};
+    BodyOptions body{};  // --winding, --open
+
+    // What --light, --sun, --rgb and --specular gave, applied by finish_scene_options.
+    struct GivenLight {
+        Vec3q16 position;
+        bool directional;
+        std::optional<Rgb888> color;
+    };
+    struct GivenLighting {
+        std::vector<GivenLight> lights;  // empty: the scene's own light(s) stay
+        bool rgb = false;
+        std::optional<Q15> specular_k;   // none: as the scene has it
+    } given;
+
+    // --preset bench: fxr::bench_scene (the mode kept), 240x240, white on grey 40, open parts one-sided.
+    void apply_bench_preset();
+};
+
+// Parses the scene option at args[i] (a model path, or an option and its value, after which i is
+// on the value): `not_mine` for an argument of another kind, which the caller handles.
+struct OptionResult {
+    enum class Kind : unsigned char { parsed, not_mine, error } kind;
+    std::string message;  // error: what is wrong
+};
+OptionResult parse_scene_option(std::span<const std::string_view> args, std::size_t& i, SceneOptions& options);
+
+// After the last option: the lighting as the options describe it (given lights replace the
+// scene's, colours make it RGB, the surface colour tints ka and kd under RGB).
+void finish_scene_options(SceneOptions& options);
+
+// Parses `args` as scene options only. Returns an error message, or nothing on success.
+std::optional<std::string> parse_scene_options(std::span<const std::string_view> args, SceneOptions& options);
+
+// The help text of the scene options.
+extern const char* const kSceneUsage;
+
+} // namespace fxr::host

@@ -1,0 +1,133 @@
+// A body ready to render, and the one way to make one: from OBJ text, or from positions and faces a
+// program already has, into storage the caller provides (an arena of bytes, sized beforehand by
+// body_needs). Or bake it on the host (`fxr bake MODEL.obj -o body.hpp`): a header holding a Body
+// of constant arrays, for a board that keeps it in flash.
+//
+// Preparing a body (lab 6.2, 4.4, 4.9, 6.4): the winding of every part made consistent and closed
+// parts turned outward (or the file trusted), the body placed in the work space [-1,1] (centred on
+// its bounding box, its longest side scaled to 2), unit face and vertex normals, the faces of open
+// parts marked two-sided, and the face across each edge for the wireframe.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include <fxr/config.hpp>
+#include <fxr/status.hpp>
+#include <fxr/vec.hpp>
+
+FXR_BEGIN_NAMESPACE
+
+// Three 0-based vertex indices, counter-clockwise seen from the outside (lab 4.4).
+struct Triangle {
+    std::uint32_t a, b, c;
+    friend constexpr bool operator==(const Triangle&, const Triangle&) = default;
+};
+
+// The face across an edge where there is none (Body::neighbours).
+inline constexpr std::uint32_t kNoNeighbour = 0xFFFFFFFFu;
+
+// A body ready to render. Every span refers to storage that outlives the renders: the arena
+// prepare_body filled, or a baked header's constant arrays.
+struct Body {
+    std::span<const Vec3q16> positions;       // placed in [-1,1], Q16.16
+    std::span<const Triangle> triangles;      // indices into positions
+    std::span<const Vec3q14> face_normals;    // one per triangle, unit, Q1.14 (zero: degenerate face)
+    std::span<const Vec3q14> vertex_normals;  // one per vertex, unit, Q1.14 (zero: undefined)
+    // One flag per triangle, nonzero where a face seen from behind is drawn (lit with its normals
+    // turned) instead of culled: the faces of open parts. Empty: every face one-sided.
+    std::span<const std::uint8_t> two_sided = {};
+    // The face across each edge, three per triangle (edge k runs from corner k to corner k + 1), or
+    // kNoNeighbour: the wireframe draws an edge two faces share once. Empty: each face its outline.
+    std::span<const std::uint32_t> neighbours = {};
+};
+
+// The winding of the faces as given (winding repair): each part (faces joined by shared edges)
+// consistently wound and, where closed, turned outward by its signed volume; or the faces as they are.
+enum class Winding : std::uint8_t { repair, trust };
+
+// The faces of open (and non-orientable) parts, which can be seen from behind: drawn from both
+// sides, or culled from behind like a closed body's.
+enum class OpenParts : std::uint8_t { two_sided, one_sided };
+
+struct BodyOptions {
+    Winding winding = Winding::repair;
+    OpenParts open = OpenParts::two_sided;
+    bool shared_edges = true;  // fill Body::neighbours (12 bytes per triangle), for the wireframe
+};
+
+// How much storage prepare_body needs for an input, known before any is used.
+struct BodyNeeds {
+    Status status = Status::ok;    // too_many_vertices / too_many_faces beyond 2^32 - 2, else ok
+    std::uint32_t vertices = 0;    // an upper bound for OBJ text (exact when it parses)
+    std::uint32_t triangles = 0;   // likewise; faces of n corners count n - 2
+    std::size_t arena_bytes = 0;   // all of it: the body's arrays, then the scratch
+    std::size_t body_bytes = 0;    // the first body_bytes of the arena, which the body keeps
+};
+
+// For OBJ text (count_obj's quick scan), or for a mesh of `vertices` and `triangles`.
+BodyNeeds body_needs(std::string_view obj_text, const BodyOptions& options = {});
+BodyNeeds body_needs(std::size_t vertices, std::size_t triangles, const BodyOptions& options = {});
+
+// A mesh a program already has: positions in any unit (placement scales them into [-1,1]).
+struct Mesh {
+    std::span<const Vec3q16> positions;
+    std::span<const Triangle> triangles;
+};
+
+// How a part of the mesh faces (its signed volume's sign, in its consistent winding before any
+// outward turn); undefined for open or non-orientable parts, where it depends on the origin.
+enum class VolumeSign : std::uint8_t { positive, negative, zero, undefined };
+
+// One part: faces joined by edges two of them share (winding repair's unit).
+struct WindingPart {
+    std::uint32_t first_face;          // the lowest face index of the part
+    std::uint32_t faces;
+    std::uint32_t zero_area_faces;
+    std::uint32_t boundary_edges;      // edges used by one face of the part
+    std::uint32_t nonmanifold_edges;   // edges of the part used by three or more faces of the mesh
+    std::uint32_t inconsistent_edges;  // edges two faces of the part use in the same direction even
+                                       // after the consistent orientation: nonzero = not orientable
+    std::uint32_t disagreeing_faces;   // faces of the input against the part's majority winding
+    std::uint32_t flipped_faces;       // faces repair turns over
+    VolumeSign volume;
+    bool closed;
+    bool orientable;
+};
+
+// The mesh's parts, summed.
+struct WindingReport {
+    std::uint32_t triangles;
+    std::uint32_t parts;
+    std::uint32_t closed_parts;
+    std::uint32_t nonorientable_parts;
+    std::uint32_t inward_parts;          // closed orientable parts with a negative volume (turned over)
+    std::uint32_t mixed_parts;           // orientable parts whose faces disagree in the input
+    std::uint32_t repeated_index_faces;  // degenerate: a corner index repeated (in no part)
+    std::uint32_t zero_area_faces;       // degenerate: three distinct, collinear corners
+    std::uint32_t boundary_edges;        // summed over parts
+    std::uint32_t nonmanifold_edges;     // edges of the mesh used by three or more faces
+    std::uint32_t inconsistent_edges;    // summed over parts
+    std::uint32_t flipped_faces;         // faces repair turns over (or would, under Winding::trust)
+};
+
+struct BodyReport {
+    Status status = Status::ok;  // ok, an OBJ error (obj text), bad_index, zero_extent, no_faces,
+                                 // storage_too_small (the arena is below body_needs), out_of_range
+    std::uint32_t line = 0;      // OBJ text: the 1-based line of the error; 0 where none applies
+    WindingReport winding{};
+    // In the arena after the body's bytes, valid until that part of it is used again: the parts
+    // (one each, in the order of their first faces) and the positions as read (OBJ text: Q32.32).
+    std::span<const WindingPart> parts = {};
+    std::span<const Vec3q32> raw_positions = {};
+};
+
+// Prepares `body` from OBJ text (`v` and `f` lines; see docs/api.md for the accepted forms) or
+// from a mesh, in `arena` (at least body_needs(...).arena_bytes; any alignment). On an error `body`
+// is left empty and the report says what and, for text, where.
+BodyReport prepare_body(std::string_view obj_text, std::span<std::byte> arena, Body& body, const BodyOptions& options = {});
+BodyReport prepare_body(const Mesh& mesh, std::span<std::byte> arena, Body& body, const BodyOptions& options = {});
+
+FXR_END_NAMESPACE

@@ -1,0 +1,104 @@
+// What this build of the core holds: compile-time switches, so that a small part pays only for
+// what it uses. Each is 0 or 1 (FXR_MAX_LIGHTS: 1 to 8) and defaults to everything on.
+//
+// Set them for the library and every file that includes fxr, the same everywhere:
+//   CMake        cmake -DFXR_WITH_PHONG=OFF -DFXR_MAX_LIGHTS=1 ...  (exported with fxr::core, so a
+//                program linking the target compiles with the same values)
+//   by hand      -DFXR_WITH_PHONG=0 on every compile line, or a header named by FXR_USER_CONFIG
+//                (-DFXR_USER_CONFIG='"my_fxr_config.hpp"') that #defines them
+// The values are part of the library's symbol names (namespace fxr::FXR_ABI_NAMESPACE): a program
+// compiled with other values than its library fails to link instead of misreading a Scene.
+//
+// A scene that asks for something left out (Phong shading in a Gouraud-only build, a second light
+// where FXR_MAX_LIGHTS is 1, ...) makes render() return Status::not_built.
+#pragma once
+
+#ifdef FXR_USER_CONFIG
+#include FXR_USER_CONFIG
+#endif
+
+// Shading modes (ShadeMode).
+#ifndef FXR_WITH_WIRE
+#define FXR_WITH_WIRE 1
+#endif
+#ifndef FXR_WITH_FLAT
+#define FXR_WITH_FLAT 1
+#endif
+#ifndef FXR_WITH_GOURAUD
+#define FXR_WITH_GOURAUD 1
+#endif
+#ifndef FXR_WITH_PHONG
+#define FXR_WITH_PHONG 1
+#endif
+// Perspective-correct interpolation of Gouraud's intensities and Phong's normals and positions.
+#ifndef FXR_WITH_PERSPECTIVE
+#define FXR_WITH_PERSPECTIVE 1
+#endif
+// Three-channel (RGB) lighting; without it one channel, coloured by the surface's palette.
+#ifndef FXR_WITH_RGB
+#define FXR_WITH_RGB 1
+#endif
+// The specular term (6.8, 6.9) and the distance term (6.10) of the lighting model.
+#ifndef FXR_WITH_SPECULAR
+#define FXR_WITH_SPECULAR 1
+#endif
+#ifndef FXR_WITH_DISTANCE
+#define FXR_WITH_DISTANCE 1
+#endif
+// Lights a scene may hold, 1 to 8 (each costs 48 bytes in a Lighting).
+#ifndef FXR_MAX_LIGHTS
+#define FXR_MAX_LIGHTS 8
+#endif
+// Built-in targets the library compiles render() for (target.hpp); your own need none of these.
+#ifndef FXR_TARGET_RGB565
+#define FXR_TARGET_RGB565 1
+#endif
+#ifndef FXR_TARGET_GRAY8
+#define FXR_TARGET_GRAY8 1
+#endif
+
+#if FXR_MAX_LIGHTS < 1 || FXR_MAX_LIGHTS > 8
+#error "FXR_MAX_LIGHTS must be 1 to 8"
+#endif
+#if !(FXR_WITH_WIRE || FXR_WITH_FLAT || FXR_WITH_GOURAUD || FXR_WITH_PHONG)
+#error "fxr needs at least one shading mode (FXR_WITH_WIRE, _FLAT, _GOURAUD or _PHONG)"
+#endif
+
+#define FXR_DETAIL_CHECK_SWITCH(x) ((x) == 0 || (x) == 1)
+#if !(FXR_DETAIL_CHECK_SWITCH(FXR_WITH_WIRE) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_FLAT) &&                     \
+      FXR_DETAIL_CHECK_SWITCH(FXR_WITH_GOURAUD) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_PHONG) &&                  \
+      FXR_DETAIL_CHECK_SWITCH(FXR_WITH_PERSPECTIVE) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_RGB) &&                \
+      FXR_DETAIL_CHECK_SWITCH(FXR_WITH_SPECULAR) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_DISTANCE) &&              \
+      FXR_DETAIL_CHECK_SWITCH(FXR_TARGET_RGB565) && FXR_DETAIL_CHECK_SWITCH(FXR_TARGET_GRAY8))
+#error "each FXR_WITH_* and FXR_TARGET_* switch must be 0 or 1"
+#endif
+
+// The configuration in the library's symbol names: fxr::cfg_WFGP_ARSD_L, one digit per switch
+// (wire, flat, Gouraud, Phong; perspective, RGB, specular, distance) and the lights, e.g.
+// fxr::cfg_1111_1111_8 for everything on. Every public name lives in this inline namespace.
+#define FXR_DETAIL_ABI_NAME(w, f, g, p, a, r, s, d, l) cfg_##w##f##g##p##_##a##r##s##d##_##l
+#define FXR_DETAIL_ABI_EXPAND(...) FXR_DETAIL_ABI_NAME(__VA_ARGS__)
+#define FXR_ABI_NAMESPACE                                                                                      \
+    FXR_DETAIL_ABI_EXPAND(FXR_WITH_WIRE, FXR_WITH_FLAT, FXR_WITH_GOURAUD, FXR_WITH_PHONG, FXR_WITH_PERSPECTIVE,  \
+                          FXR_WITH_RGB, FXR_WITH_SPECULAR, FXR_WITH_DISTANCE, FXR_MAX_LIGHTS)
+#define FXR_BEGIN_NAMESPACE                                                                                    \
+    namespace fxr {                                                                                            \
+    inline namespace FXR_ABI_NAMESPACE {
+#define FXR_END_NAMESPACE                                                                                      \
+    }                                                                                                          \
+    }
+
+FXR_BEGIN_NAMESPACE
+
+// The switches as constants, for `if constexpr` in the core and in programs.
+inline constexpr bool kWithWire = FXR_WITH_WIRE != 0;
+inline constexpr bool kWithFlat = FXR_WITH_FLAT != 0;
+inline constexpr bool kWithGouraud = FXR_WITH_GOURAUD != 0;
+inline constexpr bool kWithPhong = FXR_WITH_PHONG != 0;
+inline constexpr bool kWithPerspective = FXR_WITH_PERSPECTIVE != 0;
+inline constexpr bool kWithRgb = FXR_WITH_RGB != 0;
+inline constexpr bool kWithSpecular = FXR_WITH_SPECULAR != 0;
+inline constexpr bool kWithDistance = FXR_WITH_DISTANCE != 0;
+inline constexpr int kMaxLights = FXR_MAX_LIGHTS;
+
+FXR_END_NAMESPACE

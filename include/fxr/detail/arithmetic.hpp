@@ -1,0 +1,231 @@
+// The integer operations behind the fixed-point formats of fixed.hpp: rounded shifts and divisions,
+// reciprocals that turn a triangle's divisions into multiplications, exact floor division that needs
+// no 64-bit library division on a 32-bit CPU, and the integer square root. Part of the core's
+// implementation (for targets of your own, custom_target.hpp), not of its interface.
+#pragma once
+
+#include <bit>
+#include <cstdint>
+
+#include <fxr/config.hpp>
+#include <fxr/fixed.hpp>
+
+FXR_BEGIN_NAMESPACE
+
+// Number of significant bits of v (0 for 0): the position of the highest set bit plus one.
+constexpr int bit_length(std::uint64_t v) { return static_cast<int>(std::bit_width(v)); }
+
+constexpr std::uint64_t abs_u64(std::int64_t v) {
+    return v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
+}
+
+// Arithmetic shift right by s >= 0, rounding half away from zero; no overflow for any int64.
+constexpr std::int64_t shift_round(std::int64_t v, int s) {
+    if (s <= 0) return v;
+    const std::uint64_t magnitude = ((abs_u64(v) >> (s - 1)) + 1) >> 1;
+    return v < 0 ? -static_cast<std::int64_t>(magnitude) : static_cast<std::int64_t>(magnitude);
+}
+
+// Division rounded to nearest, half away from zero. den > 0.
+constexpr std::int64_t div_round(std::int64_t num, std::int64_t den) {
+    return num >= 0 ? (num + den / 2) / den : -((-num + den / 2) / den);
+}
+
+constexpr std::int32_t clamp_i32(std::int64_t v, std::int32_t lo, std::int32_t hi) {
+    return v < lo ? lo : (v > hi ? hi : static_cast<std::int32_t>(v));
+}
+
+// floor((2^63 - 1) / d) for d in [2^31, 2^32); the result lies in [2^31, 2^32). Two 32-bit
+// divisions by d's top 16 bits plus one (an under-estimate of d / 2^16), each quotient digit then
+// corrected by a few subtractions: a 32-bit CPU with a 32-bit divider never calls a 64-bit library
+// division.
+constexpr std::uint32_t reciprocal_digits_portable(std::uint32_t d) {
+    const std::uint32_t divisor_estimate = (d >> 16) + 1;  // <= 2^16
+    std::uint64_t remainder = (std::uint64_t{1} << 63) - 1;
+    const std::uint64_t d_high = std::uint64_t{d} << 16;
+    // High digit: remainder / (d * 2^16) is below 2^16.
+    std::uint32_t high = static_cast<std::uint32_t>(remainder >> 32) / divisor_estimate;
+    remainder -= high * d_high;
+    while (remainder >= d_high) {
+        remainder -= d_high;
+        ++high;
+    }
+    // Low digit: remainder < d * 2^16 < 2^48, so remainder >> 16 fits 32 bits.
+    std::uint32_t low = static_cast<std::uint32_t>(remainder >> 16) / divisor_estimate;
+    remainder -= std::uint64_t{low} * d;
+    while (remainder >= d) {
+        remainder -= d;
+        ++low;
+    }
+    return (high << 16) + low;
+}
+
+// The same value, by the native 64-bit division where the CPU has one. Both are the exact floor,
+// so frames are bit-identical on every CPU.
+constexpr std::uint32_t reciprocal_digits(std::uint32_t d) {
+    if constexpr (sizeof(void*) >= 8) {
+        return static_cast<std::uint32_t>(((std::uint64_t{1} << 63) - 1) / d);
+    } else {
+        return reciprocal_digits_portable(d);
+    }
+}
+
+// A reciprocal as a 32-bit mantissa and a binary exponent: 1/v ~ mantissa / 2^shift with a
+// relative error below 2^-30. It turns a triangle's divisions into multiplications.
+struct Reciprocal {
+    std::uint32_t mantissa;  // in [2^31, 2^32)
+    int shift;               // in [32, 95]
+};
+
+// For v in [1, 2^64).
+constexpr Reciprocal reciprocal(std::uint64_t v) {
+    const int bits = bit_length(v);
+    // d: the top 32 bits of v (a relative error below 2^-31); 1/v = (2^63 / d) / 2^(bits + 31).
+    const std::uint32_t d = static_cast<std::uint32_t>(bits <= 32 ? v << (32 - bits) : v >> (bits - 32));
+    return {reciprocal_digits(d), bits + 31};
+}
+
+// round(a * mantissa / 2^shift) with halves rounded up, i.e. floor((a m + 2^(shift-1)) / 2^shift),
+// for |a| < 2^62 and shift in [1, 95], saturated at +-2^62. The product has up to 96 bits: formed
+// from 32 x 32-bit partial products (a 32-bit CPU needs no library call), or as __int128 where the
+// compiler has it, which is the same value.
+constexpr std::int64_t mul_shift_portable(std::int64_t a, std::uint32_t mantissa, int shift) {
+    const std::uint64_t magnitude = abs_u64(a);
+    const std::uint64_t low = (magnitude & 0xFFFFFFFF) * mantissa;
+    const std::uint64_t high = (magnitude >> 32) * mantissa;
+    // |a| m = high * 2^32 + low, as two 64-bit halves top:bottom.
+    const std::uint64_t middle = (high & 0xFFFFFFFF) + (low >> 32);
+    std::uint64_t top = (high >> 32) + (middle >> 32);
+    std::uint64_t bottom = (middle << 32) | (low & 0xFFFFFFFF);
+    // a >= 0: floor((P + h) / 2^s); a < 0: -floor((P + h - 1) / 2^s), with P = |a| m, h = 2^(s-1).
+    if (shift <= 64) {
+        const std::uint64_t add = (std::uint64_t{1} << (shift - 1)) - (a < 0 ? 1 : 0);
+        bottom += add;
+        if (bottom < add) ++top;
+    } else {
+        const std::uint64_t add_top = std::uint64_t{1} << (shift - 65);
+        if (a >= 0) {
+            top += add_top;
+        } else {  // + 2^(s-1) - 1: add_top - 1 to the top half and 2^64 - 1 to the bottom one
+            top += add_top - 1;
+            if (bottom != 0) ++top;
+            bottom -= 1;
+        }
+    }
+    constexpr std::uint64_t kLimit = std::uint64_t{1} << 62;
+    std::uint64_t result = kLimit;
+    if (shift >= 64) {
+        result = top >> (shift - 64);
+    } else if ((top >> shift) == 0) {
+        result = (bottom >> shift) | (top << (64 - shift));
+    }
+    if (result > kLimit) result = kLimit;
+    return a < 0 ? -static_cast<std::int64_t>(result) : static_cast<std::int64_t>(result);
+}
+
+constexpr std::int64_t mul_shift(std::int64_t a, std::uint32_t mantissa, int shift) {
+#if defined(__SIZEOF_INT128__)
+    const __int128 product = __int128{a} * mantissa;
+    if (shift > 32) {
+        // floor((p + 2^(s-1)) / 2^s) = floor((floor(p / 2^32) + 2^(s-33)) / 2^(s-32)), and
+        // |p| / 2^32 < 2^63: two 64-bit steps, no saturation needed (the result is below 2^62).
+        const std::int64_t high = static_cast<std::int64_t>(product >> 32);
+        return (high + (std::int64_t{1} << (shift - 33))) >> (shift - 32);
+    }
+    constexpr __int128 kLimit = __int128{1} << 62;
+    const __int128 rounded = (product + (__int128{1} << (shift - 1))) >> shift;
+    return static_cast<std::int64_t>(rounded > kLimit ? kLimit : (rounded < -kLimit ? -kLimit : rounded));
+#else
+    return mul_shift_portable(a, mantissa, shift);
+#endif
+}
+
+// floor(n / d) for d > 0, given r = reciprocal(d), for |n| < 2^62 and |n / d| < 2^62: a rounded
+// product (relative error below 2^-29), refined once by the remainder (then off by less than 2)
+// and corrected by a step or two. Multiplications only.
+constexpr std::int64_t floor_div_by_reciprocal(std::int64_t n, std::int64_t d, Reciprocal r) {
+    std::int64_t q = mul_shift(n, r.mantissa, r.shift);
+    q += mul_shift(n - q * d, r.mantissa, r.shift);
+    while (q * d > n) --q;
+    while ((q + 1) * d <= n) ++q;
+    return q;
+}
+
+// A divisor, possibly used several times. Where the CPU has no 64-bit divider (32-bit ARM: a
+// library call of some hundred cycles) it carries its reciprocal and each division is a few
+// multiplications; on 64-bit CPUs the native division. Both give the exact floor: bit-identical
+// frames everywhere.
+inline constexpr bool kNativeDivision64 = sizeof(void*) >= 8;
+
+struct Divisor {
+    std::int64_t value;  // > 0
+    Reciprocal inverse;  // of value, where !kNativeDivision64
+};
+
+constexpr Divisor make_divisor(std::int64_t d) {
+    return {d, kNativeDivision64 ? Reciprocal{0, 0} : reciprocal(static_cast<std::uint64_t>(d))};
+}
+
+// floor(n / d) exactly; |n| < 2^62.
+constexpr std::int64_t floor_div(std::int64_t n, const Divisor& d) {
+    if constexpr (kNativeDivision64) {
+        const std::int64_t q = n / d.value;
+        return (n % d.value != 0 && n < 0) ? q - 1 : q;
+    } else {
+        return floor_div_by_reciprocal(n, d.value, d.inverse);
+    }
+}
+
+// div_round(n, d): halves away from zero; |n| + d/2 < 2^62.
+constexpr std::int64_t div_round(std::int64_t n, const Divisor& d) {
+    return n >= 0 ? floor_div(n + d.value / 2, d) : -floor_div(-n + d.value / 2, d);
+}
+
+// floor(n / d) for a divisor used once.
+constexpr std::int64_t floor_div(std::int64_t n, std::int64_t d) { return floor_div(n, make_divisor(d)); }
+
+// floor(n / d) and the remainder n - floor(n / d) d, in [0, d), for a divisor used once; |n| < 2^62,
+// d > 0. One native division gives both where the CPU has it.
+struct FloorDivision {
+    std::int64_t quotient;
+    std::int64_t remainder;
+};
+
+constexpr FloorDivision floor_divmod(std::int64_t n, std::int64_t d) {
+    if constexpr (kNativeDivision64) {
+        const std::int64_t q = n / d, r = n % d;
+        return r < 0 ? FloorDivision{q - 1, r + d} : FloorDivision{q, r};
+    } else {
+        const std::int64_t q = floor_div(n, d);
+        return {q, n - q * d};
+    }
+}
+
+// The 32-bit path on any CPU (for tests).
+constexpr std::int64_t floor_div_portable(std::int64_t n, std::int64_t d) {
+    return floor_div_by_reciprocal(n, d, reciprocal(static_cast<std::uint64_t>(d)));
+}
+
+// shift_round for |v| < 2^62, without branches: (v + 2^(s-1) - [v < 0]) >> s is the same value.
+constexpr std::int64_t shift_round_bounded(std::int64_t v, int s) {
+    return (v + (std::int64_t{1} << (s - 1)) - (v < 0 ? 1 : 0)) >> s;
+}
+
+// floor(sqrt(v)) for any 64-bit v, bit by bit (no division, no floating point).
+constexpr std::uint32_t isqrt64(std::uint64_t v) {
+    std::uint64_t root = 0;
+    std::uint64_t bit = std::uint64_t{1} << 62;
+    while (bit > v) bit >>= 2;
+    while (bit != 0) {
+        if (v >= root + bit) {
+            v -= root + bit;
+            root = (root >> 1) + bit;
+        } else {
+            root >>= 1;
+        }
+        bit >>= 2;
+    }
+    return static_cast<std::uint32_t>(root);
+}
+
+FXR_END_NAMESPACE

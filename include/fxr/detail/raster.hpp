@@ -1,0 +1,543 @@
+// Triangle filling with integer edge functions and the top-left rule.
+//
+// Screen coordinates are 24.8 (1/256 pixel), y down; pixel (x, y) covers [x, x+1) x [y, y+1) and is
+// sampled at its centre (256x + 128, 256y + 128). Inputs come from project(), so every coordinate
+// lies within the guard band (|c| < 2^22 in 24.8, differences < 2^23): edge-function values stay
+// below 2^47 and their per-pixel steps below 2^31, in int64.
+//
+// Per triangle: three edge functions, where each crosses the first row (one division each, exact
+// and library-free on 32-bit CPUs), the reciprocal of the area and the attributes' gradients.
+// Per row: the span's ends, carried down the rows by DDAs (exactly the pixels whose centres pass
+// all three edge functions), and the attributes at its first pixel. Per pixel: the depth test and
+// the write, the attributes stepped by their gradients.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <initializer_list>
+
+#include <fxr/config.hpp>
+#include <fxr/target.hpp>
+#include <fxr/detail/writer.hpp>
+#include <fxr/color.hpp>
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
+
+FXR_BEGIN_NAMESPACE
+
+// Margins that keep interpolated values inside their formats without a clamp per pixel: values at
+// pixels inside a triangle are convex combinations of its corners' values, off by far less than
+// the margins (at most a few 2^-30 of the range after rounding and stepping).
+// Intensities at the corners are at most level 255 (light.hpp's ranged_q8), half a level below
+// where rounding would give 256.
+inline constexpr std::int32_t kDepthMarginQ30 = 1 << 15;                // 2 steps of the Q0.16 buffer
+
+// Attributes interpolated over a triangle besides depth: what the shader needs (Gouraud: one or
+// three intensities, Q8.22 in 0 .. 255 << 22, which round to 255 at most; Phong: the
+// normal and the position; perspective-correct shading adds a weight, see shading.hpp). Each
+// within [-2^29, 2^29] or [0, 2^30): differences below 2^30.
+inline constexpr int kMaxRasterAttributes = 7;
+
+struct RasterVertex {
+    std::int32_t x_q8, y_q8;     // 24.8
+    std::int32_t depth_q30;      // kDepthMarginQ30 (near) .. 2^30 - kDepthMarginQ30 (far), linear on the screen
+    std::array<std::int32_t, kMaxRasterAttributes> attribute;
+};
+
+// Twice the signed area, in 2^-16 pixel^2: positive when the corners run counter-clockwise as
+// the viewer sees them (y down on the screen), which is the orientation of a front face (6.3).
+// For any points with 24.8 members x_q8, y_q8 (RasterVertex, ScreenVertex).
+template <typename Point>
+constexpr std::int64_t signed_area2(const Point& a, const Point& b, const Point& c) {
+    return std::int64_t{c.x_q8 - a.x_q8} * (b.y_q8 - a.y_q8) - std::int64_t{c.y_q8 - a.y_q8} * (b.x_q8 - a.x_q8);
+}
+
+namespace detail {
+
+// E(p) = (p.x - a.x)(b.y - a.y) - (p.y - a.y)(b.x - a.x) for the edge a -> b: positive inside a
+// triangle of positive signed_area2, zero on the edge.
+struct Edge {
+    std::int64_t step_x;  // change of E from one pixel to the next in x
+    std::int64_t step_y;  // ... in y
+    std::int64_t origin;  // E at the centre of pixel (0, 0), minus 1 unless the edge is top or left
+};
+
+// Top-left rule: a pixel centre exactly on an edge belongs to the triangle only if the edge is a
+// left edge (going down, dy > 0, for this orientation) or a top edge (horizontal, going left).
+// Triangles that share an edge see it with opposite directions, so exactly one of them owns it.
+constexpr bool is_top_left(std::int64_t dx, std::int64_t dy) { return dy > 0 || (dy == 0 && dx < 0); }
+
+[[gnu::always_inline]] constexpr Edge make_edge(const RasterVertex& a, const RasterVertex& b) {
+    const std::int64_t dx = b.x_q8 - a.x_q8;
+    const std::int64_t dy = b.y_q8 - a.y_q8;
+    const std::int64_t centre = 1 << (kSubpixelBits - 1);
+    const std::int64_t at_origin = (centre - a.x_q8) * dy - (centre - a.y_q8) * dx;
+    return {dy << kSubpixelBits, -(dx << kSubpixelBits), is_top_left(dx, dy) ? at_origin : at_origin - 1};
+}
+
+constexpr std::int64_t at(const Edge& e, std::int64_t x, std::int64_t y) {
+    return e.origin + e.step_x * x + e.step_y * y;
+}
+
+// First pixel whose centre is at or right of / below `q8`: ceil((q8 - 128) / 256).
+constexpr std::int64_t first_pixel(std::int64_t q8) {
+    const std::int64_t v = q8 - (1 << (kSubpixelBits - 1)) + (1 << kSubpixelBits) - 1;
+    return v >> kSubpixelBits;  // arithmetic shift: floor division
+}
+
+// Where one sloped edge crosses each row, exactly. With M(y) = E(0, y) = origin + step_y y, the
+// pixels of row y inside the edge are x >= -floor(M / step_x) for a left edge (step_x > 0: E grows
+// with x) and x <= floor(M / -step_x) for a right edge (step_x < 0). floor(M / |step_x|) is carried
+// from row to row as a quotient and a remainder (a DDA): no division after the first row.
+struct EdgeCrossing {
+    std::int64_t quotient;        // floor(M(y) / den)
+    std::int64_t remainder;       // M(y) - quotient * den, in [0, den)
+    std::int64_t den;             // |step_x| = |dy| * 256, in [256, 2^31)
+    std::int64_t row_quotient;    // floor(step_y / den)
+    std::int64_t row_remainder;   // step_y - row_quotient * den, in [0, den)
+
+    [[gnu::always_inline]] static constexpr EdgeCrossing make(const Edge& e, std::int64_t y) {
+        const std::int64_t den = e.step_x < 0 ? -e.step_x : e.step_x;
+        const FloorDivision first = floor_divmod(e.origin + e.step_y * y, den);  // |M| < 2^48, den < 2^31
+        // step_y / den = -dx / |dy|: 24-bit operands, a 32-bit division; the remainder times 256.
+        const std::int32_t minus_dx = static_cast<std::int32_t>(e.step_y >> kSubpixelBits);
+        const std::int32_t dy = static_cast<std::int32_t>(den >> kSubpixelBits);
+        std::int32_t row_quotient = minus_dx / dy, row_remainder = minus_dx % dy;
+        if (row_remainder < 0) --row_quotient, row_remainder += dy;  // towards minus infinity
+        return {first.quotient, first.remainder, den, row_quotient, std::int64_t{row_remainder} << kSubpixelBits};
+    }
+
+    // The bounds of the row: a left edge admits x >= left(), a right edge x < right().
+    constexpr std::int64_t left() const { return -quotient; }
+    constexpr std::int64_t right() const { return quotient + 1; }
+
+    constexpr void next_row() {
+        quotient += row_quotient;
+        remainder += row_remainder;
+        const bool carry = remainder >= den;
+        remainder -= carry ? den : 0;
+        quotient += carry ? 1 : 0;
+    }
+};
+
+// The accumulator format of interpolated attributes: the Q30 attribute (depth Q0.30, intensity
+// Q8.22) times 2^8, |value| <= 2^38, so that stepping a span of 4096 pixels by a gradient rounded
+// to 2^-38 drifts by less than 2^-14 of the attribute's unit.
+inline constexpr int kAttributeExtraBits = 8;
+
+// An attribute interpolated linearly over the triangle (6.4's shading, the depth):
+//   a(p) = a0 + (w1 (a1 - a0) + w2 (a2 - a0)) / area2
+// with w1, w2 the edge functions opposite v1 and v2 (w1, w2 >= 0, w1 + w2 <= area2 inside). Its
+// gradients are formed once; where they are moderate it is extrapolated to the bounding box's
+// corner and carried from there down the rows and along each span, else (slivers) it is evaluated
+// exactly at each row's first pixel, so that no value leaves the int64 range.
+struct Attribute {
+    std::int64_t base;    // a0 in the accumulator format
+    std::int64_t delta1;  // a1 - a0, Q30, |.| <= 2^30
+    std::int64_t delta2;  // a2 - a0
+    std::int64_t step_x;  // per-pixel gradients in the accumulator format, saturated at 2^62
+    std::int64_t step_y;
+
+    [[gnu::always_inline]] static constexpr Attribute make(std::int32_t a0, std::int32_t a1, std::int32_t a2, const Edge& e1,
+                                    const Edge& e2, Reciprocal inverse_area) {
+        const std::int64_t d1 = a1 - a0, d2 = a2 - a0;
+        // |step| < 2^31 and |d| <= 2^30: the sums stay below 2^62.
+        const int shift = inverse_area.shift - kAttributeExtraBits;
+        return {std::int64_t{a0} << kAttributeExtraBits, d1, d2,
+                mul_shift(e1.step_x * d1 + e2.step_x * d2, inverse_area.mantissa, shift),
+                mul_shift(e1.step_y * d1 + e2.step_y * d2, inverse_area.mantissa, shift)};
+    }
+
+    // Gradients below 2^39 acc units (two whole ranges) per pixel: extrapolating from a corner to
+    // the bounding box (offsets below 2^23 in 24.8) stays below 2^62. Steeper ones belong to slivers
+    // less than half a pixel thick, which are evaluated exactly in every row instead.
+    constexpr bool steppable() const {
+        constexpr std::int64_t kMaxStep = std::int64_t{1} << 39;
+        const auto small = [](std::int64_t v) { return static_cast<std::uint64_t>(v + kMaxStep) < 2 * kMaxStep; };
+        return small(step_x) && small(step_y);
+    }
+
+    // The plane's value at the centre of pixel (x, y), extrapolated from corner 0 at (x0, y0) (24.8)
+    // by the gradients; for steppable attributes.
+    constexpr std::int64_t at_pixel(std::int64_t x, std::int64_t y, std::int32_t x0_q8, std::int32_t y0_q8) const {
+        const std::int64_t half = 1 << (kSubpixelBits - 1);
+        const std::int64_t dx_q8 = x * (1 << kSubpixelBits) + half - x0_q8;
+        const std::int64_t dy_q8 = y * (1 << kSubpixelBits) + half - y0_q8;
+        return base + ((step_x * dx_q8 + step_y * dy_q8 + (1 << (kSubpixelBits - 1))) >> kSubpixelBits);
+    }
+};
+
+// What the exact evaluation of an attribute needs: Attribute's base, delta1 and delta2.
+struct ExactPlane {
+    std::int64_t base, delta1, delta2;
+};
+
+// Boxes of at most this many pixel centres are filled by testing each (see fill_triangle).
+inline constexpr std::int64_t kSmallBoxPixels = 16;
+
+// Exact evaluation of attributes from the weights: area2 scaled below 2^31 and its reciprocal.
+struct ExactAttributes {
+    int shift = 0;
+    Reciprocal inverse{0, 0};
+    constexpr ExactAttributes() = default;  // unused: the triangle steps its attributes
+    explicit constexpr ExactAttributes(std::int64_t area2)
+        : shift(bit_length(static_cast<std::uint64_t>(area2)) > 31 ? bit_length(static_cast<std::uint64_t>(area2)) - 31 : 0),
+          inverse(reciprocal(static_cast<std::uint64_t>(area2 >> shift))) {}
+    // For area2 below 2^31 (small triangles): no scaling.
+    static constexpr ExactAttributes below_2_31(std::int64_t area2) {
+        ExactAttributes exact;
+        exact.inverse = reciprocal(static_cast<std::uint64_t>(area2));
+        return exact;
+    }
+    // The value of plane `a` (Attribute or ExactPlane) at a pixel of weights w1, w2 (inside the
+    // triangle): inverse is the reciprocal of area2 >> shift, which is below 2^31, so the products
+    // stay below 2^61.
+    template <typename Plane>
+    constexpr std::int64_t value(const Plane& a, std::int64_t w1, std::int64_t w2) const {
+        const std::int64_t numerator = (w1 >> shift) * a.delta1 + (w2 >> shift) * a.delta2;
+        return a.base + mul_shift(numerator, inverse.mantissa, inverse.shift - kAttributeExtraBits);
+    }
+};
+
+// Depth in the accumulator format to the depth buffer's Q0.16. Within the margins of RasterVertex
+// the result lies in [2, 0xFFFE].
+constexpr std::uint16_t depth16_of(std::int64_t z) {
+    return static_cast<std::uint16_t>(z >> (kQ30 + kAttributeExtraBits - 16));
+}
+
+// Intensity in the accumulator format (Q8.30) to the nearest 0-255 level: below 255.5, so at most 255.
+constexpr std::uint8_t level_of_accumulator(std::int64_t shade) {
+    constexpr int kFraction = 22 + kAttributeExtraBits;
+    return static_cast<std::uint8_t>((shade + (std::int64_t{1} << (kFraction - 1))) >> kFraction);
+}
+
+} // namespace detail
+
+// Shaders: what each covered pixel that passes the depth test gets, from the triangle's
+// interpolated attributes (RasterVertex::attribute[0 .. kAttributes), in the accumulator format).
+// A shader has `static constexpr std::size_t kAttributes` and `void shade(Writer&, index, attributes)`,
+// and may have bind(Writer&): an object whose shade(index, attributes) does the same with what it
+// writes prepared once per triangle.
+
+// Constant shading: one level for the whole face.
+struct FlatShader {
+    static constexpr std::size_t kAttributes = 0;
+    std::uint8_t level;
+    template <typename Writer>
+    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, 0>&) const { out.put(index, level); }
+    template <typename Writer>
+    auto bind(Writer& out) const {
+        struct Painter {
+            decltype(pen_of(out, std::uint8_t{})) pen;  // the level's colour, looked up once
+            void shade(std::size_t index, const std::array<std::int64_t, 0>&) const { pen.put(index); }
+        };
+        return Painter{pen_of(out, level)};
+    }
+};
+
+// Gouraud shading of one channel: attribute 0 is the intensity, Q8.22 at the corners.
+struct GouraudShader {
+    static constexpr std::size_t kAttributes = 1;
+    template <typename Writer>
+    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, 1>& a) const {
+        out.put(index, detail::level_of_accumulator(a[0]));
+    }
+};
+
+// Gouraud shading of three channels: attributes 0-2 are the R, G, B intensities, Q8.22.
+struct GouraudRgbShader {
+    static constexpr std::size_t kAttributes = 3;
+    template <typename Writer>
+    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, 3>& a) const {
+        using detail::level_of_accumulator;
+        out.put_color(index, {level_of_accumulator(a[0]), level_of_accumulator(a[1]), level_of_accumulator(a[2])});
+    }
+};
+
+namespace detail {
+
+// `shader` bound to `out` for one triangle: its bind() where it has one, else a forwarder.
+template <typename Shader, typename Out>
+struct BoundShader {
+    const Shader& shader;
+    Out& out;
+    template <typename Values>
+    void shade(std::size_t index, const Values& values) const { shader.shade(out, index, values); }
+};
+template <typename Shader, typename Out>
+constexpr auto bind_shader(const Shader& shader, Out& out) {
+    if constexpr (requires { shader.bind(out); }) {
+        return shader.bind(out);
+    } else {
+        return BoundShader<Shader, Out>{shader, out};
+    }
+}
+
+// The pixels a triangle may cover: [x_begin, x_end) x [y_begin, y_end), within the target.
+struct PixelBox {
+    std::int64_t x_begin, x_end, y_begin, y_end;
+};
+
+// An edge function over a small triangle's box, in 32 bits: its value at the centre of the box's
+// first pixel and its steps. A small box is at most kSmallBoxPixels pixels wide or high, so the
+// triangle's corners lie within 17 * 256 < 2^13 of each centre of the box in 24.8 and the edge's
+// extent is below that too: |E| < 2 * 2^13 * 2^13 = 2^27 over the box (the same value as Edge's,
+// exactly), and the area below 2^27.
+struct SmallEdge {
+    std::int32_t at_box, step_x, step_y;
+};
+constexpr SmallEdge small_edge(const RasterVertex& a, const RasterVertex& b, std::int32_t x_q8, std::int32_t y_q8) {
+    const std::int32_t dx = b.x_q8 - a.x_q8, dy = b.y_q8 - a.y_q8;
+    const std::int32_t e = (x_q8 - a.x_q8) * dy - (y_q8 - a.y_q8) * dx;
+    return {is_top_left(dx, dy) ? e : e - 1, dy * (1 << kSubpixelBits), -dx * (1 << kSubpixelBits)};
+}
+
+// Small triangles (a box of at most kSmallBoxPixels pixel centres, the common case in dense
+// meshes) test every centre of the box and evaluate the attributes exactly where one is inside:
+// cheaper than setting up the rows' DDAs and gradients.
+template <typename Shader, typename Target>
+void fill_small_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+                         const Shader& shader, std::int64_t area2, const PixelBox& box, int first_row) {
+    constexpr std::size_t kCount = Shader::kAttributes;
+    const std::int32_t x_q8 = static_cast<std::int32_t>(box.x_begin) * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1));
+    const std::int32_t y_q8 = static_cast<std::int32_t>(box.y_begin) * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1));
+    const SmallEdge e0 = small_edge(v1, v2, x_q8, y_q8);  // w0: weight of v0
+    const SmallEdge e1 = small_edge(v2, v0, x_q8, y_q8);  // w1: weight of v1
+    const SmallEdge e2 = small_edge(v0, v1, x_q8, y_q8);  // w2: weight of v2
+    const ExactAttributes exact = ExactAttributes::below_2_31(area2);
+    auto&& out = writer_of(target);
+    const auto paint = bind_shader(shader, out);
+    const auto exact_attribute = [&](std::int32_t a0, std::int32_t a1, std::int32_t a2) {
+        return ExactPlane{std::int64_t{a0} << kAttributeExtraBits, a1 - a0, a2 - a0};
+    };
+    const ExactPlane depth = exact_attribute(v0.depth_q30, v1.depth_q30, v2.depth_q30);
+    std::array<ExactPlane, kCount> attributes;
+    for (std::size_t k = 0; k < kCount; ++k) {
+        attributes[k] = exact_attribute(v0.attribute[k], v1.attribute[k], v2.attribute[k]);
+    }
+    std::int32_t w0_row = e0.at_box, w1_row = e1.at_box, w2_row = e2.at_box;
+    std::size_t row_index = static_cast<std::size_t>((box.y_begin - first_row) * target.width);
+    for (std::int64_t y = box.y_begin; y < box.y_end; ++y, row_index += static_cast<std::size_t>(target.width),
+                      w0_row += e0.step_y, w1_row += e1.step_y, w2_row += e2.step_y) {
+        std::int32_t w0 = w0_row, w1 = w1_row, w2 = w2_row;
+        for (std::int64_t x = box.x_begin; x < box.x_end; ++x, w0 += e0.step_x, w1 += e1.step_x, w2 += e2.step_x) {
+            if ((w0 | w1 | w2) < 0) continue;
+            const std::size_t index = row_index + static_cast<std::size_t>(x);
+            if (!out.depth_closer(index, depth16_of(exact.value(depth, w1, w2)))) continue;
+            std::array<std::int64_t, kCount> values;
+            for (std::size_t k = 0; k < kCount; ++k) values[k] = exact.value(attributes[k], w1, w2);
+            paint.shade(index, values);
+        }
+    }
+}
+
+// The interpolated values over a triangle: depth and the shader's attributes.
+template <std::size_t kCount>
+struct Planes {
+    Attribute depth;
+    std::array<Attribute, kCount> attributes;
+};
+
+// The rows of a triangle whose corners, from the top one p on in the triangle's order, are p q r
+// (v0 v1 v2 rotated): counter-clockwise, so the edge p -> q bounds the rows above the middle corner
+// on the left and r -> p on the right; q -> r takes over below the middle corner (q when
+// kMiddleIsQ, else r) on its side. (Inside a convex polygon's horizontal strip between two corners
+// only the two edges crossing the strip can exclude a point, so this is the three-edge test.)
+// kStepping: the attributes are carried by their gradients, else (slivers) evaluated exactly at
+// each row's first pixel.
+template <bool kMiddleIsQ, bool kStepping, typename Shader, typename Target>
+void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+               const RasterVertex& p, const RasterVertex& q, const RasterVertex& r, const Shader& shader_ref,
+               const Planes<Shader::kAttributes>& planes, std::int64_t area2, const PixelBox& box, int first_row) {
+    constexpr std::size_t kCount = Shader::kAttributes;
+    const Shader shader = shader_ref;  // a local: the pixel writes cannot change it
+    auto&& out = writer_of(target);
+    const auto paint = bind_shader(shader, out);
+    const Attribute& depth = planes.depth;
+    const std::array<Attribute, kCount>& attributes = planes.attributes;
+    // The attributes at pixel 0 of each row (the plane extrapolated there: a pixel's value is the
+    // row's plus x gradients, exactly), carried down the rows by the gradients; slivers have none:
+    // their rows are evaluated exactly at the span's first pixel.
+    std::int64_t z_row = kStepping ? depth.at_pixel(0, box.y_begin, v0.x_q8, v0.y_q8) : 0;
+    std::array<std::int64_t, kCount> rows_start;
+    for (std::size_t k = 0; k < kCount; ++k) {
+        rows_start[k] = kStepping ? attributes[k].at_pixel(0, box.y_begin, v0.x_q8, v0.y_q8) : 0;
+    }
+    const ExactAttributes exact = kStepping ? ExactAttributes{} : ExactAttributes(area2);
+    const std::int64_t z_step_x = depth.step_x, z_step_y = depth.step_y;
+    const std::int64_t width = target.width;
+    // The span [left, right) of row y (its pixels at row_index + x), clipped to the frame: the
+    // exact span lies within the bounding box, so this is the clipped box's limit too.
+    const auto fill_row = [&](std::int64_t y, std::size_t row_index, std::int64_t left, std::int64_t right) __attribute__((always_inline)) {
+        if (left < 0) left = 0;
+        if (right > width) right = width;
+        if (left < right) {
+            std::int64_t z;
+            std::array<std::int64_t, kCount> values;
+            if constexpr (kStepping) {
+                z = z_row + z_step_x * left;
+                for (std::size_t k = 0; k < kCount; ++k) values[k] = rows_start[k] + attributes[k].step_x * left;
+            } else {  // a sliver: exactly, from the weights
+                const std::int64_t w1 = at(make_edge(v2, v0), left, y), w2 = at(make_edge(v0, v1), left, y);
+                z = exact.value(depth, w1, w2);
+                for (std::size_t k = 0; k < kCount; ++k) values[k] = exact.value(attributes[k], w1, w2);
+            }
+            std::size_t index = row_index + static_cast<std::size_t>(left);
+            const std::size_t end = row_index + static_cast<std::size_t>(right);
+            do {
+                if (out.depth_closer(index, depth16_of(z))) paint.shade(index, values);
+                z += z_step_x;
+                for (std::size_t k = 0; k < kCount; ++k) values[k] += attributes[k].step_x;
+            } while (++index != end);
+        }
+        if constexpr (kStepping) {
+            z_row += z_step_y;
+            for (std::size_t k = 0; k < kCount; ++k) rows_start[k] += attributes[k].step_y;
+        }
+    };
+
+    std::int64_t y = box.y_begin;
+    const std::int64_t y_end = box.y_end;
+    std::size_t row_index = static_cast<std::size_t>((y - first_row) * target.width);
+    const std::size_t row_step = static_cast<std::size_t>(target.width);
+    const std::int32_t middle_y = kMiddleIsQ ? q.y_q8 : r.y_q8;
+    // The rows' bounds: x >= left.left() and x < right.right(). The long edge (r p when the
+    // middle corner is q, else p q) is sloped and bounds every row; the others only where used.
+    EdgeCrossing left{}, right{};
+    if constexpr (kMiddleIsQ) {
+        right = EdgeCrossing::make(make_edge(r, p), y);
+    } else {
+        left = EdgeCrossing::make(make_edge(p, q), y);
+    }
+    // Rows [y, end), end > y.
+    const auto sweep = [&](std::int64_t end) __attribute__((always_inline)) {
+        const std::size_t end_index = row_index + static_cast<std::size_t>(end - y) * row_step;
+        for (; row_index != end_index; row_index += row_step) {
+            fill_row(y, row_index, left.left(), right.right());
+            if constexpr (!kStepping) ++y;  // only slivers need the row
+            left.next_row(), right.next_row();
+        }
+        y = end;
+    };
+    // Rows above the middle corner.
+    const std::int64_t split = first_pixel(middle_y);  // first row at or below the middle corner
+    if (y < split) {
+        if constexpr (kMiddleIsQ) {
+            left = EdgeCrossing::make(make_edge(p, q), y);
+        } else {
+            right = EdgeCrossing::make(make_edge(r, p), y);
+        }
+        sweep(split < y_end ? split : y_end);
+        if (y == y_end) return;
+    }
+    const Edge lower = make_edge(q, r);
+    if (y == split && split * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1)) == middle_y) {
+        // Level with the middle corner: both edges that meet there bound the row on its side,
+        // the tighter wins (a horizontal one has no crossing; it was applied to the box).
+        const Edge upper = kMiddleIsQ ? make_edge(p, q) : make_edge(r, p);
+        std::int64_t left_bound = kMiddleIsQ ? 0 : left.left(), right_bound = kMiddleIsQ ? right.right() : width;
+        for (const Edge* e : {&upper, &lower}) {
+            if (e->step_x == 0) continue;
+            const EdgeCrossing c = EdgeCrossing::make(*e, y);
+            if (kMiddleIsQ && c.left() > left_bound) left_bound = c.left();
+            if (!kMiddleIsQ && c.right() < right_bound) right_bound = c.right();
+        }
+        fill_row(y, row_index, left_bound, right_bound);
+        (kMiddleIsQ ? right : left).next_row();
+        ++y, row_index += row_step;
+    }
+    // Rows below the middle corner: q -> r replaces the bound on its side.
+    if (y < y_end && lower.step_x != 0) {
+        if constexpr (kMiddleIsQ) {
+            left = EdgeCrossing::make(lower, y);
+        } else {
+            right = EdgeCrossing::make(lower, y);
+        }
+        sweep(y_end);
+    }
+}
+
+// Triangles larger than the small ones: spans bounded by the edges' crossings, attributes stepped.
+template <typename Shader, typename Target>
+void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+                         const Shader& shader, std::int64_t area2, PixelBox box, int first_row) {
+    constexpr std::size_t kCount = Shader::kAttributes;
+    const Reciprocal inverse_area = reciprocal(static_cast<std::uint64_t>(area2));
+    const Edge e1 = make_edge(v2, v0), e2 = make_edge(v0, v1);  // the gradients take their steps only
+    Planes<kCount> planes{Attribute::make(v0.depth_q30, v1.depth_q30, v2.depth_q30, e1, e2, inverse_area), {}};
+    bool stepping = planes.depth.steppable();
+    for (std::size_t k = 0; k < kCount; ++k) {
+        planes.attributes[k] = Attribute::make(v0.attribute[k], v1.attribute[k], v2.attribute[k], e1, e2, inverse_area);
+        stepping = stepping && planes.attributes[k].steppable();
+    }
+
+    // p: the top corner; q and r follow it in the triangle's order.
+    const bool top_is_1 = v1.y_q8 < v0.y_q8 && v1.y_q8 <= v2.y_q8;
+    const bool top_is_2 = !top_is_1 && v2.y_q8 < v0.y_q8 && v2.y_q8 < v1.y_q8;
+    const RasterVertex& p = top_is_1 ? v1 : (top_is_2 ? v2 : v0);
+    const RasterVertex& q = top_is_1 ? v2 : (top_is_2 ? v0 : v1);
+    const RasterVertex& r = top_is_1 ? v0 : (top_is_2 ? v1 : v2);
+
+    // A horizontal edge, at most one, lies at the top (p q or r p) or the bottom (q r) of the
+    // bounding box, so it can only exclude the box's first or last row.
+    if (p.y_q8 == q.y_q8 || p.y_q8 == r.y_q8) {
+        if (at(p.y_q8 == q.y_q8 ? make_edge(p, q) : make_edge(r, p), 0, box.y_begin) < 0) ++box.y_begin;
+    } else if (q.y_q8 == r.y_q8 && at(make_edge(q, r), 0, box.y_end - 1) < 0) {
+        --box.y_end;
+    }
+    if (box.y_begin >= box.y_end) return;
+
+    const bool middle_is_q = q.y_q8 <= r.y_q8;
+    if (stepping) {
+        if (middle_is_q) {
+            fill_rows<true, true>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, first_row);
+        } else {
+            fill_rows<false, true>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, first_row);
+        }
+    } else if (middle_is_q) {
+        fill_rows<true, false>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, first_row);
+    } else {
+        fill_rows<false, false>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, first_row);
+    }
+}
+
+} // namespace detail
+
+// Fills the triangle v0 v1 v2 if its signed_area2 is positive (callers orient or cull first), in
+// the rows the target holds (see band.hpp): a band gets exactly the pixels of the whole frame's.
+// Each pixel passes the target's depth test first; then `shader` colours it from the attributes
+// interpolated linearly on the screen (6.4's shading). `area2` must be signed_area2(v0, v1, v2)
+// (the caller's orientation test has it already).
+template <typename Shader, typename Target>
+void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+                   const Shader& shader, std::int64_t area2) {
+    using namespace detail;
+    static_assert(Shader::kAttributes <= kMaxRasterAttributes);
+    if (area2 <= 0) return;
+
+    const RowRange rows = rows_held(target);
+    const auto min3 = [](std::int64_t a, std::int64_t b, std::int64_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); };
+    const auto max3 = [](std::int64_t a, std::int64_t b, std::int64_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); };
+    PixelBox box{first_pixel(min3(v0.x_q8, v1.x_q8, v2.x_q8)), first_pixel(max3(v0.x_q8, v1.x_q8, v2.x_q8) + 1),
+                 first_pixel(min3(v0.y_q8, v1.y_q8, v2.y_q8)), first_pixel(max3(v0.y_q8, v1.y_q8, v2.y_q8) + 1)};
+    // Decided on the unclipped box, so that a band takes the same path as the whole frame.
+    const bool small = (box.x_end - box.x_begin) * (box.y_end - box.y_begin) <= kSmallBoxPixels;
+    if (box.x_begin < 0) box.x_begin = 0;
+    if (box.y_begin < rows.begin) box.y_begin = rows.begin;
+    if (box.x_end > target.width) box.x_end = target.width;
+    if (box.y_end > rows.end) box.y_end = rows.end;
+    if (box.x_begin >= box.x_end || box.y_begin >= box.y_end) return;
+    if (small) {
+        fill_small_triangle(target, v0, v1, v2, shader, area2, box, rows.begin);
+    } else {
+        fill_large_triangle(target, v0, v1, v2, shader, area2, box, rows.begin);
+    }
+}
+
+template <typename Shader, typename Target>
+void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+                   const Shader& shader) {
+    fill_triangle(target, v0, v1, v2, shader, signed_area2(v0, v1, v2));
+}
+
+FXR_END_NAMESPACE

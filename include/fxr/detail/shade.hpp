@@ -1,0 +1,85 @@
+// The lighting model (lab 6.7-6.10): ambient light plus, for each of up to kMaxLights lights, a
+// diffuse and a specular term, optionally weakened with the distance from the eye,
+//   I = Ia ka + sum over lights of  Ii f(r) (kd max(0, L.N) + ks max(0, R.V)^n)      (6.8)/(6.9)
+//   R = 2 (L.N) N - L                                                                    (6.9)
+//   f(r) = (r0 + k) / (r + k)   (the lab's Ii / (r + k), normalised at r0)             (6.10)
+// evaluated on one channel (the lab's intensity, turned into colour by the surface's palette) or on
+// three (RGB: per-channel light colours and material coefficients). L is the unit vector from the
+// point to the light, N the unit normal, V the unit vector from the point to the eye, r = |O - P|
+// the point's distance from the eye and r0 = |O - G| the view point's, so that a light keeps its
+// level Ii at the view point's distance.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <fxr/config.hpp>
+#include <fxr/scene.hpp>
+#include <fxr/vec.hpp>
+
+FXR_BEGIN_NAMESPACE
+
+// Whether every value lies in its range (levels 0-255, coefficients [0, 1], n, the light count,
+// positions within 1024 units, k within 1024 units).
+bool lighting_in_range(const Lighting& lighting);
+
+// Intensities of one point, per channel, Q8.8 before the range policy: 0 .. kMaxShadeQ8.
+struct Shade {
+    std::array<std::int32_t, kChannels> q8;
+};
+// Bound of a Shade channel: ambient 255 plus kMaxLights lights of (255 + 255) times a distance
+// factor of at most kMaxDistanceFactor, in Q8.8: below 2^24.
+inline constexpr std::int32_t kMaxDistanceFactor = 16;
+inline constexpr std::int32_t kMaxShadeQ8 = (255 + kMaxLights * (255 + 255) * kMaxDistanceFactor) << 8;
+static_assert(kMaxShadeQ8 < (1 << 24));
+
+// Per-frame constants: the products Ia ka, Ii kd, Ii ks in Q8.8, unit directions of the
+// directional lights, the eye and (6.10)'s r0 + k.
+struct LightTerm {
+    Vec3q16 position;
+    bool directional;
+    Vec3q14 direction;  // unit L of a directional light
+    std::array<std::int32_t, kChannels> diffuse_q8;   // Ii kd, 0..255 in Q8.8
+    std::array<std::int32_t, kChannels> specular_q8;  // Ii ks
+};
+struct LightTerms {
+    std::array<LightTerm, kMaxLights> lights;
+    int light_count;
+    std::size_t channels;                             // 1 or 3
+    std::array<std::int32_t, kChannels> ambient_q8;   // Ia ka
+    bool specular;                                    // some ks > 0
+    std::int32_t shininess;
+    Vec3q16 eye;
+    bool distance;                                    // (6.10) on
+    std::int32_t distance_k_q16;                      // k
+    std::int32_t reference_q16;                       // r0 + k, > 0 when distance is on
+};
+// `eye` and `view_point` are the camera's O and G (for V, r and r0).
+LightTerms light_terms(const Lighting& lighting, const Vec3q16& eye, const Vec3q16& view_point);
+
+// The model at `point` with unit normal `normal`: every channel in use, before the range policy.
+// A zero normal (a degenerate face) gives the ambient term alone, a light at the point none of its
+// terms.
+Shade shade_q8(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point);
+
+inline constexpr std::uint16_t kMaxIntensityQ8 = 255 << 8;  // level 255 exactly: the clamp policy
+
+// The range policy's scale, Q16.16 in (0, 1]: 1 for clamp, 255 / max(255, peak) for frame_max
+// with `peak_q8` the frame's largest channel value (Q8.8), rounded down.
+std::int32_t range_scale_q16(RangePolicy range, std::int32_t peak_q8);
+
+// A channel after the range policy: value * scale, saturated at level 255 (Q8.8).
+constexpr std::uint16_t ranged_q8(std::int32_t shade_q8, std::int32_t scale_q16) {
+    const std::int64_t scaled = scale_q16 == (1 << 16) ? shade_q8 : (std::int64_t{shade_q8} * scale_q16) >> 16;
+    return static_cast<std::uint16_t>(scaled > kMaxIntensityQ8 ? kMaxIntensityQ8 : scaled);
+}
+
+// Channel 0 under the clamp policy: the lab's intensity (6.7), Q8.8.
+std::uint16_t intensity_q8(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point);
+
+// Rounds a Q8.8 intensity to the nearest 0-255 level.
+constexpr std::uint8_t level_of(std::uint16_t intensity_q8) {
+    return static_cast<std::uint8_t>(intensity_q8 >= 0xFF80 ? 255 : (intensity_q8 + 0x80) >> 8);
+}
+
+FXR_END_NAMESPACE

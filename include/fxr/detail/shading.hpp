@@ -1,0 +1,80 @@
+// The shaders beyond one interpolated intensity (raster.hpp has flat and Gouraud): Phong shading,
+// flat colour, and perspective-correct interpolation around any of them.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include <fxr/config.hpp>
+#include <fxr/color.hpp>
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
+#include <fxr/detail/shade.hpp>
+#include <fxr/detail/normalize.hpp>
+#include <fxr/detail/raster.hpp>
+
+FXR_BEGIN_NAMESPACE
+
+// Phong's raster attributes: the normal (Q1.14 << 15 = Q1.29, within +-2^29) and the scene
+// position (Q16.16, within 1024 units = 2^26).
+inline constexpr std::size_t kPhongAttributes = 6;
+inline constexpr int kPhongNormalShift = 15;
+
+// Constant shading in colour: one RGB for the whole face.
+struct FlatColorShader {
+    static constexpr std::size_t kAttributes = 0;
+    Rgb888 color;
+    template <typename Writer>
+    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, 0>&) const { out.put_color(index, color); }
+};
+
+// Phong shading (6.5): the interpolated normal renormalised, the lighting model (light.hpp)
+// evaluated at the interpolated position, the range policy's scale applied.
+template <bool kRgb>
+struct PhongShader {
+    static constexpr std::size_t kAttributes = kPhongAttributes;
+    const LightTerms* terms;
+    std::int32_t range_scale_q16;
+
+    template <typename Writer>
+    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, kAttributes>& a) const {
+        // Any length will do for the normal: it is rescaled first.
+        const Vec3q14 normal = renormalize_q14(Vec3<std::int64_t, 29>{a[0], a[1], a[2]});
+        const auto coordinate = [](std::int64_t acc) {
+            return static_cast<std::int32_t>(shift_round_bounded(acc, detail::kAttributeExtraBits));
+        };
+        const Shade s = shade_q8(*terms, normal, {coordinate(a[3]), coordinate(a[4]), coordinate(a[5])});
+        const auto level = [&](int c) { return level_of(ranged_q8(s.q8[static_cast<std::size_t>(c)], range_scale_q16)); };
+        if constexpr (kRgb) {
+            out.put_color(index, {level(0), level(1), level(2)});
+        } else {
+            out.put(index, level(0));
+        }
+    }
+};
+
+// Perspective-correct interpolation: attributes a are linear in view space, not on the screen, but
+// a w and w with w = near / z are linear on the screen (as the depth buffer's 1/z is). The
+// corners carry a w (rounded, Q0.30 scale) and w itself as the last attribute; each pixel divides
+// by w (one reciprocal, then a multiplication per attribute) and hands `inner` the attributes.
+
+template <typename Inner>
+struct PerspectiveShader {
+    static constexpr std::size_t kAttributes = Inner::kAttributes + 1;
+    Inner inner;
+
+    template <typename Writer>
+    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, kAttributes>& a) const {
+        constexpr int kWeightBits = kQ30 + detail::kAttributeExtraBits;  // w in the accumulator format
+        // w >= near / far > 0 at every corner; at least 2^8 (w = 2^-30) keeps the shift below positive.
+        const std::int64_t w = a[Inner::kAttributes] > (1 << 8) ? a[Inner::kAttributes] : (1 << 8);
+        // Within a few 2^-30 of the exact quotient either way: a value exactly on a rounding tie (an
+        // ambient term of 25.5 in Q8.8) may round to either neighbour.
+        const Reciprocal inverse = reciprocal(static_cast<std::uint64_t>(w));
+        std::array<std::int64_t, Inner::kAttributes> values;
+        for (std::size_t k = 0; k < Inner::kAttributes; ++k) values[k] = mul_shift(a[k], inverse.mantissa, inverse.shift - kWeightBits);
+        inner.shade(out, index, values);
+    }
+};
+
+FXR_END_NAMESPACE

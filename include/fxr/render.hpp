@@ -1,0 +1,113 @@
+// One frame: the whole pipeline from a prepared body (body.hpp) and a scene (scene.hpp) to a target
+// (target.hpp), whole or in bands of rows. The caller provides every buffer: the target's pixels and
+// depth, and a little scratch per vertex (FrameScratch, or a FrameScratchArrays for static storage).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include <fxr/body.hpp>
+#include <fxr/config.hpp>
+#include <fxr/scene.hpp>
+#include <fxr/status.hpp>
+#include <fxr/target.hpp>
+
+FXR_BEGIN_NAMESPACE
+
+// A vertex on the screen (per-frame scratch: render() projects each vertex into one).
+struct ScreenVertex {
+    std::int32_t x_q8;       // 24.8 pixels, x to the right
+    std::int32_t y_q8;       // 24.8 pixels, y down
+    std::int32_t depth_q30;  // 0 at near ... 2^30 at far, linear in 1/z (so linear on the screen)
+    bool drawable;           // in front of the near plane and inside the guard band
+};
+
+// Words of FrameScratch::drawn_faces a body of `triangles` triangles needs.
+constexpr std::size_t drawn_face_words(std::size_t triangles) { return (triangles + 31) / 32; }
+
+// Entries of FrameScratch::intensity_q8 a body of `vertices` vertices needs, with `rgb` lighting.
+constexpr std::size_t intensity_entries(std::size_t vertices, bool rgb) { return vertices * (rgb ? kChannels : 1u); }
+constexpr std::size_t intensity_entries(std::size_t vertices, const Lighting& lighting) {
+    return intensity_entries(vertices, lighting.rgb);
+}
+
+// Per-frame scratch, per vertex and per face of the body.
+struct FrameScratch {
+    std::span<ScreenVertex> screen;         // one per vertex
+    std::span<std::uint16_t> intensity_q8;  // Gouraud: intensity_entries(...) (Q8.8); else may be empty
+    // Wire, with Body::neighbours: drawn_face_words(...) words, so that an edge two drawn faces share
+    // is drawn once. Empty: every face draws each of its edges.
+    std::span<std::uint32_t> drawn_faces = {};
+};
+
+// The scratch of FrameScratch as arrays, for static storage sized by a baked body's counts:
+//   static fxr::FrameScratchArrays<teddy::vertex_count, teddy::triangle_count> scratch;
+template <std::size_t kVertices, std::size_t kTriangles, bool kRgb = false>
+struct FrameScratchArrays {
+    ScreenVertex screen[kVertices];
+    std::uint16_t intensity_q8[intensity_entries(kVertices, kRgb)];
+    std::uint32_t drawn_faces[drawn_face_words(kTriangles)];
+    operator FrameScratch() { return {screen, intensity_q8, drawn_faces}; }
+};
+
+struct RenderStats {
+    std::uint32_t triangles = 0;  // faces of the body
+    std::uint32_t culled = 0;     // removed as back faces, or wholly behind the near plane
+    std::uint32_t rejected = 0;   // a corner outside the guard band (after near-plane clipping)
+    std::uint32_t drawn = 0;      // handed to the rasteriser: culled + rejected + drawn == triangles
+    std::uint32_t clipped = 0;    // of the drawn, those cut at the near plane and drawn in part
+};
+
+// Renders `body` into `target`, which the caller has cleared (target.clear()). Filled modes test
+// and write the target's depth buffer; wire draws without it. Errors: bad_frame_size, bad_camera,
+// out_of_range (a scene value beyond its range), storage_too_small (scratch or depth buffer short),
+// not_built (the scene asks for a feature config.hpp left out).
+template <typename Target>
+Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target, RenderStats& stats);
+
+template <typename Target>
+Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target) {
+    RenderStats stats;
+    return render(body, scene, scratch, target, stats);
+}
+
+// Strip rendering for small RAM: the frame in bands of `rows` rows, each drawn into the same
+// band-sized target (its pixels and depth hold width * rows entries; width and height are the
+// frame's), cleared before each band and handed to the sink when finished. Every band is
+// bit-identical to the same rows of the whole frame. Triangles are binned by band once per frame,
+// so each band draws only the triangles that touch it.
+struct BandLayout {
+    int rows;                        // rows per band, 1 .. height (the last band may be shorter)
+    std::span<std::uint32_t> bins;   // band_bin_entries(...) entries, 4 bytes each
+};
+
+// Entries of BandLayout::bins for a body of `triangles` triangles: 3 per triangle plus one per band
+// and one (bucket offsets, buckets, two active lists).
+std::size_t band_bin_entries(std::size_t triangles, int height, int band_rows);
+
+// Receives each finished band: `band.band` says which frame rows it holds, row-major from its first
+// pixel. A status other than ok stops the frame and is returned.
+template <typename Target>
+struct BandSink {
+    void* context;
+    Status (*deliver)(void* context, const Target& band);
+};
+
+template <typename Target>
+Status render_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& band,
+                    const BandLayout& layout, const BandSink<Target>& sink, RenderStats& stats);
+
+// The built-in targets' renderers are compiled into the library (config.hpp says which).
+#if FXR_TARGET_RGB565
+extern template Status render(const Body&, const Scene&, const FrameScratch&, Rgb565Target&, RenderStats&);
+extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Rgb565Target&, const BandLayout&,
+                                    const BandSink<Rgb565Target>&, RenderStats&);
+#endif
+#if FXR_TARGET_GRAY8
+extern template Status render(const Body&, const Scene&, const FrameScratch&, Gray8Target&, RenderStats&);
+extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray8Target&, const BandLayout&,
+                                    const BandSink<Gray8Target>&, RenderStats&);
+#endif
+
+FXR_END_NAMESPACE

@@ -1,0 +1,28 @@
+#include <fxr/status.hpp>
+
+FXR_BEGIN_NAMESPACE
+
+const char* status_text(Status status) {
+    switch (status) {
+    case Status::ok: return "ok";
+    case Status::bad_number: return "malformed number";
+    case Status::missing_coordinate: return "vertex with fewer than 3 coordinates";
+    case Status::bad_corner: return "face corner is not an index (i, i/t, i/t/n or i//n)";
+    case Status::number_out_of_range: return "number out of range (|x| must be below 2^30)";
+    case Status::bad_index: return "face index out of range";
+    case Status::too_few_corners: return "face with fewer than 3 corners";
+    case Status::too_many_vertices: return "more vertices than the storage holds";
+    case Status::too_many_faces: return "more faces than the storage holds";
+    case Status::no_vertices: return "no vertices";
+    case Status::no_faces: return "no faces";
+    case Status::zero_extent: return "all vertices are at one point (zero extent)";
+    case Status::bad_camera: return "eye equals view point, or view-up is parallel to the view direction";
+    case Status::out_of_range: return "value out of range";
+    case Status::bad_frame_size: return "bad frame size";
+    case Status::storage_too_small: return "storage too small for this mesh";
+    case Status::not_built: return "not built into this core (see fxr/config.hpp)";
+    }
+    return "unknown error";
+}
+
+FXR_END_NAMESPACE

@@ -1,0 +1,143 @@
+#include <fxr/config.hpp>
+#include <fxr/detail/shade.hpp>
+
+#include <fxr/fixed.hpp>
+#include <fxr/detail/arithmetic.hpp>
+#include <fxr/detail/normalize.hpp>
+#include "light/power.hpp"
+
+FXR_BEGIN_NAMESPACE
+namespace {
+
+// level (<= 255) * k (<= 2^15) >> 7: Q8.8, at most 255 * 256.
+std::int32_t term_q8(std::int32_t level, std::int32_t k_q15) {
+    return static_cast<std::int32_t>(shift_round(std::int64_t{level} * k_q15, kQ15 - 8));
+}
+
+// |v| of a Q16.16 difference (components within 2^28), Q16.16.
+std::int32_t length_q16(const Vec3q16& v) { return static_cast<std::int32_t>(isqrt64(static_cast<std::uint64_t>(dot64(v, v)))); }
+
+// (6.10)'s f(r) = (r0 + k) / (r + k), Q16.16, at most kMaxDistanceFactor.
+std::int64_t distance_factor_q16(const LightTerms& terms, const Vec3q16& point) {
+    constexpr std::int64_t kMaxFactorQ16 = std::int64_t{kMaxDistanceFactor} << kQ16;
+    const std::int64_t denominator = std::int64_t{length_q16(terms.eye - point)} + terms.distance_k_q16;
+    const std::int64_t numerator = std::int64_t{terms.reference_q16} << kQ16;  // below 2^45
+    if (numerator >= kMaxFactorQ16 * denominator) return kMaxFactorQ16;
+    return floor_div(numerator, denominator);
+}
+
+} // namespace
+
+bool lighting_in_range(const Lighting& l) {
+    const auto level = [](std::int32_t v) { return v >= 0 && v <= 255; };
+    const auto k = [](Q15 v) { return v.raw >= 0 && v.raw <= kOneQ15; };
+    const auto coordinate = [](std::int32_t c) { return c >= -kMaxSceneQ16 && c <= kMaxSceneQ16; };
+    for (std::size_t c = 0; c < kChannels; ++c) {
+        if (!level(l.ambient_level[c]) || !k(l.ambient_k[c]) || !k(l.diffuse_k[c]) || !k(l.specular_k[c])) {
+            return false;
+        }
+    }
+    if (l.shininess < 0 || l.shininess > kMaxShininess || l.light_count < 0 || l.light_count > kMaxLights) return false;
+    if (l.distance_k && (l.distance_k->raw < 0 || l.distance_k->raw > kMaxSceneQ16)) return false;
+    for (int i = 0; i < l.light_count; ++i) {
+        const LightSource& s = l.lights[static_cast<std::size_t>(i)];
+        if (!coordinate(s.position.x) || !coordinate(s.position.y) || !coordinate(s.position.z)) return false;
+        for (const std::int32_t v : s.level) {
+            if (!level(v)) return false;
+        }
+    }
+    return true;
+}
+
+LightTerms light_terms(const Lighting& lighting, const Vec3q16& eye, const Vec3q16& view_point) {
+    LightTerms terms{};
+    terms.light_count = lighting.light_count;
+    terms.channels = lighting.rgb ? kChannels : 1u;
+    terms.shininess = lighting.shininess;
+    terms.eye = eye;
+    terms.specular = false;
+    for (std::size_t c = 0; c < terms.channels; ++c) {
+        terms.ambient_q8[c] = term_q8(lighting.ambient_level[c], lighting.ambient_k[c].raw);
+        terms.specular = terms.specular || lighting.specular_k[c].raw > 0;
+    }
+    for (int i = 0; i < lighting.light_count; ++i) {
+        const LightSource& source = lighting.lights[static_cast<std::size_t>(i)];
+        LightTerm& term = terms.lights[static_cast<std::size_t>(i)];
+        term.position = source.position;
+        term.directional = source.kind == LightSource::Kind::directional;
+        term.direction = normalize_q14(widen(source.position));
+        for (std::size_t c = 0; c < terms.channels; ++c) {
+            term.diffuse_q8[c] = term_q8(source.level[c], lighting.diffuse_k[c].raw);
+            term.specular_q8[c] = term_q8(source.level[c], lighting.specular_k[c].raw);
+        }
+    }
+    terms.distance = lighting.distance_k.has_value();
+    terms.distance_k_q16 = terms.distance ? lighting.distance_k->raw : 0;
+    // r0 + k: |O - G| is at most 2048 sqrt 3 units (< 2^28 raw), plus k <= 1024 units.
+    terms.reference_q16 = terms.distance ? length_q16(eye - view_point) + terms.distance_k_q16 : 0;
+    return terms;
+}
+
+namespace {
+
+// The lab's model (6.7) alone, the common case on a small board: one channel, diffuse terms only.
+Shade diffuse_only(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point) {
+    std::int64_t sum_q8 = terms.ambient_q8[0];
+    for (int i = 0; i < terms.light_count; ++i) {
+        const LightTerm& light = terms.lights[static_cast<std::size_t>(i)];
+        const Vec3q14 to_light = light.directional ? light.direction : normalize_q14(widen(light.position - point));
+        const std::int64_t cos_q28 = dot64(to_light, normal);
+        if (cos_q28 > 0) sum_q8 += (light.diffuse_q8[0] * cos_q28 + (std::int64_t{1} << 27)) >> 28;  // rounded as below
+    }
+    return {{static_cast<std::int32_t>(sum_q8), 0, 0}};
+}
+
+} // namespace
+
+Shade shade_q8(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point) {
+    if ((!kWithRgb || terms.channels == 1) && (!kWithSpecular || !terms.specular) && (!kWithDistance || !terms.distance)) {
+        return diffuse_only(terms, normal, point);  // render() refuses a scene that asks for what the build left out
+    }
+    Shade shade{terms.ambient_q8};
+    if (normal.x == 0 && normal.y == 0 && normal.z == 0) return shade;
+    const bool specular = kWithSpecular && terms.specular, distance = kWithDistance && terms.distance;
+    const Vec3q14 to_eye = specular ? normalize_q14(widen(terms.eye - point)) : Vec3q14{0, 0, 0};
+    const std::int64_t factor_q16 = distance ? distance_factor_q16(terms, point) : kOneQ16;
+    for (int i = 0; i < terms.light_count; ++i) {
+        const LightTerm& light = terms.lights[static_cast<std::size_t>(i)];
+        const Vec3q14 to_light = light.directional ? light.direction : normalize_q14(widen(light.position - point));
+        const std::int64_t cos_q28 = dot64(to_light, normal);  // L.N, Q2.28, |L.N| <= 1
+        if (cos_q28 <= 0) continue;  // the light is behind the surface: no diffuse, no specular term
+        // R.V with R = 2 (L.N) N - L (6.9), R in Q2.30: 2 L.N N is Q2.28 * Q1.14 = Q3.42 -> >> 12.
+        std::int64_t highlight_q30 = 0;  // (R.V)^n
+        if (specular) {
+            const auto reflected = [&](std::int16_t n, std::int16_t l) {
+                return ((2 * cos_q28 * n) >> 12) - (std::int64_t{l} << (kQ30 - kQ14));
+            };
+            const Vec3<std::int64_t, kQ30> r_q30{reflected(normal.x, to_light.x), reflected(normal.y, to_light.y),
+                                           reflected(normal.z, to_light.z)};
+            const std::int64_t cos_rv_q30 = dot64(r_q30, to_eye) >> kQ14;  // |R| <= 2^31, so below 2^47 before the shift
+            highlight_q30 = power_q30(cos_rv_q30 > 0 ? cos_rv_q30 : 0, terms.shininess);  // 0^0 = 1
+        }
+        for (std::size_t c = 0; c < terms.channels; ++c) {
+            // Ii kd L.N + Ii ks (R.V)^n in Q8.8, each term rounded once, then f(r).
+            std::int64_t sum_q8 = shift_round(light.diffuse_q8[c] * cos_q28, 2 * kQ14);
+            if (specular) sum_q8 += shift_round(light.specular_q8[c] * highlight_q30, kQ30);
+            if (distance) sum_q8 = shift_round(sum_q8 * factor_q16, kQ16);
+            shade.q8[c] += static_cast<std::int32_t>(sum_q8);
+        }
+    }
+    return shade;
+}
+
+std::int32_t range_scale_q16(RangePolicy range, std::int32_t peak_q8) {
+    constexpr std::int32_t kFullLevelQ8 = 255 << 8;  // the peak becomes level 255 exactly
+    if (range == RangePolicy::clamp || peak_q8 <= kFullLevelQ8) return kOneQ16;
+    return static_cast<std::int32_t>(floor_div(std::int64_t{kFullLevelQ8} << kQ16, peak_q8));  // once a frame
+}
+
+std::uint16_t intensity_q8(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point) {
+    return ranged_q8(shade_q8(terms, normal, point).q8[0], kOneQ16);
+}
+
+FXR_END_NAMESPACE
