@@ -108,9 +108,10 @@ void PrintTo(const OptionCase& c, std::ostream* out) { *out << c.name; }
 
 class OptionGolden : public testing::TestWithParam<OptionCase> {
 protected:
+    // The options first: --winding and --open say how the body is prepared.
     void SetUp() override {
-        test::load_body(GetParam().model, body);
         ASSERT_FALSE(host::parse_render_options(GetParam().options, options));
+        test::load_body(GetParam().model, body, options.body);
     }
     host::LoadedBody body;
     host::RenderOptions options;
@@ -142,6 +143,15 @@ INSTANTIATE_TEST_SUITE_P(
 
 // The course's teapot is open patches: from above, the inside of the spout and the gap under the lid
 // show lit from behind (two-sided, the default), or the background through them (one-sided).
+// The two teapots differ where the open patches are seen from behind: the golden images could not
+// tell a renderer that ignores --open from one that does not.
+TEST(OpenPartsGolden, OneSidedAndTwoSidedFramesDiffer) {
+    std::string one, two, error;
+    ASSERT_TRUE(host::read_file(std::string(FXR_GOLDEN_DIR) + "/teapot_one_sided.txt", one, error)) << error;
+    ASSERT_TRUE(host::read_file(std::string(FXR_GOLDEN_DIR) + "/teapot_two_sided.txt", two, error)) << error;
+    EXPECT_NE(one, two);
+}
+
 INSTANTIATE_TEST_SUITE_P(
     OpenParts, OptionGolden,
     testing::Values(OptionCase{"teapot_two_sided", "fer/teapot.obj", {"--eye", "0.6,2.2,1.2"}},
