@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit tests of the core, one file per stage, and integration tests through the host library.
 add_executable(fxr_tests
     unit/fixed_test.cpp
+    unit/public_api_test.cpp
     unit/normalize_test.cpp
     unit/decimal_test.cpp
     unit/obj_parse_test.cpp

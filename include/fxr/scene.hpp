@@ -107,7 +107,7 @@ inline constexpr int kMaxShininess = 1024;
 // channel 0 alone, coloured by the target's palette of the surface colour.
 struct Lighting {
     ChannelLevels ambient_level = kFullLevel;  // Ia
-    ChannelK ambient_k = same_k(Q15{6553});    // ka (0.2, rounded down)
+    ChannelK ambient_k = same_k(0.2_q15);      // ka
     ChannelK diffuse_k = same_k(0.8_q15);      // kd
     ChannelK specular_k{};                     // ks (0: no specular term)
     std::int32_t shininess = 1;                // n, 0 .. kMaxShininess
@@ -123,7 +123,7 @@ struct Lighting {
 struct LabLighting {
     LightSource light = point_light({-2_q16, 4_q16, 5_q16});
     std::int32_t ambient_level = 255;  // Ia
-    Q15 ambient_k{6553};               // ka (0.2, rounded down)
+    Q15 ambient_k = 0.2_q15;           // ka
     Q15 diffuse_k = 0.8_q15;           // kd; Ii is the light's level
 };
 constexpr Lighting lab_lighting(const LabLighting& lab) {
@@ -169,7 +169,7 @@ constexpr Scene bench_scene(ShadeMode mode = ShadeMode::gouraud) {
     Scene scene;
     scene.camera = look_at({0_q16, 0_q16, 3_q16}, {}, {0_q16, 1_q16, 0_q16},
                            Projection::field_of_view(41.70892333984375_q16));
-    scene.lighting = lab_lighting({.light = directional_light({1_q16, 1_q16, 1_q16}), .ambient_k = 0.3_q15, .diffuse_k = Q15{22937}});
+    scene.lighting = lab_lighting({.light = directional_light({1_q16, 1_q16, 1_q16}), .ambient_k = 0.3_q15, .diffuse_k = 0.7_q15});
     scene.mode = mode;
     return scene;
 }
