@@ -32,7 +32,8 @@ Status arrange_positions(std::span<const Vec3q16> placed, const Placement& place
 Status arrange_body(const Body& placed, const Placement& placement, std::span<Vec3q16> positions, Body& arranged) {
     const Status status = arrange_positions(placed.positions, placement, positions);
     if (status != Status::ok) return status;
-    arranged = {positions.first(placed.positions.size()), placed.triangles, placed.face_normals, placed.vertex_normals};
+    arranged = placed;
+    arranged.positions = positions.first(placed.positions.size());
     return Status::ok;
 }
 

@@ -73,6 +73,7 @@ TEST(Arrange, NormalsUnchangedByUniformScaleAndOffset) {
     EXPECT_EQ(arranged.triangles.data(), placed.triangles.data());
     EXPECT_EQ(arranged.face_normals.data(), placed.face_normals.data());
     EXPECT_EQ(arranged.vertex_normals.data(), placed.vertex_normals.data());
+    EXPECT_EQ(arranged.neighbours.data(), placed.neighbours.data());
 
     std::vector<Vec3q32> raw;
     for (const Vec3q16& p : arranged.positions) raw.push_back({std::int64_t{p.x} << 16, std::int64_t{p.y} << 16, std::int64_t{p.z} << 16});
@@ -99,6 +100,26 @@ TEST(Arrange, NormalsUnchangedByUniformScaleAndOffset) {
         EXPECT_LE(std::max({std::abs(n.x - m.x), std::abs(n.y - m.y), std::abs(n.z - m.z)}), bound) << "face " << i;
     }
     EXPECT_GT(compared, static_cast<int>(placed.triangles.size()) * 9 / 10);
+}
+
+} // namespace
+} // namespace fxr
+
+namespace fxr {
+namespace {
+
+// An open body keeps its two-sided faces in the scene (render_scene drew them one-sided before).
+TEST(Arrange, KeepsTheTwoSidedFlagsAndTheSharedEdges) {
+    host::LoadedBody teapot;
+    test::load_body("fer/teapot.obj", teapot);
+    const Body& placed = teapot.body();
+    ASSERT_FALSE(placed.two_sided.empty());
+    std::vector<Vec3q16> positions(placed.positions.size());
+    Body arranged{};
+    ASSERT_EQ(arrange_body(placed, {0.5_q16, {1_q16, 0_q16, 0_q16}}, positions, arranged), Status::ok);
+    EXPECT_EQ(arranged.two_sided.data(), placed.two_sided.data());
+    EXPECT_EQ(arranged.two_sided.size(), placed.two_sided.size());
+    EXPECT_EQ(arranged.neighbours.size(), placed.neighbours.size());
 }
 
 } // namespace
