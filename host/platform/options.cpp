@@ -33,20 +33,24 @@ std::optional<std::int32_t> parse_q16(std::string_view text) {
     return static_cast<std::int32_t>(q16);
 }
 
+std::optional<Q15> parse_q15(std::string_view text) {
+    const DecimalResult d = parse_decimal_q32(text);
+    if (d.status != Status::ok || d.length != text.size() || d.value_q32 < 0 || d.value_q32 > kOneQ32) return std::nullopt;
+    return Q15{static_cast<std::int32_t>(shift_round(d.value_q32, kQ32 - kQ15))};
+}
+
+std::optional<std::pair<std::string_view, std::string_view>> split_pair(std::string_view text) {
+    const auto fields = split<2>(text);
+    if (!fields) return std::nullopt;
+    return std::pair{(*fields)[0], (*fields)[1]};
+}
+
 std::optional<Vec3q16> parse_vec3(std::string_view text) {
     const auto fields = split<3>(text);
     if (!fields) return std::nullopt;
     const auto x = parse_q16((*fields)[0]), y = parse_q16((*fields)[1]), z = parse_q16((*fields)[2]);
     if (!x || !y || !z) return std::nullopt;
     return Vec3q16{*x, *y, *z};
-}
-
-std::optional<std::pair<std::int32_t, std::int32_t>> parse_pair(std::string_view text) {
-    const auto fields = split<2>(text);
-    if (!fields) return std::nullopt;
-    const auto a = parse_q16((*fields)[0]), b = parse_q16((*fields)[1]);
-    if (!a || !b) return std::nullopt;
-    return std::pair{*a, *b};
 }
 
 std::optional<int> parse_count(std::string_view text) {

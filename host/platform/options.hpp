@@ -8,16 +8,19 @@
 #include <utility>
 
 #include <fxr/color.hpp>
+#include <fxr/fixed.hpp>
 #include <fxr/vec.hpp>
 
 namespace fxr::host {
 
 // "1.5" -> Q16.16, rounded to nearest; nullopt if malformed or beyond +-32767.
 std::optional<std::int32_t> parse_q16(std::string_view text);
+// "0.25" -> a coefficient in [0, 1], Q1.15, rounded once from the exact decimal; nullopt otherwise.
+std::optional<Q15> parse_q15(std::string_view text);
+// "A,B" -> the two fields, unparsed.
+std::optional<std::pair<std::string_view, std::string_view>> split_pair(std::string_view text);
 // "X,Y,Z" -> Q16.16 components.
 std::optional<Vec3q16> parse_vec3(std::string_view text);
-// "A,B" -> two decimals, Q16.16.
-std::optional<std::pair<std::int32_t, std::int32_t>> parse_pair(std::string_view text);
 // "WxH" -> positive integers.
 std::optional<std::pair<int, int>> parse_size(std::string_view text);
 // "RRGGBB" (optionally with a leading '#') -> colour.

@@ -56,15 +56,16 @@ bool in_scene(const Vec3q16& v) {
     return ok(v.x) && ok(v.y) && ok(v.z);
 }
 
-// A coefficient given as Q16.16, rounded to Q1.15.
-Q15 to_q15(std::int32_t value_q16) { return {static_cast<std::int32_t>((value_q16 + 1) >> 1)}; }
-
-// Level 0-255 and coefficient 0-1 from a Q16.16 pair.
-bool to_light_term(std::pair<std::int32_t, std::int32_t> pair, std::int32_t& level, Q15& k) {
-    if (pair.first < 0 || pair.first > 255 * kOneQ16 || (pair.first & (kOneQ16 - 1)) != 0) return false;
-    if (pair.second < 0 || pair.second > kOneQ16) return false;
-    level = pair.first >> kQ16;
-    k = to_q15(pair.second);
+// "LEVEL,K": a whole level 0-255 and a coefficient 0-1 (rounded once to Q1.15, as the literal
+// K_q15 is).
+bool parse_light_term(std::string_view value, std::int32_t& level, Q15& k) {
+    const auto fields = split_pair(value);
+    if (!fields) return false;
+    const auto whole = parse_q16(fields->first);
+    const auto coefficient = parse_q15(fields->second);
+    if (!whole || !coefficient || *whole < 0 || *whole > 255 * kOneQ16 || (*whole & (kOneQ16 - 1)) != 0) return false;
+    level = *whole >> kQ16;
+    k = *coefficient;
     return true;
 }
 
@@ -142,13 +143,14 @@ std::optional<std::string> parse_value(std::string_view arg, std::string_view va
         }
         options.given.lights.push_back(*light);
     } else if (arg == "--specular") {
-        const auto pair = parse_pair(value);
-        if (!pair || pair->first < 0 || pair->first > kOneQ16 || pair->second < 0 ||
-            pair->second > kMaxShininess * kOneQ16 || (pair->second & (kOneQ16 - 1)) != 0) {
+        const auto fields = split_pair(value);
+        const auto ks = fields ? parse_q15(fields->first) : std::nullopt;
+        const auto n = fields ? parse_q16(fields->second) : std::nullopt;
+        if (!ks || !n || *n < 0 || *n > kMaxShininess * kOneQ16 || (*n & (kOneQ16 - 1)) != 0) {
             return bad() + " (KS,N: a coefficient 0-1 and an integer 0-" + std::to_string(kMaxShininess) + ")";
         }
-        options.given.specular_k = to_q15(pair->first);
-        l.shininess = pair->second >> kQ16;
+        options.given.specular_k = *ks;
+        l.shininess = *n >> kQ16;
     } else if (arg == "--distance") {
         const auto k = parse_q16(value);
         if (!k || *k < 0 || *k > kMaxSceneQ16) return bad() + " (K: a distance 0-1024)";
@@ -165,10 +167,9 @@ std::optional<std::string> parse_value(std::string_view arg, std::string_view va
         if (!fov || *fov < kMinFovQ16 || *fov >= 180 * kOneQ16) return bad() + " (degrees, 0.0625 up to 180)";
         scene.camera.projection = Projection::field_of_view(Q16{*fov});
     } else if (arg == "--ambient" || arg == "--diffuse") {
-        const auto pair = parse_pair(value);
         std::int32_t level = 0;
         Q15 k{};
-        if (!pair || !to_light_term(*pair, level, k)) return bad() + " (LEVEL,K: an integer 0-255 and a coefficient 0-1)";
+        if (!parse_light_term(value, level, k)) return bad() + " (LEVEL,K: an integer 0-255 and a coefficient 0-1)";
         if (arg == "--ambient") {
             l.ambient_level = same_level(level);
             l.ambient_k = same_k(k);

@@ -107,6 +107,18 @@ TEST(Scene, BenchSceneIsThePresetOfTheCli) {
     EXPECT_EQ(options.body.open, OpenParts::one_sided);
 }
 
+// The CLI's coefficients are the literals: rounded once from the decimal, not through Q16.16 first
+// (0.3 went to 19661 in Q16.16 and 9831 in Q1.15, where 0.3_q15 is 9830).
+TEST(Scene, CliCoefficientsAreTheLiterals) {
+    host::RenderOptions options;
+    ASSERT_FALSE(host::parse_render_options(
+        std::vector<std::string_view>{"--ambient", "255,0.3", "--diffuse", "255,0.7", "--specular", "0.3,8"}, options));
+    EXPECT_EQ(options.scene.lighting.ambient_k[0], 0.3_q15);
+    EXPECT_EQ(options.scene.lighting.diffuse_k[1], 0.7_q15);
+    EXPECT_EQ(options.scene.lighting.specular_k[2], 0.3_q15);
+    EXPECT_EQ(options.scene.lighting.shininess, 8);
+}
+
 TEST(Scene, LabLightingIsTheLabsSingleLight) {
     const Lighting l = lab_lighting({.light = directional_light({1_q16, 1_q16, 1_q16}, same_level(200)),
                                      .ambient_level = 100, .ambient_k = 0.25_q15, .diffuse_k = 0.5_q15});
