@@ -1,1 +1,8 @@
-# examples: written below
+# The examples, each a program a user would copy (its README says how it is built on its own), built
+# against fxr::core and run by CTest (tests/examples/): the smallest program, OBJ text in the
+# program's storage, strip rendering to a sink, and a target of your own.
+foreach(_fxr_example smallest obj_text bands custom_target)
+    add_executable(example_${_fxr_example} ${_fxr_example}/main.cpp)
+    target_link_libraries(example_${_fxr_example} PRIVATE fxr::core fxr_warnings)
+    target_include_directories(example_${_fxr_example} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/smallest)
+endforeach()

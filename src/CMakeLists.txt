@@ -69,7 +69,6 @@ add_library(fxr_core STATIC
     view/minimax.cpp
     light/light.cpp
     frame/status.cpp
-    frame/bands.cpp
     frame/arrange.cpp
     frame/scenes.cpp
     frame/target_rgb565.cpp
@@ -112,6 +111,7 @@ if(FXR_INSTALL)
             DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/fxr)
     list(TRANSFORM _fxr_config_definitions PREPEND -D OUTPUT_VARIABLE _fxr_pc_definitions)
     list(JOIN _fxr_pc_definitions " " FXR_PC_CFLAGS)
+    file(RELATIVE_PATH FXR_PC_UP /${CMAKE_INSTALL_LIBDIR}/pkgconfig /)  # ../.. from lib/pkgconfig
     configure_file(fxr.pc.in ${PROJECT_BINARY_DIR}/fxr.pc @ONLY)
     install(FILES ${PROJECT_BINARY_DIR}/fxr.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
 endif()

@@ -79,3 +79,28 @@ set(_fxr_deps_builds ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/cross/arm64/build $
 add_test(NAME deps_named COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deps/check_deps.sh ${PROJECT_SOURCE_DIR} ${_fxr_deps_builds})
 set_tests_properties(deps_named PROPERTIES
     DEPENDS "cross_linux_arm64;cross_linux_armhf;cross_cortex_m3;core_integer_rule_cortex_m0plus;fuzz")
+
+# The examples (examples/): run as a user runs them, and the custom target through the templates.
+add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples_test.sh $<TARGET_FILE:fxr>
+                               $<TARGET_FILE_DIR:example_smallest> ${PROJECT_SOURCE_DIR})
+add_executable(fxr_example_tests examples/gray4_target_test.cpp)
+target_link_libraries(fxr_example_tests PRIVATE fxr::core fxr_warnings GTest::gtest_main)
+target_include_directories(fxr_example_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/custom_target
+                                                     ${PROJECT_SOURCE_DIR}/examples/smallest)
+gtest_discover_tests(fxr_example_tests DISCOVERY_TIMEOUT 60)
+
+# fxr as other projects take it (tests/consumers/): find_package against a prefix this build installs
+# (and pkg-config), add_subdirectory (a Gouraud-only configuration) and FetchContent from the path.
+# The installed library is this build's: a sanitizer build's consumer compiles with the sanitizers.
+set(_fxr_consumer_flags "")
+if(FXR_SANITIZE)
+    set(_fxr_consumer_flags "-fsanitize=address,undefined")
+endif()
+foreach(_fxr_kind find_package add_subdirectory fetch_content)
+    add_test(NAME consumer_${_fxr_kind}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumers/consumer_test.sh ${_fxr_kind} ${PROJECT_SOURCE_DIR}
+                     ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/consumers/${_fxr_kind} $<TARGET_FILE:fxr>
+                     -DCMAKE_BUILD_TYPE=Release)
+    set_tests_properties(consumer_${_fxr_kind} PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND};CXX_FLAGS=${_fxr_consumer_flags}"
+                         PROCESSORS 2)
+endforeach()

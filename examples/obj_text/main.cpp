@@ -1,6 +1,9 @@
 // OBJ text to a ready body in storage the program owns: body_needs says how much before any of it
 // is used, prepare_body fills it (winding repaired, normals, two-sided flags, shared edges), and a
-// scene of our own (two coloured lights, a highlight, Phong shading) renders it into a PPM file.
+// scene of our own (two coloured lights, a highlight, Phong shading) renders it into a PPM file:
+// the frame of `fxr render MODEL.obj --size 320x240 --eye 0.9,1.2,2.6 --fov 40 --mode phong
+// --light -2,3,4:ffdcb4 --sun 1,0.2,-0.5:3c5aff --ambient 255,0.1 --specular 0.5,32 --color ffffff
+// --background 181c18`.
 //   obj_text MODEL.obj OUT.ppm
 #include <cstdio>
 #include <vector>
@@ -9,19 +12,18 @@
 
 using namespace fxr::literals;
 
-// The whole file as text; empty on failure.
-std::vector<char> read_text(const char* path) {
-    std::vector<char> text;
-    if (std::FILE* file = std::fopen(path, "rb")) {
-        for (int c; (c = std::fgetc(file)) != EOF;) text.push_back(static_cast<char>(c));
-        std::fclose(file);
-    }
-    return text;
+// The whole file as text, or false.
+bool read_text(const char* path, std::vector<char>& text) {
+    std::FILE* file = std::fopen(path, "rb");
+    if (file == nullptr) return false;
+    for (int c; (c = std::fgetc(file)) != EOF;) text.push_back(static_cast<char>(c));
+    return std::fclose(file) == 0;
 }
 
 int main(int argc, char** argv) {
     if (argc != 3) return std::fprintf(stderr, "usage: obj_text MODEL.obj OUT.ppm\n"), 2;
-    const std::vector<char> file = read_text(argv[1]);
+    std::vector<char> file;
+    if (!read_text(argv[1], file)) return std::fprintf(stderr, "cannot read %s\n", argv[1]), 1;
     const std::string_view text(file.data(), file.size());
 
     // The body, in an arena sized for this text (a board would use a static buffer of the worst case).
@@ -29,8 +31,8 @@ int main(int argc, char** argv) {
     std::vector<std::byte> arena(needs.arena_bytes);
     fxr::Body body;
     const fxr::BodyReport report = fxr::prepare_body(text, arena, body);
-    if (report.status != fxr::Status::ok) {
-        return std::fprintf(stderr, "%s:%u: %s\n", argv[1], report.line, fxr::status_text(report.status)), 1;
+    if (report.status != fxr::Status::ok) {  // a malformed file: where, and what
+        return std::fprintf(stderr, "%s:%u: %s\n", argv[1], static_cast<unsigned>(report.line), fxr::status_text(report.status)), 1;
     }
 
     fxr::Scene scene;
@@ -39,7 +41,6 @@ int main(int argc, char** argv) {
     fxr::Lighting& light = scene.lighting;
     light.rgb = true;
     light.ambient_k = fxr::same_k(0.1_q15);
-    light.diffuse_k = {0.8_q15, 0.6_q15, 0.4_q15};  // a warm surface
     light.specular_k = fxr::same_k(0.5_q15);
     light.shininess = 32;
     light.lights[0] = fxr::point_light({-2_q16, 3_q16, 4_q16}, {255, 220, 180});

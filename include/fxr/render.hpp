@@ -84,10 +84,14 @@ struct BandLayout {
 
 // Entries of BandLayout::bins for a body of `triangles` triangles: 3 per triangle plus one per band
 // and one (bucket offsets, buckets, two active lists).
-std::size_t band_bin_entries(std::size_t triangles, int height, int band_rows);
+constexpr std::size_t band_bin_entries(std::size_t triangles, int height, int band_rows) {
+    const std::size_t bands = band_rows < 1 ? 0 : static_cast<std::size_t>((height + band_rows - 1) / band_rows);
+    return 3 * triangles + bands + 1;
+}
 
 // Receives each finished band: `band.band` says which frame rows it holds, row-major from its first
-// pixel. A status other than ok stops the frame and is returned.
+// pixel. A status other than ok (sink_failed, say, where the display did not take it) stops the
+// frame and is returned.
 template <typename Target>
 struct BandSink {
     void* context;

@@ -30,6 +30,7 @@ enum class Status : std::uint8_t {
     bad_frame_size,     // width or height 0 or above kMaxFrameSide
     storage_too_small,  // a span the caller passed is shorter than the mesh needs
     not_built,          // the scene asks for a feature this build of the core leaves out (config.hpp)
+    sink_failed,        // a band sink could not take a band (its own failure, returned as it is)
 };
 
 // A short English description, for error messages.

@@ -21,6 +21,7 @@ const char* status_text(Status status) {
     case Status::bad_frame_size: return "bad frame size";
     case Status::storage_too_small: return "storage too small for this mesh";
     case Status::not_built: return "not built into this core (see fxr/config.hpp)";
+    case Status::sink_failed: return "the band sink could not take a band";
     }
     return "unknown error";
 }
