@@ -9,6 +9,11 @@ include(GNUInstallDirs)
 
 # Alone, or on a bare-metal toolchain (CMAKE_SYSTEM_NAME Generic), or inside another project
 # (add_subdirectory, FetchContent): the core only. The programs, tests and bench need a hosted system.
+# A bare-metal build optimises for size unless told otherwise (flash is the scarce resource there:
+# examples/bare_metal/README's size table has -O3's figures beside).
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE)
+    set(CMAKE_BUILD_TYPE MinSizeRel CACHE STRING "Build type" FORCE)
+endif()
 set(_fxr_core_only_default OFF)
 if(NOT PROJECT_IS_TOP_LEVEL OR CMAKE_SYSTEM_NAME STREQUAL "Generic")
     set(_fxr_core_only_default ON)
@@ -41,6 +46,8 @@ target_compile_options(fxr_warnings INTERFACE ${FXR_WARNING_FLAGS})
 
 if(FXR_FUZZ)
     add_subdirectory(tests/fuzz)
+elseif(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND PROJECT_IS_TOP_LEVEL)
+    add_subdirectory(examples/bare_metal)  # the core and a whole bare-metal program
 elseif(NOT FXR_CORE_ONLY)
     add_subdirectory(host)
     add_subdirectory(firmware)

@@ -11,8 +11,13 @@ add_library(fxr_host STATIC
     info_command.cpp
     bake_command.cpp
     scene_file.cpp
-    reference.cpp
-    reference_scene.cpp
+    reference/mesh.cpp
+    reference/camera.cpp
+    reference/clip.cpp
+    reference/light.cpp
+    reference/raster.cpp
+    reference/frame.cpp
+    reference/scenes.cpp
 )
 target_include_directories(fxr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fxr_host PUBLIC fxr_platform fxr::measure glm::glm PNG::PNG PRIVATE fxr_warnings fxr::internals)

@@ -7,13 +7,14 @@
 #include <limits>
 #include <ostream>
 
-#include <fxr/detail/view.hpp>
-#include "file_io.hpp"
-#include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
-#include "png.hpp"
+#include <fxr/detail/view.hpp>
+#include <fxr/fxr.hpp>
+
+#include "file_io.hpp"
+#include "measure/measure_targets.hpp"
 #include "options.hpp"
-#include <fxr/target.hpp>
+#include "png.hpp"
 
 namespace fxr::host {
 
@@ -61,9 +62,6 @@ bool ends_with(std::string_view text, std::string_view suffix) {
 std::uint8_t nearest_level(float intensity) {
     return static_cast<std::uint8_t>(std::clamp(std::floor(static_cast<double>(intensity) + 0.5), 0.0, 255.0));
 }
-
-double from_q16(std::int32_t v) { return std::ldexp(static_cast<double>(v), -kQ16); }
-glm::dvec3 from_q16(const Vec3q16& v) { return {from_q16(v.x), from_q16(v.y), from_q16(v.z)}; }
 
 std::int32_t to_q16(double v) {
     const double limit = static_cast<double>(kMaxSceneQ16) + 1;
@@ -616,7 +614,7 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         return 1;
     }
     // The reference renders the very triangles the core does, after the winding policy.
-    if (const Status status = make_reference_body({body.raw_positions(), body.body().triangles}, reference); status != Status::ok) {
+    if (const Status status = make_reference_body(body.raw_positions(), body.body().triangles, reference); status != Status::ok) {
         err << "fxr compare: " << source << ": " << status_text(status) << "\n";
         return 1;
     }

@@ -104,10 +104,13 @@ main() {
     command -v ninja >/dev/null && gen=(-G Ninja)
     # Target flags come from the toolchain file only, never from the caller's host environment.
     unset CFLAGS CXXFLAGS CPPFLAGS LDFLAGS
-    "$cmake" -S "$src" -B "$work" "${gen[@]}" --toolchain "$toolchain" -DFXR_CORE_ONLY=ON "$@" ||
-        die "configuring the core for Cortex-M0+ failed"
-    "$cmake" --build "$work" --target fxr_core || die "building the core for Cortex-M0+ failed"
-    check_objects "$work/src/libfxr_core.a"
+    # The toolchain file alone: a bare-metal system configures the core and the bare-metal example
+    # by itself, and the example links without a C++ runtime.
+    "$cmake" -S "$src" -B "$work" "${gen[@]}" --toolchain "$toolchain" "$@" ||
+        die "configuring for Cortex-M0+ with the toolchain file alone failed"
+    "$cmake" --build "$work" || die "building the core and examples/bare_metal for Cortex-M0+ failed"
+    [ -f "$work/examples/bare_metal/fxr_bare_metal.elf" ] || die "no examples/bare_metal/fxr_bare_metal.elf was linked"
+    check_objects "$work/src/libfxr.a"
 }
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then main "$@"; fi

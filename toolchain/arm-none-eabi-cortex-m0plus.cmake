@@ -1,11 +1,12 @@
 # Cross toolchain for an FPU-less Arm Cortex-M0+ (ARMv6-M), bare metal.
 # Uses Debian 12's packages: gcc-arm-none-eabi (arm-none-eabi-g++ 12.2), libnewlib-arm-none-eabi and
-# libstdc++-arm-none-eabi-dev (headers only; the core is built as a static library, never linked).
+# libstdc++-arm-none-eabi-dev (headers only: nothing links a C++ runtime).
 #
-#   cmake -S . -B build/m0 -G Ninja --toolchain toolchain/arm-none-eabi-cortex-m0plus.cmake -DFXR_CORE_ONLY=ON
+#   cmake -S . -B build/m0 -G Ninja --toolchain toolchain/arm-none-eabi-cortex-m0plus.cmake
 #
-# Only the core library (FXR_CORE_ONLY=ON) is meant to be built this way; tests/check_core_symbols.sh
-# inspects the resulting libfxr_core.a for soft-float, heap and exception symbols.
+# configures the core and examples/bare_metal (a whole program: MinSizeRel unless a build type is
+# given); tests/check_core_symbols.sh inspects the resulting libfxr.a for soft-float, heap and
+# exception symbols.
 
 # No operating system: CMake must not assume Linux headers, shared libraries or an rpath.
 set(CMAKE_SYSTEM_NAME Generic)
@@ -29,8 +30,7 @@ set(CMAKE_C_FLAGS_INIT "${_fxr_m0_flags}")
 set(CMAKE_CXX_FLAGS_INIT "${_fxr_m0_flags} -fno-exceptions -fno-rtti -Wno-psabi")
 set(CMAKE_ASM_FLAGS_INIT "-mcpu=cortex-m0plus -mthumb")
 
-# Without a linker script and startup code an executable cannot be linked, so CMake's compiler
-# checks only compile into a static library.
+# CMake's compiler checks cannot link without a linker script, so they only compile a library.
 set(CMAKE_TRY_COMPILE_TARGET_TYPE STATIC_LIBRARY)
 
 # Run build tools from the host, but never pick up host libraries or headers for the target.

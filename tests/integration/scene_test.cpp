@@ -24,7 +24,7 @@
 #include "frame_hash.hpp"
 #include "png.hpp"
 #include "options.hpp"
-#include "reference_scene.hpp"
+#include "reference/scenes.hpp"
 #include "scene_file.hpp"
 #include <fxr/target.hpp>
 #include "test_bodies.hpp"

@@ -3,6 +3,8 @@
 // values worked out by hand or by ray casting.
 #include <gtest/gtest.h>
 
+#include <fxr/detail/shade.hpp>
+
 #include "test_scenes.hpp"
 
 #include "measure/measure_targets.hpp"

@@ -1,4 +1,4 @@
-#include "reference_scene.hpp"
+#include "reference/scenes.hpp"
 
 #include <cmath>
 
