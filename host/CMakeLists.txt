@@ -1,5 +1,3 @@
-add_subdirectory(platform)  # fxr_platform: shared with the panel program (firmware/)
-
 find_package(PNG REQUIRED)
 find_package(glm REQUIRED)  # the float reference only; never linked into the core or the firmware
 

@@ -1,10 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Unit tests of the core, one file per stage, and integration tests through the host library.
-add_executable(fxr_tests
+# The unit tests of the core's stages: the core and the platform library alone, so that the Arm
+# cross builds run them too (tests/cross).
+add_executable(fxr_core_tests
     unit/fixed_test.cpp
-    unit/public_api_test.cpp
     unit/normalize_test.cpp
     unit/decimal_test.cpp
     unit/obj_parse_test.cpp
@@ -25,6 +25,35 @@ add_executable(fxr_tests
     unit/clip_test.cpp
     unit/arrange_test.cpp
     unit/minimax_test.cpp
+)
+# These check the fixed-point helpers, the decimal reader and the placement against exact
+# 128-bit arithmetic, which 32-bit compilers lack. There the core's own paths are checked end to
+# end: the golden frames must come out bit-identical (tests/cross).
+if(CMAKE_SIZEOF_VOID_P EQUAL 4)
+    get_target_property(_fxr_test_sources fxr_core_tests SOURCES)
+    list(REMOVE_ITEM _fxr_test_sources unit/fixed_test.cpp unit/decimal_test.cpp unit/place_test.cpp)
+    set_property(TARGET fxr_core_tests PROPERTY SOURCES ${_fxr_test_sources})
+endif()
+target_link_libraries(fxr_core_tests PRIVATE fxr_platform fxr::internals fxr_warnings GTest::gtest_main)
+target_include_directories(fxr_core_tests PRIVATE integration)
+target_compile_definitions(fxr_core_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# The frames every CPU must draw bit for bit (the golden cases, random scenes), one line each.
+add_executable(fxr_frames cross/frames.cpp)
+target_link_libraries(fxr_frames PRIVATE fxr_platform fxr_warnings)
+target_include_directories(fxr_frames PRIVATE integration)
+
+if(CMAKE_CROSSCOMPILING)
+    return()  # a cross build (tests/cross) builds the two above and runs them under qemu itself
+endif()
+gtest_discover_tests(fxr_core_tests DISCOVERY_TIMEOUT 60)
+if(NOT FXR_HOST_PROGRAMS)
+    return()
+endif()
+
+# The integration tests, through the host library (the CLI's commands, the float reference).
+add_executable(fxr_tests
+    unit/public_api_test.cpp
     unit/reference_test.cpp
     integration/cull_test.cpp
     integration/winding_test.cpp
@@ -39,20 +68,15 @@ add_executable(fxr_tests
     integration/scene_test.cpp
     integration/shared_edges_test.cpp
 )
-# These check the fixed-point helpers, the decimal reader and the placement against exact
-# 128-bit arithmetic, which 32-bit compilers lack. There the core's own paths are checked end to
-# end: the golden frames must come out bit-identical (tests/cross).
-if(CMAKE_SIZEOF_VOID_P EQUAL 4)
-    get_target_property(_fxr_test_sources fxr_tests SOURCES)
-    list(REMOVE_ITEM _fxr_test_sources unit/fixed_test.cpp unit/decimal_test.cpp unit/place_test.cpp)
-    set_property(TARGET fxr_tests PROPERTY SOURCES ${_fxr_test_sources})
-endif()
-find_package(PNG REQUIRED)
 target_link_libraries(fxr_tests PRIVATE fxr_host fxr::internals fxr_warnings GTest::gtest_main)
 target_include_directories(fxr_tests PRIVATE integration)
 target_compile_definitions(fxr_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              FXR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 gtest_discover_tests(fxr_tests DISCOVERY_TIMEOUT 60)
+
+# The host's own frames, against the golden hashes (the cross tests compare the Arm ones with them).
+add_test(NAME frames COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cross/frames_test.sh $<TARGET_FILE:fxr_frames>
+                             ${PROJECT_SOURCE_DIR})
 add_subdirectory(bench)
 
 # The CLI as a user runs it: exit codes, messages, files written or not.

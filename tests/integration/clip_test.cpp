@@ -181,26 +181,5 @@ TEST(NearClipping, BandsAreBitIdenticalWithTheEyeInside) {
     }
 }
 
-// tests/golden/teddy_inside_flat: fxr render tests/data/models/fer/teddy.obj --eye 0,0,0.1
-// --target 0,0,1 --cull none --mode flat. FXR_UPDATE_GOLDEN=1 rewrites the hash and the PNG.
-TEST(NearClipping, GoldenFrameOfTheEyeInsideTeddy) {
-    LoadedBody body;
-    test::load_body(kTeddy, body);
-    Frame frame;
-    ASSERT_FALSE(render_frame(body, inside_teddy(ShadeMode::flat, CullMode::none), frame));
-    const std::string actual = "fnv1a64 " + test::hex64(test::fnv1a64(frame.pixels)) + "\n";
-    const std::string stem = std::string(FXR_GOLDEN_DIR) + "/teddy_inside_flat";
-    std::string error;
-    if (std::getenv("FXR_UPDATE_GOLDEN") != nullptr) {
-        const auto png = encode_png(frame.pixels, frame.width, frame.height);
-        ASSERT_TRUE(write_file_atomic(stem + ".png", png, error)) << error;
-        ASSERT_TRUE(write_file_atomic(stem + ".txt", {reinterpret_cast<const unsigned char*>(actual.data()), actual.size()}, error)) << error;
-        return;
-    }
-    std::string expected;
-    ASSERT_TRUE(read_file(stem + ".txt", expected, error)) << error;
-    EXPECT_EQ(actual, expected) << "the frame differs from tests/golden/teddy_inside_flat.png";
-}
-
 } // namespace
 } // namespace fxr::host

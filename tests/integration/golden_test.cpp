@@ -1,49 +1,46 @@
-// Golden images: the default scene (fxr render's defaults, 240x240) of six bodies in each mode (and
-// the repaired tsd00 filled),
-// checked by the hash of the RGB565 frame. Each hash sits in tests/golden/NAME_MODE.txt beside the
-// PNG it was reviewed as. After a deliberate change, run with FXR_UPDATE_GOLDEN=1 to rewrite both,
-// then look at every PNG before committing.
+// Golden images: the frames of tests/golden/cases.txt (fxr render's default scene of six bodies in
+// each mode, the full lighting model, Phong, perspective, open parts, the eye inside a body), each
+// checked by the hash of its RGB565 frame in tests/golden/NAME.txt beside the PNG it was reviewed
+// as, rendered both as fxr render renders it and in bands. After a deliberate change, run with
+// FXR_UPDATE_GOLDEN=1 to rewrite both, then look at every PNG before committing.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <set>
 #include <string>
-#include <string_view>
-#include <tuple>
 #include <vector>
 
 #include "file_io.hpp"
 #include "frame_hash.hpp"
+#include "golden_cases.hpp"
 #include "png.hpp"
 #include "render_command.hpp"
 #include "test_bodies.hpp"
 
 namespace fxr {
+namespace test {
+// gtest prints a case by its name (found by argument-dependent lookup).
+void PrintTo(const GoldenCase& c, std::ostream* out) { *out << c.name; }
+} // namespace test
 namespace {
 
-using Case = std::tuple<const char*, ShadeMode>;
-
-std::string case_name(const Case& c) {
-    std::string model = std::get<0>(c);
-    model = model.substr(model.find('/') + 1);
-    return model.substr(0, model.find('.')) + "_" + std::string(host::kModeNames[static_cast<std::size_t>(std::get<1>(c))]);
+std::vector<test::GoldenCase> cases() {
+    std::vector<test::GoldenCase> all;
+    std::string error;
+    if (!test::read_golden_cases(std::string(FXR_GOLDEN_DIR) + "/cases.txt", all, error)) ADD_FAILURE() << error;
+    return all;
 }
 
-// The case's body and fxr render's default scene in the case's mode.
-class Golden : public testing::TestWithParam<Case> {
-protected:
-    void SetUp() override {
-        test::load_body(std::get<0>(GetParam()), body);
-        options.scene.mode = std::get<1>(GetParam());
-    }
-    host::LoadedBody body;
-    host::RenderOptions options;
-};
+class Golden : public testing::TestWithParam<test::GoldenCase> {};
 
 // The frame's hash against tests/golden/NAME.txt (or, with FXR_UPDATE_GOLDEN set, rewrites it and
 // NAME.png); on a mismatch the new frame is left in the test's temporary directory for review.
-void expect_golden(const host::Frame& frame, const std::string& name) {
+TEST_P(Golden, FrameMatchesReviewedImage) {
+    test::CaseFrame frame;
+    ASSERT_FALSE(test::render_case(GetParam(), test::model_path(""), 0, frame));
     const std::string actual = "fnv1a64 " + test::hex64(test::fnv1a64(frame.pixels)) + "\n";
-    const std::string stem = std::string(FXR_GOLDEN_DIR) + "/" + name;
+    const std::string stem = std::string(FXR_GOLDEN_DIR) + "/" + GetParam().name;
     std::string error;
     if (std::getenv("FXR_UPDATE_GOLDEN") != nullptr) {
         const auto png = host::encode_png(frame.pixels, frame.width, frame.height);
@@ -54,95 +51,43 @@ void expect_golden(const host::Frame& frame, const std::string& name) {
     std::string expected;
     ASSERT_TRUE(host::read_file(stem + ".txt", expected, error)) << error;
     if (expected != actual) {
-        const std::string review = testing::TempDir() + name + ".actual.png";
-        const auto png = host::encode_png(frame.pixels, frame.width, frame.height);
-        host::write_file_atomic(review, png, error);
-        FAIL() << name << ": frame " << actual << "differs from the reviewed " << expected << "the new frame is in " << review;
+        const std::string review = testing::TempDir() + GetParam().name + ".actual.png";
+        host::write_file_atomic(review, host::encode_png(frame.pixels, frame.width, frame.height), error);
+        FAIL() << GetParam().name << ": frame " << actual << "differs from the reviewed " << expected << "the new frame is in " << review;
     }
+}
+
+// fxr render itself draws the same frame from the same options.
+TEST_P(Golden, IsWhatFxrRenderDraws) {
+    host::RenderOptions options;
+    const std::vector<std::string_view> args(GetParam().options.begin(), GetParam().options.end());
+    ASSERT_FALSE(host::parse_render_options(args, options));
+    host::LoadedBody body;
+    test::load_body(GetParam().model, body, options.body);
+    host::Frame cli;
+    ASSERT_FALSE(host::render_frame(body, options, cli));
+    test::CaseFrame frame;
+    ASSERT_FALSE(test::render_case(GetParam(), test::model_path(""), 0, frame));
+    EXPECT_EQ(cli.pixels, frame.pixels);
 }
 
 // Strip rendering gives the same frame: bands of 16 rows (15 KB of buffers at 240 wide), of 7 rows
 // (bands that do not divide the height) and of one row.
-void expect_bands_identical(const host::LoadedBody& body, host::RenderOptions options) {
-    host::Frame whole;
-    ASSERT_FALSE(host::render_frame(body, options, whole));
+TEST_P(Golden, BandsAreBitIdenticalToTheWholeFrame) {
+    test::CaseFrame whole;
+    ASSERT_FALSE(test::render_case(GetParam(), test::model_path(""), 0, whole));
     for (const int rows : {16, 7, 1}) {
-        options.band_rows = rows;
-        host::Frame banded;
-        ASSERT_FALSE(host::render_frame(body, options, banded));
+        test::CaseFrame banded;
+        ASSERT_FALSE(test::render_case(GetParam(), test::model_path(""), rows, banded));
         ASSERT_EQ(banded.pixels, whole.pixels) << rows << "-row bands";
         EXPECT_EQ(banded.stats.drawn, whole.stats.drawn);
         EXPECT_EQ(banded.stats.culled, whole.stats.culled);
     }
 }
 
-TEST_P(Golden, FrameMatchesReviewedImage) {
-    host::Frame frame;
-    ASSERT_FALSE(host::render_frame(body, options, frame));
-    expect_golden(frame, case_name(GetParam()));
-}
+INSTANTIATE_TEST_SUITE_P(Cases, Golden, testing::ValuesIn(cases()),
+                         [](const testing::TestParamInfo<test::GoldenCase>& param_info) { return param_info.param.name; });
 
-TEST_P(Golden, BandsAreBitIdenticalToTheWholeFrame) { expect_bands_identical(body, options); }
-
-INSTANTIATE_TEST_SUITE_P(Bodies, Golden,
-                         testing::Combine(testing::Values("fer/kocka.obj", "fer/tetrahedron.obj", "fer/teddy.obj",
-                                                          "fer/bird.obj", "fer/frog.obj", "real/bunny.obj"),
-                                          testing::Values(ShadeMode::wire, ShadeMode::flat, ShadeMode::gouraud)),
-                         [](const testing::TestParamInfo<Case>& param_info) { return case_name(param_info.param); });
-
-// The course's temple, wound inward in the file: repaired by default, so culling shows its front faces.
-INSTANTIATE_TEST_SUITE_P(Repaired, Golden,
-                         testing::Combine(testing::Values("fer/tsd00.obj"), testing::Values(ShadeMode::flat, ShadeMode::gouraud)),
-                         [](const testing::TestParamInfo<Case>& param_info) { return case_name(param_info.param); });
-
-// fxr render's default scene with the case's options: the full lighting model (light.hpp), Phong
-// shading, perspective-correct interpolation, open parts drawn from both sides. Each image is
-// reviewed like the others.
-struct OptionCase {
-    const char* name;
-    const char* model;
-    std::vector<std::string_view> options;
-};
-
-void PrintTo(const OptionCase& c, std::ostream* out) { *out << c.name; }
-
-class OptionGolden : public testing::TestWithParam<OptionCase> {
-protected:
-    // The options first: --winding and --open say how the body is prepared.
-    void SetUp() override {
-        ASSERT_FALSE(host::parse_render_options(GetParam().options, options));
-        test::load_body(GetParam().model, body, options.body);
-    }
-    host::LoadedBody body;
-    host::RenderOptions options;
-};
-
-TEST_P(OptionGolden, FrameMatchesReviewedImage) {
-    host::Frame frame;
-    ASSERT_FALSE(host::render_frame(body, options, frame));
-    expect_golden(frame, GetParam().name);
-}
-
-TEST_P(OptionGolden, BandsAreBitIdenticalToTheWholeFrame) { expect_bands_identical(body, options); }
-
-// Two coloured lights with specular highlights, the look-at-it case, in Phong and Gouraud.
-#define FXR_TWO_LIGHTS "--light", "-2,4,5:ff8040", "--light", "3,1,2:4080ff", "--specular", "0.6,32", "--ambient", "255,0.1"
-INSTANTIATE_TEST_SUITE_P(
-    Lights, OptionGolden,
-    testing::Values(OptionCase{"bunny_phong_two_lights", "real/bunny.obj", {"--mode", "phong", FXR_TWO_LIGHTS}},
-                    OptionCase{"bunny_gouraud_two_lights", "real/bunny.obj", {"--mode", "gouraud", FXR_TWO_LIGHTS}},
-                    OptionCase{"teddy_phong_specular", "fer/teddy.obj", {"--mode", "phong", "--diffuse", "255,0.5", "--specular", "0.3,64"}},
-                    OptionCase{"teddy_flat_four_lights_frame_max", "fer/teddy.obj",
-                                 {"--mode", "flat", "--light", "-2,4,5:ff0000", "--light", "2,4,5:00ff00", "--sun", "0,-1,1:0000ff",
-                                  "--sun", "0,1,0:ffffff", "--ambient", "255,0.3", "--range", "frame-max"}},
-                    OptionCase{"frog_gouraud_distance", "fer/frog.obj", {"--distance", "0.25", "--eye", "0.6,0.8,1.8"}},
-                    OptionCase{"kocka_phong_perspective", "fer/kocka.obj",
-                                 {"--mode", "phong", "--perspective", "--eye", "0.9,1.2,1.7", "--light", "0.3,0.4,1.4", "--specular", "0.7,128"}}),
-    [](const testing::TestParamInfo<OptionCase>& param_info) { return std::string(param_info.param.name); });
-#undef FXR_TWO_LIGHTS
-
-// The course's teapot is open patches: from above, the inside of the spout and the gap under the lid
-// show lit from behind (two-sided, the default), or the background through them (one-sided).
 // The two teapots differ where the open patches are seen from behind: the golden images could not
 // tell a renderer that ignores --open from one that does not.
 TEST(OpenPartsGolden, OneSidedAndTwoSidedFramesDiffer) {
@@ -152,12 +97,20 @@ TEST(OpenPartsGolden, OneSidedAndTwoSidedFramesDiffer) {
     EXPECT_NE(one, two);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    OpenParts, OptionGolden,
-    testing::Values(OptionCase{"teapot_two_sided", "fer/teapot.obj", {"--eye", "0.6,2.2,1.2"}},
-                    OptionCase{"teapot_one_sided", "fer/teapot.obj", {"--eye", "0.6,2.2,1.2", "--open", "one-sided"}},
-                    OptionCase{"teapot_phong_two_sided", "fer/teapot.obj", {"--eye", "0.6,2.2,1.2", "--mode", "phong", "--specular", "0.4,32"}}),
-    [](const testing::TestParamInfo<OptionCase>& param_info) { return std::string(param_info.param.name); });
+// Every hash in tests/golden/ belongs to a case or to a scene golden (scene_test.cpp), and every
+// case has its hash and its PNG: none is left stale or unreviewed.
+TEST(GoldenCases, AccountForEveryFile) {
+    std::set<std::string> names{"scene_four_gouraud", "scene_ring_flat"};
+    for (const test::GoldenCase& c : cases()) EXPECT_TRUE(names.insert(c.name).second) << c.name << " listed twice";
+    std::set<std::string> on_disk;
+    for (const auto& entry : std::filesystem::directory_iterator(FXR_GOLDEN_DIR)) {
+        if (entry.path().extension() == ".txt" && entry.path().stem() != "cases") on_disk.insert(entry.path().stem().string());
+    }
+    EXPECT_EQ(on_disk, names);
+    for (const std::string& name : names) {
+        EXPECT_TRUE(std::filesystem::exists(std::string(FXR_GOLDEN_DIR) + "/" + name + ".png")) << name;
+    }
+}
 
 } // namespace
 } // namespace fxr

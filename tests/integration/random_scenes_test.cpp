@@ -20,6 +20,7 @@
 #include "file_io.hpp"
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
+#include "random_scenes.hpp"
 #include "test_bodies.hpp"
 
 namespace fxr::host {
@@ -41,68 +42,6 @@ void add_body(Bodies& bodies, const std::string& text, const std::string& name) 
     bodies.reference.push_back(std::move(reference));
     bodies.texts.push_back(text);
 }
-
-// A random body: a soup of triangles over a few random points (slivers, repeated corners and
-// mixed winding included); all points at one place makes a body the loader refuses, so it is
-// retried.
-std::string generated_body(std::mt19937_64& random) {
-    std::string text = "# generated\n";
-    const auto decimal = [&random](int range) {  // a value in [-range, range] thousandths, as text
-        const long v = static_cast<long>(random() % static_cast<std::uint64_t>(2 * range + 1)) - range;
-        const long magnitude = std::labs(v);
-        return std::string(v < 0 ? "-" : "") + std::to_string(magnitude / 1000) + "." +
-               std::to_string(magnitude % 1000 + 1000).substr(1);
-    };
-    const int points = 3 + static_cast<int>(random() % 30);
-    const int range = random() % 2 == 0 ? 1500 : 900000;  // units of 1/1000
-    for (int i = 0; i < points; ++i) {
-        text += "v " + decimal(range) + " " + decimal(range) + " " + decimal(range) + "\n";
-    }
-    const int faces = 1 + static_cast<int>(random() % 40);
-    for (int f = 0; f < faces; ++f) {
-        text += "f";
-        for (int k = 0; k < 3; ++k) text += " " + std::to_string(1 + random() % static_cast<std::uint64_t>(points));
-        text += "\n";
-    }
-    return text;
-}
-
-// A random Q16.16 scene point within `units` of the origin.
-Vec3q16 random_point(std::mt19937_64& random, double units) {
-    const auto c = [&] {
-        const double u = static_cast<double>(random() % 2000001) / 1000000.0 - 1.0;  // [-1, 1]
-        return static_cast<std::int32_t>(std::lround(u * units * kOneQ16));
-    };
-    return {c(), c(), c()};
-}
-
-// A random lighting model: 1 to kMaxLights lights, point or directional, white at a random level
-// or (RGB) coloured; random ambient, diffuse and specular coefficients; n from 1 to 1024; now and
-// then the distance term and the frame-max range policy.
-Lighting random_lighting(std::mt19937_64& random) {
-    Lighting l;
-    const auto k = [&random](int most_thousandths) { return Q15{static_cast<std::int32_t>(random() % static_cast<std::uint64_t>(most_thousandths + 1) * kOneQ15 / 1000)}; };
-    const auto level = [&random] { return static_cast<std::int32_t>(random() % 256); };
-    l.rgb = random() % 3 == 0;
-    l.light_count = 1 + static_cast<std::int32_t>(random() % (random() % 4 == 0 ? kMaxLights : 2));
-    for (int i = 0; i < l.light_count; ++i) {
-        const ChannelLevels levels = l.rgb ? ChannelLevels{level(), level(), level()} : same_level(level());
-        Vec3q16 position = random_point(random, 8.0);
-        if (position == Vec3q16{}) position.z = kOneQ16;
-        l.lights[static_cast<std::size_t>(i)] = random() % 3 == 0 ? directional_light(position, levels) : point_light(position, levels);
-    }
-    l.ambient_level = l.rgb ? ChannelLevels{level(), level(), level()} : same_level(level());
-    l.ambient_k = l.rgb ? ChannelK{k(400), k(400), k(400)} : same_k(k(400));
-    l.diffuse_k = l.rgb ? ChannelK{k(1000), k(1000), k(1000)} : same_k(k(1000));
-    if (random() % 2 == 0) l.specular_k = same_k(k(800));
-    constexpr std::int32_t kShininess[] = {1, 8, 32, 128, 1024};
-    l.shininess = kShininess[random() % 5];
-    if (random() % 4 == 0) l.distance_k = Q16{static_cast<std::int32_t>(random() % (4 * 65536))};
-    if (random() % 5 == 0) l.range = RangePolicy::frame_max;
-    return l;
-}
-
-bool has_specular(const Lighting& l) { return l.specular_k[0].raw > 0 || l.specular_k[1].raw > 0 || l.specular_k[2].raw > 0; }
 
 double length(const Vec3q16& v) {
     const double x = v.x / 65536.0, y = v.y / 65536.0, z = v.z / 65536.0;
@@ -128,17 +67,8 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
         SCOPED_TRACE("chunk " + std::to_string(chunk) + " scene " + std::to_string(scene_index));
         const std::size_t b = static_cast<std::size_t>(random() % bodies.core.size());
         RenderOptions options;
-        options.width = 1 + static_cast<int>(random() % 96);
-        options.height = 1 + static_cast<int>(random() % 96);
-        Scene& scene = options.scene;
-        scene.mode = static_cast<ShadeMode>(random() % 4);
-        scene.cull = static_cast<CullMode>(random() % 3);
-        scene.perspective_correct = random() % 4 == 0;
-        scene.camera.eye = random_point(random, random() % 4 == 0 ? 1.5 : 6.0);
-        scene.camera.target = random_point(random, 0.5);
-        scene.camera.up = random_point(random, 1.0);
-        if (random() % 2 == 1) scene.camera.projection = Projection::field_of_view(Q16{static_cast<std::int32_t>((10 + random() % 150) << 16)});
-        scene.lighting = random_lighting(random);
+        random_scene(random, options);
+        const Scene& scene = options.scene;
 
         const auto text = [](const Vec3q16& v) {
             return q16_decimal(v.x) + "," + q16_decimal(v.y) + "," + q16_decimal(v.z);

@@ -1,0 +1,109 @@
+// The golden frames of tests/golden/cases.txt and how each is rendered: its scene options parsed as
+// fxr render parses them, the body prepared with their --winding and --open, the frame rendered into
+// an RGB565 target (whole, or in bands of `band_rows`) as fxr render draws it. Core and platform
+// library only, so that the same code runs on the host and, cross-built, under qemu.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fxr/fxr.hpp>
+
+#include "file_io.hpp"
+#include "loaded_body.hpp"
+#include "scene_options.hpp"
+
+namespace fxr::test {
+
+struct GoldenCase {
+    std::string name;   // tests/golden/NAME.txt, NAME.png
+    std::string model;  // under tests/data/models/
+    std::vector<std::string> options;
+};
+
+// The cases of `path` (cases.txt: NAME MODEL [OPTIONS], '#' comments); false with `error`.
+inline bool read_golden_cases(const std::string& path, std::vector<GoldenCase>& cases, std::string& error) {
+    std::string text;
+    if (!host::read_file(path, text, error)) return false;
+    std::istringstream lines(text);
+    int number = 0;
+    for (std::string line; std::getline(lines, line);) {
+        ++number;
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream words(line);
+        GoldenCase c;
+        if (!(words >> c.name >> c.model)) {
+            error = path + ":" + std::to_string(number) + ": expected NAME MODEL [OPTIONS]";
+            return false;
+        }
+        for (std::string word; words >> word;) c.options.push_back(word);
+        cases.push_back(std::move(c));
+    }
+    return true;
+}
+
+struct CaseFrame {
+    int width = 0, height = 0;
+    std::vector<std::uint16_t> pixels;  // RGB565
+    RenderStats stats{};
+};
+
+// The frame of `body` under `options` (band_rows 0: whole), rendered as fxr render draws it; an
+// error message, or none.
+inline std::optional<std::string> render_frame_of(const host::LoadedBody& body, const host::SceneOptions& options,
+                                                  int band_rows, CaseFrame& frame) {
+    frame.width = options.width;
+    frame.height = options.height;
+    const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
+    frame.pixels.assign(pixels, 0);
+    const Palette palette = make_palette(options.color);
+    const std::uint16_t background = pack_rgb565(options.background);
+    std::vector<ScreenVertex> screen(body.vertex_count());
+    std::vector<std::uint16_t> intensities(intensity_entries(body.vertex_count(), options.scene.lighting));
+    std::vector<std::uint32_t> drawn(drawn_face_words(body.body().triangles.size()));
+    const FrameScratch scratch{screen, intensities, drawn};
+    Status status;
+    if (band_rows <= 0) {
+        std::vector<std::uint16_t> depth(pixels);
+        Rgb565Target target{frame.pixels, depth, options.width, options.height, &palette, kEveryRow, background};
+        target.clear();
+        status = render(body.body(), options.scene, scratch, target, frame.stats);
+    } else {
+        const int rows = band_rows < options.height ? band_rows : options.height;
+        const std::size_t band_pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(rows);
+        std::vector<std::uint16_t> band_colour(band_pixels), depth(band_pixels);
+        std::vector<std::uint32_t> bins(band_bin_entries(body.body().triangles.size(), options.height, rows));
+        Rgb565Target band{band_colour, depth, options.width, options.height, &palette, kEveryRow, background};
+        const auto copy = [](void* context, const Rgb565Target& b) {
+            auto& out = *static_cast<std::vector<std::uint16_t>*>(context);
+            const std::size_t first = static_cast<std::size_t>(b.band.begin) * static_cast<std::size_t>(b.width);
+            const std::size_t count = static_cast<std::size_t>(b.band.end - b.band.begin) * static_cast<std::size_t>(b.width);
+            for (std::size_t i = 0; i < count; ++i) out[first + i] = b.pixels[i];
+            return Status::ok;
+        };
+        status = render_bands(body.body(), options.scene, scratch, band, {rows, bins}, {&frame.pixels, copy}, frame.stats);
+    }
+    if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
+    return std::nullopt;
+}
+
+// The case's frame (band_rows 0: whole).
+inline std::optional<std::string> render_case(const GoldenCase& c, const std::string& models_dir, int band_rows,
+                                              CaseFrame& frame) {
+    host::SceneOptions options;
+    const std::vector<std::string_view> args(c.options.begin(), c.options.end());
+    if (auto problem = host::parse_scene_options(args, options)) return c.name + ": " + *problem;
+    host::LoadedBody body;
+    std::string text, error;
+    if (!host::read_file(models_dir + "/" + c.model, text, error) || !body.load(text, c.model, error, options.body)) {
+        return error;
+    }
+    if (auto problem = render_frame_of(body, options, band_rows, frame)) return c.name + ": " + *problem;
+    return std::nullopt;
+}
+
+} // namespace fxr::test
