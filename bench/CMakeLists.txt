@@ -19,6 +19,12 @@ add_library(fxr_bench_report STATIC ratio_reporter.cpp)
 target_include_directories(fxr_bench_report PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fxr_bench_report PUBLIC benchmark::benchmark PRIVATE fxr_warnings)
 
+# The benchmarks themselves: not in a sanitizer build (its timings would mean nothing; the support
+# library above and its tests, tests/bench, are built there).
+if(FXR_SANITIZE)
+    return()
+endif()
+
 # Google Benchmark: time per frame of the core, the twin and the GLM reference, and their ratios.
 add_executable(fxr_bench render_bench.cpp)
 target_link_libraries(fxr_bench PRIVATE fxr_bench_support fxr_bench_report fxr_warnings)

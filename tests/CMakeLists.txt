@@ -85,9 +85,18 @@ add_test(NAME errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/errors_test.sh $<TARGET
 add_test(NAME scene_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 include(integer_rule.cmake)
 
-# Fuzzing (libFuzzer, clang, ASan + UBSan): each target for a bounded time on its seed corpus.
-add_test(NAME fuzz COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz 30)
-set_tests_properties(fuzz PROPERTIES TIMEOUT 900)
+# Fuzzing (libFuzzer, clang, ASan + UBSan): the targets built once (a fixture), each run for
+# FXR_FUZZ_SECONDS on its seed corpus (the README's long runs: bench/README.md).
+set(FXR_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs in the suite")
+add_test(NAME fuzz_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh build ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz)
+set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzz ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" PROCESSORS 2
+                     COST 1000 TIMEOUT 900)
+foreach(_fxr_target obj_parse pipeline)
+    add_test(NAME fuzz_${_fxr_target}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh run ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz
+                     ${_fxr_target} ${FXR_FUZZ_SECONDS})
+    set_tests_properties(fuzz_${_fxr_target} PROPERTIES FIXTURES_REQUIRED fuzz COST 500 TIMEOUT 300)
+endforeach()
 
 # Cross builds (Arm Linux under qemu-user, the bare-metal Cortex-M3 under qemu-system-arm) and
 # `fxr bake`: see cross/CMakeLists.txt.
@@ -101,8 +110,7 @@ add_subdirectory(firmware)
 set(_fxr_deps_builds ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/cross/arm64/build ${CMAKE_BINARY_DIR}/cross/armhf/build
                      ${CMAKE_BINARY_DIR}/cross/m3/build ${CMAKE_BINARY_DIR}/core-m0plus/build ${CMAKE_BINARY_DIR}/fuzz/build)
 add_test(NAME deps_named COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deps/check_deps.sh ${PROJECT_SOURCE_DIR} ${_fxr_deps_builds})
-set_tests_properties(deps_named PROPERTIES
-    DEPENDS "cross_linux_arm64;cross_linux_armhf;cross_cortex_m3;core_integer_rule_cortex_m0plus;fuzz")
+set_tests_properties(deps_named PROPERTIES FIXTURES_REQUIRED "cross_arm64;cross_armhf;cross_m3;core_m0plus;fuzz" TIMEOUT 300)
 
 # The examples (examples/): run as a user runs them, and the custom target through the templates.
 add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples_test.sh $<TARGET_FILE:fxr>

@@ -1,10 +1,14 @@
-# Cross builds and baked bodies (included from tests/CMakeLists.txt, host builds only):
-#   cross_linux_arm64, cross_linux_armhf  the whole project built for Arm Linux, its core tests,
-#                                         golden frames and fxr render run under qemu-user and
-#                                         compared with the host's (linux_arm_test.sh)
-#   cross_cortex_m3                       the bare-metal Cortex-M3 program under qemu-system-arm:
-#                                         its frames' hashes against the host's (m3_test.sh)
-#   bake_cli, BakedBody.* ...             `fxr bake`: the CLI, and a baked header compiled in
+# Cross builds and baked bodies (included from tests/CMakeLists.txt, host builds only). Each cross
+# build is configured and built once, as a CTest fixture (cross_build.sh), and what it built then
+# runs in tests of its own, side by side (cross_run.sh):
+#   cross_build_arm64, cross_build_armhf   the core, fxr_core_tests, fxr_frames and fxr-panel for
+#                                          Arm Linux (no host programs: no GLM, no PNG, no bench)
+#   cross_arm64_core_tests_K, ..._armhf_.. fxr_core_tests under qemu-user, in shards
+#   cross_arm64_frames, cross_armhf_frames fxr_frames under qemu-user: every golden case and 200
+#                                          random scenes, bit-identical to the host's lines
+#   cross_build_m3, cross_m3_frames        the Cortex-M3 program under qemu-system-arm: its frames'
+#                                          hashes against the host's
+#   bake_cli, Baked.* ...                  `fxr bake`: the CLI, and baked headers compiled in
 # A missing cross compiler or qemu makes the cross tests FAIL with what to install, not pass.
 if(CMAKE_CROSSCOMPILING)
     return()  # a cross build is what these tests make; it does not make them again
@@ -35,32 +39,42 @@ gtest_discover_tests(fxr_bake_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME bake_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bake_cli_test.sh $<TARGET_FILE:fxr>
                                ${PROJECT_SOURCE_DIR}/tests/data)
 
-# Each cross test configures and builds a project of its own with -j2 (about a minute on two
-# cores), then runs it under qemu on one: each claims one processor from CTest, so that one test's
-# emulation overlaps another's build.
+# Time limits: three times the longest of each test measured with a second suite running beside it
+# on two cores (README: "How long the suite takes").
 set(_fxr_cross_dir ${CMAKE_BINARY_DIR}/cross)
-function(fxr_cross_test name compiler qemu)
-    find_program(_fxr_${name}_compiler ${compiler})
-    find_program(_fxr_${name}_qemu ${qemu})
-    if(_fxr_${name}_compiler AND _fxr_${name}_qemu)
-        add_test(NAME ${name} COMMAND ${ARGN})
-        set_tests_properties(${name} PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" TIMEOUT 900 PROCESSORS 1)
-    else()
+set(_fxr_cross_env "CMAKE=${CMAKE_COMMAND}")
+function(fxr_cross_fixture arch compiler qemu)
+    find_program(_fxr_${arch}_compiler ${compiler})
+    find_program(_fxr_${arch}_qemu ${qemu})
+    if(NOT _fxr_${arch}_compiler OR NOT _fxr_${arch}_qemu)
         set(_fxr_missing "${compiler} or ${qemu} not found: run scripts/install-deps.sh as root, then re-run cmake")
-        message(WARNING "${_fxr_missing} (${name} will fail until then)")
-        add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -E echo "FAIL: ${_fxr_missing}")
-        set_tests_properties(${name} PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL: ")
+        message(WARNING "${_fxr_missing} (the ${arch} cross tests will fail until then)")
+        add_test(NAME cross_build_${arch} COMMAND ${CMAKE_COMMAND} -E echo "FAIL: ${_fxr_missing}")
+        set_tests_properties(cross_build_${arch} PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL: ")
+        return()
     endif()
+    add_test(NAME cross_build_${arch}
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cross_build.sh ${arch} ${PROJECT_SOURCE_DIR} ${_fxr_cross_dir}/${arch} ${ARGN})
+    # Built with -j2: two processors; started before the short tests (COST).
+    set_tests_properties(cross_build_${arch} PROPERTIES FIXTURES_SETUP cross_${arch} ENVIRONMENT "${_fxr_cross_env}"
+                         PROCESSORS 2 COST 1000 TIMEOUT ${FXR_CROSS_BUILD_TIMEOUT})
+endfunction()
+function(fxr_cross_run name arch timeout)
+    add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cross_run.sh ${arch} ${PROJECT_SOURCE_DIR}
+                                  ${_fxr_cross_dir}/${arch} ${ARGN})
+    set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED cross_${arch} TIMEOUT ${timeout} COST 500)
 endfunction()
 
+set(FXR_CROSS_BUILD_TIMEOUT 900)
 foreach(_fxr_arch_triplet_qemu IN ITEMS "arm64;aarch64-linux-gnu;qemu-aarch64" "armhf;arm-linux-gnueabihf;qemu-arm")
     list(GET _fxr_arch_triplet_qemu 0 _fxr_arch)
     list(GET _fxr_arch_triplet_qemu 1 _fxr_triplet)
     list(GET _fxr_arch_triplet_qemu 2 _fxr_qemu)
-    fxr_cross_test(cross_linux_${_fxr_arch} ${_fxr_triplet}-g++ ${_fxr_qemu}
-                   bash ${CMAKE_CURRENT_SOURCE_DIR}/linux_arm_test.sh ${_fxr_arch} ${PROJECT_SOURCE_DIR}
-                   ${_fxr_cross_dir}/${_fxr_arch} $<TARGET_FILE:fxr>)
+    fxr_cross_fixture(${_fxr_arch} ${_fxr_triplet}-g++ ${_fxr_qemu})
+    foreach(_fxr_shard 0 1)
+        fxr_cross_run(cross_${_fxr_arch}_core_tests_${_fxr_shard} ${_fxr_arch} 600 core_tests ${_fxr_shard} 2)
+    endforeach()
+    fxr_cross_run(cross_${_fxr_arch}_frames ${_fxr_arch} 600 frames $<TARGET_FILE:fxr_frames>)
 endforeach()
-fxr_cross_test(cross_cortex_m3 arm-none-eabi-g++ qemu-system-arm
-               bash ${CMAKE_CURRENT_SOURCE_DIR}/m3_test.sh ${PROJECT_SOURCE_DIR} ${_fxr_cross_dir}/m3
-               $<TARGET_FILE:fxr> $<TARGET_FILE:fxr_ppm_hash>)
+fxr_cross_fixture(m3 arm-none-eabi-g++ qemu-system-arm $<TARGET_FILE:fxr>)
+fxr_cross_run(cross_m3_frames m3 600 frames $<TARGET_FILE:fxr> $<TARGET_FILE:fxr_ppm_hash>)

@@ -8,7 +8,9 @@
 #   - every header a compilation read (ninja's dependency log: `ninja -t deps`);
 #   - every file a link read, libraries and start files included (ld's --dependency-file, which
 #     FXR_RECORD_LINK_INPUTS writes as NAME.link.d beside build.ninja);
-#   - every program CMake found (FILEPATH entries of CMakeCache.txt: compilers, pkg-config, ar, ...);
+#   - every program the build ran (the first word of each of ninja's commands: compilers, ar, ...)
+#     and every program CMake found for the configure or for the tests (FILEPATH entries of
+#     CMakeCache.txt, CMake's own candidates for tools, CMAKE_AR and the like, left to the former);
 # and the programs the test scripts run (the list below).
 # Files of the repository and of the build directories themselves are the project's, not packages'.
 #
@@ -57,8 +59,10 @@ for build in "$@"; do
     grep -qx 'FXR_RECORD_LINK_INPUTS:BOOL=ON' "$build/CMakeCache.txt" ||
         fail "$build was configured without -DFXR_RECORD_LINK_INPUTS=ON: its links are not recorded"
     find "$build" -name '*.link.d' -exec cat {} + | tr ' ' '\n' | sed 's/\\$//' | grep '^/' >>"$used" || true
-    # (GITCOMMAND and COVERAGE_COMMAND are CTest's dashboard tools, which the suite never runs.)
-    grep -vE '^(GITCOMMAND|COVERAGE_COMMAND):' "$build/CMakeCache.txt" |
+    ninja -C "$build" -t commands 2>/dev/null | sed -E 's/(&&|;)/\n/g' | awk '$1 ~ /^\// { print $1 }' >>"$used"
+    # (CMAKE_* are CMake's candidate tools, counted above where a command runs them; GITCOMMAND and
+    # COVERAGE_COMMAND are CTest's dashboard tools, which the suite never runs.)
+    grep -vE '^(CMAKE_[A-Z0-9_]+|GITCOMMAND|COVERAGE_COMMAND):' "$build/CMakeCache.txt" |
         sed -nE 's/^[A-Za-z_0-9]+:FILEPATH=(\/.+)$/\1/p' >>"$used"
 done
 for program in "${script_programs[@]}"; do

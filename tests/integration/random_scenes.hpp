@@ -27,7 +27,9 @@ inline std::string generated_body(std::mt19937_64& random) {
     const int points = 3 + static_cast<int>(random() % 30);
     const int range = random() % 2 == 0 ? 1500 : 900000;  // units of 1/1000
     for (int i = 0; i < points; ++i) {
-        text += "v " + decimal(range) + " " + decimal(range) + " " + decimal(range) + "\n";
+        // One coordinate after another: the operands of + have no order of their own.
+        const std::string x = decimal(range), y = decimal(range), z = decimal(range);
+        text += "v " + x + " " + y + " " + z + "\n";
     }
     const int faces = 1 + static_cast<int>(random() % 40);
     for (int f = 0; f < faces; ++f) {
@@ -56,7 +58,8 @@ inline Lighting random_lighting(std::mt19937_64& random) {
     const auto k = [&random](int most_thousandths) { return Q15{static_cast<std::int32_t>(random() % static_cast<std::uint64_t>(most_thousandths + 1) * kOneQ15 / 1000)}; };
     const auto level = [&random] { return static_cast<std::int32_t>(random() % 256); };
     l.rgb = random() % 3 == 0;
-    l.light_count = 1 + static_cast<std::int32_t>(random() % (random() % 4 == 0 ? kMaxLights : 2));
+    const std::uint64_t most = random() % 4 == 0 ? kMaxLights : 2;  // sequenced: the operands of % are not
+    l.light_count = 1 + static_cast<std::int32_t>(random() % most);
     for (int i = 0; i < l.light_count; ++i) {
         const ChannelLevels levels = l.rgb ? ChannelLevels{level(), level(), level()} : same_level(level());
         Vec3q16 position = random_point(random, 8000);

@@ -129,7 +129,13 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
         // A face seen edge-on may be kept by one cull decision and not the other (a few pixels).
         const double slack = 4 + 0.002 * static_cast<double>(m.covered_int);
         EXPECT_EQ(result.vertex_drawable_mismatch, 0u);
-        EXPECT_LE(result.vertex_err_px, 1.0 / 64);
+        // 1/64 px at up to 240 px per unit of the projection plane (the default scenes, the GLU
+        // comparison of camera_test); the error is of the positions (their Q16.16 rounding), so it
+        // grows with the magnification: a 12 degree field of view on 90 rows is 428 px per unit.
+        const double plane_px = scene.camera.projection.kind == Projection::Kind::lab
+                                    ? std::min(options.width, options.height) / 3.0 * length(scene.camera.eye - scene.camera.target)
+                                    : options.height / 2.0 / std::tan(scene.camera.projection.vertical_degrees.raw / 65536.0 * 3.14159265358979 / 360);
+        EXPECT_LE(result.vertex_err_px, std::max(1.0, plane_px / 240) / 64);
         if (scene.mode == ShadeMode::wire) {
             EXPECT_LE(static_cast<double>(m.coverage_mismatch_1px), slack);
         } else {

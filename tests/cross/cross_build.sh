@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Configures and builds, once, what a cross test runs (a CTest fixture: tests/cross/CMakeLists.txt):
+#   arm64, armhf   the core, fxr_core_tests, fxr_frames and fxr-panel for Arm Linux (Release,
+#                  FXR_WERROR=ON, FXR_HOST_PROGRAMS=OFF: no fxr CLI, no GLM, no PNG, no bench),
+#                  with toolchain/aarch64-linux-gnu.cmake or arm-linux-gnueabihf.cmake
+#   m3             the bodies baked by the host's fxr and the Cortex-M3 program (build_m3.sh)
+# Usage: cross_build.sh arm64|armhf|m3 SOURCE_DIR WORK_DIR [HOST_FXR]   (CMAKE: the cmake to use)
+# A missing cross compiler, qemu or :ARCH library fails, saying what to install.
+set -uo pipefail
+arch=$1
+source_dir=$(realpath "$2")
+work=$3
+cmake=${CMAKE:-cmake}
+fail() { echo "FAIL: $arch: $*"; exit 1; }
+install_hint="install them (as root) with: bash $source_dir/scripts/install-deps.sh"
+mkdir -p "$work" || fail "cannot create $work"
+build=$work/build
+
+if [ "$arch" = m3 ]; then
+    host_fxr=$(realpath "$4")
+    command -v arm-none-eabi-g++ >/dev/null ||
+        fail "arm-none-eabi-g++ not found (gcc-arm-none-eabi, libnewlib-arm-none-eabi, libstdc++-arm-none-eabi-dev); $install_hint"
+    CMAKE=$cmake bash "$source_dir/firmware/baremetal/build_m3.sh" "$host_fxr" "$build" >"$work/build_m3.log" 2>&1 ||
+        { cat "$work/build_m3.log"; fail "baking or building the M3 program failed"; }
+    echo "m3: built $build/fxr-m3.elf"
+    exit 0
+fi
+
+case $arch in
+    arm64) triplet=aarch64-linux-gnu ;;
+    armhf) triplet=arm-linux-gnueabihf ;;
+    *) fail "unknown architecture '$arch' (arm64, armhf or m3)" ;;
+esac
+command -v "$triplet-g++" >/dev/null || fail "$triplet-g++ not found (crossbuild-essential-$arch); $install_hint"
+for lib in libgtest.a libgpiod.so; do
+    [ -e "/usr/lib/$triplet/$lib" ] || fail "/usr/lib/$triplet/$lib missing (the :$arch -dev packages); $install_hint"
+done
+"$cmake" -S "$source_dir" -B "$build" -G Ninja --toolchain "$source_dir/toolchain/$triplet.cmake" \
+    -DCMAKE_BUILD_TYPE=Release -DFXR_WERROR=ON -DFXR_HOST_PROGRAMS=OFF -DFXR_RECORD_LINK_INPUTS=ON \
+    >"$work/configure.log" 2>&1 || { tail -n 30 "$work/configure.log"; fail "configure failed (log: $work/configure.log)"; }
+targets=(fxr_core_tests fxr_frames fxr-panel)
+"$cmake" --build "$build" -j2 --target "${targets[@]}" >"$work/build.log" 2>&1 ||
+    { grep -E 'error|FAILED' -A5 "$work/build.log" | head -n 60; fail "build failed (log: $work/build.log)"; }
+for target in "${targets[@]}"; do
+    path=$(find "$build" -name "$target" -type f -perm -u+x | head -n 1)
+    machine=$(readelf -h "$path" | sed -nE 's/^ *Machine: *//p')
+    case $machine in AArch64 | ARM) ;; *) fail "$path is not an Arm executable (machine: $machine)" ;; esac
+done
+echo "$arch: built ${targets[*]}"

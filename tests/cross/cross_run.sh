@@ -1,0 +1,70 @@
+#!/usr/bin/env bash
+# Runs what cross_build.sh built (its fixture) and checks it against the host:
+#   arm64|armhf core_tests K N   shard K of N of fxr_core_tests under qemu-user
+#   arm64|armhf frames HOST_FRAMES   fxr_frames under qemu-user: every line as the host's fxr_frames
+#                                    writes it (the golden cases and 200 random scenes, with bands)
+#   m3 frames HOST_FXR PPM_HASH      the Cortex-M3 program under qemu-system-arm -M mps2-an385: each
+#                                    frame's hash and drawn faces as `fxr render --preset bench`'s
+# Usage: cross_run.sh ARCH SOURCE_DIR WORK_DIR WHAT ...
+set -uo pipefail
+arch=$1
+source_dir=$(realpath "$2")
+work=$3
+what=$4
+shift 4
+build=$work/build
+fail() { echo "FAIL: $arch $what: $*"; exit 1; }
+install_hint="install them (as root) with: bash $source_dir/scripts/install-deps.sh"
+
+if [ "$arch" = m3 ]; then
+    host_fxr=$(realpath "$1")
+    ppm_hash=$(realpath "$2")
+    command -v qemu-system-arm >/dev/null || fail "qemu-system-arm not found (qemu-system-arm); $install_hint"
+    bash "$source_dir/firmware/baremetal/run_m3.sh" "$build/fxr-m3.elf" >"$work/m3.log" 2>"$work/qemu.log"
+    status=$?
+    [ "$status" -eq 0 ] || { cat "$work/m3.log" "$work/qemu.log"; fail "the M3 program exited with status $status (124: timeout)"; }
+    checked=0
+    for entry in bunny=real/bunny.obj teddy=fer/teddy.obj; do
+        name=${entry%%=*}
+        for mode in wire flat gouraud; do
+            "$host_fxr" render "$source_dir/tests/data/models/${entry#*=}" --preset bench --mode "$mode" \
+                -o "$work/host.ppm" >"$work/out" 2>"$work/err" || fail "host fxr render failed: $(cat "$work/err")"
+            host_hash=$("$ppm_hash" "$work/host.ppm") || fail "fxr_ppm_hash $work/host.ppm failed"
+            host_drawn=$(sed -nE 's/.* ([0-9]+) drawn$/\1/p' "$work/out")
+            expected="$name $mode $host_hash drawn $host_drawn"
+            actual=$(grep -E "^$name $mode " "$work/m3.log")
+            [ "$actual" = "$expected" ] || fail "$name $mode: the M3 printed '$actual', the host's frame is '$expected'"
+            checked=$((checked + 1))
+        done
+    done
+    [ "$(wc -l <"$work/m3.log")" -eq "$checked" ] || { cat "$work/m3.log"; fail "the M3 printed more than the $checked frames"; }
+    echo "cortex-m3: $checked frames bit-identical to the host's (bench scene, bunny and teddy, each mode)"
+    exit 0
+fi
+
+case $arch in
+    arm64) triplet=aarch64-linux-gnu qemu=qemu-aarch64 ;;
+    armhf) triplet=arm-linux-gnueabihf qemu=qemu-arm ;;
+    *) fail "unknown architecture '$arch'" ;;
+esac
+command -v "$qemu" >/dev/null || fail "$qemu not found (qemu-user); $install_hint"
+run_arm() { "$qemu" -L "/usr/$triplet" "$@"; }
+case $what in
+    core_tests)
+        shard=$1 shards=$2
+        GTEST_SHARD_INDEX=$shard GTEST_TOTAL_SHARDS=$shards run_arm "$build/tests/fxr_core_tests" \
+            >"$work/core_tests_$shard.log" 2>&1 ||
+            { grep -E '^\[  FAILED  \]|Failure' -A8 "$work/core_tests_$shard.log" | head -n 60; fail "fxr_core_tests shard $shard failed"; }
+        echo "$arch: fxr_core_tests shard $shard of $shards: $(grep -E '^\[  PASSED  \]' "$work/core_tests_$shard.log")"
+        ;;
+    frames)
+        host_frames=$(realpath "$1")
+        models=$source_dir/tests/data/models cases=$source_dir/tests/golden/cases.txt
+        "$host_frames" "$models" "$cases" 200 >"$work/frames.host" || fail "the host's fxr_frames failed"
+        run_arm "$build/tests/fxr_frames" "$models" "$cases" 200 >"$work/frames.arm" || fail "fxr_frames failed under $qemu"
+        diff "$work/frames.host" "$work/frames.arm" >"$work/frames.diff" ||
+            { head -n 20 "$work/frames.diff"; fail "frames differ from the host's (diff: $work/frames.diff)"; }
+        echo "$arch: $(wc -l <"$work/frames.arm") frames (golden cases, random scenes, and their bands) bit-identical to the host's"
+        ;;
+    *) fail "unknown check '$what'" ;;
+esac
