@@ -83,7 +83,7 @@ fxr_core_rules(fxr_core)
 
 # Targets that only measurement needs (never installed, never linked into a board program), one
 # file each so that they compile side by side; not built where the core is built alone.
-if(NOT FXR_CORE_ONLY OR FXR_FUZZ)
+if(NOT FXR_CORE_ONLY)
     add_library(fxr_measure STATIC measure/intensity8.cpp measure/levels888.cpp measure/face_id.cpp)
     add_library(fxr::measure ALIAS fxr_measure)
     target_link_libraries(fxr_measure PUBLIC fxr_core)

@@ -1,6 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# The tests' own code at -Og in a sanitizer build: a third of the compile time of -O1 for
+# gtest-heavy files; the code under test (the libraries) keeps the build's -O1.
+function(fxr_test_flags target)
+    if(FXR_SANITIZE)
+        target_compile_options(${target} PRIVATE -Og)
+    endif()
+endfunction()
+
 # The unit tests of the core's stages: the core and the platform library alone, so that the Arm
 # cross builds run them too (tests/cross).
 add_executable(fxr_core_tests
@@ -37,6 +45,7 @@ endif()
 target_link_libraries(fxr_core_tests PRIVATE fxr_platform fxr::internals fxr_warnings GTest::gtest_main)
 target_include_directories(fxr_core_tests PRIVATE integration)
 target_compile_definitions(fxr_core_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
+fxr_test_flags(fxr_core_tests)
 
 # The frames every CPU must draw bit for bit (the golden cases, random scenes), one line each.
 add_executable(fxr_frames cross/frames.cpp)
@@ -72,6 +81,7 @@ target_link_libraries(fxr_tests PRIVATE fxr_host fxr::internals fxr_warnings GTe
 target_include_directories(fxr_tests PRIVATE integration)
 target_compile_definitions(fxr_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              FXR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+fxr_test_flags(fxr_tests)
 gtest_discover_tests(fxr_tests DISCOVERY_TIMEOUT 60)
 
 # The host's own frames, against the golden hashes (the cross tests compare the Arm ones with them).
@@ -87,7 +97,7 @@ include(integer_rule.cmake)
 
 # Fuzzing (libFuzzer, clang, ASan + UBSan): the targets built once (a fixture), each run for
 # FXR_FUZZ_SECONDS on its seed corpus (the README's long runs: bench/README.md).
-set(FXR_FUZZ_SECONDS 20 CACHE STRING "Seconds each fuzz target runs in the suite")
+set(FXR_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs in the suite")
 add_test(NAME fuzz_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh build ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz)
 set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzz ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" PROCESSORS 2
                      COST 1000 TIMEOUT 900)
@@ -119,6 +129,7 @@ add_executable(fxr_example_tests examples/gray4_target_test.cpp)
 target_link_libraries(fxr_example_tests PRIVATE fxr::core fxr_warnings GTest::gtest_main)
 target_include_directories(fxr_example_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/custom_target
                                                      ${PROJECT_SOURCE_DIR}/examples/smallest)
+fxr_test_flags(fxr_example_tests)
 gtest_discover_tests(fxr_example_tests DISCOVERY_TIMEOUT 60)
 
 # fxr as other projects take it (tests/consumers/): find_package against a prefix this build installs

@@ -36,8 +36,8 @@ Status arrange_body(const Body& placed, const Placement& placement, std::span<Ve
 
 struct SceneBody {
     Body body;               // arranged into the scene (arrange_body)
-    Box3 box;                // bounding_box(body.positions): the minimax checks trust it to hold them
-    const Palette* palette;  // its colours in an Rgb565Target; nullptr: the target's own
+    Box3 box;                // bounding_box_of(body.positions): the minimax checks trust it to hold them
+    const Palette* palette = nullptr;  // its colours in an Rgb565Target; nullptr: the target's own
 };
 
 enum class DrawOrder : std::uint8_t {

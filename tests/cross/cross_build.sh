@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Configures and builds, once, what a cross test runs (a CTest fixture: tests/cross/CMakeLists.txt):
 #   arm64, armhf   the core, fxr_core_tests, fxr_frames and fxr-panel for Arm Linux (Release,
-#                  FXR_WERROR=ON, FXR_HOST_PROGRAMS=OFF: no fxr CLI, no GLM, no PNG, no bench),
+#                  FXR_WERROR=ON, FXR_HOST_PROGRAMS=OFF: no fxr CLI, no GLM, no PNG, no bench;
+#                  RGB565 alone, as the panel program renders),
 #                  with toolchain/aarch64-linux-gnu.cmake or arm-linux-gnueabihf.cmake
 #   m3             the bodies baked by the host's fxr and the Cortex-M3 program (build_m3.sh)
 # Usage: cross_build.sh arm64|armhf|m3 SOURCE_DIR WORK_DIR [HOST_FXR]   (CMAKE: the cmake to use)
@@ -36,7 +37,7 @@ for lib in libgtest.a libgpiod.so; do
     [ -e "/usr/lib/$triplet/$lib" ] || fail "/usr/lib/$triplet/$lib missing (the :$arch -dev packages); $install_hint"
 done
 "$cmake" -S "$source_dir" -B "$build" -G Ninja --toolchain "$source_dir/toolchain/$triplet.cmake" \
-    -DCMAKE_BUILD_TYPE=Release -DFXR_WERROR=ON -DFXR_HOST_PROGRAMS=OFF -DFXR_RECORD_LINK_INPUTS=ON \
+    -DCMAKE_BUILD_TYPE=Release -DFXR_WERROR=ON -DFXR_HOST_PROGRAMS=OFF -DFXR_TARGET_GRAY8=OFF -DFXR_RECORD_LINK_INPUTS=ON \
     >"$work/configure.log" 2>&1 || { tail -n 30 "$work/configure.log"; fail "configure failed (log: $work/configure.log)"; }
 targets=(fxr_core_tests fxr_frames fxr-panel)
 "$cmake" --build "$build" -j2 --target "${targets[@]}" >"$work/build.log" 2>&1 ||

@@ -52,7 +52,11 @@ run_arm() { "$qemu" -L "/usr/$triplet" "$@"; }
 case $what in
     core_tests)
         shard=$1 shards=$2
+        # Power.AccuracyOverTheWholeRangeEveryN measures the integer power against long double, which
+        # is quad precision in software on aarch64 (33 s under qemu): the integer code is the host's,
+        # and the frames that use it are compared below.
         GTEST_SHARD_INDEX=$shard GTEST_TOTAL_SHARDS=$shards run_arm "$build/tests/fxr_core_tests" \
+            --gtest_filter=-Power.AccuracyOverTheWholeRangeEveryN \
             >"$work/core_tests_$shard.log" 2>&1 ||
             { grep -E '^\[  FAILED  \]|Failure' -A8 "$work/core_tests_$shard.log" | head -n 60; fail "fxr_core_tests shard $shard failed"; }
         echo "$arch: fxr_core_tests shard $shard of $shards: $(grep -E '^\[  PASSED  \]' "$work/core_tests_$shard.log")"

@@ -58,7 +58,8 @@ for build in "$@"; do
     ninja -C "$build" -t deps 2>/dev/null | awk '/^    \// { print $1 }' >>"$used"
     grep -qx 'FXR_RECORD_LINK_INPUTS:BOOL=ON' "$build/CMakeCache.txt" ||
         fail "$build was configured without -DFXR_RECORD_LINK_INPUTS=ON: its links are not recorded"
-    find "$build" -name '*.link.d' -exec cat {} + | tr ' ' '\n' | sed 's/\\$//' | grep '^/' >>"$used" || true
+    # (ld ends the file with a phony rule per input, "PATH:": the inputs once more, left out.)
+    find "$build" -name '*.link.d' -exec cat {} + | tr ' ' '\n' | sed 's/\\$//' | grep '^/' | grep -v ':$' >>"$used" || true
     ninja -C "$build" -t commands 2>/dev/null | sed -E 's/(&&|;)/\n/g' | awk '$1 ~ /^\// { print $1 }' >>"$used"
     # (CMAKE_* are CMake's candidate tools, counted above where a command runs them; GITCOMMAND and
     # COVERAGE_COMMAND are CTest's dashboard tools, which the suite never runs.)
@@ -70,17 +71,25 @@ for program in "${script_programs[@]}"; do
     echo "$path" >>"$used"
 done
 
-sort -u "$used" | while read -r path; do
-    [ -e "$path" ] || continue
-    case $(realpath "$path") in "$source_dir"/*) continue ;; esac
-    for build in "$@"; do case $(realpath "$path") in "$(realpath "$build")"/*) continue 2 ;; esac; done
-    { realpath -s "$path"; realpath "$path"; } | while read -r p; do echo "$path $p"; echo "$path ${p#/usr}"; done
-done | sort -u >"$work/candidates"
+sort -u "$used" >"$work/uniq"
+xargs -d '\n' -a "$work/uniq" realpath -s -m -- >"$work/normal"   # one call each way, a line per path
+xargs -d '\n' -a "$work/uniq" realpath -m -- >"$work/resolved"
+skip=$source_dir
+for build in "$@"; do skip+=" $(realpath -m "$build")"; done
+paste -d ' ' "$work/uniq" "$work/normal" "$work/resolved" | awk -v skip="$skip" '
+    BEGIN { n = split(skip, prefix, " ") }
+    {
+        for (i = 1; i <= n; ++i) if (index($3, prefix[i] "/") == 1) next  # the project'\''s own files
+        for (k = 2; k <= 3; ++k) { print $1 " " $k; if ($k ~ /^\/usr\//) print $1 " " substr($k, 5) }
+    }' | sort -u >"$work/candidates"
 cut -d' ' -f2 "$work/candidates" | sort -u >"$work/paths"
 
-# Owner of each candidate path, from dpkg's file lists (exact lines).
-grep -H -x -F -f "$work/paths" /var/lib/dpkg/info/*.list 2>/dev/null |
-    sed -E 's|^/var/lib/dpkg/info/(.+)\.list:(/.*)$|\2 \1|; s/:(amd64|all)$//' | sort -u >"$work/owners"
+# Owner of each candidate path, from dpkg's file lists: one pass over them, the paths in a table.
+awk -v paths="$work/paths" '
+    BEGIN { while ((getline line < paths) > 0) wanted[line] = 1 }
+    FNR == 1 { package = FILENAME; sub(/^.*\//, "", package); sub(/\.list$/, "", package); sub(/:(amd64|all)$/, "", package) }
+    $0 in wanted { print $0 " " package }
+' /var/lib/dpkg/info/*.list | sort -u >"$work/owners"
 
 # Per used file: fine if any candidate's owner is in the closure; else it names what is missing.
 missing=$work/missing

@@ -10,6 +10,7 @@ add_executable(fxr_panel_tests
 )
 target_link_libraries(fxr_panel_tests PRIVATE fxr_panel_lib fxr_warnings GTest::gtest_main)
 target_compile_definitions(fxr_panel_tests PRIVATE FXR_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+fxr_test_flags(fxr_panel_tests)
 gtest_discover_tests(fxr_panel_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME panel_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/panel_cli_test.sh $<TARGET_FILE:fxr-panel>
@@ -17,3 +18,5 @@ add_test(NAME panel_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/panel_cli_test.sh $<
 add_test(NAME panel_gpiod2_build COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpiod2_build_test.sh ${PROJECT_SOURCE_DIR}
                                          ${CMAKE_CURRENT_BINARY_DIR}/gpiod2_build ${CMAKE_CXX_COMPILER})
 set_tests_properties(panel_gpiod2_build PROPERTIES TIMEOUT 300)
+
+add_test(NAME panel_links COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/panel_links_test.sh $<TARGET_FILE:fxr-panel> ${CMAKE_BINARY_DIR})

@@ -12,8 +12,6 @@
 
 #include <fxr/fxr.hpp>
 
-#include "measure/measure_targets.hpp"
-
 namespace {
 
 constexpr std::size_t kHeader = 52;
@@ -61,11 +59,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const int width = 1 + data[2] % 48, height = 1 + data[3] % 48;
 
     const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    std::vector<std::uint8_t> levels(pixels);
+    std::vector<std::uint16_t> colour(pixels);
     std::vector<std::uint16_t> depth(pixels);
     std::vector<fxr::ScreenVertex> screen(body.positions.size());
     std::vector<std::uint16_t> intensities(body.positions.size());
-    fxr::Intensity8Target target{levels, depth, width, height};
+    fxr::Rgb565Target target{colour, depth, width, height};
     target.clear();
     fxr::RenderStats stats{};
     const fxr::Status status = fxr::render(body, scene, {screen, intensities}, target, stats);

@@ -17,10 +17,11 @@ if [ "$mode" = build ]; then
     fi
     # binutils' ar and ranlib, whether or not llvm-14 (which CMake would prefer beside clang) is there.
     CC=${clang/clang++/clang} CXX=$clang "$cmake" -S "$source_dir" -B "$work/build" -G Ninja -DFXR_FUZZ=ON -DFXR_SANITIZE=ON \
-        -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_AR="$(command -v ar)" \
+        -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+        -DFXR_TARGET_GRAY8=OFF -DCMAKE_AR="$(command -v ar)" \
         -DCMAKE_RANLIB="$(command -v ranlib)" >"$work.configure.log" 2>&1 ||
         { tail -n 30 "$work.configure.log" >&2; exit 1; }
-    "$cmake" --build "$work/build" -j2 >"$work.build.log" 2>&1 || { grep -E 'error|FAILED' -A5 "$work.build.log" | head -n 40 >&2; exit 1; }
+    "$cmake" --build "$work/build" -j2 --target fuzz_obj_parse fuzz_pipeline >"$work.build.log" 2>&1 || { grep -E 'error|FAILED' -A5 "$work.build.log" | head -n 40 >&2; exit 1; }
     echo "fuzz targets built in $work/build"
     exit 0
 fi
