@@ -41,3 +41,9 @@ done
 "$fxr" render --scene tests/data/scenes/ring.scene --eye 0,0.25,0 --target 1.2,0,0 --fov 70 --size 320x240 --mode flat \
     -o "$out/scene_ring.png" >/dev/null
 echo "pictures written to $out"
+# The examples' frames (examples/): the smallest program's (the default scene, white on black) and
+# obj_text's scene, both as fxr render draws them (tests/examples checks that the programs do too).
+"$fxr" render "$models/real/teapot.obj" --color ffffff --background 000000 -o "$out/example_smallest.png" >/dev/null
+"$fxr" render "$models/real/teapot.obj" --size 320x240 --eye 0.9,1.2,2.6 --fov 40 --mode phong --light -2,3,4:ffdcb4 \
+    --sun 1,0.2,-0.5:3c5aff --ambient 255,0.1 --specular 0.5,32 --color ffffff --background 181c18 \
+    -o "$out/example_obj_text.png" >/dev/null

@@ -1,6 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Time limits: every limit is at least four times the longest time the test took with a second
+# suite running beside it on two cores (README: "How long the suite takes"). Tests without one of
+# their own get the ci test preset's 60 s (the longest of them took 12 s).
+
 # The tests' own code at -Og in a sanitizer build: a third of the compile time of -O1 for
 # gtest-heavy files; the code under test (the libraries) keeps the build's -O1.
 function(fxr_test_flags target)
@@ -92,6 +96,7 @@ add_subdirectory(bench)
 # The CLI as a user runs it: exit codes, messages, files written or not.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/errors_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(errors PROPERTIES TIMEOUT 200)  # 47 s beside a second suite
 add_test(NAME scene_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 include(integer_rule.cmake)
 
@@ -100,12 +105,12 @@ include(integer_rule.cmake)
 set(FXR_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs in the suite")
 add_test(NAME fuzz_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh build ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz)
 set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzz ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" PROCESSORS 2
-                     COST 1000 TIMEOUT 900)
+                     COST 1000 TIMEOUT 100)
 foreach(_fxr_target obj_parse pipeline)
     add_test(NAME fuzz_${_fxr_target}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh run ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz
                      ${_fxr_target} ${FXR_FUZZ_SECONDS})
-    set_tests_properties(fuzz_${_fxr_target} PROPERTIES FIXTURES_REQUIRED fuzz COST 500 TIMEOUT 300)
+    set_tests_properties(fuzz_${_fxr_target} PROPERTIES FIXTURES_REQUIRED fuzz COST 500 TIMEOUT 60)
 endforeach()
 
 # Cross builds (Arm Linux under qemu-user, the bare-metal Cortex-M3 under qemu-system-arm) and
@@ -120,7 +125,7 @@ add_subdirectory(firmware)
 set(_fxr_deps_builds ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/cross/arm64/build ${CMAKE_BINARY_DIR}/cross/armhf/build
                      ${CMAKE_BINARY_DIR}/cross/m3/build ${CMAKE_BINARY_DIR}/core-m0plus/build ${CMAKE_BINARY_DIR}/fuzz/build)
 add_test(NAME deps_named COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deps/check_deps.sh ${PROJECT_SOURCE_DIR} ${_fxr_deps_builds})
-set_tests_properties(deps_named PROPERTIES FIXTURES_REQUIRED "cross_arm64;cross_armhf;cross_m3;core_m0plus;fuzz" TIMEOUT 300)
+set_tests_properties(deps_named PROPERTIES FIXTURES_REQUIRED "cross_arm64;cross_armhf;cross_m3;core_m0plus;fuzz" TIMEOUT 60)
 
 # The examples (examples/): run as a user runs them, and the custom target through the templates.
 add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples_test.sh $<TARGET_FILE:fxr>
@@ -145,5 +150,5 @@ foreach(_fxr_kind find_package add_subdirectory fetch_content)
                      ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/consumers/${_fxr_kind} $<TARGET_FILE:fxr>
                      -DCMAKE_BUILD_TYPE=Release)
     set_tests_properties(consumer_${_fxr_kind} PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND};CXX_FLAGS=${_fxr_consumer_flags}"
-                         PROCESSORS 2)
+                         PROCESSORS 2 TIMEOUT 60)
 endforeach()

@@ -40,8 +40,8 @@ gtest_discover_tests(fxr_bake_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME bake_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bake_cli_test.sh $<TARGET_FILE:fxr>
                                ${PROJECT_SOURCE_DIR}/tests/data)
 
-# Time limits: three times the longest of each test measured with a second suite running beside it
-# on two cores (README: "How long the suite takes").
+# Time limits: at least four times the longest of each test measured with a second suite running
+# beside it on two cores (README: "How long the suite takes"): builds 89 s, runs 12 s.
 set(_fxr_cross_dir ${CMAKE_BINARY_DIR}/cross)
 set(_fxr_cross_env "CMAKE=${CMAKE_COMMAND}")
 function(fxr_cross_fixture arch compiler qemu)
@@ -66,16 +66,16 @@ function(fxr_cross_run name arch timeout)
     set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED cross_${arch} TIMEOUT ${timeout} COST 500)
 endfunction()
 
-set(FXR_CROSS_BUILD_TIMEOUT 900)
+set(FXR_CROSS_BUILD_TIMEOUT 400)
 foreach(_fxr_arch_triplet_qemu IN ITEMS "arm64;aarch64-linux-gnu;qemu-aarch64" "armhf;arm-linux-gnueabihf;qemu-arm")
     list(GET _fxr_arch_triplet_qemu 0 _fxr_arch)
     list(GET _fxr_arch_triplet_qemu 1 _fxr_triplet)
     list(GET _fxr_arch_triplet_qemu 2 _fxr_qemu)
     fxr_cross_fixture(${_fxr_arch} ${_fxr_triplet}-g++ ${_fxr_qemu})
     foreach(_fxr_shard 0 1)
-        fxr_cross_run(cross_${_fxr_arch}_core_tests_${_fxr_shard} ${_fxr_arch} 600 core_tests ${_fxr_shard} 2)
+        fxr_cross_run(cross_${_fxr_arch}_core_tests_${_fxr_shard} ${_fxr_arch} 60 core_tests ${_fxr_shard} 2)
     endforeach()
-    fxr_cross_run(cross_${_fxr_arch}_frames ${_fxr_arch} 600 frames $<TARGET_FILE:fxr_frames>)
+    fxr_cross_run(cross_${_fxr_arch}_frames ${_fxr_arch} 60 frames $<TARGET_FILE:fxr_frames>)
 endforeach()
 fxr_cross_fixture(m3 arm-none-eabi-g++ qemu-system-arm $<TARGET_FILE:fxr>)
-fxr_cross_run(cross_m3_frames m3 600 frames $<TARGET_FILE:fxr> $<TARGET_FILE:fxr_ppm_hash>)
+fxr_cross_run(cross_m3_frames m3 60 frames $<TARGET_FILE:fxr> $<TARGET_FILE:fxr_ppm_hash>)
