@@ -18,4 +18,5 @@ target_link_libraries(fxr_panel_lib PUBLIC fxr_platform fxr_gpio_lines PRIVATE f
 
 add_executable(fxr-panel main.cpp)
 target_link_libraries(fxr-panel PRIVATE fxr_panel_lib fxr_warnings)
+target_compile_definitions(fxr-panel PRIVATE FXR_VERSION="${PROJECT_VERSION}")
 set_target_properties(fxr-panel PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

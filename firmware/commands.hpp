@@ -6,6 +6,7 @@
 
 namespace fxr::panel::cmd {
 
+inline constexpr std::uint8_t kNop = 0x00;
 inline constexpr std::uint8_t kSwReset = 0x01;  // software reset: registers to defaults, sleep in
 inline constexpr std::uint8_t kSleepIn = 0x10;
 inline constexpr std::uint8_t kSleepOut = 0x11;
@@ -23,6 +24,37 @@ inline constexpr std::uint8_t kColmod = 0x3A;     // interface pixel format
 // COLMOD 0x55: 65K colours on the RGB interface (bits 6:4 = 101) and 16 bits per pixel on the
 // serial interface (bits 2:0 = 101): RGB565, sent high byte first.
 inline constexpr std::uint8_t kColmodRgb565 = 0x55;
+
+// The ILI9341's power, VCOM, frame-rate and gamma block, sent after the reset and before SLPOUT
+// as the module vendors' sequence has it (the Linux kernel's drm/tiny/ili9341.c, Adafruit's and
+// TFT_eSPI's drivers send the same values): power control B and A, power-on sequence, driver
+// timing A and B, pump ratio, power control 1 (GVDD 4.60 V) and 2, VCOM 1 and 2, frame rate
+// (70 Hz), 3-gamma off, gamma curve 1 and its positive and negative corrections, entry mode,
+// display function control.
+struct RegisterWrite {
+    std::uint8_t code;
+    std::uint8_t count;
+    std::uint8_t parameters[15];
+};
+inline constexpr RegisterWrite kIli9341PowerBlock[] = {
+    {0xCF, 3, {0x00, 0xC1, 0x30}},
+    {0xED, 4, {0x64, 0x03, 0x12, 0x81}},
+    {0xE8, 3, {0x85, 0x00, 0x78}},
+    {0xCB, 5, {0x39, 0x2C, 0x00, 0x34, 0x02}},
+    {0xF7, 1, {0x20}},
+    {0xEA, 2, {0x00, 0x00}},
+    {0xC0, 1, {0x23}},
+    {0xC1, 1, {0x10}},
+    {0xC5, 2, {0x3E, 0x28}},
+    {0xC7, 1, {0x86}},
+    {0xB1, 2, {0x00, 0x1B}},
+    {0xF2, 1, {0x00}},
+    {0x26, 1, {0x01}},
+    {0xE0, 15, {0x0F, 0x31, 0x2B, 0x0C, 0x0E, 0x08, 0x4E, 0xF1, 0x37, 0x07, 0x10, 0x03, 0x0E, 0x09, 0x00}},
+    {0xE1, 15, {0x00, 0x0E, 0x14, 0x03, 0x11, 0x07, 0x31, 0xC1, 0x48, 0x08, 0x0F, 0x0C, 0x31, 0x36, 0x0F}},
+    {0xB7, 1, {0x07}},
+    {0xB6, 4, {0x08, 0x82, 0x27, 0x00}},
+};
 
 // Datasheet timing (ST7789V 9.1.2/9.1.12, ILI9341 8.2.2/8.2.12, reset timing 15.4 and 19.3.4), in us.
 inline constexpr std::uint32_t kResetPulseMinUs = 10;         // tRW: RESX low at least 10 us

@@ -25,6 +25,8 @@ public:
     // DC high, RESET high (running), backlight low (off). The chip and every request are released
     // by the destructor. On failure returns a message naming the chip or line and the reason.
     static Problem open(const std::string& chip_path, const LineOffsets& offsets, std::unique_ptr<GpioLines>& lines);
+    // The chip's label (gpiodetect's middle column), for finding the header's chip (gpio_chip.hpp).
+    static Problem read_label(const std::string& chip_path, std::string& label);
     // "libgpiod 1.x" or "libgpiod 2.x": the API this build uses.
     static const char* api();
 

@@ -53,6 +53,13 @@ private:
 
 const char* GpioLines::api() { return "libgpiod 1.x"; }
 
+Problem GpioLines::read_label(const std::string& chip_path, std::string& label) {
+    const ChipHandle chip(gpiod_chip_open(chip_path.c_str()));
+    if (!chip) return gpio_error("cannot open GPIO chip " + chip_path, errno);
+    label = gpiod_chip_label(chip.get());
+    return std::nullopt;
+}
+
 Problem GpioLines::open(const std::string& chip_path, const LineOffsets& offsets, std::unique_ptr<GpioLines>& lines) {
     ChipHandle chip(gpiod_chip_open(chip_path.c_str()));
     if (!chip) return gpio_error("cannot open GPIO chip " + chip_path, errno);

@@ -19,6 +19,7 @@ using ChipHandle = std::unique_ptr<gpiod_chip, Freer<gpiod_chip, gpiod_chip_clos
 using RequestHandle = std::unique_ptr<gpiod_line_request, Freer<gpiod_line_request, gpiod_line_request_release>>;
 using SettingsHandle = std::unique_ptr<gpiod_line_settings, Freer<gpiod_line_settings, gpiod_line_settings_free>>;
 using LineConfigHandle = std::unique_ptr<gpiod_line_config, Freer<gpiod_line_config, gpiod_line_config_free>>;
+using ChipInfoHandle = std::unique_ptr<gpiod_chip_info, Freer<gpiod_chip_info, gpiod_chip_info_free>>;
 using RequestConfigHandle =
     std::unique_ptr<gpiod_request_config, Freer<gpiod_request_config, gpiod_request_config_free>>;
 
@@ -60,6 +61,15 @@ bool add_output(gpiod_line_config* config, std::optional<unsigned> offset, bool 
 } // namespace
 
 const char* GpioLines::api() { return "libgpiod 2.x"; }
+
+Problem GpioLines::read_label(const std::string& chip_path, std::string& label) {
+    const ChipHandle chip(gpiod_chip_open(chip_path.c_str()));
+    if (!chip) return gpio_error("cannot open GPIO chip " + chip_path, errno);
+    const ChipInfoHandle info(gpiod_chip_get_info(chip.get()));
+    if (!info) return gpio_error("cannot read the label of GPIO chip " + chip_path, errno);
+    label = gpiod_chip_info_get_label(info.get());
+    return std::nullopt;
+}
 
 Problem GpioLines::open(const std::string& chip_path, const LineOffsets& offsets, std::unique_ptr<GpioLines>& lines) {
     ChipHandle chip(gpiod_chip_open(chip_path.c_str()));

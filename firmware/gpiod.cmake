@@ -11,6 +11,7 @@ else()
 endif()
 message(STATUS "fxr-panel: libgpiod ${LIBGPIOD_VERSION}, using ${fxr_gpio_source}")
 
-add_library(fxr_gpio_lines STATIC ${CMAKE_CURRENT_LIST_DIR}/${fxr_gpio_source} ${CMAKE_CURRENT_LIST_DIR}/gpio_error.cpp)
+add_library(fxr_gpio_lines STATIC ${CMAKE_CURRENT_LIST_DIR}/${fxr_gpio_source} ${CMAKE_CURRENT_LIST_DIR}/gpio_error.cpp
+                           ${CMAKE_CURRENT_LIST_DIR}/gpio_chip.cpp)
 target_include_directories(fxr_gpio_lines PUBLIC ${CMAKE_CURRENT_LIST_DIR})
 target_link_libraries(fxr_gpio_lines PUBLIC PkgConfig::LIBGPIOD PRIVATE fxr_warnings)

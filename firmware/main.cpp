@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gpio_lines.hpp"
 #include "panel_program.hpp"
 
 namespace {
@@ -22,6 +23,10 @@ int main(int argc, char** argv) {
     for (const std::string_view arg : args) {
         if (arg == "--help" || arg == "-h") {
             std::cout << fxr::panel::panel_usage();
+            return 0;
+        }
+        if (arg == "--version") {
+            std::cout << "fxr-panel " << FXR_VERSION << " (" << fxr::panel::GpioLines::api() << ")\n";
             return 0;
         }
     }

@@ -18,6 +18,12 @@ Problem PanelDriver::command(std::uint8_t code, std::span<const std::uint8_t> pa
 
 Problem PanelDriver::start() {
     if (auto problem = transport_.set_line(Line::backlight, false)) return problem;
+    // A NOP before the reset pulse: on a module without chip select (SPI mode 3) the first transfer
+    // raises the clock to its idle level, an edge the controller counts as a bit; the reset then
+    // starts its byte afresh, so every later byte arrives whole.
+    const std::uint8_t nop[1] = {cmd::kNop};
+    if (auto problem = transport_.set_line(Line::dc, false)) return problem;
+    if (auto problem = transport_.write(nop)) return problem;
     if (auto problem = transport_.set_line(Line::dc, true)) return problem;
     // Reset pulse: RESX low for twice tRW, then the 120 ms the controller needs before SLPOUT.
     if (auto problem = transport_.set_line(Line::reset, false)) return problem;
@@ -27,6 +33,11 @@ Problem PanelDriver::start() {
     // SWRESET as well: a board without a reset line, or a controller left in an odd state.
     if (auto problem = command(cmd::kSwReset)) return problem;
     transport_.delay_us(cmd::kSleepOutAfterResetUs);
+    if (spec_.controller == Controller::ili9341) {
+        for (const cmd::RegisterWrite& r : cmd::kIli9341PowerBlock) {
+            if (auto problem = command(r.code, std::span(r.parameters, r.count))) return problem;
+        }
+    }
     if (auto problem = command(cmd::kSleepOut)) return problem;
     // 5 ms would do for the next command; 120 ms lets the supply settle and allows SLPIN at any time.
     transport_.delay_us(cmd::kSleepInAfterSleepOutUs);

@@ -36,7 +36,8 @@ public:
 
     const Geometry& geometry() const { return geometry_; }
 
-    // Backlight off, reset pulse, SWRESET, SLPOUT, COLMOD, MADCTL, INVON/INVOFF, NORON. The display
+    // Backlight off, NOP, reset pulse, SWRESET, (on the ILI9341 its power block, commands.hpp),
+    // SLPOUT, COLMOD, MADCTL, INVON/INVOFF, NORON. The display
     // stays off (showing nothing of GRAM's power-on contents) until display_on().
     Problem start();
     // Writes `window` of `frame` (RGB565, geometry().width x height, row-major).

@@ -7,8 +7,32 @@
 namespace fxr::panel {
 
 Module module_for(const PanelSpec& spec) {
-    return {spec.controller, spec.glass_width, spec.glass_height, spec.bgr, spec.invert};
+    return {spec.controller, spec.glass_width, spec.glass_height, spec.bgr, spec.invert,
+            spec.controller == Controller::ili9341};
 }
+
+namespace {
+
+// The ILI9341's registers the emulator records but does not model, with their parameter counts
+// (datasheet 8.3: power control A/B/1/2, power-on sequence, driver timing A/B, pump ratio, VCOM
+// 1/2, frame rate, 3-gamma enable, gamma set, positive/negative gamma, entry mode, display function).
+struct RecordedRegister {
+    std::uint8_t code;
+    std::size_t parameters;
+};
+constexpr RecordedRegister kIli9341Recorded[] = {
+    {0xCB, 5}, {0xCF, 3}, {0xC0, 1}, {0xC1, 1}, {0xED, 4}, {0xE8, 3}, {0xEA, 2}, {0xF7, 1}, {0xC5, 2},
+    {0xC7, 1}, {0xB1, 2}, {0xF2, 1}, {0x26, 1}, {0xE0, 15}, {0xE1, 15}, {0xB7, 1}, {0xB6, 4}};
+
+std::optional<std::size_t> recorded_parameters(Controller controller, std::uint8_t code) {
+    if (controller != Controller::ili9341) return std::nullopt;
+    for (const RecordedRegister& r : kIli9341Recorded) {
+        if (r.code == code) return r.parameters;
+    }
+    return std::nullopt;
+}
+
+} // namespace
 
 PanelEmulator::PanelEmulator(const Module& module)
     : module_(module), gram_(static_cast<std::size_t>(kGramColumns * kGramRows)) {
@@ -42,6 +66,14 @@ void PanelEmulator::reset_registers() {
     command_.reset();
     writing_ = false;
     high_byte_.reset();
+    recorded_.clear();
+}
+
+std::vector<std::uint8_t> PanelEmulator::register_value(std::uint8_t code) const {
+    for (const auto& [recorded_code, parameters] : recorded_) {
+        if (recorded_code == code) return parameters;
+    }
+    return {};
 }
 
 Problem PanelEmulator::set_line(Line line, bool high) {
@@ -55,6 +87,7 @@ Problem PanelEmulator::set_line(Line line, bool high) {
         if (!high) {
             reset_low_since_ = now_us_;
             reset_registers();
+            pending_bit_count_ = 0;  // the serial interface starts a new byte
         } else {
             require_gap(reset_low_since_, cmd::kResetPulseMinUs, "reset pulse shorter than tRW");
             reset_done_at_ = now_us_;
@@ -66,22 +99,41 @@ Problem PanelEmulator::set_line(Line line, bool high) {
 void PanelEmulator::delay_us(std::uint32_t microseconds) { now_us_ += microseconds; }
 
 Problem PanelEmulator::write(std::span<const std::uint8_t> bytes) {
+    // Without chip select the controller samples every clock edge: the first transfer in SPI mode
+    // 3 raises the clock from low to its idle level, a rising edge that shifts in one bit (MOSI
+    // low), and every later byte arrives one bit late, until a reset restarts the byte.
+    const bool first_edge = !module_.chip_select && !clock_idle_high_;
+    clock_idle_high_ = true;
     if (in_reset()) {
         violation(std::to_string(bytes.size()) + " bytes sent while RESX is low");
         return std::nullopt;
     }
+    if (first_edge) {
+        pending_bit_count_ = 1;
+        pending_bits_ = 0;
+    }
     for (const std::uint8_t byte : bytes) {
-        if (!dc_high_) {
-            begin_command(byte);
-        } else if (writing_) {
-            pixel_byte(byte);
-        } else if (command_) {
-            parameter(byte);
-        } else {
-            violation("a data byte without a command");
+        if (pending_bit_count_ == 0) {
+            byte_in(byte);
+            continue;
         }
+        const int n = pending_bit_count_;
+        byte_in(static_cast<std::uint8_t>((pending_bits_ << (8 - n)) | (byte >> n)));
+        pending_bits_ = static_cast<std::uint8_t>(byte & ((1 << n) - 1));
     }
     return std::nullopt;
+}
+
+void PanelEmulator::byte_in(std::uint8_t byte) {
+    if (!dc_high_) {
+        begin_command(byte);
+    } else if (writing_) {
+        pixel_byte(byte);
+    } else if (command_) {
+        parameter(byte);
+    } else {
+        violation("a data byte without a command");
+    }
 }
 
 void PanelEmulator::begin_command(std::uint8_t code) {
@@ -114,6 +166,7 @@ void PanelEmulator::begin_command(std::uint8_t code) {
     case cmd::kInvertOff: inverted_ = false; break;
     case cmd::kDisplayOn: display_on_ = true; break;
     case cmd::kDisplayOff: display_on_ = false; break;
+    case cmd::kNop:
     case cmd::kNormalOn: break;
     case cmd::kMemoryWrite:
         if ((colmod_ & 0x07) != 0x05) violation("RAMWR with COLMOD not 16 bits per pixel");
@@ -127,6 +180,11 @@ void PanelEmulator::begin_command(std::uint8_t code) {
     case cmd::kMadctl:
     case cmd::kColmod: break;  // parameters follow
     default: {
+        if (recorded_parameters(module_.controller, code)) {
+            std::erase_if(recorded_, [code](const auto& r) { return r.first == code; });
+            recorded_.emplace_back(code, std::vector<std::uint8_t>{});
+            break;
+        }
         char text[48];
         std::snprintf(text, sizeof text, "unsupported command 0x%02X", code);
         violation(text);
@@ -139,9 +197,14 @@ void PanelEmulator::parameter(std::uint8_t byte) {
     commands_.back().parameters.push_back(byte);
     const bool is_range = *command_ == cmd::kColumnSet || *command_ == cmd::kRowSet;
     const bool is_byte = *command_ == cmd::kMadctl || *command_ == cmd::kColmod;
-    const std::size_t expected = is_range ? 4 : is_byte ? 1 : 0;
+    const std::optional<std::size_t> recorded = recorded_parameters(module_.controller, *command_);
+    const std::size_t expected = recorded ? *recorded : is_range ? 4 : is_byte ? 1 : 0;
     if (parameters_.size() > expected) {
         violation("an extra parameter byte");
+        return;
+    }
+    if (recorded) {
+        recorded_.back().second.push_back(byte);
         return;
     }
     if (parameters_.size() < expected) return;
@@ -194,7 +257,8 @@ std::vector<std::uint16_t> PanelEmulator::visible() const {
     const bool invert = inverted_ != module_.inverted_glass;
     for (int row = 0; row < module_.glass_height; ++row) {
         for (int column = 0; column < module_.glass_width; ++column) {
-            std::uint16_t p = gram_[static_cast<std::size_t>(row * kGramColumns + column)];
+            const int gram_column = module_.mirrored_columns ? module_.glass_width - 1 - column : column;
+            std::uint16_t p = gram_[static_cast<std::size_t>(row * kGramColumns + gram_column)];
             if (swap_red_blue) p = static_cast<std::uint16_t>((p & 0x07E0) | (p >> 11) | ((p & 0x1F) << 11));
             if (invert) p = static_cast<std::uint16_t>(~p);
             image[static_cast<std::size_t>(row * module_.glass_width + column)] = p;

@@ -1,8 +1,10 @@
 // A panel emulator: a Transport that decodes the byte stream as an ST7789 / ILI9341 does (DC level,
-// RESX, SWRESET, SLPIN/SLPOUT, COLMOD, MADCTL MY/MX/MV/BGR, INVON/INVOFF, DISPON/DISPOFF, CASET,
-// RASET, RAMWR with the address counter wrapping inside the window) into an emulated GRAM, shows
-// what the glass would, and keeps a virtual clock advanced by the delays so that the datasheet's
-// timing rules can be checked.
+// RESX, NOP, SWRESET, SLPIN/SLPOUT, COLMOD, MADCTL MY/MX/MV/BGR, INVON/INVOFF, DISPON/DISPOFF,
+// CASET, RASET, RAMWR with the address counter wrapping inside the window; the ILI9341's power,
+// VCOM, frame-rate and gamma registers) into an emulated GRAM, shows what the glass would as the
+// module mounts it, and keeps a virtual clock advanced by the delays so that the datasheet's
+// timing rules can be checked. A module without chip select sees the bus's bits as the
+// controller's shift register does: the clock's first edge in SPI mode 3 counts as a bit.
 #pragma once
 
 #include <cstdint>
@@ -19,13 +21,16 @@ namespace fxr::panel {
 // The module as built: what the driver's settings must match for a correct picture.
 struct Module {
     Controller controller;
-    int glass_width;      // visible GRAM columns 0..glass_width-1
-    int glass_height;     // visible GRAM rows 0..glass_height-1
-    bool bgr_filter;      // colour filter B,G,R: colours right only with MADCTL BGR set
-    bool inverted_glass;  // shows inverted levels: colours right only after INVON
+    int glass_width;        // visible GRAM columns 0..glass_width-1
+    int glass_height;       // visible GRAM rows 0..glass_height-1
+    bool bgr_filter;        // colour filter B,G,R: colours right only with MADCTL BGR set
+    bool inverted_glass;    // shows inverted levels: colours right only after INVON
+    bool mirrored_columns;  // GRAM column 0 at the viewer's right (the common ILI9341 modules)
+    bool chip_select = true;  // false: CS tied low, the controller counts bits from its reset on
 };
 
-// The module a spec is right for.
+// The module a spec is right for: the spec's glass, colour order and inversion, mounted as the
+// controller's common modules are (panel_geometry.hpp, madctl_order).
 Module module_for(const PanelSpec& spec);
 
 class PanelEmulator final : public Transport {
@@ -57,6 +62,10 @@ public:
         bool high;
     };
     const std::vector<CommandRecord>& commands() const { return commands_; }
+    // The last parameters written to a register without an effect on the picture here (the
+    // ILI9341's power, VCOM, frame-rate, gamma, entry-mode and display-function registers); empty
+    // when never written since the reset.
+    std::vector<std::uint8_t> register_value(std::uint8_t code) const;
     const std::vector<LineRecord>& line_changes() const { return line_changes_; }
     // Each broken datasheet rule (timing, bytes in reset, a write without a window, an unknown
     // command), as a message with the virtual time.
@@ -65,6 +74,7 @@ public:
 
 private:
     void reset_registers();
+    void byte_in(std::uint8_t byte);
     void begin_command(std::uint8_t code);
     void parameter(std::uint8_t byte);
     void pixel_byte(std::uint8_t byte);
@@ -89,6 +99,12 @@ private:
     bool writing_ = false;
     int x_ = 0, y_ = 0;
     std::optional<std::uint8_t> high_byte_;
+    // Registers only recorded: code -> parameters, from a table of the module's controller.
+    std::vector<std::pair<std::uint8_t, std::vector<std::uint8_t>>> recorded_;
+    // The serial interface without chip select: bits of the next byte already shifted in.
+    bool clock_idle_high_ = false;  // SPI mode 3's idle level, reached at the first transfer
+    int pending_bit_count_ = 0;
+    std::uint8_t pending_bits_ = 0;
     std::vector<CommandRecord> commands_;
     std::vector<LineRecord> line_changes_;
     std::vector<std::string> violations_;

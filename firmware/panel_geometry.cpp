@@ -16,21 +16,27 @@ PanelSpec default_spec(Controller controller) {
     return spec;
 }
 
+std::uint8_t madctl_order(Controller controller, int rotation) {
+    constexpr std::uint8_t kSt7789[4] = {0, kMadctlMX | kMadctlMV, kMadctlMX | kMadctlMY, kMadctlMY | kMadctlMV};
+    constexpr std::uint8_t kIli9341[4] = {kMadctlMX, kMadctlMV, kMadctlMY, kMadctlMX | kMadctlMY | kMadctlMV};
+    return (controller == Controller::ili9341 ? kIli9341 : kSt7789)[rotation & 3];
+}
+
 Geometry geometry(const PanelSpec& spec) {
-    constexpr std::uint8_t kMadctlForRotation[4] = {0, kMadctlMX | kMadctlMV, kMadctlMX | kMadctlMY,
-                                                    kMadctlMY | kMadctlMV};
-    const int rotation = spec.rotation & 3;
-    const bool turned = (rotation & 1) != 0;
+    const std::uint8_t order = madctl_order(spec.controller, spec.rotation);
+    const bool exchanged = (order & kMadctlMV) != 0;
     const int spare_columns = kGramColumns - spec.glass_width;  // beyond the glass's right edge
     const int spare_rows = kGramRows - spec.glass_height;       // below the glass's bottom edge
-    // Frame x runs along GRAM columns (rotations 0, 2) or rows (1, 3); frame y the other one.
-    const int offsets[4][2] = {{0, 0}, {0, spare_columns}, {spare_columns, spare_rows}, {spare_rows, 0}};
+    // CASET addresses GRAM columns (rows after MV), RASET the other axis; a mirrored axis starts
+    // counting at the far end of GRAM, past the spare part.
+    const int column_axis_spare = (order & kMadctlMX) != 0 ? spare_columns : 0;
+    const int row_axis_spare = (order & kMadctlMY) != 0 ? spare_rows : 0;
     Geometry g{};
-    g.width = turned ? spec.glass_height : spec.glass_width;
-    g.height = turned ? spec.glass_width : spec.glass_height;
-    g.column_offset = spec.offset ? (*spec.offset)[0] : offsets[rotation][0];
-    g.row_offset = spec.offset ? (*spec.offset)[1] : offsets[rotation][1];
-    g.madctl = static_cast<std::uint8_t>(kMadctlForRotation[rotation] | (spec.bgr ? kMadctlBGR : 0));
+    g.width = exchanged ? spec.glass_height : spec.glass_width;
+    g.height = exchanged ? spec.glass_width : spec.glass_height;
+    g.column_offset = spec.offset ? (*spec.offset)[0] : exchanged ? row_axis_spare : column_axis_spare;
+    g.row_offset = spec.offset ? (*spec.offset)[1] : exchanged ? column_axis_spare : row_axis_spare;
+    g.madctl = static_cast<std::uint8_t>(order | (spec.bgr ? kMadctlBGR : 0));
     return g;
 }
 

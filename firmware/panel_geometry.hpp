@@ -49,10 +49,16 @@ struct Geometry {
     std::uint8_t madctl;
 };
 
-// Rotation r uses MADCTL 0, MX|MV, MX|MY, MY|MV. The glass sits at GRAM columns 0..glass_width-1,
-// rows 0..glass_height-1; a mirrored address runs from the far end of GRAM, so a mirrored axis
-// needs the offset (GRAM extent - glass extent): 80 rows in rotation 2 and 80 columns in
-// rotation 3 for a 240x240 glass, none for 240x320.
+// MADCTL's address order for rotation 0..3, as the drivers people run send it (the Linux kernel's
+// panel drivers, Adafruit's, TFT_eSPI). The modules mount their glass differently: an ST7789
+// module shows GRAM column 0 at the viewer's left (0, MX|MV, MX|MY, MY|MV), the common ILI9341
+// modules at the right, so their upright portrait has MX set (MX, MV, MY, MX|MY|MV).
+std::uint8_t madctl_order(Controller controller, int rotation);
+
+// The frame's size, offsets and MADCTL (madctl_order and BGR). The glass sits at GRAM columns
+// 0..glass_width-1, rows 0..glass_height-1; a mirrored address (MX, MY) runs from the far end of
+// GRAM, so a mirrored axis needs the offset (GRAM extent - glass extent): on a 240x240 ST7789
+// glass 80 rows in rotation 2 and 80 columns in rotation 3, none for 240x320.
 Geometry geometry(const PanelSpec& spec);
 
 // A message if the spec cannot work: a glass larger than GRAM, a rotation outside 0..3, or an

@@ -20,7 +20,9 @@ const char* const kPanelUsage =
     "  --spidev PATH             SPI device (default /dev/spidev0.0)\n"
     "  --speed HZ                SPI clock, e.g. 32000000 or 62.5M (default 32M)\n"
     "  --spi-mode 0..3           SPI mode (default 0; 3 for modules without chip select)\n"
-    "  --gpiochip NAME           GPIO chip (default gpiochip0)\n"
+    "  --gpiochip NAME|auto      GPIO chip, e.g. gpiochip0 (default auto: the one labelled as below)\n"
+    "  --gpiochip-label PATTERN  its label must match (default pinctrl-*: a Raspberry Pi's header;\n"
+    "                            any: no check)\n"
     "  --dc N  --reset N|none  --backlight N|none   line offsets (default 25, 27, 24)\n"
     "  --full-refresh-every K    send every K-th frame whole (default 0: only the first)\n"
     "  --turn DEG                the eye's turn about the vertical axis per frame (default 2)\n"
@@ -29,14 +31,6 @@ const char* const kPanelUsage =
     "  --emulate OUT.ppm         drive an emulated panel instead and write what it shows\n"
     "  --frames N                stop after N frames (default: at SIGINT / SIGTERM)\n"
     "  --stats                   print bytes, windows and transfers per frame at the end\n";
-
-std::string gpiochip_path(std::string_view name) {
-    if (!name.empty() && name.front() == '/') return std::string(name);
-    if (!name.empty() && std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-        return "/dev/gpiochip" + std::string(name);
-    }
-    return "/dev/" + std::string(name);
-}
 
 PanelSpec PanelOptions::spec() const {
     PanelSpec spec = default_spec(controller);
@@ -105,7 +99,7 @@ std::string_view trim(std::string_view s) {
 // Options that take a value and are not settings.
 constexpr std::string_view kRunOptions[] = {"--config", "--emulate", "--frames"};
 constexpr std::string_view kSettingNames[] = {"panel", "panel-size", "rotation", "bgr", "invert", "offset",
-                                              "spidev", "speed", "spi-mode", "gpiochip", "dc", "reset",
+                                              "spidev", "speed", "spi-mode", "gpiochip", "gpiochip-label", "dc", "reset",
                                               "backlight", "full-refresh-every", "turn"};
 
 bool is_setting_option(std::string_view arg) {
@@ -151,8 +145,11 @@ Problem apply_setting(std::string_view name, std::string_view value, PanelOption
         if (!mode) return bad("0, 1, 2 or 3");
         o.spi_mode = static_cast<std::uint8_t>(*mode);
     } else if (name == "gpiochip") {
-        if (value.empty()) return bad("a chip such as gpiochip0");
-        o.gpiochip = gpiochip_path(value);
+        if (value.empty()) return bad("a chip such as gpiochip0, or auto");
+        o.gpiochip.device = value == "auto" ? std::nullopt : std::optional(gpiochip_path(value));
+    } else if (name == "gpiochip-label") {
+        if (value.empty()) return bad("a label pattern such as pinctrl-*, or any");
+        o.gpiochip.label = std::string(value);
     } else if (name == "dc" || name == "reset" || name == "backlight") {
         const auto line = parse_unsigned(value, 1023);
         if (name == "dc") {

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gpio_chip.hpp"
 #include "panel_geometry.hpp"
 #include "transport.hpp"
 
@@ -26,7 +27,7 @@ struct PanelOptions {
     std::string spidev = "/dev/spidev0.0";
     std::uint32_t speed_hz = 32'000'000;
     std::uint8_t spi_mode = 0;
-    std::string gpiochip = "/dev/gpiochip0";
+    ChipRequest gpiochip;  // default: the chip labelled pinctrl-* (the header's on every Raspberry Pi)
     unsigned dc_line = 25;
     std::optional<unsigned> reset_line = 27;      // none: not wired
     std::optional<unsigned> backlight_line = 24;  // none: not wired (always lit)
@@ -51,9 +52,6 @@ Problem apply_config_text(std::string_view text, const std::string& source, Pane
 // into `scene_args`. Returns a message for bad usage.
 Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& options,
                          std::vector<std::string_view>& scene_args);
-
-// "gpiochip0", "0" or "/dev/gpiochip0" -> "/dev/gpiochip0".
-std::string gpiochip_path(std::string_view name);
 
 extern const char* const kPanelUsage;
 

@@ -50,7 +50,10 @@ Problem SpidevTransport::open(const SpidevSettings& settings, std::unique_ptr<Sp
     if (auto problem = open_spidev(settings.device, settings.speed_hz, settings.mode, fd)) return problem;
     std::unique_ptr<SpidevTransport> opened(
         new SpidevTransport(std::move(fd), settings.device, settings.speed_hz, read_spidev_bufsiz()));
-    if (auto problem = GpioLines::open(settings.gpiochip, settings.lines, opened->lines_)) return problem;
+    const std::vector<FoundChip> chips = list_gpio_chips("/dev", GpioLines::read_label);
+    std::string chip_path;
+    if (auto problem = choose_gpio_chip(chips, settings.gpiochip, chip_path)) return problem;
+    if (auto problem = GpioLines::open(chip_path, settings.lines, opened->lines_)) return problem;
     transport = std::move(opened);
     return std::nullopt;
 }

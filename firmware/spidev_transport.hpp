@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "gpio_chip.hpp"
 #include "gpio_lines.hpp"
 #include "transport.hpp"
 #include "unique_fd.hpp"
@@ -17,7 +18,7 @@ struct SpidevSettings {
     std::string device;   // /dev/spidevB.C
     std::uint32_t speed_hz;
     std::uint8_t mode;    // SPI mode 0..3 (CPOL, CPHA)
-    std::string gpiochip; // /dev/gpiochipN
+    ChipRequest gpiochip;  // the chip by device, label or both
     LineOffsets lines;
 };
 
@@ -27,7 +28,8 @@ std::size_t read_spidev_bufsiz(const char* path = "/sys/module/spidev/parameters
 
 class SpidevTransport final : public Transport {
 public:
-    // Opens the device (mode, 8 bits per word, max speed set by ioctl) and then the lines. On
+    // Opens the device (mode, 8 bits per word, max speed set by ioctl), finds the GPIO chip
+    // (choose_gpio_chip over /dev's chips) and requests the lines. On
     // failure returns a message naming the device and the reason, with a hint for a missing device
     // (SPI not enabled) or a missing permission; everything opened so far is closed again.
     static Problem open(const SpidevSettings& settings, std::unique_ptr<SpidevTransport>& transport);

@@ -49,7 +49,7 @@ const char* const kCompareOptionsUsage =
     "                        --diff then maps the position with the most bad pixels\n"
     "  --panels              the --diff file shows core | float reference | heat map side by side\n";
 
-std::string compare_usage() { return std::string(kCompareHeadUsage) + kSceneUsage + kCompareOptionsUsage; }
+std::string compare_usage() { return std::string(kCompareHeadUsage) + kSizeUsage + kSceneUsage + kCompareOptionsUsage; }
 
 namespace {
 

@@ -22,7 +22,7 @@ std::string render_usage() {
                        "                        buffers (strip rendering for small RAM; the same image)\n"
                        "  --scene FILE          render the bodies a scene file places (docs/scenes.md) instead of MODEL\n"
                        "  --stats               with --scene: also count the pixel writes a nearest-first order saves\n") +
-           kSceneUsage;
+           kSizeUsage + kSceneUsage;
 }
 
 namespace {

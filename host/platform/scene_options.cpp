@@ -9,8 +9,9 @@
 
 namespace fxr::host {
 
+const char* const kSizeUsage = "  --size WxH            frame size in pixels, 1..4096 each (default 240x240)\n";
+
 const char* const kSceneUsage =
-    "  --size WxH            frame size in pixels, 1..4096 each (default 240x240)\n"
     "  --mode MODE           wire | flat | gouraud | phong (default gouraud)\n"
     "  --cull METHOD         scene (plane test, 6.1) | screen (orientation, 6.3) | none (default scene)\n"
     "  --eye X,Y,Z           eye O (default 1,1,3)\n"

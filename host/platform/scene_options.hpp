@@ -65,6 +65,8 @@ void finish_scene_options(SceneOptions& options);
 std::optional<std::string> parse_scene_options(std::span<const std::string_view> args, SceneOptions& options);
 
 // The help text of the scene options.
+// The scene options' help: --size apart (fxr-panel takes the size from the panel).
+extern const char* const kSizeUsage;
 extern const char* const kSceneUsage;
 
 } // namespace fxr::host

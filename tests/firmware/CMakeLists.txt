@@ -7,6 +7,7 @@ add_executable(fxr_panel_tests
     config_test.cpp
     changed_spans_test.cpp
     spidev_test.cpp
+    gpio_chip_test.cpp
 )
 target_link_libraries(fxr_panel_tests PRIVATE fxr_panel_lib fxr_warnings GTest::gtest_main)
 target_compile_definitions(fxr_panel_tests PRIVATE FXR_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")

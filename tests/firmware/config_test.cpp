@@ -25,7 +25,7 @@ TEST(PanelConfig, FileSettingsAndComments) {
                                         "\n"
                                         "spidev = /dev/spidev1.0\r\n"
                                         "speed = 62.5M\n"
-                                        "gpiochip = gpiochip4\n"
+                                        "gpiochip = gpiochip4\ngpiochip-label = pinctrl-rp1\n"
                                         "dc = 24\nreset = none\nbacklight = 18\n"
                                         "bgr = no\ninvert = yes\noffset = 0,0\nspi-mode = 3\n"
                                         "full-refresh-every = 30\nturn = -1.5\n",
@@ -35,7 +35,8 @@ TEST(PanelConfig, FileSettingsAndComments) {
     EXPECT_EQ(o.rotation, 1);
     EXPECT_EQ(o.spidev, "/dev/spidev1.0");
     EXPECT_EQ(o.speed_hz, 62'500'000u);
-    EXPECT_EQ(o.gpiochip, "/dev/gpiochip4");
+    EXPECT_EQ(o.gpiochip.device, "/dev/gpiochip4");
+    EXPECT_EQ(o.gpiochip.label, "pinctrl-rp1");
     EXPECT_EQ(o.dc_line, 24u);
     EXPECT_EQ(o.reset_line, std::nullopt);
     EXPECT_EQ(o.backlight_line, 18u);
@@ -116,6 +117,13 @@ TEST(PanelConfig, GpiochipNames) {
     EXPECT_EQ(gpiochip_path("gpiochip0"), "/dev/gpiochip0");
     EXPECT_EQ(gpiochip_path("4"), "/dev/gpiochip4");
     EXPECT_EQ(gpiochip_path("/dev/gpiochip1"), "/dev/gpiochip1");
+    PanelOptions o;
+    EXPECT_EQ(o.gpiochip.device, std::nullopt);  // by default found by its label
+    EXPECT_EQ(o.gpiochip.label, "pinctrl-*");
+    ASSERT_FALSE(apply_setting("gpiochip", "0", o));
+    EXPECT_EQ(o.gpiochip.device, "/dev/gpiochip0");
+    ASSERT_FALSE(apply_setting("gpiochip", "auto", o));
+    EXPECT_EQ(o.gpiochip.device, std::nullopt);
 }
 
 } // namespace

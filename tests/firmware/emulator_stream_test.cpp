@@ -81,7 +81,89 @@ TEST(PanelGeometry, IliLandscapeIs320x240) {
     const Geometry g = geometry(spec);
     EXPECT_EQ(g.width, 320);
     EXPECT_EQ(g.height, 240);
-    EXPECT_EQ(g.madctl, kMadctlMX | kMadctlMV | kMadctlBGR);
+    EXPECT_EQ(g.madctl, kMadctlMV | kMadctlBGR);
+}
+
+// The MADCTL bytes the drivers people run send for each rotation (the kernel's drm/tiny/ili9341.c
+// and fbtft fb_ili9341.c, Adafruit's rgb_display, TFT_eSPI's ST7789_Rotation.h and
+// ILI9341_Rotation.h): ILI9341 portrait 0x48, landscape 0x28 with BGR.
+TEST(PanelGeometry, MadctlIsWhatTheKnownDriversSend) {
+    const std::uint8_t st7789_rgb[4] = {0x00, 0x60, 0xC0, 0xA0};
+    const std::uint8_t ili9341_bgr[4] = {0x48, 0x28, 0x88, 0xE8};
+    for (int r = 0; r < 4; ++r) {
+        PanelSpec st = default_spec(Controller::st7789), ili = default_spec(Controller::ili9341);
+        st.rotation = ili.rotation = r;
+        EXPECT_EQ(geometry(st).madctl, st7789_rgb[r]) << r;
+        EXPECT_EQ(geometry(ili).madctl, ili9341_bgr[r]) << r;
+    }
+}
+
+// One pixel at GRAM address (0, 0) with MADCTL 0 (what fxr once sent for the ILI9341's rotation 0):
+// the ST7789 module shows it top left, the ILI9341 module, whose glass is mounted the other way,
+// top right: MADCTL 0 mirrors an ILI9341 picture.
+TEST(PanelEmulator, Ili9341ModulesShowGramColumnZeroAtTheRight) {
+    for (const Controller controller : {Controller::st7789, Controller::ili9341}) {
+        const PanelSpec spec = default_spec(controller);
+        PanelEmulator emulator(module_for(spec));
+        PanelDriver driver(emulator, spec);
+        ASSERT_FALSE(driver.start());
+        ASSERT_FALSE(driver.display_on());
+        const auto send = [&](std::uint8_t code, std::vector<std::uint8_t> bytes) {
+            ASSERT_FALSE(emulator.set_line(Line::dc, false));
+            ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{code}));
+            ASSERT_FALSE(emulator.set_line(Line::dc, true));
+            ASSERT_FALSE(emulator.write(bytes));
+        };
+        send(cmd::kMadctl, {spec.bgr ? kMadctlBGR : std::uint8_t{0}});
+        send(cmd::kColumnSet, {0, 0, 0, 0});
+        send(cmd::kRowSet, {0, 0, 0, 0});
+        send(cmd::kMemoryWrite, {0x12, 0x34});
+        const auto glass = emulator.visible();
+        const std::size_t top_right = static_cast<std::size_t>(spec.glass_width - 1);
+        const std::uint16_t shown = 0x1234;  // the colour order and inversion the module needs
+        EXPECT_EQ(controller == Controller::ili9341 ? glass[top_right] : glass[0], shown);
+        EXPECT_NE(controller == Controller::ili9341 ? glass[0] : glass[top_right], shown);
+    }
+}
+
+// A module with CS tied low (SPI mode 3): the driver's NOP before the reset takes the clock's
+// first edge, so the picture arrives whole in every rotation.
+TEST(PanelEmulator, ChipSelectLessModuleGetsEveryByteWhole) {
+    for (int r = 0; r < 4; ++r) {
+        PanelSpec spec = default_spec(Controller::st7789);
+        spec.rotation = r;
+        std::vector<std::uint16_t> frame(240 * 240);
+        std::mt19937 random(static_cast<unsigned>(r));
+        for (std::uint16_t& p : frame) p = static_cast<std::uint16_t>(random());
+        Module module = module_for(spec);
+        module.chip_select = false;
+        PanelEmulator emulator(module);
+        EXPECT_EQ(stream_full_frame(spec, frame, emulator), test::expected_glass(frame, 240, 240, r)) << r;
+        EXPECT_EQ(emulator.violations(), std::vector<std::string>{}) << r;
+    }
+}
+
+// Without that NOP, the first transfer's edge shifts every byte by a bit: SWRESET (0x01) arrives
+// as a NOP and CASET (0x2A) as 0x95, an unknown command (reports: TFT_eSPI #1758, fbcp-ili9341 #178).
+TEST(PanelEmulator, ChipSelectLessModuleShiftsBytesAfterTheFirstEdge) {
+    Module module = module_for(default_spec(Controller::st7789));
+    module.chip_select = false;
+    PanelEmulator emulator(module);
+    ASSERT_FALSE(emulator.set_line(Line::dc, false));
+    ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{cmd::kSwReset}));
+    emulator.delay_us(200000);
+    ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{cmd::kColumnSet}));
+    ASSERT_EQ(emulator.commands().size(), 2u);
+    EXPECT_EQ(emulator.commands()[0].code, cmd::kNop);
+    EXPECT_EQ(emulator.commands()[1].code, 0x95);
+    EXPECT_NE(emulator.violations().back().find("unsupported command 0x95"), std::string::npos);
+    // A reset pulse restarts the byte: the next command arrives whole.
+    ASSERT_FALSE(emulator.set_line(Line::reset, false));
+    emulator.delay_us(20);
+    ASSERT_FALSE(emulator.set_line(Line::reset, true));
+    emulator.delay_us(200000);
+    ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{cmd::kSwReset}));
+    EXPECT_EQ(emulator.commands().back().code, cmd::kSwReset);
 }
 
 TEST(PanelEmulator, WrongColourOrderOrInversionShowsOnTheGlass) {

@@ -31,11 +31,11 @@ TEST(InitSequence, St7789CommandsParametersAndDelays) {
     ASSERT_FALSE(driver.start());
     ASSERT_FALSE(driver.display_on());
     using namespace cmd;
-    EXPECT_EQ(codes(emulator), (std::vector<std::uint8_t>{kSwReset, kSleepOut, kColmod, kMadctl, kInvertOn, kNormalOn,
-                                                          kDisplayOn}));
+    EXPECT_EQ(codes(emulator), (std::vector<std::uint8_t>{kNop, kSwReset, kSleepOut, kColmod, kMadctl, kInvertOn,
+                                                          kNormalOn, kDisplayOn}));
     const auto& commands = emulator.commands();
-    EXPECT_EQ(commands[2].parameters, std::vector<std::uint8_t>{0x55});
-    EXPECT_EQ(commands[3].parameters, std::vector<std::uint8_t>{0xA0});  // MY | MV, RGB
+    EXPECT_EQ(commands[3].parameters, std::vector<std::uint8_t>{0x55});
+    EXPECT_EQ(commands[4].parameters, std::vector<std::uint8_t>{0xA0});  // MY | MV, RGB
     // Reset pulse: backlight off first, then RESX low for at least 10 us, high again.
     const auto& lines = emulator.line_changes();
     std::vector<std::pair<Line, bool>> line_order;
@@ -65,9 +65,49 @@ TEST(InitSequence, Ili9341HasNoInversionAndSetsBgr) {
     PanelDriver driver(emulator, spec);
     ASSERT_FALSE(driver.start());
     using namespace cmd;
-    EXPECT_EQ(codes(emulator), (std::vector<std::uint8_t>{kSwReset, kSleepOut, kColmod, kMadctl, kInvertOff, kNormalOn}));
-    EXPECT_EQ(emulator.commands()[3].parameters, std::vector<std::uint8_t>{kMadctlBGR});
+    std::vector<std::uint8_t> expected{kNop, kSwReset};
+    for (const RegisterWrite& r : kIli9341PowerBlock) expected.push_back(r.code);
+    expected.insert(expected.end(), {kSleepOut, kColmod, kMadctl, kInvertOff, kNormalOn});
+    EXPECT_EQ(codes(emulator), expected);
+    const auto& commands = emulator.commands();
+    EXPECT_EQ(commands[commands.size() - 3].parameters, std::vector<std::uint8_t>{kMadctlMX | kMadctlBGR});  // 0x48
     EXPECT_FALSE(emulator.lit());  // display stays off until display_on()
+    EXPECT_EQ(emulator.violations(), std::vector<std::string>{});
+}
+
+// The power, VCOM, frame-rate and gamma registers hold the values every other ILI9341 driver sends
+// (the kernel's drm/tiny/ili9341.c), written after the reset and before SLPOUT.
+TEST(InitSequence, Ili9341PowerBlockIsTheKernelDriversValues) {
+    const PanelSpec spec = default_spec(Controller::ili9341);
+    PanelEmulator emulator(module_for(spec));
+    PanelDriver driver(emulator, spec);
+    ASSERT_FALSE(driver.start());
+    using V = std::vector<std::uint8_t>;
+    EXPECT_EQ(emulator.register_value(0xC0), V{0x23});        // power control 1
+    EXPECT_EQ(emulator.register_value(0xC1), V{0x10});        // power control 2
+    EXPECT_EQ(emulator.register_value(0xC5), (V{0x3E, 0x28}));  // VCOM control 1
+    EXPECT_EQ(emulator.register_value(0xC7), V{0x86});        // VCOM control 2
+    EXPECT_EQ(emulator.register_value(0xB1), (V{0x00, 0x1B}));  // frame rate
+    EXPECT_EQ(emulator.register_value(0x26), V{0x01});        // gamma curve 1
+    EXPECT_EQ(emulator.register_value(0xE0), (V{0x0F, 0x31, 0x2B, 0x0C, 0x0E, 0x08, 0x4E, 0xF1, 0x37, 0x07, 0x10, 0x03,
+                                                0x0E, 0x09, 0x00}));
+    EXPECT_EQ(emulator.register_value(0xE1), (V{0x00, 0x0E, 0x14, 0x03, 0x11, 0x07, 0x31, 0xC1, 0x48, 0x08, 0x0F, 0x0C,
+                                                0x31, 0x36, 0x0F}));
+    EXPECT_EQ(emulator.register_value(0xB6), (V{0x08, 0x82, 0x27, 0x00}));  // display function control
+    const auto order = codes(emulator);
+    const auto at = [&](std::uint8_t code) { return std::find(order.begin(), order.end(), code) - order.begin(); };
+    EXPECT_LT(at(cmd::kSwReset), at(0xCF));
+    EXPECT_LT(at(0xB6), at(cmd::kSleepOut));
+    EXPECT_EQ(emulator.violations(), std::vector<std::string>{});
+}
+
+// The ST7789 gets none of them: its registers of those codes mean other things.
+TEST(InitSequence, St7789GetsNoIli9341Registers) {
+    const PanelSpec spec = default_spec(Controller::st7789);
+    PanelEmulator emulator(module_for(spec));
+    PanelDriver driver(emulator, spec);
+    ASSERT_FALSE(driver.start());
+    for (const auto& c : emulator.commands()) EXPECT_NE(c.code, 0xC0);
     EXPECT_EQ(emulator.violations(), std::vector<std::string>{});
 }
 

@@ -11,6 +11,9 @@ cd "$work" || exit 1
 
 run 0 --help
 check "--help lists the panel options" grep -q -- --full-refresh-every out
+check "--help lists no option the program refuses" bash -c '! grep -Eq -- "--size|--output|--png" out'
+run 0 --version
+check "--version names the program, version and libgpiod API" grep -Eq '^fxr-panel [0-9]+\.[0-9]+\.[0-9]+ \(libgpiod [12]\.x\)$' out
 
 # One frame on the emulated panel is the frame fxr render makes of the same scene, bit for bit.
 run 0 --emulate shown.ppm --frames 1

@@ -72,7 +72,7 @@ TEST(Spidev, MissingPermissionSaysSo) {
 
 TEST(Spidev, TransportOpenFailsBeforeTouchingTheLines) {
     std::unique_ptr<SpidevTransport> transport;
-    const Problem p = SpidevTransport::open({"/dev/spidev9.9", 32'000'000, 0, "/dev/gpiochip0", {25, 27, 24}}, transport);
+    const Problem p = SpidevTransport::open({"/dev/spidev9.9", 32'000'000, 0, {}, {25, 27, 24}}, transport);
     ASSERT_TRUE(p);
     EXPECT_EQ(p->rfind("cannot open /dev/spidev9.9: ", 0), 0u);
     EXPECT_EQ(transport, nullptr);
@@ -91,6 +91,10 @@ TEST(GpioLines, MissingChipNamesIt) {
     ASSERT_TRUE(p);
     EXPECT_EQ(p->rfind("cannot open GPIO chip /dev/gpiochip-fxr-missing: No such file or directory", 0), 0u) << *p;
     EXPECT_EQ(lines, nullptr);
+    std::string label;
+    const Problem label_problem = GpioLines::read_label("/dev/gpiochip-fxr-missing", label);
+    ASSERT_TRUE(label_problem);
+    EXPECT_EQ(label_problem->rfind("cannot open GPIO chip /dev/gpiochip-fxr-missing: No such file", 0), 0u) << *label_problem;
 }
 
 } // namespace

@@ -1,15 +1,20 @@
 // Links the libgpiod 2.x GpioLines and runs them against a missing chip: prints the API and the
-// error, exits 0 when both are as expected.
+// errors of opening it and of reading its label, exits 0 when they are as expected.
 #include <cstdio>
 #include <string>
 
 #include "gpio_lines.hpp"
 
 int main() {
+    const std::string missing = "/dev/gpiochip-fxr-missing";
     std::unique_ptr<fxr::panel::GpioLines> lines;
-    const fxr::panel::Problem problem = fxr::panel::GpioLines::open("/dev/gpiochip-fxr-missing", {25, 27, 24}, lines);
-    std::printf("%s: %s\n", fxr::panel::GpioLines::api(), problem ? problem->c_str() : "opened");
+    const fxr::panel::Problem problem = fxr::panel::GpioLines::open(missing, {25, 27, 24}, lines);
+    std::string label;
+    const fxr::panel::Problem label_problem = fxr::panel::GpioLines::read_label(missing, label);
+    std::printf("%s: %s; %s\n", fxr::panel::GpioLines::api(), problem ? problem->c_str() : "opened",
+                label_problem ? label_problem->c_str() : label.c_str());
+    const std::string expected = "cannot open GPIO chip " + missing + ": No such file";
     const bool as_expected = std::string(fxr::panel::GpioLines::api()) == "libgpiod 2.x" && problem &&
-                             problem->rfind("cannot open GPIO chip /dev/gpiochip-fxr-missing: No such file", 0) == 0;
+                             problem->rfind(expected, 0) == 0 && label_problem && label_problem->rfind(expected, 0) == 0;
     return as_expected ? 0 : 1;
 }
