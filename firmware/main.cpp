@@ -3,6 +3,7 @@
 #include <atomic>
 #include <csignal>
 #include <iostream>
+#include <new>
 #include <string_view>
 #include <vector>
 
@@ -35,5 +36,12 @@ int main(int argc, char** argv) {
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
-    return fxr::panel::run_panel(args, std::cout, std::cerr, stop_requested);
+    try {
+        return fxr::panel::run_panel(args, std::cout, std::cerr, stop_requested);
+    } catch (const std::bad_alloc&) {
+        // Before the panel is started (the body, the frame buffers); run_panel catches it in the
+        // frame loop itself, to switch the panel off first.
+        std::cerr << "fxr-panel: out of memory\n";
+        return 1;
+    }
 }

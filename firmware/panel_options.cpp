@@ -201,6 +201,7 @@ Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& o
         const std::string path(args[i + 1]);
         std::string text, error;
         if (!host::read_file(path, text, error)) return "cannot read config: " + error;
+        options.config_files.push_back(path);
         if (auto problem = apply_config_text(text, path, options)) return problem;
     }
     for (std::size_t i = 0; i < args.size(); ++i) {
@@ -224,7 +225,9 @@ Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& o
         const std::string_view value = args[++i];
         if (arg == "--config") continue;
         if (arg == "--emulate") {
-            if (value.empty()) return "bad value for --emulate: '' (a PPM file name)";
+            if (host::image_format(value) != host::ImageFormat::ppm) {
+                return "bad value for --emulate: '" + std::string(value) + "' (a PPM file name, ending in .ppm)";
+            }
             options.emulate = std::string(value);
         } else if (arg == "--frames") {
             const auto n = host::parse_count(value);

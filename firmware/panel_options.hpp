@@ -37,6 +37,7 @@ struct PanelOptions {
     int full_refresh_every = 0;
     std::int32_t turn_deg_q16 = 2 << 16;  // eye's turn per frame, degrees Q16.16
     bool stats = false;
+    std::vector<std::string> config_files;  // the --config files read
 
     PanelSpec spec() const;
 };

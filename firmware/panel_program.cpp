@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <memory>
+#include <new>
 #include <ostream>
 
 #include "file_io.hpp"
@@ -117,6 +118,12 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     }
     const PanelSpec spec = options.spec();
     if (!usage_problem) usage_problem = check_spec(spec);
+    if (!usage_problem && options.emulate) {
+        for (const std::string& input : options.config_files) {
+            if (!usage_problem) usage_problem = host::overwrites_input(*options.emulate, input, "config file");
+        }
+        if (!usage_problem && scene.model_path) usage_problem = host::overwrites_input(*options.emulate, *scene.model_path, "model");
+    }
     if (usage_problem) {
         err << "fxr-panel: " << *usage_problem << "\n" << panel_usage();
         return 2;
@@ -150,7 +157,14 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     const Geometry& g = driver.geometry();
     TurningBody frames(body, scene, g.width, g.height, options.turn_deg_q16);
     RunTotals totals;
-    if (auto problem = show_frames(driver, counter, frames, options, stop, out, totals)) {
+    Problem shown_problem;
+    try {
+        shown_problem = show_frames(driver, counter, frames, options, stop, out, totals);
+    } catch (const std::bad_alloc&) {
+        driver.force_off();
+        shown_problem = "out of memory";
+    }
+    if (auto problem = shown_problem) {
         err << "fxr-panel: " << source << ": " << *problem << "\n";
         return 1;
     }

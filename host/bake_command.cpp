@@ -151,6 +151,12 @@ int run_bake(std::span<const std::string_view> args, std::ostream& out, std::ost
         err << "fxr bake: " << *problem << "\n" << bake_usage();
         return 2;
     }
+    if (options.model_path) {
+        if (auto over = overwrites_input(options.output, *options.model_path, "model")) {
+            err << "fxr bake: " << *over << "\n";
+            return 2;
+        }
+    }
     std::string source, error;
     LoadedBody body;  // the model prepared as fxr render draws it
     if (!load_model(options.model_path, options.body, body, source, error)) {

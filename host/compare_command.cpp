@@ -55,10 +55,6 @@ namespace {
 
 constexpr int kMaxGrid = 1024;
 
-bool ends_with(std::string_view text, std::string_view suffix) {
-    return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
-}
-
 std::uint8_t nearest_level(float intensity) {
     return static_cast<std::uint8_t>(std::clamp(std::floor(static_cast<double>(intensity) + 0.5), 0.0, 255.0));
 }
@@ -419,7 +415,7 @@ std::optional<std::string> parse_compare_options(std::span<const std::string_vie
             const std::string_view value = args[++i];
             const std::string bad = "bad value for " + std::string(arg) + ": '" + std::string(value) + "'";
             if (arg == "--diff") {
-                if (!ends_with(value, ".ppm") && !ends_with(value, ".png")) return bad + " (a .ppm or .png file)";
+                if (!image_format(value)) return bad + " (an image name ending in .ppm or .png)";
                 options.diff = std::string(value);
             } else {
                 const auto n = parse_count(value);
@@ -606,6 +602,12 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         err << "fxr compare: " << *problem << "\n" << compare_usage();
         return 2;
     }
+    if (options.diff && options.render.model_path) {
+        if (auto over = overwrites_input(*options.diff, *options.render.model_path, "model")) {
+            err << "fxr compare: " << *over << "\n";
+            return 2;
+        }
+    }
     std::string source, error;
     LoadedBody body;
     ReferenceBody reference;
@@ -627,7 +629,8 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
     }
     if (options.diff) {
         const int w = options.render.width * (options.panels ? 3 : 1), h = options.render.height;
-        const auto encoded = ends_with(*options.diff, ".png") ? encode_png_rgb888(heat, w, h) : encode_ppm_rgb888(heat, w, h);
+        const auto encoded = image_format(*options.diff) == ImageFormat::png ? encode_png_rgb888(heat, w, h)
+                                                                             : encode_ppm_rgb888(heat, w, h);
         if (!write_file_atomic(*options.diff, encoded, error)) {
             err << "fxr compare: cannot write " << error << "\n";
             return 1;

@@ -1,5 +1,6 @@
 // fxr: the host simulator. Subcommands live in their own files (render_command.cpp, ...).
 #include <iostream>
+#include <new>
 #include <string_view>
 #include <vector>
 
@@ -54,7 +55,14 @@ int main(int argc, char** argv) {
                 return 0;
             }
         }
-        return c.run(rest, std::cout, std::cerr);
+        // The loader says how much a model needs (loaded_body.cpp); any other allocation that fails
+        // (the frame, the reference's arrays) ends the command with this message, not an abort.
+        try {
+            return c.run(rest, std::cout, std::cerr);
+        } catch (const std::bad_alloc&) {
+            std::cerr << "fxr " << c.name << ": out of memory\n";
+            return 1;
+        }
     }
     std::cerr << "fxr: unknown command '" << command << "'\n" << kUsage;
     return 2;

@@ -27,18 +27,34 @@ std::string render_usage() {
 
 namespace {
 
-bool ends_with(std::string_view text, std::string_view suffix) {
-    return text.size() >= suffix.size() && text.substr(text.size() - suffix.size()) == suffix;
+bool png_output(const RenderOptions& options) { return image_format(options.output) == ImageFormat::png; }
+
+// OUTPUT.ppm -> OUTPUT.png (the extension in any case).
+std::string png_name_beside(const std::string& ppm) { return ppm.substr(0, ppm.size() - 4) + ".png"; }
+
+// The files a render writes: OUTPUT, and with --png (of a PPM) the PNG beside it.
+std::vector<std::string> output_names(const RenderOptions& options) {
+    std::vector<std::string> names{options.output};
+    if (options.png_beside && !png_output(options)) names.push_back(png_name_beside(options.output));
+    return names;
 }
 
-std::string png_name_beside(const std::string& ppm) {
-    return (ends_with(ppm, ".ppm") ? ppm.substr(0, ppm.size() - 4) : ppm) + ".png";
+// A message when an output would be written over an input (the model, the scene file or a body it
+// names): the check is on the files themselves, whatever their names.
+std::optional<std::string> output_over_input(const RenderOptions& options, std::span<const std::string> inputs,
+                                             std::string_view role) {
+    for (const std::string& output : output_names(options)) {
+        for (const std::string& input : inputs) {
+            if (auto problem = overwrites_input(output, input, role)) return problem;
+        }
+    }
+    return std::nullopt;
 }
 
-// The frame as the options ask: OUTPUT as PPM (or PNG by its name), and with --png a PNG beside it,
+// The frame as the options ask: OUTPUT as PPM or PNG by its name, and with --png a PNG beside it,
 // all or nothing (write_files_atomic). False with `error` naming the file on failure.
 bool write_frame(const Frame& frame, const RenderOptions& options, std::string& error) {
-    const bool png_only = ends_with(options.output, ".png");
+    const bool png_only = png_output(options);
     std::vector<OutputFile> files{{options.output, png_only ? encode_png(frame.pixels, frame.width, frame.height)
                                                             : encode_ppm(frame.pixels, frame.width, frame.height)}};
     if (options.png_beside && !png_only) {
@@ -49,8 +65,8 @@ bool write_frame(const Frame& frame, const RenderOptions& options, std::string& 
 
 // "OUTPUT" or "OUTPUT and OUTPUT.png": what write_frame wrote.
 std::string written_names(const RenderOptions& options) {
-    const bool beside = options.png_beside && !ends_with(options.output, ".png");
-    return options.output + (beside ? " and " + png_name_beside(options.output) : "");
+    const std::vector<std::string> names = output_names(options);
+    return names.size() == 1 ? names[0] : names[0] + " and " + names[1];
 }
 
 } // namespace
@@ -67,7 +83,7 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
             const std::string_view value = args[++i];
             const auto bad = [&] { return "bad value for " + std::string(arg) + ": '" + std::string(value) + "'"; };
             if (arg == "-o" || arg == "--output") {
-                if (value.empty()) return bad() + " (a file name)";
+                if (!image_format(value)) return bad() + " (an image name ending in .ppm or .png)";
                 options.output = std::string(value);
             } else if (arg == "--frames") {
                 const auto frames = parse_count(value);
@@ -196,11 +212,19 @@ int run_render_scene(const SceneArgs& scene_args, std::ostream& out, std::ostrea
         return 2;
     }
     const std::string& file = *scene_args.file;
+    if (auto over = output_over_input(options, {&file, 1}, "scene file")) {
+        err << "fxr render: " << *over << "\n";
+        return 2;
+    }
     std::string error;
     LoadedScene scene;
     if (!scene.load(file, options.color, options.body, error)) {
         err << "fxr render: " << error << "\n";
         return 1;
+    }
+    if (auto over = output_over_input(options, scene.model_paths(), "model")) {
+        err << "fxr render: " << *over << "\n";
+        return 2;
     }
     Frame frame;
     SceneStats stats{}, as_given{};
@@ -258,6 +282,12 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
     if (const auto problem = parse_render_options(args, options)) {
         err << "fxr render: " << *problem << "\n" << render_usage();
         return 2;
+    }
+    if (options.model_path) {
+        if (auto over = output_over_input(options, {&*options.model_path, 1}, "model")) {
+            err << "fxr render: " << *over << "\n";
+            return 2;
+        }
     }
     std::string source, error;
     LoadedBody body;

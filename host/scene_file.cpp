@@ -139,6 +139,12 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
     return true;
 }
 
+std::vector<std::string> LoadedScene::model_paths() const {
+    std::vector<std::string> paths;
+    for (const SceneFileBody& line : lines_) paths.push_back(line.model);
+    return paths;
+}
+
 std::size_t LoadedScene::max_vertices() const {
     std::size_t most = 0;
     for (const SceneBody& b : bodies_) most = std::max(most, b.body.positions.size());

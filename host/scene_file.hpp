@@ -50,6 +50,8 @@ public:
 
     std::span<const SceneBody> bodies() const { return bodies_; }
     const std::vector<SceneFileBody>& lines() const { return lines_; }
+    // The files the bodies were read from.
+    std::vector<std::string> model_paths() const;
     std::size_t max_vertices() const;
     std::size_t triangles() const;
 

@@ -100,6 +100,10 @@ set_tests_properties(errors PROPERTIES TIMEOUT 200)  # 47 s beside a second suit
 add_test(NAME scene_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 include(integer_rule.cmake)
 
+# A model larger than the memory: the loader, built without sanitizers, under setrlimit (tests/oom).
+add_test(NAME oom COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oom/oom_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/oom)
+set_tests_properties(oom PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" PROCESSORS 2)
+
 # Fuzzing (libFuzzer, clang, ASan + UBSan): the targets built once (a fixture), each run for
 # FXR_FUZZ_SECONDS on its seed corpus (the README's long runs: bench/README.md).
 set(FXR_FUZZ_SECONDS 15 CACHE STRING "Seconds each fuzz target runs in the suite")

@@ -189,6 +189,18 @@ body crlf.obj 'v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n'
 renders "$in/crlf.obj"
 body crlf-bad.obj 'v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 5\r\n'
 fails 1 "crlf-bad.obj:4: face index out of range" render "$in/crlf-bad.obj"
+body cr.obj 'v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r'
+renders "$in/cr.obj"
+body cr-bad.obj 'v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 5\r'
+fails 1 "cr-bad.obj:4: face index out of range" render "$in/cr-bad.obj"
+body bom.obj '\357\273\277v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n'
+renders "$in/bom.obj"
+body bom-bad.obj '\357\273\277v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 5\n'
+fails 1 "bom-bad.obj:4: face index out of range" render "$in/bom-bad.obj"
+body continued.obj 'v 0 0 0\nv 1 \\\n 0 0\nv 0 1 0\nf 1 \\\n2 3\n'
+renders "$in/continued.obj"
+body continued-bad.obj 'v 0 0 0\nv 1 \\\n 0 0\nv 0 1 0\nf 1 2 9\n'
+fails 1 "continued-bad.obj:5: face index out of range" render "$in/continued-bad.obj"
 body no-newline.obj "${tri}f 1 2 3"
 renders "$in/no-newline.obj"
 
@@ -221,20 +233,59 @@ usage "more than one model given: $in/b.obj" render "$in/tri.obj" "$in/b.obj"
 
 # ---- the output's path ----
 
-fails 1 "cannot write nodir/x.ppm: No such file or directory" render "$in/tri.obj" -o nodir/x.ppm
-mkdir outdir
-run 1 render "$in/tri.obj" -o outdir
-check "a directory as output reported" grep -qF "cannot write outdir: not a regular file" err
-check "a directory as output: no file beside it" no_files_but outdir
-check "a directory as output: nothing inside it" test -z "$(ls -A outdir)"
+fails 1 "cannot write nodir/x.ppm: cannot create a file in nodir: No such file or directory" render "$in/tri.obj" -o nodir/x.ppm
+mkdir outdir.ppm
+run 1 render "$in/tri.obj" -o outdir.ppm
+check "a directory as output reported" grep -qF "cannot write outdir.ppm: not a regular file" err
+check "a directory as output: no file beside it" no_files_but outdir.ppm
+check "a directory as output: nothing inside it" test -z "$(ls -A outdir.ppm)"
 clean
+# The format by the name, in any case; any other name is refused before anything is read.
+usage "bad value for -o: 'x.jpg' (an image name ending in .ppm or .png)" render "$in/tri.obj" -o x.jpg
+usage "bad value for -o: 'noext' (an image name ending in .ppm or .png)" render "$in/tri.obj" -o noext
+usage "bad value for --diff: 'h.bmp' (an image name ending in .ppm or .png)" compare --size 16x16 --diff h.bmp
+run 0 render "$in/tri.obj" -o UP.PNG
+check "-o UP.PNG writes PNG" png_ok UP.PNG 240 240
+clean
+run 0 render "$in/tri.obj" -o UP.PPM --png
+check "-o UP.PPM writes PPM" ppm_ok UP.PPM 240 240
+check "-o UP.PPM --png writes UP.png beside it" png_ok UP.png 240 240
+clean
+# Never over an input, whatever the name (a hard link, ./): the input is left as it was.
+cp "$in/tri.obj" model.png
+cp model.png kept.obj
+ln model.png linked.ppm
+run 2 render model.png -o ./model.png
+check "-o the model refused" grep -qF "fxr render: refusing to write ./model.png: it is the model model.png" err
+run 2 render model.png -o linked.ppm
+check "-o a hard link of the model refused" grep -qF "refusing to write linked.ppm: it is the model model.png" err
+run 2 render model.png -o model.ppm --png
+check "--png beside over the model refused" grep -qF "refusing to write model.png: it is the model model.png" err
+run 2 compare model.png --size 16x16 --diff model.png
+check "compare --diff over the model refused" grep -qF "fxr compare: refusing to write model.png: it is the model model.png" err
+run 2 bake model.png -o model.png
+check "bake -o over the model refused" grep -qF "fxr bake: refusing to write model.png: it is the model model.png" err
+printf 'body model.png\n' >scene.ppm
+run 2 render --scene scene.ppm -o scene.ppm
+check "-o over the scene file refused" grep -qF "refusing to write scene.ppm: it is the scene file scene.ppm" err
+run 2 render --scene scene.ppm -o model.png
+check "-o over a body of the scene refused" grep -qF "refusing to write model.png: it is the model model.png" err
+check "the inputs are left as they were" cmp -s model.png kept.obj
+check "nothing written over the inputs" no_files_but model.png kept.obj linked.ppm scene.ppm
+clean
+# A directory that takes no new file (/proc): said so, not "No such file".
+if [ -f /proc/version ]; then
+    run 1 render "$in/tri.obj" -o /proc/version.ppm
+    check "-o in /proc: the directory named" grep -qF "cannot write /proc/version.ppm: cannot create a file in /proc: " err
+    clean
+fi
 touch afile
 run 1 render "$in/tri.obj" -o afile/x.ppm
-check "output under a file reported" grep -qF "cannot write afile/x.ppm: Not a directory" err
+check "output under a file reported" grep -qF "cannot write afile/x.ppm: cannot create a file in afile: Not a directory" err
 check "output under a file: nothing left" no_files_but afile
 clean
 run 1 compare --size 16x16 --diff nodir/h.ppm
-check "compare: a map in a missing directory reported" grep -qF "cannot write nodir/h.ppm: No such file or directory" err
+check "compare: a map in a missing directory reported" grep -qF "cannot write nodir/h.ppm: cannot create a file in nodir: No such file or directory" err
 check "compare: nothing on stdout" test ! -s out
 check "compare: nothing left" no_files_but
 mkdir h.png
@@ -401,8 +452,8 @@ usage "unknown option --bogus" compare --bogus
 for grid in 0 2000 1025 x -1 1.5 ''; do
     usage "bad value for --grid: '$grid' (a count, 1..1024)" compare --grid "$grid"
 done
-for diff in heat.bmp heat heat.PNG heat.ppm.txt ''; do
-    usage "bad value for --diff: '$diff' (a .ppm or .png file)" compare --diff "$diff"
+for diff in heat.bmp heat heat.ppm.txt .png/heat ''; do
+    usage "bad value for --diff: '$diff' (an image name ending in .ppm or .png)" compare --diff "$diff"
 done
 usage "option --grid needs a value" compare --grid
 usage "option --diff needs a value" compare --diff

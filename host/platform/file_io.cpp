@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <new>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -80,18 +81,46 @@ bool read_file(const std::string& path, std::string& text, std::string& error) {
         error = path + ": not a regular file";
         return false;
     }
-    text.clear();
-    char buffer[1 << 16];
+    // The whole file in one allocation of its size (growing the string as it reads would need up to
+    // twice that); a file that grows meanwhile is read to its end all the same.
+    const auto size = static_cast<std::size_t>(info.st_size);
+    try {
+        text.assign(size, '\0');
+    } catch (const std::bad_alloc&) {
+        text = std::string();
+        error = path + ": out of memory: reading it needs " + megabytes(size);
+        return false;
+    }
+    std::size_t filled = 0;
     for (;;) {
-        const ssize_t n = ::read(fd.get(), buffer, sizeof buffer);
+        char beyond[4096];  // past the size fstat gave: the file grew since
+        const bool within = filled < text.size();
+        const ssize_t n = within ? ::read(fd.get(), text.data() + filled, text.size() - filled)
+                                 : ::read(fd.get(), beyond, sizeof beyond);
         if (n < 0) {
             if (errno == EINTR) continue;
             error = reason(path);
             return false;
         }
-        if (n == 0) return true;
-        text.append(buffer, static_cast<std::size_t>(n));
+        if (n == 0) break;
+        if (!within) {
+            try {
+                text.append(beyond, static_cast<std::size_t>(n));
+            } catch (const std::bad_alloc&) {
+                text = std::string();
+                error = path + ": out of memory: reading it needs more than " + megabytes(filled);
+                return false;
+            }
+        }
+        filled += static_cast<std::size_t>(n);
     }
+    text.resize(filled);
+    return true;
+}
+
+std::string megabytes(std::size_t bytes) {
+    const std::size_t tenths = (bytes + 50'000) / 100'000;
+    return std::to_string(tenths / 10) + "." + std::to_string(tenths % 10) + " MB";
 }
 
 bool write_files_atomic(std::span<const OutputFile> files, std::string& error) {
@@ -109,7 +138,11 @@ bool write_files_atomic(std::span<const OutputFile> files, std::string& error) {
     for (const OutputFile& file : files) {
         const Temporary temporary = make_temporary(file.path);
         if (temporary.fd < 0) {
-            error = reason(file.path);
+            // The file is written beside its name and renamed: say that it is the directory that
+            // refused a new file (/proc, a read-only mount, a missing directory).
+            const std::size_t slash = file.path.rfind('/');
+            const std::string directory = slash == std::string::npos ? "." : slash == 0 ? "/" : file.path.substr(0, slash);
+            error = file.path + ": cannot create a file in " + directory + ": " + std::strerror(errno);
             discard();
             return false;
         }
@@ -131,6 +164,28 @@ bool write_files_atomic(std::span<const OutputFile> files, std::string& error) {
         }
     }
     return true;
+}
+
+bool same_existing_file(const std::string& output, const std::string& input) {
+    struct stat out {}, in {};
+    return ::stat(output.c_str(), &out) == 0 && ::stat(input.c_str(), &in) == 0 && out.st_dev == in.st_dev &&
+           out.st_ino == in.st_ino;
+}
+
+std::optional<std::string> overwrites_input(const std::string& output, const std::string& input, std::string_view role) {
+    if (!same_existing_file(output, input)) return std::nullopt;
+    return "refusing to write " + output + ": it is the " + std::string(role) + " " + input;
+}
+
+std::optional<ImageFormat> image_format(std::string_view path) {
+    const std::size_t slash = path.rfind('/');
+    const std::size_t dot = path.rfind('.');
+    if (dot == std::string_view::npos || (slash != std::string_view::npos && dot < slash)) return std::nullopt;
+    std::string extension(path.substr(dot));
+    for (char& c : extension) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
+    if (extension == ".ppm") return ImageFormat::ppm;
+    if (extension == ".png") return ImageFormat::png;
+    return std::nullopt;
 }
 
 bool write_file_atomic(const std::string& path, std::span<const unsigned char> bytes, std::string& error) {

@@ -1,15 +1,22 @@
 // Whole-file reading and all-or-nothing writing for the host tools.
 #pragma once
 
+#include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace fxr::host {
 
 // Reads the whole regular file into `text`. On failure returns false and sets `error` ("PATH:
 // reason"); a FIFO, device or directory is refused without blocking.
+// The file is read into one allocation of its size; when that fails the error says how much was
+// needed ("PATH: out of memory: reading it needs 412.3 MB").
 bool read_file(const std::string& path, std::string& text, std::string& error);
+
+// "412.3 MB" (10^6 bytes), for messages.
+std::string megabytes(std::size_t bytes);
 
 struct OutputFile {
     std::string path;
@@ -22,5 +29,15 @@ struct OutputFile {
 // directory) is refused before anything is written. On failure returns false and sets `error`.
 bool write_files_atomic(std::span<const OutputFile> files, std::string& error);
 bool write_file_atomic(const std::string& path, std::span<const unsigned char> bytes, std::string& error);
+
+// True when `output` exists and is the same file as `input` (the same device and inode, whatever
+// the names: links, "./m.obj", "../d/m.obj"): writing it would destroy the input.
+bool same_existing_file(const std::string& output, const std::string& input);
+// "refusing to write OUTPUT: it is the ROLE INPUT" when it is, else nothing.
+std::optional<std::string> overwrites_input(const std::string& output, const std::string& input, std::string_view role);
+
+enum class ImageFormat { ppm, png };
+// The format a file name asks for: .ppm or .png, in any case; none for any other name.
+std::optional<ImageFormat> image_format(std::string_view path);
 
 } // namespace fxr::host

@@ -1,5 +1,7 @@
 #include "loaded_body.hpp"
 
+#include <new>
+
 #include "file_io.hpp"
 
 namespace fxr::host {
@@ -10,7 +12,15 @@ bool LoadedBody::load(std::string_view text, const std::string& source, std::str
         error = source + ": " + status_text(needs.status);
         return false;
     }
-    arena_.assign(needs.arena_bytes, std::byte{0});
+    try {
+        arena_.assign(needs.arena_bytes, std::byte{0});
+    } catch (const std::bad_alloc&) {
+        arena_ = std::vector<std::byte>();
+        error = source + ": out of memory: preparing " + std::to_string(needs.vertices) + " vertices and " +
+                std::to_string(needs.triangles) + " triangles needs " + megabytes(needs.arena_bytes) + " (" +
+                std::to_string(needs.triangles == 0 ? 0 : needs.arena_bytes / needs.triangles) + " bytes a triangle)";
+        return false;
+    }
     report_ = prepare_body(text, arena_, body_, options);
     if (report_.status == Status::ok) return true;
     error = source;

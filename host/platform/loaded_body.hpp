@@ -21,8 +21,9 @@ public:
     LoadedBody(LoadedBody&&) = default;  // the arena moves with its storage: the spans stay valid
     LoadedBody& operator=(LoadedBody&&) = default;
 
-    // Prepares the body of `text` with `options`. On failure returns false and sets `error` to
-    // "SOURCE:LINE: message" (or "SOURCE: message" where no line applies).
+    // Prepares the body of `text` with `options` in an arena of body_needs(text).arena_bytes. On
+    // failure returns false and sets `error` to "SOURCE:LINE: message" (or "SOURCE: message" where no
+    // line applies; "SOURCE: out of memory: ... needs N MB" when the arena cannot be allocated).
     bool load(std::string_view text, const std::string& source, std::string& error, const BodyOptions& options = {});
 
     const Body& body() const { return body_; }

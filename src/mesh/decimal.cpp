@@ -48,8 +48,12 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 std::uint32_t digit_value(char c) { return static_cast<std::uint32_t>(c - '0'); }
 
-// A number ends at whitespace, a '/' (OBJ face corners) or the end of the text.
-bool ends_number(char c) {
+// A number ends at whitespace, a '/' (OBJ face corners), a line continuation (a backslash before a
+// line end or the end of the text) or the end of the text.
+bool ends_number(std::string_view text, std::size_t pos) {
+    if (pos == text.size()) return true;
+    const char c = text[pos];
+    if (c == '\\') return pos + 1 == text.size() || text[pos + 1] == '\n' || text[pos + 1] == '\r';
     return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f' || c == '/';
 }
 
@@ -112,7 +116,7 @@ NumberText scan_number(std::string_view text) {
         number.exponent = negative_exponent ? -magnitude : magnitude;
         pos = exponent_end;
     }
-    if (pos < text.size() && !ends_number(text[pos])) return failed_at(pos);
+    if (!ends_number(text, pos)) return failed_at(pos);
     number.ok = true;
     number.length = pos;
     return number;

@@ -22,8 +22,8 @@ struct DecimalResult {
 //   [+-] ( digits [ . [digits] ] | . digits ) [ (e|E) [+-] digits ]
 //
 // so "1.", "+.25" and "1E5" are numbers; "", ".", "-", "1e", "e5", "--1", "nan" and "inf" are not.
-// The number must end at the end of the text, at whitespace (space, tab, CR, LF, VT, FF) or at a
-// '/'; any other character right after it (as in "1.2.3", "1x", "1,5" or a NUL) makes it
+// The number must end at the end of the text, at whitespace (space, tab, CR, LF, VT, FF), at a
+// '/' or at a line continuation (a backslash before CR, LF or the end); any other character right after it (as in "1.2.3", "1x", "1,5" or a NUL) makes it
 // bad_number. The exact decimal value is rounded to the nearest Q32.32 (ties to even, symmetric
 // for negative values), however many digits and however large an exponent it has: "1e-400" is 0.
 // |value| after rounding must stay below 2^30 (raw <= kMaxRawQ32) or the result is

@@ -1,6 +1,9 @@
-// The OBJ reader. The text is read line by line (LF ends a line; a CR before it is whitespace).
-// A line's keyword is its first token, tokens being separated by blanks (space, tab, CR, VT, FF);
-// a '#' starts a comment that runs to the end of the line. Only `v` and `f` lines are read:
+// The OBJ reader. The text is read line by line: LF, CRLF or a lone CR (old Mac files) ends a
+// line, and a UTF-8 byte-order mark before the first line is skipped. A backslash right before a
+// line end continues the line on the next (the OBJ format's rule); the logical line is read as one,
+// the backslash and the line end inside it being blanks, and reports the number of its first line.
+// A line's keyword is its first token, tokens being separated by blanks (space, tab, VT, FF); a
+// '#' starts a comment that runs to the end of the logical line. Only `v` and `f` lines are read:
 //
 //   v x y z [more numbers]       decimal numbers (decimal.hpp); numbers after z are ignored
 //   f c1 c2 c3 [c4 ...]          corners i, i/t, i/t/n or i//n, with i, t, n [+-]digits
@@ -22,13 +25,21 @@ namespace {
 
 constexpr std::uint32_t kMaxCount = std::numeric_limits<std::uint32_t>::max();
 
-bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+bool is_line_end(char c) { return c == '\n' || c == '\r'; }
+
+// Blanks separate tokens: space, tab, VT, FF, and inside a continued line its backslash and line
+// ends (a backslash is a blank only before a line end or the end of the text).
+bool is_blank_at(std::string_view s, std::size_t pos) {
+    const char c = s[pos];
+    if (c == '\\') return pos + 1 == s.size() || is_line_end(s[pos + 1]);
+    return c == ' ' || c == '\t' || c == '\v' || c == '\f' || is_line_end(c);
+}
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 std::string_view skip_blanks(std::string_view s) {
     std::size_t pos = 0;
-    while (pos < s.size() && is_blank(s[pos])) ++pos;
+    while (pos < s.size() && is_blank_at(s, pos)) ++pos;
     s.remove_prefix(pos);
     return s;
 }
@@ -41,33 +52,61 @@ struct Token {
 Token next_token(std::string_view s) {
     s = skip_blanks(s);
     std::size_t end = 0;
-    while (end < s.size() && !is_blank(s[end])) ++end;
+    while (end < s.size() && !is_blank_at(s, end)) ++end;
     std::string_view rest = s;
     rest.remove_prefix(end);
     return {std::string_view(s.data(), end), rest};
 }
 
-// Reads the text one line at a time; number() is the 1-based number of the last line read.
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
+// Reads the text one logical line at a time (continued lines joined); number() is the 1-based
+// number of the first line of the last one read.
 class LineReader {
 public:
-    explicit LineReader(std::string_view text) : text_(text) {}
+    explicit LineReader(std::string_view text) : text_(text) {
+        if (text_.starts_with(kUtf8ByteOrderMark)) pos_ = kUtf8ByteOrderMark.size();
+    }
 
     bool next(std::string_view& line) {
         if (pos_ >= text_.size()) return false;
-        const std::size_t end = text_.find('\n', pos_);
-        const std::size_t line_end = end == std::string_view::npos ? text_.size() : end;
-        line = std::string_view(text_.data() + pos_, line_end - pos_);
-        pos_ = line_end + 1;
-        if (number_ != kMaxCount) ++number_;
+        const std::size_t start = pos_;
+        first_ = count_line();
+        std::size_t end = end_of_line(start);
+        // Continued while a backslash ends the line and another line follows.
+        while (end > start && text_[end - 1] == '\\' && after_line_end(end) < text_.size()) {
+            count_line();
+            end = end_of_line(after_line_end(end));
+        }
+        line = std::string_view(text_.data() + start, end - start);
+        pos_ = after_line_end(end);
         return true;
     }
 
-    std::uint32_t number() const { return number_; }
+    std::uint32_t number() const { return first_; }
 
 private:
+    std::size_t end_of_line(std::size_t pos) const {
+        while (pos < text_.size() && !is_line_end(text_[pos])) ++pos;
+        return pos;
+    }
+
+    // Past the line end at `end` (LF, CR or CRLF; none at the end of the text).
+    std::size_t after_line_end(std::size_t end) const {
+        if (end == text_.size()) return end;
+        const bool crlf = text_[end] == '\r' && end + 1 < text_.size() && text_[end + 1] == '\n';
+        return end + (crlf ? 2 : 1);
+    }
+
+    std::uint32_t count_line() {
+        if (number_ != kMaxCount) ++number_;
+        return number_;
+    }
+
     std::string_view text_;
     std::size_t pos_ = 0;
-    std::uint32_t number_ = 0;
+    std::uint32_t number_ = 0;  // the last physical line read
+    std::uint32_t first_ = 0;
 };
 
 enum class LineKind { vertex, face, other };

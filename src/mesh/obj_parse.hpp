@@ -36,7 +36,9 @@ struct ObjResult {
 // Reads `v x y z` and `f i j k ...` lines. Faces with more than three corners are fan-split
 // (0,k,k+1); corners may be written `i`, `i/t`, `i/t/n` or `i//n`; negative indices count back from
 // the last vertex read. Lines starting with any other keyword (g, o, s, usemtl, mtllib, vn, vt, ...)
-// and `#` comments are skipped, as are blank lines. CRLF and LF line ends are both accepted.
+// and `#` comments are skipped, as are blank lines. LF, CRLF and lone CR line ends are accepted, a
+// UTF-8 byte-order mark at the start is skipped, and a backslash right before a line end continues
+// the line (errors in a continued line report its first line).
 //
 // A `v` line needs three numbers (decimal.hpp); further numbers (w, vertex colours) must be
 // numbers too but are ignored. Errors, each with its line: bad_number or number_out_of_range for a

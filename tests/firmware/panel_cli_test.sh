@@ -45,6 +45,13 @@ run 2 --emulate x.ppm --rotation 5
 check "bad rotation named" grep -q "bad value for rotation: '5'" err
 run 2 --emulate x.ppm --size 100x100
 check "--size refused" grep -q "not for fxr-panel" err
+run 2 --emulate x.png
+check "--emulate writes PPM only" grep -q "bad value for --emulate: 'x.png' (a PPM file name, ending in .ppm)" err
+printf 'panel = st7789\n' >conf.ppm
+run 2 --config conf.ppm --emulate conf.ppm
+check "--emulate over the config file refused" grep -q "refusing to write conf.ppm: it is the config file conf.ppm" err
+check "the config file is left" test "$(cat conf.ppm)" = "panel = st7789"
+rm -f conf.ppm
 printf 'speed = fast\n' >bad.conf
 run 2 --emulate x.ppm --config bad.conf
 check "config error with file:line" grep -q "^fxr-panel: bad.conf:1: bad value for speed: 'fast'" err

@@ -128,6 +128,45 @@ TEST(ObjParse, CrLfLineEnds) {
     expect_error("v 0 0 0\r\nv 1 0 0\r\nv 0 1\r\n", Status::missing_coordinate, 3);
 }
 
+// A UTF-8 byte-order mark before the first line is skipped: line 1 is read, not dropped (it once
+// was, and the error then blamed a later line).
+TEST(ObjParse, ByteOrderMarkIsSkipped) {
+    const Parsed p = parse("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    EXPECT_EQ(p.result.status, Status::ok);
+    EXPECT_EQ(p.vertices.size(), 3u);
+    EXPECT_EQ(count_obj("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").vertices, 3u);
+    expect_error("\xEF\xBB\xBFv 0 0\n", Status::missing_coordinate, 1);
+    // Only at the start: elsewhere the bytes are a keyword of their own, a line skipped.
+    expect_error("v 0 0 0\n\xEF\xBB\xBFv 1 0 0\nv 0 1 0\nf 1 2 3\n", Status::bad_index, 4);
+}
+
+// Old Mac files end lines with a lone CR; the line numbers count them.
+TEST(ObjParse, LoneCrLineEnds) {
+    const Parsed p = parse("# mac\rv 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r");
+    EXPECT_EQ(p.result.status, Status::ok);
+    EXPECT_EQ(p.vertices.size(), 3u);
+    EXPECT_EQ(p.triangles, (std::vector<Triangle>{{0, 1, 2}}));
+    expect_error("v 0 0 0\rv 1 0 0\rv 0 1\r", Status::missing_coordinate, 3);
+    expect_error("v 0 0 0\r\nv 1 0 0\rv 0 1 0\nf 1 2 4\n", Status::bad_index, 4);  // mixed ends
+}
+
+// A backslash right before a line end continues the line; an error reports the line it starts on.
+TEST(ObjParse, BackslashContinuesTheLine) {
+    const Parsed p = parse("v 0 0 0\nv 1 \\\n 0 0\nv 0 1 0\nf 1 \\\r\n2 \\\n3\nv 1 1 1\n");
+    EXPECT_EQ(p.result.status, Status::ok);
+    ASSERT_EQ(p.vertices.size(), 4u);
+    EXPECT_EQ(p.vertices[1], (Vec3q32{q(1), 0, 0}));
+    EXPECT_EQ(p.triangles, (std::vector<Triangle>{{0, 1, 2}}));
+    EXPECT_EQ(count_obj("v 0 0 0\nv 1 \\\n 0 0\nv 0 1 0\nf 1 \\\r\n2 \\\n3\n").vertices, 3u);
+    // Line numbers go on counting the physical lines.
+    expect_error("v 0 0 0\nv 1 \\\n0 0\nv 0 1 0\nf 1 2 9\n", Status::bad_index, 5);
+    expect_error("v 0 0 0\nv 1 0 0\nv 0 \\\n1\n", Status::missing_coordinate, 3);
+    // A number may end at the continuation; a backslash elsewhere is not a blank.
+    EXPECT_EQ(parse("v 0 0 0\nv 1\\\n0 0\nv 0 1 0\nf 1 2 3\n").result.status, Status::ok);
+    expect_error("v 0 0 0\nv 1\\ 0 0\n", Status::bad_number, 2);
+    expect_error(std::string(kTriangleVertices) + "f 1\\2 3\n", Status::bad_corner, 4);
+}
+
 TEST(ObjParse, NoFinalNewline) {
     const Parsed face_last = parse(std::string(kTriangleVertices) + "f 1 2 3");
     EXPECT_EQ(face_last.result.status, Status::ok);

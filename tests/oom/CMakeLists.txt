@@ -1,0 +1,20 @@
+# The host's model loader (host/platform: file_io, loaded_body) and the core, built without the
+# sanitizers (ASan's allocator aborts where the program's allocator throws std::bad_alloc), and a
+# probe that loads a model under an address-space limit: oom_test.sh checks what it says.
+cmake_minimum_required(VERSION 3.21)
+project(fxr_oom LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+# What the loader uses is in every configuration: the smallest core builds quickest.
+set(FXR_WITH_WIRE OFF)
+set(FXR_WITH_FLAT OFF)
+set(FXR_WITH_PHONG OFF)
+set(FXR_WITH_PERSPECTIVE OFF)
+set(FXR_WITH_RGB OFF)
+set(FXR_WITH_SPECULAR OFF)
+set(FXR_WITH_DISTANCE OFF)
+set(FXR_TARGET_GRAY8 OFF)
+add_subdirectory(${FXR_SOURCE} fxr)
+add_executable(oom_probe probe.cpp ${FXR_SOURCE}/host/platform/file_io.cpp ${FXR_SOURCE}/host/platform/loaded_body.cpp)
+target_include_directories(oom_probe PRIVATE ${FXR_SOURCE}/host/platform)
+target_link_libraries(oom_probe PRIVATE fxr::core)
