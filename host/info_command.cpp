@@ -24,6 +24,10 @@ std::string info_usage() {
            "    by two of its faces) or open, and wound outward / inward / zero (signed volume of a\n"
            "    closed part), consistent (open), non-orientable, or mixed (faces of the file disagree)\n"
            "  repair: faces turned over; inward closed parts turned outward, mixed parts made consistent\n"
+           "  polygons: faces of four or more corners, and how many were concave (split by ear clipping,\n"
+           "    where a fan would fill a notch), non-simple (edges crossing) or flat\n"
+           "  vertices welded: vertices at equal positions merged where no face shared a vertex (STL)\n"
+           "  --weld / --no-weld    weld equal positions always / never (default: when no vertex is shared)\n"
            "  --json                one line of JSON listing every part (the text lists the first 20)\n";
 }
 
@@ -31,6 +35,8 @@ std::optional<std::string> parse_info_options(std::span<const std::string_view> 
     for (const std::string_view arg : args) {
         if (arg == "--json") {
             options.json = true;
+        } else if (arg == "--weld" || arg == "--no-weld") {
+            options.weld = arg == "--weld" ? Weld::always : Weld::never;
         } else if (!arg.empty() && arg[0] == '-') {
             return "unknown option " + std::string(arg);
         } else if (options.model_path) {
@@ -117,6 +123,18 @@ std::string volume_json(VolumeSign sign) {
     return "null";
 }
 
+// After the vertex count: what welding did.
+std::string weld_text(const WeldReport& w) {
+    if (!w.welded) return "";
+    return " (welded from " + n(w.vertices_before) + (w.unshared ? ": no face shared a vertex; --no-weld keeps them)" : ": --weld)");
+}
+
+std::string polygon_text(const PolygonReport& p) {
+    if (p.polygons == 0) return "";
+    return "polygons: " + n(p.polygons) + " of four or more corners: " + n(p.concave) + " concave (ear-clipped), " +
+           n(p.non_simple) + " non-simple, " + n(p.flat) + " flat, " + n(p.unchecked) + " of over 64 corners (fan-split)\n";
+}
+
 } // namespace
 
 std::string info_text(const LoadedBody& body, const std::string& source, std::size_t listed_parts) {
@@ -124,7 +142,8 @@ std::string info_text(const LoadedBody& body, const std::string& source, std::si
     const std::span<const WindingPart> parts = body.parts();
     const Box<std::int64_t, kQ32> b = bounding_box_of(body.raw_positions());
     std::string t = "model: " + source + "\n";
-    t += "vertices: " + std::to_string(body.vertex_count()) + "\ntriangles: " + n(r.triangles) + "\n";
+    t += "vertices: " + std::to_string(body.vertex_count()) + weld_text(body.weld()) + "\ntriangles: " + n(r.triangles) + "\n";
+    t += polygon_text(body.polygons());
     t += "bounds: x " + q32_decimal(b.min.x) + " .. " + q32_decimal(b.max.x) + ", y " + q32_decimal(b.min.y) + " .. " +
          q32_decimal(b.max.y) + ", z " + q32_decimal(b.min.z) + " .. " + q32_decimal(b.max.z) + "\n";
     t += "degenerate faces: " + n(r.repeated_index_faces) + " repeated index, " + n(r.zero_area_faces) + " zero area\n";
@@ -183,7 +202,9 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
     }
     std::string source, error;
     LoadedBody body;  // repaired, open parts two-sided (the defaults): info reports what repair changes
-    if (!load_model(options.model_path, BodyOptions{}, body, source, error)) {
+    BodyOptions body_options;
+    body_options.weld = options.weld;
+    if (!load_model(options.model_path, body_options, body, source, error)) {
         err << "fxr info: " << error << "\n";
         return 1;
     }

@@ -57,6 +57,8 @@ add_library(fxr_core STATIC
     mesh/decimal.cpp
     mesh/obj_parse.cpp
     mesh/winding.cpp
+    mesh/polygon.cpp
+    mesh/weld.cpp
     mesh/place.cpp
     mesh/normals.cpp
     mesh/edges.cpp

@@ -20,6 +20,8 @@ add_executable(fxr_core_tests
     unit/normalize_test.cpp
     unit/decimal_test.cpp
     unit/obj_parse_test.cpp
+    unit/polygon_test.cpp
+    unit/weld_test.cpp
     unit/winding_test.cpp
     unit/edges_test.cpp
     unit/place_test.cpp

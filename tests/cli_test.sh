@@ -146,4 +146,27 @@ check "info: a missing file named" grep -q "fxr info: bad.obj" err
 run 2 info a.obj b.obj
 check "info: two models refused" grep -q "more than one model" err
 
+# Welding: a mesh converted from STL (every triangle three vertices of its own) is welded back and
+# drawn as the shared mesh is; --no-weld keeps it apart (open parts, faceted, two-sided).
+awk '$1 == "v" { v[++n] = $0; next } $1 == "f" { print v[$2]; print v[$3]; print v[$4]; print "f -3 -2 -1" }' \
+    "$data/models/real/bunny.obj" >unwelded.obj
+run 0 info unwelded.obj
+check "info: an unwelded mesh is welded" grep -qF "vertices: 1839 (welded from 11022: no face shared a vertex" out
+check "info: welded, the bunny is one closed part" grep -qF "parts: 1 (1 closed, 0 open)" out
+run 0 info unwelded.obj --no-weld
+check "info --no-weld: every face its own part" grep -qF "parts: 3674 (0 closed, 3674 open)" out
+run 0 render unwelded.obj -o welded.ppm
+run 0 render "$data/models/real/bunny.obj" -o shared.ppm
+run 0 render unwelded.obj --no-weld -o apart.ppm
+check "render welds an unwelded mesh into the shared mesh's frame" cmp -s welded.ppm shared.ppm
+check "render --no-weld draws it apart" not cmp -s apart.ppm shared.ppm
+run 0 info "$data/models/real/teapot.obj" --weld
+check "info --weld merges the teapot's seams" grep -qF "vertices: 529 (welded from 792: --weld)" out
+rm -f unwelded.obj welded.ppm shared.ppm apart.ppm
+
+# Polygons: concave ones ear-clipped (a fan would fill the star's notches), counted by fxr info.
+run 0 info "$data/models/made/star_prism.obj"
+check "info: the star's caps are concave" grep -qF "polygons: 12 of four or more corners: 2 concave (ear-clipped), 0 non-simple" out
+check "info: the star prism is closed" grep -qF "parts: 1 (1 closed, 0 open), 0 inward" out
+
 finish

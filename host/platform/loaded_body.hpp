@@ -33,6 +33,9 @@ public:
     // The file's winding before repair, and what repair changed (or would change, under trust).
     const WindingReport& winding() const { return report_.winding; }
     std::span<const WindingPart> parts() const { return report_.parts; }
+    // How the file's polygons were split, and what welding did.
+    const PolygonReport& polygons() const { return report_.polygons; }
+    const WeldReport& weld() const { return report_.weld; }
 
 private:
     std::vector<std::byte> arena_;

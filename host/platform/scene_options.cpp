@@ -33,6 +33,8 @@ const char* const kSceneUsage =
     "  --background RRGGBB   background colour (default 1c222e)\n"
     "  --winding POLICY      repair (turn each closed part outward, make each part consistent) | trust\n"
     "                        (the faces as the file winds them) (default repair; see fxr info)\n"
+    "  --weld, --no-weld     merge vertices at equal positions always / never (default: when no face\n"
+    "                        shares a vertex, as in meshes converted from STL; see fxr info)\n"
     "  --open POLICY         two-sided (faces of open parts seen from behind are drawn, lit from\n"
     "                        behind) | one-sided (culled like a closed body's) (default two-sided)\n"
     "  --preset bench        the reference scene for comparisons (options after it still apply)\n"
@@ -94,7 +96,6 @@ std::optional<Enum> named(const std::array<std::string_view, N>& names, std::str
     return static_cast<Enum>(name - names.begin());
 }
 
-constexpr std::string_view kFlagOptions[] = {"--rgb", "--perspective"};
 constexpr std::string_view kValueOptions[] = {"--size",  "--mode",    "--cull",    "--eye",      "--target",
                                               "--up",    "--fov",     "--light",   "--sun",      "--ambient",
                                               "--diffuse", "--specular", "--distance", "--range", "--color",
@@ -192,6 +193,10 @@ OptionResult parse_scene_option(std::span<const std::string_view> args, std::siz
     const std::string_view arg = args[i];
     if (arg == "--rgb" || arg == "--perspective") {
         (arg == "--rgb" ? options.given.rgb : options.scene.perspective_correct) = true;
+        return {OptionResult::Kind::parsed, {}};
+    }
+    if (arg == "--weld" || arg == "--no-weld") {
+        options.body.weld = arg == "--weld" ? Weld::always : Weld::never;
         return {OptionResult::Kind::parsed, {}};
     }
     if (arg.empty() || arg[0] != '-') {

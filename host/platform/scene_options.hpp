@@ -31,7 +31,7 @@ struct SceneOptions {
     Scene scene{};  // the core's defaults: eye (1,1,3), a light at (-2,4,5), Gouraud, culled in the scene
     Rgb888 color{0xE8, 0xB0, 0x6A};
     Rgb888 background{0x1C, 0x22, 0x2E};
-    BodyOptions body{};  // --winding, --open
+    BodyOptions body{};  // --weld, --winding, --open
 
     // What --light, --sun, --rgb and --specular gave, applied by finish_scene_options.
     struct GivenLight {

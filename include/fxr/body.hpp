@@ -3,7 +3,8 @@
 // body_needs). Or bake it on the host (`fxr bake MODEL.obj -o body.hpp`): a header holding a Body
 // of constant arrays, for a board that keeps it in flash.
 //
-// Preparing a body (lab 6.2, 4.4, 4.9, 6.4): the winding of every part made consistent and closed
+// Preparing a body (lab 6.2, 4.4, 4.9, 6.4): polygons split into triangles (concave ones by ear
+// clipping), the vertices at equal positions welded where no face shares a vertex, the winding of every part made consistent and closed
 // parts turned outward (or the file trusted), the body placed in the work space [-1,1] (centred on
 // its bounding box, its longest side scaled to 2), unit face and vertex normals, the faces of open
 // parts marked two-sided, and the face across each edge for the wireframe.
@@ -52,7 +53,13 @@ enum class Winding : std::uint8_t { repair, trust };
 // sides, or culled from behind like a closed body's.
 enum class OpenParts : std::uint8_t { two_sided, one_sided };
 
+// Vertices at equal positions merged into one: when no vertex is a corner of two faces (a mesh
+// converted from STL, every triangle with vertices of its own: unwelded, it is as many open parts as
+// faces, faceted and two-sided), always, or never (the vertices as given).
+enum class Weld : std::uint8_t { if_unshared, always, never };
+
 struct BodyOptions {
+    Weld weld = Weld::if_unshared;
     Winding winding = Winding::repair;
     OpenParts open = OpenParts::two_sided;
     bool shared_edges = true;  // fill Body::neighbours (12 bytes per triangle), for the wireframe
@@ -113,13 +120,35 @@ struct WindingReport {
     std::uint32_t flipped_faces;         // faces repair turns over (or would, under Winding::trust)
 };
 
+// The faces of OBJ text with four or more corners, and how they were split into triangles. Convex
+// ones are fan-split (c0, ck, ck+1); concave ones are ear-clipped in their plane, so that no
+// triangle fills a notch.
+struct PolygonReport {
+    std::uint32_t polygons = 0;    // faces of four or more corners
+    std::uint32_t concave = 0;     // ear-clipped
+    std::uint32_t non_simple = 0;  // two edges cross: fan-split
+    std::uint32_t flat = 0;        // zero area, every corner on a line: fan-split
+    std::uint32_t unchecked = 0;   // more than 64 corners: fan-split without a look
+};
+
+// What welding did: the vertices before and after (equal when nothing was merged or none asked).
+struct WeldReport {
+    bool welded = false;    // the vertices were welded (Weld::always, or if_unshared on an unshared mesh)
+    bool unshared = false;  // no vertex was a corner of two faces before (looked at unless Weld::never)
+    std::uint32_t vertices_before = 0;
+    std::uint32_t vertices_after = 0;
+};
+
 struct BodyReport {
     Status status = Status::ok;  // ok, an OBJ error (obj text), bad_index, zero_extent, no_faces,
                                  // storage_too_small (the arena is below body_needs), out_of_range
     std::uint32_t line = 0;      // OBJ text: the 1-based line of the error; 0 where none applies
     WindingReport winding{};
+    PolygonReport polygons{};  // OBJ text only
+    WeldReport weld{};
     // In the arena after the body's bytes, valid until that part of it is used again: the parts
-    // (one each, in the order of their first faces) and the positions as read (OBJ text: Q32.32).
+    // (one each, in the order of their first faces) and the positions as read (OBJ text: Q32.32),
+    // welded where the body is.
     std::span<const WindingPart> parts = {};
     std::span<const Vec3q32> raw_positions = {};
 };

@@ -19,6 +19,7 @@
 #include <limits>
 
 #include "mesh/decimal.hpp"
+#include "mesh/polygon.hpp"
 
 FXR_BEGIN_NAMESPACE
 namespace {
@@ -225,30 +226,50 @@ public:
         return Status::ok;
     }
 
-    // `f c1 c2 c3 ...`, fan-split into (c1, ck, ck+1). A bad corner is reported before a full
-    // storage, wherever on the line each occurs.
+    // `f c1 c2 c3 ...`, stored fan-split into (c1, ck, ck+1) as the corners are read; a polygon of
+    // four or more corners is then split again by its shape (polygon.hpp). A bad corner is reported
+    // before a full storage, wherever on the line each occurs.
     Status read_face(std::string_view arguments) {
-        std::uint32_t first = 0;
+        std::array<std::uint32_t, kMaxClippedCorners> corner_list{};
+        const std::uint32_t first_triangle = triangle_count_;
         std::uint32_t previous = 0;
         std::size_t corners = 0;
         bool storage_full = false;
         for (Token t = next_token(arguments); !t.token.empty(); t = next_token(t.rest)) {
             const Corner corner = parse_corner(t.token, vertex_count_);
             if (corner.status != Status::ok) return corner.status;
-            if (corners == 0) first = corner.vertex;
-            if (corners >= 2 && !store_triangle({first, previous, corner.vertex})) {
-                storage_full = true;
-            }
+            if (corners < corner_list.size()) corner_list[corners] = corner.vertex;
+            if (corners >= 2 && !store_triangle({corner_list[0], previous, corner.vertex})) storage_full = true;
             previous = corner.vertex;
             ++corners;
         }
         if (corners < 3) return Status::too_few_corners;
-        return storage_full ? Status::too_many_faces : Status::ok;
+        if (storage_full) return Status::too_many_faces;
+        if (corners > 3) split_polygon(std::span(corner_list).first(corners <= corner_list.size() ? corners : 0), first_triangle);
+        return Status::ok;
     }
+
+    const PolygonReport& polygons() const { return polygons_; }
 
 private:
     static std::uint32_t capped(std::size_t size) {
         return size > kMaxCount ? kMaxCount : static_cast<std::uint32_t>(size);
+    }
+
+    // Replaces a polygon's fan by its shape's split; `corners` is empty past kMaxClippedCorners.
+    void split_polygon(std::span<const std::uint32_t> corners, std::uint32_t first_triangle) {
+        ++polygons_.polygons;
+        if (corners.empty()) {
+            ++polygons_.unchecked;
+            return;
+        }
+        const std::span<Triangle> fan = storage_.triangles.subspan(first_triangle, corners.size() - 2);
+        switch (triangulate_polygon(corners, storage_.vertices.first(vertex_count_), fan)) {
+        case PolygonShape::convex: break;
+        case PolygonShape::concave: ++polygons_.concave; break;
+        case PolygonShape::non_simple: ++polygons_.non_simple; break;
+        case PolygonShape::flat: ++polygons_.flat; break;
+        }
     }
 
     bool store_triangle(const Triangle& triangle) {
@@ -262,6 +283,7 @@ private:
     std::uint32_t triangle_capacity_;
     std::uint32_t vertex_count_ = 0;
     std::uint32_t triangle_count_ = 0;
+    PolygonReport polygons_{};
 };
 
 } // namespace
@@ -289,7 +311,7 @@ ObjResult parse_obj(std::string_view text, ObjStorage storage) {
         if (obj_line.kind == LineKind::vertex) status = reader.read_vertex(obj_line.arguments);
         if (obj_line.kind == LineKind::face) status = reader.read_face(obj_line.arguments);
         if (status != Status::ok) {
-            return {status, lines.number(), reader.vertex_count(), reader.triangle_count()};
+            return {status, lines.number(), reader.vertex_count(), reader.triangle_count(), reader.polygons()};
         }
     }
     Status status = Status::ok;
@@ -298,7 +320,7 @@ ObjResult parse_obj(std::string_view text, ObjStorage storage) {
     } else if (reader.triangle_count() == 0) {
         status = Status::no_faces;
     }
-    return {status, 0, reader.vertex_count(), reader.triangle_count()};
+    return {status, 0, reader.vertex_count(), reader.triangle_count(), reader.polygons()};
 }
 
 FXR_END_NAMESPACE

@@ -31,10 +31,11 @@ struct ObjResult {
     std::uint32_t line;  // 1-based line of the error; 0 when status is ok
     std::uint32_t vertex_count;
     std::uint32_t triangle_count;
+    PolygonReport polygons;  // the faces of four or more corners read so far
 };
 
-// Reads `v x y z` and `f i j k ...` lines. Faces with more than three corners are fan-split
-// (0,k,k+1); corners may be written `i`, `i/t`, `i/t/n` or `i//n`; negative indices count back from
+// Reads `v x y z` and `f i j k ...` lines. Faces with more than three corners become corners - 2
+// triangles: convex ones fan-split (0,k,k+1), concave ones ear-clipped (polygon.hpp); corners may be written `i`, `i/t`, `i/t/n` or `i//n`; negative indices count back from
 // the last vertex read. Lines starting with any other keyword (g, o, s, usemtl, mtllib, vn, vt, ...)
 // and `#` comments are skipped, as are blank lines. LF, CRLF and lone CR line ends are accepted, a
 // UTF-8 byte-order mark at the start is skipped, and a backslash right before a line end continues

@@ -5,8 +5,9 @@
 //   the body's arrays    positions, vertex normals, triangles, face normals, two-sided flags,
 //                        neighbours (these first body_bytes stay with the body)
 //   the report's         the raw Q32.32 positions and the winding parts (valid after return)
-//   scratch, by phase    winding (half-edges, faces, part sums), then vertex-normal sums, then the
-//                        edge keys: each phase starts at the same offset, after the report's part
+//   scratch, by phase    the weld's vertex order and map, then winding (half-edges, faces, part
+//                        sums), then vertex-normal sums, then the edge keys: each phase starts at
+//                        the same offset, after the report's parts
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -19,6 +20,7 @@
 #include "mesh/normals.hpp"
 #include "mesh/obj_parse.hpp"
 #include "mesh/place.hpp"
+#include "mesh/weld.hpp"
 #include "mesh/winding.hpp"
 
 FXR_BEGIN_NAMESPACE
@@ -72,6 +74,7 @@ struct Layout {
     std::size_t body_bytes = 0;
     std::span<Vec3q32> raw;
     std::span<WindingPart> parts;
+    std::span<std::uint32_t> weld;
     WindingScratch winding;
     std::span<Vec3<std::int64_t, kQ30>> normal_sums;
     std::span<EdgeKey> edge_keys;
@@ -99,6 +102,8 @@ Layout carve(Carver& carver, std::size_t vertices, std::size_t triangles, const 
         high_water = std::max(high_water, carver.mark());
         carver.rewind(phases);
     };
+    if (options.weld != Weld::never) l.weld = carver.take<std::uint32_t>(2 * vertices);
+    phase_end();
     l.winding = {carver.take<WindingHalfEdge>(sizes.half_edges), carver.take<WindingFace>(sizes.faces),
                  carver.take<WindingPartSums>(sizes.part_sums)};
     phase_end();
@@ -124,12 +129,21 @@ BodyNeeds needs_of(std::size_t vertices, std::size_t triangles, const BodyOption
     return needs;
 }
 
-// The stages after the raw mesh is in the arena: winding, two-sided flags, placement, normals and
-// shared edges.
+// The stages after the raw mesh is in the arena: welding, winding, two-sided flags, placement,
+// normals and shared edges.
 BodyReport finish(const Layout& l, std::size_t vertices, std::size_t triangles, const BodyOptions& options, Body& body) {
     BodyReport report;
-    const std::span<const Vec3q32> raw = l.raw.first(vertices);
     const std::span<Triangle> faces = l.triangles.first(triangles);
+    report.weld.vertices_before = report.weld.vertices_after = static_cast<std::uint32_t>(vertices);
+    if (options.weld != Weld::never) {
+        report.weld.unshared = shares_no_vertex(faces, vertices, l.weld);
+        if (options.weld == Weld::always || report.weld.unshared) {
+            report.weld.welded = true;
+            report.weld.vertices_after = weld_vertices(l.raw.first(vertices), faces, l.weld);
+            vertices = report.weld.vertices_after;
+        }
+    }
+    const std::span<const Vec3q32> raw = l.raw.first(vertices);
     report.raw_positions = raw;
     if (analyses(options)) {
         const Status wound = options.winding == Winding::repair
@@ -178,6 +192,7 @@ BodyReport prepare_body(std::string_view obj_text, std::span<std::byte> arena, B
     const ObjResult parsed = parse_obj(obj_text, {layout.raw, layout.triangles});
     if (parsed.status != Status::ok) return {parsed.status, parsed.line};
     BodyReport report = finish(layout, parsed.vertex_count, parsed.triangle_count, options, body);
+    report.polygons = parsed.polygons;
     return report;
 }
 

@@ -194,7 +194,7 @@ TEST(ObjParse, DecimalCoordinates) {
     EXPECT_EQ(p.vertices[0], (Vec3q32{429496730, -6442451, q(100000)}));
 }
 
-TEST(ObjParse, PolygonsAreFanSplit) {
+TEST(ObjParse, ConvexPolygonsAreFanSplit) {
     const Parsed p = parse(
         "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv -1 1 0\n"
         "f 1 2 3 4\n"
@@ -205,6 +205,43 @@ TEST(ObjParse, PolygonsAreFanSplit) {
                                              {0, 1, 2}, {0, 2, 3}, {0, 3, 4},  // pentagon
                                              {4, 3, 2}};
     EXPECT_EQ(p.triangles, triangles);
+    EXPECT_EQ(p.result.polygons.polygons, 2u);
+    EXPECT_EQ(p.result.polygons.concave, 0u);
+}
+
+// A dart (reflex at its second corner): the fan's first triangle would turn against it and fill
+// the notch; ear clipping gives two triangles that turn the polygon's way (polygon_test.cpp holds
+// the splits to the polygon's area).
+TEST(ObjParse, ConcavePolygonsAreEarClipped) {
+    const Parsed p = parse(
+        "v 0 0 0\nv 2 1 0\nv 4 0 0\nv 2 4 0\n"
+        "f 1 2 3 4\n"
+        "f 1 2 3 4 1 2 3 4\n");  // crossing itself: fan-split and counted
+    EXPECT_EQ(p.result.status, Status::ok);
+    ASSERT_EQ(p.triangles.size(), 8u);
+    for (std::size_t i = 0; i < 2; ++i) {
+        const Triangle& t = p.triangles[i];
+        const Vec3q32 &a = p.vertices[t.a], &b = p.vertices[t.b], &c = p.vertices[t.c];
+        EXPECT_GT((b.x - a.x) / kOneQ32 * ((c.y - a.y) / kOneQ32) - (b.y - a.y) / kOneQ32 * ((c.x - a.x) / kOneQ32), 0);
+    }
+    EXPECT_EQ(p.result.polygons.polygons, 2u);
+    EXPECT_EQ(p.result.polygons.concave, 1u);
+    EXPECT_EQ(p.result.polygons.non_simple + p.result.polygons.flat, 1u);
+}
+
+TEST(ObjParse, PolygonsOfMoreThan64CornersAreFanSplitUnchecked) {
+    std::string text;
+    for (int k = 0; k < 65; ++k) text += "v " + std::to_string(k) + " " + std::to_string(k * k % 7) + " 0\n";
+    for (int corners : {64, 65}) {
+        std::string face = "f";
+        for (int k = 1; k <= corners; ++k) face += " " + std::to_string(k);
+        const Parsed p = parse(text + face + "\n", 65, 64);
+        ASSERT_EQ(p.result.status, Status::ok);
+        EXPECT_EQ(p.result.polygons.unchecked, corners == 65 ? 1u : 0u);
+        if (corners == 65) {
+            for (std::uint32_t k = 1; k + 1 < 65; ++k) EXPECT_EQ(p.triangles[k - 1], (Triangle{0, k, k + 1}));
+        }
+    }
 }
 
 TEST(ObjParse, AllFourCornerForms) {
