@@ -8,7 +8,7 @@ fxr=${1:-build/release/fxr}
 out=docs/accuracy.md
 grid=16
 
-field() {  # field JSON KEY: the value of a top-level key (worst_eye, the nested object, cut off)
+field() {  # field JSON KEY: the value of a top-level number or string (worst_eye, the nested object, cut off)
     sed -E "s/,\"worst_eye\".*//; s/.*\"$2\":(\"[^\"]*\"|[^,}]*).*/\1/" <<<"$1" | tr -d '"'
 }
 percent() { awk -v v="$1" 'BEGIN { printf "%.3f", 100 * v }'; }
@@ -60,12 +60,12 @@ percent() { awk -v v="$1" 'BEGIN { printf "%.3f", 100 * v }'; }
                 json=$("$fxr" compare "$model" --mode "$mode" --size "$size" --grid "$grid")
                 covered=$(field "$json" covered_int)
                 coverage=$(awk -v m="$(field "$json" coverage_mismatch)" -v c="$covered" 'BEGIN { printf "%.3f", 100 * m / (c > 0 ? c : 1) }')
-                faces=$(awk -v m="$(field "$json" face_mismatch)" -v c="$covered" 'BEGIN { printf "%.3f", 100 * m / (c > 0 ? c : 1) }')
                 vertex=$(awk -v v="$(field "$json" vertex_err_px)" 'BEGIN { printf "%.4f", v }')
-                if [ "$mode" = wire ]; then
+                if [ "$mode" = wire ]; then  # no face_mismatch: wire lines are no faces' pixels
                     far=$(awk -v m="$(field "$json" coverage_mismatch_1px)" -v c="$covered" 'BEGIN { printf "%.3f", 100 * m / (c > 0 ? c : 1) }')
                     echo "| $name | wire | $coverage (1px: $far) | | | | | | | $(percent "$(field "$json" within_565)") | $vertex |"
                 else
+                    faces=$(awk -v m="$(field "$json" face_mismatch)" -v c="$covered" 'BEGIN { printf "%.3f", 100 * m / (c > 0 ? c : 1) }')
                     echo "| $name | $mode | $coverage | $(field "$json" max_abs_err) | $(percent "$(field "$json" within_1)") | $faces | $(field "$json" max_abs_err_shading) | $(percent "$(field "$json" within_1_shading)") | $(field "$json" max_abs_err_same_face) | $(percent "$(field "$json" within_565)") | $vertex |"
                 fi
             done

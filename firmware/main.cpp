@@ -26,7 +26,7 @@ int main(int argc, char** argv) {
             std::cout << fxr::panel::panel_usage();
             return 0;
         }
-        if (arg == "--version") {
+        if (arg == "--version" || arg == "-v") {
             std::cout << "fxr-panel " << FXR_VERSION << " (" << fxr::panel::GpioLines::api() << ")\n";
             return 0;
         }

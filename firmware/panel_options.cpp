@@ -8,29 +8,54 @@
 
 namespace fxr::panel {
 
-const char* const kPanelUsage =
-    "Panel (also as NAME = VALUE lines in --config FILE; the command line wins):\n"
-    "  --panel st7789|ili9341    controller (default st7789)\n"
-    "  --panel-size WxH          glass in its native portrait orientation (default 240x240 for st7789,\n"
-    "                            240x320 for ili9341)\n"
-    "  --rotation 0..3           quarter turns clockwise on the glass (default 0; 1 is landscape)\n"
-    "  --bgr yes|no              colour filter B,G,R (default no for st7789, yes for ili9341)\n"
-    "  --invert yes|no           INVON for IPS glass (default yes for st7789, no for ili9341)\n"
-    "  --offset X,Y              CASET/RASET offset (default: where the glass sits in GRAM)\n"
-    "  --spidev PATH             SPI device (default /dev/spidev0.0)\n"
-    "  --speed HZ                SPI clock, e.g. 32000000 or 62.5M (default 32M)\n"
-    "  --spi-mode 0..3           SPI mode (default 0; 3 for modules without chip select)\n"
-    "  --gpiochip NAME|auto      GPIO chip, e.g. gpiochip0 (default auto: the one labelled as below)\n"
-    "  --gpiochip-label PATTERN  its label must match (default pinctrl-*: a Raspberry Pi's header;\n"
-    "                            any: no check)\n"
-    "  --dc N  --reset N|none  --backlight N|none   line offsets (default 25, 27, 24)\n"
-    "  --full-refresh-every K    send every K-th frame whole (default 0: only the first)\n"
-    "  --turn DEG                the eye's turn about the vertical axis per frame (default 2)\n"
-    "Run:\n"
-    "  --config FILE             settings file\n"
-    "  --emulate OUT.ppm         drive an emulated panel instead and write what it shows\n"
-    "  --frames N                stop after N frames (default: at SIGINT / SIGTERM)\n"
-    "  --stats                   print bytes, windows and transfers per frame at the end\n";
+namespace {
+
+// The settings: `--NAME VALUE` on the command line, `NAME = VALUE` in a config file.
+constexpr host::OptionSpec kPanelSettings[] = {
+    {"--panel", "st7789|ili9341", "controller (default st7789)"},
+    {"--panel-size", "WxH",
+     "glass in its native portrait orientation (default 240x240 for st7789,\n"
+     "240x320 for ili9341)"},
+    {"--rotation", "0..3", "quarter turns clockwise on the glass (default 0; 1 is landscape)"},
+    {"--bgr", "yes|no", "colour filter B,G,R (default no for st7789, yes for ili9341)"},
+    {"--invert", "yes|no", "INVON for IPS glass (default yes for st7789, no for ili9341)"},
+    {"--offset", "X,Y", "CASET/RASET offset (default: where the glass sits in GRAM)"},
+    {"--spidev", "PATH", "SPI device (default /dev/spidev0.0)"},
+    {"--speed", "HZ", "SPI clock, e.g. 32000000 or 62.5M (default 32M)"},
+    {"--spi-mode", "0..3", "SPI mode (default 0; 3 for modules without chip select)"},
+    {"--gpiochip", "NAME|auto", "GPIO chip, e.g. gpiochip0 (default auto: the one labelled as below)"},
+    {"--gpiochip-label", "PATTERN",
+     "its label must match (default pinctrl-*: a Raspberry Pi's header;\n"
+     "any: no check)"},
+    {"--dc", "N", "the DC line's offset (default 25)"},
+    {"--reset", "N|none", "the RESET line's offset, or none: not wired (default 27)"},
+    {"--backlight", "N|none", "the backlight line's offset, or none: not wired (default 24)"},
+    {"--full-refresh-every", "K", "send every K-th frame whole (default 0: only the first)"},
+    {"--turn", "DEG", "the eye's turn about the vertical axis per frame (default 2)"},
+};
+
+constexpr host::OptionSpec kPanelRunOptions[] = {
+    {"--config", "FILE", "settings file"},
+    {"--emulate", "OUT.ppm", "drive an emulated panel instead and write what it shows"},
+    {"--frames", "N", "stop after N frames (default: at SIGINT / SIGTERM)"},
+    {"--stats", "", "print bytes, windows and transfers per frame at the end"},
+};
+
+// What fxr render takes and the panel sets itself.
+constexpr std::string_view kPanelSetsIt =
+    "is not for fxr-panel: the panel sets the size and is the output (--emulate OUT.ppm writes what it shows)";
+constexpr host::RefusedOption kRenderOnly[] = {
+    {"--size", kPanelSetsIt}, {"-o", kPanelSetsIt}, {"--output", kPanelSetsIt}, {"--png", kPanelSetsIt}};
+
+constexpr std::size_t kHelpColumn = 28;
+
+} // namespace
+
+std::string panel_options_help() {
+    return "Panel (also as NAME = VALUE lines in --config FILE; the command line wins):\n" +
+           host::option_help(kPanelSettings, kHelpColumn) + "Run:\n" +
+           host::option_help(kPanelRunOptions, kHelpColumn);
+}
 
 PanelSpec PanelOptions::spec() const {
     PanelSpec spec = default_spec(controller);
@@ -96,16 +121,8 @@ std::string_view trim(std::string_view s) {
     return s;
 }
 
-// Options that take a value and are not settings.
-constexpr std::string_view kRunOptions[] = {"--config", "--emulate", "--frames"};
-constexpr std::string_view kSettingNames[] = {"panel", "panel-size", "rotation", "bgr", "invert", "offset",
-                                              "spidev", "speed", "spi-mode", "gpiochip", "gpiochip-label", "dc", "reset",
-                                              "backlight", "full-refresh-every", "turn"};
-
-bool is_setting_option(std::string_view arg) {
-    return arg.size() > 2 && arg.substr(0, 2) == "--" &&
-           std::find(std::begin(kSettingNames), std::end(kSettingNames), arg.substr(2)) != std::end(kSettingNames);
-}
+// A setting's name in a config file: its option's without the dashes.
+std::string_view setting_name(const host::OptionSpec& option) { return option.name.substr(2); }
 
 } // namespace
 
@@ -168,7 +185,9 @@ Problem apply_setting(std::string_view name, std::string_view value, PanelOption
         if (!deg || *deg < -360 * (1 << 16) || *deg > 360 * (1 << 16)) return bad("degrees, -360 to 360");
         o.turn_deg_q16 = *deg;
     } else {
-        return "unknown setting '" + std::string(name) + "'";
+        std::vector<std::string_view> names;
+        for (const host::OptionSpec& setting : kPanelSettings) names.push_back(setting_name(setting));
+        return "unknown setting '" + std::string(name) + "'" + host::did_you_mean(name, names);
     }
     return std::nullopt;
 }
@@ -192,51 +211,41 @@ Problem apply_config_text(std::string_view text, const std::string& source, Pane
     return std::nullopt;
 }
 
-Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& options,
-                         std::vector<std::string_view>& scene_args) {
-    // The file first, so that every command-line setting overrides it.
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        if (args[i] != "--config") continue;
-        if (i + 1 == args.size()) return "option --config needs a value";
-        const std::string path(args[i + 1]);
+Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& options, host::SceneOptions& scene) {
+    std::vector<host::Argument> arguments;
+    if (auto problem =
+            host::read_arguments(args, {kPanelSettings, kPanelRunOptions, host::kSceneOptions}, arguments, kRenderOnly)) {
+        return problem;
+    }
+    // The files first, so that every command-line setting overrides them.
+    for (const host::Argument& a : arguments) {
+        if (!a.is("--config")) continue;
+        const std::string path(a.value);
         std::string text, error;
         if (!host::read_file(path, text, error)) return "cannot read config: " + error;
         options.config_files.push_back(path);
         if (auto problem = apply_config_text(text, path, options)) return problem;
     }
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view arg = args[i];
-        if (arg == "--stats") {
+    for (const host::Argument& a : arguments) {
+        if (a.is("--config")) continue;
+        if (a.is("--stats")) {
             options.stats = true;
-            continue;
-        }
-        if (arg == "--size" || arg == "-o" || arg == "--output" || arg == "--png") {
-            return "option " + std::string(arg) + " is not for fxr-panel: the panel sets the size and is the output "
-                   "(--emulate OUT.ppm writes what it shows)";
-        }
-        const bool is_run_option = std::find(std::begin(kRunOptions), std::end(kRunOptions), arg) != std::end(kRunOptions);
-        if (!is_run_option && !is_setting_option(arg)) {
-            // The model, a scene option and its value, or an unknown option for the scene parser to name.
-            scene_args.push_back(arg);
-            if (arg.size() > 1 && arg[0] == '-' && i + 1 < args.size()) scene_args.push_back(args[++i]);
-            continue;
-        }
-        if (i + 1 == args.size()) return "option " + std::string(arg) + " needs a value";
-        const std::string_view value = args[++i];
-        if (arg == "--config") continue;
-        if (arg == "--emulate") {
-            if (host::image_format(value) != host::ImageFormat::ppm) {
-                return "bad value for --emulate: '" + std::string(value) + "' (a PPM file name, ending in .ppm)";
+        } else if (a.is("--emulate")) {
+            if (host::image_format(a.value) != host::ImageFormat::ppm) {
+                return "bad value for --emulate: '" + std::string(a.value) + "' (a PPM file name, ending in .ppm)";
             }
-            options.emulate = std::string(value);
-        } else if (arg == "--frames") {
-            const auto n = host::parse_count(value);
-            if (!n || *n < 1) return "bad value for --frames: '" + std::string(value) + "' (1 or more)";
+            options.emulate = std::string(a.value);
+        } else if (a.is("--frames")) {
+            const auto n = host::parse_count(a.value);
+            if (!n || *n < 1) return "bad value for --frames: '" + std::string(a.value) + "' (1 or more)";
             options.frames = *n;
-        } else if (auto problem = apply_setting(arg.substr(2), value, options)) {
+        } else if (a.in(kPanelSettings)) {
+            if (auto problem = apply_setting(setting_name(*a.option), a.value, options)) return problem;
+        } else if (auto problem = host::apply_scene_argument(a, scene)) {
             return problem;
         }
     }
+    host::finish_scene_options(scene);
     return std::nullopt;
 }
 

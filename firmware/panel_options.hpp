@@ -10,8 +10,10 @@
 #include <string_view>
 #include <vector>
 
+#include "command_line.hpp"
 #include "gpio_chip.hpp"
 #include "panel_geometry.hpp"
+#include "scene_options.hpp"
 #include "transport.hpp"
 
 namespace fxr::panel {
@@ -48,12 +50,13 @@ Problem apply_setting(std::string_view name, std::string_view value, PanelOption
 // Applies the settings of a config file's text; messages are "SOURCE:LINE: ...".
 Problem apply_config_text(std::string_view text, const std::string& source, PanelOptions& options);
 
-// Splits fxr-panel's arguments: panel settings, --config FILE (read first, whatever its
-// position), --emulate, --frames, --stats go into `options`; the rest (model and scene options)
-// into `scene_args`. Returns a message for bad usage.
-Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& options,
-                         std::vector<std::string_view>& scene_args);
+// The help of the settings (as options: --NAME) and of the run's options (--config, --emulate,
+// --frames, --stats).
+std::string panel_options_help();
 
-extern const char* const kPanelUsage;
+// Reads fxr-panel's arguments: panel settings, --config FILE (read first, whatever its position),
+// --emulate, --frames, --stats go into `options`; the model and the scene options into `scene`
+// (finished: finish_scene_options). Returns a message for bad usage.
+Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& options, host::SceneOptions& scene);
 
 } // namespace fxr::panel

@@ -61,7 +61,7 @@ std::string panel_usage() {
                        "Renders MODEL.obj (default: a built-in cow) turning about the vertical axis through the view\n"
                        "point and streams the frames to an ST7789 / ILI9341 SPI panel (spidev + libgpiod).\n"
                        "Scene options, as in fxr render (the panel sets the size):\n") +
-           host::kSceneUsage + kPanelUsage;
+           host::scene_help() + panel_options_help();
 }
 
 Problem show_frames(PanelDriver& driver, const CountingTransport& counter, TurningBody& body, const PanelOptions& options,
@@ -110,12 +110,8 @@ Problem show_frames(PanelDriver& driver, const CountingTransport& counter, Turni
 
 int run_panel(std::span<const std::string_view> args, std::ostream& out, std::ostream& err, const std::atomic<bool>& stop) {
     PanelOptions options;
-    std::vector<std::string_view> scene_args;
     host::SceneOptions scene;
-    Problem usage_problem = parse_panel_args(args, options, scene_args);
-    if (!usage_problem) {
-        if (auto problem = host::parse_scene_options(scene_args, scene)) usage_problem = *problem;
-    }
+    Problem usage_problem = parse_panel_args(args, options, scene);
     const PanelSpec spec = options.spec();
     if (!usage_problem) usage_problem = check_spec(spec);
     if (!usage_problem && options.emulate) {
@@ -124,10 +120,7 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
         }
         if (!usage_problem && scene.model_path) usage_problem = host::overwrites_input(*options.emulate, *scene.model_path, "model");
     }
-    if (usage_problem) {
-        err << "fxr-panel: " << *usage_problem << "\n" << panel_usage();
-        return 2;
-    }
+    if (usage_problem) return host::usage_error(err, "fxr-panel", *usage_problem);
     std::string source, error;
     host::LoadedBody body;
     if (!host::load_model(scene.model_path, scene.body, body, source, error)) {

@@ -1,5 +1,6 @@
 find_package(PNG REQUIRED)
 find_package(glm REQUIRED)  # the float reference only; never linked into the core or the firmware
+find_package(nlohmann_json 3 REQUIRED)  # header-only: the JSON of fxr compare and fxr info --json
 
 # Everything of the CLI but main(), so that tests can drive the commands in-process.
 add_library(fxr_host STATIC
@@ -18,7 +19,8 @@ add_library(fxr_host STATIC
     reference/scenes.cpp
 )
 target_include_directories(fxr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fxr_host PUBLIC fxr_platform fxr::measure glm::glm PNG::PNG PRIVATE fxr_warnings fxr::internals)
+target_link_libraries(fxr_host PUBLIC fxr_platform fxr::measure glm::glm PNG::PNG
+                               PRIVATE nlohmann_json::nlohmann_json fxr_warnings fxr::internals)
 
 add_executable(fxr main.cpp)
 target_link_libraries(fxr PRIVATE fxr_host fxr_warnings)

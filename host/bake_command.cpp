@@ -4,21 +4,30 @@
 #include <ostream>
 #include <vector>
 
+#include "command_line.hpp"
 #include "file_io.hpp"
 #include "loaded_body.hpp"
 #include "scene_options.hpp"
 
 namespace fxr::host {
 
+namespace {
+
+constexpr OptionSpec kBakeOptions[] = {
+    {"--output", "FILE", "header to write", "-o"},
+    {"--name", "IDENT", "namespace name (default: the model's file name, made an identifier)"},
+    {"--winding", "POLICY", "as fxr render (default repair)"},
+    {"--open", "POLICY", "as fxr render (default two-sided)"},
+};
+
+} // namespace
+
 std::string bake_usage() {
     return "usage: fxr bake [MODEL.obj] -o BODY.hpp [--name IDENT] [--winding repair|trust] [--open two-sided|one-sided]\n"
            "Writes MODEL.obj (default: the built-in cow), prepared as fxr render draws it (placed in [-1,1],\n"
            "wound, with its normals, two-sided flags and shared edges), as a C++ header of constexpr arrays\n"
-           "and an fxr::Body in namespace fxr::baked::IDENT, for firmware.\n"
-           "  -o, --output FILE     header to write\n"
-           "  --name IDENT          namespace name (default: the model's file name, made an identifier)\n"
-           "  --winding POLICY      as fxr render (default repair)\n"
-           "  --open POLICY         as fxr render (default two-sided)\n";
+           "and an fxr::Body in namespace fxr::baked::IDENT, for firmware.\n" +
+           option_help(kBakeOptions);
 }
 
 namespace {
@@ -47,31 +56,25 @@ std::string identifier_from_path(std::string_view path) {
 }
 
 std::optional<std::string> parse_bake_options(std::span<const std::string_view> args, BakeOptions& options) {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view arg = args[i];
-        if (arg.empty() || arg[0] != '-') {
-            if (options.model_path) return "more than one model given: " + std::string(arg);
-            options.model_path = std::string(arg);
-            continue;
-        }
-        if (arg != "-o" && arg != "--output" && arg != "--name" && arg != "--winding" && arg != "--open") {
-            return "unknown option " + std::string(arg);
-        }
-        if (i + 1 == args.size()) return "option " + std::string(arg) + " needs a value";
-        const std::string_view value = args[++i];
-        const std::string bad = "bad value for " + std::string(arg) + ": '" + std::string(value) + "'";
-        if (arg == "--name") {
-            if (!is_identifier(value)) return bad + " (a C++ identifier: letters, digits, _)";
-            options.name = std::string(value);
-        } else if (arg == "--winding") {
-            if (value != kWindingNames[0] && value != kWindingNames[1]) return bad + " (repair or trust)";
-            options.body.winding = value == kWindingNames[0] ? Winding::repair : Winding::trust;
-        } else if (arg == "--open") {
-            if (value != kOpenNames[0] && value != kOpenNames[1]) return bad + " (two-sided or one-sided)";
-            options.body.open = value == kOpenNames[0] ? OpenParts::two_sided : OpenParts::one_sided;
+    std::vector<Argument> arguments;
+    if (auto problem = read_arguments(args, {kBakeOptions}, arguments)) return problem;
+    for (const Argument& a : arguments) {
+        const std::string bad = "bad value for " + std::string(a.spelling) + ": '" + std::string(a.value) + "'";
+        if (a.option == nullptr) {
+            if (options.model_path) return "more than one model given: " + std::string(a.value);
+            options.model_path = std::string(a.value);
+        } else if (a.is("--name")) {
+            if (!is_identifier(a.value)) return bad + " (a C++ identifier: letters, digits, _)";
+            options.name = std::string(a.value);
+        } else if (a.is("--winding")) {
+            if (a.value != kWindingNames[0] && a.value != kWindingNames[1]) return bad + " (repair or trust)";
+            options.body.winding = a.value == kWindingNames[0] ? Winding::repair : Winding::trust;
+        } else if (a.is("--open")) {
+            if (a.value != kOpenNames[0] && a.value != kOpenNames[1]) return bad + " (two-sided or one-sided)";
+            options.body.open = a.value == kOpenNames[0] ? OpenParts::two_sided : OpenParts::one_sided;
         } else {
-            if (value.empty()) return bad + " (a file name)";
-            options.output = std::string(value);
+            if (a.value.empty()) return bad + " (a file name)";
+            options.output = std::string(a.value);
         }
     }
     if (options.output.empty()) return "no output given (-o BODY.hpp)";
@@ -147,10 +150,7 @@ std::string baked_header(const Body& body, std::string_view name, std::string_vi
 
 int run_bake(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     BakeOptions options;
-    if (const auto problem = parse_bake_options(args, options)) {
-        err << "fxr bake: " << *problem << "\n" << bake_usage();
-        return 2;
-    }
+    if (const auto problem = parse_bake_options(args, options)) return usage_error(err, "fxr bake", *problem);
     if (options.model_path) {
         if (auto over = overwrites_input(options.output, *options.model_path, "model")) {
             err << "fxr bake: " << *over << "\n";

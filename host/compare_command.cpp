@@ -12,6 +12,7 @@
 #include <fxr/fxr.hpp>
 
 #include "file_io.hpp"
+#include "json.hpp"
 #include "measure/measure_targets.hpp"
 #include "options.hpp"
 #include "png.hpp"
@@ -26,30 +27,46 @@ const char* const kCompareHeadUsage =
     "    (coverage_mismatch / covered_int); coverage: the depth buffer in flat/gouraud, the lines in wire\n"
     "  max_abs_err, mean_abs_err, within_1: the core's 0-255 levels against the reference's intensities\n"
     "    rounded to the nearest level, over the pixels both cover (bad_pixels: mismatches + pixels > 1 off)\n"
-    "  face_mismatch: pixels both cover that show another face in each (an edge on the other side of\n"
-    "    the pixel centre, or two surfaces ordered the other way); max_abs_err_same_face and\n"
-    "    within_1_same_face: the level figures over the pixels that show the same face (the shading);\n"
-    "    max_abs_err_shading, within_1_shading, mean_abs_err_shading: the same without faces thinner\n"
-    "    than half a pixel and pixels lit within 2^-9 of a terminator with a specular term\n"
+    "  face_mismatch (not in wire mode): pixels both cover that show another face in each (an edge\n"
+    "    on the other side of the pixel centre, or two surfaces ordered the other way);\n"
+    "    max_abs_err_same_face and within_1_same_face: the level figures over the pixels that show\n"
+    "    the same face (the shading); max_abs_err_shading, within_1_shading, mean_abs_err_shading:\n"
+    "    the same without faces thinner than half a pixel and pixels lit within 2^-9 of a terminator\n"
+    "    with a specular term\n"
     "  coverage_mismatch_1px: coverage mismatches with nothing of the other within one pixel (wire)\n"
+    "  psnr_levels_db: the shading error as a PSNR, the core's 0-255 levels against the reference's\n"
+    "    unrounded intensities over the pixels both cover (null when equal)\n"
     "  within_565: fraction of all pixels whose RGB565 fields are equal or one step apart (core against\n"
-    "    the reference's RGB565 image); psnr_db: the core's image against the reference's unrounded\n"
-    "    8-bit image, null when they are identical\n"
+    "    the reference's RGB565 image); psnr_rgb565_db: the core's RGB565 image against the reference's\n"
+    "    8-bit image not rounded to RGB565, all pixels: mostly the RGB565 rounding (null when equal)\n"
     "  vertex_err_px: the largest distance between a vertex projected by the core and by the reference\n"
+    "  eye, and with --grid worst_eye's positions: arrays [x, y, z]\n"
     "  rgb lighting: the level figures take each pixel's worst channel; channels: R, G, B each alone\n"
     "Scene options, as for fxr render:\n";
 
-const char* const kCompareOptionsUsage =
-    "Compare options:\n"
-    "  --diff FILE           write a heat map (.ppm or .png): black equal, grey brighter with the level\n"
-    "                        error (64 a level), magenta where only one of the two covers the pixel\n"
-    "  --grid N              N eyes (1..1024) orbiting the target at the distance of --eye: azimuths\n"
-    "                        360k/N degrees about up, elevation sines 0.9(1-(2k+1)/N); prints the worst\n"
-    "                        of each figure (covered_*: the fewest) and worst_eye, the eye of each;\n"
-    "                        --diff then maps the position with the most bad pixels\n"
-    "  --panels              the --diff file shows core | float reference | heat map side by side\n";
+namespace {
 
-std::string compare_usage() { return std::string(kCompareHeadUsage) + kSizeUsage + kSceneUsage + kCompareOptionsUsage; }
+constexpr OptionSpec kCompareOptions[] = {
+    {"--diff", "FILE",
+     "write a heat map (.ppm or .png): black equal, grey brighter with the level\n"
+     "error (64 a level), magenta where only one of the two covers the pixel"},
+    {"--grid", "N",
+     "N eyes (1..1024) orbiting the target at the distance of --eye: azimuths\n"
+     "360k/N degrees about up, elevation sines 0.9(1-(2k+1)/N); prints the worst\n"
+     "of each figure (covered_*: the fewest) and worst_eye, the eye of each;\n"
+     "--diff then maps the position with the most bad pixels"},
+    {"--panels", "", "the --diff file shows core | float reference | heat map side by side"},
+};
+
+constexpr std::string_view kWritesNoFrame = "is not for fxr compare: it writes no frame (see --diff)";
+constexpr RefusedOption kFrameOptions[] = {
+    {"-o", kWritesNoFrame}, {"--output", kWritesNoFrame}, {"--png", kWritesNoFrame}};
+
+} // namespace
+
+std::string compare_usage() {
+    return kCompareHeadUsage + size_help() + scene_help() + "Compare options:\n" + option_help(kCompareOptions);
+}
 
 namespace {
 
@@ -66,34 +83,6 @@ std::int32_t to_q16(double v) {
 
 std::string eye_text(const Vec3q16& v) {
     return q16_decimal(v.x) + "," + q16_decimal(v.y) + "," + q16_decimal(v.z);
-}
-
-} // namespace
-
-std::string json_string(std::string_view text) {
-    std::string out = "\"";
-    for (const char c : text) {
-        if (c == '"' || c == '\\') {
-            out += '\\';
-            out += c;
-        } else if (static_cast<unsigned char>(c) < 0x20) {
-            char escape[8];
-            std::snprintf(escape, sizeof escape, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
-            out += escape;
-        } else {
-            out += c;
-        }
-    }
-    return out + "\"";
-}
-
-namespace {
-
-std::string json_number(double v) {
-    if (!std::isfinite(v)) return "null";
-    char text[32];
-    std::snprintf(text, sizeof text, "%.9g", v);
-    return text;
 }
 
 } // namespace
@@ -278,9 +267,32 @@ ImageMetrics compare_images(std::span<const std::uint16_t> core565, std::span<co
     m.within_565 = static_cast<double>(within) / static_cast<double>(n);
     if (squared > 0) {
         const double mse = static_cast<double>(squared) / (3.0 * static_cast<double>(n));
-        m.psnr_db = 10 * std::log10(255.0 * 255.0 / mse);
+        m.psnr_rgb565_db = 10 * std::log10(255.0 * 255.0 / mse);
     }
     return m;
+}
+
+std::optional<double> levels_psnr_db(const LevelView& core, const ReferenceFrame& frame) {
+    const std::span<const float> values = frame.rgb ? frame.channels : frame.intensity;
+    const auto channels = static_cast<std::size_t>(core.channels);
+    const std::size_t pixels = std::min(core.covered.size(), frame.intensity.size());
+    if (channels != (frame.rgb ? kChannels : 1) || core.levels.size() < channels * pixels ||
+        values.size() < channels * pixels) {
+        return std::nullopt;
+    }
+    double squared = 0;
+    std::size_t compared = 0;
+    for (std::size_t i = 0; i < pixels; ++i) {
+        if (core.covered[i] == 0 || std::isnan(frame.intensity[i])) continue;
+        for (std::size_t c = 0; c < channels; ++c) {
+            const std::size_t k = channels * i + c;
+            const double d = core.levels[k] - std::clamp(static_cast<double>(values[k]), 0.0, 255.0);
+            squared += d * d;
+            ++compared;
+        }
+    }
+    if (compared == 0 || squared == 0) return std::nullopt;
+    return 10 * std::log10(255.0 * 255.0 / (squared / static_cast<double>(compared)));
 }
 
 double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, int height, const ReferenceFrame& frame,
@@ -353,6 +365,7 @@ std::optional<std::string> compare_scene(const LoadedBody& body, const Reference
     for (int c = 0; channels > 1 && c < channels; ++c) {
         result.channel_levels.push_back(compare_levels(options.width, options.height, core_view, reference_view, left_out, c));
     }
+    result.psnr_levels_db = levels_psnr_db(core_view, ref);
     result.image = compare_images(frame.pixels, ref.rgb565, ref.rgb888);
     result.vertex_err_px = vertex_error_px(body, options.scene, options.width, options.height, ref,
                                            result.vertices_compared, result.vertex_drawable_mismatch);
@@ -403,36 +416,27 @@ std::vector<Vec3q16> grid_eyes(const Camera& camera, int n) {
 }
 
 std::optional<std::string> parse_compare_options(std::span<const std::string_view> args, CompareOptions& options) {
-    std::vector<std::string_view> scene_args;
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view arg = args[i];
-        if (arg == "--panels") {
-            options.panels = true;
-            continue;
-        }
-        if (arg == "--diff" || arg == "--grid") {
-            if (i + 1 == args.size()) return "option " + std::string(arg) + " needs a value";
-            const std::string_view value = args[++i];
-            const std::string bad = "bad value for " + std::string(arg) + ": '" + std::string(value) + "'";
-            if (arg == "--diff") {
-                if (!image_format(value)) return bad + " (an image name ending in .ppm or .png)";
-                options.diff = std::string(value);
-            } else {
-                const auto n = parse_count(value);
-                if (!n || *n < 1 || *n > kMaxGrid) return bad + " (a count, 1.." + std::to_string(kMaxGrid) + ")";
-                options.grid = *n;
-            }
-            continue;
-        }
-        if (arg == "-o" || arg == "--output" || arg == "--png") {
-            return "unknown option " + std::string(arg) + " (compare writes no frame; see --diff)";
-        }
-        scene_args.push_back(arg);
-        // Every other option but render's flags takes a value (render's parser sees the pair as it would).
-        const bool flag = arg == "--rgb" || arg == "--perspective";
-        if (!flag && !arg.empty() && arg[0] == '-' && i + 1 < args.size()) scene_args.push_back(args[++i]);
+    std::vector<Argument> arguments;
+    if (auto problem = read_arguments(args, {kCompareOptions, kSizeOptions, kSceneOptions}, arguments, kFrameOptions)) {
+        return problem;
     }
-    return parse_render_options(scene_args, options.render);
+    for (const Argument& a : arguments) {
+        const auto bad = [&] { return "bad value for " + std::string(a.spelling) + ": '" + std::string(a.value) + "'"; };
+        if (a.is("--panels")) {
+            options.panels = true;
+        } else if (a.is("--diff")) {
+            if (!image_format(a.value)) return bad() + " (an image name ending in .ppm or .png)";
+            options.diff = std::string(a.value);
+        } else if (a.is("--grid")) {
+            const auto n = parse_count(a.value);
+            if (!n || *n < 1 || *n > kMaxGrid) return bad() + " (a count, 1.." + std::to_string(kMaxGrid) + ")";
+            options.grid = *n;
+        } else if (auto problem = apply_scene_argument(a, options.render)) {
+            return problem;
+        }
+    }
+    finish_scene_options(options.render);
+    return std::nullopt;
 }
 
 std::optional<std::string> run_comparison(const LoadedBody& body, const ReferenceBody& reference,
@@ -443,7 +447,7 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
     summary = CompareSummary{};
     summary.positions = static_cast<int>(eyes.size());
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    double psnr = kInf;
+    double psnr_levels = kInf, psnr_rgb565 = kInf;
     CompareSummary::Eyes& at = summary.worst_eye;
     for (std::size_t k = 0; k < eyes.size(); ++k) {
         RenderOptions position = options.render;
@@ -485,7 +489,8 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
         least(r.levels.within_1_same_face, summary.within_1_same_face, at.within_1_same_face);
         most(r.levels.coverage_mismatch_1px, summary.coverage_mismatch_1px, at.coverage_mismatch_1px);
         least(r.image.within_565, summary.within_565, at.within_565);
-        least(r.image.psnr_db.value_or(kInf), psnr, at.psnr_db);
+        least(r.psnr_levels_db.value_or(kInf), psnr_levels, at.psnr_levels_db);
+        least(r.image.psnr_rgb565_db.value_or(kInf), psnr_rgb565, at.psnr_rgb565_db);
         most(r.vertex_err_px, summary.vertex_err_px, at.vertex_err_px);
         summary.vertex_drawable_mismatch = std::max(summary.vertex_drawable_mismatch, r.vertex_drawable_mismatch);
         summary.channels = r.channel_levels.empty() ? 1 : static_cast<int>(r.channel_levels.size());
@@ -506,7 +511,8 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
             if (diff != nullptr) *diff = std::move(heat);
         }
     }
-    if (psnr < kInf) summary.psnr_db = psnr;
+    if (psnr_levels < kInf) summary.psnr_levels_db = psnr_levels;
+    if (psnr_rgb565 < kInf) summary.psnr_rgb565_db = psnr_rgb565;
     return std::nullopt;
 }
 
@@ -527,81 +533,104 @@ std::string q16_decimal(std::int32_t v) {
     return text;
 }
 
+namespace {
+
+// A figure as JSON: 9 significant digits (the double nearest the 9-digit decimal, which the JSON
+// writer prints in at most 9 digits); null where it is not finite, as JSON has no NaN or infinity.
+Json figure(double v) {
+    if (!std::isfinite(v)) return nullptr;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.9g", v);
+    return std::strtod(text, nullptr);
+}
+
+Json figure(const std::optional<double>& v) { return v ? figure(*v) : Json(nullptr); }
+
+// A Q16.16 coordinate as a JSON number: an integer when whole, else the double, which holds it exactly.
+Json q16_number(std::int32_t v) {
+    if ((v & (kOneQ16 - 1)) == 0) return v >> kQ16;
+    return std::ldexp(static_cast<double>(v), -kQ16);
+}
+
+Json eye_array(const Vec3q16& v) { return Json::array({q16_number(v.x), q16_number(v.y), q16_number(v.z)}); }
+
+} // namespace
+
 std::string summary_json(const std::string& model, const CompareOptions& options, const CompareSummary& s) {
     const RenderOptions& r = options.render;
-    const auto count = [](std::size_t v) { return std::to_string(v); };
-    std::string j = "{";
-    j += "\"model\":" + json_string(model);
-    j += ",\"mode\":\"" + std::string(kModeNames[static_cast<std::size_t>(r.scene.mode)]) + "\"";
-    j += ",\"cull\":\"" + std::string(kCullNames[static_cast<std::size_t>(r.scene.cull)]) + "\"";
-    j += ",\"winding\":\"" + std::string(kWindingNames[static_cast<std::size_t>(r.body.winding)]) + "\"";
-    j += ",\"size\":\"" + std::to_string(r.width) + "x" + std::to_string(r.height) + "\"";
     const Lighting& lighting = r.scene.lighting;
-    j += std::string(",\"rgb\":") + (lighting.rgb ? "true" : "false");
-    j += ",\"lights\":" + std::to_string(lighting.light_count);
-    j += std::string(",\"range\":\"") + (lighting.range == RangePolicy::frame_max ? "frame-max" : "clamp") + "\"";
-    j += std::string(",\"perspective_correct\":") + (r.scene.perspective_correct ? "true" : "false");
-    j += ",\"eye\":\"" + eye_text(r.scene.camera.eye) + "\"";
-    j += ",\"positions\":" + std::to_string(s.positions);
-    j += ",\"covered_int\":" + count(s.covered_int);
-    j += ",\"covered_float\":" + count(s.covered_float);
-    j += ",\"coverage_mismatch\":" + count(s.coverage_mismatch);
-    j += ",\"mismatch_ratio\":" + json_number(s.mismatch_ratio);
-    j += ",\"max_abs_err\":" + std::to_string(s.max_abs_err);
-    j += ",\"mean_abs_err\":" + json_number(s.mean_abs_err);
-    j += ",\"within_1\":" + json_number(s.within_1);
-    j += ",\"face_mismatch\":" + count(s.face_mismatch);
-    j += ",\"max_abs_err_same_face\":" + std::to_string(s.max_abs_err_same_face);
-    j += ",\"max_abs_err_shading\":" + std::to_string(s.max_abs_err_shading);
-    j += ",\"within_1_same_face\":" + json_number(s.within_1_same_face);
-    j += ",\"within_1_shading\":" + json_number(s.within_1_shading);
-    j += ",\"mean_abs_err_shading\":" + json_number(s.mean_abs_err_shading);
-    j += ",\"coverage_mismatch_1px\":" + count(s.coverage_mismatch_1px);
-    j += ",\"bad_pixels\":" + count(s.bad_pixels);
-    j += ",\"within_565\":" + json_number(s.within_565);
-    j += ",\"psnr_db\":" + (s.psnr_db ? json_number(*s.psnr_db) : std::string("null"));
-    j += ",\"vertex_err_px\":" + json_number(s.vertex_err_px);
-    j += ",\"vertex_drawable_mismatch\":" + count(s.vertex_drawable_mismatch);
+    const bool wire = r.scene.mode == ShadeMode::wire;
+    Json j;
+    j["model"] = model;
+    j["mode"] = kModeNames[static_cast<std::size_t>(r.scene.mode)];
+    j["cull"] = kCullNames[static_cast<std::size_t>(r.scene.cull)];
+    j["winding"] = kWindingNames[static_cast<std::size_t>(r.body.winding)];
+    j["size"] = std::to_string(r.width) + "x" + std::to_string(r.height);
+    j["rgb"] = lighting.rgb;
+    j["lights"] = lighting.light_count;
+    j["range"] = lighting.range == RangePolicy::frame_max ? "frame-max" : "clamp";
+    j["perspective_correct"] = r.scene.perspective_correct;
+    j["eye"] = eye_array(r.scene.camera.eye);
+    j["positions"] = s.positions;
+    j["covered_int"] = s.covered_int;
+    j["covered_float"] = s.covered_float;
+    j["coverage_mismatch"] = s.coverage_mismatch;
+    j["mismatch_ratio"] = figure(s.mismatch_ratio);
+    j["max_abs_err"] = s.max_abs_err;
+    j["mean_abs_err"] = figure(s.mean_abs_err);
+    j["within_1"] = figure(s.within_1);
+    if (!wire) j["face_mismatch"] = s.face_mismatch;
+    j["max_abs_err_same_face"] = s.max_abs_err_same_face;
+    j["max_abs_err_shading"] = s.max_abs_err_shading;
+    j["within_1_same_face"] = figure(s.within_1_same_face);
+    j["within_1_shading"] = figure(s.within_1_shading);
+    j["mean_abs_err_shading"] = figure(s.mean_abs_err_shading);
+    j["coverage_mismatch_1px"] = s.coverage_mismatch_1px;
+    j["bad_pixels"] = s.bad_pixels;
+    j["within_565"] = figure(s.within_565);
+    j["psnr_levels_db"] = figure(s.psnr_levels_db);
+    j["psnr_rgb565_db"] = figure(s.psnr_rgb565_db);
+    j["vertex_err_px"] = figure(s.vertex_err_px);
+    j["vertex_drawable_mismatch"] = s.vertex_drawable_mismatch;
     if (s.channels > 1) {
-        j += ",\"channels\":[";
-        for (std::size_t c = 0; c < s.channel.size(); ++c) {
-            const CompareSummary::Channel& m = s.channel[c];
-            j += std::string(c == 0 ? "" : ",") + "{\"max_abs_err\":" + std::to_string(m.max_abs_err) +
-                 ",\"mean_abs_err\":" + json_number(m.mean_abs_err) + ",\"within_1\":" + json_number(m.within_1) +
-                 ",\"max_abs_err_same_face\":" + std::to_string(m.max_abs_err_same_face) +
-                 ",\"max_abs_err_shading\":" + std::to_string(m.max_abs_err_shading) +
-                 ",\"within_1_shading\":" + json_number(m.within_1_shading) +
-                 ",\"mean_abs_err_shading\":" + json_number(m.mean_abs_err_shading) + "}";
+        Json& channels = j["channels"] = Json::array();
+        for (const CompareSummary::Channel& m : s.channel) {
+            channels.push_back({{"max_abs_err", m.max_abs_err},
+                                {"mean_abs_err", figure(m.mean_abs_err)},
+                                {"within_1", figure(m.within_1)},
+                                {"max_abs_err_same_face", m.max_abs_err_same_face},
+                                {"max_abs_err_shading", m.max_abs_err_shading},
+                                {"within_1_shading", figure(m.within_1_shading)},
+                                {"mean_abs_err_shading", figure(m.mean_abs_err_shading)}});
         }
-        j += "]";
     }
     if (options.grid > 0) {
         const CompareSummary::Eyes& e = s.worst_eye;
-        const auto eye = [&](const char* key, const Vec3q16& v, bool more) {
-            return std::string(more ? "," : "") + "\"" + key + "\":\"" + eye_text(v) + "\"";
-        };
-        j += ",\"worst_eye\":{" + eye("coverage_mismatch", e.coverage_mismatch, false) +
-             eye("mismatch_ratio", e.mismatch_ratio, true) + eye("max_abs_err", e.max_abs_err, true) +
-             eye("mean_abs_err", e.mean_abs_err, true) + eye("within_1", e.within_1, true) +
-             eye("face_mismatch", e.face_mismatch, true) +
-             eye("max_abs_err_same_face", e.max_abs_err_same_face, true) +
-             eye("max_abs_err_shading", e.max_abs_err_shading, true) +
-             eye("within_1_same_face", e.within_1_same_face, true) +
-             eye("within_1_shading", e.within_1_shading, true) +
-             eye("mean_abs_err_shading", e.mean_abs_err_shading, true) +
-             eye("coverage_mismatch_1px", e.coverage_mismatch_1px, true) +
-             eye("bad_pixels", e.bad_pixels, true) + eye("within_565", e.within_565, true) +
-             eye("psnr_db", e.psnr_db, true) + eye("vertex_err_px", e.vertex_err_px, true) + "}";
+        Json& eyes = j["worst_eye"];
+        eyes["coverage_mismatch"] = eye_array(e.coverage_mismatch);
+        eyes["mismatch_ratio"] = eye_array(e.mismatch_ratio);
+        eyes["max_abs_err"] = eye_array(e.max_abs_err);
+        eyes["mean_abs_err"] = eye_array(e.mean_abs_err);
+        eyes["within_1"] = eye_array(e.within_1);
+        if (!wire) eyes["face_mismatch"] = eye_array(e.face_mismatch);
+        eyes["max_abs_err_same_face"] = eye_array(e.max_abs_err_same_face);
+        eyes["max_abs_err_shading"] = eye_array(e.max_abs_err_shading);
+        eyes["within_1_same_face"] = eye_array(e.within_1_same_face);
+        eyes["within_1_shading"] = eye_array(e.within_1_shading);
+        eyes["mean_abs_err_shading"] = eye_array(e.mean_abs_err_shading);
+        eyes["coverage_mismatch_1px"] = eye_array(e.coverage_mismatch_1px);
+        eyes["bad_pixels"] = eye_array(e.bad_pixels);
+        eyes["within_565"] = eye_array(e.within_565);
+        eyes["psnr_levels_db"] = eye_array(e.psnr_levels_db);
+        eyes["psnr_rgb565_db"] = eye_array(e.psnr_rgb565_db);
+        eyes["vertex_err_px"] = eye_array(e.vertex_err_px);
     }
-    return j + "}";
+    return dump_json(j);
 }
 
 int run_compare(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     CompareOptions options;
-    if (const auto problem = parse_compare_options(args, options)) {
-        err << "fxr compare: " << *problem << "\n" << compare_usage();
-        return 2;
-    }
+    if (const auto problem = parse_compare_options(args, options)) return usage_error(err, "fxr compare", *problem);
     if (options.diff && options.render.model_path) {
         if (auto over = overwrites_input(*options.diff, *options.render.model_path, "model")) {
             err << "fxr compare: " << *over << "\n";

@@ -120,14 +120,21 @@ inline constexpr double kTerminatorMargin = 1.0 / 512;
 // Marks the pixels whose reference value was lit within kTerminatorMargin of a terminator.
 std::vector<std::uint8_t> terminator_pixels(const ReferenceFrame& frame);
 
+// The shading error as a PSNR: the core's 0-255 levels against the reference's unrounded values
+// (frame.intensity, or frame.channels when frame.rgb; clamped to 0-255 as levels are), over the
+// pixels both cover and every channel: 10 log10(255^2 / MSE). No RGB565 rounding and no colour
+// enter it. Nothing when no pixel is covered by both or the MSE is 0; the JSON prints null.
+std::optional<double> levels_psnr_db(const LevelView& core, const ReferenceFrame& frame);
+
 struct ImageMetrics {
     // Over ALL pixels of the frame (background included): the fraction whose R5, G6 and B5 fields
     // (core RGB565 against the reference's rgb565) are each equal or one step apart.
     double within_565 = 1;
-    // The core's RGB565 expanded to 8 bits (expand_rgb565) against the reference's unquantised
-    // rgb888, over all pixels and channels: 10 log10(255^2 / MSE). Nothing when the two images are
-    // identical (MSE 0); the JSON prints null.
-    std::optional<double> psnr_db;
+    // The images as a display shows them: the core's RGB565 expanded to 8 bits (expand_rgb565)
+    // against the reference's rgb888 (not rounded to RGB565), over all pixels and channels:
+    // 10 log10(255^2 / MSE). The RGB565 rounding of the core's image (up to 4 steps of 255 in R and
+    // B) dominates it. Nothing when the two images are identical (MSE 0); the JSON prints null.
+    std::optional<double> psnr_rgb565_db;
 };
 
 // core565 and ref565 one entry a pixel, ref888 three bytes a pixel.
@@ -154,6 +161,7 @@ std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels, s
 struct CompareResult {
     LevelMetrics levels;                      // rgb: each pixel's worst channel
     std::vector<LevelMetrics> channel_levels;  // rgb: R, G, B each alone; empty for one channel
+    std::optional<double> psnr_levels_db;      // levels_psnr_db
     ImageMetrics image;
     double vertex_err_px = 0;
     std::size_t vertices_compared = 0;
@@ -202,13 +210,14 @@ struct CompareSummary {
     double mean_abs_err_shading = 0;                 // the most
     double within_1_same_face = 1;                   // the least
     std::size_t coverage_mismatch_1px = 0;           // the most
-    std::optional<double> psnr_db;                   // the least; nothing only if every position is identical
+    std::optional<double> psnr_levels_db;            // the least; nothing only if no position has an error
+    std::optional<double> psnr_rgb565_db;            // the least; nothing only if every position is identical
     double vertex_err_px = 0;
     std::size_t vertex_drawable_mismatch = 0;
     struct Eyes {
         Vec3q16 coverage_mismatch, mismatch_ratio, max_abs_err, mean_abs_err, within_1, face_mismatch,
             max_abs_err_same_face, max_abs_err_shading, within_1_same_face, within_1_shading, mean_abs_err_shading,
-            coverage_mismatch_1px, within_565, psnr_db, vertex_err_px, bad_pixels;
+            coverage_mismatch_1px, within_565, psnr_levels_db, psnr_rgb565_db, vertex_err_px, bad_pixels;
     } worst_eye{};
     std::size_t bad_pixels = 0;  // the most: the position whose heat map --diff writes
     // rgb lighting: the figures of each channel alone (R, G, B), the worst over the positions.
@@ -231,14 +240,12 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
                                           const CompareOptions& options, CompareSummary& summary,
                                           std::vector<std::uint8_t>* diff = nullptr);
 
-// The JSON object, one line without the newline.
+// The JSON object, one line without the newline. Eyes are arrays [x, y, z]; wire mode leaves out
+// face_mismatch (its lines are not faces' pixels); figures that are not finite print null.
 std::string summary_json(const std::string& model, const CompareOptions& options, const CompareSummary& summary);
 
 // A Q16.16 value as its exact decimal ("1.5", "-0.0000152587890625").
 std::string q16_decimal(std::int32_t v);
-
-// `text` as a JSON string, quoted, with quotes, backslashes and control characters escaped.
-std::string json_string(std::string_view text);
 
 // The whole command: exit status 0 on success, 1 on a runtime failure, 2 on bad usage.
 int run_compare(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);

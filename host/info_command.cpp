@@ -1,16 +1,26 @@
 #include "info_command.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <iterator>
 #include <ostream>
+#include <vector>
 
-#include "compare_command.hpp"
+#include "command_line.hpp"
+#include "json.hpp"
 #include "mesh/decimal.hpp"
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
-#include "render_command.hpp"
 
 namespace fxr::host {
+
+namespace {
+
+constexpr OptionSpec kInfoOptions[] = {
+    {"--json", "", "one line of JSON listing every part (the text lists the first 20)"},
+};
+
+} // namespace
 
 std::string info_usage() {
     return "usage: fxr info [MODEL.obj] [--json]\n"
@@ -23,20 +33,20 @@ std::string info_usage() {
            "  parts: faces connected through edges that two faces share; each closed (every edge used\n"
            "    by two of its faces) or open, and wound outward / inward / zero (signed volume of a\n"
            "    closed part), consistent (open), non-orientable, or mixed (faces of the file disagree)\n"
-           "  repair: faces turned over; inward closed parts turned outward, mixed parts made consistent\n"
-           "  --json                one line of JSON listing every part (the text lists the first 20)\n";
+           "  repair: faces turned over; inward closed parts turned outward, mixed parts made consistent\n" +
+           option_help(kInfoOptions);
 }
 
 std::optional<std::string> parse_info_options(std::span<const std::string_view> args, InfoOptions& options) {
-    for (const std::string_view arg : args) {
-        if (arg == "--json") {
+    std::vector<Argument> arguments;
+    if (auto problem = read_arguments(args, {kInfoOptions}, arguments)) return problem;
+    for (const Argument& a : arguments) {
+        if (a.is("--json")) {
             options.json = true;
-        } else if (!arg.empty() && arg[0] == '-') {
-            return "unknown option " + std::string(arg);
         } else if (options.model_path) {
-            return "more than one model given: " + std::string(arg);
+            return "more than one model given: " + std::string(a.value);
         } else {
-            options.model_path = std::string(arg);
+            options.model_path = std::string(a.value);
         }
     }
     return std::nullopt;
@@ -80,9 +90,14 @@ std::string part_winding_text(const WindingPart& part) {
 
 namespace {
 
-std::string decimal_list(const Vec3q32& v) {
-    return q32_decimal(v.x) + "," + q32_decimal(v.y) + "," + q32_decimal(v.z);
+// A Q32.32 value as a JSON number: an integer when whole, else the double of its shortest decimal
+// (q32_decimal), which the JSON writer prints as that decimal when it has at most 15 digits.
+Json decimal_number(std::int64_t raw) {
+    if ((raw & ((std::int64_t{1} << kQ32) - 1)) == 0) return raw >> kQ32;
+    return std::strtod(q32_decimal(raw).c_str(), nullptr);
 }
+
+Json decimal_array(const Vec3q32& v) { return Json::array({decimal_number(v.x), decimal_number(v.y), decimal_number(v.z)}); }
 
 std::string n(std::uint32_t v) { return std::to_string(v); }
 
@@ -107,14 +122,14 @@ std::string table_row(const std::string (&cells)[std::size(kPartColumns)]) {
 }
 
 // The JSON value of a part's volume sign: null where it is undefined (open or non-orientable).
-std::string volume_json(VolumeSign sign) {
+Json volume_json(VolumeSign sign) {
     switch (sign) {
-    case VolumeSign::positive: return "\"outward\"";
-    case VolumeSign::negative: return "\"inward\"";
-    case VolumeSign::zero: return "\"zero\"";
+    case VolumeSign::positive: return "outward";
+    case VolumeSign::negative: return "inward";
+    case VolumeSign::zero: return "zero";
     case VolumeSign::undefined: break;
     }
-    return "null";
+    return nullptr;
 }
 
 } // namespace
@@ -150,37 +165,39 @@ std::string info_text(const LoadedBody& body, const std::string& source, std::si
 std::string info_json(const LoadedBody& body, const std::string& source) {
     const WindingReport& r = body.winding();
     const Box<std::int64_t, kQ32> b = bounding_box_of(body.raw_positions());
-    std::string j = "{\"model\":" + json_string(source);
-    j += ",\"vertices\":" + std::to_string(body.vertex_count()) + ",\"triangles\":" + n(r.triangles);
-    j += ",\"bounds\":{\"min\":[" + decimal_list(b.min) + "],\"max\":[" + decimal_list(b.max) + "]}";
-    j += ",\"degenerate\":{\"repeated_index\":" + n(r.repeated_index_faces) + ",\"zero_area\":" + n(r.zero_area_faces) + "}";
-    j += ",\"edges\":{\"boundary\":" + n(r.boundary_edges) + ",\"nonmanifold\":" + n(r.nonmanifold_edges) +
-         ",\"inconsistent\":" + n(r.inconsistent_edges) + "}";
-    j += ",\"parts\":{\"count\":" + n(r.parts) + ",\"closed\":" + n(r.closed_parts) + ",\"open\":" +
-         n(r.parts - r.closed_parts) + ",\"inward\":" + n(r.inward_parts) + ",\"mixed\":" + n(r.mixed_parts) +
-         ",\"nonorientable\":" + n(r.nonorientable_parts) + "}";
-    j += ",\"repair\":{\"flipped_faces\":" + n(r.flipped_faces) + ",\"inward_parts_turned\":" + n(r.inward_parts) +
-         ",\"mixed_parts_made_consistent\":" + n(r.mixed_parts) + "}";
-    j += ",\"part_list\":[";
-    const std::span<const WindingPart> parts = body.parts();
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-        const WindingPart& p = parts[i];
-        j += std::string(i == 0 ? "" : ",") + "{\"first_face\":" + n(p.first_face) + ",\"faces\":" + n(p.faces) +
-             ",\"closed\":" + (p.closed ? "true" : "false") + ",\"orientable\":" + (p.orientable ? "true" : "false") +
-             ",\"volume\":" + volume_json(p.volume) + ",\"winding\":" + json_string(part_winding_text(p)) +
-             ",\"boundary_edges\":" + n(p.boundary_edges) + ",\"nonmanifold_edges\":" + n(p.nonmanifold_edges) +
-             ",\"inconsistent_edges\":" + n(p.inconsistent_edges) + ",\"zero_area_faces\":" + n(p.zero_area_faces) +
-             ",\"disagreeing_faces\":" + n(p.disagreeing_faces) + ",\"flipped_faces\":" + n(p.flipped_faces) + "}";
+    Json j;
+    j["model"] = source;
+    j["vertices"] = body.vertex_count();
+    j["triangles"] = r.triangles;
+    j["bounds"] = {{"min", decimal_array(b.min)}, {"max", decimal_array(b.max)}};
+    j["degenerate"] = {{"repeated_index", r.repeated_index_faces}, {"zero_area", r.zero_area_faces}};
+    j["edges"] = {{"boundary", r.boundary_edges}, {"nonmanifold", r.nonmanifold_edges}, {"inconsistent", r.inconsistent_edges}};
+    j["parts"] = {{"count", r.parts},           {"closed", r.closed_parts},     {"open", r.parts - r.closed_parts},
+                  {"inward", r.inward_parts},   {"mixed", r.mixed_parts},       {"nonorientable", r.nonorientable_parts}};
+    j["repair"] = {{"flipped_faces", r.flipped_faces},
+                   {"inward_parts_turned", r.inward_parts},
+                   {"mixed_parts_made_consistent", r.mixed_parts}};
+    Json& part_list = j["part_list"] = Json::array();
+    for (const WindingPart& p : body.parts()) {
+        part_list.push_back({{"first_face", p.first_face},
+                             {"faces", p.faces},
+                             {"closed", p.closed},
+                             {"orientable", p.orientable},
+                             {"volume", volume_json(p.volume)},
+                             {"winding", part_winding_text(p)},
+                             {"boundary_edges", p.boundary_edges},
+                             {"nonmanifold_edges", p.nonmanifold_edges},
+                             {"inconsistent_edges", p.inconsistent_edges},
+                             {"zero_area_faces", p.zero_area_faces},
+                             {"disagreeing_faces", p.disagreeing_faces},
+                             {"flipped_faces", p.flipped_faces}});
     }
-    return j + "]}";
+    return dump_json(j);
 }
 
 int run_info(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     InfoOptions options;
-    if (const auto problem = parse_info_options(args, options)) {
-        err << "fxr info: " << *problem << "\n" << info_usage();
-        return 2;
-    }
+    if (const auto problem = parse_info_options(args, options)) return usage_error(err, "fxr info", *problem);
     std::string source, error;
     LoadedBody body;  // repaired, open parts two-sided (the defaults): info reports what repair changes
     if (!load_model(options.model_path, BodyOptions{}, body, source, error)) {

@@ -5,65 +5,93 @@
 #include <vector>
 
 #include "bake_command.hpp"
+#include "command_line.hpp"
 #include "compare_command.hpp"
 #include "info_command.hpp"
 #include "render_command.hpp"
 
 namespace {
 
-constexpr const char* kUsage =
-    "usage: fxr COMMAND [ARGS]\n"
-    "  render    render a body to a PPM/PNG image (fxr render --help)\n"
-    "  compare   measure the integer core against the float reference, as JSON (fxr compare --help)\n"
-    "  bake      write a body as a C++ header for firmware (fxr bake --help)\n"
-    "  info      counts, bounds, parts and winding of a model, and what repair changes (fxr info --help)\n"
-    "  --help    this text\n"
-    "  --version the version\n";
+struct Command {
+    std::string_view name;
+    std::string_view summary;
+    std::string (*usage)();
+    int (*run)(std::span<const std::string_view>, std::ostream&, std::ostream&);
+};
+
+constexpr Command kCommands[] = {
+    {"render", "render a body to a PPM/PNG image", fxr::host::render_usage, fxr::host::run_render},
+    {"compare", "measure the integer core against the float reference, as JSON", fxr::host::compare_usage,
+     fxr::host::run_compare},
+    {"bake", "write a body as a C++ header for firmware", fxr::host::bake_usage, fxr::host::run_bake},
+    {"info", "counts, bounds, parts and winding of a model, and what repair changes", fxr::host::info_usage,
+     fxr::host::run_info},
+};
+
+std::string usage() {
+    std::string text = "usage: fxr COMMAND [ARGS]\n";
+    for (const Command& c : kCommands) {
+        text.append("  ").append(c.name).append(10 - c.name.size(), ' ').append(c.summary);
+        text.append(" (fxr ").append(c.name).append(" --help)\n");
+    }
+    return text + "  help [COMMAND]  this text, or COMMAND's options (as fxr COMMAND --help)\n"
+                  "  --help, -h      this text\n"
+                  "  --version, -v   the version\n";
+}
+
+bool is_help(std::string_view arg) { return arg == "--help" || arg == "-h"; }
+
+// The command named `name`, or a usage error naming the nearest command (exit 2).
+const Command* find_command(std::string_view name) {
+    for (const Command& c : kCommands) {
+        if (c.name == name) return &c;
+    }
+    std::vector<std::string_view> names{"help", "--help", "--version"};
+    for (const Command& c : kCommands) names.push_back(c.name);
+    fxr::host::usage_error(std::cerr, "fxr",
+                           "unknown command '" + std::string(name) + "'" + fxr::host::did_you_mean(name, names));
+    return nullptr;
+}
 
 } // namespace
 
 int main(int argc, char** argv) {
     const std::vector<std::string_view> args(argv + 1, argv + argc);
     if (args.empty()) {
-        std::cerr << kUsage;
+        std::cerr << usage();
         return 2;
     }
-    const std::string_view command = args[0];
-    if (command == "--help" || command == "-h") {
-        std::cout << kUsage;
+    const std::string_view name = args[0];
+    if (is_help(name) || (name == "help" && (args.size() == 1 || is_help(args[1])))) {
+        std::cout << usage();
         return 0;
     }
-    if (command == "--version") {
+    if (name == "--version" || name == "-v") {
         std::cout << "fxr " << FXR_VERSION << "\n";
         return 0;
     }
+    if (name == "help") {
+        if (args.size() > 2) return fxr::host::usage_error(std::cerr, "fxr help", "one command at most");
+        const Command* command = find_command(args[1]);
+        if (command == nullptr) return 2;
+        std::cout << command->usage();
+        return 0;
+    }
+    const Command* command = find_command(name);
+    if (command == nullptr) return 2;
     const std::span<const std::string_view> rest(args.begin() + 1, args.end());
-    struct Command {
-        std::string_view name;
-        std::string (*usage)();
-        int (*run)(std::span<const std::string_view>, std::ostream&, std::ostream&);
-    };
-    const Command commands[] = {{"render", fxr::host::render_usage, fxr::host::run_render},
-                                {"compare", fxr::host::compare_usage, fxr::host::run_compare},
-                                {"info", fxr::host::info_usage, fxr::host::run_info},
-                                {"bake", fxr::host::bake_usage, fxr::host::run_bake}};
-    for (const Command& c : commands) {
-        if (command != c.name) continue;
-        for (const std::string_view arg : rest) {
-            if (arg == "--help" || arg == "-h") {
-                std::cout << c.usage();
-                return 0;
-            }
-        }
-        // The loader says how much a model needs (loaded_body.cpp); any other allocation that fails
-        // (the frame, the reference's arrays) ends the command with this message, not an abort.
-        try {
-            return c.run(rest, std::cout, std::cerr);
-        } catch (const std::bad_alloc&) {
-            std::cerr << "fxr " << c.name << ": out of memory\n";
-            return 1;
+    for (const std::string_view arg : rest) {
+        if (is_help(arg)) {
+            std::cout << command->usage();
+            return 0;
         }
     }
-    std::cerr << "fxr: unknown command '" << command << "'\n" << kUsage;
-    return 2;
+    // The loader says how much a model needs (loaded_body.cpp); any other allocation that fails
+    // (the frame, the reference's arrays) ends the command with this message, not an abort.
+    try {
+        return command->run(rest, std::cout, std::cerr);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "fxr " << command->name << ": out of memory\n";
+        return 1;
+    }
 }

@@ -12,17 +12,26 @@
 
 namespace fxr::host {
 
+namespace {
+
+// render's own options, beside kSizeOptions and kSceneOptions.
+constexpr OptionSpec kRenderOptions[] = {
+    {"--output", "FILE", "image to write (default fxr.ppm; a name ending in .png writes PNG)", "-o"},
+    {"--png", "", "also write a PNG beside the PPM (FILE with .png)"},
+    {"--frames", "N", "render the frame N times (for profilers), write the last"},
+    {"--band-rows", "N",
+     "render in bands of N rows, each with band-sized colour and depth\n"
+     "buffers (strip rendering for small RAM; the same image)"},
+    {"--scene", "FILE", "render the bodies a scene file places (docs/scenes.md) instead of MODEL"},
+    {"--stats", "", "with --scene: also count the pixel writes a nearest-first order saves"},
+};
+
+} // namespace
+
 std::string render_usage() {
-    return std::string("usage: fxr render [MODEL.obj] [options]\n"
-                       "Renders MODEL.obj (default: a built-in cow) placed in [-1,1] to a PPM image.\n"
-                       "  -o, --output FILE     image to write (default fxr.ppm; a name ending in .png writes PNG)\n"
-                       "  --png                 also write a PNG beside the PPM (FILE with .png)\n"
-                       "  --frames N            render the frame N times (for profilers), write the last\n"
-                       "  --band-rows N         render in bands of N rows, each with band-sized colour and depth\n"
-                       "                        buffers (strip rendering for small RAM; the same image)\n"
-                       "  --scene FILE          render the bodies a scene file places (docs/scenes.md) instead of MODEL\n"
-                       "  --stats               with --scene: also count the pixel writes a nearest-first order saves\n") +
-           kSizeUsage + kSceneUsage;
+    return "usage: fxr render [MODEL.obj] [options]\n"
+           "Renders MODEL.obj (default: a built-in cow) placed in [-1,1] to a PPM image.\n" +
+           option_help(kRenderOptions) + size_help() + scene_help();
 }
 
 namespace {
@@ -72,34 +81,34 @@ std::string written_names(const RenderOptions& options) {
 } // namespace
 
 std::optional<std::string> parse_render_options(std::span<const std::string_view> args, RenderOptions& options) {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::string_view arg = args[i];
-        if (arg == "--png") {
+    std::vector<Argument> arguments;
+    if (auto problem = read_arguments(args, {kRenderOptions, kSizeOptions, kSceneOptions}, arguments)) return problem;
+    for (const Argument& a : arguments) {
+        const auto bad = [&] { return "bad value for " + std::string(a.spelling) + ": '" + std::string(a.value) + "'"; };
+        if (a.is("--png")) {
             options.png_beside = true;
-            continue;
+        } else if (a.is("--stats")) {
+            options.scene_stats = true;
+        } else if (a.is("--output")) {
+            if (!image_format(a.value)) return bad() + " (an image name ending in .ppm or .png)";
+            options.output = std::string(a.value);
+        } else if (a.is("--frames")) {
+            const auto frames = parse_count(a.value);
+            if (!frames || *frames < 1 || *frames > 1000000) return bad() + " (1..1000000)";
+            options.frames = *frames;
+        } else if (a.is("--band-rows")) {
+            const auto rows = parse_count(a.value);
+            if (!rows || *rows < 1 || *rows > kMaxFrameSide) return bad() + " (1.." + std::to_string(kMaxFrameSide) + ")";
+            options.band_rows = *rows;
+        } else if (a.is("--scene")) {
+            if (options.scene_file) return "more than one --scene given";
+            if (a.value.empty()) return bad() + " (a file name)";
+            options.scene_file = std::string(a.value);
+        } else if (auto problem = apply_scene_argument(a, options)) {
+            return problem;
         }
-        if (arg == "-o" || arg == "--output" || arg == "--frames" || arg == "--band-rows") {
-            if (i + 1 == args.size()) return "option " + std::string(arg) + " needs a value";
-            const std::string_view value = args[++i];
-            const auto bad = [&] { return "bad value for " + std::string(arg) + ": '" + std::string(value) + "'"; };
-            if (arg == "-o" || arg == "--output") {
-                if (!image_format(value)) return bad() + " (an image name ending in .ppm or .png)";
-                options.output = std::string(value);
-            } else if (arg == "--frames") {
-                const auto frames = parse_count(value);
-                if (!frames || *frames < 1 || *frames > 1000000) return bad() + " (1..1000000)";
-                options.frames = *frames;
-            } else {
-                const auto rows = parse_count(value);
-                if (!rows || *rows < 1 || *rows > kMaxFrameSide) return bad() + " (1.." + std::to_string(kMaxFrameSide) + ")";
-                options.band_rows = *rows;
-            }
-            continue;
-        }
-        const OptionResult result = parse_scene_option(args, i, options);
-        if (result.kind == OptionResult::Kind::error) return result.message;
-        if (result.kind == OptionResult::Kind::not_mine) return "unknown option " + std::string(arg);
     }
+    if (options.scene_stats && !options.scene_file) return "--stats needs --scene";
     finish_scene_options(options);
     return std::nullopt;
 }
@@ -163,33 +172,6 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
 
 namespace {
 
-// --scene FILE and --stats, taken out of the arguments; the rest are the options of any render.
-struct SceneArgs {
-    std::optional<std::string> file;
-    bool stats = false;
-    std::vector<std::string_view> rest;
-};
-
-std::optional<std::string> take_scene_args(std::span<const std::string_view> args, SceneArgs& scene) {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        if (args[i] == "--stats") {
-            scene.stats = true;
-        } else if (args[i] != "--scene") {
-            scene.rest.push_back(args[i]);
-        } else if (i + 1 == args.size()) {
-            return "option --scene needs a value";
-        } else if (scene.file) {
-            return "more than one --scene given";
-        } else if (args[++i].empty()) {
-            return "bad value for --scene: '' (a file name)";
-        } else {
-            scene.file = std::string(args[i]);
-        }
-    }
-    if (scene.stats && !scene.file) return "--stats needs --scene";
-    return std::nullopt;
-}
-
 // What the scene's options cannot be: a model beside the scene, or lighting that is per body where a
 // scene needs it per frame.
 std::optional<std::string> scene_option_problem(const RenderOptions& options) {
@@ -203,15 +185,9 @@ std::optional<std::string> scene_option_problem(const RenderOptions& options) {
     return std::nullopt;
 }
 
-int run_render_scene(const SceneArgs& scene_args, std::ostream& out, std::ostream& err) {
-    RenderOptions options;
-    auto problem = parse_render_options(scene_args.rest, options);
-    if (!problem) problem = scene_option_problem(options);
-    if (problem) {
-        err << "fxr render: " << *problem << "\n" << render_usage();
-        return 2;
-    }
-    const std::string& file = *scene_args.file;
+int run_render_scene(const RenderOptions& options, std::ostream& out, std::ostream& err) {
+    if (auto problem = scene_option_problem(options)) return usage_error(err, "fxr render", *problem);
+    const std::string& file = *options.scene_file;
     if (auto over = output_over_input(options, {&file, 1}, "scene file")) {
         err << "fxr render: " << *over << "\n";
         return 2;
@@ -228,8 +204,8 @@ int run_render_scene(const SceneArgs& scene_args, std::ostream& out, std::ostrea
     }
     Frame frame;
     SceneStats stats{}, as_given{};
-    problem = render_scene_frame(scene, options, DrawOrder::nearest_first, scene_args.stats, frame, stats);
-    if (!problem && scene_args.stats) {
+    auto problem = render_scene_frame(scene, options, DrawOrder::nearest_first, options.scene_stats, frame, stats);
+    if (!problem && options.scene_stats) {
         // The same frame in the file's order, for the pixel writes only.
         RenderOptions once = options;
         once.frames = 1;
@@ -255,7 +231,7 @@ int run_render_scene(const SceneArgs& scene_args, std::ostream& out, std::ostrea
             << " skipped (their rectangle misses the band): " << stats.band_faces_skipped
             << " faces not projected and classified again\n";
     }
-    if (scene_args.stats) {
+    if (options.scene_stats) {
         out << "pixel writes: " << stats.pixels_won << " nearest first, " << stats.pixels_overwritten
             << " of them overwritten by a later body; " << as_given.pixels_won << " in the file's order, "
             << as_given.pixels_overwritten << " overwritten: "
@@ -272,17 +248,9 @@ int run_render_scene(const SceneArgs& scene_args, std::ostream& out, std::ostrea
 } // namespace
 
 int run_render(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
-    SceneArgs scene_args;
-    if (const auto problem = take_scene_args(args, scene_args)) {
-        err << "fxr render: " << *problem << "\n" << render_usage();
-        return 2;
-    }
-    if (scene_args.file) return run_render_scene(scene_args, out, err);
     RenderOptions options;
-    if (const auto problem = parse_render_options(args, options)) {
-        err << "fxr render: " << *problem << "\n" << render_usage();
-        return 2;
-    }
+    if (const auto problem = parse_render_options(args, options)) return usage_error(err, "fxr render", *problem);
+    if (options.scene_file) return run_render_scene(options, out, err);
     if (options.model_path) {
         if (auto over = output_over_input(options, {&*options.model_path, 1}, "model")) {
             err << "fxr render: " << *over << "\n";

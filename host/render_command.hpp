@@ -22,7 +22,10 @@ struct RenderOptions : SceneOptions {
     bool png_beside = false;  // also write OUTPUT with .png in place of .ppm
     int frames = 1;     // render the frame this many times (for profilers); the last one is written
     int band_rows = 0;  // > 0: strip rendering in bands of this many rows (render_bands)
+    std::optional<std::string> scene_file;  // --scene: the bodies a scene file places, instead of a model
+    bool scene_stats = false;               // --stats: with --scene, the pixel writes nearest-first saves
 };
+
 
 // Parses the arguments after `render`. Returns an error message, or nothing on success.
 std::optional<std::string> parse_render_options(std::span<const std::string_view> args, RenderOptions& options);

@@ -17,6 +17,7 @@ host=(
     libgtest-dev libbenchmark-dev          # tests and the bench
     libpng-dev                             # host: PNG output
     libglm-dev                             # host: the float reference (never the core)
+    nlohmann-json3-dev                     # host: the JSON of fxr compare and fxr info --json
     libgpiod-dev                           # firmware: DC / RESET / backlight lines (libgpiod 1.6)
     clang-14 libclang-rt-14-dev            # tests: the libFuzzer build
     valgrind                               # bench: instruction counts

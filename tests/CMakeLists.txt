@@ -64,7 +64,9 @@ if(NOT FXR_HOST_PROGRAMS)
     return()
 endif()
 
-# The integration tests, through the host library (the CLI's commands, the float reference).
+# The integration tests, through the host library (the CLI's commands, the float reference);
+# compare_test reads fxr compare's JSON back.
+find_package(nlohmann_json 3 REQUIRED)
 add_executable(fxr_tests
     unit/public_api_test.cpp
     unit/reference_test.cpp
@@ -81,7 +83,7 @@ add_executable(fxr_tests
     integration/scene_test.cpp
     integration/shared_edges_test.cpp
 )
-target_link_libraries(fxr_tests PRIVATE fxr_host fxr::internals fxr_warnings GTest::gtest_main)
+target_link_libraries(fxr_tests PRIVATE fxr_host fxr::internals nlohmann_json::nlohmann_json fxr_warnings GTest::gtest_main)
 target_include_directories(fxr_tests PRIVATE integration)
 target_compile_definitions(fxr_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              FXR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")

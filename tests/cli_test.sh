@@ -17,6 +17,62 @@ check "unknown command named" grep -q frobnicate err
 run 0 render --help
 check "render --help shows options" grep -q -- --mode out
 
+# The conventions people type without thinking: help as a command, -v, --opt=value, and for a typo
+# the nearest name and one line pointing to --help (not the whole usage).
+run 0 help
+check "help is --help" diff -q out <("$fxr" --help)
+for command in render compare bake info; do
+    run 0 help "$command"
+    check "help $command is $command --help" diff -q out <("$fxr" "$command" --help)
+done
+run 0 help -h
+check "help -h is --help" diff -q out <("$fxr" --help)
+run 2 help rendr
+check "help of an unknown command suggests the nearest" grep -qF "fxr: unknown command 'rendr' (did you mean render?)" err
+run 2 help render info
+check "help takes one command" grep -qF "fxr help: one command at most" err
+run 0 -v
+check "-v is --version" diff -q out <("$fxr" --version)
+for typo in rendr comapre infoo bak; do
+    run 2 "$typo"
+    check "unknown command '$typo': a suggestion" grep -qE "^fxr: unknown command '$typo' \(did you mean (render|compare|info|bake)\?\)$" err
+    check "unknown command '$typo': two lines, the second pointing to --help" \
+        test "$(sed -n 2p err)" = "Try 'fxr --help' for more information." -a "$(wc -l <err)" -eq 2
+done
+run 2 -version
+check "-version: did you mean --version" grep -qF "unknown command '-version' (did you mean --version?)" err
+run 2 render --mdoe flat
+check "render --mdoe: did you mean --mode" grep -qxF "fxr render: unknown option --mdoe (did you mean --mode?)" err
+check "render --mdoe: one line to --help, no usage" test "$(tail -n +2 err)" = "Try 'fxr render --help' for more information."
+for args in "render --sise 64x48" "render -size 64x48" "render --Size 64x48" "compare --gird 2" "compare --pnaels" \
+            "info --jsno" "bake --nmae x -o x.h" "render --backgrond 000000" "compare --prespective"; do
+    # shellcheck disable=SC2086
+    run 2 $args
+    check "'$args': a suggestion" grep -q "(did you mean --[a-z-]*?)$" err
+    check "'$args': two lines" test "$(wc -l <err)" -eq 2
+done
+run 2 render --bogus 1
+check "no suggestion when nothing is close" not grep -q "did you mean" err
+run 2 render -x 1
+check "no suggestion for a one-letter option" not grep -q "did you mean" err
+for args in "render --mode shiny" "render --size" "compare --grid 0" "info a.obj b.obj" "bake" "render --scene"; do
+    # shellcheck disable=SC2086
+    run 2 $args
+    check "usage error '$args': two lines, the second pointing to --help" \
+        test "$(wc -l <err)" -eq 2 -a "$(sed -n 2p err)" = "Try 'fxr ${args%% *} --help' for more information."
+done
+run 0 render --size=64x48 --mode=flat --output=eq.ppm --eye=-1,1,3
+check "--opt=value: the size" test "$(head -c 13 eq.ppm | tr '\n' ' ')" = "P6 64 48 255 "
+run 0 render --size 64x48 --mode flat -o spaced.ppm --eye -1,1,3
+check "--opt=value renders what --opt value does" cmp -s eq.ppm spaced.ppm
+rm -f eq.ppm spaced.ppm
+# Options apply in the order given, however spelt: a preset, then what overrides it.
+run 0 render --preset=bench --size=64x48 -o late.ppm
+check "--size=... after --preset=bench wins" test "$(head -c 13 late.ppm | tr '\n' ' ')" = "P6 64 48 255 "
+run 0 render --size=64x48 --preset=bench -o early.ppm
+check "--preset=bench after --size=... wins" test "$(head -c 15 early.ppm | tr '\n' ' ')" = "P6 240 240 255 "
+rm -f late.ppm early.ppm
+
 # The built-in body, default output name, and a PPM of the right size.
 run 0 render
 check "default output fxr.ppm" test -f fxr.ppm
@@ -83,6 +139,12 @@ rm -f heat.ppm
 run 0 compare --mode wire --size 48x48 --grid 3 --diff heat.png
 check "compare --diff by extension: PNG" test "$(head -c 8 heat.png | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a
 check "compare --grid reports worst eyes" grep -q '"positions":3,.*"worst_eye":{' out
+number='-?[0-9][0-9.e+-]*'
+check "compare: the eye is an array of three numbers" grep -qE "\"eye\":\[$number,$number,$number\]" out
+check "compare --grid: every worst eye is an array of three numbers" \
+    test "$(grep -oE "\"[a-z0-9_]+\":\[$number,$number,$number\]" out | grep -vc '^"eye"')" -eq 16
+check "compare --grid: no worst eye as a string" not grep -qE '"worst_eye":\{[^}]*:"' out
+check "compare in wire mode: no face_mismatch" not grep -q face_mismatch out
 rm -f heat.png
 for args in "--bogus 1" "--grid 0" "--grid x" "--diff heat.bmp" "--diff" "-o x.ppm" "--png" "--mode shiny --diff heat.ppm"; do
     # shellcheck disable=SC2086
@@ -102,6 +164,17 @@ check "compare: eye at the view point refused" grep -q "view point" err
 run 1 compare --size 16x16 --diff no-such-dir/heat.ppm
 check "compare: unwritable map reported" grep -q "no-such-dir/heat.ppm" err
 check "compare failures leave nothing" no_files_but
+
+# The two PSNRs on a Gouraud scene: the levels' (the shading alone) well above the RGB565 image's.
+json_number() { sed -nE "s/.*\"$1\":(-?[0-9][0-9.e+-]*).*/\1/p" out; }  # json_number KEY: a number's text
+run 0 compare --size 64x64 --mode gouraud --grid 2
+levels=$(json_number psnr_levels_db) rgb565=$(json_number psnr_rgb565_db)
+check "compare: psnr_levels_db is a number ($levels)" test -n "$levels"
+check "compare: psnr_rgb565_db is a number ($rgb565)" test -n "$rgb565"
+check "compare: levels PSNR $levels dB above RGB565 PSNR $rgb565 dB" awk -v a="$levels" -v b="$rgb565" 'BEGIN { exit !(a > b + 3) }'
+check "compare: no psnr_db of old" not grep -q '"psnr_db"' out
+check "compare in gouraud: face_mismatch reported" grep -qE '"face_mismatch":[0-9]+,' out
+check "compare in gouraud: face_mismatch's worst eye" grep -qE "\"face_mismatch\":\[$number,$number,$number\]" out
 
 # compare --panels: three pictures side by side
 run 0 compare "$data/models/fer/kocka.obj" --mode flat --diff panels.png --panels
@@ -129,6 +202,14 @@ check "info: an inward cube is turned over" grep -qF "repair: 12 faces turned ov
 run 0 info inward.obj --json
 check "info --json prints one line" test "$(wc -l <out)" -eq 1
 check "info --json: the part" grep -qF '"part_list":[{"first_face":0,"faces":12,"closed":true,"orientable":true,"volume":"inward"' out
+check "info --json: the bounds as numbers" grep -qF '"bounds":{"min":[0,0,0],"max":[1,1,1]}' out
+printf 'v -0.1 0 0\nv 1073741823.5 0 0\nv 0 2.25 0\nf 1 2 3\n' >wide.obj
+run 0 info wide.obj --json
+check "info --json: fractional bounds as their shortest decimals" grep -qF '"bounds":{"min":[-0.1,0,0],"max":[1073741823.5,2.25,0]}' out
+cp wide.obj "$(printf 'bad\377name.obj')"
+run 0 info "$(printf 'bad\377name.obj')" --json
+check "info --json: a file name that is not UTF-8 gets U+FFFD" grep -qF "\"model\":\"$(printf 'bad\357\277\275name.obj')\"" out
+rm -f wide.obj "$(printf 'bad\377name.obj')"
 run 0 render inward.obj --mode flat -o repaired.ppm
 run 0 render "$data/models/fer/kocka.obj" --mode flat -o outward.ppm
 run 0 render inward.obj --mode flat --winding trust -o trusted.ppm

@@ -447,6 +447,21 @@ usage "unknown option -x" render -x 1
 usage "unknown option --bogus" render --bogus
 usage "unknown option --bogus" compare --bogus
 
+# ---- the command line ----
+
+fails 2 "fxr: unknown command 'rendr' (did you mean render?)" rendr
+fails 2 "fxr: unknown command 'comapre' (did you mean compare?)" comapre
+fails 2 "fxr: unknown command 'frobnicate'" frobnicate
+check "nothing near frobnicate: no suggestion" not grep -q "did you mean" err
+usage "unknown option --mdoe (did you mean --mode?)" render --mdoe flat
+usage "unknown option --sise (did you mean --size?)" render --sise 64x48
+usage "unknown option -size (did you mean --size?)" render -size 64x48
+usage "bad value for --size: ''" render --size=
+usage "option --rgb takes no value" render --rgb=yes
+usage "unknown option -o=x.ppm" render -o=x.ppm
+fails 2 "fxr: unknown command 'rendr' (did you mean render?)" help rendr
+usage "one command at most" help render info
+
 # ---- the options of fxr compare ----
 
 for grid in 0 2000 1025 x -1 1.5 ''; do
@@ -457,8 +472,8 @@ for diff in heat.bmp heat heat.ppm.txt .png/heat ''; do
 done
 usage "option --grid needs a value" compare --grid
 usage "option --diff needs a value" compare --diff
-usage "unknown option -o (compare writes no frame; see --diff)" compare -o x.ppm
-usage "unknown option --png (compare writes no frame; see --diff)" compare --png
+usage "option -o is not for fxr compare: it writes no frame (see --diff)" compare -o x.ppm
+usage "option --png is not for fxr compare: it writes no frame (see --diff)" compare --png
 usage "bad value for --size: '4097x10'" compare --size 4097x10 --diff h.ppm
 usage "more than one model given: $in/b.obj" compare "$in/tri.obj" "$in/b.obj"
 fails 1 "index-past.obj:5: face index out of range" compare "$in/index-past.obj" --diff h.ppm

@@ -1,6 +1,7 @@
 # fxr_platform: what the CLI (host/) and the panel program (firmware/) share: whole-file reading and
-# all-or-nothing writing, command-line numbers, the scene options, the body loaded from a file (or
-# the built-in cow) and PPM images. No GLM, no libpng.
+# all-or-nothing writing, the command line (option tables, help, suggestions), command-line numbers,
+# the scene options, the body loaded from a file (or the built-in cow) and PPM images. No GLM, no
+# libpng.
 set(default_body ${PROJECT_SOURCE_DIR}/tests/data/models/real/cow.obj)
 add_custom_command(
     OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
@@ -11,6 +12,7 @@ add_custom_command(
 
 add_library(fxr_platform STATIC
     file_io.cpp
+    command_line.cpp
     options.cpp
     scene_options.cpp
     loaded_body.cpp

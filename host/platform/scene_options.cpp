@@ -1,7 +1,6 @@
 #include "scene_options.hpp"
 
 #include <algorithm>
-#include <iterator>
 
 #include <fxr/fixed.hpp>
 
@@ -9,34 +8,51 @@
 
 namespace fxr::host {
 
-const char* const kSizeUsage = "  --size WxH            frame size in pixels, 1..4096 each (default 240x240)\n";
+namespace {
 
-const char* const kSceneUsage =
-    "  --mode MODE           wire | flat | gouraud | phong (default gouraud)\n"
-    "  --cull METHOD         scene (plane test, 6.1) | screen (orientation, 6.3) | none (default scene)\n"
-    "  --eye X,Y,Z           eye O (default 1,1,3)\n"
-    "  --target X,Y,Z        view point G (default 0,0,0)\n"
-    "  --up X,Y,Z            view-up vector (default 0,1,0)\n"
-    "  --fov DEG             vertical field of view as gluPerspective, instead of the lab's H = |O-G|\n"
-    "  --light X,Y,Z[:RRGGBB] a point light (default -2,4,5); repeat for up to 8 lights. A colour\n"
-    "                        makes the lighting RGB; without one the light is white at level II\n"
-    "  --sun X,Y,Z[:RRGGBB]  a directional light shining from X,Y,Z (counts among the 8)\n"
-    "  --ambient IA,KA       ambient intensity 0-255 and coefficient 0-1 (default 255,0.2)\n"
-    "  --diffuse II,KD       light intensity 0-255 and coefficient 0-1 (default 255,0.8)\n"
-    "  --specular KS,N       specular coefficient 0-1 and exponent n 0-1024 (6.8; default 0,1: none)\n"
-    "  --distance K          weaken the lights with the distance r from the eye: (r0+K)/(r+K) (6.10)\n"
-    "  --range POLICY        clamp (each channel at 255) | frame-max (scale the frame by its maximum;\n"
-    "                        for still images: it flickers in animation) (default clamp)\n"
-    "  --rgb                 light in three channels even if no light has a colour\n"
-    "  --perspective         perspective-correct interpolation (gouraud, phong)\n"
-    "  --color RRGGBB        surface colour (default e8b06a)\n"
-    "  --background RRGGBB   background colour (default 1c222e)\n"
-    "  --winding POLICY      repair (turn each closed part outward, make each part consistent) | trust\n"
-    "                        (the faces as the file winds them) (default repair; see fxr info)\n"
-    "  --open POLICY         two-sided (faces of open parts seen from behind are drawn, lit from\n"
-    "                        behind) | one-sided (culled like a closed body's) (default two-sided)\n"
-    "  --preset bench        the reference scene for comparisons (options after it still apply)\n"
-    "Scene coordinates must lie within +-1024.\n";
+constexpr OptionSpec kSizeOptionList[] = {
+    {"--size", "WxH", "frame size in pixels, 1..4096 each (default 240x240)"},
+};
+
+constexpr OptionSpec kSceneOptionList[] = {
+    {"--mode", "MODE", "wire | flat | gouraud | phong (default gouraud)"},
+    {"--cull", "METHOD", "scene (plane test, 6.1) | screen (orientation, 6.3) | none (default scene)"},
+    {"--eye", "X,Y,Z", "eye O (default 1,1,3)"},
+    {"--target", "X,Y,Z", "view point G (default 0,0,0)"},
+    {"--up", "X,Y,Z", "view-up vector (default 0,1,0)"},
+    {"--fov", "DEG", "vertical field of view as gluPerspective, instead of the lab's H = |O-G|"},
+    {"--light", "X,Y,Z[:RRGGBB]",
+     "a point light (default -2,4,5); repeat for up to 8 lights. A colour\n"
+     "makes the lighting RGB; without one the light is white at level II"},
+    {"--sun", "X,Y,Z[:RRGGBB]", "a directional light shining from X,Y,Z (counts among the 8)"},
+    {"--ambient", "IA,KA", "ambient intensity 0-255 and coefficient 0-1 (default 255,0.2)"},
+    {"--diffuse", "II,KD", "light intensity 0-255 and coefficient 0-1 (default 255,0.8)"},
+    {"--specular", "KS,N", "specular coefficient 0-1 and exponent n 0-1024 (6.8; default 0,1: none)"},
+    {"--distance", "K", "weaken the lights with the distance r from the eye: (r0+K)/(r+K) (6.10)"},
+    {"--range", "POLICY",
+     "clamp (each channel at 255) | frame-max (scale the frame by its maximum;\n"
+     "for still images: it flickers in animation) (default clamp)"},
+    {"--rgb", "", "light in three channels even if no light has a colour"},
+    {"--perspective", "", "perspective-correct interpolation (gouraud, phong)"},
+    {"--color", "RRGGBB", "surface colour (default e8b06a)"},
+    {"--background", "RRGGBB", "background colour (default 1c222e)"},
+    {"--winding", "POLICY",
+     "repair (turn each closed part outward, make each part consistent) | trust\n"
+     "(the faces as the file winds them) (default repair; see fxr info)"},
+    {"--open", "POLICY",
+     "two-sided (faces of open parts seen from behind are drawn, lit from\n"
+     "behind) | one-sided (culled like a closed body's) (default two-sided)"},
+    {"--preset", "bench", "the reference scene for comparisons (options after it still apply)"},
+};
+
+} // namespace
+
+const OptionTable kSizeOptions = kSizeOptionList;
+const OptionTable kSceneOptions = kSceneOptionList;
+
+std::string size_help() { return option_help(kSizeOptions); }
+
+std::string scene_help() { return option_help(kSceneOptions) + "Scene coordinates must lie within +-1024.\n"; }
 
 void SceneOptions::apply_bench_preset() {
     width = 240;
@@ -94,23 +110,23 @@ std::optional<Enum> named(const std::array<std::string_view, N>& names, std::str
     return static_cast<Enum>(name - names.begin());
 }
 
-constexpr std::string_view kFlagOptions[] = {"--rgb", "--perspective"};
-constexpr std::string_view kValueOptions[] = {"--size",  "--mode",    "--cull",    "--eye",      "--target",
-                                              "--up",    "--fov",     "--light",   "--sun",      "--ambient",
-                                              "--diffuse", "--specular", "--distance", "--range", "--color",
-                                              "--background", "--winding", "--open", "--preset"};
+} // namespace
 
-template <std::size_t N>
-bool is_one_of(const std::string_view (&names)[N], std::string_view arg) {
-    return std::find(std::begin(names), std::end(names), arg) != std::end(names);
-}
-
-// One option and its value; an error message, or nothing.
-std::optional<std::string> parse_value(std::string_view arg, std::string_view value, SceneOptions& options) {
+std::optional<std::string> apply_scene_argument(const Argument& argument, SceneOptions& options) {
+    if (argument.option == nullptr) {
+        if (options.model_path) return "more than one model given: " + std::string(argument.value);
+        options.model_path = std::string(argument.value);
+        return std::nullopt;
+    }
+    const std::string_view arg = argument.option->name, value = argument.value;
     Scene& scene = options.scene;
     Lighting& l = scene.lighting;
-    const auto bad = [&] { return "bad value for " + std::string(arg) + ": '" + std::string(value) + "'"; };
-    if (arg == "--preset") {
+    const auto bad = [&] { return "bad value for " + std::string(argument.spelling) + ": '" + std::string(value) + "'"; };
+    if (arg == "--rgb") {
+        options.given.rgb = true;
+    } else if (arg == "--perspective") {
+        scene.perspective_correct = true;
+    } else if (arg == "--preset") {
         if (value != "bench") return bad() + " (bench)";
         options.apply_bench_preset();
     } else if (arg == "--size") {
@@ -186,25 +202,6 @@ std::optional<std::string> parse_value(std::string_view arg, std::string_view va
     return std::nullopt;
 }
 
-} // namespace
-
-OptionResult parse_scene_option(std::span<const std::string_view> args, std::size_t& i, SceneOptions& options) {
-    const std::string_view arg = args[i];
-    if (arg == "--rgb" || arg == "--perspective") {
-        (arg == "--rgb" ? options.given.rgb : options.scene.perspective_correct) = true;
-        return {OptionResult::Kind::parsed, {}};
-    }
-    if (arg.empty() || arg[0] != '-') {
-        if (options.model_path) return {OptionResult::Kind::error, "more than one model given: " + std::string(arg)};
-        options.model_path = std::string(arg);
-        return {OptionResult::Kind::parsed, {}};
-    }
-    if (!is_one_of(kValueOptions, arg)) return {OptionResult::Kind::not_mine, {}};
-    if (i + 1 == args.size()) return {OptionResult::Kind::error, "option " + std::string(arg) + " needs a value"};
-    if (auto problem = parse_value(arg, args[++i], options)) return {OptionResult::Kind::error, *problem};
-    return {OptionResult::Kind::parsed, {}};
-}
-
 void finish_scene_options(SceneOptions& options) {
     Lighting& l = options.scene.lighting;
     const SceneOptions::GivenLighting& given = options.given;
@@ -232,10 +229,10 @@ void finish_scene_options(SceneOptions& options) {
 }
 
 std::optional<std::string> parse_scene_options(std::span<const std::string_view> args, SceneOptions& options) {
-    for (std::size_t i = 0; i < args.size(); ++i) {
-        const OptionResult result = parse_scene_option(args, i, options);
-        if (result.kind == OptionResult::Kind::error) return result.message;
-        if (result.kind == OptionResult::Kind::not_mine) return "unknown option " + std::string(args[i]);
+    std::vector<Argument> arguments;
+    if (auto problem = read_arguments(args, {kSizeOptions, kSceneOptions}, arguments)) return problem;
+    for (const Argument& argument : arguments) {
+        if (auto problem = apply_scene_argument(argument, options)) return problem;
     }
     finish_scene_options(options);
     return std::nullopt;

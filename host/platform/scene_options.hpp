@@ -15,6 +15,8 @@
 #include <fxr/color.hpp>
 #include <fxr/scene.hpp>
 
+#include "command_line.hpp"
+
 namespace fxr::host {
 
 // The command-line names of the shading modes, culling methods, winding and open-part policies, in
@@ -49,24 +51,23 @@ struct SceneOptions {
     void apply_bench_preset();
 };
 
-// Parses the scene option at args[i] (a model path, or an option and its value, after which i is
-// on the value): `not_mine` for an argument of another kind, which the caller handles.
-struct OptionResult {
-    enum class Kind : unsigned char { parsed, not_mine, error } kind;
-    std::string message;  // error: what is wrong
-};
-OptionResult parse_scene_option(std::span<const std::string_view> args, std::size_t& i, SceneOptions& options);
+// The options of the frame size (fxr-panel takes it from the panel) and of the scene.
+extern const OptionTable kSizeOptions;
+extern const OptionTable kSceneOptions;
+
+// Their help: kSizeOptions', and kSceneOptions' with the range of scene coordinates.
+std::string size_help();
+std::string scene_help();
+
+// Applies an argument read against kSizeOptions or kSceneOptions, or an operand (the model's
+// path). Returns an error message, or nothing.
+std::optional<std::string> apply_scene_argument(const Argument& argument, SceneOptions& options);
 
 // After the last option: the lighting as the options describe it (given lights replace the
 // scene's, colours make it RGB, the surface colour tints ka and kd under RGB).
 void finish_scene_options(SceneOptions& options);
 
-// Parses `args` as scene options only. Returns an error message, or nothing on success.
+// Parses `args` as size and scene options only. Returns an error message, or nothing on success.
 std::optional<std::string> parse_scene_options(std::span<const std::string_view> args, SceneOptions& options);
-
-// The help text of the scene options.
-// The scene options' help: --size apart (fxr-panel takes the size from the panel).
-extern const char* const kSizeUsage;
-extern const char* const kSceneUsage;
 
 } // namespace fxr::host

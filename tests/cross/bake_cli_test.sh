@@ -27,6 +27,12 @@ rm -f cow.h
 run 0 bake "$data/models/fer/kocka.obj" --name cube_1 -o k.h
 check "--name sets the namespace" grep -q "^namespace fxr::baked::cube_1 {" k.h
 rm -f k.h
+run 0 bake "$data/models/fer/kocka.obj" --name=cube_2 --output=k.h
+check "--name=... --output=...: as --name ... -o ..." grep -q "^namespace fxr::baked::cube_2 {" k.h
+rm -f k.h
+run 2 bake "$data/models/fer/kocka.obj" --nmae cube -o k.h
+check "a typo: the nearest option" grep -qxF "fxr bake: unknown option --nmae (did you mean --name?)" err
+check "a typo: one line pointing to --help, no usage" test "$(tail -n +2 err)" = "Try 'fxr bake --help' for more information."
 
 # Bad usage: exit 2, a message, no file.
 for args in "" "x.obj" "x.obj -o" "x.obj -o a.h --name" "x.obj -o a.h --name 9lives" "x.obj -o a.h --name a-b" \

@@ -13,7 +13,7 @@
 namespace fxr::panel {
 namespace {
 
-Problem parse(std::vector<std::string_view> args, PanelOptions& options, std::vector<std::string_view>& scene) {
+Problem parse(std::vector<std::string_view> args, PanelOptions& options, host::SceneOptions& scene) {
     return parse_panel_args(args, options, scene);
 }
 
@@ -54,6 +54,7 @@ TEST(PanelConfig, FileErrorsNameFileAndLine) {
     EXPECT_EQ(apply_config_text("panel = st7789\nrotation = 4\n", "p.conf", o),
               "p.conf:2: bad value for rotation: '4' (0, 1, 2 or 3)");
     EXPECT_EQ(apply_config_text("\n\ncolour = red\n", "p.conf", o), "p.conf:3: unknown setting 'colour'");
+    EXPECT_EQ(apply_config_text("rotaton = 1\n", "p.conf", o), "p.conf:1: unknown setting 'rotaton' (did you mean rotation?)");
     EXPECT_EQ(apply_config_text("speed 32M\n", "p.conf", o), "p.conf:1: expected NAME = VALUE");
     EXPECT_EQ(apply_config_text("speed = 200M\n", "p.conf", o),
               "p.conf:1: bad value for speed: '200M' (1000 to 125000000 Hz, e.g. 32000000 or 62.5M)");
@@ -70,7 +71,7 @@ TEST(PanelConfig, CommandLineOverridesTheFileWhereverConfigStands) {
     close(fd);
     std::ofstream(path) << "rotation = 2\nspeed = 16M\ndc = 5\n";
     PanelOptions o;
-    std::vector<std::string_view> scene;
+    host::SceneOptions scene;
     const Problem p = parse({"--rotation", "1", "model.obj", "--config", path, "--mode", "flat", "--stats"}, o, scene);
     std::remove(path);
     ASSERT_FALSE(p) << *p;
@@ -78,17 +79,32 @@ TEST(PanelConfig, CommandLineOverridesTheFileWhereverConfigStands) {
     EXPECT_EQ(o.speed_hz, 16'000'000u);
     EXPECT_EQ(o.dc_line, 5u);
     EXPECT_TRUE(o.stats);
-    EXPECT_EQ(scene, (std::vector<std::string_view>{"model.obj", "--mode", "flat"}));
+    EXPECT_EQ(scene.model_path, "model.obj");
+    EXPECT_EQ(scene.scene.mode, ShadeMode::flat);
 }
 
 TEST(PanelConfig, CommandLineErrors) {
-    std::vector<std::string_view> scene;
+    host::SceneOptions scene;
     PanelOptions o;
     EXPECT_EQ(parse({"--config", "/nonexistent/panel.conf"}, o, scene).value_or("").rfind("cannot read config: ", 0), 0u);
     EXPECT_EQ(parse({"--frames", "0"}, o, scene), "bad value for --frames: '0' (1 or more)");
     EXPECT_EQ(parse({"--rotation"}, o, scene), "option --rotation needs a value");
     EXPECT_NE(parse({"--size", "100x100"}, o, scene).value_or("").find("not for fxr-panel"), std::string::npos);
     EXPECT_EQ(parse({"--panel", "ssd1306"}, o, scene), "bad value for panel: 'ssd1306' (st7789 or ili9341)");
+    EXPECT_EQ(parse({"--rotaton", "1"}, o, scene), "unknown option --rotaton (did you mean --rotation?)");
+    EXPECT_EQ(parse({"--stats=yes"}, o, scene), "option --stats takes no value");
+}
+
+TEST(PanelConfig, OptionEqualsValue) {
+    PanelOptions o;
+    host::SceneOptions scene;
+    const Problem p = parse({"--rotation=1", "--speed=62.5M", "--mode=flat", "--emulate=x.ppm", "--frames=3"}, o, scene);
+    ASSERT_FALSE(p) << *p;
+    EXPECT_EQ(o.rotation, 1);
+    EXPECT_EQ(o.speed_hz, 62'500'000u);
+    EXPECT_EQ(scene.scene.mode, ShadeMode::flat);
+    EXPECT_EQ(o.emulate, "x.ppm");
+    EXPECT_EQ(o.frames, 3);
 }
 
 int run(std::vector<std::string_view> args, std::string& err) {
@@ -110,7 +126,7 @@ TEST(PanelConfig, BadValuesExitWith2AndAMessage) {
     EXPECT_EQ(run({"--offset", "0,81", "--rotation", "2"}, err), 2);
     EXPECT_NE(err.find("outside the controller's memory"), std::string::npos) << err;
     EXPECT_EQ(run({"--bogus", "1"}, err), 2);
-    EXPECT_NE(err.find("unknown option --bogus"), std::string::npos) << err;
+    EXPECT_EQ(err, "fxr-panel: unknown option --bogus\nTry 'fxr-panel --help' for more information.\n");
 }
 
 TEST(PanelConfig, GpiochipNames) {

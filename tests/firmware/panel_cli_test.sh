@@ -14,6 +14,8 @@ check "--help lists the panel options" grep -q -- --full-refresh-every out
 check "--help lists no option the program refuses" bash -c '! grep -Eq -- "--size|--output|--png" out'
 run 0 --version
 check "--version names the program, version and libgpiod API" grep -Eq '^fxr-panel [0-9]+\.[0-9]+\.[0-9]+ \(libgpiod [12]\.x\)$' out
+run 0 -v
+check "-v is --version" diff -q out <("$panel" --version)
 
 # One frame on the emulated panel is the frame fxr render makes of the same scene, bit for bit.
 run 0 --emulate shown.ppm --frames 1
@@ -23,6 +25,11 @@ fxr=$panel
 check "emulated 240x240 ST7789 shows what fxr render writes" cmp -s shown.ppm rendered.ppm
 rm -f shown.ppm rendered.ppm
 
+# --opt=value as --opt value, settings and scene options alike.
+run 0 "$data/models/fer/teddy.obj" --mode=flat --panel=ili9341 --rotation=1 --emulate=shown.ppm --frames=1
+check "--opt=value: ILI9341 rotation 1 is 320x240" test "$(head -c 15 shown.ppm | tr '\n' ' ')" = "P6 320 240 255 "
+mv shown.ppm equals.ppm
+
 # Landscape ILI9341: a 320x240 picture, upright, equal to fxr render at 320x240.
 run 0 "$data/models/fer/teddy.obj" --mode flat --panel ili9341 --rotation 1 --emulate shown.ppm --frames 1
 check "ILI9341 rotation 1 is 320x240" test "$(head -c 15 shown.ppm | tr '\n' ' ')" = "P6 320 240 255 "
@@ -30,7 +37,8 @@ fxr=$render
 run 0 render "$data/models/fer/teddy.obj" --mode flat --size 320x240 -o rendered.ppm
 fxr=$panel
 check "emulated ILI9341 in landscape shows what fxr render writes" cmp -s shown.ppm rendered.ppm
-rm -f shown.ppm rendered.ppm
+check "--opt=value shows what --opt value does" cmp -s equals.ppm shown.ppm
+rm -f shown.ppm rendered.ppm equals.ppm
 
 # The turning bunny with statistics; the config file gives the panel.
 printf 'panel = st7789  # 240x240 module\nrotation = 2\nfull-refresh-every = 0\n' >panel.conf
@@ -45,6 +53,13 @@ run 2 --emulate x.ppm --rotation 5
 check "bad rotation named" grep -q "bad value for rotation: '5'" err
 run 2 --emulate x.ppm --size 100x100
 check "--size refused" grep -q "not for fxr-panel" err
+run 2 --emulate x.ppm --size=100x100
+check "--size=... refused" grep -q "option --size is not for fxr-panel" err
+run 2 --emulate x.ppm --rotaton 1
+check "a typo: the nearest option" grep -qxF "fxr-panel: unknown option --rotaton (did you mean --rotation?)" err
+check "a typo: one line pointing to --help, no usage" test "$(tail -n +2 err)" = "Try 'fxr-panel --help' for more information."
+run 2 --emulate x.ppm --mdoe flat
+check "a scene option's typo: the nearest" grep -qF "unknown option --mdoe (did you mean --mode?)" err
 run 2 --emulate x.png
 check "--emulate writes PPM only" grep -q "bad value for --emulate: 'x.png' (a PPM file name, ending in .ppm)" err
 printf 'panel = st7789\n' >conf.ppm

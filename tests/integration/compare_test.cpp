@@ -15,6 +15,7 @@
 
 #include "compare_command.hpp"
 #include "file_io.hpp"
+#include "json.hpp"
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
 #include "test_bodies.hpp"
@@ -124,12 +125,12 @@ TEST(CompareMetrics, HandMadeImages) {
     const std::vector<std::uint8_t> ref888{3, 0, 0, 0, 0, 8, 0, 8, 0};
     const ImageMetrics m = compare_images(core, ref565, ref888);
     EXPECT_DOUBLE_EQ(m.within_565, 2.0 / 3);
-    ASSERT_TRUE(m.psnr_db.has_value());
-    EXPECT_NEAR(*m.psnr_db, 10 * std::log10(255.0 * 255.0 / (9.0 / 9)), 1e-9);  // squared errors 9, 0, 0 over 9
+    ASSERT_TRUE(m.psnr_rgb565_db.has_value());
+    EXPECT_NEAR(*m.psnr_rgb565_db, 10 * std::log10(255.0 * 255.0 / (9.0 / 9)), 1e-9);  // squared errors 9, 0, 0 over 9
 
     const std::vector<std::uint8_t> off{0, 0, 0, 0, 0, 9, 0, 8, 0};  // only pixel 1's blue off, by 1
     const ImageMetrics n = compare_images(core, ref565, off);
-    EXPECT_NEAR(*n.psnr_db, 10 * std::log10(255.0 * 255.0 * 9), 1e-9);
+    EXPECT_NEAR(*n.psnr_rgb565_db, 10 * std::log10(255.0 * 255.0 * 9), 1e-9);
 }
 
 TEST(CompareMetrics, IdenticalImagesHaveNoPsnr) {
@@ -137,7 +138,34 @@ TEST(CompareMetrics, IdenticalImagesHaveNoPsnr) {
     const std::vector<std::uint8_t> rgb{0, 0, 0, 255, 255, 255};
     const ImageMetrics m = compare_images(core, core, rgb);
     EXPECT_EQ(m.within_565, 1.0);
-    EXPECT_FALSE(m.psnr_db.has_value());
+    EXPECT_FALSE(m.psnr_rgb565_db.has_value());
+}
+
+// The levels' PSNR: the core's levels against the reference's unrounded values, over the pixels
+// both cover (kInt's coverage against the reference's NaN), values beyond 255 clamped.
+TEST(CompareMetrics, LevelsPsnrIsAgainstTheUnroundedValues) {
+    ReferenceFrame frame;
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    // Errors over pixels 0, 1, 2, 5 (3 and 4 are covered by one only): 0.5, 0.5, 0 and 60 - 255
+    // (300 clamped to the largest level).
+    frame.intensity = {9.5f, 20.5f, 22.0f, 7.0f, nan, 300.0f};
+    const auto psnr = levels_psnr_db(kInt, frame);
+    ASSERT_TRUE(psnr.has_value());
+    EXPECT_NEAR(*psnr, 10 * std::log10(255.0 * 255.0 / ((0.25 + 0.25 + 195.0 * 195.0) / 4)), 1e-9);
+    frame.intensity = {10.0f, 20.0f, 22.0f, 7.0f, nan, 60.0f};
+    EXPECT_FALSE(levels_psnr_db(kInt, frame).has_value()) << "no error: no PSNR";
+    frame.intensity = {nan, nan, nan, nan, nan, nan};
+    EXPECT_FALSE(levels_psnr_db(kInt, frame).has_value()) << "no pixel both cover";
+    // Three channels: every channel of every pixel both cover.
+    const std::vector<std::uint8_t> rgb_levels{10, 20, 30, 0, 0, 0};
+    const std::vector<std::uint8_t> rgb_covered{1, 0};
+    const std::vector<std::uint32_t> rgb_faces{1, kNoFace};
+    frame.rgb = true;
+    frame.intensity = {10.0f, nan};
+    frame.channels = {10.0f, 21.0f, 32.0f, nan, nan, nan};
+    const auto rgb = levels_psnr_db({rgb_levels, rgb_covered, rgb_faces, 3}, frame);
+    ASSERT_TRUE(rgb.has_value());
+    EXPECT_NEAR(*rgb, 10 * std::log10(255.0 * 255.0 / (5.0 / 3)), 1e-9);  // squared errors 0, 1, 4
 }
 
 TEST(CompareMetrics, HeatMap) {
@@ -308,7 +336,8 @@ void expect_json_line(const std::string& text, bool grid) {
     EXPECT_EQ(text[text.size() - 2], '}');
     for (const char* key : {"model", "mode", "cull", "size", "eye", "positions", "covered_int", "covered_float",
                             "coverage_mismatch", "mismatch_ratio", "max_abs_err", "mean_abs_err", "within_1",
-                            "bad_pixels", "within_565", "psnr_db", "vertex_err_px", "vertex_drawable_mismatch"}) {
+                            "bad_pixels", "within_565", "psnr_levels_db", "psnr_rgb565_db", "vertex_err_px",
+                            "vertex_drawable_mismatch"}) {
         std::string quoted = "\"";
         quoted.append(key).append("\":");
         EXPECT_NE(text.find(quoted), std::string::npos) << key;
@@ -339,6 +368,31 @@ TEST(CompareCommand, GridPrintsOneJsonLineWithWorstEyes) {
     ASSERT_NO_FATAL_FAILURE(expect_json_line(out.str(), true));
     EXPECT_NE(out.str().find("\"positions\":3,"), std::string::npos);
     EXPECT_NE(out.str().find("\"mode\":\"wire\""), std::string::npos);
+    const Json json = Json::parse(out.str());
+    EXPECT_FALSE(json.contains("face_mismatch")) << "wire lines are no faces' pixels";
+    EXPECT_FALSE(json["worst_eye"].contains("face_mismatch"));
+    EXPECT_EQ(json["worst_eye"].size(), 16u);
+    for (const auto& [figure, eye] : json["worst_eye"].items()) {
+        ASSERT_TRUE(eye.is_array()) << figure;
+        ASSERT_EQ(eye.size(), 3u) << figure;
+        for (const Json& coordinate : eye) EXPECT_TRUE(coordinate.is_number()) << figure;
+    }
+    EXPECT_EQ(json["eye"], Json::parse("[1,1,3]"));
+}
+
+// Gouraud: the levels' PSNR measures the shading alone and is far above the RGB565 image's, whose
+// rounding of every channel to 5 or 6 bits dominates it; filled modes report face_mismatch.
+TEST(CompareCommand, LevelsPsnrAboveTheRgb565ImagesOnGouraud) {
+    std::ostringstream out, err;
+    const std::vector<std::string> args{"--size", "64x64", "--mode", "gouraud", "--grid", "2"};
+    const auto argv = views(args);
+    ASSERT_EQ(run_compare(argv, out, err), 0) << err.str();
+    const Json json = Json::parse(out.str());
+    ASSERT_TRUE(json["psnr_levels_db"].is_number()) << out.str();
+    ASSERT_TRUE(json["psnr_rgb565_db"].is_number()) << out.str();
+    EXPECT_GT(json["psnr_levels_db"].get<double>(), json["psnr_rgb565_db"].get<double>() + 3);
+    EXPECT_TRUE(json["face_mismatch"].is_number_unsigned());
+    EXPECT_TRUE(json["worst_eye"]["face_mismatch"].is_array());
 }
 
 TEST(CompareCommand, UsageAndModelErrors) {
@@ -348,7 +402,8 @@ TEST(CompareCommand, UsageAndModelErrors) {
         const auto argv = views(args);
         EXPECT_EQ(run_compare(argv, out, err), 2);
         EXPECT_EQ(out.str(), "");
-        EXPECT_NE(err.str().find("usage: fxr compare"), std::string::npos);
+        EXPECT_EQ(err.str(), "fxr compare: bad value for --grid: '0' (a count, 1..1024)\n"
+                             "Try 'fxr compare --help' for more information.\n");
     }
     {
         std::ostringstream out, err;
@@ -384,7 +439,8 @@ void expect_within_bounds(const CompareSummary& s, const std::string& what, bool
     std::cout << what << ": covered " << s.covered_int << ", mismatch " << s.coverage_mismatch << " (ratio "
               << s.mismatch_ratio << "), faces " << s.face_mismatch << ", max " << s.max_abs_err << " (same face "
               << s.max_abs_err_same_face << "), within_1 " << s.within_1 << " (same face " << s.within_1_same_face
-              << "), within_565 " << s.within_565 << ", psnr " << s.psnr_db.value_or(-1) << ", vertex "
+              << "), within_565 " << s.within_565 << ", psnr levels " << s.psnr_levels_db.value_or(-1) << " dB, RGB565 "
+              << s.psnr_rgb565_db.value_or(-1) << " dB, vertex "
               << s.vertex_err_px << " px\n";
     EXPECT_GT(s.covered_int, 1000u) << what;
     EXPECT_LE(s.mismatch_ratio, 0.001) << what;
