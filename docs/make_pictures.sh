@@ -40,6 +40,14 @@ done
 "$fxr" render --scene tests/data/scenes/four.scene -o "$out/scene_four.png" >/dev/null
 "$fxr" render --scene tests/data/scenes/ring.scene --eye 0,0.25,0 --target 1.2,0,0 --fov 70 --size 320x240 --mode flat \
     -o "$out/scene_ring.png" >/dev/null
+# Meshes as files give them: concave polygons ear-clipped (the star prism's 10-gon caps), and a
+# mesh converted from STL (every triangle its own three vertices) welded back, or kept apart.
+"$fxr" render "$models/made/star_prism.obj" --mode flat --eye 0.5,0.8,3 -o "$out/star_prism_flat.png" >/dev/null
+awk '$1 == "v" { v[++n] = $0; next } $1 == "f" { print v[$2]; print v[$3]; print v[$4]; print "f -3 -2 -1" }' \
+    "$models/real/bunny.obj" >"$out/unwelded.obj"
+"$fxr" render "$out/unwelded.obj" -o "$out/unwelded_welded.png" >/dev/null
+"$fxr" render "$out/unwelded.obj" --no-weld -o "$out/unwelded_apart.png" >/dev/null
+rm -f "$out/unwelded.obj"
 echo "pictures written to $out"
 # The examples' frames (examples/): the smallest program's (the default scene, white on black) and
 # obj_text's scene, both as fxr render draws them (tests/examples checks that the programs do too).
