@@ -64,6 +64,9 @@ FloatBody make_float_body(const host::ReferenceBody& body) {
     for (const glm::dvec3& n : body.face_normals) out.face_normals.push_back(to_float(n));
     for (const glm::dvec3& n : body.vertex_normals) out.vertex_normals.push_back(to_float(n));
     out.triangles = body.triangles;
+    const auto q16 = [](std::int32_t v) { return static_cast<float>(v) * (1.0f / 65536.0f); };
+    out.bounds_centre = {q16(body.bounds.centre.x), q16(body.bounds.centre.y), q16(body.bounds.centre.z)};
+    out.bounds_radius = q16(body.bounds.radius_q16);
     return out;
 }
 
@@ -76,7 +79,7 @@ Status render_float(const FloatBody& body, const Scene& scene, const FloatScratc
     // The twin is the lab's model for the bench: one white light, wire, flat and Gouraud.
     if (scene.mode == ShadeMode::phong || scene.lighting.rgb || scene.lighting.light_count != 1) return Status::out_of_range;
     FloatView view;
-    const Status status = make_float_view(scene.camera, target.width, target.height, view);
+    const Status status = make_float_view(scene.camera, target.width, target.height, body.bounds_centre, body.bounds_radius, view);
     if (status != Status::ok) return status;
     if (target.depth.size() < static_cast<std::size_t>(target.width) * static_cast<std::size_t>(target.height)) {
         return Status::storage_too_small;

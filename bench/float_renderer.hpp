@@ -40,6 +40,8 @@ struct FloatBody {
     std::vector<Triangle> triangles;
     std::vector<Float3> face_normals;   // unit; zero for degenerate faces
     std::vector<Float3> vertex_normals; // unit; zero where the face normals cancel
+    Float3 bounds_centre{0, 0, 0};      // the core body's sphere (Body::bounds): depth and the fit
+    float bounds_radius = 1.7320508f;
 };
 
 // From the GLM reference's body (placement and normals in double), each value rounded to float.

@@ -9,7 +9,6 @@ namespace fxr::bench {
 namespace {
 
 constexpr float kNearMin = 1.0f / 64;        // the core's kNearMinQ16
-constexpr float kWorkSpaceRadius = 1.7320508f;  // sqrt 3: the placed body fits this sphere
 constexpr float kGuard = 8192.0f;            // the core's kGuardPx
 constexpr float kSubpixel = 256.0f;          // 24.8
 
@@ -38,7 +37,8 @@ void set_row(float (&row)[4], const Float3& a, float w) {
 
 } // namespace
 
-Status make_float_view(const Camera& camera, int width, int height, FloatView& view) {
+Status make_float_view(const Camera& camera, int width, int height, const Float3& bounds_centre, float bounds_radius,
+                       FloatView& view) {
     if (width < 1 || height < 1 || width > kMaxFrameSide || height > kMaxFrameSide) return Status::bad_frame_size;
     const bool lab = camera.projection.kind == Projection::Kind::lab;
     const std::int32_t fov_deg_q16 = camera.projection.vertical_degrees.raw;
@@ -56,8 +56,15 @@ Status make_float_view(const Camera& camera, int width, int height, FloatView& v
 
     const float shorter_side = static_cast<float>(width < height ? width : height);
     float focal = 0;
-    if (lab) {
-        focal = std::sqrt(dot(to_target, to_target)) * shorter_side / 3;  // H (shorter / 2) / 1.5
+    const float window_half = from_q16(camera.projection.window_half.raw);
+    if (lab && window_half > 0) {
+        focal = std::sqrt(dot(to_target, to_target)) * shorter_side / 2 / window_half;  // H (shorter / 2) / half
+    } else if (lab) {
+        // The core's fitted lab square (src/view/camera.cpp): the sphere's outline on 8/9 of the side.
+        const Float3 to_centre = sub(bounds_centre, eye);
+        const float d2 = dot(to_centre, to_centre), r = bounds_radius;
+        const float widest = shorter_side / (2 * std::sqrt(3.0f));
+        focal = d2 > r * r ? std::fmax(widest, shorter_side * std::sqrt(d2 - r * r) / (2 * 1.125f * r)) : widest;
     } else {
         const float half_rad = from_q16(fov_deg_q16) * (3.14159265f / 360);
         focal = static_cast<float>(height) / 2 / std::tan(half_rad);
@@ -66,9 +73,9 @@ Status make_float_view(const Camera& camera, int width, int height, FloatView& v
     view.centre_y = static_cast<float>(height) / 2;
     view.eye = eye;
 
-    const float centre_z = -dot(forward, eye);  // the work-space centre (the origin) in view z
-    const float near_z = std::fmax(centre_z - kWorkSpaceRadius, kNearMin);
-    const float far_z = std::fmax(centre_z + kWorkSpaceRadius, near_z + kNearMin);
+    const float centre_z = dot(forward, sub(bounds_centre, eye));  // the sphere's centre in view z
+    const float near_z = std::fmax(centre_z - bounds_radius, kNearMin);
+    const float far_z = std::fmax(centre_z + bounds_radius, near_z + kNearMin);
     const float inv_range = 1 / (1 / near_z - 1 / far_z);  // depth = inv_range / near - inv_range / z
 
     const float ox = -dot(right, eye), oy = -dot(up, eye), oz = -dot(forward, eye);

@@ -20,11 +20,12 @@ struct FloatView {
     Float3 eye;
 };
 
-// As make_view: the lab form maps the square [-1.5, 1.5]^2 of the plane through G onto the largest
-// centred square of the viewport, the fov form is gluPerspective's; near and far are the work
-// space's sphere (radius sqrt 3) along the view, near no closer than 1/64. Errors: bad_frame_size,
-// out_of_range (fov not in [1/16, 180) degrees), bad_camera (O = G, or up along G - O).
-Status make_float_view(const Camera& camera, int width, int height, FloatView& view);
+// As make_view: the lab form maps a square of the plane through G onto the largest centred square
+// of the viewport (fitted to the sphere, or the fixed window), the fov form is gluPerspective's;
+// near and far are the sphere's extent along the view, near no closer than 1/64. Errors:
+// bad_frame_size, out_of_range (fov not in [1/16, 180) degrees), bad_camera (O = G, or up along G - O).
+Status make_float_view(const Camera& camera, int width, int height, const Float3& bounds_centre, float bounds_radius,
+                       FloatView& view);
 
 FloatScreenVertex project(const FloatView& view, const Float3& p);
 

@@ -13,12 +13,15 @@ field() {  # field JSON KEY: the value of a top-level number or string (worst_ey
 }
 percent() { awk -v v="$1" 'BEGIN { printf "%.3f", 100 * v }'; }
 
+view=(--eye 1,1,3 --window 1.5)
 {
     echo "# Accuracy: the integer core against the float reference"
     echo
-    echo "Made by \`docs/make_accuracy.sh\` with \`fxr compare --grid $grid\` (16 eyes orbiting the body at"
-    echo "the default distance, one turn of a spiral from above to below); each figure is the worst over"
-    echo "the 16 eyes. The float reference (\`host/reference.cpp\`) is the same pipeline in double on GLM."
+    echo "Made by \`docs/make_accuracy.sh\` with \`fxr compare ${view[*]} --grid $grid\` (16 eyes orbiting the"
+    echo "body at the distance of (1,1,3), one turn of a spiral from above to below, the lab exercise's"
+    echo "square [-1.5, 1.5]^2 of the projection plane; tests/integration/accuracy_test.cpp holds the"
+    echo "same view to these bounds); each figure is the worst over"
+    echo "the 16 eyes. The float reference (\`host/reference/\`) is the same pipeline in double on GLM."
     echo
     echo "- **coverage**: pixels covered by exactly one renderer, in % of the pixels the core covers"
     echo "  (wire: also those with nothing of the other renderer within one pixel, \`1px\`)."
@@ -43,7 +46,7 @@ percent() { awk -v v="$1" 'BEGIN { printf "%.3f", 100 * v }'; }
     for pick in fer/teddy:flat real/bunny:gouraud fer/tsd00:gouraud fer/frog:wire; do
         model=${pick%%:*} mode=${pick##*:}
         picture=docs/images/accuracy/$(basename "$model")_$mode.png
-        "$fxr" compare "tests/data/models/$model.obj" --mode "$mode" --grid "$grid" --diff "$picture" --panels >/dev/null
+        "$fxr" compare "tests/data/models/$model.obj" "${view[@]}" --mode "$mode" --grid "$grid" --diff "$picture" --panels >/dev/null
         echo "**$model, $mode**"
         echo
         echo "![$model $mode: core, float, heat map](images/accuracy/$(basename "$picture"))"
@@ -57,7 +60,7 @@ percent() { awk -v v="$1" 'BEGIN { printf "%.3f", 100 * v }'; }
         for model in tests/data/models/fer/*.obj tests/data/models/real/*.obj; do
             name=${model#tests/data/models/}
             for mode in flat gouraud wire; do
-                json=$("$fxr" compare "$model" --mode "$mode" --size "$size" --grid "$grid")
+                json=$("$fxr" compare "$model" "${view[@]}" --mode "$mode" --size "$size" --grid "$grid")
                 covered=$(field "$json" covered_int)
                 coverage=$(awk -v m="$(field "$json" coverage_mismatch)" -v c="$covered" 'BEGIN { printf "%.3f", 100 * m / (c > 0 ? c : 1) }')
                 vertex=$(awk -v v="$(field "$json" vertex_err_px)" 'BEGIN { printf "%.4f", v }')

@@ -40,6 +40,12 @@ done
 "$fxr" render --scene tests/data/scenes/four.scene -o "$out/scene_four.png" >/dev/null
 "$fxr" render --scene tests/data/scenes/ring.scene --eye 0,0.25,0 --target 1.2,0,0 --fov 70 --size 320x240 --mode flat \
     -o "$out/scene_ring.png" >/dev/null
+# A boxy body and the view: the default (the lab's projection, its square fitted to the body's
+# sphere, the eye at (2,1.5,3)); far away (flatter, the same size); the lab exercise's fixed square
+# from the old default eye (1,1,3): one face, the near corners cropped.
+"$fxr" render "$models/real/cube.obj" --mode flat -o "$out/cube_default.png" >/dev/null
+"$fxr" render "$models/real/cube.obj" --mode flat --eye 20,15,30 -o "$out/cube_far.png" >/dev/null
+"$fxr" render "$models/real/cube.obj" --mode flat --eye 1,1,3 --window 1.5 -o "$out/cube_lab_window.png" >/dev/null
 # Meshes as files give them: concave polygons ear-clipped (the star prism's 10-gon caps), and a
 # mesh converted from STL (every triangle its own three vertices) welded back, or kept apart.
 "$fxr" render "$models/made/star_prism.obj" --mode flat --eye 0.5,0.8,3 -o "$out/star_prism_flat.png" >/dev/null

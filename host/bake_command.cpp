@@ -123,6 +123,7 @@ std::string baked_header(const Body& body, std::string_view name, std::string_vi
                        "//   vertex_normals  Q1.14 (int16) unit normals, one per vertex\n" +
                        std::string(two_sided ? "//   two_sided       1 where a face of an open part is drawn from behind too\n" : "") +
                        std::string(neighbours ? "//   neighbours      the face across each edge, three per triangle\n" : "") +
+                       "//   bounds          a sphere about the positions' box: centre Q16.16, radius Q16.16\n" +
                        "// " + std::to_string(body.positions.size()) + " vertices, " +
                        std::to_string(body.triangles.size()) + " triangles, " + std::to_string(bytes) +
                        " bytes of constant data.\n"
@@ -142,8 +143,11 @@ std::string baked_header(const Body& body, std::string_view name, std::string_vi
         append_array(text, "std::uint32_t", "neighbours", "3 * triangle_count", body.neighbours,
                      [](std::string& t, std::uint32_t n) { t += std::to_string(n) + "u,"; });
     }
+    const Bounds& b = body.bounds;
     text += std::string("inline constexpr Body body{positions, triangles, face_normals, vertex_normals, ") +
-            (two_sided ? "two_sided" : "{}") + ", " + (neighbours ? "neighbours" : "{}") + "};\n\n" +
+            (two_sided ? "two_sided" : "{}") + ", " + (neighbours ? "neighbours" : "{}") + ", {{" +
+            std::to_string(b.centre.x) + ", " + std::to_string(b.centre.y) + ", " + std::to_string(b.centre.z) + "}, " +
+            std::to_string(b.radius_q16) + "}};\n\n" +
             "} // namespace fxr::baked::" + std::string(name) + "\n";
     return text;
 }

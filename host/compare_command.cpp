@@ -300,7 +300,7 @@ double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, in
     compared = 0;
     drawable_mismatch = 0;
     View view{};
-    if (make_view(scene.camera, {width, height}, kWorkSpaceBounds, view) != Status::ok) return 0;
+    if (make_view(scene.camera, {width, height}, scene.bounds.value_or(body.body().bounds), view) != Status::ok) return 0;
     double worst = 0;
     const std::span<const Vec3q16> positions = body.body().positions;
     for (std::size_t v = 0; v < positions.size() && v < frame.projected.size(); ++v) {
@@ -650,6 +650,7 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         return 1;
     }
     reference.two_sided.assign(body.body().two_sided.begin(), body.body().two_sided.end());
+    reference.bounds = body.body().bounds;
     CompareSummary summary;
     std::vector<std::uint8_t> heat;
     if (const auto problem = run_comparison(body, reference, options, summary, options.diff ? &heat : nullptr)) {

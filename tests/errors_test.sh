@@ -337,7 +337,7 @@ fails 1 "fxr render: <built-in cow>: $cam" render --eye 0,0,0
 fails 1 "tri.obj: $cam" render "$in/tri.obj" --eye 1,2,3 --target 1,2,3
 fails 1 "$cam" render --eye 0,5,0
 fails 1 "$cam" render --eye 0,5,0 --up 0,-3,0
-fails 1 "$cam" render --up 1,1,3
+fails 1 "$cam" render --up 2,1.5,3
 fails 1 "$cam" render --up 0,0,0
 fails 1 "fxr compare: <built-in cow>: $cam" compare --size 16x16 --eye 0,0,0 --diff h.ppm
 renders --eye 0,5,0 --up 0.02,1,0
@@ -350,7 +350,7 @@ for mode in wire flat gouraud; do
     renders "$in/tri.obj" --light 1,1,3 --eye 1,1,3 --mode "$mode"  # the light at the eye
 done
 renders --light 0,0,0
-renders --light 1,1,3
+renders --light 2,1.5,3  # the light at the default eye
 renders --eye 1024,1024,1024 --target -1024,-1024,-1024
 renders --eye 0,0,0.00002
 renders --ambient 255,1 --diffuse 255,1

@@ -6,6 +6,7 @@
 //   vertex_normals  Q1.14 (int16) unit normals, one per vertex
 //   two_sided       1 where a face of an open part is drawn from behind too
 //   neighbours      the face across each edge, three per triangle
+//   bounds          a sphere about the positions' box: centre Q16.16, radius Q16.16
 // 792 vertices, 992 triangles, 45008 bytes of constant data.
 #pragma once
 
@@ -1921,6 +1922,6 @@ inline constexpr std::uint32_t neighbours[3 * triangle_count] = {
     991u, 4294967295u, 982u, 990u,
 };
 
-inline constexpr Body body{positions, triangles, face_normals, vertex_normals, two_sided, neighbours};
+inline constexpr Body body{positions, triangles, face_normals, vertex_normals, two_sided, neighbours, {{0, 0, 0}, 83603}};
 
 } // namespace fxr::baked::teapot

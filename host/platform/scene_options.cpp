@@ -17,10 +17,19 @@ constexpr OptionSpec kSizeOptionList[] = {
 constexpr OptionSpec kSceneOptionList[] = {
     {"--mode", "MODE", "wire | flat | gouraud | phong (default gouraud)"},
     {"--cull", "METHOD", "scene (plane test, 6.1) | screen (orientation, 6.3) | none (default scene)"},
-    {"--eye", "X,Y,Z", "eye O (default 1,1,3)"},
+    {"--eye", "X,Y,Z", "eye O (default 2,1.5,3)"},
     {"--target", "X,Y,Z", "view point G (default 0,0,0)"},
     {"--up", "X,Y,Z", "view-up vector (default 0,1,0)"},
-    {"--fov", "DEG", "vertical field of view as gluPerspective, instead of the lab's H = |O-G|"},
+    {"--window", "HALF",
+     "the lab's projection x H/z, y H/z (H = |O-G|) with the square\n"
+     "[-HALF,HALF]^2 of the plane through G on the frame's shorter side, instead\n"
+     "of the square fitted to the body's sphere (the default: the whole body\n"
+     "shows, with a margin, from any --eye; nearer strengthens the perspective,\n"
+     "farther flattens it, neither zooms). A fixed square grows with H: a\n"
+     "smaller HALF zooms in; moving the eye does not zoom"},
+    {"--fov", "DEG",
+     "vertical field of view as gluPerspective, instead of the lab's projection:\n"
+     "moving --eye nearer zooms in, farther zooms out"},
     {"--light", "X,Y,Z[:RRGGBB]",
      "a point light (default -2,4,5); repeat for up to 8 lights. A colour\n"
      "makes the lighting RGB; without one the light is white at level II"},
@@ -184,6 +193,10 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
         const auto v = parse_vec3(value);
         if (!v || !in_scene(*v)) return bad() + " (X,Y,Z within +-1024)";
         (arg == "--eye" ? scene.camera.eye : arg == "--target" ? scene.camera.target : scene.camera.up) = *v;
+    } else if (arg == "--window") {
+        const auto half = parse_q16(value);
+        if (!half || *half <= 0 || *half > kMaxSceneQ16) return bad() + " (HALF: a size above 0, up to 1024)";
+        scene.camera.projection = Projection::lab_window(Q16{*half});
     } else if (arg == "--fov") {
         const auto fov = parse_q16(value);
         if (!fov || *fov < kMinFovQ16 || *fov >= 180 * kOneQ16) return bad() + " (degrees, 0.0625 up to 180)";

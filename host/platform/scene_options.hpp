@@ -30,7 +30,7 @@ struct SceneOptions {
     std::optional<std::string> model_path;  // none: the built-in body
     int width = 240;
     int height = 240;
-    Scene scene{};  // the core's defaults: eye (1,1,3), a light at (-2,4,5), Gouraud, culled in the scene
+    Scene scene{};  // the core's defaults: eye (2,1.5,3), a light at (-2,4,5), Gouraud, culled in the scene
     Rgb888 color{0xE8, 0xB0, 0x6A};
     Rgb888 background{0x1C, 0x22, 0x2E};
     BodyOptions body{};  // --weld, --winding, --open

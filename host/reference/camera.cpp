@@ -13,7 +13,7 @@ namespace fxr::host {
 ReferenceCameraSpec to_reference(const Camera& camera) {
     const bool lab = camera.projection.kind == Projection::Kind::lab;
     return {from_q16(camera.eye), from_q16(camera.target), from_q16(camera.up),
-            lab ? 0.0 : from_q16(camera.projection.vertical_degrees.raw)};
+            lab ? 0.0 : from_q16(camera.projection.vertical_degrees.raw), from_q16(camera.projection.window_half.raw)};
 }
 
 glm::dmat4 lab_view_matrix(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up) {
@@ -48,7 +48,14 @@ Status make_reference_camera(const ReferenceCameraSpec& spec, int width, int hei
     camera.lab = spec.fov_deg == 0;
     camera.width = width;
     camera.height = height;
-    camera.h = glm::length(spec.target - spec.eye);
+    const double shorter_side = std::min(width, height);
+    if (spec.window_half > 0) {  // the plane square [-w, w]^2 through G on the shorter side
+        camera.focal_px = glm::length(spec.target - spec.eye) * shorter_side / 2 / spec.window_half;
+    } else {  // fitted: the sphere's outline on 8/9 of the shorter side, 120 degrees at the widest
+        const double d = glm::length(spec.bounds_centre - spec.eye), r = spec.bounds_radius;
+        const double widest = shorter_side / (2 * std::sqrt(3.0));
+        camera.focal_px = d > r ? std::max(widest, shorter_side * std::sqrt(d * d - r * r) / (2 * 1.125 * r)) : widest;
+    }
     camera.view = camera.lab ? lab_view_matrix(spec.eye, spec.target, spec.up) : glm::lookAt(spec.eye, spec.target, spec.up);
     // The depth range: the bounding sphere's extent along the view direction, near >= 1/64.
     const double centre_z = to_view_space(camera, spec.bounds_centre).z;
@@ -69,10 +76,9 @@ ReferenceVertex project_view_point(const ReferenceCamera& camera, const glm::dve
     if (v.z < kNearMin) return out;
     const double cx = camera.width / 2.0, cy = camera.height / 2.0;
     if (camera.lab) {
-        // Exercise 5: x' = x H / z, y' = y H / z on the plane through G; its square [-1.5, 1.5]^2
-        // spans the shorter side: min(W, H) / 3 pixels per unit.
-        const double pixels_per_unit = std::min(camera.width, camera.height) / 3.0;
-        out.screen = {cx + v.x * camera.h / v.z * pixels_per_unit, cy - v.y * camera.h / v.z * pixels_per_unit};
+        // Exercise 5: x' = x H / z, y' = y H / z on the plane through G, its square onto the
+        // shorter side: x / z times the focal length in pixels.
+        out.screen = {cx + v.x / v.z * camera.focal_px, cy - v.y / v.z * camera.focal_px};
         const double z = std::clamp(v.z, camera.near_z, camera.far_z);
         out.depth = (1 / camera.near_z - 1 / z) / (1 / camera.near_z - 1 / camera.far_z);
     } else {

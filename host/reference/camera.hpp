@@ -13,7 +13,9 @@ namespace fxr::host {
 struct ReferenceCameraSpec {
     glm::dvec3 eye, target, up;
     double fov_deg;  // 0: the lab's H = |O - G| form; otherwise gluPerspective's vertical fov
-    // The sphere that sets the depth range (the core's Scene::bounds): the work space by default.
+    double window_half = 0;  // lab only: the plane square's half-size; 0: fitted to the sphere
+    // The sphere that sets the depth range and the fitted lab square (the core's Scene::bounds or
+    // Body::bounds): the work space by default.
     glm::dvec3 bounds_centre{0.0};
     double bounds_radius = 1.7320508075688772;  // sqrt 3
 };
@@ -30,7 +32,7 @@ struct ReferenceCamera {
     bool lab;                   // which of the two paths
     glm::dmat4 view;            // lab: lab_view_matrix (z forward); fov: glm::lookAt (OpenGL, z backward)
     glm::dmat4 projection;      // fov only: glm::perspective(fov, W/H, near, far)
-    double h;                   // lab only: H = |O - G|
+    double focal_px;            // lab only: pixels per unit of x / z (src/view/camera.cpp's f)
     int width, height;
     double near_z, far_z;       // depth range: the work-space sphere (r = sqrt 3) along the view, near >= 1/64
 };

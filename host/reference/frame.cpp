@@ -79,8 +79,8 @@ void write_colours(const Canvas& canvas, Rgb888 color, Rgb888 background, bool l
 Status render_reference(const ReferenceBody& body, const Scene& scene, int width, int height, Rgb888 color,
                         Rgb888 background, ReferenceFrame& frame) {
     ReferenceCameraSpec spec = to_reference(scene.camera);
-    // A scene's own sphere (scene_render.hpp); the work space keeps its exact radius sqrt 3.
-    const Bounds& b = scene.bounds;
+    // The scene's sphere or the body's (as render() takes it); the work space keeps its exact radius sqrt 3.
+    const Bounds b = scene.bounds.value_or(body.bounds);
     if (b.radius_q16 != kWorkSpaceBounds.radius_q16 || !(b.centre == kWorkSpaceBounds.centre)) {
         const auto q16 = [](std::int32_t v) { return v / 65536.0; };
         spec.bounds_centre = {q16(b.centre.x), q16(b.centre.y), q16(b.centre.z)};

@@ -73,6 +73,7 @@ bool load_reference_body(std::string_view text, const std::string& source, Refer
     if (!core.load(text, source, error, options)) return false;
     const Status status = make_reference_body(core.raw_positions(), core.body().triangles, body);
     body.two_sided.assign(core.body().two_sided.begin(), core.body().two_sided.end());
+    body.bounds = core.body().bounds;
     if (status == Status::ok) return true;
     error = source + ": " + status_text(status);
     return false;

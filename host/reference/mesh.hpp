@@ -21,6 +21,7 @@ struct ReferenceBody {
     std::vector<glm::dvec3> face_normals;    // unit (4.9); zero for degenerate faces
     std::vector<glm::dvec3> vertex_normals;  // unit (6.4); zero where the face normals cancel or are none
     std::vector<std::uint8_t> two_sided;     // as Body::two_sided: empty, or per triangle
+    Bounds bounds = kWorkSpaceBounds;        // the core body's (Body::bounds)
 };
 
 // From raw Q32.32 coordinates (each raw / 2^32 as a double). Fails with no_vertices, no_faces,

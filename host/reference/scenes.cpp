@@ -1,6 +1,9 @@
 #include "reference/scenes.hpp"
 
 #include <cmath>
+#include <limits>
+
+#include <fxr/detail/minimax.hpp>
 
 #include "compare_command.hpp"
 #include "file_io.hpp"
@@ -8,6 +11,22 @@
 #include <fxr/detail/arithmetic.hpp>
 
 namespace fxr::host {
+namespace {
+
+// The Q16.16 box around positions in double: within 2^-16 of the core's box of its rounded
+// positions (SceneBody::box), so the spheres agree to far below a pixel.
+Box3 q16_box(const std::vector<glm::dvec3>& positions) {
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (const glm::dvec3& p : positions) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const auto down = [](double v) { return static_cast<std::int32_t>(std::floor(std::ldexp(v, kQ16))); };
+    const auto up = [](double v) { return static_cast<std::int32_t>(std::ceil(std::ldexp(v, kQ16))); };
+    return {{down(lo.x), down(lo.y), down(lo.z)}, {up(hi.x), up(hi.y), up(hi.z)}};
+}
+
+} // namespace
 
 void arrange_reference(const ReferenceBody& placed, const Placement& placement, ReferenceBody& arranged) {
     const double s = std::ldexp(static_cast<double>(placement.scale.raw), -kQ16);
@@ -16,6 +35,7 @@ void arrange_reference(const ReferenceBody& placed, const Placement& placement, 
                        std::ldexp(static_cast<double>(placement.offset.z), -kQ16)};
     arranged = placed;
     for (glm::dvec3& p : arranged.positions) p = s * p + t;
+    arranged.bounds = bounding_sphere(q16_box(arranged.positions));
 }
 
 bool load_reference_scene(const std::vector<SceneFileBody>& lines, Rgb888 color, const BodyOptions& options,
@@ -34,9 +54,16 @@ bool load_reference_scene(const std::vector<SceneFileBody>& lines, Rgb888 color,
     return true;
 }
 
-Status render_reference_scene(const std::vector<ReferenceSceneBody>& bodies, const Scene& scene, int width, int height,
+Status render_reference_scene(const std::vector<ReferenceSceneBody>& bodies, const Scene& given, int width, int height,
                               Rgb888 background, ReferenceSceneFrame& out) {
     if (bodies.empty()) return Status::no_vertices;
+    // The scene's sphere, as render_scene sets it (scene_bounds: about the union of the boxes).
+    Scene scene = given;
+    if (!scene.bounds) {
+        Box3 box = q16_box(bodies[0].body.positions);
+        for (const ReferenceSceneBody& body : bodies) box = box_union(box, q16_box(body.body.positions));
+        scene.bounds = bounding_sphere(box);
+    }
     ReferenceFrame& composite = out.frame;
     composite = {};
     out.thin_faces.clear();

@@ -43,6 +43,9 @@ struct Body {
     // The face across each edge, three per triangle (edge k runs from corner k to corner k + 1), or
     // kNoNeighbour: the wireframe draws an edge two faces share once. Empty: each face its outline.
     std::span<const std::uint32_t> neighbours = {};
+    // A sphere holding every position (prepare_body: about their box), for the depth range and the
+    // fitted lab projection (scene.hpp) when the scene gives none. The default holds any placed body.
+    Bounds bounds = kWorkSpaceBounds;
 };
 
 // The winding of the faces as given (winding repair): each part (faces joined by shared edges)

@@ -1,6 +1,7 @@
 // What a frame shows: the camera, the lights and the lighting model, the shading mode and the
 // culling. Every type here has valid defaults, so `fxr::Scene scene;` renders a placed body the
-// way `fxr render` does: the eye at (1,1,3) looking at the origin (the lab's projection), a point
+// way `fxr render` does: the eye at (2,1.5,3) looking at the origin (the lab's projection fitted to
+// the body's sphere), a point
 // light at (-2,4,5), ambient 0.2 and diffuse 0.8 of level 255, Gouraud shading, back faces culled
 // in the scene. Positions are scene units (the placed body spans [-1,1]), within +-1024.
 #pragma once
@@ -26,28 +27,38 @@ struct Projection {
     enum class Kind : std::uint8_t { lab, field_of_view };
     Kind kind = Kind::lab;
     Q16 vertical_degrees{};  // field_of_view only: in [1/16, 180)
+    Q16 window_half{};       // lab only: the square's half-size, in (0, 1024] units; 0: fitted
 
-    // The lab's (exercise 5): x' = x H / z, y' = y H / z with H = |O - G|, the square [-1.5, 1.5]^2
-    // of the plane through G mapped onto the largest centred square of the frame, so a placed body
-    // fills about two thirds of the shorter side from any distance.
-    static constexpr Projection lab() { return {}; }
+    // The lab's (exercise 5): x' = x H / z, y' = y H / z with H = |O - G|, a square of the plane
+    // through G mapped onto the largest centred square of the frame.
+    //   lab_fitted() (the default): the square the scene's sphere (Scene::bounds, else Body::bounds)
+    //     fills seen from the eye, with an eighth to spare: the whole body shows from any distance
+    //     and direction (nearer, the perspective is stronger; farther, flatter; never cropped nor
+    //     shrunk). An eye inside the sphere sees 120 degrees across the shorter side.
+    //   lab_window(half): the square [-half, half]^2, half in (0, 1024] units; it grows with H, so
+    //     moving the eye back does not zoom out, and near parts of a body can leave the frame.
+    //   lab(): lab_window(1.5), the lab exercise's square: a placed body fills about two thirds of
+    //     the shorter side seen from afar.
+    static constexpr Projection lab_fitted() { return {}; }
+    static constexpr Projection lab_window(Q16 half) { return {Kind::lab, Q16{}, half}; }
+    static constexpr Projection lab() { return lab_window(1.5_q16); }
     // gluPerspective(vertical_degrees, width / height) with gluLookAt: the frame's height spans
-    // the vertical field of view.
-    static constexpr Projection field_of_view(Q16 vertical_degrees) { return {Kind::field_of_view, vertical_degrees}; }
+    // the vertical field of view; moving the eye back zooms out.
+    static constexpr Projection field_of_view(Q16 vertical_degrees) { return {Kind::field_of_view, vertical_degrees, Q16{}}; }
 
     friend constexpr bool operator==(const Projection&, const Projection&) = default;
 };
 
 // Eye O, view point G and view-up, Q16.16, each within +-1024 units; up not along G - O.
 struct Camera {
-    Vec3q16 eye{1_q16, 1_q16, 3_q16};
+    Vec3q16 eye{2_q16, 1.5_q16, 3_q16};
     Vec3q16 target{};
     Vec3q16 up{0_q16, 1_q16, 0_q16};
-    Projection projection = Projection::lab();
+    Projection projection = Projection::lab_fitted();
 };
 
 constexpr Camera look_at(const Vec3q16& eye, const Vec3q16& target, const Vec3q16& up = {0_q16, 1_q16, 0_q16},
-                         Projection projection = Projection::lab()) {
+                         Projection projection = Projection::lab_fitted()) {
     return {eye, target, up, projection};
 }
 
@@ -56,13 +67,6 @@ constexpr Camera look_at(const Vec3q16& eye, const Vec3q16& target, const Vec3q1
 // once to Q16.16; its height and distance from the line kept within rounding).
 Camera orbited(const Camera& camera, Q16 degrees);
 
-// A sphere that holds everything drawn; it sets the depth buffer's range. One placed body fits in
-// the sphere of radius sqrt(3) about the origin; render_scene sets the scene's own (scenes.hpp).
-struct Bounds {
-    Vec3q16 centre;
-    std::int32_t radius_q16;  // Q16.16, within 1024 units
-};
-inline constexpr Bounds kWorkSpaceBounds{{0, 0, 0}, 113512};  // sqrt(3) in Q16.16, rounded up
 
 inline constexpr int kChannels = 3;  // red, green, blue; a one-channel scene uses channel 0 alone
 using ChannelLevels = std::array<std::int32_t, kChannels>;  // levels 0-255 per channel
@@ -157,7 +161,9 @@ struct Scene {
     // Gouraud and Phong: interpolate intensities / normals and positions linearly in view space
     // (perspective-correct, by 1/z) instead of linearly on the screen.
     bool perspective_correct = false;
-    Bounds bounds = kWorkSpaceBounds;  // render_scene sets the scene's own
+    // The sphere that sets the depth range and the fitted lab projection's square; none: the body's
+    // own (Body::bounds). render_scene sets the scene's.
+    std::optional<Bounds> bounds{};
 };
 
 // The reference scene for comparisons with other renderers (`fxr render --preset bench`): the eye at

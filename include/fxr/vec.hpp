@@ -58,6 +58,15 @@ struct Box {
 
 using Box3 = Box<std::int32_t, kQ16>;  // Q16.16, in the scene
 
+// A sphere that holds everything drawn; it sets the depth buffer's range and the fitted lab
+// projection's square (scene.hpp). Any placed body fits in the sphere of radius sqrt(3) about the
+// origin; prepare_body gives each body its own (Body::bounds), render_scene a scene's (scenes.hpp).
+struct Bounds {
+    Vec3q16 centre;
+    std::int32_t radius_q16;  // Q16.16, within 1024 units
+};
+inline constexpr Bounds kWorkSpaceBounds{{0, 0, 0}, 113512};  // sqrt(3) in Q16.16, rounded up
+
 // The smallest box holding `points`; all zero for none.
 template <typename T, int F>
 constexpr Box<T, F> bounding_box_of(std::span<const Vec3<T, F>> points) {

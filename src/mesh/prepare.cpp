@@ -16,6 +16,8 @@
 #include <fxr/body.hpp>
 #include <fxr/config.hpp>
 
+#include <fxr/detail/minimax.hpp>
+
 #include "mesh/edges.hpp"
 #include "mesh/normals.hpp"
 #include "mesh/obj_parse.hpp"
@@ -164,9 +166,10 @@ BodyReport finish(const Layout& l, std::size_t vertices, std::size_t triangles, 
     if (status == Status::ok) status = compute_vertex_normals(raw, faces, l.normal_sums, l.vertex_normals);
     if (status == Status::ok && options.shared_edges) status = find_neighbours(faces, l.edge_keys, l.neighbours);
     if (status != Status::ok) return {status};
-    body = {l.positions.first(vertices), faces, l.face_normals.first(triangles), l.vertex_normals.first(vertices),
+    const std::span<const Vec3q16> positions = l.positions.first(vertices);
+    body = {positions, faces, l.face_normals.first(triangles), l.vertex_normals.first(vertices),
             l.two_sided.first(options.open == OpenParts::two_sided ? triangles : 0),
-            l.neighbours.first(options.shared_edges ? 3 * triangles : 0)};
+            l.neighbours.first(options.shared_edges ? 3 * triangles : 0), bounding_sphere(bounding_box_of(positions))};
     return report;
 }
 

@@ -14,8 +14,33 @@ bool in_scene_range(const Vec3q16& v) {
     return ok(v.x) && ok(v.y) && ok(v.z);
 }
 
-// Half-size of the projection-plane square that the lab form maps onto the viewport: 1.5 units.
-constexpr std::int64_t kLabWindowHalfQ16 = 3 * kOneQ16 / 2;
+// The fitted lab projection's margin: the sphere's outline spans 8/9 of the shorter side.
+constexpr std::int64_t kFitMarginNumerator = 9, kFitMarginDenominator = 8;
+
+// The widest view the fit gives (an eye in or near the sphere): 120 degrees across the shorter
+// side, f >= (side / 2) / tan(60) = side * 0.288675; 0.288675 in Q16.16, rounded down.
+constexpr std::int64_t kWidestFocalPerSideQ16 = 18918;
+
+// The fitted lab projection's focal length (Q16.16 pixels per unit of x/z): the sphere of radius R
+// at distance D from the eye is seen within the half-angle a, sin a = R / D, and its outline lands
+// at f tan a = f R / sqrt(D^2 - R^2) from the centre; that is (side / 2) / margin when
+//   f = side sqrt(D^2 - R^2) / (2 margin R).
+// D^2 and R^2 in Q32.32: D within 2048 sqrt(3) units, below 2^56; sqrt in Q16.16 (below 2^28);
+// the numerator side * sqrt * 2^16 * 8 below 2^12 * 2^28 * 2^19 = 2^59. Clamped to 120 degrees
+// and to the narrowest field of view's bound, below 2^31 px (a sphere of a few 2^-16 units).
+std::int64_t fitted_focal_q16(const Vec3q16& eye, const Bounds& bounds, std::int64_t shorter_side) {
+    const Vec3q16 eye_to_centre = bounds.centre - eye;
+    const std::int64_t d2_q32 = dot64(eye_to_centre, eye_to_centre);
+    const std::int64_t r2_q32 = std::int64_t{bounds.radius_q16} * bounds.radius_q16;
+    const std::int64_t widest = shorter_side * kWidestFocalPerSideQ16;
+    constexpr std::int64_t kNarrowest = ((std::int64_t{1} << 31) - 1) << kQ16;
+    if (bounds.radius_q16 == 0) return kNarrowest;
+    if (d2_q32 <= r2_q32) return widest;
+    const std::int64_t tangent_q16 = isqrt64(static_cast<std::uint64_t>(d2_q32 - r2_q32));
+    const std::int64_t focal = div_round(shorter_side * tangent_q16 * kOneQ16 * kFitMarginDenominator,
+                                         2 * kFitMarginNumerator * std::int64_t{bounds.radius_q16});
+    return focal < widest ? widest : focal > kNarrowest ? kNarrowest : focal;
+}
 
 // sin(angle between the view direction and view-up) must be at least 2^-16 (0.00087 degrees).
 constexpr std::int64_t kMinCrossQ60 = std::int64_t{1} << 44;
@@ -37,6 +62,8 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
                  fov_deg_q16 >= 180 * kOneQ16)) {
         return Status::out_of_range;
     }
+    const std::int32_t window_half_q16 = camera.projection.window_half.raw;
+    if (lab && (window_half_q16 < 0 || window_half_q16 > kMaxSceneQ16)) return Status::out_of_range;
 
     // View basis: z along G - O, x = z x up (right-handed world, so x points right on the screen),
     // y = x x z, the view-up vector made perpendicular to z.
@@ -53,11 +80,13 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
     view.up = normalize_q30(cross64(view.right, forward));
 
     const std::int64_t shorter_side = viewport.width < viewport.height ? viewport.width : viewport.height;
-    if (lab) {
+    if (lab && window_half_q16 == 0) {
+        view.focal_q16 = fitted_focal_q16(camera.eye, bounds, shorter_side);
+    } else if (lab) {
         // H = |O - G|: a point on the projection plane at (xp, yp) lands xp * pixels_per_unit from
-        // the centre, where pixels_per_unit = (shorter_side / 2) / 1.5.
+        // the centre, where pixels_per_unit = (shorter_side / 2) / window_half.
         const std::int64_t h_q16 = isqrt64(static_cast<std::uint64_t>(dot64(eye_to_target, eye_to_target)));
-        view.focal_q16 = div_round(h_q16 * shorter_side * kOneQ16, 2 * kLabWindowHalfQ16);
+        view.focal_q16 = div_round(h_q16 * shorter_side * kOneQ16, 2 * std::int64_t{window_half_q16});
     } else {
         // gluPerspective: f = cot(fov/2) maps y/z = tan(fov/2) to the top edge, height/2 pixels up.
         const SinCos half = sin_cos_deg(fov_deg_q16 / 2);

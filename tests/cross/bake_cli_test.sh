@@ -17,7 +17,7 @@ run 0 bake "$data/models/fer/tetrahedron.obj" -o tet.h
 check "header written" no_files_but tet.h
 check "default name from the file" grep -q "^namespace fxr::baked::tetrahedron {" tet.h
 check "four vertices" grep -q "vertex_count = 4;" tet.h
-check "the body view" grep -q "inline constexpr Body body{positions, triangles, face_normals, vertex_normals, {}, neighbours};" tet.h
+check "the body view" grep -qE "inline constexpr Body body\{positions, triangles, face_normals, vertex_normals, \{\}, neighbours, \{\{-?[0-9]+, -?[0-9]+, -?[0-9]+\}, [0-9]+\}\};" tet.h
 check "summary names the namespace" grep -q "fxr::baked::tetrahedron::body" out
 rm -f tet.h
 

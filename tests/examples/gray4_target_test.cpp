@@ -50,7 +50,7 @@ TEST(Gray4Target, IsTheNearestOfSixteenToGray8InEveryMode) {
             ASSERT_EQ(nibble, Gray4Target::grey4(frames.gray8[i])) << "pixel " << i;
             lit += nibble != 0 ? 1 : 0;
         }
-        EXPECT_GT(lit, 300) << static_cast<int>(mode);
+        EXPECT_GT(lit, 150) << static_cast<int>(mode);  // the teapot whole in 64 rows: 215 to 264 lit
     }
 }
 

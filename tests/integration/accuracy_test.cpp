@@ -43,6 +43,11 @@ TEST_P(Accuracy, WithinBoundsOverSixteenEyes) {
         options.render.width = size.first;
         options.render.height = size.second;
         options.render.scene.mode = mode;
+        // The view these bounds and docs/accuracy.md's figures were measured in: the eye at (1,1,3)
+        // and the lab exercise's square [-1.5, 1.5]^2 (nearer, and the bodies larger than the
+        // default view's: finer depth steps, more pixels).
+        options.render.scene.camera.eye = {1_q16, 1_q16, 3_q16};
+        options.render.scene.camera.projection = Projection::lab();
         options.grid = 16;
         CompareSummary s;
         ASSERT_FALSE(run_comparison(core, reference, options, s));

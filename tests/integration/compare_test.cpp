@@ -249,7 +249,7 @@ TEST(CompareGrid, EyesOrbitAtTheSameDistance) {
     const Camera camera = Scene{}.camera;
     const std::vector<Vec3q16> eyes = grid_eyes(camera, 16);
     ASSERT_EQ(eyes.size(), 16u);
-    const double distance = std::sqrt(11.0);  // |(1,1,3)|
+    const double distance = std::sqrt(15.25);  // |(2,1.5,3)|
     double highest = -10, lowest = 10;
     for (std::size_t k = 0; k < eyes.size(); ++k) {
         const double x = eyes[k].x / 65536.0, y = eyes[k].y / 65536.0, z = eyes[k].z / 65536.0;
@@ -261,8 +261,8 @@ TEST(CompareGrid, EyesOrbitAtTheSameDistance) {
     // Elevation sines 0.9 (1 - 1/16) down to -0.9 (1 - 1/16).
     EXPECT_NEAR(highest, distance * 0.84375, 1e-4);
     EXPECT_NEAR(lowest, -distance * 0.84375, 1e-4);
-    // The first azimuth is the eye's own: x and z in the proportion 1 : 3.
-    EXPECT_NEAR(eyes[0].z / static_cast<double>(eyes[0].x), 3.0, 1e-3);
+    // The first azimuth is the eye's own: x and z in the proportion 2 : 3.
+    EXPECT_NEAR(eyes[0].z / static_cast<double>(eyes[0].x), 1.5, 1e-3);
     EXPECT_EQ(grid_eyes(camera, 16), eyes);  // deterministic
 }
 
@@ -377,7 +377,7 @@ TEST(CompareCommand, GridPrintsOneJsonLineWithWorstEyes) {
         ASSERT_EQ(eye.size(), 3u) << figure;
         for (const Json& coordinate : eye) EXPECT_TRUE(coordinate.is_number()) << figure;
     }
-    EXPECT_EQ(json["eye"], Json::parse("[1,1,3]"));
+    EXPECT_EQ(json["eye"], Json::parse("[2,1.5,3]"));
 }
 
 // Gouraud: the levels' PSNR measures the shading alone and is far above the RGB565 image's, whose

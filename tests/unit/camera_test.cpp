@@ -42,7 +42,7 @@ TEST(Camera, UpNeedNotBePerpendicular) {
 TEST(Camera, LabProjectionMapsPlaneSquareOntoViewport) {
     // H = |O - G| = 3; the plane square [-1.5,1.5]^2 spans the 240 pixels, so 80 px per unit on the
     // plane; a point at view (x, y, z) lands at 120 + 80 * x * H / z.
-    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)});
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), Projection::lab()});
     const ScreenVertex on_plane = project(view, q16(1.5, 0, 0));  // x*H/z = 1.5 -> right edge
     EXPECT_TRUE(on_plane.drawable);
     EXPECT_EQ(on_plane.x_q8, 240 * kSub);
@@ -52,9 +52,30 @@ TEST(Camera, LabProjectionMapsPlaneSquareOntoViewport) {
     EXPECT_EQ(nearer.y_q8, 0);
 }
 
+TEST(Camera, FittedLabProjectionShowsTheSphereFromAnyDistance) {
+    // The unit sphere about the origin seen from distance d within sin a = 1/d: its outline at
+    // f tan a = f / sqrt(d^2 - 1) from the centre, 8/9 of the 120 px half side (f rounded to Q16.16
+    // from the integer square root: within 2^-8 px of it).
+    const Bounds unit{{0, 0, 0}, kOneQ16};
+    for (const double d : {3.0, 30.0, 300.0}) {
+        View view{};
+        ASSERT_EQ(make_view({q16(0, 0, d), q16(0, 0, 0), q16(0, 1, 0)}, {320, 240}, unit, view), Status::ok);
+        EXPECT_NEAR(static_cast<double>(view.focal_q16) / 65536 / std::sqrt(d * d - 1), 120 * 8 / 9.0, 1.0 / 256) << d;
+    }
+    // An eye inside the sphere: 120 degrees across the shorter side.
+    View inside{};
+    ASSERT_EQ(make_view({q16(0, 0, 0.5), q16(0, 0, 0), q16(0, 1, 0)}, {320, 240}, unit, inside), Status::ok);
+    EXPECT_NEAR(static_cast<double>(inside.focal_q16) / 65536 * std::sqrt(3.0), 120, 0.01);
+    // A fixed window of half 0 or below is refused; lab() is the fixed [-1.5, 1.5]^2.
+    View refused{};
+    EXPECT_EQ(make_view({q16(0, 0, 3), {}, q16(0, 1, 0), Projection::lab_window(Q16{-1})}, {240, 240}, unit, refused),
+              Status::out_of_range);
+    EXPECT_EQ(Projection::lab(), Projection::lab_window(1.5_q16));
+}
+
 TEST(Camera, LabProjectionUsesShorterSide) {
     // 320x240: 240 / 3 = 80 px per plane unit both ways, centre (160, 120).
-    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)}, {320, 240});
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), Projection::lab()}, {320, 240});
     const ScreenVertex p = project(view, q16(1.5, -1.5, 0));
     EXPECT_EQ(p.x_q8, (160 + 120) * kSub);
     EXPECT_EQ(p.y_q8, 240 * kSub);

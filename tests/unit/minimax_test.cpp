@@ -94,7 +94,7 @@ TEST(Minimax, VertexRectangle) {
 }
 
 // Eye at the origin looking along +x, the lab's form at 1 unit: f = 1 * 240 / 3 = 80 px a unit.
-const Camera kAlongX{{0, 0, 0}, v16(1, 0, 0), v16(0, 1, 0)};
+const Camera kAlongX{{0, 0, 0}, v16(1, 0, 0), v16(0, 1, 0), Projection::lab()};  // 80 px per unit of x/z (H = 1)
 
 TEST(Minimax, BoxAheadBehindAndBeside) {
     const View view = make(kAlongX, {240, 240}, {{0, 0, 0}, 10 * kOneQ16});

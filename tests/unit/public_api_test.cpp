@@ -57,10 +57,10 @@ TEST(Literals, AgreeWithTheDecimalReader) {
 
 TEST(Scene, DefaultsAreFxrRendersScene) {
     const Scene scene;
-    EXPECT_EQ(scene.camera.eye, (Vec3q16{1_q16, 1_q16, 3_q16}));
+    EXPECT_EQ(scene.camera.eye, (Vec3q16{2_q16, 1.5_q16, 3_q16}));
     EXPECT_EQ(scene.camera.target, (Vec3q16{}));
     EXPECT_EQ(scene.camera.up, (Vec3q16{0_q16, 1_q16, 0_q16}));
-    EXPECT_EQ(scene.camera.projection, Projection::lab());
+    EXPECT_EQ(scene.camera.projection, Projection::lab_fitted());
     EXPECT_EQ(scene.lighting.light_count, 1);
     EXPECT_EQ(scene.lighting.lights[0].position, (Vec3q16{-2_q16, 4_q16, 5_q16}));
     EXPECT_EQ(scene.lighting.lights[0].kind, LightSource::Kind::point);

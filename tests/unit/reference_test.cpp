@@ -53,13 +53,13 @@ struct Points {
 
 glm::dvec3 exact(const Vec3q16& v) { return {v.x / 65536.0, v.y / 65536.0, v.z / 65536.0}; }
 
-const ReferenceCameraSpec kCameras[] = {
-    {{1, 1, 3}, {0, 0, 0}, {0, 1, 0}, 0},
-    {{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 0},
-    {{-2.5, 0.75, -1.25}, {0.1, -0.2, 0.3}, {0.2, 1, -0.1}, 0},
-    {{0.5, 4, 0.25}, {0, 0, 0}, {0, 0, -1}, 0},  // from above, up along -z
-    {{3, -2, 2.5}, {0, 0.5, 0}, {0, 1, 1}, 0},   // up not perpendicular to the view direction
-    {{0, 0, -6}, {0, 0, 0}, {1, 1, 0}, 0},
+const ReferenceCameraSpec kCameras[] = {  // the lab's form with the fixed square [-1.5, 1.5]^2
+    {{1, 1, 3}, {0, 0, 0}, {0, 1, 0}, 0, 1.5},
+    {{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 0, 1.5},
+    {{-2.5, 0.75, -1.25}, {0.1, -0.2, 0.3}, {0.2, 1, -0.1}, 0, 1.5},
+    {{0.5, 4, 0.25}, {0, 0, 0}, {0, 0, -1}, 0, 1.5},  // from above, up along -z
+    {{3, -2, 2.5}, {0, 0.5, 0}, {0, 1, 1}, 0, 1.5},   // up not perpendicular to the view direction
+    {{0, 0, -6}, {0, 0, 0}, {1, 1, 0}, 0, 1.5},
 };
 
 // ---- the camera ----
@@ -90,14 +90,14 @@ TEST(ReferenceCamera, LookAtBasisIsTheLabBasisWithZMirrored) {
 
 TEST(ReferenceCamera, ProjectionHandValues) {
     // Lab form, H = 3: the plane square [-1.5, 1.5]^2 spans 240 px, 80 px per unit on the plane.
-    const ReferenceCamera lab = make_camera({{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 0}, 240, 240);
+    const ReferenceCamera lab = make_camera({{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 0, 1.5}, 240, 240);
     const ReferenceVertex right_edge = project(lab, {1.5, 0, 0});
     EXPECT_TRUE(right_edge.drawable);
     EXPECT_NEAR(right_edge.screen.x, 240, 1e-12);
     EXPECT_NEAR(right_edge.screen.y, 120, 1e-12);
     EXPECT_NEAR(project(lab, {0, 1, 1}).screen.y, 0, 1e-12);  // z = 2: y H / z = 1.5, the top edge
     // 320x240 uses the shorter side: (1.5, -1.5) on the plane lands at (160 + 120, 120 + 120).
-    const ReferenceVertex corner = project(make_camera({{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 0}, 320, 240), {1.5, -1.5, 0});
+    const ReferenceVertex corner = project(make_camera({{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 0, 1.5}, 320, 240), {1.5, -1.5, 0});
     EXPECT_NEAR(corner.screen.x, 280, 1e-12);
     EXPECT_NEAR(corner.screen.y, 240, 1e-12);
     // fov 90: cot 45 = 1; view (1, 1, 2) has x/z = y/z = 0.5, 60 px from the centre.
@@ -109,6 +109,19 @@ TEST(ReferenceCamera, ProjectionHandValues) {
     const double depth = (1 / n - 1 / z) / (1 / n - 1 / f);
     EXPECT_NEAR(project(lab, {0.1, 0.2, 0.5}).depth, depth, 1e-12);
     EXPECT_NEAR(fov.depth, (1 / n - 1 / 2.0) / (1 / n - 1 / f), 1e-12);
+}
+
+TEST(ReferenceCamera, FittedLabFormShowsTheSphereWithAMargin) {
+    // The sphere of radius 1 about the origin from (0,0,3): seen within sin a = 1/3, its outline at
+    // f tan a = f / sqrt 8 from the centre, 8/9 of the 120 px half side, from any distance.
+    for (const double distance : {3.0, 30.0}) {
+        const ReferenceCamera fitted = make_camera({{0, 0, distance}, {0, 0, 0}, {0, 1, 0}, 0, 0, {0, 0, 0}, 1}, 240, 240);
+        const double tangent = 1 / std::sqrt(distance * distance - 1);
+        EXPECT_NEAR(fitted.focal_px * tangent, 120 * 8 / 9.0, 1e-9);
+    }
+    // An eye inside the sphere sees 120 degrees across the shorter side.
+    const ReferenceCamera inside = make_camera({{0, 0, 0.5}, {0, 0, 0}, {0, 1, 0}, 0, 0, {0, 0, 0}, 1}, 320, 240);
+    EXPECT_NEAR(inside.focal_px * std::sqrt(3.0), 120, 1e-9);
 }
 
 TEST(ReferenceCamera, LabFormEqualsFovFormOfTheSameSquare) {
@@ -135,7 +148,7 @@ TEST(ReferenceCamera, LabFormEqualsFovFormOfTheSameSquare) {
 }
 
 TEST(ReferenceCamera, NearPlaneAndGuardBand) {
-    const ReferenceCamera camera = make_camera({{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 0}, 240, 240);
+    const ReferenceCamera camera = make_camera({{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 0, 1.5}, 240, 240);
     EXPECT_FALSE(project(camera, {0, 0, 3}).drawable);
     EXPECT_FALSE(project(camera, {0.5, 0.5, 4}).drawable);
     EXPECT_FALSE(project(camera, {0, 0, 3 - 1.0 / 128}).drawable);
@@ -394,8 +407,9 @@ TEST(ReferenceRender, SquareCoverageAndGouraudByHand) {
     EXPECT_EQ(frame.rgb888[3 * at(160, 60) + 1], std::lround(100 * in_bdc / 255));
     EXPECT_EQ(frame.rgb888[3 * at(160, 60) + 2], std::lround(50 * in_bdc / 255));
     EXPECT_EQ(frame.rgb565[at(160, 60)], make_palette(kColor).entries[std::lround(in_bdc)]);
-    // Depth: the plane is at view z 3, n = 3 - sqrt 3, f = 3 + sqrt 3.
-    const double n = 3 - std::sqrt(3.0), f = 3 + std::sqrt(3.0);
+    // Depth: the plane is at view z 3; the body's sphere (Body::bounds, about its box [-1,1]^2 x 0)
+    // has the radius sqrt 2, rounded up to Q16.16 (92682): n = 3 - r, f = 3 + r.
+    const double r = 92682 / 65536.0, n = 3 - r, f = 3 + r;
     EXPECT_NEAR(frame.depth[at(79, 159)], (1 / n - 1.0 / 3) / (1 / n - 1 / f), 1e-6);
     // Background.
     EXPECT_TRUE(std::isnan(frame.intensity[at(0, 0)]));

@@ -96,7 +96,7 @@ inline Status prepare_frame(const Body& body, const Scene& scene, const FrameScr
         for (std::uint32_t& word : scratch.drawn_faces.first(drawn_face_words(triangles))) word = 0;
     }
     if (!lighting_in_range(scene.lighting)) return Status::out_of_range;
-    const Status status = make_view(scene.camera, viewport, scene.bounds, view);
+    const Status status = make_view(scene.camera, viewport, scene.bounds.value_or(body.bounds), view);
     if (status != Status::ok) return status;
     light = light_terms(scene.lighting, scene.camera.eye, scene.camera.target);
     scale_q16 = scene.mode == ShadeMode::wire || scene.lighting.range == RangePolicy::clamp

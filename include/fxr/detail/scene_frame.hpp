@@ -47,7 +47,7 @@ inline Status prepare_scene(std::span<const SceneBody> bodies, const Scene& scen
     stats = {};
     if (scratch.bodies.size() < bodies.size() || scratch.order.size() < bodies.size()) return Status::storage_too_small;
     if (bodies.size() > kMaxSceneFaces) return Status::out_of_range;
-    const Status status = make_view(scene.camera, viewport, scene.bounds, view);
+    const Status status = make_view(scene.camera, viewport, scene.bounds.value_or(kWorkSpaceBounds), view);
     if (status != Status::ok) return status;
     stats.bodies = static_cast<std::uint32_t>(bodies.size());
     std::uint64_t faces = 0;

@@ -32,12 +32,13 @@ struct View {
     std::int32_t far_q16;
 };
 
-// Builds the frame's view. The lab form maps the square [-1.5, 1.5]^2 of the projection plane
-// (through G, perpendicular to the view direction) onto the largest centred square of the viewport:
-// a placed body (extent 2) seen from any distance fills about two thirds of the shorter side. The
-// field-of-view form is gluPerspective's: the viewport height spans the vertical field of view.
+// Builds the frame's view. The lab form maps a square of the projection plane (through G,
+// perpendicular to the view direction) onto the largest centred square of the viewport: the one
+// the sphere `bounds` fills seen from the eye, with a margin (fitted), or [-w, w]^2 for a fixed
+// window_half w (scene.hpp). The field-of-view form is gluPerspective's: the viewport height spans
+// the vertical field of view.
 // Errors: bad_camera (O = G, or up parallel to G - O), out_of_range (a value beyond 1024 units, fov
-// not in [1/16, 180)), bad_frame_size.
+// not in [1/16, 180), a negative window), bad_frame_size.
 Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& view);
 
 // View-space coordinates of a scene point, Q16.16: rotation of p - O by the view basis.
