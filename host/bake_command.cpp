@@ -18,12 +18,14 @@ constexpr OptionSpec kBakeOptions[] = {
     {"--name", "IDENT", "namespace name (default: the model's file name, made an identifier)"},
     {"--winding", "POLICY", "as fxr render (default repair)"},
     {"--open", "POLICY", "as fxr render (default two-sided)"},
+    {"--weld", "", "as fxr render (default: weld when no face shares a vertex)"},
+    {"--no-weld", "", "as fxr render"},
 };
 
 } // namespace
 
 std::string bake_usage() {
-    return "usage: fxr bake [MODEL.obj] -o BODY.hpp [--name IDENT] [--winding repair|trust] [--open two-sided|one-sided]\n"
+    return "usage: fxr bake [MODEL.obj] -o BODY.hpp [--name IDENT] [--winding repair|trust] [--open two-sided|one-sided] [--weld|--no-weld]\n"
            "Writes MODEL.obj (default: the built-in cow), prepared as fxr render draws it (placed in [-1,1],\n"
            "wound, with its normals, two-sided flags and shared edges), as a C++ header of constexpr arrays\n"
            "and an fxr::Body in namespace fxr::baked::IDENT, for firmware.\n" +
@@ -72,6 +74,8 @@ std::optional<std::string> parse_bake_options(std::span<const std::string_view> 
         } else if (a.is("--open")) {
             if (a.value != kOpenNames[0] && a.value != kOpenNames[1]) return bad + " (two-sided or one-sided)";
             options.body.open = a.value == kOpenNames[0] ? OpenParts::two_sided : OpenParts::one_sided;
+        } else if (a.is("--weld") || a.is("--no-weld")) {
+            options.body.weld = a.is("--weld") ? Weld::always : Weld::never;
         } else {
             if (a.value.empty()) return bad + " (a file name)";
             options.output = std::string(a.value);

@@ -201,6 +201,30 @@ body continued.obj 'v 0 0 0\nv 1 \\\n 0 0\nv 0 1 0\nf 1 \\\n2 3\n'
 renders "$in/continued.obj"
 body continued-bad.obj 'v 0 0 0\nv 1 \\\n 0 0\nv 0 1 0\nf 1 2 9\n'
 fails 1 "continued-bad.obj:5: face index out of range" render "$in/continued-bad.obj"
+# Polygons: concave (a C-shaped 8-gon) ear-clipped, self-crossing (a bowtie quad) fan-split and
+# counted, more than 64 corners fan-split unchecked; fxr info says which.
+body c-shape.obj 'v 0 0 0\nv 6 0 0\nv 6 2 0\nv 2 2 0\nv 2 4 0\nv 6 4 0\nv 6 6 0\nv 0 6 0\nf 1 2 3 4 5 6 7 8\n'
+renders "$in/c-shape.obj" --cull none
+run 0 info "$in/c-shape.obj"
+check "info: a C-shaped polygon is concave" grep -qF "polygons: 1 of four or more corners: 1 concave (ear-clipped), 0 non-simple" out
+clean
+body bowtie.obj 'v 0 0 0\nv 4 4 0\nv 4 0 0\nv 0 4 0\nf 1 2 3 4\n'
+renders "$in/bowtie.obj" --cull none
+run 0 info "$in/bowtie.obj"
+check "info: a bowtie is non-simple" grep -qF "0 concave (ear-clipped), 1 non-simple" out
+clean
+{ for k in $(seq 0 69); do echo "v $((k % 2)) $k 0"; done; printf 'f'; for k in $(seq 1 70); do printf ' %d' "$k"; done; echo; } >"$in/corners70.obj"
+renders "$in/corners70.obj" --cull none
+run 0 info "$in/corners70.obj"
+check "info: a polygon of 70 corners is unchecked" grep -qF "1 of over 64 corners (fan-split)" out
+clean
+# A mesh converted from STL (each triangle its own vertices) is welded; --no-weld keeps it apart.
+awk '$1 == "v" { v[++n] = $0; next } $1 == "f" { print v[$2]; print v[$3]; print v[$4]; print "f -3 -2 -1" }' "$kocka" >"$in/stl.obj"
+renders "$in/stl.obj"
+renders "$in/stl.obj" --no-weld
+run 0 info "$in/stl.obj"
+check "info: an unshared mesh is welded" grep -qF "vertices: 8 (welded from 36: no face shared a vertex" out
+clean
 body no-newline.obj "${tri}f 1 2 3"
 renders "$in/no-newline.obj"
 
@@ -352,6 +376,12 @@ done
 renders --light 0,0,0
 renders --light 2,1.5,3  # the light at the default eye
 renders --eye 1024,1024,1024 --target -1024,-1024,-1024
+renders --eye 200,150,300
+renders "$kocka" --eye 1,1,3
+renders "$kocka" --eye 1,1,3 --window 1.5
+for half in 0 -1 2000; do
+    usage "bad value for --window: '$half' (HALF: a size above 0, up to 1024)" render --window "$half"
+done
 renders --eye 0,0,0.00002
 renders --ambient 255,1 --diffuse 255,1
 renders --ambient 0,0 --diffuse 0,0

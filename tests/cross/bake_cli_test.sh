@@ -34,6 +34,15 @@ run 2 bake "$data/models/fer/kocka.obj" --nmae cube -o k.h
 check "a typo: the nearest option" grep -qxF "fxr bake: unknown option --nmae (did you mean --name?)" err
 check "a typo: one line pointing to --help, no usage" test "$(tail -n +2 err)" = "Try 'fxr bake --help' for more information."
 
+# Welding: a mesh converted from STL is baked welded (8 vertices of the cube), or apart with --no-weld.
+awk '$1 == "v" { v[++n] = $0; next } $1 == "f" { print v[$2]; print v[$3]; print v[$4]; print "f -3 -2 -1" }' \
+    "$data/models/fer/kocka.obj" >unwelded.obj
+run 0 bake unwelded.obj -o welded.h
+check "bake welds an unwelded mesh" grep -q "inline constexpr std::size_t vertex_count = 8;" welded.h
+run 0 bake unwelded.obj -o apart.h --no-weld
+check "bake --no-weld keeps it apart" grep -q "inline constexpr std::size_t vertex_count = 36;" apart.h
+rm -f unwelded.obj welded.h apart.h
+
 # Bad usage: exit 2, a message, no file.
 for args in "" "x.obj" "x.obj -o" "x.obj -o a.h --name" "x.obj -o a.h --name 9lives" "x.obj -o a.h --name a-b" \
             "x.obj -o a.h --bogus" "a.obj b.obj -o a.h" "x.obj --output="; do
