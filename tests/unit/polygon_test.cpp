@@ -108,6 +108,15 @@ TEST(Polygon, ConcaveShapesAreEarClippedInEveryPlane) {
     }
 }
 
+TEST(Polygon, StraightCornersOnTheEdgesAreKept) {  // T-junction corners, as meshes with n-gons have
+    const std::vector<Point> l_shape = {{0, 0}, {2, 0}, {4, 0}, {4, 2}, {2, 2}, {2, 4}, {2, 6}, {0, 6}, {0, 4}, {0, 2}};
+    for (const Plane& plane : {kFloor, kTilted}) {
+        const Split s = split(l_shape, plane);
+        EXPECT_EQ(s.shape, PolygonShape::concave);
+        expect_covers(l_shape, s.triangles);
+    }
+}
+
 TEST(Polygon, ClockwiseCornersAreSplitTheirWay) {
     const std::vector<Point> reversed(kCShape.rbegin(), kCShape.rend());
     const Split s = split(reversed, kTilted);
