@@ -18,7 +18,8 @@ constexpr OptionSpec kSceneOptionList[] = {
     {"--mode", "MODE", "wire | flat | gouraud | phong (default gouraud)"},
     {"--cull", "METHOD", "scene (plane test, 6.1) | screen (orientation, 6.3) | none (default scene)"},
     {"--eye", "X,Y,Z", "eye O (default 2,1.5,3)"},
-    {"--target", "X,Y,Z", "view point G (default 0,0,0)"},
+    {"--target", "X,Y,Z", "view point G (default 0,0,0, the body's centre: the default square is\n"
+                          "fitted about it, so a G off the centre can move part of the body out)"},
     {"--up", "X,Y,Z", "view-up vector (default 0,1,0)"},
     {"--window", "HALF",
      "the lab's projection x H/z, y H/z (H = |O-G|) with the square\n"

@@ -34,7 +34,9 @@ struct Projection {
     //   lab_fitted() (the default): the square the scene's sphere (Scene::bounds, else Body::bounds)
     //     fills seen from the eye, with an eighth to spare: the whole body shows from any distance
     //     and direction (nearer, the perspective is stronger; farther, flatter; never cropped nor
-    //     shrunk). An eye inside the sphere sees 120 degrees across the shorter side.
+    //     shrunk). An eye inside the sphere sees 120 degrees across the shorter side. The fit
+    //     takes the sphere about the view axis: a view point G away from the sphere's centre moves
+    //     the body off centre, and part of it can leave the frame.
     //   lab_window(half): the square [-half, half]^2, half in (0, 1024] units; it grows with H, so
     //     moving the eye back does not zoom out, and near parts of a body can leave the frame.
     //   lab(): lab_window(1.5), the lab exercise's square: a placed body fills about two thirds of
