@@ -104,6 +104,7 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
     if (far_q16 < near_q16 + kNearMinQ16) far_q16 = near_q16 + kNearMinQ16;
     view.near_q16 = near_q16;
     view.far_q16 = far_q16;
+    view.depth_span = make_fraction_divisor(static_cast<std::uint32_t>(far_q16 - near_q16));  // < 2^29
     return Status::ok;
 }
 
@@ -118,20 +119,25 @@ Vec3q16 to_view_space(const View& view, const Vec3q16& p) {
 ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
     ScreenVertex out{0, 0, 0, false};
     if (v.z < kNearMinQ16) return out;
-    // Five 64-bit divisions per vertex: on 32-bit CPUs libgcc's (per vertex, never per triangle or
-    // pixel; measured cheaper there than exact division by a reciprocal).
-    // Guard band: |x| * f <= z * kGuardPx, so that 24.8 stays below 2^22. Tested as
-    // |x| <= z * kGuardPx / f (below 2^56 / f), which cannot overflow for any focal length; after it,
-    // |x| * f <= 2^56 as the projection below needs.
-    const std::int64_t limit = std::int64_t{v.z} * kGuardPx * kOneQ16 / view.focal_q16;
-    if (static_cast<std::int64_t>(abs_u64(v.x)) > limit || static_cast<std::int64_t>(abs_u64(v.y)) > limit) return out;
+    // Three exact 64-bit divisions per vertex, by z: on 32-bit CPUs libgcc's (per vertex, never
+    // per triangle or pixel; floor_div_by_reciprocal's general multiplications and corrections
+    // measured dearer there). The divisions by the frame's constants are none: the guard band is
+    // a product compared, the depth's (z - n) / (f - n) the view's FractionDivisor.
+    // Guard band: |x| * f <= z * kGuardPx, so that 24.8 stays below 2^22: the product compared
+    // exactly in two 32 x 32-bit multiplications (|x| f can pass 2^64; z kGuardPx 2^16 is below
+    // 2^56). After it, |x| * f <= 2^56 as the projection below needs.
+    const std::uint32_t farthest = abs_u32(v.x) > abs_u32(v.y) ? abs_u32(v.x) : abs_u32(v.y);
+    if (!product_at_most(farthest, static_cast<std::uint64_t>(view.focal_q16),
+                         static_cast<std::uint64_t>(v.z) * kGuardPx * kOneQ16)) {
+        return out;
+    }
     // x' = x * f / z (exercise 5), from Q16.16 * Q16.16 / Q16.16 to 24.8: divide by z * 2^8.
     const std::int64_t z_to_q8 = std::int64_t{v.z} << (kQ16 - kSubpixelBits);
     out.x_q8 = view.centre_x_q8 + static_cast<std::int32_t>(div_round(v.x * view.focal_q16, z_to_q8));
     out.y_q8 = view.centre_y_q8 - static_cast<std::int32_t>(div_round(v.y * view.focal_q16, z_to_q8));
     // depth = (1/n - 1/z) / (1/n - 1/f) = (z - n)/(f - n) * f/z, each factor in [0, 1].
     const std::int64_t z = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
-    const std::int64_t along_q30 = ((z - view.near_q16) << kQ30) / (view.far_q16 - view.near_q16);
+    const std::int64_t along_q30 = fraction_q30(static_cast<std::uint32_t>(z - view.near_q16), view.depth_span);
     out.depth_q30 = static_cast<std::int32_t>(along_q30 * view.far_q16 / z);
     out.drawable = true;
     return out;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include <fxr/detail/view.hpp>
 #include <fxr/fixed.hpp>
@@ -200,6 +201,24 @@ TEST(Camera, RejectsBadCameras) {
               Status::bad_frame_size);
     EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)}, {4096, 4096}, kWorkSpaceBounds, view),
               Status::ok);
+}
+
+// The depth's (z - n) / (f - n) by the view's FractionDivisor: the exact floor of a 2^30 / d for
+// every bit length of d (1 to 30), at the ends of [0, d] and at random between, against the
+// division (run on the Arm cross builds too, where the reciprocal path replaces a library call).
+TEST(FractionDivisor, IsTheExactFloorOfTheDivision) {
+    std::mt19937_64 random(30);
+    for (int bits = 1; bits <= 30; ++bits) {
+        for (int trial = 0; trial < 200; ++trial) {
+            const std::uint64_t low = std::uint64_t{1} << (bits - 1);
+            const auto d = static_cast<std::uint32_t>(low + random() % low);
+            const FractionDivisor f = make_fraction_divisor(d);
+            for (const std::uint32_t a : {0u, 1u, d - 1, d, static_cast<std::uint32_t>(random() % (std::uint64_t{d} + 1))}) {
+                if (a > d) continue;
+                ASSERT_EQ(fraction_q30(a, f), (std::uint64_t{a} << 30) / d) << a << " / " << d;
+            }
+        }
+    }
 }
 
 } // namespace

@@ -19,6 +19,11 @@ constexpr std::uint64_t abs_u64(std::int64_t v) {
     return v < 0 ? std::uint64_t{0} - static_cast<std::uint64_t>(v) : static_cast<std::uint64_t>(v);
 }
 
+// |v| for any int32 (2^31 for the most negative).
+constexpr std::uint32_t abs_u32(std::int32_t v) {
+    return v < 0 ? 0u - static_cast<std::uint32_t>(v) : static_cast<std::uint32_t>(v);
+}
+
 // Arithmetic shift right by s >= 0, rounding half away from zero; no overflow for any int64.
 constexpr std::int64_t shift_round(std::int64_t v, int s) {
     if (s <= 0) return v;
@@ -29,6 +34,16 @@ constexpr std::int64_t shift_round(std::int64_t v, int s) {
 // Division rounded to nearest, half away from zero. den > 0.
 constexpr std::int64_t div_round(std::int64_t num, std::int64_t den) {
     return num >= 0 ? (num + den / 2) / den : -((-num + den / 2) / den);
+}
+
+// m * f <= bound, exactly, for any m < 2^32 and f, bound < 2^64 (the product may pass 2^64): two
+// 32 x 32-bit products, no 128-bit type and no library call on a 32-bit CPU.
+constexpr bool product_at_most(std::uint32_t m, std::uint64_t f, std::uint64_t bound) {
+    const std::uint64_t high = std::uint64_t{m} * (f >> 32);  // m f = high 2^32 + low
+    const std::uint64_t low = std::uint64_t{m} * (f & 0xFFFFFFFFu);
+    if ((high >> 32) != 0) return false;  // m f >= 2^64 > bound
+    const std::uint64_t sum = (high << 32) + low;
+    return sum >= low && sum <= bound;  // sum < low: carried past 2^64
 }
 
 constexpr std::int32_t clamp_i32(std::int64_t v, std::int32_t lo, std::int32_t hi) {
@@ -149,6 +164,28 @@ constexpr std::int64_t floor_div_by_reciprocal(std::int64_t n, std::int64_t d, R
     while (q * d > n) --q;
     while ((q + 1) * d <= n) ++q;
     return q;
+}
+
+// floor(a 2^30 / d) for 0 <= a <= d, d in [1, 2^31): the fraction a / d in Q2.30, by a reciprocal
+// made once. With b the bit length of d, r = floor(2^(30 + b) / d) lies in (2^30, 2^31], and
+// a r / 2^b falls short of a 2^30 / d by a ε / 2^b < 1 (ε < 1 the reciprocal's truncation, a < 2^b):
+// its floor is the quotient or one less, which one product decides. Per use: two 32 x 32-bit
+// products, no division.
+struct FractionDivisor {
+    std::uint32_t d;
+    std::uint32_t reciprocal;
+    int bits;
+};
+
+constexpr FractionDivisor make_fraction_divisor(std::uint32_t d) {
+    const int bits = bit_length(d);
+    return {d, static_cast<std::uint32_t>((std::uint64_t{1} << (30 + bits)) / d), bits};
+}
+
+constexpr std::uint32_t fraction_q30(std::uint32_t a, const FractionDivisor& f) {
+    std::uint64_t q = (std::uint64_t{a} * f.reciprocal) >> f.bits;
+    if ((q + 1) * f.d <= std::uint64_t{a} << 30) ++q;
+    return static_cast<std::uint32_t>(q);
 }
 
 // A divisor, possibly used several times. Where the CPU has no 64-bit divider (32-bit ARM: a
