@@ -119,10 +119,9 @@ Vec3q16 to_view_space(const View& view, const Vec3q16& p) {
 ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
     ScreenVertex out{0, 0, 0, false};
     if (v.z < kNearMinQ16) return out;
-    // Three exact 64-bit divisions per vertex, by z: on 32-bit CPUs libgcc's (per vertex, never
-    // per triangle or pixel; floor_div_by_reciprocal's general multiplications and corrections
-    // measured dearer there). The divisions by the frame's constants are none: the guard band is
-    // a product compared, the depth's (z - n) / (f - n) the view's FractionDivisor.
+    // No 64-bit division per vertex: the guard band is a product compared, the depth's
+    // (z - n) / (f - n) the view's FractionDivisor, and the three quotients by z (x', y', the depth)
+    // share one SmallQuotientDivisor of z, each exact.
     // Guard band: |x| * f <= z * kGuardPx, so that 24.8 stays below 2^22: the product compared
     // exactly in two 32 x 32-bit multiplications (|x| f can pass 2^64; z kGuardPx 2^16 is below
     // 2^56). After it, |x| * f <= 2^56 as the projection below needs.
@@ -131,14 +130,23 @@ ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
                          static_cast<std::uint64_t>(v.z) * kGuardPx * kOneQ16)) {
         return out;
     }
-    // x' = x * f / z (exercise 5), from Q16.16 * Q16.16 / Q16.16 to 24.8: divide by z * 2^8.
-    const std::int64_t z_to_q8 = std::int64_t{v.z} << (kQ16 - kSubpixelBits);
-    out.x_q8 = view.centre_x_q8 + static_cast<std::int32_t>(div_round(v.x * view.focal_q16, z_to_q8));
-    out.y_q8 = view.centre_y_q8 - static_cast<std::int32_t>(div_round(v.y * view.focal_q16, z_to_q8));
+    const SmallQuotientDivisor by_z = make_small_quotient_divisor(static_cast<std::uint32_t>(v.z));
+    // x' = x * f / z (exercise 5), from Q16.16 * Q16.16 / Q16.16 to 24.8: x f / (256 z) rounded
+    // half away from zero, floor((|x f| + 128 z) / 256) / z floored (nested floors are one); the
+    // quotient is at most kGuardPx * 256 = 2^21.
+    const auto screen_q8 = [&](std::int32_t c) {
+        const std::uint64_t magnitude = abs_u64(std::int64_t{c} * view.focal_q16);
+        const auto q = static_cast<std::int32_t>(small_quotient((magnitude + std::uint64_t{128} * by_z.d) >> 8, by_z));
+        return c < 0 ? -q : q;
+    };
+    out.x_q8 = view.centre_x_q8 + screen_q8(v.x);
+    out.y_q8 = view.centre_y_q8 - screen_q8(v.y);
     // depth = (1/n - 1/z) / (1/n - 1/f) = (z - n)/(f - n) * f/z, each factor in [0, 1].
-    const std::int64_t z = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
-    const std::int64_t along_q30 = fraction_q30(static_cast<std::uint32_t>(z - view.near_q16), view.depth_span);
-    out.depth_q30 = static_cast<std::int32_t>(along_q30 * view.far_q16 / z);
+    const std::int32_t z = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
+    const std::uint64_t along_q30 = fraction_q30(static_cast<std::uint32_t>(z - view.near_q16), view.depth_span);
+    const std::uint64_t along_far = along_q30 * static_cast<std::uint64_t>(view.far_q16);  // < 2^59, / z <= 2^30
+    out.depth_q30 = static_cast<std::int32_t>(
+        z == v.z ? small_quotient(along_far, by_z) : small_quotient(along_far, make_small_quotient_divisor(static_cast<std::uint32_t>(z))));
     out.drawable = true;
     return out;
 }

@@ -8,6 +8,7 @@
 #                                          random scenes, bit-identical to the host's lines
 #   cross_build_m3, cross_m3_frames        the Cortex-M3 program under qemu-system-arm: its frames'
 #                                          hashes against the host's
+#   cross_m3_divisions                     its 64-bit division calls: from make_view alone
 #   bake_cli, Baked.* ...                  `fxr bake`: the CLI, and baked headers compiled in
 # A missing cross compiler or qemu makes the cross tests FAIL with what to install, not pass.
 if(CMAKE_CROSSCOMPILING)
@@ -79,3 +80,4 @@ foreach(_fxr_arch_triplet_qemu IN ITEMS "arm64;aarch64-linux-gnu;qemu-aarch64" "
 endforeach()
 fxr_cross_fixture(m3 arm-none-eabi-g++ qemu-system-arm $<TARGET_FILE:fxr>)
 fxr_cross_run(cross_m3_frames m3 60 frames $<TARGET_FILE:fxr> $<TARGET_FILE:fxr_ppm_hash>)
+fxr_cross_run(cross_m3_divisions m3 60 divisions)

@@ -5,6 +5,9 @@
 #                                    writes it (the golden cases and 200 random scenes, with bands)
 #   m3 frames HOST_FXR PPM_HASH      the Cortex-M3 program under qemu-system-arm -M mps2-an385: each
 #                                    frame's hash and drawn faces as `fxr render --preset bench`'s
+#   m3 divisions                     the program's calls of libgcc's 64-bit division (a library call
+#                                    of ~70-150 instructions on every Cortex-M): from make_view alone,
+#                                    once per frame; none per vertex, triangle or pixel
 # Usage: cross_run.sh ARCH SOURCE_DIR WORK_DIR WHAT ...
 set -uo pipefail
 arch=$1
@@ -15,6 +18,20 @@ shift 4
 build=$work/build
 fail() { echo "FAIL: $arch $what: $*"; exit 1; }
 install_hint="install them (as root) with: bash $source_dir/scripts/install-deps.sh"
+
+if [ "$arch" = m3 ] && [ "$what" = divisions ]; then
+    command -v arm-none-eabi-objdump >/dev/null || fail "arm-none-eabi-objdump not found (binutils-arm-none-eabi); $install_hint"
+    # Each function with a call to a helper: its name, once per call.
+    arm-none-eabi-objdump -d -C "$build/fxr-m3.elf" >"$work/m3.dis" || fail "objdump of fxr-m3.elf failed"
+    awk '/^[0-9a-f]+ <.*>:$/ { fn = $0; sub(/^[0-9a-f]+ </, "", fn); sub(/\(.*$/, "", fn) }
+         /\tbl\t.*<(__aeabi_l(div|divmod)|__aeabi_uldivmod|__divdi3|__udivdi3|__moddi3|__umoddi3|__udivmoddi4)>/ { print fn }' \
+        "$work/m3.dis" | grep -v '^__' | sort | uniq -c >"$work/callers"
+    [ -s "$work/callers" ] || fail "no call of a 64-bit division helper found at all: the check reads the disassembly wrong"
+    others=$(grep -v '::make_view$' "$work/callers")
+    [ -z "$others" ] || fail "64-bit division called from: $others"
+    echo "cortex-m3: 64-bit division called only from make_view ($(awk '{print $1}' "$work/callers") call sites), once per frame"
+    exit 0
+fi
 
 if [ "$arch" = m3 ]; then
     host_fxr=$(realpath "$1")

@@ -221,5 +221,23 @@ TEST(FractionDivisor, IsTheExactFloorOfTheDivision) {
     }
 }
 
+// A vertex's three quotients by its depth z through one SmallQuotientDivisor: the exact floor for
+// every bit length of d (1 to 31) and numerators up to the bound 2^31 d, at its ends and between.
+TEST(SmallQuotientDivisor, IsTheExactFloorOfTheDivision) {
+    std::mt19937_64 random(31);
+    for (int bits = 1; bits <= 31; ++bits) {
+        for (int trial = 0; trial < 200; ++trial) {
+            const std::uint64_t low = std::uint64_t{1} << (bits - 1);
+            const auto d = static_cast<std::uint32_t>(low + random() % low);
+            const SmallQuotientDivisor s = make_small_quotient_divisor(d);
+            const std::uint64_t bound = (std::uint64_t{1} << 31) * d;  // n < bound
+            for (const std::uint64_t n : {std::uint64_t{0}, std::uint64_t{d} - 1, std::uint64_t{d}, bound - 1, random() % bound,
+                                          (random() % (std::uint64_t{1} << 31)) * d}) {
+                ASSERT_EQ(small_quotient(n, s), n / d) << n << " / " << d;
+            }
+        }
+    }
+}
+
 } // namespace
 } // namespace fxr

@@ -188,6 +188,32 @@ constexpr std::uint32_t fraction_q30(std::uint32_t a, const FractionDivisor& f) 
     return static_cast<std::uint32_t>(q);
 }
 
+// floor(n / d) for quotients below 2^31, d in [1, 2^31), by one reciprocal of d: a vertex's depth
+// z divides its three projections. With b the bit length of d, r = floor((2^(31 + b) - 1) / d)
+// lies in [2^31, 2^32), from reciprocal_digits (two 32-bit divisions where the CPU has no 64-bit
+// one). For n < 2^31 d (so n < 2^(31 + b)) the top bits n' = floor(n / 2^(b-1)) fit 32 bits, and
+// n' r / 2^32 falls short of n / d by less than 3 (n' drops below 1 of n / 2^(b-1), r below 1 of
+// 2^(31+b) / d, the floor 1): one 32 x 32-bit product gives the quotient within 3 below, the
+// remainder n - q d (another product) the steps up.
+struct SmallQuotientDivisor {
+    std::uint32_t d;
+    std::uint32_t reciprocal;
+    int bits;
+};
+
+constexpr SmallQuotientDivisor make_small_quotient_divisor(std::uint32_t d) {
+    const int bits = bit_length(d);
+    return {d, reciprocal_digits(d << (32 - bits)), bits};
+}
+
+// n in [0, 2^31 d).
+constexpr std::uint32_t small_quotient(std::uint64_t n, const SmallQuotientDivisor& s) {
+    const auto top = static_cast<std::uint32_t>(n >> (s.bits - 1));
+    auto q = static_cast<std::uint32_t>((std::uint64_t{top} * s.reciprocal) >> 32);
+    for (std::uint64_t remainder = n - std::uint64_t{q} * s.d; remainder >= s.d; remainder -= s.d) ++q;
+    return q;
+}
+
 // A divisor, possibly used several times. Where the CPU has no 64-bit divider (32-bit ARM: a
 // library call of some hundred cycles) it carries its reciprocal and each division is a few
 // multiplications; on 64-bit CPUs the native division. Both give the exact floor: bit-identical
