@@ -46,6 +46,7 @@ target_compile_options(fxr_warnings INTERFACE ${FXR_WARNING_FLAGS})
 
 
 if(FXR_FUZZ)
+    add_subdirectory(host/platform)  # the CLI's value and scene-file parsers, the panel's settings
     add_subdirectory(tests/fuzz)
 elseif(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND PROJECT_IS_TOP_LEVEL)
     add_subdirectory(examples/bare_metal)  # the core and a whole bare-metal program

@@ -516,23 +516,6 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
     return std::nullopt;
 }
 
-std::string q16_decimal(std::int32_t v) {
-    const std::int64_t magnitude = std::abs(std::int64_t{v});
-    std::string text;
-    if (v < 0) text.push_back('-');
-    text.append(std::to_string(magnitude >> kQ16));
-    // The fraction f / 2^16 = f * 152587890625 / 10^16 exactly (5^16 = 152587890625).
-    const std::int64_t fraction = (magnitude & (kOneQ16 - 1)) * 152587890625LL;
-    if (fraction != 0) {
-        std::string digits = std::to_string(fraction);
-        digits.insert(0, 16 - digits.size(), '0');
-        while (digits.back() == '0') digits.pop_back();
-        text.push_back('.');
-        text.append(digits);
-    }
-    return text;
-}
-
 namespace {
 
 // A figure as JSON: 9 significant digits (the double nearest the 9-digit decimal, which the JSON

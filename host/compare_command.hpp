@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "loaded_body.hpp"
+#include "options.hpp"  // q16_decimal
 #include "reference.hpp"
 #include "render_command.hpp"
 
@@ -243,9 +244,6 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
 // The JSON object, one line without the newline. Eyes are arrays [x, y, z]; wire mode leaves out
 // face_mismatch (its lines are not faces' pixels); figures that are not finite print null.
 std::string summary_json(const std::string& model, const CompareOptions& options, const CompareSummary& summary);
-
-// A Q16.16 value as its exact decimal ("1.5", "-0.0000152587890625").
-std::string q16_decimal(std::int32_t v);
 
 // The whole command: exit status 0 on success, 1 on a runtime failure, 2 on bad usage.
 int run_compare(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);

@@ -8,9 +8,8 @@
 
 #include "command_line.hpp"
 #include "json.hpp"
-#include "mesh/decimal.hpp"
+#include "options.hpp"  // q32_decimal
 #include <fxr/fixed.hpp>
-#include <fxr/detail/arithmetic.hpp>
 
 namespace fxr::host {
 
@@ -57,33 +56,6 @@ std::optional<std::string> parse_info_options(std::span<const std::string_view> 
         }
     }
     return std::nullopt;
-}
-
-std::string q32_decimal(std::int64_t raw) {
-    const std::uint64_t magnitude = abs_u64(raw);
-    const std::uint64_t fraction_mask = (std::uint64_t{1} << kQ32) - 1;
-    // The exact decimal digits of the fraction f / 2^32 (at most 32: 2^-32 = 5^32 / 10^32).
-    std::string exact;
-    for (std::uint64_t f = magnitude & fraction_mask; f != 0; f &= fraction_mask) {
-        f *= 10;
-        exact.push_back(static_cast<char>('0' + (f >> kQ32)));
-    }
-    for (std::size_t digits = 0;; ++digits) {
-        // Rounded to `digits` places, half up; the exact expansion (digits = size) always reads back.
-        std::string kept = exact.substr(0, digits);
-        std::uint64_t integer = magnitude >> kQ32;
-        if (digits < exact.size() && exact[digits] >= '5') {
-            std::size_t i = kept.size();
-            while (i > 0 && kept[i - 1] == '9') kept[--i] = '0';
-            if (i == 0) ++integer;
-            else ++kept[i - 1];
-        }
-        while (!kept.empty() && kept.back() == '0') kept.pop_back();
-        std::string text = (raw < 0 && (integer != 0 || !kept.empty()) ? "-" : "") + std::to_string(integer);
-        if (!kept.empty()) text += "." + kept;
-        const DecimalResult back = parse_decimal_q32(text);
-        if (back.status == Status::ok && back.value_q32 == raw) return text;
-    }
 }
 
 std::string part_winding_text(const WindingPart& part) {

@@ -22,9 +22,6 @@ struct InfoOptions {
 // Parses the arguments after `info`. Returns an error message, or nothing on success.
 std::optional<std::string> parse_info_options(std::span<const std::string_view> args, InfoOptions& options);
 
-// A Q32.32 value as the shortest decimal that reads back to the same value ("0.5", "-3000.25").
-std::string q32_decimal(std::int64_t raw);
-
 // The winding of one part in words: "outward", "inward" or "zero" (closed), "consistent" (open),
 // "non-orientable", with ", mixed" when some faces of the file disagree with the rest.
 std::string part_winding_text(const WindingPart& part);

@@ -2,6 +2,8 @@
 
 #include <array>
 #include <charconv>
+#include <cstdlib>
+#include <string>
 
 #include "mesh/decimal.hpp"
 #include <fxr/fixed.hpp>
@@ -75,6 +77,50 @@ std::optional<Rgb888> parse_color(std::string_view text) {
     if (text.size() != 6 || error != std::errc{} || end != text.data() + text.size()) return std::nullopt;
     return Rgb888{static_cast<std::uint8_t>(value >> 16), static_cast<std::uint8_t>(value >> 8),
                   static_cast<std::uint8_t>(value)};
+}
+
+std::string q16_decimal(std::int32_t v) {
+    const std::int64_t magnitude = std::abs(std::int64_t{v});
+    std::string text;
+    if (v < 0) text.push_back('-');
+    text.append(std::to_string(magnitude >> kQ16));
+    // The fraction f / 2^16 = f * 152587890625 / 10^16 exactly (5^16 = 152587890625).
+    const std::int64_t fraction = (magnitude & (kOneQ16 - 1)) * 152587890625LL;
+    if (fraction != 0) {
+        std::string digits = std::to_string(fraction);
+        digits.insert(0, 16 - digits.size(), '0');
+        while (digits.back() == '0') digits.pop_back();
+        text.push_back('.');
+        text.append(digits);
+    }
+    return text;
+}
+
+std::string q32_decimal(std::int64_t raw) {
+    const std::uint64_t magnitude = abs_u64(raw);
+    const std::uint64_t fraction_mask = (std::uint64_t{1} << kQ32) - 1;
+    // The exact decimal digits of the fraction f / 2^32 (at most 32: 2^-32 = 5^32 / 10^32).
+    std::string exact;
+    for (std::uint64_t f = magnitude & fraction_mask; f != 0; f &= fraction_mask) {
+        f *= 10;
+        exact.push_back(static_cast<char>('0' + (f >> kQ32)));
+    }
+    for (std::size_t digits = 0;; ++digits) {
+        // Rounded to `digits` places, half up; the exact expansion (digits = size) always reads back.
+        std::string kept = exact.substr(0, digits);
+        std::uint64_t integer = magnitude >> kQ32;
+        if (digits < exact.size() && exact[digits] >= '5') {
+            std::size_t i = kept.size();
+            while (i > 0 && kept[i - 1] == '9') kept[--i] = '0';
+            if (i == 0) ++integer;
+            else ++kept[i - 1];
+        }
+        while (!kept.empty() && kept.back() == '0') kept.pop_back();
+        std::string text = (raw < 0 && (integer != 0 || !kept.empty()) ? "-" : "") + std::to_string(integer);
+        if (!kept.empty()) text += "." + kept;
+        const DecimalResult back = parse_decimal_q32(text);
+        if (back.status == Status::ok && back.value_q32 == raw) return text;
+    }
 }
 
 } // namespace fxr::host

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <string_view>
 #include <utility>
 
@@ -27,5 +28,10 @@ std::optional<std::pair<int, int>> parse_size(std::string_view text);
 std::optional<Rgb888> parse_color(std::string_view text);
 // A non-negative decimal integer below 2^31.
 std::optional<int> parse_count(std::string_view text);
+// A Q16.16 value as its exact decimal ("1.5", "-0.0000152587890625"); parse_q16 reads it back.
+std::string q16_decimal(std::int32_t v);
+// A Q32.32 value within parse_decimal_q32's range (|raw| <= kMaxRawQ32) as the shortest decimal
+// that reads back to the same value ("0.5", "-3000.25").
+std::string q32_decimal(std::int64_t raw);
 
 } // namespace fxr::host

@@ -1,8 +1,29 @@
-# libFuzzer targets, built by clang only (the fuzz preset): the OBJ reader, and the whole pipeline.
-# tests/fuzz/run.sh builds them and runs each for a bounded time on its seed corpus.
+# libFuzzer targets, built by clang only (the fuzz preset): the OBJ reader, the whole pipeline, the
+# scene-file parser, the panel's config file, the decimal readers and printers, the panel's
+# changed-window planner and the panel emulator. tests/fuzz/run.sh builds them and runs each for a
+# bounded time on its seed corpus (README.md here), naming the same targets.
+set(targets fuzz_obj_parse fuzz_pipeline fuzz_scene_file fuzz_panel_config fuzz_decimal fuzz_changed_spans
+            fuzz_panel_emulator)
+
+# The panel program's parts that need neither spidev nor libgpiod, and the scene-file parser; each
+# library one translation unit (a unity build), which halves the time they add to fuzz_build.
+set(firmware ${PROJECT_SOURCE_DIR}/firmware)
+add_library(fuzz_parts STATIC ${firmware}/changed_spans.cpp ${firmware}/gpio_chip.cpp ${firmware}/panel_driver.cpp
+                              ${firmware}/panel_emulator.cpp ${firmware}/panel_geometry.cpp
+                              ${firmware}/panel_options.cpp ${PROJECT_SOURCE_DIR}/host/scene_file.cpp)
+target_include_directories(fuzz_parts PUBLIC ${firmware} ${PROJECT_SOURCE_DIR}/host)
+target_link_libraries(fuzz_parts PUBLIC fxr_platform PRIVATE fxr::internals fxr_warnings)
+set_target_properties(fuzz_parts fxr_platform PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+
 add_executable(fuzz_obj_parse fuzz_obj_parse.cpp)
 add_executable(fuzz_pipeline fuzz_pipeline.cpp)
-foreach(target fuzz_obj_parse fuzz_pipeline)
+add_executable(fuzz_decimal fuzz_decimal.cpp)
+target_link_libraries(fuzz_decimal PRIVATE fxr_platform)
+foreach(target fuzz_scene_file fuzz_panel_config fuzz_changed_spans fuzz_panel_emulator)
+    add_executable(${target} ${target}.cpp)
+    target_link_libraries(${target} PRIVATE fuzz_parts)
+endforeach()
+foreach(target ${targets})
     target_link_libraries(${target} PRIVATE fxr::internals fxr_warnings)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
     target_link_options(${target} PRIVATE -fsanitize=fuzzer)

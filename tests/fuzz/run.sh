@@ -3,7 +3,10 @@
 # bounded time on a copy of its seed corpus in a test of its own; any crash, leak or sanitizer
 # report fails.
 #   run.sh build SOURCE_DIR WORK_DIR
-#   run.sh run SOURCE_DIR WORK_DIR TARGET SECONDS     (TARGET: obj_parse or pipeline)
+#   run.sh run SOURCE_DIR WORK_DIR TARGET SECONDS
+# TARGET: obj_parse, pipeline, scene_file, panel_config, decimal, changed_spans or panel_emulator
+# (tests/fuzz/README.md); its corpus is corpus/TARGET (obj for obj_parse); obj_parse and pipeline
+# use the dictionary obj.dict, scene_file scene.dict.
 set -euo pipefail
 mode=$1
 source_dir=$2
@@ -21,20 +24,26 @@ if [ "$mode" = build ]; then
         -DFXR_TARGET_GRAY8=OFF -DCMAKE_AR="$(command -v ar)" \
         -DCMAKE_RANLIB="$(command -v ranlib)" >"$work.configure.log" 2>&1 ||
         { tail -n 30 "$work.configure.log" >&2; exit 1; }
-    "$cmake" --build "$work/build" -j2 --target fuzz_obj_parse fuzz_pipeline >"$work.build.log" 2>&1 || { grep -E 'error|FAILED' -A5 "$work.build.log" | head -n 40 >&2; exit 1; }
+    "$cmake" --build "$work/build" -j2 --target fuzz_obj_parse fuzz_pipeline fuzz_scene_file \
+        fuzz_panel_config fuzz_decimal fuzz_changed_spans fuzz_panel_emulator >"$work.build.log" 2>&1 || { grep -E 'error|FAILED' -A5 "$work.build.log" | head -n 40 >&2; exit 1; }
     echo "fuzz targets built in $work/build"
     exit 0
 fi
 target=$4
 seconds=$5
 corpus_name=${target%_parse}
+case $target in
+    obj_parse | pipeline) dictionary=(-dict="$source_dir/tests/fuzz/obj.dict") ;;
+    scene_file) dictionary=(-dict="$source_dir/tests/fuzz/scene.dict") ;;
+    *) dictionary=() ;;
+esac
 rm -rf "$work/corpus-$target"
 cp -r "$source_dir/tests/fuzz/corpus/$corpus_name" "$work/corpus-$target"
 echo "== fuzz_$target for $seconds s"
 # A finding (crash-*, leak-*, timeout-*, oom-*) lands in the work dir and makes libFuzzer exit
 # non-zero; its report is printed.
 status=0
-(cd "$work" && "$work/build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -print_final_stats=1 \
+(cd "$work" && "$work/build/tests/fuzz/fuzz_$target" -max_total_time="$seconds" -print_final_stats=1 "${dictionary[@]}" \
     "$work/corpus-$target" >"$work/fuzz_$target.log" 2>&1) || status=$?
 grep -E "^stat::number_of_executed_units|^Done" "$work/fuzz_$target.log" || true
 if [ "$status" -ne 0 ]; then

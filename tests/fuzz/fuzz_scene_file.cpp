@@ -1,0 +1,56 @@
+// libFuzzer target: the scene-file parser (host/scene_file.hpp, parse_scene) on arbitrary text.
+// It must fail with a message "FILE:LINE: ..." (LINE within the text) or "FILE: ..." for a scene
+// without bodies, or give 1 to kMaxSceneBodies bodies, each on a line of its own in order, with a
+// path without blanks or '#', a scale in (0, 1024] and an offset within +-1024 (docs/scenes.md).
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <fxr/fixed.hpp>
+
+#include "scene_file.hpp"
+
+namespace {
+
+const std::string kFile = "dir/fuzz.scene";
+
+bool in_scene(std::int32_t c) { return c >= -fxr::kMaxSceneQ16 && c <= fxr::kMaxSceneQ16; }
+
+int lines_of(std::string_view text) {
+    int lines = 0;
+    for (std::size_t at = 0; at < text.size(); ++lines) {
+        const std::size_t end = text.find('\n', at);
+        at = end == std::string_view::npos ? text.size() : end + 1;
+    }
+    return lines;
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string_view text(reinterpret_cast<const char*>(data), size);
+    std::vector<fxr::host::SceneFileBody> bodies;
+    std::string error;
+    if (!fxr::host::parse_scene(text, kFile, bodies, error)) {
+        if (error.rfind(kFile + ": ", 0) == 0) return 0;  // no body
+        if (error.rfind(kFile + ":", 0) != 0) std::abort();
+        const int line = std::atoi(error.c_str() + kFile.size() + 1);
+        if (line < 1 || line > lines_of(text)) std::abort();
+        return 0;
+    }
+    if (bodies.empty() || bodies.size() > fxr::host::kMaxSceneBodies) std::abort();
+    int previous_line = 0;
+    for (const fxr::host::SceneFileBody& body : bodies) {
+        if (body.line <= previous_line || body.line > lines_of(text)) std::abort();
+        previous_line = body.line;
+        if (body.path.empty() || body.path.find_first_of(" \t\r\n#") != std::string::npos) std::abort();
+        if (body.model != body.path && body.model != "dir/" + body.path) std::abort();
+        if (body.placement.scale.raw <= 0 || body.placement.scale.raw > fxr::kMaxSceneQ16) std::abort();
+        const fxr::Vec3q16& t = body.placement.offset;
+        if (!in_scene(t.x) || !in_scene(t.y) || !in_scene(t.z)) std::abort();
+    }
+    return 0;
+}
