@@ -23,14 +23,22 @@ set(CMAKE_ASM_COMPILER arm-none-eabi-gcc)
 # -mfloat-abi=soft: there is no FPU, so any float/double operation becomes a libgcc helper call.
 # -ffunction-sections -fdata-sections: one section per function/object, so the link with
 #                   --gc-sections drops what the program does not use.
-set(_fxr_m3_flags "-mcpu=cortex-m3 -mthumb -mfloat-abi=soft -ffunction-sections -fdata-sections")
+# FXR_ARM_CPU (cortex-m3 by default) builds the same program for another Cortex-M to count it
+# (firmware/baremetal/count_m3.sh): cortex-m0plus (ARMv6-M: no hardware divide, no 32x32->64
+# multiply; its code runs unchanged on the M3 board) or cortex-m4 (its soft-float ABI: the core
+# has no float; run on mps2-an386).
+if(NOT FXR_ARM_CPU)
+    set(FXR_ARM_CPU cortex-m3)
+endif()
+list(APPEND CMAKE_TRY_COMPILE_PLATFORM_VARIABLES FXR_ARM_CPU)
+set(_fxr_m3_flags "-mcpu=${FXR_ARM_CPU} -mthumb -mfloat-abi=soft -ffunction-sections -fdata-sections")
 set(CMAKE_C_FLAGS_INIT "${_fxr_m3_flags}")
 # -fno-exceptions -fno-rtti: no unwinder, no type_info, no __cxa_* runtime on the target.
 # -fno-threadsafe-statics: no guard calls for function-local statics (one thread, no RTOS).
 # -Wno-psabi: silences GCC's notes that passing std::span<int64> changed ABI in GCC 7.1 (irrelevant:
 #             everything is built with this compiler).
 set(CMAKE_CXX_FLAGS_INIT "${_fxr_m3_flags} -fno-exceptions -fno-rtti -fno-threadsafe-statics -Wno-psabi")
-set(CMAKE_ASM_FLAGS_INIT "-mcpu=cortex-m3 -mthumb")
+set(CMAKE_ASM_FLAGS_INIT "-mcpu=${FXR_ARM_CPU} -mthumb")
 # No C library start files: firmware/baremetal/startup.cpp is the reset handler; newlib's libc is
 # linked only for memcpy/memset, libgcc for the 64-bit division helpers.
 set(CMAKE_EXE_LINKER_FLAGS_INIT "-nostartfiles -Wl,--gc-sections")

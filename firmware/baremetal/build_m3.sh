@@ -2,7 +2,8 @@
 # Bakes the bunny and the teddy with the host's `fxr bake` and builds the Cortex-M3 program with
 # them (Release, FXR_WERROR=ON): BUILD_DIR/fxr-m3.elf, the baked headers in BUILD_DIR/bodies/.
 # Usage: firmware/baremetal/build_m3.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
-# build/m3; CMAKE: the cmake to use). Used by count_m3.sh and tests/cross/m3_test.sh.
+# build/m3; CMAKE: the cmake to use; FXR_ARM_CPU: cortex-m3 (default), cortex-m0plus or
+# cortex-m4). Used by count_m3.sh and tests/cross/cross_build.sh.
 set -euo pipefail
 root=$(realpath "$(dirname "$0")/../..")
 fxr=$(realpath "${1:-$root/build/release/fxr}")
@@ -23,6 +24,6 @@ for entry in bunny=real/bunny.obj teddy=fer/teddy.obj; do
 done
 header_list=$(IFS=';'; echo "${headers[*]}")
 "$cmake" -S "$root/firmware/baremetal" -B "$build" -G Ninja --toolchain "$root/toolchain/arm-none-eabi-cortex-m3.cmake" \
-    -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DFXR_TARGET_GRAY8=OFF -DFXR_BODY_HEADERS="$header_list" >"$build/configure.log" ||
+    -DFXR_ARM_CPU="${FXR_ARM_CPU:-cortex-m3}" -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DFXR_TARGET_GRAY8=OFF -DFXR_BODY_HEADERS="$header_list" >"$build/configure.log" ||
     { tail -n 30 "$build/configure.log" >&2; exit 1; }
 "$cmake" --build "$build" -j2 >"$build/build.log" || { grep -E 'error|FAILED' -A5 "$build/build.log" | head -n 60 >&2; exit 1; }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Exact figures of the core on the Cortex-M3, per frame of render() (the bench scene, 240x240):
-# instructions executed, and calls to libgcc's 64-bit division helpers, by call site.
+# instructions executed, and calls to libgcc's 64-bit division helpers (and, on the M0+, its
+# 64-bit multiplication __aeabi_lmul), by call site.
 #
 # How: qemu-system-arm -M mps2-an385 runs fxr-m3.elf with one guest instruction per translation
 # block (-singlestep; -accel tcg,one-insn-per-tb=on from qemu 8.1) and `-d exec,nochain`, which logs
@@ -12,11 +13,20 @@
 # into the source line (with the inlined functions around it).
 #
 # Usage: firmware/baremetal/count_m3.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
-# build/m3); builds the program first with build_m3.sh. Takes about a minute.
+# build/CPU); builds the program first with build_m3.sh. Takes about a minute. FXR_ARM_CPU counts
+# another Cortex-M: cortex-m0plus (on the M3 board, which runs ARMv6-M code unchanged) or
+# cortex-m4 (on mps2-an386); cortex-m3 by default.
 set -euo pipefail
 here=$(dirname "$0")
 root=$(realpath "$here/../..")
-build=$(realpath -m "${2:-$root/build/m3}")
+cpu=${FXR_ARM_CPU:-cortex-m3}
+case $cpu in
+    cortex-m0plus | cortex-m3) export FXR_QEMU_BOARD=mps2-an385 ;;
+    cortex-m4) export FXR_QEMU_BOARD=mps2-an386 ;;
+    *) echo "count_m3.sh: FXR_ARM_CPU must be cortex-m0plus, cortex-m3 or cortex-m4" >&2; exit 2 ;;
+esac
+export FXR_ARM_CPU=$cpu
+build=$(realpath -m "${2:-$root/build/${cpu#cortex-}}")
 bash "$here/build_m3.sh" "${1:-$root/build/release/fxr}" "$build"
 elf=$build/fxr-m3.elf
 command -v qemu-system-arm >/dev/null || { echo "count_m3.sh: qemu-system-arm not found" >&2; exit 1; }
@@ -32,7 +42,7 @@ fi
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 mkfifo "$work/exec.log"
-helpers="__aeabi_ldivmod __aeabi_uldivmod __gnu_ldivmod_helper __gnu_uldivmod_helper __divdi3 __udivdi3 __moddi3 __umoddi3 __udivmoddi4"
+helpers="__aeabi_ldivmod __aeabi_uldivmod __gnu_ldivmod_helper __gnu_uldivmod_helper __divdi3 __udivdi3 __moddi3 __umoddi3 __udivmoddi4 __aeabi_lmul __muldi3"
 awk -v helpers="$helpers" '
     BEGIN { n = split(helpers, h, " "); for (i = 1; i <= n; ++i) helper[h[i]] = 1; frame = 0 }
     $1 == "Trace" {
@@ -59,7 +69,7 @@ mapfile -t frames <"$work/frames"
     { echo "count_m3.sh: the log holds another number of frames than the program printed" >&2; exit 1; }
 label() { cut -d' ' -f1-2 <<<"${frames[$1 - 1]}"; }
 
-echo "Instructions per frame of render() on the Cortex-M3 (bench scene, 240x240):"
+echo "Instructions per frame of render() on the $cpu (bench scene, 240x240):"
 echo
 echo "| body | wire | flat | gouraud |"
 echo "|---|---|---|---|"
@@ -83,7 +93,7 @@ awk '$1 == "call" { print $4 }' "$work/counts" | sort -u | while read -r pc; do
 done >"$work/sites"
 
 echo
-echo "Calls to 64-bit division helpers (__aeabi_ldivmod, __aeabi_uldivmod, ...) per frame, by call site:"
+echo "Calls to 64-bit division and multiplication helpers (__aeabi_ldivmod, __aeabi_uldivmod, __aeabi_lmul, ...) per frame, by call site:"
 echo
 awk -F'\t' -v labels="$(printf '%s\n' "${frames[@]}" | cut -d' ' -f1-2 | paste -sd'|')" '
     FILENAME == ARGV[1] { site[$1] = $2; where[$2] = $3; next }
