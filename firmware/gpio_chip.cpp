@@ -9,6 +9,10 @@ namespace fxr::panel {
 
 namespace {
 
+bool all_digits(std::string_view text) {
+    return !text.empty() && std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
 bool label_matches(const FoundChip& chip, const std::string& pattern) {
     return pattern == kAnyChipLabel || (chip.label && ::fnmatch(pattern.c_str(), chip.label->c_str(), 0) == 0);
 }
@@ -28,7 +32,7 @@ std::string describe(std::span<const FoundChip> chips) {
 
 std::string gpiochip_path(std::string_view name) {
     if (!name.empty() && name.front() == '/') return std::string(name);
-    if (!name.empty() && std::all_of(name.begin(), name.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    if (all_digits(name)) {
         return "/dev/gpiochip" + std::string(name);
     }
     return "/dev/" + std::string(name);
@@ -39,10 +43,8 @@ std::vector<FoundChip> list_gpio_chips(const std::string& dev_dir, const LabelRe
     std::error_code error;
     for (const auto& entry : std::filesystem::directory_iterator(dev_dir, error)) {
         const std::string name = entry.path().filename().string();
-        const std::string digits = name.substr(0, 8) == "gpiochip" ? name.substr(8) : "";
-        if (digits.empty() || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
-            continue;
-        }
+        const std::string digits = name.starts_with("gpiochip") ? name.substr(8) : "";
+        if (!all_digits(digits)) continue;
         numbered.emplace_back(std::stoul(digits), entry.path().string());
     }
     std::sort(numbered.begin(), numbered.end());

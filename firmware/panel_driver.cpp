@@ -21,10 +21,7 @@ Problem PanelDriver::start() {
     // A NOP before the reset pulse: on a module without chip select (SPI mode 3) the first transfer
     // raises the clock to its idle level, an edge the controller counts as a bit; the reset then
     // starts its byte afresh, so every later byte arrives whole.
-    const std::uint8_t nop[1] = {cmd::kNop};
-    if (auto problem = transport_.set_line(Line::dc, false)) return problem;
-    if (auto problem = transport_.write(nop)) return problem;
-    if (auto problem = transport_.set_line(Line::dc, true)) return problem;
+    if (auto problem = command(cmd::kNop)) return problem;
     // Reset pulse: RESX low for twice tRW, then the 120 ms the controller needs before SLPOUT.
     if (auto problem = transport_.set_line(Line::reset, false)) return problem;
     transport_.delay_us(2 * cmd::kResetPulseMinUs);

@@ -61,23 +61,22 @@ std::optional<std::string> parse_bake_options(std::span<const std::string_view> 
     std::vector<Argument> arguments;
     if (auto problem = read_arguments(args, {kBakeOptions}, arguments)) return problem;
     for (const Argument& a : arguments) {
-        const std::string bad = "bad value for " + std::string(a.spelling) + ": '" + std::string(a.value) + "'";
         if (a.option == nullptr) {
             if (options.model_path) return "more than one model given: " + std::string(a.value);
             options.model_path = std::string(a.value);
         } else if (a.is("--name")) {
-            if (!is_identifier(a.value)) return bad + " (a C++ identifier: letters, digits, _)";
+            if (!is_identifier(a.value)) return a.bad_value() + " (a C++ identifier: letters, digits, _)";
             options.name = std::string(a.value);
         } else if (a.is("--winding")) {
-            if (a.value != kWindingNames[0] && a.value != kWindingNames[1]) return bad + " (repair or trust)";
+            if (a.value != kWindingNames[0] && a.value != kWindingNames[1]) return a.bad_value() + " (repair or trust)";
             options.body.winding = a.value == kWindingNames[0] ? Winding::repair : Winding::trust;
         } else if (a.is("--open")) {
-            if (a.value != kOpenNames[0] && a.value != kOpenNames[1]) return bad + " (two-sided or one-sided)";
+            if (a.value != kOpenNames[0] && a.value != kOpenNames[1]) return a.bad_value() + " (two-sided or one-sided)";
             options.body.open = a.value == kOpenNames[0] ? OpenParts::two_sided : OpenParts::one_sided;
         } else if (a.is("--weld") || a.is("--no-weld")) {
             options.body.weld = a.is("--weld") ? Weld::always : Weld::never;
         } else {
-            if (a.value.empty()) return bad + " (a file name)";
+            if (a.value.empty()) return a.bad_value() + " (a file name)";
             options.output = std::string(a.value);
         }
     }

@@ -421,15 +421,14 @@ std::optional<std::string> parse_compare_options(std::span<const std::string_vie
         return problem;
     }
     for (const Argument& a : arguments) {
-        const auto bad = [&] { return "bad value for " + std::string(a.spelling) + ": '" + std::string(a.value) + "'"; };
         if (a.is("--panels")) {
             options.panels = true;
         } else if (a.is("--diff")) {
-            if (!image_format(a.value)) return bad() + " (an image name ending in .ppm or .png)";
+            if (!image_format(a.value)) return a.bad_value() + " (an image name ending in .ppm or .png)";
             options.diff = std::string(a.value);
         } else if (a.is("--grid")) {
             const auto n = parse_count(a.value);
-            if (!n || *n < 1 || *n > kMaxGrid) return bad() + " (a count, 1.." + std::to_string(kMaxGrid) + ")";
+            if (!n || *n < 1 || *n > kMaxGrid) return a.bad_value() + " (a count, 1.." + std::to_string(kMaxGrid) + ")";
             options.grid = *n;
         } else if (auto problem = apply_scene_argument(a, options.render)) {
             return problem;
@@ -628,12 +627,10 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         return 1;
     }
     // The reference renders the very triangles the core does, after the winding policy.
-    if (const Status status = make_reference_body(body.raw_positions(), body.body().triangles, reference); status != Status::ok) {
+    if (const Status status = reference_body_of(body, reference); status != Status::ok) {
         err << "fxr compare: " << source << ": " << status_text(status) << "\n";
         return 1;
     }
-    reference.two_sided.assign(body.body().two_sided.begin(), body.body().two_sided.end());
-    reference.bounds = body.body().bounds;
     CompareSummary summary;
     std::vector<std::uint8_t> heat;
     if (const auto problem = run_comparison(body, reference, options, summary, options.diff ? &heat : nullptr)) {

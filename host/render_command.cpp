@@ -84,25 +84,24 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
     std::vector<Argument> arguments;
     if (auto problem = read_arguments(args, {kRenderOptions, kSizeOptions, kSceneOptions}, arguments)) return problem;
     for (const Argument& a : arguments) {
-        const auto bad = [&] { return "bad value for " + std::string(a.spelling) + ": '" + std::string(a.value) + "'"; };
         if (a.is("--png")) {
             options.png_beside = true;
         } else if (a.is("--stats")) {
             options.scene_stats = true;
         } else if (a.is("--output")) {
-            if (!image_format(a.value)) return bad() + " (an image name ending in .ppm or .png)";
+            if (!image_format(a.value)) return a.bad_value() + " (an image name ending in .ppm or .png)";
             options.output = std::string(a.value);
         } else if (a.is("--frames")) {
             const auto frames = parse_count(a.value);
-            if (!frames || *frames < 1 || *frames > 1000000) return bad() + " (1..1000000)";
+            if (!frames || *frames < 1 || *frames > 1000000) return a.bad_value() + " (1..1000000)";
             options.frames = *frames;
         } else if (a.is("--band-rows")) {
             const auto rows = parse_count(a.value);
-            if (!rows || *rows < 1 || *rows > kMaxFrameSide) return bad() + " (1.." + std::to_string(kMaxFrameSide) + ")";
+            if (!rows || *rows < 1 || *rows > kMaxFrameSide) return a.bad_value() + " (1.." + std::to_string(kMaxFrameSide) + ")";
             options.band_rows = *rows;
         } else if (a.is("--scene")) {
             if (options.scene_file) return "more than one --scene given";
-            if (a.value.empty()) return bad() + " (a file name)";
+            if (a.value.empty()) return a.bad_value() + " (a file name)";
             options.scene_file = std::string(a.value);
         } else if (auto problem = apply_scene_argument(a, options)) {
             return problem;

@@ -32,6 +32,8 @@ struct Argument {
 
     bool is(std::string_view name) const { return option != nullptr && option->name == name; }
     bool in(OptionTable table) const;
+    // "bad value for SPELLING: 'VALUE'", which the caller completes with what is expected.
+    std::string bad_value() const { return "bad value for " + std::string(spelling) + ": '" + std::string(value) + "'"; }
 };
 
 // An option that a related command takes and this one does not: "option NAME REASON".

@@ -134,7 +134,6 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
     const std::string_view arg = argument.option->name, value = argument.value;
     Scene& scene = options.scene;
     Lighting& l = scene.lighting;
-    const auto bad = [&] { return "bad value for " + std::string(argument.spelling) + ": '" + std::string(value) + "'"; };
     if (arg == "--rgb") {
         options.given.rgb = true;
     } else if (arg == "--perspective") {
@@ -142,34 +141,34 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
     } else if (arg == "--weld" || arg == "--no-weld") {
         options.body.weld = arg == "--weld" ? Weld::always : Weld::never;
     } else if (arg == "--preset") {
-        if (value != "bench") return bad() + " (bench)";
+        if (value != "bench") return argument.bad_value() + " (bench)";
         options.apply_bench_preset();
     } else if (arg == "--size") {
         const auto size = parse_size(value);
         if (!size || size->first < 1 || size->second < 1 || size->first > kMaxFrameSide || size->second > kMaxFrameSide) {
-            return bad() + " (WxH, each 1.." + std::to_string(kMaxFrameSide) + ")";
+            return argument.bad_value() + " (WxH, each 1.." + std::to_string(kMaxFrameSide) + ")";
         }
         options.width = size->first;
         options.height = size->second;
     } else if (arg == "--mode") {
         const auto mode = named<ShadeMode>(kModeNames, value);
-        if (!mode) return bad() + " (wire, flat, gouraud or phong)";
+        if (!mode) return argument.bad_value() + " (wire, flat, gouraud or phong)";
         scene.mode = *mode;
     } else if (arg == "--winding") {
         const auto winding = named<Winding>(kWindingNames, value);
-        if (!winding) return bad() + " (repair or trust)";
+        if (!winding) return argument.bad_value() + " (repair or trust)";
         options.body.winding = *winding;
     } else if (arg == "--open") {
         const auto open = named<OpenParts>(kOpenNames, value);
-        if (!open) return bad() + " (two-sided or one-sided)";
+        if (!open) return argument.bad_value() + " (two-sided or one-sided)";
         options.body.open = *open;
     } else if (arg == "--cull") {
         const auto cull = named<CullMode>(kCullNames, value);
-        if (!cull) return bad() + " (scene, screen or none)";
+        if (!cull) return argument.bad_value() + " (scene, screen or none)";
         scene.cull = *cull;
     } else if (arg == "--light" || arg == "--sun") {
         const auto light = parse_light(value, arg == "--sun");
-        if (!light) return bad() + " (X,Y,Z within +-1024, optionally :RRGGBB" + (arg == "--sun" ? "; not 0,0,0)" : ")");
+        if (!light) return argument.bad_value() + " (X,Y,Z within +-1024, optionally :RRGGBB" + (arg == "--sun" ? "; not 0,0,0)" : ")");
         if (options.given.lights.size() == static_cast<std::size_t>(kMaxLights)) {
             return "at most " + std::to_string(kMaxLights) + " lights (--light, --sun)";
         }
@@ -179,33 +178,33 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
         const auto ks = fields ? parse_q15(fields->first) : std::nullopt;
         const auto n = fields ? parse_q16(fields->second) : std::nullopt;
         if (!ks || !n || *n < 0 || *n > kMaxShininess * kOneQ16 || (*n & (kOneQ16 - 1)) != 0) {
-            return bad() + " (KS,N: a coefficient 0-1 and an integer 0-" + std::to_string(kMaxShininess) + ")";
+            return argument.bad_value() + " (KS,N: a coefficient 0-1 and an integer 0-" + std::to_string(kMaxShininess) + ")";
         }
         options.given.specular_k = *ks;
         l.shininess = *n >> kQ16;
     } else if (arg == "--distance") {
         const auto k = parse_q16(value);
-        if (!k || *k < 0 || *k > kMaxSceneQ16) return bad() + " (K: a distance 0-1024)";
+        if (!k || *k < 0 || *k > kMaxSceneQ16) return argument.bad_value() + " (K: a distance 0-1024)";
         l.distance_k = Q16{*k};
     } else if (arg == "--range") {
-        if (value != "clamp" && value != "frame-max") return bad() + " (clamp or frame-max)";
+        if (value != "clamp" && value != "frame-max") return argument.bad_value() + " (clamp or frame-max)";
         l.range = value == "clamp" ? RangePolicy::clamp : RangePolicy::frame_max;
     } else if (arg == "--eye" || arg == "--target" || arg == "--up") {
         const auto v = parse_vec3(value);
-        if (!v || !in_scene(*v)) return bad() + " (X,Y,Z within +-1024)";
+        if (!v || !in_scene(*v)) return argument.bad_value() + " (X,Y,Z within +-1024)";
         (arg == "--eye" ? scene.camera.eye : arg == "--target" ? scene.camera.target : scene.camera.up) = *v;
     } else if (arg == "--window") {
         const auto half = parse_q16(value);
-        if (!half || *half <= 0 || *half > kMaxSceneQ16) return bad() + " (HALF: a size above 0, up to 1024)";
+        if (!half || *half <= 0 || *half > kMaxSceneQ16) return argument.bad_value() + " (HALF: a size above 0, up to 1024)";
         scene.camera.projection = Projection::lab_window(Q16{*half});
     } else if (arg == "--fov") {
         const auto fov = parse_q16(value);
-        if (!fov || *fov < kMinFovQ16 || *fov >= 180 * kOneQ16) return bad() + " (degrees, 0.0625 up to 180)";
+        if (!fov || *fov < kMinFovQ16 || *fov >= 180 * kOneQ16) return argument.bad_value() + " (degrees, 0.0625 up to 180)";
         scene.camera.projection = Projection::field_of_view(Q16{*fov});
     } else if (arg == "--ambient" || arg == "--diffuse") {
         std::int32_t level = 0;
         Q15 k{};
-        if (!parse_light_term(value, level, k)) return bad() + " (LEVEL,K: an integer 0-255 and a coefficient 0-1)";
+        if (!parse_light_term(value, level, k)) return argument.bad_value() + " (LEVEL,K: an integer 0-255 and a coefficient 0-1)";
         if (arg == "--ambient") {
             l.ambient_level = same_level(level);
             l.ambient_k = same_k(k);
@@ -215,7 +214,7 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
         }
     } else if (arg == "--color" || arg == "--background") {
         const auto color = parse_color(value);
-        if (!color) return bad() + " (RRGGBB in hexadecimal)";
+        if (!color) return argument.bad_value() + " (RRGGBB in hexadecimal)";
         (arg == "--color" ? options.color : options.background) = *color;
     }
     return std::nullopt;

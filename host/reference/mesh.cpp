@@ -67,13 +67,18 @@ Status make_reference_body(std::span<const Vec3q32> raw_positions, std::span<con
     return Status::ok;
 }
 
+Status reference_body_of(const LoadedBody& core, ReferenceBody& body) {
+    const Status status = make_reference_body(core.raw_positions(), core.body().triangles, body);
+    body.two_sided.assign(core.body().two_sided.begin(), core.body().two_sided.end());
+    body.bounds = core.body().bounds;
+    return status;
+}
+
 bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
                          const BodyOptions& options) {
     LoadedBody core;  // the core's own preparation: the same triangles, wound and two-sided as it draws them
     if (!core.load(text, source, error, options)) return false;
-    const Status status = make_reference_body(core.raw_positions(), core.body().triangles, body);
-    body.two_sided.assign(core.body().two_sided.begin(), core.body().two_sided.end());
-    body.bounds = core.body().bounds;
+    const Status status = reference_body_of(core, body);
     if (status == Status::ok) return true;
     error = source + ": " + status_text(status);
     return false;

@@ -28,8 +28,14 @@ struct ReferenceBody {
 // bad_index or zero_extent, as prepare_body does.
 Status make_reference_body(std::span<const Vec3q32> raw_positions, std::span<const Triangle> triangles, ReferenceBody& body);
 
+class LoadedBody;
+
+// The reference of a body the core prepared: make_reference_body of its raw positions and
+// triangles (after welding and the winding policy), with its two-sided flags and sphere.
+Status reference_body_of(const LoadedBody& core, ReferenceBody& body);
+
 // Prepares OBJ text with the core (LoadedBody: the same triangles, wound and two-sided as the core
-// draws them), then make_reference_body of its raw positions. On
+// draws them), then reference_body_of it. On
 // failure `error` is "SOURCE:LINE: message" (or "SOURCE: message"), as LoadedBody::load writes it.
 bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
                          const BodyOptions& options = {});

@@ -48,13 +48,9 @@ bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 std::uint32_t digit_value(char c) { return static_cast<std::uint32_t>(c - '0'); }
 
-// A number ends at whitespace, a '/' (OBJ face corners), a line continuation (a backslash before a
-// line end or the end of the text) or the end of the text.
+// A number ends at a blank, a '/' (OBJ face corners) or the end of the text.
 bool ends_number(std::string_view text, std::size_t pos) {
-    if (pos == text.size()) return true;
-    const char c = text[pos];
-    if (c == '\\') return pos + 1 == text.size() || text[pos + 1] == '\n' || text[pos + 1] == '\r';
-    return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f' || c == '/';
+    return pos == text.size() || is_blank_at(text, pos) || text[pos] == '/';
 }
 
 // The characters [begin, end) of text (without substr, which may throw).
@@ -230,6 +226,13 @@ DecimalResult parse_decimal_q32(std::string_view text) {
     }
     const auto value = static_cast<std::int64_t>(magnitude);
     return {Status::ok, number.negative ? -value : value, number.length};
+}
+
+bool is_blank_at(std::string_view text, std::size_t pos) {
+    const char c = text[pos];
+    const auto line_end = [](char e) { return e == '\n' || e == '\r'; };
+    if (c == '\\') return pos + 1 == text.size() || line_end(text[pos + 1]);
+    return c == ' ' || c == '\t' || c == '\v' || c == '\f' || line_end(c);
 }
 
 FXR_END_NAMESPACE

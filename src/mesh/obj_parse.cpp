@@ -28,14 +28,6 @@ constexpr std::uint32_t kMaxCount = std::numeric_limits<std::uint32_t>::max();
 
 bool is_line_end(char c) { return c == '\n' || c == '\r'; }
 
-// Blanks separate tokens: space, tab, VT, FF, and inside a continued line its backslash and line
-// ends (a backslash is a blank only before a line end or the end of the text).
-bool is_blank_at(std::string_view s, std::size_t pos) {
-    const char c = s[pos];
-    if (c == '\\') return pos + 1 == s.size() || is_line_end(s[pos + 1]);
-    return c == ' ' || c == '\t' || c == '\v' || c == '\f' || is_line_end(c);
-}
-
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 std::string_view skip_blanks(std::string_view s) {

@@ -104,7 +104,7 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
     if (far_q16 < near_q16 + kNearMinQ16) far_q16 = near_q16 + kNearMinQ16;
     view.near_q16 = near_q16;
     view.far_q16 = far_q16;
-    view.depth_span = make_fraction_divisor(static_cast<std::uint32_t>(far_q16 - near_q16));  // < 2^29
+    view.depth_span = make_small_quotient_divisor(static_cast<std::uint32_t>(far_q16 - near_q16));  // < 2^29
     return Status::ok;
 }
 
@@ -120,8 +120,8 @@ ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
     ScreenVertex out{0, 0, 0, false};
     if (v.z < kNearMinQ16) return out;
     // No 64-bit division per vertex: the guard band is a product compared, the depth's
-    // (z - n) / (f - n) the view's FractionDivisor, and the three quotients by z (x', y', the depth)
-    // share one SmallQuotientDivisor of z, each exact.
+    // (z - n) / (f - n) goes through the view's divisor of the span, and the three quotients by z
+    // (x', y', the depth) share one SmallQuotientDivisor of z, each exact.
     // Guard band: |x| * f <= z * kGuardPx, so that 24.8 stays below 2^22: the product compared
     // exactly in two 32 x 32-bit multiplications (|x| f can pass 2^64; z kGuardPx 2^16 is below
     // 2^56). After it, |x| * f <= 2^56 as the projection below needs.
@@ -143,10 +143,11 @@ ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
     out.y_q8 = view.centre_y_q8 - screen_q8(v.y);
     // depth = (1/n - 1/z) / (1/n - 1/f) = (z - n)/(f - n) * f/z, each factor in [0, 1].
     const std::int32_t z = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
-    const std::uint64_t along_q30 = fraction_q30(static_cast<std::uint32_t>(z - view.near_q16), view.depth_span);
+    // (z - n) 2^30 / (f - n) <= 2^30, since z - n <= f - n.
+    const std::uint64_t along_q30 = small_quotient(std::uint64_t{static_cast<std::uint32_t>(z - view.near_q16)} << kQ30, view.depth_span);
     const std::uint64_t along_far = along_q30 * static_cast<std::uint64_t>(view.far_q16);  // < 2^59, / z <= 2^30
-    out.depth_q30 = static_cast<std::int32_t>(
-        z == v.z ? small_quotient(along_far, by_z) : small_quotient(along_far, make_small_quotient_divisor(static_cast<std::uint32_t>(z))));
+    const SmallQuotientDivisor by_clamped_z = z == v.z ? by_z : make_small_quotient_divisor(static_cast<std::uint32_t>(z));
+    out.depth_q30 = static_cast<std::int32_t>(small_quotient(along_far, by_clamped_z));
     out.drawable = true;
     return out;
 }

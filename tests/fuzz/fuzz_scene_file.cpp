@@ -32,19 +32,20 @@ int lines_of(std::string_view text) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
+    const int lines = lines_of(text);
     std::vector<fxr::host::SceneFileBody> bodies;
     std::string error;
     if (!fxr::host::parse_scene(text, kFile, bodies, error)) {
         if (error.rfind(kFile + ": ", 0) == 0) return 0;  // no body
         if (error.rfind(kFile + ":", 0) != 0) std::abort();
         const int line = std::atoi(error.c_str() + kFile.size() + 1);
-        if (line < 1 || line > lines_of(text)) std::abort();
+        if (line < 1 || line > lines) std::abort();
         return 0;
     }
     if (bodies.empty() || bodies.size() > fxr::host::kMaxSceneBodies) std::abort();
     int previous_line = 0;
     for (const fxr::host::SceneFileBody& body : bodies) {
-        if (body.line <= previous_line || body.line > lines_of(text)) std::abort();
+        if (body.line <= previous_line || body.line > lines) std::abort();
         previous_line = body.line;
         if (body.path.empty() || body.path.find_first_of(" \t\r\n#") != std::string::npos) std::abort();
         if (body.model != body.path && body.model != "dir/" + body.path) std::abort();

@@ -203,26 +203,10 @@ TEST(Camera, RejectsBadCameras) {
               Status::ok);
 }
 
-// The depth's (z - n) / (f - n) by the view's FractionDivisor: the exact floor of a 2^30 / d for
-// every bit length of d (1 to 30), at the ends of [0, d] and at random between, against the
-// division (run on the Arm cross builds too, where the reciprocal path replaces a library call).
-TEST(FractionDivisor, IsTheExactFloorOfTheDivision) {
-    std::mt19937_64 random(30);
-    for (int bits = 1; bits <= 30; ++bits) {
-        for (int trial = 0; trial < 200; ++trial) {
-            const std::uint64_t low = std::uint64_t{1} << (bits - 1);
-            const auto d = static_cast<std::uint32_t>(low + random() % low);
-            const FractionDivisor f = make_fraction_divisor(d);
-            for (const std::uint32_t a : {0u, 1u, d - 1, d, static_cast<std::uint32_t>(random() % (std::uint64_t{d} + 1))}) {
-                if (a > d) continue;
-                ASSERT_EQ(fraction_q30(a, f), (std::uint64_t{a} << 30) / d) << a << " / " << d;
-            }
-        }
-    }
-}
-
-// A vertex's three quotients by its depth z through one SmallQuotientDivisor: the exact floor for
-// every bit length of d (1 to 31) and numerators up to the bound 2^31 d, at its ends and between.
+// A vertex's three quotients by its depth z, and the depth's (z - n) 2^30 / (f - n), through one
+// SmallQuotientDivisor each: the exact floor for every bit length of d (1 to 31) and numerators up
+// to the bound 2^31 d, at its ends and between, and a 2^30 for a at the ends of [0, d] and between
+// (run on the Arm cross builds too, where the reciprocal replaces a library call).
 TEST(SmallQuotientDivisor, IsTheExactFloorOfTheDivision) {
     std::mt19937_64 random(31);
     for (int bits = 1; bits <= 31; ++bits) {
@@ -234,6 +218,9 @@ TEST(SmallQuotientDivisor, IsTheExactFloorOfTheDivision) {
             for (const std::uint64_t n : {std::uint64_t{0}, std::uint64_t{d} - 1, std::uint64_t{d}, bound - 1, random() % bound,
                                           (random() % (std::uint64_t{1} << 31)) * d}) {
                 ASSERT_EQ(small_quotient(n, s), n / d) << n << " / " << d;
+            }
+            for (const std::uint64_t a : {std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{d} - 1, std::uint64_t{d}, random() % (std::uint64_t{d} + 1)}) {
+                ASSERT_EQ(small_quotient(a << 30, s), (a << 30) / d) << a << " 2^30 / " << d;
             }
         }
     }

@@ -166,30 +166,8 @@ constexpr std::int64_t floor_div_by_reciprocal(std::int64_t n, std::int64_t d, R
     return q;
 }
 
-// floor(a 2^30 / d) for 0 <= a <= d, d in [1, 2^31): the fraction a / d in Q2.30, by a reciprocal
-// made once. With b the bit length of d, r = floor(2^(30 + b) / d) lies in (2^30, 2^31], and
-// a r / 2^b falls short of a 2^30 / d by a ε / 2^b < 1 (ε < 1 the reciprocal's truncation, a < 2^b):
-// its floor is the quotient or one less, which one product decides. Per use: two 32 x 32-bit
-// products, no division.
-struct FractionDivisor {
-    std::uint32_t d;
-    std::uint32_t reciprocal;
-    int bits;
-};
-
-constexpr FractionDivisor make_fraction_divisor(std::uint32_t d) {
-    const int bits = bit_length(d);
-    return {d, static_cast<std::uint32_t>((std::uint64_t{1} << (30 + bits)) / d), bits};
-}
-
-constexpr std::uint32_t fraction_q30(std::uint32_t a, const FractionDivisor& f) {
-    std::uint64_t q = (std::uint64_t{a} * f.reciprocal) >> f.bits;
-    if ((q + 1) * f.d <= std::uint64_t{a} << 30) ++q;
-    return static_cast<std::uint32_t>(q);
-}
-
 // floor(n / d) for quotients below 2^31, d in [1, 2^31), by one reciprocal of d: a vertex's depth
-// z divides its three projections. With b the bit length of d, r = floor((2^(31 + b) - 1) / d)
+// z divides its three projections, the frame's depth span every vertex's (z - n) 2^30. With b the bit length of d, r = floor((2^(31 + b) - 1) / d)
 // lies in [2^31, 2^32), from reciprocal_digits (two 32-bit divisions where the CPU has no 64-bit
 // one). For n < 2^31 d (so n < 2^(31 + b)) the top bits n' = floor(n / 2^(b-1)) fit 32 bits, and
 // n' r / 2^32 falls short of n / d by less than 3 (n' drops below 1 of n / 2^(b-1), r below 1 of

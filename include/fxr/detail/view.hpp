@@ -30,7 +30,7 @@ struct View {
     std::int32_t centre_y_q8;
     std::int32_t near_q16;     // depth range [near, far] of the depth buffer, Q16.16
     std::int32_t far_q16;
-    FractionDivisor depth_span;  // far - near: (z - near) / (far - near) per vertex, no division
+    SmallQuotientDivisor depth_span;  // far - near: (z - near) / (far - near) per vertex, no division
 };
 
 // Builds the frame's view. The lab form maps a square of the projection plane (through G,
