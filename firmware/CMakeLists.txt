@@ -1,20 +1,18 @@
-# fxr-panel: the board program (spidev + libgpiod), its drivers, the panel emulator.
+# fxr-panel: the board program (spidev + libgpiod) on the portable drivers (panel/: fxr::panel),
+# the panel emulator.
 include(gpiod.cmake)
 
 # Everything but main(), so that the tests drive the program and its parts in-process.
 add_library(fxr_panel_lib STATIC
-    changed_spans.cpp
-    frame_sender.cpp
-    panel_driver.cpp
     panel_emulator.cpp
-    panel_geometry.cpp
+    panel_messages.cpp
     panel_options.cpp
     panel_program.cpp
     spidev_transport.cpp
     turning_body.cpp
 )
 target_include_directories(fxr_panel_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fxr_panel_lib PUBLIC fxr_platform fxr_gpio_lines PRIVATE fxr_warnings)
+target_link_libraries(fxr_panel_lib PUBLIC fxr::panel fxr_platform fxr_gpio_lines PRIVATE fxr_warnings)
 
 add_executable(fxr-panel main.cpp)
 target_link_libraries(fxr-panel PRIVATE fxr_panel_lib fxr_warnings)

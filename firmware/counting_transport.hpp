@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "transport.hpp"
+#include "host_transport.hpp"
 
 namespace fxr::panel {
 
@@ -14,22 +14,23 @@ struct BusCounts {
     std::uint64_t transfers = 0;
 };
 
-class CountingTransport final : public Transport {
+class CountingTransport final : public HostTransport {
 public:
-    CountingTransport(Transport& inner, std::size_t bufsiz) : inner_(inner), bufsiz_(bufsiz) {}
+    CountingTransport(HostTransport& inner, std::size_t bufsiz) : inner_(inner), bufsiz_(bufsiz) {}
 
-    Problem write(std::span<const std::uint8_t> bytes) override {
+    bool write(std::span<const std::uint8_t> bytes) override {
         counts_.bytes += bytes.size();
         counts_.transfers += (bytes.size() + bufsiz_ - 1) / bufsiz_;
         return inner_.write(bytes);
     }
-    Problem set_line(Line line, bool high) override { return inner_.set_line(line, high); }
+    bool set_line(Line line, bool high) override { return inner_.set_line(line, high); }
     void delay_us(std::uint32_t microseconds) override { inner_.delay_us(microseconds); }
+    const std::string& failure() const override { return inner_.failure(); }
 
     const BusCounts& counts() const { return counts_; }
 
 private:
-    Transport& inner_;
+    HostTransport& inner_;
     std::size_t bufsiz_;
     BusCounts counts_;
 };

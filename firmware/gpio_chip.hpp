@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "transport.hpp"
+#include "problem.hpp"
 
 namespace fxr::panel {
 

@@ -7,7 +7,9 @@
 #include <optional>
 #include <string>
 
-#include "transport.hpp"
+#include <fxr_panel/transport.hpp>
+
+#include "problem.hpp"
 
 namespace fxr::panel {
 

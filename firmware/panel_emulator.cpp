@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "commands.hpp"
+#include <fxr_panel/commands.hpp>
 
 namespace fxr::panel {
 
@@ -76,7 +76,7 @@ std::vector<std::uint8_t> PanelEmulator::register_value(std::uint8_t code) const
     return {};
 }
 
-Problem PanelEmulator::set_line(Line line, bool high) {
+bool PanelEmulator::set_line(Line line, bool high) {
     line_changes_.push_back({now_us_, line, high});
     if (line == Line::dc) {
         dc_high_ = high;
@@ -93,12 +93,12 @@ Problem PanelEmulator::set_line(Line line, bool high) {
             reset_done_at_ = now_us_;
         }
     }
-    return std::nullopt;
+    return true;
 }
 
 void PanelEmulator::delay_us(std::uint32_t microseconds) { now_us_ += microseconds; }
 
-Problem PanelEmulator::write(std::span<const std::uint8_t> bytes) {
+bool PanelEmulator::write(std::span<const std::uint8_t> bytes) {
     // Without chip select the controller samples every clock edge: the first transfer in SPI mode
     // 3 raises the clock from low to its idle level, a rising edge that shifts in one bit (MOSI
     // low), and every later byte arrives one bit late, until a reset restarts the byte.
@@ -106,7 +106,7 @@ Problem PanelEmulator::write(std::span<const std::uint8_t> bytes) {
     clock_idle_high_ = true;
     if (in_reset()) {
         violation(std::to_string(bytes.size()) + " bytes sent while RESX is low");
-        return std::nullopt;
+        return true;
     }
     if (first_edge) {
         pending_bit_count_ = 1;
@@ -121,7 +121,7 @@ Problem PanelEmulator::write(std::span<const std::uint8_t> bytes) {
         byte_in(static_cast<std::uint8_t>((pending_bits_ << (8 - n)) | (byte >> n)));
         pending_bits_ = static_cast<std::uint8_t>(byte & ((1 << n) - 1));
     }
-    return std::nullopt;
+    return true;
 }
 
 void PanelEmulator::byte_in(std::uint8_t byte) {

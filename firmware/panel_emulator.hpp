@@ -13,8 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "panel_geometry.hpp"
-#include "transport.hpp"
+#include <fxr_panel/geometry.hpp>
+
+#include "host_transport.hpp"
 
 namespace fxr::panel {
 
@@ -30,16 +31,18 @@ struct Module {
 };
 
 // The module a spec is right for: the spec's glass, colour order and inversion, mounted as the
-// controller's common modules are (panel_geometry.hpp, madctl_order).
+// controller's common modules are (fxr_panel/geometry.hpp, madctl_order).
 Module module_for(const PanelSpec& spec);
 
-class PanelEmulator final : public Transport {
+class PanelEmulator final : public HostTransport {
 public:
     explicit PanelEmulator(const Module& module);
 
-    Problem write(std::span<const std::uint8_t> bytes) override;
-    Problem set_line(Line line, bool high) override;
+    // Never fail: what the controller would make of the stream is in violations().
+    bool write(std::span<const std::uint8_t> bytes) override;
+    bool set_line(Line line, bool high) override;
     void delay_us(std::uint32_t microseconds) override;
+    const std::string& failure() const override { return no_failure_; }
 
     // What a viewer sees, glass_width x glass_height RGB565 in the native orientation: GRAM through
     // the colour order and inversion, or black (0) unless lit().
@@ -108,6 +111,7 @@ private:
     std::vector<CommandRecord> commands_;
     std::vector<LineRecord> line_changes_;
     std::vector<std::string> violations_;
+    std::string no_failure_;
 };
 
 // `image` (width x height) turned `quarter_turns` times clockwise; the result is height x width

@@ -10,11 +10,12 @@
 #include <string_view>
 #include <vector>
 
+#include <fxr_panel/geometry.hpp>
+
 #include "command_line.hpp"
 #include "gpio_chip.hpp"
-#include "panel_geometry.hpp"
 #include "scene_options.hpp"
-#include "transport.hpp"
+#include "problem.hpp"
 
 namespace fxr::panel {
 

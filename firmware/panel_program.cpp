@@ -8,6 +8,8 @@
 #include "file_io.hpp"
 #include "ppm.hpp"
 #include "panel_emulator.hpp"
+#include "panel_messages.hpp"
+#include "sender_buffers.hpp"
 #include "spidev_transport.hpp"
 
 namespace fxr::panel {
@@ -70,8 +72,9 @@ Problem show_frames(PanelDriver& driver, const CountingTransport& counter, Turni
         driver.force_off();
         return Problem(std::move(message));
     };
-    if (auto problem = driver.start()) return fail(*problem);
-    FrameSender sender(driver, options.full_refresh_every);
+    if (auto problem = problem_of(driver.start(), counter)) return fail(*problem);
+    SenderBuffers buffers(driver.geometry());
+    FrameSender sender(driver, options.full_refresh_every, buffers.storage());
     Interval interval;
     Clock::time_point last_report = Clock::now();
     for (std::uint64_t k = 0; !options.frames || k < static_cast<std::uint64_t>(*options.frames); ++k) {
@@ -81,9 +84,9 @@ Problem show_frames(PanelDriver& driver, const CountingTransport& counter, Turni
         const Clock::time_point rendered = Clock::now();
         const BusCounts before = counter.counts();
         SendStats sent;
-        if (auto problem = sender.send(body.pixels(), sent)) return fail(*problem);
+        if (auto problem = problem_of(sender.send(body.pixels(), sent), counter)) return fail(*problem);
         if (k == 0) {
-            if (auto problem = driver.display_on()) return fail(*problem);
+            if (auto problem = problem_of(driver.display_on(), counter)) return fail(*problem);
         }
         const Clock::time_point done = Clock::now();
         const BusCounts frame{counter.counts().bytes - before.bytes, counter.counts().transfers - before.transfers};
@@ -113,7 +116,7 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     host::SceneOptions scene;
     Problem usage_problem = parse_panel_args(args, options, scene);
     const PanelSpec spec = options.spec();
-    if (!usage_problem) usage_problem = check_spec(spec);
+    if (!usage_problem) usage_problem = spec_problem(spec);
     if (!usage_problem && options.emulate) {
         for (const std::string& input : options.config_files) {
             if (!usage_problem) usage_problem = host::overwrites_input(*options.emulate, input, "config file");
@@ -130,7 +133,7 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     // The transport: the emulated module the settings describe, or the board's spidev and lines.
     std::unique_ptr<PanelEmulator> emulator;
     std::unique_ptr<SpidevTransport> spidev;
-    Transport* transport = nullptr;
+    HostTransport* transport = nullptr;
     std::size_t bufsiz = kDefaultSpidevBufsiz;
     if (options.emulate) {
         emulator = std::make_unique<PanelEmulator>(module_for(spec));
@@ -146,7 +149,8 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
         bufsiz = spidev->bufsiz();
     }
     CountingTransport counter(*transport, bufsiz);
-    PanelDriver driver(counter, spec);
+    std::vector<std::uint8_t> bus_buffer(bufsiz);  // each write one spidev transfer
+    PanelDriver driver(counter, spec, bus_buffer);
     const Geometry& g = driver.geometry();
     TurningBody frames(body, scene, g.width, g.height, options.turn_deg_q16);
     RunTotals totals;
@@ -164,7 +168,7 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     // What the panel shows, upright as the viewer holds it, before it is switched off.
     std::vector<std::uint16_t> shown;
     if (emulator) shown = turn_clockwise(emulator->visible(), spec.glass_width, spec.glass_height, 4 - spec.rotation);
-    if (auto problem = driver.stop()) {
+    if (auto problem = problem_of(driver.stop(), counter)) {
         driver.force_off();
         err << "fxr-panel: " << *problem << "\n";
         return 1;

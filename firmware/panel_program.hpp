@@ -8,9 +8,9 @@
 #include <span>
 #include <string_view>
 
+#include <fxr_panel/driver.hpp>
+
 #include "counting_transport.hpp"
-#include "frame_sender.hpp"
-#include "panel_driver.hpp"
 #include "panel_options.hpp"
 #include "turning_body.hpp"
 

@@ -58,7 +58,7 @@ Problem SpidevTransport::open(const SpidevSettings& settings, std::unique_ptr<Sp
     return std::nullopt;
 }
 
-Problem SpidevTransport::write(std::span<const std::uint8_t> bytes) {
+bool SpidevTransport::write(std::span<const std::uint8_t> bytes) {
     while (!bytes.empty()) {
         const std::size_t length = std::min(bytes.size(), bufsiz_);
         spi_ioc_transfer transfer{};
@@ -67,11 +67,20 @@ Problem SpidevTransport::write(std::span<const std::uint8_t> bytes) {
         transfer.speed_hz = speed_hz_;
         transfer.bits_per_word = 8;
         if (::ioctl(fd_.get(), SPI_IOC_MESSAGE(1), &transfer) < 0) {
-            return device_error("SPI transfer of " + std::to_string(length) + " bytes on " + device_ + " failed", errno);
+            failure_ = device_error("SPI transfer of " + std::to_string(length) + " bytes on " + device_ + " failed", errno);
+            return false;
         }
         bytes = bytes.subspan(length);
     }
-    return std::nullopt;
+    return true;
+}
+
+bool SpidevTransport::set_line(Line line, bool high) {
+    if (Problem problem = lines_->set(line, high)) {
+        failure_ = std::move(*problem);
+        return false;
+    }
+    return true;
 }
 
 void SpidevTransport::delay_us(std::uint32_t microseconds) {

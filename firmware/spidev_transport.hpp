@@ -9,7 +9,8 @@
 
 #include "gpio_chip.hpp"
 #include "gpio_lines.hpp"
-#include "transport.hpp"
+#include "host_transport.hpp"
+#include "problem.hpp"
 #include "unique_fd.hpp"
 
 namespace fxr::panel {
@@ -26,7 +27,7 @@ struct SpidevSettings {
 inline constexpr std::size_t kDefaultSpidevBufsiz = 4096;
 std::size_t read_spidev_bufsiz(const char* path = "/sys/module/spidev/parameters/bufsiz");
 
-class SpidevTransport final : public Transport {
+class SpidevTransport final : public HostTransport {
 public:
     // Opens the device (mode, 8 bits per word, max speed set by ioctl), finds the GPIO chip
     // (choose_gpio_chip over /dev's chips) and requests the lines. On
@@ -35,9 +36,10 @@ public:
     static Problem open(const SpidevSettings& settings, std::unique_ptr<SpidevTransport>& transport);
 
     // One SPI_IOC_MESSAGE per bufsiz bytes.
-    Problem write(std::span<const std::uint8_t> bytes) override;
-    Problem set_line(Line line, bool high) override { return lines_->set(line, high); }
+    bool write(std::span<const std::uint8_t> bytes) override;
+    bool set_line(Line line, bool high) override;
     void delay_us(std::uint32_t microseconds) override;
+    const std::string& failure() const override { return failure_; }
 
     std::size_t bufsiz() const { return bufsiz_; }
 
@@ -50,6 +52,7 @@ private:
     std::uint32_t speed_hz_;
     std::size_t bufsiz_;
     std::unique_ptr<GpioLines> lines_;
+    std::string failure_;
 };
 
 // Opens and configures the spidev device alone (for SpidevTransport::open and its tests).

@@ -10,7 +10,7 @@
 
 #include "loaded_body.hpp"
 #include "scene_options.hpp"
-#include "transport.hpp"
+#include "problem.hpp"
 
 namespace fxr::panel {
 

@@ -2,12 +2,13 @@
 // which the emulated display always equals the frame.
 #include <gtest/gtest.h>
 
-#include "changed_spans.hpp"
+#include <fxr_panel/changed_spans.hpp>
 #include "file_io.hpp"
-#include "frame_sender.hpp"
+#include <fxr_panel/frame_sender.hpp>
 #include "loaded_body.hpp"
 #include "panel_emulator.hpp"
 #include "panel_test_support.hpp"
+#include "sender_buffers.hpp"
 #include "turning_body.hpp"
 
 namespace fxr::panel {
@@ -18,7 +19,7 @@ constexpr int kW = 40, kH = 10;
 struct Frames {
     std::vector<std::uint16_t> shown = std::vector<std::uint16_t>(kW * kH, 0), next = shown;
     void change(int x, int y) { next[static_cast<std::size_t>(y * kW + x)] = 0xFFFF; }
-    UpdatePlan plan() const { return plan_changed_windows(shown, next, kW, kH); }
+    test::UpdatePlan plan() const { return test::plan_of(shown, next, kW); }
 };
 
 TEST(ChangedSpans, NothingChangedNothingSent) {
@@ -32,7 +33,7 @@ TEST(ChangedSpans, GapsUpToFivePixelsAreResent) {
     f.change(2, 1);
     f.change(8, 1);  // gap of 5: 10 bytes < 11 for a new window
     f.change(15, 1);  // gap of 6: 12 bytes > 11
-    const UpdatePlan p = f.plan();
+    const test::UpdatePlan p = f.plan();
     EXPECT_EQ(p.windows, (std::vector<Window>{{2, 1, 8, 1}, {15, 1, 15, 1}}));
     EXPECT_EQ(p.bytes, (11u + 2 * 7) + (11u + 2));
 }
@@ -42,7 +43,7 @@ TEST(ChangedSpans, SameSpanInAdjacentRowsIsOneWindow) {
     for (int y = 3; y <= 6; ++y) {
         for (int x = 10; x <= 20; ++x) f.change(x, y);
     }
-    const UpdatePlan p = f.plan();
+    const test::UpdatePlan p = f.plan();
     EXPECT_EQ(p.windows, (std::vector<Window>{{10, 3, 20, 6}}));
     EXPECT_EQ(p.bytes, 11u + 2 * 11 * 4);
 }
@@ -52,7 +53,7 @@ TEST(ChangedSpans, NarrowerRowJoinsOnlyWhenCheaper) {
     for (int x = 0; x <= 9; ++x) f.change(x, 0);  // 10 wide
     for (int x = 1; x <= 8; ++x) f.change(x, 1);  // 8 inside: 20 bytes in the window < 11 + 16 alone
     f.change(0, 2);                               // 1 inside: 20 bytes > 11 + 2 alone
-    const UpdatePlan p = f.plan();
+    const test::UpdatePlan p = f.plan();
     EXPECT_EQ(p.windows, (std::vector<Window>{{0, 0, 9, 1}, {0, 2, 0, 2}}));
 }
 
@@ -60,7 +61,7 @@ TEST(ChangedSpans, PlanCoversEveryChangedPixel) {
     Frames f;
     const int pixels[][2] = {{0, 0}, {39, 0}, {5, 5}, {6, 6}, {30, 9}, {31, 9}, {0, 9}, {20, 4}, {26, 4}};
     for (const auto& p : pixels) f.change(p[0], p[1]);
-    const UpdatePlan plan = f.plan();
+    const test::UpdatePlan plan = f.plan();
     std::vector<std::uint16_t> panel = f.shown;
     std::size_t bytes = 0;
     for (const Window& w : plan.windows) {
@@ -85,19 +86,21 @@ TEST_P(TurningBunny, DisplayEqualsTheFrameAfterEveryUpdate) {
     host::LoadedBody body;
     ASSERT_TRUE(body.load(text, "bunny", error)) << error;
     PanelEmulator emulator(module_for(spec));
-    PanelDriver driver(emulator, spec);
+    std::vector<std::uint8_t> bus(test::kBusBytes);
+    PanelDriver driver(emulator, spec, bus);
     const Geometry g = driver.geometry();
     TurningBody frames(body, host::SceneOptions{}, g.width, g.height, 3 << 16);
-    FrameSender sender(driver, refresh_every);
-    ASSERT_FALSE(driver.start());
+    SenderBuffers buffers(g);
+    FrameSender sender(driver, refresh_every, buffers.storage());
+    ASSERT_EQ(driver.start(), PanelStatus::ok);
     std::size_t partial_updates = 0;
     for (std::uint64_t k = 0; k < 40; ++k) {
         ASSERT_FALSE(frames.render(k));
         const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
         SendStats sent;
-        ASSERT_FALSE(sender.send(frame, sent));
+        ASSERT_EQ(sender.send(frame, sent), PanelStatus::ok);
         if (k == 0) {
-            ASSERT_FALSE(driver.display_on());
+            ASSERT_EQ(driver.display_on(), PanelStatus::ok);
         }
         EXPECT_EQ(sent.full, k == 0 || (refresh_every > 0 && k % static_cast<std::uint64_t>(refresh_every) == 0)) << k;
         partial_updates += sent.full ? 0 : 1;

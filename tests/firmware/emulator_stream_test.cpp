@@ -4,9 +4,9 @@
 
 #include <random>
 
-#include "commands.hpp"
+#include <fxr_panel/commands.hpp>
 #include "loaded_body.hpp"
-#include "panel_driver.hpp"
+#include <fxr_panel/driver.hpp>
 #include "panel_emulator.hpp"
 #include "panel_test_support.hpp"
 #include "turning_body.hpp"
@@ -16,11 +16,12 @@ namespace {
 
 std::vector<std::uint16_t> stream_full_frame(const PanelSpec& spec, const std::vector<std::uint16_t>& frame,
                                              PanelEmulator& emulator) {
-    PanelDriver driver(emulator, spec);
+    std::vector<std::uint8_t> bus(test::kBusBytes);
+    PanelDriver driver(emulator, spec, bus);
     const Geometry& g = driver.geometry();
-    EXPECT_FALSE(driver.start());
-    EXPECT_FALSE(driver.write_window({0, 0, g.width - 1, g.height - 1}, frame));
-    EXPECT_FALSE(driver.display_on());
+    EXPECT_EQ(driver.start(), PanelStatus::ok);
+    EXPECT_EQ(driver.write_window({0, 0, g.width - 1, g.height - 1}, frame), PanelStatus::ok);
+    EXPECT_EQ(driver.display_on(), PanelStatus::ok);
     return emulator.visible();
 }
 
@@ -30,7 +31,7 @@ TEST_P(EveryPanel, RenderedFrameIsBitIdenticalOnTheGlass) {
     const auto& [panel, rotation] = GetParam();
     const test::PanelCase& c = test::kPanelCases[panel];
     const PanelSpec spec = test::spec_for(c, rotation);
-    ASSERT_FALSE(check_spec(spec));
+    ASSERT_EQ(check_spec(spec), PanelStatus::ok);
     const Geometry g = geometry(spec);
     host::LoadedBody body;
     std::string error;
@@ -105,14 +106,15 @@ TEST(PanelEmulator, Ili9341ModulesShowGramColumnZeroAtTheRight) {
     for (const Controller controller : {Controller::st7789, Controller::ili9341}) {
         const PanelSpec spec = default_spec(controller);
         PanelEmulator emulator(module_for(spec));
-        PanelDriver driver(emulator, spec);
-        ASSERT_FALSE(driver.start());
-        ASSERT_FALSE(driver.display_on());
+        std::vector<std::uint8_t> bus(test::kBusBytes);
+        PanelDriver driver(emulator, spec, bus);
+        ASSERT_EQ(driver.start(), PanelStatus::ok);
+        ASSERT_EQ(driver.display_on(), PanelStatus::ok);
         const auto send = [&](std::uint8_t code, std::vector<std::uint8_t> bytes) {
-            ASSERT_FALSE(emulator.set_line(Line::dc, false));
-            ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{code}));
-            ASSERT_FALSE(emulator.set_line(Line::dc, true));
-            ASSERT_FALSE(emulator.write(bytes));
+            ASSERT_TRUE(emulator.set_line(Line::dc, false));
+            ASSERT_TRUE(emulator.write(std::vector<std::uint8_t>{code}));
+            ASSERT_TRUE(emulator.set_line(Line::dc, true));
+            ASSERT_TRUE(emulator.write(bytes));
         };
         send(cmd::kMadctl, {spec.bgr ? kMadctlBGR : std::uint8_t{0}});
         send(cmd::kColumnSet, {0, 0, 0, 0});
@@ -149,20 +151,20 @@ TEST(PanelEmulator, ChipSelectLessModuleShiftsBytesAfterTheFirstEdge) {
     Module module = module_for(default_spec(Controller::st7789));
     module.chip_select = false;
     PanelEmulator emulator(module);
-    ASSERT_FALSE(emulator.set_line(Line::dc, false));
-    ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{cmd::kSwReset}));
+    ASSERT_TRUE(emulator.set_line(Line::dc, false));
+    ASSERT_TRUE(emulator.write(std::vector<std::uint8_t>{cmd::kSwReset}));
     emulator.delay_us(200000);
-    ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{cmd::kColumnSet}));
+    ASSERT_TRUE(emulator.write(std::vector<std::uint8_t>{cmd::kColumnSet}));
     ASSERT_EQ(emulator.commands().size(), 2u);
     EXPECT_EQ(emulator.commands()[0].code, cmd::kNop);
     EXPECT_EQ(emulator.commands()[1].code, 0x95);
     EXPECT_NE(emulator.violations().back().find("unsupported command 0x95"), std::string::npos);
     // A reset pulse restarts the byte: the next command arrives whole.
-    ASSERT_FALSE(emulator.set_line(Line::reset, false));
+    ASSERT_TRUE(emulator.set_line(Line::reset, false));
     emulator.delay_us(20);
-    ASSERT_FALSE(emulator.set_line(Line::reset, true));
+    ASSERT_TRUE(emulator.set_line(Line::reset, true));
     emulator.delay_us(200000);
-    ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{cmd::kSwReset}));
+    ASSERT_TRUE(emulator.write(std::vector<std::uint8_t>{cmd::kSwReset}));
     EXPECT_EQ(emulator.commands().back().code, cmd::kSwReset);
 }
 
@@ -182,15 +184,16 @@ TEST(PanelEmulator, WrongColourOrderOrInversionShowsOnTheGlass) {
 TEST(PanelEmulator, MemoryWriteWrapsInsideTheWindow) {
     PanelSpec spec = default_spec(Controller::st7789);
     PanelEmulator emulator(module_for(spec));
-    PanelDriver driver(emulator, spec);
-    ASSERT_FALSE(driver.start());
-    ASSERT_FALSE(driver.display_on());
+    std::vector<std::uint8_t> bus(test::kBusBytes);
+    PanelDriver driver(emulator, spec, bus);
+    ASSERT_EQ(driver.start(), PanelStatus::ok);
+    ASSERT_EQ(driver.display_on(), PanelStatus::ok);
     // A 2x2 window at (10, 20) gets 5 pixels: the fifth wraps to the window's first pixel.
     const auto send = [&](std::uint8_t code, std::vector<std::uint8_t> bytes) {
-        ASSERT_FALSE(emulator.set_line(Line::dc, false));
-        ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{code}));
-        ASSERT_FALSE(emulator.set_line(Line::dc, true));
-        ASSERT_FALSE(emulator.write(bytes));
+        ASSERT_TRUE(emulator.set_line(Line::dc, false));
+        ASSERT_TRUE(emulator.write(std::vector<std::uint8_t>{code}));
+        ASSERT_TRUE(emulator.set_line(Line::dc, true));
+        ASSERT_TRUE(emulator.write(bytes));
     };
     send(cmd::kColumnSet, {0, 10, 0, 11});
     send(cmd::kRowSet, {0, 20, 0, 21});

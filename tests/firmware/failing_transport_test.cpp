@@ -28,7 +28,8 @@ RunOutcome run_with_failure(PanelEmulator& emulator, const PanelSpec& spec, int 
     EXPECT_TRUE(loaded);
     test::FailingTransport failing(emulator, fail_at, stays_broken);
     CountingTransport counter(failing, kDefaultSpidevBufsiz);
-    PanelDriver driver(counter, spec);
+    std::vector<std::uint8_t> bus(test::kBusBytes);
+    PanelDriver driver(counter, spec, bus);
     TurningBody frames(body, host::SceneOptions{}, driver.geometry().width, driver.geometry().height, 5 << 16);
     PanelOptions options;
     options.frames = 2;

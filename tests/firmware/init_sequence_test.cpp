@@ -2,9 +2,10 @@
 // the delays (on the emulator's virtual clock), and the emulator's own timing checks.
 #include <gtest/gtest.h>
 
-#include "commands.hpp"
-#include "panel_driver.hpp"
+#include <fxr_panel/commands.hpp>
+#include <fxr_panel/driver.hpp>
 #include "panel_emulator.hpp"
+#include "panel_test_support.hpp"
 
 namespace fxr::panel {
 namespace {
@@ -27,9 +28,10 @@ TEST(InitSequence, St7789CommandsParametersAndDelays) {
     PanelSpec spec = default_spec(Controller::st7789);
     spec.rotation = 3;
     PanelEmulator emulator(module_for(spec));
-    PanelDriver driver(emulator, spec);
-    ASSERT_FALSE(driver.start());
-    ASSERT_FALSE(driver.display_on());
+    std::vector<std::uint8_t> bus(test::kBusBytes);
+    PanelDriver driver(emulator, spec, bus);
+    ASSERT_EQ(driver.start(), PanelStatus::ok);
+    ASSERT_EQ(driver.display_on(), PanelStatus::ok);
     using namespace cmd;
     EXPECT_EQ(codes(emulator), (std::vector<std::uint8_t>{kNop, kSwReset, kSleepOut, kColmod, kMadctl, kInvertOn,
                                                           kNormalOn, kDisplayOn}));
@@ -62,8 +64,9 @@ TEST(InitSequence, St7789CommandsParametersAndDelays) {
 TEST(InitSequence, Ili9341HasNoInversionAndSetsBgr) {
     const PanelSpec spec = default_spec(Controller::ili9341);
     PanelEmulator emulator(module_for(spec));
-    PanelDriver driver(emulator, spec);
-    ASSERT_FALSE(driver.start());
+    std::vector<std::uint8_t> bus(test::kBusBytes);
+    PanelDriver driver(emulator, spec, bus);
+    ASSERT_EQ(driver.start(), PanelStatus::ok);
     using namespace cmd;
     std::vector<std::uint8_t> expected{kNop, kSwReset};
     for (const RegisterWrite& r : kIli9341PowerBlock) expected.push_back(r.code);
@@ -80,8 +83,9 @@ TEST(InitSequence, Ili9341HasNoInversionAndSetsBgr) {
 TEST(InitSequence, Ili9341PowerBlockIsTheKernelDriversValues) {
     const PanelSpec spec = default_spec(Controller::ili9341);
     PanelEmulator emulator(module_for(spec));
-    PanelDriver driver(emulator, spec);
-    ASSERT_FALSE(driver.start());
+    std::vector<std::uint8_t> bus(test::kBusBytes);
+    PanelDriver driver(emulator, spec, bus);
+    ASSERT_EQ(driver.start(), PanelStatus::ok);
     using V = std::vector<std::uint8_t>;
     EXPECT_EQ(emulator.register_value(0xC0), V{0x23});        // power control 1
     EXPECT_EQ(emulator.register_value(0xC1), V{0x10});        // power control 2
@@ -105,8 +109,9 @@ TEST(InitSequence, Ili9341PowerBlockIsTheKernelDriversValues) {
 TEST(InitSequence, St7789GetsNoIli9341Registers) {
     const PanelSpec spec = default_spec(Controller::st7789);
     PanelEmulator emulator(module_for(spec));
-    PanelDriver driver(emulator, spec);
-    ASSERT_FALSE(driver.start());
+    std::vector<std::uint8_t> bus(test::kBusBytes);
+    PanelDriver driver(emulator, spec, bus);
+    ASSERT_EQ(driver.start(), PanelStatus::ok);
     for (const auto& c : emulator.commands()) EXPECT_NE(c.code, 0xC0);
     EXPECT_EQ(emulator.violations(), std::vector<std::string>{});
 }
@@ -114,11 +119,12 @@ TEST(InitSequence, St7789GetsNoIli9341Registers) {
 TEST(InitSequence, StopIsBacklightOffDisplayOffSleepIn) {
     const PanelSpec spec = default_spec(Controller::st7789);
     PanelEmulator emulator(module_for(spec));
-    PanelDriver driver(emulator, spec);
-    ASSERT_FALSE(driver.start());
-    ASSERT_FALSE(driver.display_on());
+    std::vector<std::uint8_t> bus(test::kBusBytes);
+    PanelDriver driver(emulator, spec, bus);
+    ASSERT_EQ(driver.start(), PanelStatus::ok);
+    ASSERT_EQ(driver.display_on(), PanelStatus::ok);
     const std::size_t before = emulator.commands().size();
-    ASSERT_FALSE(driver.stop());
+    ASSERT_EQ(driver.stop(), PanelStatus::ok);
     const auto all = codes(emulator);
     EXPECT_EQ(std::vector<std::uint8_t>(all.begin() + static_cast<std::ptrdiff_t>(before), all.end()),
               (std::vector<std::uint8_t>{cmd::kDisplayOff, cmd::kSleepIn}));
@@ -131,12 +137,12 @@ TEST(InitSequence, StopIsBacklightOffDisplayOffSleepIn) {
 TEST(EmulatorTiming, ReportsMissingDelays) {
     PanelEmulator emulator(module_for(default_spec(Controller::st7789)));
     const auto command = [&](std::uint8_t code) {
-        ASSERT_FALSE(emulator.set_line(Line::dc, false));
-        ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{code}));
+        ASSERT_TRUE(emulator.set_line(Line::dc, false));
+        ASSERT_TRUE(emulator.write(std::vector<std::uint8_t>{code}));
     };
-    ASSERT_FALSE(emulator.set_line(Line::reset, false));
+    ASSERT_TRUE(emulator.set_line(Line::reset, false));
     emulator.delay_us(2);
-    ASSERT_FALSE(emulator.set_line(Line::reset, true));
+    ASSERT_TRUE(emulator.set_line(Line::reset, true));
     command(cmd::kSwReset);
     emulator.delay_us(6000);
     command(cmd::kSleepOut);
@@ -154,13 +160,13 @@ TEST(EmulatorTiming, ReportsMissingDelays) {
 
 TEST(EmulatorTiming, BytesDuringResetAndUnknownCommandsAreReported) {
     PanelEmulator emulator(module_for(default_spec(Controller::st7789)));
-    ASSERT_FALSE(emulator.set_line(Line::reset, false));
-    ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{0x00}));
+    ASSERT_TRUE(emulator.set_line(Line::reset, false));
+    ASSERT_TRUE(emulator.write(std::vector<std::uint8_t>{0x00}));
     emulator.delay_us(200000);
-    ASSERT_FALSE(emulator.set_line(Line::reset, true));
+    ASSERT_TRUE(emulator.set_line(Line::reset, true));
     emulator.delay_us(200000);
-    ASSERT_FALSE(emulator.set_line(Line::dc, false));
-    ASSERT_FALSE(emulator.write(std::vector<std::uint8_t>{0xB2}));
+    ASSERT_TRUE(emulator.set_line(Line::dc, false));
+    ASSERT_TRUE(emulator.write(std::vector<std::uint8_t>{0xB2}));
     ASSERT_EQ(emulator.violations().size(), 2u);
     EXPECT_NE(emulator.violations()[0].find("while RESX is low"), std::string::npos);
     EXPECT_NE(emulator.violations()[1].find("unsupported command 0xB2"), std::string::npos);

@@ -1,15 +1,29 @@
-// Shared by the firmware tests: the panels under test, the expected glass image of a frame, and
-// a transport that fails on purpose.
+// Shared by the firmware tests: the panels under test, the expected glass image of a frame, a
+// transport that fails on purpose, one that records the stream, and a plan as a list.
 #pragma once
 
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
-#include "panel_geometry.hpp"
-#include "transport.hpp"
+#include <fxr_panel/changed_spans.hpp>
+#include <fxr_panel/geometry.hpp>
+#include <fxr_panel/status.hpp>
+
+#include "host_transport.hpp"
+
+namespace fxr::panel {
+
+// gtest prints a status by its name.
+inline void PrintTo(PanelStatus status, std::ostream* out) { *out << status_text(status); }
+
+} // namespace fxr::panel
 
 namespace fxr::panel::test {
+
+// The drivers' bus buffer in the tests: spidev's default bufsiz, as fxr-panel has it.
+inline constexpr std::size_t kBusBytes = 4096;
 
 struct PanelCase {
     Controller controller;
@@ -50,35 +64,97 @@ inline std::vector<std::uint16_t> expected_glass(const std::vector<std::uint16_t
 // Passes everything on to `inner`, but fails the call numbered `fail_at` (writes and line sets
 // counted together from 1; 0: none) and, when `stays_broken`, every write after it (a dead SPI
 // bus whose GPIO lines still work).
-class FailingTransport final : public Transport {
+class FailingTransport final : public HostTransport {
 public:
-    FailingTransport(Transport& inner, int fail_at, bool stays_broken)
+    FailingTransport(HostTransport& inner, int fail_at, bool stays_broken)
         : inner_(inner), fail_at_(fail_at), stays_broken_(stays_broken) {}
 
-    Problem write(std::span<const std::uint8_t> bytes) override {
-        if (auto problem = fail("SPI transfer failed", true)) return problem;
-        return inner_.write(bytes);
+    bool write(std::span<const std::uint8_t> bytes) override {
+        return !fails("SPI transfer failed", true) && inner_.write(bytes);
     }
-    Problem set_line(Line line, bool high) override {
-        if (auto problem = fail("cannot set line", false)) return problem;
-        return inner_.set_line(line, high);
+    bool set_line(Line line, bool high) override {
+        return !fails("cannot set line", false) && inner_.set_line(line, high);
     }
     void delay_us(std::uint32_t microseconds) override { inner_.delay_us(microseconds); }
+    const std::string& failure() const override { return failure_; }
     int calls() const { return calls_; }
 
 private:
-    Problem fail(const char* what, bool is_write) {
+    bool fails(const char* what, bool is_write) {
         ++calls_;
         if (calls_ == fail_at_ || (stays_broken_ && is_write && fail_at_ > 0 && calls_ > fail_at_)) {
-            return std::string(what) + " (injected at call " + std::to_string(calls_) + ")";
+            failure_ = std::string(what) + " (injected at call " + std::to_string(calls_) + ")";
+            return true;
         }
-        return std::nullopt;
+        return false;
     }
 
-    Transport& inner_;
+    HostTransport& inner_;
     int fail_at_;
     bool stays_broken_;
     int calls_ = 0;
+    std::string failure_;
 };
+
+// What a transport was asked, call by call: a write's bytes, a line set, a delay.
+struct BusEvent {
+    enum class Kind : std::uint8_t { write, line, delay } kind;
+    std::vector<std::uint8_t> bytes;  // write
+    Line line = Line::dc;             // line
+    bool high = false;
+    std::uint32_t microseconds = 0;   // delay
+    friend bool operator==(const BusEvent&, const BusEvent&) = default;
+};
+inline std::ostream& operator<<(std::ostream& out, const BusEvent& e) {
+    if (e.kind == BusEvent::Kind::write) return out << "write " << e.bytes.size() << " bytes, first " << int{e.bytes.at(0)};
+    if (e.kind == BusEvent::Kind::line) return out << "line " << int(e.line) << (e.high ? " high" : " low");
+    return out << "delay " << e.microseconds << " us";
+}
+
+// Records every call, then passes it on to `inner`.
+class RecordingTransport final : public HostTransport {
+public:
+    explicit RecordingTransport(HostTransport& inner) : inner_(inner) {}
+
+    bool write(std::span<const std::uint8_t> bytes) override {
+        events.push_back({BusEvent::Kind::write, {bytes.begin(), bytes.end()}});
+        return inner_.write(bytes);
+    }
+    bool set_line(Line line, bool high) override {
+        events.push_back({BusEvent::Kind::line, {}, line, high});
+        return inner_.set_line(line, high);
+    }
+    void delay_us(std::uint32_t microseconds) override {
+        events.push_back({BusEvent::Kind::delay, {}, Line::dc, false, microseconds});
+        inner_.delay_us(microseconds);
+    }
+    const std::string& failure() const override { return inner_.failure(); }
+
+    std::vector<BusEvent> events;
+
+private:
+    HostTransport& inner_;
+};
+
+// The changed-window plan from `shown` to `next` (width x height) as a list, in the order the
+// planner finishes the windows.
+struct UpdatePlan {
+    std::vector<Window> windows;
+    std::size_t bytes = 0;
+};
+inline UpdatePlan plan_of(const std::vector<std::uint16_t>& shown, const std::vector<std::uint16_t>& next, int width) {
+    std::vector<Window> growing(changed_span_entries(width)), still_growing(growing.size());
+    std::vector<SpanRun> runs(growing.size());
+    UpdatePlan plan;
+    const WindowSink sink{&plan.windows, [](void* windows, const Window& w) {
+                              static_cast<std::vector<Window>*>(windows)->push_back(w);
+                              return PanelStatus::ok;
+                          }};
+    PlanTotals totals;
+    const PanelStatus status = plan_changed_windows({shown, next, width}, {growing, still_growing, runs}, &sink, totals);
+    if (status != PanelStatus::ok || totals.windows != plan.windows.size()) plan.windows.clear();
+    plan.bytes = totals.bytes;
+    return plan;
+}
 
 } // namespace fxr::panel::test

@@ -1,4 +1,4 @@
-// libFuzzer target: the panel's changed-window planner (firmware/changed_spans.hpp) on a pair of
+// libFuzzer target: the panel's changed-window planner (fxr_panel/changed_spans.hpp) on a pair of
 // small frames: the first from the input (1 to 32 pixels a side, few distinct colours), the second
 // the first with the input's edits (rectangles and single pixels). Checks: every window inside the
 // frame and holding a changed pixel in its first and last rows; `bytes` the windows' window_bytes
@@ -13,7 +13,7 @@
 
 #include <fuzzer/FuzzedDataProvider.h>
 
-#include "changed_spans.hpp"
+#include <fxr_panel/changed_spans.hpp>
 
 namespace {
 
@@ -60,7 +60,23 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         rectangle = edits == 1 ? std::optional(w) : std::nullopt;
     }
 
-    const fxr::panel::UpdatePlan plan = fxr::panel::plan_changed_windows(f.shown, f.next, f.width, f.height);
+    struct Plan {
+        std::vector<Window> windows;
+        std::size_t bytes = 0;
+    } plan;
+    std::vector<Window> growing(fxr::panel::changed_span_entries(f.width)), still_growing(growing.size());
+    std::vector<fxr::panel::SpanRun> runs(growing.size());
+    const fxr::panel::WindowSink sink{&plan.windows, [](void* windows, const Window& w) {
+                                          static_cast<std::vector<Window>*>(windows)->push_back(w);
+                                          return fxr::panel::PanelStatus::ok;
+                                      }};
+    fxr::panel::PlanTotals totals;
+    if (fxr::panel::plan_changed_windows({f.shown, f.next, f.width}, {growing, still_growing, runs}, &sink, totals) !=
+            fxr::panel::PanelStatus::ok ||
+        totals.windows != plan.windows.size()) {
+        std::abort();  // the scratch is sized by changed_span_entries: always enough
+    }
+    plan.bytes = totals.bytes;
     std::vector<std::uint16_t> updated = f.shown;
     std::size_t bytes = 0;
     for (const Window& w : plan.windows) {

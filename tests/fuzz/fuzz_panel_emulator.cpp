@@ -12,7 +12,8 @@
 
 #include <fuzzer/FuzzedDataProvider.h>
 
-#include "panel_driver.hpp"
+#include <fxr_panel/driver.hpp>
+
 #include "panel_emulator.hpp"
 
 namespace {
@@ -34,7 +35,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     PanelSpec spec = default_spec(input.ConsumeBool() ? Controller::ili9341 : Controller::st7789);
     spec.glass_width = input.ConsumeIntegralInRange(1, kGramColumns);
     spec.glass_height = input.ConsumeIntegralInRange(1, kGramRows);
-    if (check_spec(spec)) std::abort();
+    if (check_spec(spec) != PanelStatus::ok) std::abort();
     Module module = module_for(spec);
     module.chip_select = input.ConsumeBool();
     PanelEmulator emulator(module);
@@ -42,13 +43,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int step = 0; step < 256 && input.remaining_bytes() > 0; ++step) {
         switch (input.ConsumeIntegralInRange(0, 2)) {
         case 0:
-            emulator.set_line(static_cast<Line>(input.ConsumeIntegralInRange(0, 2)), input.ConsumeBool());
+            (void)emulator.set_line(static_cast<Line>(input.ConsumeIntegralInRange(0, 2)), input.ConsumeBool());
             break;
         case 1: emulator.delay_us(input.ConsumeIntegralInRange<std::uint32_t>(0, 200'000)); break;
         default: {
             const std::vector<std::uint8_t> bytes = input.ConsumeBytes<std::uint8_t>(input.ConsumeIntegralInRange<std::size_t>(1, 64));
             written += bytes.size();
-            emulator.write(bytes);
+            (void)emulator.write(bytes);
         }
         }
     }
@@ -57,7 +58,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const PanelEmulator::CommandRecord& c : emulator.commands()) recorded += 1 + c.parameters.size() + c.pixel_bytes;
     if (recorded > written) std::abort();
 
-    PanelDriver driver(emulator, spec);
+    std::vector<std::uint8_t> bus(64);  // a board's size: windows of 256 pixels take several writes
+    PanelDriver driver(emulator, spec, bus);
     const Geometry& g = driver.geometry();
     const int x0 = input.ConsumeIntegralInRange(0, g.width - 1), y0 = input.ConsumeIntegralInRange(0, g.height - 1);
     const Window window{x0, y0, input.ConsumeIntegralInRange(x0, std::min(x0 + 15, g.width - 1)),
@@ -72,7 +74,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             frame[static_cast<std::size_t>(y * g.width + x)] = static_cast<std::uint16_t>(state);
         }
     }
-    if (driver.start() || driver.write_window(window, frame) || driver.display_on()) std::abort();
+    if (driver.start() != PanelStatus::ok || driver.write_window(window, frame) != PanelStatus::ok ||
+        driver.display_on() != PanelStatus::ok) {
+        std::abort();
+    }
     if (!emulator.lit()) std::abort();
     const std::vector<std::uint16_t> glass = checked_glass(emulator, module);
     for (int y = window.y0; y <= window.y1; ++y) {

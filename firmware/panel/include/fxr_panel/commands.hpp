@@ -1,5 +1,5 @@
-// The controller commands the driver and the emulator use. ST7789 and ILI9341 share these codes
-// (MIPI DCS); ILI9341 calls RASET "PASET".
+// The ST7789 / ILI9341 commands the driver (and fxr-panel's emulator) use. The two controllers
+// share these codes (MIPI DCS); ILI9341 calls RASET "PASET".
 #pragma once
 
 #include <cstdint>
@@ -18,7 +18,7 @@ inline constexpr std::uint8_t kDisplayOn = 0x29;
 inline constexpr std::uint8_t kColumnSet = 0x2A;  // CASET: XS, XE, 16-bit big-endian each
 inline constexpr std::uint8_t kRowSet = 0x2B;     // RASET / PASET: YS, YE
 inline constexpr std::uint8_t kMemoryWrite = 0x2C;  // RAMWR: pixels from (XS, YS) on
-inline constexpr std::uint8_t kMadctl = 0x36;     // memory data access control (see panel_geometry.hpp)
+inline constexpr std::uint8_t kMadctl = 0x36;     // memory data access control (see geometry.hpp)
 inline constexpr std::uint8_t kColmod = 0x3A;     // interface pixel format
 
 // COLMOD 0x55: 65K colours on the RGB interface (bits 6:4 = 101) and 16 bits per pixel on the

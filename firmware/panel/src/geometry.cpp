@@ -1,6 +1,4 @@
-#include "panel_geometry.hpp"
-
-#include <string>
+#include <fxr_panel/geometry.hpp>
 
 namespace fxr::panel {
 
@@ -40,26 +38,24 @@ Geometry geometry(const PanelSpec& spec) {
     return g;
 }
 
-Problem check_spec(const PanelSpec& spec) {
-    if (spec.rotation < 0 || spec.rotation > 3) return "rotation must be 0, 1, 2 or 3";
+std::array<int, 2> gram_extent(const PanelSpec& spec) {
+    const bool turned = (spec.rotation & 1) != 0;
+    return turned ? std::array{kGramRows, kGramColumns} : std::array{kGramColumns, kGramRows};
+}
+
+PanelStatus check_spec(const PanelSpec& spec) {
+    if (spec.rotation < 0 || spec.rotation > 3) return PanelStatus::bad_rotation;
     if (spec.glass_width < 1 || spec.glass_width > kGramColumns || spec.glass_height < 1 ||
         spec.glass_height > kGramRows) {
-        return "panel size " + std::to_string(spec.glass_width) + "x" + std::to_string(spec.glass_height) +
-               " does not fit the controller's 240x320 memory (give the native portrait size, e.g. 240x320, and "
-               "--rotation 1 for landscape)";
+        return PanelStatus::glass_too_large;
     }
     const Geometry g = geometry(spec);
-    const bool turned = (spec.rotation & 1) != 0;
-    const int column_limit = turned ? kGramRows : kGramColumns;  // logical address ranges after MV
-    const int row_limit = turned ? kGramColumns : kGramRows;
+    const auto [column_limit, row_limit] = gram_extent(spec);
     if (g.column_offset < 0 || g.row_offset < 0 || g.column_offset + g.width > column_limit ||
         g.row_offset + g.height > row_limit) {
-        return "offset " + std::to_string(g.column_offset) + "," + std::to_string(g.row_offset) +
-               " puts the " + std::to_string(g.width) + "x" + std::to_string(g.height) +
-               " frame outside the controller's memory (" + std::to_string(column_limit) + "x" +
-               std::to_string(row_limit) + " in this rotation)";
+        return PanelStatus::offset_outside_memory;
     }
-    return std::nullopt;
+    return PanelStatus::ok;
 }
 
 } // namespace fxr::panel

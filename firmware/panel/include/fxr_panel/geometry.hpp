@@ -1,4 +1,4 @@
-// What the driver needs to know about a module: controller, visible glass, rotation, colour order
+// The ST7789 / ILI9341 module: what the driver needs to know about it: controller, visible glass, rotation, colour order
 // and inversion; and what follows from it: the frame size, MADCTL and the GRAM offsets.
 #pragma once
 
@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-#include "transport.hpp"
+#include <fxr_panel/status.hpp>
 
 namespace fxr::panel {
 
@@ -61,8 +61,12 @@ std::uint8_t madctl_order(Controller controller, int rotation);
 // glass 80 rows in rotation 2 and 80 columns in rotation 3, none for 240x320.
 Geometry geometry(const PanelSpec& spec);
 
-// A message if the spec cannot work: a glass larger than GRAM, a rotation outside 0..3, or an
-// offset that puts the frame outside GRAM.
-Problem check_spec(const PanelSpec& spec);
+// Whether the spec can work: bad_rotation (outside 0..3), glass_too_large (larger than GRAM, or
+// empty), offset_outside_memory (the frame at its offset leaves GRAM's address range in this
+// rotation: gram_extent()), or ok.
+PanelStatus check_spec(const PanelSpec& spec);
+
+// GRAM's logical columns x rows as CASET / RASET address them in the spec's rotation (MV exchanges them).
+std::array<int, 2> gram_extent(const PanelSpec& spec);
 
 } // namespace fxr::panel
