@@ -12,13 +12,18 @@ TurningBody::TurningBody(const host::LoadedBody& body, const host::SceneOptions&
       intensities_(intensity_entries(body.vertex_count(), scene.scene.lighting)), screen_(body.vertex_count()),
       drawn_faces_(drawn_face_words(body.body().triangles.size())) {}
 
-Problem TurningBody::render(std::uint64_t frame_index) {
+Scene TurningBody::scene_at(std::uint64_t frame_index) const {
     // The angle k * step reduced modulo 360 degrees (Q16.16) before it could overflow.
     constexpr std::int64_t kFullTurnQ16 = std::int64_t{360} << 16;
     const std::int64_t angle = static_cast<std::int64_t>(frame_index % static_cast<std::uint64_t>(kFullTurnQ16)) *
                                turn_deg_q16_ % kFullTurnQ16;
     Scene scene = scene_;
     scene.camera = orbited(scene_.camera, Q16{static_cast<std::int32_t>(angle)});
+    return scene;
+}
+
+Problem TurningBody::render(std::uint64_t frame_index) {
+    const Scene scene = scene_at(frame_index);
     Rgb565Target target{pixels_, depth_, width_, height_, &palette_, kEveryRow, background_};
     target.clear();
     RenderStats stats{};

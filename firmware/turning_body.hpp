@@ -21,6 +21,8 @@ public:
                 std::int32_t turn_deg_q16);
 
     Problem render(std::uint64_t frame_index);
+    // Frame k's scene: the eye orbited by k times the turn step.
+    Scene scene_at(std::uint64_t frame_index) const;
     std::span<const std::uint16_t> pixels() const { return pixels_; }
 
 private:

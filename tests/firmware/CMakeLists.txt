@@ -1,6 +1,9 @@
-# Tests of the board firmware: the drivers on the panel emulator, changed spans, settings, the
-# spidev/gpiod errors that need no hardware, the CLI, and the libgpiod 2.x build.
+# Tests of the board firmware: the drivers on the panel emulator, their byte stream against the
+# datasheets, bands straight from the core to the panel, changed spans, settings, the spidev/gpiod
+# errors that need no hardware, the CLI, and the libgpiod 2.x build.
 add_executable(fxr_panel_tests
+    band_stream_test.cpp
+    byte_stream_test.cpp
     emulator_stream_test.cpp
     init_sequence_test.cpp
     failing_transport_test.cpp
