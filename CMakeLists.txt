@@ -54,6 +54,9 @@ if(FXR_FUZZ)
     add_subdirectory(tests/fuzz)
 elseif(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND PROJECT_IS_TOP_LEVEL)
     add_subdirectory(examples/bare_metal)  # the core and a whole bare-metal program
+    if(FXR_PANEL_DRIVERS)
+        add_subdirectory(examples/bare_metal_panel)  # the same with the panel drivers
+    endif()
 elseif(NOT FXR_CORE_ONLY)
     add_subdirectory(host/platform)  # fxr_platform: what the CLI and the panel program share
     if(FXR_HOST_PROGRAMS)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# The integer rule, checked on the real target: builds fxr_core for an FPU-less Cortex-M0+ and fails
-# if the library needs any soft-float helper, heap function or exception/RTTI runtime.
+# The integer rule, checked on the real target: builds fxr_core and the panel drivers (fxr::panel)
+# for an FPU-less Cortex-M0+ and fails if either library needs any soft-float helper, heap function
+# or exception/RTTI runtime, or if a bare-metal example does not link without a C++ runtime.
 #
 #   check_core_symbols.sh SOURCE_DIR WORK_DIR [CMAKE_ARG...]   build the core into WORK_DIR, check it
 #   check_core_symbols.sh --objects FILE...                    check given objects/archives only
@@ -108,9 +109,12 @@ main() {
     # by itself, and the example links without a C++ runtime.
     "$cmake" -S "$src" -B "$work" "${gen[@]}" --toolchain "$toolchain" "$@" ||
         die "configuring for Cortex-M0+ with the toolchain file alone failed"
-    "$cmake" --build "$work" || die "building the core and examples/bare_metal for Cortex-M0+ failed"
-    [ -f "$work/examples/bare_metal/fxr_bare_metal.elf" ] || die "no examples/bare_metal/fxr_bare_metal.elf was linked"
-    check_objects "$work/src/libfxr.a"
+    "$cmake" --build "$work" || die "building the core, the panel drivers and the bare-metal examples for Cortex-M0+ failed"
+    local elf
+    for elf in bare_metal/fxr_bare_metal bare_metal_panel/fxr_bare_metal_panel; do
+        [ -f "$work/examples/$elf.elf" ] || die "no examples/$elf.elf was linked"
+    done
+    check_objects "$work/src/libfxr.a" "$work/firmware/panel/libfxr_panel.a"
 }
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then main "$@"; fi

@@ -1,7 +1,7 @@
 // fxr on a microcontroller with 64 KB of RAM and no operating system: the baked teapot turning in
 // front of the eye, each frame rendered in 16-row bands (Gouraud into RGB565) and each band pushed
-// to a display's data register as it is finished: the frame never exists in RAM. Vector table and
-// start-up included, so this file and cortex_m.ld are a whole program for any Cortex-M; built by
+// to a display's data register as it is finished: the frame never exists in RAM. With startup.cpp
+// (vector table and reset handler) and cortex_m.ld a whole program for any Cortex-M; built by
 // the top-level CMakeLists.txt on a bare-metal toolchain (toolchain/arm-none-eabi-*.cmake), where
 // `arm-none-eabi-size -A` gives the code size of the configuration (README: the size table).
 #include <cstdint>
@@ -45,25 +45,3 @@ int main() {
         }
     }
 }
-
-// ---- start-up: the vector table, and a reset handler that sets up C++'s memory ----
-
-extern "C" {
-extern std::uint32_t __data_load[], __data_start[], __data_end[], __bss_start[], __bss_end[], __stack_top[];
-extern void (*__init_array_start[])();
-extern void (*__init_array_end[])();
-[[noreturn]] void reset_handler();
-}
-
-void reset_handler() {
-    for (std::uint32_t *from = __data_load, *to = __data_start; to < __data_end;) *to++ = *from++;
-    for (std::uint32_t* word = __bss_start; word < __bss_end;) *word++ = 0;
-    for (void (**constructor)() = __init_array_start; constructor < __init_array_end; ++constructor) (*constructor)();
-    main();
-    for (;;) {
-    }
-}
-
-// The initial stack pointer and the reset vector; the other exceptions are not enabled.
-extern "C" [[gnu::section(".vectors"), gnu::used]] constinit const void* const vector_table[2] = {
-    __stack_top, reinterpret_cast<const void*>(&reset_handler)};

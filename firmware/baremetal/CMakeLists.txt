@@ -39,7 +39,9 @@ set(FXR_WARNING_FLAGS -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow $<$<
 # (addr2line). Debug information changes no instruction.
 add_compile_options(-g)
 # The core as a program adds it: the repository's top level inside this project builds fxr::core
-# alone (not the top-level project, and a Generic system).
+# alone (not the top-level project, and a Generic system), and the panel drivers (fxr::panel) for
+# the programs that drive a display (tests/cross checks their symbols in this build).
+set(FXR_PANEL_DRIVERS ON)
 add_subdirectory(${_fxr_root} ${CMAKE_CURRENT_BINARY_DIR}/fxr)
 
 # baked_bodies.hpp: one #include and one table entry per baked header.

@@ -9,6 +9,8 @@
 #   cross_build_m3, cross_m3_frames        the Cortex-M3 program under qemu-system-arm: its frames'
 #                                          hashes against the host's
 #   cross_m3_divisions                     its 64-bit division calls: from make_view alone
+#   cross_m3_panel_symbols                 the panel drivers as that build compiled them: no heap,
+#                                          exceptions/RTTI or soft float
 #   bake_cli, Baked.* ...                  `fxr bake`: the CLI, and baked headers compiled in
 # A missing cross compiler or qemu makes the cross tests FAIL with what to install, not pass.
 if(CMAKE_CROSSCOMPILING)
@@ -81,3 +83,4 @@ endforeach()
 fxr_cross_fixture(m3 arm-none-eabi-g++ qemu-system-arm $<TARGET_FILE:fxr>)
 fxr_cross_run(cross_m3_frames m3 60 frames $<TARGET_FILE:fxr> $<TARGET_FILE:fxr_ppm_hash>)
 fxr_cross_run(cross_m3_divisions m3 60 divisions)
+fxr_cross_run(cross_m3_panel_symbols m3 60 panel_symbols)

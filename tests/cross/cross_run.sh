@@ -5,6 +5,8 @@
 #                                    writes it (the golden cases and 200 random scenes, with bands)
 #   m3 frames HOST_FXR PPM_HASH      the Cortex-M3 program under qemu-system-arm -M mps2-an385: each
 #                                    frame's hash and drawn faces as `fxr render --preset bench`'s
+#   m3 panel_symbols                 the panel drivers (fxr::panel) as the M3 build compiled them: no
+#                                    heap, exception/RTTI or soft-float symbol (check_core_symbols.sh)
 #   m3 divisions                     the program's calls of libgcc's 64-bit division (a library call
 #                                    of ~70-150 instructions on every Cortex-M): from make_view alone,
 #                                    once per frame; none per vertex, triangle or pixel
@@ -18,6 +20,12 @@ shift 4
 build=$work/build
 fail() { echo "FAIL: $arch $what: $*"; exit 1; }
 install_hint="install them (as root) with: bash $source_dir/scripts/install-deps.sh"
+
+if [ "$arch" = m3 ] && [ "$what" = panel_symbols ]; then
+    bash "$source_dir/tests/check_core_symbols.sh" --objects "$build/fxr/firmware/panel/libfxr_panel.a" ||
+        fail "fxr::panel breaks the bare-metal rules on the Cortex-M3"
+    exit 0
+fi
 
 if [ "$arch" = m3 ] && [ "$what" = divisions ]; then
     command -v arm-none-eabi-objdump >/dev/null || fail "arm-none-eabi-objdump not found (binutils-arm-none-eabi); $install_hint"
