@@ -25,9 +25,9 @@ PanelStatus FrameSender::begin_frame() {
                                     scratch.still_growing.size() < entries || scratch.runs.size() < entries)) {
         return failed(PanelStatus::storage_too_small);
     }
-    const bool refresh_due = full_refresh_every_ > 0 &&
-                             frames_sent_ % static_cast<std::uint64_t>(full_refresh_every_) == 0;
-    ++frames_sent_;
+    // Frames 0, K, 2K, ...: counted down, no division (a 64-bit one is a library call on Cortex-M).
+    const bool refresh_due = full_refresh_every_ > 0 && frames_to_refresh_ == 0;
+    frames_to_refresh_ = frames_to_refresh_ == 0 ? full_refresh_every_ - 1 : frames_to_refresh_ - 1;
     full_ = !shown_valid_ || refresh_due;
     in_frame_ = true;
     next_row_ = 0;

@@ -59,7 +59,7 @@ private:
     PanelDriver& driver_;
     int full_refresh_every_;
     SenderStorage storage_;
-    std::uint64_t frames_sent_ = 0;
+    int frames_to_refresh_ = 0;  // frames before the next refresh is due (0: this one)
     bool shown_valid_ = false;  // storage_.shown holds what GRAM holds
     bool in_frame_ = false;
     bool full_ = false;         // this frame goes whole
