@@ -8,6 +8,7 @@
 #include "loaded_body.hpp"
 #include <fxr_panel/driver.hpp>
 #include "panel_emulator.hpp"
+#include "panel_messages.hpp"
 #include "panel_test_support.hpp"
 #include "turning_body.hpp"
 
@@ -73,6 +74,29 @@ TEST(PanelGeometry, OffsetsOf240x240GlassInRotations2And3) {
         spec.rotation = r;
         EXPECT_EQ(geometry(spec).column_offset, expected[r][0]) << r;
         EXPECT_EQ(geometry(spec).row_offset, expected[r][1]) << r;
+    }
+}
+
+// check_spec's verdicts, and fxr-panel's messages for them (with the spec's numbers).
+TEST(PanelGeometry, SpecsThatCannotWorkAreNamed) {
+    PanelSpec spec = default_spec(Controller::st7789);
+    EXPECT_EQ(check_spec(spec), PanelStatus::ok);
+    EXPECT_EQ(spec_problem(spec), std::nullopt);
+    spec.rotation = 4;
+    EXPECT_EQ(check_spec(spec), PanelStatus::bad_rotation);
+    spec.rotation = 2;
+    spec.offset = std::array{0, 81};  // 81 + 240 rows > GRAM's 320
+    EXPECT_EQ(check_spec(spec), PanelStatus::offset_outside_memory);
+    EXPECT_EQ(spec_problem(spec), "offset 0,81 puts the 240x240 frame outside the controller's memory (240x320 in this rotation)");
+    spec.offset = std::array{0, 80};
+    EXPECT_EQ(check_spec(spec), PanelStatus::ok);
+    spec.glass_width = 241;
+    EXPECT_EQ(check_spec(spec), PanelStatus::glass_too_large);
+    EXPECT_NE(spec_problem(spec)->find("panel size 241x240 does not fit"), std::string::npos);
+    spec.glass_width = 0;
+    EXPECT_EQ(check_spec(spec), PanelStatus::glass_too_large);
+    for (int s = 0; s <= static_cast<int>(PanelStatus::rows_out_of_order); ++s) {
+        EXPECT_STRNE(status_text(static_cast<PanelStatus>(s)), "unknown status") << s;
     }
 }
 
