@@ -5,6 +5,7 @@ find_package(benchmark REQUIRED)
 add_library(fxr_bench_support STATIC
     float_view.cpp
     float_renderer.cpp
+    float_body.cpp
     uv_sphere.cpp
     bench_body.cpp
     bench_frame.cpp
@@ -13,6 +14,10 @@ target_include_directories(fxr_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fxr_bench_support PUBLIC fxr_host PRIVATE fxr_warnings)
 # As a float build for an MCU is compiled: sqrtf and lrintf become single instructions.
 target_compile_options(fxr_bench_support PRIVATE -fno-math-errno)
+
+# The twin's body as a header for firmware/baremetal's twin program (bench/arm_counts.sh bakes it).
+add_executable(fxr_bake_twin bake_twin_body.cpp)
+target_link_libraries(fxr_bake_twin PRIVATE fxr_bench_support fxr_warnings)
 
 # The console report with the ratios of one run.
 add_library(fxr_bench_report STATIC ratio_reporter.cpp)

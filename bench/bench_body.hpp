@@ -6,7 +6,7 @@
 #include <string>
 #include <string_view>
 
-#include "float_renderer.hpp"
+#include "float_body.hpp"
 #include "loaded_body.hpp"
 #include "reference.hpp"
 
@@ -25,7 +25,7 @@ struct BenchBody {
     std::string name;
     host::LoadedBody core;
     host::ReferenceBody reference;
-    FloatBody twin;
+    FloatBodyStorage twin;
     std::size_t vertices() const { return core.vertex_count(); }
     std::size_t triangles() const { return core.body().triangles.size(); }
 };

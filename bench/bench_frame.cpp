@@ -38,7 +38,7 @@ Status BenchFrame::render_core(RenderStats& stats) {
 }
 
 Status BenchFrame::render_twin(RenderStats& stats) {
-    return render_float(body_.twin, options_.scene, {twin_screen_, twin_intensity_}, twin_target_, stats);
+    return render_float(body_.twin.view(), options_.scene, {twin_screen_, twin_intensity_}, twin_target_, stats);
 }
 
 Status BenchFrame::render_glm(host::ReferenceFrame& frame) const {

@@ -10,8 +10,6 @@
 namespace fxr::bench {
 namespace {
 
-Float3 to_float(const glm::dvec3& v) { return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)}; }
-
 float dot(const Float3& a, const Float3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 Float3 sub(const Float3& a, const Float3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
 Float3 unit_or_zero(const Float3& v) {
@@ -57,18 +55,6 @@ Float3 centroid(const Float3& a, const Float3& b, const Float3& c) {
 }
 
 } // namespace
-
-FloatBody make_float_body(const host::ReferenceBody& body) {
-    FloatBody out;
-    for (const glm::dvec3& p : body.positions) out.positions.push_back(to_float(p));
-    for (const glm::dvec3& n : body.face_normals) out.face_normals.push_back(to_float(n));
-    for (const glm::dvec3& n : body.vertex_normals) out.vertex_normals.push_back(to_float(n));
-    out.triangles = body.triangles;
-    const auto q16 = [](std::int32_t v) { return static_cast<float>(v) * (1.0f / 65536.0f); };
-    out.bounds_centre = {q16(body.bounds.centre.x), q16(body.bounds.centre.y), q16(body.bounds.centre.z)};
-    out.bounds_radius = q16(body.bounds.radius_q16);
-    return out;
-}
 
 template <typename Target>
 Status render_float(const FloatBody& body, const Scene& scene, const FloatScratch& scratch, Target& target,

@@ -18,12 +18,13 @@
 // (tests/bench/float_renderer_test.cpp pins how nearly).
 #pragma once
 
+//
+// It needs no host library (no GLM, no heap): firmware/baremetal builds it for the Cortex-M too,
+// with a body baked by bench/bake_twin_body.cpp; the host makes its bodies with float_body.hpp.
 #include <cstdint>
 #include <span>
-#include <vector>
 
-#include "mesh/raw_mesh.hpp"
-#include "reference.hpp"
+#include <fxr/body.hpp>
 #include <fxr/render.hpp>
 #include <fxr/status.hpp>
 
@@ -34,18 +35,16 @@ struct Float3 {
 };
 
 // A body ready for the twin: the same placement (6.2), triangles and normals (4.9, 6.4) as the
-// core's, in float.
+// core's, in float, in the caller's storage (float_body.hpp's FloatBodyStorage on the host, arrays
+// in flash on a board).
 struct FloatBody {
-    std::vector<Float3> positions;      // placed in [-1,1]
-    std::vector<Triangle> triangles;
-    std::vector<Float3> face_normals;   // unit; zero for degenerate faces
-    std::vector<Float3> vertex_normals; // unit; zero where the face normals cancel
-    Float3 bounds_centre{0, 0, 0};      // the core body's sphere (Body::bounds): depth and the fit
+    std::span<const Float3> positions;      // placed in [-1,1]
+    std::span<const Triangle> triangles;
+    std::span<const Float3> face_normals;   // unit; zero for degenerate faces
+    std::span<const Float3> vertex_normals; // unit; zero where the face normals cancel
+    Float3 bounds_centre{0, 0, 0};          // the core body's sphere (Body::bounds): depth and the fit
     float bounds_radius = 1.7320508f;
 };
-
-// From the GLM reference's body (placement and normals in double), each value rounded to float.
-FloatBody make_float_body(const host::ReferenceBody& body);
 
 struct FloatScreenVertex {
     std::int32_t x_q8;  // 24.8 pixels, x right (as the core's ScreenVertex)

@@ -35,7 +35,7 @@ cmake_path(GET _fxr_firmware_dir PARENT_PATH _fxr_root)
 # The warnings of the project's own code (the core applies them itself).
 set(FXR_WARNING_FLAGS -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow $<$<BOOL:${FXR_WERROR}>:-Werror>)
 
-# -g everywhere, core included: count_m3.sh names the source line of each 64-bit division call
+# -g everywhere, core included: bench/arm_counts.sh names the source line of each 64-bit division call
 # (addr2line). Debug information changes no instruction.
 add_compile_options(-g)
 # The core as a program adds it: the repository's top level inside this project builds fxr::core
@@ -46,11 +46,13 @@ add_subdirectory(${_fxr_root} ${CMAKE_CURRENT_BINARY_DIR}/fxr)
 set(FXR_BAKED_INCLUDES "")
 set(FXR_BAKED_ENTRIES "")
 set(_fxr_counts "")
+set(_fxr_core_names "")
 foreach(_fxr_header IN LISTS FXR_BODY_HEADERS)
     if(NOT IS_ABSOLUTE ${_fxr_header} OR NOT EXISTS ${_fxr_header})
         message(FATAL_ERROR "FXR_BODY_HEADERS: ${_fxr_header} is not the absolute path of a file")
     endif()
     get_filename_component(_fxr_name ${_fxr_header} NAME_WE)
+    list(APPEND _fxr_core_names ${_fxr_name})
     string(APPEND FXR_BAKED_INCLUDES "#include \"${_fxr_header}\"\n")
     string(APPEND FXR_BAKED_ENTRIES "    {\"${_fxr_name}\", &fxr::baked::${_fxr_name}::body},\n")
     list(APPEND _fxr_counts "fxr::baked::${_fxr_name}::vertex_count")
@@ -60,16 +62,56 @@ list(JOIN _fxr_counts ", " FXR_BAKED_VERTEX_COUNTS)
 list(JOIN _fxr_triangle_counts ", " FXR_BAKED_TRIANGLE_COUNTS)
 configure_file(baked_bodies.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/baked_bodies.hpp @ONLY)
 
-add_executable(fxr-m3 startup.cpp semihosting.cpp main.cpp)
-set_target_properties(fxr-m3 PROPERTIES SUFFIX .elf)
-target_include_directories(fxr-m3 PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${_fxr_root}/tests/integration)
-target_link_options(fxr-m3 PRIVATE -T ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385.ld
-                    -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/fxr-m3.map)
-set_target_properties(fxr-m3 PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385.ld)
-# Linked without libstdc++ (-nodefaultlibs): the program and the core use no exceptions, RTTI,
+# The programs link without libstdc++ (-nodefaultlibs): they and the core use no exceptions, RTTI,
 # heap or iostreams, so no C++ runtime is needed; newlib's libc gives memcpy/memset and libgcc the
-# 64-bit division helpers. Debian's arm-none-eabi libstdc++.a is a package of its own
-# (libstdc++-arm-none-eabi-newlib, 1.5 GB installed) that a firmware build need not install.
-target_link_options(fxr-m3 PRIVATE -nodefaultlibs)
-target_compile_options(fxr-m3 PRIVATE ${FXR_WARNING_FLAGS})
-target_link_libraries(fxr-m3 PRIVATE fxr::core c gcc)
+# 64-bit division helpers (and, for the soft-float twin, the float ones). Debian's arm-none-eabi
+# libstdc++.a is a package of its own (libstdc++-arm-none-eabi-newlib, 1.5 GB installed) that a
+# firmware build need not install.
+function(fxr_baremetal_program target)
+    add_executable(${target} startup.cpp semihosting.cpp frame_report.cpp ${ARGN})
+    set_target_properties(${target} PROPERTIES SUFFIX .elf LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385.ld)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${_fxr_root}/tests/integration)
+    target_link_options(${target} PRIVATE -T ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385.ld
+                        -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${target}.map -nodefaultlibs)
+    target_compile_options(${target} PRIVATE ${FXR_WARNING_FLAGS})
+endfunction()
+
+# fxr-m3.elf, the core's program: its figures are the soft-float ABI's (the core has no float), so a
+# hard-float build (FXR_ARM_FLOAT_ABI=hard, for the twin) leaves it out.
+if(NOT FXR_ARM_FLOAT_ABI STREQUAL "hard")
+    fxr_baremetal_program(fxr-m3 main.cpp)
+    target_link_libraries(fxr-m3 PRIVATE fxr::core c gcc)
+endif()
+
+# fxr-twin.elf, the bench's float twin (bench/float_renderer.hpp) on the same board, when
+# FXR_TWIN_HEADERS names bodies baked by bench's fxr_bake_twin (each also in FXR_BODY_HEADERS: the
+# core's body, for `compare`). Compiled as the host's twin is (-fno-math-errno: sqrtf one
+# instruction with an FPU); newlib's libm for what stays a call (lrintf, tanf, fmaxf).
+set(FXR_TWIN_HEADERS "" CACHE STRING "Headers written by bench's `fxr_bake_twin MODEL.obj NAME.h NAME`, separated by ';'")
+if(FXR_TWIN_HEADERS)
+    set(FXR_TWIN_INCLUDES "")
+    set(FXR_TWIN_ENTRIES "")
+    set(_fxr_twin_counts "")
+    set(_fxr_twin_triangle_counts "")
+    foreach(_fxr_header IN LISTS FXR_TWIN_HEADERS)
+        if(NOT IS_ABSOLUTE ${_fxr_header} OR NOT EXISTS ${_fxr_header})
+            message(FATAL_ERROR "FXR_TWIN_HEADERS: ${_fxr_header} is not the absolute path of a file")
+        endif()
+        get_filename_component(_fxr_name ${_fxr_header} NAME_WE)
+        if(NOT _fxr_name IN_LIST _fxr_core_names)
+            message(FATAL_ERROR "FXR_TWIN_HEADERS: ${_fxr_header} has no core body of its name in FXR_BODY_HEADERS")
+        endif()
+        string(APPEND FXR_TWIN_INCLUDES "#include \"${_fxr_header}\"\n")
+        string(APPEND FXR_TWIN_ENTRIES
+               "    {\"${_fxr_name}\", &fxr::baked_twin::${_fxr_name}::body, &fxr::baked::${_fxr_name}::body},\n")
+        list(APPEND _fxr_twin_counts "std::size(fxr::baked_twin::${_fxr_name}::positions)")
+        list(APPEND _fxr_twin_triangle_counts "std::size(fxr::baked_twin::${_fxr_name}::triangles)")
+    endforeach()
+    list(JOIN _fxr_twin_counts ", " FXR_TWIN_VERTEX_COUNTS)
+    list(JOIN _fxr_twin_triangle_counts ", " FXR_TWIN_TRIANGLE_COUNTS)
+    configure_file(baked_twin_bodies.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/baked_twin_bodies.hpp @ONLY)
+    fxr_baremetal_program(fxr-twin twin_main.cpp ${_fxr_root}/bench/float_renderer.cpp ${_fxr_root}/bench/float_view.cpp)
+    target_include_directories(fxr-twin PRIVATE ${_fxr_root}/bench)
+    target_compile_options(fxr-twin PRIVATE -fno-math-errno)
+    target_link_libraries(fxr-twin PRIVATE fxr::core m c gcc)
+endif()

@@ -1,29 +1,73 @@
 #!/usr/bin/env bash
-# Bakes the bunny and the teddy with the host's `fxr bake` and builds the Cortex-M3 program with
-# them (Release, FXR_WERROR=ON): BUILD_DIR/fxr-m3.elf, the baked headers in BUILD_DIR/bodies/.
+# Bakes bodies with the host's `fxr bake` (and, for the float twin, bench's fxr_bake_twin) and
+# builds the Cortex-M programs with them (Release, FXR_WERROR=ON): BUILD_DIR/fxr-m3.elf (the core)
+# and BUILD_DIR/fxr-twin.elf (the twin), the baked headers in BUILD_DIR/bodies/. A header is
+# replaced only when its text changes, so a second build with the same bodies compiles nothing.
 # Usage: firmware/baremetal/build_m3.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
-# build/m3; CMAKE: the cmake to use; FXR_ARM_CPU: cortex-m3 (default), cortex-m0plus or
-# cortex-m4). Used by count_m3.sh and tests/cross/cross_build.sh.
+# build/m3). Environment:
+#   FXR_BODIES         bodies to bake, of kocka teddy bunny cow frog (default "bunny teddy")
+#   FXR_PROGRAMS       what to build: fxr-m3 and/or fxr-twin (default fxr-m3)
+#   FXR_TWIN_BAKER     bench's fxr_bake_twin, for fxr-twin (default: beside fxr, bench/fxr_bake_twin)
+#   FXR_ARM_CPU        cortex-m3 (default), cortex-m0plus or cortex-m4
+#   FXR_ARM_FLOAT_ABI  soft (default), or hard (cortex-m4 with its FPU; fxr-twin only)
+#   CMAKE              the cmake to use
+# Used by bench/arm_counts.sh and tests/cross/cross_build.sh.
 set -euo pipefail
 root=$(realpath "$(dirname "$0")/../..")
 fxr=$(realpath "${1:-$root/build/release/fxr}")
 build=$(realpath -m "${2:-$root/build/m3}")
 cmake=${CMAKE:-cmake}
+programs=${FXR_PROGRAMS:-fxr-m3}
 [ -x "$fxr" ] || { echo "build_m3.sh: $fxr is not an executable fxr (build the host first)" >&2; exit 1; }
 command -v arm-none-eabi-g++ >/dev/null || {
     echo "build_m3.sh: arm-none-eabi-g++ not found: as root, bash $root/scripts/install-deps.sh" >&2
     exit 1
 }
-
-mkdir -p "$build/bodies"
-headers=()
-for entry in bunny=real/bunny.obj teddy=fer/teddy.obj; do
-    name=${entry%%=*}
-    "$fxr" bake "$root/tests/data/models/${entry#*=}" -o "$build/bodies/$name.h" --name "$name" >/dev/null
-    headers+=("$build/bodies/$name.h")
+twin=false
+for program in $programs; do
+    case $program in
+        fxr-m3) ;;
+        fxr-twin) twin=true ;;
+        *) echo "build_m3.sh: FXR_PROGRAMS: unknown program '$program' (fxr-m3, fxr-twin)" >&2; exit 2 ;;
+    esac
 done
-header_list=$(IFS=';'; echo "${headers[*]}")
+baker=${FXR_TWIN_BAKER:-$(dirname "$fxr")/bench/fxr_bake_twin}
+if $twin && [ ! -x "$baker" ]; then
+    echo "build_m3.sh: $baker is not bench's fxr_bake_twin (cmake --build build/release --target fxr_bake_twin)" >&2
+    exit 1
+fi
+
+# Runs a baking command that writes HEADER.new, then keeps the old HEADER when the text is the same.
+bake() {
+    local header=$1
+    shift
+    "$@" >/dev/null
+    if cmp -s "$header.new" "$header"; then rm -f "$header.new"; else mv -f "$header.new" "$header"; fi
+}
+mkdir -p "$build/bodies/core" "$build/bodies/twin"
+core_headers=() twin_headers=()
+for name in ${FXR_BODIES:-bunny teddy}; do
+    case $name in
+        kocka | teddy | frog) model=$root/tests/data/models/fer/$name.obj ;;
+        bunny | cow) model=$root/tests/data/models/real/$name.obj ;;
+        *) echo "build_m3.sh: FXR_BODIES: unknown body '$name' (kocka teddy bunny cow frog)" >&2; exit 2 ;;
+    esac
+    # As the bench scene (`fxr render --preset bench`) prepares them: open parts one-sided.
+    header=$build/bodies/core/$name.h
+    bake "$header" "$fxr" bake "$model" -o "$header.new" --name "$name" --open one-sided
+    core_headers+=("$header")
+    if $twin; then
+        header=$build/bodies/twin/$name.h
+        bake "$header" "$baker" "$model" "$header.new" "$name"
+        twin_headers+=("$header")
+    fi
+done
+joined() { local IFS=';'; echo "$*"; }
 "$cmake" -S "$root/firmware/baremetal" -B "$build" -G Ninja --toolchain "$root/toolchain/arm-none-eabi-cortex-m3.cmake" \
-    -DFXR_ARM_CPU="${FXR_ARM_CPU:-cortex-m3}" -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DFXR_TARGET_GRAY8=OFF -DFXR_BODY_HEADERS="$header_list" >"$build/configure.log" ||
+    -DFXR_ARM_CPU="${FXR_ARM_CPU:-cortex-m3}" -DFXR_ARM_FLOAT_ABI="${FXR_ARM_FLOAT_ABI:-soft}" -DFXR_WERROR=ON \
+    -DFXR_RECORD_LINK_INPUTS=ON -DFXR_TARGET_GRAY8=OFF -DFXR_BODY_HEADERS="$(joined "${core_headers[@]}")" \
+    -DFXR_TWIN_HEADERS="$(joined "${twin_headers[@]}")" >"$build/configure.log" ||
     { tail -n 30 "$build/configure.log" >&2; exit 1; }
-"$cmake" --build "$build" -j2 >"$build/build.log" || { grep -E 'error|FAILED' -A5 "$build/build.log" | head -n 60 >&2; exit 1; }
+# shellcheck disable=SC2086 # one word per program
+"$cmake" --build "$build" -j2 --target $programs >"$build/build.log" ||
+    { grep -E 'error|FAILED' -A5 "$build/build.log" | head -n 60 >&2; exit 1; }

@@ -3,10 +3,16 @@
 // the operation number in r0 and its argument in r1.
 #pragma once
 
+#include <cstddef>
+
 namespace fxr::baremetal {
 
 // SYS_WRITE0 (0x04): writes a NUL-terminated string to the debugger's console.
 void write0(const char* text);
+
+// SYS_GET_CMDLINE (0x15): the command line into `text` (`size` bytes, NUL included), false when
+// it does not fit or the debugger has none. qemu gives the -kernel file's name, then -append's text.
+bool command_line(char* text, std::size_t size);
 
 // SYS_EXIT (0x18) with reason ADP_Stopped_ApplicationExit (0x20026) when `success`, else
 // ADP_Stopped_RunTimeErrorUnknown (0x20023): qemu then exits with status 0 or 1.

@@ -34,6 +34,14 @@ extern "C" [[gnu::section(".vectors"), gnu::used]] constinit const VectorTable v
      nullptr, nullptr, fault_handler, fault_handler, nullptr, fault_handler, fault_handler}};
 
 void reset_handler() {
+#if defined(__ARM_FP)
+    // Built for the FPU (-mfloat-abi=hard: the twin on the Cortex-M4F): grant full access to
+    // coprocessors 10 and 11 (CPACR bits 20-23) before any float instruction, which would otherwise
+    // fault (UsageFault NOCP); the barriers make the new access rights apply to what follows.
+    volatile std::uint32_t& cpacr = *reinterpret_cast<volatile std::uint32_t*>(0xE000ED88);
+    cpacr = cpacr | (0xFu << 20);
+    asm volatile("dsb\n\tisb" ::: "memory");
+#endif
     for (std::uint32_t *from = __data_load, *to = __data_start; to < __data_end;) *to++ = *from++;
     for (std::uint32_t* word = __bss_start; word < __bss_end;) *word++ = 0;
     for (void (**constructor)() = __init_array_start; constructor < __init_array_end; ++constructor) (*constructor)();

@@ -34,7 +34,7 @@ Status render_twin_levels(const BenchBody& body, const host::RenderOptions& opti
     target.clear();
     std::vector<FloatScreenVertex> screen(body.vertices());
     std::vector<float> intensity(body.vertices());
-    const Status status = render_float(body.twin, options.scene, {screen, intensity}, target, out.stats);
+    const Status status = render_float(body.twin.view(), options.scene, {screen, intensity}, target, out.stats);
     out.covered.assign(pixels, 0);
     const bool wire = options.scene.mode == ShadeMode::wire;
     for (std::size_t i = 0; i < pixels; ++i) {
@@ -137,10 +137,10 @@ TEST(TwinErrors, AsTheCoreReportsThem) {
     std::vector<FloatScreenVertex> screen(body.vertices() - 1);
     std::vector<float> intensity(body.vertices());
     RenderStats stats{};
-    EXPECT_EQ(render_float(body.twin, options.scene, {screen, intensity}, target, stats), Status::storage_too_small);
+    EXPECT_EQ(render_float(body.twin.view(), options.scene, {screen, intensity}, target, stats), Status::storage_too_small);
     FloatLevelTarget short_depth{levels, faces, std::span<std::uint16_t>(depth).first(15), 4, 4};
     screen.resize(body.vertices());
-    EXPECT_EQ(render_float(body.twin, options.scene, {screen, intensity}, short_depth, stats), Status::storage_too_small);
+    EXPECT_EQ(render_float(body.twin.view(), options.scene, {screen, intensity}, short_depth, stats), Status::storage_too_small);
 }
 
 } // namespace

@@ -9,6 +9,8 @@
 #   cross_build_m3, cross_m3_frames        the Cortex-M3 program under qemu-system-arm: its frames'
 #                                          hashes against the host's
 #   cross_m3_divisions                     its 64-bit division calls: from make_view alone
+#   cross_m3_render_count                  bunny Gouraud counted under qemu (bench/arm_counts.sh
+#                                          --check): no 64-bit division executed in render()
 #   bake_cli, Baked.* ...                  `fxr bake`: the CLI, and baked headers compiled in
 # A missing cross compiler or qemu makes the cross tests FAIL with what to install, not pass.
 if(CMAKE_CROSSCOMPILING)
@@ -81,3 +83,10 @@ endforeach()
 fxr_cross_fixture(m3 arm-none-eabi-g++ qemu-system-arm $<TARGET_FILE:fxr>)
 fxr_cross_run(cross_m3_frames m3 60 frames $<TARGET_FILE:fxr> $<TARGET_FILE:fxr_ppm_hash>)
 fxr_cross_run(cross_m3_divisions m3 60 divisions)
+# bench/arm_counts.sh's short form on the fixture's program: bunny Gouraud on the M3, counted under
+# qemu (about 15 s): fails on any 64-bit division helper executed during render() (the dynamic
+# count beside cross_m3_divisions' static one) and on a frame that is not the host's.
+add_test(NAME cross_m3_render_count
+         COMMAND bash ${PROJECT_SOURCE_DIR}/bench/arm_counts.sh --check --cpu m3 --elf ${_fxr_cross_dir}/m3/build/fxr-m3.elf
+                 --body bunny --mode gouraud --fxr $<TARGET_FILE:fxr> --ppm-hash $<TARGET_FILE:fxr_ppm_hash>)
+set_tests_properties(cross_m3_render_count PROPERTIES FIXTURES_REQUIRED cross_m3 TIMEOUT 120 COST 500)

@@ -23,8 +23,10 @@ if [ "$arch" = m3 ] && [ "$what" = divisions ]; then
     command -v arm-none-eabi-objdump >/dev/null || fail "arm-none-eabi-objdump not found (binutils-arm-none-eabi); $install_hint"
     # Each function with a call to a helper: its name, once per call.
     arm-none-eabi-objdump -d -C "$build/fxr-m3.elf" >"$work/m3.dis" || fail "objdump of fxr-m3.elf failed"
-    awk '/^[0-9a-f]+ <.*>:$/ { fn = $0; sub(/^[0-9a-f]+ </, "", fn); sub(/\(.*$/, "", fn) }
-         /\tbl\t.*<(__aeabi_l(div|divmod)|__aeabi_uldivmod|__divdi3|__udivdi3|__moddi3|__umoddi3|__udivmoddi4)>/ { print fn }' \
+    # The division helpers of firmware/baremetal/wide_helpers.txt, as one alternation.
+    division_helpers=$(awk '$2 == "division" { printf "%s%s", (n++ ? "|" : ""), $1 }' "$source_dir/firmware/baremetal/wide_helpers.txt")
+    awk -v helpers="$division_helpers" '/^[0-9a-f]+ <.*>:$/ { fn = $0; sub(/^[0-9a-f]+ </, "", fn); sub(/\(.*$/, "", fn) }
+         $0 ~ ("\tbl\t.*<(" helpers ")>") { print fn }' \
         "$work/m3.dis" | grep -v '^__' | sort | uniq -c >"$work/callers"
     [ -s "$work/callers" ] || fail "no call of a 64-bit division helper found at all: the check reads the disassembly wrong"
     others=$(grep -v '::make_view$' "$work/callers")
@@ -43,7 +45,7 @@ if [ "$arch" = m3 ]; then
     checked=0
     for entry in bunny=real/bunny.obj teddy=fer/teddy.obj; do
         name=${entry%%=*}
-        for mode in wire flat gouraud; do
+        for mode in wire flat gouraud phong; do
             "$host_fxr" render "$source_dir/tests/data/models/${entry#*=}" --preset bench --mode "$mode" \
                 -o "$work/host.ppm" >"$work/out" 2>"$work/err" || fail "host fxr render failed: $(cat "$work/err")"
             host_hash=$("$ppm_hash" "$work/host.ppm") || fail "fxr_ppm_hash $work/host.ppm failed"

@@ -1,0 +1,51 @@
+// What the two Cortex-M programs share (main.cpp: the core; twin_main.cpp: the bench's float twin):
+// the frame markers that bench/arm_counts.sh counts between, the frames a run is asked for, and the
+// numbers they print over semihosting.
+#pragma once
+
+#include <cstdint>
+
+#include <fxr/scene.hpp>
+
+// fxr_frame_begin() and fxr_frame_end() bracket each render call and nothing else, so that
+// bench/arm_counts.sh counts the instructions of that call alone from qemu's execution log.
+extern "C" void fxr_frame_begin();
+extern "C" void fxr_frame_end();
+
+namespace fxr::baremetal {
+
+inline constexpr const char* kModeNames[] = {"wire", "flat", "gouraud", "phong"};
+inline constexpr ShadeMode kModes[] = {ShadeMode::wire, ShadeMode::flat, ShadeMode::gouraud, ShadeMode::phong};
+
+// The frames a run renders, from the semihosting command line (qemu -append "WORD ..."): each word
+// a body name or a mode name ("bunny gouraud", "teddy frog", "phong"), or `compare` (the twin
+// program: compare each frame with the core's). No body named: every body; no mode named: every
+// mode. An unknown word is printed and the run fails.
+class FrameSelection {
+public:
+    // `bodies`: the names of the baked bodies. False (with a message printed) on an unknown word or a
+    // command line too long to read.
+    bool read(const char* const* bodies, std::size_t body_count);
+    bool wants(const char* body, ShadeMode mode) const;
+    bool compare() const { return compare_; }
+
+private:
+    static constexpr std::size_t kMaxWords = 16;
+    char text_[256]{};
+    const char* bodies_[kMaxWords]{};
+    std::size_t body_count_ = 0;
+    bool modes_[4]{};
+    bool any_mode_ = false;
+    bool compare_ = false;
+};
+
+// Lower-case hexadecimal, 16 digits, into `text` (17 bytes).
+void hex64(std::uint64_t value, char* text);
+// Decimal into `text` (11 bytes).
+void decimal(std::uint32_t value, char* text);
+// Prints "BODY MODE" and, when `failure` is not null, ": cannot render: FAILURE\n".
+void write_frame_name(const char* body, ShadeMode mode, const char* failure);
+// Prints " fnv1a64 HASH drawn N" of the RGB565 frame (tests/integration/frame_hash.hpp's hash).
+void write_hash_and_drawn(const std::uint16_t* pixels, std::size_t count, std::uint32_t drawn);
+
+} // namespace fxr::baremetal
