@@ -4,9 +4,9 @@
 # (bench/float_renderer.hpp) on the same CPU; the calls of libgcc's 64-bit helpers by call site; and,
 # on request, the instructions of each function.
 #
-#   bench/arm_counts.sh --all       the README's tables: M0+, M3 and M4, kocka teddy bunny cow frog,
-#                                   wire flat Gouraud Phong, the twin on the M3 and the M4 (long:
-#                                   about 40 minutes of one core)
+#   bench/arm_counts.sh --all --jobs 2   the README's tables: M0+, M3 and M4, kocka teddy bunny cow
+#                                   frog, wire flat Gouraud Phong, fxr and the twin (long: about an
+#                                   hour of one core)
 #   bench/arm_counts.sh             the M3, bunny, every mode (about half a minute once built)
 #   bench/arm_counts.sh --cpu m0plus,m4 --body teddy,cow --mode flat --twin --profile
 #   bench/arm_counts.sh --check --elf ELF --body bunny --mode gouraud   (the CTest form: below)
@@ -31,6 +31,7 @@
 #   --fxr PATH               the host's fxr (default build/release/fxr; it bakes the bodies and
 #                            renders the host's frames), with fxr_ppm_hash and bench/fxr_bake_twin
 #                            in the same build (--ppm-hash, --twin-baker to name others)
+#   --jobs N                 count up to N programs at once (default 1; each takes about one core)
 #   --build-root DIR         where the Arm programs are built (default build/arm: CPU/ and m4-fpu/),
 #                            each built once with all five bodies and reused
 # FXR_COUNTS_OUT=FILE keeps the raw records (frame, call and function lines) in FILE.
@@ -53,17 +54,18 @@ baremetal=$root/firmware/baremetal
 usage() { sed -n '/^#   bench\/arm_counts.sh --all/,/^# FXR_COUNTS_OUT/p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 die() { echo "arm_counts.sh: $*" >&2; exit 1; }
 
-cpus=m3 bodies=bunny modes=wire,flat,gouraud,phong twin=false profile=false check=false elf=""
+cpus=m3 bodies=bunny modes=wire,flat,gouraud,phong twin=false profile=false check=false elf="" jobs=1
 fxr=$root/build/release/fxr ppm_hash="" twin_baker="" build_root=$root/build/arm
 while [ $# -gt 0 ]; do
     case $1 in
         --all) cpus=m0plus,m3,m4 bodies=kocka,teddy,bunny,cow,frog modes=wire,flat,gouraud,phong twin=true ;;
-        --cpu | --body | --mode | --elf | --fxr | --ppm-hash | --twin-baker | --build-root)
+        --cpu | --body | --mode | --elf | --fxr | --ppm-hash | --twin-baker | --build-root | --jobs)
             [ $# -ge 2 ] || usage
             case $1 in
                 --cpu) cpus=$2 ;; --body) bodies=$2 ;; --mode) modes=$2 ;; --elf) elf=$(realpath "$2") ;;
                 --fxr) fxr=$(realpath "$2") ;; --ppm-hash) ppm_hash=$(realpath "$2") ;;
                 --twin-baker) twin_baker=$(realpath "$2") ;; --build-root) build_root=$(realpath -m "$2") ;;
+                --jobs) jobs=$2 ;;
             esac
             shift ;;
         --twin) twin=true ;;
@@ -80,6 +82,7 @@ IFS=, read -r -a mode_list <<<"$modes"
 for cpu in "${cpu_list[@]}"; do case $cpu in m0plus | m3 | m4) ;; *) die "--cpu: unknown CPU '$cpu' (m0plus, m3, m4)" ;; esac; done
 for body in "${body_list[@]}"; do case $body in kocka | teddy | bunny | cow | frog) ;; *) die "--body: unknown body '$body'" ;; esac; done
 for mode in "${mode_list[@]}"; do case $mode in wire | flat | gouraud | phong) ;; *) die "--mode: unknown mode '$mode'" ;; esac; done
+[[ $jobs =~ ^[1-9][0-9]*$ ]] || die "--jobs: '$jobs' is not a positive number"
 if [ -n "$elf" ]; then
     [ "${#cpu_list[@]}" -eq 1 ] || die "--elf counts one program: name its one --cpu"
     ! $twin || die "--elf counts the core's program alone: no --twin"
@@ -120,8 +123,8 @@ build_program() {
 count_program() {
     local cpu=$1 elf=$2 tag=$3 board=mps2-an385
     [ "$cpu" = m4 ] && board=mps2-an386
-    rm -f "$work/exec.log"
-    mkfifo "$work/exec.log"
+    local log=$work/$tag.exec.log
+    mkfifo "$log"
     nice -n 10 awk -v helpers="$helpers" -v profile="$profile" '
         BEGIN { n = split(helpers, h, " "); for (i = 1; i <= n; ++i) helper[h[i]] = 1; frame = 0 }
         $1 == "Trace" {
@@ -139,47 +142,63 @@ count_program() {
             for (f = 1; f <= frame; ++f) print "frame", f, count[f] + 0
             for (key in calls) print "call", key, calls[key]
             for (key in in_function) print "fn", key, in_function[key]
-        }' <"$work/exec.log" >"$work/$tag.counts" &
+        }' <"$log" >"$work/$tag.counts" &
     local counter=$! status=0
     FXR_QEMU_BOARD=$board TIMEOUT=3600 nice -n 10 bash "$baremetal/run_m3.sh" "$elf" "${one_insn[@]}" -d exec,nochain \
-        -D "$work/exec.log" -append "$selection" >"$work/$tag.frames" || status=$?
+        -D "$log" -append "$selection" >"$work/$tag.frames" || status=$?
     wait "$counter"
     [ "$status" -eq 0 ] || { cat "$work/$tag.frames" >&2; die "$elf failed under qemu (status $status; 124: timeout)"; }
     [ "$(grep -c '^frame' "$work/$tag.counts")" -eq "$(wc -l <"$work/$tag.frames")" ] ||
         die "$tag: the log holds another number of frames than the program printed"
 }
 
-# Each frame's record: CPU PROGRAM BODY MODE INSTRUCTIONS HASH DRAWN [SAME COVERED].
-records=$work/records
-: >"$records"
+# Counts one program (TAG = CPU.PROGRAM) into WORK/TAG.records (one line a frame: CPU PROGRAM BODY
+# MODE INSTRUCTIONS HASH DRAWN [SAME COVERED]), WORK/TAG.calls (TAG ELF FRAME HELPER PC CALLS) and
+# WORK/TAG.functions (TAG FRAME FUNCTION INSTRUCTIONS).
+measure() {
+    local cpu=$1 program=$2 program_elf=$3 tag=$1.$2 board=mps2-an385
+    echo "counting $program on the $cpu ($selection) ..." >&2
+    count_program "$cpu" "$program_elf" "$tag"
+    # Frame k of the log is line k of the program's output: BODY MODE fnv1a64 HASH drawn N.
+    awk -v cpu="$cpu" -v program="$program" 'FILENAME == ARGV[1] { if ($1 == "frame") n[$2] = $3; next }
+        { print cpu, program, $1, $2, n[FNR], $4, $6 }' "$work/$tag.counts" "$work/$tag.frames" >"$work/$tag.records"
+    if [ "$program" = fxr-twin ]; then
+        # Untraced: each twin frame beside the core's (twin_main.cpp's `compare`).
+        [ "$cpu" = m4 ] && board=mps2-an386
+        FXR_QEMU_BOARD=$board nice -n 10 bash "$baremetal/run_m3.sh" "$program_elf" -append "$selection compare" \
+            >"$work/$tag.compare" || die "the twin's comparison run failed: $(cat "$work/$tag.compare")"
+        awk 'FILENAME == ARGV[1] { same[FNR] = $8 " " $10; next } { print $0, same[FNR] }' \
+            "$work/$tag.compare" "$work/$tag.records" >"$work/$tag.joined"
+        mv "$work/$tag.joined" "$work/$tag.records"
+    fi
+    awk -v tag="$tag" -v elf="$program_elf" '$1 == "call" { print tag, elf, $2, $3, $4, $5 }' "$work/$tag.counts" >"$work/$tag.calls"
+    awk -v tag="$tag" '$1 == "fn" { print tag, $2, $3, $4 }' "$work/$tag.counts" >"$work/$tag.functions"
+}
+
+# Every program is built first (one at a time: the M3's two share a build directory), then counted,
+# up to --jobs at once.
+tags=() elfs=()
 for cpu in "${cpu_list[@]}"; do
     programs=(fxr-m3)
     $twin && programs+=(fxr-twin)
     for program in "${programs[@]}"; do
-        tag=$cpu.$program
-        if [ -n "$elf" ]; then program_elf=$elf; else program_elf=$(build_program "$cpu" "$program"); fi
-        echo "counting $program on the $cpu ($selection) ..." >&2
-        count_program "$cpu" "$program_elf" "$tag"
-        # Frame k of the log is line k of the program's output: BODY MODE fnv1a64 HASH drawn N.
-        awk -v cpu="$cpu" -v program="$program" 'FILENAME == ARGV[1] { if ($1 == "frame") n[$2] = $3; next }
-            { print cpu, program, $1, $2, n[FNR], $4, $6 }' "$work/$tag.counts" "$work/$tag.frames" >"$work/$tag.records"
-        if [ "$program" = fxr-twin ]; then
-            # Untraced: each twin frame beside the core's (twin_main.cpp's `compare`).
-            board=mps2-an385
-            [ "$cpu" = m4 ] && board=mps2-an386
-            FXR_QEMU_BOARD=$board nice -n 10 bash "$baremetal/run_m3.sh" "$program_elf" -append "$selection compare" \
-                >"$work/$tag.compare" || die "the twin's comparison run failed: $(cat "$work/$tag.compare")"
-            awk 'FILENAME == ARGV[1] { same[FNR] = $8 " " $10; next } { print $0, same[FNR] }' \
-                "$work/$tag.compare" "$work/$tag.records" >"$work/$tag.joined"
-            mv "$work/$tag.joined" "$work/$tag.records"
-        fi
-        cat "$work/$tag.records" >>"$records"
-        # Call sites: PC -> "chain of source lines<TAB>function"; profile lines as they are.
-        awk -v tag="$tag" -v elf="$program_elf" '$1 == "call" { print tag, elf, $2, $3, $4, $5 }' "$work/$tag.counts" >>"$work/calls"
-        awk -v tag="$tag" '$1 == "fn" { print tag, $2, $3, $4 }' "$work/$tag.counts" >>"$work/functions"
+        tags+=("$cpu.$program")
+        if [ -n "$elf" ]; then elfs+=("$elf"); else elfs+=("$(build_program "$cpu" "$program")"); fi
     done
 done
-touch "$work/calls" "$work/functions"
+pids=()
+for i in "${!tags[@]}"; do
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
+    measure "${tags[$i]%%.*}" "${tags[$i]#*.}" "${elfs[$i]}" &
+    pids+=($!)
+done
+for pid in "${pids[@]}"; do wait "$pid" || die "counting failed (above)"; done
+records=$work/records
+for tag in "${tags[@]}"; do
+    cat "$work/$tag.records" >>"$records"
+    cat "$work/$tag.calls" >>"$work/calls"
+    cat "$work/$tag.functions" >>"$work/functions"
+done
 
 # The host's frames: hash and drawn faces of `fxr render --preset bench` of each body and mode.
 model_of() { case $1 in kocka | teddy | frog) echo "$root/tests/data/models/fer/$1.obj" ;; *) echo "$root/tests/data/models/real/$1.obj" ;; esac; }

@@ -10,3 +10,15 @@ fxr_test_flags(fxr_bench_tests)
 target_link_libraries(fxr_bench_tests PRIVATE fxr_bench_support fxr_bench_report fxr_warnings GTest::gtest_main)
 target_compile_definitions(fxr_bench_tests PRIVATE FXR_MODELS="${PROJECT_SOURCE_DIR}/tests/data/models")
 gtest_discover_tests(fxr_bench_tests DISCOVERY_TIMEOUT 60)
+
+# The twin's body baked by fxr_bake_twin (as bench/arm_counts.sh bakes it for the Cortex-M
+# programs), compiled in: the same floats as the host's twin body.
+set(_fxr_twin_header ${CMAKE_CURRENT_BINARY_DIR}/baked_twin/teddy.h)
+add_custom_command(
+    OUTPUT ${_fxr_twin_header}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/baked_twin
+    COMMAND fxr_bake_twin ${PROJECT_SOURCE_DIR}/tests/data/models/fer/teddy.obj ${_fxr_twin_header} teddy
+    DEPENDS fxr_bake_twin ${PROJECT_SOURCE_DIR}/tests/data/models/fer/teddy.obj
+    COMMENT "Baking the twin's teddy")
+target_sources(fxr_bench_tests PRIVATE baked_twin_test.cpp ${_fxr_twin_header})
+target_include_directories(fxr_bench_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
