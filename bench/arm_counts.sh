@@ -43,8 +43,8 @@
 # from the first instruction of fxr_frame_begin to that of fxr_frame_end (firmware/baremetal: they
 # bracket render() or render_float() and nothing else), less the lines in main and the markers:
 # what the render call and everything it calls execute; clearing and hashing the frame are not
-# counted. A helper call (firmware/baremetal/wide_helpers.txt) is a line entering one of the helpers
-# from outside them; the line before it is the `bl`, whose address addr2line turns into its chain of
+# counted. A helper call (firmware/baremetal/wide_helpers.txt) is a line at the first instruction of
+# one of the helpers (its symbol's address) reached from outside them; the line before it is the `bl`, whose address addr2line turns into its chain of
 # source lines (inlined functions included). Each frame's hash is checked against the host's.
 # qemu counts instructions, not cycles: README's performance section turns them into time.
 set -euo pipefail
@@ -123,10 +123,19 @@ build_program() {
 count_program() {
     local cpu=$1 elf=$2 tag=$3 board=mps2-an385
     [ "$cpu" = m4 ] && board=mps2-an386
-    local log=$work/$tag.exec.log
+    local log=$work/$tag.exec.log entries="" address name
     mkfifo "$log"
-    nice -n 10 awk -v helpers="$helpers" -v profile="$profile" '
-        BEGIN { n = split(helpers, h, " "); for (i = 1; i <= n; ++i) helper[h[i]] = 1; frame = 0 }
+    # Each helper's first instruction (the symbol's value less the Thumb bit), as qemu prints a pc:
+    # a call enters there, while a return from a function it called lands inside.
+    while read -r address name; do
+        entries+="$(printf '%08x' $((0x$address & ~1))) "
+    done < <(arm-none-eabi-nm "$elf" | awk -v helpers=" $helpers " '$2 ~ /^[Tt]$/ && index(helpers, " " $3 " ") { print $1, $3 }')
+    nice -n 10 awk -v helpers="$helpers" -v entries="$entries" -v profile="$profile" '
+        BEGIN {
+            n = split(helpers, h, " "); for (i = 1; i <= n; ++i) helper[h[i]] = 1
+            n = split(entries, e, " "); for (i = 1; i <= n; ++i) entry[e[i]] = 1
+            frame = 0
+        }
         $1 == "Trace" {
             split($4, tb, "/"); pc = tb[2]; fn = $5
             if (fn == "fxr_frame_begin") { if (!inside) { inside = 1; ++frame } }
@@ -134,7 +143,7 @@ count_program() {
             else if (inside && fn != "main") {
                 ++count[frame]
                 if (profile == "true") ++in_function[frame " " fn]
-                if ((fn in helper) && !(prev_fn in helper)) ++calls[frame " " fn " " prev_pc]
+                if ((pc in entry) && !(prev_fn in helper)) ++calls[frame " " fn " " prev_pc]
             }
             prev_fn = fn; prev_pc = pc
         }
@@ -266,17 +275,30 @@ if $twin; then
 fi
 
 echo
-echo "## Calls of libgcc's 64-bit helpers during render(), per frame, by call site"
+echo "## Calls of libgcc's 64-bit helpers during render(), per frame"
 echo
+# calls: TAG ELF FRAME HELPER PC CALLS; the frame's name is line FRAME of TAG.frames.
+frame_names() { for f in "$work"/*.frames; do awk -v tag="$(basename "$f" .frames)" '{ print tag, FNR, $1, $2 }' "$f"; done; }
+frame_names >"$work/frame_names"
 if [ -s "$work/calls" ]; then
+    echo "| CPU | frame | helper | calls | call sites |"
+    echo "|---|---|---|---|---|"
+    awk 'FILENAME == ARGV[1] { name[$1 " " $2] = $3 " " $4; next }
+        $1 ~ /fxr-m3$/ { split($1, t, "."); key = t[1] "|" name[$1 " " $3] "|" $4; n[key] += $6; ++sites[key] }
+        END { for (key in n) { split(key, k, "|"); printf "| %s | %s | %s | %d | %d |\n", k[1], k[2], k[3], n[key], sites[key] } }' \
+        "$work/frame_names" "$work/calls" | sort -t'|' -k2,2 -k3,3 -k4,4
+    echo
+    echo "By call site: every division$($profile && echo " and multiplication") call (--profile lists the multiplications too):"
+    echo
     echo "| CPU | frame | helper | call site (innermost first) | in | calls |"
     echo "|---|---|---|---|---|---|"
-    # calls: TAG ELF FRAME HELPER PC CALLS; the frame's name is line FRAME of TAG.frames.
-    awk -F'\t' 'FILENAME == ARGV[1] { site[$1 " " $2] = $3; where[$1 " " $2] = $4; next }
-        FILENAME ~ /\.frames$/ { split(FILENAME, p, "/"); tag = p[length(p)]; sub(/\.frames$/, "", tag); split($0, w, " "); frame_name[tag " " FNR] = w[1] " " w[2]; next }
+    awk -F'\t' -v divisions=" $division_helpers " -v profile="$profile" '
+        FILENAME == ARGV[1] { site[$1 " " $2] = $3; where[$1 " " $2] = $4; next }
+        FILENAME == ARGV[2] { split($0, w, " "); name[w[1] " " w[2]] = w[3] " " w[4]; next }
         { split($0, f, " "); split(f[1], t, "."); if (f[1] !~ /fxr-m3$/) next
-          printf "| %s | %s | %s | %s | %s | %d |\n", t[1], frame_name[f[1] " " f[3]], f[4], site[f[2] " " f[5]], where[f[2] " " f[5]], f[6] }' \
-        "$work/sites" "$work"/*.frames "$work/calls" | sort -t'|' -k2,2 -k3,3 -k7,7nr
+          if (profile != "true" && !index(divisions, " " f[4] " ")) next
+          printf "| %s | %s | %s | %s | %s | %d |\n", t[1], name[f[1] " " f[3]], f[4], site[f[2] " " f[5]], where[f[2] " " f[5]], f[6] }' \
+        "$work/sites" "$work/frame_names" "$work/calls" | sort -t'|' -k2,2 -k3,3 -k7,7nr
 else
     echo "None."
 fi

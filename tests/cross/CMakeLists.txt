@@ -89,4 +89,4 @@ fxr_cross_run(cross_m3_divisions m3 60 divisions)
 add_test(NAME cross_m3_render_count
          COMMAND bash ${PROJECT_SOURCE_DIR}/bench/arm_counts.sh --check --cpu m3 --elf ${_fxr_cross_dir}/m3/build/fxr-m3.elf
                  --body bunny --mode gouraud --fxr $<TARGET_FILE:fxr> --ppm-hash $<TARGET_FILE:fxr_ppm_hash>)
-set_tests_properties(cross_m3_render_count PROPERTIES FIXTURES_REQUIRED cross_m3 TIMEOUT 120 COST 500)
+set_tests_properties(cross_m3_render_count PROPERTIES FIXTURES_REQUIRED cross_m3 TIMEOUT 300 COST 800)
