@@ -97,6 +97,7 @@ command -v qemu-system-arm >/dev/null || die "qemu-system-arm not found: as root
 version=$(qemu-system-arm --version | sed -nE '1s/.*version ([0-9]+)\.([0-9]+).*/\1 \2/p')
 read -r major minor <<<"$version"
 if [ "$major" -gt 8 ] || { [ "$major" -eq 8 ] && [ "$minor" -ge 1 ]; }; then
+    # shellcheck disable=SC2054 # the commas are qemu's
     one_insn=(-accel tcg,one-insn-per-tb=on)
 else
     one_insn=(-singlestep)
@@ -123,11 +124,11 @@ build_program() {
 count_program() {
     local cpu=$1 elf=$2 tag=$3 board=mps2-an385
     [ "$cpu" = m4 ] && board=mps2-an386
-    local log=$work/$tag.exec.log entries="" address name
+    local log=$work/$tag.exec.log entries="" address
     mkfifo "$log"
     # Each helper's first instruction (the symbol's value less the Thumb bit), as qemu prints a pc:
     # a call enters there, while a return from a function it called lands inside.
-    while read -r address name; do
+    while read -r address _; do
         entries+="$(printf '%08x' $((0x$address & ~1))) "
     done < <(arm-none-eabi-nm "$elf" | awk -v helpers=" $helpers " '$2 ~ /^[Tt]$/ && index(helpers, " " $3 " ") { print $1, $3 }')
     nice -n 10 awk -v helpers="$helpers" -v entries="$entries" -v profile="$profile" '
@@ -288,7 +289,7 @@ if [ -s "$work/calls" ]; then
         END { for (key in n) { split(key, k, "|"); printf "| %s | %s | %s | %d | %d |\n", k[1], k[2], k[3], n[key], sites[key] } }' \
         "$work/frame_names" "$work/calls" | sort -t'|' -k2,2 -k3,3 -k4,4
     echo
-    echo "By call site: every division$($profile && echo " and multiplication") call (--profile lists the multiplications too):"
+    echo "By call site: the divisions$($profile && echo " and the multiplications" || echo " (with --profile the multiplications too)"):"
     echo
     echo "| CPU | frame | helper | call site (innermost first) | in | calls |"
     echo "|---|---|---|---|---|---|"
