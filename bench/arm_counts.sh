@@ -45,7 +45,8 @@
 # what the render call and everything it calls execute; clearing and hashing the frame are not
 # counted. A helper call (firmware/baremetal/wide_helpers.txt) is a line at the first instruction of
 # one of the helpers (its symbol's address) reached from outside them; the line before it is the `bl`, whose address addr2line turns into its chain of
-# source lines (inlined functions included). Each frame's hash is checked against the host's.
+# source lines (inlined functions included). Each frame's hash is checked against the host's. The
+# start-up and the hashing after each frame are kept out of the log (-dfilter): a quarter fewer lines.
 # qemu counts instructions, not cycles: README's performance section turns them into time.
 set -euo pipefail
 here=$(dirname "$0")
@@ -131,6 +132,15 @@ count_program() {
     while read -r address _; do
         entries+="$(printf '%08x' $((0x$address & ~1))) "
     done < <(arm-none-eabi-nm "$elf" | awk -v helpers=" $helpers " '$2 ~ /^[Tt]$/ && index(helpers, " " $3 " ") { print $1, $3 }')
+    # Outside every frame and not logged, to spare qemu and awk a quarter of the lines: the start-up
+    # (copying and zeroing RAM) and each frame's hash. -dfilter keeps the addresses around them.
+    local skipped keep="" from=0 start size
+    skipped=$(arm-none-eabi-nm -S "$elf" | awk '$3 ~ /^[Tt]$/ && ($4 == "reset_handler" || $4 ~ /write_hash_and_drawn/) { print $1, $2 }' | sort)
+    while read -r start size; do
+        keep+="0x$(printf '%x' "$from")..0x$(printf '%x' $((0x$start - 1))),"
+        from=$((0x$start + 0x$size))
+    done <<<"$skipped"
+    keep+="0x$(printf '%x' "$from")..0xffffffff"
     nice -n 10 awk -v helpers="$helpers" -v entries="$entries" -v profile="$profile" '
         BEGIN {
             n = split(helpers, h, " "); for (i = 1; i <= n; ++i) helper[h[i]] = 1
@@ -155,7 +165,7 @@ count_program() {
         }' <"$log" >"$work/$tag.counts" &
     local counter=$! status=0
     FXR_QEMU_BOARD=$board TIMEOUT=3600 nice -n 10 bash "$baremetal/run_m3.sh" "$elf" "${one_insn[@]}" -d exec,nochain \
-        -D "$log" -append "$selection" >"$work/$tag.frames" || status=$?
+        -dfilter "$keep" -D "$log" -append "$selection" >"$work/$tag.frames" || status=$?
     wait "$counter"
     [ "$status" -eq 0 ] || { cat "$work/$tag.frames" >&2; die "$elf failed under qemu (status $status; 124: timeout)"; }
     [ "$(grep -c '^frame' "$work/$tag.counts")" -eq "$(wc -l <"$work/$tag.frames")" ] ||
