@@ -44,8 +44,9 @@
 # bracket render() or render_float() and nothing else), less the lines in main and the markers:
 # what the render call and everything it calls execute; clearing and hashing the frame are not
 # counted. A helper call (firmware/baremetal/wide_helpers.txt) is a line at the first instruction of
-# one of the helpers (its symbol's address) reached from outside them; the line before it is the `bl`, whose address addr2line turns into its chain of
-# source lines (inlined functions included). Each frame's hash is checked against the host's. The
+# one of the helpers (its symbol's address) reached from outside them; the line before it is the
+# `bl`, whose address addr2line turns into its chain of source lines (inlined functions included).
+# Each frame's hash is checked against the host's. The
 # start-up and the hashing after each frame are kept out of the log (-dfilter): a quarter fewer lines.
 # qemu counts instructions, not cycles: README's performance section turns them into time.
 set -euo pipefail
