@@ -46,8 +46,8 @@
 # counted. A helper call (firmware/baremetal/wide_helpers.txt) is a line at the first instruction of
 # one of the helpers (its symbol's address) reached from outside them; the line before it is the
 # `bl`, whose address addr2line turns into its chain of source lines (inlined functions included).
-# Each frame's hash is checked against the host's. The
-# start-up and the hashing after each frame are kept out of the log (-dfilter): a quarter fewer lines.
+# Each frame's hash is checked against the host's. The start-up and the hashing after each frame
+# are kept out of the log (-dfilter): a quarter fewer lines.
 # qemu counts instructions, not cycles: README's performance section turns them into time.
 set -euo pipefail
 here=$(dirname "$0")
