@@ -226,10 +226,9 @@ TEST(Raster, SpansAreExactlyTheEdgeFunctionTest) {
         const RowRange rows{first, last + 1};
         BandCounting t(width, height, rows);
         fill_triangle(t, a, b, c, FlatShader{1});
-        const detail::Edge e0 = detail::make_edge(b, c), e1 = detail::make_edge(c, a), e2 = detail::make_edge(a, b);
         for (int y = rows.begin; y < rows.end; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside = (detail::at(e0, x, y) | detail::at(e1, x, y) | detail::at(e2, x, y)) >= 0;
+                const bool inside = (detail::edge_at(b, c, x, y) | detail::edge_at(c, a, x, y) | detail::edge_at(a, b, x, y)) >= 0;
                 ASSERT_EQ(t.at(x, y - rows.begin), inside ? 1 : 0) << trial << ": " << x << "," << y;
             }
         }
@@ -288,10 +287,9 @@ TEST(Raster, EveryRowCaseIsExactAndInterpolatesDepth) {
         const RowRange rows{first, trial % 4 == 0 ? first + 1 + row(random) % (height - first) : height};
         DepthRecording t(width, height, rows);
         fill_triangle(t, v[0], v[1], v[2], FlatShader{1});
-        const detail::Edge e0 = detail::make_edge(v[1], v[2]), e1 = detail::make_edge(v[2], v[0]), e2 = detail::make_edge(v[0], v[1]);
         for (int y = rows.begin; y < rows.end; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside = (detail::at(e0, x, y) | detail::at(e1, x, y) | detail::at(e2, x, y)) >= 0;
+                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) | detail::edge_at(v[0], v[1], x, y)) >= 0;
                 const std::size_t i = static_cast<std::size_t>((y - rows.begin) * width + x);
                 ASSERT_EQ(t.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
                 if (!inside || sliver) continue;

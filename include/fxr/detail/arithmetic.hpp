@@ -108,32 +108,28 @@ constexpr std::int64_t mul_shift_portable(std::int64_t a, std::uint32_t mantissa
     const std::uint64_t magnitude = abs_u64(a);
     const std::uint64_t low = (magnitude & 0xFFFFFFFF) * mantissa;
     const std::uint64_t high = (magnitude >> 32) * mantissa;
-    // |a| m = high * 2^32 + low, as two 64-bit halves top:bottom.
+    if (shift >= 33) {
+        // The common case (a reciprocal's shift): t = floor(P / 2^32) = high + floor(low / 2^32),
+        // below 2^62 + 2^32, and floor(X / 2^s) = floor(floor(X / 2^32) / 2^(s-32)). With L the
+        // low 32 bits of P, a >= 0 adds h = 2^(s-1) as 2^(s-33) to t; a < 0 adds h - 1, which is
+        // 2^(s-33) - 1 to t and 2^32 - 1 to L: one more unless L = 0. The result is below 2^61:
+        // no saturation.
+        const std::uint64_t t = high + (low >> 32);
+        const std::uint64_t add = (std::uint64_t{1} << (shift - 33)) - (a < 0 && (low & 0xFFFFFFFF) == 0 ? 1 : 0);
+        const std::uint64_t result = (t + add) >> (shift - 32);
+        return a < 0 ? -static_cast<std::int64_t>(result) : static_cast<std::int64_t>(result);
+    }
+    // shift <= 32: |a| m = high * 2^32 + low as two 64-bit halves top:bottom; a >= 0 gives
+    // floor((P + h) / 2^s), a < 0 -floor((P + h - 1) / 2^s), with P = |a| m, h = 2^(s-1).
     const std::uint64_t middle = (high & 0xFFFFFFFF) + (low >> 32);
     std::uint64_t top = (high >> 32) + (middle >> 32);
     std::uint64_t bottom = (middle << 32) | (low & 0xFFFFFFFF);
-    // a >= 0: floor((P + h) / 2^s); a < 0: -floor((P + h - 1) / 2^s), with P = |a| m, h = 2^(s-1).
-    if (shift <= 64) {
-        const std::uint64_t add = (std::uint64_t{1} << (shift - 1)) - (a < 0 ? 1 : 0);
-        bottom += add;
-        if (bottom < add) ++top;
-    } else {
-        const std::uint64_t add_top = std::uint64_t{1} << (shift - 65);
-        if (a >= 0) {
-            top += add_top;
-        } else {  // + 2^(s-1) - 1: add_top - 1 to the top half and 2^64 - 1 to the bottom one
-            top += add_top - 1;
-            if (bottom != 0) ++top;
-            bottom -= 1;
-        }
-    }
+    const std::uint64_t add = (std::uint64_t{1} << (shift - 1)) - (a < 0 ? 1 : 0);
+    bottom += add;
+    if (bottom < add) ++top;
     constexpr std::uint64_t kLimit = std::uint64_t{1} << 62;
     std::uint64_t result = kLimit;
-    if (shift >= 64) {
-        result = top >> (shift - 64);
-    } else if ((top >> shift) == 0) {
-        result = (bottom >> shift) | (top << (64 - shift));
-    }
+    if ((top >> shift) == 0) result = (bottom >> shift) | (top << (64 - shift));
     if (result > kLimit) result = kLimit;
     return a < 0 ? -static_cast<std::int64_t>(result) : static_cast<std::int64_t>(result);
 }

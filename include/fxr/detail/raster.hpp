@@ -56,64 +56,87 @@ namespace detail {
 
 // E(p) = (p.x - a.x)(b.y - a.y) - (p.y - a.y)(b.x - a.x) for the edge a -> b: positive inside a
 // triangle of positive signed_area2, zero on the edge.
-struct Edge {
-    std::int64_t step_x;  // change of E from one pixel to the next in x
-    std::int64_t step_y;  // ... in y
-    std::int64_t origin;  // E at the centre of pixel (0, 0), minus 1 unless the edge is top or left
-};
-
 // Top-left rule: a pixel centre exactly on an edge belongs to the triangle only if the edge is a
 // left edge (going down, dy > 0, for this orientation) or a top edge (horizontal, going left).
 // Triangles that share an edge see it with opposite directions, so exactly one of them owns it.
-constexpr bool is_top_left(std::int64_t dx, std::int64_t dy) { return dy > 0 || (dy == 0 && dx < 0); }
+constexpr bool is_top_left(std::int32_t dx, std::int32_t dy) { return dy > 0 || (dy == 0 && dx < 0); }
 
-[[gnu::always_inline]] constexpr Edge make_edge(const RasterVertex& a, const RasterVertex& b) {
-    const std::int64_t dx = b.x_q8 - a.x_q8;
-    const std::int64_t dy = b.y_q8 - a.y_q8;
-    const std::int64_t centre = 1 << (kSubpixelBits - 1);
-    const std::int64_t at_origin = (centre - a.x_q8) * dy - (centre - a.y_q8) * dx;
-    return {dy << kSubpixelBits, -(dx << kSubpixelBits), is_top_left(dx, dy) ? at_origin : at_origin - 1};
+// E at the centre of pixel (x, y), minus 1 unless the edge is top or left, so that a centre belongs
+// to the triangle where every edge's value is >= 0. Pixels within the guard band: the factors are
+// below 2^23, the value below 2^47; two 32 x 32 -> 64-bit products.
+constexpr std::int64_t edge_at(const RasterVertex& a, const RasterVertex& b, std::int32_t x, std::int32_t y) {
+    const std::int32_t dx = b.x_q8 - a.x_q8, dy = b.y_q8 - a.y_q8;
+    constexpr std::int32_t kCentre = 1 << (kSubpixelBits - 1);
+    const std::int64_t e = std::int64_t{x * (1 << kSubpixelBits) + kCentre - a.x_q8} * dy -
+                           std::int64_t{y * (1 << kSubpixelBits) + kCentre - a.y_q8} * dx;
+    return is_top_left(dx, dy) ? e : e - 1;
 }
 
-constexpr std::int64_t at(const Edge& e, std::int64_t x, std::int64_t y) {
-    return e.origin + e.step_x * x + e.step_y * y;
+// How E changes from one pixel to the next: 256 dy in x, -256 dx in y (below 2^31).
+struct EdgeSteps {
+    std::int32_t step_x, step_y;
+};
+constexpr EdgeSteps edge_steps(const RasterVertex& a, const RasterVertex& b) {
+    return {(b.y_q8 - a.y_q8) * (1 << kSubpixelBits), (a.x_q8 - b.x_q8) * (1 << kSubpixelBits)};
 }
 
 // First pixel whose centre is at or right of / below `q8`: ceil((q8 - 128) / 256).
-constexpr std::int64_t first_pixel(std::int64_t q8) {
-    const std::int64_t v = q8 - (1 << (kSubpixelBits - 1)) + (1 << kSubpixelBits) - 1;
+constexpr std::int32_t first_pixel(std::int32_t q8) {
+    const std::int32_t v = q8 - (1 << (kSubpixelBits - 1)) + (1 << kSubpixelBits) - 1;
     return v >> kSubpixelBits;  // arithmetic shift: floor division
 }
 
-// Where one sloped edge crosses each row, exactly. With M(y) = E(0, y) = origin + step_y y, the
+// Where one sloped edge crosses each row, exactly. With M(y) = edge_at(0, y), the
 // pixels of row y inside the edge are x >= -floor(M / step_x) for a left edge (step_x > 0: E grows
 // with x) and x <= floor(M / -step_x) for a right edge (step_x < 0). floor(M / |step_x|) is carried
-// from row to row as a quotient and a remainder (a DDA): no division after the first row.
+// from row to row as a quotient and a remainder (a DDA): no division after the first row. Every
+// member fits 32 bits: the crossing of a row the edge spans lies between its ends, inside the
+// guard band (|x| < 2^14 + 1 pixels), and the remainders below den < 2^31.
 struct EdgeCrossing {
-    std::int64_t quotient;        // floor(M(y) / den)
-    std::int64_t remainder;       // M(y) - quotient * den, in [0, den)
-    std::int64_t den;             // |step_x| = |dy| * 256, in [256, 2^31)
-    std::int64_t row_quotient;    // floor(step_y / den)
-    std::int64_t row_remainder;   // step_y - row_quotient * den, in [0, den)
+    std::int32_t quotient;        // floor(M(y) / den)
+    std::uint32_t remainder;      // M(y) - quotient * den, in [0, den)
+    std::uint32_t den;            // |step_x| = |dy| * 256, in [256, 2^31)
+    std::int32_t row_quotient;    // floor(step_y / den)
+    std::uint32_t row_remainder;  // step_y - row_quotient * den, in [0, den)
 
-    [[gnu::always_inline]] static constexpr EdgeCrossing make(const Edge& e, std::int64_t y) {
-        const std::int64_t den = e.step_x < 0 ? -e.step_x : e.step_x;
-        const FloorDivision first = floor_divmod(e.origin + e.step_y * y, den);  // |M| < 2^48, den < 2^31
-        // step_y / den = -dx / |dy|: 24-bit operands, a 32-bit division; the remainder times 256.
-        const std::int32_t minus_dx = static_cast<std::int32_t>(e.step_y >> kSubpixelBits);
-        const std::int32_t dy = static_cast<std::int32_t>(den >> kSubpixelBits);
-        std::int32_t row_quotient = minus_dx / dy, row_remainder = minus_dx % dy;
-        if (row_remainder < 0) --row_quotient, row_remainder += dy;  // towards minus infinity
-        return {first.quotient, first.remainder, den, row_quotient, std::int64_t{row_remainder} << kSubpixelBits};
+    // The edge a -> b (sloped: a.y != b.y) from row y on, a row it spans. With near_x a's column,
+    // N = E(near_x, y) = M + step_x near_x is small: |N| < (|dy| + 256)(|dx| + 256), and where it
+    // fits 32 bits (edges of less than 2^7 pixels each way, the common case) floor(N / den) is
+    // one 32-bit division, from which floor(M / den) differs by near_x exactly (the same
+    // remainder); else the 64-bit floor division. The products are 32 x 32 -> 64 bits.
+    [[gnu::always_inline]] static constexpr EdgeCrossing make(const RasterVertex& a, const RasterVertex& b, std::int32_t y) {
+        const std::int32_t dx = b.x_q8 - a.x_q8, dy = b.y_q8 - a.y_q8;  // |.| < 2^23
+        const std::int32_t near_x = a.x_q8 >> kSubpixelBits;  // its centre within 128 of a.x
+        const std::int64_t near = edge_at(a, b, near_x, y);
+        const std::uint32_t den = abs_u32(dy) << kSubpixelBits;  // < 2^31
+        std::int32_t quotient;
+        std::uint32_t remainder;
+        if (static_cast<std::uint64_t>(near + (std::int64_t{1} << 31)) < (std::uint64_t{1} << 32)) {
+            const auto n = static_cast<std::int32_t>(near), d = static_cast<std::int32_t>(den);
+            std::int32_t q = n / d, r = n % d;
+            if (r < 0) --q, r += d;  // towards minus infinity
+            quotient = q;
+            remainder = static_cast<std::uint32_t>(r);
+        } else {
+            const FloorDivision first = floor_divmod(near, den);  // |N| < 2^47
+            quotient = static_cast<std::int32_t>(first.quotient);
+            remainder = static_cast<std::uint32_t>(first.remainder);
+        }
+        quotient = dy > 0 ? quotient - near_x : quotient + near_x;  // step_x = 256 dy
+        // step_y / den = -dx / |dy|: a 32-bit division; the remainder times 256.
+        const std::int32_t minus_dx = -dx, abs_dy = static_cast<std::int32_t>(abs_u32(dy));
+        std::int32_t row_quotient = minus_dx / abs_dy, row_remainder = minus_dx % abs_dy;
+        if (row_remainder < 0) --row_quotient, row_remainder += abs_dy;  // towards minus infinity
+        return {quotient, remainder, den, row_quotient, static_cast<std::uint32_t>(row_remainder) << kSubpixelBits};
     }
 
     // The bounds of the row: a left edge admits x >= left(), a right edge x < right().
-    constexpr std::int64_t left() const { return -quotient; }
-    constexpr std::int64_t right() const { return quotient + 1; }
+    constexpr std::int32_t left() const { return -quotient; }
+    constexpr std::int32_t right() const { return quotient + 1; }
 
     constexpr void next_row() {
         quotient += row_quotient;
-        remainder += row_remainder;
+        remainder += row_remainder;  // below 2 den < 2^32
         const bool carry = remainder >= den;
         remainder -= carry ? den : 0;
         quotient += carry ? 1 : 0;
@@ -138,14 +161,15 @@ struct Attribute {
     std::int64_t step_x;  // per-pixel gradients in the accumulator format, saturated at 2^62
     std::int64_t step_y;
 
-    [[gnu::always_inline]] static constexpr Attribute make(std::int32_t a0, std::int32_t a1, std::int32_t a2, const Edge& e1,
-                                    const Edge& e2, Reciprocal inverse_area) {
-        const std::int64_t d1 = a1 - a0, d2 = a2 - a0;
+    // e1, e2: the steps of the edges opposite v1 and v2 (v2 -> v0, v0 -> v1).
+    [[gnu::always_inline]] static constexpr Attribute make(std::int32_t a0, std::int32_t a1, std::int32_t a2, EdgeSteps e1,
+                                                           EdgeSteps e2, Reciprocal inverse_area) {
+        const std::int32_t d1 = a1 - a0, d2 = a2 - a0;
         // |step| < 2^31 and |d| <= 2^30: the sums stay below 2^62.
         const int shift = inverse_area.shift - kAttributeExtraBits;
         return {std::int64_t{a0} << kAttributeExtraBits, d1, d2,
-                mul_shift(e1.step_x * d1 + e2.step_x * d2, inverse_area.mantissa, shift),
-                mul_shift(e1.step_y * d1 + e2.step_y * d2, inverse_area.mantissa, shift)};
+                mul_shift(std::int64_t{e1.step_x} * d1 + std::int64_t{e2.step_x} * d2, inverse_area.mantissa, shift),
+                mul_shift(std::int64_t{e1.step_y} * d1 + std::int64_t{e2.step_y} * d2, inverse_area.mantissa, shift)};
     }
 
     // Gradients below 2^39 acc units (two whole ranges) per pixel: extrapolating from a corner to
@@ -159,10 +183,10 @@ struct Attribute {
 
     // The plane's value at the centre of pixel (x, y), extrapolated from corner 0 at (x0, y0) (24.8)
     // by the gradients; for steppable attributes.
-    constexpr std::int64_t at_pixel(std::int64_t x, std::int64_t y, std::int32_t x0_q8, std::int32_t y0_q8) const {
-        const std::int64_t half = 1 << (kSubpixelBits - 1);
-        const std::int64_t dx_q8 = x * (1 << kSubpixelBits) + half - x0_q8;
-        const std::int64_t dy_q8 = y * (1 << kSubpixelBits) + half - y0_q8;
+    constexpr std::int64_t at_pixel(std::int32_t x, std::int32_t y, std::int32_t x0_q8, std::int32_t y0_q8) const {
+        const std::int32_t half = 1 << (kSubpixelBits - 1);
+        const std::int32_t dx_q8 = x * (1 << kSubpixelBits) + half - x0_q8;  // |.| < 2^23
+        const std::int32_t dy_q8 = y * (1 << kSubpixelBits) + half - y0_q8;
         return base + ((step_x * dx_q8 + step_y * dy_q8 + (1 << (kSubpixelBits - 1))) >> kSubpixelBits);
     }
 };
@@ -201,9 +225,10 @@ struct ExactAttributes {
 
 // Depth in the accumulator format to the depth buffer's Q0.16. Within the margins of RasterVertex
 // the result lies in [2, 0xFFFE].
-constexpr std::uint16_t depth16_of(std::int64_t z) {
-    return static_cast<std::uint16_t>(z >> (kQ30 + kAttributeExtraBits - 16));
-}
+constexpr int kDepth16Shift = kQ30 + kAttributeExtraBits - 16;
+constexpr std::uint16_t depth16_of(std::int64_t z) { return static_cast<std::uint16_t>(z >> kDepth16Shift); }
+// The same bits as the upper word of z * 2^kDepthWordShift, which a 32-bit CPU reads without a shift.
+constexpr int kDepthWordShift = 32 - kDepth16Shift;
 
 // Intensity in the accumulator format (Q8.30) to the nearest 0-255 level: below 255.5, so at most 255.
 constexpr std::uint8_t level_of_accumulator(std::int64_t shade) {
@@ -275,7 +300,7 @@ constexpr auto bind_shader(const Shader& shader, Out& out) {
 
 // The pixels a triangle may cover: [x_begin, x_end) x [y_begin, y_end), within the target.
 struct PixelBox {
-    std::int64_t x_begin, x_end, y_begin, y_end;
+    std::int32_t x_begin, x_end, y_begin, y_end;
 };
 
 // An edge function over a small triangle's box, in 32 bits: its value at the centre of the box's
@@ -317,10 +342,10 @@ void fill_small_triangle(Target& target, const RasterVertex& v0, const RasterVer
     }
     std::int32_t w0_row = e0.at_box, w1_row = e1.at_box, w2_row = e2.at_box;
     std::size_t row_index = static_cast<std::size_t>((box.y_begin - first_row) * target.width);
-    for (std::int64_t y = box.y_begin; y < box.y_end; ++y, row_index += static_cast<std::size_t>(target.width),
+    for (std::int32_t y = box.y_begin; y < box.y_end; ++y, row_index += static_cast<std::size_t>(target.width),
                       w0_row += e0.step_y, w1_row += e1.step_y, w2_row += e2.step_y) {
         std::int32_t w0 = w0_row, w1 = w1_row, w2 = w2_row;
-        for (std::int64_t x = box.x_begin; x < box.x_end; ++x, w0 += e0.step_x, w1 += e1.step_x, w2 += e2.step_x) {
+        for (std::int32_t x = box.x_begin; x < box.x_end; ++x, w0 += e0.step_x, w1 += e1.step_x, w2 += e2.step_x) {
             if ((w0 | w1 | w2) < 0) continue;
             const std::size_t index = row_index + static_cast<std::size_t>(x);
             if (!out.depth_closer(index, depth16_of(exact.value(depth, w1, w2)))) continue;
@@ -365,10 +390,11 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
     }
     const ExactAttributes exact = kStepping ? ExactAttributes{} : ExactAttributes(area2);
     const std::int64_t z_step_x = depth.step_x, z_step_y = depth.step_y;
-    const std::int64_t width = target.width;
+    const std::int64_t z_word_step_x = z_step_x * (1 << kDepthWordShift);  // below 2^49
+    const std::int32_t width = target.width;
     // The span [left, right) of row y (its pixels at row_index + x), clipped to the frame: the
     // exact span lies within the bounding box, so this is the clipped box's limit too.
-    const auto fill_row = [&](std::int64_t y, std::size_t row_index, std::int64_t left, std::int64_t right) __attribute__((always_inline)) {
+    const auto fill_row = [&](std::int32_t y, std::size_t row_index, std::int32_t left, std::int32_t right) __attribute__((always_inline)) {
         if (left < 0) left = 0;
         if (right > width) right = width;
         if (left < right) {
@@ -378,15 +404,18 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
                 z = z_row + z_step_x * left;
                 for (std::size_t k = 0; k < kCount; ++k) values[k] = rows_start[k] + attributes[k].step_x * left;
             } else {  // a sliver: exactly, from the weights
-                const std::int64_t w1 = at(make_edge(v2, v0), left, y), w2 = at(make_edge(v0, v1), left, y);
+                const std::int64_t w1 = edge_at(v2, v0, left, y), w2 = edge_at(v0, v1, left, y);
                 z = exact.value(depth, w1, w2);
                 for (std::size_t k = 0; k < kCount; ++k) values[k] = exact.value(attributes[k], w1, w2);
             }
+            // Along the span the depth stays inside the triangle's range, [0, 2^38): scaled by
+            // 2^10, below 2^48, its upper word is depth16_of(z), with no shift per pixel.
+            std::int64_t z_word = z * (1 << kDepthWordShift);
             std::size_t index = row_index + static_cast<std::size_t>(left);
             const std::size_t end = row_index + static_cast<std::size_t>(right);
             do {
-                if (out.depth_closer(index, depth16_of(z))) paint.shade(index, values);
-                z += z_step_x;
+                if (out.depth_closer(index, static_cast<std::uint16_t>(z_word >> 32))) paint.shade(index, values);
+                z_word += z_word_step_x;
                 for (std::size_t k = 0; k < kCount; ++k) values[k] += attributes[k].step_x;
             } while (++index != end);
         }
@@ -396,21 +425,25 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
         }
     };
 
-    std::int64_t y = box.y_begin;
-    const std::int64_t y_end = box.y_end;
+    std::int32_t y = box.y_begin;
+    const std::int32_t y_end = box.y_end;
     std::size_t row_index = static_cast<std::size_t>((y - first_row) * target.width);
     const std::size_t row_step = static_cast<std::size_t>(target.width);
     const std::int32_t middle_y = kMiddleIsQ ? q.y_q8 : r.y_q8;
     // The rows' bounds: x >= left.left() and x < right.right(). The long edge (r p when the
     // middle corner is q, else p q) is sloped and bounds every row; the others only where used.
+    // The crossings of the edge a -> b from row y on.
+    const auto crossing = [&y](const RasterVertex& a, const RasterVertex& b) __attribute__((always_inline)) {
+        return EdgeCrossing::make(a, b, y);
+    };
     EdgeCrossing left{}, right{};
     if constexpr (kMiddleIsQ) {
-        right = EdgeCrossing::make(make_edge(r, p), y);
+        right = crossing(r, p);
     } else {
-        left = EdgeCrossing::make(make_edge(p, q), y);
+        left = crossing(p, q);
     }
     // Rows [y, end), end > y.
-    const auto sweep = [&](std::int64_t end) __attribute__((always_inline)) {
+    const auto sweep = [&](std::int32_t end) __attribute__((always_inline)) {
         const std::size_t end_index = row_index + static_cast<std::size_t>(end - y) * row_step;
         for (; row_index != end_index; row_index += row_step) {
             fill_row(y, row_index, left.left(), right.right());
@@ -420,38 +453,41 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
         y = end;
     };
     // Rows above the middle corner.
-    const std::int64_t split = first_pixel(middle_y);  // first row at or below the middle corner
+    const std::int32_t split = first_pixel(middle_y);  // first row at or below the middle corner
     if (y < split) {
         if constexpr (kMiddleIsQ) {
-            left = EdgeCrossing::make(make_edge(p, q), y);
+            left = crossing(p, q);
         } else {
-            right = EdgeCrossing::make(make_edge(r, p), y);
+            right = crossing(r, p);
         }
         sweep(split < y_end ? split : y_end);
         if (y == y_end) return;
     }
-    const Edge lower = make_edge(q, r);
+    const bool lower_sloped = q.y_q8 != r.y_q8;
     if (y == split && split * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1)) == middle_y) {
         // Level with the middle corner: both edges that meet there bound the row on its side,
         // the tighter wins (a horizontal one has no crossing; it was applied to the box).
-        const Edge upper = kMiddleIsQ ? make_edge(p, q) : make_edge(r, p);
-        std::int64_t left_bound = kMiddleIsQ ? 0 : left.left(), right_bound = kMiddleIsQ ? right.right() : width;
-        for (const Edge* e : {&upper, &lower}) {
-            if (e->step_x == 0) continue;
-            const EdgeCrossing c = EdgeCrossing::make(*e, y);
+        const RasterVertex& upper_from = kMiddleIsQ ? p : r;
+        const RasterVertex& upper_to = kMiddleIsQ ? q : p;
+        std::int32_t left_bound = kMiddleIsQ ? 0 : left.left(), right_bound = kMiddleIsQ ? right.right() : width;
+        const auto tighten = [&](const RasterVertex& a, const RasterVertex& b) {
+            if (a.y_q8 == b.y_q8) return;
+            const EdgeCrossing c = crossing(a, b);
             if (kMiddleIsQ && c.left() > left_bound) left_bound = c.left();
             if (!kMiddleIsQ && c.right() < right_bound) right_bound = c.right();
-        }
+        };
+        tighten(upper_from, upper_to);
+        tighten(q, r);
         fill_row(y, row_index, left_bound, right_bound);
         (kMiddleIsQ ? right : left).next_row();
         ++y, row_index += row_step;
     }
     // Rows below the middle corner: q -> r replaces the bound on its side.
-    if (y < y_end && lower.step_x != 0) {
+    if (y < y_end && lower_sloped) {
         if constexpr (kMiddleIsQ) {
-            left = EdgeCrossing::make(lower, y);
+            left = crossing(q, r);
         } else {
-            right = EdgeCrossing::make(lower, y);
+            right = crossing(q, r);
         }
         sweep(y_end);
     }
@@ -463,7 +499,7 @@ void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVer
                          const Shader& shader, std::int64_t area2, PixelBox box, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
     const Reciprocal inverse_area = reciprocal(static_cast<std::uint64_t>(area2));
-    const Edge e1 = make_edge(v2, v0), e2 = make_edge(v0, v1);  // the gradients take their steps only
+    const EdgeSteps e1 = edge_steps(v2, v0), e2 = edge_steps(v0, v1);
     Planes<kCount> planes{Attribute::make(v0.depth_q30, v1.depth_q30, v2.depth_q30, e1, e2, inverse_area), {}};
     bool stepping = planes.depth.steppable();
     for (std::size_t k = 0; k < kCount; ++k) {
@@ -481,8 +517,8 @@ void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVer
     // A horizontal edge, at most one, lies at the top (p q or r p) or the bottom (q r) of the
     // bounding box, so it can only exclude the box's first or last row.
     if (p.y_q8 == q.y_q8 || p.y_q8 == r.y_q8) {
-        if (at(p.y_q8 == q.y_q8 ? make_edge(p, q) : make_edge(r, p), 0, box.y_begin) < 0) ++box.y_begin;
-    } else if (q.y_q8 == r.y_q8 && at(make_edge(q, r), 0, box.y_end - 1) < 0) {
+        if ((p.y_q8 == q.y_q8 ? edge_at(p, q, 0, box.y_begin) : edge_at(r, p, 0, box.y_begin)) < 0) ++box.y_begin;
+    } else if (q.y_q8 == r.y_q8 && edge_at(q, r, 0, box.y_end - 1) < 0) {
         --box.y_end;
     }
     if (box.y_begin >= box.y_end) return;
@@ -516,8 +552,8 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
     if (area2 <= 0) return;
 
     const RowRange rows = rows_held(target);
-    const auto min3 = [](std::int64_t a, std::int64_t b, std::int64_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); };
-    const auto max3 = [](std::int64_t a, std::int64_t b, std::int64_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); };
+    const auto min3 = [](std::int32_t a, std::int32_t b, std::int32_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); };
+    const auto max3 = [](std::int32_t a, std::int32_t b, std::int32_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); };
     PixelBox box{first_pixel(min3(v0.x_q8, v1.x_q8, v2.x_q8)), first_pixel(max3(v0.x_q8, v1.x_q8, v2.x_q8) + 1),
                  first_pixel(min3(v0.y_q8, v1.y_q8, v2.y_q8)), first_pixel(max3(v0.y_q8, v1.y_q8, v2.y_q8) + 1)};
     // Decided on the unclipped box, so that a band takes the same path as the whole frame.
