@@ -248,20 +248,65 @@ constexpr std::int64_t shift_round_bounded(std::int64_t v, int s) {
     return (v + (std::int64_t{1} << (s - 1)) - (v < 0 ? 1 : 0)) >> s;
 }
 
-// floor(sqrt(v)) for any 64-bit v, bit by bit (no division, no floating point).
-constexpr std::uint32_t isqrt64(std::uint64_t v) {
-    std::uint64_t root = 0;
-    std::uint64_t bit = std::uint64_t{1} << 62;
-    while (bit > v) bit >>= 2;
-    while (bit != 0) {
-        if (v >= root + bit) {
-            v -= root + bit;
-            root = (root >> 1) + bit;
-        } else {
-            root >>= 1;
+// 1/sqrt(M) for M = m / 2^30 in [1, 4), Q2.30 in (2^29, 2^30]: a table of 48 first guesses (the
+// top 6 bits of m; relative error below 1.6 %) and two Newton steps y' = y (3 - M y^2) / 2, each
+// squaring the relative error (times 3/2): below 2^-22 in all, no division.
+struct InverseSqrtTable {
+    std::uint32_t guess_q30[48];  // 1/sqrt((i + 16.5) / 16) for m >> 26 = i + 16
+};
+constexpr InverseSqrtTable make_inverse_sqrt_table() {
+    // 1/sqrt((i + 16.5) / 16) * 2^30 = sqrt(2^65 / (2 (i + 16) + 1)), its root taken bit by bit
+    // (at compile time only).
+    const auto floor_sqrt = [](std::uint64_t v) {
+        std::uint64_t root = 0, bit = std::uint64_t{1} << 62;
+        while (bit > v) bit >>= 2;
+        for (; bit != 0; bit >>= 2) {
+            if (v >= root + bit) {
+                v -= root + bit;
+                root = (root >> 1) + bit;
+            } else {
+                root >>= 1;
+            }
         }
-        bit >>= 2;
+        return static_cast<std::uint32_t>(root);
+    };
+    InverseSqrtTable table{};
+    for (std::uint64_t i = 0; i < 48; ++i) table.guess_q30[i] = floor_sqrt(((std::uint64_t{1} << 63) / (2 * (i + 16) + 1)) << 2);
+    return table;
+}
+inline constexpr InverseSqrtTable kInverseSqrtTable = make_inverse_sqrt_table();
+
+constexpr std::uint32_t inverse_sqrt_q30(std::uint32_t m) {  // m in [2^30, 2^32)
+    std::uint64_t y = kInverseSqrtTable.guess_q30[(m >> 26) - 16];
+    for (int step = 0; step < 2; ++step) {
+        const std::uint64_t my2 = (((y * y) >> 30) * m) >> 30;  // M y^2, Q2.30, near 1
+        y = (y * ((std::uint64_t{3} << 30) - my2)) >> 31;
     }
+    return static_cast<std::uint32_t>(y);
+}
+
+// floor(sqrt(v)) for any 64-bit v, exactly, with multiplications only. With v ~ m 2^e (m in
+// [2^30, 2^32), e even) and y = inverse_sqrt_q30(m) ~ 2^45 / sqrt(m):
+//   r0 = m y / 2^(45 - e/2)                          within 2^-21 of sqrt(v) (below 2^11 off)
+//   r1 = r0 + (v - r0^2) y' / 2^(31 + e/2)            Newton's step, with y' = y / 2^15 standing
+//                                                     for 2^(30 + e/2) / r0: within 1 or so
+// and then r1 stepped down while r1^2 > v and up while (r1 + 1)^2 <= v, which makes it exact
+// whatever the estimate. |v - r0^2| < 2^45 and y' < 2^16: the product fits int64.
+constexpr std::uint32_t isqrt64(std::uint64_t v) {
+    if (v < 2) return static_cast<std::uint32_t>(v);
+    int e = bit_length(v) - 32;
+    if (e % 2 != 0) ++e;  // in [-30, 32]
+    const auto m = static_cast<std::uint32_t>(e >= 0 ? v >> e : v << -e);
+    const std::uint64_t y = inverse_sqrt_q30(m);
+    std::uint64_t r0 = (std::uint64_t{m} * y) >> (45 - e / 2);
+    if (r0 > 0xFFFFFFFFu) r0 = 0xFFFFFFFFu;
+    const auto residual = static_cast<std::int64_t>(v - r0 * r0);  // wraps back into range
+    std::int64_t r1 = static_cast<std::int64_t>(r0) + ((residual * static_cast<std::int64_t>(y >> 15)) >> (31 + e / 2));
+    if (r1 > 0xFFFFFFFF) r1 = 0xFFFFFFFF;
+    if (r1 < 0) r1 = 0;
+    auto root = static_cast<std::uint64_t>(r1);
+    while (root * root > v) --root;
+    while (root < 0xFFFFFFFFu && (root + 1) * (root + 1) <= v) ++root;
     return static_cast<std::uint32_t>(root);
 }
 

@@ -46,31 +46,6 @@ constexpr Vec3q14 normalize_q14(const Vec3<std::int64_t, F>& v) { return normali
 template <int F>
 constexpr Vec3q30 normalize_q30(const Vec3<std::int64_t, F>& v) { return normalize<std::int32_t, kQ30>(v); }
 
-// 1/sqrt(M) for M = m / 2^30 in [1, 4), Q2.30 in (2^29, 2^30]: a table of 48 first guesses (the
-// top 6 bits of m; relative error below 1.6 %) and two Newton steps y' = y (3 - M y^2) / 2, each
-// squaring the relative error (times 3/2): below 2^-22 in all, no division.
-struct InverseSqrtTable {
-    std::uint32_t guess_q30[48];  // 1/sqrt((i + 16.5) / 16) for m >> 26 = i + 16
-};
-constexpr InverseSqrtTable make_inverse_sqrt_table() {
-    InverseSqrtTable table{};
-    // 1/sqrt((i + 16.5) / 16) * 2^30 = sqrt(2^65 / (2 (i + 16) + 1)).
-    for (std::uint64_t i = 0; i < 48; ++i) {
-        table.guess_q30[i] = isqrt64(((std::uint64_t{1} << 63) / (2 * (i + 16) + 1)) << 2);
-    }
-    return table;
-}
-inline constexpr InverseSqrtTable kInverseSqrtTable = make_inverse_sqrt_table();
-
-constexpr std::uint32_t inverse_sqrt_q30(std::uint32_t m) {  // m in [2^30, 2^32)
-    std::uint64_t y = kInverseSqrtTable.guess_q30[(m >> 26) - 16];
-    for (int step = 0; step < 2; ++step) {
-        const std::uint64_t my2 = (((y * y) >> 30) * m) >> 30;  // M y^2, Q2.30, near 1
-        y = (y * ((std::uint64_t{3} << 30) - my2)) >> 31;
-    }
-    return static_cast<std::uint32_t>(y);
-}
-
 // v / |v| in Q1.14 for a vector of any length, without a division or a square root loop: for
 // per-pixel normals (Phong shading). v is first scaled so that its largest component has 20 bits
 // (direction kept within 2^-20); then |v|^2 = m 2^e with m in [2^30, 2^32) and e even, and
