@@ -42,7 +42,7 @@ struct Frame {
     View view;
     std::int32_t range_scale_q16;  // the range policy's scale (light.hpp)
     int channels;                  // 1, or 3 with rgb lighting
-    int attributes;                // per vertex: Gouraud one per channel, Phong kPhongAttributes
+    int attributes;                // per vertex: Gouraud one per channel, Phong the normal (and the position)
     bool perspective;              // perspective-correct interpolation of the attributes
     std::int32_t one_minus_near_over_far_q30;  // for perspective-correct weights, Q2.30
     std::uint32_t* drawn_faces;    // wire: the faces drawn whole (FrameScratch), or null
@@ -51,8 +51,8 @@ struct Frame {
 inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, const LightTerms& light,
                  const View& view, std::int32_t scale_q16) {
     const int channels = kWithRgb && scene.lighting.rgb ? kChannels : 1;
-    const int attributes = scene.mode == ShadeMode::gouraud ? channels
-                           : scene.mode == ShadeMode::phong ? static_cast<int>(kPhongAttributes) : 0;
+    const int phong_count = static_cast<int>(lighting_uses_point(light) ? kPhongAttributes : kPhongNormalAttributes);
+    const int attributes = scene.mode == ShadeMode::gouraud ? channels : scene.mode == ShadeMode::phong ? phong_count : 0;
     // 1 - near / far, Q2.30: once a frame.
     const std::int32_t one_minus = static_cast<std::int32_t>(
         kOneQ30 - floor_div(std::int64_t{view.near_q16} << kQ30, std::int64_t{view.far_q16}));
@@ -386,10 +386,18 @@ void draw_polygon(Target& target, const Frame& f, std::size_t i, const FacePolyg
         break;
     case ShadeMode::phong:
         if constexpr (kWithPhong) {
+            // The position interpolated only where the model needs it (make_frame's attributes).
+            const bool point = f.attributes == static_cast<int>(kPhongAttributes);
             if (kWithRgb && rgb) {
-                fill_polygon(target, f, polygon, PhongShader<true>{&f.light, f.range_scale_q16});
-            } else {
+                if (point) {
+                    fill_polygon(target, f, polygon, PhongShader<true>{&f.light, f.range_scale_q16});
+                } else {
+                    fill_polygon(target, f, polygon, PhongShader<true, false>{&f.light, f.range_scale_q16});
+                }
+            } else if (point) {
                 fill_polygon(target, f, polygon, PhongShader<false>{&f.light, f.range_scale_q16});
+            } else {
+                fill_polygon(target, f, polygon, PhongShader<false, false>{&f.light, f.range_scale_q16});
             }
         }
         break;

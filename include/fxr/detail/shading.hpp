@@ -15,10 +15,22 @@
 
 FXR_BEGIN_NAMESPACE
 
-// Phong's raster attributes: the normal (Q1.14 << 15 = Q1.29, within +-2^29) and the scene
+// Phong's raster attributes: the normal (Q1.14 << 15 = Q1.29, within +-2^29) and, where the
+// lighting depends on the point (a point light, a specular term, the distance term), the scene
 // position (Q16.16, within 1024 units = 2^26).
+inline constexpr std::size_t kPhongNormalAttributes = 3;
 inline constexpr std::size_t kPhongAttributes = 6;
 inline constexpr int kPhongNormalShift = 15;
+
+// Whether the model at a point needs the point: else (directional lights, diffuse only) Phong
+// interpolates the normal alone.
+constexpr bool lighting_uses_point(const LightTerms& terms) {
+    if (terms.specular || terms.distance) return true;
+    for (int i = 0; i < terms.light_count; ++i) {
+        if (!terms.lights[static_cast<std::size_t>(i)].directional) return true;
+    }
+    return false;
+}
 
 // Constant shading in colour: one RGB for the whole face.
 struct FlatColorShader {
@@ -29,10 +41,11 @@ struct FlatColorShader {
 };
 
 // Phong shading (6.5): the interpolated normal renormalised, the lighting model (light.hpp)
-// evaluated at the interpolated position, the range policy's scale applied.
-template <bool kRgb>
+// evaluated at the interpolated position (kPoint; without it, lighting that does not depend on
+// the point: lighting_uses_point false), the range policy's scale applied.
+template <bool kRgb, bool kPoint = true>
 struct PhongShader {
-    static constexpr std::size_t kAttributes = kPhongAttributes;
+    static constexpr std::size_t kAttributes = kPoint ? kPhongAttributes : kPhongNormalAttributes;
     const LightTerms* terms;
     std::int32_t range_scale_q16;
 
@@ -40,10 +53,14 @@ struct PhongShader {
     void shade(Writer& out, std::size_t index, const std::array<std::int64_t, kAttributes>& a) const {
         // Any length will do for the normal: it is rescaled first.
         const Vec3q14 normal = renormalize_q14(Vec3<std::int64_t, 29>{a[0], a[1], a[2]});
-        const auto coordinate = [](std::int64_t acc) {
-            return static_cast<std::int32_t>(shift_round_bounded(acc, detail::kAttributeExtraBits));
+        const auto coordinate = [&a](std::size_t k) {
+            if constexpr (kPoint) {
+                return static_cast<std::int32_t>(shift_round_bounded(a[k], detail::kAttributeExtraBits));
+            } else {
+                return std::int32_t{0};  // unused by the model
+            }
         };
-        const Shade s = shade_q8(*terms, normal, {coordinate(a[3]), coordinate(a[4]), coordinate(a[5])});
+        const Shade s = shade_q8(*terms, normal, {coordinate(3), coordinate(4), coordinate(5)});
         const auto level = [&](int c) { return level_of(ranged_q8(s.q8[static_cast<std::size_t>(c)], range_scale_q16)); };
         if constexpr (kRgb) {
             out.put_color(index, {level(0), level(1), level(2)});
