@@ -9,6 +9,7 @@
 
 #include <fxr/config.hpp>
 #include <fxr/fixed.hpp>
+#include <fxr/detail/wide_multiply.hpp>
 
 FXR_BEGIN_NAMESPACE
 
@@ -87,7 +88,13 @@ constexpr Box<T, F> bounding_box_of(std::span<const Vec3<T, F>> points) {
 // formats'). The caller proves |a|*|b|*3 < 2^63.
 template <typename A, int FA, typename B, int FB>
 constexpr std::int64_t dot64(const Vec3<A, FA>& a, const Vec3<B, FB>& b) {
-    return std::int64_t{a.x} * b.x + std::int64_t{a.y} * b.y + std::int64_t{a.z} * b.z;
+    if constexpr (sizeof(A) <= 2 && sizeof(B) <= 2) {  // each product within int32
+        return std::int64_t{a.x * b.x} + std::int64_t{a.y * b.y} + std::int64_t{a.z * b.z};
+    } else if constexpr (sizeof(A) <= 4 && sizeof(B) <= 4) {
+        return mul_wide(a.x, b.x) + mul_wide(a.y, b.y) + mul_wide(a.z, b.z);
+    } else {
+        return std::int64_t{a.x} * b.x + std::int64_t{a.y} * b.y + std::int64_t{a.z} * b.z;
+    }
 }
 
 // Cross product in int64, with twice the components' fractional bits (Q2.30 x Q2.30: Q4.60). The

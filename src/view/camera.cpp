@@ -38,7 +38,7 @@ std::int64_t fitted_focal_q16(const Vec3q16& eye, const Bounds& bounds, std::int
     if (d2_q32 <= r2_q32) return widest;
     const std::int64_t tangent_q16 = isqrt64(static_cast<std::uint64_t>(d2_q32 - r2_q32));
     const std::int64_t focal = div_round(shorter_side * tangent_q16 * kOneQ16 * kFitMarginDenominator,
-                                         2 * kFitMarginNumerator * std::int64_t{bounds.radius_q16});
+                                         make_divisor(2 * kFitMarginNumerator * std::int64_t{bounds.radius_q16}));
     return focal < widest ? widest : focal > kNarrowest ? kNarrowest : focal;
 }
 
@@ -86,11 +86,11 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
         // H = |O - G|: a point on the projection plane at (xp, yp) lands xp * pixels_per_unit from
         // the centre, where pixels_per_unit = (shorter_side / 2) / window_half.
         const std::int64_t h_q16 = isqrt64(static_cast<std::uint64_t>(dot64(eye_to_target, eye_to_target)));
-        view.focal_q16 = div_round(h_q16 * shorter_side * kOneQ16, 2 * std::int64_t{window_half_q16});
+        view.focal_q16 = div_round(h_q16 * shorter_side * kOneQ16, make_divisor(2 * std::int64_t{window_half_q16}));
     } else {
         // gluPerspective: f = cot(fov/2) maps y/z = tan(fov/2) to the top edge, height/2 pixels up.
         const SinCos half = sin_cos_deg(fov_deg_q16 / 2);
-        view.focal_q16 = div_round(std::int64_t{half.cos_q30} * viewport.height * (kOneQ16 / 2), half.sin_q30);
+        view.focal_q16 = div_round(std::int64_t{half.cos_q30} * viewport.height * (kOneQ16 / 2), make_divisor(half.sin_q30));
     }
     if (view.focal_q16 < 1) view.focal_q16 = 1;  // an eye within a few 2^-16 of G: all at the centre
     view.centre_x_q8 = viewport.width * (1 << kSubpixelBits) / 2;
@@ -135,7 +135,7 @@ ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
     // half away from zero, floor((|x f| + 128 z) / 256) / z floored (nested floors are one); the
     // quotient is at most kGuardPx * 256 = 2^21.
     const auto screen_q8 = [&](std::int32_t c) {
-        const std::uint64_t magnitude = abs_u64(std::int64_t{c} * view.focal_q16);
+        const std::uint64_t magnitude = abs_u64(mul_64_by_32(view.focal_q16, c));
         const auto q = static_cast<std::int32_t>(small_quotient((magnitude + std::uint64_t{128} * by_z.d) >> 8, by_z));
         return c < 0 ? -q : q;
     };
@@ -145,7 +145,7 @@ ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
     const std::int32_t z = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
     // (z - n) 2^30 / (f - n) <= 2^30, since z - n <= f - n.
     const std::uint64_t along_q30 = small_quotient(std::uint64_t{static_cast<std::uint32_t>(z - view.near_q16)} << kQ30, view.depth_span);
-    const std::uint64_t along_far = along_q30 * static_cast<std::uint64_t>(view.far_q16);  // < 2^59, / z <= 2^30
+    const std::uint64_t along_far = umul_wide(static_cast<std::uint32_t>(along_q30), static_cast<std::uint32_t>(view.far_q16));  // < 2^59, / z <= 2^30
     const SmallQuotientDivisor by_clamped_z = z == v.z ? by_z : make_small_quotient_divisor(static_cast<std::uint32_t>(z));
     out.depth_q30 = static_cast<std::int32_t>(small_quotient(along_far, by_clamped_z));
     out.drawable = true;

@@ -32,7 +32,9 @@ constexpr std::int64_t kInverseGain = 667681663043;
 SinCos sin_cos_deg(std::int32_t degrees_q16) {
     // Reduce to [-180, 180), then fold into [-90, 90], where CORDIC converges:
     // sin(a) = sin(180 - a), cos(a) = -cos(180 - a).
-    std::int64_t angle = (std::int64_t{degrees_q16} << (kAngleBits - kQ16)) % kDeg360;
+    // The remainder in 32 bits (360 degrees is below 2^25 in Q16.16), then scaled: the same value,
+    // and no 64-bit division on a CPU without one.
+    std::int64_t angle = std::int64_t{degrees_q16 % (360 << kQ16)} << (kAngleBits - kQ16);
     if (angle >= kDeg180) angle -= kDeg360;
     if (angle < -kDeg180) angle += kDeg360;
     bool negate_cos = false;

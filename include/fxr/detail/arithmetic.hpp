@@ -9,6 +9,7 @@
 
 #include <fxr/config.hpp>
 #include <fxr/fixed.hpp>
+#include <fxr/detail/wide_multiply.hpp>
 
 FXR_BEGIN_NAMESPACE
 
@@ -39,8 +40,8 @@ constexpr std::int64_t div_round(std::int64_t num, std::int64_t den) {
 // m * f <= bound, exactly, for any m < 2^32 and f, bound < 2^64 (the product may pass 2^64): two
 // 32 x 32-bit products, no 128-bit type and no library call on a 32-bit CPU.
 constexpr bool product_at_most(std::uint32_t m, std::uint64_t f, std::uint64_t bound) {
-    const std::uint64_t high = std::uint64_t{m} * (f >> 32);  // m f = high 2^32 + low
-    const std::uint64_t low = std::uint64_t{m} * (f & 0xFFFFFFFFu);
+    const std::uint64_t high = umul_wide(m, static_cast<std::uint32_t>(f >> 32));  // m f = high 2^32 + low
+    const std::uint64_t low = umul_wide(m, static_cast<std::uint32_t>(f));
     if ((high >> 32) != 0) return false;  // m f >= 2^64 > bound
     const std::uint64_t sum = (high << 32) + low;
     return sum >= low && sum <= bound;  // sum < low: carried past 2^64
@@ -60,14 +61,14 @@ constexpr std::uint32_t reciprocal_digits_portable(std::uint32_t d) {
     const std::uint64_t d_high = std::uint64_t{d} << 16;
     // High digit: remainder / (d * 2^16) is below 2^16.
     std::uint32_t high = static_cast<std::uint32_t>(remainder >> 32) / divisor_estimate;
-    remainder -= high * d_high;
+    remainder -= umul_wide(high, d) << 16;  // high d_high
     while (remainder >= d_high) {
         remainder -= d_high;
         ++high;
     }
     // Low digit: remainder < d * 2^16 < 2^48, so remainder >> 16 fits 32 bits.
     std::uint32_t low = static_cast<std::uint32_t>(remainder >> 16) / divisor_estimate;
-    remainder -= std::uint64_t{low} * d;
+    remainder -= umul_wide(low, d);
     while (remainder >= d) {
         remainder -= d;
         ++low;
@@ -106,8 +107,8 @@ constexpr Reciprocal reciprocal(std::uint64_t v) {
 // compiler has it, which is the same value.
 constexpr std::int64_t mul_shift_portable(std::int64_t a, std::uint32_t mantissa, int shift) {
     const std::uint64_t magnitude = abs_u64(a);
-    const std::uint64_t low = (magnitude & 0xFFFFFFFF) * mantissa;
-    const std::uint64_t high = (magnitude >> 32) * mantissa;
+    const std::uint64_t low = umul_wide(static_cast<std::uint32_t>(magnitude), mantissa);
+    const std::uint64_t high = umul_wide(static_cast<std::uint32_t>(magnitude >> 32), mantissa);
     if (shift >= 33) {
         // The common case (a reciprocal's shift): t = floor(P / 2^32) = high + floor(low / 2^32),
         // below 2^62 + 2^32, and floor(X / 2^s) = floor(floor(X / 2^32) / 2^(s-32)). With L the
@@ -183,8 +184,8 @@ constexpr SmallQuotientDivisor make_small_quotient_divisor(std::uint32_t d) {
 // n in [0, 2^31 d).
 constexpr std::uint32_t small_quotient(std::uint64_t n, const SmallQuotientDivisor& s) {
     const auto top = static_cast<std::uint32_t>(n >> (s.bits - 1));
-    auto q = static_cast<std::uint32_t>((std::uint64_t{top} * s.reciprocal) >> 32);
-    for (std::uint64_t remainder = n - std::uint64_t{q} * s.d; remainder >= s.d; remainder -= s.d) ++q;
+    auto q = static_cast<std::uint32_t>(umul_wide(top, s.reciprocal) >> 32);
+    for (std::uint64_t remainder = n - umul_wide(q, s.d); remainder >= s.d; remainder -= s.d) ++q;
     return q;
 }
 
@@ -277,12 +278,13 @@ constexpr InverseSqrtTable make_inverse_sqrt_table() {
 inline constexpr InverseSqrtTable kInverseSqrtTable = make_inverse_sqrt_table();
 
 constexpr std::uint32_t inverse_sqrt_q30(std::uint32_t m) {  // m in [2^30, 2^32)
-    std::uint64_t y = kInverseSqrtTable.guess_q30[(m >> 26) - 16];
+    std::uint32_t y = kInverseSqrtTable.guess_q30[(m >> 26) - 16];  // within 2 % of 2^30 / sqrt(M)
     for (int step = 0; step < 2; ++step) {
-        const std::uint64_t my2 = (((y * y) >> 30) * m) >> 30;  // M y^2, Q2.30, near 1
-        y = (y * ((std::uint64_t{3} << 30) - my2)) >> 31;
+        const auto y2 = static_cast<std::uint32_t>(umul_wide(y, y) >> 30);    // y^2, Q2.30, below 2^31
+        const auto my2 = static_cast<std::uint32_t>(umul_wide(y2, m) >> 30);  // M y^2, Q2.30, near 1
+        y = static_cast<std::uint32_t>(umul_wide(y, (3u << 30) - my2) >> 31);
     }
-    return static_cast<std::uint32_t>(y);
+    return y;
 }
 
 // floor(sqrt(v)) for any 64-bit v, exactly, with multiplications only. With v ~ m 2^e (m in

@@ -59,14 +59,15 @@ constexpr Vec3q14 renormalize_q14(const Vec3<std::int64_t, F>& v) {
     if (largest == 0) return {0, 0, 0};
     const int shift = bit_length(largest) - 20;
     const auto scaled = [shift](std::int64_t c) { return shift >= 0 ? c >> shift : c * (std::int64_t{1} << -shift); };
-    const std::int64_t x = scaled(v.x), y = scaled(v.y), z = scaled(v.z);  // |c| < 2^20, the largest >= 2^19
-    const std::uint64_t length_sq = static_cast<std::uint64_t>(x * x + y * y + z * z);  // in [2^38, 3 * 2^40)
+    // |c| < 2^20, the largest >= 2^19
+    const auto x = static_cast<std::int32_t>(scaled(v.x)), y = static_cast<std::int32_t>(scaled(v.y)), z = static_cast<std::int32_t>(scaled(v.z));
+    const auto length_sq = static_cast<std::uint64_t>(mul_wide(x, x) + mul_wide(y, y) + mul_wide(z, z));  // in [2^38, 3 * 2^40)
     int e = bit_length(length_sq) - 32;  // length_sq >> e below 2^32 ...
     if (e % 2 != 0) ++e;                 // ... and at least 2^30 with e even
     const std::uint32_t m = static_cast<std::uint32_t>(e >= 0 ? length_sq >> e : length_sq << -e);
-    const std::int64_t inverse_q30 = inverse_sqrt_q30(m);
+    const auto inverse_q30 = static_cast<std::int32_t>(inverse_sqrt_q30(m));  // <= 2^30
     const int down = kQ30 + (kQ30 + e) / 2 - kQ14;  // c * inverse < 2^50
-    const auto unit = [&](std::int64_t c) { return static_cast<std::int16_t>(shift_round_bounded(c * inverse_q30, down)); };
+    const auto unit = [&](std::int32_t c) { return static_cast<std::int16_t>(shift_round_bounded(mul_wide(c, inverse_q30), down)); };
     return {unit(x), unit(y), unit(z)};
 }
 

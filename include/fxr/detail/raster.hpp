@@ -22,6 +22,7 @@
 #include <fxr/color.hpp>
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
+#include <fxr/detail/wide_multiply.hpp>
 
 FXR_BEGIN_NAMESPACE
 
@@ -49,7 +50,7 @@ struct RasterVertex {
 // For any points with 24.8 members x_q8, y_q8 (RasterVertex, ScreenVertex).
 template <typename Point>
 constexpr std::int64_t signed_area2(const Point& a, const Point& b, const Point& c) {
-    return std::int64_t{c.x_q8 - a.x_q8} * (b.y_q8 - a.y_q8) - std::int64_t{c.y_q8 - a.y_q8} * (b.x_q8 - a.x_q8);
+    return mul_wide(c.x_q8 - a.x_q8, b.y_q8 - a.y_q8) - mul_wide(c.y_q8 - a.y_q8, b.x_q8 - a.x_q8);
 }
 
 namespace detail {
@@ -67,8 +68,8 @@ constexpr bool is_top_left(std::int32_t dx, std::int32_t dy) { return dy > 0 || 
 constexpr std::int64_t edge_at(const RasterVertex& a, const RasterVertex& b, std::int32_t x, std::int32_t y) {
     const std::int32_t dx = b.x_q8 - a.x_q8, dy = b.y_q8 - a.y_q8;
     constexpr std::int32_t kCentre = 1 << (kSubpixelBits - 1);
-    const std::int64_t e = std::int64_t{x * (1 << kSubpixelBits) + kCentre - a.x_q8} * dy -
-                           std::int64_t{y * (1 << kSubpixelBits) + kCentre - a.y_q8} * dx;
+    const std::int64_t e = mul_wide(x * (1 << kSubpixelBits) + kCentre - a.x_q8, dy) -
+                           mul_wide(y * (1 << kSubpixelBits) + kCentre - a.y_q8, dx);
     return is_top_left(dx, dy) ? e : e - 1;
 }
 
@@ -168,8 +169,8 @@ struct Attribute {
         // |step| < 2^31 and |d| <= 2^30: the sums stay below 2^62.
         const int shift = inverse_area.shift - kAttributeExtraBits;
         return {std::int64_t{a0} << kAttributeExtraBits, d1, d2,
-                mul_shift(std::int64_t{e1.step_x} * d1 + std::int64_t{e2.step_x} * d2, inverse_area.mantissa, shift),
-                mul_shift(std::int64_t{e1.step_y} * d1 + std::int64_t{e2.step_y} * d2, inverse_area.mantissa, shift)};
+                mul_shift(mul_wide(e1.step_x, d1) + mul_wide(e2.step_x, d2), inverse_area.mantissa, shift),
+                mul_shift(mul_wide(e1.step_y, d1) + mul_wide(e2.step_y, d2), inverse_area.mantissa, shift)};
     }
 
     // Gradients below 2^39 acc units (two whole ranges) per pixel: extrapolating from a corner to
@@ -187,7 +188,7 @@ struct Attribute {
         const std::int32_t half = 1 << (kSubpixelBits - 1);
         const std::int32_t dx_q8 = x * (1 << kSubpixelBits) + half - x0_q8;  // |.| < 2^23
         const std::int32_t dy_q8 = y * (1 << kSubpixelBits) + half - y0_q8;
-        return base + ((step_x * dx_q8 + step_y * dy_q8 + (1 << (kSubpixelBits - 1))) >> kSubpixelBits);
+        return base + ((mul_64_by_32(step_x, dx_q8) + mul_64_by_32(step_y, dy_q8) + (1 << (kSubpixelBits - 1))) >> kSubpixelBits);
     }
 };
 
@@ -401,8 +402,8 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
             std::int64_t z;
             std::array<std::int64_t, kCount> values;
             if constexpr (kStepping) {
-                z = z_row + z_step_x * left;
-                for (std::size_t k = 0; k < kCount; ++k) values[k] = rows_start[k] + attributes[k].step_x * left;
+                z = z_row + mul_64_by_32(z_step_x, left);
+                for (std::size_t k = 0; k < kCount; ++k) values[k] = rows_start[k] + mul_64_by_32(attributes[k].step_x, left);
             } else {  // a sliver: exactly, from the weights
                 const std::int64_t w1 = edge_at(v2, v0, left, y), w2 = edge_at(v0, v1, left, y);
                 z = exact.value(depth, w1, w2);
