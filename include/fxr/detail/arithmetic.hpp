@@ -9,6 +9,7 @@
 
 #include <fxr/config.hpp>
 #include <fxr/fixed.hpp>
+#include <fxr/detail/wide_multiply.hpp>
 
 FXR_BEGIN_NAMESPACE
 
@@ -39,8 +40,8 @@ constexpr std::int64_t div_round(std::int64_t num, std::int64_t den) {
 // m * f <= bound, exactly, for any m < 2^32 and f, bound < 2^64 (the product may pass 2^64): two
 // 32 x 32-bit products, no 128-bit type and no library call on a 32-bit CPU.
 constexpr bool product_at_most(std::uint32_t m, std::uint64_t f, std::uint64_t bound) {
-    const std::uint64_t high = std::uint64_t{m} * (f >> 32);  // m f = high 2^32 + low
-    const std::uint64_t low = std::uint64_t{m} * (f & 0xFFFFFFFFu);
+    const std::uint64_t high = umul_wide(m, static_cast<std::uint32_t>(f >> 32));  // m f = high 2^32 + low
+    const std::uint64_t low = umul_wide(m, static_cast<std::uint32_t>(f));
     if ((high >> 32) != 0) return false;  // m f >= 2^64 > bound
     const std::uint64_t sum = (high << 32) + low;
     return sum >= low && sum <= bound;  // sum < low: carried past 2^64
@@ -60,14 +61,14 @@ constexpr std::uint32_t reciprocal_digits_portable(std::uint32_t d) {
     const std::uint64_t d_high = std::uint64_t{d} << 16;
     // High digit: remainder / (d * 2^16) is below 2^16.
     std::uint32_t high = static_cast<std::uint32_t>(remainder >> 32) / divisor_estimate;
-    remainder -= high * d_high;
+    remainder -= umul_wide(high, d) << 16;  // high d_high
     while (remainder >= d_high) {
         remainder -= d_high;
         ++high;
     }
     // Low digit: remainder < d * 2^16 < 2^48, so remainder >> 16 fits 32 bits.
     std::uint32_t low = static_cast<std::uint32_t>(remainder >> 16) / divisor_estimate;
-    remainder -= std::uint64_t{low} * d;
+    remainder -= umul_wide(low, d);
     while (remainder >= d) {
         remainder -= d;
         ++low;
@@ -106,34 +107,30 @@ constexpr Reciprocal reciprocal(std::uint64_t v) {
 // compiler has it, which is the same value.
 constexpr std::int64_t mul_shift_portable(std::int64_t a, std::uint32_t mantissa, int shift) {
     const std::uint64_t magnitude = abs_u64(a);
-    const std::uint64_t low = (magnitude & 0xFFFFFFFF) * mantissa;
-    const std::uint64_t high = (magnitude >> 32) * mantissa;
-    // |a| m = high * 2^32 + low, as two 64-bit halves top:bottom.
+    const std::uint64_t low = umul_wide(static_cast<std::uint32_t>(magnitude), mantissa);
+    const std::uint64_t high = umul_wide(static_cast<std::uint32_t>(magnitude >> 32), mantissa);
+    if (shift >= 33) {
+        // The common case (a reciprocal's shift): t = floor(P / 2^32) = high + floor(low / 2^32),
+        // below 2^62 + 2^32, and floor(X / 2^s) = floor(floor(X / 2^32) / 2^(s-32)). With L the
+        // low 32 bits of P, a >= 0 adds h = 2^(s-1) as 2^(s-33) to t; a < 0 adds h - 1, which is
+        // 2^(s-33) - 1 to t and 2^32 - 1 to L: one more unless L = 0. The result is below 2^61:
+        // no saturation.
+        const std::uint64_t t = high + (low >> 32);
+        const std::uint64_t add = (std::uint64_t{1} << (shift - 33)) - (a < 0 && (low & 0xFFFFFFFF) == 0 ? 1 : 0);
+        const std::uint64_t result = (t + add) >> (shift - 32);
+        return a < 0 ? -static_cast<std::int64_t>(result) : static_cast<std::int64_t>(result);
+    }
+    // shift <= 32: |a| m = high * 2^32 + low as two 64-bit halves top:bottom; a >= 0 gives
+    // floor((P + h) / 2^s), a < 0 -floor((P + h - 1) / 2^s), with P = |a| m, h = 2^(s-1).
     const std::uint64_t middle = (high & 0xFFFFFFFF) + (low >> 32);
     std::uint64_t top = (high >> 32) + (middle >> 32);
     std::uint64_t bottom = (middle << 32) | (low & 0xFFFFFFFF);
-    // a >= 0: floor((P + h) / 2^s); a < 0: -floor((P + h - 1) / 2^s), with P = |a| m, h = 2^(s-1).
-    if (shift <= 64) {
-        const std::uint64_t add = (std::uint64_t{1} << (shift - 1)) - (a < 0 ? 1 : 0);
-        bottom += add;
-        if (bottom < add) ++top;
-    } else {
-        const std::uint64_t add_top = std::uint64_t{1} << (shift - 65);
-        if (a >= 0) {
-            top += add_top;
-        } else {  // + 2^(s-1) - 1: add_top - 1 to the top half and 2^64 - 1 to the bottom one
-            top += add_top - 1;
-            if (bottom != 0) ++top;
-            bottom -= 1;
-        }
-    }
+    const std::uint64_t add = (std::uint64_t{1} << (shift - 1)) - (a < 0 ? 1 : 0);
+    bottom += add;
+    if (bottom < add) ++top;
     constexpr std::uint64_t kLimit = std::uint64_t{1} << 62;
     std::uint64_t result = kLimit;
-    if (shift >= 64) {
-        result = top >> (shift - 64);
-    } else if ((top >> shift) == 0) {
-        result = (bottom >> shift) | (top << (64 - shift));
-    }
+    if ((top >> shift) == 0) result = (bottom >> shift) | (top << (64 - shift));
     if (result > kLimit) result = kLimit;
     return a < 0 ? -static_cast<std::int64_t>(result) : static_cast<std::int64_t>(result);
 }
@@ -187,8 +184,8 @@ constexpr SmallQuotientDivisor make_small_quotient_divisor(std::uint32_t d) {
 // n in [0, 2^31 d).
 constexpr std::uint32_t small_quotient(std::uint64_t n, const SmallQuotientDivisor& s) {
     const auto top = static_cast<std::uint32_t>(n >> (s.bits - 1));
-    auto q = static_cast<std::uint32_t>((std::uint64_t{top} * s.reciprocal) >> 32);
-    for (std::uint64_t remainder = n - std::uint64_t{q} * s.d; remainder >= s.d; remainder -= s.d) ++q;
+    auto q = static_cast<std::uint32_t>(umul_wide(top, s.reciprocal) >> 32);
+    for (std::uint64_t remainder = n - umul_wide(q, s.d); remainder >= s.d; remainder -= s.d) ++q;
     return q;
 }
 
@@ -252,20 +249,66 @@ constexpr std::int64_t shift_round_bounded(std::int64_t v, int s) {
     return (v + (std::int64_t{1} << (s - 1)) - (v < 0 ? 1 : 0)) >> s;
 }
 
-// floor(sqrt(v)) for any 64-bit v, bit by bit (no division, no floating point).
-constexpr std::uint32_t isqrt64(std::uint64_t v) {
-    std::uint64_t root = 0;
-    std::uint64_t bit = std::uint64_t{1} << 62;
-    while (bit > v) bit >>= 2;
-    while (bit != 0) {
-        if (v >= root + bit) {
-            v -= root + bit;
-            root = (root >> 1) + bit;
-        } else {
-            root >>= 1;
+// 1/sqrt(M) for M = m / 2^30 in [1, 4), Q2.30 in (2^29, 2^30]: a table of 48 first guesses (the
+// top 6 bits of m; relative error below 1.6 %) and two Newton steps y' = y (3 - M y^2) / 2, each
+// squaring the relative error (times 3/2): below 2^-22 in all, no division.
+struct InverseSqrtTable {
+    std::uint32_t guess_q30[48];  // 1/sqrt((i + 16.5) / 16) for m >> 26 = i + 16
+};
+constexpr InverseSqrtTable make_inverse_sqrt_table() {
+    // 1/sqrt((i + 16.5) / 16) * 2^30 = sqrt(2^65 / (2 (i + 16) + 1)), its root taken bit by bit
+    // (at compile time only).
+    const auto floor_sqrt = [](std::uint64_t v) {
+        std::uint64_t root = 0, bit = std::uint64_t{1} << 62;
+        while (bit > v) bit >>= 2;
+        for (; bit != 0; bit >>= 2) {
+            if (v >= root + bit) {
+                v -= root + bit;
+                root = (root >> 1) + bit;
+            } else {
+                root >>= 1;
+            }
         }
-        bit >>= 2;
+        return static_cast<std::uint32_t>(root);
+    };
+    InverseSqrtTable table{};
+    for (std::uint64_t i = 0; i < 48; ++i) table.guess_q30[i] = floor_sqrt(((std::uint64_t{1} << 63) / (2 * (i + 16) + 1)) << 2);
+    return table;
+}
+inline constexpr InverseSqrtTable kInverseSqrtTable = make_inverse_sqrt_table();
+
+constexpr std::uint32_t inverse_sqrt_q30(std::uint32_t m) {  // m in [2^30, 2^32)
+    std::uint32_t y = kInverseSqrtTable.guess_q30[(m >> 26) - 16];  // within 2 % of 2^30 / sqrt(M)
+    for (int step = 0; step < 2; ++step) {
+        const auto y2 = static_cast<std::uint32_t>(umul_wide(y, y) >> 30);    // y^2, Q2.30, below 2^31
+        const auto my2 = static_cast<std::uint32_t>(umul_wide(y2, m) >> 30);  // M y^2, Q2.30, near 1
+        y = static_cast<std::uint32_t>(umul_wide(y, (3u << 30) - my2) >> 31);
     }
+    return y;
+}
+
+// floor(sqrt(v)) for any 64-bit v, exactly, with multiplications only. With v ~ m 2^e (m in
+// [2^30, 2^32), e even) and y = inverse_sqrt_q30(m) ~ 2^45 / sqrt(m):
+//   r0 = m y / 2^(45 - e/2)                          within 2^-21 of sqrt(v) (below 2^11 off)
+//   r1 = r0 + (v - r0^2) y' / 2^(31 + e/2)            Newton's step, with y' = y / 2^15 standing
+//                                                     for 2^(30 + e/2) / r0: within 1 or so
+// and then r1 stepped down while r1^2 > v and up while (r1 + 1)^2 <= v, which makes it exact
+// whatever the estimate. |v - r0^2| < 2^45 and y' < 2^16: the product fits int64.
+constexpr std::uint32_t isqrt64(std::uint64_t v) {
+    if (v < 2) return static_cast<std::uint32_t>(v);
+    int e = bit_length(v) - 32;
+    if (e % 2 != 0) ++e;  // in [-30, 32]
+    const auto m = static_cast<std::uint32_t>(e >= 0 ? v >> e : v << -e);
+    const std::uint64_t y = inverse_sqrt_q30(m);
+    std::uint64_t r0 = (std::uint64_t{m} * y) >> (45 - e / 2);
+    if (r0 > 0xFFFFFFFFu) r0 = 0xFFFFFFFFu;
+    const auto residual = static_cast<std::int64_t>(v - r0 * r0);  // wraps back into range
+    std::int64_t r1 = static_cast<std::int64_t>(r0) + ((residual * static_cast<std::int64_t>(y >> 15)) >> (31 + e / 2));
+    if (r1 > 0xFFFFFFFF) r1 = 0xFFFFFFFF;
+    if (r1 < 0) r1 = 0;
+    auto root = static_cast<std::uint64_t>(r1);
+    while (root * root > v) --root;
+    while (root < 0xFFFFFFFFu && (root + 1) * (root + 1) <= v) ++root;
     return static_cast<std::uint32_t>(root);
 }
 
