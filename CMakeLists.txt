@@ -52,6 +52,16 @@ elseif(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND PROJECT_IS_TOP_LEVEL)
     add_subdirectory(examples/bare_metal)  # the core and a whole bare-metal program
 elseif(NOT FXR_CORE_ONLY)
     add_subdirectory(host/platform)  # fxr_platform: what the CLI and the panel program share
+    # The live windows (fxr view, fxr-panel --show-glass) need SDL2; without it the rest builds.
+    if(NOT CMAKE_CROSSCOMPILING)
+        find_package(SDL2 CONFIG QUIET)
+    endif()
+    if(TARGET SDL2::SDL2)
+        add_subdirectory(host/window)
+    else()
+        message(STATUS "SDL2 not found: fxr view and fxr-panel --show-glass are left out "
+                       "(Debian's libsdl2-dev; scripts/install-deps.sh installs it)")
+    endif()
     if(FXR_HOST_PROGRAMS)
         add_subdirectory(host)
     endif()

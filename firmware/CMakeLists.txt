@@ -15,6 +15,11 @@ add_library(fxr_panel_lib STATIC
 )
 target_include_directories(fxr_panel_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fxr_panel_lib PUBLIC fxr_platform fxr_gpio_lines PRIVATE fxr_warnings)
+if(TARGET fxr_window)  # SDL2 found: --show-glass
+    target_sources(fxr_panel_lib PRIVATE glass_window.cpp)
+    target_link_libraries(fxr_panel_lib PUBLIC fxr_window)
+    target_compile_definitions(fxr_panel_lib PRIVATE FXR_HAVE_WINDOW=1)
+endif()
 
 add_executable(fxr-panel main.cpp)
 target_link_libraries(fxr-panel PRIVATE fxr_panel_lib fxr_warnings)

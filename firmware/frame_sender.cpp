@@ -13,7 +13,7 @@ Problem FrameSender::send(std::span<const std::uint16_t> frame, SendStats& stats
     if (!shown_.empty() && !refresh_due) plan = plan_changed_windows(shown_, frame, g.width, g.height);
     if (shown_.empty() || refresh_due || plan.bytes >= window_bytes(whole)) plan = {{whole}, window_bytes(whole)};
     ++frames_sent_;
-    stats = {plan.windows.size(), plan.windows.size() == 1 && plan.windows[0] == whole};
+    stats = {plan.windows, plan.windows.size() == 1 && plan.windows[0] == whole};
     for (const Window& w : plan.windows) {
         if (auto problem = driver_.write_window(w, frame)) {
             shown_.clear();  // GRAM holds part of the frame: unknown

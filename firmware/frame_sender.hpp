@@ -12,7 +12,7 @@
 namespace fxr::panel {
 
 struct SendStats {
-    std::size_t windows = 0;  // windows opened for the frame
+    std::vector<Window> windows;  // the windows opened for the frame, in the order sent
     bool full = false;        // the whole frame was sent
 };
 

@@ -39,7 +39,13 @@ constexpr host::OptionSpec kPanelRunOptions[] = {
     {"--emulate", "OUT.ppm", "drive an emulated panel instead and write what it shows"},
     {"--frames", "N", "stop after N frames (default: at SIGINT / SIGTERM)"},
     {"--stats", "", "print bytes, windows and transfers per frame at the end"},
+    {"--show-glass", "",
+     "drive an emulated panel and show its glass in a window while the program\n"
+     "runs (and after the last of --frames, until the window is closed)"},
+    {"--outline-updates", "", "with --show-glass: outline the windows each frame's update sent"},
+    {"--zoom", "N", "with --show-glass: N x N screen pixels a panel pixel (default: fit the screen)"},
 };
+constexpr int kMaxZoom = 64;
 
 // What fxr render takes and the panel sets itself.
 constexpr std::string_view kPanelSetsIt =
@@ -230,6 +236,14 @@ Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& o
         if (a.is("--config")) continue;
         if (a.is("--stats")) {
             options.stats = true;
+        } else if (a.is("--show-glass")) {
+            options.show_glass = true;
+        } else if (a.is("--outline-updates")) {
+            options.outline_updates = true;
+        } else if (a.is("--zoom")) {
+            const auto n = host::parse_count(a.value);
+            if (!n || *n < 1 || *n > kMaxZoom) return a.bad_value() + " (1.." + std::to_string(kMaxZoom) + ")";
+            options.glass_zoom = *n;
         } else if (a.is("--emulate")) {
             if (host::image_format(a.value) != host::ImageFormat::ppm) {
                 return "bad value for --emulate: '" + std::string(a.value) + "' (a PPM file name, ending in .ppm)";
@@ -244,6 +258,9 @@ Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& o
         } else if (auto problem = host::apply_scene_argument(a, scene)) {
             return problem;
         }
+    }
+    if (!options.show_glass && (options.outline_updates || options.glass_zoom > 0)) {
+        return std::string(options.outline_updates ? "--outline-updates" : "--zoom") + " needs --show-glass";
     }
     host::finish_scene_options(scene);
     return std::nullopt;

@@ -6,6 +6,9 @@
 #include <ostream>
 
 #include "file_io.hpp"
+#ifdef FXR_HAVE_WINDOW
+#include "glass_window.hpp"
+#endif
 #include "ppm.hpp"
 #include "panel_emulator.hpp"
 #include "spidev_transport.hpp"
@@ -65,7 +68,7 @@ std::string panel_usage() {
 }
 
 Problem show_frames(PanelDriver& driver, const CountingTransport& counter, TurningBody& body, const PanelOptions& options,
-                    const std::atomic<bool>& stop, std::ostream& progress, RunTotals& totals) {
+                    const std::atomic<bool>& stop, std::ostream& progress, RunTotals& totals, FrameObserver* observer) {
     const auto fail = [&driver](std::string message) {
         driver.force_off();
         return Problem(std::move(message));
@@ -91,19 +94,24 @@ Problem show_frames(PanelDriver& driver, const CountingTransport& counter, Turni
         if (k > 0) {
             totals.later.bytes += frame.bytes;
             totals.later.transfers += frame.transfers;
-            totals.later_windows += sent.windows;
+            totals.later_windows += sent.windows.size();
             totals.later_full_frames += sent.full ? 1 : 0;
         }
         interval.frames += 1;
         interval.render_us += micros(rendered - begin);
         interval.send_us += micros(done - rendered);
         interval.bytes += frame.bytes;
-        interval.windows += sent.windows;
+        interval.windows += sent.windows.size();
         if (done - last_report >= kProgressEvery) {
             print_progress(progress, k + 1, interval);
             interval = {};
             last_report = done;
         }
+        bool observer_stops = false;
+        if (observer != nullptr) {
+            if (auto problem = observer->frame_shown(k, sent, observer_stops)) return fail(*problem);
+        }
+        if (observer_stops) break;
     }
     return std::nullopt;
 }
@@ -120,6 +128,11 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
         }
         if (!usage_problem && scene.model_path) usage_problem = host::overwrites_input(*options.emulate, *scene.model_path, "model");
     }
+#ifndef FXR_HAVE_WINDOW
+    if (!usage_problem && options.show_glass) {
+        usage_problem = "--show-glass needs SDL2, and this fxr-panel was built without it (Debian's libsdl2-dev)";
+    }
+#endif
     if (usage_problem) return host::usage_error(err, "fxr-panel", *usage_problem);
     std::string source, error;
     host::LoadedBody body;
@@ -132,7 +145,7 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     std::unique_ptr<SpidevTransport> spidev;
     Transport* transport = nullptr;
     std::size_t bufsiz = kDefaultSpidevBufsiz;
-    if (options.emulate) {
+    if (options.emulate || options.show_glass) {
         emulator = std::make_unique<PanelEmulator>(module_for(spec));
         transport = emulator.get();
     } else {
@@ -150,9 +163,20 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     const Geometry& g = driver.geometry();
     TurningBody frames(body, scene, g.width, g.height, options.turn_deg_q16);
     RunTotals totals;
+    FrameObserver* observer = nullptr;
+#ifdef FXR_HAVE_WINDOW
+    std::unique_ptr<GlassWindow> glass;
+    if (options.show_glass) {
+        if (auto problem = GlassWindow::open(*emulator, spec, options.glass_zoom, options.outline_updates, options.frames, glass)) {
+            err << "fxr-panel: " << *problem << "\n";
+            return 1;
+        }
+        observer = glass.get();
+    }
+#endif
     Problem shown_problem;
     try {
-        shown_problem = show_frames(driver, counter, frames, options, stop, out, totals);
+        shown_problem = show_frames(driver, counter, frames, options, stop, out, totals, observer);
     } catch (const std::bad_alloc&) {
         driver.force_off();
         shown_problem = "out of memory";
@@ -161,15 +185,18 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
         err << "fxr-panel: " << source << ": " << *problem << "\n";
         return 1;
     }
+#ifdef FXR_HAVE_WINDOW
+    if (glass) glass->hold(stop);
+#endif
     // What the panel shows, upright as the viewer holds it, before it is switched off.
     std::vector<std::uint16_t> shown;
-    if (emulator) shown = turn_clockwise(emulator->visible(), spec.glass_width, spec.glass_height, 4 - spec.rotation);
+    if (options.emulate) shown = turn_clockwise(emulator->visible(), spec.glass_width, spec.glass_height, 4 - spec.rotation);
     if (auto problem = driver.stop()) {
         driver.force_off();
         err << "fxr-panel: " << *problem << "\n";
         return 1;
     }
-    if (emulator && !host::write_file_atomic(*options.emulate, host::encode_ppm(shown, g.width, g.height), error)) {
+    if (options.emulate && !host::write_file_atomic(*options.emulate, host::encode_ppm(shown, g.width, g.height), error)) {
         err << "fxr-panel: cannot write " << error << "\n";
         return 1;
     }

@@ -23,11 +23,21 @@ struct RunTotals {
     std::uint64_t later_full_frames = 0;
 };
 
-// Starts the panel, sends frames of `body` until options.frames are shown or `stop` is set, and
-// leaves the panel showing the last one. `counter` must be the driver's transport. On failure the
-// panel is forced off (PanelDriver::force_off) and the message returned.
+// Told of each frame once it is on the panel (fxr-panel --show-glass: glass_window.hpp).
+class FrameObserver {
+public:
+    virtual ~FrameObserver() = default;
+    // Frame `index` was sent in `sent` windows. Sets `stop` to end the run there; a message on failure.
+    virtual Problem frame_shown(std::uint64_t index, const SendStats& sent, bool& stop) = 0;
+};
+
+// Starts the panel, sends frames of `body` until options.frames are shown or `stop` is set (or
+// `observer`, if any, stops it), and leaves the panel showing the last one. `counter` must be the
+// driver's transport. On failure the panel is forced off (PanelDriver::force_off) and the message
+// returned.
 Problem show_frames(PanelDriver& driver, const CountingTransport& counter, TurningBody& body, const PanelOptions& options,
-                    const std::atomic<bool>& stop, std::ostream& progress, RunTotals& totals);
+                    const std::atomic<bool>& stop, std::ostream& progress, RunTotals& totals,
+                    FrameObserver* observer = nullptr);
 
 // The whole program: exit status 0 on success (also when stopped by `stop`), 1 on a runtime
 // failure, 2 on bad usage.

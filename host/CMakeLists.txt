@@ -1,10 +1,12 @@
 find_package(PNG REQUIRED)
 find_package(glm REQUIRED)  # the float reference only; never linked into the core or the firmware
-find_package(nlohmann_json 3 REQUIRED)  # header-only: the JSON of fxr compare and fxr info --json
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GIF 5 REQUIRED)  # giflib: fxr render --turntable's animated GIF  # header-only: the JSON of fxr compare and fxr info --json
 
 # Everything of the CLI but main(), so that tests can drive the commands in-process.
 add_library(fxr_host STATIC
     png.cpp
+    gif.cpp
     render_command.cpp
     compare_command.cpp
     info_command.cpp
@@ -19,10 +21,15 @@ add_library(fxr_host STATIC
     reference/scenes.cpp
 )
 target_include_directories(fxr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fxr_host PUBLIC fxr_platform fxr::measure glm::glm PNG::PNG
+target_link_libraries(fxr_host PUBLIC fxr_platform fxr::measure glm::glm PNG::PNG GIF::GIF
                                PRIVATE nlohmann_json::nlohmann_json fxr_warnings fxr::internals)
 
 add_executable(fxr main.cpp)
 target_link_libraries(fxr PRIVATE fxr_host fxr_warnings)
 target_compile_definitions(fxr PRIVATE FXR_VERSION="${PROJECT_VERSION}")
 set_target_properties(fxr PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+if(TARGET fxr_window)  # SDL2 found (the top-level CMakeLists)
+    add_subdirectory(view)
+    target_link_libraries(fxr PRIVATE fxr_view)
+endif()

@@ -424,7 +424,8 @@ std::optional<std::string> parse_compare_options(std::span<const std::string_vie
         if (a.is("--panels")) {
             options.panels = true;
         } else if (a.is("--diff")) {
-            if (!image_format(a.value)) return a.bad_value() + " (an image name ending in .ppm or .png)";
+            const auto format = image_format(a.value);
+            if (!format || *format == ImageFormat::gif) return a.bad_value() + " (an image name ending in .ppm or .png)";
             options.diff = std::string(a.value);
         } else if (a.is("--grid")) {
             const auto n = parse_count(a.value);

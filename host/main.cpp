@@ -9,6 +9,10 @@
 #include "compare_command.hpp"
 #include "info_command.hpp"
 #include "render_command.hpp"
+#ifdef FXR_HAVE_VIEW
+#include "view_command.hpp"
+#include "view_state.hpp"
+#endif
 
 namespace {
 
@@ -20,7 +24,10 @@ struct Command {
 };
 
 constexpr Command kCommands[] = {
-    {"render", "render a body to a PPM/PNG image", fxr::host::render_usage, fxr::host::run_render},
+    {"render", "render a body to a PPM/PNG image (or a turntable GIF)", fxr::host::render_usage, fxr::host::run_render},
+#ifdef FXR_HAVE_VIEW
+    {"view", "show a body in a window, turn it with the mouse", fxr::host::view_usage, fxr::host::run_view},
+#endif
     {"compare", "measure the integer core against the float reference, as JSON", fxr::host::compare_usage,
      fxr::host::run_compare},
     {"bake", "write a body as a C++ header for firmware", fxr::host::bake_usage, fxr::host::run_bake},
@@ -77,6 +84,12 @@ int main(int argc, char** argv) {
         std::cout << command->usage();
         return 0;
     }
+#ifndef FXR_HAVE_VIEW
+    if (name == "view") {
+        std::cerr << "fxr view: this fxr was built without SDL2 (Debian's libsdl2-dev; scripts/install-deps.sh)\n";
+        return 1;
+    }
+#endif
     const Command* command = find_command(name);
     if (command == nullptr) return 2;
     const std::span<const std::string_view> rest(args.begin() + 1, args.end());

@@ -1,11 +1,13 @@
 #include "render_command.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <optional>
 #include <ostream>
 #include <vector>
 
 #include "file_io.hpp"
+#include "gif.hpp"
 #include "options.hpp"
 #include "png.hpp"
 #include "scene_file.hpp"
@@ -16,12 +18,17 @@ namespace {
 
 // render's own options, beside kSizeOptions and kSceneOptions.
 constexpr OptionSpec kRenderOptions[] = {
-    {"--output", "FILE", "image to write (default fxr.ppm; a name ending in .png writes PNG)", "-o"},
+    {"--output", "FILE", "image to write (default fxr.ppm; a name ending in .png writes PNG,\n"
+                         "in .gif an animation: --turntable)", "-o"},
     {"--png", "", "also write a PNG beside the PPM (FILE with .png)"},
     {"--frames", "N", "render the frame N times (for profilers), write the last"},
     {"--band-rows", "N",
      "render in bands of N rows, each with band-sized colour and depth\n"
      "buffers (strip rendering for small RAM; the same image)"},
+    {"--turntable", "N",
+     "N frames (2..3600) of a turn of the eye about the vertical axis through the\n"
+     "view point, as a looping GIF at 25 frames a second (default output fxr.gif);\n"
+     "prints each frame's --eye"},
     {"--scene", "FILE", "render the bodies a scene file places (docs/scenes.md) instead of MODEL"},
     {"--stats", "", "with --scene: also count the pixel writes a nearest-first order saves"},
 };
@@ -37,6 +44,9 @@ std::string render_usage() {
 namespace {
 
 bool png_output(const RenderOptions& options) { return image_format(options.output) == ImageFormat::png; }
+
+constexpr int kMaxTurntableFrames = 3600;
+constexpr int kTurntableDelayCs = 4;  // hundredths of a second a frame: 25 frames a second
 
 // OUTPUT.ppm -> OUTPUT.png (the extension in any case).
 std::string png_name_beside(const std::string& ppm) { return ppm.substr(0, ppm.size() - 4) + ".png"; }
@@ -83,14 +93,22 @@ std::string written_names(const RenderOptions& options) {
 std::optional<std::string> parse_render_options(std::span<const std::string_view> args, RenderOptions& options) {
     std::vector<Argument> arguments;
     if (auto problem = read_arguments(args, {kRenderOptions, kSizeOptions, kSceneOptions}, arguments)) return problem;
+    bool output_given = false;
     for (const Argument& a : arguments) {
         if (a.is("--png")) {
             options.png_beside = true;
         } else if (a.is("--stats")) {
             options.scene_stats = true;
         } else if (a.is("--output")) {
-            if (!image_format(a.value)) return a.bad_value() + " (an image name ending in .ppm or .png)";
+            if (!image_format(a.value)) return a.bad_value() + " (an image name ending in .ppm, .png or .gif)";
             options.output = std::string(a.value);
+            output_given = true;
+        } else if (a.is("--turntable")) {
+            const auto frames = parse_count(a.value);
+            if (!frames || *frames < 2 || *frames > kMaxTurntableFrames) {
+                return a.bad_value() + " (2.." + std::to_string(kMaxTurntableFrames) + " frames)";
+            }
+            options.turntable = *frames;
         } else if (a.is("--frames")) {
             const auto frames = parse_count(a.value);
             if (!frames || *frames < 1 || *frames > 1000000) return a.bad_value() + " (1..1000000)";
@@ -108,6 +126,12 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
         }
     }
     if (options.scene_stats && !options.scene_file) return "--stats needs --scene";
+    if (options.turntable > 0 && !output_given) options.output = "fxr.gif";
+    const bool gif = image_format(options.output) == ImageFormat::gif;
+    if (gif && options.turntable == 0) return "a .gif output is an animation: it needs --turntable N";
+    if (!gif && options.turntable > 0) return "--turntable writes an animated GIF: the output must end in .gif";
+    if (options.turntable > 0 && options.png_beside) return "--png is for a still image, not --turntable";
+    if (options.turntable > 0 && options.scene_stats) return "--stats is for a still image, not --turntable";
     finish_scene_options(options);
     return std::nullopt;
 }
@@ -167,6 +191,73 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
     return std::nullopt;
 }
 
+Camera turntable_camera(const Camera& camera, int k, int n) {
+    // k * 360 / n degrees in Q16.16, rounded: k < n <= 3600, so k * 360 * 2^16 < 2^37.
+    const std::int64_t degrees_q16 = (std::int64_t{k} * 360 * kOneQ16 + n / 2) / n;
+    return orbited(camera, Q16{static_cast<std::int32_t>(degrees_q16)});
+}
+
+namespace {
+
+// --turntable N: the frames of the turn into one GIF, written whole or not at all; each frame's eye
+// printed, so that `fxr render --eye ...` makes any of them as a still.
+// render_one(options, frame) renders the frame of `options` (a model's or a scene's).
+template <typename RenderOne>
+int run_turntable(const RenderOptions& options, RenderOne render_one, const std::string& name, std::ostream& out,
+                  std::ostream& err) {
+    std::unique_ptr<GifAnimation> gif;
+    if (auto problem = GifAnimation::start(options.width, options.height, kTurntableDelayCs, gif)) {
+        err << "fxr render: " << *problem << "\n";
+        return 1;
+    }
+    std::string eyes;
+    int quantised = 0;
+    RenderStats first{};
+    for (int k = 0; k < options.turntable; ++k) {
+        RenderOptions turned = options;
+        turned.scene.camera = turntable_camera(options.scene.camera, k, options.turntable);
+        Frame frame;
+        auto problem = render_one(turned, frame);
+        bool exact = true;
+        if (!problem) problem = gif->add_frame(frame.pixels, exact);
+        if (problem) {
+            err << "fxr render: " << name << ": frame " << k << ": " << *problem << "\n";
+            return 1;
+        }
+        if (k == 0) first = frame.stats;
+        quantised += exact ? 0 : 1;
+        const Vec3q16& eye = turned.scene.camera.eye;
+        eyes += "frame " + std::to_string(k) + ": --eye " + q16_decimal(eye.x) + "," + q16_decimal(eye.y) + "," +
+                q16_decimal(eye.z) + "\n";
+    }
+    std::vector<unsigned char> bytes;
+    std::string error;
+    if (auto problem = gif->finish(bytes)) {
+        err << "fxr render: " << *problem << "\n";
+        return 1;
+    }
+    if (!write_file_atomic(options.output, bytes, error)) {
+        err << "fxr render: cannot write " << error << "\n";
+        return 1;
+    }
+    out << "wrote " << options.output << ": " << name << ", " << options.width << "x" << options.height << ", "
+        << options.turntable << " frames of a turn, " << first.triangles << " faces, " << first.drawn
+        << " drawn in the first frame; ";
+    if (quantised == 0) {
+        out << "every frame's colours exact\n";
+    } else {
+        out << quantised << " frames had more than 256 colours: reduced to 256 (not exact)\n";
+    }
+    out << eyes;
+    if (!out.flush()) {
+        err << "fxr render: cannot write to standard output\n";
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace
+
 // ---- scenes of several bodies: fxr render --scene FILE (scene_file.hpp, docs/scenes.md) ----
 
 namespace {
@@ -200,6 +291,12 @@ int run_render_scene(const RenderOptions& options, std::ostream& out, std::ostre
     if (auto over = output_over_input(options, scene.model_paths(), "model")) {
         err << "fxr render: " << *over << "\n";
         return 2;
+    }
+    if (options.turntable > 0) {
+        return run_turntable(options, [&scene](const RenderOptions& turned, Frame& frame) {
+            SceneStats unused{};
+            return render_scene_frame(scene, turned, DrawOrder::nearest_first, false, frame, unused);
+        }, file, out, err);
     }
     Frame frame;
     SceneStats stats{}, as_given{};
@@ -261,6 +358,11 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
     if (!load_model(options.model_path, options.body, body, source, error)) {
         err << "fxr render: " << error << "\n";
         return 1;
+    }
+    if (options.turntable > 0) {
+        return run_turntable(options, [&body](const RenderOptions& turned, Frame& frame) {
+            return render_frame(body, turned, frame);
+        }, source, out, err);
     }
     Frame frame;
     if (const auto problem = render_frame(body, options, frame)) {

@@ -24,7 +24,12 @@ struct RenderOptions : SceneOptions {
     int band_rows = 0;  // > 0: strip rendering in bands of this many rows (render_bands)
     std::optional<std::string> scene_file;  // --scene: the bodies a scene file places, instead of a model
     bool scene_stats = false;               // --stats: with --scene, the pixel writes nearest-first saves
+    int turntable = 0;  // > 0: this many frames of a turn about the vertical axis, as an animated GIF
 };
+
+// --turntable's frame k of n: the eye turned by k * 360 / n degrees (rounded to Q16.16) about the
+// vertical line through the view point (fxr::orbited).
+Camera turntable_camera(const Camera& camera, int k, int n);
 
 
 // Parses the arguments after `render`. Returns an error message, or nothing on success.

@@ -185,6 +185,7 @@ std::optional<ImageFormat> image_format(std::string_view path) {
     for (char& c : extension) c = static_cast<char>(c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
     if (extension == ".ppm") return ImageFormat::ppm;
     if (extension == ".png") return ImageFormat::png;
+    if (extension == ".gif") return ImageFormat::gif;
     return std::nullopt;
 }
 

@@ -36,8 +36,8 @@ bool same_existing_file(const std::string& output, const std::string& input);
 // "refusing to write OUTPUT: it is the ROLE INPUT" when it is, else nothing.
 std::optional<std::string> overwrites_input(const std::string& output, const std::string& input, std::string_view role);
 
-enum class ImageFormat { ppm, png };
-// The format a file name asks for: .ppm or .png, in any case; none for any other name.
+enum class ImageFormat { ppm, png, gif };
+// The format a file name asks for: .ppm, .png or .gif (animations), in any case; none for any other name.
 std::optional<ImageFormat> image_format(std::string_view path);
 
 } // namespace fxr::host

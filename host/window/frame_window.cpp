@@ -1,0 +1,120 @@
+#include "frame_window.hpp"
+
+#include <SDL.h>
+
+#include <algorithm>
+
+#include <fxr/color.hpp>
+
+namespace fxr::host {
+
+namespace {
+
+std::string sdl_problem(const std::string& what) { return what + ": " + SDL_GetError(); }
+
+// The largest whole factor at which width x height fits nine tenths of the usable screen.
+int fitting_zoom(int width, int height) {
+    SDL_Rect usable{};
+    if (SDL_GetDisplayUsableBounds(0, &usable) != 0) return 1;
+    const int zoom = std::min(usable.w * 9 / 10 / width, usable.h * 9 / 10 / height);
+    return std::max(zoom, 1);
+}
+
+} // namespace
+
+FrameWindow::VideoSubsystem::~VideoSubsystem() {
+    if (started) SDL_QuitSubSystem(SDL_INIT_VIDEO);
+}
+void FrameWindow::WindowDeleter::operator()(SDL_Window* w) const { SDL_DestroyWindow(w); }
+void FrameWindow::RendererDeleter::operator()(SDL_Renderer* r) const { SDL_DestroyRenderer(r); }
+void FrameWindow::TextureDeleter::operator()(SDL_Texture* t) const { SDL_DestroyTexture(t); }
+
+FrameWindow::~FrameWindow() = default;  // the texture, the renderer, the window, then the subsystem
+
+std::optional<std::string> FrameWindow::open(const std::string& title, int width, int height, int zoom,
+                                             std::unique_ptr<FrameWindow>& window) {
+    std::unique_ptr<FrameWindow> w(new FrameWindow(width, height));
+    if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
+        return sdl_problem("cannot open a window (is DISPLAY set to a running X server?)");
+    }
+    w->video_.started = true;
+    // Without a display SDL falls back to a window in memory (its "offscreen" driver): no window
+    // anyone sees, so refused unless SDL_VIDEODRIVER asked for it.
+    const std::string driver = SDL_GetCurrentVideoDriver() != nullptr ? SDL_GetCurrentVideoDriver() : "";
+    if ((driver == "offscreen" || driver == "dummy") && SDL_getenv("SDL_VIDEODRIVER") == nullptr) {
+        return "cannot open a window: no display (DISPLAY or WAYLAND_DISPLAY is not set to a running server)";
+    }
+    w->zoom_ = zoom > 0 ? zoom : fitting_zoom(width, height);
+    const int window_width = width * w->zoom_, window_height = height * w->zoom_;
+    w->window_.reset(SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, window_width,
+                                      window_height, SDL_WINDOW_SHOWN));
+    if (!w->window_) return sdl_problem("cannot open a window");
+    w->renderer_.reset(SDL_CreateRenderer(w->window_.get(), -1, 0));
+    if (!w->renderer_) return sdl_problem("cannot draw in the window");
+    w->texture_.reset(SDL_CreateTexture(w->renderer_.get(), SDL_PIXELFORMAT_RGB24, SDL_TEXTUREACCESS_STREAMING, width, height));
+    if (!w->texture_) return sdl_problem("cannot make the frame's texture");
+    if (SDL_SetTextureScaleMode(w->texture_.get(), SDL_ScaleModeNearest) != 0) return sdl_problem("cannot scale the frame");
+    w->rgb_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
+    window = std::move(w);
+    return std::nullopt;
+}
+
+std::optional<std::string> FrameWindow::show(std::span<const std::uint16_t> rgb565, std::span<const FrameRect> outlines,
+                                             std::uint32_t outline_rgb) {
+    for (std::size_t i = 0; i < rgb565.size() && 3 * i + 2 < rgb_.size(); ++i) {
+        const Rgb888 c = expand_rgb565(rgb565[i]);
+        rgb_[3 * i] = c.r;
+        rgb_[3 * i + 1] = c.g;
+        rgb_[3 * i + 2] = c.b;
+    }
+    if (SDL_UpdateTexture(texture_.get(), nullptr, rgb_.data(), width_ * 3) != 0) return sdl_problem("cannot update the frame");
+    outlines_.assign(outlines.begin(), outlines.end());
+    outline_rgb_ = outline_rgb;
+    return redraw();
+}
+
+std::optional<std::string> FrameWindow::redraw() {
+    SDL_Renderer* r = renderer_.get();
+    const SDL_Rect whole{0, 0, width_ * zoom_, height_ * zoom_};
+    if (SDL_RenderCopy(r, texture_.get(), nullptr, &whole) != 0) return sdl_problem("cannot draw the frame");
+    SDL_SetRenderDrawColor(r, static_cast<Uint8>(outline_rgb_ >> 16), static_cast<Uint8>(outline_rgb_ >> 8),
+                           static_cast<Uint8>(outline_rgb_), SDL_ALPHA_OPAQUE);
+    for (const FrameRect& o : outlines_) {
+        const SDL_Rect box{o.x0 * zoom_, o.y0 * zoom_, (o.x1 - o.x0 + 1) * zoom_, (o.y1 - o.y0 + 1) * zoom_};
+        SDL_RenderDrawRect(r, &box);
+    }
+    SDL_RenderPresent(r);
+    return std::nullopt;
+}
+
+void FrameWindow::set_title(const std::string& title) { SDL_SetWindowTitle(window_.get(), title.c_str()); }
+
+} // namespace fxr::host
+
+namespace fxr::host {
+
+bool FrameWindow::closes(const void* sdl_event) {
+    const SDL_Event& e = *static_cast<const SDL_Event*>(sdl_event);
+    if (e.type == SDL_QUIT) return true;
+    if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) return true;
+    if (e.type == SDL_KEYDOWN && (e.key.keysym.sym == SDLK_q || e.key.keysym.sym == SDLK_ESCAPE)) return true;
+    if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_EXPOSED) redraw();
+    return false;
+}
+
+bool FrameWindow::close_requested() {
+    SDL_Event e;
+    bool close = false;
+    while (SDL_PollEvent(&e) != 0) close = closes(&e) || close;
+    return close;
+}
+
+void FrameWindow::wait_for_close(const std::atomic<bool>& stop) {
+    constexpr int kStopCheckMs = 100;
+    SDL_Event e;
+    while (!stop.load()) {
+        if (SDL_WaitEventTimeout(&e, kStopCheckMs) != 0 && closes(&e)) return;
+    }
+}
+
+} // namespace fxr::host

@@ -1,0 +1,87 @@
+// An SDL2 window that shows RGB565 frames scaled up by a whole factor, nearest neighbour, so that
+// each of the frame's pixels is a zoom x zoom square of the window's (a panel's pixels stay
+// visible). The window's pixels are the frame's channels expanded as PNG and PPM output expands
+// them (fxr::expand_rgb565): a screenshot equals the image fxr render writes, scaled.
+//
+// One FrameWindow owns SDL's video subsystem, the window, its renderer and the frame's texture,
+// and releases them in that order's reverse. Only one thread may use it (SDL's rule for video).
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+struct SDL_Window;
+struct SDL_Renderer;
+struct SDL_Texture;
+
+namespace fxr::host {
+
+// A rectangle of the frame's pixels, corners inclusive, drawn as an outline over the frame.
+struct FrameRect {
+    int x0, y0, x1, y1;
+};
+
+class FrameWindow {
+public:
+    // Opens a window `width` x `height` frame pixels (1..4096 each) times `zoom` (>= 1), or, with
+    // zoom 0, times the largest factor that fits nine tenths of the screen's usable area (at least
+    // 1). Returns a message when there is no display (DISPLAY unset, no X server) or SDL fails.
+    static std::optional<std::string> open(const std::string& title, int width, int height, int zoom,
+                                           std::unique_ptr<FrameWindow>& window);
+    ~FrameWindow();
+    FrameWindow(const FrameWindow&) = delete;
+    FrameWindow& operator=(const FrameWindow&) = delete;
+
+    // Shows `rgb565` (width x height, row-major), then each of `outlines` one window pixel wide in
+    // `outline_rgb` (0xRRGGBB). Returns a message when SDL fails.
+    std::optional<std::string> show(std::span<const std::uint16_t> rgb565, std::span<const FrameRect> outlines = {},
+                                    std::uint32_t outline_rgb = 0xFF00FF);
+    // Draws the last frame and outlines again (after the window was exposed).
+    std::optional<std::string> redraw();
+    void set_title(const std::string& title);
+    // Handles the events waiting, without blocking: true when the window was closed or q or
+    // Escape was pressed in it; an exposed window is drawn again.
+    bool close_requested();
+    // Blocks until the window is closed (or q / Escape), or `stop` is set (checked every 100 ms).
+    void wait_for_close(const std::atomic<bool>& stop);
+    int zoom() const { return zoom_; }
+
+private:
+    struct VideoSubsystem {  // SDL_InitSubSystem(SDL_INIT_VIDEO) .. SDL_QuitSubSystem
+        VideoSubsystem() = default;
+        VideoSubsystem(const VideoSubsystem&) = delete;
+        VideoSubsystem& operator=(const VideoSubsystem&) = delete;
+        ~VideoSubsystem();
+        bool started = false;
+    };
+    struct WindowDeleter {
+        void operator()(SDL_Window* w) const;
+    };
+    struct RendererDeleter {
+        void operator()(SDL_Renderer* r) const;
+    };
+    struct TextureDeleter {
+        void operator()(SDL_Texture* t) const;
+    };
+
+    FrameWindow(int width, int height) : width_(width), height_(height) {}
+
+    VideoSubsystem video_;
+    std::unique_ptr<SDL_Window, WindowDeleter> window_;
+    std::unique_ptr<SDL_Renderer, RendererDeleter> renderer_;
+    std::unique_ptr<SDL_Texture, TextureDeleter> texture_;
+    int width_, height_, zoom_ = 1;
+    // One event: true when it asks to close the window.
+    bool closes(const void* sdl_event);
+
+    std::vector<unsigned char> rgb_;  // the frame expanded to R, G, B bytes, for the texture
+    std::vector<FrameRect> outlines_;
+    std::uint32_t outline_rgb_ = 0;
+};
+
+} // namespace fxr::host
