@@ -16,6 +16,10 @@ host=(
     cmake ninja-build g++ pkg-config       # the build (pkg-config: libgpiod for firmware/)
     libgtest-dev libbenchmark-dev          # tests and the bench
     libpng-dev                             # host: PNG output
+    libgif-dev                             # host: fxr render --turntable's animated GIF (giflib)
+    libsdl2-dev                            # host: fxr view, fxr-panel --show-glass (left out without it)
+    xvfb xdotool x11-apps                  # tests: those windows under a virtual X server, mouse and keys, xwd
+    python3-pil                            # tests: Pillow decodes the GIFs and images they compare
     libglm-dev                             # host: the float reference (never the core)
     nlohmann-json3-dev                     # host: the JSON of fxr compare and fxr info --json
     libgpiod-dev                           # firmware: DC / RESET / backlight lines (libgpiod 1.6)

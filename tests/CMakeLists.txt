@@ -89,6 +89,10 @@ target_link_libraries(fxr_tests PRIVATE fxr_host fxr::internals nlohmann_json::n
 target_include_directories(fxr_tests PRIVATE integration)
 target_compile_definitions(fxr_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              FXR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
+if(TARGET fxr_view_state)  # SDL2 found: fxr view's controls
+    target_sources(fxr_tests PRIVATE unit/view_state_test.cpp)
+    target_link_libraries(fxr_tests PRIVATE fxr_view_state)
+endif()
 fxr_test_flags(fxr_tests)
 gtest_discover_tests(fxr_tests DISCOVERY_TIMEOUT 60)
 
@@ -134,6 +138,9 @@ add_subdirectory(cross)
 
 # The board firmware fxr-panel: see firmware/CMakeLists.txt.
 add_subdirectory(firmware)
+
+# fxr view, fxr-panel --show-glass under Xvfb, fxr render --turntable: see view/CMakeLists.txt.
+add_subdirectory(view)
 
 # Every header, library and program the builds above used comes from a package that
 # scripts/install-deps.sh names (or one it pulls in): runs after the builds it reads.

@@ -34,7 +34,7 @@ ViewInput of(ViewEvent event) { return {ViewInput::Kind::view_event, event}; }
 
 } // namespace
 
-ViewInput view_input_of(const SDL_Event& e) {
+ViewInput view_input_of(const SDL_Event& e, HeldKeys& held) {
     switch (e.type) {
     case SDL_QUIT: return {ViewInput::Kind::quit};
     case SDL_WINDOWEVENT:
@@ -44,7 +44,7 @@ ViewInput view_input_of(const SDL_Event& e) {
     case SDL_MOUSEMOTION: {
         const bool left = (e.motion.state & SDL_BUTTON_LMASK) != 0, right = (e.motion.state & SDL_BUTTON_RMASK) != 0;
         if (!left && !right) return {};
-        const bool light = right || (SDL_GetModState() & KMOD_SHIFT) != 0;
+        const bool light = right || held.shift;
         ViewEvent drag{light ? ViewEvent::Kind::light_drag : ViewEvent::Kind::drag};
         drag.dx = e.motion.xrel;
         drag.dy = e.motion.yrel;
@@ -55,7 +55,11 @@ ViewInput view_input_of(const SDL_Event& e) {
         wheel.notches = e.wheel.direction == SDL_MOUSEWHEEL_FLIPPED ? -e.wheel.y : e.wheel.y;
         return of(wheel);
     }
+    case SDL_KEYUP:
+        if (e.key.keysym.sym == SDLK_LSHIFT || e.key.keysym.sym == SDLK_RSHIFT) held.shift = false;
+        return {};
     case SDL_KEYDOWN: {
+        if (e.key.keysym.sym == SDLK_LSHIFT || e.key.keysym.sym == SDLK_RSHIFT) held.shift = true;
         const auto key = view_key_of(e.key.keysym.sym);
         if (!key) return {};
         ViewEvent pressed{ViewEvent::Kind::key};

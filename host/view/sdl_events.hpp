@@ -13,7 +13,13 @@ struct ViewInput {
     ViewEvent event{ViewEvent::Kind::tick};  // view_event only
 };
 
+// The modifier as the events so far leave it: SDL's own (SDL_GetModState) is the keyboard's after
+// all the events already queued, which a quick Shift-drag has released before its motion is read.
+struct HeldKeys {
+    bool shift = false;
+};
+
 // A drag with the left button turns the eye; with Shift (or the right button) the light.
-ViewInput view_input_of(const SDL_Event& e);
+ViewInput view_input_of(const SDL_Event& e, HeldKeys& held);
 
 } // namespace fxr::host

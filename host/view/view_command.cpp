@@ -86,7 +86,7 @@ public:
 
 private:
     std::optional<std::string> handle_sdl(const SDL_Event& e) {
-        const ViewInput input = view_input_of(e);
+        const ViewInput input = view_input_of(e, held_);
         switch (input.kind) {
         case ViewInput::Kind::ignored: return std::nullopt;
         case ViewInput::Kind::redraw: return window_.redraw();
@@ -139,6 +139,7 @@ private:
     FrameWindow& window_;
     std::ostream& out_;
     Frame frame_;
+    HeldKeys held_;
     bool dirty_ = false, quit_ = false;
 };
 

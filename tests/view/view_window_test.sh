@@ -1,0 +1,82 @@
+#!/usr/bin/env bash
+# fxr view under a virtual X server: the window shows fxr render's frame scaled by --zoom, bit for
+# bit; after a drag and keys the window shows the frame of the command line `p` prints; Ctrl-C and
+# q end it with 0; without a display it fails with a message. Skipped (77) only when fxr was built
+# without SDL2.
+# Usage: view_window_test.sh FXR HAVE_WINDOW(0|1) XVFB XDOTOOL XWD PYTHON3
+set -u
+fxr=$(realpath "$1") have_window=$2 xvfb=$3 xdotool=$4 xwd=$5 python=$6
+images="$(dirname "$(realpath "$0")")/images.py"
+if [ "$have_window" != 1 ]; then
+    echo "SKIP: fxr was configured without SDL2: no fxr view"
+    exit 77
+fi
+work=$(mktemp -d)
+# shellcheck source=xvfb.sh
+source "$(dirname "$0")/xvfb.sh"
+cd "$work" || exit 1
+failures=0
+check() {  # check DESCRIPTION COMMAND...: runs it, counts a failure
+    local what=$1
+    shift
+    if "$@"; then echo "ok: $what"; else echo "FAIL: $what"; failures=$((failures + 1)); fi
+}
+
+# Without a display: a message and status 1, no window in memory.
+env -u DISPLAY -u WAYLAND_DISPLAY "$fxr" view >out 2>err
+check "no display: exit 1" test $? -eq 1
+check "no display: says so" grep -q "fxr view: cannot open a window: no display" err
+
+start_xvfb "$xvfb" "$work"
+scene=(--size 64x48 --mode flat --light 1,3,4:ffe0c0 --background 203040)
+
+# 1. The window is fxr render's frame, each pixel 3x3.
+"$fxr" view "${scene[@]}" --zoom 3 >view.out 2>view.err &
+view=$!
+track $view
+wid=$(wait_window "$xdotool" '^fxr view: .* flat')
+check "the window opens with its status in the title" test -n "$wid"
+"$xwd" -silent -id "$wid" -out first.xwd
+"$fxr" render "${scene[@]}" -o first.ppm >/dev/null
+check "the window shows fxr render's frame x3" "$python" "$images" window-equals first.xwd first.ppm 3
+kill -INT $view
+wait $view
+check "Ctrl-C ends fxr view with 0" test $? -eq 0
+
+# 2. A drag (the eye), a Shift-drag (the light) and keys (Phong, the next cull mode, bands), then p.
+"$fxr" view "${scene[@]}" --zoom 3 >view.out 2>view.err &
+view=$!
+track $view
+wid=$(wait_window "$xdotool" '^fxr view: .* flat')
+"$xdotool" mousemove --window "$wid" 60 60 mousedown 1 mousemove --window "$wid" 80 70 \
+    mousemove --window "$wid" 110 90 mouseup 1
+"$xdotool" keydown shift mousedown 1 mousemove --window "$wid" 40 40 mouseup 1 keyup shift
+"$xdotool" key 4 key c key b key p
+for _ in $(seq 100); do grep -q '^fxr render' view.out && break; sleep 0.05; done
+"$xwd" -silent -id "$wid" -out moved.xwd
+"$xdotool" key q
+wait $view
+check "q ends fxr view with 0" test $? -eq 0
+line=$(grep '^fxr render' view.out)
+echo "p printed: $line"
+check "p prints the moved eye, the light, the keys' mode, cull and bands" \
+    bash -c '[[ $0 == *"--eye "* && $0 != *"--eye 2,1.5,3 "* && $0 == *"--light "* && $0 != *"--light 1,3,4:ffe0c0"* &&
+               $0 == *":ffe0c0"* && $0 == *"--mode phong --cull screen --band-rows 16" ]]' "$line"
+eval "\"\$fxr\" ${line#fxr } -o moved.ppm" >/dev/null
+check "the window after the drags and keys shows the frame of p's command line" \
+    "$python" "$images" window-equals moved.xwd moved.ppm 3
+check "p's frame is not the first frame" bash -c '! cmp -s moved.ppm first.ppm'
+
+# 3. s saves the frame shown as PNG, equal to fxr render's.
+"$fxr" view "${scene[@]}" --zoom 2 >view.out 2>view.err &
+view=$!
+track $view
+wid=$(wait_window "$xdotool" '^fxr view: .* flat')
+"$xdotool" mousemove --window "$wid" 10 10 key s key q
+wait $view
+check "s reports the file saved" grep -qx "saved fxr-view-001.png" view.out
+"$fxr" render "${scene[@]}" -o first.png >/dev/null
+check "the saved PNG is fxr render's" cmp -s fxr-view-001.png first.png
+
+[ "$failures" -eq 0 ] || { echo "$failures checks failed"; cat view.err; exit 1; }
+echo "all checks passed"
