@@ -61,3 +61,6 @@ echo "pictures written to $out"
 "$fxr" render "$models/real/teapot.obj" --size 320x240 --eye 0.9,1.2,2.6 --fov 40 --mode phong --light -2,3,4:ffdcb4 \
     --sun 1,0.2,-0.5:3c5aff --ambient 255,0.1 --specular 0.5,32 --color ffffff --background 181c18 \
     -o "$out/example_obj_text.png" >/dev/null
+# An animation (fxr render --turntable): the bunny under two lights, Phong, 24 frames of a turn.
+"$fxr" render "$models/real/bunny.obj" --size 160x160 --mode phong --light -2,4,5 --light 2,3,-5 --diffuse 255,0.6 \
+    --specular 0.3,32 --eye 2,1.2,3 --turntable 24 -o "$out/bunny_turntable.gif" >/dev/null

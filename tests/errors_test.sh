@@ -265,8 +265,15 @@ check "a directory as output: no file beside it" no_files_but outdir.ppm
 check "a directory as output: nothing inside it" test -z "$(ls -A outdir.ppm)"
 clean
 # The format by the name, in any case; any other name is refused before anything is read.
-usage "bad value for -o: 'x.jpg' (an image name ending in .ppm or .png)" render "$in/tri.obj" -o x.jpg
-usage "bad value for -o: 'noext' (an image name ending in .ppm or .png)" render "$in/tri.obj" -o noext
+usage "bad value for -o: 'x.jpg' (an image name ending in .ppm, .png or .gif)" render "$in/tri.obj" -o x.jpg
+usage "bad value for -o: 'noext' (an image name ending in .ppm, .png or .gif)" render "$in/tri.obj" -o noext
+for frames in 1 3601 x ''; do
+    usage "bad value for --turntable: '$frames' (2..3600 frames)" render "$in/tri.obj" --turntable "$frames" -o x.gif
+done
+usage "a .gif output is an animation: it needs --turntable N" render "$in/tri.obj" -o x.gif
+usage "--turntable writes an animated GIF: the output must end in .gif" render "$in/tri.obj" --turntable 3 -o x.png
+usage "--png is for a still image, not --turntable" render "$in/tri.obj" --turntable 3 -o x.gif --png
+usage "--stats is for a still image, not --turntable" render --scene "$in/any.scene" --stats --turntable 3 -o x.gif
 usage "bad value for --diff: 'h.bmp' (an image name ending in .ppm or .png)" compare --size 16x16 --diff h.bmp
 run 0 render "$in/tri.obj" -o UP.PNG
 check "-o UP.PNG writes PNG" png_ok UP.PNG 240 240

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # fxr render --turntable N: a GIF that Pillow (not the project's code) decodes to N frames, frame k
-# equal to the still render with the eye printed for it; the usage errors of the option.
+# equal to the still render with the eye printed for it (its usage errors: tests/errors_test.sh).
 # Usage: turntable_test.sh FXR PYTHON3 TEST_DATA_DIR
 set -u
 fxr=$(realpath "$1") python=$2 data=$3
@@ -38,19 +38,6 @@ check "the frames of a turn differ" bash -c '! cmp -s cow-0.png cow-1.png'
 
 "$fxr" render --size 16x16 --turntable 2 >default.out && test -s fxr.gif
 check "--turntable without -o writes fxr.gif" test $? -eq 0
-
-usage() {  # usage DESCRIPTION MESSAGE ARGS...: exit 2 with MESSAGE, nothing written
-    local what=$1 message=$2
-    shift 2
-    rm -f x.gif x.png
-    "$fxr" render "$@" >out 2>err
-    local status=$?
-    check "$what" bash -c "[ $status -eq 2 ] && grep -qF -- \"\$0\" err && [ ! -e x.gif ] && [ ! -e x.png ]" "$message"
-}
-usage "a .gif output needs --turntable" "a .gif output is an animation: it needs --turntable N" -o x.gif
-usage "--turntable needs a .gif output" "--turntable writes an animated GIF: the output must end in .gif" --turntable 3 -o x.png
-usage "--turntable 1 is refused" "bad value for --turntable: '1' (2..3600 frames)" --turntable 1 -o x.gif
-usage "--turntable with --png is refused" "--png is for a still image, not --turntable" --turntable 3 -o x.gif --png
 
 [ "$failures" -eq 0 ] || { echo "$failures checks failed"; exit 1; }
 echo "all checks passed"
