@@ -61,7 +61,8 @@ std::optional<std::string> FrameWindow::open(const std::string& title, int width
 
 std::optional<std::string> FrameWindow::show(std::span<const std::uint16_t> rgb565, std::span<const FrameRect> outlines,
                                              std::uint32_t outline_rgb) {
-    for (std::size_t i = 0; i < rgb565.size() && 3 * i + 2 < rgb_.size(); ++i) {
+    if (rgb565.size() * 3 != rgb_.size()) return std::string("a frame of the wrong size for the window");
+    for (std::size_t i = 0; i < rgb565.size(); ++i) {
         const Rgb888 c = expand_rgb565(rgb565[i]);
         rgb_[3 * i] = c.r;
         rgb_[3 * i + 1] = c.g;
