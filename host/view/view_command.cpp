@@ -69,7 +69,8 @@ public:
                     if (auto problem = handle({ViewEvent::Kind::tick})) return problem;
                 }
             } else {
-                got = SDL_WaitEvent(&e) != 0;
+                if (SDL_WaitEvent(&e) == 0) return std::string("cannot wait for events: ") + SDL_GetError();
+                got = true;
                 next_tick = Clock::now() + kTickPeriod;
             }
             // This event and every one already waiting, then one frame for all of them.

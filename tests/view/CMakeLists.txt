@@ -18,5 +18,12 @@ add_test(NAME view_window COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_window_test.s
 add_test(NAME panel_window COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/panel_window_test.sh $<TARGET_FILE:fxr-panel> ${_fxr_have_window}
                                    ${FXR_XVFB} ${FXR_XDOTOOL} ${FXR_XWD} ${FXR_DEBIAN_PYTHON3})
 set_tests_properties(view_window panel_window PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+if(FXR_SANITIZE)
+    # SDL leaves allocations of D-Bus and of the X11 libraries it dlopens (and unloads, so that
+    # LeakSanitizer cannot name them or be told to pass them over) at exit: no leak checks of the
+    # window programs here. Their code but the window is leak-checked by the other tests
+    # (view_state_test, the CLI and panel tests); ASan and UBSan still check everything.
+    set_tests_properties(view_window panel_window PROPERTIES ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+endif()
 add_test(NAME turntable COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/turntable_test.sh $<TARGET_FILE:fxr> ${FXR_DEBIAN_PYTHON3}
                                 ${PROJECT_SOURCE_DIR}/tests/data)
