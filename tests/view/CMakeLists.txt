@@ -17,7 +17,7 @@ add_test(NAME view_window COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/view_window_test.s
                                   ${FXR_XVFB} ${FXR_XDOTOOL} ${FXR_XWD} ${FXR_DEBIAN_PYTHON3})
 add_test(NAME panel_window COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/panel_window_test.sh $<TARGET_FILE:fxr-panel> ${_fxr_have_window}
                                    ${FXR_XVFB} ${FXR_XDOTOOL} ${FXR_XWD} ${FXR_DEBIAN_PYTHON3})
-set_tests_properties(view_window panel_window PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+set_tests_properties(view_window panel_window PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120)  # 5-8 s at a load of 20 (release)
 if(FXR_SANITIZE)
     # SDL leaves allocations of D-Bus and of the X11 libraries it dlopens (and unloads, so that
     # LeakSanitizer cannot name them or be told to pass them over) at exit: no leak checks of the

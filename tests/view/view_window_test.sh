@@ -52,7 +52,8 @@ wid=$(wait_window "$xdotool" '^fxr view: .* flat')
     mousemove --window "$wid" 110 90 mouseup 1
 "$xdotool" keydown shift mousedown 1 mousemove --window "$wid" 40 40 mouseup 1 keyup shift
 "$xdotool" key 4 key c key b key p
-for _ in $(seq 100); do grep -q '^fxr render' view.out && break; sleep 0.05; done
+end=$((SECONDS + 30))
+while [ "$SECONDS" -lt "$end" ] && ! grep -q '^fxr render' view.out; do sleep 0.05; done
 "$xwd" -silent -id "$wid" -out moved.xwd
 "$xdotool" key q
 wait $view
