@@ -101,7 +101,7 @@ ViewUpdate apply_key(ViewState s, ViewKey key) {
     case ViewKey::print: action = ViewAction::print; break;
     case ViewKey::quit: action = ViewAction::quit; break;
     }
-    const bool changed = action == ViewAction::none && key != ViewKey::turn;
+    const bool changed = action == ViewAction::none;  // (turn too: the title says whether it turns)
     return {std::move(s), changed, action};
 }
 
