@@ -191,13 +191,15 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
     return std::nullopt;
 }
 
+namespace {
+
+// --turntable's frame k of n: the eye turned by k * 360 / n degrees about the vertical line through
+// the view point (fxr::orbited, as fxr-panel turns it).
 Camera turntable_camera(const Camera& camera, int k, int n) {
     // k * 360 / n degrees in Q16.16, rounded: k < n <= 3600, so k * 360 * 2^16 < 2^37.
     const std::int64_t degrees_q16 = (std::int64_t{k} * 360 * kOneQ16 + n / 2) / n;
     return orbited(camera, Q16{static_cast<std::int32_t>(degrees_q16)});
 }
-
-namespace {
 
 // --turntable N: the frames of the turn into one GIF, written whole or not at all; each frame's eye
 // printed, so that `fxr render --eye ...` makes any of them as a still.
@@ -228,7 +230,7 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
         quantised += exact ? 0 : 1;
         const Vec3q16& eye = turned.scene.camera.eye;
         eyes += "frame " + std::to_string(k) + ": --eye " + q16_decimal(eye.x) + "," + q16_decimal(eye.y) + "," +
-                q16_decimal(eye.z) + "\n";
+                q16_decimal(eye.z) + (exact ? "\n" : " (reduced to 256 colours)\n");
     }
     std::vector<unsigned char> bytes;
     std::string error;

@@ -27,9 +27,6 @@ struct RenderOptions : SceneOptions {
     int turntable = 0;  // > 0: this many frames of a turn about the vertical axis, as an animated GIF
 };
 
-// --turntable's frame k of n: the eye turned by k * 360 / n degrees (rounded to Q16.16) about the
-// vertical line through the view point (fxr::orbited).
-Camera turntable_camera(const Camera& camera, int k, int n);
 
 
 // Parses the arguments after `render`. Returns an error message, or nothing on success.

@@ -5,6 +5,8 @@ x11-apps) are read here from their documented layout (X11/XWDFile.h), which Pill
   images.py window-equals SHOT.xwd IMAGE ZOOM     the window shows IMAGE scaled by ZOOM, bit for bit
   images.py window-outlined SHOT.xwd IMAGE ZOOM   the same but for outlines in ff00ff, at least one
   images.py gif-frames ANIMATION.gif N [K=STILL ...]  N frames; frame K equal to the image STILL
+  images.py gif-near ANIMATION.gif K=STILL MEAN   frame K differs from STILL, by at most MEAN levels
+                                                  a channel on average (a frame reduced to 256 colours)
 Exit status 0 when the check holds, 1 with a message when it does not.
 """
 import struct
@@ -83,9 +85,24 @@ def gif_frames(path, count, stills):
     print(f"{path}: {count} frames" + (f", {len(stills)} of them equal to their stills" if stills else ""))
 
 
+def gif_near(path, item, mean):
+    k, still = item.split("=", 1)
+    animation = Image.open(path)
+    animation.seek(int(k))
+    a, b = animation.convert("RGB").tobytes(), Image.open(still).convert("RGB").tobytes()
+    if len(a) != len(b):
+        raise SystemExit(f"frame {k} and {still} differ in size")
+    difference = sum(abs(x - y) for x, y in zip(a, b)) / len(a)
+    if difference == 0 or difference > mean:
+        raise SystemExit(f"frame {k}: {difference:.3f} levels a channel from {still} on average, not in (0, {mean}]")
+    print(f"{path}: frame {k} is {difference:.3f} levels a channel from {still} on average")
+
+
 def main(argv):
     if len(argv) == 5 and argv[1] in ("window-equals", "window-outlined"):
         window_check(argv[2], argv[3], argv[4], argv[1] == "window-outlined")
+    elif len(argv) == 5 and argv[1] == "gif-near":
+        gif_near(argv[2], argv[3], float(argv[4]))
     elif len(argv) >= 4 and argv[1] == "gif-frames":
         gif_frames(argv[2], int(argv[3]), argv[4:])
     else:

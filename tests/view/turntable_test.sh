@@ -36,6 +36,15 @@ turntable cow 6 --size 48x40 --mode gouraud
 turntable teddy 5 "$data/models/fer/teddy.obj" --size 40x40 --mode wire --band-rows 7
 check "the frames of a turn differ" bash -c '! cmp -s cow-0.png cow-1.png'
 
+# Coloured lights: a frame of more than 256 colours is reduced to 256 (median cut), and says so.
+lights=("$data/models/real/bunny.obj" --size 64x64 --mode phong --light -2,4,5:ff8040 --light 3,1,2:4080ff --specular 0.6,32)
+"$fxr" render "${lights[@]}" --turntable 3 -o rgb.gif >rgb.out
+reduced=$(sed -n 's/^frame \([0-9]*\): --eye \(.*\) (reduced to 256 colours)$/\1 \2/p' rgb.out | head -n 1)
+check "more than 256 colours: the frame is named as reduced" test -n "$reduced"
+"$fxr" render "${lights[@]}" --eye "${reduced#* }" -o rgb-still.png >/dev/null
+check "the reduced frame is near its still (2 levels a channel on average)" \
+    "$python" "$images" gif-near rgb.gif "${reduced%% *}=rgb-still.png" 2
+
 "$fxr" render --size 16x16 --turntable 2 >default.out && test -s fxr.gif
 check "--turntable without -o writes fxr.gif" test $? -eq 0
 
