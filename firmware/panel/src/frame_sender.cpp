@@ -10,6 +10,10 @@ PanelStatus FrameSender::failed(PanelStatus status) {
     return status;
 }
 
+PanelStatus FrameSender::opened(const Window& window) {
+    return observer_ == nullptr ? PanelStatus::ok : observer_->take(observer_->context, window);
+}
+
 PanelStatus FrameSender::send(std::span<const std::uint16_t> frame, SendStats& stats) {
     FXR_PANEL_TRY(begin_frame());
     FXR_PANEL_TRY(send_band(0, frame));
@@ -34,9 +38,9 @@ PanelStatus FrameSender::begin_frame() {
     stats_ = {};
     if (!full_) return PanelStatus::ok;
     stats_ = {1, true};
-    if (const PanelStatus status = driver_.open_window({0, 0, g.width - 1, g.height - 1}); status != PanelStatus::ok) {
-        return failed(status);
-    }
+    const Window whole{0, 0, g.width - 1, g.height - 1};
+    if (const PanelStatus status = driver_.open_window(whole); status != PanelStatus::ok) return failed(status);
+    if (const PanelStatus status = opened(whole); status != PanelStatus::ok) return failed(status);
     return PanelStatus::ok;
 }
 
@@ -68,17 +72,19 @@ PanelStatus FrameSender::send_changed(const Window& band, std::span<const std::u
     if (cost.bytes >= window_bytes(band)) {
         ++stats_.windows;
         stats_.full = band.y0 == 0 && band.y1 == driver_.geometry().height - 1;  // the band is the frame
+        FXR_PANEL_TRY(opened(band));
         return driver_.write_window(band, rows, band.y0);
     }
     struct Writer {
-        PanelDriver& driver;
+        FrameSender& sender;
         std::span<const std::uint16_t> rows;
         int first_row;
         static PanelStatus take(void* context, const Window& w) {
             const Writer& self = *static_cast<const Writer*>(context);
-            return self.driver.write_window(w, self.rows, self.first_row);
+            FXR_PANEL_TRY(self.sender.opened(w));
+            return self.sender.driver_.write_window(w, self.rows, self.first_row);
         }
-    } writer{driver_, rows, band.y0};
+    } writer{*this, rows, band.y0};
     const WindowSink sink{&writer, &Writer::take};
     PlanTotals sent;
     const PanelStatus status = plan_changed_windows(changed, storage_.planner, &sink, sent);

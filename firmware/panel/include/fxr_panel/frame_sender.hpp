@@ -52,8 +52,13 @@ public:
     // After the last row: the frame's stats. rows_out_of_order if rows are missing.
     PanelStatus end_frame(SendStats& stats);
 
+    // Tells `observer` (the caller's, or null for none) of every window the sender opens, as it
+    // opens it: fxr-panel's --show-glass outlines them. An observer's failure stops the frame.
+    void observe_windows(const WindowSink* observer) { observer_ = observer; }
+
 private:
     PanelStatus send_changed(const Window& band, std::span<const std::uint16_t> rows);
+    PanelStatus opened(const Window& window);
     PanelStatus failed(PanelStatus status);
 
     PanelDriver& driver_;
@@ -65,6 +70,7 @@ private:
     bool full_ = false;         // this frame goes whole
     int next_row_ = 0;          // the frame's next band starts here
     SendStats stats_;
+    const WindowSink* observer_ = nullptr;
 };
 
 } // namespace fxr::panel
