@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include <fxr_panel/driver.hpp>
+#include <fxr_panel/frame_sender.hpp>
 
 #include "counting_transport.hpp"
 #include "panel_options.hpp"

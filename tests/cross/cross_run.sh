@@ -8,8 +8,7 @@
 #   m3 panel_symbols                 the panel drivers (fxr::panel) as the M3 build compiled them: no
 #                                    heap, exception/RTTI or soft-float symbol (check_core_symbols.sh)
 #   m3 divisions                     the program's calls of libgcc's 64-bit division (a library call
-#                                    of ~70-150 instructions on every Cortex-M): from make_view alone,
-#                                    once per frame; none per vertex, triangle or pixel
+#                                    of ~70-150 instructions on every Cortex-M): none at all
 # Usage: cross_run.sh ARCH SOURCE_DIR WORK_DIR WHAT ...
 set -uo pipefail
 arch=$1
@@ -36,10 +35,12 @@ if [ "$arch" = m3 ] && [ "$what" = divisions ]; then
     awk -v helpers="$division_helpers" '/^[0-9a-f]+ <.*>:$/ { fn = $0; sub(/^[0-9a-f]+ </, "", fn); sub(/\(.*$/, "", fn) }
          $0 ~ ("\tbl\t.*<(" helpers ")>") { print fn }' \
         "$work/m3.dis" | grep -v '^__' | sort | uniq -c >"$work/callers"
-    [ -s "$work/callers" ] || fail "no call of a 64-bit division helper found at all: the check reads the disassembly wrong"
-    others=$(grep -v '::make_view$' "$work/callers")
-    [ -z "$others" ] || fail "64-bit division called from: $others"
-    echo "cortex-m3: 64-bit division called only from make_view ($(awk '{print $1}' "$work/callers") call sites), once per frame"
+    # The same reading finds the program's other calls (memset, the core's out-of-line functions):
+    # were it to find none, it would be reading the disassembly wrong, not proving anything.
+    calls=$(grep -c $'\tbl\t' "$work/m3.dis")
+    [ "$calls" -gt 100 ] || fail "only $calls calls found in the disassembly: the check reads it wrong"
+    [ ! -s "$work/callers" ] || fail "64-bit division called from: $(cat "$work/callers")"
+    echo "cortex-m3: no call of a 64-bit division helper among the program's $calls calls"
     exit 0
 fi
 

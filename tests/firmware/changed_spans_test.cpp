@@ -110,6 +110,56 @@ TEST_P(TurningBunny, DisplayEqualsTheFrameAfterEveryUpdate) {
     EXPECT_EQ(emulator.violations(), std::vector<std::string>{});
 }
 
+// The sender's window observer (fxr-panel --show-glass outlines what it hears): each frame's
+// windows as the sender opened them: the whole frame first, then windows that together carry
+// every changed pixel, as many as the stats count.
+TEST(FrameSenderObserver, HearsEveryWindowSent) {
+    const PanelSpec spec = test::spec_for(test::kPanelCases[0], 0);
+    std::string text, error;
+    ASSERT_TRUE(host::read_file(FXR_TEST_DATA "/models/real/bunny.obj", text, error)) << error;
+    host::LoadedBody body;
+    ASSERT_TRUE(body.load(text, "bunny", error)) << error;
+    PanelEmulator emulator(module_for(spec));
+    std::vector<std::uint8_t> bus(test::kBusBytes);
+    PanelDriver driver(emulator, spec, bus);
+    const Geometry g = driver.geometry();
+    TurningBody frames(body, host::SceneOptions{}, g.width, g.height, 3 << 16);
+    SenderBuffers buffers(g);
+    FrameSender sender(driver, 0, buffers.storage());
+    std::vector<Window> heard;
+    const WindowSink observer{&heard, [](void* context, const Window& w) {
+                                  static_cast<std::vector<Window>*>(context)->push_back(w);
+                                  return PanelStatus::ok;
+                              }};
+    sender.observe_windows(&observer);
+    ASSERT_EQ(driver.start(), PanelStatus::ok);
+    std::vector<std::uint16_t> previous;
+    for (std::uint64_t k = 0; k < 6; ++k) {
+        ASSERT_FALSE(frames.render(k));
+        const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
+        heard.clear();
+        SendStats sent;
+        ASSERT_EQ(sender.send(frame, sent), PanelStatus::ok);
+        ASSERT_EQ(heard.size(), sent.windows) << k;
+        if (k == 0) {
+            EXPECT_EQ(heard, (std::vector<Window>{{0, 0, g.width - 1, g.height - 1}}));
+        } else {
+            std::vector<std::uint16_t> updated = previous;
+            for (const Window& w : heard) {
+                for (int y = w.y0; y <= w.y1; ++y) {
+                    for (int x = w.x0; x <= w.x1; ++x) {
+                        const auto i = static_cast<std::size_t>(y * g.width + x);
+                        updated[i] = frame[i];
+                    }
+                }
+            }
+            EXPECT_EQ(updated, frame) << "frame " << k;
+            EXPECT_GT(heard.size(), 0u) << "frame " << k;
+        }
+        previous = frame;
+    }
+}
+
 INSTANTIATE_TEST_SUITE_P(Panels, TurningBunny,
                          ::testing::Values(std::tuple{0, 0, 0}, std::tuple{0, 3, 0}, std::tuple{2, 1, 7}));
 

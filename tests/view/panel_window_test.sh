@@ -28,11 +28,11 @@ check() {
 glass() {
     local name=$1 zoom=$2
     shift 2
+    watch_window "$xdotool" '^fxr-panel: frame 4 of 4, the last'
     "$panel" --show-glass --zoom "$zoom" --frames 4 --emulate "$name.ppm" --mode flat "$@" >"$name.out" 2>"$name.err" &
     local pid=$!
     track $pid
-    local wid
-    wid=$(wait_window "$xdotool" '^fxr-panel: frame 4 of 4, the last')
+    window_id
     [ -n "$wid" ] && "$xwd" -silent -id "$wid" -out "$name.xwd"
     "$xdotool" mousemove --window "$wid" 5 5 key q
     wait $pid

@@ -23,7 +23,7 @@ check() {  # check DESCRIPTION COMMAND...: runs it, counts a failure
 }
 
 # Without a display: a message and status 1, no window in memory.
-env -u DISPLAY -u WAYLAND_DISPLAY "$fxr" view >out 2>err
+env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER "$fxr" view >out 2>err
 check "no display: exit 1" test $? -eq 1
 check "no display: says so" grep -q "fxr view: cannot open a window: no display" err
 
@@ -31,10 +31,11 @@ start_xvfb "$xvfb" "$work"
 scene=(--size 64x48 --mode flat --light 1,3,4:ffe0c0 --background 203040)
 
 # 1. The window is fxr render's frame, each pixel 3x3.
+watch_window "$xdotool" '^fxr view: .* flat'
 "$fxr" view "${scene[@]}" --zoom 3 >view.out 2>view.err &
 view=$!
 track $view
-wid=$(wait_window "$xdotool" '^fxr view: .* flat')
+window_id
 check "the window opens with its status in the title" test -n "$wid"
 "$xwd" -silent -id "$wid" -out first.xwd
 "$fxr" render "${scene[@]}" -o first.ppm >/dev/null
@@ -44,21 +45,28 @@ wait $view
 check "Ctrl-C ends fxr view with 0" test $? -eq 0
 
 # 2. A drag (the eye), a Shift-drag (the light) and keys (Phong, the next cull mode, bands), then p.
+watch_window "$xdotool" '^fxr view: .* flat'
 "$fxr" view "${scene[@]}" --zoom 3 >view.out 2>view.err &
 view=$!
 track $view
-wid=$(wait_window "$xdotool" '^fxr view: .* flat')
+window_id
+# The title can come before the window takes input: a first p, once printed, shows that it does.
+printed() {  # waits until view.out holds $1 command lines
+    local end=$((SECONDS + 30))
+    while [ "$SECONDS" -lt "$end" ] && [ "$(grep -c '^fxr render' view.out)" -lt "$1" ]; do sleep 0.05; done
+}
+"$xdotool" mousemove --window "$wid" 10 10 key p
+printed 1
 "$xdotool" mousemove --window "$wid" 60 60 mousedown 1 mousemove --window "$wid" 80 70 \
     mousemove --window "$wid" 110 90 mouseup 1
 "$xdotool" keydown shift mousedown 1 mousemove --window "$wid" 40 40 mouseup 1 keyup shift
 "$xdotool" key 4 key c key b key p
-end=$((SECONDS + 30))
-while [ "$SECONDS" -lt "$end" ] && ! grep -q '^fxr render' view.out; do sleep 0.05; done
+printed 2
 "$xwd" -silent -id "$wid" -out moved.xwd
 "$xdotool" key q
 wait $view
 check "q ends fxr view with 0" test $? -eq 0
-line=$(grep '^fxr render' view.out)
+line=$(grep '^fxr render' view.out | tail -n 1)
 echo "p printed: $line"
 check "p prints the moved eye, the light, the keys' mode, cull and bands" \
     bash -c '[[ $0 == *"--eye "* && $0 != *"--eye 2,1.5,3 "* && $0 == *"--light "* && $0 != *"--light 1,3,4:ffe0c0"* &&
@@ -69,10 +77,11 @@ check "the window after the drags and keys shows the frame of p's command line" 
 check "p's frame is not the first frame" bash -c '! cmp -s moved.ppm first.ppm'
 
 # 3. s saves the frame shown as PNG, equal to fxr render's.
+watch_window "$xdotool" '^fxr view: .* flat'
 "$fxr" view "${scene[@]}" --zoom 2 >view.out 2>view.err &
 view=$!
 track $view
-wid=$(wait_window "$xdotool" '^fxr view: .* flat')
+window_id
 "$xdotool" mousemove --window "$wid" 10 10 key s key q
 wait $view
 check "s reports the file saved" grep -qx "saved fxr-view-001.png" view.out

@@ -2,7 +2,8 @@
 #   start_xvfb XVFB WORK   starts it on a display it picks free itself (-displayfd), exports
 #                          DISPLAY, and stops it (and the programs started with track) at exit
 #   track PID              a program to end at exit if the test has not
-#   wait_window XDOTOOL REGEX   the id of the window whose title matches, waiting up to 30 s
+#   watch_window XDOTOOL REGEX  before a program starts: watch for a window whose title matches
+#   window_id              after: wait for it (up to 30 s) and set wid to its id
 # Job control (set -m) is on so that the programs started in the background take SIGINT (Ctrl-C)
 # as from a terminal; a non-interactive shell would start them with it ignored.
 set -m
@@ -25,11 +26,17 @@ start_xvfb() {
     export DISPLAY=":$(head -n 1 "$2/display")"
 }
 
-wait_window() {  # (xdotool's own --sync looks twice a second: too slow for a test)
-    local wid end=$((SECONDS + 30))
-    while [ "$SECONDS" -lt "$end" ]; do
-        wid=$("$1" search --name "$2" 2>/dev/null | head -n 1)
-        [ -n "$wid" ] && { echo "$wid"; return; }
-        sleep 0.05
-    done
+# Xvfb refuses some connections that come at the same moment as another (55 of 600 for two
+# xdotool loops side by side here; fxr view then finds no display), so a test never polls with a
+# new connection while its program connects: watch_window starts one xdotool, which searches over
+# its own connection (--sync), before the program starts; window_id waits for it.
+watch_window() {
+    timeout 30 "$1" search --sync --name "$2" >"$work/window_id" 2>/dev/null &
+    _fxr_watch=$!
+    track $_fxr_watch
+    sleep 0.3  # connected before the program is started
+}
+window_id() {  # sets wid (empty if no such window came within 30 s)
+    wait "$_fxr_watch"
+    wid=$(head -n 1 "$work/window_id")
 }
