@@ -22,6 +22,13 @@ constexpr OptionSpec kRenderOptions[] = {
     {"--band-rows", "N",
      "render in bands of N rows, each with band-sized colour and depth\n"
      "buffers (strip rendering for small RAM; the same image)"},
+    {"--pixels", "FORMAT",
+     "rgb565 (default) | gray4 | gray4-bayer: the target rendered into; gray4 is\n"
+     "4-bit grey (Gray4Target: each level to the nearest of 16, -bayer with the\n"
+     "ordered 4x4 dither), written as grey 17 n for nibble n, as a grey-scale\n"
+     "OLED shows it (--background's luma gives the background nibble)"},
+    {"--orbit", "DEG", "turn the eye DEG degrees about the vertical through the view point\n"
+                       "(fxr::orbited, as a turning body's frame on a board)"},
     {"--scene", "FILE", "render the bodies a scene file places (docs/scenes.md) instead of MODEL"},
     {"--stats", "", "with --scene: also count the pixel writes a nearest-first order saves"},
 };
@@ -62,13 +69,32 @@ std::optional<std::string> output_over_input(const RenderOptions& options, std::
 
 // The frame as the options ask: OUTPUT as PPM or PNG by its name, and with --png a PNG beside it,
 // all or nothing (write_files_atomic). False with `error` naming the file on failure.
+// Packed 4-bit grey as 8-bit RGB: grey 17 n for nibble n (what the SSD0323 model shows).
+std::vector<unsigned char> gray4_to_rgb888(std::span<const std::uint8_t> gray4, std::size_t pixels) {
+    std::vector<unsigned char> rgb(3 * pixels);
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const std::uint8_t pair = gray4[i / 2];
+        const unsigned char grey = static_cast<unsigned char>(17 * (i % 2 == 0 ? pair >> 4 : pair & 0x0F));
+        rgb[3 * i] = rgb[3 * i + 1] = rgb[3 * i + 2] = grey;
+    }
+    return rgb;
+}
+
+std::vector<unsigned char> encode_frame(const Frame& frame, ImageFormat format) {
+    if (!frame.gray4.empty()) {
+        const std::vector<unsigned char> rgb =
+            gray4_to_rgb888(frame.gray4, static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
+        return format == ImageFormat::png ? encode_png_rgb888(rgb, frame.width, frame.height)
+                                          : encode_ppm_rgb888(rgb, frame.width, frame.height);
+    }
+    return format == ImageFormat::png ? encode_png(frame.pixels, frame.width, frame.height)
+                                      : encode_ppm(frame.pixels, frame.width, frame.height);
+}
+
 bool write_frame(const Frame& frame, const RenderOptions& options, std::string& error) {
     const bool png_only = png_output(options);
-    std::vector<OutputFile> files{{options.output, png_only ? encode_png(frame.pixels, frame.width, frame.height)
-                                                            : encode_ppm(frame.pixels, frame.width, frame.height)}};
-    if (options.png_beside && !png_only) {
-        files.push_back({png_name_beside(options.output), encode_png(frame.pixels, frame.width, frame.height)});
-    }
+    std::vector<OutputFile> files{{options.output, encode_frame(frame, png_only ? ImageFormat::png : ImageFormat::ppm)}};
+    if (options.png_beside && !png_only) files.push_back({png_name_beside(options.output), encode_frame(frame, ImageFormat::png)});
     return write_files_atomic(files, error);
 }
 
@@ -99,6 +125,15 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
             const auto rows = parse_count(a.value);
             if (!rows || *rows < 1 || *rows > kMaxFrameSide) return a.bad_value() + " (1.." + std::to_string(kMaxFrameSide) + ")";
             options.band_rows = *rows;
+        } else if (a.is("--pixels")) {
+            if (a.value == "rgb565") options.pixels = PixelFormat::rgb565;
+            else if (a.value == "gray4") options.pixels = PixelFormat::gray4;
+            else if (a.value == "gray4-bayer") options.pixels = PixelFormat::gray4_bayer;
+            else return a.bad_value() + " (rgb565, gray4 or gray4-bayer)";
+        } else if (a.is("--orbit")) {
+            const auto degrees = parse_q16(a.value);
+            if (!degrees) return a.bad_value() + " (degrees)";
+            options.orbit_deg = Q16{*degrees};
         } else if (a.is("--scene")) {
             if (options.scene_file) return "more than one --scene given";
             if (a.value.empty()) return a.bad_value() + " (a file name)";
@@ -108,7 +143,13 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
         }
     }
     if (options.scene_stats && !options.scene_file) return "--stats needs --scene";
+    if (options.pixels != PixelFormat::rgb565 && options.scene_file) return "--pixels gray4 renders a model, not a --scene";
+    if (options.pixels != PixelFormat::rgb565 && options.width % 2 != 0) {
+        return "--pixels gray4 needs an even width (two pixels a byte)";
+    }
+    if (options.orbit_deg.raw != 0 && options.scene_file) return "--orbit turns a model's eye, not a --scene's";
     finish_scene_options(options);
+    if (options.orbit_deg.raw != 0) options.scene.camera = orbited(options.scene.camera, options.orbit_deg);
     return std::nullopt;
 }
 
@@ -144,12 +185,53 @@ std::optional<std::string> render_in_bands(const LoadedBody& body, const RenderO
     return std::nullopt;
 }
 
+// The 4-bit grey frame (Gray4Target or Gray4DitherTarget), whole or in bands copied into its rows.
+template <typename Gray4>
+std::optional<std::string> render_gray4(const LoadedBody& body, const RenderOptions& options, Frame& frame) {
+    const std::size_t width = static_cast<std::size_t>(options.width), row_bytes = width / 2;
+    frame.gray4.assign(row_bytes * static_cast<std::size_t>(options.height), 0);
+    const std::uint8_t background = gray4_nearest(Gray8Target::luma(options.background));
+    if (options.band_rows == 0) {
+        std::vector<std::uint16_t> depth(width * static_cast<std::size_t>(options.height));
+        Gray4 target{frame.gray4, depth, options.width, options.height, kEveryRow, background};
+        for (int k = 0; k < options.frames; ++k) {
+            target.clear();
+            if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
+        }
+        return std::nullopt;
+    }
+    const int band_rows = options.band_rows < options.height ? options.band_rows : options.height;
+    std::vector<std::uint8_t> band_bytes(row_bytes * static_cast<std::size_t>(band_rows));
+    std::vector<std::uint16_t> band_depth(width * static_cast<std::size_t>(band_rows));
+    std::vector<std::uint32_t> bins(band_bin_entries(body.body().triangles.size(), options.height, band_rows));
+    std::vector<ScreenVertex> screen(body.vertex_count());
+    std::vector<std::uint16_t> intensities(intensity_entries(body.vertex_count(), options.scene.lighting));
+    std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.body().triangles.size()));
+    Gray4 band{band_bytes, band_depth, options.width, options.height, kEveryRow, background};
+    const auto copy_rows = [](void* context, const Gray4& finished) {
+        auto& out = *static_cast<Frame*>(context);
+        const std::size_t bytes_per_row = static_cast<std::size_t>(finished.width) / 2;
+        const std::size_t rows = static_cast<std::size_t>(finished.band.end - finished.band.begin);
+        std::copy_n(finished.bytes.begin(), rows * bytes_per_row,
+                    out.gray4.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(finished.band.begin) * bytes_per_row));
+        return Status::ok;
+    };
+    for (int k = 0; k < options.frames; ++k) {
+        const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces}, band,
+                                           {band_rows, bins}, {&frame, copy_rows}, frame.stats);
+        if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
+    }
+    return std::nullopt;
+}
+
 } // namespace
 
 std::optional<std::string> render_frame(const LoadedBody& body, const RenderOptions& options, Frame& frame) {
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
     frame.width = options.width;
     frame.height = options.height;
+    if (options.pixels == PixelFormat::gray4) return render_gray4<Gray4Target>(body, options, frame);
+    if (options.pixels == PixelFormat::gray4_bayer) return render_gray4<Gray4DitherTarget>(body, options, frame);
     frame.pixels.assign(pixels, 0);
     const Palette palette = make_palette(options.color);
     if (options.band_rows > 0) {

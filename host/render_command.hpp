@@ -17,8 +17,13 @@
 namespace fxr::host {
 
 // The scene options (scene_options.hpp) and render's own.
+// The frame's pixels: the core's target it is rendered into.
+enum class PixelFormat { rgb565, gray4, gray4_bayer };
+
 struct RenderOptions : SceneOptions {
     std::string output = "fxr.ppm";
+    PixelFormat pixels = PixelFormat::rgb565;  // --pixels
+    Q16 orbit_deg{0};                           // --orbit: the eye turned this much about +y (orbited)
     bool png_beside = false;  // also write OUTPUT with .png in place of .ppm
     int frames = 1;     // render the frame this many times (for profilers); the last one is written
     int band_rows = 0;  // > 0: strip rendering in bands of this many rows (render_bands)
@@ -33,7 +38,8 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
 struct Frame {
     int width = 0;
     int height = 0;
-    std::vector<std::uint16_t> pixels;  // RGB565, row-major
+    std::vector<std::uint16_t> pixels;  // RGB565, row-major (PixelFormat::rgb565)
+    std::vector<std::uint8_t> gray4;    // else: 4-bit grey, two pixels a byte, left one high (Gray4Target)
     RenderStats stats{};
 };
 

@@ -20,9 +20,10 @@ option(FXR_WITH_DISTANCE "The distance term (6.10)" ON)
 set(FXR_MAX_LIGHTS 8 CACHE STRING "Lights a scene may hold, 1 to 8")
 option(FXR_TARGET_RGB565 "Compile render() for Rgb565Target" ON)
 option(FXR_TARGET_GRAY8 "Compile render() for Gray8Target" ON)
+option(FXR_TARGET_GRAY4 "Compile render() for Gray4Target and Gray4DitherTarget" ON)
 set(_fxr_config_definitions)
 foreach(_fxr_switch WITH_WIRE WITH_FLAT WITH_GOURAUD WITH_PHONG WITH_PERSPECTIVE WITH_RGB WITH_SPECULAR WITH_DISTANCE
-                    TARGET_RGB565 TARGET_GRAY8)
+                    TARGET_RGB565 TARGET_GRAY8 TARGET_GRAY4)
     if(FXR_${_fxr_switch})
         list(APPEND _fxr_config_definitions FXR_${_fxr_switch}=1)
     else()
@@ -75,6 +76,7 @@ add_library(fxr_core STATIC
     frame/scenes.cpp
     frame/target_rgb565.cpp
     frame/target_gray8.cpp
+    frame/target_gray4.cpp
 )
 add_library(fxr::core ALIAS fxr_core)
 set_target_properties(fxr_core PROPERTIES EXPORT_NAME core OUTPUT_NAME fxr)

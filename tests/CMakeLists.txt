@@ -135,12 +135,16 @@ add_subdirectory(cross)
 # The board firmware fxr-panel: see firmware/CMakeLists.txt.
 add_subdirectory(firmware)
 
+# The SSD0323 OLED driver and the LM3S6965 program: see oled/CMakeLists.txt.
+add_subdirectory(oled)
+
 # Every header, library and program the builds above used comes from a package that
 # scripts/install-deps.sh names (or one it pulls in): runs after the builds it reads.
 set(_fxr_deps_builds ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/cross/arm64/build ${CMAKE_BINARY_DIR}/cross/armhf/build
-                     ${CMAKE_BINARY_DIR}/cross/m3/build ${CMAKE_BINARY_DIR}/core-m0plus/build ${CMAKE_BINARY_DIR}/fuzz/build)
+                     ${CMAKE_BINARY_DIR}/cross/m3/build ${CMAKE_BINARY_DIR}/core-m0plus/build ${CMAKE_BINARY_DIR}/fuzz/build
+                     ${CMAKE_BINARY_DIR}/oled/build)
 add_test(NAME deps_named COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deps/check_deps.sh ${PROJECT_SOURCE_DIR} ${_fxr_deps_builds})
-set_tests_properties(deps_named PROPERTIES FIXTURES_REQUIRED "cross_arm64;cross_armhf;cross_m3;core_m0plus;fuzz" TIMEOUT 60)
+set_tests_properties(deps_named PROPERTIES FIXTURES_REQUIRED "cross_arm64;cross_armhf;cross_m3;core_m0plus;fuzz;oled" TIMEOUT 60)
 
 # The examples (examples/): run as a user runs them, and the custom target through the templates.
 add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples_test.sh $<TARGET_FILE:fxr>

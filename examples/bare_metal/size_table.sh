@@ -15,7 +15,7 @@ for cpu in m0plus m3; do
     for type in MinSizeRel Release; do
         for config in everything gouraud; do
             dir=$work/$cpu-$type-$config
-            args=(-DCMAKE_BUILD_TYPE="$type" -DFXR_TARGET_GRAY8=OFF)
+            args=(-DCMAKE_BUILD_TYPE="$type" -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF)
             [ "$config" = gouraud ] && args+=("${gouraud_only[@]}")
             cmake -S "$root" -B "$dir" -G Ninja --toolchain "$root/toolchain/arm-none-eabi-cortex-$cpu.cmake" "${args[@]}" >/dev/null
             cmake --build "$dir" --target fxr_bare_metal >/dev/null

@@ -24,6 +24,6 @@ for entry in bunny=real/bunny.obj teddy=fer/teddy.obj; do
 done
 header_list=$(IFS=';'; echo "${headers[*]}")
 "$cmake" -S "$root/firmware/baremetal" -B "$build" -G Ninja --toolchain "$root/toolchain/arm-none-eabi-cortex-m3.cmake" \
-    -DFXR_ARM_CPU="${FXR_ARM_CPU:-cortex-m3}" -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DFXR_TARGET_GRAY8=OFF -DFXR_BODY_HEADERS="$header_list" >"$build/configure.log" ||
+    -DFXR_ARM_CPU="${FXR_ARM_CPU:-cortex-m3}" -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_BODY_HEADERS="$header_list" >"$build/configure.log" ||
     { tail -n 30 "$build/configure.log" >&2; exit 1; }
 "$cmake" --build "$build" -j2 >"$build/build.log" || { grep -E 'error|FAILED' -A5 "$build/build.log" | head -n 60 >&2; exit 1; }

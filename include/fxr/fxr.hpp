@@ -1,7 +1,7 @@
 // fxr: a fixed-point 3D renderer for small boards. One include for a program that renders:
 //   body.hpp    a Body, prepared from OBJ text or a mesh in your storage (or baked by `fxr bake`)
 //   scene.hpp   the camera, the lights, the shading mode (valid defaults; bench_scene())
-//   target.hpp  where pixels go: Rgb565Target, Gray8Target, whole frames or bands of rows
+//   target.hpp  where pixels go: Rgb565Target, Gray8Target, Gray4Target, whole frames or bands of rows
 //   render.hpp  render() and render_bands(), with per-frame scratch you provide
 //   scenes.hpp  several bodies in one frame
 // and the formats (fixed.hpp: 1.5_q16), vectors, colours and Status. A target of your own:

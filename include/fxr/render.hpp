@@ -113,5 +113,13 @@ extern template Status render(const Body&, const Scene&, const FrameScratch&, Gr
 extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray8Target&, const BandLayout&,
                                     const BandSink<Gray8Target>&, RenderStats&);
 #endif
+#if FXR_TARGET_GRAY4
+extern template Status render(const Body&, const Scene&, const FrameScratch&, Gray4Target&, RenderStats&);
+extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray4Target&, const BandLayout&,
+                                    const BandSink<Gray4Target>&, RenderStats&);
+extern template Status render(const Body&, const Scene&, const FrameScratch&, Gray4DitherTarget&, RenderStats&);
+extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray4DitherTarget&,
+                                    const BandLayout&, const BandSink<Gray4DitherTarget>&, RenderStats&);
+#endif
 
 FXR_END_NAMESPACE

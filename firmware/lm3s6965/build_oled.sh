@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Bakes the teddy and the cube (kocka) with the host's `fxr bake` and builds the LM3S6965 program
+# with them (Release, FXR_WERROR=ON): BUILD_DIR/fxr-oled.elf, its map BUILD_DIR/fxr-oled.map, the
+# baked headers in BUILD_DIR/bodies/.
+# Usage: firmware/lm3s6965/build_oled.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
+# build/oled; CMAKE: the cmake to use). Used by oled_test.sh's fixture and count_oled.sh.
+set -euo pipefail
+root=$(realpath "$(dirname "$0")/../..")
+fxr=$(realpath "${1:-$root/build/release/fxr}")
+build=$(realpath -m "${2:-$root/build/oled}")
+cmake=${CMAKE:-cmake}
+[ -x "$fxr" ] || { echo "build_oled.sh: $fxr is not an executable fxr (build the host first)" >&2; exit 1; }
+command -v arm-none-eabi-g++ >/dev/null || {
+    echo "build_oled.sh: arm-none-eabi-g++ not found: as root, bash $root/scripts/install-deps.sh" >&2
+    exit 1
+}
+
+mkdir -p "$build/bodies"
+headers=()
+for name in teddy kocka; do
+    "$fxr" bake "$root/tests/data/models/fer/$name.obj" -o "$build/bodies/$name.h" --name "$name" >/dev/null
+    headers+=("$build/bodies/$name.h")
+done
+header_list=$(IFS=';'; echo "${headers[*]}")
+"$cmake" -S "$root/firmware/lm3s6965" -B "$build" -G Ninja --toolchain "$root/toolchain/arm-none-eabi-cortex-m3.cmake" \
+    -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DFXR_BODY_HEADERS="$header_list" >"$build/configure.log" ||
+    { tail -n 30 "$build/configure.log" >&2; exit 1; }
+"$cmake" --build "$build" -j2 >"$build/build.log" || { grep -E 'error|FAILED' -A5 "$build/build.log" | head -n 60 >&2; exit 1; }

@@ -1,0 +1,162 @@
+// A driver for the Solomon SSD0323 (128x64 pixels of 4-bit grey, the OLED of TI's Stellaris
+// LM3S6965 evaluation board): its start-up sequence, the window commands and the pixel stream,
+// over a transport the board provides. Portable as the core is: no heap, no exceptions, no OS;
+// the caller owns every buffer and errors are values. Header only, so a board program compiles it
+// with its own transport inlined.
+//
+// The controller's memory: 64 columns of bytes x 80 rows, each byte two pixels, the left one in
+// the high nibble (Gray4Target's format: a 128-pixel row is 64 bytes). Commands go with D/C low,
+// pixel bytes with D/C high. `0x15 a b` sets the column window (bytes a..b), `0x75 a b` the row
+// window (a..b); pixel bytes then fill the window row by row (horizontal increment, set by the
+// start-up's remap 0x52), wrapping at its end.
+//
+// What the board provides (a type with these members):
+//   bool write(std::span<const std::uint8_t> bytes)  clocks the bytes out with the display selected;
+//                                                    returns when the last one is out (so D/C may
+//                                                    change), false if the bus failed
+//   void set_dc(bool data)                           the D/C line: false command, true data
+//   void delay_us(std::uint32_t microseconds)        waits at least that long
+#pragma once
+
+#include <concepts>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+namespace fxr::oled {
+
+template <typename T>
+concept Ssd0323Transport = requires(T transport, std::span<const std::uint8_t> bytes, bool data, std::uint32_t us) {
+    { transport.write(bytes) } -> std::same_as<bool>;
+    transport.set_dc(data);
+    transport.delay_us(us);
+};
+
+enum class Ssd0323Status : std::uint8_t {
+    ok,
+    bus_failed,  // the transport's write returned false: what the display holds is unknown
+    bad_window,  // a window outside the 128x64 pixels, empty, or starting or ending mid-byte
+};
+
+constexpr const char* status_text(Ssd0323Status status) {
+    switch (status) {
+    case Ssd0323Status::ok: return "ok";
+    case Ssd0323Status::bus_failed: return "the SPI transport failed";
+    case Ssd0323Status::bad_window: return "window outside the display or not on byte bounds";
+    }
+    return "unknown status";
+}
+
+inline constexpr int kSsd0323Width = 128;
+inline constexpr int kSsd0323Height = 64;
+inline constexpr int kSsd0323RowBytes = kSsd0323Width / 2;
+
+// The start-up commands, each opcode followed by its parameters. Only commands the SSD0323 data
+// sheet defines and QEMU's model (hw/display/ssd0323.c) accepts: an unknown one desynchronises the
+// model's stream (TI's StellarisWare sequence for the RIT panel has such). Display off; remap 0x52
+// (horizontal increment, nibble and COM remaps of the Pictiva panel); start line 0; offset 0; normal
+// display; multiplex 64 rows; contrast 0x33; full current; row period 0x23; clock 0xF1; DC-DC
+// on; display on; the window the whole panel.
+inline constexpr std::uint8_t kSsd0323Start[] = {
+    0xAE,        // display off
+    0xA0, 0x52,  // remap
+    0xA1, 0x00,  // display start line
+    0xA2, 0x00,  // display offset
+    0xA4,        // normal display
+    0xA8, 0x3F,  // multiplex ratio: 64 rows
+    0x81, 0x33,  // contrast
+    0x86,        // full current range
+    0xB2, 0x23,  // row period
+    0xB3, 0xF1,  // display clock
+    0xAD, 0x02,  // DC-DC converter on
+    0xAF,        // display on
+    0x15, 0x00, 0x3F,  // columns: bytes 0-63
+    0x75, 0x00, 0x3F,  // rows 0-63
+};
+
+// A rectangle of the panel in pixels: columns [x_begin, x_end), rows [y_begin, y_end). The columns
+// must start and end on a byte (x_begin, x_end even).
+struct Ssd0323Window {
+    int x_begin, x_end, y_begin, y_end;
+};
+
+// The six command bytes that set `window`, into `out`; false (nothing written) for a bad window.
+constexpr bool encode_window(const Ssd0323Window& w, std::uint8_t (&out)[6]) {
+    if (w.x_begin < 0 || w.x_end > kSsd0323Width || w.x_begin >= w.x_end || w.x_begin % 2 != 0 || w.x_end % 2 != 0 ||
+        w.y_begin < 0 || w.y_end > kSsd0323Height || w.y_begin >= w.y_end) {
+        return false;
+    }
+    const std::uint8_t bytes[6] = {0x15, static_cast<std::uint8_t>(w.x_begin / 2), static_cast<std::uint8_t>(w.x_end / 2 - 1),
+                                   0x75, static_cast<std::uint8_t>(w.y_begin), static_cast<std::uint8_t>(w.y_end - 1)};
+    for (int i = 0; i < 6; ++i) out[i] = bytes[i];
+    return true;
+}
+
+// Bytes sent, for the figures: command bytes (D/C low) and pixel bytes (D/C high).
+struct Ssd0323Counts {
+    std::uint32_t command_bytes = 0;
+    std::uint32_t data_bytes = 0;
+};
+
+template <Ssd0323Transport Transport>
+class Ssd0323 {
+public:
+    explicit Ssd0323(Transport& transport) : transport_(transport) {}
+
+    // The start-up sequence; afterwards the window is the whole panel. The panel's RAM is not
+    // cleared: send a frame (or clear()) before it shows anything meaningful.
+    Ssd0323Status start() {
+        transport_.delay_us(kPowerUpUs);
+        return commands(kSsd0323Start);
+    }
+
+    // Pixel bytes into the window set last, row by row from its top left.
+    Ssd0323Status set_window(const Ssd0323Window& window) {
+        std::uint8_t bytes[6];
+        if (!encode_window(window, bytes)) return Ssd0323Status::bad_window;
+        return commands(bytes);
+    }
+
+    // Packed 4-bit pixels (two a byte, left one high) into the window.
+    Ssd0323Status write_pixels(std::span<const std::uint8_t> packed) { return send(true, packed, counts_.data_bytes); }
+
+    // Every pixel of the panel set to `nibble` (0-15), 64 bytes at a time from `row` storage the
+    // caller gives (kSsd0323RowBytes bytes); the window is then the whole panel.
+    Ssd0323Status clear(std::uint8_t nibble, std::span<std::uint8_t, kSsd0323RowBytes> row) {
+        for (std::uint8_t& b : row) b = static_cast<std::uint8_t>((nibble & 0x0Fu) * 0x11u);
+        Ssd0323Status status = set_window({0, kSsd0323Width, 0, kSsd0323Height});
+        for (int y = 0; y < kSsd0323Height && status == Ssd0323Status::ok; ++y) status = write_pixels(row);
+        return status;
+    }
+
+    const Ssd0323Counts& counts() const { return counts_; }
+    void reset_counts() { counts_ = {}; }
+
+private:
+    // The data sheet's wait after VDD before the first command (the reset pulse is the board's).
+    static constexpr std::uint32_t kPowerUpUs = 1000;
+
+    Ssd0323Status commands(std::span<const std::uint8_t> bytes) { return send(false, bytes, counts_.command_bytes); }
+
+    Ssd0323Status send(bool data, std::span<const std::uint8_t> bytes, std::uint32_t& counter) {
+        if (bytes.empty()) return Ssd0323Status::ok;
+        if (data != data_mode_ || !dc_known_) {
+            transport_.set_dc(data);
+            data_mode_ = data;
+            dc_known_ = true;
+        }
+        if (!transport_.write(bytes)) {
+            dc_known_ = false;
+            return Ssd0323Status::bus_failed;
+        }
+        counter += static_cast<std::uint32_t>(bytes.size());
+        return Ssd0323Status::ok;
+    }
+
+    Transport& transport_;
+    Ssd0323Counts counts_{};
+    bool data_mode_ = false;
+    bool dc_known_ = false;
+};
+
+} // namespace fxr::oled
