@@ -71,6 +71,7 @@ endif()
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(fxr_tests
     unit/public_api_test.cpp
+    unit/gray4_target_test.cpp
     unit/reference_test.cpp
     integration/cull_test.cpp
     integration/winding_test.cpp

@@ -254,4 +254,28 @@ check "info: the star prism is closed" grep -qF "parts: 1 (1 closed, 0 open), 0 
 run 0 info "$data/models/made/star_prism.obj" --json
 check "info --json: the polygons" grep -qF '"polygons":{"count":12,"concave":2,"non_simple":0,"flat":0,"unchecked":0}' out
 
+# 4-bit grey (--pixels gray4): grey 17 n in every pixel, the background's luma as a nibble, the same
+# frame in bands; --orbit turns the eye; bad values and an odd width refused, nothing written.
+run 0 render "$data/models/fer/kocka.obj" --size 32x16 --pixels gray4 --background 000000 -o grey.ppm
+check "gray4: every channel a grey 17 n" test "$(tail -c 1536 grey.ppm | od -An -v -tu1 | tr -s ' ' '\n' | awk 'NF && $1 % 17 { bad = 1 } END { print bad + 0 }')" = 0
+check "gray4: the cube lit" test "$(tail -c 1536 grey.ppm | od -An -v -tu1 | tr -s ' ' '\n' | awk '$1 > 0' | wc -l)" -gt 100
+run 0 render "$data/models/fer/kocka.obj" --size 32x16 --pixels gray4 --background 000000 --band-rows 3 -o banded.ppm
+check "gray4 in bands: the same frame" cmp -s grey.ppm banded.ppm
+run 0 render "$data/models/fer/kocka.obj" --size 32x16 --pixels gray4-bayer --background 000000 -o dithered.ppm
+check "gray4-bayer: another frame" not cmp -s grey.ppm dithered.ppm
+run 0 render "$data/models/fer/kocka.obj" --size 32x16 --pixels gray4 --background 000000 --orbit 30 -o turned.ppm
+check "--orbit 30: another frame" not cmp -s grey.ppm turned.ppm
+run 0 render "$data/models/fer/kocka.obj" --size 32x16 --pixels gray4 --background 000000 --orbit 360 -o around.ppm
+check "--orbit 360: the frame of 0" cmp -s grey.ppm around.ppm
+run 0 render "$data/models/fer/kocka.obj" --size 32x16 --pixels gray4 --background 808080 -o bright.ppm
+check "gray4: the background's luma as its nibble (128 -> 8, grey 136)" test "$(tail -c 3 bright.ppm | od -An -tu1 | tr -s ' ')" = " 136 136 136"
+rm -f grey.ppm banded.ppm dithered.ppm turned.ppm around.ppm bright.ppm
+run 2 render --pixels gray5 -o x.ppm
+check "--pixels gray5 refused" grep -qF "rgb565, gray4 or gray4-bayer" err
+run 2 render --pixels gray4 --size 33x16 -o x.ppm
+check "--pixels gray4 with an odd width refused" grep -qF "even width" err
+run 2 render --orbit north -o x.ppm
+check "--orbit north refused" grep -qF "(degrees)" err
+check "refused renders write nothing" no_files_but
+
 finish

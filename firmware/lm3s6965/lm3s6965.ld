@@ -15,8 +15,8 @@ MEMORY
 
 ENTRY(reset_handler)
 
-/* The deepest the program's stack goes is ~1.5 KB (main, render(), the band sink; -fstack-usage);
- * 4 KB leaves room. */
+/* The deepest the program's stack goes is what each frame line reports ("stack N bytes",
+ * main.cpp's high-water mark); 4 KB leaves room over it. */
 STACK_SIZE = 4K;
 
 SECTIONS
@@ -43,6 +43,7 @@ SECTIONS
 
     .stack (NOLOAD) :
     {
+        __stack_bottom = .;
         . = . + STACK_SIZE;
         . = ALIGN(8);
         __stack_top = .;

@@ -5,13 +5,14 @@
 // per-vertex scratch. 64 KB of SRAM hold it all (lm3s6965.ld).
 //
 // What it renders comes from the semihosting command line (qemu: -semihosting-config
-// enable=on,arg=fxr-oled,arg=BODY,arg=FRAMES[,arg=whole]): frames 1 to FRAMES of BODY, frame k with
-// the eye turned (k - 1) x kTurnDeg about the vertical (fxr::orbited); from frame 2 on, each row
-// sends only the bytes that may have changed (oled/ink_rows.hpp) unless `whole` is given. After
+// enable=on,arg=fxr-oled,arg=BODY,arg=FRAMES[,arg=whole][,arg=exit]): frames 1 to FRAMES of BODY,
+// frame k with the eye turned (k - 1) x kTurnDeg about the vertical (fxr::orbited); from frame 2
+// on, each row sends only the bytes that may have changed (oled/ink_rows.hpp) unless `whole` is
+// given. After
 // each frame it writes over semihosting
-//   frame K done: ssi C command bytes, D data bytes; view --eye 0,0.6,3 --window HALF --orbit DEG
+//   frame K done: ssi C command bytes, D data bytes, stack S bytes; view --eye 0,0.6,3 --window HALF --orbit DEG
 // and after the last it idles (wfi) with the frame on the display, for a reader to take (qemu's
-// screendump; tests/oled/oled_test.sh). The host renders the same frame with
+// screendump; tests/oled/oled_test.sh), or with `exit` ends the run (count_oled.sh). The host renders the same frame with
 //   fxr render MODEL --size 128x64 --pixels gray4 --background 000000 VIEW...
 //
 // fxr_frame_begin() and fxr_frame_end() bracket each frame, rendering and sending, so that
@@ -26,6 +27,8 @@
 #include "semihosting.hpp"
 #include "ssi0_transport.hpp"
 
+extern "C" std::uint32_t __stack_bottom[], __stack_top[];  // lm3s6965.ld
+
 extern "C" [[gnu::noinline, gnu::used]] void fxr_frame_begin() { asm volatile(""); }
 extern "C" [[gnu::noinline, gnu::used]] void fxr_frame_end() { asm volatile(""); }
 
@@ -37,7 +40,11 @@ using Display = oled::Ssd0323<lm3s6965::Ssi0Transport>;
 
 constexpr int kWidth = oled::kSsd0323Width;    // 128
 constexpr int kHeight = oled::kSsd0323Height;  // 64
-constexpr int kBandRows = 16;
+// Rows per band (FXR_OLED_BAND_ROWS, CMakeLists.txt): each band costs 64 x rows bytes of pixels
+// and 256 x rows of depth, and projects the body again (render() per band; render_bands' bins,
+// 12 bytes a triangle, would not fit beside the teddy's scratch).
+constexpr int kBandRows = FXR_OLED_BAND_ROWS;
+static_assert(kBandRows >= 1 && kBandRows <= kHeight);
 constexpr std::size_t kBandPixels = std::size_t{kWidth} * kBandRows;
 constexpr std::uint32_t kTurnDeg = 6;  // whole degrees per frame
 
@@ -78,6 +85,20 @@ Scene scene_of(const BodyView& view, std::uint32_t frame) {
     return scene;
 }
 
+// The stack's high-water mark: its words below the current frame filled with a mark at start, the
+// deepest one overwritten since then says how deep it went.
+constexpr std::uint32_t kStackMark = 0x5AC4DA7Au;
+[[gnu::noinline]] void mark_stack() {
+    std::uint32_t here;
+    asm volatile("mov %0, sp" : "=r"(here));
+    for (std::uint32_t* word = __stack_bottom; reinterpret_cast<std::uintptr_t>(word) < here - 64; ++word) *word = kStackMark;
+}
+std::uint32_t stack_used() {
+    const std::uint32_t* word = __stack_bottom;
+    while (*word == kStackMark) ++word;
+    return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(__stack_top) - reinterpret_cast<std::uintptr_t>(word));
+}
+
 // Decimal into `text` (11 bytes).
 void decimal(std::uint32_t value, char* text) {
     char digits[10];
@@ -96,24 +117,31 @@ void say(const char* a, const char* b = "", const char* c = "") {
     baremetal::write0(c);
 }
 
-// The command line: PROGRAM BODY FRAMES [whole], split in place.
+// The command line: PROGRAM BODY FRAMES [whole] [exit], split in place.
 struct Request {
     const char* body = nullptr;
     std::uint32_t frames = 0;
-    bool whole = false;
+    bool whole = false;  // every row whole in every frame
+    bool exit = false;   // end the run after the last frame instead of idling
 };
 bool parse_request(char* line, Request& request) {
-    const char* words[4] = {};
+    constexpr int kMaxWords = 5;
+    const char* words[kMaxWords] = {};
     int count = 0;
-    for (char* p = line; *p != '\0' && count < 4;) {
+    for (char* p = line; *p != '\0';) {
         while (*p == ' ') *p++ = '\0';
         if (*p == '\0') break;
+        if (count == kMaxWords) return false;
         words[count++] = p;
         while (*p != ' ' && *p != '\0') ++p;
     }
-    if (count < 3 || (count == 4 && std::strcmp(words[3], "whole") != 0)) return false;
+    if (count < 3) return false;
+    for (int w = 3; w < count; ++w) {
+        if (std::strcmp(words[w], "whole") == 0) request.whole = true;
+        else if (std::strcmp(words[w], "exit") == 0) request.exit = true;
+        else return false;
+    }
     request.body = words[1];
-    request.whole = count == 4;
     std::uint32_t frames = 0;
     for (const char* d = words[2]; *d != '\0'; ++d) {
         if (*d < '0' || *d > '9' || frames > 100000) return false;
@@ -123,8 +151,9 @@ bool parse_request(char* line, Request& request) {
     return frames > 0;
 }
 
-// One frame, band by band: each rendered, then its rows sent while the next waits.
-bool render_and_send(const Body& body, const Scene& scene, Display& display, oled::InkRows* ink) {
+// One frame, band by band: each rendered, then its rows sent while the next waits. Not inlined:
+// count_oled.sh counts what runs between the markers outside main.
+[[gnu::noinline]] bool render_and_send(const Body& body, const Scene& scene, Display& display, oled::InkRows* ink) {
     const FrameScratch scratch{{screen_vertices, body.positions.size()}, {vertex_intensities_q8, body.positions.size()}};
     for (int first = 0; first < kHeight; first += kBandRows) {
         Gray4Target band{band_bytes, band_depth_q16, kWidth, kHeight, {first, first + kBandRows}, 0};
@@ -143,7 +172,7 @@ int main() {
     char line[128];
     Request request;
     if (!baremetal::get_cmdline(line, sizeof line) || !parse_request(line, request)) {
-        say("usage (semihosting arguments): fxr-oled BODY FRAMES [whole]\n");
+        say("usage (semihosting arguments): fxr-oled BODY FRAMES [whole] [exit]\n");
         return 1;
     }
     const baremetal::BakedBody* baked = nullptr;
@@ -152,6 +181,7 @@ int main() {
     }
     if (baked == nullptr) return say("no baked body named ", request.body, "\n"), 1;
 
+    mark_stack();
     lm3s6965::Ssi0Transport transport;
     transport.begin();
     Display display(transport);
@@ -164,16 +194,19 @@ int main() {
         const bool ok = render_and_send(*baked->body, scene_of(view, frame), display, request.whole ? nullptr : &ink);
         fxr_frame_end();
         if (!ok) return 1;
-        char number[11], commands[11], data[11], turn[11];
+        char number[11], commands[11], data[11], turn[11], stack[11];
         decimal(frame, number);
         decimal(display.counts().command_bytes, commands);
         decimal(display.counts().data_bytes, data);
         decimal(turn_degrees(frame), turn);
+        decimal(stack_used(), stack);
         say("frame ", number, " done: ssi ");
         say(commands, " command bytes, ", data);
-        say(" data bytes; view ", kEyeOption, " --window ");
+        say(" data bytes, stack ", stack, " bytes; view ");
+        say(kEyeOption, " --window ");
         say(view.half, " --orbit ", turn);
         say("\n");
     }
+    if (request.exit) return 0;
     for (;;) asm volatile("wfi");
 }

@@ -37,7 +37,7 @@ for lib in libgtest.a libgpiod.so; do
     [ -e "/usr/lib/$triplet/$lib" ] || fail "/usr/lib/$triplet/$lib missing (the :$arch -dev packages); $install_hint"
 done
 "$cmake" -S "$source_dir" -B "$build" -G Ninja --toolchain "$source_dir/toolchain/$triplet.cmake" \
-    -DCMAKE_BUILD_TYPE=Release -DFXR_WERROR=ON -DFXR_HOST_PROGRAMS=OFF -DFXR_TARGET_GRAY8=OFF -DFXR_RECORD_LINK_INPUTS=ON \
+    -DCMAKE_BUILD_TYPE=Release -DFXR_WERROR=ON -DFXR_HOST_PROGRAMS=OFF -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_RECORD_LINK_INPUTS=ON \
     >"$work/configure.log" 2>&1 || { tail -n 30 "$work/configure.log"; fail "configure failed (log: $work/configure.log)"; }
 targets=(fxr_core_tests fxr_frames fxr-panel)
 "$cmake" --build "$build" -j2 --target "${targets[@]}" >"$work/build.log" 2>&1 ||

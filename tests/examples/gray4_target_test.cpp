@@ -1,6 +1,7 @@
-// A target of a user's own (examples/custom_target/gray4_target.hpp) through the pipeline's
-// templates (fxr/custom_target.hpp): every 4-bit pixel is the nearest of 16 to what the built-in
-// Gray8Target gets, in every mode, and its bands are the whole frame's.
+// A target of a user's own (examples/custom_target/gray4_target.hpp; ::Gray4Target, not the
+// built-in fxr::Gray4Target) through the pipeline's templates (fxr/custom_target.hpp): every
+// 4-bit pixel is the nearest of 16 to what the built-in Gray8Target gets, in every mode, and its
+// bands are the whole frame's.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -34,7 +35,7 @@ Frames render_both(ShadeMode mode) {
     Gray8Target gray8{frames.gray8, depth, kWidth, kHeight};
     gray8.clear();
     EXPECT_EQ(render(teapot::body, scene, {screen, intensities}, gray8), Status::ok);
-    Gray4Target gray4{frames.gray4, depth, kWidth, kHeight};
+    ::Gray4Target gray4{frames.gray4, depth, kWidth, kHeight};
     gray4.clear();
     EXPECT_EQ(render(teapot::body, scene, {screen, intensities}, gray4), Status::ok);
     return frames;
@@ -47,7 +48,7 @@ TEST(Gray4Target, IsTheNearestOfSixteenToGray8InEveryMode) {
         for (std::size_t i = 0; i < frames.gray8.size(); ++i) {
             const std::uint8_t pair = frames.gray4[i / 2];
             const int nibble = i % 2 == 0 ? pair >> 4 : pair & 0x0F;
-            ASSERT_EQ(nibble, Gray4Target::grey4(frames.gray8[i])) << "pixel " << i;
+            ASSERT_EQ(nibble, ::Gray4Target::grey4(frames.gray8[i])) << "pixel " << i;
             lit += nibble != 0 ? 1 : 0;
         }
         EXPECT_GT(lit, 150) << static_cast<int>(mode);  // the teapot whole in 64 rows: 215 to 264 lit
@@ -56,7 +57,7 @@ TEST(Gray4Target, IsTheNearestOfSixteenToGray8InEveryMode) {
 
 TEST(Gray4Target, RoundsToTheNearestLevel) {
     for (int level = 0; level < 256; ++level) {
-        const int g = Gray4Target::grey4(static_cast<std::uint8_t>(level));
+        const int g = ::Gray4Target::grey4(static_cast<std::uint8_t>(level));
         EXPECT_LE(std::abs(g * 255 - level * 15), 255 / 2) << level;  // |g - 15 level / 255| <= 1/2
     }
 }
@@ -69,10 +70,10 @@ TEST(Gray4Target, BandsAreTheWholeFrame) {
     std::vector<ScreenVertex> screen(teapot::vertex_count);
     std::vector<std::uint16_t> intensities(teapot::vertex_count);
     std::vector<std::uint32_t> bins(band_bin_entries(teapot::triangle_count, kHeight, kRows));
-    Gray4Target band{band_bytes, depth, kWidth, kHeight};
+    ::Gray4Target band{band_bytes, depth, kWidth, kHeight};
     Scene scene;
     scene.camera.eye = {0.5_q16, 0.8_q16, 3_q16};
-    const auto copy = [](void* context, const Gray4Target& b) {
+    const auto copy = [](void* context, const ::Gray4Target& b) {
         auto& out = *static_cast<std::vector<std::uint8_t>*>(context);
         const std::size_t first = static_cast<std::size_t>(b.band.begin) * kWidth / 2;
         for (std::size_t i = 0; i < static_cast<std::size_t>(b.band.end - b.band.begin) * kWidth / 2; ++i) out[first + i] = b.bytes[i];

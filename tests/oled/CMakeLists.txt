@@ -9,9 +9,9 @@ target_include_directories(fxr_oled_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware
 fxr_test_flags(fxr_oled_tests)
 gtest_discover_tests(fxr_oled_tests DISCOVERY_TIMEOUT 60)
 
-# QMP's screendump and the pixel comparison (oled_test.sh's host side).
+# QMP's screendump, the pixel comparison (oled_test.sh's host side) and the dump as PNG.
 add_executable(fxr_oled_check oled_check.cpp)
-target_link_libraries(fxr_oled_check PRIVATE fxr_platform fxr_warnings)
+target_link_libraries(fxr_oled_check PRIVATE fxr_host fxr_warnings)
 target_include_directories(fxr_oled_check PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
 
 set(_fxr_oled_dir ${CMAKE_BINARY_DIR}/oled)

@@ -6,6 +6,7 @@
 //       (each display pixel a 4x4 block), HOST the 128x64 frame of `fxr render --pixels gray4`;
 //       every pixel of DUMP must equal its block's pixel of HOST, and every HOST pixel be a grey
 //       17 n. Prints the grey levels seen.
+//   fxr_oled_check png DUMP.ppm OUT.png          the dump as PNG (firmware/lm3s6965/README.md's).
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>
@@ -22,6 +23,7 @@
 #include <vector>
 
 #include "file_io.hpp"
+#include "png.hpp"
 #include "unique_fd.hpp"
 
 namespace {
@@ -168,12 +170,23 @@ int compare(const std::string& dump_path, const std::string& host_path) {
     return 0;
 }
 
+int to_png(const std::string& dump_path, const std::string& out) {
+    Image dump;
+    std::string error;
+    if (!read_ppm(dump_path, dump, error) ||
+        !fxr::host::write_file_atomic(out, fxr::host::encode_png_rgb888(dump.rgb, dump.width, dump.height), error)) {
+        return std::cerr << "fxr_oled_check: " << error << "\n", 1;
+    }
+    return 0;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (args.size() == 3 && args[0] == "screendump") return screendump(args[1], args[2]);
     if (args.size() == 3 && args[0] == "compare") return compare(args[1], args[2]);
-    std::cerr << "usage: fxr_oled_check screendump SOCKET OUT.ppm | compare DUMP.ppm HOST.ppm\n";
+    if (args.size() == 3 && args[0] == "png") return to_png(args[1], args[2]);
+    std::cerr << "usage: fxr_oled_check screendump SOCKET OUT.ppm | compare DUMP.ppm HOST.ppm | png DUMP.ppm OUT.png\n";
     return 2;
 }
