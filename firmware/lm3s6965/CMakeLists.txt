@@ -24,7 +24,7 @@ if(NOT FXR_BODY_HEADERS)
     message(FATAL_ERROR "FXR_BODY_HEADERS is empty: bake at least one body with the host's "
                         "`fxr bake MODEL.obj -o NAME.h --name NAME` and pass -DFXR_BODY_HEADERS=/path/NAME.h")
 endif()
-set(FXR_OLED_BAND_ROWS 16 CACHE STRING "Rows per band, 1 to 64: RAM (320 bytes a row) against speed (the body projected once a band)")
+set(FXR_OLED_BAND_ROWS 32 CACHE STRING "Rows per band, 1 to 64: RAM (320 bytes a row) against speed (the body projected once a band)")
 option(FXR_WERROR "Treat warnings as errors" OFF)
 option(FXR_RECORD_LINK_INPUTS "Record every file each link reads in NAME.link.d (tests/deps)" OFF)
 if(FXR_RECORD_LINK_INPUTS)

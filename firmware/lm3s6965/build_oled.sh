@@ -3,7 +3,7 @@
 # with them (Release, FXR_WERROR=ON): BUILD_DIR/fxr-oled.elf, its map BUILD_DIR/fxr-oled.map, the
 # baked headers in BUILD_DIR/bodies/.
 # Usage: firmware/lm3s6965/build_oled.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
-# build/oled; CMAKE: the cmake to use; FXR_OLED_BAND_ROWS: rows per band, default 16). Used by the
+# build/oled; CMAKE: the cmake to use; FXR_OLED_BAND_ROWS: rows per band, default 32). Used by the
 # oled_build test fixture and count_oled.sh.
 set -euo pipefail
 root=$(realpath "$(dirname "$0")/../..")
@@ -24,6 +24,6 @@ for name in teddy kocka; do
 done
 header_list=$(IFS=';'; echo "${headers[*]}")
 "$cmake" -S "$root/firmware/lm3s6965" -B "$build" -G Ninja --toolchain "$root/toolchain/arm-none-eabi-cortex-m3.cmake" \
-    -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DFXR_OLED_BAND_ROWS="${FXR_OLED_BAND_ROWS:-16}" -DFXR_BODY_HEADERS="$header_list" >"$build/configure.log" ||
+    -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DFXR_OLED_BAND_ROWS="${FXR_OLED_BAND_ROWS:-32}" -DFXR_BODY_HEADERS="$header_list" >"$build/configure.log" ||
     { tail -n 30 "$build/configure.log" >&2; exit 1; }
 "$cmake" --build "$build" -j2 >"$build/build.log" || { grep -E 'error|FAILED' -A5 "$build/build.log" | head -n 60 >&2; exit 1; }

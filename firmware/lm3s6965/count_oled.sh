@@ -11,8 +11,9 @@
 # Ssi0Transport.
 #
 # Usage: firmware/lm3s6965/count_oled.sh [PATH/TO/fxr] [BUILD_DIR] [FRAMES]   (defaults
-# build/release/fxr, build/oled, 3; FXR_OLED_BAND_ROWS as build_oled.sh); builds the program first
-# with build_oled.sh. About two minutes on an idle machine.
+# build/release/fxr, build/oled, 3; FXR_OLED_BAND_ROWS as build_oled.sh; FXR_OLED_BODIES: the
+# bodies, default "teddy kocka"; FXR_OLED_SPANS_ONLY=1: not the whole-frame runs); builds the
+# program first with build_oled.sh. About two minutes on an idle machine.
 set -euo pipefail
 here=$(dirname "$0")
 root=$(realpath "$here/../..")
@@ -53,16 +54,17 @@ count() {
     timeout 900 qemu-system-arm -M lm3s6965evb -display none -monitor none -serial none \
         -chardev "file,id=semihosting,path=$work/semihosting.log" \
         -semihosting-config "enable=on,target=native,chardev=semihosting,$args,arg=exit" \
-        "${one_insn[@]}" -d exec,nochain -D "$work/exec.log" -kernel "$elf"
+        "${one_insn[@]}" -d exec,nochain -D "$work/exec.log" -kernel "$elf" 2>"$work/qemu.err"
     wait "$counter"
-    [ "$(wc -l <"$work/counts")" -eq "$frames" ] || { cat "$work/semihosting.log" >&2; echo "count_oled.sh: $body: frames missing" >&2; exit 1; }
+    [ "$(wc -l <"$work/counts")" -eq "$frames" ] ||
+        { cat "$work/semihosting.log" "$work/qemu.err" >&2; echo "count_oled.sh: $body: frames missing" >&2; exit 1; }
     paste -d' ' "$work/counts" <(grep '^frame' "$work/semihosting.log") |
         awk -v body="$body" -v mode="$mode" '{
             # frame K INSTR SEND frame K done: ssi C command bytes, D data bytes; view ...
             printf "| %s | %s | %d | %d | %d | %d | %d |\n", body, mode, $2, $3, $4, $9, $12 }'
 }
 
-echo "Per frame of the LM3S6965 program (128x64, 4-bit grey, bands of ${FXR_OLED_BAND_ROWS:-16} rows, $frames frames, 6 degrees apart):"
+echo "Per frame of the LM3S6965 program (128x64, 4-bit grey, bands of ${FXR_OLED_BAND_ROWS:-32} rows, $frames frames, 6 degrees apart):"
 echo
 echo "| body | sending | frame | instructions | of them sending | SSI command bytes | SSI data bytes |"
 echo "|---|---|---|---|---|---|---|"

@@ -1,8 +1,8 @@
 // The LM3S6965 program: a body baked into flash (baked_bodies.hpp, from `fxr bake`) turning in
 // front of the eye, rendered in bands of kBandRows rows of 4-bit grey (fxr::Gray4Target) and each
 // band streamed to the evaluation board's SSD0323 OLED over SSI0 as soon as it is finished: the
-// frame never exists whole in RAM, only one band (1 KB of pixels, 4 KB of depth) and the body's
-// per-vertex scratch. 64 KB of SRAM hold it all (lm3s6965.ld).
+// frame never exists whole in RAM, only one band (at the default 32 rows, 2 KB of pixels and 8 KB
+// of depth) and the body's per-vertex scratch. 64 KB of SRAM hold it all (lm3s6965.ld).
 //
 // What it renders comes from the semihosting command line (qemu: -semihosting-config
 // enable=on,arg=fxr-oled,arg=BODY,arg=FRAMES[,arg=whole][,arg=exit]): frames 1 to FRAMES of BODY,
