@@ -28,6 +28,7 @@ script_programs=(
     readelf addr2line file                                # binutils, file: the cross tests
     qemu-aarch64 qemu-arm qemu-system-arm                 # the Arm runs
     arm-none-eabi-g++ arm-none-eabi-nm arm-none-eabi-ar arm-none-eabi-c++filt arm-none-eabi-addr2line
+    arm-none-eabi-size seq sleep paste                    # tests/oled, firmware/lm3s6965
     clang++-14 clang-14                                   # the fuzz build
     valgrind                                              # bench/count_instructions.sh
     apt-get dpkg dpkg-deb                                 # scripts/fetch-gpiod2.sh

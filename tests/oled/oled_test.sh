@@ -41,6 +41,9 @@ run_and_dump() {
     grep -q "^frame $n done" "$log" 2>/dev/null ||
         { cat "$log" "$work/qemu.err" 2>/dev/null; fail "$body: no 'frame $n done' within 30 s"; }
     "$oled_check" screendump "$socket" "$work/$body-$n.ppm" || fail "$body frame $n: the screendump failed"
+    # The screendump's client asked qemu to quit: give it 5 s.
+    for _ in $(seq 100); do kill -0 "$qemu_pid" 2>/dev/null || break; sleep 0.05; done
+    kill -0 "$qemu_pid" 2>/dev/null && fail "$body: qemu did not quit when asked"
     wait "$qemu_pid"
     qemu_pid=
     ! grep -i "ssd0323" "$work/qemu.err" || fail "$body: qemu's SSD0323 model reported an error"
