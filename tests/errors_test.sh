@@ -469,7 +469,13 @@ for option in --color --background; do
     renders "$option" '#abcdef'
     renders "$option" FFFFFF
 done
-for option in -o --output --size --mode --cull --eye --target --up --fov --light --sun --ambient --diffuse --specular --distance --range --color --background; do
+for value in gray5 Gray4 ''; do usage "bad value for --pixels: '$value' (rgb565, gray4 or gray4-bayer)" render --pixels "$value"; done
+usage "--pixels gray4 needs an even width (two pixels a byte)" render --pixels gray4-bayer --size 33x16
+usage "--pixels gray4 renders a model, not a --scene" render --pixels gray4 --scene "$data/scenes/four.scene"
+renders --pixels gray4 --orbit -725.5
+for value in north 1,2 99999 ''; do usage "bad value for --orbit: '$value' (degrees)" render --orbit "$value"; done
+usage "--orbit turns a model's eye, not a --scene's" render --orbit 5 --scene "$data/scenes/four.scene"
+for option in -o --output --size --mode --cull --eye --target --up --fov --light --sun --ambient --diffuse --specular --distance --range --color --background --pixels --orbit; do
     usage "option $option needs a value" render "$option"
 done
 usage "unknown option --bogus" render --bogus 1

@@ -157,7 +157,8 @@ constexpr std::uint8_t gray4_dithered(std::uint8_t level, std::uint8_t bayer) {
 // Pixel i of packed 4-bit grey set to `nibble` (0-15).
 inline void put_nibble(std::uint8_t* bytes, std::size_t i, std::uint8_t nibble) {
     std::uint8_t& pair = bytes[i / 2];
-    pair = i % 2 == 0 ? static_cast<std::uint8_t>((pair & 0x0Fu) | nibble << 4) : static_cast<std::uint8_t>((pair & 0xF0u) | nibble);
+    const unsigned n = nibble;
+    pair = static_cast<std::uint8_t>(i % 2 == 0 ? (pair & 0x0Fu) | n << 4 : (pair & 0xF0u) | n);
 }
 
 template <bool kDither>
