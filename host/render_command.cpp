@@ -185,15 +185,15 @@ std::optional<std::string> render_in_bands(const LoadedBody& body, const RenderO
     return std::nullopt;
 }
 
-// The 4-bit grey frame (Gray4Target or Gray4DitherTarget), whole or in bands copied into its rows.
-template <typename Gray4>
+// The 4-bit grey frame (Gray4Target, dithered or not), whole or in bands copied into its rows.
 std::optional<std::string> render_gray4(const LoadedBody& body, const RenderOptions& options, Frame& frame) {
     const std::size_t width = static_cast<std::size_t>(options.width), row_bytes = width / 2;
     frame.gray4.assign(row_bytes * static_cast<std::size_t>(options.height), 0);
     const std::uint8_t background = gray4_nearest(Gray8Target::luma(options.background));
+    const bool dither = options.pixels == PixelFormat::gray4_bayer;
     if (options.band_rows == 0) {
         std::vector<std::uint16_t> depth(width * static_cast<std::size_t>(options.height));
-        Gray4 target{frame.gray4, depth, options.width, options.height, kEveryRow, background};
+        Gray4Target target{frame.gray4, depth, options.width, options.height, kEveryRow, background, dither};
         for (int k = 0; k < options.frames; ++k) {
             target.clear();
             if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
@@ -207,8 +207,8 @@ std::optional<std::string> render_gray4(const LoadedBody& body, const RenderOpti
     std::vector<ScreenVertex> screen(body.vertex_count());
     std::vector<std::uint16_t> intensities(intensity_entries(body.vertex_count(), options.scene.lighting));
     std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.body().triangles.size()));
-    Gray4 band{band_bytes, band_depth, options.width, options.height, kEveryRow, background};
-    const auto copy_rows = [](void* context, const Gray4& finished) {
+    Gray4Target band{band_bytes, band_depth, options.width, options.height, kEveryRow, background, dither};
+    const auto copy_rows = [](void* context, const Gray4Target& finished) {
         auto& out = *static_cast<Frame*>(context);
         const std::size_t bytes_per_row = static_cast<std::size_t>(finished.width) / 2;
         const std::size_t rows = static_cast<std::size_t>(finished.band.end - finished.band.begin);
@@ -230,8 +230,7 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
     frame.width = options.width;
     frame.height = options.height;
-    if (options.pixels == PixelFormat::gray4) return render_gray4<Gray4Target>(body, options, frame);
-    if (options.pixels == PixelFormat::gray4_bayer) return render_gray4<Gray4DitherTarget>(body, options, frame);
+    if (options.pixels != PixelFormat::rgb565) return render_gray4(body, options, frame);
     frame.pixels.assign(pixels, 0);
     const Palette palette = make_palette(options.color);
     if (options.band_rows > 0) {

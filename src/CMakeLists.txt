@@ -20,7 +20,7 @@ option(FXR_WITH_DISTANCE "The distance term (6.10)" ON)
 set(FXR_MAX_LIGHTS 8 CACHE STRING "Lights a scene may hold, 1 to 8")
 option(FXR_TARGET_RGB565 "Compile render() for Rgb565Target" ON)
 option(FXR_TARGET_GRAY8 "Compile render() for Gray8Target" ON)
-option(FXR_TARGET_GRAY4 "Compile render() for Gray4Target and Gray4DitherTarget" ON)
+option(FXR_TARGET_GRAY4 "Compile render() for Gray4Target" ON)
 set(_fxr_config_definitions)
 foreach(_fxr_switch WITH_WIRE WITH_FLAT WITH_GOURAUD WITH_PHONG WITH_PERSPECTIVE WITH_RGB WITH_SPECULAR WITH_DISTANCE
                     TARGET_RGB565 TARGET_GRAY8 TARGET_GRAY4)

@@ -117,9 +117,6 @@ extern template Status render_bands(const Body&, const Scene&, const FrameScratc
 extern template Status render(const Body&, const Scene&, const FrameScratch&, Gray4Target&, RenderStats&);
 extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray4Target&, const BandLayout&,
                                     const BandSink<Gray4Target>&, RenderStats&);
-extern template Status render(const Body&, const Scene&, const FrameScratch&, Gray4DitherTarget&, RenderStats&);
-extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray4DitherTarget&,
-                                    const BandLayout&, const BandSink<Gray4DitherTarget>&, RenderStats&);
 #endif
 
 FXR_END_NAMESPACE

@@ -126,10 +126,6 @@ extern template Status render_scene(std::span<const SceneBody>, const Scene&, Dr
                                     Gray4Target&, SceneStats&);
 extern template Status render_scene_bands(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
                                           Gray4Target&, int, const BandSink<Gray4Target>&, SceneStats&);
-extern template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
-                                    Gray4DitherTarget&, SceneStats&);
-extern template Status render_scene_bands(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
-                                          Gray4DitherTarget&, int, const BandSink<Gray4DitherTarget>&, SceneStats&);
 #endif
 
 FXR_END_NAMESPACE

@@ -1,6 +1,6 @@
 // Targets: where the rasteriser's pixels go. A target holds a colour plane and a 16-bit depth
 // buffer of width x rows, row-major, in the caller's storage: the whole frame, or a band of its rows
-// (strip rendering, render_bands). Four are built in (RGB565, 8-bit grey, 4-bit grey nearest and
+// (strip rendering, render_bands). Three are built in (RGB565, 8-bit grey, 4-bit grey nearest or
 // dithered); custom_target.hpp says how to write your own.
 //
 // What render() needs of a target:
@@ -142,8 +142,9 @@ struct Gray8Target {
 // row is width / 2 bytes (64 for a 128-pixel row). A level 0-255 (RGB lighting: Gray8Target's luma)
 // becomes the nibble
 //   nearest   (15 level + 127) / 255: the nearest of the 16 levels 17 n (no level is half-way);
-//             v >> 4 would be off by one level for 56 of the 256 levels (145 gives 8, nearer 9)
-//   dithered  Gray4DitherTarget: (480 level + 510 b + 255) / 8160 = floor(15 level / 255 + (b + 1/2) / 16)
+//             v >> 4 would be a level off for 56 of the 256 levels, darker at the dark end (10:
+//             0.59, v >> 4 gives 0) and brighter at the bright end (245: 14.41, v >> 4 gives 15)
+//   dithered  with `dither`: (480 level + 510 b + 255) / 8160 = floor(15 level / 255 + (b + 1/2) / 16)
 //             with b = kBayer4[y % 4][x % 4] (0-15), an ordered dither: over a 4x4 block of one
 //             level the 16 nibbles sum to 16 * 15 level / 255 within 1/2, so a smooth shade keeps
 //             its mean; 0 stays 0 and 255 stays 15. It costs a division by the width per pixel.
@@ -161,14 +162,16 @@ inline void put_nibble(std::uint8_t* bytes, std::size_t i, std::uint8_t nibble) 
     pair = static_cast<std::uint8_t>(i % 2 == 0 ? (pair & 0x0Fu) | n << 4 : (pair & 0xF0u) | n);
 }
 
-template <bool kDither>
-struct BasicGray4Target {
+// One type for both roundings (`dither` a run-time choice, a branch per pixel): the library
+// compiles the pipeline once for it, not twice.
+struct Gray4Target {
     std::span<std::uint8_t> bytes;   // (width * rows held + 1) / 2
     std::span<std::uint16_t> depth;  // width * rows held
     int width = 0;
     int height = 0;
     RowRange band = kEveryRow;
     std::uint8_t background = 0;  // the nibble clear() fills with, 0-15
+    bool dither = false;          // the ordered 4x4 dither instead of the nearest nibble
 
     std::size_t pixels_held() const { return 2 * bytes.size() < depth.size() ? 2 * bytes.size() : depth.size(); }
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth.data(), i, depth16); }
@@ -181,39 +184,24 @@ struct BasicGray4Target {
         clear_depth(depth);
     }
 
-    struct Pen {
-        std::uint8_t* bytes;
-        std::uint8_t nibble;
-        void put(std::size_t i) const { put_nibble(bytes, i, nibble); }
-    };
     struct Writer {
         std::uint8_t* bytes;
         std::uint16_t* depth;
-        std::size_t width;
-        std::size_t first_row;
+        std::size_t width;      // >= 1
+        std::size_t first_row;  // the band's first frame row
+        bool dither;
         bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth, i, depth16); }
         void put(std::size_t i, std::uint8_t level) {
-            if constexpr (kDither) {
-                const std::size_t row = i / width, x = i - row * width, y = first_row + row;
-                put_nibble(bytes, i, gray4_dithered(level, kBayer4[y % 4][x % 4]));
-            } else {
-                put_nibble(bytes, i, gray4_nearest(level));
-            }
+            if (!dither) return put_nibble(bytes, i, gray4_nearest(level));
+            const std::size_t row = i / width, x = i - row * width, y = first_row + row;
+            put_nibble(bytes, i, gray4_dithered(level, kBayer4[y % 4][x % 4]));
         }
         void put_color(std::size_t i, Rgb888 c) { put(i, Gray8Target::luma(c)); }
-        Pen pen(std::uint8_t level) const
-            requires(!kDither)
-        {
-            return {bytes, gray4_nearest(level)};
-        }
     };
     Writer writer() const {
         return {bytes.data(), depth.data(), static_cast<std::size_t>(width > 0 ? width : 1),
-                static_cast<std::size_t>(band.begin > 0 ? band.begin : 0)};
+                static_cast<std::size_t>(band.begin > 0 ? band.begin : 0), dither};
     }
 };
-// 4-bit grey, each level to the nearest nibble; with the ordered 4x4 dither.
-using Gray4Target = BasicGray4Target<false>;
-using Gray4DitherTarget = BasicGray4Target<true>;
 
 FXR_END_NAMESPACE

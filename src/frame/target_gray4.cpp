@@ -1,4 +1,4 @@
-// The pipeline compiled for the built-in 4-bit grey targets, nearest and dithered (config.hpp:
+// The pipeline compiled for the built-in 4-bit grey target, nearest or dithered (config.hpp:
 // FXR_TARGET_GRAY4).
 #include <fxr/config.hpp>
 #include <fxr/custom_target.hpp>
@@ -13,14 +13,6 @@ template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder
                              SceneStats&);
 template Status render_scene_bands(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
                                    Gray4Target&, int, const BandSink<Gray4Target>&, SceneStats&);
-
-template Status render(const Body&, const Scene&, const FrameScratch&, Gray4DitherTarget&, RenderStats&);
-template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray4DitherTarget&, const BandLayout&,
-                             const BandSink<Gray4DitherTarget>&, RenderStats&);
-template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
-                             Gray4DitherTarget&, SceneStats&);
-template Status render_scene_bands(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
-                                   Gray4DitherTarget&, int, const BandSink<Gray4DitherTarget>&, SceneStats&);
 
 FXR_END_NAMESPACE
 #endif

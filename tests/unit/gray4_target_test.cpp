@@ -17,7 +17,8 @@ namespace {
 TEST(Gray4, NearestIsTheNearestOfSixteen) {
     EXPECT_EQ(gray4_nearest(0), 0);
     EXPECT_EQ(gray4_nearest(255), 15);
-    EXPECT_EQ(gray4_nearest(145), 9);  // 145 * 15 / 255 = 8.53 (v >> 4 would give 9 - 1)
+    EXPECT_EQ(gray4_nearest(10), 1);    // 10 * 15 / 255 = 0.59 (10 >> 4 is 0)
+    EXPECT_EQ(gray4_nearest(245), 14);  // 14.41 (245 >> 4 is 15)
     for (int level = 0; level < 256; ++level) {
         const int n = gray4_nearest(static_cast<std::uint8_t>(level));
         EXPECT_LE(std::abs(n * 255 - level * 15), 127) << level;  // |n - 15 level / 255| < 1/2
@@ -71,8 +72,7 @@ struct Frames {
     std::vector<std::uint8_t> gray4 = std::vector<std::uint8_t>(kWidth / 2 * kHeight);
 };
 
-template <typename Gray4>
-void render_both(const host::LoadedBody& body, const Scene& scene, Frames& frames, int band_rows) {
+void render_both(const host::LoadedBody& body, const Scene& scene, Frames& frames, int band_rows, bool dither) {
     std::vector<std::uint16_t> depth(kWidth * kHeight);
     std::vector<ScreenVertex> screen(body.vertex_count());
     std::vector<std::uint16_t> intensities(body.vertex_count());
@@ -80,15 +80,15 @@ void render_both(const host::LoadedBody& body, const Scene& scene, Frames& frame
     gray8.clear();
     ASSERT_EQ(render(body.body(), scene, {screen, intensities}, gray8), Status::ok);
     if (band_rows == 0) {
-        Gray4 gray4{frames.gray4, depth, kWidth, kHeight};
+        Gray4Target gray4{frames.gray4, depth, kWidth, kHeight, kEveryRow, 0, dither};
         gray4.clear();
         ASSERT_EQ(render(body.body(), scene, {screen, intensities}, gray4), Status::ok);
         return;
     }
     std::vector<std::uint8_t> band_bytes(static_cast<std::size_t>(kWidth / 2 * band_rows));
     std::vector<std::uint32_t> bins(band_bin_entries(body.body().triangles.size(), kHeight, band_rows));
-    Gray4 band{band_bytes, depth, kWidth, kHeight};
-    const auto copy = [](void* context, const Gray4& b) {
+    Gray4Target band{band_bytes, depth, kWidth, kHeight, kEveryRow, 0, dither};
+    const auto copy = [](void* context, const Gray4Target& b) {
         auto& out = *static_cast<std::vector<std::uint8_t>*>(context);
         const std::size_t first = static_cast<std::size_t>(b.band.begin) * kWidth / 2;
         const std::size_t count = static_cast<std::size_t>(b.band.end - b.band.begin) * kWidth / 2;
@@ -114,8 +114,8 @@ TEST(Gray4, FramesAreTheNibblesOfTheGreyFrameWholeAndInBands) {
     ASSERT_NO_FATAL_FAILURE(test::load_body("fer/teddy.obj", body));
     for (const int band_rows : {0, 5}) {  // 5 does not divide 64
         Frames nearest, dithered;
-        ASSERT_NO_FATAL_FAILURE(render_both<Gray4Target>(body, teddy_scene(), nearest, band_rows));
-        ASSERT_NO_FATAL_FAILURE(render_both<Gray4DitherTarget>(body, teddy_scene(), dithered, band_rows));
+        ASSERT_NO_FATAL_FAILURE(render_both(body, teddy_scene(), nearest, band_rows, false));
+        ASSERT_NO_FATAL_FAILURE(render_both(body, teddy_scene(), dithered, band_rows, true));
         int lit = 0, dither_differs = 0;
         for (std::size_t i = 0; i < nearest.gray8.size(); ++i) {
             const std::uint8_t level = nearest.gray8[i];
