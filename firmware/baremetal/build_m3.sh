@@ -65,7 +65,7 @@ done
 joined() { local IFS=';'; echo "$*"; }
 "$cmake" -S "$root/firmware/baremetal" -B "$build" -G Ninja --toolchain "$root/toolchain/arm-none-eabi-cortex-m3.cmake" \
     -DFXR_ARM_CPU="${FXR_ARM_CPU:-cortex-m3}" -DFXR_ARM_FLOAT_ABI="${FXR_ARM_FLOAT_ABI:-soft}" -DFXR_WERROR=ON \
-    -DFXR_RECORD_LINK_INPUTS=ON -DFXR_TARGET_GRAY8=OFF -DFXR_BODY_HEADERS="$(joined "${core_headers[@]}")" \
+    -DFXR_RECORD_LINK_INPUTS=ON -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_BODY_HEADERS="$(joined "${core_headers[@]}")" \
     -DFXR_TWIN_HEADERS="$(joined "${twin_headers[@]}")" >"$build/configure.log" ||
     { tail -n 30 "$build/configure.log" >&2; exit 1; }
 # shellcheck disable=SC2086 # one word per program
