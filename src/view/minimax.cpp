@@ -81,8 +81,12 @@ BodyExtent box_extent(const View& view, const Box3& box) {
 }
 
 bool beyond_area(const View& view, const BodyExtent& extent, const PixelRect& area) {
-    // f in 24.8 per unit of x/z, rounded down: X_q8 = centre + x f / z. Below 2^31 (f < 2^23 px).
+    // f in 24.8 per unit of x/z, rounded down: X_q8 = centre + x f / z. A field of view keeps it
+    // below 2^30 (f < 2^22 px), but a fitted lab projection reaches 2^39 (2^31 px, a tiny sphere) and
+    // a small lab window 2^47: beyond 2^31 the products a f below could pass 2^63, so no plane is
+    // tested (the body is drawn, never wrongly skipped). Below it, |a f| < 2^62 and |K z| < 2^53.
     const std::int64_t f = view.focal_q16 >> (kQ16 - kSubpixelBits);
+    if (f >= (std::int64_t{1} << 31)) return false;
     constexpr std::int64_t kPixel = std::int64_t{1} << kSubpixelBits;
     // Each plane: s a f - K z > S for every corner, a = x or y, s its sign towards the outside, K the
     // edge's offset (24.8) from the centre towards the outside, one pixel beyond it. Screen y runs

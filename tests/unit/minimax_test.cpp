@@ -122,6 +122,24 @@ TEST(Minimax, BoxAheadBehindAndBeside) {
     EXPECT_FALSE(beyond_area(view, ahead, rows_rect(240, {100, 140})));
 }
 
+// Regression (fuzz_pipeline): the frustum test with the longest focal lengths make_view gives, a lab
+// window of 2^-16 units seen from 1000 units (f about 2^37 px) and the fitted projection of a sphere
+// of radius 0 (2^31 px), on boxes that hold the view point G, so they show at the frame's centre:
+// not beyond the frame. The plane test's products overflowed int64 there and said these were.
+TEST(Minimax, LongestFocalLengthsNeverSkipABodyInView) {
+    struct Case {
+        Projection projection;
+        std::int32_t thin, wide;  // the box (-thin, -wide, -thin) .. (wide, thin, thin), raw Q16.16
+    };
+    for (const Case& c : {Case{Projection::lab_window(Q16{1}), 4, 294186}, Case{Projection::lab_fitted(), 74, 20413422}}) {
+        const View view = make({v16(0, 0, -1000), {}, v16(0, 1, 0), c.projection}, {kMaxFrameSide, kMaxFrameSide}, {{0, 0, 0}, 0});
+        EXPECT_GE(view.focal_q16, std::int64_t{1} << 46);
+        const BodyExtent extent = box_extent(view, {{-c.thin, -c.wide, -c.thin}, {c.wide, c.thin, c.thin}});
+        EXPECT_FALSE(extent.behind);
+        EXPECT_FALSE(beyond_area(view, extent, rows_rect(kMaxFrameSide, {0, kMaxFrameSide}))) << c.wide;
+    }
+}
+
 // Random cameras and boxes; points of each box (its corners, points on its edges and inside) as
 // render() projects vertices. Every drawable point's pixel lies in the box's rectangle, and none
 // within the area (one pixel around it) when the box is beyond a plane of the area.

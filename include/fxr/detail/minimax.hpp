@@ -63,7 +63,9 @@ BodyExtent box_extent(const View& view, const Box3& box);
 // when every corner has x f - K z > S, where S covers the rounding of the corners' and the vertices'
 // view coordinates (1/2 unit each: f + |K|), of the corners made by near-plane clipping (1/2 unit
 // of x or y: f/2) and of f to whole 24.8 units (|x|): on the far side the projected corners of every
-// drawn polygon lie a pixel beyond the edge, and so do its pixels.
+// drawn polygon lie a pixel beyond the edge, and so do its pixels. False (not known to be beyond)
+// for a focal length of 2^23 px or more (a tiny lab window or sphere), where the products would
+// overflow.
 bool beyond_area(const View& view, const BodyExtent& extent, const PixelRect& area);
 
 // The rectangle of projected vertices (render()'s FrameScratch::screen after it drew the body):
