@@ -1,78 +1,295 @@
-// libFuzzer target: the whole pipeline. The first 52 bytes choose the scene: 4 control bytes (mode
-// and culling, field of view, width, height), then eye, view point, up and light as 12 little-endian
-// int32 Q16.16 coordinates; the rest is OBJ text, prepared by prepare_body. Checks: every stage returns a
-// status instead of misbehaving (the sanitizers watch memory and arithmetic), and the frame's
-// depth buffer holds only depths of drawn pixels.
+// libFuzzer target: the whole pipeline with every scene option drawn from the input. libFuzzer's
+// FuzzedDataProvider takes the choices from the input's end (pipeline_options below, in that order)
+// and leaves the rest, from the start, as OBJ text: prepare_body's input, as `fxr render` reads
+// it (winding, open parts, weld). tests/fuzz/make_pipeline_seeds.py writes seeds in this layout.
+//
+// One body, rendered whole (render) and in bands (render_bands), and a scene of 1-4 bodies from the
+// same text with their scales and offsets, whole (render_scene) and in bands (render_scene_bands).
+// Checks, besides the sanitizers':
+//   - the same status whole and in bands; the frame in bands bit-identical to the whole frame, colour
+//     and depth, and the same statistics;
+//   - every face accounted for: culled + rejected + drawn = triangles (the body's faces), clipped <=
+//     drawn; a scene's faces drawn plus skipped = the faces of all its bodies, its skipped bodies no
+//     more than it has;
+//   - the depth buffer: untouched (kDepthFar everywhere) in wire mode or with nothing drawn; else each
+//     entry kDepthFar or a depth between the nearest and farthest corner drawn (the projected
+//     vertices' depths, the near plane's where a face was clipped) on the rasteriser's Q0.16 scale;
+//   - with the body's sphere wholly in front of the eye (its centre's view depth beyond the radius and
+//     the near plane: then the eye is outside the sphere), no face clipped at the near plane.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
-#include <cstring>
-#include <string_view>
+#include <string>
 #include <vector>
+
+#include <fuzzer/FuzzedDataProvider.h>
 
 #include <fxr/fxr.hpp>
 
+#include <fxr/detail/raster.hpp>
+#include <fxr/detail/view.hpp>
+
 namespace {
 
-constexpr std::size_t kHeader = 52;
+using namespace fxr;
 
-std::int32_t word(const std::uint8_t* p) {
-    std::uint32_t v = 0;
-    std::memcpy(&v, p, sizeof v);
-    return static_cast<std::int32_t>(v);
+// A coordinate: mostly near the body (+-8 units), else anywhere in the scene (+-1024), rarely any
+// Q16.16 value (the core rejects those beyond the scene).
+std::int32_t coordinate(FuzzedDataProvider& in) {
+    switch (in.ConsumeIntegralInRange(0, 7)) {
+    case 0: return in.ConsumeIntegralInRange(-kMaxSceneQ16, kMaxSceneQ16);
+    case 1: return in.ConsumeIntegral<std::int32_t>();
+    default: return in.ConsumeIntegralInRange(-8 * kOneQ16, 8 * kOneQ16);
+    }
+}
+Vec3q16 point(FuzzedDataProvider& in) {
+    const std::int32_t x = coordinate(in), y = coordinate(in);
+    return {x, y, coordinate(in)};
+}
+// A value in [0, top], rarely just beyond it (out_of_range from the core).
+std::int32_t up_to(FuzzedDataProvider& in, std::int32_t top) { return in.ConsumeIntegralInRange(0, top + top / 64 + 1); }
+Q15 coefficient(FuzzedDataProvider& in) { return {up_to(in, kOneQ15)}; }
+ChannelLevels levels(FuzzedDataProvider& in) {
+    const std::int32_t r = in.ConsumeIntegralInRange(0, 255), g = in.ConsumeIntegralInRange(0, 255);
+    return {r, g, in.ConsumeIntegralInRange(0, 255)};
+}
+ChannelK coefficients(FuzzedDataProvider& in) {
+    if (in.ConsumeBool()) return same_k(coefficient(in));
+    const Q15 r = coefficient(in), g = coefficient(in);
+    return {r, g, coefficient(in)};
+}
+Rgb888 colour(FuzzedDataProvider& in) {
+    const auto c = in.ConsumeIntegral<std::uint32_t>();
+    return {static_cast<std::uint8_t>(c >> 16), static_cast<std::uint8_t>(c >> 8), static_cast<std::uint8_t>(c)};
 }
 
-// A scene coordinate: mostly small values near the body, sometimes anything the format holds.
-std::int32_t coordinate(const std::uint8_t* p) {
-    const std::int32_t raw = word(p);
-    return (raw & 1) != 0 ? raw : raw % (8 << 16);
+// Everything `fxr render` and the core's Scene let a caller choose, in the order drawn.
+struct PipelineOptions {
+    BodyOptions body;
+    Scene scene;
+    int width = 1, height = 1, band_rows = 1;
+    Rgb888 surface, background;
+    std::vector<Placement> placements;  // the scene's bodies
+    DrawOrder order = DrawOrder::nearest_first;
+    bool count_writes = false;          // SceneScratch::depth_before (fxr render --scene --stats)
+};
+
+PipelineOptions pipeline_options(FuzzedDataProvider& in) {
+    PipelineOptions o;
+    o.body.winding = in.ConsumeBool() ? Winding::trust : Winding::repair;
+    o.body.open = in.ConsumeBool() ? OpenParts::one_sided : OpenParts::two_sided;
+    o.body.weld = static_cast<Weld>(in.ConsumeIntegralInRange(0, 2));
+    o.body.shared_edges = in.ConsumeBool();
+    Scene& s = o.scene;
+    s.mode = static_cast<ShadeMode>(in.ConsumeIntegralInRange(0, 3));
+    s.cull = static_cast<CullMode>(in.ConsumeIntegralInRange(0, 2));
+    s.perspective_correct = in.ConsumeBool();
+    s.camera.eye = point(in);
+    s.camera.target = point(in);
+    s.camera.up = point(in);
+    switch (in.ConsumeIntegralInRange(0, 2)) {
+    case 0: s.camera.projection = Projection::lab_fitted(); break;
+    case 1: s.camera.projection = Projection::lab_window(Q16{in.ConsumeIntegralInRange(-1, kMaxSceneQ16 + 1)}); break;
+    default: s.camera.projection = Projection::field_of_view(Q16{in.ConsumeIntegralInRange(kMinFovQ16 - 1, 180 * kOneQ16)});
+    }
+    // Size: up to 64 x 64, or a wide frame up to the largest side, a few rows high.
+    if (in.ConsumeIntegralInRange(0, 15) == 0) {
+        o.width = in.ConsumeIntegralInRange(1, kMaxFrameSide);
+        o.height = in.ConsumeIntegralInRange(1, 3);
+    } else {
+        o.width = in.ConsumeIntegralInRange(1, 64);
+        o.height = in.ConsumeIntegralInRange(1, 64);
+    }
+    o.band_rows = in.ConsumeIntegralInRange(1, o.height);
+    Lighting& l = s.lighting;
+    l.rgb = in.ConsumeBool();
+    l.range = in.ConsumeBool() ? RangePolicy::frame_max : RangePolicy::clamp;
+    l.ambient_level = levels(in);
+    l.ambient_k = coefficients(in);
+    l.diffuse_k = coefficients(in);
+    l.specular_k = in.ConsumeBool() ? ChannelK{} : coefficients(in);
+    l.shininess = up_to(in, kMaxShininess);
+    if (in.ConsumeBool()) l.distance_k = Q16{up_to(in, kMaxSceneQ16)};
+    l.light_count = in.ConsumeIntegralInRange(0, kMaxLights);
+    for (std::int32_t k = 0; k < l.light_count; ++k) {
+        const bool directional = in.ConsumeBool();
+        const Vec3q16 where = point(in);
+        const ChannelLevels level = levels(in);
+        l.lights[static_cast<std::size_t>(k)] = directional ? directional_light(where, level) : point_light(where, level);
+    }
+    o.surface = colour(in);
+    o.background = colour(in);
+    const int bodies = in.ConsumeIntegralInRange(1, 4);
+    for (int k = 0; k < bodies; ++k) {
+        Placement p;
+        p.scale = Q16{in.ConsumeBool() ? in.ConsumeIntegralInRange(1, kMaxSceneQ16) : in.ConsumeIntegralInRange(kOneQ16 / 16, 4 * kOneQ16)};
+        p.offset = point(in);
+        o.placements.push_back(p);
+    }
+    o.order = in.ConsumeBool() ? DrawOrder::as_given : DrawOrder::nearest_first;
+    o.count_writes = in.ConsumeBool();
+    return o;
+}
+
+void check(bool holds) {
+    if (!holds) std::abort();
+}
+
+void check_faces(const RenderStats& s) {
+    check(s.culled + s.rejected + s.drawn == s.triangles);
+    check(s.clipped <= s.drawn);
+}
+
+// Each band copied into its rows of a whole frame, colour and depth.
+struct BandFrame {
+    std::vector<std::uint16_t> pixels, depth;
+    static Status deliver(void* context, const Rgb565Target& band) {
+        auto& self = *static_cast<BandFrame*>(context);
+        const std::size_t width = static_cast<std::size_t>(band.width);
+        const std::size_t first = static_cast<std::size_t>(band.band.begin) * width;
+        const std::size_t count = static_cast<std::size_t>(band.band.end - band.band.begin) * width;
+        check(band.band.begin >= 0 && band.band.end > band.band.begin && band.band.end <= band.height);
+        std::copy_n(band.pixels.begin(), count, self.pixels.begin() + static_cast<std::ptrdiff_t>(first));
+        std::copy_n(band.depth.begin(), count, self.depth.begin() + static_cast<std::ptrdiff_t>(first));
+        return Status::ok;
+    }
+};
+
+bool all_far(const std::vector<std::uint16_t>& depth) {
+    return std::all_of(depth.begin(), depth.end(), [](std::uint16_t d) { return d == kDepthFar; });
+}
+
+// A corner's depth (0 .. 2^30) on the depth buffer's scale: place_corner's margins, then Q0.16.
+std::uint16_t corner_depth16(std::int32_t depth_q30) {
+    return static_cast<std::uint16_t>((depth_q30 - (depth_q30 >> 14) + kDepthMarginQ30) >> 14);
+}
+
+// floor(sqrt(n)).
+std::uint64_t square_root(unsigned __int128 n) {
+    std::uint64_t low = 0, high = std::uint64_t{1} << 40;  // n < 2^68 here
+    while (low < high) {
+        const std::uint64_t mid = (low + high + 1) / 2;
+        if (static_cast<unsigned __int128>(mid) * mid <= n) low = mid; else high = mid - 1;
+    }
+    return low;
+}
+
+// The body's sphere wholly in front of the near plane: its centre's depth along the view, (C - O).(G - O)
+// / |G - O|, beyond the radius plus the nearest near plane and a margin for the view basis' rounding.
+bool sphere_in_front(const Camera& camera, const Bounds& bounds) {
+    using Wide = __int128;
+    const Vec3q16 &e = camera.eye, &g = camera.target, &c = bounds.centre;
+    const Wide ax = Wide{g.x} - e.x, ay = Wide{g.y} - e.y, az = Wide{g.z} - e.z;  // below 2^33 each
+    const Wide dot = (Wide{c.x} - e.x) * ax + (Wide{c.y} - e.y) * ay + (Wide{c.z} - e.z) * az;
+    const Wide reach = Wide{bounds.radius_q16} + kNearMinQ16 + kOneQ16 / 64;
+    const Wide length = Wide{square_root(static_cast<unsigned __int128>(ax * ax + ay * ay + az * az))} + 1;
+    return dot > reach * length;
+}
+
+void check_one_body(const Body& body, const PipelineOptions& o, const Palette& palette) {
+    const std::size_t pixels = static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.height);
+    const std::uint16_t background = pack_rgb565(o.background);
+    std::vector<std::uint16_t> colour(pixels), depth(pixels);
+    std::vector<ScreenVertex> screen(body.positions.size());
+    std::vector<std::uint16_t> intensities(intensity_entries(body.positions.size(), o.scene.lighting));
+    std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.triangles.size()));
+    const FrameScratch scratch{screen, intensities, drawn_faces};
+    Rgb565Target whole{colour, depth, o.width, o.height, &palette, kEveryRow, background};
+    whole.clear();
+    RenderStats stats{};
+    const Status status = render(body, o.scene, scratch, whole, stats);
+    check(stats.triangles == body.triangles.size());
+
+    const std::size_t band_pixels = static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.band_rows);
+    std::vector<std::uint16_t> band_colour(band_pixels), band_depth(band_pixels);
+    std::vector<std::uint32_t> bins(band_bin_entries(body.triangles.size(), o.height, o.band_rows));
+    Rgb565Target band{band_colour, band_depth, o.width, o.height, &palette, kEveryRow, background};
+    BandFrame banded{std::vector<std::uint16_t>(pixels, background), std::vector<std::uint16_t>(pixels, kDepthFar)};
+    RenderStats band_stats{};
+    const Status band_status =
+        render_bands(body, o.scene, scratch, band, {o.band_rows, bins}, {&banded, &BandFrame::deliver}, band_stats);
+    check(band_status == status);
+    if (status != Status::ok) return;
+    check_faces(stats);
+    check(band_stats.triangles == stats.triangles && band_stats.culled == stats.culled &&
+          band_stats.rejected == stats.rejected && band_stats.drawn == stats.drawn && band_stats.clipped == stats.clipped);
+    check(banded.pixels == colour && banded.depth == depth);
+
+    if (o.scene.mode == ShadeMode::wire || stats.drawn == 0) {
+        check(all_far(depth));
+    } else {
+        // The corners drawn: the projected vertices, and the near plane's depth 0 where a face was cut.
+        std::uint16_t nearest = 0xFFFF, farthest = 0;
+        for (const ScreenVertex& s : screen) {
+            if (!s.drawable) continue;
+            nearest = std::min(nearest, corner_depth16(s.depth_q30));
+            farthest = std::max(farthest, corner_depth16(s.depth_q30));
+        }
+        if (stats.clipped > 0) nearest = corner_depth16(0);
+        for (const std::uint16_t d : depth) check(d == kDepthFar || (d >= nearest && d <= farthest));
+    }
+    if (sphere_in_front(o.scene.camera, o.scene.bounds.value_or(body.bounds))) check(stats.clipped == 0);
+}
+
+void check_scene(const Body& placed, const PipelineOptions& o, const Palette& palette) {
+    const std::size_t count = o.placements.size();
+    std::vector<std::vector<Vec3q16>> positions(count, std::vector<Vec3q16>(placed.positions.size()));
+    std::vector<SceneBody> bodies;
+    std::size_t faces = 0;
+    for (std::size_t k = 0; k < count; ++k) {
+        Body arranged{};
+        if (arrange_body(placed, o.placements[k], positions[k], arranged) != Status::ok) continue;
+        bodies.push_back({arranged, bounding_box_of(arranged.positions), k % 2 == 0 ? &palette : nullptr});
+        faces += arranged.triangles.size();
+    }
+    const std::size_t pixels = static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.height);
+    const std::uint16_t background = pack_rgb565(o.background);
+    std::vector<ScreenVertex> screen(placed.positions.size());
+    std::vector<std::uint16_t> intensities(intensity_entries(placed.positions.size(), o.scene.lighting));
+    std::vector<SceneBodyState> states(bodies.size());
+    std::vector<std::uint32_t> order(bodies.size());
+    std::vector<std::uint16_t> depth_before(o.count_writes ? pixels : 0);
+    const SceneScratch scratch{{screen, intensities}, states, order, depth_before};
+    std::vector<std::uint16_t> colour(pixels), depth(pixels);
+    Rgb565Target whole{colour, depth, o.width, o.height, &palette, kEveryRow, background};
+    whole.clear();
+    SceneStats stats{};
+    const Status status = render_scene(bodies, o.scene, o.order, scratch, whole, stats);
+
+    const std::size_t band_pixels = static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.band_rows);
+    std::vector<std::uint16_t> band_colour(band_pixels), band_depth(band_pixels), band_before(o.count_writes ? band_pixels : 0);
+    const SceneScratch band_scratch{{screen, intensities}, states, order, band_before};
+    Rgb565Target band{band_colour, band_depth, o.width, o.height, &palette, kEveryRow, background};
+    BandFrame banded{std::vector<std::uint16_t>(pixels, background), std::vector<std::uint16_t>(pixels, kDepthFar)};
+    SceneStats band_stats{};
+    const Status band_status =
+        render_scene_bands(bodies, o.scene, o.order, band_scratch, band, o.band_rows, {&banded, &BandFrame::deliver}, band_stats);
+    check(band_status == status);
+    if (status != Status::ok) return;
+    for (const SceneStats* s : {&stats, &band_stats}) {
+        check_faces(s->faces);
+        check(s->bodies == bodies.size() && s->bodies_skipped <= s->bodies);
+        check(s->faces.triangles + s->faces_skipped == faces);
+    }
+    check(band_stats.faces.drawn == stats.faces.drawn && band_stats.bodies_skipped == stats.bodies_skipped);
+    check(banded.pixels == colour && banded.depth == depth);
+    if (o.scene.mode == ShadeMode::wire || stats.faces.drawn == 0) check(all_far(depth));
 }
 
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    if (size < kHeader) return 0;
-    const std::string_view text(reinterpret_cast<const char*>(data + kHeader), size - kHeader);
-    // The one body-preparation path, as fxr render takes it (bit 6 of the choice byte: trust the
-    // file's winding; bit 5: open parts one-sided).
-    const fxr::BodyOptions options{.winding = (data[0] & 0x40) != 0 ? fxr::Winding::trust : fxr::Winding::repair,
-                                   .open = (data[0] & 0x20) != 0 ? fxr::OpenParts::one_sided : fxr::OpenParts::two_sided};
-    const fxr::BodyNeeds needs = fxr::body_needs(text, options);
-    if (needs.status != fxr::Status::ok) return 0;
+    FuzzedDataProvider input(data, size);
+    const PipelineOptions options = pipeline_options(input);
+    const std::string text = input.ConsumeRemainingBytesAsString();
+    const BodyNeeds needs = body_needs(text, options.body);
+    if (needs.status != Status::ok) return 0;
     std::vector<std::byte> arena(needs.arena_bytes);
-    fxr::Body body{};
-    if (fxr::prepare_body(text, arena, body, options).status != fxr::Status::ok) return 0;
-
-    fxr::Scene scene{};
-    const auto point = [data](std::size_t k) {
-        const std::uint8_t* p = data + 4 + 12 * k;
-        return fxr::Vec3q16{coordinate(p), coordinate(p + 4), coordinate(p + 8)};
-    };
-    scene.camera.eye = point(0);
-    scene.camera.target = point(1);
-    scene.camera.up = point(2);
-    scene.lighting.lights[0] = fxr::point_light(point(3));
-    const std::uint8_t choice = data[0];
-    if ((choice & 0x80) != 0) scene.camera.projection = fxr::Projection::field_of_view(fxr::Q16{(data[1] % 180) << 16});
-    scene.mode = static_cast<fxr::ShadeMode>(choice % 3);
-    scene.cull = static_cast<fxr::CullMode>((choice / 3) % 3);
-    const int width = 1 + data[2] % 48, height = 1 + data[3] % 48;
-
-    const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    std::vector<std::uint16_t> colour(pixels);
-    std::vector<std::uint16_t> depth(pixels);
-    std::vector<fxr::ScreenVertex> screen(body.positions.size());
-    std::vector<std::uint16_t> intensities(body.positions.size());
-    fxr::Rgb565Target target{colour, depth, width, height};
-    target.clear();
-    fxr::RenderStats stats{};
-    const fxr::Status status = fxr::render(body, scene, {screen, intensities}, target, stats);
-    if (status != fxr::Status::ok) return 0;
-    if (stats.culled + stats.rejected + stats.drawn != stats.triangles) std::abort();
-    if (stats.drawn == 0) {
-        for (const std::uint16_t d : depth) {
-            if (d != fxr::kDepthFar) std::abort();
-        }
-    }
+    Body body{};
+    if (prepare_body(text, arena, body, options.body).status != Status::ok) return 0;
+    const Palette palette = make_palette(options.surface);
+    check_one_body(body, options, palette);
+    check_scene(body, options, palette);
     return 0;
 }
