@@ -8,12 +8,14 @@ set(targets fuzz_obj_parse fuzz_pipeline fuzz_scene_file fuzz_panel_config fuzz_
 # The panel program's parts that need neither spidev nor libgpiod, and the scene-file parser; each
 # library one translation unit (a unity build), which halves the time they add to fuzz_build.
 set(firmware ${PROJECT_SOURCE_DIR}/firmware)
-add_library(fuzz_parts STATIC ${firmware}/changed_spans.cpp ${firmware}/gpio_chip.cpp ${firmware}/panel_driver.cpp
+add_library(fuzz_parts STATIC ${firmware}/changed_spans.cpp ${firmware}/frame_sender.cpp ${firmware}/gpio_chip.cpp ${firmware}/panel_driver.cpp
                               ${firmware}/panel_emulator.cpp ${firmware}/panel_geometry.cpp
                               ${firmware}/panel_options.cpp ${PROJECT_SOURCE_DIR}/host/scene_file.cpp)
 target_include_directories(fuzz_parts PUBLIC ${firmware} ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(fuzz_parts PUBLIC fxr_platform PRIVATE fxr::internals fxr_warnings)
 set_target_properties(fuzz_parts fxr_platform PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+# Bounds-checked standard containers in the panel's parts (the emulator's GRAM is a vector).
+target_compile_definitions(fuzz_parts PRIVATE _GLIBCXX_ASSERTIONS)
 
 add_executable(fuzz_obj_parse fuzz_obj_parse.cpp)
 add_executable(fuzz_pipeline fuzz_pipeline.cpp)

@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 #include <vector>
@@ -132,8 +133,11 @@ PipelineOptions pipeline_options(FuzzedDataProvider& in) {
     return o;
 }
 
-void check(bool holds) {
-    if (!holds) std::abort();
+// A broken check names its line, then aborts (a crash libFuzzer reports).
+void check(bool holds, int line = __builtin_LINE()) {
+    if (holds) return;
+    std::fprintf(stderr, "check failed: %s:%d\n", __FILE__, line);
+    std::abort();
 }
 
 void check_faces(const RenderStats& s) {
