@@ -25,6 +25,14 @@ foreach(target fuzz_scene_file fuzz_panel_config fuzz_changed_spans fuzz_panel_e
     add_executable(${target} ${target}.cpp)
     target_link_libraries(${target} PRIVATE fuzz_parts)
 endforeach()
+# fxr render's command line (parse_render_options) for fuzz_panel_config: the command and its PNG
+# writer, which it links.
+find_package(PNG REQUIRED)
+add_library(fuzz_render_parts STATIC ${PROJECT_SOURCE_DIR}/host/render_command.cpp ${PROJECT_SOURCE_DIR}/host/png.cpp)
+target_include_directories(fuzz_render_parts PUBLIC ${PROJECT_SOURCE_DIR}/host)
+target_link_libraries(fuzz_render_parts PUBLIC fuzz_parts PNG::PNG PRIVATE fxr::internals fxr_warnings)
+set_target_properties(fuzz_render_parts PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+target_link_libraries(fuzz_panel_config PRIVATE fuzz_render_parts)
 foreach(target ${targets})
     target_link_libraries(${target} PRIVATE fxr::internals fxr_warnings)
     target_compile_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -1,14 +1,28 @@
 // libFuzzer target: fxr-panel's config file (firmware/panel_options.hpp, apply_config_text) on
-// arbitrary text. It must fail with "SOURCE:LINE: ..." (LINE within the text) or succeed with
-// every setting inside the range its help states; and the text applied line by line must give the
-// same result as the whole text.
+// arbitrary text, and the command lines of fxr-panel (parse_panel_args) and fxr render
+// (parse_render_options) made from the same text. The config must fail with "SOURCE:LINE: ..."
+// (LINE within the text) or succeed with every setting inside the range its help states; the text
+// applied line by line must give the same result as the whole text.
+// The command lines: each config line NAME = VALUE becomes --NAME=VALUE, and a line starting with
+// '-' is taken as command-line words (split at blanks; --config, which reads a file, left out, and
+// words beyond 64 characters).
+// Where the config succeeds and no line is such words, fxr-panel's command line must give the same
+// settings (one name for both, panel_options.hpp). Whatever the words, a command line either fails
+// with a message or gives settings in range and a scene the core takes: lighting in range
+// (lighting_in_range), and a view make_view builds or refuses only as bad_camera.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include <fxr/detail/shade.hpp>
+#include <fxr/detail/view.hpp>
 
 #include "panel_options.hpp"
+#include "render_command.hpp"
 
 namespace {
 
@@ -43,6 +57,77 @@ bool same(const fxr::panel::PanelOptions& a, const fxr::panel::PanelOptions& b) 
            a.full_refresh_every == b.full_refresh_every && a.turn_deg_q16 == b.turn_deg_q16;
 }
 
+// The words of the command lines the text makes (see the top), and whether a line gave raw words.
+struct CommandLine {
+    std::vector<std::string> words;
+    bool raw = false;
+};
+
+std::string_view trimmed(std::string_view s) {
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
+    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
+    return s;
+}
+
+CommandLine command_line_of(std::string_view text) {
+    CommandLine c;
+    while (!text.empty()) {
+        const std::size_t end = text.find('\n');
+        std::string_view line = text.substr(0, end);
+        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+        if (!line.empty() && line[0] == '-') {
+            c.raw = true;
+            for (std::size_t at = 0; at < line.size();) {
+                const std::size_t blank = std::min(line.find(' ', at), line.size());
+                if (blank > at) c.words.emplace_back(line.substr(at, blank - at));
+                at = blank + 1;
+            }
+            continue;
+        }
+        line = trimmed(line.substr(0, line.find('#')));
+        if (line.empty()) continue;
+        const std::size_t equals = line.find('=');
+        c.words.push_back("--" + std::string(trimmed(line.substr(0, equals))) +
+                          (equals == std::string_view::npos ? "" : "=" + std::string(trimmed(line.substr(equals + 1)))));
+    }
+    return c;
+}
+
+// The scene the options give is one the core renders (or refuses only for the camera's geometry).
+void check_scene(const fxr::host::SceneOptions& o) {
+    if (o.width < 1 || o.height < 1 || o.width > fxr::kMaxFrameSide || o.height > fxr::kMaxFrameSide) std::abort();
+    if (!fxr::lighting_in_range(o.scene.lighting)) std::abort();
+    fxr::View view{};
+    const fxr::Status status = fxr::make_view(o.scene.camera, {o.width, o.height}, fxr::kWorkSpaceBounds, view);
+    if (status != fxr::Status::ok && status != fxr::Status::bad_camera) std::abort();
+}
+
+void check_command_lines(std::string_view text, const fxr::panel::Problem& config_problem, const fxr::panel::PanelOptions& config) {
+    const CommandLine line = command_line_of(text);
+    std::vector<std::string_view> args;
+    for (const std::string& w : line.words) {
+        // (A word beyond 64 characters: its "did you mean" costs an edit distance to every option,
+        // 0.1 s a run under the fuzzer's instrumentation; not worth the time here.)
+        if (w == "--config" || w.starts_with("--config=") || w.size() > 64) return;
+        args.push_back(w);
+    }
+    fxr::panel::PanelOptions panel;
+    fxr::host::SceneOptions scene;
+    const fxr::panel::Problem panel_problem = fxr::panel::parse_panel_args(args, panel, scene);
+    if (!config_problem && !line.raw && (panel_problem || !same(panel, config))) std::abort();
+    if (!panel_problem) {
+        check_ranges(panel);
+        if (panel.frames && *panel.frames < 1) std::abort();
+        check_scene(scene);
+    }
+    fxr::host::RenderOptions render;
+    if (!fxr::host::parse_render_options(args, render)) {
+        if (render.frames < 1 || render.frames > 1000000 || render.band_rows < 0 || render.band_rows > fxr::kMaxFrameSide) std::abort();
+        if (render.scene_stats && !render.scene_file) std::abort();
+        check_scene(render);
+    }
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -65,9 +150,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (line != lines) std::abort();
         const std::string message = problem->substr(problem->find(": ") + 2);
         if (*line_problem != kSource + ":1: " + message) std::abort();
+        check_command_lines(text, problem, whole);
         return 0;
     }
     if (line_problem || !same(whole, by_line)) std::abort();
     check_ranges(whole);
+    check_command_lines(text, problem, whole);
     return 0;
 }
