@@ -3,8 +3,9 @@
 // and leaves the rest, from the start, as OBJ text: prepare_body's input, as `fxr render` reads
 // it (winding, open parts, weld). tests/fuzz/make_pipeline_seeds.py writes seeds in this layout.
 //
-// One body, rendered whole (render) and in bands (render_bands), and a scene of 1-4 bodies from the
-// same text with their scales and offsets, whole (render_scene) and in bands (render_scene_bands).
+// The eye may be orbited about the view point (fxr-panel's --turn). One body, rendered whole
+// (render) and in bands (render_bands), and a scene of 1-4 bodies from the same text with their
+// scales and offsets, whole (render_scene) and in bands (render_scene_bands).
 // Checks, besides the sanitizers':
 //   - the same status whole and in bands; the frame in bands bit-identical to the whole frame, colour
 //     and depth, and the same statistics;
@@ -130,6 +131,8 @@ PipelineOptions pipeline_options(FuzzedDataProvider& in) {
     }
     o.order = in.ConsumeBool() ? DrawOrder::as_given : DrawOrder::nearest_first;
     o.count_writes = in.ConsumeBool();
+    // fxr-panel's turning body (--turn): the eye orbited by any angle about the view point.
+    if (in.ConsumeBool()) s.camera = orbited(s.camera, Q16{in.ConsumeIntegral<std::int32_t>()});
     return o;
 }
 

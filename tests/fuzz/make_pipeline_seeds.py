@@ -56,7 +56,7 @@ def seed(text, mode=2, cull=0, trust=False, one_sided=False, weld=0, shared_edge
          eye=(2, 1.5, 3), target=(0, 0, 0), up=(0, 1, 0), projection=("fitted",), size=(32, 24), band_rows=5,
          rgb=False, frame_max=False, ambient=((255, 255, 255), 0.2), diffuse_k=0.8, specular=None, distance=None,
          lights=((False, (-2, 4, 5), (255, 255, 255)),), surface=0xE8B06A, background=0x1C222E,
-         bodies=((1, (0, 0, 0)),), as_given=False, count_writes=False):
+         bodies=((1, (0, 0, 0)),), as_given=False, count_writes=False, orbit_degrees=None):
     c = Choices()
     c.flag(trust)
     c.flag(one_sided)
@@ -115,6 +115,9 @@ def seed(text, mode=2, cull=0, trust=False, one_sided=False, weld=0, shared_edge
         c.point(offset)
     c.flag(as_given)
     c.flag(count_writes)
+    c.flag(orbit_degrees is not None)
+    if orbit_degrees is not None:
+        c.value(round(orbit_degrees * ONE_Q16), -2**31, 2**31 - 1)
     return text.encode() + c.tail()
 
 
@@ -140,7 +143,7 @@ SEEDS = {
                                                 for k in range(8))),
     "gouraud_perspective_window": seed(model("made/star_prism.obj"), mode=2, perspective=True, eye=(0.5, 1, 2.5),
                                        projection=("window", 1.25), specular=(0.5, 20), size=(48, 40), band_rows=1),
-    "flat_distance_sun": seed(model("fer/tetrahedron.obj"), mode=1, cull=1, distance=2, band_rows=3,
+    "flat_distance_sun": seed(model("fer/tetrahedron.obj"), mode=1, cull=1, distance=2, band_rows=3, orbit_degrees=-37.5,
                               lights=((True, (1, 1, 1), (200, 220, 255)), (False, (0, -3, 2), (90, 90, 90)))),
     # Open parts: two-sided (drawn from behind), one-sided, the file's winding trusted; no lights.
     "open_square_two_sided": seed(SQUARE, mode=2, eye=(0.5, -0.5, -3), size=(24, 24), band_rows=4),
