@@ -6,13 +6,15 @@
 # fuzz targets link, the gray8 target and the measurement targets left out as in the fuzz build).
 # The README's coverage table comes from this script (llvm-14: apt install llvm-14; not needed by
 # the suite).
-#   coverage.sh SOURCE_DIR WORK_DIR [CORPORA]
+#   coverage.sh SOURCE_DIR WORK_DIR [CORPORA [TARGET...]]
 # CORPORA: a directory holding long-corpus-TARGET directories (long_run.sh's); a target without one
-# replays its seed corpus. Prints one line per target and one for all of them together.
+# replays its seed corpus. TARGETs: replay only these (the others' profiles from an earlier call
+# stay). Prints one line per target replayed and one for all seven together.
 set -euo pipefail
 source_dir=$(cd "$1" && pwd)
 work=$2
 corpora=${3:-}
+shift $(($# < 3 ? $# : 3))
 for tool in clang++-14 llvm-profdata-14 llvm-cov-14; do
     command -v "$tool" >/dev/null || { echo "FAIL: $tool not found (apt install clang-14 llvm-14)" >&2; exit 1; }
 done
@@ -35,7 +37,7 @@ lines_of() {
         total = $8; missed = $9; printf "%d/%d lines (%.1f %%)", total - missed, total, 100 * (total - missed) / total }'
 }
 mkdir -p "$work/profiles"
-for t in "${targets[@]}"; do
+for t in "${@:-${targets[@]}}"; do
     corpus=$source_dir/tests/fuzz/corpus/${t%_parse}
     [ -n "$corpora" ] && [ -d "$corpora/long-corpus-$t" ] && corpus=$corpora/long-corpus-$t
     rm -f "$work/profiles/$t".*.profraw
