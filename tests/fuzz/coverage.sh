@@ -3,8 +3,9 @@
 # targets built by clang-14 with source-based coverage (-fprofile-instr-generate -fcoverage-mapping,
 # no sanitizers), each corpus replayed (libFuzzer -runs=0), and llvm-cov-14 reporting the core's
 # lines over all seven binaries (so every target has the same denominator: the core's code that the
-# fuzz targets link, the gray8 target and the measurement targets left out as in the fuzz build).
-# The README's coverage table comes from this script (llvm-14: apt install llvm-14; not needed by
+# fuzz targets link, the gray8 target and the measurement targets left out as in the fuzz build),
+# and likewise the lines of host/ and firmware/ (the programs' parts the targets link). The README's
+# coverage table comes from this script (llvm-14: apt install llvm-14; not needed by
 # the suite).
 #   coverage.sh SOURCE_DIR WORK_DIR [CORPORA [TARGET...]]
 # CORPORA: a directory holding long-corpus-TARGET directories (long_run.sh's); a target without one
@@ -31,9 +32,12 @@ cmake --build "$build" -j2 --target "${targets[@]/#/fuzz_}" >"$work/coverage.bui
 objects=("$build/tests/fuzz/fuzz_${targets[0]}")
 for t in "${targets[@]:1}"; do objects+=(-object "$build/tests/fuzz/fuzz_$t"); done
 core=("$source_dir/src" "$source_dir/include/fxr")
-# The TOTAL line's lines column: "covered/total (percent)".
+programs=("$source_dir/host" "$source_dir/firmware")  # the parts of fxr and fxr-panel the targets link
+# The TOTAL line's lines column for profile $1 over the files under $2...: "covered/total (percent)".
 lines_of() {
-    llvm-cov-14 report "${objects[@]}" -instr-profile="$1" "${core[@]}" 2>/dev/null | awk '/^TOTAL/ {
+    local profile=$1
+    shift
+    llvm-cov-14 report "${objects[@]}" -instr-profile="$profile" "$@" 2>/dev/null | awk '/^TOTAL/ {
         total = $8; missed = $9; printf "%d/%d lines (%.1f %%)", total - missed, total, 100 * (total - missed) / total }'
 }
 mkdir -p "$work/profiles"
@@ -45,9 +49,9 @@ for t in "${@:-${targets[@]}}"; do
         >"$work/coverage_$t.log" 2>&1)
     llvm-profdata-14 merge -sparse "$work/profiles/$t".*.profraw -o "$work/profiles/$t.profdata"
     edges=$(grep -oE 'INITED cov: [0-9]+' "$work/coverage_$t.log" | tail -n 1 | grep -oE '[0-9]+$' || echo '?')
-    echo "$t: $(ls "$corpus" | wc -l) inputs ($corpus): core $(lines_of "$work/profiles/$t.profdata"), replay cov: $edges"
+    echo "$t: $(ls "$corpus" | wc -l) inputs ($corpus): core $(lines_of "$work/profiles/$t.profdata" "${core[@]}"), programs $(lines_of "$work/profiles/$t.profdata" "${programs[@]}"), replay cov: $edges"
 done
 profiles=()
 for t in "${targets[@]}"; do profiles+=("$work/profiles/$t.profdata"); done
 llvm-profdata-14 merge -sparse "${profiles[@]}" -o "$work/profiles/all.profdata"
-echo "all targets: core $(lines_of "$work/profiles/all.profdata")"
+echo "all targets: core $(lines_of "$work/profiles/all.profdata" "${core[@]}"), programs $(lines_of "$work/profiles/all.profdata" "${programs[@]}")"
