@@ -53,14 +53,14 @@ struct PhongShader {
     void shade(Writer& out, std::size_t index, const std::array<std::int64_t, kAttributes>& a) const {
         // Any length will do for the normal: it is rescaled first.
         const Vec3q14 normal = renormalize_q14(Vec3<std::int64_t, 29>{a[0], a[1], a[2]});
-        const auto coordinate = [&a](std::size_t k) {
-            if constexpr (kPoint) {
-                return static_cast<std::int32_t>(shift_round_bounded(a[k], detail::kAttributeExtraBits));
-            } else {
-                return std::int32_t{0};  // unused by the model
-            }
-        };
-        const Shade s = shade_q8(*terms, normal, {coordinate(3), coordinate(4), coordinate(5)});
+        Vec3q16 point{0, 0, 0};  // without kPoint unused by the model
+        if constexpr (kPoint) {
+            const auto coordinate = [](std::int64_t acc) {
+                return static_cast<std::int32_t>(shift_round_bounded(acc, detail::kAttributeExtraBits));
+            };
+            point = {coordinate(a[3]), coordinate(a[4]), coordinate(a[5])};
+        }
+        const Shade s = shade_q8(*terms, normal, point);
         const auto level = [&](int c) { return level_of(ranged_q8(s.q8[static_cast<std::size_t>(c)], range_scale_q16)); };
         if constexpr (kRgb) {
             out.put_color(index, {level(0), level(1), level(2)});
