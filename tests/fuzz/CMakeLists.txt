@@ -27,9 +27,11 @@ endforeach()
 # fxr render's command line (parse_render_options) for fuzz_panel_config: the command and its PNG
 # writer, which it links.
 find_package(PNG REQUIRED)
-add_library(fuzz_render_parts STATIC ${PROJECT_SOURCE_DIR}/host/render_command.cpp ${PROJECT_SOURCE_DIR}/host/png.cpp)
+find_package(GIF 5 REQUIRED)
+add_library(fuzz_render_parts STATIC ${PROJECT_SOURCE_DIR}/host/render_command.cpp ${PROJECT_SOURCE_DIR}/host/png.cpp
+                                     ${PROJECT_SOURCE_DIR}/host/gif.cpp)
 target_include_directories(fuzz_render_parts PUBLIC ${PROJECT_SOURCE_DIR}/host)
-target_link_libraries(fuzz_render_parts PUBLIC fuzz_parts PNG::PNG PRIVATE fxr::internals fxr_warnings)
+target_link_libraries(fuzz_render_parts PUBLIC fuzz_parts PNG::PNG GIF::GIF PRIVATE fxr::internals fxr_warnings)
 set_target_properties(fuzz_render_parts PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_link_libraries(fuzz_panel_config PRIVATE fuzz_render_parts)
 foreach(target ${targets})
