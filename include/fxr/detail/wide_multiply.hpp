@@ -1,8 +1,9 @@
 // 32 x 32 -> 64-bit products. Every Cortex-M from the M3 on has them as one instruction (smull,
 // umull); the M0 and M0+ (Armv6-M) multiply only 32 x 32 -> 32, and for int64{a} * b the compiler
 // calls libgcc's 64 x 64-bit __aeabi_lmul, some 40 instructions. From 16-bit halves the same
-// product takes four 32-bit multiplications and a few additions. The value is the exact product on
-// every CPU; only the instructions differ.
+// product takes four 32-bit multiplications and additions (GCC 12 makes 42 instructions of
+// mul_wide's for the M0+: no faster than the call yet, but no call). The value is the exact
+// product on every CPU; only the instructions differ.
 #pragma once
 
 #include <cstdint>
