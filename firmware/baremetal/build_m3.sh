@@ -68,6 +68,7 @@ joined() { local IFS=';'; echo "$*"; }
     -DFXR_RECORD_LINK_INPUTS=ON -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_BODY_HEADERS="$(joined "${core_headers[@]}")" \
     -DFXR_TWIN_HEADERS="$(joined "${twin_headers[@]}")" >"$build/configure.log" ||
     { tail -n 30 "$build/configure.log" >&2; exit 1; }
+# fxr_panel too: the panel drivers as this build compiles them, which cross_m3_panel_symbols checks.
 # shellcheck disable=SC2086 # one word per program
-"$cmake" --build "$build" -j2 --target $programs >"$build/build.log" ||
+"$cmake" --build "$build" -j2 --target $programs fxr_panel >"$build/build.log" ||
     { grep -E 'error|FAILED' -A5 "$build/build.log" | head -n 60 >&2; exit 1; }
