@@ -96,14 +96,8 @@ twin_baker=${twin_baker:-$(dirname "$fxr")/bench/fxr_bake_twin}
 [ -x "$ppm_hash" ] || die "$ppm_hash is not fxr_ppm_hash (cmake --build build/release --target fxr_ppm_hash)"
 command -v qemu-system-arm >/dev/null || die "qemu-system-arm not found: as root, bash $root/scripts/install-deps.sh"
 
-version=$(qemu-system-arm --version | sed -nE '1s/.*version ([0-9]+)\.([0-9]+).*/\1 \2/p')
-read -r major minor <<<"$version"
-if [ "$major" -gt 8 ] || { [ "$major" -eq 8 ] && [ "$minor" -ge 1 ]; }; then
-    # shellcheck disable=SC2054 # the commas are qemu's
-    one_insn=(-accel tcg,one-insn-per-tb=on)
-else
-    one_insn=(-singlestep)
-fi
+# shellcheck source=firmware/baremetal/qemu_one_insn.sh
+source "$baremetal"/qemu_one_insn.sh
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -61,22 +61,6 @@ bool FrameSelection::wants(const char* body, ShadeMode mode) const {
     return body_named && (!any_mode_ || modes_[static_cast<int>(mode)]);
 }
 
-void hex64(std::uint64_t value, char* text) {
-    for (int i = 15; i >= 0; --i, value >>= 4) text[i] = "0123456789abcdef"[value & 0xF];
-    text[16] = '\0';
-}
-
-void decimal(std::uint32_t value, char* text) {
-    char digits[10];
-    int n = 0;
-    do {
-        digits[n++] = static_cast<char>('0' + value % 10);
-        value /= 10;
-    } while (value != 0);
-    for (int i = 0; i < n; ++i) text[i] = digits[n - 1 - i];
-    text[n] = '\0';
-}
-
 void write_frame_name(const char* body, ShadeMode mode, const char* failure) {
     write0(body);
     write0(" ");

@@ -39,10 +39,6 @@ private:
     bool compare_ = false;
 };
 
-// Lower-case hexadecimal, 16 digits, into `text` (17 bytes).
-void hex64(std::uint64_t value, char* text);
-// Decimal into `text` (11 bytes).
-void decimal(std::uint32_t value, char* text);
 // Prints "BODY MODE" and, when `failure` is not null, ": cannot render: FAILURE\n".
 void write_frame_name(const char* body, ShadeMode mode, const char* failure);
 // Prints " fnv1a64 HASH drawn N" of the RGB565 frame (tests/integration/frame_hash.hpp's hash).

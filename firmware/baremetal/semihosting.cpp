@@ -31,6 +31,22 @@ bool command_line(char* text, std::size_t size) {
     return call(kSysGetCmdline, reinterpret_cast<std::uintptr_t>(block)) == 0;
 }
 
+void hex64(std::uint64_t value, char* text) {
+    for (int i = 15; i >= 0; --i, value >>= 4) text[i] = "0123456789abcdef"[value & 0xF];
+    text[16] = '\0';
+}
+
+void decimal(std::uint32_t value, char* text) {
+    char digits[10];
+    int n = 0;
+    do {
+        digits[n++] = static_cast<char>('0' + value % 10);
+        value /= 10;
+    } while (value != 0);
+    for (int i = 0; i < n; ++i) text[i] = digits[n - 1 - i];
+    text[n] = '\0';
+}
+
 void exit(bool success) {
     call(kSysExit, success ? kApplicationExit : kRunTimeErrorUnknown);
     for (;;) {

@@ -22,13 +22,8 @@ frames=${3:-3}
 bash "$here/build_oled.sh" "${1:-$root/build/release/fxr}" "$build"
 elf=$build/fxr-oled.elf
 command -v qemu-system-arm >/dev/null || { echo "count_oled.sh: qemu-system-arm not found" >&2; exit 1; }
-version=$(qemu-system-arm --version | sed -nE '1s/.*version ([0-9]+)\.([0-9]+).*/\1 \2/p')
-read -r major minor <<<"$version"
-if [ "$major" -gt 8 ] || { [ "$major" -eq 8 ] && [ "$minor" -ge 1 ]; }; then
-    one_insn=(-accel tcg,one-insn-per-tb=on)
-else
-    one_insn=(-singlestep)
-fi
+# shellcheck source=firmware/baremetal/qemu_one_insn.sh
+source "$here/../baremetal"/qemu_one_insn.sh
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

@@ -99,18 +99,6 @@ std::uint32_t stack_used() {
     return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(__stack_top) - reinterpret_cast<std::uintptr_t>(word));
 }
 
-// Decimal into `text` (11 bytes).
-void decimal(std::uint32_t value, char* text) {
-    char digits[10];
-    int n = 0;
-    do {
-        digits[n++] = static_cast<char>('0' + value % 10);
-        value /= 10;
-    } while (value != 0);
-    for (int i = 0; i < n; ++i) text[i] = digits[n - 1 - i];
-    text[n] = '\0';
-}
-
 void say(const char* a, const char* b = "", const char* c = "") {
     baremetal::write0(a);
     baremetal::write0(b);
@@ -195,11 +183,11 @@ int main() {
         fxr_frame_end();
         if (!ok) return 1;
         char number[11], commands[11], data[11], turn[11], stack[11];
-        decimal(frame, number);
-        decimal(display.counts().command_bytes, commands);
-        decimal(display.counts().data_bytes, data);
-        decimal(turn_degrees(frame), turn);
-        decimal(stack_used(), stack);
+        baremetal::decimal(frame, number);
+        baremetal::decimal(display.counts().command_bytes, commands);
+        baremetal::decimal(display.counts().data_bytes, data);
+        baremetal::decimal(turn_degrees(frame), turn);
+        baremetal::decimal(stack_used(), stack);
         say("frame ", number, " done: ssi ");
         say(commands, " command bytes, ", data);
         say(" data bytes, stack ", stack, " bytes; view ");
