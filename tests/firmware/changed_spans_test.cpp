@@ -74,6 +74,14 @@ TEST(ChangedSpans, PlanCoversEveryChangedPixel) {
     EXPECT_EQ(bytes, plan.bytes);
 }
 
+::testing::AssertionResult load_bunny(host::LoadedBody& body) {
+    std::string text, error;
+    if (!host::read_file(FXR_TEST_DATA "/models/real/bunny.obj", text, error) || !body.load(text, "bunny", error)) {
+        return ::testing::AssertionFailure() << error;
+    }
+    return ::testing::AssertionSuccess();
+}
+
 // The turning bunny over 40 frames on two panels: after every update the glass shows the frame.
 class TurningBunny : public ::testing::TestWithParam<std::tuple<int, int, int>> {};
 
@@ -81,10 +89,8 @@ TEST_P(TurningBunny, DisplayEqualsTheFrameAfterEveryUpdate) {
     const auto& [panel, rotation, refresh_every] = GetParam();
     const test::PanelCase& c = test::kPanelCases[panel];
     const PanelSpec spec = test::spec_for(c, rotation);
-    std::string text, error;
-    ASSERT_TRUE(host::read_file(FXR_TEST_DATA "/models/real/bunny.obj", text, error)) << error;
     host::LoadedBody body;
-    ASSERT_TRUE(body.load(text, "bunny", error)) << error;
+    ASSERT_TRUE(load_bunny(body));
     PanelEmulator emulator(module_for(spec));
     std::vector<std::uint8_t> bus(test::kBusBytes);
     PanelDriver driver(emulator, spec, bus);
@@ -115,10 +121,8 @@ TEST_P(TurningBunny, DisplayEqualsTheFrameAfterEveryUpdate) {
 // every changed pixel, as many as the stats count.
 TEST(FrameSenderObserver, HearsEveryWindowSent) {
     const PanelSpec spec = test::spec_for(test::kPanelCases[0], 0);
-    std::string text, error;
-    ASSERT_TRUE(host::read_file(FXR_TEST_DATA "/models/real/bunny.obj", text, error)) << error;
     host::LoadedBody body;
-    ASSERT_TRUE(body.load(text, "bunny", error)) << error;
+    ASSERT_TRUE(load_bunny(body));
     PanelEmulator emulator(module_for(spec));
     std::vector<std::uint8_t> bus(test::kBusBytes);
     PanelDriver driver(emulator, spec, bus);
