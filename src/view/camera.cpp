@@ -130,6 +130,7 @@ ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
                          static_cast<std::uint64_t>(v.z) * kGuardPx * kOneQ16)) {
         return out;
     }
+    // z < 2^28 (points within 2048 sqrt(3) units of the eye): below small_quotient's 2^30.
     const SmallQuotientDivisor by_z = make_small_quotient_divisor(static_cast<std::uint32_t>(v.z));
     // x' = x * f / z (exercise 5), from Q16.16 * Q16.16 / Q16.16 to 24.8: x f / (256 z) rounded
     // half away from zero, floor((|x f| + 128 z) / 256) / z floored (nested floors are one); the

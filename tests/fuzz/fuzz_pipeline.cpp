@@ -234,7 +234,9 @@ void check_one_body(const Body& body, const PipelineOptions& o, const Palette& p
             farthest = std::max(farthest, corner_depth16(s.depth_q30));
         }
         if (stats.clipped > 0) nearest = corner_depth16(0);
-        for (const std::uint16_t d : depth) check(d == kDepthFar || (d >= nearest && d <= farthest));
+        // Within one step of the corners' range: the stepped planes lie off the exact plane by less
+        // than 2^-4 of a step (raster.hpp's SteppedPlane), which can cross one rounding boundary.
+        for (const std::uint16_t d : depth) check(d == kDepthFar || (d + 1 >= nearest && d <= farthest + 1));
     }
     if (sphere_in_front(o.scene.camera, o.scene.bounds.value_or(body.bounds))) check(stats.clipped == 0);
 }

@@ -204,12 +204,12 @@ TEST(Camera, RejectsBadCameras) {
 }
 
 // A vertex's three quotients by its depth z, and the depth's (z - n) 2^30 / (f - n), through one
-// SmallQuotientDivisor each: the exact floor for every bit length of d (1 to 31) and numerators up
+// SmallQuotientDivisor each: the exact floor for every bit length of d (1 to 30) and numerators up
 // to the bound 2^31 d, at its ends and between, and a 2^30 for a at the ends of [0, d] and between
 // (run on the Arm cross builds too, where the reciprocal replaces a library call).
 TEST(SmallQuotientDivisor, IsTheExactFloorOfTheDivision) {
     std::mt19937_64 random(31);
-    for (int bits = 1; bits <= 31; ++bits) {
+    for (int bits = 1; bits <= 30; ++bits) {
         for (int trial = 0; trial < 200; ++trial) {
             const std::uint64_t low = std::uint64_t{1} << (bits - 1);
             const auto d = static_cast<std::uint32_t>(low + random() % low);

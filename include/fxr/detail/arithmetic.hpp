@@ -163,7 +163,7 @@ constexpr std::int64_t floor_div_by_reciprocal(std::int64_t n, std::int64_t d, R
     return q;
 }
 
-// floor(n / d) for quotients below 2^31, d in [1, 2^31), by one reciprocal of d: a vertex's depth
+// floor(n / d) for quotients below 2^31, d in [1, 2^30), by one reciprocal of d: a vertex's depth
 // z divides its three projections, the frame's depth span every vertex's (z - n) 2^30. With b the bit length of d, r = floor((2^(31 + b) - 1) / d)
 // lies in [2^31, 2^32), from reciprocal_digits (two 32-bit divisions where the CPU has no 64-bit
 // one). For n < 2^31 d (so n < 2^(31 + b)) the top bits n' = floor(n / 2^(b-1)) fit 32 bits, and
@@ -181,11 +181,12 @@ constexpr SmallQuotientDivisor make_small_quotient_divisor(std::uint32_t d) {
     return {d, reciprocal_digits(d << (32 - bits)), bits};
 }
 
-// n in [0, 2^31 d).
+// n in [0, 2^31 d), d < 2^30. The remainder of the estimate, n - q d, lies in [0, 3 d), below
+// 2^32: the low words give it.
 constexpr std::uint32_t small_quotient(std::uint64_t n, const SmallQuotientDivisor& s) {
     const auto top = static_cast<std::uint32_t>(n >> (s.bits - 1));
     auto q = static_cast<std::uint32_t>(umul_wide(top, s.reciprocal) >> 32);
-    for (std::uint64_t remainder = n - umul_wide(q, s.d); remainder >= s.d; remainder -= s.d) ++q;
+    for (std::uint32_t remainder = static_cast<std::uint32_t>(n) - q * s.d; remainder >= s.d; remainder -= s.d) ++q;
     return q;
 }
 

@@ -43,6 +43,7 @@ struct Frame {
     std::int32_t range_scale_q16;  // the range policy's scale (light.hpp)
     int channels;                  // 1, or 3 with rgb lighting
     int attributes;                // per vertex: Gouraud one per channel, Phong the normal (and the position)
+    bool uses_point;               // the lighting depends on the point (lighting_uses_point)
     bool perspective;              // perspective-correct interpolation of the attributes
     std::int32_t one_minus_near_over_far_q30;  // for perspective-correct weights, Q2.30
     std::uint32_t* drawn_faces;    // wire: the faces drawn whole (FrameScratch), or null
@@ -51,13 +52,14 @@ struct Frame {
 inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, const LightTerms& light,
                  const View& view, std::int32_t scale_q16) {
     const int channels = kWithRgb && scene.lighting.rgb ? kChannels : 1;
-    const int phong_count = static_cast<int>(lighting_uses_point(light) ? kPhongAttributes : kPhongNormalAttributes);
+    const bool uses_point = lighting_uses_point(light);
+    const int phong_count = static_cast<int>(uses_point ? kPhongAttributes : kPhongNormalAttributes);
     const int attributes = scene.mode == ShadeMode::gouraud ? channels : scene.mode == ShadeMode::phong ? phong_count : 0;
     // 1 - near / far, Q2.30: once a frame.
     const std::int32_t one_minus = static_cast<std::int32_t>(
         kOneQ30 - floor_div(std::int64_t{view.near_q16} << kQ30, std::int64_t{view.far_q16}));
     const bool shared_edges = scene.mode == ShadeMode::wire && !body.neighbours.empty() && !scratch.drawn_faces.empty();
-    return {body,     scene, scratch, light, view, scale_q16, channels, attributes, scene.perspective_correct && attributes > 0,
+    return {body,       scene, scratch, light, view, scale_q16, channels, attributes, uses_point, scene.perspective_correct && attributes > 0,
             one_minus, shared_edges ? scratch.drawn_faces.data() : nullptr};
 }
 
@@ -362,9 +364,9 @@ void draw_polygon(Target& target, const Frame& f, std::size_t i, const FacePolyg
         break;
     case ShadeMode::flat:
         if constexpr (kWithFlat) {
-            // Constant shading: the model once per face, at the face's centre.
+            // Constant shading: the model once per face, at the face's centre (where the point matters).
             const Triangle& t = f.body.triangles[i];
-            const Vec3q16 centre = centroid(f.body.positions[t.a], f.body.positions[t.b], f.body.positions[t.c]);
+            const Vec3q16 centre = f.uses_point ? centroid(f.body.positions[t.a], f.body.positions[t.b], f.body.positions[t.c]) : Vec3q16{0, 0, 0};
             const Vec3q14& normal = f.body.face_normals[i];
             const Shade shade = shade_q8(f.light, polygon.back && two_sided(f, i) ? negated(normal) : normal, centre);
             const auto level = [&](std::size_t c) { return level_of(ranged_q8(shade.q8[c], f.range_scale_q16)); };

@@ -6,10 +6,11 @@
 // below 2^47 and their per-pixel steps below 2^31, in int64.
 //
 // Per triangle: three edge functions, where each crosses the first row (one division each, exact
-// and library-free on 32-bit CPUs), the reciprocal of the area and the attributes' gradients.
-// Per row: the span's ends, carried down the rows by DDAs (exactly the pixels whose centres pass
-// all three edge functions), and the attributes at its first pixel. Per pixel: the depth test and
-// the write, the attributes stepped by their gradients.
+// and library-free on 32-bit CPUs), the reciprocal of the area and the attributes' gradients, each
+// attribute then a 32-bit plane anchored at a pixel of the frame (SteppedPlane). Per row: the
+// span's ends, carried down the rows by DDAs (exactly the pixels whose centres pass all three edge
+// functions), and the attributes at its first pixel (one multiply-add each). Per pixel: the depth
+// test and the write, the attributes stepped by one 32-bit addition each.
 #pragma once
 
 #include <array>
@@ -101,33 +102,36 @@ struct EdgeCrossing {
     std::uint32_t row_remainder;  // step_y - row_quotient * den, in [0, den)
 
     // The edge a -> b (sloped: a.y != b.y) from row y on, a row it spans. With near_x a's column,
-    // N = E(near_x, y) = M + step_x near_x is small: |N| < (|dy| + 256)(|dx| + 256), and where it
-    // fits 32 bits (edges of less than 2^7 pixels each way, the common case) floor(N / den) is
-    // one 32-bit division, from which floor(M / den) differs by near_x exactly (the same
-    // remainder); else the 64-bit floor division. The products are 32 x 32 -> 64 bits.
+    // N = E(near_x, y) = M + step_x near_x is small: its factors are (near_x 256 + 128 - a.x) in
+    // (-128, 128] times dy and (y 256 + 128 - a.y), within |dy| + 256, times dx. For edges of less
+    // than 2^7 pixels each way (the common case) that is below 2^22 + 2^30 in 32 bits, and
+    // floor(N / den) is one 32-bit division, from which floor(M / den) differs by near_x exactly
+    // (the same remainder); else N in 64 bits and the 64-bit floor division.
     [[gnu::always_inline]] static constexpr EdgeCrossing make(const RasterVertex& a, const RasterVertex& b, std::int32_t y) {
         const std::int32_t dx = b.x_q8 - a.x_q8, dy = b.y_q8 - a.y_q8;  // |.| < 2^23
         const std::int32_t near_x = a.x_q8 >> kSubpixelBits;  // its centre within 128 of a.x
-        const std::int64_t near = edge_at(a, b, near_x, y);
-        const std::uint32_t den = abs_u32(dy) << kSubpixelBits;  // < 2^31
+        const std::uint32_t abs_dx = abs_u32(dx), abs_dy = abs_u32(dy);
+        const std::uint32_t den = abs_dy << kSubpixelBits;  // < 2^31
         std::int32_t quotient;
         std::uint32_t remainder;
-        if (static_cast<std::uint64_t>(near + (std::int64_t{1} << 31)) < (std::uint64_t{1} << 32)) {
-            const auto n = static_cast<std::int32_t>(near), d = static_cast<std::int32_t>(den);
+        if ((abs_dx | abs_dy) < (1u << 15)) {
+            constexpr std::int32_t kCentre = 1 << (kSubpixelBits - 1);
+            const std::int32_t e = (near_x * (1 << kSubpixelBits) + kCentre - a.x_q8) * dy - (y * (1 << kSubpixelBits) + kCentre - a.y_q8) * dx;
+            const std::int32_t n = is_top_left(dx, dy) ? e : e - 1, d = static_cast<std::int32_t>(den);
             std::int32_t q = n / d, r = n % d;
             if (r < 0) --q, r += d;  // towards minus infinity
             quotient = q;
             remainder = static_cast<std::uint32_t>(r);
         } else {
-            const FloorDivision first = floor_divmod(near, den);  // |N| < 2^47
+            const FloorDivision first = floor_divmod(edge_at(a, b, near_x, y), den);  // |N| < 2^47
             quotient = static_cast<std::int32_t>(first.quotient);
             remainder = static_cast<std::uint32_t>(first.remainder);
         }
         quotient = dy > 0 ? quotient - near_x : quotient + near_x;  // step_x = 256 dy
         // step_y / den = -dx / |dy|: a 32-bit division; the remainder times 256.
-        const std::int32_t minus_dx = -dx, abs_dy = static_cast<std::int32_t>(abs_u32(dy));
-        std::int32_t row_quotient = minus_dx / abs_dy, row_remainder = minus_dx % abs_dy;
-        if (row_remainder < 0) --row_quotient, row_remainder += abs_dy;  // towards minus infinity
+        const std::int32_t minus_dx = -dx, signed_abs_dy = static_cast<std::int32_t>(abs_dy);
+        std::int32_t row_quotient = minus_dx / signed_abs_dy, row_remainder = minus_dx % signed_abs_dy;
+        if (row_remainder < 0) --row_quotient, row_remainder += signed_abs_dy;  // towards minus infinity
         return {quotient, remainder, den, row_quotient, static_cast<std::uint32_t>(row_remainder) << kSubpixelBits};
     }
 
@@ -144,19 +148,18 @@ struct EdgeCrossing {
     }
 };
 
-// The accumulator format of interpolated attributes: the Q30 attribute (depth Q0.30, intensity
-// Q8.22) times 2^8, |value| <= 2^38, so that stepping a span of 4096 pixels by a gradient rounded
-// to 2^-38 drifts by less than 2^-14 of the attribute's unit.
+// The accumulator format of a triangle's gradients: the Q30 attribute (depth Q0.30, intensity
+// Q8.22) times 2^8, so that a gradient rounded to 2^-38 moves a value by less than 2^-14 of the
+// attribute's unit across the guard band. Pixels get their values in 32 bits (SteppedPlane).
 inline constexpr int kAttributeExtraBits = 8;
 
 // An attribute interpolated linearly over the triangle (6.4's shading, the depth):
 //   a(p) = a0 + (w1 (a1 - a0) + w2 (a2 - a0)) / area2
 // with w1, w2 the edge functions opposite v1 and v2 (w1, w2 >= 0, w1 + w2 <= area2 inside). Its
-// gradients are formed once; where they are moderate it is extrapolated to the bounding box's
-// corner and carried from there down the rows and along each span, else (slivers) it is evaluated
-// exactly at each row's first pixel, so that no value leaves the int64 range.
+// gradients are formed once; where they are moderate the pixels' values are stepped from them
+// (SteppedPlane), else (slivers) evaluated exactly at each row's first pixel.
 struct Attribute {
-    std::int64_t base;    // a0 in the accumulator format
+    std::int32_t a0;      // the value at corner 0, Q30
     std::int64_t delta1;  // a1 - a0, Q30, |.| <= 2^30
     std::int64_t delta2;  // a2 - a0
     std::int64_t step_x;  // per-pixel gradients in the accumulator format, saturated at 2^62
@@ -168,33 +171,101 @@ struct Attribute {
         const std::int32_t d1 = a1 - a0, d2 = a2 - a0;
         // |step| < 2^31 and |d| <= 2^30: the sums stay below 2^62.
         const int shift = inverse_area.shift - kAttributeExtraBits;
-        return {std::int64_t{a0} << kAttributeExtraBits, d1, d2,
-                mul_shift(mul_wide(e1.step_x, d1) + mul_wide(e2.step_x, d2), inverse_area.mantissa, shift),
+        return {a0, d1, d2, mul_shift(mul_wide(e1.step_x, d1) + mul_wide(e2.step_x, d2), inverse_area.mantissa, shift),
                 mul_shift(mul_wide(e1.step_y, d1) + mul_wide(e2.step_y, d2), inverse_area.mantissa, shift)};
     }
 
-    // Gradients below 2^39 acc units (two whole ranges) per pixel: extrapolating from a corner to
-    // the bounding box (offsets below 2^23 in 24.8) stays below 2^62. Steeper ones belong to slivers
-    // less than half a pixel thick, which are evaluated exactly in every row instead.
+    // Gradients below 2^39 acc units (two whole ranges) per pixel: extrapolating from a corner
+    // across the guard band (offsets below 2^23 in 24.8) stays below 2^62, and the gradients in
+    // the attribute's own format fit 32 bits. Steeper ones belong to slivers less than half a pixel
+    // thick, which are evaluated exactly in every row instead.
     constexpr bool steppable() const {
         constexpr std::int64_t kMaxStep = std::int64_t{1} << 39;
         const auto small = [](std::int64_t v) { return static_cast<std::uint64_t>(v + kMaxStep) < 2 * kMaxStep; };
         return small(step_x) && small(step_y);
     }
 
-    // The plane's value at the centre of pixel (x, y), extrapolated from corner 0 at (x0, y0) (24.8)
-    // by the gradients; for steppable attributes.
+    // The plane's value at the centre of pixel (x, y) in the accumulator format, extrapolated from
+    // corner 0 at (x0, y0) (24.8) by the gradients; for steppable attributes.
     constexpr std::int64_t at_pixel(std::int32_t x, std::int32_t y, std::int32_t x0_q8, std::int32_t y0_q8) const {
         const std::int32_t half = 1 << (kSubpixelBits - 1);
         const std::int32_t dx_q8 = x * (1 << kSubpixelBits) + half - x0_q8;  // |.| < 2^23
         const std::int32_t dy_q8 = y * (1 << kSubpixelBits) + half - y0_q8;
-        return base + ((mul_64_by_32(step_x, dx_q8) + mul_64_by_32(step_y, dy_q8) + (1 << (kSubpixelBits - 1))) >> kSubpixelBits);
+        return (std::int64_t{a0} << kAttributeExtraBits) +
+               ((mul_64_by_32(step_x, dx_q8) + mul_64_by_32(step_y, dy_q8) + (1 << (kSubpixelBits - 1))) >> kSubpixelBits);
     }
 };
 
-// What the exact evaluation of an attribute needs: Attribute's base, delta1 and delta2.
+// The formats pixels get their values in. The depth: Q0.32 (2^32 the far plane), whose upper half
+// is the depth buffer's Q0.16. A shader's attributes: 32-bit values of their formats
+// (RasterVertex::attribute), or, for a shader that declares kWideValues (the perspective
+// correction: its a w keeps fewer bits the smaller w is), 64-bit ones with kAttributeExtraBits more.
+inline constexpr int kDepthExtraBits = 2;
+constexpr std::uint16_t depth16_of_q32(std::uint32_t z) { return static_cast<std::uint16_t>(z >> 16); }
+
+template <typename Shader>
+constexpr bool wants_wide_values() {
+    if constexpr (requires { Shader::kWideValues; }) {
+        return Shader::kWideValues;
+    } else {
+        return false;
+    }
+}
+template <bool kWide>
+struct ValueFormat {
+    using Value = std::int32_t;
+    using Word = std::uint32_t;  // the arithmetic, modulo 2^32
+    static constexpr int kExtraBits = 0;
+};
+template <>
+struct ValueFormat<true> {
+    using Value = std::int64_t;
+    using Word = std::uint64_t;
+    static constexpr int kExtraBits = kAttributeExtraBits;
+};
+
+// A gradient of the accumulator format in a pixel format of `extra_bits` (<= kAttributeExtraBits)
+// beyond Q30, rounded, modulo the word (a sliver's steep gradient only steps spans of one pixel).
+template <typename Word>
+constexpr Word step_in_format(std::int64_t step, int extra_bits) {
+    const std::int64_t v = extra_bits == kAttributeExtraBits ? step : shift_round_bounded(step, kAttributeExtraBits - extra_bits);
+    return static_cast<Word>(static_cast<std::uint64_t>(v));
+}
+
+// A frame pixel that anchors a triangle's stepped planes: its bounding box's first pixel clamped to
+// the frame, the same in every band.
+struct Pixel {
+    std::int32_t x, y;
+};
+
+// A steppable attribute's pixel values as the lattice function
+//   v(x, y) = at_origin + step_x x + step_y y  (modulo 2^32, or 2^64 for Word = uint64_t)
+// that takes the plane's value (rounded) at the reference pixel, with the gradients rounded to the
+// pixel format. A pixel of the frame lies less than width + height <= 2^13 pixels from the
+// reference, so v is off the plane by less than 2^12 + 1 units of the format: far inside the
+// margins (RasterVertex, kDepthMarginQ30), so at every pixel the triangle covers the true v fits
+// the format and the modular sum is that value, however far pixel 0 extrapolates. The same in
+// every band: the lattice is carried down the rows and along each span exactly.
+template <typename Word>
+struct SteppedPlane {
+    Word at_origin, step_x, step_y;
+
+    [[gnu::always_inline]] static constexpr SteppedPlane make(const Attribute& a, int extra_bits, Pixel reference,
+                                                               std::int32_t x0_q8, std::int32_t y0_q8) {
+        const Word step_x = step_in_format<Word>(a.step_x, extra_bits), step_y = step_in_format<Word>(a.step_y, extra_bits);
+        const Word at_reference = step_in_format<Word>(a.at_pixel(reference.x, reference.y, x0_q8, y0_q8), extra_bits);
+        return {static_cast<Word>(at_reference - step_x * static_cast<Word>(reference.x) - step_y * static_cast<Word>(reference.y)),
+                step_x, step_y};
+    }
+    // A span's steps only: a sliver's first pixels are evaluated exactly.
+    static constexpr SteppedPlane along_x(const Attribute& a, int extra_bits) { return {0, step_in_format<Word>(a.step_x, extra_bits), 0}; }
+    constexpr Word at_row(std::int32_t y) const { return static_cast<Word>(at_origin + step_y * static_cast<Word>(y)); }
+};
+
+// What the exact evaluation of an attribute needs: Attribute's a0, delta1 and delta2.
 struct ExactPlane {
-    std::int64_t base, delta1, delta2;
+    std::int32_t a0;
+    std::int64_t delta1, delta2;
 };
 
 // Boxes of at most this many pixel centres are filled by testing each (see fill_triangle).
@@ -215,12 +286,12 @@ struct ExactAttributes {
         return exact;
     }
     // The value of plane `a` (Attribute or ExactPlane) at a pixel of weights w1, w2 (inside the
-    // triangle): inverse is the reciprocal of area2 >> shift, which is below 2^31, so the products
-    // stay below 2^61.
-    template <typename Plane>
+    // triangle), in the format of kExtraBits beyond Q30 (at most kAttributeExtraBits): inverse is
+    // the reciprocal of area2 >> shift, which is below 2^31, so the products stay below 2^61.
+    template <int kExtraBits, typename Plane>
     constexpr std::int64_t value(const Plane& a, std::int64_t w1, std::int64_t w2) const {
         const std::int64_t numerator = (w1 >> shift) * a.delta1 + (w2 >> shift) * a.delta2;
-        return a.base + mul_shift(numerator, inverse.mantissa, inverse.shift - kAttributeExtraBits);
+        return (std::int64_t{a.a0} << kExtraBits) + mul_shift(numerator, inverse.mantissa, inverse.shift - kExtraBits);
     }
 };
 
@@ -228,19 +299,18 @@ struct ExactAttributes {
 // the result lies in [2, 0xFFFE].
 constexpr int kDepth16Shift = kQ30 + kAttributeExtraBits - 16;
 constexpr std::uint16_t depth16_of(std::int64_t z) { return static_cast<std::uint16_t>(z >> kDepth16Shift); }
-// The same bits as the upper word of z * 2^kDepthWordShift, which a 32-bit CPU reads without a shift.
-constexpr int kDepthWordShift = 32 - kDepth16Shift;
 
-// Intensity in the accumulator format (Q8.30) to the nearest 0-255 level: below 255.5, so at most 255.
-constexpr std::uint8_t level_of_accumulator(std::int64_t shade) {
-    constexpr int kFraction = 22 + kAttributeExtraBits;
-    return static_cast<std::uint8_t>((shade + (std::int64_t{1} << (kFraction - 1))) >> kFraction);
+// An intensity, Q8.22, to the nearest 0-255 level: below 255.5, so at most 255.
+constexpr std::uint8_t level_of_q22(std::int32_t intensity) {
+    return static_cast<std::uint8_t>((intensity + (1 << 21)) >> 22);
 }
 
 } // namespace detail
 
 // Shaders: what each covered pixel that passes the depth test gets, from the triangle's
-// interpolated attributes (RasterVertex::attribute[0 .. kAttributes), in the accumulator format).
+// interpolated attributes (RasterVertex::attribute[0 .. kAttributes), in their formats there, as
+// int32; a shader with `static constexpr bool kWideValues = true` gets int64 values with
+// kAttributeExtraBits more).
 // A shader has `static constexpr std::size_t kAttributes` and `void shade(Writer&, index, attributes)`,
 // and may have bind(Writer&): an object whose shade(index, attributes) does the same with what it
 // writes prepared once per triangle.
@@ -250,12 +320,12 @@ struct FlatShader {
     static constexpr std::size_t kAttributes = 0;
     std::uint8_t level;
     template <typename Writer>
-    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, 0>&) const { out.put(index, level); }
+    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, 0>&) const { out.put(index, level); }
     template <typename Writer>
     auto bind(Writer& out) const {
         struct Painter {
             decltype(pen_of(out, std::uint8_t{})) pen;  // the level's colour, looked up once
-            void shade(std::size_t index, const std::array<std::int64_t, 0>&) const { pen.put(index); }
+            void shade(std::size_t index, const std::array<std::int32_t, 0>&) const { pen.put(index); }
         };
         return Painter{pen_of(out, level)};
     }
@@ -265,8 +335,8 @@ struct FlatShader {
 struct GouraudShader {
     static constexpr std::size_t kAttributes = 1;
     template <typename Writer>
-    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, 1>& a) const {
-        out.put(index, detail::level_of_accumulator(a[0]));
+    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, 1>& a) const {
+        out.put(index, detail::level_of_q22(a[0]));
     }
 };
 
@@ -274,9 +344,9 @@ struct GouraudShader {
 struct GouraudRgbShader {
     static constexpr std::size_t kAttributes = 3;
     template <typename Writer>
-    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, 3>& a) const {
-        using detail::level_of_accumulator;
-        out.put_color(index, {level_of_accumulator(a[0]), level_of_accumulator(a[1]), level_of_accumulator(a[2])});
+    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, 3>& a) const {
+        using detail::level_of_q22;
+        out.put_color(index, {level_of_q22(a[0]), level_of_q22(a[1]), level_of_q22(a[2])});
     }
 };
 
@@ -325,6 +395,7 @@ template <typename Shader, typename Target>
 void fill_small_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                          const Shader& shader, std::int64_t area2, const PixelBox& box, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
+    using Format = ValueFormat<wants_wide_values<Shader>()>;
     const std::int32_t x_q8 = static_cast<std::int32_t>(box.x_begin) * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1));
     const std::int32_t y_q8 = static_cast<std::int32_t>(box.y_begin) * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1));
     const SmallEdge e0 = small_edge(v1, v2, x_q8, y_q8);  // w0: weight of v0
@@ -334,7 +405,7 @@ void fill_small_triangle(Target& target, const RasterVertex& v0, const RasterVer
     auto&& out = writer_of(target);
     const auto paint = bind_shader(shader, out);
     const auto exact_attribute = [&](std::int32_t a0, std::int32_t a1, std::int32_t a2) {
-        return ExactPlane{std::int64_t{a0} << kAttributeExtraBits, a1 - a0, a2 - a0};
+        return ExactPlane{a0, a1 - a0, a2 - a0};
     };
     const ExactPlane depth = exact_attribute(v0.depth_q30, v1.depth_q30, v2.depth_q30);
     std::array<ExactPlane, kCount> attributes;
@@ -349,9 +420,11 @@ void fill_small_triangle(Target& target, const RasterVertex& v0, const RasterVer
         for (std::int32_t x = box.x_begin; x < box.x_end; ++x, w0 += e0.step_x, w1 += e1.step_x, w2 += e2.step_x) {
             if ((w0 | w1 | w2) < 0) continue;
             const std::size_t index = row_index + static_cast<std::size_t>(x);
-            if (!out.depth_closer(index, depth16_of(exact.value(depth, w1, w2)))) continue;
-            std::array<std::int64_t, kCount> values;
-            for (std::size_t k = 0; k < kCount; ++k) values[k] = exact.value(attributes[k], w1, w2);
+            if (!out.depth_closer(index, depth16_of(exact.value<kAttributeExtraBits>(depth, w1, w2)))) continue;
+            std::array<typename Format::Value, kCount> values;
+            for (std::size_t k = 0; k < kCount; ++k) {
+                values[k] = static_cast<typename Format::Value>(exact.value<Format::kExtraBits>(attributes[k], w1, w2));
+            }
             paint.shade(index, values);
         }
     }
@@ -374,24 +447,30 @@ struct Planes {
 template <bool kMiddleIsQ, bool kStepping, typename Shader, typename Target>
 void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                const RasterVertex& p, const RasterVertex& q, const RasterVertex& r, const Shader& shader_ref,
-               const Planes<Shader::kAttributes>& planes, std::int64_t area2, const PixelBox& box, int first_row) {
+               const Planes<Shader::kAttributes>& planes, std::int64_t area2, const PixelBox& box, Pixel reference,
+               int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
     const Shader shader = shader_ref;  // a local: the pixel writes cannot change it
     auto&& out = writer_of(target);
     const auto paint = bind_shader(shader, out);
-    const Attribute& depth = planes.depth;
-    const std::array<Attribute, kCount>& attributes = planes.attributes;
-    // The attributes at pixel 0 of each row (the plane extrapolated there: a pixel's value is the
-    // row's plus x gradients, exactly), carried down the rows by the gradients; slivers have none:
-    // their rows are evaluated exactly at the span's first pixel.
-    std::int64_t z_row = kStepping ? depth.at_pixel(0, box.y_begin, v0.x_q8, v0.y_q8) : 0;
-    std::array<std::int64_t, kCount> rows_start;
-    for (std::size_t k = 0; k < kCount; ++k) {
-        rows_start[k] = kStepping ? attributes[k].at_pixel(0, box.y_begin, v0.x_q8, v0.y_q8) : 0;
+    using Format = ValueFormat<wants_wide_values<Shader>()>;
+    using Value = typename Format::Value;
+    using Word = typename Format::Word;
+    // Stepping: each row's values at its pixel 0 (SteppedPlane), carried down the rows; slivers
+    // evaluate each row's first pixel exactly. Along a span both add the x steps.
+    SteppedPlane<std::uint32_t> depth = SteppedPlane<std::uint32_t>::along_x(planes.depth, kDepthExtraBits);
+    std::array<SteppedPlane<Word>, kCount> attributes;
+    for (std::size_t k = 0; k < kCount; ++k) attributes[k] = SteppedPlane<Word>::along_x(planes.attributes[k], Format::kExtraBits);
+    if constexpr (kStepping) {
+        depth = SteppedPlane<std::uint32_t>::make(planes.depth, kDepthExtraBits, reference, v0.x_q8, v0.y_q8);
+        for (std::size_t k = 0; k < kCount; ++k) {
+            attributes[k] = SteppedPlane<Word>::make(planes.attributes[k], Format::kExtraBits, reference, v0.x_q8, v0.y_q8);
+        }
     }
+    std::uint32_t z_row = depth.at_row(box.y_begin);
+    std::array<Word, kCount> rows_start;
+    for (std::size_t k = 0; k < kCount; ++k) rows_start[k] = attributes[k].at_row(box.y_begin);
     const ExactAttributes exact = kStepping ? ExactAttributes{} : ExactAttributes(area2);
-    const std::int64_t z_step_x = depth.step_x, z_step_y = depth.step_y;
-    const std::int64_t z_word_step_x = z_step_x * (1 << kDepthWordShift);  // below 2^49
     const std::int32_t width = target.width;
     // The span [left, right) of row y (its pixels at row_index + x), clipped to the frame: the
     // exact span lies within the bounding box, so this is the clipped box's limit too.
@@ -399,30 +478,34 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
         if (left < 0) left = 0;
         if (right > width) right = width;
         if (left < right) {
-            std::int64_t z;
-            std::array<std::int64_t, kCount> values;
+            std::uint32_t z;
+            std::array<Word, kCount> values;
             if constexpr (kStepping) {
-                z = z_row + mul_64_by_32(z_step_x, left);
-                for (std::size_t k = 0; k < kCount; ++k) values[k] = rows_start[k] + mul_64_by_32(attributes[k].step_x, left);
+                z = z_row + depth.step_x * static_cast<std::uint32_t>(left);
+                for (std::size_t k = 0; k < kCount; ++k) values[k] = static_cast<Word>(rows_start[k] + attributes[k].step_x * static_cast<Word>(left));
             } else {  // a sliver: exactly, from the weights
                 const std::int64_t w1 = edge_at(v2, v0, left, y), w2 = edge_at(v0, v1, left, y);
-                z = exact.value(depth, w1, w2);
-                for (std::size_t k = 0; k < kCount; ++k) values[k] = exact.value(attributes[k], w1, w2);
+                z = static_cast<std::uint32_t>(exact.value<kDepthExtraBits>(planes.depth, w1, w2));
+                for (std::size_t k = 0; k < kCount; ++k) {
+                    values[k] = static_cast<Word>(exact.value<Format::kExtraBits>(planes.attributes[k], w1, w2));
+                }
             }
-            // Along the span the depth stays inside the triangle's range, [0, 2^38): scaled by
-            // 2^10, below 2^48, its upper word is depth16_of(z), with no shift per pixel.
-            std::int64_t z_word = z * (1 << kDepthWordShift);
             std::size_t index = row_index + static_cast<std::size_t>(left);
             const std::size_t end = row_index + static_cast<std::size_t>(right);
             do {
-                if (out.depth_closer(index, static_cast<std::uint16_t>(z_word >> 32))) paint.shade(index, values);
-                z_word += z_word_step_x;
-                for (std::size_t k = 0; k < kCount; ++k) values[k] += attributes[k].step_x;
+                if (out.depth_closer(index, depth16_of_q32(z))) {
+                    // The words as the signed values they hold (the true values fit: SteppedPlane).
+                    std::array<Value, kCount> signed_values;
+                    for (std::size_t k = 0; k < kCount; ++k) signed_values[k] = static_cast<Value>(values[k]);
+                    paint.shade(index, signed_values);
+                }
+                z += depth.step_x;
+                for (std::size_t k = 0; k < kCount; ++k) values[k] = static_cast<Word>(values[k] + attributes[k].step_x);
             } while (++index != end);
         }
         if constexpr (kStepping) {
-            z_row += z_step_y;
-            for (std::size_t k = 0; k < kCount; ++k) rows_start[k] += attributes[k].step_y;
+            z_row += depth.step_y;
+            for (std::size_t k = 0; k < kCount; ++k) rows_start[k] = static_cast<Word>(rows_start[k] + attributes[k].step_y);
         }
     };
 
@@ -497,11 +580,12 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
 // Triangles larger than the small ones: spans bounded by the edges' crossings, attributes stepped.
 template <typename Shader, typename Target>
 void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
-                         const Shader& shader, std::int64_t area2, PixelBox box, int first_row) {
+                         const Shader& shader, std::int64_t area2, PixelBox box, Pixel reference, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
     const Reciprocal inverse_area = reciprocal(static_cast<std::uint64_t>(area2));
     const EdgeSteps e1 = edge_steps(v2, v0), e2 = edge_steps(v0, v1);
-    Planes<kCount> planes{Attribute::make(v0.depth_q30, v1.depth_q30, v2.depth_q30, e1, e2, inverse_area), {}};
+    Planes<kCount> planes;  // each member set below (an initialiser would clear the padding first)
+    planes.depth = Attribute::make(v0.depth_q30, v1.depth_q30, v2.depth_q30, e1, e2, inverse_area);
     bool stepping = planes.depth.steppable();
     for (std::size_t k = 0; k < kCount; ++k) {
         planes.attributes[k] = Attribute::make(v0.attribute[k], v1.attribute[k], v2.attribute[k], e1, e2, inverse_area);
@@ -527,14 +611,14 @@ void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVer
     const bool middle_is_q = q.y_q8 <= r.y_q8;
     if (stepping) {
         if (middle_is_q) {
-            fill_rows<true, true>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, first_row);
+            fill_rows<true, true>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, reference, first_row);
         } else {
-            fill_rows<false, true>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, first_row);
+            fill_rows<false, true>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, reference, first_row);
         }
     } else if (middle_is_q) {
-        fill_rows<true, false>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, first_row);
+        fill_rows<true, false>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, reference, first_row);
     } else {
-        fill_rows<false, false>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, first_row);
+        fill_rows<false, false>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, reference, first_row);
     }
 }
 
@@ -560,6 +644,8 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
     // Decided on the unclipped box, so that a band takes the same path as the whole frame.
     const bool small = (box.x_end - box.x_begin) * (box.y_end - box.y_begin) <= kSmallBoxPixels;
     if (box.x_begin < 0) box.x_begin = 0;
+    // The frame pixel the planes are anchored to, before the band's rows clip the box.
+    const Pixel reference{box.x_begin, box.y_begin < 0 ? 0 : box.y_begin};
     if (box.y_begin < rows.begin) box.y_begin = rows.begin;
     if (box.x_end > target.width) box.x_end = target.width;
     if (box.y_end > rows.end) box.y_end = rows.end;
@@ -567,7 +653,7 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
     if (small) {
         fill_small_triangle(target, v0, v1, v2, shader, area2, box, rows.begin);
     } else {
-        fill_large_triangle(target, v0, v1, v2, shader, area2, box, rows.begin);
+        fill_large_triangle(target, v0, v1, v2, shader, area2, box, reference, rows.begin);
     }
 }
 

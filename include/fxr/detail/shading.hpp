@@ -37,7 +37,7 @@ struct FlatColorShader {
     static constexpr std::size_t kAttributes = 0;
     Rgb888 color;
     template <typename Writer>
-    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, 0>&) const { out.put_color(index, color); }
+    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, 0>&) const { out.put_color(index, color); }
 };
 
 // Phong shading (6.5): the interpolated normal renormalised, the lighting model (light.hpp)
@@ -50,16 +50,11 @@ struct PhongShader {
     std::int32_t range_scale_q16;
 
     template <typename Writer>
-    void shade(Writer& out, std::size_t index, const std::array<std::int64_t, kAttributes>& a) const {
+    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
         // Any length will do for the normal: it is rescaled first.
         const Vec3q14 normal = renormalize_q14(Vec3<std::int64_t, 29>{a[0], a[1], a[2]});
         Vec3q16 point{0, 0, 0};  // without kPoint unused by the model
-        if constexpr (kPoint) {
-            const auto coordinate = [](std::int64_t acc) {
-                return static_cast<std::int32_t>(shift_round_bounded(acc, detail::kAttributeExtraBits));
-            };
-            point = {coordinate(a[3]), coordinate(a[4]), coordinate(a[5])};
-        }
+        if constexpr (kPoint) point = {a[3], a[4], a[5]};
         const Shade s = shade_q8(*terms, normal, point);
         const auto level = [&](int c) { return level_of(ranged_q8(s.q8[static_cast<std::size_t>(c)], range_scale_q16)); };
         if constexpr (kRgb) {
@@ -78,18 +73,21 @@ struct PhongShader {
 template <typename Inner>
 struct PerspectiveShader {
     static constexpr std::size_t kAttributes = Inner::kAttributes + 1;
+    static constexpr bool kWideValues = true;  // a w in the accumulator format: Q30 times 2^8
     Inner inner;
 
     template <typename Writer>
     void shade(Writer& out, std::size_t index, const std::array<std::int64_t, kAttributes>& a) const {
-        constexpr int kWeightBits = kQ30 + detail::kAttributeExtraBits;  // w in the accumulator format
         // w >= near / far > 0 at every corner; at least 2^8 (w = 2^-30) keeps the shift below positive.
         const std::int64_t w = a[Inner::kAttributes] > (1 << 8) ? a[Inner::kAttributes] : (1 << 8);
-        // Within a few 2^-30 of the exact quotient either way: a value exactly on a rounding tie (an
-        // ambient term of 25.5 in Q8.8) may round to either neighbour.
+        // a w / w in the inner attributes' formats, which fit 32 bits: within a few 2^-30 of the
+        // exact quotient either way, so a value exactly on a rounding tie (an ambient term of 25.5
+        // in Q8.8) may round to either neighbour.
         const Reciprocal inverse = reciprocal(static_cast<std::uint64_t>(w));
-        std::array<std::int64_t, Inner::kAttributes> values;
-        for (std::size_t k = 0; k < Inner::kAttributes; ++k) values[k] = mul_shift(a[k], inverse.mantissa, inverse.shift - kWeightBits);
+        std::array<std::int32_t, Inner::kAttributes> values;
+        for (std::size_t k = 0; k < Inner::kAttributes; ++k) {
+            values[k] = static_cast<std::int32_t>(mul_shift(a[k], inverse.mantissa, inverse.shift - kQ30));
+        }
         inner.shade(out, index, values);
     }
 };
