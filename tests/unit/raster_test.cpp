@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -309,6 +310,59 @@ TEST(Raster, EveryRowCaseIsExactAndInterpolatesDepth) {
     EXPECT_GT(level_rows, 100);
     EXPECT_GT(middle_after_top, 1000);
     EXPECT_GT(middle_before_top, 1000);
+}
+
+// Slivers of area2 1 (2^-16 pixel^2: a third corner on the lattice point next to the edge's line)
+// along edges of up to 200 pixels, with the depth across its whole range between the corners: a
+// gradient that saturates the accumulator (2^62 a pixel). The pipeline fuzzer found main's span
+// step of such a sliver overflowing (a signed product in 64 bits; UBSan aborts the test build).
+// Coverage by the edge functions (a sliver this thin rarely holds a pixel centre), and every depth
+// written within the corners' range give or take one step.
+TEST(Raster, SteepestSliversStayInTheirFormats) {
+    std::mt19937 random(62);
+    const int width = 220, height = 220;
+    std::uniform_int_distribution<int> corner(10 * 256, 200 * 256), extent(-190 * 256, 190 * 256);
+    // x, y with a x + b y = gcd(a, b) (extended Euclid).
+    const auto bezout = [](std::int64_t a, std::int64_t b) {
+        std::int64_t x0 = 1, y0 = 0, x1 = 0, y1 = 1;
+        while (b != 0) {
+            const std::int64_t q = a / b;
+            std::tie(a, b) = std::make_pair(b, a - q * b);
+            std::tie(x0, x1) = std::make_pair(x1, x0 - q * x1);
+            std::tie(y0, y1) = std::make_pair(y1, y0 - q * y1);
+        }
+        return std::make_tuple(a, x0, y0);
+    };
+    int slivers = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        const std::int32_t x0 = corner(random) / 2, y0 = corner(random) / 2, dx = extent(random) / 2, dy = extent(random) / 2;
+        const auto [g, p, q] = bezout(dx, dy);  // dx p + dy q = g
+        if (g != 1 && g != -1) continue;
+        // (c, d) = (-q, p) g: dx d - dy c = 1, moved along the line to near its middle.
+        std::int64_t c = -q * g, d = p * g;
+        const std::int64_t k = dx != 0 ? (dx / 2 - c) / dx : (dy / 2 - d) / dy;
+        c += k * dx, d += k * dy;
+        RasterVertex v[3] = {{x0, y0, kDepthMarginQ30, {}},
+                             {x0 + dx, y0 + dy, (1 << 30) - kDepthMarginQ30, {}},
+                             {static_cast<std::int32_t>(x0 + c), static_cast<std::int32_t>(y0 + d),
+                              trial % 3 == 0 ? kDepthMarginQ30 : (1 << 30) - kDepthMarginQ30, {}}};
+        if (signed_area2(v[0], v[1], v[2]) < 0) std::swap(v[1], v[2]);
+        ASSERT_EQ(signed_area2(v[0], v[1], v[2]), 1) << trial;
+        ++slivers;
+        DepthRecording t(width, height, {0, height});
+        fill_triangle(t, v[0], v[1], v[2], FlatShader{1});
+        for (int y = 0; y < height; ++y) {
+            for (int x = 0; x < width; ++x) {
+                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) | detail::edge_at(v[0], v[1], x, y)) >= 0;
+                const std::size_t i = static_cast<std::size_t>(y * width + x);
+                ASSERT_EQ(t.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
+                if (!inside) continue;
+                ASSERT_GE(t.depth[i] + 1, kDepthMarginQ30 >> 14) << trial;
+                ASSERT_LE(t.depth[i], (((1 << 30) - kDepthMarginQ30) >> 14) + 1) << trial;
+            }
+        }
+    }
+    EXPECT_GT(slivers, 100);
 }
 
 } // namespace
