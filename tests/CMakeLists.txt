@@ -4,11 +4,19 @@ include(GoogleTest)
 # Time limits: every limit is at least four times the longest time the test took with a second
 # suite running beside it on two cores (README: "How long the suite takes"). Tests without one of
 # their own get the ci test preset's 60 s (the longest of them took 12 s).
+#
+# Scheduling (ctest -j2): the tests that configure and build a tree of their own (the cross builds,
+# fuzz_build, oled_build, the M0+ build, the consumers, oom, panel_gpiod2_build) compile with -j2 but take one CTest
+# processor each, so that two of them, or one and the short tests, share the two cores: one build's
+# configure step or last long file never leaves a core idle (with two processors each they ran one
+# at a time). They and the other long tests (errors, cli) carry a COST, so they start first and
+# the short gtest cases fill the end instead of a build alone.
 
-# The tests' own code at -Og in a sanitizer build: a third of the compile time of -O1 for
-# gtest-heavy files; the code under test (the libraries) keeps the build's -O1.
+# The tests' own code at -Og in a sanitizer build (a third of the compile time of -O1 for
+# gtest-heavy files) and in the Arm cross builds (tests/cross: half of the -O3 of their Release, 2.4 s
+# against 4.6 s for raster_test.cpp); the code under test (the libraries) keeps the build's flags.
 function(fxr_test_flags target)
-    if(FXR_SANITIZE)
+    if(FXR_SANITIZE OR CMAKE_CROSSCOMPILING)
         target_compile_options(${target} PRIVATE -Og)
     endif()
 endfunction()
@@ -104,14 +112,15 @@ add_subdirectory(bench)
 
 # The CLI as a user runs it: exit codes, messages, files written or not.
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set_tests_properties(cli PROPERTIES COST 900)
 add_test(NAME errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/errors_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
-set_tests_properties(errors PROPERTIES TIMEOUT 200)  # 47 s beside a second suite
+set_tests_properties(errors PROPERTIES TIMEOUT 300 COST 900)  # 47 s beside a second suite, 75 s beside builds at load 10
 add_test(NAME scene_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 include(integer_rule.cmake)
 
 # A model larger than the memory: the loader, built without sanitizers, under setrlimit (tests/oom).
 add_test(NAME oom COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oom/oom_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/oom)
-set_tests_properties(oom PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" PROCESSORS 2)
+set_tests_properties(oom PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" COST 900 TIMEOUT 120)
 
 # Fuzzing (libFuzzer, clang, ASan + UBSan): the targets built once (a fixture), each run on its
 # seed corpus (tests/fuzz/README.md): the OBJ reader and the pipeline for FXR_FUZZ_SECONDS, the
@@ -120,8 +129,8 @@ set_tests_properties(oom PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" PROCESS
 set(FXR_FUZZ_SECONDS 15 CACHE STRING "Seconds the OBJ reader's and the pipeline's fuzz targets run in the suite")
 set(FXR_FUZZ_SHORT_SECONDS 8 CACHE STRING "Seconds each other fuzz target runs in the suite")
 add_test(NAME fuzz_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh build ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz)
-set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzz ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" PROCESSORS 2
-                     COST 1000 TIMEOUT 160)
+set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzz ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" COST 1000
+                     TIMEOUT 200)
 foreach(_fxr_target obj_parse pipeline scene_file panel_config decimal changed_spans panel_emulator)
     set(_fxr_seconds ${FXR_FUZZ_SHORT_SECONDS})
     if(_fxr_target STREQUAL "obj_parse" OR _fxr_target STREQUAL "pipeline")
@@ -177,5 +186,5 @@ foreach(_fxr_kind find_package add_subdirectory fetch_content)
                      ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/consumers/${_fxr_kind} $<TARGET_FILE:fxr>
                      -DCMAKE_BUILD_TYPE=Release)
     set_tests_properties(consumer_${_fxr_kind} PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND};CXX_FLAGS=${_fxr_consumer_flags}"
-                         PROCESSORS 2 TIMEOUT 60)
+                         COST 900 TIMEOUT 120)
 endforeach()

@@ -21,9 +21,10 @@ if(FXR_ARM_NONE_EABI_GXX)
     add_test(NAME core_integer_rule_selftest
              COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/check_core_symbols_selftest.sh ${_fxr_m0_dir}/selftest)
     # Configure the cross build with this project's cmake, not whichever is first on PATH.
-    # Also the fixture of tests/deps, which reads its build; -j2 inside, started early.
-    set_tests_properties(core_integer_rule_cortex_m0plus PROPERTIES FIXTURES_SETUP core_m0plus PROCESSORS 2 COST 800
-                         ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" TIMEOUT 60)
+    # Also the fixture of tests/deps, which reads its build; -j2 inside one CTest processor, started
+    # early (tests/CMakeLists.txt: scheduling).
+    set_tests_properties(core_integer_rule_cortex_m0plus PROPERTIES FIXTURES_SETUP core_m0plus COST 800
+                         ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" TIMEOUT 120)
 else()
     set(_fxr_m0_missing "arm-none-eabi-g++ not found: install gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev, then re-run cmake")
     message(WARNING "${_fxr_m0_missing} (the integer-rule tests will fail until then)")

@@ -61,9 +61,9 @@ function(fxr_cross_fixture arch compiler qemu)
     endif()
     add_test(NAME cross_build_${arch}
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cross_build.sh ${arch} ${PROJECT_SOURCE_DIR} ${_fxr_cross_dir}/${arch} ${ARGN})
-    # Built with -j2: two processors; started before the short tests (COST).
+    # Built with -j2 in one CTest processor, started before the short tests (COST; tests/CMakeLists.txt).
     set_tests_properties(cross_build_${arch} PROPERTIES FIXTURES_SETUP cross_${arch} ENVIRONMENT "${_fxr_cross_env}"
-                         PROCESSORS 2 COST 1000 TIMEOUT ${FXR_CROSS_BUILD_TIMEOUT})
+                         COST 1000 TIMEOUT ${FXR_CROSS_BUILD_TIMEOUT})
 endfunction()
 function(fxr_cross_run name arch timeout)
     add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cross_run.sh ${arch} ${PROJECT_SOURCE_DIR}
@@ -71,7 +71,7 @@ function(fxr_cross_run name arch timeout)
     set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED cross_${arch} TIMEOUT ${timeout} COST 500)
 endfunction()
 
-set(FXR_CROSS_BUILD_TIMEOUT 400)
+set(FXR_CROSS_BUILD_TIMEOUT 600)  # 119 s alone at a load of 10; now beside another build
 foreach(_fxr_arch_triplet_qemu IN ITEMS "arm64;aarch64-linux-gnu;qemu-aarch64" "armhf;arm-linux-gnueabihf;qemu-arm")
     list(GET _fxr_arch_triplet_qemu 0 _fxr_arch)
     list(GET _fxr_arch_triplet_qemu 1 _fxr_triplet)

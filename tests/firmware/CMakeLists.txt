@@ -21,6 +21,6 @@ add_test(NAME panel_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/panel_cli_test.sh $<
                                 $<TARGET_FILE:fxr> ${PROJECT_SOURCE_DIR}/tests/data)
 add_test(NAME panel_gpiod2_build COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpiod2_build_test.sh ${PROJECT_SOURCE_DIR}
                                          ${CMAKE_CURRENT_BINARY_DIR}/gpiod2_build ${CMAKE_CXX_COMPILER})
-set_tests_properties(panel_gpiod2_build PROPERTIES TIMEOUT 80)
+set_tests_properties(panel_gpiod2_build PROPERTIES TIMEOUT 120 COST 900)  # started early: tests/CMakeLists.txt
 
 add_test(NAME panel_links COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/panel_links_test.sh $<TARGET_FILE:fxr-panel> ${CMAKE_BINARY_DIR})

@@ -27,8 +27,8 @@ endif()
 # Time limits: four times the longest measured beside a second suite (build 40 s, run 3 s).
 add_test(NAME oled_build COMMAND bash ${PROJECT_SOURCE_DIR}/firmware/lm3s6965/build_oled.sh $<TARGET_FILE:fxr>
                                  ${_fxr_oled_dir}/build)
-set_tests_properties(oled_build PROPERTIES FIXTURES_SETUP oled ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" PROCESSORS 2
-                     COST 1000 TIMEOUT 200)
+set_tests_properties(oled_build PROPERTIES FIXTURES_SETUP oled ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" COST 1000
+                     TIMEOUT 200)
 add_test(NAME oled_qemu COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oled_test.sh ${PROJECT_SOURCE_DIR} ${_fxr_oled_dir}/build
                                 $<TARGET_FILE:fxr> $<TARGET_FILE:fxr_oled_check> ${_fxr_oled_dir}/run)
 set_tests_properties(oled_qemu PROPERTIES FIXTURES_REQUIRED oled TIMEOUT 60)
