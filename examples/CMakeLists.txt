@@ -6,8 +6,8 @@ foreach(_fxr_example smallest obj_text bands custom_target)
     target_link_libraries(example_${_fxr_example} PRIVATE fxr::core fxr_warnings)
     target_include_directories(example_${_fxr_example} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/smallest)
 endforeach()
-# The custom target's program compiles the pipeline's templates: at -Og in a sanitizer build, as the
-# core's own instances are (src/CMakeLists.txt).
+# The custom target's program compiles the pipeline's templates and draws one 128x64 frame: at -O0 in
+# a sanitizer build (GCC 12 with ASan + UBSan: 13 s of CPU against 24 s at -Og, 38 s at -O1).
 if(FXR_SANITIZE)
-    target_compile_options(example_custom_target PRIVATE -Og)
+    target_compile_options(example_custom_target PRIVATE -O0)
 endif()

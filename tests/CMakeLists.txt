@@ -171,6 +171,11 @@ target_link_libraries(fxr_example_tests PRIVATE fxr::core fxr_warnings GTest::gt
 target_include_directories(fxr_example_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/custom_target
                                                      ${PROJECT_SOURCE_DIR}/examples/smallest)
 fxr_test_flags(fxr_example_tests)
+if(FXR_SANITIZE)
+    # The pipeline's templates for the example's target, and three 96x64 frames (24 ms): -O0 compiles
+    # in 13 s of CPU against 24 s at -Og.
+    target_compile_options(fxr_example_tests PRIVATE -O0)
+endif()
 gtest_discover_tests(fxr_example_tests DISCOVERY_TIMEOUT 60)
 
 # fxr as other projects take it (tests/consumers/): find_package against a prefix this build installs
