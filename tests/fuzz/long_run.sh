@@ -32,6 +32,7 @@ executions=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log")
 last=$(grep -E '^#[0-9]+' "$log" | tail -n 1)
 cov=$(sed -n 's/.* cov: \([0-9]*\).*/\1/p' <<<"$last")
 ft=$(sed -n 's/.* ft: \([0-9]*\).*/\1/p' <<<"$last")
-found=$(find "$findings" -type f | wc -l)
+# slow-unit-* files (an input that took over 10 s, as a loaded machine makes them) are not findings.
+found=$(find "$findings" -type f \( -name "crash-*" -o -name "leak-*" -o -name "timeout-*" -o -name "oom-*" \) | wc -l)
 echo "$target executions=${executions:-?} seconds=$elapsed cov=${cov:-?} ft=${ft:-?} corpus=$(ls "$corpus" | wc -l) findings=$found exit=$status" |
     tee -a "$work/long_runs.txt"
