@@ -224,10 +224,11 @@ struct ValueFormat<true> {
     static constexpr int kExtraBits = kAttributeExtraBits;
 };
 
-// A gradient of the accumulator format in a pixel format of `extra_bits` (<= kAttributeExtraBits)
-// beyond Q30, rounded, modulo the word (a sliver's steep gradient only steps spans of one pixel).
+// A value or gradient of the accumulator format in a pixel format of `extra_bits` (at most
+// kAttributeExtraBits) beyond Q30, rounded, modulo the word (a sliver's steep gradient only steps
+// spans of one pixel).
 template <typename Word>
-constexpr Word step_in_format(std::int64_t step, int extra_bits) {
+constexpr Word in_pixel_format(std::int64_t step, int extra_bits) {
     const std::int64_t v = extra_bits == kAttributeExtraBits ? step : shift_round_bounded(step, kAttributeExtraBits - extra_bits);
     return static_cast<Word>(static_cast<std::uint64_t>(v));
 }
@@ -252,13 +253,13 @@ struct SteppedPlane {
 
     [[gnu::always_inline]] static constexpr SteppedPlane make(const Attribute& a, int extra_bits, Pixel reference,
                                                                std::int32_t x0_q8, std::int32_t y0_q8) {
-        const Word step_x = step_in_format<Word>(a.step_x, extra_bits), step_y = step_in_format<Word>(a.step_y, extra_bits);
-        const Word at_reference = step_in_format<Word>(a.at_pixel(reference.x, reference.y, x0_q8, y0_q8), extra_bits);
+        const Word step_x = in_pixel_format<Word>(a.step_x, extra_bits), step_y = in_pixel_format<Word>(a.step_y, extra_bits);
+        const Word at_reference = in_pixel_format<Word>(a.at_pixel(reference.x, reference.y, x0_q8, y0_q8), extra_bits);
         return {static_cast<Word>(at_reference - step_x * static_cast<Word>(reference.x) - step_y * static_cast<Word>(reference.y)),
                 step_x, step_y};
     }
     // A span's steps only: a sliver's first pixels are evaluated exactly.
-    static constexpr SteppedPlane along_x(const Attribute& a, int extra_bits) { return {0, step_in_format<Word>(a.step_x, extra_bits), 0}; }
+    static constexpr SteppedPlane along_x(const Attribute& a, int extra_bits) { return {0, in_pixel_format<Word>(a.step_x, extra_bits), 0}; }
     constexpr Word at_row(std::int32_t y) const { return static_cast<Word>(at_origin + step_y * static_cast<Word>(y)); }
 };
 
