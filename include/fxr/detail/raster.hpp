@@ -459,15 +459,17 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
     using Word = typename Format::Word;
     // Stepping: each row's values at its pixel 0 (SteppedPlane), carried down the rows; slivers
     // evaluate each row's first pixel exactly. Along a span both add the x steps.
-    SteppedPlane<std::uint32_t> depth = SteppedPlane<std::uint32_t>::along_x(planes.depth, kDepthExtraBits);
-    std::array<SteppedPlane<Word>, kCount> attributes;
-    for (std::size_t k = 0; k < kCount; ++k) attributes[k] = SteppedPlane<Word>::along_x(planes.attributes[k], Format::kExtraBits);
-    if constexpr (kStepping) {
-        depth = SteppedPlane<std::uint32_t>::make(planes.depth, kDepthExtraBits, reference, v0.x_q8, v0.y_q8);
-        for (std::size_t k = 0; k < kCount; ++k) {
-            attributes[k] = SteppedPlane<Word>::make(planes.attributes[k], Format::kExtraBits, reference, v0.x_q8, v0.y_q8);
+    const auto plane = [&](const Attribute& a, int extra_bits, auto word) {
+        using PlaneWord = decltype(word);
+        if constexpr (kStepping) {
+            return SteppedPlane<PlaneWord>::make(a, extra_bits, reference, v0.x_q8, v0.y_q8);
+        } else {
+            return SteppedPlane<PlaneWord>::along_x(a, extra_bits);
         }
-    }
+    };
+    const SteppedPlane<std::uint32_t> depth = plane(planes.depth, kDepthExtraBits, std::uint32_t{});
+    std::array<SteppedPlane<Word>, kCount> attributes;
+    for (std::size_t k = 0; k < kCount; ++k) attributes[k] = plane(planes.attributes[k], Format::kExtraBits, Word{});
     std::uint32_t z_row = depth.at_row(box.y_begin);
     std::array<Word, kCount> rows_start;
     for (std::size_t k = 0; k < kCount; ++k) rows_start[k] = attributes[k].at_row(box.y_begin);
