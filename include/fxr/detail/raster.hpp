@@ -438,6 +438,29 @@ struct Planes {
     std::array<Attribute, kCount> attributes;
 };
 
+// The planes as the pixels get them (SteppedPlane): anchored at the reference pixel where the
+// triangle steps its attributes, else (slivers, whose rows start from exact values) the span steps.
+template <typename Shader>
+struct SteppedPlanes {
+    using Word = typename ValueFormat<wants_wide_values<Shader>()>::Word;
+    SteppedPlane<std::uint32_t> depth;
+    std::array<SteppedPlane<Word>, Shader::kAttributes> attributes;
+
+    [[gnu::always_inline]] static constexpr SteppedPlanes make(const Planes<Shader::kAttributes>& planes, bool stepping,
+                                                                Pixel reference, const RasterVertex& v0) {
+        constexpr int kExtraBits = ValueFormat<wants_wide_values<Shader>()>::kExtraBits;
+        const auto plane = [&](const Attribute& a, int extra_bits, auto word) {
+            using PlaneWord = decltype(word);
+            return stepping ? SteppedPlane<PlaneWord>::make(a, extra_bits, reference, v0.x_q8, v0.y_q8)
+                            : SteppedPlane<PlaneWord>::along_x(a, extra_bits);
+        };
+        SteppedPlanes out;
+        out.depth = plane(planes.depth, kDepthExtraBits, std::uint32_t{});
+        for (std::size_t k = 0; k < Shader::kAttributes; ++k) out.attributes[k] = plane(planes.attributes[k], kExtraBits, Word{});
+        return out;
+    }
+};
+
 // The rows of a triangle whose corners, from the top one p on in the triangle's order, are p q r
 // (v0 v1 v2 rotated): counter-clockwise, so the edge p -> q bounds the rows above the middle corner
 // on the left and r -> p on the right; q -> r takes over below the middle corner (q when
@@ -448,8 +471,8 @@ struct Planes {
 template <bool kMiddleIsQ, bool kStepping, typename Shader, typename Target>
 void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                const RasterVertex& p, const RasterVertex& q, const RasterVertex& r, const Shader& shader_ref,
-               const Planes<Shader::kAttributes>& planes, std::int64_t area2, const PixelBox& box, Pixel reference,
-               int first_row) {
+               const Planes<Shader::kAttributes>& planes, const SteppedPlanes<Shader>& stepped, std::int64_t area2,
+               const PixelBox& box, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
     const Shader shader = shader_ref;  // a local: the pixel writes cannot change it
     auto&& out = writer_of(target);
@@ -457,19 +480,8 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
     using Format = ValueFormat<wants_wide_values<Shader>()>;
     using Value = typename Format::Value;
     using Word = typename Format::Word;
-    // Stepping: each row's values at its pixel 0 (SteppedPlane), carried down the rows; slivers
-    // evaluate each row's first pixel exactly. Along a span both add the x steps.
-    const auto plane = [&](const Attribute& a, int extra_bits, auto word) {
-        using PlaneWord = decltype(word);
-        if constexpr (kStepping) {
-            return SteppedPlane<PlaneWord>::make(a, extra_bits, reference, v0.x_q8, v0.y_q8);
-        } else {
-            return SteppedPlane<PlaneWord>::along_x(a, extra_bits);
-        }
-    };
-    const SteppedPlane<std::uint32_t> depth = plane(planes.depth, kDepthExtraBits, std::uint32_t{});
-    std::array<SteppedPlane<Word>, kCount> attributes;
-    for (std::size_t k = 0; k < kCount; ++k) attributes[k] = plane(planes.attributes[k], Format::kExtraBits, Word{});
+    const SteppedPlane<std::uint32_t>& depth = stepped.depth;
+    const auto& attributes = stepped.attributes;
     std::uint32_t z_row = depth.at_row(box.y_begin);
     std::array<Word, kCount> rows_start;
     for (std::size_t k = 0; k < kCount; ++k) rows_start[k] = attributes[k].at_row(box.y_begin);
@@ -582,7 +594,7 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
 
 // Triangles larger than the small ones: spans bounded by the edges' crossings, attributes stepped.
 template <typename Shader, typename Target>
-void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+[[gnu::always_inline]] inline void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                          const Shader& shader, std::int64_t area2, PixelBox box, Pixel reference, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
     const Reciprocal inverse_area = reciprocal(static_cast<std::uint64_t>(area2));
@@ -611,17 +623,18 @@ void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVer
     }
     if (box.y_begin >= box.y_end) return;
 
+    const SteppedPlanes<Shader> stepped = SteppedPlanes<Shader>::make(planes, stepping, reference, v0);
     const bool middle_is_q = q.y_q8 <= r.y_q8;
     if (stepping) {
         if (middle_is_q) {
-            fill_rows<true, true>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, reference, first_row);
+            fill_rows<true, true>(target, v0, v1, v2, p, q, r, shader, planes, stepped, area2, box, first_row);
         } else {
-            fill_rows<false, true>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, reference, first_row);
+            fill_rows<false, true>(target, v0, v1, v2, p, q, r, shader, planes, stepped, area2, box, first_row);
         }
     } else if (middle_is_q) {
-        fill_rows<true, false>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, reference, first_row);
+        fill_rows<true, false>(target, v0, v1, v2, p, q, r, shader, planes, stepped, area2, box, first_row);
     } else {
-        fill_rows<false, false>(target, v0, v1, v2, p, q, r, shader, planes, area2, box, reference, first_row);
+        fill_rows<false, false>(target, v0, v1, v2, p, q, r, shader, planes, stepped, area2, box, first_row);
     }
 }
 
