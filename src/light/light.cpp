@@ -26,6 +26,12 @@ std::int64_t distance_factor_q16(const LightTerms& terms, const Vec3q16& point) 
     return floor_div(numerator, denominator);
 }
 
+// One channel, diffuse terms only, as far as this build evaluates the model (render() refuses a
+// scene that asks for what the build left out).
+bool one_channel_diffuse(const LightTerms& terms) {
+    return (!kWithRgb || terms.channels == 1) && (!kWithSpecular || !terms.specular) && (!kWithDistance || !terms.distance);
+}
+
 } // namespace
 
 bool lighting_in_range(const Lighting& l) {
@@ -75,6 +81,11 @@ LightTerms light_terms(const Lighting& lighting, const Vec3q16& eye, const Vec3q
     terms.distance_k_q16 = terms.distance ? lighting.distance_k->raw : 0;
     // r0 + k: |O - G| is at most 2048 sqrt 3 units (< 2^28 raw), plus k <= 1024 units.
     terms.reference_q16 = terms.distance ? length_q16(eye - view_point) + terms.distance_k_q16 : 0;
+    terms.directional_diffuse = one_channel_diffuse(terms);
+    for (int i = 0; i < terms.light_count; ++i) {
+        const LightTerm& term = terms.lights[static_cast<std::size_t>(i)];
+        terms.directional_diffuse = terms.directional_diffuse && term.directional && term.diffuse_q8[0] >= 0 && term.diffuse_q8[0] < (1 << 16);
+    }
     return terms;
 }
 
@@ -94,9 +105,9 @@ Shade diffuse_only(const LightTerms& terms, const Vec3q14& normal, const Vec3q16
 
 } // namespace
 
-Shade shade_q8(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point) {
-    if ((!kWithRgb || terms.channels == 1) && (!kWithSpecular || !terms.specular) && (!kWithDistance || !terms.distance)) {
-        return diffuse_only(terms, normal, point);  // render() refuses a scene that asks for what the build left out
+Shade shade_q8_general(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point) {
+    if (one_channel_diffuse(terms)) {
+        return diffuse_only(terms, normal, point);
     }
     Shade shade{terms.ambient_q8};
     if (normal.x == 0 && normal.y == 0 && normal.z == 0) return shade;

@@ -19,6 +19,7 @@
 
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
+#include <fxr/detail/normalize.hpp>
 #include "light/power.hpp"
 
 namespace fxr {
@@ -213,6 +214,60 @@ TEST(LightModel, RandomCasesAgainstDoubleFormula) {
         }
     }
     EXPECT_EQ(failures, 0);
+}
+
+
+// shade_q8's inline path (directional lights, one channel, diffuse only) against the general
+// model: the same values for unit normals of every direction, normals off unit length (up to the
+// whole Q1.14 range, where L.N leaves the 32-bit split) and zero ones, one to kMaxLights lights.
+TEST(LightModel, DirectionalDiffusePathMatchesGeneralModel) {
+    std::mt19937_64 rng(2718);
+    std::uniform_int_distribution<int> component(-16384, 16384), any(-32768, 32767), level(0, 255), k(0, kOneK);
+    const auto random_unit = [&] {
+        for (;;) {
+            const Vec3q16 v{component(rng), component(rng), component(rng)};
+            if (v.x != 0 || v.y != 0 || v.z != 0) return normalize_q14(widen(v));
+        }
+    };
+    int fast_cases = 0;
+    for (int i = 0; i < 20000; ++i) {
+        Lighting l = lab_lighting({.light = directional_light({0, 0, 65536}, same_level(level(rng))), .ambient_level = level(rng),
+                                   .ambient_k = Q15{k(rng)}, .diffuse_k = Q15{k(rng)}});
+        l.light_count = 1 + static_cast<std::int32_t>(rng() % kMaxLights);
+        for (int m = 0; m < l.light_count; ++m) {
+            LightSource& s = l.lights[static_cast<std::size_t>(m)];
+            s.kind = LightSource::Kind::directional;
+            s.level = same_level(level(rng));
+            const Vec3q14 towards = random_unit();
+            s.position = {towards.x * 4, towards.y * 4, towards.z * 4};
+        }
+        ASSERT_TRUE(lighting_in_range(l));
+        const LightTerms terms = light_terms(l, {0, 0, q16(3)}, {0, 0, 0});
+        ASSERT_TRUE(terms.directional_diffuse) << i;
+        for (int j = 0; j < 10; ++j) {
+            const Vec3q14 n = j == 0   ? Vec3q14{0, 0, 0}
+                              : j == 1 ? Vec3q14{static_cast<std::int16_t>(any(rng)), static_cast<std::int16_t>(any(rng)),
+                                                 static_cast<std::int16_t>(any(rng))}
+                                       : random_unit();
+            const Vec3q16 point{component(rng) * 64, component(rng) * 64, component(rng) * 64};
+            const Shade fast = shade_q8(terms, n, point), general = shade_q8_general(terms, n, point);
+            ASSERT_EQ(fast.q8, general.q8) << "case " << i << " normal " << n.x << " " << n.y << " " << n.z;
+            ++fast_cases;
+        }
+    }
+    EXPECT_EQ(fast_cases, 200000);
+    // Any point light, a second channel or a specular or distance term: the general model.
+    Lighting point = one_light({0, 0, q16(5)}, 10, kOneK, 200, kOneK);
+    EXPECT_FALSE(light_terms(point, {0, 0, q16(3)}, {0, 0, 0}).directional_diffuse);
+    Lighting rgb = lab_lighting({.light = directional_light({0, 0, 65536})});
+    rgb.rgb = true;
+    EXPECT_FALSE(light_terms(rgb, {0, 0, q16(3)}, {0, 0, 0}).directional_diffuse);
+    Lighting shiny = lab_lighting({.light = directional_light({0, 0, 65536})});
+    shiny.specular_k = same_k(Q15{100});
+    EXPECT_FALSE(light_terms(shiny, {0, 0, q16(3)}, {0, 0, 0}).directional_diffuse);
+    Lighting far = lab_lighting({.light = directional_light({0, 0, 65536})});
+    far.distance_k = Q16{65536};
+    EXPECT_FALSE(light_terms(far, {0, 0, q16(3)}, {0, 0, 0}).directional_diffuse);
 }
 
 } // namespace

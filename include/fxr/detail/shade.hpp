@@ -16,6 +16,7 @@
 #include <fxr/config.hpp>
 #include <fxr/scene.hpp>
 #include <fxr/vec.hpp>
+#include <fxr/detail/wide_multiply.hpp>
 
 FXR_BEGIN_NAMESPACE
 
@@ -53,14 +54,41 @@ struct LightTerms {
     bool distance;                                    // (6.10) on
     std::int32_t distance_k_q16;                      // k
     std::int32_t reference_q16;                       // r0 + k, > 0 when distance is on
+    // The bench's case, which shade_q8 evaluates inline: one channel, no specular, no distance
+    // term, every light directional with Ii kd below 2^16 (always, for lighting in range).
+    bool directional_diffuse;
 };
 // `eye` and `view_point` are the camera's O and G (for V, r and r0).
 LightTerms light_terms(const Lighting& lighting, const Vec3q16& eye, const Vec3q16& view_point);
 
 // The model at `point` with unit normal `normal`: every channel in use, before the range policy.
 // A zero normal (a degenerate face) gives the ambient term alone, a light at the point none of its
-// terms.
-Shade shade_q8(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point);
+// terms. Out of line, for every case; shade_q8 below gives the same values.
+Shade shade_q8_general(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point);
+
+// A directional light's diffuse term Ii kd max(0, L.N), Q8.8, rounded as shade_q8_general rounds
+// it: (Ii kd L.N + 2^27) >> 28 with L.N in Q2.28. For a unit normal 0 < L.N < 2^29 and, with
+// Ii kd < 2^16 (LightTerms::directional_diffuse), the product fits 32-bit words when L.N is split
+// as c_high 2^14 + c_low: floor((d c + 2^27) / 2^28) = (d c_high + ((d c_low + 2^27) >> 14)) >> 14,
+// d c_high < 2^31 and the sum below 2^32. Other normals (not unit) take the 64-bit product.
+inline std::int32_t directional_diffuse_q8(const LightTerm& light, const Vec3q14& normal) {
+    const std::int64_t cos_q28 = dot64(light.direction, normal);
+    if (cos_q28 <= 0) return 0;
+    const auto diffuse_q8 = static_cast<std::uint32_t>(light.diffuse_q8[0]);
+    if (cos_q28 >= (std::int64_t{1} << 29)) return static_cast<std::int32_t>((diffuse_q8 * cos_q28 + (std::int64_t{1} << 27)) >> 28);
+    const auto cos = static_cast<std::uint32_t>(cos_q28);
+    const std::uint32_t low = (diffuse_q8 * (cos & 0x3FFFu) + (1u << 27)) >> 14;
+    return static_cast<std::int32_t>((diffuse_q8 * (cos >> 14) + low) >> 14);
+}
+
+// The model as shade_q8_general evaluates it, the bench's case (directional_diffuse) inline: the
+// ambient term plus each light's diffuse term.
+inline Shade shade_q8(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point) {
+    if (!terms.directional_diffuse) return shade_q8_general(terms, normal, point);
+    std::int32_t sum_q8 = terms.ambient_q8[0];
+    for (int i = 0; i < terms.light_count; ++i) sum_q8 += directional_diffuse_q8(terms.lights[static_cast<std::size_t>(i)], normal);
+    return {{sum_q8, 0, 0}};
+}
 
 inline constexpr std::uint16_t kMaxIntensityQ8 = 255 << 8;  // level 255 exactly: the clamp policy
 
