@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <random>
 
 #include <fxr/detail/view.hpp>
 #include <fxr/detail/cull.hpp>
@@ -72,6 +74,35 @@ double rounding_bound_area2(const RasterVertex& a, const RasterVertex& b, const 
     };
     const double perimeter = length_px(a, b) + length_px(b, c) + length_px(c, a);
     return 2 * kSub * kSub * perimeter / 2 * std::sqrt(2.0) / (2 * kSub);  // area2: 2 kSub^2 per px^2
+}
+
+// The scene test in 32-bit words (the M0+'s, positive_dot_words) against the 64-bit dot product:
+// random normals over the whole Q1.14 range and differences over the whole +-2^27, the extremes,
+// and dot products of exactly 0 and +-1 (where only the low words decide).
+TEST(Cull, SceneTestInWordsMatchesWideProduct) {
+    std::mt19937_64 rng(1729);
+    std::uniform_int_distribution<int> normal(-32768, 32767), small(-3, 3);
+    std::uniform_int_distribution<std::int32_t> difference(-(1 << 27), 1 << 27);
+    const auto check = [](const Vec3q14& n, const Vec3q16& d) {
+        ASSERT_EQ(positive_dot_words(n, d), dot64(n, d) > 0) << n.x << " " << n.y << " " << n.z << " . " << d.x << " " << d.y << " " << d.z;
+    };
+    const auto i16 = [](int v) { return static_cast<std::int16_t>(v); };
+    for (int i = 0; i < 200000; ++i) {
+        const Vec3q14 n{i16(normal(rng)), i16(normal(rng)), i16(normal(rng))};
+        check(n, {difference(rng), difference(rng), difference(rng)});
+        // N.d = e for e in -3..3: d = (n.y k, -n.x k, 0) is orthogonal to n, and d.z = e / n.z where n.z = +-1.
+        const std::int32_t k = difference(rng) >> 15, e = small(rng);
+        const Vec3q14 m{i16(normal(rng)), i16(normal(rng)), i16(i % 2 == 0 ? 1 : -1)};
+        const Vec3q16 d{m.y * k, -m.x * k, m.z * e};
+        ASSERT_EQ(dot64(m, d), e);
+        check(m, d);
+    }
+    for (const std::int32_t c : {-(1 << 27), (1 << 27), -(1 << 13), (1 << 13) - 1, -1, 1, 0}) {
+        for (const int v : {-32768, 32767, -1, 1}) {
+            check({i16(v), i16(v), i16(v)}, {c, c, c});
+            check({i16(v), i16(-v - 1), i16(v)}, {c, c, -c});
+        }
+    }
 }
 
 class CullAgreement : public testing::TestWithParam<const char*> {};

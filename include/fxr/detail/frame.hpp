@@ -47,6 +47,8 @@ struct Frame {
     bool perspective;              // perspective-correct interpolation of the attributes
     std::int32_t one_minus_near_over_far_q30;  // for perspective-correct weights, Q2.30
     std::uint32_t* drawn_faces;    // wire: the faces drawn whole (FrameScratch), or null
+    bool intensity_attribute;      // one-channel Gouraud, not perspective-correct: the one attribute
+                                   // of a corner lit from the front is the scratch's intensity
 };
 
 inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, const LightTerms& light,
@@ -60,7 +62,8 @@ inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch
         kOneQ30 - floor_div(std::int64_t{view.near_q16} << kQ30, std::int64_t{view.far_q16}));
     const bool shared_edges = scene.mode == ShadeMode::wire && !body.neighbours.empty() && !scratch.drawn_faces.empty();
     return {body,       scene, scratch, light, view, scale_q16, channels, attributes, uses_point, scene.perspective_correct && attributes > 0,
-            one_minus, shared_edges ? scratch.drawn_faces.data() : nullptr};
+            one_minus, shared_edges ? scratch.drawn_faces.data() : nullptr,
+            scene.mode == ShadeMode::gouraud && channels == 1 && !(kWithPerspective && scene.perspective_correct)};
 }
 
 // The largest channel value of the model over the body: at the vertices (Gouraud, Phong) or at the
@@ -289,6 +292,15 @@ inline Verdict clip_face(const Frame& f, std::size_t i, bool lit_back, FacePolyg
     return Verdict::clipped;
 }
 
+// The attributes of a whole face's corners at `vertex` (vertex_attributes, weighted where the
+// interpolation is perspective-correct).
+inline void corner_attributes(const Frame& f, const std::uint32_t (&vertex)[3], bool lit_back, FacePolygon& polygon) {
+    for (int k = 0; k < 3; ++k) {
+        vertex_attributes(f, vertex[k], lit_back, polygon.corners[k].attribute);
+        if (kWithPerspective && f.perspective) weight_attributes(f, f.scratch.screen[vertex[k]], polygon.corners[k]);
+    }
+}
+
 inline bool corners_drawable(const Frame& f, const Triangle& t) {
     const ScreenVertex* const s = f.scratch.screen.data();
     return s[t.a].drawable && s[t.b].drawable && s[t.c].drawable;
@@ -320,9 +332,11 @@ template <bool kAttributes = true>
     if (polygon.back && !draw_from_behind(f, i, behind)) return Verdict::culled;
     if (kAttributes && f.attributes > 0) {
         const bool lit_back = polygon.back && two_sided(f, i);
-        for (int k = 0; k < 3; ++k) {
-            vertex_attributes(f, vertex[k], lit_back, polygon.corners[k].attribute);
-            if (kWithPerspective && f.perspective) weight_attributes(f, f.scratch.screen[vertex[k]], polygon.corners[k]);
+        if (f.intensity_attribute && !lit_back) {  // the common case inline: straight from the scratch
+            const std::uint16_t* const intensity = f.scratch.intensity_q8.data();
+            for (int k = 0; k < 3; ++k) polygon.corners[k].attribute[0] = raster_intensity(intensity[vertex[k]]);
+        } else {
+            corner_attributes(f, vertex, lit_back, polygon);
         }
     }
     if (polygon.back) face_the_viewer(polygon);
@@ -502,13 +516,15 @@ Status render(const Body& body, const Scene& scene, const FrameScratch& scratch,
     const RowRange rows = rows_held(target);
     if (rows.begin < 0 || !holds_rows(target, rows.end - rows.begin)) return Status::storage_too_small;
     const Frame frame = make_frame(body, scene, scratch, light, view, scale_q16);
+    RenderStats counted = stats;  // a local: no reference to follow for each face's count
     for (std::size_t i = 0; i < body.triangles.size(); ++i) {
         FacePolygon polygon;
         const Verdict verdict = classify(frame, i, polygon);
-        count(stats, verdict);
+        count(counted, verdict);
         note_drawn_whole(frame, i, verdict);
         if (is_drawn(verdict)) draw(target, frame, i, polygon, verdict);
     }
+    stats = counted;
     return Status::ok;
 }
 
