@@ -19,7 +19,7 @@ constexpr std::int64_t eye_in_plane(const Vec3q14& normal, const Vec3q16& point_
 }
 
 // Whether N.d > 0, exactly, from 32-bit products, for |N_i| <= 2^15 and |d_i| <= 2^27 (d = O - V1
-// with the eye within the scene's 1024 units and the body placed in [-1,1]). With d_i = h_i 2^13 +
+// with the eye and the face within the scene's +-1024 units, kMaxSceneQ16). With d_i = h_i 2^13 +
 // l_i, 0 <= l_i < 2^13: N.d = 2^13 H + L, H = sum N_i h_i (|H| <= 3 2^29), L = sum N_i l_i (|L| <
 // 3 2^28), i.e. 2^13 (H + floor(L / 2^13)) + (L mod 2^13): positive where the bracket is, or where
 // it is zero and L mod 2^13 is not. For CPUs without a 32 x 32 -> 64-bit multiply (eye_in_plane
