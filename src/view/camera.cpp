@@ -45,6 +45,17 @@ std::int64_t fitted_focal_q16(const Vec3q16& eye, const Bounds& bounds, std::int
 // sin(angle between the view direction and view-up) must be at least 2^-16 (0.00087 degrees).
 constexpr std::int64_t kMinCrossQ60 = std::int64_t{1} << 44;
 
+// small_quotient(n, s) for s.d >= 2 (s.bits - 1 in [1, 30]): n's top bits formed from its two
+// words by 32-bit shifts, which the compiler's 64-bit shift by a variable amount is twice of.
+std::uint32_t quotient_of_words(std::uint64_t n, const SmallQuotientDivisor& s) {
+    const int shift = s.bits - 1;
+    const auto low = static_cast<std::uint32_t>(n), high = static_cast<std::uint32_t>(n >> 32);
+    const std::uint32_t top = (low >> shift) | (high << (32 - shift));  // n < 2^31 d: below 2^32
+    auto q = static_cast<std::uint32_t>(umul_wide(top, s.reciprocal) >> 32);
+    for (std::uint32_t remainder = low - q * s.d; remainder >= s.d; remainder -= s.d) ++q;
+    return q;
+}
+
 } // namespace
 
 Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& view) {
@@ -110,6 +121,9 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
 
 Vec3q16 to_view_space(const View& view, const Vec3q16& p) {
     const Vec3q16 d = p - view.eye;  // both within 1024 units
+    if constexpr (!kNativeWideMultiply) {
+        return {view_coordinate_words(view.right, d), view_coordinate_words(view.up, d), view_coordinate_words(view.forward, d)};
+    }
     // Q2.30 x Q16.16 summed three times stays below 2^59; back to Q16.16 with rounding.
     return {static_cast<std::int32_t>(shift_round_bounded(dot64(view.right, d), kQ30)),
             static_cast<std::int32_t>(shift_round_bounded(dot64(view.up, d), kQ30)),
@@ -122,33 +136,47 @@ ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
     // No 64-bit division per vertex: the guard band is a product compared, the depth's
     // (z - n) / (f - n) goes through the view's divisor of the span, and the three quotients by z
     // (x', y', the depth) share one SmallQuotientDivisor of z, each exact.
-    // Guard band: |x| * f <= z * kGuardPx, so that 24.8 stays below 2^22: the product compared
-    // exactly in two 32 x 32-bit multiplications (|x| f can pass 2^64; z kGuardPx 2^16 is below
-    // 2^56). After it, |x| * f <= 2^56 as the projection below needs.
-    const std::uint32_t farthest = abs_u32(v.x) > abs_u32(v.y) ? abs_u32(v.x) : abs_u32(v.y);
-    if (!product_at_most(farthest, static_cast<std::uint64_t>(view.focal_q16),
-                         static_cast<std::uint64_t>(v.z) * kGuardPx * kOneQ16)) {
-        return out;
+    // Guard band: |c| * f <= z * kGuardPx for c = x and y, so that 24.8 stays below 2^22; the
+    // bound z kGuardPx 2^16 is below 2^60. With f below 2^32 (any view but the narrowest) |c| f is
+    // one 32 x 32-bit product, compared as it is; otherwise it can pass 2^64 and product_at_most
+    // compares it exactly first. After it, |c| * f <= 2^60, the product modulo 2^64 is the product.
+    const auto z = static_cast<std::uint32_t>(v.z);
+    const std::uint64_t bound = std::uint64_t{z} * kGuardPx * kOneQ16;
+    const auto focal = static_cast<std::uint64_t>(view.focal_q16);
+    const auto focal_low = static_cast<std::uint32_t>(focal), focal_high = static_cast<std::uint32_t>(focal >> 32);
+    const std::uint32_t x_magnitude = abs_u32(v.x), y_magnitude = abs_u32(v.y);
+    std::uint64_t x_scaled = 0, y_scaled = 0;  // |x| f, |y| f: Q32.32
+    if (focal_high == 0) {
+        x_scaled = umul_wide(x_magnitude, focal_low);
+        y_scaled = umul_wide(y_magnitude, focal_low);
+    } else {
+        if (!product_at_most(x_magnitude, focal, bound) || !product_at_most(y_magnitude, focal, bound)) return out;
+        x_scaled = umul_wide(x_magnitude, focal_low) + (std::uint64_t{x_magnitude * focal_high} << 32);
+        y_scaled = umul_wide(y_magnitude, focal_low) + (std::uint64_t{y_magnitude * focal_high} << 32);
     }
-    // z < 2^28 (points within 2048 sqrt(3) units of the eye): below small_quotient's 2^30.
-    const SmallQuotientDivisor by_z = make_small_quotient_divisor(static_cast<std::uint32_t>(v.z));
+    if (x_scaled > bound || y_scaled > bound) return out;
+    // z < 2^28 (points within 2048 sqrt(3) units of the eye).
+    const SmallQuotientDivisor by_z = make_small_quotient_divisor_estimate(z);
     // x' = x * f / z (exercise 5), from Q16.16 * Q16.16 / Q16.16 to 24.8: x f / (256 z) rounded
     // half away from zero, floor((|x f| + 128 z) / 256) / z floored (nested floors are one); the
     // quotient is at most kGuardPx * 256 = 2^21.
-    const auto screen_q8 = [&](std::int32_t c) {
-        const std::uint64_t magnitude = abs_u64(mul_64_by_32(view.focal_q16, c));
-        const auto q = static_cast<std::int32_t>(small_quotient((magnitude + std::uint64_t{128} * by_z.d) >> 8, by_z));
+    const auto screen_q8 = [&](std::uint64_t scaled, std::int32_t c) {
+        const auto q = static_cast<std::int32_t>(quotient_of_words((scaled + std::uint64_t{128} * z) >> 8, by_z));
         return c < 0 ? -q : q;
     };
-    out.x_q8 = view.centre_x_q8 + screen_q8(v.x);
-    out.y_q8 = view.centre_y_q8 - screen_q8(v.y);
+    out.x_q8 = view.centre_x_q8 + screen_q8(x_scaled, v.x);
+    out.y_q8 = view.centre_y_q8 - screen_q8(y_scaled, v.y);
     // depth = (1/n - 1/z) / (1/n - 1/f) = (z - n)/(f - n) * f/z, each factor in [0, 1].
-    const std::int32_t z = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
-    // (z - n) 2^30 / (f - n) <= 2^30, since z - n <= f - n.
-    const std::uint64_t along_q30 = small_quotient(std::uint64_t{static_cast<std::uint32_t>(z - view.near_q16)} << kQ30, view.depth_span);
-    const std::uint64_t along_far = umul_wide(static_cast<std::uint32_t>(along_q30), static_cast<std::uint32_t>(view.far_q16));  // < 2^59, / z <= 2^30
-    const SmallQuotientDivisor by_clamped_z = z == v.z ? by_z : make_small_quotient_divisor(static_cast<std::uint32_t>(z));
-    out.depth_q30 = static_cast<std::int32_t>(small_quotient(along_far, by_clamped_z));
+    const std::int32_t clamped = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
+    // (z - n) 2^30 / (f - n) <= 2^30, since z - n <= f - n < 2^bits: its top bits for the divisor,
+    // (z - n) 2^30 / 2^(bits - 1), are (z - n) 2^(31 - bits), and its low word (z - n) 2^30.
+    const auto along = static_cast<std::uint32_t>(clamped - view.near_q16);
+    const SmallQuotientDivisor& span = view.depth_span;
+    auto along_q30 = static_cast<std::uint32_t>(umul_wide(along << (31 - span.bits), span.reciprocal) >> 32);
+    for (std::uint32_t remainder = (along << kQ30) - along_q30 * span.d; remainder >= span.d; remainder -= span.d) ++along_q30;
+    const std::uint64_t along_far = umul_wide(along_q30, static_cast<std::uint32_t>(view.far_q16));  // < 2^59, / z <= 2^30
+    const auto clamped_z = static_cast<std::uint32_t>(clamped);
+    out.depth_q30 = static_cast<std::int32_t>(quotient_of_words(along_far, clamped_z == z ? by_z : make_small_quotient_divisor_estimate(clamped_z)));
     out.drawable = true;
     return out;
 }

@@ -2,8 +2,14 @@
 // gluLookAt + gluPerspective evaluated in double.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <climits>
 #include <cmath>
+#include <cstdint>
+#include <initializer_list>
 #include <random>
+#include <vector>
 
 #include <fxr/detail/view.hpp>
 #include <fxr/fixed.hpp>
@@ -223,6 +229,156 @@ TEST(SmallQuotientDivisor, IsTheExactFloorOfTheDivision) {
                 ASSERT_EQ(small_quotient(a << 30, s), (a << 30) / d) << a << " 2^30 / " << d;
             }
         }
+    }
+}
+
+// The estimated reciprocal is floor((2^63 - 1) / d) or at most 3 below, over the whole range of d
+// (its ends, the ends of each step of d's top 16 bits, and random); with it small_quotient is still
+// the exact floor, for every bit length of d up to 28 and numerators up to 2^31 d.
+TEST(SmallQuotientDivisor, EstimatedReciprocalGivesTheExactFloorToo) {
+    std::mt19937_64 random(32);
+    std::uint64_t worst = 0;
+    for (int trial = 0; trial < 100000; ++trial) {
+        const std::uint64_t step = (std::uint64_t{1} << 15) + random() % (std::uint64_t{1} << 15);
+        const std::uint64_t choices[] = {std::uint64_t{1} << 31, 0xFFFFFFFF, step << 16, (step << 16) + 0xFFFF,
+                                         (std::uint64_t{1} << 31) + random() % (std::uint64_t{1} << 31)};
+        const auto d = static_cast<std::uint32_t>(choices[trial % 5]);
+        const std::uint64_t exact = ((std::uint64_t{1} << 63) - 1) / d;
+        const std::uint32_t estimate = reciprocal_digits_estimate(d);
+        ASSERT_LE(estimate, exact) << d;
+        ASSERT_GE(std::uint64_t{estimate} + 3, exact) << d;
+        worst = std::max(worst, exact - estimate);
+    }
+    EXPECT_GE(worst, 1u);  // the estimate is not the exact value throughout (else the test tests less)
+    for (int bits = 2; bits <= 28; ++bits) {
+        for (int trial = 0; trial < 200; ++trial) {
+            const std::uint64_t low = std::uint64_t{1} << (bits - 1);
+            const auto d = static_cast<std::uint32_t>(trial == 0 ? low : trial == 1 ? 2 * low - 1 : low + random() % low);
+            const SmallQuotientDivisor s = make_small_quotient_divisor_estimate(d);
+            const std::uint64_t bound = (std::uint64_t{1} << 31) * d;  // n < bound
+            for (const std::uint64_t n : {std::uint64_t{0}, std::uint64_t{d} - 1, std::uint64_t{d}, bound - 1, bound - d, random() % bound,
+                                          (random() % (std::uint64_t{1} << 31)) * d, (random() % (std::uint64_t{1} << 31)) * d - 1}) {
+                ASSERT_EQ(small_quotient(n, s), n / d) << n << " / " << d;
+            }
+        }
+    }
+}
+
+// project_view_point against its definition in exact integer arithmetic (64-bit divisions): a
+// point nearer than kNearMinQ16, or with |x| f or |y| f above z kGuardPx 2^16, is not drawable;
+// x' = floor((|x| f + 128 z) / (256 z)) with x's sign, y' alike, and the depth
+// floor(floor((z' - n) 2^30 / (f - n)) f / z') with z' = z clamped to [n, f]. Views of every focal
+// length the view allows (below and above 2^32, which take different paths), depth ranges from
+// the narrowest to 2^28; view points random over the whole range and at the edges: the near
+// plane, the guard band's bound, the depth range's ends.
+ScreenVertex exact_projection(const View& view, const Vec3q16& v) {
+    if (v.z < kNearMinQ16) return {0, 0, 0, false};
+    const auto z = static_cast<std::uint64_t>(v.z), focal = static_cast<std::uint64_t>(view.focal_q16);
+    const std::uint64_t bound = z << 29;  // z kGuardPx 2^16
+    const auto within = [&](std::uint64_t m) { return m == 0 || focal <= bound / m; };  // m f <= bound
+    const std::uint64_t x_magnitude = abs_u32(v.x), y_magnitude = abs_u32(v.y);
+    if (!within(x_magnitude) || !within(y_magnitude)) return {0, 0, 0, false};
+    const auto screen = [&](std::uint64_t m, std::int32_t c) {
+        const auto q = static_cast<std::int32_t>((m * focal + 128 * z) / (256 * z));
+        return c < 0 ? -q : q;
+    };
+    const std::int64_t clamped = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
+    const auto along_q30 = static_cast<std::uint64_t>(((clamped - view.near_q16) << 30) / (view.far_q16 - view.near_q16));
+    const auto depth = static_cast<std::int32_t>(along_q30 * static_cast<std::uint64_t>(view.far_q16) / static_cast<std::uint64_t>(clamped));
+    return {view.centre_x_q8 + screen(x_magnitude, v.x), view.centre_y_q8 - screen(y_magnitude, v.y), depth, true};
+}
+
+TEST(Camera, ProjectionIsTheExactFloorOfItsDefinition) {
+    std::mt19937_64 random(57);
+    const auto in = [&](std::int64_t lo, std::int64_t hi) {  // uniform in [lo, hi]
+        return lo + static_cast<std::int64_t>(random() % static_cast<std::uint64_t>(hi - lo + 1));
+    };
+    const auto log_uniform = [&](std::int64_t lo, std::int64_t hi) {  // every bit length alike
+        const int bits = static_cast<int>(in(bit_length(static_cast<std::uint64_t>(lo)), bit_length(static_cast<std::uint64_t>(hi))));
+        const std::int64_t top = std::int64_t{1} << (bits - 1);
+        return std::clamp(in(top, 2 * top - 1), lo, hi);
+    };
+    constexpr std::int64_t kMaxFocal = ((std::int64_t{1} << 31) - 1) << kQ16;  // make_view's narrowest
+    std::vector<View> views;
+    for (const Camera& camera : {Camera{q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)},
+                                 Camera{q16(1.25, -0.75, 2.5), q16(0.1, 0.2, -0.3), q16(0.2, 1, 0.1), Projection::field_of_view(Q16{kMinFovQ16})},
+                                 Camera{q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), Projection::field_of_view(Q16{179 << 16})}}) {
+        views.push_back(make(camera));
+    }
+    for (int i = 0; i < 40; ++i) {  // the same view with other focal lengths and depth ranges
+        View view = views[0];
+        view.focal_q16 = i < 4 ? std::array<std::int64_t, 4>{1, 0xFFFFFFFF, std::int64_t{1} << 32, kMaxFocal}[static_cast<std::size_t>(i)] : log_uniform(1, kMaxFocal);
+        view.near_q16 = static_cast<std::int32_t>(log_uniform(kNearMinQ16, std::int64_t{1} << 27));
+        view.far_q16 = static_cast<std::int32_t>(in(view.near_q16 + kNearMinQ16, std::int64_t{1} << 28));
+        view.depth_span = make_small_quotient_divisor(static_cast<std::uint32_t>(view.far_q16 - view.near_q16));
+        views.push_back(view);
+    }
+    int drawable = 0, checked = 0;
+    for (const View& view : views) {
+        const auto focal = static_cast<std::uint64_t>(view.focal_q16);
+        for (int trial = 0; trial < 1500; ++trial) {
+            std::int32_t z = 0;
+            switch (trial % 6) {
+                case 0: z = static_cast<std::int32_t>(in(kNearMinQ16 - 2, kNearMinQ16 + 2)); break;
+                case 1: z = static_cast<std::int32_t>(in(view.near_q16 - 1, view.near_q16 + 1)); break;
+                case 2: z = static_cast<std::int32_t>(in(view.far_q16 - 1, view.far_q16 + 1)); break;
+                default: z = static_cast<std::int32_t>(log_uniform(1, (std::int64_t{1} << 28) - 1)); break;
+            }
+            z = std::max(z, 1);
+            // The guard band's largest |c|, floor(z 2^29 / f) (beyond int32 for a short focal length).
+            const std::int64_t edge = std::min<std::int64_t>(static_cast<std::int64_t>((static_cast<std::uint64_t>(z) << 29) / focal), INT32_MAX);
+            const auto coordinate = [&] {
+                std::int64_t c = 0;
+                switch (random() % 4) {
+                    case 0: c = edge + in(-1, 1); break;
+                    case 1: c = log_uniform(1, std::max<std::int64_t>(edge, 1)); break;
+                    case 2: c = in(INT32_MIN, INT32_MAX); break;
+                    default: c = in(-2, 2); break;
+                }
+                c = std::clamp<std::int64_t>(c, INT32_MIN + 1, INT32_MAX);
+                return static_cast<std::int32_t>(random() % 2 ? c : -c);
+            };
+            const Vec3q16 v{coordinate(), coordinate(), z};
+            const ScreenVertex got = project_view_point(view, v), want = exact_projection(view, v);
+            ASSERT_EQ(got.drawable, want.drawable) << v.x << " " << v.y << " " << v.z << " f " << view.focal_q16;
+            ASSERT_EQ(got.x_q8, want.x_q8) << v.x << " " << v.y << " " << v.z << " f " << view.focal_q16;
+            ASSERT_EQ(got.y_q8, want.y_q8) << v.x << " " << v.y << " " << v.z << " f " << view.focal_q16;
+            ASSERT_EQ(got.depth_q30, want.depth_q30) << v.x << " " << v.y << " " << v.z << " f " << view.focal_q16;
+            drawable += want.drawable ? 1 : 0;
+            ++checked;
+        }
+    }
+    // Both outcomes well represented.
+    EXPECT_GT(drawable, checked / 4);
+    EXPECT_LT(drawable, checked * 3 / 4);
+}
+
+// The view coordinate in 32-bit words (what the M0+ runs) is the 64-bit form's value, for axes of
+// every direction and length up to 2^31 and offsets up to 2^27 (random, at the ends of both
+// ranges, and on the rounding ties), positive and negative.
+TEST(Camera, ViewCoordinateInWordsIsTheRoundedDotProduct) {
+    std::mt19937_64 random(58);
+    const auto pick = [&](std::int64_t limit, std::initializer_list<std::int64_t> edges) {
+        const auto count = static_cast<std::uint64_t>(edges.size());
+        const std::uint64_t choice = random() % (count + 2);
+        if (choice < count) return static_cast<std::int32_t>(edges.begin()[choice]);
+        const std::int64_t bound = choice == count ? limit : std::min(limit, std::int64_t{1} << (random() % 32));
+        return static_cast<std::int32_t>(static_cast<std::int64_t>(random() % static_cast<std::uint64_t>(2 * bound + 1)) - bound);
+    };
+    constexpr std::int64_t kAxis = INT32_MAX, kOffset = std::int64_t{1} << 27;
+    for (int trial = 0; trial < 200000; ++trial) {
+        const auto axis_component = [&] { return pick(kAxis, {INT32_MIN, INT32_MAX, 1 << 30, -(1 << 30), 0, 0xFFFF, -0x10000}); };
+        const auto offset_component = [&] { return pick(kOffset, {1 << 27, -(1 << 27), 0, 0x3FFF, -0x4000, 1}); };
+        const Vec3q30 axis{axis_component(), axis_component(), axis_component()};
+        Vec3q16 d{offset_component(), offset_component(), offset_component()};
+        if (trial % 8 == 0) {  // a tie: axis = (2^k, 0, 0), d.x an odd multiple of 2^(29 - k)
+            const int k = 2 + static_cast<int>(random() % 28);  // the odd factor below 2^(k-2): |d.x| <= 2^27
+            const Vec3q30 tie_axis{std::int32_t{1} << k, 0, 0};
+            d.x = static_cast<std::int32_t>((2 * (random() % (std::uint64_t{1} << (k < 3 ? 0 : k - 3))) + 1) << (29 - k)) * (random() % 2 ? 1 : -1);
+            ASSERT_EQ(view_coordinate_words(tie_axis, d), shift_round_bounded(dot64(tie_axis, d), kQ30)) << k << " " << d.x;
+        }
+        ASSERT_EQ(view_coordinate_words(axis, d), shift_round_bounded(dot64(axis, d), kQ30))
+            << axis.x << " " << axis.y << " " << axis.z << " . " << d.x << " " << d.y << " " << d.z;
     }
 }
 

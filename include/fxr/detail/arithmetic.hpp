@@ -190,6 +190,30 @@ constexpr std::uint32_t small_quotient(std::uint64_t n, const SmallQuotientDivis
     return q;
 }
 
+// floor((2^63 - 1) / d) or at most 3 below it, for d in [2^31, 2^32), with one 32-bit division
+// (where reciprocal_digits_portable has two and loops of 64-bit corrections): r0 = (2^32 - 1) /
+// ((d >> 16) + 1) 2^15, below 2^63 / d by a relative e < 3 2^-16, and the series 2^63 / d =
+// r0 (1 + e + e^2 + e^3 ...) to its third term, e = (2^63 - r0 d) / 2^63 from one product; each
+// term floored, the tail r0 e^3 below 2^-11: the sum falls short of 2^63 / d by less than 3 and
+// is below it (so at most floor((2^63 - 1) / d)).
+constexpr std::uint32_t reciprocal_digits_estimate(std::uint32_t d) {
+    const std::uint32_t r0 = (0xFFFFFFFFu / ((d >> 16) + 1)) << 15;             // in [2^31 - 2^15, 2^32)
+    const std::uint64_t shortfall = (std::uint64_t{1} << 63) - umul_wide(d, r0);  // 2^63 e, below 2^49
+    const auto shortfall_high = static_cast<std::uint32_t>(shortfall >> 17);      // 2^46 e
+    const auto first = static_cast<std::uint32_t>(umul_wide(r0, shortfall_high) >> 46);     // r0 e < 2^18
+    const auto second = static_cast<std::uint32_t>(umul_wide(first, shortfall_high) >> 46);  // r0 e^2 < 10
+    return r0 + first + second;
+}
+
+// A SmallQuotientDivisor of d in [2, 2^28) by reciprocal_digits_estimate, for a divisor used a few
+// times: small_quotient's estimate then falls short by less than 3 + 3 n / 2^(31 + bits), below 6,
+// and the remainder it steps up by stays below 6 d < 2^31: still the exact floor, for n < 2^31 d.
+// The same quotients on every CPU.
+constexpr SmallQuotientDivisor make_small_quotient_divisor_estimate(std::uint32_t d) {
+    const auto bits = static_cast<int>(std::bit_width(d));
+    return {d, reciprocal_digits_estimate(d << (32 - bits)), bits};
+}
+
 // A divisor, possibly used several times. Where the CPU has no 64-bit divider (32-bit ARM: a
 // library call of some hundred cycles) it carries its reciprocal and each division is a few
 // multiplications; on 64-bit CPUs the native division. Both give the exact floor: bit-identical

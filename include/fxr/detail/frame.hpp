@@ -104,11 +104,16 @@ inline Status prepare_frame(const Body& body, const Scene& scene, const FrameScr
     scale_q16 = scene.mode == ShadeMode::wire || scene.lighting.range == RangePolicy::clamp
                     ? kOneQ16
                     : range_scale_q16(scene.lighting.range, peak_q8(body, light, scene.mode));
+    // The arrays' starts in locals: the calls could change what a span's start is read from.
+    const Vec3q16* const positions = body.positions.data();
+    ScreenVertex* const screen = scratch.screen.data();
+    for (std::size_t v = 0; v < vertices; ++v) screen[v] = project(view, positions[v]);
+    if (!gouraud) return Status::ok;
+    const Vec3q14* const normals = body.vertex_normals.data();
+    std::uint16_t* const intensity_q8 = scratch.intensity_q8.data();
     for (std::size_t v = 0; v < vertices; ++v) {
-        scratch.screen[v] = project(view, body.positions[v]);
-        if (!gouraud) continue;
-        const Shade shade = shade_q8(light, body.vertex_normals[v], body.positions[v]);
-        for (std::size_t c = 0; c < channels; ++c) scratch.intensity_q8[v * channels + c] = ranged_q8(shade.q8[c], scale_q16);
+        const Shade shade = shade_q8(light, normals[v], positions[v]);
+        for (std::size_t c = 0; c < channels; ++c) intensity_q8[v * channels + c] = ranged_q8(shade.q8[c], scale_q16);
     }
     return Status::ok;
 }

@@ -42,6 +42,38 @@ struct View {
 // not in [1/16, 180), a negative window), bad_frame_size.
 Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& view);
 
+// One view coordinate of d = p - O: round(axis . d / 2^30), halves away from zero, Q16.16, for an
+// axis of the basis (Q2.30, components in [-2^31, 2^31)) and |d's components| <= 2^27 (points
+// within 1024 units). In 32-bit words, for CPUs without a 32 x 32 -> 64-bit product
+// (wide_multiply.hpp), whose three 64-bit products and sums took some 200 instructions: with
+// axis components a = a_high 2^16 + a_low and d = d_high 2^14 + d_low (a_low < 2^16, d_low < 2^14,
+// |a_high| <= 2^15, |d_high| <= 2^13), the dot product is
+//   S = H 2^30 + A 2^16 + B 2^14 + L,  H = sum a_high d_high, A = sum a_high d_low,
+//                                      B = sum a_low d_high, L = sum a_low d_low,
+// twelve 32-bit products whose sums fit 32 bits (|H| < 3 2^28, |A|, |B| < 3 2^29, L < 3 2^30).
+// With A and B split at 2^14 and 2^16 and L at 2^30, S = 2^30 K + R, R in [0, 3 2^30), and
+// (S + 2^29 - [S < 0]) / 2^30 floored (shift_round_bounded) is K + (R + 2^29 - [S < 0]) / 2^30;
+// S < 0 when its floor K + R / 2^30 is. The exact value of the 64-bit form, on every CPU.
+constexpr std::int32_t view_coordinate_words(const Vec3q30& axis, const Vec3q16& d) {
+    std::int32_t high = 0, high_by_low = 0, low_by_high = 0;
+    std::uint32_t low = 0;
+    const auto add = [&](std::int32_t a, std::int32_t c) {
+        const std::int32_t a_high = a >> 16, a_low = a & 0xFFFF, c_high = c >> 14, c_low = c & 0x3FFF;
+        high += a_high * c_high;
+        high_by_low += a_high * c_low;
+        low_by_high += a_low * c_high;
+        low += static_cast<std::uint32_t>(a_low * c_low);
+    };
+    add(axis.x, d.x);
+    add(axis.y, d.y);
+    add(axis.z, d.z);
+    const std::int32_t whole = high + (high_by_low >> 14) + (low_by_high >> 16) + static_cast<std::int32_t>(low >> 30);
+    const std::uint32_t rest = ((static_cast<std::uint32_t>(high_by_low) & 0x3FFF) << 16) +
+                               ((static_cast<std::uint32_t>(low_by_high) & 0xFFFF) << 14) + (low & 0x3FFFFFFF);
+    const std::uint32_t negative = whole + static_cast<std::int32_t>(rest >> 30) < 0 ? 1u : 0u;
+    return whole + static_cast<std::int32_t>((rest + (1u << 29) - negative) >> 30);
+}
+
 // View-space coordinates of a scene point, Q16.16: rotation of p - O by the view basis.
 Vec3q16 to_view_space(const View& view, const Vec3q16& p);
 
