@@ -45,8 +45,9 @@ std::int64_t fitted_focal_q16(const Vec3q16& eye, const Bounds& bounds, std::int
 // sin(angle between the view direction and view-up) must be at least 2^-16 (0.00087 degrees).
 constexpr std::int64_t kMinCrossQ60 = std::int64_t{1} << 44;
 
-// small_quotient(n, s) for s.d >= 2 (s.bits - 1 in [1, 30]): n's top bits formed from its two
-// words by 32-bit shifts, which the compiler's 64-bit shift by a variable amount is twice of.
+// small_quotient(n, s) for s.d >= 2 (s.bits - 1 in [1, 30]), n's top bits formed from its two
+// words by 32-bit shifts: the compiler's 64-bit shift by a variable amount takes twice the
+// instructions, not knowing the amount below 32.
 std::uint32_t quotient_of_words(std::uint64_t n, const SmallQuotientDivisor& s) {
     const int shift = s.bits - 1;
     const auto low = static_cast<std::uint32_t>(n), high = static_cast<std::uint32_t>(n >> 32);

@@ -45,7 +45,8 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
 // One view coordinate of d = p - O: round(axis . d / 2^30), halves away from zero, Q16.16, for an
 // axis of the basis (Q2.30, components in [-2^31, 2^31)) and |d's components| <= 2^27 (points
 // within 1024 units). In 32-bit words, for CPUs without a 32 x 32 -> 64-bit product
-// (wide_multiply.hpp), whose three 64-bit products and sums took some 200 instructions: with
+// (wide_multiply.hpp: the M0+, where the 64-bit form of the three coordinates took some 440
+// instructions a point, these some 300): with
 // axis components a = a_high 2^16 + a_low and d = d_high 2^14 + d_low (a_low < 2^16, d_low < 2^14,
 // |a_high| <= 2^15, |d_high| <= 2^13), the dot product is
 //   S = H 2^30 + A 2^16 + B 2^14 + L,  H = sum a_high d_high, A = sum a_high d_low,
