@@ -26,6 +26,7 @@ endfunction()
 add_executable(fxr_core_tests
     unit/fixed_test.cpp
     unit/normalize_test.cpp
+    unit/directional_phong_test.cpp
     unit/decimal_test.cpp
     unit/obj_parse_test.cpp
     unit/polygon_test.cpp

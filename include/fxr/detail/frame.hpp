@@ -47,6 +47,7 @@ struct Frame {
     bool perspective;              // perspective-correct interpolation of the attributes
     std::int32_t one_minus_near_over_far_q30;  // for perspective-correct weights, Q2.30
     std::uint32_t* drawn_faces;    // wire: the faces drawn whole (FrameScratch), or null
+    DirectionalTerms directional;  // Phong without the point: directional_phong.hpp's constants
 };
 
 inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, const LightTerms& light,
@@ -60,7 +61,8 @@ inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch
         kOneQ30 - floor_div(std::int64_t{view.near_q16} << kQ30, std::int64_t{view.far_q16}));
     const bool shared_edges = scene.mode == ShadeMode::wire && !body.neighbours.empty() && !scratch.drawn_faces.empty();
     return {body,       scene, scratch, light, view, scale_q16, channels, attributes, uses_point, scene.perspective_correct && attributes > 0,
-            one_minus, shared_edges ? scratch.drawn_faces.data() : nullptr};
+            one_minus, shared_edges ? scratch.drawn_faces.data() : nullptr,
+            scene.mode == ShadeMode::phong && !uses_point ? directional_terms(light, scale_q16) : DirectionalTerms{}};
 }
 
 // The largest channel value of the model over the body: at the vertices (Gouraud, Phong) or at the
@@ -394,12 +396,12 @@ void draw_polygon(Target& target, const Frame& f, std::size_t i, const FacePolyg
                 if (point) {
                     fill_polygon(target, f, polygon, PhongShader<true>{&f.light, f.range_scale_q16});
                 } else {
-                    fill_polygon(target, f, polygon, PhongShader<true, false>{&f.light, f.range_scale_q16});
+                    fill_polygon(target, f, polygon, DirectionalPhongShader<true>{{&f.light, f.range_scale_q16}, &f.directional});
                 }
             } else if (point) {
                 fill_polygon(target, f, polygon, PhongShader<false>{&f.light, f.range_scale_q16});
             } else {
-                fill_polygon(target, f, polygon, PhongShader<false, false>{&f.light, f.range_scale_q16});
+                fill_polygon(target, f, polygon, DirectionalPhongShader<false>{{&f.light, f.range_scale_q16}, &f.directional});
             }
         }
         break;

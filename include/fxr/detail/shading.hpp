@@ -9,6 +9,7 @@
 #include <fxr/color.hpp>
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
+#include <fxr/detail/directional_phong.hpp>
 #include <fxr/detail/shade.hpp>
 #include <fxr/detail/normalize.hpp>
 #include <fxr/detail/raster.hpp>
@@ -61,6 +62,28 @@ struct PhongShader {
             out.put_color(index, {level(0), level(1), level(2)});
         } else {
             out.put(index, level(0));
+        }
+    }
+};
+
+// Phong shading under directional lights with diffuse terms only (lighting_uses_point false):
+// directional_phong.hpp's levels from the frame's constants, and for the rare normal shorter than
+// 1/sqrt 2 (a face whose corner normals are over 90 degrees apart) or longer than sqrt 2, `general`.
+template <bool kRgb>
+struct DirectionalPhongShader {
+    static constexpr std::size_t kAttributes = kPhongNormalAttributes;
+    PhongShader<kRgb, false> general;
+    const DirectionalTerms* terms;
+
+    template <typename Writer>
+    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
+        std::array<std::uint8_t, kChannels> level;
+        if (!detail::directional_levels<kRgb ? kChannels : 1>(*terms, a[0], a[1], a[2], level)) {
+            general.shade(out, index, a);
+        } else if constexpr (kRgb) {
+            out.put_color(index, {level[0], level[1], level[2]});
+        } else {
+            out.put(index, level[0]);
         }
     }
 };
