@@ -1,7 +1,7 @@
 // The integer core against the float reference for the lighting beyond the lab's minimum (issue 5):
 // the specular term (6.8/6.9) over the range of n, the distance term (6.10), four RGB lights under
-// both range policies, Phong shading (6.5), perspective-correct interpolation on and off, and Phong
-// with the eye inside the body (near-plane clipping), on bunny and teddy at 240x240, each over 16
+// both range policies, Phong shading (6.5) under point and directional lights, perspective-correct
+// interpolation on and off, and Phong with the eye inside the body (near-plane clipping), on bunny and teddy at 240x240, each over 16
 // eyes orbiting the body (fxr compare --grid 16; the clipped case from one eye).
 //
 // The bounds are accuracy_test.cpp's (coverage, pixels that show another face, the shading of the
@@ -70,6 +70,27 @@ Lighting four_lights(RangePolicy range) {
     return lighting;
 }
 
+// Directional lights with diffuse terms only, the bench scene's kind: Phong's own pixel path
+// (directional_phong.hpp). One white sun from (1, 1, 1) (ka 0.12 as above: 0.3, the bench's,
+// is 76.496 in Q8.8 against the reference's tie 76.5); or two coloured suns whose sum exceeds 255.
+Lighting sun() {
+    Lighting lighting = Scene{}.lighting;
+    lighting.ambient_k = k15(0.12, 0.12, 0.12);
+    lighting.diffuse_k = k15(0.7, 0.7, 0.7);
+    lighting.lights[0] = directional_light(q16(1, 1, 1));
+    return lighting;
+}
+Lighting two_suns(RangePolicy range) {
+    Lighting lighting = sun();
+    lighting.rgb = true;
+    lighting.range = range;
+    lighting.diffuse_k = k15(0.8, 0.7, 0.75);
+    lighting.lights[0] = directional_light(q16(1, 1, 1), {255, 140, 60});
+    lighting.lights[1] = directional_light(q16(-1, 0.5, 2), {90, 200, 255});
+    lighting.light_count = 2;
+    return lighting;
+}
+
 // Shading bounds on the pixels that show the same face in both, thin faces and pixels lit at a
 // terminator left out (compare_command.hpp). The mean catches a bias of the rounding, which
 // within_1 lets through: measured at most 0.03 in every case without a bound of its own.
@@ -126,6 +147,8 @@ std::vector<LightingCase> cases() {
     all.push_back({"perspective_specular_n32_phong", ShadeMode::phong, specular(32), true});
     all.push_back({"perspective_rgb4_clamp_gouraud", ShadeMode::gouraud, four_lights(RangePolicy::clamp), true});
     all.push_back({"perspective_rgb4_clamp_phong", ShadeMode::phong, four_lights(RangePolicy::clamp), true});
+    all.push_back({"sun_phong", ShadeMode::phong, sun()});
+    all.push_back({"rgb_suns_frame_max_phong_perspective", ShadeMode::phong, two_suns(RangePolicy::frame_max), true, scaled});
     all.push_back({"inside_specular_n32_phong", ShadeMode::phong, specular(32), false, {}, true});
     all.push_back({"inside_rgb4_clamp_phong_perspective", ShadeMode::phong, four_lights(RangePolicy::clamp), true, {}, true});
     return all;

@@ -97,8 +97,8 @@ void expect_close(const Lighting& lighting, std::int32_t scale_q16) {
             ++total;
         }
     }
-    // Measured: worst 0.020, 0.029 and 0.017 (the general path's 0.008, 0.015, 0.010), 99.70 %,
-    // 99.45 % and 99.69 % equal, the mean lower by 0.003 to 0.005 levels than the general path's.
+    // Measured: worst 0.013, 0.026 and 0.017 (the general path's 0.008, 0.015, 0.010), 99.81 %,
+    // 99.70 % and 99.75 % equal, the means within 0.002 levels of the general path's.
     EXPECT_LE(worst, 0.05);
     EXPECT_LE(worst_general, 1);
     EXPECT_GE(equal, total - total / 100);

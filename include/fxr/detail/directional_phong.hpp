@@ -107,7 +107,7 @@ constexpr bool directional_levels(const DirectionalTerms& d, std::int32_t nx_q29
     const std::int32_t x = (nx_q29 + kHalf) >> 14, y = (ny_q29 + kHalf) >> 14, z = (nz_q29 + kHalf) >> 14;
     std::array<std::uint32_t, kCount> sum_q14;
     for (std::size_t c = 0; c < kCount; ++c) sum_q14[c] = d.ambient_q14[c];
-    std::uint32_t inverse_q15 = 0;  // 1/|n| (Q2.15, below 2^16), once a light reaches the pixel
+    std::uint32_t inverse_q15 = 0;  // 1/|n| (Q2.15 rounded, below 2^16), once a light reaches the pixel
     // Light l's terms added; false where n's length is out of range.
     const auto add_light = [&](std::size_t l) {
         // L.n, Q2.29 (|L.n| <= |L| |n|): a light behind the surface gives nothing.
@@ -118,10 +118,11 @@ constexpr bool directional_levels(const DirectionalTerms& d, std::int32_t nx_q29
             const std::uint32_t length_sq = static_cast<std::uint32_t>(x * x) + static_cast<std::uint32_t>(y * y) +
                                             static_cast<std::uint32_t>(z * z);
             if (length_sq < kDirectionalMinLengthSq || length_sq >= kDirectionalMaxLengthSq) return false;
-            inverse_q15 = directional_inverse_length_q30(length_sq) >> 15;
+            inverse_q15 = (directional_inverse_length_q30(length_sq) + (1u << 14)) >> 15;
         }
-        // L.n / |n|: Q.15 (below 2^15 |n|) times Q2.15, Q.30 -> Q1.15 rounded, at most 2^15 (1 + 2^-12).
-        const std::uint32_t cos_q15 = ((static_cast<std::uint32_t>(dot_q29) >> 14) * inverse_q15 + (1u << 14)) >> 15;
+        // L.n / |n|: Q.15 (rounded, below 2^15 |n|) times Q2.15, Q.30 -> Q1.15 rounded, at most
+        // 2^15 (1 + 2^-12).
+        const std::uint32_t cos_q15 = (((static_cast<std::uint32_t>(dot_q29) + (1u << 13)) >> 14) * inverse_q15 + (1u << 14)) >> 15;
         // K cos: Q8.8 times Q1.15, below 2^31.1 (unsigned), Q8.23 -> Q8.14; at most 8 such terms and
         // the ambient: below 2^26.
         for (std::size_t c = 0; c < kCount; ++c) sum_q14[c] += (d.diffuse_q8[l][c] * cos_q15) >> 9;
