@@ -49,6 +49,7 @@ struct Frame {
     std::uint32_t* drawn_faces;    // wire: the faces drawn whole (FrameScratch), or null
     bool intensity_attribute;      // one-channel Gouraud, not perspective-correct: the one attribute
                                    // of a corner lit from the front is the scratch's intensity
+    DirectionalTerms directional;  // Phong without the point: directional_phong.hpp's constants
 };
 
 inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, const LightTerms& light,
@@ -63,7 +64,8 @@ inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch
     const bool shared_edges = scene.mode == ShadeMode::wire && !body.neighbours.empty() && !scratch.drawn_faces.empty();
     return {body,       scene, scratch, light, view, scale_q16, channels, attributes, uses_point, scene.perspective_correct && attributes > 0,
             one_minus, shared_edges ? scratch.drawn_faces.data() : nullptr,
-            scene.mode == ShadeMode::gouraud && channels == 1 && !(kWithPerspective && scene.perspective_correct)};
+            scene.mode == ShadeMode::gouraud && channels == 1 && !(kWithPerspective && scene.perspective_correct),
+            scene.mode == ShadeMode::phong && !uses_point ? directional_terms(light, scale_q16) : DirectionalTerms{}};
 }
 
 // The largest channel value of the model over the body: at the vertices (Gouraud, Phong) or at the
@@ -413,12 +415,12 @@ void draw_polygon(Target& target, const Frame& f, std::size_t i, const FacePolyg
                 if (point) {
                     fill_polygon(target, f, polygon, PhongShader<true>{&f.light, f.range_scale_q16});
                 } else {
-                    fill_polygon(target, f, polygon, PhongShader<true, false>{&f.light, f.range_scale_q16});
+                    fill_polygon(target, f, polygon, DirectionalPhongShader<true>{{&f.light, f.range_scale_q16}, &f.directional});
                 }
             } else if (point) {
                 fill_polygon(target, f, polygon, PhongShader<false>{&f.light, f.range_scale_q16});
             } else {
-                fill_polygon(target, f, polygon, PhongShader<false, false>{&f.light, f.range_scale_q16});
+                fill_polygon(target, f, polygon, DirectionalPhongShader<false>{{&f.light, f.range_scale_q16}, &f.directional});
             }
         }
         break;
