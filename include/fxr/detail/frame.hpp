@@ -49,6 +49,8 @@ struct Frame {
     std::uint32_t* drawn_faces;    // wire: the faces drawn whole (FrameScratch), or null
     bool intensity_attribute;      // one-channel Gouraud, not perspective-correct: the one attribute
                                    // of a corner lit from the front is the scratch's intensity
+    bool normal_attributes;        // Phong without the point, not perspective-correct: a corner lit
+                                   // from the front takes its vertex normal alone
     DirectionalTerms directional;  // Phong without the point: directional_phong.hpp's constants
 };
 
@@ -65,6 +67,7 @@ inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch
     return {body,       scene, scratch, light, view, scale_q16, channels, attributes, uses_point, scene.perspective_correct && attributes > 0,
             one_minus, shared_edges ? scratch.drawn_faces.data() : nullptr,
             scene.mode == ShadeMode::gouraud && channels == 1 && !(kWithPerspective && scene.perspective_correct),
+            scene.mode == ShadeMode::phong && !uses_point && !(kWithPerspective && scene.perspective_correct),
             scene.mode == ShadeMode::phong && !uses_point ? directional_terms(light, scale_q16) : DirectionalTerms{}};
 }
 
@@ -128,10 +131,14 @@ inline Vec3q14 negated(const Vec3q14& n) {
 }
 
 // A face drawn from behind (a two-sided face, Body::two_sided) is lit with its normals turned.
+// Only the frame's f.attributes are set: the position where the model uses the point.
 inline void phong_attributes(const Frame& f, std::uint32_t v, bool back, Attributes& a) {
     const Vec3q14 n = back ? negated(f.body.vertex_normals[v]) : f.body.vertex_normals[v];
-    const Vec3q16& p = f.body.positions[v];
-    a = {n.x * (1 << kPhongNormalShift), n.y * (1 << kPhongNormalShift), n.z * (1 << kPhongNormalShift), p.x, p.y, p.z, 0};
+    a[0] = n.x * (1 << kPhongNormalShift), a[1] = n.y * (1 << kPhongNormalShift), a[2] = n.z * (1 << kPhongNormalShift);
+    if (f.uses_point) {
+        const Vec3q16& p = f.body.positions[v];
+        a[3] = p.x, a[4] = p.y, a[5] = p.z;
+    }
 }
 
 // Q8.8 -> Q8.22: at most level 255 (ranged_q8).
@@ -342,6 +349,12 @@ template <bool kAttributes = true>
         if (f.intensity_attribute && !lit_back) {  // the common case inline: straight from the scratch
             const std::uint16_t* const intensity = f.scratch.intensity_q8.data();
             for (int k = 0; k < 3; ++k) polygon.corners[k].attribute[0] = raster_intensity(intensity[vertex[k]]);
+        } else if (f.normal_attributes && !lit_back) {
+            for (int k = 0; k < 3; ++k) {
+                const Vec3q14& n = f.body.vertex_normals[vertex[k]];
+                Attributes& a = polygon.corners[k].attribute;
+                a[0] = n.x * (1 << kPhongNormalShift), a[1] = n.y * (1 << kPhongNormalShift), a[2] = n.z * (1 << kPhongNormalShift);
+            }
         } else {
             corner_attributes(f, vertex, lit_back, polygon);
         }
