@@ -31,6 +31,7 @@ start_xvfb() {
 # new connection while its program connects: watch_window starts one xdotool, which searches over
 # its own connection (--sync), before the program starts; window_id waits for it.
 watch_window() {
+    _fxr_watch_tool=$1 _fxr_watch_name=$2
     timeout 30 "$1" search --sync --name "$2" >"$work/window_id" 2>/dev/null &
     _fxr_watch=$!
     track $_fxr_watch
@@ -39,4 +40,7 @@ watch_window() {
 window_id() {  # sets wid (empty if no such window came within 30 s)
     wait "$_fxr_watch"
     wid=$(head -n 1 "$work/window_id")
+    # Xvfb may refuse the watcher's connection (one made at the same moment as another's, on a
+    # loaded machine): then ask once more, the program's own connection made by now.
+    [ -n "$wid" ] || wid=$(timeout 30 "$_fxr_watch_tool" search --sync --name "$_fxr_watch_name" 2>/dev/null | head -n 1)
 }
