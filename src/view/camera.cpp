@@ -45,18 +45,6 @@ std::int64_t fitted_focal_q16(const Vec3q16& eye, const Bounds& bounds, std::int
 // sin(angle between the view direction and view-up) must be at least 2^-16 (0.00087 degrees).
 constexpr std::int64_t kMinCrossQ60 = std::int64_t{1} << 44;
 
-// small_quotient(n, s) for s.d >= 2 (s.bits - 1 in [1, 30]), n's top bits formed from its two
-// words by 32-bit shifts: the compiler's 64-bit shift by a variable amount takes twice the
-// instructions, not knowing the amount below 32.
-std::uint32_t quotient_of_words(std::uint64_t n, const SmallQuotientDivisor& s) {
-    const int shift = s.bits - 1;
-    const auto low = static_cast<std::uint32_t>(n), high = static_cast<std::uint32_t>(n >> 32);
-    const std::uint32_t top = (low >> shift) | (high << (32 - shift));  // n < 2^31 d: below 2^32
-    auto q = static_cast<std::uint32_t>(umul_wide(top, s.reciprocal) >> 32);
-    for (std::uint32_t remainder = low - q * s.d; remainder >= s.d; remainder -= s.d) ++q;
-    return q;
-}
-
 } // namespace
 
 Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& view) {
@@ -162,7 +150,7 @@ ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
     // half away from zero, floor((|x f| + 128 z) / 256) / z floored (nested floors are one); the
     // quotient is at most kGuardPx * 256 = 2^21.
     const auto screen_q8 = [&](std::uint64_t scaled, std::int32_t c) {
-        const auto q = static_cast<std::int32_t>(quotient_of_words((scaled + std::uint64_t{128} * z) >> 8, by_z));
+        const auto q = static_cast<std::int32_t>(small_quotient((scaled + std::uint64_t{128} * z) >> 8, by_z));
         return c < 0 ? -q : q;
     };
     out.x_q8 = view.centre_x_q8 + screen_q8(x_scaled, v.x);
@@ -177,7 +165,7 @@ ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
     for (std::uint32_t remainder = (along << kQ30) - along_q30 * span.d; remainder >= span.d; remainder -= span.d) ++along_q30;
     const std::uint64_t along_far = umul_wide(along_q30, static_cast<std::uint32_t>(view.far_q16));  // < 2^59, / z <= 2^30
     const auto clamped_z = static_cast<std::uint32_t>(clamped);
-    out.depth_q30 = static_cast<std::int32_t>(quotient_of_words(along_far, clamped_z == z ? by_z : make_small_quotient_divisor_estimate(clamped_z)));
+    out.depth_q30 = static_cast<std::int32_t>(small_quotient(along_far, clamped_z == z ? by_z : make_small_quotient_divisor_estimate(clamped_z)));
     out.drawable = true;
     return out;
 }

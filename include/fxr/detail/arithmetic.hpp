@@ -183,8 +183,12 @@ constexpr SmallQuotientDivisor make_small_quotient_divisor(std::uint32_t d) {
 
 // n in [0, 2^31 d), d < 2^30. The remainder of the estimate, n - q d, lies in [0, 3 d), below
 // 2^32: the low words give it.
+// n's top bits come from its two words by 32-bit shifts: a 64-bit shift by a variable amount takes
+// twice the instructions on a 32-bit CPU.
 constexpr std::uint32_t small_quotient(std::uint64_t n, const SmallQuotientDivisor& s) {
-    const auto top = static_cast<std::uint32_t>(n >> (s.bits - 1));
+    const int shift = s.bits - 1;  // in [0, 29]
+    const auto low = static_cast<std::uint32_t>(n), high = static_cast<std::uint32_t>(n >> 32);
+    const std::uint32_t top = (low >> shift) | ((high << 1) << (31 - shift));  // n < 2^31 d: below 2^32
     auto q = static_cast<std::uint32_t>(umul_wide(top, s.reciprocal) >> 32);
     for (std::uint32_t remainder = static_cast<std::uint32_t>(n) - q * s.d; remainder >= s.d; remainder -= s.d) ++q;
     return q;

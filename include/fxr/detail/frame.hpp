@@ -350,11 +350,7 @@ template <bool kAttributes = true>
             const std::uint16_t* const intensity = f.scratch.intensity_q8.data();
             for (int k = 0; k < 3; ++k) polygon.corners[k].attribute[0] = raster_intensity(intensity[vertex[k]]);
         } else if (f.normal_attributes && !lit_back) {
-            for (int k = 0; k < 3; ++k) {
-                const Vec3q14& n = f.body.vertex_normals[vertex[k]];
-                Attributes& a = polygon.corners[k].attribute;
-                a[0] = n.x * (1 << kPhongNormalShift), a[1] = n.y * (1 << kPhongNormalShift), a[2] = n.z * (1 << kPhongNormalShift);
-            }
+            for (int k = 0; k < 3; ++k) phong_attributes(f, vertex[k], false, polygon.corners[k].attribute);
         } else {
             corner_attributes(f, vertex, lit_back, polygon);
         }
