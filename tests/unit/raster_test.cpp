@@ -1,6 +1,8 @@
 // Triangle filling: coverage by the top-left rule, shared edges, interpolation and the depth test.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <bit>
 #include <cmath>
 #include <random>
 #include <tuple>
@@ -363,6 +365,141 @@ TEST(Raster, SteepestSliversStayInTheirFormats) {
         }
     }
     EXPECT_GT(slivers, 100);
+}
+
+// Medium triangles (boxes of at most kMediumBoxSide pixels inside the frame's columns): with each
+// row's bounds by division (the M3 and up, x86) and by the DDA (the M0+), the same pixels as the
+// three edge functions, in bands too, and the same depths.
+struct Medium {
+    detail::PixelBox box;
+    detail::Pixel reference;
+};
+// The box and the reference pixel as fill_triangle makes them, for a triangle inside the frame.
+Medium medium_box(const RasterVertex v[3], RowRange rows) {
+    const auto min3 = [](std::int32_t a, std::int32_t b, std::int32_t c) { return std::min(a, std::min(b, c)); };
+    const auto max3 = [](std::int32_t a, std::int32_t b, std::int32_t c) { return std::max(a, std::max(b, c)); };
+    detail::PixelBox box{detail::first_pixel(min3(v[0].x_q8, v[1].x_q8, v[2].x_q8)), detail::first_pixel(max3(v[0].x_q8, v[1].x_q8, v[2].x_q8) + 1),
+                         detail::first_pixel(min3(v[0].y_q8, v[1].y_q8, v[2].y_q8)), detail::first_pixel(max3(v[0].y_q8, v[1].y_q8, v[2].y_q8) + 1)};
+    const detail::Pixel reference{box.x_begin, std::max(box.y_begin, 0)};
+    box.y_begin = std::max(box.y_begin, rows.begin);
+    box.y_end = std::min(box.y_end, rows.end);
+    return {box, reference};
+}
+
+TEST(Raster, MediumTrianglesByDivisionAndBySteppingAreExact) {
+    std::mt19937 random(64);
+    const int width = 80, height = 80;
+    std::uniform_int_distribution<std::int32_t> depth_q30(kDepthMarginQ30, (1 << 30) - kDepthMarginQ30);
+    std::uniform_int_distribution<int> corner(8 * 256, 72 * 256), offset(-40 * 256, 40 * 256);
+    int filled = 0, level_rows = 0, horizontal = 0, middle_after_top = 0, middle_before_top = 0;
+    for (int trial = 0; trial < 4000; ++trial) {
+        RasterVertex v[3];
+        const int cx = corner(random), cy = corner(random);
+        for (RasterVertex& c : v) c = {std::clamp(cx + offset(random), 0, width * 256 - 1), std::clamp(cy + offset(random), 0, height * 256 - 1),
+                                       depth_q30(random), {}};
+        if (trial % 5 == 0) v[1].y_q8 = (v[1].y_q8 & ~255) + 128;  // corner 1 level with a row
+        if (trial % 7 == 0) v[2].y_q8 = v[0].y_q8;                  // a horizontal edge
+        if (signed_area2(v[0], v[1], v[2]) < 0) std::swap(v[1], v[2]);
+        const std::int64_t area2 = signed_area2(v[0], v[1], v[2]);
+        std::uniform_int_distribution<int> row(0, height - 1);
+        const int first = trial % 3 == 0 ? row(random) : 0;
+        const RowRange rows{first, trial % 3 == 0 ? first + 1 + row(random) % (height - first) : height};
+        const Medium m = medium_box(v, rows);
+        const detail::PixelBox whole = medium_box(v, {0, height}).box;
+        if (area2 < detail::kMediumMinArea2 || whole.x_end - whole.x_begin > detail::kMediumBoxSide ||
+            whole.y_end - whole.y_begin > detail::kMediumBoxSide || m.box.y_begin >= m.box.y_end) {
+            continue;
+        }
+        DepthRecording by_division(width, height, rows), by_stepping(width, height, rows);
+        const bool fits = detail::fill_medium_triangle<true>(by_division, v[0], v[1], v[2], FlatShader{1}, static_cast<std::uint32_t>(area2),
+                                                            m.box, m.reference, rows.begin);
+        ASSERT_EQ(detail::fill_medium_triangle<false>(by_stepping, v[0], v[1], v[2], FlatShader{1}, static_cast<std::uint32_t>(area2), m.box,
+                                                      m.reference, rows.begin), fits) << trial;
+        if (!fits) continue;  // a sliver: its gradients pass 2^31, fill_large_triangle takes it
+        ++filled;
+        const int top = v[1].y_q8 < v[0].y_q8 && v[1].y_q8 <= v[2].y_q8 ? 1 : (v[2].y_q8 < v[0].y_q8 && v[2].y_q8 < v[1].y_q8 ? 2 : 0);
+        const bool after = v[(top + 1) % 3].y_q8 <= v[(top + 2) % 3].y_q8;
+        (after ? middle_after_top : middle_before_top) += 1;
+        level_rows += ((after ? v[(top + 1) % 3].y_q8 : v[(top + 2) % 3].y_q8) & 255) == 128 ? 1 : 0;
+        horizontal += v[0].y_q8 == v[1].y_q8 || v[1].y_q8 == v[2].y_q8 || v[2].y_q8 == v[0].y_q8 ? 1 : 0;
+        for (int y = rows.begin; y < rows.end; ++y) {
+            for (int x = 0; x < width; ++x) {
+                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) | detail::edge_at(v[0], v[1], x, y)) >= 0;
+                const std::size_t i = static_cast<std::size_t>((y - rows.begin) * width + x);
+                ASSERT_EQ(by_division.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
+                ASSERT_EQ(by_stepping.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
+                ASSERT_EQ(by_division.depth[i], by_stepping.depth[i]) << trial << ": " << x << "," << y;
+            }
+        }
+    }
+    EXPECT_GT(filled, 1500);
+    EXPECT_GT(level_rows, 100);
+    EXPECT_GT(horizontal, 100);
+    EXPECT_GT(middle_after_top, 500);
+    EXPECT_GT(middle_before_top, 500);
+}
+
+// A medium triangle's attribute at each pixel it covers, against the plane through its corners:
+// within MediumPlanes' bound, a gradient error below 2.5 (|d1| + |d2|) 2^-(b + 7) + 1 units a pixel
+// times the pixel's distance from the planes' anchor (the top corner, within the box), plus the
+// rounding at the reference pixel.
+struct ValueRecording : BandCounting {
+    std::vector<std::int64_t> value;
+    ValueRecording(int w, int h, RowRange rows) : BandCounting(w, h, rows), value(writes.size(), -1) {}
+};
+struct RecordingShader {
+    static constexpr std::size_t kAttributes = 1;
+    template <typename Writer>
+    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, 1>& a) const {
+        out.put(index, 0);
+        out.value[index] = a[0];
+    }
+};
+
+TEST(Raster, MediumPlanesStayWithinTheirErrorBound) {
+    std::mt19937 random(65);
+    const int width = 80, height = 80;
+    std::uniform_int_distribution<std::int32_t> intensity_q22(0, 255 << 22);
+    std::uniform_int_distribution<int> corner(8 * 256, 72 * 256), offset(-40 * 256, 40 * 256);
+    int checked = 0;
+    double worst = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        RasterVertex v[3];
+        const int cx = corner(random), cy = corner(random);
+        for (RasterVertex& c : v) c = {std::clamp(cx + offset(random), 0, width * 256 - 1), std::clamp(cy + offset(random), 0, height * 256 - 1),
+                                       1 << 29, {intensity_q22(random)}};
+        if (signed_area2(v[0], v[1], v[2]) < 0) std::swap(v[1], v[2]);
+        const std::int64_t area2 = signed_area2(v[0], v[1], v[2]);
+        const Medium m = medium_box(v, {0, height});
+        if (area2 < detail::kMediumMinArea2 || m.box.x_end - m.box.x_begin > detail::kMediumBoxSide ||
+            m.box.y_end - m.box.y_begin > detail::kMediumBoxSide) {
+            continue;
+        }
+        ValueRecording t(width, height, {0, height});
+        if (!detail::fill_medium_triangle(t, v[0], v[1], v[2], RecordingShader{}, static_cast<std::uint32_t>(area2), m.box, m.reference, 0)) continue;
+        const double ax = v[1].x_q8 - v[0].x_q8, ay = v[1].y_q8 - v[0].y_q8, bx = v[2].x_q8 - v[0].x_q8, by = v[2].y_q8 - v[0].y_q8;
+        const double da = v[1].attribute[0] - v[0].attribute[0], db = v[2].attribute[0] - v[0].attribute[0];
+        const double det = ax * by - ay * bx;
+        const double gx = (da * by - db * ay) / det * kSub, gy = (db * ax - da * bx) / det * kSub;
+        const int bits = static_cast<int>(std::bit_width(static_cast<std::uint64_t>(area2)));
+        const double per_pixel = 2.5 * (std::abs(da) + std::abs(db)) / std::ldexp(1.0, bits + 7) + 1;
+        for (int y = m.box.y_begin; y < m.box.y_end; ++y) {
+            for (int x = m.box.x_begin; x < m.box.x_end; ++x) {
+                const std::size_t i = static_cast<std::size_t>(y * width + x);
+                if (t.writes[i] == 0) continue;
+                const double plane = v[0].attribute[0] + gx * (x + 0.5 - v[0].x_q8 / kSub) + gy * (y + 0.5 - v[0].y_q8 / kSub);
+                double distance = 0;  // in pixels, from the farthest corner (the planes' anchor is one)
+                for (const RasterVertex& c : v) distance = std::max(distance, std::abs(x + 0.5 - c.x_q8 / kSub) + std::abs(y + 0.5 - c.y_q8 / kSub));
+                const double bound = per_pixel * distance + 1;
+                const double error = std::abs(static_cast<double>(t.value[i]) - plane);
+                ASSERT_LE(error, bound) << trial << ": " << x << "," << y;
+                worst = std::max(worst, error);
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(checked, 100000);
+    EXPECT_LT(worst, 1 << 12);  // of Q8.22: a thousandth of a level
 }
 
 } // namespace

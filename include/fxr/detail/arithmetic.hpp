@@ -223,6 +223,13 @@ constexpr SmallQuotientDivisor make_small_quotient_divisor_estimate(std::uint32_
 // multiplications; on 64-bit CPUs the native division. Both give the exact floor: bit-identical
 // frames everywhere.
 inline constexpr bool kNativeDivision64 = sizeof(void*) >= 8;
+// 32-bit division in one instruction: every 64-bit CPU, Armv7-M and Armv8-M (sdiv, udiv); not
+// Armv6-M (the M0 and M0+) or Armv7-A parts without the division extension (__aeabi_idiv).
+#if defined(__arm__) && !defined(__ARM_FEATURE_IDIV)
+inline constexpr bool kNativeDivision32 = false;
+#else
+inline constexpr bool kNativeDivision32 = true;
+#endif
 
 struct Divisor {
     std::int64_t value;  // > 0
