@@ -75,16 +75,22 @@ struct DirectionalPhongShader {
     PhongShader<kRgb, false> general;
     const DirectionalTerms* terms;
 
+    // Inline in the rasteriser's loops (a call a pixel costs some 12 instructions on a Cortex-M),
+    // the rare general path out of line.
     template <typename Writer>
-    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
+    [[gnu::always_inline]] void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
         std::array<std::uint8_t, kChannels> level;
-        if (!detail::directional_levels<kRgb ? kChannels : 1>(*terms, a[0], a[1], a[2], level)) {
-            general.shade(out, index, a);
+        if (!detail::directional_levels<kRgb ? kChannels : 1>(*terms, a[0], a[1], a[2], level)) [[unlikely]] {
+            shade_in_general(out, index, a);
         } else if constexpr (kRgb) {
             out.put_color(index, {level[0], level[1], level[2]});
         } else {
             out.put(index, level[0]);
         }
+    }
+    template <typename Writer>
+    [[gnu::noinline]] void shade_in_general(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
+        general.shade(out, index, a);
     }
 };
 
