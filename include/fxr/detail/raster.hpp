@@ -808,18 +808,12 @@ template <bool kDivide = kNativeDivision32, typename Shader, typename Target>
     to_box(depth);
     for (std::size_t k = 0; k < kCount; ++k) to_box(attributes[k]);
 
-    // A horizontal edge, at most one, lies at the top (p q or r p) or the bottom (q r) of the box,
-    // so it can only exclude the box's first or last row: E there (edge_at) is -(y - a.y) dx,
-    // less 1 unless it runs left (dx < 0, a top edge).
-    const auto outside_horizontal = [](std::int32_t y_q8, std::int32_t a_y, std::int32_t dx) {
-        return -(y_q8 - a_y) * dx - (dx < 0 ? 0 : 1) < 0;
-    };
+    // A horizontal edge, at most one, lies at the top (p q or r p) or the bottom (q r) of the box.
+    // At the top it runs left (dx < 0: area2 > 0 puts the third corner below it), a top edge by
+    // the top-left rule, so it keeps every row. At the bottom it runs right, so it excludes the
+    // box's last row where that row's centres lie on it: E there (edge_at) is -(y - a.y) dx - 1.
     const std::int32_t row_q8 = (1 << kSubpixelBits);
-    if (py == qy || py == ry) {
-        if (outside_horizontal(box.y_begin * row_q8 + kCentre, py, py == qy ? qx - px : px - rx)) ++box.y_begin;
-    } else if (qy == ry && outside_horizontal((box.y_end - 1) * row_q8 + kCentre, qy, rx - qx)) {
-        --box.y_end;
-    }
+    if (qy == ry && -((box.y_end - 1) * row_q8 + kCentre - qy) * (rx - qx) - 1 < 0) --box.y_end;
     const std::int32_t rows = box.y_end - box.y_begin;
     if (rows <= 0) return true;
 
