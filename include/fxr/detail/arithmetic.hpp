@@ -275,17 +275,6 @@ constexpr FloorDivision floor_divmod(std::int64_t n, std::int64_t d) {
     }
 }
 
-// floor(n / d) and the remainder, in [0, d), for 32-bit n and d > 0: one 32-bit division (sdiv
-// where the CPU has it, __aeabi_idivmod on Armv6-M).
-struct FloorDivision32 {
-    std::int32_t quotient;
-    std::int32_t remainder;
-};
-constexpr FloorDivision32 floor_divmod32(std::int32_t n, std::int32_t d) {
-    const std::int32_t q = n / d, r = n % d;
-    return r < 0 ? FloorDivision32{q - 1, r + d} : FloorDivision32{q, r};
-}
-
 // The 32-bit path on any CPU (for tests).
 constexpr std::int64_t floor_div_portable(std::int64_t n, std::int64_t d) {
     return floor_div_by_reciprocal(n, d, reciprocal(static_cast<std::uint64_t>(d)));

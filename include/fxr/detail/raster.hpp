@@ -125,9 +125,11 @@ struct EdgeCrossing {
         if ((abs_dx | abs_dy) < (1u << 15)) {
             constexpr std::int32_t kCentre = 1 << (kSubpixelBits - 1);
             const std::int32_t e = (near_x * (1 << kSubpixelBits) + kCentre - a.x_q8) * dy - (y * (1 << kSubpixelBits) + kCentre - a.y_q8) * dx;
-            const FloorDivision32 first = floor_divmod32(is_top_left(dx, dy) ? e : e - 1, static_cast<std::int32_t>(den));
-            quotient = first.quotient;
-            remainder = static_cast<std::uint32_t>(first.remainder);
+            const std::int32_t n = is_top_left(dx, dy) ? e : e - 1, d = static_cast<std::int32_t>(den);
+            std::int32_t q = n / d, r = n % d;
+            if (r < 0) --q, r += d;  // towards minus infinity
+            quotient = q;
+            remainder = static_cast<std::uint32_t>(r);
         } else {
             const FloorDivision first = floor_divmod(edge_at(a, b, near_x, y), den);  // |N| < 2^47
             quotient = static_cast<std::int32_t>(first.quotient);
@@ -135,8 +137,10 @@ struct EdgeCrossing {
         }
         quotient = dy > 0 ? quotient - near_x : quotient + near_x;  // step_x = 256 dy
         // step_y / den = -dx / |dy|: a 32-bit division; the remainder times 256.
-        const FloorDivision32 row = floor_divmod32(-dx, static_cast<std::int32_t>(abs_dy));
-        return {quotient, remainder, den, row.quotient, static_cast<std::uint32_t>(row.remainder) << kSubpixelBits};
+        const std::int32_t minus_dx = -dx, signed_abs_dy = static_cast<std::int32_t>(abs_dy);
+        std::int32_t row_quotient = minus_dx / signed_abs_dy, row_remainder = minus_dx % signed_abs_dy;
+        if (row_remainder < 0) --row_quotient, row_remainder += signed_abs_dy;  // towards minus infinity
+        return {quotient, remainder, den, row_quotient, static_cast<std::uint32_t>(row_remainder) << kSubpixelBits};
     }
 
     // The bounds of the row: a left edge admits x >= left(), a right edge x < right().
@@ -596,21 +600,6 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
     }
 }
 
-// A triangle's corners from its top one p (least y; of several, the first in the order v0 v1 v2),
-// q and r following it in the triangle's order, which keeps its orientation.
-struct CornersFromTop {
-    const RasterVertex& p;
-    const RasterVertex& q;
-    const RasterVertex& r;
-};
-constexpr CornersFromTop corners_from_top(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
-    const bool top_is_1 = v1.y_q8 < v0.y_q8 && v1.y_q8 <= v2.y_q8;
-    const bool top_is_2 = !top_is_1 && v2.y_q8 < v0.y_q8 && v2.y_q8 < v1.y_q8;
-    if (top_is_1) return {v1, v2, v0};
-    if (top_is_2) return {v2, v0, v1};
-    return {v0, v1, v2};
-}
-
 // Medium triangles: unclipped boxes of at most kMediumBoxSide pixels each way and area2 of at
 // least kMediumMinArea2 (half a pixel). Every corner then lies within (kMediumBoxSide + 1) 256 <
 // 2^15 of each pixel centre of the box in 24.8 and so does each edge's extent: the edge functions
@@ -667,9 +656,12 @@ struct MediumEdgeOf<false> {
     std::int32_t row_quotient;    // floor(step / den)
     std::int32_t row_remainder;   // in [0, den)
     explicit constexpr MediumEdgeOf(MediumBound b) : den(b.den) {
-        const FloorDivision32 first = floor_divmod32(b.numerator, den), row = floor_divmod32(b.step, den);
-        quotient = first.quotient, remainder = first.remainder;
-        row_quotient = row.quotient, row_remainder = row.remainder;
+        const auto floor_divmod = [d = b.den](std::int32_t n, std::int32_t& q, std::int32_t& r) {
+            q = n / d, r = n % d;
+            if (r < 0) --q, r += d;
+        };
+        floor_divmod(b.numerator, quotient, remainder);
+        floor_divmod(b.step, row_quotient, row_remainder);
     }
     constexpr std::int32_t bound() const { return quotient; }
     constexpr void next_row() {
@@ -696,7 +688,7 @@ struct MediumEdgeOf<false> {
 struct MediumPlanes {
     std::int32_t c_y1, c_y2, c_x1, c_x2;  // the corners' coefficients
     int shift;                            // b + 7
-    std::int32_t offset_x_q8, offset_y_q8;  // the reference pixel's centre minus p, 24.8
+    std::int32_t offset_x_q8, offset_y_q8;  // the box's first pixel's centre minus p, 24.8
 
     [[gnu::always_inline]] static constexpr MediumPlanes make(std::int32_t x1, std::int32_t y1, std::int32_t x2, std::int32_t y2,
                                                                std::uint32_t area2, std::int32_t offset_x_q8, std::int32_t offset_y_q8) {
@@ -793,7 +785,12 @@ template <bool kDivide = kNativeDivision32, typename Shader, typename Target>
                                                         const Shader& shader, std::uint32_t area2, PixelBox box, Pixel reference,
                                                         int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
-    const auto [p, q, r] = corners_from_top(v0, v1, v2);
+    // p: the top corner; q and r follow it in the triangle's order.
+    const bool top_is_1 = v1.y_q8 < v0.y_q8 && v1.y_q8 <= v2.y_q8;
+    const bool top_is_2 = !top_is_1 && v2.y_q8 < v0.y_q8 && v2.y_q8 < v1.y_q8;
+    const RasterVertex& p = top_is_1 ? v1 : (top_is_2 ? v2 : v0);
+    const RasterVertex& q = top_is_1 ? v2 : (top_is_2 ? v0 : v1);
+    const RasterVertex& r = top_is_1 ? v0 : (top_is_2 ? v1 : v2);
     const std::int32_t px = p.x_q8, py = p.y_q8, qx = q.x_q8, qy = q.y_q8, rx = r.x_q8, ry = r.y_q8;
 
     // The planes from the reference pixel (the same in every band), moved to the box's first pixel.
@@ -849,7 +846,12 @@ template <typename Shader, typename Target>
 [[gnu::always_inline]] inline void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                          const Shader& shader, std::int64_t area2, PixelBox box, Pixel reference, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
-    const auto [p, q, r] = corners_from_top(v0, v1, v2);
+    // p: the top corner; q and r follow it in the triangle's order.
+    const bool top_is_1 = v1.y_q8 < v0.y_q8 && v1.y_q8 <= v2.y_q8;
+    const bool top_is_2 = !top_is_1 && v2.y_q8 < v0.y_q8 && v2.y_q8 < v1.y_q8;
+    const RasterVertex& p = top_is_1 ? v1 : (top_is_2 ? v2 : v0);
+    const RasterVertex& q = top_is_1 ? v2 : (top_is_2 ? v0 : v1);
+    const RasterVertex& r = top_is_1 ? v0 : (top_is_2 ? v1 : v2);
 
     // A horizontal edge, at most one, lies at the top (p q or r p) or the bottom (q r) of the
     // bounding box, so it can only exclude the box's first or last row.
