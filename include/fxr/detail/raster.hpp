@@ -688,7 +688,7 @@ struct MediumEdgeOf<false> {
 struct MediumPlanes {
     std::int32_t c_y1, c_y2, c_x1, c_x2;  // the corners' coefficients
     int shift;                            // b + 7
-    std::int32_t offset_x_q8, offset_y_q8;  // the box's first pixel's centre minus p, 24.8
+    std::int32_t offset_x_q8, offset_y_q8;  // the reference pixel's centre minus p, 24.8
 
     [[gnu::always_inline]] static constexpr MediumPlanes make(std::int32_t x1, std::int32_t y1, std::int32_t x2, std::int32_t y2,
                                                                std::uint32_t area2, std::int32_t offset_x_q8, std::int32_t offset_y_q8) {
