@@ -426,8 +426,13 @@ void fill_small_triangle(Target& target, const RasterVertex& v0, const RasterVer
     for (std::int32_t y = box.y_begin; y < box.y_end; ++y, row_index += static_cast<std::size_t>(target.width),
                       w0_row += e0.step_y, w1_row += e1.step_y, w2_row += e2.step_y) {
         std::int32_t w0 = w0_row, w1 = w1_row, w2 = w2_row;
-        for (std::int32_t x = box.x_begin; x < box.x_end; ++x, w0 += e0.step_x, w1 += e1.step_x, w2 += e2.step_x) {
-            if ((w0 | w1 | w2) < 0) continue;
+        // A row's covered centres are one run (each edge function is linear along it): the centres
+        // before it are skipped by the three edge functions alone, the loop over the run evaluates
+        // the attributes (stepped there by the compiler, not through the misses), the rest of the
+        // row is outside.
+        std::int32_t x = box.x_begin;
+        for (; x < box.x_end && (w0 | w1 | w2) < 0; ++x) w0 += e0.step_x, w1 += e1.step_x, w2 += e2.step_x;
+        for (; x < box.x_end && (w0 | w1 | w2) >= 0; ++x, w0 += e0.step_x, w1 += e1.step_x, w2 += e2.step_x) {
             const std::size_t index = row_index + static_cast<std::size_t>(x);
             if (!out.depth_closer(index, depth16_of(exact.value<kAttributeExtraBits>(depth, w1, w2)))) continue;
             std::array<typename Format::Value, kCount> values;
