@@ -15,13 +15,18 @@
 
 FXR_BEGIN_NAMESPACE
 
-// A vertex on the screen (per-frame scratch: render() projects each vertex into one).
+// A vertex on the screen (per-frame scratch). render() projects a vertex when the first face it
+// keeps past the scene test (6.1) uses it; a vertex only faces turned away use stays kUnprojected.
 struct ScreenVertex {
     std::int32_t x_q8;       // 24.8 pixels, x to the right
     std::int32_t y_q8;       // 24.8 pixels, y down
     std::int32_t depth_q30;  // 0 at near ... 2^30 at far, linear in 1/z (so linear on the screen)
     bool drawable;           // in front of the near plane and inside the guard band
 };
+
+// Not projected this frame: not drawable, at a depth no projection gives.
+inline constexpr ScreenVertex kUnprojected{0, 0, -1, false};
+constexpr bool projected(const ScreenVertex& s) { return s.drawable || s.depth_q30 >= 0; }
 
 // Words of FrameScratch::drawn_faces a body of `triangles` triangles needs.
 constexpr std::size_t drawn_face_words(std::size_t triangles) { return (triangles + 31) / 32; }

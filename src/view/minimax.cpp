@@ -122,6 +122,7 @@ bool beyond_area(const View& view, const BodyExtent& extent, const PixelRect& ar
 PixelRect vertex_rect(std::span<const ScreenVertex> screen) {
     ScreenBounds bounds;
     for (const ScreenVertex& s : screen) {
+        if (!projected(s)) continue;  // no face drawn uses it
         if (!s.drawable) return kEverywhere;
         bounds.add(s);
     }

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <vector>
 
+#include <fxr/render.hpp>
+#include <fxr/detail/shade.hpp>
 #include <fxr/detail/view.hpp>
 #include <fxr/detail/cull.hpp>
 #include <fxr/fixed.hpp>
@@ -141,6 +144,57 @@ INSTANTIATE_TEST_SUITE_P(Bodies, CullAgreement,
                              for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return name;
                          });
+
+// render() projects (and lights) a vertex on its first use by a face the scene test keeps: after a
+// frame, exactly the vertices of those faces hold their projection and Gouraud intensity, the
+// others are left kUnprojected; with culling off every vertex is projected.
+TEST(Cull, RenderProjectsOnlyTheVerticesOfFacesTheSceneTestKeeps) {
+    host::LoadedBody teddy;
+    test::load_body("fer/teddy.obj", teddy);
+    const Body& body = teddy.body();
+    for (const CullMode cull : {CullMode::scene, CullMode::none}) {
+        Scene scene = bench_scene(ShadeMode::gouraud);
+        scene.cull = cull;
+        std::vector<ScreenVertex> screen(body.positions.size(), ScreenVertex{1, 2, 3, true});
+        std::vector<std::uint16_t> intensity(body.positions.size(), 0xFFFF);
+        std::vector<std::uint16_t> pixels(240 * 240), depth(240 * 240);
+        Rgb565Target target{pixels, depth, 240, 240};
+        target.clear();
+        ASSERT_EQ(render(body, scene, {screen, intensity}, target), Status::ok);
+        std::vector<bool> used(body.positions.size(), false);
+        for (std::size_t i = 0; i < body.triangles.size(); ++i) {
+            const Triangle& t = body.triangles[i];
+            if (cull == CullMode::none || faces_eye(body.face_normals[i], body.positions[t.a], scene.camera.eye)) {
+                used[t.a] = used[t.b] = used[t.c] = true;
+            }
+        }
+        View view{};
+        ASSERT_EQ(make_view(scene.camera, {240, 240}, body.bounds, view), Status::ok);
+        const LightTerms light = light_terms(scene.lighting, scene.camera.eye, scene.camera.target);
+        std::size_t unprojected = 0;
+        for (std::size_t v = 0; v < body.positions.size(); ++v) {
+            if (!used[v]) {
+                EXPECT_FALSE(projected(screen[v])) << v;
+                EXPECT_EQ(intensity[v], 0xFFFF) << v;
+                ++unprojected;
+                continue;
+            }
+            const ScreenVertex want = project(view, body.positions[v]);
+            ASSERT_TRUE(projected(screen[v])) << v;
+            EXPECT_EQ(screen[v].x_q8, want.x_q8) << v;
+            EXPECT_EQ(screen[v].y_q8, want.y_q8) << v;
+            EXPECT_EQ(screen[v].depth_q30, want.depth_q30) << v;
+            EXPECT_EQ(screen[v].drawable, want.drawable) << v;
+            EXPECT_EQ(intensity[v], ranged_q8(shade_q8(light, body.vertex_normals[v], body.positions[v]).q8[0], kOneQ16)) << v;
+        }
+        // Culled in the scene, some two fifths of the teddy's vertices are never projected.
+        if (cull == CullMode::scene) {
+            EXPECT_GT(unprojected, body.positions.size() / 4);
+        } else {
+            EXPECT_EQ(unprojected, 0u);
+        }
+    }
+}
 
 } // namespace
 } // namespace fxr

@@ -89,13 +89,12 @@ inline std::int32_t peak_q8(const Body& body, const LightTerms& light, ShadeMode
     return peak;
 }
 
-// Checks the inputs, projects every vertex and (Gouraud) lights it (6.7-6.10 with the normals of
-// 6.4), under the range policy.
+// Checks the inputs, builds the view, the lighting and its range policy's scale, and marks every
+// vertex unprojected (first_use projects it).
 inline Status prepare_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, Viewport viewport,
                      LightTerms& light, View& view, std::int32_t& scale_q16) {
     const std::size_t vertices = body.positions.size();
     const bool gouraud = scene.mode == ShadeMode::gouraud;
-    const std::size_t channels = scene.lighting.rgb ? kChannels : 1;
     if (scratch.screen.size() < vertices || (gouraud && scratch.intensity_q8.size() < intensity_entries(vertices, scene.lighting))) {
         return Status::storage_too_small;
     }
@@ -112,17 +111,7 @@ inline Status prepare_frame(const Body& body, const Scene& scene, const FrameScr
     scale_q16 = scene.mode == ShadeMode::wire || scene.lighting.range == RangePolicy::clamp
                     ? kOneQ16
                     : range_scale_q16(scene.lighting.range, peak_q8(body, light, scene.mode));
-    // The arrays' starts in locals: the calls could change what a span's start is read from.
-    const Vec3q16* const positions = body.positions.data();
-    ScreenVertex* const screen = scratch.screen.data();
-    for (std::size_t v = 0; v < vertices; ++v) screen[v] = project(view, positions[v]);
-    if (!gouraud) return Status::ok;
-    const Vec3q14* const normals = body.vertex_normals.data();
-    std::uint16_t* const intensity_q8 = scratch.intensity_q8.data();
-    for (std::size_t v = 0; v < vertices; ++v) {
-        const Shade shade = shade_q8(light, normals[v], positions[v]);
-        for (std::size_t c = 0; c < channels; ++c) intensity_q8[v * channels + c] = ranged_q8(shade.q8[c], scale_q16);
-    }
+    for (ScreenVertex& s : scratch.screen.first(vertices)) s = kUnprojected;  // projected on first use
     return Status::ok;
 }
 
@@ -315,8 +304,26 @@ inline void corner_attributes(const Frame& f, const std::uint32_t (&vertex)[3], 
     }
 }
 
+// Vertex v's per-frame values, when a face kept past the scene test first uses it: its projection
+// and (Gouraud) its intensities, lit (6.7-6.10 with the normals of 6.4) under the range policy. A
+// vertex that only faces turned away use is neither projected nor lit: some half of a closed
+// body's.
+inline void first_use(const Frame& f, std::uint32_t v) {
+    f.scratch.screen[v] = project(f.view, f.body.positions[v]);
+    if (f.scene.mode != ShadeMode::gouraud) return;
+    const Shade shade = shade_q8(f.light, f.body.vertex_normals[v], f.body.positions[v]);
+    const auto channels = static_cast<std::size_t>(f.channels);
+    std::uint16_t* const intensity_q8 = f.scratch.intensity_q8.data() + std::size_t{v} * channels;
+    for (std::size_t c = 0; c < channels; ++c) intensity_q8[c] = ranged_q8(shade.q8[c], f.range_scale_q16);
+}
+
+// Whether t's corners are all drawable, projecting those not projected yet (first_use).
 inline bool corners_drawable(const Frame& f, const Triangle& t) {
     const ScreenVertex* const s = f.scratch.screen.data();
+    if (s[t.a].drawable && s[t.b].drawable && s[t.c].drawable) return true;
+    for (const std::uint32_t v : {t.a, t.b, t.c}) {
+        if (!projected(s[v])) first_use(f, v);
+    }
     return s[t.a].drawable && s[t.b].drawable && s[t.c].drawable;
 }
 

@@ -69,8 +69,8 @@ BodyExtent box_extent(const View& view, const Box3& box);
 bool beyond_area(const View& view, const BodyExtent& extent, const PixelRect& area);
 
 // The rectangle of projected vertices (render()'s FrameScratch::screen after it drew the body):
-// their pixels' bounds, exact; kEverywhere if a vertex is not drawable (its faces are clipped at the
-// near plane into new corners).
+// their pixels' bounds, exact; kEverywhere if one is not drawable (its faces are clipped at the
+// near plane into new corners). Vertices left kUnprojected (no face drawn uses them) do not count.
 PixelRect vertex_rect(std::span<const ScreenVertex> screen);
 
 constexpr bool rects_overlap(const PixelRect& a, const PixelRect& b) {
