@@ -11,7 +11,9 @@
 #include <random>
 
 #include <fxr/fixed.hpp>
+#include <fxr/target.hpp>
 #include <fxr/detail/normalize.hpp>
+#include <fxr/detail/shading.hpp>
 
 namespace fxr {
 namespace {
@@ -138,6 +140,41 @@ TEST(DirectionalPhong, RefusesLitNormalsOutsideItsLengths) {
     EXPECT_EQ(level[0], 180);  // 76.496 + 178.50 / sqrt 3 = 179.56
     EXPECT_FALSE(detail::directional_levels<1>(d, 1 << 29, 1 << 29, 1 << 29, level));  // |n| = sqrt 3
     EXPECT_FALSE(detail::directional_levels<1>(d, 1 << 20, 1 << 20, 1 << 20, level));  // |n| = 2^-9 sqrt 3
+}
+
+// The shader as the rasteriser calls it: normals with kDirectionalNormalBias, a pixel written with
+// directional_levels' level of the unbiased normal where its length is in range, else with the
+// general model's (renormalize_q14, shade_q8, the range policy); the same through bind()'s painter
+// and through shade(). Over two lights, so that light 1 comes from the terms and light 0 from the
+// painter's copy.
+TEST(DirectionalPhong, ShaderTakesBiasedNormalsAndFallsBackToTheGeneralModel) {
+    Lighting lighting = bench_lighting();
+    lighting.lights[1] = directional_light({q16(-1), q16(0.5), q16(2)});
+    lighting.light_count = 2;
+    const LightTerms terms = light_terms(lighting, {0, 0, q16(3)}, {0, 0, 0});
+    const std::int32_t scale_q16 = range_scale_q16(RangePolicy::frame_max, 300 << 8);
+    const DirectionalTerms d = directional_terms(terms, scale_q16);
+    const DirectionalPhongShader<false> shader{{&terms, scale_q16}, &d};
+    std::uint8_t levels[2] = {0, 0};
+    std::uint16_t depth[2] = {0, 0};
+    Gray8Target::Writer out{levels, depth};
+    std::mt19937_64 rng(7);
+    int general = 0;
+    for (int k = 0; k < 20000; ++k) {
+        const Normal n = random_normal(rng, k % 4 == 0 ? 0.3 : 0.72, k % 4 == 0 ? 0.69 : 1.41);
+        constexpr std::int32_t kBias = kDirectionalNormalBias;
+        const std::array<std::int32_t, 3> biased{n.x + kBias, n.y + kBias, n.z + kBias};
+        std::array<std::uint8_t, kChannels> want{};
+        if (!detail::directional_levels<1>(d, n.x, n.y, n.z, want)) {
+            want[0] = level_of(ranged_q8(shade_q8(terms, renormalize_q14(Vec3<std::int64_t, 29>{n.x, n.y, n.z}), {0, 0, 0}).q8[0], scale_q16));
+            ++general;
+        }
+        shader.bind(out).shade(0, biased);
+        shader.shade(out, 1, biased);
+        ASSERT_EQ(levels[0], want[0]) << n.x << " " << n.y << " " << n.z;
+        ASSERT_EQ(levels[1], want[0]) << n.x << " " << n.y << " " << n.z;
+    }
+    EXPECT_GT(general, 1000);  // the short normals that some light reaches
 }
 
 // 1/|n| over the table's whole domain, every 2^8th s: within 4e-4 (its first cell) and 1e-4 from

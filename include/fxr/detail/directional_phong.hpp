@@ -58,6 +58,28 @@ constexpr DirectionalTerms directional_terms(const LightTerms& terms, std::int32
     return d;
 }
 
+// The normals DirectionalPhongShader interpolates carry this bias, the rounding half of the >> 14
+// that takes their top 16 bits: added once at the corners (frame.hpp's phong_attributes), it is
+// carried exactly by the planes, which are affine, so a pixel rounds with a shift alone.
+inline constexpr std::int32_t kDirectionalNormalBias = 1 << 13;
+
+// Light 0 and the ambient in 32-bit words, copied once a triangle (DirectionalPhongShader::bind):
+// the pixels' 16-bit stores cannot alias them, so a loop over pixels keeps them in registers
+// rather than loading them through the terms at every pixel.
+struct DirectionalFirstLight {
+    std::int32_t x = 0, y = 0, z = 0;                    // direction, Q1.14
+    std::array<std::uint32_t, kChannels> diffuse_q8{};   // as DirectionalTerms
+    std::array<std::uint32_t, kChannels> ambient_q14{};  // plus 2^13
+    int light_count = 0;
+};
+constexpr DirectionalFirstLight first_light(const DirectionalTerms& d) {
+    DirectionalFirstLight first;
+    first.x = d.direction[0].x, first.y = d.direction[0].y, first.z = d.direction[0].z;
+    for (std::size_t c = 0; c < kChannels; ++c) first.diffuse_q8[c] = d.diffuse_q8[0][c], first.ambient_q14[c] = d.ambient_q14[c];
+    first.light_count = d.light_count;
+    return first;
+}
+
 namespace detail {
 
 // First guesses of 1/sqrt(S) for S = s / 2^30 in [1/2, 2) (|n| in [1/sqrt 2, sqrt 2)), by
@@ -97,21 +119,23 @@ constexpr std::uint32_t directional_inverse_length_q30(std::uint32_t s) {
 // normal of another length (the caller renormalises and shades in general). Components are rounded
 // to Q1.15, cosines are Q1.15 (rounded), each light's term Q8.14 (truncated: within 2^-14 level),
 // the sum rounded once. The error of a cosine: below 2e-4 (1e-4 from |n| = 0.9 up), so a level
-// within 0.05 of the exact model's before its rounding.
+// within 0.05 of the exact model's before its rounding. Light 0 and the ambient come from `first`
+// (first_light(d)), lights 1 .. from d.
 template <std::size_t kCount>
-constexpr bool directional_levels(const DirectionalTerms& d, std::int32_t nx_q29, std::int32_t ny_q29, std::int32_t nz_q29,
-                                  std::array<std::uint8_t, kChannels>& level) {
+[[gnu::always_inline]] constexpr bool directional_levels(const DirectionalTerms& d, const DirectionalFirstLight& first, std::int32_t nx_q29,
+                                                         std::int32_t ny_q29, std::int32_t nz_q29, std::array<std::uint8_t, kChannels>& level) {
     static_assert(kCount == 1 || kCount == kChannels);
-    // The top 16 bits of each component, Q1.15 (|x| <= 2^15): each product below 2^30.
-    constexpr std::int32_t kHalf = 1 << 13;
-    const std::int32_t x = (nx_q29 + kHalf) >> 14, y = (ny_q29 + kHalf) >> 14, z = (nz_q29 + kHalf) >> 14;
+    // The top 16 bits of each component, rounded (the bias), Q1.15 (|x| <= 2^15): each product
+    // below 2^30.
+    const std::int32_t x = nx_q29 >> 14, y = ny_q29 >> 14, z = nz_q29 >> 14;
     std::array<std::uint32_t, kCount> sum_q14;
-    for (std::size_t c = 0; c < kCount; ++c) sum_q14[c] = d.ambient_q14[c];
+    for (std::size_t c = 0; c < kCount; ++c) sum_q14[c] = first.ambient_q14[c];
     std::uint32_t inverse_q15 = 0;  // 1/|n| (Q2.15 rounded, below 2^16), once a light reaches the pixel
-    // Light l's terms added; false where n's length is out of range.
-    const auto add_light = [&](std::size_t l) {
+    // A light's terms added (direction L, Q1.14, and its diffuse Q8.8 per channel); false where n's
+    // length is out of range.
+    const auto add_light = [&](std::int32_t lx, std::int32_t ly, std::int32_t lz, const auto& diffuse_q8) __attribute__((always_inline)) {
         // L.n, Q2.29 (|L.n| <= |L| |n|): a light behind the surface gives nothing.
-        const std::int32_t dot_q29 = d.direction[l].x * x + d.direction[l].y * y + d.direction[l].z * z;
+        const std::int32_t dot_q29 = lx * x + ly * y + lz * z;
         if (dot_q29 <= 0) return true;
         if (inverse_q15 == 0) {
             // |n|^2, Q2.30, below 3 * 2^30 + 2^17.
@@ -125,19 +149,28 @@ constexpr bool directional_levels(const DirectionalTerms& d, std::int32_t nx_q29
         const std::uint32_t cos_q15 = (((static_cast<std::uint32_t>(dot_q29) + (1u << 13)) >> 14) * inverse_q15 + (1u << 14)) >> 15;
         // K cos: Q8.8 times Q1.15, below 2^31.1 (unsigned), Q8.23 -> Q8.14; at most 8 such terms and
         // the ambient: below 2^26.
-        for (std::size_t c = 0; c < kCount; ++c) sum_q14[c] += (d.diffuse_q8[l][c] * cos_q15) >> 9;
+        for (std::size_t c = 0; c < kCount; ++c) sum_q14[c] += (std::uint32_t{diffuse_q8[c]} * cos_q15) >> 9;
         return true;
     };
     // Light 0 outside the loop (the common single light): without lights its direction is zero.
-    if (!add_light(0)) return false;
-    for (int i = 1; i < d.light_count; ++i) {
-        if (!add_light(static_cast<std::size_t>(i))) return false;
+    if (!add_light(first.x, first.y, first.z, first.diffuse_q8)) return false;
+    for (int i = 1; i < first.light_count; ++i) {
+        const Vec3q14& l = d.direction[static_cast<std::size_t>(i)];
+        if (!add_light(l.x, l.y, l.z, d.diffuse_q8[static_cast<std::size_t>(i)])) return false;
     }
     for (std::size_t c = 0; c < kCount; ++c) {
         const std::uint32_t v = sum_q14[c] >> 14;
         level[c] = static_cast<std::uint8_t>(v > 255 ? 255 : v);
     }
     return true;
+}
+
+// The same of a normal without the bias.
+template <std::size_t kCount>
+constexpr bool directional_levels(const DirectionalTerms& d, std::int32_t nx_q29, std::int32_t ny_q29, std::int32_t nz_q29,
+                                  std::array<std::uint8_t, kChannels>& level) {
+    constexpr std::int32_t kBias = kDirectionalNormalBias;
+    return directional_levels<kCount>(d, first_light(d), nx_q29 + kBias, ny_q29 + kBias, nz_q29 + kBias, level);
 }
 
 } // namespace detail

@@ -120,10 +120,12 @@ inline Vec3q14 negated(const Vec3q14& n) {
 }
 
 // A face drawn from behind (a two-sided face, Body::two_sided) is lit with its normals turned.
-// Only the frame's f.attributes are set: the position where the model uses the point.
+// Only the frame's f.attributes are set: the position where the model uses the point; without it
+// (DirectionalPhongShader) the normal carries kDirectionalNormalBias.
 inline void phong_attributes(const Frame& f, std::uint32_t v, bool back, Attributes& a) {
     const Vec3q14 n = back ? negated(f.body.vertex_normals[v]) : f.body.vertex_normals[v];
-    a[0] = n.x * (1 << kPhongNormalShift), a[1] = n.y * (1 << kPhongNormalShift), a[2] = n.z * (1 << kPhongNormalShift);
+    const std::int32_t bias = f.uses_point ? 0 : kDirectionalNormalBias;
+    a[0] = n.x * (1 << kPhongNormalShift) + bias, a[1] = n.y * (1 << kPhongNormalShift) + bias, a[2] = n.z * (1 << kPhongNormalShift) + bias;
     if (f.uses_point) {
         const Vec3q16& p = f.body.positions[v];
         a[3] = p.x, a[4] = p.y, a[5] = p.z;

@@ -69,28 +69,50 @@ struct PhongShader {
 // Phong shading under directional lights with diffuse terms only (lighting_uses_point false):
 // directional_phong.hpp's levels from the frame's constants, and for the rare normal shorter than
 // 1/sqrt 2 (a face whose corner normals are over 90 degrees apart) or longer than sqrt 2, `general`.
+// Its attributes are the normal, Q1.29, plus kDirectionalNormalBias.
 template <bool kRgb>
 struct DirectionalPhongShader {
     static constexpr std::size_t kAttributes = kPhongNormalAttributes;
     PhongShader<kRgb, false> general;
     const DirectionalTerms* terms;
 
-    // Inline in the rasteriser's loops (a call a pixel costs some 12 instructions on a Cortex-M),
-    // the rare general path out of line.
     template <typename Writer>
-    [[gnu::always_inline]] void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
-        std::array<std::uint8_t, kChannels> level;
-        if (!detail::directional_levels<kRgb ? kChannels : 1>(*terms, a[0], a[1], a[2], level)) [[unlikely]] {
-            shade_in_general(out, index, a);
-        } else if constexpr (kRgb) {
-            out.put_color(index, {level[0], level[1], level[2]});
-        } else {
-            out.put(index, level[0]);
+    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const { bind(out).shade(index, a); }
+
+    // One triangle's painter: light 0 copied into words of its own, the pixel inline in the
+    // rasteriser's loops (a call a pixel costs some 12 instructions on a Cortex-M), the rare
+    // general pixel a call that writes nothing (pure: the loop's values and pointers stay in
+    // registers across it).
+    template <typename Writer>
+    struct Painter {
+        const DirectionalPhongShader* shader;
+        Writer* out;
+        DirectionalFirstLight first;
+        [[gnu::always_inline]] void shade(std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
+            std::array<std::uint8_t, kChannels> level;
+            if (!detail::directional_levels<kRgb ? kChannels : 1>(*shader->terms, first, a[0], a[1], a[2], level)) [[unlikely]] {
+                level = shader->general_levels(a[0], a[1], a[2]);
+            }
+            if constexpr (kRgb) {
+                out->put_color(index, {level[0], level[1], level[2]});
+            } else {
+                out->put(index, level[0]);
+            }
         }
-    }
+    };
     template <typename Writer>
-    [[gnu::noinline]] void shade_in_general(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
-        general.shade(out, index, a);
+    Painter<Writer> bind(Writer& out) const { return {this, &out, first_light(*terms)}; }
+
+    // The levels of the general model (renormalize_q14, shade_q8, the range policy) at normal n
+    // (biased).
+    [[gnu::noinline, gnu::pure]] std::array<std::uint8_t, kChannels> general_levels(std::int32_t nx_q29, std::int32_t ny_q29,
+                                                                                    std::int32_t nz_q29) const {
+        constexpr std::int32_t kBias = kDirectionalNormalBias;
+        const Vec3<std::int64_t, 29> n{nx_q29 - kBias, ny_q29 - kBias, nz_q29 - kBias};
+        const Shade s = shade_q8(*general.terms, renormalize_q14(n), Vec3q16{0, 0, 0});
+        std::array<std::uint8_t, kChannels> level{};
+        for (std::size_t c = 0; c < (kRgb ? kChannels : 1); ++c) level[c] = level_of(ranged_q8(s.q8[c], general.range_scale_q16));
+        return level;
     }
 };
 
