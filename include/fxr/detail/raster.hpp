@@ -7,7 +7,8 @@
 //
 // Three paths by the triangle's bounding box, decided on the unclipped box (a band takes the same
 // path as the whole frame):
-// - small (at most kSmallBoxPixels pixel centres): each centre of the box tested by the three edge
+// - small (at most kSmallBoxPixels pixel centres, for shaders of fewer than three attributes or
+//   where the medium path does not apply): each centre of the box tested by the three edge
 //   functions, the attributes evaluated exactly where one passes;
 // - medium (at most kMediumBoxSide pixels each way, inside the frame's columns; most triangles of a
 //   dense mesh): everything in 32-bit words. Per triangle one reciprocal of the area, each
@@ -914,8 +915,8 @@ template <typename Shader, typename Target>
     // Decided on the unclipped box, so that a band takes the same path as the whole frame.
     const std::int32_t box_width = box.x_end - box.x_begin, box_height = box.y_end - box.y_begin;
     const bool small = box_width * box_height <= kSmallBoxPixels;
-    // Medium: the box within the frame's columns, so no row's span needs clipping.
-    const bool medium = box_width <= kMediumBoxSide && box_height <= kMediumBoxSide && area2 >= kMediumMinArea2 &&
+    // Medium: the box within the frame's columns, so no row's span needs clipping; 32-bit values.
+    const bool medium = !wants_wide_values<Shader>() && box_width <= kMediumBoxSide && box_height <= kMediumBoxSide && area2 >= kMediumMinArea2 &&
                         box.x_begin >= 0 && box.x_end <= target.width;
     if (box.x_begin < 0) box.x_begin = 0;
     // The frame pixel the planes are anchored to, before the band's rows clip the box.
@@ -924,7 +925,9 @@ template <typename Shader, typename Target>
     if (box.x_end > target.width) box.x_end = target.width;
     if (box.y_end > rows.end) box.y_end = rows.end;
     if (box.x_begin >= box.x_end || box.y_begin >= box.y_end) return;
-    if (small) {
+    // Small boxes test every centre and evaluate each attribute exactly where one passes (64-bit
+    // products); with three attributes or more (Phong) the medium path's planes cost less.
+    if (small && (Shader::kAttributes < 3 || !medium)) {
         fill_small_triangle(target, v0, v1, v2, shader, area2, box, rows.begin);
         return;
     }
