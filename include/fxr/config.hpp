@@ -92,6 +92,14 @@
     }                                                                                                          \
     }
 
+// A per-pixel function the rasteriser's loops inline (a call a pixel costs some 12 instructions
+// on a Cortex-M); at -Os (__OPTIMIZE_SIZE__) a call, since each copy of the loops would hold it.
+#if defined(__OPTIMIZE_SIZE__)
+#define FXR_PIXEL_INLINE
+#else
+#define FXR_PIXEL_INLINE __attribute__((always_inline))
+#endif
+
 FXR_BEGIN_NAMESPACE
 
 // The switches as constants, for `if constexpr` in the core and in programs.

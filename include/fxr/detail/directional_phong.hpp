@@ -122,7 +122,7 @@ constexpr std::uint32_t directional_inverse_length_q30(std::uint32_t s) {
 // within 0.05 of the exact model's before its rounding. Light 0 and the ambient come from `first`
 // (first_light(d)), lights 1 .. from d.
 template <std::size_t kCount>
-[[gnu::always_inline]] constexpr bool directional_levels(const DirectionalTerms& d, const DirectionalFirstLight& first, std::int32_t nx_q29,
+FXR_PIXEL_INLINE constexpr bool directional_levels(const DirectionalTerms& d, const DirectionalFirstLight& first, std::int32_t nx_q29,
                                                          std::int32_t ny_q29, std::int32_t nz_q29, std::array<std::uint8_t, kChannels>& level) {
     static_assert(kCount == 1 || kCount == kChannels);
     // The top 16 bits of each component, rounded (the bias), Q1.15 (|x| <= 2^15): each product
@@ -133,7 +133,7 @@ template <std::size_t kCount>
     std::uint32_t inverse_q15 = 0;  // 1/|n| (Q2.15 rounded, below 2^16), once a light reaches the pixel
     // A light's terms added (direction L, Q1.14, and its diffuse Q8.8 per channel); false where n's
     // length is out of range.
-    const auto add_light = [&](std::int32_t lx, std::int32_t ly, std::int32_t lz, const auto& diffuse_q8) __attribute__((always_inline)) {
+    const auto add_light = [&](std::int32_t lx, std::int32_t ly, std::int32_t lz, const auto& diffuse_q8) FXR_PIXEL_INLINE {
         // L.n, Q2.29 (|L.n| <= |L| |n|): a light behind the surface gives nothing.
         const std::int32_t dot_q29 = lx * x + ly * y + lz * z;
         if (dot_q29 <= 0) return true;

@@ -80,15 +80,14 @@ struct DirectionalPhongShader {
     void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const { bind(out).shade(index, a); }
 
     // One triangle's painter: light 0 copied into words of its own, the pixel inline in the
-    // rasteriser's loops (a call a pixel costs some 12 instructions on a Cortex-M), the rare
-    // general pixel a call that writes nothing (pure: the loop's values and pointers stay in
-    // registers across it).
+    // rasteriser's loops (FXR_PIXEL_INLINE), the rare general pixel a call that writes nothing
+    // (pure: the loop's values and pointers stay in registers across it).
     template <typename Writer>
     struct Painter {
         const DirectionalPhongShader* shader;
         Writer* out;
         DirectionalFirstLight first;
-        [[gnu::always_inline]] void shade(std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
+        FXR_PIXEL_INLINE void shade(std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
             std::array<std::uint8_t, kChannels> level;
             if (!detail::directional_levels<kRgb ? kChannels : 1>(*shader->terms, first, a[0], a[1], a[2], level)) [[unlikely]] {
                 level = shader->general_levels(a[0], a[1], a[2]);
