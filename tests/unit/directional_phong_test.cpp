@@ -68,7 +68,7 @@ double exact_level(const Lighting& l, const Normal& n, std::size_t c, double sca
     return std::min(255.0, sum * scale);
 }
 
-// Over 200000 normals of lengths [1/sqrt 2, sqrt 2): every level the rounding of a value within
+// Over 200000 normals of lengths [1/2, sqrt 2): every level the rounding of a value within
 // 0.05 of the exact one (the header's bound; the Q1.14 unit L's own error, about 1e-4 of a term,
 // within it), within one level of the general path's and equal to it but for 1 %, and no bias
 // against it.
@@ -80,7 +80,7 @@ void expect_close(const Lighting& lighting, std::int32_t scale_q16) {
     double worst = 0, bias = 0, bias_general = 0;  // the sums of the signed errors
     int equal = 0, total = 0, worst_general = 0;
     for (int k = 0; k < 200000; ++k) {
-        const Normal n = random_normal(rng, 0.7072, 1.414);  // above 1/sqrt 2 after the truncation to 16 bits
+        const Normal n = random_normal(rng, 0.5001, 1.414);  // above 1/2 after the rounding to 16 bits
         std::array<std::uint8_t, kChannels> level{};
         const bool fast = terms.channels == 1 ? detail::directional_levels<1>(d, n.x, n.y, n.z, level)
                                               : detail::directional_levels<kChannels>(d, n.x, n.y, n.z, level);
@@ -134,9 +134,10 @@ TEST(DirectionalPhong, UnlitNormalsOfAnyLengthGetTheAmbientLevel) {
 TEST(DirectionalPhong, RefusesLitNormalsOutsideItsLengths) {
     const DirectionalTerms d = directional_terms(light_terms(bench_lighting(), {0, 0, q16(3)}, {0, 0, 0}), kOneQ16);
     std::array<std::uint8_t, kChannels> level{};
-    // Along x, |n| = 1/sqrt 2 = 0.70711 is the shortest: 0.70723 passes, 0.70703 does not.
-    EXPECT_FALSE(detail::directional_levels<1>(d, 379581480, 0, 0, level));
-    EXPECT_TRUE(detail::directional_levels<1>(d, 379688854, 0, 0, level));
+    // Along x, |n| = 1/2 is the shortest: with the rounding to Q1.15, n.x = 2^28 - 2^13 passes
+    // (its top bits 2^14: |n|^2 = 2^28 in Q2.30), one less does not.
+    EXPECT_FALSE(detail::directional_levels<1>(d, (1 << 28) - (1 << 13) - 1, 0, 0, level));
+    EXPECT_TRUE(detail::directional_levels<1>(d, (1 << 28) - (1 << 13), 0, 0, level));
     EXPECT_EQ(level[0], 180);  // 76.496 + 178.50 / sqrt 3 = 179.56
     EXPECT_FALSE(detail::directional_levels<1>(d, 1 << 29, 1 << 29, 1 << 29, level));  // |n| = sqrt 3
     EXPECT_FALSE(detail::directional_levels<1>(d, 1 << 20, 1 << 20, 1 << 20, level));  // |n| = 2^-9 sqrt 3
@@ -161,7 +162,7 @@ TEST(DirectionalPhong, ShaderTakesBiasedNormalsAndFallsBackToTheGeneralModel) {
     std::mt19937_64 rng(7);
     int general = 0;
     for (int k = 0; k < 20000; ++k) {
-        const Normal n = random_normal(rng, k % 4 == 0 ? 0.3 : 0.72, k % 4 == 0 ? 0.69 : 1.41);
+        const Normal n = random_normal(rng, k % 4 == 0 ? 0.2 : 0.51, k % 4 == 0 ? 0.49 : 1.41);
         constexpr std::int32_t kBias = kDirectionalNormalBias;
         const std::array<std::int32_t, 3> biased{n.x + kBias, n.y + kBias, n.z + kBias};
         std::array<std::uint8_t, kChannels> want{};
@@ -178,14 +179,15 @@ TEST(DirectionalPhong, ShaderTakesBiasedNormalsAndFallsBackToTheGeneralModel) {
 }
 
 // 1/|n| over the table's whole domain, every 2^8th s: within 4e-4 (its first cell) and 1e-4 from
-// |n| = 0.9 up, never above the exact value by more than the truncations' 2^-14.
+// |n| = 0.9 up, never above the exact value by more than the truncations': 2^-14 from
+// |n| = 1/sqrt 2 up, 2^-13 below (where s >> 15 keeps 13 bits).
 TEST(DirectionalPhong, InverseLengthOverItsDomain) {
     double worst = 0, worst_near_one = 0;
     for (std::uint64_t s = detail::kDirectionalMinLengthSq; s < detail::kDirectionalMaxLengthSq; s += 256) {
         const double got = detail::directional_inverse_length_q30(static_cast<std::uint32_t>(s)) / std::ldexp(1.0, 30);
         const double exact = 1 / std::sqrt(static_cast<double>(s) / std::ldexp(1.0, 30));
         const double relative = got / exact - 1;
-        EXPECT_LE(relative, std::ldexp(1.0, -14)) << s;
+        EXPECT_LE(relative, std::ldexp(1.0, s < (std::uint64_t{1} << 29) ? -13 : -14)) << s;
         worst = std::max(worst, std::fabs(relative));
         if (s >= static_cast<std::uint64_t>(0.81 * std::ldexp(1.0, 30))) worst_near_one = std::max(worst_near_one, std::fabs(relative));
     }

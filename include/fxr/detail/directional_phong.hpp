@@ -82,41 +82,45 @@ constexpr DirectionalFirstLight first_light(const DirectionalTerms& d) {
 
 namespace detail {
 
-// First guesses of 1/sqrt(S) for S = s / 2^30 in [1/2, 2) (|n| in [1/sqrt 2, sqrt 2)), by
-// i = s >> 24 in [32, 128): round(2^14 / sqrt((i + 1/2) / 64)) = round(sqrt(2^35 / (2 i + 1))),
-// Q2.14 in [11585, 22990]. Within 0.8 % (at i = 32; 0.5 % from |n| = 0.9 up) of 1/sqrt(S) over
-// the interval. 192 bytes.
+// First guesses of 1/sqrt(S) for S = s / 2^30 in [1/4, 2) (|n| in [1/2, sqrt 2)), by
+// i = s >> 23 in [32, 256): round(2^14 / sqrt((i + 1/2) / 128)) = round(sqrt(2^36 / (2 i + 1))),
+// Q2.14 in [11597, 32515]. Within 0.8 % (at i = 32, |n| = 1/2; 0.4 % from |n| = 1/sqrt 2 up) of
+// 1/sqrt(S) over the interval. 448 bytes.
 struct DirectionalSeedTable {
-    std::uint16_t inverse_sqrt_q14[96];
+    std::uint16_t inverse_sqrt_q14[224];
 };
 constexpr DirectionalSeedTable make_directional_seed_table() {
     DirectionalSeedTable table{};
-    for (std::uint64_t i = 32; i < 128; ++i) {
-        const std::uint32_t twice = isqrt64((std::uint64_t{1} << 37) / (2 * i + 1));  // ~ 2 sqrt(2^35 / (2i + 1))
+    for (std::uint64_t i = 32; i < 256; ++i) {
+        const std::uint32_t twice = isqrt64((std::uint64_t{1} << 38) / (2 * i + 1));  // ~ 2 sqrt(2^36 / (2i + 1))
         table.inverse_sqrt_q14[i - 32] = static_cast<std::uint16_t>((twice + 1) >> 1);
     }
     return table;
 }
 inline constexpr DirectionalSeedTable kDirectionalSeedTable = make_directional_seed_table();
 
-// The range of s = |n|^2 (Q2.30) the table covers.
-inline constexpr std::uint32_t kDirectionalMinLengthSq = 1u << 29, kDirectionalMaxLengthSq = 1u << 31;
+// The range of s = |n|^2 (Q2.30) the table covers: |n| in [1/2, sqrt 2), so that the faces of a
+// box, whose corner normals lie up to 110 degrees apart (|n| down to 1/sqrt 3 inside them), keep
+// to this path.
+inline constexpr std::uint32_t kDirectionalMinLengthSq = 1u << 28, kDirectionalMaxLengthSq = 1u << 31;
 
-// 1/|n| for s = |n|^2 in Q2.30 within [2^29, 2^31), Q2.30: the table's guess y0 and one Newton
-// step y0 (3 - S y0^2) / 2, which turns a relative error e into about -1.5 e^2 (below 1e-4; 4e-5
-// from |n| = 0.9 up), within 2^-14 more for the truncations of its operands to 16 bits.
+// 1/|n| for s = |n|^2 in Q2.30 within [2^28, 2^31), Q2.30: the table's guess y0 and one Newton
+// step y0 (3 - S y0^2) / 2, which turns a relative error e into about -1.5 e^2 (below 1e-4),
+// within 2^-14 more for the truncations of its operands to 16 bits (2^-13 below |n| = 1/sqrt 2,
+// where s >> 15 keeps 13).
 constexpr std::uint32_t directional_inverse_length_q30(std::uint32_t s) {
-    const std::uint32_t y0_q14 = kDirectionalSeedTable.inverse_sqrt_q14[(s >> 24) - 32];
+    const std::uint32_t y0_q14 = kDirectionalSeedTable.inverse_sqrt_q14[(s >> 23) - 32];
     // S y0^2 near 1: Q2.15 (below 2^16) times Q4.15 (below 2^17), Q.30 below 1.05 * 2^30.
     const std::uint32_t s_y0_sq_q30 = (s >> 15) * ((y0_q14 * y0_q14) >> 13);
     const std::uint32_t correction_q30 = ((3u << 30) - s_y0_sq_q30) >> 1;  // (3 - S y0^2) / 2, near 2^30
-    return y0_q14 * (correction_q30 >> 14);                               // Q2.14 * Q2.16, below 2^31
+    return y0_q14 * (correction_q30 >> 14);  // Q2.14 * Q2.16: 1/|n| <= 2, below 2^31 (1 + 2^-12)
 }
 
 // The levels of channels 0 .. kCount - 1 (1, or 3 with RGB lighting: d.channels) of a pixel with
 // interpolated normal n (Q1.29 components within about +-2^29, any length): the fast path for |n|
-// in [1/sqrt 2, sqrt 2) (the normals of one face within 90 degrees), returning false for a lit
-// normal of another length (the caller renormalises and shades in general). Components are rounded
+// in [1/2, sqrt 2) (a box's faces included, whose corner normals lie up to 110 degrees apart),
+// returning false for a lit normal of another length (the caller renormalises and shades in
+// general). Components are rounded
 // to Q1.15, cosines are Q1.15 (rounded), each light's term Q8.14 (truncated: within 2^-14 level),
 // the sum rounded once. The error of a cosine: below 2e-4 (1e-4 from |n| = 0.9 up), so a level
 // within 0.05 of the exact model's before its rounding. Light 0 and the ambient come from `first`

@@ -68,7 +68,7 @@ struct PhongShader {
 
 // Phong shading under directional lights with diffuse terms only (lighting_uses_point false):
 // directional_phong.hpp's levels from the frame's constants, and for the rare normal shorter than
-// 1/sqrt 2 (a face whose corner normals are over 90 degrees apart) or longer than sqrt 2, `general`.
+// 1/2 (a face whose corner normals are over 110 degrees apart) or longer than sqrt 2, `general`.
 // Its attributes are the normal, Q1.29, plus kDirectionalNormalBias.
 template <bool kRgb>
 struct DirectionalPhongShader {
