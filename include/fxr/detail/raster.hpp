@@ -606,6 +606,19 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
     }
 }
 
+// A triangle's corners from its top one: p the topmost (of two level at the top, the one whose
+// edge to the other runs left, a top edge), q and r following it in the triangle's order.
+struct CornersFromTop {
+    const RasterVertex& p;
+    const RasterVertex& q;
+    const RasterVertex& r;
+};
+[[gnu::always_inline]] constexpr CornersFromTop corners_from_top(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
+    const bool top_is_1 = v1.y_q8 < v0.y_q8 && v1.y_q8 <= v2.y_q8;
+    const bool top_is_2 = !top_is_1 && v2.y_q8 < v0.y_q8 && v2.y_q8 < v1.y_q8;
+    return {top_is_1 ? v1 : (top_is_2 ? v2 : v0), top_is_1 ? v2 : (top_is_2 ? v0 : v1), top_is_1 ? v0 : (top_is_2 ? v1 : v2)};
+}
+
 // Medium triangles: unclipped boxes of at most kMediumBoxSide pixels each way and area2 of at
 // least kMediumMinArea2 (half a pixel). Every corner then lies within (kMediumBoxSide + 1) 256 <
 // 2^15 of each pixel centre of the box in 24.8 and so does each edge's extent: the edge functions
@@ -791,12 +804,7 @@ template <bool kDivide = kNativeDivision32, typename Shader, typename Target>
                                                         const Shader& shader, std::uint32_t area2, PixelBox box, Pixel reference,
                                                         int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
-    // p: the top corner; q and r follow it in the triangle's order.
-    const bool top_is_1 = v1.y_q8 < v0.y_q8 && v1.y_q8 <= v2.y_q8;
-    const bool top_is_2 = !top_is_1 && v2.y_q8 < v0.y_q8 && v2.y_q8 < v1.y_q8;
-    const RasterVertex& p = top_is_1 ? v1 : (top_is_2 ? v2 : v0);
-    const RasterVertex& q = top_is_1 ? v2 : (top_is_2 ? v0 : v1);
-    const RasterVertex& r = top_is_1 ? v0 : (top_is_2 ? v1 : v2);
+    const auto [p, q, r] = corners_from_top(v0, v1, v2);
     const std::int32_t px = p.x_q8, py = p.y_q8, qx = q.x_q8, qy = q.y_q8, rx = r.x_q8, ry = r.y_q8;
 
     // The planes from the reference pixel (the same in every band), moved to the box's first pixel.
@@ -852,12 +860,7 @@ template <typename Shader, typename Target>
 [[gnu::always_inline]] inline void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                          const Shader& shader, std::int64_t area2, PixelBox box, Pixel reference, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
-    // p: the top corner; q and r follow it in the triangle's order.
-    const bool top_is_1 = v1.y_q8 < v0.y_q8 && v1.y_q8 <= v2.y_q8;
-    const bool top_is_2 = !top_is_1 && v2.y_q8 < v0.y_q8 && v2.y_q8 < v1.y_q8;
-    const RasterVertex& p = top_is_1 ? v1 : (top_is_2 ? v2 : v0);
-    const RasterVertex& q = top_is_1 ? v2 : (top_is_2 ? v0 : v1);
-    const RasterVertex& r = top_is_1 ? v0 : (top_is_2 ? v1 : v2);
+    const auto [p, q, r] = corners_from_top(v0, v1, v2);
 
     // A horizontal edge, at most one, lies at the top (p q or r p) or the bottom (q r) of the
     // bounding box, so it can only exclude the box's first or last row.
