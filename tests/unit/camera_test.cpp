@@ -232,6 +232,11 @@ TEST(SmallQuotientDivisor, IsTheExactFloorOfTheDivision) {
     }
 }
 
+// The reciprocal's seed without a division instruction (Armv6-M) is the quotient, for every m.
+TEST(SmallQuotientDivisor, AllOnesQuotientInWordsIsExactForEveryDivisor) {
+    for (std::uint32_t m = (1u << 15) + 1; m <= (1u << 16); ++m) ASSERT_EQ(all_ones_quotient_words(m), 0xFFFFFFFFu / m) << m;
+}
+
 // The estimated reciprocal is floor((2^63 - 1) / d) or at most 3 below, over the whole range of d
 // (its ends, the ends of each step of d's top 16 bits, and random); with it small_quotient is still
 // the exact floor, for every bit length of d up to 28 and numerators up to 2^31 d.

@@ -47,6 +47,35 @@ TEST(Raster, SignedAreaIsPositiveForCounterClockwiseOnScreen) {
     EXPECT_EQ(signed_area2(px(0, 0), px(1, 1), px(2, 2)), 0);
 }
 
+// The M0+'s form (32-bit products where the corner offsets fit 16 bits) is the 64-bit one: at the
+// ends of the short range, just past them, and at random offsets up to the guard band's 2^23.
+TEST(Raster, SignedAreaInWordsIsTheWideOne) {
+    struct Corner {
+        std::int32_t x_q8, y_q8;
+    };
+    const auto wide = [](const Corner& a, const Corner& b, const Corner& c) {
+        return std::int64_t{c.x_q8 - a.x_q8} * (b.y_q8 - a.y_q8) - std::int64_t{c.y_q8 - a.y_q8} * (b.x_q8 - a.x_q8);
+    };
+    const std::int32_t edges[] = {-(1 << 15) - 1, -(1 << 15), -(1 << 15) + 1, -1, 0, 1, (1 << 15) - 1, 1 << 15};
+    for (const std::int32_t x1 : edges) {
+        for (const std::int32_t y1 : edges) {
+            for (const std::int32_t x2 : edges) {
+                for (const std::int32_t y2 : edges) {
+                    const Corner a{1000, -700}, b{1000 + x1, -700 + y1}, c{1000 + x2, -700 + y2};
+                    ASSERT_EQ(signed_area2_words(a, b, c), wide(a, b, c)) << x1 << " " << y1 << " " << x2 << " " << y2;
+                }
+            }
+        }
+    }
+    std::mt19937 random(2);
+    for (int i = 0; i < 200000; ++i) {
+        const std::int32_t range = i % 2 == 0 ? 1 << 16 : 1 << 24;
+        const auto coordinate = [&] { return static_cast<std::int32_t>(random() % static_cast<std::uint32_t>(range)) - range / 2; };
+        const Corner a{coordinate(), coordinate()}, b{coordinate(), coordinate()}, c{coordinate(), coordinate()};
+        ASSERT_EQ(signed_area2_words(a, b, c), wide(a, b, c));
+    }
+}
+
 TEST(Raster, PixelAlignedSquareOfTwoTrianglesCoversEachPixelOnce) {
     // Square [2,12) x [3,8): pixel centres 2.5..11.5 and 3.5..7.5, 10 x 5 pixels.
     CountingTarget t(16, 16);

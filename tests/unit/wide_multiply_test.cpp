@@ -50,6 +50,23 @@ TEST(WideMultiply, SignedWordsAreTheNativeProduct) {
     }
 }
 
+// b in [-2^15, 2^15]: its ends and every boundary of a's 16-bit halves, then random operands.
+TEST(WideMultiply, ShortWordsAreTheNativeProduct) {
+    const std::vector<std::uint32_t> edges = edge_operands();
+    for (const std::uint32_t a_bits : edges) {
+        for (const std::int32_t b : {-32768, -32767, -1, 0, 1, 32767, 32768}) {
+            const auto a = static_cast<std::int32_t>(a_bits);
+            ASSERT_EQ(mul_wide_short_words(a, b), std::int64_t{a} * b) << a << " " << b;
+        }
+    }
+    std::mt19937 random(15);
+    for (int i = 0; i < 500000; ++i) {
+        const auto a = static_cast<std::int32_t>(random());
+        const auto b = static_cast<std::int32_t>(random() % 65537) - 32768;
+        ASSERT_EQ(mul_wide_short_words(a, b), std::int64_t{a} * b) << a << " " << b;
+    }
+}
+
 TEST(WideMultiply, SixtyFourByThirtyTwoIsTheProductWhereItFits) {
     std::mt19937_64 random(64);
     for (int i = 0; i < 200000; ++i) {

@@ -4,8 +4,10 @@
 // implementation (for targets of your own, custom_target.hpp), not of its interface.
 #pragma once
 
+#include <array>
 #include <bit>
 #include <cstdint>
+#include <type_traits>
 
 #include <fxr/config.hpp>
 #include <fxr/fixed.hpp>
@@ -194,14 +196,50 @@ constexpr std::uint32_t small_quotient(std::uint64_t n, const SmallQuotientDivis
     return q;
 }
 
-// floor((2^63 - 1) / d) or at most 3 below it, for d in [2^31, 2^32), with one 32-bit division
+// 32-bit division in one instruction: every 64-bit CPU, Armv7-M and Armv8-M (sdiv, udiv); not
+// Armv6-M (the M0 and M0+) or Armv7-A parts without the division extension (__aeabi_idiv).
+#if defined(__arm__) && !defined(__ARM_FEATURE_IDIV)
+inline constexpr bool kNativeDivision32 = false;
+#else
+inline constexpr bool kNativeDivision32 = true;
+#endif
+
+// floor((2^32 - 1) / m) for m in (2^15, 2^16], without a division instruction (Armv6-M calls
+// __aeabi_uidiv, some 140 instructions for this quotient). A seed from m's top bits is at most
+// 1,024 below the floor (128 steps of m, each seed the quotient at its step's end); each round adds
+// e q / 2^32 for the remainder e = 2^32 - 1 - m q, with operands cut to 16 bits so that the
+// product fits 32 bits. q <= 2^32 / m, so a round never passes the floor: the first leaves q at
+// most 8 below it (e < 2^19), the second at most 1, which the last step takes. Exact: the test
+// runs every m.
+namespace detail {
+inline constexpr std::array<std::uint16_t, 128> kAllOnesQuotientSeeds = [] {
+    std::array<std::uint16_t, 128> seeds{};
+    for (std::uint32_t i = 0; i < seeds.size(); ++i) seeds[i] = static_cast<std::uint16_t>(0xFFFFFFFFu / ((1u << 15) + 256 * (i + 1)) - 0xFFFFu);
+    return seeds;
+}();
+}  // namespace detail
+constexpr std::uint32_t all_ones_quotient_words(std::uint32_t m) {
+    std::uint32_t q = 0xFFFFu + detail::kAllOnesQuotientSeeds[(m - (1u << 15) - 1) >> 8];
+    std::uint32_t remainder = 0xFFFFFFFFu - m * q;  // below 1025 m < 2^27
+    q += ((remainder >> 10) * (q >> 1)) >> 21;
+    remainder = 0xFFFFFFFFu - m * q;  // below 9 m < 2^21
+    q += ((remainder >> 5) * (q >> 1)) >> 26;
+    return 0xFFFFFFFFu - m * q >= m ? q + 1 : q;
+}
+
+constexpr std::uint32_t all_ones_quotient(std::uint32_t m) {
+    if (kNativeDivision32 || std::is_constant_evaluated()) return 0xFFFFFFFFu / m;
+    return all_ones_quotient_words(m);
+}
+
+// floor((2^63 - 1) / d) or at most 3 below it, for d in [2^31, 2^32), from one 32-bit quotient
 // (where reciprocal_digits_portable has two and loops of 64-bit corrections): r0 = (2^32 - 1) /
 // ((d >> 16) + 1) 2^15, below 2^63 / d by a relative e < 3 2^-16, and the series 2^63 / d =
 // r0 (1 + e + e^2 + e^3 ...) to its third term, e = (2^63 - r0 d) / 2^63 from one product; each
 // term floored, the tail r0 e^3 below 2^-11: the sum falls short of 2^63 / d by less than 3 and
 // is below it (so at most floor((2^63 - 1) / d)).
 constexpr std::uint32_t reciprocal_digits_estimate(std::uint32_t d) {
-    const std::uint32_t r0 = (0xFFFFFFFFu / ((d >> 16) + 1)) << 15;             // in [2^31 - 2^15, 2^32)
+    const std::uint32_t r0 = all_ones_quotient((d >> 16) + 1) << 15;             // in [2^31 - 2^15, 2^32)
     const std::uint64_t shortfall = (std::uint64_t{1} << 63) - umul_wide(d, r0);  // 2^63 e, below 2^49
     const auto shortfall_high = static_cast<std::uint32_t>(shortfall >> 17);      // 2^46 e
     const auto first = static_cast<std::uint32_t>(umul_wide(r0, shortfall_high) >> 46);     // r0 e < 2^18
@@ -223,13 +261,6 @@ constexpr SmallQuotientDivisor make_small_quotient_divisor_estimate(std::uint32_
 // multiplications; on 64-bit CPUs the native division. Both give the exact floor: bit-identical
 // frames everywhere.
 inline constexpr bool kNativeDivision64 = sizeof(void*) >= 8;
-// 32-bit division in one instruction: every 64-bit CPU, Armv7-M and Armv8-M (sdiv, udiv); not
-// Armv6-M (the M0 and M0+) or Armv7-A parts without the division extension (__aeabi_idiv).
-#if defined(__arm__) && !defined(__ARM_FEATURE_IDIV)
-inline constexpr bool kNativeDivision32 = false;
-#else
-inline constexpr bool kNativeDivision32 = true;
-#endif
 
 struct Divisor {
     std::int64_t value;  // > 0

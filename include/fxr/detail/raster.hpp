@@ -55,11 +55,24 @@ struct RasterVertex {
     std::array<std::int32_t, kMaxRasterAttributes> attribute;
 };
 
+// signed_area2 in 32-bit words, for CPUs without a wide multiply (M0+): a triangle whose corner
+// offsets lie in [-2^15, 2^15) (128 pixels: most faces) takes two 32-bit products, whose
+// difference is below 2^31 in magnitude; the others mul_wide_words'. The same value as the 64-bit
+// form.
+template <typename Point>
+constexpr std::int64_t signed_area2_words(const Point& a, const Point& b, const Point& c) {
+    const std::int32_t x1 = b.x_q8 - a.x_q8, y1 = b.y_q8 - a.y_q8, x2 = c.x_q8 - a.x_q8, y2 = c.y_q8 - a.y_q8;
+    const auto biased = [](std::int32_t v) { return static_cast<std::uint32_t>(v) + 0x8000u; };
+    if (((biased(x1) | biased(y1) | biased(x2) | biased(y2)) >> 16) == 0) return x2 * y1 - y2 * x1;
+    return mul_wide_words(x2, y1) - mul_wide_words(y2, x1);
+}
+
 // Twice the signed area, in 2^-16 pixel^2: positive when the corners run counter-clockwise as
 // the viewer sees them (y down on the screen), which is the orientation of a front face (6.3).
 // For any points with 24.8 members x_q8, y_q8 (RasterVertex, ScreenVertex).
 template <typename Point>
 constexpr std::int64_t signed_area2(const Point& a, const Point& b, const Point& c) {
+    if (!kNativeWideMultiply) return signed_area2_words(a, b, c);
     return mul_wide(c.x_q8 - a.x_q8, b.y_q8 - a.y_q8) - mul_wide(c.y_q8 - a.y_q8, b.x_q8 - a.x_q8);
 }
 
@@ -707,15 +720,16 @@ struct MediumEdgeOf<false> {
 struct MediumPlanes {
     std::int32_t c_y1, c_y2, c_x1, c_x2;  // the corners' coefficients
     int shift;                            // b + 7
-    std::int32_t offset_x_q8, offset_y_q8;  // the reference pixel's centre minus p, 24.8
+    std::int32_t offset_x_q8, offset_y_q8;  // the reference pixel's centre minus p, 24.8, |.| < 2^15
 
     [[gnu::always_inline]] static constexpr MediumPlanes make(std::int32_t x1, std::int32_t y1, std::int32_t x2, std::int32_t y2,
                                                                std::uint32_t area2, std::int32_t offset_x_q8, std::int32_t offset_y_q8) {
         const int bits = bit_length(area2);
         // R in [2^31, 2^32): v R = v (R - 2^32) + v 2^32, the first a signed 32 x 32-bit product.
         const auto reciprocal_less_2_32 = static_cast<std::int32_t>(reciprocal_digits_estimate(area2 << (32 - bits)));
+        // |v| < 2^15 (a corner's offset from p): two 32-bit products on the M0+.
         const auto coefficient = [reciprocal_less_2_32](std::int32_t v) {
-            const std::int64_t product = mul_wide(v, reciprocal_less_2_32);
+            const std::int64_t product = mul_wide_short(reciprocal_less_2_32, v);
             const auto low = static_cast<std::uint32_t>(product);
             const auto high = static_cast<std::uint32_t>(product >> 32) + static_cast<std::uint32_t>(v);
             return static_cast<std::int32_t>((low >> 16) | (high << 16));
@@ -734,8 +748,8 @@ struct MediumPlanes {
         const std::int64_t step_x = (mul_wide(d2, c_y1) - mul_wide(d1, c_y2)) >> s;
         const std::int64_t step_y = (mul_wide(d1, c_x2) - mul_wide(d2, c_x1)) >> s;
         const auto sx = static_cast<std::int32_t>(step_x), sy = static_cast<std::int32_t>(step_y);
-        // |offset| < 2^23: the products below 2^54.
-        const std::int64_t moved = mul_wide(sx, offset_x_q8) + mul_wide(sy, offset_y_q8);
+        // |offset| < 2^15 (the reference pixel is one of the box's): the products below 2^46.
+        const std::int64_t moved = mul_wide_short(sx, offset_x_q8) + mul_wide_short(sy, offset_y_q8);
         out = {(static_cast<std::uint32_t>(a_p) << extra) + static_cast<std::uint32_t>((moved + (1 << (kSubpixelBits - 1))) >> kSubpixelBits),
                static_cast<std::uint32_t>(sx), static_cast<std::uint32_t>(sy)};
         return sx == step_x && sy == step_y;

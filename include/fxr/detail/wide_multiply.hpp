@@ -48,6 +48,20 @@ constexpr std::int64_t mul_wide(std::int32_t a, std::int32_t b) {
     return mul_wide_words(a, b);
 }
 
+// a * b for any int32 a and |b| <= 2^15, in 32-bit words: with a = a_high 2^16 + a_low (a_low <
+// 2^16, |a_high| <= 2^15), a b = a_high b 2^16 + a_low b, two products that fit int32 (|.| <= 2^30,
+// |.| < 2^31). Two multiplications and a 64-bit add where the words take four and a call.
+constexpr std::int64_t mul_wide_short_words(std::int32_t a, std::int32_t b) {
+    const std::int32_t high = (a >> 16) * b, low = static_cast<std::int32_t>(static_cast<std::uint32_t>(a) & 0xFFFF) * b;
+    return std::int64_t{high} * 65536 + low;
+}
+
+// a * b for any int32 a and |b| <= 2^15.
+constexpr std::int64_t mul_wide_short(std::int32_t a, std::int32_t b) {
+    if (kNativeWideMultiply || std::is_constant_evaluated()) return std::int64_t{a} * b;
+    return mul_wide_short_words(a, b);
+}
+
 // a * b for any uint32 a, b.
 constexpr std::uint64_t umul_wide(std::uint32_t a, std::uint32_t b) {
     if (kNativeWideMultiply || std::is_constant_evaluated()) return std::uint64_t{a} * b;
