@@ -325,7 +325,9 @@ constexpr std::uint16_t depth16_of(std::int64_t z) { return static_cast<std::uin
 
 // An intensity, Q8.22, to the nearest 0-255 level: below 255.5, so at most 255.
 constexpr std::uint8_t level_of_q22(std::int32_t intensity) {
-    return static_cast<std::uint8_t>((intensity + (1 << 21)) >> 22);
+    const std::uint32_t level = static_cast<std::uint32_t>(intensity + (1 << 21)) >> 22;
+    if (level > 255) __builtin_unreachable();
+    return static_cast<std::uint8_t>(level);
 }
 
 } // namespace detail
