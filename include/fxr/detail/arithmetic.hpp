@@ -306,6 +306,18 @@ constexpr FloorDivision floor_divmod(std::int64_t n, std::int64_t d) {
     }
 }
 
+// floor(n / d) and its remainder, in [0, d), in 32 bits; d > 0. C++'s division truncates towards
+// zero: one step down where the remainder is negative. (One instruction each where the CPU
+// divides, __aeabi_idivmod on Armv6-M.)
+struct FloorDivision32 {
+    std::int32_t quotient;
+    std::int32_t remainder;
+};
+constexpr FloorDivision32 floor_divmod32(std::int32_t n, std::int32_t d) {
+    const std::int32_t q = n / d, r = n % d;
+    return r < 0 ? FloorDivision32{q - 1, r + d} : FloorDivision32{q, r};
+}
+
 // The 32-bit path on any CPU (for tests).
 constexpr std::int64_t floor_div_portable(std::int64_t n, std::int64_t d) {
     return floor_div_by_reciprocal(n, d, reciprocal(static_cast<std::uint64_t>(d)));
