@@ -92,12 +92,22 @@
     }                                                                                                          \
     }
 
+// A function the rasteriser's paths inline whatever the compiler's estimate (their set-up and rows
+// fold into each other). FXR_NO_FORCED_INLINE leaves it to the compiler: the sanitizer build, whose
+// -Og took twice the time to compile the pipeline's templates with every path forced inline; the
+// same code, only inlined otherwise.
+#if defined(FXR_NO_FORCED_INLINE)
+#define FXR_FORCE_INLINE
+#else
+#define FXR_FORCE_INLINE __attribute__((always_inline))
+#endif
+
 // A per-pixel function the rasteriser's loops inline (a call a pixel costs some 12 instructions
 // on a Cortex-M); at -Os (__OPTIMIZE_SIZE__) a call, since each copy of the loops would hold it.
 #if defined(__OPTIMIZE_SIZE__)
 #define FXR_PIXEL_INLINE
 #else
-#define FXR_PIXEL_INLINE __attribute__((always_inline))
+#define FXR_PIXEL_INLINE FXR_FORCE_INLINE
 #endif
 
 FXR_BEGIN_NAMESPACE

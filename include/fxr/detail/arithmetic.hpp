@@ -107,7 +107,7 @@ constexpr Reciprocal reciprocal(std::uint64_t v) {
 // for |a| < 2^62 and shift in [1, 95], saturated at +-2^62. The product has up to 96 bits: formed
 // from 32 x 32-bit partial products (a 32-bit CPU needs no library call), or as __int128 where the
 // compiler has it, which is the same value.
-[[gnu::always_inline]] constexpr std::int64_t mul_shift_portable(std::int64_t a, std::uint32_t mantissa, int shift) {
+FXR_FORCE_INLINE constexpr std::int64_t mul_shift_portable(std::int64_t a, std::uint32_t mantissa, int shift) {
     const std::uint64_t magnitude = abs_u64(a);
     const std::uint64_t low = umul_wide(static_cast<std::uint32_t>(magnitude), mantissa);
     const std::uint64_t high = umul_wide(static_cast<std::uint32_t>(magnitude >> 32), mantissa);

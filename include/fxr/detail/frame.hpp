@@ -145,7 +145,7 @@ inline void back_intensities(const Frame& f, std::uint32_t v, Attributes& a) {
 
 // The attributes the mode interpolates at vertex v (RasterVertex::attribute's formats) into `a`,
 // for the face's front or back; wire and flat have none.
-[[gnu::always_inline]] inline void vertex_attributes(const Frame& f, std::uint32_t v, bool back, Attributes& a) {
+FXR_FORCE_INLINE inline void vertex_attributes(const Frame& f, std::uint32_t v, bool back, Attributes& a) {
     if (f.scene.mode == ShadeMode::gouraud) {
         const std::uint16_t* const intensity = f.scratch.intensity_q8.data();
         if (back) {
@@ -334,7 +334,7 @@ inline bool corners_drawable(const Frame& f, const Triangle& t) {
 // faces away is drawn from behind, lit with its normals turned.
 // kAttributes: also the corners' attributes (not needed to bin a face by band).
 template <bool kAttributes = true>
-[[gnu::always_inline]] inline Verdict classify(const Frame& f, std::size_t i, FacePolygon& polygon) {
+FXR_FORCE_INLINE inline Verdict classify(const Frame& f, std::size_t i, FacePolygon& polygon) {
     const Triangle& t = f.body.triangles[i];
     bool behind = false;
     if (f.scene.cull == CullMode::scene && !faces_eye(f.body.face_normals[i], f.body.positions[t.a], f.scene.camera.eye)) {
@@ -447,7 +447,7 @@ void draw_polygon(Target& target, const Frame& f, std::size_t i, const FacePolyg
 
 // A drawn face: its polygon, or (wire with shared edges, a face drawn whole) its edges.
 template <typename Target>
-[[gnu::always_inline]] inline void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon,
+FXR_FORCE_INLINE inline void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon,
                                         Verdict verdict) {
     if (drawn_as_edges(f, verdict)) {
         draw_shared_outline(target, f, i);
@@ -473,7 +473,7 @@ inline void count(RenderStats& stats, Verdict verdict) {
 struct RowSpan {
     std::int32_t top, bottom;  // frame rows, not clipped
 };
-[[gnu::always_inline]] inline RowSpan row_span(const Frame& f, std::size_t i, const FacePolygon& polygon, Verdict verdict) {
+FXR_FORCE_INLINE inline RowSpan row_span(const Frame& f, std::size_t i, const FacePolygon& polygon, Verdict verdict) {
     const auto row = [](std::int32_t y_q8) { return y_q8 >> kSubpixelBits; };
     const auto take = [&](RowSpan& span, std::int32_t y_q8) {
         const std::int32_t y = row(y_q8);

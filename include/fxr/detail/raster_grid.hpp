@@ -104,7 +104,7 @@ struct CornersFromTop {
     const RasterVertex& q;
     const RasterVertex& r;
 };
-[[gnu::always_inline]] constexpr CornersFromTop corners_from_top(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
+FXR_FORCE_INLINE constexpr CornersFromTop corners_from_top(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
     const bool top_is_1 = v1.y_q8 < v0.y_q8 && v1.y_q8 <= v2.y_q8;
     const bool top_is_2 = !top_is_1 && v2.y_q8 < v0.y_q8 && v2.y_q8 < v1.y_q8;
     return {top_is_1 ? v1 : (top_is_2 ? v2 : v0), top_is_1 ? v2 : (top_is_2 ? v0 : v1), top_is_1 ? v0 : (top_is_2 ? v1 : v2)};

@@ -36,7 +36,7 @@ struct EdgeCrossing {
     // than 2^7 pixels each way (the common case) that is below 2^22 + 2^30 in 32 bits, and
     // floor(N / den) is one 32-bit division, from which floor(M / den) differs by near_x exactly
     // (the same remainder); else N in 64 bits and the 64-bit floor division.
-    [[gnu::always_inline]] static constexpr EdgeCrossing make(const RasterVertex& a, const RasterVertex& b, std::int32_t y) {
+    FXR_FORCE_INLINE static constexpr EdgeCrossing make(const RasterVertex& a, const RasterVertex& b, std::int32_t y) {
         const std::int32_t dx = b.x_q8 - a.x_q8, dy = b.y_q8 - a.y_q8;  // |.| < 2^23
         const std::int32_t near_x = a.x_q8 >> kSubpixelBits;  // its centre within 128 of a.x
         const std::uint32_t abs_dx = abs_u32(dx), abs_dy = abs_u32(dy);
@@ -101,7 +101,7 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
     const std::int32_t width = target.width;
     // The span [left, right) of row y (its pixels at row_index + x), clipped to the frame: the
     // exact span lies within the bounding box, so this is the clipped box's limit too.
-    const auto fill_row = [&](std::int32_t y, std::size_t row_index, std::int32_t left, std::int32_t right) __attribute__((always_inline)) {
+    const auto fill_row = [&](std::int32_t y, std::size_t row_index, std::int32_t left, std::int32_t right) FXR_FORCE_INLINE {
         if (left < 0) left = 0;
         if (right > width) right = width;
         if (left < right) {
@@ -144,7 +144,7 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
     // The rows' bounds: x >= left.left() and x < right.right(). The long edge (r p when the
     // middle corner is q, else p q) is sloped and bounds every row; the others only where used.
     // The crossings of the edge a -> b from row y on.
-    const auto crossing = [&y](const RasterVertex& a, const RasterVertex& b) __attribute__((always_inline)) {
+    const auto crossing = [&y](const RasterVertex& a, const RasterVertex& b) FXR_FORCE_INLINE {
         return EdgeCrossing::make(a, b, y);
     };
     EdgeCrossing left{}, right{};
@@ -154,7 +154,7 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
         left = crossing(p, q);
     }
     // Rows [y, end), end > y.
-    const auto sweep = [&](std::int32_t end) __attribute__((always_inline)) {
+    const auto sweep = [&](std::int32_t end) FXR_FORCE_INLINE {
         const std::size_t end_index = row_index + static_cast<std::size_t>(end - y) * row_step;
         for (; row_index != end_index; row_index += row_step) {
             fill_row(y, row_index, left.left(), right.right());
@@ -206,7 +206,7 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
 
 // Triangles larger than the small ones: spans bounded by the edges' crossings, attributes stepped.
 template <typename Shader, typename Target>
-[[gnu::always_inline]] inline void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+FXR_FORCE_INLINE inline void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                          const Shader& shader, std::int64_t area2, PixelBox box, Pixel reference, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
     const auto [p, q, r] = corners_from_top(v0, v1, v2);

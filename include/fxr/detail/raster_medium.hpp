@@ -37,7 +37,7 @@ struct MediumBound {
 
 // The edge a -> b as a left (kLeft) or right bound from the centre of the box's pixel (x, y).
 template <bool kLeft>
-[[gnu::always_inline]] constexpr MediumBound medium_bound(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by,
+FXR_FORCE_INLINE constexpr MediumBound medium_bound(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by,
                                                           std::int32_t x_q8, std::int32_t y_q8) {
     const std::int32_t dx = bx - ax, dy = by - ay;
     if (dy == 0) return {kLeft ? 0 : kUnbounded, 0, 1};
@@ -61,7 +61,7 @@ template <bool kDivide>
 struct MediumEdgeOf {
     std::int32_t numerator, step, den;
     explicit constexpr MediumEdgeOf(MediumBound b) : numerator(b.numerator), step(b.step), den(b.den) {}
-    [[gnu::always_inline]] constexpr std::int32_t bound() const { return numerator / den; }
+    FXR_FORCE_INLINE constexpr std::int32_t bound() const { return numerator / den; }
     constexpr void next_row() { numerator += step; }
     constexpr void skip_rows(std::int32_t rows) { numerator += rows * step; }
 };
@@ -72,7 +72,7 @@ struct MediumEdgeOf<false> {
     std::int32_t den;             // in [1, 2^23)
     std::int32_t row_quotient;    // floor(step / den)
     std::int32_t row_remainder;   // in [0, den)
-    [[gnu::always_inline]] explicit constexpr MediumEdgeOf(MediumBound b) : den(b.den) {
+    FXR_FORCE_INLINE explicit constexpr MediumEdgeOf(MediumBound b) : den(b.den) {
         const FloorDivision32 first = floor_divmod32(b.numerator, b.den), row = floor_divmod32(b.step, b.den);
         quotient = first.quotient, remainder = first.remainder;
         row_quotient = row.quotient, row_remainder = row.remainder;
@@ -104,7 +104,7 @@ struct MediumPlanes {
     int shift;                            // b + 7
     std::int32_t offset_x_q8, offset_y_q8;  // the reference pixel's centre minus p, 24.8, |.| < 2^15
 
-    [[gnu::always_inline]] static constexpr MediumPlanes make(std::int32_t x1, std::int32_t y1, std::int32_t x2, std::int32_t y2,
+    FXR_FORCE_INLINE static constexpr MediumPlanes make(std::int32_t x1, std::int32_t y1, std::int32_t x2, std::int32_t y2,
                                                                std::uint32_t area2, std::int32_t offset_x_q8, std::int32_t offset_y_q8) {
         const int bits = bit_length(area2);
         // R in [2^31, 2^32): v R = v (R - 2^32) + v 2^32, the first a signed 32 x 32-bit product.
@@ -124,7 +124,7 @@ struct MediumPlanes {
     struct Plane {
         std::uint32_t at_box, step_x, step_y;
     };
-    [[gnu::always_inline]] constexpr bool plane(std::int32_t a_p, std::int32_t a_q, std::int32_t a_r, int extra, Plane& out) const {
+    FXR_FORCE_INLINE constexpr bool plane(std::int32_t a_p, std::int32_t a_q, std::int32_t a_r, int extra, Plane& out) const {
         const std::int32_t d1 = a_q - a_p, d2 = a_r - a_p;
         const int s = shift - extra;
         const std::int64_t step_x = (mul_wide(d2, c_y1) - mul_wide(d1, c_y2)) >> s;
@@ -143,12 +143,12 @@ struct MediumPlanes {
 // on the right, below it q -> r on its side (kMiddleIsQ: the left); the row level with the middle
 // corner takes both edges that meet there.
 template <bool kMiddleIsQ, typename MediumEdge, typename Paint, typename Out, std::size_t kCount>
-[[gnu::always_inline]] inline void fill_medium_rows(Out& out, const Paint& paint, MediumEdge upper, MediumEdge lower, MediumEdge along,
+FXR_FORCE_INLINE inline void fill_medium_rows(Out& out, const Paint& paint, MediumEdge upper, MediumEdge lower, MediumEdge along,
                                                     MediumPlanes::Plane depth, std::array<MediumPlanes::Plane, kCount> attributes,
                                                     std::size_t row_index, std::size_t row_step,
                                                     std::int32_t rows_above, std::int32_t rows, bool level_row) {
     // The span [begin, end) of the current row, columns from the box's first, then the next row.
-    const auto fill_row = [&](std::int32_t begin, std::int32_t end) __attribute__((always_inline)) {
+    const auto fill_row = [&](std::int32_t begin, std::int32_t end) FXR_FORCE_INLINE {
         if (begin < 0) begin = 0;
         if (begin < end) {
             std::uint32_t z = depth.at_box + depth.step_x * static_cast<std::uint32_t>(begin);
@@ -168,7 +168,7 @@ template <bool kMiddleIsQ, typename MediumEdge, typename Paint, typename Out, st
         for (std::size_t k = 0; k < kCount; ++k) attributes[k].at_box += attributes[k].step_y;
         row_index += row_step;
     };
-    const auto sweep = [&](MediumEdge& left, MediumEdge& right, std::int32_t count) __attribute__((always_inline)) {
+    const auto sweep = [&](MediumEdge& left, MediumEdge& right, std::int32_t count) FXR_FORCE_INLINE {
         for (; count > 0; --count) {
             fill_row(left.bound(), right.bound());
             left.next_row(), right.next_row();
@@ -196,7 +196,7 @@ template <bool kMiddleIsQ, typename MediumEdge, typename Paint, typename Out, st
 // bits; else returns false (a sliver: fill_large_triangle evaluates it exactly). kDivide: the bounds
 // by division (MediumEdgeOf); tests choose, the frame is the same.
 template <bool kDivide = kNativeDivision32, typename Shader, typename Target>
-[[gnu::always_inline]] inline bool fill_medium_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
+FXR_FORCE_INLINE inline bool fill_medium_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
                                                         const Shader& shader, std::uint32_t area2, PixelBox box, Pixel reference,
                                                         int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;

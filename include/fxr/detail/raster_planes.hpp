@@ -34,7 +34,7 @@ struct Attribute {
     std::int64_t step_y;
 
     // e1, e2: the steps of the edges opposite v1 and v2 (v2 -> v0, v0 -> v1).
-    [[gnu::always_inline]] static constexpr Attribute make(std::int32_t a0, std::int32_t a1, std::int32_t a2, EdgeSteps e1,
+    FXR_FORCE_INLINE static constexpr Attribute make(std::int32_t a0, std::int32_t a1, std::int32_t a2, EdgeSteps e1,
                                                            EdgeSteps e2, Reciprocal inverse_area) {
         const std::int32_t d1 = a1 - a0, d2 = a2 - a0;
         // |step| < 2^31 and |d| <= 2^30: the sums stay below 2^62.
@@ -113,7 +113,7 @@ template <typename Word>
 struct SteppedPlane {
     Word at_origin, step_x, step_y;
 
-    [[gnu::always_inline]] static constexpr SteppedPlane make(const Attribute& a, int extra_bits, Pixel reference,
+    FXR_FORCE_INLINE static constexpr SteppedPlane make(const Attribute& a, int extra_bits, Pixel reference,
                                                                std::int32_t x0_q8, std::int32_t y0_q8) {
         const Word step_x = in_pixel_format<Word>(a.step_x, extra_bits), step_y = in_pixel_format<Word>(a.step_y, extra_bits);
         const Word at_reference = in_pixel_format<Word>(a.at_pixel(reference.x, reference.y, x0_q8, y0_q8), extra_bits);
@@ -182,7 +182,7 @@ struct SteppedPlanes {
     SteppedPlane<std::uint32_t> depth;
     std::array<SteppedPlane<Word>, Shader::kAttributes> attributes;
 
-    [[gnu::always_inline]] static constexpr SteppedPlanes make(const Planes<Shader::kAttributes>& planes, bool stepping,
+    FXR_FORCE_INLINE static constexpr SteppedPlanes make(const Planes<Shader::kAttributes>& planes, bool stepping,
                                                                 Pixel reference, const RasterVertex& v0) {
         constexpr int kExtraBits = ValueFormat<wants_wide_values<Shader>()>::kExtraBits;
         const auto plane = [&](const Attribute& a, int extra_bits, auto word) {
