@@ -209,7 +209,7 @@ inline constexpr bool kNativeDivision32 = true;
 // 1,024 below the floor (128 steps of m, each seed the quotient at its step's end); each round adds
 // e q / 2^32 for the remainder e = 2^32 - 1 - m q, with operands cut to 16 bits so that the
 // product fits 32 bits. q <= 2^32 / m, so a round never passes the floor: the first leaves q at
-// most 8 below it (e < 2^19), the second at most 1, which the last step takes. Exact: the test
+// most 8 below it (e < 9 m), the second at most 1, which the last step takes. Exact: the test
 // runs every m.
 namespace detail {
 inline constexpr std::array<std::uint16_t, 128> kAllOnesQuotientSeeds = [] {
@@ -222,7 +222,7 @@ constexpr std::uint32_t all_ones_quotient_words(std::uint32_t m) {
     std::uint32_t q = 0xFFFFu + detail::kAllOnesQuotientSeeds[(m - (1u << 15) - 1) >> 8];
     std::uint32_t remainder = 0xFFFFFFFFu - m * q;  // below 1025 m < 2^27
     q += ((remainder >> 10) * (q >> 1)) >> 21;
-    remainder = 0xFFFFFFFFu - m * q;  // below 9 m < 2^21
+    remainder = 0xFFFFFFFFu - m * q;  // below 9 m < 2^20
     q += ((remainder >> 5) * (q >> 1)) >> 26;
     return 0xFFFFFFFFu - m * q >= m ? q + 1 : q;
 }
