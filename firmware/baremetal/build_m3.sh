@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Bakes bodies with the host's `fxr bake` (and, for the float twin, bench's fxr_bake_twin) and
-# builds the Cortex-M programs with them (Release, FXR_WERROR=ON): BUILD_DIR/fxr-m3.elf (the core)
+# builds the Cortex-M programs with them (Release unless FXR_BUILD_TYPE, FXR_WERROR=ON): BUILD_DIR/fxr-m3.elf (the core)
 # and BUILD_DIR/fxr-twin.elf (the twin), the baked headers in BUILD_DIR/bodies/. A header is
 # replaced only when its text changes, so a second build with the same bodies compiles nothing.
 # Usage: firmware/baremetal/build_m3.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
@@ -10,6 +10,7 @@
 #   FXR_TWIN_BAKER     bench's fxr_bake_twin, for fxr-twin (default: beside fxr, bench/fxr_bake_twin)
 #   FXR_ARM_CPU        cortex-m3 (default), cortex-m0plus or cortex-m4
 #   FXR_ARM_FLOAT_ABI  soft (default), or hard (cortex-m4 with its FPU; fxr-twin only)
+#   FXR_BUILD_TYPE     Release (default: -O3, what the counts measure) or MinSizeRel (-Os)
 #   CMAKE              the cmake to use
 # Used by bench/arm_counts.sh and tests/cross/cross_build.sh.
 set -euo pipefail
@@ -64,7 +65,7 @@ for name in ${FXR_BODIES:-bunny teddy}; do
 done
 joined() { local IFS=';'; echo "$*"; }
 "$cmake" -S "$root/firmware/baremetal" -B "$build" -G Ninja --toolchain "$root/toolchain/arm-none-eabi-cortex-m3.cmake" \
-    -DFXR_ARM_CPU="${FXR_ARM_CPU:-cortex-m3}" -DFXR_ARM_FLOAT_ABI="${FXR_ARM_FLOAT_ABI:-soft}" -DFXR_WERROR=ON \
+    -DCMAKE_BUILD_TYPE="${FXR_BUILD_TYPE:-Release}" -DFXR_ARM_CPU="${FXR_ARM_CPU:-cortex-m3}" -DFXR_ARM_FLOAT_ABI="${FXR_ARM_FLOAT_ABI:-soft}" -DFXR_WERROR=ON \
     -DFXR_RECORD_LINK_INPUTS=ON -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_BODY_HEADERS="$(joined "${core_headers[@]}")" \
     -DFXR_TWIN_HEADERS="$(joined "${twin_headers[@]}")" >"$build/configure.log" ||
     { tail -n 30 "$build/configure.log" >&2; exit 1; }

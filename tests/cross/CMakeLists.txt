@@ -13,6 +13,9 @@
 #                                          exceptions/RTTI or soft float
 #   cross_m3_render_count                  bunny Gouraud counted under qemu (bench/arm_counts.sh
 #                                          --check): no 64-bit division executed in render()
+#   cross_build_m0plus, cross_m0plus_frames  the same program for the Cortex-M0+ at -Os (the core's
+#                                          32-bit word forms, a bare-metal build's default): its
+#                                          frames' hashes against the host's
 #   bake_cli, Baked.* ...                  `fxr bake`: the CLI, and baked headers compiled in
 # A missing cross compiler or qemu makes the cross tests FAIL with what to install, not pass.
 if(CMAKE_CROSSCOMPILING)
@@ -86,6 +89,8 @@ fxr_cross_fixture(m3 arm-none-eabi-g++ qemu-system-arm $<TARGET_FILE:fxr>)
 fxr_cross_run(cross_m3_frames m3 60 frames $<TARGET_FILE:fxr> $<TARGET_FILE:fxr_ppm_hash>)
 fxr_cross_run(cross_m3_divisions m3 60 divisions)
 fxr_cross_run(cross_m3_panel_symbols m3 60 panel_symbols)
+fxr_cross_fixture(m0plus arm-none-eabi-g++ qemu-system-arm $<TARGET_FILE:fxr>)
+fxr_cross_run(cross_m0plus_frames m0plus 60 frames $<TARGET_FILE:fxr> $<TARGET_FILE:fxr_ppm_hash>)
 # bench/arm_counts.sh's short form on the fixture's program: bunny Gouraud on the M3, counted under
 # qemu (about 15 s): fails on any 64-bit division helper executed during render() (the dynamic
 # count beside cross_m3_divisions' static one) and on a frame that is not the host's.

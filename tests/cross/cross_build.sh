@@ -5,7 +5,9 @@
 #                  RGB565 alone, as the panel program renders),
 #                  with toolchain/aarch64-linux-gnu.cmake or arm-linux-gnueabihf.cmake
 #   m3             the bodies baked by the host's fxr and the Cortex-M3 program (build_m3.sh)
-# Usage: cross_build.sh arm64|armhf|m3 SOURCE_DIR WORK_DIR [HOST_FXR]   (CMAKE: the cmake to use)
+#   m0plus         the same program for the Cortex-M0+ (ARMv6-M: the core's 32-bit word forms of
+#                  its wide products and divisions) at -Os, as a bare-metal build is by default
+# Usage: cross_build.sh arm64|armhf|m3|m0plus SOURCE_DIR WORK_DIR [HOST_FXR]   (CMAKE: the cmake to use)
 # A missing cross compiler, qemu or :ARCH library fails, saying what to install.
 set -uo pipefail
 arch=$1
@@ -17,20 +19,22 @@ install_hint="install them (as root) with: bash $source_dir/scripts/install-deps
 mkdir -p "$work" || fail "cannot create $work"
 build=$work/build
 
-if [ "$arch" = m3 ]; then
+if [ "$arch" = m3 ] || [ "$arch" = m0plus ]; then
     host_fxr=$(realpath "$4")
     command -v arm-none-eabi-g++ >/dev/null ||
         fail "arm-none-eabi-g++ not found (gcc-arm-none-eabi, libnewlib-arm-none-eabi, libstdc++-arm-none-eabi-dev); $install_hint"
-    CMAKE=$cmake bash "$source_dir/firmware/baremetal/build_m3.sh" "$host_fxr" "$build" >"$work/build_m3.log" 2>&1 ||
-        { cat "$work/build_m3.log"; fail "baking or building the M3 program failed"; }
-    echo "m3: built $build/fxr-m3.elf"
+    cpu=cortex-m3 build_type=Release
+    [ "$arch" = m0plus ] && cpu=cortex-m0plus build_type=MinSizeRel
+    CMAKE=$cmake FXR_ARM_CPU=$cpu FXR_BUILD_TYPE=$build_type bash "$source_dir/firmware/baremetal/build_m3.sh" "$host_fxr" "$build" \
+        >"$work/build_m3.log" 2>&1 || { cat "$work/build_m3.log"; fail "baking or building the $cpu program failed"; }
+    echo "$arch: built $build/fxr-m3.elf ($cpu, $build_type)"
     exit 0
 fi
 
 case $arch in
     arm64) triplet=aarch64-linux-gnu ;;
     armhf) triplet=arm-linux-gnueabihf ;;
-    *) fail "unknown architecture '$arch' (arm64, armhf or m3)" ;;
+    *) fail "unknown architecture '$arch' (arm64, armhf, m3 or m0plus)" ;;
 esac
 command -v "$triplet-g++" >/dev/null || fail "$triplet-g++ not found (crossbuild-essential-$arch); $install_hint"
 for lib in libgtest.a libgpiod.so; do

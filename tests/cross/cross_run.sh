@@ -3,8 +3,9 @@
 #   arm64|armhf core_tests K N   shard K of N of fxr_core_tests under qemu-user
 #   arm64|armhf frames HOST_FRAMES   fxr_frames under qemu-user: every line as the host's fxr_frames
 #                                    writes it (the golden cases and 200 random scenes, with bands)
-#   m3 frames HOST_FXR PPM_HASH      the Cortex-M3 program under qemu-system-arm -M mps2-an385: each
-#                                    frame's hash and drawn faces as `fxr render --preset bench`'s
+#   m3|m0plus frames HOST_FXR PPM_HASH   the Cortex-M3 (or M0+) program under qemu-system-arm -M
+#                                    mps2-an385: each frame's hash and drawn faces as `fxr render
+#                                    --preset bench`'s
 #   m3 panel_symbols                 the panel drivers (fxr::panel) as the M3 build compiled them: no
 #                                    heap, exception/RTTI or soft-float symbol (check_core_symbols.sh)
 #   m3 divisions                     the program's calls of libgcc's 64-bit division (a library call
@@ -44,13 +45,13 @@ if [ "$arch" = m3 ] && [ "$what" = divisions ]; then
     exit 0
 fi
 
-if [ "$arch" = m3 ]; then
+if [ "$arch" = m3 ] || [ "$arch" = m0plus ]; then
     host_fxr=$(realpath "$1")
     ppm_hash=$(realpath "$2")
     command -v qemu-system-arm >/dev/null || fail "qemu-system-arm not found (qemu-system-arm); $install_hint"
     bash "$source_dir/firmware/baremetal/run_m3.sh" "$build/fxr-m3.elf" >"$work/m3.log" 2>"$work/qemu.log"
     status=$?
-    [ "$status" -eq 0 ] || { cat "$work/m3.log" "$work/qemu.log"; fail "the M3 program exited with status $status (124: timeout)"; }
+    [ "$status" -eq 0 ] || { cat "$work/m3.log" "$work/qemu.log"; fail "the $arch program exited with status $status (124: timeout)"; }
     checked=0
     for entry in bunny=real/bunny.obj teddy=fer/teddy.obj; do
         name=${entry%%=*}
@@ -61,12 +62,12 @@ if [ "$arch" = m3 ]; then
             host_drawn=$(sed -nE 's/.* ([0-9]+) drawn$/\1/p' "$work/out")
             expected="$name $mode $host_hash drawn $host_drawn"
             actual=$(grep -E "^$name $mode " "$work/m3.log")
-            [ "$actual" = "$expected" ] || fail "$name $mode: the M3 printed '$actual', the host's frame is '$expected'"
+            [ "$actual" = "$expected" ] || fail "$name $mode: the $arch printed '$actual', the host's frame is '$expected'"
             checked=$((checked + 1))
         done
     done
-    [ "$(wc -l <"$work/m3.log")" -eq "$checked" ] || { cat "$work/m3.log"; fail "the M3 printed more than the $checked frames"; }
-    echo "cortex-m3: $checked frames bit-identical to the host's (bench scene, bunny and teddy, each mode)"
+    [ "$(wc -l <"$work/m3.log")" -eq "$checked" ] || { cat "$work/m3.log"; fail "the $arch printed more than the $checked frames"; }
+    echo "$arch: $checked frames bit-identical to the host's (bench scene, bunny and teddy, each mode)"
     exit 0
 fi
 
