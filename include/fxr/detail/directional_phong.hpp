@@ -120,14 +120,13 @@ constexpr std::uint32_t directional_inverse_length_q30(std::uint32_t s) {
 // interpolated normal n (Q1.29 components within about +-2^29, any length): the fast path for |n|
 // in [1/2, sqrt 2) (a box's faces included, whose corner normals lie up to 110 degrees apart),
 // returning false for a lit normal of another length (the caller renormalises and shades in
-// general). Components are rounded
-// to Q1.15, cosines are Q1.15 (rounded), each light's term Q8.14 (truncated: within 2^-14 level),
-// the sum rounded once. The error of a cosine: below 2e-4 (1e-4 from |n| = 0.9 up), so a level
-// within 0.05 of the exact model's before its rounding. Light 0 and the ambient come from `first`
-// (first_light(d)), lights 1 .. from d.
+// general). Components are rounded to Q1.15, cosines are Q1.15 (rounded), each light's term Q8.14
+// (truncated: within 2^-14 level), the sum rounded once. The error of a cosine: below 2e-4 (1e-4
+// from |n| = 0.9 up), so a level within 0.05 of the exact model's before its rounding. Light 0
+// and the ambient come from `first` (first_light(d)), lights 1 .. from d.
 template <std::size_t kCount>
 FXR_PIXEL_INLINE constexpr bool directional_levels(const DirectionalTerms& d, const DirectionalFirstLight& first, std::int32_t nx_q29,
-                                                         std::int32_t ny_q29, std::int32_t nz_q29, std::array<std::uint8_t, kChannels>& level) {
+                                                   std::int32_t ny_q29, std::int32_t nz_q29, std::array<std::uint8_t, kChannels>& level) {
     static_assert(kCount == 1 || kCount == kChannels);
     // The top 16 bits of each component, rounded (the bias), Q1.15 (|x| <= 2^15): each product
     // below 2^30.

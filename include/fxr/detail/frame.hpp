@@ -448,7 +448,7 @@ void draw_polygon(Target& target, const Frame& f, std::size_t i, const FacePolyg
 // A drawn face: its polygon, or (wire with shared edges, a face drawn whole) its edges.
 template <typename Target>
 FXR_FORCE_INLINE inline void draw(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon,
-                                        Verdict verdict) {
+                                  Verdict verdict) {
     if (drawn_as_edges(f, verdict)) {
         draw_shared_outline(target, f, i);
     } else {

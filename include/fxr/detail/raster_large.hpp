@@ -207,7 +207,7 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
 // Triangles larger than the small ones: spans bounded by the edges' crossings, attributes stepped.
 template <typename Shader, typename Target>
 FXR_FORCE_INLINE inline void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
-                         const Shader& shader, std::int64_t area2, PixelBox box, Pixel reference, int first_row) {
+                                                 const Shader& shader, std::int64_t area2, PixelBox box, Pixel reference, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
     const auto [p, q, r] = corners_from_top(v0, v1, v2);
 

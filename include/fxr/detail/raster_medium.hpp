@@ -38,7 +38,7 @@ struct MediumBound {
 // The edge a -> b as a left (kLeft) or right bound from the centre of the box's pixel (x, y).
 template <bool kLeft>
 FXR_FORCE_INLINE constexpr MediumBound medium_bound(std::int32_t ax, std::int32_t ay, std::int32_t bx, std::int32_t by,
-                                                          std::int32_t x_q8, std::int32_t y_q8) {
+                                                    std::int32_t x_q8, std::int32_t y_q8) {
     const std::int32_t dx = bx - ax, dy = by - ay;
     if (dy == 0) return {kLeft ? 0 : kUnbounded, 0, 1};
     const std::int32_t e = (x_q8 - ax) * dy - (y_q8 - ay) * dx;  // E, plus 1 for a right edge (not top-left)
@@ -105,7 +105,7 @@ struct MediumPlanes {
     std::int32_t offset_x_q8, offset_y_q8;  // the reference pixel's centre minus p, 24.8, |.| < 2^15
 
     FXR_FORCE_INLINE static constexpr MediumPlanes make(std::int32_t x1, std::int32_t y1, std::int32_t x2, std::int32_t y2,
-                                                               std::uint32_t area2, std::int32_t offset_x_q8, std::int32_t offset_y_q8) {
+                                                        std::uint32_t area2, std::int32_t offset_x_q8, std::int32_t offset_y_q8) {
         const int bits = bit_length(area2);
         // R in [2^31, 2^32): v R = v (R - 2^32) + v 2^32, the first a signed 32 x 32-bit product.
         const auto reciprocal_less_2_32 = static_cast<std::int32_t>(reciprocal_digits_estimate(area2 << (32 - bits)));
@@ -144,9 +144,9 @@ struct MediumPlanes {
 // corner takes both edges that meet there.
 template <bool kMiddleIsQ, typename MediumEdge, typename Paint, typename Out, std::size_t kCount>
 FXR_FORCE_INLINE inline void fill_medium_rows(Out& out, const Paint& paint, MediumEdge upper, MediumEdge lower, MediumEdge along,
-                                                    MediumPlanes::Plane depth, std::array<MediumPlanes::Plane, kCount> attributes,
-                                                    std::size_t row_index, std::size_t row_step,
-                                                    std::int32_t rows_above, std::int32_t rows, bool level_row) {
+                                              MediumPlanes::Plane depth, std::array<MediumPlanes::Plane, kCount> attributes,
+                                              std::size_t row_index, std::size_t row_step,
+                                              std::int32_t rows_above, std::int32_t rows, bool level_row) {
     // The span [begin, end) of the current row, columns from the box's first, then the next row.
     const auto fill_row = [&](std::int32_t begin, std::int32_t end) FXR_FORCE_INLINE {
         if (begin < 0) begin = 0;
@@ -197,8 +197,8 @@ FXR_FORCE_INLINE inline void fill_medium_rows(Out& out, const Paint& paint, Medi
 // by division (MediumEdgeOf); tests choose, the frame is the same.
 template <bool kDivide = kNativeDivision32, typename Shader, typename Target>
 FXR_FORCE_INLINE inline bool fill_medium_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
-                                                        const Shader& shader, std::uint32_t area2, PixelBox box, Pixel reference,
-                                                        int first_row) {
+                                                  const Shader& shader, std::uint32_t area2, PixelBox box, Pixel reference,
+                                                  int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
     const auto [p, q, r] = corners_from_top(v0, v1, v2);
     const std::int32_t px = p.x_q8, py = p.y_q8, qx = q.x_q8, qy = q.y_q8, rx = r.x_q8, ry = r.y_q8;

@@ -35,7 +35,7 @@ struct Attribute {
 
     // e1, e2: the steps of the edges opposite v1 and v2 (v2 -> v0, v0 -> v1).
     FXR_FORCE_INLINE static constexpr Attribute make(std::int32_t a0, std::int32_t a1, std::int32_t a2, EdgeSteps e1,
-                                                           EdgeSteps e2, Reciprocal inverse_area) {
+                                                     EdgeSteps e2, Reciprocal inverse_area) {
         const std::int32_t d1 = a1 - a0, d2 = a2 - a0;
         // |step| < 2^31 and |d| <= 2^30: the sums stay below 2^62.
         const int shift = inverse_area.shift - kAttributeExtraBits;
@@ -114,7 +114,7 @@ struct SteppedPlane {
     Word at_origin, step_x, step_y;
 
     FXR_FORCE_INLINE static constexpr SteppedPlane make(const Attribute& a, int extra_bits, Pixel reference,
-                                                               std::int32_t x0_q8, std::int32_t y0_q8) {
+                                                        std::int32_t x0_q8, std::int32_t y0_q8) {
         const Word step_x = in_pixel_format<Word>(a.step_x, extra_bits), step_y = in_pixel_format<Word>(a.step_y, extra_bits);
         const Word at_reference = in_pixel_format<Word>(a.at_pixel(reference.x, reference.y, x0_q8, y0_q8), extra_bits);
         return {static_cast<Word>(at_reference - step_x * static_cast<Word>(reference.x) - step_y * static_cast<Word>(reference.y)),
@@ -183,7 +183,7 @@ struct SteppedPlanes {
     std::array<SteppedPlane<Word>, Shader::kAttributes> attributes;
 
     FXR_FORCE_INLINE static constexpr SteppedPlanes make(const Planes<Shader::kAttributes>& planes, bool stepping,
-                                                                Pixel reference, const RasterVertex& v0) {
+                                                         Pixel reference, const RasterVertex& v0) {
         constexpr int kExtraBits = ValueFormat<wants_wide_values<Shader>()>::kExtraBits;
         const auto plane = [&](const Attribute& a, int extra_bits, auto word) {
             using PlaneWord = decltype(word);
