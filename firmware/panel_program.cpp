@@ -148,10 +148,11 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     if (usage_problem) return host::usage_error(err, "fxr-panel", *usage_problem);
     std::string source, error;
     host::LoadedBody body;
-    if (!host::load_model(scene.model_path, scene.body, body, source, error)) {
+    if (!host::load_model(scene.model_path, scene.body, body, source, error, scene.textures)) {
         err << "fxr-panel: " << error << "\n";
         return 1;
     }
+    host::print_notes(err, "fxr-panel", source, body);
     // The transport: the emulated module the settings describe, or the board's spidev and lines.
     std::unique_ptr<PanelEmulator> emulator;
     std::unique_ptr<SpidevTransport> spidev;

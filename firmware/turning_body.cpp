@@ -9,7 +9,7 @@ TurningBody::TurningBody(const host::LoadedBody& body, const host::SceneOptions&
     : body_(body), scene_(scene.scene), width_(width), height_(height), turn_deg_q16_(turn_deg_q16),
       palette_(make_palette(scene.color)), background_(pack_rgb565(scene.background)),
       pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height)), depth_(pixels_.size()),
-      intensities_(intensity_entries(body.vertex_count(), scene.scene.lighting)), screen_(body.vertex_count()),
+      intensities_(intensity_entries(body.body(), scene.scene)), screen_(body.vertex_count()),
       drawn_faces_(drawn_face_words(body.body().triangles.size())) {}
 
 Scene TurningBody::scene_at(std::uint64_t frame_index) const {

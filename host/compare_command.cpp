@@ -623,10 +623,11 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
     std::string source, error;
     LoadedBody body;
     ReferenceBody reference;
-    if (!load_model(options.render.model_path, options.render.body, body, source, error)) {
+    if (!load_model(options.render.model_path, options.render.body, body, source, error, options.render.textures)) {
         err << "fxr compare: " << error << "\n";
         return 1;
     }
+    print_notes(err, "fxr compare", source, body);
     // The reference renders the very triangles the core does, after the winding policy.
     if (const Status status = reference_body_of(body, reference); status != Status::ok) {
         err << "fxr compare: " << source << ": " << status_text(status) << "\n";

@@ -199,7 +199,7 @@ std::optional<std::string> render_in_bands(const LoadedBody& body, const RenderO
     std::vector<std::uint16_t> band_pixels_storage(band_pixels), band_depth(band_pixels);
     std::vector<std::uint32_t> bins(band_bin_entries(body.body().triangles.size(), options.height, band_rows));
     std::vector<ScreenVertex> screen(body.vertex_count());
-    std::vector<std::uint16_t> intensities(intensity_entries(body.vertex_count(), options.scene.lighting));
+    std::vector<std::uint16_t> intensities(intensity_entries(body.body(), options.scene));
     std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.body().triangles.size()));
     Rgb565Target band{band_pixels_storage, band_depth, options.width, options.height, &palette, kEveryRow,
                       pack_rgb565(options.background)};
@@ -230,7 +230,7 @@ std::optional<std::string> render_gray4(const LoadedBody& body, const RenderOpti
     std::vector<std::uint16_t> band_depth(width * static_cast<std::size_t>(band_rows));
     std::vector<std::uint32_t> bins(band_bin_entries(body.body().triangles.size(), options.height, band_rows));
     std::vector<ScreenVertex> screen(body.vertex_count());
-    std::vector<std::uint16_t> intensities(intensity_entries(body.vertex_count(), options.scene.lighting));
+    std::vector<std::uint16_t> intensities(intensity_entries(body.body(), options.scene));
     std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.body().triangles.size()));
     Gray4Target band{band_bytes, band_depth, options.width, options.height, kEveryRow, background, dither};
     const auto copy_rows = [](void* context, const Gray4Target& finished) {
@@ -439,10 +439,11 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
     }
     std::string source, error;
     LoadedBody body;
-    if (!load_model(options.model_path, options.body, body, source, error)) {
+    if (!load_model(options.model_path, options.body, body, source, error, options.textures)) {
         err << "fxr render: " << error << "\n";
         return 1;
     }
+    print_notes(err, "fxr render", source, body);
     if (options.turntable > 0) {
         return run_turntable(options, [&body](const RenderOptions& turned, Frame& frame) {
             return render_frame(body, turned, frame);

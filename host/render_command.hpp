@@ -50,7 +50,7 @@ struct Frame {
 template <typename Target>
 std::optional<std::string> render_into(const LoadedBody& body, const Scene& scene, Target& target, RenderStats& stats) {
     std::vector<ScreenVertex> screen(body.vertex_count());
-    std::vector<std::uint16_t> intensities(intensity_entries(body.vertex_count(), scene.lighting));
+    std::vector<std::uint16_t> intensities(intensity_entries(body.body(), scene));
     std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.body().triangles.size()));
     const Status status = render(body.body(), scene, {screen, intensities, drawn_faces}, target, stats);
     if (status != Status::ok) return std::string("cannot render: ") + status_text(status);

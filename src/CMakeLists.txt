@@ -17,13 +17,14 @@ option(FXR_WITH_PERSPECTIVE "Perspective-correct interpolation" ON)
 option(FXR_WITH_RGB "Three-channel (RGB) lighting" ON)
 option(FXR_WITH_SPECULAR "The specular term (6.8, 6.9)" ON)
 option(FXR_WITH_DISTANCE "The distance term (6.10)" ON)
+option(FXR_WITH_TEXTURES "Textures, materials and vertex colours (surface.hpp)" ON)
 set(FXR_MAX_LIGHTS 8 CACHE STRING "Lights a scene may hold, 1 to 8")
 option(FXR_TARGET_RGB565 "Compile render() for Rgb565Target" ON)
 option(FXR_TARGET_GRAY8 "Compile render() for Gray8Target" ON)
 option(FXR_TARGET_GRAY4 "Compile render() for Gray4Target" ON)
 set(_fxr_config_definitions)
 foreach(_fxr_switch WITH_WIRE WITH_FLAT WITH_GOURAUD WITH_PHONG WITH_PERSPECTIVE WITH_RGB WITH_SPECULAR WITH_DISTANCE
-                    TARGET_RGB565 TARGET_GRAY8 TARGET_GRAY4)
+                    WITH_TEXTURES TARGET_RGB565 TARGET_GRAY8 TARGET_GRAY4)
     if(FXR_${_fxr_switch})
         list(APPEND _fxr_config_definitions FXR_${_fxr_switch}=1)
     else()
@@ -56,7 +57,10 @@ endfunction()
 
 add_library(fxr_core STATIC
     mesh/decimal.cpp
+    mesh/text_lines.cpp
     mesh/obj_parse.cpp
+    mesh/mtl_parse.cpp
+    mesh/corners.cpp
     mesh/winding.cpp
     mesh/polygon.cpp
     mesh/weld.cpp
@@ -66,7 +70,6 @@ add_library(fxr_core STATIC
     mesh/prepare.cpp
     view/trig.cpp
     view/camera.cpp
-    view/orbit.cpp
     view/orbit.cpp
     view/clip.cpp
     view/minimax.cpp

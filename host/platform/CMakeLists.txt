@@ -1,7 +1,7 @@
 # fxr_platform: what the CLI (host/) and the panel program (firmware/) share: whole-file reading and
 # all-or-nothing writing, the command line (option tables, help, suggestions), command-line numbers,
-# the scene options, the body loaded from a file (or the built-in cow) and PPM images. No GLM, no
-# libpng.
+# the scene options, the body loaded from a file (or the built-in cow) with its materials and
+# textures (libpng reads PNG textures) and PPM images. No GLM.
 set(default_body ${PROJECT_SOURCE_DIR}/tests/data/models/real/cow.obj)
 add_custom_command(
     OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
@@ -16,9 +16,11 @@ add_library(fxr_platform STATIC
     options.cpp
     scene_options.cpp
     loaded_body.cpp
+    texture_image.cpp
     ppm.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
 )
 target_include_directories(fxr_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fxr_platform PUBLIC fxr::core PRIVATE fxr::internals)
+find_package(PNG REQUIRED)
+target_link_libraries(fxr_platform PUBLIC fxr::core PRIVATE fxr::internals PNG::PNG)
 target_link_libraries(fxr_platform PRIVATE fxr_warnings)

@@ -1,13 +1,170 @@
 #include "loaded_body.hpp"
 
 #include <new>
+#include <ostream>
 
 #include "file_io.hpp"
+#include "texture_image.hpp"
 
 namespace fxr::host {
+namespace {
 
-bool LoadedBody::load(std::string_view text, const std::string& source, std::string& error, const BodyOptions& options) {
-    const BodyNeeds needs = body_needs(text, options);
+std::string with_line(const std::string& source, std::uint32_t line) {
+    return line == 0 ? source : source + ":" + std::to_string(line);
+}
+
+// "1,234": counts in notes.
+std::string grouped(std::uint64_t n) {
+    std::string digits = std::to_string(n), out;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+        out += digits[i];
+    }
+    return out;
+}
+
+std::string mtl_keyword_list(std::uint32_t bits) {
+    std::string list;
+    for (int k = 0; k < kMtlKeywords; ++k) {
+        if ((bits >> k & 1u) == 0) continue;
+        if (!list.empty()) list += ", ";
+        list += mtl_keyword_name(static_cast<MtlKeyword>(k));
+    }
+    return list;
+}
+
+} // namespace
+
+std::string directory_of(const std::string& path) {
+    const std::size_t slash = path.rfind('/');
+    return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+}
+
+// A path a file names relative to the file's directory (an absolute one as it is).
+static std::string beside(const std::string& file, std::string_view name) {
+    if (!name.empty() && name[0] == '/') return std::string(name);
+    return directory_of(file) + std::string(name);
+}
+
+bool LoadedBody::load_libraries(std::string_view text, const std::string& source, const TextureOptions& textures,
+                                std::string& error) {
+    std::vector<LibraryName> names(material_library_names(text, {}));
+    material_library_names(text, names);
+    library_paths_.clear();
+    library_texts_.clear();
+    library_views_.clear();
+    for (const LibraryName& name : names) {
+        std::string path = beside(source, name.name), contents, problem;
+        const bool found = read_file(path, contents, problem);
+        if (!found && textures.load) {
+            error = with_line(source, name.line) + ": cannot read material library " + problem +
+                    " (--textures off renders without it)";
+            return false;
+        }
+        if (!found) notes_.push_back("material library " + path + " (named on line " + std::to_string(name.line) + ") not found");
+        library_paths_.push_back(std::move(path));
+        library_texts_.push_back(std::move(contents));
+        library_views_.push_back({name.name, {}, found});
+    }
+    for (std::size_t k = 0; k < library_views_.size(); ++k) library_views_[k].text = library_texts_[k];
+    return true;
+}
+
+bool LoadedBody::load_textures(const std::string& source, const TextureOptions& options, std::string& error) {
+    texture_paths_.clear();
+    texels_.clear();
+    textures_.clear();
+    const auto add = [&](const std::string& path, bool clamp, const std::string& named_by) {
+        TextureImage image;
+        std::string problem;
+        if (!read_texture_image(path, image, problem)) {
+            error = named_by + ": cannot read texture " + problem + " (--textures off renders without textures)";
+            return false;
+        }
+        if (image.alpha_ignored) notes_.push_back("the transparency of texture " + path + " (drawn opaque)");
+        texture_paths_.push_back(path);
+        texels_.push_back(std::move(image.texels));
+        const Wrap wrap = options.wrap.value_or(clamp ? Wrap::clamp : Wrap::repeat);
+        textures_.push_back({texels_.back(), image.width, image.height, options.sampling.value_or(Sampling::nearest), wrap});
+        return true;
+    };
+    if (!options.load) return true;
+    if (options.texture) {
+        if (!add(*options.texture, false, "--texture")) return false;
+        if (body_.uvs.empty()) {
+            notes_.push_back("--texture " + *options.texture + " (" + source + " has no texture coordinates, vt)");
+            return true;
+        }
+        materials_.assign(body_.materials.begin(), body_.materials.end());
+        if (materials_.empty()) materials_.push_back(kDefaultMaterial);
+        for (Material& m : materials_) m.texture = 0;
+        body_.materials = materials_;
+    } else {
+        for (const TextureRef& ref : report_.textures) {
+            const std::string& library = library_paths_[ref.library];
+            if (!add(beside(library, ref.path), ref.clamp, with_line(library, ref.line))) return false;
+        }
+    }
+    for (std::size_t k = 0; k < textures_.size(); ++k) textures_[k].texels = texels_[k];
+    body_.textures = textures_;
+    return true;
+}
+
+void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& textures) {
+    const CornerReport& c = report_.corners;
+    bool textured = false;
+    for (const Material& m : body_.materials) textured = textured || m.texture != kNoTexture;
+    if (c.texcoords > 0 && !(textured && textures.load && !body_.uvs.empty())) {
+        const char* why = !options.surface        ? "the body drawn in one colour"
+                          : !textures.load        ? "--textures off"
+                          : body_.uvs.empty()     ? "no face corner names one"
+                                                  : "no material has a texture (map_Kd; --texture FILE gives one)";
+        notes_.push_back(grouped(c.texcoords) + " texture coordinates (vt: " + why + ")");
+    }
+    if (c.normals > 0 && !c.normals_used) {
+        notes_.push_back(grouped(c.normals) + " normals (vn: the normals computed from the faces; --normals file uses them)");
+    }
+    if (c.normals_used && c.corners_without_normal > 0) {
+        notes_.push_back(grouped(c.corners_without_normal) + " corners without a vn (their normals computed)");
+    }
+    if (!body_.uvs.empty() && c.corners_without_uv > 0) {
+        notes_.push_back(grouped(c.corners_without_uv) + " corners without a vt (drawn at texture coordinate 0,0)");
+    }
+    if (c.colored_vertices > 0 && !options.surface) notes_.push_back(grouped(c.colored_vertices) + " vertex colours");
+    if (c.colors_clamped > 0) notes_.push_back(grouped(c.colors_clamped) + " vertex colour components outside [0, 1] (clamped)");
+    const ObjExtras& e = report_.extras;
+    if (e.usemtl_unresolved > 0) {
+        notes_.push_back(grouped(e.usemtl_unresolved) + " usemtl lines (" +
+                         (library_views_.empty() ? "the file names no material library" : "a library not found") + ")");
+    }
+    if (e.line_elements > 0) notes_.push_back(grouped(e.line_elements) + " line and point elements (l, p: not drawn)");
+    if (e.freeform > 0) notes_.push_back(grouped(e.freeform) + " lines of free-form geometry (curv, surf, ...: not drawn)");
+    if (e.other > 0) notes_.push_back(grouped(e.other) + " lines of unknown keywords (the first on line " + std::to_string(e.first_other_line) + ")");
+    if (e.extra_numbers > 0) notes_.push_back(grouped(e.extra_numbers) + " vertices' numbers beyond x y z (w)");
+    if (report_.polygons.unchecked > 0) {
+        notes_.push_back(grouped(report_.polygons.unchecked) + " polygons of more than 64 corners (fan-split without a look)");
+    }
+    const MaterialReport& m = report_.material_libraries;
+    if (m.ignored != 0) notes_.push_back("material statements " + mtl_keyword_list(m.ignored));
+    if (m.unknown_lines > 0) {
+        notes_.push_back(grouped(m.unknown_lines) + " material lines of unknown keywords (the first " +
+                         with_line(library_paths_[m.first_unknown_library], m.first_unknown_line) + ")");
+    }
+    for (const MaterialInfo& info : report_.materials) {
+        if (info.clamped > 0) {
+            notes_.push_back("material " + std::string(info.name) + "'s " + grouped(info.clamped) + " values beyond their range (" +
+                             with_line(library_paths_[info.library], info.line) + ": clamped)");
+        }
+    }
+}
+
+bool LoadedBody::load(std::string_view text, const std::string& source, std::string& error, const BodyOptions& options,
+                      const TextureOptions& textures) {
+    notes_.clear();
+    materials_.clear();
+    if (options.surface && !load_libraries(text, source, textures, error)) return false;
+    const ObjInput input{text, library_views_};
+    const BodyNeeds needs = body_needs(input, options);
     if (needs.status != Status::ok) {
         error = source + ": " + status_text(needs.status);
         return false;
@@ -21,16 +178,30 @@ bool LoadedBody::load(std::string_view text, const std::string& source, std::str
                 std::to_string(needs.triangles == 0 ? 0 : needs.arena_bytes / needs.triangles) + " bytes a triangle)";
         return false;
     }
-    report_ = prepare_body(text, arena_, body_, options);
-    if (report_.status == Status::ok) return true;
-    error = source;
-    if (report_.line != 0) error += ':' + std::to_string(report_.line);
-    error += std::string(": ") + status_text(report_.status);
-    return false;
+    report_ = prepare_body(input, arena_, body_, options);
+    if (report_.status != Status::ok) {
+        const std::string& where = report_.library == kFromObj ? source : library_paths_[report_.library];
+        error = with_line(where, report_.line) + ": " + status_text(report_.status);
+        return false;
+    }
+    if (!load_textures(source, textures, error)) return false;
+    note_unused(options, textures);
+    return true;
+}
+
+void print_notes(std::ostream& err, std::string_view program, const std::string& source, const LoadedBody& body) {
+    if (body.notes().empty()) return;
+    err << program << ": " << source << ": read and not used:";
+    const char* separator = " ";
+    for (const std::string& note : body.notes()) {
+        err << separator << note;
+        separator = "; ";
+    }
+    err << "\n";
 }
 
 bool load_model(const std::optional<std::string>& path, const BodyOptions& options, LoadedBody& body,
-                std::string& source, std::string& error) {
+                std::string& source, std::string& error, const TextureOptions& textures) {
     std::string storage;
     std::string_view text = default_body_text();
     source = kDefaultBodyName;
@@ -39,7 +210,7 @@ bool load_model(const std::optional<std::string>& path, const BodyOptions& optio
         text = storage;
         source = *path;
     }
-    return body.load(text, source, error, options);
+    return body.load(text, source, error, options, textures);
 }
 
 } // namespace fxr::host

@@ -1,8 +1,10 @@
-// A body read from OBJ text, owning the arena the core prepared it in (fxr::prepare_body), and the
+// A body read from OBJ text, owning the arena the core prepared it in (fxr::prepare_body), the
+// material libraries its mtllib lines name and the textures they name (as RGB565 texels); and the
 // model a program's options name: a file, or the built-in body.
 #pragma once
 
 #include <cstddef>
+#include <iosfwd>
 #include <optional>
 #include <span>
 #include <string>
@@ -10,21 +12,33 @@
 #include <vector>
 
 #include <fxr/body.hpp>
+#include <fxr/surface.hpp>
 
 namespace fxr::host {
+
+// How a model's textures are loaded (the scene options --textures, --sampling, --wrap, --texture).
+struct TextureOptions {
+    bool load = true;                    // read the materials' texture files (off: their colours only)
+    std::optional<Sampling> sampling{};  // every texture's, instead of nearest
+    std::optional<Wrap> wrap{};          // every texture's, instead of the MTL's (-clamp on: clamp; else repeat)
+    std::optional<std::string> texture;  // a texture file for the body's vt of its own, over any material's
+};
 
 class LoadedBody {
 public:
     LoadedBody() = default;
-    LoadedBody(const LoadedBody&) = delete;  // the body's spans point into this object's arena
+    LoadedBody(const LoadedBody&) = delete;  // the body's spans point into this object's storage
     LoadedBody& operator=(const LoadedBody&) = delete;
-    LoadedBody(LoadedBody&&) = default;  // the arena moves with its storage: the spans stay valid
+    LoadedBody(LoadedBody&&) = default;  // the storage moves with it: the spans stay valid
     LoadedBody& operator=(LoadedBody&&) = default;
 
-    // Prepares the body of `text` with `options` in an arena of body_needs(text).arena_bytes. On
-    // failure returns false and sets `error` to "SOURCE:LINE: message" (or "SOURCE: message" where no
-    // line applies; "SOURCE: out of memory: ... needs N MB" when the arena cannot be allocated).
-    bool load(std::string_view text, const std::string& source, std::string& error, const BodyOptions& options = {});
+    // Prepares the body of `text` with `options` in an arena of body_needs(text).arena_bytes, with
+    // its material libraries read beside `source` (their textures beside each library). On failure
+    // returns false and sets `error` to "SOURCE:LINE: message" (or "SOURCE: message" where no line
+    // applies; "SOURCE: out of memory: ... needs N MB" when the arena cannot be allocated; for a
+    // library or texture "LIBRARY:LINE: ..." of the line that names what failed).
+    bool load(std::string_view text, const std::string& source, std::string& error, const BodyOptions& options = {},
+              const TextureOptions& textures = {});
 
     const Body& body() const { return body_; }
     std::size_t vertex_count() const { return body_.positions.size(); }
@@ -36,11 +50,32 @@ public:
     // How the file's polygons were split, and what welding did.
     const PolygonReport& polygons() const { return report_.polygons; }
     const WeldReport& weld() const { return report_.weld; }
+    // The whole preparation report: per-corner data, what the file holds that is not drawn, the
+    // materials and their textures.
+    const BodyReport& report() const { return report_; }
+    // The libraries as they were given to the core (paths as read), and the texture files loaded
+    // (Body::textures' order), each with its path.
+    std::span<const MaterialLibrary> libraries() const { return library_views_; }
+    std::span<const std::string> texture_paths() const { return texture_paths_; }
+    // Read and not used, or fallen back on: one line each ("spot.obj: 3,225 texture coordinates
+    // (vt) not used: no material has a texture"), for the commands to print.
+    std::span<const std::string> notes() const { return notes_; }
 
 private:
+    bool load_libraries(std::string_view text, const std::string& source, const TextureOptions& textures, std::string& error);
+    bool load_textures(const std::string& source, const TextureOptions& textures, std::string& error);
+    void note_unused(const BodyOptions& options, const TextureOptions& textures);
+
     std::vector<std::byte> arena_;
     Body body_{};
     BodyReport report_{};
+    std::vector<std::string> library_paths_, library_texts_;
+    std::vector<MaterialLibrary> library_views_;
+    std::vector<std::string> texture_paths_;
+    std::vector<std::vector<std::uint16_t>> texels_;
+    std::vector<Texture> textures_;
+    std::vector<Material> materials_;  // the body's own, where --texture puts one over its faces
+    std::vector<std::string> notes_;
 };
 
 // The built-in default body (real/cow.obj, CGAL sample mesh, CC0-1.0), embedded at build time.
@@ -50,6 +85,14 @@ inline constexpr const char* kDefaultBodyName = "<built-in cow>";
 // Reads and prepares the model at `path` (none: the built-in body); `source` names it for messages.
 // On failure returns false and sets `error` ("SOURCE:LINE: message" where a line applies).
 bool load_model(const std::optional<std::string>& path, const BodyOptions& options, LoadedBody& body,
-                std::string& source, std::string& error);
+                std::string& source, std::string& error, const TextureOptions& textures = {});
+
+// Writes the body's notes (LoadedBody::notes) as one line to `err`: "PROGRAM: SOURCE: read and
+// not used: NOTE; NOTE", or nothing where there are none.
+void print_notes(std::ostream& err, std::string_view program, const std::string& source, const LoadedBody& body);
+
+// The directory part of a path, with its slash ("" for a bare name): where a file it names is
+// looked for.
+std::string directory_of(const std::string& path);
 
 } // namespace fxr::host

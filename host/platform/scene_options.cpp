@@ -55,6 +55,19 @@ constexpr OptionSpec kSceneOptionList[] = {
     {"--open", "POLICY",
      "two-sided (faces of open parts seen from behind are drawn, lit from\n"
      "behind) | one-sided (culled like a closed body's) (default two-sided)"},
+    {"--textures", "USE",
+     "lit (the texel times the lighting) | unlit (every surface its colour, no\n"
+     "light) | off (the materials' colours, no texture files read) (default lit)"},
+    {"--sampling", "HOW", "nearest | bilinear: every texture's sampling (default nearest)"},
+    {"--wrap", "HOW", "repeat | clamp: every texture's, outside [0,1] (default the MTL's -clamp, else repeat)"},
+    {"--texture", "FILE", "a PNG or PPM texture on the body's texture coordinates (vt), over its materials'"},
+    {"--texture-mapping", "HOW",
+     "perspective (texture coordinates by 1/z) | linear (on the screen) (default\n"
+     "perspective)"},
+    {"--normals", "FROM",
+     "computed (from the faces, 6.4, split by smoothing groups and --crease) | file\n"
+     "(the file's vn where every corner names one) (default computed)"},
+    {"--crease", "DEG", "computed normals: faces more than DEG degrees apart (0-180) do not smooth into each other"},
     {"--preset", "bench", "the reference scene for comparisons (options after it still apply)"},
 };
 
@@ -212,6 +225,28 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
             for (LightSource& source : l.lights) source.level = same_level(level);
             l.diffuse_k = same_k(k);
         }
+    } else if (arg == "--textures") {
+        if (value != "lit" && value != "on" && value != "unlit" && value != "off") return argument.bad_value() + " (lit, unlit or off)";
+        scene.texturing.use = value == "off" ? TextureUse::off : value == "unlit" ? TextureUse::unlit : TextureUse::lit;
+        options.textures.load = value != "off";
+    } else if (arg == "--sampling") {
+        if (value != "nearest" && value != "bilinear") return argument.bad_value() + " (nearest or bilinear)";
+        options.textures.sampling = value == "nearest" ? Sampling::nearest : Sampling::bilinear;
+    } else if (arg == "--wrap") {
+        if (value != "repeat" && value != "clamp") return argument.bad_value() + " (repeat or clamp)";
+        options.textures.wrap = value == "repeat" ? Wrap::repeat : Wrap::clamp;
+    } else if (arg == "--texture") {
+        options.textures.texture = std::string(value);
+    } else if (arg == "--texture-mapping") {
+        if (value != "perspective" && value != "linear") return argument.bad_value() + " (perspective or linear)";
+        scene.texturing.perspective = value == "perspective";
+    } else if (arg == "--normals") {
+        if (value != "computed" && value != "file") return argument.bad_value() + " (computed or file)";
+        options.body.normals = value == "file" ? Normals::file : Normals::computed;
+    } else if (arg == "--crease") {
+        const auto degrees = parse_q16(value);
+        if (!degrees || *degrees < 0 || *degrees > 180 * kOneQ16) return argument.bad_value() + " (degrees, 0-180)";
+        options.body.crease = Q16{*degrees};
     } else if (arg == "--color" || arg == "--background") {
         const auto color = parse_color(value);
         if (!color) return argument.bad_value() + " (RRGGBB in hexadecimal)";

@@ -16,6 +16,7 @@
 #include <fxr/scene.hpp>
 
 #include "command_line.hpp"
+#include "loaded_body.hpp"
 
 namespace fxr::host {
 
@@ -33,7 +34,8 @@ struct SceneOptions {
     Scene scene{};  // the core's defaults: eye (2,1.5,3), a light at (-2,4,5), Gouraud, culled in the scene
     Rgb888 color{0xE8, 0xB0, 0x6A};
     Rgb888 background{0x1C, 0x22, 0x2E};
-    BodyOptions body{};  // --weld, --winding, --open
+    BodyOptions body{};  // --weld, --winding, --open, --normals, --crease
+    TextureOptions textures{};  // --textures, --sampling, --wrap, --texture
 
     // What --light, --sun, --rgb and --specular gave, applied by finish_scene_options.
     struct GivenLight {

@@ -152,10 +152,11 @@ int run_view(std::span<const std::string_view> args, std::ostream& out, std::ost
     if (auto problem = parse_view_args(args, state, zoom)) return usage_error(err, "fxr view", *problem);
     std::string source, error;
     LoadedBody body;
-    if (!load_model(state.options.model_path, state.options.body, body, source, error)) {
+    if (!load_model(state.options.model_path, state.options.body, body, source, error, state.options.textures)) {
         err << "fxr view: " << error << "\n";
         return 1;
     }
+    print_notes(err, "fxr view", source, body);
     std::unique_ptr<FrameWindow> window;
     if (auto problem = FrameWindow::open("fxr view", state.options.width, state.options.height, zoom, window)) {
         err << "fxr view: " << *problem << "\n";

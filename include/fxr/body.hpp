@@ -7,7 +7,10 @@
 // clipping), the vertices at equal positions welded where no face shares a vertex, the winding of every part made consistent and closed
 // parts turned outward (or the file trusted), the body placed in the work space [-1,1] (centred on
 // its bounding box, its longest side scaled to 2), unit face and vertex normals, the faces of open
-// parts marked two-sided, and the face across each edge for the wireframe.
+// parts marked two-sided, and the face across each edge for the wireframe. A body with per-corner
+// data (OBJ `vt`, `vn` used, smoothing groups, a crease angle, materials) has a vertex for each
+// distinct (position, texture coordinate, normal, material) its corners meet: a position on a
+// UV map's seam becomes two or more vertices, once, here.
 #pragma once
 
 #include <cstddef>
@@ -15,8 +18,13 @@
 #include <span>
 #include <string_view>
 
+#include <optional>
+
+#include <fxr/color.hpp>
 #include <fxr/config.hpp>
+#include <fxr/fixed.hpp>
 #include <fxr/status.hpp>
+#include <fxr/surface.hpp>
 #include <fxr/vec.hpp>
 
 FXR_BEGIN_NAMESPACE
@@ -46,7 +54,17 @@ struct Body {
     // A sphere holding every position (prepare_body: about their box), for the depth range and the
     // fitted lab projection (scene.hpp) when the scene gives none. The default holds any placed body.
     Bounds bounds = kWorkSpaceBounds;
+    // The surface beyond one colour (surface.hpp); every span empty for a body of one colour, which
+    // renders as it always has.
+    std::span<const TexCoord> uvs = {};                  // one per vertex, or empty
+    std::span<const Rgb888> colors = {};                 // one per vertex (OBJ `v x y z r g b`), or empty
+    std::span<const std::uint8_t> face_materials = {};   // one per triangle, into materials; empty: all 0
+    std::span<const Material> materials = {};            // at most kMaxMaterials; empty: none
+    std::span<const Texture> textures = {};              // what Material::texture indexes
 };
+
+// Whether the body has anything beyond one colour: texture coordinates, vertex colours or materials.
+constexpr bool has_surface(const Body& body) { return !body.uvs.empty() || !body.colors.empty() || !body.materials.empty(); }
 
 // The winding of the faces as given (winding repair): each part (faces joined by shared edges)
 // consistently wound and, where closed, turned outward by its signed volume; or the faces as they are.
@@ -61,12 +79,48 @@ enum class OpenParts : std::uint8_t { two_sided, one_sided };
 // faces, faceted and two-sided), always, or never (the vertices as given).
 enum class Weld : std::uint8_t { if_unshared, always, never };
 
+// The vertex normals: computed from the faces (6.4's average, split by smoothing groups and the
+// crease angle), or the file's own `vn` where every corner names one.
+enum class Normals : std::uint8_t { computed, file };
+
 struct BodyOptions {
     Weld weld = Weld::if_unshared;
     Winding winding = Winding::repair;
     OpenParts open = OpenParts::two_sided;
     bool shared_edges = true;  // fill Body::neighbours (12 bytes per triangle), for the wireframe
+    Normals normals = Normals::computed;
+    // Computed normals: a corner averages only the faces around its position whose normals lie
+    // within this angle of its own face's (degrees, (0, 180]), so sharp edges stay sharp; none: all.
+    std::optional<Q16> crease{};
+    // Computed normals: a corner averages only the faces of its smoothing group (OBJ `s N`), and a
+    // face of `s off` keeps its face normal, where the file numbers a group; a file whose `s` lines
+    // are all `off` (or that has none) is smoothed whole, as 6.4 does.
+    bool smoothing_groups = true;
+    // Read texture coordinates (`vt`), vertex colours and materials; off: the body of one colour.
+    bool surface = true;
 };
+
+// A material library (MTL text) an OBJ text's `mtllib` line names, as the caller found it.
+struct MaterialLibrary {
+    std::string_view name;  // as the mtllib line writes it
+    std::string_view text;  // its contents
+    bool found = true;      // false: not available; a usemtl naming none of the found libraries'
+                            // materials then draws its faces with kDefaultMaterial (reported)
+};
+
+// OBJ text and the material libraries its `mtllib` lines name (in any order; looked up by name).
+struct ObjInput {
+    std::string_view obj;
+    std::span<const MaterialLibrary> libraries = {};
+};
+
+// The libraries an OBJ text's `mtllib` lines name, in order (a line may name several), for the
+// caller to read: writes at most out.size() and returns how many there are.
+struct LibraryName {
+    std::string_view name;
+    std::uint32_t line;  // the mtllib line
+};
+std::size_t material_library_names(std::string_view obj_text, std::span<LibraryName> out);
 
 // How much storage prepare_body needs for an input, known before any is used.
 struct BodyNeeds {
@@ -77,8 +131,10 @@ struct BodyNeeds {
     std::size_t body_bytes = 0;    // the first body_bytes of the arena, which the body keeps
 };
 
-// For OBJ text (count_obj's quick scan), or for a mesh of `vertices` and `triangles`.
+// For OBJ text (count_obj's quick scan; with its material libraries), or for a mesh of `vertices`
+// and `triangles`.
 BodyNeeds body_needs(std::string_view obj_text, const BodyOptions& options = {});
+BodyNeeds body_needs(const ObjInput& input, const BodyOptions& options = {});
 BodyNeeds body_needs(std::size_t vertices, std::size_t triangles, const BodyOptions& options = {});
 
 // A mesh a program already has: positions in any unit (placement scales them into [-1,1]).
@@ -142,13 +198,79 @@ struct WeldReport {
     std::uint32_t vertices_after = 0;
 };
 
+// Per-corner data of OBJ text, and how it split the vertices.
+struct CornerReport {
+    std::uint32_t texcoords = 0;         // vt lines
+    std::uint32_t normals = 0;           // vn lines
+    std::uint32_t colored_vertices = 0;  // v lines with a colour (x y z r g b)
+    std::uint32_t colors_clamped = 0;    // colour components outside [0, 1], clamped
+    bool smoothing_groups = false;       // `s N` lines numbered a group, and BodyOptions::smoothing_groups
+    bool uvs_used = false;               // every corner names a vt: Body::uvs filled
+    bool normals_used = false;           // Normals::file and every corner names a vn
+    std::uint32_t corners_without_uv = 0;      // corners that name no vt in a body that has some
+    std::uint32_t corners_without_normal = 0;  // Normals::file: corners that name no vn (computed there)
+    std::uint32_t vertices_before = 0;   // positions after welding
+    std::uint32_t vertices_after = 0;    // the body's vertices: the positions split by their corners
+};
+
+// What OBJ text holds that the body does not use.
+struct ObjExtras {
+    std::uint32_t line_elements = 0;    // `l` and `p` lines (polylines, points): not drawn
+    std::uint32_t freeform = 0;         // free-form geometry (vp, cstype, curv, surf, ...): not drawn
+    std::uint32_t other = 0;            // lines of keywords OBJ does not define
+    std::uint32_t first_other_line = 0;
+    std::uint32_t usemtl_unresolved = 0;  // usemtl lines without a found library that defines the name
+    std::uint32_t extra_numbers = 0;      // v lines with 4, 5 or 7+ numbers (w, ...): the extra ignored
+};
+
+// A material as a library defines it, with the faces that use it.
+inline constexpr std::uint16_t kFromObj = 0xFFFF;  // BodyReport::library of an error in the OBJ text
+struct MaterialInfo {
+    std::string_view name;     // into the library's text
+    std::uint16_t library;     // index into ObjInput::libraries; kFromObj for the default material
+    std::uint32_t line;        // its newmtl line
+    std::uint32_t faces;       // triangles of it
+    std::uint32_t clamped;     // values beyond their range (Ka/Kd/Ks outside [0, 1], Ns beyond 1024), clamped
+};
+// A texture a material names (map_Kd), for the caller to load into Body::textures in this order.
+struct TextureRef {
+    std::string_view path;     // as the map_Kd line writes it (options removed), into the library's text
+    std::uint16_t library;
+    std::uint32_t line;
+    bool clamp;                // `-clamp on`
+};
+// Keywords of MTL text read and not used (MaterialReport::ignored, a bit each).
+enum class MtlKeyword : std::uint8_t { d, tr, illum, ni, ke, tf, map_ka, map_ks, map_ns, map_d, bump, disp, decal, refl, pbr, texture_option };
+inline constexpr int kMtlKeywords = 16;
+constexpr const char* mtl_keyword_name(MtlKeyword k) {
+    constexpr const char* names[kMtlKeywords] = {"d", "Tr", "illum", "Ni", "Ke", "Tf", "map_Ka", "map_Ks", "map_Ns", "map_d", "bump", "disp", "decal", "refl", "Pr/Pm/Ps/Pc (PBR)", "texture option"};
+    return names[static_cast<int>(k)];
+}
+struct MaterialReport {
+    std::uint32_t libraries = 0;       // found and read
+    std::uint32_t materials = 0;       // defined in them
+    std::uint32_t ignored = 0;         // MtlKeyword bits
+    std::uint32_t ignored_lines = 0;
+    std::uint32_t unknown_lines = 0;   // keywords MTL does not define
+    std::uint32_t first_unknown_line = 0;
+    std::uint16_t first_unknown_library = 0;
+};
+
 struct BodyReport {
-    Status status = Status::ok;  // ok, an OBJ error (obj text), bad_index, zero_extent, no_faces,
+    Status status = Status::ok;  // ok, an OBJ or MTL error, bad_index, zero_extent, no_faces,
                                  // storage_too_small (the arena is below body_needs), out_of_range
     std::uint32_t line = 0;      // OBJ text: the 1-based line of the error; 0 where none applies
+    std::uint16_t library = kFromObj;  // the error's text: the OBJ, or ObjInput::libraries[library]
     WindingReport winding{};
     PolygonReport polygons{};  // OBJ text only
     WeldReport weld{};
+    CornerReport corners{};    // OBJ text only
+    ObjExtras extras{};        // OBJ text only
+    MaterialReport material_libraries{};
+    // With the body (in the arena's body part, which it keeps): the body's materials (index k is
+    // Body::materials[k]) and the textures they name (Material::texture indexes them).
+    std::span<const MaterialInfo> materials = {};
+    std::span<const TextureRef> textures = {};
     // In the arena after the body's bytes, valid until that part of it is used again: the parts
     // (one each, in the order of their first faces) and the positions as read (OBJ text: Q32.32),
     // welded where the body is.
@@ -160,6 +282,7 @@ struct BodyReport {
 // from a mesh, in `arena` (at least body_needs(...).arena_bytes; any alignment). On an error `body`
 // is left empty and the report says what and, for text, where.
 BodyReport prepare_body(std::string_view obj_text, std::span<std::byte> arena, Body& body, const BodyOptions& options = {});
+BodyReport prepare_body(const ObjInput& input, std::span<std::byte> arena, Body& body, const BodyOptions& options = {});
 BodyReport prepare_body(const Mesh& mesh, std::span<std::byte> arena, Body& body, const BodyOptions& options = {});
 
 FXR_END_NAMESPACE

@@ -45,6 +45,11 @@
 #ifndef FXR_WITH_DISTANCE
 #define FXR_WITH_DISTANCE 1
 #endif
+// Bodies with a surface beyond one colour (surface.hpp): textures, materials, vertex colours. Without
+// it such a body renders in the target's one colour, as a body without them does.
+#ifndef FXR_WITH_TEXTURES
+#define FXR_WITH_TEXTURES 1
+#endif
 // Lights a scene may hold, 1 to 8 (each costs 48 bytes in a Lighting).
 #ifndef FXR_MAX_LIGHTS
 #define FXR_MAX_LIGHTS 8
@@ -72,19 +77,20 @@
       FXR_DETAIL_CHECK_SWITCH(FXR_WITH_GOURAUD) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_PHONG) &&                  \
       FXR_DETAIL_CHECK_SWITCH(FXR_WITH_PERSPECTIVE) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_RGB) &&                \
       FXR_DETAIL_CHECK_SWITCH(FXR_WITH_SPECULAR) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_DISTANCE) &&              \
+      FXR_DETAIL_CHECK_SWITCH(FXR_WITH_TEXTURES) &&                                                          \
       FXR_DETAIL_CHECK_SWITCH(FXR_TARGET_RGB565) && FXR_DETAIL_CHECK_SWITCH(FXR_TARGET_GRAY8) &&              \
       FXR_DETAIL_CHECK_SWITCH(FXR_TARGET_GRAY4))
 #error "each FXR_WITH_* and FXR_TARGET_* switch must be 0 or 1"
 #endif
 
-// The configuration in the library's symbol names: fxr::cfg_WFGP_ARSD_L, one digit per switch
-// (wire, flat, Gouraud, Phong; perspective, RGB, specular, distance) and the lights, e.g.
-// fxr::cfg_1111_1111_8 for everything on. Every public name lives in this inline namespace.
-#define FXR_DETAIL_ABI_NAME(w, f, g, p, a, r, s, d, l) cfg_##w##f##g##p##_##a##r##s##d##_##l
+// The configuration in the library's symbol names: fxr::cfg_WFGP_ARSDT_L, one digit per switch
+// (wire, flat, Gouraud, Phong; perspective, RGB, specular, distance, textures) and the lights, e.g.
+// fxr::cfg_1111_11111_8 for everything on. Every public name lives in this inline namespace.
+#define FXR_DETAIL_ABI_NAME(w, f, g, p, a, r, s, d, t, l) cfg_##w##f##g##p##_##a##r##s##d##t##_##l
 #define FXR_DETAIL_ABI_EXPAND(...) FXR_DETAIL_ABI_NAME(__VA_ARGS__)
 #define FXR_ABI_NAMESPACE                                                                                      \
     FXR_DETAIL_ABI_EXPAND(FXR_WITH_WIRE, FXR_WITH_FLAT, FXR_WITH_GOURAUD, FXR_WITH_PHONG, FXR_WITH_PERSPECTIVE,  \
-                          FXR_WITH_RGB, FXR_WITH_SPECULAR, FXR_WITH_DISTANCE, FXR_MAX_LIGHTS)
+                          FXR_WITH_RGB, FXR_WITH_SPECULAR, FXR_WITH_DISTANCE, FXR_WITH_TEXTURES, FXR_MAX_LIGHTS)
 #define FXR_BEGIN_NAMESPACE                                                                                    \
     namespace fxr {                                                                                            \
     inline namespace FXR_ABI_NAMESPACE {
@@ -121,6 +127,7 @@ inline constexpr bool kWithPerspective = FXR_WITH_PERSPECTIVE != 0;
 inline constexpr bool kWithRgb = FXR_WITH_RGB != 0;
 inline constexpr bool kWithSpecular = FXR_WITH_SPECULAR != 0;
 inline constexpr bool kWithDistance = FXR_WITH_DISTANCE != 0;
+inline constexpr bool kWithTextures = FXR_WITH_TEXTURES != 0;
 inline constexpr int kMaxLights = FXR_MAX_LIGHTS;
 
 FXR_END_NAMESPACE

@@ -37,6 +37,28 @@ constexpr std::size_t intensity_entries(std::size_t vertices, const Lighting& li
     return intensity_entries(vertices, lighting.rgb);
 }
 
+// The channels `body` is lit on under `scene`: three where the lighting is RGB; for a body with a
+// surface (surface.hpp) also where vertex colours or a material's colour tint it, so that each
+// face's colour shows whatever the target's palette; one where every material is grey and textured
+// (the texel then colours the one level). A body without a surface: the scene's.
+constexpr int lit_channels(const Body& body, const Scene& scene) {
+    if (scene.lighting.rgb) return kChannels;
+    if (!kWithTextures || !has_surface(body)) return 1;
+    if (!body.colors.empty() || body.materials.empty() || scene.texturing.use == TextureUse::off) return kChannels;
+    const auto grey = [](const ChannelK& k) { return k[0] == k[1] && k[1] == k[2]; };
+    for (const Material& m : body.materials) {
+        if (m.texture == kNoTexture || body.uvs.empty() || !grey(m.ambient_k) || !grey(m.diffuse_k) ||
+            (m.own_specular && !grey(m.specular_k))) {
+            return kChannels;
+        }
+    }
+    return 1;
+}
+// Entries of FrameScratch::intensity_q8 `body` needs under `scene`: one per vertex and lit channel.
+constexpr std::size_t intensity_entries(const Body& body, const Scene& scene) {
+    return body.positions.size() * static_cast<std::size_t>(lit_channels(body, scene));
+}
+
 // Per-frame scratch, per vertex and per face of the body.
 struct FrameScratch {
     std::span<ScreenVertex> screen;         // one per vertex

@@ -155,6 +155,17 @@ enum class CullMode : std::uint8_t {
     none,    // every face drawn; the depth buffer alone decides
 };
 
+// Textured faces (a body's materials with a texture, surface.hpp): the texel times the lighting
+// level (lit), the texel alone (unlit: every surface shows its colour, no light), or no textures
+// (off: the materials' colours).
+enum class TextureUse : std::uint8_t { lit, unlit, off };
+struct Texturing {
+    TextureUse use = TextureUse::lit;
+    // Texture coordinates interpolated perspective-correctly (by 1/z; the lighting of a textured
+    // face stays linear on the screen), or linearly on the screen.
+    bool perspective = true;
+};
+
 struct Scene {
     Camera camera{};
     Lighting lighting{};
@@ -166,6 +177,7 @@ struct Scene {
     // The sphere that sets the depth range and the fitted lab projection's square; none: the body's
     // own (Body::bounds). render_scene sets the scene's.
     std::optional<Bounds> bounds{};
+    Texturing texturing{};
 };
 
 // The reference scene for comparisons with other renderers (`fxr render --preset bench`): the eye at

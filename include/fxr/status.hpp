@@ -31,6 +31,13 @@ enum class Status : std::uint8_t {
     storage_too_small,  // a span the caller passed is shorter than the mesh needs
     not_built,          // the scene asks for a feature this build of the core leaves out (config.hpp)
     sink_failed,        // a band sink could not take a band (its own failure, returned as it is)
+    // per-corner data and materials (OBJ and MTL text)
+    bad_texture_index,  // a corner's vt index is 0 or past the texture coordinates read so far
+    bad_normal_index,   // a corner's vn index likewise (read with Normals::file)
+    unknown_material,   // usemtl names a material no found library defines
+    too_many_materials, // more than kMaxMaterials in a body, or in the libraries
+    bad_statement,      // an MTL statement without the values it needs, or before any newmtl
+    bad_texture,        // a texture of no texels, or beyond kMaxTextureSide texels a side
 };
 
 // A short English description, for error messages.

@@ -11,6 +11,8 @@
 //   void put(i, level)              pixel i = (y - band.begin) * width + x gets intensity 0-255
 //                                   (one-channel lighting: the surface's palette colours it)
 //   void put_color(i, Rgb888)       ... gets per-channel levels (rgb lighting)
+//   void put_rgb565(i, c)           ... gets an RGB565 colour (textured faces; optional: without
+//                                   it, put_color of the colour's 8-bit levels, expand_rgb565)
 //   void begin_face(face)           the index in the body of the triangle drawn next
 //   std::size_t pixels_held()       pixels its colour plane and depth buffer both hold
 // and, for strip rendering (render_bands), a `band` member and clear(). It may offer writer(): a
@@ -80,6 +82,7 @@ struct Rgb565Target {
     void begin_face(std::uint32_t) {}
     void put(std::size_t i, std::uint8_t level) { pixels[i] = palette->entries[level]; }
     void put_color(std::size_t i, Rgb888 levels) { pixels[i] = pack_rgb565(levels); }
+    void put_rgb565(std::size_t i, std::uint16_t c) { pixels[i] = c; }
     void clear() {
         for (std::uint16_t& p : pixels) p = background;
         clear_depth(depth);
@@ -97,6 +100,7 @@ struct Rgb565Target {
         bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth, i, depth16); }
         void put(std::size_t i, std::uint8_t level) { pixels[i] = palette[level]; }
         void put_color(std::size_t i, Rgb888 levels) { pixels[i] = pack_rgb565(levels); }
+        void put_rgb565(std::size_t i, std::uint16_t c) { pixels[i] = c; }
         Pen pen(std::uint8_t level) const { return {pixels, palette[level]}; }
     };
     Writer writer() const { return {pixels.data(), depth.data(), palette->entries.data()}; }
@@ -120,6 +124,7 @@ struct Gray8Target {
     void begin_face(std::uint32_t) {}
     void put(std::size_t i, std::uint8_t level) { levels[i] = level; }
     void put_color(std::size_t i, Rgb888 c) { levels[i] = luma(c); }
+    void put_rgb565(std::size_t i, std::uint16_t c) { levels[i] = luma(expand_rgb565(c)); }
     void clear() {
         for (std::uint8_t& l : levels) l = background;
         clear_depth(depth);
@@ -131,6 +136,7 @@ struct Gray8Target {
         bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth, i, depth16); }
         void put(std::size_t i, std::uint8_t level) { levels[i] = level; }
         void put_color(std::size_t i, Rgb888 c) { levels[i] = luma(c); }
+        void put_rgb565(std::size_t i, std::uint16_t c) { levels[i] = luma(expand_rgb565(c)); }
     };
     Writer writer() const { return {levels.data(), depth.data()}; }
 };

@@ -22,6 +22,12 @@ const char* status_text(Status status) {
     case Status::storage_too_small: return "storage too small for this mesh";
     case Status::not_built: return "not built into this core (see fxr/config.hpp)";
     case Status::sink_failed: return "the band sink could not take a band";
+    case Status::bad_texture_index: return "texture coordinate index (vt) out of range";
+    case Status::bad_normal_index: return "normal index (vn) out of range";
+    case Status::unknown_material: return "usemtl names a material no material library defines";
+    case Status::too_many_materials: return "more than 256 materials";
+    case Status::bad_statement: return "material statement without its values, or before any newmtl";
+    case Status::bad_texture: return "texture with no texels or beyond 4096 texels a side";
     }
     return "unknown error";
 }

@@ -55,6 +55,28 @@ bool lighting_in_range(const Lighting& l) {
     return true;
 }
 
+namespace {
+
+// Whether shade_q8 may take its inline form (LightTerms::directional_diffuse).
+bool directional_diffuse_of(const LightTerms& terms) {
+    bool inline_form = one_channel_diffuse(terms);
+    for (int i = 0; i < terms.light_count; ++i) {
+        const LightTerm& term = terms.lights[static_cast<std::size_t>(i)];
+        inline_form = inline_form && term.directional && term.diffuse_q8[0] >= 0 && term.diffuse_q8[0] < (1 << 16);
+    }
+    return inline_form;
+}
+
+// k1 k2 of two Q1.15 coefficients, rounded.
+std::int32_t product_q15(Q15 a, Q15 b) { return (a.raw * b.raw + (1 << (kQ15 - 1))) >> kQ15; }
+
+// A Q8.8 term times a 0-255 tint, rounded: (t c + 127) / 255.
+std::int32_t tinted_q8(std::int32_t term_q8, std::uint8_t tint) {
+    return tint == 255 ? term_q8 : static_cast<std::int32_t>((static_cast<std::uint32_t>(term_q8) * tint + 127u) / 255u);
+}
+
+} // namespace
+
 LightTerms light_terms(const Lighting& lighting, const Vec3q16& eye, const Vec3q16& view_point) {
     LightTerms terms{};
     terms.light_count = lighting.light_count;
@@ -81,11 +103,50 @@ LightTerms light_terms(const Lighting& lighting, const Vec3q16& eye, const Vec3q
     terms.distance_k_q16 = terms.distance ? lighting.distance_k->raw : 0;
     // r0 + k: |O - G| is at most 2048 sqrt 3 units (< 2^28 raw), plus k <= 1024 units.
     terms.reference_q16 = terms.distance ? length_q16(eye - view_point) + terms.distance_k_q16 : 0;
-    terms.directional_diffuse = one_channel_diffuse(terms);
-    for (int i = 0; i < terms.light_count; ++i) {
-        const LightTerm& term = terms.lights[static_cast<std::size_t>(i)];
-        terms.directional_diffuse = terms.directional_diffuse && term.directional && term.diffuse_q8[0] >= 0 && term.diffuse_q8[0] < (1 << 16);
+    terms.directional_diffuse = directional_diffuse_of(terms);
+    return terms;
+}
+
+LightTerms material_light_terms(const LightTerms& scene, const Lighting& lighting, const Material& material, int channels,
+                                Rgb888 tint, bool unlit) {
+    LightTerms terms = scene;
+    terms.channels = static_cast<std::size_t>(channels);
+    const std::uint8_t tints[kChannels] = {tint.r, tint.g, tint.b};
+    const auto scene_channel = [&](std::size_t c) { return lighting.rgb ? c : 0; };
+    terms.ambient_q8 = {};
+    if (unlit) {
+        for (std::size_t c = 0; c < terms.channels; ++c) {
+            terms.ambient_q8[c] = tinted_q8(term_q8(255, material.diffuse_k[c].raw), tints[c]);
+        }
+        terms.light_count = 0;
+        terms.specular = false;
+        terms.distance = false;
+        terms.directional_diffuse = directional_diffuse_of(terms);
+        return terms;
     }
+    terms.specular = false;
+    terms.shininess = material.own_specular ? material.shininess : lighting.shininess;
+    for (std::size_t c = 0; c < terms.channels; ++c) {
+        const std::size_t sc = scene_channel(c);
+        const Q15 ka{product_q15(lighting.ambient_k[sc], material.ambient_k[c])};
+        terms.ambient_q8[c] = tinted_q8(term_q8(lighting.ambient_level[sc], ka.raw), tints[c]);
+        const Q15 ks = material.own_specular ? material.specular_k[c] : lighting.specular_k[sc];
+        terms.specular = terms.specular || ks.raw > 0;
+    }
+    for (int i = 0; i < terms.light_count; ++i) {
+        const LightSource& source = lighting.lights[static_cast<std::size_t>(i)];
+        LightTerm& term = terms.lights[static_cast<std::size_t>(i)];
+        term.diffuse_q8 = {};
+        term.specular_q8 = {};
+        for (std::size_t c = 0; c < terms.channels; ++c) {
+            const std::size_t sc = scene_channel(c);
+            const Q15 kd{product_q15(lighting.diffuse_k[sc], material.diffuse_k[c])};
+            const Q15 ks = material.own_specular ? material.specular_k[c] : lighting.specular_k[sc];
+            term.diffuse_q8[c] = tinted_q8(term_q8(source.level[sc], kd.raw), tints[c]);
+            term.specular_q8[c] = tinted_q8(term_q8(source.level[sc], ks.raw), tints[c]);
+        }
+    }
+    terms.directional_diffuse = directional_diffuse_of(terms);
     return terms;
 }
 

@@ -1,12 +1,11 @@
-// The OBJ reader. The text is read line by line: LF, CRLF or a lone CR (old Mac files) ends a
-// line, and a UTF-8 byte-order mark before the first line is skipped. A backslash right before a
-// line end continues the line on the next (the OBJ format's rule); the logical line is read as one,
-// the backslash and the line end inside it being blanks, and reports the number of its first line.
-// A line's keyword is its first token, tokens being separated by blanks (space, tab, VT, FF); a
-// '#' starts a comment that runs to the end of the logical line. Only `v` and `f` lines are read:
+// The OBJ reader. The text is read line by line (text_lines.hpp); a line's keyword is its first
+// token. Read:
 //
-//   v x y z [more numbers]       decimal numbers (decimal.hpp); numbers after z are ignored
+//   v x y z [more numbers]       decimal numbers (decimal.hpp); six: x y z r g b
+//   vt u [v [w]]                 texture coordinates
+//   vn x y z                     a normal
 //   f c1 c2 c3 [c4 ...]          corners i, i/t, i/t/n or i//n, with i, t, n [+-]digits
+//   usemtl NAME, s N | off       the material and smoothing group of the faces that follow
 //
 // count_obj and parse_obj share the line and keyword rules, so on a valid text the counts are
 // exactly what parse_obj stores.
@@ -20,112 +19,53 @@
 
 #include "mesh/decimal.hpp"
 #include "mesh/polygon.hpp"
+#include "mesh/text_lines.hpp"
+
+#include <fxr/detail/normalize.hpp>
 
 FXR_BEGIN_NAMESPACE
 namespace {
 
 constexpr std::uint32_t kMaxCount = std::numeric_limits<std::uint32_t>::max();
 
-bool is_line_end(char c) { return c == '\n' || c == '\r'; }
-
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
-std::string_view skip_blanks(std::string_view s) {
-    std::size_t pos = 0;
-    while (pos < s.size() && is_blank_at(s, pos)) ++pos;
-    s.remove_prefix(pos);
-    return s;
-}
-
-struct Token {
-    std::string_view token;  // empty when only blanks are left
-    std::string_view rest;
-};
-
-Token next_token(std::string_view s) {
-    s = skip_blanks(s);
-    std::size_t end = 0;
-    while (end < s.size() && !is_blank_at(s, end)) ++end;
-    std::string_view rest = s;
-    rest.remove_prefix(end);
-    return {std::string_view(s.data(), end), rest};
-}
-
-constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
-
-// Reads the text one logical line at a time (continued lines joined); number() is the 1-based
-// number of the first line of the last one read.
-class LineReader {
-public:
-    explicit LineReader(std::string_view text) : text_(text) {
-        if (text_.starts_with(kUtf8ByteOrderMark)) pos_ = kUtf8ByteOrderMark.size();
-    }
-
-    bool next(std::string_view& line) {
-        if (pos_ >= text_.size()) return false;
-        const std::size_t start = pos_;
-        first_ = count_line();
-        std::size_t end = end_of_line(start);
-        // Continued while a backslash ends the line and another line follows.
-        while (end > start && text_[end - 1] == '\\' && after_line_end(end) < text_.size()) {
-            count_line();
-            end = end_of_line(after_line_end(end));
-        }
-        line = std::string_view(text_.data() + start, end - start);
-        pos_ = after_line_end(end);
-        return true;
-    }
-
-    std::uint32_t number() const { return first_; }
-
-private:
-    std::size_t end_of_line(std::size_t pos) const {
-        while (pos < text_.size() && !is_line_end(text_[pos])) ++pos;
-        return pos;
-    }
-
-    // Past the line end at `end` (LF, CR or CRLF; none at the end of the text).
-    std::size_t after_line_end(std::size_t end) const {
-        if (end == text_.size()) return end;
-        const bool crlf = text_[end] == '\r' && end + 1 < text_.size() && text_[end + 1] == '\n';
-        return end + (crlf ? 2 : 1);
-    }
-
-    std::uint32_t count_line() {
-        if (number_ != kMaxCount) ++number_;
-        return number_;
-    }
-
-    std::string_view text_;
-    std::size_t pos_ = 0;
-    std::uint32_t number_ = 0;  // the last physical line read
-    std::uint32_t first_ = 0;
-};
-
-enum class LineKind { vertex, face, other };
+enum class LineKind { vertex, texcoord, normal, face, material, smoothing, line_element, freeform, known, other };
 
 struct ObjLine {
     LineKind kind;
     std::string_view arguments;  // what follows the keyword, without the comment
 };
 
+// Keywords of OBJ that hold nothing the body draws differently: names and display settings.
+constexpr std::array<std::string_view, 12> kKnownKeywords{"g", "o", "mg", "mtllib", "bevel", "c_interp", "d_interp", "lod",
+                                                          "shadow_obj", "trace_obj", "ctech", "stech"};
+// Free-form geometry (curves and surfaces), which the body does not draw.
+constexpr std::array<std::string_view, 15> kFreeformKeywords{"vp", "cstype", "deg", "bmat", "step", "curv", "curv2", "surf",
+                                                             "parm", "trim", "hole", "scrv", "sp", "end", "con"};
+
 ObjLine classify(std::string_view line) {
-    const std::size_t comment = line.find('#');
-    if (comment != std::string_view::npos) line.remove_suffix(line.size() - comment);
-    const Token keyword = next_token(line);
-    if (keyword.token == "v") return {LineKind::vertex, keyword.rest};
-    if (keyword.token == "f") return {LineKind::face, keyword.rest};
+    const KeywordLine l = split_keyword(line);
+    const std::string_view k = l.keyword;
+    if (k.empty()) return {LineKind::known, {}};
+    if (k == "v") return {LineKind::vertex, l.arguments};
+    if (k == "f") return {LineKind::face, l.arguments};
+    if (k == "vt") return {LineKind::texcoord, l.arguments};
+    if (k == "vn") return {LineKind::normal, l.arguments};
+    if (k == "usemtl") return {LineKind::material, l.arguments};
+    if (k == "s") return {LineKind::smoothing, l.arguments};
+    if (k == "l" || k == "p") return {LineKind::line_element, {}};
+    for (const std::string_view known : kKnownKeywords) {
+        if (k == known) return {LineKind::known, {}};
+    }
+    for (const std::string_view freeform : kFreeformKeywords) {
+        if (k == freeform) return {LineKind::freeform, {}};
+    }
     return {LineKind::other, {}};
 }
 
 std::uint32_t saturating_add(std::uint32_t a, std::size_t b) {
     return b > kMaxCount - a ? kMaxCount : static_cast<std::uint32_t>(a + b);
-}
-
-std::size_t count_tokens(std::string_view s) {
-    std::size_t count = 0;
-    for (Token t = next_token(s); !t.token.empty(); t = next_token(t.rest)) ++count;
-    return count;
 }
 
 // A signed integer at the start of a corner: [+-]digits. The magnitude saturates at
@@ -156,65 +96,180 @@ SignedInteger scan_integer(std::string_view s) {
     return n;
 }
 
-// Consumes a [+-]digits prefix of s; leaves s unchanged and returns false when there is none.
-bool consume_integer(std::string_view& s) {
-    const SignedInteger n = scan_integer(s);
-    if (n.ok) s.remove_prefix(n.length);
-    return n.ok;
+// The references of a corner token after its vertex index: "", "/t", "/t/n" or "//n".
+struct CornerReferences {
+    bool ok;
+    SignedInteger texture;  // .ok when present
+    SignedInteger normal;
+};
+CornerReferences scan_references(std::string_view rest) {
+    CornerReferences r{true, {}, {}};
+    if (rest.empty()) return r;
+    if (rest[0] != '/') return {false, {}, {}};
+    rest.remove_prefix(1);
+    r.texture = scan_integer(rest);
+    if (r.texture.ok) rest.remove_prefix(r.texture.length);
+    if (rest.empty()) return {r.texture.ok, r.texture, {}};
+    if (rest[0] != '/') return {false, {}, {}};
+    rest.remove_prefix(1);
+    r.normal = scan_integer(rest);
+    r.ok = r.normal.ok && r.normal.length == rest.size();
+    return r;
 }
 
-// What follows the vertex index of a corner: "", "/t", "/t/n" or "//n".
-bool valid_corner_references(std::string_view rest) {
-    if (rest.empty()) return true;
-    if (rest[0] != '/') return false;
-    rest.remove_prefix(1);
-    const bool has_texture = consume_integer(rest);
-    if (rest.empty()) return has_texture;
-    if (rest[0] != '/') return false;
-    rest.remove_prefix(1);
-    return consume_integer(rest) && rest.empty();
+// An index i (1-based, or counting back from the last of `count` when negative), 0-based; or
+// `count` itself when it is 0 or out of range.
+std::uint32_t resolve_index(const SignedInteger& index, std::uint32_t count) {
+    if (index.magnitude == 0 || index.magnitude > count) return count;
+    const auto magnitude = static_cast<std::uint32_t>(index.magnitude);
+    return index.negative ? count - magnitude : magnitude - 1;
 }
 
 struct Corner {
     Status status;
-    std::uint32_t vertex;  // 0-based
+    std::uint32_t vertex;   // 0-based
+    std::uint32_t texture;  // 0-based, or kNoReference
+    std::uint32_t normal;   // 0-based, or kNoReference (also where normals are not read)
 };
 
-// One corner token; i is 1-based, or counts back from the last vertex read when negative.
-Corner parse_corner(std::string_view token, std::uint32_t vertex_count) {
+// The counts a corner's indices are checked against, and which references are checked.
+struct IndexLimits {
+    std::uint32_t vertices, texcoords, normals;
+    bool check_texcoords, check_normals;
+};
+
+Corner parse_corner(std::string_view token, const IndexLimits& limits) {
     const SignedInteger index = scan_integer(token);
     token.remove_prefix(index.length);
-    if (!index.ok || !valid_corner_references(token)) return {Status::bad_corner, 0};
-    if (index.magnitude == 0 || index.magnitude > vertex_count) return {Status::bad_index, 0};
-    const auto magnitude = static_cast<std::uint32_t>(index.magnitude);
-    return {Status::ok, index.negative ? vertex_count - magnitude : magnitude - 1};
+    const CornerReferences refs = scan_references(token);
+    if (!index.ok || !refs.ok) return {Status::bad_corner, 0, kNoReference, kNoReference};
+    Corner corner{Status::ok, resolve_index(index, limits.vertices), kNoReference, kNoReference};
+    if (corner.vertex == limits.vertices) return {Status::bad_index, 0, kNoReference, kNoReference};
+    if (refs.texture.ok && limits.check_texcoords) {
+        corner.texture = resolve_index(refs.texture, limits.texcoords);
+        if (corner.texture == limits.texcoords) return {Status::bad_texture_index, 0, kNoReference, kNoReference};
+    }
+    if (refs.normal.ok && limits.check_normals) {
+        corner.normal = resolve_index(refs.normal, limits.normals);
+        if (corner.normal == limits.normals) return {Status::bad_normal_index, 0, kNoReference, kNoReference};
+    }
+    return corner;
+}
+
+// Whether a corner token names a texture coordinate and a normal (for count_obj's scan).
+struct CornerKinds {
+    bool uv, normal;
+};
+CornerKinds corner_kinds(std::string_view token) {
+    const std::size_t slash = token.find('/');
+    if (slash == std::string_view::npos) return {false, false};
+    const CornerReferences refs = scan_references(token.substr(slash));
+    return {refs.texture.ok, refs.normal.ok};
+}
+
+// Up to kMax numbers of a line into `out`; the count of all (each checked), or an error.
+template <std::size_t kMax>
+Status read_numbers(std::string_view arguments, std::array<std::int64_t, kMax>& out, std::size_t& count) {
+    count = 0;
+    for (arguments = skip_blanks(arguments); !arguments.empty(); arguments = skip_blanks(arguments)) {
+        const DecimalResult number = parse_decimal_q32(arguments);
+        if (number.status != Status::ok) return number.status;
+        if (count < kMax) out[count] = number.value_q32;
+        ++count;
+        arguments.remove_prefix(number.length);
+    }
+    return Status::ok;
+}
+
+// A colour component in [0, 1] (Q32.32) to 0-255, rounded; outside, clamped and counted.
+std::uint8_t color_level(std::int64_t value_q32, std::uint32_t& clamped) {
+    if (value_q32 < 0) return ++clamped, 0;
+    if (value_q32 > kOneQ32) return ++clamped, 255;
+    return static_cast<std::uint8_t>((value_q32 * 255 + (std::int64_t{1} << 31)) >> 32);
 }
 
 class ObjReader {
 public:
-    explicit ObjReader(ObjStorage storage)
+    explicit ObjReader(const ObjStorage& storage)
         : storage_(storage),
           vertex_capacity_(capped(storage.vertices.size())),
           triangle_capacity_(capped(storage.triangles.size())) {}
 
-    std::uint32_t vertex_count() const { return vertex_count_; }
-    std::uint32_t triangle_count() const { return triangle_count_; }
+    const ObjResult& result() const { return result_; }
 
     // `v x y z ...`: at least three numbers, all of them valid.
     Status read_vertex(std::string_view arguments) {
-        std::array<std::int64_t, 3> xyz{};
+        std::array<std::int64_t, 6> numbers{};
         std::size_t count = 0;
-        for (arguments = skip_blanks(arguments); !arguments.empty();
-             arguments = skip_blanks(arguments)) {
-            const DecimalResult number = parse_decimal_q32(arguments);
-            if (number.status != Status::ok) return number.status;
-            if (count < xyz.size()) xyz[count] = number.value_q32;
-            ++count;
-            arguments.remove_prefix(number.length);
+        if (const Status status = read_numbers(arguments, numbers, count); status != Status::ok) return status;
+        if (count < 3) return Status::missing_coordinate;
+        if (result_.vertex_count == vertex_capacity_) return Status::too_many_vertices;
+        const std::uint32_t v = result_.vertex_count++;
+        storage_.vertices[v] = {numbers[0], numbers[1], numbers[2]};
+        if (count == 6) {
+            ++result_.colored_vertices;
+        } else if (count != 3) {
+            ++result_.extras.extra_numbers;
         }
-        if (count < xyz.size()) return Status::missing_coordinate;
-        if (vertex_count_ == vertex_capacity_) return Status::too_many_vertices;
-        storage_.vertices[vertex_count_++] = {xyz[0], xyz[1], xyz[2]};
+        if (!storage_.colors.empty()) {
+            storage_.colors[v] = count == 6 ? Rgb888{color_level(numbers[3], result_.colors_clamped), color_level(numbers[4], result_.colors_clamped),
+                                                     color_level(numbers[5], result_.colors_clamped)}
+                                            : Rgb888{255, 255, 255};
+        }
+        return Status::ok;
+    }
+
+    // `vt u [v [w]]`: Q16.16 within +-32767 units.
+    Status read_texcoord(std::string_view arguments) {
+        std::array<std::int64_t, 3> numbers{};
+        std::size_t count = 0;
+        if (const Status status = read_numbers(arguments, numbers, count); status != Status::ok) return status;
+        if (count < 1 || count > 3) return Status::missing_coordinate;
+        const auto q16 = [](std::int64_t q32) { return (q32 + (std::int64_t{1} << 15)) >> 16; };
+        const std::int64_t u = q16(numbers[0]), v = q16(numbers[1]);
+        if (u < -kMaxTexCoordQ16 || u > kMaxTexCoordQ16 || v < -kMaxTexCoordQ16 || v > kMaxTexCoordQ16) return Status::number_out_of_range;
+        if (result_.texcoord_count == kMaxCount) return Status::too_many_vertices;
+        const std::uint32_t t = result_.texcoord_count++;
+        if (t < storage_.texcoords.size()) storage_.texcoords[t] = {Q16{static_cast<std::int32_t>(u)}, Q16{static_cast<std::int32_t>(v)}};
+        return Status::ok;
+    }
+
+    // `vn x y z`.
+    Status read_normal(std::string_view arguments) {
+        std::array<std::int64_t, 3> numbers{};
+        std::size_t count = 0;
+        if (const Status status = read_numbers(arguments, numbers, count); status != Status::ok) return status;
+        if (count != 3) return Status::missing_coordinate;
+        if (result_.normal_count == kMaxCount) return Status::too_many_vertices;
+        const std::uint32_t n = result_.normal_count++;
+        if (n < storage_.normals.size()) storage_.normals[n] = normalize_q14(Vec3<std::int64_t, kQ32>{numbers[0], numbers[1], numbers[2]});
+        return Status::ok;
+    }
+
+    // `usemtl NAME`: the catalog's material of that name for the faces that follow.
+    Status read_material(std::string_view arguments) {
+        const std::string_view name = trim_end(skip_blanks(arguments));
+        material_ = kNoCatalogMaterial;
+        const MaterialCatalog& catalog = storage_.catalog;
+        for (std::size_t k = 0; k < catalog.materials.size(); ++k) {
+            if (catalog.materials[k].name == name) {
+                material_ = static_cast<std::uint16_t>(k);
+                return Status::ok;
+            }
+        }
+        if (catalog.any && !catalog.some_missing) return Status::unknown_material;
+        ++result_.extras.usemtl_unresolved;
+        return Status::ok;
+    }
+
+    // `s N` or `s off`: N's low 32 bits (0: off).
+    Status read_smoothing(std::string_view arguments) {
+        const Token t = next_token(arguments);
+        group_ = 0;
+        if (t.token.empty() || t.token == "off") return Status::ok;
+        const SignedInteger n = scan_integer(t.token);
+        if (!n.ok || n.negative || n.length != t.token.size()) return Status::bad_number;
+        group_ = static_cast<std::uint32_t>(n.magnitude > kMaxCount ? kMaxCount : n.magnitude);
         return Status::ok;
     }
 
@@ -222,17 +277,22 @@ public:
     // four or more corners is then split again by its shape (polygon.hpp). A bad corner is reported
     // before a full storage, wherever on the line each occurs.
     Status read_face(std::string_view arguments) {
-        std::array<std::uint32_t, kMaxClippedCorners> corner_list{};
-        const std::uint32_t first_triangle = triangle_count_;
-        std::uint32_t previous = 0;
+        std::array<Corner, kMaxClippedCorners> corner_list{};
+        const std::uint32_t first_triangle = result_.triangle_count;
+        const IndexLimits limits{result_.vertex_count, result_.texcoord_count, result_.normal_count, storage_.surface,
+                                 !storage_.corner_normals.empty()};
+        Corner first{}, previous{};
         std::size_t corners = 0;
         bool storage_full = false;
         for (Token t = next_token(arguments); !t.token.empty(); t = next_token(t.rest)) {
-            const Corner corner = parse_corner(t.token, vertex_count_);
+            const Corner corner = parse_corner(t.token, limits);
             if (corner.status != Status::ok) return corner.status;
-            if (corners < corner_list.size()) corner_list[corners] = corner.vertex;
-            if (corners >= 2 && !store_triangle({corner_list[0], previous, corner.vertex})) storage_full = true;
-            previous = corner.vertex;
+            if (!storage_.corner_uvs.empty() && corner.texture == kNoReference) ++result_.corners_without_uv;
+            if (!storage_.corner_normals.empty() && corner.normal == kNoReference) ++result_.corners_without_normal;
+            if (corners < corner_list.size()) corner_list[corners] = corner;
+            if (corners == 0) first = corner;
+            if (corners >= 2 && !store_triangle(first, previous, corner)) storage_full = true;
+            previous = corner;
             ++corners;
         }
         if (corners < 3) return Status::too_few_corners;
@@ -241,41 +301,63 @@ public:
         return Status::ok;
     }
 
-    const PolygonReport& polygons() const { return polygons_; }
-
 private:
     static std::uint32_t capped(std::size_t size) {
         return size > kMaxCount ? kMaxCount : static_cast<std::uint32_t>(size);
     }
 
     // Replaces a polygon's fan by its shape's split; `corners` is empty past kMaxClippedCorners.
-    void split_polygon(std::span<const std::uint32_t> corners, std::uint32_t first_triangle) {
-        ++polygons_.polygons;
+    // The polygon is split over its corner slots (0 .. n-1, their positions gathered), so that each
+    // triangle's corners keep their own references.
+    void split_polygon(std::span<const Corner> corners, std::uint32_t first_triangle) {
+        ++result_.polygons.polygons;
         if (corners.empty()) {
-            ++polygons_.unchecked;
+            ++result_.polygons.unchecked;
             return;
         }
-        const std::span<Triangle> fan = storage_.triangles.subspan(first_triangle, corners.size() - 2);
-        switch (triangulate_polygon(corners, storage_.vertices.first(vertex_count_), fan)) {
+        std::array<std::uint32_t, kMaxClippedCorners> slots{};
+        std::array<Vec3q32, kMaxClippedCorners> points{};
+        for (std::size_t k = 0; k < corners.size(); ++k) {
+            slots[k] = static_cast<std::uint32_t>(k);
+            points[k] = storage_.vertices[corners[k].vertex];
+        }
+        std::array<Triangle, kMaxClippedCorners - 2> split{};
+        const std::span<Triangle> out = std::span(split).first(corners.size() - 2);
+        switch (triangulate_polygon(std::span(slots).first(corners.size()), std::span(points).first(corners.size()), out)) {
         case PolygonShape::convex: break;
-        case PolygonShape::concave: ++polygons_.concave; break;
-        case PolygonShape::non_simple: ++polygons_.non_simple; break;
-        case PolygonShape::flat: ++polygons_.flat; break;
+        case PolygonShape::concave: ++result_.polygons.concave; break;
+        case PolygonShape::non_simple: ++result_.polygons.non_simple; break;
+        case PolygonShape::flat: ++result_.polygons.flat; break;
+        }
+        for (std::size_t k = 0; k < out.size(); ++k) {
+            put_triangle(first_triangle + static_cast<std::uint32_t>(k), corners[out[k].a], corners[out[k].b], corners[out[k].c]);
         }
     }
 
-    bool store_triangle(const Triangle& triangle) {
-        if (triangle_count_ == triangle_capacity_) return false;
-        storage_.triangles[triangle_count_++] = triangle;
+    void put_triangle(std::uint32_t i, const Corner& a, const Corner& b, const Corner& c) {
+        storage_.triangles[i] = {a.vertex, b.vertex, c.vertex};
+        const Corner* const corner[3] = {&a, &b, &c};
+        for (std::size_t k = 0; k < 3; ++k) {
+            if (!storage_.corner_uvs.empty()) storage_.corner_uvs[3 * std::size_t{i} + k] = corner[k]->texture;
+            if (!storage_.corner_normals.empty()) storage_.corner_normals[3 * std::size_t{i} + k] = corner[k]->normal;
+        }
+    }
+
+    bool store_triangle(const Corner& a, const Corner& b, const Corner& c) {
+        if (result_.triangle_count == triangle_capacity_) return false;
+        const std::uint32_t i = result_.triangle_count++;
+        if (!storage_.face_materials.empty()) storage_.face_materials[i] = material_;
+        if (!storage_.face_groups.empty()) storage_.face_groups[i] = group_;
+        put_triangle(i, a, b, c);
         return true;
     }
 
     ObjStorage storage_;
     std::uint32_t vertex_capacity_;
     std::uint32_t triangle_capacity_;
-    std::uint32_t vertex_count_ = 0;
-    std::uint32_t triangle_count_ = 0;
-    PolygonReport polygons_{};
+    ObjResult result_{Status::ok, 0, 0, 0};
+    std::uint16_t material_ = kNoCatalogMaterial;
+    std::uint32_t group_ = 0;
 };
 
 } // namespace
@@ -285,34 +367,84 @@ ObjCounts count_obj(std::string_view text) {
     LineReader lines(text);
     for (std::string_view line; lines.next(line);) {
         const ObjLine obj_line = classify(line);
-        if (obj_line.kind == LineKind::vertex) counts.vertices = saturating_add(counts.vertices, 1);
-        if (obj_line.kind == LineKind::face) {
-            const std::size_t corners = count_tokens(obj_line.arguments);
+        switch (obj_line.kind) {
+        case LineKind::vertex:
+            counts.vertices = saturating_add(counts.vertices, 1);
+            if (count_tokens(obj_line.arguments) == 6) counts.colors = true;
+            break;
+        case LineKind::texcoord: counts.texcoords = saturating_add(counts.texcoords, 1); break;
+        case LineKind::normal: counts.normals = saturating_add(counts.normals, 1); break;
+        case LineKind::material: counts.materials = true; break;
+        case LineKind::smoothing: {
+            const Token t = next_token(obj_line.arguments);
+            if (!t.token.empty() && t.token != "off" && t.token != "0") counts.groups = true;
+            break;
+        }
+        case LineKind::face: {
+            std::size_t corners = 0;
+            for (Token t = next_token(obj_line.arguments); !t.token.empty(); t = next_token(t.rest)) {
+                ++corners;
+                if (counts.corner_uvs && counts.corner_normals) continue;
+                const CornerKinds kinds = corner_kinds(t.token);
+                counts.corner_uvs = counts.corner_uvs || kinds.uv;
+                counts.corner_normals = counts.corner_normals || kinds.normal;
+            }
             if (corners >= 3) counts.triangles = saturating_add(counts.triangles, corners - 2);
+            break;
+        }
+        default: break;
         }
     }
     return counts;
 }
 
-ObjResult parse_obj(std::string_view text, ObjStorage storage) {
+ObjResult parse_obj(std::string_view text, const ObjStorage& storage) {
     ObjReader reader(storage);
     LineReader lines(text);
+    ObjExtras extras{};
     for (std::string_view line; lines.next(line);) {
         const ObjLine obj_line = classify(line);
         Status status = Status::ok;
-        if (obj_line.kind == LineKind::vertex) status = reader.read_vertex(obj_line.arguments);
-        if (obj_line.kind == LineKind::face) status = reader.read_face(obj_line.arguments);
+        switch (obj_line.kind) {
+        case LineKind::vertex: status = reader.read_vertex(obj_line.arguments); break;
+        case LineKind::texcoord:
+            if (storage.surface) status = reader.read_texcoord(obj_line.arguments);
+            break;
+        case LineKind::normal:
+            if (!storage.normals.empty()) status = reader.read_normal(obj_line.arguments);
+            break;
+        case LineKind::face: status = reader.read_face(obj_line.arguments); break;
+        case LineKind::material:
+            if (storage.surface) status = reader.read_material(obj_line.arguments);
+            break;
+        case LineKind::smoothing:
+            if (storage.surface) status = reader.read_smoothing(obj_line.arguments);
+            break;
+        case LineKind::line_element: ++extras.line_elements; break;
+        case LineKind::freeform: ++extras.freeform; break;
+        case LineKind::other:
+            if (extras.other++ == 0) extras.first_other_line = lines.number();
+            break;
+        case LineKind::known: break;
+        }
         if (status != Status::ok) {
-            return {status, lines.number(), reader.vertex_count(), reader.triangle_count(), reader.polygons()};
+            ObjResult result = reader.result();
+            result.status = status;
+            result.line = lines.number();
+            return result;
         }
     }
-    Status status = Status::ok;
-    if (reader.vertex_count() == 0) {
-        status = Status::no_vertices;
-    } else if (reader.triangle_count() == 0) {
-        status = Status::no_faces;
+    ObjResult result = reader.result();
+    result.extras.line_elements = extras.line_elements;
+    result.extras.freeform = extras.freeform;
+    result.extras.other = extras.other;
+    result.extras.first_other_line = extras.first_other_line;
+    if (result.vertex_count == 0) {
+        result.status = Status::no_vertices;
+    } else if (result.triangle_count == 0) {
+        result.status = Status::no_faces;
     }
-    return {status, 0, reader.vertex_count(), reader.triangle_count(), reader.polygons()};
+    return result;
 }
 
 FXR_END_NAMESPACE

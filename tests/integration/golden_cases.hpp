@@ -63,7 +63,7 @@ inline std::optional<std::string> render_frame_of(const host::LoadedBody& body, 
     const Palette palette = make_palette(options.color);
     const std::uint16_t background = pack_rgb565(options.background);
     std::vector<ScreenVertex> screen(body.vertex_count());
-    std::vector<std::uint16_t> intensities(intensity_entries(body.vertex_count(), options.scene.lighting));
+    std::vector<std::uint16_t> intensities(intensity_entries(body.body(), options.scene));
     std::vector<std::uint32_t> drawn(drawn_face_words(body.body().triangles.size()));
     const FrameScratch scratch{screen, intensities, drawn};
     Status status;

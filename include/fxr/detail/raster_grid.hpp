@@ -21,9 +21,10 @@ inline constexpr std::int32_t kDepthMarginQ30 = 1 << 15;                // 2 ste
 
 // Attributes interpolated over a triangle besides depth: what the shader needs (Gouraud: one or
 // three intensities, Q8.22 in 0 .. 255 << 22, which round to 255 at most; Phong: the
-// normal and the position; perspective-correct shading adds a weight, see shading.hpp). Each
-// within [-2^29, 2^29] or [0, 2^30): differences below 2^30.
-inline constexpr int kMaxRasterAttributes = 7;
+// normal and the position; perspective-correct shading adds a weight, see shading.hpp; a textured
+// face adds s q, t q and q, see texture_sampling.hpp). Each within [-2^29, 2^29] or [0, 2^30):
+// differences below 2^30. The most: textured Phong with the position, 6 + 3.
+inline constexpr int kMaxRasterAttributes = 9;
 
 struct RasterVertex {
     std::int32_t x_q8, y_q8;     // 24.8

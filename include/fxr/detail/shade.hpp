@@ -15,6 +15,8 @@
 
 #include <fxr/config.hpp>
 #include <fxr/scene.hpp>
+#include <fxr/surface.hpp>
+#include <fxr/color.hpp>
 #include <fxr/vec.hpp>
 #include <fxr/detail/wide_multiply.hpp>
 
@@ -60,6 +62,15 @@ struct LightTerms {
 };
 // `eye` and `view_point` are the camera's O and G (for V, r and r0).
 LightTerms light_terms(const Lighting& lighting, const Vec3q16& eye, const Vec3q16& view_point);
+
+// The terms of a face of material `material` (surface.hpp) on `channels` channels (1 or 3): the
+// scene's (`scene`, from light_terms) with the coefficients ka Ka, kd Kd per channel and the
+// material's Ks and Ns where it gives them; in a one-channel scene every light (and the ambient)
+// takes its channel-0 level on each channel. Each term then times tint / 255 per channel (a face's
+// colour; white: unchanged). Unlit: the surface colour alone, an ambient term of level 255 times Kd
+// and the tint, and no lights.
+LightTerms material_light_terms(const LightTerms& scene, const Lighting& lighting, const Material& material, int channels,
+                                Rgb888 tint, bool unlit);
 
 // The model at `point` with unit normal `normal`: every channel in use, before the range policy.
 // A zero normal (a degenerate face) gives the ambient term alone, a light at the point none of its

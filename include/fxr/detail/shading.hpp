@@ -52,17 +52,24 @@ struct PhongShader {
 
     template <typename Writer>
     void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
+        const std::array<std::uint8_t, kChannels> level = levels(a);
+        if constexpr (kRgb) {
+            out.put_color(index, {level[0], level[1], level[2]});
+        } else {
+            out.put(index, level[0]);
+        }
+    }
+
+    // The levels at a pixel of these attributes (channel 0 alone without kRgb).
+    std::array<std::uint8_t, kChannels> levels(const std::array<std::int32_t, kAttributes>& a) const {
         // Any length will do for the normal: it is rescaled first.
         const Vec3q14 normal = renormalize_q14(Vec3<std::int64_t, 29>{a[0], a[1], a[2]});
         Vec3q16 point{0, 0, 0};  // without kPoint unused by the model
         if constexpr (kPoint) point = {a[3], a[4], a[5]};
         const Shade s = shade_q8(*terms, normal, point);
-        const auto level = [&](int c) { return level_of(ranged_q8(s.q8[static_cast<std::size_t>(c)], range_scale_q16)); };
-        if constexpr (kRgb) {
-            out.put_color(index, {level(0), level(1), level(2)});
-        } else {
-            out.put(index, level(0));
-        }
+        std::array<std::uint8_t, kChannels> level{};
+        for (std::size_t c = 0; c < (kRgb ? kChannels : 1); ++c) level[c] = level_of(ranged_q8(s.q8[c], range_scale_q16));
+        return level;
     }
 };
 

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <fxr/color.hpp>
 #include <fxr/config.hpp>
 
 FXR_BEGIN_NAMESPACE
@@ -33,6 +34,17 @@ constexpr auto pen_of(Out& out, std::uint8_t level) {
         return out.pen(level);
     } else {
         return LevelPen<Out>{&out, level};
+    }
+}
+
+// Pixel i of `out` (a writer or a target) set to an RGB565 colour: its put_rgb565 where it has one,
+// else put_color of the colour's 8-bit levels.
+template <typename Out>
+FXR_FORCE_INLINE inline void put_rgb565_of(Out& out, std::size_t i, std::uint16_t c) {
+    if constexpr (requires { out.put_rgb565(i, c); }) {
+        out.put_rgb565(i, c);
+    } else {
+        out.put_color(i, expand_rgb565(c));
     }
 }
 

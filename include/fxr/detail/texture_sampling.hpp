@@ -1,0 +1,172 @@
+// Texturing in integers: a face's texture coordinates as texel coordinates, their perspective-
+// correct division at a pixel, the texel fetch (nearest or bilinear, repeat or clamp) and the texel
+// modulated by a lighting level. surface.hpp has the interface (Texture, Sampling, Wrap); the
+// shaders that use these are raster_textured.hpp's. docs/textures.md derives the bounds.
+//
+// Formats:
+//   texel coordinates  24.8 texels (s across, t down the image), |.| < 2^29: a triangle's own,
+//                      rebased by whole textures under repeat (texture_setup), so any Q16.16 UV fits
+//   q                  the perspective weight near / z of a corner, scaled per triangle so that its
+//                      largest corner is kMaxWeight (just below 2^30): linear on the screen
+//   s q, t q           24.8 texels times q / 2^30: |.| < 2^29, linear on the screen
+//   modulation m       0 .. 256 for levels 0 .. 255: m = level + (level >> 7), so 255 gives the texel
+//                      unchanged; a channel x of the texel becomes (x m + 128) >> 8
+#pragma once
+
+#include <array>
+#include <bit>
+#include <cstdint>
+
+#include <fxr/config.hpp>
+#include <fxr/fixed.hpp>
+#include <fxr/surface.hpp>
+#include <fxr/detail/arithmetic.hpp>
+#include <fxr/detail/wide_multiply.hpp>
+
+FXR_BEGIN_NAMESPACE
+namespace detail {
+
+inline constexpr int kTexelBits = 8;                                     // 24.8 texel coordinates
+inline constexpr std::int32_t kMaxTexelCoordinate = (1 << 29) - 1;       // |s|, |t| (2^21 texels)
+// q at a triangle's nearest corner: below 2^30 by more than the planes' stepping error (raster_planes.hpp:
+// under 2^12 + 1 units), so that q < 2^30 at every pixel.
+inline constexpr std::int32_t kMaxWeight = (1 << 30) - (1 << 16);
+
+// How a face's texture coordinates become texel coordinates: s = (u - u0) W, t = (v0 - v) H in
+// 24.8, with u0 and v0 whole numbers under repeat (the texture's period: the same texels) that
+// keep s and t small, and u0 = 0, v0 = 1 under clamp. Under repeat with a size that is not a power
+// of two, u0 and v0 leave a period of margin below the face's coordinates, so that s, t >= 0 where
+// the face is drawn (the wrap then takes a remainder of a non-negative number).
+struct TexelFrame {
+    std::int64_t u0_q16, v0_q16;
+    std::int32_t width, height;
+};
+
+// 24.8 texels of a coordinate difference d (Q16.16 units) times a side of `size` texels, rounded,
+// saturated at +-kMaxTexelCoordinate (a face whose coordinates span more than 2^21 texels: its
+// mapping is then off; texel_saturated says so).
+constexpr std::int32_t texel_of(std::int64_t d_q16, std::int32_t size) {
+    const std::int64_t v = (d_q16 * size + (1 << (kQ16 - kTexelBits - 1))) >> (kQ16 - kTexelBits);
+    return static_cast<std::int32_t>(v > kMaxTexelCoordinate ? kMaxTexelCoordinate : (v < -kMaxTexelCoordinate ? -kMaxTexelCoordinate : v));
+}
+constexpr bool texel_saturated(std::int32_t s) { return s == kMaxTexelCoordinate || s == -kMaxTexelCoordinate; }
+
+constexpr bool is_power_of_two(std::int32_t n) { return n > 0 && (n & (n - 1)) == 0; }
+
+// The face's texel frame from its three corners' coordinates.
+constexpr TexelFrame texel_frame(const Texture& texture, const TexCoord& a, const TexCoord& b, const TexCoord& c) {
+    if (texture.wrap == Wrap::clamp) return {0, kOneQ16, texture.width, texture.height};
+    const auto min3 = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p < q ? (p < r ? p : r) : (q < r ? q : r); };
+    const auto max3 = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p > q ? (p > r ? p : r) : (q > r ? q : r); };
+    // floor(min u) and ceil(max v) in whole units; one more period of margin where the wrap divides.
+    const std::int64_t u0 = std::int64_t{min3(a.u.raw, b.u.raw, c.u.raw) >> kQ16} - (is_power_of_two(texture.width) ? 0 : 1);
+    const std::int64_t v0 = -std::int64_t{-max3(a.v.raw, b.v.raw, c.v.raw) >> kQ16} + (is_power_of_two(texture.height) ? 0 : 1);
+    return {u0 * kOneQ16, v0 * kOneQ16, texture.width, texture.height};
+}
+
+struct TexelPoint {
+    std::int32_t s, t;  // 24.8 texels
+};
+constexpr TexelPoint texel_point(const TexelFrame& frame, const TexCoord& uv) {
+    return {texel_of(uv.u.raw - frame.u0_q16, frame.width), texel_of(frame.v0_q16 - uv.v.raw, frame.height)};
+}
+
+// s and t at a pixel from the interpolated s q, t q and q (q > 0): (s q) 2^30 / q by one reciprocal
+// of q's top 16 bits and a 64-bit product each, with q normalised by its leading zeros n (q < 2^30,
+// so n >= 2): with m = (q 2^n) / 2^16 + 1 in (2^15, 2^16] and r = floor((2^32 - 1) / m),
+// 1 / q ~ r 2^(n - 48), so s ~ ((s q) r / 2^16) 2^(n - 2). The estimate is below s by at most a
+// relative 2^-15 plus 2^(n - 2) units: one unit (1/256 texel) at the triangle's nearest corner
+// (q near 2^30), more where q is smaller, where a pixel spans as many more texels (docs/textures.md).
+FXR_FORCE_INLINE constexpr TexelPoint divide_by_weight(std::int32_t sq, std::int32_t tq, std::int32_t q) {
+    const std::uint32_t w = static_cast<std::uint32_t>(q > 0 ? q : 1);
+    const int n = std::countl_zero(w);
+    const std::uint32_t m = ((w << n) >> 16) + 1;
+    const auto r = static_cast<std::int32_t>(all_ones_quotient(m));
+    const int up = n - 2;
+    const auto quotient = [&](std::int32_t v) {
+        return static_cast<std::int32_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(mul_wide(v, r) >> 16)) << up);
+    };
+    return {quotient(sq), quotient(tq)};
+}
+
+// One axis of a texture: a texel index to the texel it wraps or clamps to.
+struct TexelAxis {
+    std::int32_t size;         // 1 .. kMaxTextureSide
+    std::uint32_t mask;        // repeat with a power of two: size - 1
+    std::uint32_t reciprocal;  // repeat otherwise: floor(2^32 / size) + 1
+    bool clamp;
+
+    static constexpr TexelAxis make(std::int32_t size, Wrap wrap) {
+        const bool pow2 = is_power_of_two(size);
+        return {size, wrap == Wrap::repeat && pow2 ? static_cast<std::uint32_t>(size - 1) : 0u,
+                static_cast<std::uint32_t>(0xFFFFFFFFu / static_cast<std::uint32_t>(size) + 1u), wrap == Wrap::clamp};
+    }
+    // Under repeat i >= -1 (the margin of texel_frame; a power of two wraps any i): the remainder of
+    // i mod size from the estimate i r / 2^32, at most one above the quotient for i < 2^22.
+    FXR_FORCE_INLINE constexpr std::int32_t wrap(std::int32_t i) const {
+        if (clamp) return i < 0 ? 0 : (i >= size ? size - 1 : i);
+        if (mask != 0 || size == 1) return static_cast<std::int32_t>(static_cast<std::uint32_t>(i) & mask);
+        const std::uint32_t u = static_cast<std::uint32_t>(i < 0 ? i + size : i);
+        const auto quotient = static_cast<std::uint32_t>(umul_wide(u, reciprocal) >> 32);
+        const std::int32_t rest = static_cast<std::int32_t>(u - quotient * static_cast<std::uint32_t>(size));
+        return rest < 0 ? rest + size : rest;
+    }
+};
+
+// RGB565 split into fields a multiplication keeps apart: red and blue 16 bits apart (b at 0, r at
+// 16) and green in place (bits 5-10).
+FXR_FORCE_INLINE constexpr std::uint32_t red_blue(std::uint32_t c) { return (c | (c << 5)) & 0x001F001Fu; }
+FXR_FORCE_INLINE constexpr std::uint32_t green(std::uint32_t c) { return c & 0x07E0u; }
+// Back to RGB565 from red-blue and green fields holding 5/6-bit values.
+FXR_FORCE_INLINE constexpr std::uint16_t pack_fields(std::uint32_t rb, std::uint32_t g) {
+    return static_cast<std::uint16_t>((rb & 0x1Fu) | ((rb >> 5) & 0xF800u) | (g & 0x07E0u));
+}
+
+// The modulation of a 0-255 level (see the top of the file).
+FXR_FORCE_INLINE constexpr std::uint32_t modulation_of(std::uint32_t level) { return level + (level >> 7); }
+
+// Each channel x of c times m / 256, rounded: (x m + 128) >> 8, m in [0, 256].
+FXR_FORCE_INLINE constexpr std::uint16_t modulate(std::uint16_t c, std::uint32_t m) {
+    const std::uint32_t rb = red_blue(c) * m + 0x00800080u, g = green(c) * m + (0x80u << 5);
+    return pack_fields(rb >> 8, g >> 8);
+}
+// Per channel: red by mr, green by mg, blue by mb.
+FXR_FORCE_INLINE constexpr std::uint16_t modulate(std::uint16_t c, std::uint32_t mr, std::uint32_t mg, std::uint32_t mb) {
+    const std::uint32_t r = (c >> 11) * mr + 0x80u, g = green(c) * mg + (0x80u << 5), b = (c & 0x1Fu) * mb + 0x80u;
+    return static_cast<std::uint16_t>(((r >> 8) << 11) | ((g >> 8) & 0x07E0u) | (b >> 8));
+}
+
+// Where textures are read: the texels and the two axes.
+struct TexelSource {
+    const std::uint16_t* texels;
+    TexelAxis x, y;
+
+    static constexpr TexelSource of(const Texture& t) {
+        return {t.texels.data(), TexelAxis::make(t.width, t.wrap), TexelAxis::make(t.height, t.wrap)};
+    }
+    FXR_FORCE_INLINE constexpr std::uint16_t at(std::int32_t i, std::int32_t j) const {
+        return texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(x.size) + static_cast<std::size_t>(i)];
+    }
+    // The texel whose square holds (s, t).
+    FXR_FORCE_INLINE constexpr std::uint16_t nearest(std::int32_t s, std::int32_t t) const {
+        return at(x.wrap(s >> kTexelBits), y.wrap(t >> kTexelBits));
+    }
+    // The four texels around (s, t), their centres at (i + 1/2, j + 1/2), weighted by 1/32 texel:
+    // with fx, fy in 0 .. 32 the weights (32 - fx)(32 - fy), fx (32 - fy), (32 - fx) fy, fx fy sum
+    // to 1024, and each field's sum (at most 31 or 63 times 1024) stays below its neighbour.
+    FXR_FORCE_INLINE constexpr std::uint16_t bilinear(std::int32_t s, std::int32_t t) const {
+        constexpr int kFraction = 5;
+        const std::int32_t sc = s - (1 << (kTexelBits - 1)), tc = t - (1 << (kTexelBits - 1));
+        const std::int32_t i = sc >> kTexelBits, j = tc >> kTexelBits;
+        const auto fx = static_cast<std::uint32_t>((sc >> (kTexelBits - kFraction)) & 31), fy = static_cast<std::uint32_t>((tc >> (kTexelBits - kFraction)) & 31);
+        const std::int32_t i0 = x.wrap(i), i1 = x.wrap(i + 1), j0 = y.wrap(j), j1 = y.wrap(j + 1);
+        const std::uint32_t c00 = at(i0, j0), c10 = at(i1, j0), c01 = at(i0, j1), c11 = at(i1, j1);
+        const std::uint32_t w00 = (32 - fx) * (32 - fy), w10 = fx * (32 - fy), w01 = (32 - fx) * fy, w11 = fx * fy;
+        const std::uint32_t rb = red_blue(c00) * w00 + red_blue(c10) * w10 + red_blue(c01) * w01 + red_blue(c11) * w11 + 0x02000200u;
+        const std::uint32_t g = green(c00) * w00 + green(c10) * w10 + green(c01) * w01 + green(c11) * w11 + (0x200u << 5);
+        return pack_fields(rb >> 10, g >> 10);
+    }
+};
+
+} // namespace detail
+FXR_END_NAMESPACE

@@ -1,0 +1,85 @@
+#include "mesh/text_lines.hpp"
+
+#include "mesh/decimal.hpp"
+
+FXR_BEGIN_NAMESPACE
+namespace {
+
+bool is_line_end(char c) { return c == '\n' || c == '\r'; }
+
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+
+} // namespace
+
+std::string_view skip_blanks(std::string_view s) {
+    std::size_t pos = 0;
+    while (pos < s.size() && is_blank_at(s, pos)) ++pos;
+    s.remove_prefix(pos);
+    return s;
+}
+
+std::string_view trim_end(std::string_view s) {
+    std::size_t end = s.size();
+    while (end > 0 && is_blank_at(s, end - 1)) --end;
+    return s.substr(0, end);
+}
+
+Token next_token(std::string_view s) {
+    s = skip_blanks(s);
+    std::size_t end = 0;
+    while (end < s.size() && !is_blank_at(s, end)) ++end;
+    std::string_view rest = s;
+    rest.remove_prefix(end);
+    return {std::string_view(s.data(), end), rest};
+}
+
+std::size_t count_tokens(std::string_view s) {
+    std::size_t count = 0;
+    for (Token t = next_token(s); !t.token.empty(); t = next_token(t.rest)) ++count;
+    return count;
+}
+
+LineReader::LineReader(std::string_view text) : text_(text) {
+    if (text_.starts_with(kUtf8ByteOrderMark)) pos_ = kUtf8ByteOrderMark.size();
+}
+
+bool LineReader::next(std::string_view& line) {
+    if (pos_ >= text_.size()) return false;
+    const std::size_t start = pos_;
+    first_ = count_line();
+    std::size_t end = end_of_line(start);
+    // Continued while a backslash ends the line and another line follows.
+    while (end > start && text_[end - 1] == '\\' && after_line_end(end) < text_.size()) {
+        count_line();
+        end = end_of_line(after_line_end(end));
+    }
+    line = std::string_view(text_.data() + start, end - start);
+    pos_ = after_line_end(end);
+    return true;
+}
+
+std::size_t LineReader::end_of_line(std::size_t pos) const {
+    while (pos < text_.size() && !is_line_end(text_[pos])) ++pos;
+    return pos;
+}
+
+// Past the line end at `end` (LF, CR or CRLF; none at the end of the text).
+std::size_t LineReader::after_line_end(std::size_t end) const {
+    if (end == text_.size()) return end;
+    const bool crlf = text_[end] == '\r' && end + 1 < text_.size() && text_[end + 1] == '\n';
+    return end + (crlf ? 2 : 1);
+}
+
+std::uint32_t LineReader::count_line() {
+    if (number_ != kMaxLineCount) ++number_;
+    return number_;
+}
+
+KeywordLine split_keyword(std::string_view line) {
+    const std::size_t comment = line.find('#');
+    if (comment != std::string_view::npos) line.remove_suffix(line.size() - comment);
+    const Token keyword = next_token(line);
+    return {keyword.token, keyword.rest};
+}
+
+FXR_END_NAMESPACE
