@@ -29,6 +29,9 @@ add_executable(fxr_core_tests
     unit/directional_phong_test.cpp
     unit/decimal_test.cpp
     unit/obj_parse_test.cpp
+    unit/mtl_parse_test.cpp
+    unit/surface_body_test.cpp
+    unit/texture_sampling_test.cpp
     unit/polygon_test.cpp
     unit/weld_test.cpp
     unit/winding_test.cpp
@@ -95,6 +98,7 @@ add_executable(fxr_tests
     integration/clip_test.cpp
     integration/scene_test.cpp
     integration/shared_edges_test.cpp
+    integration/surface_render_test.cpp
 )
 target_link_libraries(fxr_tests PRIVATE fxr_host fxr::internals nlohmann_json::nlohmann_json fxr_warnings GTest::gtest_main)
 target_include_directories(fxr_tests PRIVATE integration)

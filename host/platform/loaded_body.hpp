@@ -21,7 +21,7 @@ struct TextureOptions {
     bool load = true;                    // read the materials' texture files (off: their colours only)
     std::optional<Sampling> sampling{};  // every texture's, instead of nearest
     std::optional<Wrap> wrap{};          // every texture's, instead of the MTL's (-clamp on: clamp; else repeat)
-    std::optional<std::string> texture;  // a texture file for the body's vt of its own, over any material's
+    std::optional<std::string> texture{};  // a texture file for the body's vt of its own, over any material's
 };
 
 class LoadedBody {

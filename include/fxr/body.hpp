@@ -63,8 +63,9 @@ struct Body {
     std::span<const Texture> textures = {};              // what Material::texture indexes
 };
 
-// Whether the body has anything beyond one colour: texture coordinates, vertex colours or materials.
-constexpr bool has_surface(const Body& body) { return !body.uvs.empty() || !body.colors.empty() || !body.materials.empty(); }
+// Whether the body has a surface beyond one colour: vertex colours or materials (texture
+// coordinates alone change nothing: a texture comes with a material).
+constexpr bool has_surface(const Body& body) { return !body.colors.empty() || !body.materials.empty(); }
 
 // The winding of the faces as given (winding repair): each part (faces joined by shared edges)
 // consistently wound and, where closed, turned outward by its signed volume; or the faces as they are.

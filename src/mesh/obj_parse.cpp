@@ -246,6 +246,12 @@ public:
         return Status::ok;
     }
 
+    // A vn line where normals are not read: counted (BodyReport::corners.normals), not checked.
+    Status count_normal() {
+        if (result_.normal_count != kMaxCount) ++result_.normal_count;
+        return Status::ok;
+    }
+
     // `usemtl NAME`: the catalog's material of that name for the faces that follow.
     Status read_material(std::string_view arguments) {
         const std::string_view name = trim_end(skip_blanks(arguments));
@@ -411,7 +417,7 @@ ObjResult parse_obj(std::string_view text, const ObjStorage& storage) {
             if (storage.surface) status = reader.read_texcoord(obj_line.arguments);
             break;
         case LineKind::normal:
-            if (!storage.normals.empty()) status = reader.read_normal(obj_line.arguments);
+            status = storage.normals.empty() ? reader.count_normal() : reader.read_normal(obj_line.arguments);
             break;
         case LineKind::face: status = reader.read_face(obj_line.arguments); break;
         case LineKind::material:

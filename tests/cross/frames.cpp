@@ -51,21 +51,29 @@ int main(int argc, char** argv) {
     bool ok = true;
     for (const test::GoldenCase& c : cases) {
         host::SceneOptions options;
-        const std::vector<std::string_view> args(c.options.begin(), c.options.end());
         host::LoadedBody body;
-        std::string text;
-        if (host::parse_scene_options(args, options) || !host::read_file(models + "/" + c.model, text, error) ||
-            !body.load(text, c.model, error, options.body)) {
-            return std::fprintf(stderr, "%s: cannot prepare the case %s\n", error.c_str(), c.name.c_str()), 1;
+        if (const auto problem = test::load_case(c, models, options, body)) {
+            return std::fprintf(stderr, "%s: cannot prepare the case %s\n", problem->c_str(), c.name.c_str()), 1;
         }
         ok = report(c.name, body, options, {16, 7}) && ok;
     }
 
     std::vector<host::LoadedBody> bodies;
-    for (const char* name : {"fer/kocka.obj", "real/icosahedron.obj", "fer/teddy.obj", "real/bunny.obj", "real/spider.obj"}) {
+    for (const char* name : {"fer/kocka.obj", "real/icosahedron.obj", "fer/teddy.obj", "real/bunny.obj", "real/spider.obj",
+                             "textured/numbered_cube.obj", "textured/uv_sphere.obj", "textured/three_materials.obj"}) {
         std::string text;
         bodies.emplace_back();
-        if (!host::read_file(models + "/" + name, text, error) || !bodies.back().load(text, name, error)) {
+        const std::string path = models + "/" + name;
+        if (!host::read_file(path, text, error) || !bodies.back().load(text, path, error)) {
+            return std::fprintf(stderr, "%s\n", error.c_str()), 1;
+        }
+    }
+    {  // the sphere's texture sampled bilinearly and clamped
+        std::string text;
+        const std::string path = models + "/textured/uv_sphere.obj";
+        bodies.emplace_back();
+        if (!host::read_file(path, text, error) ||
+            !bodies.back().load(text, path, error, {}, {.sampling = Sampling::bilinear, .wrap = Wrap::clamp, .texture = {}})) {
             return std::fprintf(stderr, "%s\n", error.c_str()), 1;
         }
     }

@@ -91,17 +91,26 @@ inline std::optional<std::string> render_frame_of(const host::LoadedBody& body, 
     return std::nullopt;
 }
 
+// The case's options (a --texture file named from models_dir) and its body, prepared as fxr render
+// prepares the model: its material libraries and their textures read beside it. An error message,
+// or none.
+inline std::optional<std::string> load_case(const GoldenCase& c, const std::string& models_dir, host::SceneOptions& options,
+                                            host::LoadedBody& body) {
+    const std::vector<std::string_view> args(c.options.begin(), c.options.end());
+    if (auto problem = host::parse_scene_options(args, options)) return c.name + ": " + *problem;
+    if (options.textures.texture) options.textures.texture = models_dir + "/" + *options.textures.texture;
+    std::string text, error;
+    const std::string path = models_dir + "/" + c.model;
+    if (!host::read_file(path, text, error) || !body.load(text, path, error, options.body, options.textures)) return error;
+    return std::nullopt;
+}
+
 // The case's frame (band_rows 0: whole).
 inline std::optional<std::string> render_case(const GoldenCase& c, const std::string& models_dir, int band_rows,
                                               CaseFrame& frame) {
     host::SceneOptions options;
-    const std::vector<std::string_view> args(c.options.begin(), c.options.end());
-    if (auto problem = host::parse_scene_options(args, options)) return c.name + ": " + *problem;
     host::LoadedBody body;
-    std::string text, error;
-    if (!host::read_file(models_dir + "/" + c.model, text, error) || !body.load(text, c.model, error, options.body)) {
-        return error;
-    }
+    if (auto problem = load_case(c, models_dir, options, body)) return problem;
     if (auto problem = render_frame_of(body, options, band_rows, frame)) return c.name + ": " + *problem;
     return std::nullopt;
 }

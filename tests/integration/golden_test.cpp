@@ -62,8 +62,9 @@ TEST_P(Golden, IsWhatFxrRenderDraws) {
     host::RenderOptions options;
     const std::vector<std::string_view> args(GetParam().options.begin(), GetParam().options.end());
     ASSERT_FALSE(host::parse_render_options(args, options));
+    if (options.textures.texture) options.textures.texture = test::model_path(*options.textures.texture);
     host::LoadedBody body;
-    test::load_body(GetParam().model, body, options.body);
+    test::load_body(GetParam().model, body, options.body, options.textures);
     host::Frame cli;
     ASSERT_FALSE(host::render_frame(body, options, cli));
     test::CaseFrame frame;

@@ -94,6 +94,9 @@ inline void random_scene(std::mt19937_64& random, SceneOptions& options) {
         scene.camera.projection = Projection::field_of_view(Q16{static_cast<std::int32_t>((10 + random() % 150) << 16)});
     }
     scene.lighting = random_lighting(random);
+    // Textured bodies: lit, unlit or without their textures, perspective-correct or linear.
+    scene.texturing.use = static_cast<TextureUse>(random() % 3);
+    scene.texturing.perspective = random() % 4 != 0;
 }
 
 } // namespace fxr::host

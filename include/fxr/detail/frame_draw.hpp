@@ -137,9 +137,9 @@ void fill_textured(Target& target, const FaceSurface& face, const FacePolygon& p
         for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
     };
     if (face.texture->sampling == Sampling::bilinear) {
-        fan(TexturedShader<Light, true>{light, source});
+        fan(TexturedShader<Light, true>{light, source, face.origin});
     } else {
-        fan(TexturedShader<Light, false>{light, source});
+        fan(TexturedShader<Light, false>{light, source, face.origin});
     }
 }
 

@@ -41,6 +41,8 @@ inline FaceSurface face_surface(const Frame& f, std::size_t i) {
     if (face.texture != nullptr) {
         const Triangle& t = body.triangles[i];
         face.texels = texel_frame(*face.texture, body.uvs[t.a], body.uvs[t.b], body.uvs[t.c]);
+        face.origin = texel_origin(texel_point(face.texels, body.uvs[t.a]), texel_point(face.texels, body.uvs[t.b]),
+                                   texel_point(face.texels, body.uvs[t.c]));
         face.plain_texels = s.unlit && grey(m.diffuse_k) && m.diffuse_k[0].raw == kOneQ15 && tint == Rgb888{255, 255, 255} && body.colors.empty();
         face.attributes += 3;
     } else {
@@ -132,7 +134,7 @@ FXR_FORCE_INLINE inline void vertex_attributes(const Frame& f, std::uint32_t v, 
         if (face.texture != nullptr) {
             const TexelPoint p = texel_point(face.texels, f.body.uvs[v]);
             const auto k = static_cast<std::size_t>(face.lighting_attributes);
-            a[k] = p.s, a[k + 1] = p.t, a[k + 2] = 0;
+            a[k] = p.s - face.origin.s, a[k + 1] = p.t - face.origin.t, a[k + 2] = 0;
         }
     }
 }

@@ -44,6 +44,7 @@ struct FaceSurface {
     bool uses_point = false;
     const Texture* texture = nullptr;  // null: untextured
     TexelFrame texels{};
+    TexelPoint origin{};               // the texel coordinates the corners' are taken from (texel_origin)
     bool plain_texels = false;         // unlit and white: the texel itself
     bool perspective = false;          // the lighting's attributes perspective-correct (untextured)
     int lighting_attributes = 0;       // the mode's lighting, as make_frame counts them

@@ -118,20 +118,23 @@ struct TexturedShader {
     static constexpr std::size_t kAttributes = kLight + 3;
     Light light;
     TexelSource source;
+    TexelPoint origin;  // what the interpolated texel coordinates are taken from (texel_origin)
 
     template <typename Writer>
     struct Painter {
         decltype(std::declval<const Light&>().bind()) levels;
         TexelSource source;
+        TexelPoint origin;
         Writer* out;
         FXR_PIXEL_INLINE void shade(std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
             const TexelPoint p = divide_by_weight(a[kLight], a[kLight + 1], a[kLight + 2]);
-            const std::uint16_t texel = kBilinear ? source.bilinear(p.s, p.t) : source.nearest(p.s, p.t);
+            const std::int32_t s = origin.s + p.s, t = origin.t + p.t;
+            const std::uint16_t texel = kBilinear ? source.bilinear(s, t) : source.nearest(s, t);
             put_rgb565_of(*out, index, modulated(texel, levels.at(a)));
         }
     };
     template <typename Writer>
-    Painter<Writer> bind(Writer& out) const { return {light.bind(), source, &out}; }
+    Painter<Writer> bind(Writer& out) const { return {light.bind(), source, origin, &out}; }
     template <typename Writer>
     void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const { bind(out).shade(index, a); }
 };

@@ -71,12 +71,23 @@ constexpr TexelPoint texel_point(const TexelFrame& frame, const TexCoord& uv) {
     return {texel_of(uv.u.raw - frame.u0_q16, frame.width), texel_of(frame.v0_q16 - uv.v.raw, frame.height)};
 }
 
+// The texel a face's texel coordinates are taken from: the corners' smallest, down to a whole
+// texel. The coordinates the rasteriser interpolates are then at most the face's own extent, so
+// that the division's relative error (divide_by_weight) is of that extent, whatever the texture's.
+constexpr TexelPoint texel_origin(const TexelPoint& a, const TexelPoint& b, const TexelPoint& c) {
+    const auto min3 = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p < q ? (p < r ? p : r) : (q < r ? q : r); };
+    const std::int32_t whole = ~((1 << kTexelBits) - 1);
+    return {min3(a.s, b.s, c.s) & whole, min3(a.t, b.t, c.t) & whole};
+}
+
 // s and t at a pixel from the interpolated s q, t q and q (q > 0): (s q) 2^30 / q by one reciprocal
 // of q's top 16 bits and a 64-bit product each, with q normalised by its leading zeros n (q < 2^30,
 // so n >= 2): with m = (q 2^n) / 2^16 + 1 in (2^15, 2^16] and r = floor((2^32 - 1) / m),
-// 1 / q ~ r 2^(n - 48), so s ~ ((s q) r / 2^16) 2^(n - 2). The estimate is below s by at most a
-// relative 2^-15 plus 2^(n - 2) units: one unit (1/256 texel) at the triangle's nearest corner
-// (q near 2^30), more where q is smaller, where a pixel spans as many more texels (docs/textures.md).
+// 1 / q ~ r 2^(n - 48), so s ~ ((s q) r / 2^16) 2^(n - 2). The estimate is within a relative
+// 2^-14 (m above q 2^n / 2^16 by up to 2^-15 of it, r's floor 2^-16) plus 2^(n - 2) units of s:
+// one unit (1/256 texel) at the triangle's nearest corner (q near 2^30), more where q is smaller,
+// where a pixel spans as many more texels (docs/textures.md). s is taken from texel_origin, so the
+// relative part is of the face's own extent in texels.
 FXR_FORCE_INLINE constexpr TexelPoint divide_by_weight(std::int32_t sq, std::int32_t tq, std::int32_t q) {
     const std::uint32_t w = static_cast<std::uint32_t>(q > 0 ? q : 1);
     const int n = std::countl_zero(w);

@@ -1,0 +1,158 @@
+// texture_sampling.hpp: the modulation against its definition for every channel value and level,
+// the wrap against the remainder for every texel index a face can reach, the bilinear weights, the
+// texel frame's rebasing, and the per-pixel division against the exact quotient within the bound
+// docs/textures.md states.
+#include <fxr/detail/texture_sampling.hpp>
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace fxr::detail {
+namespace {
+
+TEST(TextureSampling, ModulationIsEachChannelTimesMRoundedOnce) {
+    for (std::uint32_t level = 0; level < 256; ++level) {
+        const std::uint32_t m = modulation_of(level);
+        ASSERT_LE(m, 256u);
+        for (std::uint32_t r = 0; r < 32; r += 3) {
+            for (std::uint32_t g = 0; g < 64; g += 5) {
+                for (std::uint32_t b = 0; b < 32; b += 7) {
+                    const auto c = static_cast<std::uint16_t>(r << 11 | g << 5 | b);
+                    const auto expect = [&](std::uint32_t x) { return (x * m + 128) >> 8; };
+                    const std::uint16_t one = modulate(c, m);
+                    ASSERT_EQ(one, static_cast<std::uint16_t>(expect(r) << 11 | expect(g) << 5 | expect(b))) << level;
+                    ASSERT_EQ(modulate(c, m, m, m), one);
+                }
+            }
+        }
+    }
+    EXPECT_EQ(modulation_of(255), 256u);  // the texel unchanged at full level
+    EXPECT_EQ(modulate(0xFFFF, 256), 0xFFFF);
+    EXPECT_EQ(modulate(0xFFFF, 0), 0);
+    // Per channel: each its own.
+    EXPECT_EQ(modulate(0xFFFF, 256, 0, 128), static_cast<std::uint16_t>(31 << 11 | 0 << 5 | 16));
+}
+
+TEST(TextureSampling, TheModulationIsWithinAFifthOfAStepOfLevelTimesTexel) {
+    double worst = 0;
+    for (std::uint32_t level = 0; level < 256; ++level) {
+        for (std::uint32_t x = 0; x < 64; ++x) {
+            const double exact = x * level / 255.0;
+            const double got = (x * modulation_of(level) + 128) >> 8;
+            worst = std::max(worst, std::abs(got - exact));
+        }
+    }
+    EXPECT_LT(worst, 0.5 + 0.13);  // one rounding, and m's own of at most 0.5 / 256 relative
+}
+
+TEST(TextureSampling, WrapIsTheRemainderOrTheEdge) {
+    for (int size : {1, 2, 3, 5, 7, 64, 100, 255, 256, 1000, 4095, 4096}) {
+        const TexelAxis repeat = TexelAxis::make(size, Wrap::repeat), clamp = TexelAxis::make(size, Wrap::clamp);
+        const auto check = [&](std::int32_t i) {
+            const std::int32_t remainder = ((i % size) + size) % size;
+            ASSERT_EQ(repeat.wrap(i), remainder) << "size " << size << " i " << i;
+            ASSERT_EQ(clamp.wrap(i), i < 0 ? 0 : (i >= size ? size - 1 : i)) << "size " << size << " i " << i;
+        };
+        for (std::int32_t i = -1; i < 3 * size + 3; ++i) check(i);
+        // The largest indices a face reaches: 2^21 texels of coordinates and the margin.
+        for (std::int32_t i = (1 << 21) - 3 * size; i < (1 << 21) + 2 * size + 3; ++i) check(i);
+    }
+    std::mt19937 random(7);
+    for (int n = 0; n < 200000; ++n) {
+        const int size = 1 + static_cast<int>(random() % 4096);
+        const auto i = static_cast<std::int32_t>(random() % (1u << 22));
+        ASSERT_EQ(TexelAxis::make(size, Wrap::repeat).wrap(i), i % size) << size << " " << i;
+    }
+}
+
+TEST(TextureSampling, NearestAndBilinearOverATexture) {
+    // A 3x2 texture, texel (x, y) = x + 3 y in its blue channel.
+    std::vector<std::uint16_t> texels(6);
+    for (std::uint16_t k = 0; k < 6; ++k) texels[k] = static_cast<std::uint16_t>(k * 5);
+    const Texture texture{texels, 3, 2, Sampling::nearest, Wrap::repeat};
+    const TexelSource source = TexelSource::of(texture);
+    const auto at = [](double s) { return static_cast<std::int32_t>(s * 256); };
+    EXPECT_EQ(source.nearest(at(0.5), at(0.5)), 0);
+    EXPECT_EQ(source.nearest(at(2.99), at(1.01)), 25);
+    EXPECT_EQ(source.nearest(at(3.5), at(2.5)), 0);    // repeat
+    EXPECT_EQ(source.nearest(at(-0.5), at(-0.5)), 25);  // (-1, -1): (2, 1)
+    // At a texel's centre, bilinear is the texel.
+    for (int y = 0; y < 2; ++y) {
+        for (int x = 0; x < 3; ++x) EXPECT_EQ(source.bilinear(at(x + 0.5), at(y + 0.5)), texels[static_cast<std::size_t>(x + 3 * y)]);
+    }
+    // Half-way between texels 0 and 1 (blue 0 and 5): 2.5 rounds to 3; a quarter of the way: 1.25 -> 1.
+    EXPECT_EQ(source.bilinear(at(1.0), at(0.5)), 3);
+    EXPECT_EQ(source.bilinear(at(0.75), at(0.5)), 1);
+    // Between all four of 0, 5, 15, 20 at the middle: 10.
+    EXPECT_EQ(source.bilinear(at(1.0), at(1.0)), 10);
+    // A texture of one colour stays that colour at any point, each channel at its extreme too.
+    const std::vector<std::uint16_t> white(16, 0xFFFF);
+    const TexelSource flat = TexelSource::of({white, 4, 4, Sampling::bilinear, Wrap::clamp});
+    std::mt19937 random(3);
+    for (int n = 0; n < 1000; ++n) {
+        const auto s = static_cast<std::int32_t>(random() % 4000) - 1000, t = static_cast<std::int32_t>(random() % 4000) - 1000;
+        ASSERT_EQ(flat.bilinear(s, t), 0xFFFF);
+    }
+}
+
+TEST(TextureSampling, TheTexelFrameRebasesByWholePeriodsUnderRepeat) {
+    const std::vector<std::uint16_t> texels(64 * 30);
+    const Texture pow2{texels, 64, 30, Sampling::nearest, Wrap::repeat};
+    const auto uv = [](double u, double v) { return TexCoord{Q16{static_cast<std::int32_t>(u * kOneQ16)}, Q16{static_cast<std::int32_t>(v * kOneQ16)}}; };
+    const TexelFrame frame = texel_frame(pow2, uv(1000.25, -7.5), uv(1000.75, -7.25), uv(1001.5, -6.75));
+    EXPECT_EQ(frame.u0_q16, 1000 * std::int64_t{kOneQ16});         // floor(min u), a power of two: no margin
+    EXPECT_EQ(frame.v0_q16, (-6 + 1) * std::int64_t{kOneQ16});      // ceil(max v), plus one period (30 is not)
+    const TexelPoint p = texel_point(frame, uv(1000.25, -7.5));
+    EXPECT_EQ(p.s, static_cast<std::int32_t>(0.25 * 64 * 256));
+    EXPECT_EQ(p.t, static_cast<std::int32_t>(2.5 * 30 * 256));
+    // The rebased texels are those of the unrebased coordinates: the same texel modulo the size.
+    const TexelSource source = TexelSource::of(pow2);
+    EXPECT_EQ(source.x.wrap(p.s >> 8), 16);
+    // Clamp: no rebasing, t = (1 - v) H.
+    const Texture clamp{texels, 64, 30, Sampling::nearest, Wrap::clamp};
+    const TexelFrame clamped = texel_frame(clamp, uv(0.5, 0.25), uv(0, 0), uv(1, 1));
+    EXPECT_EQ(texel_point(clamped, uv(0.5, 0.25)).t, static_cast<std::int32_t>(0.75 * 30 * 256));
+    // Beyond 2^21 texels of a face: saturated, and said.
+    EXPECT_TRUE(texel_saturated(texel_of(std::int64_t{30000} * kOneQ16, 4096)));
+    EXPECT_FALSE(texel_saturated(texel_of(std::int64_t{511} * kOneQ16, 4096)));
+}
+
+TEST(TextureSampling, TheDivisionByQIsWithinItsBound) {
+    // For s in 24.8 texels and any q a triangle's pixels take (below kMaxWeight), the estimate of
+    // s = (s q / 2^30) 2^30 / q is within a relative 2^-14 (m above q 2^n / 2^16 by up to 2^-15 of it, r's floor 2^-16) plus
+    // 2^(n - 2) units of the exact
+    // quotient (below it for s > 0: the reciprocal is rounded down), n the leading zeros of q.
+    std::mt19937 random(11);
+    for (int n = 0; n < 300000; ++n) {
+        const auto q = static_cast<std::int32_t>(1 + random() % static_cast<std::uint32_t>(kMaxWeight));
+        const std::int32_t s = static_cast<std::int32_t>(random() % (1u << 30)) - (1 << 29);
+        const auto sq = static_cast<std::int32_t>((std::int64_t{s} * q) >> 30);
+        const TexelPoint p = divide_by_weight(sq, sq, q);
+        const double exact = static_cast<double>(sq) * (1 << 30) / q;
+        const int zeros = std::countl_zero(static_cast<std::uint32_t>(q));
+        const double bound = std::abs(exact) * std::ldexp(1.0, -14) + std::ldexp(1.0, zeros - 2) + 1;
+        ASSERT_LE(std::abs(exact - p.s), bound) << "sq " << sq << " q " << q;
+        if (sq > 0) {
+            ASSERT_GE(exact - p.s, -1.0) << "sq " << sq << " q " << q;  // never above by a unit
+        }
+        ASSERT_EQ(p.t, p.s);
+    }
+    // At the nearest corner's weight, for the coordinates of a face a few texels across (taken
+    // from texel_origin), within a unit of 1/256 texel.
+    for (const std::int32_t texels : {1, 5, 15}) {
+        const auto sq = static_cast<std::int32_t>((std::int64_t{texels} * 256 * kMaxWeight) >> 30);
+        EXPECT_NEAR(divide_by_weight(sq, 0, kMaxWeight).s, static_cast<double>(sq) * (1 << 30) / kMaxWeight, 1.0) << texels;
+    }
+    // The origin: the corners' smallest, down to a whole texel.
+    const TexelPoint origin = texel_origin({1000, -300}, {900, 5}, {2000, -2});
+    EXPECT_EQ(origin.s, 768);
+    EXPECT_EQ(origin.t, -512);
+}
+
+}  // namespace
+}  // namespace fxr::detail
