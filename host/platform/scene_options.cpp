@@ -28,6 +28,10 @@ constexpr OptionSpec kSceneOptionList[] = {
      "shows, with a margin, from any --eye; nearer strengthens the perspective,\n"
      "farther flattens it, neither zooms). A fixed square grows with H: a\n"
      "smaller HALF zooms in; moving the eye does not zoom"},
+    {"--ortho", "HALF",
+     "orthographic (parallel) projection of the square [-HALF,HALF]^2 of view\n"
+     "space on the frame's shorter side, as a CAD or isometric view; 0: fitted to\n"
+     "the body's sphere, an eighth to spare"},
     {"--fov", "DEG",
      "vertical field of view as gluPerspective, instead of the lab's projection:\n"
      "moving --eye nearer zooms in, farther zooms out"},
@@ -210,6 +214,10 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
         const auto half = parse_q16(value);
         if (!half || *half <= 0 || *half > kMaxSceneQ16) return argument.bad_value() + " (HALF: a size above 0, up to 1024)";
         scene.camera.projection = Projection::lab_window(Q16{*half});
+    } else if (arg == "--ortho") {
+        const auto half = parse_q16(value);
+        if (!half || *half < 0 || *half > kMaxSceneQ16) return argument.bad_value() + " (HALF: a size 0-1024; 0 fits the body)";
+        scene.camera.projection = Projection::orthographic(Q16{*half});
     } else if (arg == "--fov") {
         const auto fov = parse_q16(value);
         if (!fov || *fov < kMinFovQ16 || *fov >= 180 * kOneQ16) return argument.bad_value() + " (degrees, 0.0625 up to 180)";

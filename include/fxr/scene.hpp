@@ -22,12 +22,12 @@ inline constexpr int kMaxFrameSide = 4096;  // pixels; with the guard band, 24.8
 // The narrowest field of view, 1/16 degree (Q16.16): the focal length stays below 2^31 px at 4096 px.
 inline constexpr std::int32_t kMinFovQ16 = 1 << 12;
 
-// How view space becomes the screen: one of two named projections.
+// How view space becomes the screen: one of three named projections.
 struct Projection {
-    enum class Kind : std::uint8_t { lab, field_of_view };
+    enum class Kind : std::uint8_t { lab, field_of_view, orthographic };
     Kind kind = Kind::lab;
     Q16 vertical_degrees{};  // field_of_view only: in [1/16, 180)
-    Q16 window_half{};       // lab only: the square's half-size, in (0, 1024] units; 0: fitted
+    Q16 window_half{};       // lab, orthographic: the square's half-size, in (0, 1024] units; 0: fitted
 
     // The lab's (exercise 5): x' = x H / z, y' = y H / z with H = |O - G|, a square of the plane
     // through G mapped onto the largest centred square of the frame.
@@ -47,6 +47,12 @@ struct Projection {
     // gluPerspective(vertical_degrees, width / height) with gluLookAt: the frame's height spans
     // the vertical field of view; moving the eye back zooms out.
     static constexpr Projection field_of_view(Q16 vertical_degrees) { return {Kind::field_of_view, vertical_degrees, Q16{}}; }
+    // Parallel projection along the view direction (CAD and isometric views): x' = x s, y' = y s,
+    // the square [-half, half]^2 of view space on the largest centred square of the frame, half in
+    // (0, 1024] units; 0: fitted, the scene's sphere with an eighth to spare. Depth is linear in z
+    // (every attribute is then linear on the screen); back faces are found on the screen (6.3) under
+    // CullMode::scene too, the eye being at infinity; points behind the eye's plane are clipped.
+    static constexpr Projection orthographic(Q16 half = Q16{}) { return {Kind::orthographic, Q16{}, half}; }
 
     friend constexpr bool operator==(const Projection&, const Projection&) = default;
 };

@@ -57,13 +57,14 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
         return Status::out_of_range;
     }
     const bool lab = camera.projection.kind == Projection::Kind::lab;
+    const bool orthographic = camera.projection.kind == Projection::Kind::orthographic;
     const std::int32_t fov_deg_q16 = camera.projection.vertical_degrees.raw;
-    if (!lab && (camera.projection.kind != Projection::Kind::field_of_view || fov_deg_q16 < kMinFovQ16 ||
-                 fov_deg_q16 >= 180 * kOneQ16)) {
+    if (!lab && !orthographic &&
+        (camera.projection.kind != Projection::Kind::field_of_view || fov_deg_q16 < kMinFovQ16 || fov_deg_q16 >= 180 * kOneQ16)) {
         return Status::out_of_range;
     }
     const std::int32_t window_half_q16 = camera.projection.window_half.raw;
-    if (lab && (window_half_q16 < 0 || window_half_q16 > kMaxSceneQ16)) return Status::out_of_range;
+    if ((lab || orthographic) && (window_half_q16 < 0 || window_half_q16 > kMaxSceneQ16)) return Status::out_of_range;
 
     // View basis: z along G - O, x = z x up (right-handed world, so x points right on the screen),
     // y = x x z, the view-up vector made perpendicular to z.
@@ -80,7 +81,14 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
     view.up = normalize_q30(cross64(view.right, forward));
 
     const std::int64_t shorter_side = viewport.width < viewport.height ? viewport.width : viewport.height;
-    if (lab && window_half_q16 == 0) {
+    view.orthographic = orthographic;
+    if (orthographic) {
+        // Pixels per unit: (shorter_side / 2) / half, the fitted half the sphere's radius and an
+        // eighth (at least 2^-16 units, a sphere of a point).
+        const std::int64_t fitted = (std::int64_t{bounds.radius_q16} * kFitMarginNumerator + kFitMarginDenominator - 1) / kFitMarginDenominator;
+        const std::int64_t half_q16 = window_half_q16 != 0 ? window_half_q16 : (fitted > 0 ? fitted : 1);
+        view.focal_q16 = div_round(shorter_side * kOneQ16 * kOneQ16, make_divisor(2 * half_q16));
+    } else if (lab && window_half_q16 == 0) {
         view.focal_q16 = fitted_focal_q16(camera.eye, bounds, shorter_side);
     } else if (lab) {
         // H = |O - G|: a point on the projection plane at (xp, yp) lands xp * pixels_per_unit from
@@ -119,7 +127,43 @@ Vec3q16 to_view_space(const View& view, const Vec3q16& p) {
             static_cast<std::int32_t>(shift_round_bounded(dot64(view.forward, d), kQ30))};
 }
 
+namespace {
+
+// The orthographic projection of a view-space point: x' = x f in 24.8, rounded half away from
+// zero, within the guard band (|x| f <= kGuardPx); the depth (z - n) / (f - n), linear in z.
+ScreenVertex project_orthographic(const View& view, const Vec3q16& v) {
+    ScreenVertex out{0, 0, 0, false};
+    if (v.z < kNearMinQ16) return out;
+    const std::uint64_t bound = std::uint64_t{kGuardPx} << (2 * kQ16);
+    const auto focal = static_cast<std::uint64_t>(view.focal_q16);
+    const auto screen_q8 = [&](std::int32_t c, bool& inside) {
+        const std::uint32_t magnitude = abs_u32(c);
+        inside = inside && product_at_most(magnitude, focal, bound);
+        if (!inside) return 0;
+        // |c| f < 2^45 here: Q16.16 times Q16.16 to 24.8.
+        const auto q = static_cast<std::int32_t>((magnitude * focal + (std::uint64_t{1} << (2 * kQ16 - kSubpixelBits - 1))) >>
+                                                 (2 * kQ16 - kSubpixelBits));
+        return c < 0 ? -q : q;
+    };
+    bool inside = true;
+    const std::int32_t x = screen_q8(v.x, inside), y = screen_q8(v.y, inside);
+    if (!inside) return out;
+    out.x_q8 = view.centre_x_q8 + x;
+    out.y_q8 = view.centre_y_q8 - y;
+    const std::int32_t clamped = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
+    const auto along = static_cast<std::uint32_t>(clamped - view.near_q16);
+    const SmallQuotientDivisor& span = view.depth_span;
+    auto along_q30 = static_cast<std::uint32_t>(umul_wide(along << (31 - span.bits), span.reciprocal) >> 32);
+    for (std::uint32_t remainder = (along << kQ30) - along_q30 * span.d; remainder >= span.d; remainder -= span.d) ++along_q30;
+    out.depth_q30 = static_cast<std::int32_t>(along_q30);
+    out.drawable = true;
+    return out;
+}
+
+} // namespace
+
 ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
+    if (view.orthographic) [[unlikely]] return project_orthographic(view, v);
     ScreenVertex out{0, 0, 0, false};
     if (v.z < kNearMinQ16) return out;
     // No 64-bit division per vertex: the guard band is a product compared, the depth's

@@ -70,6 +70,12 @@ BodyExtent box_extent(const View& view, const Box3& box) {
     // A vertex's view depth is at most the largest corner's plus one unit (each within 1/2 of exact).
     extent.behind = farthest_z + 1 < kNearMinQ16;
     if (!drawable || extent.nearest_z < kNearMinQ16 + 2) return extent;
+    if (view.orthographic) {
+        // The projection is affine: every vertex within the box projects within the corners' rect,
+        // but for the rounding of its view coordinates (half a unit: f / 2^17 px) and its own.
+        extent.rect = bounds.pixels(static_cast<std::int32_t>((view.focal_q16 >> (2 * kQ16 - kSubpixelBits)) + 3));
+        return extent;
+    }
     // The margin (see minimax.hpp): 256 (f + 8193) / z_lo in 24.8, rounded up, plus the two roundings
     // of the projection and one more; z_lo the nearest corner less one unit, a bound on every vertex's
     // depth. f + 8193 < 2^24 (kMaxFrameSide, kMinFovQ16), so the numerator fits 32 bits.
@@ -86,7 +92,7 @@ bool beyond_area(const View& view, const BodyExtent& extent, const PixelRect& ar
     // a small lab window 2^47: beyond 2^31 the products a f below could pass 2^63, so no plane is
     // tested (the body is drawn, never wrongly skipped). Below it, |a f| < 2^62 and |K z| < 2^53.
     const std::int64_t f = view.focal_q16 >> (kQ16 - kSubpixelBits);
-    if (f >= (std::int64_t{1} << 31)) return false;
+    if (f >= (std::int64_t{1} << 31) || view.orthographic) return false;  // orthographic: the rect alone
     constexpr std::int64_t kPixel = std::int64_t{1} << kSubpixelBits;
     // Each plane: s a f - K z > S for every corner, a = x or y, s its sign towards the outside, K the
     // edge's offset (24.8) from the centre towards the outside, one pixel beyond it. Screen y runs

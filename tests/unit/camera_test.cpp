@@ -172,6 +172,34 @@ TEST(Camera, MatchesGluWithinOneSixtyFourthPixel) {
     }
 }
 
+TEST(Camera, OrthographicMapsViewSpaceLinearlyWhateverTheDepth) {
+    // half 1.5 on 240 px: 80 px a unit; the eye on +z, the origin at the centre.
+    const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), Projection::orthographic(1.5_q16)});
+    EXPECT_TRUE(view.orthographic);
+    for (const double z : {0.0, 0.9, -0.9}) {
+        const ScreenVertex s = project(view, q16(0.5, -0.25, z));
+        ASSERT_TRUE(s.drawable);
+        EXPECT_EQ(s.x_q8, 120 * kSub + 40 * kSub) << z;  // x f, whatever the depth
+        EXPECT_EQ(s.y_q8, 120 * kSub + 20 * kSub) << z;  // y down
+    }
+    // The depth is linear in z between near and far: equal steps of z, equal steps of depth.
+    const std::int32_t d0 = project(view, q16(0, 0, 0.5)).depth_q30, d1 = project(view, q16(0, 0, 0)).depth_q30,
+                       d2 = project(view, q16(0, 0, -0.5)).depth_q30;
+    EXPECT_NEAR(d1 - d0, d2 - d1, 2);
+    EXPECT_LT(d0, d1);
+    // Fitted: the sphere's radius and an eighth on the shorter side's half.
+    View fitted{};
+    ASSERT_EQ(make_view({q16(0, 0, 3), {}, q16(0, 1, 0), Projection::orthographic()}, {320, 240}, {{0, 0, 0}, 2 * kOneQ16}, fitted), Status::ok);
+    EXPECT_NEAR(static_cast<double>(fitted.focal_q16) / kOneQ16, 120.0 / 2.25, 1e-3);
+    // Behind the eye's plane: not drawable; beyond the guard band neither.
+    EXPECT_FALSE(project(view, q16(0, 0, 3.5)).drawable);
+    EXPECT_FALSE(project(view, q16(200, 0, 0)).drawable);
+    // Out of range halves.
+    View bad{};
+    EXPECT_EQ(make_view({q16(0, 0, 3), {}, q16(0, 1, 0), Projection::orthographic(Q16{-1})}, {240, 240}, kWorkSpaceBounds, bad), Status::out_of_range);
+    EXPECT_EQ(make_view({q16(0, 0, 3), {}, q16(0, 1, 0), Projection::orthographic(Q16{kMaxSceneQ16 + 1})}, {240, 240}, kWorkSpaceBounds, bad), Status::out_of_range);
+}
+
 TEST(Camera, PointsBehindOrAtTheEyeAreNotDrawable) {
     const View view = make({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)});
     EXPECT_FALSE(project(view, q16(0, 0, 3)).drawable);

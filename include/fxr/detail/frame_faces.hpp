@@ -237,7 +237,7 @@ inline std::int64_t polygon_area2(FacePolygon& polygon) {
 // test, 6.1, said so already): culled, or drawn from behind.
 inline bool draw_from_behind(const Frame& f, std::size_t i, bool seen_from_behind) {
     if (seen_from_behind) return true;  // a two-sided face the scene test found facing away
-    switch (f.scene.cull) {
+    switch (f.cull) {
     case CullMode::scene: return false;  // it passed the scene test: edge-on, within rounding
     case CullMode::screen: return two_sided(f, i);
     case CullMode::none: return true;
@@ -353,7 +353,7 @@ template <bool kAttributes = true, bool kSurface = false>
 FXR_FORCE_INLINE inline Verdict classify(const Frame& f, std::size_t i, FacePolygon& polygon, const FaceSurface& face = kPlainFace) {
     const Triangle& t = f.body.triangles[i];
     bool behind = false;
-    if (f.scene.cull == CullMode::scene && !faces_eye(f.body.face_normals[i], f.body.positions[t.a], f.scene.camera.eye)) {
+    if (f.cull == CullMode::scene && !faces_eye(f.body.face_normals[i], f.body.positions[t.a], f.scene.camera.eye)) {
         if (!two_sided(f, i)) return Verdict::culled;
         behind = true;
     }

@@ -88,6 +88,8 @@ struct Frame {
     bool normal_attributes;        // Phong without the point, not perspective-correct: a corner lit
                                    // from the front takes its vertex normal alone
     DirectionalTerms directional;  // Phong without the point: directional_phong.hpp's constants
+    CullMode cull;                 // the scene's, but screen for scene under an orthographic view
+                                   // (the eye at infinity: the orientation on the screen is the test)
     SurfaceFrame* surface = nullptr;  // a body with a surface (surface.hpp): its per-frame state
 };
 
@@ -97,15 +99,17 @@ inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch
     const bool uses_point = lighting_uses_point(light);
     const int phong_count = static_cast<int>(uses_point ? kPhongAttributes : kPhongNormalAttributes);
     const int attributes = scene.mode == ShadeMode::gouraud ? channels : scene.mode == ShadeMode::phong ? phong_count : 0;
-    // 1 - near / far, Q2.30: once a frame.
-    const std::int32_t one_minus = static_cast<std::int32_t>(
+    // 1 - near / far, Q2.30: once a frame. An orthographic view's depth is linear in z, and so is
+    // every attribute on the screen: w = 1 everywhere (0 here).
+    const std::int32_t one_minus = view.orthographic ? 0 : static_cast<std::int32_t>(
         kOneQ30 - floor_div(std::int64_t{view.near_q16} << kQ30, std::int64_t{view.far_q16}));
     const bool shared_edges = scene.mode == ShadeMode::wire && !body.neighbours.empty() && !scratch.drawn_faces.empty();
     return {body,       scene, scratch, light, view, scale_q16, channels, attributes, uses_point, scene.perspective_correct && attributes > 0,
             one_minus, shared_edges ? scratch.drawn_faces.data() : nullptr,
             scene.mode == ShadeMode::gouraud && channels == 1 && !(kWithPerspective && scene.perspective_correct),
             scene.mode == ShadeMode::phong && !uses_point && !(kWithPerspective && scene.perspective_correct),
-            scene.mode == ShadeMode::phong && !uses_point ? directional_terms(light, scale_q16) : DirectionalTerms{}};
+            scene.mode == ShadeMode::phong && !uses_point ? directional_terms(light, scale_q16) : DirectionalTerms{},
+            view.orthographic && scene.cull == CullMode::scene ? CullMode::screen : scene.cull};
 }
 
 // The largest channel value of the model over the body: at the vertices (Gouraud, Phong) or at the

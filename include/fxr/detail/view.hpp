@@ -25,7 +25,8 @@ struct View {
     // screen, y up, z from the eye towards G. View coordinates are left-handed; a point in front of
     // the eye has z > 0.
     Vec3q30 right, up, forward;
-    std::int64_t focal_q16;    // pixels per unit of x/z, Q16.16
+    std::int64_t focal_q16;    // pixels per unit of x/z (orthographic: of x), Q16.16
+    bool orthographic;         // Projection::Kind::orthographic: x' = x f, depth linear in z
     std::int32_t centre_x_q8;  // viewport centre, 24.8 (pixel i covers [i, i+1); centres at i+0.5)
     std::int32_t centre_y_q8;
     std::int32_t near_q16;     // depth range [near, far] of the depth buffer, Q16.16
