@@ -350,9 +350,6 @@ namespace {
 // scene needs it per frame.
 std::optional<std::string> scene_option_problem(const RenderOptions& options) {
     if (options.model_path) return "a model and --scene given: the scene file names its models";
-    if (options.scene.lighting.rgb) {
-        return "--scene takes one-channel lighting (the bodies' colours are palettes): no coloured lights, no --rgb";
-    }
     if (options.scene.lighting.range == RangePolicy::frame_max) {
         return "--scene with --range frame-max: the maximum would be each body's own, not the frame's";
     }
@@ -368,7 +365,7 @@ int run_render_scene(const RenderOptions& options, std::ostream& out, std::ostre
     }
     std::string error;
     LoadedScene scene;
-    if (!scene.load(file, options.color, options.body, error)) {
+    if (!scene.load(file, options.color, options.body, options.textures, options.scene.lighting.rgb, error)) {
         err << "fxr render: " << error << "\n";
         return 1;
     }

@@ -106,7 +106,20 @@ bool parse_scene(std::string_view text, const std::string& file, std::vector<Sce
     return true;
 }
 
-bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions& options, std::string& error) {
+namespace {
+
+// A colour as a material: Ka = Kd = the colour (each channel c / 255, rounded to Q1.15).
+Material colour_material(Rgb888 c) {
+    const auto k = [](std::uint8_t v) { return Q15{(v * kOneQ15 + 127) / 255}; };
+    Material m;
+    m.ambient_k = m.diffuse_k = {k(c.r), k(c.g), k(c.b)};
+    return m;
+}
+
+} // namespace
+
+bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions& options, const TextureOptions& textures,
+                       bool rgb, std::string& error) {
     std::string text;
     if (!read_file(file, text, error)) return false;
     if (!parse_scene(text, file, lines_, error)) return false;
@@ -115,7 +128,7 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
     for (const SceneFileBody& line : lines_) {
         auto entry = std::make_unique<Entry>();
         std::string model_text;
-        if (!read_file(line.model, model_text, error) || !entry->placed.load(model_text, line.model, error, options)) {
+        if (!read_file(line.model, model_text, error) || !entry->placed.load(model_text, line.model, error, options, textures)) {
             error = located(file, line.line, error);
             return false;
         }
@@ -128,6 +141,10 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
         }
         const Box3 box = bounding_box_of(arranged.positions);
         entry->palette = make_palette(line.color.value_or(color));
+        if (rgb && arranged.materials.empty()) {
+            entry->colour = colour_material(line.color.value_or(color));
+            arranged.materials = {&entry->colour, 1};
+        }
         bodies_.push_back({arranged, box, &entry->palette});
         entries_.push_back(std::move(entry));
     }
@@ -192,6 +209,12 @@ std::optional<std::string> render_scene_frame(const LoadedScene& scene, const Re
     const SceneScratch scratch{{screen, intensities}, states, drawing_order, depth_before};
     const Palette palette = make_palette(options.color);
     std::vector<std::uint16_t> depth(target_pixels);
+    // RGB lighting: the scene's ka and kd untinted, each body's colour a material of its own.
+    Scene lit = options.scene;
+    if (lit.lighting.rgb) {
+        lit.lighting.ambient_k = same_k(options.given.ambient_k);
+        lit.lighting.diffuse_k = same_k(options.given.diffuse_k);
+    }
     for (int k = 0; k < options.frames; ++k) {
         Status status;
         if (options.band_rows > 0) {
@@ -199,13 +222,13 @@ std::optional<std::string> render_scene_frame(const LoadedScene& scene, const Re
             Rgb565Target band{band_pixels, depth, options.width, options.height, &palette, kEveryRow,
                               pack_rgb565(options.background)};
             BandRows copy{frame.pixels};
-            status = render_scene_bands(scene.bodies(), options.scene, order, scratch, band, band_rows,
+            status = render_scene_bands(scene.bodies(), lit, order, scratch, band, band_rows,
                                         {&copy, &BandRows::deliver}, stats);
         } else {
             Rgb565Target target{frame.pixels, depth, options.width, options.height, &palette, kEveryRow,
                                 pack_rgb565(options.background)};
             target.clear();
-            status = render_scene(scene.bodies(), options.scene, order, scratch, target, stats);
+            status = render_scene(scene.bodies(), lit, order, scratch, target, stats);
         }
         if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
     }

@@ -43,10 +43,14 @@ bool parse_scene(std::string_view text, const std::string& file, std::vector<Sce
 // The bodies of a scene file, loaded and arranged, owning the storage the core's spans point into.
 class LoadedScene {
 public:
-    // Reads and parses `file`, prepares each model with `options` (the colour of a body without one:
-    // `color`) and arranges it. On failure returns false and sets `error`
-    // ("FILE:LINE: message", a model's own error after the line).
-    bool load(const std::string& file, Rgb888 color, const BodyOptions& options, std::string& error);
+    // Reads and parses `file`, prepares each model with `options` and `textures` (the colour of a
+    // body without one: `color`) and arranges it. Under RGB lighting (`rgb`) a body without materials
+    // of its own gets its colour as one (Ka = Kd = the colour: surface.hpp), so that the colour
+    // tints its coefficients and no other body's; one-channel lighting colours it by its palette.
+    // On failure returns false and sets `error` ("FILE:LINE: message", a model's own error after
+    // the line).
+    bool load(const std::string& file, Rgb888 color, const BodyOptions& options, const TextureOptions& textures, bool rgb,
+              std::string& error);
 
     std::span<const SceneBody> bodies() const { return bodies_; }
     const std::vector<SceneFileBody>& lines() const { return lines_; }
@@ -60,6 +64,7 @@ private:
         LoadedBody placed;
         std::vector<Vec3q16> positions;  // arranged
         Palette palette;
+        Material colour;                 // RGB lighting: the body's colour, where it has no materials
     };
     std::vector<std::unique_ptr<Entry>> entries_;  // stable addresses: bodies_ points into them
     std::vector<SceneBody> bodies_;

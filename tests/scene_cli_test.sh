@@ -34,7 +34,6 @@ rm -f ring.png four.png
 
 # Bad usage: exit 2, a message, no file.
 for args in "--scene" "--stats" "--scene a.scene --scene b.scene" "--scene $scenes/four.scene $data/models/fer/kocka.obj" \
-            "--scene $scenes/four.scene --rgb" "--scene $scenes/four.scene --light 1,1,1:ff0000" \
             "--scene $scenes/four.scene --range frame-max" "--scene $scenes/four.scene --mode shiny"; do
     # shellcheck disable=SC2086
     run 2 render $args
@@ -42,6 +41,10 @@ for args in "--scene" "--stats" "--scene a.scene --scene b.scene" "--scene $scen
     check "usage error for '$args' says why" grep -q "fxr render:" err
     check "usage error for '$args' prints nothing on stdout" test ! -s out
 done
+# RGB lighting: each body's colour tints its own coefficients (a material of its own).
+run 0 render --scene "$scenes/four.scene" --light -2,4,5:ffd0a0 -o rgb.ppm
+check "a scene under coloured lights renders" test -s rgb.ppm
+rm -f rgb.ppm
 run 2 render --scene "$scenes/four.scene" "$data/models/fer/kocka.obj"
 check "a model beside --scene named" grep -q "a model and --scene given" err
 

@@ -279,6 +279,8 @@ void finish_scene_options(SceneOptions& options) {
     for (const SceneOptions::GivenLight& g : given.lights) any_color = any_color || g.color.has_value();
     l.rgb = given.rgb || any_color;
     if (given.specular_k) l.specular_k = same_k(*given.specular_k);
+    options.given.ambient_k = l.ambient_k[0];
+    options.given.diffuse_k = l.diffuse_k[0];
     if (l.rgb) {
         const std::uint8_t surface[kChannels] = {options.color.r, options.color.g, options.color.b};
         const Q15 ka = l.ambient_k[0], kd = l.diffuse_k[0];

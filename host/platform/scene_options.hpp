@@ -47,6 +47,9 @@ struct SceneOptions {
         std::vector<GivenLight> lights;  // empty: the scene's own light(s) stay
         bool rgb = false;
         std::optional<Q15> specular_k;   // none: as the scene has it
+        // After finish_scene_options: ka and kd before --color tinted them (RGB), for scenes, whose
+        // bodies each carry their own colour as a material.
+        Q15 ambient_k{}, diffuse_k{};
     } given;
 
     // --preset bench: fxr::bench_scene (the mode kept), 240x240, white on grey 40, open parts one-sided.

@@ -36,7 +36,7 @@ std::string scene_path(const std::string& name) { return std::string(FXR_TEST_DA
 
 void load_scene(const std::string& name, LoadedScene& scene) {
     std::string error;
-    ASSERT_TRUE(scene.load(scene_path(name), RenderOptions{}.color, BodyOptions{}, error)) << error;
+    ASSERT_TRUE(scene.load(scene_path(name), RenderOptions{}.color, BodyOptions{}, {}, false, error)) << error;
 }
 
 std::int32_t q16(std::string_view decimal) { return *parse_q16(decimal); }
@@ -113,12 +113,12 @@ TEST(SceneFile, LoadErrorsCarryTheSceneLine) {
         write_text(dir + "load.scene", text);
         LoadedScene scene;
         std::string error;
-        EXPECT_FALSE(scene.load(dir + "load.scene", {255, 255, 255}, BodyOptions{}, error));
+        EXPECT_FALSE(scene.load(dir + "load.scene", {255, 255, 255}, BodyOptions{}, {}, false, error));
         EXPECT_EQ(error.find(dir + message), 0u) << error;
     }
     LoadedScene scene;
     std::string error;
-    EXPECT_FALSE(scene.load(dir + "no-such.scene", {255, 255, 255}, BodyOptions{}, error));
+    EXPECT_FALSE(scene.load(dir + "no-such.scene", {255, 255, 255}, BodyOptions{}, {}, false, error));
     EXPECT_NE(error.find("no-such.scene"), std::string::npos) << error;
 }
 
@@ -135,6 +135,35 @@ TEST(SceneFile, LoadArrangesEachBody) {
     EXPECT_EQ(cube.palette->entries, make_palette({0x7f, 0xc9, 0x7f}).entries);
     EXPECT_EQ(scene.bodies()[3].palette->entries, make_palette(RenderOptions{}.color).entries);  // no colour given
     EXPECT_EQ(scene.max_vertices(), scene.bodies()[0].body.positions.size());  // the bunny
+}
+
+// Under RGB lighting each body's colour is a material of its own: white lights give each body its
+// palette's colours within a level or two a channel (the palette rounds once from the colour, the
+// material's terms from the coefficients), and a body's colour tints no other body.
+TEST(SceneFile, RgbLightingTintsEachBodyByItsColour) {
+    LoadedScene palette, rgb;
+    std::string error;
+    ASSERT_TRUE(palette.load(scene_path("four.scene"), RenderOptions{}.color, BodyOptions{}, {}, false, error)) << error;
+    ASSERT_TRUE(rgb.load(scene_path("four.scene"), RenderOptions{}.color, BodyOptions{}, {}, true, error)) << error;
+    ASSERT_EQ(rgb.bodies()[1].body.materials.size(), 1u);
+    EXPECT_EQ(rgb.bodies()[1].body.materials[0].diffuse_k[1], Q15{(0xc9 * kOneQ15 + 127) / 255});
+    RenderOptions one, three;
+    one.width = three.width = one.height = three.height = 120;
+    ASSERT_FALSE(parse_render_options(std::vector<std::string_view>{"--rgb"}, three));
+    Frame a, b;
+    SceneStats stats;
+    ASSERT_FALSE(render_scene_frame(palette, one, DrawOrder::nearest_first, false, a, stats));
+    ASSERT_FALSE(render_scene_frame(rgb, three, DrawOrder::nearest_first, false, b, stats));
+    std::size_t covered = 0, far = 0;
+    for (std::size_t i = 0; i < a.pixels.size(); ++i) {
+        if (a.pixels[i] == pack_rgb565(RenderOptions{}.background)) continue;
+        ++covered;
+        const Rgb888 p = expand_rgb565(a.pixels[i]), q = expand_rgb565(b.pixels[i]);
+        const auto gap = [](int x, int y) { return x > y ? x - y : y - x; };
+        if (gap(p.r, q.r) > 16 || gap(p.g, q.g) > 16 || gap(p.b, q.b) > 16) ++far;
+    }
+    EXPECT_GT(covered, 1500u);
+    EXPECT_LT(far, covered / 100);  // the same colours where the palette's and the material's rounding agree
 }
 
 // ---- the core: what the minimax checks skip changes nothing ----
