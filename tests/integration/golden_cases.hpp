@@ -54,29 +54,29 @@ struct CaseFrame {
 
 // The frame of `body` under `options` (band_rows 0: whole), rendered as fxr render draws it; an
 // error message, or none.
-inline std::optional<std::string> render_frame_of(const host::LoadedBody& body, const host::SceneOptions& options,
-                                                  int band_rows, CaseFrame& frame) {
+inline std::optional<std::string> render_frame_of_body(const Body& body, const host::SceneOptions& options, int band_rows,
+                                                       CaseFrame& frame) {
     frame.width = options.width;
     frame.height = options.height;
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
     frame.pixels.assign(pixels, 0);
     const Palette palette = make_palette(options.color);
     const std::uint16_t background = pack_rgb565(options.background);
-    std::vector<ScreenVertex> screen(body.vertex_count());
-    std::vector<std::uint16_t> intensities(intensity_entries(body.body(), options.scene));
-    std::vector<std::uint32_t> drawn(drawn_face_words(body.body().triangles.size()));
+    std::vector<ScreenVertex> screen(body.positions.size());
+    std::vector<std::uint16_t> intensities(intensity_entries(body, options.scene));
+    std::vector<std::uint32_t> drawn(drawn_face_words(body.triangles.size()));
     const FrameScratch scratch{screen, intensities, drawn};
     Status status;
     if (band_rows <= 0) {
         std::vector<std::uint16_t> depth(pixels);
         Rgb565Target target{frame.pixels, depth, options.width, options.height, &palette, kEveryRow, background};
         target.clear();
-        status = render(body.body(), options.scene, scratch, target, frame.stats);
+        status = render(body, options.scene, scratch, target, frame.stats);
     } else {
         const int rows = band_rows < options.height ? band_rows : options.height;
         const std::size_t band_pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(rows);
         std::vector<std::uint16_t> band_colour(band_pixels), depth(band_pixels);
-        std::vector<std::uint32_t> bins(band_bin_entries(body.body().triangles.size(), options.height, rows));
+        std::vector<std::uint32_t> bins(band_bin_entries(body.triangles.size(), options.height, rows));
         Rgb565Target band{band_colour, depth, options.width, options.height, &palette, kEveryRow, background};
         const auto copy = [](void* context, const Rgb565Target& b) {
             auto& out = *static_cast<std::vector<std::uint16_t>*>(context);
@@ -85,10 +85,15 @@ inline std::optional<std::string> render_frame_of(const host::LoadedBody& body, 
             for (std::size_t i = 0; i < count; ++i) out[first + i] = b.pixels[i];
             return Status::ok;
         };
-        status = render_bands(body.body(), options.scene, scratch, band, {rows, bins}, {&frame.pixels, copy}, frame.stats);
+        status = render_bands(body, options.scene, scratch, band, {rows, bins}, {&frame.pixels, copy}, frame.stats);
     }
     if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
     return std::nullopt;
+}
+
+inline std::optional<std::string> render_frame_of(const host::LoadedBody& body, const host::SceneOptions& options,
+                                                  int band_rows, CaseFrame& frame) {
+    return render_frame_of_body(body.body(), options, band_rows, frame);
 }
 
 // The case's options (a --texture file named from models_dir) and its body, prepared as fxr render

@@ -3,7 +3,9 @@
 // textured bodies, the statuses of a surface the core cannot draw, and the channels a body is lit on.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include <fxr/fxr.hpp>
@@ -155,6 +157,54 @@ TEST(SurfaceRender, ASurfaceTheCoreCannotDrawIsRefused) {
     std::vector<std::uint16_t> one_a_vertex(body.positions.size());
     Rgb565Target target{pixels, depth, 8, 8};
     EXPECT_EQ(render(coloured, scene, {screen, one_a_vertex}, target), Status::storage_too_small);
+}
+
+// Texture coordinates at the ends of their range, faces spanning more texels than the format holds,
+// textures of 1x1 and 4096x4096, every sampling and wrap: frames come out (UBSan watches the
+// arithmetic in the sanitizer build) and bands equal the whole frame.
+TEST(SurfaceRender, ExtremeTextureCoordinatesAndSizesRenderAndBandsAgree) {
+    const auto uv_quad = [](const char* a, const char* b) {
+        return std::string("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt ") + a + "\nvt " + b + "\nvt 0.5 0.5\nvt 0 0\n" +
+               "f 1/1 2/2 3/3 4/4\n";
+    };
+    const std::vector<std::string> meshes = {uv_quad("-32767 -32767", "32767 32767"), uv_quad("30000.5 -0.25", "30000.75 0.25"),
+                                             uv_quad("0 0", "0 0"), uv_quad("-1e-5 2", "1e-5 2")};
+    std::vector<std::uint16_t> big(4096u * 4096u), one{0xF81F}, odd(3 * 5);
+    for (std::size_t k = 0; k < big.size(); ++k) big[k] = static_cast<std::uint16_t>(k * 2654435761u >> 16);
+    for (std::size_t k = 0; k < odd.size(); ++k) odd[k] = static_cast<std::uint16_t>(k * 4099u);
+    const std::array<Texture, 3> textures{Texture{big, 4096, 4096}, Texture{one, 1, 1}, Texture{odd, 3, 5}};
+    for (const std::string& mesh : meshes) {
+        host::LoadedBody quad;
+        std::string error;
+        ASSERT_TRUE(quad.load(mesh, "quad", error)) << error;
+        for (const Texture& base : textures) {
+            for (const Sampling sampling : {Sampling::nearest, Sampling::bilinear}) {
+                for (const Wrap wrap : {Wrap::repeat, Wrap::clamp}) {
+                    Texture texture = base;
+                    texture.sampling = sampling;
+                    texture.wrap = wrap;
+                    Material m;
+                    m.texture = 0;
+                    Body body = quad.body();
+                    body.materials = {&m, 1};
+                    body.textures = {&texture, 1};
+                    for (const ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::phong}) {
+                        Scene scene;
+                        scene.mode = mode;
+                        scene.camera = look_at({0.3_q16, 0.2_q16, 2.5_q16}, {});
+                        host::SceneOptions options;
+                        options.width = options.height = 40;
+                        options.scene = scene;
+                        test::CaseFrame whole, banded;
+                        ASSERT_FALSE(test::render_frame_of_body(body, options, 0, whole));
+                        ASSERT_FALSE(test::render_frame_of_body(body, options, 7, banded));
+                        ASSERT_EQ(whole.pixels, banded.pixels);
+                        EXPECT_GT(whole.stats.drawn, 0u);
+                    }
+                }
+            }
+        }
+    }
 }
 
 TEST(SurfaceRender, MaterialsColourAOneChannelScene) {

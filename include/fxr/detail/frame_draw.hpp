@@ -131,16 +131,9 @@ void fill_surface_polygon(Target& target, const FaceSurface& face, const FacePol
 // textured shader divides its texture coordinates by q itself; the lighting stays linear).
 template <typename Target, typename Light>
 void fill_textured(Target& target, const FaceSurface& face, const FacePolygon& polygon, const Light& light) {
-    const TexelSource source = TexelSource::of(*face.texture);
+    const TexturedShader<Light> shader{light, TexelSource::of(*face.texture), face.origin, face.texture->sampling == Sampling::bilinear};
     const RasterVertex* const v = polygon.corners;
-    const auto fan = [&](const auto& shader) {
-        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
-    };
-    if (face.texture->sampling == Sampling::bilinear) {
-        fan(TexturedShader<Light, true>{light, source, face.origin});
-    } else {
-        fan(TexturedShader<Light, false>{light, source, face.origin});
-    }
+    for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
 }
 
 template <typename Target>

@@ -111,30 +111,34 @@ struct DirectionalPhongLevels {
     Bound bind() const { return {&phong, first_light(*phong.terms)}; }
 };
 
-// A textured shader: Light's modulations times the texel at (s q, t q) / q, nearest or bilinear.
-template <typename Light, bool kBilinear>
+// A textured shader: Light's modulations times the texel at (s q, t q) / q, nearest or bilinear as
+// the texture asks (a branch a pixel the same way every time: one shader for both keeps the code of
+// a build with textures half as large).
+template <typename Light>
 struct TexturedShader {
     static constexpr std::size_t kLight = Light::kAttributes;
     static constexpr std::size_t kAttributes = kLight + 3;
     Light light;
     TexelSource source;
     TexelPoint origin;  // what the interpolated texel coordinates are taken from (texel_origin)
+    bool bilinear;
 
     template <typename Writer>
     struct Painter {
         decltype(std::declval<const Light&>().bind()) levels;
         TexelSource source;
         TexelPoint origin;
+        bool bilinear;
         Writer* out;
         FXR_PIXEL_INLINE void shade(std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
             const TexelPoint p = divide_by_weight(a[kLight], a[kLight + 1], a[kLight + 2]);
             const std::int32_t s = origin.s + p.s, t = origin.t + p.t;
-            const std::uint16_t texel = kBilinear ? source.bilinear(s, t) : source.nearest(s, t);
+            const std::uint16_t texel = bilinear ? source.bilinear(s, t) : source.nearest(s, t);
             put_rgb565_of(*out, index, modulated(texel, levels.at(a)));
         }
     };
     template <typename Writer>
-    Painter<Writer> bind(Writer& out) const { return {light.bind(), source, origin, &out}; }
+    Painter<Writer> bind(Writer& out) const { return {light.bind(), source, origin, bilinear, &out}; }
     template <typename Writer>
     void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const { bind(out).shade(index, a); }
 };
