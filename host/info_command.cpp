@@ -2,13 +2,15 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <iterator>
 #include <ostream>
 #include <vector>
 
 #include "command_line.hpp"
 #include "json.hpp"
-#include "options.hpp"  // q32_decimal
+#include "options.hpp"  // q32_decimal, q15_decimal
+#include "texture_image.hpp"
 #include <fxr/fixed.hpp>
 
 namespace fxr::host {
@@ -37,7 +39,13 @@ std::string info_usage() {
            "  repair: faces turned over; inward closed parts turned outward, mixed parts made consistent\n"
            "  polygons: faces of four or more corners, and how many were concave (split by ear clipping,\n"
            "    where a fan would fill a notch), non-simple (edges crossing) or flat\n"
-           "  welded: vertices at equal positions merged where no face shared a vertex (as from STL)\n" +
+           "  welded: vertices at equal positions merged where no face shared a vertex (as from STL)\n"
+           "  per-corner data: texture coordinates (vt), normals (vn), coloured vertices, smoothing\n"
+           "    groups, and the vertices before and after the split at seams, creases and materials\n"
+           "  materials: each the faces use, with its library file:line, faces, Ka, Kd, Ks, Ns, texture\n"
+           "  textures: each a material names, its size, sampling and wrap, or why it cannot be read\n"
+           "    (info reads a missing library or texture as missing, where fxr render stops)\n"
+           "  read and not used: what the file holds that the frame does not use, counted\n" +
            option_help(kInfoOptions);
 }
 
@@ -123,6 +131,251 @@ std::string polygon_text(const PolygonReport& p) {
            n(p.non_simple) + " non-simple, " + n(p.flat) + " flat, " + n(p.unchecked) + " of over 64 corners (fan-split)\n";
 }
 
+
+// ---- The surface: per-corner data, materials, textures, and what is read and not used ----
+
+// A texture a material names, as info finds its file: the size where it reads, else why not.
+struct TextureCheck {
+    std::string path;      // beside its library
+    std::string named_at;  // LIBRARY:LINE of its map_Kd
+    Wrap wrap = Wrap::repeat;  // as the MTL says (-clamp on: clamp)
+    bool missing = false;      // no file at the path
+    std::string problem;       // the file is there and cannot be read as a texture (or is missing)
+    int width = 0, height = 0;
+    bool transparent = false;  // transparent texels, drawn opaque
+    bool readable() const { return problem.empty(); }
+};
+
+// "PATH: reason" of the texture reader, without the path.
+std::string reason_of(const std::string& error, const std::string& path) {
+    return error.rfind(path + ": ", 0) == 0 ? error.substr(path.size() + 2) : error;
+}
+
+std::vector<TextureCheck> check_textures(const LoadedBody& body) {
+    std::vector<TextureCheck> checks;
+    const std::span<const TextureRef> refs = body.report().textures;
+    const std::span<const std::string> paths = body.texture_paths();
+    for (std::size_t k = 0; k < refs.size() && k < paths.size(); ++k) {
+        TextureCheck c;
+        c.path = paths[k];
+        c.named_at = body.library_paths()[refs[k].library] + ":" + std::to_string(refs[k].line);
+        c.wrap = refs[k].clamp ? Wrap::clamp : Wrap::repeat;
+        std::error_code ec;
+        c.missing = !std::filesystem::exists(c.path, ec);
+        TextureImage image;
+        std::string error;
+        if (read_texture_image(c.path, image, error)) {
+            c.width = image.width;
+            c.height = image.height;
+            c.transparent = image.alpha_ignored;
+        } else {
+            c.problem = reason_of(error, c.path);
+        }
+        checks.push_back(std::move(c));
+    }
+    return checks;
+}
+
+std::string texture_state(const TextureCheck& c) {
+    if (c.missing) return "missing";
+    return c.readable() ? "found" : "unreadable";
+}
+
+const char* sampling_name(Sampling s) { return s == Sampling::bilinear ? "bilinear" : "nearest"; }
+const char* wrap_name(Wrap w) { return w == Wrap::clamp ? "clamp" : "repeat"; }
+
+// Whether the faces sample textures: a material has one and the corners have texture coordinates.
+bool textured(const Body& body) {
+    if (body.uvs.empty()) return false;
+    return std::any_of(body.materials.begin(), body.materials.end(), [](const Material& m) { return m.texture != kNoTexture; });
+}
+
+// Ka, Kd, Ks: one number where the three channels agree (MTL's grey), else three.
+std::string channels_text(const ChannelK& k) {
+    if (k[0] == k[1] && k[1] == k[2]) return q15_decimal(k[0]);
+    return q15_decimal(k[0]) + " " + q15_decimal(k[1]) + " " + q15_decimal(k[2]);
+}
+Json channels_json(const ChannelK& k) {
+    Json j = Json::array();
+    for (const Q15 c : k) j.push_back(std::strtod(q15_decimal(c).c_str(), nullptr));
+    return j;
+}
+
+// Where a material is defined: "LIBRARY:LINE", or the default material's words.
+std::string defined_at(const LoadedBody& body, const MaterialInfo& info) {
+    if (info.library == kFromObj) return "";
+    return body.library_paths()[info.library] + ":" + std::to_string(info.line);
+}
+
+std::string material_line(const LoadedBody& body, std::size_t k) {
+    const Material& m = body.body().materials[k];
+    const MaterialInfo& info = body.report().materials[k];
+    std::string t = "  " + std::to_string(k) + " ";
+    t += info.library == kFromObj ? std::string("(default: faces before any usemtl)") : std::string(info.name) + " (" + defined_at(body, info) + ")";
+    t += ": " + n(info.faces) + (info.faces == 1 ? " face" : " faces") + ", Ka " + channels_text(m.ambient_k) + ", Kd " + channels_text(m.diffuse_k);
+    t += m.own_specular ? ", Ks " + channels_text(m.specular_k) + ", Ns " + std::to_string(m.shininess) : std::string(", the scene's Ks and Ns");
+    t += m.texture == kNoTexture ? std::string(", no texture") : ", texture " + std::to_string(m.texture);
+    if (info.clamped > 0) t += " (" + n(info.clamped) + " values clamped)";
+    return t + "\n";
+}
+
+std::string texture_line(const TextureCheck& c, std::size_t k) {
+    std::string t = "  " + std::to_string(k) + " " + c.path + " (" + c.named_at + "): ";
+    if (c.missing) return t + "missing\n";
+    if (!c.readable()) return t + "unreadable: " + c.problem + "\n";
+    t += std::to_string(c.width) + "x" + std::to_string(c.height) + ", " + sampling_name(Sampling::nearest) + ", " + wrap_name(c.wrap);
+    return t + (c.transparent ? " (transparent texels drawn opaque)\n" : "\n");
+}
+
+// Whether the file has any per-corner data worth a line.
+bool has_corner_data(const CornerReport& c) {
+    return c.texcoords > 0 || c.normals > 0 || c.colored_vertices > 0 || c.smoothing_groups || c.vertices_before != c.vertices_after;
+}
+
+std::string corners_text(const LoadedBody& body) {
+    const CornerReport& c = body.report().corners;
+    if (!has_corner_data(c)) return "";
+    std::string t = "per-corner data: " + n(c.texcoords) + " texture coordinates (vt), " + n(c.normals) + " normals (vn), " +
+                    n(c.colored_vertices) + " coloured vertices, smoothing groups " + (c.smoothing_groups ? "yes" : "no") + "\n";
+    t += "  texture coordinates: ";
+    t += textured(body.body()) ? "used" + (c.corners_without_uv > 0 ? " (" + n(c.corners_without_uv) + " corners without one, at 0,0)" : std::string())
+         : !body.body().uvs.empty() ? std::string("every corner names one, no material has a texture")
+                                    : std::string("not used");
+    t += "; normals: ";
+    t += c.normals_used ? "the file's" + (c.corners_without_normal > 0 ? " (" + n(c.corners_without_normal) + " corners computed)" : std::string())
+                        : std::string("computed from the faces");
+    t += "\n  vertices: " + n(c.vertices_before) + " before the split, " + n(c.vertices_after) +
+         " after (one for each position, vt, normal and material its corners meet; positions no face uses dropped)\n";
+    return t;
+}
+
+std::string libraries_text(const LoadedBody& body) {
+    const std::span<const MaterialLibrary> libraries = body.libraries();
+    if (libraries.empty()) return "";
+    std::string t = "material libraries: " + std::to_string(libraries.size()) + "\n";
+    for (std::size_t k = 0; k < libraries.size(); ++k) {
+        t += "  " + body.library_paths()[k] + (libraries[k].found ? "\n" : ": missing\n");
+    }
+    return t;
+}
+
+std::string surface_text(const LoadedBody& body) {
+    std::string t = corners_text(body) + libraries_text(body);
+    const std::size_t materials = body.body().materials.size();
+    if (materials > 0) {
+        t += "materials: " + std::to_string(materials) + "\n";
+        for (std::size_t k = 0; k < materials; ++k) t += material_line(body, k);
+    }
+    const std::vector<TextureCheck> textures = check_textures(body);
+    if (!textures.empty()) {
+        t += "textures: " + std::to_string(textures.size()) + "\n";
+        for (std::size_t k = 0; k < textures.size(); ++k) t += texture_line(textures[k], k);
+    }
+    if (!body.notes().empty()) {
+        t += "read and not used: " + std::to_string(body.notes().size()) + "\n";
+        for (const std::string& note : body.notes()) t += "  " + note + "\n";
+    }
+    return t;
+}
+
+Json corners_json(const LoadedBody& body) {
+    const CornerReport& c = body.report().corners;
+    return {{"texcoords", c.texcoords},
+            {"normals", c.normals},
+            {"colored_vertices", c.colored_vertices},
+            {"colors_clamped", c.colors_clamped},
+            {"smoothing_groups", c.smoothing_groups},
+            {"uvs", !body.body().uvs.empty()},
+            {"textured", textured(body.body())},
+            {"normals_used", c.normals_used},
+            {"corners_without_uv", c.corners_without_uv},
+            {"corners_without_normal", c.corners_without_normal},
+            {"vertices_before_split", c.vertices_before},
+            {"vertices_after_split", c.vertices_after}};
+}
+
+Json libraries_json(const LoadedBody& body) {
+    Json list = Json::array();
+    const std::span<const MaterialLibrary> libraries = body.libraries();
+    for (std::size_t k = 0; k < libraries.size(); ++k) {
+        list.push_back({{"name", std::string(libraries[k].name)}, {"path", body.library_paths()[k]}, {"found", libraries[k].found}});
+    }
+    return list;
+}
+
+Json materials_json(const LoadedBody& body) {
+    Json list = Json::array();
+    for (std::size_t k = 0; k < body.body().materials.size(); ++k) {
+        const Material& m = body.body().materials[k];
+        const MaterialInfo& info = body.report().materials[k];
+        const bool from_library = info.library != kFromObj;
+        list.push_back({{"name", from_library ? Json(std::string(info.name)) : Json(nullptr)},
+                        {"library", from_library ? Json(body.library_paths()[info.library]) : Json(nullptr)},
+                        {"line", from_library ? Json(info.line) : Json(nullptr)},
+                        {"faces", info.faces},
+                        {"ka", channels_json(m.ambient_k)},
+                        {"kd", channels_json(m.diffuse_k)},
+                        {"ks", m.own_specular ? channels_json(m.specular_k) : Json(nullptr)},
+                        {"ns", m.own_specular ? Json(m.shininess) : Json(nullptr)},
+                        {"texture", m.texture == kNoTexture ? Json(nullptr) : Json(m.texture)},
+                        {"clamped", info.clamped}});
+    }
+    return list;
+}
+
+Json textures_json(const LoadedBody& body) {
+    Json list = Json::array();
+    for (const TextureCheck& c : check_textures(body)) {
+        list.push_back({{"path", c.path},
+                        {"named_at", c.named_at},
+                        {"file", texture_state(c)},
+                        {"problem", c.readable() ? Json(nullptr) : Json(c.problem)},
+                        {"width", c.readable() ? Json(c.width) : Json(nullptr)},
+                        {"height", c.readable() ? Json(c.height) : Json(nullptr)},
+                        {"sampling", sampling_name(Sampling::nearest)},
+                        {"wrap", wrap_name(c.wrap)},
+                        {"transparent", c.transparent}});
+    }
+    return list;
+}
+
+// What is read and not used, counted (LoadedBody::notes says each in words, "notes").
+Json unused_json(const LoadedBody& body) {
+    const BodyReport& r = body.report();
+    const CornerReport& c = r.corners;
+    const ObjExtras& e = r.extras;
+    std::uint32_t clamped = 0;
+    for (const MaterialInfo& info : r.materials) clamped += info.clamped;
+    Json statements = Json::array();
+    for (int k = 0; k < kMtlKeywords; ++k) {
+        if ((r.material_libraries.ignored >> k & 1u) != 0) statements.push_back(mtl_keyword_name(static_cast<MtlKeyword>(k)));
+    }
+    Json missing = Json::array();
+    for (std::size_t k = 0; k < body.libraries().size(); ++k) {
+        if (!body.libraries()[k].found) missing.push_back(body.library_paths()[k]);
+    }
+    Json notes = Json::array();
+    for (const std::string& note : body.notes()) notes.push_back(note);
+    return {{"texcoords", textured(body.body()) ? 0 : c.texcoords},
+            {"normals", c.normals_used ? 0 : c.normals},
+            {"corners_without_uv", textured(body.body()) ? c.corners_without_uv : 0},
+            {"corners_without_normal", c.normals_used ? c.corners_without_normal : 0},
+            {"colors_clamped", c.colors_clamped},
+            {"usemtl_unresolved", e.usemtl_unresolved},
+            {"line_elements", e.line_elements},
+            {"freeform", e.freeform},
+            {"unknown_lines", e.other},
+            {"first_unknown_line", e.first_other_line},
+            {"extra_numbers", e.extra_numbers},
+            {"unchecked_polygons", r.polygons.unchecked},
+            {"material_statements", statements},
+            {"material_statement_lines", r.material_libraries.ignored_lines},
+            {"material_unknown_lines", r.material_libraries.unknown_lines},
+            {"material_values_clamped", clamped},
+            {"missing_libraries", missing},
+            {"notes", notes}};
+}
+
 } // namespace
 
 std::string info_text(const LoadedBody& body, const std::string& source, std::size_t listed_parts) {
@@ -151,7 +404,7 @@ std::string info_text(const LoadedBody& body, const std::string& source, std::si
                         n(p.boundary_edges), n(p.nonmanifold_edges), n(p.zero_area_faces), n(p.flipped_faces)});
     }
     if (parts.size() > listed_parts) t += "... " + std::to_string(parts.size() - listed_parts) + " more parts (--json lists every part)\n";
-    return t;
+    return t + surface_text(body);
 }
 
 std::string info_json(const LoadedBody& body, const std::string& source) {
@@ -190,6 +443,11 @@ std::string info_json(const LoadedBody& body, const std::string& source) {
                              {"disagreeing_faces", p.disagreeing_faces},
                              {"flipped_faces", p.flipped_faces}});
     }
+    j["corners"] = corners_json(body);
+    j["material_libraries"] = libraries_json(body);
+    j["materials"] = materials_json(body);
+    j["textures"] = textures_json(body);
+    j["unused"] = unused_json(body);
     return dump_json(j);
 }
 
@@ -200,7 +458,9 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
     LoadedBody body;  // repaired, open parts two-sided (the defaults): info reports what repair changes
     BodyOptions body_options;
     body_options.weld = options.weld;
-    if (!load_model(options.model_path, body_options, body, source, error)) {
+    TextureOptions textures;
+    textures.decode = false;  // info checks each texture file itself: a missing one is reported, not fatal
+    if (!load_model(options.model_path, body_options, body, source, error, textures)) {
         err << "fxr info: " << error << "\n";
         return 1;
     }

@@ -254,6 +254,55 @@ check "info: the star prism is closed" grep -qF "parts: 1 (1 closed, 0 open), 0 
 run 0 info "$data/models/made/star_prism.obj" --json
 check "info --json: the polygons" grep -qF '"polygons":{"count":12,"concave":2,"non_simple":0,"flat":0,"unchecked":0}' out
 
+# Per-corner data, materials and textures (tests/data/models/textured): fxr info lists them, and a
+# texture it cannot read is reported, not fatal.
+textured=$data/models/textured
+run 0 info "$textured/numbered_cube.obj"
+check "info: the cube's vt" grep -qF "per-corner data: 24 texture coordinates (vt), 0 normals (vn), 0 coloured vertices, smoothing groups no" out
+check "info: the cube's vt are used" grep -qF "  texture coordinates: used; normals: computed from the faces" out
+check "info: the cube's seams split 8 vertices into 19" grep -qF "  vertices: 8 before the split, 19 after" out
+check "info: the cube's material, file:line" grep -qF "  0 numbers ($textured/numbered_cube.mtl:2): 12 faces, Ka 1, Kd 1, Ks 0, Ns 1, texture 0" out
+check "info: the cube's texture, its size and addressing" grep -qF "  0 $textured/numbered_cube.png ($textured/numbered_cube.mtl:6): 192x128, nearest, repeat" out
+check "info: nothing read and not used" not grep -q "read and not used" out
+run 0 info "$textured/numbered_cube.obj" --json
+check "info --json: the corners" grep -qF '"corners":{"texcoords":24,"normals":0,"colored_vertices":0,"colors_clamped":0,"smoothing_groups":false,"uvs":true,"textured":true,"normals_used":false,"corners_without_uv":0,"corners_without_normal":0,"vertices_before_split":8,"vertices_after_split":19}' out
+check "info --json: the library" grep -qF "\"material_libraries\":[{\"name\":\"numbered_cube.mtl\",\"path\":\"$textured/numbered_cube.mtl\",\"found\":true}]" out
+check "info --json: the material" grep -qF "\"materials\":[{\"name\":\"numbers\",\"library\":\"$textured/numbered_cube.mtl\",\"line\":2,\"faces\":12,\"ka\":[1.0,1.0,1.0],\"kd\":[1.0,1.0,1.0],\"ks\":[0.0,0.0,0.0],\"ns\":1,\"texture\":0,\"clamped\":0}]" out
+check "info --json: the texture" grep -qF "\"textures\":[{\"path\":\"$textured/numbered_cube.png\",\"named_at\":\"$textured/numbered_cube.mtl:6\",\"file\":\"found\",\"problem\":null,\"width\":192,\"height\":128,\"sampling\":\"nearest\",\"wrap\":\"repeat\",\"transparent\":false}]" out
+run 0 info "$textured/three_materials.obj"
+check "info: three materials, each with its faces" test "$(grep -cE '^  [0-2] (red|green|blue) \(' out)" -eq 3
+check "info: red's colours, Ks and Ns" grep -qF "  0 red ($textured/three_materials.mtl:2): 8 faces, Ka 0.9 0.1 0.1, Kd 0.9 0.1 0.1, Ks 0.5, Ns 32, no texture" out
+check "info: materials split the prism's 12 vertices" grep -qF "  vertices: 12 before the split, 36 after" out
+check "info: d and illum read and not used" grep -qxF "  material statements d, illum" out
+run 0 info "$textured/three_materials.obj" --json
+check "info --json: d and illum counted" grep -qF '"material_statements":["d","illum"],"material_statement_lines":6' out
+run 0 info "$textured/cube-vertexcol.obj" --json
+check "info --json: coloured vertices" grep -qF '"colored_vertices":8' out
+run 0 info "$textured/smoothing-group-two-squares.obj"
+check "info: smoothing groups" grep -qF "smoothing groups yes" out
+run 0 info "$textured/spot.obj"
+check "info: spot's vt are read and not used" grep -qF "  3,225 texture coordinates (vt: no material has a texture" out
+run 0 info "$textured/spot.obj" --json
+check "info --json: spot's vt counted as not used" grep -qF '"unused":{"texcoords":3225,' out
+run 0 info "$textured/cornell_box.obj"
+check "info: the light's values clamped" grep -qF "  1 light ($textured/cornell_box.mtl:21): 2 faces, Ka 1, Kd 1, Ks 0, Ns 1, no texture (3 values clamped)" out
+for case in "missing_texture:absent.png:missing" "not_png_texture:not_a_png.png:unreadable: not a PNG or binary PPM (P6) image" \
+            "truncated_texture:truncated.png:unreadable: damaged or truncated PNG"; do
+    IFS=: read -r model file state <<<"$case"
+    run 0 info "$textured/$model.obj"
+    check "info: $file is $state" grep -qF "  0 $textured/$file ($textured/$model.mtl:6): $state" out
+done
+run 0 info "$textured/missing_texture.obj" --json
+check "info --json: a missing texture" grep -qF '"file":"missing","problem":"No such file or directory","width":null' out
+run 0 info "$textured/missing_mtl.obj"
+check "info: a missing library listed" grep -qxF "  $textured/nowhere.mtl: missing" out
+check "info: a missing library read and not used" grep -qF "  material library $textured/nowhere.mtl (named on line 2) not found" out
+check "info: its usemtl read and not used" grep -qF "  1 usemtl lines (a library not found)" out
+run 0 info "$textured/missing_mtl.obj" --json
+check "info --json: the missing library" grep -qF "\"missing_libraries\":[\"$textured/nowhere.mtl\"]" out
+check "info --json: its usemtl counted" grep -qF '"usemtl_unresolved":1' out
+check "info writes no file" no_files_but
+
 # 4-bit grey (--pixels gray4): grey 17 n in every pixel, the background's luma as a nibble, the same
 # frame in bands; --orbit turns the eye; bad values and an odd width refused, nothing written.
 run 0 render "$data/models/fer/kocka.obj" --size 32x16 --pixels gray4 --background 000000 -o grey.ppm

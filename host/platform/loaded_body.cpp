@@ -50,23 +50,29 @@ bool LoadedBody::load_libraries(std::string_view text, const std::string& source
                                 std::string& error) {
     std::vector<LibraryName> names(material_library_names(text, {}));
     material_library_names(text, names);
+    library_names_.clear();
     library_paths_.clear();
     library_texts_.clear();
     library_views_.clear();
     for (const LibraryName& name : names) {
         std::string path = beside(source, name.name), contents, problem;
         const bool found = read_file(path, contents, problem);
-        if (!found && textures.load) {
+        if (!found && textures.load && textures.decode) {
             error = with_line(source, name.line) + ": cannot read material library " + problem +
                     " (--textures off renders without it)";
             return false;
         }
         if (!found) notes_.push_back("material library " + path + " (named on line " + std::to_string(name.line) + ") not found");
+        library_names_.emplace_back(name.name);
         library_paths_.push_back(std::move(path));
         library_texts_.push_back(std::move(contents));
-        library_views_.push_back({name.name, {}, found});
+        library_views_.push_back({{}, {}, found});
     }
-    for (std::size_t k = 0; k < library_views_.size(); ++k) library_views_[k].text = library_texts_[k];
+    // Views into this object's copies: the OBJ text (load_model's) does not outlive the load.
+    for (std::size_t k = 0; k < library_views_.size(); ++k) {
+        library_views_[k].name = library_names_[k];
+        library_views_[k].text = library_texts_[k];
+    }
     return true;
 }
 
@@ -89,6 +95,10 @@ bool LoadedBody::load_textures(const std::string& source, const TextureOptions& 
         return true;
     };
     if (!options.load) return true;
+    if (!options.decode) {
+        for (const TextureRef& ref : report_.textures) texture_paths_.push_back(beside(library_paths_[ref.library], ref.path));
+        return true;
+    }
     if (options.texture) {
         if (!add(*options.texture, false, "--texture")) return false;
         if (body_.uvs.empty()) {

@@ -22,6 +22,11 @@ struct TextureOptions {
     std::optional<Sampling> sampling{};  // every texture's, instead of nearest
     std::optional<Wrap> wrap{};          // every texture's, instead of the MTL's (-clamp on: clamp; else repeat)
     std::optional<std::string> texture;  // a texture file for the body's vt of its own, over any material's
+    // Read the texture files into Body::textures. Off (fxr info, which checks each file itself): the
+    // files are not read, Body::textures stays empty (the body is not for rendering), texture_paths()
+    // names the files the materials name, and a material library that is not found is a note, not
+    // an error. The notes are those of a load that read them.
+    bool decode = true;
 };
 
 class LoadedBody {
@@ -53,9 +58,11 @@ public:
     // The whole preparation report: per-corner data, what the file holds that is not drawn, the
     // materials and their textures.
     const BodyReport& report() const { return report_; }
-    // The libraries as they were given to the core (paths as read), and the texture files loaded
-    // (Body::textures' order), each with its path.
+    // The libraries as they were given to the core (names as the mtllib lines write them), and
+    // their paths (beside the model); the texture files loaded (Body::textures' order; with
+    // TextureOptions::decode off, BodyReport::textures' order, not read), each with its path.
     std::span<const MaterialLibrary> libraries() const { return library_views_; }
+    std::span<const std::string> library_paths() const { return library_paths_; }
     std::span<const std::string> texture_paths() const { return texture_paths_; }
     // Read and not used, or fallen back on: one line each ("spot.obj: 3,225 texture coordinates
     // (vt) not used: no material has a texture"), for the commands to print.
@@ -69,7 +76,7 @@ private:
     std::vector<std::byte> arena_;
     Body body_{};
     BodyReport report_{};
-    std::vector<std::string> library_paths_, library_texts_;
+    std::vector<std::string> library_names_, library_paths_, library_texts_;
     std::vector<MaterialLibrary> library_views_;
     std::vector<std::string> texture_paths_;
     std::vector<std::vector<std::uint16_t>> texels_;

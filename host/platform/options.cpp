@@ -96,6 +96,30 @@ std::string q16_decimal(std::int32_t v) {
     return text;
 }
 
+std::string q15_decimal(Q15 k) {
+    // The exact decimal digits of k / 2^15 (at most 15), then the fewest of them, rounded half up,
+    // that read back to k.
+    const std::int32_t integer = k.raw >> kQ15;
+    std::string exact;
+    for (std::int32_t f = k.raw & (kOneQ15 - 1); f != 0; f &= kOneQ15 - 1) {
+        f *= 10;
+        exact.push_back(static_cast<char>('0' + (f >> kQ15)));
+    }
+    for (std::size_t digits = 0;; ++digits) {
+        std::string kept = exact.substr(0, digits);
+        std::int32_t whole = integer;
+        if (digits < exact.size() && exact[digits] >= '5') {
+            std::size_t i = kept.size();
+            while (i > 0 && kept[i - 1] == '9') kept[--i] = '0';
+            if (i == 0) ++whole;
+            else ++kept[i - 1];
+        }
+        while (!kept.empty() && kept.back() == '0') kept.pop_back();
+        const std::string text = std::to_string(whole) + (kept.empty() ? "" : "." + kept);
+        if (parse_q15(text) == k) return text;
+    }
+}
+
 std::string q32_decimal(std::int64_t raw) {
     const std::uint64_t magnitude = abs_u64(raw);
     const std::uint64_t fraction_mask = (std::uint64_t{1} << kQ32) - 1;

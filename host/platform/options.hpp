@@ -30,6 +30,9 @@ std::optional<Rgb888> parse_color(std::string_view text);
 std::optional<int> parse_count(std::string_view text);
 // A Q16.16 value as its exact decimal ("1.5", "-0.0000152587890625"); parse_q16 reads it back.
 std::string q16_decimal(std::int32_t v);
+// A coefficient (Q1.15, 0 .. 1) as the shortest decimal that parse_q15 reads back to it ("0.9"
+// for 29491, where the exact value is 0.899993896484375).
+std::string q15_decimal(Q15 k);
 // A Q32.32 value within parse_decimal_q32's range (|raw| <= kMaxRawQ32) as the shortest decimal
 // that reads back to the same value ("0.5", "-3000.25").
 std::string q32_decimal(std::int64_t raw);

@@ -1,8 +1,9 @@
 // libFuzzer target: the core's decimal reader (src/mesh/decimal.hpp) and the command line's value
 // parsers (host/platform/options.hpp) on arbitrary text. Checks: results in their stated ranges;
 // the reader's length within the text and its number alone reading the same; a value printed with
-// the exact printers (q32_decimal, q16_decimal) reading back to itself; parse_q16 the Q32.32 value
-// rounded to Q16.16; parse_vec3 the fields' parse_q16; sizes, counts and colours printed reading back.
+// the exact printers (q32_decimal, q16_decimal), and a coefficient with q15_decimal, reading back to
+// itself; parse_q16 the Q32.32 value rounded to Q16.16; parse_vec3 the fields' parse_q16; sizes,
+// counts and colours printed reading back.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -45,7 +46,9 @@ void check_q16(std::string_view text) {
 }
 
 void check_others(std::string_view text) {
-    if (const auto q = fxr::host::parse_q15(text); q && (q->raw < 0 || q->raw > fxr::kOneQ15)) std::abort();
+    if (const auto q = fxr::host::parse_q15(text)) {
+        if (q->raw < 0 || q->raw > fxr::kOneQ15 || fxr::host::parse_q15(fxr::host::q15_decimal(*q)) != q) std::abort();
+    }
     if (const auto v = fxr::host::parse_vec3(text)) {
         const std::size_t a = text.find(','), b = text.find(',', a + 1);
         if (fxr::host::parse_q16(text.substr(0, a)) != v->x || fxr::host::parse_q16(text.substr(a + 1, b - a - 1)) != v->y ||

@@ -243,6 +243,25 @@ TEST(CompareMetrics, Q16Decimals) {
     EXPECT_EQ(q16_decimal(kMaxSceneQ16), "1024");
 }
 
+// fxr info's Ka, Kd, Ks: the shortest decimal that reads back, for every coefficient (five
+// fraction digits always do: 10^-5 is below half a step of 2^-15).
+TEST(CompareMetrics, Q15DecimalsAreTheShortestThatReadBack) {
+    EXPECT_EQ(q15_decimal(Q15{0}), "0");
+    EXPECT_EQ(q15_decimal(Q15{kOneQ15}), "1");
+    EXPECT_EQ(q15_decimal(Q15{kOneQ15 / 2}), "0.5");
+    EXPECT_EQ(q15_decimal(*parse_q15("0.9")), "0.9");
+    EXPECT_EQ(q15_decimal(*parse_q15("0.15")), "0.15");
+    EXPECT_EQ(q15_decimal(Q15{1}), "0.00003");
+    for (std::int32_t raw = 0; raw <= kOneQ15; ++raw) {
+        const std::string text = q15_decimal(Q15{raw});
+        ASSERT_EQ(parse_q15(text), Q15{raw}) << text;
+        ASSERT_LE(text.size(), 7u) << text;
+        if (text.size() > 2) {
+            ASSERT_NE(parse_q15(text.substr(0, text.size() - 1)), Q15{raw}) << text;  // one digit fewer
+        }
+    }
+}
+
 // ---- the grid ----
 
 TEST(CompareGrid, EyesOrbitAtTheSameDistance) {
