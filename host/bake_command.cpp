@@ -7,7 +7,10 @@
 #include "command_line.hpp"
 #include "file_io.hpp"
 #include "loaded_body.hpp"
+#include "options.hpp"
 #include "scene_options.hpp"
+#include "texture_image.hpp"
+#include <fxr/render.hpp>
 
 namespace fxr::host {
 
@@ -20,15 +23,27 @@ constexpr OptionSpec kBakeOptions[] = {
     {"--open", "POLICY", "as fxr render (default two-sided)"},
     {"--weld", "", "as fxr render (default: weld when no face shares a vertex)"},
     {"--no-weld", "", "as fxr render"},
+    {"--normals", "FROM", "as fxr render: computed | file (default computed)"},
+    {"--crease", "DEG", "as fxr render"},
+    {"--textures", "on|off", "on: the textures the materials name, as RGB565 arrays (default);\n"
+                             "off: none, no texture file read (the materials' colours)"},
+    {"--texture", "FILE", "as fxr render: a texture on the body's own texture coordinates"},
+    {"--sampling", "HOW", "as fxr render: nearest | bilinear, each texture's (default nearest)"},
+    {"--wrap", "HOW", "as fxr render: repeat | clamp (default the MTL's -clamp, else repeat)"},
+    {"--texture-size", "N", "resample each texture to at most N texels a side (1-4096; the aspect\n"
+                            "kept, a box filter): smaller flash, another frame"},
 };
 
 } // namespace
 
 std::string bake_usage() {
     return "usage: fxr bake [MODEL.obj] -o BODY.hpp [--name IDENT] [--winding repair|trust] [--open two-sided|one-sided] [--weld|--no-weld]\n"
+           "                [--normals computed|file] [--crease DEG] [--textures on|off] [--texture FILE]\n"
+           "                [--sampling nearest|bilinear] [--wrap repeat|clamp] [--texture-size N]\n"
            "Writes MODEL.obj (default: the built-in cow), prepared as fxr render draws it (placed in [-1,1],\n"
-           "wound, with its normals, two-sided flags and shared edges), as a C++ header of constexpr arrays\n"
-           "and an fxr::Body in namespace fxr::baked::IDENT, for firmware.\n" +
+           "wound, with its normals, two-sided flags and shared edges; texture coordinates, vertex colours,\n"
+           "materials and textures where it has them), as a C++ header of constexpr arrays and an fxr::Body\n"
+           "in namespace fxr::baked::IDENT, for firmware. The header's comment states its flash and RAM.\n" +
            option_help(kBakeOptions);
 }
 
@@ -75,6 +90,21 @@ std::optional<std::string> parse_bake_options(std::span<const std::string_view> 
             options.body.open = a.value == kOpenNames[0] ? OpenParts::two_sided : OpenParts::one_sided;
         } else if (a.is("--weld") || a.is("--no-weld")) {
             options.body.weld = a.is("--weld") ? Weld::always : Weld::never;
+        } else if (a.is("--textures")) {
+            if (a.value != "on" && a.value != "off") return a.bad_value() + " (on or off)";
+            options.textures.load = a.value == "on";
+        } else if (a.is("--texture-size")) {
+            const auto side = parse_count(a.value);
+            if (!side || *side < 1 || *side > kMaxTextureSide) return a.bad_value() + " (texels a side, 1-4096)";
+            options.texture_size = *side;
+        } else if (a.is("--normals") || a.is("--crease") || a.is("--texture") || a.is("--sampling") || a.is("--wrap")) {
+            SceneOptions scene;  // fxr render's parser and messages for the options the two share
+            if (auto problem = apply_scene_argument(a, scene)) return problem;
+            if (a.is("--normals")) options.body.normals = scene.body.normals;
+            if (a.is("--crease")) options.body.crease = scene.body.crease;
+            if (a.is("--texture")) options.textures.texture = scene.textures.texture;
+            if (a.is("--sampling")) options.textures.sampling = scene.textures.sampling;
+            if (a.is("--wrap")) options.textures.wrap = scene.textures.wrap;
         } else {
             if (a.value.empty()) return a.bad_value() + " (a file name)";
             options.output = std::string(a.value);
@@ -96,27 +126,191 @@ void append_triangle(std::string& text, const Triangle& t) {
     text += '{' + std::to_string(t.a) + ", " + std::to_string(t.b) + ", " + std::to_string(t.c) + "},";
 }
 
-// "inline constexpr TYPE NAME[COUNT] = {...};" with a few elements per line.
+void append_uv(std::string& text, const TexCoord& t) { text += "{{" + std::to_string(t.u.raw) + "}, {" + std::to_string(t.v.raw) + "}},"; }
+
+void append_color(std::string& text, const Rgb888& c) {
+    text += '{' + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + "},";
+}
+
+void append_texel(std::string& text, std::uint16_t texel) {
+    constexpr char kHex[] = "0123456789abcdef";
+    text += "0x";
+    for (int shift = 12; shift >= 0; shift -= 4) text += kHex[texel >> shift & 0xF];
+    text += ',';
+}
+
+// "inline constexpr TYPE NAME[COUNT] = {...};" with `per_line` elements a line.
 template <typename T, typename Append>
 void append_array(std::string& text, std::string_view type, std::string_view name, std::string_view count,
-                  std::span<const T> items, Append append) {
-    constexpr std::size_t kPerLine = 4;
+                  std::span<const T> items, Append append, std::size_t per_line = 4) {
     text += "inline constexpr " + std::string(type) + ' ' + std::string(name) + '[' + std::string(count) + "] = {";
     for (std::size_t i = 0; i < items.size(); ++i) {
-        text += i % kPerLine == 0 ? "\n    " : " ";
+        text += i % per_line == 0 ? "\n    " : " ";
         append(text, items[i]);
     }
     text += "\n};\n\n";
 }
 
+std::string channel_k(const ChannelK& k) {
+    return "{{{" + std::to_string(k[0].raw) + "}, {" + std::to_string(k[1].raw) + "}, {" + std::to_string(k[2].raw) + "}}}";
+}
+
+// One fxr::Material literal, its fields named (Q1.15 per channel: 32768 is 1).
+std::string material_literal(const Material& m) {
+    return "{.ambient_k = " + channel_k(m.ambient_k) + ", .diffuse_k = " + channel_k(m.diffuse_k) + ",\n     .specular_k = " +
+           channel_k(m.specular_k) + ", .shininess = " + std::to_string(m.shininess) + ", .own_specular = " +
+           (m.own_specular ? "true" : "false") + ", .texture = " +
+           (m.texture == kNoTexture ? std::string("kNoTexture") : std::to_string(m.texture)) + "}";
+}
+
+std::string texture_literal(const Texture& t, std::size_t k) {
+    return "{.texels = texels_" + std::to_string(k) + ", .width = " + std::to_string(t.width) + ", .height = " + std::to_string(t.height) +
+           ", .sampling = Sampling::" + (t.sampling == Sampling::bilinear ? "bilinear" : "nearest") + ", .wrap = Wrap::" +
+           (t.wrap == Wrap::clamp ? "clamp" : "repeat") + "}";
+}
+
+// The bytes of the constant arrays (flash), texels among them.
+struct BakedBytes {
+    std::size_t constant = 0;
+    std::size_t texels = 0;
+};
+BakedBytes baked_bytes(const Body& body, bool two_sided, bool neighbours) {
+    BakedBytes b;
+    for (const Texture& t : body.textures) b.texels += t.texels.size() * sizeof(std::uint16_t);
+    b.constant = body.positions.size() * (sizeof(Vec3q16) + sizeof(Vec3q14)) +
+                 body.triangles.size() * (sizeof(Triangle) + sizeof(Vec3q14) + (two_sided ? 1 : 0) + (neighbours ? 3 * sizeof(std::uint32_t) : 0)) +
+                 body.uvs.size() * sizeof(TexCoord) + body.colors.size() * sizeof(Rgb888) + body.face_materials.size() +
+                 body.materials.size() * sizeof(Material) + b.texels;
+    return b;
+}
+
+// FrameScratchArrays<vertices, triangles, channels == 3>'s bytes: the screen vertices, the
+// intensities, the drawn-face bits.
+std::size_t scratch_bytes(std::size_t vertices, std::size_t triangles, int channels) {
+    return vertices * sizeof(ScreenVertex) + intensity_entries(vertices, channels == kChannels) * sizeof(std::uint16_t) +
+           drawn_face_words(triangles) * sizeof(std::uint32_t);
+}
+
+std::string surface_legend(const Body& body) {
+    std::string t;
+    if (!body.uvs.empty()) t += "//   uvs             texture coordinates u, v, Q16.16, one per vertex (v = 0: the image's bottom)\n";
+    if (!body.colors.empty()) t += "//   colors          vertex colours, RGB888, one per vertex\n";
+    if (!body.face_materials.empty()) t += "//   face_materials  each triangle's material, an index into materials\n";
+    if (!body.materials.empty()) {
+        t += "//   materials       Ka, Kd, Ks Q1.15 per channel (32768 = 1), Ns, Ks/Ns given (own_specular), the\n"
+             "//                   texture (an index into textures, or kNoTexture)\n";
+    }
+    if (!body.textures.empty()) {
+        t += "//   texels_K        texture K's texels, RGB565, row-major, row 0 the image's top\n"
+             "//   textures        each texture's texels, size, sampling and wrap\n";
+    }
+    return t;
+}
+
+// The leading comment's sizes: flash (the arrays), RAM (the scratch a frame needs) and how to size it.
+std::string sizes_comment(const Body& body, const BakedBytes& bytes, int channels) {
+    const std::size_t v = body.positions.size(), t = body.triangles.size();
+    std::string text = "// " + std::to_string(v) + " vertices, " + std::to_string(t) + " triangles, " + std::to_string(bytes.constant) +
+                       " bytes of constant data" +
+                       (bytes.texels > 0 ? " (flash; " + std::to_string(bytes.texels) + " of them texels)" : std::string(" (flash)")) + ".\n";
+    text += "// RAM a frame: the scratch (FrameScratchArrays, sized as lit_channels_one_channel_scene below says),\n// " +
+            std::to_string(scratch_bytes(v, t, channels)) + " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles" +
+            (channels == 1 ? "; " + std::to_string(scratch_bytes(v, t, kChannels)) + " in an RGB scene" : std::string()) +
+            "),\n// and the target's pixels and depth (RGB565: 4 bytes a pixel; render_bands: a band's rows).\n";
+    return text;
+}
+
+std::string channels_comment(const Body& body) {
+    const bool plain = !has_surface(body);
+    return std::string("// The channels Gouraud's scratch holds for this body in a one-channel scene (Lighting::rgb false)\n") +
+           (plain ? "// (a body of one colour: 1):\n"
+                  : "// drawing its textures (Texturing::use lit or unlit): fxr::lit_channels(body, scene), 3 where a\n"
+                    "// material's colour or a vertex colour tints the body, 1 where every material is grey and textured:\n") +
+           "//   static fxr::FrameScratchArrays<vertex_count, triangle_count, lit_channels_one_channel_scene == 3> scratch;\n"
+           "// An RGB scene" + (plain ? "" : ", or Texturing::use off,") + " lights three channels: FrameScratchArrays<..., true>.\n";
+}
+
+void append_surface_arrays(std::string& text, const Body& body, const BakeComments& comments) {
+    if (!body.uvs.empty()) append_array(text, "TexCoord", "uvs", "vertex_count", body.uvs, append_uv);
+    if (!body.colors.empty()) append_array(text, "Rgb888", "colors", "vertex_count", body.colors, append_color, 6);
+    if (!body.face_materials.empty()) {
+        append_array(text, "std::uint8_t", "face_materials", "triangle_count", body.face_materials,
+                     [](std::string& t, std::uint8_t m) { t += std::to_string(m) + ","; }, 16);
+    }
+    for (std::size_t k = 0; k < body.textures.size(); ++k) {
+        const Texture& t = body.textures[k];
+        if (k < comments.textures.size()) text += "// " + comments.textures[k] + "\n";
+        append_array(text, "std::uint16_t", "texels_" + std::to_string(k),
+                     std::to_string(t.width) + " * " + std::to_string(t.height), t.texels, append_texel, 12);
+    }
+    if (!body.textures.empty()) {
+        text += "inline constexpr Texture textures[texture_count] = {\n";
+        for (std::size_t k = 0; k < body.textures.size(); ++k) text += "    " + texture_literal(body.textures[k], k) + ",\n";
+        text += "};\n\n";
+    }
+    if (!body.materials.empty()) {
+        text += "inline constexpr Material materials[material_count] = {\n";
+        for (std::size_t k = 0; k < body.materials.size(); ++k) {
+            if (k < comments.materials.size()) text += "    // " + std::to_string(k) + ": " + comments.materials[k] + "\n";
+            text += "    " + material_literal(body.materials[k]) + ",\n";
+        }
+        text += "};\n\n";
+    }
+}
+
+// The Body's initialiser: its spans in declaration order, {} for those the header leaves out.
+std::string body_literal(const Body& body, bool two_sided, bool neighbours) {
+    const Bounds& b = body.bounds;
+    std::string text = std::string("inline constexpr Body body{positions, triangles, face_normals, vertex_normals, ") +
+                       (two_sided ? "two_sided" : "{}") + ", " + (neighbours ? "neighbours" : "{}") + ", {{" +
+                       std::to_string(b.centre.x) + ", " + std::to_string(b.centre.y) + ", " + std::to_string(b.centre.z) + "}, " +
+                       std::to_string(b.radius_q16) + "}";
+    if (has_surface(body)) {
+        text += std::string(",\n                              ") + (body.uvs.empty() ? "{}" : "uvs") + ", " +
+                (body.colors.empty() ? "{}" : "colors") + ", " + (body.face_materials.empty() ? "{}" : "face_materials") + ", " +
+                (body.materials.empty() ? "{}" : "materials") + ", " + (body.textures.empty() ? "{}" : "textures");
+    }
+    return text + "};\n\n";
+}
+
 } // namespace
 
-std::string baked_header(const Body& body, std::string_view name, std::string_view source) {
+void bake_body(const Body& loaded, std::optional<int> texture_size, BakedBody& out) {
+    out.body = loaded;
+    out.materials.clear();
+    out.textures.clear();
+    out.texels.clear();
+    const bool some_texture = std::any_of(loaded.materials.begin(), loaded.materials.end(),
+                                          [](const Material& m) { return m.texture != kNoTexture; });
+    if (loaded.uvs.empty() || loaded.textures.empty() || !some_texture) {
+        // No face samples a texture: none baked, the materials untextured, and the texture
+        // coordinates left out where the body keeps a surface without them (they are its only one:
+        // kept, so that it is drawn as loaded, lit on three channels).
+        out.body.textures = {};
+        out.materials.assign(loaded.materials.begin(), loaded.materials.end());
+        for (Material& m : out.materials) m.texture = kNoTexture;
+        out.body.materials = out.materials;
+        if (!loaded.materials.empty() || !loaded.colors.empty()) out.body.uvs = {};
+        return;
+    }
+    if (!texture_size) return;
+    for (const Texture& t : loaded.textures) {
+        TextureImage image;
+        image.width = t.width;
+        image.height = t.height;
+        image.texels.assign(t.texels.begin(), t.texels.end());
+        TextureImage smaller = downsampled(image, *texture_size);
+        out.textures.push_back({{}, smaller.width, smaller.height, t.sampling, t.wrap});
+        out.texels.push_back(std::move(smaller.texels));
+    }
+    for (std::size_t k = 0; k < out.textures.size(); ++k) out.textures[k].texels = out.texels[k];
+    out.body.textures = out.textures;
+}
+
+std::string baked_header(const Body& body, std::string_view name, std::string_view source, const BakeComments& comments) {
     const bool two_sided = std::any_of(body.two_sided.begin(), body.two_sided.end(), [](std::uint8_t f) { return f != 0; });
     const bool neighbours = !body.neighbours.empty();
-    const std::size_t bytes = body.positions.size() * (sizeof(Vec3q16) + sizeof(Vec3q14)) +
-                              body.triangles.size() * (sizeof(Triangle) + sizeof(Vec3q14) + (two_sided ? 1 : 0) +
-                                                       (neighbours ? 3 * sizeof(std::uint32_t) : 0));
+    const int channels = lit_channels(body, Scene{});
     std::string text = "// Generated by `fxr bake` from " + std::string(source) +
                        "; do not edit.\n"
                        "// The body placed in [-1,1] (6.2) with its normals (4.9, 6.4), ready for fxr::render():\n"
@@ -127,13 +321,14 @@ std::string baked_header(const Body& body, std::string_view name, std::string_vi
                        std::string(two_sided ? "//   two_sided       1 where a face of an open part is drawn from behind too\n" : "") +
                        std::string(neighbours ? "//   neighbours      the face across each edge, three per triangle\n" : "") +
                        "//   bounds          a sphere about the positions' box: centre Q16.16, radius Q16.16\n" +
-                       "// " + std::to_string(body.positions.size()) + " vertices, " +
-                       std::to_string(body.triangles.size()) + " triangles, " + std::to_string(bytes) +
-                       " bytes of constant data.\n"
+                       surface_legend(body) + sizes_comment(body, baked_bytes(body, two_sided, neighbours), channels) +
                        "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n#include <fxr/body.hpp>\n\n"
                        "namespace fxr::baked::" + std::string(name) + " {\n\n"
                        "inline constexpr std::size_t vertex_count = " + std::to_string(body.positions.size()) + ";\n"
-                       "inline constexpr std::size_t triangle_count = " + std::to_string(body.triangles.size()) + ";\n\n";
+                       "inline constexpr std::size_t triangle_count = " + std::to_string(body.triangles.size()) + ";\n";
+    if (!body.materials.empty()) text += "inline constexpr std::size_t material_count = " + std::to_string(body.materials.size()) + ";\n";
+    if (!body.textures.empty()) text += "inline constexpr std::size_t texture_count = " + std::to_string(body.textures.size()) + ";\n";
+    text += "\n";
     append_array(text, "Vec3q16", "positions", "vertex_count", body.positions, append_vec3<std::int32_t, kQ16>);
     append_array(text, "Triangle", "triangles", "triangle_count", body.triangles, append_triangle);
     append_array(text, "Vec3q14", "face_normals", "triangle_count", body.face_normals, append_vec3<std::int16_t, kQ14>);
@@ -146,14 +341,55 @@ std::string baked_header(const Body& body, std::string_view name, std::string_vi
         append_array(text, "std::uint32_t", "neighbours", "3 * triangle_count", body.neighbours,
                      [](std::string& t, std::uint32_t n) { t += std::to_string(n) + "u,"; });
     }
-    const Bounds& b = body.bounds;
-    text += std::string("inline constexpr Body body{positions, triangles, face_normals, vertex_normals, ") +
-            (two_sided ? "two_sided" : "{}") + ", " + (neighbours ? "neighbours" : "{}") + ", {{" +
-            std::to_string(b.centre.x) + ", " + std::to_string(b.centre.y) + ", " + std::to_string(b.centre.z) + "}, " +
-            std::to_string(b.radius_q16) + "}};\n\n" +
-            "} // namespace fxr::baked::" + std::string(name) + "\n";
-    return text;
+    append_surface_arrays(text, body, comments);
+    text += body_literal(body, two_sided, neighbours);
+    text += channels_comment(body) + "inline constexpr int lit_channels_one_channel_scene = " + std::to_string(channels) + ";\n\n";
+    return text + "} // namespace fxr::baked::" + std::string(name) + "\n";
 }
+
+namespace {
+
+// "red, three_materials.mtl:2" for each material, "numbered_cube.png, 192x128 (from 192x128)" for
+// each texture.
+BakeComments bake_comments(const LoadedBody& loaded, const Body& baked) {
+    BakeComments c;
+    const std::span<const MaterialInfo> infos = loaded.report().materials;
+    for (std::size_t k = 0; k < baked.materials.size(); ++k) {
+        if (k >= infos.size()) {
+            c.materials.emplace_back("--texture's material");
+        } else if (infos[k].library == kFromObj) {
+            c.materials.emplace_back("the default material (faces before any usemtl)");
+        } else {
+            c.materials.push_back(std::string(infos[k].name) + ", " + loaded.library_paths()[infos[k].library] + ":" +
+                                  std::to_string(infos[k].line));
+        }
+    }
+    for (std::size_t k = 0; k < baked.textures.size(); ++k) {
+        const Texture& from = loaded.body().textures[k];
+        const Texture& t = baked.textures[k];
+        std::string line = (k < loaded.texture_paths().size() ? loaded.texture_paths()[k] : std::string("texture")) + ", " +
+                           std::to_string(t.width) + "x" + std::to_string(t.height);
+        if (t.width != from.width || t.height != from.height) line += " (resampled from " + std::to_string(from.width) + "x" + std::to_string(from.height) + ")";
+        c.textures.push_back(std::move(line));
+    }
+    return c;
+}
+
+// ", 3 materials, 1 texture (24576 bytes of texels)" for the command's summary line.
+std::string surface_summary(const Body& body) {
+    std::string t;
+    if (!body.materials.empty()) t += ", " + std::to_string(body.materials.size()) + (body.materials.size() == 1 ? " material" : " materials");
+    std::size_t texels = 0;
+    for (const Texture& texture : body.textures) texels += texture.texels.size() * sizeof(std::uint16_t);
+    if (!body.textures.empty()) {
+        t += ", " + std::to_string(body.textures.size()) + (body.textures.size() == 1 ? " texture (" : " textures (") +
+             std::to_string(texels) + " bytes of texels)";
+    }
+    if (!body.colors.empty()) t += ", vertex colours";
+    return t;
+}
+
+} // namespace
 
 int run_bake(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     BakeOptions options;
@@ -166,22 +402,25 @@ int run_bake(std::span<const std::string_view> args, std::ostream& out, std::ost
     }
     std::string source, error;
     LoadedBody body;  // the model prepared as fxr render draws it
-    if (!load_model(options.model_path, options.body, body, source, error)) {
+    if (!load_model(options.model_path, options.body, body, source, error, options.textures)) {
         err << "fxr bake: " << error << "\n";
         return 1;
     }
+    print_notes(err, "fxr bake", source, body);
     if (body.body().triangles.empty()) {
         err << "fxr bake: " << source << ": no triangles to bake\n";
         return 1;
     }
-    const std::string header = baked_header(body.body(), options.name, source);
+    BakedBody baked;
+    bake_body(body.body(), options.texture_size, baked);
+    const std::string header = baked_header(baked.body, options.name, source, bake_comments(body, baked.body));
     const std::vector<unsigned char> bytes(header.begin(), header.end());
     if (!write_file_atomic(options.output, bytes, error)) {
         err << "fxr bake: cannot write " << error << "\n";
         return 1;
     }
-    out << "wrote " << options.output << ": " << source << ", " << body.body().positions.size() << " vertices, "
-        << body.body().triangles.size() << " triangles as fxr::baked::" << options.name << "::body\n";
+    out << "wrote " << options.output << ": " << source << ", " << baked.body.positions.size() << " vertices, "
+        << baked.body.triangles.size() << " triangles" << surface_summary(baked.body) << " as fxr::baked::" << options.name << "::body\n";
     if (!out.flush()) {
         err << "fxr bake: cannot write to standard output\n";
         return 1;

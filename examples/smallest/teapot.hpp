@@ -7,7 +7,10 @@
 //   two_sided       1 where a face of an open part is drawn from behind too
 //   neighbours      the face across each edge, three per triangle
 //   bounds          a sphere about the positions' box: centre Q16.16, radius Q16.16
-// 792 vertices, 992 triangles, 45008 bytes of constant data.
+// 792 vertices, 992 triangles, 45008 bytes of constant data (flash).
+// RAM a frame: the scratch (FrameScratchArrays, sized as lit_channels_one_channel_scene below says),
+// 14380 bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles; 17548 in an RGB scene),
+// and the target's pixels and depth (RGB565: 4 bytes a pixel; render_bands: a band's rows).
 #pragma once
 
 #include <cstddef>
@@ -1923,5 +1926,11 @@ inline constexpr std::uint32_t neighbours[3 * triangle_count] = {
 };
 
 inline constexpr Body body{positions, triangles, face_normals, vertex_normals, two_sided, neighbours, {{0, 0, 0}, 83603}};
+
+// The channels Gouraud's scratch holds for this body in a one-channel scene (Lighting::rgb false)
+// (a body of one colour: 1):
+//   static fxr::FrameScratchArrays<vertex_count, triangle_count, lit_channels_one_channel_scene == 3> scratch;
+// An RGB scene lights three channels: FrameScratchArrays<..., true>.
+inline constexpr int lit_channels_one_channel_scene = 1;
 
 } // namespace fxr::baked::teapot

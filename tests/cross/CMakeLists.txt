@@ -27,18 +27,39 @@ add_executable(fxr_ppm_hash ppm_hash.cpp)
 target_link_libraries(fxr_ppm_hash PRIVATE fxr_host fxr_warnings)
 target_include_directories(fxr_ppm_hash PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../integration)
 
-# Bodies baked by this build's fxr, compiled into a test: teddy, the teapot and tsd00.
+# Bodies baked by this build's fxr, compiled into a test: teddy, the teapot and tsd00; and models
+# with texture coordinates, materials, textures and vertex colours (tests/data/models/textured),
+# some with bake's texture options. fxr_bake(NAME MODEL [OPTIONS...]) writes baked_NAME.hpp.
 set(_fxr_baked_headers)
-foreach(_fxr_model fer/teddy fer/teapot fer/tsd00)
-    get_filename_component(_fxr_name ${_fxr_model} NAME)
-    set(_fxr_header ${CMAKE_CURRENT_BINARY_DIR}/baked_${_fxr_name}.hpp)
+function(fxr_bake name model)
+    set(_fxr_header ${CMAKE_CURRENT_BINARY_DIR}/baked_${name}.hpp)
+    get_filename_component(_fxr_model_dir ${PROJECT_SOURCE_DIR}/tests/data/models/${model} DIRECTORY)
+    file(GLOB _fxr_model_files ${_fxr_model_dir}/*.mtl ${_fxr_model_dir}/*.png ${_fxr_model_dir}/*.ppm)
     add_custom_command(
         OUTPUT ${_fxr_header}
-        COMMAND fxr bake ${PROJECT_SOURCE_DIR}/tests/data/models/${_fxr_model}.obj -o ${_fxr_header} --name ${_fxr_name}
-        DEPENDS fxr ${PROJECT_SOURCE_DIR}/tests/data/models/${_fxr_model}.obj
-        COMMENT "Baking ${_fxr_model}.obj")
-    list(APPEND _fxr_baked_headers ${_fxr_header})
+        COMMAND fxr bake ${PROJECT_SOURCE_DIR}/tests/data/models/${model}.obj -o ${_fxr_header} --name ${name} ${ARGN}
+        DEPENDS fxr ${PROJECT_SOURCE_DIR}/tests/data/models/${model}.obj ${_fxr_model_files}
+        COMMENT "Baking ${model}.obj ${ARGN}")
+    set(_fxr_baked_headers ${_fxr_baked_headers} ${_fxr_header} PARENT_SCOPE)
+endfunction()
+foreach(_fxr_model fer/teddy fer/teapot fer/tsd00)
+    get_filename_component(_fxr_name ${_fxr_model} NAME)
+    fxr_bake(${_fxr_name} ${_fxr_model})
 endforeach()
+fxr_bake(numbered_cube textured/numbered_cube)
+fxr_bake(numbered_cube_bilinear_clamp textured/numbered_cube --sampling bilinear --wrap clamp)
+fxr_bake(numbered_cube_small textured/numbered_cube --texture-size 16)
+fxr_bake(numbered_cube_off textured/numbered_cube --textures off)
+fxr_bake(checker_plane textured/checker_plane --sampling bilinear)
+fxr_bake(uv_sphere textured/uv_sphere)
+fxr_bake(ppm_texture textured/ppm_texture)
+fxr_bake(tiny_texture textured/tiny_texture)
+fxr_bake(three_materials textured/three_materials)
+fxr_bake(cornell_box textured/cornell_box)
+fxr_bake(cube_vertexcol textured/cube-vertexcol)
+fxr_bake(smoothing_groups textured/smoothing-group-two-squares)
+fxr_bake(spot textured/spot)
+fxr_bake(spot_grid textured/spot --texture ${PROJECT_SOURCE_DIR}/tests/data/models/textured/spot_grid.png)
 add_executable(fxr_bake_tests bake_test.cpp ${_fxr_baked_headers})
 target_link_libraries(fxr_bake_tests PRIVATE fxr_host fxr_warnings GTest::gtest_main)
 target_include_directories(fxr_bake_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../integration)

@@ -43,9 +43,46 @@ run 0 bake unwelded.obj -o apart.h --no-weld
 check "bake --no-weld keeps it apart" grep -q "inline constexpr std::size_t vertex_count = 36;" apart.h
 rm -f unwelded.obj welded.h apart.h
 
+# Surfaces: texture coordinates, materials and textures baked, the sizes stated; --texture-size
+# resamples, --textures off bakes the materials' colours and reads no texture file.
+textured=$data/models/textured
+run 0 bake "$textured/numbered_cube.obj" -o cube.h
+check "bake: the summary counts the material and the texture" grep -qF "19 vertices, 12 triangles, 1 material, 1 texture (49152 bytes of texels) as fxr::baked::numbered_cube::body" out
+check "bake: the texels' array" grep -qF "inline constexpr std::uint16_t texels_0[192 * 128] = {" cube.h
+check "bake: the texture" grep -qF "{.texels = texels_0, .width = 192, .height = 128, .sampling = Sampling::nearest, .wrap = Wrap::repeat}," cube.h
+check "bake: the material" grep -qF ".shininess = 1, .own_specular = true, .texture = 0}," cube.h
+check "bake: the body's surface" grep -qF "uvs, {}, face_materials, materials, textures};" cube.h
+check "bake: flash stated" grep -qE "^// 19 vertices, 12 triangles, [0-9]+ bytes of constant data \(flash; 49152 of them texels\)\.$" cube.h
+check "bake: RAM stated" grep -qE "^// [0-9]+ bytes \(16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles; [0-9]+ in an RGB scene\),$" cube.h
+check "bake: a grey textured body is lit on one channel" grep -qxF "inline constexpr int lit_channels_one_channel_scene = 1;" cube.h
+run 0 bake "$textured/numbered_cube.obj" -o cube.h --texture-size 16 --sampling bilinear --wrap clamp
+check "bake --texture-size 16: 192x128 to 16x11" grep -qF "{.texels = texels_0, .width = 16, .height = 11, .sampling = Sampling::bilinear, .wrap = Wrap::clamp}," cube.h
+check "bake --texture-size: the comment says from what" grep -qF "16x11 (resampled from 192x128)" cube.h
+run 0 bake "$textured/numbered_cube.obj" -o cube.h --textures off
+check "bake --textures off: no texels" not grep -q "texels" cube.h
+check "bake --textures off: no texture coordinates" not grep -q "uvs" cube.h
+check "bake --textures off: the material untextured" grep -qF ".texture = kNoTexture}," cube.h
+check "bake --textures off: lit on three channels" grep -qxF "inline constexpr int lit_channels_one_channel_scene = 3;" cube.h
+run 0 bake "$textured/missing_texture.obj" -o cube.h --textures off
+check "bake --textures off reads no texture file" grep -qF "1 material as fxr::baked::missing_texture::body" out
+run 1 bake "$textured/missing_texture.obj" -o cube.h
+check "bake: a missing texture named with its MTL line" grep -qF "missing_texture.mtl:6: cannot read texture $textured/absent.png: No such file or directory" err
+run 0 bake "$textured/three_materials.obj" -o cube.h
+check "bake: the read and not used on stderr" grep -qF "fxr bake: $textured/three_materials.obj: read and not used: material statements d, illum" err
+check "bake: each material's source" grep -qF "    // 1: green, $textured/three_materials.mtl:9" cube.h
+check "bake: coloured materials lit on three channels" grep -qxF "inline constexpr int lit_channels_one_channel_scene = 3;" cube.h
+run 0 bake "$textured/cube-vertexcol.obj" -o cube.h
+check "bake: vertex colours" grep -qF "inline constexpr Rgb888 colors[vertex_count] = {" cube.h
+run 0 bake "$data/models/fer/kocka.obj" -o cube.h
+check "bake: a body of one colour: no surface arrays" not grep -qE "uvs|colors|materials|textures" cube.h
+check "bake: a body of one colour is lit on one channel" grep -qxF "inline constexpr int lit_channels_one_channel_scene = 1;" cube.h
+rm -f cube.h
+
 # Bad usage: exit 2, a message, no file.
 for args in "" "x.obj" "x.obj -o" "x.obj -o a.h --name" "x.obj -o a.h --name 9lives" "x.obj -o a.h --name a-b" \
-            "x.obj -o a.h --bogus" "a.obj b.obj -o a.h" "x.obj --output="; do
+            "x.obj -o a.h --bogus" "a.obj b.obj -o a.h" "x.obj --output=" "x.obj -o a.h --textures maybe" \
+            "x.obj -o a.h --texture-size 0" "x.obj -o a.h --texture-size 4097" "x.obj -o a.h --texture-size x" \
+            "x.obj -o a.h --sampling fuzzy" "x.obj -o a.h --wrap mirror" "x.obj -o a.h --normals vn" "x.obj -o a.h --crease 200"; do
     # shellcheck disable=SC2086
     run 2 bake $args
     check "usage error for '$args' leaves no file" no_files_but
