@@ -187,8 +187,9 @@ BakedBytes baked_bytes(const Body& body, bool two_sided, bool neighbours) {
 // FrameScratchArrays<vertices, triangles, channels == 3>'s bytes: the screen vertices, the
 // intensities, the drawn-face bits.
 std::size_t scratch_bytes(std::size_t vertices, std::size_t triangles, int channels) {
-    return vertices * sizeof(ScreenVertex) + intensity_entries(vertices, channels == kChannels) * sizeof(std::uint16_t) +
-           drawn_face_words(triangles) * sizeof(std::uint32_t);
+    const std::size_t before_words = vertices * sizeof(ScreenVertex) + intensity_entries(vertices, channels == kChannels) * sizeof(std::uint16_t);
+    constexpr std::size_t kWord = alignof(std::uint32_t);
+    return (before_words + kWord - 1) / kWord * kWord + drawn_face_words(triangles) * sizeof(std::uint32_t);
 }
 
 std::string surface_legend(const Body& body) {

@@ -63,7 +63,8 @@ fxr_bake(spot_grid textured/spot --texture ${PROJECT_SOURCE_DIR}/tests/data/mode
 add_executable(fxr_bake_tests bake_test.cpp ${_fxr_baked_headers})
 target_link_libraries(fxr_bake_tests PRIVATE fxr_host fxr_warnings GTest::gtest_main)
 target_include_directories(fxr_bake_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../integration)
-target_compile_definitions(fxr_bake_tests PRIVATE FXR_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
+target_compile_definitions(fxr_bake_tests PRIVATE FXR_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
+                                                   FXR_BAKED_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 fxr_test_flags(fxr_bake_tests)
 gtest_discover_tests(fxr_bake_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME bake_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bake_cli_test.sh $<TARGET_FILE:fxr>

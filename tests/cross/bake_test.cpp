@@ -348,6 +348,23 @@ TEST(BakedTexturedCube, TooFewChannelsOfScratchAreRefused) {
     EXPECT_EQ(render(body, scene, {screen, one_channel}, target), Status::storage_too_small);
 }
 
+// The RAM the header states is FrameScratchArrays' size.
+TEST(BakedTexturedCube, StatesTheScratchsBytes) {
+    namespace cube = baked::numbered_cube;
+    namespace prism = baked::three_materials;
+    std::string header, prism_header, error;
+    ASSERT_TRUE(host::read_file(FXR_BAKED_DIR "/baked_numbered_cube.hpp", header, error)) << error;
+    ASSERT_TRUE(host::read_file(FXR_BAKED_DIR "/baked_three_materials.hpp", prism_header, error)) << error;
+    const std::size_t one = sizeof(FrameScratchArrays<cube::vertex_count, cube::triangle_count, false>);
+    const std::size_t three = sizeof(FrameScratchArrays<cube::vertex_count, cube::triangle_count, true>);
+    EXPECT_NE(header.find("// " + std::to_string(one) + " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles; " +
+                          std::to_string(three) + " in an RGB scene),"),
+              std::string::npos);
+    const std::size_t prism_three = sizeof(FrameScratchArrays<prism::vertex_count, prism::triangle_count, true>);
+    EXPECT_NE(prism_header.find("// " + std::to_string(prism_three) + " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles),"),
+              std::string::npos);
+}
+
 TEST(BakeNames, IdentifierFromPath) {
     EXPECT_EQ(host::identifier_from_path("tests/data/models/fer/tsd00.obj"), "tsd00");
     EXPECT_EQ(host::identifier_from_path("my-body.v2.obj"), "my_body");
