@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
         const std::string path = models + "/textured/uv_sphere.obj";
         bodies.emplace_back();
         if (!host::read_file(path, text, error) ||
-            !bodies.back().load(text, path, error, {}, {.sampling = Sampling::bilinear, .wrap = Wrap::clamp, .texture = {}})) {
+            !bodies.back().load(text, path, error, {}, {.sampling = Sampling::bilinear, .wrap = Wrap::clamp, .texture = {}, .decode = true})) {
             return std::fprintf(stderr, "%s\n", error.c_str()), 1;
         }
     }

@@ -91,7 +91,7 @@ TEST(SurfaceRender, AnUnlitNearestTexelIsTheTextureItself) {
 TEST(SurfaceRender, ASceneOfTexturedBodiesInBandsIsTheWholeFrame) {
     host::LoadedBody cube, sphere;
     test::load_body("textured/numbered_cube.obj", cube);
-    test::load_body("textured/uv_sphere.obj", sphere, {}, {.load = true, .sampling = Sampling::bilinear, .wrap = {}, .texture = {}});
+    test::load_body("textured/uv_sphere.obj", sphere, {}, {.load = true, .sampling = Sampling::bilinear, .wrap = {}, .texture = {}, .decode = true});
     std::vector<Vec3q16> cube_at(cube.vertex_count()), sphere_at(sphere.vertex_count());
     std::array<SceneBody, 2> bodies{};
     ASSERT_EQ(arrange_body(cube.body(), {0.5_q16, {-0.5_q16, 0_q16, 0_q16}}, cube_at, bodies[0].body), Status::ok);
