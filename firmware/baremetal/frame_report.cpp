@@ -29,8 +29,8 @@ bool FrameSelection::read(const char* const* bodies, std::size_t body_count) {
             compare_ = true;
         } else {
             bool known = false;
-            for (std::size_t m = 0; m < 4; ++m) {
-                if (std::strcmp(word, kModeNames[m]) == 0) {
+            for (std::size_t m = 0; m < kModeCount; ++m) {
+                if (std::strcmp(word, kModes[m].name) == 0) {
                     modes_[m] = true;
                     any_mode_ = true;
                     known = true;
@@ -55,16 +55,21 @@ bool FrameSelection::read(const char* const* bodies, std::size_t body_count) {
     return true;
 }
 
-bool FrameSelection::wants(const char* body, ShadeMode mode) const {
+bool FrameSelection::wants(const char* body, const FrameMode& mode, bool surface) const {
     bool body_named = body_count_ == 0;
     for (std::size_t b = 0; b < body_count_; ++b) body_named = body_named || std::strcmp(bodies_[b], body) == 0;
-    return body_named && (!any_mode_ || modes_[static_cast<int>(mode)]);
+    if (!body_named || (mode.surfaces_only && !surface)) return false;
+    if (!any_mode_) return true;
+    for (std::size_t m = 0; m < kModeCount; ++m) {
+        if (&kModes[m] == &mode) return modes_[m];
+    }
+    return false;
 }
 
-void write_frame_name(const char* body, ShadeMode mode, const char* failure) {
+void write_frame_name(const char* body, const FrameMode& mode, const char* failure) {
     write0(body);
     write0(" ");
-    write0(kModeNames[static_cast<int>(mode)]);
+    write0(mode.name);
     if (failure != nullptr) {
         write0(": cannot render: ");
         write0(failure);

@@ -14,8 +14,28 @@ extern "C" void fxr_frame_end();
 
 namespace fxr::baremetal {
 
-inline constexpr const char* kModeNames[] = {"wire", "flat", "gouraud", "phong"};
-inline constexpr ShadeMode kModes[] = {ShadeMode::wire, ShadeMode::flat, ShadeMode::gouraud, ShadeMode::phong};
+// The frames of a body: the bench scene (fxr::bench_scene) in each shading mode, and for a body with
+// a surface (a textured one) its Gouraud frame unlit too (`fxr render --preset bench --mode gouraud
+// --textures unlit`): the texel alone.
+struct FrameMode {
+    const char* name;
+    ShadeMode shade;
+    TextureUse textures;
+    bool surfaces_only;  // rendered for bodies with a surface only
+};
+inline constexpr FrameMode kModes[] = {{"wire", ShadeMode::wire, TextureUse::lit, false},
+                                       {"flat", ShadeMode::flat, TextureUse::lit, false},
+                                       {"gouraud", ShadeMode::gouraud, TextureUse::lit, false},
+                                       {"phong", ShadeMode::phong, TextureUse::lit, false},
+                                       {"unlit", ShadeMode::gouraud, TextureUse::unlit, true}};
+inline constexpr std::size_t kModeCount = sizeof kModes / sizeof kModes[0];
+
+// The bench scene of a frame mode.
+constexpr Scene bench_scene_of(const FrameMode& mode) {
+    Scene scene = bench_scene(mode.shade);
+    scene.texturing.use = mode.textures;
+    return scene;
+}
 
 // The frames a run renders, from the semihosting command line (qemu -append "WORD ..."): each word
 // a body name or a mode name ("bunny gouraud", "teddy frog", "phong"), or `compare` (the twin
@@ -26,7 +46,8 @@ public:
     // `bodies`: the names of the baked bodies. False (with a message printed) on an unknown word or a
     // command line too long to read.
     bool read(const char* const* bodies, std::size_t body_count);
-    bool wants(const char* body, ShadeMode mode) const;
+    // Whether the run renders `mode` of `body`, which has a surface or not.
+    bool wants(const char* body, const FrameMode& mode, bool surface) const;
     bool compare() const { return compare_; }
 
 private:
@@ -34,13 +55,13 @@ private:
     char text_[256]{};
     const char* bodies_[kMaxWords]{};
     std::size_t body_count_ = 0;
-    bool modes_[4]{};
+    bool modes_[kModeCount]{};
     bool any_mode_ = false;
     bool compare_ = false;
 };
 
 // Prints "BODY MODE" and, when `failure` is not null, ": cannot render: FAILURE\n".
-void write_frame_name(const char* body, ShadeMode mode, const char* failure);
+void write_frame_name(const char* body, const FrameMode& mode, const char* failure);
 // Prints " fnv1a64 HASH drawn N" of the RGB565 frame (tests/integration/frame_hash.hpp's hash).
 void write_hash_and_drawn(const std::uint16_t* pixels, std::size_t count, std::uint32_t drawn);
 

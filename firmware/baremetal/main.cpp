@@ -26,13 +26,13 @@ constexpr std::size_t kPixels = std::size_t{kWidth} * kHeight;
 std::uint16_t frame_pixels[kPixels];
 std::uint16_t depth_q16[kPixels];
 ScreenVertex screen_vertices[baremetal::kMaxBakedVertices];
-std::uint16_t vertex_intensities_q8[baremetal::kMaxBakedVertices];
+std::uint16_t vertex_intensities_q8[baremetal::kMaxBakedVertices];  // the bench scene lights each body on one channel
 std::uint32_t drawn_faces[drawn_face_words(baremetal::kMaxBakedTriangles)];
 
 // The bench scene (fxr::bench_scene, `fxr render --preset bench`): white on grey 40.
 constexpr Palette kSurface = make_palette(kBenchSurface);
 
-bool render_and_report(const baremetal::BakedBody& baked, ShadeMode mode) {
+bool render_and_report(const baremetal::BakedBody& baked, const baremetal::FrameMode& mode) {
     const Body& body = *baked.body;
     Rgb565Target target{frame_pixels, depth_q16, kWidth, kHeight, &kSurface, kEveryRow, pack_rgb565(kBenchBackground)};
     target.clear();
@@ -41,7 +41,7 @@ bool render_and_report(const baremetal::BakedBody& baked, ShadeMode mode) {
                                {drawn_faces, drawn_face_words(body.triangles.size())}};
     RenderStats stats{};
     fxr_frame_begin();
-    const Status status = render(body, bench_scene(mode), scratch, target, stats);
+    const Status status = render(body, baremetal::bench_scene_of(mode), scratch, target, stats);
     fxr_frame_end();
 
     if (status != Status::ok) {
@@ -63,8 +63,8 @@ int main() {
     if (!selection.read(names, std::size(names))) return 1;
     bool ok = true;
     for (const baremetal::BakedBody& baked : baremetal::kBakedBodies) {
-        for (const ShadeMode mode : baremetal::kModes) {
-            if (selection.wants(baked.name, mode)) ok = render_and_report(baked, mode) && ok;
+        for (const baremetal::FrameMode& mode : baremetal::kModes) {
+            if (selection.wants(baked.name, mode, has_surface(*baked.body))) ok = render_and_report(baked, mode) && ok;
         }
     }
     return ok ? 0 : 1;

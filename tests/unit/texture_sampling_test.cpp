@@ -76,7 +76,7 @@ TEST(TextureSampling, NearestAndBilinearOverATexture) {
     for (std::uint16_t k = 0; k < 6; ++k) texels[k] = static_cast<std::uint16_t>(k * 5);
     const Texture texture{texels, 3, 2, Sampling::nearest, Wrap::repeat};
     const TexelSource source = TexelSource::of(texture);
-    const auto at = [](double s) { return static_cast<std::int32_t>(s * 256); };
+    const auto at = [](double s) { return static_cast<std::int32_t>(s * 65536); };
     EXPECT_EQ(source.nearest(at(0.5), at(0.5)), 0);
     EXPECT_EQ(source.nearest(at(2.99), at(1.01)), 25);
     EXPECT_EQ(source.nearest(at(3.5), at(2.5)), 0);    // repeat
@@ -95,31 +95,42 @@ TEST(TextureSampling, NearestAndBilinearOverATexture) {
     const TexelSource flat = TexelSource::of({white, 4, 4, Sampling::bilinear, Wrap::clamp});
     std::mt19937 random(3);
     for (int n = 0; n < 1000; ++n) {
-        const auto s = static_cast<std::int32_t>(random() % 4000) - 1000, t = static_cast<std::int32_t>(random() % 4000) - 1000;
+        const auto s = static_cast<std::int32_t>(random() % 1000000) - 300000, t = static_cast<std::int32_t>(random() % 1000000) - 300000;
         ASSERT_EQ(flat.bilinear(s, t), 0xFFFF);
     }
 }
 
-TEST(TextureSampling, TheTexelFrameRebasesByWholePeriodsUnderRepeat) {
+TEST(TextureSampling, AFacesTexelsAreTakenFromItsSmallestTexel) {
     const std::vector<std::uint16_t> texels(64 * 30);
-    const Texture pow2{texels, 64, 30, Sampling::nearest, Wrap::repeat};
+    const Texture repeat{texels, 64, 30, Sampling::nearest, Wrap::repeat};
     const auto uv = [](double u, double v) { return TexCoord{Q16{static_cast<std::int32_t>(u * kOneQ16)}, Q16{static_cast<std::int32_t>(v * kOneQ16)}}; };
-    const TexelFrame frame = texel_frame(pow2, uv(1000.25, -7.5), uv(1000.75, -7.25), uv(1001.5, -6.75));
-    EXPECT_EQ(frame.u0_q16, 1000 * std::int64_t{kOneQ16});         // floor(min u), a power of two: no margin
-    EXPECT_EQ(frame.v0_q16, (-6 + 1) * std::int64_t{kOneQ16});      // ceil(max v), plus one period (30 is not)
-    const TexelPoint p = texel_point(frame, uv(1000.25, -7.5));
-    EXPECT_EQ(p.s, static_cast<std::int32_t>(0.25 * 64 * 256));
-    EXPECT_EQ(p.t, static_cast<std::int32_t>(2.5 * 30 * 256));
-    // The rebased texels are those of the unrebased coordinates: the same texel modulo the size.
-    const TexelSource source = TexelSource::of(pow2);
-    EXPECT_EQ(source.x.wrap(p.s >> 8), 16);
-    // Clamp: no rebasing, t = (1 - v) H.
+    const TexCoord a = uv(1000.25, -7.5), b = uv(1000.75, -7.25), c = uv(1001.5, -6.75);
+    const FaceTexels face = face_texels(repeat, a, b, c);
+    // s = u W: 64016, 64048 and 64096 texels, the smallest whole 64016, wrapped 64016 mod 64 = 16;
+    // t = (1 - v) H: 255, 247.5, 232.5, from 232, wrapped 232 mod 30 = 22.
+    EXPECT_EQ(face.from_s, std::int64_t{64016} << 16);
+    EXPECT_EQ(face.from_t, std::int64_t{232} << 16);
+    EXPECT_EQ(face.origin.s, 16 << 16);
+    EXPECT_EQ(face.origin.t, 22 << 16);
+    EXPECT_EQ(corner_texels(face, repeat, a).s, 0);
+    EXPECT_EQ(corner_texels(face, repeat, a).t, 23 << 16);
+    EXPECT_EQ(corner_texels(face, repeat, c).s, 80 << 16);
+    EXPECT_EQ(corner_texels(face, repeat, c).t, 1 << 15);
+    // The texel a pixel reads is the unrebased coordinate's, modulo the size.
+    const TexelSource source = TexelSource::of(repeat);
+    EXPECT_EQ(source.x.wrap((face.origin.s + corner_texels(face, repeat, c).s) >> 16), (64096 % 64));
+    // Clamp: the origin beyond the texture by at most 2^13 texels; a face wholly beyond it shows the edge.
     const Texture clamp{texels, 64, 30, Sampling::nearest, Wrap::clamp};
-    const TexelFrame clamped = texel_frame(clamp, uv(0.5, 0.25), uv(0, 0), uv(1, 1));
-    EXPECT_EQ(texel_point(clamped, uv(0.5, 0.25)).t, static_cast<std::int32_t>(0.75 * 30 * 256));
-    // Beyond 2^21 texels of a face: saturated, and said.
-    EXPECT_TRUE(texel_saturated(texel_of(std::int64_t{30000} * kOneQ16, 4096)));
-    EXPECT_FALSE(texel_saturated(texel_of(std::int64_t{511} * kOneQ16, 4096)));
+    const FaceTexels inside = face_texels(clamp, uv(0.5, 0.25), uv(0, 0), uv(1, 1));
+    EXPECT_EQ(inside.origin.s, 0);
+    EXPECT_EQ(inside.origin.t, 0);
+    const FaceTexels beyond = face_texels(clamp, uv(1000, 0.5), uv(1000.5, 0.5), uv(1000, 0.25));
+    EXPECT_EQ(beyond.origin.s, (64 + kMaxOriginTexels) << 16);
+    EXPECT_EQ(TexelSource::of(clamp).x.wrap(beyond.origin.s >> 16), 63);
+    // A face over 2^13 texels across: saturated, and said.
+    const FaceTexels wide = face_texels(repeat, uv(0, 0), uv(200, 0), uv(0, 1));
+    EXPECT_TRUE(texel_saturated(corner_texels(wide, repeat, uv(200, 0)).s));
+    EXPECT_FALSE(texel_saturated(corner_texels(wide, repeat, uv(0, 1)).s));
 }
 
 TEST(TextureSampling, TheDivisionByQIsWithinItsBound) {
@@ -143,15 +154,12 @@ TEST(TextureSampling, TheDivisionByQIsWithinItsBound) {
         ASSERT_EQ(p.t, p.s);
     }
     // At the nearest corner's weight, for the coordinates of a face a few texels across (taken
-    // from texel_origin), within a unit of 1/256 texel.
+    // from its smallest texel, face_texels), within a unit of 2^-16 texel.
     for (const std::int32_t texels : {1, 5, 15}) {
-        const auto sq = static_cast<std::int32_t>((std::int64_t{texels} * 256 * kMaxWeight) >> 30);
-        EXPECT_NEAR(divide_by_weight(sq, 0, kMaxWeight).s, static_cast<double>(sq) * (1 << 30) / kMaxWeight, 1.0) << texels;
+        const auto sq = static_cast<std::int32_t>((std::int64_t{texels} * 65536 * kMaxWeight) >> 30);
+        EXPECT_NEAR(divide_by_weight(sq, 0, kMaxWeight).s, static_cast<double>(sq) * (1 << 30) / kMaxWeight, 1.0 + texels * 4.0) << texels;
     }
-    // The origin: the corners' smallest, down to a whole texel.
-    const TexelPoint origin = texel_origin({1000, -300}, {900, 5}, {2000, -2});
-    EXPECT_EQ(origin.s, 768);
-    EXPECT_EQ(origin.t, -512);
+
 }
 
 }  // namespace

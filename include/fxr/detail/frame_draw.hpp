@@ -131,7 +131,8 @@ void fill_surface_polygon(Target& target, const FaceSurface& face, const FacePol
 // textured shader divides its texture coordinates by q itself; the lighting stays linear).
 template <typename Target, typename Light>
 void fill_textured(Target& target, const FaceSurface& face, const FacePolygon& polygon, const Light& light) {
-    const TexturedShader<Light> shader{light, TexelSource::of(*face.texture), face.origin, face.texture->sampling == Sampling::bilinear};
+    const TexturedShader<Light> shader{light, TexelSource::of(*face.texture), face.texels.origin,
+                                       face.texture->sampling == Sampling::bilinear};
     const RasterVertex* const v = polygon.corners;
     for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
 }
@@ -142,6 +143,10 @@ void draw_surface_polygon(Target& target, const Frame& f, std::size_t i, const F
     const bool rgb = f.channels == kChannels;
     const bool textured = face.texture != nullptr;
     const LightTerms& light = *face.light;
+    if (textured && face.plain_texels && f.scene.mode != ShadeMode::wire) {
+        fill_textured(target, face, polygon, UnlitLevels{});  // its corners carry the texels alone (face_surface)
+        return;
+    }
     switch (f.scene.mode) {
     case ShadeMode::wire:
         if constexpr (kWithWire) draw_outline(target, polygon);
@@ -153,9 +158,7 @@ void draw_surface_polygon(Target& target, const Frame& f, std::size_t i, const F
             const Vec3q14& normal = f.body.face_normals[i];
             const Shade shade = shade_q8(light, polygon.back && two_sided(f, i) ? negated(normal) : normal, centre);
             const auto level = [&](std::size_t c) { return level_of(ranged_q8(shade.q8[rgb ? c : 0], f.range_scale_q16)); };
-            if (textured && face.plain_texels) {
-                fill_textured(target, face, polygon, UnlitLevels{});
-            } else if (textured && rgb) {
+            if (textured && rgb) {
                 fill_textured(target, face, polygon, ConstantLevels<3>{{modulation_of(level(0)), modulation_of(level(1)), modulation_of(level(2))}});
             } else if (textured) {
                 fill_textured(target, face, polygon, ConstantLevels<1>{{modulation_of(level(0))}});
@@ -179,9 +182,7 @@ void draw_surface_polygon(Target& target, const Frame& f, std::size_t i, const F
         if constexpr (kWithPhong) {
             const PhongShader<true> point{&light, f.range_scale_q16};
             const DirectionalPhongShader<true> directional{{&light, f.range_scale_q16}, face.directional};
-            if (textured && face.plain_texels) {
-                fill_textured(target, face, polygon, UnlitLevels{});
-            } else if (textured && rgb) {
+            if (textured && rgb) {
                 if (face.uses_point) {
                     fill_textured(target, face, polygon, PhongLevels<true, true>{point});
                 } else {

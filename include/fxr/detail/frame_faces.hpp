@@ -40,11 +40,10 @@ inline FaceSurface face_surface(const Frame& f, std::size_t i) {
     face.attributes = face.lighting_attributes;
     if (face.texture != nullptr) {
         const Triangle& t = body.triangles[i];
-        face.texels = texel_frame(*face.texture, body.uvs[t.a], body.uvs[t.b], body.uvs[t.c]);
-        face.origin = texel_origin(texel_point(face.texels, body.uvs[t.a]), texel_point(face.texels, body.uvs[t.b]),
-                                   texel_point(face.texels, body.uvs[t.c]));
+        face.texels = face_texels(*face.texture, body.uvs[t.a], body.uvs[t.b], body.uvs[t.c]);
         face.plain_texels = s.unlit && grey(m.diffuse_k) && m.diffuse_k[0].raw == kOneQ15 && tint == Rgb888{255, 255, 255} && body.colors.empty();
-        face.attributes += 3;
+        if (face.plain_texels) face.lighting_attributes = 0;  // the texel alone: no lighting interpolated
+        face.attributes = face.lighting_attributes + 3;
     } else {
         face.perspective = kWithPerspective && f.scene.perspective_correct && face.lighting_attributes > 0;
     }
@@ -132,9 +131,9 @@ FXR_FORCE_INLINE inline void vertex_attributes(const Frame& f, std::uint32_t v, 
     }
     if constexpr (kSurface) {
         if (face.texture != nullptr) {
-            const TexelPoint p = texel_point(face.texels, f.body.uvs[v]);
+            const TexelPoint p = corner_texels(face.texels, *face.texture, f.body.uvs[v]);
             const auto k = static_cast<std::size_t>(face.lighting_attributes);
-            a[k] = p.s - face.origin.s, a[k + 1] = p.t - face.origin.t, a[k + 2] = 0;
+            a[k] = p.s, a[k + 1] = p.t, a[k + 2] = 0;
         }
     }
 }

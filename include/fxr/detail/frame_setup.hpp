@@ -43,9 +43,8 @@ struct FaceSurface {
     const DirectionalTerms* directional = nullptr;
     bool uses_point = false;
     const Texture* texture = nullptr;  // null: untextured
-    TexelFrame texels{};
-    TexelPoint origin{};               // the texel coordinates the corners' are taken from (texel_origin)
-    bool plain_texels = false;         // unlit and white: the texel itself
+    FaceTexels texels{};               // where its corners' texel coordinates are taken from
+    bool plain_texels = false;         // unlit and white: the texel itself, no lighting attributes
     bool perspective = false;          // the lighting's attributes perspective-correct (untextured)
     int lighting_attributes = 0;       // the mode's lighting, as make_frame counts them
     int attributes = 0;                // and s q, t q, q where textured

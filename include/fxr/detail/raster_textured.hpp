@@ -120,7 +120,7 @@ struct TexturedShader {
     static constexpr std::size_t kAttributes = kLight + 3;
     Light light;
     TexelSource source;
-    TexelPoint origin;  // what the interpolated texel coordinates are taken from (texel_origin)
+    TexelPoint origin;  // what the pixel adds to the interpolated texel coordinates (face_texels)
     bool bilinear;
 
     template <typename Writer>

@@ -4,11 +4,11 @@
 // shaders that use these are raster_textured.hpp's. docs/textures.md derives the bounds.
 //
 // Formats:
-//   texel coordinates  24.8 texels (s across, t down the image), |.| < 2^29: a triangle's own,
-//                      rebased by whole textures under repeat (texture_setup), so any Q16.16 UV fits
+//   texel coordinates  16.16 texels (s across, t down the image), a face's from its smallest whole
+//                      texel, in [0, 2^29) (face_texels): any Q16.16 UV fits
 //   q                  the perspective weight near / z of a corner, scaled per triangle so that its
 //                      largest corner is kMaxWeight (just below 2^30): linear on the screen
-//   s q, t q           24.8 texels times q / 2^30: |.| < 2^29, linear on the screen
+//   s q, t q           16.16 texels times q / 2^30: in [0, 2^29), linear on the screen
 //   modulation m       0 .. 256 for levels 0 .. 255: m = level + (level >> 7), so 255 gives the texel
 //                      unchanged; a channel x of the texel becomes (x m + 128) >> 8
 #pragma once
@@ -26,68 +26,67 @@
 FXR_BEGIN_NAMESPACE
 namespace detail {
 
-inline constexpr int kTexelBits = 8;                                     // 24.8 texel coordinates
-inline constexpr std::int32_t kMaxTexelCoordinate = (1 << 29) - 1;       // |s|, |t| (2^21 texels)
+inline constexpr int kTexelBits = 16;                                    // 16.16 texel coordinates
+inline constexpr std::int32_t kMaxTexelCoordinate = (1 << 29) - 1;       // a face's s, t from its origin (2^13 texels)
+inline constexpr std::int32_t kMaxOriginTexels = 1 << 13;                // clamp: an origin beyond the texture
 // q at a triangle's nearest corner: below 2^30 by more than the planes' stepping error (raster_planes.hpp:
 // under 2^12 + 1 units), so that q < 2^30 at every pixel.
 inline constexpr std::int32_t kMaxWeight = (1 << 30) - (1 << 16);
 
-// How a face's texture coordinates become texel coordinates: s = (u - u0) W, t = (v0 - v) H in
-// 24.8, with u0 and v0 whole numbers under repeat (the texture's period: the same texels) that
-// keep s and t small, and u0 = 0, v0 = 1 under clamp. Under repeat with a size that is not a power
-// of two, u0 and v0 leave a period of margin below the face's coordinates, so that s, t >= 0 where
-// the face is drawn (the wrap then takes a remainder of a non-negative number).
-struct TexelFrame {
-    std::int64_t u0_q16, v0_q16;
-    std::int32_t width, height;
-};
-
-// 24.8 texels of a coordinate difference d (Q16.16 units) times a side of `size` texels, rounded,
-// saturated at +-kMaxTexelCoordinate (a face whose coordinates span more than 2^21 texels: its
-// mapping is then off; texel_saturated says so).
-constexpr std::int32_t texel_of(std::int64_t d_q16, std::int32_t size) {
-    const std::int64_t v = (d_q16 * size + (1 << (kQ16 - kTexelBits - 1))) >> (kQ16 - kTexelBits);
-    return static_cast<std::int32_t>(v > kMaxTexelCoordinate ? kMaxTexelCoordinate : (v < -kMaxTexelCoordinate ? -kMaxTexelCoordinate : v));
-}
-constexpr bool texel_saturated(std::int32_t s) { return s == kMaxTexelCoordinate || s == -kMaxTexelCoordinate; }
-
 constexpr bool is_power_of_two(std::int32_t n) { return n > 0 && (n & (n - 1)) == 0; }
 
-// The face's texel frame from its three corners' coordinates.
-constexpr TexelFrame texel_frame(const Texture& texture, const TexCoord& a, const TexCoord& b, const TexCoord& c) {
-    if (texture.wrap == Wrap::clamp) return {0, kOneQ16, texture.width, texture.height};
-    const auto min3 = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p < q ? (p < r ? p : r) : (q < r ? q : r); };
-    const auto max3 = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p > q ? (p > r ? p : r) : (q > r ? q : r); };
-    // floor(min u) and ceil(max v) in whole units; one more period of margin where the wrap divides.
-    const std::int64_t u0 = std::int64_t{min3(a.u.raw, b.u.raw, c.u.raw) >> kQ16} - (is_power_of_two(texture.width) ? 0 : 1);
-    const std::int64_t v0 = -std::int64_t{-max3(a.v.raw, b.v.raw, c.v.raw) >> kQ16} + (is_power_of_two(texture.height) ? 0 : 1);
-    return {u0 * kOneQ16, v0 * kOneQ16, texture.width, texture.height};
-}
-
 struct TexelPoint {
-    std::int32_t s, t;  // 24.8 texels
+    std::int32_t s, t;  // 16.16 texels
 };
-constexpr TexelPoint texel_point(const TexelFrame& frame, const TexCoord& uv) {
-    return {texel_of(uv.u.raw - frame.u0_q16, frame.width), texel_of(frame.v0_q16 - uv.v.raw, frame.height)};
+
+// A texture coordinate's texel coordinates (u W, (1 - v) H), 16.16 texels, exactly (|u|, |v| <= 32767:
+// below 2^43).
+constexpr std::int64_t texel_s(const TexCoord& uv, std::int32_t width) { return std::int64_t{uv.u.raw} * width; }
+constexpr std::int64_t texel_t(const TexCoord& uv, std::int32_t height) { return (std::int64_t{kOneQ16} - uv.v.raw) * height; }
+
+// A face's texel coordinates are taken from its smallest whole texel, `from` (exact), so that the
+// rasteriser interpolates numbers as small as the face is in texels: each corner's in [0, 2^29),
+// a face up to 2^13 texels across (beyond, saturated: its mapping is then off). The pixel adds back
+// `origin`: the same texel wrapped into [0, size) under repeat (the texture's period: the same
+// texels), or clamped into [-2^13, size + 2^13] under clamp (a face wholly beyond the texture keeps
+// its side of it: every texel it shows is the edge's).
+struct FaceTexels {
+    std::int64_t from_s, from_t;
+    TexelPoint origin;
+};
+
+constexpr FaceTexels face_texels(const Texture& texture, const TexCoord& a, const TexCoord& b, const TexCoord& c) {
+    const auto min3 = [](std::int64_t p, std::int64_t q, std::int64_t r) { return p < q ? (p < r ? p : r) : (q < r ? q : r); };
+    const auto whole = [](std::int64_t v) { return v >> kTexelBits; };  // floor, in texels
+    const std::int64_t s = whole(min3(texel_s(a, texture.width), texel_s(b, texture.width), texel_s(c, texture.width)));
+    const std::int64_t t = whole(min3(texel_t(a, texture.height), texel_t(b, texture.height), texel_t(c, texture.height)));
+    const auto placed = [&](std::int64_t texel, std::int32_t size) {
+        if (texture.wrap == Wrap::repeat) return static_cast<std::int32_t>(((texel % size) + size) % size);
+        const std::int64_t low = -kMaxOriginTexels, high = std::int64_t{size} + kMaxOriginTexels;
+        return static_cast<std::int32_t>(texel < low ? low : (texel > high ? high : texel));
+    };
+    return {s << kTexelBits, t << kTexelBits,
+            {placed(s, texture.width) * (1 << kTexelBits), placed(t, texture.height) * (1 << kTexelBits)}};
 }
 
-// The texel a face's texel coordinates are taken from: the corners' smallest, down to a whole
-// texel. The coordinates the rasteriser interpolates are then at most the face's own extent, so
-// that the division's relative error (divide_by_weight) is of that extent, whatever the texture's.
-constexpr TexelPoint texel_origin(const TexelPoint& a, const TexelPoint& b, const TexelPoint& c) {
-    const auto min3 = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p < q ? (p < r ? p : r) : (q < r ? q : r); };
-    const std::int32_t whole = ~((1 << kTexelBits) - 1);
-    return {min3(a.s, b.s, c.s) & whole, min3(a.t, b.t, c.t) & whole};
+// A corner's texel coordinates from the face's `from`, saturated at kMaxTexelCoordinate.
+constexpr TexelPoint corner_texels(const FaceTexels& face, const Texture& texture, const TexCoord& uv) {
+    const auto from = [](std::int64_t v, std::int64_t origin) {
+        const std::int64_t d = v - origin;  // >= 0: the origin is the face's smallest
+        return static_cast<std::int32_t>(d > kMaxTexelCoordinate ? kMaxTexelCoordinate : d);
+    };
+    return {from(texel_s(uv, texture.width), face.from_s), from(texel_t(uv, texture.height), face.from_t)};
 }
+constexpr bool texel_saturated(std::int32_t s) { return s == kMaxTexelCoordinate; }
 
 // s and t at a pixel from the interpolated s q, t q and q (q > 0): (s q) 2^30 / q by one reciprocal
 // of q's top 16 bits and a 64-bit product each, with q normalised by its leading zeros n (q < 2^30,
 // so n >= 2): with m = (q 2^n) / 2^16 + 1 in (2^15, 2^16] and r = floor((2^32 - 1) / m),
 // 1 / q ~ r 2^(n - 48), so s ~ ((s q) r / 2^16) 2^(n - 2). The estimate is within a relative
 // 2^-14 (m above q 2^n / 2^16 by up to 2^-15 of it, r's floor 2^-16) plus 2^(n - 2) units of s:
-// one unit (1/256 texel) at the triangle's nearest corner (q near 2^30), more where q is smaller,
+// one unit (2^-16 texel) at the triangle's nearest corner (q near 2^30), more where q is smaller,
 // where a pixel spans as many more texels (docs/textures.md). s is taken from texel_origin, so the
-// relative part is of the face's own extent in texels.
+// relative part is of the face's own extent in texels (face_texels).
 FXR_FORCE_INLINE constexpr TexelPoint divide_by_weight(std::int32_t sq, std::int32_t tq, std::int32_t q) {
     const std::uint32_t w = static_cast<std::uint32_t>(q > 0 ? q : 1);
     const int n = std::countl_zero(w);
@@ -112,8 +111,9 @@ struct TexelAxis {
         return {size, wrap == Wrap::repeat && pow2 ? static_cast<std::uint32_t>(size - 1) : 0u,
                 static_cast<std::uint32_t>(0xFFFFFFFFu / static_cast<std::uint32_t>(size) + 1u), wrap == Wrap::clamp};
     }
-    // Under repeat i >= -1 (the margin of texel_frame; a power of two wraps any i): the remainder of
-    // i mod size from the estimate i r / 2^32, at most one above the quotient for i < 2^22.
+    // Under repeat i >= -1 (an origin in [0, size) plus a face's coordinates, which interpolation can
+    // leave a unit below 0; a power of two wraps any i): the remainder of i mod size from the
+    // estimate i r / 2^32, at most one above the quotient for i < 2^22.
     FXR_FORCE_INLINE constexpr std::int32_t wrap(std::int32_t i) const {
         if (clamp) return i < 0 ? 0 : (i >= size ? size - 1 : i);
         if (mask != 0 || size == 1) return static_cast<std::int32_t>(static_cast<std::uint32_t>(i) & mask);
