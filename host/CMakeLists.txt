@@ -17,6 +17,8 @@ add_library(fxr_host STATIC
     reference/clip.cpp
     reference/light.cpp
     reference/raster.cpp
+    reference/surface.cpp
+    reference/texture.cpp
     reference/frame.cpp
     reference/scenes.cpp
 )

@@ -83,6 +83,7 @@ add_executable(fxr_tests
     unit/public_api_test.cpp
     unit/gray4_target_test.cpp
     unit/reference_test.cpp
+    unit/reference_surface_test.cpp
     integration/cull_test.cpp
     integration/winding_test.cpp
     integration/golden_test.cpp

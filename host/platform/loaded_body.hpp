@@ -60,6 +60,13 @@ public:
     // Read and not used, or fallen back on: one line each ("spot.obj: 3,225 texture coordinates
     // (vt) not used: no material has a texture"), for the commands to print.
     std::span<const std::string> notes() const { return notes_; }
+    // The OBJ text and the options it was prepared with, kept where per-corner data (texture
+    // coordinates, materials, smoothing groups, a crease, file normals) may have split its positions
+    // into several vertices each (prepare_body's split): the float reference prepares the text again
+    // without them to find each vertex's position (reference/mesh.hpp). Empty text: not split, the
+    // vertices are the positions.
+    std::string_view split_text() const { return split_text_; }
+    const BodyOptions& options() const { return options_; }
 
 private:
     bool load_libraries(std::string_view text, const std::string& source, const TextureOptions& textures, std::string& error);
@@ -76,6 +83,8 @@ private:
     std::vector<Texture> textures_;
     std::vector<Material> materials_;  // the body's own, where --texture puts one over its faces
     std::vector<std::string> notes_;
+    std::string split_text_;
+    BodyOptions options_{};
 };
 
 // The built-in default body (real/cow.obj, CGAL sample mesh, CC0-1.0), embedded at build time.

@@ -8,6 +8,8 @@
 #include "reference/clip.hpp"
 #include "reference/light.hpp"
 #include "reference/raster.hpp"
+#include "reference/surface.hpp"
+#include "reference/texture.hpp"
 #include "render_command.hpp"
 
 namespace fxr::host {
@@ -36,11 +38,11 @@ std::uint8_t nearest_level(double intensity) {
     return static_cast<std::uint8_t>(std::clamp(std::floor(intensity + 0.5), 0.0, 255.0));
 }
 
-// One channel (and wire): the surface colour's palette at the nearest level of channel 0, and
-// colour * I / 255 rounded once; `levels_are_colour` (rgb lighting): each channel's nearest level.
-void write_colours(const Canvas& canvas, Rgb888 color, Rgb888 background, bool levels_are_colour,
-                   ReferenceFrame& frame) {
-    const Palette palette = make_palette(color);
+// 0-255 levels as RGB565 fields, unrounded.
+glm::dvec3 fields_of_levels(const glm::dvec3& levels) { return levels * kFieldMax / 255.0; }
+
+// The frame's arrays sized for the canvas's pixels, with its depth, faces and terminator margins.
+void size_frame(const Canvas& canvas, ReferenceFrame& frame) {
     const std::size_t pixels = canvas.shade.size();
     frame.intensity.resize(pixels);
     frame.channels.resize(3 * pixels);
@@ -48,30 +50,101 @@ void write_colours(const Canvas& canvas, Rgb888 color, Rgb888 background, bool l
     frame.terminator.assign(canvas.margin.begin(), canvas.margin.end());
     frame.rgb888.resize(3 * pixels);
     frame.rgb565.resize(pixels);
+    frame.fields.resize(3 * pixels);
+    frame.texels.assign(2 * pixels, -1);
     frame.face = canvas.face;
-    for (std::size_t i = 0; i < pixels; ++i) {
+    for (std::size_t i = 0; i < pixels; ++i) frame.depth[i] = static_cast<float>(canvas.depth[i]);
+}
+
+// Pixel i's 8-bit values (channels, 3 a pixel: intensity takes channel 0), its rounded 8-bit colour
+// and its unrounded RGB565 fields.
+void put_pixel(ReferenceFrame& frame, std::size_t i, const glm::dvec3& channels, Rgb888 rgb888, const glm::dvec3& fields) {
+    frame.intensity[i] = static_cast<float>(channels.x);
+    for (std::size_t k = 0; k < 3; ++k) {
+        frame.channels[3 * i + k] = static_cast<float>(channels[static_cast<int>(k)]);
+        frame.fields[3 * i + k] = static_cast<float>(fields[static_cast<int>(k)]);
+    }
+    frame.rgb888[3 * i] = rgb888.r;
+    frame.rgb888[3 * i + 1] = rgb888.g;
+    frame.rgb888[3 * i + 2] = rgb888.b;
+}
+
+Rgb888 nearest_levels(const glm::dvec3& levels) { return {nearest_level(levels.x), nearest_level(levels.y), nearest_level(levels.z)}; }
+
+// One channel (and wire): the surface colour's palette at the nearest level of channel 0, and
+// colour * I / 255 rounded once; `levels_are_colour` (rgb lighting, a body with a surface): each
+// channel's nearest level; a textured pixel: its sample's levels (texture.hpp).
+void write_colours(const Canvas& canvas, Rgb888 color, Rgb888 background, bool levels_are_colour,
+                   ReferenceFrame& frame) {
+    const Palette palette = make_palette(color);
+    size_frame(canvas, frame);
+    const glm::dvec3 surface(color.r, color.g, color.b);
+    for (std::size_t i = 0; i < canvas.shade.size(); ++i) {
         const glm::dvec3& shade = canvas.shade[i];
         const double level = shade.x;
-        frame.intensity[i] = static_cast<float>(level);
-        for (int k = 0; k < 3; ++k) frame.channels[3 * i + static_cast<std::size_t>(k)] = static_cast<float>(shade[k]);
-        frame.depth[i] = static_cast<float>(canvas.depth[i]);
-        const bool covered = !std::isnan(level);
-        if (covered && levels_are_colour) {
-            const Rgb888 levels{nearest_level(shade.x), nearest_level(shade.y), nearest_level(shade.z)};
-            frame.rgb888[3 * i] = levels.r;
-            frame.rgb888[3 * i + 1] = levels.g;
-            frame.rgb888[3 * i + 2] = levels.b;
+        if (std::isnan(level)) {
+            put_pixel(frame, i, shade, background, kNoFields);
+            frame.rgb565[i] = pack_rgb565(background);
+            continue;
+        }
+        if (!std::isnan(canvas.fields[i].x)) {
+            const glm::dvec3 levels = expanded_levels(canvas.fields[i]);
+            put_pixel(frame, i, levels, nearest_levels(levels), canvas.fields[i]);
+            frame.rgb565[i] = packed_fields(canvas.fields[i]);
+            frame.texels[2 * i] = canvas.texel[i].x;
+            frame.texels[2 * i + 1] = canvas.texel[i].y;
+            continue;
+        }
+        if (levels_are_colour) {
+            const Rgb888 levels = nearest_levels(shade);
+            put_pixel(frame, i, shade, levels, fields_of_levels(shade));
             frame.rgb565[i] = pack_rgb565(levels);
             continue;
         }
-        const auto channel = [&](std::uint8_t surface, std::uint8_t back) {
-            return covered ? static_cast<std::uint8_t>(std::lround(surface * level / 255)) : back;
-        };
-        frame.rgb888[3 * i] = channel(color.r, background.r);
-        frame.rgb888[3 * i + 1] = channel(color.g, background.g);
-        frame.rgb888[3 * i + 2] = channel(color.b, background.b);
-        frame.rgb565[i] = covered ? palette.entries[nearest_level(level)] : pack_rgb565(background);
+        const glm::dvec3 coloured = surface * level / 255.0;
+        const auto channel = [&](double c) { return static_cast<std::uint8_t>(std::lround(c)); };
+        // A one-channel frame has channel 0 in all three (wire: 255).
+        put_pixel(frame, i, shade, {channel(coloured.x), channel(coloured.y), channel(coloured.z)},
+                  fields_of_levels(coloured));
+        frame.rgb565[i] = palette.entries[nearest_level(level)];
     }
+}
+
+// What each vertex carries to its faces' corners, lit from the front and from behind (a
+// two-sided face seen from behind: its normals turned): Gouraud its ranged intensities tinted by
+// its colour and its terminator margin, Phong its normal and position; its texture coordinates.
+struct VertexAttributes {
+    const ReferenceBody& body;
+    ShadeMode mode;
+    double scale;
+    std::vector<const ReferenceLighting*> lighting;  // per vertex: its faces'
+
+    Attributes at(std::uint32_t v, bool back) const {
+        Attributes a;
+        const glm::dvec3 normal = back ? -body.vertex_normals[v] : body.vertex_normals[v];
+        const glm::dvec3& point = body.positions[v];
+        if (mode == ShadeMode::gouraud && lighting[v] != nullptr) {
+            a.shade = ranged(shade(*lighting[v], normal, point), scale);
+            if (!body.colors.empty()) a.shade *= glm::dvec3(body.colors[v].r, body.colors[v].g, body.colors[v].b) / 255.0;
+            a.margin = terminator_margin(*lighting[v], normal, point);
+        } else if (mode == ShadeMode::phong) {
+            a.normal = normal;
+            a.position = point;
+        }
+        if (!body.uvs.empty()) a.uv = body.uvs[v];
+        return a;
+    }
+};
+
+// Each vertex's lighting: that of the first face it is a corner of (its faces share a material);
+// null for a vertex of no face.
+std::vector<const ReferenceLighting*> vertex_lightings(const ReferenceBody& body, const std::vector<ReferenceLighting>& faces) {
+    std::vector<const ReferenceLighting*> lighting(body.positions.size(), nullptr);
+    for (std::size_t i = body.triangles.size(); i-- > 0;) {  // the first face last
+        const Triangle& t = body.triangles[i];
+        for (const std::uint32_t v : {t.a, t.b, t.c}) lighting[v] = &faces[i];
+    }
+    return lighting;
 }
 
 } // namespace
@@ -87,47 +160,53 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
         spec.bounds_radius = q16(b.radius_q16);
     }
     ReferenceCamera camera{};
-    const Status status = make_reference_camera(spec, width, height, camera);
+    Status status = make_reference_camera(spec, width, height, camera);
     if (status != Status::ok) return status;
+    const bool surface = has_surface(body);
+    if (surface) {
+        status = check_textures(body, scene);
+        if (status != Status::ok) return status;
+    }
     const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    Canvas canvas{width, height, std::vector<double>(pixels, 1.0), std::vector<glm::dvec3>(pixels, kBackgroundShade),
-                  std::vector<std::uint32_t>(pixels, kNoFace), std::vector<double>(pixels, kInfinity)};
+    Canvas canvas{width,
+                  height,
+                  std::vector<double>(pixels, 1.0),
+                  std::vector<glm::dvec3>(pixels, kBackgroundShade),
+                  std::vector<std::uint32_t>(pixels, kNoFace),
+                  std::vector<double>(pixels, kInfinity),
+                  std::vector<glm::dvec3>(pixels, kNoFields),
+                  std::vector<glm::ivec2>(pixels, kNoTexel)};
     frame.width = width;
     frame.height = height;
-    frame.rgb = scene.lighting.rgb;
+    frame.surface = surface;
+    frame.rgb = scene.lighting.rgb || surface;
     frame.stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0, 0};
 
     const ReferenceLighting lighting = to_reference(scene.lighting, spec.eye, spec.target);
-    frame.peak = frame_peak(body, lighting, scene.mode);
+    // A body with a surface: each face's lighting (its material and tint) and the frame_max peak of
+    // them; else the scene's for every face.
+    const std::vector<ReferenceLighting> lightings = surface ? face_lightings(body, scene, spec.eye, spec.target)
+                                                             : std::vector<ReferenceLighting>{};
+    const auto lighting_of = [&](std::size_t i) -> const ReferenceLighting& { return surface ? lightings[i] : lighting; };
+    frame.peak = !surface ? frame_peak(body, lighting, scene.mode)
+                 : scene.mode == ShadeMode::wire ? 0
+                                                 : surface_peak(body, lightings, scene.mode);
     frame.range_scale = range_scale(lighting.range, frame.peak);
-    // What each vertex carries: Gouraud its ranged intensities (with its normal, 6.4), Phong its
-    // normal and position.
+    const bool one_level = lit_channels(body, scene) == 1;
+    frame.face_textures.assign(body.triangles.size(), -1);
+    // What each vertex carries (6.4's normals): lit by its faces' material.
+    const VertexAttributes vertex{body, scene.mode, frame.range_scale,
+                                  surface ? vertex_lightings(body, lightings)
+                                          : std::vector<const ReferenceLighting*>(body.positions.size(), &lighting)};
     std::vector<ReferenceVertex> screen;
     std::vector<Attributes> attributes(body.positions.size());
     frame.projected.clear();
     for (std::size_t v = 0; v < body.positions.size(); ++v) {
         screen.push_back(project(camera, body.positions[v]));
         frame.projected.push_back(screen.back().screen);
-        if (scene.mode == ShadeMode::gouraud) {
-            attributes[v].shade = ranged(shade(lighting, body.vertex_normals[v], body.positions[v]), frame.range_scale);
-            attributes[v].margin = terminator_margin(lighting, body.vertex_normals[v], body.positions[v]);
-        } else if (scene.mode == ShadeMode::phong) {
-            attributes[v].normal = body.vertex_normals[v];
-            attributes[v].position = body.positions[v];
-        }
+        attributes[v] = vertex.at(static_cast<std::uint32_t>(v), false);
     }
 
-    // A two-sided face seen from behind is lit with its normals turned: its corners' attributes.
-    const auto back_attributes = [&](std::uint32_t v) {
-        Attributes a = attributes[v];
-        if (scene.mode == ShadeMode::gouraud) {
-            a.shade = ranged(shade(lighting, -body.vertex_normals[v], body.positions[v]), frame.range_scale);
-            a.margin = terminator_margin(lighting, -body.vertex_normals[v], body.positions[v]);
-        } else if (scene.mode == ShadeMode::phong) {
-            a.normal = -body.vertex_normals[v];
-        }
-        return a;
-    };
     for (std::size_t i = 0; i < body.triangles.size(); ++i) {
         const Triangle& t = body.triangles[i];
         const bool two_sided = !body.two_sided.empty() && body.two_sided[i] != 0;
@@ -137,7 +216,7 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
             ++frame.stats.culled;
             continue;
         }
-        const auto attributes_of = [&](std::uint32_t v, bool lit_back) { return lit_back ? back_attributes(v) : attributes[v]; };
+        const auto attributes_of = [&](std::uint32_t v, bool lit_back) { return lit_back ? vertex.at(v, true) : attributes[v]; };
         Polygon polygon;
         const bool clipped = !screen[t.a].drawable || !screen[t.b].drawable || !screen[t.c].drawable;
         // The face's polygon with its corners lit from the front or the back; false: rejected.
@@ -196,19 +275,31 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
             for (int k = 0; k < polygon.count; ++k) draw_line(canvas, face, v[k].p, v[(k + 1) % polygon.count].p);
             continue;
         }
-        Shading shading{scene.mode, glm::dvec3(0), kInfinity, scene.perspective_correct, &lighting, frame.range_scale};
+        const ReferenceLighting& face_lighting = lighting_of(i);
+        Shading shading{scene.mode, glm::dvec3(0), kInfinity, scene.perspective_correct, &face_lighting, frame.range_scale};
+        if (surface) {
+            // A textured face: its texture coordinates as the scene maps them, its lighting on the screen.
+            const Material& material = material_of(body, i);
+            shading.texture = texture_of(body, scene, material);
+            if (shading.texture != nullptr) {
+                frame.face_textures[i] = static_cast<std::int32_t>(material.texture);
+                shading.perspective_correct = false;
+                shading.perspective_texels = scene.texturing.perspective;
+                shading.one_level = one_level;
+            }
+        }
         if (scene.mode == ShadeMode::flat) {
             // Constant shading: the model once per face, at the face's centroid.
             const glm::dvec3 centroid = (body.positions[t.a] + body.positions[t.b] + body.positions[t.c]) / 3.0;
             const glm::dvec3 normal = lit_back ? -body.face_normals[i] : body.face_normals[i];
-            shading.flat = ranged(shade(lighting, normal, centroid), frame.range_scale);
-            shading.margin = terminator_margin(lighting, normal, centroid);
+            shading.flat = ranged(shade(face_lighting, normal, centroid), frame.range_scale);
+            shading.margin = terminator_margin(face_lighting, normal, centroid);
         } else if (scene.mode == ShadeMode::gouraud) {
             for (int k = 0; k < polygon.count; ++k) shading.margin = std::min(shading.margin, v[k].attributes.margin);
         }
         for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(canvas, face, v[0], v[k], v[k + 1], shading);
     }
-    write_colours(canvas, color, background, scene.lighting.rgb && scene.mode != ShadeMode::wire, frame);
+    write_colours(canvas, color, background, frame.rgb && scene.mode != ShadeMode::wire, frame);
     return Status::ok;
 }
 

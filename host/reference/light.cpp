@@ -29,6 +29,40 @@ ReferenceLighting to_reference(const Lighting& lighting, const glm::dvec3& eye, 
     return out;
 }
 
+ReferenceLighting material_lighting(const Lighting& lighting, const glm::dvec3& eye, const glm::dvec3& view_point,
+                                    const Material& material, const glm::dvec3& tint, bool unlit) {
+    ReferenceLighting out = to_reference(lighting, eye, view_point);
+    const auto per_channel = [](const ChannelK& k_q15) {
+        return glm::dvec3(from_q15(k_q15[0].raw), from_q15(k_q15[1].raw), from_q15(k_q15[2].raw));
+    };
+    const glm::dvec3 tint_k = tint / 255.0, ka = per_channel(material.ambient_k), kd = per_channel(material.diffuse_k);
+    if (unlit) {
+        out.ambient = 255.0 * kd * tint_k;
+        out.lights.clear();
+        out.distance_k.reset();
+        return out;
+    }
+    // The scene's levels on channel sc (channel 0 in all three for a one-channel scene).
+    const auto levels = [&](const ChannelLevels& level) {
+        const auto of = [&](std::size_t c) { return static_cast<double>(level[lighting.rgb ? c : 0]); };
+        return glm::dvec3(of(0), of(1), of(2));
+    };
+    const auto scene_k = [&](const ChannelK& k_q15) {
+        const auto of = [&](std::size_t c) { return from_q15(k_q15[lighting.rgb ? c : 0].raw); };
+        return glm::dvec3(of(0), of(1), of(2));
+    };
+    out.ambient = levels(lighting.ambient_level) * scene_k(lighting.ambient_k) * ka * tint_k;
+    const glm::dvec3 ks = material.own_specular ? per_channel(material.specular_k) : scene_k(lighting.specular_k);
+    for (int l = 0; l < lighting.light_count; ++l) {
+        const glm::dvec3 level = levels(lighting.lights[static_cast<std::size_t>(l)].level);
+        ReferenceLight& light = out.lights[static_cast<std::size_t>(l)];
+        light.diffuse = level * scene_k(lighting.diffuse_k) * kd * tint_k;
+        light.specular = level * ks * tint_k;
+    }
+    if (material.own_specular) out.shininess = material.shininess;
+    return out;
+}
+
 double distance_factor(const ReferenceLighting& lighting, const glm::dvec3& point) {
     if (!lighting.distance_k) return 1;
     const double k = *lighting.distance_k;

@@ -7,6 +7,7 @@
 #include <glm/glm.hpp>
 
 #include <fxr/scene.hpp>
+#include <fxr/surface.hpp>
 
 namespace fxr::host {
 
@@ -32,6 +33,17 @@ struct ReferenceLighting {
 
 // `eye` and `view_point` are the camera's O and G.
 ReferenceLighting to_reference(const Lighting& lighting, const glm::dvec3& eye, const glm::dvec3& view_point);
+
+// The lighting of a face of `material` (src/light/light.cpp's material_light_terms) as exact
+// doubles: on each channel c, with the scene's channel sc (c with rgb lighting, else 0, so that a
+// one-channel scene lights every channel with its one level),
+//   ambient   Ia_sc ka_sc Ka_c          diffuse   Ii_sc kd_sc Kd_c
+//   specular  Ii_sc Ks_c where the material gives Ks or Ns (own_specular), else Ii_sc ks_sc
+//   n         Ns where it does, else the scene's
+// every term times tint_c / 255 (flat and Phong: the mean of the face's vertex colours; 255
+// otherwise). `unlit` (TextureUse::unlit): the ambient term 255 Kd_c tint_c / 255 alone, no lights.
+ReferenceLighting material_lighting(const Lighting& lighting, const glm::dvec3& eye, const glm::dvec3& view_point,
+                                    const Material& material, const glm::dvec3& tint, bool unlit);
 
 // (6.10): f(r) = (r0 + k) / (r + k) with r = |O - point|, at most kMaxDistanceFactor; 1 without
 // the distance term.

@@ -67,11 +67,101 @@ Status make_reference_body(std::span<const Vec3q32> raw_positions, std::span<con
     return Status::ok;
 }
 
+namespace {
+
+// The core's surface spans, copied: texture coordinates as exact doubles.
+void copy_surface(const Body& core, ReferenceBody& body) {
+    body.uvs.clear();
+    for (const TexCoord& uv : core.uvs) body.uvs.emplace_back(from_q16(uv.u.raw), from_q16(uv.v.raw));
+    body.colors.assign(core.colors.begin(), core.colors.end());
+    body.face_materials.assign(core.face_materials.begin(), core.face_materials.end());
+    body.materials.assign(core.materials.begin(), core.materials.end());
+    body.textures.clear();
+    for (const Texture& texture : core.textures) body.textures.push_back(reference_texture(texture));
+}
+
+constexpr std::uint32_t kNoPosition = 0xFFFFFFFFu;
+
+// The position of each of `vertices` vertices: corner k of face i names vertex split[i][k] and
+// position plain[i][k]; kNoPosition for a vertex no corner names. bad_index where two corners of
+// one vertex name different positions.
+Status vertex_positions(std::span<const Triangle> split, std::span<const Triangle> plain, std::size_t vertices,
+                        std::vector<std::uint32_t>& position_of) {
+    if (split.size() != plain.size()) return Status::bad_index;
+    position_of.assign(vertices, kNoPosition);
+    for (std::size_t i = 0; i < split.size(); ++i) {
+        const std::uint32_t vertex[3] = {split[i].a, split[i].b, split[i].c};
+        const std::uint32_t position[3] = {plain[i].a, plain[i].b, plain[i].c};
+        for (int k = 0; k < 3; ++k) {
+            if (vertex[k] >= vertices) return Status::bad_index;
+            std::uint32_t& p = position_of[vertex[k]];
+            if (p != kNoPosition && p != position[k]) return Status::bad_index;
+            p = position[k];
+        }
+    }
+    return Status::ok;
+}
+
+// The reference of a split body: `positions`, the reference of the same faces on the positions,
+// carried to the vertices.
+Status split_reference(const Body& core, const ReferenceBody& positions, std::span<const Vec3q16> placed,
+                       std::span<const Triangle> plain_triangles, ReferenceBody& body) {
+    std::vector<std::uint32_t> position_of;
+    const Status status = vertex_positions(core.triangles, plain_triangles, core.positions.size(), position_of);
+    if (status != Status::ok) return status;
+    body.positions.clear();
+    body.vertex_normals.clear();
+    for (std::size_t v = 0; v < core.positions.size(); ++v) {
+        const std::uint32_t p = position_of[v];
+        if (p == kNoPosition) {  // on no face (drawn nowhere): the core's point
+            body.positions.push_back(from_q16(core.positions[v]));
+            body.vertex_normals.push_back(glm::dvec3(0));
+            continue;
+        }
+        // The core placed both alike: a vertex is its position's point.
+        if (p >= placed.size() || !(placed[p] == core.positions[v])) return Status::bad_index;
+        body.positions.push_back(positions.positions[p]);
+        body.vertex_normals.push_back(positions.vertex_normals[p]);
+    }
+    body.triangles.assign(core.triangles.begin(), core.triangles.end());
+    body.face_normals = positions.face_normals;
+    return Status::ok;
+}
+
+// The core's vertex normals (Q1.14) as unit doubles.
+void take_core_normals(const Body& core, ReferenceBody& body) {
+    body.vertex_normals.clear();
+    for (const Vec3q14& n : core.vertex_normals) {
+        body.vertex_normals.push_back(unit_or_zero(glm::dvec3(n.x, n.y, n.z)));
+    }
+}
+
+} // namespace
+
 Status reference_body_of(const LoadedBody& core, ReferenceBody& body) {
-    const Status status = make_reference_body(core.raw_positions(), core.body().triangles, body);
-    body.two_sided.assign(core.body().two_sided.begin(), core.body().two_sided.end());
-    body.bounds = core.body().bounds;
-    return status;
+    const Body& split = core.body();
+    Status status = Status::ok;
+    if (core.split_text().empty()) {
+        status = make_reference_body(core.raw_positions(), split.triangles, body);
+    } else {
+        // The same text without its per-corner data: the same faces, welded and wound alike, on the positions.
+        BodyOptions plain_options = core.options();
+        plain_options.surface = false;
+        plain_options.shared_edges = false;
+        LoadedBody plain;
+        std::string error;
+        if (!plain.load(core.split_text(), "", error, plain_options)) return Status::bad_index;
+        ReferenceBody positions;
+        status = make_reference_body(plain.raw_positions(), plain.body().triangles, positions);
+        if (status == Status::ok) status = split_reference(split, positions, plain.body().positions, plain.body().triangles, body);
+    }
+    if (status != Status::ok) return status;
+    const CornerReport& corners = core.report().corners;
+    if (corners.smoothing_groups || corners.normals_used || core.options().crease) take_core_normals(split, body);
+    body.two_sided.assign(split.two_sided.begin(), split.two_sided.end());
+    body.bounds = split.bounds;
+    copy_surface(split, body);
+    return Status::ok;
 }
 
 bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,

@@ -23,11 +23,25 @@ std::pair<long, long> pixel_span(double lo, double hi, int size) {
     return {std::max(0L, std::lround(std::ceil(lo - 0.5))), std::min(size - 1L, std::lround(std::floor(hi - 0.5)))};
 }
 
+// A pixel's interpolation weights k_i over their sum: the edge functions w_i over twice the area
+// (linear on the screen), or w_i / z_i over their sum (perspective-correct).
+struct Weights {
+    double a, b, c, sum;
+};
+Weights weights_at(double wa, double wb, double wc, double area2, const Corner& a, const Corner& b, const Corner& c,
+                   bool perspective_correct) {
+    if (!perspective_correct) return {wa, wb, wc, area2};
+    const double ka = wa / a.view_z, kb = wb / b.view_z, kc = wc / c.view_z;
+    return {ka, kb, kc, ka + kb + kc};
+}
+
+template <typename Value>
+Value mix(const Weights& k, const Corner& a, const Corner& b, const Corner& c, Value Attributes::*member) {
+    return (k.a * (a.attributes.*member) + k.b * (b.attributes.*member) + k.c * (c.attributes.*member)) / k.sum;
+}
+
 } // namespace
 
-// Fills a triangle of positive signed area: edge functions at pixel centres, depth test LESS,
-// depth interpolated linearly on the screen, the attributes linearly on the screen (weights w_i
-// over their sum, twice the area) or perspective-correct (w_i / z_i over their sum).
 void fill_triangle(Canvas& canvas, std::uint32_t face, const Corner& a, const Corner& b, const Corner& c,
                    const Shading& shading) {
     const double area2 = signed_area2(a.p, b.p, c.p);
@@ -46,27 +60,28 @@ void fill_triangle(Canvas& canvas, std::uint32_t face, const Corner& a, const Co
             canvas.depth[i] = depth;
             canvas.face[i] = face;
             canvas.margin[i] = shading.margin;
+            canvas.fields[i] = kNoFields;
+            canvas.texel[i] = kNoTexel;
             if (shading.mode == ShadeMode::flat) {
                 canvas.shade[i] = shading.flat;
-                continue;
-            }
-            double ka = wa, kb = wb, kc = wc, sum = area2;
-            if (shading.perspective_correct) {
-                ka = wa / a.view_z;
-                kb = wb / b.view_z;
-                kc = wc / c.view_z;
-                sum = ka + kb + kc;
-            }
-            const auto mix = [&](glm::dvec3 Attributes::*member) {
-                return (ka * (a.attributes.*member) + kb * (b.attributes.*member) + kc * (c.attributes.*member)) / sum;
-            };
-            if (shading.mode == ShadeMode::gouraud) {
-                canvas.shade[i] = mix(&Attributes::shade);
             } else {
-                const glm::dvec3 normal = unit_or_zero(mix(&Attributes::normal)), position = mix(&Attributes::position);
-                canvas.shade[i] = ranged(shade(*shading.lighting, normal, position), shading.scale);
-                canvas.margin[i] = terminator_margin(*shading.lighting, normal, position);
+                const Weights k = weights_at(wa, wb, wc, area2, a, b, c, shading.perspective_correct);
+                if (shading.mode == ShadeMode::gouraud) {
+                    canvas.shade[i] = mix(k, a, b, c, &Attributes::shade);
+                } else {
+                    const glm::dvec3 normal = unit_or_zero(mix(k, a, b, c, &Attributes::normal)),
+                                     position = mix(k, a, b, c, &Attributes::position);
+                    canvas.shade[i] = ranged(shade(*shading.lighting, normal, position), shading.scale);
+                    canvas.margin[i] = terminator_margin(*shading.lighting, normal, position);
+                }
             }
+            if (shading.texture == nullptr) continue;
+            // The texel coordinates at the pixel, the sample there, times the pixel's level.
+            const Weights k = weights_at(wa, wb, wc, area2, a, b, c, shading.perspective_texels);
+            const glm::dvec2 st = texel_point(*shading.texture, mix(k, a, b, c, &Attributes::uv));
+            const glm::dvec3 level = shading.one_level ? glm::dvec3(canvas.shade[i].x) : canvas.shade[i];
+            canvas.fields[i] = modulated(sample_fields(*shading.texture, st), level);
+            canvas.texel[i] = nearest_texel(*shading.texture, st);
         }
     }
 }

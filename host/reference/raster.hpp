@@ -1,7 +1,8 @@
 // The float reference's rasteriser (include/fxr/detail/raster.hpp, line.hpp, shading.hpp): every
 // pixel centre tested with edge functions and the top-left rule, the depth test LESS, attributes
 // interpolated linearly on the screen or perspective-correct, the lighting model per pixel for
-// Phong; lines by the core's own rule.
+// Phong, a textured face's texture sampled per pixel (raster_textured.hpp); lines by the core's
+// own rule.
 #pragma once
 
 #include <algorithm>
@@ -16,6 +17,7 @@
 #include "reference/clip.hpp"
 #include "reference/light.hpp"
 #include "reference/numbers.hpp"
+#include "reference/texture.hpp"
 
 namespace fxr::host {
 
@@ -49,6 +51,8 @@ inline double polygon_area2(const Polygon& polygon) {
 inline void reverse_polygon(Polygon& polygon) { std::reverse(polygon.corners + 1, polygon.corners + polygon.count); }
 
 inline const glm::dvec3 kBackgroundShade(kNaN);
+inline const glm::dvec3 kNoFields(kNaN);   // Canvas::fields of a pixel not textured
+inline const glm::ivec2 kNoTexel(-1, -1);  // Canvas::texel of a pixel not textured
 
 struct Canvas {
     int width, height;
@@ -56,6 +60,8 @@ struct Canvas {
     std::vector<glm::dvec3> shade;    // per channel, after the range policy; NaN: background
     std::vector<std::uint32_t> face;  // kNoFace: background
     std::vector<double> margin;       // ReferenceFrame::terminator
+    std::vector<glm::dvec3> fields;   // a textured pixel's colour: RGB565 fields (texture.hpp); kNoFields elsewhere
+    std::vector<glm::ivec2> texel;    // a textured pixel's texel holding the sample point; kNoTexel elsewhere
 
     std::size_t index(long x, long y) const { return static_cast<std::size_t>(y * width + x); }
 };
@@ -68,11 +74,19 @@ struct Shading {
     bool perspective_correct;
     const ReferenceLighting* lighting;  // phong: the model per pixel
     double scale;                       // phong: the range policy's
+    // A textured face: its texture (else null), sampled at the texture coordinates interpolated
+    // perspective-correct (weights w_i / z_i) or linearly on the screen, times the pixel's level
+    // of each channel, or of channel 0 on all three where the body is lit on one (lit_channels).
+    // The core interpolates a textured face's lighting on the screen: perspective_correct is false.
+    const ReferenceTexture* texture = nullptr;
+    bool perspective_texels = true;
+    bool one_level = false;
 };
 
 // Fills a triangle of positive signed area: edge functions at pixel centres, depth test LESS,
 // depth interpolated linearly on the screen, the attributes linearly on the screen (weights w_i
-// over their sum, twice the area) or perspective-correct (w_i / z_i over their sum).
+// over their sum, twice the area) or perspective-correct (w_i / z_i over their sum); a textured
+// face's texture coordinates likewise by perspective_texels, and its sample at the pixel.
 void fill_triangle(Canvas& canvas, std::uint32_t face, const Corner& a, const Corner& b, const Corner& c,
                    const Shading& shading);
 

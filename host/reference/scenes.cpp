@@ -89,6 +89,8 @@ Status render_reference_scene(const std::vector<ReferenceSceneBody>& bodies, con
             composite.projected = projected;
             composite.stats = stats;
         } else {
+            composite.face_textures.insert(composite.face_textures.end(), frame.face_textures.begin(), frame.face_textures.end());
+            composite.surface = composite.surface || frame.surface;
             for (std::size_t i = 0; i < frame.intensity.size(); ++i) {
                 if (std::isnan(frame.intensity[i])) continue;
                 // Filled: depth below the composite's (1 where nothing is yet); wire: drawn last.
@@ -99,6 +101,9 @@ Status render_reference_scene(const std::vector<ReferenceSceneBody>& bodies, con
                     composite.channels[3 * i + c] = frame.channels[3 * i + c];
                     composite.rgb888[3 * i + c] = frame.rgb888[3 * i + c];
                 }
+                for (std::size_t c = 0; c < 3; ++c) composite.fields[3 * i + c] = frame.fields[3 * i + c];
+                composite.texels[2 * i] = frame.texels[2 * i];
+                composite.texels[2 * i + 1] = frame.texels[2 * i + 1];
                 composite.rgb565[i] = frame.rgb565[i];
                 composite.face[i] = first_face + frame.face[i];
             }

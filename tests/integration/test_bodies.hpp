@@ -19,4 +19,15 @@ inline void load_body(const std::string& name, host::LoadedBody& body, const Bod
     ASSERT_TRUE(body.load(text, name, error, options)) << error;
 }
 
+// Loads tests/data/models/NAME with the material libraries and textures its files name, looked up
+// beside it (a texture file of `textures`' own under tests/data/models too); fails the test on any error.
+inline void load_with_surface(const std::string& name, host::LoadedBody& body, host::TextureOptions textures = {},
+                              const BodyOptions& options = {}) {
+    std::string text, error;
+    const std::string path = model_path(name);
+    ASSERT_TRUE(host::read_file(path, text, error)) << error;
+    if (textures.texture) textures.texture = model_path(*textures.texture);
+    ASSERT_TRUE(body.load(text, path, error, options, textures)) << error;
+}
+
 } // namespace fxr::test
