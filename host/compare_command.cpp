@@ -42,6 +42,12 @@ const char* const kCompareHeadUsage =
     "  vertex_err_px: the largest distance between a vertex projected by the core and by the reference\n"
     "  eye, and with --grid worst_eye's positions: arrays [x, y, z]\n"
     "  rgb lighting: the level figures take each pixel's worst channel; channels: R, G, B each alone\n"
+    "  a body with a surface (materials, vertex colours, textures): three channels, and surface, fields\n"
+    "    (the core's RGB565 pixels against the reference's unrounded fields, in steps of each field,\n"
+    "    over the pixels the *_shading figures are over: pixels, max_step, mean_step, within_1),\n"
+    "    textured_fields (the same where both sample points fall in the same texel) and, textured,\n"
+    "    texels (pixels showing the same textured face; other_ratio: their share whose sample point\n"
+    "    falls in another texel than the reference's, far_ratio: more than one texel step away)\n"
     "Scene options, as for fxr render:\n";
 
 namespace {
@@ -93,7 +99,7 @@ std::optional<std::string> render_levels(const LoadedBody& body, const RenderOpt
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
     frame.width = options.width;
     frame.height = options.height;
-    frame.channels = options.scene.lighting.rgb ? kChannels : 1;
+    frame.channels = three_channels(body, options) ? kChannels : 1;
     frame.levels.assign(pixels * static_cast<std::size_t>(frame.channels), 0);
     std::vector<std::uint16_t> depth(pixels);
     frame.faces.assign(pixels, kNoFace);
@@ -102,7 +108,7 @@ std::optional<std::string> render_levels(const LoadedBody& body, const RenderOpt
     RenderStats face_stats{};
     if (auto problem = render_into(body, options.scene, faces, face_stats)) return problem;
     // The levels last, so that `depth` is theirs for the coverage below.
-    if (options.scene.lighting.rgb) {
+    if (frame.channels == kChannels) {
         Levels888Target target{frame.levels, depth, options.width, options.height};
         target.clear();
         if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
@@ -119,6 +125,10 @@ std::optional<std::string> render_levels(const LoadedBody& body, const RenderOpt
         frame.covered[i] = (wire ? frame.levels[channels * i] != 0 : depth[i] != kDepthFar) ? 1 : 0;
     }
     return std::nullopt;
+}
+
+bool three_channels(const LoadedBody& body, const RenderOptions& options) {
+    return options.scene.lighting.rgb || (kWithTextures && has_surface(body.body()));
 }
 
 void reference_levels(const ReferenceFrame& frame, std::vector<std::uint8_t>& levels, std::vector<std::uint8_t>& covered) {
@@ -246,6 +256,157 @@ std::vector<std::uint8_t> terminator_pixels(const ReferenceFrame& frame) {
     return marked;
 }
 
+namespace {
+
+// Whether pixel i shows the same face in both, a face not left out, at a pixel not left out.
+bool same_face_shading(std::span<const std::uint32_t> core_faces, const ReferenceFrame& frame, const IllConditioned& left_out,
+                       std::size_t i) {
+    const std::uint32_t face = frame.face[i];
+    if (face == kNoFace || core_faces[i] != face) return false;
+    if (face < left_out.faces.size() && left_out.faces[face] != 0) return false;
+    return !(i < left_out.pixels.size() && left_out.pixels[i] != 0);
+}
+
+// Steps between two texel indices along an axis of `size` texels: under repeat the shorter way
+// round (the texture's last texel is next to its first).
+int texel_steps(int a, int b, int size, Wrap wrap) {
+    const int d = std::abs(a - b);
+    return wrap == Wrap::repeat ? std::min(d, size - d) : d;
+}
+
+} // namespace
+
+FieldMetrics compare_fields(std::span<const std::uint16_t> core565, std::span<const std::uint32_t> core_faces,
+                            const ReferenceFrame& frame, const IllConditioned& left_out, FieldPixels which,
+                            std::span<const std::int32_t> core_texels) {
+    FieldMetrics m;
+    const std::size_t n = frame.face.size();
+    if (core565.size() < n || core_faces.size() < n || frame.fields.size() < 3 * n || frame.texels.size() < 2 * n) return m;
+    if (!core_texels.empty() && core_texels.size() < 2 * n) return m;
+    const auto same_texel = [&](std::size_t i) {
+        return core_texels.empty() || (core_texels[2 * i] == frame.texels[2 * i] && core_texels[2 * i + 1] == frame.texels[2 * i + 1]);
+    };
+    double sum = 0;
+    std::size_t within = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!same_face_shading(core_faces, frame, left_out, i)) continue;
+        if (which == FieldPixels::textured && (frame.texels[2 * i] < 0 || !same_texel(i))) continue;
+        const std::uint16_t c = core565[i];
+        const double core[3] = {static_cast<double>(c >> 11), static_cast<double>((c >> 5) & 0x3F), static_cast<double>(c & 0x1F)};
+        bool near = true;
+        for (std::size_t k = 0; k < 3; ++k) {
+            const double step = std::abs(core[k] - static_cast<double>(frame.fields[3 * i + k]));
+            m.max_step = std::max(m.max_step, step);
+            sum += step;
+            near = near && step <= 1;
+        }
+        ++m.pixels;
+        within += near ? 1 : 0;
+    }
+    if (m.pixels > 0) {
+        m.mean_step = sum / (3.0 * static_cast<double>(m.pixels));
+        m.within_1 = static_cast<double>(within) / static_cast<double>(m.pixels);
+    }
+    return m;
+}
+
+namespace {
+
+// Textures of the body's sizes and wraps whose texels are their own indices (x + y W), sampled
+// nearest; false where one has more than 65536 texels. `texels` holds what `textures` point into.
+bool index_textures(const Body& core, std::vector<std::vector<std::uint16_t>>& texels, std::vector<Texture>& textures) {
+    texels.clear();
+    textures.clear();
+    for (const Texture& texture : core.textures) {
+        const std::size_t count = static_cast<std::size_t>(texture.width) * static_cast<std::size_t>(texture.height);
+        if (count > 0x10000) return false;
+        texels.emplace_back(count);
+        for (std::size_t k = 0; k < count; ++k) texels.back()[k] = static_cast<std::uint16_t>(k);
+        textures.push_back({texels.back(), texture.width, texture.height, Sampling::nearest, texture.wrap});
+    }
+    return true;
+}
+
+// The scene lit by the ambient term of level 255 alone: on a white material every pixel's level is
+// 255, whose modulation (256) keeps the texel as it is, in every mode. (Not TextureUse::unlit:
+// its Phong path reads the normals' attributes as texture coordinates, accuracy_textures_test.cpp's
+// TexturedAccuracyKnownIssue.)
+Scene texel_scene(const Scene& given) {
+    Scene scene = given;
+    scene.texturing.use = TextureUse::lit;
+    scene.lighting = Lighting{};
+    scene.lighting.ambient_level = same_level(255);
+    scene.lighting.ambient_k = same_k(Q15{kOneQ15});
+    scene.lighting.light_count = 0;
+    return scene;
+}
+
+} // namespace
+
+std::optional<std::string> core_texels(const LoadedBody& body, const RenderOptions& options,
+                                       std::span<const std::uint32_t> faces, std::vector<std::int32_t>& texels,
+                                       bool& measured) {
+    measured = false;
+    texels.clear();
+    const Body& core = body.body();
+    if (core.textures.empty() || core.uvs.empty() || options.scene.texturing.use == TextureUse::off) return std::nullopt;
+    std::vector<std::vector<std::uint16_t>> indices;
+    std::vector<Texture> textures;
+    if (!index_textures(core, indices, textures)) return std::nullopt;
+    // The same faces, every material white with its texture, no vertex colours.
+    std::vector<Material> white;
+    for (const Material& m : core.materials) {
+        Material w = kDefaultMaterial;
+        w.texture = m.texture;
+        white.push_back(w);
+    }
+    Body index_body = core;
+    index_body.colors = {};
+    index_body.materials = white;
+    index_body.textures = textures;
+    const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
+    std::vector<std::uint16_t> index(pixels), depth(pixels);
+    Rgb565Target target{index, depth, options.width, options.height};
+    target.clear();
+    RenderStats stats{};
+    if (auto problem = render_into(index_body, texel_scene(options.scene), target, stats)) return problem;
+    // Each textured pixel's index, by the width of its face's texture.
+    texels.assign(2 * pixels, -1);
+    for (std::size_t i = 0; i < pixels && i < faces.size(); ++i) {
+        const std::uint32_t face = faces[i];
+        if (depth[i] == kDepthFar || face >= core.triangles.size() || core.materials.empty()) continue;
+        const Material& m = core.materials[core.face_materials.empty() ? 0 : core.face_materials[face]];
+        if (m.texture == kNoTexture || m.texture >= core.textures.size()) continue;
+        const Texture& texture = core.textures[m.texture];
+        if (index[i] >= texture.width * texture.height) return "the core's texel index " + std::to_string(index[i]) + " is beyond its texture";
+        texels[2 * i] = index[i] % texture.width;
+        texels[2 * i + 1] = index[i] / texture.width;
+    }
+    measured = true;
+    return std::nullopt;
+}
+
+TexelMetrics compare_texels(std::span<const std::int32_t> core_texels, std::span<const std::uint32_t> core_faces,
+                            const ReferenceFrame& frame, const ReferenceBody& reference, std::span<const std::uint8_t> thin) {
+    TexelMetrics m;
+    const std::size_t n = frame.face.size();
+    if (core_texels.size() < 2 * n || core_faces.size() < n || frame.texels.size() < 2 * n) return m;
+    const IllConditioned thin_faces_only{thin, {}};
+    for (std::size_t i = 0; i < n; ++i) {
+        if (!same_face_shading(core_faces, frame, thin_faces_only, i)) continue;
+        const std::int32_t rx = frame.texels[2 * i], ry = frame.texels[2 * i + 1];
+        const std::int32_t cx = core_texels[2 * i], cy = core_texels[2 * i + 1];
+        const std::uint32_t face = frame.face[i];
+        if (rx < 0 || cx < 0 || face >= frame.face_textures.size() || frame.face_textures[face] < 0) continue;
+        const ReferenceTexture& texture = reference.textures[static_cast<std::size_t>(frame.face_textures[face])];
+        const int dx = texel_steps(cx, rx, texture.width, texture.wrap), dy = texel_steps(cy, ry, texture.height, texture.wrap);
+        ++m.pixels;
+        m.other += dx > 0 || dy > 0 ? 1 : 0;
+        m.far += dx > 1 || dy > 1 ? 1 : 0;
+    }
+    return m;
+}
+
 ImageMetrics compare_images(std::span<const std::uint16_t> core565, std::span<const std::uint16_t> ref565,
                             std::span<const std::uint8_t> ref888) {
     ImageMetrics m;
@@ -369,6 +530,14 @@ std::optional<std::string> compare_scene(const LoadedBody& body, const Reference
     result.image = compare_images(frame.pixels, ref.rgb565, ref.rgb888);
     result.vertex_err_px = vertex_error_px(body, options.scene, options.width, options.height, ref,
                                            result.vertices_compared, result.vertex_drawable_mismatch);
+    result.surface = ref.surface && options.scene.mode != ShadeMode::wire;
+    if (result.surface) {
+        result.fields = compare_fields(frame.pixels, levels.faces, ref, left_out, FieldPixels::all);
+        std::vector<std::int32_t> texels;
+        if (auto problem = core_texels(body, options, levels.faces, texels, result.texels_measured)) return problem;
+        if (result.texels_measured) result.texels = compare_texels(texels, levels.faces, ref, reference, thin);
+        result.textured_fields = compare_fields(frame.pixels, levels.faces, ref, left_out, FieldPixels::textured, texels);
+    }
     if (diff == nullptr) return std::nullopt;
     const std::vector<std::uint8_t> heat = diff_image(levels.levels, levels.covered, ref_levels, ref_covered, channels);
     if (!panels) {
@@ -505,6 +674,26 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
             worst.within_1_shading = std::min(worst.within_1_shading, m.within_1_shading);
             worst.mean_abs_err_shading = std::max(worst.mean_abs_err_shading, m.mean_abs_err_shading);
         }
+        if (r.surface) {
+            summary.surface = true;
+            const auto worst_fields = [&](const FieldMetrics& m, CompareSummary::Fields& worst) {
+                worst.pixels = first ? m.pixels : std::min(worst.pixels, m.pixels);
+                most(m.max_step, worst.max_step, worst.max_step_eye);
+                most(m.mean_step, worst.mean_step, worst.mean_step_eye);
+                least(m.within_1, worst.within_1, worst.within_1_eye);
+            };
+            worst_fields(r.fields, summary.fields);
+            worst_fields(r.textured_fields, summary.textured_fields);
+            summary.texels_measured = (first || summary.texels_measured) && r.texels_measured;
+            if (r.texels_measured) {
+                const auto share = [&](std::size_t count) {
+                    return static_cast<double>(count) / static_cast<double>(std::max<std::size_t>(r.texels.pixels, 1));
+                };
+                summary.texel_pixels = first ? r.texels.pixels : std::min(summary.texel_pixels, r.texels.pixels);
+                most(share(r.texels.other), summary.texel_other_ratio, summary.texel_other_eye);
+                most(share(r.texels.far), summary.texel_far_ratio, summary.texel_far_eye);
+            }
+        }
         if (first || r.levels.bad_pixels > summary.bad_pixels) {
             summary.bad_pixels = r.levels.bad_pixels;
             at.bad_pixels = eye;
@@ -587,6 +776,19 @@ std::string summary_json(const std::string& model, const CompareOptions& options
                                 {"mean_abs_err_shading", figure(m.mean_abs_err_shading)}});
         }
     }
+    if (s.surface) {
+        j["surface"] = true;
+        const auto fields = [](const CompareSummary::Fields& f) {
+            return Json{{"pixels", f.pixels}, {"max_step", figure(f.max_step)}, {"mean_step", figure(f.mean_step)},
+                        {"within_1", figure(f.within_1)}};
+        };
+        j["fields"] = fields(s.fields);
+        j["textured_fields"] = fields(s.textured_fields);
+        if (s.texels_measured) {
+            j["texels"] = {{"pixels", s.texel_pixels}, {"other_ratio", figure(s.texel_other_ratio)},
+                           {"far_ratio", figure(s.texel_far_ratio)}};
+        }
+    }
     if (options.grid > 0) {
         const CompareSummary::Eyes& e = s.worst_eye;
         Json& eyes = j["worst_eye"];
@@ -607,6 +809,18 @@ std::string summary_json(const std::string& model, const CompareOptions& options
         eyes["psnr_levels_db"] = eye_array(e.psnr_levels_db);
         eyes["psnr_rgb565_db"] = eye_array(e.psnr_rgb565_db);
         eyes["vertex_err_px"] = eye_array(e.vertex_err_px);
+        if (s.surface) {
+            eyes["fields_max_step"] = eye_array(s.fields.max_step_eye);
+            eyes["fields_mean_step"] = eye_array(s.fields.mean_step_eye);
+            eyes["fields_within_1"] = eye_array(s.fields.within_1_eye);
+            eyes["textured_fields_max_step"] = eye_array(s.textured_fields.max_step_eye);
+            eyes["textured_fields_mean_step"] = eye_array(s.textured_fields.mean_step_eye);
+            eyes["textured_fields_within_1"] = eye_array(s.textured_fields.within_1_eye);
+            if (s.texels_measured) {
+                eyes["texels_other_ratio"] = eye_array(s.texel_other_eye);
+                eyes["texels_far_ratio"] = eye_array(s.texel_far_eye);
+            }
+        }
     }
     return dump_json(j);
 }

@@ -9,9 +9,17 @@
 // A reference pixel is covered when its intensity is not NaN, in every mode.
 //
 // Channels. A one-channel scene compares the core's levels with the reference's intensities. A scene
-// with rgb lighting compares R, G and B: the core renders into a Levels888Target, the reference gives
-// its per-channel values; a pixel's error is the largest of its three channels' errors, and each
-// channel is also measured alone.
+// with rgb lighting, or a body with a surface (materials, vertex colours, textures: the colour of a
+// pixel comes from them), compares R, G and B: the core renders into a Levels888Target, the
+// reference gives its per-channel values; a pixel's error is the largest of its three channels'
+// errors, and each channel is also measured alone. A textured pixel's levels are its RGB565
+// colour's (the core's expanded by expand_rgb565, the reference's unrounded sample by the same map),
+// so the core's rounding to 5 and 6 bits shows in them (up to 4 levels of red and blue).
+//
+// Surfaces. A body with a surface is also measured in RGB565 fields, the format the core writes: its
+// RGB565 frame against the reference's unrounded fields (ReferenceFrame::fields), in steps of each
+// field; and, where it is textured, by the texel each renderer's sample point falls in (the core's
+// found by rendering the body with textures whose texels hold their own indices, unlit).
 #pragma once
 
 #include <array>
@@ -47,6 +55,9 @@ struct LevelFrame {
 // Renders the scene of `options` (size and scene; colours play no part) of `body` into `frame`.
 // Returns an error message ("cannot render: ..."), or nothing on success.
 std::optional<std::string> render_levels(const LoadedBody& body, const RenderOptions& options, LevelFrame& frame);
+
+// Whether `body` is lit on three channels under `options`: rgb lighting, or a surface (has_surface).
+bool three_channels(const LoadedBody& body, const RenderOptions& options);
 
 // The reference's intensities rounded to the nearest level (as its rgb565 image does), and its
 // coverage: one level a pixel, or three (R, G, B) when frame.rgb.
@@ -127,6 +138,47 @@ std::vector<std::uint8_t> terminator_pixels(const ReferenceFrame& frame);
 // enter it. Nothing when no pixel is covered by both or the MSE is 0; the JSON prints null.
 std::optional<double> levels_psnr_db(const LevelView& core, const ReferenceFrame& frame);
 
+// ---- a surface's colours: RGB565 fields and texels ------------------------------------------------
+
+// The core's RGB565 pixels against the reference's unrounded fields, in steps of each field (red and
+// blue 1/31 of their range, green 1/63), over the pixels the *_shading level figures are over (the
+// same face in both; thin faces and pixels lit at a terminator left out), or over those of them the
+// reference textures whose sample points fall in the same texel in both (`core_texels`, as
+// core_texels gives them; empty: every textured one): there the error is the lighting's, the
+// modulation's and, bilinear, the weights', not a texel taken for its neighbour. The core rounds to
+// whole fields: half a step is the least its error can be.
+struct FieldMetrics {
+    std::size_t pixels = 0;  // compared
+    double max_step = 0;     // the largest field error
+    double mean_step = 0;    // over pixels and fields
+    double within_1 = 1;     // share of the pixels whose three fields are each within one step; 1 when none
+};
+enum class FieldPixels { all, textured };
+FieldMetrics compare_fields(std::span<const std::uint16_t> core565, std::span<const std::uint32_t> core_faces,
+                            const ReferenceFrame& frame, const IllConditioned& left_out, FieldPixels which,
+                            std::span<const std::int32_t> core_texels = {});
+
+// The texel the core's sample point falls in at each pixel, found by rendering `body` unlit, white
+// and with nearest sampling, each texture's texels replaced by their own indices (x + y W: a texture
+// of at most 65536 texels), in the scene of `options` otherwise (the same faces, texture coordinates
+// and mapping): x, y, 2 a pixel, -1 where the core draws no textured face. `faces`: the faces the
+// core shows (LevelFrame::faces), whose textures decode the indices. `measured` false (and `texels`
+// empty) without textures, or where one is larger; an error message where the render fails.
+std::optional<std::string> core_texels(const LoadedBody& body, const RenderOptions& options,
+                                       std::span<const std::uint32_t> faces, std::vector<std::int32_t>& texels,
+                                       bool& measured);
+
+// The texels of the pixels that show the same textured face in both (thin faces left out): how many
+// differ, and how many lie more than one texel step away on either axis (one step: across the
+// texture's edge under repeat).
+struct TexelMetrics {
+    std::size_t pixels = 0;  // compared
+    std::size_t other = 0;   // another texel
+    std::size_t far = 0;     // more than one step away
+};
+TexelMetrics compare_texels(std::span<const std::int32_t> core_texels, std::span<const std::uint32_t> core_faces,
+                            const ReferenceFrame& frame, const ReferenceBody& reference, std::span<const std::uint8_t> thin);
+
 struct ImageMetrics {
     // Over ALL pixels of the frame (background included): the fraction whose R5, G6 and B5 fields
     // (core RGB565 against the reference's rgb565) are each equal or one step apart.
@@ -167,6 +219,12 @@ struct CompareResult {
     double vertex_err_px = 0;
     std::size_t vertices_compared = 0;
     std::size_t vertex_drawable_mismatch = 0;
+    // A body with a surface (else the defaults): its fields, all and textured, and its texels (where
+    // textured and measured: texels_measured).
+    bool surface = false;
+    FieldMetrics fields, textured_fields;
+    bool texels_measured = false;
+    TexelMetrics texels;
 };
 
 // Renders the scene of `options` with the core (render_frame and render_levels) and the reference,
@@ -233,6 +291,18 @@ struct CompareSummary {
         double mean_abs_err_shading = 0;
     };
     std::array<Channel, kChannels> channel{};
+    // A body with a surface: the fields' figures (the largest errors, the least within_1) and, where
+    // textured, the texels' shares of the compared pixels (the most), each with its eye.
+    bool surface = false;
+    struct Fields {
+        std::size_t pixels = 0;  // the fewest
+        double max_step = 0, mean_step = 0, within_1 = 1;
+        Vec3q16 max_step_eye{}, mean_step_eye{}, within_1_eye{};
+    } fields, textured_fields;
+    bool texels_measured = false;  // at every position
+    std::size_t texel_pixels = 0;  // the fewest
+    double texel_other_ratio = 0, texel_far_ratio = 0;
+    Vec3q16 texel_other_eye{}, texel_far_eye{};
 };
 
 // Runs compare_scene over the positions; `diff` gets the heat map of the position with the most

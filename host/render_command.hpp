@@ -48,13 +48,17 @@ struct Frame {
 // Renders `body` into `target` (cleared by the caller) with per-frame scratch of its own. Returns
 // an error message, or nothing on success.
 template <typename Target>
-std::optional<std::string> render_into(const LoadedBody& body, const Scene& scene, Target& target, RenderStats& stats) {
-    std::vector<ScreenVertex> screen(body.vertex_count());
-    std::vector<std::uint16_t> intensities(intensity_entries(body.body(), scene));
-    std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.body().triangles.size()));
-    const Status status = render(body.body(), scene, {screen, intensities, drawn_faces}, target, stats);
+std::optional<std::string> render_into(const Body& body, const Scene& scene, Target& target, RenderStats& stats) {
+    std::vector<ScreenVertex> screen(body.positions.size());
+    std::vector<std::uint16_t> intensities(intensity_entries(body, scene));
+    std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.triangles.size()));
+    const Status status = render(body, scene, {screen, intensities, drawn_faces}, target, stats);
     if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
     return std::nullopt;
+}
+template <typename Target>
+std::optional<std::string> render_into(const LoadedBody& body, const Scene& scene, Target& target, RenderStats& stats) {
+    return render_into(body.body(), scene, target, stats);
 }
 
 // Renders the scene of `options` (size, colours, scene) of `body` into `frame`. Returns an error

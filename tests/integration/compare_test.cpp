@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <algorithm>
+
 #include "compare_command.hpp"
 #include "file_io.hpp"
 #include "json.hpp"
@@ -568,6 +570,150 @@ TEST(CompareModels, SwappedChannelsAreFarOff) {
     EXPECT_GT(compare_levels(240, 240, core_view, reference_view, {}, 0).max_abs_err_same_face, 50);
     EXPECT_LE(compare_levels(240, 240, core_view, reference_view, {}, 1).max_abs_err_same_face, 1);
     EXPECT_GT(compare_levels(240, 240, core_view, reference_view, {}, 2).max_abs_err_same_face, 50);
+}
+
+// ---- a surface's figures: RGB565 fields and texels ----
+
+// A 3x1 reference frame of faces 0, 0, 1 (face 1 untextured), its fields and texels as given.
+ReferenceFrame surface_frame(const std::vector<float>& fields, const std::vector<std::int32_t>& texels) {
+    ReferenceFrame frame;
+    frame.width = 3;
+    frame.height = 1;
+    frame.surface = frame.rgb = true;
+    frame.face = {0, 0, 1};
+    frame.fields = fields;
+    frame.texels = texels;
+    frame.face_textures = {0, -1};
+    return frame;
+}
+
+TEST(CompareSurface, FieldsInStepsOfEachField) {
+    // Pixel 0: the reference (10.5, 20, 3.25) against the core's (10, 21, 3): 0.5, 1, 0.25 steps.
+    // Pixel 1: (0, 62.5, 31) against (2, 63, 31): 2 steps of red. Pixel 2 (untextured): exact.
+    const ReferenceFrame frame = surface_frame({10.5f, 20, 3.25f, 0, 62.5f, 31, 4, 8, 12}, {5, 6, 7, 6, -1, -1});
+    const std::vector<std::uint16_t> core{(10 << 11) | (21 << 5) | 3, (2 << 11) | (63 << 5) | 31, (4 << 11) | (8 << 5) | 12};
+    const std::vector<std::uint32_t> faces{0, 0, 1};
+    const FieldMetrics all = compare_fields(core, faces, frame, {}, FieldPixels::all);
+    EXPECT_EQ(all.pixels, 3u);
+    EXPECT_DOUBLE_EQ(all.max_step, 2);
+    EXPECT_DOUBLE_EQ(all.mean_step, (0.5 + 1 + 0.25 + 2 + 0.5) / 9);
+    EXPECT_DOUBLE_EQ(all.within_1, 2.0 / 3);
+    const FieldMetrics textured = compare_fields(core, faces, frame, {}, FieldPixels::textured);
+    EXPECT_EQ(textured.pixels, 2u);
+    EXPECT_DOUBLE_EQ(textured.within_1, 0.5);
+    // Where the core's sample point falls in another texel (pixel 1), the textured figures leave it out.
+    const std::vector<std::int32_t> core_texels{5, 6, 8, 6, -1, -1};
+    const FieldMetrics same_texel = compare_fields(core, faces, frame, {}, FieldPixels::textured, core_texels);
+    EXPECT_EQ(same_texel.pixels, 1u);
+    EXPECT_DOUBLE_EQ(same_texel.max_step, 1);
+    // Another face in the core, a thin face, a pixel at a terminator: left out.
+    const std::vector<std::uint32_t> other_faces{1, 0, 1};
+    EXPECT_EQ(compare_fields(core, other_faces, frame, {}, FieldPixels::all).pixels, 2u);
+    const std::vector<std::uint8_t> thin{1, 0}, terminator{0, 0, 1};
+    EXPECT_EQ(compare_fields(core, faces, frame, {thin, {}}, FieldPixels::all).pixels, 1u);
+    EXPECT_EQ(compare_fields(core, faces, frame, {{}, terminator}, FieldPixels::all).pixels, 2u);
+}
+
+TEST(CompareSurface, TexelStepsGoRoundTheEdgeUnderRepeat) {
+    ReferenceBody body;
+    body.textures = {ReferenceTexture{std::vector<std::uint16_t>(8 * 4), 8, 4, Sampling::nearest, Wrap::repeat}};
+    // Pixel 0: texel 7 against 0 (one step round the edge); pixel 1: 2 against 5 (three steps).
+    const ReferenceFrame frame = surface_frame(std::vector<float>(9, 0), {0, 1, 5, 3, -1, -1});
+    const std::vector<std::uint32_t> faces{0, 0, 1};
+    const std::vector<std::int32_t> core{7, 1, 2, 3, -1, -1};
+    TexelMetrics m = compare_texels(core, faces, frame, body, {});
+    EXPECT_EQ(m.pixels, 2u);
+    EXPECT_EQ(m.other, 2u);
+    EXPECT_EQ(m.far, 1u);
+    body.textures[0].wrap = Wrap::clamp;  // no way round: 7 steps
+    m = compare_texels(core, faces, frame, body, {});
+    EXPECT_EQ(m.far, 2u);
+    const std::vector<std::int32_t> same{0, 1, 5, 3, -1, -1};
+    m = compare_texels(same, faces, frame, body, {});
+    EXPECT_EQ(m.other, 0u);
+    const std::vector<std::uint8_t> thin{1, 0};
+    EXPECT_EQ(compare_texels(core, faces, frame, body, thin).pixels, 0u);
+}
+
+// The texels core_texels finds are those the core samples: the body rendered with its own textures
+// in the same scene (white, the ambient term of level 255 alone) shows at each textured pixel the
+// texel core_texels names. Under Phong too, where the texel coordinates follow the normals'
+// attributes.
+TEST(CompareSurface, CoreTexelsAreTheTexelsTheCoreSamples) {
+    LoadedBody core;
+    ASSERT_NO_FATAL_FAILURE(test::load_with_surface("textured/numbered_cube.obj", core));
+    for (const ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::phong}) {
+        RenderOptions options;
+        options.scene.mode = mode;
+        options.scene.lighting.ambient_level = same_level(255);
+        options.scene.lighting.ambient_k = same_k(Q15{kOneQ15});
+        options.scene.lighting.light_count = 0;
+        LevelFrame levels;
+        ASSERT_FALSE(render_levels(core, options, levels));
+        Frame frame;
+        ASSERT_FALSE(render_frame(core, options, frame));
+        std::vector<std::int32_t> texels;
+        bool measured = false;
+        ASSERT_FALSE(core_texels(core, options, levels.faces, texels, measured));
+        ASSERT_TRUE(measured);
+        const Texture& texture = core.body().textures[0];
+        std::size_t textured = 0;
+        for (std::size_t i = 0; i < frame.pixels.size(); ++i) {
+            if (texels[2 * i] < 0) continue;
+            ++textured;
+            const std::size_t texel = static_cast<std::size_t>(texels[2 * i + 1]) * static_cast<std::size_t>(texture.width) +
+                                      static_cast<std::size_t>(texels[2 * i]);
+            ASSERT_EQ(frame.pixels[i], texture.texels[texel]) << i;
+        }
+        EXPECT_EQ(textured, static_cast<std::size_t>(std::count_if(levels.faces.begin(), levels.faces.end(),
+                                                                   [](std::uint32_t f) { return f != kNoFace; })));
+    }
+}
+
+// The figures can fail: a reference whose texture is upside down (v not flipped to image rows),
+// or whose materials are swapped, is far off.
+TEST(CompareSurface, AnUpsideDownTextureOrSwappedMaterialsAreFarOff) {
+    LoadedBody core;
+    ASSERT_NO_FATAL_FAILURE(test::load_with_surface("textured/numbered_cube.obj", core));
+    ReferenceBody reference;
+    ASSERT_EQ(reference_body_of(core, reference), Status::ok);
+    ReferenceTexture& texture = reference.textures.at(0);
+    const std::size_t row = static_cast<std::size_t>(texture.width);
+    for (std::size_t y = 0; y < static_cast<std::size_t>(texture.height) / 2; ++y) {
+        std::swap_ranges(texture.texels.begin() + static_cast<long>(y * row), texture.texels.begin() + static_cast<long>((y + 1) * row),
+                         texture.texels.end() - static_cast<long>((y + 1) * row));
+    }
+    CompareOptions options;
+    CompareSummary s;
+    ASSERT_FALSE(run_comparison(core, reference, options, s));
+    EXPECT_LT(s.textured_fields.within_1, 0.7);  // the texel indices agree; the colours do not
+    LoadedBody materials;
+    ASSERT_NO_FATAL_FAILURE(test::load_with_surface("textured/three_materials.obj", materials));
+    ASSERT_EQ(reference_body_of(materials, reference), Status::ok);
+    ASSERT_GE(reference.materials.size(), 2u);
+    std::swap(reference.materials[0], reference.materials[1]);
+    ASSERT_FALSE(run_comparison(materials, reference, options, s));
+    EXPECT_LT(s.fields.within_1, 0.8);
+    EXPECT_GT(s.max_abs_err_shading, 50);
+}
+
+TEST(CompareSurface, JsonHasTheSurfaceFiguresOfASurfaceOnly) {
+    const std::string cube = test::model_path("textured/numbered_cube.obj");
+    for (const bool textured : {true, false}) {
+        std::ostringstream out, err;
+        const std::vector<std::string> args{textured ? cube : test::model_path("fer/kocka.obj"), "--size", "64x64", "--grid", "2"};
+        const auto argv = views(args);
+        ASSERT_EQ(run_compare(argv, out, err), 0) << err.str();
+        const Json json = Json::parse(out.str());
+        EXPECT_EQ(json.contains("surface"), textured);
+        EXPECT_EQ(json.contains("fields"), textured);
+        EXPECT_EQ(json.contains("texels"), textured);
+        EXPECT_EQ(json["worst_eye"].contains("texels_far_ratio"), textured);
+        if (!textured) continue;
+        EXPECT_GT(json["fields"]["pixels"].get<int>(), 100);
+        EXPECT_LE(json["textured_fields"]["max_step"].get<double>(), 1.0);
+        EXPECT_EQ(json["texels"]["far_ratio"].get<double>(), 0.0);
+    }
 }
 
 } // namespace
