@@ -91,6 +91,7 @@ add_executable(fxr_tests
     integration/image_io_test.cpp
     integration/compare_test.cpp
     integration/accuracy_test.cpp
+    integration/accuracy_textures_test.cpp
     integration/lighting_accuracy_test.cpp
     integration/random_scenes_test.cpp
     integration/clip_test.cpp
