@@ -86,6 +86,7 @@ add_executable(fxr_tests
     unit/public_api_test.cpp
     unit/gray4_target_test.cpp
     unit/reference_test.cpp
+    unit/reference_surface_test.cpp
     integration/cull_test.cpp
     integration/winding_test.cpp
     integration/golden_test.cpp
@@ -93,6 +94,7 @@ add_executable(fxr_tests
     integration/image_io_test.cpp
     integration/compare_test.cpp
     integration/accuracy_test.cpp
+    integration/accuracy_textures_test.cpp
     integration/lighting_accuracy_test.cpp
     integration/random_scenes_test.cpp
     integration/clip_test.cpp
