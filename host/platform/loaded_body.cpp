@@ -197,12 +197,7 @@ bool LoadedBody::load(std::string_view text, const std::string& source, std::str
     if (!load_textures(source, textures, error)) return false;
     note_unused(options, textures);
     options_ = options;
-    const CornerReport& c = report_.corners;
-    // prepare_body splits where there are texture coordinates (uvs), file normals, smoothing groups,
-    // a crease or material libraries (whether or not a material resolved).
-    const bool split = options.surface && (has_surface(body_) || c.smoothing_groups || c.normals_used ||
-                                           options.crease.has_value() || !library_views_.empty());
-    split_text_ = split ? std::string(text) : std::string();
+    split_text_ = report_.corners.split ? std::string(text) : std::string();
     return true;
 }
 

@@ -212,6 +212,9 @@ struct CornerReport {
     std::uint32_t corners_without_normal = 0;  // Normals::file: corners that name no vn (computed there)
     std::uint32_t vertices_before = 0;   // positions after welding
     std::uint32_t vertices_after = 0;    // the body's vertices: the positions split by their corners
+    bool split = false;                  // the body's vertices were made from the corners (texture
+                                         // coordinates, file normals, smoothing groups, a crease or
+                                         // materials): their order is not the file's
 };
 
 // What OBJ text holds that the body does not use.

@@ -393,6 +393,7 @@ BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::s
     }
     report.corners.vertices_before = static_cast<std::uint32_t>(vertices);
     report.corners.vertices_after = static_cast<std::uint32_t>(body_vertices);
+    report.corners.split = split;
     const std::span<const Vec3q16> positions = l.positions.first(body_vertices);
     const std::span<const Material> materials = body.materials;
     body = {positions, faces, l.face_normals.first(triangles), l.vertex_normals.first(body_vertices),

@@ -8,9 +8,9 @@
 // same face in both. docs/accuracy.md ("Surfaces") has the measured figures beside these bounds.
 //
 // What the bounds hold, textured: no pixel's sample point more than one texel step from the
-// reference's (it does fall in the neighbouring texel at up to a fifth of the pixels of large
-// faces: the core steps its texel coordinates across a face in 1/256 texel per pixel, an error
-// growing with the pixel's distance from where the face's planes start, see the bounds below);
+// reference's (it falls in the neighbouring texel at a few per mille of the pixels, where the exact
+// point lies within the division's and the planes' error of a texel's edge; at up to 7 % of them
+// on a checkerboard seen at a grazing angle, whose far texels are a fraction of a pixel);
 // where both take the same texel, nearest sampling within 0.75 of a field step (the core rounds
 // once, to half a step), bilinear within a step at a share of pixels and a largest error that the
 // same coordinate error times the texture's contrast allows. Materials and vertex colours: the
@@ -71,17 +71,16 @@ struct TexturedBody {
 // The bounds: the worst of the case's eyes, over the modes and mappings, measured (fxr compare
 // --grid 4, docs/accuracy.md) with a margin.
 const TexturedBody kTexturedBodies[] = {
-    // Measured: other 0.299 (from below, the faces nearest the eye span 150 pixels), bilinear
-    // within_1 0.917, max_step 6.6.
-    {"numbered_cube", "textured/numbered_cube.obj", {}, {}, 0.33, 0.90, 8},
+    // Measured: other 0.0035, bilinear within_1 0.993, max_step 1.75.
+    {"numbered_cube", "textured/numbered_cube.obj", {}, {}, 0.005, 0.98, 2.5},
     // Seen at a grazing angle from three sides: the texture repeats 4 x 4 times over two triangles.
-    // Measured: other 0.293, bilinear within_1 0.754, max_step 18.3 (a texel of the checker is a
-    // fraction of a pixel along the view: a bilinear sample there is all edge).
-    {"checker_plane_grazing", "textured/checker_plane.obj", {}, {q16(0, 0.25, 2.5), q16(2.4, 0.3, 0.6), q16(-1.8, 0.2, -1.8)}, 0.33, 0.72, 21},
-    // Measured: other 0.064, bilinear within_1 0.941, max_step 5.9.
-    {"uv_sphere", "textured/uv_sphere.obj", {}, {}, 0.08, 0.92, 7},
-    // Small faces (5,856): measured other 0.019, bilinear within_1 0.965, max_step 2.4.
-    {"spot", "textured/spot.obj", std::string("textured/spot_grid.png"), {}, 0.025, 0.95, 3},
+    // Measured: other 0.0705, bilinear within_1 0.913, max_step 2.45 (a texel of the checker is a
+    // fraction of a pixel along the view: a sample there is all edge).
+    {"checker_plane_grazing", "textured/checker_plane.obj", {}, {q16(0, 0.25, 2.5), q16(2.4, 0.3, 0.6), q16(-1.8, 0.2, -1.8)}, 0.085, 0.89, 3.5},
+    // Measured: other 0.0035, bilinear within_1 0.984, max_step 2.23.
+    {"uv_sphere", "textured/uv_sphere.obj", {}, {}, 0.005, 0.97, 3},
+    // Small faces (5,856): measured other 0.0018, bilinear within_1 0.983, max_step 2.04.
+    {"spot", "textured/spot.obj", std::string("textured/spot_grid.png"), {}, 0.003, 0.97, 3},
 };
 
 void PrintTo(const TexturedBody& body, std::ostream* os) { *os << body.name; }
@@ -248,11 +247,10 @@ INSTANTIATE_TEST_SUITE_P(Materials, MaterialAccuracy,
                              return std::get<0>(c).name + "_" + mode_name(std::get<1>(c)) + "_" + std::get<2>(c).name;
                          });
 
-// Phong with TextureUse::unlit on a white textured material draws the texel (frame_faces.hpp's plain
-// texels), but its shader reads the face's first three attributes, Phong's normal, as s q, t q and
-// q (frame_draw.hpp: UnlitLevels after phong_attributes): the texture is noise. Disabled until the
-// core is mended; the bound is nearest sampling's above.
-TEST(TexturedAccuracyKnownIssue, DISABLED_PhongUnlitDrawsTheTexels) {
+// Phong with TextureUse::unlit on a white textured material draws the texel itself (frame_faces.hpp's
+// plain texels: the corners carry the texels alone; before, the shader read Phong's normal as
+// s q, t q and q and the texture was noise). The bound is nearest sampling's above.
+TEST(TexturedAccuracy, PhongUnlitDrawsTheTexels) {
     LoadedBody core;
     ASSERT_NO_FATAL_FAILURE(test::load_with_surface("textured/numbered_cube.obj", core));
     ReferenceBody reference;
@@ -263,7 +261,7 @@ TEST(TexturedAccuracyKnownIssue, DISABLED_PhongUnlitDrawsTheTexels) {
     CompareSummary s;
     ASSERT_FALSE(run_comparison(core, reference, options, s));
     EXPECT_LE(s.textured_fields.max_step, 0.75);
-    EXPECT_GE(s.fields.within_1, 0.95);  // measured 0.13 today
+    EXPECT_GE(s.fields.within_1, 0.95);  // measured 0.13 before the mend
 }
 
 } // namespace
