@@ -153,6 +153,7 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
         return 1;
     }
     host::print_notes(err, "fxr-panel", source, body);
+    host::fit_scene_to_body(scene, body.body());
     // The transport: the emulated module the settings describe, or the board's spidev and lines.
     std::unique_ptr<PanelEmulator> emulator;
     std::unique_ptr<SpidevTransport> spidev;

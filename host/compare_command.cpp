@@ -842,6 +842,7 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         return 1;
     }
     print_notes(err, "fxr compare", source, body);
+    fit_scene_to_body(options.render, body.body());
     // The reference renders the very triangles the core does, after the winding policy.
     if (const Status status = reference_body_of(body, reference); status != Status::ok) {
         err << "fxr compare: " << source << ": " << status_text(status) << "\n";

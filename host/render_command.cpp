@@ -441,6 +441,7 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
         return 1;
     }
     print_notes(err, "fxr render", source, body);
+    fit_scene_to_body(options, body.body());
     if (options.turntable > 0) {
         return run_turntable(options, [&body](const RenderOptions& turned, Frame& frame) {
             return render_frame(body, turned, frame);

@@ -291,6 +291,13 @@ void finish_scene_options(SceneOptions& options) {
     }
 }
 
+void fit_scene_to_body(SceneOptions& options, const Body& body) {
+    Lighting& l = options.scene.lighting;
+    if (!l.rgb || !kWithTextures || !has_surface(body)) return;
+    l.ambient_k = same_k(options.given.ambient_k);
+    l.diffuse_k = same_k(options.given.diffuse_k);
+}
+
 std::optional<std::string> parse_scene_options(std::span<const std::string_view> args, SceneOptions& options) {
     std::vector<Argument> arguments;
     if (auto problem = read_arguments(args, {kSizeOptions, kSceneOptions}, arguments)) return problem;

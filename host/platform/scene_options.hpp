@@ -72,6 +72,10 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
 // scene's, colours make it RGB, the surface colour tints ka and kd under RGB).
 void finish_scene_options(SceneOptions& options);
 
+// After the body is loaded: a body with a surface (materials, vertex colours) takes its colours from
+// them, not from --color, so under RGB lighting its ka and kd are the scene's untinted ones.
+void fit_scene_to_body(SceneOptions& options, const Body& body);
+
 // Parses `args` as size and scene options only. Returns an error message, or nothing on success.
 std::optional<std::string> parse_scene_options(std::span<const std::string_view> args, SceneOptions& options);
 

@@ -157,6 +157,7 @@ int run_view(std::span<const std::string_view> args, std::ostream& out, std::ost
         return 1;
     }
     print_notes(err, "fxr view", source, body);
+    fit_scene_to_body(state.options, body.body());
     std::unique_ptr<FrameWindow> window;
     if (auto problem = FrameWindow::open("fxr view", state.options.width, state.options.height, zoom, window)) {
         err << "fxr view: " << *problem << "\n";

@@ -107,6 +107,7 @@ inline std::optional<std::string> load_case(const GoldenCase& c, const std::stri
     std::string text, error;
     const std::string path = models_dir + "/" + c.model;
     if (!host::read_file(path, text, error) || !body.load(text, path, error, options.body, options.textures)) return error;
+    host::fit_scene_to_body(options, body.body());
     return std::nullopt;
 }
 

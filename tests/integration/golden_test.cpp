@@ -65,6 +65,7 @@ TEST_P(Golden, IsWhatFxrRenderDraws) {
     if (options.textures.texture) options.textures.texture = test::model_path(*options.textures.texture);
     host::LoadedBody body;
     test::load_body(GetParam().model, body, options.body, options.textures);
+    host::fit_scene_to_body(options, body.body());
     host::Frame cli;
     ASSERT_FALSE(host::render_frame(body, options, cli));
     test::CaseFrame frame;
