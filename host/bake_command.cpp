@@ -32,6 +32,8 @@ constexpr OptionSpec kBakeOptions[] = {
     {"--wrap", "HOW", "as fxr render: repeat | clamp (default the MTL's -clamp, else repeat)"},
     {"--texture-size", "N", "resample each texture to at most N texels a side (1-4096; the aspect\n"
                             "kept, a box filter): smaller flash, another frame"},
+    {"--edges", "on|off", "on: Body::neighbours, 12 bytes a triangle, so that the wireframe draws an\n"
+                          "edge two faces share once (default); off: none, for a program without wire"},
 };
 
 } // namespace
@@ -40,6 +42,7 @@ std::string bake_usage() {
     return "usage: fxr bake [MODEL.obj] -o BODY.hpp [--name IDENT] [--winding repair|trust] [--open two-sided|one-sided] [--weld|--no-weld]\n"
            "                [--normals computed|file] [--crease DEG] [--textures on|off] [--texture FILE]\n"
            "                [--sampling nearest|bilinear] [--wrap repeat|clamp] [--texture-size N]\n"
+           "                [--edges on|off]\n"
            "Writes MODEL.obj (default: the built-in cow), prepared as fxr render draws it (placed in [-1,1],\n"
            "wound, with its normals, two-sided flags and shared edges; texture coordinates, vertex colours,\n"
            "materials and textures where it has them), as a C++ header of constexpr arrays and an fxr::Body\n"
@@ -93,6 +96,9 @@ std::optional<std::string> parse_bake_options(std::span<const std::string_view> 
         } else if (a.is("--textures")) {
             if (a.value != "on" && a.value != "off") return a.bad_value() + " (on or off)";
             options.textures.load = a.value == "on";
+        } else if (a.is("--edges")) {
+            if (a.value != "on" && a.value != "off") return a.bad_value() + " (on or off)";
+            options.body.shared_edges = a.value == "on";
         } else if (a.is("--texture-size")) {
             const auto side = parse_count(a.value);
             if (!side || *side < 1 || *side > kMaxTextureSide) return a.bad_value() + " (texels a side, 1-4096)";

@@ -214,7 +214,7 @@ std::optional<std::string> render_in_bands(const LoadedBody& body, const RenderO
 std::optional<std::string> render_gray4(const LoadedBody& body, const RenderOptions& options, Frame& frame) {
     const std::size_t width = static_cast<std::size_t>(options.width), row_bytes = width / 2;
     frame.gray4.assign(row_bytes * static_cast<std::size_t>(options.height), 0);
-    const std::uint8_t background = gray4_nearest(Gray8Target::luma(options.background));
+    const std::uint8_t background = gray4_nearest(luma(options.background));
     const bool dither = options.pixels == PixelFormat::gray4_bayer;
     if (options.band_rows == 0) {
         std::vector<std::uint16_t> depth(width * static_cast<std::size_t>(options.height));

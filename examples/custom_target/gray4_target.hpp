@@ -28,7 +28,7 @@ struct Gray4Target {
         pair = i % 2 == 0 ? static_cast<std::uint8_t>((pair & 0x0F) | grey4(level) << 4)
                           : static_cast<std::uint8_t>((pair & 0xF0) | grey4(level));
     }
-    void put_color(std::size_t i, fxr::Rgb888 c) { put(i, fxr::Gray8Target::luma(c)); }
+    void put_color(std::size_t i, fxr::Rgb888 c) { put(i, fxr::luma(c)); }
     void clear() {
         for (std::uint8_t& b : bytes) b = 0;
         fxr::clear_depth(depth);

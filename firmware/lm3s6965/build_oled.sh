@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Bakes the teddy and the cube (kocka) with the host's `fxr bake` and builds the LM3S6965 program
-# with them (Release, FXR_WERROR=ON): BUILD_DIR/fxr-oled.elf, its map BUILD_DIR/fxr-oled.map, the
+# Bakes the teddy, the cube (kocka) and the textured numbered cube (dice) with the host's `fxr bake` and builds the LM3S6965 program
+# with them (Release, FXR_WERROR=ON), each without its shared edges (`--edges off`: the program draws
+# no wireframe, and the teddy's would be 38 KB of flash): BUILD_DIR/fxr-oled.elf, its map BUILD_DIR/fxr-oled.map, the
 # baked headers in BUILD_DIR/bodies/.
 # Usage: firmware/lm3s6965/build_oled.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
 # build/oled; CMAKE: the cmake to use; FXR_OLED_BAND_ROWS: rows per band, default 32). Used by the
@@ -19,9 +20,12 @@ command -v arm-none-eabi-g++ >/dev/null || {
 mkdir -p "$build/bodies"
 headers=()
 for name in teddy kocka; do
-    "$fxr" bake "$root/tests/data/models/fer/$name.obj" -o "$build/bodies/$name.h" --name "$name" >/dev/null
+    "$fxr" bake "$root/tests/data/models/fer/$name.obj" -o "$build/bodies/$name.h" --name "$name" --edges off >/dev/null
     headers+=("$build/bodies/$name.h")
 done
+# The textured cube: the numbered cube, its 192x128 texture resampled to 48x32 (3 KB of flash).
+"$fxr" bake "$root/tests/data/models/textured/numbered_cube.obj" -o "$build/bodies/dice.h" --name dice --texture-size 48 --edges off >/dev/null
+headers+=("$build/bodies/dice.h")
 header_list=$(IFS=';'; echo "${headers[*]}")
 "$cmake" -S "$root/firmware/lm3s6965" -B "$build" -G Ninja --toolchain "$root/toolchain/arm-none-eabi-cortex-m3.cmake" \
     -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DFXR_OLED_BAND_ROWS="${FXR_OLED_BAND_ROWS:-32}" -DFXR_BODY_HEADERS="$header_list" >"$build/configure.log" ||

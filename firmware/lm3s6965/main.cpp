@@ -64,7 +64,7 @@ struct BodyView {
     Q16 window_half;
     const char* half;
 };
-constexpr BodyView kView[] = {{"teddy", 1.1_q16, "1.1"}, {"kocka", 1.8_q16, "1.8"}, {nullptr, 1.5_q16, "1.5"}};
+constexpr BodyView kView[] = {{"teddy", 1.1_q16, "1.1"}, {"kocka", 1.8_q16, "1.8"}, {"dice", 1.8_q16, "1.8"}, {nullptr, 1.5_q16, "1.5"}};
 constexpr Vec3q16 kEye{0_q16, 0.6_q16, 3_q16};
 constexpr const char* kEyeOption = "--eye 0,0.6,3";
 

@@ -88,6 +88,7 @@ bool LoadedBody::load_textures(const std::string& source, const TextureOptions& 
             return false;
         }
         if (image.alpha_ignored) notes_.push_back("the transparency of texture " + path + " (drawn opaque)");
+        if (options.max_side) image = downsampled(image, *options.max_side);
         texture_paths_.push_back(path);
         texels_.push_back(std::move(image.texels));
         const Wrap wrap = options.wrap.value_or(clamp ? Wrap::clamp : Wrap::repeat);

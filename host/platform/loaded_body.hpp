@@ -22,6 +22,8 @@ struct TextureOptions {
     std::optional<Sampling> sampling{};  // every texture's, instead of nearest
     std::optional<Wrap> wrap{};          // every texture's, instead of the MTL's (-clamp on: clamp; else repeat)
     std::optional<std::string> texture{};  // a texture file for the body's vt of its own, over any material's
+    std::optional<int> max_side{};         // each texture resampled to at most this many texels a side
+                                           // (texture_image.hpp's downsampled: as fxr bake --texture-size)
     // Read the texture files into Body::textures. Off (fxr info, which checks each file itself): the
     // files are not read, Body::textures stays empty (the body is not for rendering), texture_paths()
     // names the files the materials name, and a material library that is not found is a note, not

@@ -65,6 +65,7 @@ constexpr OptionSpec kSceneOptionList[] = {
     {"--sampling", "HOW", "nearest | bilinear: every texture's sampling (default nearest)"},
     {"--wrap", "HOW", "repeat | clamp: every texture's, outside [0,1] (default the MTL's -clamp, else repeat)"},
     {"--texture", "FILE", "a PNG or PPM texture on the body's texture coordinates (vt), over its materials'"},
+    {"--texture-size", "N", "each texture resampled to at most N texels a side (1-4096), as fxr bake --texture-size"},
     {"--texture-mapping", "HOW",
      "perspective (texture coordinates by 1/z) | linear (on the screen) (default\n"
      "perspective)"},
@@ -245,6 +246,12 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
         options.textures.wrap = value == "repeat" ? Wrap::repeat : Wrap::clamp;
     } else if (arg == "--texture") {
         options.textures.texture = std::string(value);
+    } else if (arg == "--texture-size") {
+        const auto side = parse_q16(value);
+        if (!side || *side < kOneQ16 || *side > kMaxTextureSide * kOneQ16 || (*side & (kOneQ16 - 1)) != 0) {
+            return argument.bad_value() + " (N: a whole number of texels 1-" + std::to_string(kMaxTextureSide) + ")";
+        }
+        options.textures.max_side = *side >> kQ16;
     } else if (arg == "--texture-mapping") {
         if (value != "perspective" && value != "linear") return argument.bad_value() + " (perspective or linear)";
         scene.texturing.perspective = value == "perspective";

@@ -18,7 +18,7 @@ std::string size_problem(int width, int height) {
     return std::to_string(width) + "x" + std::to_string(height) + " texels: a texture has 1 to " + std::to_string(kMaxTextureSide) +
            " a side";
 }
-bool size_ok(long width, long height) { return width >= 1 && height >= 1 && width <= kMaxTextureSide && height <= kMaxTextureSide; }
+bool size_ok(std::int64_t width, std::int64_t height) { return width >= 1 && height >= 1 && width <= kMaxTextureSide && height <= kMaxTextureSide; }
 
 // libpng's simplified reader on the file's bytes, as 8-bit RGBA.
 bool decode_png(const std::string& path, const std::string& bytes, TextureImage& out, std::string& error) {

@@ -165,9 +165,9 @@ Status reference_body_of(const LoadedBody& core, ReferenceBody& body) {
 }
 
 bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
-                         const BodyOptions& options) {
+                         const BodyOptions& options, const TextureOptions& textures) {
     LoadedBody core;  // the core's own preparation: the same triangles, wound and two-sided as it draws them
-    if (!core.load(text, source, error, options)) return false;
+    if (!core.load(text, source, error, options, textures)) return false;
     const Status status = reference_body_of(core, body);
     if (status == Status::ok) return true;
     error = source + ": " + status_text(status);

@@ -16,6 +16,7 @@
 #include <fxr/status.hpp>
 #include <fxr/surface.hpp>
 
+#include "loaded_body.hpp"
 #include "reference/texture.hpp"
 
 namespace fxr::host {
@@ -38,10 +39,8 @@ struct ReferenceBody {
     std::vector<ReferenceTexture> textures;    // what Material::texture indexes
 };
 
-// Whether the body has anything beyond one colour (has_surface, body.hpp).
-inline bool has_surface(const ReferenceBody& body) {
-    return !body.uvs.empty() || !body.colors.empty() || !body.materials.empty();
-}
+// Whether the body has anything beyond one colour (has_surface, body.hpp: vertex colours or materials).
+inline bool has_surface(const ReferenceBody& body) { return !body.colors.empty() || !body.materials.empty(); }
 
 // From raw Q32.32 coordinates (each raw / 2^32 as a double). Fails with no_vertices, no_faces,
 // bad_index or zero_extent, as prepare_body does.
@@ -63,6 +62,6 @@ Status reference_body_of(const LoadedBody& core, ReferenceBody& body);
 // draws them), then reference_body_of it. On
 // failure `error` is "SOURCE:LINE: message" (or "SOURCE: message"), as LoadedBody::load writes it.
 bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
-                         const BodyOptions& options = {});
+                         const BodyOptions& options = {}, const TextureOptions& textures = {});
 
 } // namespace fxr::host

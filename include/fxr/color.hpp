@@ -14,6 +14,12 @@ struct Rgb888 {
     friend constexpr bool operator==(const Rgb888&, const Rgb888&) = default;
 };
 
+// A colour's grey: its luma, (77 R + 150 G + 29 B + 128) / 256 (BT.601's weights in 1/256; the
+// weights sum to 256, so a grey's luma is the grey itself). Channels in 0..255 (or Q1.15 values
+// to 2^15: the sum stays below 2^24).
+constexpr std::uint32_t luma_of(std::uint32_t r, std::uint32_t g, std::uint32_t b) { return (77u * r + 150u * g + 29u * b + 128u) >> 8; }
+constexpr std::uint8_t luma(Rgb888 c) { return static_cast<std::uint8_t>(luma_of(c.r, c.g, c.b)); }
+
 // Nearest 5/6/5-bit levels: round(c * 31 / 255) and round(c * 63 / 255).
 constexpr std::uint16_t pack_rgb565(Rgb888 c) {
     const auto to_bits = [](std::uint32_t v, std::uint32_t max) { return (v * max + 127) / 255; };

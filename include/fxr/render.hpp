@@ -40,8 +40,10 @@ constexpr std::size_t intensity_entries(std::size_t vertices, const Lighting& li
 // The channels `body` is lit on under `scene`: three where the lighting is RGB; for a body with a
 // surface (surface.hpp) also where vertex colours or a material's colour tint it, so that each
 // face's colour shows whatever the target's palette; one where every material is grey and textured
-// (the texel then colours the one level). A body without a surface: the scene's.
+// (the texel then colours the one level). A body without a surface: the scene's. A build without
+// RGB (FXR_WITH_RGB 0): one.
 constexpr int lit_channels(const Body& body, const Scene& scene) {
+    if (!kWithRgb) return 1;  // a build without RGB: every body on one channel (a material's colour: its luma)
     if (scene.lighting.rgb) return kChannels;
     if (!kWithTextures || !has_surface(body)) return 1;
     if (!body.colors.empty() || body.materials.empty() || scene.texturing.use == TextureUse::off) return kChannels;
@@ -88,7 +90,8 @@ struct RenderStats {
 
 // Renders `body` into `target`, which the caller has cleared (target.clear()). Filled modes test
 // and write the target's depth buffer; wire draws without it. Errors: bad_frame_size, bad_camera,
-// out_of_range (a scene value beyond its range), storage_too_small (scratch or depth buffer short),
+// out_of_range (a scene value or a material's beyond its range, a face's material past
+// Body::materials), bad_texture (a texture a drawn material names missing or unusable), storage_too_small (scratch or depth buffer short),
 // not_built (the scene asks for a feature config.hpp left out).
 template <typename Target>
 Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target, RenderStats& stats);

@@ -107,7 +107,7 @@ struct Rgb565Target {
 };
 
 // An 8-bit grey frame (monochrome and grey-scale displays): the 0-255 level itself; RGB lighting
-// as its luma, (77 R + 150 G + 29 B + 128) / 256 (BT.601's weights in 1/256).
+// as its luma (color.hpp).
 struct Gray8Target {
     std::span<std::uint8_t> levels;   // width * rows held
     std::span<std::uint16_t> depth;   // width * rows held
@@ -116,9 +116,6 @@ struct Gray8Target {
     RowRange band = kEveryRow;
     std::uint8_t background = 0;
 
-    static constexpr std::uint8_t luma(Rgb888 c) {
-        return static_cast<std::uint8_t>((77u * c.r + 150u * c.g + 29u * c.b + 128u) >> 8);
-    }
     std::size_t pixels_held() const { return levels.size() < depth.size() ? levels.size() : depth.size(); }
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth.data(), i, depth16); }
     void begin_face(std::uint32_t) {}
@@ -183,7 +180,7 @@ struct Gray4Target {
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth.data(), i, depth16); }
     void begin_face(std::uint32_t) {}
     void put(std::size_t i, std::uint8_t level) { writer().put(i, level); }
-    void put_color(std::size_t i, Rgb888 c) { writer().put(i, Gray8Target::luma(c)); }
+    void put_color(std::size_t i, Rgb888 c) { writer().put(i, luma(c)); }
     void clear() {
         const std::uint8_t pair = static_cast<std::uint8_t>((background & 0x0Fu) * 0x11u);
         for (std::uint8_t& b : bytes) b = pair;
@@ -202,7 +199,7 @@ struct Gray4Target {
             const std::size_t row = i / width, x = i - row * width, y = first_row + row;
             put_nibble(bytes, i, gray4_dithered(level, kBayer4[y % 4][x % 4]));
         }
-        void put_color(std::size_t i, Rgb888 c) { put(i, Gray8Target::luma(c)); }
+        void put_color(std::size_t i, Rgb888 c) { put(i, luma(c)); }
     };
     Writer writer() const {
         return {bytes.data(), depth.data(), static_cast<std::size_t>(width > 0 ? width : 1),

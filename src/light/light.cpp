@@ -34,6 +34,16 @@ bool one_channel_diffuse(const LightTerms& terms) {
 
 } // namespace
 
+bool material_in_range(const Material& m) {
+    const auto k = [](const ChannelK& channels) {
+        for (const Q15 v : channels) {
+            if (v.raw < 0 || v.raw > kOneQ15) return false;
+        }
+        return true;
+    };
+    return k(m.ambient_k) && k(m.diffuse_k) && k(m.specular_k) && m.shininess >= 0 && m.shininess <= kMaxShininess;
+}
+
 bool lighting_in_range(const Lighting& l) {
     const auto level = [](std::int32_t v) { return v >= 0 && v <= 255; };
     const auto k = [](Q15 v) { return v.raw >= 0 && v.raw <= kOneQ15; };
@@ -107,8 +117,18 @@ LightTerms light_terms(const Lighting& lighting, const Vec3q16& eye, const Vec3q
     return terms;
 }
 
-LightTerms material_light_terms(const LightTerms& scene, const Lighting& lighting, const Material& material, int channels,
+LightTerms material_light_terms(const LightTerms& scene, const Lighting& lighting, const Material& given, int channels,
                                 Rgb888 tint, bool unlit) {
+    // On one channel (a grey material, or a build without RGB) each colour is its luma: exact for grey.
+    Material material = given;
+    if (channels == 1) {
+        const auto to_luma = [](ChannelK& k) {  // Q1.15 in [0, 1]: the sum below 2^24
+            const auto r = static_cast<std::uint32_t>(k[0].raw), g = static_cast<std::uint32_t>(k[1].raw), b = static_cast<std::uint32_t>(k[2].raw);
+            k[0] = Q15{static_cast<std::int32_t>(luma_of(r, g, b))};
+        };
+        to_luma(material.ambient_k), to_luma(material.diffuse_k), to_luma(material.specular_k);
+        tint = {luma(tint), 0, 0};
+    }
     LightTerms terms = scene;
     terms.channels = static_cast<std::size_t>(channels);
     const std::uint8_t tints[kChannels] = {tint.r, tint.g, tint.b};

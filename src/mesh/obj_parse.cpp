@@ -163,7 +163,8 @@ struct CornerKinds {
 CornerKinds corner_kinds(std::string_view token) {
     const std::size_t slash = token.find('/');
     if (slash == std::string_view::npos) return {false, false};
-    const CornerReferences refs = scan_references(token.substr(slash));
+    token.remove_prefix(slash);  // not substr: it may throw
+    const CornerReferences refs = scan_references(token);
     return {refs.texture.ok, refs.normal.ok};
 }
 

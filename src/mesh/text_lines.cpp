@@ -21,7 +21,8 @@ std::string_view skip_blanks(std::string_view s) {
 std::string_view trim_end(std::string_view s) {
     std::size_t end = s.size();
     while (end > 0 && is_blank_at(s, end - 1)) --end;
-    return s.substr(0, end);
+    s.remove_suffix(s.size() - end);  // not substr: it may throw, and the core has no exceptions
+    return s;
 }
 
 Token next_token(std::string_view s) {

@@ -139,7 +139,7 @@ ScreenVertex project_orthographic(const View& view, const Vec3q16& v) {
     const auto screen_q8 = [&](std::int32_t c, bool& inside) {
         const std::uint32_t magnitude = abs_u32(c);
         inside = inside && product_at_most(magnitude, focal, bound);
-        if (!inside) return 0;
+        if (!inside) return std::int32_t{0};
         // |c| f < 2^45 here: Q16.16 times Q16.16 to 24.8.
         const auto q = static_cast<std::int32_t>((magnitude * focal + (std::uint64_t{1} << (2 * kQ16 - kSubpixelBits - 1))) >>
                                                  (2 * kQ16 - kSubpixelBits));

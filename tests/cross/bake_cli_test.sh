@@ -58,6 +58,10 @@ check "bake: a grey textured body is lit on one channel" grep -qxF "inline const
 run 0 bake "$textured/numbered_cube.obj" -o cube.h --texture-size 16 --sampling bilinear --wrap clamp
 check "bake --texture-size 16: 192x128 to 16x11" grep -qF "{.texels = texels_0, .width = 16, .height = 11, .sampling = Sampling::bilinear, .wrap = Wrap::clamp}," cube.h
 check "bake --texture-size: the comment says from what" grep -qF "16x11 (resampled from 192x128)" cube.h
+run 0 bake "$data/models/fer/kocka.obj" -o cube.h
+check "bake: the shared edges by default" grep -qF "inline constexpr std::uint32_t neighbours[3 * triangle_count] = {" cube.h
+run 0 bake "$data/models/fer/kocka.obj" -o cube.h --edges off
+check "bake --edges off: no neighbours" not grep -q "neighbours" cube.h
 run 0 bake "$textured/numbered_cube.obj" -o cube.h --textures off
 check "bake --textures off: no texels" not grep -q "texels" cube.h
 check "bake --textures off: no texture coordinates" not grep -q "uvs" cube.h
@@ -81,7 +85,7 @@ rm -f cube.h
 # Bad usage: exit 2, a message, no file.
 for args in "" "x.obj" "x.obj -o" "x.obj -o a.h --name" "x.obj -o a.h --name 9lives" "x.obj -o a.h --name a-b" \
             "x.obj -o a.h --bogus" "a.obj b.obj -o a.h" "x.obj --output=" "x.obj -o a.h --textures maybe" \
-            "x.obj -o a.h --texture-size 0" "x.obj -o a.h --texture-size 4097" "x.obj -o a.h --texture-size x" \
+            "x.obj -o a.h --texture-size 0" "x.obj -o a.h --texture-size 4097" "x.obj -o a.h --texture-size x" "x.obj -o a.h --edges none" \
             "x.obj -o a.h --sampling fuzzy" "x.obj -o a.h --wrap mirror" "x.obj -o a.h --normals vn" "x.obj -o a.h --crease 200"; do
     # shellcheck disable=SC2086
     run 2 bake $args

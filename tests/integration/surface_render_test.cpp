@@ -49,7 +49,7 @@ TEST(SurfaceRender, GreyTargetsTakeTheTexturedColoursLuma) {
     for (std::size_t i = 0; i < levels.size(); ++i) {
         if (colour.pixels[i] == 0) continue;
         ++covered;
-        ASSERT_EQ(levels[i], Gray8Target::luma(expand_rgb565(colour.pixels[i]))) << i;
+        ASSERT_EQ(levels[i], luma(expand_rgb565(colour.pixels[i]))) << i;
     }
     EXPECT_GT(covered, 2000u);
 }
@@ -145,6 +145,23 @@ TEST(SurfaceRender, ASurfaceTheCoreCannotDrawIsRefused) {
     const std::vector<std::uint8_t> past(body.triangles.size(), 5);
     body.face_materials = past;
     EXPECT_EQ(render565(body, scene).status, Status::out_of_range);
+    // A material's value beyond its range: Kd above 1, Ka below 0, Ns past kMaxShininess or below 0.
+    body = cube.body();
+    ASSERT_EQ(body.materials.size(), 1u);
+    const auto with = [&](auto change) {
+        Material m = body.materials[0];
+        change(m);
+        Body changed = body;
+        changed.materials = {&m, 1};
+        return render565(changed, scene).status;
+    };
+    EXPECT_EQ(with([](Material&) {}), Status::ok);
+    EXPECT_EQ(with([](Material& m) { m.diffuse_k[1] = Q15{kOneQ15 + 1}; }), Status::out_of_range);
+    EXPECT_EQ(with([](Material& m) { m.ambient_k[2] = Q15{-1}; }), Status::out_of_range);
+    EXPECT_EQ(with([](Material& m) { m.specular_k[0] = Q15{kOneQ15 * 2}; }), Status::out_of_range);
+    EXPECT_EQ(with([](Material& m) { m.shininess = kMaxShininess + 1; }), Status::out_of_range);
+    EXPECT_EQ(with([](Material& m) { m.shininess = -3; }), Status::out_of_range);
+    EXPECT_EQ(with([](Material& m) { m.shininess = kMaxShininess; }), Status::ok);
     // The Gouraud scratch of a body lit on three channels holds three intensities a vertex.
     body = cube.body();
     Body coloured = body;

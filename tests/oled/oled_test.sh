@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The LM3S6965 program on qemu-system-arm -M lm3s6965evb against the host, pixel for pixel: for
-# each baked body (teddy, kocka) and for frames 1 and FRAMES, the program renders the frames in
+# each baked body (teddy, kocka, and dice: the numbered cube textured) and for frames 1 and FRAMES, the program renders the frames in
 # bands and streams them over SSI0 to qemu's SSD0323 model (frame 1 whole, then only the bytes that
 # may change), says "frame K done" over semihosting and idles; QMP's screendump then reads the
 # model's display (512x256, each pixel a 4x4 block of grey 17 n), which must equal in every pixel
@@ -50,14 +50,17 @@ run_and_dump() {
     grep "^frame $n done" "$log" >"$work/$body-$n.line"
 }
 
-for body in teddy kocka; do
+for body in teddy kocka dice; do
+    model=("$source_dir/tests/data/models/fer/$body.obj")
+    # The textured cube as build_oled.sh bakes it: its texture resampled to 48x32.
+    [ "$body" = dice ] && model=("$source_dir/tests/data/models/textured/numbered_cube.obj" --texture-size 48)
     for n in 1 "$frames"; do
         run_and_dump "$body" "$n"
         line=$(cat "$work/$body-$n.line")
         view=${line#*; view }
         [ "$view" != "$line" ] || fail "$body frame $n: no view in '$line'"
         # shellcheck disable=SC2086 # the view is options, one word each
-        "$host_fxr" render "$source_dir/tests/data/models/fer/$body.obj" --size 128x64 --pixels gray4 \
+        "$host_fxr" render "${model[@]}" --size 128x64 --pixels gray4 \
             --background 000000 $view -o "$work/$body-$n-host.ppm" >/dev/null 2>"$work/err" ||
             fail "host fxr render failed: $(cat "$work/err")"
         result=$("$oled_check" compare "$work/$body-$n.ppm" "$work/$body-$n-host.ppm") || fail "$body frame $n: $result"

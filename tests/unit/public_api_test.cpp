@@ -150,10 +150,10 @@ TEST(Targets, AShortColourPlaneIsRefusedBeforeAnyWrite) {
 }
 
 TEST(Targets, Gray8IsTheLevelOrTheLuma) {
-    EXPECT_EQ(Gray8Target::luma({255, 255, 255}), 255);
-    EXPECT_EQ(Gray8Target::luma({0, 0, 0}), 0);
-    EXPECT_EQ(Gray8Target::luma({255, 0, 0}), 77);   // (77 * 255 + 128) >> 8 = 77.2
-    EXPECT_EQ(Gray8Target::luma({0, 255, 0}), 149);  // (150 * 255 + 128) >> 8 = 149.9
+    EXPECT_EQ(luma({255, 255, 255}), 255);
+    EXPECT_EQ(luma({0, 0, 0}), 0);
+    EXPECT_EQ(luma({255, 0, 0}), 77);   // (77 * 255 + 128) >> 8 = 77.2
+    EXPECT_EQ(luma({0, 255, 0}), 149);  // (150 * 255 + 128) >> 8 = 149.9
 }
 
 } // namespace

@@ -137,14 +137,17 @@ void fill_textured(Target& target, const FaceSurface& face, const FacePolygon& p
     for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
 }
 
+// A face of a body with a surface on the frame's channels: three (each channel its level, the
+// texel's channels each theirs), or one (a build without RGB, or grey textured materials under
+// one-channel light: the texel times the one level; untextured faces through the target's palette).
 template <typename Target>
 void draw_surface_polygon(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon, const FaceSurface& face) {
     target.begin_face(static_cast<std::uint32_t>(i));
-    const bool rgb = f.channels == kChannels;
+    const bool rgb = kWithRgb && f.channels == kChannels;
     const bool textured = face.texture != nullptr;
     const LightTerms& light = *face.light;
     if (textured && face.plain_texels && f.scene.mode != ShadeMode::wire) {
-        fill_textured(target, face, polygon, UnlitLevels{});  // its corners carry the texels alone (face_surface)
+        fill_textured(target, face, polygon, GouraudLevels<1>{});  // its corners carry the full level (face_surface)
         return;
     }
     switch (f.scene.mode) {
@@ -158,23 +161,27 @@ void draw_surface_polygon(Target& target, const Frame& f, std::size_t i, const F
             const Vec3q14& normal = f.body.face_normals[i];
             const Shade shade = shade_q8(light, polygon.back && two_sided(f, i) ? negated(normal) : normal, centre);
             const auto level = [&](std::size_t c) { return level_of(ranged_q8(shade.q8[rgb ? c : 0], f.range_scale_q16)); };
-            if (textured && rgb) {
+            if (kWithRgb && textured && rgb) {
                 fill_textured(target, face, polygon, ConstantLevels<3>{{modulation_of(level(0)), modulation_of(level(1)), modulation_of(level(2))}});
             } else if (textured) {
                 fill_textured(target, face, polygon, ConstantLevels<1>{{modulation_of(level(0))}});
-            } else {
+            } else if (kWithRgb && rgb) {
                 fill_surface_polygon(target, face, polygon, FlatColorShader{{level(0), level(1), level(2)}});
+            } else {
+                fill_surface_polygon(target, face, polygon, FlatShader{level(0)});
             }
         }
         break;
     case ShadeMode::gouraud:
         if constexpr (kWithGouraud) {
-            if (textured && rgb) {
+            if (kWithRgb && textured && rgb) {
                 fill_textured(target, face, polygon, GouraudLevels<3>{});
             } else if (textured) {
                 fill_textured(target, face, polygon, GouraudLevels<1>{});
-            } else {
+            } else if (kWithRgb && rgb) {
                 fill_surface_polygon(target, face, polygon, GouraudRgbShader{});
+            } else {
+                fill_surface_polygon(target, face, polygon, GouraudShader{});
             }
         }
         break;
@@ -182,7 +189,7 @@ void draw_surface_polygon(Target& target, const Frame& f, std::size_t i, const F
         if constexpr (kWithPhong) {
             const PhongShader<true> point{&light, f.range_scale_q16};
             const DirectionalPhongShader<true> directional{{&light, f.range_scale_q16}, face.directional};
-            if (textured && rgb) {
+            if (kWithRgb && textured && rgb) {
                 if (face.uses_point) {
                     fill_textured(target, face, polygon, PhongLevels<true, true>{point});
                 } else {
@@ -194,10 +201,14 @@ void draw_surface_polygon(Target& target, const Frame& f, std::size_t i, const F
                 } else {
                     fill_textured(target, face, polygon, DirectionalPhongLevels<false>{{{&light, f.range_scale_q16}, face.directional}});
                 }
-            } else if (face.uses_point) {
+            } else if (kWithRgb && rgb && face.uses_point) {
                 fill_surface_polygon(target, face, polygon, point);
-            } else {
+            } else if (kWithRgb && rgb) {
                 fill_surface_polygon(target, face, polygon, directional);
+            } else if (face.uses_point) {
+                fill_surface_polygon(target, face, polygon, PhongShader<false>{&light, f.range_scale_q16});
+            } else {
+                fill_surface_polygon(target, face, polygon, DirectionalPhongShader<false>{{&light, f.range_scale_q16}, face.directional});
             }
         }
         break;

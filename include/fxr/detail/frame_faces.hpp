@@ -42,7 +42,9 @@ inline FaceSurface face_surface(const Frame& f, std::size_t i) {
         const Triangle& t = body.triangles[i];
         face.texels = face_texels(*face.texture, body.uvs[t.a], body.uvs[t.b], body.uvs[t.c]);
         face.plain_texels = s.unlit && grey(m.diffuse_k) && m.diffuse_k[0].raw == kOneQ15 && tint == Rgb888{255, 255, 255} && body.colors.empty();
-        if (face.plain_texels) face.lighting_attributes = 0;  // the texel alone: no lighting interpolated
+        // The texel alone: one modulation of 256 at every corner, through the Gouraud textured shader
+        // (no shader of its own: a build's textured code stays one shader a lighting mode).
+        if (face.plain_texels) face.lighting_attributes = 1;
         face.attributes = face.lighting_attributes + 3;
     } else {
         face.perspective = kWithPerspective && f.scene.perspective_correct && face.lighting_attributes > 0;
@@ -83,6 +85,8 @@ inline std::uint16_t vertex_intensity(const Frame& f, std::uint32_t v, const Sha
     if constexpr (kSurface) {
         if (!f.body.colors.empty()) {
             const Rgb888 color = f.body.colors[v];
+            // One channel (a build without RGB): the colour's luma, as Gray8Target takes it.
+            if (f.channels == 1) return tinted(q8, luma(color));
             return tinted(q8, c == 0 ? color.r : (c == 1 ? color.g : color.b));
         }
     }
@@ -114,7 +118,9 @@ inline void back_intensities(const Frame& f, std::uint32_t v, Attributes& a, con
 template <bool kSurface = false>
 FXR_FORCE_INLINE inline void vertex_attributes(const Frame& f, std::uint32_t v, bool back, Attributes& a,
                                                const FaceSurface& face = kPlainFace) {
-    if (f.scene.mode == ShadeMode::gouraud) {
+    if (kSurface && face.plain_texels) {
+        a[0] = gouraud_modulation_q22(kMaxIntensityQ8);  // the texel unchanged
+    } else if (f.scene.mode == ShadeMode::gouraud) {
         const std::uint16_t* const intensity = f.scratch.intensity_q8.data();
         if (back) {
             back_intensities<kSurface>(f, v, a, face);

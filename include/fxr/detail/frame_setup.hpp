@@ -44,7 +44,7 @@ struct FaceSurface {
     bool uses_point = false;
     const Texture* texture = nullptr;  // null: untextured
     FaceTexels texels{};               // where its corners' texel coordinates are taken from
-    bool plain_texels = false;         // unlit and white: the texel itself, no lighting attributes
+    bool plain_texels = false;         // unlit and white: the texel itself (a constant full modulation)
     bool perspective = false;          // the lighting's attributes perspective-correct (untextured)
     int lighting_attributes = 0;       // the mode's lighting, as make_frame counts them
     int attributes = 0;                // and s q, t q, q where textured
@@ -242,6 +242,9 @@ inline Status prepare_surface(const Body& body, const Scene& scene, SurfaceFrame
     }
     for (std::size_t i = 0; i < body.face_materials.size() && i < triangles; ++i) {
         if (body.face_materials[i] >= body.materials.size()) return Status::out_of_range;
+    }
+    for (const Material& m : body.materials) {
+        if (!material_in_range(m)) return Status::out_of_range;
     }
     if (!textures_valid(body, scene)) return Status::bad_texture;
     surface = {lit_channels(body, scene), scene.texturing.use != TextureUse::off, scene.texturing.use == TextureUse::unlit,

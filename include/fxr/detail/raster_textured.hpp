@@ -21,20 +21,11 @@ namespace detail {
 template <std::size_t kCount>
 using Modulations = std::array<std::uint32_t, kCount>;
 
-FXR_FORCE_INLINE constexpr std::uint16_t modulated(std::uint16_t texel, const Modulations<0>&) { return texel; }
 FXR_FORCE_INLINE constexpr std::uint16_t modulated(std::uint16_t texel, const Modulations<1>& m) { return modulate(texel, m[0]); }
 FXR_FORCE_INLINE constexpr std::uint16_t modulated(std::uint16_t texel, const Modulations<3>& m) { return modulate(texel, m[0], m[1], m[2]); }
 
 // The lighting parts. Each has kAttributes, the attributes it reads from the front of a pixel's,
 // and bind(): an object whose at(attributes) gives the pixel's modulations.
-
-// Unlit: the texel itself.
-struct UnlitLevels {
-    static constexpr std::size_t kAttributes = 0;
-    constexpr UnlitLevels bind() const { return *this; }
-    template <typename Values>
-    FXR_FORCE_INLINE constexpr Modulations<0> at(const Values&) const { return {}; }
-};
 
 // Flat: one level per face, on one channel or three.
 template <std::size_t kCount>

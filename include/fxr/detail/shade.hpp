@@ -26,6 +26,9 @@ FXR_BEGIN_NAMESPACE
 // positions within 1024 units, k within 1024 units).
 bool lighting_in_range(const Lighting& lighting);
 
+// Whether a material's Ka, Kd and Ks lie in [0, 1] and its Ns in 0 .. kMaxShininess.
+bool material_in_range(const Material& material);
+
 // Intensities of one point, per channel, Q8.8 before the range policy: 0 .. kMaxShadeQ8.
 struct Shade {
     std::array<std::int32_t, kChannels> q8;

@@ -165,7 +165,9 @@ struct TexelSource {
     // The four texels around (s, t), their centres at (i + 1/2, j + 1/2), weighted by 1/32 texel:
     // with fx, fy in 0 .. 32 the weights (32 - fx)(32 - fy), fx (32 - fy), (32 - fx) fy, fx fy sum
     // to 1024, and each field's sum (at most 31 or 63 times 1024) stays below its neighbour.
-    FXR_FORCE_INLINE constexpr std::uint16_t bilinear(std::int32_t s, std::int32_t t) const {
+    // Not inlined: its work is four times nearest's, so the call costs little beside it, and each
+    // pixel loop of a build stays small.
+    [[gnu::noinline]] std::uint16_t bilinear(std::int32_t s, std::int32_t t) const {
         constexpr int kFraction = 5;
         const std::int32_t sc = s - (1 << (kTexelBits - 1)), tc = t - (1 << (kTexelBits - 1));
         const std::int32_t i = sc >> kTexelBits, j = tc >> kTexelBits;
