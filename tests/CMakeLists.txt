@@ -126,14 +126,14 @@ set_tests_properties(oom PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" COST 90
 
 # Fuzzing (libFuzzer, clang, ASan + UBSan): the targets built once (a fixture), each run on its
 # seed corpus (tests/fuzz/README.md): the OBJ reader and the pipeline for FXR_FUZZ_SECONDS, the
-# smaller parsers, planner and emulator for FXR_FUZZ_SHORT_SECONDS (the README's long runs:
-# bench/README.md).
+# MTL reader and the smaller parsers, planner and emulator for FXR_FUZZ_SHORT_SECONDS (the README's
+# long runs: bench/README.md).
 set(FXR_FUZZ_SECONDS 15 CACHE STRING "Seconds the OBJ reader's and the pipeline's fuzz targets run in the suite")
 set(FXR_FUZZ_SHORT_SECONDS 8 CACHE STRING "Seconds each other fuzz target runs in the suite")
 add_test(NAME fuzz_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh build ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz)
 set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzz ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" COST 1000
                      TIMEOUT 200)
-foreach(_fxr_target obj_parse pipeline scene_file panel_config decimal changed_spans panel_emulator)
+foreach(_fxr_target obj_parse mtl_parse pipeline scene_file panel_config decimal changed_spans panel_emulator)
     set(_fxr_seconds ${FXR_FUZZ_SHORT_SECONDS})
     if(_fxr_target STREQUAL "obj_parse" OR _fxr_target STREQUAL "pipeline")
         set(_fxr_seconds ${FXR_FUZZ_SECONDS})

@@ -1,8 +1,8 @@
-# libFuzzer targets, built by clang only (the fuzz preset): the OBJ reader, the whole pipeline, the
-# scene-file parser, the panel's config file, the decimal readers and printers, the panel's
-# changed-window planner and the panel emulator. tests/fuzz/run.sh builds them and runs each for a
-# bounded time on its seed corpus (README.md here), naming the same targets.
-set(targets fuzz_obj_parse fuzz_pipeline fuzz_scene_file fuzz_panel_config fuzz_decimal fuzz_changed_spans
+# libFuzzer targets, built by clang only (the fuzz preset): the OBJ reader, the MTL reader, the whole
+# pipeline, the scene-file parser, the panel's config file, the decimal readers and printers, the
+# panel's changed-window planner and the panel emulator. tests/fuzz/run.sh builds them and runs each
+# for a bounded time on its seed corpus (README.md here), naming the same targets.
+set(targets fuzz_obj_parse fuzz_mtl_parse fuzz_pipeline fuzz_scene_file fuzz_panel_config fuzz_decimal fuzz_changed_spans
             fuzz_panel_emulator)
 
 # The panel program's parts that need neither spidev nor libgpiod (on the drivers, fxr::panel), and the scene-file parser; each
@@ -17,6 +17,7 @@ set_target_properties(fuzz_parts fxr_platform fxr_panel PROPERTIES UNITY_BUILD O
 target_compile_definitions(fuzz_parts PRIVATE _GLIBCXX_ASSERTIONS)
 
 add_executable(fuzz_obj_parse fuzz_obj_parse.cpp)
+add_executable(fuzz_mtl_parse fuzz_mtl_parse.cpp)
 add_executable(fuzz_pipeline fuzz_pipeline.cpp)
 add_executable(fuzz_decimal fuzz_decimal.cpp)
 target_link_libraries(fuzz_decimal PRIVATE fxr_platform)

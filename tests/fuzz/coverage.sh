@@ -2,7 +2,7 @@
 # Line coverage of the core (src/ and include/fxr/) that each fuzz target's corpus reaches: the
 # targets built by clang-14 with source-based coverage (-fprofile-instr-generate -fcoverage-mapping,
 # no sanitizers), each corpus replayed (libFuzzer -runs=0), and llvm-cov-14 reporting the core's
-# lines over all seven binaries (so every target has the same denominator: the core's code that the
+# lines over all eight binaries (so every target has the same denominator: the core's code that the
 # fuzz targets link, the gray8 target and the measurement targets left out as in the fuzz build),
 # and likewise the lines of host/ and firmware/ (the programs' parts the targets link). The README's
 # coverage table comes from this script (llvm-14: apt install llvm-14; not needed by
@@ -10,7 +10,7 @@
 #   coverage.sh SOURCE_DIR WORK_DIR [CORPORA [TARGET...]]
 # CORPORA: a directory holding long-corpus-TARGET directories (long_run.sh's); a target without one
 # replays its seed corpus. TARGETs: replay only these (the others' profiles from an earlier call
-# stay). Prints one line per target replayed and one for all seven together.
+# stay). Prints one line per target replayed and one for all eight together.
 set -euo pipefail
 source_dir=$(cd "$1" && pwd)
 work=$2
@@ -19,7 +19,7 @@ shift $(($# < 3 ? $# : 3))
 for tool in clang++-14 llvm-profdata-14 llvm-cov-14; do
     command -v "$tool" >/dev/null || { echo "FAIL: $tool not found (apt install clang-14 llvm-14)" >&2; exit 1; }
 done
-targets=(obj_parse pipeline scene_file panel_config decimal changed_spans panel_emulator)
+targets=(obj_parse mtl_parse pipeline scene_file panel_config decimal changed_spans panel_emulator)
 build=$work/build-coverage
 flags="-fprofile-instr-generate -fcoverage-mapping"
 CC=clang-14 CXX=clang++-14 cmake -S "$source_dir" -B "$build" -G Ninja -DFXR_FUZZ=ON -DFXR_SANITIZE=OFF \

@@ -5,7 +5,11 @@
 //
 // The eye may be orbited about the view point (fxr-panel's --turn). One body, rendered whole
 // (render) and in bands (render_bands), and a scene of 1-4 bodies from the same text with their
-// scales and offsets, whole (render_scene) and in bands (render_scene_bands).
+// scales and offsets, whole (render_scene) and in bands (render_scene_bands). The body may carry a
+// surface of the fuzzer's own (SurfacePlan): 1-4 materials, 0-3 textures of 1-64 texels a side
+// with random texels, sampling and wrap, texture coordinates within [0, 1], +-4 or up to +-32767
+// units, vertex colours and face materials, drawn with any TextureUse, perspective or not; or the
+// text's own texture coordinates and colours.
 // Checks, besides the sanitizers':
 //   - the same status whole and in bands; the frame in bands bit-identical to the whole frame, colour
 //     and depth, and the same statistics;
@@ -16,7 +20,10 @@
 //     entry kDepthFar or a depth between the nearest and farthest corner drawn (the projected
 //     vertices' depths, the near plane's where a face was clipped) on the rasteriser's Q0.16 scale;
 //   - with the body's sphere wholly in front of the eye (its centre's view depth beyond the radius and
-//     the near plane: then the eye is outside the sphere), no face clipped at the near plane.
+//     the near plane: then the eye is outside the sphere), no face clipped at the near plane;
+//   - a surface: bad_texture exactly where a material names a texture that is missing or has no
+//     texels (and the scene draws textures), out_of_range where a face names a material past the
+//     list; Gouraud with one intensity a vertex where lit_channels says three: storage_too_small.
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -66,6 +73,74 @@ Rgb888 colour(FuzzedDataProvider& in) {
     return {static_cast<std::uint8_t>(c >> 16), static_cast<std::uint8_t>(c >> 8), static_cast<std::uint8_t>(c)};
 }
 
+// A surface of the fuzzer's own over the body, drawn with the scene's choices (so from the input's
+// end) and built once the body's counts are known (Surface): the materials whole, the textures'
+// sizes and addressing, and a seed for the texels, texture coordinates, colours and face materials.
+struct TexturePlan {
+    int width = 1, height = 1;  // 1-64; 0 for a texture without texels (bad_texture where named)
+    Sampling sampling = Sampling::nearest;
+    Wrap wrap = Wrap::repeat;
+};
+struct SurfacePlan {
+    bool own = false;  // else the body as the text gives it (its vt and colours, no materials)
+    std::vector<Material> materials;
+    std::vector<TexturePlan> textures;
+    bool colors = false;
+    bool face_materials = false;     // each face a material of the list (else all material 0)
+    bool bad_face_material = false;  // one face of a material past the list (out_of_range)
+    bool uvs = true;
+    std::int32_t uv_reach = kOneQ16;  // texture coordinates within +-uv_reach (Q16.16)
+    std::uint32_t seed = 0;
+};
+
+// Texture coordinates: within [0, 1] (a reach of one, made non-negative), +-4 units or any.
+std::int32_t uv_reach(FuzzedDataProvider& in) {
+    switch (in.ConsumeIntegralInRange(0, 3)) {
+    case 0: return 4 * kOneQ16;
+    case 1: return in.ConsumeIntegralInRange(1, kMaxTexCoordQ16);
+    default: return kOneQ16;
+    }
+}
+
+Material material(FuzzedDataProvider& in, std::size_t textures) {
+    Material m;
+    m.ambient_k = coefficients(in);
+    m.diffuse_k = coefficients(in);
+    m.own_specular = in.ConsumeBool();
+    if (m.own_specular) {
+        m.specular_k = coefficients(in);
+        m.shininess = in.ConsumeIntegralInRange(0, kMaxShininess);
+    }
+    // A texture of the list, none, or rarely one past it (bad_texture).
+    const int texture = in.ConsumeIntegralInRange(-1, static_cast<int>(textures));
+    m.texture = texture < 0 ? kNoTexture : static_cast<std::uint16_t>(texture);
+    return m;
+}
+
+SurfacePlan surface_plan(FuzzedDataProvider& in) {
+    SurfacePlan p;
+    p.own = in.ConsumeBool();
+    if (!p.own) return p;
+    const int textures = in.ConsumeIntegralInRange(0, 3);
+    for (int k = 0; k < textures; ++k) {
+        TexturePlan t;
+        t.width = in.ConsumeIntegralInRange(in.ConsumeIntegralInRange(0, 15) == 0 ? 0 : 1, 64);
+        t.height = in.ConsumeIntegralInRange(1, 64);
+        t.sampling = in.ConsumeBool() ? Sampling::bilinear : Sampling::nearest;
+        t.wrap = in.ConsumeBool() ? Wrap::clamp : Wrap::repeat;
+        p.textures.push_back(t);
+    }
+    const int materials = in.ConsumeIntegralInRange(1, 4);
+    for (int k = 0; k < materials; ++k) p.materials.push_back(material(in, p.textures.size()));
+    p.colors = in.ConsumeBool();
+    p.face_materials = in.ConsumeBool();
+    p.bad_face_material = p.face_materials && in.ConsumeIntegralInRange(0, 31) == 0;
+    p.uvs = in.ConsumeIntegralInRange(0, 7) != 0;
+    p.uv_reach = uv_reach(in);
+    p.seed = in.ConsumeIntegral<std::uint32_t>();
+    return p;
+}
+
 // Everything `fxr render` and the core's Scene let a caller choose, in the order drawn.
 struct PipelineOptions {
     BodyOptions body;
@@ -75,6 +150,7 @@ struct PipelineOptions {
     std::vector<Placement> placements;  // the scene's bodies
     DrawOrder order = DrawOrder::nearest_first;
     bool count_writes = false;          // SceneScratch::depth_before (fxr render --scene --stats)
+    SurfacePlan surface_plan;           // a surface of the fuzzer's own, or none
 };
 
 PipelineOptions pipeline_options(FuzzedDataProvider& in) {
@@ -133,7 +209,94 @@ PipelineOptions pipeline_options(FuzzedDataProvider& in) {
     o.count_writes = in.ConsumeBool();
     // fxr-panel's turning body (--turn): the eye orbited by any angle about the view point.
     if (in.ConsumeBool()) s.camera = orbited(s.camera, Q16{in.ConsumeIntegral<std::int32_t>()});
+    // Textures and materials (fxr render's --textures, --texture-mapping; the body's surface).
+    s.texturing.use = static_cast<TextureUse>(in.ConsumeIntegralInRange(0, 2));
+    s.texturing.perspective = !in.ConsumeBool();
+    o.surface_plan = surface_plan(in);
+    // The normals (fxr render's --normals, --crease; smoothing groups as the text numbers them).
+    o.body.normals = in.ConsumeBool() ? Normals::file : Normals::computed;
+    if (in.ConsumeBool()) {
+        o.body.crease = Q16{in.ConsumeIntegralInRange(0, 15) == 0 ? in.ConsumeIntegral<std::int32_t>()
+                                                                   : in.ConsumeIntegralInRange(0, 180 * kOneQ16)};
+    }
+    o.body.smoothing_groups = !in.ConsumeBool();
     return o;
+}
+
+// splitmix64: the surface's arrays from the plan's seed.
+struct Random {
+    std::uint64_t state;
+    std::uint64_t next() {
+        std::uint64_t z = (state += 0x9E3779B97F4A7C15u);
+        z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
+        z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
+        return z ^ (z >> 31);
+    }
+    std::int32_t within(std::int32_t reach) {  // -reach .. reach
+        const auto offset = static_cast<std::int64_t>(next() % (2 * static_cast<std::uint64_t>(reach) + 1));
+        return static_cast<std::int32_t>(offset - reach);
+    }
+};
+
+// The arrays of a SurfacePlan for a body, and the body with them.
+struct Surface {
+    std::vector<std::vector<std::uint16_t>> texels;
+    std::vector<Texture> textures;
+    std::vector<Material> materials;
+    std::vector<TexCoord> uvs;
+    std::vector<Rgb888> colors;
+    std::vector<std::uint8_t> face_materials;
+
+    Body over(Body body, const SurfacePlan& plan) {
+        Random random{plan.seed};
+        for (const TexturePlan& t : plan.textures) {
+            texels.emplace_back(static_cast<std::size_t>(t.width) * static_cast<std::size_t>(t.height));
+            for (std::uint16_t& texel : texels.back()) texel = static_cast<std::uint16_t>(random.next());
+            textures.push_back({{}, t.width, t.height, t.sampling, t.wrap});
+        }
+        materials = plan.materials;
+        if (plan.uvs) {
+            const bool unit = plan.uv_reach == kOneQ16;  // [0, 1]: the reach's upper half
+            for (std::size_t v = 0; v < body.positions.size(); ++v) {
+                const std::int32_t u = random.within(plan.uv_reach), w = random.within(plan.uv_reach);
+                uvs.push_back(unit ? TexCoord{Q16{(u + kOneQ16) / 2}, Q16{(w + kOneQ16) / 2}} : TexCoord{Q16{u}, Q16{w}});
+            }
+        }
+        if (plan.colors) {
+            for (std::size_t v = 0; v < body.positions.size(); ++v) {
+                const std::uint64_t c = random.next();
+                colors.push_back({static_cast<std::uint8_t>(c), static_cast<std::uint8_t>(c >> 8), static_cast<std::uint8_t>(c >> 16)});
+            }
+        }
+        if (plan.face_materials) {
+            for (std::size_t f = 0; f < body.triangles.size(); ++f) {
+                face_materials.push_back(static_cast<std::uint8_t>(random.next() % materials.size()));
+            }
+            if (plan.bad_face_material && !face_materials.empty()) {
+                face_materials[random.next() % face_materials.size()] = static_cast<std::uint8_t>(materials.size());
+            }
+        }
+        for (std::size_t k = 0; k < textures.size(); ++k) textures[k].texels = texels[k];
+        body.textures = textures;
+        body.materials = materials;
+        body.uvs = uvs;
+        body.colors = colors;
+        body.face_materials = face_materials;
+        return body;
+    }
+};
+
+// The status a surface makes the core return before any drawing, or ok.
+Status surface_status(const Body& body, const Scene& scene) {
+    for (const std::uint8_t m : body.face_materials) {
+        if (m >= body.materials.size()) return Status::out_of_range;
+    }
+    if (scene.texturing.use == TextureUse::off) return Status::ok;
+    for (const Material& m : body.materials) {
+        if (m.texture == kNoTexture) continue;
+        if (m.texture >= body.textures.size() || body.textures[m.texture].width == 0) return Status::bad_texture;
+    }
+    return Status::ok;
 }
 
 // A broken check names its line, then aborts (a crash libFuzzer reports).
@@ -199,7 +362,7 @@ void check_one_body(const Body& body, const PipelineOptions& o, const Palette& p
     const std::uint16_t background = pack_rgb565(o.background);
     std::vector<std::uint16_t> colour(pixels), depth(pixels);
     std::vector<ScreenVertex> screen(body.positions.size());
-    std::vector<std::uint16_t> intensities(intensity_entries(body.positions.size(), o.scene.lighting));
+    std::vector<std::uint16_t> intensities(intensity_entries(body, o.scene));
     std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.triangles.size()));
     const FrameScratch scratch{screen, intensities, drawn_faces};
     Rgb565Target whole{colour, depth, o.width, o.height, &palette, kEveryRow, background};
@@ -207,6 +370,19 @@ void check_one_body(const Body& body, const PipelineOptions& o, const Palette& p
     RenderStats stats{};
     const Status status = render(body, o.scene, scratch, whole, stats);
     check(stats.triangles == body.triangles.size());
+    if (has_surface(body)) {
+        const Status expected = surface_status(body, o.scene);
+        if (expected != Status::ok) check(status == expected || status == Status::not_built);
+        // Gouraud with one intensity a vertex where the body is lit on three channels: refused
+        // before anything is drawn (its own buffers all the same).
+        if (status == Status::ok && o.scene.mode == ShadeMode::gouraud && lit_channels(body, o.scene) == kChannels &&
+            !body.positions.empty()) {
+            std::vector<ScreenVertex> other_screen(body.positions.size());
+            std::vector<std::uint16_t> one_channel(body.positions.size()), other_colour(pixels), other_depth(pixels);
+            Rgb565Target other{other_colour, other_depth, o.width, o.height, &palette, kEveryRow, background};
+            check(render(body, o.scene, {other_screen, one_channel, {}}, other) == Status::storage_too_small);
+        }
+    }
 
     const std::size_t band_pixels = static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.band_rows);
     std::vector<std::uint16_t> band_colour(band_pixels), band_depth(band_pixels);
@@ -255,7 +431,7 @@ void check_scene(const Body& placed, const PipelineOptions& o, const Palette& pa
     const std::size_t pixels = static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.height);
     const std::uint16_t background = pack_rgb565(o.background);
     std::vector<ScreenVertex> screen(placed.positions.size());
-    std::vector<std::uint16_t> intensities(intensity_entries(placed.positions.size(), o.scene.lighting));
+    std::vector<std::uint16_t> intensities(intensity_entries(placed, o.scene));  // the bodies' surfaces are placed's
     std::vector<SceneBodyState> states(bodies.size());
     std::vector<std::uint32_t> order(bodies.size());
     std::vector<std::uint16_t> depth_before(o.count_writes ? pixels : 0);
@@ -295,8 +471,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const BodyNeeds needs = body_needs(text, options.body);
     if (needs.status != Status::ok) return 0;
     std::vector<std::byte> arena(needs.arena_bytes);
-    Body body{};
-    if (prepare_body(text, arena, body, options.body).status != Status::ok) return 0;
+    Body prepared{};
+    if (prepare_body(text, arena, prepared, options.body).status != Status::ok) return 0;
+    Surface surface;
+    const Body body = options.surface_plan.own ? surface.over(prepared, options.surface_plan) : prepared;
     const Palette palette = make_palette(options.surface);
     check_one_body(body, options, palette);
     check_scene(body, options, palette);

@@ -14,6 +14,7 @@ runs=${5:-10000000}
 corpus_name=${target%_parse}
 case $target in
     obj_parse | pipeline) dictionary=(-dict="$source_dir/tests/fuzz/obj.dict") ;;
+    mtl_parse) dictionary=(-dict="$source_dir/tests/fuzz/mtl.dict") ;;
     scene_file) dictionary=(-dict="$source_dir/tests/fuzz/scene.dict") ;;
     *) dictionary=() ;;
 esac

@@ -4,9 +4,10 @@
 # report fails.
 #   run.sh build SOURCE_DIR WORK_DIR
 #   run.sh run SOURCE_DIR WORK_DIR TARGET SECONDS
-# TARGET: obj_parse, pipeline, scene_file, panel_config, decimal, changed_spans or panel_emulator
-# (tests/fuzz/README.md); its corpus is corpus/TARGET (obj for obj_parse); obj_parse and pipeline
-# use the dictionary obj.dict, scene_file scene.dict.
+# TARGET: obj_parse, mtl_parse, pipeline, scene_file, panel_config, decimal, changed_spans or
+# panel_emulator (tests/fuzz/README.md); its corpus is corpus/TARGET (obj for obj_parse, mtl for
+# mtl_parse); obj_parse and pipeline use the dictionary obj.dict, mtl_parse mtl.dict, scene_file
+# scene.dict.
 set -euo pipefail
 mode=$1
 source_dir=$2
@@ -24,7 +25,7 @@ if [ "$mode" = build ]; then
         -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=ON -DCMAKE_AR="$(command -v ar)" \
         -DCMAKE_RANLIB="$(command -v ranlib)" >"$work.configure.log" 2>&1 ||
         { tail -n 30 "$work.configure.log" >&2; exit 1; }
-    "$cmake" --build "$work/build" -j2 --target fuzz_obj_parse fuzz_pipeline fuzz_scene_file \
+    "$cmake" --build "$work/build" -j2 --target fuzz_obj_parse fuzz_mtl_parse fuzz_pipeline fuzz_scene_file \
         fuzz_panel_config fuzz_decimal fuzz_changed_spans fuzz_panel_emulator >"$work.build.log" 2>&1 || { grep -E 'error|FAILED' -A5 "$work.build.log" | head -n 40 >&2; exit 1; }
     echo "fuzz targets built in $work/build"
     exit 0
@@ -34,6 +35,7 @@ seconds=$5
 corpus_name=${target%_parse}
 case $target in
     obj_parse | pipeline) dictionary=(-dict="$source_dir/tests/fuzz/obj.dict") ;;
+    mtl_parse) dictionary=(-dict="$source_dir/tests/fuzz/mtl.dict") ;;
     scene_file) dictionary=(-dict="$source_dir/tests/fuzz/scene.dict") ;;
     *) dictionary=() ;;
 esac
