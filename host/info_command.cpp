@@ -10,6 +10,7 @@
 #include "command_line.hpp"
 #include "json.hpp"
 #include "options.hpp"  // q32_decimal, q15_decimal
+#include "scene_options.hpp"
 #include "texture_image.hpp"
 #include <fxr/fixed.hpp>
 
@@ -20,13 +21,15 @@ namespace {
 constexpr OptionSpec kInfoOptions[] = {
     {"--weld", "", "weld vertices at equal positions always (default: when no face shares a vertex)"},
     {"--no-weld", "", "never weld: the vertices as the file gives them"},
+    {"--normals", "FROM", "as fxr render: computed (the file's vn not read) | file (default computed)"},
+    {"--crease", "DEG", "as fxr render: the split of the vertices at creases"},
     {"--json", "", "one line of JSON listing every part (the text lists the first 20)"},
 };
 
 } // namespace
 
 std::string info_usage() {
-    return "usage: fxr info [MODEL.obj] [--json]\n"
+    return "usage: fxr info [MODEL.obj] [--json] [--weld|--no-weld] [--normals computed|file] [--crease DEG]\n"
            "Reports what MODEL.obj (default: the built-in cow) holds and what winding repair (the default\n"
            "of fxr render and fxr compare, --winding repair) does to it:\n"
            "  vertices, triangles, bounds (the file's coordinates)\n"
@@ -56,7 +59,12 @@ std::optional<std::string> parse_info_options(std::span<const std::string_view> 
         if (a.is("--json")) {
             options.json = true;
         } else if (a.is("--weld") || a.is("--no-weld")) {
-            options.weld = a.is("--weld") ? Weld::always : Weld::never;
+            options.body.weld = a.is("--weld") ? Weld::always : Weld::never;
+        } else if (a.is("--normals") || a.is("--crease")) {
+            SceneOptions scene;  // fxr render's parser and messages
+            if (auto problem = apply_scene_argument(a, scene)) return problem;
+            if (a.is("--normals")) options.body.normals = scene.body.normals;
+            if (a.is("--crease")) options.body.crease = scene.body.crease;
         } else if (options.model_path) {
             return "more than one model given: " + std::string(a.value);
         } else {
@@ -232,18 +240,23 @@ bool has_corner_data(const CornerReport& c) {
     return c.texcoords > 0 || c.normals > 0 || c.colored_vertices > 0 || c.smoothing_groups || c.vertices_before != c.vertices_after;
 }
 
+// Whether the core read the file's vn lines: with --normals file (and corners naming them).
+bool normals_read(const LoadedBody& body) { return body.report().corners.normals_used; }
+
 std::string corners_text(const LoadedBody& body) {
     const CornerReport& c = body.report().corners;
     if (!has_corner_data(c)) return "";
-    std::string t = "per-corner data: " + n(c.texcoords) + " texture coordinates (vt), " + n(c.normals) + " normals (vn), " +
-                    n(c.colored_vertices) + " coloured vertices, smoothing groups " + (c.smoothing_groups ? "yes" : "no") + "\n";
+    // The vn lines are read with --normals file only (CornerReport::normals is 0 otherwise).
+    const std::string normals = normals_read(body) ? n(c.normals) + " normals (vn)" : std::string("normals (vn) not read");
+    std::string t = "per-corner data: " + n(c.texcoords) + " texture coordinates (vt), " + normals + ", " + n(c.colored_vertices) +
+                    " coloured vertices, smoothing groups " + (c.smoothing_groups ? "yes" : "no") + "\n";
     t += "  texture coordinates: ";
     t += textured(body.body()) ? "used" + (c.corners_without_uv > 0 ? " (" + n(c.corners_without_uv) + " corners without one, at 0,0)" : std::string())
          : !body.body().uvs.empty() ? std::string("every corner names one, no material has a texture")
                                     : std::string("not used");
     t += "; normals: ";
     t += c.normals_used ? "the file's" + (c.corners_without_normal > 0 ? " (" + n(c.corners_without_normal) + " corners computed)" : std::string())
-                        : std::string("computed from the faces");
+                        : std::string("computed from the faces (--normals file reads the file's)");
     t += "\n  vertices: " + n(c.vertices_before) + " before the split, " + n(c.vertices_after) +
          " after (one for each position, vt, normal and material its corners meet; positions no face uses dropped)\n";
     return t;
@@ -281,7 +294,7 @@ std::string surface_text(const LoadedBody& body) {
 Json corners_json(const LoadedBody& body) {
     const CornerReport& c = body.report().corners;
     return {{"texcoords", c.texcoords},
-            {"normals", c.normals},
+            {"normals", normals_read(body) ? Json(c.normals) : Json(nullptr)},  // null: not read (--normals computed)
             {"colored_vertices", c.colored_vertices},
             {"colors_clamped", c.colors_clamped},
             {"smoothing_groups", c.smoothing_groups},
@@ -357,7 +370,7 @@ Json unused_json(const LoadedBody& body) {
     Json notes = Json::array();
     for (const std::string& note : body.notes()) notes.push_back(note);
     return {{"texcoords", textured(body.body()) ? 0 : c.texcoords},
-            {"normals", c.normals_used ? 0 : c.normals},
+            {"normals", normals_read(body) ? Json(0) : Json(nullptr)},  // read only where used; null: not read
             {"corners_without_uv", textured(body.body()) ? c.corners_without_uv : 0},
             {"corners_without_normal", c.normals_used ? c.corners_without_normal : 0},
             {"colors_clamped", c.colors_clamped},
@@ -456,8 +469,7 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
     if (const auto problem = parse_info_options(args, options)) return usage_error(err, "fxr info", *problem);
     std::string source, error;
     LoadedBody body;  // repaired, open parts two-sided (the defaults): info reports what repair changes
-    BodyOptions body_options;
-    body_options.weld = options.weld;
+    const BodyOptions& body_options = options.body;
     TextureOptions textures;
     textures.decode = false;  // info checks each texture file itself: a missing one is reported, not fatal
     if (!load_model(options.model_path, body_options, body, source, error, textures)) {

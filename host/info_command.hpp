@@ -16,7 +16,7 @@ namespace fxr::host {
 struct InfoOptions {
     std::optional<std::string> model_path;  // none: the built-in body
     bool json = false;
-    Weld weld = Weld::if_unshared;  // --weld, --no-weld
+    BodyOptions body{};  // --weld, --no-weld, --normals, --crease (repaired, open parts two-sided)
 };
 
 // Parses the arguments after `info`. Returns an error message, or nothing on success.

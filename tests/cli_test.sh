@@ -258,14 +258,14 @@ check "info --json: the polygons" grep -qF '"polygons":{"count":12,"concave":2,"
 # texture it cannot read is reported, not fatal.
 textured=$data/models/textured
 run 0 info "$textured/numbered_cube.obj"
-check "info: the cube's vt" grep -qF "per-corner data: 24 texture coordinates (vt), 0 normals (vn), 0 coloured vertices, smoothing groups no" out
-check "info: the cube's vt are used" grep -qF "  texture coordinates: used; normals: computed from the faces" out
+check "info: the cube's vt" grep -qF "per-corner data: 24 texture coordinates (vt), normals (vn) not read, 0 coloured vertices, smoothing groups no" out
+check "info: the cube's vt are used" grep -qF "  texture coordinates: used; normals: computed from the faces (--normals file reads the file's)" out
 check "info: the cube's seams split 8 vertices into 19" grep -qF "  vertices: 8 before the split, 19 after" out
 check "info: the cube's material, file:line" grep -qF "  0 numbers ($textured/numbered_cube.mtl:2): 12 faces, Ka 1, Kd 1, Ks 0, Ns 1, texture 0" out
 check "info: the cube's texture, its size and addressing" grep -qF "  0 $textured/numbered_cube.png ($textured/numbered_cube.mtl:6): 192x128, nearest, repeat" out
 check "info: nothing read and not used" not grep -q "read and not used" out
 run 0 info "$textured/numbered_cube.obj" --json
-check "info --json: the corners" grep -qF '"corners":{"texcoords":24,"normals":0,"colored_vertices":0,"colors_clamped":0,"smoothing_groups":false,"uvs":true,"textured":true,"normals_used":false,"corners_without_uv":0,"corners_without_normal":0,"vertices_before_split":8,"vertices_after_split":19}' out
+check "info --json: the corners" grep -qF '"corners":{"texcoords":24,"normals":null,"colored_vertices":0,"colors_clamped":0,"smoothing_groups":false,"uvs":true,"textured":true,"normals_used":false,"corners_without_uv":0,"corners_without_normal":0,"vertices_before_split":8,"vertices_after_split":19}' out
 check "info --json: the library" grep -qF "\"material_libraries\":[{\"name\":\"numbered_cube.mtl\",\"path\":\"$textured/numbered_cube.mtl\",\"found\":true}]" out
 check "info --json: the material" grep -qF "\"materials\":[{\"name\":\"numbers\",\"library\":\"$textured/numbered_cube.mtl\",\"line\":2,\"faces\":12,\"ka\":[1.0,1.0,1.0],\"kd\":[1.0,1.0,1.0],\"ks\":[0.0,0.0,0.0],\"ns\":1,\"texture\":0,\"clamped\":0}]" out
 check "info --json: the texture" grep -qF "\"textures\":[{\"path\":\"$textured/numbered_cube.png\",\"named_at\":\"$textured/numbered_cube.mtl:6\",\"file\":\"found\",\"problem\":null,\"width\":192,\"height\":128,\"sampling\":\"nearest\",\"wrap\":\"repeat\",\"transparent\":false}]" out
@@ -301,6 +301,14 @@ check "info: its usemtl read and not used" grep -qF "  1 usemtl lines (a library
 run 0 info "$textured/missing_mtl.obj" --json
 check "info --json: the missing library" grep -qF "\"missing_libraries\":[\"$textured/nowhere.mtl\"]" out
 check "info --json: its usemtl counted" grep -qF '"usemtl_unresolved":1' out
+printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nvn 0 0 1\nvn 1 1 1\nf 1//1 2//1 3//1\nf 1//2 2//2 4//2\n' >vn.obj
+run 0 info vn.obj --normals file
+check "info --normals file: the vn read and used" grep -qF "per-corner data: 0 texture coordinates (vt), 2 normals (vn), 0 coloured vertices" out
+check "info --normals file: the file's normals" grep -qF "normals: the file's" out
+check "info --normals file: the vn split the shared corners" grep -qF "  vertices: 4 before the split, 6 after" out
+run 2 info vn.obj --normals vn
+check "info --normals vn refused as render refuses it" grep -qF "bad value for --normals: 'vn' (computed or file)" err
+rm -f vn.obj
 check "info writes no file" no_files_but
 
 # 4-bit grey (--pixels gray4): grey 17 n in every pixel, the background's luma as a nibble, the same

@@ -230,6 +230,127 @@ clean
 body no-newline.obj "${tri}f 1 2 3"
 renders "$in/no-newline.obj"
 
+# ---- materials and textures ----
+
+textured=$data/models/textured
+# The error files of tests/data/models/textured (its README), each a triangle with one fault.
+fails 1 "$textured/bad_mtl.mtl:3: malformed number" render "$textured/bad_mtl.obj"
+fails 1 "$textured/unknown_material.obj:9: usemtl 'no_such_material': no material library defines it ('numbered_cube.mtl' defines 'numbers')" \
+    render "$textured/unknown_material.obj"
+fails 1 "$textured/bad_vt_index.obj:8: texture coordinate index (vt) out of range" render "$textured/bad_vt_index.obj"
+fails 1 "$textured/missing_mtl.obj:2: cannot read material library $textured/nowhere.mtl: No such file or directory (--textures off renders without it)" \
+    render "$textured/missing_mtl.obj"
+fails 1 "$textured/missing_texture.mtl:6: cannot read texture $textured/absent.png: No such file or directory (--textures off renders without textures)" \
+    render "$textured/missing_texture.obj"
+fails 1 "$textured/not_png_texture.mtl:6: cannot read texture $textured/not_a_png.png: not a PNG or binary PPM (P6) image" \
+    render "$textured/not_png_texture.obj"
+fails 1 "$textured/truncated_texture.mtl:6: cannot read texture $textured/truncated.png: damaged or truncated PNG" \
+    render "$textured/truncated_texture.obj"
+for command in compare info bake; do  # the same loader: compare and bake stop, info lists what it cannot read
+    case $command in
+        compare) fails 1 "fxr compare: $textured/missing_texture.mtl:6: cannot read texture" compare "$textured/missing_texture.obj" --size 8x8 ;;
+        bake) fails 1 "fxr bake: $textured/missing_texture.mtl:6: cannot read texture" bake "$textured/missing_texture.obj" -o x.hpp ;;
+        info)
+            run 0 info "$textured/missing_texture.obj"
+            check "info: a missing texture listed" grep -qF "  0 $textured/absent.png ($textured/missing_texture.mtl:6): missing" out
+            run 0 info "$textured/missing_mtl.obj"
+            check "info: a missing library listed" grep -qF "  $textured/nowhere.mtl: missing" out
+            clean ;;
+    esac
+done
+# --textures off: no texture file read, the materials' colours; a missing library a note.
+renders "$textured/missing_texture.obj" --textures off
+renders "$textured/missing_mtl.obj" --textures off
+run 0 render "$textured/missing_mtl.obj" --textures off -o img.ppm
+check "a missing library with --textures off: a note" grep -qF "read and not used: material library $textured/nowhere.mtl (named on line 2) not found" err
+check "its usemtl: a note" grep -qF "1 usemtl lines (a library not found)" err
+clean
+
+# MTL statements: each fault named, with its file:line (and the statement, where that says which).
+tri_vt='v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n'
+body lib.obj "mtllib lib.mtl\n${tri_vt}usemtl a\nf 1/1 2/2 3/3\n"
+mtl_fails() {  # mtl_fails MESSAGE MTL-TEXT: lib.obj with lib.mtl of MTL-TEXT fails with MESSAGE
+    body lib.mtl "$2"
+    fails 1 "$1" render "$in/lib.obj"
+}
+mtl_fails "lib.mtl:1: newmtl without a material name" 'newmtl\nKd 1 1 1\n'
+mtl_fails "lib.mtl:2: Kd takes one number (grey) or three (r g b): 'Kd 1 1'" 'newmtl a\nKd 1 1\n'
+mtl_fails "lib.mtl:2: Ka takes one number (grey) or three (r g b): 'Ka 1 1 1 1'" 'newmtl a\nKa 1 1 1 1\n'
+mtl_fails "lib.mtl:3: Ns takes one number: 'Ns'" 'newmtl a\nKd 1\nNs\n'
+mtl_fails "lib.mtl:2: Ns takes one number: 'Ns 1 2'" 'newmtl a\nNs 1 2\n'
+mtl_fails "lib.mtl:2: map_Kd without a file: 'map_Kd -clamp on'" 'newmtl a\nmap_Kd -clamp on\n'
+mtl_fails "lib.mtl:1: Kd before any newmtl (a statement belongs to the material it follows)" 'Kd 1 1 1\nnewmtl a\n'
+mtl_fails "lib.mtl:1: illum before any newmtl" 'illum 2\nnewmtl a\n'
+mtl_fails "lib.mtl:2: malformed number" 'newmtl a\nKs 0.5 x 0.5\n'
+mtl_fails "lib.mtl:4: number out of range" 'newmtl a\nKd 1\n\nKa 1e400\n'
+mtl_fails "lib.mtl:3: Kd takes one number (grey) or three (r g b)" 'newmtl a\r\nKd 1\r\nKd 1 1\r\n'  # CRLF counts lines
+# Values beyond their range are clamped, said once; the statements read and not used, named.
+body lib.mtl 'newmtl a\nKd 2 0.5 -1\nNs 5000\nd 0.5\nillum 2\nfrobnicate 1\nmap_Ks s.png\nPr 0.5\nmap_Kd -bm 2 -s 1 1 alpha.png\n'
+base64 -d >"$in/alpha.png" <<<'iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAYAAABytg0kAAAAFElEQVR42mPkEpFrYGBgYGBigAIACuIAwBxgjiMAAAAASUVORK5CYII='
+run 0 render "$in/lib.obj" -o img.ppm
+check "clamped material values: a note with file:line" grep -qF "material a's 3 values beyond their range ($in/lib.mtl:1: clamped)" err
+check "d, illum, map_Ks, PBR and map options: named" grep -qF "material statements d, illum, map_Ks, Pr/Pm/Ps/Pc (PBR), texture option" err
+check "an unknown MTL keyword: counted with its line" grep -qF "1 material lines of unknown keywords (the first $in/lib.mtl:6)" err
+clean
+# usemtl: without a name, without any library (counted), naming nothing where every library was found.
+body lib.mtl 'newmtl a\nnewmtl b c\n'
+body usemtl-empty.obj "mtllib lib.mtl\n${tri_vt}usemtl\nf 1 2 3\n"
+fails 1 "usemtl-empty.obj:8: usemtl without a material name" render "$in/usemtl-empty.obj"
+body usemtl-other.obj "mtllib lib.mtl\n${tri_vt}usemtl d\nf 1 2 3\n"
+fails 1 "usemtl-other.obj:8: usemtl 'd': no material library defines it ('lib.mtl' defines 'a', 'b c')" render "$in/usemtl-other.obj"
+body usemtl-nolib.obj "${tri_vt}usemtl red\nf 1 2 3\n"
+renders "$in/usemtl-nolib.obj"
+run 0 render "$in/usemtl-nolib.obj" -o img.ppm
+check "usemtl without a library: a note" grep -qF "1 usemtl lines (the file names no material library)" err
+clean
+
+# Texture coordinates, normals and smoothing groups in the OBJ text.
+body vt-big.obj "${tri}vt 40000 0\nvt 0 0\nvt 0 1\nf 1/1 2/2 3/3\n"
+fails 1 "vt-big.obj:4: texture coordinate out of range (u and v within +-32767): 'vt 40000 0'" render "$in/vt-big.obj"
+body vt-none.obj "${tri}vt\nf 1 2 3\n"
+fails 1 "vt-none.obj:4: texture coordinate (vt) without one to three numbers (u [v [w]]): 'vt'" render "$in/vt-none.obj"
+body vt-four.obj "${tri}vt 1 2 3 4\nf 1 2 3\n"
+fails 1 "vt-four.obj:4: texture coordinate (vt) without one to three numbers" render "$in/vt-four.obj"
+body vt-edge.obj "${tri}vt 32767 -32767\nvt 0 0\nvt 0 1\nf 1/1 2/2 3/3\n"
+renders "$in/vt-edge.obj"
+body vn-two.obj "${tri}vn 0 0\nf 1//1 2//1 3//1\n"
+fails 1 "vn-two.obj:4: normal (vn) without three numbers (x y z): 'vn 0 0'" render "$in/vn-two.obj" --normals file
+renders "$in/vn-two.obj"  # computed normals: the vn lines are not read
+fails 1 "smoothing-group-two-squares.obj:21: normal index (vn) out of range" render "$textured/smoothing-group-two-squares.obj" --normals file
+renders "$textured/smoothing-group-two-squares.obj"
+body s-word.obj "${tri}s x\nf 1 2 3\n"
+fails 1 "s-word.obj:4: smoothing group (s) neither a number nor off: 's x'" render "$in/s-word.obj"
+
+# Texture files: beyond 4096 texels a side (PNG and PPM), truncated or damaged PPM, transparency.
+texture_fails() {  # texture_fails MESSAGE FILE: a material whose map_Kd is FILE fails with MESSAGE
+    body lib.mtl "newmtl a\nmap_Kd $2\n"
+    fails 1 "lib.mtl:2: cannot read texture $in/$2: $1" render "$in/lib.obj"
+}
+base64 -d >"$in/wide.png" <<<'iVBORw0KGgoAAAANSUhEUgAAEAEAAAABCAIAAAA+gZcVAAAAKElEQVR42u3BoQEAAAgDIK3mZf8/0zcMQE+2AAAAAAAAAAAAAACA9w6hEQA+n3tv6QAAAABJRU5ErkJggg=='
+texture_fails "4097x1 texels: a texture has 1 to 4096 a side" wide.png
+{ printf 'P6\n1 4097\n255\n'; head -c 12291 /dev/zero; } >"$in/tall.ppm"
+texture_fails "1x4097 texels: a texture has 1 to 4096 a side" tall.ppm
+{ printf 'P6\n4 4\n255\n'; head -c 20 /dev/zero; } >"$in/short.ppm"
+texture_fails "truncated PPM (20 of 48 bytes of texels)" short.ppm
+printf 'P6\n4 x\n255\n' >"$in/header.ppm"
+texture_fails "damaged PPM header" header.ppm
+printf 'P6\n4 4\n0\n' >"$in/maxval.ppm"
+texture_fails "damaged PPM header (maxval 0)" maxval.ppm
+printf 'P3\n1 1\n255\n1 2 3\n' >"$in/ascii.ppm"
+texture_fails "not a PNG or binary PPM (P6) image" ascii.ppm
+: >"$in/empty.png"
+texture_fails "not a PNG or binary PPM (P6) image" empty.png
+base64 -d >"$in/alpha.png" <<<'iVBORw0KGgoAAAANSUhEUgAAAAIAAAACCAYAAABytg0kAAAAFElEQVR42mPkEpFrYGBgYGBigAIACuIAwBxgjiMAAAAASUVORK5CYII='
+body lib.mtl 'newmtl a\nmap_Kd alpha.png\n'
+renders "$in/lib.obj"
+run 0 render "$in/lib.obj" -o img.ppm
+check "a transparent texture: drawn opaque, said so" grep -qF "the transparency of texture $in/alpha.png (drawn opaque)" err
+clean
+fails 1 "fxr render: --texture: cannot read texture $in/absent.png: No such file or directory" render "$textured/tiny_texture.obj" --texture "$in/absent.png"
+run 0 render "$textured/three_materials.obj" --texture "$in/alpha.png" -o img.ppm
+check "--texture on a body without vt: a note" grep -qF "three_materials.obj has no texture coordinates, vt)" err
+clean
+
 # ---- the model's path ----
 
 body tri.obj "${tri}f 1 2 3\n"

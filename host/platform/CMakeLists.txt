@@ -16,6 +16,7 @@ add_library(fxr_platform STATIC
     options.cpp
     scene_options.cpp
     loaded_body.cpp
+    load_messages.cpp
     texture_image.cpp
     ppm.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp

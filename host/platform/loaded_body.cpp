@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "file_io.hpp"
+#include "load_messages.hpp"
 #include "texture_image.hpp"
 
 namespace fxr::host {
@@ -190,13 +191,26 @@ bool LoadedBody::load(std::string_view text, const std::string& source, std::str
     }
     report_ = prepare_body(input, arena_, body_, options);
     if (report_.status != Status::ok) {
-        const std::string& where = report_.library == kFromObj ? source : library_paths_[report_.library];
-        error = with_line(where, report_.line) + ": " + status_text(report_.status);
+        error = load_error(text, source);
         return false;
     }
     if (!load_textures(source, textures, error)) return false;
     note_unused(options, textures);
     return true;
+}
+
+std::string LoadedBody::load_error(std::string_view text, const std::string& source) const {
+    if (report_.library != kFromObj) {
+        const std::size_t k = report_.library;
+        return with_line(library_paths_[k], report_.line) + ": " + mtl_problem(report_.status, library_texts_[k], report_.line);
+    }
+    std::vector<std::string_view> names, texts;  // the found libraries, where usemtl looked
+    for (const MaterialLibrary& library : library_views_) {
+        if (!library.found) continue;
+        names.push_back(library.name);
+        texts.push_back(library.text);
+    }
+    return with_line(source, report_.line) + ": " + obj_problem(report_.status, text, report_.line, names, texts);
 }
 
 void print_notes(std::ostream& err, std::string_view program, const std::string& source, const LoadedBody& body) {

@@ -72,6 +72,8 @@ private:
     bool load_libraries(std::string_view text, const std::string& source, const TextureOptions& textures, std::string& error);
     bool load_textures(const std::string& source, const TextureOptions& textures, std::string& error);
     void note_unused(const BodyOptions& options, const TextureOptions& textures);
+    // "SOURCE:LINE: message" of a failed prepare_body (load_messages.hpp's words).
+    std::string load_error(std::string_view text, const std::string& source) const;
 
     std::vector<std::byte> arena_;
     Body body_{};

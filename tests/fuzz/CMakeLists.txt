@@ -18,6 +18,9 @@ target_compile_definitions(fuzz_parts PRIVATE _GLIBCXX_ASSERTIONS)
 
 add_executable(fuzz_obj_parse fuzz_obj_parse.cpp)
 add_executable(fuzz_mtl_parse fuzz_mtl_parse.cpp)
+# The loader's words for the readers' errors (host/platform/load_messages.hpp) on the same texts.
+target_link_libraries(fuzz_obj_parse PRIVATE fxr_platform)
+target_link_libraries(fuzz_mtl_parse PRIVATE fxr_platform)
 add_executable(fuzz_pipeline fuzz_pipeline.cpp)
 add_executable(fuzz_decimal fuzz_decimal.cpp)
 target_link_libraries(fuzz_decimal PRIVATE fxr_platform)

@@ -13,7 +13,9 @@
 //   - prepare_body of an OBJ naming the library and its first materials: ok, or the library's error
 //     (library 0, the same line as parse_mtl's), or unknown_material where it names none of them;
 //     on success every face of one of the body's materials, each texture index in range and every
-//     texture path within the library's text.
+//     texture path within the library's text;
+//   - the loader's message for an error (mtl_problem): one line, of a bounded length; text_line of
+//     the error's line within the text.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -22,6 +24,7 @@
 #include <string_view>
 #include <vector>
 
+#include "load_messages.hpp"
 #include "mesh/mtl_parse.hpp"
 
 namespace {
@@ -154,5 +157,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         for (std::size_t k = 0; k < short_result.count; ++k) check(same_material(fewer[k], out[k]));
     }
     check_prepare(text, result, out);
+    if (result.status != Status::ok) {
+        const std::string_view line = host::text_line(text, result.line);
+        check(line.empty() || within(line, text));
+        const std::string message = host::mtl_problem(result.status, text, result.line);
+        check(!message.empty() && message.size() <= 200 && message.find_first_of("\r\n") == std::string::npos);
+    }
     return 0;
 }

@@ -12,7 +12,9 @@
 //     unresolved otherwise;
 //   - the surface read agrees with the plain one: where it succeeds, the plain read does too, with
 //     the same vertices and triangles;
-//   - the same result and the same stored data from a second parse.
+//   - the same result and the same stored data from a second parse;
+//   - the loader's message for an error (obj_problem, with a library defining the catalog's names):
+//     one line, of a bounded length.
 // The catalog (three materials) is given found, partly missing or absent by the input's size mod 3,
 // so that the corpus needs no header.
 #include <algorithm>
@@ -23,6 +25,7 @@
 #include <string_view>
 #include <vector>
 
+#include "load_messages.hpp"
 #include "mesh/obj_parse.hpp"
 
 namespace {
@@ -193,5 +196,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     check(second.status == read.status && second.line == read.line && second.vertex_count == read.vertex_count &&
           second.triangle_count == read.triangle_count && second.texcoord_count == read.texcoord_count &&
           second.normal_count == read.normal_count && surface_again == surface);
+    if (read.status != Status::ok) {
+        const std::string_view names[] = {"fuzz.mtl"}, texts[] = {"newmtl red\nnewmtl numbers\nnewmtl a b\n"};
+        const std::string message = host::obj_problem(read.status, text, read.line, names, texts);
+        check(!message.empty() && message.size() <= 1000 && message.find_first_of("\r\n") == std::string::npos);
+    }
     return 0;
 }
