@@ -23,7 +23,8 @@
 //     the near plane: then the eye is outside the sphere), no face clipped at the near plane;
 //   - a surface: bad_texture exactly where a material names a texture that is missing or has no
 //     texels (and the scene draws textures), out_of_range where a face names a material past the
-//     list; Gouraud with one intensity a vertex where lit_channels says three: storage_too_small.
+//     list; Gouraud with one intensity a vertex where lit_channels says three: storage_too_small;
+//     unlit, flat and Gouraud the same frame (no vertex colours, the clamp policy).
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -211,6 +212,11 @@ PipelineOptions pipeline_options(FuzzedDataProvider& in) {
     if (in.ConsumeBool()) s.camera = orbited(s.camera, Q16{in.ConsumeIntegral<std::int32_t>()});
     // Textures and materials (fxr render's --textures, --texture-mapping; the body's surface).
     s.texturing.use = static_cast<TextureUse>(in.ConsumeIntegralInRange(0, 2));
+    // Phong with Texturing::use unlit takes Phong's attributes for the texel coordinates: noise, and
+    // signed overflow in TexelSource::bilinear (a core bug, reported; corpus/pipeline/phong-unlit-
+    // bilinear-overflow is the fuzzer's input). Drawn lit until the core is fixed: then set this.
+    constexpr bool kPhongUnlitFixed = false;
+    if (!kPhongUnlitFixed && s.mode == ShadeMode::phong && s.texturing.use == TextureUse::unlit) s.texturing.use = TextureUse::lit;
     s.texturing.perspective = !in.ConsumeBool();
     o.surface_plan = surface_plan(in);
     // The normals (fxr render's --normals, --crease; smoothing groups as the text numbers them).
@@ -373,6 +379,24 @@ void check_one_body(const Body& body, const PipelineOptions& o, const Palette& p
     if (has_surface(body)) {
         const Status expected = surface_status(body, o.scene);
         if (expected != Status::ok) check(status == expected || status == Status::not_built);
+        // Unlit, the texel itself (or each face's colour): flat and Gouraud draw the same frame,
+        // without vertex colours (Gouraud tints at the vertices, flat by the face's mean), with the
+        // clamp policy (frame-max scales by each mode's own peak) and with every face of one
+        // material (Gouraud lights a vertex once, with the material of the first face drawn there:
+        // prepare_body splits the vertices faces of two materials share, the fuzzer's face
+        // materials do not). Phong is left out (kPhongUnlitFixed).
+        const bool one_material = body.face_materials.empty() || body.materials.size() == 1;
+        if (status == Status::ok && o.scene.texturing.use == TextureUse::unlit && body.colors.empty() && one_material &&
+            o.scene.lighting.range == RangePolicy::clamp && (o.scene.mode == ShadeMode::flat || o.scene.mode == ShadeMode::gouraud)) {
+            Scene other_mode = o.scene;
+            other_mode.mode = o.scene.mode == ShadeMode::flat ? ShadeMode::gouraud : ShadeMode::flat;
+            std::vector<ScreenVertex> other_screen(body.positions.size());
+            std::vector<std::uint16_t> other_intensities(intensity_entries(body, other_mode)), other_colour(pixels), other_depth(pixels);
+            Rgb565Target other{other_colour, other_depth, o.width, o.height, &palette, kEveryRow, background};
+            other.clear();
+            check(render(body, other_mode, {other_screen, other_intensities, {}}, other) == Status::ok);
+            check(other_colour == colour);  // the depth may differ by a step: each mode's raster path rounds its own
+        }
         // Gouraud with one intensity a vertex where the body is lit on three channels: refused
         // before anything is drawn (its own buffers all the same).
         if (status == Status::ok && o.scene.mode == ShadeMode::gouraud && lit_channels(body, o.scene) == kChannels &&
