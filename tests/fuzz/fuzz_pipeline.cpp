@@ -24,7 +24,8 @@
 //   - a surface: bad_texture exactly where a material names a texture that is missing or has no
 //     texels (and the scene draws textures), out_of_range where a face names a material past the
 //     list; Gouraud with one intensity a vertex where lit_channels says three: storage_too_small;
-//     unlit, flat and Gouraud the same frame (no vertex colours, the clamp policy).
+//     unlit with white materials, flat and Gouraud the same colours (no vertex colours, the clamp
+//     policy, every face of one material).
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -379,14 +380,18 @@ void check_one_body(const Body& body, const PipelineOptions& o, const Palette& p
     if (has_surface(body)) {
         const Status expected = surface_status(body, o.scene);
         if (expected != Status::ok) check(status == expected || status == Status::not_built);
-        // Unlit, the texel itself (or each face's colour): flat and Gouraud draw the same frame,
-        // without vertex colours (Gouraud tints at the vertices, flat by the face's mean), with the
-        // clamp policy (frame-max scales by each mode's own peak) and with every face of one
-        // material (Gouraud lights a vertex once, with the material of the first face drawn there:
-        // prepare_body splits the vertices faces of two materials share, the fuzzer's face
-        // materials do not). Phong is left out (kPhongUnlitFixed).
+        // Unlit with white materials (Kd 1), the texel itself or white: flat and Gouraud draw the
+        // same colours, without vertex colours (Gouraud tints at the vertices, flat by the face's
+        // mean), with the clamp policy (frame-max scales by each mode's own peak) and with every
+        // face of one material (Gouraud lights a vertex once, with the material of the first face
+        // drawn there: prepare_body splits the vertices faces of two materials share, the fuzzer's
+        // face materials do not). A material of another Kd modulates the texel, flat by its level,
+        // Gouraud by the level interpolated in 2^-22 steps: a channel may round the other way.
+        // Phong is left out (kPhongUnlitFixed).
         const bool one_material = body.face_materials.empty() || body.materials.size() == 1;
-        if (status == Status::ok && o.scene.texturing.use == TextureUse::unlit && body.colors.empty() && one_material &&
+        const bool white = std::all_of(body.materials.begin(), body.materials.end(),
+                                       [](const Material& m) { return m.diffuse_k == same_k(Q15{kOneQ15}); });
+        if (status == Status::ok && o.scene.texturing.use == TextureUse::unlit && body.colors.empty() && one_material && white &&
             o.scene.lighting.range == RangePolicy::clamp && (o.scene.mode == ShadeMode::flat || o.scene.mode == ShadeMode::gouraud)) {
             Scene other_mode = o.scene;
             other_mode.mode = o.scene.mode == ShadeMode::flat ? ShadeMode::gouraud : ShadeMode::flat;
