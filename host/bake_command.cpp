@@ -291,13 +291,13 @@ void bake_body(const Body& loaded, std::optional<int> texture_size, BakedBody& o
                                           [](const Material& m) { return m.texture != kNoTexture; });
     if (loaded.uvs.empty() || loaded.textures.empty() || !some_texture) {
         // No face samples a texture: none baked, the materials untextured, and the texture
-        // coordinates left out where the body keeps a surface without them (they are its only one:
-        // kept, so that it is drawn as loaded, lit on three channels).
+        // coordinates left out (alone they are no surface: has_surface, body.hpp; the loader's
+        // note says they are read and not used).
         out.body.textures = {};
         out.materials.assign(loaded.materials.begin(), loaded.materials.end());
         for (Material& m : out.materials) m.texture = kNoTexture;
         out.body.materials = out.materials;
-        if (!loaded.materials.empty() || !loaded.colors.empty()) out.body.uvs = {};
+        out.body.uvs = {};
         return;
     }
     if (!texture_size) return;

@@ -77,6 +77,9 @@ check "bake: each material's source" grep -qF "    // 1: green, $textured/three_
 check "bake: coloured materials lit on three channels" grep -qxF "inline constexpr int lit_channels_one_channel_scene = 3;" cube.h
 run 0 bake "$textured/cube-vertexcol.obj" -o cube.h
 check "bake: vertex colours" grep -qF "inline constexpr Rgb888 colors[vertex_count] = {" cube.h
+run 0 bake "$textured/spot.obj" -o cube.h
+check "bake: texture coordinates no face samples are left out" not grep -q "uvs" cube.h
+check "bake: and said to be unused" grep -qF "read and not used: 3,225 texture coordinates" err
 run 0 bake "$data/models/fer/kocka.obj" -o cube.h
 check "bake: a body of one colour: no surface arrays" not grep -qE "uvs|colors|materials|textures" cube.h
 check "bake: a body of one colour is lit on one channel" grep -qxF "inline constexpr int lit_channels_one_channel_scene = 1;" cube.h

@@ -292,9 +292,9 @@ TEST_P(BakedTextured, HoldsTheLoadedSurface) {
             }
         }
     } else {
-        // Texture coordinates only where they are the body's whole surface (spot without a texture).
-        const bool only_uvs = body.materials.empty() && body.colors.empty();
-        EXPECT_TRUE(only_uvs ? same(baked.uvs, body.uvs) : baked.uvs.empty());
+        // No texture coordinates where no face samples a texture (spot without one: alone they are
+        // no surface, and the frames above show them unused).
+        EXPECT_TRUE(baked.uvs.empty());
     }
     EXPECT_EQ(GetParam().lit_channels, lit_channels(baked, Scene{}));
 }
@@ -306,11 +306,6 @@ TEST_P(BakedTextured, RendersBitIdenticalToTheLoadedObj) {
             // --textures off: the baked body in a scene that lights textures is the loaded one drawn
             // with Texturing::use off (unlit draws the untextured materials' colours unlit).
             if (!GetParam().textures.load && s.scene.texturing.use == TextureUse::unlit) continue;
-            // Phong with Texturing::use unlit takes the Phong attributes for the texel coordinates
-            // (a core bug, reported: noise, and signed overflow in TexelSource::bilinear under
-            // UBSan); the baked and loaded frames agree, but the sanitizer build stops. Left out
-            // until the core is fixed.
-            if (mode == ShadeMode::phong && s.scene.texturing.use == TextureUse::unlit) continue;
             const Scene loaded_scene_ = loaded_scene(s.scene);
             const std::vector<std::uint16_t> loaded =
                 textured_frame(reference_body, loaded_scene_, intensity_entries(reference_body, loaded_scene_) / reference_body.positions.size());

@@ -213,11 +213,6 @@ PipelineOptions pipeline_options(FuzzedDataProvider& in) {
     if (in.ConsumeBool()) s.camera = orbited(s.camera, Q16{in.ConsumeIntegral<std::int32_t>()});
     // Textures and materials (fxr render's --textures, --texture-mapping; the body's surface).
     s.texturing.use = static_cast<TextureUse>(in.ConsumeIntegralInRange(0, 2));
-    // Phong with Texturing::use unlit takes Phong's attributes for the texel coordinates: noise, and
-    // signed overflow in TexelSource::bilinear (a core bug, reported; corpus/pipeline/phong-unlit-
-    // bilinear-overflow is the fuzzer's input). Drawn lit until the core is fixed: then set this.
-    constexpr bool kPhongUnlitFixed = false;
-    if (!kPhongUnlitFixed && s.mode == ShadeMode::phong && s.texturing.use == TextureUse::unlit) s.texturing.use = TextureUse::lit;
     s.texturing.perspective = !in.ConsumeBool();
     o.surface_plan = surface_plan(in);
     // The normals (fxr render's --normals, --crease; smoothing groups as the text numbers them).
@@ -387,12 +382,12 @@ void check_one_body(const Body& body, const PipelineOptions& o, const Palette& p
         // drawn there: prepare_body splits the vertices faces of two materials share, the fuzzer's
         // face materials do not). A material of another Kd modulates the texel, flat by its level,
         // Gouraud by the level interpolated in 2^-22 steps: a channel may round the other way.
-        // Phong is left out (kPhongUnlitFixed).
+        // Phong unlit draws the same texels (its own attributes are not read), and is checked too.
         const bool one_material = body.face_materials.empty() || body.materials.size() == 1;
         const bool white = std::all_of(body.materials.begin(), body.materials.end(),
                                        [](const Material& m) { return m.diffuse_k == same_k(Q15{kOneQ15}); });
         if (status == Status::ok && o.scene.texturing.use == TextureUse::unlit && body.colors.empty() && one_material && white &&
-            o.scene.lighting.range == RangePolicy::clamp && (o.scene.mode == ShadeMode::flat || o.scene.mode == ShadeMode::gouraud)) {
+            o.scene.lighting.range == RangePolicy::clamp && o.scene.mode != ShadeMode::wire) {
             Scene other_mode = o.scene;
             other_mode.mode = o.scene.mode == ShadeMode::flat ? ShadeMode::gouraud : ShadeMode::flat;
             std::vector<ScreenVertex> other_screen(body.positions.size());
