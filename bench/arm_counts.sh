@@ -16,8 +16,11 @@
 #                            multiply) and the M3 run on qemu's mps2-an385 (the M3 runs ARMv6-M code
 #                            unchanged), the M4 on mps2-an386. The core is built with the soft-float
 #                            ABI for all three: it has no float.
-#   --body kocka,teddy,bunny,cow,frog   bodies (default bunny)
-#   --mode wire,flat,gouraud,phong      modes (default all four; the twin has no Phong)
+#   --body kocka,teddy,bunny,cow,frog,spot   bodies (default bunny; spot: textured, a 256x256 UV
+#                            grid on Keenan Crane's cow)
+#   --mode wire,flat,gouraud,phong,unlit,bilinear   modes (default the first four; for textured
+#                            bodies only, unlit: Gouraud with --textures unlit, bilinear: Gouraud with
+#                            --sampling bilinear, where the others sample nearest; the twin has no Phong)
 #   --twin                   the float twin too, built for the same CPU: with the Cortex-M4F's FPU on
 #                            the M4 (-mfloat-abi=hard -mfpu=fpv4-sp-d16, that program only), soft float
 #                            (libgcc's helpers) on the M0+ and the M3; and how close its frames are to
@@ -32,8 +35,8 @@
 #                            renders the host's frames), with fxr_ppm_hash and bench/fxr_bake_twin
 #                            in the same build (--ppm-hash, --twin-baker to name others)
 #   --jobs N                 count up to N programs at once (default 1; each takes about one core)
-#   --build-root DIR         where the Arm programs are built (default build/arm: CPU/ and m4-fpu/),
-#                            each built once with all five bodies and reused
+#   --build-root DIR         where the Arm programs are built (default build/arm: CPU/, and the twin's
+#                            CPU-twin-BODIES/ and m4-fpu-twin-BODIES/), each built once and reused
 # FXR_COUNTS_OUT=FILE keeps the raw records (frame, call and function lines) in FILE.
 #
 # How it counts: qemu-system-arm runs the program with one guest instruction per translation block
@@ -60,7 +63,7 @@ cpus=m3 bodies=bunny modes=wire,flat,gouraud,phong twin=false profile=false chec
 fxr=$root/build/release/fxr ppm_hash="" twin_baker="" build_root=$root/build/arm
 while [ $# -gt 0 ]; do
     case $1 in
-        --all) cpus=m0plus,m3,m4 bodies=kocka,teddy,bunny,cow,frog modes=wire,flat,gouraud,phong twin=true ;;
+        --all) cpus=m0plus,m3,m4 bodies=kocka,teddy,bunny,cow,frog,spot modes=wire,flat,gouraud,phong,unlit,bilinear twin=true ;;
         --cpu | --body | --mode | --elf | --fxr | --ppm-hash | --twin-baker | --build-root | --jobs)
             [ $# -ge 2 ] || usage
             case $1 in
@@ -82,8 +85,8 @@ IFS=, read -r -a cpu_list <<<"$cpus"
 IFS=, read -r -a body_list <<<"$bodies"
 IFS=, read -r -a mode_list <<<"$modes"
 for cpu in "${cpu_list[@]}"; do case $cpu in m0plus | m3 | m4) ;; *) die "--cpu: unknown CPU '$cpu' (m0plus, m3, m4)" ;; esac; done
-for body in "${body_list[@]}"; do case $body in kocka | teddy | bunny | cow | frog) ;; *) die "--body: unknown body '$body'" ;; esac; done
-for mode in "${mode_list[@]}"; do case $mode in wire | flat | gouraud | phong) ;; *) die "--mode: unknown mode '$mode'" ;; esac; done
+for body in "${body_list[@]}"; do case $body in kocka | teddy | bunny | cow | frog | spot) ;; *) die "--body: unknown body '$body'" ;; esac; done
+for mode in "${mode_list[@]}"; do case $mode in wire | flat | gouraud | phong | unlit | bilinear) ;; *) die "--mode: unknown mode '$mode'" ;; esac; done
 [[ $jobs =~ ^[1-9][0-9]*$ ]] || die "--jobs: '$jobs' is not a positive number"
 if [ -n "$elf" ]; then
     [ "${#cpu_list[@]}" -eq 1 ] || die "--elf counts one program: name its one --cpu"
@@ -105,12 +108,16 @@ helpers=$(awk '!/^#/ && NF == 2 { printf "%s%s", (n++ ? " " : ""), $1 }' "$barem
 division_helpers=$(awk '$2 == "division" { printf "%s%s", (n++ ? " " : ""), $1 }' "$baremetal/wide_helpers.txt")
 selection="${body_list[*]} ${mode_list[*]}"
 
-# Builds (or reuses) the program PROGRAM (fxr-m3 or fxr-twin) for CPU; prints the ELF's path.
+# Builds (or reuses) the program PROGRAM (fxr-m3 or fxr-twin) for CPU with BODIES; prints the ELF's
+# path. The twin is built twice, the plain bodies and the textured one apart: with all six its
+# program (3.7 MB: the twin, the whole core for its comparison and both bodies of each) hangs before
+# its first frame on qemu's AN385 with soft float, where 2.1 MB runs.
 build_program() {
-    local cpu=$1 program=$2 dir=$build_root/$1 abi=soft
-    if [ "$program" = fxr-twin ] && [ "$cpu" = m4 ]; then dir=$build_root/m4-fpu abi=hard; fi
+    local cpu=$1 program=$2 bodies=$3 dir=$build_root/$1 abi=soft
+    if [ "$program" = fxr-twin ]; then dir=$build_root/$1-twin-${bodies// /-}; fi
+    if [ "$program" = fxr-twin ] && [ "$cpu" = m4 ]; then dir=$build_root/m4-fpu-twin-${bodies// /-} abi=hard; fi
     FXR_ARM_CPU=cortex-$cpu FXR_ARM_FLOAT_ABI=$abi FXR_PROGRAMS=$program FXR_TWIN_BAKER=$twin_baker \
-        FXR_BODIES="kocka teddy bunny cow frog" nice -n 10 bash "$baremetal/build_m3.sh" "$fxr" "$dir" >&2 ||
+        FXR_BODIES="$bodies" nice -n 10 bash "$baremetal/build_m3.sh" "$fxr" "$dir" >&2 ||
         die "building $program for the $cpu failed (logs in $dir)"
     echo "$dir/$program.elf"
 }
@@ -118,7 +125,7 @@ build_program() {
 # Runs ELF on CPU's board, tracing, with the selection on its command line; writes WORK/TAG.frames
 # (the program's lines) and WORK/TAG.counts (frame N COUNT, call N HELPER PC CALLS, fn N NAME COUNT).
 count_program() {
-    local cpu=$1 elf=$2 tag=$3 board=mps2-an385
+    local cpu=$1 elf=$2 tag=$3 selection=$4 board=mps2-an385
     [ "$cpu" = m4 ] && board=mps2-an386
     local log=$work/$tag.exec.log entries="" address
     mkfifo "$log"
@@ -171,9 +178,9 @@ count_program() {
 # MODE INSTRUCTIONS HASH DRAWN [SAME COVERED]), WORK/TAG.calls (TAG ELF FRAME HELPER PC CALLS) and
 # WORK/TAG.functions (TAG FRAME FUNCTION INSTRUCTIONS).
 measure() {
-    local cpu=$1 program=$2 program_elf=$3 tag=$1.$2 board=mps2-an385
+    local cpu=$1 program=$2 program_elf=$3 tag=$4 selection=$5 board=mps2-an385
     echo "counting $program on the $cpu ($selection) ..." >&2
-    count_program "$cpu" "$program_elf" "$tag"
+    count_program "$cpu" "$program_elf" "$tag" "$selection"
     # Frame k of the log is line k of the program's output: BODY MODE fnv1a64 HASH drawn N.
     awk -v cpu="$cpu" -v program="$program" 'FILENAME == ARGV[1] { if ($1 == "frame") n[$2] = $3; next }
         { print cpu, program, $1, $2, n[FNR], $4, $6 }' "$work/$tag.counts" "$work/$tag.frames" >"$work/$tag.records"
@@ -192,19 +199,30 @@ measure() {
 
 # Every program is built first (one at a time: the M3's two share a build directory), then counted,
 # up to --jobs at once.
-tags=() elfs=()
-for cpu in "${cpu_list[@]}"; do
-    programs=(fxr-m3)
-    $twin && programs+=(fxr-twin)
-    for program in "${programs[@]}"; do
-        tags+=("$cpu.$program")
-        if [ -n "$elf" ]; then elfs+=("$elf"); else elfs+=("$(build_program "$cpu" "$program")"); fi
-    done
+# Each job: CPU, program, ELF, tag and the selection on its command line.
+plain_bodies=() textured_bodies=()
+for body in "${body_list[@]}"; do
+    if [ "$body" = spot ]; then textured_bodies+=("$body"); else plain_bodies+=("$body"); fi
 done
+job_cpu=() job_program=() job_elf=() job_tag=() job_selection=()
+add_job() {  # CPU PROGRAM TAG BODIES
+    job_cpu+=("$1") job_program+=("$2") job_tag+=("$3") job_selection+=("$4 ${mode_list[*]}")
+    if [ -n "$elf" ]; then job_elf+=("$elf"); else job_elf+=("$(build_program "$1" "$2" "$4")"); fi
+}
+for cpu in "${cpu_list[@]}"; do
+    add_job "$cpu" fxr-m3 "$cpu.fxr-m3" "kocka teddy bunny cow frog spot"
+    if $twin; then
+        [ "${#plain_bodies[@]}" -eq 0 ] || add_job "$cpu" fxr-twin "$cpu.fxr-twin" "${plain_bodies[*]}"
+        [ "${#textured_bodies[@]}" -eq 0 ] || add_job "$cpu" fxr-twin "$cpu.fxr-twin-textured" "${textured_bodies[*]}"
+    fi
+done
+# The core's program renders the selection alone.
+for i in "${!job_tag[@]}"; do [ "${job_program[$i]}" = fxr-m3 ] && job_selection[$i]=$selection; done
+tags=("${job_tag[@]}")
 pids=()
 for i in "${!tags[@]}"; do
     while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do wait -n || true; done
-    measure "${tags[$i]%%.*}" "${tags[$i]#*.}" "${elfs[$i]}" &
+    measure "${job_cpu[$i]}" "${job_program[$i]}" "${job_elf[$i]}" "${job_tag[$i]}" "${job_selection[$i]}" &
     pids+=($!)
 done
 for pid in "${pids[@]}"; do wait "$pid" || die "counting failed (above)"; done
@@ -215,11 +233,28 @@ for tag in "${tags[@]}"; do
     cat "$work/$tag.functions" >>"$work/functions"
 done
 
-# The host's frames: hash and drawn faces of `fxr render --preset bench` of each body and mode.
-model_of() { case $1 in kocka | teddy | frog) echo "$root/tests/data/models/fer/$1.obj" ;; *) echo "$root/tests/data/models/real/$1.obj" ;; esac; }
+# The host's frames: hash and drawn faces of `fxr render --preset bench` of each body and mode (the
+# bodies as build_m3.sh bakes them; unlit: Gouraud with --textures unlit; bilinear: Gouraud with
+# --sampling bilinear).
+model_args() {
+    local textured=$root/tests/data/models/textured
+    case $1 in
+        kocka | teddy | frog) echo "$root/tests/data/models/fer/$1.obj" ;;
+        spot) echo "$textured/spot.obj --texture $textured/spot_grid.png" ;;
+        *) echo "$root/tests/data/models/real/$1.obj" ;;
+    esac
+}
+mode_args() {
+    case $1 in
+        unlit) echo "--mode gouraud --textures unlit" ;;
+        bilinear) echo "--mode gouraud --sampling bilinear" ;;
+        *) echo "--mode $1" ;;
+    esac
+}
 for body in "${body_list[@]}"; do
     for mode in "${mode_list[@]}"; do
-        "$fxr" render "$(model_of "$body")" --preset bench --mode "$mode" -o "$work/host.ppm" >"$work/host.out" ||
+        # shellcheck disable=SC2046 # the model's path and options, one word each
+        "$fxr" render $(model_args "$body") --preset bench $(mode_args "$mode") -o "$work/host.ppm" >"$work/host.out" 2>/dev/null ||
             die "the host's fxr render of $body $mode failed"
         echo "$body $mode $("$ppm_hash" "$work/host.ppm" | awk '{ print $NF }') $(sed -nE 's/.* ([0-9]+) drawn$/\1/p' "$work/host.out")"
     done

@@ -16,6 +16,15 @@ FloatBodyStorage make_float_body(const host::ReferenceBody& body) {
     out.triangles = body.triangles;
     out.bounds_centre = {from_q16(body.bounds.centre.x), from_q16(body.bounds.centre.y), from_q16(body.bounds.centre.z)};
     out.bounds_radius = from_q16(body.bounds.radius_q16);
+    if (!body.textures.empty() && !body.uvs.empty()) {
+        for (const glm::dvec2& uv : body.uvs) out.uvs.push_back({static_cast<float>(uv.x), static_cast<float>(uv.y)});
+        const host::ReferenceTexture& texture = body.textures[0];
+        out.texels = texture.texels;
+        out.texture_width = texture.width;
+        out.texture_height = texture.height;
+        out.bilinear = texture.sampling == Sampling::bilinear;
+        out.clamp = texture.wrap == Wrap::clamp;
+    }
     return out;
 }
 

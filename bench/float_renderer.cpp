@@ -73,6 +73,9 @@ Status render_float(const FloatBody& body, const Scene& scene, const FloatScratc
 
     const FloatLight light = float_light(scene.lighting);
     const bool gouraud = scene.mode == ShadeMode::gouraud;
+    const bool textured = !body.uvs.empty() && !body.texture.texels.empty() && scene.texturing.use != TextureUse::off;
+    const bool unlit = scene.texturing.use == TextureUse::unlit;
+    const auto texture_width = static_cast<float>(body.texture.width), texture_height = static_cast<float>(body.texture.height);
     for (std::size_t v = 0; v < vertices; ++v) {
         scratch.screen[v] = project(view, body.positions[v]);
         if (gouraud) scratch.intensity[v] = intensity(light, body.vertex_normals[v], body.positions[v]);
@@ -97,6 +100,7 @@ Status render_float(const FloatBody& body, const Scene& scene, const FloatScratc
         };
         const FloatCorner a = corner(sa, t.a);
         FloatCorner b = corner(sb, t.b), c = corner(sc, t.c);
+        std::uint32_t vertex_b = t.b, vertex_c = t.c;
         if (!(signed_area2(a, b, c) > 0)) {
             if (scene.cull != CullMode::none) {  // the screen test (6.3)
                 ++stats.culled;
@@ -105,9 +109,28 @@ Status render_float(const FloatBody& body, const Scene& scene, const FloatScratc
             const FloatCorner swap = b;  // cull none: both orientations drawn
             b = c;
             c = swap;
+            vertex_b = t.c, vertex_c = t.b;
         }
         ++stats.drawn;
         target.begin_face(static_cast<std::uint32_t>(i));
+        if (textured && scene.mode != ShadeMode::wire) {
+            // A textured face (tgx's textured shader): the texel times the shade, or alone unlit.
+            const auto textured_corner = [&](const FloatCorner& corner_at, std::uint32_t v) {
+                const Float2& uv = body.uvs[v];
+                const float inv_z = scratch.screen[v].inv_z;
+                return FloatTexturedCorner{corner_at, uv.u * texture_width * inv_z, (1 - uv.v) * texture_height * inv_z, inv_z};
+            };
+            const FloatTexturedCorner ta = textured_corner(a, t.a), tb = textured_corner(b, vertex_b), tc = textured_corner(c, vertex_c);
+            if (unlit) {
+                fill_float_textured_triangle<false>(target, ta, tb, tc, body.texture, 255.0f);
+            } else if (scene.mode == ShadeMode::flat) {
+                const Float3 centre = centroid(body.positions[t.a], body.positions[t.b], body.positions[t.c]);
+                fill_float_textured_triangle<false>(target, ta, tb, tc, body.texture, intensity(light, body.face_normals[i], centre));
+            } else {
+                fill_float_textured_triangle<true>(target, ta, tb, tc, body.texture, 0);
+            }
+            continue;
+        }
         switch (scene.mode) {
         case ShadeMode::wire:
             draw_line(target, a.x_q8, a.y_q8, b.x_q8, b.y_q8, 255);

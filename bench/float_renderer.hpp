@@ -33,6 +33,20 @@ namespace fxr::bench {
 struct Float3 {
     float x, y, z;
 };
+struct Float2 {
+    float u, v;
+};
+
+// A texture as the twin samples it: the core's RGB565 texels (surface.hpp's Texture), the texture
+// coordinates per vertex in float. Nearest or bilinear, repeat or clamp, as tgx's textured shader
+// does it: u/z, v/z and 1/z interpolated, one float division a pixel.
+struct FloatTexture {
+    std::span<const std::uint16_t> texels;  // width * height, row 0 the image's top
+    int width = 0;
+    int height = 0;
+    bool bilinear = false;
+    bool clamp = false;
+};
 
 // A body ready for the twin: the same placement (6.2), triangles and normals (4.9, 6.4) as the
 // core's, in float, in the caller's storage (float_body.hpp's FloatBodyStorage on the host, arrays
@@ -44,6 +58,10 @@ struct FloatBody {
     std::span<const Float3> vertex_normals; // unit; zero where the face normals cancel
     Float3 bounds_centre{0, 0, 0};          // the core body's sphere (Body::bounds): depth and the fit
     float bounds_radius = 1.7320508f;
+    // A textured body (one texture over every face, as the bench's spot): its texture coordinates
+    // per vertex and the texture; empty: untextured.
+    std::span<const Float2> uvs = {};
+    FloatTexture texture{};
 };
 
 struct FloatScreenVertex {
@@ -51,6 +69,7 @@ struct FloatScreenVertex {
     std::int32_t y_q8;  // 24.8 pixels, y down
     float depth;        // (1/n - 1/z) / (1/n - 1/f), clamped to [0, 1]: linear on the screen
     bool drawable;      // z >= 1/64 and within the guard band (the core's kGuardPx)
+    float inv_z = 0;    // 1/z: what textures interpolate perspective-correctly by
 };
 
 // Per-frame scratch from the caller, one entry per vertex of the body.

@@ -28,6 +28,7 @@ struct FloatRgb565Target {
     }
     void begin_face(std::uint32_t) {}
     void put(std::size_t i, std::uint8_t level) { pixels[i] = palette->entries[level]; }
+    void put_rgb565(std::size_t i, std::uint16_t c) { pixels[i] = c; }
     void clear(std::uint16_t background) {
         for (std::uint16_t& p : pixels) p = background;
         for (std::uint16_t& d : depth) d = kFloatDepthFar;
@@ -54,6 +55,8 @@ struct FloatLevelTarget {
         levels[i] = level;
         faces[i] = current_face;
     }
+    // A textured pixel as its luma (Gray8Target's).
+    void put_rgb565(std::size_t i, std::uint16_t c) { put(i, luma(expand_rgb565(c))); }
     void clear() {
         for (std::uint8_t& l : levels) l = 0;
         for (std::uint32_t& f : faces) f = 0xFFFFFFFF;

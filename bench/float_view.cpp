@@ -102,6 +102,7 @@ FloatScreenVertex project(const FloatView& view, const Float3& p) {
     out.y_q8 = static_cast<std::int32_t>(std::lrint(y * kSubpixel));
     out.depth = depth < 0 ? 0 : (depth > 1 ? 1 : depth);
     out.drawable = true;
+    out.inv_z = inv_w;
     return out;
 }
 

@@ -54,6 +54,29 @@ awk '$1 == "v" { v[++n] = $0; next } $1 == "f" { print v[$2]; print v[$3]; print
 "$fxr" render "$out/unwelded.obj" -o "$out/unwelded_welded.png" >/dev/null
 "$fxr" render "$out/unwelded.obj" --no-weld -o "$out/unwelded_apart.png" >/dev/null
 rm -f "$out/unwelded.obj"
+# Textures and materials (docs/textures.md): the numbered cube in each lit mode and unlit; sampling
+# up close (its texture resampled to 48x32 texels, 16 a face side); the checkerboard floor at a grazing view,
+# perspective-correct and screen-linear; Keenan Crane's spot with a UV grid; materials, vertex
+# colours, the Cornell box; and the orthographic projection.
+tex=$models/textured
+for mode in flat gouraud phong; do
+    "$fxr" render "$tex/numbered_cube.obj" --mode "$mode" --eye -1.6,1.4,2.6 --specular 0.4,32 -o "$out/numbered_cube_$mode.png" >/dev/null
+done
+"$fxr" render "$tex/numbered_cube.obj" --textures unlit --eye -1.6,1.4,2.6 -o "$out/numbered_cube_unlit.png" >/dev/null
+for sampling in nearest bilinear; do
+    "$fxr" render "$tex/numbered_cube.obj" --texture-size 48 --sampling "$sampling" --eye 0.6,0.8,3.6 --target 0,0,1 --fov 40 \
+        -o "$out/numbered_cube_close_$sampling.png" >/dev/null
+done
+for mapping in perspective linear; do
+    "$fxr" render "$tex/checker_plane.obj" --mode flat --eye 0,0.5,1.6 --target 0,0,-0.3 --fov 60 --texture-mapping "$mapping" \
+        -o "$out/checker_$mapping.png" >/dev/null
+done
+"$fxr" render "$tex/spot.obj" --texture "$tex/spot_grid.png" --eye 1.6,0.8,2.4 --sampling bilinear -o "$out/spot_grid.png" >/dev/null
+"$fxr" render "$tex/three_materials.obj" --mode phong --light -2,4,5:ffe8d0 -o "$out/three_materials_phong.png" >/dev/null
+"$fxr" render "$tex/cube-vertexcol.obj" --eye -2,2.2,-3 --light -1,4,-5 -o "$out/cube_vertexcol.png" >/dev/null
+"$fxr" render "$tex/cornell_box.obj" --eye 0,0,-3 --light 0,0.9,-0.5 --ambient 255,0.3 -o "$out/cornell_box.png" >/dev/null
+"$fxr" render "$tex/uv_sphere.obj" --sampling bilinear --eye 1.5,1.2,2.8 -o "$out/uv_sphere.png" >/dev/null
+"$fxr" render "$tex/numbered_cube.obj" --ortho 0 --eye 2,2,2 -o "$out/numbered_cube_ortho.png" >/dev/null
 echo "pictures written to $out"
 # The examples' frames (examples/): the smallest program's (the default scene, white on black) and
 # obj_text's scene, both as fxr render draws them (tests/examples checks that the programs do too).

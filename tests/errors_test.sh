@@ -302,6 +302,10 @@ body usemtl-nolib.obj "${tri_vt}usemtl red\nf 1 2 3\n"
 renders "$in/usemtl-nolib.obj"
 run 0 render "$in/usemtl-nolib.obj" -o img.ppm
 check "usemtl without a library: a note" grep -qF "1 usemtl lines (the file names no material library)" err
+# A library and no usemtl: its materials name no face, said (the library is not read).
+body nousemtl.obj "mtllib lib.mtl\n${tri}f 1 2 3\n"
+run 0 render "$in/nousemtl.obj" -o img.ppm
+check "mtllib without usemtl: a note" grep -qF "material library $in/lib.mtl (no usemtl line names its materials)" err
 clean
 
 # Texture coordinates, normals and smoothing groups in the OBJ text.

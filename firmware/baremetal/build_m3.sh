@@ -5,7 +5,8 @@
 # replaced only when its text changes, so a second build with the same bodies compiles nothing.
 # Usage: firmware/baremetal/build_m3.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
 # build/m3). Environment:
-#   FXR_BODIES         bodies to bake, of kocka teddy bunny cow frog (default "bunny teddy")
+#   FXR_BODIES         bodies to bake, of kocka teddy bunny cow frog spot (default
+#                      "bunny teddy"; spot: Keenan Crane's cow with a UV grid texture, nearest or bilinear)
 #   FXR_PROGRAMS       what to build: fxr-m3 and/or fxr-twin (default fxr-m3)
 #   FXR_TWIN_BAKER     bench's fxr_bake_twin, for fxr-twin (default: beside fxr, bench/fxr_bake_twin)
 #   FXR_ARM_CPU        cortex-m3 (default), cortex-m0plus or cortex-m4
@@ -48,18 +49,24 @@ bake() {
 mkdir -p "$build/bodies/core" "$build/bodies/twin"
 core_headers=() twin_headers=()
 for name in ${FXR_BODIES:-bunny teddy}; do
+    texture=()
     case $name in
         kocka | teddy | frog) model=$root/tests/data/models/fer/$name.obj ;;
         bunny | cow) model=$root/tests/data/models/real/$name.obj ;;
-        *) echo "build_m3.sh: FXR_BODIES: unknown body '$name' (kocka teddy bunny cow frog)" >&2; exit 2 ;;
+        spot)
+            # Textured: a 256x256 UV grid on Keenan Crane's cow, sampled nearest (the programs' "bilinear"
+            # frames sample it bilinear).
+            model=$root/tests/data/models/textured/spot.obj
+            texture=(--texture "$root/tests/data/models/textured/spot_grid.png") ;;
+        *) echo "build_m3.sh: FXR_BODIES: unknown body '$name' (kocka teddy bunny cow frog spot)" >&2; exit 2 ;;
     esac
     # As the bench scene (`fxr render --preset bench`) prepares them: open parts one-sided.
     header=$build/bodies/core/$name.h
-    bake "$header" "$fxr" bake "$model" -o "$header.new" --name "$name" --open one-sided
+    bake "$header" "$fxr" bake "$model" -o "$header.new" --name "$name" --open one-sided "${texture[@]}"
     core_headers+=("$header")
     if $twin; then
         header=$build/bodies/twin/$name.h
-        bake "$header" "$baker" "$model" "$header.new" "$name"
+        bake "$header" "$baker" "$model" "$header.new" "$name" "${texture[@]}"
         twin_headers+=("$header")
     fi
 done

@@ -5,6 +5,9 @@
 
 #include <cstdint>
 
+#include <span>
+
+#include <fxr/body.hpp>
 #include <fxr/scene.hpp>
 
 // fxr_frame_begin() and fxr_frame_end() bracket each render call and nothing else, so that
@@ -16,19 +19,35 @@ namespace fxr::baremetal {
 
 // The frames of a body: the bench scene (fxr::bench_scene) in each shading mode, and for a body with
 // a surface (a textured one) its Gouraud frame unlit too (`fxr render --preset bench --mode gouraud
-// --textures unlit`): the texel alone.
+// --textures unlit`: the texel alone) and with its textures sampled bilinear (`--sampling
+// bilinear`; the body as baked samples them nearest).
 struct FrameMode {
     const char* name;
     ShadeMode shade;
     TextureUse textures;
-    bool surfaces_only;  // rendered for bodies with a surface only
+    bool surfaces_only;     // rendered for bodies with a surface only
+    bool bilinear = false;  // every texture of the body sampled bilinear (with_bilinear_textures)
 };
 inline constexpr FrameMode kModes[] = {{"wire", ShadeMode::wire, TextureUse::lit, false},
                                        {"flat", ShadeMode::flat, TextureUse::lit, false},
                                        {"gouraud", ShadeMode::gouraud, TextureUse::lit, false},
                                        {"phong", ShadeMode::phong, TextureUse::lit, false},
-                                       {"unlit", ShadeMode::gouraud, TextureUse::unlit, true}};
+                                       {"unlit", ShadeMode::gouraud, TextureUse::unlit, true},
+                                       {"bilinear", ShadeMode::gouraud, TextureUse::lit, true, true}};
 inline constexpr std::size_t kModeCount = sizeof kModes / sizeof kModes[0];
+
+// `body` with every texture sampled bilinear, its textures copied into `storage`: false where it
+// has more textures than `storage` holds.
+inline bool with_bilinear_textures(const Body& body, std::span<Texture> storage, Body& out) {
+    if (body.textures.size() > storage.size()) return false;
+    for (std::size_t k = 0; k < body.textures.size(); ++k) {
+        storage[k] = body.textures[k];
+        storage[k].sampling = Sampling::bilinear;
+    }
+    out = body;
+    out.textures = storage.first(body.textures.size());
+    return true;
+}
 
 // The bench scene of a frame mode.
 constexpr Scene bench_scene_of(const FrameMode& mode) {

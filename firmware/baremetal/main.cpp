@@ -32,8 +32,14 @@ std::uint32_t drawn_faces[drawn_face_words(baremetal::kMaxBakedTriangles)];
 // The bench scene (fxr::bench_scene, `fxr render --preset bench`): white on grey 40.
 constexpr Palette kSurface = make_palette(kBenchSurface);
 
+Texture bilinear_textures[8];  // a body's textures sampled bilinear, for the "bilinear" frames
+
 bool render_and_report(const baremetal::BakedBody& baked, const baremetal::FrameMode& mode) {
-    const Body& body = *baked.body;
+    Body body = *baked.body;
+    if (mode.bilinear && !baremetal::with_bilinear_textures(*baked.body, bilinear_textures, body)) {
+        baremetal::write_frame_name(baked.name, mode, "more than 8 textures");
+        return false;
+    }
     Rgb565Target target{frame_pixels, depth_q16, kWidth, kHeight, &kSurface, kEveryRow, pack_rgb565(kBenchBackground)};
     target.clear();
     const FrameScratch scratch{{screen_vertices, body.positions.size()},

@@ -39,13 +39,20 @@ std::uint32_t core_drawn_faces[drawn_face_words(baremetal::kMaxTwinTriangles)];
 constexpr Palette kSurface = make_palette(kBenchSurface);
 constexpr std::uint16_t kBackground = pack_rgb565(kBenchBackground);
 
+Texture core_bilinear_textures[8];  // the core body's textures sampled bilinear, for the "bilinear" frames
+
 // The core's frame of the same scene into core_pixels, and " same E of C" against the twin's.
-bool compare_with_core(const Body& body, ShadeMode mode) {
+bool compare_with_core(const Body& baked, const baremetal::FrameMode& mode) {
+    Body body = baked;
+    if (mode.bilinear && !baremetal::with_bilinear_textures(baked, core_bilinear_textures, body)) {
+        baremetal::write0(": the core body has more than 8 textures\n");
+        return false;
+    }
     Rgb565Target target{core_pixels, core_depth_q16, kWidth, kHeight, &kSurface, kEveryRow, kBackground};
     target.clear();
     const std::size_t vertices = body.positions.size();
     RenderStats stats{};
-    if (render(body, bench_scene(mode),
+    if (render(body, baremetal::bench_scene_of(mode),
                {{core_screen, vertices}, {core_intensity_q8, vertices}, {core_drawn_faces, drawn_face_words(body.triangles.size())}},
                target, stats) != Status::ok) {
         baremetal::write0(": the core cannot render it\n");
@@ -53,8 +60,9 @@ bool compare_with_core(const Body& body, ShadeMode mode) {
     }
     std::uint32_t covered = 0, same = 0;
     for (std::size_t i = 0; i < kPixels; ++i) {
-        const bool twin_covers = mode == ShadeMode::wire ? twin_pixels[i] != kBackground : twin_depth[i] != bench::kFloatDepthFar;
-        const bool core_covers = mode == ShadeMode::wire ? core_pixels[i] != kBackground : core_depth_q16[i] != kDepthFar;
+        const bool wire = mode.shade == ShadeMode::wire;
+        const bool twin_covers = wire ? twin_pixels[i] != kBackground : twin_depth[i] != bench::kFloatDepthFar;
+        const bool core_covers = wire ? core_pixels[i] != kBackground : core_depth_q16[i] != kDepthFar;
         if (twin_covers || core_covers) {
             ++covered;
             same += twin_pixels[i] == core_pixels[i] ? 1u : 0u;
@@ -70,14 +78,15 @@ bool compare_with_core(const Body& body, ShadeMode mode) {
     return true;
 }
 
-bool render_and_report(const baremetal::BakedTwinBody& baked, ShadeMode mode, bool compare) {
-    const bench::FloatBody& body = *baked.twin;
+bool render_and_report(const baremetal::BakedTwinBody& baked, const baremetal::FrameMode& mode, bool compare) {
+    bench::FloatBody body = *baked.twin;
+    body.texture.bilinear = body.texture.bilinear || mode.bilinear;
     bench::FloatRgb565Target target{twin_pixels, twin_depth, kWidth, kHeight, &kSurface};
     target.clear(kBackground);
     const std::size_t vertices = body.positions.size();
     RenderStats stats{};
     fxr_frame_begin();
-    const Status status = bench::render_float(body, bench_scene(mode), {{twin_screen, vertices}, {twin_intensity, vertices}},
+    const Status status = bench::render_float(body, baremetal::bench_scene_of(mode), {{twin_screen, vertices}, {twin_intensity, vertices}},
                                               target, stats);
     fxr_frame_end();
 
@@ -101,8 +110,9 @@ int main() {
     if (!selection.read(names, std::size(names))) return 1;
     bool ok = true;
     for (const baremetal::BakedTwinBody& baked : baremetal::kBakedTwinBodies) {
-        for (const ShadeMode mode : {ShadeMode::wire, ShadeMode::flat, ShadeMode::gouraud}) {
-            if (selection.wants(baked.name, mode)) ok = render_and_report(baked, mode, selection.compare()) && ok;
+        for (const baremetal::FrameMode& mode : baremetal::kModes) {
+            if (mode.shade == ShadeMode::phong) continue;  // the twin has no Phong
+            if (selection.wants(baked.name, mode, !baked.twin->uvs.empty())) ok = render_and_report(baked, mode, selection.compare()) && ok;
         }
     }
     return ok ? 0 : 1;

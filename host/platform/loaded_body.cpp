@@ -149,6 +149,12 @@ void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& t
         notes_.push_back(grouped(e.usemtl_unresolved) + " usemtl lines (" +
                          (library_views_.empty() ? "the file names no material library" : "a library not found") + ")");
     }
+    // Libraries found and left unread: no usemtl line names a material (the core reads them for usemtl).
+    if (options.surface && report_.material_libraries.libraries == 0) {
+        for (std::size_t k = 0; k < library_views_.size(); ++k) {
+            if (library_views_[k].found) notes_.push_back("material library " + library_paths_[k] + " (no usemtl line names its materials)");
+        }
+    }
     if (e.line_elements > 0) notes_.push_back(grouped(e.line_elements) + " line and point elements (l, p: not drawn)");
     if (e.freeform > 0) notes_.push_back(grouped(e.freeform) + " lines of free-form geometry (curv, surf, ...: not drawn)");
     if (e.other > 0) notes_.push_back(grouped(e.other) + " lines of unknown keywords (the first on line " + std::to_string(e.first_other_line) + ")");

@@ -58,7 +58,10 @@ struct Body {
     // renders as it always has.
     std::span<const TexCoord> uvs = {};                  // one per vertex, or empty
     std::span<const Rgb888> colors = {};                 // one per vertex (OBJ `v x y z r g b`), or empty
-    std::span<const std::uint8_t> face_materials = {};   // one per triangle, into materials; empty: all 0
+    // One per triangle, into materials; empty: all 0. Gouraud lights a vertex once a frame, with the
+    // material of the first face drawn there: a vertex two faces of different materials share is
+    // lit with one of them (prepare_body splits such vertices; a body made by hand splits its own).
+    std::span<const std::uint8_t> face_materials = {};
     std::span<const Material> materials = {};            // at most kMaxMaterials; empty: none
     std::span<const Texture> textures = {};              // what Material::texture indexes
 };
@@ -109,7 +112,9 @@ struct MaterialLibrary {
                             // materials then draws its faces with kDefaultMaterial (reported)
 };
 
-// OBJ text and the material libraries its `mtllib` lines name (in any order; looked up by name).
+// OBJ text and the material libraries its `mtllib` lines name (in any order; looked up by name), at
+// most kMaxLibraries of them (more: too_many_materials).
+inline constexpr std::size_t kMaxLibraries = 0xFFFF;  // indexed 0 .. 0xFFFE, below kFromObj
 struct ObjInput {
     std::string_view obj;
     std::span<const MaterialLibrary> libraries = {};

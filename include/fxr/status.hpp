@@ -35,7 +35,7 @@ enum class Status : std::uint8_t {
     bad_texture_index,  // a corner's vt index is 0 or past the texture coordinates read so far
     bad_normal_index,   // a corner's vn index likewise (read with Normals::file)
     unknown_material,   // usemtl names a material no found library defines
-    too_many_materials, // more than kMaxMaterials in a body, or in the libraries
+    too_many_materials, // more than kMaxMaterials in a body, or in the libraries; more than kMaxLibraries libraries
     bad_statement,      // an MTL statement without the values it needs, or before any newmtl
     bad_texture,        // a texture of no texels, or beyond kMaxTextureSide texels a side
 };

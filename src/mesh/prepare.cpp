@@ -264,9 +264,10 @@ BodyReport read_libraries(const ObjInput& input, const Layout& l, MaterialReport
 }
 
 // The body's materials: those its faces use, numbered by first use (kDefaultMaterial for faces no
-// usemtl resolved), with their textures numbered by first use (one per library and path).
-Status number_materials(const Layout& l, std::size_t triangles, std::size_t catalog_size, const ObjInput& input,
-                        std::size_t& materials, std::size_t& textures) {
+// usemtl resolved), with their textures numbered by first use (one per library and path). Beyond
+// kMaxMaterials: too_many_materials at the first material past them (its newmtl line).
+BodyReport number_materials(const Layout& l, std::size_t triangles, std::size_t catalog_size, std::size_t& materials,
+                            std::size_t& textures) {
     materials = textures = 0;
     const std::uint16_t none = 0xFFFF;
     const std::span<std::uint16_t> to_body = l.catalog_to_body.first(catalog_size + 1);  // the last: the default
@@ -277,7 +278,11 @@ Status number_materials(const Layout& l, std::size_t triangles, std::size_t cata
         resolved = resolved || c != kNoCatalogMaterial;
         const std::size_t entry = c == kNoCatalogMaterial ? catalog_size : c;
         if (to_body[entry] == none) {
-            if (materials == kMaxMaterials) return Status::too_many_materials;
+            if (materials == kMaxMaterials) {
+                BodyReport failed{Status::too_many_materials};
+                if (entry != catalog_size) failed.line = l.catalog[entry].line, failed.library = l.catalog[entry].library;
+                return failed;
+            }
             to_body[entry] = static_cast<std::uint16_t>(materials);
             MaterialInfo& info = l.material_info[materials];
             Material& m = l.materials[materials];
@@ -301,8 +306,7 @@ Status number_materials(const Layout& l, std::size_t triangles, std::size_t cata
         ++l.material_info[to_body[entry]].faces;
     }
     if (!resolved) materials = textures = 0;  // no usemtl found its material: a body of one colour
-    (void)input;
-    return Status::ok;
+    return {};
 }
 
 // The stages after the raw mesh is in the arena: welding, winding, two-sided flags, placement,
@@ -438,6 +442,7 @@ BodyReport prepare_body(const ObjInput& input, std::span<std::byte> arena, Body&
     const Input in = input_of(input, options);
     if (in.vertices > kMaxBodyElements || (in.split() && 3 * in.triangles > kMaxBodyElements)) return {Status::too_many_vertices};
     if (in.triangles > kMaxBodyElements) return {Status::too_many_faces};
+    if (input.libraries.size() > kMaxLibraries) return {Status::too_many_materials};  // their indices are 16-bit
     Carver carver(arena);
     const Layout layout = carve(carver, in, options);
     if (!carver.fits()) return {Status::storage_too_small};
@@ -470,8 +475,8 @@ BodyReport prepare_body(const ObjInput& input, std::span<std::byte> arena, Body&
     }
     std::size_t materials = 0, textures = 0;
     if (in.materials) {
-        const Status numbered = number_materials(layout, parsed.triangle_count, catalog_size, input, materials, textures);
-        if (numbered != Status::ok) return {numbered};
+        const BodyReport numbered = number_materials(layout, parsed.triangle_count, catalog_size, materials, textures);
+        if (numbered.status != Status::ok) return numbered;
         body.materials = layout.materials.first(materials);
     }
     BodyReport report = finish(layout, in, parsed.vertex_count, parsed.triangle_count, options, body);

@@ -53,10 +53,18 @@ if [ "$arch" = m3 ] || [ "$arch" = m0plus ]; then
     status=$?
     [ "$status" -eq 0 ] || { cat "$work/m3.log" "$work/qemu.log"; fail "the $arch program exited with status $status (124: timeout)"; }
     checked=0
-    for entry in bunny=real/bunny.obj teddy=fer/teddy.obj; do
+    textured=$source_dir/tests/data/models/textured
+    for entry in bunny=real/bunny.obj teddy=fer/teddy.obj spot=textured/spot.obj; do
         name=${entry%%=*}
-        for mode in wire flat gouraud phong; do
-            "$host_fxr" render "$source_dir/tests/data/models/${entry#*=}" --preset bench --mode "$mode" \
+        modes="wire flat gouraud phong" texture=()
+        if [ "$name" = spot ]; then modes="$modes unlit bilinear" texture=(--texture "$textured/spot_grid.png"); fi
+        for mode in $modes; do
+            case $mode in
+                unlit) mode_args=(--mode gouraud --textures unlit) ;;
+                bilinear) mode_args=(--mode gouraud --sampling bilinear) ;;
+                *) mode_args=(--mode "$mode") ;;
+            esac
+            "$host_fxr" render "$source_dir/tests/data/models/${entry#*=}" "${texture[@]}" --preset bench "${mode_args[@]}" \
                 -o "$work/host.ppm" >"$work/out" 2>"$work/err" || fail "host fxr render failed: $(cat "$work/err")"
             host_hash=$("$ppm_hash" "$work/host.ppm") || fail "fxr_ppm_hash $work/host.ppm failed"
             host_drawn=$(sed -nE 's/.* ([0-9]+) drawn$/\1/p' "$work/out")
@@ -67,7 +75,7 @@ if [ "$arch" = m3 ] || [ "$arch" = m0plus ]; then
         done
     done
     [ "$(wc -l <"$work/m3.log")" -eq "$checked" ] || { cat "$work/m3.log"; fail "the $arch printed more than the $checked frames"; }
-    echo "$arch: $checked frames bit-identical to the host's (bench scene, bunny and teddy, each mode)"
+    echo "$arch: $checked frames bit-identical to the host's (bench scene, bunny, teddy and the textured spot, each mode, unlit and bilinear)"
     exit 0
 fi
 

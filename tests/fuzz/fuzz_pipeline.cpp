@@ -23,9 +23,9 @@
 //     the near plane: then the eye is outside the sphere), no face clipped at the near plane;
 //   - a surface: bad_texture exactly where a material names a texture that is missing or has no
 //     texels (and the scene draws textures), out_of_range where a face names a material past the
-//     list; Gouraud with one intensity a vertex where lit_channels says three: storage_too_small;
-//     unlit with white materials, flat and Gouraud the same colours (no vertex colours, the clamp
-//     policy, every face of one material).
+//     list or a material's coefficient or exponent is beyond its range; Gouraud with one intensity
+//     a vertex where lit_channels says three: storage_too_small; unlit with white materials, flat
+//     and Gouraud the same colours (no vertex colours, the clamp policy, every face of one material).
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -292,6 +292,16 @@ struct Surface {
 Status surface_status(const Body& body, const Scene& scene) {
     for (const std::uint8_t m : body.face_materials) {
         if (m >= body.materials.size()) return Status::out_of_range;
+    }
+    // A material's coefficients in [0, 1] (Q1.15) and its exponent in 0..kMaxShininess (coefficient()
+    // draws just beyond 1 at times).
+    const auto unit = [](const ChannelK& k) {
+        return std::all_of(k.begin(), k.end(), [](Q15 v) { return v.raw >= 0 && v.raw <= kOneQ15; });
+    };
+    for (const Material& m : body.materials) {
+        if (!unit(m.ambient_k) || !unit(m.diffuse_k) || !unit(m.specular_k) || m.shininess < 0 || m.shininess > kMaxShininess) {
+            return Status::out_of_range;
+        }
     }
     if (scene.texturing.use == TextureUse::off) return Status::ok;
     for (const Material& m : body.materials) {

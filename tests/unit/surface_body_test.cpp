@@ -324,6 +324,18 @@ TEST(SurfaceBody, MoreThan256MaterialsAreRefused) {
     const std::array<MaterialLibrary, 1> libraries{MaterialLibrary{"big.mtl", library}};
     const Prepared p = prepare(obj, libraries);
     EXPECT_EQ(p.report.status, Status::too_many_materials);
+    // Named at the first material past the 256: its newmtl line in its library.
+    EXPECT_EQ(p.report.library, 0u);
+    EXPECT_EQ(p.report.line, 257u);
+}
+
+TEST(SurfaceBody, MoreLibrariesThanTheirIndicesHoldAreRefused) {
+    // A library's index is 16-bit (BodyReport::library, with kFromObj its last value).
+    std::vector<MaterialLibrary> libraries(kMaxLibraries + 1, MaterialLibrary{"a.mtl", "newmtl a\n"});
+    const std::string_view obj = "mtllib a.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n";
+    EXPECT_EQ(prepare(obj, libraries).report.status, Status::too_many_materials);
+    libraries.resize(kMaxLibraries);  // 65,535 copies of one library: the first defines usemtl's a
+    EXPECT_EQ(prepare(obj, libraries).report.status, Status::ok);
 }
 
 TEST(SurfaceBody, ABodyOfOneColourTakesTheArenaItAlwaysHas) {

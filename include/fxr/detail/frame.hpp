@@ -48,7 +48,7 @@ inline void attach_surface(Frame& frame, SurfaceFrame& surface) {
 }
 
 // Face i's FaceSurface (kSurface), in the frame's one slot for it: made for each face of a body with
-// a surface; a body without one takes kPlainFace, never read.
+// a surface that classify keeps past the scene test; a body without one takes kPlainFace, never read.
 template <bool kSurface>
 FXR_FORCE_INLINE inline const FaceSurface& surface_of(const Frame& frame, std::size_t i) {
     if constexpr (kSurface) {
@@ -60,16 +60,23 @@ FXR_FORCE_INLINE inline const FaceSurface& surface_of(const Frame& frame, std::s
     }
 }
 
+// classify() with face i's FaceSurface made where it needs it; `face` then points at it.
+template <bool kAttributes, bool kSurface>
+FXR_FORCE_INLINE inline Verdict classify_face(const Frame& frame, std::size_t i, FacePolygon& polygon, const FaceSurface*& face) {
+    face = &kPlainFace;
+    return classify<kAttributes, kSurface>(frame, i, polygon, [&]() -> const FaceSurface& { return surface_of<kSurface>(frame, i); }, face);
+}
+
 // The faces of render(): each classified and drawn in the body's order.
 template <bool kSurface, typename Target>
 FXR_FORCE_INLINE inline void render_faces(const Frame& frame, Target& target, RenderStats& counted) {
     for (std::size_t i = 0; i < frame.body.triangles.size(); ++i) {
         FacePolygon polygon;
-        const FaceSurface& face = surface_of<kSurface>(frame, i);
-        const Verdict verdict = classify<true, kSurface>(frame, i, polygon, face);
+        const FaceSurface* face;
+        const Verdict verdict = classify_face<true, kSurface>(frame, i, polygon, face);
         count(counted, verdict);
         note_drawn_whole(frame, i, verdict);
-        if (is_drawn(verdict)) draw<kSurface>(target, frame, i, polygon, verdict, face);
+        if (is_drawn(verdict)) draw<kSurface>(target, frame, i, polygon, verdict, *face);
     }
 }
 
@@ -119,8 +126,8 @@ Status render_body_bands(const Body& body, const Scene& scene, const FrameScratc
     for (std::uint32_t& o : offsets) o = 0;
     for (std::size_t i = 0; i < triangles; ++i) {
         FacePolygon polygon;
-        const FaceSurface& face = surface_of<kSurface>(frame, i);
-        const Verdict verdict = classify<false, kSurface>(frame, i, polygon, face);
+        const FaceSurface* face;
+        const Verdict verdict = classify_face<false, kSurface>(frame, i, polygon, face);
         count(stats, verdict);
         note_drawn_whole(frame, i, verdict);
         active[i] = kNotBinned;
@@ -161,11 +168,11 @@ Status render_body_bands(const Body& body, const Scene& scene, const FrameScratc
             // The same verdict and polygon as when it was binned; a face drawn whole with shared
             // edges needs no polygon.
             FacePolygon polygon;
-            const FaceSurface& face = surface_of<kSurface>(frame, i);
+            const FaceSurface* face = &kPlainFace;
             const Verdict verdict = frame.drawn_faces != nullptr && drawn_whole(frame, i)
-                                        ? Verdict::drawn
-                                        : classify<true, kSurface>(frame, i, polygon, face);
-            draw<kSurface>(target, frame, i, polygon, verdict, face);
+                                        ? (face = &surface_of<kSurface>(frame, i), Verdict::drawn)
+                                        : classify_face<true, kSurface>(frame, i, polygon, face);
+            draw<kSurface>(target, frame, i, polygon, verdict, *face);
             if (row_span(frame, i, polygon, verdict).bottom >= target.band.end) active[still_active++] = i;  // a band below
         }
         active_count = still_active;

@@ -353,15 +353,19 @@ inline bool corners_drawable(const Frame& f, const Triangle& t, const FaceSurfac
 // the rasteriser takes it: counter-clockwise on the screen. A two-sided face (an open part) that
 // faces away is drawn from behind, lit with its normals turned.
 // kAttributes: also the corners' attributes (not needed to bin a face by band). kSurface: with the
-// face's FaceSurface (face_surface).
-template <bool kAttributes = true, bool kSurface = false>
-FXR_FORCE_INLINE inline Verdict classify(const Frame& f, std::size_t i, FacePolygon& polygon, const FaceSurface& face = kPlainFace) {
+// face's FaceSurface, made (make_face() into `face`) only for a face past the scene test (6.1): on a
+// closed body half the faces never pay for their material and texels.
+template <bool kAttributes = true, bool kSurface = false, typename MakeFace>
+FXR_FORCE_INLINE inline Verdict classify(const Frame& f, std::size_t i, FacePolygon& polygon, const MakeFace& make_face,
+                                         const FaceSurface*& face_made) {
     const Triangle& t = f.body.triangles[i];
     bool behind = false;
     if (f.cull == CullMode::scene && !faces_eye(f.body.face_normals[i], f.body.positions[t.a], f.scene.camera.eye)) {
         if (!two_sided(f, i)) return Verdict::culled;
         behind = true;
     }
+    face_made = &make_face();
+    const FaceSurface& face = *face_made;
     if (!corners_drawable<kSurface>(f, t, face)) return clip_face<kSurface>(f, i, behind, polygon, face);
     if (kWithWire && f.drawn_faces != nullptr) {  // wire with shared edges: drawn from the screen vertices, no polygon
         const ScreenVertex* const s = f.scratch.screen.data();

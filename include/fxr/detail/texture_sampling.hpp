@@ -60,8 +60,10 @@ constexpr FaceTexels face_texels(const Texture& texture, const TexCoord& a, cons
     const auto whole = [](std::int64_t v) { return v >> kTexelBits; };  // floor, in texels
     const std::int64_t s = whole(min3(texel_s(a, texture.width), texel_s(b, texture.width), texel_s(c, texture.width)));
     const std::int64_t t = whole(min3(texel_t(a, texture.height), texel_t(b, texture.height), texel_t(c, texture.height)));
+    // A whole texel is below 2^27 in magnitude (2^43 / 2^16): the remainder is a 32-bit one (no
+    // 64-bit division helper on a Cortex-M).
     const auto placed = [&](std::int64_t texel, std::int32_t size) {
-        if (texture.wrap == Wrap::repeat) return static_cast<std::int32_t>(((texel % size) + size) % size);
+        if (texture.wrap == Wrap::repeat) return (static_cast<std::int32_t>(texel) % size + size) % size;
         const std::int64_t low = -kMaxOriginTexels, high = std::int64_t{size} + kMaxOriginTexels;
         return static_cast<std::int32_t>(texel < low ? low : (texel > high ? high : texel));
     };
