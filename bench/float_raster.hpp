@@ -1,5 +1,5 @@
 // The twin's triangle filler: integer edge functions on 24.8 positions with the core's top-left
-// rule and pixel ranges (src/raster.hpp), so both cover the same pixels; depth and intensity are
+// rule and pixel ranges (include/fxr/detail/raster.hpp), so both cover the same pixels; depth and intensity are
 // floats, evaluated at the first pixel of each row's span and stepped along it.
 #pragma once
 

@@ -1,6 +1,6 @@
 // The float twin: the core's pipeline (render.hpp) redone in single-precision float, written for
 // speed the way a renderer for an MCU with an FPU usually is, so that the core's time can be set
-// against a fair float opponent (host/reference.cpp, GLM double with face ids and unquantised
+// against a fair float opponent (host/reference/, GLM double with face ids and unquantised
 // outputs, is built for accuracy, not speed).
 //
 //   core (render.cpp)                        twin (here)

@@ -25,6 +25,21 @@ std::optional<std::array<std::string_view, N>> split(std::string_view text) {
     return fields;
 }
 
+// A fraction's exact decimal digits rounded half up to `digits` places, its trailing zeros dropped;
+// `carry`: the rounding carried into the whole part (0.96 to one place: "", carry).
+std::string rounded_fraction(const std::string& exact, std::size_t digits, bool& carry) {
+    std::string kept = exact.substr(0, digits);
+    carry = false;
+    if (digits < exact.size() && exact[digits] >= '5') {
+        std::size_t i = kept.size();
+        while (i > 0 && kept[i - 1] == '9') kept[--i] = '0';
+        if (i == 0) carry = true;
+        else ++kept[i - 1];
+    }
+    while (!kept.empty() && kept.back() == '0') kept.pop_back();
+    return kept;
+}
+
 } // namespace
 
 std::optional<std::int32_t> parse_q16(std::string_view text) {
@@ -106,16 +121,9 @@ std::string q15_decimal(Q15 k) {
         exact.push_back(static_cast<char>('0' + (f >> kQ15)));
     }
     for (std::size_t digits = 0;; ++digits) {
-        std::string kept = exact.substr(0, digits);
-        std::int32_t whole = integer;
-        if (digits < exact.size() && exact[digits] >= '5') {
-            std::size_t i = kept.size();
-            while (i > 0 && kept[i - 1] == '9') kept[--i] = '0';
-            if (i == 0) ++whole;
-            else ++kept[i - 1];
-        }
-        while (!kept.empty() && kept.back() == '0') kept.pop_back();
-        const std::string text = std::to_string(whole) + (kept.empty() ? "" : "." + kept);
+        bool carry = false;
+        const std::string kept = rounded_fraction(exact, digits, carry);
+        const std::string text = std::to_string(integer + (carry ? 1 : 0)) + (kept.empty() ? "" : "." + kept);
         if (parse_q15(text) == k) return text;
     }
 }
@@ -131,15 +139,9 @@ std::string q32_decimal(std::int64_t raw) {
     }
     for (std::size_t digits = 0;; ++digits) {
         // Rounded to `digits` places, half up; the exact expansion (digits = size) always reads back.
-        std::string kept = exact.substr(0, digits);
-        std::uint64_t integer = magnitude >> kQ32;
-        if (digits < exact.size() && exact[digits] >= '5') {
-            std::size_t i = kept.size();
-            while (i > 0 && kept[i - 1] == '9') kept[--i] = '0';
-            if (i == 0) ++integer;
-            else ++kept[i - 1];
-        }
-        while (!kept.empty() && kept.back() == '0') kept.pop_back();
+        bool carry = false;
+        const std::string kept = rounded_fraction(exact, digits, carry);
+        const std::uint64_t integer = (magnitude >> kQ32) + (carry ? 1 : 0);
         std::string text = (raw < 0 && (integer != 0 || !kept.empty()) ? "-" : "") + std::to_string(integer);
         if (!kept.empty()) text += "." + kept;
         const DecimalResult back = parse_decimal_q32(text);

@@ -25,18 +25,13 @@
 
 #include "compare_command.hpp"
 #include "test_bodies.hpp"
+#include "test_scenes.hpp"
 
 namespace fxr::host {
 namespace {
 
-Vec3q16 q16(double x, double y, double z) {
-    return {static_cast<std::int32_t>(std::lround(x * kOneQ16)), static_cast<std::int32_t>(std::lround(y * kOneQ16)),
-            static_cast<std::int32_t>(std::lround(z * kOneQ16))};
-}
-
-// A coefficient as fxr's options read it (0.15: round(0.15 * 2^15)), so that docs/make_accuracy.sh's
-// commands measure these very scenes.
-Q15 k15(double k) { return {static_cast<std::int32_t>(std::lround(k * kOneQ15))}; }
+using test::k15;
+using test::q16;
 
 const char* mode_name(ShadeMode mode) {
     return mode == ShadeMode::flat ? "flat" : mode == ShadeMode::gouraud ? "gouraud" : mode == ShadeMode::phong ? "phong" : "wire";
@@ -156,11 +151,7 @@ Lighting four_lights() {
     lighting.diffuse_k = same_k(k15(0.6));
     lighting.specular_k = same_k(k15(0.35));
     lighting.shininess = 24;
-    lighting.lights[0] = point_light(q16(-2, 4, 5), {255, 80, 60});
-    lighting.lights[1] = directional_light(q16(1, 1, 1), {60, 220, 90});
-    lighting.lights[2] = point_light(q16(2, -1, 3), {40, 90, 255});
-    lighting.lights[3] = directional_light(q16(-1, -0.5, 2), {120, 120, 120});
-    lighting.light_count = 4;
+    test::four_coloured_lights(lighting);
     return lighting;
 }
 

@@ -22,16 +22,13 @@
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
 #include "test_bodies.hpp"
+#include "test_scenes.hpp"
 
 namespace fxr::host {
 namespace {
 
-Q15 k15(double k) { return {static_cast<std::int32_t>(std::lround(k * kOneQ15))}; }
-ChannelK k15(double r, double g, double b) { return {k15(r), k15(g), k15(b)}; }
-Vec3q16 q16(double x, double y, double z) {
-    return {static_cast<std::int32_t>(std::lround(x * kOneQ16)), static_cast<std::int32_t>(std::lround(y * kOneQ16)),
-            static_cast<std::int32_t>(std::lround(z * kOneQ16))};
-}
+using test::k15;
+using test::q16;
 
 // The default light (-2, 4, 5), white, with a highlight: Ia ka 255 * 0.12, kd 0.5, ks 0.4, so that
 // the three terms reach 260 together. (Not ka = 0.1: Ia ka = 25.502 is 25.500 in Q8.8, a tie of
@@ -62,11 +59,7 @@ Lighting four_lights(RangePolicy range) {
     lighting.diffuse_k = k15(0.6, 0.5, 0.55);
     lighting.specular_k = k15(0.35, 0.35, 0.35);
     lighting.shininess = 24;
-    lighting.lights[0] = point_light(q16(-2, 4, 5), {255, 80, 60});
-    lighting.lights[1] = directional_light(q16(1, 1, 1), {60, 220, 90});
-    lighting.lights[2] = point_light(q16(2, -1, 3), {40, 90, 255});
-    lighting.lights[3] = directional_light(q16(-1, -0.5, 2), {120, 120, 120});
-    lighting.light_count = 4;
+    test::four_coloured_lights(lighting);
     return lighting;
 }
 
