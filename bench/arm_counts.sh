@@ -16,8 +16,8 @@
 #                            multiply) and the M3 run on qemu's mps2-an385 (the M3 runs ARMv6-M code
 #                            unchanged), the M4 on mps2-an386. The core is built with the soft-float
 #                            ABI for all three: it has no float.
-#   --body kocka,teddy,bunny,cow,frog,spot   bodies (default bunny; spot: textured, a 256x256 UV
-#                            grid on Keenan Crane's cow)
+#   --body kocka,teddy,bunny,cow,frog,spot,spot_plain   bodies (default bunny; spot: textured, a
+#                            256x256 UV grid on Keenan Crane's cow; spot_plain: its faces untextured)
 #   --mode wire,flat,gouraud,phong,unlit,bilinear   modes (default the first four; for textured
 #                            bodies only, unlit: Gouraud with --textures unlit, bilinear: Gouraud with
 #                            --sampling bilinear, where the others sample nearest; the twin has no Phong)
@@ -63,7 +63,7 @@ cpus=m3 bodies=bunny modes=wire,flat,gouraud,phong twin=false profile=false chec
 fxr=$root/build/release/fxr ppm_hash="" twin_baker="" build_root=$root/build/arm
 while [ $# -gt 0 ]; do
     case $1 in
-        --all) cpus=m0plus,m3,m4 bodies=kocka,teddy,bunny,cow,frog,spot modes=wire,flat,gouraud,phong,unlit,bilinear twin=true ;;
+        --all) cpus=m0plus,m3,m4 bodies=kocka,teddy,bunny,cow,frog,spot,spot_plain modes=wire,flat,gouraud,phong,unlit,bilinear twin=true ;;
         --cpu | --body | --mode | --elf | --fxr | --ppm-hash | --twin-baker | --build-root | --jobs)
             [ $# -ge 2 ] || usage
             case $1 in
@@ -85,7 +85,7 @@ IFS=, read -r -a cpu_list <<<"$cpus"
 IFS=, read -r -a body_list <<<"$bodies"
 IFS=, read -r -a mode_list <<<"$modes"
 for cpu in "${cpu_list[@]}"; do case $cpu in m0plus | m3 | m4) ;; *) die "--cpu: unknown CPU '$cpu' (m0plus, m3, m4)" ;; esac; done
-for body in "${body_list[@]}"; do case $body in kocka | teddy | bunny | cow | frog | spot) ;; *) die "--body: unknown body '$body'" ;; esac; done
+for body in "${body_list[@]}"; do case $body in kocka | teddy | bunny | cow | frog | spot | spot_plain) ;; *) die "--body: unknown body '$body'" ;; esac; done
 for mode in "${mode_list[@]}"; do case $mode in wire | flat | gouraud | phong | unlit | bilinear) ;; *) die "--mode: unknown mode '$mode'" ;; esac; done
 [[ $jobs =~ ^[1-9][0-9]*$ ]] || die "--jobs: '$jobs' is not a positive number"
 if [ -n "$elf" ]; then
@@ -202,7 +202,11 @@ measure() {
 # Each job: CPU, program, ELF, tag and the selection on its command line.
 plain_bodies=() textured_bodies=()
 for body in "${body_list[@]}"; do
-    if [ "$body" = spot ]; then textured_bodies+=("$body"); else plain_bodies+=("$body"); fi
+    case $body in
+        spot) textured_bodies+=("$body") ;;
+        spot_plain) ;;  # the core's alone: the twin draws spot's faces textured or not at all
+        *) plain_bodies+=("$body") ;;
+    esac
 done
 job_cpu=() job_program=() job_elf=() job_tag=() job_selection=()
 add_job() {  # CPU PROGRAM TAG BODIES
@@ -210,7 +214,7 @@ add_job() {  # CPU PROGRAM TAG BODIES
     if [ -n "$elf" ]; then job_elf+=("$elf"); else job_elf+=("$(build_program "$1" "$2" "$4")"); fi
 }
 for cpu in "${cpu_list[@]}"; do
-    add_job "$cpu" fxr-m3 "$cpu.fxr-m3" "kocka teddy bunny cow frog spot"
+    add_job "$cpu" fxr-m3 "$cpu.fxr-m3" "kocka teddy bunny cow frog spot spot_plain"
     if $twin; then
         [ "${#plain_bodies[@]}" -eq 0 ] || add_job "$cpu" fxr-twin "$cpu.fxr-twin" "${plain_bodies[*]}"
         [ "${#textured_bodies[@]}" -eq 0 ] || add_job "$cpu" fxr-twin "$cpu.fxr-twin-textured" "${textured_bodies[*]}"
@@ -241,6 +245,7 @@ model_args() {
     case $1 in
         kocka | teddy | frog) echo "$root/tests/data/models/fer/$1.obj" ;;
         spot) echo "$textured/spot.obj --texture $textured/spot_grid.png" ;;
+        spot_plain) echo "$textured/spot.obj --textures off" ;;
         *) echo "$root/tests/data/models/real/$1.obj" ;;
     esac
 }

@@ -1,5 +1,6 @@
-// fxr-panel: the board program. SIGINT and SIGTERM ask the frame loop to stop; the panel is then
-// switched off and the lines released before exit.
+// fxr-panel: the board program. SIGINT, SIGTERM and SIGHUP (a dropped SSH session) ask the frame
+// loop to stop; the panel is then switched off and the lines released before exit. SIGPIPE is
+// ignored: a closed standard output is a failed write, which stops the loop the same way.
 #include <atomic>
 #include <csignal>
 #include <iostream>
@@ -36,6 +37,8 @@ int main(int argc, char** argv) {
     sigemptyset(&action.sa_mask);
     sigaction(SIGINT, &action, nullptr);
     sigaction(SIGTERM, &action, nullptr);
+    sigaction(SIGHUP, &action, nullptr);
+    std::signal(SIGPIPE, SIG_IGN);
     try {
         return fxr::panel::run_panel(args, std::cout, std::cerr, stop_requested);
     } catch (const std::bad_alloc&) {

@@ -37,7 +37,7 @@ constexpr host::OptionSpec kPanelSettings[] = {
 constexpr host::OptionSpec kPanelRunOptions[] = {
     {"--config", "FILE", "settings file"},
     {"--emulate", "OUT.ppm", "drive an emulated panel instead and write what it shows"},
-    {"--frames", "N", "stop after N frames (default: at SIGINT / SIGTERM)"},
+    {"--frames", "N", "stop after N frames (default: at SIGINT / SIGTERM / SIGHUP)"},
     {"--stats", "", "print bytes, windows and transfers per frame at the end"},
     {"--show-glass", "",
      "drive an emulated panel and show its glass in a window while the program\n"

@@ -36,7 +36,7 @@ struct PanelOptions {
     std::optional<unsigned> backlight_line = 24;  // none: not wired (always lit)
     // The run (command line only, except full-refresh-every and turn).
     std::optional<std::string> emulate;  // write what the emulated panel shows to this PPM
-    std::optional<int> frames;           // stop after this many; none: until SIGINT/SIGTERM
+    std::optional<int> frames;           // stop after this many; none: until SIGINT/SIGTERM/SIGHUP
     int full_refresh_every = 0;
     std::int32_t turn_deg_q16 = 2 << 16;  // eye's turn per frame, degrees Q16.16
     bool stats = false;

@@ -118,6 +118,9 @@ Problem show_frames(PanelDriver& driver, const CountingTransport& counter, Turni
             print_progress(progress, k + 1, interval);
             interval = {};
             last_report = done;
+            // Standard output gone (a closed pipe, a full disk): stop as for a signal; run_panel
+            // switches the panel off and fails without writing the glass.
+            if (!progress.flush()) break;
         }
         bool observer_stops = false;
         if (observer != nullptr) {
@@ -211,14 +214,15 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
         err << "fxr-panel: " << *problem << "\n";
         return 1;
     }
-    if (options.emulate && !host::write_file_atomic(*options.emulate, host::encode_ppm(shown, g.width, g.height), error)) {
-        err << "fxr-panel: cannot write " << error << "\n";
-        return 1;
-    }
+    // The report before the glass: a run whose standard output fails leaves no file behind.
     if (stop.load()) out << "stopped by signal after " << totals.frames << " frames\n";
     if (options.stats) print_totals(out, totals, g, bufsiz);
     if (!out.flush()) {
-        err << "fxr-panel: cannot write to standard output\n";
+        err << "fxr-panel: cannot write to standard output (the panel is switched off" << (options.emulate ? ", no glass written)\n" : ")\n");
+        return 1;
+    }
+    if (options.emulate && !host::write_file_atomic(*options.emulate, host::encode_ppm(shown, g.width, g.height), error)) {
+        err << "fxr-panel: cannot write " << error << "\n";
         return 1;
     }
     return 0;

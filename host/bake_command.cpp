@@ -422,14 +422,16 @@ int run_bake(std::span<const std::string_view> args, std::ostream& out, std::ost
     bake_body(body.body(), options.texture_size, baked);
     const std::string header = baked_header(baked.body, options.name, source, bake_comments(body, baked.body));
     const std::vector<unsigned char> bytes(header.begin(), header.end());
-    if (!write_file_atomic(options.output, bytes, error)) {
-        err << "fxr bake: cannot write " << error << "\n";
-        return 1;
-    }
-    out << "wrote " << options.output << ": " << source << ", " << baked.body.positions.size() << " vertices, "
-        << baked.body.triangles.size() << " triangles" << surface_summary(baked.body) << " as fxr::baked::" << options.name << "::body\n";
-    if (!out.flush()) {
-        err << "fxr bake: cannot write to standard output\n";
+    // The report before the rename: a run whose standard output fails leaves no header.
+    const std::string report = "wrote " + options.output + ": " + source + ", " + std::to_string(baked.body.positions.size()) + " vertices, " +
+                               std::to_string(baked.body.triangles.size()) + " triangles" + surface_summary(baked.body) + " as fxr::baked::" +
+                               options.name + "::body\n";
+    if (!write_file_atomic(options.output, bytes, error, [&] { return static_cast<bool>((out << report).flush()); })) {
+        if (error == kReportFailed) {
+            err << "fxr bake: cannot write to standard output (no header written)\n";
+        } else {
+            err << "fxr bake: cannot write " << error << "\n";
+        }
         return 1;
     }
     return 0;

@@ -1,4 +1,5 @@
 // fxr: the host simulator. Subcommands live in their own files (render_command.cpp, ...).
+#include <csignal>
 #include <iostream>
 #include <new>
 #include <string_view>
@@ -92,6 +93,9 @@ int main(int argc, char** argv) {
 #endif
     const Command* command = find_command(name);
     if (command == nullptr) return 2;
+    // A closed standard output is a failed write (each command checks its report before it renames
+    // its files into place), not a signal that ends the run with a temporary file left behind.
+    std::signal(SIGPIPE, SIG_IGN);
     const std::span<const std::string_view> rest(args.begin() + 1, args.end());
     for (const std::string_view arg : rest) {
         if (is_help(arg)) {

@@ -1,9 +1,12 @@
 #include "render_command.hpp"
 
 #include <algorithm>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "file_io.hpp"
@@ -101,11 +104,29 @@ std::vector<unsigned char> encode_frame(const Frame& frame, ImageFormat format) 
                                       : encode_ppm(frame.pixels, frame.width, frame.height);
 }
 
-bool write_frame(const Frame& frame, const RenderOptions& options, std::string& error) {
+// The report on `out` before the files it names are renamed into place: 0, or 1 with the message
+// on `err` (a report that does not reach standard output leaves no file).
+int report_and_rename(const std::function<bool(std::string&, const ReportBeforeRename&)>& write, const std::string& report,
+                      std::ostream& out, std::ostream& err) {
+    std::string error;
+    const bool written = write(error, [&] { return static_cast<bool>((out << report).flush()); });
+    if (written) return 0;
+    if (error == kReportFailed) {
+        err << "fxr render: cannot write to standard output (no image written)\n";
+    } else {
+        err << "fxr render: cannot write " << error << "\n";
+    }
+    return 1;
+}
+
+// Writes `frame` as the options ask (the image, and its PNG beside it with --png), `report` on
+// `out` before the renames (report_and_rename).
+int write_frame(const Frame& frame, const RenderOptions& options, const std::string& report, std::ostream& out, std::ostream& err) {
     const bool png_only = png_output(options);
     std::vector<OutputFile> files{{options.output, encode_frame(frame, png_only ? ImageFormat::png : ImageFormat::ppm)}};
     if (options.png_beside && !png_only) files.push_back({png_name_beside(options.output), encode_frame(frame, ImageFormat::png)});
-    return write_files_atomic(files, error);
+    return report_and_rename([&](std::string& error, const ReportBeforeRename& before) { return write_files_atomic(files, error, before); },
+                             report, out, err);
 }
 
 // "OUTPUT" or "OUTPUT and OUTPUT.png": what write_frame wrote.
@@ -315,29 +336,23 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
                 q16_decimal(eye.z) + (exact ? "\n" : " (reduced to 256 colours)\n");
     }
     std::vector<unsigned char> bytes;
-    std::string error;
     if (auto problem = gif->finish(bytes)) {
         err << "fxr render: " << *problem << "\n";
         return 1;
     }
-    if (!write_file_atomic(options.output, bytes, error)) {
-        err << "fxr render: cannot write " << error << "\n";
-        return 1;
-    }
-    out << "wrote " << options.output << ": " << name << ", " << options.width << "x" << options.height << ", "
+    std::ostringstream report;
+    report << "wrote " << options.output << ": " << name << ", " << options.width << "x" << options.height << ", "
         << options.turntable << " frames of a turn, " << first.triangles << " faces, " << first.drawn
         << " drawn in the first frame; ";
     if (quantised == 0) {
-        out << "every frame's colours exact\n";
+        report << "every frame's colours exact\n";
     } else {
-        out << quantised << " frames had more than 256 colours: reduced to 256 (not exact)\n";
+        report << quantised << " frames had more than 256 colours: reduced to 256 (not exact)\n";
     }
-    out << eyes;
-    if (!out.flush()) {
-        err << "fxr render: cannot write to standard output\n";
-        return 1;
-    }
-    return 0;
+    report << eyes;
+    return report_and_rename([&](std::string& failed, const ReportBeforeRename& before) {
+        return write_file_atomic(options.output, bytes, failed, before);
+    }, report.str(), out, err);
 }
 
 } // namespace
@@ -393,33 +408,26 @@ int run_render_scene(const RenderOptions& options, std::ostream& out, std::ostre
         err << "fxr render: " << file << ": " << *problem << "\n";
         return 1;
     }
-    if (!write_frame(frame, options, error)) {
-        err << "fxr render: cannot write " << error << "\n";
-        return 1;
-    }
     const RenderStats& f = stats.faces;
-    out << "wrote " << written_names(options) << ": " << file << " (" << stats.bodies << " bodies), " << frame.width << "x" << frame.height << ", "
+    std::ostringstream report;
+    report << "wrote " << written_names(options) << ": " << file << " (" << stats.bodies << " bodies), " << frame.width << "x" << frame.height << ", "
         << f.triangles + stats.faces_skipped << " faces: " << stats.faces_skipped << " skipped (" << stats.bodies_skipped
         << " bodies outside the view, " << stats.vertices_skipped << " vertices not projected), " << f.culled
         << " culled, " << f.rejected << " rejected (guard band), " << f.clipped << " clipped at the near plane, "
         << f.drawn << " drawn\n";
     if (options.band_rows > 0) {
-        out << "bands: " << stats.band_passes << " body-band passes drawn, " << stats.band_passes_skipped
+        report << "bands: " << stats.band_passes << " body-band passes drawn, " << stats.band_passes_skipped
             << " skipped (their rectangle misses the band): " << stats.band_faces_skipped
             << " faces not projected and classified again\n";
     }
     if (options.scene_stats) {
-        out << "pixel writes: " << stats.pixels_won << " nearest first, " << stats.pixels_overwritten
+        report << "pixel writes: " << stats.pixels_won << " nearest first, " << stats.pixels_overwritten
             << " of them overwritten by a later body; " << as_given.pixels_won << " in the file's order, "
             << as_given.pixels_overwritten << " overwritten: "
             << static_cast<std::int64_t>(as_given.pixels_won) - static_cast<std::int64_t>(stats.pixels_won)
             << " writes saved (depth tests: the same)\n";
     }
-    if (!out.flush()) {
-        err << "fxr render: cannot write to standard output\n";
-        return 1;
-    }
-    return 0;
+    return write_frame(frame, options, report.str(), out, err);
 }
 
 } // namespace
@@ -452,18 +460,11 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
         err << "fxr render: " << source << ": " << *problem << "\n";
         return 1;
     }
-    if (!write_frame(frame, options, error)) {
-        err << "fxr render: cannot write " << error << "\n";
-        return 1;
-    }
-    out << "wrote " << written_names(options) << ": " << source << ", " << frame.width << "x" << frame.height << ", " << frame.stats.triangles
+    std::ostringstream report;
+    report << "wrote " << written_names(options) << ": " << source << ", " << frame.width << "x" << frame.height << ", " << frame.stats.triangles
         << " faces: " << frame.stats.culled << " culled, " << frame.stats.rejected << " rejected (guard band), "
         << frame.stats.clipped << " clipped at the near plane, " << frame.stats.drawn << " drawn\n";
-    if (!out.flush()) {
-        err << "fxr render: cannot write to standard output\n";
-        return 1;
-    }
-    return 0;
+    return write_frame(frame, options, report.str(), out, err);
 }
 
 } // namespace fxr::host

@@ -119,6 +119,8 @@ add_test(NAME frames COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cross/frames_test.sh $<
 add_subdirectory(bench)
 
 # The CLI as a user runs it: exit codes, messages, files written or not.
+# Every public header below C++20 stops at config.hpp's guard, and compiles alone as C++20.
+add_test(NAME cxx20_guard COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cxx20_guard_test.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/include)
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli PROPERTIES COST 900)
 add_test(NAME errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/errors_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)

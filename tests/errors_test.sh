@@ -487,7 +487,27 @@ if [ -c /dev/full ]; then
     timeout 60 "$fxr" compare --size 16x16 >/dev/full 2>err
     check "compare >/dev/full exits 1" test $? -eq 1
     check "compare >/dev/full says so" grep -q "fxr compare: " err
+    # A report that cannot be written fails the run, and its files are not left behind.
+    clean
+    timeout 60 "$fxr" render "$in/tri.obj" -o o.ppm --png >/dev/full 2>err
+    check "render >/dev/full exits 1 (got $?)" grep -qF "fxr render: cannot write to standard output (no image written)" err
+    check "render >/dev/full leaves no image nor temporary" no_files_but
+    timeout 60 "$fxr" bake "$in/tri.obj" -o tri.hpp >/dev/full 2>err
+    check "bake >/dev/full leaves no header" grep -qF "fxr bake: cannot write to standard output (no header written)" err
+    check "bake >/dev/full: nothing left" no_files_but
+    timeout 60 "$fxr" compare --size 16x16 --diff d.ppm >/dev/full 2>err
+    check "compare --diff >/dev/full leaves no picture" grep -qF "fxr compare: cannot write to standard output (no picture written)" err
+    check "compare --diff >/dev/full: nothing left" no_files_but
+    clean
 fi
+# A closed pipe (SIGPIPE ignored): the report (2,000 lines, more than a pipe holds) fails and no
+# file is left, where the signal used to end the run with the image (or a temporary) left behind.
+timeout 60 "$fxr" render "$in/tri.obj" --turntable 2000 --size 8x8 -o t.gif 2>err | head -c1 >/dev/null
+status=${PIPESTATUS[0]}
+check "turntable into a closed pipe exits 1 (got $status)" test "$status" -eq 1
+check "turntable into a closed pipe: said" grep -qF "fxr render: cannot write to standard output (no image written)" err
+check "turntable into a closed pipe: no GIF, no temporary" no_files_but
+clean
 
 # ---- the scene ----
 
@@ -629,6 +649,7 @@ usage "unknown option --sise (did you mean --size?)" render --sise 64x48
 usage "unknown option -size (did you mean --size?)" render -size 64x48
 usage "bad value for --size: ''" render --size=
 usage "option --rgb takes no value" render --rgb=yes
+usage "option --help takes no value" render --help=1
 usage "unknown option -o=x.ppm" render -o=x.ppm
 fails 2 "fxr: unknown command 'rendr' (did you mean render?)" help rendr
 usage "one command at most" help render info

@@ -5,7 +5,7 @@
 # replaced only when its text changes, so a second build with the same bodies compiles nothing.
 # Usage: firmware/baremetal/build_m3.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
 # build/m3). Environment:
-#   FXR_BODIES         bodies to bake, of kocka teddy bunny cow frog spot (default
+#   FXR_BODIES         bodies to bake, of kocka teddy bunny cow frog spot spot_plain (default
 #                      "bunny teddy"; spot: Keenan Crane's cow with a UV grid texture, nearest or bilinear)
 #   FXR_PROGRAMS       what to build: fxr-m3 and/or fxr-twin (default fxr-m3)
 #   FXR_TWIN_BAKER     bench's fxr_bake_twin, for fxr-twin (default: beside fxr, bench/fxr_bake_twin)
@@ -49,7 +49,7 @@ bake() {
 mkdir -p "$build/bodies/core" "$build/bodies/twin"
 core_headers=() twin_headers=()
 for name in ${FXR_BODIES:-bunny teddy}; do
-    texture=()
+    texture=() core_options=()
     case $name in
         kocka | teddy | frog) model=$root/tests/data/models/fer/$name.obj ;;
         bunny | cow) model=$root/tests/data/models/real/$name.obj ;;
@@ -58,11 +58,15 @@ for name in ${FXR_BODIES:-bunny teddy}; do
             # frames sample it bilinear).
             model=$root/tests/data/models/textured/spot.obj
             texture=(--texture "$root/tests/data/models/textured/spot_grid.png") ;;
-        *) echo "build_m3.sh: FXR_BODIES: unknown body '$name' (kocka teddy bunny cow frog spot)" >&2; exit 2 ;;
+        spot_plain)
+            # spot's faces without the texture: what texturing adds to a pixel, beside spot.
+            model=$root/tests/data/models/textured/spot.obj
+            core_options=(--textures off) ;;
+        *) echo "build_m3.sh: FXR_BODIES: unknown body '$name' (kocka teddy bunny cow frog spot spot_plain)" >&2; exit 2 ;;
     esac
     # As the bench scene (`fxr render --preset bench`) prepares them: open parts one-sided.
     header=$build/bodies/core/$name.h
-    bake "$header" "$fxr" bake "$model" -o "$header.new" --name "$name" --open one-sided "${texture[@]}"
+    bake "$header" "$fxr" bake "$model" -o "$header.new" --name "$name" --open one-sided "${texture[@]}" "${core_options[@]}"
     core_headers+=("$header")
     if $twin; then
         header=$build/bodies/twin/$name.h

@@ -68,6 +68,9 @@ std::optional<std::string> read_arguments(std::span<const std::string_view> args
         const std::size_t equals = arg.starts_with("--") ? arg.find('=') : std::string_view::npos;
         const std::string_view name = arg.substr(0, equals);
         const OptionSpec* spec = find_option(name, tables);
+        if (spec == nullptr && equals != std::string_view::npos && (name == "--help" || name == "--version")) {
+            return "option " + std::string(name) + " takes no value";  // the program reads them before any table
+        }
         if (spec == nullptr) {
             const auto no = std::find_if(refused.begin(), refused.end(), [&](const RefusedOption& r) { return r.name == name; });
             if (no != refused.end()) return "option " + std::string(name) + " " + std::string(no->reason);

@@ -123,7 +123,7 @@ std::string megabytes(std::size_t bytes) {
     return std::to_string(tenths / 10) + "." + std::to_string(tenths % 10) + " MB";
 }
 
-bool write_files_atomic(std::span<const OutputFile> files, std::string& error) {
+bool write_files_atomic(std::span<const OutputFile> files, std::string& error, const ReportBeforeRename& report) {
     for (const OutputFile& file : files) {
         struct stat info {};
         if (::stat(file.path.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) {
@@ -153,6 +153,11 @@ bool write_files_atomic(std::span<const OutputFile> files, std::string& error) {
             discard();
             return false;
         }
+    }
+    if (report && !report()) {
+        error = std::string(kReportFailed);
+        discard();
+        return false;
     }
     for (std::size_t i = 0; i < files.size(); ++i) {
         if (::rename(temporaries[i].c_str(), files[i].path.c_str()) != 0) {
@@ -189,9 +194,9 @@ std::optional<ImageFormat> image_format(std::string_view path) {
     return std::nullopt;
 }
 
-bool write_file_atomic(const std::string& path, std::span<const unsigned char> bytes, std::string& error) {
+bool write_file_atomic(const std::string& path, std::span<const unsigned char> bytes, std::string& error, const ReportBeforeRename& report) {
     const OutputFile file{path, {bytes.begin(), bytes.end()}};
-    return write_files_atomic({&file, 1}, error);
+    return write_files_atomic({&file, 1}, error, report);
 }
 
 } // namespace fxr::host

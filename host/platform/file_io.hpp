@@ -1,6 +1,7 @@
 // Whole-file reading and all-or-nothing writing for the host tools.
 #pragma once
 
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -27,8 +28,15 @@ struct OutputFile {
 // them over their paths: a reader never sees a half-written file, and a failure leaves none of them
 // (nor any temporary) behind. An existing path that is not a regular file (a FIFO, a device, a
 // directory) is refused before anything is written. On failure returns false and sets `error`.
-bool write_files_atomic(std::span<const OutputFile> files, std::string& error);
-bool write_file_atomic(const std::string& path, std::span<const unsigned char> bytes, std::string& error);
+// `report`, where given, runs once every temporary is written and before the renames: it writes
+// the program's report of them (standard output) and says whether that reached its stream; if not,
+// nothing is renamed and `error` says so (a run whose report fails leaves no file).
+using ReportBeforeRename = std::function<bool()>;
+bool write_files_atomic(std::span<const OutputFile> files, std::string& error, const ReportBeforeRename& report = {});
+bool write_file_atomic(const std::string& path, std::span<const unsigned char> bytes, std::string& error,
+                       const ReportBeforeRename& report = {});
+// The error of a report that did not reach standard output.
+inline constexpr std::string_view kReportFailed = "standard output: cannot write the report (no file written)";
 
 // True when `output` exists and is the same file as `input` (the same device and inode, whatever
 // the names: links, "./m.obj", "../d/m.obj"): writing it would destroy the input.

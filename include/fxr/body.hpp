@@ -13,6 +13,8 @@
 // UV map's seam becomes two or more vertices, once, here.
 #pragma once
 
+#include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
+
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -21,7 +23,6 @@
 #include <optional>
 
 #include <fxr/color.hpp>
-#include <fxr/config.hpp>
 #include <fxr/fixed.hpp>
 #include <fxr/status.hpp>
 #include <fxr/surface.hpp>

@@ -2,10 +2,10 @@
 // RGB565 pixel of a surface colour.
 #pragma once
 
+#include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
+
 #include <array>
 #include <cstdint>
-
-#include <fxr/config.hpp>
 
 FXR_BEGIN_NAMESPACE
 

@@ -13,6 +13,12 @@
 // where FXR_MAX_LIGHTS is 1, ...) makes render() return Status::not_built.
 #pragma once
 
+// fxr is C++20 (concepts, <span>, <bit>, defaulted comparisons): every public header includes this
+// one first, so that an older language level stops here and says so.
+#if defined(_MSVC_LANG) ? _MSVC_LANG < 202002L : __cplusplus < 202002L
+#error "fxr needs C++20: compile with -std=c++20 (or /std:c++20) or later"
+#endif
+
 #ifdef FXR_USER_CONFIG
 #include FXR_USER_CONFIG
 #endif

@@ -10,6 +10,8 @@
 // contents may change between versions. Only the names in the other fxr headers are the interface.
 #pragma once
 
+#include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
+
 #include <fxr/render.hpp>
 #include <fxr/scenes.hpp>
 

@@ -40,10 +40,10 @@
 // not fit its format does not compile.
 #pragma once
 
+#include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
+
 #include <cstdint>
 #include <type_traits>
-
-#include <fxr/config.hpp>
 
 FXR_BEGIN_NAMESPACE
 

@@ -8,9 +8,10 @@
 // custom_target.hpp. What the build holds: config.hpp. docs/api.md describes every type.
 #pragma once
 
+#include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
+
 #include <fxr/body.hpp>
 #include <fxr/color.hpp>
-#include <fxr/config.hpp>
 #include <fxr/fixed.hpp>
 #include <fxr/render.hpp>
 #include <fxr/scene.hpp>

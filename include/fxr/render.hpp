@@ -3,12 +3,13 @@
 // depth, and a little scratch per vertex (FrameScratch, or a FrameScratchArrays for static storage).
 #pragma once
 
+#include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
+
 #include <cstddef>
 #include <cstdint>
 #include <span>
 
 #include <fxr/body.hpp>
-#include <fxr/config.hpp>
 #include <fxr/scene.hpp>
 #include <fxr/status.hpp>
 #include <fxr/target.hpp>

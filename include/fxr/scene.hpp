@@ -6,12 +6,13 @@
 // in the scene. Positions are scene units (the placed body spans [-1,1]), within +-1024.
 #pragma once
 
+#include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
+
 #include <array>
 #include <cstdint>
 #include <optional>
 
 #include <fxr/color.hpp>
-#include <fxr/config.hpp>
 #include <fxr/fixed.hpp>
 #include <fxr/vec.hpp>
 
@@ -74,7 +75,6 @@ constexpr Camera look_at(const Vec3q16& eye, const Vec3q16& target, const Vec3q1
 // target: a body turning in front of the eye (sin and cos from an integer CORDIC, the eye rounded
 // once to Q16.16; its height and distance from the line kept within rounding).
 Camera orbited(const Camera& camera, Q16 degrees);
-
 
 inline constexpr int kChannels = 3;  // red, green, blue; a one-channel scene uses channel 0 alone
 using ChannelLevels = std::array<std::int32_t, kChannels>;  // levels 0-255 per channel

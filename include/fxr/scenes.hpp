@@ -6,12 +6,13 @@
 // as the work space's is for one body.
 #pragma once
 
+#include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
+
 #include <cstdint>
 #include <span>
 
 #include <fxr/body.hpp>
 #include <fxr/color.hpp>
-#include <fxr/config.hpp>
 #include <fxr/render.hpp>
 #include <fxr/scene.hpp>
 #include <fxr/status.hpp>

@@ -3,9 +3,9 @@
 // each means and which functions return it.
 #pragma once
 
-#include <cstdint>
+#include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
 
-#include <fxr/config.hpp>
+#include <cstdint>
 
 FXR_BEGIN_NAMESPACE
 

@@ -3,11 +3,12 @@
 // map_Kd). A Body (body.hpp) refers to them by spans; a body without them renders as before.
 #pragma once
 
+#include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
+
 #include <array>
 #include <cstdint>
 #include <span>
 
-#include <fxr/config.hpp>
 #include <fxr/fixed.hpp>
 #include <fxr/scene.hpp>
 

@@ -21,12 +21,13 @@
 // object whose put(i) writes that level, its colour looked up once.
 #pragma once
 
+#include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
+
 #include <cstddef>
 #include <cstdint>
 #include <span>
 
 #include <fxr/color.hpp>
-#include <fxr/config.hpp>
 
 FXR_BEGIN_NAMESPACE
 
@@ -137,7 +138,6 @@ struct Gray8Target {
     };
     Writer writer() const { return {levels.data(), depth.data()}; }
 };
-
 
 // A 4-bit grey frame, two pixels a byte with the left pixel in the high nibble: the memory format
 // of grey-scale OLED controllers (SSD0323, SSD1322), so that a band goes to the display as it is.

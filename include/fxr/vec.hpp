@@ -3,11 +3,12 @@
 // operations here only widen to int64 where a product is formed.
 #pragma once
 
+#include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
+
 #include <concepts>
 #include <cstdint>
 #include <span>
 
-#include <fxr/config.hpp>
 #include <fxr/fixed.hpp>
 #include <fxr/detail/wide_multiply.hpp>
 

@@ -42,8 +42,11 @@ command -v "$triplet-g++" >/dev/null || fail "$triplet-g++ not found (crossbuild
 for lib in libgtest.a libgpiod.so; do
     [ -e "/usr/lib/$triplet/$lib" ] || fail "/usr/lib/$triplet/$lib missing (the :$arch -dev packages); $install_hint"
 done
+# At -O1: the frames' bits do not depend on the optimisation (integers only, UBSan-checked on the
+# host), and the pipeline's one file (src/frame/target_rgb565.cpp) takes 41 s (arm64) and 52 s
+# (armhf) at -O3 on an idle core, 18-19 s at -O1; the M3 program is built at -O3, as users build it.
 "$cmake" -S "$source_dir" -B "$build" -G Ninja --toolchain "$source_dir/toolchain/$triplet.cmake" \
-    -DCMAKE_BUILD_TYPE=Release -DFXR_WERROR=ON -DFXR_HOST_PROGRAMS=OFF -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_RECORD_LINK_INPUTS=ON \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DFXR_WERROR=ON -DFXR_HOST_PROGRAMS=OFF -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_RECORD_LINK_INPUTS=ON \
     >"$work/configure.log" 2>&1 || { tail -n 30 "$work/configure.log"; fail "configure failed (log: $work/configure.log)"; }
 targets=(fxr_core_tests fxr_frames fxr-panel)
 "$cmake" --build "$build" -j2 --target "${targets[@]}" >"$work/build.log" 2>&1 ||

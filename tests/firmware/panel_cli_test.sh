@@ -81,4 +81,28 @@ check "nothing written for a missing device" no_files_but panel.conf
 run 1 missing.obj --emulate x.ppm --frames 1
 check "missing model: nothing written" no_files_but panel.conf
 
+# Signals and a lost standard output stop the loop and switch the panel off. SIGHUP (a dropped SSH
+# session) as SIGTERM: the glass written, exit 0.
+"$panel" --emulate hup.ppm >out 2>err &
+sleep 2
+kill -HUP $!
+wait $!
+status=$?
+check "SIGHUP stops the run, exit 0 (got $status)" test "$status" -eq 0
+check "SIGHUP: stopped by signal" grep -q "stopped by signal" out
+check "SIGHUP: the glass written" test -s hup.ppm
+rm -f hup.ppm
+# A closed pipe (SIGPIPE ignored): the failed write stops the run, exit 1, no glass.
+"$panel" --emulate pipe.ppm --frames 100000 2>err | head -c1 >/dev/null
+status=${PIPESTATUS[0]}
+check "a closed standard output stops the run, exit 1 (got $status)" test "$status" -eq 1
+check "a closed standard output is said" grep -q "cannot write to standard output (the panel is switched off, no glass written)" err
+check "a closed standard output leaves no glass" test ! -e pipe.ppm
+# A full standard output (the totals of --stats to write): the same, nothing left.
+"$panel" --emulate full.ppm --frames 3 --stats >/dev/full 2>err
+status=$?
+check "a full standard output fails, exit 1 (got $status)" test "$status" -eq 1
+check "a full standard output is said" grep -q "cannot write to standard output" err
+check "a full standard output leaves no glass" test ! -e full.ppm
+
 finish

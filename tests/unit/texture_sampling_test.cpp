@@ -6,10 +6,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace fxr::detail {
@@ -100,6 +103,26 @@ TEST(TextureSampling, NearestAndBilinearOverATexture) {
     }
 }
 
+TEST(TextureSampling, TheMaskedFetchIsNearestWhereItApplies) {
+    std::mt19937 random(7);
+    for (const auto& [width, height] : {std::pair{1, 1}, std::pair{256, 256}, std::pair{64, 2}, std::pair{1, 4096}, std::pair{4096, 8}}) {
+        std::vector<std::uint16_t> texels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
+        for (std::uint16_t& t : texels) t = static_cast<std::uint16_t>(random());
+        const Texture texture{texels, width, height, Sampling::nearest, Wrap::repeat};
+        ASSERT_EQ(TexelSource::fetch_of(texture), TexelFetch::masked);
+        const TexelSource source = TexelSource::of(texture);
+        for (int n = 0; n < 10000; ++n) {
+            // From a unit below 0 (interpolation's) to far beyond the texture.
+            const auto s = static_cast<std::int32_t>(random() % (1u << 29)) - 1, t = static_cast<std::int32_t>(random() % (1u << 29)) - 1;
+            ASSERT_EQ(source.masked_nearest(s, t), source.nearest(s, t)) << width << "x" << height << " at " << s << ", " << t;
+        }
+    }
+    const std::vector<std::uint16_t> texels(30 * 64);
+    EXPECT_EQ(TexelSource::fetch_of({texels, 64, 30, Sampling::nearest, Wrap::repeat}), TexelFetch::nearest);
+    EXPECT_EQ(TexelSource::fetch_of({texels, 64, 16, Sampling::nearest, Wrap::clamp}), TexelFetch::nearest);
+    EXPECT_EQ(TexelSource::fetch_of({texels, 64, 16, Sampling::bilinear, Wrap::repeat}), TexelFetch::bilinear);
+}
+
 TEST(TextureSampling, AFacesTexelsAreTakenFromItsSmallestTexel) {
     const std::vector<std::uint16_t> texels(64 * 30);
     const Texture repeat{texels, 64, 30, Sampling::nearest, Wrap::repeat};
@@ -108,17 +131,17 @@ TEST(TextureSampling, AFacesTexelsAreTakenFromItsSmallestTexel) {
     const FaceTexels face = face_texels(repeat, a, b, c);
     // s = u W: 64016, 64048 and 64096 texels, the smallest whole 64016, wrapped 64016 mod 64 = 16;
     // t = (1 - v) H: 255, 247.5, 232.5, from 232, wrapped 232 mod 30 = 22.
-    EXPECT_EQ(face.from_s, std::int64_t{64016} << 16);
-    EXPECT_EQ(face.from_t, std::int64_t{232} << 16);
     EXPECT_EQ(face.origin.s, 16 << 16);
     EXPECT_EQ(face.origin.t, 22 << 16);
-    EXPECT_EQ(corner_texels(face, repeat, a).s, 0);
-    EXPECT_EQ(corner_texels(face, repeat, a).t, 23 << 16);
-    EXPECT_EQ(corner_texels(face, repeat, c).s, 80 << 16);
-    EXPECT_EQ(corner_texels(face, repeat, c).t, 1 << 15);
+    EXPECT_EQ(face.corner[0].s, 0);
+    EXPECT_EQ(face.corner[0].t, 23 << 16);
+    EXPECT_EQ(face.corner[1].s, 32 << 16);
+    EXPECT_EQ(face.corner[1].t, (15 << 16) + (1 << 15));
+    EXPECT_EQ(face.corner[2].s, 80 << 16);
+    EXPECT_EQ(face.corner[2].t, 1 << 15);
     // The texel a pixel reads is the unrebased coordinate's, modulo the size.
     const TexelSource source = TexelSource::of(repeat);
-    EXPECT_EQ(source.x.wrap((face.origin.s + corner_texels(face, repeat, c).s) >> 16), (64096 % 64));
+    EXPECT_EQ(source.x.wrap((face.origin.s + face.corner[2].s) >> 16), (64096 % 64));
     // Clamp: the origin beyond the texture by at most 2^13 texels; a face wholly beyond it shows the edge.
     const Texture clamp{texels, 64, 30, Sampling::nearest, Wrap::clamp};
     const FaceTexels inside = face_texels(clamp, uv(0.5, 0.25), uv(0, 0), uv(1, 1));
@@ -129,8 +152,53 @@ TEST(TextureSampling, AFacesTexelsAreTakenFromItsSmallestTexel) {
     EXPECT_EQ(TexelSource::of(clamp).x.wrap(beyond.origin.s >> 16), 63);
     // A face over 2^13 texels across: saturated, and said.
     const FaceTexels wide = face_texels(repeat, uv(0, 0), uv(200, 0), uv(0, 1));
-    EXPECT_TRUE(texel_saturated(corner_texels(wide, repeat, uv(200, 0)).s));
-    EXPECT_FALSE(texel_saturated(corner_texels(wide, repeat, uv(0, 1)).s));
+    EXPECT_TRUE(texel_saturated(wide.corner[1].s));
+    EXPECT_FALSE(texel_saturated(wide.corner[2].s));
+}
+
+// face_texels in 64-bit words, from its definition: s = u W and t = (1 - v) H in 16.16 texels, the
+// face's smallest whole texel, each corner from it (saturated), the origin wrapped or clamped.
+FaceTexels face_texels_in_64_bits(const Texture& texture, const TexCoord (&uv)[3]) {
+    FaceTexels out{};
+    const auto axis = [&](auto coordinate, std::int32_t size, std::int32_t TexelPoint::*field) {
+        std::int64_t x[3], smallest = INT64_MAX;
+        for (int c = 0; c < 3; ++c) smallest = std::min(smallest, x[c] = coordinate(uv[c]) * size);
+        const std::int64_t whole = smallest >> 16;
+        for (int c = 0; c < 3; ++c) out.corner[c].*field = static_cast<std::int32_t>(std::min<std::int64_t>(x[c] - (whole << 16), kMaxTexelCoordinate));
+        const std::int64_t origin = texture.wrap == Wrap::repeat ? ((whole % size) + size) % size
+                                                                 : std::clamp<std::int64_t>(whole, -kMaxOriginTexels, size + kMaxOriginTexels);
+        out.origin.*field = static_cast<std::int32_t>(origin << 16);
+    };
+    axis([](const TexCoord& c) { return std::int64_t{c.u.raw}; }, texture.width, &TexelPoint::s);
+    axis([](const TexCoord& c) { return kOneQ16 - std::int64_t{c.v.raw}; }, texture.height, &TexelPoint::t);
+    return out;
+}
+
+TEST(TextureSampling, AFacesTexelsIn32BitWordsAreTheirDefinitions) {
+    std::mt19937 random(29);
+    const std::vector<std::uint16_t> texels(1);
+    // Coordinates anywhere in +-32767 units (the extremes included), near each other or not.
+    const auto coordinate = [&](std::int32_t near) {
+        switch (random() % 4) {
+        case 0: return static_cast<std::int32_t>(random() % (2u * kMaxTexCoordQ16 + 1)) - kMaxTexCoordQ16;
+        case 1: return (random() % 2) != 0 ? kMaxTexCoordQ16 : -kMaxTexCoordQ16;
+        default: return std::clamp(near + static_cast<std::int32_t>(random() % (1u << 19)) - (1 << 18), -kMaxTexCoordQ16, kMaxTexCoordQ16);
+        }
+    };
+    for (int n = 0; n < 200000; ++n) {
+        const int sizes[] = {1, 2, 3, 30, 64, 255, 256, 4095, 4096};
+        // The texels are not read: any size holds for the frame of coordinates.
+        const Texture texture{texels, sizes[random() % 9], sizes[random() % 9], Sampling::nearest, (random() % 2) != 0 ? Wrap::clamp : Wrap::repeat};
+        const std::int32_t u0 = coordinate(0), v0 = coordinate(0);
+        const TexCoord uv[3] = {{Q16{u0}, Q16{v0}}, {Q16{coordinate(u0)}, Q16{coordinate(v0)}}, {Q16{coordinate(u0)}, Q16{coordinate(v0)}}};
+        const FaceTexels expected = face_texels_in_64_bits(texture, uv), got = face_texels(texture, uv[0], uv[1], uv[2]);
+        ASSERT_EQ(got.origin.s, expected.origin.s) << n;
+        ASSERT_EQ(got.origin.t, expected.origin.t) << n;
+        for (int c = 0; c < 3; ++c) {
+            ASSERT_EQ(got.corner[c].s, expected.corner[c].s) << n << " corner " << c;
+            ASSERT_EQ(got.corner[c].t, expected.corner[c].t) << n << " corner " << c;
+        }
+    }
 }
 
 TEST(TextureSampling, TheDivisionByQIsWithinItsBound) {

@@ -52,8 +52,7 @@ inline void attach_surface(Frame& frame, SurfaceFrame& surface) {
 template <bool kSurface>
 FXR_FORCE_INLINE inline const FaceSurface& surface_of(const Frame& frame, std::size_t i) {
     if constexpr (kSurface) {
-        frame.surface->face = face_surface(frame, i);
-        return frame.surface->face;
+        return face_surface(frame, i);
     } else {
         (void)frame, (void)i;
         return kPlainFace;

@@ -131,8 +131,7 @@ void fill_surface_polygon(Target& target, const FaceSurface& face, const FacePol
 // textured shader divides its texture coordinates by q itself; the lighting stays linear).
 template <typename Target, typename Light>
 void fill_textured(Target& target, const FaceSurface& face, const FacePolygon& polygon, const Light& light) {
-    const TexturedShader<Light> shader{light, TexelSource::of(*face.texture), face.texels.origin,
-                                       face.texture->sampling == Sampling::bilinear};
+    const TexturedShader<Light> shader{light, face.source, face.texels.origin, face.fetch};
     const RasterVertex* const v = polygon.corners;
     for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
 }

@@ -4,6 +4,7 @@
 // whose faces each bring a FaceSurface: their material's lighting and their texture.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 
 #include <fxr/config.hpp>
@@ -16,38 +17,49 @@
 #include <fxr/detail/raster_textured.hpp>
 #include <fxr/detail/texture_sampling.hpp>
 #include <fxr/detail/view.hpp>
+#include <fxr/detail/wide_multiply.hpp>
 
 FXR_BEGIN_NAMESPACE
 namespace detail::pipeline {
 
-// Face i's FaceSurface: its material's lighting (use_material) and, where it is textured, its
-// texel frame.
-inline FaceSurface face_surface(const Frame& f, std::size_t i) {
-    const Body& body = f.body;
+// The material's part of a FaceSurface (m's lighting made by use_material, tinted by `tint`).
+inline void use_material_face(const Frame& f, const Material& m, Rgb888 tint, FaceSurface& face) {
     const SurfaceFrame& s = *f.surface;
-    const Material& m = material_of(body, i);
-    const Rgb888 tint = face_tint(body, f.scene.mode, i);
-    use_material(f, body.face_materials.empty() ? 0 : body.face_materials[i], m, tint);
-    FaceSurface face;
     face.light = &s.light;
     face.directional = &s.directional;
     face.uses_point = s.uses_point;
-    face.texture = texture_of(body, f.scene, m);
+    face.texture = texture_of(f.body, f.scene, m);
     const ShadeMode mode = f.scene.mode;
     face.lighting_attributes = mode == ShadeMode::gouraud ? s.channels
                              : mode == ShadeMode::phong   ? static_cast<int>(s.uses_point ? kPhongAttributes : kPhongNormalAttributes)
                                                           : 0;
     face.attributes = face.lighting_attributes;
+    face.plain_texels = false;
+    face.perspective = false;
     if (face.texture != nullptr) {
-        const Triangle& t = body.triangles[i];
-        face.texels = face_texels(*face.texture, body.uvs[t.a], body.uvs[t.b], body.uvs[t.c]);
-        face.plain_texels = s.unlit && grey(m.diffuse_k) && m.diffuse_k[0].raw == kOneQ15 && tint == Rgb888{255, 255, 255} && body.colors.empty();
+        face.source = TexelSource::of(*face.texture);
+        face.fetch = TexelSource::fetch_of(*face.texture);
+        face.plain_texels = s.unlit && grey(m.diffuse_k) && m.diffuse_k[0].raw == kOneQ15 && tint == Rgb888{255, 255, 255} && f.body.colors.empty();
         // The texel alone: one modulation of 256 at every corner, through the Gouraud textured shader
         // (no shader of its own: a build's textured code stays one shader a lighting mode).
         if (face.plain_texels) face.lighting_attributes = 1;
         face.attributes = face.lighting_attributes + 3;
     } else {
         face.perspective = kWithPerspective && f.scene.perspective_correct && face.lighting_attributes > 0;
+    }
+}
+
+// Face i's FaceSurface, in the frame's one slot for it (SurfaceFrame::face): its material's part
+// made again where the face's material or tint differs from the last face's, its texel frame.
+inline const FaceSurface& face_surface(const Frame& f, std::size_t i) {
+    const Body& body = f.body;
+    const Material& m = material_of(body, i);
+    const Rgb888 tint = face_tint(body, f.scene.mode, i);
+    FaceSurface& face = f.surface->face;
+    if (use_material(f, body.face_materials.empty() ? 0 : body.face_materials[i], m, tint)) use_material_face(f, m, tint, face);
+    if (face.texture != nullptr) {
+        const Triangle& t = body.triangles[i];
+        face.texels = face_texels(*face.texture, body.uvs[t.a], body.uvs[t.b], body.uvs[t.c]);
     }
     return face;
 }
@@ -113,8 +125,7 @@ inline void back_intensities(const Frame& f, std::uint32_t v, Attributes& a, con
 }
 
 // The attributes the mode interpolates at vertex v (RasterVertex::attribute's formats) into `a`,
-// for the face's front or back; wire and flat have none. A textured face's s and t follow, its q
-// comes with the corner's depth (weight_texels).
+// for the face's front or back; wire and flat have none (a textured face's texels: texel_attributes).
 template <bool kSurface = false>
 FXR_FORCE_INLINE inline void vertex_attributes(const Frame& f, std::uint32_t v, bool back, Attributes& a,
                                                const FaceSurface& face = kPlainFace) {
@@ -135,13 +146,14 @@ FXR_FORCE_INLINE inline void vertex_attributes(const Frame& f, std::uint32_t v, 
     } else if (f.scene.mode == ShadeMode::phong) {
         phong_attributes(f, v, back, a, kSurface ? face.uses_point : f.uses_point);
     }
-    if constexpr (kSurface) {
-        if (face.texture != nullptr) {
-            const TexelPoint p = corner_texels(face.texels, *face.texture, f.body.uvs[v]);
-            const auto k = static_cast<std::size_t>(face.lighting_attributes);
-            a[k] = p.s, a[k + 1] = p.t, a[k + 2] = 0;
-        }
-    }
+}
+
+// A textured face's corner `corner` (0 .. 2: the triangle's a, b, c): its s and t after the
+// lighting's attributes, q to come with the corner's depth (weight_texels).
+inline void texel_attributes(const FaceSurface& face, int corner, Attributes& a) {
+    const TexelPoint p = face.texels.corner[corner];
+    const auto k = static_cast<std::size_t>(face.lighting_attributes);
+    a[k] = p.s, a[k + 1] = p.t, a[k + 2] = 0;
 }
 
 // The rasteriser's corner at `s`: depth 0 .. 2^30 into its margins (d - d / 2^14 + 2^15,
@@ -154,7 +166,7 @@ inline void place_corner(const ScreenVertex& s, RasterVertex& r) {
 
 // w = near / z = 1 - d (1 - near / far) of a depth d (linear in 1/z), Q0.30.
 inline std::int64_t weight_of_depth(const Frame& f, std::int32_t depth_q30) {
-    return kOneQ30 - ((std::int64_t{depth_q30} * f.one_minus_near_over_far_q30) >> kQ30);
+    return kOneQ30 - (mul_wide(depth_q30, f.one_minus_near_over_far_q30) >> kQ30);
 }
 
 // Perspective-correct interpolation: the corner's first `count` attributes (already in place) times
@@ -168,23 +180,25 @@ inline void weight_attributes(const Frame& f, const ScreenVertex& s, RasterVerte
 }
 
 // A textured polygon's texel attributes at its corners of depths `depth_q30`: q, the corner's w
-// scaled so that the polygon's largest is kMaxWeight (one reciprocal; every corner kMaxWeight
-// where the texture maps linearly on the screen), and s q, t q (texture_sampling.hpp).
+// shifted left so that the polygon's largest lies in [2^29, 2^30) (one shift for all: their
+// ratios, which are the perspective, stay; every corner 2^29 where the texture maps linearly on the
+// screen), held at kMaxWeight, and s q, t q (texture_sampling.hpp).
 inline void weight_texels(const Frame& f, const FaceSurface& face, const std::int32_t* depth_q30, int count, RasterVertex* corners) {
     const auto k = static_cast<std::size_t>(face.lighting_attributes);
-    std::int64_t w[kMaxClippedCorners];
-    std::int64_t largest = 1;
+    std::uint32_t w[kMaxClippedCorners];
+    std::uint32_t largest = 1;
     for (int c = 0; c < count; ++c) {
-        w[c] = f.surface->perspective_texels ? weight_of_depth(f, depth_q30[c]) : 1;
+        w[c] = f.surface->perspective_texels ? static_cast<std::uint32_t>(weight_of_depth(f, depth_q30[c])) : 1u;  // in [0, 2^30]
         largest = w[c] > largest ? w[c] : largest;
     }
-    const Reciprocal inverse = reciprocal(static_cast<std::uint64_t>(largest));
+    const int up = std::countl_zero(largest) - 2;  // -1 for w = 2^30 (a corner on the near plane)
     for (int c = 0; c < count; ++c) {
-        const std::int64_t scaled = mul_shift(w[c] * kMaxWeight, inverse.mantissa, inverse.shift);
-        const std::int32_t q = static_cast<std::int32_t>(scaled > kMaxWeight ? kMaxWeight : (scaled < 1 ? 1 : scaled));
+        const std::uint32_t shifted = up >= 0 ? w[c] << up : w[c] >> 1;
+        constexpr auto kMax = static_cast<std::uint32_t>(kMaxWeight);
+        const auto q = static_cast<std::int32_t>(shifted > kMax ? kMax : (shifted < 1 ? 1u : shifted));
         std::array<std::int32_t, kMaxRasterAttributes>& a = corners[c].attribute;
-        a[k] = static_cast<std::int32_t>((std::int64_t{a[k]} * q) >> kQ30);
-        a[k + 1] = static_cast<std::int32_t>((std::int64_t{a[k + 1]} * q) >> kQ30);
+        a[k] = static_cast<std::int32_t>(mul_wide(a[k], q) >> kQ30);
+        a[k + 1] = static_cast<std::int32_t>(mul_wide(a[k + 1], q) >> kQ30);
         a[k + 2] = q;
     }
 }
@@ -258,12 +272,13 @@ inline bool draw_from_behind(const Frame& f, std::size_t i, bool seen_from_behin
 template <bool kSurface = false>
 inline Verdict clip_face(const Frame& f, std::size_t i, bool lit_back, FacePolygon& polygon, const FaceSurface& face = kPlainFace) {
     const Triangle& t = f.body.triangles[i];
-    const auto corner = [&](std::uint32_t v) {
+    const auto corner = [&](std::uint32_t v, int k) {
         ViewCorner view_corner{to_view_space(f.view, f.body.positions[v]), {}};
         vertex_attributes<kSurface>(f, v, lit_back, view_corner.attribute, face);
+        if (kSurface && face.texture != nullptr) texel_attributes(face, k, view_corner.attribute);
         return view_corner;
     };
-    const ViewCorner a = corner(t.a), b = corner(t.b), c = corner(t.c);
+    const ViewCorner a = corner(t.a, 0), b = corner(t.b, 1), c = corner(t.c, 2);
     if (a.position.z >= kNearMinQ16 && b.position.z >= kNearMinQ16 && c.position.z >= kNearMinQ16) {
         return Verdict::rejected;
     }
@@ -315,6 +330,7 @@ inline void corner_attributes(const Frame& f, const std::uint32_t (&vertex)[3], 
     }
     if constexpr (kSurface) {
         if (face.texture != nullptr) {
+            for (int k = 0; k < 3; ++k) texel_attributes(face, k, polygon.corners[k].attribute);
             const std::int32_t depth[3] = {f.scratch.screen[vertex[0]].depth_q30, f.scratch.screen[vertex[1]].depth_q30,
                                            f.scratch.screen[vertex[2]].depth_q30};
             weight_texels(f, face, depth, 3, polygon.corners);

@@ -37,17 +37,20 @@ inline Vec3q16 centroid(const Vec3q16& a, const Vec3q16& b, const Vec3q16& c) {
 using Attributes = std::array<std::int32_t, kMaxRasterAttributes>;
 
 // What a face of a body with a surface is drawn with: its material's lighting (SurfaceFrame's, made
-// for it), and its texture with the texel frame of its corners' coordinates.
+// for it) and texture, made again only where a face's material differs from the last face's, and
+// each textured face's own texel frame of its corners' coordinates.
 struct FaceSurface {
     const LightTerms* light = nullptr;
     const DirectionalTerms* directional = nullptr;
     bool uses_point = false;
     const Texture* texture = nullptr;  // null: untextured
-    FaceTexels texels{};               // where its corners' texel coordinates are taken from
+    TexelSource source{};              // the texture's texels and axes
+    TexelFetch fetch{};                // how its pixels read it
     bool plain_texels = false;         // unlit and white: the texel itself (a constant full modulation)
     bool perspective = false;          // the lighting's attributes perspective-correct (untextured)
     int lighting_attributes = 0;       // the mode's lighting, as make_frame counts them
     int attributes = 0;                // and s q, t q, q where textured
+    FaceTexels texels{};               // the face's: where its corners' texel coordinates are taken from
 };
 // The argument where the body has no surface (kSurface false): never read.
 inline constexpr FaceSurface kPlainFace{};
@@ -157,15 +160,16 @@ inline const Texture* texture_of(const Body& body, const Scene& scene, const Mat
 }
 
 // The SurfaceFrame's lighting for a face of material m (index `material`) tinted by `tint`, made
-// again only where either differs from the last face's.
-inline void use_material(const Frame& f, std::uint32_t material, const Material& m, Rgb888 tint) {
+// again only where either differs from the last face's (then true).
+inline bool use_material(const Frame& f, std::uint32_t material, const Material& m, Rgb888 tint) {
     SurfaceFrame& s = *f.surface;
-    if (material == s.material && tint == s.tint) return;
+    if (material == s.material && tint == s.tint) return false;
     s.material = material;
     s.tint = tint;
     s.light = material_light_terms(f.light, f.scene.lighting, m, s.channels, tint, s.unlit);
     s.uses_point = lighting_uses_point(s.light);
     if (f.scene.mode == ShadeMode::phong && !s.uses_point) s.directional = directional_terms(s.light, f.range_scale_q16);
+    return true;
 }
 
 // The largest channel value over a body with a surface, as peak_q8 takes it, with each face's

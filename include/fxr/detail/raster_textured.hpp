@@ -103,8 +103,8 @@ struct DirectionalPhongLevels {
 };
 
 // A textured shader: Light's modulations times the texel at (s q, t q) / q, nearest or bilinear as
-// the texture asks (a branch a pixel the same way every time: one shader for both keeps the code of
-// a build with textures half as large).
+// the texture asks (a branch a pixel the same way every time: one shader for every fetch keeps the
+// code of a build with textures a third as large).
 template <typename Light>
 struct TexturedShader {
     static constexpr std::size_t kLight = Light::kAttributes;
@@ -112,24 +112,24 @@ struct TexturedShader {
     Light light;
     TexelSource source;
     TexelPoint origin;  // what the pixel adds to the interpolated texel coordinates (face_texels)
-    bool bilinear;
+    TexelFetch fetch;
 
     template <typename Writer>
     struct Painter {
         decltype(std::declval<const Light&>().bind()) levels;
         TexelSource source;
         TexelPoint origin;
-        bool bilinear;
+        TexelFetch fetch;
         Writer* out;
         FXR_PIXEL_INLINE void shade(std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
             const TexelPoint p = divide_by_weight(a[kLight], a[kLight + 1], a[kLight + 2]);
             const std::int32_t s = origin.s + p.s, t = origin.t + p.t;
-            const std::uint16_t texel = bilinear ? source.bilinear(s, t) : source.nearest(s, t);
+            const std::uint16_t texel = fetch == TexelFetch::masked ? source.masked_nearest(s, t) : source.sample(s, t, fetch);
             put_rgb565_of(*out, index, modulated(texel, levels.at(a)));
         }
     };
     template <typename Writer>
-    Painter<Writer> bind(Writer& out) const { return {light.bind(), source, origin, bilinear, &out}; }
+    Painter<Writer> bind(Writer& out) const { return {light.bind(), source, origin, fetch, &out}; }
     template <typename Writer>
     void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const { bind(out).shade(index, a); }
 };

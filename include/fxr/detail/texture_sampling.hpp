@@ -6,8 +6,8 @@
 // Formats:
 //   texel coordinates  16.16 texels (s across, t down the image), a face's from its smallest whole
 //                      texel, in [0, 2^29) (face_texels): any Q16.16 UV fits
-//   q                  the perspective weight near / z of a corner, scaled per triangle so that its
-//                      largest corner is kMaxWeight (just below 2^30): linear on the screen
+//   q                  the perspective weight near / z of a corner, shifted per polygon so that its
+//                      largest corner lies in [2^29, 2^30), at most kMaxWeight: linear on the screen
 //   s q, t q           16.16 texels times q / 2^30: in [0, 2^29), linear on the screen
 //   modulation m       0 .. 256 for levels 0 .. 255: m = level + (level >> 7), so 255 gives the texel
 //                      unchanged; a channel x of the texel becomes (x m + 128) >> 8
@@ -29,7 +29,7 @@ namespace detail {
 inline constexpr int kTexelBits = 16;                                    // 16.16 texel coordinates
 inline constexpr std::int32_t kMaxTexelCoordinate = (1 << 29) - 1;       // a face's s, t from its origin (2^13 texels)
 inline constexpr std::int32_t kMaxOriginTexels = 1 << 13;                // clamp: an origin beyond the texture
-// q at a triangle's nearest corner: below 2^30 by more than the planes' stepping error (raster_planes.hpp:
+// q at most (a polygon's nearest corner): below 2^30 by more than the planes' stepping error (raster_planes.hpp:
 // under 2^12 + 1 units), so that q < 2^30 at every pixel.
 inline constexpr std::int32_t kMaxWeight = (1 << 30) - (1 << 16);
 
@@ -39,47 +39,68 @@ struct TexelPoint {
     std::int32_t s, t;  // 16.16 texels
 };
 
-// A texture coordinate's texel coordinates (u W, (1 - v) H), 16.16 texels, exactly (|u|, |v| <= 32767:
-// below 2^43).
-constexpr std::int64_t texel_s(const TexCoord& uv, std::int32_t width) { return std::int64_t{uv.u.raw} * width; }
-constexpr std::int64_t texel_t(const TexCoord& uv, std::int32_t height) { return (std::int64_t{kOneQ16} - uv.v.raw) * height; }
-
-// A face's texel coordinates are taken from its smallest whole texel, `from` (exact), so that the
-// rasteriser interpolates numbers as small as the face is in texels: each corner's in [0, 2^29),
-// a face up to 2^13 texels across (beyond, saturated: its mapping is then off). The pixel adds back
-// `origin`: the same texel wrapped into [0, size) under repeat (the texture's period: the same
-// texels), or clamped into [-2^13, size + 2^13] under clamp (a face wholly beyond the texture keeps
-// its side of it: every texel it shows is the edge's).
+// A face's texel coordinates are taken from its smallest whole texel, so that the rasteriser
+// interpolates numbers as small as the face is in texels: each corner's in [0, 2^29), a face up to
+// 2^13 texels across (beyond, saturated: its mapping is then off). The pixel adds back `origin`:
+// that texel wrapped into [0, size) under repeat (the texture's period: the same texels), or
+// clamped into [-2^13, size + 2^13] under clamp (a face wholly beyond the texture keeps its side of
+// it: every texel it shows is the edge's).
 struct FaceTexels {
-    std::int64_t from_s, from_t;
+    TexelPoint corner[3];  // the triangle's corners a, b, c, 16.16 texels from the smallest whole texel
     TexelPoint origin;
 };
-
-constexpr FaceTexels face_texels(const Texture& texture, const TexCoord& a, const TexCoord& b, const TexCoord& c) {
-    const auto min3 = [](std::int64_t p, std::int64_t q, std::int64_t r) { return p < q ? (p < r ? p : r) : (q < r ? q : r); };
-    const auto whole = [](std::int64_t v) { return v >> kTexelBits; };  // floor, in texels
-    const std::int64_t s = whole(min3(texel_s(a, texture.width), texel_s(b, texture.width), texel_s(c, texture.width)));
-    const std::int64_t t = whole(min3(texel_t(a, texture.height), texel_t(b, texture.height), texel_t(c, texture.height)));
-    // A whole texel is below 2^27 in magnitude (2^43 / 2^16): the remainder is a 32-bit one (no
-    // 64-bit division helper on a Cortex-M).
-    const auto placed = [&](std::int64_t texel, std::int32_t size) {
-        if (texture.wrap == Wrap::repeat) return (static_cast<std::int32_t>(texel) % size + size) % size;
-        const std::int64_t low = -kMaxOriginTexels, high = std::int64_t{size} + kMaxOriginTexels;
-        return static_cast<std::int32_t>(texel < low ? low : (texel > high ? high : texel));
-    };
-    return {s << kTexelBits, t << kTexelBits,
-            {placed(s, texture.width) * (1 << kTexelBits), placed(t, texture.height) * (1 << kTexelBits)}};
-}
-
-// A corner's texel coordinates from the face's `from`, saturated at kMaxTexelCoordinate.
-constexpr TexelPoint corner_texels(const FaceTexels& face, const Texture& texture, const TexCoord& uv) {
-    const auto from = [](std::int64_t v, std::int64_t origin) {
-        const std::int64_t d = v - origin;  // >= 0: the origin is the face's smallest
-        return static_cast<std::int32_t>(d > kMaxTexelCoordinate ? kMaxTexelCoordinate : d);
-    };
-    return {from(texel_s(uv, texture.width), face.from_s), from(texel_t(uv, texture.height), face.from_t)};
-}
 constexpr bool texel_saturated(std::int32_t s) { return s == kMaxTexelCoordinate; }
+
+// One axis of a face's texel coordinates X N (s: X = u, N the width; t: X = 1 - v, N the height),
+// in 32-bit words. The face's smallest X, m = k + f / 2^16 (k whole, f in [0, 2^16)), puts its
+// smallest texel coordinate at m N = k N + f N / 2^16: the whole texel k N + floor(f N / 2^16)
+// (|k N| <= 2^27, f N < 2^28) and the fraction (f N) mod 2^16. A corner lies (X - m) N plus that
+// fraction from the whole texel, its offset X - m below 2^32 (|X| < 2^31); under 2^17 the product
+// is below 2^29, beyond it saturates unless N is small. Under repeat the whole texel's remainder by
+// N is floor(f N / 2^16) itself (k N is a multiple of N): no division.
+constexpr std::int32_t corner_texel(std::uint32_t offset, std::uint32_t fraction, std::int32_t size) {
+    constexpr auto kMax = static_cast<std::uint32_t>(kMaxTexelCoordinate);
+    if (offset < (1u << 17)) {
+        const std::uint32_t texel = offset * static_cast<std::uint32_t>(size) + fraction;  // below 2^29 + 2^16
+        return static_cast<std::int32_t>(texel > kMax ? kMax : texel);
+    }
+    const std::uint64_t texel = umul_wide(offset, static_cast<std::uint32_t>(size)) + fraction;
+    return static_cast<std::int32_t>(texel > kMax ? kMax : texel);
+}
+struct AxisTexels {
+    std::int32_t origin;     // 16.16 texels
+    std::int32_t corner[3];  // 16.16 texels from the whole texel
+};
+constexpr AxisTexels axis_texels(std::int32_t k, std::uint32_t f, const std::uint32_t (&offset)[3], std::int32_t size, Wrap wrap) {
+    const std::uint32_t product = f * static_cast<std::uint32_t>(size);
+    const std::uint32_t fraction = product & 0xFFFFu;
+    const auto above_whole = static_cast<std::int32_t>(product >> kTexelBits);  // in [0, size)
+    std::int32_t origin = above_whole;
+    if (wrap == Wrap::clamp) {
+        const std::int32_t whole = k * size + above_whole;
+        origin = whole < -kMaxOriginTexels ? -kMaxOriginTexels : (whole > size + kMaxOriginTexels ? size + kMaxOriginTexels : whole);
+    }
+    return {origin * (1 << kTexelBits),
+            {corner_texel(offset[0], fraction, size), corner_texel(offset[1], fraction, size), corner_texel(offset[2], fraction, size)}};
+}
+
+// The texel frame of a face of texture coordinates a, b, c (its corners in that order).
+constexpr FaceTexels face_texels(const Texture& texture, const TexCoord& a, const TexCoord& b, const TexCoord& c) {
+    const auto min3 = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p < q ? (p < r ? p : r) : (q < r ? q : r); };
+    const auto max3 = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p > q ? (p > r ? p : r) : (q > r ? q : r); };
+    // s: X = u, m the smallest u.
+    const std::int32_t u_min = min3(a.u.raw, b.u.raw, c.u.raw);
+    const auto from_u = [u_min](const TexCoord& uv) { return static_cast<std::uint32_t>(uv.u.raw) - static_cast<std::uint32_t>(u_min); };
+    const AxisTexels s = axis_texels(u_min >> kTexelBits, static_cast<std::uint32_t>(u_min) & 0xFFFFu, {from_u(a), from_u(b), from_u(c)},
+                                     texture.width, texture.wrap);
+    // t: X = 1 - v, m = 1 - V with V the largest v: k = 1 + floor(-V) and f = (-V) mod 2^16 (|V| <
+    // 2^31, so -V is an int32 where 1 - V may not be).
+    const std::int32_t v_max = max3(a.v.raw, b.v.raw, c.v.raw);
+    const auto from_v = [v_max](const TexCoord& uv) { return static_cast<std::uint32_t>(v_max) - static_cast<std::uint32_t>(uv.v.raw); };
+    const AxisTexels t = axis_texels(1 + ((-v_max) >> kTexelBits), static_cast<std::uint32_t>(-v_max) & 0xFFFFu, {from_v(a), from_v(b), from_v(c)},
+                                     texture.height, texture.wrap);
+    return {{{s.corner[0], t.corner[0]}, {s.corner[1], t.corner[1]}, {s.corner[2], t.corner[2]}}, {s.origin, t.origin}};
+}
 
 // s and t at a pixel from the interpolated s q, t q and q (q > 0): (s q) 2^30 / q by one reciprocal
 // of q's top 16 bits and a 64-bit product each, with q normalised by its leading zeros n (q < 2^30,
@@ -149,13 +170,22 @@ FXR_FORCE_INLINE constexpr std::uint16_t modulate(std::uint16_t c, std::uint32_t
     return static_cast<std::uint16_t>(((r >> 8) << 11) | ((g >> 8) & 0x07E0u) | (b >> 8));
 }
 
+// How a pixel reads its texel: nearest from a texture repeated with sides of powers of two (its
+// indices masked, inline), or through TexelSource::sample (nearest or bilinear, any size and wrap).
+enum class TexelFetch : std::uint8_t { masked, nearest, bilinear };
+
 // Where textures are read: the texels and the two axes.
 struct TexelSource {
     const std::uint16_t* texels;
     TexelAxis x, y;
+    int row_shift;  // masked: log2 of the width
 
     static constexpr TexelSource of(const Texture& t) {
-        return {t.texels.data(), TexelAxis::make(t.width, t.wrap), TexelAxis::make(t.height, t.wrap)};
+        return {t.texels.data(), TexelAxis::make(t.width, t.wrap), TexelAxis::make(t.height, t.wrap), std::countr_zero(static_cast<std::uint32_t>(t.width))};
+    }
+    static constexpr TexelFetch fetch_of(const Texture& t) {
+        if (t.sampling == Sampling::bilinear) return TexelFetch::bilinear;
+        return t.wrap == Wrap::repeat && is_power_of_two(t.width) && is_power_of_two(t.height) ? TexelFetch::masked : TexelFetch::nearest;
     }
     FXR_FORCE_INLINE constexpr std::uint16_t at(std::int32_t i, std::int32_t j) const {
         return texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(x.size) + static_cast<std::size_t>(i)];
@@ -164,12 +194,21 @@ struct TexelSource {
     FXR_FORCE_INLINE constexpr std::uint16_t nearest(std::int32_t s, std::int32_t t) const {
         return at(x.wrap(s >> kTexelBits), y.wrap(t >> kTexelBits));
     }
+    // nearest() where both sides are powers of two under repeat (TexelFetch::masked).
+    FXR_FORCE_INLINE constexpr std::uint16_t masked_nearest(std::int32_t s, std::int32_t t) const {
+        const std::uint32_t i = static_cast<std::uint32_t>(s >> kTexelBits) & x.mask, j = static_cast<std::uint32_t>(t >> kTexelBits) & y.mask;
+        return texels[(j << row_shift) + i];
+    }
+    // The texel at (s, t) as `fetch` reads it. Not inlined where a pixel calls it: the masked
+    // fetch, the common one, stays the pixel loop's.
+    [[gnu::noinline]] std::uint16_t sample(std::int32_t s, std::int32_t t, TexelFetch fetch) const {
+        if (fetch == TexelFetch::bilinear) return bilinear(s, t);
+        return nearest(s, t);
+    }
     // The four texels around (s, t), their centres at (i + 1/2, j + 1/2), weighted by 1/32 texel:
     // with fx, fy in 0 .. 32 the weights (32 - fx)(32 - fy), fx (32 - fy), (32 - fx) fy, fx fy sum
     // to 1024, and each field's sum (at most 31 or 63 times 1024) stays below its neighbour.
-    // Not inlined: its work is four times nearest's, so the call costs little beside it, and each
-    // pixel loop of a build stays small.
-    [[gnu::noinline]] std::uint16_t bilinear(std::int32_t s, std::int32_t t) const {
+    FXR_FORCE_INLINE std::uint16_t bilinear(std::int32_t s, std::int32_t t) const {
         constexpr int kFraction = 5;
         const std::int32_t sc = s - (1 << (kTexelBits - 1)), tc = t - (1 << (kTexelBits - 1));
         const std::int32_t i = sc >> kTexelBits, j = tc >> kTexelBits;
