@@ -195,6 +195,10 @@ set(_fxr_consumer_flags "")
 if(FXR_SANITIZE)
     set(_fxr_consumer_flags "-fsanitize=address,undefined")
 endif()
+# Every ```cpp block of the README and docs/ compiles as written; one with main() links with this
+# build's library and runs (tests/docs/snippets_test.sh).
+add_test(NAME doc_snippets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/snippets_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:fxr>
+                                   $<TARGET_FILE:fxr_core> ${CMAKE_CXX_COMPILER} -O1 ${_fxr_consumer_flags})
 foreach(_fxr_kind find_package add_subdirectory fetch_content)
     add_test(NAME consumer_${_fxr_kind}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumers/consumer_test.sh ${_fxr_kind} ${PROJECT_SOURCE_DIR}

@@ -9,6 +9,7 @@
 #include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
 
 #include <array>
+#include <concepts>
 #include <cstdint>
 #include <optional>
 
@@ -77,8 +78,30 @@ constexpr Camera look_at(const Vec3q16& eye, const Vec3q16& target, const Vec3q1
 Camera orbited(const Camera& camera, Q16 degrees);
 
 inline constexpr int kChannels = 3;  // red, green, blue; a one-channel scene uses channel 0 alone
-using ChannelLevels = std::array<std::int32_t, kChannels>;  // levels 0-255 per channel
-using ChannelK = std::array<Q15, kChannels>;                // coefficients in [0, 1] per channel
+// A value on each channel (red, green, blue), indexed as an array: `{r, g, b}` sets each, and one
+// value assigned sets all three (`lighting.specular_k = 0.4_q15`). An aggregate, as std::array is:
+// `{{{a}, {b}, {c}}}` (what `fxr bake` writes) initialises it too.
+template <typename T>
+struct PerChannel {
+    T values[kChannels];
+
+    // A template, so that `= {}` stays the copy assignment (every channel zero), not ambiguous.
+    template <std::same_as<T> U>
+    constexpr PerChannel& operator=(U all) {
+        for (T& v : values) v = all;
+        return *this;
+    }
+    constexpr T& operator[](std::size_t c) { return values[c]; }
+    constexpr const T& operator[](std::size_t c) const { return values[c]; }
+    static constexpr std::size_t size() { return kChannels; }
+    constexpr T* begin() { return values; }
+    constexpr T* end() { return values + kChannels; }
+    constexpr const T* begin() const { return values; }
+    constexpr const T* end() const { return values + kChannels; }
+    friend constexpr bool operator==(const PerChannel&, const PerChannel&) = default;
+};
+using ChannelLevels = PerChannel<std::int32_t>;  // levels 0-255 per channel
+using ChannelK = PerChannel<Q15>;                // coefficients in [0, 1] per channel
 inline constexpr ChannelLevels kFullLevel{255, 255, 255};
 
 constexpr ChannelK same_k(Q15 k) { return {k, k, k}; }
@@ -98,6 +121,11 @@ constexpr LightSource point_light(const Vec3q16& position, ChannelLevels level =
 }
 constexpr LightSource directional_light(const Vec3q16& towards, ChannelLevels level = kFullLevel) {
     return {LightSource::Kind::directional, towards, level};
+}
+// One level (0-255) for every channel.
+constexpr LightSource point_light(const Vec3q16& position, std::int32_t level) { return point_light(position, same_level(level)); }
+constexpr LightSource directional_light(const Vec3q16& towards, std::int32_t level) {
+    return directional_light(towards, same_level(level));
 }
 
 // Where the sum of the terms exceeds 255 (several lights, specular highlights):

@@ -214,3 +214,28 @@ TEST(LevelOf, EveryValue) {
 
 } // namespace
 } // namespace fxr
+
+namespace fxr {
+namespace {
+
+TEST(PerChannel, OneValueStandsForEveryChannel) {
+    Lighting lit;
+    lit.specular_k = 0.4_q15;
+    EXPECT_EQ(lit.specular_k, same_k(0.4_q15));
+    lit.ambient_level = 120;
+    EXPECT_EQ(lit.ambient_level, same_level(120));
+    EXPECT_EQ(point_light({1_q16, 2_q16, 3_q16}, 120).level, same_level(120));
+    EXPECT_EQ(directional_light({0_q16, 1_q16, 0_q16}, 7).level, same_level(7));
+    // Each channel its own, indexed as an array; the form `fxr bake` writes.
+    constexpr ChannelK baked{{{32768}, {16384}, {0}}};
+    EXPECT_EQ(baked[1], 0.5_q15);
+    EXPECT_EQ(baked[2].raw, 0);
+    const ChannelLevels orange{255, 128, 0};
+    std::int32_t sum = 0;
+    for (const std::int32_t level : orange) sum += level;
+    EXPECT_EQ(sum, 383);
+    EXPECT_EQ(ChannelLevels::size(), 3u);
+}
+
+} // namespace
+} // namespace fxr
