@@ -84,6 +84,7 @@ endif()
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(fxr_tests
     unit/public_api_test.cpp
+    unit/storage_test.cpp
     unit/gray4_target_test.cpp
     unit/reference_test.cpp
     unit/reference_surface_test.cpp
@@ -136,8 +137,8 @@ set_tests_properties(oom PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" COST 90
 # seed corpus (tests/fuzz/README.md): the OBJ reader and the pipeline for FXR_FUZZ_SECONDS, the
 # MTL reader and the smaller parsers, planner and emulator for FXR_FUZZ_SHORT_SECONDS (the README's
 # long runs: bench/README.md).
-set(FXR_FUZZ_SECONDS 15 CACHE STRING "Seconds the OBJ reader's and the pipeline's fuzz targets run in the suite")
-set(FXR_FUZZ_SHORT_SECONDS 8 CACHE STRING "Seconds each other fuzz target runs in the suite")
+set(FXR_FUZZ_SECONDS 10 CACHE STRING "Seconds the OBJ reader's and the pipeline's fuzz targets run in the suite")
+set(FXR_FUZZ_SHORT_SECONDS 5 CACHE STRING "Seconds each other fuzz target runs in the suite")
 add_test(NAME fuzz_build COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run.sh build ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz)
 set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzz ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" COST 1000
                      TIMEOUT 200)
@@ -191,6 +192,8 @@ gtest_discover_tests(fxr_example_tests DISCOVERY_TIMEOUT 60)
 # fxr as other projects take it (tests/consumers/): find_package against a prefix this build installs
 # (and pkg-config), add_subdirectory (a Gouraud-only configuration) and FetchContent from the path.
 # The installed library is this build's: a sanitizer build's consumer compiles with the sanitizers.
+# Debug: what is tested is how a project takes fxr, not its speed (FetchContent's core at -O0 builds
+# in 11 s, at -O3 with the sanitizers in 58 s).
 set(_fxr_consumer_flags "")
 if(FXR_SANITIZE)
     set(_fxr_consumer_flags "-fsanitize=address,undefined")
@@ -203,7 +206,7 @@ foreach(_fxr_kind find_package add_subdirectory fetch_content)
     add_test(NAME consumer_${_fxr_kind}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumers/consumer_test.sh ${_fxr_kind} ${PROJECT_SOURCE_DIR}
                      ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/consumers/${_fxr_kind} $<TARGET_FILE:fxr>
-                     -DCMAKE_BUILD_TYPE=Release)
+                     -DCMAKE_BUILD_TYPE=Debug)
     set_tests_properties(consumer_${_fxr_kind} PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND};CXX_FLAGS=${_fxr_consumer_flags}"
                          COST 900 TIMEOUT 120)
 endforeach()

@@ -52,7 +52,12 @@ int main(int argc, char** argv) {
     std::vector<fxr::ScreenVertex> screen(body.positions.size());
     fxr::Rgb565Target frame{.pixels = pixels, .depth = depth, .width = kWidth, .height = kHeight, .background = 0x18E3};
     frame.clear();
-    const fxr::Status status = fxr::render(body, scene, {.screen = screen, .intensity_q8 = {}}, frame);
+    const fxr::FrameScratch scratch{.screen = screen, .intensity_q8 = {}};
+    const fxr::Status status = fxr::render(body, scene, scratch, frame);
+    if (status == fxr::Status::storage_too_small) {  // which buffer, and how many entries it needs
+        const fxr::StorageShortfall s = fxr::storage_shortfall(body, scene, scratch, frame);
+        return std::fprintf(stderr, "cannot render: %s holds %zu entries, needs %zu\n", fxr::storage_name(s.buffer), s.given, s.needed), 1;
+    }
     if (status != fxr::Status::ok) return std::fprintf(stderr, "cannot render: %s\n", fxr::status_text(status)), 1;
 
     std::FILE* out = std::fopen(argv[2], "wb");

@@ -92,8 +92,9 @@ struct RenderStats {
 // Renders `body` into `target`, which the caller has cleared (target.clear()). Filled modes test
 // and write the target's depth buffer; wire draws without it. Errors: bad_frame_size, bad_camera,
 // out_of_range (a scene value or a material's beyond its range, a face's material past
-// Body::materials), bad_texture (a texture a drawn material names missing or unusable), storage_too_small (scratch or depth buffer short),
-// not_built (the scene asks for a feature config.hpp left out).
+// Body::materials), bad_texture (a texture a drawn material names missing or unusable),
+// storage_too_small (a buffer short: storage_shortfall says which), not_built (the scene asks for a
+// feature config.hpp left out).
 template <typename Target>
 Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target, RenderStats& stats);
 
@@ -132,6 +133,67 @@ struct BandSink {
 template <typename Target>
 Status render_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& band,
                     const BandLayout& layout, const BandSink<Target>& sink, RenderStats& stats);
+
+// Which buffer Status::storage_too_small found short, with the entries it needs and has: what a
+// program prints beside status_text (render() and render_bands() check exactly these, in this
+// order, and return storage_too_small for the first short one).
+enum class Storage : std::uint8_t {
+    none,             // every buffer suffices
+    body_surface,     // Body::uvs or colors (one a vertex), face_materials (one a triangle), materials (at most 256)
+    scratch_screen,   // FrameScratch::screen: one a vertex
+    scratch_intensity,  // FrameScratch::intensity_q8 in Gouraud: intensity_entries(body, scene)
+    body_neighbours,  // Body::neighbours, where given: three a triangle
+    scratch_drawn_faces,  // FrameScratch::drawn_faces, where given: drawn_face_words(triangles)
+    target_pixels,    // the target's colour plane and depth: width times the rows it holds (a band's rows)
+    band_bins,        // BandLayout::bins: band_bin_entries(triangles, height, rows)
+};
+struct StorageShortfall {
+    Storage buffer = Storage::none;
+    std::size_t needed = 0;  // entries (for materials: at most this many)
+    std::size_t given = 0;
+};
+// The buffer's name as a program's message gives it ("FrameScratch::intensity_q8").
+const char* storage_name(Storage buffer);
+
+// The first buffer render() (or, given `layout`, render_bands()) finds short for `body` under
+// `scene` with `scratch` and `target`; Storage::none where all suffice.
+template <typename Target>
+constexpr StorageShortfall storage_shortfall(const Body& body, const Scene& scene, const FrameScratch& scratch, const Target& target,
+                                             const BandLayout* layout = nullptr) {
+    const std::size_t vertices = body.positions.size(), triangles = body.triangles.size();
+    const auto short_of = [](Storage buffer, std::size_t needed, std::size_t given) {
+        return given < needed ? StorageShortfall{buffer, needed, given} : StorageShortfall{};
+    };
+    if (kWithTextures && has_surface(body)) {
+        if (!body.uvs.empty() && body.uvs.size() < vertices) return {Storage::body_surface, vertices, body.uvs.size()};
+        if (!body.colors.empty() && body.colors.size() < vertices) return {Storage::body_surface, vertices, body.colors.size()};
+        if (!body.face_materials.empty() && body.face_materials.size() < triangles) {
+            return {Storage::body_surface, triangles, body.face_materials.size()};
+        }
+        if (body.materials.size() > static_cast<std::size_t>(kMaxMaterials)) {
+            return {Storage::body_surface, static_cast<std::size_t>(kMaxMaterials), body.materials.size()};
+        }
+    }
+    if (const StorageShortfall s = short_of(Storage::scratch_screen, vertices, scratch.screen.size()); s.buffer != Storage::none) return s;
+    if (scene.mode == ShadeMode::gouraud) {
+        const StorageShortfall s = short_of(Storage::scratch_intensity, intensity_entries(body, scene), scratch.intensity_q8.size());
+        if (s.buffer != Storage::none) return s;
+    }
+    if (!body.neighbours.empty() && body.neighbours.size() < 3 * triangles) return {Storage::body_neighbours, 3 * triangles, body.neighbours.size()};
+    if (!scratch.drawn_faces.empty() && scratch.drawn_faces.size() < drawn_face_words(triangles)) {
+        return {Storage::scratch_drawn_faces, drawn_face_words(triangles), scratch.drawn_faces.size()};
+    }
+    const RowRange rows = rows_held(target);
+    const int held_rows = layout != nullptr ? layout->rows : rows.end - rows.begin;
+    const std::size_t width = target.width > 0 ? static_cast<std::size_t>(target.width) : 0;
+    const std::size_t pixels = width * static_cast<std::size_t>(held_rows > 0 ? held_rows : 0);
+    if (layout == nullptr && rows.begin < 0) return {Storage::target_pixels, pixels, 0};
+    if (const StorageShortfall s = short_of(Storage::target_pixels, pixels, target.pixels_held()); s.buffer != Storage::none) return s;
+    if (layout != nullptr) {
+        return short_of(Storage::band_bins, band_bin_entries(triangles, target.height, layout->rows), layout->bins.size());
+    }
+    return {};
+}
 
 // The built-in targets' renderers are compiled into the library (config.hpp says which).
 #if FXR_TARGET_RGB565

@@ -1,3 +1,4 @@
+#include <fxr/render.hpp>
 #include <fxr/status.hpp>
 
 FXR_BEGIN_NAMESPACE
@@ -30,6 +31,20 @@ const char* status_text(Status status) {
     case Status::bad_texture: return "texture with no texels or beyond 4096 texels a side";
     }
     return "unknown error";
+}
+
+const char* storage_name(Storage buffer) {
+    switch (buffer) {
+    case Storage::none: return "none";
+    case Storage::body_surface: return "Body::uvs, colors, face_materials or materials";
+    case Storage::scratch_screen: return "FrameScratch::screen";
+    case Storage::scratch_intensity: return "FrameScratch::intensity_q8";
+    case Storage::body_neighbours: return "Body::neighbours";
+    case Storage::scratch_drawn_faces: return "FrameScratch::drawn_faces";
+    case Storage::target_pixels: return "the target's pixels or depth";
+    case Storage::band_bins: return "BandLayout::bins";
+    }
+    return "unknown buffer";
 }
 
 FXR_END_NAMESPACE

@@ -1,9 +1,9 @@
 # Cross builds and baked bodies (included from tests/CMakeLists.txt, host builds only). Each cross
 # build is configured and built once, as a CTest fixture (cross_build.sh), and what it built then
 # runs in tests of its own, side by side (cross_run.sh):
-#   cross_build_arm64, cross_build_armhf   the core, fxr_core_tests, fxr_frames and fxr-panel for
-#                                          Arm Linux (no host programs: no GLM, no PNG, no bench)
-#   cross_arm64_core_tests_K, ..._armhf_.. fxr_core_tests under qemu-user, in shards
+#   cross_build_arm64, cross_build_armhf   the core, fxr_frames and fxr-panel for Arm Linux (no host
+#                                          programs: no GLM, no PNG, no bench), and on armhf fxr_core_tests
+#   cross_armhf_core_tests_K               fxr_core_tests under qemu-user, in shards
 #   cross_arm64_frames, cross_armhf_frames fxr_frames under qemu-user: every golden case and 200
 #                                          random scenes, bit-identical to the host's lines
 #   cross_build_m3, cross_m3_frames        the Cortex-M3 program under qemu-system-arm: its frames'
@@ -102,9 +102,11 @@ foreach(_fxr_arch_triplet_qemu IN ITEMS "arm64;aarch64-linux-gnu;qemu-aarch64" "
     list(GET _fxr_arch_triplet_qemu 1 _fxr_triplet)
     list(GET _fxr_arch_triplet_qemu 2 _fxr_qemu)
     fxr_cross_fixture(${_fxr_arch} ${_fxr_triplet}-g++ ${_fxr_qemu})
-    foreach(_fxr_shard 0 1)
-        fxr_cross_run(cross_${_fxr_arch}_core_tests_${_fxr_shard} ${_fxr_arch} 60 core_tests ${_fxr_shard} 2)
-    endforeach()
+    if(_fxr_arch STREQUAL "armhf")  # the unit tests on the 32-bit CPU (cross_build.sh)
+        foreach(_fxr_shard 0 1)
+            fxr_cross_run(cross_${_fxr_arch}_core_tests_${_fxr_shard} ${_fxr_arch} 60 core_tests ${_fxr_shard} 2)
+        endforeach()
+    endif()
     fxr_cross_run(cross_${_fxr_arch}_frames ${_fxr_arch} 60 frames $<TARGET_FILE:fxr_frames>)
 endforeach()
 fxr_cross_fixture(m3 arm-none-eabi-g++ qemu-system-arm $<TARGET_FILE:fxr>)

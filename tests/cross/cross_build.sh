@@ -48,7 +48,11 @@ done
 "$cmake" -S "$source_dir" -B "$build" -G Ninja --toolchain "$source_dir/toolchain/$triplet.cmake" \
     -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DFXR_WERROR=ON -DFXR_HOST_PROGRAMS=OFF -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_RECORD_LINK_INPUTS=ON \
     >"$work/configure.log" 2>&1 || { tail -n 30 "$work/configure.log"; fail "configure failed (log: $work/configure.log)"; }
-targets=(fxr_core_tests fxr_frames fxr-panel)
+# The unit tests on armhf alone: the 32-bit CPU is where the core's 32-bit word forms run; arm64 (a
+# 64-bit CPU as the host is) checks the frames and builds the board program, sparing the suite a
+# build of the tests.
+targets=(fxr_frames fxr-panel)
+[ "$arch" = armhf ] && targets=(fxr_core_tests "${targets[@]}")
 "$cmake" --build "$build" -j2 --target "${targets[@]}" >"$work/build.log" 2>&1 ||
     { grep -E 'error|FAILED' -A5 "$work/build.log" | head -n 60; fail "build failed (log: $work/build.log)"; }
 for target in "${targets[@]}"; do

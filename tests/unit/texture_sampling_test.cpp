@@ -179,10 +179,11 @@ TEST(TextureSampling, AFacesTexelsIn32BitWordsAreTheirDefinitions) {
     const std::vector<std::uint16_t> texels(1);
     // Coordinates anywhere in +-32767 units (the extremes included), near each other or not.
     const auto coordinate = [&](std::int32_t near) {
+        const std::int64_t max = kMaxTexCoordQ16;
         switch (random() % 4) {
-        case 0: return static_cast<std::int32_t>(random() % (2u * kMaxTexCoordQ16 + 1)) - kMaxTexCoordQ16;
-        case 1: return (random() % 2) != 0 ? kMaxTexCoordQ16 : -kMaxTexCoordQ16;
-        default: return std::clamp(near + static_cast<std::int32_t>(random() % (1u << 19)) - (1 << 18), -kMaxTexCoordQ16, kMaxTexCoordQ16);
+        case 0: return static_cast<std::int32_t>(static_cast<std::int64_t>(random() % (2 * max + 1)) - max);
+        case 1: return static_cast<std::int32_t>((random() % 2) != 0 ? max : -max);
+        default: return static_cast<std::int32_t>(std::clamp<std::int64_t>(near + static_cast<std::int64_t>(random() % (1u << 19)) - (1 << 18), -max, max));
         }
     };
     for (int n = 0; n < 200000; ++n) {
