@@ -421,20 +421,12 @@ int run_bake(std::span<const std::string_view> args, std::ostream& out, std::ost
     BakedBody baked;
     bake_body(body.body(), options.texture_size, baked);
     const std::string header = baked_header(baked.body, options.name, source, bake_comments(body, baked.body));
-    const std::vector<unsigned char> bytes(header.begin(), header.end());
     // The report before the rename: a run whose standard output fails leaves no header.
     const std::string report = "wrote " + options.output + ": " + source + ", " + std::to_string(baked.body.positions.size()) + " vertices, " +
                                std::to_string(baked.body.triangles.size()) + " triangles" + surface_summary(baked.body) + " as fxr::baked::" +
                                options.name + "::body\n";
-    if (!write_file_atomic(options.output, bytes, error, [&] { return static_cast<bool>((out << report).flush()); })) {
-        if (error == kReportFailed) {
-            err << "fxr bake: cannot write to standard output (no header written)\n";
-        } else {
-            err << "fxr bake: cannot write " << error << "\n";
-        }
-        return 1;
-    }
-    return 0;
+    const OutputFile file{options.output, {header.begin(), header.end()}};
+    return write_files_reporting({&file, 1}, report, out, err, "fxr bake", "header") ? 0 : 1;
 }
 
 } // namespace fxr::host

@@ -859,16 +859,8 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         const auto encoded = image_format(*options.diff) == ImageFormat::png ? encode_png_rgb888(heat, w, h)
                                                                              : encode_ppm_rgb888(heat, w, h);
         // The report before the rename: a run whose standard output fails leaves no picture.
-        const std::string report = summary_json(source, options, summary) + "\n";
-        if (!write_file_atomic(*options.diff, encoded, error, [&] { return static_cast<bool>((out << report).flush()); })) {
-            if (error == kReportFailed) {
-                err << "fxr compare: cannot write to standard output (no picture written)\n";
-            } else {
-                err << "fxr compare: cannot write " << error << "\n";
-            }
-            return 1;
-        }
-        return 0;
+        const OutputFile picture{*options.diff, {encoded.begin(), encoded.end()}};
+        return write_files_reporting({&picture, 1}, summary_json(source, options, summary) + "\n", out, err, "fxr compare", "picture") ? 0 : 1;
     }
     out << summary_json(source, options, summary) << "\n";
     if (!out.flush()) {

@@ -1,12 +1,12 @@
 #include "render_command.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <ostream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "file_io.hpp"
@@ -104,29 +104,13 @@ std::vector<unsigned char> encode_frame(const Frame& frame, ImageFormat format) 
                                       : encode_ppm(frame.pixels, frame.width, frame.height);
 }
 
-// The report on `out` before the files it names are renamed into place: 0, or 1 with the message
-// on `err` (a report that does not reach standard output leaves no file).
-int report_and_rename(const std::function<bool(std::string&, const ReportBeforeRename&)>& write, const std::string& report,
-                      std::ostream& out, std::ostream& err) {
-    std::string error;
-    const bool written = write(error, [&] { return static_cast<bool>((out << report).flush()); });
-    if (written) return 0;
-    if (error == kReportFailed) {
-        err << "fxr render: cannot write to standard output (no image written)\n";
-    } else {
-        err << "fxr render: cannot write " << error << "\n";
-    }
-    return 1;
-}
-
 // Writes `frame` as the options ask (the image, and its PNG beside it with --png), `report` on
-// `out` before the renames (report_and_rename).
+// `out` before the renames (write_files_reporting).
 int write_frame(const Frame& frame, const RenderOptions& options, const std::string& report, std::ostream& out, std::ostream& err) {
     const bool png_only = png_output(options);
     std::vector<OutputFile> files{{options.output, encode_frame(frame, png_only ? ImageFormat::png : ImageFormat::ppm)}};
     if (options.png_beside && !png_only) files.push_back({png_name_beside(options.output), encode_frame(frame, ImageFormat::png)});
-    return report_and_rename([&](std::string& error, const ReportBeforeRename& before) { return write_files_atomic(files, error, before); },
-                             report, out, err);
+    return write_files_reporting(files, report, out, err, "fxr render", "image") ? 0 : 1;
 }
 
 // "OUTPUT" or "OUTPUT and OUTPUT.png": what write_frame wrote.
@@ -350,9 +334,8 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
         report << quantised << " frames had more than 256 colours: reduced to 256 (not exact)\n";
     }
     report << eyes;
-    return report_and_rename([&](std::string& failed, const ReportBeforeRename& before) {
-        return write_file_atomic(options.output, bytes, failed, before);
-    }, report.str(), out, err);
+    const OutputFile gif_file{options.output, std::move(bytes)};
+    return write_files_reporting({&gif_file, 1}, report.str(), out, err, "fxr render", "image") ? 0 : 1;
 }
 
 } // namespace

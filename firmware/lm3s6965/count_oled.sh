@@ -3,7 +3,7 @@
 # the sending: the SSD0323 driver, the band sender and the SSI0 transport), and the bytes sent over
 # SSI0 (commands and pixels), for frames 1 to FRAMES of each body, with changed spans and whole.
 #
-# How, as firmware/baremetal/count_m3.sh: qemu-system-arm -M lm3s6965evb runs fxr-oled.elf with one
+# How, as bench/arm_counts.sh: qemu-system-arm -M lm3s6965evb runs fxr-oled.elf with one
 # guest instruction per translation block (-singlestep; -accel tcg,one-insn-per-tb=on from qemu 8.1)
 # and `-d exec,nochain`, so one log line is one instruction executed; the log streams through a FIFO
 # into awk. A frame is every line from fxr_frame_begin to fxr_frame_end (main.cpp) outside main and

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <new>
+#include <ostream>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -194,9 +195,21 @@ std::optional<ImageFormat> image_format(std::string_view path) {
     return std::nullopt;
 }
 
-bool write_file_atomic(const std::string& path, std::span<const unsigned char> bytes, std::string& error, const ReportBeforeRename& report) {
+bool write_files_reporting(std::span<const OutputFile> files, const std::string& report, std::ostream& out, std::ostream& err,
+                           std::string_view program, std::string_view what) {
+    std::string error;
+    if (write_files_atomic(files, error, [&] { return static_cast<bool>((out << report).flush()); })) return true;
+    if (error == kReportFailed) {
+        err << program << ": cannot write to standard output (no " << what << " written)\n";
+    } else {
+        err << program << ": cannot write " << error << "\n";
+    }
+    return false;
+}
+
+bool write_file_atomic(const std::string& path, std::span<const unsigned char> bytes, std::string& error) {
     const OutputFile file{path, {bytes.begin(), bytes.end()}};
-    return write_files_atomic({&file, 1}, error, report);
+    return write_files_atomic({&file, 1}, error);
 }
 
 } // namespace fxr::host

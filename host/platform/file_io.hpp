@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <iosfwd>
 #include <optional>
 #include <span>
 #include <string>
@@ -33,10 +34,14 @@ struct OutputFile {
 // nothing is renamed and `error` says so (a run whose report fails leaves no file).
 using ReportBeforeRename = std::function<bool()>;
 bool write_files_atomic(std::span<const OutputFile> files, std::string& error, const ReportBeforeRename& report = {});
-bool write_file_atomic(const std::string& path, std::span<const unsigned char> bytes, std::string& error,
-                       const ReportBeforeRename& report = {});
+bool write_file_atomic(const std::string& path, std::span<const unsigned char> bytes, std::string& error);
 // The error of a report that did not reach standard output.
 inline constexpr std::string_view kReportFailed = "standard output: cannot write the report (no file written)";
+// write_files_atomic with `report` written to `out` before the renames; on failure says so on `err`
+// as PROGRAM ("fxr render"): "cannot write to standard output (no WHAT written)" where the report
+// failed, else "cannot write " and the error.
+bool write_files_reporting(std::span<const OutputFile> files, const std::string& report, std::ostream& out, std::ostream& err,
+                           std::string_view program, std::string_view what);
 
 // True when `output` exists and is the same file as `input` (the same device and inode, whatever
 // the names: links, "./m.obj", "../d/m.obj"): writing it would destroy the input.

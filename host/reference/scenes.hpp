@@ -1,5 +1,5 @@
 // The float reference for a scene of several bodies: each body arranged as the core arranges it
-// (p' = s p + t, src/arrange.hpp, in double), rendered alone by render_reference, and the frames
+// (p' = s p + t, src/frame/arrange.hpp, in double), rendered alone by render_reference, and the frames
 // composited per pixel as one shared depth buffer would: in the filled modes the nearest body's
 // pixel (the reference's depth; the first body on a tie), in wire the last body drawing the pixel
 // (wire has no depth test, and the core keeps the order as given there).

@@ -1,4 +1,4 @@
-// Scenes of several bodies (src/frame/arrange, src/view/minimax, src/frame/scenes; host/scene_file,
+// Scenes of several bodies (src/frame/arrange.cpp, src/view/minimax.cpp, src/frame/scenes.cpp; host/scene_file,
 // host/reference/scenes): the scene file, the minimax skips against the plain loop of render() they
 // replace (bit-identical), strips, the scene's face numbers and pixel-write counts against
 // independent computations, the float reference composited by depth within the accuracy bounds of
