@@ -1,7 +1,9 @@
 #include "bake_command.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <ostream>
+#include <regex>
 #include <vector>
 
 #include "command_line.hpp"
@@ -65,13 +67,74 @@ bool is_identifier(std::string_view name) {
     return true;
 }
 
-std::string identifier_from_path(std::string_view path) {
+namespace {
+
+// C++20's keywords and alternative tokens, and GNU C++'s `typeof` (CMake's default -std=gnu++20).
+constexpr std::string_view kKeywords[] = {
+    "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch", "char",
+    "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr", "constinit",
+    "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete", "do", "double",
+    "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto", "if",
+    "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr", "operator", "or",
+    "or_eq", "private", "protected", "public", "register", "reinterpret_cast", "requires", "return", "short", "signed",
+    "sizeof", "static", "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local", "throw",
+    "true", "try", "typedef", "typeid", "typename", "typeof", "union", "unsigned", "using", "virtual", "void",
+    "volatile", "wchar_t", "while", "xor", "xor_eq"};
+
+// The names the header refers to unqualified inside its namespace, and the namespaces it names: a
+// namespace fxr::baked::Body would hide fxr::Body from its own `Body body{...}`.
+constexpr std::string_view kHeaderNames[] = {"std", "fxr", "baked", "Body", "Vec3q16", "Vec3q14", "Triangle", "TexCoord",
+                                             "Rgb888", "Texture", "Material", "Sampling", "Wrap", "kNoTexture"};
+
+// Macros of the headers the baked header includes (<cstddef>, <cstdint>, fxr's FXR_*): the
+// preprocessor would replace the name before the compiler sees the namespace.
+bool is_included_macro(std::string_view name) {
+    static const std::regex kMacro{"NULL|offsetof|FXR_.*|U?INT(8|16|32|64|MAX|PTR|_LEAST(8|16|32|64)|_FAST(8|16|32|64))?_(MAX|MIN|C)|"
+                                   "(SIZE|PTRDIFF|SIG_ATOMIC|WCHAR|WINT)_(MAX|MIN)"};
+    return std::regex_match(name.begin(), name.end(), kMacro);
+}
+
+template <std::size_t N>
+bool is_one_of(std::string_view name, const std::string_view (&names)[N]) {
+    return std::find(std::begin(names), std::end(names), name) != std::end(names);
+}
+
+} // namespace
+
+std::optional<std::string> namespace_name_problem(std::string_view name) {
+    if (!is_identifier(name)) return "not a C++ identifier: letters, digits, _, not a digit first";
+    if (is_one_of(name, kKeywords)) return "a C++ keyword";
+    if (is_one_of(name, kHeaderNames)) return "a name the header itself uses";
+    if (name.find("__") != std::string_view::npos || (name.size() > 1 && name[0] == '_' && name[1] >= 'A' && name[1] <= 'Z')) {
+        return "reserved for the compiler (two underscores, or _ and a capital)";
+    }
+    if (is_included_macro(name)) return "a macro of the headers the header includes";
+    return std::nullopt;
+}
+
+namespace {
+
+// identifier_from_path before its last step.
+std::string stem_identifier(std::string_view path) {
     const std::size_t slash = path.find_last_of('/');
     std::string_view stem = slash == std::string_view::npos ? path : path.substr(slash + 1);
     stem = stem.substr(0, stem.find('.'));
     std::string name;
-    for (const char c : stem) name += is_letter(c) || is_digit(c) ? c : '_';
+    for (const char c : stem) {
+        const char kept = is_letter(c) || is_digit(c) ? c : '_';
+        if (kept == '_' && !name.empty() && name.back() == '_') continue;  // "a__b" is reserved: "a_b"
+        name += kept;
+    }
     if (name.empty() || is_digit(name[0])) name.insert(0, "_");
+    if (name.size() > 1 && name[0] == '_' && name[1] >= 'A' && name[1] <= 'Z') name.insert(0, "m");
+    return name;
+}
+
+} // namespace
+
+std::string identifier_from_path(std::string_view path) {
+    std::string name = stem_identifier(path);
+    if (namespace_name_problem(name)) name += '_';  // "new" -> "new_", "std" -> "std_", "NULL" -> "NULL_"
     return name;
 }
 
@@ -83,7 +146,7 @@ std::optional<std::string> parse_bake_options(std::span<const std::string_view> 
             if (options.model_path) return "more than one model given: " + std::string(a.value);
             options.model_path = std::string(a.value);
         } else if (a.is("--name")) {
-            if (!is_identifier(a.value)) return a.bad_value() + " (a C++ identifier: letters, digits, _)";
+            if (auto problem = namespace_name_problem(a.value)) return a.bad_value() + " (" + *problem + ")";
             options.name = std::string(a.value);
         } else if (a.is("--winding")) {
             if (a.value != kWindingNames[0] && a.value != kWindingNames[1]) return a.bad_value() + " (repair or trust)";
@@ -117,11 +180,45 @@ std::optional<std::string> parse_bake_options(std::span<const std::string_view> 
         }
     }
     if (options.output.empty()) return "no output given (-o BODY.hpp)";
-    if (options.name.empty()) options.name = options.model_path ? identifier_from_path(*options.model_path) : "cow";
+    if (options.name.empty() && options.model_path) {
+        options.name = identifier_from_path(*options.model_path);
+        const std::string stem = stem_identifier(*options.model_path);
+        if (const auto problem = namespace_name_problem(stem)) {
+            options.name_note = "the name '" + stem + "' is " + *problem + ": namespace fxr::baked::" + options.name + " (--name sets another)";
+        }
+    }
+    if (options.name.empty()) options.name = "cow";
     return std::nullopt;
 }
 
 namespace {
+
+// Text from outside (a path, a material's name) as it may stand in a // comment: a control
+// character, which could end the comment and start code, as a C escape ("\n", "\x1b"), and a
+// backslash doubled, since one at a line's end would continue the comment onto the next line.
+std::string comment_text(std::string_view text) {
+    constexpr char kHex[] = "0123456789abcdef";
+    std::string escaped;
+    for (const char c : text) {
+        const auto byte = static_cast<unsigned char>(c);
+        if (c == '\\') {
+            escaped += "\\\\";
+        } else if (c == '\n') {
+            escaped += "\\n";
+        } else if (c == '\r') {
+            escaped += "\\r";
+        } else if (c == '\t') {
+            escaped += "\\t";
+        } else if (byte < 0x20 || byte == 0x7f) {
+            escaped += "\\x";
+            escaped += kHex[byte >> 4];
+            escaped += kHex[byte & 0xF];
+        } else {
+            escaped += c;
+        }
+    }
+    return escaped;
+}
 
 template <typename T, int F>
 void append_vec3(std::string& text, const Vec3<T, F>& v) {
@@ -246,7 +343,7 @@ void append_surface_arrays(std::string& text, const Body& body, const BakeCommen
     }
     for (std::size_t k = 0; k < body.textures.size(); ++k) {
         const Texture& t = body.textures[k];
-        if (k < comments.textures.size()) text += "// " + comments.textures[k] + "\n";
+        if (k < comments.textures.size()) text += "// " + comment_text(comments.textures[k]) + "\n";
         append_array(text, "std::uint16_t", "texels_" + std::to_string(k),
                      std::to_string(t.width) + " * " + std::to_string(t.height), t.texels, append_texel, 12);
     }
@@ -258,7 +355,7 @@ void append_surface_arrays(std::string& text, const Body& body, const BakeCommen
     if (!body.materials.empty()) {
         text += "inline constexpr Material materials[material_count] = {\n";
         for (std::size_t k = 0; k < body.materials.size(); ++k) {
-            if (k < comments.materials.size()) text += "    // " + std::to_string(k) + ": " + comments.materials[k] + "\n";
+            if (k < comments.materials.size()) text += "    // " + std::to_string(k) + ": " + comment_text(comments.materials[k]) + "\n";
             text += "    " + material_literal(body.materials[k]) + ",\n";
         }
         text += "};\n\n";
@@ -318,7 +415,7 @@ std::string baked_header(const Body& body, std::string_view name, std::string_vi
     const bool two_sided = std::any_of(body.two_sided.begin(), body.two_sided.end(), [](std::uint8_t f) { return f != 0; });
     const bool neighbours = !body.neighbours.empty();
     const int channels = lit_channels(body, Scene{});
-    std::string text = "// Generated by `fxr bake` from " + std::string(source) +
+    std::string text = "// Generated by `fxr bake` from " + comment_text(source) +
                        "; do not edit.\n"
                        "// The body placed in [-1,1] (6.2) with its normals (4.9, 6.4), ready for fxr::render():\n"
                        "//   positions       Q16.16 (int32), one per vertex, within [-65536, 65536]\n"
@@ -414,6 +511,7 @@ int run_bake(std::span<const std::string_view> args, std::ostream& out, std::ost
         return 1;
     }
     print_notes(err, "fxr bake", source, body);
+    if (!options.name_note.empty()) err << "fxr bake: " << source << ": " << options.name_note << "\n";
     if (body.body().triangles.empty()) {
         err << "fxr bake: " << source << ": no triangles to bake\n";
         return 1;

@@ -24,7 +24,8 @@ namespace fxr::host {
 struct BakeOptions {
     std::optional<std::string> model_path;  // none: the built-in body
     std::string output;                     // the header to write (required)
-    std::string name;                       // C++ identifier; empty: from the model's file name
+    std::string name;                       // the namespace's name; empty: from the model's file name
+    std::string name_note;                  // why the name from the file name was changed, if it was
     BodyOptions body{};                     // --winding, --open, --weld, --normals, --crease
     TextureOptions textures{};              // --textures on|off, --sampling, --wrap, --texture
     std::optional<int> texture_size{};      // --texture-size: each texture resampled to at most N a side
@@ -36,8 +37,15 @@ std::optional<std::string> parse_bake_options(std::span<const std::string_view> 
 // Whether `name` can be a C++ namespace name: [A-Za-z_][A-Za-z0-9_]*.
 bool is_identifier(std::string_view name);
 
-// The default name for a model file: its stem, every character outside [A-Za-z0-9_] made '_', and
-// a leading '_' before a digit ("fer/tsd00.obj" -> "tsd00", "my-body.obj" -> "my_body").
+// Why `name` cannot be NAME in the header's `namespace fxr::baked::NAME` (a C++ keyword, a name the
+// header itself uses such as std or Body, a reserved identifier, a macro of the headers it
+// includes), or nothing when it can.
+std::optional<std::string> namespace_name_problem(std::string_view name);
+
+// The default name for a model file: its stem, every character outside [A-Za-z0-9_] made '_' (a
+// run of them one), a leading '_' before a digit and an 'm' before "_X"; and a '_' after a name
+// namespace_name_problem refuses ("fer/tsd00.obj" -> "tsd00", "my-body.obj" -> "my_body",
+// "new.obj" -> "new_"). Always a usable name.
 std::string identifier_from_path(std::string_view path);
 
 // Words for the leading comment and the arrays' comments: where each material and texture came from.

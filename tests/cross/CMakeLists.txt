@@ -16,7 +16,7 @@
 #   cross_build_m0plus, cross_m0plus_frames  the same program for the Cortex-M0+ at -Os (the core's
 #                                          32-bit word forms, a bare-metal build's default): its
 #                                          frames' hashes against the host's
-#   bake_cli, Baked.* ...                  `fxr bake`: the CLI, and baked headers compiled in
+#   bake_cli, bake_names, Baked.* ...      `fxr bake`: the CLI, hostile names, and baked headers compiled in
 # A missing cross compiler or qemu makes the cross tests FAIL with what to install, not pass.
 if(CMAKE_CROSSCOMPILING)
     return()  # a cross build is what these tests make; it does not make them again
@@ -69,6 +69,8 @@ fxr_test_flags(fxr_bake_tests)
 gtest_discover_tests(fxr_bake_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME bake_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bake_cli_test.sh $<TARGET_FILE:fxr>
                                ${PROJECT_SOURCE_DIR}/tests/data)
+add_test(NAME bake_names COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bake_names_test.sh $<TARGET_FILE:fxr>
+                                 ${PROJECT_SOURCE_DIR}/tests/data ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/include)
 
 # Time limits: at least four times the longest of each test measured with a second suite running
 # beside it on two cores (README: "How long the suite takes"): builds 89 s, runs 12 s.

@@ -370,9 +370,25 @@ TEST(BakeNames, IdentifierFromPath) {
     EXPECT_EQ(host::identifier_from_path("my-body.v2.obj"), "my_body");
     EXPECT_EQ(host::identifier_from_path("dir.d/3d.obj"), "_3d");
     EXPECT_EQ(host::identifier_from_path(".obj"), "_");
-    for (const std::string_view path : {"a/b-c.obj", "9.obj", "x y.obj", ""}) {
-        EXPECT_TRUE(host::is_identifier(host::identifier_from_path(path))) << path;
+    EXPECT_EQ(host::identifier_from_path("new.obj"), "new_");
+    EXPECT_EQ(host::identifier_from_path("std.obj"), "std_");
+    EXPECT_EQ(host::identifier_from_path("a--b.obj"), "a_b");
+    EXPECT_EQ(host::identifier_from_path("_Tmp.obj"), "m_Tmp");
+    for (const std::string_view path : {"a/b-c.obj", "9.obj", "x y.obj", "", "__init__.obj", "Body.obj", "NULL.obj", "-_X.obj"}) {
+        const std::string name = host::identifier_from_path(path);
+        EXPECT_FALSE(host::namespace_name_problem(name)) << path << " -> " << name;
     }
+}
+
+TEST(BakeNames, NamespaceNameProblem) {
+    EXPECT_FALSE(host::namespace_name_problem("bunny"));
+    EXPECT_FALSE(host::namespace_name_problem("positions"));  // the array inside is found first
+    EXPECT_EQ(host::namespace_name_problem("class"), "a C++ keyword");
+    EXPECT_EQ(host::namespace_name_problem("Vec3q16"), "a name the header itself uses");
+    EXPECT_TRUE(host::namespace_name_problem("a__b"));
+    EXPECT_TRUE(host::namespace_name_problem("_X"));
+    EXPECT_TRUE(host::namespace_name_problem("UINT_LEAST16_MAX"));
+    EXPECT_TRUE(host::namespace_name_problem("2b"));
 }
 
 TEST(BakeNames, IsIdentifier) {
