@@ -466,6 +466,21 @@ check "-o SYMLINK replaces the link by the image" test ! -L link.ppm
 check "-o SYMLINK writes a whole image" ppm_ok link.ppm 240 240
 check "-o SYMLINK leaves the file it pointed to" test "$(cat kept.ppm)" = keep
 clean
+# Permissions: a new file as open(..., 0666) under the umask; a replaced file keeps its own.
+for mask in 077 022 002; do
+    (umask "$mask" && exec "$fxr" render "$in/tri.obj" -o "u$mask.ppm" --png) >out 2>err
+    expected=$(printf '%o' $((0666 & ~8#$mask)))
+    check "umask $mask: the image is $expected (got $(stat -c %a "u$mask.ppm"))" test "$(stat -c %a "u$mask.ppm")" = "$expected"
+    check "umask $mask: the PNG beside it is $expected" test "$(stat -c %a "u$mask.png")" = "$expected"
+done
+echo old >private.ppm
+chmod 600 private.ppm
+(umask 022 && exec "$fxr" render "$in/tri.obj" -o private.ppm) >out 2>err
+check "a replaced 0600 image stays 0600 (got $(stat -c %a private.ppm))" test "$(stat -c %a private.ppm)" = 600
+check "and is the new image" ppm_ok private.ppm 240 240
+(umask 077 && exec "$fxr" bake "$in/tri.obj" -o private.h) >out 2>err
+check "bake under umask 077: the header is 600" test "$(stat -c %a private.h)" = 600
+clean
 mkfifo fifo.ppm
 run 1 render "$in/tri.obj" -o fifo.ppm
 check "-o FIFO refused" grep -qF "fifo.ppm: not a regular file" err

@@ -42,11 +42,31 @@ struct Temporary {
     int fd;
 };
 
+// The process's umask. umask() can only be read by setting it, so it is set back at once; read
+// once, before any thread of the program writes a file.
+mode_t process_umask() {
+    static const mode_t mask = [] {
+        const mode_t m = ::umask(0);
+        ::umask(m);
+        return m;
+    }();
+    return mask;
+}
+
+// The permissions the file at `path` gets: an existing file's own (its rwx bits: replacing a 0600
+// file keeps it 0600), else what open(path, O_CREAT, 0666) would give under the umask.
+mode_t output_mode(const std::string& path) {
+    struct stat info {};
+    if (::stat(path.c_str(), &info) == 0 && S_ISREG(info.st_mode)) return info.st_mode & 0777;
+    return 0666 & ~process_umask();
+}
+
+// mkstemp makes the file 0600; it gets output_mode before a byte is written.
 Temporary make_temporary(const std::string& path) {
     const std::size_t slash = path.rfind('/');
     std::string name = (slash == std::string::npos ? std::string() : path.substr(0, slash + 1)) + ".fxr-XXXXXX";
     const int fd = ::mkstemp(name.data());
-    if (fd >= 0) ::fchmod(fd, 0644);
+    if (fd >= 0) ::fchmod(fd, output_mode(path));
     return {name, fd};
 }
 
