@@ -4,6 +4,7 @@
 #include <charconv>
 
 #include "file_io.hpp"
+#include "text_lines.hpp"
 #include "options.hpp"
 
 namespace fxr::panel {
@@ -121,12 +122,6 @@ std::optional<std::array<int, 2>> parse_two(std::string_view v, char separator) 
     return std::array<int, 2>{*a, *b};
 }
 
-std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-    return s;
-}
-
 // A setting's name in a config file: its option's without the dashes.
 std::string_view setting_name(const host::OptionSpec& option) { return option.name.substr(2); }
 
@@ -199,18 +194,14 @@ Problem apply_setting(std::string_view name, std::string_view value, PanelOption
 }
 
 Problem apply_config_text(std::string_view text, const std::string& source, PanelOptions& options) {
-    int line_number = 0;
-    while (!text.empty()) {
-        ++line_number;
-        const std::size_t end = text.find('\n');
-        std::string_view line = text.substr(0, end);
-        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
-        line = trim(line.substr(0, line.find('#')));
+    for (const host::TextLine& text_line : host::text_lines(text)) {
+        const std::uint32_t line_number = text_line.number;
+        const std::string_view line = host::trimmed(text_line.text);
         if (line.empty()) continue;
         const auto where = source + ":" + std::to_string(line_number) + ": ";
         const std::size_t equals = line.find('=');
         if (equals == std::string_view::npos) return where + "expected NAME = VALUE";
-        if (auto problem = apply_setting(trim(line.substr(0, equals)), trim(line.substr(equals + 1)), options)) {
+        if (auto problem = apply_setting(host::trimmed(line.substr(0, equals)), host::trimmed(line.substr(equals + 1)), options)) {
             return where + *problem;
         }
     }

@@ -149,6 +149,12 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     }
 #endif
     if (usage_problem) return host::usage_error(err, "fxr-panel", *usage_problem);
+    if (options.emulate) {
+        if (auto problem = host::output_problem(*options.emulate)) {  // said before the first frame
+            err << "fxr-panel: cannot write " << *problem << "\n";
+            return 1;
+        }
+    }
     std::string source, error;
     host::LoadedBody body;
     if (!host::load_model(scene.model_path, scene.body, body, source, error, scene.textures)) {

@@ -834,6 +834,12 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
             return 2;
         }
     }
+    if (options.diff) {
+        if (auto problem = output_problem(*options.diff)) {  // said before the comparison, which can take long
+            err << "fxr compare: cannot write " << *problem << "\n";
+            return 1;
+        }
+    }
     std::string source, error;
     LoadedBody body;
     ReferenceBody reference;

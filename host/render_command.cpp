@@ -37,7 +37,7 @@ constexpr OptionSpec kRenderOptions[] = {
      "4-bit grey (Gray4Target: each level to the nearest of 16, -bayer with the\n"
      "ordered 4x4 dither), written as grey 17 n for nibble n, as a grey-scale\n"
      "OLED shows it (--background's luma gives the background nibble)"},
-    {"--orbit", "DEG", "turn the eye DEG degrees about the vertical through the view point\n"
+    {"--orbit", "DEG", "turn the eye DEG degrees (-3600 to 3600) about the vertical through the view point\n"
                        "(fxr::orbited, as a turning body's frame on a board)"},
     {"--scene", "FILE", "render the bodies a scene file places (docs/scenes.md) instead of MODEL"},
     {"--stats", "", "with --scene: also count the pixel writes a nearest-first order saves"},
@@ -154,8 +154,8 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
             else if (a.value == "gray4-bayer") options.pixels = PixelFormat::gray4_bayer;
             else return a.bad_value() + " (rgb565, gray4 or gray4-bayer)";
         } else if (a.is("--orbit")) {
-            const auto degrees = parse_q16(a.value);
-            if (!degrees) return a.bad_value() + " (degrees)";
+            const auto degrees = parse_q16(a.value);  // ten turns either way: a symmetric range
+            if (!degrees || *degrees < -3600 * 65536 || *degrees > 3600 * 65536) return a.bad_value() + " (degrees, -3600 to 3600)";
             options.orbit_deg = Q16{*degrees};
         } else if (a.is("--scene")) {
             if (options.scene_file) return "more than one --scene given";
@@ -367,6 +367,9 @@ int run_render_scene(const RenderOptions& options, std::ostream& out, std::ostre
         err << "fxr render: " << error << "\n";
         return 1;
     }
+    std::vector<std::string> paths;
+    const std::vector<const LoadedBody*> prepared = scene.prepared_bodies(paths);
+    for (std::size_t k = 0; k < prepared.size(); ++k) print_notes(err, "fxr render", paths[k], *prepared[k]);
     if (auto over = output_over_input(options, scene.model_paths(), "model")) {
         err << "fxr render: " << *over << "\n";
         return 2;
@@ -418,6 +421,13 @@ int run_render_scene(const RenderOptions& options, std::ostream& out, std::ostre
 int run_render(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     RenderOptions options;
     if (const auto problem = parse_render_options(args, options)) return usage_error(err, "fxr render", *problem);
+    // An output that cannot be written is said before the work (a turntable can take minutes).
+    for (const std::string& output : output_names(options)) {
+        if (auto problem = output_problem(output)) {
+            err << "fxr render: cannot write " << *problem << "\n";
+            return 1;
+        }
+    }
     if (options.scene_file) return run_render_scene(options, out, err);
     if (options.model_path) {
         if (auto over = output_over_input(options, {&*options.model_path, 1}, "model")) {

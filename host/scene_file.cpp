@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sys/stat.h>
 
 #include "file_io.hpp"
+#include "text_lines.hpp"
 #include <fxr/fixed.hpp>
 #include "options.hpp"
 #include <fxr/target.hpp>
@@ -12,21 +14,6 @@ namespace fxr::host {
 namespace {
 
 constexpr const char* kLineForm = "body PATH [scale S] [at X,Y,Z] [color RRGGBB]";
-
-// The blank-separated words of a line, without its comment.
-std::vector<std::string_view> words_of(std::string_view line) {
-    line = line.substr(0, line.find('#'));
-    std::vector<std::string_view> words;
-    std::size_t i = 0;
-    const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
-    while (i < line.size()) {
-        while (i < line.size() && blank(line[i])) ++i;
-        const std::size_t start = i;
-        while (i < line.size() && !blank(line[i])) ++i;
-        if (i > start) words.push_back(line.substr(start, i - start));
-    }
-    return words;
-}
 
 bool in_scene(std::int32_t c) { return c >= -kMaxSceneQ16 && c <= kMaxSceneQ16; }
 
@@ -68,13 +55,9 @@ std::string located(const std::string& file, int line, const std::string& messag
 bool parse_scene(std::string_view text, const std::string& file, std::vector<SceneFileBody>& bodies, std::string& error) {
     bodies.clear();
     const std::filesystem::path directory = std::filesystem::path(file).parent_path();
-    int line_number = 0;
-    while (!text.empty()) {
-        ++line_number;
-        const std::size_t end = text.find('\n');
-        const std::string_view line = text.substr(0, end);
-        text = end == std::string_view::npos ? std::string_view{} : text.substr(end + 1);
-        const std::vector<std::string_view> words = words_of(line);
+    for (const TextLine& line : text_lines(text)) {
+        const int line_number = static_cast<int>(line.number);
+        const std::vector<std::string_view> words = words_of(line.text);
         if (words.empty()) continue;
         if (words[0] != "body") {
             error = located(file, line_number, "unknown statement '" + std::string(words[0]) + "' (a line is: " + kLineForm + ")");
@@ -125,14 +108,31 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
     if (!parse_scene(text, file, lines_, error)) return false;
     entries_.clear();
     bodies_.clear();
+    prepared_.clear();
     for (const SceneFileBody& line : lines_) {
         auto entry = std::make_unique<Entry>();
-        std::string model_text;
-        if (!read_file(line.model, model_text, error) || !entry->placed.load(model_text, line.model, error, options, textures)) {
-            error = located(file, line.line, error);
-            return false;
+        // A file listed again (by any name: the same device and inode) shares the body prepared for
+        // it first: the options are the scene's, so the body would be the same.
+        struct stat info {};
+        const bool known = ::stat(line.model.c_str(), &info) == 0;
+        for (const Prepared& p : prepared_) {
+            if (known && p.device == info.st_dev && p.inode == info.st_ino) entry->placed = p.body;
         }
-        const Body& placed = entry->placed.body();
+        if (!entry->placed) {
+            auto loaded = std::make_shared<LoadedBody>();
+            std::string model_text;
+            if (!read_file(line.model, model_text, error) || !loaded->load(model_text, line.model, error, options, textures)) {
+                if (error.find(": out of memory") != std::string::npos && !prepared_.empty()) {
+                    error += "; the scene's " + std::to_string(prepared_.size()) + " bodies before it hold " + megabytes(held_bytes());
+                }
+                error = located(file, line.line, error);
+                return false;
+            }
+            loaded->keep_body_only();  // the scene renders it; the preparation's scratch goes
+            prepared_.push_back({known ? info.st_dev : dev_t{}, known ? info.st_ino : ino_t{}, line.model, loaded});
+            entry->placed = std::move(loaded);
+        }
+        const Body& placed = entry->placed->body();
         entry->positions.resize(placed.positions.size());
         Body arranged{};
         if (arrange_body(placed, line.placement, entry->positions, arranged) != Status::ok) {
@@ -148,12 +148,35 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
         bodies_.push_back({arranged, box, &entry->palette});
         entries_.push_back(std::move(entry));
     }
-    if (scene_bounds(bodies_).radius_q16 > kMaxSceneQ16) {
-        error = file + ": the bodies lie too far apart: the sphere about them (which sets the depth range) must "
-                       "have a radius within 1024 units";
+    const std::int64_t radius_q16 = scene_bounds(bodies_).radius_q16;
+    if (radius_q16 > kMaxSceneQ16) {
+        // The radius in units with one decimal, rounded up: "1448.2".
+        const std::int64_t tenths = (radius_q16 * 10 + 65535) / 65536;
+        const std::string radius = std::to_string(tenths / 10) + "." + std::to_string(tenths % 10);
+        const bool one = bodies_.size() == 1;
+        error = file + (one ? ": the body is too large: the sphere about it" : ": the bodies lie too far apart or are too large: the sphere about them") +
+                " (which sets the depth range) has a radius of " + radius + " units, at most 1024 (" +
+                (one ? "a smaller scale)" : "smaller scales, or the bodies nearer each other)");
         return false;
     }
     return true;
+}
+
+std::size_t LoadedScene::held_bytes() const {
+    std::size_t bytes = 0;
+    for (const Prepared& p : prepared_) bytes += p.body->arena_bytes();
+    for (const auto& entry : entries_) bytes += entry->positions.size() * sizeof(Vec3q16);
+    return bytes;
+}
+
+std::vector<const LoadedBody*> LoadedScene::prepared_bodies(std::vector<std::string>& paths) const {
+    std::vector<const LoadedBody*> bodies;
+    paths.clear();
+    for (const Prepared& p : prepared_) {
+        bodies.push_back(p.body.get());
+        paths.push_back(p.path);
+    }
+    return bodies;
 }
 
 std::vector<std::string> LoadedScene::model_paths() const {

@@ -16,6 +16,7 @@
 #include <string>
 #include <string_view>
 #include <vector>
+#include <sys/types.h>
 
 #include <fxr/fxr.hpp>
 
@@ -58,14 +59,26 @@ public:
     std::vector<std::string> model_paths() const;
     std::size_t max_vertices() const;
     std::size_t triangles() const;
+    // Each distinct file's prepared body once (a file several lines name is prepared once and
+    // shared), with its path in `paths`: for their notes.
+    std::vector<const LoadedBody*> prepared_bodies(std::vector<std::string>& paths) const;
+    // The memory the scene holds: the prepared bodies' arenas and each line's arranged positions.
+    std::size_t held_bytes() const;
 
 private:
-    struct Entry {
-        LoadedBody placed;
-        std::vector<Vec3q16> positions;  // arranged
-        Palette palette;
-        Material colour;                 // RGB lighting: the body's colour, where it has no materials
+    struct Prepared {
+        dev_t device;
+        ino_t inode;
+        std::string path;
+        std::shared_ptr<const LoadedBody> body;
     };
+    struct Entry {
+        std::shared_ptr<const LoadedBody> placed;  // shared between the lines naming one file
+        std::vector<Vec3q16> positions;            // arranged: 12 bytes a vertex, per line
+        Palette palette;
+        Material colour;                           // RGB lighting: the body's colour, where it has no materials
+    };
+    std::vector<Prepared> prepared_;
     std::vector<std::unique_ptr<Entry>> entries_;  // stable addresses: bodies_ points into them
     std::vector<SceneBody> bodies_;
     std::vector<SceneFileBody> lines_;

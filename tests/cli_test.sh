@@ -332,7 +332,7 @@ check "--pixels gray5 refused" grep -qF "rgb565, gray4 or gray4-bayer" err
 run 2 render --pixels gray4 --size 33x16 -o x.ppm
 check "--pixels gray4 with an odd width refused" grep -qF "even width" err
 run 2 render --orbit north -o x.ppm
-check "--orbit north refused" grep -qF "(degrees)" err
+check "--orbit north refused" grep -qF "(degrees, -3600 to 3600)" err
 check "refused renders write nothing" no_files_but
 
 finish

@@ -385,6 +385,8 @@ usage "more than one model given: $in/b.obj" render "$in/tri.obj" "$in/b.obj"
 # ---- the output's path ----
 
 fails 1 "cannot write nodir/x.ppm: cannot create a file in nodir: No such file or directory" render "$in/tri.obj" -o nodir/x.ppm
+# Said before the work: a turntable of minutes into a missing directory stops at once.
+run_timeout=10 fails 1 "cannot write nodir/t.gif: cannot create a file in nodir: No such file or directory" render --turntable 3600 --size 4096x4096 -o nodir/t.gif
 mkdir outdir.ppm
 run 1 render "$in/tri.obj" -o outdir.ppm
 check "a directory as output reported" grep -qF "cannot write outdir.ppm: not a regular file" err
@@ -643,7 +645,9 @@ for value in gray5 Gray4 ''; do usage "bad value for --pixels: '$value' (rgb565,
 usage "--pixels gray4 needs an even width (two pixels a byte)" render --pixels gray4-bayer --size 33x16
 usage "--pixels gray4 renders a model, not a --scene" render --pixels gray4 --scene "$data/scenes/four.scene"
 renders --pixels gray4 --orbit -725.5
-for value in north 1,2 99999 ''; do usage "bad value for --orbit: '$value' (degrees)" render --orbit "$value"; done
+for value in north 1,2 99999 -32768 32767.99 3600.0001 -3600.0001 ''; do usage "bad value for --orbit: '$value' (degrees, -3600 to 3600)" render --orbit "$value"; done
+renders --pixels gray4 --orbit -3600
+renders --pixels gray4 --orbit 3600
 usage "--orbit turns a model's eye, not a --scene's" render --orbit 5 --scene "$data/scenes/four.scene"
 for option in -o --output --size --mode --cull --eye --target --up --fov --light --sun --ambient --diffuse --specular --distance --range --color --background --pixels --orbit; do
     usage "option $option needs a value" render "$option"

@@ -69,7 +69,34 @@ printf 'v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n' >broken.obj
 scene_error "body $kocka\nbody broken.obj\n" "bad.scene:2: broken.obj:4: face index out of range" broken.obj
 rm -f broken.obj
 scene_error "body $kocka scale 1024 at 1024,0,0\n" "bad.scene:1: the body reaches beyond +-1024 units"
-scene_error "body $kocka at -1000,0,0\nbody $kocka at 1000,1000,0\n" "bad.scene: the bodies lie too far apart"
+scene_error "body $kocka at -1000,0,0\nbody $kocka at 1000,1000,0\n" "bad.scene: the bodies lie too far apart or are too large: the sphere about them (which sets the depth range) has a radius of 1119.4 units, at most 1024 (smaller scales, or the bodies nearer each other)"
+scene_error "body $kocka scale 1024\n" "bad.scene: the body is too large: the sphere about it (which sets the depth range) has a radius of 1773.7 units, at most 1024 (a smaller scale)"
+
+# The line rules of OBJ files: byte-order marks, CR-only and CRLF line ends, each the same frame.
+printf 'body %s at -1,0,0\nbody %s at 1,0,0 color ff0000\n' "$kocka" "$kocka" >lf.scene
+run 0 render --scene lf.scene -o lf.ppm
+for form in bom:'\xef\xbb\xbf%s' two_boms:'\xef\xbb\xbf\xef\xbb\xbf%s' cr:'%s' crlf:'%s'; do
+    name=${form%%:*}
+    # shellcheck disable=SC2059
+    case $name in
+        cr) tr '\n' '\r' <lf.scene >"$name.scene" ;;
+        crlf) sed 's/$/\r/' lf.scene >"$name.scene" ;;
+        *) printf "${form#*:}" "$(cat lf.scene)" >"$name.scene" ;;
+    esac
+    run 0 render --scene "$name.scene" -o "$name.ppm"
+    check "scene with $name: the frame of the plain file" cmp -s lf.ppm "$name.ppm"
+    rm -f "$name.scene" "$name.ppm"
+done
+rm -f lf.ppm
+
+# A file several lines name is prepared once: its notes once, and the memory of one body beside
+# the lines' positions.
+cp "$data/models/textured/spot.obj" spot.obj
+printf 'body spot.obj at -1,0,0\nbody ./spot.obj at 1,0,0\n' >twice.scene
+run 0 render --scene twice.scene -o twice.ppm
+check "one file named twice: its notes once" test "$(grep -c 'read and not used' err)" -eq 1
+check "the notes name the file" grep -qF "fxr render: spot.obj: read and not used" err
+rm -f spot.obj twice.scene twice.ppm lf.scene
 run 1 render --scene no-such.scene -o out.ppm
 check "missing scene file named" grep -q "no-such.scene" err
 check "missing scene file leaves nothing" no_files_but bad.scene

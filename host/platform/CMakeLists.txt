@@ -17,6 +17,7 @@ add_library(fxr_platform STATIC
     scene_options.cpp
     loaded_body.cpp
     load_messages.cpp
+    text_lines.cpp
     texture_image.cpp
     ppm.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp

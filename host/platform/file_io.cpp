@@ -192,6 +192,21 @@ bool write_files_atomic(std::span<const OutputFile> files, std::string& error, c
     return true;
 }
 
+std::optional<std::string> output_problem(const std::string& path) {
+    struct stat info {};
+    if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) return path + ": not a regular file";
+    const std::size_t slash = path.rfind('/');
+    const std::string directory = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+    const auto refused = [&] { return path + ": cannot create a file in " + directory + ": " + std::strerror(errno); };
+    if (::stat(directory.c_str(), &info) != 0) return refused();
+    if (!S_ISDIR(info.st_mode)) {
+        errno = ENOTDIR;
+        return refused();
+    }
+    if (::access(directory.c_str(), W_OK | X_OK) != 0) return refused();
+    return std::nullopt;
+}
+
 bool same_existing_file(const std::string& output, const std::string& input) {
     struct stat out {}, in {};
     return ::stat(output.c_str(), &out) == 0 && ::stat(input.c_str(), &in) == 0 && out.st_dev == in.st_dev &&

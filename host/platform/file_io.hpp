@@ -35,6 +35,12 @@ struct OutputFile {
 using ReportBeforeRename = std::function<bool()>;
 bool write_files_atomic(std::span<const OutputFile> files, std::string& error, const ReportBeforeRename& report = {});
 bool write_file_atomic(const std::string& path, std::span<const unsigned char> bytes, std::string& error);
+
+// Why write_files_atomic could not write `path`, found before any work (a missing directory, a
+// file in its place, a directory that takes no new file, `path` an existing non-regular file), in
+// its words ("nodir/x.ppm: cannot create a file in nodir: No such file or directory"); nothing when
+// it looks writable. The write can still fail (a full disk), and reports so then.
+std::optional<std::string> output_problem(const std::string& path);
 // The error of a report that did not reach standard output.
 inline constexpr std::string_view kReportFailed = "standard output: cannot write the report (no file written)";
 // write_files_atomic with `report` written to `out` before the renames; on failure says so on `err`

@@ -1,5 +1,7 @@
 #include "loaded_body.hpp"
 
+#include <algorithm>
+#include <cstdint>
 #include <new>
 #include <ostream>
 
@@ -192,10 +194,10 @@ bool LoadedBody::load(std::string_view text, const std::string& source, std::str
     } catch (const std::bad_alloc&) {
         arena_ = std::vector<std::byte>();
         error = source + ": out of memory: preparing " + std::to_string(needs.vertices) + " vertices and " +
-                std::to_string(needs.triangles) + " triangles needs " + megabytes(needs.arena_bytes) + " (" +
-                std::to_string(needs.triangles == 0 ? 0 : needs.arena_bytes / needs.triangles) + " bytes a triangle)";
+                std::to_string(needs.triangles) + " triangles needs " + megabytes(needs.arena_bytes);
         return false;
     }
+    body_bytes_ = needs.body_bytes;
     report_ = prepare_body(input, arena_, body_, options);
     if (report_.status != Status::ok) {
         error = load_error(text, source);
@@ -206,6 +208,44 @@ bool LoadedBody::load(std::string_view text, const std::string& source, std::str
     options_ = options;
     split_text_ = report_.corners.split ? std::string(text) : std::string();
     return true;
+}
+
+namespace {
+
+// `s` moved from the storage at `from` (of `bytes`) to the same offset at `to`, where it lies in it.
+template <typename T>
+void rebase(std::span<const T>& s, const std::byte* from, std::size_t bytes, const std::byte* to) {
+    const auto at = reinterpret_cast<std::uintptr_t>(s.data()), begin = reinterpret_cast<std::uintptr_t>(from);
+    if (s.empty() || at < begin || at >= begin + bytes) return;
+    s = {reinterpret_cast<const T*>(to + (at - begin)), s.size()};
+}
+
+} // namespace
+
+void LoadedBody::keep_body_only() {
+    // The body's part starts within kAlign (8) bytes of the arena's start; both vectors' storage
+    // comes from operator new, aligned alike, so the copy keeps every array's alignment.
+    const std::size_t kept = std::min(arena_.size(), body_bytes_ + 8);
+    std::vector<std::byte> smaller(arena_.begin(), arena_.begin() + static_cast<std::ptrdiff_t>(kept));
+    const std::byte* from = arena_.data();
+    const auto move = [&](auto& s) { rebase(s, from, kept, smaller.data()); };
+    move(body_.positions);
+    move(body_.triangles);
+    move(body_.face_normals);
+    move(body_.vertex_normals);
+    move(body_.two_sided);
+    move(body_.neighbours);
+    move(body_.uvs);
+    move(body_.colors);
+    move(body_.face_materials);
+    move(body_.materials);
+    move(body_.textures);
+    move(report_.materials);
+    move(report_.textures);
+    report_.parts = {};
+    report_.raw_positions = {};
+    arena_ = std::move(smaller);
+    split_text_ = std::string();
 }
 
 std::string LoadedBody::load_error(std::string_view text, const std::string& source) const {

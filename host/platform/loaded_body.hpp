@@ -48,6 +48,13 @@ public:
               const TextureOptions& textures = {});
 
     const Body& body() const { return body_; }
+    // The bytes of the arena the body was prepared in (body_needs), which the body's spans view.
+    std::size_t arena_bytes() const { return arena_.size(); }
+    // Keeps the body's arrays and drops the rest of the arena (the preparation's scratch and the
+    // report's parts and raw positions, about three quarters of it: docs/errors.md): for a body
+    // kept to render, as a scene keeps its bodies. Afterwards report().parts and raw_positions()
+    // are empty and split_text() is; body(), the notes and the rest of the report stay.
+    void keep_body_only();
     std::size_t vertex_count() const { return body_.positions.size(); }
     // The positions as the file gives them (Q32.32), for the float reference.
     std::span<const Vec3q32> raw_positions() const { return report_.raw_positions; }
@@ -85,6 +92,7 @@ private:
     std::string load_error(std::string_view text, const std::string& source) const;
 
     std::vector<std::byte> arena_;
+    std::size_t body_bytes_ = 0;  // the arena's first part, which the body's arrays take (body_needs)
     Body body_{};
     BodyReport report_{};
     std::vector<std::string> library_names_, library_paths_, library_texts_;

@@ -40,8 +40,10 @@ std::size_t count_tokens(std::string_view s) {
     return count;
 }
 
+// Every mark at the start: a file converted twice carries two, and the second must not become
+// part of line 1's first token.
 LineReader::LineReader(std::string_view text) : text_(text) {
-    if (text_.starts_with(kUtf8ByteOrderMark)) pos_ = kUtf8ByteOrderMark.size();
+    while (text_.substr(pos_).starts_with(kUtf8ByteOrderMark)) pos_ += kUtf8ByteOrderMark.size();
 }
 
 bool LineReader::next(std::string_view& line) {

@@ -1,5 +1,5 @@
-// The line and token rules OBJ and MTL text share: LF, CRLF or a lone CR ends a line, a UTF-8
-// byte-order mark before the first line is skipped, a backslash right before a line end continues
+// The line and token rules OBJ, MTL, scene and panel config text share: LF, CRLF or a lone CR
+// ends a line, UTF-8 byte-order marks before the first line are skipped (one or more), a backslash right before a line end continues
 // the line on the next (the logical line reports the number of its first line), tokens are
 // separated by blanks (space, tab, VT, FF; decimal.hpp's is_blank_at) and '#' starts a comment that
 // runs to the end of the logical line.

@@ -49,6 +49,21 @@ TEST(PanelConfig, FileSettingsAndComments) {
     EXPECT_EQ(spec.glass_height, 320);  // the ILI9341 default size
 }
 
+// OBJ's line rules: a byte-order mark (one or more) before the first line, CR-only and CRLF line
+// ends; the line numbers count them.
+TEST(PanelConfig, ByteOrderMarkAndLineEnds) {
+    for (const std::string_view text : {"\xEF\xBB\xBFpanel = ili9341\nrotation = 1\n", "\xEF\xBB\xBF\xEF\xBB\xBFpanel = ili9341\nrotation = 1\n",
+                                        "panel = ili9341\rrotation = 1\r", "panel = ili9341\r\nrotation = 1\r\n"}) {
+        PanelOptions o;
+        const Problem p = apply_config_text(text, "p.conf", o);
+        ASSERT_FALSE(p) << *p;
+        EXPECT_EQ(o.controller, Controller::ili9341);
+        EXPECT_EQ(o.rotation, 1);
+    }
+    PanelOptions o;
+    EXPECT_EQ(apply_config_text("\xEF\xBB\xBFpanel = st7789\rrotation = 4\r", "p.conf", o), "p.conf:2: bad value for rotation: '4' (0, 1, 2 or 3)");
+}
+
 TEST(PanelConfig, FileErrorsNameFileAndLine) {
     PanelOptions o;
     EXPECT_EQ(apply_config_text("panel = st7789\nrotation = 4\n", "p.conf", o),

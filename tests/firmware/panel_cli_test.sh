@@ -80,6 +80,12 @@ check "nothing written for a missing device" no_files_but panel.conf
 # A missing model with --emulate: no image left behind.
 run 1 missing.obj --emulate x.ppm --frames 1
 check "missing model: nothing written" no_files_but panel.conf
+# A glass that cannot be written: said before the first frame (no frame is rendered: the run of
+# 100000 frames would take minutes), nothing written.
+run 1 --emulate nodir/e.ppm --frames 100000
+check "--emulate in a missing directory said at once" grep -qxF "fxr-panel: cannot write nodir/e.ppm: cannot create a file in nodir: No such file or directory" err
+check "--emulate in a missing directory: no frame run" test ! -s out
+check "--emulate in a missing directory: nothing written" no_files_but panel.conf
 
 # Signals and a lost standard output stop the loop and switch the panel off. SIGHUP (a dropped SSH
 # session) as SIGTERM: the glass written, exit 0.

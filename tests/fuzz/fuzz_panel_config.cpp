@@ -23,6 +23,7 @@
 
 #include "panel_options.hpp"
 #include "render_command.hpp"
+#include "text_lines.hpp"
 
 namespace {
 
@@ -63,18 +64,10 @@ struct CommandLine {
     bool raw = false;
 };
 
-std::string_view trimmed(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r')) s.remove_prefix(1);
-    while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-    return s;
-}
-
 CommandLine command_line_of(std::string_view text) {
     CommandLine c;
-    while (!text.empty()) {
-        const std::size_t end = text.find('\n');
-        std::string_view line = text.substr(0, end);
-        text.remove_prefix(end == std::string_view::npos ? text.size() : end + 1);
+    for (const fxr::host::TextLine& text_line : fxr::host::text_lines(text)) {
+        std::string_view line = text_line.text;
         if (!line.empty() && line[0] == '-') {
             c.raw = true;
             for (std::size_t at = 0; at < line.size();) {
@@ -84,11 +77,11 @@ CommandLine command_line_of(std::string_view text) {
             }
             continue;
         }
-        line = trimmed(line.substr(0, line.find('#')));
+        line = fxr::host::trimmed(line);
         if (line.empty()) continue;
         const std::size_t equals = line.find('=');
-        c.words.push_back("--" + std::string(trimmed(line.substr(0, equals))) +
-                          (equals == std::string_view::npos ? "" : "=" + std::string(trimmed(line.substr(equals + 1)))));
+        c.words.push_back("--" + std::string(fxr::host::trimmed(line.substr(0, equals))) +
+                          (equals == std::string_view::npos ? "" : "=" + std::string(fxr::host::trimmed(line.substr(equals + 1)))));
     }
     return c;
 }
@@ -134,20 +127,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     fxr::panel::PanelOptions whole;
     const fxr::panel::Problem problem = fxr::panel::apply_config_text(text, kSource, whole);
-    int lines = 0;
+    // Each logical line (text_lines: LF, CRLF or CR; a continuation joins two) applied on its own.
+    std::uint32_t bad_line = 0;
     fxr::panel::PanelOptions by_line;
     fxr::panel::Problem line_problem;
-    for (std::size_t at = 0; at < text.size() && !line_problem; ++lines) {
-        const std::size_t end = text.find('\n', at);
-        const std::size_t next = end == std::string_view::npos ? text.size() : end + 1;
-        line_problem = fxr::panel::apply_config_text(text.substr(at, next - at), kSource, by_line);
-        at = next;
+    for (const fxr::host::TextLine& line : fxr::host::text_lines(text)) {
+        line_problem = fxr::panel::apply_config_text(line.text, kSource, by_line);
+        if (line_problem) {
+            bad_line = line.number;
+            break;
+        }
     }
     if (problem) {
         // The first bad line, found again on its own (there as line 1).
         if (!line_problem || problem->rfind(kSource + ":", 0) != 0) std::abort();
-        const int line = std::atoi(problem->c_str() + kSource.size() + 1);
-        if (line != lines) std::abort();
+        const long line = std::atol(problem->c_str() + kSource.size() + 1);
+        if (line != static_cast<long>(bad_line)) std::abort();
         const std::string message = problem->substr(problem->find(": ") + 2);
         if (*line_problem != kSource + ":1: " + message) std::abort();
         check_command_lines(text, problem, whole);

@@ -19,13 +19,15 @@ const std::string kFile = "dir/fuzz.scene";
 
 bool in_scene(std::int32_t c) { return c >= -fxr::kMaxSceneQ16 && c <= fxr::kMaxSceneQ16; }
 
+// The physical lines: LF, CRLF or a lone CR ends one (OBJ's rules, text_lines.hpp).
 int lines_of(std::string_view text) {
     int lines = 0;
     for (std::size_t at = 0; at < text.size(); ++lines) {
-        const std::size_t end = text.find('\n', at);
-        at = end == std::string_view::npos ? text.size() : end + 1;
+        const std::size_t end = text.find_first_of("\r\n", at);
+        if (end == std::string_view::npos) break;
+        at = end + (text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
     }
-    return lines;
+    return lines + (text.empty() || text.back() == '\n' || text.back() == '\r' ? 0 : 1);
 }
 
 } // namespace
@@ -47,7 +49,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const fxr::host::SceneFileBody& body : bodies) {
         if (body.line <= previous_line || body.line > lines) std::abort();
         previous_line = body.line;
-        if (body.path.empty() || body.path.find_first_of(" \t\r\n#") != std::string::npos) std::abort();
+        if (body.path.empty() || body.path.find_first_of(" \t\v\f\r\n#") != std::string::npos) std::abort();
         if (body.model != body.path && body.model != "dir/" + body.path) std::abort();
         if (body.placement.scale.raw <= 0 || body.placement.scale.raw > fxr::kMaxSceneQ16) std::abort();
         const fxr::Vec3q16& t = body.placement.offset;

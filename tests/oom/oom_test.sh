@@ -27,5 +27,5 @@ probe() {  # probe EXTRA_MB EXPECTED_STATUS PATTERN
     echo "ok: $1 MB: $(cat "$work/out")"
 }
 probe 2 1 "big.obj: out of memory: reading it needs [0-9.]+ MB$"
-probe 30 1 "big.obj: out of memory: preparing 100000 vertices and 300000 triangles needs [0-9.]+ MB \([0-9]+ bytes a triangle\)$"
+probe 30 1 "big.obj: out of memory: preparing 100000 vertices and 300000 triangles needs [0-9.]+ MB$"
 probe 1000 0 "^loaded 100000 vertices$"

@@ -136,6 +136,9 @@ TEST(ObjParse, ByteOrderMarkIsSkipped) {
     EXPECT_EQ(p.vertices.size(), 3u);
     EXPECT_EQ(count_obj("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").vertices, 3u);
     expect_error("\xEF\xBB\xBFv 0 0\n", Status::missing_coordinate, 1);
+    // Two at the start (a file converted twice): both skipped, line 1 read (it once was dropped).
+    expect_error("\xEF\xBB\xBF\xEF\xBB\xBFv 0 0\n", Status::missing_coordinate, 1);
+    EXPECT_EQ(count_obj("\xEF\xBB\xBF\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n").vertices, 3u);
     // Only at the start: elsewhere the bytes are a keyword of their own, a line skipped.
     expect_error("v 0 0 0\n\xEF\xBB\xBFv 1 0 0\nv 0 1 0\nf 1 2 3\n", Status::bad_index, 4);
 }
