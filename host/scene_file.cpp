@@ -99,6 +99,12 @@ Material colour_material(Rgb888 c) {
     return m;
 }
 
+// Reads and prepares one model; its text is freed on return.
+bool load_file(const std::string& path, const BodyOptions& options, const TextureOptions& textures, LoadedBody& body, std::string& error) {
+    std::string text;
+    return read_file(path, text, error) && body.load(text, path, error, options, textures);
+}
+
 } // namespace
 
 bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions& options, const TextureOptions& textures,
@@ -120,15 +126,14 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
         }
         if (!entry->placed) {
             auto loaded = std::make_shared<LoadedBody>();
-            std::string model_text;
-            if (!read_file(line.model, model_text, error) || !loaded->load(model_text, line.model, error, options, textures)) {
+            if (!load_file(line.model, options, textures, *loaded, error)) {
                 if (error.find(": out of memory") != std::string::npos && !prepared_.empty()) {
                     error += "; the scene's " + std::to_string(prepared_.size()) + " bodies before it hold " + megabytes(held_bytes());
                 }
                 error = located(file, line.line, error);
                 return false;
             }
-            loaded->keep_body_only();  // the scene renders it; the preparation's scratch goes
+            loaded->keep_body_only();  // the scene renders it; the preparation's scratch goes (the text is gone)
             prepared_.push_back({known ? info.st_dev : dev_t{}, known ? info.st_ino : ino_t{}, line.model, loaded});
             entry->placed = std::move(loaded);
         }

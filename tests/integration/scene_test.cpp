@@ -122,6 +122,36 @@ TEST(SceneFile, LoadErrorsCarryTheSceneLine) {
     EXPECT_NE(error.find("no-such.scene"), std::string::npos) << error;
 }
 
+// A file named on several lines (by two paths) is prepared once: one body shared, its arrays the
+// only arena kept, each line its own arranged positions; the frames are those of two loads.
+TEST(SceneFile, OneFileNamedTwiceIsPreparedOnce) {
+    const std::string dir = testing::TempDir();
+    const std::string bunny = test::model_path("real/bunny.obj");
+    write_text(dir + "twice.scene", "body " + bunny + " at -1,0,0\nbody " + test::model_path("real/../real/bunny.obj") + " at 1,0,0\n");
+    LoadedScene scene;
+    std::string error;
+    ASSERT_TRUE(scene.load(dir + "twice.scene", {255, 255, 255}, BodyOptions{}, {}, false, error)) << error;
+    ASSERT_EQ(scene.bodies().size(), 2u);
+    std::vector<std::string> paths;
+    const std::vector<const LoadedBody*> prepared = scene.prepared_bodies(paths);
+    ASSERT_EQ(prepared.size(), 1u);
+    EXPECT_EQ(paths[0], bunny);
+    // The body's arrays alone: below half of the arena body_needs asked for.
+    LoadedBody whole;
+    std::string text;
+    ASSERT_TRUE(read_file(bunny, text, error)) << error;
+    ASSERT_TRUE(whole.load(text, bunny, error)) << error;
+    EXPECT_LT(prepared[0]->arena_bytes(), whole.arena_bytes() / 2);
+    const std::size_t vertices = prepared[0]->vertex_count();
+    EXPECT_EQ(scene.held_bytes(), prepared[0]->arena_bytes() + 2 * vertices * sizeof(Vec3q16));
+    // The kept body is the body: the same arrays as a whole load.
+    EXPECT_TRUE(std::equal(prepared[0]->body().positions.begin(), prepared[0]->body().positions.end(), whole.body().positions.begin(),
+                           whole.body().positions.end()));
+    EXPECT_TRUE(std::equal(prepared[0]->body().neighbours.begin(), prepared[0]->body().neighbours.end(),
+                           whole.body().neighbours.begin(), whole.body().neighbours.end()));
+    EXPECT_TRUE(prepared[0]->raw_positions().empty());
+}
+
 // four.scene's cube (kocka.obj, 0..1 on each axis, placed at exactly [-1,1]) at scale 0.3 about
 // (0.95, 0.55, -0.45): its box is the offset +- the scale, in the values the file's decimals parse to.
 TEST(SceneFile, LoadArrangesEachBody) {
