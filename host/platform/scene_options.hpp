@@ -32,8 +32,8 @@ struct SceneOptions {
     int width = 240;
     int height = 240;
     Scene scene{};  // the core's defaults: eye (2,1.5,3), a light at (-2,4,5), Gouraud, culled in the scene
-    Rgb888 color{0xE8, 0xB0, 0x6A};
-    Rgb888 background{0x1C, 0x22, 0x2E};
+    Rgb888 color = kDefaultSurface;          // the targets' defaults (color.hpp)
+    Rgb888 background = kDefaultBackground;
     BodyOptions body{};  // --weld, --winding, --open, --normals, --crease
     TextureOptions textures{};  // --textures, --sampling, --wrap, --texture
 

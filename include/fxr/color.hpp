@@ -54,4 +54,10 @@ constexpr Palette make_palette(Rgb888 surface) {
 // A white surface: entries[I] is the grey of level I.
 inline constexpr Palette kWhitePalette = make_palette({255, 255, 255});
 
+// The defaults of every target, fxr render and fxr-panel alike: a warm surface on a dark blue-grey.
+// The grey targets take the background's luma (34 in Gray8Target, 2 of 15 in Gray4Target).
+inline constexpr Rgb888 kDefaultSurface{0xE8, 0xB0, 0x6A};
+inline constexpr Rgb888 kDefaultBackground{0x1C, 0x22, 0x2E};
+inline constexpr Palette kDefaultPalette = make_palette(kDefaultSurface);
+
 FXR_END_NAMESPACE

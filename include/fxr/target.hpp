@@ -74,9 +74,9 @@ struct Rgb565Target {
     std::span<std::uint16_t> depth;   // width * rows held
     int width = 0;
     int height = 0;
-    const Palette* palette = &kWhitePalette;  // the surface colour
-    RowRange band = kEveryRow;                // rows held (render_bands sets it)
-    std::uint16_t background = 0;             // what clear() fills the pixels with
+    const Palette* palette = &kDefaultPalette;                   // the surface colour
+    RowRange band = kEveryRow;                                   // rows held (render_bands sets it)
+    std::uint16_t background = pack_rgb565(kDefaultBackground);  // what clear() fills the pixels with
 
     std::size_t pixels_held() const { return pixels.size() < depth.size() ? pixels.size() : depth.size(); }
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth.data(), i, depth16); }
@@ -115,7 +115,7 @@ struct Gray8Target {
     int width = 0;
     int height = 0;
     RowRange band = kEveryRow;
-    std::uint8_t background = 0;
+    std::uint8_t background = luma(kDefaultBackground);
 
     std::size_t pixels_held() const { return levels.size() < depth.size() ? levels.size() : depth.size(); }
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth.data(), i, depth16); }
@@ -173,7 +173,7 @@ struct Gray4Target {
     int width = 0;
     int height = 0;
     RowRange band = kEveryRow;
-    std::uint8_t background = 0;  // the nibble clear() fills with, 0-15
+    std::uint8_t background = gray4_nearest(luma(kDefaultBackground));  // the nibble clear() fills with, 0-15
     bool dither = false;          // the ordered 4x4 dither instead of the nearest nibble
 
     std::size_t pixels_held() const { return 2 * bytes.size() < depth.size() ? 2 * bytes.size() : depth.size(); }

@@ -18,7 +18,8 @@ check() {  # check NAME COMMAND...
 }
 teapot=$source_dir/tests/data/models/real/teapot.obj
 
-"$fxr" render "$teapot" --color ffffff --background 000000 -o "$work/teapot.ppm" >/dev/null
+# The same defaults everywhere: a Scene{} and a target of defaults give fxr render's frame of no options.
+"$fxr" render "$teapot" -o "$work/teapot.ppm" >/dev/null
 "$bin/example_smallest" >"$work/smallest.ppm"
 check "smallest exits 0" test $? -eq 0
 check "smallest is fxr render's frame" cmp -s "$work/smallest.ppm" "$work/teapot.ppm"

@@ -32,7 +32,7 @@ Frames render_both(ShadeMode mode) {
     std::vector<std::uint16_t> depth(kWidth * kHeight);
     std::vector<ScreenVertex> screen(teapot::vertex_count);
     std::vector<std::uint16_t> intensities(teapot::vertex_count);
-    Gray8Target gray8{frames.gray8, depth, kWidth, kHeight};
+    Gray8Target gray8{frames.gray8, depth, kWidth, kHeight, kEveryRow, 0};  // on black, as ::Gray4Target clears
     gray8.clear();
     EXPECT_EQ(render(teapot::body, scene, {screen, intensities}, gray8), Status::ok);
     ::Gray4Target gray4{frames.gray4, depth, kWidth, kHeight};

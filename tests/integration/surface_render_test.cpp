@@ -26,7 +26,7 @@ Frame565 render565(const Body& body, const Scene& scene, int width = 96, int hei
     Frame565 f{std::vector<std::uint16_t>(static_cast<std::size_t>(width * height)), std::vector<std::uint16_t>(static_cast<std::size_t>(width * height)), {}, Status::ok};
     std::vector<ScreenVertex> screen(body.positions.size());
     std::vector<std::uint16_t> intensities(intensity_entries(body, scene));
-    Rgb565Target target{f.pixels, f.depth, width, height};
+    Rgb565Target target{f.pixels, f.depth, width, height, &kWhitePalette, kEveryRow, 0};  // white on black: 0 is no face
     target.clear();
     f.status = render(body, scene, {screen, intensities}, target, f.stats);
     return f;
@@ -40,7 +40,7 @@ TEST(SurfaceRender, GreyTargetsTakeTheTexturedColoursLuma) {
     ASSERT_EQ(colour.status, Status::ok);
     std::vector<std::uint8_t> levels(colour.pixels.size());
     std::vector<std::uint16_t> depth(colour.pixels.size());
-    Gray8Target grey{levels, depth, 96, 96};
+    Gray8Target grey{levels, depth, 96, 96, kEveryRow, 0};
     grey.clear();
     std::vector<ScreenVertex> screen(cube.vertex_count());
     std::vector<std::uint16_t> intensities(intensity_entries(cube.body(), scene));

@@ -76,7 +76,7 @@ void render_both(const host::LoadedBody& body, const Scene& scene, Frames& frame
     std::vector<std::uint16_t> depth(kWidth * kHeight);
     std::vector<ScreenVertex> screen(body.vertex_count());
     std::vector<std::uint16_t> intensities(body.vertex_count());
-    Gray8Target gray8{frames.gray8, depth, kWidth, kHeight};
+    Gray8Target gray8{frames.gray8, depth, kWidth, kHeight, kEveryRow, 0};  // on black, as the nibbles below
     gray8.clear();
     ASSERT_EQ(render(body.body(), scene, {screen, intensities}, gray8), Status::ok);
     if (band_rows == 0) {
