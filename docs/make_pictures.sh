@@ -78,12 +78,17 @@ done
 "$fxr" render "$tex/uv_sphere.obj" --sampling bilinear --eye 1.5,1.2,2.8 -o "$out/uv_sphere.png" >/dev/null
 "$fxr" render "$tex/numbered_cube.obj" --ortho 0 --eye 2,2,2 -o "$out/numbered_cube_ortho.png" >/dev/null
 echo "pictures written to $out"
-# The examples' frames (examples/): the smallest program's (the default scene, white on black) and
-# obj_text's scene, both as fxr render draws them (tests/examples checks that the programs do too).
-"$fxr" render "$models/real/teapot.obj" --color ffffff --background 000000 -o "$out/example_smallest.png" >/dev/null
+# The examples' frames (examples/): the smallest program's (the default scene and target: fxr
+# render's defaults) and obj_text's scene, both as fxr render draws them (tests/examples checks that
+# the programs do too).
+"$fxr" render "$models/real/teapot.obj" -o "$out/example_smallest.png" >/dev/null
 "$fxr" render "$models/real/teapot.obj" --size 320x240 --eye 0.9,1.2,2.6 --fov 40 --mode phong --light -2,3,4:ffdcb4 \
     --sun 1,0.2,-0.5:3c5aff --ambient 255,0.1 --specular 0.5,32 --color ffffff --background 181c18 \
     -o "$out/example_obj_text.png" >/dev/null
-# An animation (fxr render --turntable): the bunny under two lights, Phong, 24 frames of a turn.
+# A body turned under a fixed light (--turn, fxr::turned_body) beside the eye orbited (--orbit):
+# the lights turn with the body, and its back is dark.
+"$fxr" render "$models/real/cow.obj" --turn 150 -o "$out/cow_turned.png" >/dev/null
+"$fxr" render "$models/real/cow.obj" --orbit -150 -o "$out/cow_orbited.png" >/dev/null
+# An animation (fxr render --turntable): the bunny turning under two lights, Phong, 24 frames.
 "$fxr" render "$models/real/bunny.obj" --size 160x160 --mode phong --light -2,4,5 --light 2,3,-5 --diffuse 255,0.6 \
     --specular 0.3,32 --eye 2,1.2,3 --turntable 24 -o "$out/bunny_turntable.gif" >/dev/null

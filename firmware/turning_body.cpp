@@ -17,9 +17,7 @@ Scene TurningBody::scene_at(std::uint64_t frame_index) const {
     constexpr std::int64_t kFullTurnQ16 = std::int64_t{360} << 16;
     const std::int64_t angle = static_cast<std::int64_t>(frame_index % static_cast<std::uint64_t>(kFullTurnQ16)) *
                                turn_deg_q16_ % kFullTurnQ16;
-    Scene scene = scene_;
-    scene.camera = orbited(scene_.camera, Q16{static_cast<std::int32_t>(angle)});
-    return scene;
+    return turned_body(scene_, Q16{static_cast<std::int32_t>(angle)});  // the lights stay
 }
 
 Problem TurningBody::render(std::uint64_t frame_index) {

@@ -1,5 +1,6 @@
-// Frames of the body turning: frame k is the scene with the eye orbited by k times the turn step
-// (orbit.hpp), rendered by the core into an RGB565 frame with per-frame scratch held here.
+// Frames of the body turning: frame k is the scene of the body turned by k times the turn step under
+// the lights, which stay (fxr::turned_body), rendered by the core into an RGB565 frame with
+// per-frame scratch held here.
 #pragma once
 
 #include <cstdint>
@@ -21,7 +22,7 @@ public:
                 std::int32_t turn_deg_q16);
 
     Problem render(std::uint64_t frame_index);
-    // Frame k's scene: the eye orbited by k times the turn step.
+    // Frame k's scene: the body turned by k times the turn step (turned_body).
     Scene scene_at(std::uint64_t frame_index) const;
     std::span<const std::uint16_t> pixels() const { return pixels_; }
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <iterator>
 #include <ostream>
-#include <regex>
+#include <initializer_list>
 #include <vector>
 
 #include "command_line.hpp"
@@ -21,6 +21,7 @@ namespace {
 constexpr OptionSpec kBakeOptions[] = {
     {"--output", "FILE", "header to write", "-o"},
     {"--name", "IDENT", "namespace name (default: the model's file name, made an identifier)"},
+    {"--up-axis", "AXIS", "as fxr render: the model's own up, turned to +y (default y)"},
     {"--winding", "POLICY", "as fxr render (default repair)"},
     {"--open", "POLICY", "as fxr render (default two-sided)"},
     {"--weld", "", "as fxr render (default: weld when no face shares a vertex)"},
@@ -41,7 +42,8 @@ constexpr OptionSpec kBakeOptions[] = {
 } // namespace
 
 std::string bake_usage() {
-    return "usage: fxr bake [MODEL.obj] -o BODY.hpp [--name IDENT] [--winding repair|trust] [--open two-sided|one-sided] [--weld|--no-weld]\n"
+    return "usage: fxr bake [MODEL.obj] -o BODY.hpp [--name IDENT] [--up-axis AXIS] [--winding repair|trust] [--open two-sided|one-sided]\n"
+           "                [--weld|--no-weld]\n"
            "                [--normals computed|file] [--crease DEG] [--textures on|off] [--texture FILE]\n"
            "                [--sampling nearest|bilinear] [--wrap repeat|clamp] [--texture-size N]\n"
            "                [--edges on|off]\n"
@@ -87,11 +89,35 @@ constexpr std::string_view kHeaderNames[] = {"std", "fxr", "baked", "Body", "Vec
                                              "Rgb888", "Texture", "Material", "Sampling", "Wrap", "kNoTexture"};
 
 // Macros of the headers the baked header includes (<cstddef>, <cstdint>, fxr's FXR_*): the
-// preprocessor would replace the name before the compiler sees the namespace.
+// preprocessor would replace the name before the compiler sees the namespace. The <cstdint> ones:
+// [U]INT{8,16,32,64,MAX,PTR,_LEAST8..64,_FAST8..64,}_{MAX,MIN,C}, {SIZE,PTRDIFF,SIG_ATOMIC,WCHAR,
+// WINT}_{MAX,MIN}. (No std::regex: GCC 12 warns inside it under the sanitizers' -O1.)
 bool is_included_macro(std::string_view name) {
-    static const std::regex kMacro{"NULL|offsetof|FXR_.*|U?INT(8|16|32|64|MAX|PTR|_LEAST(8|16|32|64)|_FAST(8|16|32|64))?_(MAX|MIN|C)|"
-                                   "(SIZE|PTRDIFF|SIG_ATOMIC|WCHAR|WINT)_(MAX|MIN)"};
-    return std::regex_match(name.begin(), name.end(), kMacro);
+    if (name == "NULL" || name == "offsetof" || name.starts_with("FXR_")) return true;
+    const auto ends_in = [&](std::initializer_list<std::string_view> suffixes, std::string_view& stem) {
+        for (const std::string_view suffix : suffixes) {
+            if (name.size() > suffix.size() && name.ends_with(suffix)) {
+                stem = name.substr(0, name.size() - suffix.size());
+                return true;
+            }
+        }
+        return false;
+    };
+    std::string_view stem;
+    if (ends_in({"_MAX", "_MIN"}, stem)) {
+        for (const std::string_view kind : {"SIZE", "PTRDIFF", "SIG_ATOMIC", "WCHAR", "WINT"}) {
+            if (stem == kind) return true;
+        }
+    }
+    if (!ends_in({"_MAX", "_MIN", "_C"}, stem)) return false;
+    if (stem.starts_with("U")) stem.remove_prefix(1);
+    if (!stem.starts_with("INT")) return false;
+    stem.remove_prefix(3);
+    for (const std::string_view width : {"", "8", "16", "32", "64", "MAX", "PTR", "_LEAST8", "_LEAST16", "_LEAST32", "_LEAST64",
+                                         "_FAST8", "_FAST16", "_FAST32", "_FAST64"}) {
+        if (stem == width) return true;
+    }
+    return false;
 }
 
 template <std::size_t N>
@@ -166,11 +192,12 @@ std::optional<std::string> parse_bake_options(std::span<const std::string_view> 
             const auto side = parse_count(a.value);
             if (!side || *side < 1 || *side > kMaxTextureSide) return a.bad_value() + " (texels a side, 1-4096)";
             options.texture_size = *side;
-        } else if (a.is("--normals") || a.is("--crease") || a.is("--texture") || a.is("--sampling") || a.is("--wrap")) {
+        } else if (a.is("--normals") || a.is("--crease") || a.is("--texture") || a.is("--sampling") || a.is("--wrap") || a.is("--up-axis")) {
             SceneOptions scene;  // fxr render's parser and messages for the options the two share
             if (auto problem = apply_scene_argument(a, scene)) return problem;
             if (a.is("--normals")) options.body.normals = scene.body.normals;
             if (a.is("--crease")) options.body.crease = scene.body.crease;
+            if (a.is("--up-axis")) options.body.up = scene.body.up;
             if (a.is("--texture")) options.textures.texture = scene.textures.texture;
             if (a.is("--sampling")) options.textures.sampling = scene.textures.sampling;
             if (a.is("--wrap")) options.textures.wrap = scene.textures.wrap;

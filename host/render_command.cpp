@@ -37,8 +37,12 @@ constexpr OptionSpec kRenderOptions[] = {
      "4-bit grey (Gray4Target: each level to the nearest of 16, -bayer with the\n"
      "ordered 4x4 dither), written as grey 17 n for nibble n, as a grey-scale\n"
      "OLED shows it (--background's luma gives the background nibble)"},
-    {"--orbit", "DEG", "turn the eye DEG degrees (-3600 to 3600) about the vertical through the view point\n"
-                       "(fxr::orbited, as a turning body's frame on a board)"},
+    {"--turn", "DEG", "turn the body DEG degrees (-3600 to 3600) about the vertical through the view\n"
+                      "point, under lights that stay (fxr::turned_body, as fxr-panel turns it)"},
+    {"--orbit", "DEG", "turn the eye DEG degrees (-3600 to 3600) about the vertical through the view point:\n"
+                       "the body seen from around, the lights turning with it (fxr::orbited)"},
+    {"--turntable-turns", "WHAT", "body (default: the body turns under the lights, each frame a --turn) |\n"
+                                  "eye (the eye goes round, each frame an --eye)"},
     {"--scene", "FILE", "render the bodies a scene file places (docs/scenes.md) instead of MODEL"},
     {"--stats", "", "with --scene: also count the pixel writes a nearest-first order saves"},
 };
@@ -104,6 +108,14 @@ std::vector<unsigned char> encode_frame(const Frame& frame, ImageFormat format) 
                                       : encode_ppm(frame.pixels, frame.width, frame.height);
 }
 
+// " (N two-sided: open parts, drawn from behind too; --open one-sided culls them)" where the body
+// has such faces: the back-face test culls none of them, so a frame of an open body costs more.
+std::string two_sided_note(const Body& body) {
+    const auto two_sided = static_cast<std::size_t>(std::count_if(body.two_sided.begin(), body.two_sided.end(), [](std::uint8_t f) { return f != 0; }));
+    if (two_sided == 0) return {};
+    return " (" + std::to_string(two_sided) + " two-sided: open parts, drawn from behind too; --open one-sided culls them)";
+}
+
 // Writes `frame` as the options ask (the image, and its PNG beside it with --png), `report` on
 // `out` before the renames (write_files_reporting).
 int write_frame(const Frame& frame, const RenderOptions& options, const std::string& report, std::ostream& out, std::ostream& err) {
@@ -153,10 +165,13 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
             else if (a.value == "gray4") options.pixels = PixelFormat::gray4;
             else if (a.value == "gray4-bayer") options.pixels = PixelFormat::gray4_bayer;
             else return a.bad_value() + " (rgb565, gray4 or gray4-bayer)";
-        } else if (a.is("--orbit")) {
+        } else if (a.is("--orbit") || a.is("--turn")) {
             const auto degrees = parse_q16(a.value);  // ten turns either way: a symmetric range
             if (!degrees || *degrees < -3600 * 65536 || *degrees > 3600 * 65536) return a.bad_value() + " (degrees, -3600 to 3600)";
-            options.orbit_deg = Q16{*degrees};
+            (a.is("--orbit") ? options.orbit_deg : options.turn_deg) = Q16{*degrees};
+        } else if (a.is("--turntable-turns")) {
+            if (a.value != "body" && a.value != "eye") return a.bad_value() + " (body or eye)";
+            options.turntable_turns_eye = a.value == "eye";
         } else if (a.is("--scene")) {
             if (options.scene_file) return "more than one --scene given";
             if (a.value.empty()) return a.bad_value() + " (a file name)";
@@ -180,6 +195,7 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
     if (options.orbit_deg.raw != 0 && options.scene_file) return "--orbit turns a model's eye, not a --scene's";
     finish_scene_options(options);
     if (options.orbit_deg.raw != 0) options.scene.camera = orbited(options.scene.camera, options.orbit_deg);
+    if (options.turn_deg.raw != 0) options.scene = turned_body(options.scene, options.turn_deg);
     return std::nullopt;
 }
 
@@ -211,7 +227,7 @@ std::optional<std::string> render_in_bands(const LoadedBody& body, const RenderO
     BandCopy copy{frame.pixels};
     const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces}, band,
                                        {band_rows, bins}, {&copy, &BandCopy::deliver}, frame.stats);
-    if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
+    if (status != Status::ok) return cannot_render(status, options.scene.camera);
     return std::nullopt;
 }
 
@@ -249,7 +265,7 @@ std::optional<std::string> render_gray4(const LoadedBody& body, const RenderOpti
     for (int k = 0; k < options.frames; ++k) {
         const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces}, band,
                                            {band_rows, bins}, {&frame, copy_rows}, frame.stats);
-        if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
+        if (status != Status::ok) return cannot_render(status, options.scene.camera);
     }
     return std::nullopt;
 }
@@ -280,16 +296,13 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
 
 namespace {
 
-// --turntable's frame k of n: the eye turned by k * 360 / n degrees about the vertical line through
-// the view point (fxr::orbited, as fxr-panel turns it).
-Camera turntable_camera(const Camera& camera, int k, int n) {
-    // k * 360 / n degrees in Q16.16, rounded: k < n <= 3600, so k * 360 * 2^16 < 2^37.
-    const std::int64_t degrees_q16 = (std::int64_t{k} * 360 * kOneQ16 + n / 2) / n;
-    return orbited(camera, Q16{static_cast<std::int32_t>(degrees_q16)});
-}
+// --turntable's frame k of n: k * 360 / n degrees in Q16.16, rounded (k < n <= 3600, so
+// k * 360 * 2^16 < 2^37).
+Q16 turntable_degrees(int k, int n) { return Q16{static_cast<std::int32_t>((std::int64_t{k} * 360 * kOneQ16 + n / 2) / n)}; }
 
-// --turntable N: the frames of the turn into one GIF, written whole or not at all; each frame's eye
-// printed, so that `fxr render --eye ...` makes any of them as a still.
+// --turntable N: the frames of the turn into one GIF, written whole or not at all: the body turned
+// under the lights (turned_body), or the eye going round (orbited, --turntable-turns eye); each
+// frame's --turn or --eye printed, so that `fxr render --turn ...` or `--eye ...` makes it a still.
 // render_one(options, frame) renders the frame of `options` (a model's or a scene's).
 template <typename RenderOne>
 int run_turntable(const RenderOptions& options, RenderOne render_one, const std::string& name, std::ostream& out,
@@ -304,7 +317,12 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
     RenderStats first{};
     for (int k = 0; k < options.turntable; ++k) {
         RenderOptions turned = options;
-        turned.scene.camera = turntable_camera(options.scene.camera, k, options.turntable);
+        const Q16 degrees = turntable_degrees(k, options.turntable);
+        if (options.turntable_turns_eye) {
+            turned.scene.camera = orbited(options.scene.camera, degrees);
+        } else {
+            turned.scene = turned_body(options.scene, degrees);
+        }
         Frame frame;
         auto problem = render_one(turned, frame);
         bool exact = true;
@@ -316,8 +334,10 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
         if (k == 0) first = frame.stats;
         quantised += exact ? 0 : 1;
         const Vec3q16& eye = turned.scene.camera.eye;
-        eyes += "frame " + std::to_string(k) + ": --eye " + q16_decimal(eye.x) + "," + q16_decimal(eye.y) + "," +
-                q16_decimal(eye.z) + (exact ? "\n" : " (reduced to 256 colours)\n");
+        eyes += "frame " + std::to_string(k) + ": " +
+                (options.turntable_turns_eye ? "--eye " + q16_decimal(eye.x) + "," + q16_decimal(eye.y) + "," + q16_decimal(eye.z)
+                                             : "--turn " + q16_decimal(degrees.raw)) +
+                (exact ? "\n" : " (reduced to 256 colours)\n");
     }
     std::vector<unsigned char> bytes;
     if (auto problem = gif->finish(bytes)) {
@@ -455,8 +475,8 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
     }
     std::ostringstream report;
     report << "wrote " << written_names(options) << ": " << source << ", " << frame.width << "x" << frame.height << ", " << frame.stats.triangles
-        << " faces: " << frame.stats.culled << " culled, " << frame.stats.rejected << " rejected (guard band), "
-        << frame.stats.clipped << " clipped at the near plane, " << frame.stats.drawn << " drawn\n";
+        << " faces" << two_sided_note(body.body()) << ": " << frame.stats.culled << " culled, " << frame.stats.rejected
+        << " rejected (guard band), " << frame.stats.clipped << " clipped at the near plane, " << frame.stats.drawn << " drawn\n";
     return write_frame(frame, options, report.str(), out, err);
 }
 

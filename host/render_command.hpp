@@ -24,14 +24,15 @@ struct RenderOptions : SceneOptions {
     std::string output = "fxr.ppm";
     PixelFormat pixels = PixelFormat::rgb565;  // --pixels
     Q16 orbit_deg{0};                           // --orbit: the eye turned this much about +y (orbited)
+    Q16 turn_deg{0};                            // --turn: the body turned this much about +y, the lights kept (turned_body)
     bool png_beside = false;  // also write OUTPUT with .png in place of .ppm
     int frames = 1;     // render the frame this many times (for profilers); the last one is written
     int band_rows = 0;  // > 0: strip rendering in bands of this many rows (render_bands)
     std::optional<std::string> scene_file;  // --scene: the bodies a scene file places, instead of a model
     bool scene_stats = false;               // --stats: with --scene, the pixel writes nearest-first saves
     int turntable = 0;  // > 0: this many frames of a turn about the vertical axis, as an animated GIF
+    bool turntable_turns_eye = false;  // --turntable-turns eye: the eye goes round (orbited), else the body
 };
-
 
 
 // Parses the arguments after `render`. Returns an error message, or nothing on success.
@@ -53,7 +54,7 @@ std::optional<std::string> render_into(const Body& body, const Scene& scene, Tar
     std::vector<std::uint16_t> intensities(intensity_entries(body, scene));
     std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.triangles.size()));
     const Status status = render(body, scene, {screen, intensities, drawn_faces}, target, stats);
-    if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
+    if (status != Status::ok) return cannot_render(status, scene.camera);
     return std::nullopt;
 }
 template <typename Target>

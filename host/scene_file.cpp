@@ -13,16 +13,16 @@
 namespace fxr::host {
 namespace {
 
-constexpr const char* kLineForm = "body PATH [scale S] [at X,Y,Z] [color RRGGBB]";
+constexpr const char* kLineForm = "body PATH [scale S] [at X,Y,Z] [turn DEG] [color RRGGBB]";
 
 bool in_scene(std::int32_t c) { return c >= -kMaxSceneQ16 && c <= kMaxSceneQ16; }
 
 // The settings after PATH on a body line. Returns an error message, or nothing.
 std::optional<std::string> parse_settings(std::span<const std::string_view> words, SceneFileBody& body) {
-    bool scale = false, at = false, color = false;
+    bool scale = false, at = false, turn = false, color = false;
     for (std::size_t i = 0; i < words.size(); i += 2) {
         const std::string_view key = words[i];
-        bool* const seen = key == "scale" ? &scale : key == "at" ? &at : key == "color" ? &color : nullptr;
+        bool* const seen = key == "scale" ? &scale : key == "at" ? &at : key == "turn" ? &turn : key == "color" ? &color : nullptr;
         if (seen == nullptr) return "unknown setting '" + std::string(key) + "' (a line is: " + kLineForm + ")";
         if (*seen) return std::string(key) + " given twice";
         *seen = true;
@@ -33,6 +33,10 @@ std::optional<std::string> parse_settings(std::span<const std::string_view> word
             const auto s = parse_q16(value);
             if (!s || *s <= 0 || *s > kMaxSceneQ16) return bad() + " (a decimal above 0, at most 1024)";
             body.placement.scale = Q16{*s};
+        } else if (key == "turn") {
+            const auto degrees = parse_q16(value);
+            if (!degrees || *degrees < -3600 * kOneQ16 || *degrees > 3600 * kOneQ16) return bad() + " (degrees, -3600 to 3600)";
+            body.placement.turn = Q16{*degrees};
         } else if (key == "at") {
             const auto t = parse_vec3(value);
             if (!t || !in_scene(t->x) || !in_scene(t->y) || !in_scene(t->z)) return bad() + " (X,Y,Z within +-1024)";
@@ -139,8 +143,12 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
         }
         const Body& placed = entry->placed->body();
         entry->positions.resize(placed.positions.size());
+        if (line.placement.turn.raw % (360 * kOneQ16) != 0) {  // a turned body's normals turn with it
+            entry->face_normals.resize(placed.face_normals.size());
+            entry->vertex_normals.resize(placed.vertex_normals.size());
+        }
         Body arranged{};
-        if (arrange_body(placed, line.placement, entry->positions, arranged) != Status::ok) {
+        if (arrange_body(placed, line.placement, {entry->positions, entry->face_normals, entry->vertex_normals}, arranged) != Status::ok) {
             error = located(file, line.line, "the body reaches beyond +-1024 units");
             return false;
         }
@@ -170,7 +178,9 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
 std::size_t LoadedScene::held_bytes() const {
     std::size_t bytes = 0;
     for (const Prepared& p : prepared_) bytes += p.body->arena_bytes();
-    for (const auto& entry : entries_) bytes += entry->positions.size() * sizeof(Vec3q16);
+    for (const auto& entry : entries_) {
+        bytes += entry->positions.size() * sizeof(Vec3q16) + (entry->face_normals.size() + entry->vertex_normals.size()) * sizeof(Vec3q14);
+    }
     return bytes;
 }
 
@@ -258,7 +268,7 @@ std::optional<std::string> render_scene_frame(const LoadedScene& scene, const Re
             target.clear();
             status = render_scene(scene.bodies(), lit, order, scratch, target, stats);
         }
-        if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
+        if (status != Status::ok) return cannot_render(status, lit.camera);
     }
     frame.stats = stats.faces;
     return std::nullopt;

@@ -3,10 +3,11 @@
 // the core (render_scene, scenes.hpp). The format is in docs/scenes.md:
 //
 //   # comment (from '#' to the end of the line)
-//   body PATH [scale S] [at X,Y,Z] [color RRGGBB]
+//   body PATH [scale S] [at X,Y,Z] [turn DEG] [color RRGGBB]
 //
 // one body a line, PATH relative to the scene file's directory (or absolute, without blanks), S in
-// (0, 1024] (default 1), X,Y,Z within +-1024 (default 0,0,0), the colour by default --color.
+// (0, 1024] (default 1), X,Y,Z within +-1024 (default 0,0,0), DEG within +-3600 (default 0: turned
+// about its own vertical, under the scene's lights), the colour by default --color.
 #pragma once
 
 #include <cstdint>
@@ -62,7 +63,8 @@ public:
     // Each distinct file's prepared body once (a file several lines name is prepared once and
     // shared), with its path in `paths`: for their notes.
     std::vector<const LoadedBody*> prepared_bodies(std::vector<std::string>& paths) const;
-    // The memory the scene holds: the prepared bodies' arenas and each line's arranged positions.
+    // The memory the scene holds: the prepared bodies' arenas and each line's arranged positions
+    // (and a turned line's normals).
     std::size_t held_bytes() const;
 
 private:
@@ -75,6 +77,7 @@ private:
     struct Entry {
         std::shared_ptr<const LoadedBody> placed;  // shared between the lines naming one file
         std::vector<Vec3q16> positions;            // arranged: 12 bytes a vertex, per line
+        std::vector<Vec3q14> face_normals, vertex_normals;  // a turned line's: 6 bytes a face and a vertex
         Palette palette;
         Material colour;                           // RGB lighting: the body's colour, where it has no materials
     };

@@ -243,6 +243,9 @@ run 0 render "$data/models/real/bunny.obj" -o shared.ppm
 run 0 render unwelded.obj --no-weld -o apart.ppm
 check "render welds an unwelded mesh into the shared mesh's frame" cmp -s welded.ppm shared.ppm
 check "render --no-weld draws it apart" not cmp -s apart.ppm shared.ppm
+check "render --no-weld: its open faces counted as two-sided" grep -qF "3674 faces (3674 two-sided: open parts, drawn from behind too; --open one-sided culls them): " out
+run 0 render "$data/models/real/bunny.obj" -o shared.ppm
+check "a closed body: no two-sided count" grep -qF " 3674 faces: " out
 run 0 info "$data/models/real/teapot.obj" --weld
 check "info --weld merges the teapot's seams" grep -qF "vertices: 529 (welded from 792: --weld)" out
 rm -f unwelded.obj welded.ppm shared.ppm apart.ppm
@@ -327,6 +330,24 @@ check "--orbit 360: the frame of 0" cmp -s grey.ppm around.ppm
 run 0 render "$data/models/fer/kocka.obj" --size 32x16 --pixels gray4 --background 808080 -o bright.ppm
 check "gray4: the background's luma as its nibble (128 -> 8, grey 136)" test "$(tail -c 3 bright.ppm | od -An -tu1 | tr -s ' ')" = " 136 136 136"
 rm -f grey.ppm banded.ppm dithered.ppm turned.ppm around.ppm bright.ppm
+
+# --up-axis: the teapot written z-up ((x, y, z) -> (x, -z, y), the decimals kept: a sign added or
+# taken off) renders with --up-axis z as the y-up file does, bit for bit; without it, another frame.
+negate() { case $1 in -*) printf '%s' "${1#-}" ;; *) printf '%s' "-$1" ;; esac; }
+while read -r word x y z rest; do
+    if [ "$word" = v ]; then echo "v $x $(negate "$z") $y"; else echo "$word $x $y $z $rest"; fi
+done <"$data/models/real/teapot.obj" >teapot_z_up.obj
+run 0 render "$data/models/real/teapot.obj" -o y_up.ppm
+run 0 render teapot_z_up.obj --up-axis z -o z_up.ppm
+check "--up-axis z: the z-up file's frame is the y-up file's" cmp -s y_up.ppm z_up.ppm
+run 0 render teapot_z_up.obj -o z_up_as_y.ppm
+check "without --up-axis the z-up file lies on its back" not cmp -s y_up.ppm z_up_as_y.ppm
+run 2 render teapot_z_up.obj --up-axis w -o w.ppm
+check "--up-axis w refused" grep -qF "bad value for --up-axis: 'w' (y, z, x, -y, -z or -x)" err
+run 0 bake teapot_z_up.obj --up-axis z -o z.h
+run 0 bake "$data/models/real/teapot.obj" -o y.h
+check "bake --up-axis z: the y-up file's arrays" cmp -s <(grep -v "^// Generated\|^namespace\|^} // namespace" z.h) <(grep -v "^// Generated\|^namespace\|^} // namespace" y.h)
+rm -f teapot_z_up.obj y_up.ppm z_up.ppm z_up_as_y.ppm z.h y.h
 run 2 render --pixels gray5 -o x.ppm
 check "--pixels gray5 refused" grep -qF "rgb565, gray4 or gray4-bayer" err
 run 2 render --pixels gray4 --size 33x16 -o x.ppm

@@ -165,7 +165,7 @@ renders "$in/segment.obj"
 check "segment: both faces zero-area, culled" grep -q ' 2 faces: 2 culled' out
 { printf '%b' "$tri"; printf 'f'; for ((i = 0; i < 20000; i++)); do printf ' 1 2 3 3 2 1'; done; printf '\n'; } >"$in/fan.obj"
 run 0 render "$in/fan.obj" -o img.ppm
-check "a face of 120000 corners: storage sized from the file" grep -q ' 119998 faces: ' out
+check "a face of 120000 corners: storage sized from the file" grep -qE ' 119998 faces( \([0-9]+ two-sided[^)]*\))?: ' out
 clean
 
 { printf '%b' "$tri"; printf '# '; repeat 1048576 x; printf '\nf 1 2 3\n'; } >"$in/long-comment.obj"
@@ -528,14 +528,19 @@ clean
 
 # ---- the scene ----
 
-cam="cannot render: eye equals view point, or view-up is parallel to the view direction"
-fails 1 "fxr render: <built-in cow>: $cam" render --eye 0,0,0
-fails 1 "tri.obj: $cam" render "$in/tri.obj" --eye 1,2,3 --target 1,2,3
-fails 1 "$cam" render --eye 0,5,0
-fails 1 "$cam" render --eye 0,5,0 --up 0,-3,0
-fails 1 "$cam" render --up 2,1.5,3
-fails 1 "$cam" render --up 0,0,0
-fails 1 "fxr compare: <built-in cow>: $cam" compare --size 16x16 --eye 0,0,0 --diff h.ppm
+# A camera the core refuses (bad_camera): the one of its two causes this camera has, and an --up
+# that serves where the eye looks straight down or up.
+at="cannot render: the eye equals the view point (--eye, --target)"
+fails 1 "fxr render: <built-in cow>: $at" render --eye 0,0,0
+fails 1 "tri.obj: $at" render "$in/tri.obj" --eye 1,2,3 --target 1,2,3
+fails 1 "cannot render: the view-up 0,1,0 is parallel to the view direction (a view from above: --up 0,0,-1)" render --eye 0,5,0
+fails 1 "cannot render: the view-up 0,-3,0 is parallel to the view direction (a view from above: --up 0,0,-1)" render --eye 0,5,0 --up 0,-3,0
+fails 1 "cannot render: the view-up 0,1,0 is parallel to the view direction (a view from below: --up 0,0,1)" render --eye 0,-5,0
+fails 1 "cannot render: the view-up 2,1.5,3 is parallel to the view direction (another --up, not along the line from the eye to the view point)" render --up 2,1.5,3
+fails 1 "cannot render: the view-up is zero (--up)" render --up 0,0,0
+fails 1 "fxr compare: <built-in cow>: $at" compare --size 16x16 --eye 0,0,0 --diff h.ppm
+renders --eye 0,5,0 --up 0,0,-1
+renders --eye 0,-5,0 --up 0,0,1
 renders --eye 0,5,0 --up 0.02,1,0
 for cull in scene screen none; do
     renders "$kocka" --eye 0,0,0.5 --cull "$cull"

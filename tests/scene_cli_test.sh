@@ -72,6 +72,19 @@ scene_error "body $kocka scale 1024 at 1024,0,0\n" "bad.scene:1: the body reache
 scene_error "body $kocka at -1000,0,0\nbody $kocka at 1000,1000,0\n" "bad.scene: the bodies lie too far apart or are too large: the sphere about them (which sets the depth range) has a radius of 1119.4 units, at most 1024 (smaller scales, or the bodies nearer each other)"
 scene_error "body $kocka scale 1024\n" "bad.scene: the body is too large: the sphere about it (which sets the depth range) has a radius of 1773.7 units, at most 1024 (a smaller scale)"
 
+# turn DEG: a body turned about its own vertical under the lights; a whole turn changes nothing.
+printf 'body %s at -0.5,0,0\nbody %s at 0.5,0,0 scale 0.5\n' "$data/models/fer/teddy.obj" "$kocka" >plain.scene
+printf 'body %s at -0.5,0,0 turn 90\nbody %s at 0.5,0,0 scale 0.5\n' "$data/models/fer/teddy.obj" "$kocka" >turned.scene
+printf 'body %s at -0.5,0,0 turn -720\nbody %s at 0.5,0,0 scale 0.5 turn 360\n' "$data/models/fer/teddy.obj" "$kocka" >whole.scene
+run 0 render --scene plain.scene -o plain.ppm
+run 0 render --scene turned.scene -o turned.ppm
+run 0 render --scene whole.scene -o whole.ppm
+check "turn 90: another frame" not cmp -s plain.ppm turned.ppm
+check "whole turns: the frame of none" cmp -s plain.ppm whole.ppm
+rm -f plain.scene turned.scene whole.scene plain.ppm turned.ppm whole.ppm
+scene_error "body $kocka turn east\n" "bad.scene:1: bad value for turn: 'east' (degrees, -3600 to 3600)"
+scene_error "body $kocka turn 3601\n" "bad.scene:1: bad value for turn: '3601' (degrees, -3600 to 3600)"
+
 # The line rules of OBJ files: byte-order marks, CR-only and CRLF line ends, each the same frame.
 printf 'body %s at -1,0,0\nbody %s at 1,0,0 color ff0000\n' "$kocka" "$kocka" >lf.scene
 run 0 render --scene lf.scene -o lf.ppm

@@ -6,11 +6,10 @@
 //
 // What it renders comes from the semihosting command line (qemu: -semihosting-config
 // enable=on,arg=fxr-oled,arg=BODY,arg=FRAMES[,arg=whole][,arg=exit]): frames 1 to FRAMES of BODY,
-// frame k with the eye turned (k - 1) x kTurnDeg about the vertical (fxr::orbited); from frame 2
-// on, each row sends only the bytes that may have changed (oled/ink_rows.hpp) unless `whole` is
-// given. After
-// each frame it writes over semihosting
-//   frame K done: ssi C command bytes, D data bytes, stack S bytes; view --eye 0,0.6,3 --window HALF --orbit DEG
+// frame k with the body turned (k - 1) x kTurnDeg about the vertical under a fixed light
+// (fxr::turned_body); from frame 2 on, each row sends only the bytes that may have changed
+// (oled/ink_rows.hpp) unless `whole` is given. After each frame it writes over semihosting
+//   frame K done: ssi C command bytes, D data bytes, stack S bytes; view --eye 0,0.6,3 --window HALF --turn DEG
 // and after the last it idles (wfi) with the frame on the display, for a reader to take (qemu's
 // screendump; tests/oled/oled_test.sh), or with `exit` ends the run (count_oled.sh). The host renders the same frame with
 //   fxr render MODEL --size 128x64 --pixels gray4 --background 000000 VIEW...
@@ -81,8 +80,7 @@ Scene scene_of(const BodyView& view, std::uint32_t frame) {
     Scene scene;
     scene.camera.eye = kEye;
     scene.camera.projection = Projection::lab_window(view.window_half);
-    scene.camera = orbited(scene.camera, Q16{static_cast<std::int32_t>(turn_degrees(frame) << 16)});
-    return scene;
+    return turned_body(scene, Q16{static_cast<std::int32_t>(turn_degrees(frame) << 16)});  // the light stays
 }
 
 // The stack's high-water mark: its words below the current frame filled with a mark at start, the
@@ -192,7 +190,7 @@ int main() {
         say(commands, " command bytes, ", data);
         say(" data bytes, stack ", stack, " bytes; view ");
         say(kEyeOption, " --window ");
-        say(view.half, " --orbit ", turn);
+        say(view.half, " --turn ", turn);
         say("\n");
     }
     if (request.exit) return 0;

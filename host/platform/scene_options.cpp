@@ -20,7 +20,9 @@ constexpr OptionSpec kSceneOptionList[] = {
     {"--eye", "X,Y,Z", "eye O (default 2,1.5,3)"},
     {"--target", "X,Y,Z", "view point G (default 0,0,0, the body's centre: the default square is\n"
                           "fitted about it, so a G off the centre can move part of the body out)"},
-    {"--up", "X,Y,Z", "view-up vector (default 0,1,0)"},
+    {"--up", "X,Y,Z", "the camera's view-up vector (default 0,1,0)"},
+    {"--up-axis", "AXIS", "the model's own up: y | z | x | -y | -z | -x, turned to +y as it is\n"
+                          "placed (default y; z for most CAD and scan files, seen from below as y)"},
     {"--window", "HALF",
      "the lab's projection x H/z, y H/z (H = |O-G|) with the square\n"
      "[-HALF,HALF]^2 of the plane through G on the frame's shorter side, instead\n"
@@ -143,6 +145,23 @@ std::optional<Enum> named(const std::array<std::string_view, N>& names, std::str
 
 } // namespace
 
+std::string cannot_render(Status status, const Camera& camera) {
+    if (status != Status::bad_camera) return std::string("cannot render: ") + status_text(status);
+    const Vec3q16& e = camera.eye;
+    const Vec3q16& u = camera.up;
+    const std::int64_t dx = std::int64_t{camera.target.x} - e.x, dy = std::int64_t{camera.target.y} - e.y,
+                       dz = std::int64_t{camera.target.z} - e.z;
+    if (dx == 0 && dy == 0 && dz == 0) return "cannot render: the eye equals the view point (--eye, --target)";
+    if (u.x == 0 && u.y == 0 && u.z == 0) return "cannot render: the view-up is zero (--up)";
+    const std::string up = q16_decimal(u.x) + "," + q16_decimal(u.y) + "," + q16_decimal(u.z);
+    const auto magnitude = [](std::int64_t v) { return v < 0 ? -v : v; };
+    const bool vertical = magnitude(dy) >= magnitude(dx) && magnitude(dy) >= magnitude(dz);
+    // Seen from above, -z at the top of the frame (the default eye's far side); from below, +z.
+    const std::string hint = vertical ? (dy < 0 ? " (a view from above: --up 0,0,-1)" : " (a view from below: --up 0,0,1)")
+                                      : " (another --up, not along the line from the eye to the view point)";
+    return "cannot render: the view-up " + up + " is parallel to the view direction" + hint;
+}
+
 std::optional<std::string> apply_scene_argument(const Argument& argument, SceneOptions& options) {
     if (argument.option == nullptr) {
         if (options.model_path) return "more than one model given: " + std::string(argument.value);
@@ -172,6 +191,10 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
         const auto mode = named<ShadeMode>(kModeNames, value);
         if (!mode) return argument.bad_value() + " (wire, flat, gouraud or phong)";
         scene.mode = *mode;
+    } else if (arg == "--up-axis") {
+        const auto up = named<UpAxis>(kUpAxisNames, value);
+        if (!up) return argument.bad_value() + " (y, z, x, -y, -z or -x)";
+        options.body.up = *up;
     } else if (arg == "--winding") {
         const auto winding = named<Winding>(kWindingNames, value);
         if (!winding) return argument.bad_value() + " (repair or trust)";

@@ -68,6 +68,12 @@ std::string scene_help();
 // path). Returns an error message, or nothing.
 std::optional<std::string> apply_scene_argument(const Argument& argument, SceneOptions& options);
 
+// "cannot render: ..." for a failed render() of a scene with `camera`: status_text's words, and for
+// bad_camera the one of its two causes this camera has (the eye at the view point; the view-up
+// zero or along the view direction, with an --up that serves: a view from straight above or below
+// needs one).
+std::string cannot_render(Status status, const Camera& camera);
+
 // After the last option: the lighting as the options describe it (given lights replace the
 // scene's, colours make it RGB, the surface colour tints ka and kd under RGB).
 void finish_scene_options(SceneOptions& options);

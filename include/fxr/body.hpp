@@ -16,6 +16,7 @@
 #include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
 
 #include <cstddef>
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string_view>
@@ -88,6 +89,13 @@ enum class Weld : std::uint8_t { if_unshared, always, never };
 // crease angle), or the file's own `vn` where every corner names one.
 enum class Normals : std::uint8_t { computed, file };
 
+// The axis a model's file holds as its up (CAD and scan files are often z-up). Preparation turns it
+// to +y, the camera's default up, before placement (6.2), by a rotation that permutes the axes and
+// their signs: exact, and the winding kept. z: (x, y, z) -> (x, z, -y); x: (x, y, z) -> (-y, x, z);
+// minus_y: (x, -y, -z); minus_z: (x, -z, y); minus_x: (y, -x, z). The file's normals turn with it.
+enum class UpAxis : std::uint8_t { y, z, x, minus_y, minus_z, minus_x };
+inline constexpr std::array<std::string_view, 6> kUpAxisNames{"y", "z", "x", "-y", "-z", "-x"};
+
 struct BodyOptions {
     Weld weld = Weld::if_unshared;
     Winding winding = Winding::repair;
@@ -103,6 +111,7 @@ struct BodyOptions {
     bool smoothing_groups = true;
     // Read texture coordinates (`vt`), vertex colours and materials; off: the body of one colour.
     bool surface = true;
+    UpAxis up = UpAxis::y;  // the file's up, turned to +y
 };
 
 // A material library (MTL text) an OBJ text's `mtllib` line names, as the caller found it.

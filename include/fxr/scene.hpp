@@ -214,6 +214,14 @@ struct Scene {
     Texturing texturing{};
 };
 
+// The scene whose frame shows its body turned by `degrees` (any value; counter-clockwise seen from
+// above) about the vertical line (+y) through the camera's target, under lights that stay where
+// they are: a body turning on a turntable in a lit room. Made by turning the eye and every light
+// by -degrees about that line instead (a directional light's direction about +y), which gives the
+// same view and lighting and needs no storage for turned positions and normals. (orbited turns
+// the eye alone: the body seen from around, the lights turning with the body.)
+Scene turned_body(const Scene& scene, Q16 degrees);
+
 // The reference scene for comparisons with other renderers (`fxr render --preset bench`): the eye at
 // (0,0,3) looking at the origin, up +y, a vertical field of view of 2 atan(8/21) = 41.709 degrees
 // (the frustum +-(1/3)(8/7) at near 1), a directional light from (1,1,1), intensity

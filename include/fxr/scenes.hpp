@@ -22,17 +22,32 @@
 
 FXR_BEGIN_NAMESPACE
 
-// Scale s and offset t of a body in the scene: p' = s p + t. s in (0, 1024], t within +-1024 units.
+// A body's place in the scene: turned by `turn` degrees about the vertical (+y) through the work
+// space's origin (the placed body's centre; counter-clockwise seen from above), scaled by s and
+// moved by t: p' = s R p + t. s in (0, 1024], t within +-1024 units, the turn any value.
 struct Placement {
     Q16 scale = 1_q16;
     Vec3q16 offset{};
+    Q16 turn{};
 };
 
-// The placed body moved into the scene: `positions` (the caller's storage, one per vertex) gets
-// s p + t, each product rounded to Q16.16 (half away from zero) before t is added; the triangles,
-// the normals (a uniform scale by s > 0 and a translation leave unit normals as they are), the
-// two-sided flags and the neighbours are the placed body's own. Errors: out_of_range (s or t
-// beyond their range, or a moved position beyond 1024 units), storage_too_small.
+// The caller's storage of an arranged body: a position per vertex; for a turned body (a turn that
+// is not a whole number of turns) also a face normal per triangle and a vertex normal per vertex,
+// which turn with it.
+struct ArrangedStorage {
+    std::span<Vec3q16> positions;
+    std::span<Vec3q14> face_normals = {};
+    std::span<Vec3q14> vertex_normals = {};
+};
+
+// The placed body moved into the scene: positions s R p + t, the turn and the product each rounded
+// to Q16.16 (half away from zero) before t is added; normals R n rounded to Q1.14 where turned (a
+// uniform scale by s > 0 and a translation leave unit normals as they are, so unturned they are
+// the placed body's); the triangles, the two-sided flags and the neighbours are the placed body's
+// own. Errors: out_of_range (s or t beyond their range, or a moved position beyond 1024 units),
+// storage_too_small (a span shorter than the body needs; the normals' only when turned).
+Status arrange_body(const Body& placed, const Placement& placement, const ArrangedStorage& storage, Body& arranged);
+// An unturned body, whose normals need no storage.
 Status arrange_body(const Body& placed, const Placement& placement, std::span<Vec3q16> positions, Body& arranged);
 
 struct SceneBody {

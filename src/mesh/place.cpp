@@ -35,4 +35,29 @@ Status place_in_work_space(std::span<const Vec3q32> raw, std::span<Vec3q16> plac
     return Status::ok;
 }
 
+namespace {
+
+// One vector turned: the rotation that takes `up` to +y (body.hpp lists each).
+template <typename T, int F>
+Vec3<T, F> turned(UpAxis up, const Vec3<T, F>& v) {
+    const auto neg = [](T c) { return static_cast<T>(-c); };
+    switch (up) {
+        case UpAxis::z: return {v.x, v.z, neg(v.y)};
+        case UpAxis::x: return {neg(v.y), v.x, v.z};
+        case UpAxis::minus_y: return {v.x, neg(v.y), neg(v.z)};
+        case UpAxis::minus_z: return {v.x, neg(v.z), v.y};
+        case UpAxis::minus_x: return {v.y, neg(v.x), v.z};
+        case UpAxis::y: break;
+    }
+    return v;
+}
+
+} // namespace
+
+void turn_up_to_y(UpAxis up, std::span<Vec3q32> raw, std::span<Vec3q14> normals) {
+    if (up == UpAxis::y) return;
+    for (Vec3q32& p : raw) p = turned(up, p);
+    for (Vec3q14& n : normals) n = turned(up, n);
+}
+
 FXR_END_NAMESPACE

@@ -3,6 +3,7 @@
 
 #include <span>
 
+#include <fxr/body.hpp>
 #include <fxr/config.hpp>
 #include <fxr/status.hpp>
 #include <fxr/vec.hpp>
@@ -13,5 +14,10 @@ FXR_BEGIN_NAMESPACE
 // that its longest side spans [-1,1] exactly. Input Q32.32 raw coordinates, output Q16.16.
 // Fails with zero_extent when all vertices are at one point, no_vertices when there are none.
 Status place_in_work_space(std::span<const Vec3q32> raw, std::span<Vec3q16> placed);
+
+// The file's up axis turned to +y (body.hpp's UpAxis), in place: the raw positions and the file's
+// normals. Exact (axes permuted, signs changed; |raw| < 2^30 in Q32.32 and |normal| <= 1 in Q1.14
+// negate without overflow).
+void turn_up_to_y(UpAxis up, std::span<Vec3q32> raw, std::span<Vec3q14> normals);
 
 FXR_END_NAMESPACE

@@ -315,6 +315,7 @@ BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::s
                   Body& body) {
     BodyReport report;
     const std::span<Triangle> faces = l.triangles.first(triangles);
+    turn_up_to_y(options.up, l.raw.first(vertices), in.file_normals ? l.file_normals : std::span<Vec3q14>{});
     report.weld.vertices_before = report.weld.vertices_after = static_cast<std::uint32_t>(vertices);
     if (options.weld != Weld::never) {
         report.weld.unshared = shares_no_vertex(faces, vertices, l.weld);

@@ -7,17 +7,42 @@
 
 FXR_BEGIN_NAMESPACE
 
+namespace {
+
+// `p` turned by the angle of `sc` about the vertical line through `centre` (x and z):
+// x' = cx + dx cos a + dz sin a, z' = cz - dx sin a + dz cos a with (dx, dz) the offset from the
+// centre: offsets within +-2048 units (2^27 raw) times Q2.30, each product below 2^57, the sums
+// below 2^58, rounded once to Q16.16; the result within 3072 units of the origin (below 2^28 raw),
+// an int32. (A point beyond the scene's +-1024 units is refused where the scene is checked.)
+Vec3q16 turned_about(const Vec3q16& p, const Vec3q16& centre, const SinCos& sc) {
+    const std::int64_t dx = std::int64_t{p.x} - centre.x;
+    const std::int64_t dz = std::int64_t{p.z} - centre.z;
+    const std::int64_t x = centre.x + shift_round(dx * sc.cos_q30 + dz * sc.sin_q30, kQ30);
+    const std::int64_t z = centre.z + shift_round(dz * sc.cos_q30 - dx * sc.sin_q30, kQ30);
+    return {static_cast<std::int32_t>(x), p.y, static_cast<std::int32_t>(z)};
+}
+
+} // namespace
+
 Camera orbited(const Camera& camera, Q16 degrees) {
-    const SinCos sc = sin_cos_deg(degrees.raw);
-    // x' = cx + dx cos a + dz sin a, z' = cz - dx sin a + dz cos a with (dx, dz) the eye's offset from
-    // the target: offsets within +-2048 units (2^27 raw) times Q2.30, each product below 2^57, the
-    // sums below 2^58, rounded once to Q16.16.
-    const std::int64_t dx = std::int64_t{camera.eye.x} - camera.target.x;
-    const std::int64_t dz = std::int64_t{camera.eye.z} - camera.target.z;
-    const std::int64_t x = shift_round(dx * sc.cos_q30 + dz * sc.sin_q30, kQ30);
-    const std::int64_t z = shift_round(dz * sc.cos_q30 - dx * sc.sin_q30, kQ30);
     Camera turned = camera;
-    turned.eye = {static_cast<std::int32_t>(camera.target.x + x), camera.eye.y, static_cast<std::int32_t>(camera.target.z + z)};
+    turned.eye = turned_about(camera.eye, camera.target, sin_cos_deg(degrees.raw));
+    return turned;
+}
+
+// Turning the body by a about the line is turning everything else, the eye and the lights, by -a
+// about it: the same relative geometry, so the same view and the same lighting (6.7) of the body.
+Scene turned_body(const Scene& scene, Q16 degrees) {
+    const SinCos sc = sin_cos_deg(-degrees.raw);
+    Scene turned = scene;
+    turned.camera.eye = turned_about(scene.camera.eye, scene.camera.target, sc);
+    const std::int32_t lights = scene.lighting.light_count < 0 ? 0 : scene.lighting.light_count > kMaxLights ? kMaxLights
+                                                                                                             : scene.lighting.light_count;
+    for (std::int32_t k = 0; k < lights; ++k) {
+        LightSource& light = turned.lighting.lights[static_cast<std::size_t>(k)];
+        // A point light about the line; a direction about the origin (a direction has no place).
+        light.position = turned_about(light.position, light.kind == LightSource::Kind::point ? scene.camera.target : Vec3q16{}, sc);
+    }
     return turned;
 }
 

@@ -1,7 +1,8 @@
 // libFuzzer target: the scene-file parser (host/scene_file.hpp, parse_scene) on arbitrary text.
 // It must fail with a message "FILE:LINE: ..." (LINE within the text) or "FILE: ..." for a scene
 // without bodies, or give 1 to kMaxSceneBodies bodies, each on a line of its own in order, with a
-// path without blanks or '#', a scale in (0, 1024] and an offset within +-1024 (docs/scenes.md).
+// path without blanks or '#', a scale in (0, 1024], an offset within +-1024 and a turn within
+// +-3600 degrees (docs/scenes.md).
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -52,6 +53,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (body.path.empty() || body.path.find_first_of(" \t\v\f\r\n#") != std::string::npos) std::abort();
         if (body.model != body.path && body.model != "dir/" + body.path) std::abort();
         if (body.placement.scale.raw <= 0 || body.placement.scale.raw > fxr::kMaxSceneQ16) std::abort();
+        if (body.placement.turn.raw < -3600 * 65536 || body.placement.turn.raw > 3600 * 65536) std::abort();
         const fxr::Vec3q16& t = body.placement.offset;
         if (!in_scene(t.x) || !in_scene(t.y) || !in_scene(t.z)) std::abort();
     }

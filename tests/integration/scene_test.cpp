@@ -444,6 +444,58 @@ TEST(SceneRender, PixelWritesCountedAsEachBodyWrites) {
     EXPECT_EQ(stats[0].pixels_won - stats[1].pixels_won, stats[0].pixels_overwritten - stats[1].pixels_overwritten);
 }
 
+// turned_body (the eye and the lights turned the other way) shows what turning the body itself
+// shows (arrange_body's turn, positions and normals rotated): the same frame within the roundings
+// of the two ways, under a point light, a directional light and a specular term, in each filled
+// mode. Turning the eye alone (orbited) is another frame: the light turns with the body.
+TEST(SceneRender, TurnedBodyIsTheBodyTurnedUnderFixedLights) {
+    host::LoadedBody teddy;
+    test::load_body("fer/teddy.obj", teddy);
+    const Body& placed = teddy.body();
+    std::vector<Vec3q16> positions(placed.positions.size());
+    std::vector<Vec3q14> face_normals(placed.face_normals.size()), vertex_normals(placed.vertex_normals.size());
+    constexpr int kSide = 96;
+    const auto frame_of = [&](const Body& body, const Scene& scene) {
+        std::vector<std::uint16_t> pixels(kSide * kSide), depth(kSide * kSide);
+        std::vector<ScreenVertex> screen(body.positions.size());
+        std::vector<std::uint16_t> intensities(intensity_entries(body, scene));
+        Rgb565Target target{pixels, depth, kSide, kSide};
+        target.clear();
+        EXPECT_EQ(render(body, scene, {screen, intensities}, target), Status::ok);
+        return pixels;
+    };
+    const auto far_apart = [](const std::vector<std::uint16_t>& a, const std::vector<std::uint16_t>& b) {
+        int count = 0;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+            const Rgb888 x = expand_rgb565(a[i]), y = expand_rgb565(b[i]);
+            count += std::abs(x.r - y.r) > 16 || std::abs(x.g - y.g) > 16 || std::abs(x.b - y.b) > 16 ? 1 : 0;
+        }
+        return count;
+    };
+    for (const ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::phong}) {
+        Scene scene;
+        scene.mode = mode;
+        scene.bounds = placed.bounds;  // one depth range for both ways
+        scene.lighting.lights[1] = directional_light({1_q16, 0_q16, -1_q16}, 120);
+        scene.lighting.light_count = 2;
+        scene.lighting.specular_k = 0.3_q15;
+        scene.lighting.shininess = 8;
+        for (const Q16 degrees : {Q16{30 << 16}, Q16{135 << 16}, Q16{-100 << 16}}) {
+            Body turned{};
+            ASSERT_EQ(arrange_body(placed, {1_q16, {}, degrees}, {positions, face_normals, vertex_normals}, turned), Status::ok);
+            const std::vector<std::uint16_t> body_turned = frame_of(turned, scene);
+            const std::vector<std::uint16_t> scene_turned = frame_of(placed, turned_body(scene, degrees));
+            Scene eye_only = scene;
+            eye_only.camera = orbited(scene.camera, Q16{-degrees.raw});
+            const std::vector<std::uint16_t> eye_turned = frame_of(placed, eye_only);
+            // Edges move by a pixel where the two roundings differ: at most 3 % of the frame.
+            const int mode_number = static_cast<int>(mode);
+            EXPECT_LT(far_apart(body_turned, scene_turned), kSide * kSide * 3 / 100) << mode_number << " " << degrees.raw;
+            EXPECT_GT(far_apart(body_turned, eye_turned), 4 * far_apart(body_turned, scene_turned) + 100) << mode_number << " " << degrees.raw;
+        }
+    }
+}
+
 TEST(SceneRender, Errors) {
     LoadedScene scene;
     load_scene("four.scene", scene);

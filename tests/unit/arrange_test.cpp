@@ -108,6 +108,50 @@ TEST(Arrange, NormalsUnchangedByUniformScaleAndOffset) {
 namespace fxr {
 namespace {
 
+// Placement::turn: x' = x cos a + z sin a, z' = z cos a - x sin a before the scale, the normals
+// turned with the positions (within a unit of Q1.14 of the exact rotation, still unit within 2);
+// a whole turn is the identity, and a turn without normal storage is refused.
+TEST(Arrange, TurnRotatesPositionsAndNormalsAboutTheVertical) {
+    host::LoadedBody teddy;
+    test::load_body("fer/teddy.obj", teddy);
+    const Body& placed = teddy.body();
+    std::vector<Vec3q16> positions(placed.positions.size());
+    std::vector<Vec3q14> face_normals(placed.face_normals.size()), vertex_normals(placed.vertex_normals.size());
+    const ArrangedStorage storage{positions, face_normals, vertex_normals};
+    Body arranged{};
+    for (const double degrees : {30.0, 90.0, -135.5, 720.25}) {
+        const Placement turn{q16(0.5), {q16(1), 0, 0}, Q16{q16(degrees)}};
+        ASSERT_EQ(arrange_body(placed, turn, storage, arranged), Status::ok) << degrees;
+        EXPECT_EQ(arranged.face_normals.data(), face_normals.data());
+        const double a = degrees * M_PI / 180, c = std::cos(a), sn = std::sin(a);
+        for (std::size_t v = 0; v < placed.positions.size(); ++v) {
+            const Vec3q16 p = placed.positions[v], q = arranged.positions[v];
+            // Two roundings (the turn, then the scale) of half a unit each, and 2^-28 from the CORDIC.
+            EXPECT_NEAR(q.x, 0.5 * (p.x * c + p.z * sn) + q16(1), 1.5) << degrees << " vertex " << v;
+            EXPECT_NEAR(q.y, 0.5 * p.y, 1.0) << degrees << " vertex " << v;
+            EXPECT_NEAR(q.z, 0.5 * (p.z * c - p.x * sn), 1.5) << degrees << " vertex " << v;
+            const Vec3q14 n = placed.vertex_normals[v], m = arranged.vertex_normals[v];
+            EXPECT_NEAR(m.x, n.x * c + n.z * sn, 1.0) << degrees << " vertex " << v;
+            EXPECT_EQ(m.y, n.y);
+            EXPECT_NEAR(m.z, n.z * c - n.x * sn, 1.0) << degrees << " vertex " << v;
+        }
+        for (std::size_t f = 0; f < placed.face_normals.size(); ++f) {
+            const Vec3q14 n = placed.face_normals[f], m = arranged.face_normals[f];
+            if (n.x == 0 && n.y == 0 && n.z == 0) continue;
+            const double length = std::sqrt(double(m.x) * m.x + double(m.y) * m.y + double(m.z) * m.z);
+            EXPECT_NEAR(length, std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z), 2.0) << degrees << " face " << f;
+        }
+    }
+    // A whole number of turns: the placed body's own normals, the positions only scaled and moved.
+    ASSERT_EQ(arrange_body(placed, {q16(0.5), {}, Q16{q16(-720)}}, storage, arranged), Status::ok);
+    EXPECT_EQ(arranged.face_normals.data(), placed.face_normals.data());
+    std::vector<Vec3q16> unturned(placed.positions.size());
+    ASSERT_EQ(arrange_positions(placed.positions, {q16(0.5), {}}, unturned), Status::ok);
+    EXPECT_TRUE(std::equal(unturned.begin(), unturned.end(), positions.begin()));
+    // A turn needs the normals' storage.
+    EXPECT_EQ(arrange_body(placed, {q16(0.5), {}, Q16{q16(10)}}, positions, arranged), Status::storage_too_small);
+}
+
 // An open body keeps its two-sided faces in the scene (render_scene drew them one-sided before).
 TEST(Arrange, KeepsTheTwoSidedFlagsAndTheSharedEdges) {
     host::LoadedBody teapot;

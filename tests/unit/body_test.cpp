@@ -15,6 +15,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -95,6 +96,52 @@ TEST(PrepareBody, ObjTextGivesTheSameBodyAsTheMesh) {
     Body body{};
     ASSERT_EQ(prepare_body(kTetrahedronObj, arena.span, body).status, Status::ok);
     expect_tetrahedron(body);
+}
+
+// --up-axis: a body whose file has AXIS up is exactly the body of the file with its coordinates
+// turned by hand (body.hpp's rotations), file normals included; every position, normal, triangle.
+TEST(PrepareBody, UpAxisTurnsTheFileToYUpExactly) {
+    // An irregular body (a tetrahedron with distinct extents), with a vn per corner.
+    const auto obj = [](const char* a, const char* b, const char* c, const char* d, const char* n) {
+        return std::string("v ") + a + "\nv " + b + "\nv " + c + "\nv " + d + "\nvn " + n +
+               "\nf 1//1 3//1 2//1\nf 1//1 2//1 4//1\nf 1//1 4//1 3//1\nf 2//1 3//1 4//1\n";
+    };
+    const std::string z_up = obj("0.1 0.2 0.3", "1.7 0.2 0.3", "0.1 0.9 0.3", "0.1 0.2 2.5", "0.3 0.5 0.8");
+    struct Case {
+        UpAxis up;
+        std::string by_hand;  // the same coordinates turned: what the rotation must give
+    };
+    const Case cases[] = {
+        {UpAxis::z, obj("0.1 0.3 -0.2", "1.7 0.3 -0.2", "0.1 0.3 -0.9", "0.1 2.5 -0.2", "0.3 0.8 -0.5")},
+        {UpAxis::x, obj("-0.2 0.1 0.3", "-0.2 1.7 0.3", "-0.9 0.1 0.3", "-0.2 0.1 2.5", "-0.5 0.3 0.8")},
+        {UpAxis::minus_y, obj("0.1 -0.2 -0.3", "1.7 -0.2 -0.3", "0.1 -0.9 -0.3", "0.1 -0.2 -2.5", "0.3 -0.5 -0.8")},
+        {UpAxis::minus_z, obj("0.1 -0.3 0.2", "1.7 -0.3 0.2", "0.1 -0.3 0.9", "0.1 -2.5 0.2", "0.3 -0.8 0.5")},
+        {UpAxis::minus_x, obj("0.2 -0.1 0.3", "0.2 -1.7 0.3", "0.9 -0.1 0.3", "0.2 -0.1 2.5", "0.5 -0.3 0.8")},
+        {UpAxis::y, z_up},
+    };
+    for (const Case& c : cases) {
+        for (const Normals normals : {Normals::computed, Normals::file}) {
+            BodyOptions turned_options;
+            turned_options.up = c.up;
+            turned_options.normals = normals;
+            BodyOptions plain_options;
+            plain_options.normals = normals;
+            Arena a(body_needs(z_up, turned_options).arena_bytes), b(body_needs(c.by_hand, plain_options).arena_bytes);
+            Body turned{}, by_hand{};
+            ASSERT_EQ(prepare_body(z_up, a.span, turned, turned_options).status, Status::ok);
+            ASSERT_EQ(prepare_body(c.by_hand, b.span, by_hand, plain_options).status, Status::ok);
+            const int up = static_cast<int>(c.up);
+            ASSERT_EQ(turned.positions.size(), by_hand.positions.size()) << up;
+            for (std::size_t v = 0; v < turned.positions.size(); ++v) {
+                EXPECT_EQ(t(turned.positions[v]), t(by_hand.positions[v])) << up << " vertex " << v;
+                EXPECT_EQ(t(turned.vertex_normals[v]), t(by_hand.vertex_normals[v])) << up << " vertex " << v;
+            }
+            for (std::size_t f = 0; f < turned.triangles.size(); ++f) {
+                EXPECT_EQ(t(turned.face_normals[f]), t(by_hand.face_normals[f])) << up << " face " << f;
+                EXPECT_EQ(turned.triangles[f].b, by_hand.triangles[f].b) << up << " face " << f;  // the winding kept
+            }
+        }
+    }
 }
 
 TEST(PrepareBody, InwardWindingRepairedOrTrusted) {
