@@ -1,12 +1,17 @@
 find_package(PNG REQUIRED)
 find_package(glm REQUIRED)  # the float reference only; never linked into the core or the firmware
-find_package(nlohmann_json 3 REQUIRED)
-find_package(GIF 5 REQUIRED)  # giflib: fxr render --turntable's animated GIF  # header-only: the JSON of fxr compare and fxr info --json
+find_package(nlohmann_json 3 REQUIRED)  # header-only: the JSON of fxr compare and fxr info --json
+# giflib: fxr render --turntable's animated GIF. Optional, as SDL2 is: a build without it (a board's
+# cross build where libgif-dev:ARCH is not installed) leaves --turntable out and says so.
+find_package(GIF 5)
+if(NOT GIF_FOUND)
+    message(STATUS "giflib not found: fxr render --turntable is left out (Debian's libgif-dev; "
+                   "scripts/install-deps.sh installs it)")
+endif()
 
 # Everything of the CLI but main(), so that tests can drive the commands in-process.
 add_library(fxr_host STATIC
     png.cpp
-    gif.cpp
     render_command.cpp
     compare_command.cpp
     info_command.cpp
@@ -23,8 +28,13 @@ add_library(fxr_host STATIC
     reference/scenes.cpp
 )
 target_include_directories(fxr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fxr_host PUBLIC fxr_platform fxr::measure glm::glm PNG::PNG GIF::GIF
+target_link_libraries(fxr_host PUBLIC fxr_platform fxr::measure glm::glm PNG::PNG
                                PRIVATE nlohmann_json::nlohmann_json fxr_warnings fxr::internals)
+if(GIF_FOUND)
+    target_sources(fxr_host PRIVATE gif.cpp)
+    target_link_libraries(fxr_host PUBLIC GIF::GIF)
+    target_compile_definitions(fxr_host PUBLIC FXR_HAVE_GIF=1)
+endif()
 
 add_executable(fxr main.cpp)
 target_link_libraries(fxr PRIVATE fxr_host fxr_warnings)

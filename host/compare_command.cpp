@@ -4,14 +4,17 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
 #include <limits>
 #include <ostream>
+#include <unistd.h>
 
 #include <fxr/detail/arithmetic.hpp>
 #include <fxr/detail/view.hpp>
 #include <fxr/fxr.hpp>
 
 #include "file_io.hpp"
+#include "long_work.hpp"
 #include "json.hpp"
 #include "measure/measure_targets.hpp"
 #include "options.hpp"
@@ -610,15 +613,21 @@ std::optional<std::string> parse_compare_options(std::span<const std::string_vie
 
 std::optional<std::string> run_comparison(const LoadedBody& body, const ReferenceBody& reference,
                                           const CompareOptions& options, CompareSummary& summary,
-                                          std::vector<std::uint8_t>* diff) {
+                                          std::vector<std::uint8_t>* diff, std::ostream* progress) {
     const std::vector<Vec3q16> eyes = options.grid > 0 ? grid_eyes(options.render.scene.camera, options.grid)
                                                        : std::vector<Vec3q16>{options.render.scene.camera.eye};
+    std::optional<LongWork> work;
+    if (progress != nullptr) work.emplace(*progress, "fxr compare", "eye", eyes.size());
     summary = CompareSummary{};
     summary.positions = static_cast<int>(eyes.size());
     constexpr double kInf = std::numeric_limits<double>::infinity();
     double psnr_levels = kInf, psnr_rgb565 = kInf;
     CompareSummary::Eyes& at = summary.worst_eye;
     for (std::size_t k = 0; k < eyes.size(); ++k) {
+        if (work && !work->step(k)) {
+            work->clear_line();
+            return work->stopped_message();  // "stopped by signal ..."
+        }
         RenderOptions position = options.render;
         position.scene.camera.eye = eyes[k];
         CompareResult r;
@@ -728,7 +737,7 @@ Json eye_array(const Vec3q16& v) { return Json::array({q16_number(v.x), q16_numb
 
 } // namespace
 
-std::string summary_json(const std::string& model, const CompareOptions& options, const CompareSummary& s) {
+std::string summary_json(const std::string& model, const CompareOptions& options, const CompareSummary& s, int indent) {
     const RenderOptions& r = options.render;
     const Lighting& lighting = r.scene.lighting;
     const bool wire = r.scene.mode == ShadeMode::wire;
@@ -822,8 +831,14 @@ std::string summary_json(const std::string& model, const CompareOptions& options
             }
         }
     }
-    return dump_json(j);
+    return dump_json(j, indent);
 }
+
+const char* const kCompareFiguresNote =
+    "max_abs_err counts every pixel both cover, edges included: a pixel whose centre one renderer\n"
+    "puts in another face than the other shows two faces' levels, far apart (face_mismatch counts\n"
+    "them). The shading alone is max_abs_err_shading and within_1_shading; fxr compare --help says\n"
+    "what each figure is.\n";
 
 int run_compare(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     CompareOptions options;
@@ -856,7 +871,11 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
     }
     CompareSummary summary;
     std::vector<std::uint8_t> heat;
-    if (const auto problem = run_comparison(body, reference, options, summary, options.diff ? &heat : nullptr)) {
+    if (const auto problem = run_comparison(body, reference, options, summary, options.diff ? &heat : nullptr, &err)) {
+        if (problem->starts_with(kStoppedBySignal)) {
+            err << "fxr compare: " << *problem << "\n";
+            return 130;
+        }
         err << "fxr compare: " << source << ": " << *problem << "\n";
         return 1;
     }
@@ -868,7 +887,10 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         const OutputFile picture{*options.diff, {encoded.begin(), encoded.end()}};
         return write_files_reporting({&picture, 1}, summary_json(source, options, summary) + "\n", out, err, "fxr compare", "picture") ? 0 : 1;
     }
-    out << summary_json(source, options, summary) << "\n";
+    // A terminal gets the JSON indented and a word on its first figures; a pipe one line.
+    const bool terminal = &out == &std::cout && ::isatty(STDOUT_FILENO) == 1;
+    out << summary_json(source, options, summary, terminal ? 2 : -1) << "\n";
+    if (terminal) err << kCompareFiguresNote;
     if (!out.flush()) {
         err << "fxr compare: cannot write to standard output\n";
         return 1;

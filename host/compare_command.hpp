@@ -306,14 +306,21 @@ struct CompareSummary {
 };
 
 // Runs compare_scene over the positions; `diff` gets the heat map of the position with the most
-// bad pixels (coverage mismatches plus pixels more than one level apart).
+// bad pixels (coverage mismatches plus pixels more than one level apart). With `progress`, the
+// positions done are shown there on a terminal (long_work.hpp), and SIGINT / SIGTERM stop the run
+// with a message that starts with kStoppedBySignal.
+inline constexpr std::string_view kStoppedBySignal = "stopped";
 std::optional<std::string> run_comparison(const LoadedBody& body, const ReferenceBody& reference,
                                           const CompareOptions& options, CompareSummary& summary,
-                                          std::vector<std::uint8_t>* diff = nullptr);
+                                          std::vector<std::uint8_t>* diff = nullptr, std::ostream* progress = nullptr);
 
-// The JSON object, one line without the newline. Eyes are arrays [x, y, z]; wire mode leaves out
-// face_mismatch (its lines are not faces' pixels); figures that are not finite print null.
-std::string summary_json(const std::string& model, const CompareOptions& options, const CompareSummary& summary);
+// The JSON object, one line without the newline (or indented by `indent` spaces a level: for a
+// terminal). Eyes are arrays [x, y, z]; wire mode leaves out face_mismatch (its lines are not
+// faces' pixels); figures that are not finite print null.
+std::string summary_json(const std::string& model, const CompareOptions& options, const CompareSummary& summary, int indent = -1);
+
+// What the figures a reader meets first mean, for a terminal, below the indented JSON.
+extern const char* const kCompareFiguresNote;
 
 // The whole command: exit status 0 on success, 1 on a runtime failure, 2 on bad usage.
 int run_compare(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);

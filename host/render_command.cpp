@@ -10,7 +10,10 @@
 #include <vector>
 
 #include "file_io.hpp"
+#include "long_work.hpp"
+#ifdef FXR_HAVE_GIF
 #include "gif.hpp"
+#endif
 #include "options.hpp"
 #include "png.hpp"
 #include "scene_file.hpp"
@@ -183,6 +186,9 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
     if (options.scene_stats && !options.scene_file) return "--stats needs --scene";
     if (options.turntable > 0 && !output_given) options.output = "fxr.gif";
     const bool gif = image_format(options.output) == ImageFormat::gif;
+#ifndef FXR_HAVE_GIF
+    if (options.turntable > 0) return "--turntable needs giflib, and this fxr was built without it (Debian's libgif-dev)";
+#endif
     if (gif && options.turntable == 0) return "a .gif output is an animation: it needs --turntable N";
     if (!gif && options.turntable > 0) return "--turntable writes an animated GIF: the output must end in .gif";
     if (options.turntable > 0 && options.png_beside) return "--png is for a still image, not --turntable";
@@ -298,7 +304,9 @@ namespace {
 
 // --turntable's frame k of n: k * 360 / n degrees in Q16.16, rounded (k < n <= 3600, so
 // k * 360 * 2^16 < 2^37).
+#ifdef FXR_HAVE_GIF
 Q16 turntable_degrees(int k, int n) { return Q16{static_cast<std::int32_t>((std::int64_t{k} * 360 * kOneQ16 + n / 2) / n)}; }
+#endif
 
 // --turntable N: the frames of the turn into one GIF, written whole or not at all: the body turned
 // under the lights (turned_body), or the eye going round (orbited, --turntable-turns eye); each
@@ -307,6 +315,11 @@ Q16 turntable_degrees(int k, int n) { return Q16{static_cast<std::int32_t>((std:
 template <typename RenderOne>
 int run_turntable(const RenderOptions& options, RenderOne render_one, const std::string& name, std::ostream& out,
                   std::ostream& err) {
+#ifndef FXR_HAVE_GIF
+    (void)options, (void)render_one, (void)name, (void)out;
+    err << "fxr render: --turntable needs giflib (Debian's libgif-dev)\n";  // parse_render_options refuses it first
+    return 2;
+#else
     std::unique_ptr<GifAnimation> gif;
     if (auto problem = GifAnimation::start(options.width, options.height, kTurntableDelayCs, gif)) {
         err << "fxr render: " << *problem << "\n";
@@ -315,7 +328,13 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
     std::string eyes;
     int quantised = 0;
     RenderStats first{};
+    LongWork work(err, "fxr render", "frame", static_cast<std::size_t>(options.turntable));
     for (int k = 0; k < options.turntable; ++k) {
+        if (!work.step(static_cast<std::size_t>(k))) {
+            work.clear_line();
+            err << "fxr render: " << work.stopped_message() << "\n";
+            return 130;
+        }
         RenderOptions turned = options;
         const Q16 degrees = turntable_degrees(k, options.turntable);
         if (options.turntable_turns_eye) {
@@ -328,6 +347,7 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
         bool exact = true;
         if (!problem) problem = gif->add_frame(frame.pixels, exact);
         if (problem) {
+            work.clear_line();
             err << "fxr render: " << name << ": frame " << k << ": " << *problem << "\n";
             return 1;
         }
@@ -339,6 +359,12 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
                                              : "--turn " + q16_decimal(degrees.raw)) +
                 (exact ? "\n" : " (reduced to 256 colours)\n");
     }
+    if (!work.step(static_cast<std::size_t>(options.turntable))) {
+        work.clear_line();
+        err << "fxr render: " << work.stopped_message() << "\n";
+        return 130;
+    }
+    work.clear_line();
     std::vector<unsigned char> bytes;
     if (auto problem = gif->finish(bytes)) {
         err << "fxr render: " << *problem << "\n";
@@ -356,6 +382,7 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
     report << eyes;
     const OutputFile gif_file{options.output, std::move(bytes)};
     return write_files_reporting({&gif_file, 1}, report.str(), out, err, "fxr render", "image") ? 0 : 1;
+#endif
 }
 
 } // namespace

@@ -43,7 +43,7 @@ linux_arm=(
     qemu-user                              # tests: the ARM builds run under qemu-aarch64 / qemu-arm
 )
 for arch in "${linux_arm_architectures[@]}"; do
-    linux_arm+=(libgtest-dev:"$arch" libbenchmark-dev:"$arch" libpng-dev:"$arch" libgpiod-dev:"$arch")
+    linux_arm+=(libgtest-dev:"$arch" libbenchmark-dev:"$arch" libpng-dev:"$arch" libgpiod-dev:"$arch" libgif-dev:"$arch")
 done
 
 if [ "${1:-}" = "--list" ]; then

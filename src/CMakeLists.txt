@@ -32,6 +32,17 @@ foreach(_fxr_switch WITH_WIRE WITH_FLAT WITH_GOURAUD WITH_PHONG WITH_PERSPECTIVE
     endif()
 endforeach()
 list(APPEND _fxr_config_definitions FXR_MAX_LIGHTS=${FXR_MAX_LIGHTS})
+# config.hpp's FXR_CONFIG_ID of these switches: a program compiled with others stops there in words.
+set(_fxr_config_id 0)
+set(_fxr_weight 1)
+foreach(_fxr_switch WITH_WIRE WITH_FLAT WITH_GOURAUD WITH_PHONG WITH_PERSPECTIVE WITH_RGB WITH_SPECULAR WITH_DISTANCE WITH_TEXTURES)
+    if(FXR_${_fxr_switch})
+        math(EXPR _fxr_config_id "${_fxr_config_id} + ${_fxr_weight}")
+    endif()
+    math(EXPR _fxr_weight "${_fxr_weight} * 2")
+endforeach()
+math(EXPR _fxr_config_id "${_fxr_config_id} + 512 * ${FXR_MAX_LIGHTS}")
+list(APPEND _fxr_config_definitions FXR_LIBRARY_CONFIG=${_fxr_config_id})
 set(FXR_CONFIG_DEFINITIONS ${_fxr_config_definitions} PARENT_SCOPE)
 
 # The project's warnings, as flags (not a target: a project that adds this directory must not see one).

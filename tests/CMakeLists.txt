@@ -122,6 +122,10 @@ add_subdirectory(bench)
 # The CLI as a user runs it: exit codes, messages, files written or not.
 # Every public header below C++20 stops at config.hpp's guard, and compiles alone as C++20.
 add_test(NAME cxx20_guard COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cxx20_guard_test.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/include)
+# The library's FXR_LIBRARY_CONFIG, as fxr::core passes it to a program (src/CMakeLists.txt).
+set(_fxr_library_config "$<FILTER:$<TARGET_PROPERTY:fxr_core,INTERFACE_COMPILE_DEFINITIONS>,INCLUDE,^FXR_LIBRARY_CONFIG=>")
+add_test(NAME config_mismatch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/config_mismatch_test.sh ${CMAKE_CXX_COMPILER}
+                                      ${PROJECT_SOURCE_DIR}/include "$<REMOVE_DUPLICATES:${_fxr_library_config}>")
 add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(cli PROPERTIES COST 900)
 add_test(NAME errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/errors_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
@@ -177,6 +181,12 @@ set_tests_properties(deps_named PROPERTIES FIXTURES_REQUIRED "cross_arm64;cross_
 # The examples (examples/): run as a user runs them, and the custom target through the templates.
 add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples_test.sh $<TARGET_FILE:fxr>
                                $<TARGET_FILE_DIR:example_smallest> ${PROJECT_SOURCE_DIR})
+# examples/bare_metal under qemu, as its README runs it: the M0+ build of the integer rule made the ELF.
+add_test(NAME example_bare_metal_qemu
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/bare_metal_qemu_test.sh
+                 ${CMAKE_BINARY_DIR}/core-m0plus/build/examples/bare_metal/fxr_bare_metal_qemu.elf $<TARGET_FILE:fxr>
+                 ${PROJECT_SOURCE_DIR}/tests/data)
+set_tests_properties(example_bare_metal_qemu PROPERTIES FIXTURES_REQUIRED core_m0plus TIMEOUT 180)
 add_executable(fxr_example_tests examples/gray4_target_test.cpp)
 target_link_libraries(fxr_example_tests PRIVATE fxr::core fxr_warnings GTest::gtest_main)
 target_include_directories(fxr_example_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/custom_target

@@ -111,7 +111,7 @@ main() {
         die "configuring for Cortex-M0+ with the toolchain file alone failed"
     "$cmake" --build "$work" || die "building the core, the panel drivers and the bare-metal examples for Cortex-M0+ failed"
     local elf
-    for elf in bare_metal/fxr_bare_metal bare_metal_panel/fxr_bare_metal_panel; do
+    for elf in bare_metal/fxr_bare_metal bare_metal/fxr_bare_metal_qemu bare_metal_panel/fxr_bare_metal_panel; do
         [ -f "$work/examples/$elf.elf" ] || die "no examples/$elf.elf was linked"
     done
     check_objects "$work/src/libfxr.a" "$work/firmware/panel/libfxr_panel.a"

@@ -331,6 +331,18 @@ run 0 render "$data/models/fer/kocka.obj" --size 32x16 --pixels gray4 --backgrou
 check "gray4: the background's luma as its nibble (128 -> 8, grey 136)" test "$(tail -c 3 bright.ppm | od -An -tu1 | tr -s ' ')" = " 136 136 136"
 rm -f grey.ppm banded.ppm dithered.ppm turned.ppm around.ppm bright.ppm
 
+# '-' reads the model from standard input: the file's frame, named <stdin>.
+run 0 render "$data/models/real/teapot.obj" -o file.ppm
+"$fxr" render - -o piped.ppm <"$data/models/real/teapot.obj" >out 2>err
+check "render -: exit 0" test $? -eq 0
+check "render -: the file's frame" cmp -s file.ppm piped.ppm
+check "render -: named <stdin>" grep -qF "wrote piped.ppm: <stdin>, " out
+"$fxr" info - <"$data/models/fer/kocka.obj" >out 2>err
+check "info -: the model read from standard input" grep -qxF "model: <stdin>" out
+printf 'v 0 0 0\nf 1 2 3\n' | "$fxr" render - -o bad.ppm >out 2>err
+check "render - of a bad model: its line" grep -qF "<stdin>:2: " err
+rm -f file.ppm piped.ppm bad.ppm
+
 # --up-axis: the teapot written z-up ((x, y, z) -> (x, -z, y), the decimals kept: a sign added or
 # taken off) renders with --up-axis z as the y-up file does, bit for bit; without it, another frame.
 negate() { case $1 in -*) printf '%s' "${1#-}" ;; *) printf '%s' "-$1" ;; esac; }

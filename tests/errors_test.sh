@@ -525,6 +525,44 @@ check "turntable into a closed pipe exits 1 (got $status)" test "$status" -eq 1
 check "turntable into a closed pipe: said" grep -qF "fxr render: cannot write to standard output (no image written)" err
 check "turntable into a closed pipe: no GIF, no temporary" no_files_but
 clean
+# Long work: progress on a terminal's stderr (script(1) gives the run a terminal), none into a file;
+# Ctrl-C (SIGINT) or SIGTERM stops it at the next step, exit 130, nothing written.
+script -qec "$fxr render $in/tri.obj --turntable 20 --size 32x32 -o t.gif" /dev/null >tty.out 2>&1
+check "turntable on a terminal: its progress (got: $(tr '\r' '\n' <tty.out | tail -n 3 | head -c 300))" grep -qF "fxr render: frame 20 of 20, " tty.out
+rm -f tty.out t.gif
+run 0 render "$in/tri.obj" --turntable 20 --size 32x32 -o t.gif
+check "turntable into a file: no progress" not grep -q " of 20" err
+clean
+for signal in INT TERM; do
+    "$fxr" render "$in/tri.obj" --turntable 3600 --size 256x256 -o t.gif >out 2>err &
+    pid=$!
+    sleep 1
+    kill -"$signal" "$pid"
+    wait "$pid"
+    status=$?
+    check "turntable stopped by SIG$signal: exit 130 (got $status)" test "$status" -eq 130
+    check "turntable stopped by SIG$signal: said" grep -qE "^fxr render: stopped by signal after [0-9]+ of 3600 frames; nothing written$" err
+    check "turntable stopped by SIG$signal: no GIF, no temporary" no_files_but
+    clean
+done
+# fxr compare on a terminal: the JSON indented and a word on max_abs_err; into a pipe one line.
+script -qec "$fxr compare $in/tri.obj --size 16x16" /dev/null >tty.out 2>&1
+check "compare on a terminal: the JSON indented" grep -q '^  "model": ' tty.out
+check "compare on a terminal: max_abs_err explained" grep -qF "max_abs_err counts every pixel both cover, edges included" tty.out
+run 0 compare "$in/tri.obj" --size 16x16
+check "compare into a file: one line" test "$(wc -l <out)" -eq 1
+check "compare into a file: no note" not grep -q "max_abs_err counts" err
+clean
+"$fxr" compare "$in/tri.obj" --grid 1024 --size 256x256 >out 2>err &
+pid=$!
+sleep 1
+kill -INT "$pid"
+wait "$pid"
+status=$?
+check "compare --grid stopped by SIGINT: exit 130 (got $status)" test "$status" -eq 130
+check "compare --grid stopped: said, no JSON" grep -qE "^fxr compare: stopped by signal after [0-9]+ of [0-9]+ eyes; nothing written$" err
+check "compare --grid stopped: no JSON" test ! -s out
+clean
 
 # ---- the scene ----
 

@@ -18,6 +18,7 @@ add_library(fxr_platform STATIC
     loaded_body.cpp
     load_messages.cpp
     text_lines.cpp
+    long_work.cpp
     texture_image.cpp
     ppm.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp

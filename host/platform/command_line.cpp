@@ -60,7 +60,7 @@ std::optional<std::string> read_arguments(std::span<const std::string_view> args
                                           std::vector<Argument>& arguments, std::span<const RefusedOption> refused) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string_view arg = args[i];
-        if (arg.empty() || arg[0] != '-') {
+        if (arg.empty() || arg[0] != '-' || arg == "-") {  // "-": standard input, a file name
             arguments.push_back({nullptr, {}, arg});
             continue;
         }

@@ -1,6 +1,8 @@
 #include "loaded_body.hpp"
 
 #include <algorithm>
+#include <iostream>
+#include <iterator>
 #include <cstdint>
 #include <new>
 #include <ostream>
@@ -278,7 +280,17 @@ bool load_model(const std::optional<std::string>& path, const BodyOptions& optio
     std::string storage;
     std::string_view text = default_body_text();
     source = kDefaultBodyName;
-    if (path) {
+    if (path && *path == "-") {
+        // Standard input (a pipe: `gen_mesh | fxr render -`); material libraries beside the
+        // current directory.
+        storage.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
+        if (std::cin.bad()) {
+            error = std::string(kStdinName) + ": cannot read standard input";
+            return false;
+        }
+        text = storage;
+        source = kStdinName;
+    } else if (path) {
         if (!read_file(*path, storage, error)) return false;
         text = storage;
         source = *path;

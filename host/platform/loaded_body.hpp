@@ -110,7 +110,11 @@ private:
 std::string_view default_body_text();
 inline constexpr const char* kDefaultBodyName = "<built-in cow>";
 
-// Reads and prepares the model at `path` (none: the built-in body); `source` names it for messages.
+inline constexpr const char* kStdinName = "<stdin>";
+
+// Reads and prepares the model at `path` (none: the built-in body; "-": standard input, named
+// <stdin>, its material libraries looked for in the current directory); `source` names it for
+// messages.
 // On failure returns false and sets `error` ("SOURCE:LINE: message" where a line applies).
 bool load_model(const std::optional<std::string>& path, const BodyOptions& options, LoadedBody& body,
                 std::string& source, std::string& error, const TextureOptions& textures = {});

@@ -34,6 +34,12 @@ FrameWindow::~FrameWindow() = default;  // the texture, the renderer, the window
 std::optional<std::string> FrameWindow::open(const std::string& title, int width, int height, int zoom,
                                              std::unique_ptr<FrameWindow>& window) {
     std::unique_ptr<FrameWindow> w(new FrameWindow(width, height));
+    // No display named: said before SDL starts, which would print lines of its own first (its
+    // XDG_RUNTIME_DIR warning) and then fall back to a window in memory.
+    const auto set = [](const char* name) { return SDL_getenv(name) != nullptr && *SDL_getenv(name) != '\0'; };
+    if (!set("DISPLAY") && !set("WAYLAND_DISPLAY") && !set("SDL_VIDEODRIVER")) {
+        return "cannot open a window: no display (DISPLAY or WAYLAND_DISPLAY is not set to a running server)";
+    }
     if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
         return sdl_problem("cannot open a window (is DISPLAY set to a running X server?)");
     }

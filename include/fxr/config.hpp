@@ -89,6 +89,19 @@
 #error "each FXR_WITH_* and FXR_TARGET_* switch must be 0 or 1"
 #endif
 
+// The switches that shape the library's types and symbols as one number, and the library's own
+// where the build says it: fxr::core (CMake) and fxr.pc pass FXR_LIBRARY_CONFIG, this number for
+// the switches the library was built with. A file compiled with other values (-DFXR_WITH_PHONG=0 in
+// a program, not in the library) stops here in words, instead of failing to link on fxr::cfg_...
+// names (docs/api.md, "Configuration").
+#define FXR_CONFIG_ID                                                                                          \
+    (FXR_WITH_WIRE + 2 * FXR_WITH_FLAT + 4 * FXR_WITH_GOURAUD + 8 * FXR_WITH_PHONG + 16 * FXR_WITH_PERSPECTIVE + \
+     32 * FXR_WITH_RGB + 64 * FXR_WITH_SPECULAR + 128 * FXR_WITH_DISTANCE + 256 * FXR_WITH_TEXTURES +          \
+     512 * FXR_MAX_LIGHTS)
+#if defined(FXR_LIBRARY_CONFIG) && FXR_LIBRARY_CONFIG != FXR_CONFIG_ID
+#error "fxr: this file is compiled with other FXR_WITH_* or FXR_MAX_LIGHTS values than the fxr library it links was built with: set them when the library is built (cmake -DFXR_WITH_PHONG=OFF ...) and let the program take them from fxr::core or fxr.pc (docs/api.md, Configuration)"
+#endif
+
 // The configuration in the library's symbol names: fxr::cfg_WFGP_ARSDT_L, one digit per switch
 // (wire, flat, Gouraud, Phong; perspective, RGB, specular, distance, textures) and the lights, e.g.
 // fxr::cfg_1111_11111_8 for everything on. Every public name lives in this inline namespace.

@@ -43,7 +43,11 @@ std::size_t count_tokens(std::string_view s) {
 // Every mark at the start: a file converted twice carries two, and the second must not become
 // part of line 1's first token.
 LineReader::LineReader(std::string_view text) : text_(text) {
-    while (text_.substr(pos_).starts_with(kUtf8ByteOrderMark)) pos_ += kUtf8ByteOrderMark.size();
+    std::string_view rest = text_;  // not substr: it may throw, and the core has no exceptions
+    while (rest.starts_with(kUtf8ByteOrderMark)) {
+        rest.remove_prefix(kUtf8ByteOrderMark.size());
+        pos_ += kUtf8ByteOrderMark.size();
+    }
 }
 
 bool LineReader::next(std::string_view& line) {

@@ -17,7 +17,7 @@ fail() { echo "FAIL: $kind: $*"; exit 1; }
 rm -rf "$work"
 mkdir -p "$work"
 expected=$work/expected.ppm
-"$fxr" render "$source_dir/tests/data/models/real/teapot.obj" --color ffffff --background 000000 -o "$expected" >/dev/null ||
+"$fxr" render "$source_dir/tests/data/models/real/teapot.obj" -o "$expected" >/dev/null ||
     fail "fxr render failed"
 args=(-G Ninja -DFXR_SOURCE="$source_dir" -DFXR_EXAMPLES="$source_dir/examples" "$@")
 if [ "$kind" = find_package ]; then

@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # Configures and builds, once, what a cross test runs (a CTest fixture: tests/cross/CMakeLists.txt):
-#   arm64, armhf   the core, fxr_core_tests, fxr_frames and fxr-panel for Arm Linux (Release,
+#   arm64, armhf   the core and fxr_frames for Arm Linux, with fxr-panel (arm64) or fxr_core_tests (armhf) (Release,
 #                  FXR_WERROR=ON, FXR_HOST_PROGRAMS=OFF: no fxr CLI, no GLM, no PNG, no bench;
 #                  RGB565 alone, as the panel program renders),
 #                  with toolchain/aarch64-linux-gnu.cmake or arm-linux-gnueabihf.cmake
-#   m3             the bodies baked by the host's fxr and the Cortex-M3 program (build_m3.sh)
+#   m3             the bodies baked by the host's fxr and the Cortex-M3 program (build_m3.sh, at -O1)
 #   m0plus         the same program for the Cortex-M0+ (ARMv6-M: the core's 32-bit word forms of
 #                  its wide products and divisions) at -Os, as a bare-metal build is by default
 # Usage: cross_build.sh arm64|armhf|m3|m0plus SOURCE_DIR WORK_DIR [HOST_FXR]   (CMAKE: the cmake to use)
@@ -23,10 +23,13 @@ if [ "$arch" = m3 ] || [ "$arch" = m0plus ]; then
     host_fxr=$(realpath "$4")
     command -v arm-none-eabi-g++ >/dev/null ||
         fail "arm-none-eabi-g++ not found (gcc-arm-none-eabi, libnewlib-arm-none-eabi, libstdc++-arm-none-eabi-dev); $install_hint"
-    cpu=cortex-m3 build_type=Release
-    [ "$arch" = m0plus ] && cpu=cortex-m0plus build_type=MinSizeRel
+    # The M3 at -O1 (the frames' bits do not depend on it, and the forced-inline paths -O3 builds
+    # are the ones -O1 builds; 35 s where -O3 took 142 s in the suite); bench/arm_counts.sh counts
+    # the -O3 build users make. The M0+ at -Os, the bare-metal default: the other inlining.
+    cpu=cortex-m3 build_type=Release release_flags="-O1 -DNDEBUG"
+    [ "$arch" = m0plus ] && cpu=cortex-m0plus build_type=MinSizeRel release_flags=""
     # The bench's bodies, and spot with its UV grid texture: a textured frame on the CPU as on the host.
-    CMAKE=$cmake FXR_ARM_CPU=$cpu FXR_BUILD_TYPE=$build_type FXR_BODIES="bunny teddy spot" \
+    CMAKE=$cmake FXR_ARM_CPU=$cpu FXR_BUILD_TYPE=$build_type FXR_RELEASE_FLAGS=$release_flags FXR_BODIES="bunny teddy spot" \
         bash "$source_dir/firmware/baremetal/build_m3.sh" "$host_fxr" "$build" \
         >"$work/build_m3.log" 2>&1 || { cat "$work/build_m3.log"; fail "baking or building the $cpu program failed"; }
     echo "$arch: built $build/fxr-m3.elf ($cpu, $build_type)"
@@ -52,7 +55,7 @@ done
 # 64-bit CPU as the host is) checks the frames and builds the board program, sparing the suite a
 # build of the tests.
 targets=(fxr_frames fxr-panel)
-[ "$arch" = armhf ] && targets=(fxr_core_tests "${targets[@]}")
+[ "$arch" = armhf ] && targets=(fxr_core_tests fxr_frames)  # fxr-panel's compile: arm64's
 "$cmake" --build "$build" -j2 --target "${targets[@]}" >"$work/build.log" 2>&1 ||
     { grep -E 'error|FAILED' -A5 "$work/build.log" | head -n 60; fail "build failed (log: $work/build.log)"; }
 for target in "${targets[@]}"; do

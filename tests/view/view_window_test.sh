@@ -26,6 +26,9 @@ check() {  # check DESCRIPTION COMMAND...: runs it, counts a failure
 env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER "$fxr" view >out 2>err
 check "no display: exit 1" test $? -eq 1
 check "no display: says so" grep -q "fxr view: cannot open a window: no display" err
+check "no display: its own message alone, first (not SDL's XDG_RUNTIME_DIR line)" test "$(wc -l <err)" -eq 1
+env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER -u XDG_RUNTIME_DIR "$fxr" view >out 2>err
+check "no display, no XDG_RUNTIME_DIR: one line, fxr's" test "$(cat err)" = "fxr view: cannot open a window: no display (DISPLAY or WAYLAND_DISPLAY is not set to a running server)"
 
 start_xvfb "$xvfb" "$work"
 scene=(--size 64x48 --mode flat --light 1,3,4:ffe0c0 --background 203040)
