@@ -87,3 +87,19 @@ elseif(NOT FXR_CORE_ONLY)
         add_subdirectory(bench)
     endif()
 endif()
+
+# The Debian package (cpack -G DEB in a build directory): what cmake --install installs, the
+# programs (fxr: render, compare, info, bake, view; fxr-panel), the core's headers and static
+# library, the CMake package and fxr.pc; its run-time dependencies from the programs' links
+# (dpkg-shlibdeps: libpng16-16, libgif7, libgpiod2, SDL2 where built).
+if(FXR_INSTALL AND PROJECT_IS_TOP_LEVEL AND NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
+    set(CPACK_GENERATOR DEB)
+    set(CPACK_PACKAGE_NAME fxr)
+    set(CPACK_PACKAGE_CONTACT "fxr developers <fxr@localhost>")
+    set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
+    set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # fxr_VERSION_ARCH.deb
+    set(CPACK_DEBIAN_PACKAGE_SECTION devel)
+    set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+    set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+    include(CPack)
+endif()

@@ -45,3 +45,7 @@ if(TARGET fxr_window)  # SDL2 found (the top-level CMakeLists)
     add_subdirectory(view)
     target_link_libraries(fxr PRIVATE fxr_view)
 endif()
+
+if(FXR_INSTALL)  # with the core (src/CMakeLists.txt): a firmware project gets fxr bake
+    install(TARGETS fxr RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()

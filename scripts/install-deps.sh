@@ -14,6 +14,7 @@ export DEBIAN_FRONTEND=noninteractive
 
 host=(
     cmake ninja-build g++ pkg-config       # the build (pkg-config: libgpiod for firmware/)
+    dpkg-dev                               # cpack -G DEB: dpkg-shlibdeps finds the package's Depends
     libgtest-dev libbenchmark-dev          # tests and the bench
     libpng-dev                             # host: PNG output
     libgif-dev                             # host: fxr render --turntable's animated GIF (giflib)

@@ -200,7 +200,7 @@ endif()
 gtest_discover_tests(fxr_example_tests DISCOVERY_TIMEOUT 60)
 
 # fxr as other projects take it (tests/consumers/): find_package against a prefix this build installs
-# (and pkg-config), add_subdirectory (a Gouraud-only configuration) and FetchContent from the path.
+# (and pkg-config), the same against this build's Debian package (cpack -G DEB), add_subdirectory (a Gouraud-only configuration) and FetchContent from the path.
 # The installed library is this build's: a sanitizer build's consumer compiles with the sanitizers.
 # Debug: what is tested is how a project takes fxr, not its speed (FetchContent's core at -O0 builds
 # in 11 s, at -O3 with the sanitizers in 58 s).
@@ -212,11 +212,11 @@ endif()
 # build's library and runs (tests/docs/snippets_test.sh).
 add_test(NAME doc_snippets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/snippets_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:fxr>
                                    $<TARGET_FILE:fxr_core> ${CMAKE_CXX_COMPILER} -O1 ${_fxr_consumer_flags})
-foreach(_fxr_kind find_package add_subdirectory fetch_content)
+foreach(_fxr_kind find_package deb add_subdirectory fetch_content)
     add_test(NAME consumer_${_fxr_kind}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumers/consumer_test.sh ${_fxr_kind} ${PROJECT_SOURCE_DIR}
                      ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/consumers/${_fxr_kind} $<TARGET_FILE:fxr>
                      -DCMAKE_BUILD_TYPE=Debug)
-    set_tests_properties(consumer_${_fxr_kind} PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND};CXX_FLAGS=${_fxr_consumer_flags}"
+    set_tests_properties(consumer_${_fxr_kind} PROPERTIES ENVIRONMENT "CMAKE=${CMAKE_COMMAND};CPACK=${CMAKE_CPACK_COMMAND};CXX_FLAGS=${_fxr_consumer_flags}"
                          COST 900 TIMEOUT 120)
 endforeach()

@@ -153,9 +153,12 @@ check "widest: one face drawn" grep -q ' 1 drawn' out
 body tiny.obj "v 0 0 0\nv 1e-9 0 0\nv 0 1e-9 0\nv 0 0 1e-9\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
 renders "$in/tiny.obj"
 check "tiny: faces drawn" test -z "$(grep ' 0 drawn' out)"
+run 0 render "$in/tiny.obj" -o img.ppm
+check "tiny: its quantised shape said" grep -qF "read and not used: the body's exact coordinates: it spans only 4 steps of Q32.32 (2^-32 units), so its shape is quantised to 1/4 of its size (scale the file's coordinates up)" err
+clean
 # 1e-10 is below the raw resolution (2^-32 = 2.3e-10): every coordinate rounds to 0.
 body tinier.obj "v 0 0 0\nv 1e-10 0 0\nv 0 1e-10 0\nv 0 0 1e-10\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
-fails 1 "tinier.obj: all vertices are at one point (zero extent)" render "$in/tinier.obj"
+fails 1 "tinier.obj: all vertices are at one point (zero extent): equal, or closer together than the step of Q32.32, 2^-32 units (2.3e-10), to which the file's coordinates are rounded" render "$in/tinier.obj"
 body point.obj "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n"
 fails 1 "point.obj: all vertices are at one point (zero extent)" render "$in/point.obj"
 body degenerate.obj "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 1 1\nf 2 2 4\nf 1 2 4\nf 1 2 4\nf 4 2 1\n"

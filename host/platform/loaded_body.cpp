@@ -163,6 +163,21 @@ void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& t
     if (e.freeform > 0) notes_.push_back(grouped(e.freeform) + " lines of free-form geometry (curv, surf, ...: not drawn)");
     if (e.other > 0) notes_.push_back(grouped(e.other) + " lines of unknown keywords (the first on line " + std::to_string(e.first_other_line) + ")");
     if (e.extra_numbers > 0) notes_.push_back(grouped(e.extra_numbers) + " vertices' numbers beyond x y z (w)");
+    // A body spanning few steps of Q32.32 (a file in metres of a part a micrometre across): its
+    // placed shape is the rounding of its coordinates. Said below 4096 steps (1/4096 of its size).
+    if (!report_.raw_positions.empty()) {
+        Vec3q32 lo = report_.raw_positions[0], hi = lo;
+        for (const Vec3q32& p : report_.raw_positions) {
+            lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
+            hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
+        }
+        const std::int64_t steps = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+        if (steps > 0 && steps < 4096) {
+            notes_.push_back("the body's exact coordinates: it spans only " + std::to_string(steps) +
+                             " steps of Q32.32 (2^-32 units), so its shape is quantised to 1/" + std::to_string(steps) +
+                             " of its size (scale the file's coordinates up)");
+        }
+    }
     if (report_.polygons.unchecked > 0) {
         notes_.push_back(grouped(report_.polygons.unchecked) + " polygons of more than 64 corners (fan-split without a look)");
     }

@@ -16,7 +16,9 @@ const char* status_text(Status status) {
     case Status::too_many_faces: return "more faces than the storage holds";
     case Status::no_vertices: return "no vertices";
     case Status::no_faces: return "no faces";
-    case Status::zero_extent: return "all vertices are at one point (zero extent)";
+    case Status::zero_extent:
+        return "all vertices are at one point (zero extent): equal, or closer together than the step of Q32.32, 2^-32 "
+               "units (2.3e-10), to which the file's coordinates are rounded";
     case Status::bad_camera: return "eye equals view point, or view-up is parallel to the view direction";
     case Status::out_of_range: return "value out of range";
     case Status::bad_frame_size: return "bad frame size";

@@ -127,24 +127,28 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     fxr::panel::PanelOptions whole;
     const fxr::panel::Problem problem = fxr::panel::apply_config_text(text, kSource, whole);
-    // Each logical line (text_lines: LF, CRLF or CR; a continuation joins two) applied on its own.
-    std::uint32_t bad_line = 0;
+    // Each logical line (text_lines: LF, CRLF or CR; a continuation joins two) applied on its own:
+    // after a blank line where it is not the first, so that a byte-order mark starting it stays
+    // part of it (the reader skips marks at the text's start alone), and it is line 2 there.
+    std::uint32_t bad_line = 0, alone_line = 1;
     fxr::panel::PanelOptions by_line;
     fxr::panel::Problem line_problem;
     for (const fxr::host::TextLine& line : fxr::host::text_lines(text)) {
-        line_problem = fxr::panel::apply_config_text(line.text, kSource, by_line);
+        alone_line = line.number == 1 ? 1 : 2;
+        const std::string alone = (alone_line == 1 ? "" : "\n") + std::string(line.text);
+        line_problem = fxr::panel::apply_config_text(alone, kSource, by_line);
         if (line_problem) {
             bad_line = line.number;
             break;
         }
     }
     if (problem) {
-        // The first bad line, found again on its own (there as line 1).
+        // The first bad line, found again on its own (there as line alone_line).
         if (!line_problem || problem->rfind(kSource + ":", 0) != 0) std::abort();
         const long line = std::atol(problem->c_str() + kSource.size() + 1);
         if (line != static_cast<long>(bad_line)) std::abort();
         const std::string message = problem->substr(problem->find(": ") + 2);
-        if (*line_problem != kSource + ":1: " + message) std::abort();
+        if (*line_problem != kSource + ":" + std::to_string(alone_line) + ": " + message) std::abort();
         check_command_lines(text, problem, whole);
         return 0;
     }
