@@ -19,6 +19,7 @@ host=(
     libpng-dev                             # host: PNG output
     libgif-dev                             # host: fxr render --turntable's animated GIF (giflib)
     libsdl2-dev                            # host: fxr view, fxr-panel --show-glass (left out without it)
+    libx11-dev                             # host: a window another client destroys is closed (Xlib error handler)
     xvfb xdotool x11-apps                  # tests: those windows under a virtual X server, mouse and keys, xwd
     python3-pil                            # tests: Pillow decodes the GIFs and images they compare
     libglm-dev                             # host: the float reference (never the core)

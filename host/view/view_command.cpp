@@ -69,16 +69,17 @@ public:
                     if (auto problem = handle({ViewEvent::Kind::tick})) return problem;
                 }
             } else {
-                if (SDL_WaitEvent(&e) == 0) return std::string("cannot wait for events: ") + SDL_GetError();
-                got = true;
-                next_tick = Clock::now() + kTickPeriod;
+                // A timeout, so that a window another client destroyed (lost) is seen without an event.
+                constexpr int kLostCheckMs = 200;
+                got = SDL_WaitEventTimeout(&e, kLostCheckMs) != 0;
+                if (got) next_tick = Clock::now() + kTickPeriod;
             }
             // This event and every one already waiting, then one frame for all of them.
             while (got && !quit_) {
                 if (auto problem = handle_sdl(e)) return problem;
                 got = SDL_PollEvent(&e) != 0;
             }
-            if (quit_) return std::nullopt;
+            if (quit_ || window_.lost()) return std::nullopt;  // closed, or destroyed by another client: exit 0
             if (dirty_) {
                 if (auto problem = draw()) return problem;
             }

@@ -3,3 +3,10 @@
 add_library(fxr_window STATIC frame_window.cpp)
 target_include_directories(fxr_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fxr_window PUBLIC fxr::core PRIVATE SDL2::SDL2 fxr_warnings)
+# Xlib (libx11-dev, SDL2's own dependency): a window another client destroys is a closed one.
+find_package(X11)
+if(X11_FOUND)
+    target_sources(fxr_window PRIVATE x11_errors.cpp)
+    target_link_libraries(fxr_window PRIVATE X11::X11)
+    target_compile_definitions(fxr_window PRIVATE FXR_HAVE_X11=1)
+endif()

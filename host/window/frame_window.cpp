@@ -1,5 +1,9 @@
 #include "frame_window.hpp"
 
+#ifdef FXR_HAVE_X11
+#include "x11_errors.hpp"
+#endif
+
 #include <SDL.h>
 
 #include <algorithm>
@@ -29,7 +33,16 @@ void FrameWindow::WindowDeleter::operator()(SDL_Window* w) const { SDL_DestroyWi
 void FrameWindow::RendererDeleter::operator()(SDL_Renderer* r) const { SDL_DestroyRenderer(r); }
 void FrameWindow::TextureDeleter::operator()(SDL_Texture* t) const { SDL_DestroyTexture(t); }
 
-FrameWindow::~FrameWindow() = default;  // the texture, the renderer, the window, then the subsystem
+// The texture, the renderer, the window, then the subsystem. A window another client destroyed is
+// left as it is: SDL's teardown would destroy it again (X_DestroyWindow) after putting Xlib's own
+// error handler back, which ends the process with status 1; the connection closes with the process.
+FrameWindow::~FrameWindow() {
+    if (!lost()) return;
+    (void)texture_.release();
+    (void)renderer_.release();
+    (void)window_.release();
+    video_.started = false;
+}
 
 std::optional<std::string> FrameWindow::open(const std::string& title, int width, int height, int zoom,
                                              std::unique_ptr<FrameWindow>& window) {
@@ -55,6 +68,9 @@ std::optional<std::string> FrameWindow::open(const std::string& title, int width
     w->window_.reset(SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, window_width,
                                       window_height, SDL_WINDOW_SHOWN));
     if (!w->window_) return sdl_problem("cannot open a window");
+#ifdef FXR_HAVE_X11
+    if (driver == "x11") watch_x11_errors();  // after SDL's own handler: a destroyed window is closed
+#endif
     w->renderer_.reset(SDL_CreateRenderer(w->window_.get(), -1, 0));
     if (!w->renderer_) return sdl_problem("cannot draw in the window");
     w->texture_.reset(SDL_CreateTexture(w->renderer_.get(), SDL_PIXELFORMAT_RGB24, SDL_TEXTUREACCESS_STREAMING, width, height));
@@ -100,8 +116,17 @@ void FrameWindow::set_title(const std::string& title) { SDL_SetWindowTitle(windo
 
 namespace fxr::host {
 
+bool FrameWindow::lost() const {
+#ifdef FXR_HAVE_X11
+    return x11_window_lost();
+#else
+    return false;
+#endif
+}
+
 bool FrameWindow::closes(const void* sdl_event) {
     const SDL_Event& e = *static_cast<const SDL_Event*>(sdl_event);
+    if (lost()) return true;
     if (e.type == SDL_QUIT) return true;
     if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) return true;
     if (e.type == SDL_KEYDOWN && (e.key.keysym.sym == SDLK_q || e.key.keysym.sym == SDLK_ESCAPE)) return true;
@@ -113,13 +138,14 @@ bool FrameWindow::close_requested() {
     SDL_Event e;
     bool close = false;
     while (SDL_PollEvent(&e) != 0) close = closes(&e) || close;
+    close = close || lost();
     return close;
 }
 
 void FrameWindow::wait_for_close(const std::atomic<bool>& stop) {
     constexpr int kStopCheckMs = 100;
     SDL_Event e;
-    while (!stop.load()) {
+    while (!stop.load() && !lost()) {
         if (SDL_WaitEventTimeout(&e, kStopCheckMs) != 0 && closes(&e)) return;
     }
 }

@@ -50,6 +50,8 @@ public:
     // Blocks until the window is closed (or q / Escape), or `stop` is set (checked every 100 ms).
     void wait_for_close(const std::atomic<bool>& stop);
     int zoom() const { return zoom_; }
+    // Whether another client destroyed the window (X11: a BadWindow since it opened): closed.
+    bool lost() const;
 
 private:
     struct VideoSubsystem {  // SDL_InitSubSystem(SDL_INIT_VIDEO) .. SDL_QuitSubSystem

@@ -16,6 +16,7 @@ work=$(mktemp -d)
 source "$(dirname "$0")/xvfb.sh"
 cd "$work" || exit 1
 failures=0
+not() { ! "$@"; }
 check() {  # check DESCRIPTION COMMAND...: runs it, counts a failure
     local what=$1
     shift
@@ -90,6 +91,25 @@ wait $view
 check "s reports the file saved" grep -qx "saved fxr-view-001.png" view.out
 "$fxr" render "${scene[@]}" -o first.png >/dev/null
 check "the saved PNG is fxr render's" cmp -s fxr-view-001.png first.png
+
+# 4. A window another client destroys (xdotool windowclose) is a closed window: exit 0, no raw
+# Xlib error; still (the eye at rest) and turning.
+for motion in still turning; do
+    watch_window "$xdotool" '^fxr view: .* flat'
+    "$fxr" view "${scene[@]}" --zoom 2 >view.out 2>view.err &
+    view=$!
+    track $view
+    window_id
+    if [ "$motion" = turning ]; then
+        "$xdotool" mousemove --window "$wid" 10 10 key space  # the turn on: frames drawn on a timer
+        sleep 0.5
+    fi
+    "$xdotool" windowclose "$wid"
+    wait $view
+    status=$?
+    check "$motion: a window destroyed by another client ends fxr view with 0 (got $status)" test "$status" -eq 0
+    check "$motion: no raw X error" not grep -q "X Error" view.err
+done
 
 [ "$failures" -eq 0 ] || { echo "$failures checks failed"; cat view.err; exit 1; }
 echo "all checks passed"
