@@ -35,6 +35,17 @@ private:
 
 std::string reason(const std::string& path) { return path + ": " + std::strerror(errno); }
 
+// The directory a new file at `path` is created in: "." for a bare name, "/" at the root.
+std::string directory_part(const std::string& path) {
+    const std::size_t slash = path.rfind('/');
+    return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+}
+
+// "PATH: cannot create a file in DIR: REASON" (errno's), where the directory refused a new file.
+std::string create_refused(const std::string& path) {
+    return path + ": cannot create a file in " + directory_part(path) + ": " + std::strerror(errno);
+}
+
 // A temporary file of its own (mkstemp: a fresh name, O_EXCL) in the directory of `path`, with a
 // short name so that a path near the length limit still gets one.
 struct Temporary {
@@ -161,9 +172,7 @@ bool write_files_atomic(std::span<const OutputFile> files, std::string& error, c
         if (temporary.fd < 0) {
             // The file is written beside its name and renamed: say that it is the directory that
             // refused a new file (/proc, a read-only mount, a missing directory).
-            const std::size_t slash = file.path.rfind('/');
-            const std::string directory = slash == std::string::npos ? "." : slash == 0 ? "/" : file.path.substr(0, slash);
-            error = file.path + ": cannot create a file in " + directory + ": " + std::strerror(errno);
+            error = create_refused(file.path);
             discard();
             return false;
         }
@@ -195,15 +204,13 @@ bool write_files_atomic(std::span<const OutputFile> files, std::string& error, c
 std::optional<std::string> output_problem(const std::string& path) {
     struct stat info {};
     if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) return path + ": not a regular file";
-    const std::size_t slash = path.rfind('/');
-    const std::string directory = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
-    const auto refused = [&] { return path + ": cannot create a file in " + directory + ": " + std::strerror(errno); };
-    if (::stat(directory.c_str(), &info) != 0) return refused();
+    const std::string directory = directory_part(path);
+    if (::stat(directory.c_str(), &info) != 0) return create_refused(path);
     if (!S_ISDIR(info.st_mode)) {
         errno = ENOTDIR;
-        return refused();
+        return create_refused(path);
     }
-    if (::access(directory.c_str(), W_OK | X_OK) != 0) return refused();
+    if (::access(directory.c_str(), W_OK | X_OK) != 0) return create_refused(path);
     return std::nullopt;
 }
 

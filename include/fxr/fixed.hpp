@@ -42,6 +42,7 @@
 
 #include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
 
+#include <compare>  // the defaulted operator<=> below (clang needs it named)
 #include <cstdint>
 #include <type_traits>
 

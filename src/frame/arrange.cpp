@@ -11,8 +11,8 @@ namespace {
 
 bool in_scene(std::int64_t v) { return v >= -kMaxSceneQ16 && v <= kMaxSceneQ16; }
 
-// The turn's rotation about +y: x' = x cos a + z sin a, z' = z cos a - x sin a (orbited's form;
-// counter-clockwise seen from above for a > 0, as turned_body turns a body).
+// The turn's rotation about +y (turned_xz: counter-clockwise seen from above for a > 0, as
+// turned_body turns a body).
 struct TurnY {
     SinCos sc;
     bool none;  // a whole number of turns: the identity, no rounding at all
@@ -32,16 +32,15 @@ struct Turned64 {
 };
 Turned64 turned(const TurnY& t, const Vec3q16& p) {
     if (t.none) return {p.x, p.y, p.z};
-    return {shift_round(std::int64_t{p.x} * t.sc.cos_q30 + std::int64_t{p.z} * t.sc.sin_q30, kQ30), p.y,
-            shift_round(std::int64_t{p.z} * t.sc.cos_q30 - std::int64_t{p.x} * t.sc.sin_q30, kQ30)};
+    const TurnedXZ xz = turned_xz(p.x, p.z, t.sc);
+    return {xz.x, p.y, xz.z};
 }
 
 // A Q1.14 unit normal turned, back to Q1.14: |n| <= 2^14 times Q2.30, below 2^45; a rotation keeps
 // the length, so the result stays within +-2^14 (the rounding adds at most half a unit).
 Vec3q14 turned(const TurnY& t, const Vec3q14& n) {
-    const std::int64_t x = shift_round(std::int64_t{n.x} * t.sc.cos_q30 + std::int64_t{n.z} * t.sc.sin_q30, kQ30);
-    const std::int64_t z = shift_round(std::int64_t{n.z} * t.sc.cos_q30 - std::int64_t{n.x} * t.sc.sin_q30, kQ30);
-    return {static_cast<std::int16_t>(clamp_i32(x, -kOneQ14, kOneQ14)), n.y, static_cast<std::int16_t>(clamp_i32(z, -kOneQ14, kOneQ14))};
+    const TurnedXZ xz = turned_xz(n.x, n.z, t.sc);
+    return {static_cast<std::int16_t>(clamp_i32(xz.x, -kOneQ14, kOneQ14)), n.y, static_cast<std::int16_t>(clamp_i32(xz.z, -kOneQ14, kOneQ14))};
 }
 
 } // namespace

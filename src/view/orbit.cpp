@@ -9,17 +9,12 @@ FXR_BEGIN_NAMESPACE
 
 namespace {
 
-// `p` turned by the angle of `sc` about the vertical line through `centre` (x and z):
-// x' = cx + dx cos a + dz sin a, z' = cz - dx sin a + dz cos a with (dx, dz) the offset from the
-// centre: offsets within +-2048 units (2^27 raw) times Q2.30, each product below 2^57, the sums
-// below 2^58, rounded once to Q16.16; the result within 3072 units of the origin (below 2^28 raw),
-// an int32. (A point beyond the scene's +-1024 units is refused where the scene is checked.)
+// `p` turned by the angle of `sc` about the vertical line through `centre` (turned_xz of its offset
+// from the centre, within +-2048 units: 2^27 raw); the result within 3072 units of the origin
+// (below 2^28 raw), an int32. (A point beyond the scene's +-1024 units is refused where the scene is checked.)
 Vec3q16 turned_about(const Vec3q16& p, const Vec3q16& centre, const SinCos& sc) {
-    const std::int64_t dx = std::int64_t{p.x} - centre.x;
-    const std::int64_t dz = std::int64_t{p.z} - centre.z;
-    const std::int64_t x = centre.x + shift_round(dx * sc.cos_q30 + dz * sc.sin_q30, kQ30);
-    const std::int64_t z = centre.z + shift_round(dz * sc.cos_q30 - dx * sc.sin_q30, kQ30);
-    return {static_cast<std::int32_t>(x), p.y, static_cast<std::int32_t>(z)};
+    const TurnedXZ d = turned_xz(std::int64_t{p.x} - centre.x, std::int64_t{p.z} - centre.z, sc);
+    return {static_cast<std::int32_t>(centre.x + d.x), p.y, static_cast<std::int32_t>(centre.z + d.z)};
 }
 
 } // namespace

@@ -1,5 +1,5 @@
-// Scenes of several bodies (src/frame/arrange.cpp, src/view/minimax.cpp, src/frame/scenes.cpp; host/scene_file,
-// host/reference/scenes): the scene file, the minimax skips against the plain loop of render() they
+// Scenes of several bodies (src/frame/arrange.cpp, src/view/minimax.cpp, src/frame/scenes.cpp; host/scene_file.cpp,
+// host/reference/scenes.cpp): the scene file, the minimax skips against the plain loop of render() they
 // replace (bit-identical), strips, the scene's face numbers and pixel-write counts against
 // independent computations, the float reference composited by depth within the accuracy bounds of
 // tests/integration/accuracy_test.cpp, and golden frames.
