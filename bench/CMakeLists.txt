@@ -47,6 +47,18 @@ else()
     message(STATUS "valgrind/callgrind.h not found: fxr_count_frames (bench/count_instructions.sh) not built")
 endif()
 
+# Google Benchmark of the body preparation against tinyobjloader, the well-known OBJ loader
+# (Debian's libtinyobjloader-dev), on a 2 M-triangle sphere; without the package only this target
+# is left out.
+find_package(tinyobjloader QUIET)
+if(tinyobjloader_FOUND)
+    add_executable(fxr_prepare_bench prepare_bench.cpp)
+    target_link_libraries(fxr_prepare_bench PRIVATE fxr_bench_support tinyobjloader::tinyobjloader benchmark::benchmark
+                                                    fxr_warnings)
+else()
+    message(STATUS "tinyobjloader not found: fxr_prepare_bench not built (Debian's libtinyobjloader-dev)")
+endif()
+
 # Google Benchmark of the specular power alone (src/light/power.hpp is header-only).
 add_executable(fxr_power_bench power_bench.cpp)
 target_link_libraries(fxr_power_bench PRIVATE fxr::internals benchmark::benchmark fxr_warnings)

@@ -87,12 +87,20 @@ namespace {
 
 // A Q32.32 value as a JSON number: an integer when whole, else the double of its shortest decimal
 // (q32_decimal), which the JSON writer prints as that decimal when it has at most 15 digits.
-Json decimal_number(std::int64_t raw) {
-    if ((raw & ((std::int64_t{1} << kQ32) - 1)) == 0) return raw >> kQ32;
-    return std::strtod(q32_decimal(raw).c_str(), nullptr);
+// A raw position's coordinate in the file's unit: raw / 2^32 / 10^shift (BodyReport::decimal_shift),
+// written as the shortest decimal that reads back, with an exponent where the body was shifted.
+std::string file_decimal(std::int64_t raw, std::int64_t shift) {
+    return shift == 0 || raw == 0 ? q32_decimal(raw) : q32_decimal(raw) + "e" + std::to_string(-shift);
 }
 
-Json decimal_array(const Vec3q32& v) { return Json::array({decimal_number(v.x), decimal_number(v.y), decimal_number(v.z)}); }
+Json decimal_number(std::int64_t raw, std::int64_t shift) {
+    if (shift == 0 && (raw & ((std::int64_t{1} << kQ32) - 1)) == 0) return raw >> kQ32;
+    return std::strtod(file_decimal(raw, shift).c_str(), nullptr);
+}
+
+Json decimal_array(const Vec3q32& v, std::int64_t shift) {
+    return Json::array({decimal_number(v.x, shift), decimal_number(v.y, shift), decimal_number(v.z, shift)});
+}
 
 std::string n(std::uint32_t v) { return std::to_string(v); }
 
@@ -398,8 +406,10 @@ std::string info_text(const LoadedBody& body, const std::string& source, std::si
     std::string t = "model: " + source + "\n";
     t += "vertices: " + std::to_string(body.vertex_count()) + weld_text(body.weld()) + "\ntriangles: " + n(r.triangles) + "\n";
     t += polygon_text(body.polygons());
-    t += "bounds: x " + q32_decimal(b.min.x) + " .. " + q32_decimal(b.max.x) + ", y " + q32_decimal(b.min.y) + " .. " +
-         q32_decimal(b.max.y) + ", z " + q32_decimal(b.min.z) + " .. " + q32_decimal(b.max.z) + "\n";
+    const std::int64_t shift = body.report().decimal_shift;
+    const auto d = [shift](std::int64_t raw) { return file_decimal(raw, shift); };
+    t += "bounds: x " + d(b.min.x) + " .. " + d(b.max.x) + ", y " + d(b.min.y) + " .. " + d(b.max.y) + ", z " + d(b.min.z) +
+         " .. " + d(b.max.z) + "\n";
     t += "degenerate faces: " + n(r.repeated_index_faces) + " repeated index, " + n(r.zero_area_faces) + " zero area\n";
     t += "edges: " + n(r.boundary_edges) + " boundary, " + n(r.nonmanifold_edges) + " non-manifold, " +
          n(r.inconsistent_edges) + " inconsistent\n";
@@ -427,7 +437,8 @@ std::string info_json(const LoadedBody& body, const std::string& source) {
     j["model"] = source;
     j["vertices"] = body.vertex_count();
     j["triangles"] = r.triangles;
-    j["bounds"] = {{"min", decimal_array(b.min)}, {"max", decimal_array(b.max)}};
+    const std::int64_t shift = body.report().decimal_shift;
+    j["bounds"] = {{"min", decimal_array(b.min, shift)}, {"max", decimal_array(b.max, shift)}};
     j["degenerate"] = {{"repeated_index", r.repeated_index_faces}, {"zero_area", r.zero_area_faces}};
     j["edges"] = {{"boundary", r.boundary_edges}, {"nonmanifold", r.nonmanifold_edges}, {"inconsistent", r.inconsistent_edges}};
     j["parts"] = {{"count", r.parts},           {"closed", r.closed_parts},     {"open", r.parts - r.closed_parts},

@@ -27,6 +27,7 @@ host=(
     libgpiod-dev                           # firmware: DC / RESET / backlight lines (libgpiod 1.6)
     clang-14 libclang-rt-14-dev            # tests: the libFuzzer build
     valgrind                               # bench: instruction counts
+    libtinyobjloader-dev                   # bench: fxr_prepare_bench measures the preparation against it
     debian-archive-keyring                 # scripts/fetch-gpiod2.sh: trixie's keys (2023.3+deb12u2 on)
     mmdebstrap                             # scripts/clean-root-check.sh: the Quick start in a fresh root
 )

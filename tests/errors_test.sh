@@ -135,30 +135,47 @@ check "v with two numbers is not called a malformed number" not grep -q "malform
 check "two.obj: leaves no file" no_files_but
 clean
 body digits400.obj "${tri}v $(repeat 400 9) 0 0\nf 1 2 3\n"
-fails 1 "digits400.obj:4: number out of range (|x| must be below 2^30)" render "$in/digits400.obj"
+renders "$in/digits400.obj"  # read with its decimals moved 399 places (below)
 body fraction400.obj "v 0.$(repeat 400 3) 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
 renders "$in/fraction400.obj"
-body 2e9.obj "v 2e9 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"
-fails 1 "2e9.obj:1: number out of range" render "$in/2e9.obj"
-body 2pow30.obj "v 0 0 0\nv -1073741824 0 0\nv 0 1 0\nf 1 2 3\n"
-fails 1 "2pow30.obj:2: number out of range" render "$in/2pow30.obj"
-body 1e400.obj "v 0 0 0\nv 1e400 0 0\nv 0 1 0\nf 1 2 3\n"
-fails 1 "1e400.obj:2: number out of range" render "$in/1e400.obj"
+# Beyond Q32.32's 2^30 and below 10^-4: read again from the exact decimals, moved so that the
+# largest coordinate lies in [1, 10) (BodyReport::decimal_shift): the same frame as the body at 1.
+tetra() { printf 'v 0 0 0\nv %s 0 0\nv 0 %s 0\nv 0 0 %s\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n' "$1" "$1" "$1"; }
+tetra 1 >"$in/unit.obj"
+run 0 render "$in/unit.obj" -o unit.ppm
+mv unit.ppm "$in/unit.ppm"
+clean
+for scale in 2e9 -1073741824 1e400 1e-9 1e-10 0.000000000001 1e-300; do
+    tetra "$scale" >"$in/scaled.obj"
+    renders "$in/scaled.obj"
+    run 0 render "$in/scaled.obj" -o img.ppm
+    if [ "${scale#-}" = "$scale" ]; then
+        check "tetrahedron at $scale: the frame of the one at 1" cmp -s img.ppm "$in/unit.ppm"
+    fi
+    check "tetrahedron at $scale: no quantisation said" test -z "$(grep 'steps of Q32.32' err)"
+    clean
+done
+tetra 1e-12 >"$in/scaled.obj"
+run 0 info "$in/scaled.obj"
+check "info at 1e-12: bounds in the file's unit" grep -qF "bounds: x 0 .. 1e-12, y 0 .. 1e-12, z 0 .. 1e-12" out
+clean
+# A vt out of range stays an error of its line.
+{ tetra 5e12; printf 'vt 1e12 0\n'; } >"$in/vt_range.obj"
+fails 1 "vt_range.obj:9: texture coordinate out of range" render "$in/vt_range.obj"
 # Just inside the range, opposite corners of the widest box the raw format holds.
 big=1073741823.99
 body widest.obj "v -$big -$big -$big\nv $big $big $big\nv $big -$big $big\nf 1 2 3\nf 1 3 2\n"
 renders "$in/widest.obj"
 check "widest: one face drawn" grep -q ' 1 drawn' out
-# A tetrahedron 1e-9 across: the placement scales it up to [-1,1] like any other.
-body tiny.obj "v 0 0 0\nv 1e-9 0 0\nv 0 1e-9 0\nv 0 0 1e-9\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
-renders "$in/tiny.obj"
-check "tiny: faces drawn" test -z "$(grep ' 0 drawn' out)"
-run 0 render "$in/tiny.obj" -o img.ppm
-check "tiny: its quantised shape said" grep -qF "read and not used: the body's exact coordinates: it spans only 4 steps of Q32.32 (2^-32 units), so its shape is quantised to 1/4 of its size (scale the file's coordinates up)" err
+# A tetrahedron 1e-9 across, 5e8 from the origin: 4 steps of Q32.32 beside its distance (no shift
+# helps: its largest coordinate is 5e8), rendered and said.
+body far.obj "v 500000000 0 0\nv 500000000.000000001 0 0\nv 500000000 1e-9 0\nv 500000000 0 1e-9\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+renders "$in/far.obj"
+run 0 render "$in/far.obj" -o img.ppm
+check "far: its quantised shape said" grep -qF "read and not used: the body's exact coordinates: it spans only 4 steps of Q32.32 beside its distance from the origin, so its shape is quantised to 1/4 of its size (move it near the origin: subtract its centre)" err
 clean
-# 1e-10 is below the raw resolution (2^-32 = 2.3e-10): every coordinate rounds to 0.
-body tinier.obj "v 0 0 0\nv 1e-10 0 0\nv 0 1e-10 0\nv 0 0 1e-10\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
-fails 1 "tinier.obj: all vertices are at one point (zero extent): equal, or closer together than the step of Q32.32, 2^-32 units (2.3e-10), to which the file's coordinates are rounded" render "$in/tinier.obj"
+body faraway.obj "v 500000000 0 0\nv 500000000.0000000001 0 0\nv 500000000 1e-10 0\nv 500000000 0 1e-10\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n"
+fails 1 "faraway.obj: all vertices are at one point (zero extent): equal, or closer together than 2^-32 of the largest coordinate, the step of Q32.32 to which the file's exact decimals are rounded" render "$in/faraway.obj"
 body point.obj "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n"
 fails 1 "point.obj: all vertices are at one point (zero extent)" render "$in/point.obj"
 body degenerate.obj "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 1 1\nf 2 2 4\nf 1 2 4\nf 1 2 4\nf 4 2 1\n"
@@ -180,7 +197,7 @@ renders "$in/long-fraction.obj"
 { printf '%b' "$tri"; printf 'v 1e-'; repeat 1048576 9; printf ' 0 0\nf 1 2 3\n'; } >"$in/long-exponent.obj"
 renders "$in/long-exponent.obj"
 { printf '%b' "$tri"; printf 'v '; repeat 1048576 5; printf ' 0 0\nf 1 2 3\n'; } >"$in/long-integer.obj"
-fails 1 "long-integer.obj:4: number out of range" render "$in/long-integer.obj"
+renders "$in/long-integer.obj"  # read with its decimals moved a million places
 { printf '%b' "$tri"; printf 'f 1 2 3'; repeat 1048576 ' '; printf '\n'; } >"$in/long-face.obj"
 renders "$in/long-face.obj"
 

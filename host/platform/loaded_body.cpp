@@ -163,8 +163,9 @@ void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& t
     if (e.freeform > 0) notes_.push_back(grouped(e.freeform) + " lines of free-form geometry (curv, surf, ...: not drawn)");
     if (e.other > 0) notes_.push_back(grouped(e.other) + " lines of unknown keywords (the first on line " + std::to_string(e.first_other_line) + ")");
     if (e.extra_numbers > 0) notes_.push_back(grouped(e.extra_numbers) + " vertices' numbers beyond x y z (w)");
-    // A body spanning few steps of Q32.32 (a file in metres of a part a micrometre across): its
-    // placed shape is the rounding of its coordinates. Said below 4096 steps (1/4096 of its size).
+    // A body spanning few steps of Q32.32 after the core's decimal shift (BodyReport::decimal_shift
+    // brings its largest coordinate to [1, 10)): a part a micrometre across, a kilometre from the
+    // origin. Its placed shape is the rounding of its coordinates. Said below 4096 steps.
     if (!report_.raw_positions.empty()) {
         Vec3q32 lo = report_.raw_positions[0], hi = lo;
         for (const Vec3q32& p : report_.raw_positions) {
@@ -174,8 +175,8 @@ void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& t
         const std::int64_t steps = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
         if (steps > 0 && steps < 4096) {
             notes_.push_back("the body's exact coordinates: it spans only " + std::to_string(steps) +
-                             " steps of Q32.32 (2^-32 units), so its shape is quantised to 1/" + std::to_string(steps) +
-                             " of its size (scale the file's coordinates up)");
+                             " steps of Q32.32 beside its distance from the origin, so its shape is quantised to 1/" +
+                             std::to_string(steps) + " of its size (move it near the origin: subtract its centre)");
         }
     }
     if (report_.polygons.unchecked > 0) {
@@ -206,16 +207,15 @@ bool LoadedBody::load(std::string_view text, const std::string& source, std::str
         error = source + ": " + status_text(needs.status);
         return false;
     }
-    try {
-        arena_.assign(needs.arena_bytes, std::byte{0});
-    } catch (const std::bad_alloc&) {
-        arena_ = std::vector<std::byte>();
+    arena_.reset(new (std::nothrow) std::byte[needs.arena_bytes]);  // default-initialised: not cleared
+    arena_bytes_ = arena_ ? needs.arena_bytes : 0;
+    if (!arena_) {
         error = source + ": out of memory: preparing " + std::to_string(needs.vertices) + " vertices and " +
                 std::to_string(needs.triangles) + " triangles needs " + megabytes(needs.arena_bytes);
         return false;
     }
     body_bytes_ = needs.body_bytes;
-    report_ = prepare_body(input, arena_, body_, options);
+    report_ = prepare_body(input, {arena_.get(), arena_bytes_}, body_, options);
     if (report_.status != Status::ok) {
         error = load_error(text, source);
         return false;
@@ -242,10 +242,11 @@ void rebase(std::span<const T>& s, const std::byte* from, std::size_t bytes, con
 void LoadedBody::keep_body_only() {
     // The body's part starts within kAlign (8) bytes of the arena's start; both vectors' storage
     // comes from operator new, aligned alike, so the copy keeps every array's alignment.
-    const std::size_t kept = std::min(arena_.size(), body_bytes_ + 8);
-    std::vector<std::byte> smaller(arena_.begin(), arena_.begin() + static_cast<std::ptrdiff_t>(kept));
-    const std::byte* from = arena_.data();
-    const auto move = [&](auto& s) { rebase(s, from, kept, smaller.data()); };
+    const std::size_t kept = std::min(arena_bytes_, body_bytes_ + 8);
+    std::unique_ptr<std::byte[]> smaller(new std::byte[kept]);
+    std::copy_n(arena_.get(), kept, smaller.get());
+    const std::byte* from = arena_.get();
+    const auto move = [&](auto& s) { rebase(s, from, kept, smaller.get()); };
     move(body_.positions);
     move(body_.triangles);
     move(body_.face_normals);
@@ -262,6 +263,7 @@ void LoadedBody::keep_body_only() {
     report_.parts = {};
     report_.raw_positions = {};
     arena_ = std::move(smaller);
+    arena_bytes_ = kept;
     split_text_ = std::string();
 }
 

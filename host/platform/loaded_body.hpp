@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -49,7 +50,7 @@ public:
 
     const Body& body() const { return body_; }
     // The bytes of the arena the body was prepared in (body_needs), which the body's spans view.
-    std::size_t arena_bytes() const { return arena_.size(); }
+    std::size_t arena_bytes() const { return arena_bytes_; }
     // Keeps the body's arrays and drops the rest of the arena (the preparation's scratch and the
     // report's parts and raw positions, about three quarters of it: docs/errors.md): for a body
     // kept to render, as a scene keeps its bodies. Afterwards report().parts and raw_positions()
@@ -91,7 +92,10 @@ private:
     // "SOURCE:LINE: message" of a failed prepare_body (load_messages.hpp's words).
     std::string load_error(std::string_view text, const std::string& source) const;
 
-    std::vector<std::byte> arena_;
+    // Not cleared (prepare_body writes every byte it reads): pages the preparation never reaches,
+    // such as the winding's per-part arrays past a closed body's one part, are never made resident.
+    std::unique_ptr<std::byte[]> arena_;
+    std::size_t arena_bytes_ = 0;
     std::size_t body_bytes_ = 0;  // the arena's first part, which the body's arrays take (body_needs)
     Body body_{};
     BodyReport report_{};

@@ -295,6 +295,10 @@ struct BodyReport {
     // welded where the body is.
     std::span<const WindingPart> parts = {};
     std::span<const Vec3q32> raw_positions = {};
+    // raw_positions are the file's coordinates times 10^decimal_shift: 0, except for a body whose
+    // coordinates all lie below 10^-4 or reach 2^30, read from its exact decimals moved so that
+    // the largest lies in [1, 10) (a body of 1e-12 is placed as one of 1; docs/api.md).
+    std::int64_t decimal_shift = 0;
 };
 
 // Prepares `body` from OBJ text (`v` and `f` lines; see docs/api.md for the accepted forms) or

@@ -17,8 +17,8 @@ const char* status_text(Status status) {
     case Status::no_vertices: return "no vertices";
     case Status::no_faces: return "no faces";
     case Status::zero_extent:
-        return "all vertices are at one point (zero extent): equal, or closer together than the step of Q32.32, 2^-32 "
-               "units (2.3e-10), to which the file's coordinates are rounded";
+        return "all vertices are at one point (zero extent): equal, or closer together than 2^-32 of the largest "
+               "coordinate, the step of Q32.32 to which the file's exact decimals are rounded";
     case Status::bad_camera: return "eye equals view point, or view-up is parallel to the view direction";
     case Status::out_of_range: return "value out of range";
     case Status::bad_frame_size: return "bad frame size";

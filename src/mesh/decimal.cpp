@@ -21,6 +21,7 @@
 
 #include "mesh/decimal.hpp"
 
+#include <algorithm>
 #include <array>
 
 #include <fxr/config.hpp>
@@ -121,10 +122,10 @@ NumberText scan_number(std::string_view text) {
 // The digit string D with the position of its decimal point.
 class DigitString {
 public:
-    explicit DigitString(const NumberText& number)
+    DigitString(const NumberText& number, std::int64_t shift)
         : integer_digits_(number.integer_digits),
           fraction_digits_(number.fraction_digits),
-          point_(size_of(integer_digits_) + number.exponent) {}
+          point_(size_of(integer_digits_) + number.exponent + shift) {}
 
     std::int64_t size() const { return size_of(integer_digits_) + size_of(fraction_digits_); }
     std::int64_t point() const { return point_; }
@@ -209,30 +210,33 @@ std::uint64_t rounded_fraction_bits(Fraction fraction) {
     return bits + (round_up ? 1 : 0);
 }
 
+// The unshifted value's decimal order: D[i] weighs 10^(point - 1 - i) (the point moved by `shift`);
+// the point lies within |D| + kExponentLimit of D's ends, so the difference fits.
+std::int64_t order_of(const DigitString& digits, std::int64_t shift) {
+    std::int64_t leading = 0;  // the first nonzero digit's index in D
+    while (leading < digits.size() && digits.digit(leading) == 0) ++leading;
+    if (leading == digits.size()) return kZeroOrder;
+    return std::clamp<std::int64_t>(digits.point() - shift - 1 - leading, -kMaxOrder, kMaxOrder);
+}
+
 } // namespace
 
-DecimalResult parse_decimal_q32(std::string_view text) {
+DecimalResult parse_decimal_q32(std::string_view text, std::int64_t decimal_shift) {
     const NumberText number = scan_number(text);
-    if (!number.ok) return {Status::bad_number, 0, number.length};
+    if (!number.ok) return {Status::bad_number, 0, number.length, kZeroOrder};
 
-    const DigitString digits(number);
+    const DigitString digits(number, decimal_shift);
+    const std::int64_t order = order_of(digits, decimal_shift);
     const std::uint64_t integer = integer_part(digits);
-    if (integer >= kIntegerLimit) return {Status::number_out_of_range, 0, number.length};
+    if (integer >= kIntegerLimit) return {Status::number_out_of_range, 0, number.length, order};
 
     const std::uint64_t magnitude =
         (integer << kQ32) + rounded_fraction_bits(fraction_part(digits));
     if (magnitude > static_cast<std::uint64_t>(kMaxRawQ32)) {
-        return {Status::number_out_of_range, 0, number.length};
+        return {Status::number_out_of_range, 0, number.length, order};
     }
     const auto value = static_cast<std::int64_t>(magnitude);
-    return {Status::ok, number.negative ? -value : value, number.length};
-}
-
-bool is_blank_at(std::string_view text, std::size_t pos) {
-    const char c = text[pos];
-    const auto line_end = [](char e) { return e == '\n' || e == '\r'; };
-    if (c == '\\') return pos + 1 == text.size() || line_end(text[pos + 1]);
-    return c == ' ' || c == '\t' || c == '\v' || c == '\f' || line_end(c);
+    return {Status::ok, number.negative ? -value : value, number.length, order};
 }
 
 FXR_END_NAMESPACE

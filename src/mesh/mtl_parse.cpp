@@ -11,7 +11,7 @@ namespace {
 // A decimal token (decimal.hpp's syntax, ending at the token's end), Q32.32.
 DecimalResult parse_number_token(std::string_view token) {
     DecimalResult number = parse_decimal_q32(token);
-    if (number.status == Status::ok && number.length != token.size()) number = {Status::bad_number, 0, number.length};
+    if (number.status == Status::ok && number.length != token.size()) number = {Status::bad_number, 0, number.length, kZeroOrder};
     return number;
 }
 

@@ -13,6 +13,7 @@
 #include <fxr/config.hpp>
 #include "mesh/obj_parse.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <limits>
@@ -198,11 +199,22 @@ public:
 
     const ObjResult& result() const { return result_; }
 
-    // `v x y z ...`: at least three numbers, all of them valid.
+    // `v x y z ...`: at least three numbers, all of them valid; x y z shifted (ObjStorage).
     Status read_vertex(std::string_view arguments) {
         std::array<std::int64_t, 6> numbers{};
         std::size_t count = 0;
-        if (const Status status = read_numbers(arguments, numbers, count); status != Status::ok) return status;
+        for (arguments = skip_blanks(arguments); !arguments.empty(); arguments = skip_blanks(arguments)) {
+            const bool coordinate = count < 3;
+            const DecimalResult number = parse_decimal_q32(arguments, coordinate ? storage_.decimal_shift : 0);
+            if (coordinate) result_.largest_order = std::max(result_.largest_order, number.order);
+            if (number.status != Status::ok) {
+                result_.coordinate_out_of_range = coordinate && number.status == Status::number_out_of_range;
+                return number.status;
+            }
+            if (count < numbers.size()) numbers[count] = number.value_q32;
+            ++count;
+            arguments.remove_prefix(number.length);
+        }
         if (count < 3) return Status::missing_coordinate;
         if (result_.vertex_count == vertex_capacity_) return Status::too_many_vertices;
         const std::uint32_t v = result_.vertex_count++;
@@ -403,6 +415,23 @@ ObjCounts count_obj(std::string_view text) {
         }
     }
     return counts;
+}
+
+std::int64_t largest_vertex_order(std::string_view text) {
+    std::int64_t largest = kZeroOrder;
+    LineReader lines(text);
+    for (std::string_view line; lines.next(line);) {
+        const ObjLine obj_line = classify(line);
+        if (obj_line.kind != LineKind::vertex) continue;
+        std::string_view arguments = skip_blanks(obj_line.arguments);
+        for (int k = 0; k < 3 && !arguments.empty(); ++k, arguments = skip_blanks(arguments)) {
+            const DecimalResult number = parse_decimal_q32(arguments);
+            if (number.status == Status::bad_number) break;
+            largest = std::max(largest, number.order);
+            arguments.remove_prefix(number.length);
+        }
+    }
+    return largest;
 }
 
 ObjResult parse_obj(std::string_view text, const ObjStorage& storage) {

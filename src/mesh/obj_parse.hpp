@@ -6,6 +6,7 @@
 #include <span>
 #include <string_view>
 
+#include "mesh/decimal.hpp"
 #include "mesh/mtl_parse.hpp"
 #include "mesh/raw_mesh.hpp"
 #include <fxr/body.hpp>
@@ -58,6 +59,9 @@ struct ObjStorage {
     std::span<std::uint32_t> face_groups = {};   // 1 per triangle: its smoothing group (0: off)
     MaterialCatalog catalog{};
     bool surface = false;  // read vt, usemtl and s lines and check the corners' vt indices (else skipped)
+    // The vertices' x y z are stored as the file's values times 10^decimal_shift (decimal.hpp:
+    // exact before rounding to Q32.32); colours and the other lines' numbers are not shifted.
+    std::int64_t decimal_shift = 0;
 };
 inline constexpr std::uint16_t kNoCatalogMaterial = 0xFFFF;
 
@@ -74,7 +78,16 @@ struct ObjResult {
     std::uint32_t colors_clamped = 0;         // colour components outside [0, 1], clamped
     std::uint32_t corners_without_uv = 0;     // with corner_uvs stored: corners that name no vt
     std::uint32_t corners_without_normal = 0; // with corner_normals stored: corners that name no vn
+    // The decimal order of the largest |x|, |y| or |z| of the vertices read (decimal.hpp, unshifted;
+    // kZeroOrder when all are 0), and whether the error is a vertex coordinate out of Q32.32's range.
+    std::int64_t largest_order = kZeroOrder;
+    bool coordinate_out_of_range = false;
 };
+
+// The decimal order of the largest |x|, |y| or |z| of the text's `v` lines (kZeroOrder when all are
+// 0 or none can be read): where parse_obj stopped at a coordinate out of range, the shift that
+// brings the body into range.
+std::int64_t largest_vertex_order(std::string_view text);
 
 // Reads `v x y z` and `f i j k ...` lines, and the per-corner data where storage is given. Faces
 // with more than three corners become corners - 2 triangles: convex ones fan-split (0,k,k+1),

@@ -42,6 +42,9 @@
 FXR_BEGIN_NAMESPACE
 namespace {
 
+// Coordinates whose largest is of this decimal order or below (|c| < 10^-4) are read again, shifted.
+constexpr std::int64_t kSmallestUnshiftedOrder = -5;
+
 // The most vertices or triangles a body holds: their indices and counts fit 32 bits, with
 // kNoNeighbour and kNoPart left free.
 constexpr std::size_t kMaxBodyElements = 0xFFFFFFFEu;
@@ -468,7 +471,23 @@ BodyReport prepare_body(const ObjInput& input, std::span<std::byte> arena, Body&
     storage.face_materials = layout.catalog_materials;
     storage.face_groups = layout.face_groups;
     storage.catalog = {layout.catalog.first(catalog_size), some_missing, !input.libraries.empty()};
-    const ObjResult parsed = parse_obj(input.obj, storage);
+    ObjResult parsed = parse_obj(input.obj, storage);
+    // Placement from exact decimals: a body whose coordinates all lie below 10^-4 (fewer than
+    // 2^19 steps of Q32.32 across, near the 2^17 of its placed Q16.16 positions: its rounding
+    // would show) or one of which is out of Q32.32's range (2^30) is read again with its decimals
+    // moved so that the largest lies in [1, 10). Placement fits the body's box, so nothing after
+    // it depends on the file's unit; the report says the shift (raw_positions' unit).
+    std::int64_t shift = 0;
+    if (parsed.status == Status::ok && parsed.largest_order != kZeroOrder && parsed.largest_order <= kSmallestUnshiftedOrder) {
+        shift = -parsed.largest_order;
+    } else if (parsed.coordinate_out_of_range) {
+        const std::int64_t order = largest_vertex_order(input.obj);
+        if (order != kZeroOrder) shift = -order;
+    }
+    if (shift != 0) {
+        storage.decimal_shift = shift;
+        parsed = parse_obj(input.obj, storage);  // its error, if any, is another line's (a vt out of range)
+    }
     if (parsed.status != Status::ok) {
         BodyReport failed{parsed.status, parsed.line};
         failed.material_libraries = libraries;
@@ -482,6 +501,7 @@ BodyReport prepare_body(const ObjInput& input, std::span<std::byte> arena, Body&
     }
     BodyReport report = finish(layout, in, parsed.vertex_count, parsed.triangle_count, options, body);
     if (report.status != Status::ok) body = {};
+    report.decimal_shift = storage.decimal_shift;
     report.polygons = parsed.polygons;
     report.extras = parsed.extras;
     report.material_libraries = libraries;

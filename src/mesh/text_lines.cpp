@@ -1,11 +1,11 @@
 #include "mesh/text_lines.hpp"
 
+#include <cstring>
+
 #include "mesh/decimal.hpp"
 
 FXR_BEGIN_NAMESPACE
 namespace {
-
-bool is_line_end(char c) { return c == '\n' || c == '\r'; }
 
 constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
 
@@ -65,9 +65,16 @@ bool LineReader::next(std::string_view& line) {
     return true;
 }
 
-std::size_t LineReader::end_of_line(std::size_t pos) const {
-    while (pos < text_.size() && !is_line_end(text_[pos])) ++pos;
-    return pos;
+// The first CR or LF at or after `pos`, or the text's end. Two memchr scans: the next LF is kept
+// between calls (a CR-only file's lines would otherwise each scan to the end of the text), then a
+// CR is looked for before it, so each byte is read about twice whatever the line ends.
+std::size_t LineReader::end_of_line(std::size_t pos) {
+    if (next_lf_ < pos || next_lf_ == kNotFound) {
+        const void* lf = std::memchr(text_.data() + pos, '\n', text_.size() - pos);
+        next_lf_ = lf == nullptr ? text_.size() : static_cast<std::size_t>(static_cast<const char*>(lf) - text_.data());
+    }
+    const void* cr = std::memchr(text_.data() + pos, '\r', next_lf_ - pos);
+    return cr == nullptr ? next_lf_ : static_cast<std::size_t>(static_cast<const char*>(cr) - text_.data());
 }
 
 // Past the line end at `end` (LF, CR or CRLF; none at the end of the text).

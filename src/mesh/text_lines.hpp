@@ -36,7 +36,7 @@ public:
     std::uint32_t number() const { return first_; }
 
 private:
-    std::size_t end_of_line(std::size_t pos) const;
+    std::size_t end_of_line(std::size_t pos);
     std::size_t after_line_end(std::size_t end) const;
     std::uint32_t count_line();
 
@@ -44,6 +44,8 @@ private:
     std::size_t pos_ = 0;
     std::uint32_t number_ = 0;  // the last physical line read
     std::uint32_t first_ = 0;
+    static constexpr std::size_t kNotFound = std::numeric_limits<std::size_t>::max();
+    std::size_t next_lf_ = kNotFound;  // the first LF at or after the last line's start, or the end
 };
 
 // A line split into its keyword (the first token) and what follows it, the comment removed.

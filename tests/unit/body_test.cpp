@@ -240,6 +240,36 @@ TEST(PrepareBody, NoVerticesNoFacesZeroExtent) {
     EXPECT_EQ(prepare({point, std::vector<Triangle>{{0, 1, 2}}}, body).status, Status::zero_extent);
 }
 
+// Placement from exact decimals: the tetrahedron written at 1e-9, 1e-12, 1e-300, 5e12 and 1e400
+// (below 10^-4, or beyond Q32.32's 2^30) is read with its decimals moved and placed exactly as the
+// one of 1 is: every position and normal the same, the shift in the report.
+TEST(PrepareBody, TinyAndHugeBodiesArePlacedFromTheirExactDecimals) {
+    const auto at = [](const std::string& one) {
+        return "v 0 0 0\nv " + one + " 0 0\nv 0 " + one + " 0\nv 0 0 " + one + "\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+    };
+    struct Case {
+        std::string one;
+        std::int64_t shift;
+    };
+    for (const Case& c : {Case{"1", 0}, Case{"1e-9", 9}, Case{"0.000000000001", 12}, Case{"1e-300", 300},
+                          Case{"0.00009", 5}, Case{"0.0001", 0}, Case{"5e12", -12}, Case{"1e400", -400}}) {
+        const std::string text = at(c.one);
+        Arena arena(body_needs(text).arena_bytes);
+        Body body{};
+        const BodyReport report = prepare_body(text, arena.span, body);
+        ASSERT_EQ(report.status, Status::ok) << c.one;
+        EXPECT_EQ(report.decimal_shift, c.shift) << c.one;
+        expect_tetrahedron(body);
+    }
+    // A vt out of range stays an error of its line after the shift of the positions.
+    const std::string bad_vt = at("5e12") + "vt 1e12 0\n";
+    Arena arena(body_needs(bad_vt).arena_bytes);
+    Body body{};
+    const BodyReport report = prepare_body(bad_vt, arena.span, body);
+    EXPECT_EQ(report.status, Status::number_out_of_range);
+    EXPECT_EQ(report.line, 9u);
+}
+
 TEST(PrepareBody, ObjErrorsCarryTheirLine) {
     constexpr std::string_view text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 9\n";
     Arena arena(body_needs(text).arena_bytes);

@@ -309,5 +309,34 @@ TEST(DecimalProperty, TiesRoundToEvenAndTinyTailsDecide) {
     EXPECT_EQ(failures, 0);
 }
 
+// decimal_shift moves the point before rounding: exact at any shift, as the shifted text would be.
+TEST(Decimal, ShiftMovesThePointExactly) {
+    EXPECT_EQ(parse_decimal_q32("1e-12", 12).value_q32, q(1));
+    EXPECT_EQ(parse_decimal_q32("0.000000000000123", 15).value_q32, q(123));
+    EXPECT_EQ(parse_decimal_q32("5e12", -12).value_q32, q(5));
+    EXPECT_EQ(parse_decimal_q32("-2.5e-300", 300).value_q32, -q(5) / 2);
+    EXPECT_EQ(parse_decimal_q32("0.3e-9", 9).value_q32, parse_decimal_q32("0.3").value_q32);  // rounded as 0.3 is
+    EXPECT_EQ(parse_decimal_q32("2e9", -9).status, Status::ok);
+    EXPECT_EQ(parse_decimal_q32("2e9", 0).status, Status::number_out_of_range);
+    EXPECT_EQ(parse_decimal_q32("2", 9).status, Status::number_out_of_range);
+}
+
+// The order of the leading nonzero digit of the exact value, unshifted, also for out-of-range numbers.
+TEST(Decimal, OrderOfTheLeadingDigit) {
+    EXPECT_EQ(parse_decimal_q32("1").order, 0);
+    EXPECT_EQ(parse_decimal_q32("9.99").order, 0);
+    EXPECT_EQ(parse_decimal_q32("10").order, 1);
+    EXPECT_EQ(parse_decimal_q32("-0.00042").order, -4);
+    EXPECT_EQ(parse_decimal_q32("00042e3").order, 4);
+    EXPECT_EQ(parse_decimal_q32("5e8").order, 8);
+    EXPECT_EQ(parse_decimal_q32("1e-12", 12).order, -12);
+    EXPECT_EQ(parse_decimal_q32("1e400").order, 400);
+    EXPECT_EQ(parse_decimal_q32("1e400").status, Status::number_out_of_range);
+    EXPECT_EQ(parse_decimal_q32("0.000").order, kZeroOrder);
+    EXPECT_EQ(parse_decimal_q32("-0e99").order, kZeroOrder);
+    EXPECT_EQ(parse_decimal_q32("1e999999999999999999").order, 1'000'000'000'000'000);  // the exponent saturated at 10^15
+    EXPECT_EQ(parse_decimal_q32("1e-999999999999999999").order, -1'000'000'000'000'000);
+}
+
 } // namespace
 } // namespace fxr
