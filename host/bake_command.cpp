@@ -310,7 +310,8 @@ BakedBytes baked_bytes(const Body& body, bool two_sided, bool neighbours) {
     b.constant = body.positions.size() * (sizeof(Vec3q16) + sizeof(Vec3q14)) +
                  body.triangles.size() * (sizeof(Triangle) + sizeof(Vec3q14) + (two_sided ? 1 : 0) + (neighbours ? 3 * sizeof(std::uint32_t) : 0)) +
                  body.uvs.size() * sizeof(TexCoord) + body.colors.size() * sizeof(Rgb888) + body.face_materials.size() +
-                 body.materials.size() * sizeof(Material) + b.texels;
+                 body.materials.size() * sizeof(Material) + body.holes.size() * sizeof(HoleRef) +
+                 body.hole_vertices.size() * sizeof(std::uint32_t) + b.texels;
     return b;
 }
 
@@ -396,11 +397,12 @@ std::string body_literal(const Body& body, bool two_sided, bool neighbours) {
                        (two_sided ? "two_sided" : "{}") + ", " + (neighbours ? "neighbours" : "{}") + ", {{" +
                        std::to_string(b.centre.x) + ", " + std::to_string(b.centre.y) + ", " + std::to_string(b.centre.z) + "}, " +
                        std::to_string(b.radius_q16) + "}";
-    if (has_surface(body)) {
+    if (has_surface(body) || !body.holes.empty()) {
         text += std::string(",\n                              ") + (body.uvs.empty() ? "{}" : "uvs") + ", " +
                 (body.colors.empty() ? "{}" : "colors") + ", " + (body.face_materials.empty() ? "{}" : "face_materials") + ", " +
                 (body.materials.empty() ? "{}" : "materials") + ", " + (body.textures.empty() ? "{}" : "textures");
     }
+    if (!body.holes.empty()) text += ", holes, hole_vertices";
     return text + "};\n\n";
 }
 
@@ -449,7 +451,12 @@ std::string baked_header(const Body& body, std::string_view name, std::string_vi
                        "//   triangles       0-based vertex indices, counter-clockwise seen from outside\n"
                        "//   face_normals    Q1.14 (int16) unit normals, one per triangle\n"
                        "//   vertex_normals  Q1.14 (int16) unit normals, one per vertex\n" +
-                       std::string(two_sided ? "//   two_sided       1 where a face of an open part is drawn from behind too\n" : "") +
+                       std::string(two_sided ? "//   two_sided       1 where a face of an open part is drawn from behind too, 2 + p\n"
+                                               "//                   where only through the holes of part p (nearly closed)\n"
+                                             : "") +
+                       std::string(!body.holes.empty() ? "//   holes           the corners round each hole of a nearly closed part: a\n"
+                                                         "//                   range of hole_vertices (indices into positions), its part\n"
+                                                       : "") +
                        std::string(neighbours ? "//   neighbours      the face across each edge, three per triangle\n" : "") +
                        "//   bounds          a sphere about the positions' box: centre Q16.16, radius Q16.16\n" +
                        surface_legend(body) + sizes_comment(body, baked_bytes(body, two_sided, neighbours), channels) +
@@ -459,6 +466,10 @@ std::string baked_header(const Body& body, std::string_view name, std::string_vi
                        "inline constexpr std::size_t triangle_count = " + std::to_string(body.triangles.size()) + ";\n";
     if (!body.materials.empty()) text += "inline constexpr std::size_t material_count = " + std::to_string(body.materials.size()) + ";\n";
     if (!body.textures.empty()) text += "inline constexpr std::size_t texture_count = " + std::to_string(body.textures.size()) + ";\n";
+    if (!body.holes.empty()) {
+        text += "inline constexpr std::size_t hole_count = " + std::to_string(body.holes.size()) + ";\n";
+        text += "inline constexpr std::size_t hole_corner_count = " + std::to_string(body.hole_vertices.size()) + ";\n";
+    }
     text += "\n";
     append_array(text, "Vec3q16", "positions", "vertex_count", body.positions, append_vec3<std::int32_t, kQ16>);
     append_array(text, "Triangle", "triangles", "triangle_count", body.triangles, append_triangle);
@@ -466,7 +477,15 @@ std::string baked_header(const Body& body, std::string_view name, std::string_vi
     append_array(text, "Vec3q14", "vertex_normals", "vertex_count", body.vertex_normals, append_vec3<std::int16_t, kQ14>);
     if (two_sided) {
         append_array(text, "std::uint8_t", "two_sided", "triangle_count", body.two_sided,
-                     [](std::string& t, std::uint8_t f) { t += f != 0 ? "1," : "0,"; });
+                     [](std::string& t, std::uint8_t f) { t += std::to_string(f) + ","; });
+    }
+    if (!body.holes.empty()) {
+        append_array(text, "HoleRef", "holes", "hole_count", body.holes,
+                     [](std::string& t, const HoleRef& h) {
+                         t += "{" + std::to_string(h.first) + "u, " + std::to_string(h.count) + "u, " + std::to_string(h.part) + "u},";
+                     });
+        append_array(text, "std::uint32_t", "hole_vertices", "hole_corner_count", body.hole_vertices,
+                     [](std::string& t, std::uint32_t v) { t += std::to_string(v) + "u,"; });
     }
     if (neighbours) {
         append_array(text, "std::uint32_t", "neighbours", "3 * triangle_count", body.neighbours,

@@ -116,7 +116,14 @@ std::vector<unsigned char> encode_frame(const Frame& frame, ImageFormat format) 
 std::string two_sided_note(const Body& body) {
     const auto two_sided = static_cast<std::size_t>(std::count_if(body.two_sided.begin(), body.two_sided.end(), [](std::uint8_t f) { return f != 0; }));
     if (two_sided == 0) return {};
-    return " (" + std::to_string(two_sided) + " two-sided: open parts, drawn from behind too; --open one-sided culls them)";
+    const auto through_holes = static_cast<std::size_t>(
+        std::count_if(body.two_sided.begin(), body.two_sided.end(), [](std::uint8_t f) { return f >= kThroughHole; }));
+    const std::string holes = through_holes == 0 ? std::string()
+                                                 : ", " + std::to_string(through_holes) + " of them only where seen through " +
+                                                       std::to_string(body.holes.size()) + (body.holes.size() == 1 ? " hole" : " holes") +
+                                                       " of nearly closed parts";
+    return " (" + std::to_string(two_sided) + " two-sided: open parts, drawn from behind too" + holes +
+           "; --open one-sided culls them)";
 }
 
 // Writes `frame` as the options ask (the image, and its PNG beside it with --png), `report` on

@@ -73,6 +73,7 @@ add_library(fxr_core STATIC
     mesh/mtl_parse.cpp
     mesh/corners.cpp
     mesh/winding.cpp
+    mesh/holes.cpp
     mesh/polygon.cpp
     mesh/weld.cpp
     mesh/place.cpp

@@ -89,6 +89,7 @@ add_executable(fxr_tests
     unit/reference_test.cpp
     unit/reference_surface_test.cpp
     integration/cull_test.cpp
+    integration/holes_test.cpp
     integration/winding_test.cpp
     integration/golden_test.cpp
     integration/models_test.cpp

@@ -258,6 +258,8 @@ void LoadedBody::keep_body_only() {
     move(body_.face_materials);
     move(body_.materials);
     move(body_.textures);
+    move(body_.holes);
+    move(body_.hole_vertices);
     move(report_.materials);
     move(report_.textures);
     report_.parts = {};

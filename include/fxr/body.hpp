@@ -40,6 +40,15 @@ struct Triangle {
 // The face across an edge where there is none (Body::neighbours).
 inline constexpr std::uint32_t kNoNeighbour = 0xFFFFFFFFu;
 
+// Body::two_sided values, and the holes of nearly closed parts (docs/culling.md).
+inline constexpr std::uint8_t kOneSided = 0, kTwoSided = 1, kThroughHole = 2;
+inline constexpr std::size_t kMaxHoles = 16;          // holes a body holds: its largest nearly closed parts'
+inline constexpr std::size_t kMaxHoleCorners = 1024;  // hole_vertices, all holes together
+struct HoleRef {
+    std::uint32_t first, count;  // a range of Body::hole_vertices: the corners round one hole
+    std::uint32_t part;          // the faces it shows: those of two_sided kThroughHole + part
+};
+
 // A body ready to render. Every span refers to storage that outlives the renders: the arena
 // prepare_body filled, or a baked header's constant arrays.
 struct Body {
@@ -47,8 +56,12 @@ struct Body {
     std::span<const Triangle> triangles;      // indices into positions
     std::span<const Vec3q14> face_normals;    // one per triangle, unit, Q1.14 (zero: degenerate face)
     std::span<const Vec3q14> vertex_normals;  // one per vertex, unit, Q1.14 (zero: undefined)
-    // One flag per triangle, nonzero where a face seen from behind is drawn (lit with its normals
-    // turned) instead of culled: the faces of open parts. Empty: every face one-sided.
+    // One per triangle: kOneSided, or nonzero where a face seen from behind is drawn (lit with its
+    // normals turned) instead of culled: the faces of open parts. kTwoSided: always;
+    // kThroughHole + p: only where the face's box on the screen meets the box of the corners of
+    // one of the holes of part p (holes, below: a nearly closed part, whose insides can be seen
+    // through its holes alone).
+    // Empty: every face one-sided.
     std::span<const std::uint8_t> two_sided = {};
     // The face across each edge, three per triangle (edge k runs from corner k to corner k + 1), or
     // kNoNeighbour: the wireframe draws an edge two faces share once. Empty: each face its outline.
@@ -66,6 +79,10 @@ struct Body {
     std::span<const std::uint8_t> face_materials = {};
     std::span<const Material> materials = {};            // at most kMaxMaterials; empty: none
     std::span<const Texture> textures = {};              // what Material::texture indexes
+    // The holes of nearly closed parts (two_sided's kThroughHole + p for part p = HoleRef::part):
+    // each hole's corners are a range of hole_vertices, indices into positions.
+    std::span<const HoleRef> holes = {};
+    std::span<const std::uint32_t> hole_vertices = {};
 };
 
 // Whether the body has a surface beyond one colour: vertex colours or materials (texture

@@ -1,5 +1,7 @@
 #include "frame/arrange.hpp"
 
+#include <cstdint>
+
 #include <fxr/config.hpp>
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
@@ -73,8 +75,14 @@ Status arrange_body(const Body& placed, const Placement& placement, const Arrang
     }
     const Status status = arrange_positions(placed.positions, placement, storage.positions);
     if (status != Status::ok) return status;
+    // The sphere moves as a position does; its radius is scaled, rounded up, two steps wider for
+    // the positions' roundings (Frame::holes_hide_backs trusts it to hold them).
+    Vec3q16 centre;
+    if (arrange_positions({&placed.bounds.centre, 1}, placement, {&centre, 1}) != Status::ok) return Status::out_of_range;
+    const std::int64_t radius = ((std::int64_t{placement.scale.raw} * placed.bounds.radius_q16 + kOneQ16 - 1) >> kQ16) + 2;
     arranged = placed;
     arranged.positions = storage.positions.first(placed.positions.size());
+    arranged.bounds = {centre, static_cast<std::int32_t>(radius < INT32_MAX ? radius : INT32_MAX)};
     if (!turn.none) {
         for (std::size_t f = 0; f < placed.face_normals.size(); ++f) storage.face_normals[f] = turned(turn, placed.face_normals[f]);
         for (std::size_t v = 0; v < placed.vertex_normals.size(); ++v) storage.vertex_normals[v] = turned(turn, placed.vertex_normals[v]);

@@ -31,6 +31,7 @@
 
 #include "mesh/corners.hpp"
 #include "mesh/edges.hpp"
+#include "mesh/holes.hpp"
 #include "mesh/mtl_parse.hpp"
 #include "mesh/normals.hpp"
 #include "mesh/obj_parse.hpp"
@@ -102,6 +103,8 @@ struct Layout {
     std::span<Vec3q14> face_normals;
     std::span<std::uint8_t> two_sided;
     std::span<std::uint32_t> neighbours;
+    std::span<HoleRef> holes;
+    std::span<std::uint32_t> hole_vertices;  // face-corner slots until the split, then vertices
     std::span<TexCoord> uvs;
     std::span<Rgb888> colors;
     std::span<std::uint8_t> face_materials;
@@ -146,7 +149,11 @@ Layout carve(Carver& carver, const Input& in, const BodyOptions& options) {
     l.vertex_normals = carver.take<Vec3q14>(body_vertices);
     l.triangles = carver.take<Triangle>(triangles);
     l.face_normals = carver.take<Vec3q14>(triangles);
-    if (options.open == OpenParts::two_sided) l.two_sided = carver.take<std::uint8_t>(triangles);
+    if (options.open == OpenParts::two_sided) {
+        l.two_sided = carver.take<std::uint8_t>(triangles);
+        l.holes = carver.take<HoleRef>(kMaxHoles);
+        l.hole_vertices = carver.take<std::uint32_t>(kMaxHoleCorners);
+    }
     if (options.shared_edges) l.neighbours = carver.take<std::uint32_t>(3 * triangles);
     if (in.corner_uvs) l.uvs = carver.take<TexCoord>(body_vertices);
     if (in.colors) l.colors = carver.take<Rgb888>(body_vertices);
@@ -318,6 +325,7 @@ BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::s
                   Body& body) {
     BodyReport report;
     const std::span<Triangle> faces = l.triangles.first(triangles);
+    HoleCounts holes;
     turn_up_to_y(options.up, l.raw.first(vertices), in.file_normals ? l.file_normals : std::span<Vec3q14>{});
     report.weld.vertices_before = report.weld.vertices_after = static_cast<std::uint32_t>(vertices);
     if (options.weld != Weld::never) {
@@ -355,11 +363,10 @@ BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::s
             }
         }
         if (options.open == OpenParts::two_sided) {
-            // The faces of open or non-orientable parts can be seen from behind.
-            for (std::size_t i = 0; i < triangles; ++i) {
-                const std::uint32_t part = l.winding.faces[i].part;
-                l.two_sided[i] = part != kNoPart && (!l.parts[part].closed || !l.parts[part].orientable) ? 1 : 0;
-            }
+            // The faces of open or non-orientable parts can be seen from behind: a nearly closed
+            // part's through its holes alone (holes.hpp).
+            holes = find_holes({raw, faces}, l.winding, report.parts, report.winding.repeated_index_faces,
+                               options.winding == Winding::repair, {l.holes, l.hole_vertices, l.two_sided.first(triangles)});
         }
     }
     const bool split = in.split();
@@ -407,6 +414,13 @@ BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::s
     body = {positions, faces, l.face_normals.first(triangles), l.vertex_normals.first(body_vertices),
             l.two_sided.first(options.open == OpenParts::two_sided ? triangles : 0),
             l.neighbours.first(options.shared_edges ? 3 * triangles : 0), bounding_sphere(bounding_box_of(positions))};
+    // The holes' corners, face-corner slots so far, as the vertices the split left at them.
+    for (std::uint32_t& corner : l.hole_vertices.first(holes.corners)) {
+        const Triangle& t = faces[corner / 3];
+        corner = corner % 3 == 0 ? t.a : corner % 3 == 1 ? t.b : t.c;
+    }
+    body.holes = l.holes.first(holes.holes);
+    body.hole_vertices = l.hole_vertices.first(holes.corners);
     body.uvs = l.uvs.first(in.corner_uvs ? body_vertices : 0);
     body.colors = l.colors.first(in.colors ? body_vertices : 0);
     body.materials = materials;

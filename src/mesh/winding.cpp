@@ -6,12 +6,9 @@
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
 
+
 FXR_BEGIN_NAMESPACE
 namespace {
-
-// Significant bits kept of a part's corners for its volume: |q| <= 2^19 after centring, so a
-// cross product component stays below 2^39 and det(a, b, c) below 3 * 2^58 < 2^60.
-constexpr int kVolumeBits = 20;
 
 bool repeats_index(const Triangle& t) { return t.a == t.b || t.b == t.c || t.c == t.a; }
 
@@ -87,40 +84,6 @@ void join(std::span<WindingFace> faces, std::uint32_t f, std::uint32_t g, bool o
 void extend(WindingPartSums& sums, const Vec3q32& v) {
     sums.lo = {std::min(sums.lo.x, v.x), std::min(sums.lo.y, v.y), std::min(sums.lo.z, v.z)};
     sums.hi = {std::max(sums.hi.x, v.x), std::max(sums.hi.y, v.y), std::max(sums.hi.z, v.z)};
-}
-
-// A part's corners as at most kVolumeBits-bit integers: (raw - centre) >> shift, rounded.
-struct PartFrame {
-    Vec3q32 centre;
-    int shift;
-};
-
-PartFrame part_frame(const WindingPartSums& sums) {
-    const Vec3q32 size = sums.hi - sums.lo;  // each below 2^63
-    const std::uint64_t extent = std::max({static_cast<std::uint64_t>(size.x), static_cast<std::uint64_t>(size.y),
-                                           static_cast<std::uint64_t>(size.z)});
-    return {{sums.lo.x + size.x / 2, sums.lo.y + size.y / 2, sums.lo.z + size.z / 2},
-            std::max(0, bit_length(extent) - kVolumeBits)};
-}
-
-// |result| <= 2^19: extent < 2^(20 + shift) puts every corner within 2^(19 + shift) of the centre.
-Vec3<std::int32_t> quantise(const Vec3q32& v, const PartFrame& frame) {
-    const Vec3q32 d = v - frame.centre;
-    return {static_cast<std::int32_t>(shift_round(d.x, frame.shift)),
-            static_cast<std::int32_t>(shift_round(d.y, frame.shift)),
-            static_cast<std::int32_t>(shift_round(d.z, frame.shift))};
-}
-
-// Adds the sign-extended term to the 128-bit sum (volume_hi, volume_lo).
-void add_volume(WindingPartSums& sums, std::int64_t term) {
-    const std::uint64_t before = sums.volume_lo;
-    sums.volume_lo = before + static_cast<std::uint64_t>(term);
-    sums.volume_hi += (sums.volume_lo < before ? 1 : 0) + (term < 0 ? -1 : 0);
-}
-
-VolumeSign volume_sign(const WindingPartSums& sums) {
-    if (sums.volume_hi < 0) return VolumeSign::negative;
-    return sums.volume_hi == 0 && sums.volume_lo == 0 ? VolumeSign::zero : VolumeSign::positive;
 }
 
 VolumeSign negated(VolumeSign sign) {
@@ -209,7 +172,7 @@ Status analyze_winding(const RawMesh& mesh, const WindingScratch& scratch, std::
             if (report.parts >= parts.size() || report.parts >= scratch.part_sums.size()) return Status::storage_too_small;
             const std::uint32_t p = report.parts++;
             parts[p] = {f, 0, 0, 0, 0, 0, 0, 0, VolumeSign::undefined, true, true};
-            scratch.part_sums[p] = {mesh.vertices[t.a], mesh.vertices[t.a], 0, 0, 0, false};
+            scratch.part_sums[p] = {mesh.vertices[t.a], mesh.vertices[t.a], {}, 0, false};
             faces[f].part = p;
         } else {
             faces[f].part = faces[root].part;
@@ -252,12 +215,12 @@ Status analyze_winding(const RawMesh& mesh, const WindingScratch& scratch, std::
     for (std::uint32_t f = 0; f < count; ++f) {
         if (faces[f].part == kNoPart) continue;
         WindingPartSums& sums = scratch.part_sums[faces[f].part];
-        const PartFrame frame = part_frame(sums);
+        const PartFrame frame = part_frame(sums.lo, sums.hi);
         const Triangle& t = triangles[f];
         const Vec3<std::int32_t> a = quantise(mesh.vertices[t.a], frame), b = quantise(mesh.vertices[t.b], frame),
                                  c = quantise(mesh.vertices[t.c], frame);
-        const std::int64_t det = dot64(a, cross64(b, c));
-        add_volume(sums, faces[f].reversed ? -det : det);
+        const std::int64_t det = det3(a, b, c);
+        sums.volume.add(faces[f].reversed ? -det : det);
     }
 
     // Per part: the majority orientation, then outward for closed parts; what repair turns over.
@@ -278,7 +241,7 @@ Status analyze_winding(const RawMesh& mesh, const WindingScratch& scratch, std::
         if (part.disagreeing_faces != 0) ++report.mixed_parts;
         bool turn_over = majority_reversed;  // relative to the first face's orientation
         if (part.closed) {
-            const VolumeSign first_face_sign = volume_sign(sums);
+            const VolumeSign first_face_sign = sums.volume.sign();
             part.volume = majority_reversed ? negated(first_face_sign) : first_face_sign;
             if (part.volume == VolumeSign::negative) {
                 turn_over = !turn_over;

@@ -39,6 +39,7 @@
 #include <fxr/vec.hpp>
 
 #include "mesh/raw_mesh.hpp"
+#include "mesh/volume.hpp"
 
 FXR_BEGIN_NAMESPACE
 
@@ -56,14 +57,20 @@ struct WindingFace {
     bool flip;             // repair turns it over
 };
 inline constexpr std::uint32_t kNoPart = 0xFFFFFFFFu;
+inline constexpr std::uint8_t kNoHole = 0xFF;
 
-// Per part, while measuring it: the bounding box of its raw corners and the volume sum.
+// Per part, while measuring it: the bounding box of its raw corners and the volume sum; then, for
+// an open part, what holes.hpp measures of its boundary.
 struct WindingPartSums {
     Vec3q32 lo, hi;
-    std::int64_t volume_hi;   // the 128-bit sum: volume_hi * 2^64 + volume_lo (two's complement)
-    std::uint64_t volume_lo;
+    Volume128 volume;               // in the orientation of the part's first face (volume.hpp)
     std::uint32_t reversed_faces;   // faces that run against the part's first face
     bool turn_over;                 // the orientation chosen runs against the part's first face
+    // holes.cpp: the boundary's corners counted, whether the part shares an edge with another, and
+    // the holes it is given (kNoHole: none).
+    std::uint32_t boundary_corners = 0;
+    bool touches = false;
+    std::uint8_t hole = kNoHole;
 };
 
 struct WindingScratch {

@@ -228,6 +228,31 @@ inline bool drawn_whole(const Frame& f, std::uint32_t i) { return ((f.drawn_face
 
 inline bool two_sided(const Frame& f, std::size_t i) { return !f.body.two_sided.empty() && f.body.two_sided[i] != 0; }
 
+// A face of a nearly closed part p (kThroughHole + p) seen from behind whose box on the screen, a
+// pixel wider, meets the box of none of p's holes: the part's own front faces hide it
+// (docs/culling.md), so it is culled as a closed body's face is. Never with CullMode::none, which
+// draws every face, nor for a part without a hole in Body::holes.
+inline bool hidden_behind(const Frame& f, std::size_t i, const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c) {
+    if (!f.holes_hide_backs || f.cull == CullMode::none || f.body.two_sided.empty() || f.body.two_sided[i] < kThroughHole) {
+        return false;
+    }
+    const std::uint32_t part = f.body.two_sided[i] - kThroughHole;
+    constexpr std::int64_t kPixelQ8 = 256;
+    const auto low = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p < q ? (p < r ? p : r) : (q < r ? q : r); };
+    const auto high = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p > q ? (p > r ? p : r) : (q > r ? q : r); };
+    const std::int64_t x0 = low(a.x_q8, b.x_q8, c.x_q8) - kPixelQ8, x1 = high(a.x_q8, b.x_q8, c.x_q8) + kPixelQ8;
+    const std::int64_t y0 = low(a.y_q8, b.y_q8, c.y_q8) - kPixelQ8, y1 = high(a.y_q8, b.y_q8, c.y_q8) + kPixelQ8;
+    bool has_hole = false;
+    const std::size_t holes = f.body.holes.size() < kMaxHoles ? f.body.holes.size() : kMaxHoles;
+    for (std::size_t h = 0; h < holes; ++h) {
+        if (f.body.holes[h].part != part) continue;
+        has_hole = true;
+        const ScreenBox& box = f.hole_boxes[h];
+        if (x1 >= box.x0 && x0 <= box.x1 && y1 >= box.y0 && y0 <= box.y1) return false;  // seen through it, perhaps
+    }
+    return has_hole;
+}
+
 // Reverses corners 1 .. count-1, so the fan's triangles come in reverse order, each turned over.
 inline void face_the_viewer(FacePolygon& polygon) {
     for (int k = 1, m = polygon.count - 1; k < m; ++k, --m) {
@@ -386,7 +411,8 @@ FXR_FORCE_INLINE inline Verdict classify(const Frame& f, std::size_t i, FacePoly
     if (kWithWire && f.drawn_faces != nullptr) {  // wire with shared edges: drawn from the screen vertices, no polygon
         const ScreenVertex* const s = f.scratch.screen.data();
         const bool back = !faces_viewer(s[t.a], s[t.b], s[t.c]) || behind;
-        return back && !draw_from_behind(f, i, behind) ? Verdict::culled : Verdict::drawn;
+        return back && (!draw_from_behind(f, i, behind) || hidden_behind(f, i, s[t.a], s[t.b], s[t.c])) ? Verdict::culled
+                                                                                                          : Verdict::drawn;
     }
     const std::uint32_t vertex[3] = {t.a, t.b, t.c};
     polygon.count = 3;
@@ -394,6 +420,9 @@ FXR_FORCE_INLINE inline Verdict classify(const Frame& f, std::size_t i, FacePoly
     polygon.fan_area2[0] = signed_area2(polygon.corners[0], polygon.corners[1], polygon.corners[2]);
     polygon.back = polygon.fan_area2[0] <= 0 || behind;  // faces_viewer (6.3)
     if (polygon.back && !draw_from_behind(f, i, behind)) return Verdict::culled;
+    if (polygon.back && hidden_behind(f, i, f.scratch.screen[t.a], f.scratch.screen[t.b], f.scratch.screen[t.c])) {
+        return Verdict::culled;
+    }
     if constexpr (kSurface) {
         if (kAttributes && face.attributes > 0) corner_attributes<true>(f, vertex, polygon.back && two_sided(f, i), polygon, face);
     } else if (kAttributes && f.attributes > 0) {

@@ -72,6 +72,11 @@ struct SurfaceFrame {
 
 // What one frame shares between its triangles: the body, the scene, the view, the lighting and
 // how the mode interpolates.
+// A box on the screen, 24.8 pixels, corners included.
+struct ScreenBox {
+    std::int32_t x0, y0, x1, y1;
+};
+
 struct Frame {
     const Body& body;
     const Scene& scene;
@@ -93,7 +98,41 @@ struct Frame {
     CullMode cull;                 // the scene's, but screen for scene under an orthographic view
                                    // (the eye at infinity: the orientation on the screen is the test)
     SurfaceFrame* surface = nullptr;  // a body with a surface (surface.hpp): its per-frame state
+    // The box on the screen of each hole's corners (Body::holes), 24.8 pixels, and whether a face of
+    // a nearly closed part is hidden from behind where its box misses its hole's (docs/culling.md):
+    // only in the filled modes while the body's sphere lies wholly in front of the near plane (the
+    // eye outside it, no face cut by the plane), else every two-sided face is drawn from behind.
+    ScreenBox hole_boxes[kMaxHoles] = {};
+    bool holes_hide_backs = false;
 };
+
+// The box of hole h's corners on the screen; the whole plane where a corner is not drawable (behind
+// the near plane, or beyond the guard band) or not a vertex of the body.
+inline ScreenBox hole_box(const Body& body, const View& view, const HoleRef& hole) {
+    constexpr ScreenBox kEverywhere{INT32_MIN, INT32_MIN, INT32_MAX, INT32_MAX};
+    if (hole.first > body.hole_vertices.size() || hole.count > body.hole_vertices.size() - hole.first) return kEverywhere;
+    ScreenBox box{INT32_MAX, INT32_MAX, INT32_MIN, INT32_MIN};
+    for (const std::uint32_t v : body.hole_vertices.subspan(hole.first, hole.count)) {
+        if (v >= body.positions.size()) return kEverywhere;
+        const ScreenVertex s = project(view, body.positions[v]);
+        if (!s.drawable) return kEverywhere;
+        box = {s.x_q8 < box.x0 ? s.x_q8 : box.x0, s.y_q8 < box.y0 ? s.y_q8 : box.y0, s.x_q8 > box.x1 ? s.x_q8 : box.x1,
+               s.y_q8 > box.y1 ? s.y_q8 : box.y1};
+    }
+    return box;
+}
+
+// Frame::hole_boxes and holes_hide_backs, once a frame (a projection per hole corner). Not for the
+// wireframe, which has no depth test: a back face's edges show through the front faces.
+inline void see_holes(Frame& f) {
+    const Body& body = f.body;
+    if (body.holes.empty() || f.scene.mode == ShadeMode::wire) return;
+    const std::int64_t nearest = std::int64_t{to_view_space(f.view, body.bounds.centre).z} - body.bounds.radius_q16;
+    f.holes_hide_backs = nearest > kNearMinQ16;
+    if (!f.holes_hide_backs) return;
+    const std::size_t holes = body.holes.size() < kMaxHoles ? body.holes.size() : kMaxHoles;
+    for (std::size_t h = 0; h < holes; ++h) f.hole_boxes[h] = hole_box(body, f.view, body.holes[h]);
+}
 
 inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, const LightTerms& light,
                  const View& view, std::int32_t scale_q16) {
@@ -106,12 +145,14 @@ inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch
     const std::int32_t one_minus = view.orthographic ? 0 : static_cast<std::int32_t>(
         kOneQ30 - floor_div(std::int64_t{view.near_q16} << kQ30, std::int64_t{view.far_q16}));
     const bool shared_edges = scene.mode == ShadeMode::wire && !body.neighbours.empty() && !scratch.drawn_faces.empty();
-    return {body,       scene, scratch, light, view, scale_q16, channels, attributes, uses_point, scene.perspective_correct && attributes > 0,
+    Frame f{body,       scene, scratch, light, view, scale_q16, channels, attributes, uses_point, scene.perspective_correct && attributes > 0,
             one_minus, shared_edges ? scratch.drawn_faces.data() : nullptr,
             scene.mode == ShadeMode::gouraud && channels == 1 && !(kWithPerspective && scene.perspective_correct),
             scene.mode == ShadeMode::phong && !uses_point && !(kWithPerspective && scene.perspective_correct),
             scene.mode == ShadeMode::phong && !uses_point ? directional_terms(light, scale_q16) : DirectionalTerms{},
             view.orthographic && scene.cull == CullMode::scene ? CullMode::screen : scene.cull};
+    see_holes(f);
+    return f;
 }
 
 // The largest channel value of the model over the body: at the vertices (Gouraud, Phong) or at the
