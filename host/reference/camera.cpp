@@ -16,6 +16,16 @@ ReferenceCameraSpec to_reference(const Camera& camera) {
             lab ? 0.0 : from_q16(camera.projection.vertical_degrees.raw), from_q16(camera.projection.window_half.raw)};
 }
 
+ReferenceCameraSpec to_reference(const Scene& scene, const Bounds& body_bounds) {
+    ReferenceCameraSpec spec = to_reference(scene.camera);
+    const Bounds b = scene.bounds.value_or(body_bounds);
+    if (b.radius_q16 != kWorkSpaceBounds.radius_q16 || !(b.centre == kWorkSpaceBounds.centre)) {
+        spec.bounds_centre = from_q16(b.centre);
+        spec.bounds_radius = from_q16(b.radius_q16);
+    }
+    return spec;
+}
+
 glm::dmat4 lab_view_matrix(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up) {
     const glm::dmat4 identity(1.0);
     const glm::dvec3 y_axis(0, 1, 0), z_axis(0, 0, 1);

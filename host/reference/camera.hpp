@@ -22,6 +22,9 @@ struct ReferenceCameraSpec {
 
 // The core's Q16.16 camera as exact doubles.
 ReferenceCameraSpec to_reference(const Camera& camera);
+// The same with the sphere the core takes for the scene (Scene::bounds, else the body's
+// `body_bounds`); the work space keeps its exact radius sqrt 3.
+ReferenceCameraSpec to_reference(const Scene& scene, const Bounds& body_bounds);
 
 // Exercise 5's view transform T = T5 T4 T3 T2 T1 (column vectors): T1 moves O to the origin, T2
 // (about z) and T3 (about y) turn G - O onto +z, T4 (about z) turns view-up onto +y, T5 mirrors x

@@ -136,29 +136,12 @@ struct VertexAttributes {
     }
 };
 
-// Each vertex's lighting: that of the first face it is a corner of (its faces share a material);
-// null for a vertex of no face.
-std::vector<const ReferenceLighting*> vertex_lightings(const ReferenceBody& body, const std::vector<ReferenceLighting>& faces) {
-    std::vector<const ReferenceLighting*> lighting(body.positions.size(), nullptr);
-    for (std::size_t i = body.triangles.size(); i-- > 0;) {  // the first face last
-        const Triangle& t = body.triangles[i];
-        for (const std::uint32_t v : {t.a, t.b, t.c}) lighting[v] = &faces[i];
-    }
-    return lighting;
-}
-
 } // namespace
 
 Status render_reference(const ReferenceBody& body, const Scene& scene, int width, int height, Rgb888 color,
                         Rgb888 background, ReferenceFrame& frame) {
-    ReferenceCameraSpec spec = to_reference(scene.camera);
-    // The scene's sphere or the body's (as render() takes it); the work space keeps its exact radius sqrt 3.
-    const Bounds b = scene.bounds.value_or(body.bounds);
-    if (b.radius_q16 != kWorkSpaceBounds.radius_q16 || !(b.centre == kWorkSpaceBounds.centre)) {
-        const auto q16 = [](std::int32_t v) { return v / 65536.0; };
-        spec.bounds_centre = {q16(b.centre.x), q16(b.centre.y), q16(b.centre.z)};
-        spec.bounds_radius = q16(b.radius_q16);
-    }
+    // The scene's sphere or the body's, as render() takes it.
+    const ReferenceCameraSpec spec = to_reference(scene, body.bounds);
     ReferenceCamera camera{};
     Status status = make_reference_camera(spec, width, height, camera);
     if (status != Status::ok) return status;

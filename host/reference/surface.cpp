@@ -70,6 +70,15 @@ std::vector<ReferenceLighting> face_lightings(const ReferenceBody& body, const S
     return lightings;
 }
 
+std::vector<const ReferenceLighting*> vertex_lightings(const ReferenceBody& body, const std::vector<ReferenceLighting>& faces) {
+    std::vector<const ReferenceLighting*> lighting(body.positions.size(), nullptr);
+    for (std::size_t i = body.triangles.size(); i-- > 0;) {  // the first face last
+        const Triangle& t = body.triangles[i];
+        for (const std::uint32_t v : {t.a, t.b, t.c}) lighting[v] = &faces[i];
+    }
+    return lighting;
+}
+
 double surface_peak(const ReferenceBody& body, const std::vector<ReferenceLighting>& lightings, ShadeMode mode) {
     double peak = 0;
     const auto take = [&peak](const glm::dvec3& s) { peak = std::max({peak, s.x, s.y, s.z}); };

@@ -48,6 +48,10 @@ Status check_textures(const ReferenceBody& body, const Scene& scene);
 std::vector<ReferenceLighting> face_lightings(const ReferenceBody& body, const Scene& scene, const glm::dvec3& eye,
                                               const glm::dvec3& view_point);
 
+// Each vertex's lighting: that of the first face it is a corner of (its faces share a material),
+// pointing into `faces` (one a triangle); null for a vertex of no face.
+std::vector<const ReferenceLighting*> vertex_lightings(const ReferenceBody& body, const std::vector<ReferenceLighting>& faces);
+
 // The largest channel value of the model over a body with a surface, before the range policy
 // (surface_peak_q8): at each face's centroid with its face normal (flat), or at its corners with
 // the vertex normals (Gouraud and Phong; Gouraud's tinted by the vertex colours), by the face's
