@@ -8,6 +8,21 @@ if(NOT GIF_FOUND)
     message(STATUS "giflib not found: fxr render --turntable is left out (Debian's libgif-dev; "
                    "scripts/install-deps.sh installs it)")
 endif()
+# OSMesa (Mesa's off-screen OpenGL, no display) and GLU: fxr compare --reference opengl, the scene
+# drawn by a real OpenGL. Optional, as giflib is: a build without them says so to --reference opengl.
+# The libraries alone (find_path + find_library), OSMesa's before GLU's on the link line: GLU's
+# gluLookAt and gluPerspective call glMultMatrix, which must reach OSMesa's GL, not libOpenGL's.
+find_path(FXR_OSMESA_INCLUDE_DIR GL/osmesa.h)
+find_library(FXR_OSMESA_LIBRARY OSMesa)
+find_path(FXR_GLU_INCLUDE_DIR GL/glu.h)
+find_library(FXR_GLU_LIBRARY GLU)
+if(FXR_OSMESA_INCLUDE_DIR AND FXR_OSMESA_LIBRARY AND FXR_GLU_INCLUDE_DIR AND FXR_GLU_LIBRARY)
+    set(FXR_OSMESA_FOUND TRUE)
+else()
+    set(FXR_OSMESA_FOUND FALSE)
+    message(STATUS "OSMesa or GLU not found: fxr compare --reference opengl is left out (Debian's "
+                   "libosmesa6-dev and libglu1-mesa-dev; scripts/install-deps.sh installs them)")
+endif()
 
 # Everything of the CLI but main(), so that tests can drive the commands in-process.
 add_library(fxr_host STATIC
@@ -26,6 +41,7 @@ add_library(fxr_host STATIC
     reference/texture.cpp
     reference/frame.cpp
     reference/scenes.cpp
+    reference/opengl_scene.cpp
 )
 target_include_directories(fxr_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fxr_host PUBLIC fxr_platform fxr::measure glm::glm PNG::PNG
@@ -34,6 +50,14 @@ if(GIF_FOUND)
     target_sources(fxr_host PRIVATE gif.cpp)
     target_link_libraries(fxr_host PUBLIC GIF::GIF)
     target_compile_definitions(fxr_host PUBLIC FXR_HAVE_GIF=1)
+endif()
+if(FXR_OSMESA_FOUND)
+    target_sources(fxr_host PRIVATE reference/opengl.cpp)
+    target_include_directories(fxr_host PRIVATE ${FXR_OSMESA_INCLUDE_DIR} ${FXR_GLU_INCLUDE_DIR})  # opengl.cpp's alone
+    target_link_libraries(fxr_host PUBLIC ${FXR_OSMESA_LIBRARY} ${FXR_GLU_LIBRARY})
+    target_compile_definitions(fxr_host PUBLIC FXR_HAVE_OSMESA=1)
+else()
+    target_sources(fxr_host PRIVATE reference/opengl_unavailable.cpp)
 endif()
 
 add_executable(fxr main.cpp)

@@ -1,0 +1,10 @@
+// opengl.hpp in a build without OSMesa and GLU (host/CMakeLists.txt): no OpenGL reference.
+#include "reference/opengl.hpp"
+
+namespace fxr::host {
+
+bool opengl_reference_built() { return false; }
+
+std::optional<std::string> draw_opengl(const GlScene&, GlImage&) { return std::string(kNoOpenGLReference); }
+
+} // namespace fxr::host
