@@ -19,15 +19,18 @@
 #include "measure/measure_targets.hpp"
 #include "options.hpp"
 #include "png.hpp"
+#include "reference/opengl.hpp"
 
 namespace fxr::host {
 
 const char* const kCompareHeadUsage =
-    "usage: fxr compare [MODEL.obj] [scene options] [--diff FILE [--panels]] [--grid N]\n"
+    "usage: fxr compare [MODEL.obj] [scene options] [--diff FILE [--panels]] [--grid N] [--reference float|opengl]\n"
     "Renders MODEL.obj (default: the built-in cow) with the integer core and with the float reference\n"
-    "(the same pipeline in double) and prints one line of JSON comparing them:\n"
+    "(the same pipeline in double), or with --reference opengl with OpenGL (Mesa's OSMesa), and prints\n"
+    "one line of JSON comparing them (covered_float and the like: the reference's, whichever it is):\n"
     "  covered_int, covered_float, coverage_mismatch (pixels covered by exactly one), mismatch_ratio\n"
-    "    (coverage_mismatch / covered_int); coverage: the depth buffer in flat/gouraud, the lines in wire\n"
+    "    (coverage_mismatch / covered_int), coverage_iou (pixels both cover / pixels either covers);\n"
+    "    coverage: the depth buffer in flat/gouraud, the lines in wire\n"
     "  max_abs_err, mean_abs_err, within_1: the core's 0-255 levels against the reference's intensities\n"
     "    rounded to the nearest level, over the pixels both cover (bad_pixels: mismatches + pixels > 1 off)\n"
     "  face_mismatch (not in wire mode): pixels both cover that show another face in each (an edge\n"
@@ -42,7 +45,8 @@ const char* const kCompareHeadUsage =
     "  within_565: fraction of all pixels whose RGB565 fields are equal or one step apart (core against\n"
     "    the reference's RGB565 image); psnr_rgb565_db: the core's RGB565 image against the reference's\n"
     "    8-bit image not rounded to RGB565, all pixels: mostly the RGB565 rounding (null when equal)\n"
-    "  vertex_err_px: the largest distance between a vertex projected by the core and by the reference\n"
+    "  vertex_err_px, vertex_err_mean_px: the largest and the mean distance between a vertex projected\n"
+    "    by the core and by the reference (opengl: gluProject with GL's matrices)\n"
     "  eye, and with --grid worst_eye's positions: arrays [x, y, z]\n"
     "  rgb lighting: the level figures take each pixel's worst channel; channels: R, G, B each alone\n"
     "  a body with a surface (materials, vertex colours, textures): three channels, and surface, fields\n"
@@ -64,7 +68,13 @@ constexpr OptionSpec kCompareOptions[] = {
      "360k/N degrees about up, elevation sines 0.9(1-(2k+1)/N); prints the worst\n"
      "of each figure (covered_*: the fewest) and worst_eye, the eye of each;\n"
      "--diff then maps the position with the most bad pixels"},
-    {"--panels", "", "the --diff file shows core | float reference | heat map side by side"},
+    {"--panels", "", "the --diff file shows core | reference | heat map side by side"},
+    {"--reference", "WHICH",
+     "float (default): the float reference, the core's pipeline in double;\n"
+     "opengl: the scene drawn by OpenGL (Mesa's OSMesa, fixed-function GL: the\n"
+     "lab's matrices loaded, or gluLookAt + gluPerspective with --fov; the float\n"
+     "reference's lighting per vertex or face); wire, flat and gouraud, no\n"
+     "textures (docs/opengl.md)"},
 };
 
 constexpr std::string_view kWritesNoFrame = "is not for fxr compare: it writes no frame (see --diff)";
@@ -237,6 +247,8 @@ LevelMetrics compare_levels(int width, int height, const LevelView& core, const 
         m.mean_abs_err_shading = static_cast<double>(shading_error_sum) / static_cast<double>(shading);
     }
     m.bad_pixels = m.coverage_mismatch + (m.both_covered - within);
+    const std::size_t either = m.both_covered + m.coverage_mismatch;
+    if (either > 0) m.coverage_iou = static_cast<double>(m.both_covered) / static_cast<double>(either);
     return m;
 }
 
@@ -460,12 +472,13 @@ std::optional<double> levels_psnr_db(const LevelView& core, const ReferenceFrame
 }
 
 double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, int height, const ReferenceFrame& frame,
-                       std::size_t& compared, std::size_t& drawable_mismatch) {
+                       std::size_t& compared, std::size_t& drawable_mismatch, double* mean_px) {
     compared = 0;
     drawable_mismatch = 0;
+    if (mean_px != nullptr) *mean_px = 0;
     View view{};
     if (make_view(scene.camera, {width, height}, scene.bounds.value_or(body.body().bounds), view) != Status::ok) return 0;
-    double worst = 0;
+    double worst = 0, sum = 0;
     const std::span<const Vec3q16> positions = body.body().positions;
     for (std::size_t v = 0; v < positions.size() && v < frame.projected.size(); ++v) {
         const ScreenVertex s = project(view, positions[v]);
@@ -475,8 +488,11 @@ double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, in
         if (!s.drawable || !reference_drawable) continue;
         ++compared;
         // Screen coordinates carry kSubpixelBits fractional bits (24.8).
-        worst = std::max(worst, std::hypot(std::ldexp(s.x_q8, -kSubpixelBits) - r.x, std::ldexp(s.y_q8, -kSubpixelBits) - r.y));
+        const double distance = std::hypot(std::ldexp(s.x_q8, -kSubpixelBits) - r.x, std::ldexp(s.y_q8, -kSubpixelBits) - r.y);
+        worst = std::max(worst, distance);
+        sum += distance;
     }
+    if (mean_px != nullptr && compared > 0) *mean_px = sum / static_cast<double>(compared);
     return worst;
 }
 
@@ -507,16 +523,28 @@ std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels, s
 
 // ---- one scene, a grid of scenes ----
 
+std::optional<std::string> reference_refusal(ReferenceKind kind, bool opengl_built, const ReferenceBody& body,
+                                             const Scene& scene) {
+    if (kind != ReferenceKind::opengl) return std::nullopt;
+    if (!opengl_built) return "--reference opengl: " + std::string(kNoOpenGLReference);
+    return opengl_unsupported(body, scene);
+}
+
 std::optional<std::string> compare_scene(const LoadedBody& body, const ReferenceBody& reference,
                                          const RenderOptions& options, CompareResult& result,
-                                         std::vector<std::uint8_t>* diff, bool panels) {
+                                         std::vector<std::uint8_t>* diff, bool panels, ReferenceKind against) {
     Frame frame;
     if (const auto problem = render_frame(body, options, frame)) return problem;
     LevelFrame levels;
     if (const auto problem = render_levels(body, options, levels)) return problem;
-    ReferenceFrame ref;
-    const Status status = render_reference(reference, options, ref);
+    ReferenceFrame float_frame, gl_frame;
+    const Status status = render_reference(reference, options, float_frame);
     if (status != Status::ok) return std::string("cannot render the reference: ") + status_text(status);
+    result.renderer.clear();
+    if (against == ReferenceKind::opengl) {
+        if (auto problem = render_opengl(reference, options, float_frame, gl_frame, &result.renderer)) return problem;
+    }
+    const ReferenceFrame& ref = against == ReferenceKind::opengl ? gl_frame : float_frame;
     std::vector<std::uint8_t> ref_levels, ref_covered;
     reference_levels(ref, ref_levels, ref_covered);
     const int channels = levels.channels;
@@ -532,7 +560,8 @@ std::optional<std::string> compare_scene(const LoadedBody& body, const Reference
     result.psnr_levels_db = levels_psnr_db(core_view, ref);
     result.image = compare_images(frame.pixels, ref.rgb565, ref.rgb888);
     result.vertex_err_px = vertex_error_px(body, options.scene, options.width, options.height, ref,
-                                           result.vertices_compared, result.vertex_drawable_mismatch);
+                                           result.vertices_compared, result.vertex_drawable_mismatch,
+                                           &result.vertex_err_mean_px);
     result.surface = ref.surface && options.scene.mode != ShadeMode::wire;
     if (result.surface) {
         result.fields = compare_fields(frame.pixels, levels.faces, ref, left_out, FieldPixels::all);
@@ -599,6 +628,10 @@ std::optional<std::string> parse_compare_options(std::span<const std::string_vie
             const auto format = image_format(a.value);
             if (!format || *format == ImageFormat::gif) return a.bad_value() + " (an image name ending in .ppm or .png)";
             options.diff = std::string(a.value);
+        } else if (a.is("--reference")) {
+            const auto* name = std::find(std::begin(kReferenceNames), std::end(kReferenceNames), a.value);
+            if (name == std::end(kReferenceNames)) return a.bad_value() + " (float or opengl)";
+            options.reference = static_cast<ReferenceKind>(name - std::begin(kReferenceNames));
         } else if (a.is("--grid")) {
             const auto n = parse_count(a.value);
             if (!n || *n < 1 || *n > kMaxGrid) return a.bad_value() + " (a count, 1.." + std::to_string(kMaxGrid) + ")";
@@ -633,7 +666,8 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
         CompareResult r;
         std::vector<std::uint8_t> heat;
         if (const auto problem =
-                compare_scene(body, reference, position, r, diff != nullptr ? &heat : nullptr, options.panels)) {
+                compare_scene(body, reference, position, r, diff != nullptr ? &heat : nullptr, options.panels,
+                              options.reference)) {
             return options.grid > 0 ? "at eye " + eye_text(eyes[k]) + ": " + *problem : *problem;
         }
         const bool first = k == 0;
@@ -656,6 +690,7 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
         summary.covered_float = first ? r.levels.covered_float : std::min(summary.covered_float, r.levels.covered_float);
         most(r.levels.coverage_mismatch, summary.coverage_mismatch, at.coverage_mismatch);
         most(ratio, summary.mismatch_ratio, at.mismatch_ratio);
+        least(r.levels.coverage_iou, summary.coverage_iou, at.coverage_iou);
         most(r.levels.max_abs_err, summary.max_abs_err, at.max_abs_err);
         most(r.levels.mean_abs_err, summary.mean_abs_err, at.mean_abs_err);
         least(r.levels.within_1, summary.within_1, at.within_1);
@@ -670,6 +705,8 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
         least(r.psnr_levels_db.value_or(kInf), psnr_levels, at.psnr_levels_db);
         least(r.image.psnr_rgb565_db.value_or(kInf), psnr_rgb565, at.psnr_rgb565_db);
         most(r.vertex_err_px, summary.vertex_err_px, at.vertex_err_px);
+        summary.vertex_err_mean_px = std::max(summary.vertex_err_mean_px, r.vertex_err_mean_px);
+        if (first) summary.renderer = r.renderer;
         summary.vertex_drawable_mismatch = std::max(summary.vertex_drawable_mismatch, r.vertex_drawable_mismatch);
         summary.channels = r.channel_levels.empty() ? 1 : static_cast<int>(r.channel_levels.size());
         for (std::size_t c = 0; c < r.channel_levels.size() && c < summary.channel.size(); ++c) {
@@ -743,6 +780,8 @@ std::string summary_json(const std::string& model, const CompareOptions& options
     const bool wire = r.scene.mode == ShadeMode::wire;
     Json j;
     j["model"] = model;
+    j["reference"] = kReferenceNames[static_cast<std::size_t>(options.reference)];
+    if (!s.renderer.empty()) j["renderer"] = s.renderer;
     j["mode"] = kModeNames[static_cast<std::size_t>(r.scene.mode)];
     j["cull"] = kCullNames[static_cast<std::size_t>(r.scene.cull)];
     j["winding"] = kWindingNames[static_cast<std::size_t>(r.body.winding)];
@@ -757,6 +796,7 @@ std::string summary_json(const std::string& model, const CompareOptions& options
     j["covered_float"] = s.covered_float;
     j["coverage_mismatch"] = s.coverage_mismatch;
     j["mismatch_ratio"] = figure(s.mismatch_ratio);
+    j["coverage_iou"] = figure(s.coverage_iou);
     j["max_abs_err"] = s.max_abs_err;
     j["mean_abs_err"] = figure(s.mean_abs_err);
     j["within_1"] = figure(s.within_1);
@@ -772,6 +812,7 @@ std::string summary_json(const std::string& model, const CompareOptions& options
     j["psnr_levels_db"] = figure(s.psnr_levels_db);
     j["psnr_rgb565_db"] = figure(s.psnr_rgb565_db);
     j["vertex_err_px"] = figure(s.vertex_err_px);
+    j["vertex_err_mean_px"] = figure(s.vertex_err_mean_px);
     j["vertex_drawable_mismatch"] = s.vertex_drawable_mismatch;
     if (s.channels > 1) {
         Json& channels = j["channels"] = Json::array();
@@ -803,6 +844,7 @@ std::string summary_json(const std::string& model, const CompareOptions& options
         Json& eyes = j["worst_eye"];
         eyes["coverage_mismatch"] = eye_array(e.coverage_mismatch);
         eyes["mismatch_ratio"] = eye_array(e.mismatch_ratio);
+        eyes["coverage_iou"] = eye_array(e.coverage_iou);
         eyes["max_abs_err"] = eye_array(e.max_abs_err);
         eyes["mean_abs_err"] = eye_array(e.mean_abs_err);
         eyes["within_1"] = eye_array(e.within_1);
@@ -868,6 +910,11 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
     if (const Status status = reference_body_of(body, reference); status != Status::ok) {
         err << "fxr compare: " << source << ": " << status_text(status) << "\n";
         return 1;
+    }
+    // One line, before the comparison: a build without OpenGL (1), a scene GL cannot draw so (2).
+    if (auto refusal = reference_refusal(options.reference, opengl_reference_built(), reference, options.render.scene)) {
+        err << "fxr compare: " << *refusal << "\n";
+        return opengl_reference_built() ? 2 : 1;
     }
     CompareSummary summary;
     std::vector<std::uint8_t> heat;

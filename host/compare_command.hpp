@@ -1,5 +1,7 @@
-// `fxr compare`: the integer core against the float reference (reference.hpp) on the same scene,
-// as one line of JSON. The pieces are pure functions so that tests can drive them in-process.
+// `fxr compare`: the integer core against a reference on the same scene, as one line of JSON: the
+// float reference (reference.hpp), or with --reference opengl the scene drawn by OpenGL
+// (reference/opengl_scene.hpp), measured by the same metrics. The pieces are pure functions so that
+// tests can drive them in-process.
 //
 // Coverage. Filled modes: a core pixel is covered when its depth buffer entry is not kDepthFar (a
 // write needs depth16 < the stored value, so a drawn pixel is always below kDepthFar, whatever its
@@ -93,6 +95,9 @@ struct LevelMetrics {
     // Coverage mismatches with no pixel of the other renderer's in their 3x3 neighbourhood: for
     // wire, where a line one pixel over makes its whole length a mismatch.
     std::size_t coverage_mismatch_1px = 0;
+    // Intersection over union of the two coverages: both_covered / pixels either covers; 1 when
+    // neither covers any.
+    double coverage_iou = 1;
 };
 
 // One renderer's frame as the metrics see it: width x height pixels of `channels` levels each,
@@ -197,9 +202,9 @@ ImageMetrics compare_images(std::span<const std::uint16_t> core565, std::span<co
 // The largest distance in pixels between a vertex as the core projects it (make_view + project on
 // the body's placed Q16.16 positions, kSubpixelBits fractional bits) and as the reference does (frame.projected),
 // over the vertices drawable in both. `compared` gets their number, `drawable_mismatch` the number
-// of vertices drawable in exactly one.
+// of vertices drawable in exactly one, `mean_px` (when given) the mean distance over them (0 for none).
 double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, int height, const ReferenceFrame& frame,
-                       std::size_t& compared, std::size_t& drawable_mismatch);
+                       std::size_t& compared, std::size_t& drawable_mismatch, double* mean_px = nullptr);
 
 // The heat map, 3 bytes a pixel: magenta (ff00ff) where exactly one covers; where both cover, black
 // when the levels are equal and grey min(255, 64 |error|) otherwise (1 level: 64, 2: 128, 3: 192,
@@ -211,12 +216,24 @@ std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels, s
 
 // ---- one scene, a grid of scenes -----------------------------------------------------------------
 
+// What the core is compared with: the float reference (host/reference/), or the scene drawn by
+// OpenGL (reference/opengl_scene.hpp: Mesa's OSMesa, fixed-function GL, GLU's cameras).
+enum class ReferenceKind : std::uint8_t { float_glm, opengl };
+inline constexpr std::string_view kReferenceNames[] = {"float", "opengl"};
+
+// Why the scene cannot be compared against `kind`, one line; nothing when it can: an OpenGL
+// reference this build lacks (`opengl_built`: opengl_reference_built()), then what fixed-function
+// OpenGL cannot draw as the core does (opengl_unsupported).
+std::optional<std::string> reference_refusal(ReferenceKind kind, bool opengl_built, const ReferenceBody& body,
+                                             const Scene& scene);
+
 struct CompareResult {
     LevelMetrics levels;                      // rgb: each pixel's worst channel
     std::vector<LevelMetrics> channel_levels;  // rgb: R, G, B each alone; empty for one channel
     std::optional<double> psnr_levels_db;      // levels_psnr_db
     ImageMetrics image;
     double vertex_err_px = 0;
+    double vertex_err_mean_px = 0;
     std::size_t vertices_compared = 0;
     std::size_t vertex_drawable_mismatch = 0;
     // A body with a surface (else the defaults): its fields, all and textured, and its texels (where
@@ -225,15 +242,18 @@ struct CompareResult {
     FieldMetrics fields, textured_fields;
     bool texels_measured = false;
     TexelMetrics texels;
+    std::string renderer;  // opengl: GL_RENDERER and GL_VERSION; empty for the float reference
 };
 
-// Renders the scene of `options` with the core (render_frame and render_levels) and the reference,
-// and measures. `diff`, when given, gets the heat map, or with `panels` three pictures side by
-// side (3 width x height): the core's frame | the reference's unquantised frame | the heat map.
-// Returns an error message, or nothing.
+// Renders the scene of `options` with the core (render_frame and render_levels) and the reference
+// `against` (the float reference; OpenGL: the float reference too, whose range scale it takes), and
+// measures. `diff`, when given, gets the heat map, or with `panels` three pictures side by side
+// (3 width x height): the core's frame | the reference's frame (the float reference's unquantised)
+// | the heat map. Returns an error message, or nothing.
 std::optional<std::string> compare_scene(const LoadedBody& body, const ReferenceBody& reference,
                                          const RenderOptions& options, CompareResult& result,
-                                         std::vector<std::uint8_t>* diff = nullptr, bool panels = false);
+                                         std::vector<std::uint8_t>* diff = nullptr, bool panels = false,
+                                         ReferenceKind against = ReferenceKind::float_glm);
 
 // `n` eyes orbiting camera.target at the distance |eye - target|: azimuths 360k/n degrees around
 // the up axis (k = 0 at the azimuth of camera.eye), and the sine of the elevation over the plane
@@ -247,6 +267,7 @@ struct CompareOptions {
     std::optional<std::string> diff;    // heat map, .ppm or .png
     bool panels = false;                // the diff file holds core | reference | heat map
     int grid = 0;                       // 0: the one scene of the options
+    ReferenceKind reference = ReferenceKind::float_glm;  // --reference
 };
 
 // Parses the arguments after `compare`. Returns an error message, or nothing on success.
@@ -259,6 +280,7 @@ struct CompareSummary {
     std::size_t covered_int = 0, covered_float = 0;  // the fewest over the positions
     std::size_t coverage_mismatch = 0;               // the most
     double mismatch_ratio = 0;                       // the most coverage_mismatch / max(covered_int, 1)
+    double coverage_iou = 1;                         // the least
     int max_abs_err = 0;
     double mean_abs_err = 0;
     double within_1 = 1, within_565 = 1;             // the least
@@ -272,9 +294,11 @@ struct CompareSummary {
     std::optional<double> psnr_levels_db;            // the least; nothing only if no position has an error
     std::optional<double> psnr_rgb565_db;            // the least; nothing only if every position is identical
     double vertex_err_px = 0;
+    double vertex_err_mean_px = 0;                   // the most
     std::size_t vertex_drawable_mismatch = 0;
+    std::string renderer;                            // CompareResult::renderer
     struct Eyes {
-        Vec3q16 coverage_mismatch, mismatch_ratio, max_abs_err, mean_abs_err, within_1, face_mismatch,
+        Vec3q16 coverage_mismatch, mismatch_ratio, coverage_iou, max_abs_err, mean_abs_err, within_1, face_mismatch,
             max_abs_err_same_face, max_abs_err_shading, within_1_same_face, within_1_shading, mean_abs_err_shading,
             coverage_mismatch_1px, within_565, psnr_levels_db, psnr_rgb565_db, vertex_err_px, bad_pixels;
     } worst_eye{};

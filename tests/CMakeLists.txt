@@ -94,6 +94,7 @@ add_executable(fxr_tests
     integration/models_test.cpp
     integration/image_io_test.cpp
     integration/compare_test.cpp
+    integration/opengl_compare_test.cpp
     integration/accuracy_test.cpp
     integration/accuracy_textures_test.cpp
     integration/lighting_accuracy_test.cpp

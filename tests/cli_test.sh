@@ -142,7 +142,7 @@ check "compare --grid reports worst eyes" grep -q '"positions":3,.*"worst_eye":{
 number='-?[0-9][0-9.e+-]*'
 check "compare: the eye is an array of three numbers" grep -qE "\"eye\":\[$number,$number,$number\]" out
 check "compare --grid: every worst eye is an array of three numbers" \
-    test "$(grep -oE "\"[a-z0-9_]+\":\[$number,$number,$number\]" out | grep -vc '^"eye"')" -eq 16
+    test "$(grep -oE "\"[a-z0-9_]+\":\[$number,$number,$number\]" out | grep -vc '^"eye"')" -eq 17
 check "compare --grid: no worst eye as a string" not grep -qE '"worst_eye":\{[^}]*:"' out
 check "compare in wire mode: no face_mismatch" not grep -q face_mismatch out
 rm -f heat.png
@@ -181,6 +181,31 @@ run 0 compare "$data/models/fer/kocka.obj" --mode flat --diff panels.png --panel
 check "panels PNG written" test -s panels.png
 check "panels are three frames wide" test "$(od -An -tu1 -j16 -N4 panels.png | awk '{print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4}')" -eq 720
 rm -f panels.png
+
+# compare --reference opengl: the scene drawn by OpenGL (OSMesa), or one line where it cannot be.
+run 2 compare --reference vulkan
+check "compare --reference: the two names" grep -q "(float or opengl)" err
+run 0 compare --reference float --size 32x32
+check "compare --reference float names it" grep -q '"reference":"float"' out
+if "$fxr" compare --reference opengl --size 1x1 >/dev/null 2>&1; then
+    run 0 compare "$data/models/fer/kocka.obj" --reference opengl --mode flat --size 64x64 --diff gl.png --panels
+    check "compare --reference opengl names it and its renderer" grep -q '"reference":"opengl","renderer":"' out
+    check "compare --reference opengl: the cube's coverage" grep -q '"coverage_iou":1.0,' out
+    check "compare --reference opengl: panels written" test -s gl.png
+    rm -f gl.png
+    for refused in "--mode phong:phong" "--ortho 0:--ortho" "$data/models/textured/checker_plane.obj:--textures off"; do
+        # shellcheck disable=SC2086
+        run 2 compare --reference opengl --size 32x32 ${refused%%:*}
+        check "compare --reference opengl refuses '${refused%%:*}' in one line" test "$(wc -l <err)" -eq 1
+        check "compare --reference opengl refusal names ${refused#*:}" grep -qF -- "${refused#*:}" err
+        check "compare --reference opengl refusal prints nothing on stdout" test ! -s out
+    done
+else
+    run 1 compare --reference opengl --size 32x32
+    check "compare --reference opengl without OSMesa: one line" test "$(wc -l <err)" -eq 1
+    check "compare --reference opengl without OSMesa names the packages" grep -q "libosmesa6-dev and libglu1-mesa-dev" err
+fi
+check "compare --reference leaves nothing" no_files_but
 
 # Winding: fxr info reports, render and compare repair by default, --winding trust keeps the file.
 run 0 --help

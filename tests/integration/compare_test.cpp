@@ -49,6 +49,7 @@ TEST(CompareMetrics, HandMadeLevels) {
     EXPECT_EQ(m.coverage_mismatch, 2u);
     EXPECT_EQ(m.coverage_mismatch_1px, 0u);
     EXPECT_EQ(m.both_covered, 4u);
+    EXPECT_DOUBLE_EQ(m.coverage_iou, 4.0 / 6);  // both cover 4 of the 6 pixels either covers
     EXPECT_EQ(m.max_abs_err, 11);
     EXPECT_DOUBLE_EQ(m.mean_abs_err, 3.0);
     EXPECT_DOUBLE_EQ(m.within_1, 0.75);
@@ -101,6 +102,7 @@ TEST(CompareMetrics, CoverageMismatchFarFromTheOtherRenderer) {
 TEST(CompareMetrics, AFrameAgainstItselfHasNoError) {
     const LevelMetrics m = compare_levels(3, 2, kInt, kInt);
     EXPECT_EQ(m.covered_int, 5u);
+    EXPECT_EQ(m.coverage_iou, 1.0);
     EXPECT_EQ(m.covered_float, 5u);
     EXPECT_EQ(m.coverage_mismatch, 0u);
     EXPECT_EQ(m.both_covered, 5u);
@@ -355,10 +357,10 @@ void expect_json_line(const std::string& text, bool grid) {
     EXPECT_EQ(text.find('\n'), text.size() - 1) << "exactly one line";
     EXPECT_EQ(text.front(), '{');
     EXPECT_EQ(text[text.size() - 2], '}');
-    for (const char* key : {"model", "mode", "cull", "size", "eye", "positions", "covered_int", "covered_float",
-                            "coverage_mismatch", "mismatch_ratio", "max_abs_err", "mean_abs_err", "within_1",
-                            "bad_pixels", "within_565", "psnr_levels_db", "psnr_rgb565_db", "vertex_err_px",
-                            "vertex_drawable_mismatch"}) {
+    for (const char* key : {"model", "reference", "mode", "cull", "size", "eye", "positions", "covered_int",
+                            "covered_float", "coverage_mismatch", "mismatch_ratio", "coverage_iou", "max_abs_err",
+                            "mean_abs_err", "within_1", "bad_pixels", "within_565", "psnr_levels_db", "psnr_rgb565_db",
+                            "vertex_err_px", "vertex_err_mean_px", "vertex_drawable_mismatch"}) {
         std::string quoted = "\"";
         quoted.append(key).append("\":");
         EXPECT_NE(text.find(quoted), std::string::npos) << key;
@@ -392,7 +394,7 @@ TEST(CompareCommand, GridPrintsOneJsonLineWithWorstEyes) {
     const Json json = Json::parse(out.str());
     EXPECT_FALSE(json.contains("face_mismatch")) << "wire lines are no faces' pixels";
     EXPECT_FALSE(json["worst_eye"].contains("face_mismatch"));
-    EXPECT_EQ(json["worst_eye"].size(), 16u);
+    EXPECT_EQ(json["worst_eye"].size(), 17u);
     for (const auto& [figure, eye] : json["worst_eye"].items()) {
         ASSERT_TRUE(eye.is_array()) << figure;
         ASSERT_EQ(eye.size(), 3u) << figure;
