@@ -23,6 +23,7 @@ host=(
     xvfb xdotool x11-apps                  # tests: those windows under a virtual X server, mouse and keys, xwd
     python3-pil                            # tests: Pillow decodes the GIFs and images they compare
     libglm-dev                             # host: the float reference (never the core)
+    libosmesa6-dev libglu1-mesa-dev        # host: fxr compare --reference opengl (OSMesa, GLU; left out without them)
     nlohmann-json3-dev                     # host: the JSON of fxr compare and fxr info --json
     libgpiod-dev                           # firmware: DC / RESET / backlight lines (libgpiod 1.6)
     clang-14 libclang-rt-14-dev            # tests: the libFuzzer build
