@@ -27,6 +27,7 @@ endif()
 # Everything of the CLI but main(), so that tests can drive the commands in-process.
 add_library(fxr_host STATIC
     png.cpp
+    bitmap_font.cpp
     render_command.cpp
     compare_command.cpp
     info_command.cpp

@@ -13,6 +13,7 @@
 #include <fxr/detail/view.hpp>
 #include <fxr/fxr.hpp>
 
+#include "bitmap_font.hpp"
 #include "file_io.hpp"
 #include "long_work.hpp"
 #include "json.hpp"
@@ -68,7 +69,8 @@ constexpr OptionSpec kCompareOptions[] = {
      "360k/N degrees about up, elevation sines 0.9(1-(2k+1)/N); prints the worst\n"
      "of each figure (covered_*: the fewest) and worst_eye, the eye of each;\n"
      "--diff then maps the position with the most bad pixels"},
-    {"--panels", "", "the --diff file shows core | reference | heat map side by side"},
+    {"--panels", "", "the --diff file shows core | reference | heat map side by side, labelled\n"
+                     "fxr | float or opengl | |error| in their top-left corners"},
     {"--reference", "WHICH",
      "float (default): the float reference, the core's pipeline in double;\n"
      "opengl: the scene drawn by OpenGL (Mesa's OSMesa, fixed-function GL: the\n"
@@ -523,6 +525,16 @@ std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels, s
 
 // ---- one scene, a grid of scenes ----
 
+int panel_label_scale(int height) { return std::clamp(height / 100, 1, 4); }
+
+void label_panels(std::span<std::uint8_t> panels, int width, int height, ReferenceKind against) {
+    const std::string_view labels[] = {"fxr", kReferenceNames[static_cast<std::size_t>(against)], kHeatMapLabel};
+    const int scale = panel_label_scale(height);
+    for (int k = 0; k < 3; ++k) {
+        draw_label(panels, 3 * width, height, k * width + scale, scale, (k + 1) * width, labels[k], scale);
+    }
+}
+
 std::optional<std::string> reference_refusal(ReferenceKind kind, bool opengl_built, const ReferenceBody& body,
                                              const Scene& scene) {
     if (kind != ReferenceKind::opengl) return std::nullopt;
@@ -586,6 +598,7 @@ std::optional<std::string> compare_scene(const LoadedBody& body, const Reference
                          picture->begin() + static_cast<long>((y + 1) * row));
         }
     }
+    label_panels(*diff, options.width, options.height, against);
     return std::nullopt;
 }
 

@@ -245,11 +245,18 @@ struct CompareResult {
     std::string renderer;  // opengl: GL_RENDERER and GL_VERSION; empty for the float reference
 };
 
+// The labels of the three panels, in their top-left corners (bitmap_font.hpp's draw_label, a
+// font pixel of panel_label_scale image pixels, that many from the panel's corner): "fxr", the
+// reference's name (kReferenceNames), kHeatMapLabel. `panels` is 3 width x height RGB888 pixels.
+inline constexpr std::string_view kHeatMapLabel = "|error|";
+int panel_label_scale(int height);  // 1 up to 199 rows, then a step every 100, 4 at most
+void label_panels(std::span<std::uint8_t> panels, int width, int height, ReferenceKind against);
+
 // Renders the scene of `options` with the core (render_frame and render_levels) and the reference
 // `against` (the float reference; OpenGL: the float reference too, whose range scale it takes), and
 // measures. `diff`, when given, gets the heat map, or with `panels` three pictures side by side
 // (3 width x height): the core's frame | the reference's frame (the float reference's unquantised)
-// | the heat map. Returns an error message, or nothing.
+// | the heat map, labelled (label_panels). Returns an error message, or nothing.
 std::optional<std::string> compare_scene(const LoadedBody& body, const ReferenceBody& reference,
                                          const RenderOptions& options, CompareResult& result,
                                          std::vector<std::uint8_t>* diff = nullptr, bool panels = false,

@@ -88,6 +88,7 @@ add_executable(fxr_tests
     unit/gray4_target_test.cpp
     unit/reference_test.cpp
     unit/reference_surface_test.cpp
+    unit/panel_labels_test.cpp
     integration/cull_test.cpp
     integration/winding_test.cpp
     integration/golden_test.cpp
