@@ -18,6 +18,20 @@ namespace fxr::host {
 
 bool opengl_reference_built() { return true; }
 
+} // namespace fxr::host
+
+#if defined(__SANITIZE_ADDRESS__)
+// Mesa's OSMesa keeps the framebuffer of every size it was made current on in a list it never
+// frees (and a few bytes of its own beyond that): LeakSanitizer would report them at the exit of
+// every sanitizer build's run of --reference opengl. Its leaks alone are left out, without the
+// summary of them on stderr; every program that links this file (fxr, fxr_tests) takes these
+// defaults (LSAN_OPTIONS still overrides them).
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+extern "C" const char* __lsan_default_options() { return "print_suppressions=0"; }
+#endif
+
+namespace fxr::host {
+
 namespace {
 
 // An OSMesa context, current on a colour buffer of its own for its lifetime.
