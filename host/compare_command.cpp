@@ -76,7 +76,8 @@ constexpr OptionSpec kCompareOptions[] = {
      "opengl: the scene drawn by OpenGL (Mesa's OSMesa, fixed-function GL: the\n"
      "lab's matrices loaded, or gluLookAt + gluPerspective with --fov; the float\n"
      "reference's lighting per vertex or face); wire, flat and gouraud, no\n"
-     "textures (docs/opengl.md)"},
+     "textures. GL interpolates colours perspective-correct: --perspective makes\n"
+     "the core's gouraud the same (docs/opengl.md)"},
 };
 
 constexpr std::string_view kWritesNoFrame = "is not for fxr compare: it writes no frame (see --diff)";

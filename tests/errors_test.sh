@@ -738,6 +738,15 @@ fails 1 "missing.obj: No such file or directory" compare "$in/missing.obj" --dif
 run 0 compare --size 8x8 --grid 1024
 check "compare --grid 1024 (the largest) runs" grep -q '"positions":1024' out
 clean
+usage "bad value for --reference: 'vulkan' (float or opengl)" compare --reference vulkan
+if "$fxr" compare --reference opengl --size 1x1 >/dev/null 2>&1; then  # a build with OSMesa and GLU
+    fails 2 "fxr compare: --reference opengl compares wire, flat and gouraud: fixed-function OpenGL lights vertices, not each pixel (phong)" \
+        compare --reference opengl --mode phong --diff h.ppm
+    fails 2 "fxr compare: --reference opengl takes the lab's camera or --fov's, not --ortho" compare --reference opengl --ortho 0.5 --diff h.ppm
+    fails 2 "fxr compare: --reference opengl draws no textures" compare "$data/models/textured/checker_plane.obj" --reference opengl --diff h.ppm
+else
+    fails 1 "fxr compare: --reference opengl: this build has no OpenGL reference" compare --reference opengl --diff h.ppm
+fi
 
 # ---- --winding and fxr info ----
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <sstream>
 #include <string>
 #include <tuple>
@@ -185,6 +186,7 @@ TEST(OpenGLReference, GluProjectIsTheFloatReferencesProjection) {
             ASSERT_FALSE(std::isnan(gl_frame.projected[v].x)) << v;
             worst = std::max(worst, glm::length(gl_frame.projected[v] - float_frame.projected[v]));
         }
+        std::cout << (fov == 0 ? "lab" : "fov") << ": gluProject within " << worst << " px of the float reference\n";
         EXPECT_LT(worst, 1e-3) << (fov == 0 ? "lab" : "fov");
     }
 }
@@ -211,6 +213,26 @@ TEST(OpenGLReference, AnotherSceneIsFarOff) {
                                           {gl_levels, gl_covered, gl_frame.face});
     EXPECT_LT(m.coverage_iou, 0.99);
     EXPECT_GT(m.face_mismatch, m.both_covered / 4);
+}
+
+// OpenGL interpolates colours perspective-correct: on the cube's large faces the core's
+// screen-linear Gouraud is many levels off it, and with --perspective within one.
+TEST(OpenGLReference, GouraudColoursArePerspectiveCorrectInOpenGL) {
+    SKIP_WITHOUT_OPENGL();
+    LoadedBody core;
+    ReferenceBody reference;
+    ASSERT_NO_FATAL_FAILURE(load_both("fer/kocka.obj", core, reference));
+    CompareOptions options;
+    options.reference = ReferenceKind::opengl;
+    options.render.scene.camera.eye = {kOneQ16, kOneQ16, 3 * kOneQ16};
+    CompareSummary on_the_screen, perspective;
+    ASSERT_FALSE(run_comparison(core, reference, options, on_the_screen));
+    options.render.scene.perspective_correct = true;
+    ASSERT_FALSE(run_comparison(core, reference, options, perspective));
+    EXPECT_GT(on_the_screen.max_abs_err_shading, 10);
+    EXPECT_LT(on_the_screen.within_1_shading, 0.5);
+    EXPECT_LE(perspective.max_abs_err_shading, 1);
+    EXPECT_EQ(perspective.within_1_shading, 1.0);
 }
 
 // Wire: GL walks lines by its own rule, but every line pixel has the other's within a pixel.
