@@ -12,16 +12,23 @@ endif()
 # drawn by a real OpenGL. Optional, as giflib is: a build without them says so to --reference opengl.
 # The libraries alone (find_path + find_library), OSMesa's before GLU's on the link line: GLU's
 # gluLookAt and gluPerspective call glMultMatrix, which must reach OSMesa's GL, not libOpenGL's.
-find_path(FXR_OSMESA_INCLUDE_DIR GL/osmesa.h)
-find_library(FXR_OSMESA_LIBRARY OSMesa)
-find_path(FXR_GLU_INCLUDE_DIR GL/glu.h)
-find_library(FXR_GLU_LIBRARY GLU)
-if(FXR_OSMESA_INCLUDE_DIR AND FXR_OSMESA_LIBRARY AND FXR_GLU_INCLUDE_DIR AND FXR_GLU_LIBRARY)
-    set(FXR_OSMESA_FOUND TRUE)
+# FXR_OPENGL_REFERENCE=OFF leaves it out even where they are installed (a build as a machine
+# without them has it).
+option(FXR_OPENGL_REFERENCE "fxr compare --reference opengl, where OSMesa and GLU are found" ON)
+set(FXR_OSMESA_FOUND FALSE)
+if(FXR_OPENGL_REFERENCE)
+    find_path(FXR_OSMESA_INCLUDE_DIR GL/osmesa.h)
+    find_library(FXR_OSMESA_LIBRARY OSMesa)
+    find_path(FXR_GLU_INCLUDE_DIR GL/glu.h)
+    find_library(FXR_GLU_LIBRARY GLU)
+    if(FXR_OSMESA_INCLUDE_DIR AND FXR_OSMESA_LIBRARY AND FXR_GLU_INCLUDE_DIR AND FXR_GLU_LIBRARY)
+        set(FXR_OSMESA_FOUND TRUE)
+    else()
+        message(STATUS "OSMesa or GLU not found: fxr compare --reference opengl is left out (Debian's "
+                       "libosmesa6-dev and libglu1-mesa-dev; scripts/install-deps.sh installs them)")
+    endif()
 else()
-    set(FXR_OSMESA_FOUND FALSE)
-    message(STATUS "OSMesa or GLU not found: fxr compare --reference opengl is left out (Debian's "
-                   "libosmesa6-dev and libglu1-mesa-dev; scripts/install-deps.sh installs them)")
+    message(STATUS "FXR_OPENGL_REFERENCE off: fxr compare --reference opengl is left out")
 endif()
 
 # Everything of the CLI but main(), so that tests can drive the commands in-process.
