@@ -9,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "compare_command.hpp"
@@ -164,6 +165,30 @@ INSTANTIATE_TEST_SUITE_P(Bodies, OpenGLCompare,
                              return name + (std::get<1>(param_info.param) == 0 ? "_lab" : "_fov") +
                                     (std::get<2>(param_info.param) == ShadeMode::flat ? "_flat" : "_gouraud");
                          });
+
+// Materials and vertex colours: each face's or vertex's colour from the float reference's
+// surface lighting, the core's RGB565 fields within one step of GL's.
+TEST(OpenGLReference, MaterialsAndVertexColoursMatch) {
+    SKIP_WITHOUT_OPENGL();
+    for (const auto& [name, mode] : {std::pair{"textured/cornell_box.obj", ShadeMode::flat},
+                                     std::pair{"textured/cube-vertexcol.obj", ShadeMode::gouraud}}) {
+        LoadedBody core;
+        ReferenceBody reference;
+        ASSERT_NO_FATAL_FAILURE(load_both(name, core, reference));
+        CompareOptions options;
+        options.reference = ReferenceKind::opengl;
+        options.render.scene.mode = mode;
+        options.render.scene.perspective_correct = true;
+        CompareSummary summary;
+        ASSERT_FALSE(run_comparison(core, reference, options, summary)) << name;
+        EXPECT_TRUE(summary.surface) << name;
+        EXPECT_EQ(summary.channels, 3) << name;
+        EXPECT_GE(summary.coverage_iou, 0.999) << name;
+        EXPECT_LE(summary.max_abs_err_shading, 1) << name;
+        EXPECT_GT(summary.fields.pixels, 5000u) << name;
+        EXPECT_EQ(summary.fields.within_1, 1.0) << name;
+    }
+}
 
 // GL's own projection (gluProject with the matrices GL holds) of every vertex is the float
 // reference's within Mesa's single precision: both camera forms reach GL as the same matrices.
