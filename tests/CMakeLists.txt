@@ -88,6 +88,7 @@ add_executable(fxr_tests
     unit/gray4_target_test.cpp
     unit/reference_test.cpp
     unit/reference_surface_test.cpp
+    unit/panel_labels_test.cpp
     integration/cull_test.cpp
     integration/holes_test.cpp
     integration/winding_test.cpp
@@ -95,6 +96,7 @@ add_executable(fxr_tests
     integration/models_test.cpp
     integration/image_io_test.cpp
     integration/compare_test.cpp
+    integration/opengl_compare_test.cpp
     integration/accuracy_test.cpp
     integration/accuracy_textures_test.cpp
     integration/lighting_accuracy_test.cpp
