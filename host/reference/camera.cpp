@@ -11,9 +11,12 @@
 namespace fxr::host {
 
 ReferenceCameraSpec to_reference(const Camera& camera) {
-    const bool lab = camera.projection.kind == Projection::Kind::lab;
-    return {from_q16(camera.eye), from_q16(camera.target), from_q16(camera.up),
-            lab ? 0.0 : from_q16(camera.projection.vertical_degrees.raw), from_q16(camera.projection.window_half.raw)};
+    const bool fov = camera.projection.kind == Projection::Kind::field_of_view;
+    ReferenceCameraSpec spec{from_q16(camera.eye), from_q16(camera.target), from_q16(camera.up),
+                             fov ? from_q16(camera.projection.vertical_degrees.raw) : 0.0,
+                             from_q16(camera.projection.window_half.raw)};
+    spec.orthographic = camera.projection.kind == Projection::Kind::orthographic;
+    return spec;
 }
 
 ReferenceCameraSpec to_reference(const Scene& scene, const Bounds& body_bounds) {
@@ -55,11 +58,15 @@ Status make_reference_camera(const ReferenceCameraSpec& spec, int width, int hei
     const glm::dvec3 forward = unit_or_zero(spec.target - spec.eye);
     if (glm::length(glm::cross(forward, unit_or_zero(spec.up))) < std::ldexp(1.0, -16)) return Status::bad_camera;
 
-    camera.lab = spec.fov_deg == 0;
+    camera.lab = spec.fov_deg == 0 || spec.orthographic;
+    camera.orthographic = spec.orthographic;
     camera.width = width;
     camera.height = height;
     const double shorter_side = std::min(width, height);
-    if (spec.window_half > 0) {  // the plane square [-w, w]^2 through G on the shorter side
+    if (spec.orthographic) {  // the square [-half, half]^2 on the shorter side; fitted: 9/8 of the sphere's radius
+        const double half = spec.window_half > 0 ? spec.window_half : std::max(spec.bounds_radius * 1.125, std::ldexp(1.0, -16));
+        camera.focal_px = shorter_side / 2 / half;
+    } else if (spec.window_half > 0) {  // the plane square [-w, w]^2 through G on the shorter side
         camera.focal_px = glm::length(spec.target - spec.eye) * shorter_side / 2 / spec.window_half;
     } else {  // fitted: the sphere's outline on 8/9 of the shorter side, 120 degrees at the widest
         const double d = glm::length(spec.bounds_centre - spec.eye), r = spec.bounds_radius;
@@ -85,7 +92,12 @@ ReferenceVertex project_view_point(const ReferenceCamera& camera, const glm::dve
     ReferenceVertex out{{kNaN, kNaN}, v.z, kNaN, false};
     if (v.z < kNearMin) return out;
     const double cx = camera.width / 2.0, cy = camera.height / 2.0;
-    if (camera.lab) {
+    if (camera.orthographic) {
+        // Parallel along z: x' = x f, y' = y f; the depth (z - n) / (f - n), linear in z.
+        out.screen = {cx + v.x * camera.focal_px, cy - v.y * camera.focal_px};
+        const double z = std::clamp(v.z, camera.near_z, camera.far_z);
+        out.depth = (z - camera.near_z) / (camera.far_z - camera.near_z);
+    } else if (camera.lab) {
         // Exercise 5: x' = x H / z, y' = y H / z on the plane through G, its square onto the
         // shorter side: x / z times the focal length in pixels.
         out.screen = {cx + v.x / v.z * camera.focal_px, cy - v.y / v.z * camera.focal_px};

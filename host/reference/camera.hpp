@@ -12,12 +12,13 @@ namespace fxr::host {
 
 struct ReferenceCameraSpec {
     glm::dvec3 eye, target, up;
-    double fov_deg;  // 0: the lab's H = |O - G| form; otherwise gluPerspective's vertical fov
-    double window_half = 0;  // lab only: the plane square's half-size; 0: fitted to the sphere
+    double fov_deg;  // 0: the lab's H = |O - G| form (or orthographic); otherwise gluPerspective's vertical fov
+    double window_half = 0;  // lab, orthographic: the square's half-size; 0: fitted to the sphere
     // The sphere that sets the depth range and the fitted lab square (the core's Scene::bounds or
     // Body::bounds): the work space by default.
     glm::dvec3 bounds_centre{0.0};
     double bounds_radius = 1.7320508075688772;  // sqrt 3
+    bool orthographic = false;  // parallel projection along the view (Projection::orthographic)
 };
 
 // The core's Q16.16 camera as exact doubles.
@@ -32,10 +33,11 @@ ReferenceCameraSpec to_reference(const Scene& scene, const Bounds& body_bounds);
 glm::dmat4 lab_view_matrix(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up);
 
 struct ReferenceCamera {
-    bool lab;                   // which of the two paths
+    bool lab;                   // which of the two paths (orthographic: the lab's view space)
+    bool orthographic;          // x' = x f, y' = y f; depth linear in z (src/view/camera.cpp)
     glm::dmat4 view;            // lab: lab_view_matrix (z forward); fov: glm::lookAt (OpenGL, z backward)
     glm::dmat4 projection;      // fov only: glm::perspective(fov, W/H, near, far)
-    double focal_px;            // lab only: pixels per unit of x / z (src/view/camera.cpp's f)
+    double focal_px;            // lab: pixels per unit of x / z (src/view/camera.cpp's f); orthographic: of x
     int width, height;
     double near_z, far_z;       // depth range: the work-space sphere (r = sqrt 3) along the view, near >= 1/64
 };

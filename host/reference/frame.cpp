@@ -190,11 +190,16 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
         attributes[v] = vertex.at(static_cast<std::uint32_t>(v), false);
     }
 
+    // As the core (frame_setup.hpp): under a parallel projection the eye is at infinity, and the
+    // orientation on the screen is the test; every attribute is linear on the screen.
+    const CullMode cull = camera.orthographic && scene.cull == CullMode::scene ? CullMode::screen : scene.cull;
+    const bool perspective = scene.perspective_correct && !camera.orthographic;
+    const bool perspective_texels = scene.texturing.perspective && !camera.orthographic;
     for (std::size_t i = 0; i < body.triangles.size(); ++i) {
         const Triangle& t = body.triangles[i];
         const bool two_sided = !body.two_sided.empty() && body.two_sided[i] != 0;
         // The scene test (6.1): N.(O - V1) > 0; a two-sided face failing it is drawn from behind.
-        const bool behind = scene.cull == CullMode::scene && !(glm::dot(body.face_normals[i], spec.eye - body.positions[t.a]) > 0);
+        const bool behind = cull == CullMode::scene && !(glm::dot(body.face_normals[i], spec.eye - body.positions[t.a]) > 0);
         if (behind && !two_sided) {
             ++frame.stats.culled;
             continue;
@@ -241,7 +246,7 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
         const bool from_behind = behind || !(polygon_area2(polygon) > 0);
         if (from_behind) {
             // The screen test (6.3): culled, unless two-sided or culling is off.
-            const bool drawn = behind || scene.cull == CullMode::none || (scene.cull == CullMode::screen && two_sided);
+            const bool drawn = behind || cull == CullMode::none || (cull == CullMode::screen && two_sided);
             if (!drawn) {
                 ++frame.stats.culled;
                 continue;
@@ -259,7 +264,7 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
             continue;
         }
         const ReferenceLighting& face_lighting = lighting_of(i);
-        Shading shading{scene.mode, glm::dvec3(0), kInfinity, scene.perspective_correct, &face_lighting, frame.range_scale};
+        Shading shading{scene.mode, glm::dvec3(0), kInfinity, perspective, &face_lighting, frame.range_scale};
         if (surface) {
             // A textured face: its texture coordinates as the scene maps them, its lighting on the screen.
             const Material& material = material_of(body, i);
@@ -267,7 +272,7 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
             if (shading.texture != nullptr) {
                 frame.face_textures[i] = static_cast<std::int32_t>(material.texture);
                 shading.perspective_correct = false;
-                shading.perspective_texels = scene.texturing.perspective;
+                shading.perspective_texels = perspective_texels;
                 shading.one_level = one_level;
             }
         }

@@ -21,7 +21,7 @@ std::optional<std::string> opengl_unsupported(const ReferenceBody& body, const S
     }
     if (scene.camera.projection.kind == Projection::Kind::orthographic) {
         return "--reference opengl takes the lab's camera or --fov's, not --ortho (the float reference, whose "
-               "matrices it uses, has no orthographic camera)";
+               "matrices it uses, draws --ortho: compare with it)";
     }
     for (std::size_t i = 0; i < body.triangles.size(); ++i) {
         if (texture_of(body, scene, material_of(body, i)) != nullptr) {

@@ -517,6 +517,31 @@ TEST(CompareModels, BunnyGouraudGridOf16WithinBounds) {
     expect_within_bounds(summary, "real/bunny.obj gouraud, grid 16");
 }
 
+// --ortho: the float reference projects in parallel as the core does (x' = x f, the depth linear in
+// z, the screen test for the scene test, attributes linear on the screen), fitted and with a given
+// half, over a grid of eyes: within the bounds of the perspective views (it was a perspective
+// frame against a parallel one, 23 % of the cow's coverage apart).
+TEST(CompareModels, OrthographicWithinBounds) {
+    for (const char* name : {"real/cow.obj", "fer/teddy.obj"}) {
+        LoadedBody core;
+        ReferenceBody reference;
+        ASSERT_NO_FATAL_FAILURE(load_both(name, core, reference));
+        for (const std::int32_t half_q16 : {0, 3 * kOneQ16 / 2}) {
+            for (const ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud}) {
+                CompareOptions options;
+                options.render.scene.camera.projection = Projection::orthographic(Q16{half_q16});
+                options.render.scene.mode = mode;
+                options.grid = 8;
+                CompareSummary summary;
+                ASSERT_FALSE(run_comparison(core, reference, options, summary));
+                EXPECT_GE(summary.coverage_iou, 0.99) << name;
+                EXPECT_LT(summary.vertex_err_px, 1.0 / 16) << name;
+                expect_within_bounds(summary, std::string(name) + " --ortho, grid 8", false);
+            }
+        }
+    }
+}
+
 // The metrics can fail: a frame against the reference of a different scene is far off.
 TEST(CompareModels, AnotherSceneIsFarOff) {
     LoadedBody core;
