@@ -3,7 +3,7 @@
 // against a fair float opponent (host/reference/, GLM double with face ids and unquantised
 // outputs, is built for accuracy, not speed).
 //
-//   core (render.cpp)                        twin (here)
+//   core (detail/frame.hpp)                  twin (here)
 //   make_view: Q2.30 basis, Q16.16 focal     one float 4x4 matrix: view, projection, viewport, depth
 //   project: int64 per coordinate            4x4 times (x, y, z, 1), one reciprocal of z per vertex
 //   intensity_q8 (6.7): Q1.14 dot, Q8.8      float dot, float intensity 0..255
@@ -14,7 +14,7 @@
 //   RGB565 through the palette, 16-bit depth the same
 //
 // Culling (scene 6.1, screen 6.3, none), near and guard-band rejection and the statistics follow
-// render.cpp step by step, so the two draw the same faces and nearly the same pixels
+// detail/frame.hpp step by step, so the two draw the same faces and nearly the same pixels
 // (tests/bench/float_renderer_test.cpp pins how nearly).
 #pragma once
 

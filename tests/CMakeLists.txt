@@ -215,6 +215,9 @@ endif()
 # build's library and runs (tests/docs/snippets_test.sh).
 add_test(NAME doc_snippets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/snippets_test.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:fxr>
                                    $<TARGET_FILE:fxr_core> ${CMAKE_CXX_COMPILER} -O1 ${_fxr_consumer_flags})
+# Every repository path a tracked file names exists (tests/docs/paths_test.sh): a moved or renamed
+# file leaves no stale reference behind in comments, docs or scripts.
+add_test(NAME doc_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/paths_test.sh ${PROJECT_SOURCE_DIR})
 foreach(_fxr_kind find_package deb add_subdirectory fetch_content)
     add_test(NAME consumer_${_fxr_kind}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumers/consumer_test.sh ${_fxr_kind} ${PROJECT_SOURCE_DIR}

@@ -1,5 +1,5 @@
 /* Linker script for qemu-system-arm -M mps2-an385 (Arm AN385: a Cortex-M3 on the MPS2 FPGA board).
- * Its memory, as qemu models it (hw/arm/mps2.c, docs/system/arm/mps2.rst):
+ * Its memory, as qemu models it (qemu's hw/arm/mps2.c, docs/system/arm/mps2.rst):
  *   0x00000000 - 0x003FFFFF  4 MB ZBT SSRAM1: vector table, code, constants ("flash": qemu's -kernel
  *                            loads the ELF here, and the core fetches the initial SP and reset
  *                            vector from address 0)

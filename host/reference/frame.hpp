@@ -55,7 +55,7 @@ struct ReferenceFrame {
     RenderStats stats{};
 };
 
-// Renders `body` with the core's scene (its fixed-point values converted exactly), in render.cpp's
+// Renders `body` with the core's scene (its fixed-point values converted exactly), in detail/frame.hpp's
 // order: scene test, near-plane clipping (clip.hpp, in double) or guard-band rejection, screen test
 // (or orientation swap for cull none), then wire / flat / Gouraud / Phong, clipped faces as fans.
 //   flat     the model once per face, at its centroid with the face normal

@@ -1,5 +1,5 @@
 // Shared edges: for each face, the face across each of its three edges. The wireframe draws an
-// edge two faces share once instead of once per face (render.cpp).
+// edge two faces share once instead of once per face (detail/frame_draw.hpp).
 //
 // An edge is an undirected pair of vertex indices; two faces are neighbours across it when they
 // are the only two faces that use it (in either direction). Edges used by one face (a boundary),

@@ -567,7 +567,7 @@ TEST(SceneAccuracy, WithinTheBoundsOfOneBody) {
         std::vector<ReferenceSceneBody> reference;
         std::string error;
         ASSERT_TRUE(load_reference_scene(scene.lines(), defaults.color, BodyOptions{}, reference, error)) << error;
-        // The reference maps depth over the work space's sphere (reference.cpp), the core over the
+        // The reference maps depth over the work space's sphere (host/reference/camera.cpp), the core over the
         // scene's: the same order of depths wherever both hold the scene.
         for (const SceneBody& body : scene.bodies()) {
             for (const Vec3q16& p : body.body.positions) {

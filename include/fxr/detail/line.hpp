@@ -26,7 +26,7 @@ void draw_line_px(Target& target, std::int64_t x0, std::int64_t y0, std::int64_t
         const std::int64_t tx = x0, ty = y0;
         x0 = x1, y0 = y1, x1 = tx, y1 = ty;
     }
-    // The rows the target holds (band.hpp): the pixel set is the same after translating both ends
+    // The rows the target holds (target.hpp's rows_held): the pixel set is the same after translating both ends
     // by a whole number of rows, so a band draws exactly its rows of the whole frame's line.
     const RowRange rows = rows_held(target);
     y0 -= rows.begin;

@@ -37,7 +37,7 @@
 FXR_BEGIN_NAMESPACE
 
 // Fills the triangle v0 v1 v2 if its signed_area2 is positive (callers orient or cull first), in
-// the rows the target holds (see band.hpp): a band gets exactly the pixels of the whole frame's.
+// the rows the target holds (target.hpp's rows_held): a band gets exactly the pixels of the whole frame's.
 // Each pixel passes the target's depth test first; then `shader` colours it from the attributes
 // interpolated linearly on the screen (6.4's shading). `area2` must be signed_area2(v0, v1, v2)
 // (the caller's orientation test has it already).
