@@ -39,10 +39,13 @@ std::uint32_t vertex_at(const RawMesh& mesh, std::uint32_t slot) {
 }
 
 // Whether the part's faces could be drawn as a closed body's, apart from what its holes show:
-// open, orientable, manifold, no edge shared with another part, drawn in one orientation.
+// open, orientable, manifold, no edge shared with another part, drawn in one orientation; and
+// nearly closed, at most one boundary edge for every 8 faces: a patch whose rim is its hole (a
+// teapot's) has hole boxes round nearly all of its faces, so its holes would cost a body 8 bytes
+// a boundary edge and cull next to nothing (real/teapot: 2 of 992 faces).
 bool candidate(const WindingPart& part, const WindingPartSums& sums, bool repaired) {
     return !part.closed && part.orientable && part.nonmanifold_edges == 0 && !sums.touches && sums.boundary_corners > 0 &&
-           (repaired || part.flipped_faces == 0);
+           std::uint64_t{sums.boundary_corners} * 4 <= part.faces && (repaired || part.flipped_faces == 0);
 }
 
 // A part's boundary edges: corner slots from, to (edge e at 2e, 2e + 1 of `slots`).

@@ -4,9 +4,9 @@
 //
 // Split a part's boundary into its holes (boundary edges joined where they share a corner) and cap
 // each with the cone from its corners' centroid: with the part they make a closed surface. When the
-// part is orientable, manifold, shares no edge with another part, and the capped surface encloses a
-// positive volume in the orientation the part is drawn in, its front faces face out of that
-// volume. A ray from outside the body's bounding sphere that reaches the back of one of its faces
+// part is orientable, manifold, shares no edge with another part, has at most one boundary edge for
+// every 8 faces (nearly closed), and the capped surface encloses a positive volume in the
+// orientation the part is drawn in, its front faces face out of that volume. A ray from outside the body's bounding sphere that reaches the back of one of its faces
 // enters the volume first: through a front face, which hides the back, or through a cap, which
 // lies in the convex hull of its hole's corners, so on the screen within the box of their
 // projections. Such a face is drawn from behind only where its box on the screen meets one of its

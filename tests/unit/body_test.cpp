@@ -163,11 +163,10 @@ TEST(PrepareBody, OpenPartsAreTwoSidedUnlessAskedOtherwise) {
     const std::vector<Triangle> open(kTriangles.begin(), kTriangles.begin() + 3);
     Body two{}, one{}, plain{};
     ASSERT_EQ(prepare({kVertices, open}, two).status, Status::ok);
-    // Nearly closed (holes.hpp): one hole, the missing face's three edges; seen from behind through it.
+    // Its hole is a quarter of it, not nearly closed (holes.hpp): every face two-sided, no hole kept.
     ASSERT_EQ(two.two_sided.size(), 3u);
-    for (const std::uint8_t f : two.two_sided) EXPECT_EQ(f, kThroughHole);
-    ASSERT_EQ(two.holes.size(), 1u);
-    EXPECT_EQ(two.holes[0].count, 6u);
+    for (const std::uint8_t f : two.two_sided) EXPECT_EQ(f, kTwoSided);
+    EXPECT_TRUE(two.holes.empty());
     ASSERT_EQ(prepare({kVertices, open}, one, {.open = OpenParts::one_sided}).status, Status::ok);
     EXPECT_TRUE(one.two_sided.empty());
     // Neither repair nor flags: no winding analysis at all, and no neighbours when not asked for.
