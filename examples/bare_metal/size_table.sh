@@ -1,14 +1,14 @@
 #!/usr/bin/env bash
 # The size of examples/bare_metal on a Cortex-M0+ and a Cortex-M3: code (.text) and constants
 # (.rodata, of which the baked teapot is 45,008 bytes) and RAM (.bss), everything on against a
-# Gouraud-only core (one light, one channel, RGB565), at -Os (MinSizeRel, the bare-metal default)
+# Gouraud-only core (one light, one channel, RGB565, no textures), at -Os (MinSizeRel, the bare-metal default)
 # and -O3 (Release). Prints a Markdown table; takes a few minutes (eight builds).
 # Usage: examples/bare_metal/size_table.sh [WORK_DIR]   (default build/size)
 set -euo pipefail
 root=$(realpath "$(dirname "$0")/../..")
 work=$(realpath -m "${1:-$root/build/size}")
 gouraud_only=(-DFXR_WITH_WIRE=OFF -DFXR_WITH_FLAT=OFF -DFXR_WITH_PHONG=OFF -DFXR_WITH_PERSPECTIVE=OFF -DFXR_WITH_RGB=OFF
-              -DFXR_WITH_SPECULAR=OFF -DFXR_WITH_DISTANCE=OFF -DFXR_MAX_LIGHTS=1)
+              -DFXR_WITH_SPECULAR=OFF -DFXR_WITH_DISTANCE=OFF -DFXR_WITH_TEXTURES=OFF -DFXR_MAX_LIGHTS=1)
 echo "| CPU | build | core | .text (code) | .rodata (constants) | .bss (RAM) |"
 echo "|---|---|---|---|---|---|"
 for cpu in m0plus m3; do

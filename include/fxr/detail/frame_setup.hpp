@@ -70,13 +70,13 @@ struct SurfaceFrame {
     FaceSurface face{};              // the face being drawn's (face_surface)
 };
 
-// What one frame shares between its triangles: the body, the scene, the view, the lighting and
-// how the mode interpolates.
 // A box on the screen, 24.8 pixels, corners included.
 struct ScreenBox {
     std::int32_t x0, y0, x1, y1;
 };
 
+// What one frame shares between its triangles: the body, the scene, the view, the lighting and
+// how the mode interpolates.
 struct Frame {
     const Body& body;
     const Scene& scene;
