@@ -10,12 +10,8 @@ bin=$2
 source_dir=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-failures=0
-check() {  # check NAME COMMAND...
-    local name=$1
-    shift
-    if "$@"; then echo "ok: $name"; else echo "FAIL: $name"; failures=$((failures + 1)); fi
-}
+# shellcheck source=../cli_checks.sh
+source "$(dirname "$0")/../cli_checks.sh"  # check, not, finish
 teapot=$source_dir/tests/data/models/real/teapot.obj
 
 # The same defaults everywhere: a Scene{} and a target of defaults give fxr render's frame of no options.
@@ -51,5 +47,5 @@ check "custom_target draws the teapot" test "$(tail -c 8192 "$work/gray4.pgm" | 
 (cd "$source_dir" && "$fxr" bake tests/data/models/real/teapot.obj -o "$work/teapot.hpp" --name teapot >/dev/null)
 check "examples/smallest/teapot.hpp is fxr bake's" cmp -s "$work/teapot.hpp" "$source_dir/examples/smallest/teapot.hpp"
 
-[ "$failures" -eq 0 ] || { echo "$failures check(s) failed"; exit 1; }
+finish || exit 1
 echo "examples OK"

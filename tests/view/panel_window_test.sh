@@ -14,14 +14,10 @@ fi
 work=$(mktemp -d)
 # shellcheck source=xvfb.sh
 source "$(dirname "$0")/xvfb.sh"
+# shellcheck source=../cli_checks.sh
+source "$(dirname "$0")/../cli_checks.sh"  # check, not, finish
 cd "$work" || exit 1
 start_xvfb "$xvfb" "$work"
-failures=0
-check() {
-    local what=$1
-    shift
-    if "$@"; then echo "ok: $what"; else echo "FAIL: $what"; failures=$((failures + 1)); fi
-}
 
 # glass NAME ZOOM ARGS...: runs fxr-panel --show-glass --frames 4 with ARGS, dumps the window once
 # the last frame is held, ends it with q; NAME.xwd, NAME.ppm (--emulate), NAME.status.
@@ -51,5 +47,5 @@ glass outlined 2 --panel-size 96x96 --outline-updates
 check "--outline-updates: the glass but for the outlines of the windows sent" \
     "$python" "$images" window-outlined outlined.xwd outlined.ppm 2
 
-[ "$failures" -eq 0 ] || { echo "$failures checks failed"; exit 1; }
+finish || exit 1
 echo "all checks passed"

@@ -8,13 +8,9 @@ fxr=$(realpath "$1") python=$2 data=$3
 images="$(dirname "$(realpath "$0")")/images.py"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# shellcheck source=../cli_checks.sh
+source "$(dirname "$0")/../cli_checks.sh"  # check, not, finish
 cd "$work" || exit 1
-failures=0
-check() {
-    local what=$1
-    shift
-    if "$@"; then echo "ok: $what"; else echo "FAIL: $what"; failures=$((failures + 1)); fi
-}
 
 # turntable NAME N ARGS...: the animation and the stills of its frames 0, 1 and N-1, each from the
 # option printed for it (--turn DEG, or --eye X,Y,Z where ARGS say --turntable-turns eye).
@@ -56,5 +52,5 @@ check "the reduced frame is near its still (2 levels a channel on average)" \
 "$fxr" render --size 16x16 --turntable 2 >default.out && test -s fxr.gif
 check "--turntable without -o writes fxr.gif" test $? -eq 0
 
-[ "$failures" -eq 0 ] || { echo "$failures checks failed"; exit 1; }
+finish || exit 1
 echo "all checks passed"

@@ -14,14 +14,9 @@ fi
 work=$(mktemp -d)
 # shellcheck source=xvfb.sh
 source "$(dirname "$0")/xvfb.sh"
+# shellcheck source=../cli_checks.sh
+source "$(dirname "$0")/../cli_checks.sh"  # check, not, finish
 cd "$work" || exit 1
-failures=0
-not() { ! "$@"; }
-check() {  # check DESCRIPTION COMMAND...: runs it, counts a failure
-    local what=$1
-    shift
-    if "$@"; then echo "ok: $what"; else echo "FAIL: $what"; failures=$((failures + 1)); fi
-}
 
 # Without a display: a message and status 1, no window in memory.
 env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER "$fxr" view >out 2>err
@@ -111,5 +106,5 @@ for motion in still turning; do
     check "$motion: no raw X error" not grep -q "X Error" view.err
 done
 
-[ "$failures" -eq 0 ] || { echo "$failures checks failed"; cat view.err; exit 1; }
+finish || { cat view.err; exit 1; }
 echo "all checks passed"
