@@ -167,12 +167,8 @@ void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& t
     // brings its largest coordinate to [1, 10)): a part a micrometre across, a kilometre from the
     // origin. Its placed shape is the rounding of its coordinates. Said below 4096 steps.
     if (!report_.raw_positions.empty()) {
-        Vec3q32 lo = report_.raw_positions[0], hi = lo;
-        for (const Vec3q32& p : report_.raw_positions) {
-            lo = {std::min(lo.x, p.x), std::min(lo.y, p.y), std::min(lo.z, p.z)};
-            hi = {std::max(hi.x, p.x), std::max(hi.y, p.y), std::max(hi.z, p.z)};
-        }
-        const std::int64_t steps = std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z});
+        const Box<std::int64_t, kQ32> box = bounding_box_of(report_.raw_positions);
+        const std::int64_t steps = std::max({box.max.x - box.min.x, box.max.y - box.min.y, box.max.z - box.min.z});
         if (steps > 0 && steps < 4096) {
             notes_.push_back("the body's exact coordinates: it spans only " + std::to_string(steps) +
                              " steps of Q32.32 beside its distance from the origin, so its shape is quantised to 1/" +

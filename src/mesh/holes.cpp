@@ -19,24 +19,11 @@
 FXR_BEGIN_NAMESPACE
 namespace {
 
-bool same_edge(const WindingHalfEdge& a, const WindingHalfEdge& b) { return a.lo == b.lo && a.hi == b.hi; }
-std::uint32_t face_of(const WindingHalfEdge& e) { return e.face_and_dir >> 1; }
-
-// The end of the run of half-edges of the edge that starts at `i`.
-std::size_t run_end(std::span<const WindingHalfEdge> sorted, std::size_t i) {
-    std::size_t end = i + 1;
-    while (end < sorted.size() && same_edge(sorted[i], sorted[end])) ++end;
-    return end;
-}
-
-// The face's corner that is vertex v, as a slot 3 * face + corner; and back.
+// The face's corner that is vertex v, as a slot 3 * face + corner (vertex_at_slot's inverse).
 std::uint32_t slot_of(const Triangle& t, std::uint32_t face, std::uint32_t v) {
     return 3 * face + (t.a == v ? 0u : t.b == v ? 1u : 2u);
 }
-std::uint32_t vertex_at(const RawMesh& mesh, std::uint32_t slot) {
-    const Triangle& t = mesh.triangles[slot / 3];
-    return slot % 3 == 0 ? t.a : slot % 3 == 1 ? t.b : t.c;
-}
+std::uint32_t vertex_at(const RawMesh& mesh, std::uint32_t slot) { return vertex_at_slot(mesh.triangles, slot); }
 
 // Whether the part's faces could be drawn as a closed body's, apart from what its holes show:
 // open, orientable, manifold, no edge shared with another part, drawn in one orientation; and
@@ -70,8 +57,9 @@ std::size_t split_holes(const Boundary& b, std::uint32_t first, std::uint32_t pa
     };
     for (std::size_t e = 0; e < edges; ++e) root[e] = static_cast<std::uint16_t>(e);
     for (std::size_t e = 0; e < edges; ++e) {
+        const std::uint32_t ef = b.from(e), et = b.to(e);
         for (std::size_t d = e + 1; d < edges; ++d) {
-            const std::uint32_t ef = b.from(e), et = b.to(e), df = b.from(d), dt = b.to(d);
+            const std::uint32_t df = b.from(d), dt = b.to(d);
             if (ef != df && ef != dt && et != df && et != dt) continue;
             const std::size_t x = find(e), y = find(d);
             if (x != y) root[x > y ? x : y] = static_cast<std::uint16_t>(x < y ? x : y);
@@ -138,7 +126,7 @@ HoleCounts find_holes(const RawMesh& mesh, const WindingScratch& scratch, std::s
     // 1. The boundaries' corners, the parts an edge joins, and the candidates of most faces (the
     // first on a tie) while they and their corners fit; numbered in part order.
     for (std::size_t i = 0; i < sorted.size();) {
-        const std::size_t end = run_end(sorted, i);
+        const std::size_t end = edge_run_end(sorted, i);
         const std::uint32_t part = faces[face_of(sorted[i])].part;
         if (end - i == 1) sums[part].boundary_corners += 2;
         for (std::size_t k = i + 1; k < end; ++k) {
@@ -175,16 +163,16 @@ HoleCounts find_holes(const RawMesh& mesh, const WindingScratch& scratch, std::s
 
     // 2. Each chosen part's boundary edges, as its faces run them (repair turned `flip` over).
     for (std::size_t i = 0; i < sorted.size();) {
-        const std::size_t end = run_end(sorted, i);
+        const std::size_t end = edge_run_end(sorted, i);
         const WindingHalfEdge& e = sorted[i];
         const std::uint32_t face = face_of(e);
         const std::uint8_t group = sums[faces[face].part].hole;
         if (end - i == 1 && group != kNoHole) {
-            const bool runs_up = ((e.face_and_dir & 1u) != 0) != (repaired && faces[face].flip);  // lo -> hi
+            const bool up = runs_up(e) != (repaired && faces[face].flip);  // as drawn: lo -> hi
             const Triangle& t = mesh.triangles[face];
             const std::uint32_t at = group_first[group] + filled[group];
-            storage.corner_slots[at] = slot_of(t, face, runs_up ? e.lo : e.hi);
-            storage.corner_slots[at + 1] = slot_of(t, face, runs_up ? e.hi : e.lo);
+            storage.corner_slots[at] = slot_of(t, face, up ? e.lo : e.hi);
+            storage.corner_slots[at + 1] = slot_of(t, face, up ? e.hi : e.lo);
             filled[group] += 2;
         }
         i = end;

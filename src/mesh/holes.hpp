@@ -26,6 +26,12 @@
 
 FXR_BEGIN_NAMESPACE
 
+// The vertex at a corner slot 3 * face + corner of `triangles`.
+inline std::uint32_t vertex_at_slot(std::span<const Triangle> triangles, std::uint32_t slot) {
+    const Triangle& t = triangles[slot / 3];
+    return slot % 3 == 0 ? t.a : slot % 3 == 1 ? t.b : t.c;
+}
+
 struct HoleStorage {
     std::span<HoleRef> holes;                  // kMaxHoles
     std::span<std::uint32_t> corner_slots;     // kMaxHoleCorners: 3 * face + corner, until the split

@@ -415,10 +415,7 @@ BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::s
             l.two_sided.first(options.open == OpenParts::two_sided ? triangles : 0),
             l.neighbours.first(options.shared_edges ? 3 * triangles : 0), bounding_sphere(bounding_box_of(positions))};
     // The holes' corners, face-corner slots so far, as the vertices the split left at them.
-    for (std::uint32_t& corner : l.hole_vertices.first(holes.corners)) {
-        const Triangle& t = faces[corner / 3];
-        corner = corner % 3 == 0 ? t.a : corner % 3 == 1 ? t.b : t.c;
-    }
+    for (std::uint32_t& corner : l.hole_vertices.first(holes.corners)) corner = vertex_at_slot(faces, corner);
     body.holes = l.holes.first(holes.holes);
     body.hole_vertices = l.hole_vertices.first(holes.corners);
     body.uvs = l.uvs.first(in.corner_uvs ? body_vertices : 0);

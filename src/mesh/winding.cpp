@@ -92,9 +92,6 @@ VolumeSign negated(VolumeSign sign) {
 
 // ---- the edges ----
 
-bool same_edge(const WindingHalfEdge& a, const WindingHalfEdge& b) { return a.lo == b.lo && a.hi == b.hi; }
-std::uint32_t face_of(const WindingHalfEdge& e) { return e.face_and_dir >> 1; }
-bool runs_up(const WindingHalfEdge& e) { return (e.face_and_dir & 1u) != 0; }
 
 WindingHalfEdge half_edge(std::uint32_t from, std::uint32_t to, std::uint32_t face) {
     return from < to ? WindingHalfEdge{from, to, (face << 1) | 1u} : WindingHalfEdge{to, from, face << 1};
@@ -156,8 +153,7 @@ Status analyze_winding(const RawMesh& mesh, const WindingScratch& scratch, std::
     // Parts: faces joined across every edge exactly two faces use; the second must run the edge the
     // other way, so it is reversed relative to the first when both run it the same way.
     for (std::size_t i = 0; i + 1 < edges;) {
-        std::size_t end = i + 1;
-        while (end < edges && same_edge(sorted[i], sorted[end])) ++end;
+        const std::size_t end = edge_run_end(sorted, i);
         if (end - i == 2) join(faces, face_of(sorted[i]), face_of(sorted[i + 1]), runs_up(sorted[i]) == runs_up(sorted[i + 1]));
         i = end;
     }
@@ -194,8 +190,7 @@ Status analyze_winding(const RawMesh& mesh, const WindingScratch& scratch, std::
         return pa != pb ? pa < pb : a.face_and_dir < b.face_and_dir;
     };
     for (std::size_t i = 0; i < edges;) {
-        std::size_t end = i + 1;
-        while (end < edges && same_edge(sorted[i], sorted[end])) ++end;
+        const std::size_t end = edge_run_end(sorted, i);
         const bool nonmanifold = end - i >= 3;
         if (nonmanifold) {
             ++report.nonmanifold_edges;

@@ -49,6 +49,16 @@ struct WindingHalfEdge {
     std::uint32_t face_and_dir;   // face index << 1 | 1 when the face runs lo -> hi
 };
 
+inline bool same_edge(const WindingHalfEdge& a, const WindingHalfEdge& b) { return a.lo == b.lo && a.hi == b.hi; }
+inline std::uint32_t face_of(const WindingHalfEdge& e) { return e.face_and_dir >> 1; }
+inline bool runs_up(const WindingHalfEdge& e) { return (e.face_and_dir & 1u) != 0; }  // lo -> hi in the file
+// The end of the run of sorted half-edges of the edge that starts at `i`: the faces that share it.
+inline std::size_t edge_run_end(std::span<const WindingHalfEdge> sorted, std::size_t i) {
+    std::size_t end = i + 1;
+    while (end < sorted.size() && same_edge(sorted[i], sorted[end])) ++end;
+    return end;
+}
+
 // Per face: union-find link while parts are found, then its part and orientation.
 struct WindingFace {
     std::uint32_t link;    // union-find parent (a face index); the root is the part's first face

@@ -53,6 +53,9 @@ constexpr std::int32_t clamp_i32(std::int64_t v, std::int32_t lo, std::int32_t h
     return v < lo ? lo : (v > hi ? hi : static_cast<std::int32_t>(v));
 }
 
+constexpr std::int32_t min3_i32(std::int32_t a, std::int32_t b, std::int32_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); }
+constexpr std::int32_t max3_i32(std::int32_t a, std::int32_t b, std::int32_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); }
+
 // floor((2^63 - 1) / d) for d in [2^31, 2^32); the result lies in [2^31, 2^32). Two 32-bit
 // divisions by d's top 16 bits plus one (an under-estimate of d / 2^16), each quotient digit then
 // corrected by a few subtractions: a 32-bit CPU with a 32-bit divider never calls a 64-bit library

@@ -10,6 +10,7 @@
 #include <fxr/config.hpp>
 #include <fxr/render.hpp>
 
+#include <fxr/detail/arithmetic.hpp>
 #include <fxr/detail/clip.hpp>
 #include <fxr/detail/cull.hpp>
 #include <fxr/detail/frame_setup.hpp>
@@ -238,10 +239,8 @@ inline bool hidden_behind(const Frame& f, std::size_t i, const ScreenVertex& a, 
     }
     const std::uint32_t part = f.body.two_sided[i] - kThroughHole;
     constexpr std::int64_t kPixelQ8 = 256;
-    const auto low = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p < q ? (p < r ? p : r) : (q < r ? q : r); };
-    const auto high = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p > q ? (p > r ? p : r) : (q > r ? q : r); };
-    const std::int64_t x0 = low(a.x_q8, b.x_q8, c.x_q8) - kPixelQ8, x1 = high(a.x_q8, b.x_q8, c.x_q8) + kPixelQ8;
-    const std::int64_t y0 = low(a.y_q8, b.y_q8, c.y_q8) - kPixelQ8, y1 = high(a.y_q8, b.y_q8, c.y_q8) + kPixelQ8;
+    const std::int64_t x0 = min3_i32(a.x_q8, b.x_q8, c.x_q8) - kPixelQ8, x1 = max3_i32(a.x_q8, b.x_q8, c.x_q8) + kPixelQ8;
+    const std::int64_t y0 = min3_i32(a.y_q8, b.y_q8, c.y_q8) - kPixelQ8, y1 = max3_i32(a.y_q8, b.y_q8, c.y_q8) + kPixelQ8;
     bool has_hole = false;
     const std::size_t holes = f.body.holes.size() < kMaxHoles ? f.body.holes.size() : kMaxHoles;
     for (std::size_t h = 0; h < holes; ++h) {

@@ -26,6 +26,7 @@
 
 #include <fxr/config.hpp>
 #include <fxr/target.hpp>
+#include <fxr/detail/arithmetic.hpp>
 #include <fxr/detail/raster_grid.hpp>
 #include <fxr/detail/raster_large.hpp>
 #include <fxr/detail/raster_medium.hpp>
@@ -49,10 +50,8 @@ template <typename Shader, typename Target>
     if (area2 <= 0) return;
 
     const RowRange rows = rows_held(target);
-    const auto min3 = [](std::int32_t a, std::int32_t b, std::int32_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); };
-    const auto max3 = [](std::int32_t a, std::int32_t b, std::int32_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); };
-    PixelBox box{first_pixel(min3(v0.x_q8, v1.x_q8, v2.x_q8)), first_pixel(max3(v0.x_q8, v1.x_q8, v2.x_q8) + 1),
-                 first_pixel(min3(v0.y_q8, v1.y_q8, v2.y_q8)), first_pixel(max3(v0.y_q8, v1.y_q8, v2.y_q8) + 1)};
+    PixelBox box{first_pixel(min3_i32(v0.x_q8, v1.x_q8, v2.x_q8)), first_pixel(max3_i32(v0.x_q8, v1.x_q8, v2.x_q8) + 1),
+                 first_pixel(min3_i32(v0.y_q8, v1.y_q8, v2.y_q8)), first_pixel(max3_i32(v0.y_q8, v1.y_q8, v2.y_q8) + 1)};
     // Decided on the unclipped box, so that a band takes the same path as the whole frame.
     const std::int32_t box_width = box.x_end - box.x_begin, box_height = box.y_end - box.y_begin;
     const bool small = box_width * box_height <= kSmallBoxPixels;

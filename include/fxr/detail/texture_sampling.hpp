@@ -86,16 +86,14 @@ constexpr AxisTexels axis_texels(std::int32_t k, std::uint32_t f, const std::uin
 
 // The texel frame of a face of texture coordinates a, b, c (its corners in that order).
 constexpr FaceTexels face_texels(const Texture& texture, const TexCoord& a, const TexCoord& b, const TexCoord& c) {
-    const auto min3 = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p < q ? (p < r ? p : r) : (q < r ? q : r); };
-    const auto max3 = [](std::int32_t p, std::int32_t q, std::int32_t r) { return p > q ? (p > r ? p : r) : (q > r ? q : r); };
     // s: X = u, m the smallest u.
-    const std::int32_t u_min = min3(a.u.raw, b.u.raw, c.u.raw);
+    const std::int32_t u_min = min3_i32(a.u.raw, b.u.raw, c.u.raw);
     const auto from_u = [u_min](const TexCoord& uv) { return static_cast<std::uint32_t>(uv.u.raw) - static_cast<std::uint32_t>(u_min); };
     const AxisTexels s = axis_texels(u_min >> kTexelBits, static_cast<std::uint32_t>(u_min) & 0xFFFFu, {from_u(a), from_u(b), from_u(c)},
                                      texture.width, texture.wrap);
     // t: X = 1 - v, m = 1 - V with V the largest v: k = 1 + floor(-V) and f = (-V) mod 2^16 (|V| <
     // 2^31, so -V is an int32 where 1 - V may not be).
-    const std::int32_t v_max = max3(a.v.raw, b.v.raw, c.v.raw);
+    const std::int32_t v_max = max3_i32(a.v.raw, b.v.raw, c.v.raw);
     const auto from_v = [v_max](const TexCoord& uv) { return static_cast<std::uint32_t>(v_max) - static_cast<std::uint32_t>(uv.v.raw); };
     const AxisTexels t = axis_texels(1 + ((-v_max) >> kTexelBits), static_cast<std::uint32_t>(-v_max) & 0xFFFFu, {from_v(a), from_v(b), from_v(c)},
                                      texture.height, texture.wrap);
