@@ -33,9 +33,12 @@ endif()
 if(FXR_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined)
-    # The rasteriser's paths inlined as the compiler sees fit (config.hpp's FXR_FORCE_INLINE): the
-    # pipeline's templates compile in 11 s instead of 27 s each; the release and Arm builds force it.
-    add_compile_definitions(FXR_NO_FORCED_INLINE)
+    # A position-dependent executable: the sanitizers' 1.3 million relative relocations (fxr, at
+    # -O1 -g1) cost each start 55 ms as PIE, and the suite starts ~2,000 sanitized processes.
+    add_link_options(-no-pie)
+    # The rasteriser's paths inlined as the compiler sees fit (src/CMakeLists.txt): the pipeline's
+    # templates compile in 11 s instead of 27 s each; the release build forces it.
+    set(FXR_FORCED_INLINE OFF)
 endif()
 if(FXR_FUZZ)
     # Coverage instrumentation for everything, so that libFuzzer is guided by the core's branches.

@@ -19,6 +19,11 @@ option(FXR_WITH_SPECULAR "The specular term (6.8, 6.9)" ON)
 option(FXR_WITH_DISTANCE "The distance term (6.10)" ON)
 option(FXR_WITH_TEXTURES "Textures, materials and vertex colours (surface.hpp)" ON)
 set(FXR_MAX_LIGHTS 8 CACHE STRING "Lights a scene may hold, 1 to 8")
+# The rasteriser's per-pixel paths forced inline (config.hpp's FXR_FORCE_INLINE), as the Arm counts
+# are measured. OFF leaves the inlining to the compiler: the same frames (integers only), the
+# pipeline's templates compiled in about a third of the time; the suite's sanitizer and
+# cross-check builds use it (docs/suite-time.md).
+option(FXR_FORCED_INLINE "Force the rasteriser's per-pixel paths inline (OFF: faster to compile, same frames)" ON)
 option(FXR_TARGET_RGB565 "Compile render() for Rgb565Target" ON)
 option(FXR_TARGET_GRAY8 "Compile render() for Gray8Target" ON)
 option(FXR_TARGET_GRAY4 "Compile render() for Gray4Target" ON)
@@ -32,6 +37,9 @@ foreach(_fxr_switch WITH_WIRE WITH_FLAT WITH_GOURAUD WITH_PHONG WITH_PERSPECTIVE
     endif()
 endforeach()
 list(APPEND _fxr_config_definitions FXR_MAX_LIGHTS=${FXR_MAX_LIGHTS})
+if(NOT FXR_FORCED_INLINE)
+    list(APPEND _fxr_config_definitions FXR_NO_FORCED_INLINE)
+endif()
 # config.hpp's FXR_CONFIG_ID of these switches: a program compiled with others stops there in words.
 set(_fxr_config_id 0)
 set(_fxr_weight 1)

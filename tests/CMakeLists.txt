@@ -1,5 +1,5 @@
 find_package(GTest REQUIRED)
-include(GoogleTest)
+include(gtest_chunks.cmake)  # fxr_gtest_chunks: the gtest cases as CTest tests
 
 # Time limits: every limit is at least four times the longest time the test took with a second
 # suite running beside it on two cores (README: "How long the suite takes"). Tests without one of
@@ -74,7 +74,7 @@ target_include_directories(fxr_frames PRIVATE integration)
 if(CMAKE_CROSSCOMPILING)
     return()  # a cross build (tests/cross) builds the two above and runs them under qemu itself
 endif()
-gtest_discover_tests(fxr_core_tests DISCOVERY_TIMEOUT 60)
+fxr_gtest_chunks(fxr_core_tests)
 if(NOT FXR_HOST_PROGRAMS)
     return()
 endif()
@@ -115,7 +115,7 @@ if(TARGET fxr_view_state)  # SDL2 found: fxr view's controls
     target_link_libraries(fxr_tests PRIVATE fxr_view_state)
 endif()
 fxr_test_flags(fxr_tests)
-gtest_discover_tests(fxr_tests DISCOVERY_TIMEOUT 60)
+fxr_gtest_chunks(fxr_tests)
 
 # The host's own frames, against the golden hashes (the cross tests compare the Arm ones with them).
 add_test(NAME frames COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cross/frames_test.sh $<TARGET_FILE:fxr_frames>
@@ -200,7 +200,7 @@ if(FXR_SANITIZE)
     # in 13 s of CPU against 24 s at -Og.
     target_compile_options(fxr_example_tests PRIVATE -O0)
 endif()
-gtest_discover_tests(fxr_example_tests DISCOVERY_TIMEOUT 60)
+fxr_gtest_chunks(fxr_example_tests)
 
 # fxr as other projects take it (tests/consumers/): find_package against a prefix this build installs
 # (and pkg-config), the same against this build's Debian package (cpack -G DEB), add_subdirectory (a Gouraud-only configuration) and FetchContent from the path.

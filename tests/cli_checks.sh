@@ -27,22 +27,47 @@ start() {
     trap 'chmod -R u+rwx "$work" 2>/dev/null; rm -rf "$work"' EXIT
 }
 
-# run EXPECTED_STATUS ARGS...: runs $fxr (60 s at most), keeps stdout/stderr in out/err, checks the
-# exit status and that no sanitizer spoke.
+# The helpers below run no process of their own (builtins only: read, printf -v, globs): the CLI
+# tests make some 4,000 checks, and a command substitution is a fork each.
+
+# slurp FILE NAME: FILE's text (up to a NUL) in the variable NAME.
+slurp() { IFS= read -r -d '' "$2" <"$1" || true; }
+
+# matches ERE TEXT: TEXT holds a match of the extended regular expression ERE.
+matches() { [[ $2 =~ $1 ]]; }
+
+# contains STRING TEXT: TEXT holds STRING (a fixed string).
+contains() { [[ $2 == *"$1"* ]]; }
+
+# names_here NAME: the entries of the current directory, space-separated, in the variable NAME.
+names_here() {
+    shopt -s nullglob dotglob
+    local names=(*)
+    shopt -u nullglob dotglob
+    printf -v "$1" '%s ' "${names[@]}"
+}
+
+# run EXPECTED_STATUS ARGS...: runs $fxr (60 s at most), keeps stdout/stderr in out/err (and
+# stderr's text in $err_text), checks the exit status and that no sanitizer spoke.
 run() {
-    local expected=$1
+    local expected=$1 status args
     shift
     timeout "${run_timeout:-60}" "$fxr" "$@" >out 2>err
-    local status=$?
-    check "fxr $(printf '%.200s' "$*") exits $expected (got $status: $(head -c 300 err))" test "$status" -eq "$expected"
-    check "fxr $(printf '%.200s' "$*"): no sanitizer report" not grep -qE 'runtime error|AddressSanitizer|LeakSanitizer' err
+    status=$?
+    slurp err err_text
+    printf -v args '%.200s' "$*"
+    check "fxr $args exits $expected (got $status: ${err_text:0:300})" test "$status" -eq "$expected"
+    check "fxr $args: no sanitizer report" not matches 'runtime error|AddressSanitizer|LeakSanitizer' "$err_text"
 }
 
 no_files_but() {  # the directory holds exactly the named files (besides out/err)
-    local expected actual
-    expected=$(printf '%s\n' out err "$@" | sort)
-    actual=$(ls -A | sort)
-    [ "$expected" = "$actual" ]
+    shopt -s nullglob dotglob
+    local names=(*) name
+    shopt -u nullglob dotglob
+    [ "${#names[@]}" -eq $(($# + 2)) ] || return 1
+    for name in out err "$@"; do
+        [ -e "$name" ] || [ -L "$name" ] || return 1
+    done
 }
 
 finish() {

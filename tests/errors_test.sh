@@ -13,7 +13,13 @@ mkdir "$in" "$work/run"
 cd "$work/run" || exit 1
 
 clean() {  # removes whatever a run left, so that the next check starts from an empty directory
-    find . -mindepth 1 -maxdepth 1 ! -name out ! -name err -exec rm -rf {} +
+    shopt -s nullglob dotglob
+    local name left=()
+    for name in *; do
+        [ "$name" = out ] || [ "$name" = err ] || left+=("$name")
+    done
+    shopt -u nullglob dotglob
+    [ "${#left[@]}" -eq 0 ] || rm -rf -- "${left[@]}"
 }
 
 # fails STATUS MESSAGE ARGS...: fxr ARGS exits STATUS, stderr holds MESSAGE (a fixed string),
@@ -21,10 +27,13 @@ clean() {  # removes whatever a run left, so that the next check starts from an 
 fails() {
     local status=$1 message=$2
     shift 2
+    local args found
     run "$status" "$@"
-    check "fxr $(printf '%.200s' "$*"): says '$message' (got: $(head -c 300 err))" grep -qF -- "$message" err
-    check "fxr $(printf '%.200s' "$*"): nothing on stdout" test ! -s out
-    check "fxr $(printf '%.200s' "$*"): leaves no file (found: $(ls -A | tr '\n' ' '))" no_files_but
+    printf -v args '%.200s' "$*"
+    names_here found
+    check "fxr $args: says '$message' (got: ${err_text:0:300})" contains "$message" "$err_text"
+    check "fxr $args: nothing on stdout" test ! -s out
+    check "fxr $args: leaves no file (found: $found)" no_files_but
     clean
 }
 
@@ -35,8 +44,9 @@ usage() {  # usage MESSAGE ARGS...: a usage error of `fxr ARGS`, exit 2
 }
 
 ppm_ok() {  # ppm_ok FILE W H: a whole binary PPM of W x H pixels
-    local header="P6 $2 $3 255 "
-    [ "$(head -c ${#header} "$1" | tr '\n' ' ')" = "$header" ] &&
+    local header="P6 $2 $3 255 " start
+    IFS= read -r -N ${#header} start <"$1" || return 1
+    [ "${start//$'\n'/ }" = "$header" ] &&
         [ "$(stat -c %s "$1")" -eq $((${#header} + $2 * $3 * 3)) ]
 }
 
@@ -47,10 +57,13 @@ png_ok() {  # png_ok FILE W H: a PNG whose header says W x H
 
 # renders ARGS...: `fxr render ARGS -o img.ppm` exits 0 and writes a whole 240x240 PPM, nothing else.
 renders() {
+    local args found
     run 0 render "$@" -o img.ppm
-    check "fxr render $(printf '%.200s' "$*"): writes img.ppm only (found: $(ls -A | tr '\n' ' '))" no_files_but img.ppm
-    check "fxr render $(printf '%.200s' "$*"): img.ppm is a whole 240x240 PPM" ppm_ok img.ppm 240 240
-    check "fxr render $(printf '%.200s' "$*"): reports the frame" grep -q '^wrote img.ppm: ' out
+    printf -v args '%.200s' "$*"
+    names_here found
+    check "fxr render $args: writes img.ppm only (found: $found)" no_files_but img.ppm
+    check "fxr render $args: img.ppm is a whole 240x240 PPM" ppm_ok img.ppm 240 240
+    check "fxr render $args: reports the frame" grep -q '^wrote img.ppm: ' out
     clean
 }
 

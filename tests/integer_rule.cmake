@@ -8,7 +8,10 @@ set(_fxr_m0_dir ${CMAKE_BINARY_DIR}/core-m0plus)
 find_program(FXR_ARM_NONE_EABI_GXX arm-none-eabi-g++)
 
 if(FXR_ARM_NONE_EABI_GXX)
-    set(_fxr_m0_args)
+    # Without the forced inlining: a float operation in any function the pipeline reaches stays a
+    # helper call even where forcing it inline would have folded it away, so the check is the
+    # stricter for it (and the pipeline's three files compile in a third of the time).
+    set(_fxr_m0_args -DFXR_FORCED_INLINE=OFF)
     if(FXR_WERROR)
         list(APPEND _fxr_m0_args -DFXR_WERROR=ON)  # same warning policy as the host build
     endif()

@@ -13,6 +13,7 @@
 #   FXR_ARM_FLOAT_ABI  soft (default), or hard (cortex-m4 with its FPU; fxr-twin only)
 #   FXR_BUILD_TYPE     Release (default: -O3, what the counts measure) or MinSizeRel (-Os)
 #   FXR_RELEASE_FLAGS  Release's flags instead of -O3 -DNDEBUG (the suite's frames check: -O1)
+#   FXR_FORCED_INLINE  ON (default, what the counts measure) or OFF (the suite's frames check)
 #   CMAKE              the cmake to use
 # Used by bench/arm_counts.sh and tests/cross/cross_build.sh.
 set -euo pipefail
@@ -77,7 +78,7 @@ for name in ${FXR_BODIES:-bunny teddy}; do
 done
 joined() { local IFS=';'; echo "$*"; }
 "$cmake" -S "$root/firmware/baremetal" -B "$build" -G Ninja --toolchain "$root/toolchain/arm-none-eabi-cortex-m3.cmake" \
-    -DCMAKE_BUILD_TYPE="${FXR_BUILD_TYPE:-Release}" ${FXR_RELEASE_FLAGS:+"-DCMAKE_CXX_FLAGS_RELEASE=$FXR_RELEASE_FLAGS"} -DFXR_ARM_CPU="${FXR_ARM_CPU:-cortex-m3}" -DFXR_ARM_FLOAT_ABI="${FXR_ARM_FLOAT_ABI:-soft}" -DFXR_WERROR=ON \
+    -DCMAKE_BUILD_TYPE="${FXR_BUILD_TYPE:-Release}" ${FXR_RELEASE_FLAGS:+"-DCMAKE_CXX_FLAGS_RELEASE=$FXR_RELEASE_FLAGS"} -DFXR_ARM_CPU="${FXR_ARM_CPU:-cortex-m3}" -DFXR_ARM_FLOAT_ABI="${FXR_ARM_FLOAT_ABI:-soft}" -DFXR_FORCED_INLINE="${FXR_FORCED_INLINE:-ON}" -DFXR_WERROR=ON \
     -DFXR_RECORD_LINK_INPUTS=ON -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_BODY_HEADERS="$(joined "${core_headers[@]}")" \
     -DFXR_TWIN_HEADERS="$(joined "${twin_headers[@]}")" >"$build/configure.log" ||
     { tail -n 30 "$build/configure.log" >&2; exit 1; }

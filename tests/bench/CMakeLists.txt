@@ -9,7 +9,7 @@ add_executable(fxr_bench_tests
 fxr_test_flags(fxr_bench_tests)
 target_link_libraries(fxr_bench_tests PRIVATE fxr_bench_support fxr_bench_report fxr_warnings GTest::gtest_main)
 target_compile_definitions(fxr_bench_tests PRIVATE FXR_MODELS="${PROJECT_SOURCE_DIR}/tests/data/models")
-gtest_discover_tests(fxr_bench_tests DISCOVERY_TIMEOUT 60)
+fxr_gtest_chunks(fxr_bench_tests)
 
 # The twin's body baked by fxr_bake_twin (as bench/arm_counts.sh bakes it for the Cortex-M
 # programs), compiled in: the same floats as the host's twin body.

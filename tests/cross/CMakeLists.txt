@@ -66,7 +66,7 @@ target_include_directories(fxr_bake_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${
 target_compile_definitions(fxr_bake_tests PRIVATE FXR_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
                                                    FXR_BAKED_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 fxr_test_flags(fxr_bake_tests)
-gtest_discover_tests(fxr_bake_tests DISCOVERY_TIMEOUT 60)
+fxr_gtest_chunks(fxr_bake_tests)
 add_test(NAME bake_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bake_cli_test.sh $<TARGET_FILE:fxr>
                                ${PROJECT_SOURCE_DIR}/tests/data)
 add_test(NAME bake_names COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bake_names_test.sh $<TARGET_FILE:fxr>

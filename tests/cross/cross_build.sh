@@ -23,13 +23,13 @@ if [ "$arch" = m3 ] || [ "$arch" = m0plus ]; then
     host_fxr=$(realpath "$4")
     command -v arm-none-eabi-g++ >/dev/null ||
         fail "arm-none-eabi-g++ not found (gcc-arm-none-eabi, libnewlib-arm-none-eabi, libstdc++-arm-none-eabi-dev); $install_hint"
-    # The M3 at -O1 (the frames' bits do not depend on it, and the forced-inline paths -O3 builds
-    # are the ones -O1 builds; 35 s where -O3 took 142 s in the suite); bench/arm_counts.sh counts
-    # the -O3 build users make. The M0+ at -Os, the bare-metal default: the other inlining.
+    # The M3 at -O1 and without the forced inlining: the frames' bits depend on neither (35 s where
+    # -O3 took 142 s in the suite, and the forcing is most of what is left); bench/arm_counts.sh
+    # counts the -O3 build users make. The M0+ at -Os, the bare-metal default.
     cpu=cortex-m3 build_type=Release release_flags="-O1 -DNDEBUG"
     [ "$arch" = m0plus ] && cpu=cortex-m0plus build_type=MinSizeRel release_flags=""
     # The bench's bodies, and spot with its UV grid texture: a textured frame on the CPU as on the host.
-    CMAKE=$cmake FXR_ARM_CPU=$cpu FXR_BUILD_TYPE=$build_type FXR_RELEASE_FLAGS=$release_flags FXR_BODIES="bunny teddy spot" \
+    CMAKE=$cmake FXR_FORCED_INLINE=OFF FXR_ARM_CPU=$cpu FXR_BUILD_TYPE=$build_type FXR_RELEASE_FLAGS=$release_flags FXR_BODIES="bunny teddy spot" \
         bash "$source_dir/firmware/baremetal/build_m3.sh" "$host_fxr" "$build" \
         >"$work/build_m3.log" 2>&1 || { cat "$work/build_m3.log"; fail "baking or building the $cpu program failed"; }
     echo "$arch: built $build/fxr-m3.elf ($cpu, $build_type)"
@@ -45,11 +45,12 @@ command -v "$triplet-g++" >/dev/null || fail "$triplet-g++ not found (crossbuild
 for lib in libgtest.a libgpiod.so; do
     [ -e "/usr/lib/$triplet/$lib" ] || fail "/usr/lib/$triplet/$lib missing (the :$arch -dev packages); $install_hint"
 done
-# At -O1: the frames' bits do not depend on the optimisation (integers only, UBSan-checked on the
-# host), and the pipeline's one file (src/frame/target_rgb565.cpp) takes 41 s (arm64) and 52 s
-# (armhf) at -O3 on an idle core, 18-19 s at -O1; the M3 program is built at -O3, as users build it.
+# At -O1 and without the forced inlining (FXR_FORCED_INLINE=OFF): the frames' bits depend on
+# neither (integers only, UBSan-checked on the host), and the pipeline's one file
+# (src/frame/target_rgb565.cpp) takes 41 s (arm64) and 52 s (armhf) at -O3 on an idle core, 18-19 s
+# at -O1, less again without the forcing; bench/arm_counts.sh builds what users build.
 "$cmake" -S "$source_dir" -B "$build" -G Ninja --toolchain "$source_dir/toolchain/$triplet.cmake" \
-    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DFXR_WERROR=ON -DFXR_HOST_PROGRAMS=OFF -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_RECORD_LINK_INPUTS=ON \
+    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DFXR_WERROR=ON -DFXR_FORCED_INLINE=OFF -DFXR_HOST_PROGRAMS=OFF -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_RECORD_LINK_INPUTS=ON \
     >"$work/configure.log" 2>&1 || { tail -n 30 "$work/configure.log"; fail "configure failed (log: $work/configure.log)"; }
 # The unit tests on armhf alone: the 32-bit CPU is where the core's 32-bit word forms run; arm64 (a
 # 64-bit CPU as the host is) checks the frames and builds the board program, sparing the suite a

@@ -15,7 +15,7 @@ add_executable(fxr_panel_tests
 target_link_libraries(fxr_panel_tests PRIVATE fxr_panel_lib fxr_warnings GTest::gtest_main)
 target_compile_definitions(fxr_panel_tests PRIVATE FXR_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 fxr_test_flags(fxr_panel_tests)
-gtest_discover_tests(fxr_panel_tests DISCOVERY_TIMEOUT 60)
+fxr_gtest_chunks(fxr_panel_tests)
 
 add_test(NAME panel_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/panel_cli_test.sh $<TARGET_FILE:fxr-panel>
                                 $<TARGET_FILE:fxr> ${PROJECT_SOURCE_DIR}/tests/data)

@@ -7,7 +7,7 @@ add_executable(fxr_oled_tests ssd0323_test.cpp)
 target_link_libraries(fxr_oled_tests PRIVATE fxr::core fxr_warnings GTest::gtest_main)
 target_include_directories(fxr_oled_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/oled)
 fxr_test_flags(fxr_oled_tests)
-gtest_discover_tests(fxr_oled_tests DISCOVERY_TIMEOUT 60)
+fxr_gtest_chunks(fxr_oled_tests)
 
 # QMP's screendump, the pixel comparison (oled_test.sh's host side) and the dump as PNG.
 add_executable(fxr_oled_check oled_check.cpp)
