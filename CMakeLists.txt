@@ -10,7 +10,7 @@ include(GNUInstallDirs)
 # Alone, or on a bare-metal toolchain (CMAKE_SYSTEM_NAME Generic), or inside another project
 # (add_subdirectory, FetchContent): the core only. The programs, tests and bench need a hosted system.
 # A bare-metal build optimises for size unless told otherwise (flash is the scarce resource there:
-# the README's size table, from examples/bare_metal/size_table.sh, has -O3's figures beside).
+# docs/performance.md's size table, from examples/bare_metal/size_table.sh, has -O3's figures beside).
 if(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND PROJECT_IS_TOP_LEVEL AND NOT CMAKE_BUILD_TYPE)
     set(CMAKE_BUILD_TYPE MinSizeRel CACHE STRING "Build type" FORCE)
 endif()

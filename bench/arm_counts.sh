@@ -4,7 +4,7 @@
 # (bench/float_renderer.hpp) on the same CPU; the calls of libgcc's 64-bit helpers by call site; and,
 # on request, the instructions of each function.
 #
-#   bench/arm_counts.sh --all --jobs 2   the README's tables: M0+, M3 and M4, kocka teddy bunny cow
+#   bench/arm_counts.sh --all --jobs 2   docs/performance.md's tables: M0+, M3 and M4, kocka teddy bunny cow
 #                                   frog, wire flat Gouraud Phong, fxr and the twin (long: about an
 #                                   hour of one core)
 #   bench/arm_counts.sh             the M3, bunny, every mode (about half a minute once built)
@@ -51,7 +51,7 @@
 # `bl`, whose address addr2line turns into its chain of source lines (inlined functions included).
 # Each frame's hash is checked against the host's. The start-up and the hashing after each frame
 # are kept out of the log (-dfilter): a quarter fewer lines.
-# qemu counts instructions, not cycles: README's performance section turns them into time.
+# qemu counts instructions, not cycles: docs/performance.md turns them into time.
 set -euo pipefail
 here=$(dirname "$0")
 root=$(realpath "$here/..")

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Renders the README's pictures with the fxr CLI: docs/make_pictures.sh [PATH/TO/fxr]
+# Renders the pictures of the README and docs/gallery.md with the fxr CLI: docs/make_pictures.sh [PATH/TO/fxr]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 fxr=${1:-build/release/fxr}

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(gtest_chunks.cmake)  # fxr_gtest_chunks: the gtest cases as CTest tests
 
 # Time limits: every limit is at least four times the longest time the test took with a second
-# suite running beside it on two cores (README: "How long the suite takes"). Tests without one of
+# suite running beside it on two cores (docs/testing.md: "How long the suite takes"). Tests without one of
 # their own get the ci test preset's 60 s (the longest of them took 12 s).
 #
 # Scheduling (ctest -j2): the tests that configure and build a tree of their own (the cross builds,
@@ -218,6 +218,10 @@ add_test(NAME doc_snippets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/snippet
 # Every repository path a tracked file names exists (tests/docs/paths_test.sh): a moved or renamed
 # file leaves no stale reference behind in comments, docs or scripts.
 add_test(NAME doc_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/paths_test.sh ${PROJECT_SOURCE_DIR})
+# Every relative link of the Markdown files leads to a file, and an anchor to a heading of it
+# (tests/docs/links_test.py): the README's pages moved to docs/ keep their links.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME doc_links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/links_test.py ${PROJECT_SOURCE_DIR})
 foreach(_fxr_kind find_package deb add_subdirectory fetch_content)
     add_test(NAME consumer_${_fxr_kind}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumers/consumer_test.sh ${_fxr_kind} ${PROJECT_SOURCE_DIR}

@@ -73,7 +73,7 @@ add_test(NAME bake_names COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bake_names_test.sh 
                                  ${PROJECT_SOURCE_DIR}/tests/data ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/include)
 
 # Time limits: at least four times the longest of each test measured with a second suite running
-# beside it on two cores (README: "How long the suite takes"): builds 89 s, runs 12 s.
+# beside it on two cores (docs/testing.md: "How long the suite takes"): builds 89 s, runs 12 s.
 set(_fxr_cross_dir ${CMAKE_BINARY_DIR}/cross)
 set(_fxr_cross_env "CMAKE=${CMAKE_COMMAND}")
 function(fxr_cross_fixture arch compiler qemu)
@@ -124,7 +124,7 @@ add_test(NAME cross_m3_render_count
          COMMAND bash ${PROJECT_SOURCE_DIR}/bench/arm_counts.sh --check --cpu m3 --elf ${_fxr_cross_dir}/m3/build/fxr-m3.elf
                  --body bunny --mode gouraud --fxr $<TARGET_FILE:fxr> --ppm-hash $<TARGET_FILE:fxr_ppm_hash>)
 set_tests_properties(cross_m3_render_count PROPERTIES FIXTURES_REQUIRED cross_m3 TIMEOUT 300 COST 800)
-# The README's cross build for a board, configured as written there (a few seconds: the board's
+# docs/boards.md's cross build for a board, configured as written there (a few seconds: the board's
 # programs are built by cross_build_arm64 above, at -O1 and without the CLI).
 add_test(NAME cross_readme_arm64 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_cross_test.sh ${PROJECT_SOURCE_DIR}
                                          ${_fxr_cross_dir}/readme_arm64)
