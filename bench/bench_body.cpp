@@ -29,4 +29,4 @@ bool load_bench_body(std::string_view name, const std::string& models_dir, Bench
     return true;
 }
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

@@ -35,4 +35,4 @@ struct BenchBody {
 // `error` ("PATH:LINE: message", or "PATH: message" when the file cannot be read).
 bool load_bench_body(std::string_view name, const std::string& models_dir, BenchBody& body, std::string& error);
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

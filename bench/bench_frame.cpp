@@ -34,7 +34,8 @@ void BenchFrame::clear() {
 }
 
 Status BenchFrame::render_core(RenderStats& stats) {
-    return render(body_.core.body(), options_.scene, {core_screen_, core_intensity_, core_drawn_faces_}, core_target_, stats);
+    return render(body_.core.body(), options_.scene, {core_screen_, core_intensity_, core_drawn_faces_}, core_target_,
+                  stats);
 }
 
 Status BenchFrame::render_twin(RenderStats& stats) {
@@ -54,4 +55,4 @@ std::size_t BenchFrame::covered_pixels() const {
     return covered;
 }
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

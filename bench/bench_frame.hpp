@@ -49,4 +49,4 @@ private:
     FloatRgb565Target twin_target_;
 };
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

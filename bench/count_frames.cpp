@@ -39,14 +39,15 @@ bool count_case(const BenchBody& body, fxr::bench::FrameSize size, fxr::ShadeMod
     const std::string label = body.name + " " + std::to_string(size.width) + "x" + std::to_string(size.height) + " " +
                               std::string(kModeNames[static_cast<int>(mode)]) + (twin ? " twin" : " core");
     CALLGRIND_DUMP_STATS_AT(label.c_str());
-    const fxr::bench::FrameRam ram = twin ? fxr::bench::twin_frame_ram(body.vertices(), body.triangles(), size.width, size.height)
-                                          : fxr::bench::core_frame_ram(body.vertices(), body.triangles(), size.width, size.height);
+    const fxr::bench::FrameRam ram =
+        twin ? fxr::bench::twin_frame_ram(body.vertices(), body.triangles(), size.width, size.height)
+             : fxr::bench::core_frame_ram(body.vertices(), body.triangles(), size.width, size.height);
     std::printf("%s %zu %zu %u %zu %zu %zu %zu\n", label.c_str(), body.triangles(), body.vertices(), stats.drawn,
                 frame.covered_pixels(), ram.colour + ram.depth, ram.scratch, ram.body);
     return true;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     std::vector<std::string> names(argv + 1, argv + argc);

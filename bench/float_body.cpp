@@ -3,10 +3,12 @@
 namespace fxr::bench {
 namespace {
 
-Float3 to_float(const glm::dvec3& v) { return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)}; }
+Float3 to_float(const glm::dvec3& v) {
+    return {static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z)};
+}
 float from_q16(std::int32_t v) { return static_cast<float>(v) * (1.0f / 65536.0f); }
 
-} // namespace
+}  // namespace
 
 FloatBodyStorage make_float_body(const host::ReferenceBody& body) {
     FloatBodyStorage out;
@@ -14,7 +16,8 @@ FloatBodyStorage make_float_body(const host::ReferenceBody& body) {
     for (const glm::dvec3& n : body.face_normals) out.face_normals.push_back(to_float(n));
     for (const glm::dvec3& n : body.vertex_normals) out.vertex_normals.push_back(to_float(n));
     out.triangles = body.triangles;
-    out.bounds_centre = {from_q16(body.bounds.centre.x), from_q16(body.bounds.centre.y), from_q16(body.bounds.centre.z)};
+    out.bounds_centre = {from_q16(body.bounds.centre.x), from_q16(body.bounds.centre.y),
+                         from_q16(body.bounds.centre.z)};
     out.bounds_radius = from_q16(body.bounds.radius_q16);
     if (!body.textures.empty() && !body.uvs.empty()) {
         for (const glm::dvec2& uv : body.uvs) out.uvs.push_back({static_cast<float>(uv.x), static_cast<float>(uv.y)});
@@ -28,4 +31,4 @@ FloatBodyStorage make_float_body(const host::ReferenceBody& body) {
     return out;
 }
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

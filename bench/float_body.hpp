@@ -24,11 +24,11 @@ struct FloatBodyStorage {
 
     // Valid while this storage lives and is not changed.
     FloatBody view() const {
-        return {positions, triangles, face_normals, vertex_normals, bounds_centre, bounds_radius,
-                uvs, {texels, texture_width, texture_height, bilinear, clamp}};
+        return {positions,     triangles,     face_normals, vertex_normals,
+                bounds_centre, bounds_radius, uvs,          {texels, texture_width, texture_height, bilinear, clamp}};
     }
 };
 
 FloatBodyStorage make_float_body(const host::ReferenceBody& body);
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

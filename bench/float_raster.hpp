@@ -39,8 +39,12 @@ inline Edge make_edge(const FloatCorner& a, const FloatCorner& b) {
 // First pixel whose centre is at or after the 24.8 coordinate: ceil((q8 - 128) / 256).
 inline std::int64_t first_pixel(std::int64_t q8) { return (q8 + 127) >> 8; }
 
-inline std::int64_t min3(std::int64_t a, std::int64_t b, std::int64_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); }
-inline std::int64_t max3(std::int64_t a, std::int64_t b, std::int64_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); }
+inline std::int64_t min3(std::int64_t a, std::int64_t b, std::int64_t c) {
+    return a < b ? (a < c ? a : c) : (b < c ? b : c);
+}
+inline std::int64_t max3(std::int64_t a, std::int64_t b, std::int64_t c) {
+    return a > b ? (a > c ? a : c) : (b > c ? b : c);
+}
 
 // The pixels of a triangle's box within the target: [x_begin, x_end) x [y_begin, y_end).
 struct PixelBox {
@@ -48,7 +52,8 @@ struct PixelBox {
 };
 // False where the box holds none of the target's pixels.
 template <typename Target>
-bool box_in_target(const Target& target, const FloatCorner& v0, const FloatCorner& v1, const FloatCorner& v2, PixelBox& box) {
+bool box_in_target(const Target& target, const FloatCorner& v0, const FloatCorner& v1, const FloatCorner& v2,
+                   PixelBox& box) {
     box = {first_pixel(min3(v0.x_q8, v1.x_q8, v2.x_q8)), first_pixel(max3(v0.x_q8, v1.x_q8, v2.x_q8) + 1),
            first_pixel(min3(v0.y_q8, v1.y_q8, v2.y_q8)), first_pixel(max3(v0.y_q8, v1.y_q8, v2.y_q8) + 1)};
     if (box.x_begin < 0) box.x_begin = 0;
@@ -64,7 +69,8 @@ struct RowStart {
     std::int64_t x, w0, w1, w2;
 };
 inline RowStart row_start(const Edge& e0, const Edge& e1, const Edge& e2, const PixelBox& box, std::int64_t y) {
-    RowStart r{box.x_begin, e0.origin + e0.step_x * box.x_begin + e0.step_y * y, e1.origin + e1.step_x * box.x_begin + e1.step_y * y,
+    RowStart r{box.x_begin, e0.origin + e0.step_x * box.x_begin + e0.step_y * y,
+               e1.origin + e1.step_x * box.x_begin + e1.step_y * y,
                e2.origin + e2.step_x * box.x_begin + e2.step_y * y};
     while (r.x < box.x_end && (r.w0 | r.w1 | r.w2) < 0) {
         r.w0 += e0.step_x;
@@ -75,7 +81,7 @@ inline RowStart row_start(const Edge& e0, const Edge& e1, const Edge& e2, const 
     return r;
 }
 
-} // namespace float_detail
+}  // namespace float_detail
 
 // Fills v0 v1 v2 if its signed area is positive; with kGouraud the corners' shades are
 // interpolated, otherwise every pixel gets `flat_level`. Each pixel passes the depth test first.
@@ -114,7 +120,8 @@ void fill_float_triangle(Target& frame_target, const FloatCorner& v0, const Floa
             // Both stay within a step's rounding of their corners' range: converting is safe, and
             // the clamps catch the rounding.
             const auto depth = static_cast<std::int32_t>(depth_2_16);
-            if (target.depth_closer(index, static_cast<std::uint16_t>(depth < 0 ? 0 : (depth > 0xFFFF ? 0xFFFF : depth)))) {
+            if (target.depth_closer(index,
+                                    static_cast<std::uint16_t>(depth < 0 ? 0 : (depth > 0xFFFF ? 0xFFFF : depth)))) {
                 if constexpr (kGouraud) {
                     const auto level = static_cast<std::int32_t>(shade);
                     target.put(index, static_cast<std::uint8_t>(level < 0 ? 0 : (level > 255 ? 255 : level)));
@@ -157,7 +164,8 @@ inline FloatTexel sample(const FloatTexture& texture, float s, float t) {
         return FloatTexel{static_cast<float>(c >> 11), static_cast<float>((c >> 5) & 63), static_cast<float>(c & 31)};
     };
     const auto at = [&](int i, int j) {
-        return texture.texels[static_cast<std::size_t>(wrap_texel(j, texture.height, texture.clamp)) * static_cast<std::size_t>(texture.width) +
+        return texture.texels[static_cast<std::size_t>(wrap_texel(j, texture.height, texture.clamp)) *
+                                  static_cast<std::size_t>(texture.width) +
                               static_cast<std::size_t>(wrap_texel(i, texture.width, texture.clamp))];
     };
     if (!texture.bilinear) return channels(at(static_cast<int>(std::floor(s)), static_cast<int>(std::floor(t))));
@@ -165,8 +173,11 @@ inline FloatTexel sample(const FloatTexture& texture, float s, float t) {
     const float i0 = std::floor(sc), j0 = std::floor(tc);
     const float fx = sc - i0, fy = tc - j0;
     const int i = static_cast<int>(i0), j = static_cast<int>(j0);
-    const FloatTexel c00 = channels(at(i, j)), c10 = channels(at(i + 1, j)), c01 = channels(at(i, j + 1)), c11 = channels(at(i + 1, j + 1));
-    const auto mix = [&](float a, float b, float c, float d) { return (a + (b - a) * fx) + ((c + (d - c) * fx) - (a + (b - a) * fx)) * fy; };
+    const FloatTexel c00 = channels(at(i, j)), c10 = channels(at(i + 1, j)), c01 = channels(at(i, j + 1)),
+                     c11 = channels(at(i + 1, j + 1));
+    const auto mix = [&](float a, float b, float c, float d) {
+        return (a + (b - a) * fx) + ((c + (d - c) * fx) - (a + (b - a) * fx)) * fy;
+    };
     return {mix(c00.r, c10.r, c01.r, c11.r), mix(c00.g, c10.g, c01.g, c11.g), mix(c00.b, c10.b, c01.b, c11.b)};
 }
 
@@ -180,7 +191,7 @@ inline std::uint16_t shaded(const FloatTexel& texel, float shade) {
     return static_cast<std::uint16_t>(field(texel.r, 31) << 11 | field(texel.g, 63) << 5 | field(texel.b, 31));
 }
 
-} // namespace float_detail
+}  // namespace float_detail
 
 // A textured triangle, as tgx's textured shader draws one: s / z, t / z and 1 / z stepped along each
 // row's span, one division a pixel for s and t; the texel times the Gouraud shade (kGouraud) or
@@ -209,7 +220,8 @@ void fill_float_textured_triangle(Target& frame_target, const FloatTexturedCorne
     };
     const Plane depth = plane(v0.depth * 65536.0f, v1.depth * 65536.0f, v2.depth * 65536.0f);
     const Plane shade = plane(v0.shade, v1.shade, v2.shade);
-    const Plane s = plane(t0.s_z, t1.s_z, t2.s_z), t = plane(t0.t_z, t1.t_z, t2.t_z), iz = plane(t0.inv_z, t1.inv_z, t2.inv_z);
+    const Plane s = plane(t0.s_z, t1.s_z, t2.s_z), t = plane(t0.t_z, t1.t_z, t2.t_z),
+                iz = plane(t0.inv_z, t1.inv_z, t2.inv_z);
 
     for (std::int64_t y = box.y_begin; y < box.y_end; ++y) {
         auto [x, w0, w1, w2] = row_start(e0, e1, e2, box, y);
@@ -222,7 +234,8 @@ void fill_float_textured_triangle(Target& frame_target, const FloatTexturedCorne
             const auto d = static_cast<std::int32_t>(z);
             if (target.depth_closer(index, static_cast<std::uint16_t>(d < 0 ? 0 : (d > 0xFFFF ? 0xFFFF : d)))) {
                 const float inverse = 1.0f / wz;
-                target.put_rgb565(index, shaded(sample(texture, sz * inverse, tz * inverse), kGouraud ? sh : flat_shade));
+                target.put_rgb565(index,
+                                  shaded(sample(texture, sz * inverse, tz * inverse), kGouraud ? sh : flat_shade));
             }
             w0 += e0.step_x;
             w1 += e1.step_x;
@@ -236,4 +249,4 @@ void fill_float_textured_triangle(Target& frame_target, const FloatTexturedCorne
     }
 }
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

@@ -21,10 +21,10 @@ Float3 unit_or_zero(const Float3& v) {
 
 // (6.7) with Ia*ka and Ii*kd as 0..255 floats.
 struct FloatLight {
-    Float3 position;   // a point light, or for a directional one the unit direction towards it
+    Float3 position;  // a point light, or for a directional one the unit direction towards it
     bool directional;
-    float ambient;     // Ia * ka
-    float diffuse;     // Ii * kd
+    float ambient;  // Ia * ka
+    float diffuse;  // Ii * kd
 };
 
 FloatLight float_light(const Lighting& l) {
@@ -54,7 +54,7 @@ Float3 centroid(const Float3& a, const Float3& b, const Float3& c) {
     return {(a.x + b.x + c.x) * (1.0f / 3), (a.y + b.y + c.y) * (1.0f / 3), (a.z + b.z + c.z) * (1.0f / 3)};
 }
 
-} // namespace
+}  // namespace
 
 template <typename Target>
 Status render_float(const FloatBody& body, const Scene& scene, const FloatScratch& scratch, Target& target,
@@ -63,9 +63,11 @@ Status render_float(const FloatBody& body, const Scene& scene, const FloatScratc
     const std::size_t vertices = body.positions.size();
     if (scratch.screen.size() < vertices || scratch.intensity.size() < vertices) return Status::storage_too_small;
     // The twin is the lab's model for the bench: one white light, wire, flat and Gouraud.
-    if (scene.mode == ShadeMode::phong || scene.lighting.rgb || scene.lighting.light_count != 1) return Status::out_of_range;
+    if (scene.mode == ShadeMode::phong || scene.lighting.rgb || scene.lighting.light_count != 1)
+        return Status::out_of_range;
     FloatView view;
-    const Status status = make_float_view(scene.camera, target.width, target.height, body.bounds_centre, body.bounds_radius, view);
+    const Status status =
+        make_float_view(scene.camera, target.width, target.height, body.bounds_centre, body.bounds_radius, view);
     if (status != Status::ok) return status;
     if (target.depth.size() < static_cast<std::size_t>(target.width) * static_cast<std::size_t>(target.height)) {
         return Status::storage_too_small;
@@ -75,7 +77,8 @@ Status render_float(const FloatBody& body, const Scene& scene, const FloatScratc
     const bool gouraud = scene.mode == ShadeMode::gouraud;
     const bool textured = !body.uvs.empty() && !body.texture.texels.empty() && scene.texturing.use != TextureUse::off;
     const bool unlit = scene.texturing.use == TextureUse::unlit;
-    const auto texture_width = static_cast<float>(body.texture.width), texture_height = static_cast<float>(body.texture.height);
+    const auto texture_width = static_cast<float>(body.texture.width),
+               texture_height = static_cast<float>(body.texture.height);
     for (std::size_t v = 0; v < vertices; ++v) {
         scratch.screen[v] = project(view, body.positions[v]);
         if (gouraud) scratch.intensity[v] = intensity(light, body.vertex_normals[v], body.positions[v]);
@@ -118,14 +121,17 @@ Status render_float(const FloatBody& body, const Scene& scene, const FloatScratc
             const auto textured_corner = [&](const FloatCorner& corner_at, std::uint32_t v) {
                 const Float2& uv = body.uvs[v];
                 const float inv_z = scratch.screen[v].inv_z;
-                return FloatTexturedCorner{corner_at, uv.u * texture_width * inv_z, (1 - uv.v) * texture_height * inv_z, inv_z};
+                return FloatTexturedCorner{corner_at, uv.u * texture_width * inv_z, (1 - uv.v) * texture_height * inv_z,
+                                           inv_z};
             };
-            const FloatTexturedCorner ta = textured_corner(a, t.a), tb = textured_corner(b, vertex_b), tc = textured_corner(c, vertex_c);
+            const FloatTexturedCorner ta = textured_corner(a, t.a), tb = textured_corner(b, vertex_b),
+                                      tc = textured_corner(c, vertex_c);
             if (unlit) {
                 fill_float_textured_triangle<false>(target, ta, tb, tc, body.texture, 255.0f);
             } else if (scene.mode == ShadeMode::flat) {
                 const Float3 centre = centroid(body.positions[t.a], body.positions[t.b], body.positions[t.c]);
-                fill_float_textured_triangle<false>(target, ta, tb, tc, body.texture, intensity(light, body.face_normals[i], centre));
+                fill_float_textured_triangle<false>(target, ta, tb, tc, body.texture,
+                                                    intensity(light, body.face_normals[i], centre));
             } else {
                 fill_float_textured_triangle<true>(target, ta, tb, tc, body.texture, 0);
             }
@@ -142,9 +148,7 @@ Status render_float(const FloatBody& body, const Scene& scene, const FloatScratc
             fill_float_triangle<false>(target, a, b, c, level_of(intensity(light, body.face_normals[i], centre)));
             break;
         }
-        case ShadeMode::gouraud:
-            fill_float_triangle<true>(target, a, b, c, 0);
-            break;
+        case ShadeMode::gouraud: fill_float_triangle<true>(target, a, b, c, 0); break;
         case ShadeMode::phong:  // rejected above
             break;
         }
@@ -155,4 +159,4 @@ Status render_float(const FloatBody& body, const Scene& scene, const FloatScratc
 template Status render_float(const FloatBody&, const Scene&, const FloatScratch&, FloatRgb565Target&, RenderStats&);
 template Status render_float(const FloatBody&, const Scene&, const FloatScratch&, FloatLevelTarget&, RenderStats&);
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

@@ -52,11 +52,11 @@ struct FloatTexture {
 // core's, in float, in the caller's storage (float_body.hpp's FloatBodyStorage on the host, arrays
 // in flash on a board).
 struct FloatBody {
-    std::span<const Float3> positions;      // placed in [-1,1]
+    std::span<const Float3> positions;  // placed in [-1,1]
     std::span<const Triangle> triangles;
-    std::span<const Float3> face_normals;   // unit; zero for degenerate faces
-    std::span<const Float3> vertex_normals; // unit; zero where the face normals cancel
-    Float3 bounds_centre{0, 0, 0};          // the core body's sphere (Body::bounds): depth and the fit
+    std::span<const Float3> face_normals;    // unit; zero for degenerate faces
+    std::span<const Float3> vertex_normals;  // unit; zero where the face normals cancel
+    Float3 bounds_centre{0, 0, 0};           // the core body's sphere (Body::bounds): depth and the fit
     float bounds_radius = 1.7320508f;
     // A textured body (one texture over every face, as the bench's spot): its texture coordinates
     // per vertex and the texture; empty: untextured.
@@ -85,4 +85,4 @@ template <typename Target>
 Status render_float(const FloatBody& body, const Scene& scene, const FloatScratch& scratch, Target& target,
                     RenderStats& stats);
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

@@ -64,4 +64,4 @@ struct FloatLevelTarget {
     }
 };
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

@@ -8,9 +8,9 @@
 namespace fxr::bench {
 namespace {
 
-constexpr float kNearMin = 1.0f / 64;        // the core's kNearMinQ16
-constexpr float kGuard = 8192.0f;            // the core's kGuardPx
-constexpr float kSubpixel = 256.0f;          // 24.8
+constexpr float kNearMin = 1.0f / 64;  // the core's kNearMinQ16
+constexpr float kGuard = 8192.0f;      // the core's kGuardPx
+constexpr float kSubpixel = 256.0f;    // 24.8
 
 float from_q16(std::int32_t v) { return static_cast<float>(v) * (1.0f / 65536.0f); }
 Float3 from_q16(const Vec3q16& v) { return {from_q16(v.x), from_q16(v.y), from_q16(v.z)}; }
@@ -35,7 +35,7 @@ void set_row(float (&row)[4], const Float3& a, float w) {
     row[3] = w;
 }
 
-} // namespace
+}  // namespace
 
 Status make_float_view(const Camera& camera, int width, int height, const Float3& bounds_centre, float bounds_radius,
                        FloatView& view) {
@@ -90,7 +90,7 @@ Status make_float_view(const Camera& camera, int width, int height, const Float3
 }
 
 FloatScreenVertex project(const FloatView& view, const Float3& p) {
-    const auto row = [&p](const float (&r)[4]) { return r[0] * p.x + r[1] * p.y + r[2] * p.z + r[3]; };
+    const auto row = [&p](const float(&r)[4]) { return r[0] * p.x + r[1] * p.y + r[2] * p.z + r[3]; };
     const float w = row(view.m[3]);
     FloatScreenVertex out{0, 0, 0, false};
     if (!(w >= kNearMin)) return out;
@@ -106,4 +106,4 @@ FloatScreenVertex project(const FloatView& view, const Float3& p) {
     return out;
 }
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

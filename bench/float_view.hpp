@@ -29,4 +29,4 @@ Status make_float_view(const Camera& camera, int width, int height, const Float3
 
 FloatScreenVertex project(const FloatView& view, const Float3& p);
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

@@ -25,10 +25,11 @@ struct FrameRam {
 // Q16.16 positions, Q1.14 normals, three neighbours and a two-sided flag per face.
 constexpr FrameRam core_frame_ram(std::size_t vertices, std::size_t triangles, int width, int height) {
     const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
-    return {pixels * sizeof(std::uint16_t), pixels * sizeof(std::uint16_t),
-            vertices * (sizeof(ScreenVertex) + sizeof(std::uint16_t)) + drawn_face_words(triangles) * sizeof(std::uint32_t),
-            vertices * (sizeof(Vec3q16) + sizeof(Vec3q14)) +
-                triangles * (sizeof(Triangle) + sizeof(Vec3q14) + 3 * sizeof(std::uint32_t) + sizeof(std::uint8_t))};
+    return {
+        pixels * sizeof(std::uint16_t), pixels * sizeof(std::uint16_t),
+        vertices * (sizeof(ScreenVertex) + sizeof(std::uint16_t)) + drawn_face_words(triangles) * sizeof(std::uint32_t),
+        vertices * (sizeof(Vec3q16) + sizeof(Vec3q14)) +
+            triangles * (sizeof(Triangle) + sizeof(Vec3q14) + 3 * sizeof(std::uint32_t) + sizeof(std::uint8_t))};
 }
 
 // The float twin: FloatScreenVertex + float intensity per vertex; float positions and normals.
@@ -39,4 +40,4 @@ constexpr FrameRam twin_frame_ram(std::size_t vertices, std::size_t triangles, i
             vertices * 2 * sizeof(Float3) + triangles * (sizeof(Triangle) + sizeof(Float3))};
 }
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

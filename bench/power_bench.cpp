@@ -23,7 +23,8 @@ std::vector<std::int64_t> highlight_x_q30() {
 }
 
 void set_rate(benchmark::State& state, std::size_t calls) {
-    state.counters["calls/s"] = benchmark::Counter(static_cast<double>(calls), benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["calls/s"] =
+        benchmark::Counter(static_cast<double>(calls), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 void BM_power_q30(benchmark::State& state) {
@@ -37,7 +38,8 @@ void BM_power_q30(benchmark::State& state) {
 
 void BM_std_pow_float(benchmark::State& state) {
     std::vector<float> xs;
-    for (const std::int64_t x : highlight_x_q30()) xs.push_back(static_cast<float>(x) / static_cast<float>(fxr::kOneQ30));
+    for (const std::int64_t x : highlight_x_q30())
+        xs.push_back(static_cast<float>(x) / static_cast<float>(fxr::kOneQ30));
     const float n = static_cast<float>(state.range(0));
     for (auto _ : state) {
         for (const float x : xs) benchmark::DoNotOptimize(std::pow(x, n));
@@ -48,6 +50,6 @@ void BM_std_pow_float(benchmark::State& state) {
 BENCHMARK(BM_power_q30)->Arg(1)->Arg(8)->Arg(32)->Arg(128)->Arg(1023)->Arg(1024);
 BENCHMARK(BM_std_pow_float)->Arg(8)->Arg(128)->Arg(1024);
 
-} // namespace
+}  // namespace
 
 BENCHMARK_MAIN();

@@ -90,7 +90,8 @@ long peak_added_kb(Load load) {
     }
     int status = 0;
     rusage usage{};
-    if (child < 0 || wait4(child, &status, 0, &usage) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1;
+    if (child < 0 || wait4(child, &status, 0, &usage) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+        return -1;
     return usage.ru_maxrss - before;
 }
 
@@ -128,7 +129,7 @@ void side_by_side(benchmark::State& state) {
     state.counters["fxr/tinyobj"] = fxr_seconds / tinyobj_seconds;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     if (const char* path = std::getenv("FXR_PREPARE_MODEL")) {
@@ -144,7 +145,9 @@ int main(int argc, char** argv) {
         g_text = fxr::bench::uv_sphere_obj(1000, 1000);
     }
     benchmark::RegisterBenchmark("fxr/prepare", fxr_benchmark)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
-    benchmark::RegisterBenchmark("tinyobjloader/parse", tinyobj_benchmark)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+    benchmark::RegisterBenchmark("tinyobjloader/parse", tinyobj_benchmark)
+        ->Unit(benchmark::kMillisecond)
+        ->MeasureProcessCPUTime();
     benchmark::RegisterBenchmark("side_by_side", side_by_side)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;

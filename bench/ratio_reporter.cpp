@@ -18,7 +18,7 @@ double counter(const benchmark::BenchmarkReporter::Run& run, const char* name) {
     return found == run.counters.end() ? 0 : found->second.value;
 }
 
-} // namespace
+}  // namespace
 
 void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
     benchmark::ConsoleReporter::ReportRuns(runs);
@@ -37,7 +37,8 @@ void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
 void RatioReporter::print_summary(std::ostream& out) const {
     std::vector<const CaseFigures*> rows;
     for (const std::string& name : case_order_) {
-        const auto found = std::find_if(cases_.begin(), cases_.end(), [&](const CaseFigures& c) { return c.name == name; });
+        const auto found =
+            std::find_if(cases_.begin(), cases_.end(), [&](const CaseFigures& c) { return c.name == name; });
         if (found != cases_.end()) rows.push_back(&*found);
     }
     for (const CaseFigures& c : cases_) {
@@ -49,9 +50,9 @@ void RatioReporter::print_summary(std::ostream& out) const {
     for (const CaseFigures* c : rows) {
         const bool twin = c->twin_us > 0;  // none for Phong
         out << "| " << c->name << " | " << fixed(c->core_us, 1) << " | " << (twin ? fixed(c->twin_us, 1) : "-") << " | "
-            << fixed(c->glm_us, 1) << " | " << (twin ? fixed(c->core_over_twin, 2) : "-") << " | " << fixed(c->core_over_glm, 2)
-            << " |\n";
+            << fixed(c->glm_us, 1) << " | " << (twin ? fixed(c->core_over_twin, 2) : "-") << " | "
+            << fixed(c->core_over_glm, 2) << " |\n";
     }
 }
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

@@ -44,4 +44,4 @@ private:
     std::vector<CaseFigures> cases_;
 };
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

@@ -173,7 +173,7 @@ std::vector<std::string> register_all(const std::deque<BenchBody>& bodies) {
     return cases;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     std::deque<BenchBody> bodies;

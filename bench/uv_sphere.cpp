@@ -41,4 +41,4 @@ std::string uv_sphere_obj(int rings, int segments) {
     return obj;
 }
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

@@ -27,4 +27,4 @@ inline constexpr std::array<SphereSpec, 3> kSlopeSpheres{{
     {"sphere50k", 112, 224},
 }};
 
-} // namespace fxr::bench
+}  // namespace fxr::bench

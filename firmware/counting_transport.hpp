@@ -35,4 +35,4 @@ private:
     BusCounts counts_;
 };
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

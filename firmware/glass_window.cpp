@@ -8,10 +8,11 @@ namespace {
 
 // The upright picture's size: the glass turned by the rotation.
 std::pair<int, int> upright_size(const PanelSpec& spec) {
-    return spec.rotation % 2 == 0 ? std::pair{spec.glass_width, spec.glass_height} : std::pair{spec.glass_height, spec.glass_width};
+    return spec.rotation % 2 == 0 ? std::pair{spec.glass_width, spec.glass_height}
+                                  : std::pair{spec.glass_height, spec.glass_width};
 }
 
-} // namespace
+}  // namespace
 
 Problem GlassWindow::open(const PanelEmulator& emulator, const PanelSpec& spec, int zoom, bool outline_updates,
                           std::optional<int> frames, std::unique_ptr<GlassWindow>& window) {
@@ -22,7 +23,8 @@ Problem GlassWindow::open(const PanelEmulator& emulator, const PanelSpec& spec, 
     return std::nullopt;
 }
 
-Problem GlassWindow::frame_shown(std::uint64_t index, const SendStats& sent, std::span<const Window> windows, bool& stop) {
+Problem GlassWindow::frame_shown(std::uint64_t index, const SendStats& sent, std::span<const Window> windows,
+                                 bool& stop) {
     // What the viewer sees, upright: the image --emulate writes.
     const std::vector<std::uint16_t> upright =
         turn_clockwise(emulator_.visible(), spec_.glass_width, spec_.glass_height, 4 - spec_.rotation);
@@ -43,9 +45,9 @@ Problem GlassWindow::frame_shown(std::uint64_t index, const SendStats& sent, std
 
 void GlassWindow::hold(const std::atomic<bool>& stop) {
     if (closed_) return;
-    window_->set_title("fxr-panel: frame " + std::to_string(shown_) + (frames_ ? " of " + std::to_string(*frames_) : "") +
-                       ", the last: close the window to end");
+    window_->set_title("fxr-panel: frame " + std::to_string(shown_) +
+                       (frames_ ? " of " + std::to_string(*frames_) : "") + ", the last: close the window to end");
     window_->wait_for_close(stop);
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -23,7 +23,8 @@ public:
                         std::optional<int> frames, std::unique_ptr<GlassWindow>& window);
 
     // Shows the glass; stops the run when the window was closed (or q / Escape).
-    Problem frame_shown(std::uint64_t index, const SendStats& sent, std::span<const Window> windows, bool& stop) override;
+    Problem frame_shown(std::uint64_t index, const SendStats& sent, std::span<const Window> windows,
+                        bool& stop) override;
     // After the last frame: keeps the glass on screen until the window is closed or `stop` is set
     // (at once when it was closed during the run).
     void hold(const std::atomic<bool>& stop);
@@ -41,4 +42,4 @@ private:
     std::unique_ptr<host::FrameWindow> window_;
 };
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

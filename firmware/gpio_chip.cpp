@@ -28,7 +28,7 @@ std::string describe(std::span<const FoundChip> chips) {
     return text;
 }
 
-} // namespace
+}  // namespace
 
 std::string gpiochip_path(std::string_view name) {
     if (!name.empty() && name.front() == '/') return std::string(name);
@@ -65,13 +65,15 @@ std::vector<FoundChip> list_gpio_chips(const std::string& dev_dir, const LabelRe
 Problem choose_gpio_chip(std::span<const FoundChip> chips, const ChipRequest& request, std::string& path) {
     const std::string wanted = "'" + request.label + "'";
     if (request.device) {
-        const auto it = std::find_if(chips.begin(), chips.end(), [&](const FoundChip& c) { return c.path == *request.device; });
+        const auto it =
+            std::find_if(chips.begin(), chips.end(), [&](const FoundChip& c) { return c.path == *request.device; });
         if (it == chips.end() || !it->label || label_matches(*it, request.label)) {
             path = *request.device;  // absent or unreadable: opening it reports why
             return std::nullopt;
         }
         return "GPIO chip " + it->path + " is '" + *it->label + "', not the header's chip " + wanted +
-               " (chips: " + describe(chips) + "). On a Raspberry Pi 5 with a kernel before 6.6.45 the header is "
+               " (chips: " + describe(chips) +
+               "). On a Raspberry Pi 5 with a kernel before 6.6.45 the header is "
                "pinctrl-rp1 (gpiochip4): leave --gpiochip out to find the chip by its label, or give "
                "--gpiochip-label with this chip's label ('any' checks none)";
     }
@@ -93,4 +95,4 @@ Problem choose_gpio_chip(std::span<const FoundChip> chips, const ChipRequest& re
     return "several GPIO chips are labelled " + wanted + " (" + names + "): give --gpiochip with the one on the header";
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -20,7 +20,7 @@ inline constexpr const char* kHeaderChipLabel = "pinctrl-*";
 inline constexpr const char* kAnyChipLabel = "any";
 
 struct ChipRequest {
-    std::optional<std::string> device;   // /dev/gpiochipN; none: the one chip whose label matches
+    std::optional<std::string> device;     // /dev/gpiochipN; none: the one chip whose label matches
     std::string label = kHeaderChipLabel;  // a shell pattern the label must match, or "any"
 };
 
@@ -44,4 +44,4 @@ Problem choose_gpio_chip(std::span<const FoundChip> chips, const ChipRequest& re
 // "gpiochip0", "0" or "/dev/gpiochip0" -> "/dev/gpiochip0".
 std::string gpiochip_path(std::string_view name);
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

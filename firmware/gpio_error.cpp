@@ -13,4 +13,4 @@ std::string gpio_error(const std::string& what, int error_number) {
     return text;
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

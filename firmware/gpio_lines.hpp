@@ -39,4 +39,4 @@ public:
 // "cannot open GPIO chip PATH: reason", with a hint for a missing device or a missing permission.
 std::string gpio_error(const std::string& what, int error_number);
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -38,18 +38,19 @@ public:
         gpiod_line* handle = lines_[static_cast<int>(line)].get();
         if (handle == nullptr) return std::nullopt;
         if (gpiod_line_set_value(handle, high ? 1 : 0) != 0) {
-            return gpio_error("cannot set line " + std::to_string(gpiod_line_offset(handle)) + " of " + chip_path_, errno);
+            return gpio_error("cannot set line " + std::to_string(gpiod_line_offset(handle)) + " of " + chip_path_,
+                              errno);
         }
         return std::nullopt;
     }
 
 private:
-    ChipHandle chip_;            // declared first: closed after the lines are released
+    ChipHandle chip_;  // declared first: closed after the lines are released
     std::string chip_path_;
-    LineRequest lines_[3];       // by Line
+    LineRequest lines_[3];  // by Line
 };
 
-} // namespace
+}  // namespace
 
 const char* GpioLines::api() { return "libgpiod 1.x"; }
 
@@ -71,4 +72,4 @@ Problem GpioLines::open(const std::string& chip_path, const LineOffsets& offsets
     return std::nullopt;
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

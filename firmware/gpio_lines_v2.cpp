@@ -26,7 +26,9 @@ using RequestConfigHandle =
 class GpioLinesV2 final : public GpioLines {
 public:
     GpioLinesV2(ChipHandle chip, RequestHandle request, std::string chip_path, const LineOffsets& offsets)
-        : chip_(std::move(chip)), request_(std::move(request)), chip_path_(std::move(chip_path)),
+        : chip_(std::move(chip)),
+          request_(std::move(request)),
+          chip_path_(std::move(chip_path)),
           offsets_{offsets.dc, offsets.reset, offsets.backlight} {}
 
     Problem set(Line line, bool high) override {
@@ -40,7 +42,7 @@ public:
     }
 
 private:
-    ChipHandle chip_;        // declared first: closed after the request is released
+    ChipHandle chip_;  // declared first: closed after the request is released
     RequestHandle request_;
     std::string chip_path_;
     std::optional<unsigned> offsets_[3];  // by Line
@@ -58,7 +60,7 @@ bool add_output(gpiod_line_config* config, std::optional<unsigned> offset, bool 
     return gpiod_line_config_add_line_settings(config, &*offset, 1, settings.get()) == 0;
 }
 
-} // namespace
+}  // namespace
 
 const char* GpioLines::api() { return "libgpiod 2.x"; }
 
@@ -81,7 +83,8 @@ Problem GpioLines::open(const std::string& chip_path, const LineOffsets& offsets
     const LineConfigHandle line_config(gpiod_line_config_new());
     const RequestConfigHandle request_config(gpiod_request_config_new());
     if (!line_config || !request_config || !add_output(line_config.get(), offsets.dc, true) ||
-        !add_output(line_config.get(), offsets.reset, true) || !add_output(line_config.get(), offsets.backlight, false)) {
+        !add_output(line_config.get(), offsets.reset, true) ||
+        !add_output(line_config.get(), offsets.backlight, false)) {
         return gpio_error(what, errno);
     }
     gpiod_request_config_set_consumer(request_config.get(), "fxr-panel");
@@ -91,4 +94,4 @@ Problem GpioLines::open(const std::string& chip_path, const LineOffsets& offsets
     return std::nullopt;
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -18,4 +18,4 @@ protected:
     ~HostTransport() = default;
 };
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -7,8 +7,8 @@
 namespace fxr::panel {
 
 Module module_for(const PanelSpec& spec) {
-    return {spec.controller, spec.glass_width, spec.glass_height, spec.bgr, spec.invert,
-            spec.controller == Controller::ili9341};
+    return {spec.controller, spec.glass_width, spec.glass_height,
+            spec.bgr,        spec.invert,      spec.controller == Controller::ili9341};
 }
 
 namespace {
@@ -20,9 +20,9 @@ struct RecordedRegister {
     std::uint8_t code;
     std::size_t parameters;
 };
-constexpr RecordedRegister kIli9341Recorded[] = {
-    {0xCB, 5}, {0xCF, 3}, {0xC0, 1}, {0xC1, 1}, {0xED, 4}, {0xE8, 3}, {0xEA, 2}, {0xF7, 1}, {0xC5, 2},
-    {0xC7, 1}, {0xB1, 2}, {0xF2, 1}, {0x26, 1}, {0xE0, 15}, {0xE1, 15}, {0xB7, 1}, {0xB6, 4}};
+constexpr RecordedRegister kIli9341Recorded[] = {{0xCB, 5}, {0xCF, 3},  {0xC0, 1},  {0xC1, 1}, {0xED, 4}, {0xE8, 3},
+                                                 {0xEA, 2}, {0xF7, 1},  {0xC5, 2},  {0xC7, 1}, {0xB1, 2}, {0xF2, 1},
+                                                 {0x26, 1}, {0xE0, 15}, {0xE1, 15}, {0xB7, 1}, {0xB6, 4}};
 
 std::optional<std::size_t> recorded_parameters(Controller controller, std::uint8_t code) {
     if (controller != Controller::ili9341) return std::nullopt;
@@ -32,7 +32,7 @@ std::optional<std::size_t> recorded_parameters(Controller controller, std::uint8
     return std::nullopt;
 }
 
-} // namespace
+}  // namespace
 
 PanelEmulator::PanelEmulator(const Module& module)
     : module_(module), gram_(static_cast<std::size_t>(kGramColumns * kGramRows)) {
@@ -52,7 +52,8 @@ void PanelEmulator::violation(const std::string& text) {
 
 void PanelEmulator::require_gap(const std::optional<std::uint64_t>& since, std::uint32_t gap_us, const char* rule) {
     if (since && now_us_ - *since < gap_us) {
-        violation(std::string(rule) + " (" + std::to_string(now_us_ - *since) + " us < " + std::to_string(gap_us) + " us)");
+        violation(std::string(rule) + " (" + std::to_string(now_us_ - *since) + " us < " + std::to_string(gap_us) +
+                  " us)");
     }
 }
 
@@ -267,14 +268,16 @@ std::vector<std::uint16_t> PanelEmulator::visible() const {
     return image;
 }
 
-std::vector<std::uint16_t> turn_clockwise(std::span<const std::uint16_t> image, int width, int height, int quarter_turns) {
+std::vector<std::uint16_t> turn_clockwise(std::span<const std::uint16_t> image, int width, int height,
+                                          int quarter_turns) {
     std::vector<std::uint16_t> turned(image.begin(), image.end());
     for (int turn = 0; turn < (quarter_turns & 3); ++turn) {
         // One quarter turn clockwise: source (x, y) goes to (height - 1 - y, x) of a height x width image.
         std::vector<std::uint16_t> next(turned.size());
         for (int y = 0; y < height; ++y) {
             for (int x = 0; x < width; ++x) {
-                next[static_cast<std::size_t>(x * height + (height - 1 - y))] = turned[static_cast<std::size_t>(y * width + x)];
+                next[static_cast<std::size_t>(x * height + (height - 1 - y))] =
+                    turned[static_cast<std::size_t>(y * width + x)];
             }
         }
         turned.swap(next);
@@ -283,4 +286,4 @@ std::vector<std::uint16_t> turn_clockwise(std::span<const std::uint16_t> image, 
     return turned;
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -22,11 +22,11 @@ namespace fxr::panel {
 // The module as built: what the driver's settings must match for a correct picture.
 struct Module {
     Controller controller;
-    int glass_width;        // visible GRAM columns 0..glass_width-1
-    int glass_height;       // visible GRAM rows 0..glass_height-1
-    bool bgr_filter;        // colour filter B,G,R: colours right only with MADCTL BGR set
-    bool inverted_glass;    // shows inverted levels: colours right only after INVON
-    bool mirrored_columns;  // GRAM column 0 at the viewer's right (the common ILI9341 modules)
+    int glass_width;          // visible GRAM columns 0..glass_width-1
+    int glass_height;         // visible GRAM rows 0..glass_height-1
+    bool bgr_filter;          // colour filter B,G,R: colours right only with MADCTL BGR set
+    bool inverted_glass;      // shows inverted levels: colours right only after INVON
+    bool mirrored_columns;    // GRAM column 0 at the viewer's right (the common ILI9341 modules)
     bool chip_select = true;  // false: CS tied low, the controller counts bits from its reset on
 };
 
@@ -116,6 +116,7 @@ private:
 
 // `image` (width x height) turned `quarter_turns` times clockwise; the result is height x width
 // for an odd count.
-std::vector<std::uint16_t> turn_clockwise(std::span<const std::uint16_t> image, int width, int height, int quarter_turns);
+std::vector<std::uint16_t> turn_clockwise(std::span<const std::uint16_t> image, int width, int height,
+                                          int quarter_turns);
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

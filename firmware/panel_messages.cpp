@@ -28,4 +28,4 @@ Problem spec_problem(const PanelSpec& spec) {
     return std::nullopt;
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -15,4 +15,4 @@ Problem problem_of(PanelStatus status, const HostTransport& transport);
 // check_spec()'s verdict, with the spec's numbers and a hint.
 Problem spec_problem(const PanelSpec& spec);
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -56,12 +56,11 @@ constexpr host::RefusedOption kRenderOnly[] = {
 
 constexpr std::size_t kHelpColumn = 28;
 
-} // namespace
+}  // namespace
 
 std::string panel_options_help() {
     return "Panel (also as NAME = VALUE lines in --config FILE; the command line wins):\n" +
-           host::option_help(kPanelSettings, kHelpColumn) + "Run:\n" +
-           host::option_help(kPanelRunOptions, kHelpColumn);
+           host::option_help(kPanelSettings, kHelpColumn) + "Run:\n" + host::option_help(kPanelRunOptions, kHelpColumn);
 }
 
 PanelSpec PanelOptions::spec() const {
@@ -125,7 +124,7 @@ std::optional<std::array<int, 2>> parse_two(std::string_view v, char separator) 
 // A setting's name in a config file: its option's without the dashes.
 std::string_view setting_name(const host::OptionSpec& option) { return option.name.substr(2); }
 
-} // namespace
+}  // namespace
 
 Problem apply_setting(std::string_view name, std::string_view value, PanelOptions& o) {
     const auto bad = [&](const char* expected) {
@@ -201,7 +200,8 @@ Problem apply_config_text(std::string_view text, const std::string& source, Pane
         const auto where = source + ":" + std::to_string(line_number) + ": ";
         const std::size_t equals = line.find('=');
         if (equals == std::string_view::npos) return where + "expected NAME = VALUE";
-        if (auto problem = apply_setting(host::trimmed(line.substr(0, equals)), host::trimmed(line.substr(equals + 1)), options)) {
+        if (auto problem =
+                apply_setting(host::trimmed(line.substr(0, equals)), host::trimmed(line.substr(equals + 1)), options)) {
             return where + *problem;
         }
     }
@@ -210,8 +210,8 @@ Problem apply_config_text(std::string_view text, const std::string& source, Pane
 
 Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& options, host::SceneOptions& scene) {
     std::vector<host::Argument> arguments;
-    if (auto problem =
-            host::read_arguments(args, {kPanelSettings, kPanelRunOptions, host::kSceneOptions}, arguments, kRenderOnly)) {
+    if (auto problem = host::read_arguments(args, {kPanelSettings, kPanelRunOptions, host::kSceneOptions}, arguments,
+                                            kRenderOnly)) {
         return problem;
     }
     // The files first, so that every command-line setting overrides them.
@@ -257,4 +257,4 @@ Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& o
     return std::nullopt;
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -40,9 +40,9 @@ struct PanelOptions {
     int full_refresh_every = 0;
     std::int32_t turn_deg_q16 = 2 << 16;  // eye's turn per frame, degrees Q16.16
     bool stats = false;
-    bool show_glass = false;       // the emulated glass in a window (glass_window.hpp)
-    bool outline_updates = false;  // with show_glass: outline each frame's changed-span windows
-    int glass_zoom = 0;            // with show_glass: window pixels a panel pixel; 0: fit the screen
+    bool show_glass = false;                // the emulated glass in a window (glass_window.hpp)
+    bool outline_updates = false;           // with show_glass: outline each frame's changed-span windows
+    int glass_zoom = 0;                     // with show_glass: window pixels a panel pixel; 0: fit the screen
     std::vector<std::string> config_files;  // the --config files read
 
     PanelSpec spec() const;
@@ -63,4 +63,4 @@ std::string panel_options_help();
 // (finished: finish_scene_options). Returns a message for bad usage.
 Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& options, host::SceneOptions& scene);
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

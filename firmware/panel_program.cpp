@@ -55,22 +55,24 @@ void print_totals(std::ostream& out, const RunTotals& t, const Geometry& g, std:
     const std::uint64_t n = t.frames - 1;
     out << "changed spans, mean over frames 2.." << t.frames << ": " << t.later.bytes / n << " bytes/frame ("
         << tenths(t.later.bytes * 100'000 / (n * full)) << " % of full), " << tenths(t.later_windows * 1000 / n)
-        << " windows/frame, " << tenths(t.later.transfers * 1000 / n) << " transfers/frame, "
-        << t.later_full_frames << " sent whole\n";
+        << " windows/frame, " << tenths(t.later.transfers * 1000 / n) << " transfers/frame, " << t.later_full_frames
+        << " sent whole\n";
 }
 
-} // namespace
+}  // namespace
 
 std::string panel_usage() {
-    return std::string("usage: fxr-panel [MODEL.obj] [scene options] [panel options]\n"
-                       "Renders MODEL.obj (default: a built-in cow) turning about the vertical axis through the view\n"
-                       "point and streams the frames to an ST7789 / ILI9341 SPI panel (spidev + libgpiod).\n"
-                       "Scene options, as in fxr render (the panel sets the size):\n") +
+    return std::string(
+               "usage: fxr-panel [MODEL.obj] [scene options] [panel options]\n"
+               "Renders MODEL.obj (default: a built-in cow) turning about the vertical axis through the view\n"
+               "point and streams the frames to an ST7789 / ILI9341 SPI panel (spidev + libgpiod).\n"
+               "Scene options, as in fxr render (the panel sets the size):\n") +
            host::scene_help() + panel_options_help();
 }
 
-Problem show_frames(PanelDriver& driver, const CountingTransport& counter, TurningBody& body, const PanelOptions& options,
-                    const std::atomic<bool>& stop, std::ostream& progress, RunTotals& totals, FrameObserver* observer) {
+Problem show_frames(PanelDriver& driver, const CountingTransport& counter, TurningBody& body,
+                    const PanelOptions& options, const std::atomic<bool>& stop, std::ostream& progress,
+                    RunTotals& totals, FrameObserver* observer) {
     const auto fail = [&driver](std::string message) {
         driver.force_off();
         return Problem(std::move(message));
@@ -131,7 +133,8 @@ Problem show_frames(PanelDriver& driver, const CountingTransport& counter, Turni
     return std::nullopt;
 }
 
-int run_panel(std::span<const std::string_view> args, std::ostream& out, std::ostream& err, const std::atomic<bool>& stop) {
+int run_panel(std::span<const std::string_view> args, std::ostream& out, std::ostream& err,
+              const std::atomic<bool>& stop) {
     PanelOptions options;
     host::SceneOptions scene;
     Problem usage_problem = parse_panel_args(args, options, scene);
@@ -141,7 +144,8 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
         for (const std::string& input : options.config_files) {
             if (!usage_problem) usage_problem = host::overwrites_input(*options.emulate, input, "config file");
         }
-        if (!usage_problem && scene.model_path) usage_problem = host::overwrites_input(*options.emulate, *scene.model_path, "model");
+        if (!usage_problem && scene.model_path)
+            usage_problem = host::overwrites_input(*options.emulate, *scene.model_path, "model");
     }
 #ifndef FXR_HAVE_WINDOW
     if (!usage_problem && options.show_glass) {
@@ -172,7 +176,10 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
         emulator = std::make_unique<PanelEmulator>(module_for(spec));
         transport = emulator.get();
     } else {
-        const SpidevSettings settings{options.spidev, options.speed_hz, options.spi_mode, options.gpiochip,
+        const SpidevSettings settings{options.spidev,
+                                      options.speed_hz,
+                                      options.spi_mode,
+                                      options.gpiochip,
                                       {options.dc_line, options.reset_line, options.backlight_line}};
         if (auto problem = SpidevTransport::open(settings, spidev)) {
             err << "fxr-panel: " << *problem << "\n";
@@ -191,7 +198,8 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
 #ifdef FXR_HAVE_WINDOW
     std::unique_ptr<GlassWindow> glass;
     if (options.show_glass) {
-        if (auto problem = GlassWindow::open(*emulator, spec, options.glass_zoom, options.outline_updates, options.frames, glass)) {
+        if (auto problem = GlassWindow::open(*emulator, spec, options.glass_zoom, options.outline_updates,
+                                             options.frames, glass)) {
             err << "fxr-panel: " << *problem << "\n";
             return 1;
         }
@@ -214,7 +222,8 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
 #endif
     // What the panel shows, upright as the viewer holds it, before it is switched off.
     std::vector<std::uint16_t> shown;
-    if (options.emulate) shown = turn_clockwise(emulator->visible(), spec.glass_width, spec.glass_height, 4 - spec.rotation);
+    if (options.emulate)
+        shown = turn_clockwise(emulator->visible(), spec.glass_width, spec.glass_height, 4 - spec.rotation);
     if (auto problem = problem_of(driver.stop(), counter)) {
         driver.force_off();
         err << "fxr-panel: " << *problem << "\n";
@@ -224,14 +233,16 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     if (stop.load()) out << "stopped by signal after " << totals.frames << " frames\n";
     if (options.stats) print_totals(out, totals, g, bufsiz);
     if (!out.flush()) {
-        err << "fxr-panel: cannot write to standard output (the panel is switched off" << (options.emulate ? ", no glass written)\n" : ")\n");
+        err << "fxr-panel: cannot write to standard output (the panel is switched off"
+            << (options.emulate ? ", no glass written)\n" : ")\n");
         return 1;
     }
-    if (options.emulate && !host::write_file_atomic(*options.emulate, host::encode_ppm(shown, g.width, g.height), error)) {
+    if (options.emulate &&
+        !host::write_file_atomic(*options.emulate, host::encode_ppm(shown, g.width, g.height), error)) {
         err << "fxr-panel: cannot write " << error << "\n";
         return 1;
     }
     return 0;
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

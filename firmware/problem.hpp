@@ -8,4 +8,4 @@ namespace fxr::panel {
 
 using Problem = std::optional<std::string>;
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

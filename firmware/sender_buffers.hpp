@@ -13,7 +13,9 @@ class SenderBuffers {
 public:
     explicit SenderBuffers(const Geometry& geometry)
         : shown_(static_cast<std::size_t>(geometry.width) * static_cast<std::size_t>(geometry.height)),
-          growing_(changed_span_entries(geometry.width)), still_growing_(growing_.size()), runs_(growing_.size()) {}
+          growing_(changed_span_entries(geometry.width)),
+          still_growing_(growing_.size()),
+          runs_(growing_.size()) {}
 
     SenderStorage storage() { return {shown_, {growing_, still_growing_, runs_}}; }
 
@@ -23,4 +25,4 @@ private:
     std::vector<SpanRun> runs_;
 };
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -21,7 +21,7 @@ std::string device_error(const std::string& what, int error_number) {
     return text;
 }
 
-} // namespace
+}  // namespace
 
 std::size_t read_spidev_bufsiz(const char* path) {
     std::ifstream file(path);
@@ -34,7 +34,8 @@ Problem open_spidev(const std::string& device, std::uint32_t speed_hz, std::uint
     UniqueFd opened(::open(device.c_str(), O_RDWR | O_CLOEXEC));
     if (!opened) return device_error("cannot open " + device, errno);
     std::uint8_t bits = 8;
-    if (::ioctl(opened.get(), SPI_IOC_WR_MODE, &mode) != 0) return device_error("cannot set SPI mode on " + device, errno);
+    if (::ioctl(opened.get(), SPI_IOC_WR_MODE, &mode) != 0)
+        return device_error("cannot set SPI mode on " + device, errno);
     if (::ioctl(opened.get(), SPI_IOC_WR_BITS_PER_WORD, &bits) != 0) {
         return device_error("cannot set 8 bits per word on " + device, errno);
     }
@@ -67,7 +68,8 @@ bool SpidevTransport::write(std::span<const std::uint8_t> bytes) {
         transfer.speed_hz = speed_hz_;
         transfer.bits_per_word = 8;
         if (::ioctl(fd_.get(), SPI_IOC_MESSAGE(1), &transfer) < 0) {
-            failure_ = device_error("SPI transfer of " + std::to_string(length) + " bytes on " + device_ + " failed", errno);
+            failure_ =
+                device_error("SPI transfer of " + std::to_string(length) + " bytes on " + device_ + " failed", errno);
             return false;
         }
         bytes = bytes.subspan(length);
@@ -84,9 +86,9 @@ bool SpidevTransport::set_line(Line line, bool high) {
 }
 
 void SpidevTransport::delay_us(std::uint32_t microseconds) {
-    timespec left{static_cast<std::time_t>(microseconds / 1'000'000), static_cast<long>(microseconds % 1'000'000) * 1000};
-    while (::nanosleep(&left, &left) != 0 && errno == EINTR) {
-    }
+    timespec left{static_cast<std::time_t>(microseconds / 1'000'000),
+                  static_cast<long>(microseconds % 1'000'000) * 1000};
+    while (::nanosleep(&left, &left) != 0 && errno == EINTR) {}
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

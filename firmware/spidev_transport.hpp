@@ -16,9 +16,9 @@
 namespace fxr::panel {
 
 struct SpidevSettings {
-    std::string device;   // /dev/spidevB.C
+    std::string device;  // /dev/spidevB.C
     std::uint32_t speed_hz;
-    std::uint8_t mode;    // SPI mode 0..3 (CPOL, CPHA)
+    std::uint8_t mode;     // SPI mode 0..3 (CPOL, CPHA)
     ChipRequest gpiochip;  // the chip by device, label or both
     LineOffsets lines;
 };
@@ -58,4 +58,4 @@ private:
 // Opens and configures the spidev device alone (for SpidevTransport::open and its tests).
 Problem open_spidev(const std::string& device, std::uint32_t speed_hz, std::uint8_t mode, UniqueFd& fd);
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

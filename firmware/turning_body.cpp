@@ -6,10 +6,17 @@ namespace fxr::panel {
 
 TurningBody::TurningBody(const host::LoadedBody& body, const host::SceneOptions& scene, int width, int height,
                          std::int32_t turn_deg_q16)
-    : body_(body), scene_(scene.scene), width_(width), height_(height), turn_deg_q16_(turn_deg_q16),
-      palette_(make_palette(scene.color)), background_(pack_rgb565(scene.background)),
-      pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height)), depth_(pixels_.size()),
-      intensities_(intensity_entries(body.body(), scene.scene)), screen_(body.vertex_count()),
+    : body_(body),
+      scene_(scene.scene),
+      width_(width),
+      height_(height),
+      turn_deg_q16_(turn_deg_q16),
+      palette_(make_palette(scene.color)),
+      background_(pack_rgb565(scene.background)),
+      pixels_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height)),
+      depth_(pixels_.size()),
+      intensities_(intensity_entries(body.body(), scene.scene)),
+      screen_(body.vertex_count()),
       drawn_faces_(drawn_face_words(body.body().triangles.size())) {}
 
 Scene TurningBody::scene_at(std::uint64_t frame_index) const {
@@ -26,8 +33,9 @@ Problem TurningBody::render(std::uint64_t frame_index) {
     target.clear();
     RenderStats stats{};
     const Status status = fxr::render(body_.body(), scene, {screen_, intensities_, drawn_faces_}, target, stats);
-    if (status != Status::ok) return std::string("cannot render frame ") + std::to_string(frame_index) + ": " + status_text(status);
+    if (status != Status::ok)
+        return std::string("cannot render frame ") + std::to_string(frame_index) + ": " + status_text(status);
     return std::nullopt;
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

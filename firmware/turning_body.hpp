@@ -38,4 +38,4 @@ private:
     std::vector<std::uint32_t> drawn_faces_;
 };
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -28,18 +28,21 @@ constexpr OptionSpec kBakeOptions[] = {
     {"--no-weld", "", "as fxr render"},
     {"--normals", "FROM", "as fxr render: computed | file (default computed)"},
     {"--crease", "DEG", "as fxr render"},
-    {"--textures", "on|off", "on: the textures the materials name, as RGB565 arrays (default);\n"
-                             "off: none, no texture file read (the materials' colours)"},
+    {"--textures", "on|off",
+     "on: the textures the materials name, as RGB565 arrays (default);\n"
+     "off: none, no texture file read (the materials' colours)"},
     {"--texture", "FILE", "as fxr render: a texture on the body's own texture coordinates"},
     {"--sampling", "HOW", "as fxr render: nearest | bilinear, each texture's (default nearest)"},
     {"--wrap", "HOW", "as fxr render: repeat | clamp (default the MTL's -clamp, else repeat)"},
-    {"--texture-size", "N", "resample each texture to at most N texels a side (1-4096; the aspect\n"
-                            "kept, a box filter): smaller flash, another frame"},
-    {"--edges", "on|off", "on: Body::neighbours, 12 bytes a triangle, so that the wireframe draws an\n"
-                          "edge two faces share once (default); off: none, for a program without wire"},
+    {"--texture-size", "N",
+     "resample each texture to at most N texels a side (1-4096; the aspect\n"
+     "kept, a box filter): smaller flash, another frame"},
+    {"--edges", "on|off",
+     "on: Body::neighbours, 12 bytes a triangle, so that the wireframe draws an\n"
+     "edge two faces share once (default); off: none, for a program without wire"},
 };
 
-} // namespace
+}  // namespace
 
 std::string bake_usage() {
     return "usage: fxr bake [MODEL.obj] -o BODY.hpp [--name IDENT] [--up-axis AXIS] [--winding repair|trust] [--open two-sided|one-sided]\n"
@@ -59,7 +62,7 @@ namespace {
 bool is_letter(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
-} // namespace
+}  // namespace
 
 bool is_identifier(std::string_view name) {
     if (name.empty() || !is_letter(name[0])) return false;
@@ -73,20 +76,26 @@ namespace {
 
 // C++20's keywords and alternative tokens, and GNU C++'s `typeof` (CMake's default -std=gnu++20).
 constexpr std::string_view kKeywords[] = {
-    "alignas", "alignof", "and", "and_eq", "asm", "auto", "bitand", "bitor", "bool", "break", "case", "catch", "char",
-    "char8_t", "char16_t", "char32_t", "class", "compl", "concept", "const", "consteval", "constexpr", "constinit",
-    "const_cast", "continue", "co_await", "co_return", "co_yield", "decltype", "default", "delete", "do", "double",
-    "dynamic_cast", "else", "enum", "explicit", "export", "extern", "false", "float", "for", "friend", "goto", "if",
-    "inline", "int", "long", "mutable", "namespace", "new", "noexcept", "not", "not_eq", "nullptr", "operator", "or",
-    "or_eq", "private", "protected", "public", "register", "reinterpret_cast", "requires", "return", "short", "signed",
-    "sizeof", "static", "static_assert", "static_cast", "struct", "switch", "template", "this", "thread_local", "throw",
-    "true", "try", "typedef", "typeid", "typename", "typeof", "union", "unsigned", "using", "virtual", "void",
-    "volatile", "wchar_t", "while", "xor", "xor_eq"};
+    "alignas",     "alignof",   "and",        "and_eq",    "asm",      "auto",         "bitand",
+    "bitor",       "bool",      "break",      "case",      "catch",    "char",         "char8_t",
+    "char16_t",    "char32_t",  "class",      "compl",     "concept",  "const",        "consteval",
+    "constexpr",   "constinit", "const_cast", "continue",  "co_await", "co_return",    "co_yield",
+    "decltype",    "default",   "delete",     "do",        "double",   "dynamic_cast", "else",
+    "enum",        "explicit",  "export",     "extern",    "false",    "float",        "for",
+    "friend",      "goto",      "if",         "inline",    "int",      "long",         "mutable",
+    "namespace",   "new",       "noexcept",   "not",       "not_eq",   "nullptr",      "operator",
+    "or",          "or_eq",     "private",    "protected", "public",   "register",     "reinterpret_cast",
+    "requires",    "return",    "short",      "signed",    "sizeof",   "static",       "static_assert",
+    "static_cast", "struct",    "switch",     "template",  "this",     "thread_local", "throw",
+    "true",        "try",       "typedef",    "typeid",    "typename", "typeof",       "union",
+    "unsigned",    "using",     "virtual",    "void",      "volatile", "wchar_t",      "while",
+    "xor",         "xor_eq"};
 
 // The names the header refers to unqualified inside its namespace, and the namespaces it names: a
 // namespace fxr::baked::Body would hide fxr::Body from its own `Body body{...}`.
-constexpr std::string_view kHeaderNames[] = {"std", "fxr", "baked", "Body", "Vec3q16", "Vec3q14", "Triangle", "TexCoord",
-                                             "Rgb888", "Texture", "Material", "Sampling", "Wrap", "kNoTexture"};
+constexpr std::string_view kHeaderNames[] = {"std",      "fxr",      "baked",    "Body",      "Vec3q16",
+                                             "Vec3q14",  "Triangle", "TexCoord", "Rgb888",    "Texture",
+                                             "Material", "Sampling", "Wrap",     "kNoTexture"};
 
 // Macros of the headers the baked header includes (<cstddef>, <cstdint>, fxr's FXR_*): the
 // preprocessor would replace the name before the compiler sees the namespace. The <cstdint> ones:
@@ -113,8 +122,8 @@ bool is_included_macro(std::string_view name) {
     if (stem.starts_with("U")) stem.remove_prefix(1);
     if (!stem.starts_with("INT")) return false;
     stem.remove_prefix(3);
-    for (const std::string_view width : {"", "8", "16", "32", "64", "MAX", "PTR", "_LEAST8", "_LEAST16", "_LEAST32", "_LEAST64",
-                                         "_FAST8", "_FAST16", "_FAST32", "_FAST64"}) {
+    for (const std::string_view width : {"", "8", "16", "32", "64", "MAX", "PTR", "_LEAST8", "_LEAST16", "_LEAST32",
+                                         "_LEAST64", "_FAST8", "_FAST16", "_FAST32", "_FAST64"}) {
         if (stem == width) return true;
     }
     return false;
@@ -125,13 +134,14 @@ bool is_one_of(std::string_view name, const std::string_view (&names)[N]) {
     return std::find(std::begin(names), std::end(names), name) != std::end(names);
 }
 
-} // namespace
+}  // namespace
 
 std::optional<std::string> namespace_name_problem(std::string_view name) {
     if (!is_identifier(name)) return "not a C++ identifier: letters, digits, _, not a digit first";
     if (is_one_of(name, kKeywords)) return "a C++ keyword";
     if (is_one_of(name, kHeaderNames)) return "a name the header itself uses";
-    if (name.find("__") != std::string_view::npos || (name.size() > 1 && name[0] == '_' && name[1] >= 'A' && name[1] <= 'Z')) {
+    if (name.find("__") != std::string_view::npos ||
+        (name.size() > 1 && name[0] == '_' && name[1] >= 'A' && name[1] <= 'Z')) {
         return "reserved for the compiler (two underscores, or _ and a capital)";
     }
     if (is_included_macro(name)) return "a macro of the headers the header includes";
@@ -156,7 +166,7 @@ std::string stem_identifier(std::string_view path) {
     return name;
 }
 
-} // namespace
+}  // namespace
 
 std::string identifier_from_path(std::string_view path) {
     std::string name = stem_identifier(path);
@@ -178,7 +188,8 @@ std::optional<std::string> parse_bake_options(std::span<const std::string_view> 
             if (a.value != kWindingNames[0] && a.value != kWindingNames[1]) return a.bad_value() + " (repair or trust)";
             options.body.winding = a.value == kWindingNames[0] ? Winding::repair : Winding::trust;
         } else if (a.is("--open")) {
-            if (a.value != kOpenNames[0] && a.value != kOpenNames[1]) return a.bad_value() + " (two-sided or one-sided)";
+            if (a.value != kOpenNames[0] && a.value != kOpenNames[1])
+                return a.bad_value() + " (two-sided or one-sided)";
             options.body.open = a.value == kOpenNames[0] ? OpenParts::two_sided : OpenParts::one_sided;
         } else if (a.is("--weld") || a.is("--no-weld")) {
             options.body.weld = a.is("--weld") ? Weld::always : Weld::never;
@@ -192,7 +203,8 @@ std::optional<std::string> parse_bake_options(std::span<const std::string_view> 
             const auto side = parse_count(a.value);
             if (!side || *side < 1 || *side > kMaxTextureSide) return a.bad_value() + " (texels a side, 1-4096)";
             options.texture_size = *side;
-        } else if (a.is("--normals") || a.is("--crease") || a.is("--texture") || a.is("--sampling") || a.is("--wrap") || a.is("--up-axis")) {
+        } else if (a.is("--normals") || a.is("--crease") || a.is("--texture") || a.is("--sampling") || a.is("--wrap") ||
+                   a.is("--up-axis")) {
             SceneOptions scene;  // fxr render's parser and messages for the options the two share
             if (auto problem = apply_scene_argument(a, scene)) return problem;
             if (a.is("--normals")) options.body.normals = scene.body.normals;
@@ -211,7 +223,8 @@ std::optional<std::string> parse_bake_options(std::span<const std::string_view> 
         options.name = identifier_from_path(*options.model_path);
         const std::string stem = stem_identifier(*options.model_path);
         if (const auto problem = namespace_name_problem(stem)) {
-            options.name_note = "the name '" + stem + "' is " + *problem + ": namespace fxr::baked::" + options.name + " (--name sets another)";
+            options.name_note = "the name '" + stem + "' is " + *problem + ": namespace fxr::baked::" + options.name +
+                                " (--name sets another)";
         }
     }
     if (options.name.empty()) options.name = "cow";
@@ -256,7 +269,9 @@ void append_triangle(std::string& text, const Triangle& t) {
     text += '{' + std::to_string(t.a) + ", " + std::to_string(t.b) + ", " + std::to_string(t.c) + "},";
 }
 
-void append_uv(std::string& text, const TexCoord& t) { text += "{{" + std::to_string(t.u.raw) + "}, {" + std::to_string(t.v.raw) + "}},"; }
+void append_uv(std::string& text, const TexCoord& t) {
+    text += "{{" + std::to_string(t.u.raw) + "}, {" + std::to_string(t.v.raw) + "}},";
+}
 
 void append_color(std::string& text, const Rgb888& c) {
     text += '{' + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) + "},";
@@ -282,21 +297,23 @@ void append_array(std::string& text, std::string_view type, std::string_view nam
 }
 
 std::string channel_k(const ChannelK& k) {
-    return "{{{" + std::to_string(k[0].raw) + "}, {" + std::to_string(k[1].raw) + "}, {" + std::to_string(k[2].raw) + "}}}";
+    return "{{{" + std::to_string(k[0].raw) + "}, {" + std::to_string(k[1].raw) + "}, {" + std::to_string(k[2].raw) +
+           "}}}";
 }
 
 // One fxr::Material literal, its fields named (Q1.15 per channel: 32768 is 1).
 std::string material_literal(const Material& m) {
-    return "{.ambient_k = " + channel_k(m.ambient_k) + ", .diffuse_k = " + channel_k(m.diffuse_k) + ",\n     .specular_k = " +
-           channel_k(m.specular_k) + ", .shininess = " + std::to_string(m.shininess) + ", .own_specular = " +
-           (m.own_specular ? "true" : "false") + ", .texture = " +
-           (m.texture == kNoTexture ? std::string("kNoTexture") : std::to_string(m.texture)) + "}";
+    return "{.ambient_k = " + channel_k(m.ambient_k) + ", .diffuse_k = " + channel_k(m.diffuse_k) +
+           ",\n     .specular_k = " + channel_k(m.specular_k) + ", .shininess = " + std::to_string(m.shininess) +
+           ", .own_specular = " + (m.own_specular ? "true" : "false") +
+           ", .texture = " + (m.texture == kNoTexture ? std::string("kNoTexture") : std::to_string(m.texture)) + "}";
 }
 
 std::string texture_literal(const Texture& t, std::size_t k) {
-    return "{.texels = texels_" + std::to_string(k) + ", .width = " + std::to_string(t.width) + ", .height = " + std::to_string(t.height) +
-           ", .sampling = Sampling::" + (t.sampling == Sampling::bilinear ? "bilinear" : "nearest") + ", .wrap = Wrap::" +
-           (t.wrap == Wrap::clamp ? "clamp" : "repeat") + "}";
+    return "{.texels = texels_" + std::to_string(k) + ", .width = " + std::to_string(t.width) +
+           ", .height = " + std::to_string(t.height) +
+           ", .sampling = Sampling::" + (t.sampling == Sampling::bilinear ? "bilinear" : "nearest") +
+           ", .wrap = Wrap::" + (t.wrap == Wrap::clamp ? "clamp" : "repeat") + "}";
 }
 
 // The bytes of the constant arrays (flash), texels among them.
@@ -308,7 +325,8 @@ BakedBytes baked_bytes(const Body& body, bool two_sided, bool neighbours) {
     BakedBytes b;
     for (const Texture& t : body.textures) b.texels += t.texels.size() * sizeof(std::uint16_t);
     b.constant = body.positions.size() * (sizeof(Vec3q16) + sizeof(Vec3q14)) +
-                 body.triangles.size() * (sizeof(Triangle) + sizeof(Vec3q14) + (two_sided ? 1 : 0) + (neighbours ? 3 * sizeof(std::uint32_t) : 0)) +
+                 body.triangles.size() * (sizeof(Triangle) + sizeof(Vec3q14) + (two_sided ? 1 : 0) +
+                                          (neighbours ? 3 * sizeof(std::uint32_t) : 0)) +
                  body.uvs.size() * sizeof(TexCoord) + body.colors.size() * sizeof(Rgb888) + body.face_materials.size() +
                  body.materials.size() * sizeof(Material) + body.holes.size() * sizeof(HoleRef) +
                  body.hole_vertices.size() * sizeof(std::uint32_t) + b.texels;
@@ -318,14 +336,16 @@ BakedBytes baked_bytes(const Body& body, bool two_sided, bool neighbours) {
 // FrameScratchArrays<vertices, triangles, channels == 3>'s bytes: the screen vertices, the
 // intensities, the drawn-face bits.
 std::size_t scratch_bytes(std::size_t vertices, std::size_t triangles, int channels) {
-    const std::size_t before_words = vertices * sizeof(ScreenVertex) + intensity_entries(vertices, channels == kChannels) * sizeof(std::uint16_t);
+    const std::size_t before_words = vertices * sizeof(ScreenVertex) +
+                                     intensity_entries(vertices, channels == kChannels) * sizeof(std::uint16_t);
     constexpr std::size_t kWord = alignof(std::uint32_t);
     return (before_words + kWord - 1) / kWord * kWord + drawn_face_words(triangles) * sizeof(std::uint32_t);
 }
 
 std::string surface_legend(const Body& body) {
     std::string t;
-    if (!body.uvs.empty()) t += "//   uvs             texture coordinates u, v, Q16.16, one per vertex (v = 0: the image's bottom)\n";
+    if (!body.uvs.empty())
+        t += "//   uvs             texture coordinates u, v, Q16.16, one per vertex (v = 0: the image's bottom)\n";
     if (!body.colors.empty()) t += "//   colors          vertex colours, RGB888, one per vertex\n";
     if (!body.face_materials.empty()) t += "//   face_materials  each triangle's material, an index into materials\n";
     if (!body.materials.empty()) {
@@ -342,32 +362,40 @@ std::string surface_legend(const Body& body) {
 // The leading comment's sizes: flash (the arrays), RAM (the scratch a frame needs) and how to size it.
 std::string sizes_comment(const Body& body, const BakedBytes& bytes, int channels) {
     const std::size_t v = body.positions.size(), t = body.triangles.size();
-    std::string text = "// " + std::to_string(v) + " vertices, " + std::to_string(t) + " triangles, " + std::to_string(bytes.constant) +
-                       " bytes of constant data" +
-                       (bytes.texels > 0 ? " (flash; " + std::to_string(bytes.texels) + " of them texels)" : std::string(" (flash)")) + ".\n";
-    text += "// RAM a frame: the scratch (FrameScratchArrays, sized as lit_channels_one_channel_scene below says),\n// " +
-            std::to_string(scratch_bytes(v, t, channels)) + " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles" +
-            (channels == 1 ? "; " + std::to_string(scratch_bytes(v, t, kChannels)) + " in an RGB scene" : std::string()) +
-            "),\n// and the target's pixels and depth (RGB565: 4 bytes a pixel; render_bands: a band's rows).\n";
+    std::string text =
+        "// " + std::to_string(v) + " vertices, " + std::to_string(t) + " triangles, " +
+        std::to_string(bytes.constant) + " bytes of constant data" +
+        (bytes.texels > 0 ? " (flash; " + std::to_string(bytes.texels) + " of them texels)" : std::string(" (flash)")) +
+        ".\n";
+    text +=
+        "// RAM a frame: the scratch (FrameScratchArrays, sized as lit_channels_one_channel_scene below says),\n// " +
+        std::to_string(scratch_bytes(v, t, channels)) +
+        " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles" +
+        (channels == 1 ? "; " + std::to_string(scratch_bytes(v, t, kChannels)) + " in an RGB scene" : std::string()) +
+        "),\n// and the target's pixels and depth (RGB565: 4 bytes a pixel; render_bands: a band's rows).\n";
     return text;
 }
 
 std::string channels_comment(const Body& body) {
     const bool plain = !has_surface(body);
-    return std::string("// The channels Gouraud's scratch holds for this body in a one-channel scene (Lighting::rgb false)\n") +
-           (plain ? "// (a body of one colour: 1):\n"
-                  : "// drawing its textures (Texturing::use lit or unlit): fxr::lit_channels(body, scene), 3 where a\n"
-                    "// material's colour or a vertex colour tints the body, 1 where every material is grey and textured:\n") +
+    return std::string(
+               "// The channels Gouraud's scratch holds for this body in a one-channel scene (Lighting::rgb false)\n") +
+           (plain
+                ? "// (a body of one colour: 1):\n"
+                : "// drawing its textures (Texturing::use lit or unlit): fxr::lit_channels(body, scene), 3 where a\n"
+                  "// material's colour or a vertex colour tints the body, 1 where every material is grey and textured:\n") +
            "//   static fxr::FrameScratchArrays<vertex_count, triangle_count, lit_channels_one_channel_scene == 3> scratch;\n"
-           "// An RGB scene" + (plain ? "" : ", or Texturing::use off,") + " lights three channels: FrameScratchArrays<..., true>.\n";
+           "// An RGB scene" +
+           (plain ? "" : ", or Texturing::use off,") + " lights three channels: FrameScratchArrays<..., true>.\n";
 }
 
 void append_surface_arrays(std::string& text, const Body& body, const BakeComments& comments) {
     if (!body.uvs.empty()) append_array(text, "TexCoord", "uvs", "vertex_count", body.uvs, append_uv);
     if (!body.colors.empty()) append_array(text, "Rgb888", "colors", "vertex_count", body.colors, append_color, 6);
     if (!body.face_materials.empty()) {
-        append_array(text, "std::uint8_t", "face_materials", "triangle_count", body.face_materials,
-                     [](std::string& t, std::uint8_t m) { t += std::to_string(m) + ","; }, 16);
+        append_array(
+            text, "std::uint8_t", "face_materials", "triangle_count", body.face_materials,
+            [](std::string& t, std::uint8_t m) { t += std::to_string(m) + ","; }, 16);
     }
     for (std::size_t k = 0; k < body.textures.size(); ++k) {
         const Texture& t = body.textures[k];
@@ -377,13 +405,15 @@ void append_surface_arrays(std::string& text, const Body& body, const BakeCommen
     }
     if (!body.textures.empty()) {
         text += "inline constexpr Texture textures[texture_count] = {\n";
-        for (std::size_t k = 0; k < body.textures.size(); ++k) text += "    " + texture_literal(body.textures[k], k) + ",\n";
+        for (std::size_t k = 0; k < body.textures.size(); ++k)
+            text += "    " + texture_literal(body.textures[k], k) + ",\n";
         text += "};\n\n";
     }
     if (!body.materials.empty()) {
         text += "inline constexpr Material materials[material_count] = {\n";
         for (std::size_t k = 0; k < body.materials.size(); ++k) {
-            if (k < comments.materials.size()) text += "    // " + std::to_string(k) + ": " + comment_text(comments.materials[k]) + "\n";
+            if (k < comments.materials.size())
+                text += "    // " + std::to_string(k) + ": " + comment_text(comments.materials[k]) + "\n";
             text += "    " + material_literal(body.materials[k]) + ",\n";
         }
         text += "};\n\n";
@@ -395,18 +425,19 @@ std::string body_literal(const Body& body, bool two_sided, bool neighbours) {
     const Bounds& b = body.bounds;
     std::string text = std::string("inline constexpr Body body{positions, triangles, face_normals, vertex_normals, ") +
                        (two_sided ? "two_sided" : "{}") + ", " + (neighbours ? "neighbours" : "{}") + ", {{" +
-                       std::to_string(b.centre.x) + ", " + std::to_string(b.centre.y) + ", " + std::to_string(b.centre.z) + "}, " +
-                       std::to_string(b.radius_q16) + "}";
+                       std::to_string(b.centre.x) + ", " + std::to_string(b.centre.y) + ", " +
+                       std::to_string(b.centre.z) + "}, " + std::to_string(b.radius_q16) + "}";
     if (has_surface(body) || !body.holes.empty()) {
         text += std::string(",\n                              ") + (body.uvs.empty() ? "{}" : "uvs") + ", " +
-                (body.colors.empty() ? "{}" : "colors") + ", " + (body.face_materials.empty() ? "{}" : "face_materials") + ", " +
+                (body.colors.empty() ? "{}" : "colors") + ", " +
+                (body.face_materials.empty() ? "{}" : "face_materials") + ", " +
                 (body.materials.empty() ? "{}" : "materials") + ", " + (body.textures.empty() ? "{}" : "textures");
     }
     if (!body.holes.empty()) text += ", holes, hole_vertices";
     return text + "};\n\n";
 }
 
-} // namespace
+}  // namespace
 
 void bake_body(const Body& loaded, std::optional<int> texture_size, BakedBody& out) {
     out.body = loaded;
@@ -440,32 +471,43 @@ void bake_body(const Body& loaded, std::optional<int> texture_size, BakedBody& o
     out.body.textures = out.textures;
 }
 
-std::string baked_header(const Body& body, std::string_view name, std::string_view source, const BakeComments& comments) {
-    const bool two_sided = std::any_of(body.two_sided.begin(), body.two_sided.end(), [](std::uint8_t f) { return f != 0; });
+std::string baked_header(const Body& body, std::string_view name, std::string_view source,
+                         const BakeComments& comments) {
+    const bool two_sided =
+        std::any_of(body.two_sided.begin(), body.two_sided.end(), [](std::uint8_t f) { return f != 0; });
     const bool neighbours = !body.neighbours.empty();
     const int channels = lit_channels(body, Scene{});
-    std::string text = "// Generated by `fxr bake` from " + comment_text(source) +
-                       "; do not edit.\n"
-                       "// The body placed in [-1,1] (6.2) with its normals (4.9, 6.4), ready for fxr::render():\n"
-                       "//   positions       Q16.16 (int32), one per vertex, within [-65536, 65536]\n"
-                       "//   triangles       0-based vertex indices, counter-clockwise seen from outside\n"
-                       "//   face_normals    Q1.14 (int16) unit normals, one per triangle\n"
-                       "//   vertex_normals  Q1.14 (int16) unit normals, one per vertex\n" +
-                       std::string(two_sided ? "//   two_sided       1 where a face of an open part is drawn from behind too, 2 + p\n"
-                                               "//                   where only through the holes of part p (nearly closed)\n"
-                                             : "") +
-                       std::string(!body.holes.empty() ? "//   holes           the corners round each hole of a nearly closed part: a\n"
-                                                         "//                   range of hole_vertices (indices into positions), its part\n"
-                                                       : "") +
-                       std::string(neighbours ? "//   neighbours      the face across each edge, three per triangle\n" : "") +
-                       "//   bounds          a sphere about the positions' box: centre Q16.16, radius Q16.16\n" +
-                       surface_legend(body) + sizes_comment(body, baked_bytes(body, two_sided, neighbours), channels) +
-                       "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n#include <fxr/body.hpp>\n\n"
-                       "namespace fxr::baked::" + std::string(name) + " {\n\n"
-                       "inline constexpr std::size_t vertex_count = " + std::to_string(body.positions.size()) + ";\n"
-                       "inline constexpr std::size_t triangle_count = " + std::to_string(body.triangles.size()) + ";\n";
-    if (!body.materials.empty()) text += "inline constexpr std::size_t material_count = " + std::to_string(body.materials.size()) + ";\n";
-    if (!body.textures.empty()) text += "inline constexpr std::size_t texture_count = " + std::to_string(body.textures.size()) + ";\n";
+    std::string text =
+        "// Generated by `fxr bake` from " + comment_text(source) +
+        "; do not edit.\n"
+        "// The body placed in [-1,1] (6.2) with its normals (4.9, 6.4), ready for fxr::render():\n"
+        "//   positions       Q16.16 (int32), one per vertex, within [-65536, 65536]\n"
+        "//   triangles       0-based vertex indices, counter-clockwise seen from outside\n"
+        "//   face_normals    Q1.14 (int16) unit normals, one per triangle\n"
+        "//   vertex_normals  Q1.14 (int16) unit normals, one per vertex\n" +
+        std::string(two_sided ? "//   two_sided       1 where a face of an open part is drawn from behind too, 2 + p\n"
+                                "//                   where only through the holes of part p (nearly closed)\n"
+                              : "") +
+        std::string(!body.holes.empty()
+                        ? "//   holes           the corners round each hole of a nearly closed part: a\n"
+                          "//                   range of hole_vertices (indices into positions), its part\n"
+                        : "") +
+        std::string(neighbours ? "//   neighbours      the face across each edge, three per triangle\n" : "") +
+        "//   bounds          a sphere about the positions' box: centre Q16.16, radius Q16.16\n" +
+        surface_legend(body) + sizes_comment(body, baked_bytes(body, two_sided, neighbours), channels) +
+        "#pragma once\n\n#include <cstddef>\n#include <cstdint>\n\n#include <fxr/body.hpp>\n\n"
+        "namespace fxr::baked::" +
+        std::string(name) +
+        " {\n\n"
+        "inline constexpr std::size_t vertex_count = " +
+        std::to_string(body.positions.size()) +
+        ";\n"
+        "inline constexpr std::size_t triangle_count = " +
+        std::to_string(body.triangles.size()) + ";\n";
+    if (!body.materials.empty())
+        text += "inline constexpr std::size_t material_count = " + std::to_string(body.materials.size()) + ";\n";
+    if (!body.textures.empty())
+        text += "inline constexpr std::size_t texture_count = " + std::to_string(body.textures.size()) + ";\n";
     if (!body.holes.empty()) {
         text += "inline constexpr std::size_t hole_count = " + std::to_string(body.holes.size()) + ";\n";
         text += "inline constexpr std::size_t hole_corner_count = " + std::to_string(body.hole_vertices.size()) + ";\n";
@@ -474,16 +516,17 @@ std::string baked_header(const Body& body, std::string_view name, std::string_vi
     append_array(text, "Vec3q16", "positions", "vertex_count", body.positions, append_vec3<std::int32_t, kQ16>);
     append_array(text, "Triangle", "triangles", "triangle_count", body.triangles, append_triangle);
     append_array(text, "Vec3q14", "face_normals", "triangle_count", body.face_normals, append_vec3<std::int16_t, kQ14>);
-    append_array(text, "Vec3q14", "vertex_normals", "vertex_count", body.vertex_normals, append_vec3<std::int16_t, kQ14>);
+    append_array(text, "Vec3q14", "vertex_normals", "vertex_count", body.vertex_normals,
+                 append_vec3<std::int16_t, kQ14>);
     if (two_sided) {
         append_array(text, "std::uint8_t", "two_sided", "triangle_count", body.two_sided,
                      [](std::string& t, std::uint8_t f) { t += std::to_string(f) + ","; });
     }
     if (!body.holes.empty()) {
-        append_array(text, "HoleRef", "holes", "hole_count", body.holes,
-                     [](std::string& t, const HoleRef& h) {
-                         t += "{" + std::to_string(h.first) + "u, " + std::to_string(h.count) + "u, " + std::to_string(h.part) + "u},";
-                     });
+        append_array(text, "HoleRef", "holes", "hole_count", body.holes, [](std::string& t, const HoleRef& h) {
+            t += "{" + std::to_string(h.first) + "u, " + std::to_string(h.count) + "u, " + std::to_string(h.part) +
+                 "u},";
+        });
         append_array(text, "std::uint32_t", "hole_vertices", "hole_corner_count", body.hole_vertices,
                      [](std::string& t, std::uint32_t v) { t += std::to_string(v) + "u,"; });
     }
@@ -493,7 +536,8 @@ std::string baked_header(const Body& body, std::string_view name, std::string_vi
     }
     append_surface_arrays(text, body, comments);
     text += body_literal(body, two_sided, neighbours);
-    text += channels_comment(body) + "inline constexpr int lit_channels_one_channel_scene = " + std::to_string(channels) + ";\n\n";
+    text += channels_comment(body) +
+            "inline constexpr int lit_channels_one_channel_scene = " + std::to_string(channels) + ";\n\n";
     return text + "} // namespace fxr::baked::" + std::string(name) + "\n";
 }
 
@@ -517,9 +561,10 @@ BakeComments bake_comments(const LoadedBody& loaded, const Body& baked) {
     for (std::size_t k = 0; k < baked.textures.size(); ++k) {
         const Texture& from = loaded.body().textures[k];
         const Texture& t = baked.textures[k];
-        std::string line = (k < loaded.texture_paths().size() ? loaded.texture_paths()[k] : std::string("texture")) + ", " +
-                           std::to_string(t.width) + "x" + std::to_string(t.height);
-        if (t.width != from.width || t.height != from.height) line += " (resampled from " + std::to_string(from.width) + "x" + std::to_string(from.height) + ")";
+        std::string line = (k < loaded.texture_paths().size() ? loaded.texture_paths()[k] : std::string("texture")) +
+                           ", " + std::to_string(t.width) + "x" + std::to_string(t.height);
+        if (t.width != from.width || t.height != from.height)
+            line += " (resampled from " + std::to_string(from.width) + "x" + std::to_string(from.height) + ")";
         c.textures.push_back(std::move(line));
     }
     return c;
@@ -528,7 +573,8 @@ BakeComments bake_comments(const LoadedBody& loaded, const Body& baked) {
 // ", 3 materials, 1 texture (24576 bytes of texels)" for the command's summary line.
 std::string surface_summary(const Body& body) {
     std::string t;
-    if (!body.materials.empty()) t += ", " + std::to_string(body.materials.size()) + (body.materials.size() == 1 ? " material" : " materials");
+    if (!body.materials.empty())
+        t += ", " + std::to_string(body.materials.size()) + (body.materials.size() == 1 ? " material" : " materials");
     std::size_t texels = 0;
     for (const Texture& texture : body.textures) texels += texture.texels.size() * sizeof(std::uint16_t);
     if (!body.textures.empty()) {
@@ -539,7 +585,7 @@ std::string surface_summary(const Body& body) {
     return t;
 }
 
-} // namespace
+}  // namespace
 
 int run_bake(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     BakeOptions options;
@@ -566,11 +612,12 @@ int run_bake(std::span<const std::string_view> args, std::ostream& out, std::ost
     bake_body(body.body(), options.texture_size, baked);
     const std::string header = baked_header(baked.body, options.name, source, bake_comments(body, baked.body));
     // The report before the rename: a run whose standard output fails leaves no header.
-    const std::string report = "wrote " + options.output + ": " + source + ", " + std::to_string(baked.body.positions.size()) + " vertices, " +
-                               std::to_string(baked.body.triangles.size()) + " triangles" + surface_summary(baked.body) + " as fxr::baked::" +
-                               options.name + "::body\n";
+    const std::string report = "wrote " + options.output + ": " + source + ", " +
+                               std::to_string(baked.body.positions.size()) + " vertices, " +
+                               std::to_string(baked.body.triangles.size()) + " triangles" +
+                               surface_summary(baked.body) + " as fxr::baked::" + options.name + "::body\n";
     const OutputFile file{options.output, {header.begin(), header.end()}};
     return write_files_reporting({&file, 1}, report, out, err, "fxr bake", "header") ? 0 : 1;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -61,7 +61,8 @@ struct BakeComments {
 // channels: fxr::lit_channels of the body in a one-channel scene drawing its textures). The
 // leading comment names `source` and states the flash and RAM sizes. The body must have at least
 // one triangle (C++ has no empty arrays).
-std::string baked_header(const Body& body, std::string_view name, std::string_view source, const BakeComments& comments = {});
+std::string baked_header(const Body& body, std::string_view name, std::string_view source,
+                         const BakeComments& comments = {});
 
 // The body as `fxr bake` writes it: `loaded` with the data no frame of it reads left out (texture
 // coordinates where no face is textured, unless they are its only surface; textures where no face
@@ -83,4 +84,4 @@ void bake_body(const Body& loaded, std::optional<int> texture_size, BakedBody& o
 int run_bake(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 std::string bake_usage();
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -28,7 +28,7 @@ constexpr Glyph kGlyphs[] = {
     {'|', {0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04, 0x04}},
 };
 
-} // namespace
+}  // namespace
 
 std::optional<std::array<std::uint8_t, kGlyphHeight>> glyph(char c) {
     for (const Glyph& g : kGlyphs) {
@@ -40,12 +40,14 @@ std::optional<std::array<std::uint8_t, kGlyphHeight>> glyph(char c) {
 LabelBox draw_label(std::span<std::uint8_t> rgb, int width, int height, int x, int y, int clip_right,
                     std::string_view text, int scale) {
     scale = std::max(scale, 1);
-    const std::size_t pixels = static_cast<std::size_t>(std::max(width, 0)) * static_cast<std::size_t>(std::max(height, 0));
+    const std::size_t pixels = static_cast<std::size_t>(std::max(width, 0)) *
+                               static_cast<std::size_t>(std::max(height, 0));
     if (rgb.size() < 3 * pixels || text.empty()) return {};
     const int right = std::min(clip_right, width);
     const auto put = [&](int px, int py, Rgb888 c) {
         if (px < 0 || py < 0 || px >= right || py >= height) return;
-        const std::size_t i = 3 * (static_cast<std::size_t>(py) * static_cast<std::size_t>(width) + static_cast<std::size_t>(px));
+        const std::size_t i =
+            3 * (static_cast<std::size_t>(py) * static_cast<std::size_t>(width) + static_cast<std::size_t>(px));
         rgb[i] = c.r;
         rgb[i + 1] = c.g;
         rgb[i + 2] = c.b;
@@ -64,7 +66,8 @@ LabelBox draw_label(std::span<std::uint8_t> rgb, int width, int height, int x, i
             for (int column = 0; column < kGlyphWidth; ++column) {
                 if ((((*rows)[static_cast<std::size_t>(row)] >> (kGlyphWidth - 1 - column)) & 1) == 0) continue;
                 for (int sy = 0; sy < scale; ++sy) {
-                    for (int sx = 0; sx < scale; ++sx) put(left + column * scale + sx, top + row * scale + sy, kLabelText);
+                    for (int sx = 0; sx < scale; ++sx)
+                        put(left + column * scale + sx, top + row * scale + sy, kLabelText);
                 }
             }
         }
@@ -74,4 +77,4 @@ LabelBox draw_label(std::span<std::uint8_t> rgb, int width, int height, int x, i
             std::clamp(y + box_height, 0, std::max(height, 0)) - clipped_y};
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

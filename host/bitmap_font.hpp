@@ -15,7 +15,7 @@
 namespace fxr::host {
 
 inline constexpr int kGlyphWidth = 5;
-inline constexpr int kGlyphHeight = 9;  // rows 0-6 down to the baseline, 7-8 the descenders
+inline constexpr int kGlyphHeight = 9;                 // rows 0-6 down to the baseline, 7-8 the descenders
 inline constexpr int kGlyphAdvance = kGlyphWidth + 1;  // a column between characters
 
 // The rows of `c`'s glyph, top first, bit 4 the leftmost column; nothing for a character the font
@@ -38,4 +38,4 @@ struct LabelBox {
 LabelBox draw_label(std::span<std::uint8_t> rgb, int width, int height, int x, int y, int clip_right,
                     std::string_view text, int scale);
 
-} // namespace fxr::host
+}  // namespace fxr::host

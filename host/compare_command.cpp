@@ -69,8 +69,9 @@ constexpr OptionSpec kCompareOptions[] = {
      "360k/N degrees about up, elevation sines 0.9(1-(2k+1)/N); prints the worst\n"
      "of each figure (covered_*: the fewest) and worst_eye, the eye of each;\n"
      "--diff then maps the position with the most bad pixels"},
-    {"--panels", "", "the --diff file shows core | reference | heat map side by side, labelled\n"
-                     "fxr | float or opengl | |error| in their top-left corners"},
+    {"--panels", "",
+     "the --diff file shows core | reference | heat map side by side, labelled\n"
+     "fxr | float or opengl | |error| in their top-left corners"},
     {"--reference", "WHICH",
      "float (default): the float reference, the core's pipeline in double;\n"
      "opengl: the scene drawn by OpenGL (Mesa's OSMesa, fixed-function GL: the\n"
@@ -84,7 +85,7 @@ constexpr std::string_view kWritesNoFrame = "is not for fxr compare: it writes n
 constexpr RefusedOption kFrameOptions[] = {
     {"-o", kWritesNoFrame}, {"--output", kWritesNoFrame}, {"--png", kWritesNoFrame}};
 
-} // namespace
+}  // namespace
 
 std::string compare_usage() {
     return kCompareHeadUsage + size_help() + scene_help() + "Compare options:\n" + option_help(kCompareOptions);
@@ -103,11 +104,9 @@ std::int32_t to_q16(double v) {
     return static_cast<std::int32_t>(std::lround(std::clamp(v * kOneQ16, -limit, limit)));
 }
 
-std::string eye_text(const Vec3q16& v) {
-    return q16_decimal(v.x) + "," + q16_decimal(v.y) + "," + q16_decimal(v.z);
-}
+std::string eye_text(const Vec3q16& v) { return q16_decimal(v.x) + "," + q16_decimal(v.y) + "," + q16_decimal(v.z); }
 
-} // namespace
+}  // namespace
 
 // ---- the core's levels ----
 
@@ -147,7 +146,8 @@ bool three_channels(const LoadedBody& body, const RenderOptions& options) {
     return options.scene.lighting.rgb || (kWithTextures && has_surface(body.body()));
 }
 
-void reference_levels(const ReferenceFrame& frame, std::vector<std::uint8_t>& levels, std::vector<std::uint8_t>& covered) {
+void reference_levels(const ReferenceFrame& frame, std::vector<std::uint8_t>& levels,
+                      std::vector<std::uint8_t>& covered) {
     const std::size_t pixels = frame.intensity.size();
     const std::size_t channels = frame.rgb ? kChannels : 1;
     levels.assign(channels * pixels, 0);
@@ -159,7 +159,8 @@ void reference_levels(const ReferenceFrame& frame, std::vector<std::uint8_t>& le
             levels[i] = nearest_level(frame.intensity[i]);
             continue;
         }
-        for (std::size_t c = 0; c < channels; ++c) levels[channels * i + c] = nearest_level(frame.channels[channels * i + c]);
+        for (std::size_t c = 0; c < channels; ++c)
+            levels[channels * i + c] = nearest_level(frame.channels[channels * i + c]);
     }
 }
 
@@ -179,7 +180,7 @@ bool covered_near(std::span<const std::uint8_t> covered, int width, int height, 
     return false;
 }
 
-} // namespace
+}  // namespace
 
 namespace {
 
@@ -195,7 +196,7 @@ int level_error(const LevelView& core, const LevelView& reference, std::size_t i
     return error;
 }
 
-} // namespace
+}  // namespace
 
 LevelMetrics compare_levels(int width, int height, const LevelView& core, const LevelView& reference,
                             const IllConditioned& left_out, std::optional<int> channel) {
@@ -277,8 +278,8 @@ std::vector<std::uint8_t> terminator_pixels(const ReferenceFrame& frame) {
 namespace {
 
 // Whether pixel i shows the same face in both, a face not left out, at a pixel not left out.
-bool same_face_shading(std::span<const std::uint32_t> core_faces, const ReferenceFrame& frame, const IllConditioned& left_out,
-                       std::size_t i) {
+bool same_face_shading(std::span<const std::uint32_t> core_faces, const ReferenceFrame& frame,
+                       const IllConditioned& left_out, std::size_t i) {
     const std::uint32_t face = frame.face[i];
     if (face == kNoFace || core_faces[i] != face) return false;
     if (face < left_out.faces.size() && left_out.faces[face] != 0) return false;
@@ -292,17 +293,19 @@ int texel_steps(int a, int b, int size, Wrap wrap) {
     return wrap == Wrap::repeat ? std::min(d, size - d) : d;
 }
 
-} // namespace
+}  // namespace
 
 FieldMetrics compare_fields(std::span<const std::uint16_t> core565, std::span<const std::uint32_t> core_faces,
                             const ReferenceFrame& frame, const IllConditioned& left_out, FieldPixels which,
                             std::span<const std::int32_t> core_texels) {
     FieldMetrics m;
     const std::size_t n = frame.face.size();
-    if (core565.size() < n || core_faces.size() < n || frame.fields.size() < 3 * n || frame.texels.size() < 2 * n) return m;
+    if (core565.size() < n || core_faces.size() < n || frame.fields.size() < 3 * n || frame.texels.size() < 2 * n)
+        return m;
     if (!core_texels.empty() && core_texels.size() < 2 * n) return m;
     const auto same_texel = [&](std::size_t i) {
-        return core_texels.empty() || (core_texels[2 * i] == frame.texels[2 * i] && core_texels[2 * i + 1] == frame.texels[2 * i + 1]);
+        return core_texels.empty() ||
+               (core_texels[2 * i] == frame.texels[2 * i] && core_texels[2 * i + 1] == frame.texels[2 * i + 1]);
     };
     double sum = 0;
     std::size_t within = 0;
@@ -310,7 +313,8 @@ FieldMetrics compare_fields(std::span<const std::uint16_t> core565, std::span<co
         if (!same_face_shading(core_faces, frame, left_out, i)) continue;
         if (which == FieldPixels::textured && (frame.texels[2 * i] < 0 || !same_texel(i))) continue;
         const std::uint16_t c = core565[i];
-        const double core[3] = {static_cast<double>(c >> 11), static_cast<double>((c >> 5) & 0x3F), static_cast<double>(c & 0x1F)};
+        const double core[3] = {static_cast<double>(c >> 11), static_cast<double>((c >> 5) & 0x3F),
+                                static_cast<double>(c & 0x1F)};
         bool near = true;
         for (std::size_t k = 0; k < 3; ++k) {
             const double step = std::abs(core[k] - static_cast<double>(frame.fields[3 * i + k]));
@@ -359,7 +363,7 @@ Scene texel_scene(const Scene& given) {
     return scene;
 }
 
-} // namespace
+}  // namespace
 
 std::optional<std::string> core_texels(const LoadedBody& body, const RenderOptions& options,
                                        std::span<const std::uint32_t> faces, std::vector<std::int32_t>& texels,
@@ -367,7 +371,8 @@ std::optional<std::string> core_texels(const LoadedBody& body, const RenderOptio
     measured = false;
     texels.clear();
     const Body& core = body.body();
-    if (core.textures.empty() || core.uvs.empty() || options.scene.texturing.use == TextureUse::off) return std::nullopt;
+    if (core.textures.empty() || core.uvs.empty() || options.scene.texturing.use == TextureUse::off)
+        return std::nullopt;
     std::vector<std::vector<std::uint16_t>> indices;
     std::vector<Texture> textures;
     if (!index_textures(core, indices, textures)) return std::nullopt;
@@ -396,7 +401,8 @@ std::optional<std::string> core_texels(const LoadedBody& body, const RenderOptio
         const Material& m = core.materials[core.face_materials.empty() ? 0 : core.face_materials[face]];
         if (m.texture == kNoTexture || m.texture >= core.textures.size()) continue;
         const Texture& texture = core.textures[m.texture];
-        if (index[i] >= texture.width * texture.height) return "the core's texel index " + std::to_string(index[i]) + " is beyond its texture";
+        if (index[i] >= texture.width * texture.height)
+            return "the core's texel index " + std::to_string(index[i]) + " is beyond its texture";
         texels[2 * i] = index[i] % texture.width;
         texels[2 * i + 1] = index[i] / texture.width;
     }
@@ -405,7 +411,8 @@ std::optional<std::string> core_texels(const LoadedBody& body, const RenderOptio
 }
 
 TexelMetrics compare_texels(std::span<const std::int32_t> core_texels, std::span<const std::uint32_t> core_faces,
-                            const ReferenceFrame& frame, const ReferenceBody& reference, std::span<const std::uint8_t> thin) {
+                            const ReferenceFrame& frame, const ReferenceBody& reference,
+                            std::span<const std::uint8_t> thin) {
     TexelMetrics m;
     const std::size_t n = frame.face.size();
     if (core_texels.size() < 2 * n || core_faces.size() < n || frame.texels.size() < 2 * n) return m;
@@ -417,7 +424,8 @@ TexelMetrics compare_texels(std::span<const std::int32_t> core_texels, std::span
         const std::uint32_t face = frame.face[i];
         if (rx < 0 || cx < 0 || face >= frame.face_textures.size() || frame.face_textures[face] < 0) continue;
         const ReferenceTexture& texture = reference.textures[static_cast<std::size_t>(frame.face_textures[face])];
-        const int dx = texel_steps(cx, rx, texture.width, texture.wrap), dy = texel_steps(cy, ry, texture.height, texture.wrap);
+        const int dx = texel_steps(cx, rx, texture.width, texture.wrap),
+                  dy = texel_steps(cy, ry, texture.height, texture.wrap);
         ++m.pixels;
         m.other += dx > 0 || dy > 0 ? 1 : 0;
         m.far += dx > 1 || dy > 1 ? 1 : 0;
@@ -480,7 +488,8 @@ double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, in
     drawable_mismatch = 0;
     if (mean_px != nullptr) *mean_px = 0;
     View view{};
-    if (make_view(scene.camera, {width, height}, scene.bounds.value_or(body.body().bounds), view) != Status::ok) return 0;
+    if (make_view(scene.camera, {width, height}, scene.bounds.value_or(body.body().bounds), view) != Status::ok)
+        return 0;
     double worst = 0, sum = 0;
     const std::span<const Vec3q16> positions = body.body().positions;
     for (std::size_t v = 0; v < positions.size() && v < frame.projected.size(); ++v) {
@@ -491,7 +500,8 @@ double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, in
         if (!s.drawable || !reference_drawable) continue;
         ++compared;
         // Screen coordinates carry kSubpixelBits fractional bits (24.8).
-        const double distance = std::hypot(std::ldexp(s.x_q8, -kSubpixelBits) - r.x, std::ldexp(s.y_q8, -kSubpixelBits) - r.y);
+        const double distance =
+            std::hypot(std::ldexp(s.x_q8, -kSubpixelBits) - r.x, std::ldexp(s.y_q8, -kSubpixelBits) - r.y);
         worst = std::max(worst, distance);
         sum += distance;
     }
@@ -499,12 +509,13 @@ double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, in
     return worst;
 }
 
-std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels, std::span<const std::uint8_t> int_covered,
+std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels,
+                                     std::span<const std::uint8_t> int_covered,
                                      std::span<const std::uint8_t> float_levels,
                                      std::span<const std::uint8_t> float_covered, int channels) {
     const auto per_pixel = static_cast<std::size_t>(std::max(channels, 1));
-    const std::size_t n = std::min({int_levels.size() / per_pixel, int_covered.size(), float_levels.size() / per_pixel,
-                                    float_covered.size()});
+    const std::size_t n = std::min(
+        {int_levels.size() / per_pixel, int_covered.size(), float_levels.size() / per_pixel, float_covered.size()});
     std::vector<std::uint8_t> rgb(3 * n, 0);
     for (std::size_t i = 0; i < n; ++i) {
         const bool a = int_covered[i] != 0, b = float_covered[i] != 0;
@@ -568,7 +579,8 @@ std::optional<std::string> compare_scene(const LoadedBody& body, const Reference
     result.levels = compare_levels(options.width, options.height, core_view, reference_view, left_out);
     result.channel_levels.clear();
     for (int c = 0; channels > 1 && c < channels; ++c) {
-        result.channel_levels.push_back(compare_levels(options.width, options.height, core_view, reference_view, left_out, c));
+        result.channel_levels.push_back(
+            compare_levels(options.width, options.height, core_view, reference_view, left_out, c));
     }
     result.psnr_levels_db = levels_psnr_db(core_view, ref);
     result.image = compare_images(frame.pixels, ref.rgb565, ref.rgb888);
@@ -581,7 +593,8 @@ std::optional<std::string> compare_scene(const LoadedBody& body, const Reference
         std::vector<std::int32_t> texels;
         if (auto problem = core_texels(body, options, levels.faces, texels, result.texels_measured)) return problem;
         if (result.texels_measured) result.texels = compare_texels(texels, levels.faces, ref, reference, thin);
-        result.textured_fields = compare_fields(frame.pixels, levels.faces, ref, left_out, FieldPixels::textured, texels);
+        result.textured_fields =
+            compare_fields(frame.pixels, levels.faces, ref, left_out, FieldPixels::textured, texels);
     }
     if (diff == nullptr) return std::nullopt;
     const std::vector<std::uint8_t> heat = diff_image(levels.levels, levels.covered, ref_levels, ref_covered, channels);
@@ -623,8 +636,7 @@ std::vector<Vec3q16> grid_eyes(const Camera& camera, int n) {
         const double azimuth = 2 * pi * k / n;
         const double sine = 0.9 * (1 - (2.0 * k + 1) / n);
         const double cosine = std::sqrt(1 - sine * sine);
-        const glm::dvec3 p =
-            target + distance * (cosine * (std::cos(azimuth) * a + std::sin(azimuth) * b) + sine * up);
+        const glm::dvec3 p = target + distance * (cosine * (std::cos(azimuth) * a + std::sin(azimuth) * b) + sine * up);
         eyes.push_back({to_q16(p.x), to_q16(p.y), to_q16(p.z)});
     }
     return eyes;
@@ -640,7 +652,8 @@ std::optional<std::string> parse_compare_options(std::span<const std::string_vie
             options.panels = true;
         } else if (a.is("--diff")) {
             const auto format = image_format(a.value);
-            if (!format || *format == ImageFormat::gif) return a.bad_value() + " (an image name ending in .ppm or .png)";
+            if (!format || *format == ImageFormat::gif)
+                return a.bad_value() + " (an image name ending in .ppm or .png)";
             options.diff = std::string(a.value);
         } else if (a.is("--reference")) {
             const auto* name = std::find(std::begin(kReferenceNames), std::end(kReferenceNames), a.value);
@@ -679,9 +692,8 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
         position.scene.camera.eye = eyes[k];
         CompareResult r;
         std::vector<std::uint8_t> heat;
-        if (const auto problem =
-                compare_scene(body, reference, position, r, diff != nullptr ? &heat : nullptr, options.panels,
-                              options.reference)) {
+        if (const auto problem = compare_scene(body, reference, position, r, diff != nullptr ? &heat : nullptr,
+                                               options.panels, options.reference)) {
             return options.grid > 0 ? "at eye " + eye_text(eyes[k]) + ": " + *problem : *problem;
         }
         const bool first = k == 0;
@@ -701,7 +713,8 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
         const double ratio = static_cast<double>(r.levels.coverage_mismatch) /
                              static_cast<double>(std::max<std::size_t>(r.levels.covered_int, 1));
         summary.covered_int = first ? r.levels.covered_int : std::min(summary.covered_int, r.levels.covered_int);
-        summary.covered_float = first ? r.levels.covered_float : std::min(summary.covered_float, r.levels.covered_float);
+        summary.covered_float = first ? r.levels.covered_float
+                                      : std::min(summary.covered_float, r.levels.covered_float);
         most(r.levels.coverage_mismatch, summary.coverage_mismatch, at.coverage_mismatch);
         most(ratio, summary.mismatch_ratio, at.mismatch_ratio);
         least(r.levels.coverage_iou, summary.coverage_iou, at.coverage_iou);
@@ -786,7 +799,7 @@ Json q16_number(std::int32_t v) {
 
 Json eye_array(const Vec3q16& v) { return Json::array({q16_number(v.x), q16_number(v.y), q16_number(v.z)}); }
 
-} // namespace
+}  // namespace
 
 std::string summary_json(const std::string& model, const CompareOptions& options, const CompareSummary& s, int indent) {
     const RenderOptions& r = options.render;
@@ -843,13 +856,16 @@ std::string summary_json(const std::string& model, const CompareOptions& options
     if (s.surface) {
         j["surface"] = true;
         const auto fields = [](const CompareSummary::Fields& f) {
-            return Json{{"pixels", f.pixels}, {"max_step", figure(f.max_step)}, {"mean_step", figure(f.mean_step)},
+            return Json{{"pixels", f.pixels},
+                        {"max_step", figure(f.max_step)},
+                        {"mean_step", figure(f.mean_step)},
                         {"within_1", figure(f.within_1)}};
         };
         j["fields"] = fields(s.fields);
         j["textured_fields"] = fields(s.textured_fields);
         if (s.texels_measured) {
-            j["texels"] = {{"pixels", s.texel_pixels}, {"other_ratio", figure(s.texel_other_ratio)},
+            j["texels"] = {{"pixels", s.texel_pixels},
+                           {"other_ratio", figure(s.texel_other_ratio)},
                            {"far_ratio", figure(s.texel_far_ratio)}};
         }
     }
@@ -926,7 +942,8 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         return 1;
     }
     // One line, before the comparison: a build without OpenGL (1), a scene GL cannot draw so (2).
-    if (auto refusal = reference_refusal(options.reference, opengl_reference_built(), reference, options.render.scene)) {
+    if (auto refusal =
+            reference_refusal(options.reference, opengl_reference_built(), reference, options.render.scene)) {
         err << "fxr compare: " << *refusal << "\n";
         return opengl_reference_built() ? 2 : 1;
     }
@@ -946,7 +963,10 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
                                                                              : encode_ppm_rgb888(heat, w, h);
         // The report before the rename: a run whose standard output fails leaves no picture.
         const OutputFile picture{*options.diff, {encoded.begin(), encoded.end()}};
-        return write_files_reporting({&picture, 1}, summary_json(source, options, summary) + "\n", out, err, "fxr compare", "picture") ? 0 : 1;
+        return write_files_reporting({&picture, 1}, summary_json(source, options, summary) + "\n", out, err,
+                                     "fxr compare", "picture")
+                   ? 0
+                   : 1;
     }
     // A terminal gets the JSON indented and a word on its first figures; a pipe one line.
     const bool terminal = &out == &std::cout && ::isatty(STDOUT_FILENO) == 1;
@@ -959,4 +979,4 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
     return 0;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

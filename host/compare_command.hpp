@@ -63,7 +63,8 @@ bool three_channels(const LoadedBody& body, const RenderOptions& options);
 
 // The reference's intensities rounded to the nearest level (as its rgb565 image does), and its
 // coverage: one level a pixel, or three (R, G, B) when frame.rgb.
-void reference_levels(const ReferenceFrame& frame, std::vector<std::uint8_t>& levels, std::vector<std::uint8_t>& covered);
+void reference_levels(const ReferenceFrame& frame, std::vector<std::uint8_t>& levels,
+                      std::vector<std::uint8_t>& covered);
 
 // ---- the metrics (pure) --------------------------------------------------------------------------
 
@@ -182,7 +183,8 @@ struct TexelMetrics {
     std::size_t far = 0;     // more than one step away
 };
 TexelMetrics compare_texels(std::span<const std::int32_t> core_texels, std::span<const std::uint32_t> core_faces,
-                            const ReferenceFrame& frame, const ReferenceBody& reference, std::span<const std::uint8_t> thin);
+                            const ReferenceFrame& frame, const ReferenceBody& reference,
+                            std::span<const std::uint8_t> thin);
 
 struct ImageMetrics {
     // Over ALL pixels of the frame (background included): the fraction whose R5, G6 and B5 fields
@@ -210,7 +212,8 @@ double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, in
 // when the levels are equal and grey min(255, 64 |error|) otherwise (1 level: 64, 2: 128, 3: 192,
 // 4 and more: white), the error the largest over the `channels` levels of a pixel; black where
 // neither covers.
-std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels, std::span<const std::uint8_t> int_covered,
+std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels,
+                                     std::span<const std::uint8_t> int_covered,
                                      std::span<const std::uint8_t> float_levels,
                                      std::span<const std::uint8_t> float_covered, int channels = 1);
 
@@ -228,7 +231,7 @@ std::optional<std::string> reference_refusal(ReferenceKind kind, bool opengl_bui
                                              const Scene& scene);
 
 struct CompareResult {
-    LevelMetrics levels;                      // rgb: each pixel's worst channel
+    LevelMetrics levels;                       // rgb: each pixel's worst channel
     std::vector<LevelMetrics> channel_levels;  // rgb: R, G, B each alone; empty for one channel
     std::optional<double> psnr_levels_db;      // levels_psnr_db
     ImageMetrics image;
@@ -270,10 +273,10 @@ std::optional<std::string> compare_scene(const LoadedBody& body, const Reference
 std::vector<Vec3q16> grid_eyes(const Camera& camera, int n);
 
 struct CompareOptions {
-    RenderOptions render;               // -o/--output and --png are refused: compare writes no frame
-    std::optional<std::string> diff;    // heat map, .ppm or .png
-    bool panels = false;                // the diff file holds core | reference | heat map
-    int grid = 0;                       // 0: the one scene of the options
+    RenderOptions render;                                // -o/--output and --png are refused: compare writes no frame
+    std::optional<std::string> diff;                     // heat map, .ppm or .png
+    bool panels = false;                                 // the diff file holds core | reference | heat map
+    int grid = 0;                                        // 0: the one scene of the options
     ReferenceKind reference = ReferenceKind::float_glm;  // --reference
 };
 
@@ -290,20 +293,20 @@ struct CompareSummary {
     double coverage_iou = 1;                         // the least
     int max_abs_err = 0;
     double mean_abs_err = 0;
-    double within_1 = 1, within_565 = 1;             // the least
-    std::size_t face_mismatch = 0;                   // the most
-    int max_abs_err_same_face = 0;                   // the most
-    int max_abs_err_shading = 0;                     // the most
-    double within_1_shading = 1;                     // the least
-    double mean_abs_err_shading = 0;                 // the most
-    double within_1_same_face = 1;                   // the least
-    std::size_t coverage_mismatch_1px = 0;           // the most
-    std::optional<double> psnr_levels_db;            // the least; nothing only if no position has an error
-    std::optional<double> psnr_rgb565_db;            // the least; nothing only if every position is identical
+    double within_1 = 1, within_565 = 1;    // the least
+    std::size_t face_mismatch = 0;          // the most
+    int max_abs_err_same_face = 0;          // the most
+    int max_abs_err_shading = 0;            // the most
+    double within_1_shading = 1;            // the least
+    double mean_abs_err_shading = 0;        // the most
+    double within_1_same_face = 1;          // the least
+    std::size_t coverage_mismatch_1px = 0;  // the most
+    std::optional<double> psnr_levels_db;   // the least; nothing only if no position has an error
+    std::optional<double> psnr_rgb565_db;   // the least; nothing only if every position is identical
     double vertex_err_px = 0;
-    double vertex_err_mean_px = 0;                   // the most
+    double vertex_err_mean_px = 0;  // the most
     std::size_t vertex_drawable_mismatch = 0;
-    std::string renderer;                            // CompareResult::renderer
+    std::string renderer;  // CompareResult::renderer
     struct Eyes {
         Vec3q16 coverage_mismatch, mismatch_ratio, coverage_iou, max_abs_err, mean_abs_err, within_1, face_mismatch,
             max_abs_err_same_face, max_abs_err_shading, within_1_same_face, within_1_shading, mean_abs_err_shading,
@@ -348,7 +351,8 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
 // The JSON object, one line without the newline (or indented by `indent` spaces a level: for a
 // terminal). Eyes are arrays [x, y, z]; wire mode leaves out face_mismatch (its lines are not
 // faces' pixels); figures that are not finite print null.
-std::string summary_json(const std::string& model, const CompareOptions& options, const CompareSummary& summary, int indent = -1);
+std::string summary_json(const std::string& model, const CompareOptions& options, const CompareSummary& summary,
+                         int indent = -1);
 
 // What the figures a reader meets first mean, for a terminal, below the indented JSON.
 extern const char* const kCompareFiguresNote;
@@ -358,4 +362,4 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
 
 std::string compare_usage();
 
-} // namespace fxr::host
+}  // namespace fxr::host

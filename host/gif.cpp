@@ -68,7 +68,7 @@ IndexedFrame index_colors(std::span<const std::uint16_t> rgb565, int width, int 
     return frame;
 }
 
-} // namespace
+}  // namespace
 
 int GifAnimation::append(GifFileType* gif, const unsigned char* data, int length) {
     auto& bytes = static_cast<GifAnimation*>(gif->UserData)->bytes_;
@@ -76,13 +76,15 @@ int GifAnimation::append(GifFileType* gif, const unsigned char* data, int length
     return length;
 }
 
-std::optional<std::string> GifAnimation::start(int width, int height, int delay_cs, std::unique_ptr<GifAnimation>& animation) {
+std::optional<std::string> GifAnimation::start(int width, int height, int delay_cs,
+                                               std::unique_ptr<GifAnimation>& animation) {
     std::unique_ptr<GifAnimation> a(new GifAnimation(width, height, delay_cs));
     int code = 0;
     a->gif_ = EGifOpen(a.get(), &GifAnimation::append, &code);
     if (a->gif_ == nullptr) return gif_problem("cannot start a GIF", code);
     EGifSetGifVersion(a->gif_, true);  // GIF89a: the delays and the loop
-    if (EGifPutScreenDesc(a->gif_, width, height, 8, 0, nullptr) != GIF_OK) return gif_problem("cannot start a GIF", a->gif_->Error);
+    if (EGifPutScreenDesc(a->gif_, width, height, 8, 0, nullptr) != GIF_OK)
+        return gif_problem("cannot start a GIF", a->gif_->Error);
     // NETSCAPE2.0's loop count 0: for ever.
     const GifByteType netscape[] = {'N', 'E', 'T', 'S', 'C', 'A', 'P', 'E', '2', '.', '0'};
     const GifByteType loop_forever[] = {1, 0, 0};
@@ -120,7 +122,8 @@ std::optional<std::string> GifAnimation::add_frame(std::span<const std::uint16_t
     for (int y = 0; y < height_; ++y) {
         const auto first = frame.indices.begin() + static_cast<std::ptrdiff_t>(y) * width_;
         std::copy(first, first + width_, row.begin());
-        if (EGifPutLine(gif_, row.data(), width_) != GIF_OK) return gif_problem("cannot write a GIF frame", gif_->Error);
+        if (EGifPutLine(gif_, row.data(), width_) != GIF_OK)
+            return gif_problem("cannot write a GIF frame", gif_->Error);
     }
     return std::nullopt;
 }
@@ -134,4 +137,4 @@ std::optional<std::string> GifAnimation::finish(std::vector<unsigned char>& byte
     return std::nullopt;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -22,7 +22,8 @@ class GifAnimation {
 public:
     // An animation of width x height frames (1..4096 each), each shown delay_cs hundredths of a
     // second, looping for ever. Returns a message when giflib cannot start one.
-    static std::optional<std::string> start(int width, int height, int delay_cs, std::unique_ptr<GifAnimation>& animation);
+    static std::optional<std::string> start(int width, int height, int delay_cs,
+                                            std::unique_ptr<GifAnimation>& animation);
     ~GifAnimation();
     GifAnimation(const GifAnimation&) = delete;
     GifAnimation& operator=(const GifAnimation&) = delete;
@@ -42,4 +43,4 @@ private:
     int width_, height_, delay_cs_;
 };
 
-} // namespace fxr::host
+}  // namespace fxr::host

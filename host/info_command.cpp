@@ -26,7 +26,7 @@ constexpr OptionSpec kInfoOptions[] = {
     {"--json", "", "one line of JSON listing every part (the text lists the first 20)"},
 };
 
-} // namespace
+}  // namespace
 
 std::string info_usage() {
     return "usage: fxr info [MODEL.obj] [--json] [--weld|--no-weld] [--normals computed|file] [--crease DEG]\n"
@@ -76,7 +76,7 @@ std::optional<std::string> parse_info_options(std::span<const std::string_view> 
 
 std::string part_winding_text(const WindingPart& part) {
     if (!part.orientable) return "non-orientable";
-    std::string text = !part.closed                           ? "consistent"
+    std::string text = !part.closed                          ? "consistent"
                        : part.volume == VolumeSign::positive ? "outward"
                        : part.volume == VolumeSign::negative ? "inward"
                                                              : "zero";
@@ -109,9 +109,9 @@ struct Column {
     const char* heading;
     bool left;
 };
-constexpr Column kPartColumns[] = {{"part", false},     {"first_face", false}, {"faces", false},
-                                   {"closed", false},   {"winding          ", true}, {"boundary", false},
-                                   {"non-manifold", false}, {"zero-area", false}, {"flipped", false}};
+constexpr Column kPartColumns[] = {{"part", false},         {"first_face", false},       {"faces", false},
+                                   {"closed", false},       {"winding          ", true}, {"boundary", false},
+                                   {"non-manifold", false}, {"zero-area", false},        {"flipped", false}};
 
 std::string table_row(const std::string (&cells)[std::size(kPartColumns)]) {
     std::string row;
@@ -138,22 +138,23 @@ Json volume_json(VolumeSign sign) {
 // After the vertex count: what welding did.
 std::string weld_text(const WeldReport& w) {
     if (!w.welded) return "";
-    return " (welded from " + n(w.vertices_before) + (w.unshared ? ": no face shared a vertex; --no-weld keeps them)" : ": --weld)");
+    return " (welded from " + n(w.vertices_before) +
+           (w.unshared ? ": no face shared a vertex; --no-weld keeps them)" : ": --weld)");
 }
 
 std::string polygon_text(const PolygonReport& p) {
     if (p.polygons == 0) return "";
     return "polygons: " + n(p.polygons) + " of four or more corners: " + n(p.concave) + " concave (ear-clipped), " +
-           n(p.non_simple) + " non-simple, " + n(p.flat) + " flat, " + n(p.unchecked) + " of over 64 corners (fan-split)\n";
+           n(p.non_simple) + " non-simple, " + n(p.flat) + " flat, " + n(p.unchecked) +
+           " of over 64 corners (fan-split)\n";
 }
-
 
 // ---- The surface: per-corner data, materials, textures, and what is read and not used ----
 
 // A texture a material names, as info finds its file: the size where it reads, else why not.
 struct TextureCheck {
-    std::string path;      // beside its library
-    std::string named_at;  // LIBRARY:LINE of its map_Kd
+    std::string path;          // beside its library
+    std::string named_at;      // LIBRARY:LINE of its map_Kd
     Wrap wrap = Wrap::repeat;  // as the MTL says (-clamp on: clamp)
     bool missing = false;      // no file at the path
     std::string problem;       // the file is there and cannot be read as a texture (or is missing)
@@ -203,7 +204,8 @@ const char* wrap_name(Wrap w) { return w == Wrap::clamp ? "clamp" : "repeat"; }
 // Whether the faces sample textures: a material has one and the corners have texture coordinates.
 bool textured(const Body& body) {
     if (body.uvs.empty()) return false;
-    return std::any_of(body.materials.begin(), body.materials.end(), [](const Material& m) { return m.texture != kNoTexture; });
+    return std::any_of(body.materials.begin(), body.materials.end(),
+                       [](const Material& m) { return m.texture != kNoTexture; });
 }
 
 // Ka, Kd, Ks: one number where the three channels agree (MTL's grey), else three.
@@ -227,9 +229,12 @@ std::string material_line(const LoadedBody& body, std::size_t k) {
     const Material& m = body.body().materials[k];
     const MaterialInfo& info = body.report().materials[k];
     std::string t = "  " + std::to_string(k) + " ";
-    t += info.library == kFromObj ? std::string("(default: faces before any usemtl)") : std::string(info.name) + " (" + defined_at(body, info) + ")";
-    t += ": " + n(info.faces) + (info.faces == 1 ? " face" : " faces") + ", Ka " + channels_text(m.ambient_k) + ", Kd " + channels_text(m.diffuse_k);
-    t += m.own_specular ? ", Ks " + channels_text(m.specular_k) + ", Ns " + std::to_string(m.shininess) : std::string(", the scene's Ks and Ns");
+    t += info.library == kFromObj ? std::string("(default: faces before any usemtl)")
+                                  : std::string(info.name) + " (" + defined_at(body, info) + ")";
+    t += ": " + n(info.faces) + (info.faces == 1 ? " face" : " faces") + ", Ka " + channels_text(m.ambient_k) +
+         ", Kd " + channels_text(m.diffuse_k);
+    t += m.own_specular ? ", Ks " + channels_text(m.specular_k) + ", Ns " + std::to_string(m.shininess)
+                        : std::string(", the scene's Ks and Ns");
     t += m.texture == kNoTexture ? std::string(", no texture") : ", texture " + std::to_string(m.texture);
     if (info.clamped > 0) t += " (" + n(info.clamped) + " values clamped)";
     return t + "\n";
@@ -239,13 +244,15 @@ std::string texture_line(const TextureCheck& c, std::size_t k) {
     std::string t = "  " + std::to_string(k) + " " + c.path + " (" + c.named_at + "): ";
     if (c.missing) return t + "missing\n";
     if (!c.readable()) return t + "unreadable: " + c.problem + "\n";
-    t += std::to_string(c.width) + "x" + std::to_string(c.height) + ", " + sampling_name(Sampling::nearest) + ", " + wrap_name(c.wrap);
+    t += std::to_string(c.width) + "x" + std::to_string(c.height) + ", " + sampling_name(Sampling::nearest) + ", " +
+         wrap_name(c.wrap);
     return t + (c.transparent ? " (transparent texels drawn opaque)\n" : "\n");
 }
 
 // Whether the file has any per-corner data worth a line.
 bool has_corner_data(const CornerReport& c) {
-    return c.texcoords > 0 || c.normals > 0 || c.colored_vertices > 0 || c.smoothing_groups || c.vertices_before != c.vertices_after;
+    return c.texcoords > 0 || c.normals > 0 || c.colored_vertices > 0 || c.smoothing_groups ||
+           c.vertices_before != c.vertices_after;
 }
 
 // Whether the core read the file's vn lines: with --normals file (and corners naming them).
@@ -255,16 +262,22 @@ std::string corners_text(const LoadedBody& body) {
     const CornerReport& c = body.report().corners;
     if (!has_corner_data(c)) return "";
     // The vn lines are read with --normals file only (CornerReport::normals is 0 otherwise).
-    const std::string normals = normals_read(body) ? n(c.normals) + " normals (vn)" : std::string("normals (vn) not read");
-    std::string t = "per-corner data: " + n(c.texcoords) + " texture coordinates (vt), " + normals + ", " + n(c.colored_vertices) +
-                    " coloured vertices, smoothing groups " + (c.smoothing_groups ? "yes" : "no") + "\n";
+    const std::string normals = normals_read(body) ? n(c.normals) + " normals (vn)"
+                                                   : std::string("normals (vn) not read");
+    std::string t = "per-corner data: " + n(c.texcoords) + " texture coordinates (vt), " + normals + ", " +
+                    n(c.colored_vertices) + " coloured vertices, smoothing groups " +
+                    (c.smoothing_groups ? "yes" : "no") + "\n";
     t += "  texture coordinates: ";
-    t += textured(body.body()) ? "used" + (c.corners_without_uv > 0 ? " (" + n(c.corners_without_uv) + " corners without one, at 0,0)" : std::string())
+    t += textured(body.body())
+             ? "used" + (c.corners_without_uv > 0 ? " (" + n(c.corners_without_uv) + " corners without one, at 0,0)"
+                                                  : std::string())
          : !body.body().uvs.empty() ? std::string("every corner names one, no material has a texture")
                                     : std::string("not used");
     t += "; normals: ";
-    t += c.normals_used ? "the file's" + (c.corners_without_normal > 0 ? " (" + n(c.corners_without_normal) + " corners computed)" : std::string())
-                        : std::string("computed from the faces (--normals file reads the file's)");
+    t += c.normals_used
+             ? "the file's" + (c.corners_without_normal > 0 ? " (" + n(c.corners_without_normal) + " corners computed)"
+                                                            : std::string())
+             : std::string("computed from the faces (--normals file reads the file's)");
     t += "\n  vertices: " + n(c.vertices_before) + " before the split, " + n(c.vertices_after) +
          " after (one for each position, vt, normal and material its corners meet; positions no face uses dropped)\n";
     return t;
@@ -319,7 +332,9 @@ Json libraries_json(const LoadedBody& body) {
     Json list = Json::array();
     const std::span<const MaterialLibrary> libraries = body.libraries();
     for (std::size_t k = 0; k < libraries.size(); ++k) {
-        list.push_back({{"name", std::string(libraries[k].name)}, {"path", body.library_paths()[k]}, {"found", libraries[k].found}});
+        list.push_back({{"name", std::string(libraries[k].name)},
+                        {"path", body.library_paths()[k]},
+                        {"found", libraries[k].found}});
     }
     return list;
 }
@@ -369,7 +384,8 @@ Json unused_json(const LoadedBody& body) {
     for (const MaterialInfo& info : r.materials) clamped += info.clamped;
     Json statements = Json::array();
     for (int k = 0; k < kMtlKeywords; ++k) {
-        if ((r.material_libraries.ignored >> k & 1u) != 0) statements.push_back(mtl_keyword_name(static_cast<MtlKeyword>(k)));
+        if ((r.material_libraries.ignored >> k & 1u) != 0)
+            statements.push_back(mtl_keyword_name(static_cast<MtlKeyword>(k)));
     }
     Json missing = Json::array();
     for (std::size_t k = 0; k < body.libraries().size(); ++k) {
@@ -397,27 +413,29 @@ Json unused_json(const LoadedBody& body) {
             {"notes", notes}};
 }
 
-} // namespace
+}  // namespace
 
 std::string info_text(const LoadedBody& body, const std::string& source, std::size_t listed_parts) {
     const WindingReport& r = body.winding();
     const std::span<const WindingPart> parts = body.parts();
     const Box<std::int64_t, kQ32> b = bounding_box_of(body.raw_positions());
     std::string t = "model: " + source + "\n";
-    t += "vertices: " + std::to_string(body.vertex_count()) + weld_text(body.weld()) + "\ntriangles: " + n(r.triangles) + "\n";
+    t += "vertices: " + std::to_string(body.vertex_count()) + weld_text(body.weld()) +
+         "\ntriangles: " + n(r.triangles) + "\n";
     t += polygon_text(body.polygons());
     const std::int64_t shift = body.report().decimal_shift;
     const auto d = [shift](std::int64_t raw) { return file_decimal(raw, shift); };
-    t += "bounds: x " + d(b.min.x) + " .. " + d(b.max.x) + ", y " + d(b.min.y) + " .. " + d(b.max.y) + ", z " + d(b.min.z) +
-         " .. " + d(b.max.z) + "\n";
+    t += "bounds: x " + d(b.min.x) + " .. " + d(b.max.x) + ", y " + d(b.min.y) + " .. " + d(b.max.y) + ", z " +
+         d(b.min.z) + " .. " + d(b.max.z) + "\n";
     t += "degenerate faces: " + n(r.repeated_index_faces) + " repeated index, " + n(r.zero_area_faces) + " zero area\n";
     t += "edges: " + n(r.boundary_edges) + " boundary, " + n(r.nonmanifold_edges) + " non-manifold, " +
          n(r.inconsistent_edges) + " inconsistent\n";
     t += "parts: " + n(r.parts) + " (" + n(r.closed_parts) + " closed, " + n(r.parts - r.closed_parts) + " open), " +
          n(r.inward_parts) + " inward, " + n(r.mixed_parts) + " mixed, " + n(r.nonorientable_parts) +
          " non-orientable\n";
-    t += "repair: " + n(r.flipped_faces) + " faces turned over (" + n(r.inward_parts) + " inward parts turned outward, " +
-         n(r.mixed_parts) + " mixed parts made consistent, " + n(r.nonorientable_parts) + " non-orientable parts left)\n";
+    t += "repair: " + n(r.flipped_faces) + " faces turned over (" + n(r.inward_parts) +
+         " inward parts turned outward, " + n(r.mixed_parts) + " mixed parts made consistent, " +
+         n(r.nonorientable_parts) + " non-orientable parts left)\n";
     std::string headings[std::size(kPartColumns)];
     for (std::size_t i = 0; i < std::size(kPartColumns); ++i) headings[i] = kPartColumns[i].heading;
     t += table_row(headings);
@@ -426,7 +444,8 @@ std::string info_text(const LoadedBody& body, const std::string& source, std::si
         t += table_row({std::to_string(i), n(p.first_face), n(p.faces), p.closed ? "yes" : "no", part_winding_text(p),
                         n(p.boundary_edges), n(p.nonmanifold_edges), n(p.zero_area_faces), n(p.flipped_faces)});
     }
-    if (parts.size() > listed_parts) t += "... " + std::to_string(parts.size() - listed_parts) + " more parts (--json lists every part)\n";
+    if (parts.size() > listed_parts)
+        t += "... " + std::to_string(parts.size() - listed_parts) + " more parts (--json lists every part)\n";
     return t + surface_text(body);
 }
 
@@ -440,18 +459,24 @@ std::string info_json(const LoadedBody& body, const std::string& source) {
     const std::int64_t shift = body.report().decimal_shift;
     j["bounds"] = {{"min", decimal_array(b.min, shift)}, {"max", decimal_array(b.max, shift)}};
     j["degenerate"] = {{"repeated_index", r.repeated_index_faces}, {"zero_area", r.zero_area_faces}};
-    j["edges"] = {{"boundary", r.boundary_edges}, {"nonmanifold", r.nonmanifold_edges}, {"inconsistent", r.inconsistent_edges}};
-    j["parts"] = {{"count", r.parts},           {"closed", r.closed_parts},     {"open", r.parts - r.closed_parts},
-                  {"inward", r.inward_parts},   {"mixed", r.mixed_parts},       {"nonorientable", r.nonorientable_parts}};
+    j["edges"] = {
+        {"boundary", r.boundary_edges}, {"nonmanifold", r.nonmanifold_edges}, {"inconsistent", r.inconsistent_edges}};
+    j["parts"] = {{"count", r.parts},         {"closed", r.closed_parts}, {"open", r.parts - r.closed_parts},
+                  {"inward", r.inward_parts}, {"mixed", r.mixed_parts},   {"nonorientable", r.nonorientable_parts}};
     j["repair"] = {{"flipped_faces", r.flipped_faces},
                    {"inward_parts_turned", r.inward_parts},
                    {"mixed_parts_made_consistent", r.mixed_parts}};
     const PolygonReport& polygons = body.polygons();
-    j["polygons"] = {{"count", polygons.polygons}, {"concave", polygons.concave},    {"non_simple", polygons.non_simple},
-                     {"flat", polygons.flat},      {"unchecked", polygons.unchecked}};
+    j["polygons"] = {{"count", polygons.polygons},
+                     {"concave", polygons.concave},
+                     {"non_simple", polygons.non_simple},
+                     {"flat", polygons.flat},
+                     {"unchecked", polygons.unchecked}};
     const WeldReport& weld = body.weld();
-    j["weld"] = {{"welded", weld.welded}, {"unshared", weld.unshared},
-                 {"vertices_before", weld.vertices_before}, {"vertices_after", weld.vertices_after}};
+    j["weld"] = {{"welded", weld.welded},
+                 {"unshared", weld.unshared},
+                 {"vertices_before", weld.vertices_before},
+                 {"vertices_after", weld.vertices_after}};
     Json& part_list = j["part_list"] = Json::array();
     for (const WindingPart& p : body.parts()) {
         part_list.push_back({{"first_face", p.first_face},
@@ -496,4 +521,4 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
     return 0;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

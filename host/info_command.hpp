@@ -36,4 +36,4 @@ int run_info(std::span<const std::string_view> args, std::ostream& out, std::ost
 
 std::string info_usage();
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -42,9 +42,10 @@ std::string usage() {
         text.append("  ").append(c.name).append(10 - c.name.size(), ' ').append(c.summary);
         text.append(" (fxr ").append(c.name).append(" --help)\n");
     }
-    return text + "  help [COMMAND]  this text, or COMMAND's options (as fxr COMMAND --help)\n"
-                  "  --help, -h      this text\n"
-                  "  --version, -v   the version\n";
+    return text +
+           "  help [COMMAND]  this text, or COMMAND's options (as fxr COMMAND --help)\n"
+           "  --help, -h      this text\n"
+           "  --version, -v   the version\n";
 }
 
 bool is_help(std::string_view arg) { return arg == "--help" || arg == "-h"; }
@@ -61,7 +62,7 @@ const Command* find_command(std::string_view name) {
     return nullptr;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     const std::vector<std::string_view> args(argv + 1, argv + argc);

@@ -28,7 +28,7 @@ bool write_png(png_structp png, png_infop info, const unsigned char* rgb, int wi
     return true;
 }
 
-} // namespace
+}  // namespace
 
 std::vector<unsigned char> encode_png_rgb888(std::span<const unsigned char> rgb, int width, int height) {
     std::vector<unsigned char> out;
@@ -48,4 +48,4 @@ std::vector<unsigned char> encode_png(std::span<const std::uint16_t> rgb565, int
     return encode_png_rgb888(to_rgb888(rgb565), width, height);
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -13,4 +13,4 @@ namespace fxr::host {
 std::vector<unsigned char> encode_png(std::span<const std::uint16_t> rgb565, int width, int height);
 std::vector<unsigned char> encode_png_rgb888(std::span<const unsigned char> rgb, int width, int height);
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -24,8 +24,10 @@ namespace {
 
 // render's own options, beside kSizeOptions and kSceneOptions.
 constexpr OptionSpec kRenderOptions[] = {
-    {"--output", "FILE", "image to write (default fxr.ppm; a name ending in .png writes PNG,\n"
-                         "in .gif an animation: --turntable)", "-o"},
+    {"--output", "FILE",
+     "image to write (default fxr.ppm; a name ending in .png writes PNG,\n"
+     "in .gif an animation: --turntable)",
+     "-o"},
     {"--png", "", "also write a PNG beside the PPM (FILE with .png)"},
     {"--frames", "N", "render the frame N times (for profilers), write the last"},
     {"--band-rows", "N",
@@ -40,17 +42,20 @@ constexpr OptionSpec kRenderOptions[] = {
      "4-bit grey (Gray4Target: each level to the nearest of 16, -bayer with the\n"
      "ordered 4x4 dither), written as grey 17 n for nibble n, as a grey-scale\n"
      "OLED shows it (--background's luma gives the background nibble)"},
-    {"--turn", "DEG", "turn the body DEG degrees (-3600 to 3600) about the vertical through the view\n"
-                      "point, under lights that stay (fxr::turned_body, as fxr-panel turns it)"},
-    {"--orbit", "DEG", "turn the eye DEG degrees (-3600 to 3600) about the vertical through the view point:\n"
-                       "the body seen from around, the lights turning with it (fxr::orbited)"},
-    {"--turntable-turns", "WHAT", "body (default: the body turns under the lights, each frame a --turn) |\n"
-                                  "eye (the eye goes round, each frame an --eye)"},
+    {"--turn", "DEG",
+     "turn the body DEG degrees (-3600 to 3600) about the vertical through the view\n"
+     "point, under lights that stay (fxr::turned_body, as fxr-panel turns it)"},
+    {"--orbit", "DEG",
+     "turn the eye DEG degrees (-3600 to 3600) about the vertical through the view point:\n"
+     "the body seen from around, the lights turning with it (fxr::orbited)"},
+    {"--turntable-turns", "WHAT",
+     "body (default: the body turns under the lights, each frame a --turn) |\n"
+     "eye (the eye goes round, each frame an --eye)"},
     {"--scene", "FILE", "render the bodies a scene file places (docs/scenes.md) instead of MODEL"},
     {"--stats", "", "with --scene: also count the pixel writes a nearest-first order saves"},
 };
 
-} // namespace
+}  // namespace
 
 std::string render_usage() {
     return "usage: fxr render [MODEL.obj] [options]\n"
@@ -102,8 +107,8 @@ std::vector<unsigned char> gray4_to_rgb888(std::span<const std::uint8_t> gray4, 
 
 std::vector<unsigned char> encode_frame(const Frame& frame, ImageFormat format) {
     if (!frame.gray4.empty()) {
-        const std::vector<unsigned char> rgb =
-            gray4_to_rgb888(frame.gray4, static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
+        const std::vector<unsigned char> rgb = gray4_to_rgb888(
+            frame.gray4, static_cast<std::size_t>(frame.width) * static_cast<std::size_t>(frame.height));
         return format == ImageFormat::png ? encode_png_rgb888(rgb, frame.width, frame.height)
                                           : encode_ppm_rgb888(rgb, frame.width, frame.height);
     }
@@ -114,24 +119,29 @@ std::vector<unsigned char> encode_frame(const Frame& frame, ImageFormat format) 
 // " (N two-sided: open parts, drawn from behind too; --open one-sided culls them)" where the body
 // has such faces: the back-face test culls none of them, so a frame of an open body costs more.
 std::string two_sided_note(const Body& body) {
-    const auto two_sided = static_cast<std::size_t>(std::count_if(body.two_sided.begin(), body.two_sided.end(), [](std::uint8_t f) { return f != 0; }));
+    const auto two_sided = static_cast<std::size_t>(
+        std::count_if(body.two_sided.begin(), body.two_sided.end(), [](std::uint8_t f) { return f != 0; }));
     if (two_sided == 0) return {};
     const auto through_holes = static_cast<std::size_t>(
         std::count_if(body.two_sided.begin(), body.two_sided.end(), [](std::uint8_t f) { return f >= kThroughHole; }));
-    const std::string holes = through_holes == 0 ? std::string()
-                                                 : ", " + std::to_string(through_holes) + " of them only where seen through " +
-                                                       std::to_string(body.holes.size()) + (body.holes.size() == 1 ? " hole" : " holes") +
-                                                       " of nearly closed parts";
+    const std::string holes = through_holes == 0
+                                  ? std::string()
+                                  : ", " + std::to_string(through_holes) + " of them only where seen through " +
+                                        std::to_string(body.holes.size()) +
+                                        (body.holes.size() == 1 ? " hole" : " holes") + " of nearly closed parts";
     return " (" + std::to_string(two_sided) + " two-sided: open parts, drawn from behind too" + holes +
            "; --open one-sided culls them)";
 }
 
 // Writes `frame` as the options ask (the image, and its PNG beside it with --png), `report` on
 // `out` before the renames (write_files_reporting).
-int write_frame(const Frame& frame, const RenderOptions& options, const std::string& report, std::ostream& out, std::ostream& err) {
+int write_frame(const Frame& frame, const RenderOptions& options, const std::string& report, std::ostream& out,
+                std::ostream& err) {
     const bool png_only = png_output(options);
-    std::vector<OutputFile> files{{options.output, encode_frame(frame, png_only ? ImageFormat::png : ImageFormat::ppm)}};
-    if (options.png_beside && !png_only) files.push_back({png_name_beside(options.output), encode_frame(frame, ImageFormat::png)});
+    std::vector<OutputFile> files{
+        {options.output, encode_frame(frame, png_only ? ImageFormat::png : ImageFormat::ppm)}};
+    if (options.png_beside && !png_only)
+        files.push_back({png_name_beside(options.output), encode_frame(frame, ImageFormat::png)});
     return write_files_reporting(files, report, out, err, "fxr render", "image") ? 0 : 1;
 }
 
@@ -141,7 +151,7 @@ std::string written_names(const RenderOptions& options) {
     return names.size() == 1 ? names[0] : names[0] + " and " + names[1];
 }
 
-} // namespace
+}  // namespace
 
 std::optional<std::string> parse_render_options(std::span<const std::string_view> args, RenderOptions& options) {
     std::vector<Argument> arguments;
@@ -168,16 +178,22 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
             options.frames = *frames;
         } else if (a.is("--band-rows")) {
             const auto rows = parse_count(a.value);
-            if (!rows || *rows < 1 || *rows > kMaxFrameSide) return a.bad_value() + " (1.." + std::to_string(kMaxFrameSide) + ")";
+            if (!rows || *rows < 1 || *rows > kMaxFrameSide)
+                return a.bad_value() + " (1.." + std::to_string(kMaxFrameSide) + ")";
             options.band_rows = *rows;
         } else if (a.is("--pixels")) {
-            if (a.value == "rgb565") options.pixels = PixelFormat::rgb565;
-            else if (a.value == "gray4") options.pixels = PixelFormat::gray4;
-            else if (a.value == "gray4-bayer") options.pixels = PixelFormat::gray4_bayer;
-            else return a.bad_value() + " (rgb565, gray4 or gray4-bayer)";
+            if (a.value == "rgb565")
+                options.pixels = PixelFormat::rgb565;
+            else if (a.value == "gray4")
+                options.pixels = PixelFormat::gray4;
+            else if (a.value == "gray4-bayer")
+                options.pixels = PixelFormat::gray4_bayer;
+            else
+                return a.bad_value() + " (rgb565, gray4 or gray4-bayer)";
         } else if (a.is("--orbit") || a.is("--turn")) {
             const auto degrees = parse_q16(a.value);  // ten turns either way: a symmetric range
-            if (!degrees || *degrees < -3600 * 65536 || *degrees > 3600 * 65536) return a.bad_value() + " (degrees, -3600 to 3600)";
+            if (!degrees || *degrees < -3600 * 65536 || *degrees > 3600 * 65536)
+                return a.bad_value() + " (degrees, -3600 to 3600)";
             (a.is("--orbit") ? options.orbit_deg : options.turn_deg) = Q16{*degrees};
         } else if (a.is("--turntable-turns")) {
             if (a.value != "body" && a.value != "eye") return a.bad_value() + " (body or eye)";
@@ -194,14 +210,17 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
     if (options.turntable > 0 && !output_given) options.output = "fxr.gif";
     const bool gif = image_format(options.output) == ImageFormat::gif;
 #ifndef FXR_HAVE_GIF
-    if (options.turntable > 0) return "--turntable needs giflib, and this fxr was built without it (Debian's libgif-dev)";
+    if (options.turntable > 0)
+        return "--turntable needs giflib, and this fxr was built without it (Debian's libgif-dev)";
 #endif
     if (gif && options.turntable == 0) return "a .gif output is an animation: it needs --turntable N";
     if (!gif && options.turntable > 0) return "--turntable writes an animated GIF: the output must end in .gif";
     if (options.turntable > 0 && options.png_beside) return "--png is for a still image, not --turntable";
     if (options.turntable > 0 && options.scene_stats) return "--stats is for a still image, not --turntable";
-    if (options.turntable > 0 && options.pixels != PixelFormat::rgb565) return "--turntable writes colour frames, not --pixels gray4";
-    if (options.pixels != PixelFormat::rgb565 && options.scene_file) return "--pixels gray4 renders a model, not a --scene";
+    if (options.turntable > 0 && options.pixels != PixelFormat::rgb565)
+        return "--turntable writes colour frames, not --pixels gray4";
+    if (options.pixels != PixelFormat::rgb565 && options.scene_file)
+        return "--pixels gray4 renders a model, not a --scene";
     if (options.pixels != PixelFormat::rgb565 && options.width % 2 != 0) {
         return "--pixels gray4 needs an even width (two pixels a byte)";
     }
@@ -220,7 +239,8 @@ struct BandCopy {
     static Status deliver(void* context, const Rgb565Target& band) {
         auto& self = *static_cast<BandCopy*>(context);
         const std::size_t first = static_cast<std::size_t>(band.band.begin) * static_cast<std::size_t>(band.width);
-        const std::size_t count = static_cast<std::size_t>(band.band.end - band.band.begin) * static_cast<std::size_t>(band.width);
+        const std::size_t count = static_cast<std::size_t>(band.band.end - band.band.begin) *
+                                  static_cast<std::size_t>(band.width);
         std::copy_n(band.pixels.begin(), count, self.frame.begin() + static_cast<std::ptrdiff_t>(first));
         return Status::ok;
     }
@@ -235,7 +255,12 @@ std::optional<std::string> render_in_bands(const LoadedBody& body, const RenderO
     std::vector<ScreenVertex> screen(body.vertex_count());
     std::vector<std::uint16_t> intensities(intensity_entries(body.body(), options.scene));
     std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.body().triangles.size()));
-    Rgb565Target band{band_pixels_storage, band_depth, options.width, options.height, &palette, kEveryRow,
+    Rgb565Target band{band_pixels_storage,
+                      band_depth,
+                      options.width,
+                      options.height,
+                      &palette,
+                      kEveryRow,
                       pack_rgb565(options.background)};
     BandCopy copy{frame.pixels};
     const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces}, band,
@@ -272,7 +297,8 @@ std::optional<std::string> render_gray4(const LoadedBody& body, const RenderOpti
         const std::size_t bytes_per_row = static_cast<std::size_t>(finished.width) / 2;
         const std::size_t rows = static_cast<std::size_t>(finished.band.end - finished.band.begin);
         std::copy_n(finished.bytes.begin(), rows * bytes_per_row,
-                    out.gray4.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(finished.band.begin) * bytes_per_row));
+                    out.gray4.begin() +
+                        static_cast<std::ptrdiff_t>(static_cast<std::size_t>(finished.band.begin) * bytes_per_row));
         return Status::ok;
     };
     for (int k = 0; k < options.frames; ++k) {
@@ -283,7 +309,7 @@ std::optional<std::string> render_gray4(const LoadedBody& body, const RenderOpti
     return std::nullopt;
 }
 
-} // namespace
+}  // namespace
 
 std::optional<std::string> render_frame(const LoadedBody& body, const RenderOptions& options, Frame& frame) {
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
@@ -299,7 +325,8 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
         return std::nullopt;
     }
     std::vector<std::uint16_t> depth(pixels);
-    Rgb565Target target{frame.pixels, depth, options.width, options.height, &palette, kEveryRow, pack_rgb565(options.background)};
+    Rgb565Target target{
+        frame.pixels, depth, options.width, options.height, &palette, kEveryRow, pack_rgb565(options.background)};
     for (int k = 0; k < options.frames; ++k) {
         target.clear();
         if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
@@ -312,7 +339,9 @@ namespace {
 // --turntable's frame k of n: k * 360 / n degrees in Q16.16, rounded (k < n <= 3600, so
 // k * 360 * 2^16 < 2^37).
 #ifdef FXR_HAVE_GIF
-Q16 turntable_degrees(int k, int n) { return Q16{static_cast<std::int32_t>((std::int64_t{k} * 360 * kOneQ16 + n / 2) / n)}; }
+Q16 turntable_degrees(int k, int n) {
+    return Q16{static_cast<std::int32_t>((std::int64_t{k} * 360 * kOneQ16 + n / 2) / n)};
+}
 #endif
 
 // --turntable N: the frames of the turn into one GIF, written whole or not at all: the body turned
@@ -362,8 +391,9 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
         quantised += exact ? 0 : 1;
         const Vec3q16& eye = turned.scene.camera.eye;
         eyes += "frame " + std::to_string(k) + ": " +
-                (options.turntable_turns_eye ? "--eye " + q16_decimal(eye.x) + "," + q16_decimal(eye.y) + "," + q16_decimal(eye.z)
-                                             : "--turn " + q16_decimal(degrees.raw)) +
+                (options.turntable_turns_eye
+                     ? "--eye " + q16_decimal(eye.x) + "," + q16_decimal(eye.y) + "," + q16_decimal(eye.z)
+                     : "--turn " + q16_decimal(degrees.raw)) +
                 (exact ? "\n" : " (reduced to 256 colours)\n");
     }
     if (!work.step(static_cast<std::size_t>(options.turntable))) {
@@ -379,8 +409,8 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
     }
     std::ostringstream report;
     report << "wrote " << options.output << ": " << name << ", " << options.width << "x" << options.height << ", "
-        << options.turntable << " frames of a turn, " << first.triangles << " faces, " << first.drawn
-        << " drawn in the first frame; ";
+           << options.turntable << " frames of a turn, " << first.triangles << " faces, " << first.drawn
+           << " drawn in the first frame; ";
     if (quantised == 0) {
         report << "every frame's colours exact\n";
     } else {
@@ -392,7 +422,7 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
 #endif
 }
 
-} // namespace
+}  // namespace
 
 // ---- scenes of several bodies: fxr render --scene FILE (scene_file.hpp, docs/scenes.md) ----
 
@@ -429,10 +459,13 @@ int run_render_scene(const RenderOptions& options, std::ostream& out, std::ostre
         return 2;
     }
     if (options.turntable > 0) {
-        return run_turntable(options, [&scene](const RenderOptions& turned, Frame& frame) {
-            SceneStats unused{};
-            return render_scene_frame(scene, turned, DrawOrder::nearest_first, false, frame, unused);
-        }, file, out, err);
+        return run_turntable(
+            options,
+            [&scene](const RenderOptions& turned, Frame& frame) {
+                SceneStats unused{};
+                return render_scene_frame(scene, turned, DrawOrder::nearest_first, false, frame, unused);
+            },
+            file, out, err);
     }
     Frame frame;
     SceneStats stats{}, as_given{};
@@ -450,27 +483,27 @@ int run_render_scene(const RenderOptions& options, std::ostream& out, std::ostre
     }
     const RenderStats& f = stats.faces;
     std::ostringstream report;
-    report << "wrote " << written_names(options) << ": " << file << " (" << stats.bodies << " bodies), " << frame.width << "x" << frame.height << ", "
-        << f.triangles + stats.faces_skipped << " faces: " << stats.faces_skipped << " skipped (" << stats.bodies_skipped
-        << " bodies outside the view, " << stats.vertices_skipped << " vertices not projected), " << f.culled
-        << " culled, " << f.rejected << " rejected (guard band), " << f.clipped << " clipped at the near plane, "
-        << f.drawn << " drawn\n";
+    report << "wrote " << written_names(options) << ": " << file << " (" << stats.bodies << " bodies), " << frame.width
+           << "x" << frame.height << ", " << f.triangles + stats.faces_skipped << " faces: " << stats.faces_skipped
+           << " skipped (" << stats.bodies_skipped << " bodies outside the view, " << stats.vertices_skipped
+           << " vertices not projected), " << f.culled << " culled, " << f.rejected << " rejected (guard band), "
+           << f.clipped << " clipped at the near plane, " << f.drawn << " drawn\n";
     if (options.band_rows > 0) {
         report << "bands: " << stats.band_passes << " body-band passes drawn, " << stats.band_passes_skipped
-            << " skipped (their rectangle misses the band): " << stats.band_faces_skipped
-            << " faces not projected and classified again\n";
+               << " skipped (their rectangle misses the band): " << stats.band_faces_skipped
+               << " faces not projected and classified again\n";
     }
     if (options.scene_stats) {
         report << "pixel writes: " << stats.pixels_won << " nearest first, " << stats.pixels_overwritten
-            << " of them overwritten by a later body; " << as_given.pixels_won << " in the file's order, "
-            << as_given.pixels_overwritten << " overwritten: "
-            << static_cast<std::int64_t>(as_given.pixels_won) - static_cast<std::int64_t>(stats.pixels_won)
-            << " writes saved (depth tests: the same)\n";
+               << " of them overwritten by a later body; " << as_given.pixels_won << " in the file's order, "
+               << as_given.pixels_overwritten << " overwritten: "
+               << static_cast<std::int64_t>(as_given.pixels_won) - static_cast<std::int64_t>(stats.pixels_won)
+               << " writes saved (depth tests: the same)\n";
     }
     return write_frame(frame, options, report.str(), out, err);
 }
 
-} // namespace
+}  // namespace
 
 int run_render(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     RenderOptions options;
@@ -498,9 +531,9 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
     print_notes(err, "fxr render", source, body);
     fit_scene_to_body(options, body.body());
     if (options.turntable > 0) {
-        return run_turntable(options, [&body](const RenderOptions& turned, Frame& frame) {
-            return render_frame(body, turned, frame);
-        }, source, out, err);
+        return run_turntable(
+            options, [&body](const RenderOptions& turned, Frame& frame) { return render_frame(body, turned, frame); },
+            source, out, err);
     }
     Frame frame;
     if (const auto problem = render_frame(body, options, frame)) {
@@ -508,10 +541,11 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
         return 1;
     }
     std::ostringstream report;
-    report << "wrote " << written_names(options) << ": " << source << ", " << frame.width << "x" << frame.height << ", " << frame.stats.triangles
-        << " faces" << two_sided_note(body.body()) << ": " << frame.stats.culled << " culled, " << frame.stats.rejected
-        << " rejected (guard band), " << frame.stats.clipped << " clipped at the near plane, " << frame.stats.drawn << " drawn\n";
+    report << "wrote " << written_names(options) << ": " << source << ", " << frame.width << "x" << frame.height << ", "
+           << frame.stats.triangles << " faces" << two_sided_note(body.body()) << ": " << frame.stats.culled
+           << " culled, " << frame.stats.rejected << " rejected (guard band), " << frame.stats.clipped
+           << " clipped at the near plane, " << frame.stats.drawn << " drawn\n";
     return write_frame(frame, options, report.str(), out, err);
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -23,17 +23,16 @@ enum class PixelFormat { rgb565, gray4, gray4_bayer };
 struct RenderOptions : SceneOptions {
     std::string output = "fxr.ppm";
     PixelFormat pixels = PixelFormat::rgb565;  // --pixels
-    Q16 orbit_deg{0};                           // --orbit: the eye turned this much about +y (orbited)
-    Q16 turn_deg{0};                            // --turn: the body turned this much about +y, the lights kept (turned_body)
-    bool png_beside = false;  // also write OUTPUT with .png in place of .ppm
-    int frames = 1;     // render the frame this many times (for profilers); the last one is written
-    int band_rows = 0;  // > 0: strip rendering in bands of this many rows (render_bands)
+    Q16 orbit_deg{0};                          // --orbit: the eye turned this much about +y (orbited)
+    Q16 turn_deg{0};                        // --turn: the body turned this much about +y, the lights kept (turned_body)
+    bool png_beside = false;                // also write OUTPUT with .png in place of .ppm
+    int frames = 1;                         // render the frame this many times (for profilers); the last one is written
+    int band_rows = 0;                      // > 0: strip rendering in bands of this many rows (render_bands)
     std::optional<std::string> scene_file;  // --scene: the bodies a scene file places, instead of a model
     bool scene_stats = false;               // --stats: with --scene, the pixel writes nearest-first saves
-    int turntable = 0;  // > 0: this many frames of a turn about the vertical axis, as an animated GIF
+    int turntable = 0;                 // > 0: this many frames of a turn about the vertical axis, as an animated GIF
     bool turntable_turns_eye = false;  // --turntable-turns eye: the eye goes round (orbited), else the body
 };
-
 
 // Parses the arguments after `render`. Returns an error message, or nothing on success.
 std::optional<std::string> parse_render_options(std::span<const std::string_view> args, RenderOptions& options);
@@ -71,4 +70,4 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
 
 std::string render_usage();
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -22,7 +22,11 @@ std::optional<std::string> parse_settings(std::span<const std::string_view> word
     bool scale = false, at = false, turn = false, color = false;
     for (std::size_t i = 0; i < words.size(); i += 2) {
         const std::string_view key = words[i];
-        bool* const seen = key == "scale" ? &scale : key == "at" ? &at : key == "turn" ? &turn : key == "color" ? &color : nullptr;
+        bool* const seen = key == "scale"   ? &scale
+                           : key == "at"    ? &at
+                           : key == "turn"  ? &turn
+                           : key == "color" ? &color
+                                            : nullptr;
         if (seen == nullptr) return "unknown setting '" + std::string(key) + "' (a line is: " + kLineForm + ")";
         if (*seen) return std::string(key) + " given twice";
         *seen = true;
@@ -35,7 +39,8 @@ std::optional<std::string> parse_settings(std::span<const std::string_view> word
             body.placement.scale = Q16{*s};
         } else if (key == "turn") {
             const auto degrees = parse_q16(value);
-            if (!degrees || *degrees < -3600 * kOneQ16 || *degrees > 3600 * kOneQ16) return bad() + " (degrees, -3600 to 3600)";
+            if (!degrees || *degrees < -3600 * kOneQ16 || *degrees > 3600 * kOneQ16)
+                return bad() + " (degrees, -3600 to 3600)";
             body.placement.turn = Q16{*degrees};
         } else if (key == "at") {
             const auto t = parse_vec3(value);
@@ -54,9 +59,10 @@ std::string located(const std::string& file, int line, const std::string& messag
     return file + ":" + std::to_string(line) + ": " + message;
 }
 
-} // namespace
+}  // namespace
 
-bool parse_scene(std::string_view text, const std::string& file, std::vector<SceneFileBody>& bodies, std::string& error) {
+bool parse_scene(std::string_view text, const std::string& file, std::vector<SceneFileBody>& bodies,
+                 std::string& error) {
     bodies.clear();
     const std::filesystem::path directory = std::filesystem::path(file).parent_path();
     for (const TextLine& line : text_lines(text)) {
@@ -64,7 +70,8 @@ bool parse_scene(std::string_view text, const std::string& file, std::vector<Sce
         const std::vector<std::string_view> words = words_of(line.text);
         if (words.empty()) continue;
         if (words[0] != "body") {
-            error = located(file, line_number, "unknown statement '" + std::string(words[0]) + "' (a line is: " + kLineForm + ")");
+            error = located(file, line_number,
+                            "unknown statement '" + std::string(words[0]) + "' (a line is: " + kLineForm + ")");
             return false;
         }
         if (words.size() < 2) {
@@ -104,15 +111,16 @@ Material colour_material(Rgb888 c) {
 }
 
 // Reads and prepares one model; its text is freed on return.
-bool load_file(const std::string& path, const BodyOptions& options, const TextureOptions& textures, LoadedBody& body, std::string& error) {
+bool load_file(const std::string& path, const BodyOptions& options, const TextureOptions& textures, LoadedBody& body,
+               std::string& error) {
     std::string text;
     return read_file(path, text, error) && body.load(text, path, error, options, textures);
 }
 
-} // namespace
+}  // namespace
 
-bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions& options, const TextureOptions& textures,
-                       bool rgb, std::string& error) {
+bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions& options,
+                       const TextureOptions& textures, bool rgb, std::string& error) {
     std::string text;
     if (!read_file(file, text, error)) return false;
     if (!parse_scene(text, file, lines_, error)) return false;
@@ -132,7 +140,8 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
             auto loaded = std::make_shared<LoadedBody>();
             if (!load_file(line.model, options, textures, *loaded, error)) {
                 if (error.find(": out of memory") != std::string::npos && !prepared_.empty()) {
-                    error += "; the scene's " + std::to_string(prepared_.size()) + " bodies before it hold " + megabytes(held_bytes());
+                    error += "; the scene's " + std::to_string(prepared_.size()) + " bodies before it hold " +
+                             megabytes(held_bytes());
                 }
                 error = located(file, line.line, error);
                 return false;
@@ -148,7 +157,8 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
             entry->vertex_normals.resize(placed.vertex_normals.size());
         }
         Body arranged{};
-        if (arrange_body(placed, line.placement, {entry->positions, entry->face_normals, entry->vertex_normals}, arranged) != Status::ok) {
+        if (arrange_body(placed, line.placement, {entry->positions, entry->face_normals, entry->vertex_normals},
+                         arranged) != Status::ok) {
             error = located(file, line.line, "the body reaches beyond +-1024 units");
             return false;
         }
@@ -167,7 +177,9 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
         const std::int64_t tenths = (radius_q16 * 10 + 65535) / 65536;
         const std::string radius = std::to_string(tenths / 10) + "." + std::to_string(tenths % 10);
         const bool one = bodies_.size() == 1;
-        error = file + (one ? ": the body is too large: the sphere about it" : ": the bodies lie too far apart or are too large: the sphere about them") +
+        error = file +
+                (one ? ": the body is too large: the sphere about it"
+                     : ": the bodies lie too far apart or are too large: the sphere about them") +
                 " (which sets the depth range) has a radius of " + radius + " units, at most 1024 (" +
                 (one ? "a smaller scale)" : "smaller scales, or the bodies nearer each other)");
         return false;
@@ -179,7 +191,8 @@ std::size_t LoadedScene::held_bytes() const {
     std::size_t bytes = 0;
     for (const Prepared& p : prepared_) bytes += p.body->arena_bytes();
     for (const auto& entry : entries_) {
-        bytes += entry->positions.size() * sizeof(Vec3q16) + (entry->face_normals.size() + entry->vertex_normals.size()) * sizeof(Vec3q14);
+        bytes += entry->positions.size() * sizeof(Vec3q16) +
+                 (entry->face_normals.size() + entry->vertex_normals.size()) * sizeof(Vec3q14);
     }
     return bytes;
 }
@@ -227,7 +240,7 @@ struct BandRows {
     }
 };
 
-} // namespace
+}  // namespace
 
 std::optional<std::string> render_scene_frame(const LoadedScene& scene, const RenderOptions& options, DrawOrder order,
                                               bool count_writes, Frame& frame, SceneStats& stats) {
@@ -257,13 +270,23 @@ std::optional<std::string> render_scene_frame(const LoadedScene& scene, const Re
         Status status;
         if (options.band_rows > 0) {
             std::vector<std::uint16_t> band_pixels(target_pixels);
-            Rgb565Target band{band_pixels, depth, options.width, options.height, &palette, kEveryRow,
+            Rgb565Target band{band_pixels,
+                              depth,
+                              options.width,
+                              options.height,
+                              &palette,
+                              kEveryRow,
                               pack_rgb565(options.background)};
             BandRows copy{frame.pixels};
             status = render_scene_bands(scene.bodies(), lit, order, scratch, band, band_rows,
                                         {&copy, &BandRows::deliver}, stats);
         } else {
-            Rgb565Target target{frame.pixels, depth, options.width, options.height, &palette, kEveryRow,
+            Rgb565Target target{frame.pixels,
+                                depth,
+                                options.width,
+                                options.height,
+                                &palette,
+                                kEveryRow,
                                 pack_rgb565(options.background)};
             target.clear();
             status = render_scene(scene.bodies(), lit, order, scratch, target, stats);
@@ -274,4 +297,4 @@ std::optional<std::string> render_scene_frame(const LoadedScene& scene, const Re
     return std::nullopt;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -30,9 +30,9 @@ inline constexpr std::size_t kMaxSceneBodies = 256;
 
 // One `body` line.
 struct SceneFileBody {
-    std::string path;    // as the line gives it
-    std::string model;   // the file to read: relative paths from the scene file's directory
-    int line = 0;        // 1-based, in the scene file
+    std::string path;   // as the line gives it
+    std::string model;  // the file to read: relative paths from the scene file's directory
+    int line = 0;       // 1-based, in the scene file
     Placement placement{};
     std::optional<Rgb888> color;
 };
@@ -40,7 +40,8 @@ struct SceneFileBody {
 // Parses the text of a scene file; `file` names it in messages and gives the directory of relative
 // model paths. On failure returns false and sets `error` to "FILE:LINE: message" ("FILE: message"
 // for a scene without bodies).
-bool parse_scene(std::string_view text, const std::string& file, std::vector<SceneFileBody>& bodies, std::string& error);
+bool parse_scene(std::string_view text, const std::string& file, std::vector<SceneFileBody>& bodies,
+                 std::string& error);
 
 // The bodies of a scene file, loaded and arranged, owning the storage the core's spans point into.
 class LoadedScene {
@@ -51,8 +52,8 @@ public:
     // tints its coefficients and no other body's; one-channel lighting colours it by its palette.
     // On failure returns false and sets `error` ("FILE:LINE: message", a model's own error after
     // the line).
-    bool load(const std::string& file, Rgb888 color, const BodyOptions& options, const TextureOptions& textures, bool rgb,
-              std::string& error);
+    bool load(const std::string& file, Rgb888 color, const BodyOptions& options, const TextureOptions& textures,
+              bool rgb, std::string& error);
 
     std::span<const SceneBody> bodies() const { return bodies_; }
     const std::vector<SceneFileBody>& lines() const { return lines_; }
@@ -75,11 +76,11 @@ private:
         std::shared_ptr<const LoadedBody> body;
     };
     struct Entry {
-        std::shared_ptr<const LoadedBody> placed;  // shared between the lines naming one file
-        std::vector<Vec3q16> positions;            // arranged: 12 bytes a vertex, per line
+        std::shared_ptr<const LoadedBody> placed;           // shared between the lines naming one file
+        std::vector<Vec3q16> positions;                     // arranged: 12 bytes a vertex, per line
         std::vector<Vec3q14> face_normals, vertex_normals;  // a turned line's: 6 bytes a face and a vertex
         Palette palette;
-        Material colour;                           // RGB lighting: the body's colour, where it has no materials
+        Material colour;  // RGB lighting: the body's colour, where it has no materials
     };
     std::vector<Prepared> prepared_;
     std::vector<std::unique_ptr<Entry>> entries_;  // stable addresses: bodies_ points into them
@@ -94,4 +95,4 @@ private:
 std::optional<std::string> render_scene_frame(const LoadedScene& scene, const RenderOptions& options, DrawOrder order,
                                               bool count_writes, Frame& frame, SceneStats& stats);
 
-} // namespace fxr::host
+}  // namespace fxr::host

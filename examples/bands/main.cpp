@@ -30,8 +30,8 @@ int main() {
     fxr::Rgb565Target band{.pixels = band_pixels, .depth = band_depth, .width = kWidth, .height = kHeight};
     std::printf("P6\n%d %d\n255\n", kWidth, kHeight);
     fxr::RenderStats stats;
-    const fxr::Status status = fxr::render_bands(teapot::body, fxr::Scene{}, scratch, band, {kBandRows, bins},
-                                                 {nullptr, send_band}, stats);
+    const fxr::Status status =
+        fxr::render_bands(teapot::body, fxr::Scene{}, scratch, band, {kBandRows, bins}, {nullptr, send_band}, stats);
     std::fprintf(stderr, "%u of %u faces drawn in %d-row bands: %zu bytes of band buffers, %zu of bins\n", stats.drawn,
                  stats.triangles, kBandRows, sizeof band_pixels + sizeof band_depth, sizeof bins);
     return status == fxr::Status::ok ? 0 : 1;

@@ -32,7 +32,8 @@ fxr::FrameScratchArrays<teapot::vertex_count, teapot::triangle_count> scratch;
 volatile std::uint16_t display_data;
 
 fxr::Status send_band(void*, const fxr::Rgb565Target& band) {
-    const std::size_t pixels = static_cast<std::size_t>(band.band.end - band.band.begin) * static_cast<std::size_t>(band.width);
+    const std::size_t pixels = static_cast<std::size_t>(band.band.end - band.band.begin) *
+                               static_cast<std::size_t>(band.width);
     for (std::size_t i = 0; i < pixels; ++i) display_data = band.pixels[i];
     return fxr::Status::ok;
 }
@@ -44,7 +45,8 @@ fxr::Status send_band(void* context, const fxr::Rgb565Target& band) {
     std::uint8_t row[kWidth * 3];
     for (int y = band.band.begin; y < band.band.end; ++y) {
         for (int x = 0; x < kWidth; ++x) {
-            const fxr::Rgb888 c = fxr::expand_rgb565(band.pixels[static_cast<std::size_t>((y - band.band.begin) * kWidth + x)]);
+            const fxr::Rgb888 c =
+                fxr::expand_rgb565(band.pixels[static_cast<std::size_t>((y - band.band.begin) * kWidth + x)]);
             row[3 * x] = c.r, row[3 * x + 1] = c.g, row[3 * x + 2] = c.b;
         }
         if (!semihosting::write(file, row, sizeof row)) return fxr::Status::storage_too_small;
@@ -53,7 +55,7 @@ fxr::Status send_band(void* context, const fxr::Rgb565Target& band) {
 }
 #endif
 
-} // namespace
+}  // namespace
 
 int main() {
     using namespace fxr::literals;
@@ -65,8 +67,8 @@ int main() {
     std::int32_t file = semihosting::open_for_writing(kName, sizeof kName - 1);
     fxr::RenderStats stats;
     const bool written = file >= 0 && semihosting::write(file, kHeader, sizeof kHeader - 1) &&
-                         fxr::render_bands(teapot::body, start, scratch, band, {kBandRows, bins}, {&file, send_band}, stats) ==
-                             fxr::Status::ok;
+                         fxr::render_bands(teapot::body, start, scratch, band, {kBandRows, bins}, {&file, send_band},
+                                           stats) == fxr::Status::ok;
     semihosting::exit(file >= 0 && semihosting::close(file) && written);
 #else
     for (std::int32_t frame = 0;; ++frame) {

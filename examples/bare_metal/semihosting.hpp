@@ -39,8 +39,7 @@ inline bool close(std::int32_t handle) {
 // (ADP_Stopped_RunTimeErrorUnknown, 0x20023) with status 1.
 [[noreturn]] inline void exit(bool success) {
     call(0x18, reinterpret_cast<const void*>(static_cast<std::uintptr_t>(success ? 0x20026 : 0x20023)));
-    for (;;) {
-    }
+    for (;;) {}
 }
 
-} // namespace semihosting
+}  // namespace semihosting

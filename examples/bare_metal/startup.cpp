@@ -17,8 +17,7 @@ void reset_handler() {
     for (std::uint32_t* word = __bss_start; word < __bss_end;) *word++ = 0;
     for (void (**constructor)() = __init_array_start; constructor < __init_array_end; ++constructor) (*constructor)();
     main();
-    for (;;) {
-    }
+    for (;;) {}
 }
 
 // The initial stack pointer and the reset vector; the other exceptions are not enabled.

@@ -47,15 +47,15 @@ fxr::FrameScratchArrays<teapot::vertex_count, teapot::triangle_count> scratch;
 std::uint8_t bus_buffer[64];
 BoardTransport board;
 
-} // namespace
+}  // namespace
 
 int main() {
     fxr::panel::PanelDriver panel(board, fxr::panel::default_spec(fxr::panel::Controller::st7789), bus_buffer);
     // No copy of the shown frame (it would take 113 KB): every frame goes whole.
     fxr::panel::FrameSender sender(panel, 0);
     if (panel.start() != PanelStatus::ok) return 1;
-    fxr::Rgb565Target band{.pixels = band_pixels, .depth = band_depth, .width = panel.geometry().width,
-                           .height = panel.geometry().height};
+    fxr::Rgb565Target band{
+        .pixels = band_pixels, .depth = band_depth, .width = panel.geometry().width, .height = panel.geometry().height};
     const fxr::Scene start;
     fxr::Scene scene = start;
     for (std::int32_t frame = 0;; ++frame) {
@@ -64,7 +64,8 @@ int main() {
         fxr::panel::SendStats sent;
         fxr::RenderStats stats;
         if (sender.begin_frame() != PanelStatus::ok ||
-            fxr::render_bands(teapot::body, scene, scratch, band, {kBandRows, bins}, to_panel.sink(), stats) != fxr::Status::ok ||
+            fxr::render_bands(teapot::body, scene, scratch, band, {kBandRows, bins}, to_panel.sink(), stats) !=
+                fxr::Status::ok ||
             sender.end_frame(sent) != PanelStatus::ok) {
             panel.force_off();
             return 1;

@@ -18,10 +18,14 @@ struct Gray4Target {
     fxr::RowRange band = fxr::kEveryRow;
 
     // Level 0-255 to the nearest of 16: (15 level + 127) / 255 (no level lies half-way).
-    static constexpr std::uint8_t grey4(std::uint8_t level) { return static_cast<std::uint8_t>((15u * level + 127u) / 255u); }
+    static constexpr std::uint8_t grey4(std::uint8_t level) {
+        return static_cast<std::uint8_t>((15u * level + 127u) / 255u);
+    }
 
     std::size_t pixels_held() const { return 2 * bytes.size() < depth.size() ? 2 * bytes.size() : depth.size(); }
-    bool depth_closer(std::size_t i, std::uint16_t depth16) { return fxr::depth_test_and_write(depth.data(), i, depth16); }
+    bool depth_closer(std::size_t i, std::uint16_t depth16) {
+        return fxr::depth_test_and_write(depth.data(), i, depth16);
+    }
     void begin_face(std::uint32_t) {}
     void put(std::size_t i, std::uint8_t level) {
         std::uint8_t& pair = bytes[i / 2];

@@ -32,11 +32,14 @@ int main(int argc, char** argv) {
     fxr::Body body;
     const fxr::BodyReport report = fxr::prepare_body(text, arena, body);
     if (report.status != fxr::Status::ok) {  // a malformed file: where, and what
-        return std::fprintf(stderr, "%s:%u: %s\n", argv[1], static_cast<unsigned>(report.line), fxr::status_text(report.status)), 1;
+        return std::fprintf(stderr, "%s:%u: %s\n", argv[1], static_cast<unsigned>(report.line),
+                            fxr::status_text(report.status)),
+               1;
     }
 
     fxr::Scene scene;
-    scene.camera = fxr::look_at({0.9_q16, 1.2_q16, 2.6_q16}, {}, {0_q16, 1_q16, 0_q16}, fxr::Projection::field_of_view(40_q16));
+    scene.camera =
+        fxr::look_at({0.9_q16, 1.2_q16, 2.6_q16}, {}, {0_q16, 1_q16, 0_q16}, fxr::Projection::field_of_view(40_q16));
     scene.mode = fxr::ShadeMode::phong;
     fxr::Lighting& light = scene.lighting;
     light.rgb = true;
@@ -56,7 +59,9 @@ int main(int argc, char** argv) {
     const fxr::Status status = fxr::render(body, scene, scratch, frame);
     if (status == fxr::Status::storage_too_small) {  // which buffer, and how many entries it needs
         const fxr::StorageShortfall s = fxr::storage_shortfall(body, scene, scratch, frame);
-        return std::fprintf(stderr, "cannot render: %s holds %zu entries, needs %zu\n", fxr::storage_name(s.buffer), s.given, s.needed), 1;
+        return std::fprintf(stderr, "cannot render: %s holds %zu entries, needs %zu\n", fxr::storage_name(s.buffer),
+                            s.given, s.needed),
+               1;
     }
     if (status != fxr::Status::ok) return std::fprintf(stderr, "cannot render: %s\n", fxr::status_text(status)), 1;
 

@@ -87,4 +87,4 @@ void write_hash_and_drawn(const std::uint16_t* pixels, std::size_t count, std::u
     write0(drawn_text);
 }
 
-} // namespace fxr::baremetal
+}  // namespace fxr::baremetal

@@ -84,4 +84,4 @@ void write_frame_name(const char* body, const FrameMode& mode, const char* failu
 // Prints " fnv1a64 HASH drawn N" of the RGB565 frame (tests/integration/frame_hash.hpp's hash).
 void write_hash_and_drawn(const std::uint16_t* pixels, std::size_t count, std::uint32_t drawn);
 
-} // namespace fxr::baremetal
+}  // namespace fxr::baremetal

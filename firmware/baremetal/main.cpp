@@ -60,7 +60,7 @@ bool render_and_report(const baremetal::BakedBody& baked, const baremetal::Frame
     return true;
 }
 
-} // namespace
+}  // namespace
 
 int main() {
     const char* names[std::size(baremetal::kBakedBodies)];

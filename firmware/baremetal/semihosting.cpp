@@ -21,7 +21,7 @@ std::uint32_t call(std::uint32_t operation, std::uintptr_t argument) {
     return result;
 }
 
-} // namespace
+}  // namespace
 
 void write0(const char* text) { call(kSysWrite0, reinterpret_cast<std::uintptr_t>(text)); }
 
@@ -49,8 +49,7 @@ void decimal(std::uint32_t value, char* text) {
 
 void exit(bool success) {
     call(kSysExit, success ? kApplicationExit : kRunTimeErrorUnknown);
-    for (;;) {
-    }
+    for (;;) {}
 }
 
-} // namespace fxr::baremetal
+}  // namespace fxr::baremetal

@@ -24,4 +24,4 @@ void decimal(std::uint32_t value, char* text);
 // ADP_Stopped_RunTimeErrorUnknown (0x20023): qemu then exits with status 0 or 1.
 [[noreturn]] void exit(bool success);
 
-} // namespace fxr::baremetal
+}  // namespace fxr::baremetal

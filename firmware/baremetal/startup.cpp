@@ -26,7 +26,7 @@ struct VectorTable {
     Handler exceptions[15];
 };
 
-} // namespace
+}  // namespace
 
 extern "C" [[gnu::section(".vectors"), gnu::used]] constinit const VectorTable vector_table = {
     __stack_top,

@@ -53,7 +53,9 @@ bool compare_with_core(const Body& baked, const baremetal::FrameMode& mode) {
     const std::size_t vertices = body.positions.size();
     RenderStats stats{};
     if (render(body, baremetal::bench_scene_of(mode),
-               {{core_screen, vertices}, {core_intensity_q8, vertices}, {core_drawn_faces, drawn_face_words(body.triangles.size())}},
+               {{core_screen, vertices},
+                {core_intensity_q8, vertices},
+                {core_drawn_faces, drawn_face_words(body.triangles.size())}},
                target, stats) != Status::ok) {
         baremetal::write0(": the core cannot render it\n");
         return false;
@@ -86,8 +88,8 @@ bool render_and_report(const baremetal::BakedTwinBody& baked, const baremetal::F
     const std::size_t vertices = body.positions.size();
     RenderStats stats{};
     fxr_frame_begin();
-    const Status status = bench::render_float(body, baremetal::bench_scene_of(mode), {{twin_screen, vertices}, {twin_intensity, vertices}},
-                                              target, stats);
+    const Status status = bench::render_float(body, baremetal::bench_scene_of(mode),
+                                              {{twin_screen, vertices}, {twin_intensity, vertices}}, target, stats);
     fxr_frame_end();
 
     if (status != Status::ok) {
@@ -101,7 +103,7 @@ bool render_and_report(const baremetal::BakedTwinBody& baked, const baremetal::F
     return true;
 }
 
-} // namespace
+}  // namespace
 
 int main() {
     const char* names[std::size(baremetal::kBakedTwinBodies)];
@@ -112,7 +114,8 @@ int main() {
     for (const baremetal::BakedTwinBody& baked : baremetal::kBakedTwinBodies) {
         for (const baremetal::FrameMode& mode : baremetal::kModes) {
             if (mode.shade == ShadeMode::phong) continue;  // the twin has no Phong
-            if (selection.wants(baked.name, mode, !baked.twin->uvs.empty())) ok = render_and_report(baked, mode, selection.compare()) && ok;
+            if (selection.wants(baked.name, mode, !baked.twin->uvs.empty()))
+                ok = render_and_report(baked, mode, selection.compare()) && ok;
         }
     }
     return ok ? 0 : 1;

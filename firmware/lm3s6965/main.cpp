@@ -63,7 +63,8 @@ struct BodyView {
     Q16 window_half;
     const char* half;
 };
-constexpr BodyView kView[] = {{"teddy", 1.1_q16, "1.1"}, {"kocka", 1.8_q16, "1.8"}, {"dice", 1.8_q16, "1.8"}, {nullptr, 1.5_q16, "1.5"}};
+constexpr BodyView kView[] = {
+    {"teddy", 1.1_q16, "1.1"}, {"kocka", 1.8_q16, "1.8"}, {"dice", 1.8_q16, "1.8"}, {nullptr, 1.5_q16, "1.5"}};
 constexpr Vec3q16 kEye{0_q16, 0.6_q16, 3_q16};
 constexpr const char* kEyeOption = "--eye 0,0.6,3";
 
@@ -89,12 +90,14 @@ constexpr std::uint32_t kStackMark = 0x5AC4DA7Au;
 [[gnu::noinline]] void mark_stack() {
     std::uint32_t here;
     asm volatile("mov %0, sp" : "=r"(here));
-    for (std::uint32_t* word = __stack_bottom; reinterpret_cast<std::uintptr_t>(word) < here - 64; ++word) *word = kStackMark;
+    for (std::uint32_t* word = __stack_bottom; reinterpret_cast<std::uintptr_t>(word) < here - 64; ++word)
+        *word = kStackMark;
 }
 std::uint32_t stack_used() {
     const std::uint32_t* word = __stack_bottom;
     while (*word == kStackMark) ++word;
-    return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(__stack_top) - reinterpret_cast<std::uintptr_t>(word));
+    return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(__stack_top) -
+                                      reinterpret_cast<std::uintptr_t>(word));
 }
 
 void say(const char* a, const char* b = "", const char* c = "") {
@@ -123,9 +126,12 @@ bool parse_request(char* line, Request& request) {
     }
     if (count < 3) return false;
     for (int w = 3; w < count; ++w) {
-        if (std::strcmp(words[w], "whole") == 0) request.whole = true;
-        else if (std::strcmp(words[w], "exit") == 0) request.exit = true;
-        else return false;
+        if (std::strcmp(words[w], "whole") == 0)
+            request.whole = true;
+        else if (std::strcmp(words[w], "exit") == 0)
+            request.exit = true;
+        else
+            return false;
     }
     request.body = words[1];
     std::uint32_t frames = 0;
@@ -140,7 +146,8 @@ bool parse_request(char* line, Request& request) {
 // One frame, band by band: each rendered, then its rows sent while the next waits. Not inlined:
 // count_oled.sh counts what runs between the markers outside main.
 [[gnu::noinline]] bool render_and_send(const Body& body, const Scene& scene, Display& display, oled::InkRows* ink) {
-    const FrameScratch scratch{{screen_vertices, body.positions.size()}, {vertex_intensities_q8, body.positions.size()}};
+    const FrameScratch scratch{{screen_vertices, body.positions.size()},
+                               {vertex_intensities_q8, body.positions.size()}};
     for (int first = 0; first < kHeight; first += kBandRows) {
         Gray4Target band{band_bytes, band_depth_q16, kWidth, kHeight, {first, first + kBandRows}, 0};
         band.clear();
@@ -152,7 +159,7 @@ bool parse_request(char* line, Request& request) {
     return true;
 }
 
-} // namespace
+}  // namespace
 
 int main() {
     char line[128];

@@ -4,7 +4,9 @@ namespace fxr::lm3s6965 {
 namespace {
 
 // A memory-mapped register.
-inline volatile std::uint32_t& reg(std::uint32_t address) { return *reinterpret_cast<volatile std::uint32_t*>(address); }
+inline volatile std::uint32_t& reg(std::uint32_t address) {
+    return *reinterpret_cast<volatile std::uint32_t*>(address);
+}
 
 // System control: run-mode clock gating (LM3S6965 data sheet, "System Control").
 constexpr std::uint32_t kRcgc1 = 0x400FE104;  // bit 4: SSI0
@@ -22,11 +24,11 @@ constexpr std::uint32_t kSsi0 = 0x40008000;
 constexpr std::uint32_t kCr0 = kSsi0 + 0x00, kCr1 = kSsi0 + 0x04, kDr = kSsi0 + 0x08, kSr = kSsi0 + 0x0C,
                         kCpsr = kSsi0 + 0x10;
 constexpr std::uint32_t kSrTransmitNotFull = 1u << 1, kSrReceiveNotEmpty = 1u << 2;
-constexpr std::uint32_t kCr0Format = 0x07;     // 8-bit frames, Motorola SPI, SPO = SPH = 0
-constexpr std::uint32_t kCr0Scr = 6u << 8;     // serial clock rate: divide by 1 + 6
-constexpr std::uint32_t kCr1Enable = 0x02;     // SSE, master
+constexpr std::uint32_t kCr0Format = 0x07;  // 8-bit frames, Motorola SPI, SPO = SPH = 0
+constexpr std::uint32_t kCr0Scr = 6u << 8;  // serial clock rate: divide by 1 + 6
+constexpr std::uint32_t kCr1Enable = 0x02;  // SSE, master
 
-} // namespace
+}  // namespace
 
 void Ssi0Transport::begin() {
     reg(kRcgc1) = reg(kRcgc1) | (1u << 4);
@@ -43,11 +45,9 @@ void Ssi0Transport::begin() {
 
 bool Ssi0Transport::write(std::span<const std::uint8_t> bytes) {
     for (const std::uint8_t byte : bytes) {
-        while ((reg(kSr) & kSrTransmitNotFull) == 0) {
-        }
+        while ((reg(kSr) & kSrTransmitNotFull) == 0) {}
         reg(kDr) = byte;
-        while ((reg(kSr) & kSrReceiveNotEmpty) == 0) {
-        }
+        while ((reg(kSr) & kSrReceiveNotEmpty) == 0) {}
         const std::uint32_t answer = reg(kDr);  // read to empty the FIFO
         (void)answer;
     }
@@ -60,4 +60,4 @@ void Ssi0Transport::delay_us(std::uint32_t microseconds) {
     for (std::uint32_t i = 0; i < microseconds * 17; ++i) asm volatile("");
 }
 
-} // namespace fxr::lm3s6965
+}  // namespace fxr::lm3s6965

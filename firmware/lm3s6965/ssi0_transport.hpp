@@ -29,4 +29,4 @@ public:
     void delay_us(std::uint32_t microseconds);
 };
 
-} // namespace fxr::lm3s6965
+}  // namespace fxr::lm3s6965

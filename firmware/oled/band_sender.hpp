@@ -19,11 +19,14 @@ template <Ssd0323Transport Transport>
 Ssd0323Status send_band(Ssd0323<Transport>& display, InkRows* ink, const Gray4Target& band) {
     const std::size_t row_bytes = static_cast<std::size_t>(band.width) / 2;
     const int first = band.band.begin, end = band.band.end < band.height ? band.band.end : band.height;
-    if (band.width % 2 != 0 || row_bytes > static_cast<std::size_t>(kSsd0323RowBytes) || first < 0 || end > kSsd0323Height) {
+    if (band.width % 2 != 0 || row_bytes > static_cast<std::size_t>(kSsd0323RowBytes) || first < 0 ||
+        end > kSsd0323Height) {
         return Ssd0323Status::bad_window;
     }
     const std::uint8_t background_pair = static_cast<std::uint8_t>((band.background & 0x0Fu) * 0x11u);
-    const auto row_of = [&](int y) { return band.bytes.subspan(static_cast<std::size_t>(y - first) * row_bytes, row_bytes); };
+    const auto row_of = [&](int y) {
+        return band.bytes.subspan(static_cast<std::size_t>(y - first) * row_bytes, row_bytes);
+    };
     const auto span_of = [&](int y) {
         return ink != nullptr ? ink->update(static_cast<std::size_t>(y), row_of(y), background_pair)
                               : ByteSpan{0, static_cast<std::uint16_t>(row_bytes)};
@@ -38,7 +41,8 @@ Ssd0323Status send_band(Ssd0323<Transport>& display, InkRows* ink, const Gray4Ta
         if (!span.empty()) {
             Ssd0323Status status = display.set_window({2 * span.begin, 2 * span.end, y, run_end});
             for (int r = y; r < run_end && status == Ssd0323Status::ok; ++r) {
-                status = display.write_pixels(row_of(r).subspan(span.begin, static_cast<std::size_t>(span.end - span.begin)));
+                status = display.write_pixels(
+                    row_of(r).subspan(span.begin, static_cast<std::size_t>(span.end - span.begin)));
             }
             if (status != Ssd0323Status::ok) {
                 if (ink != nullptr) ink->forget();
@@ -51,4 +55,4 @@ Ssd0323Status send_band(Ssd0323<Transport>& display, InkRows* ink, const Gray4Ta
     return Ssd0323Status::ok;
 }
 
-} // namespace fxr::oled
+}  // namespace fxr::oled

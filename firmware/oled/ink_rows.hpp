@@ -37,7 +37,9 @@ class InkRows {
 public:
     // `shown` holds one span per display row (the caller's storage), rows of `row_bytes` bytes
     // (at most 65535). Until the first frame, the display's content is unknown: every row whole.
-    constexpr InkRows(std::span<ByteSpan> shown, std::uint16_t row_bytes) : shown_(shown), row_bytes_(row_bytes) { forget(); }
+    constexpr InkRows(std::span<ByteSpan> shown, std::uint16_t row_bytes) : shown_(shown), row_bytes_(row_bytes) {
+        forget();
+    }
 
     // The display no longer holds the frame before (cleared by someone else, reset, a failed
     // write): the next frame sends every row whole.
@@ -59,4 +61,4 @@ private:
     std::uint16_t row_bytes_;
 };
 
-} // namespace fxr::oled
+}  // namespace fxr::oled

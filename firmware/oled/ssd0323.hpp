@@ -58,18 +58,18 @@ inline constexpr int kSsd0323RowBytes = kSsd0323Width / 2;
 // display; multiplex 64 rows; contrast 0x33; full current; row period 0x23; clock 0xF1; DC-DC
 // on; display on; the window the whole panel.
 inline constexpr std::uint8_t kSsd0323Start[] = {
-    0xAE,        // display off
-    0xA0, 0x52,  // remap
-    0xA1, 0x00,  // display start line
-    0xA2, 0x00,  // display offset
-    0xA4,        // normal display
-    0xA8, 0x3F,  // multiplex ratio: 64 rows
-    0x81, 0x33,  // contrast
-    0x86,        // full current range
-    0xB2, 0x23,  // row period
-    0xB3, 0xF1,  // display clock
-    0xAD, 0x02,  // DC-DC converter on
-    0xAF,        // display on
+    0xAE,              // display off
+    0xA0, 0x52,        // remap
+    0xA1, 0x00,        // display start line
+    0xA2, 0x00,        // display offset
+    0xA4,              // normal display
+    0xA8, 0x3F,        // multiplex ratio: 64 rows
+    0x81, 0x33,        // contrast
+    0x86,              // full current range
+    0xB2, 0x23,        // row period
+    0xB3, 0xF1,        // display clock
+    0xAD, 0x02,        // DC-DC converter on
+    0xAF,              // display on
     0x15, 0x00, 0x3F,  // columns: bytes 0-63
     0x75, 0x00, 0x3F,  // rows 0-63
 };
@@ -86,8 +86,9 @@ constexpr bool encode_window(const Ssd0323Window& w, std::uint8_t (&out)[6]) {
         w.y_begin < 0 || w.y_end > kSsd0323Height || w.y_begin >= w.y_end) {
         return false;
     }
-    const std::uint8_t bytes[6] = {0x15, static_cast<std::uint8_t>(w.x_begin / 2), static_cast<std::uint8_t>(w.x_end / 2 - 1),
-                                   0x75, static_cast<std::uint8_t>(w.y_begin), static_cast<std::uint8_t>(w.y_end - 1)};
+    const std::uint8_t bytes[6] = {
+        0x15, static_cast<std::uint8_t>(w.x_begin / 2), static_cast<std::uint8_t>(w.x_end / 2 - 1),
+        0x75, static_cast<std::uint8_t>(w.y_begin),     static_cast<std::uint8_t>(w.y_end - 1)};
     for (int i = 0; i < 6; ++i) out[i] = bytes[i];
     return true;
 }
@@ -159,4 +160,4 @@ private:
     bool dc_known_ = false;
 };
 
-} // namespace fxr::oled
+}  // namespace fxr::oled

@@ -54,10 +54,11 @@ std::string_view without_dashes(std::string_view name) {
     return name.substr(std::min(name.find_first_not_of('-'), name.size()));
 }
 
-} // namespace
+}  // namespace
 
-std::optional<std::string> read_arguments(std::span<const std::string_view> args, std::initializer_list<OptionTable> tables,
-                                          std::vector<Argument>& arguments, std::span<const RefusedOption> refused) {
+std::optional<std::string> read_arguments(std::span<const std::string_view> args,
+                                          std::initializer_list<OptionTable> tables, std::vector<Argument>& arguments,
+                                          std::span<const RefusedOption> refused) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string_view arg = args[i];
         if (arg.empty() || arg[0] != '-' || arg == "-") {  // "-": standard input, a file name
@@ -72,7 +73,8 @@ std::optional<std::string> read_arguments(std::span<const std::string_view> args
             return "option " + std::string(name) + " takes no value";  // the program reads them before any table
         }
         if (spec == nullptr) {
-            const auto no = std::find_if(refused.begin(), refused.end(), [&](const RefusedOption& r) { return r.name == name; });
+            const auto no =
+                std::find_if(refused.begin(), refused.end(), [&](const RefusedOption& r) { return r.name == name; });
             if (no != refused.end()) return "option " + std::string(name) + " " + std::string(no->reason);
             return unknown_option(name, tables);
         }
@@ -134,4 +136,4 @@ int usage_error(std::ostream& err, std::string_view program, std::string_view pr
     return 2;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

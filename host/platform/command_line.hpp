@@ -17,10 +17,10 @@
 namespace fxr::host {
 
 struct OptionSpec {
-    std::string_view name;            // "--size"
-    std::string_view value_name;      // the value as the help shows it ("WxH"); empty for a flag
-    std::string_view help;            // the help text; '\n' starts another line of it
-    std::string_view short_name = {}; // "-o", or none
+    std::string_view name;             // "--size"
+    std::string_view value_name;       // the value as the help shows it ("WxH"); empty for a flag
+    std::string_view help;             // the help text; '\n' starts another line of it
+    std::string_view short_name = {};  // "-o", or none
 };
 using OptionTable = std::span<const OptionSpec>;
 
@@ -33,7 +33,9 @@ struct Argument {
     bool is(std::string_view name) const { return option != nullptr && option->name == name; }
     bool in(OptionTable table) const;
     // "bad value for SPELLING: 'VALUE'", which the caller completes with what is expected.
-    std::string bad_value() const { return "bad value for " + std::string(spelling) + ": '" + std::string(value) + "'"; }
+    std::string bad_value() const {
+        return "bad value for " + std::string(spelling) + ": '" + std::string(value) + "'";
+    }
 };
 
 // An option that a related command takes and this one does not: "option NAME REASON".
@@ -46,8 +48,9 @@ struct RefusedOption {
 // and operands (anything not starting with '-'). Returns a message for an unknown option (with the
 // nearest known one when it is close: closest_name), a refused one, a missing value or a value
 // given to a flag; `arguments` then holds those read before it.
-std::optional<std::string> read_arguments(std::span<const std::string_view> args, std::initializer_list<OptionTable> tables,
-                                          std::vector<Argument>& arguments, std::span<const RefusedOption> refused = {});
+std::optional<std::string> read_arguments(std::span<const std::string_view> args,
+                                          std::initializer_list<OptionTable> tables, std::vector<Argument>& arguments,
+                                          std::span<const RefusedOption> refused = {});
 
 // The help lines of a table: "  -o, --output FILE     help", the help starting at `column` (or one
 // space after a longer name) and its further lines indented to it.
@@ -65,4 +68,4 @@ std::string did_you_mean(std::string_view typed, std::span<const std::string_vie
 // "PROGRAM --help". Returns 2, the exit status of bad usage.
 int usage_error(std::ostream& err, std::string_view program, std::string_view problem);
 
-} // namespace fxr::host
+}  // namespace fxr::host

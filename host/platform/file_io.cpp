@@ -95,7 +95,7 @@ bool write_all(int fd, std::span<const unsigned char> bytes) {
     return true;
 }
 
-} // namespace
+}  // namespace
 
 bool read_file(const std::string& path, std::string& text, std::string& error) {
     // O_NONBLOCK: opening a FIFO must not wait for a writer; a regular file ignores the flag.
@@ -215,12 +215,14 @@ std::optional<std::string> output_problem(const std::string& path) {
 }
 
 bool same_existing_file(const std::string& output, const std::string& input) {
-    struct stat out {}, in {};
+    struct stat out {
+    }, in{};
     return ::stat(output.c_str(), &out) == 0 && ::stat(input.c_str(), &in) == 0 && out.st_dev == in.st_dev &&
            out.st_ino == in.st_ino;
 }
 
-std::optional<std::string> overwrites_input(const std::string& output, const std::string& input, std::string_view role) {
+std::optional<std::string> overwrites_input(const std::string& output, const std::string& input,
+                                            std::string_view role) {
     if (!same_existing_file(output, input)) return std::nullopt;
     return "refusing to write " + output + ": it is the " + std::string(role) + " " + input;
 }
@@ -237,8 +239,8 @@ std::optional<ImageFormat> image_format(std::string_view path) {
     return std::nullopt;
 }
 
-bool write_files_reporting(std::span<const OutputFile> files, const std::string& report, std::ostream& out, std::ostream& err,
-                           std::string_view program, std::string_view what) {
+bool write_files_reporting(std::span<const OutputFile> files, const std::string& report, std::ostream& out,
+                           std::ostream& err, std::string_view program, std::string_view what) {
     std::string error;
     if (write_files_atomic(files, error, [&] { return static_cast<bool>((out << report).flush()); })) return true;
     if (error == kReportFailed) {
@@ -254,4 +256,4 @@ bool write_file_atomic(const std::string& path, std::span<const unsigned char> b
     return write_files_atomic({&file, 1}, error);
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

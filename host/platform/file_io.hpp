@@ -46,8 +46,8 @@ inline constexpr std::string_view kReportFailed = "standard output: cannot write
 // write_files_atomic with `report` written to `out` before the renames; on failure says so on `err`
 // as PROGRAM ("fxr render"): "cannot write to standard output (no WHAT written)" where the report
 // failed, else "cannot write " and the error.
-bool write_files_reporting(std::span<const OutputFile> files, const std::string& report, std::ostream& out, std::ostream& err,
-                           std::string_view program, std::string_view what);
+bool write_files_reporting(std::span<const OutputFile> files, const std::string& report, std::ostream& out,
+                           std::ostream& err, std::string_view program, std::string_view what);
 
 // True when `output` exists and is the same file as `input` (the same device and inode, whatever
 // the names: links, "./m.obj", "../d/m.obj"): writing it would destroy the input.
@@ -59,4 +59,4 @@ enum class ImageFormat { ppm, png, gif };
 // The format a file name asks for: .ppm, .png or .gif (animations), in any case; none for any other name.
 std::optional<ImageFormat> image_format(std::string_view path);
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -44,12 +44,13 @@ std::string usemtl_problem(std::string_view name, std::span<const std::string_vi
     std::string defined;
     for (std::size_t k = 0; k < library_names.size() && k < library_texts.size(); ++k) {
         const std::string names = defined_names(library_texts[k]);
-        defined += (defined.empty() ? "" : "; ") + quoted_line(library_names[k]) + (names.empty() ? " defines none" : " defines " + names);
+        defined += (defined.empty() ? "" : "; ") + quoted_line(library_names[k]) +
+                   (names.empty() ? " defines none" : " defines " + names);
     }
     return defined.empty() ? t : t + " (" + defined + ")";
 }
 
-} // namespace
+}  // namespace
 
 std::string_view text_line(std::string_view text, std::uint32_t number) {
     LineReader lines(text);
@@ -72,7 +73,8 @@ std::string quoted_line(std::string_view line) {
 }
 
 std::string obj_problem(Status status, std::string_view obj_text, std::uint32_t line,
-                        std::span<const std::string_view> library_names, std::span<const std::string_view> library_texts) {
+                        std::span<const std::string_view> library_names,
+                        std::span<const std::string_view> library_texts) {
     const KeywordLine k = statement_at(obj_text, line);
     const std::string statement = ": " + quoted_line(text_line(obj_text, line));
     if (k.keyword == "vt" && status == Status::number_out_of_range) {
@@ -81,8 +83,10 @@ std::string obj_problem(Status status, std::string_view obj_text, std::uint32_t 
     if (k.keyword == "vt" && status == Status::missing_coordinate) {
         return "texture coordinate (vt) without one to three numbers (u [v [w]])" + statement;
     }
-    if (k.keyword == "vn" && status == Status::missing_coordinate) return "normal (vn) without three numbers (x y z)" + statement;
-    if (k.keyword == "s" && status == Status::bad_number) return "smoothing group (s) neither a number nor off" + statement;
+    if (k.keyword == "vn" && status == Status::missing_coordinate)
+        return "normal (vn) without three numbers (x y z)" + statement;
+    if (k.keyword == "s" && status == Status::bad_number)
+        return "smoothing group (s) neither a number nor off" + statement;
     if (k.keyword == "usemtl" && status == Status::unknown_material) {
         return usemtl_problem(trim_end(skip_blanks(k.arguments)), library_names, library_texts);
     }
@@ -94,11 +98,13 @@ std::string mtl_problem(Status status, std::string_view mtl_text, std::uint32_t 
     const KeywordLine k = statement_at(mtl_text, line);
     const std::string keyword(k.keyword), statement = ": " + quoted_line(text_line(mtl_text, line));
     if (k.keyword == "newmtl") return "newmtl without a material name";
-    if (!newmtl_before(mtl_text, line)) return keyword + " before any newmtl (a statement belongs to the material it follows)";
-    if (k.keyword == "Ka" || k.keyword == "Kd" || k.keyword == "Ks") return keyword + " takes one number (grey) or three (r g b)" + statement;
+    if (!newmtl_before(mtl_text, line))
+        return keyword + " before any newmtl (a statement belongs to the material it follows)";
+    if (k.keyword == "Ka" || k.keyword == "Kd" || k.keyword == "Ks")
+        return keyword + " takes one number (grey) or three (r g b)" + statement;
     if (k.keyword == "Ns") return "Ns takes one number" + statement;
     if (k.keyword == "map_Kd") return "map_Kd without a file" + statement;
     return status_text(status) + statement;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -26,11 +26,12 @@ std::string quoted_line(std::string_view line);
 // line what is wrong with it ("usemtl red: no material library defines it (a.mtl defines blue,
 // green)"). `library_names` and `library_texts` are the found libraries' (the names usemtl looks in).
 std::string obj_problem(Status status, std::string_view obj_text, std::uint32_t line,
-                        std::span<const std::string_view> library_names = {}, std::span<const std::string_view> library_texts = {});
+                        std::span<const std::string_view> library_names = {},
+                        std::span<const std::string_view> library_texts = {});
 
 // The message for `status` at line `line` of MTL text: status_text, or for bad_statement which
 // statement and why ("Kd takes one number (grey) or three (r g b): 'Kd 1 1'", "newmtl without a
 // name", "map_Kd without a file", "Kd before any newmtl").
 std::string mtl_problem(Status status, std::string_view mtl_text, std::uint32_t line);
 
-} // namespace fxr::host
+}  // namespace fxr::host

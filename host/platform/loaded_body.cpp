@@ -38,7 +38,7 @@ std::string mtl_keyword_list(std::uint32_t bits) {
     return list;
 }
 
-} // namespace
+}  // namespace
 
 std::string directory_of(const std::string& path) {
     const std::size_t slash = path.rfind('/');
@@ -67,7 +67,9 @@ bool LoadedBody::load_libraries(std::string_view text, const std::string& source
                     " (--textures off renders without it)";
             return false;
         }
-        if (!found) notes_.push_back("material library " + path + " (named on line " + std::to_string(name.line) + ") not found");
+        if (!found)
+            notes_.push_back("material library " + path + " (named on line " + std::to_string(name.line) +
+                             ") not found");
         library_names_.emplace_back(name.name);
         library_paths_.push_back(std::move(path));
         library_texts_.push_back(std::move(contents));
@@ -97,12 +99,14 @@ bool LoadedBody::load_textures(const std::string& source, const TextureOptions& 
         texture_paths_.push_back(path);
         texels_.push_back(std::move(image.texels));
         const Wrap wrap = options.wrap.value_or(clamp ? Wrap::clamp : Wrap::repeat);
-        textures_.push_back({texels_.back(), image.width, image.height, options.sampling.value_or(Sampling::nearest), wrap});
+        textures_.push_back(
+            {texels_.back(), image.width, image.height, options.sampling.value_or(Sampling::nearest), wrap});
         return true;
     };
     if (!options.load) return true;
     if (!options.decode) {
-        for (const TextureRef& ref : report_.textures) texture_paths_.push_back(beside(library_paths_[ref.library], ref.path));
+        for (const TextureRef& ref : report_.textures)
+            texture_paths_.push_back(beside(library_paths_[ref.library], ref.path));
         return true;
     }
     if (options.texture) {
@@ -131,14 +135,15 @@ void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& t
     bool textured = false;
     for (const Material& m : body_.materials) textured = textured || m.texture != kNoTexture;
     if (c.texcoords > 0 && !(textured && textures.load && !body_.uvs.empty())) {
-        const char* why = !options.surface        ? "the body drawn in one colour"
-                          : !textures.load        ? "--textures off"
-                          : body_.uvs.empty()     ? "no face corner names one"
-                                                  : "no material has a texture (map_Kd; --texture FILE gives one)";
+        const char* why = !options.surface    ? "the body drawn in one colour"
+                          : !textures.load    ? "--textures off"
+                          : body_.uvs.empty() ? "no face corner names one"
+                                              : "no material has a texture (map_Kd; --texture FILE gives one)";
         notes_.push_back(grouped(c.texcoords) + " texture coordinates (vt: " + why + ")");
     }
     if (c.normals > 0 && !c.normals_used) {
-        notes_.push_back(grouped(c.normals) + " normals (vn: the normals computed from the faces; --normals file uses them)");
+        notes_.push_back(grouped(c.normals) +
+                         " normals (vn: the normals computed from the faces; --normals file uses them)");
     }
     if (c.normals_used && c.corners_without_normal > 0) {
         notes_.push_back(grouped(c.corners_without_normal) + " corners without a vn (their normals computed)");
@@ -147,7 +152,8 @@ void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& t
         notes_.push_back(grouped(c.corners_without_uv) + " corners without a vt (drawn at texture coordinate 0,0)");
     }
     if (c.colored_vertices > 0 && !options.surface) notes_.push_back(grouped(c.colored_vertices) + " vertex colours");
-    if (c.colors_clamped > 0) notes_.push_back(grouped(c.colors_clamped) + " vertex colour components outside [0, 1] (clamped)");
+    if (c.colors_clamped > 0)
+        notes_.push_back(grouped(c.colors_clamped) + " vertex colour components outside [0, 1] (clamped)");
     const ObjExtras& e = report_.extras;
     if (e.usemtl_unresolved > 0) {
         notes_.push_back(grouped(e.usemtl_unresolved) + " usemtl lines (" +
@@ -156,12 +162,16 @@ void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& t
     // Libraries found and left unread: no usemtl line names a material (the core reads them for usemtl).
     if (options.surface && report_.material_libraries.libraries == 0) {
         for (std::size_t k = 0; k < library_views_.size(); ++k) {
-            if (library_views_[k].found) notes_.push_back("material library " + library_paths_[k] + " (no usemtl line names its materials)");
+            if (library_views_[k].found)
+                notes_.push_back("material library " + library_paths_[k] + " (no usemtl line names its materials)");
         }
     }
     if (e.line_elements > 0) notes_.push_back(grouped(e.line_elements) + " line and point elements (l, p: not drawn)");
-    if (e.freeform > 0) notes_.push_back(grouped(e.freeform) + " lines of free-form geometry (curv, surf, ...: not drawn)");
-    if (e.other > 0) notes_.push_back(grouped(e.other) + " lines of unknown keywords (the first on line " + std::to_string(e.first_other_line) + ")");
+    if (e.freeform > 0)
+        notes_.push_back(grouped(e.freeform) + " lines of free-form geometry (curv, surf, ...: not drawn)");
+    if (e.other > 0)
+        notes_.push_back(grouped(e.other) + " lines of unknown keywords (the first on line " +
+                         std::to_string(e.first_other_line) + ")");
     if (e.extra_numbers > 0) notes_.push_back(grouped(e.extra_numbers) + " vertices' numbers beyond x y z (w)");
     // A body spanning few steps of Q32.32 after the core's decimal shift (BodyReport::decimal_shift
     // brings its largest coordinate to [1, 10)): a part a micrometre across, a kilometre from the
@@ -176,7 +186,8 @@ void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& t
         }
     }
     if (report_.polygons.unchecked > 0) {
-        notes_.push_back(grouped(report_.polygons.unchecked) + " polygons of more than 64 corners (fan-split without a look)");
+        notes_.push_back(grouped(report_.polygons.unchecked) +
+                         " polygons of more than 64 corners (fan-split without a look)");
     }
     const MaterialReport& m = report_.material_libraries;
     if (m.ignored != 0) notes_.push_back("material statements " + mtl_keyword_list(m.ignored));
@@ -186,8 +197,9 @@ void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& t
     }
     for (const MaterialInfo& info : report_.materials) {
         if (info.clamped > 0) {
-            notes_.push_back("material " + std::string(info.name) + "'s " + grouped(info.clamped) + " values beyond their range (" +
-                             with_line(library_paths_[info.library], info.line) + ": clamped)");
+            notes_.push_back("material " + std::string(info.name) + "'s " + grouped(info.clamped) +
+                             " values beyond their range (" + with_line(library_paths_[info.library], info.line) +
+                             ": clamped)");
         }
     }
 }
@@ -233,7 +245,7 @@ void rebase(std::span<const T>& s, const std::byte* from, std::size_t bytes, con
     s = {reinterpret_cast<const T*>(to + (at - begin)), s.size()};
 }
 
-} // namespace
+}  // namespace
 
 void LoadedBody::keep_body_only() {
     // The body's part starts within kAlign (8) bytes of the arena's start; both vectors' storage
@@ -268,7 +280,8 @@ void LoadedBody::keep_body_only() {
 std::string LoadedBody::load_error(std::string_view text, const std::string& source) const {
     if (report_.library != kFromObj) {
         const std::size_t k = report_.library;
-        return with_line(library_paths_[k], report_.line) + ": " + mtl_problem(report_.status, library_texts_[k], report_.line);
+        return with_line(library_paths_[k], report_.line) + ": " +
+               mtl_problem(report_.status, library_texts_[k], report_.line);
     }
     std::vector<std::string_view> names, texts;  // the found libraries, where usemtl looked
     for (const MaterialLibrary& library : library_views_) {
@@ -313,4 +326,4 @@ bool load_model(const std::optional<std::string>& path, const BodyOptions& optio
     return body.load(text, source, error, options, textures);
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

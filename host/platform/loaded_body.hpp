@@ -19,9 +19,9 @@ namespace fxr::host {
 
 // How a model's textures are loaded (the scene options --textures, --sampling, --wrap, --texture).
 struct TextureOptions {
-    bool load = true;                    // read the materials' texture files (off: their colours only)
-    std::optional<Sampling> sampling{};  // every texture's, instead of nearest
-    std::optional<Wrap> wrap{};          // every texture's, instead of the MTL's (-clamp on: clamp; else repeat)
+    bool load = true;                      // read the materials' texture files (off: their colours only)
+    std::optional<Sampling> sampling{};    // every texture's, instead of nearest
+    std::optional<Wrap> wrap{};            // every texture's, instead of the MTL's (-clamp on: clamp; else repeat)
     std::optional<std::string> texture{};  // a texture file for the body's vt of its own, over any material's
     std::optional<int> max_side{};         // each texture resampled to at most this many texels a side
                                            // (texture_image.hpp's downsampled: as fxr bake --texture-size)
@@ -86,7 +86,8 @@ public:
     const BodyOptions& options() const { return options_; }
 
 private:
-    bool load_libraries(std::string_view text, const std::string& source, const TextureOptions& textures, std::string& error);
+    bool load_libraries(std::string_view text, const std::string& source, const TextureOptions& textures,
+                        std::string& error);
     bool load_textures(const std::string& source, const TextureOptions& textures, std::string& error);
     void note_unused(const BodyOptions& options, const TextureOptions& textures);
     // "SOURCE:LINE: message" of a failed prepare_body (load_messages.hpp's words).
@@ -131,4 +132,4 @@ void print_notes(std::ostream& err, std::string_view program, const std::string&
 // looked for.
 std::string directory_of(const std::string& path);
 
-} // namespace fxr::host
+}  // namespace fxr::host

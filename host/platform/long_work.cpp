@@ -18,11 +18,16 @@ std::string clock_text(std::chrono::steady_clock::duration d) {
     return std::to_string(seconds / 60) + ":" + two(seconds % 60);
 }
 
-} // namespace
+}  // namespace
 
 LongWork::LongWork(std::ostream& err, std::string_view program, std::string_view unit, std::size_t total)
-    : err_(err), program_(program), unit_(unit), total_(total), terminal_(&err == &std::cerr && ::isatty(STDERR_FILENO) == 1),
-      start_(std::chrono::steady_clock::now()), last_shown_(start_) {
+    : err_(err),
+      program_(program),
+      unit_(unit),
+      total_(total),
+      terminal_(&err == &std::cerr && ::isatty(STDERR_FILENO) == 1),
+      start_(std::chrono::steady_clock::now()),
+      last_shown_(start_) {
     stop_asked = 0;
     struct sigaction action {};
     action.sa_handler = ask_stop;
@@ -57,7 +62,8 @@ bool LongWork::step(std::size_t done) {
 }
 
 std::string LongWork::stopped_message() const {
-    return "stopped by signal after " + std::to_string(done_) + " of " + std::to_string(total_) + " " + unit_ + "s; nothing written";
+    return "stopped by signal after " + std::to_string(done_) + " of " + std::to_string(total_) + " " + unit_ +
+           "s; nothing written";
 }
 
 void LongWork::clear_line() {
@@ -66,4 +72,4 @@ void LongWork::clear_line() {
     shown_ = false;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

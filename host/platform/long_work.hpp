@@ -38,7 +38,8 @@ private:
     bool terminal_;
     bool shown_ = false;
     std::chrono::steady_clock::time_point start_, last_shown_;
-    struct sigaction previous_int_ {}, previous_term_ {};
+    struct sigaction previous_int_ {
+    }, previous_term_{};
 };
 
-} // namespace fxr::host
+}  // namespace fxr::host

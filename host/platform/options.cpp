@@ -33,14 +33,16 @@ std::string rounded_fraction(const std::string& exact, std::size_t digits, bool&
     if (digits < exact.size() && exact[digits] >= '5') {
         std::size_t i = kept.size();
         while (i > 0 && kept[i - 1] == '9') kept[--i] = '0';
-        if (i == 0) carry = true;
-        else ++kept[i - 1];
+        if (i == 0)
+            carry = true;
+        else
+            ++kept[i - 1];
     }
     while (!kept.empty() && kept.back() == '0') kept.pop_back();
     return kept;
 }
 
-} // namespace
+}  // namespace
 
 std::optional<std::int32_t> parse_q16(std::string_view text) {
     const DecimalResult d = parse_decimal_q32(text);
@@ -52,7 +54,8 @@ std::optional<std::int32_t> parse_q16(std::string_view text) {
 
 std::optional<Q15> parse_q15(std::string_view text) {
     const DecimalResult d = parse_decimal_q32(text);
-    if (d.status != Status::ok || d.length != text.size() || d.value_q32 < 0 || d.value_q32 > kOneQ32) return std::nullopt;
+    if (d.status != Status::ok || d.length != text.size() || d.value_q32 < 0 || d.value_q32 > kOneQ32)
+        return std::nullopt;
     return Q15{static_cast<std::int32_t>(shift_round(d.value_q32, kQ32 - kQ15))};
 }
 
@@ -149,4 +152,4 @@ std::string q32_decimal(std::int64_t raw) {
     }
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -37,4 +37,4 @@ std::string q15_decimal(Q15 k);
 // that reads back to the same value ("0.5", "-3000.25").
 std::string q32_decimal(std::int64_t raw);
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -27,4 +27,4 @@ std::vector<unsigned char> encode_ppm(std::span<const std::uint16_t> rgb565, int
     return encode_ppm_rgb888(to_rgb888(rgb565), width, height);
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

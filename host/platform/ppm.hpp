@@ -13,4 +13,4 @@ std::vector<unsigned char> to_rgb888(std::span<const std::uint16_t> rgb565);
 std::vector<unsigned char> encode_ppm(std::span<const std::uint16_t> rgb565, int width, int height);
 std::vector<unsigned char> encode_ppm_rgb888(std::span<const unsigned char> rgb, int width, int height);
 
-} // namespace fxr::host
+}  // namespace fxr::host

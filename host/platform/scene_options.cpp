@@ -18,11 +18,13 @@ constexpr OptionSpec kSceneOptionList[] = {
     {"--mode", "MODE", "wire | flat | gouraud | phong (default gouraud)"},
     {"--cull", "METHOD", "scene (plane test, 6.1) | screen (orientation, 6.3) | none (default scene)"},
     {"--eye", "X,Y,Z", "eye O (default 2,1.5,3)"},
-    {"--target", "X,Y,Z", "view point G (default 0,0,0, the body's centre: the default square is\n"
-                          "fitted about it, so a G off the centre can move part of the body out)"},
+    {"--target", "X,Y,Z",
+     "view point G (default 0,0,0, the body's centre: the default square is\n"
+     "fitted about it, so a G off the centre can move part of the body out)"},
     {"--up", "X,Y,Z", "the camera's view-up vector (default 0,1,0)"},
-    {"--up-axis", "AXIS", "the model's own up: y | z | x | -y | -z | -x, turned to +y as it is\n"
-                          "placed (default y; z for most CAD and scan files, seen from below as y)"},
+    {"--up-axis", "AXIS",
+     "the model's own up: y | z | x | -y | -z | -x, turned to +y as it is\n"
+     "placed (default y; z for most CAD and scan files, seen from below as y)"},
     {"--window", "HALF",
      "the lab's projection x H/z, y H/z (H = |O-G|) with the square\n"
      "[-HALF,HALF]^2 of the plane through G on the frame's shorter side, instead\n"
@@ -55,8 +57,9 @@ constexpr OptionSpec kSceneOptionList[] = {
     {"--winding", "POLICY",
      "repair (turn each closed part outward, make each part consistent) | trust\n"
      "(the faces as the file winds them) (default repair; see fxr info)"},
-    {"--weld", "", "merge vertices at equal positions always (default: when no face shares a\n"
-                   "vertex, as in meshes converted from STL; see fxr info)"},
+    {"--weld", "",
+     "merge vertices at equal positions always (default: when no face shares a\n"
+     "vertex, as in meshes converted from STL; see fxr info)"},
     {"--no-weld", "", "never merge them: the vertices as the file gives them"},
     {"--open", "POLICY",
      "two-sided (faces of open parts seen from behind are drawn, lit from\n"
@@ -78,7 +81,7 @@ constexpr OptionSpec kSceneOptionList[] = {
     {"--preset", "bench", "the reference scene for comparisons (options after it still apply)"},
 };
 
-} // namespace
+}  // namespace
 
 const OptionTable kSizeOptions = kSizeOptionList;
 const OptionTable kSceneOptions = kSceneOptionList;
@@ -143,7 +146,7 @@ std::optional<Enum> named(const std::array<std::string_view, N>& names, std::str
     return static_cast<Enum>(name - names.begin());
 }
 
-} // namespace
+}  // namespace
 
 std::string cannot_render(Status status, const Camera& camera) {
     if (status != Status::bad_camera) return std::string("cannot render: ") + status_text(status);
@@ -157,8 +160,9 @@ std::string cannot_render(Status status, const Camera& camera) {
     const auto magnitude = [](std::int64_t v) { return v < 0 ? -v : v; };
     const bool vertical = magnitude(dy) >= magnitude(dx) && magnitude(dy) >= magnitude(dz);
     // Seen from above, -z at the top of the frame (the default eye's far side); from below, +z.
-    const std::string hint = vertical ? (dy < 0 ? " (a view from above: --up 0,0,-1)" : " (a view from below: --up 0,0,1)")
-                                      : " (another --up, not along the line from the eye to the view point)";
+    const std::string hint = vertical
+                                 ? (dy < 0 ? " (a view from above: --up 0,0,-1)" : " (a view from below: --up 0,0,1)")
+                                 : " (another --up, not along the line from the eye to the view point)";
     return "cannot render: the view-up " + up + " is parallel to the view direction" + hint;
 }
 
@@ -182,7 +186,8 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
         options.apply_bench_preset();
     } else if (arg == "--size") {
         const auto size = parse_size(value);
-        if (!size || size->first < 1 || size->second < 1 || size->first > kMaxFrameSide || size->second > kMaxFrameSide) {
+        if (!size || size->first < 1 || size->second < 1 || size->first > kMaxFrameSide ||
+            size->second > kMaxFrameSide) {
             return argument.bad_value() + " (WxH, each 1.." + std::to_string(kMaxFrameSide) + ")";
         }
         options.width = size->first;
@@ -209,7 +214,9 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
         scene.cull = *cull;
     } else if (arg == "--light" || arg == "--sun") {
         const auto light = parse_light(value, arg == "--sun");
-        if (!light) return argument.bad_value() + " (X,Y,Z within +-1024, optionally :RRGGBB" + (arg == "--sun" ? "; not 0,0,0)" : ")");
+        if (!light)
+            return argument.bad_value() + " (X,Y,Z within +-1024, optionally :RRGGBB" +
+                   (arg == "--sun" ? "; not 0,0,0)" : ")");
         if (options.given.lights.size() == static_cast<std::size_t>(kMaxLights)) {
             return "at most " + std::to_string(kMaxLights) + " lights (--light, --sun)";
         }
@@ -219,7 +226,8 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
         const auto ks = fields ? parse_q15(fields->first) : std::nullopt;
         const auto n = fields ? parse_q16(fields->second) : std::nullopt;
         if (!ks || !n || *n < 0 || *n > kMaxShininess * kOneQ16 || (*n & (kOneQ16 - 1)) != 0) {
-            return argument.bad_value() + " (KS,N: a coefficient 0-1 and an integer 0-" + std::to_string(kMaxShininess) + ")";
+            return argument.bad_value() + " (KS,N: a coefficient 0-1 and an integer 0-" +
+                   std::to_string(kMaxShininess) + ")";
         }
         options.given.specular_k = *ks;
         l.shininess = *n >> kQ16;
@@ -236,20 +244,24 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
         (arg == "--eye" ? scene.camera.eye : arg == "--target" ? scene.camera.target : scene.camera.up) = *v;
     } else if (arg == "--window") {
         const auto half = parse_q16(value);
-        if (!half || *half <= 0 || *half > kMaxSceneQ16) return argument.bad_value() + " (HALF: a size above 0, up to 1024)";
+        if (!half || *half <= 0 || *half > kMaxSceneQ16)
+            return argument.bad_value() + " (HALF: a size above 0, up to 1024)";
         scene.camera.projection = Projection::lab_window(Q16{*half});
     } else if (arg == "--ortho") {
         const auto half = parse_q16(value);
-        if (!half || *half < 0 || *half > kMaxSceneQ16) return argument.bad_value() + " (HALF: a size 0-1024; 0 fits the body)";
+        if (!half || *half < 0 || *half > kMaxSceneQ16)
+            return argument.bad_value() + " (HALF: a size 0-1024; 0 fits the body)";
         scene.camera.projection = Projection::orthographic(Q16{*half});
     } else if (arg == "--fov") {
         const auto fov = parse_q16(value);
-        if (!fov || *fov < kMinFovQ16 || *fov >= 180 * kOneQ16) return argument.bad_value() + " (degrees, 0.0625 up to 180)";
+        if (!fov || *fov < kMinFovQ16 || *fov >= 180 * kOneQ16)
+            return argument.bad_value() + " (degrees, 0.0625 up to 180)";
         scene.camera.projection = Projection::field_of_view(Q16{*fov});
     } else if (arg == "--ambient" || arg == "--diffuse") {
         std::int32_t level = 0;
         Q15 k{};
-        if (!parse_light_term(value, level, k)) return argument.bad_value() + " (LEVEL,K: an integer 0-255 and a coefficient 0-1)";
+        if (!parse_light_term(value, level, k))
+            return argument.bad_value() + " (LEVEL,K: an integer 0-255 and a coefficient 0-1)";
         if (arg == "--ambient") {
             l.ambient_level = same_level(level);
             l.ambient_k = same_k(k);
@@ -258,7 +270,8 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
             l.diffuse_k = same_k(k);
         }
     } else if (arg == "--textures") {
-        if (value != "lit" && value != "on" && value != "unlit" && value != "off") return argument.bad_value() + " (lit, unlit or off)";
+        if (value != "lit" && value != "on" && value != "unlit" && value != "off")
+            return argument.bad_value() + " (lit, unlit or off)";
         scene.texturing.use = value == "off" ? TextureUse::off : value == "unlit" ? TextureUse::unlit : TextureUse::lit;
         options.textures.load = value != "off";
     } else if (arg == "--sampling") {
@@ -338,4 +351,4 @@ std::optional<std::string> parse_scene_options(std::span<const std::string_view>
     return std::nullopt;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -32,9 +32,9 @@ struct SceneOptions {
     int width = 240;
     int height = 240;
     Scene scene{};  // the core's defaults: eye (2,1.5,3), a light at (-2,4,5), Gouraud, culled in the scene
-    Rgb888 color = kDefaultSurface;          // the targets' defaults (color.hpp)
+    Rgb888 color = kDefaultSurface;  // the targets' defaults (color.hpp)
     Rgb888 background = kDefaultBackground;
-    BodyOptions body{};  // --weld, --winding, --open, --normals, --crease
+    BodyOptions body{};         // --weld, --winding, --open, --normals, --crease
     TextureOptions textures{};  // --textures, --sampling, --wrap, --texture
 
     // What --light, --sun, --rgb and --specular gave, applied by finish_scene_options.
@@ -46,7 +46,7 @@ struct SceneOptions {
     struct GivenLighting {
         std::vector<GivenLight> lights;  // empty: the scene's own light(s) stay
         bool rgb = false;
-        std::optional<Q15> specular_k;   // none: as the scene has it
+        std::optional<Q15> specular_k;  // none: as the scene has it
         // After finish_scene_options: ka and kd before --color tinted them (RGB), for scenes, whose
         // bodies each carry their own colour as a material.
         Q15 ambient_k{}, diffuse_k{};
@@ -85,4 +85,4 @@ void fit_scene_to_body(SceneOptions& options, const Body& body);
 // Parses `args` as size and scene options only. Returns an error message, or nothing on success.
 std::optional<std::string> parse_scene_options(std::span<const std::string_view> args, SceneOptions& options);
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -16,8 +16,9 @@ std::string_view trimmed(std::string_view line) { return trim_end(skip_blanks(li
 
 std::vector<std::string_view> words_of(std::string_view line) {
     std::vector<std::string_view> words;
-    for (Token t = next_token(line.substr(0, line.find('#'))); !t.token.empty(); t = next_token(t.rest)) words.push_back(t.token);
+    for (Token t = next_token(line.substr(0, line.find('#'))); !t.token.empty(); t = next_token(t.rest))
+        words.push_back(t.token);
     return words;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

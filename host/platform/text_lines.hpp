@@ -24,4 +24,4 @@ std::string_view trimmed(std::string_view line);
 // The blank-separated words of a line, without its comment.
 std::vector<std::string_view> words_of(std::string_view line);
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -15,10 +15,12 @@ namespace fxr::host {
 namespace {
 
 std::string size_problem(int width, int height) {
-    return std::to_string(width) + "x" + std::to_string(height) + " texels: a texture has 1 to " + std::to_string(kMaxTextureSide) +
-           " a side";
+    return std::to_string(width) + "x" + std::to_string(height) + " texels: a texture has 1 to " +
+           std::to_string(kMaxTextureSide) + " a side";
 }
-bool size_ok(std::int64_t width, std::int64_t height) { return width >= 1 && height >= 1 && width <= kMaxTextureSide && height <= kMaxTextureSide; }
+bool size_ok(std::int64_t width, std::int64_t height) {
+    return width >= 1 && height >= 1 && width <= kMaxTextureSide && height <= kMaxTextureSide;
+}
 
 // libpng's simplified reader on the file's bytes, as 8-bit RGBA.
 bool decode_png(const std::string& path, const std::string& bytes, TextureImage& out, std::string& error) {
@@ -88,8 +90,8 @@ bool decode_ppm(const std::string& path, const std::string& bytes, TextureImage&
     const std::size_t sample = maxval > 255 ? 2 : 1;
     const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     if (bytes.size() - pos < count * 3 * sample) {
-        error = path + ": truncated PPM (" + std::to_string(bytes.size() - pos) + " of " + std::to_string(count * 3 * sample) +
-                " bytes of texels)";
+        error = path + ": truncated PPM (" + std::to_string(bytes.size() - pos) + " of " +
+                std::to_string(count * 3 * sample) + " bytes of texels)";
         return false;
     }
     const auto level = [&](std::size_t k) {
@@ -100,13 +102,14 @@ bool decode_ppm(const std::string& path, const std::string& bytes, TextureImage&
     out.width = static_cast<int>(width);
     out.height = static_cast<int>(height);
     out.texels.resize(count);
-    for (std::size_t i = 0; i < count; ++i) out.texels[i] = pack_rgb565({level(3 * i), level(3 * i + 1), level(3 * i + 2)});
+    for (std::size_t i = 0; i < count; ++i)
+        out.texels[i] = pack_rgb565({level(3 * i), level(3 * i + 1), level(3 * i + 2)});
     return true;
 }
 
 constexpr unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
 
-} // namespace
+}  // namespace
 
 bool read_texture_image(const std::string& path, TextureImage& image, std::string& error) {
     std::string bytes;
@@ -143,17 +146,18 @@ TextureImage downsampled(const TextureImage& image, int side) {
             long sum[3] = {0, 0, 0}, n = 0;
             for (int j = y0; j < (y1 > y0 ? y1 : y0 + 1); ++j) {
                 for (int i = x0; i < (x1 > x0 ? x1 : x0 + 1); ++i) {
-                    const Rgb888 c = expand_rgb565(image.texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(image.width) +
-                                                                static_cast<std::size_t>(i)]);
+                    const Rgb888 c =
+                        expand_rgb565(image.texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(image.width) +
+                                                   static_cast<std::size_t>(i)]);
                     sum[0] += c.r, sum[1] += c.g, sum[2] += c.b, ++n;
                 }
             }
             const auto mean = [&](long s) { return static_cast<std::uint8_t>((s + n / 2) / n); };
-            out.texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(x)] =
-                pack_rgb565({mean(sum[0]), mean(sum[1]), mean(sum[2])});
+            out.texels[static_cast<std::size_t>(y) * static_cast<std::size_t>(out.width) +
+                       static_cast<std::size_t>(x)] = pack_rgb565({mean(sum[0]), mean(sum[1]), mean(sum[2])});
         }
     }
     return out;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -24,4 +24,4 @@ bool read_texture_image(const std::string& path, TextureImage& image, std::strin
 // box filter over the texels each new one covers, per 8-bit channel. For `fxr bake --texture-size`.
 TextureImage downsampled(const TextureImage& image, int side);
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -64,7 +64,8 @@ Status make_reference_camera(const ReferenceCameraSpec& spec, int width, int hei
     camera.height = height;
     const double shorter_side = std::min(width, height);
     if (spec.orthographic) {  // the square [-half, half]^2 on the shorter side; fitted: 9/8 of the sphere's radius
-        const double half = spec.window_half > 0 ? spec.window_half : std::max(spec.bounds_radius * 1.125, std::ldexp(1.0, -16));
+        const double half = spec.window_half > 0 ? spec.window_half
+                                                 : std::max(spec.bounds_radius * 1.125, std::ldexp(1.0, -16));
         camera.focal_px = shorter_side / 2 / half;
     } else if (spec.window_half > 0) {  // the plane square [-w, w]^2 through G on the shorter side
         camera.focal_px = glm::length(spec.target - spec.eye) * shorter_side / 2 / spec.window_half;
@@ -73,14 +74,15 @@ Status make_reference_camera(const ReferenceCameraSpec& spec, int width, int hei
         const double widest = shorter_side / (2 * std::sqrt(3.0));
         camera.focal_px = d > r ? std::max(widest, shorter_side * std::sqrt(d * d - r * r) / (2 * 1.125 * r)) : widest;
     }
-    camera.view = camera.lab ? lab_view_matrix(spec.eye, spec.target, spec.up) : glm::lookAt(spec.eye, spec.target, spec.up);
+    camera.view = camera.lab ? lab_view_matrix(spec.eye, spec.target, spec.up)
+                             : glm::lookAt(spec.eye, spec.target, spec.up);
     // The depth range: the bounding sphere's extent along the view direction, near >= 1/64.
     const double centre_z = to_view_space(camera, spec.bounds_centre).z;
     camera.near_z = std::max(centre_z - spec.bounds_radius, kNearMin);
     camera.far_z = std::max(centre_z + spec.bounds_radius, camera.near_z + kNearMin);
-    camera.projection = camera.lab ? glm::dmat4(1.0)
-                                   : glm::perspective(glm::radians(spec.fov_deg), double(width) / height,
-                                                      camera.near_z, camera.far_z);
+    camera.projection =
+        camera.lab ? glm::dmat4(1.0)
+                   : glm::perspective(glm::radians(spec.fov_deg), double(width) / height, camera.near_z, camera.far_z);
     return Status::ok;
 }
 
@@ -117,4 +119,4 @@ ReferenceVertex project_view_point(const ReferenceCamera& camera, const glm::dve
     return out;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -12,13 +12,13 @@ namespace fxr::host {
 
 struct ReferenceCameraSpec {
     glm::dvec3 eye, target, up;
-    double fov_deg;  // 0: the lab's H = |O - G| form (or orthographic); otherwise gluPerspective's vertical fov
+    double fov_deg;          // 0: the lab's H = |O - G| form (or orthographic); otherwise gluPerspective's vertical fov
     double window_half = 0;  // lab, orthographic: the square's half-size; 0: fitted to the sphere
     // The sphere that sets the depth range and the fitted lab square (the core's Scene::bounds or
     // Body::bounds): the work space by default.
     glm::dvec3 bounds_centre{0.0};
     double bounds_radius = 1.7320508075688772;  // sqrt 3
-    bool orthographic = false;  // parallel projection along the view (Projection::orthographic)
+    bool orthographic = false;                  // parallel projection along the view (Projection::orthographic)
 };
 
 // The core's Q16.16 camera as exact doubles.
@@ -33,13 +33,13 @@ ReferenceCameraSpec to_reference(const Scene& scene, const Bounds& body_bounds);
 glm::dmat4 lab_view_matrix(const glm::dvec3& eye, const glm::dvec3& target, const glm::dvec3& up);
 
 struct ReferenceCamera {
-    bool lab;                   // which of the two paths (orthographic: the lab's view space)
-    bool orthographic;          // x' = x f, y' = y f; depth linear in z (src/view/camera.cpp)
-    glm::dmat4 view;            // lab: lab_view_matrix (z forward); fov: glm::lookAt (OpenGL, z backward)
-    glm::dmat4 projection;      // fov only: glm::perspective(fov, W/H, near, far)
-    double focal_px;            // lab: pixels per unit of x / z (src/view/camera.cpp's f); orthographic: of x
+    bool lab;               // which of the two paths (orthographic: the lab's view space)
+    bool orthographic;      // x' = x f, y' = y f; depth linear in z (src/view/camera.cpp)
+    glm::dmat4 view;        // lab: lab_view_matrix (z forward); fov: glm::lookAt (OpenGL, z backward)
+    glm::dmat4 projection;  // fov only: glm::perspective(fov, W/H, near, far)
+    double focal_px;        // lab: pixels per unit of x / z (src/view/camera.cpp's f); orthographic: of x
     int width, height;
-    double near_z, far_z;       // depth range: the work-space sphere (r = sqrt 3) along the view, near >= 1/64
+    double near_z, far_z;  // depth range: the work-space sphere (r = sqrt 3) along the view, near >= 1/64
 };
 
 // Fails with bad_frame_size (sides 1..kMaxFrameSide), out_of_range (fov not in [0, 180)) or
@@ -59,4 +59,4 @@ ReferenceVertex project(const ReferenceCamera& camera, const glm::dvec3& p);
 // The same for a point given in the core's view space (a corner made by near-plane clipping).
 ReferenceVertex project_view_point(const ReferenceCamera& camera, const glm::dvec3& v);
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -23,4 +23,4 @@ int clip_to_near(const ViewPoint (&in)[3], double near, ViewPoint (&out)[4]) {
     return count;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

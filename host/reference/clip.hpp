@@ -39,4 +39,4 @@ struct ViewPoint {
 // it strictly, interpolated from the corner in front. Returns the corners written to `out`.
 int clip_to_near(const ViewPoint (&in)[3], double near, ViewPoint (&out)[4]);
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -58,7 +58,8 @@ void size_frame(const Canvas& canvas, ReferenceFrame& frame) {
 
 // Pixel i's 8-bit values (channels, 3 a pixel: intensity takes channel 0), its rounded 8-bit colour
 // and its unrounded RGB565 fields.
-void put_pixel(ReferenceFrame& frame, std::size_t i, const glm::dvec3& channels, Rgb888 rgb888, const glm::dvec3& fields) {
+void put_pixel(ReferenceFrame& frame, std::size_t i, const glm::dvec3& channels, Rgb888 rgb888,
+               const glm::dvec3& fields) {
     frame.intensity[i] = static_cast<float>(channels.x);
     for (std::size_t k = 0; k < 3; ++k) {
         frame.channels[3 * i + k] = static_cast<float>(channels[static_cast<int>(k)]);
@@ -69,7 +70,9 @@ void put_pixel(ReferenceFrame& frame, std::size_t i, const glm::dvec3& channels,
     frame.rgb888[3 * i + 2] = rgb888.b;
 }
 
-Rgb888 nearest_levels(const glm::dvec3& levels) { return {nearest_level(levels.x), nearest_level(levels.y), nearest_level(levels.z)}; }
+Rgb888 nearest_levels(const glm::dvec3& levels) {
+    return {nearest_level(levels.x), nearest_level(levels.y), nearest_level(levels.z)};
+}
 
 // One channel (and wire): the surface colour's palette at the nearest level of channel 0, and
 // colour * I / 255 rounded once; `levels_are_colour` (rgb lighting, a body with a surface): each
@@ -125,7 +128,8 @@ struct VertexAttributes {
         const glm::dvec3& point = body.positions[v];
         if (mode == ShadeMode::gouraud && lighting[v] != nullptr) {
             a.shade = ranged(shade(*lighting[v], normal, point), scale);
-            if (!body.colors.empty()) a.shade *= glm::dvec3(body.colors[v].r, body.colors[v].g, body.colors[v].b) / 255.0;
+            if (!body.colors.empty())
+                a.shade *= glm::dvec3(body.colors[v].r, body.colors[v].g, body.colors[v].b) / 255.0;
             a.margin = terminator_margin(*lighting[v], normal, point);
         } else if (mode == ShadeMode::phong) {
             a.normal = normal;
@@ -136,7 +140,7 @@ struct VertexAttributes {
     }
 };
 
-} // namespace
+}  // namespace
 
 Status render_reference(const ReferenceBody& body, const Scene& scene, int width, int height, Rgb888 color,
                         Rgb888 background, ReferenceFrame& frame) {
@@ -170,8 +174,10 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
     // them; else the scene's for every face.
     const std::vector<ReferenceLighting> lightings = surface ? face_lightings(body, scene, spec.eye, spec.target)
                                                              : std::vector<ReferenceLighting>{};
-    const auto lighting_of = [&](std::size_t i) -> const ReferenceLighting& { return surface ? lightings[i] : lighting; };
-    frame.peak = !surface ? frame_peak(body, lighting, scene.mode)
+    const auto lighting_of = [&](std::size_t i) -> const ReferenceLighting& {
+        return surface ? lightings[i] : lighting;
+    };
+    frame.peak = !surface                        ? frame_peak(body, lighting, scene.mode)
                  : scene.mode == ShadeMode::wire ? 0
                                                  : surface_peak(body, lightings, scene.mode);
     frame.range_scale = range_scale(lighting.range, frame.peak);
@@ -199,12 +205,15 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
         const Triangle& t = body.triangles[i];
         const bool two_sided = !body.two_sided.empty() && body.two_sided[i] != 0;
         // The scene test (6.1): N.(O - V1) > 0; a two-sided face failing it is drawn from behind.
-        const bool behind = cull == CullMode::scene && !(glm::dot(body.face_normals[i], spec.eye - body.positions[t.a]) > 0);
+        const bool behind = cull == CullMode::scene &&
+                            !(glm::dot(body.face_normals[i], spec.eye - body.positions[t.a]) > 0);
         if (behind && !two_sided) {
             ++frame.stats.culled;
             continue;
         }
-        const auto attributes_of = [&](std::uint32_t v, bool lit_back) { return lit_back ? vertex.at(v, true) : attributes[v]; };
+        const auto attributes_of = [&](std::uint32_t v, bool lit_back) {
+            return lit_back ? vertex.at(v, true) : attributes[v];
+        };
         Polygon polygon;
         const bool clipped = !screen[t.a].drawable || !screen[t.b].drawable || !screen[t.c].drawable;
         // The face's polygon with its corners lit from the front or the back; false: rejected.
@@ -252,7 +261,7 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
                 continue;
             }
             if (!behind && two_sided) build(true);  // found facing away on the screen: lit from behind
-            reverse_polygon(polygon);  // corners[0] kept, the rest reversed
+            reverse_polygon(polygon);               // corners[0] kept, the rest reversed
         }
         const bool lit_back = from_behind && two_sided;
         ++frame.stats.drawn;
@@ -296,4 +305,4 @@ Status render_reference(const ReferenceBody& body, const RenderOptions& options,
                             frame);
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -22,17 +22,17 @@ struct ReferenceFrame {
     // (materials, vertex colours, textures: a pixel's colour comes from them), as fxr compare
     // measures the core's frame then (Levels888Target).
     bool rgb = false;
-    bool surface = false;           // the body has a surface (has_surface)
-    std::vector<float> intensity;   // channel 0, 0..255 unquantised, after the range policy; NaN where background
-    std::vector<float> channels;    // 3 a pixel: R, G, B as `intensity` (a one-channel frame repeats
-                                    // channel 0; wire: 255); NaN where background
-    std::vector<float> depth;       // the depth buffer, 0 near .. 1 far; 1 where nothing was filled (and in wire)
+    bool surface = false;          // the body has a surface (has_surface)
+    std::vector<float> intensity;  // channel 0, 0..255 unquantised, after the range policy; NaN where background
+    std::vector<float> channels;   // 3 a pixel: R, G, B as `intensity` (a one-channel frame repeats
+                                   // channel 0; wire: 255); NaN where background
+    std::vector<float> depth;      // the depth buffer, 0 near .. 1 far; 1 where nothing was filled (and in wire)
     // terminator_margin where the pixel's value was lit: at the pixel (Phong), the smallest of its
     // face's corners (Gouraud), at the face centre (flat); infinity in wire and where background.
     std::vector<float> terminator;
     // One channel, and wire: colour * I / 255 rounded once; rgb: each channel rounded to the nearest
     // level; a textured pixel: its 8-bit levels (expanded_levels of its fields) rounded.
-    std::vector<std::uint8_t> rgb888;   // 3 bytes a pixel
+    std::vector<std::uint8_t> rgb888;  // 3 bytes a pixel
     // One channel, and wire: I rounded to the nearest level, then the core's palette; rgb: the
     // channels' nearest levels packed (pack_rgb565); a textured pixel: its fields rounded, packed.
     std::vector<std::uint16_t> rgb565;
@@ -77,4 +77,4 @@ Status render_reference(const ReferenceBody& body, const Scene& scene, int width
                         Rgb888 background, ReferenceFrame& frame);
 Status render_reference(const ReferenceBody& body, const RenderOptions& options, ReferenceFrame& frame);
 
-} // namespace fxr::host
+}  // namespace fxr::host

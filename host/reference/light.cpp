@@ -18,8 +18,14 @@ ReferenceLighting to_reference(const Lighting& lighting, const glm::dvec3& eye, 
         };
         return glm::dvec3(product(0), product(1), product(2));
     };
-    ReferenceLighting out{channels(lighting.ambient_level, lighting.ambient_k), {}, lighting.shininess, eye,
-                          std::nullopt, glm::length(eye - view_point), lighting.rgb, lighting.range};
+    ReferenceLighting out{channels(lighting.ambient_level, lighting.ambient_k),
+                          {},
+                          lighting.shininess,
+                          eye,
+                          std::nullopt,
+                          glm::length(eye - view_point),
+                          lighting.rgb,
+                          lighting.range};
     for (int l = 0; l < lighting.light_count; ++l) {
         const LightSource& source = lighting.lights[static_cast<std::size_t>(l)];
         out.lights.push_back({from_q16(source.position), source.kind == LightSource::Kind::directional,
@@ -67,7 +73,8 @@ double distance_factor(const ReferenceLighting& lighting, const glm::dvec3& poin
     if (!lighting.distance_k) return 1;
     const double k = *lighting.distance_k;
     // r + k = 0 (the eye on the point, k = 0) divides to infinity: the bound.
-    return std::min(static_cast<double>(kMaxDistanceFactor), (lighting.r0 + k) / (glm::length(lighting.eye - point) + k));
+    return std::min(static_cast<double>(kMaxDistanceFactor),
+                    (lighting.r0 + k) / (glm::length(lighting.eye - point) + k));
 }
 
 glm::dvec3 shade(const ReferenceLighting& lighting, const glm::dvec3& normal, const glm::dvec3& point) {
@@ -75,7 +82,7 @@ glm::dvec3 shade(const ReferenceLighting& lighting, const glm::dvec3& normal, co
     glm::dvec3 lit(0);
     for (const ReferenceLight& light : lighting.lights) {
         const glm::dvec3 to_light = unit_or_zero(light.directional ? light.position : light.position - point);  // L
-        const double cosine = glm::dot(to_light, normal);  // L.N
+        const double cosine = glm::dot(to_light, normal);                                                       // L.N
         if (!(cosine > 0)) continue;
         lit += light.diffuse * cosine;
         // (6.9): R = 2 (L.N) N - L; max(0, R.V)^n (0^0 = 1, as power_q30).
@@ -102,4 +109,4 @@ double range_scale(RangePolicy range, double peak) {
 
 glm::dvec3 ranged(const glm::dvec3& shade, double scale) { return glm::min(shade * scale, glm::dvec3(255)); }
 
-} // namespace fxr::host
+}  // namespace fxr::host

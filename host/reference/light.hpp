@@ -21,12 +21,12 @@ struct ReferenceLight {
 // The core's Lighting as exact doubles. A one-channel scene (rgb false) has channel 0's values in
 // all three channels, so that every channel of a shade is the lab's one intensity.
 struct ReferenceLighting {
-    glm::dvec3 ambient;                 // Ia ka per channel
+    glm::dvec3 ambient;  // Ia ka per channel
     std::vector<ReferenceLight> lights;
-    int shininess;                      // n
-    glm::dvec3 eye;                     // O, for V and r
-    std::optional<double> distance_k;   // (6.10)'s k; none: f = 1
-    double r0;                          // |O - G|
+    int shininess;                     // n
+    glm::dvec3 eye;                    // O, for V and r
+    std::optional<double> distance_k;  // (6.10)'s k; none: f = 1
+    double r0;                         // |O - G|
     bool rgb;
     RangePolicy range;
 };
@@ -66,4 +66,4 @@ double range_scale(RangePolicy range, double peak);
 // A shade after the range policy: each channel times `scale`, then at most 255.
 glm::dvec3 ranged(const glm::dvec3& shade, double scale);
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -33,9 +33,10 @@ glm::dvec3 face_normal(const std::vector<glm::dvec3>& v, const Triangle& t) {
     return unit_or_zero(glm::cross(v[t.b] - v[t.a], v[t.c] - v[t.a]));
 }
 
-} // namespace
+}  // namespace
 
-Status make_reference_body(std::span<const Vec3q32> raw_positions, std::span<const Triangle> triangles, ReferenceBody& body) {
+Status make_reference_body(std::span<const Vec3q32> raw_positions, std::span<const Triangle> triangles,
+                           ReferenceBody& body) {
     const RawMesh raw{raw_positions, triangles};
     if (raw.triangles.empty()) return Status::no_faces;
     for (const Triangle& t : raw.triangles) {
@@ -136,7 +137,7 @@ void take_core_normals(const Body& core, ReferenceBody& body) {
     }
 }
 
-} // namespace
+}  // namespace
 
 Status reference_body_of(const LoadedBody& core, ReferenceBody& body) {
     const Body& split = core.body();
@@ -153,7 +154,8 @@ Status reference_body_of(const LoadedBody& core, ReferenceBody& body) {
         if (!plain.load(core.split_text(), "", error, plain_options)) return Status::bad_index;
         ReferenceBody positions;
         status = make_reference_body(plain.raw_positions(), plain.body().triangles, positions);
-        if (status == Status::ok) status = split_reference(split, positions, plain.body().positions, plain.body().triangles, body);
+        if (status == Status::ok)
+            status = split_reference(split, positions, plain.body().positions, plain.body().triangles, body);
     }
     if (status != Status::ok) return status;
     const CornerReport& corners = core.report().corners;
@@ -174,4 +176,4 @@ bool load_reference_body(std::string_view text, const std::string& source, Refer
     return false;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -22,7 +22,7 @@
 namespace fxr::host {
 
 struct ReferenceBody {
-    std::vector<glm::dvec3> positions;       // placed in [-1,1] (6.2)
+    std::vector<glm::dvec3> positions;  // placed in [-1,1] (6.2)
     std::vector<Triangle> triangles;
     std::vector<glm::dvec3> face_normals;    // unit (4.9); zero for degenerate faces
     std::vector<glm::dvec3> vertex_normals;  // unit (6.4); zero where the face normals cancel or are none
@@ -44,7 +44,8 @@ inline bool has_surface(const ReferenceBody& body) { return !body.colors.empty()
 
 // From raw Q32.32 coordinates (each raw / 2^32 as a double). Fails with no_vertices, no_faces,
 // bad_index or zero_extent, as prepare_body does.
-Status make_reference_body(std::span<const Vec3q32> raw_positions, std::span<const Triangle> triangles, ReferenceBody& body);
+Status make_reference_body(std::span<const Vec3q32> raw_positions, std::span<const Triangle> triangles,
+                           ReferenceBody& body);
 
 class LoadedBody;
 
@@ -64,4 +65,4 @@ Status reference_body_of(const LoadedBody& core, ReferenceBody& body);
 bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
                          const BodyOptions& options = {}, const TextureOptions& textures = {});
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -30,4 +30,4 @@ inline glm::dvec3 unit_or_zero(const glm::dvec3& v) {
     return length > 0 ? v / length : glm::dvec3(0);
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -18,7 +18,7 @@ namespace fxr::host {
 
 bool opengl_reference_built() { return true; }
 
-} // namespace fxr::host
+}  // namespace fxr::host
 
 #if defined(__SANITIZE_ADDRESS__)
 // Mesa's OSMesa keeps the framebuffer of every size it was made current on in a list it never
@@ -139,7 +139,7 @@ std::vector<T> read_pixels(int width, int height, GLenum format, GLenum type, st
 
 constexpr std::uint32_t kMaxFaceNumber = 0xFFFFFF;  // face + 1 in 24 bits of colour
 
-} // namespace
+}  // namespace
 
 std::optional<std::string> draw_opengl(const GlScene& scene, GlImage& image) {
     const int width = scene.camera.width, height = scene.camera.height;
@@ -199,9 +199,11 @@ std::optional<std::string> draw_opengl(const GlScene& scene, GlImage& image) {
     image.face.assign(pixels, kNoFace);
     for (std::size_t i = 0; i < pixels; ++i) {
         for (std::size_t k = 0; k < 3; ++k) image.rgb[3 * i + k] = rgba[4 * i + k];
-        const std::uint32_t n = numbers[4 * i] | (std::uint32_t{numbers[4 * i + 1]} << 8) | (std::uint32_t{numbers[4 * i + 2]} << 16);
+        const std::uint32_t n = numbers[4 * i] | (std::uint32_t{numbers[4 * i + 1]} << 8) |
+                                (std::uint32_t{numbers[4 * i + 2]} << 16);
         if (n == 0) continue;
-        if (n > scene.face_margin.size()) return "OpenGL drew face number " + std::to_string(n) + ", which the body has not";
+        if (n > scene.face_margin.size())
+            return "OpenGL drew face number " + std::to_string(n) + ", which the body has not";
         image.face[i] = n - 1;
     }
 
@@ -216,4 +218,4 @@ std::optional<std::string> draw_opengl(const GlScene& scene, GlImage& image) {
     return std::nullopt;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

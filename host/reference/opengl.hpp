@@ -26,4 +26,4 @@ bool opengl_reference_built();
 // OSMesa's would leave them untouched).
 std::optional<std::string> draw_opengl(const GlScene& scene, GlImage& image);
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -55,7 +55,7 @@ bool facing_away_on_screen(const ReferenceFrame& float_frame, const Triangle& t)
     return !std::isnan(area2) && !(area2 > 0);
 }
 
-} // namespace
+}  // namespace
 
 Status make_gl_scene(const ReferenceBody& body, const Scene& scene, int width, int height,
                      const ReferenceFrame& float_frame, GlScene& gl) {
@@ -82,10 +82,11 @@ Status make_gl_scene(const ReferenceBody& body, const Scene& scene, int width, i
     // The lighting as frame.cpp has it: the scene's for every face, or each face's material and tint.
     const bool surface = has_surface(body);
     const ReferenceLighting lighting = to_reference(scene.lighting, spec.eye, spec.target);
-    const std::vector<ReferenceLighting> lightings =
-        surface ? face_lightings(body, scene, spec.eye, spec.target) : std::vector<ReferenceLighting>{};
+    const std::vector<ReferenceLighting> lightings = surface ? face_lightings(body, scene, spec.eye, spec.target)
+                                                             : std::vector<ReferenceLighting>{};
     const std::vector<const ReferenceLighting*> vertex_lighting =
-        surface ? vertex_lightings(body, lightings) : std::vector<const ReferenceLighting*>(body.positions.size(), &lighting);
+        surface ? vertex_lightings(body, lightings)
+                : std::vector<const ReferenceLighting*>(body.positions.size(), &lighting);
     const double scale = float_frame.range_scale;
     const bool projected = float_frame.projected.size() == body.positions.size();
 
@@ -93,7 +94,8 @@ Status make_gl_scene(const ReferenceBody& body, const Scene& scene, int width, i
         const Triangle& t = body.triangles[i];
         const bool two_sided = !body.two_sided.empty() && body.two_sided[i] != 0;
         // The scene test (6.1): N.(O - V1) > 0; a two-sided face failing it is drawn from behind.
-        const bool behind = scene.cull == CullMode::scene && !(glm::dot(body.face_normals[i], spec.eye - body.positions[t.a]) > 0);
+        const bool behind = scene.cull == CullMode::scene &&
+                            !(glm::dot(body.face_normals[i], spec.eye - body.positions[t.a]) > 0);
         if (behind && !two_sided) continue;
         GlTriangle face;
         face.face = static_cast<std::uint32_t>(i);
@@ -129,7 +131,8 @@ Status make_gl_scene(const ReferenceBody& body, const Scene& scene, int width, i
                 const std::uint32_t v = face.corners[k];
                 const glm::dvec3 normal = side * body.vertex_normals[v];
                 glm::dvec3 levels = ranged(shade(*vertex_lighting[v], normal, body.positions[v]), scale);
-                if (!body.colors.empty()) levels *= glm::dvec3(body.colors[v].r, body.colors[v].g, body.colors[v].b) / 255.0;
+                if (!body.colors.empty())
+                    levels *= glm::dvec3(body.colors[v].r, body.colors[v].g, body.colors[v].b) / 255.0;
                 face.levels[k] = levels;
                 margin = std::min(margin, terminator_margin(*vertex_lighting[v], normal, body.positions[v]));
             }
@@ -146,7 +149,7 @@ glm::dvec3 fields_of_levels(const glm::dvec3& levels) { return levels * kFieldMa
 
 std::uint8_t rounded(double level) { return static_cast<std::uint8_t>(std::clamp(std::lround(level), 0L, 255L)); }
 
-} // namespace
+}  // namespace
 
 void opengl_frame(const GlImage& image, const GlScene& scene, const ReferenceFrame& float_frame, Rgb888 color,
                   Rgb888 background, ReferenceFrame& frame) {
@@ -204,7 +207,8 @@ void opengl_frame(const GlImage& image, const GlScene& scene, const ReferenceFra
 }
 
 std::optional<std::string> render_opengl(const ReferenceBody& body, const RenderOptions& options,
-                                         const ReferenceFrame& float_frame, ReferenceFrame& frame, std::string* renderer) {
+                                         const ReferenceFrame& float_frame, ReferenceFrame& frame,
+                                         std::string* renderer) {
     if (!opengl_reference_built()) return std::string(kNoOpenGLReference);
     if (auto problem = opengl_unsupported(body, options.scene)) return problem;
     GlScene scene;
@@ -219,4 +223,4 @@ std::optional<std::string> render_opengl(const ReferenceBody& body, const Render
     return std::nullopt;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -51,20 +51,20 @@ glm::dmat4 lab_projection(const ReferenceCamera& camera);
 
 // The camera as OpenGL is given it, and the matrices it must end up with.
 struct GlCamera {
-    bool lab = false;            // the lab's: glLoadMatrixd of both; else gluLookAt and gluPerspective
-    glm::dmat4 view{1.0};        // lab_view_matrix, or glm::lookAt (what gluLookAt makes)
-    glm::dmat4 projection{1.0};  // lab_projection, or glm::perspective (what gluPerspective makes)
-    glm::dvec3 eye{0.0}, target{0.0}, up{0.0};       // gluLookAt's
+    bool lab = false;                           // the lab's: glLoadMatrixd of both; else gluLookAt and gluPerspective
+    glm::dmat4 view{1.0};                       // lab_view_matrix, or glm::lookAt (what gluLookAt makes)
+    glm::dmat4 projection{1.0};                 // lab_projection, or glm::perspective (what gluPerspective makes)
+    glm::dvec3 eye{0.0}, target{0.0}, up{0.0};  // gluLookAt's
     double fov_deg = 0, aspect = 1, near_z = 1, far_z = 2;  // gluPerspective's (near and far: the lab's too)
-    int width = 0, height = 0;   // the viewport
+    int width = 0, height = 0;                              // the viewport
 };
 
 // One face as OpenGL draws it.
 struct GlTriangle {
-    std::uint32_t face = 0;                    // the body's triangle
-    std::array<std::uint32_t, 3> corners{};    // its vertices, in the core's order
-    std::array<glm::dvec3, 3> levels{};        // each corner's 0-255 channels, after the range policy
-    bool gl_culls = true;                      // drawn with GL_CULL_FACE on; false: both orientations
+    std::uint32_t face = 0;                  // the body's triangle
+    std::array<std::uint32_t, 3> corners{};  // its vertices, in the core's order
+    std::array<glm::dvec3, 3> levels{};      // each corner's 0-255 channels, after the range policy
+    bool gl_culls = true;                    // drawn with GL_CULL_FACE on; false: both orientations
 };
 
 struct GlScene {
@@ -72,7 +72,7 @@ struct GlScene {
     ShadeMode mode = ShadeMode::gouraud;  // wire, flat or gouraud
     std::vector<glm::dvec3> positions;    // the body's placed vertices (glVertex3d)
     std::vector<GlTriangle> triangles;    // the faces not culled by the scene test
-    std::vector<double> face_margin;      // per body triangle: its pixels' terminator margin (ReferenceFrame::terminator)
+    std::vector<double> face_margin;  // per body triangle: its pixels' terminator margin (ReferenceFrame::terminator)
 };
 
 // The scene of `scene` on `body` as OpenGL draws it, lit by the float reference's model under the
@@ -108,4 +108,4 @@ std::optional<std::string> render_opengl(const ReferenceBody& body, const Render
                                          const ReferenceFrame& float_frame, ReferenceFrame& frame,
                                          std::string* renderer = nullptr);
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -7,4 +7,4 @@ bool opengl_reference_built() { return false; }
 
 std::optional<std::string> draw_opengl(const GlScene&, GlImage&) { return std::string(kNoOpenGLReference); }
 
-} // namespace fxr::host
+}  // namespace fxr::host

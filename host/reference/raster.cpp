@@ -40,7 +40,7 @@ Value mix(const Weights& k, const Corner& a, const Corner& b, const Corner& c, V
     return (k.a * (a.attributes.*member) + k.b * (b.attributes.*member) + k.c * (c.attributes.*member)) / k.sum;
 }
 
-} // namespace
+}  // namespace
 
 void fill_triangle(Canvas& canvas, std::uint32_t face, const Corner& a, const Corner& b, const Corner& c,
                    const Shading& shading) {
@@ -101,4 +101,4 @@ void draw_line(Canvas& canvas, std::uint32_t face, const glm::dvec2& p, const gl
     draw_line_px(target, pixel(p.x), pixel(p.y), pixel(q.x), pixel(q.y), 255);
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -68,9 +68,9 @@ struct Canvas {
 
 // How a face's pixels get their shade.
 struct Shading {
-    ShadeMode mode;                     // flat, gouraud or phong
-    glm::dvec3 flat;                    // flat: the face's shade
-    double margin;                      // flat: the face's terminator margin; Gouraud: its corners'
+    ShadeMode mode;   // flat, gouraud or phong
+    glm::dvec3 flat;  // flat: the face's shade
+    double margin;    // flat: the face's terminator margin; Gouraud: its corners'
     bool perspective_correct;
     const ReferenceLighting* lighting;  // phong: the model per pixel
     double scale;                       // phong: the range policy's
@@ -93,4 +93,4 @@ void fill_triangle(Canvas& canvas, std::uint32_t face, const Corner& a, const Co
 // The core's line rule (line.hpp) between the pixels holding the end points; no depth test.
 void draw_line(Canvas& canvas, std::uint32_t face, const glm::dvec2& p, const glm::dvec2& q);
 
-} // namespace fxr::host
+}  // namespace fxr::host

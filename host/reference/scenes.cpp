@@ -26,7 +26,7 @@ Box3 q16_box(const std::vector<glm::dvec3>& positions) {
     return {{down(lo.x), down(lo.y), down(lo.z)}, {up(hi.x), up(hi.y), up(hi.z)}};
 }
 
-} // namespace
+}  // namespace
 
 void arrange_reference(const ReferenceBody& placed, const Placement& placement, ReferenceBody& arranged) {
     const double s = std::ldexp(static_cast<double>(placement.scale.raw), -kQ16);
@@ -71,7 +71,8 @@ Status render_reference_scene(const std::vector<ReferenceSceneBody>& bodies, con
     std::uint32_t first_face = 0;
     for (std::size_t k = 0; k < bodies.size(); ++k) {
         ReferenceFrame frame;
-        const Status status = render_reference(bodies[k].body, scene, width, height, bodies[k].color, background, frame);
+        const Status status =
+            render_reference(bodies[k].body, scene, width, height, bodies[k].color, background, frame);
         if (status != Status::ok) return status;
         const std::vector<std::uint8_t> thin = thin_faces(bodies[k].body, frame);
         out.thin_faces.insert(out.thin_faces.end(), thin.begin(), thin.end());
@@ -89,7 +90,8 @@ Status render_reference_scene(const std::vector<ReferenceSceneBody>& bodies, con
             composite.projected = projected;
             composite.stats = stats;
         } else {
-            composite.face_textures.insert(composite.face_textures.end(), frame.face_textures.begin(), frame.face_textures.end());
+            composite.face_textures.insert(composite.face_textures.end(), frame.face_textures.begin(),
+                                           frame.face_textures.end());
             composite.surface = composite.surface || frame.surface;
             for (std::size_t i = 0; i < frame.intensity.size(); ++i) {
                 if (std::isnan(frame.intensity[i])) continue;
@@ -113,4 +115,4 @@ Status render_reference_scene(const std::vector<ReferenceSceneBody>& bodies, con
     return Status::ok;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -42,4 +42,4 @@ struct ReferenceSceneFrame {
 Status render_reference_scene(const std::vector<ReferenceSceneBody>& bodies, const Scene& scene, int width, int height,
                               Rgb888 background, ReferenceSceneFrame& out);
 
-} // namespace fxr::host
+}  // namespace fxr::host

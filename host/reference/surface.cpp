@@ -12,7 +12,7 @@ bool grey(const ChannelK& k) { return k[0] == k[1] && k[1] == k[2]; }
 
 glm::dvec3 colour_of(Rgb888 c) { return {c.r, c.g, c.b}; }
 
-} // namespace
+}  // namespace
 
 int lit_channels(const ReferenceBody& body, const Scene& scene) {
     if (scene.lighting.rgb) return kChannels;
@@ -51,7 +51,8 @@ Status check_textures(const ReferenceBody& body, const Scene& scene) {
         const ReferenceTexture& texture = body.textures[m.texture];
         const bool sized = texture.width >= 1 && texture.width <= kMaxTextureSide && texture.height >= 1 &&
                            texture.height <= kMaxTextureSide;
-        if (!sized || texture.texels.size() < static_cast<std::size_t>(texture.width) * static_cast<std::size_t>(texture.height)) {
+        if (!sized || texture.texels.size() <
+                          static_cast<std::size_t>(texture.width) * static_cast<std::size_t>(texture.height)) {
             return Status::bad_texture;
         }
     }
@@ -70,7 +71,8 @@ std::vector<ReferenceLighting> face_lightings(const ReferenceBody& body, const S
     return lightings;
 }
 
-std::vector<const ReferenceLighting*> vertex_lightings(const ReferenceBody& body, const std::vector<ReferenceLighting>& faces) {
+std::vector<const ReferenceLighting*> vertex_lightings(const ReferenceBody& body,
+                                                       const std::vector<ReferenceLighting>& faces) {
     std::vector<const ReferenceLighting*> lighting(body.positions.size(), nullptr);
     for (std::size_t i = body.triangles.size(); i-- > 0;) {  // the first face last
         const Triangle& t = body.triangles[i];
@@ -85,15 +87,17 @@ double surface_peak(const ReferenceBody& body, const std::vector<ReferenceLighti
     for (std::size_t i = 0; i < body.triangles.size(); ++i) {
         const Triangle& t = body.triangles[i];
         if (mode == ShadeMode::flat) {
-            take(shade(lightings[i], body.face_normals[i], (body.positions[t.a] + body.positions[t.b] + body.positions[t.c]) / 3.0));
+            take(shade(lightings[i], body.face_normals[i],
+                       (body.positions[t.a] + body.positions[t.b] + body.positions[t.c]) / 3.0));
             continue;
         }
         for (const std::uint32_t v : {t.a, t.b, t.c}) {
-            const glm::dvec3 tint = mode == ShadeMode::gouraud && !body.colors.empty() ? colour_of(body.colors[v]) : glm::dvec3(255);
+            const glm::dvec3 tint = mode == ShadeMode::gouraud && !body.colors.empty() ? colour_of(body.colors[v])
+                                                                                       : glm::dvec3(255);
             take(shade(lightings[i], body.vertex_normals[v], body.positions[v]) * tint / 255.0);
         }
     }
     return peak;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -50,7 +50,8 @@ std::vector<ReferenceLighting> face_lightings(const ReferenceBody& body, const S
 
 // Each vertex's lighting: that of the first face it is a corner of (its faces share a material),
 // pointing into `faces` (one a triangle); null for a vertex of no face.
-std::vector<const ReferenceLighting*> vertex_lightings(const ReferenceBody& body, const std::vector<ReferenceLighting>& faces);
+std::vector<const ReferenceLighting*> vertex_lightings(const ReferenceBody& body,
+                                                       const std::vector<ReferenceLighting>& faces);
 
 // The largest channel value of the model over a body with a surface, before the range policy
 // (surface_peak_q8): at each face's centroid with its face normal (flat), or at its corners with
@@ -58,4 +59,4 @@ std::vector<const ReferenceLighting*> vertex_lightings(const ReferenceBody& body
 // lighting.
 double surface_peak(const ReferenceBody& body, const std::vector<ReferenceLighting>& lightings, ShadeMode mode);
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -8,9 +8,11 @@
 namespace fxr::host {
 
 ReferenceTexture reference_texture(const Texture& texture) {
-    const std::size_t texels = static_cast<std::size_t>(std::max(texture.width, 0)) * static_cast<std::size_t>(std::max(texture.height, 0));
+    const std::size_t texels = static_cast<std::size_t>(std::max(texture.width, 0)) *
+                               static_cast<std::size_t>(std::max(texture.height, 0));
     ReferenceTexture copy;
-    copy.texels.assign(texture.texels.begin(), texture.texels.begin() + static_cast<std::ptrdiff_t>(std::min(texels, texture.texels.size())));
+    copy.texels.assign(texture.texels.begin(),
+                       texture.texels.begin() + static_cast<std::ptrdiff_t>(std::min(texels, texture.texels.size())));
     copy.width = texture.width;
     copy.height = texture.height;
     copy.sampling = texture.sampling;
@@ -35,7 +37,8 @@ long texel_floor(double c) { return static_cast<long>(std::floor(std::clamp(c, -
 
 glm::dvec3 texel_at(const ReferenceTexture& texture, long x, long y) {
     const int i = wrapped(x, texture.width, texture.wrap), j = wrapped(y, texture.height, texture.wrap);
-    return fields_of(texture.texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(texture.width) + static_cast<std::size_t>(i)]);
+    return fields_of(texture.texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(texture.width) +
+                                    static_cast<std::size_t>(i)]);
 }
 
 // bit replication of a field of `bits` bits to 8 (expand_rgb565's).
@@ -50,14 +53,16 @@ double expanded_level(double f, int bits) {
     return expanded(below, bits) + fraction * (expanded(below + 1, bits) - expanded(below, bits));
 }
 
-} // namespace
+}  // namespace
 
 glm::ivec2 nearest_texel(const ReferenceTexture& texture, const glm::dvec2& st) {
-    return {wrapped(texel_floor(st.x), texture.width, texture.wrap), wrapped(texel_floor(st.y), texture.height, texture.wrap)};
+    return {wrapped(texel_floor(st.x), texture.width, texture.wrap),
+            wrapped(texel_floor(st.y), texture.height, texture.wrap)};
 }
 
 glm::dvec3 fields_of(std::uint16_t rgb565) {
-    return {static_cast<double>(rgb565 >> 11), static_cast<double>((rgb565 >> 5) & 0x3F), static_cast<double>(rgb565 & 0x1F)};
+    return {static_cast<double>(rgb565 >> 11), static_cast<double>((rgb565 >> 5) & 0x3F),
+            static_cast<double>(rgb565 & 0x1F)};
 }
 
 glm::dvec3 sample_fields(const ReferenceTexture& texture, const glm::dvec2& st) {
@@ -84,4 +89,4 @@ std::uint16_t packed_fields(const glm::dvec3& fields) {
                                       static_cast<unsigned>(whole.z));
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

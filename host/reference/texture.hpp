@@ -65,4 +65,4 @@ glm::dvec3 expanded_levels(const glm::dvec3& fields);
 // Fields rounded to the nearest whole field (clamped to their range) and packed as RGB565.
 std::uint16_t packed_fields(const glm::dvec3& fields);
 
-} // namespace fxr::host
+}  // namespace fxr::host

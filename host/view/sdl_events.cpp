@@ -16,8 +16,11 @@ std::optional<ViewKey> view_key_of(SDL_Keycode key) {
     case SDLK_c: return ViewKey::next_cull;
     case SDLK_b: return ViewKey::bands;
     case SDLK_SPACE: return ViewKey::turn;
-    case SDLK_PLUS: case SDLK_EQUALS: case SDLK_KP_PLUS: return ViewKey::nearer;
-    case SDLK_MINUS: case SDLK_KP_MINUS: return ViewKey::farther;
+    case SDLK_PLUS:
+    case SDLK_EQUALS:
+    case SDLK_KP_PLUS: return ViewKey::nearer;
+    case SDLK_MINUS:
+    case SDLK_KP_MINUS: return ViewKey::farther;
     case SDLK_LEFT: return ViewKey::light_left;
     case SDLK_RIGHT: return ViewKey::light_right;
     case SDLK_UP: return ViewKey::light_up;
@@ -25,14 +28,15 @@ std::optional<ViewKey> view_key_of(SDL_Keycode key) {
     case SDLK_r: return ViewKey::home;
     case SDLK_s: return ViewKey::save;
     case SDLK_p: return ViewKey::print;
-    case SDLK_q: case SDLK_ESCAPE: return ViewKey::quit;
+    case SDLK_q:
+    case SDLK_ESCAPE: return ViewKey::quit;
     default: return std::nullopt;
     }
 }
 
 ViewInput of(ViewEvent event) { return {ViewInput::Kind::view_event, event}; }
 
-} // namespace
+}  // namespace
 
 ViewInput view_input_of(const SDL_Event& e, HeldKeys& held) {
     switch (e.type) {
@@ -70,4 +74,4 @@ ViewInput view_input_of(const SDL_Event& e, HeldKeys& held) {
     }
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

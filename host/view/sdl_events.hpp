@@ -22,4 +22,4 @@ struct HeldKeys {
 // A drag with the left button turns the eye; with Shift (or the right button) the light.
 ViewInput view_input_of(const SDL_Event& e, HeldKeys& held);
 
-} // namespace fxr::host
+}  // namespace fxr::host

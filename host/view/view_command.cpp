@@ -62,7 +62,8 @@ public:
             SDL_Event e;
             bool got = false;
             if (state_.turning) {
-                const auto wait = std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - Clock::now()).count();
+                const auto wait =
+                    std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - Clock::now()).count();
                 got = SDL_WaitEventTimeout(&e, wait > 0 ? static_cast<int>(wait) : 0) != 0;
                 if (Clock::now() >= next_tick) {
                     next_tick = Clock::now() + kTickPeriod;
@@ -145,7 +146,7 @@ private:
     bool dirty_ = false, quit_ = false;
 };
 
-} // namespace
+}  // namespace
 
 int run_view(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     ViewState state;
@@ -172,4 +173,4 @@ int run_view(std::span<const std::string_view> args, std::ostream& out, std::ost
     return 0;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

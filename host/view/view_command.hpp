@@ -12,4 +12,4 @@ namespace fxr::host {
 // (no display, a model that does not load), 2 on bad usage. `p` and `s` report on `out`.
 int run_view(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);
 
-} // namespace fxr::host
+}  // namespace fxr::host

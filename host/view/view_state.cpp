@@ -15,9 +15,14 @@ constexpr OptionSpec kViewOptions[] = {
     {"--band-rows", "N", "start with bands of N rows (fxr render --band-rows; `b` toggles bands of 16)"},
 };
 
-constexpr std::string_view kRenderOnly = "is not for fxr view: `s` saves the frame shown, `p` prints its fxr render command";
-constexpr RefusedOption kRefused[] = {{"--output", kRenderOnly}, {"-o", kRenderOnly}, {"--png", kRenderOnly},
-                                      {"--frames", kRenderOnly}, {"--stats", kRenderOnly}, {"--turntable", kRenderOnly},
+constexpr std::string_view kRenderOnly =
+    "is not for fxr view: `s` saves the frame shown, `p` prints its fxr render command";
+constexpr RefusedOption kRefused[] = {{"--output", kRenderOnly},
+                                      {"-o", kRenderOnly},
+                                      {"--png", kRenderOnly},
+                                      {"--frames", kRenderOnly},
+                                      {"--stats", kRenderOnly},
+                                      {"--turntable", kRenderOnly},
                                       {"--scene", "is not for fxr view: it shows one model"}};
 constexpr int kMaxZoom = 64;
 
@@ -105,7 +110,7 @@ ViewUpdate apply_key(ViewState s, ViewKey key) {
     return {std::move(s), changed, action};
 }
 
-} // namespace
+}  // namespace
 
 std::string view_usage() {
     return "usage: fxr view [MODEL.obj] [options]\n"
@@ -119,7 +124,8 @@ std::string view_usage() {
 
 std::optional<std::string> parse_view_args(std::span<const std::string_view> args, ViewState& state, int& zoom) {
     std::vector<Argument> arguments;
-    if (auto problem = read_arguments(args, {kViewOptions, kSizeOptions, kSceneOptions}, arguments, kRefused)) return problem;
+    if (auto problem = read_arguments(args, {kViewOptions, kSizeOptions, kSceneOptions}, arguments, kRefused))
+        return problem;
     zoom = 0;
     for (const Argument& a : arguments) {
         if (a.is("--zoom")) {
@@ -130,7 +136,8 @@ std::optional<std::string> parse_view_args(std::span<const std::string_view> arg
         }
         if (a.is("--band-rows")) {
             const auto rows = parse_count(a.value);
-            if (!rows || *rows < 1 || *rows > kMaxFrameSide) return a.bad_value() + " (1.." + std::to_string(kMaxFrameSide) + ")";
+            if (!rows || *rows < 1 || *rows > kMaxFrameSide)
+                return a.bad_value() + " (1.." + std::to_string(kMaxFrameSide) + ")";
             state.options.band_rows = *rows;
             continue;
         }
@@ -148,11 +155,13 @@ std::optional<std::string> parse_view_args(std::span<const std::string_view> arg
 
 Vec3q16 orbit_point(const Vec3q16& point, const Vec3q16& centre, double azimuth, double elevation, double scale) {
     constexpr double kRadiansPerDegree = 3.14159265358979323846 / 180;
-    const double dx = (point.x - centre.x) / kOneQ16, dy = (point.y - centre.y) / kOneQ16, dz = (point.z - centre.z) / kOneQ16;
+    const double dx = (point.x - centre.x) / kOneQ16, dy = (point.y - centre.y) / kOneQ16,
+                 dz = (point.z - centre.z) / kOneQ16;
     const double distance = std::clamp(std::sqrt(dx * dx + dy * dy + dz * dz) * scale, kMinDistance, kMaxDistance);
     const double around = std::atan2(dx, dz) + azimuth * kRadiansPerDegree;
     const double limit = kMaxElevation * kRadiansPerDegree;
-    const double up = std::clamp(std::atan2(dy, std::sqrt(dx * dx + dz * dz)) + elevation * kRadiansPerDegree, -limit, limit);
+    const double up =
+        std::clamp(std::atan2(dy, std::sqrt(dx * dx + dz * dz)) + elevation * kRadiansPerDegree, -limit, limit);
     const auto q16 = [](double centre_q16, double offset) {
         const double v = std::round(centre_q16 + offset * kOneQ16);
         return static_cast<std::int32_t>(std::clamp(v, -double{kMaxSceneQ16}, double{kMaxSceneQ16}));
@@ -178,8 +187,7 @@ ViewUpdate apply_view_event(const ViewState& state, const ViewEvent& event) {
         if (!s.turning) return {std::move(s), false};
         move_eye(s, kTurnDegrees, 0, 1);
         return {std::move(s), true};
-    case ViewEvent::Kind::key:
-        return apply_key(std::move(s), event.key);
+    case ViewEvent::Kind::key: return apply_key(std::move(s), event.key);
     }
     return {std::move(s), false};
 }
@@ -205,10 +213,11 @@ std::string render_command_line(const ViewState& state, std::string_view program
     words.insert(words.end(), {"--eye", vec3_text(scene.camera.eye), "--mode",
                                std::string(kModeNames[static_cast<std::size_t>(scene.mode)]), "--cull",
                                std::string(kCullNames[static_cast<std::size_t>(scene.cull)])});
-    if (state.options.band_rows > 0) words.insert(words.end(), {"--band-rows", std::to_string(state.options.band_rows)});
+    if (state.options.band_rows > 0)
+        words.insert(words.end(), {"--band-rows", std::to_string(state.options.band_rows)});
     std::string line;
     for (const std::string& word : words) line += (line.empty() ? "" : " ") + shell_word(word);
     return line;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -30,22 +30,32 @@ struct ViewState {
     std::vector<std::string> lights_given;  // the --light / --sun arguments, as given
 };
 
-inline constexpr int kViewBandRows = 16;    // `b`: bands of this many rows
+inline constexpr int kViewBandRows = 16;             // `b`: bands of this many rows
 inline constexpr double kDragDegreesPerPixel = 0.5;  // of the window's pixels
-inline constexpr double kWheelStep = 0.9;  // the eye's distance is multiplied by this per notch nearer
-inline constexpr double kKeyDegrees = 10;  // arrow keys: the light's turn
-inline constexpr double kTurnDegrees = 2;  // space: the eye's turn per tick
-inline constexpr double kMaxElevation = 89;  // degrees above or below the target's horizontal plane
+inline constexpr double kWheelStep = 0.9;            // the eye's distance is multiplied by this per notch nearer
+inline constexpr double kKeyDegrees = 10;            // arrow keys: the light's turn
+inline constexpr double kTurnDegrees = 2;            // space: the eye's turn per tick
+inline constexpr double kMaxElevation = 89;          // degrees above or below the target's horizontal plane
 
 enum class ViewKey {
-    wire, flat, gouraud, phong, next_mode,  // 1 2 3 4, m
-    next_cull,                              // c
-    bands,                                  // b
-    turn,                                   // space: turn / pause
-    nearer, farther,                        // + -
-    light_left, light_right, light_up, light_down,  // arrows
-    home,                                   // r
-    save, print, quit,                      // s p q (Escape)
+    wire,
+    flat,
+    gouraud,
+    phong,
+    next_mode,  // 1 2 3 4, m
+    next_cull,  // c
+    bands,      // b
+    turn,       // space: turn / pause
+    nearer,
+    farther,  // + -
+    light_left,
+    light_right,
+    light_up,
+    light_down,  // arrows
+    home,        // r
+    save,
+    print,
+    quit,  // s p q (Escape)
 };
 
 struct ViewEvent {
@@ -79,4 +89,4 @@ Vec3q16 orbit_point(const Vec3q16& point, const Vec3q16& centre, double azimuth,
 
 std::string view_usage();
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -24,7 +24,7 @@ int fitting_zoom(int width, int height) {
     return std::max(zoom, 1);
 }
 
-} // namespace
+}  // namespace
 
 FrameWindow::VideoSubsystem::~VideoSubsystem() {
     if (started) SDL_QuitSubSystem(SDL_INIT_VIDEO);
@@ -73,9 +73,11 @@ std::optional<std::string> FrameWindow::open(const std::string& title, int width
 #endif
     w->renderer_.reset(SDL_CreateRenderer(w->window_.get(), -1, 0));
     if (!w->renderer_) return sdl_problem("cannot draw in the window");
-    w->texture_.reset(SDL_CreateTexture(w->renderer_.get(), SDL_PIXELFORMAT_RGB24, SDL_TEXTUREACCESS_STREAMING, width, height));
+    w->texture_.reset(
+        SDL_CreateTexture(w->renderer_.get(), SDL_PIXELFORMAT_RGB24, SDL_TEXTUREACCESS_STREAMING, width, height));
     if (!w->texture_) return sdl_problem("cannot make the frame's texture");
-    if (SDL_SetTextureScaleMode(w->texture_.get(), SDL_ScaleModeNearest) != 0) return sdl_problem("cannot scale the frame");
+    if (SDL_SetTextureScaleMode(w->texture_.get(), SDL_ScaleModeNearest) != 0)
+        return sdl_problem("cannot scale the frame");
     w->rgb_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
     window = std::move(w);
     return std::nullopt;
@@ -90,7 +92,8 @@ std::optional<std::string> FrameWindow::show(std::span<const std::uint16_t> rgb5
         rgb_[3 * i + 1] = c.g;
         rgb_[3 * i + 2] = c.b;
     }
-    if (SDL_UpdateTexture(texture_.get(), nullptr, rgb_.data(), width_ * 3) != 0) return sdl_problem("cannot update the frame");
+    if (SDL_UpdateTexture(texture_.get(), nullptr, rgb_.data(), width_ * 3) != 0)
+        return sdl_problem("cannot update the frame");
     outlines_.assign(outlines.begin(), outlines.end());
     outline_rgb_ = outline_rgb;
     return redraw();
@@ -112,7 +115,7 @@ std::optional<std::string> FrameWindow::redraw() {
 
 void FrameWindow::set_title(const std::string& title) { SDL_SetWindowTitle(window_.get(), title.c_str()); }
 
-} // namespace fxr::host
+}  // namespace fxr::host
 
 namespace fxr::host {
 
@@ -150,4 +153,4 @@ void FrameWindow::wait_for_close(const std::atomic<bool>& stop) {
     }
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

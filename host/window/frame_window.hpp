@@ -86,4 +86,4 @@ private:
     std::uint32_t outline_rgb_ = 0;
 };
 
-} // namespace fxr::host
+}  // namespace fxr::host

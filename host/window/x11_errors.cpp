@@ -18,7 +18,7 @@ int on_x11_error(Display* display, XErrorEvent* error) {
     return previous_handler != nullptr ? previous_handler(display, error) : 0;
 }
 
-} // namespace
+}  // namespace
 
 void watch_x11_errors() {
     const XErrorHandler replaced = XSetErrorHandler(on_x11_error);
@@ -27,4 +27,4 @@ void watch_x11_errors() {
 
 bool x11_window_lost() { return window_lost; }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -12,4 +12,4 @@ void watch_x11_errors();
 // Whether a BadWindow / BadDrawable error came since watch_x11_errors.
 bool x11_window_lost();
 
-} // namespace fxr::host
+}  // namespace fxr::host

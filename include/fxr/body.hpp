@@ -71,14 +71,14 @@ struct Body {
     Bounds bounds = kWorkSpaceBounds;
     // The surface beyond one colour (surface.hpp); every span empty for a body of one colour, which
     // renders as it always has.
-    std::span<const TexCoord> uvs = {};                  // one per vertex, or empty
-    std::span<const Rgb888> colors = {};                 // one per vertex (OBJ `v x y z r g b`), or empty
+    std::span<const TexCoord> uvs = {};   // one per vertex, or empty
+    std::span<const Rgb888> colors = {};  // one per vertex (OBJ `v x y z r g b`), or empty
     // One per triangle, into materials; empty: all 0. Gouraud lights a vertex once a frame, with the
     // material of the first face drawn there: a vertex two faces of different materials share is
     // lit with one of them (prepare_body splits such vertices; a body made by hand splits its own).
     std::span<const std::uint8_t> face_materials = {};
-    std::span<const Material> materials = {};            // at most kMaxMaterials; empty: none
-    std::span<const Texture> textures = {};              // what Material::texture indexes
+    std::span<const Material> materials = {};  // at most kMaxMaterials; empty: none
+    std::span<const Texture> textures = {};    // what Material::texture indexes
     // The holes of nearly closed parts (two_sided's kThroughHole + p for part p = HoleRef::part):
     // each hole's corners are a range of hole_vertices, indices into positions.
     std::span<const HoleRef> holes = {};
@@ -157,11 +157,11 @@ std::size_t material_library_names(std::string_view obj_text, std::span<LibraryN
 
 // How much storage prepare_body needs for an input, known before any is used.
 struct BodyNeeds {
-    Status status = Status::ok;    // too_many_vertices / too_many_faces beyond 2^32 - 2, else ok
-    std::uint32_t vertices = 0;    // an upper bound for OBJ text (exact when it parses)
-    std::uint32_t triangles = 0;   // likewise; faces of n corners count n - 2
-    std::size_t arena_bytes = 0;   // all of it: the body's arrays, then the scratch
-    std::size_t body_bytes = 0;    // the first body_bytes of the arena, which the body keeps
+    Status status = Status::ok;   // too_many_vertices / too_many_faces beyond 2^32 - 2, else ok
+    std::uint32_t vertices = 0;   // an upper bound for OBJ text (exact when it parses)
+    std::uint32_t triangles = 0;  // likewise; faces of n corners count n - 2
+    std::size_t arena_bytes = 0;  // all of it: the body's arrays, then the scratch
+    std::size_t body_bytes = 0;   // the first body_bytes of the arena, which the body keeps
 };
 
 // For OBJ text (count_obj's quick scan; with its material libraries), or for a mesh of `vertices`
@@ -182,7 +182,7 @@ enum class VolumeSign : std::uint8_t { positive, negative, zero, undefined };
 
 // One part: faces joined by edges two of them share (winding repair's unit).
 struct WindingPart {
-    std::uint32_t first_face;          // the lowest face index of the part
+    std::uint32_t first_face;  // the lowest face index of the part
     std::uint32_t faces;
     std::uint32_t zero_area_faces;
     std::uint32_t boundary_edges;      // edges used by one face of the part
@@ -233,27 +233,27 @@ struct WeldReport {
 
 // Per-corner data of OBJ text, and how it split the vertices.
 struct CornerReport {
-    std::uint32_t texcoords = 0;         // vt lines
-    std::uint32_t normals = 0;           // vn lines
-    std::uint32_t colored_vertices = 0;  // v lines with a colour (x y z r g b)
-    std::uint32_t colors_clamped = 0;    // colour components outside [0, 1], clamped
-    bool smoothing_groups = false;       // `s N` lines numbered a group, and BodyOptions::smoothing_groups
-    bool uvs_used = false;               // every corner names a vt: Body::uvs filled
-    bool normals_used = false;           // Normals::file and every corner names a vn
+    std::uint32_t texcoords = 0;               // vt lines
+    std::uint32_t normals = 0;                 // vn lines
+    std::uint32_t colored_vertices = 0;        // v lines with a colour (x y z r g b)
+    std::uint32_t colors_clamped = 0;          // colour components outside [0, 1], clamped
+    bool smoothing_groups = false;             // `s N` lines numbered a group, and BodyOptions::smoothing_groups
+    bool uvs_used = false;                     // every corner names a vt: Body::uvs filled
+    bool normals_used = false;                 // Normals::file and every corner names a vn
     std::uint32_t corners_without_uv = 0;      // corners that name no vt in a body that has some
     std::uint32_t corners_without_normal = 0;  // Normals::file: corners that name no vn (computed there)
-    std::uint32_t vertices_before = 0;   // positions after welding
-    std::uint32_t vertices_after = 0;    // the body's vertices: the positions split by their corners
-    bool split = false;                  // the body's vertices were made from the corners (texture
-                                         // coordinates, file normals, smoothing groups, a crease or
-                                         // materials): their order is not the file's
+    std::uint32_t vertices_before = 0;         // positions after welding
+    std::uint32_t vertices_after = 0;          // the body's vertices: the positions split by their corners
+    bool split = false;                        // the body's vertices were made from the corners (texture
+                                               // coordinates, file normals, smoothing groups, a crease or
+                                               // materials): their order is not the file's
 };
 
 // What OBJ text holds that the body does not use.
 struct ObjExtras {
-    std::uint32_t line_elements = 0;    // `l` and `p` lines (polylines, points): not drawn
-    std::uint32_t freeform = 0;         // free-form geometry (vp, cstype, curv, surf, ...): not drawn
-    std::uint32_t other = 0;            // lines of keywords OBJ does not define
+    std::uint32_t line_elements = 0;  // `l` and `p` lines (polylines, points): not drawn
+    std::uint32_t freeform = 0;       // free-form geometry (vp, cstype, curv, surf, ...): not drawn
+    std::uint32_t other = 0;          // lines of keywords OBJ does not define
     std::uint32_t first_other_line = 0;
     std::uint32_t usemtl_unresolved = 0;  // usemtl lines without a found library that defines the name
     std::uint32_t extra_numbers = 0;      // v lines with 4, 5 or 7+ numbers (w, ...): the extra ignored
@@ -262,46 +262,78 @@ struct ObjExtras {
 // A material as a library defines it, with the faces that use it.
 inline constexpr std::uint16_t kFromObj = 0xFFFF;  // BodyReport::library of an error in the OBJ text
 struct MaterialInfo {
-    std::string_view name;     // into the library's text
-    std::uint16_t library;     // index into ObjInput::libraries; kFromObj for the default material
-    std::uint32_t line;        // its newmtl line
-    std::uint32_t faces;       // triangles of it
-    std::uint32_t clamped;     // values beyond their range (Ka/Kd/Ks outside [0, 1], Ns beyond 1024), clamped
+    std::string_view name;  // into the library's text
+    std::uint16_t library;  // index into ObjInput::libraries; kFromObj for the default material
+    std::uint32_t line;     // its newmtl line
+    std::uint32_t faces;    // triangles of it
+    std::uint32_t clamped;  // values beyond their range (Ka/Kd/Ks outside [0, 1], Ns beyond 1024), clamped
 };
 // A texture a material names (map_Kd), for the caller to load into Body::textures in this order.
 struct TextureRef {
-    std::string_view path;     // as the map_Kd line writes it (options removed), into the library's text
+    std::string_view path;  // as the map_Kd line writes it (options removed), into the library's text
     std::uint16_t library;
     std::uint32_t line;
-    bool clamp;                // `-clamp on`
+    bool clamp;  // `-clamp on`
 };
 // Keywords of MTL text read and not used (MaterialReport::ignored, a bit each).
-enum class MtlKeyword : std::uint8_t { d, tr, illum, ni, ke, tf, map_ka, map_ks, map_ns, map_d, bump, disp, decal, refl, pbr, texture_option };
+enum class MtlKeyword : std::uint8_t {
+    d,
+    tr,
+    illum,
+    ni,
+    ke,
+    tf,
+    map_ka,
+    map_ks,
+    map_ns,
+    map_d,
+    bump,
+    disp,
+    decal,
+    refl,
+    pbr,
+    texture_option
+};
 inline constexpr int kMtlKeywords = 16;
 constexpr const char* mtl_keyword_name(MtlKeyword k) {
-    constexpr const char* names[kMtlKeywords] = {"d", "Tr", "illum", "Ni", "Ke", "Tf", "map_Ka", "map_Ks", "map_Ns", "map_d", "bump", "disp", "decal", "refl", "Pr/Pm/Ps/Pc (PBR)", "texture option"};
+    constexpr const char* names[kMtlKeywords] = {"d",
+                                                 "Tr",
+                                                 "illum",
+                                                 "Ni",
+                                                 "Ke",
+                                                 "Tf",
+                                                 "map_Ka",
+                                                 "map_Ks",
+                                                 "map_Ns",
+                                                 "map_d",
+                                                 "bump",
+                                                 "disp",
+                                                 "decal",
+                                                 "refl",
+                                                 "Pr/Pm/Ps/Pc (PBR)",
+                                                 "texture option"};
     return names[static_cast<int>(k)];
 }
 struct MaterialReport {
-    std::uint32_t libraries = 0;       // found and read
-    std::uint32_t materials = 0;       // defined in them
-    std::uint32_t ignored = 0;         // MtlKeyword bits
+    std::uint32_t libraries = 0;  // found and read
+    std::uint32_t materials = 0;  // defined in them
+    std::uint32_t ignored = 0;    // MtlKeyword bits
     std::uint32_t ignored_lines = 0;
-    std::uint32_t unknown_lines = 0;   // keywords MTL does not define
+    std::uint32_t unknown_lines = 0;  // keywords MTL does not define
     std::uint32_t first_unknown_line = 0;
     std::uint16_t first_unknown_library = 0;
 };
 
 struct BodyReport {
-    Status status = Status::ok;  // ok, an OBJ or MTL error, bad_index, zero_extent, no_faces,
-                                 // storage_too_small (the arena is below body_needs), out_of_range
-    std::uint32_t line = 0;      // OBJ text: the 1-based line of the error; 0 where none applies
+    Status status = Status::ok;        // ok, an OBJ or MTL error, bad_index, zero_extent, no_faces,
+                                       // storage_too_small (the arena is below body_needs), out_of_range
+    std::uint32_t line = 0;            // OBJ text: the 1-based line of the error; 0 where none applies
     std::uint16_t library = kFromObj;  // the error's text: the OBJ, or ObjInput::libraries[library]
     WindingReport winding{};
     PolygonReport polygons{};  // OBJ text only
     WeldReport weld{};
-    CornerReport corners{};    // OBJ text only
-    ObjExtras extras{};        // OBJ text only
+    CornerReport corners{};  // OBJ text only
+    ObjExtras extras{};      // OBJ text only
     MaterialReport material_libraries{};
     // With the body (in the arena's body part, which it keeps): the body's materials (index k is
     // Body::materials[k]) and the textures they name (Material::texture indexes them).
@@ -321,7 +353,8 @@ struct BodyReport {
 // Prepares `body` from OBJ text (`v` and `f` lines; see docs/api.md for the accepted forms) or
 // from a mesh, in `arena` (at least body_needs(...).arena_bytes; any alignment). On an error `body`
 // is left empty and the report says what and, for text, where.
-BodyReport prepare_body(std::string_view obj_text, std::span<std::byte> arena, Body& body, const BodyOptions& options = {});
+BodyReport prepare_body(std::string_view obj_text, std::span<std::byte> arena, Body& body,
+                        const BodyOptions& options = {});
 BodyReport prepare_body(const ObjInput& input, std::span<std::byte> arena, Body& body, const BodyOptions& options = {});
 BodyReport prepare_body(const Mesh& mesh, std::span<std::byte> arena, Body& body, const BodyOptions& options = {});
 

@@ -17,7 +17,9 @@ struct Rgb888 {
 // A colour's grey: its luma, (77 R + 150 G + 29 B + 128) / 256 (BT.601's weights in 1/256; the
 // weights sum to 256, so a grey's luma is the grey itself). Channels in 0..255 (or Q1.15 values
 // to 2^15: the sum stays below 2^24).
-constexpr std::uint32_t luma_of(std::uint32_t r, std::uint32_t g, std::uint32_t b) { return (77u * r + 150u * g + 29u * b + 128u) >> 8; }
+constexpr std::uint32_t luma_of(std::uint32_t r, std::uint32_t g, std::uint32_t b) {
+    return (77u * r + 150u * g + 29u * b + 128u) >> 8;
+}
 constexpr std::uint8_t luma(Rgb888 c) { return static_cast<std::uint8_t>(luma_of(c.r, c.g, c.b)); }
 
 // Nearest 5/6/5-bit levels: round(c * 31 / 255) and round(c * 63 / 255).
@@ -45,8 +47,8 @@ constexpr Palette make_palette(Rgb888 surface) {
         const auto bits = [level](std::uint32_t channel, std::uint32_t max) {
             return (channel * level * max + 255 * 255 / 2) / (255 * 255);
         };
-        palette.entries[level] = static_cast<std::uint16_t>((bits(surface.r, 31) << 11) |
-                                                            (bits(surface.g, 63) << 5) | bits(surface.b, 31));
+        palette.entries[level] =
+            static_cast<std::uint16_t>((bits(surface.r, 31) << 11) | (bits(surface.g, 63) << 5) | bits(surface.b, 31));
     }
     return palette;
 }

@@ -79,13 +79,12 @@
 #endif
 
 #define FXR_DETAIL_CHECK_SWITCH(x) ((x) == 0 || (x) == 1)
-#if !(FXR_DETAIL_CHECK_SWITCH(FXR_WITH_WIRE) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_FLAT) &&                     \
-      FXR_DETAIL_CHECK_SWITCH(FXR_WITH_GOURAUD) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_PHONG) &&                  \
-      FXR_DETAIL_CHECK_SWITCH(FXR_WITH_PERSPECTIVE) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_RGB) &&                \
-      FXR_DETAIL_CHECK_SWITCH(FXR_WITH_SPECULAR) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_DISTANCE) &&              \
-      FXR_DETAIL_CHECK_SWITCH(FXR_WITH_TEXTURES) &&                                                          \
-      FXR_DETAIL_CHECK_SWITCH(FXR_TARGET_RGB565) && FXR_DETAIL_CHECK_SWITCH(FXR_TARGET_GRAY8) &&              \
-      FXR_DETAIL_CHECK_SWITCH(FXR_TARGET_GRAY4))
+#if !(FXR_DETAIL_CHECK_SWITCH(FXR_WITH_WIRE) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_FLAT) &&         \
+      FXR_DETAIL_CHECK_SWITCH(FXR_WITH_GOURAUD) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_PHONG) &&     \
+      FXR_DETAIL_CHECK_SWITCH(FXR_WITH_PERSPECTIVE) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_RGB) &&   \
+      FXR_DETAIL_CHECK_SWITCH(FXR_WITH_SPECULAR) && FXR_DETAIL_CHECK_SWITCH(FXR_WITH_DISTANCE) && \
+      FXR_DETAIL_CHECK_SWITCH(FXR_WITH_TEXTURES) && FXR_DETAIL_CHECK_SWITCH(FXR_TARGET_RGB565) && \
+      FXR_DETAIL_CHECK_SWITCH(FXR_TARGET_GRAY8) && FXR_DETAIL_CHECK_SWITCH(FXR_TARGET_GRAY4))
 #error "each FXR_WITH_* and FXR_TARGET_* switch must be 0 or 1"
 #endif
 
@@ -94,12 +93,13 @@
 // the switches the library was built with. A file compiled with other values (-DFXR_WITH_PHONG=0 in
 // a program, not in the library) stops here in words, instead of failing to link on fxr::cfg_...
 // names (docs/api.md, "Configuration").
-#define FXR_CONFIG_ID                                                                                          \
+#define FXR_CONFIG_ID                                                                                            \
     (FXR_WITH_WIRE + 2 * FXR_WITH_FLAT + 4 * FXR_WITH_GOURAUD + 8 * FXR_WITH_PHONG + 16 * FXR_WITH_PERSPECTIVE + \
-     32 * FXR_WITH_RGB + 64 * FXR_WITH_SPECULAR + 128 * FXR_WITH_DISTANCE + 256 * FXR_WITH_TEXTURES +          \
+     32 * FXR_WITH_RGB + 64 * FXR_WITH_SPECULAR + 128 * FXR_WITH_DISTANCE + 256 * FXR_WITH_TEXTURES +            \
      512 * FXR_MAX_LIGHTS)
 #if defined(FXR_LIBRARY_CONFIG) && FXR_LIBRARY_CONFIG != FXR_CONFIG_ID
-#error "fxr: this file is compiled with other FXR_WITH_* or FXR_MAX_LIGHTS values than the fxr library it links was built with: set them when the library is built (cmake -DFXR_WITH_PHONG=OFF ...) and let the program take them from fxr::core or fxr.pc (docs/api.md, Configuration)"
+#error \
+    "fxr: this file is compiled with other FXR_WITH_* or FXR_MAX_LIGHTS values than the fxr library it links was built with: set them when the library is built (cmake -DFXR_WITH_PHONG=OFF ...) and let the program take them from fxr::core or fxr.pc (docs/api.md, Configuration)"
 #endif
 
 // The configuration in the library's symbol names: fxr::cfg_WFGP_ARSDT_L, one digit per switch
@@ -107,14 +107,14 @@
 // fxr::cfg_1111_11111_8 for everything on. Every public name lives in this inline namespace.
 #define FXR_DETAIL_ABI_NAME(w, f, g, p, a, r, s, d, t, l) cfg_##w##f##g##p##_##a##r##s##d##t##_##l
 #define FXR_DETAIL_ABI_EXPAND(...) FXR_DETAIL_ABI_NAME(__VA_ARGS__)
-#define FXR_ABI_NAMESPACE                                                                                      \
-    FXR_DETAIL_ABI_EXPAND(FXR_WITH_WIRE, FXR_WITH_FLAT, FXR_WITH_GOURAUD, FXR_WITH_PHONG, FXR_WITH_PERSPECTIVE,  \
+#define FXR_ABI_NAMESPACE                                                                                       \
+    FXR_DETAIL_ABI_EXPAND(FXR_WITH_WIRE, FXR_WITH_FLAT, FXR_WITH_GOURAUD, FXR_WITH_PHONG, FXR_WITH_PERSPECTIVE, \
                           FXR_WITH_RGB, FXR_WITH_SPECULAR, FXR_WITH_DISTANCE, FXR_WITH_TEXTURES, FXR_MAX_LIGHTS)
-#define FXR_BEGIN_NAMESPACE                                                                                    \
-    namespace fxr {                                                                                            \
+#define FXR_BEGIN_NAMESPACE \
+    namespace fxr {         \
     inline namespace FXR_ABI_NAMESPACE {
-#define FXR_END_NAMESPACE                                                                                      \
-    }                                                                                                          \
+#define FXR_END_NAMESPACE \
+    }                     \
     }
 
 // A function the rasteriser's paths inline whatever the compiler's estimate (their set-up and rows

@@ -48,11 +48,11 @@
 
 FXR_BEGIN_NAMESPACE
 
-inline constexpr int kQ32 = 32;  // fractional bits of Q32.32
-inline constexpr int kQ16 = 16;  // fractional bits of Q16.16
-inline constexpr int kQ30 = 30;  // fractional bits of Q2.30
-inline constexpr int kQ14 = 14;  // fractional bits of Q1.14
-inline constexpr int kQ15 = 15;  // fractional bits of Q1.15
+inline constexpr int kQ32 = 32;          // fractional bits of Q32.32
+inline constexpr int kQ16 = 16;          // fractional bits of Q16.16
+inline constexpr int kQ30 = 30;          // fractional bits of Q2.30
+inline constexpr int kQ14 = 14;          // fractional bits of Q1.14
+inline constexpr int kQ15 = 15;          // fractional bits of Q1.15
 inline constexpr int kSubpixelBits = 8;  // 24.8 screen coordinates
 
 inline constexpr std::int32_t kOneQ16 = std::int32_t{1} << kQ16;
@@ -155,7 +155,7 @@ consteval std::int64_t parse_fixed_literal(const char* text, int frac_bits, std:
     return static_cast<std::int64_t>(quotient);
 }
 
-} // namespace detail
+}  // namespace detail
 
 inline namespace literals {
 
@@ -168,6 +168,6 @@ consteval Q15 operator""_q15(const char* text) {
     return {static_cast<std::int32_t>(detail::parse_fixed_literal(text, kQ15, kOneQ15))};
 }
 
-} // namespace literals
+}  // namespace literals
 
 FXR_END_NAMESPACE

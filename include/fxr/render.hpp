@@ -110,8 +110,8 @@ Status render(const Body& body, const Scene& scene, const FrameScratch& scratch,
 // bit-identical to the same rows of the whole frame. Triangles are binned by band once per frame,
 // so each band draws only the triangles that touch it.
 struct BandLayout {
-    int rows;                        // rows per band, 1 .. height (the last band may be shorter)
-    std::span<std::uint32_t> bins;   // band_bin_entries(...) entries, 4 bytes each
+    int rows;                       // rows per band, 1 .. height (the last band may be shorter)
+    std::span<std::uint32_t> bins;  // band_bin_entries(...) entries, 4 bytes each
 };
 
 // Entries of BandLayout::bins for a body of `triangles` triangles: 3 per triangle plus one per band
@@ -138,14 +138,14 @@ Status render_bands(const Body& body, const Scene& scene, const FrameScratch& sc
 // program prints beside status_text (render() and render_bands() check exactly these, in this
 // order, and return storage_too_small for the first short one).
 enum class Storage : std::uint8_t {
-    none,             // every buffer suffices
-    body_surface,     // Body::uvs or colors (one a vertex), face_materials (one a triangle), materials (at most 256)
-    scratch_screen,   // FrameScratch::screen: one a vertex
+    none,               // every buffer suffices
+    body_surface,       // Body::uvs or colors (one a vertex), face_materials (one a triangle), materials (at most 256)
+    scratch_screen,     // FrameScratch::screen: one a vertex
     scratch_intensity,  // FrameScratch::intensity_q8 in Gouraud: intensity_entries(body, scene)
-    body_neighbours,  // Body::neighbours, where given: three a triangle
+    body_neighbours,    // Body::neighbours, where given: three a triangle
     scratch_drawn_faces,  // FrameScratch::drawn_faces, where given: drawn_face_words(triangles)
-    target_pixels,    // the target's colour plane and depth: width times the rows it holds (a band's rows)
-    band_bins,        // BandLayout::bins: band_bin_entries(triangles, height, rows)
+    target_pixels,        // the target's colour plane and depth: width times the rows it holds (a band's rows)
+    band_bins,            // BandLayout::bins: band_bin_entries(triangles, height, rows)
 };
 struct StorageShortfall {
     Storage buffer = Storage::none;
@@ -158,15 +158,16 @@ const char* storage_name(Storage buffer);
 // The first buffer render() (or, given `layout`, render_bands()) finds short for `body` under
 // `scene` with `scratch` and `target`; Storage::none where all suffice.
 template <typename Target>
-constexpr StorageShortfall storage_shortfall(const Body& body, const Scene& scene, const FrameScratch& scratch, const Target& target,
-                                             const BandLayout* layout = nullptr) {
+constexpr StorageShortfall storage_shortfall(const Body& body, const Scene& scene, const FrameScratch& scratch,
+                                             const Target& target, const BandLayout* layout = nullptr) {
     const std::size_t vertices = body.positions.size(), triangles = body.triangles.size();
     const auto short_of = [](Storage buffer, std::size_t needed, std::size_t given) {
         return given < needed ? StorageShortfall{buffer, needed, given} : StorageShortfall{};
     };
     if (kWithTextures && has_surface(body)) {
         if (!body.uvs.empty() && body.uvs.size() < vertices) return {Storage::body_surface, vertices, body.uvs.size()};
-        if (!body.colors.empty() && body.colors.size() < vertices) return {Storage::body_surface, vertices, body.colors.size()};
+        if (!body.colors.empty() && body.colors.size() < vertices)
+            return {Storage::body_surface, vertices, body.colors.size()};
         if (!body.face_materials.empty() && body.face_materials.size() < triangles) {
             return {Storage::body_surface, triangles, body.face_materials.size()};
         }
@@ -174,12 +175,16 @@ constexpr StorageShortfall storage_shortfall(const Body& body, const Scene& scen
             return {Storage::body_surface, static_cast<std::size_t>(kMaxMaterials), body.materials.size()};
         }
     }
-    if (const StorageShortfall s = short_of(Storage::scratch_screen, vertices, scratch.screen.size()); s.buffer != Storage::none) return s;
+    if (const StorageShortfall s = short_of(Storage::scratch_screen, vertices, scratch.screen.size());
+        s.buffer != Storage::none)
+        return s;
     if (scene.mode == ShadeMode::gouraud) {
-        const StorageShortfall s = short_of(Storage::scratch_intensity, intensity_entries(body, scene), scratch.intensity_q8.size());
+        const StorageShortfall s =
+            short_of(Storage::scratch_intensity, intensity_entries(body, scene), scratch.intensity_q8.size());
         if (s.buffer != Storage::none) return s;
     }
-    if (!body.neighbours.empty() && body.neighbours.size() < 3 * triangles) return {Storage::body_neighbours, 3 * triangles, body.neighbours.size()};
+    if (!body.neighbours.empty() && body.neighbours.size() < 3 * triangles)
+        return {Storage::body_neighbours, 3 * triangles, body.neighbours.size()};
     if (!scratch.drawn_faces.empty() && scratch.drawn_faces.size() < drawn_face_words(triangles)) {
         return {Storage::scratch_drawn_faces, drawn_face_words(triangles), scratch.drawn_faces.size()};
     }
@@ -188,9 +193,12 @@ constexpr StorageShortfall storage_shortfall(const Body& body, const Scene& scen
     const std::size_t width = target.width > 0 ? static_cast<std::size_t>(target.width) : 0;
     const std::size_t pixels = width * static_cast<std::size_t>(held_rows > 0 ? held_rows : 0);
     if (layout == nullptr && rows.begin < 0) return {Storage::target_pixels, pixels, 0};
-    if (const StorageShortfall s = short_of(Storage::target_pixels, pixels, target.pixels_held()); s.buffer != Storage::none) return s;
+    if (const StorageShortfall s = short_of(Storage::target_pixels, pixels, target.pixels_held());
+        s.buffer != Storage::none)
+        return s;
     if (layout != nullptr) {
-        return short_of(Storage::band_bins, band_bin_entries(triangles, target.height, layout->rows), layout->bins.size());
+        return short_of(Storage::band_bins, band_bin_entries(triangles, target.height, layout->rows),
+                        layout->bins.size());
     }
     return {};
 }

@@ -48,7 +48,9 @@ struct Projection {
     static constexpr Projection lab() { return lab_window(1.5_q16); }
     // gluPerspective(vertical_degrees, width / height) with gluLookAt: the frame's height spans
     // the vertical field of view; moving the eye back zooms out.
-    static constexpr Projection field_of_view(Q16 vertical_degrees) { return {Kind::field_of_view, vertical_degrees, Q16{}}; }
+    static constexpr Projection field_of_view(Q16 vertical_degrees) {
+        return {Kind::field_of_view, vertical_degrees, Q16{}};
+    }
     // Parallel projection along the view direction (CAD and isometric views): x' = x s, y' = y s,
     // the square [-half, half]^2 of view space on the largest centred square of the frame, half in
     // (0, 1024] units; 0: fitted, the scene's sphere with an eighth to spare. Depth is linear in z
@@ -123,7 +125,9 @@ constexpr LightSource directional_light(const Vec3q16& towards, ChannelLevels le
     return {LightSource::Kind::directional, towards, level};
 }
 // One level (0-255) for every channel.
-constexpr LightSource point_light(const Vec3q16& position, std::int32_t level) { return point_light(position, same_level(level)); }
+constexpr LightSource point_light(const Vec3q16& position, std::int32_t level) {
+    return point_light(position, same_level(level));
+}
 constexpr LightSource directional_light(const Vec3q16& towards, std::int32_t level) {
     return directional_light(towards, same_level(level));
 }
@@ -152,9 +156,9 @@ struct Lighting {
     ChannelK specular_k{};                     // ks (0: no specular term)
     std::int32_t shininess = 1;                // n, 0 .. kMaxShininess
     std::array<LightSource, kMaxLights> lights{point_light({-2_q16, 4_q16, 5_q16})};
-    std::int32_t light_count = 1;              // 0 .. kMaxLights
-    std::optional<Q16> distance_k{};           // (6.10)'s k, 0 .. 1024 units; none: no distance term
-    bool rgb = false;                          // three channels
+    std::int32_t light_count = 1;     // 0 .. kMaxLights
+    std::optional<Q16> distance_k{};  // (6.10)'s k, 0 .. 1024 units; none: no distance term
+    bool rgb = false;                 // three channels
     RangePolicy range = RangePolicy::clamp;
 };
 
@@ -229,9 +233,10 @@ Scene turned_body(const Scene& scene, Q16 degrees);
 // kBenchBackground), open parts one-sided, 240x240.
 constexpr Scene bench_scene(ShadeMode mode = ShadeMode::gouraud) {
     Scene scene;
-    scene.camera = look_at({0_q16, 0_q16, 3_q16}, {}, {0_q16, 1_q16, 0_q16},
-                           Projection::field_of_view(41.70892333984375_q16));
-    scene.lighting = lab_lighting({.light = directional_light({1_q16, 1_q16, 1_q16}), .ambient_k = 0.3_q15, .diffuse_k = 0.7_q15});
+    scene.camera =
+        look_at({0_q16, 0_q16, 3_q16}, {}, {0_q16, 1_q16, 0_q16}, Projection::field_of_view(41.70892333984375_q16));
+    scene.lighting =
+        lab_lighting({.light = directional_light({1_q16, 1_q16, 1_q16}), .ambient_k = 0.3_q15, .diffuse_k = 0.7_q15});
     scene.mode = mode;
     return scene;
 }

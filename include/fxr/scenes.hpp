@@ -51,8 +51,8 @@ Status arrange_body(const Body& placed, const Placement& placement, const Arrang
 Status arrange_body(const Body& placed, const Placement& placement, std::span<Vec3q16> positions, Body& arranged);
 
 struct SceneBody {
-    Body body;               // arranged into the scene (arrange_body)
-    Box3 box;                // bounding_box_of(body.positions): the minimax checks trust it to hold them
+    Body body;                         // arranged into the scene (arrange_body)
+    Box3 box;                          // bounding_box_of(body.positions): the minimax checks trust it to hold them
     const Palette* palette = nullptr;  // its colours in an Rgb565Target; nullptr: the target's own
 };
 
@@ -75,24 +75,24 @@ struct SceneBodyState {
 
 // Per-frame scratch from the caller.
 struct SceneScratch {
-    FrameScratch frame;                     // one entry per vertex of the largest body
-    std::span<SceneBodyState> bodies;       // one per body
-    std::span<std::uint32_t> order;         // one per body: the order drawn
+    FrameScratch frame;                // one entry per vertex of the largest body
+    std::span<SceneBodyState> bodies;  // one per body
+    std::span<std::uint32_t> order;    // one per body: the order drawn
     // Optional, for measuring: one entry per pixel of the target (of a band) to count the pixels each
     // body writes (SceneStats::pixels_won); empty: not counted.
     std::span<std::uint16_t> depth_before;
 };
 
 struct SceneStats {
-    RenderStats faces;                    // summed over the bodies drawn (each body's faces once)
-    std::uint32_t bodies;                 // in the scene
-    std::uint32_t bodies_skipped;         // rectangle outside the frame, or wholly behind the near plane
-    std::uint32_t faces_skipped;          // their faces: faces.triangles + faces_skipped = all faces
-    std::uint32_t vertices_skipped;       // their vertices: never projected nor lit
+    RenderStats faces;               // summed over the bodies drawn (each body's faces once)
+    std::uint32_t bodies;            // in the scene
+    std::uint32_t bodies_skipped;    // rectangle outside the frame, or wholly behind the near plane
+    std::uint32_t faces_skipped;     // their faces: faces.triangles + faces_skipped = all faces
+    std::uint32_t vertices_skipped;  // their vertices: never projected nor lit
     // Strip rendering (render_scene_bands): each band draws the bodies whose rectangle meets it.
-    std::uint32_t band_passes;            // (body, band) pairs drawn
-    std::uint32_t band_passes_skipped;    // (body, band) pairs whose rectangle misses the band
-    std::uint64_t band_faces_skipped;     // the faces those passes would have projected and classified
+    std::uint32_t band_passes;          // (body, band) pairs drawn
+    std::uint32_t band_passes_skipped;  // (body, band) pairs whose rectangle misses the band
+    std::uint64_t band_faces_skipped;   // the faces those passes would have projected and classified
     // With SceneScratch::depth_before, filled modes: over the bodies, the pixels each body wrote
     // (lowered the depth of; a pixel a body writes twice counts once), and of those the ones a body
     // drawn later wrote again: writes that a nearer-first order avoids.

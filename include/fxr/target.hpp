@@ -110,8 +110,8 @@ struct Rgb565Target {
 // An 8-bit grey frame (monochrome and grey-scale displays): the 0-255 level itself; RGB lighting
 // as its luma (color.hpp).
 struct Gray8Target {
-    std::span<std::uint8_t> levels;   // width * rows held
-    std::span<std::uint16_t> depth;   // width * rows held
+    std::span<std::uint8_t> levels;  // width * rows held
+    std::span<std::uint16_t> depth;  // width * rows held
     int width = 0;
     int height = 0;
     RowRange band = kEveryRow;
@@ -154,7 +154,9 @@ struct Gray8Target {
 // The display shows nibble n as grey 17 n.
 inline constexpr std::uint8_t kBayer4[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
 
-constexpr std::uint8_t gray4_nearest(std::uint8_t level) { return static_cast<std::uint8_t>((15u * level + 127u) / 255u); }
+constexpr std::uint8_t gray4_nearest(std::uint8_t level) {
+    return static_cast<std::uint8_t>((15u * level + 127u) / 255u);
+}
 constexpr std::uint8_t gray4_dithered(std::uint8_t level, std::uint8_t bayer) {
     return static_cast<std::uint8_t>((480u * level + 510u * bayer + 255u) / 8160u);
 }
@@ -174,7 +176,7 @@ struct Gray4Target {
     int height = 0;
     RowRange band = kEveryRow;
     std::uint8_t background = gray4_nearest(luma(kDefaultBackground));  // the nibble clear() fills with, 0-15
-    bool dither = false;          // the ordered 4x4 dither instead of the nearest nibble
+    bool dither = false;  // the ordered 4x4 dither instead of the nearest nibble
 
     std::size_t pixels_held() const { return 2 * bytes.size() < depth.size() ? 2 * bytes.size() : depth.size(); }
     bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth.data(), i, depth16); }

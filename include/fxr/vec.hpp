@@ -25,7 +25,7 @@ struct Vec3 {
     constexpr Vec3(T x_raw, T y_raw, T z_raw) : x(x_raw), y(y_raw), z(z_raw) {}
     // Components as numbers of the format: Vec3q16{1.5_q16, 0_q16, -2_q16}.
     template <typename F>
-        requires std::same_as<F, Fixed<kFrac, T>>
+    requires std::same_as<F, Fixed<kFrac, T>>
     constexpr Vec3(F x_value, F y_value, F z_value) : x(x_value.raw), y(y_value.raw), z(z_value.raw) {}
 
     friend constexpr bool operator==(const Vec3&, const Vec3&) = default;

@@ -42,10 +42,11 @@ Turned64 turned(const TurnY& t, const Vec3q16& p) {
 // the length, so the result stays within +-2^14 (the rounding adds at most half a unit).
 Vec3q14 turned(const TurnY& t, const Vec3q14& n) {
     const TurnedXZ xz = turned_xz(n.x, n.z, t.sc);
-    return {static_cast<std::int16_t>(clamp_i32(xz.x, -kOneQ14, kOneQ14)), n.y, static_cast<std::int16_t>(clamp_i32(xz.z, -kOneQ14, kOneQ14))};
+    return {static_cast<std::int16_t>(clamp_i32(xz.x, -kOneQ14, kOneQ14)), n.y,
+            static_cast<std::int16_t>(clamp_i32(xz.z, -kOneQ14, kOneQ14))};
 }
 
-} // namespace
+}  // namespace
 
 Status arrange_positions(std::span<const Vec3q16> placed, const Placement& placement, std::span<Vec3q16> arranged) {
     const std::int32_t s = placement.scale.raw;
@@ -78,14 +79,18 @@ Status arrange_body(const Body& placed, const Placement& placement, const Arrang
     // The sphere moves as a position does; its radius is scaled, rounded up, two steps wider for
     // the positions' roundings (Frame::holes_hide_backs trusts it to hold them).
     Vec3q16 centre;
-    if (arrange_positions({&placed.bounds.centre, 1}, placement, {&centre, 1}) != Status::ok) return Status::out_of_range;
-    const std::int64_t radius = ((std::int64_t{placement.scale.raw} * placed.bounds.radius_q16 + kOneQ16 - 1) >> kQ16) + 2;
+    if (arrange_positions({&placed.bounds.centre, 1}, placement, {&centre, 1}) != Status::ok)
+        return Status::out_of_range;
+    const std::int64_t radius = ((std::int64_t{placement.scale.raw} * placed.bounds.radius_q16 + kOneQ16 - 1) >> kQ16) +
+                                2;
     arranged = placed;
     arranged.positions = storage.positions.first(placed.positions.size());
     arranged.bounds = {centre, static_cast<std::int32_t>(radius < INT32_MAX ? radius : INT32_MAX)};
     if (!turn.none) {
-        for (std::size_t f = 0; f < placed.face_normals.size(); ++f) storage.face_normals[f] = turned(turn, placed.face_normals[f]);
-        for (std::size_t v = 0; v < placed.vertex_normals.size(); ++v) storage.vertex_normals[v] = turned(turn, placed.vertex_normals[v]);
+        for (std::size_t f = 0; f < placed.face_normals.size(); ++f)
+            storage.face_normals[f] = turned(turn, placed.face_normals[f]);
+        for (std::size_t v = 0; v < placed.vertex_normals.size(); ++v)
+            storage.vertex_normals[v] = turned(turn, placed.vertex_normals[v]);
         arranged.face_normals = storage.face_normals.first(placed.face_normals.size());
         arranged.vertex_normals = storage.vertex_normals.first(placed.vertex_normals.size());
     }

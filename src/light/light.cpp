@@ -15,7 +15,9 @@ std::int32_t term_q8(std::int32_t level, std::int32_t k_q15) {
 }
 
 // |v| of a Q16.16 difference (components within 2^28), Q16.16.
-std::int32_t length_q16(const Vec3q16& v) { return static_cast<std::int32_t>(isqrt64(static_cast<std::uint64_t>(dot64(v, v)))); }
+std::int32_t length_q16(const Vec3q16& v) {
+    return static_cast<std::int32_t>(isqrt64(static_cast<std::uint64_t>(dot64(v, v))));
+}
 
 // (6.10)'s f(r) = (r0 + k) / (r + k), Q16.16, at most kMaxDistanceFactor.
 std::int64_t distance_factor_q16(const LightTerms& terms, const Vec3q16& point) {
@@ -29,10 +31,11 @@ std::int64_t distance_factor_q16(const LightTerms& terms, const Vec3q16& point) 
 // One channel, diffuse terms only, as far as this build evaluates the model (render() refuses a
 // scene that asks for what the build left out).
 bool one_channel_diffuse(const LightTerms& terms) {
-    return (!kWithRgb || terms.channels == 1) && (!kWithSpecular || !terms.specular) && (!kWithDistance || !terms.distance);
+    return (!kWithRgb || terms.channels == 1) && (!kWithSpecular || !terms.specular) &&
+           (!kWithDistance || !terms.distance);
 }
 
-} // namespace
+}  // namespace
 
 bool material_in_range(const Material& m) {
     const auto k = [](const ChannelK& channels) {
@@ -82,10 +85,11 @@ std::int32_t product_q15(Q15 a, Q15 b) { return (a.raw * b.raw + (1 << (kQ15 - 1
 
 // A Q8.8 term times a 0-255 tint, rounded: (t c + 127) / 255.
 std::int32_t tinted_q8(std::int32_t term_q8, std::uint8_t tint) {
-    return tint == 255 ? term_q8 : static_cast<std::int32_t>((static_cast<std::uint32_t>(term_q8) * tint + 127u) / 255u);
+    return tint == 255 ? term_q8
+                       : static_cast<std::int32_t>((static_cast<std::uint32_t>(term_q8) * tint + 127u) / 255u);
 }
 
-} // namespace
+}  // namespace
 
 LightTerms light_terms(const Lighting& lighting, const Vec3q16& eye, const Vec3q16& view_point) {
     LightTerms terms{};
@@ -123,7 +127,8 @@ LightTerms material_light_terms(const LightTerms& scene, const Lighting& lightin
     Material material = given;
     if (channels == 1) {
         const auto to_luma = [](ChannelK& k) {  // Q1.15 in [0, 1]: the sum below 2^24
-            const auto r = static_cast<std::uint32_t>(k[0].raw), g = static_cast<std::uint32_t>(k[1].raw), b = static_cast<std::uint32_t>(k[2].raw);
+            const auto r = static_cast<std::uint32_t>(k[0].raw), g = static_cast<std::uint32_t>(k[1].raw),
+                       b = static_cast<std::uint32_t>(k[2].raw);
             k[0] = Q15{static_cast<std::int32_t>(luma_of(r, g, b))};
         };
         to_luma(material.ambient_k), to_luma(material.diffuse_k), to_luma(material.specular_k);
@@ -184,7 +189,7 @@ Shade diffuse_only(const LightTerms& terms, const Vec3q14& normal, const Vec3q16
     return {{static_cast<std::int32_t>(sum_q8), 0, 0}};
 }
 
-} // namespace
+}  // namespace
 
 Shade shade_q8_general(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point) {
     if (one_channel_diffuse(terms)) {
@@ -207,8 +212,9 @@ Shade shade_q8_general(const LightTerms& terms, const Vec3q14& normal, const Vec
                 return ((2 * cos_q28 * n) >> 12) - (std::int64_t{l} << (kQ30 - kQ14));
             };
             const Vec3<std::int64_t, kQ30> r_q30{reflected(normal.x, to_light.x), reflected(normal.y, to_light.y),
-                                           reflected(normal.z, to_light.z)};
-            const std::int64_t cos_rv_q30 = dot64(r_q30, to_eye) >> kQ14;  // |R| <= 2^31, so below 2^47 before the shift
+                                                 reflected(normal.z, to_light.z)};
+            const std::int64_t cos_rv_q30 = dot64(r_q30, to_eye) >>
+                                            kQ14;  // |R| <= 2^31, so below 2^47 before the shift
             highlight_q30 = power_q30(cos_rv_q30 > 0 ? cos_rv_q30 : 0, terms.shininess);  // 0^0 = 1
         }
         for (std::size_t c = 0; c < terms.channels; ++c) {

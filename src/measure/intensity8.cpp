@@ -7,7 +7,7 @@
 FXR_BEGIN_NAMESPACE
 
 template Status render(const Body&, const Scene&, const FrameScratch&, Intensity8Target&, RenderStats&);
-template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&, Intensity8Target&,
-                             SceneStats&);
+template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
+                             Intensity8Target&, SceneStats&);
 
 FXR_END_NAMESPACE

@@ -27,7 +27,8 @@ Status compute_corner_normals(const RawMesh& mesh, const CornerNormalRules& rule
     for (std::size_t p = 0; p < positions; ++p) offsets[p + 1] += offsets[p];
     for (std::size_t f = 0; f < triangles; ++f) {
         const Triangle& t = mesh.triangles[f];
-        for (const std::uint32_t p : {t.a, t.b, t.c}) scratch.faces_around[offsets[p]++] = static_cast<std::uint32_t>(f);
+        for (const std::uint32_t p : {t.a, t.b, t.c})
+            scratch.faces_around[offsets[p]++] = static_cast<std::uint32_t>(f);
         scratch.face_normals[f] = face_normal_q30(mesh.vertices, t);
     }
     // offsets[p] is now where p's faces end: they start at offsets[p - 1] (0 for p = 0).
@@ -56,16 +57,17 @@ Status compute_corner_normals(const RawMesh& mesh, const CornerNormalRules& rule
                     sum = sum + widen(n);
                 }
             }
-            const bool cancels = abs_u64(sum.x) < kMinNormalSumQ30 && abs_u64(sum.y) < kMinNormalSumQ30 && abs_u64(sum.z) < kMinNormalSumQ30;
+            const bool cancels = abs_u64(sum.x) < kMinNormalSumQ30 && abs_u64(sum.y) < kMinNormalSumQ30 &&
+                                 abs_u64(sum.z) < kMinNormalSumQ30;
             corner_normals[3 * f + k] = cancels ? Vec3q14{0, 0, 0} : normalize_q14(sum);
         }
     }
     return Status::ok;
 }
 
-std::uint32_t split_vertices(std::span<const Vec3q16> placed, std::span<const Rgb888> colors, std::span<Triangle> triangles,
-                             const CornerData& corners, std::span<std::uint32_t> order, std::span<std::uint32_t> vertex_of,
-                             const SplitOutput& out) {
+std::uint32_t split_vertices(std::span<const Vec3q16> placed, std::span<const Rgb888> colors,
+                             std::span<Triangle> triangles, const CornerData& corners, std::span<std::uint32_t> order,
+                             std::span<std::uint32_t> vertex_of, const SplitOutput& out) {
     const std::size_t slots = 3 * triangles.size();
     const auto position = [&](std::uint32_t slot) {
         const Triangle& t = triangles[slot / 3];
@@ -77,7 +79,9 @@ std::uint32_t split_vertices(std::span<const Vec3q16> placed, std::span<const Rg
         const std::uint32_t ref = corners.corner_uvs[slot];
         return ref < corners.texcoords.size() ? corners.texcoords[ref] : TexCoord{};
     };
-    const auto material = [&](std::uint32_t slot) { return corners.materials.empty() ? 0u : unsigned{corners.materials[slot / 3]}; };
+    const auto material = [&](std::uint32_t slot) {
+        return corners.materials.empty() ? 0u : unsigned{corners.materials[slot / 3]};
+    };
     // Slots equal in everything a vertex holds are one vertex.
     const auto same_vertex = [&](std::uint32_t a, std::uint32_t b) {
         return position(a) == position(b) && corners.normals[a] == corners.normals[b] && (!uvs || uv(a) == uv(b)) &&

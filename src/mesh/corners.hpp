@@ -32,9 +32,9 @@ struct CornerNormalRules {
 };
 
 struct CornerNormalScratch {
-    std::span<std::uint32_t> offsets;        // positions + 1
-    std::span<std::uint32_t> faces_around;   // 3 per triangle
-    std::span<Vec3q30> face_normals;         // 1 per triangle
+    std::span<std::uint32_t> offsets;       // positions + 1
+    std::span<std::uint32_t> faces_around;  // 3 per triangle
+    std::span<Vec3q30> face_normals;        // 1 per triangle
 };
 
 // Corner normals, 3 per triangle (corner k of face f at 3 f + k), by the rules above.
@@ -43,10 +43,10 @@ Status compute_corner_normals(const RawMesh& mesh, const CornerNormalRules& rule
 
 // What the split reads per corner (3 per triangle, corner k of face f at 3 f + k), and per face.
 struct CornerData {
-    std::span<const Vec3q14> normals;              // 3 per triangle
-    std::span<const TexCoord> texcoords = {};      // what corner_uvs indexes; empty: no uvs
-    std::span<const std::uint32_t> corner_uvs = {};// 3 per triangle, or kNoReference (uv 0, 0)
-    std::span<const std::uint8_t> materials = {};  // 1 per triangle (body material), or empty
+    std::span<const Vec3q14> normals;                // 3 per triangle
+    std::span<const TexCoord> texcoords = {};        // what corner_uvs indexes; empty: no uvs
+    std::span<const std::uint32_t> corner_uvs = {};  // 3 per triangle, or kNoReference (uv 0, 0)
+    std::span<const std::uint8_t> materials = {};    // 1 per triangle (body material), or empty
 };
 
 // The body's vertices: positions in `placed` and colours in `colors` (per position, or empty) are
@@ -57,11 +57,11 @@ struct CornerData {
 struct SplitOutput {
     std::span<Vec3q16> positions;
     std::span<Vec3q14> normals;
-    std::span<TexCoord> uvs;    // empty: none
-    std::span<Rgb888> colors;   // empty: none
+    std::span<TexCoord> uvs;   // empty: none
+    std::span<Rgb888> colors;  // empty: none
 };
-std::uint32_t split_vertices(std::span<const Vec3q16> placed, std::span<const Rgb888> colors, std::span<Triangle> triangles,
-                             const CornerData& corners, std::span<std::uint32_t> order, std::span<std::uint32_t> vertex_of,
-                             const SplitOutput& out);
+std::uint32_t split_vertices(std::span<const Vec3q16> placed, std::span<const Rgb888> colors,
+                             std::span<Triangle> triangles, const CornerData& corners, std::span<std::uint32_t> order,
+                             std::span<std::uint32_t> vertex_of, const SplitOutput& out);
 
 FXR_END_NAMESPACE

@@ -38,7 +38,7 @@ constexpr auto kKeptFractionDigits = static_cast<std::int64_t>(kDigitsPerLimb * 
 constexpr std::array<std::uint32_t, kDigitsPerLimb> kDigitWeightInLimb = {
     100'000'000, 10'000'000, 1'000'000, 100'000, 10'000, 1'000, 100, 10, 1};
 
-constexpr int kRoundedBits = kQ32 + 1;  // the 32 fraction bits and the round bit
+constexpr int kRoundedBits = kQ32 + 1;                           // the 32 fraction bits and the round bit
 constexpr std::uint64_t kIntegerLimit = std::uint64_t{1} << 30;  // |value| must stay below this
 
 // Exponents saturate at +-10^15: far beyond the length of any text, so a saturated exponent still
@@ -132,9 +132,8 @@ public:
 
     std::uint32_t digit(std::int64_t i) const {
         const std::int64_t integer_count = size_of(integer_digits_);
-        return i < integer_count
-                   ? digit_value(integer_digits_[static_cast<std::size_t>(i)])
-                   : digit_value(fraction_digits_[static_cast<std::size_t>(i - integer_count)]);
+        return i < integer_count ? digit_value(integer_digits_[static_cast<std::size_t>(i)])
+                                 : digit_value(fraction_digits_[static_cast<std::size_t>(i - integer_count)]);
     }
 
 private:
@@ -219,7 +218,7 @@ std::int64_t order_of(const DigitString& digits, std::int64_t shift) {
     return std::clamp<std::int64_t>(digits.point() - shift - 1 - leading, -kMaxOrder, kMaxOrder);
 }
 
-} // namespace
+}  // namespace
 
 DecimalResult parse_decimal_q32(std::string_view text, std::int64_t decimal_shift) {
     const NumberText number = scan_number(text);
@@ -230,8 +229,7 @@ DecimalResult parse_decimal_q32(std::string_view text, std::int64_t decimal_shif
     const std::uint64_t integer = integer_part(digits);
     if (integer >= kIntegerLimit) return {Status::number_out_of_range, 0, number.length, order};
 
-    const std::uint64_t magnitude =
-        (integer << kQ32) + rounded_fraction_bits(fraction_part(digits));
+    const std::uint64_t magnitude = (integer << kQ32) + rounded_fraction_bits(fraction_part(digits));
     if (magnitude > static_cast<std::uint64_t>(kMaxRawQ32)) {
         return {Status::number_out_of_range, 0, number.length, order};
     }

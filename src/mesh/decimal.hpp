@@ -17,12 +17,12 @@ inline constexpr std::int64_t kMaxOrder = 2'000'000'000'000'000;
 inline constexpr std::int64_t kZeroOrder = -kMaxOrder - 1;
 
 struct DecimalResult {
-    Status status;          // ok, bad_number, or number_out_of_range
-    std::int64_t value_q32; // Q32.32, round-half-to-even of the exact decimal value; 0 on error
-    std::size_t length;     // characters consumed from the start of the text (for bad_number:
-                            // the offset where the syntax broke)
-    std::int64_t order;     // the exact value's decimal order (above), unshifted; also for
-                            // number_out_of_range (kZeroOrder for bad_number)
+    Status status;           // ok, bad_number, or number_out_of_range
+    std::int64_t value_q32;  // Q32.32, round-half-to-even of the exact decimal value; 0 on error
+    std::size_t length;      // characters consumed from the start of the text (for bad_number:
+                             // the offset where the syntax broke)
+    std::int64_t order;      // the exact value's decimal order (above), unshifted; also for
+                             // number_out_of_range (kZeroOrder for bad_number)
 };
 
 // Parses one number at the start of `text` (no leading whitespace):

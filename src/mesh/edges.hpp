@@ -19,7 +19,6 @@
 
 FXR_BEGIN_NAMESPACE
 
-
 // One edge of one face while sorting: its undirected key and where it came from.
 struct EdgeKey {
     std::uint32_t lo, hi;  // vertex indices, lo <= hi

@@ -31,8 +31,9 @@ std::uint32_t vertex_at(const RawMesh& mesh, std::uint32_t slot) { return vertex
 // teapot's) has hole boxes round nearly all of its faces, so its holes would cost a body 8 bytes
 // a boundary edge and cull next to nothing (real/teapot: 2 of 992 faces).
 bool candidate(const WindingPart& part, const WindingPartSums& sums, bool repaired) {
-    return !part.closed && part.orientable && part.nonmanifold_edges == 0 && !sums.touches && sums.boundary_corners > 0 &&
-           std::uint64_t{sums.boundary_corners} * 4 <= part.faces && (repaired || part.flipped_faces == 0);
+    return !part.closed && part.orientable && part.nonmanifold_edges == 0 && !sums.touches &&
+           sums.boundary_corners > 0 && std::uint64_t{sums.boundary_corners} * 4 <= part.faces &&
+           (repaired || part.flipped_faces == 0);
 }
 
 // A part's boundary edges: corner slots from, to (edge e at 2e, 2e + 1 of `slots`).
@@ -78,7 +79,8 @@ std::size_t split_holes(const Boundary& b, std::uint32_t first, std::uint32_t pa
             ++placed;
         }
         if (holes + 1 == out.size()) placed = edges;  // the last: the rest with it
-        out[holes++] = {first + static_cast<std::uint32_t>(2 * begin), static_cast<std::uint32_t>(2 * (placed - begin)), part};
+        out[holes++] = {first + static_cast<std::uint32_t>(2 * begin), static_cast<std::uint32_t>(2 * (placed - begin)),
+                        part};
     }
     return holes;
 }
@@ -108,18 +110,20 @@ bool encloses(const RawMesh& mesh, const WindingPartSums& sums, std::span<const 
             volume.add(det3(centre, to, from));
             const auto normal = cross64(to, from);
             rounding += ((normal.x < 0 ? -normal.x : normal.x) + (normal.y < 0 ? -normal.y : normal.y) +
-                         (normal.z < 0 ? -normal.z : normal.z) + 1) / 2;
+                         (normal.z < 0 ? -normal.z : normal.z) + 1) /
+                        2;
         }
     }
     volume.add(-rounding);
     return volume.sign() == VolumeSign::positive;
 }
 
-} // namespace
+}  // namespace
 
 HoleCounts find_holes(const RawMesh& mesh, const WindingScratch& scratch, std::span<const WindingPart> parts,
                       std::size_t repeated_index_faces, bool repaired, const HoleStorage& storage) {
-    const std::span<const WindingHalfEdge> sorted = scratch.half_edges.first(3 * (mesh.triangles.size() - repeated_index_faces));
+    const std::span<const WindingHalfEdge> sorted =
+        scratch.half_edges.first(3 * (mesh.triangles.size() - repeated_index_faces));
     const std::span<const WindingFace> faces = scratch.faces;
     const std::span<WindingPartSums> sums = scratch.part_sums;
 
@@ -141,7 +145,8 @@ HoleCounts find_holes(const RawMesh& mesh, const WindingScratch& scratch, std::s
         std::size_t best = parts.size();
         for (std::size_t p = 0; p < parts.size(); ++p) {
             const WindingPartSums& s = sums[p];
-            if (s.hole != kNoHole || !candidate(parts[p], s, repaired) || corners + s.boundary_corners > storage.corner_slots.size()) {
+            if (s.hole != kNoHole || !candidate(parts[p], s, repaired) ||
+                corners + s.boundary_corners > storage.corner_slots.size()) {
                 continue;
             }
             if (best == parts.size() || parts[p].faces > parts[best].faces) best = p;

@@ -33,9 +33,9 @@ inline std::uint32_t vertex_at_slot(std::span<const Triangle> triangles, std::ui
 }
 
 struct HoleStorage {
-    std::span<HoleRef> holes;                  // kMaxHoles
-    std::span<std::uint32_t> corner_slots;     // kMaxHoleCorners: 3 * face + corner, until the split
-    std::span<std::uint8_t> two_sided;         // one per triangle
+    std::span<HoleRef> holes;               // kMaxHoles
+    std::span<std::uint32_t> corner_slots;  // kMaxHoleCorners: 3 * face + corner, until the split
+    std::span<std::uint8_t> two_sided;      // one per triangle
 };
 
 struct HoleCounts {

@@ -11,7 +11,8 @@ namespace {
 // A decimal token (decimal.hpp's syntax, ending at the token's end), Q32.32.
 DecimalResult parse_number_token(std::string_view token) {
     DecimalResult number = parse_decimal_q32(token);
-    if (number.status == Status::ok && number.length != token.size()) number = {Status::bad_number, 0, number.length, kZeroOrder};
+    if (number.status == Status::ok && number.length != token.size())
+        number = {Status::bad_number, 0, number.length, kZeroOrder};
     return number;
 }
 
@@ -56,15 +57,26 @@ struct MapOption {
     std::string_view name;
     int arguments;  // -1: one to three numbers
 };
-constexpr std::array<MapOption, 13> kMapOptions{{{"-blendu", 1}, {"-blendv", 1}, {"-cc", 1}, {"-clamp", 1},
-                                                 {"-bm", 1}, {"-boost", 1}, {"-texres", 1}, {"-imfchan", 1},
-                                                 {"-type", 1}, {"-mm", 2}, {"-o", -1}, {"-s", -1}, {"-t", -1}}};
+constexpr std::array<MapOption, 13> kMapOptions{{{"-blendu", 1},
+                                                 {"-blendv", 1},
+                                                 {"-cc", 1},
+                                                 {"-clamp", 1},
+                                                 {"-bm", 1},
+                                                 {"-boost", 1},
+                                                 {"-texres", 1},
+                                                 {"-imfchan", 1},
+                                                 {"-type", 1},
+                                                 {"-mm", 2},
+                                                 {"-o", -1},
+                                                 {"-s", -1},
+                                                 {"-t", -1}}};
 
 // `map_Kd [options] FILE`: the options consumed (-clamp on kept, the others noted as ignored), the
 // file the rest of the line (it may hold blanks).
 Status read_map(std::string_view arguments, MtlMaterial& m, std::uint32_t& ignored) {
     std::string_view rest = skip_blanks(arguments);
-    for (Token t = next_token(rest); t.token.size() > 1 && t.token[0] == '-' && !is_number(t.token); t = next_token(rest)) {
+    for (Token t = next_token(rest); t.token.size() > 1 && t.token[0] == '-' && !is_number(t.token);
+         t = next_token(rest)) {
         int take = 1;
         for (const MapOption& option : kMapOptions) {
             if (option.name == t.token) take = option.arguments;
@@ -94,19 +106,19 @@ struct IgnoredKeyword {
     MtlKeyword bit;
 };
 constexpr std::array<IgnoredKeyword, 30> kIgnored{{
-    {"d", MtlKeyword::d},          {"Tr", MtlKeyword::tr},         {"illum", MtlKeyword::illum},
-    {"Ni", MtlKeyword::ni},        {"Ke", MtlKeyword::ke},         {"Tf", MtlKeyword::tf},
+    {"d", MtlKeyword::d},           {"Tr", MtlKeyword::tr},         {"illum", MtlKeyword::illum},
+    {"Ni", MtlKeyword::ni},         {"Ke", MtlKeyword::ke},         {"Tf", MtlKeyword::tf},
     {"map_Ka", MtlKeyword::map_ka}, {"map_Ks", MtlKeyword::map_ks}, {"map_Ns", MtlKeyword::map_ns},
-    {"map_d", MtlKeyword::map_d},  {"bump", MtlKeyword::bump},     {"map_bump", MtlKeyword::bump},
-    {"map_Bump", MtlKeyword::bump}, {"norm", MtlKeyword::bump},    {"map_Kn", MtlKeyword::bump},
-    {"disp", MtlKeyword::disp},    {"decal", MtlKeyword::decal},   {"refl", MtlKeyword::refl},
-    {"map_refl", MtlKeyword::refl}, {"Pr", MtlKeyword::pbr},       {"Pm", MtlKeyword::pbr},
-    {"Ps", MtlKeyword::pbr},       {"Pc", MtlKeyword::pbr},        {"Pcr", MtlKeyword::pbr},
-    {"aniso", MtlKeyword::pbr},    {"anisor", MtlKeyword::pbr},    {"map_Pr", MtlKeyword::pbr},
-    {"map_Pm", MtlKeyword::pbr},   {"map_Ps", MtlKeyword::pbr},    {"map_Ke", MtlKeyword::ke},
+    {"map_d", MtlKeyword::map_d},   {"bump", MtlKeyword::bump},     {"map_bump", MtlKeyword::bump},
+    {"map_Bump", MtlKeyword::bump}, {"norm", MtlKeyword::bump},     {"map_Kn", MtlKeyword::bump},
+    {"disp", MtlKeyword::disp},     {"decal", MtlKeyword::decal},   {"refl", MtlKeyword::refl},
+    {"map_refl", MtlKeyword::refl}, {"Pr", MtlKeyword::pbr},        {"Pm", MtlKeyword::pbr},
+    {"Ps", MtlKeyword::pbr},        {"Pc", MtlKeyword::pbr},        {"Pcr", MtlKeyword::pbr},
+    {"aniso", MtlKeyword::pbr},     {"anisor", MtlKeyword::pbr},    {"map_Pr", MtlKeyword::pbr},
+    {"map_Pm", MtlKeyword::pbr},    {"map_Ps", MtlKeyword::pbr},    {"map_Ke", MtlKeyword::ke},
 }};
 
-} // namespace
+}  // namespace
 
 std::uint32_t count_mtl(std::string_view text) {
     std::uint32_t count = 0;
@@ -146,7 +158,8 @@ MtlResult parse_mtl(std::string_view text, std::uint16_t library, std::span<MtlM
             }
         }
         if (!(ka || kd || ks || ns || map || ignored)) {
-            if (report.unknown_lines++ == 0) report.first_unknown_line = lines.number(), report.first_unknown_library = library;
+            if (report.unknown_lines++ == 0)
+                report.first_unknown_line = lines.number(), report.first_unknown_library = library;
             continue;
         }
         if (current == nullptr) return fail(Status::bad_statement);

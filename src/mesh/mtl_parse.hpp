@@ -25,13 +25,13 @@ FXR_BEGIN_NAMESPACE
 
 struct MtlMaterial {
     std::string_view name;
-    std::uint32_t line = 0;         // its newmtl line
-    std::uint16_t library = 0;      // its library (ObjInput::libraries)
-    Material material{};            // Material::texture left kNoTexture (prepare.cpp numbers them)
-    std::string_view texture;       // map_Kd's file, or empty
+    std::uint32_t line = 0;     // its newmtl line
+    std::uint16_t library = 0;  // its library (ObjInput::libraries)
+    Material material{};        // Material::texture left kNoTexture (prepare.cpp numbers them)
+    std::string_view texture;   // map_Kd's file, or empty
     std::uint32_t texture_line = 0;
-    bool texture_clamp = false;     // -clamp on
-    std::uint32_t clamped = 0;      // values clamped into their range
+    bool texture_clamp = false;  // -clamp on
+    std::uint32_t clamped = 0;   // values clamped into their range
 };
 
 struct MtlResult {

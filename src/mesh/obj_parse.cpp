@@ -39,11 +39,11 @@ struct ObjLine {
 };
 
 // Keywords of OBJ that hold nothing the body draws differently: names and display settings.
-constexpr std::array<std::string_view, 12> kKnownKeywords{"g", "o", "mg", "mtllib", "bevel", "c_interp", "d_interp", "lod",
-                                                          "shadow_obj", "trace_obj", "ctech", "stech"};
+constexpr std::array<std::string_view, 12> kKnownKeywords{
+    "g", "o", "mg", "mtllib", "bevel", "c_interp", "d_interp", "lod", "shadow_obj", "trace_obj", "ctech", "stech"};
 // Free-form geometry (curves and surfaces), which the body does not draw.
-constexpr std::array<std::string_view, 15> kFreeformKeywords{"vp", "cstype", "deg", "bmat", "step", "curv", "curv2", "surf",
-                                                             "parm", "trim", "hole", "scrv", "sp", "end", "con"};
+constexpr std::array<std::string_view, 15> kFreeformKeywords{
+    "vp", "cstype", "deg", "bmat", "step", "curv", "curv2", "surf", "parm", "trim", "hole", "scrv", "sp", "end", "con"};
 
 ObjLine classify(std::string_view line) {
     const KeywordLine l = split_keyword(line);
@@ -225,7 +225,8 @@ public:
             ++result_.extras.extra_numbers;
         }
         if (!storage_.colors.empty()) {
-            storage_.colors[v] = count == 6 ? Rgb888{color_level(numbers[3], result_.colors_clamped), color_level(numbers[4], result_.colors_clamped),
+            storage_.colors[v] = count == 6 ? Rgb888{color_level(numbers[3], result_.colors_clamped),
+                                                     color_level(numbers[4], result_.colors_clamped),
                                                      color_level(numbers[5], result_.colors_clamped)}
                                             : Rgb888{255, 255, 255};
         }
@@ -240,10 +241,12 @@ public:
         if (count < 1 || count > 3) return Status::missing_coordinate;
         const auto q16 = [](std::int64_t q32) { return (q32 + (std::int64_t{1} << 15)) >> 16; };
         const std::int64_t u = q16(numbers[0]), v = q16(numbers[1]);
-        if (u < -kMaxTexCoordQ16 || u > kMaxTexCoordQ16 || v < -kMaxTexCoordQ16 || v > kMaxTexCoordQ16) return Status::number_out_of_range;
+        if (u < -kMaxTexCoordQ16 || u > kMaxTexCoordQ16 || v < -kMaxTexCoordQ16 || v > kMaxTexCoordQ16)
+            return Status::number_out_of_range;
         if (result_.texcoord_count == kMaxCount) return Status::too_many_vertices;
         const std::uint32_t t = result_.texcoord_count++;
-        if (t < storage_.texcoords.size()) storage_.texcoords[t] = {Q16{static_cast<std::int32_t>(u)}, Q16{static_cast<std::int32_t>(v)}};
+        if (t < storage_.texcoords.size())
+            storage_.texcoords[t] = {Q16{static_cast<std::int32_t>(u)}, Q16{static_cast<std::int32_t>(v)}};
         return Status::ok;
     }
 
@@ -255,7 +258,8 @@ public:
         if (count != 3) return Status::missing_coordinate;
         if (result_.normal_count == kMaxCount) return Status::too_many_vertices;
         const std::uint32_t n = result_.normal_count++;
-        if (n < storage_.normals.size()) storage_.normals[n] = normalize_q14(Vec3<std::int64_t, kQ32>{numbers[0], numbers[1], numbers[2]});
+        if (n < storage_.normals.size())
+            storage_.normals[n] = normalize_q14(Vec3<std::int64_t, kQ32>{numbers[0], numbers[1], numbers[2]});
         return Status::ok;
     }
 
@@ -316,7 +320,8 @@ public:
         }
         if (corners < 3) return Status::too_few_corners;
         if (storage_full) return Status::too_many_faces;
-        if (corners > 3) split_polygon(std::span(corner_list).first(corners <= corner_list.size() ? corners : 0), first_triangle);
+        if (corners > 3)
+            split_polygon(std::span(corner_list).first(corners <= corner_list.size() ? corners : 0), first_triangle);
         return Status::ok;
     }
 
@@ -342,14 +347,16 @@ private:
         }
         std::array<Triangle, kMaxClippedCorners - 2> split{};
         const std::span<Triangle> out = std::span(split).first(corners.size() - 2);
-        switch (triangulate_polygon(std::span(slots).first(corners.size()), std::span(points).first(corners.size()), out)) {
+        switch (
+            triangulate_polygon(std::span(slots).first(corners.size()), std::span(points).first(corners.size()), out)) {
         case PolygonShape::convex: break;
         case PolygonShape::concave: ++result_.polygons.concave; break;
         case PolygonShape::non_simple: ++result_.polygons.non_simple; break;
         case PolygonShape::flat: ++result_.polygons.flat; break;
         }
         for (std::size_t k = 0; k < out.size(); ++k) {
-            put_triangle(first_triangle + static_cast<std::uint32_t>(k), corners[out[k].a], corners[out[k].b], corners[out[k].c]);
+            put_triangle(first_triangle + static_cast<std::uint32_t>(k), corners[out[k].a], corners[out[k].b],
+                         corners[out[k].c]);
         }
     }
 
@@ -379,7 +386,7 @@ private:
     std::uint32_t group_ = 0;
 };
 
-} // namespace
+}  // namespace
 
 ObjCounts count_obj(std::string_view text) {
     ObjCounts counts{0, 0};

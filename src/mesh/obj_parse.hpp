@@ -24,13 +24,13 @@ FXR_BEGIN_NAMESPACE
 struct ObjCounts {
     std::uint32_t vertices;
     std::uint32_t triangles;
-    std::uint32_t texcoords = 0;    // vt lines
-    std::uint32_t normals = 0;      // vn lines
-    bool colors = false;            // a v line with six numbers (x y z r g b)
-    bool corner_uvs = false;        // a corner i/t or i/t/n
-    bool corner_normals = false;    // a corner i/t/n or i//n
-    bool materials = false;         // a usemtl line
-    bool groups = false;            // an `s N` line with N a number other than 0
+    std::uint32_t texcoords = 0;  // vt lines
+    std::uint32_t normals = 0;    // vn lines
+    bool colors = false;          // a v line with six numbers (x y z r g b)
+    bool corner_uvs = false;      // a corner i/t or i/t/n
+    bool corner_normals = false;  // a corner i/t/n or i//n
+    bool materials = false;       // a usemtl line
+    bool groups = false;          // an `s N` line with N a number other than 0
 };
 ObjCounts count_obj(std::string_view text);
 
@@ -50,13 +50,13 @@ struct MaterialCatalog {
 struct ObjStorage {
     std::span<Vec3q32> vertices;
     std::span<Triangle> triangles;
-    std::span<TexCoord> texcoords = {};          // vt
-    std::span<Vec3q14> normals = {};             // vn, unit (Normals::file)
-    std::span<Rgb888> colors = {};               // one per vertex (as many as vertices)
-    std::span<std::uint32_t> corner_uvs = {};    // 3 per triangle: the vt index of each corner or kNoReference
-    std::span<std::uint32_t> corner_normals = {};// 3 per triangle: the vn index (with normals stored)
-    std::span<std::uint16_t> face_materials = {};// 1 per triangle: an index into the catalog, or kNoCatalogMaterial
-    std::span<std::uint32_t> face_groups = {};   // 1 per triangle: its smoothing group (0: off)
+    std::span<TexCoord> texcoords = {};            // vt
+    std::span<Vec3q14> normals = {};               // vn, unit (Normals::file)
+    std::span<Rgb888> colors = {};                 // one per vertex (as many as vertices)
+    std::span<std::uint32_t> corner_uvs = {};      // 3 per triangle: the vt index of each corner or kNoReference
+    std::span<std::uint32_t> corner_normals = {};  // 3 per triangle: the vn index (with normals stored)
+    std::span<std::uint16_t> face_materials = {};  // 1 per triangle: an index into the catalog, or kNoCatalogMaterial
+    std::span<std::uint32_t> face_groups = {};     // 1 per triangle: its smoothing group (0: off)
     MaterialCatalog catalog{};
     bool surface = false;  // read vt, usemtl and s lines and check the corners' vt indices (else skipped)
     // The vertices' x y z are stored as the file's values times 10^decimal_shift (decimal.hpp:
@@ -75,9 +75,9 @@ struct ObjResult {
     PolygonReport polygons{};  // the faces of four or more corners read so far
     ObjExtras extras{};
     std::uint32_t colored_vertices = 0;
-    std::uint32_t colors_clamped = 0;         // colour components outside [0, 1], clamped
-    std::uint32_t corners_without_uv = 0;     // with corner_uvs stored: corners that name no vt
-    std::uint32_t corners_without_normal = 0; // with corner_normals stored: corners that name no vn
+    std::uint32_t colors_clamped = 0;          // colour components outside [0, 1], clamped
+    std::uint32_t corners_without_uv = 0;      // with corner_uvs stored: corners that name no vt
+    std::uint32_t corners_without_normal = 0;  // with corner_normals stored: corners that name no vn
     // The decimal order of the largest |x|, |y| or |z| of the vertices read (decimal.hpp, unshifted;
     // kZeroOrder when all are 0), and whether the error is a vertex coordinate out of Q32.32's range.
     std::int64_t largest_order = kZeroOrder;

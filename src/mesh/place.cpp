@@ -20,8 +20,8 @@ Status place_in_work_space(std::span<const Vec3q32> raw, std::span<Vec3q16> plac
     // offset (v - min) + (v - max) in [-extent, extent] exact: no rounding of the centre. Both
     // operands are first shifted so that extent < 2^31; the numerator then stays below 2^47.
     // Relative precision: 2^-30 of the extent.
-    const int shift = bit_length(static_cast<std::uint64_t>(extent)) > 31
-                          ? bit_length(static_cast<std::uint64_t>(extent)) - 31 : 0;
+    const int shift =
+        bit_length(static_cast<std::uint64_t>(extent)) > 31 ? bit_length(static_cast<std::uint64_t>(extent)) - 31 : 0;
     const std::int64_t extent_s = shift_round(extent, shift);
     const auto to_unit = [&](std::int64_t v, std::int64_t lo, std::int64_t hi) {
         const std::int64_t offset2 = (v - lo) + (v - hi);
@@ -42,17 +42,17 @@ template <typename T, int F>
 Vec3<T, F> turned(UpAxis up, const Vec3<T, F>& v) {
     const auto neg = [](T c) { return static_cast<T>(-c); };
     switch (up) {
-        case UpAxis::z: return {v.x, v.z, neg(v.y)};
-        case UpAxis::x: return {neg(v.y), v.x, v.z};
-        case UpAxis::minus_y: return {v.x, neg(v.y), neg(v.z)};
-        case UpAxis::minus_z: return {v.x, neg(v.z), v.y};
-        case UpAxis::minus_x: return {v.y, neg(v.x), v.z};
-        case UpAxis::y: break;
+    case UpAxis::z: return {v.x, v.z, neg(v.y)};
+    case UpAxis::x: return {neg(v.y), v.x, v.z};
+    case UpAxis::minus_y: return {v.x, neg(v.y), neg(v.z)};
+    case UpAxis::minus_z: return {v.x, neg(v.z), v.y};
+    case UpAxis::minus_x: return {v.y, neg(v.x), v.z};
+    case UpAxis::y: break;
     }
     return v;
 }
 
-} // namespace
+}  // namespace
 
 void turn_up_to_y(UpAxis up, std::span<Vec3q32> raw, std::span<Vec3q14> normals) {
     if (up == UpAxis::y) return;

@@ -148,7 +148,8 @@ private:
         return points_[a].u == points_[b].u && points_[a].v == points_[b].v;
     }
 
-    bool is_ear(std::size_t a, std::size_t b, std::size_t c, const std::array<std::uint8_t, kMaxClippedCorners>& after) const {
+    bool is_ear(std::size_t a, std::size_t b, std::size_t c,
+                const std::array<std::uint8_t, kMaxClippedCorners>& after) const {
         if (turn(a, b, c) <= 0) return false;
         for (std::size_t p = after[c]; p != a; p = after[p]) {
             if (same_point(p, a) || same_point(p, b) || same_point(p, c)) continue;
@@ -162,7 +163,7 @@ private:
     int orientation_ = 0;
 };
 
-} // namespace
+}  // namespace
 
 PolygonShape triangulate_polygon(std::span<const std::uint32_t> corners, std::span<const Vec3q32> positions,
                                  std::span<Triangle> out) {

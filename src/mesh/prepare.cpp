@@ -124,9 +124,9 @@ struct Layout {
     std::span<std::uint32_t> face_groups;
     std::span<MtlMaterial> catalog;
     std::span<std::uint16_t> catalog_to_body;
-    std::span<Vec3q16> placed;          // per position (split bodies)
-    std::span<Vec3q14> position_normals;// per position (split bodies: 6.4's, before the corners')
-    std::span<Vec3q14> corner_normals;  // per corner
+    std::span<Vec3q16> placed;            // per position (split bodies)
+    std::span<Vec3q14> position_normals;  // per position (split bodies: 6.4's, before the corners')
+    std::span<Vec3q14> corner_normals;    // per corner
     // Scratch by phase.
     std::span<std::uint32_t> weld;
     WindingScratch winding;
@@ -138,7 +138,9 @@ struct Layout {
 };
 
 // Whether the faces need the winding analysis: to repair them, or to find the open parts.
-bool analyses(const BodyOptions& options) { return options.winding == Winding::repair || options.open == OpenParts::two_sided; }
+bool analyses(const BodyOptions& options) {
+    return options.winding == Winding::repair || options.open == OpenParts::two_sided;
+}
 
 Layout carve(Carver& carver, const Input& in, const BodyOptions& options) {
     const std::size_t vertices = in.vertices, triangles = in.triangles;
@@ -220,7 +222,8 @@ Layout carve(Carver& carver, const Input& in, const BodyOptions& options) {
 
 BodyNeeds needs_of(const Input& in, const BodyOptions& options) {
     BodyNeeds needs;
-    if (in.vertices > kMaxBodyElements || (in.split() && 3 * in.triangles > kMaxBodyElements)) needs.status = Status::too_many_vertices;
+    if (in.vertices > kMaxBodyElements || (in.split() && 3 * in.triangles > kMaxBodyElements))
+        needs.status = Status::too_many_vertices;
     if (in.triangles > kMaxBodyElements) needs.status = Status::too_many_faces;
     if (needs.status != Status::ok) return needs;
     Carver counter({});
@@ -290,7 +293,8 @@ BodyReport number_materials(const Layout& l, std::size_t triangles, std::size_t 
         if (to_body[entry] == none) {
             if (materials == kMaxMaterials) {
                 BodyReport failed{Status::too_many_materials};
-                if (entry != catalog_size) failed.line = l.catalog[entry].line, failed.library = l.catalog[entry].library;
+                if (entry != catalog_size)
+                    failed.line = l.catalog[entry].line, failed.library = l.catalog[entry].library;
                 return failed;
             }
             to_body[entry] = static_cast<std::uint16_t>(materials);
@@ -305,8 +309,12 @@ BodyReport number_materials(const Layout& l, std::size_t triangles, std::size_t 
                 info = {source.name, source.library, source.line, 0, source.clamped};
                 if (!source.texture.empty()) {
                     std::size_t t = 0;
-                    while (t < textures && !(l.texture_refs[t].path == source.texture && l.texture_refs[t].library == source.library)) ++t;
-                    if (t == textures) l.texture_refs[textures++] = {source.texture, source.library, source.texture_line, source.texture_clamp};
+                    while (t < textures &&
+                           !(l.texture_refs[t].path == source.texture && l.texture_refs[t].library == source.library))
+                        ++t;
+                    if (t == textures)
+                        l.texture_refs[textures++] = {source.texture, source.library, source.texture_line,
+                                                      source.texture_clamp};
                     m.texture = static_cast<std::uint16_t>(t);
                 }
             }
@@ -321,8 +329,8 @@ BodyReport number_materials(const Layout& l, std::size_t triangles, std::size_t 
 
 // The stages after the raw mesh is in the arena: welding, winding, two-sided flags, placement,
 // normals, shared edges and, for a body with per-corner data, the split.
-BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::size_t triangles, const BodyOptions& options,
-                  Body& body) {
+BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::size_t triangles,
+                  const BodyOptions& options, Body& body) {
     BodyReport report;
     const std::span<Triangle> faces = l.triangles.first(triangles);
     HoleCounts holes;
@@ -366,7 +374,8 @@ BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::s
             // The faces of open or non-orientable parts can be seen from behind: a nearly closed
             // part's through its holes alone (holes.hpp).
             holes = find_holes({raw, faces}, l.winding, report.parts, report.winding.repeated_index_faces,
-                               options.winding == Winding::repair, {l.holes, l.hole_vertices, l.two_sided.first(triangles)});
+                               options.winding == Winding::repair,
+                               {l.holes, l.hole_vertices, l.two_sided.first(triangles)});
         }
     }
     const bool split = in.split();
@@ -381,7 +390,8 @@ BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::s
     if (split) {
         const std::span<Vec3q14> corner_normals = l.corner_normals.first(3 * triangles);
         if (in.groups || in.crease) {
-            status = compute_corner_normals({raw, faces}, {l.face_groups.first(in.groups ? triangles : 0), options.crease},
+            status = compute_corner_normals({raw, faces},
+                                            {l.face_groups.first(in.groups ? triangles : 0), options.crease},
                                             l.corner_scratch, corner_normals);
             if (status != Status::ok) return {status};
         } else {
@@ -401,8 +411,8 @@ BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::s
         }
         const CornerData corners{corner_normals, l.texcoords, l.corner_uvs.first(in.corner_uvs ? 3 * triangles : 0),
                                  l.face_materials.first(in.materials && !body.materials.empty() ? triangles : 0)};
-        body_vertices = split_vertices(placed.first(vertices), l.raw_colors, faces, corners, l.split_order, l.split_vertex_of,
-                                       {l.positions, l.vertex_normals, l.uvs, l.colors});
+        body_vertices = split_vertices(placed.first(vertices), l.raw_colors, faces, corners, l.split_order,
+                                       l.split_vertex_of, {l.positions, l.vertex_normals, l.uvs, l.colors});
     } else if (in.colors) {
         std::copy(l.raw_colors.begin(), l.raw_colors.begin() + static_cast<std::ptrdiff_t>(vertices), l.colors.begin());
     }
@@ -411,9 +421,13 @@ BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::s
     report.corners.split = split;
     const std::span<const Vec3q16> positions = l.positions.first(body_vertices);
     const std::span<const Material> materials = body.materials;
-    body = {positions, faces, l.face_normals.first(triangles), l.vertex_normals.first(body_vertices),
+    body = {positions,
+            faces,
+            l.face_normals.first(triangles),
+            l.vertex_normals.first(body_vertices),
             l.two_sided.first(options.open == OpenParts::two_sided ? triangles : 0),
-            l.neighbours.first(options.shared_edges ? 3 * triangles : 0), bounding_sphere(bounding_box_of(positions))};
+            l.neighbours.first(options.shared_edges ? 3 * triangles : 0),
+            bounding_sphere(bounding_box_of(positions))};
     // The holes' corners, face-corner slots so far, as the vertices the split left at them.
     for (std::uint32_t& corner : l.hole_vertices.first(holes.corners)) corner = vertex_at_slot(faces, corner);
     body.holes = l.holes.first(holes.holes);
@@ -425,7 +439,7 @@ BodyReport finish(const Layout& l, const Input& in, std::size_t vertices, std::s
     return report;
 }
 
-} // namespace
+}  // namespace
 
 BodyNeeds body_needs(std::size_t vertices, std::size_t triangles, const BodyOptions& options) {
     Input in;
@@ -434,9 +448,13 @@ BodyNeeds body_needs(std::size_t vertices, std::size_t triangles, const BodyOpti
     return needs_of(in, options);
 }
 
-BodyNeeds body_needs(const ObjInput& input, const BodyOptions& options) { return needs_of(input_of(input, options), options); }
+BodyNeeds body_needs(const ObjInput& input, const BodyOptions& options) {
+    return needs_of(input_of(input, options), options);
+}
 
-BodyNeeds body_needs(std::string_view obj_text, const BodyOptions& options) { return body_needs(ObjInput{obj_text}, options); }
+BodyNeeds body_needs(std::string_view obj_text, const BodyOptions& options) {
+    return body_needs(ObjInput{obj_text}, options);
+}
 
 std::size_t material_library_names(std::string_view obj_text, std::span<LibraryName> out) {
     std::size_t count = 0;
@@ -455,7 +473,8 @@ std::size_t material_library_names(std::string_view obj_text, std::span<LibraryN
 BodyReport prepare_body(const ObjInput& input, std::span<std::byte> arena, Body& body, const BodyOptions& options) {
     body = {};
     const Input in = input_of(input, options);
-    if (in.vertices > kMaxBodyElements || (in.split() && 3 * in.triangles > kMaxBodyElements)) return {Status::too_many_vertices};
+    if (in.vertices > kMaxBodyElements || (in.split() && 3 * in.triangles > kMaxBodyElements))
+        return {Status::too_many_vertices};
     if (in.triangles > kMaxBodyElements) return {Status::too_many_faces};
     if (input.libraries.size() > kMaxLibraries) return {Status::too_many_materials};  // their indices are 16-bit
     Carver carver(arena);
@@ -489,7 +508,8 @@ BodyReport prepare_body(const ObjInput& input, std::span<std::byte> arena, Body&
     // moved so that the largest lies in [1, 10). Placement fits the body's box, so nothing after
     // it depends on the file's unit; the report says the shift (raw_positions' unit).
     std::int64_t shift = 0;
-    if (parsed.status == Status::ok && parsed.largest_order != kZeroOrder && parsed.largest_order <= kSmallestUnshiftedOrder) {
+    if (parsed.status == Status::ok && parsed.largest_order != kZeroOrder &&
+        parsed.largest_order <= kSmallestUnshiftedOrder) {
         shift = -parsed.largest_order;
     } else if (parsed.coordinate_out_of_range) {
         const std::int64_t order = largest_vertex_order(input.obj);

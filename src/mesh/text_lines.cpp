@@ -9,7 +9,7 @@ namespace {
 
 constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
 
-} // namespace
+}  // namespace
 
 std::string_view skip_blanks(std::string_view s) {
     std::size_t pos = 0;

@@ -55,15 +55,16 @@ struct PartFrame {
 // The frame of the box [lo, hi] (each extent below 2^63).
 inline PartFrame part_frame(const Vec3q32& lo, const Vec3q32& hi) {
     const Vec3q32 size = hi - lo;
-    const std::uint64_t extent = std::max({static_cast<std::uint64_t>(size.x), static_cast<std::uint64_t>(size.y),
-                                           static_cast<std::uint64_t>(size.z)});
+    const std::uint64_t extent = std::max(
+        {static_cast<std::uint64_t>(size.x), static_cast<std::uint64_t>(size.y), static_cast<std::uint64_t>(size.z)});
     return {{lo.x + size.x / 2, lo.y + size.y / 2, lo.z + size.z / 2}, std::max(0, bit_length(extent) - kVolumeBits)};
 }
 
 // |result| <= 2^19: extent < 2^(20 + shift) puts every corner within 2^(19 + shift) of the centre.
 inline Vec3<std::int32_t> quantise(const Vec3q32& v, const PartFrame& frame) {
     const Vec3q32 d = v - frame.centre;
-    return {static_cast<std::int32_t>(shift_round(d.x, frame.shift)), static_cast<std::int32_t>(shift_round(d.y, frame.shift)),
+    return {static_cast<std::int32_t>(shift_round(d.x, frame.shift)),
+            static_cast<std::int32_t>(shift_round(d.y, frame.shift)),
             static_cast<std::int32_t>(shift_round(d.z, frame.shift))};
 }
 

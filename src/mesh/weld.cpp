@@ -17,7 +17,8 @@ bool shares_no_vertex(std::span<const Triangle> triangles, std::size_t vertices,
     return true;
 }
 
-std::uint32_t weld_vertices(std::span<Vec3q32> positions, std::span<Triangle> triangles, std::span<std::uint32_t> scratch) {
+std::uint32_t weld_vertices(std::span<Vec3q32> positions, std::span<Triangle> triangles,
+                            std::span<std::uint32_t> scratch) {
     const auto count = static_cast<std::uint32_t>(positions.size());
     const std::span<std::uint32_t> order = scratch.first(count);
     const std::span<std::uint32_t> map = scratch.subspan(count, count);

@@ -26,6 +26,7 @@ bool shares_no_vertex(std::span<const Triangle> triangles, std::size_t vertices,
 // of vertices kept (positions.first(kept) is the welded mesh). Triangles whose corners meet are left
 // for winding analysis to count as degenerate. `scratch`: at least 2 * positions.size() entries;
 // every index must be below positions.size().
-std::uint32_t weld_vertices(std::span<Vec3q32> positions, std::span<Triangle> triangles, std::span<std::uint32_t> scratch);
+std::uint32_t weld_vertices(std::span<Vec3q32> positions, std::span<Triangle> triangles,
+                            std::span<std::uint32_t> scratch);
 
 FXR_END_NAMESPACE

@@ -6,7 +6,6 @@
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
 
-
 FXR_BEGIN_NAMESPACE
 namespace {
 
@@ -87,11 +86,12 @@ void extend(WindingPartSums& sums, const Vec3q32& v) {
 }
 
 VolumeSign negated(VolumeSign sign) {
-    return sign == VolumeSign::positive ? VolumeSign::negative : sign == VolumeSign::negative ? VolumeSign::positive : sign;
+    return sign == VolumeSign::positive   ? VolumeSign::negative
+           : sign == VolumeSign::negative ? VolumeSign::positive
+                                          : sign;
 }
 
 // ---- the edges ----
-
 
 WindingHalfEdge half_edge(std::uint32_t from, std::uint32_t to, std::uint32_t face) {
     return from < to ? WindingHalfEdge{from, to, (face << 1) | 1u} : WindingHalfEdge{to, from, face << 1};
@@ -114,7 +114,7 @@ void count_run(std::span<const WindingHalfEdge> run, bool nonmanifold, std::span
     }
 }
 
-} // namespace
+}  // namespace
 
 Status analyze_winding(const RawMesh& mesh, const WindingScratch& scratch, std::span<WindingPart> parts,
                        WindingReport& report) {
@@ -154,7 +154,8 @@ Status analyze_winding(const RawMesh& mesh, const WindingScratch& scratch, std::
     // other way, so it is reversed relative to the first when both run it the same way.
     for (std::size_t i = 0; i + 1 < edges;) {
         const std::size_t end = edge_run_end(sorted, i);
-        if (end - i == 2) join(faces, face_of(sorted[i]), face_of(sorted[i + 1]), runs_up(sorted[i]) == runs_up(sorted[i + 1]));
+        if (end - i == 2)
+            join(faces, face_of(sorted[i]), face_of(sorted[i + 1]), runs_up(sorted[i]) == runs_up(sorted[i + 1]));
         i = end;
     }
 
@@ -165,7 +166,8 @@ Status analyze_winding(const RawMesh& mesh, const WindingScratch& scratch, std::
         bool reversed = false;
         const std::uint32_t root = find_root(faces, f, reversed);
         if (root == f) {
-            if (report.parts >= parts.size() || report.parts >= scratch.part_sums.size()) return Status::storage_too_small;
+            if (report.parts >= parts.size() || report.parts >= scratch.part_sums.size())
+                return Status::storage_too_small;
             const std::uint32_t p = report.parts++;
             parts[p] = {f, 0, 0, 0, 0, 0, 0, 0, VolumeSign::undefined, true, true};
             scratch.part_sums[p] = {mesh.vertices[t.a], mesh.vertices[t.a], {}, 0, false};
@@ -194,7 +196,8 @@ Status analyze_winding(const RawMesh& mesh, const WindingScratch& scratch, std::
         const bool nonmanifold = end - i >= 3;
         if (nonmanifold) {
             ++report.nonmanifold_edges;
-            std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(i), sorted.begin() + static_cast<std::ptrdiff_t>(end), by_part);
+            std::sort(sorted.begin() + static_cast<std::ptrdiff_t>(i),
+                      sorted.begin() + static_cast<std::ptrdiff_t>(end), by_part);
         }
         for (std::size_t run = i; run < end;) {
             std::size_t run_end = run + 1;

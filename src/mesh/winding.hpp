@@ -45,8 +45,8 @@ FXR_BEGIN_NAMESPACE
 
 // One directed edge of a face, sorted by its undirected key (lo, hi) to find the faces sharing it.
 struct WindingHalfEdge {
-    std::uint32_t lo, hi;         // vertex indices, lo < hi
-    std::uint32_t face_and_dir;   // face index << 1 | 1 when the face runs lo -> hi
+    std::uint32_t lo, hi;        // vertex indices, lo < hi
+    std::uint32_t face_and_dir;  // face index << 1 | 1 when the face runs lo -> hi
 };
 
 inline bool same_edge(const WindingHalfEdge& a, const WindingHalfEdge& b) { return a.lo == b.lo && a.hi == b.hi; }
@@ -61,10 +61,10 @@ inline std::size_t edge_run_end(std::span<const WindingHalfEdge> sorted, std::si
 
 // Per face: union-find link while parts are found, then its part and orientation.
 struct WindingFace {
-    std::uint32_t link;    // union-find parent (a face index); the root is the part's first face
-    std::uint32_t part;    // index into the parts span; kNoPart for repeated-index faces
-    bool reversed;         // runs against the part's first face (the parity of the union-find)
-    bool flip;             // repair turns it over
+    std::uint32_t link;  // union-find parent (a face index); the root is the part's first face
+    std::uint32_t part;  // index into the parts span; kNoPart for repeated-index faces
+    bool reversed;       // runs against the part's first face (the parity of the union-find)
+    bool flip;           // repair turns it over
 };
 inline constexpr std::uint32_t kNoPart = 0xFFFFFFFFu;
 inline constexpr std::uint8_t kNoHole = 0xFF;
@@ -73,9 +73,9 @@ inline constexpr std::uint8_t kNoHole = 0xFF;
 // an open part, what holes.hpp measures of its boundary.
 struct WindingPartSums {
     Vec3q32 lo, hi;
-    Volume128 volume;               // in the orientation of the part's first face (volume.hpp)
-    std::uint32_t reversed_faces;   // faces that run against the part's first face
-    bool turn_over;                 // the orientation chosen runs against the part's first face
+    Volume128 volume;              // in the orientation of the part's first face (volume.hpp)
+    std::uint32_t reversed_faces;  // faces that run against the part's first face
+    bool turn_over;                // the orientation chosen runs against the part's first face
     // holes.cpp: the boundary's corners counted, whether the part shares an edge with another, and
     // the holes it is given (kNoHole: none).
     std::uint32_t boundary_corners = 0;

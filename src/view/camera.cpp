@@ -45,7 +45,7 @@ std::int64_t fitted_focal_q16(const Vec3q16& eye, const Bounds& bounds, std::int
 // sin(angle between the view direction and view-up) must be at least 2^-16 (0.00087 degrees).
 constexpr std::int64_t kMinCrossQ60 = std::int64_t{1} << 44;
 
-} // namespace
+}  // namespace
 
 Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& view) {
     if (viewport.width < 1 || viewport.height < 1 || viewport.width > kMaxFrameSide ||
@@ -60,7 +60,8 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
     const bool orthographic = camera.projection.kind == Projection::Kind::orthographic;
     const std::int32_t fov_deg_q16 = camera.projection.vertical_degrees.raw;
     if (!lab && !orthographic &&
-        (camera.projection.kind != Projection::Kind::field_of_view || fov_deg_q16 < kMinFovQ16 || fov_deg_q16 >= 180 * kOneQ16)) {
+        (camera.projection.kind != Projection::Kind::field_of_view || fov_deg_q16 < kMinFovQ16 ||
+         fov_deg_q16 >= 180 * kOneQ16)) {
         return Status::out_of_range;
     }
     const std::int32_t window_half_q16 = camera.projection.window_half.raw;
@@ -85,7 +86,8 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
     if (orthographic) {
         // Pixels per unit: (shorter_side / 2) / half, the fitted half the sphere's radius and an
         // eighth (at least 2^-16 units, a sphere of a point).
-        const std::int64_t fitted = (std::int64_t{bounds.radius_q16} * kFitMarginNumerator + kFitMarginDenominator - 1) / kFitMarginDenominator;
+        const std::int64_t fitted =
+            (std::int64_t{bounds.radius_q16} * kFitMarginNumerator + kFitMarginDenominator - 1) / kFitMarginDenominator;
         const std::int64_t half_q16 = window_half_q16 != 0 ? window_half_q16 : (fitted > 0 ? fitted : 1);
         view.focal_q16 = div_round(shorter_side * kOneQ16 * kOneQ16, make_divisor(2 * half_q16));
     } else if (lab && window_half_q16 == 0) {
@@ -98,7 +100,8 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
     } else {
         // gluPerspective: f = cot(fov/2) maps y/z = tan(fov/2) to the top edge, height/2 pixels up.
         const SinCos half = sin_cos_deg(fov_deg_q16 / 2);
-        view.focal_q16 = div_round(std::int64_t{half.cos_q30} * viewport.height * (kOneQ16 / 2), make_divisor(half.sin_q30));
+        view.focal_q16 =
+            div_round(std::int64_t{half.cos_q30} * viewport.height * (kOneQ16 / 2), make_divisor(half.sin_q30));
     }
     if (view.focal_q16 < 1) view.focal_q16 = 1;  // an eye within a few 2^-16 of G: all at the centre
     view.centre_x_q8 = viewport.width * (1 << kSubpixelBits) / 2;
@@ -119,7 +122,8 @@ Status make_view(const Camera& camera, Viewport viewport, Bounds bounds, View& v
 Vec3q16 to_view_space(const View& view, const Vec3q16& p) {
     const Vec3q16 d = p - view.eye;  // both within 1024 units
     if constexpr (!kNativeWideMultiply) {
-        return {view_coordinate_words(view.right, d), view_coordinate_words(view.up, d), view_coordinate_words(view.forward, d)};
+        return {view_coordinate_words(view.right, d), view_coordinate_words(view.up, d),
+                view_coordinate_words(view.forward, d)};
     }
     // Q2.30 x Q16.16 summed three times stays below 2^59; back to Q16.16 with rounding.
     return {static_cast<std::int32_t>(shift_round_bounded(dot64(view.right, d), kQ30)),
@@ -141,8 +145,8 @@ ScreenVertex project_orthographic(const View& view, const Vec3q16& v) {
         inside = inside && product_at_most(magnitude, focal, bound);
         if (!inside) return std::int32_t{0};
         // |c| f < 2^45 here: Q16.16 times Q16.16 to 24.8.
-        const auto q = static_cast<std::int32_t>((magnitude * focal + (std::uint64_t{1} << (2 * kQ16 - kSubpixelBits - 1))) >>
-                                                 (2 * kQ16 - kSubpixelBits));
+        const auto q = static_cast<std::int32_t>(
+            (magnitude * focal + (std::uint64_t{1} << (2 * kQ16 - kSubpixelBits - 1))) >> (2 * kQ16 - kSubpixelBits));
         return c < 0 ? -q : q;
     };
     bool inside = true;
@@ -154,16 +158,18 @@ ScreenVertex project_orthographic(const View& view, const Vec3q16& v) {
     const auto along = static_cast<std::uint32_t>(clamped - view.near_q16);
     const SmallQuotientDivisor& span = view.depth_span;
     auto along_q30 = static_cast<std::uint32_t>(umul_wide(along << (31 - span.bits), span.reciprocal) >> 32);
-    for (std::uint32_t remainder = (along << kQ30) - along_q30 * span.d; remainder >= span.d; remainder -= span.d) ++along_q30;
+    for (std::uint32_t remainder = (along << kQ30) - along_q30 * span.d; remainder >= span.d; remainder -= span.d)
+        ++along_q30;
     out.depth_q30 = static_cast<std::int32_t>(along_q30);
     out.drawable = true;
     return out;
 }
 
-} // namespace
+}  // namespace
 
 ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
-    if (view.orthographic) [[unlikely]] return project_orthographic(view, v);
+    if (view.orthographic) [[unlikely]]
+        return project_orthographic(view, v);
     ScreenVertex out{0, 0, 0, false};
     if (v.z < kNearMinQ16) return out;
     // No 64-bit division per vertex: the guard band is a product compared, the depth's
@@ -206,10 +212,13 @@ ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
     const auto along = static_cast<std::uint32_t>(clamped - view.near_q16);
     const SmallQuotientDivisor& span = view.depth_span;
     auto along_q30 = static_cast<std::uint32_t>(umul_wide(along << (31 - span.bits), span.reciprocal) >> 32);
-    for (std::uint32_t remainder = (along << kQ30) - along_q30 * span.d; remainder >= span.d; remainder -= span.d) ++along_q30;
-    const std::uint64_t along_far = umul_wide(along_q30, static_cast<std::uint32_t>(view.far_q16));  // < 2^59, / z <= 2^30
+    for (std::uint32_t remainder = (along << kQ30) - along_q30 * span.d; remainder >= span.d; remainder -= span.d)
+        ++along_q30;
+    const std::uint64_t along_far =
+        umul_wide(along_q30, static_cast<std::uint32_t>(view.far_q16));  // < 2^59, / z <= 2^30
     const auto clamped_z = static_cast<std::uint32_t>(clamped);
-    out.depth_q30 = static_cast<std::int32_t>(small_quotient(along_far, clamped_z == z ? by_z : make_small_quotient_divisor_estimate(clamped_z)));
+    out.depth_q30 = static_cast<std::int32_t>(
+        small_quotient(along_far, clamped_z == z ? by_z : make_small_quotient_divisor_estimate(clamped_z)));
     out.drawable = true;
     return out;
 }

@@ -15,10 +15,10 @@ std::int32_t along(std::int32_t p, std::int32_t q, std::int64_t num, const Divis
 
 // The point where the edge from `in` (z > near) to `out` (z < near) crosses z = near.
 ViewCorner intersection(const ViewCorner& in, const ViewCorner& out, std::int32_t near_q16, int attributes) {
-    const std::int64_t num = std::int64_t{in.position.z} - near_q16;  // > 0
+    const std::int64_t num = std::int64_t{in.position.z} - near_q16;                 // > 0
     const Divisor den = make_divisor(std::int64_t{in.position.z} - out.position.z);  // > num
-    ViewCorner corner{{along(in.position.x, out.position.x, num, den), along(in.position.y, out.position.y, num, den), near_q16},
-                      {}};
+    ViewCorner corner{
+        {along(in.position.x, out.position.x, num, den), along(in.position.y, out.position.y, num, den), near_q16}, {}};
     for (int k = 0; k < attributes; ++k) {
         const auto i = static_cast<std::size_t>(k);
         corner.attribute[i] = along(in.attribute[i], out.attribute[i], num, den);
@@ -26,7 +26,7 @@ ViewCorner intersection(const ViewCorner& in, const ViewCorner& out, std::int32_
     return corner;
 }
 
-} // namespace
+}  // namespace
 
 ClippedPolygon clip_to_near(const ViewCorner& a, const ViewCorner& b, const ViewCorner& c, std::int32_t near_q16,
                             int attributes) {

@@ -27,7 +27,7 @@ struct ScreenBounds {
     }
 };
 
-} // namespace
+}  // namespace
 
 Box3 bounding_box(std::span<const Vec3q16> points) { return bounding_box_of(points); }
 
@@ -46,7 +46,7 @@ Bounds bounding_sphere(const Box3& box) {
     };
     const Vec3q16 centre{middle(box.min.x, box.max.x), middle(box.min.y, box.max.y), middle(box.min.z, box.max.z)};
     const Vec3<std::int64_t, kQ16> half{std::int64_t{box.max.x} - centre.x, std::int64_t{box.max.y} - centre.y,
-                                  std::int64_t{box.max.z} - centre.z};
+                                        std::int64_t{box.max.z} - centre.z};
     const std::uint64_t squared = static_cast<std::uint64_t>(dot64(half, half));
     const std::uint32_t root = isqrt64(squared);
     const std::uint64_t radius = std::uint64_t{root} * root == squared ? root : std::uint64_t{root} + 1;

@@ -17,7 +17,7 @@ Vec3q16 turned_about(const Vec3q16& p, const Vec3q16& centre, const SinCos& sc) 
     return {static_cast<std::int32_t>(centre.x + d.x), p.y, static_cast<std::int32_t>(centre.z + d.z)};
 }
 
-} // namespace
+}  // namespace
 
 Camera orbited(const Camera& camera, Q16 degrees) {
     Camera turned = camera;
@@ -31,12 +31,14 @@ Scene turned_body(const Scene& scene, Q16 degrees) {
     const SinCos sc = sin_cos_deg(-degrees.raw);
     Scene turned = scene;
     turned.camera.eye = turned_about(scene.camera.eye, scene.camera.target, sc);
-    const std::int32_t lights = scene.lighting.light_count < 0 ? 0 : scene.lighting.light_count > kMaxLights ? kMaxLights
-                                                                                                             : scene.lighting.light_count;
+    const std::int32_t lights = scene.lighting.light_count < 0            ? 0
+                                : scene.lighting.light_count > kMaxLights ? kMaxLights
+                                                                          : scene.lighting.light_count;
     for (std::int32_t k = 0; k < lights; ++k) {
         LightSource& light = turned.lighting.lights[static_cast<std::size_t>(k)];
         // A point light about the line; a direction about the origin (a direction has no place).
-        light.position = turned_about(light.position, light.kind == LightSource::Kind::point ? scene.camera.target : Vec3q16{}, sc);
+        light.position =
+            turned_about(light.position, light.kind == LightSource::Kind::point ? scene.camera.target : Vec3q16{}, sc);
     }
     return turned;
 }

@@ -27,7 +27,7 @@ constexpr std::array<std::int64_t, 32> kAtanDeg{
 // The CORDIC gain's inverse, prod(1 / sqrt(1 + 2^-2i)) = 0.6072529350088812..., 40 fractional bits.
 constexpr std::int64_t kInverseGain = 667681663043;
 
-} // namespace
+}  // namespace
 
 SinCos sin_cos_deg(std::int32_t degrees_q16) {
     // Reduce to [-180, 180), then fold into [-90, 90], where CORDIC converges:

@@ -61,5 +61,5 @@ TEST(BakedTwin, RendersTheFrameOfTheLoadedTwinBody) {
     }
 }
 
-} // namespace
-} // namespace fxr::bench
+}  // namespace
+}  // namespace fxr::bench

@@ -38,8 +38,8 @@ TEST(BenchFrame, CoveredPixelsAreTheCoresCoverage) {
 TEST(FrameRam, AddsUpTheBuffers) {
     // The course's cube (8 vertices, 12 triangles) at 240x240.
     const FrameRam core = core_frame_ram(8, 12, 240, 240);
-    EXPECT_EQ(core.colour, 115200u);  // 240 * 240 RGB565
-    EXPECT_EQ(core.depth, 115200u);   // 16 bits a pixel
+    EXPECT_EQ(core.colour, 115200u);                              // 240 * 240 RGB565
+    EXPECT_EQ(core.depth, 115200u);                               // 16 bits a pixel
     EXPECT_EQ(core.scratch, 8 * (sizeof(ScreenVertex) + 2) + 4);  // + one word of drawn-face bits
     // Q16.16 position + Q1.14 normal; indices + normal + neighbours + two-sided flag
     EXPECT_EQ(core.body, 8u * (12 + 6) + 12u * (12 + 6 + 12 + 1));
@@ -49,5 +49,5 @@ TEST(FrameRam, AddsUpTheBuffers) {
     EXPECT_EQ(twin.body, 8u * (12 + 12) + 12u * (12 + 12));  // float position + normal; indices + normal
 }
 
-} // namespace
-} // namespace fxr::bench
+}  // namespace
+}  // namespace fxr::bench

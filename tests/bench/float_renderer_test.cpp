@@ -86,7 +86,8 @@ TEST_P(TwinAgreement, SameFacesNearlySamePixels) {
             // The scene test in float and in Q1.14 can differ only on faces seen nearly edge-on.
             const auto drawn_gap = twin.stats.drawn > core.stats.drawn ? twin.stats.drawn - core.stats.drawn
                                                                        : core.stats.drawn - twin.stats.drawn;
-            EXPECT_LE(drawn_gap * 200, core.stats.triangles) << "drawn " << core.stats.drawn << " vs " << twin.stats.drawn;
+            EXPECT_LE(drawn_gap * 200, core.stats.triangles)
+                << "drawn " << core.stats.drawn << " vs " << twin.stats.drawn;
 
             const host::LevelMetrics m = host::compare_levels(options.width, options.height,
                                                               {core.levels, core.covered, core.faces},
@@ -110,7 +111,8 @@ INSTANTIATE_TEST_SUITE_P(Bodies, TwinAgreement,
                                          Scenario{"sphere1k", true}, Scenario{"fer/teddy", false},
                                          Scenario{"real/cow", false}),
                          [](const testing::TestParamInfo<Scenario>& param) {
-                             std::string name = std::string(param.param.body) + (param.param.bench_scene ? "_bench" : "_default");
+                             std::string name = std::string(param.param.body) +
+                                                (param.param.bench_scene ? "_bench" : "_default");
                              for (char& c : name) c = (c == '/') ? '_' : c;
                              return name;
                          });
@@ -137,11 +139,13 @@ TEST(TwinErrors, AsTheCoreReportsThem) {
     std::vector<FloatScreenVertex> screen(body.vertices() - 1);
     std::vector<float> intensity(body.vertices());
     RenderStats stats{};
-    EXPECT_EQ(render_float(body.twin.view(), options.scene, {screen, intensity}, target, stats), Status::storage_too_small);
+    EXPECT_EQ(render_float(body.twin.view(), options.scene, {screen, intensity}, target, stats),
+              Status::storage_too_small);
     FloatLevelTarget short_depth{levels, faces, std::span<std::uint16_t>(depth).first(15), 4, 4};
     screen.resize(body.vertices());
-    EXPECT_EQ(render_float(body.twin.view(), options.scene, {screen, intensity}, short_depth, stats), Status::storage_too_small);
+    EXPECT_EQ(render_float(body.twin.view(), options.scene, {screen, intensity}, short_depth, stats),
+              Status::storage_too_small);
 }
 
-} // namespace
-} // namespace fxr::bench
+}  // namespace
+}  // namespace fxr::bench

@@ -56,5 +56,5 @@ TEST(RatioReporter, SideBySideFiguresInCaseOrder) {
     EXPECT_EQ(text.find("| 1.0 |"), std::string::npos) << text;
 }
 
-} // namespace
-} // namespace fxr::bench
+}  // namespace
+}  // namespace fxr::bench

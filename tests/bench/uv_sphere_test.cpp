@@ -18,7 +18,8 @@ TEST(UvSphere, CountsClosedAndOutward) {
         SCOPED_TRACE(std::string(spec.name));
         host::ReferenceBody body;
         std::string error;
-        ASSERT_TRUE(host::load_reference_body(uv_sphere_obj(spec.rings, spec.segments), "sphere", body, error)) << error;
+        ASSERT_TRUE(host::load_reference_body(uv_sphere_obj(spec.rings, spec.segments), "sphere", body, error))
+            << error;
         EXPECT_EQ(body.triangles.size(), static_cast<std::size_t>(spec.triangles()));
         EXPECT_EQ(body.positions.size(), static_cast<std::size_t>(2 + (spec.rings - 1) * spec.segments));
         // Closed and consistently wound: every directed edge once, and its reverse once.
@@ -61,5 +62,5 @@ TEST(UvSphere, SpheresCoverTheSamePixels) {
     EXPECT_LT(static_cast<double>(most - fewest), 0.02 * static_cast<double>(most)) << fewest << " .. " << most;
 }
 
-} // namespace
-} // namespace fxr::bench
+}  // namespace
+}  // namespace fxr::bench

@@ -55,7 +55,8 @@ std::vector<std::uint16_t> frame_of(const Body& body, ShadeMode mode) {
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
     std::vector<std::uint16_t> frame(pixels), depth(pixels);
     const Palette palette = make_palette(options.color);
-    Rgb565Target target{frame, depth, options.width, options.height, &palette, kEveryRow, pack_rgb565(options.background)};
+    Rgb565Target target{
+        frame, depth, options.width, options.height, &palette, kEveryRow, pack_rgb565(options.background)};
     target.clear();
     std::vector<ScreenVertex> screen(body.positions.size());
     std::vector<std::uint16_t> intensities(body.positions.size());
@@ -182,9 +183,9 @@ std::size_t header_channels(int lit_channels_one_channel_scene, const Scene& sce
 
 struct TexturedCase {
     const char* name;
-    const char* model;            // under tests/data/models
+    const char* model;  // under tests/data/models
     const Body* baked;
-    int lit_channels;             // the header's lit_channels_one_channel_scene
+    int lit_channels;  // the header's lit_channels_one_channel_scene
     host::TextureOptions textures{};
     std::optional<int> texture_size{};  // bake --texture-size
 };
@@ -201,22 +202,32 @@ host::TextureOptions texture_options(bool load, std::optional<Sampling> sampling
     return t;
 }
 const TexturedCase kTexturedCases[] = {
-    {"numbered_cube", "textured/numbered_cube.obj", &baked::numbered_cube::body, baked::numbered_cube::lit_channels_one_channel_scene},
+    {"numbered_cube", "textured/numbered_cube.obj", &baked::numbered_cube::body,
+     baked::numbered_cube::lit_channels_one_channel_scene},
     {"numbered_cube_bilinear_clamp", "textured/numbered_cube.obj", &baked::numbered_cube_bilinear_clamp::body,
-     baked::numbered_cube_bilinear_clamp::lit_channels_one_channel_scene, texture_options(true, Sampling::bilinear, Wrap::clamp)},
-    {"numbered_cube_small", "textured/numbered_cube.obj", &baked::numbered_cube_small::body,
-     baked::numbered_cube_small::lit_channels_one_channel_scene, {}, 16},
+     baked::numbered_cube_bilinear_clamp::lit_channels_one_channel_scene,
+     texture_options(true, Sampling::bilinear, Wrap::clamp)},
+    {"numbered_cube_small",
+     "textured/numbered_cube.obj",
+     &baked::numbered_cube_small::body,
+     baked::numbered_cube_small::lit_channels_one_channel_scene,
+     {},
+     16},
     {"numbered_cube_off", "textured/numbered_cube.obj", &baked::numbered_cube_off::body,
      baked::numbered_cube_off::lit_channels_one_channel_scene, texture_options(false)},
-    {"checker_plane", "textured/checker_plane.obj", &baked::checker_plane::body, baked::checker_plane::lit_channels_one_channel_scene,
-     texture_options(true, Sampling::bilinear)},
+    {"checker_plane", "textured/checker_plane.obj", &baked::checker_plane::body,
+     baked::checker_plane::lit_channels_one_channel_scene, texture_options(true, Sampling::bilinear)},
     {"uv_sphere", "textured/uv_sphere.obj", &baked::uv_sphere::body, baked::uv_sphere::lit_channels_one_channel_scene},
-    {"ppm_texture", "textured/ppm_texture.obj", &baked::ppm_texture::body, baked::ppm_texture::lit_channels_one_channel_scene},
-    {"tiny_texture", "textured/tiny_texture.obj", &baked::tiny_texture::body, baked::tiny_texture::lit_channels_one_channel_scene},
+    {"ppm_texture", "textured/ppm_texture.obj", &baked::ppm_texture::body,
+     baked::ppm_texture::lit_channels_one_channel_scene},
+    {"tiny_texture", "textured/tiny_texture.obj", &baked::tiny_texture::body,
+     baked::tiny_texture::lit_channels_one_channel_scene},
     {"three_materials", "textured/three_materials.obj", &baked::three_materials::body,
      baked::three_materials::lit_channels_one_channel_scene},
-    {"cornell_box", "textured/cornell_box.obj", &baked::cornell_box::body, baked::cornell_box::lit_channels_one_channel_scene},
-    {"cube_vertexcol", "textured/cube-vertexcol.obj", &baked::cube_vertexcol::body, baked::cube_vertexcol::lit_channels_one_channel_scene},
+    {"cornell_box", "textured/cornell_box.obj", &baked::cornell_box::body,
+     baked::cornell_box::lit_channels_one_channel_scene},
+    {"cube_vertexcol", "textured/cube-vertexcol.obj", &baked::cube_vertexcol::body,
+     baked::cube_vertexcol::lit_channels_one_channel_scene},
     {"smoothing_groups", "textured/smoothing-group-two-squares.obj", &baked::smoothing_groups::body,
      baked::smoothing_groups::lit_channels_one_channel_scene},
     {"spot", "textured/spot.obj", &baked::spot::body, baked::spot::lit_channels_one_channel_scene},
@@ -229,7 +240,9 @@ protected:
     // The model as fxr render loads it with the case's texture options (its libraries beside it).
     void SetUp() override {
         std::string source, error;
-        ASSERT_TRUE(host::load_model(test::model_path(GetParam().model), {}, loaded_, source, error, GetParam().textures)) << error;
+        ASSERT_TRUE(
+            host::load_model(test::model_path(GetParam().model), {}, loaded_, source, error, GetParam().textures))
+            << error;
     }
     // The loaded body as the case's frames draw it: with --texture-size, its textures resampled as
     // downsampled() does (texture_image.hpp), independently of bake_body.
@@ -308,7 +321,8 @@ TEST_P(BakedTextured, RendersBitIdenticalToTheLoadedObj) {
             if (!GetParam().textures.load && s.scene.texturing.use == TextureUse::unlit) continue;
             const Scene loaded_scene_ = loaded_scene(s.scene);
             const std::vector<std::uint16_t> loaded =
-                textured_frame(reference_body, loaded_scene_, intensity_entries(reference_body, loaded_scene_) / reference_body.positions.size());
+                textured_frame(reference_body, loaded_scene_,
+                               intensity_entries(reference_body, loaded_scene_) / reference_body.positions.size());
             const std::vector<std::uint16_t> baked =
                 textured_frame(*GetParam().baked, s.scene, header_channels(GetParam().lit_channels, s.scene));
             EXPECT_EQ(baked, loaded) << host::kModeNames[static_cast<std::size_t>(mode)] << ", " << s.name;
@@ -317,7 +331,9 @@ TEST_P(BakedTextured, RendersBitIdenticalToTheLoadedObj) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, BakedTextured, testing::ValuesIn(kTexturedCases),
-                         [](const testing::TestParamInfo<TexturedCase>& param_info) { return std::string(param_info.param.name); });
+                         [](const testing::TestParamInfo<TexturedCase>& param_info) {
+                             return std::string(param_info.param.name);
+                         });
 
 // The tests above could fail: the texture shows (the cube's frame differs from its untextured
 // bake's), the resampled texture is another frame, and a grey textured body is lit on one channel
@@ -357,11 +373,13 @@ TEST(BakedTexturedCube, StatesTheScratchsBytes) {
     ASSERT_TRUE(host::read_file(FXR_BAKED_DIR "/baked_three_materials.hpp", prism_header, error)) << error;
     const std::size_t one = sizeof(FrameScratchArrays<cube::vertex_count, cube::triangle_count, false>);
     const std::size_t three = sizeof(FrameScratchArrays<cube::vertex_count, cube::triangle_count, true>);
-    EXPECT_NE(header.find("// " + std::to_string(one) + " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles; " +
+    EXPECT_NE(header.find("// " + std::to_string(one) +
+                          " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles; " +
                           std::to_string(three) + " in an RGB scene),"),
               std::string::npos);
     const std::size_t prism_three = sizeof(FrameScratchArrays<prism::vertex_count, prism::triangle_count, true>);
-    EXPECT_NE(prism_header.find("// " + std::to_string(prism_three) + " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles),"),
+    EXPECT_NE(prism_header.find("// " + std::to_string(prism_three) +
+                                " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles),"),
               std::string::npos);
 }
 
@@ -374,7 +392,8 @@ TEST(BakeNames, IdentifierFromPath) {
     EXPECT_EQ(host::identifier_from_path("std.obj"), "std_");
     EXPECT_EQ(host::identifier_from_path("a--b.obj"), "a_b");
     EXPECT_EQ(host::identifier_from_path("_Tmp.obj"), "m_Tmp");
-    for (const std::string_view path : {"a/b-c.obj", "9.obj", "x y.obj", "", "__init__.obj", "Body.obj", "NULL.obj", "-_X.obj"}) {
+    for (const std::string_view path :
+         {"a/b-c.obj", "9.obj", "x y.obj", "", "__init__.obj", "Body.obj", "NULL.obj", "-_X.obj"}) {
         const std::string name = host::identifier_from_path(path);
         EXPECT_FALSE(host::namespace_name_problem(name)) << path << " -> " << name;
     }
@@ -400,5 +419,5 @@ TEST(BakeNames, IsIdentifier) {
     EXPECT_FALSE(host::is_identifier("a::b"));
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

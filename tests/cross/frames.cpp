@@ -27,7 +27,8 @@ bool report(const std::string& name, const host::LoadedBody& body, const host::S
         std::printf("%s %s\n", name.c_str(), problem->c_str());
         return true;  // a status the same on every CPU (a camera the core refuses)
     }
-    std::printf("%s fnv1a64 %s drawn %u\n", name.c_str(), test::hex64(test::fnv1a64(whole.pixels)).c_str(), whole.stats.drawn);
+    std::printf("%s fnv1a64 %s drawn %u\n", name.c_str(), test::hex64(test::fnv1a64(whole.pixels)).c_str(),
+                whole.stats.drawn);
     bool same = true;
     for (const int rows : band_heights) {
         test::CaseFrame banded;
@@ -39,7 +40,7 @@ bool report(const std::string& name, const host::LoadedBody& body, const host::S
     return same;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     const auto random_count = argc == 4 ? host::parse_count(argv[3]) : std::nullopt;
@@ -59,8 +60,9 @@ int main(int argc, char** argv) {
     }
 
     std::vector<host::LoadedBody> bodies;
-    for (const char* name : {"fer/kocka.obj", "real/icosahedron.obj", "fer/teddy.obj", "real/bunny.obj", "real/spider.obj",
-                             "textured/numbered_cube.obj", "textured/uv_sphere.obj", "textured/three_materials.obj"}) {
+    for (const char* name :
+         {"fer/kocka.obj", "real/icosahedron.obj", "fer/teddy.obj", "real/bunny.obj", "real/spider.obj",
+          "textured/numbered_cube.obj", "textured/uv_sphere.obj", "textured/three_materials.obj"}) {
         std::string text;
         bodies.emplace_back();
         const std::string path = models + "/" + name;
@@ -73,7 +75,8 @@ int main(int argc, char** argv) {
         const std::string path = models + "/textured/uv_sphere.obj";
         bodies.emplace_back();
         if (!host::read_file(path, text, error) ||
-            !bodies.back().load(text, path, error, {}, {.sampling = Sampling::bilinear, .wrap = Wrap::clamp, .texture = {}, .decode = true})) {
+            !bodies.back().load(text, path, error, {},
+                                {.sampling = Sampling::bilinear, .wrap = Wrap::clamp, .texture = {}, .decode = true})) {
             return std::fprintf(stderr, "%s\n", error.c_str()), 1;
         }
     }

@@ -41,7 +41,7 @@ std::string rgb565_of_ppm(const std::string& bytes, std::vector<std::uint16_t>& 
     return "";
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     if (argc != 2) {

@@ -76,13 +76,15 @@ TEST(Gray4Target, BandsAreTheWholeFrame) {
     const auto copy = [](void* context, const ::Gray4Target& b) {
         auto& out = *static_cast<std::vector<std::uint8_t>*>(context);
         const std::size_t first = static_cast<std::size_t>(b.band.begin) * kWidth / 2;
-        for (std::size_t i = 0; i < static_cast<std::size_t>(b.band.end - b.band.begin) * kWidth / 2; ++i) out[first + i] = b.bytes[i];
+        for (std::size_t i = 0; i < static_cast<std::size_t>(b.band.end - b.band.begin) * kWidth / 2; ++i)
+            out[first + i] = b.bytes[i];
         return Status::ok;
     };
     RenderStats stats;
-    ASSERT_EQ(render_bands(teapot::body, scene, {screen, intensities}, band, {kRows, bins}, {&frame, copy}, stats), Status::ok);
+    ASSERT_EQ(render_bands(teapot::body, scene, {screen, intensities}, band, {kRows, bins}, {&frame, copy}, stats),
+              Status::ok);
     EXPECT_EQ(frame, whole.gray4);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

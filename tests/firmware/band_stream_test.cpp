@@ -30,11 +30,16 @@ const host::LoadedBody& cow() {
 // What a board holds to render in bands: a band's pixels and depth, the bins, the frame scratch.
 struct BandRenderer {
     BandRenderer(const host::LoadedBody& loaded, int frame_width, int frame_height, int rows)
-        : body(loaded), width(frame_width), height(frame_height), band_rows(rows),
-          pixels(static_cast<std::size_t>(frame_width * rows)), depth(pixels.size()),
+        : body(loaded),
+          width(frame_width),
+          height(frame_height),
+          band_rows(rows),
+          pixels(static_cast<std::size_t>(frame_width * rows)),
+          depth(pixels.size()),
           bins(band_bin_entries(loaded.body().triangles.size(), frame_height, rows)),
           intensities(intensity_entries(loaded.vertex_count(), host::SceneOptions{}.scene.lighting)),
-          screen(loaded.vertex_count()), drawn_faces(drawn_face_words(loaded.body().triangles.size())) {}
+          screen(loaded.vertex_count()),
+          drawn_faces(drawn_face_words(loaded.body().triangles.size())) {}
 
     Status render(const Scene& scene, PanelBandSink& to_panel) {
         const host::SceneOptions options;
@@ -88,7 +93,8 @@ void compare_paths(const PanelSpec& spec, int band_rows, bool changed_spans, int
             ASSERT_EQ(band_driver.display_on(), PanelStatus::ok);
         }
         const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
-        ASSERT_EQ(band_panel.visible(), test::expected_glass(frame, spec.glass_width, spec.glass_height, spec.rotation));
+        ASSERT_EQ(band_panel.visible(),
+                  test::expected_glass(frame, spec.glass_width, spec.glass_height, spec.rotation));
         ASSERT_EQ(band_panel.visible(), whole_panel.visible());
         partial_frames += band_sent.full ? 0 : 1;
         if (whole_sent.full && band_sent.full) {
@@ -106,9 +112,7 @@ void compare_paths(const PanelSpec& spec, int band_rows, bool changed_spans, int
     EXPECT_EQ(band_panel.violations(), std::vector<std::string>{});
 }
 
-TEST(BandStream, EveryFrameWholeInBandsOf16Rows) {
-    compare_paths(default_spec(Controller::st7789), 16, false, 0);
-}
+TEST(BandStream, EveryFrameWholeInBandsOf16Rows) { compare_paths(default_spec(Controller::st7789), 16, false, 0); }
 
 TEST(BandStream, ChangedSpansInBandsOf7RowsTheLastShorter) {
     PanelSpec spec = default_spec(Controller::st7789);
@@ -207,5 +211,5 @@ TEST(BandStream, RowsOutOfOrderAndShortStorageAreErrors) {
     EXPECT_EQ(driver.open_window({0, 0, 240, 0}), PanelStatus::window_outside_frame);
 }
 
-} // namespace
-} // namespace fxr::panel
+}  // namespace
+}  // namespace fxr::panel

@@ -42,13 +42,14 @@ public:
         line(Line::backlight, false);
         command(0x00);  // NOP
         line(Line::reset, false);
-        delay(20);      // RESX low: tRW 10 us, twice
+        delay(20);  // RESX low: tRW 10 us, twice
         line(Line::reset, true);
         delay(120000);  // 120 ms before SLPOUT
         command(0x01);  // SWRESET
         delay(120000);
         if (controller == Controller::ili9341) {
-            for (const cmd::RegisterWrite& r : cmd::kIli9341PowerBlock) command(r.code, Bytes(r.parameters, r.parameters + r.count));
+            for (const cmd::RegisterWrite& r : cmd::kIli9341PowerBlock)
+                command(r.code, Bytes(r.parameters, r.parameters + r.count));
         }
         command(0x11);  // SLPOUT
         delay(120000);
@@ -59,7 +60,8 @@ public:
     }
     // CASET and RASET with 16-bit addresses high byte first (GRAM = frame + offset), RAMWR, and the
     // pixels high byte first, in writes of the bus buffer's size.
-    void window(const Window& w, int column_offset, int row_offset, const std::vector<std::uint16_t>& frame, int width) {
+    void window(const Window& w, int column_offset, int row_offset, const std::vector<std::uint16_t>& frame,
+                int width) {
         const auto range = [](int first, int last) {
             return Bytes{static_cast<std::uint8_t>(first >> 8), static_cast<std::uint8_t>(first & 0xFF),
                          static_cast<std::uint8_t>(last >> 8), static_cast<std::uint8_t>(last & 0xFF)};
@@ -77,7 +79,8 @@ public:
         }
         for (std::size_t at = 0; at < pixels.size(); at += bus_bytes_) {
             const auto first = pixels.begin() + static_cast<std::ptrdiff_t>(at);
-            events.push_back({BusEvent::Kind::write, Bytes(first, first + static_cast<std::ptrdiff_t>(std::min(bus_bytes_, pixels.size() - at)))});
+            events.push_back({BusEvent::Kind::write, Bytes(first, first + static_cast<std::ptrdiff_t>(std::min(
+                                                                              bus_bytes_, pixels.size() - at)))});
         }
     }
     void display_on() {
@@ -109,9 +112,9 @@ void expect_same_stream(const std::vector<BusEvent>& actual, const std::vector<B
 struct StreamCase {
     Controller controller;
     int rotation;
-    std::uint8_t madctl;  // the known drivers' value (emulator_stream_test: MadctlIsWhatTheKnownDriversSend)
+    std::uint8_t madctl;            // the known drivers' value (emulator_stream_test: MadctlIsWhatTheKnownDriversSend)
     int column_offset, row_offset;  // where the 240x240 / 240x320 glass sits in GRAM in this rotation
-    std::size_t bus_bytes;  // 999: a pixel's two bytes in two writes
+    std::size_t bus_bytes;          // 999: a pixel's two bytes in two writes
 };
 constexpr StreamCase kStreamCases[] = {
     {Controller::st7789, 0, 0x00, 0, 0, 4096},
@@ -143,7 +146,8 @@ TEST(ByteStream, StartFirstFrameAndDisplayOnAreTheDatasheetSequence) {
         expected.start(c.controller, c.madctl, spec.invert);
         expected.window({0, 0, g.width - 1, g.height - 1}, c.column_offset, c.row_offset, frame, g.width);
         expected.display_on();
-        SCOPED_TRACE(std::string(kControllerNames[static_cast<int>(c.controller)]) + " rotation " + std::to_string(c.rotation));
+        SCOPED_TRACE(std::string(kControllerNames[static_cast<int>(c.controller)]) + " rotation " +
+                     std::to_string(c.rotation));
         expect_same_stream(recorder.events, expected.events);
         EXPECT_EQ(emulator.visible(), test::expected_glass(frame, spec.glass_width, spec.glass_height, c.rotation));
     }
@@ -180,9 +184,11 @@ TEST(ByteStream, LaterFramesAreThePlansWindowsOrTheWholeFrame) {
             ASSERT_EQ(sender.send(frame, sent), PanelStatus::ok);
             Expected expected(test::kBusBytes);
             const test::UpdatePlan plan = shown.empty() ? test::UpdatePlan{} : test::plan_of(shown, frame, g.width);
-            const bool whole_frame = shown.empty() || (refresh_every > 0 && k % static_cast<std::uint64_t>(refresh_every) == 0) ||
+            const bool whole_frame = shown.empty() ||
+                                     (refresh_every > 0 && k % static_cast<std::uint64_t>(refresh_every) == 0) ||
                                      plan.bytes >= window_bytes(whole);
-            for (const Window& w : whole_frame ? std::vector<Window>{whole} : plan.windows) expected.window(w, 0, 80, frame, g.width);
+            for (const Window& w : whole_frame ? std::vector<Window>{whole} : plan.windows)
+                expected.window(w, 0, 80, frame, g.width);
             SCOPED_TRACE("refresh every " + std::to_string(refresh_every) + ", frame " + std::to_string(k));
             expect_same_stream(recorder.events, expected.events);
             EXPECT_EQ(sent.full, whole_frame);
@@ -196,5 +202,5 @@ TEST(ByteStream, LaterFramesAreThePlansWindowsOrTheWholeFrame) {
     }
 }
 
-} // namespace
-} // namespace fxr::panel
+}  // namespace
+}  // namespace fxr::panel

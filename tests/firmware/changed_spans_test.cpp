@@ -31,7 +31,7 @@ TEST(ChangedSpans, NothingChangedNothingSent) {
 TEST(ChangedSpans, GapsUpToFivePixelsAreResent) {
     Frames f;
     f.change(2, 1);
-    f.change(8, 1);  // gap of 5: 10 bytes < 11 for a new window
+    f.change(8, 1);   // gap of 5: 10 bytes < 11 for a new window
     f.change(15, 1);  // gap of 6: 12 bytes > 11
     const test::UpdatePlan p = f.plan();
     EXPECT_EQ(p.windows, (std::vector<Window>{{2, 1, 8, 1}, {15, 1, 15, 1}}));
@@ -67,7 +67,8 @@ TEST(ChangedSpans, PlanCoversEveryChangedPixel) {
     for (const Window& w : plan.windows) {
         bytes += window_bytes(w);
         for (int y = w.y0; y <= w.y1; ++y) {
-            for (int x = w.x0; x <= w.x1; ++x) panel[static_cast<std::size_t>(y * kW + x)] = f.next[static_cast<std::size_t>(y * kW + x)];
+            for (int x = w.x0; x <= w.x1; ++x)
+                panel[static_cast<std::size_t>(y * kW + x)] = f.next[static_cast<std::size_t>(y * kW + x)];
         }
     }
     EXPECT_EQ(panel, f.next);
@@ -110,7 +111,8 @@ TEST_P(TurningBunny, DisplayEqualsTheFrameAfterEveryUpdate) {
         }
         EXPECT_EQ(sent.full, k == 0 || (refresh_every > 0 && k % static_cast<std::uint64_t>(refresh_every) == 0)) << k;
         partial_updates += sent.full ? 0 : 1;
-        ASSERT_EQ(emulator.visible(), test::expected_glass(frame, c.glass_width, c.glass_height, rotation)) << "frame " << k;
+        ASSERT_EQ(emulator.visible(), test::expected_glass(frame, c.glass_width, c.glass_height, rotation))
+            << "frame " << k;
     }
     EXPECT_GT(partial_updates, 30u);
     EXPECT_EQ(emulator.violations(), std::vector<std::string>{});
@@ -167,5 +169,5 @@ TEST(FrameSenderObserver, HearsEveryWindowSent) {
 INSTANTIATE_TEST_SUITE_P(Panels, TurningBunny,
                          ::testing::Values(std::tuple{0, 0, 0}, std::tuple{0, 3, 0}, std::tuple{2, 1, 7}));
 
-} // namespace
-} // namespace fxr::panel
+}  // namespace
+}  // namespace fxr::panel

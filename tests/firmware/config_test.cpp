@@ -19,17 +19,18 @@ Problem parse(std::vector<std::string_view> args, PanelOptions& options, host::S
 
 TEST(PanelConfig, FileSettingsAndComments) {
     PanelOptions o;
-    const Problem p = apply_config_text("# a module on SPI1\n"
-                                        "panel = ili9341\n"
-                                        "  rotation=1   # landscape\n"
-                                        "\n"
-                                        "spidev = /dev/spidev1.0\r\n"
-                                        "speed = 62.5M\n"
-                                        "gpiochip = gpiochip4\ngpiochip-label = pinctrl-rp1\n"
-                                        "dc = 24\nreset = none\nbacklight = 18\n"
-                                        "bgr = no\ninvert = yes\noffset = 0,0\nspi-mode = 3\n"
-                                        "full-refresh-every = 30\nturn = -1.5\n",
-                                        "panel.conf", o);
+    const Problem p = apply_config_text(
+        "# a module on SPI1\n"
+        "panel = ili9341\n"
+        "  rotation=1   # landscape\n"
+        "\n"
+        "spidev = /dev/spidev1.0\r\n"
+        "speed = 62.5M\n"
+        "gpiochip = gpiochip4\ngpiochip-label = pinctrl-rp1\n"
+        "dc = 24\nreset = none\nbacklight = 18\n"
+        "bgr = no\ninvert = yes\noffset = 0,0\nspi-mode = 3\n"
+        "full-refresh-every = 30\nturn = -1.5\n",
+        "panel.conf", o);
     ASSERT_FALSE(p) << *p;
     EXPECT_EQ(o.controller, Controller::ili9341);
     EXPECT_EQ(o.rotation, 1);
@@ -52,8 +53,9 @@ TEST(PanelConfig, FileSettingsAndComments) {
 // OBJ's line rules: a byte-order mark (one or more) before the first line, CR-only and CRLF line
 // ends; the line numbers count them.
 TEST(PanelConfig, ByteOrderMarkAndLineEnds) {
-    for (const std::string_view text : {"\xEF\xBB\xBFpanel = ili9341\nrotation = 1\n", "\xEF\xBB\xBF\xEF\xBB\xBFpanel = ili9341\nrotation = 1\n",
-                                        "panel = ili9341\rrotation = 1\r", "panel = ili9341\r\nrotation = 1\r\n"}) {
+    for (const std::string_view text :
+         {"\xEF\xBB\xBFpanel = ili9341\nrotation = 1\n", "\xEF\xBB\xBF\xEF\xBB\xBFpanel = ili9341\nrotation = 1\n",
+          "panel = ili9341\rrotation = 1\r", "panel = ili9341\r\nrotation = 1\r\n"}) {
         PanelOptions o;
         const Problem p = apply_config_text(text, "p.conf", o);
         ASSERT_FALSE(p) << *p;
@@ -61,7 +63,8 @@ TEST(PanelConfig, ByteOrderMarkAndLineEnds) {
         EXPECT_EQ(o.rotation, 1);
     }
     PanelOptions o;
-    EXPECT_EQ(apply_config_text("\xEF\xBB\xBFpanel = st7789\rrotation = 4\r", "p.conf", o), "p.conf:2: bad value for rotation: '4' (0, 1, 2 or 3)");
+    EXPECT_EQ(apply_config_text("\xEF\xBB\xBFpanel = st7789\rrotation = 4\r", "p.conf", o),
+              "p.conf:2: bad value for rotation: '4' (0, 1, 2 or 3)");
 }
 
 TEST(PanelConfig, FileErrorsNameFileAndLine) {
@@ -69,7 +72,8 @@ TEST(PanelConfig, FileErrorsNameFileAndLine) {
     EXPECT_EQ(apply_config_text("panel = st7789\nrotation = 4\n", "p.conf", o),
               "p.conf:2: bad value for rotation: '4' (0, 1, 2 or 3)");
     EXPECT_EQ(apply_config_text("\n\ncolour = red\n", "p.conf", o), "p.conf:3: unknown setting 'colour'");
-    EXPECT_EQ(apply_config_text("rotaton = 1\n", "p.conf", o), "p.conf:1: unknown setting 'rotaton' (did you mean rotation?)");
+    EXPECT_EQ(apply_config_text("rotaton = 1\n", "p.conf", o),
+              "p.conf:1: unknown setting 'rotaton' (did you mean rotation?)");
     EXPECT_EQ(apply_config_text("speed 32M\n", "p.conf", o), "p.conf:1: expected NAME = VALUE");
     EXPECT_EQ(apply_config_text("speed = 200M\n", "p.conf", o),
               "p.conf:1: bad value for speed: '200M' (1000 to 125000000 Hz, e.g. 32000000 or 62.5M)");
@@ -101,7 +105,8 @@ TEST(PanelConfig, CommandLineOverridesTheFileWhereverConfigStands) {
 TEST(PanelConfig, CommandLineErrors) {
     host::SceneOptions scene;
     PanelOptions o;
-    EXPECT_EQ(parse({"--config", "/nonexistent/panel.conf"}, o, scene).value_or("").rfind("cannot read config: ", 0), 0u);
+    EXPECT_EQ(parse({"--config", "/nonexistent/panel.conf"}, o, scene).value_or("").rfind("cannot read config: ", 0),
+              0u);
     EXPECT_EQ(parse({"--frames", "0"}, o, scene), "bad value for --frames: '0' (1 or more)");
     EXPECT_EQ(parse({"--rotation"}, o, scene), "option --rotation needs a value");
     EXPECT_NE(parse({"--size", "100x100"}, o, scene).value_or("").find("not for fxr-panel"), std::string::npos);
@@ -113,7 +118,8 @@ TEST(PanelConfig, CommandLineErrors) {
 TEST(PanelConfig, OptionEqualsValue) {
     PanelOptions o;
     host::SceneOptions scene;
-    const Problem p = parse({"--rotation=1", "--speed=62.5M", "--mode=flat", "--emulate=x.ppm", "--frames=3"}, o, scene);
+    const Problem p =
+        parse({"--rotation=1", "--speed=62.5M", "--mode=flat", "--emulate=x.ppm", "--frames=3"}, o, scene);
     ASSERT_FALSE(p) << *p;
     EXPECT_EQ(o.rotation, 1);
     EXPECT_EQ(o.speed_hz, 62'500'000u);
@@ -157,5 +163,5 @@ TEST(PanelConfig, GpiochipNames) {
     EXPECT_EQ(o.gpiochip.device, std::nullopt);
 }
 
-} // namespace
-} // namespace fxr::panel
+}  // namespace
+}  // namespace fxr::panel

@@ -56,7 +56,8 @@ TEST_P(EveryPanel, EveryPixelValueSurvivesTheWire) {
     std::mt19937 random(static_cast<unsigned>(panel * 4 + rotation));
     for (std::uint16_t& p : frame) p = static_cast<std::uint16_t>(random());
     PanelEmulator emulator(module_for(spec));
-    EXPECT_EQ(stream_full_frame(spec, frame, emulator), test::expected_glass(frame, c.glass_width, c.glass_height, rotation));
+    EXPECT_EQ(stream_full_frame(spec, frame, emulator),
+              test::expected_glass(frame, c.glass_width, c.glass_height, rotation));
 }
 
 INSTANTIATE_TEST_SUITE_P(Panels, EveryPanel, ::testing::Combine(::testing::Range(0, 3), ::testing::Range(0, 4)),
@@ -87,7 +88,8 @@ TEST(PanelGeometry, SpecsThatCannotWorkAreNamed) {
     spec.rotation = 2;
     spec.offset = std::array{0, 81};  // 81 + 240 rows > GRAM's 320
     EXPECT_EQ(check_spec(spec), PanelStatus::offset_outside_memory);
-    EXPECT_EQ(spec_problem(spec), "offset 0,81 puts the 240x240 frame outside the controller's memory (240x320 in this rotation)");
+    EXPECT_EQ(spec_problem(spec),
+              "offset 0,81 puts the 240x240 frame outside the controller's memory (240x320 in this rotation)");
     spec.offset = std::array{0, 80};
     EXPECT_EQ(check_spec(spec), PanelStatus::ok);
     spec.glass_width = 241;
@@ -240,5 +242,5 @@ TEST(PanelEmulator, UprightViewUndoesTheRotation) {
     }
 }
 
-} // namespace
-} // namespace fxr::panel
+}  // namespace
+}  // namespace fxr::panel

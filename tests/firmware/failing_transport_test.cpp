@@ -66,5 +66,5 @@ TEST(FailingTransport, EveryStepFailsCleanlyAndLeavesThePanelDark) {
     }
 }
 
-} // namespace
-} // namespace fxr::panel
+}  // namespace
+}  // namespace fxr::panel

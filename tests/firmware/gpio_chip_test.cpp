@@ -34,7 +34,8 @@ TEST(GpioChip, NamedChipWithAnotherLabelIsRefusedNamingBoth) {
     std::string path = "unchanged";
     const Problem p = choose_gpio_chip(kPi5OldKernel, {"/dev/gpiochip0"}, path);
     ASSERT_TRUE(p);
-    EXPECT_NE(p->find("/dev/gpiochip0 is 'gpio-brcmstb@107d508500', not the header's chip 'pinctrl-*'"), std::string::npos)
+    EXPECT_NE(p->find("/dev/gpiochip0 is 'gpio-brcmstb@107d508500', not the header's chip 'pinctrl-*'"),
+              std::string::npos)
         << *p;
     EXPECT_NE(p->find("/dev/gpiochip4 'pinctrl-rp1'"), std::string::npos) << *p;
     EXPECT_EQ(path, "unchanged");
@@ -52,12 +53,14 @@ TEST(GpioChip, NoneOrSeveralMatchingSaySo) {
     const std::vector<FoundChip> other_board = {{"/dev/gpiochip0", "gpio0", ""}, {"/dev/gpiochip1", "gpio1", ""}};
     const Problem none = choose_gpio_chip(other_board, {}, path);
     ASSERT_TRUE(none);
-    EXPECT_NE(none->find("no GPIO chip is labelled 'pinctrl-*' (chips: /dev/gpiochip0 'gpio0', /dev/gpiochip1 'gpio1')"),
-              std::string::npos)
+    EXPECT_NE(
+        none->find("no GPIO chip is labelled 'pinctrl-*' (chips: /dev/gpiochip0 'gpio0', /dev/gpiochip1 'gpio1')"),
+        std::string::npos)
         << *none;
     const Problem several = choose_gpio_chip(other_board, {std::nullopt, "gpio*"}, path);
     ASSERT_TRUE(several);
-    EXPECT_NE(several->find("several GPIO chips are labelled 'gpio*' (/dev/gpiochip0, /dev/gpiochip1)"), std::string::npos)
+    EXPECT_NE(several->find("several GPIO chips are labelled 'gpio*' (/dev/gpiochip0, /dev/gpiochip1)"),
+              std::string::npos)
         << *several;
     ASSERT_FALSE(choose_gpio_chip(other_board, {std::nullopt, "gpio1"}, path));
     EXPECT_EQ(path, "/dev/gpiochip1");
@@ -77,9 +80,11 @@ TEST(GpioChip, UnreadableOrAbsentNamedChipIsLeftToTheOpen) {
 }
 
 TEST(GpioChip, ListsGpiochipEntriesInNumberOrder) {
-    const std::filesystem::path dir = std::filesystem::temp_directory_path() / ("fxr_gpio_chips_" + std::to_string(::getpid()));
+    const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                      ("fxr_gpio_chips_" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
-    for (const char* name : {"gpiochip10", "gpiochip2", "gpiochipX", "spidev0.0", "gpiochip0"}) std::ofstream(dir / name) << "";
+    for (const char* name : {"gpiochip10", "gpiochip2", "gpiochipX", "spidev0.0", "gpiochip0"})
+        std::ofstream(dir / name) << "";
     const auto chips = list_gpio_chips(dir.string(), [](const std::string& path, std::string& label) -> Problem {
         if (path.ends_with("gpiochip2")) return "cannot open GPIO chip " + path + ": Permission denied";
         label = "label of " + std::filesystem::path(path).filename().string();
@@ -95,5 +100,5 @@ TEST(GpioChip, ListsGpiochipEntriesInNumberOrder) {
     EXPECT_EQ(chips[2].label, "label of gpiochip10");
 }
 
-} // namespace
-} // namespace fxr::panel
+}  // namespace
+}  // namespace fxr::panel

@@ -87,16 +87,16 @@ TEST(InitSequence, Ili9341PowerBlockIsTheKernelDriversValues) {
     PanelDriver driver(emulator, spec, bus);
     ASSERT_EQ(driver.start(), PanelStatus::ok);
     using V = std::vector<std::uint8_t>;
-    EXPECT_EQ(emulator.register_value(0xC0), V{0x23});        // power control 1
-    EXPECT_EQ(emulator.register_value(0xC1), V{0x10});        // power control 2
+    EXPECT_EQ(emulator.register_value(0xC0), V{0x23});          // power control 1
+    EXPECT_EQ(emulator.register_value(0xC1), V{0x10});          // power control 2
     EXPECT_EQ(emulator.register_value(0xC5), (V{0x3E, 0x28}));  // VCOM control 1
-    EXPECT_EQ(emulator.register_value(0xC7), V{0x86});        // VCOM control 2
+    EXPECT_EQ(emulator.register_value(0xC7), V{0x86});          // VCOM control 2
     EXPECT_EQ(emulator.register_value(0xB1), (V{0x00, 0x1B}));  // frame rate
-    EXPECT_EQ(emulator.register_value(0x26), V{0x01});        // gamma curve 1
-    EXPECT_EQ(emulator.register_value(0xE0), (V{0x0F, 0x31, 0x2B, 0x0C, 0x0E, 0x08, 0x4E, 0xF1, 0x37, 0x07, 0x10, 0x03,
-                                                0x0E, 0x09, 0x00}));
-    EXPECT_EQ(emulator.register_value(0xE1), (V{0x00, 0x0E, 0x14, 0x03, 0x11, 0x07, 0x31, 0xC1, 0x48, 0x08, 0x0F, 0x0C,
-                                                0x31, 0x36, 0x0F}));
+    EXPECT_EQ(emulator.register_value(0x26), V{0x01});          // gamma curve 1
+    EXPECT_EQ(emulator.register_value(0xE0),
+              (V{0x0F, 0x31, 0x2B, 0x0C, 0x0E, 0x08, 0x4E, 0xF1, 0x37, 0x07, 0x10, 0x03, 0x0E, 0x09, 0x00}));
+    EXPECT_EQ(emulator.register_value(0xE1),
+              (V{0x00, 0x0E, 0x14, 0x03, 0x11, 0x07, 0x31, 0xC1, 0x48, 0x08, 0x0F, 0x0C, 0x31, 0x36, 0x0F}));
     EXPECT_EQ(emulator.register_value(0xB6), (V{0x08, 0x82, 0x27, 0x00}));  // display function control
     const auto order = codes(emulator);
     const auto at = [&](std::uint8_t code) { return std::find(order.begin(), order.end(), code) - order.begin(); };
@@ -172,5 +172,5 @@ TEST(EmulatorTiming, BytesDuringResetAndUnknownCommandsAreReported) {
     EXPECT_NE(emulator.violations()[1].find("unsupported command 0xB2"), std::string::npos);
 }
 
-} // namespace
-} // namespace fxr::panel
+}  // namespace
+}  // namespace fxr::panel

@@ -18,7 +18,7 @@ namespace fxr::panel {
 // gtest prints a status by its name.
 inline void PrintTo(PanelStatus status, std::ostream* out) { *out << status_text(status); }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel
 
 namespace fxr::panel::test {
 
@@ -43,7 +43,8 @@ inline PanelSpec spec_for(const PanelCase& c, int rotation) {
 // Where frame pixel (x, y) must appear on the glass (native orientation, gw x gh) in each
 // rotation, written out per rotation from the datasheets' MADCTL description: the frame turned
 // `rotation` quarter turns clockwise.
-inline std::vector<std::uint16_t> expected_glass(const std::vector<std::uint16_t>& frame, int gw, int gh, int rotation) {
+inline std::vector<std::uint16_t> expected_glass(const std::vector<std::uint16_t>& frame, int gw, int gh,
+                                                 int rotation) {
     std::vector<std::uint16_t> glass(frame.size());
     const int fw = rotation % 2 == 0 ? gw : gh, fh = rotation % 2 == 0 ? gh : gw;
     for (int y = 0; y < fh; ++y) {
@@ -102,11 +103,12 @@ struct BusEvent {
     std::vector<std::uint8_t> bytes;  // write
     Line line = Line::dc;             // line
     bool high = false;
-    std::uint32_t microseconds = 0;   // delay
+    std::uint32_t microseconds = 0;  // delay
     friend bool operator==(const BusEvent&, const BusEvent&) = default;
 };
 inline std::ostream& operator<<(std::ostream& out, const BusEvent& e) {
-    if (e.kind == BusEvent::Kind::write) return out << "write " << e.bytes.size() << " bytes, first " << int{e.bytes.at(0)};
+    if (e.kind == BusEvent::Kind::write)
+        return out << "write " << e.bytes.size() << " bytes, first " << int{e.bytes.at(0)};
     if (e.kind == BusEvent::Kind::line) return out << "line " << int(e.line) << (e.high ? " high" : " low");
     return out << "delay " << e.microseconds << " us";
 }
@@ -151,10 +153,11 @@ inline UpdatePlan plan_of(const std::vector<std::uint16_t>& shown, const std::ve
                               return PanelStatus::ok;
                           }};
     PlanTotals totals;
-    const PanelStatus status = plan_changed_windows({shown, next, width}, {growing, still_growing, runs}, &sink, totals);
+    const PanelStatus status =
+        plan_changed_windows({shown, next, width}, {growing, still_growing, runs}, &sink, totals);
     if (status != PanelStatus::ok || totals.windows != plan.windows.size()) plan.windows.clear();
     plan.bytes = totals.bytes;
     return plan;
 }
 
-} // namespace fxr::panel::test
+}  // namespace fxr::panel::test

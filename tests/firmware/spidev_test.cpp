@@ -29,8 +29,9 @@ TEST(Spidev, MissingDeviceNamesItAndHintsAtSpiOn) {
     UniqueFd fd;
     const Problem p = open_spidev("/dev/spidev9.9", 32'000'000, 0, fd);
     ASSERT_TRUE(p);
-    EXPECT_EQ(*p, "cannot open /dev/spidev9.9: No such file or directory (is SPI enabled? dtparam=spi=on in "
-                  "config.txt, then reboot)");
+    EXPECT_EQ(*p,
+              "cannot open /dev/spidev9.9: No such file or directory (is SPI enabled? dtparam=spi=on in "
+              "config.txt, then reboot)");
     EXPECT_FALSE(fd);
 }
 
@@ -48,8 +49,8 @@ TEST(Spidev, ARegularFileIsNotASpidevDevice) {
 TEST(Spidev, MissingPermissionSaysSo) {
     const std::string path = temp_file("x");
     ASSERT_EQ(chmod(path.c_str(), 0600), 0);
-    const std::string expected =
-        "cannot open " + path + ": Permission denied (add the user to the spi group, or run as root)";
+    const std::string expected = "cannot open " + path +
+                                 ": Permission denied (add the user to the spi group, or run as root)";
     if (geteuid() != 0) {
         ASSERT_EQ(chmod(path.c_str(), 0000), 0);
         UniqueFd fd;
@@ -94,8 +95,9 @@ TEST(GpioLines, MissingChipNamesIt) {
     std::string label;
     const Problem label_problem = GpioLines::read_label("/dev/gpiochip-fxr-missing", label);
     ASSERT_TRUE(label_problem);
-    EXPECT_EQ(label_problem->rfind("cannot open GPIO chip /dev/gpiochip-fxr-missing: No such file", 0), 0u) << *label_problem;
+    EXPECT_EQ(label_problem->rfind("cannot open GPIO chip /dev/gpiochip-fxr-missing: No such file", 0), 0u)
+        << *label_problem;
 }
 
-} // namespace
-} // namespace fxr::panel
+}  // namespace
+}  // namespace fxr::panel

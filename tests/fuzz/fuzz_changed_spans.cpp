@@ -33,7 +33,7 @@ bool row_changed(const Frames& f, int y, int x0, int x1) {
     return false;
 }
 
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     FuzzedDataProvider input(data, size);
@@ -53,9 +53,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             rectangle.reset();
             continue;
         }
-        const Window w{x0, y0, input.ConsumeIntegralInRange(x0, f.width - 1), input.ConsumeIntegralInRange(y0, f.height - 1)};
+        const Window w{x0, y0, input.ConsumeIntegralInRange(x0, f.width - 1),
+                       input.ConsumeIntegralInRange(y0, f.height - 1)};
         for (int y = w.y0; y <= w.y1; ++y) {
-            for (int x = w.x0; x <= w.x1; ++x) f.next[f.at(x, y)] = static_cast<std::uint16_t>(f.shown[f.at(x, y)] | 0x8000);
+            for (int x = w.x0; x <= w.x1; ++x)
+                f.next[f.at(x, y)] = static_cast<std::uint16_t>(f.shown[f.at(x, y)] | 0x8000);
         }
         rectangle = edits == 1 ? std::optional(w) : std::nullopt;
     }

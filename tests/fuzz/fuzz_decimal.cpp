@@ -51,7 +51,8 @@ void check_others(std::string_view text) {
     }
     if (const auto v = fxr::host::parse_vec3(text)) {
         const std::size_t a = text.find(','), b = text.find(',', a + 1);
-        if (fxr::host::parse_q16(text.substr(0, a)) != v->x || fxr::host::parse_q16(text.substr(a + 1, b - a - 1)) != v->y ||
+        if (fxr::host::parse_q16(text.substr(0, a)) != v->x ||
+            fxr::host::parse_q16(text.substr(a + 1, b - a - 1)) != v->y ||
             fxr::host::parse_q16(text.substr(b + 1)) != v->z) {
             std::abort();
         }
@@ -69,7 +70,7 @@ void check_others(std::string_view text) {
     }
 }
 
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);

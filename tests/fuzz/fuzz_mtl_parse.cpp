@@ -58,18 +58,21 @@ std::uint32_t line_bound(std::string_view text) {
 }
 
 bool same_material(const MtlMaterial& a, const MtlMaterial& b) {
-    return a.name == b.name && a.line == b.line && a.library == b.library && a.material == b.material && a.texture == b.texture &&
-           a.texture_line == b.texture_line && a.texture_clamp == b.texture_clamp && a.clamped == b.clamped;
+    return a.name == b.name && a.line == b.line && a.library == b.library && a.material == b.material &&
+           a.texture == b.texture && a.texture_line == b.texture_line && a.texture_clamp == b.texture_clamp &&
+           a.clamped == b.clamped;
 }
 bool same_report(const MaterialReport& a, const MaterialReport& b) {
     return a.ignored == b.ignored && a.ignored_lines == b.ignored_lines && a.unknown_lines == b.unknown_lines &&
            a.first_unknown_line == b.first_unknown_line && a.first_unknown_library == b.first_unknown_library;
 }
 
-void check_result(std::string_view text, const MtlResult& r, std::span<const MtlMaterial> out, const MaterialReport& report) {
+void check_result(std::string_view text, const MtlResult& r, std::span<const MtlMaterial> out,
+                  const MaterialReport& report) {
     check(r.count <= out.size());
-    const bool documented = r.status == Status::ok || r.status == Status::bad_number || r.status == Status::number_out_of_range ||
-                            r.status == Status::bad_statement || r.status == Status::too_many_materials;
+    const bool documented = r.status == Status::ok || r.status == Status::bad_number ||
+                            r.status == Status::number_out_of_range || r.status == Status::bad_statement ||
+                            r.status == Status::too_many_materials;
     check(documented);
     check(r.status == Status::ok ? r.line == 0 : r.line >= 1 && r.line <= line_bound(text));
     std::uint32_t previous_line = 0;
@@ -81,11 +84,13 @@ void check_result(std::string_view text, const MtlResult& r, std::span<const Mtl
               coefficients_in_range(m.material.specular_k));
         check(m.material.shininess >= 0 && m.material.shininess <= kMaxShininess);
         check(m.material.texture == kNoTexture);
-        if (!m.texture.empty()) check(within(m.texture, text) && m.texture_line >= m.line && m.texture_line <= line_bound(text));
+        if (!m.texture.empty())
+            check(within(m.texture, text) && m.texture_line >= m.line && m.texture_line <= line_bound(text));
     }
     check(report.ignored >> kMtlKeywords == 0);
     check((report.unknown_lines > 0) == (report.first_unknown_line > 0));
-    if (report.unknown_lines > 0) check(report.first_unknown_library == kLibrary && report.first_unknown_line <= line_bound(text));
+    if (report.unknown_lines > 0)
+        check(report.first_unknown_library == kLibrary && report.first_unknown_line <= line_bound(text));
 }
 
 // The library as an OBJ's `mtllib`, its first three materials' names used (a name is the rest of
@@ -128,7 +133,7 @@ void check_prepare(std::string_view text, const MtlResult& parsed, std::span<con
     for (const TextureRef& t : report.textures) check(!t.path.empty() && within(t.path, text) && t.library == 0);
 }
 
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -153,7 +158,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         const MtlResult short_result = parse_mtl(text, kLibrary, fewer, fewer_report);
         check_result(text, short_result, fewer, fewer_report);
         if (result.status == Status::ok) check(short_result.status == Status::too_many_materials);
-        check(short_result.status == Status::too_many_materials || (short_result.status == result.status && short_result.line == result.line));
+        check(short_result.status == Status::too_many_materials ||
+              (short_result.status == result.status && short_result.line == result.line));
         for (std::size_t k = 0; k < short_result.count; ++k) check(same_material(fewer[k], out[k]));
     }
     check_prepare(text, result, out);

@@ -50,9 +50,14 @@ struct Stored {
     std::vector<std::uint16_t> face_materials;
 
     Stored(const ObjCounts& c, bool surface)
-        : vertices(c.vertices), triangles(c.triangles), texcoords(surface ? c.texcoords : 0), normals(surface ? c.normals : 0),
-          colors(surface ? c.vertices : 0), corner_uvs(surface ? 3 * std::size_t{c.triangles} : 0),
-          corner_normals(surface ? 3 * std::size_t{c.triangles} : 0), face_groups(surface ? c.triangles : 0),
+        : vertices(c.vertices),
+          triangles(c.triangles),
+          texcoords(surface ? c.texcoords : 0),
+          normals(surface ? c.normals : 0),
+          colors(surface ? c.vertices : 0),
+          corner_uvs(surface ? 3 * std::size_t{c.triangles} : 0),
+          corner_normals(surface ? 3 * std::size_t{c.triangles} : 0),
+          face_groups(surface ? c.triangles : 0),
           face_materials(surface ? c.triangles : 0) {}
 
     ObjStorage storage(const MaterialCatalog& catalog, bool surface) {
@@ -127,7 +132,8 @@ void check_surface(const Stored& s, const ObjCounts& counts, const ObjResult& r,
     check(r.colored_vertices <= r.vertex_count && (counts.colors || r.colored_vertices == 0));
     for (std::size_t t = 0; t < r.texcoord_count; ++t) {
         const TexCoord& uv = s.texcoords[t];
-        check(uv.u.raw >= -kMaxTexCoordQ16 && uv.u.raw <= kMaxTexCoordQ16 && uv.v.raw >= -kMaxTexCoordQ16 && uv.v.raw <= kMaxTexCoordQ16);
+        check(uv.u.raw >= -kMaxTexCoordQ16 && uv.u.raw <= kMaxTexCoordQ16 && uv.v.raw >= -kMaxTexCoordQ16 &&
+              uv.v.raw <= kMaxTexCoordQ16);
     }
     for (std::size_t n = 0; n < r.normal_count; ++n) check(unit_or_zero(s.normals[n]));
     bool some_corner_without_uv = false;
@@ -148,7 +154,7 @@ void check_surface(const Stored& s, const ObjCounts& counts, const ObjResult& r,
     }
 }
 
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
@@ -172,8 +178,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     materials[1].name = "numbers";
     materials[2].name = "a b";
     const int catalog_kind = static_cast<int>(size % 3);
-    const MaterialCatalog catalog{catalog_kind == 2 ? std::span<const MtlMaterial>() : std::span<const MtlMaterial>(materials),
-                                  catalog_kind == 1, catalog_kind != 2};
+    const MaterialCatalog catalog{
+        catalog_kind == 2 ? std::span<const MtlMaterial>() : std::span<const MtlMaterial>(materials), catalog_kind == 1,
+        catalog_kind != 2};
     Stored surface(counts, true);
     const ObjResult read = parse_obj(text, surface.storage(catalog, true));
     check_common(text, counts, read);
@@ -187,8 +194,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         if (catalog_kind == 0) check(read.extras.usemtl_unresolved == 0);
         if (catalog_kind == 2) check((read.extras.usemtl_unresolved > 0) == counts.materials);
         // The plain read skips what the surface read checks: it succeeds too, with the same faces.
-        check(result.status == Status::ok && result.vertex_count == read.vertex_count && result.triangle_count == read.triangle_count);
-        check(std::equal(plain.triangles.begin(), plain.triangles.begin() + read.triangle_count, surface.triangles.begin()));
+        check(result.status == Status::ok && result.vertex_count == read.vertex_count &&
+              result.triangle_count == read.triangle_count);
+        check(std::equal(plain.triangles.begin(), plain.triangles.begin() + read.triangle_count,
+                         surface.triangles.begin()));
         check(std::equal(plain.vertices.begin(), plain.vertices.begin() + read.vertex_count, surface.vertices.begin()));
     }
     Stored surface_again(counts, true);

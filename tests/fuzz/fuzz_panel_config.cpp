@@ -40,8 +40,8 @@ void check_ranges(const fxr::panel::PanelOptions& o) {
     }
     if (o.full_refresh_every < 0 || o.full_refresh_every > 1'000'000) std::abort();
     if (o.turn_deg_q16 < -360 * 65536 || o.turn_deg_q16 > 360 * 65536) std::abort();
-    if (o.panel_size && ((*o.panel_size)[0] < 1 || (*o.panel_size)[1] < 1 || (*o.panel_size)[0] > 4096 ||
-                         (*o.panel_size)[1] > 4096)) {
+    if (o.panel_size &&
+        ((*o.panel_size)[0] < 1 || (*o.panel_size)[1] < 1 || (*o.panel_size)[0] > 4096 || (*o.panel_size)[1] > 4096)) {
         std::abort();
     }
     if (o.offset && ((*o.offset)[0] < 0 || (*o.offset)[1] < 0 || (*o.offset)[0] > 4096 || (*o.offset)[1] > 4096)) {
@@ -80,8 +80,9 @@ CommandLine command_line_of(std::string_view text) {
         line = fxr::host::trimmed(line);
         if (line.empty()) continue;
         const std::size_t equals = line.find('=');
-        c.words.push_back("--" + std::string(fxr::host::trimmed(line.substr(0, equals))) +
-                          (equals == std::string_view::npos ? "" : "=" + std::string(fxr::host::trimmed(line.substr(equals + 1)))));
+        c.words.push_back(
+            "--" + std::string(fxr::host::trimmed(line.substr(0, equals))) +
+            (equals == std::string_view::npos ? "" : "=" + std::string(fxr::host::trimmed(line.substr(equals + 1)))));
     }
     return c;
 }
@@ -95,7 +96,8 @@ void check_scene(const fxr::host::SceneOptions& o) {
     if (status != fxr::Status::ok && status != fxr::Status::bad_camera) std::abort();
 }
 
-void check_command_lines(std::string_view text, const fxr::panel::Problem& config_problem, const fxr::panel::PanelOptions& config) {
+void check_command_lines(std::string_view text, const fxr::panel::Problem& config_problem,
+                         const fxr::panel::PanelOptions& config) {
     const CommandLine line = command_line_of(text);
     std::vector<std::string_view> args;
     for (const std::string& w : line.words) {
@@ -115,13 +117,15 @@ void check_command_lines(std::string_view text, const fxr::panel::Problem& confi
     }
     fxr::host::RenderOptions render;
     if (!fxr::host::parse_render_options(args, render)) {
-        if (render.frames < 1 || render.frames > 1000000 || render.band_rows < 0 || render.band_rows > fxr::kMaxFrameSide) std::abort();
+        if (render.frames < 1 || render.frames > 1000000 || render.band_rows < 0 ||
+            render.band_rows > fxr::kMaxFrameSide)
+            std::abort();
         if (render.scene_stats && !render.scene_file) std::abort();
         check_scene(render);
     }
 }
 
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);

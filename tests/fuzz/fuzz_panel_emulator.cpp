@@ -60,7 +60,7 @@ struct XorShift {
     }
 };
 
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     FuzzedDataProvider input(data, size);
@@ -77,7 +77,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     switch (input.ConsumeIntegralInRange(0, 2)) {
     case 0: break;
     case 1: spec.offset = own_offset; break;
-    default: spec.offset = std::array<int, 2>{input.ConsumeIntegralInRange(0, 4096), input.ConsumeIntegralInRange(0, 4096)};
+    default:
+        spec.offset = std::array<int, 2>{input.ConsumeIntegralInRange(0, 4096), input.ConsumeIntegralInRange(0, 4096)};
     }
     // Without an offset, or with the module's own, every glass and rotation works.
     const bool own_place = !spec.offset || *spec.offset == own_offset;
@@ -97,7 +98,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
             break;
         case 1: emulator.delay_us(input.ConsumeIntegralInRange<std::uint32_t>(0, 200'000)); break;
         default: {
-            const std::vector<std::uint8_t> bytes = input.ConsumeBytes<std::uint8_t>(input.ConsumeIntegralInRange<std::size_t>(1, 64));
+            const std::vector<std::uint8_t> bytes =
+                input.ConsumeBytes<std::uint8_t>(input.ConsumeIntegralInRange<std::size_t>(1, 64));
             written += bytes.size();
             (void)emulator.write(bytes);
         }
@@ -105,7 +107,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     checked_glass(emulator, module);
     std::size_t recorded = 0;
-    for (const PanelEmulator::CommandRecord& c : emulator.commands()) recorded += 1 + c.parameters.size() + c.pixel_bytes;
+    for (const PanelEmulator::CommandRecord& c : emulator.commands())
+        recorded += 1 + c.parameters.size() + c.pixel_bytes;
     check(recorded <= written);
 
     std::vector<std::uint8_t> bus(64);  // a board's size: windows of 256 pixels take several writes
@@ -132,8 +135,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (int k = 0; k < frames; ++k) {
         // After the first: up to three rectangles of the frame changed.
         for (int changes = k == 0 ? 0 : input.ConsumeIntegralInRange(0, 3); changes > 0; --changes) {
-            const int x0 = input.ConsumeIntegralInRange(0, g.width - 1), y0 = input.ConsumeIntegralInRange(0, g.height - 1);
-            const int x1 = input.ConsumeIntegralInRange(x0, g.width - 1), y1 = input.ConsumeIntegralInRange(y0, g.height - 1);
+            const int x0 = input.ConsumeIntegralInRange(0, g.width - 1),
+                      y0 = input.ConsumeIntegralInRange(0, g.height - 1);
+            const int x1 = input.ConsumeIntegralInRange(x0, g.width - 1),
+                      y1 = input.ConsumeIntegralInRange(y0, g.height - 1);
             for (int y = y0; y <= y1; ++y) {
                 for (int x = x0; x <= x1; ++x) frame[static_cast<std::size_t>(y * g.width + x)] = random.next();
             }

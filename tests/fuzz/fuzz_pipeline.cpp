@@ -59,7 +59,9 @@ Vec3q16 point(FuzzedDataProvider& in) {
     return {x, y, coordinate(in)};
 }
 // A value in [0, top], rarely just beyond it (out_of_range from the core).
-std::int32_t up_to(FuzzedDataProvider& in, std::int32_t top) { return in.ConsumeIntegralInRange(0, top + top / 64 + 1); }
+std::int32_t up_to(FuzzedDataProvider& in, std::int32_t top) {
+    return in.ConsumeIntegralInRange(0, top + top / 64 + 1);
+}
 Q15 coefficient(FuzzedDataProvider& in) { return {up_to(in, kOneQ15)}; }
 ChannelLevels levels(FuzzedDataProvider& in) {
     const std::int32_t r = in.ConsumeIntegralInRange(0, 255), g = in.ConsumeIntegralInRange(0, 255);
@@ -151,8 +153,8 @@ struct PipelineOptions {
     Rgb888 surface, background;
     std::vector<Placement> placements;  // the scene's bodies
     DrawOrder order = DrawOrder::nearest_first;
-    bool count_writes = false;          // SceneScratch::depth_before (fxr render --scene --stats)
-    SurfacePlan surface_plan;           // a surface of the fuzzer's own, or none
+    bool count_writes = false;  // SceneScratch::depth_before (fxr render --scene --stats)
+    SurfacePlan surface_plan;   // a surface of the fuzzer's own, or none
 };
 
 PipelineOptions pipeline_options(FuzzedDataProvider& in) {
@@ -171,7 +173,8 @@ PipelineOptions pipeline_options(FuzzedDataProvider& in) {
     switch (in.ConsumeIntegralInRange(0, 2)) {
     case 0: s.camera.projection = Projection::lab_fitted(); break;
     case 1: s.camera.projection = Projection::lab_window(Q16{in.ConsumeIntegralInRange(-1, kMaxSceneQ16 + 1)}); break;
-    default: s.camera.projection = Projection::field_of_view(Q16{in.ConsumeIntegralInRange(kMinFovQ16 - 1, 180 * kOneQ16)});
+    default:
+        s.camera.projection = Projection::field_of_view(Q16{in.ConsumeIntegralInRange(kMinFovQ16 - 1, 180 * kOneQ16)});
     }
     // Size: up to 64 x 64, or a wide frame up to the largest side, a few rows high.
     if (in.ConsumeIntegralInRange(0, 15) == 0) {
@@ -196,14 +199,16 @@ PipelineOptions pipeline_options(FuzzedDataProvider& in) {
         const bool directional = in.ConsumeBool();
         const Vec3q16 where = point(in);
         const ChannelLevels level = levels(in);
-        l.lights[static_cast<std::size_t>(k)] = directional ? directional_light(where, level) : point_light(where, level);
+        l.lights[static_cast<std::size_t>(k)] = directional ? directional_light(where, level)
+                                                            : point_light(where, level);
     }
     o.surface = colour(in);
     o.background = colour(in);
     const int bodies = in.ConsumeIntegralInRange(1, 4);
     for (int k = 0; k < bodies; ++k) {
         Placement p;
-        p.scale = Q16{in.ConsumeBool() ? in.ConsumeIntegralInRange(1, kMaxSceneQ16) : in.ConsumeIntegralInRange(kOneQ16 / 16, 4 * kOneQ16)};
+        p.scale = Q16{in.ConsumeBool() ? in.ConsumeIntegralInRange(1, kMaxSceneQ16)
+                                       : in.ConsumeIntegralInRange(kOneQ16 / 16, 4 * kOneQ16)};
         p.offset = point(in);
         o.placements.push_back(p);
     }
@@ -219,7 +224,7 @@ PipelineOptions pipeline_options(FuzzedDataProvider& in) {
     o.body.normals = in.ConsumeBool() ? Normals::file : Normals::computed;
     if (in.ConsumeBool()) {
         o.body.crease = Q16{in.ConsumeIntegralInRange(0, 15) == 0 ? in.ConsumeIntegral<std::int32_t>()
-                                                                   : in.ConsumeIntegralInRange(0, 180 * kOneQ16)};
+                                                                  : in.ConsumeIntegralInRange(0, 180 * kOneQ16)};
     }
     o.body.smoothing_groups = !in.ConsumeBool();
     return o;
@@ -261,13 +266,15 @@ struct Surface {
             const bool unit = plan.uv_reach == kOneQ16;  // [0, 1]: the reach's upper half
             for (std::size_t v = 0; v < body.positions.size(); ++v) {
                 const std::int32_t u = random.within(plan.uv_reach), w = random.within(plan.uv_reach);
-                uvs.push_back(unit ? TexCoord{Q16{(u + kOneQ16) / 2}, Q16{(w + kOneQ16) / 2}} : TexCoord{Q16{u}, Q16{w}});
+                uvs.push_back(unit ? TexCoord{Q16{(u + kOneQ16) / 2}, Q16{(w + kOneQ16) / 2}}
+                                   : TexCoord{Q16{u}, Q16{w}});
             }
         }
         if (plan.colors) {
             for (std::size_t v = 0; v < body.positions.size(); ++v) {
                 const std::uint64_t c = random.next();
-                colors.push_back({static_cast<std::uint8_t>(c), static_cast<std::uint8_t>(c >> 8), static_cast<std::uint8_t>(c >> 16)});
+                colors.push_back({static_cast<std::uint8_t>(c), static_cast<std::uint8_t>(c >> 8),
+                                  static_cast<std::uint8_t>(c >> 16)});
             }
         }
         if (plan.face_materials) {
@@ -299,7 +306,8 @@ Status surface_status(const Body& body, const Scene& scene) {
         return std::all_of(k.begin(), k.end(), [](Q15 v) { return v.raw >= 0 && v.raw <= kOneQ15; });
     };
     for (const Material& m : body.materials) {
-        if (!unit(m.ambient_k) || !unit(m.diffuse_k) || !unit(m.specular_k) || m.shininess < 0 || m.shininess > kMaxShininess) {
+        if (!unit(m.ambient_k) || !unit(m.diffuse_k) || !unit(m.specular_k) || m.shininess < 0 ||
+            m.shininess > kMaxShininess) {
             return Status::out_of_range;
         }
     }
@@ -352,7 +360,10 @@ std::uint64_t square_root(unsigned __int128 n) {
     std::uint64_t low = 0, high = std::uint64_t{1} << 40;  // n < 2^68 here
     while (low < high) {
         const std::uint64_t mid = (low + high + 1) / 2;
-        if (static_cast<unsigned __int128>(mid) * mid <= n) low = mid; else high = mid - 1;
+        if (static_cast<unsigned __int128>(mid) * mid <= n)
+            low = mid;
+        else
+            high = mid - 1;
     }
     return low;
 }
@@ -396,12 +407,13 @@ void check_one_body(const Body& body, const PipelineOptions& o, const Palette& p
         const bool one_material = body.face_materials.empty() || body.materials.size() == 1;
         const bool white = std::all_of(body.materials.begin(), body.materials.end(),
                                        [](const Material& m) { return m.diffuse_k == same_k(Q15{kOneQ15}); });
-        if (status == Status::ok && o.scene.texturing.use == TextureUse::unlit && body.colors.empty() && one_material && white &&
-            o.scene.lighting.range == RangePolicy::clamp && o.scene.mode != ShadeMode::wire) {
+        if (status == Status::ok && o.scene.texturing.use == TextureUse::unlit && body.colors.empty() && one_material &&
+            white && o.scene.lighting.range == RangePolicy::clamp && o.scene.mode != ShadeMode::wire) {
             Scene other_mode = o.scene;
             other_mode.mode = o.scene.mode == ShadeMode::flat ? ShadeMode::gouraud : ShadeMode::flat;
             std::vector<ScreenVertex> other_screen(body.positions.size());
-            std::vector<std::uint16_t> other_intensities(intensity_entries(body, other_mode)), other_colour(pixels), other_depth(pixels);
+            std::vector<std::uint16_t> other_intensities(intensity_entries(body, other_mode)), other_colour(pixels),
+                other_depth(pixels);
             Rgb565Target other{other_colour, other_depth, o.width, o.height, &palette, kEveryRow, background};
             other.clear();
             check(render(body, other_mode, {other_screen, other_intensities, {}}, other) == Status::ok);
@@ -430,7 +442,8 @@ void check_one_body(const Body& body, const PipelineOptions& o, const Palette& p
     if (status != Status::ok) return;
     check_faces(stats);
     check(band_stats.triangles == stats.triangles && band_stats.culled == stats.culled &&
-          band_stats.rejected == stats.rejected && band_stats.drawn == stats.drawn && band_stats.clipped == stats.clipped);
+          band_stats.rejected == stats.rejected && band_stats.drawn == stats.drawn &&
+          band_stats.clipped == stats.clipped);
     check(banded.pixels == colour && banded.depth == depth);
 
     if (o.scene.mode == ShadeMode::wire || stats.drawn == 0) {
@@ -477,13 +490,14 @@ void check_scene(const Body& placed, const PipelineOptions& o, const Palette& pa
     const Status status = render_scene(bodies, o.scene, o.order, scratch, whole, stats);
 
     const std::size_t band_pixels = static_cast<std::size_t>(o.width) * static_cast<std::size_t>(o.band_rows);
-    std::vector<std::uint16_t> band_colour(band_pixels), band_depth(band_pixels), band_before(o.count_writes ? band_pixels : 0);
+    std::vector<std::uint16_t> band_colour(band_pixels), band_depth(band_pixels),
+        band_before(o.count_writes ? band_pixels : 0);
     const SceneScratch band_scratch{{screen, intensities}, states, order, band_before};
     Rgb565Target band{band_colour, band_depth, o.width, o.height, &palette, kEveryRow, background};
     BandFrame banded{std::vector<std::uint16_t>(pixels, background), std::vector<std::uint16_t>(pixels, kDepthFar)};
     SceneStats band_stats{};
-    const Status band_status =
-        render_scene_bands(bodies, o.scene, o.order, band_scratch, band, o.band_rows, {&banded, &BandFrame::deliver}, band_stats);
+    const Status band_status = render_scene_bands(bodies, o.scene, o.order, band_scratch, band, o.band_rows,
+                                                  {&banded, &BandFrame::deliver}, band_stats);
     check(band_status == status);
     if (status != Status::ok) return;
     for (const SceneStats* s : {&stats, &band_stats}) {
@@ -496,7 +510,7 @@ void check_scene(const Body& placed, const PipelineOptions& o, const Palette& pa
     if (o.scene.mode == ShadeMode::wire || stats.faces.drawn == 0) check(all_far(depth));
 }
 
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     FuzzedDataProvider input(data, size);

@@ -31,7 +31,7 @@ int lines_of(std::string_view text) {
     return lines + (text.empty() || text.back() == '\n' || text.back() == '\r' ? 0 : 1);
 }
 
-} // namespace
+}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);

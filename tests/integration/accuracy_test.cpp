@@ -20,11 +20,11 @@
 namespace fxr::host {
 namespace {
 
-constexpr const char* kModels[] = {
-    "fer/all.obj",   "fer/bird.obj",   "fer/bull.obj",   "fer/dragon.obj", "fer/frog.obj",    "fer/kocka.obj",
-    "fer/porsche.obj", "fer/skull.obj", "fer/teapot.obj", "fer/teddy.obj", "fer/tetrahedron.obj", "fer/tsd00.obj",
-    "real/bunny.obj", "real/cow.obj",  "real/cube.obj",  "real/icosahedron.obj", "real/snowden.obj",
-    "real/spider.obj", "real/teapot.obj"};
+constexpr const char* kModels[] = {"fer/all.obj",      "fer/bird.obj",    "fer/bull.obj",        "fer/dragon.obj",
+                                   "fer/frog.obj",     "fer/kocka.obj",   "fer/porsche.obj",     "fer/skull.obj",
+                                   "fer/teapot.obj",   "fer/teddy.obj",   "fer/tetrahedron.obj", "fer/tsd00.obj",
+                                   "real/bunny.obj",   "real/cow.obj",    "real/cube.obj",       "real/icosahedron.obj",
+                                   "real/snowden.obj", "real/spider.obj", "real/teapot.obj"};
 
 using Case = std::tuple<const char*, std::pair<int, int>>;
 
@@ -52,9 +52,10 @@ TEST_P(Accuracy, WithinBoundsOverSixteenEyes) {
         CompareSummary s;
         ASSERT_FALSE(run_comparison(core, reference, options, s));
         const std::string what = std::string(name) + " " + std::to_string(size.first) + "x" +
-                                 std::to_string(size.second) + (mode == ShadeMode::flat      ? " flat"
-                                                                : mode == ShadeMode::gouraud ? " gouraud"
-                                                                                             : " wire");
+                                 std::to_string(size.second) +
+                                 (mode == ShadeMode::flat      ? " flat"
+                                  : mode == ShadeMode::gouraud ? " gouraud"
+                                                               : " wire");
         const double covered = static_cast<double>(s.covered_int);
         EXPECT_GT(s.covered_int, 100u) << what;
         EXPECT_LE(s.vertex_err_px, 1.0 / 64) << what;
@@ -98,7 +99,8 @@ TEST_P(VertexNormals, WithinTwoToTheMinusTwelvePerComponent) {
 INSTANTIATE_TEST_SUITE_P(Shipped, VertexNormals, testing::ValuesIn(kModels),
                          [](const testing::TestParamInfo<const char*>& param_info) {
                              std::string name = param_info.param;
-                             for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return name;
                          });
 
@@ -107,10 +109,11 @@ INSTANTIATE_TEST_SUITE_P(Shipped, Accuracy,
                                           testing::Values(std::pair{240, 240}, std::pair{320, 240})),
                          [](const testing::TestParamInfo<Case>& param_info) {
                              std::string name = std::get<0>(param_info.param);
-                             for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return name + "_" + std::to_string(std::get<1>(param_info.param).first) + "x" +
                                     std::to_string(std::get<1>(param_info.param).second);
                          });
 
-} // namespace
-} // namespace fxr::host
+}  // namespace
+}  // namespace fxr::host

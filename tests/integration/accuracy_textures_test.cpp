@@ -34,7 +34,10 @@ using test::k15;
 using test::q16;
 
 const char* mode_name(ShadeMode mode) {
-    return mode == ShadeMode::flat ? "flat" : mode == ShadeMode::gouraud ? "gouraud" : mode == ShadeMode::phong ? "phong" : "wire";
+    return mode == ShadeMode::flat      ? "flat"
+           : mode == ShadeMode::gouraud ? "gouraud"
+           : mode == ShadeMode::phong   ? "phong"
+                                        : "wire";
 }
 
 // The checks every comparison passes (accuracy_test.cpp's): coverage, the faces shown, the vertices.
@@ -71,7 +74,13 @@ const TexturedBody kTexturedBodies[] = {
     // Seen at a grazing angle from three sides: the texture repeats 4 x 4 times over two triangles.
     // Measured: other 0.0705, bilinear within_1 0.913, max_step 2.45 (a texel of the checker is a
     // fraction of a pixel along the view: a sample there is all edge).
-    {"checker_plane_grazing", "textured/checker_plane.obj", {}, {q16(0, 0.25, 2.5), q16(2.4, 0.3, 0.6), q16(-1.8, 0.2, -1.8)}, 0.085, 0.89, 3.5},
+    {"checker_plane_grazing",
+     "textured/checker_plane.obj",
+     {},
+     {q16(0, 0.25, 2.5), q16(2.4, 0.3, 0.6), q16(-1.8, 0.2, -1.8)},
+     0.085,
+     0.89,
+     3.5},
     // Measured: other 0.0035, bilinear within_1 0.984, max_step 2.23.
     {"uv_sphere", "textured/uv_sphere.obj", {}, {}, 0.005, 0.97, 3},
     // Small faces (5,856): measured other 0.0018, bilinear within_1 0.983, max_step 2.04.
@@ -97,17 +106,18 @@ TEST_P(TexturedAccuracy, WithinBounds) {
     options.render.scene.mode = mode;
     options.render.scene.texturing.perspective = perspective;
     const std::vector<Vec3q16> eyes = body.eyes.empty() ? grid_eyes(options.render.scene.camera, 4) : body.eyes;
-    const std::string what = body.name + " " + mode_name(mode) + (sampling == Sampling::bilinear ? " bilinear" : " nearest") +
+    const std::string what = body.name + " " + mode_name(mode) +
+                             (sampling == Sampling::bilinear ? " bilinear" : " nearest") +
                              (perspective ? " perspective" : " linear");
     for (const Vec3q16& eye : eyes) {
         options.render.scene.camera.eye = eye;
         CompareSummary s;
         ASSERT_FALSE(run_comparison(core, reference, options, s));
-        std::cout << what << " at " << eye.x / 65536.0 << "," << eye.y / 65536.0 << "," << eye.z / 65536.0 << ": covered "
-                  << s.covered_int << ", texels " << s.texel_pixels << " other " << s.texel_other_ratio << " far "
-                  << s.texel_far_ratio << ", same texel fields max " << s.textured_fields.max_step << " mean "
-                  << s.textured_fields.mean_step << " within_1 " << s.textured_fields.within_1 << " (" << s.textured_fields.pixels
-                  << " px)\n";
+        std::cout << what << " at " << eye.x / 65536.0 << "," << eye.y / 65536.0 << "," << eye.z / 65536.0
+                  << ": covered " << s.covered_int << ", texels " << s.texel_pixels << " other " << s.texel_other_ratio
+                  << " far " << s.texel_far_ratio << ", same texel fields max " << s.textured_fields.max_step
+                  << " mean " << s.textured_fields.mean_step << " within_1 " << s.textured_fields.within_1 << " ("
+                  << s.textured_fields.pixels << " px)\n";
         expect_geometry(s, what);
         ASSERT_TRUE(s.surface && s.texels_measured) << what;
         EXPECT_GT(s.texel_pixels, 500u) << what;
@@ -168,7 +178,9 @@ std::vector<MaterialScene> material_scenes() {
     frame_max.ambient_k = same_k(k15(0.4));
     frame_max.diffuse_k = same_k(k15(1));
     frame_max.range = RangePolicy::frame_max;
-    return {{"one_channel", Scene{}.lighting}, {"four_lights", four_lights()}, {"frame_max", frame_max},
+    return {{"one_channel", Scene{}.lighting},
+            {"four_lights", four_lights()},
+            {"frame_max", frame_max},
             // 255 Kd is a tie of the rounding to levels (three_materials' Kd 0.9: 229.5), which the
             // core's Q1.15 Kd takes to either side: measured 0.83.
             {"unlit", Scene{}.lighting, TextureUse::unlit, 0.9}};
@@ -186,7 +198,9 @@ const MaterialBody kMaterialBodies[] = {
     {"three_materials", "textured/three_materials.obj"},
     // Into the open box, from in front of it: seen from outside, the walls' backs are one colour and
     // the blocks' faces on the floor lie in its plane (the faces shown there are either's).
-    {"cornell_box", "textured/cornell_box.obj", {q16(0, 0, -3), q16(0.8, 0.5, -2.8), q16(-0.9, -0.3, -2.8), q16(0.3, 1.0, -2.7)}},
+    {"cornell_box",
+     "textured/cornell_box.obj",
+     {q16(0, 0, -3), q16(0.8, 0.5, -2.8), q16(-0.9, -0.3, -2.8), q16(0.3, 1.0, -2.7)}},
     {"cube_vertexcol", "textured/cube-vertexcol.obj"},
 };
 
@@ -213,10 +227,11 @@ TEST_P(MaterialAccuracy, WithinBounds) {
         options.render.scene.camera.eye = eye;
         CompareSummary s;
         ASSERT_FALSE(run_comparison(core, reference, options, s));
-        std::cout << what << " at " << eye.x / 65536.0 << "," << eye.y / 65536.0 << "," << eye.z / 65536.0 << ": covered "
-                  << s.covered_int << ", faces " << s.face_mismatch << ", shading max " << s.max_abs_err_shading << " within_1 "
-                  << s.within_1_shading << " mean " << s.mean_abs_err_shading << ", fields max " << s.fields.max_step << " mean "
-                  << s.fields.mean_step << " within_1 " << s.fields.within_1 << "\n";
+        std::cout << what << " at " << eye.x / 65536.0 << "," << eye.y / 65536.0 << "," << eye.z / 65536.0
+                  << ": covered " << s.covered_int << ", faces " << s.face_mismatch << ", shading max "
+                  << s.max_abs_err_shading << " within_1 " << s.within_1_shading << " mean " << s.mean_abs_err_shading
+                  << ", fields max " << s.fields.max_step << " mean " << s.fields.mean_step << " within_1 "
+                  << s.fields.within_1 << "\n";
         expect_geometry(s, what);
         EXPECT_EQ(s.channels, 3) << what;  // a surface: three channels, whatever the scene's lighting
         ASSERT_TRUE(s.surface) << what;
@@ -255,5 +270,5 @@ TEST(TexturedAccuracy, PhongUnlitDrawsTheTexels) {
     EXPECT_GE(s.fields.within_1, 0.95);  // measured 0.13 before the mend
 }
 
-} // namespace
-} // namespace fxr::host
+}  // namespace
+}  // namespace fxr::host

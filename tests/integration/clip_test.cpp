@@ -181,5 +181,5 @@ TEST(NearClipping, BandsAreBitIdenticalWithTheEyeInside) {
     }
 }
 
-} // namespace
-} // namespace fxr::host
+}  // namespace
+}  // namespace fxr::host

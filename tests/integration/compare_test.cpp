@@ -176,11 +176,11 @@ TEST(CompareMetrics, HeatMap) {
     const std::vector<std::uint8_t> rgb = diff_image(kIntLevels, kIntCovered, kFloatLevels, kFloatCovered);
     ASSERT_EQ(rgb.size(), 18u);
     const auto pixel = [&](std::size_t i) { return std::vector<int>{rgb[3 * i], rgb[3 * i + 1], rgb[3 * i + 2]}; };
-    EXPECT_EQ(pixel(0), (std::vector<int>{0, 0, 0}));          // equal
-    EXPECT_EQ(pixel(1), (std::vector<int>{64, 64, 64}));       // one level
-    EXPECT_EQ(pixel(2), (std::vector<int>{255, 255, 255}));    // eleven levels: saturated
-    EXPECT_EQ(pixel(3), (std::vector<int>{255, 0, 255}));      // only the reference
-    EXPECT_EQ(pixel(4), (std::vector<int>{255, 0, 255}));      // only the core
+    EXPECT_EQ(pixel(0), (std::vector<int>{0, 0, 0}));        // equal
+    EXPECT_EQ(pixel(1), (std::vector<int>{64, 64, 64}));     // one level
+    EXPECT_EQ(pixel(2), (std::vector<int>{255, 255, 255}));  // eleven levels: saturated
+    EXPECT_EQ(pixel(3), (std::vector<int>{255, 0, 255}));    // only the reference
+    EXPECT_EQ(pixel(4), (std::vector<int>{255, 0, 255}));    // only the core
     EXPECT_EQ(pixel(5), (std::vector<int>{0, 0, 0}));
 }
 
@@ -308,10 +308,16 @@ TEST(CompareOptions, ParsesSceneAndCompareOptions) {
 }
 
 TEST(CompareOptions, RefusesBadValuesAndFrameOutput) {
-    for (const std::vector<std::string>& args :
-         std::vector<std::vector<std::string>>{{"--grid", "0"}, {"--grid", "x"}, {"--grid", "5000"}, {"--grid"},
-                                               {"--diff", "d.bmp"}, {"--diff"}, {"-o", "x.ppm"}, {"--png"},
-                                               {"--mode", "shiny"}, {"--bogus", "1"}}) {
+    for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{{"--grid", "0"},
+                                                                                      {"--grid", "x"},
+                                                                                      {"--grid", "5000"},
+                                                                                      {"--grid"},
+                                                                                      {"--diff", "d.bmp"},
+                                                                                      {"--diff"},
+                                                                                      {"-o", "x.ppm"},
+                                                                                      {"--png"},
+                                                                                      {"--mode", "shiny"},
+                                                                                      {"--bogus", "1"}}) {
         CompareOptions options;
         const auto argv = views(args);
         EXPECT_TRUE(parse_compare_options(argv, options)) << args[0];
@@ -357,10 +363,28 @@ void expect_json_line(const std::string& text, bool grid) {
     EXPECT_EQ(text.find('\n'), text.size() - 1) << "exactly one line";
     EXPECT_EQ(text.front(), '{');
     EXPECT_EQ(text[text.size() - 2], '}');
-    for (const char* key : {"model", "reference", "mode", "cull", "size", "eye", "positions", "covered_int",
-                            "covered_float", "coverage_mismatch", "mismatch_ratio", "coverage_iou", "max_abs_err",
-                            "mean_abs_err", "within_1", "bad_pixels", "within_565", "psnr_levels_db", "psnr_rgb565_db",
-                            "vertex_err_px", "vertex_err_mean_px", "vertex_drawable_mismatch"}) {
+    for (const char* key : {"model",
+                            "reference",
+                            "mode",
+                            "cull",
+                            "size",
+                            "eye",
+                            "positions",
+                            "covered_int",
+                            "covered_float",
+                            "coverage_mismatch",
+                            "mismatch_ratio",
+                            "coverage_iou",
+                            "max_abs_err",
+                            "mean_abs_err",
+                            "within_1",
+                            "bad_pixels",
+                            "within_565",
+                            "psnr_levels_db",
+                            "psnr_rgb565_db",
+                            "vertex_err_px",
+                            "vertex_err_mean_px",
+                            "vertex_drawable_mismatch"}) {
         std::string quoted = "\"";
         quoted.append(key).append("\":");
         EXPECT_NE(text.find(quoted), std::string::npos) << key;
@@ -425,8 +449,9 @@ TEST(CompareCommand, UsageAndModelErrors) {
         const auto argv = views(args);
         EXPECT_EQ(run_compare(argv, out, err), 2);
         EXPECT_EQ(out.str(), "");
-        EXPECT_EQ(err.str(), "fxr compare: bad value for --grid: '0' (a count, 1..1024)\n"
-                             "Try 'fxr compare --help' for more information.\n");
+        EXPECT_EQ(err.str(),
+                  "fxr compare: bad value for --grid: '0' (a count, 1..1024)\n"
+                  "Try 'fxr compare --help' for more information.\n");
     }
     {
         std::ostringstream out, err;
@@ -463,8 +488,7 @@ void expect_within_bounds(const CompareSummary& s, const std::string& what, bool
               << s.mismatch_ratio << "), faces " << s.face_mismatch << ", max " << s.max_abs_err << " (same face "
               << s.max_abs_err_same_face << "), within_1 " << s.within_1 << " (same face " << s.within_1_same_face
               << "), within_565 " << s.within_565 << ", psnr levels " << s.psnr_levels_db.value_or(-1) << " dB, RGB565 "
-              << s.psnr_rgb565_db.value_or(-1) << " dB, vertex "
-              << s.vertex_err_px << " px\n";
+              << s.psnr_rgb565_db.value_or(-1) << " dB, vertex " << s.vertex_err_px << " px\n";
     EXPECT_GT(s.covered_int, 1000u) << what;
     EXPECT_LE(s.mismatch_ratio, 0.001) << what;
     EXPECT_LE(static_cast<double>(s.face_mismatch), 0.005 * static_cast<double>(s.covered_int)) << what;
@@ -501,7 +525,8 @@ INSTANTIATE_TEST_SUITE_P(Fer, CompareModels,
                                           testing::Values(ShadeMode::flat, ShadeMode::gouraud)),
                          [](const testing::TestParamInfo<CompareModels::ParamType>& param_info) {
                              std::string name = std::get<0>(param_info.param);
-                             for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return name + (std::get<1>(param_info.param) == ShadeMode::flat ? "_flat" : "_gouraud");
                          });
 
@@ -556,8 +581,8 @@ TEST(CompareModels, AnotherSceneIsFarOff) {
     ASSERT_EQ(render_reference(reference, moved, frame), Status::ok);
     std::vector<std::uint8_t> ref_levels, ref_covered;
     reference_levels(frame, ref_levels, ref_covered);
-    const LevelMetrics m = compare_levels(240, 240, {levels.levels, levels.covered, levels.faces},
-                                          {ref_levels, ref_covered, frame.face});
+    const LevelMetrics m =
+        compare_levels(240, 240, {levels.levels, levels.covered, levels.faces}, {ref_levels, ref_covered, frame.face});
     EXPECT_GT(static_cast<double>(m.coverage_mismatch), 0.01 * static_cast<double>(m.covered_int));
     EXPECT_GT(m.max_abs_err, 3);
 }
@@ -606,13 +631,15 @@ TEST(CompareModels, SwappedChannelsAreFarOff) {
     ASSERT_FALSE(render_levels(core, options, levels));
     ASSERT_EQ(levels.channels, 3);
     RenderOptions swapped = options;
-    for (int l = 0; l < 2; ++l) std::swap(swapped.scene.lighting.lights[static_cast<std::size_t>(l)].level[0],
-                                          swapped.scene.lighting.lights[static_cast<std::size_t>(l)].level[2]);
+    for (int l = 0; l < 2; ++l)
+        std::swap(swapped.scene.lighting.lights[static_cast<std::size_t>(l)].level[0],
+                  swapped.scene.lighting.lights[static_cast<std::size_t>(l)].level[2]);
     ReferenceFrame frame;
     ASSERT_EQ(render_reference(reference, swapped, frame), Status::ok);
     std::vector<std::uint8_t> ref_levels, ref_covered;
     reference_levels(frame, ref_levels, ref_covered);
-    const LevelView core_view{levels.levels, levels.covered, levels.faces, 3}, reference_view{ref_levels, ref_covered, frame.face, 3};
+    const LevelView core_view{levels.levels, levels.covered, levels.faces, 3},
+        reference_view{ref_levels, ref_covered, frame.face, 3};
     EXPECT_GT(compare_levels(240, 240, core_view, reference_view, {}, 0).max_abs_err_same_face, 50);
     EXPECT_LE(compare_levels(240, 240, core_view, reference_view, {}, 1).max_abs_err_same_face, 1);
     EXPECT_GT(compare_levels(240, 240, core_view, reference_view, {}, 2).max_abs_err_same_face, 50);
@@ -637,7 +664,8 @@ TEST(CompareSurface, FieldsInStepsOfEachField) {
     // Pixel 0: the reference (10.5, 20, 3.25) against the core's (10, 21, 3): 0.5, 1, 0.25 steps.
     // Pixel 1: (0, 62.5, 31) against (2, 63, 31): 2 steps of red. Pixel 2 (untextured): exact.
     const ReferenceFrame frame = surface_frame({10.5f, 20, 3.25f, 0, 62.5f, 31, 4, 8, 12}, {5, 6, 7, 6, -1, -1});
-    const std::vector<std::uint16_t> core{(10 << 11) | (21 << 5) | 3, (2 << 11) | (63 << 5) | 31, (4 << 11) | (8 << 5) | 12};
+    const std::vector<std::uint16_t> core{(10 << 11) | (21 << 5) | 3, (2 << 11) | (63 << 5) | 31,
+                                          (4 << 11) | (8 << 5) | 12};
     const std::vector<std::uint32_t> faces{0, 0, 1};
     const FieldMetrics all = compare_fields(core, faces, frame, {}, FieldPixels::all);
     EXPECT_EQ(all.pixels, 3u);
@@ -707,7 +735,8 @@ TEST(CompareSurface, CoreTexelsAreTheTexelsTheCoreSamples) {
         for (std::size_t i = 0; i < frame.pixels.size(); ++i) {
             if (texels[2 * i] < 0) continue;
             ++textured;
-            const std::size_t texel = static_cast<std::size_t>(texels[2 * i + 1]) * static_cast<std::size_t>(texture.width) +
+            const std::size_t texel = static_cast<std::size_t>(texels[2 * i + 1]) *
+                                          static_cast<std::size_t>(texture.width) +
                                       static_cast<std::size_t>(texels[2 * i]);
             ASSERT_EQ(frame.pixels[i], texture.texels[texel]) << i;
         }
@@ -726,7 +755,8 @@ TEST(CompareSurface, AnUpsideDownTextureOrSwappedMaterialsAreFarOff) {
     ReferenceTexture& texture = reference.textures.at(0);
     const std::size_t row = static_cast<std::size_t>(texture.width);
     for (std::size_t y = 0; y < static_cast<std::size_t>(texture.height) / 2; ++y) {
-        std::swap_ranges(texture.texels.begin() + static_cast<long>(y * row), texture.texels.begin() + static_cast<long>((y + 1) * row),
+        std::swap_ranges(texture.texels.begin() + static_cast<long>(y * row),
+                         texture.texels.begin() + static_cast<long>((y + 1) * row),
                          texture.texels.end() - static_cast<long>((y + 1) * row));
     }
     CompareOptions options;
@@ -747,7 +777,8 @@ TEST(CompareSurface, JsonHasTheSurfaceFiguresOfASurfaceOnly) {
     const std::string cube = test::model_path("textured/numbered_cube.obj");
     for (const bool textured : {true, false}) {
         std::ostringstream out, err;
-        const std::vector<std::string> args{textured ? cube : test::model_path("fer/kocka.obj"), "--size", "64x64", "--grid", "2"};
+        const std::vector<std::string> args{textured ? cube : test::model_path("fer/kocka.obj"), "--size", "64x64",
+                                            "--grid", "2"};
         const auto argv = views(args);
         ASSERT_EQ(run_compare(argv, out, err), 0) << err.str();
         const Json json = Json::parse(out.str());
@@ -762,5 +793,5 @@ TEST(CompareSurface, JsonHasTheSurfaceFiguresOfASurfaceOnly) {
     }
 }
 
-} // namespace
-} // namespace fxr::host
+}  // namespace
+}  // namespace fxr::host

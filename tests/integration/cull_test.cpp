@@ -87,7 +87,8 @@ TEST(Cull, SceneTestInWordsMatchesWideProduct) {
     std::uniform_int_distribution<int> normal(-32768, 32767), small(-3, 3);
     std::uniform_int_distribution<std::int32_t> difference(-(1 << 27), 1 << 27);
     const auto check = [](const Vec3q14& n, const Vec3q16& d) {
-        ASSERT_EQ(positive_dot_words(n, d), dot64(n, d) > 0) << n.x << " " << n.y << " " << n.z << " . " << d.x << " " << d.y << " " << d.z;
+        ASSERT_EQ(positive_dot_words(n, d), dot64(n, d) > 0)
+            << n.x << " " << n.y << " " << n.z << " . " << d.x << " " << d.y << " " << d.z;
     };
     const auto i16 = [](int v) { return static_cast<std::int16_t>(v); };
     for (int i = 0; i < 200000; ++i) {
@@ -130,7 +131,8 @@ TEST_P(CullAgreement, SceneAndScreenTestsAgreeOnClosedBodies) {
             const bool screen = faces_viewer(a, b, c);
             if (scene == screen) continue;
             ++edge_on;
-            EXPECT_LE(static_cast<double>(std::llabs(signed_area2(a, b, c))), rounding_bound_area2(a, b, c)) << GetParam() << " face " << i << " view " << k;
+            EXPECT_LE(static_cast<double>(std::llabs(signed_area2(a, b, c))), rounding_bound_area2(a, b, c))
+                << GetParam() << " face " << i << " view " << k;
         }
     }
     RecordProperty("edge_on_disagreements", edge_on);
@@ -141,7 +143,8 @@ INSTANTIATE_TEST_SUITE_P(Bodies, CullAgreement,
                                          "fer/frog.obj", "real/bunny.obj", "real/cow.obj", "real/icosahedron.obj"),
                          [](const testing::TestParamInfo<const char*>& param_info) {
                              std::string name = param_info.param;
-                             for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return name;
                          });
 
@@ -185,7 +188,9 @@ TEST(Cull, RenderProjectsOnlyTheVerticesOfFacesTheSceneTestKeeps) {
             EXPECT_EQ(screen[v].y_q8, want.y_q8) << v;
             EXPECT_EQ(screen[v].depth_q30, want.depth_q30) << v;
             EXPECT_EQ(screen[v].drawable, want.drawable) << v;
-            EXPECT_EQ(intensity[v], ranged_q8(shade_q8(light, body.vertex_normals[v], body.positions[v]).q8[0], kOneQ16)) << v;
+            EXPECT_EQ(intensity[v],
+                      ranged_q8(shade_q8(light, body.vertex_normals[v], body.positions[v]).q8[0], kOneQ16))
+                << v;
         }
         // Culled in the scene, some two fifths of the teddy's vertices are never projected.
         if (cull == CullMode::scene) {
@@ -196,5 +201,5 @@ TEST(Cull, RenderProjectsOnlyTheVerticesOfFacesTheSceneTestKeeps) {
     }
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -25,4 +25,4 @@ inline std::string hex64(std::uint64_t v) {
     return text;
 }
 
-} // namespace fxr::test
+}  // namespace fxr::test

@@ -54,8 +54,8 @@ struct CaseFrame {
 
 // The frame of `body` under `options` (band_rows 0: whole), rendered as fxr render draws it; an
 // error message, or none.
-inline std::optional<std::string> render_frame_of_body(const Body& body, const host::SceneOptions& options, int band_rows,
-                                                       CaseFrame& frame) {
+inline std::optional<std::string> render_frame_of_body(const Body& body, const host::SceneOptions& options,
+                                                       int band_rows, CaseFrame& frame) {
     frame.width = options.width;
     frame.height = options.height;
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
@@ -81,7 +81,8 @@ inline std::optional<std::string> render_frame_of_body(const Body& body, const h
         const auto copy = [](void* context, const Rgb565Target& b) {
             auto& out = *static_cast<std::vector<std::uint16_t>*>(context);
             const std::size_t first = static_cast<std::size_t>(b.band.begin) * static_cast<std::size_t>(b.width);
-            const std::size_t count = static_cast<std::size_t>(b.band.end - b.band.begin) * static_cast<std::size_t>(b.width);
+            const std::size_t count = static_cast<std::size_t>(b.band.end - b.band.begin) *
+                                      static_cast<std::size_t>(b.width);
             for (std::size_t i = 0; i < count; ++i) out[first + i] = b.pixels[i];
             return Status::ok;
         };
@@ -99,14 +100,15 @@ inline std::optional<std::string> render_frame_of(const host::LoadedBody& body, 
 // The case's options (a --texture file named from models_dir) and its body, prepared as fxr render
 // prepares the model: its material libraries and their textures read beside it. An error message,
 // or none.
-inline std::optional<std::string> load_case(const GoldenCase& c, const std::string& models_dir, host::SceneOptions& options,
-                                            host::LoadedBody& body) {
+inline std::optional<std::string> load_case(const GoldenCase& c, const std::string& models_dir,
+                                            host::SceneOptions& options, host::LoadedBody& body) {
     const std::vector<std::string_view> args(c.options.begin(), c.options.end());
     if (auto problem = host::parse_scene_options(args, options)) return c.name + ": " + *problem;
     if (options.textures.texture) options.textures.texture = models_dir + "/" + *options.textures.texture;
     std::string text, error;
     const std::string path = models_dir + "/" + c.model;
-    if (!host::read_file(path, text, error) || !body.load(text, path, error, options.body, options.textures)) return error;
+    if (!host::read_file(path, text, error) || !body.load(text, path, error, options.body, options.textures))
+        return error;
     host::fit_scene_to_body(options, body.body());
     return std::nullopt;
 }
@@ -121,4 +123,4 @@ inline std::optional<std::string> render_case(const GoldenCase& c, const std::st
     return std::nullopt;
 }
 
-} // namespace fxr::test
+}  // namespace fxr::test

@@ -22,7 +22,7 @@ namespace fxr {
 namespace test {
 // gtest prints a case by its name (found by argument-dependent lookup).
 void PrintTo(const GoldenCase& c, std::ostream* out) { *out << c.name; }
-} // namespace test
+}  // namespace test
 namespace {
 
 std::vector<test::GoldenCase> cases() {
@@ -45,7 +45,9 @@ TEST_P(Golden, FrameMatchesReviewedImage) {
     if (std::getenv("FXR_UPDATE_GOLDEN") != nullptr) {
         const auto png = host::encode_png(frame.pixels, frame.width, frame.height);
         ASSERT_TRUE(host::write_file_atomic(stem + ".png", png, error)) << error;
-        ASSERT_TRUE(host::write_file_atomic(stem + ".txt", {reinterpret_cast<const unsigned char*>(actual.data()), actual.size()}, error)) << error;
+        ASSERT_TRUE(host::write_file_atomic(
+            stem + ".txt", {reinterpret_cast<const unsigned char*>(actual.data()), actual.size()}, error))
+            << error;
         return;
     }
     std::string expected;
@@ -53,7 +55,8 @@ TEST_P(Golden, FrameMatchesReviewedImage) {
     if (expected != actual) {
         const std::string review = testing::TempDir() + GetParam().name + ".actual.png";
         host::write_file_atomic(review, host::encode_png(frame.pixels, frame.width, frame.height), error);
-        FAIL() << GetParam().name << ": frame " << actual << "differs from the reviewed " << expected << "the new frame is in " << review;
+        FAIL() << GetParam().name << ": frame " << actual << "differs from the reviewed " << expected
+               << "the new frame is in " << review;
     }
 }
 
@@ -88,7 +91,9 @@ TEST_P(Golden, BandsAreBitIdenticalToTheWholeFrame) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Cases, Golden, testing::ValuesIn(cases()),
-                         [](const testing::TestParamInfo<test::GoldenCase>& param_info) { return param_info.param.name; });
+                         [](const testing::TestParamInfo<test::GoldenCase>& param_info) {
+                             return param_info.param.name;
+                         });
 
 // The two teapots differ where the open patches are seen from behind: the golden images could not
 // tell a renderer that ignores --open from one that does not.
@@ -106,7 +111,8 @@ TEST(GoldenCases, AccountForEveryFile) {
     for (const test::GoldenCase& c : cases()) EXPECT_TRUE(names.insert(c.name).second) << c.name << " listed twice";
     std::set<std::string> on_disk;
     for (const auto& entry : std::filesystem::directory_iterator(FXR_GOLDEN_DIR)) {
-        if (entry.path().extension() == ".txt" && entry.path().stem() != "cases") on_disk.insert(entry.path().stem().string());
+        if (entry.path().extension() == ".txt" && entry.path().stem() != "cases")
+            on_disk.insert(entry.path().stem().string());
     }
     EXPECT_EQ(on_disk, names);
     for (const std::string& name : names) {
@@ -114,5 +120,5 @@ TEST(GoldenCases, AccountForEveryFile) {
     }
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

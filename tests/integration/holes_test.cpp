@@ -32,12 +32,15 @@ std::string sphere(int rings, int segments, int open_rings, bool inward = false)
     for (int r = 1; r < rings; ++r) {
         for (int k = 0; k < segments; ++k) {
             const double theta = kPi * r / rings, phi = 2 * kPi * k / segments;
-            obj << "v " << std::sin(theta) * std::cos(phi) << ' ' << std::cos(theta) << ' ' << std::sin(theta) * std::sin(phi) << '\n';
+            obj << "v " << std::sin(theta) * std::cos(phi) << ' ' << std::cos(theta) << ' '
+                << std::sin(theta) * std::sin(phi) << '\n';
         }
     }
     obj << "v 0 -1 0\n";
     const auto at = [&](int r, int k) { return 2 + (r - 1) * segments + k % segments; };
-    const auto face = [&](int a, int b, int c) { obj << "f " << a << ' ' << (inward ? c : b) << ' ' << (inward ? b : c) << '\n'; };
+    const auto face = [&](int a, int b, int c) {
+        obj << "f " << a << ' ' << (inward ? c : b) << ' ' << (inward ? b : c) << '\n';
+    };
     for (int k = 0; k < segments && open_rings == 0; ++k) face(1, at(1, k + 1), at(1, k));
     for (int r = 1; r + 1 < rings; ++r) {
         if (r < open_rings) continue;
@@ -90,7 +93,9 @@ std::string holed_bunny() {
     for (const auto& v : vertices) low = std::min(low, v[1]), high = std::max(high, v[1]);
     for (std::size_t i = 0; i < faces.size(); ++i) {
         const auto& f = faces[i];
-        const auto at = [&](int k, int c) { return vertices[static_cast<std::size_t>(f[static_cast<std::size_t>(k)] - 1)][static_cast<std::size_t>(c)]; };
+        const auto at = [&](int k, int c) {
+            return vertices[static_cast<std::size_t>(f[static_cast<std::size_t>(k)] - 1)][static_cast<std::size_t>(c)];
+        };
         if ((at(0, 1) + at(1, 1) + at(2, 1)) / 3 < low + 0.01 * (high - low)) {
             base.push_back({(at(0, 0) + at(1, 0) + at(2, 0)) / 3, static_cast<double>(i)});
         }
@@ -120,7 +125,8 @@ TEST(Holes, ANearlyClosedPartGetsItsHole) {
     // One boundary loop of 16 edges, two corners each, each corner on the rim (y = cos(2 pi / 12)).
     EXPECT_EQ(body.holes[0].count, 32u);
     ASSERT_EQ(body.hole_vertices.size(), 32u);
-    for (const std::uint32_t v : body.hole_vertices) EXPECT_EQ(body.positions[v].y, body.positions[body.hole_vertices[0]].y);
+    for (const std::uint32_t v : body.hole_vertices)
+        EXPECT_EQ(body.positions[v].y, body.positions[body.hole_vertices[0]].y);
 }
 
 TEST(Holes, PartsThatDoNotQualifyStayTwoSided) {
@@ -220,7 +226,8 @@ std::pair<std::uint64_t, std::uint64_t> same_frames(const std::string& name, con
                 scene.cull = cull;
                 const Drawn with = draw(body, scene), without = draw(off.body, scene);
                 std::size_t differing = 0;
-                for (std::size_t p = 0; p < with.levels.size(); ++p) differing += with.levels[p] != without.levels[p] ? 1u : 0u;
+                for (std::size_t p = 0; p < with.levels.size(); ++p)
+                    differing += with.levels[p] != without.levels[p] ? 1u : 0u;
                 EXPECT_EQ(differing, 0u) << name << " eye " << eye.x << "," << eye.y << "," << eye.z << " mode "
                                          << static_cast<int>(mode) << " cull " << static_cast<int>(cull);
                 EXPECT_LE(with.stats.drawn, without.stats.drawn);
@@ -264,5 +271,5 @@ TEST(Holes, FromInsideEveryFaceIsDrawnFromBehind) {
     EXPECT_GT(with.stats.drawn, 0u);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

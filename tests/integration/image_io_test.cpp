@@ -39,5 +39,5 @@ TEST(ImageIo, PngDecodesToTheSamePixels) {
     EXPECT_EQ(decoded, host::to_rgb888(frame));
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -141,9 +141,11 @@ std::vector<LightingCase> cases() {
     all.push_back({"perspective_rgb4_clamp_gouraud", ShadeMode::gouraud, four_lights(RangePolicy::clamp), true});
     all.push_back({"perspective_rgb4_clamp_phong", ShadeMode::phong, four_lights(RangePolicy::clamp), true});
     all.push_back({"sun_phong", ShadeMode::phong, sun()});
-    all.push_back({"rgb_suns_frame_max_phong_perspective", ShadeMode::phong, two_suns(RangePolicy::frame_max), true, scaled});
+    all.push_back(
+        {"rgb_suns_frame_max_phong_perspective", ShadeMode::phong, two_suns(RangePolicy::frame_max), true, scaled});
     all.push_back({"inside_specular_n32_phong", ShadeMode::phong, specular(32), false, {}, true});
-    all.push_back({"inside_rgb4_clamp_phong_perspective", ShadeMode::phong, four_lights(RangePolicy::clamp), true, {}, true});
+    all.push_back(
+        {"inside_rgb4_clamp_phong_perspective", ShadeMode::phong, four_lights(RangePolicy::clamp), true, {}, true});
     return all;
 }
 
@@ -179,12 +181,12 @@ TEST_P(LightingAccuracy, WithinBounds) {
     std::cout << what << ": covered " << s.covered_int << ", coverage mismatch " << s.coverage_mismatch
               << ", face mismatch " << s.face_mismatch << " (" << 100 * static_cast<double>(s.face_mismatch) / covered
               << " %), shading max " << s.max_abs_err_shading << " within_1 " << s.within_1_shading << " mean "
-              << s.mean_abs_err_shading << ", all pixels max "
-              << s.max_abs_err << " within_1 " << s.within_1 << " mean " << s.mean_abs_err << ", within_565 " << s.within_565;
+              << s.mean_abs_err_shading << ", all pixels max " << s.max_abs_err << " within_1 " << s.within_1
+              << " mean " << s.mean_abs_err << ", within_565 " << s.within_565;
     if (s.channels > 1) {
         for (const CompareSummary::Channel& channel : s.channel) {
-            std::cout << " | max " << channel.max_abs_err_shading << " within_1 " << channel.within_1_shading << " mean "
-                      << channel.mean_abs_err_shading;
+            std::cout << " | max " << channel.max_abs_err_shading << " within_1 " << channel.within_1_shading
+                      << " mean " << channel.mean_abs_err_shading;
         }
     }
     std::cout << "\n";
@@ -204,10 +206,12 @@ TEST_P(LightingAccuracy, WithinBounds) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Lighting, LightingAccuracy,
-                         testing::Combine(testing::Values("real/bunny.obj", "fer/teddy.obj"), testing::ValuesIn(cases())),
+                         testing::Combine(testing::Values("real/bunny.obj", "fer/teddy.obj"),
+                                          testing::ValuesIn(cases())),
                          [](const testing::TestParamInfo<Param>& param_info) {
                              std::string name = std::get<0>(param_info.param);
-                             for (char& ch : name) if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                             for (char& ch : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
                              return name + "_" + std::get<1>(param_info.param).name;
                          });
 
@@ -224,10 +228,11 @@ std::vector<LightingCase> two_sided_cases() {
     return chosen;
 }
 
-INSTANTIATE_TEST_SUITE_P(TwoSided, LightingAccuracy, testing::Combine(testing::Values("fer/teapot.obj"), testing::ValuesIn(two_sided_cases())),
+INSTANTIATE_TEST_SUITE_P(TwoSided, LightingAccuracy,
+                         testing::Combine(testing::Values("fer/teapot.obj"), testing::ValuesIn(two_sided_cases())),
                          [](const testing::TestParamInfo<Param>& param_info) {
                              return "teapot_" + std::get<1>(param_info.param).name;
                          });
 
-} // namespace
-} // namespace fxr::host
+}  // namespace
+}  // namespace fxr::host

@@ -15,9 +15,9 @@ namespace fxr {
 namespace {
 
 constexpr const char* kAllModels[] = {
-    "fer/all.obj",   "fer/bird.obj",   "fer/bull.obj",        "fer/dragon.obj",   "fer/frog.obj",
-    "fer/kocka.obj", "fer/porsche.obj", "fer/skull.obj",      "fer/teapot.obj",   "fer/teddy.obj",
-    "fer/tetrahedron.obj", "fer/tsd00.obj", "real/bunny.obj", "real/cow.obj",     "real/cube.obj",
+    "fer/all.obj",          "fer/bird.obj",     "fer/bull.obj",    "fer/dragon.obj", "fer/frog.obj",
+    "fer/kocka.obj",        "fer/porsche.obj",  "fer/skull.obj",   "fer/teapot.obj", "fer/teddy.obj",
+    "fer/tetrahedron.obj",  "fer/tsd00.obj",    "real/bunny.obj",  "real/cow.obj",   "real/cube.obj",
     "real/icosahedron.obj", "real/snowden.obj", "real/spider.obj", "real/teapot.obj"};
 
 std::size_t covered(const host::Frame& frame, std::uint16_t background) {
@@ -54,7 +54,8 @@ TEST_P(EveryModel, RendersInEveryModeAndSizeDeterministically) {
 INSTANTIATE_TEST_SUITE_P(Shipped, EveryModel, testing::ValuesIn(kAllModels),
                          [](const testing::TestParamInfo<const char*>& param_info) {
                              std::string name = param_info.param;
-                             for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return name;
                          });
 
@@ -107,5 +108,5 @@ TEST(Scenes, CullingMethodsDrawTheSameClosedBody) {
     EXPECT_EQ(by_none.stats.culled, 0u);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

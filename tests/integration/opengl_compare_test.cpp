@@ -161,7 +161,8 @@ INSTANTIATE_TEST_SUITE_P(Bodies, OpenGLCompare,
                                           testing::Values(ShadeMode::flat, ShadeMode::gouraud)),
                          [](const testing::TestParamInfo<OpenGLCompare::ParamType>& param_info) {
                              std::string name = std::get<0>(param_info.param);
-                             for (char& c : name) if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+                             for (char& c : name)
+                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return name + (std::get<1>(param_info.param) == 0 ? "_lab" : "_fov") +
                                     (std::get<2>(param_info.param) == ShadeMode::flat ? "_flat" : "_gouraud");
                          });
@@ -234,8 +235,8 @@ TEST(OpenGLReference, AnotherSceneIsFarOff) {
     ASSERT_FALSE(render_opengl(reference, moved, float_frame, gl_frame));
     std::vector<std::uint8_t> gl_levels, gl_covered;
     reference_levels(gl_frame, gl_levels, gl_covered);
-    const LevelMetrics m = compare_levels(240, 240, {levels.levels, levels.covered, levels.faces},
-                                          {gl_levels, gl_covered, gl_frame.face});
+    const LevelMetrics m =
+        compare_levels(240, 240, {levels.levels, levels.covered, levels.faces}, {gl_levels, gl_covered, gl_frame.face});
     EXPECT_LT(m.coverage_iou, 0.99);
     EXPECT_GT(m.face_mismatch, m.both_covered / 4);
 }
@@ -301,5 +302,5 @@ TEST(OpenGLReference, CommandPrintsTheReferenceOrRefusesInOneLine) {
     EXPECT_TRUE(message.starts_with("fxr compare: --reference opengl compares wire, flat and gouraud")) << message;
 }
 
-} // namespace
-} // namespace fxr::host
+}  // namespace
+}  // namespace fxr::host

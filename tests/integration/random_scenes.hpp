@@ -55,7 +55,10 @@ inline Vec3q16 random_point(std::mt19937_64& random, std::int64_t milli_units) {
 // then the distance term and the frame-max range policy.
 inline Lighting random_lighting(std::mt19937_64& random) {
     Lighting l;
-    const auto k = [&random](int most_thousandths) { return Q15{static_cast<std::int32_t>(random() % static_cast<std::uint64_t>(most_thousandths + 1) * kOneQ15 / 1000)}; };
+    const auto k = [&random](int most_thousandths) {
+        return Q15{
+            static_cast<std::int32_t>(random() % static_cast<std::uint64_t>(most_thousandths + 1) * kOneQ15 / 1000)};
+    };
     const auto level = [&random] { return static_cast<std::int32_t>(random() % 256); };
     l.rgb = random() % 3 == 0;
     const std::uint64_t most = random() % 4 == 0 ? kMaxLights : 2;  // sequenced: the operands of % are not
@@ -64,7 +67,8 @@ inline Lighting random_lighting(std::mt19937_64& random) {
         const ChannelLevels levels = l.rgb ? ChannelLevels{level(), level(), level()} : same_level(level());
         Vec3q16 position = random_point(random, 8000);
         if (position == Vec3q16{}) position.z = kOneQ16;
-        l.lights[static_cast<std::size_t>(i)] = random() % 3 == 0 ? directional_light(position, levels) : point_light(position, levels);
+        l.lights[static_cast<std::size_t>(i)] = random() % 3 == 0 ? directional_light(position, levels)
+                                                                  : point_light(position, levels);
     }
     l.ambient_level = l.rgb ? ChannelLevels{level(), level(), level()} : same_level(level());
     l.ambient_k = l.rgb ? ChannelK{k(400), k(400), k(400)} : same_k(k(400));
@@ -77,7 +81,9 @@ inline Lighting random_lighting(std::mt19937_64& random) {
     return l;
 }
 
-inline bool has_specular(const Lighting& l) { return l.specular_k[0].raw > 0 || l.specular_k[1].raw > 0 || l.specular_k[2].raw > 0; }
+inline bool has_specular(const Lighting& l) {
+    return l.specular_k[0].raw > 0 || l.specular_k[1].raw > 0 || l.specular_k[2].raw > 0;
+}
 
 // A random frame size (1-96 each way), mode, culling, interpolation, camera and lighting.
 inline void random_scene(std::mt19937_64& random, SceneOptions& options) {
@@ -91,7 +97,8 @@ inline void random_scene(std::mt19937_64& random, SceneOptions& options) {
     scene.camera.target = random_point(random, 500);
     scene.camera.up = random_point(random, 1000);
     if (random() % 2 == 1) {
-        scene.camera.projection = Projection::field_of_view(Q16{static_cast<std::int32_t>((10 + random() % 150) << 16)});
+        scene.camera.projection =
+            Projection::field_of_view(Q16{static_cast<std::int32_t>((10 + random() % 150) << 16)});
     }
     scene.lighting = random_lighting(random);
     // Textured bodies: lit, unlit or without their textures, perspective-correct or linear.
@@ -99,4 +106,4 @@ inline void random_scene(std::mt19937_64& random, SceneOptions& options) {
     scene.texturing.perspective = random() % 4 != 0;
 }
 
-} // namespace fxr::host
+}  // namespace fxr::host

@@ -78,9 +78,10 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
                      std::to_string(options.height) + ", mode " + std::to_string(static_cast<int>(scene.mode)) +
                      ", cull " + std::to_string(static_cast<int>(scene.cull)) + ", --eye " + text(scene.camera.eye) +
                      " --target " + text(scene.camera.target) + " --up " + text(scene.camera.up) + " --fov " +
-                     q16_decimal(scene.camera.projection.vertical_degrees.raw) + (scene.perspective_correct ? " --perspective" : "") +
-                     ", " + std::to_string(lighting.light_count) + " lights (first " + text(lighting.lights[0].position) +
-                     "), rgb " + std::to_string(lighting.rgb) + ", n " + std::to_string(lighting.shininess) + ", distance " +
+                     q16_decimal(scene.camera.projection.vertical_degrees.raw) +
+                     (scene.perspective_correct ? " --perspective" : "") + ", " + std::to_string(lighting.light_count) +
+                     " lights (first " + text(lighting.lights[0].position) + "), rgb " + std::to_string(lighting.rgb) +
+                     ", n " + std::to_string(lighting.shininess) + ", distance " +
                      std::to_string(lighting.distance_k.has_value()) + ", frame-max " +
                      std::to_string(lighting.range == RangePolicy::frame_max));
         // Invariants, on a frame with canaries around it.
@@ -132,9 +133,11 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
         // 1/64 px at up to 240 px per unit of the projection plane (the default scenes, the GLU
         // comparison of camera_test); the error is of the positions (their Q16.16 rounding), so it
         // grows with the magnification: a 12 degree field of view on 90 rows is 428 px per unit.
-        const double plane_px = scene.camera.projection.kind == Projection::Kind::lab
-                                    ? std::min(options.width, options.height) / 3.0 * length(scene.camera.eye - scene.camera.target)
-                                    : options.height / 2.0 / std::tan(scene.camera.projection.vertical_degrees.raw / 65536.0 * 3.14159265358979 / 360);
+        const double plane_px =
+            scene.camera.projection.kind == Projection::Kind::lab
+                ? std::min(options.width, options.height) / 3.0 * length(scene.camera.eye - scene.camera.target)
+                : options.height / 2.0 /
+                      std::tan(scene.camera.projection.vertical_degrees.raw / 65536.0 * 3.14159265358979 / 360);
         EXPECT_LE(result.vertex_err_px, std::max(1.0, plane_px / 240) / 64);
         if (scene.mode == ShadeMode::wire) {
             EXPECT_LE(static_cast<double>(m.coverage_mismatch_1px), slack);
@@ -147,8 +150,8 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
             // Keep the body, so that the scene can be rerun with fxr compare.
             const std::string path = testing::TempDir() + "random_scene_body.obj";
             std::string error;
-            write_file_atomic(path, {reinterpret_cast<const unsigned char*>(bodies.texts[b].data()), bodies.texts[b].size()},
-                              error);
+            write_file_atomic(
+                path, {reinterpret_cast<const unsigned char*>(bodies.texts[b].data()), bodies.texts[b].size()}, error);
             ADD_FAILURE() << "body written to " << path;
             return;
         }
@@ -159,5 +162,5 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
 
 INSTANTIATE_TEST_SUITE_P(Chunks, RandomScenes, testing::Range(0, 10));
 
-} // namespace
-} // namespace fxr::host
+}  // namespace
+}  // namespace fxr::host

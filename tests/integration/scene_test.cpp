@@ -96,9 +96,7 @@ TEST(SceneFile, ErrorsNameTheFileAndLine) {
     EXPECT_EQ(error.find("x.scene:257: more than 256 bodies"), 0u) << error;
 }
 
-void write_text(const std::string& path, const std::string& text) {
-    std::ofstream(path, std::ios::binary) << text;
-}
+void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
 TEST(SceneFile, LoadErrorsCarryTheSceneLine) {
     const std::string dir = testing::TempDir();
@@ -127,7 +125,8 @@ TEST(SceneFile, LoadErrorsCarryTheSceneLine) {
 TEST(SceneFile, OneFileNamedTwiceIsPreparedOnce) {
     const std::string dir = testing::TempDir();
     const std::string bunny = test::model_path("real/bunny.obj");
-    write_text(dir + "twice.scene", "body " + bunny + " at -1,0,0\nbody " + test::model_path("real/../real/bunny.obj") + " at 1,0,0\n");
+    write_text(dir + "twice.scene",
+               "body " + bunny + " at -1,0,0\nbody " + test::model_path("real/../real/bunny.obj") + " at 1,0,0\n");
     LoadedScene scene;
     std::string error;
     ASSERT_TRUE(scene.load(dir + "twice.scene", {255, 255, 255}, BodyOptions{}, {}, false, error)) << error;
@@ -145,8 +144,8 @@ TEST(SceneFile, OneFileNamedTwiceIsPreparedOnce) {
     const std::size_t vertices = prepared[0]->vertex_count();
     EXPECT_EQ(scene.held_bytes(), prepared[0]->arena_bytes() + 2 * vertices * sizeof(Vec3q16));
     // The kept body is the body: the same arrays as a whole load.
-    EXPECT_TRUE(std::equal(prepared[0]->body().positions.begin(), prepared[0]->body().positions.end(), whole.body().positions.begin(),
-                           whole.body().positions.end()));
+    EXPECT_TRUE(std::equal(prepared[0]->body().positions.begin(), prepared[0]->body().positions.end(),
+                           whole.body().positions.begin(), whole.body().positions.end()));
     EXPECT_TRUE(std::equal(prepared[0]->body().neighbours.begin(), prepared[0]->body().neighbours.end(),
                            whole.body().neighbours.begin(), whole.body().neighbours.end()));
     EXPECT_TRUE(prepared[0]->raw_positions().empty());
@@ -164,7 +163,7 @@ TEST(SceneFile, LoadArrangesEachBody) {
     EXPECT_EQ(cube.box.max, (Vec3q16{q16("0.95") + s, q16("0.55") + s, q16("-0.45") + s}));
     EXPECT_EQ(cube.palette->entries, make_palette({0x7f, 0xc9, 0x7f}).entries);
     EXPECT_EQ(scene.bodies()[3].palette->entries, make_palette(RenderOptions{}.color).entries);  // no colour given
-    EXPECT_EQ(scene.max_vertices(), scene.bodies()[0].body.positions.size());  // the bunny
+    EXPECT_EQ(scene.max_vertices(), scene.bodies()[0].body.positions.size());                    // the bunny
 }
 
 // Under RGB lighting each body's colour is a material of its own: white lights give each body its
@@ -173,7 +172,8 @@ TEST(SceneFile, LoadArrangesEachBody) {
 TEST(SceneFile, RgbLightingTintsEachBodyByItsColour) {
     LoadedScene palette, rgb;
     std::string error;
-    ASSERT_TRUE(palette.load(scene_path("four.scene"), RenderOptions{}.color, BodyOptions{}, {}, false, error)) << error;
+    ASSERT_TRUE(palette.load(scene_path("four.scene"), RenderOptions{}.color, BodyOptions{}, {}, false, error))
+        << error;
     ASSERT_TRUE(rgb.load(scene_path("four.scene"), RenderOptions{}.color, BodyOptions{}, {}, true, error)) << error;
     ASSERT_EQ(rgb.bodies()[1].body.materials.size(), 1u);
     EXPECT_EQ(rgb.bodies()[1].body.materials[0].diffuse_k[1], Q15{(0xc9 * kOneQ15 + 127) / 255});
@@ -206,8 +206,11 @@ struct Scratch {
     std::vector<std::uint16_t> depth_before;
     SceneScratch view;
     Scratch(const LoadedScene& scene, std::size_t count_pixels = 0)
-        : screen(scene.max_vertices()), intensities(kChannels * scene.max_vertices()), states(scene.bodies().size()),
-          order(scene.bodies().size()), depth_before(count_pixels),
+        : screen(scene.max_vertices()),
+          intensities(kChannels * scene.max_vertices()),
+          states(scene.bodies().size()),
+          order(scene.bodies().size()),
+          depth_before(count_pixels),
           view{{screen, intensities}, states, order, depth_before} {}
 };
 
@@ -215,8 +218,9 @@ struct Frame565 {
     std::vector<std::uint16_t> pixels, depth;
     Rgb565Target target;
     Frame565(int width, int height, const Palette& palette)
-        : pixels(static_cast<std::size_t>(width * height)), depth(pixels.size()),
-          target{pixels, depth, width, height, &palette, kEveryRow, 0x1234} {
+        : pixels(static_cast<std::size_t>(width * height)), depth(pixels.size()), target{pixels, depth,    width,
+                                                                                         height, &palette, kEveryRow,
+                                                                                         0x1234} {
         target.clear();
     }
 };
@@ -225,8 +229,8 @@ const Palette kGrey = make_palette({128, 128, 128});
 
 // The bodies drawn one after another by render() alone, in `order`, in the scene's bounds: what
 // render_scene does without its minimax checks.
-std::vector<std::uint16_t> plain_frame(const LoadedScene& scene, const Scene& given, std::span<const std::uint32_t> order,
-                                       int width, int height) {
+std::vector<std::uint16_t> plain_frame(const LoadedScene& scene, const Scene& given,
+                                       std::span<const std::uint32_t> order, int width, int height) {
     Scene bounded = given;
     bounded.bounds = scene_bounds(scene.bodies());
     Frame565 frame(width, height, kGrey);
@@ -241,7 +245,8 @@ std::vector<std::uint16_t> plain_frame(const LoadedScene& scene, const Scene& gi
 }
 
 std::vector<std::uint16_t> scene_frame(const LoadedScene& scene, const Scene& given, DrawOrder order, int width,
-                                       int height, SceneStats& stats, std::vector<std::uint32_t>* drawn_order = nullptr) {
+                                       int height, SceneStats& stats,
+                                       std::vector<std::uint32_t>* drawn_order = nullptr) {
     Frame565 frame(width, height, kGrey);
     Scratch scratch(scene);
     EXPECT_EQ(render_scene(scene.bodies(), given, order, scratch.view, frame.target, stats), Status::ok);
@@ -267,7 +272,8 @@ Scene camera_scene(const Shot& shot, ShadeMode mode) {
 Camera inside_ring(double azimuth_deg, std::int32_t fov_q16) {
     const double a = azimuth_deg * std::acos(-1.0) / 180;
     const auto to = [](double v) { return static_cast<std::int32_t>(std::lround(v * kOneQ16)); };
-    return test::camera_of({0, to(0.2), 0}, {to(1.2 * std::cos(a)), 0, to(1.2 * std::sin(a))}, {0, kOneQ16, 0}, fov_q16);
+    return test::camera_of({0, to(0.2), 0}, {to(1.2 * std::cos(a)), 0, to(1.2 * std::sin(a))}, {0, kOneQ16, 0},
+                           fov_q16);
 }
 
 struct SceneCase {
@@ -284,8 +290,9 @@ std::vector<SceneCase> scene_cases() {
     for (int k = 0; k < 6; ++k) inside.push_back({inside_ring(60.0 * k + 7, k % 2 == 0 ? q16("70") : 0)});
     // Inside the bunny, looking out past its faces (cull none: they are seen from behind), which
     // near-plane clipping cuts.
-    inside.push_back({test::camera_of({q16("1.2"), q16("0.05"), 0}, {q16("1.2"), q16("0.05"), kOneQ16}, {0, kOneQ16, 0}, q16("90")),
-                      CullMode::none});
+    inside.push_back(
+        {test::camera_of({q16("1.2"), q16("0.05"), 0}, {q16("1.2"), q16("0.05"), kOneQ16}, {0, kOneQ16, 0}, q16("90")),
+         CullMode::none});
     return {{"four.scene", outside, false}, {"ring.scene", inside, true}};
 }
 
@@ -304,7 +311,8 @@ TEST(SceneRender, SkipsAndOrderChangeNoPixel) {
                 SceneStats as_given{}, nearest{};
                 std::vector<std::uint32_t> order;
                 const auto given_frame = scene_frame(scene, s, DrawOrder::as_given, width, height, as_given);
-                const auto nearest_frame = scene_frame(scene, s, DrawOrder::nearest_first, width, height, nearest, &order);
+                const auto nearest_frame =
+                    scene_frame(scene, s, DrawOrder::nearest_first, width, height, nearest, &order);
                 const std::string what = std::string(c.file) + " eye " + std::to_string(camera.eye.x) + "," +
                                          std::to_string(camera.eye.y) + "," + std::to_string(camera.eye.z) + " " +
                                          std::string(kModeNames[static_cast<std::size_t>(mode)]);
@@ -428,7 +436,8 @@ TEST(SceneRender, PixelWritesCountedAsEachBodyWrites) {
         for (const std::uint32_t k : scratch.order) {
             const std::vector<std::uint16_t> before = plain.depth;
             RenderStats body_stats{};
-            ASSERT_EQ(render(scene.bodies()[k].body, bounded, scratch.view.frame, plain.target, body_stats), Status::ok);
+            ASSERT_EQ(render(scene.bodies()[k].body, bounded, scratch.view.frame, plain.target, body_stats),
+                      Status::ok);
             for (std::size_t i = 0; i < before.size(); ++i) won += plain.depth[i] != before[i] ? 1u : 0u;
         }
         std::uint64_t covered = 0;
@@ -482,7 +491,8 @@ TEST(SceneRender, TurnedBodyIsTheBodyTurnedUnderFixedLights) {
         scene.lighting.shininess = 8;
         for (const Q16 degrees : {Q16{30 << 16}, Q16{135 << 16}, Q16{-100 << 16}}) {
             Body turned{};
-            ASSERT_EQ(arrange_body(placed, {1_q16, {}, degrees}, {positions, face_normals, vertex_normals}, turned), Status::ok);
+            ASSERT_EQ(arrange_body(placed, {1_q16, {}, degrees}, {positions, face_normals, vertex_normals}, turned),
+                      Status::ok);
             const std::vector<std::uint16_t> body_turned = frame_of(turned, scene);
             const std::vector<std::uint16_t> scene_turned = frame_of(placed, turned_body(scene, degrees));
             Scene eye_only = scene;
@@ -490,8 +500,10 @@ TEST(SceneRender, TurnedBodyIsTheBodyTurnedUnderFixedLights) {
             const std::vector<std::uint16_t> eye_turned = frame_of(placed, eye_only);
             // Edges move by a pixel where the two roundings differ: at most 3 % of the frame.
             const int mode_number = static_cast<int>(mode);
-            EXPECT_LT(far_apart(body_turned, scene_turned), kSide * kSide * 3 / 100) << mode_number << " " << degrees.raw;
-            EXPECT_GT(far_apart(body_turned, eye_turned), 4 * far_apart(body_turned, scene_turned) + 100) << mode_number << " " << degrees.raw;
+            EXPECT_LT(far_apart(body_turned, scene_turned), kSide * kSide * 3 / 100)
+                << mode_number << " " << degrees.raw;
+            EXPECT_GT(far_apart(body_turned, eye_turned), 4 * far_apart(body_turned, scene_turned) + 100)
+                << mode_number << " " << degrees.raw;
         }
     }
 }
@@ -522,7 +534,8 @@ TEST(SceneRender, Errors) {
     // Lighting out of range fails as render() fails, even when every body is skipped (behind the eye).
     Scene bad = s;
     bad.camera = {{0, 0, 5 * kOneQ16}, {0, 0, 10 * kOneQ16}, {0, kOneQ16, 0}};
-    EXPECT_EQ(render_scene(scene.bodies(), bad, DrawOrder::nearest_first, scratch.view, frame.target, stats), Status::ok);
+    EXPECT_EQ(render_scene(scene.bodies(), bad, DrawOrder::nearest_first, scratch.view, frame.target, stats),
+              Status::ok);
     EXPECT_EQ(stats.bodies_skipped, 4u);
     bad.lighting.ambient_level[0] = 256;
     EXPECT_EQ(render_scene(scene.bodies(), bad, DrawOrder::nearest_first, scratch.view, frame.target, stats),
@@ -571,7 +584,8 @@ TEST(SceneAccuracy, WithinTheBoundsOfOneBody) {
         // scene's: the same order of depths wherever both hold the scene.
         for (const SceneBody& body : scene.bodies()) {
             for (const Vec3q16& p : body.body.positions) {
-                ASSERT_LE(dot64(p, p), std::int64_t{kWorkSpaceBounds.radius_q16} * kWorkSpaceBounds.radius_q16) << c.file;
+                ASSERT_LE(dot64(p, p), std::int64_t{kWorkSpaceBounds.radius_q16} * kWorkSpaceBounds.radius_q16)
+                    << c.file;
             }
         }
         for (std::size_t e = 0; e < c.shots.size(); e += 2) {
@@ -662,8 +676,10 @@ TEST_P(SceneGolden, FrameMatchesReviewedImage) {
     const std::string stem = std::string(FXR_GOLDEN_DIR) + "/" + g.name;
     std::string error;
     if (std::getenv("FXR_UPDATE_GOLDEN") != nullptr) {
-        ASSERT_TRUE(write_file_atomic(stem + ".png", encode_png(frame.pixels, frame.width, frame.height), error)) << error;
-        ASSERT_TRUE(write_file_atomic(stem + ".txt", {reinterpret_cast<const unsigned char*>(actual.data()), actual.size()}, error))
+        ASSERT_TRUE(write_file_atomic(stem + ".png", encode_png(frame.pixels, frame.width, frame.height), error))
+            << error;
+        ASSERT_TRUE(write_file_atomic(stem + ".txt",
+                                      {reinterpret_cast<const unsigned char*>(actual.data()), actual.size()}, error))
             << error;
         return;
     }
@@ -672,16 +688,18 @@ TEST_P(SceneGolden, FrameMatchesReviewedImage) {
     if (expected != actual) {
         const std::string review = testing::TempDir() + g.name + ".actual.png";
         write_file_atomic(review, encode_png(frame.pixels, frame.width, frame.height), error);
-        FAIL() << g.name << ": frame " << actual << "differs from the reviewed " << expected << "the new frame is in " << review;
+        FAIL() << g.name << ": frame " << actual << "differs from the reviewed " << expected << "the new frame is in "
+               << review;
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, SceneGolden,
-                         testing::Values(GoldenScene{"scene_four_gouraud", "four.scene", ShadeMode::gouraud,
-                                                     Scene{}.camera, 240, 240},
-                                         GoldenScene{"scene_ring_flat", "ring.scene", ShadeMode::flat,
-                                                     test::camera_of({0, 16384, 0}, {78643, 0, 0}, {0, kOneQ16, 0}, 70 * kOneQ16), 320, 240}),
-                         [](const testing::TestParamInfo<GoldenScene>& param_info) { return std::string(param_info.param.name); });
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, SceneGolden,
+    testing::Values(GoldenScene{"scene_four_gouraud", "four.scene", ShadeMode::gouraud, Scene{}.camera, 240, 240},
+                    GoldenScene{"scene_ring_flat", "ring.scene", ShadeMode::flat,
+                                test::camera_of({0, 16384, 0}, {78643, 0, 0}, {0, kOneQ16, 0}, 70 * kOneQ16), 320,
+                                240}),
+    [](const testing::TestParamInfo<GoldenScene>& param_info) { return std::string(param_info.param.name); });
 
-} // namespace
-} // namespace fxr::host
+}  // namespace
+}  // namespace fxr::host

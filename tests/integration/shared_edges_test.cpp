@@ -73,8 +73,11 @@ std::vector<std::uint16_t> as_rgb565(const std::vector<std::uint8_t>& levels) {
 
 TEST(SharedEdges, SameFrameAsEveryOutline) {
     const std::vector<Vec3q16> eyes = {
-        {0, 0, 3 * kOneQ16},          {kOneQ16, kOneQ16, 3 * kOneQ16}, {-2 * kOneQ16, kOneQ16 / 2, -kOneQ16},
-        {0, 4 * kOneQ16, kOneQ16 / 8}, {kOneQ16 / 8, 0, kOneQ16 / 16},  // inside the body: clipped faces
+        {0, 0, 3 * kOneQ16},
+        {kOneQ16, kOneQ16, 3 * kOneQ16},
+        {-2 * kOneQ16, kOneQ16 / 2, -kOneQ16},
+        {0, 4 * kOneQ16, kOneQ16 / 8},
+        {kOneQ16 / 8, 0, kOneQ16 / 16},  // inside the body: clipped faces
         {kOneQ16 / 2, kOneQ16 / 3, kOneQ16 * 6 / 5},
     };
     for (const char* name : {"fer/kocka.obj", "real/bunny.obj", "fer/teapot.obj", "fer/frog.obj"}) {
@@ -127,5 +130,5 @@ TEST(SharedEdges, ShortStorageIsRefused) {
     EXPECT_EQ(std::count(levels.begin(), levels.end(), 0), kSide * kSide);  // nothing drawn
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

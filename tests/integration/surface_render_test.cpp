@@ -23,10 +23,14 @@ struct Frame565 {
 };
 
 Frame565 render565(const Body& body, const Scene& scene, int width = 96, int height = 96) {
-    Frame565 f{std::vector<std::uint16_t>(static_cast<std::size_t>(width * height)), std::vector<std::uint16_t>(static_cast<std::size_t>(width * height)), {}, Status::ok};
+    Frame565 f{std::vector<std::uint16_t>(static_cast<std::size_t>(width * height)),
+               std::vector<std::uint16_t>(static_cast<std::size_t>(width * height)),
+               {},
+               Status::ok};
     std::vector<ScreenVertex> screen(body.positions.size());
     std::vector<std::uint16_t> intensities(intensity_entries(body, scene));
-    Rgb565Target target{f.pixels, f.depth, width, height, &kWhitePalette, kEveryRow, 0};  // white on black: 0 is no face
+    Rgb565Target target{f.pixels,       f.depth,   width, height,
+                        &kWhitePalette, kEveryRow, 0};  // white on black: 0 is no face
     target.clear();
     f.status = render(body, scene, {screen, intensities}, target, f.stats);
     return f;
@@ -60,7 +64,8 @@ TEST(SurfaceRender, AnUnlitNearestTexelIsTheTextureItself) {
     host::LoadedBody quad;
     ASSERT_TRUE([&] {
         std::string error;
-        return quad.load("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n", "quad", error);
+        return quad.load("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n",
+                         "quad", error);
     }());
     std::vector<std::uint16_t> texels(64);
     for (std::uint16_t k = 0; k < 64; ++k) texels[k] = static_cast<std::uint16_t>(k * 1021 + 7);
@@ -91,7 +96,8 @@ TEST(SurfaceRender, AnUnlitNearestTexelIsTheTextureItself) {
 TEST(SurfaceRender, ASceneOfTexturedBodiesInBandsIsTheWholeFrame) {
     host::LoadedBody cube, sphere;
     test::load_body("textured/numbered_cube.obj", cube);
-    test::load_body("textured/uv_sphere.obj", sphere, {}, {.load = true, .sampling = Sampling::bilinear, .wrap = {}, .texture = {}, .decode = true});
+    test::load_body("textured/uv_sphere.obj", sphere, {},
+                    {.load = true, .sampling = Sampling::bilinear, .wrap = {}, .texture = {}, .decode = true});
     std::vector<Vec3q16> cube_at(cube.vertex_count()), sphere_at(sphere.vertex_count());
     std::array<SceneBody, 2> bodies{};
     ASSERT_EQ(arrange_body(cube.body(), {0.5_q16, {-0.5_q16, 0_q16, 0_q16}}, cube_at, bodies[0].body), Status::ok);
@@ -116,10 +122,12 @@ TEST(SurfaceRender, ASceneOfTexturedBodiesInBandsIsTheWholeFrame) {
     Rgb565Target band{band_pixels, band_depth, kSide, kSide};
     const auto copy = [](void* context, const Rgb565Target& b) {
         auto& out = *static_cast<std::vector<std::uint16_t>*>(context);
-        std::copy(b.pixels.begin(), b.pixels.begin() + (b.band.end - b.band.begin) * b.width, out.begin() + b.band.begin * b.width);
+        std::copy(b.pixels.begin(), b.pixels.begin() + (b.band.end - b.band.begin) * b.width,
+                  out.begin() + b.band.begin * b.width);
         return Status::ok;
     };
-    ASSERT_EQ(render_scene_bands(bodies, scene, DrawOrder::nearest_first, scratch, band, 9, {&banded, copy}, stats), Status::ok);
+    ASSERT_EQ(render_scene_bands(bodies, scene, DrawOrder::nearest_first, scratch, band, 9, {&banded, copy}, stats),
+              Status::ok);
     EXPECT_EQ(banded, whole);
     EXPECT_GT(std::count_if(whole.begin(), whole.end(), [](std::uint16_t p) { return p != 0; }), 1000);
 }
@@ -184,8 +192,9 @@ TEST(SurfaceRender, ExtremeTextureCoordinatesAndSizesRenderAndBandsAgree) {
         return std::string("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt ") + a + "\nvt " + b + "\nvt 0.5 0.5\nvt 0 0\n" +
                "f 1/1 2/2 3/3 4/4\n";
     };
-    const std::vector<std::string> meshes = {uv_quad("-32767 -32767", "32767 32767"), uv_quad("30000.5 -0.25", "30000.75 0.25"),
-                                             uv_quad("0 0", "0 0"), uv_quad("-1e-5 2", "1e-5 2")};
+    const std::vector<std::string> meshes = {uv_quad("-32767 -32767", "32767 32767"),
+                                             uv_quad("30000.5 -0.25", "30000.75 0.25"), uv_quad("0 0", "0 0"),
+                                             uv_quad("-1e-5 2", "1e-5 2")};
     std::vector<std::uint16_t> big(4096u * 4096u), one{0xF81F}, odd(3 * 5);
     for (std::size_t k = 0; k < big.size(); ++k) big[k] = static_cast<std::uint16_t>(k * 2654435761u >> 16);
     for (std::size_t k = 0; k < odd.size(); ++k) odd[k] = static_cast<std::uint16_t>(k * 4099u);

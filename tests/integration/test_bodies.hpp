@@ -32,4 +32,4 @@ inline void load_with_surface(const std::string& name, host::LoadedBody& body, h
     ASSERT_TRUE(body.load(text, path, error, options, textures)) << error;
 }
 
-} // namespace fxr::test
+}  // namespace fxr::test

@@ -14,9 +14,10 @@ inline Camera camera_of(const Vec3q16& eye, const Vec3q16& target, const Vec3q16
     return {eye, target, up, fov_deg_q16 == 0 ? Projection::lab() : Projection::field_of_view(Q16{fov_deg_q16})};
 }
 
-inline Lighting lab_light(const Vec3q16& position, bool directional, std::int32_t ia, std::int32_t ka_q15, std::int32_t ii,
-                          std::int32_t kd_q15) {
-    const LightSource light = directional ? directional_light(position, same_level(ii)) : point_light(position, same_level(ii));
+inline Lighting lab_light(const Vec3q16& position, bool directional, std::int32_t ia, std::int32_t ka_q15,
+                          std::int32_t ii, std::int32_t kd_q15) {
+    const LightSource light = directional ? directional_light(position, same_level(ii))
+                                          : point_light(position, same_level(ii));
     return lab_lighting({.light = light, .ambient_level = ia, .ambient_k = Q15{ka_q15}, .diffuse_k = Q15{kd_q15}});
 }
 
@@ -39,4 +40,4 @@ inline void four_coloured_lights(Lighting& lighting) {
     lighting.light_count = 4;
 }
 
-} // namespace fxr::test
+}  // namespace fxr::test

@@ -18,14 +18,14 @@
 namespace fxr {
 namespace {
 
-const char* const kClosedBodies[] = {"fer/kocka.obj", "fer/tetrahedron.obj", "fer/teddy.obj", "fer/bird.obj",
-                                     "fer/frog.obj",  "real/bunny.obj",      "real/cow.obj",   "real/cube.obj",
-                                     "real/icosahedron.obj"};
+const char* const kClosedBodies[] = {"fer/kocka.obj", "fer/tetrahedron.obj", "fer/teddy.obj",
+                                     "fer/bird.obj",  "fer/frog.obj",        "real/bunny.obj",
+                                     "real/cow.obj",  "real/cube.obj",       "real/icosahedron.obj"};
 
-const char* const kAllBodies[] = {"fer/all.obj",    "fer/bird.obj",   "fer/bull.obj",    "fer/dragon.obj",
-                                  "fer/frog.obj",   "fer/kocka.obj",  "fer/porsche.obj", "fer/skull.obj",
-                                  "fer/teapot.obj", "fer/teddy.obj",  "fer/tetrahedron.obj", "fer/tsd00.obj",
-                                  "real/bunny.obj", "real/cow.obj",   "real/cube.obj",   "real/icosahedron.obj",
+const char* const kAllBodies[] = {"fer/all.obj",      "fer/bird.obj",    "fer/bull.obj",        "fer/dragon.obj",
+                                  "fer/frog.obj",     "fer/kocka.obj",   "fer/porsche.obj",     "fer/skull.obj",
+                                  "fer/teapot.obj",   "fer/teddy.obj",   "fer/tetrahedron.obj", "fer/tsd00.obj",
+                                  "real/bunny.obj",   "real/cow.obj",    "real/cube.obj",       "real/icosahedron.obj",
                                   "real/snowden.obj", "real/spider.obj", "real/teapot.obj"};
 
 void load(const std::string& name, host::LoadedBody& body, Winding winding) {
@@ -128,7 +128,8 @@ std::vector<bool> in_closed_part(const host::LoadedBody& body) {
     std::vector<Triangle> triangles(body.body().triangles.begin(), body.body().triangles.end());
     const Analysis a = wind(body.raw_positions(), triangles, false);
     std::vector<bool> closed(triangles.size(), false);
-    for (std::size_t f = 0; f < closed.size(); ++f) closed[f] = a.faces[f].part != kNoPart && a.parts[a.faces[f].part].closed;
+    for (std::size_t f = 0; f < closed.size(); ++f)
+        closed[f] = a.faces[f].part != kNoPart && a.parts[a.faces[f].part].closed;
     return closed;
 }
 
@@ -164,5 +165,5 @@ TEST(Tsd00, RepairedShowsItsFrontFacesWhenCulled) {
     EXPECT_GE(same_face_fraction(repaired_shown, nearest, closed, false), 0.8);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

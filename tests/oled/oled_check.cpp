@@ -135,7 +135,8 @@ int compare(const std::string& dump_path, const std::string& host_path) {
     if (!read_ppm(dump_path, dump, error) || !read_ppm(host_path, host, error)) {
         return std::cerr << "fxr_oled_check: " << error << "\n", 1;
     }
-    if (host.width != 128 || host.height != 64 || dump.width != kBlock * host.width || dump.height != kBlock * host.height) {
+    if (host.width != 128 || host.height != 64 || dump.width != kBlock * host.width ||
+        dump.height != kBlock * host.height) {
         std::cerr << "fxr_oled_check: the dump is " << dump.width << "x" << dump.height << ", the host frame "
                   << host.width << "x" << host.height << " (expected 512x256 and 128x64)\n";
         return 1;
@@ -152,18 +153,20 @@ int compare(const std::string& dump_path, const std::string& host_path) {
     std::string first;
     for (int y = 0; y < dump.height; ++y) {
         for (int x = 0; x < dump.width; ++x) {
-            const std::size_t d = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(dump.width) + static_cast<std::size_t>(x));
-            const std::size_t h = 3 * (static_cast<std::size_t>(y / kBlock) * 128 + static_cast<std::size_t>(x / kBlock));
+            const std::size_t d =
+                3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(dump.width) + static_cast<std::size_t>(x));
+            const std::size_t h = 3 *
+                                  (static_cast<std::size_t>(y / kBlock) * 128 + static_cast<std::size_t>(x / kBlock));
             if (std::memcmp(&dump.rgb[d], &host.rgb[h], 3) == 0) continue;
             if (mismatches++ == 0) {
-                first = "display pixel (" + std::to_string(x / kBlock) + "," + std::to_string(y / kBlock) + "): board grey " +
-                        std::to_string(dump.rgb[d]) + ", host grey " + std::to_string(host.rgb[h]);
+                first = "display pixel (" + std::to_string(x / kBlock) + "," + std::to_string(y / kBlock) +
+                        "): board grey " + std::to_string(dump.rgb[d]) + ", host grey " + std::to_string(host.rgb[h]);
             }
         }
     }
     if (mismatches != 0) {
-        std::cerr << "fxr_oled_check: " << mismatches << " of the dump's 131072 pixels differ from the host's frame; first at "
-                  << first << "\n";
+        std::cerr << "fxr_oled_check: " << mismatches
+                  << " of the dump's 131072 pixels differ from the host's frame; first at " << first << "\n";
         return 1;
     }
     std::cout << "every pixel equal (" << levels.size() << " grey levels)\n";
@@ -180,7 +183,7 @@ int to_png(const std::string& dump_path, const std::string& out) {
     return 0;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     const std::vector<std::string> args(argv + 1, argv + argc);

@@ -99,8 +99,14 @@ TEST(Ssd0323, WindowsAreInBytesAndRows) {
 TEST(Ssd0323, RejectsWindowsOffTheBytesOrThePanel) {
     RecordingTransport t;
     Ssd0323 display(t);
-    for (const Ssd0323Window w : {Ssd0323Window{1, 8, 0, 1}, {0, 7, 0, 1}, {0, 130, 0, 1}, {-2, 8, 0, 1}, {0, 8, 0, 65},
-                                  {0, 8, -1, 1}, {8, 8, 0, 1}, {0, 8, 3, 3}}) {
+    for (const Ssd0323Window w : {Ssd0323Window{1, 8, 0, 1},
+                                  {0, 7, 0, 1},
+                                  {0, 130, 0, 1},
+                                  {-2, 8, 0, 1},
+                                  {0, 8, 0, 65},
+                                  {0, 8, -1, 1},
+                                  {8, 8, 0, 1},
+                                  {0, 8, 3, 3}}) {
         EXPECT_EQ(display.set_window(w), Ssd0323Status::bad_window) << w.x_begin << " " << w.x_end << " " << w.y_begin;
     }
     EXPECT_TRUE(t.sent.empty());
@@ -143,17 +149,23 @@ TEST(InkRows, SpanIsFirstToLastNonBackgroundByte) {
 std::vector<std::uint8_t> frame_bytes(int x0, int y0, int w, int h) {
     std::vector<std::uint8_t> bytes(64 * 64, 0x00);
     for (int y = y0; y < y0 + h; ++y) {
-        for (int x = x0; x < x0 + w; ++x) put_nibble(bytes.data(), static_cast<std::size_t>(y * 128 + x), x == x0 ? 7 : 15);
+        for (int x = x0; x < x0 + w; ++x)
+            put_nibble(bytes.data(), static_cast<std::size_t>(y * 128 + x), x == x0 ? 7 : 15);
     }
     return bytes;
 }
 
-std::uint32_t send_frame(Ssd0323<RecordingTransport>& display, InkRows* ink, std::vector<std::uint8_t>& bytes, int band_rows) {
+std::uint32_t send_frame(Ssd0323<RecordingTransport>& display, InkRows* ink, std::vector<std::uint8_t>& bytes,
+                         int band_rows) {
     display.reset_counts();
     std::vector<std::uint16_t> depth(static_cast<std::size_t>(128 * band_rows));
     for (int first = 0; first < 64; first += band_rows) {
-        Gray4Target band{std::span(bytes).subspan(static_cast<std::size_t>(first) * 64), depth, 128, 64,
-                         {first, first + band_rows}, 0};
+        Gray4Target band{std::span(bytes).subspan(static_cast<std::size_t>(first) * 64),
+                         depth,
+                         128,
+                         64,
+                         {first, first + band_rows},
+                         0};
         EXPECT_EQ(send_band(display, ink, band), Ssd0323Status::ok);
     }
     return display.counts().command_bytes + display.counts().data_bytes;
@@ -166,7 +178,8 @@ TEST(BandSender, ChangedSpansLeaveTheDisplayHoldingEachFrame) {
     InkRows ink(shown, 64);
     ControllerModel model;
     std::size_t played = 0;
-    const int moves[][4] = {{10, 5, 30, 20}, {13, 6, 30, 20}, {40, 30, 50, 30}, {41, 30, 50, 30}, {0, 0, 0, 0}, {0, 0, 128, 64}};
+    const int moves[][4] = {{10, 5, 30, 20},  {13, 6, 30, 20}, {40, 30, 50, 30},
+                            {41, 30, 50, 30}, {0, 0, 0, 0},    {0, 0, 128, 64}};
     std::uint32_t first_frame_bytes = 0;
     for (std::size_t k = 0; k < std::size(moves); ++k) {
         std::vector<std::uint8_t> bytes = frame_bytes(moves[k][0], moves[k][1], moves[k][2], moves[k][3]);
@@ -174,7 +187,8 @@ TEST(BandSender, ChangedSpansLeaveTheDisplayHoldingEachFrame) {
         model.play(t.sent, played);
         played = t.sent.size();
         for (int y = 0; y < 64; ++y) {
-            for (int c = 0; c < 64; ++c) ASSERT_EQ(model.memory[y][c], bytes[static_cast<std::size_t>(y * 64 + c)]) << k << " " << y << " " << c;
+            for (int c = 0; c < 64; ++c)
+                ASSERT_EQ(model.memory[y][c], bytes[static_cast<std::size_t>(y * 64 + c)]) << k << " " << y << " " << c;
         }
         if (k == 0) first_frame_bytes = sent;
         if (k == 1) {
@@ -209,5 +223,5 @@ TEST(BandSender, RejectsABandWiderThanThePanel) {
     EXPECT_TRUE(t.sent.empty());
 }
 
-} // namespace
-} // namespace fxr::oled
+}  // namespace
+}  // namespace fxr::oled

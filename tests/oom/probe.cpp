@@ -14,7 +14,7 @@
 namespace fxr::host {
 // The loader's built-in body is the CLI's; this probe always names a file.
 std::string_view default_body_text() { return {}; }
-} // namespace fxr::host
+}  // namespace fxr::host
 
 namespace {
 
@@ -27,7 +27,7 @@ std::size_t address_space_in_use() {
     return 0;
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
     if (argc != 3) return std::fprintf(stderr, "usage: oom_probe MODEL EXTRA_MB\n"), 2;

@@ -76,7 +76,8 @@ TEST(Arrange, NormalsUnchangedByUniformScaleAndOffset) {
     EXPECT_EQ(arranged.neighbours.data(), placed.neighbours.data());
 
     std::vector<Vec3q32> raw;
-    for (const Vec3q16& p : arranged.positions) raw.push_back({std::int64_t{p.x} << 16, std::int64_t{p.y} << 16, std::int64_t{p.z} << 16});
+    for (const Vec3q16& p : arranged.positions)
+        raw.push_back({std::int64_t{p.x} << 16, std::int64_t{p.y} << 16, std::int64_t{p.z} << 16});
     std::vector<Vec3q14> face_normals(placed.triangles.size());
     ASSERT_EQ(compute_face_normals(raw, placed.triangles, face_normals), Status::ok);
     // Each arranged coordinate is within (1 + s) / 2 units of Q16.16 of the exact s p + t (the
@@ -102,8 +103,8 @@ TEST(Arrange, NormalsUnchangedByUniformScaleAndOffset) {
     EXPECT_GT(compared, static_cast<int>(placed.triangles.size()) * 9 / 10);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr
 
 namespace fxr {
 namespace {
@@ -139,7 +140,8 @@ TEST(Arrange, TurnRotatesPositionsAndNormalsAboutTheVertical) {
             const Vec3q14 n = placed.face_normals[f], m = arranged.face_normals[f];
             if (n.x == 0 && n.y == 0 && n.z == 0) continue;
             const double length = std::sqrt(double(m.x) * m.x + double(m.y) * m.y + double(m.z) * m.z);
-            EXPECT_NEAR(length, std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z), 2.0) << degrees << " face " << f;
+            EXPECT_NEAR(length, std::sqrt(double(n.x) * n.x + double(n.y) * n.y + double(n.z) * n.z), 2.0)
+                << degrees << " face " << f;
         }
     }
     // A whole number of turns: the placed body's own normals, the positions only scaled and moved.
@@ -166,5 +168,5 @@ TEST(Arrange, KeepsTheTwoSidedFlagsAndTheSharedEdges) {
     EXPECT_EQ(arranged.neighbours.size(), placed.neighbours.size());
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -180,15 +180,18 @@ TEST(PrepareBody, OpenPartsAreTwoSidedUnlessAskedOtherwise) {
 
 TEST(PrepareBody, ConsistentWithTheStages) {
     // An irregular mesh: what prepare_body returns is what the stages compute on their own.
-    const std::vector<Vec3q16> given = {{3 * kOne, -kOne / 3, 2 * kOne}, {-7 * kOne / 2, 5 * kOne, kOne},
-                                        {kOne / 7, 2 * kOne, -4 * kOne}, {kOne, kOne, kOne},
+    const std::vector<Vec3q16> given = {{3 * kOne, -kOne / 3, 2 * kOne},
+                                        {-7 * kOne / 2, 5 * kOne, kOne},
+                                        {kOne / 7, 2 * kOne, -4 * kOne},
+                                        {kOne, kOne, kOne},
                                         {-2 * kOne, -3 * kOne, 5 * kOne / 4}};
     const std::vector<Triangle> triangles = {{0, 1, 2}, {0, 2, 3}, {1, 3, 4}, {4, 3, 2}, {0, 4, 1}};
     Body body{};
     const BodyReport report = prepare({given, triangles}, body, {.winding = Winding::trust});
     ASSERT_EQ(report.status, Status::ok);
     std::vector<Vec3q32> raw;
-    for (const Vec3q16& p : given) raw.push_back({std::int64_t{p.x} << 16, std::int64_t{p.y} << 16, std::int64_t{p.z} << 16});
+    for (const Vec3q16& p : given)
+        raw.push_back({std::int64_t{p.x} << 16, std::int64_t{p.y} << 16, std::int64_t{p.z} << 16});
     std::vector<Vec3q16> positions(raw.size());
     std::vector<Vec3q14> face_normals(triangles.size()), vertex_normals(raw.size());
     std::vector<Vec3<std::int64_t, kQ30>> sums(raw.size());
@@ -216,12 +219,14 @@ TEST(PrepareBody, TheBodyKeepsTheArenasFirstBytesOnly) {
     Body body{};
     ASSERT_EQ(prepare_body({kVertices, kTriangles}, arena.span, body).status, Status::ok);
     const std::byte* const end = arena.span.data() + needs.body_bytes + 7;  // + the alignment skipped
-    for (const void* p : {static_cast<const void*>(body.positions.data() + 4), static_cast<const void*>(body.triangles.data() + 4),
-                          static_cast<const void*>(body.neighbours.data() + 12)}) {
+    for (const void* p :
+         {static_cast<const void*>(body.positions.data() + 4), static_cast<const void*>(body.triangles.data() + 4),
+          static_cast<const void*>(body.neighbours.data() + 12)}) {
         EXPECT_LE(static_cast<const std::byte*>(p), end);
     }
     // Wiping the rest leaves the body as it was.
-    for (std::byte* b = arena.span.data() + needs.body_bytes + 7; b < arena.span.data() + arena.span.size(); ++b) *b = std::byte{0xA5};
+    for (std::byte* b = arena.span.data() + needs.body_bytes + 7; b < arena.span.data() + arena.span.size(); ++b)
+        *b = std::byte{0xA5};
     expect_tetrahedron(body);
 }
 
@@ -229,7 +234,8 @@ TEST(PrepareBody, BadTriangleIndex) {
     Body body{};
     for (const Triangle bad : {Triangle{4, 1, 2}, Triangle{0, 4, 2}, Triangle{0, 1, 4}, Triangle{0, 1, 0xFFFFFFFFu}}) {
         const std::vector<Triangle> triangles = {{0, 2, 1}, bad};
-        EXPECT_EQ(prepare({kVertices, triangles}, body).status, Status::bad_index) << bad.a << " " << bad.b << " " << bad.c;
+        EXPECT_EQ(prepare({kVertices, triangles}, body).status, Status::bad_index)
+            << bad.a << " " << bad.b << " " << bad.c;
         EXPECT_TRUE(body.positions.empty());
     }
 }
@@ -288,11 +294,12 @@ TEST(PrepareBody, AnArenaBelowTheNeedsIsRefusedBeforeAnyWrite) {
         std::vector<std::byte> bytes(size + 8, std::byte{0x5A});
         Body body{};
         // An 8-aligned arena of `size` bytes: what a 7-byte alignment slack does not cover.
-        EXPECT_EQ(prepare_body(kTetrahedronObj, std::span(bytes.data(), size), body).status, Status::storage_too_small) << size;
+        EXPECT_EQ(prepare_body(kTetrahedronObj, std::span(bytes.data(), size), body).status, Status::storage_too_small)
+            << size;
         for (const std::byte b : bytes) ASSERT_EQ(b, std::byte{0x5A});
         EXPECT_TRUE(body.positions.empty());
     }
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

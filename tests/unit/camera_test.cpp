@@ -149,7 +149,8 @@ struct GluReference {
 
 TEST(Camera, MatchesGluWithinOneSixtyFourthPixel) {
     const double eye[3] = {1.25, -0.75, 2.5}, target[3] = {0.1, 0.2, -0.3}, up[3] = {0.2, 1, 0.1};
-    const Camera camera{q16(eye[0], eye[1], eye[2]), q16(target[0], target[1], target[2]), q16(up[0], up[1], up[2]), Projection::field_of_view(Q16{60 << 16})};
+    const Camera camera{q16(eye[0], eye[1], eye[2]), q16(target[0], target[1], target[2]), q16(up[0], up[1], up[2]),
+                        Projection::field_of_view(Q16{60 << 16})};
     // The test's inputs are the exact Q16.16 values, so both sides see the same scene.
     const auto exact = [](std::int32_t c) { return c / 65536.0; };
     const double e[3] = {exact(camera.eye.x), exact(camera.eye.y), exact(camera.eye.z)};
@@ -160,7 +161,8 @@ TEST(Camera, MatchesGluWithinOneSixtyFourthPixel) {
     std::uint32_t seed = 12345;
     const auto next = [&seed] { return (seed = seed * 1664525u + 1013904223u) >> 8; };
     for (int i = 0; i < 2000; ++i) {
-        const Vec3q16 p{static_cast<std::int32_t>(next() % 131072) - 65536, static_cast<std::int32_t>(next() % 131072) - 65536,
+        const Vec3q16 p{static_cast<std::int32_t>(next() % 131072) - 65536,
+                        static_cast<std::int32_t>(next() % 131072) - 65536,
                         static_cast<std::int32_t>(next() % 131072) - 65536};
         const double pd[3] = {exact(p.x), exact(p.y), exact(p.z)};
         double x = 0, y = 0;
@@ -189,15 +191,21 @@ TEST(Camera, OrthographicMapsViewSpaceLinearlyWhateverTheDepth) {
     EXPECT_LT(d0, d1);
     // Fitted: the sphere's radius and an eighth on the shorter side's half.
     View fitted{};
-    ASSERT_EQ(make_view({q16(0, 0, 3), {}, q16(0, 1, 0), Projection::orthographic()}, {320, 240}, {{0, 0, 0}, 2 * kOneQ16}, fitted), Status::ok);
+    ASSERT_EQ(make_view({q16(0, 0, 3), {}, q16(0, 1, 0), Projection::orthographic()}, {320, 240},
+                        {{0, 0, 0}, 2 * kOneQ16}, fitted),
+              Status::ok);
     EXPECT_NEAR(static_cast<double>(fitted.focal_q16) / kOneQ16, 120.0 / 2.25, 1e-3);
     // Behind the eye's plane: not drawable; beyond the guard band neither.
     EXPECT_FALSE(project(view, q16(0, 0, 3.5)).drawable);
     EXPECT_FALSE(project(view, q16(200, 0, 0)).drawable);
     // Out of range halves.
     View bad{};
-    EXPECT_EQ(make_view({q16(0, 0, 3), {}, q16(0, 1, 0), Projection::orthographic(Q16{-1})}, {240, 240}, kWorkSpaceBounds, bad), Status::out_of_range);
-    EXPECT_EQ(make_view({q16(0, 0, 3), {}, q16(0, 1, 0), Projection::orthographic(Q16{kMaxSceneQ16 + 1})}, {240, 240}, kWorkSpaceBounds, bad), Status::out_of_range);
+    EXPECT_EQ(make_view({q16(0, 0, 3), {}, q16(0, 1, 0), Projection::orthographic(Q16{-1})}, {240, 240},
+                        kWorkSpaceBounds, bad),
+              Status::out_of_range);
+    EXPECT_EQ(make_view({q16(0, 0, 3), {}, q16(0, 1, 0), Projection::orthographic(Q16{kMaxSceneQ16 + 1})}, {240, 240},
+                        kWorkSpaceBounds, bad),
+              Status::out_of_range);
 }
 
 TEST(Camera, PointsBehindOrAtTheEyeAreNotDrawable) {
@@ -227,14 +235,14 @@ TEST(Camera, RejectsBadCameras) {
               Status::bad_camera);
     EXPECT_EQ(make_view({q16(0, 0, 1025), q16(0, 0, 0), q16(0, 1, 0)}, {240, 240}, kWorkSpaceBounds, view),
               Status::out_of_range);
-    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), Projection::field_of_view(Q16{180 << 16})}, {240, 240}, kWorkSpaceBounds, view),
+    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), Projection::field_of_view(Q16{180 << 16})},
+                        {240, 240}, kWorkSpaceBounds, view),
               Status::out_of_range);
     EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)}, {0, 240}, kWorkSpaceBounds, view),
               Status::bad_frame_size);
     EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)}, {4097, 240}, kWorkSpaceBounds, view),
               Status::bad_frame_size);
-    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)}, {4096, 4096}, kWorkSpaceBounds, view),
-              Status::ok);
+    EXPECT_EQ(make_view({q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)}, {4096, 4096}, kWorkSpaceBounds, view), Status::ok);
 }
 
 // A vertex's three quotients by its depth z, and the depth's (z - n) 2^30 / (f - n), through one
@@ -249,11 +257,12 @@ TEST(SmallQuotientDivisor, IsTheExactFloorOfTheDivision) {
             const auto d = static_cast<std::uint32_t>(low + random() % low);
             const SmallQuotientDivisor s = make_small_quotient_divisor(d);
             const std::uint64_t bound = (std::uint64_t{1} << 31) * d;  // n < bound
-            for (const std::uint64_t n : {std::uint64_t{0}, std::uint64_t{d} - 1, std::uint64_t{d}, bound - 1, random() % bound,
-                                          (random() % (std::uint64_t{1} << 31)) * d}) {
+            for (const std::uint64_t n : {std::uint64_t{0}, std::uint64_t{d} - 1, std::uint64_t{d}, bound - 1,
+                                          random() % bound, (random() % (std::uint64_t{1} << 31)) * d}) {
                 ASSERT_EQ(small_quotient(n, s), n / d) << n << " / " << d;
             }
-            for (const std::uint64_t a : {std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{d} - 1, std::uint64_t{d}, random() % (std::uint64_t{d} + 1)}) {
+            for (const std::uint64_t a : {std::uint64_t{0}, std::uint64_t{1}, std::uint64_t{d} - 1, std::uint64_t{d},
+                                          random() % (std::uint64_t{d} + 1)}) {
                 ASSERT_EQ(small_quotient(a << 30, s), (a << 30) / d) << a << " 2^30 / " << d;
             }
         }
@@ -262,7 +271,8 @@ TEST(SmallQuotientDivisor, IsTheExactFloorOfTheDivision) {
 
 // The reciprocal's seed without a division instruction (Armv6-M) is the quotient, for every m.
 TEST(SmallQuotientDivisor, AllOnesQuotientInWordsIsExactForEveryDivisor) {
-    for (std::uint32_t m = (1u << 15) + 1; m <= (1u << 16); ++m) ASSERT_EQ(all_ones_quotient_words(m), 0xFFFFFFFFu / m) << m;
+    for (std::uint32_t m = (1u << 15) + 1; m <= (1u << 16); ++m)
+        ASSERT_EQ(all_ones_quotient_words(m), 0xFFFFFFFFu / m) << m;
 }
 
 // The estimated reciprocal is floor((2^63 - 1) / d) or at most 3 below, over the whole range of d
@@ -286,11 +296,14 @@ TEST(SmallQuotientDivisor, EstimatedReciprocalGivesTheExactFloorToo) {
     for (int bits = 2; bits <= 28; ++bits) {
         for (int trial = 0; trial < 200; ++trial) {
             const std::uint64_t low = std::uint64_t{1} << (bits - 1);
-            const auto d = static_cast<std::uint32_t>(trial == 0 ? low : trial == 1 ? 2 * low - 1 : low + random() % low);
+            const auto d = static_cast<std::uint32_t>(trial == 0   ? low
+                                                      : trial == 1 ? 2 * low - 1
+                                                                   : low + random() % low);
             const SmallQuotientDivisor s = make_small_quotient_divisor_estimate(d);
             const std::uint64_t bound = (std::uint64_t{1} << 31) * d;  // n < bound
-            for (const std::uint64_t n : {std::uint64_t{0}, std::uint64_t{d} - 1, std::uint64_t{d}, bound - 1, bound - d, random() % bound,
-                                          (random() % (std::uint64_t{1} << 31)) * d, (random() % (std::uint64_t{1} << 31)) * d - 1}) {
+            for (const std::uint64_t n :
+                 {std::uint64_t{0}, std::uint64_t{d} - 1, std::uint64_t{d}, bound - 1, bound - d, random() % bound,
+                  (random() % (std::uint64_t{1} << 31)) * d, (random() % (std::uint64_t{1} << 31)) * d - 1}) {
                 ASSERT_EQ(small_quotient(n, s), n / d) << n << " / " << d;
             }
         }
@@ -307,7 +320,7 @@ TEST(SmallQuotientDivisor, EstimatedReciprocalGivesTheExactFloorToo) {
 ScreenVertex exact_projection(const View& view, const Vec3q16& v) {
     if (v.z < kNearMinQ16) return {0, 0, 0, false};
     const auto z = static_cast<std::uint64_t>(v.z), focal = static_cast<std::uint64_t>(view.focal_q16);
-    const std::uint64_t bound = z << 29;  // z kGuardPx 2^16
+    const std::uint64_t bound = z << 29;                                                // z kGuardPx 2^16
     const auto within = [&](std::uint64_t m) { return m == 0 || focal <= bound / m; };  // m f <= bound
     const std::uint64_t x_magnitude = abs_u32(v.x), y_magnitude = abs_u32(v.y);
     if (!within(x_magnitude) || !within(y_magnitude)) return {0, 0, 0, false};
@@ -316,8 +329,10 @@ ScreenVertex exact_projection(const View& view, const Vec3q16& v) {
         return c < 0 ? -q : q;
     };
     const std::int64_t clamped = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
-    const auto along_q30 = static_cast<std::uint64_t>(((clamped - view.near_q16) << 30) / (view.far_q16 - view.near_q16));
-    const auto depth = static_cast<std::int32_t>(along_q30 * static_cast<std::uint64_t>(view.far_q16) / static_cast<std::uint64_t>(clamped));
+    const auto along_q30 =
+        static_cast<std::uint64_t>(((clamped - view.near_q16) << 30) / (view.far_q16 - view.near_q16));
+    const auto depth = static_cast<std::int32_t>(along_q30 * static_cast<std::uint64_t>(view.far_q16) /
+                                                 static_cast<std::uint64_t>(clamped));
     return {view.centre_x_q8 + screen(x_magnitude, v.x), view.centre_y_q8 - screen(y_magnitude, v.y), depth, true};
 }
 
@@ -327,20 +342,25 @@ TEST(Camera, ProjectionIsTheExactFloorOfItsDefinition) {
         return lo + static_cast<std::int64_t>(random() % static_cast<std::uint64_t>(hi - lo + 1));
     };
     const auto log_uniform = [&](std::int64_t lo, std::int64_t hi) {  // every bit length alike
-        const int bits = static_cast<int>(in(bit_length(static_cast<std::uint64_t>(lo)), bit_length(static_cast<std::uint64_t>(hi))));
+        const int bits = static_cast<int>(
+            in(bit_length(static_cast<std::uint64_t>(lo)), bit_length(static_cast<std::uint64_t>(hi))));
         const std::int64_t top = std::int64_t{1} << (bits - 1);
         return std::clamp(in(top, 2 * top - 1), lo, hi);
     };
     constexpr std::int64_t kMaxFocal = ((std::int64_t{1} << 31) - 1) << kQ16;  // make_view's narrowest
     std::vector<View> views;
-    for (const Camera& camera : {Camera{q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)},
-                                 Camera{q16(1.25, -0.75, 2.5), q16(0.1, 0.2, -0.3), q16(0.2, 1, 0.1), Projection::field_of_view(Q16{kMinFovQ16})},
-                                 Camera{q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), Projection::field_of_view(Q16{179 << 16})}}) {
+    for (const Camera& camera :
+         {Camera{q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0)},
+          Camera{q16(1.25, -0.75, 2.5), q16(0.1, 0.2, -0.3), q16(0.2, 1, 0.1),
+                 Projection::field_of_view(Q16{kMinFovQ16})},
+          Camera{q16(0, 0, 3), q16(0, 0, 0), q16(0, 1, 0), Projection::field_of_view(Q16{179 << 16})}}) {
         views.push_back(make(camera));
     }
     for (int i = 0; i < 40; ++i) {  // the same view with other focal lengths and depth ranges
         View view = views[0];
-        view.focal_q16 = i < 4 ? std::array<std::int64_t, 4>{1, 0xFFFFFFFF, std::int64_t{1} << 32, kMaxFocal}[static_cast<std::size_t>(i)] : log_uniform(1, kMaxFocal);
+        view.focal_q16 = i < 4 ? std::array<std::int64_t, 4>{1, 0xFFFFFFFF, std::int64_t{1} << 32,
+                                                             kMaxFocal}[static_cast<std::size_t>(i)]
+                               : log_uniform(1, kMaxFocal);
         view.near_q16 = static_cast<std::int32_t>(log_uniform(kNearMinQ16, std::int64_t{1} << 27));
         view.far_q16 = static_cast<std::int32_t>(in(view.near_q16 + kNearMinQ16, std::int64_t{1} << 28));
         view.depth_span = make_small_quotient_divisor(static_cast<std::uint32_t>(view.far_q16 - view.near_q16));
@@ -352,21 +372,22 @@ TEST(Camera, ProjectionIsTheExactFloorOfItsDefinition) {
         for (int trial = 0; trial < 1500; ++trial) {
             std::int32_t z = 0;
             switch (trial % 6) {
-                case 0: z = static_cast<std::int32_t>(in(kNearMinQ16 - 2, kNearMinQ16 + 2)); break;
-                case 1: z = static_cast<std::int32_t>(in(view.near_q16 - 1, view.near_q16 + 1)); break;
-                case 2: z = static_cast<std::int32_t>(in(view.far_q16 - 1, view.far_q16 + 1)); break;
-                default: z = static_cast<std::int32_t>(log_uniform(1, (std::int64_t{1} << 28) - 1)); break;
+            case 0: z = static_cast<std::int32_t>(in(kNearMinQ16 - 2, kNearMinQ16 + 2)); break;
+            case 1: z = static_cast<std::int32_t>(in(view.near_q16 - 1, view.near_q16 + 1)); break;
+            case 2: z = static_cast<std::int32_t>(in(view.far_q16 - 1, view.far_q16 + 1)); break;
+            default: z = static_cast<std::int32_t>(log_uniform(1, (std::int64_t{1} << 28) - 1)); break;
             }
             z = std::max(z, 1);
             // The guard band's largest |c|, floor(z 2^29 / f) (beyond int32 for a short focal length).
-            const std::int64_t edge = std::min<std::int64_t>(static_cast<std::int64_t>((static_cast<std::uint64_t>(z) << 29) / focal), INT32_MAX);
+            const std::int64_t edge = std::min<std::int64_t>(
+                static_cast<std::int64_t>((static_cast<std::uint64_t>(z) << 29) / focal), INT32_MAX);
             const auto coordinate = [&] {
                 std::int64_t c = 0;
                 switch (random() % 4) {
-                    case 0: c = edge + in(-1, 1); break;
-                    case 1: c = log_uniform(1, std::max<std::int64_t>(edge, 1)); break;
-                    case 2: c = in(INT32_MIN, INT32_MAX); break;
-                    default: c = in(-2, 2); break;
+                case 0: c = edge + in(-1, 1); break;
+                case 1: c = log_uniform(1, std::max<std::int64_t>(edge, 1)); break;
+                case 2: c = in(INT32_MIN, INT32_MAX); break;
+                default: c = in(-2, 2); break;
                 }
                 c = std::clamp<std::int64_t>(c, INT32_MIN + 1, INT32_MAX);
                 return static_cast<std::int32_t>(random() % 2 ? c : -c);
@@ -396,24 +417,30 @@ TEST(Camera, ViewCoordinateInWordsIsTheRoundedDotProduct) {
         const std::uint64_t choice = random() % (count + 2);
         if (choice < count) return static_cast<std::int32_t>(edges.begin()[choice]);
         const std::int64_t bound = choice == count ? limit : std::min(limit, std::int64_t{1} << (random() % 32));
-        return static_cast<std::int32_t>(static_cast<std::int64_t>(random() % static_cast<std::uint64_t>(2 * bound + 1)) - bound);
+        return static_cast<std::int32_t>(
+            static_cast<std::int64_t>(random() % static_cast<std::uint64_t>(2 * bound + 1)) - bound);
     };
     constexpr std::int64_t kAxis = INT32_MAX, kOffset = std::int64_t{1} << 27;
     for (int trial = 0; trial < 200000; ++trial) {
-        const auto axis_component = [&] { return pick(kAxis, {INT32_MIN, INT32_MAX, 1 << 30, -(1 << 30), 0, 0xFFFF, -0x10000}); };
+        const auto axis_component = [&] {
+            return pick(kAxis, {INT32_MIN, INT32_MAX, 1 << 30, -(1 << 30), 0, 0xFFFF, -0x10000});
+        };
         const auto offset_component = [&] { return pick(kOffset, {1 << 27, -(1 << 27), 0, 0x3FFF, -0x4000, 1}); };
         const Vec3q30 axis{axis_component(), axis_component(), axis_component()};
         Vec3q16 d{offset_component(), offset_component(), offset_component()};
         if (trial % 8 == 0) {  // a tie: axis = (2^k, 0, 0), d.x an odd multiple of 2^(29 - k)
             const int k = 2 + static_cast<int>(random() % 28);  // the odd factor below 2^(k-2): |d.x| <= 2^27
             const Vec3q30 tie_axis{std::int32_t{1} << k, 0, 0};
-            d.x = static_cast<std::int32_t>((2 * (random() % (std::uint64_t{1} << (k < 3 ? 0 : k - 3))) + 1) << (29 - k)) * (random() % 2 ? 1 : -1);
-            ASSERT_EQ(view_coordinate_words(tie_axis, d), shift_round_bounded(dot64(tie_axis, d), kQ30)) << k << " " << d.x;
+            d.x = static_cast<std::int32_t>((2 * (random() % (std::uint64_t{1} << (k < 3 ? 0 : k - 3))) + 1)
+                                            << (29 - k)) *
+                  (random() % 2 ? 1 : -1);
+            ASSERT_EQ(view_coordinate_words(tie_axis, d), shift_round_bounded(dot64(tie_axis, d), kQ30))
+                << k << " " << d.x;
         }
         ASSERT_EQ(view_coordinate_words(axis, d), shift_round_bounded(dot64(axis, d), kQ30))
             << axis.x << " " << axis.y << " " << axis.z << " . " << d.x << " " << d.y << " " << d.z;
     }
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -37,14 +37,15 @@ TEST(ClipToNear, OneCornerInFrontGivesATriangleWithNewCornersOnThePlane) {
     const ClippedPolygon p = clip_to_near(a, b, c, kNear, 1);
     ASSERT_EQ(p.count, 3);
     EXPECT_EQ(p.corners[0].position, a.position);
-    EXPECT_EQ(p.corners[1].position, (Vec3q16{3000, 0, kNear}));  // on a -> b
-    EXPECT_EQ(p.corners[1].attribute[0], 192);                    // 3/4 of 256
-    EXPECT_EQ(p.corners[2].position, (Vec3q16{0, -6000, kNear})); // on c -> a
+    EXPECT_EQ(p.corners[1].position, (Vec3q16{3000, 0, kNear}));   // on a -> b
+    EXPECT_EQ(p.corners[1].attribute[0], 192);                     // 3/4 of 256
+    EXPECT_EQ(p.corners[2].position, (Vec3q16{0, -6000, kNear}));  // on c -> a
     EXPECT_EQ(p.corners[2].attribute[0], 750);
 }
 
 TEST(ClipToNear, TwoCornersInFrontGiveAQuadrilateralInTheTrianglesOrder) {
-    const ViewCorner a = corner(0, 0, kNear + 1000), b = corner(3000, 0, kNear - 2000), c = corner(0, 3000, kNear + 1000);
+    const ViewCorner a = corner(0, 0, kNear + 1000), b = corner(3000, 0, kNear - 2000),
+                     c = corner(0, 3000, kNear + 1000);
     const ClippedPolygon p = clip_to_near(a, b, c, kNear, 1);
     ASSERT_EQ(p.count, 4);
     EXPECT_EQ(p.corners[0].position, a.position);
@@ -55,14 +56,16 @@ TEST(ClipToNear, TwoCornersInFrontGiveAQuadrilateralInTheTrianglesOrder) {
 
 TEST(ClipToNear, NewCornersAreRoundedToNearest) {
     // The plane 1/3 of the way from a (z = near + 1) to b (z = near - 2): x = 1/3 of 2 -> 1, y = -2/3 -> -1.
-    const ClippedPolygon p = clip_to_near(corner(0, 0, kNear + 1), corner(2, -2, kNear - 2), corner(0, 5, kNear + 1), kNear, 1);
+    const ClippedPolygon p =
+        clip_to_near(corner(0, 0, kNear + 1), corner(2, -2, kNear - 2), corner(0, 5, kNear + 1), kNear, 1);
     ASSERT_EQ(p.count, 4);
     EXPECT_EQ(p.corners[1].position, (Vec3q16{1, -1, kNear}));
 }
 
 TEST(ClipToNear, CornersOnThePlaneAreNotDoubled) {
     // a on the plane, b in front, c behind: a kept, one new corner on b -> c, none on c -> a.
-    const ClippedPolygon one = clip_to_near(corner(0, 0, kNear), corner(100, 0, kNear + 100), corner(0, 100, kNear - 100), kNear, 1);
+    const ClippedPolygon one =
+        clip_to_near(corner(0, 0, kNear), corner(100, 0, kNear + 100), corner(0, 100, kNear - 100), kNear, 1);
     ASSERT_EQ(one.count, 3);
     EXPECT_EQ(one.corners[0].position, (Vec3q16{0, 0, kNear}));
     EXPECT_EQ(one.corners[2].position, (Vec3q16{50, 50, kNear}));
@@ -86,7 +89,8 @@ TEST(ClipToNear, DegenerateTrianglesStayInBounds) {
     // A triangle squashed onto one point, and one onto a line, crossing the plane.
     const ViewCorner p = corner(5, 5, kNear - 10);
     EXPECT_EQ(clip_to_near(p, p, p, kNear, 1).count, 0);
-    const ClippedPolygon line = clip_to_near(corner(0, 0, kNear + 10), corner(0, 0, kNear - 10), corner(0, 0, kNear + 20), kNear, 1);
+    const ClippedPolygon line =
+        clip_to_near(corner(0, 0, kNear + 10), corner(0, 0, kNear - 10), corner(0, 0, kNear + 20), kNear, 1);
     ASSERT_EQ(line.count, 4);
     for (int k = 0; k < line.count; ++k) EXPECT_GE(line.corners[k].position.z, kNear);
 }
@@ -105,7 +109,8 @@ TEST(ProjectViewPoint, IsProjectAfterTheViewTransform) {
         for (std::int32_t y = -2 * kOneQ16; y <= 2 * kOneQ16; y += 23459) {
             for (std::int32_t z = -kOneQ16; z <= 2 * kOneQ16; z += 7919) {
                 const Vec3q16 p{x, y, z};
-                const ScreenVertex expected = project(view, p), actual = project_view_point(view, to_view_space(view, p));
+                const ScreenVertex expected = project(view, p),
+                                   actual = project_view_point(view, to_view_space(view, p));
                 ASSERT_EQ(actual.drawable, expected.drawable);
                 if (!expected.drawable) continue;
                 ++compared;
@@ -122,8 +127,9 @@ TEST(ProjectViewPoint, ClippedFaceKeepsItsWindingOnTheScreen) {
     // A face counter-clockwise as seen from the eye (x right, y up in view space), a corner behind
     // the eye: its clipped part runs counter-clockwise on the screen too (positive signed area).
     const View view = test_view();
-    const ClippedPolygon p = clip_to_near(corner(-kOneQ16, -kOneQ16 / 2, kOneQ16), corner(kOneQ16, -kOneQ16 / 2, kOneQ16),
-                                          corner(0, kOneQ16, -kOneQ16), view.near_q16, 1);
+    const ClippedPolygon p = clip_to_near(corner(-kOneQ16, -kOneQ16 / 2, kOneQ16),
+                                          corner(kOneQ16, -kOneQ16 / 2, kOneQ16), corner(0, kOneQ16, -kOneQ16),
+                                          view.near_q16, 1);
     ASSERT_EQ(p.count, 4);
     RasterVertex v[4];
     for (int k = 0; k < 4; ++k) {
@@ -136,5 +142,5 @@ TEST(ProjectViewPoint, ClippedFaceKeepsItsWindingOnTheScreen) {
     EXPECT_EQ(project_view_point(view, p.corners[2].position).depth_q30, 0);  // on the near plane: depth 0
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

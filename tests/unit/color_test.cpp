@@ -138,8 +138,8 @@ void check_palette(Rgb888 surface) {
                                               green6(e) >= green6(palette.entries[level - 1]) &&
                                               blue5(e) >= blue5(palette.entries[level - 1]));
         if ((!ok || !monotonic) && ++failures <= 3) {
-            ADD_FAILURE() << "level " << level << ": entry 0x" << std::hex << e << std::dec << " (" << red5(e)
-                          << ", " << green6(e) << ", " << blue5(e) << ")";
+            ADD_FAILURE() << "level " << level << ": entry 0x" << std::hex << e << std::dec << " (" << red5(e) << ", "
+                          << green6(e) << ", " << blue5(e) << ")";
         }
     }
     EXPECT_EQ(failures, 0);
@@ -156,8 +156,8 @@ TEST(MakePalette, EveryChannelValueAgainstReference) {
 TEST(MakePalette, RandomSurfaces) {
     std::mt19937 rng(565);
     for (int i = 0; i < 64; ++i) {
-        check_palette({static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng()),
-                       static_cast<std::uint8_t>(rng())});
+        check_palette(
+            {static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng()), static_cast<std::uint8_t>(rng())});
     }
 }
 
@@ -168,5 +168,5 @@ TEST(MakePalette, UsableAtCompileTime) {
     EXPECT_EQ(red5(p.entries[128]), 16u);  // 255 * 128 / 255 * 31 / 255 = 15.56 -> 16
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -45,11 +45,11 @@ TEST(Decimal, ExactPowersOfTwoAndNeighbours) {
     EXPECT_EQ(parse_whole("2"), q(2));
     EXPECT_EQ(parse_whole("0.5"), std::int64_t{1} << 31);
     EXPECT_EQ(parse_whole("0.25"), std::int64_t{1} << 30);
-    EXPECT_EQ(parse_whole("0.0009765625"), std::int64_t{1} << 22);  // 2^-10
-    EXPECT_EQ(parse_whole("536870912"), std::int64_t{1} << 61);  // 2^29
+    EXPECT_EQ(parse_whole("0.0009765625"), std::int64_t{1} << 22);    // 2^-10
+    EXPECT_EQ(parse_whole("536870912"), std::int64_t{1} << 61);       // 2^29
     EXPECT_EQ(parse_whole("0.00000000023283064365386962890625"), 1);  // 2^-32
     EXPECT_EQ(parse_whole("-0.00000000023283064365386962890625"), -1);
-    EXPECT_EQ(parse_whole("0.00000000046566128730773925781250"), 2);  // 2^-31
+    EXPECT_EQ(parse_whole("0.00000000046566128730773925781250"), 2);         // 2^-31
     EXPECT_EQ(parse_whole("0.99999999976716935634613037109375"), q(1) - 1);  // 1 - 2^-32
     EXPECT_EQ(parse_whole("1.00000000023283064365386962890625"), q(1) + 1);  // 1 + 2^-32
     // 2^-32 plus or minus 10^-40 still rounds to 1 unit.
@@ -62,10 +62,10 @@ TEST(Decimal, NonDyadicValuesRoundToNearest) {
     EXPECT_EQ(parse_whole("-0.1"), -429496730);
     EXPECT_EQ(parse_whole("0.3"), 1288490189);  // 1288490188.8
     EXPECT_EQ(parse_whole("0.9"), 3865470566);  // 3865470566.4
-    EXPECT_EQ(parse_whole("5e-11"), 0);  // 0.21 units
-    EXPECT_EQ(parse_whole("1.16e-10"), 0);  // 0.4982 units
-    EXPECT_EQ(parse_whole("1.1642e-10"), 1);  // 0.50002 units
-    EXPECT_EQ(parse_whole("1.2e-10"), 1);  // 0.515 units
+    EXPECT_EQ(parse_whole("5e-11"), 0);         // 0.21 units
+    EXPECT_EQ(parse_whole("1.16e-10"), 0);      // 0.4982 units
+    EXPECT_EQ(parse_whole("1.1642e-10"), 1);    // 0.50002 units
+    EXPECT_EQ(parse_whole("1.2e-10"), 1);       // 0.515 units
     // 400 threes: 2^32 / 3 = 1431655765.33; 400 sixes: 2863311530.67.
     EXPECT_EQ(parse_whole("0." + std::string(400, '3')), 1431655765);
     EXPECT_EQ(parse_whole("0." + std::string(400, '6')), 2863311531);
@@ -160,8 +160,7 @@ TEST(Decimal, LimitsNearTwoToThirty) {
     // 0.9 -> 3865470566.4 units.
     EXPECT_EQ(parse_whole("10737418239e-1"), q(1073741823) + 3865470566);
     // Values that round up to 2^30 are out of range, as is 2^30 itself.
-    EXPECT_EQ(parse_status("1073741823.999999999883584678173065185546875"),
-              Status::number_out_of_range);
+    EXPECT_EQ(parse_status("1073741823.999999999883584678173065185546875"), Status::number_out_of_range);
     EXPECT_EQ(parse_status("1073741823.9999999999"), Status::number_out_of_range);  // .57 units up
     EXPECT_EQ(parse_status("1073741824"), Status::number_out_of_range);
     EXPECT_EQ(parse_status("-1073741824"), Status::number_out_of_range);
@@ -174,10 +173,9 @@ TEST(Decimal, LimitsNearTwoToThirty) {
 }
 
 TEST(Decimal, RejectedForms) {
-    for (const std::string_view text :
-         {"",     "1.2.3", "--1",   "+-1",  "1e",   "1e+",      "1e-", "e5", ".",  "-.",
-          ".e5",  "nan",   "NaN",   "inf",  "-inf", "Infinity", "-",   "+",  "1x", "1,5",
-          "0x1A", "1e5.0", "1e5e5", "1.5f", " 1",   "1..2",     "/1",  "#1", "1#"}) {
+    for (const std::string_view text : {"",     "1.2.3", "--1",   "+-1",  "1e",   "1e+",      "1e-", "e5", ".",  "-.",
+                                        ".e5",  "nan",   "NaN",   "inf",  "-inf", "Infinity", "-",   "+",  "1x", "1,5",
+                                        "0x1A", "1e5.0", "1e5e5", "1.5f", " 1",   "1..2",     "/1",  "#1", "1#"}) {
         EXPECT_EQ(parse_status(text), Status::bad_number) << "text: '" << text << "'";
     }
     // Syntax is checked before range.
@@ -203,9 +201,9 @@ TEST(Decimal, NumberEndsAtWhitespaceSlashOrEnd) {
         std::int64_t value;
         std::size_t length;
     };
-    for (const Case& c : {Case{"1.5 2", q(3) / 2, 3}, Case{"-2e3/4", -q(2000), 4},
-                          Case{"7\r\n", q(7), 1}, Case{"7\n", q(7), 1}, Case{"+.25\t", q(1) / 4, 4},
-                          Case{"1.", q(1), 2}, Case{"1.\v", q(1), 2}, Case{"3\f", q(3), 1}}) {
+    for (const Case& c :
+         {Case{"1.5 2", q(3) / 2, 3}, Case{"-2e3/4", -q(2000), 4}, Case{"7\r\n", q(7), 1}, Case{"7\n", q(7), 1},
+          Case{"+.25\t", q(1) / 4, 4}, Case{"1.", q(1), 2}, Case{"1.\v", q(1), 2}, Case{"3\f", q(3), 1}}) {
         const DecimalResult r = parse_decimal_q32(c.text);
         EXPECT_EQ(r.status, Status::ok) << "text: " << c.text;
         EXPECT_EQ(r.value_q32, c.value) << "text: " << c.text;
@@ -238,8 +236,7 @@ std::string padded_digits(U128 v, int width) {
 
 // k / 2^32 written exactly: the integer part, then (k mod 2^32) * 5^32 as 32 fraction digits.
 std::string exact_decimal(std::uint64_t k) {
-    return std::to_string(k >> 32) + "." +
-           padded_digits(U128{k & kFractionMask} * power_of_five(32), 32);
+    return std::to_string(k >> 32) + "." + padded_digits(U128{k & kFractionMask} * power_of_five(32), 32);
 }
 
 // (2k+1) / 2^33, the tie between raw values k and k+1, written exactly with 33 fraction digits and
@@ -277,11 +274,9 @@ TEST(DecimalProperty, ExactExpansionsParseToTheirRawValue) {
         // The same digits with the point moved by exponents.
         const std::string digits = std::to_string(k >> 32) + text.substr(text.find('.') + 1);
         const DecimalResult scientific = parse_decimal_q32(digits + "e-32");
-        const DecimalResult shifted =
-            parse_decimal_q32("0.00" + digits + "e" + std::to_string(digits.size() - 30));
-        if (r.value_q32 != expected || negative.value_q32 != -expected ||
-            scientific.value_q32 != expected || shifted.value_q32 != expected ||
-            r.status != Status::ok || shifted.status != Status::ok) {
+        const DecimalResult shifted = parse_decimal_q32("0.00" + digits + "e" + std::to_string(digits.size() - 30));
+        if (r.value_q32 != expected || negative.value_q32 != -expected || scientific.value_q32 != expected ||
+            shifted.value_q32 != expected || r.status != Status::ok || shifted.status != Status::ok) {
             if (++failures <= 10) ADD_FAILURE() << "k = " << k << ", text " << text;
         }
     });
@@ -294,14 +289,13 @@ TEST(DecimalProperty, TiesRoundToEvenAndTinyTailsDecide) {
         if (k >= static_cast<std::uint64_t>(kMaxRawQ32)) return;  // the tie above would be 2^62
         const auto low = static_cast<std::int64_t>(k);
         const std::int64_t even = (k & 1) == 0 ? low : low + 1;
-        const bool ok =
-            parse_decimal_q32(tie_decimal(k, 0, 0)).value_q32 == even &&
-            parse_decimal_q32(tie_decimal(k, 3, -1)).value_q32 == low &&  // 36 digits
-            parse_decimal_q32(tie_decimal(k, 3, +1)).value_q32 == low + 1 &&
-            parse_decimal_q32(tie_decimal(k, 0, 0) + "0000001").value_q32 == low + 1 &&
-            parse_decimal_q32(tie_decimal(k, 0, 0) + "0000000001").value_q32 == low + 1 &&
-            parse_decimal_q32(tie_decimal(k, 3, -1) + "9999999999").value_q32 == low &&
-            parse_decimal_q32("-" + tie_decimal(k, 0, 0)).value_q32 == -even;
+        const bool ok = parse_decimal_q32(tie_decimal(k, 0, 0)).value_q32 == even &&
+                        parse_decimal_q32(tie_decimal(k, 3, -1)).value_q32 == low &&  // 36 digits
+                        parse_decimal_q32(tie_decimal(k, 3, +1)).value_q32 == low + 1 &&
+                        parse_decimal_q32(tie_decimal(k, 0, 0) + "0000001").value_q32 == low + 1 &&
+                        parse_decimal_q32(tie_decimal(k, 0, 0) + "0000000001").value_q32 == low + 1 &&
+                        parse_decimal_q32(tie_decimal(k, 3, -1) + "9999999999").value_q32 == low &&
+                        parse_decimal_q32("-" + tie_decimal(k, 0, 0)).value_q32 == -even;
         if (!ok && ++failures <= 10) {
             ADD_FAILURE() << "k = " << k << ", tie " << tie_decimal(k, 0, 0);
         }
@@ -334,9 +328,10 @@ TEST(Decimal, OrderOfTheLeadingDigit) {
     EXPECT_EQ(parse_decimal_q32("1e400").status, Status::number_out_of_range);
     EXPECT_EQ(parse_decimal_q32("0.000").order, kZeroOrder);
     EXPECT_EQ(parse_decimal_q32("-0e99").order, kZeroOrder);
-    EXPECT_EQ(parse_decimal_q32("1e999999999999999999").order, 1'000'000'000'000'000);  // the exponent saturated at 10^15
+    EXPECT_EQ(parse_decimal_q32("1e999999999999999999").order,
+              1'000'000'000'000'000);  // the exponent saturated at 10^15
     EXPECT_EQ(parse_decimal_q32("1e-999999999999999999").order, -1'000'000'000'000'000);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -167,7 +167,8 @@ TEST(DirectionalPhong, ShaderTakesBiasedNormalsAndFallsBackToTheGeneralModel) {
         const std::array<std::int32_t, 3> biased{n.x + kBias, n.y + kBias, n.z + kBias};
         std::array<std::uint8_t, kChannels> want{};
         if (!detail::directional_levels<1>(d, n.x, n.y, n.z, want)) {
-            want[0] = level_of(ranged_q8(shade_q8(terms, renormalize_q14(Vec3<std::int64_t, 29>{n.x, n.y, n.z}), {0, 0, 0}).q8[0], scale_q16));
+            want[0] = level_of(ranged_q8(
+                shade_q8(terms, renormalize_q14(Vec3<std::int64_t, 29>{n.x, n.y, n.z}), {0, 0, 0}).q8[0], scale_q16));
             ++general;
         }
         shader.bind(out).shade(0, biased);
@@ -189,11 +190,12 @@ TEST(DirectionalPhong, InverseLengthOverItsDomain) {
         const double relative = got / exact - 1;
         EXPECT_LE(relative, std::ldexp(1.0, s < (std::uint64_t{1} << 29) ? -13 : -14)) << s;
         worst = std::max(worst, std::fabs(relative));
-        if (s >= static_cast<std::uint64_t>(0.81 * std::ldexp(1.0, 30))) worst_near_one = std::max(worst_near_one, std::fabs(relative));
+        if (s >= static_cast<std::uint64_t>(0.81 * std::ldexp(1.0, 30)))
+            worst_near_one = std::max(worst_near_one, std::fabs(relative));
     }
     EXPECT_LE(worst, 4e-4);
     EXPECT_LE(worst_near_one, 1e-4);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -81,5 +81,5 @@ TEST(Edges, ShortStorageIsRefused) {
     EXPECT_EQ(find_neighbours(triangles, scratch, neighbours), Status::storage_too_small);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

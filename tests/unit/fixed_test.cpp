@@ -70,7 +70,7 @@ TEST(Isqrt64, AroundPerfectSquaresOverTheWholeRange) {
     };
     for (int i = 0; i < 1000000; ++i) check_k(rng() >> 32);
     for (std::uint64_t k = 0; k < 4096; ++k) check_k(k);  // every small root
-    for (int b = 1; b <= 32; ++b) {                         // around every power of two
+    for (int b = 1; b <= 32; ++b) {                       // around every power of two
         const std::uint64_t p = std::uint64_t{1} << b;
         check_k(p - 1);
         if (b < 32) check_k(p);
@@ -101,11 +101,11 @@ TEST(Isqrt64, Extremes) {
     // (2^32 - 1)^2 = 2^64 - 2^33 + 1 <= 2^64 - 1 < (2^32)^2.
     EXPECT_EQ(isqrt64(kMax), 0xFFFFFFFFu);
     EXPECT_EQ(isqrt64(kMax - 1), 0xFFFFFFFFu);
-    EXPECT_EQ(isqrt64(0xFFFFFFFE00000001u), 0xFFFFFFFFu);      // (2^32 - 1)^2
-    EXPECT_EQ(isqrt64(0xFFFFFFFE00000000u), 0xFFFFFFFEu);      // (2^32 - 1)^2 - 1
-    EXPECT_EQ(isqrt64(std::uint64_t{1} << 62), 1u << 31);      // 2^62 = (2^31)^2
+    EXPECT_EQ(isqrt64(0xFFFFFFFE00000001u), 0xFFFFFFFFu);  // (2^32 - 1)^2
+    EXPECT_EQ(isqrt64(0xFFFFFFFE00000000u), 0xFFFFFFFEu);  // (2^32 - 1)^2 - 1
+    EXPECT_EQ(isqrt64(std::uint64_t{1} << 62), 1u << 31);  // 2^62 = (2^31)^2
     EXPECT_EQ(isqrt64((std::uint64_t{1} << 62) - 1), (1u << 31) - 1);
-    EXPECT_EQ(isqrt64(std::uint64_t{1} << 63), 3037000499u);   // floor(2^31.5)
+    EXPECT_EQ(isqrt64(std::uint64_t{1} << 63), 3037000499u);  // floor(2^31.5)
     EXPECT_TRUE(is_floor_sqrt(std::uint64_t{1} << 63, 3037000499u));
     EXPECT_EQ(isqrt64(std::uint64_t{1} << 60), 1u << 30);
     EXPECT_EQ(isqrt64(3ull << 60), 1859775393u);  // floor(sqrt(3) * 2^30) = floor(1859775393.06)
@@ -124,17 +124,17 @@ std::int64_t reference_shift_round(std::int64_t v, int s) {
 }
 
 TEST(ShiftRound, TiesGoAwayFromZero) {
-    EXPECT_EQ(shift_round(1, 1), 1);    // 0.5
-    EXPECT_EQ(shift_round(-1, 1), -1);  // -0.5
-    EXPECT_EQ(shift_round(3, 1), 2);    // 1.5
-    EXPECT_EQ(shift_round(-3, 1), -2);  // -1.5
-    EXPECT_EQ(shift_round(5, 1), 3);    // 2.5
-    EXPECT_EQ(shift_round(-5, 1), -3);  // -2.5
-    EXPECT_EQ(shift_round(6, 2), 2);    // 1.5
-    EXPECT_EQ(shift_round(-6, 2), -2);  // -1.5
-    EXPECT_EQ(shift_round(2, 2), 1);    // 0.5
-    EXPECT_EQ(shift_round(-2, 2), -1);  // -0.5
-    EXPECT_EQ(shift_round(std::int64_t{3} << 31, 32), 2);    // 1.5
+    EXPECT_EQ(shift_round(1, 1), 1);                       // 0.5
+    EXPECT_EQ(shift_round(-1, 1), -1);                     // -0.5
+    EXPECT_EQ(shift_round(3, 1), 2);                       // 1.5
+    EXPECT_EQ(shift_round(-3, 1), -2);                     // -1.5
+    EXPECT_EQ(shift_round(5, 1), 3);                       // 2.5
+    EXPECT_EQ(shift_round(-5, 1), -3);                     // -2.5
+    EXPECT_EQ(shift_round(6, 2), 2);                       // 1.5
+    EXPECT_EQ(shift_round(-6, 2), -2);                     // -1.5
+    EXPECT_EQ(shift_round(2, 2), 1);                       // 0.5
+    EXPECT_EQ(shift_round(-2, 2), -1);                     // -0.5
+    EXPECT_EQ(shift_round(std::int64_t{3} << 31, 32), 2);  // 1.5
     EXPECT_EQ(shift_round(-(std::int64_t{3} << 31), 32), -2);
 }
 
@@ -150,7 +150,7 @@ TEST(ShiftRound, NonTiesGoToNearest) {
     EXPECT_EQ(shift_round(0, 5), 0);
     EXPECT_EQ(shift_round(1000, 3), 125);  // exact
     EXPECT_EQ(shift_round(-1000, 3), -125);
-    EXPECT_EQ(shift_round(kOneQ32 - 1, 32), 1);   // just below 1
+    EXPECT_EQ(shift_round(kOneQ32 - 1, 32), 1);      // just below 1
     EXPECT_EQ(shift_round(kOneQ32 / 2 - 1, 32), 0);  // just below 0.5
 }
 
@@ -188,10 +188,10 @@ TEST(ShiftRound, NoOverflowForAnyInt64) {
     EXPECT_EQ(shift_round(kMin, 63), -1);
     EXPECT_EQ(shift_round(kMax, 33), std::int64_t{1} << 30);
     EXPECT_EQ(shift_round(kMin, 33), -(std::int64_t{1} << 30));
-    EXPECT_EQ(shift_round(kMin + 1, 62), -2);  // -1.99999... -> -2
-    EXPECT_EQ(shift_round(std::int64_t{3} << 61, 62), 2);             // 1.5 -> 2 (tie)
-    EXPECT_EQ(shift_round((std::int64_t{3} << 61) - 1, 62), 1);       // 1.5 - 2^-62 -> 1
-    EXPECT_EQ(shift_round(-(std::int64_t{3} << 61), 62), -2);         // -1.5 -> -2
+    EXPECT_EQ(shift_round(kMin + 1, 62), -2);                    // -1.99999... -> -2
+    EXPECT_EQ(shift_round(std::int64_t{3} << 61, 62), 2);        // 1.5 -> 2 (tie)
+    EXPECT_EQ(shift_round((std::int64_t{3} << 61) - 1, 62), 1);  // 1.5 - 2^-62 -> 1
+    EXPECT_EQ(shift_round(-(std::int64_t{3} << 61), 62), -2);    // -1.5 -> -2
     std::mt19937_64 rng(64);
     int failures = 0;
     for (int i = 0; i < 100000; ++i) {
@@ -350,8 +350,8 @@ TEST(MulShift, PortableAndHostPathsAgreeWithExactArithmetic) {
         check(a, m, 1 + static_cast<int>(random() % 95));
     }
     for (int shift : {1, 31, 32, 33, 63, 64, 65, 95}) {  // exact halves, both signs, around the shift splits
-        for (std::int64_t a : {std::int64_t{1}, std::int64_t{-1}, std::int64_t{3}, std::int64_t{-3}, (std::int64_t{1} << 61) + 1,
-                               -(std::int64_t{1} << 61) - 1, std::int64_t{0}}) {
+        for (std::int64_t a : {std::int64_t{1}, std::int64_t{-1}, std::int64_t{3}, std::int64_t{-3},
+                               (std::int64_t{1} << 61) + 1, -(std::int64_t{1} << 61) - 1, std::int64_t{0}}) {
             check(a, 0x80000000u, shift);
             check(a, 0xFFFFFFFFu, shift);
         }
@@ -373,7 +373,9 @@ TEST(FloorDiv, PortableAndHostPathsAreTheExactFloor) {
         check(n, d);
     }
     for (std::int64_t d : {std::int64_t{1}, std::int64_t{256}, std::int64_t{1} << 31}) {
-        for (std::int64_t n : {std::int64_t{0}, d, -d, d - 1, 1 - d, (std::int64_t{1} << 48) - 1, 1 - (std::int64_t{1} << 48)}) check(n, d);
+        for (std::int64_t n :
+             {std::int64_t{0}, d, -d, d - 1, 1 - d, (std::int64_t{1} << 48) - 1, 1 - (std::int64_t{1} << 48)})
+            check(n, d);
     }
 }
 
@@ -416,5 +418,5 @@ TEST(Formats, ConstantsMatchTheirDefinitions) {
     EXPECT_EQ(kMaxSceneQ16, 1024 * 65536);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -96,11 +96,14 @@ void render_both(const host::LoadedBody& body, const Scene& scene, Frames& frame
         return Status::ok;
     };
     RenderStats stats;
-    ASSERT_EQ(render_bands(body.body(), scene, {screen, intensities}, band, {band_rows, bins}, {&frames.gray4, copy}, stats),
-              Status::ok);
+    ASSERT_EQ(
+        render_bands(body.body(), scene, {screen, intensities}, band, {band_rows, bins}, {&frames.gray4, copy}, stats),
+        Status::ok);
 }
 
-int nibble(const std::vector<std::uint8_t>& gray4, std::size_t i) { return i % 2 == 0 ? gray4[i / 2] >> 4 : gray4[i / 2] & 0x0F; }
+int nibble(const std::vector<std::uint8_t>& gray4, std::size_t i) {
+    return i % 2 == 0 ? gray4[i / 2] >> 4 : gray4[i / 2] & 0x0F;
+}
 
 Scene teddy_scene() {
     Scene scene;
@@ -131,5 +134,5 @@ TEST(Gray4, FramesAreTheNibblesOfTheGreyFrameWholeAndInBands) {
     }
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -31,7 +31,8 @@ constexpr std::int32_t kOneK = 32768;
 
 // One point light of level ii at `light`, ambient ia * ka and diffuse kd (raw Q1.15): the lab's model (6.7).
 Lighting one_light(Vec3q16 light, std::int32_t ia, std::int32_t ka, std::int32_t ii, std::int32_t kd) {
-    return lab_lighting({.light = point_light(light, same_level(ii)), .ambient_level = ia, .ambient_k = Q15{ka}, .diffuse_k = Q15{kd}});
+    return lab_lighting(
+        {.light = point_light(light, same_level(ii)), .ambient_level = ia, .ambient_k = Q15{ka}, .diffuse_k = Q15{kd}});
 }
 
 // White light at level ii from `light`, ka = 0, kd, ks, n.
@@ -87,7 +88,8 @@ TEST(LightModel, LightsAddAndChannelsAreIndependent) {
     l.light_count = kMaxLights;
     for (int i = 0; i < kMaxLights; ++i) {
         l.lights[static_cast<std::size_t>(i)] = {i % 2 == 1 ? LightSource::Kind::directional : LightSource::Kind::point,
-                                                  {0, 0, q16(10 + i)}, {i, 2 * i, 3 * i}};
+                                                 {0, 0, q16(10 + i)},
+                                                 {i, 2 * i, 3 * i}};
     }
     const LightTerms t = light_terms(l, {0, 0, q16(3)}, {0, 0, 0});
     const Shade s = shade_q8(t, kUp, {0, 0, 0});
@@ -157,14 +159,18 @@ D3 of(const Vec3q16& v) { return {v.x / 65536.0, v.y / 65536.0, v.z / 65536.0}; 
 TEST(LightModel, RandomCasesAgainstDoubleFormula) {
     std::mt19937_64 rng(6809);
     std::uniform_real_distribution<double> uniform(-1.0, 1.0);
-    const auto q16_of = [&](double scale) { return static_cast<std::int32_t>(std::lround(uniform(rng) * scale * 65536)); };
+    const auto q16_of = [&](double scale) {
+        return static_cast<std::int32_t>(std::lround(uniform(rng) * scale * 65536));
+    };
     const auto point_of = [&](double scale) { return Vec3q16{q16_of(scale), q16_of(scale), q16_of(scale)}; };
     int failures = 0;
     for (int i = 0; i < 40000; ++i) {
         const D3 nd = unit({uniform(rng), uniform(rng), uniform(rng)});
-        const Vec3q14 n{static_cast<std::int16_t>(std::lround(nd.x * 16384)), static_cast<std::int16_t>(std::lround(nd.y * 16384)),
+        const Vec3q14 n{static_cast<std::int16_t>(std::lround(nd.x * 16384)),
+                        static_cast<std::int16_t>(std::lround(nd.y * 16384)),
                         static_cast<std::int16_t>(std::lround(nd.z * 16384))};
-        Lighting l = single({0, 0, 0}, 0, static_cast<std::int32_t>(rng() % 32769), static_cast<std::int32_t>(rng() % 32769),
+        Lighting l = single({0, 0, 0}, 0, static_cast<std::int32_t>(rng() % 32769),
+                            static_cast<std::int32_t>(rng() % 32769),
                             static_cast<std::int32_t>(rng() % (kMaxShininess + 1)));
         l.rgb = i % 2 == 0;
         l.light_count = 1 + static_cast<std::int32_t>(rng() % 4);
@@ -172,7 +178,8 @@ TEST(LightModel, RandomCasesAgainstDoubleFormula) {
             LightSource& s = l.lights[static_cast<std::size_t>(k)];
             s.kind = rng() % 3 == 0 ? LightSource::Kind::directional : LightSource::Kind::point;
             s.position = point_of(s.kind == LightSource::Kind::directional ? 1.0 : 6.0);
-            s.level = {static_cast<std::int32_t>(rng() % 256), static_cast<std::int32_t>(rng() % 256), static_cast<std::int32_t>(rng() % 256)};
+            s.level = {static_cast<std::int32_t>(rng() % 256), static_cast<std::int32_t>(rng() % 256),
+                       static_cast<std::int32_t>(rng() % 256)};
         }
         if (i % 3 == 0) l.distance_k = Q16{static_cast<std::int32_t>(rng() % (4 * 65536))};
         const Vec3q16 eye = point_of(5.0), target = point_of(0.5), point = point_of(1.0);
@@ -185,14 +192,16 @@ TEST(LightModel, RandomCasesAgainstDoubleFormula) {
         const double r = std::sqrt(dot({o.x - p.x, o.y - p.y, o.z - p.z}, {o.x - p.x, o.y - p.y, o.z - p.z}));
         const D3 og{o.x - of(target).x, o.y - of(target).y, o.z - of(target).z};
         const double k = (l.distance_k ? l.distance_k->raw : 0) / 65536.0;
-        const double f = !l.distance_k ? 1.0 : std::min<double>(kMaxDistanceFactor, (std::sqrt(dot(og, og)) + k) / (r + k));
+        const double f = !l.distance_k ? 1.0
+                                       : std::min<double>(kMaxDistanceFactor, (std::sqrt(dot(og, og)) + k) / (r + k));
         const double e = std::sqrt(3.0) * std::ldexp(1.0, -13);
         for (std::size_t c = 0; c < (l.rgb ? 3u : 1u); ++c) {
             double expected = 0, tolerance = 0.5;
             for (int m = 0; m < l.light_count; ++m) {
                 const LightSource& s = l.lights[static_cast<std::size_t>(m)];
                 const D3 to = of(s.position);
-                const D3 ld = s.kind == LightSource::Kind::directional ? unit(to) : unit({to.x - p.x, to.y - p.y, to.z - p.z});
+                const D3 ld = s.kind == LightSource::Kind::directional ? unit(to)
+                                                                       : unit({to.x - p.x, to.y - p.y, to.z - p.z});
                 const double ln = dot(ld, nn);
                 const double ii_kd = std::round(s.level[c] * l.diffuse_k[c].raw / 128.0);
                 const double ii_ks = std::round(s.level[c] * l.specular_k[c].raw / 128.0);
@@ -204,7 +213,8 @@ TEST(LightModel, RandomCasesAgainstDoubleFormula) {
                 const double high = std::min(1.0, rv + 4 * e);
                 const double sensitivity = l.shininess == 0 ? 0 : l.shininess * std::pow(high, l.shininess - 1);
                 expected += f * (ii_kd * ln + ii_ks * std::pow(rv, l.shininess));
-                tolerance += f * (ii_kd * e + ii_ks * (sensitivity * 4 * e + std::ldexp(1.0, -20))) + (ii_kd + ii_ks) * f * std::ldexp(1.0, -14);
+                tolerance += f * (ii_kd * e + ii_ks * (sensitivity * 4 * e + std::ldexp(1.0, -20))) +
+                             (ii_kd + ii_ks) * f * std::ldexp(1.0, -14);
             }
             const double error = std::fabs(got.q8[c] - expected);
             if (error > tolerance && ++failures <= 5) {
@@ -215,7 +225,6 @@ TEST(LightModel, RandomCasesAgainstDoubleFormula) {
     }
     EXPECT_EQ(failures, 0);
 }
-
 
 // shade_q8's inline path (directional lights, one channel, diffuse only) against the general
 // model: the same values for unit normals of every direction, normals off unit length (up to the
@@ -231,8 +240,10 @@ TEST(LightModel, DirectionalDiffusePathMatchesGeneralModel) {
     };
     int fast_cases = 0;
     for (int i = 0; i < 20000; ++i) {
-        Lighting l = lab_lighting({.light = directional_light({0, 0, 65536}, same_level(level(rng))), .ambient_level = level(rng),
-                                   .ambient_k = Q15{k(rng)}, .diffuse_k = Q15{k(rng)}});
+        Lighting l = lab_lighting({.light = directional_light({0, 0, 65536}, same_level(level(rng))),
+                                   .ambient_level = level(rng),
+                                   .ambient_k = Q15{k(rng)},
+                                   .diffuse_k = Q15{k(rng)}});
         l.light_count = 1 + static_cast<std::int32_t>(rng() % kMaxLights);
         for (int m = 0; m < l.light_count; ++m) {
             LightSource& s = l.lights[static_cast<std::size_t>(m)];
@@ -245,10 +256,11 @@ TEST(LightModel, DirectionalDiffusePathMatchesGeneralModel) {
         const LightTerms terms = light_terms(l, {0, 0, q16(3)}, {0, 0, 0});
         ASSERT_TRUE(terms.directional_diffuse) << i;
         for (int j = 0; j < 10; ++j) {
-            const Vec3q14 n = j == 0   ? Vec3q14{0, 0, 0}
-                              : j == 1 ? Vec3q14{static_cast<std::int16_t>(any(rng)), static_cast<std::int16_t>(any(rng)),
-                                                 static_cast<std::int16_t>(any(rng))}
-                                       : random_unit();
+            const Vec3q14 n = j == 0 ? Vec3q14{0, 0, 0}
+                              : j == 1
+                                  ? Vec3q14{static_cast<std::int16_t>(any(rng)), static_cast<std::int16_t>(any(rng)),
+                                            static_cast<std::int16_t>(any(rng))}
+                                  : random_unit();
             const Vec3q16 point{component(rng) * 64, component(rng) * 64, component(rng) * 64};
             const Shade fast = shade_q8(terms, n, point), general = shade_q8_general(terms, n, point);
             ASSERT_EQ(fast.q8, general.q8) << "case " << i << " normal " << n.x << " " << n.y << " " << n.z;
@@ -270,5 +282,5 @@ TEST(LightModel, DirectionalDiffusePathMatchesGeneralModel) {
     EXPECT_FALSE(light_terms(far, {0, 0, q16(3)}, {0, 0, 0}).directional_diffuse);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

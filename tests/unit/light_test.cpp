@@ -26,7 +26,8 @@ constexpr std::int32_t q16(std::int32_t units) { return units * kOneQ16; }
 
 // One point light of level ii at `light`, ambient ia * ka and diffuse kd (raw Q1.15): the lab's model (6.7).
 Lighting lighting(Vec3q16 light, std::int32_t ia, std::int32_t ka, std::int32_t ii, std::int32_t kd) {
-    return lab_lighting({.light = point_light(light, same_level(ii)), .ambient_level = ia, .ambient_k = Q15{ka}, .diffuse_k = Q15{kd}});
+    return lab_lighting(
+        {.light = point_light(light, same_level(ii)), .ambient_level = ia, .ambient_k = Q15{ka}, .diffuse_k = Q15{kd}});
 }
 
 // The lab's model needs no eye: no specular, no distance term.
@@ -56,9 +57,9 @@ TEST(LightTerms, ByHand) {
     // 1 * (1/32768) = 1/32768 of a level = 1/128 raw Q8.8 -> 0; 64/32768 -> 0.5 raw -> 1 (half up).
     EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 1, 1, 64)).ambient_q8[0], 0);
     EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 1, 1, 64)).lights[0].diffuse_q8[0], 1);
-    EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 63, 1, 191)).ambient_q8[0], 0);   // 0.49 raw
-    EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 63, 1, 191)).lights[0].diffuse_q8[0], 1);   // 1.49 raw
-    EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 63, 1, 192)).lights[0].diffuse_q8[0], 2);   // 1.5 raw
+    EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 63, 1, 191)).ambient_q8[0], 0);            // 0.49 raw
+    EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 63, 1, 191)).lights[0].diffuse_q8[0], 1);  // 1.49 raw
+    EXPECT_EQ(terms_of(lighting({0, 0, 0}, 1, 63, 1, 192)).lights[0].diffuse_q8[0], 2);  // 1.5 raw
 }
 
 TEST(LightTerms, EveryLevelAgainstReference) {
@@ -71,7 +72,8 @@ TEST(LightTerms, EveryLevelAgainstReference) {
             const auto expected = [](std::int32_t l, std::int32_t c) {
                 return static_cast<std::int32_t>(std::round(static_cast<double>(l) * c / 128.0));
             };
-            if (t.ambient_q8[0] != expected(level, k) || t.lights[0].diffuse_q8[0] != expected(255 - level, kOneK - k)) ++failures;
+            if (t.ambient_q8[0] != expected(level, k) || t.lights[0].diffuse_q8[0] != expected(255 - level, kOneK - k))
+                ++failures;
         }
     }
     EXPECT_EQ(failures, 0);
@@ -123,17 +125,19 @@ TEST(Intensity, SixtyDegreesGivesHalfTheDiffuse) {
     // 1 unit of L.z error = 1.6).
     const std::int32_t sqrt3_q16 = 113512;  // 1.7320508 * 65536 = 113511.7
     const Vec3q16 point{q16(1), q16(-1), q16(2)};
-    const std::uint16_t i = intensity_q8(example_terms({point.x + 2 * sqrt3_q16, point.y, point.z + q16(2)}), kUp, point);
+    const std::uint16_t i =
+        intensity_q8(example_terms({point.x + 2 * sqrt3_q16, point.y, point.z + q16(2)}), kUp, point);
     EXPECT_NEAR(i, 100 * 256, 2);
     // Symmetric: the light on the other side.
-    const std::uint16_t j = intensity_q8(example_terms({point.x, point.y - 2 * sqrt3_q16, point.z + q16(2)}), kUp, point);
+    const std::uint16_t j =
+        intensity_q8(example_terms({point.x, point.y - 2 * sqrt3_q16, point.z + q16(2)}), kUp, point);
     EXPECT_NEAR(j, 100 * 256, 2);
 }
 
 TEST(Intensity, BehindOrGrazingGivesAmbientOnly) {
     const LightTerms t = example_terms({0, 0, q16(10)});
-    EXPECT_EQ(intensity_q8(t, Vec3q14{0, 0, -16384}, {0, 0, 0}), 50 * 256);  // L.N = -1
-    EXPECT_EQ(intensity_q8(t, Vec3q14{16384, 0, 0}, {0, 0, 0}), 50 * 256);   // L.N = 0
+    EXPECT_EQ(intensity_q8(t, Vec3q14{0, 0, -16384}, {0, 0, 0}), 50 * 256);     // L.N = -1
+    EXPECT_EQ(intensity_q8(t, Vec3q14{16384, 0, 0}, {0, 0, 0}), 50 * 256);      // L.N = 0
     EXPECT_EQ(intensity_q8(t, Vec3q14{0, 14188, -8192}, {0, 0, 0}), 50 * 256);  // L.N = -0.5
     // The light below the surface's plane, seen from a point on it.
     EXPECT_EQ(intensity_q8(example_terms({q16(3), q16(1), -q16(1)}), kUp, {0, 0, 0}), 50 * 256);
@@ -164,7 +168,9 @@ TEST(Intensity, RandomCasesAgainstDoubleFormula) {
                         static_cast<std::int16_t>(std::lround(ny / nl * 16384)),
                         static_cast<std::int16_t>(std::lround(nz / nl * 16384))};
         // A point in the work space, the light anywhere within 1024 units.
-        const auto q16_of = [&](double scale) { return static_cast<std::int32_t>(std::lround(uniform(rng) * scale * 65536)); };
+        const auto q16_of = [&](double scale) {
+            return static_cast<std::int32_t>(std::lround(uniform(rng) * scale * 65536));
+        };
         const Vec3q16 point{q16_of(1), q16_of(1), q16_of(1)};
         const double light_scale = (i % 3 == 0) ? 1024.0 : ((i % 3 == 1) ? 4.0 : 0.01);
         const Vec3q16 light{q16_of(light_scale), q16_of(light_scale), q16_of(light_scale)};
@@ -192,10 +198,10 @@ TEST(Intensity, RandomCasesAgainstDoubleFormula) {
 
 TEST(LevelOf, ByHand) {
     EXPECT_EQ(level_of(0), 0);
-    EXPECT_EQ(level_of(0x7F), 0);    // 0.496
-    EXPECT_EQ(level_of(0x80), 1);    // 0.5 -> 1
-    EXPECT_EQ(level_of(0x17F), 1);   // 1.496
-    EXPECT_EQ(level_of(0x180), 2);   // 1.5
+    EXPECT_EQ(level_of(0x7F), 0);   // 0.496
+    EXPECT_EQ(level_of(0x80), 1);   // 0.5 -> 1
+    EXPECT_EQ(level_of(0x17F), 1);  // 1.496
+    EXPECT_EQ(level_of(0x180), 2);  // 1.5
     EXPECT_EQ(level_of(150 * 256), 150);
     EXPECT_EQ(level_of(0xFF00), 255);
     EXPECT_EQ(level_of(0xFF7F), 255);  // 255.496
@@ -212,8 +218,8 @@ TEST(LevelOf, EveryValue) {
     EXPECT_EQ(failures, 0);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr
 
 namespace fxr {
 namespace {
@@ -237,5 +243,5 @@ TEST(PerChannel, OneValueStandsForEveryChannel) {
     EXPECT_EQ(ChannelLevels::size(), 3u);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -35,8 +35,8 @@ TEST(Line, HorizontalVerticalAndDiagonal) {
     draw_line(t, c(1), c(2), c(6), c(2), 255);
     draw_line(t, c(8), c(1), c(8), c(4), 255);
     draw_line(t, c(0), c(9), c(3), c(6), 255);
-    const std::set<std::pair<int, int>> expected{{1, 2}, {2, 2}, {3, 2}, {4, 2}, {5, 2}, {6, 2}, {8, 1}, {8, 2},
-                                                 {8, 3}, {8, 4}, {0, 9}, {1, 8}, {2, 7}, {3, 6}};
+    const std::set<std::pair<int, int>> expected{{1, 2}, {2, 2}, {3, 2}, {4, 2}, {5, 2}, {6, 2}, {8, 1},
+                                                 {8, 2}, {8, 3}, {8, 4}, {0, 9}, {1, 8}, {2, 7}, {3, 6}};
     EXPECT_EQ(t.pixels(), expected);
 }
 
@@ -44,7 +44,8 @@ TEST(Line, ShallowSlopeTakesOnePixelPerColumn) {
     // From (0,0) to (8,2): Bresenham steps y twice, at the midpoints x = 2 and x = 6.
     PixelSet t(10, 4);
     draw_line(t, c(0), c(0), c(8), c(2), 255);
-    const std::set<std::pair<int, int>> expected{{0, 0}, {1, 0}, {2, 1}, {3, 1}, {4, 1}, {5, 1}, {6, 2}, {7, 2}, {8, 2}};
+    const std::set<std::pair<int, int>> expected{{0, 0}, {1, 0}, {2, 1}, {3, 1}, {4, 1},
+                                                 {5, 1}, {6, 2}, {7, 2}, {8, 2}};
     EXPECT_EQ(t.pixels(), expected);
 }
 
@@ -100,5 +101,5 @@ TEST(Line, LinesOutsideTheFrameDrawNothing) {
     EXPECT_TRUE(t.pixels().empty());
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

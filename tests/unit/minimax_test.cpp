@@ -21,7 +21,9 @@ using testing_helpers::t;
 constexpr std::int32_t q16(double v) { return static_cast<std::int32_t>(std::lround(v * kOneQ16)); }
 constexpr Vec3q16 v16(double x, double y, double z) { return {q16(x), q16(y), q16(z)}; }
 
-std::tuple<std::int32_t, std::int32_t, std::int32_t, std::int32_t> r(const PixelRect& p) { return {p.x0, p.y0, p.x1, p.y1}; }
+std::tuple<std::int32_t, std::int32_t, std::int32_t, std::int32_t> r(const PixelRect& p) {
+    return {p.x0, p.y0, p.x1, p.y1};
+}
 
 View make(const Camera& camera, Viewport viewport, Bounds bounds = kWorkSpaceBounds) {
     View view{};
@@ -56,7 +58,8 @@ TEST(Minimax, BoundingSphere) {
     std::mt19937 random(5);
     std::uniform_int_distribution<std::int32_t> coordinate(-kMaxSceneQ16 / 2, kMaxSceneQ16 / 2);
     for (int i = 0; i < 1000; ++i) {
-        Vec3q16 a{coordinate(random), coordinate(random), coordinate(random)}, b{coordinate(random), coordinate(random), coordinate(random)};
+        Vec3q16 a{coordinate(random), coordinate(random), coordinate(random)},
+            b{coordinate(random), coordinate(random), coordinate(random)};
         const std::vector<Vec3q16> ends{a, b};
         const Box3 box = bounding_box(ends);
         const Bounds s = bounding_sphere(box);
@@ -66,7 +69,8 @@ TEST(Minimax, BoundingSphere) {
                                        std::int64_t{(k & 4) ? box.max.z : box.min.z} - s.centre.z};
             ASSERT_LE(dot64(d, d), std::int64_t{s.radius_q16} * s.radius_q16);
         }
-        const double half = 0.5 * std::sqrt(std::pow(double(box.max.x) - box.min.x, 2) + std::pow(double(box.max.y) - box.min.y, 2) +
+        const double half = 0.5 * std::sqrt(std::pow(double(box.max.x) - box.min.x, 2) +
+                                            std::pow(double(box.max.y) - box.min.y, 2) +
                                             std::pow(double(box.max.z) - box.min.z, 2));
         EXPECT_LE(s.radius_q16, half + 2);  // the centre's rounding (1/2 a unit per axis) and the root's
     }
@@ -85,7 +89,8 @@ TEST(Minimax, RectangleOperations) {
 
 TEST(Minimax, VertexRectangle) {
     // Pixels holding the corners: x 10.5 -> 10, 30.0 -> 30; y 20.25 -> 20, 5.9 -> 5.
-    const std::vector<ScreenVertex> screen{{10 * 256 + 128, 20 * 256 + 64, 0, true}, {30 * 256, 5 * 256 + 230, 0, true}};
+    const std::vector<ScreenVertex> screen{{10 * 256 + 128, 20 * 256 + 64, 0, true},
+                                           {30 * 256, 5 * 256 + 230, 0, true}};
     EXPECT_EQ(r(vertex_rect(screen)), r({10, 5, 30, 20}));
     const std::vector<ScreenVertex> off{{0, 0, 0, true}, {0, 0, 0, false}};
     EXPECT_EQ(r(vertex_rect(off)), r(kEverywhere));
@@ -131,8 +136,10 @@ TEST(Minimax, LongestFocalLengthsNeverSkipABodyInView) {
         Projection projection;
         std::int32_t thin, wide;  // the box (-thin, -wide, -thin) .. (wide, thin, thin), raw Q16.16
     };
-    for (const Case& c : {Case{Projection::lab_window(Q16{1}), 4, 294186}, Case{Projection::lab_fitted(), 74, 20413422}}) {
-        const View view = make({v16(0, 0, -1000), {}, v16(0, 1, 0), c.projection}, {kMaxFrameSide, kMaxFrameSide}, {{0, 0, 0}, 0});
+    for (const Case& c :
+         {Case{Projection::lab_window(Q16{1}), 4, 294186}, Case{Projection::lab_fitted(), 74, 20413422}}) {
+        const View view =
+            make({v16(0, 0, -1000), {}, v16(0, 1, 0), c.projection}, {kMaxFrameSide, kMaxFrameSide}, {{0, 0, 0}, 0});
         EXPECT_GE(view.focal_q16, std::int64_t{1} << 46);
         const BodyExtent extent = box_extent(view, {{-c.thin, -c.wide, -c.thin}, {c.wide, c.thin, c.thin}});
         EXPECT_FALSE(extent.behind);
@@ -146,7 +153,9 @@ TEST(Minimax, LongestFocalLengthsNeverSkipABodyInView) {
 TEST(Minimax, RectanglesAndPlanesHoldEveryProjectedPoint) {
     std::mt19937 random(61);
     std::uniform_real_distribution<double> unit(-1, 1);
-    const auto point = [&](double scale) { return v16(scale * unit(random), scale * unit(random), scale * unit(random)); };
+    const auto point = [&](double scale) {
+        return v16(scale * unit(random), scale * unit(random), scale * unit(random));
+    };
     int bounded = 0, beyond = 0, checked = 0;
     for (int i = 0; i < 3000; ++i) {
         Camera camera{point(4), point(1), point(1)};
@@ -157,7 +166,8 @@ TEST(Minimax, RectanglesAndPlanesHoldEveryProjectedPoint) {
         if (make_view(camera, viewport, {{0, 0, 0}, 8 * kOneQ16}, view) != Status::ok) continue;
         const Vec3q16 centre = point(3);
         const double half = 0.02 + std::abs(unit(random));
-        const Box3 box{centre - v16(half, half * std::abs(unit(random)), half), centre + v16(half * std::abs(unit(random)), half, half)};
+        const Box3 box{centre - v16(half, half * std::abs(unit(random)), half),
+                       centre + v16(half * std::abs(unit(random)), half, half)};
         const BodyExtent extent = box_extent(view, box);
         const PixelRect area = i % 4 == 0 ? rows_rect(viewport.width, {viewport.height / 3, viewport.height / 2})
                                           : rows_rect(viewport.width, {0, viewport.height});
@@ -167,7 +177,8 @@ TEST(Minimax, RectanglesAndPlanesHoldEveryProjectedPoint) {
         std::uniform_real_distribution<double> fraction(0, 1);
         for (int k = 0; k < 64; ++k) {
             const auto along = [&](std::int32_t lo, std::int32_t hi) {
-                const double f = k < 8 ? ((k & 1) ? 1.0 : 0.0) : (fraction(random) < 0.3 ? std::round(fraction(random)) : fraction(random));
+                const double f = k < 8 ? ((k & 1) ? 1.0 : 0.0)
+                                       : (fraction(random) < 0.3 ? std::round(fraction(random)) : fraction(random));
                 return static_cast<std::int32_t>(std::lround(lo + f * (double(hi) - lo)));
             };
             const Vec3q16 p{along(box.min.x, box.max.x), along(box.min.y, box.max.y), along(box.min.z, box.max.z)};
@@ -191,5 +202,5 @@ TEST(Minimax, RectanglesAndPlanesHoldEveryProjectedPoint) {
     EXPECT_GT(checked, 50000);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

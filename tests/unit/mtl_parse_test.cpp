@@ -26,12 +26,13 @@ Read read(std::string_view text, std::size_t capacity = 8) {
 Q15 q15(double v) { return Q15{static_cast<std::int32_t>(v * kOneQ15 + 0.5)}; }
 
 TEST(MtlParse, ReadsEachMaterialsColoursExponentAndTexture) {
-    const Read r = read("# a library\n"
-                        "newmtl red paint\n"
-                        "Ka 0.1 0.2 0.3\nKd 1 0 0\nKs 0.5\nNs 96.4\n"
-                        "newmtl grid\n"
-                        "Kd 0.25 0.5 0.75\n"
-                        "map_Kd -s 2 2 1 -clamp on -o 0.5 textures/grid 1.png  \n");
+    const Read r = read(
+        "# a library\n"
+        "newmtl red paint\n"
+        "Ka 0.1 0.2 0.3\nKd 1 0 0\nKs 0.5\nNs 96.4\n"
+        "newmtl grid\n"
+        "Kd 0.25 0.5 0.75\n"
+        "map_Kd -s 2 2 1 -clamp on -o 0.5 textures/grid 1.png  \n");
     ASSERT_EQ(r.result.status, Status::ok);
     ASSERT_EQ(r.materials.size(), 2u);
     const MtlMaterial& red = r.materials[0];
@@ -46,11 +47,11 @@ TEST(MtlParse, ReadsEachMaterialsColoursExponentAndTexture) {
     EXPECT_TRUE(red.texture.empty());
     const MtlMaterial& grid = r.materials[1];
     EXPECT_EQ(grid.material.ambient_k, same_k(Q15{kOneQ15}));  // not given: white
-    EXPECT_FALSE(grid.material.own_specular);                   // neither Ks nor Ns: the scene's
-    EXPECT_EQ(grid.texture, "textures/grid 1.png");             // the rest of the line, blanks inside kept
+    EXPECT_FALSE(grid.material.own_specular);                  // neither Ks nor Ns: the scene's
+    EXPECT_EQ(grid.texture, "textures/grid 1.png");            // the rest of the line, blanks inside kept
     EXPECT_EQ(grid.texture_line, 9u);
     EXPECT_TRUE(grid.texture_clamp);
-    EXPECT_EQ(grid.material.texture, kNoTexture);  // numbered by prepare_body
+    EXPECT_EQ(grid.material.texture, kNoTexture);                                            // numbered by prepare_body
     EXPECT_NE(r.report.ignored & (1u << static_cast<int>(MtlKeyword::texture_option)), 0u);  // -s and -o
 }
 
@@ -66,7 +67,8 @@ TEST(MtlParse, ValuesBeyondTheirRangeAreClampedAndCounted) {
 }
 
 TEST(MtlParse, KeywordsReadAndNotUsedAreReportedUnknownOnesCounted) {
-    const Read r = read("newmtl m\nd 0.5\nillum 2\nmap_Bump n.png\nPr 0.3\nmap_Ks s.png\nfrobnicate 1\nKd 1 1 1\nwobble\n");
+    const Read r =
+        read("newmtl m\nd 0.5\nillum 2\nmap_Bump n.png\nPr 0.3\nmap_Ks s.png\nfrobnicate 1\nKd 1 1 1\nwobble\n");
     ASSERT_EQ(r.result.status, Status::ok);
     const auto has = [&](MtlKeyword k) { return (r.report.ignored >> static_cast<int>(k) & 1u) != 0; };
     EXPECT_TRUE(has(MtlKeyword::d));
@@ -89,12 +91,12 @@ TEST(MtlParse, ErrorsCarryTheirLine) {
         EXPECT_EQ(r.result.line, line) << text;
     };
     fails("newmtl a\nKd 1 one 1\n", Status::bad_number, 2);
-    fails("newmtl a\nKd 1 1\n", Status::bad_statement, 2);              // two numbers
-    fails("newmtl a\nKd 1 1 1 1\n", Status::bad_statement, 2);          // four
+    fails("newmtl a\nKd 1 1\n", Status::bad_statement, 2);      // two numbers
+    fails("newmtl a\nKd 1 1 1 1\n", Status::bad_statement, 2);  // four
     fails("newmtl a\nKd\n", Status::bad_statement, 2);
     fails("# comment\nKd 1 1 1\nnewmtl a\n", Status::bad_statement, 2);  // before any newmtl
-    fails("newmtl\n", Status::bad_statement, 1);                        // no name
-    fails("newmtl a\nmap_Kd -clamp on\n", Status::bad_statement, 2);    // no file
+    fails("newmtl\n", Status::bad_statement, 1);                         // no name
+    fails("newmtl a\nmap_Kd -clamp on\n", Status::bad_statement, 2);     // no file
     fails("newmtl a\nNs 1 2\n", Status::bad_statement, 2);
     fails("newmtl a\nNs 1e40\n", Status::number_out_of_range, 2);
 }

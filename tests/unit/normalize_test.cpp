@@ -182,18 +182,18 @@ void check_random_vectors(Vec3<T, F> (*normalize_fn)(const V64&), int frac_bits)
             const long double error = max_error(n, v, frac_bits);
             worst = std::fmax(worst, error);
             const bool ok = error < bound && std::fabs(length_of(n, frac_bits) - 1.0L) < length_bound &&
-                            std::int64_t{n.x} <= one && std::int64_t{n.x} >= -one &&
-                            std::int64_t{n.y} <= one && std::int64_t{n.y} >= -one &&
-                            std::int64_t{n.z} <= one && std::int64_t{n.z} >= -one;
+                            std::int64_t{n.x} <= one && std::int64_t{n.x} >= -one && std::int64_t{n.y} <= one &&
+                            std::int64_t{n.y} >= -one && std::int64_t{n.z} <= one && std::int64_t{n.z} >= -one;
             if (!ok && ++failures <= 5) {
-                ADD_FAILURE() << "v = (" << v.x << ", " << v.y << ", " << v.z << ") -> (" << n.x << ", "
-                              << n.y << ", " << n.z << "), error " << static_cast<double>(error)
-                              << " bound " << static_cast<double>(bound);
+                ADD_FAILURE() << "v = (" << v.x << ", " << v.y << ", " << v.z << ") -> (" << n.x << ", " << n.y << ", "
+                              << n.z << "), error " << static_cast<double>(error) << " bound "
+                              << static_cast<double>(bound);
             }
         }
     }
     EXPECT_EQ(failures, 0);
-    ::testing::Test::RecordProperty("worst_error_in_ulps", std::to_string(static_cast<double>(std::ldexp(worst, frac_bits))));
+    ::testing::Test::RecordProperty("worst_error_in_ulps",
+                                    std::to_string(static_cast<double>(std::ldexp(worst, frac_bits))));
 }
 
 TEST(Normalize, Q14RandomVectorsOfEveryMagnitude) { check_random_vectors<std::int16_t, kQ14>(normalize_q14<0>, kQ14); }
@@ -203,9 +203,16 @@ TEST(Normalize, Q30RandomVectorsOfEveryMagnitude) { check_random_vectors<std::in
 TEST(Normalize, ExtremeComponents) {
     const std::int64_t p62 = std::int64_t{1} << 62;
     const V64 cases[] = {
-        {p62, p62, p62},         {-p62, p62, -p62}, {p62, 1, -1},    {1, p62, 1},
-        {p62, p62 - 1, 1},       {p62 - 1, 0, 1},   {1, 1, 1},       {1, 0, -1},
-        {p62, 3037000499, 0},    {kMaxRawQ32, -kMaxRawQ32, 0},
+        {p62, p62, p62},
+        {-p62, p62, -p62},
+        {p62, 1, -1},
+        {1, p62, 1},
+        {p62, p62 - 1, 1},
+        {p62 - 1, 0, 1},
+        {1, 1, 1},
+        {1, 0, -1},
+        {p62, 3037000499, 0},
+        {kMaxRawQ32, -kMaxRawQ32, 0},
         {0, (std::int64_t{1} << 31) - 1, 1},  // 31-bit component: the one scaling-down case that can carry
     };
     for (const V64& v : cases) {
@@ -224,8 +231,8 @@ TEST(Normalize, FullInt64Range) {
     EXPECT_EQ(normalize_q14(V64{min, 0, 0}), (Vec3q14{-16384, 0, 0}));
     EXPECT_EQ(normalize_q30(V64{0, min, 0}), (Vec3q30{0, -kOneQ30, 0}));
     EXPECT_EQ(normalize_q30(V64{0, 0, max}), (Vec3q30{0, 0, kOneQ30}));
-    for (const V64& v : {V64{0, max, min}, V64{max, max, max}, V64{min, min, min}, V64{min, max, 1},
-                         V64{max, -1, min}}) {
+    for (const V64& v :
+         {V64{0, max, min}, V64{max, max, max}, V64{min, min, min}, V64{min, max, 1}, V64{max, -1, min}}) {
         EXPECT_LT(max_error(normalize_q14(v), v, kQ14), promised_bound(kQ14)) << v.x << " " << v.y << " " << v.z;
         EXPECT_LT(max_error(normalize_q30(v), v, kQ30), promised_bound(kQ30)) << v.x << " " << v.y << " " << v.z;
     }
@@ -236,8 +243,8 @@ TEST(Widen, CopiesComponentsAndKeepsTheFormat) {
     EXPECT_EQ(widen(Vec3q30{kOneQ30, -kOneQ30, 0}), (Vec3<std::int64_t, kQ30>{kOneQ30, -kOneQ30, 0}));
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr
 
 namespace fxr {
 namespace {
@@ -271,10 +278,11 @@ TEST(Renormalize, InverseSqrtOverItsDomain) {
     double worst = 0;
     for (std::uint64_t m = std::uint64_t{1} << 30; m < (std::uint64_t{1} << 32); m += 4099) {
         const double exact = 1 / std::sqrt(static_cast<double>(m) / (1 << 30));
-        worst = std::max(worst, std::fabs(inverse_sqrt_q30(static_cast<std::uint32_t>(m)) / double(1 << 30) - exact) / exact);
+        worst = std::max(worst,
+                         std::fabs(inverse_sqrt_q30(static_cast<std::uint32_t>(m)) / double(1 << 30) - exact) / exact);
     }
     EXPECT_LE(worst, std::ldexp(1.0, -22));
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

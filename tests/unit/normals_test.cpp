@@ -39,9 +39,7 @@ Ref sub(const Vec3q32& a, const Vec3q32& b) {
     return {static_cast<long double>(a.x - b.x), static_cast<long double>(a.y - b.y),
             static_cast<long double>(a.z - b.z)};
 }
-Ref cross(const Ref& a, const Ref& b) {
-    return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
+Ref cross(const Ref& a, const Ref& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 Ref unit(const Ref& v) {
     const long double length = std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z);
     if (length == 0) return {0, 0, 0};
@@ -63,8 +61,8 @@ long double error(const Vec3<T, F>& n, const Ref& r, int frac_bits) {
 // kocka.obj: the unit cube [0,1]^3, 8 vertices, 12 triangles counter-clockwise seen from outside
 // (the file's 1-based faces, made 0-based).
 const std::vector<Vec3q32> kCube = {
-    {0, 0, 0},       {0, 0, q(1)},       {q(1), 0, 0},    {q(1), 0, q(1)},
-    {q(1), q(1), 0}, {q(1), q(1), q(1)}, {0, q(1), 0},    {0, q(1), q(1)},
+    {0, 0, 0},       {0, 0, q(1)},       {q(1), 0, 0}, {q(1), 0, q(1)},
+    {q(1), q(1), 0}, {q(1), q(1), q(1)}, {0, q(1), 0}, {0, q(1), q(1)},
 };
 const std::vector<Triangle> kCubeTriangles = {
     {0, 2, 1}, {2, 3, 1}, {2, 4, 3}, {4, 5, 3}, {4, 6, 5}, {6, 7, 5},
@@ -110,7 +108,8 @@ TEST(FaceNormals, ScaledAndShiftedCubeStillExact) {
 TEST(FaceNormals, TiltedTriangleAgainstReference) {
     // (0.3, -1.2, 2.5), (1.7, 0.4, -0.9), (-2.2, 3.1, 0.6) as raw Q32.32.
     const auto r = [](long double units) { return static_cast<std::int64_t>(std::llroundl(units * 4294967296.0L)); };
-    const std::vector<Vec3q32> raw = {{r(0.3L), r(-1.2L), r(2.5L)}, {r(1.7L), r(0.4L), r(-0.9L)}, {r(-2.2L), r(3.1L), r(0.6L)}};
+    const std::vector<Vec3q32> raw = {
+        {r(0.3L), r(-1.2L), r(2.5L)}, {r(1.7L), r(0.4L), r(-0.9L)}, {r(-2.2L), r(3.1L), r(0.6L)}};
     const Triangle tri{0, 1, 2};
     const Ref expected = reference_face_normal(raw, tri);
     // By hand: e1 = (1.4, 1.6, -3.4), e2 = (-2.5, 4.3, -1.9); e1 x e2 = (1.6*-1.9 - -3.4*4.3,
@@ -145,7 +144,8 @@ TEST(FaceNormals, RandomWellShapedTrianglesOfEveryScale) {
             const auto coordinate = [&](long double centre) {
                 return static_cast<std::int64_t>(std::llroundl(centre + size * unit_interval(rng)));
             };
-            const long double cx = room * unit_interval(rng), cy = room * unit_interval(rng), cz = room * unit_interval(rng);
+            const long double cx = room * unit_interval(rng), cy = room * unit_interval(rng),
+                              cz = room * unit_interval(rng);
             const std::vector<Vec3q32> raw = {{coordinate(cx), coordinate(cy), coordinate(cz)},
                                               {coordinate(cx), coordinate(cy), coordinate(cz)},
                                               {coordinate(cx), coordinate(cy), coordinate(cz)}};
@@ -184,7 +184,8 @@ TEST(FaceNormals, ThinSliversOfLargeTriangles) {
         const long double length = std::ldexp(1.0L, 41);
         const long double thin = std::ldexp(1.0L, -13 + static_cast<int>(i % 7));
         const auto r = [](long double v) { return static_cast<std::int64_t>(std::llroundl(v)); };
-        const Vec3q32 a{r(std::ldexp(uniform(rng), 58)), r(std::ldexp(uniform(rng), 58)), r(std::ldexp(uniform(rng), 58))};
+        const Vec3q32 a{r(std::ldexp(uniform(rng), 58)), r(std::ldexp(uniform(rng), 58)),
+                        r(std::ldexp(uniform(rng), 58))};
         const std::vector<Vec3q32> raw = {
             a,
             {a.x + r(u.x * length), a.y + r(u.y * length), a.z + r(u.z * length)},
@@ -229,9 +230,12 @@ TEST(FaceNormals, TinyTrianglesOnALargeBody) {
 
 TEST(FaceNormals, DegenerateTrianglesGiveZero) {
     const std::vector<Vec3q32> raw = {
-        {0, 0, 0}, {q(1), q(1), q(1)}, {q(2), q(2), q(2)},  // collinear
-        {q(5), q(-3), q(7)},                                  // a point used twice below
-        {q(-1000), q(2000), q(-3000)}, {q(1000), q(-2000), q(3000)},  // collinear with the origin
+        {0, 0, 0},
+        {q(1), q(1), q(1)},
+        {q(2), q(2), q(2)},   // collinear
+        {q(5), q(-3), q(7)},  // a point used twice below
+        {q(-1000), q(2000), q(-3000)},
+        {q(1000), q(-2000), q(3000)},  // collinear with the origin
     };
     EXPECT_EQ(t(face_normal_q30(raw, {0, 1, 2})), t(0, 0, 0));
     EXPECT_EQ(t(face_normal_q30(raw, {2, 0, 1})), t(0, 0, 0));
@@ -248,8 +252,8 @@ TEST(FaceNormals, DegenerateTrianglesGiveZero) {
 TEST(FaceNormals, ExactlyCollinearWithOddLowBitsGivesZero) {
     // Exactly collinear raw points, V3 - V1 = 2 (V2 - V1), whose edges need rescaling to 30 bits
     // and whose low bits do not survive it: still zero area, so the zero vector (normals.hpp).
-    const std::vector<Vec3q32> raw = {{0, 0, 0}, {(std::int64_t{1} << 33) + 1, 17, 0},
-                                      {(std::int64_t{1} << 34) + 2, 34, 0}};
+    const std::vector<Vec3q32> raw = {
+        {0, 0, 0}, {(std::int64_t{1} << 33) + 1, 17, 0}, {(std::int64_t{1} << 34) + 2, 34, 0}};
     EXPECT_EQ(t(face_normal_q30(raw, {0, 1, 2})), t(0, 0, 0));
     // Random exactly collinear triples V1, V1 + d, V1 + k d with edges of 31..61 bits.
     std::mt19937_64 rng(31);
@@ -262,7 +266,8 @@ TEST(FaceNormals, ExactlyCollinearWithOddLowBitsGivesZero) {
         const Vec3q32 d{component(bits), component(bits), component(bits)};
         const std::int64_t k = static_cast<std::int64_t>(rng() % 7) - 3;  // -3..3
         const Vec3q32 a{component(59), component(59), component(59)};
-        const std::vector<Vec3q32> line = {a, {a.x + d.x, a.y + d.y, a.z + d.z}, {a.x + k * d.x, a.y + k * d.y, a.z + k * d.z}};
+        const std::vector<Vec3q32> line = {
+            a, {a.x + d.x, a.y + d.y, a.z + d.z}, {a.x + k * d.x, a.y + k * d.y, a.z + k * d.z}};
         ASSERT_EQ(t(face_normal_q30(line, {0, 1, 2})), t(0, 0, 0)) << "bits " << bits << " k " << k;
         ASSERT_EQ(t(face_normal_q30(line, {2, 1, 0})), t(0, 0, 0)) << "bits " << bits << " k " << k;
     }
@@ -331,8 +336,10 @@ TEST(VertexNormals, TetrahedronAgainstReference) {
     // A tilted irregular tetrahedron: vertex normals are the normalised sums of the unit face
     // normals around each vertex, computed in long double.
     const auto r = [](long double units) { return static_cast<std::int64_t>(std::llroundl(units * 4294967296.0L)); };
-    const std::vector<Vec3q32> raw = {{r(0.1L), r(0.2L), r(-0.3L)}, {r(2.2L), r(-0.4L), r(0.1L)},
-                                      {r(0.3L), r(1.9L), r(0.2L)}, {r(0.5L), r(0.6L), r(1.7L)}};
+    const std::vector<Vec3q32> raw = {{r(0.1L), r(0.2L), r(-0.3L)},
+                                      {r(2.2L), r(-0.4L), r(0.1L)},
+                                      {r(0.3L), r(1.9L), r(0.2L)},
+                                      {r(0.5L), r(0.6L), r(1.7L)}};
     // Counter-clockwise from outside (checked below: each normal points away from the centroid).
     const std::vector<Triangle> triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
     Ref centroid{0, 0, 0};
@@ -381,9 +388,9 @@ TEST(VertexNormals, WeightsEachTriangleOnce) {
 
 TEST(VertexNormals, UnusedVertexDegenerateFacesAndCancellingNormals) {
     const std::vector<Vec3q32> raw = {
-        {0, 0, 0}, {q(1), 0, 0}, {0, q(1), 0},  // a triangle, and the same one wound backwards
-        {q(7), q(7), q(7)},                     // used by no triangle
-        {q(2), 0, 0}, {q(3), 0, 0},             // collinear with vertex 1: degenerate with it
+        {0, 0, 0},          {q(1), 0, 0}, {0, q(1), 0},  // a triangle, and the same one wound backwards
+        {q(7), q(7), q(7)},                              // used by no triangle
+        {q(2), 0, 0},       {q(3), 0, 0},                // collinear with vertex 1: degenerate with it
     };
     const std::vector<Triangle> triangles = {{0, 1, 2}, {0, 2, 1}, {1, 4, 5}, {4, 5, 2}};
     std::vector<Vec3<std::int64_t, kQ30>> sums(raw.size());
@@ -409,5 +416,5 @@ TEST(VertexNormals, StorageTooSmall) {
     EXPECT_EQ(compute_vertex_normals(kCube, kCubeTriangles, sums, normals), Status::ok);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

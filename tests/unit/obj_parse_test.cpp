@@ -26,8 +26,7 @@ struct Parsed {
     std::vector<Triangle> triangles;
 };
 
-Parsed parse(std::string_view text, std::size_t vertex_capacity = 64,
-             std::size_t triangle_capacity = 64) {
+Parsed parse(std::string_view text, std::size_t vertex_capacity = 64, std::size_t triangle_capacity = 64) {
     std::vector<Vec3q32> vertices(vertex_capacity);
     std::vector<Triangle> triangles(triangle_capacity);
     const ObjResult result = parse_obj(text, {vertices, triangles});
@@ -104,8 +103,7 @@ TEST(ObjParse, SkipsCommentsOtherKeywordsAndBlankLines) {
                              '\n';
     const Parsed p = parse(text);
     EXPECT_EQ(p.result.status, Status::ok);
-    const std::vector<Vec3q32> vertices = {
-        {q(1), q(2), q(3)}, {q(4), q(5), q(6)}, {q(7), q(8), q(9)}};
+    const std::vector<Vec3q32> vertices = {{q(1), q(2), q(3)}, {q(4), q(5), q(6)}, {q(7), q(8), q(9)}};
     EXPECT_EQ(p.vertices, vertices);
     EXPECT_EQ(p.triangles, (std::vector<Triangle>{{0, 1, 2}}));
 }
@@ -185,8 +183,7 @@ TEST(ObjParse, NoFinalNewline) {
 TEST(ObjParse, ExtraVertexNumbersAreIgnored) {
     const Parsed p = parse("v 1 2 3 1\nv 4 5 6 0.5 0.25 1\nv 7 8 9 1 0 0 1\nf 1 2 3\n");
     EXPECT_EQ(p.result.status, Status::ok);
-    const std::vector<Vec3q32> vertices = {
-        {q(1), q(2), q(3)}, {q(4), q(5), q(6)}, {q(7), q(8), q(9)}};
+    const std::vector<Vec3q32> vertices = {{q(1), q(2), q(3)}, {q(4), q(5), q(6)}, {q(7), q(8), q(9)}};
     EXPECT_EQ(p.vertices, vertices);
 }
 
@@ -204,7 +201,7 @@ TEST(ObjParse, ConvexPolygonsAreFanSplit) {
         "f 1 2 3 4 5\n"
         "f 5 4 3\n");
     EXPECT_EQ(p.result.status, Status::ok);
-    const std::vector<Triangle> triangles = {{0, 1, 2}, {0, 2, 3},  // quad
+    const std::vector<Triangle> triangles = {{0, 1, 2}, {0, 2, 3},             // quad
                                              {0, 1, 2}, {0, 2, 3}, {0, 3, 4},  // pentagon
                                              {4, 3, 2}};
     EXPECT_EQ(p.triangles, triangles);
@@ -254,8 +251,8 @@ TEST(ObjParse, AllFourCornerForms) {
                            "f 1/1 2/1 3/1\n"
                            "f 1/1/1 2/1/1 3/1/1\n"
                            "f 1//1 2//1 3//1\n"
-                           "f 3/1 1//1 2/1/1\n"  // mixed
-                           "f 1/-1/-1 +2/+1 -1//7\n"  // signed t and n
+                           "f 3/1 1//1 2/1/1\n"                  // mixed
+                           "f 1/-1/-1 +2/+1 -1//7\n"             // signed t and n
                            "f 1/99999999999999999999/1 2 3\n");  // t is not checked, but read safely
     EXPECT_EQ(p.result.status, Status::ok);
     const std::vector<Triangle> triangles = {{0, 1, 2}, {0, 1, 2}, {0, 1, 2}, {0, 1, 2},
@@ -297,15 +294,15 @@ TEST(ObjParse, VertexErrorsWithTheirLine) {
 TEST(ObjParse, FaceErrorsWithTheirLine) {
     const std::string v3(kTriangleVertices);  // lines 1-3
     // Indices that name no vertex read so far.
-    for (const std::string_view face : {"f 0 1 2", "f 1 2 4", "f 1 2 -4", "f 1 2 -0", "f 1 2 99999999999999999999",
-                                        "f 1 2 -99999999999999999999", "f 1 2 4294967296", "f 1 2 4294967297",
-                                        "f 1 2 3 4"}) {
+    for (const std::string_view face :
+         {"f 0 1 2", "f 1 2 4", "f 1 2 -4", "f 1 2 -0", "f 1 2 99999999999999999999", "f 1 2 -99999999999999999999",
+          "f 1 2 4294967296", "f 1 2 4294967297", "f 1 2 3 4"}) {
         expect_error(v3 + std::string(face) + "\n", Status::bad_index, 4);
     }
     // Corners that are not of the forms i, i/t, i/t/n, i//n with integers.
-    for (const std::string_view face : {"f 1 2 x", "f 1 2 3x", "f 1 2 3.0", "f 1 2 3/", "f 1 2 3//", "f 1 2 3/x",
-                                        "f 1 2 3/1/", "f 1 2 3/1/x", "f 1 2 3/1/1/1", "f 1 2 3///1", "f 1 2 /3",
-                                        "f 1 2 +", "f 1 2 -", "f 1 2 3/-/1", "f 1 2 3/1.5"}) {
+    for (const std::string_view face :
+         {"f 1 2 x", "f 1 2 3x", "f 1 2 3.0", "f 1 2 3/", "f 1 2 3//", "f 1 2 3/x", "f 1 2 3/1/", "f 1 2 3/1/x",
+          "f 1 2 3/1/1/1", "f 1 2 3///1", "f 1 2 /3", "f 1 2 +", "f 1 2 -", "f 1 2 3/-/1", "f 1 2 3/1.5"}) {
         expect_error(v3 + std::string(face) + "\n", Status::bad_corner, 4);
     }
     // A forward reference is an error even when the vertex comes later.
@@ -414,17 +411,16 @@ class ObjSampleFile : public testing::TestWithParam<ModelCounts> {};
 // Vertex and face counts from fer/SOURCES.md and real/README.md.
 INSTANTIATE_TEST_SUITE_P(
     ObjReadme, ObjSampleFile,
-    testing::Values(
-        ModelCounts{"fer/kocka.obj", 8, 12}, ModelCounts{"fer/tetrahedron.obj", 4, 4},
-        ModelCounts{"fer/teddy.obj", 1598, 3192}, ModelCounts{"fer/bird.obj", 699, 1394},
-        ModelCounts{"fer/frog.obj", 6308, 12612}, ModelCounts{"fer/teapot.obj", 3644, 6320},
-        ModelCounts{"fer/bull.obj", 6202, 12398}, ModelCounts{"fer/porsche.obj", 4099, 7322},
-        ModelCounts{"fer/all.obj", 3618, 7124}, ModelCounts{"fer/dragon.obj", 25542, 50000},
-        ModelCounts{"fer/skull.obj", 26596, 51411}, ModelCounts{"fer/tsd00.obj", 35962, 58931},
-        ModelCounts{"real/cube.obj", 8, 12}, ModelCounts{"real/icosahedron.obj", 12, 20},
-        ModelCounts{"real/bunny.obj", 1839, 3674}, ModelCounts{"real/teapot.obj", 792, 992},
-        ModelCounts{"real/cow.obj", 2904, 5804}, ModelCounts{"real/spider.obj", 762, 1368},
-        ModelCounts{"real/snowden.obj", 18743, 37629}));
+    testing::Values(ModelCounts{"fer/kocka.obj", 8, 12}, ModelCounts{"fer/tetrahedron.obj", 4, 4},
+                    ModelCounts{"fer/teddy.obj", 1598, 3192}, ModelCounts{"fer/bird.obj", 699, 1394},
+                    ModelCounts{"fer/frog.obj", 6308, 12612}, ModelCounts{"fer/teapot.obj", 3644, 6320},
+                    ModelCounts{"fer/bull.obj", 6202, 12398}, ModelCounts{"fer/porsche.obj", 4099, 7322},
+                    ModelCounts{"fer/all.obj", 3618, 7124}, ModelCounts{"fer/dragon.obj", 25542, 50000},
+                    ModelCounts{"fer/skull.obj", 26596, 51411}, ModelCounts{"fer/tsd00.obj", 35962, 58931},
+                    ModelCounts{"real/cube.obj", 8, 12}, ModelCounts{"real/icosahedron.obj", 12, 20},
+                    ModelCounts{"real/bunny.obj", 1839, 3674}, ModelCounts{"real/teapot.obj", 792, 992},
+                    ModelCounts{"real/cow.obj", 2904, 5804}, ModelCounts{"real/spider.obj", 762, 1368},
+                    ModelCounts{"real/snowden.obj", 18743, 37629}));
 
 TEST_P(ObjSampleFile, CountsMatchTheReadme) {
     const ModelCounts expected = GetParam();
@@ -440,14 +436,14 @@ TEST(ObjSampleFiles, Tetrahedron) {
     const Parsed p = load_model("fer/tetrahedron.obj").parsed;
     ASSERT_EQ(p.result.status, Status::ok);
     EXPECT_EQ(p.vertices[1], (Vec3q32{q(2), q(1), q(1)}));  // v 2.00 1.00 1.00
-    EXPECT_EQ(p.triangles[3], (Triangle{1, 2, 3}));  // f 2 3 4
+    EXPECT_EQ(p.triangles[3], (Triangle{1, 2, 3}));         // f 2 3 4
 }
 
 TEST(ObjSampleFiles, Kocka) {
     const Parsed p = load_model("fer/kocka.obj").parsed;
     ASSERT_EQ(p.result.status, Status::ok);
     EXPECT_EQ(p.vertices[1], (Vec3q32{0, 0, q(1)}));  // v 0.0 0.0 1.0
-    EXPECT_EQ(p.triangles[0], (Triangle{0, 2, 1}));  // f 1 3 2
+    EXPECT_EQ(p.triangles[0], (Triangle{0, 2, 1}));   // f 1 3 2
     EXPECT_EQ(p.triangles[11], (Triangle{1, 5, 7}));  // f 2 6 8
 }
 
@@ -465,8 +461,7 @@ TEST(ObjSampleFiles, BullFirstVertexAndLastFace) {
     // 0.000702 * 2^32 = 3015067.04, 0.245453 * 2^32 = 1054212607.71.
     const Parsed p = load_model("fer/bull.obj").parsed;
     ASSERT_EQ(p.result.status, Status::ok);
-    EXPECT_EQ(p.vertices[0],
-              (Vec3q32{-(q(1859) + 317720206), q(372) + 3015067, -(q(105) + 1054212608)}));
+    EXPECT_EQ(p.vertices[0], (Vec3q32{-(q(1859) + 317720206), q(372) + 3015067, -(q(105) + 1054212608)}));
     EXPECT_EQ(p.triangles.back(), (Triangle{6192, 6181, 6200}));  // f 6193 6182 6201
 }
 
@@ -493,5 +488,5 @@ TEST(ObjSampleFiles, BunnyFirstVertexAndLowestPoint) {
     EXPECT_EQ(min_y, -13524852);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -28,5 +28,5 @@ TEST(Orbit, KeepsTheDistanceWithinRounding) {
     }
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -19,7 +19,8 @@ namespace fxr::host {
 namespace {
 
 Rgb888 pixel_at(const std::vector<std::uint8_t>& rgb, int width, int x, int y) {
-    const std::size_t i = 3 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
+    const std::size_t i = 3 *
+                          (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x));
     return {rgb[i], rgb[i + 1], rgb[i + 2]};
 }
 
@@ -36,7 +37,8 @@ std::size_t glyph_pixels(std::string_view text) {
 }
 
 TEST(PanelLabels, EveryLabelIsInTheFont) {
-    for (const std::string_view label : {std::string_view("fxr"), kReferenceNames[0], kReferenceNames[1], kHeatMapLabel}) {
+    for (const std::string_view label :
+         {std::string_view("fxr"), kReferenceNames[0], kReferenceNames[1], kHeatMapLabel}) {
         for (const char c : label) EXPECT_TRUE(glyph(c)) << "'" << c << "' of " << label;
     }
     EXPECT_FALSE(glyph('Q'));
@@ -159,5 +161,5 @@ TEST(PanelLabels, TheOpenGLPanelSaysOpenGL) {
     EXPECT_EQ(text, 4 * glyph_pixels("opengl"));
 }
 
-} // namespace
-} // namespace fxr::host
+}  // namespace
+}  // namespace fxr::host

@@ -77,8 +77,8 @@ std::vector<std::string> reference_violations(const std::vector<Vec3q32>& raw, c
         for (int k = 0; k < 3; ++k) {
             const __int128 twice_offset = 2 * static_cast<__int128>(axis(raw[i], k)) - lo[k] - hi[k];
             // placed = 2 (v - centre) / extent = twice_offset / extent, in units of 2^-16.
-            const long double expected =
-                static_cast<long double>(twice_offset) / static_cast<long double>(extent) * 65536.0L;
+            const long double expected = static_cast<long double>(twice_offset) / static_cast<long double>(extent) *
+                                         65536.0L;
             const std::int32_t got = placed_axis(placed[i], k);
             if (std::fabs(static_cast<long double>(got) - expected) > tolerance) {
                 violations.push_back("vertex " + std::to_string(i) + " axis " + std::to_string(k) + ": placed " +
@@ -95,8 +95,8 @@ void expect_near_reference(const std::vector<Vec3q32>& raw, const std::vector<Ve
     ASSERT_EQ(raw.size(), placed.size());
     const std::vector<std::string> violations = reference_violations(raw, placed, tolerance);
     EXPECT_TRUE(violations.empty()) << violations.size() << " coordinates off by more than "
-                                    << static_cast<double>(tolerance) << ", first: "
-                                    << (violations.empty() ? std::string() : violations.front());
+                                    << static_cast<double>(tolerance)
+                                    << ", first: " << (violations.empty() ? std::string() : violations.front());
 }
 
 TEST(Place, BoxByHand) {
@@ -128,8 +128,8 @@ TEST(Place, InteriorPointsByHand) {
 
 TEST(Place, LongestAxisCanBeAnyAxis) {
     // Extent 8 along x: centre (0, 0.5, -1); (-4, 0, -1) -> (-1, -0.125, 0).
-    const std::vector<Vec3q32> raw = {{q(-4), q(0), q(-1)}, {q(4), q(1), q(-1)}, {q(0), q(0), q(-2)},
-                                      {q(0), q(1), q(0)}};
+    const std::vector<Vec3q32> raw = {
+        {q(-4), q(0), q(-1)}, {q(4), q(1), q(-1)}, {q(0), q(0), q(-2)}, {q(0), q(1), q(0)}};
     const std::vector<Vec3q16> placed = place(raw);
     EXPECT_EQ(t(placed[0]), t(-65536, -8192, 0));
     EXPECT_EQ(t(placed[1]), t(65536, 8192, 0));
@@ -230,8 +230,10 @@ TEST(Place, LargeBody) {
 TEST(Place, RawRangeExtremes) {
     // The largest raw coordinates the parser accepts (2^62 - 1, just below 2^30 units) on both
     // sides: the extent is 2^63 - 2, the largest there can be.
-    const std::vector<Vec3q32> raw = {{-kMaxRawQ32, -kMaxRawQ32, 0}, {kMaxRawQ32, kMaxRawQ32, 0},
-                                      {0, -kMaxRawQ32, kMaxRawQ32 / 2}, {kMaxRawQ32 / 2, 0, -kMaxRawQ32 / 2}};
+    const std::vector<Vec3q32> raw = {{-kMaxRawQ32, -kMaxRawQ32, 0},
+                                      {kMaxRawQ32, kMaxRawQ32, 0},
+                                      {0, -kMaxRawQ32, kMaxRawQ32 / 2},
+                                      {kMaxRawQ32 / 2, 0, -kMaxRawQ32 / 2}};
     const std::vector<Vec3q16> placed = place(raw);
     // Centre (0, 0, 0), extent 2^63 - 2 along x and y, so each coordinate maps to c / 2^62 * 65536.
     EXPECT_EQ(t(placed[0]), t(-65536, -65536, 0));
@@ -265,9 +267,7 @@ TEST(Place, OddExtentOfAnySize) {
     }
 }
 
-TEST(Place, SingleVertexIsZeroExtent) {
-    place({{q(3), q(-2), q(1)}}, Status::zero_extent);
-}
+TEST(Place, SingleVertexIsZeroExtent) { place({{q(3), q(-2), q(1)}}, Status::zero_extent); }
 
 TEST(Place, AllVerticesAtOnePointIsZeroExtent) {
     place({{q(3), q(-2), q(1)}, {q(3), q(-2), q(1)}, {q(3), q(-2), q(1)}}, Status::zero_extent);
@@ -290,5 +290,5 @@ TEST(Place, StorageTooSmall) {
     EXPECT_EQ(t(larger[7]), t(16384, 32768, 65536));
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -27,8 +27,8 @@ struct Plane {
     }
 };
 constexpr std::int64_t kUnit = std::int64_t{1} << 20;
-const Plane kFloor{{0, 0, 0}, {kUnit, 0, 0}, {0, kUnit, 0}};                    // z = 0, seen from +z
-const Plane kWall{{3 * kUnit, 0, 0}, {0, 0, kUnit}, {0, kUnit, 0}};             // x = 3, seen from -x
+const Plane kFloor{{0, 0, 0}, {kUnit, 0, 0}, {0, kUnit, 0}};         // z = 0, seen from +z
+const Plane kWall{{3 * kUnit, 0, 0}, {0, 0, kUnit}, {0, kUnit, 0}};  // x = 3, seen from -x
 const Plane kTilted{{-kUnit, 5 * kUnit, 2 * kUnit}, {kUnit, 0, kUnit}, {0, kUnit, 2 * kUnit}};
 
 std::int64_t cross(const Point& a, const Point& b, const Point& c) {
@@ -87,7 +87,8 @@ void expect_covers(const std::vector<Point>& polygon, const std::vector<Triangle
         ASSERT_LT(t.c, polygon.size());
         const Point &a = polygon[t.a], &b = polygon[t.b], &c = polygon[t.c];
         const std::int64_t turn = cross(a, b, c);
-        EXPECT_GT(area > 0 ? turn : -turn, 0) << "triangle " << t.a << " " << t.b << " " << t.c << " turns against the polygon";
+        EXPECT_GT(area > 0 ? turn : -turn, 0)
+            << "triangle " << t.a << " " << t.b << " " << t.c << " turns against the polygon";
         sum += turn;
         EXPECT_TRUE(inside_thirds(polygon, a.u + b.u + c.u, a.v + b.v + c.v))
             << "triangle " << t.a << " " << t.b << " " << t.c << " lies outside the polygon";
@@ -182,5 +183,5 @@ TEST(Polygon, RandomStarShapedPolygons) {
     EXPECT_GT(concave, 250);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

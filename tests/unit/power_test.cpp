@@ -173,5 +173,5 @@ TEST(Power, ConstexprEvaluation) {
     EXPECT_EQ(power_q30(x, 777), at_compile_time);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -31,10 +31,10 @@ TEST(Literals, AreExactRoundedDecimals) {
     EXPECT_EQ((3_q16).raw, 3 * 65536);
     EXPECT_EQ((0_q16).raw, 0);
     EXPECT_EQ((-2.25_q16).raw, -147456);
-    EXPECT_EQ((2.5e-3_q16).raw, 164);    // 163.84 -> 164
+    EXPECT_EQ((2.5e-3_q16).raw, 164);  // 163.84 -> 164
     EXPECT_EQ((1'000.125_q16).raw, 65544192);
-    EXPECT_EQ((0.2_q15).raw, 6554);      // 6553.6 -> 6554
-    EXPECT_EQ((0.7_q15).raw, 22938);     // 22937.6 -> 22938
+    EXPECT_EQ((0.2_q15).raw, 6554);   // 6553.6 -> 6554
+    EXPECT_EQ((0.7_q15).raw, 22938);  // 22937.6 -> 22938
     EXPECT_EQ((1_q15).raw, 32768);
     EXPECT_EQ((7.62939453125e-6_q16).raw, 1);  // 2^-17 exactly: half a unit, away from zero
     EXPECT_EQ((41.70892333984375_q16).raw, 2733436);
@@ -45,9 +45,14 @@ TEST(Literals, AgreeWithTheDecimalReader) {
     const struct {
         std::string_view text;
         std::int32_t literal;
-    } cases[] = {{"1.5", (1.5_q16).raw},       {"0.1", (0.1_q16).raw},         {"1024", (1024_q16).raw},
-                 {"0.333333", (0.333333_q16).raw}, {"3.14159265358979", (3.14159265358979_q16).raw},
-                 {"1e-5", (1e-5_q16).raw},     {"12.5e2", (12.5e2_q16).raw},   {"0.00001525878", (0.00001525878_q16).raw}};
+    } cases[] = {{"1.5", (1.5_q16).raw},
+                 {"0.1", (0.1_q16).raw},
+                 {"1024", (1024_q16).raw},
+                 {"0.333333", (0.333333_q16).raw},
+                 {"3.14159265358979", (3.14159265358979_q16).raw},
+                 {"1e-5", (1e-5_q16).raw},
+                 {"12.5e2", (12.5e2_q16).raw},
+                 {"0.00001525878", (0.00001525878_q16).raw}};
     for (const auto& c : cases) {
         const DecimalResult d = parse_decimal_q32(c.text);
         ASSERT_EQ(d.status, Status::ok) << c.text;
@@ -98,7 +103,8 @@ TEST(Scene, BenchSceneIsThePresetOfTheCli) {
     EXPECT_EQ(bench.lighting.lights[0].kind, LightSource::Kind::directional);
     EXPECT_EQ(bench.mode, ShadeMode::flat);
     host::RenderOptions options;
-    ASSERT_FALSE(host::parse_render_options(std::vector<std::string_view>{"--preset", "bench", "--mode", "flat"}, options));
+    ASSERT_FALSE(
+        host::parse_render_options(std::vector<std::string_view>{"--preset", "bench", "--mode", "flat"}, options));
     EXPECT_EQ(options.scene.camera.eye, bench.camera.eye);
     EXPECT_EQ(options.scene.camera.projection, bench.camera.projection);
     EXPECT_EQ(options.scene.lighting.ambient_k[0], bench.lighting.ambient_k[0]);
@@ -121,7 +127,9 @@ TEST(Scene, CliCoefficientsAreTheLiterals) {
 
 TEST(Scene, LabLightingIsTheLabsSingleLight) {
     const Lighting l = lab_lighting({.light = directional_light({1_q16, 1_q16, 1_q16}, same_level(200)),
-                                     .ambient_level = 100, .ambient_k = 0.25_q15, .diffuse_k = 0.5_q15});
+                                     .ambient_level = 100,
+                                     .ambient_k = 0.25_q15,
+                                     .diffuse_k = 0.5_q15});
     EXPECT_EQ(l.light_count, 1);
     EXPECT_EQ(l.lights[0].level, same_level(200));
     EXPECT_EQ(l.ambient_level, same_level(100));
@@ -156,5 +164,5 @@ TEST(Targets, Gray8IsTheLevelOrTheLuma) {
     EXPECT_EQ(luma({0, 255, 0}), 149);  // (150 * 255 + 128) >> 8 = 149.9
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

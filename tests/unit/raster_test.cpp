@@ -19,7 +19,8 @@ struct CountingTarget {
     int width, height;
     std::vector<int> writes;
     std::vector<int> levels;
-    CountingTarget(int w, int h) : width(w), height(h), writes(static_cast<std::size_t>(w * h)), levels(writes.size(), -1) {}
+    CountingTarget(int w, int h)
+        : width(w), height(h), writes(static_cast<std::size_t>(w * h)), levels(writes.size(), -1) {}
     bool depth_closer(std::size_t, std::uint16_t) { return true; }
     void put(std::size_t i, std::uint8_t level) {
         ++writes[i];
@@ -70,7 +71,9 @@ TEST(Raster, SignedAreaInWordsIsTheWideOne) {
     std::mt19937 random(2);
     for (int i = 0; i < 200000; ++i) {
         const std::int32_t range = i % 2 == 0 ? 1 << 16 : 1 << 24;
-        const auto coordinate = [&] { return static_cast<std::int32_t>(random() % static_cast<std::uint32_t>(range)) - range / 2; };
+        const auto coordinate = [&] {
+            return static_cast<std::int32_t>(random() % static_cast<std::uint32_t>(range)) - range / 2;
+        };
         const Corner a{coordinate(), coordinate()}, b{coordinate(), coordinate()}, c{coordinate(), coordinate()};
         ASSERT_EQ(signed_area2_words(a, b, c), wide(a, b, c));
     }
@@ -260,7 +263,8 @@ TEST(Raster, SpansAreExactlyTheEdgeFunctionTest) {
         fill_triangle(t, a, b, c, FlatShader{1});
         for (int y = rows.begin; y < rows.end; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside = (detail::edge_at(b, c, x, y) | detail::edge_at(c, a, x, y) | detail::edge_at(a, b, x, y)) >= 0;
+                const bool inside =
+                    (detail::edge_at(b, c, x, y) | detail::edge_at(c, a, x, y) | detail::edge_at(a, b, x, y)) >= 0;
                 ASSERT_EQ(t.at(x, y - rows.begin), inside ? 1 : 0) << trial << ": " << x << "," << y;
             }
         }
@@ -294,9 +298,12 @@ TEST(Raster, EveryRowCaseIsExactAndInterpolatesDepth) {
         const int cx = coordinate(random), cy = coordinate(random);
         for (RasterVertex& c : v) c = {cx + offset(random), cy + offset(random), depth_q30(random), {}};
         if (trial % 5 == 0) v[1].y_q8 = (v[1].y_q8 & ~255) + 128;  // corner 1 level with a row
-        if (trial % 9 == 0) v[2].y_q8 = v[0].y_q8;                  // a horizontal edge
-        if (trial % 13 == 0) v[2] = {v[0].x_q8 + (v[1].x_q8 - v[0].x_q8) / 64 + 1, v[0].y_q8 + (v[1].y_q8 - v[0].y_q8) / 64,
-                                     depth_q30(random), {}};  // nearly on the edge v0 v1: a sliver
+        if (trial % 9 == 0) v[2].y_q8 = v[0].y_q8;                 // a horizontal edge
+        if (trial % 13 == 0)
+            v[2] = {v[0].x_q8 + (v[1].x_q8 - v[0].x_q8) / 64 + 1,
+                    v[0].y_q8 + (v[1].y_q8 - v[0].y_q8) / 64,
+                    depth_q30(random),
+                    {}};  // nearly on the edge v0 v1: a sliver
         if (signed_area2(v[0], v[1], v[2]) < 0) std::swap(v[1], v[2]);
         const std::int64_t area2 = signed_area2(v[0], v[1], v[2]);
         if (area2 <= 0) continue;
@@ -308,7 +315,9 @@ TEST(Raster, EveryRowCaseIsExactAndInterpolatesDepth) {
         const double gx = (da * by - db * ay) / det * kSub, gy = (db * ax - da * bx) / det * kSub;
         const bool sliver = std::abs(gx) >= std::ldexp(1.0, 31) || std::abs(gy) >= std::ldexp(1.0, 31);
         slivers += sliver ? 1 : 0;
-        const int top = v[1].y_q8 < v[0].y_q8 && v[1].y_q8 <= v[2].y_q8 ? 1 : (v[2].y_q8 < v[0].y_q8 && v[2].y_q8 < v[1].y_q8 ? 2 : 0);
+        const int top = v[1].y_q8 < v[0].y_q8 && v[1].y_q8 <= v[2].y_q8
+                            ? 1
+                            : (v[2].y_q8 < v[0].y_q8 && v[2].y_q8 < v[1].y_q8 ? 2 : 0);
         const bool after = v[(top + 1) % 3].y_q8 <= v[(top + 2) % 3].y_q8;
         (after ? middle_after_top : middle_before_top) += 1;
         const std::int32_t middle_y = after ? v[(top + 1) % 3].y_q8 : v[(top + 2) % 3].y_q8;
@@ -321,11 +330,13 @@ TEST(Raster, EveryRowCaseIsExactAndInterpolatesDepth) {
         fill_triangle(t, v[0], v[1], v[2], FlatShader{1});
         for (int y = rows.begin; y < rows.end; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) | detail::edge_at(v[0], v[1], x, y)) >= 0;
+                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) |
+                                     detail::edge_at(v[0], v[1], x, y)) >= 0;
                 const std::size_t i = static_cast<std::size_t>((y - rows.begin) * width + x);
                 ASSERT_EQ(t.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
                 if (!inside || sliver) continue;
-                const double plane_q30 = v[0].depth_q30 + gx * (x + 0.5 - v[0].x_q8 / kSub) + gy * (y + 0.5 - v[0].y_q8 / kSub);
+                const double plane_q30 = v[0].depth_q30 + gx * (x + 0.5 - v[0].x_q8 / kSub) +
+                                         gy * (y + 0.5 - v[0].y_q8 / kSub);
                 // depth16_of truncates: the plane's value rounded down, give or take the gradients'
                 // rounding and, where the weights are the edge functions (small triangles), their
                 // top-left bias of 1: (|da| + |db|) / area2 in Q30.
@@ -366,7 +377,8 @@ TEST(Raster, SteepestSliversStayInTheirFormats) {
     };
     int slivers = 0;
     for (int trial = 0; trial < 300; ++trial) {
-        const std::int32_t x0 = corner(random) / 2, y0 = corner(random) / 2, dx = extent(random) / 2, dy = extent(random) / 2;
+        const std::int32_t x0 = corner(random) / 2, y0 = corner(random) / 2, dx = extent(random) / 2,
+                           dy = extent(random) / 2;
         const auto [g, p, q] = bezout(dx, dy);  // dx p + dy q = g
         if (g != 1 && g != -1) continue;
         // (c, d) = (-q, p) g: dx d - dy c = 1, moved along the line to near its middle.
@@ -375,8 +387,10 @@ TEST(Raster, SteepestSliversStayInTheirFormats) {
         c += k * dx, d += k * dy;
         RasterVertex v[3] = {{x0, y0, kDepthMarginQ30, {}},
                              {x0 + dx, y0 + dy, (1 << 30) - kDepthMarginQ30, {}},
-                             {static_cast<std::int32_t>(x0 + c), static_cast<std::int32_t>(y0 + d),
-                              trial % 3 == 0 ? kDepthMarginQ30 : (1 << 30) - kDepthMarginQ30, {}}};
+                             {static_cast<std::int32_t>(x0 + c),
+                              static_cast<std::int32_t>(y0 + d),
+                              trial % 3 == 0 ? kDepthMarginQ30 : (1 << 30) - kDepthMarginQ30,
+                              {}}};
         if (signed_area2(v[0], v[1], v[2]) < 0) std::swap(v[1], v[2]);
         ASSERT_EQ(signed_area2(v[0], v[1], v[2]), 1) << trial;
         ++slivers;
@@ -384,7 +398,8 @@ TEST(Raster, SteepestSliversStayInTheirFormats) {
         fill_triangle(t, v[0], v[1], v[2], FlatShader{1});
         for (int y = 0; y < height; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) | detail::edge_at(v[0], v[1], x, y)) >= 0;
+                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) |
+                                     detail::edge_at(v[0], v[1], x, y)) >= 0;
                 const std::size_t i = static_cast<std::size_t>(y * width + x);
                 ASSERT_EQ(t.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
                 if (!inside) continue;
@@ -407,8 +422,10 @@ struct Medium {
 Medium medium_box(const RasterVertex v[3], RowRange rows) {
     const auto min3 = [](std::int32_t a, std::int32_t b, std::int32_t c) { return std::min(a, std::min(b, c)); };
     const auto max3 = [](std::int32_t a, std::int32_t b, std::int32_t c) { return std::max(a, std::max(b, c)); };
-    detail::PixelBox box{detail::first_pixel(min3(v[0].x_q8, v[1].x_q8, v[2].x_q8)), detail::first_pixel(max3(v[0].x_q8, v[1].x_q8, v[2].x_q8) + 1),
-                         detail::first_pixel(min3(v[0].y_q8, v[1].y_q8, v[2].y_q8)), detail::first_pixel(max3(v[0].y_q8, v[1].y_q8, v[2].y_q8) + 1)};
+    detail::PixelBox box{detail::first_pixel(min3(v[0].x_q8, v[1].x_q8, v[2].x_q8)),
+                         detail::first_pixel(max3(v[0].x_q8, v[1].x_q8, v[2].x_q8) + 1),
+                         detail::first_pixel(min3(v[0].y_q8, v[1].y_q8, v[2].y_q8)),
+                         detail::first_pixel(max3(v[0].y_q8, v[1].y_q8, v[2].y_q8) + 1)};
     const detail::Pixel reference{box.x_begin, std::max(box.y_begin, 0)};
     box.y_begin = std::max(box.y_begin, rows.begin);
     box.y_end = std::min(box.y_end, rows.end);
@@ -424,10 +441,13 @@ TEST(Raster, MediumTrianglesByDivisionAndBySteppingAreExact) {
     for (int trial = 0; trial < 4000; ++trial) {
         RasterVertex v[3];
         const int cx = corner(random), cy = corner(random);
-        for (RasterVertex& c : v) c = {std::clamp(cx + offset(random), 0, width * 256 - 1), std::clamp(cy + offset(random), 0, height * 256 - 1),
-                                       depth_q30(random), {}};
+        for (RasterVertex& c : v)
+            c = {std::clamp(cx + offset(random), 0, width * 256 - 1),
+                 std::clamp(cy + offset(random), 0, height * 256 - 1),
+                 depth_q30(random),
+                 {}};
         if (trial % 5 == 0) v[1].y_q8 = (v[1].y_q8 & ~255) + 128;  // corner 1 level with a row
-        if (trial % 7 == 0) v[2].y_q8 = v[0].y_q8;                  // a horizontal edge
+        if (trial % 7 == 0) v[2].y_q8 = v[0].y_q8;                 // a horizontal edge
         if (signed_area2(v[0], v[1], v[2]) < 0) std::swap(v[1], v[2]);
         const std::int64_t area2 = signed_area2(v[0], v[1], v[2]);
         std::uniform_int_distribution<int> row(0, height - 1);
@@ -440,20 +460,27 @@ TEST(Raster, MediumTrianglesByDivisionAndBySteppingAreExact) {
             continue;
         }
         DepthRecording by_division(width, height, rows), by_stepping(width, height, rows);
-        const bool fits = detail::fill_medium_triangle<true>(by_division, v[0], v[1], v[2], FlatShader{1}, static_cast<std::uint32_t>(area2),
-                                                            m.box, m.reference, rows.begin);
-        ASSERT_EQ(detail::fill_medium_triangle<false>(by_stepping, v[0], v[1], v[2], FlatShader{1}, static_cast<std::uint32_t>(area2), m.box,
-                                                      m.reference, rows.begin), fits) << trial;
+        const bool fits = detail::fill_medium_triangle<true>(by_division, v[0], v[1], v[2], FlatShader{1},
+                                                             static_cast<std::uint32_t>(area2), m.box, m.reference,
+                                                             rows.begin);
+        ASSERT_EQ(
+            detail::fill_medium_triangle<false>(by_stepping, v[0], v[1], v[2], FlatShader{1},
+                                                static_cast<std::uint32_t>(area2), m.box, m.reference, rows.begin),
+            fits)
+            << trial;
         if (!fits) continue;  // a sliver: its gradients pass 2^31, fill_large_triangle takes it
         ++filled;
-        const int top = v[1].y_q8 < v[0].y_q8 && v[1].y_q8 <= v[2].y_q8 ? 1 : (v[2].y_q8 < v[0].y_q8 && v[2].y_q8 < v[1].y_q8 ? 2 : 0);
+        const int top = v[1].y_q8 < v[0].y_q8 && v[1].y_q8 <= v[2].y_q8
+                            ? 1
+                            : (v[2].y_q8 < v[0].y_q8 && v[2].y_q8 < v[1].y_q8 ? 2 : 0);
         const bool after = v[(top + 1) % 3].y_q8 <= v[(top + 2) % 3].y_q8;
         (after ? middle_after_top : middle_before_top) += 1;
         level_rows += ((after ? v[(top + 1) % 3].y_q8 : v[(top + 2) % 3].y_q8) & 255) == 128 ? 1 : 0;
         horizontal += v[0].y_q8 == v[1].y_q8 || v[1].y_q8 == v[2].y_q8 || v[2].y_q8 == v[0].y_q8 ? 1 : 0;
         for (int y = rows.begin; y < rows.end; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) | detail::edge_at(v[0], v[1], x, y)) >= 0;
+                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) |
+                                     detail::edge_at(v[0], v[1], x, y)) >= 0;
                 const std::size_t i = static_cast<std::size_t>((y - rows.begin) * width + x);
                 ASSERT_EQ(by_division.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
                 ASSERT_EQ(by_stepping.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
@@ -495,8 +522,11 @@ TEST(Raster, MediumPlanesStayWithinTheirErrorBound) {
     for (int trial = 0; trial < 3000; ++trial) {
         RasterVertex v[3];
         const int cx = corner(random), cy = corner(random);
-        for (RasterVertex& c : v) c = {std::clamp(cx + offset(random), 0, width * 256 - 1), std::clamp(cy + offset(random), 0, height * 256 - 1),
-                                       1 << 29, {intensity_q22(random)}};
+        for (RasterVertex& c : v)
+            c = {std::clamp(cx + offset(random), 0, width * 256 - 1),
+                 std::clamp(cy + offset(random), 0, height * 256 - 1),
+                 1 << 29,
+                 {intensity_q22(random)}};
         if (signed_area2(v[0], v[1], v[2]) < 0) std::swap(v[1], v[2]);
         const std::int64_t area2 = signed_area2(v[0], v[1], v[2]);
         const Medium m = medium_box(v, {0, height});
@@ -505,8 +535,11 @@ TEST(Raster, MediumPlanesStayWithinTheirErrorBound) {
             continue;
         }
         ValueRecording t(width, height, {0, height});
-        if (!detail::fill_medium_triangle(t, v[0], v[1], v[2], RecordingShader{}, static_cast<std::uint32_t>(area2), m.box, m.reference, 0)) continue;
-        const double ax = v[1].x_q8 - v[0].x_q8, ay = v[1].y_q8 - v[0].y_q8, bx = v[2].x_q8 - v[0].x_q8, by = v[2].y_q8 - v[0].y_q8;
+        if (!detail::fill_medium_triangle(t, v[0], v[1], v[2], RecordingShader{}, static_cast<std::uint32_t>(area2),
+                                          m.box, m.reference, 0))
+            continue;
+        const double ax = v[1].x_q8 - v[0].x_q8, ay = v[1].y_q8 - v[0].y_q8, bx = v[2].x_q8 - v[0].x_q8,
+                     by = v[2].y_q8 - v[0].y_q8;
         const double da = v[1].attribute[0] - v[0].attribute[0], db = v[2].attribute[0] - v[0].attribute[0];
         const double det = ax * by - ay * bx;
         const double gx = (da * by - db * ay) / det * kSub, gy = (db * ax - da * bx) / det * kSub;
@@ -516,9 +549,12 @@ TEST(Raster, MediumPlanesStayWithinTheirErrorBound) {
             for (int x = m.box.x_begin; x < m.box.x_end; ++x) {
                 const std::size_t i = static_cast<std::size_t>(y * width + x);
                 if (t.writes[i] == 0) continue;
-                const double plane = v[0].attribute[0] + gx * (x + 0.5 - v[0].x_q8 / kSub) + gy * (y + 0.5 - v[0].y_q8 / kSub);
+                const double plane = v[0].attribute[0] + gx * (x + 0.5 - v[0].x_q8 / kSub) +
+                                     gy * (y + 0.5 - v[0].y_q8 / kSub);
                 double distance = 0;  // in pixels, from the farthest corner (the planes' anchor is one)
-                for (const RasterVertex& c : v) distance = std::max(distance, std::abs(x + 0.5 - c.x_q8 / kSub) + std::abs(y + 0.5 - c.y_q8 / kSub));
+                for (const RasterVertex& c : v)
+                    distance =
+                        std::max(distance, std::abs(x + 0.5 - c.x_q8 / kSub) + std::abs(y + 0.5 - c.y_q8 / kSub));
                 const double bound = per_pixel * distance + 1;
                 const double error = std::abs(static_cast<double>(t.value[i]) - plane);
                 ASSERT_LE(error, bound) << trial << ": " << x << "," << y;
@@ -531,5 +567,5 @@ TEST(Raster, MediumPlanesStayWithinTheirErrorBound) {
     EXPECT_LT(worst, 1 << 12);  // of Q8.22: a thousandth of a level
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

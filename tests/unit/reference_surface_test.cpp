@@ -42,7 +42,8 @@ TEST(ReferenceTexture, TexelPointsRunAcrossAndDownTheImage) {
 }
 
 TEST(ReferenceTexture, NearestTexelRepeatsOrClamps) {
-    const ReferenceTexture repeat = two_by_two(Sampling::nearest, Wrap::repeat), clamp = two_by_two(Sampling::nearest, Wrap::clamp);
+    const ReferenceTexture repeat = two_by_two(Sampling::nearest, Wrap::repeat),
+                           clamp = two_by_two(Sampling::nearest, Wrap::clamp);
     EXPECT_EQ(nearest_texel(repeat, {0.5, 0.5}), glm::ivec2(0, 0));
     EXPECT_EQ(nearest_texel(repeat, {1.0, 1.999}), glm::ivec2(1, 1));  // texel x covers [x, x + 1)
     EXPECT_EQ(nearest_texel(repeat, {2.5, -0.5}), glm::ivec2(0, 1));   // the euclidean remainder
@@ -57,7 +58,8 @@ TEST(ReferenceTexture, NearestTexelRepeatsOrClamps) {
 }
 
 TEST(ReferenceTexture, BilinearWeighsTheFourTexelsAroundTheShiftedPoint) {
-    const ReferenceTexture repeat = two_by_two(Sampling::bilinear, Wrap::repeat), clamp = two_by_two(Sampling::bilinear, Wrap::clamp);
+    const ReferenceTexture repeat = two_by_two(Sampling::bilinear, Wrap::repeat),
+                           clamp = two_by_two(Sampling::bilinear, Wrap::clamp);
     const glm::dvec3 a = fields_of(kA), b = fields_of(kB), c = fields_of(kC), d = fields_of(kD);
     EXPECT_EQ(sample_fields(repeat, {0.5, 0.5}), a);  // a texel's centre: the texel
     EXPECT_EQ(sample_fields(repeat, {1.0, 0.5}), (a + b) / 2.0);
@@ -146,7 +148,8 @@ TEST(ReferenceSurface, SplitBodiesKeepTheCoresVerticesOnTheirPositions) {
         double worst_position = 0, worst_normal = 0;
         for (std::size_t v = 0; v < body.positions.size(); ++v) {
             const glm::dvec3 p = from_q16(body.positions[v]);
-            const glm::dvec3 n(body.vertex_normals[v].x / 16384.0, body.vertex_normals[v].y / 16384.0, body.vertex_normals[v].z / 16384.0);
+            const glm::dvec3 n(body.vertex_normals[v].x / 16384.0, body.vertex_normals[v].y / 16384.0,
+                               body.vertex_normals[v].z / 16384.0);
             for (int c = 0; c < 3; ++c) {
                 worst_position = std::max(worst_position, std::abs(p[c] - reference.positions[v][c]));
                 worst_normal = std::max(worst_normal, std::abs(n[c] - reference.vertex_normals[v][c]));
@@ -173,8 +176,8 @@ TEST(ReferenceSurface, SplitBodiesKeepTheCoresVerticesOnTheirPositions) {
 }
 
 TEST(ReferenceSurface, ChannelsAsTheCoreCountsThem) {
-    for (const char* name : {"textured/numbered_cube.obj", "textured/three_materials.obj", "textured/cube-vertexcol.obj",
-                             "textured/tiny_texture.obj", "fer/kocka.obj"}) {
+    for (const char* name : {"textured/numbered_cube.obj", "textured/three_materials.obj",
+                             "textured/cube-vertexcol.obj", "textured/tiny_texture.obj", "fer/kocka.obj"}) {
         LoadedBody core;
         ReferenceBody reference;
         ASSERT_NO_FATAL_FAILURE(load_surface_body(name, core, reference));
@@ -183,7 +186,8 @@ TEST(ReferenceSurface, ChannelsAsTheCoreCountsThem) {
                 Scene scene;
                 scene.lighting.rgb = rgb;
                 scene.texturing.use = use;
-                EXPECT_EQ(lit_channels(reference, scene), fxr::lit_channels(core.body(), scene)) << name << " rgb " << rgb;
+                EXPECT_EQ(lit_channels(reference, scene), fxr::lit_channels(core.body(), scene))
+                    << name << " rgb " << rgb;
             }
         }
     }
@@ -215,7 +219,8 @@ ReferenceBody textured_floor(Sampling sampling) {
 // The floor point seen through the centre of pixel (x, y) of a 240x240 frame (Projection::lab():
 // the square [-1.5, 1.5]^2 of the plane through the view point on the frame's side), or nothing.
 std::optional<glm::dvec3> floor_point(int x, int y) {
-    const glm::dvec3 forward = glm::normalize(-kFloorEye), right = glm::normalize(glm::cross(forward, glm::dvec3(0, 1, 0)));
+    const glm::dvec3 forward = glm::normalize(-kFloorEye),
+                     right = glm::normalize(glm::cross(forward, glm::dvec3(0, 1, 0)));
     const glm::dvec3 up = glm::cross(right, forward);
     const double focal = glm::length(kFloorEye) * 240 / 3;
     const glm::dvec3 dir = forward + (x + 0.5 - 120) / focal * right - (y + 0.5 - 120) / focal * up;
@@ -256,8 +261,10 @@ TEST(ReferenceSurface, TexelsFollowTheSurfacePointPerspectiveCorrectly) {
                 ++compared;
                 ASSERT_EQ(got, expected) << x << "," << y;
                 // The texel (its index as RGB565 fields) times level / 255.
-                const glm::dvec3 fields = fields_of(static_cast<std::uint16_t>(expected.y * 64 + expected.x)) * (level / 255);
-                for (int c = 0; c < 3; ++c) ASSERT_NEAR(frame.fields[3 * i + static_cast<std::size_t>(c)], fields[c], 1e-4) << x << "," << y;
+                const glm::dvec3 fields = fields_of(static_cast<std::uint16_t>(expected.y * 64 + expected.x)) *
+                                          (level / 255);
+                for (int c = 0; c < 3; ++c)
+                    ASSERT_NEAR(frame.fields[3 * i + static_cast<std::size_t>(c)], fields[c], 1e-4) << x << "," << y;
             }
         }
     }
@@ -289,5 +296,5 @@ TEST(ReferenceSurface, UnlitWhiteShowsTheTexelAndOffTheMaterial) {
     EXPECT_EQ(render_reference(floor, scene, 240, 240, {255, 255, 255}, {0, 0, 0}, frame), Status::bad_texture);
 }
 
-} // namespace
-} // namespace fxr::host
+}  // namespace
+}  // namespace fxr::host

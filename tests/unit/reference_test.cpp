@@ -53,7 +53,8 @@ struct Points {
 
 glm::dvec3 exact(const Vec3q16& v) { return {v.x / 65536.0, v.y / 65536.0, v.z / 65536.0}; }
 
-const ReferenceCameraSpec kCameras[] = {  // the lab's form with the fixed square [-1.5, 1.5]^2
+const ReferenceCameraSpec kCameras[] = {
+    // the lab's form with the fixed square [-1.5, 1.5]^2
     {{1, 1, 3}, {0, 0, 0}, {0, 1, 0}, 0, 1.5},
     {{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 0, 1.5},
     {{-2.5, 0.75, -1.25}, {0.1, -0.2, 0.3}, {0.2, 1, -0.1}, 0, 1.5},
@@ -97,7 +98,8 @@ TEST(ReferenceCamera, ProjectionHandValues) {
     EXPECT_NEAR(right_edge.screen.y, 120, 1e-12);
     EXPECT_NEAR(project(lab, {0, 1, 1}).screen.y, 0, 1e-12);  // z = 2: y H / z = 1.5, the top edge
     // 320x240 uses the shorter side: (1.5, -1.5) on the plane lands at (160 + 120, 120 + 120).
-    const ReferenceVertex corner = project(make_camera({{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 0, 1.5}, 320, 240), {1.5, -1.5, 0});
+    const ReferenceVertex corner =
+        project(make_camera({{0, 0, 3}, {0, 0, 0}, {0, 1, 0}, 0, 1.5}, 320, 240), {1.5, -1.5, 0});
     EXPECT_NEAR(corner.screen.x, 280, 1e-12);
     EXPECT_NEAR(corner.screen.y, 240, 1e-12);
     // fov 90: cot 45 = 1; view (1, 1, 2) has x/z = y/z = 0.5, 60 px from the centre.
@@ -115,7 +117,8 @@ TEST(ReferenceCamera, FittedLabFormShowsTheSphereWithAMargin) {
     // The sphere of radius 1 about the origin from (0,0,3): seen within sin a = 1/3, its outline at
     // f tan a = f / sqrt 8 from the centre, 8/9 of the 120 px half side, from any distance.
     for (const double distance : {3.0, 30.0}) {
-        const ReferenceCamera fitted = make_camera({{0, 0, distance}, {0, 0, 0}, {0, 1, 0}, 0, 0, {0, 0, 0}, 1}, 240, 240);
+        const ReferenceCamera fitted =
+            make_camera({{0, 0, distance}, {0, 0, 0}, {0, 1, 0}, 0, 0, {0, 0, 0}, 1}, 240, 240);
         const double tangent = 1 / std::sqrt(distance * distance - 1);
         EXPECT_NEAR(fitted.focal_px * tangent, 120 * 8 / 9.0, 1e-9);
     }
@@ -182,7 +185,8 @@ void compare_projection(const Camera& core_camera, int width, int height, const 
         const ReferenceVertex r = project(camera, points[i]);
         ASSERT_EQ(s.drawable, r.drawable) << i;
         if (!s.drawable) continue;
-        worst.screen = std::max({worst.screen, std::abs(std::ldexp(s.x_q8, -kSubpixelBits) - r.screen.x), std::abs(std::ldexp(s.y_q8, -kSubpixelBits) - r.screen.y)});
+        worst.screen = std::max({worst.screen, std::abs(std::ldexp(s.x_q8, -kSubpixelBits) - r.screen.x),
+                                 std::abs(std::ldexp(s.y_q8, -kSubpixelBits) - r.screen.y)});
         worst.depth = std::max(worst.depth, std::abs(s.depth_q30 / 1073741824.0 - r.depth));
     }
 }
@@ -258,10 +262,11 @@ TEST_P(ReferenceModels, CoreNormalsPositionsAndProjectionMatch) {
     ProjectionError lab, fov;
     const Camera default_camera = Scene{}.camera;
     compare_projection(default_camera, 240, 240, core_points, reference.positions, lab);
-    compare_projection(test::camera_of(q16(0, 0.5, 3.5), {0, 0, 0}, q16(0, 1, 0), 40 << 16), 320, 240, core_points, reference.positions, fov);
+    compare_projection(test::camera_of(q16(0, 0.5, 3.5), {0, 0, 0}, q16(0, 1, 0), 40 << 16), 320, 240, core_points,
+                       reference.positions, fov);
     std::cout << GetParam() << ": worst vertex normal component error " << vertex_normals << " (2^"
-              << std::log2(vertex_normals) << "), face normal " << face_normals << ", placed position "
-              << positions << ", projected lab " << lab.screen << " px, fov " << fov.screen << " px\n";
+              << std::log2(vertex_normals) << "), face normal " << face_normals << ", placed position " << positions
+              << ", projected lab " << lab.screen << " px, fov " << fov.screen << " px\n";
     EXPECT_LE(vertex_normals, 1.0 / 4096);
     EXPECT_LE(face_normals, 1.0 / 4096);
     EXPECT_LE(positions, 1.0 / 65536);
@@ -276,14 +281,16 @@ TEST(ReferenceBody, PlacementAndNormalsByHand) {
     // A 2 x 1 x 0 rectangle at (10, 20, 30): centred and scaled by 2/2, normal +z.
     ReferenceBody body;
     std::string error;
-    ASSERT_TRUE(load_reference_body("v 9 19.5 30\nv 11 19.5 30\nv 11 20.5 30\nv 9 20.5 30\nf 1 2 3 4\n", "r", body, error))
+    ASSERT_TRUE(
+        load_reference_body("v 9 19.5 30\nv 11 19.5 30\nv 11 20.5 30\nv 9 20.5 30\nf 1 2 3 4\n", "r", body, error))
         << error;
     EXPECT_EQ(body.positions[0], glm::dvec3(-1, -0.5, 0));
     EXPECT_EQ(body.positions[2], glm::dvec3(1, 0.5, 0));
     EXPECT_EQ(body.face_normals[0], glm::dvec3(0, 0, 1));
     EXPECT_EQ(body.vertex_normals[3], glm::dvec3(0, 0, 1));
     // Two faces at a right angle: the shared vertices get the normalised sum (1, 0, 1) / sqrt 2.
-    ASSERT_TRUE(load_reference_body("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 4 3\n", "r", body, error)) << error;
+    ASSERT_TRUE(load_reference_body("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 4 3\n", "r", body, error))
+        << error;
     EXPECT_NEAR(body.vertex_normals[0].x, -std::sqrt(0.5), 1e-15);
     EXPECT_NEAR(body.vertex_normals[0].z, -std::sqrt(0.5), 1e-15);
     EXPECT_FALSE(load_reference_body("v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n", "same", body, error));
@@ -330,14 +337,16 @@ TEST(ReferenceRender, CubeFromACornerByRayCasting) {
     ReferenceFrame frame;
     for (CullMode cull : {CullMode::scene, CullMode::screen}) {
         ASSERT_EQ(render_reference(cube, scene_of(corner, ShadeMode::flat, cull, kLighting), 240, 240, kColor,
-                                   kBackground, frame), Status::ok);
+                                   kBackground, frame),
+                  Status::ok);
         EXPECT_EQ(frame.stats.triangles, 12u);
         EXPECT_EQ(frame.stats.culled, 6u);
         EXPECT_EQ(frame.stats.rejected, 0u);
         EXPECT_EQ(frame.stats.drawn, 6u);
     }
     ASSERT_EQ(render_reference(cube, scene_of(corner, ShadeMode::gouraud, CullMode::none, kLighting), 240, 240, kColor,
-                               kBackground, frame), Status::ok);
+                               kBackground, frame),
+              Status::ok);
     EXPECT_EQ(frame.stats.culled, 0u);
     EXPECT_EQ(frame.stats.drawn, 12u);
     // Every pixel whose centre ray hits the cube is covered, at the hit's depth, and no other.
@@ -374,7 +383,8 @@ ReferenceFrame render_square(ShadeMode mode, const Lighting& lighting = kSquareL
     EXPECT_TRUE(load_reference_body(kSquare, "square", body, error)) << error;
     ReferenceFrame frame;
     EXPECT_EQ(render_reference(body, scene_of(kSquareCamera, mode, CullMode::scene, lighting), 240, 240, kColor,
-                               kBackground, frame), Status::ok);
+                               kBackground, frame),
+              Status::ok);
     return frame;
 }
 
@@ -541,7 +551,7 @@ TEST(ReferenceLighting, DistanceFactorIsOneAtTheViewPointsDistance) {
     reference = to_reference(lighting, eye, {0, 0, 0});
     EXPECT_NEAR(distance_factor(reference, {0, 0, 1.5}), 2.0, 1e-15);
     EXPECT_EQ(distance_factor(reference, {0, 0, 2.9}), static_cast<double>(kMaxDistanceFactor));  // 30
-    EXPECT_EQ(distance_factor(reference, eye), static_cast<double>(kMaxDistanceFactor));           // r + k = 0
+    EXPECT_EQ(distance_factor(reference, eye), static_cast<double>(kMaxDistanceFactor));          // r + k = 0
     lighting.distance_k.reset();
     EXPECT_EQ(distance_factor(to_reference(lighting, eye, {0, 0, 0}), {0, 0, 2.9}), 1.0);
 }
@@ -558,7 +568,8 @@ TEST(ReferenceLighting, LightsAdd) {
     lighting.light_count = 3;
     EXPECT_NEAR(shade(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}).x,
                 2 * 100 / std::sqrt(2.0) + 50 / std::sqrt(1.25), 1e-12);
-    for (int l = 3; l < kMaxLights; ++l) lighting.lights[static_cast<std::size_t>(l)] = directional_light(q16(0, 0, 1), {10, 10, 10});
+    for (int l = 3; l < kMaxLights; ++l)
+        lighting.lights[static_cast<std::size_t>(l)] = directional_light(q16(0, 0, 1), {10, 10, 10});
     lighting.light_count = kMaxLights;
     EXPECT_NEAR(shade(to_reference(lighting, {0, 0, 3}, {0, 0, 0}), kUp, {0, 0, 0}).x,
                 2 * 100 / std::sqrt(2.0) + 50 / std::sqrt(1.25) + 5 * 5, 1e-12);
@@ -674,10 +685,12 @@ TEST(ReferenceRender, PhongOfAPlaneUnderADirectionalLightIsFlat) {
     Lighting shiny = kSquareLighting;
     shiny.specular_k = {k15(0.5), k15(0.5), k15(0.5)};
     shiny.shininess = 16;
-    const ReferenceFrame highlight = render_square(ShadeMode::phong, shiny), plain = render_square(ShadeMode::flat, shiny);
+    const ReferenceFrame highlight = render_square(ShadeMode::phong, shiny),
+                         plain = render_square(ShadeMode::flat, shiny);
     float largest = 0;
     for (std::size_t i = 0; i < plain.intensity.size(); ++i) {
-        if (!std::isnan(plain.intensity[i])) largest = std::max(largest, std::abs(highlight.intensity[i] - plain.intensity[i]));
+        if (!std::isnan(plain.intensity[i]))
+            largest = std::max(largest, std::abs(highlight.intensity[i] - plain.intensity[i]));
     }
     EXPECT_GT(largest, 20.0f);
 }
@@ -735,12 +748,16 @@ TEST(ReferenceRender, PerspectiveCorrectInterpolationFollowsTheSurface) {
                     double expected = ranged(shade(model, {0, 1, 0}, *p), 1).x;
                     if (mode == ShadeMode::gouraud) {
                         const Triangle& t = floor.triangles[frame.face[at(x, y)]];
-                        const glm::dvec3 w = weights_in(floor.positions[t.a], floor.positions[t.b], floor.positions[t.c], *p);
-                        const auto vertex = [&](std::uint32_t v) { return ranged(shade(model, {0, 1, 0}, floor.positions[v]), 1).x; };
+                        const glm::dvec3 w =
+                            weights_in(floor.positions[t.a], floor.positions[t.b], floor.positions[t.c], *p);
+                        const auto vertex = [&](std::uint32_t v) {
+                            return ranged(shade(model, {0, 1, 0}, floor.positions[v]), 1).x;
+                        };
                         expected = w.x * vertex(t.a) + w.y * vertex(t.b) + w.z * vertex(t.c);
                     }
                     const double error_levels = std::abs(got - expected);
-                    (perspective ? worst_correct : worst_linear) = std::max(perspective ? worst_correct : worst_linear, error_levels);
+                    (perspective ? worst_correct : worst_linear) =
+                        std::max(perspective ? worst_correct : worst_linear, error_levels);
                     compared += perspective ? 1 : 0;
                 }
             }
@@ -788,5 +805,5 @@ TEST(ReferenceRender, RgbColoursAreTheChannelLevels) {
     EXPECT_EQ(mono.channels[3 * at(100, 120) + 2], mono.intensity[at(100, 120)]);
 }
 
-} // namespace
-} // namespace fxr::host
+}  // namespace
+}  // namespace fxr::host

@@ -35,9 +35,12 @@ TEST(Storage, ShortfallNamesTheBufferAndItsEntries) {
     scene.mode = ShadeMode::gouraud;
     scene.lighting.rgb = true;
     const std::size_t vertices = body.positions.size(), triangles = body.triangles.size();
-    Buffers b{std::vector<ScreenVertex>(vertices), std::vector<std::uint16_t>(intensity_entries(body, scene)),
-              std::vector<std::uint32_t>(drawn_face_words(triangles)), std::vector<std::uint16_t>(64 * 48),
-              std::vector<std::uint16_t>(64 * 48), std::vector<std::uint32_t>(band_bin_entries(triangles, 48, 16))};
+    Buffers b{std::vector<ScreenVertex>(vertices),
+              std::vector<std::uint16_t>(intensity_entries(body, scene)),
+              std::vector<std::uint32_t>(drawn_face_words(triangles)),
+              std::vector<std::uint16_t>(64 * 48),
+              std::vector<std::uint16_t>(64 * 48),
+              std::vector<std::uint32_t>(band_bin_entries(triangles, 48, 16))};
     const auto target = [&](int rows) { return Rgb565Target{b.pixels, b.depth, 64, 48, &kWhitePalette, {0, rows}}; };
     const auto render_whole = [&] {
         Rgb565Target t = target(48);
@@ -80,7 +83,9 @@ TEST(Storage, ShortfallNamesTheBufferAndItsEntries) {
     const BandLayout short_layout{16, b.bins};
     Rgb565Target band = target(16);
     RenderStats stats;
-    EXPECT_EQ(render_bands(body, scene, b.scratch(), band, short_layout, BandSink<Rgb565Target>{nullptr, no_band}, stats), Status::storage_too_small);
+    EXPECT_EQ(
+        render_bands(body, scene, b.scratch(), band, short_layout, BandSink<Rgb565Target>{nullptr, no_band}, stats),
+        Status::storage_too_small);
     const StorageShortfall bins = storage_shortfall(body, scene, b.scratch(), target(16), &short_layout);
     EXPECT_EQ(bins.buffer, Storage::band_bins);
     EXPECT_EQ(bins.needed, band_bin_entries(triangles, 48, 16));
@@ -115,7 +120,9 @@ TEST(Storage, RenderAndShortfallAgreeOnEverySize) {
         Scene scene;
         scene.mode = static_cast<ShadeMode>(random() % 4);
         scene.lighting.rgb = random() % 2 == 0;
-        const auto around = [&](std::size_t needed) { return random() % 4 == 0 ? needed - std::min<std::size_t>(needed, random() % 3) : needed + random() % 2; };
+        const auto around = [&](std::size_t needed) {
+            return random() % 4 == 0 ? needed - std::min<std::size_t>(needed, random() % 3) : needed + random() % 2;
+        };
         std::vector<ScreenVertex> screen(around(vertices));
         std::vector<std::uint16_t> intensities(around(intensity_entries(body, scene)));
         std::vector<std::uint32_t> drawn(random() % 2 == 0 ? 0 : around(drawn_face_words(triangles)));
@@ -128,8 +135,9 @@ TEST(Storage, RenderAndShortfallAgreeOnEverySize) {
         Rgb565Target target{pixels, depth, 40, 40};
         const BandLayout layout{rows, bins};
         RenderStats stats;
-        const Status status = bands ? render_bands(body, scene, scratch, target, layout, BandSink<Rgb565Target>{nullptr, no_band}, stats)
-                                    : (target.clear(), render(body, scene, scratch, target, stats));
+        const Status status =
+            bands ? render_bands(body, scene, scratch, target, layout, BandSink<Rgb565Target>{nullptr, no_band}, stats)
+                  : (target.clear(), render(body, scene, scratch, target, stats));
         const StorageShortfall s = storage_shortfall(body, scene, scratch, target, bands ? &layout : nullptr);
         ASSERT_EQ(status == Status::storage_too_small, s.buffer != Storage::none)
             << n << ": " << status_text(status) << " / " << storage_name(s.buffer) << (bands ? " (bands)" : "");
@@ -142,5 +150,5 @@ TEST(Storage, RenderAndShortfallAgreeOnEverySize) {
     EXPECT_GT(whole_frames, 30);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

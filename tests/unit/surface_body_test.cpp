@@ -25,7 +25,8 @@ struct Prepared {
     Body body;
     BodyReport report;
 };
-Prepared prepare(std::string_view obj, std::span<const MaterialLibrary> libraries = {}, const BodyOptions& options = {}) {
+Prepared prepare(std::string_view obj, std::span<const MaterialLibrary> libraries = {},
+                 const BodyOptions& options = {}) {
     const ObjInput input{obj, libraries};
     const BodyNeeds needs = body_needs(input, options);
     EXPECT_EQ(needs.status, Status::ok);
@@ -100,9 +101,10 @@ TEST(SurfaceParse, StoresTexcoordsNormalsColoursAndEachCornersReferences) {
 
 TEST(SurfaceParse, CornerReferencesFollowAConcavePolygonsEarClipping) {
     // An L-shaped hexagon (concave at corner 4): its triangles' corners keep their own vt.
-    constexpr std::string_view kText = "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\n"
-                                       "vt 0 0\nvt 1 0\nvt 2 0\nvt 3 0\nvt 4 0\nvt 5 0\n"
-                                       "f 1/1 2/2 3/3 4/4 5/5 6/6\n";
+    constexpr std::string_view kText =
+        "v 0 0 0\nv 2 0 0\nv 2 1 0\nv 1 1 0\nv 1 2 0\nv 0 2 0\n"
+        "vt 0 0\nvt 1 0\nvt 2 0\nvt 3 0\nvt 4 0\nvt 5 0\n"
+        "f 1/1 2/2 3/3 4/4 5/5 6/6\n";
     std::vector<Vec3q32> vertices(6);
     std::vector<Triangle> triangles(4);
     std::vector<TexCoord> texcoords(6);
@@ -115,7 +117,8 @@ TEST(SurfaceParse, CornerReferencesFollowAConcavePolygonsEarClipping) {
     EXPECT_EQ(r.polygons.concave, 1u);
     for (std::size_t i = 0; i < 4; ++i) {
         const std::uint32_t corner[3] = {triangles[i].a, triangles[i].b, triangles[i].c};
-        for (std::size_t k = 0; k < 3; ++k) EXPECT_EQ(corner_uvs[3 * i + k], corner[k]) << "triangle " << i << " corner " << k;
+        for (std::size_t k = 0; k < 3; ++k)
+            EXPECT_EQ(corner_uvs[3 * i + k], corner[k]) << "triangle " << i << " corner " << k;
     }
 }
 
@@ -217,7 +220,8 @@ TEST(SurfaceBody, ACreaseKeepsABoxsFacesFlat) {
     const Prepared smooth = prepare(cube(), {}, creased);
     const Prepared plain = prepare(cube());
     ASSERT_EQ(smooth.body.vertex_normals.size(), plain.body.vertex_normals.size());
-    for (std::size_t v = 0; v < plain.body.vertex_normals.size(); ++v) EXPECT_EQ(smooth.body.vertex_normals[v], plain.body.vertex_normals[v]);
+    for (std::size_t v = 0; v < plain.body.vertex_normals.size(); ++v)
+        EXPECT_EQ(smooth.body.vertex_normals[v], plain.body.vertex_normals[v]);
 }
 
 TEST(SurfaceBody, SmoothingGroupsWhereTheFileNumbersThem) {
@@ -233,7 +237,8 @@ TEST(SurfaceBody, SmoothingGroupsWhereTheFileNumbersThem) {
     EXPECT_TRUE(two.report.corners.smoothing_groups);
     EXPECT_FALSE(off.report.corners.smoothing_groups);
     ASSERT_EQ(off.body.vertex_normals.size(), none.body.vertex_normals.size());
-    for (std::size_t v = 0; v < none.body.vertex_normals.size(); ++v) EXPECT_EQ(off.body.vertex_normals[v], none.body.vertex_normals[v]);
+    for (std::size_t v = 0; v < none.body.vertex_normals.size(); ++v)
+        EXPECT_EQ(off.body.vertex_normals[v], none.body.vertex_normals[v]);
     // Groups turned off in the options: as the file without them.
     BodyOptions ignore;
     ignore.smoothing_groups = false;
@@ -257,13 +262,15 @@ TEST(SurfaceBody, FileNormalsWhereAsked) {
     EXPECT_EQ(computed.report.corners.normals, 2u);
 }
 
-constexpr std::string_view kLibrary = "newmtl red\nKd 1 0 0\nnewmtl unused\nnewmtl grid\nmap_Kd grid.png\nnewmtl grid too\nmap_Kd grid.png\n";
+constexpr std::string_view kLibrary =
+    "newmtl red\nKd 1 0 0\nnewmtl unused\nnewmtl grid\nmap_Kd grid.png\nnewmtl grid too\nmap_Kd grid.png\n";
 
 TEST(SurfaceBody, MaterialsNumberedByFirstUseWithTheirTextures) {
     const std::array<MaterialLibrary, 1> libraries{MaterialLibrary{"lib.mtl", kLibrary}};
-    const Prepared p = prepare("mtllib lib.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\n"
-                               "f 1/1 2/1 3/1\nusemtl grid\nf 2/1 4/1 3/1\nusemtl red\nf 1/1 3/1 2/1\nusemtl grid too\nf 3/1 4/1 2/1\n",
-                               libraries);
+    const Prepared p = prepare(
+        "mtllib lib.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\n"
+        "f 1/1 2/1 3/1\nusemtl grid\nf 2/1 4/1 3/1\nusemtl red\nf 1/1 3/1 2/1\nusemtl grid too\nf 3/1 4/1 2/1\n",
+        libraries);
     ASSERT_EQ(p.report.status, Status::ok);
     ASSERT_EQ(p.body.materials.size(), 4u);  // the default (first face), grid, red, grid too
     EXPECT_EQ(p.body.materials[0], kDefaultMaterial);
@@ -296,7 +303,8 @@ TEST(SurfaceBody, MaterialsNumberedByFirstUseWithTheirTextures) {
 }
 
 TEST(SurfaceBody, ErrorsNameTheirLibraryAndLine) {
-    const std::array<MaterialLibrary, 2> libraries{MaterialLibrary{"a.mtl", "newmtl a\n"}, MaterialLibrary{"b.mtl", "newmtl b\nKs 1 x 1\n"}};
+    const std::array<MaterialLibrary, 2> libraries{MaterialLibrary{"a.mtl", "newmtl a\n"},
+                                                   MaterialLibrary{"b.mtl", "newmtl b\nKs 1 x 1\n"}};
     Prepared p = prepare("mtllib a.mtl b.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl a\nf 1 2 3\n", libraries);
     EXPECT_EQ(p.report.status, Status::bad_number);
     EXPECT_EQ(p.report.library, 1);
@@ -358,8 +366,9 @@ TEST(SurfaceBody, ABodyOfOneColourTakesTheArenaItAlwaysHas) {
 TEST(SurfaceBody, VertexColoursFollowWeldingAndTheSplit) {
     // Two triangles that share no vertex (as an STL conversion writes them): welded, the colour of
     // each position's first vertex kept.
-    const Prepared p = prepare("v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nv 1 0 0 0 1 0\nv 1 1 0 1 1 1\nv 0 1 0 0 0 1\n"
-                               "f 1 2 3\nf 4 5 6\n");
+    const Prepared p = prepare(
+        "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 0 1 0 0 0 1\nv 1 0 0 0 1 0\nv 1 1 0 1 1 1\nv 0 1 0 0 0 1\n"
+        "f 1 2 3\nf 4 5 6\n");
     ASSERT_EQ(p.report.status, Status::ok);
     EXPECT_TRUE(p.report.weld.welded);
     ASSERT_EQ(p.body.positions.size(), 4u);

@@ -82,11 +82,12 @@ TEST(TextureSampling, NearestAndBilinearOverATexture) {
     const auto at = [](double s) { return static_cast<std::int32_t>(s * 65536); };
     EXPECT_EQ(source.nearest(at(0.5), at(0.5)), 0);
     EXPECT_EQ(source.nearest(at(2.99), at(1.01)), 25);
-    EXPECT_EQ(source.nearest(at(3.5), at(2.5)), 0);    // repeat
+    EXPECT_EQ(source.nearest(at(3.5), at(2.5)), 0);     // repeat
     EXPECT_EQ(source.nearest(at(-0.5), at(-0.5)), 25);  // (-1, -1): (2, 1)
     // At a texel's centre, bilinear is the texel.
     for (int y = 0; y < 2; ++y) {
-        for (int x = 0; x < 3; ++x) EXPECT_EQ(source.bilinear(at(x + 0.5), at(y + 0.5)), texels[static_cast<std::size_t>(x + 3 * y)]);
+        for (int x = 0; x < 3; ++x)
+            EXPECT_EQ(source.bilinear(at(x + 0.5), at(y + 0.5)), texels[static_cast<std::size_t>(x + 3 * y)]);
     }
     // Half-way between texels 0 and 1 (blue 0 and 5): 2.5 rounds to 3; a quarter of the way: 1.25 -> 1.
     EXPECT_EQ(source.bilinear(at(1.0), at(0.5)), 3);
@@ -98,14 +99,16 @@ TEST(TextureSampling, NearestAndBilinearOverATexture) {
     const TexelSource flat = TexelSource::of({white, 4, 4, Sampling::bilinear, Wrap::clamp});
     std::mt19937 random(3);
     for (int n = 0; n < 1000; ++n) {
-        const auto s = static_cast<std::int32_t>(random() % 1000000) - 300000, t = static_cast<std::int32_t>(random() % 1000000) - 300000;
+        const auto s = static_cast<std::int32_t>(random() % 1000000) - 300000,
+                   t = static_cast<std::int32_t>(random() % 1000000) - 300000;
         ASSERT_EQ(flat.bilinear(s, t), 0xFFFF);
     }
 }
 
 TEST(TextureSampling, TheMaskedFetchIsNearestWhereItApplies) {
     std::mt19937 random(7);
-    for (const auto& [width, height] : {std::pair{1, 1}, std::pair{256, 256}, std::pair{64, 2}, std::pair{1, 4096}, std::pair{4096, 8}}) {
+    for (const auto& [width, height] :
+         {std::pair{1, 1}, std::pair{256, 256}, std::pair{64, 2}, std::pair{1, 4096}, std::pair{4096, 8}}) {
         std::vector<std::uint16_t> texels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
         for (std::uint16_t& t : texels) t = static_cast<std::uint16_t>(random());
         const Texture texture{texels, width, height, Sampling::nearest, Wrap::repeat};
@@ -113,8 +116,10 @@ TEST(TextureSampling, TheMaskedFetchIsNearestWhereItApplies) {
         const TexelSource source = TexelSource::of(texture);
         for (int n = 0; n < 10000; ++n) {
             // From a unit below 0 (interpolation's) to far beyond the texture.
-            const auto s = static_cast<std::int32_t>(random() % (1u << 29)) - 1, t = static_cast<std::int32_t>(random() % (1u << 29)) - 1;
-            ASSERT_EQ(source.masked_nearest(s, t), source.nearest(s, t)) << width << "x" << height << " at " << s << ", " << t;
+            const auto s = static_cast<std::int32_t>(random() % (1u << 29)) - 1,
+                       t = static_cast<std::int32_t>(random() % (1u << 29)) - 1;
+            ASSERT_EQ(source.masked_nearest(s, t), source.nearest(s, t))
+                << width << "x" << height << " at " << s << ", " << t;
         }
     }
     const std::vector<std::uint16_t> texels(30 * 64);
@@ -126,7 +131,9 @@ TEST(TextureSampling, TheMaskedFetchIsNearestWhereItApplies) {
 TEST(TextureSampling, AFacesTexelsAreTakenFromItsSmallestTexel) {
     const std::vector<std::uint16_t> texels(64 * 30);
     const Texture repeat{texels, 64, 30, Sampling::nearest, Wrap::repeat};
-    const auto uv = [](double u, double v) { return TexCoord{Q16{static_cast<std::int32_t>(u * kOneQ16)}, Q16{static_cast<std::int32_t>(v * kOneQ16)}}; };
+    const auto uv = [](double u, double v) {
+        return TexCoord{Q16{static_cast<std::int32_t>(u * kOneQ16)}, Q16{static_cast<std::int32_t>(v * kOneQ16)}};
+    };
     const TexCoord a = uv(1000.25, -7.5), b = uv(1000.75, -7.25), c = uv(1001.5, -6.75);
     const FaceTexels face = face_texels(repeat, a, b, c);
     // s = u W: 64016, 64048 and 64096 texels, the smallest whole 64016, wrapped 64016 mod 64 = 16;
@@ -164,9 +171,12 @@ FaceTexels face_texels_in_64_bits(const Texture& texture, const TexCoord (&uv)[3
         std::int64_t x[3], smallest = INT64_MAX;
         for (int c = 0; c < 3; ++c) smallest = std::min(smallest, x[c] = coordinate(uv[c]) * size);
         const std::int64_t whole = smallest >> 16;
-        for (int c = 0; c < 3; ++c) out.corner[c].*field = static_cast<std::int32_t>(std::min<std::int64_t>(x[c] - (whole << 16), kMaxTexelCoordinate));
-        const std::int64_t origin = texture.wrap == Wrap::repeat ? ((whole % size) + size) % size
-                                                                 : std::clamp<std::int64_t>(whole, -kMaxOriginTexels, size + kMaxOriginTexels);
+        for (int c = 0; c < 3; ++c)
+            out.corner[c].*
+                field = static_cast<std::int32_t>(std::min<std::int64_t>(x[c] - (whole << 16), kMaxTexelCoordinate));
+        const std::int64_t origin = texture.wrap == Wrap::repeat
+                                        ? ((whole % size) + size) % size
+                                        : std::clamp<std::int64_t>(whole, -kMaxOriginTexels, size + kMaxOriginTexels);
         out.origin.*field = static_cast<std::int32_t>(origin << 16);
     };
     axis([](const TexCoord& c) { return std::int64_t{c.u.raw}; }, texture.width, &TexelPoint::s);
@@ -183,16 +193,21 @@ TEST(TextureSampling, AFacesTexelsIn32BitWordsAreTheirDefinitions) {
         switch (random() % 4) {
         case 0: return static_cast<std::int32_t>(static_cast<std::int64_t>(random() % (2 * max + 1)) - max);
         case 1: return static_cast<std::int32_t>((random() % 2) != 0 ? max : -max);
-        default: return static_cast<std::int32_t>(std::clamp<std::int64_t>(near + static_cast<std::int64_t>(random() % (1u << 19)) - (1 << 18), -max, max));
+        default:
+            return static_cast<std::int32_t>(std::clamp<std::int64_t>(
+                near + static_cast<std::int64_t>(random() % (1u << 19)) - (1 << 18), -max, max));
         }
     };
     for (int n = 0; n < 200000; ++n) {
         const int sizes[] = {1, 2, 3, 30, 64, 255, 256, 4095, 4096};
         // The texels are not read: any size holds for the frame of coordinates.
-        const Texture texture{texels, sizes[random() % 9], sizes[random() % 9], Sampling::nearest, (random() % 2) != 0 ? Wrap::clamp : Wrap::repeat};
+        const Texture texture{texels, sizes[random() % 9], sizes[random() % 9], Sampling::nearest,
+                              (random() % 2) != 0 ? Wrap::clamp : Wrap::repeat};
         const std::int32_t u0 = coordinate(0), v0 = coordinate(0);
-        const TexCoord uv[3] = {{Q16{u0}, Q16{v0}}, {Q16{coordinate(u0)}, Q16{coordinate(v0)}}, {Q16{coordinate(u0)}, Q16{coordinate(v0)}}};
-        const FaceTexels expected = face_texels_in_64_bits(texture, uv), got = face_texels(texture, uv[0], uv[1], uv[2]);
+        const TexCoord uv[3] = {
+            {Q16{u0}, Q16{v0}}, {Q16{coordinate(u0)}, Q16{coordinate(v0)}}, {Q16{coordinate(u0)}, Q16{coordinate(v0)}}};
+        const FaceTexels expected = face_texels_in_64_bits(texture, uv),
+                         got = face_texels(texture, uv[0], uv[1], uv[2]);
         ASSERT_EQ(got.origin.s, expected.origin.s) << n;
         ASSERT_EQ(got.origin.t, expected.origin.t) << n;
         for (int c = 0; c < 3; ++c) {
@@ -226,9 +241,10 @@ TEST(TextureSampling, TheDivisionByQIsWithinItsBound) {
     // from its smallest texel, face_texels), within a unit of 2^-16 texel.
     for (const std::int32_t texels : {1, 5, 15}) {
         const auto sq = static_cast<std::int32_t>((std::int64_t{texels} * 65536 * kMaxWeight) >> 30);
-        EXPECT_NEAR(divide_by_weight(sq, 0, kMaxWeight).s, static_cast<double>(sq) * (1 << 30) / kMaxWeight, 1.0 + texels * 4.0) << texels;
+        EXPECT_NEAR(divide_by_weight(sq, 0, kMaxWeight).s, static_cast<double>(sq) * (1 << 30) / kMaxWeight,
+                    1.0 + texels * 4.0)
+            << texels;
     }
-
 }
 
 }  // namespace

@@ -57,8 +57,8 @@ TEST(SinCosDeg, DenseSweepEverySixteenthDegreeFromMinus720To720) {
         worst = std::fmax(worst, std::fmax(e.sin_error, e.cos_error));
         if ((e.sin_error >= kBoundRaw || e.cos_error >= kBoundRaw) && ++failures <= 5) {
             ADD_FAILURE() << "angle " << static_cast<double>(a) / 65536.0 << " deg: sin error "
-                          << static_cast<double>(e.sin_error) << ", cos error "
-                          << static_cast<double>(e.cos_error) << " raw Q2.30 units (bound 4)";
+                          << static_cast<double>(e.sin_error) << ", cos error " << static_cast<double>(e.cos_error)
+                          << " raw Q2.30 units (bound 4)";
         }
     }
     EXPECT_EQ(failures, 0);
@@ -69,13 +69,13 @@ TEST(SinCosDeg, EveryRawStepAroundTheFoldPoints) {
     // The reduction and folding switch at 0, +-90, +-180 and 360 degrees: check every raw Q16.16
     // angle within 64 units of each of them.
     int failures = 0;
-    for (const std::int32_t centre : {0, deg(90), deg(-90), deg(180), deg(-180), deg(270), deg(360),
-                                      deg(-360), deg(720), deg(45), deg(-45)}) {
+    for (const std::int32_t centre :
+         {0, deg(90), deg(-90), deg(180), deg(-180), deg(270), deg(360), deg(-360), deg(720), deg(45), deg(-45)}) {
         for (std::int32_t d = -64; d <= 64; ++d) {
             const Errors e = errors_of(centre + d);
             if ((e.sin_error >= kBoundRaw || e.cos_error >= kBoundRaw) && ++failures <= 5) {
-                ADD_FAILURE() << "raw angle " << centre + d << ": errors " << static_cast<double>(e.sin_error)
-                              << ", " << static_cast<double>(e.cos_error);
+                ADD_FAILURE() << "raw angle " << centre + d << ": errors " << static_cast<double>(e.sin_error) << ", "
+                              << static_cast<double>(e.cos_error);
             }
         }
     }
@@ -97,9 +97,9 @@ TEST(SinCosDeg, RandomAnglesOverTheWholeInt32Range) {
 }
 
 TEST(SinCosDeg, Int32Extremes) {
-    for (const std::int32_t a : {std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::max(),
-                                 std::numeric_limits<std::int32_t>::min() + 1,
-                                 std::numeric_limits<std::int32_t>::max() - 1}) {
+    for (const std::int32_t a :
+         {std::numeric_limits<std::int32_t>::min(), std::numeric_limits<std::int32_t>::max(),
+          std::numeric_limits<std::int32_t>::min() + 1, std::numeric_limits<std::int32_t>::max() - 1}) {
         const Errors e = errors_of(a);
         EXPECT_LT(e.sin_error, kBoundRaw) << a;
         EXPECT_LT(e.cos_error, kBoundRaw) << a;
@@ -156,5 +156,5 @@ TEST(SinCosDeg, WholeTurnsGiveIdenticalResults) {
     }
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -21,4 +21,4 @@ inline std::tuple<std::int64_t, std::int64_t, std::int64_t> t(std::int64_t x, st
     return {x, y, z};
 }
 
-} // namespace fxr::testing_helpers
+}  // namespace fxr::testing_helpers

@@ -102,9 +102,12 @@ TEST(ViewState, ParsesRenderSceneOptionsAndPassesOnTheOnesItDoesNotControl) {
 }
 
 TEST(ViewState, RefusesTheOptionsOfAStillAndBadZoom) {
-    for (const std::vector<std::string_view>& args :
-         {std::vector<std::string_view>{"-o", "x.png"}, {"--turntable", "4"}, {"--scene", "s.txt"}, {"--zoom", "0"},
-          {"--zoom", "65"}, {"--mode", "gouraudd"}}) {
+    for (const std::vector<std::string_view>& args : {std::vector<std::string_view>{"-o", "x.png"},
+                                                      {"--turntable", "4"},
+                                                      {"--scene", "s.txt"},
+                                                      {"--zoom", "0"},
+                                                      {"--zoom", "65"},
+                                                      {"--mode", "gouraudd"}}) {
         ViewState s;
         int zoom = 0;
         EXPECT_TRUE(parse_view_args(args, s, zoom)) << args[0];
@@ -191,8 +194,9 @@ TEST(ViewState, TicksTurnTheEyeOnlyWhileTurning) {
 
 TEST(ViewState, SavePrintAndQuitAreActionsThatChangeNothing) {
     const ViewState s = parsed({});
-    for (const auto& [key, action] : {std::pair{ViewKey::save, ViewAction::save}, std::pair{ViewKey::print, ViewAction::print},
-                                      std::pair{ViewKey::quit, ViewAction::quit}}) {
+    for (const auto& [key, action] :
+         {std::pair{ViewKey::save, ViewAction::save}, std::pair{ViewKey::print, ViewAction::print},
+          std::pair{ViewKey::quit, ViewAction::quit}}) {
         const ViewUpdate u = pressed(s, key);
         EXPECT_EQ(u.action, action);
         EXPECT_FALSE(u.changed);
@@ -208,7 +212,8 @@ TEST(ViewState, TheLightTurnsWithShiftDragAndArrows) {
     EXPECT_TRUE(u.changed);
     EXPECT_TRUE(u.state.light_moved);
     const LightSource& moved = u.state.options.scene.lighting.lights[0];
-    EXPECT_NEAR(std::atan2(units(moved.position.x), units(moved.position.z)) * 180 / 3.14159265358979323846, 90 + kKeyDegrees, 1e-3);
+    EXPECT_NEAR(std::atan2(units(moved.position.x), units(moved.position.z)) * 180 / 3.14159265358979323846,
+                90 + kKeyDegrees, 1e-3);
     EXPECT_EQ(u.state.options.scene.lighting.lights[1].position, s.options.scene.lighting.lights[1].position);
     const std::string line = render_command_line(u.state, "fxr");
     EXPECT_NE(line.find(":ff8000 --light 0,3,0 "), std::string::npos) << line;
@@ -228,7 +233,10 @@ TEST(ViewState, TheCommandLineRendersWhatTheViewShows) {
     s = pressed(s, ViewKey::bands).state;
     s = pressed(s, ViewKey::light_up).state;  // the bench preset's sun, which no --sun gave
     const std::string line = render_command_line(s, "fxr");
-    EXPECT_EQ(line.rfind("fxr render --size 48x36 --preset bench --size 48x36 --background 102030 --specular 0.4,12 --sun ", 0), 0u)
+    EXPECT_EQ(
+        line.rfind("fxr render --size 48x36 --preset bench --size 48x36 --background 102030 --specular 0.4,12 --sun ",
+                   0),
+        0u)
         << line;
     EXPECT_NE(line.find(" --mode wire --cull none --band-rows 16"), std::string::npos) << line;
     expect_command_line_renders_view(s);
@@ -248,5 +256,5 @@ TEST(OrbitPoint, TurnsAboutTheVerticalLineThroughTheCentre) {
     EXPECT_EQ(orbit_point({0, 0, 4 << 16}, {}, 0, 0, 0.5), (Vec3q16{0, 0, 2 << 16}));
 }
 
-} // namespace
-} // namespace fxr::host
+}  // namespace
+}  // namespace fxr::host

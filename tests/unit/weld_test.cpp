@@ -18,8 +18,8 @@ namespace fxr {
 namespace {
 
 constexpr std::int32_t kOne = kOneQ16;
-const std::vector<Vec3q16> kCubeCorners = {{0, 0, 0},       {kOne, 0, 0},       {0, kOne, 0},       {kOne, kOne, 0},
-                                           {0, 0, kOne},    {kOne, 0, kOne},    {0, kOne, kOne},    {kOne, kOne, kOne}};
+const std::vector<Vec3q16> kCubeCorners = {{0, 0, 0},    {kOne, 0, 0},    {0, kOne, 0},    {kOne, kOne, 0},
+                                           {0, 0, kOne}, {kOne, 0, kOne}, {0, kOne, kOne}, {kOne, kOne, kOne}};
 const std::vector<Triangle> kCubeFaces = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
                                           {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
 
@@ -63,8 +63,8 @@ TEST(Weld, AnUnsharedMeshIsWeldedIntoOneClosedPart) {
     EXPECT_EQ(welded.body.positions.size(), 8u);
     EXPECT_EQ(welded.report.winding.parts, 1u);
     EXPECT_EQ(welded.report.winding.closed_parts, 1u);
-    EXPECT_TRUE(welded.body.two_sided.empty() ||
-                std::all_of(welded.body.two_sided.begin(), welded.body.two_sided.end(), [](std::uint8_t f) { return f == 0; }));
+    EXPECT_TRUE(welded.body.two_sided.empty() || std::all_of(welded.body.two_sided.begin(), welded.body.two_sided.end(),
+                                                             [](std::uint8_t f) { return f == 0; }));
     // The same cube as the shared one, its vertices in the order of their first use.
     for (std::size_t i = 0; i < triangles.size(); ++i) {
         const Triangle& t = welded.body.triangles[i];
@@ -111,7 +111,8 @@ TEST(Weld, ObjTextOfAnStlConversion) {
     for (const Triangle& t : kCubeFaces) {
         for (const std::uint32_t corner : {t.a, t.b, t.c}) {
             const Vec3q16& p = kCubeCorners[corner];
-            obj += "v " + std::to_string(p.x / kOne) + " " + std::to_string(p.y / kOne) + " " + std::to_string(p.z / kOne) + "\n";
+            obj += "v " + std::to_string(p.x / kOne) + " " + std::to_string(p.y / kOne) + " " +
+                   std::to_string(p.z / kOne) + "\n";
         }
         obj += "f -3 -2 -1\n";
     }
@@ -159,5 +160,5 @@ TEST(Weld, RandomMeshesKeepEveryCornersPosition) {
     }
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

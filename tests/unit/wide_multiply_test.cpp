@@ -71,11 +71,12 @@ TEST(WideMultiply, SixtyFourByThirtyTwoIsTheProductWhereItFits) {
     std::mt19937_64 random(64);
     for (int i = 0; i < 200000; ++i) {
         const auto b = static_cast<std::int32_t>(random());
-        const std::int64_t limit = std::numeric_limits<std::int64_t>::max() / (b == 0 ? 1 : (b < 0 ? -std::int64_t{b} : b));
+        const std::int64_t limit = std::numeric_limits<std::int64_t>::max() /
+                                   (b == 0 ? 1 : (b < 0 ? -std::int64_t{b} : b));
         const auto a = static_cast<std::int64_t>(random() % static_cast<std::uint64_t>(limit)) * (i % 2 == 0 ? 1 : -1);
         ASSERT_EQ(mul_64_by_32_words(a, b), a * b) << a << " " << b;
     }
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

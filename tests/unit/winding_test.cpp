@@ -28,11 +28,13 @@ struct Mesh {
 
     // A cube of side `side` (raw Q32.32) with its lowest corner at `corner`; `corners` renames its
     // corner indices (to share vertices with what is already there), empty for eight new ones.
-    void add_cube(const Vec3q32& corner, std::int64_t side, bool inward = false, std::vector<std::uint32_t> corners = {}) {
+    void add_cube(const Vec3q32& corner, std::int64_t side, bool inward = false,
+                  std::vector<std::uint32_t> corners = {}) {
         if (corners.empty()) {
             for (std::int64_t i = 0; i < 8; ++i) {
                 corners.push_back(static_cast<std::uint32_t>(vertices.size()));
-                vertices.push_back({corner.x + (i & 1) * side, corner.y + ((i >> 1) & 1) * side, corner.z + (i >> 2) * side});
+                vertices.push_back(
+                    {corner.x + (i & 1) * side, corner.y + ((i >> 1) & 1) * side, corner.z + (i >> 2) * side});
             }
         }
         for (const Triangle& t : kCubeFaces) {
@@ -412,5 +414,5 @@ TEST(Winding, RefusesBadIndicesAndShortStorage) {
     EXPECT_EQ(triangles, cube.triangles);
 }
 
-} // namespace
-} // namespace fxr
+}  // namespace
+}  // namespace fxr

@@ -30,7 +30,7 @@ std::size_t changed_runs(const ChangedRows& rows, int y, std::span<SpanRun> runs
     return count;
 }
 
-} // namespace
+}  // namespace
 
 PanelStatus plan_changed_windows(const ChangedRows& rows, const ChangedSpanScratch& scratch, const WindowSink* sink,
                                  PlanTotals& totals) {
@@ -79,4 +79,4 @@ PanelStatus plan_changed_windows(const ChangedRows& rows, const ChangedSpanScrat
     return PanelStatus::ok;
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -21,7 +21,7 @@ PanelStatus PanelDriver::flush() {
 }
 
 PanelStatus PanelDriver::command(std::uint8_t code, std::span<const std::uint8_t> parameters) {
-    FXR_PANEL_TRY(flush());  // the pixels before it, in order
+    FXR_PANEL_TRY(flush());   // the pixels before it, in order
     window_pixels_left_ = 0;  // any command ends RAMWR's pixels
     FXR_PANEL_TRY(set_line(Line::dc, false));
     const std::uint8_t bytes[1] = {code};
@@ -48,7 +48,8 @@ PanelStatus PanelDriver::start() {
     FXR_PANEL_TRY(command(cmd::kSwReset));
     transport_.delay_us(cmd::kSleepOutAfterResetUs);
     if (spec_.controller == Controller::ili9341) {
-        for (const cmd::RegisterWrite& r : cmd::kIli9341PowerBlock) FXR_PANEL_TRY(command(r.code, std::span(r.parameters, r.count)));
+        for (const cmd::RegisterWrite& r : cmd::kIli9341PowerBlock)
+            FXR_PANEL_TRY(command(r.code, std::span(r.parameters, r.count)));
     }
     FXR_PANEL_TRY(command(cmd::kSleepOut));
     // 5 ms would do for the next command; 120 ms lets the supply settle and allows SLPIN at any time.
@@ -86,7 +87,8 @@ PanelStatus PanelDriver::write_pixels(std::span<const std::uint16_t> pixels) {
     window_pixels_left_ -= pixels.size();
     for (const std::uint16_t pixel : pixels) {
         // RGB565 on the wire (COLMOD 0x55): high byte first.
-        for (const std::uint8_t byte : {static_cast<std::uint8_t>(pixel >> 8), static_cast<std::uint8_t>(pixel & 0xFF)}) {
+        for (const std::uint8_t byte :
+             {static_cast<std::uint8_t>(pixel >> 8), static_cast<std::uint8_t>(pixel & 0xFF)}) {
             bus_buffer_[buffered_++] = byte;
             if (buffered_ == bus_buffer_.size()) FXR_PANEL_TRY(flush());
         }
@@ -101,7 +103,8 @@ PanelStatus PanelDriver::write_window(const Window& window, std::span<const std:
     FXR_PANEL_TRY(open_window(window));
     for (int y = window.y0; y <= window.y1; ++y) {
         const std::size_t row = static_cast<std::size_t>(y - first_row) * width;
-        FXR_PANEL_TRY(write_pixels(rows.subspan(row + static_cast<std::size_t>(window.x0), static_cast<std::size_t>(window.width()))));
+        FXR_PANEL_TRY(write_pixels(
+            rows.subspan(row + static_cast<std::size_t>(window.x0), static_cast<std::size_t>(window.width()))));
     }
     return PanelStatus::ok;
 }
@@ -128,4 +131,4 @@ void PanelDriver::force_off() {
     (void)transport_.set_line(Line::reset, false);
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

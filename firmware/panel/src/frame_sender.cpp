@@ -57,7 +57,8 @@ PanelStatus FrameSender::send_band(int first_row, std::span<const std::uint16_t>
     const PanelStatus status = full_ ? driver_.write_pixels(rows) : send_changed(band, rows);
     if (status != PanelStatus::ok) return failed(status);
     if (!storage_.shown.empty()) {
-        std::span<std::uint16_t> shown = storage_.shown.subspan(static_cast<std::size_t>(first_row) * width, rows.size());
+        std::span<std::uint16_t> shown =
+            storage_.shown.subspan(static_cast<std::size_t>(first_row) * width, rows.size());
         for (std::size_t i = 0; i < rows.size(); ++i) shown[i] = rows[i];
     }
     return PanelStatus::ok;
@@ -100,4 +101,4 @@ PanelStatus FrameSender::end_frame(SendStats& stats) {
     return PanelStatus::ok;
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

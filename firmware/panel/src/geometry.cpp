@@ -58,4 +58,4 @@ PanelStatus check_spec(const PanelSpec& spec) {
     return PanelStatus::ok;
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -18,4 +18,4 @@ const char* status_text(PanelStatus status) {
     return "unknown status";
 }
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

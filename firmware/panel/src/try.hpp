@@ -3,8 +3,8 @@
 
 #include <fxr_panel/status.hpp>
 
-#define FXR_PANEL_TRY(call)                                                   \
-    do {                                                                      \
+#define FXR_PANEL_TRY(call)                                                                             \
+    do {                                                                                                \
         if (const ::fxr::panel::PanelStatus status_ = (call); status_ != ::fxr::panel::PanelStatus::ok) \
-            return status_;                                                   \
+            return status_;                                                                             \
     } while (false)

@@ -53,8 +53,12 @@ constexpr std::int32_t clamp_i32(std::int64_t v, std::int32_t lo, std::int32_t h
     return v < lo ? lo : (v > hi ? hi : static_cast<std::int32_t>(v));
 }
 
-constexpr std::int32_t min3_i32(std::int32_t a, std::int32_t b, std::int32_t c) { return a < b ? (a < c ? a : c) : (b < c ? b : c); }
-constexpr std::int32_t max3_i32(std::int32_t a, std::int32_t b, std::int32_t c) { return a > b ? (a > c ? a : c) : (b > c ? b : c); }
+constexpr std::int32_t min3_i32(std::int32_t a, std::int32_t b, std::int32_t c) {
+    return a < b ? (a < c ? a : c) : (b < c ? b : c);
+}
+constexpr std::int32_t max3_i32(std::int32_t a, std::int32_t b, std::int32_t c) {
+    return a > b ? (a > c ? a : c) : (b > c ? b : c);
+}
 
 // floor((2^63 - 1) / d) for d in [2^31, 2^32); the result lies in [2^31, 2^32). Two 32-bit
 // divisions by d's top 16 bits plus one (an under-estimate of d / 2^16), each quotient digit then
@@ -217,7 +221,8 @@ inline constexpr bool kNativeDivision32 = true;
 namespace detail {
 inline constexpr std::array<std::uint16_t, 128> kAllOnesQuotientSeeds = [] {
     std::array<std::uint16_t, 128> seeds{};
-    for (std::uint32_t i = 0; i < seeds.size(); ++i) seeds[i] = static_cast<std::uint16_t>(0xFFFFFFFFu / ((1u << 15) + 256 * (i + 1)) - 0xFFFFu);
+    for (std::uint32_t i = 0; i < seeds.size(); ++i)
+        seeds[i] = static_cast<std::uint16_t>(0xFFFFFFFFu / ((1u << 15) + 256 * (i + 1)) - 0xFFFFu);
     return seeds;
 }();
 }  // namespace detail
@@ -242,10 +247,10 @@ constexpr std::uint32_t all_ones_quotient(std::uint32_t m) {
 // term floored, the tail r0 e^3 below 2^-11: the sum falls short of 2^63 / d by less than 3 and
 // is below it (so at most floor((2^63 - 1) / d)).
 constexpr std::uint32_t reciprocal_digits_estimate(std::uint32_t d) {
-    const std::uint32_t r0 = all_ones_quotient((d >> 16) + 1) << 15;             // in [2^31 - 2^15, 2^32)
-    const std::uint64_t shortfall = (std::uint64_t{1} << 63) - umul_wide(d, r0);  // 2^63 e, below 2^49
-    const auto shortfall_high = static_cast<std::uint32_t>(shortfall >> 17);      // 2^46 e
-    const auto first = static_cast<std::uint32_t>(umul_wide(r0, shortfall_high) >> 46);     // r0 e < 2^18
+    const std::uint32_t r0 = all_ones_quotient((d >> 16) + 1) << 15;                         // in [2^31 - 2^15, 2^32)
+    const std::uint64_t shortfall = (std::uint64_t{1} << 63) - umul_wide(d, r0);             // 2^63 e, below 2^49
+    const auto shortfall_high = static_cast<std::uint32_t>(shortfall >> 17);                 // 2^46 e
+    const auto first = static_cast<std::uint32_t>(umul_wide(r0, shortfall_high) >> 46);      // r0 e < 2^18
     const auto second = static_cast<std::uint32_t>(umul_wide(first, shortfall_high) >> 46);  // r0 e^2 < 10
     return r0 + first + second;
 }
@@ -354,12 +359,13 @@ constexpr InverseSqrtTable make_inverse_sqrt_table() {
         return static_cast<std::uint32_t>(root);
     };
     InverseSqrtTable table{};
-    for (std::uint64_t i = 0; i < 48; ++i) table.guess_q30[i] = floor_sqrt(((std::uint64_t{1} << 63) / (2 * (i + 16) + 1)) << 2);
+    for (std::uint64_t i = 0; i < 48; ++i)
+        table.guess_q30[i] = floor_sqrt(((std::uint64_t{1} << 63) / (2 * (i + 16) + 1)) << 2);
     return table;
 }
 inline constexpr InverseSqrtTable kInverseSqrtTable = make_inverse_sqrt_table();
 
-constexpr std::uint32_t inverse_sqrt_q30(std::uint32_t m) {  // m in [2^30, 2^32)
+constexpr std::uint32_t inverse_sqrt_q30(std::uint32_t m) {         // m in [2^30, 2^32)
     std::uint32_t y = kInverseSqrtTable.guess_q30[(m >> 26) - 16];  // within 2 % of 2^30 / sqrt(M)
     for (int step = 0; step < 2; ++step) {
         const auto y2 = static_cast<std::uint32_t>(umul_wide(y, y) >> 30);    // y^2, Q2.30, below 2^31

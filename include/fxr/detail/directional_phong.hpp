@@ -24,11 +24,11 @@ FXR_BEGIN_NAMESPACE
 // Entries from light_count on stay zero.
 struct DirectionalTerms {
     int light_count = 0;
-    std::size_t channels = 1;                                          // 1 or 3
+    std::size_t channels = 1;  // 1 or 3
     std::array<Vec3q14, kMaxLights> direction{};
     std::array<std::array<std::uint16_t, kChannels>, kMaxLights> diffuse_q8{};
-    std::array<std::uint32_t, kChannels> ambient_q14{};                // plus 2^13
-    std::array<std::uint8_t, kChannels> ambient_level{};               // the level where no light reaches
+    std::array<std::uint32_t, kChannels> ambient_q14{};   // plus 2^13
+    std::array<std::uint8_t, kChannels> ambient_level{};  // the level where no light reaches
 };
 
 // The constants of `terms` (directional lights, no specular, no distance term: the caller's
@@ -75,7 +75,8 @@ struct DirectionalFirstLight {
 constexpr DirectionalFirstLight first_light(const DirectionalTerms& d) {
     DirectionalFirstLight first;
     first.x = d.direction[0].x, first.y = d.direction[0].y, first.z = d.direction[0].z;
-    for (std::size_t c = 0; c < kChannels; ++c) first.diffuse_q8[c] = d.diffuse_q8[0][c], first.ambient_q14[c] = d.ambient_q14[c];
+    for (std::size_t c = 0; c < kChannels; ++c)
+        first.diffuse_q8[c] = d.diffuse_q8[0][c], first.ambient_q14[c] = d.ambient_q14[c];
     first.light_count = d.light_count;
     return first;
 }
@@ -125,8 +126,9 @@ constexpr std::uint32_t directional_inverse_length_q30(std::uint32_t s) {
 // from |n| = 0.9 up), so a level within 0.05 of the exact model's before its rounding. Light 0
 // and the ambient come from `first` (first_light(d)), lights 1 .. from d.
 template <std::size_t kCount>
-FXR_PIXEL_INLINE constexpr bool directional_levels(const DirectionalTerms& d, const DirectionalFirstLight& first, std::int32_t nx_q29,
-                                                   std::int32_t ny_q29, std::int32_t nz_q29, std::array<std::uint8_t, kChannels>& level) {
+FXR_PIXEL_INLINE constexpr bool directional_levels(const DirectionalTerms& d, const DirectionalFirstLight& first,
+                                                   std::int32_t nx_q29, std::int32_t ny_q29, std::int32_t nz_q29,
+                                                   std::array<std::uint8_t, kChannels>& level) {
     static_assert(kCount == 1 || kCount == kChannels);
     // The top 16 bits of each component, rounded (the bias), Q1.15 (|x| <= 2^15): each product
     // below 2^30.
@@ -136,7 +138,8 @@ FXR_PIXEL_INLINE constexpr bool directional_levels(const DirectionalTerms& d, co
     std::uint32_t inverse_q15 = 0;  // 1/|n| (Q2.15 rounded, below 2^16), once a light reaches the pixel
     // A light's terms added (direction L, Q1.14, and its diffuse Q8.8 per channel); false where n's
     // length is out of range.
-    const auto add_light = [&](std::int32_t lx, std::int32_t ly, std::int32_t lz, const auto& diffuse_q8) FXR_PIXEL_INLINE {
+    const auto add_light = [&](std::int32_t lx, std::int32_t ly, std::int32_t lz,
+                               const auto& diffuse_q8) FXR_PIXEL_INLINE {
         // L.n, Q2.29 (|L.n| <= |L| |n|): a light behind the surface gives nothing.
         const std::int32_t dot_q29 = lx * x + ly * y + lz * z;
         if (dot_q29 <= 0) return true;
@@ -149,7 +152,8 @@ FXR_PIXEL_INLINE constexpr bool directional_levels(const DirectionalTerms& d, co
         }
         // L.n / |n|: Q.15 (rounded, below 2^15 |n|) times Q2.15, Q.30 -> Q1.15 rounded, at most
         // 2^15 (1 + 2^-12).
-        const std::uint32_t cos_q15 = (((static_cast<std::uint32_t>(dot_q29) + (1u << 13)) >> 14) * inverse_q15 + (1u << 14)) >> 15;
+        const std::uint32_t cos_q15 =
+            (((static_cast<std::uint32_t>(dot_q29) + (1u << 13)) >> 14) * inverse_q15 + (1u << 14)) >> 15;
         // K cos: Q8.8 times Q1.15, below 2^31.1 (unsigned), Q8.23 -> Q8.14; at most 8 such terms and
         // the ambient: below 2^26.
         for (std::size_t c = 0; c < kCount; ++c) sum_q14[c] += (std::uint32_t{diffuse_q8[c]} * cos_q15) >> 9;
@@ -170,12 +174,12 @@ FXR_PIXEL_INLINE constexpr bool directional_levels(const DirectionalTerms& d, co
 
 // The same of a normal without the bias.
 template <std::size_t kCount>
-constexpr bool directional_levels(const DirectionalTerms& d, std::int32_t nx_q29, std::int32_t ny_q29, std::int32_t nz_q29,
-                                  std::array<std::uint8_t, kChannels>& level) {
+constexpr bool directional_levels(const DirectionalTerms& d, std::int32_t nx_q29, std::int32_t ny_q29,
+                                  std::int32_t nz_q29, std::array<std::uint8_t, kChannels>& level) {
     constexpr std::int32_t kBias = kDirectionalNormalBias;
     return directional_levels<kCount>(d, first_light(d), nx_q29 + kBias, ny_q29 + kBias, nz_q29 + kBias, level);
 }
 
-} // namespace detail
+}  // namespace detail
 
 FXR_END_NAMESPACE

@@ -61,9 +61,11 @@ FXR_FORCE_INLINE inline const FaceSurface& surface_of(const Frame& frame, std::s
 
 // classify() with face i's FaceSurface made where it needs it; `face` then points at it.
 template <bool kAttributes, bool kSurface>
-FXR_FORCE_INLINE inline Verdict classify_face(const Frame& frame, std::size_t i, FacePolygon& polygon, const FaceSurface*& face) {
+FXR_FORCE_INLINE inline Verdict classify_face(const Frame& frame, std::size_t i, FacePolygon& polygon,
+                                              const FaceSurface*& face) {
     face = &kPlainFace;
-    return classify<kAttributes, kSurface>(frame, i, polygon, [&]() -> const FaceSurface& { return surface_of<kSurface>(frame, i); }, face);
+    return classify<kAttributes, kSurface>(
+        frame, i, polygon, [&]() -> const FaceSurface& { return surface_of<kSurface>(frame, i); }, face);
 }
 
 // The faces of render(): each classified and drawn in the body's order.
@@ -80,7 +82,8 @@ FXR_FORCE_INLINE inline void render_faces(const Frame& frame, Target& target, Re
 }
 
 template <bool kSurface, typename Target>
-Status render_body(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target, RenderStats& stats) {
+Status render_body(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target,
+                   RenderStats& stats) {
     SurfaceFrame surface{};
     FrameParts parts;
     const Status status = set_up<kSurface>(body, scene, scratch, {target.width, target.height}, surface, parts);
@@ -150,7 +153,8 @@ Status render_body_bands(const Body& body, const Scene& scene, const FrameScratc
         std::size_t merged = 0, kept = 0;
         std::uint32_t from_bucket = bucket_begin;
         while (kept < active_count || from_bucket < bucket_end) {
-            const bool take_bucket = kept == active_count || (from_bucket < bucket_end && buckets[from_bucket] < active[kept]);
+            const bool take_bucket = kept == active_count ||
+                                     (from_bucket < bucket_end && buckets[from_bucket] < active[kept]);
             next_active[merged++] = take_bucket ? buckets[from_bucket++] : active[kept++];
         }
         const std::span<std::uint32_t> swap = active;
@@ -172,7 +176,8 @@ Status render_body_bands(const Body& body, const Scene& scene, const FrameScratc
                                         ? (face = &surface_of<kSurface>(frame, i), Verdict::drawn)
                                         : classify_face<true, kSurface>(frame, i, polygon, face);
             draw<kSurface>(target, frame, i, polygon, verdict, *face);
-            if (row_span(frame, i, polygon, verdict).bottom >= target.band.end) active[still_active++] = i;  // a band below
+            if (row_span(frame, i, polygon, verdict).bottom >= target.band.end)
+                active[still_active++] = i;  // a band below
         }
         active_count = still_active;
         status = sink.deliver(sink.context, target);
@@ -181,7 +186,7 @@ Status render_body_bands(const Body& body, const Scene& scene, const FrameScratc
     return Status::ok;
 }
 
-} // namespace detail::pipeline
+}  // namespace detail::pipeline
 
 template <typename Target>
 Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target, RenderStats& stats) {

@@ -43,9 +43,11 @@ void fill_polygon(Target& target, const Frame& f, const FacePolygon& polygon, co
     const RasterVertex* const v = polygon.corners;
     if (kWithPerspective && f.perspective) {
         const PerspectiveShader<Shader> corrected{shader};
-        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], corrected, polygon.fan_area2[k - 1]);
+        for (int k = 1; k + 1 < polygon.count; ++k)
+            fill_triangle(target, v[0], v[k], v[k + 1], corrected, polygon.fan_area2[k - 1]);
     } else {
-        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
+        for (int k = 1; k + 1 < polygon.count; ++k)
+            fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
     }
 }
 
@@ -74,7 +76,9 @@ void draw_polygon(Target& target, const Frame& f, std::size_t i, const FacePolyg
         if constexpr (kWithFlat) {
             // Constant shading: the model once per face, at the face's centre (where the point matters).
             const Triangle& t = f.body.triangles[i];
-            const Vec3q16 centre = f.uses_point ? centroid(f.body.positions[t.a], f.body.positions[t.b], f.body.positions[t.c]) : Vec3q16{0, 0, 0};
+            const Vec3q16 centre = f.uses_point
+                                       ? centroid(f.body.positions[t.a], f.body.positions[t.b], f.body.positions[t.c])
+                                       : Vec3q16{0, 0, 0};
             const Vec3q14& normal = f.body.face_normals[i];
             const Shade shade = shade_q8(f.light, polygon.back && two_sided(f, i) ? negated(normal) : normal, centre);
             const auto level = [&](std::size_t c) { return level_of(ranged_q8(shade.q8[c], f.range_scale_q16)); };
@@ -102,12 +106,14 @@ void draw_polygon(Target& target, const Frame& f, std::size_t i, const FacePolyg
                 if (point) {
                     fill_polygon(target, f, polygon, PhongShader<true>{&f.light, f.range_scale_q16});
                 } else {
-                    fill_polygon(target, f, polygon, DirectionalPhongShader<true>{{&f.light, f.range_scale_q16}, &f.directional});
+                    fill_polygon(target, f, polygon,
+                                 DirectionalPhongShader<true>{{&f.light, f.range_scale_q16}, &f.directional});
                 }
             } else if (point) {
                 fill_polygon(target, f, polygon, PhongShader<false>{&f.light, f.range_scale_q16});
             } else {
-                fill_polygon(target, f, polygon, DirectionalPhongShader<false>{{&f.light, f.range_scale_q16}, &f.directional});
+                fill_polygon(target, f, polygon,
+                             DirectionalPhongShader<false>{{&f.light, f.range_scale_q16}, &f.directional});
             }
         }
         break;
@@ -121,9 +127,11 @@ void fill_surface_polygon(Target& target, const FaceSurface& face, const FacePol
     const RasterVertex* const v = polygon.corners;
     if (kWithPerspective && face.perspective) {
         const PerspectiveShader<Shader> corrected{shader};
-        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], corrected, polygon.fan_area2[k - 1]);
+        for (int k = 1; k + 1 < polygon.count; ++k)
+            fill_triangle(target, v[0], v[k], v[k + 1], corrected, polygon.fan_area2[k - 1]);
     } else {
-        for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
+        for (int k = 1; k + 1 < polygon.count; ++k)
+            fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
     }
 }
 
@@ -133,14 +141,16 @@ template <typename Target, typename Light>
 void fill_textured(Target& target, const FaceSurface& face, const FacePolygon& polygon, const Light& light) {
     const TexturedShader<Light> shader{light, face.source, face.texels.origin, face.fetch};
     const RasterVertex* const v = polygon.corners;
-    for (int k = 1; k + 1 < polygon.count; ++k) fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
+    for (int k = 1; k + 1 < polygon.count; ++k)
+        fill_triangle(target, v[0], v[k], v[k + 1], shader, polygon.fan_area2[k - 1]);
 }
 
 // A face of a body with a surface on the frame's channels: three (each channel its level, the
 // texel's channels each theirs), or one (a build without RGB, or grey textured materials under
 // one-channel light: the texel times the one level; untextured faces through the target's palette).
 template <typename Target>
-void draw_surface_polygon(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon, const FaceSurface& face) {
+void draw_surface_polygon(Target& target, const Frame& f, std::size_t i, const FacePolygon& polygon,
+                          const FaceSurface& face) {
     target.begin_face(static_cast<std::uint32_t>(i));
     const bool rgb = kWithRgb && f.channels == kChannels;
     const bool textured = face.texture != nullptr;
@@ -156,12 +166,18 @@ void draw_surface_polygon(Target& target, const Frame& f, std::size_t i, const F
     case ShadeMode::flat:
         if constexpr (kWithFlat) {
             const Triangle& t = f.body.triangles[i];
-            const Vec3q16 centre = face.uses_point ? centroid(f.body.positions[t.a], f.body.positions[t.b], f.body.positions[t.c]) : Vec3q16{0, 0, 0};
+            const Vec3q16 centre = face.uses_point
+                                       ? centroid(f.body.positions[t.a], f.body.positions[t.b], f.body.positions[t.c])
+                                       : Vec3q16{0, 0, 0};
             const Vec3q14& normal = f.body.face_normals[i];
             const Shade shade = shade_q8(light, polygon.back && two_sided(f, i) ? negated(normal) : normal, centre);
-            const auto level = [&](std::size_t c) { return level_of(ranged_q8(shade.q8[rgb ? c : 0], f.range_scale_q16)); };
+            const auto level = [&](std::size_t c) {
+                return level_of(ranged_q8(shade.q8[rgb ? c : 0], f.range_scale_q16));
+            };
             if (kWithRgb && textured && rgb) {
-                fill_textured(target, face, polygon, ConstantLevels<3>{{modulation_of(level(0)), modulation_of(level(1)), modulation_of(level(2))}});
+                fill_textured(
+                    target, face, polygon,
+                    ConstantLevels<3>{{modulation_of(level(0)), modulation_of(level(1)), modulation_of(level(2))}});
             } else if (textured) {
                 fill_textured(target, face, polygon, ConstantLevels<1>{{modulation_of(level(0))}});
             } else if (kWithRgb && rgb) {
@@ -198,7 +214,8 @@ void draw_surface_polygon(Target& target, const Frame& f, std::size_t i, const F
                 if (face.uses_point) {
                     fill_textured(target, face, polygon, PhongLevels<false, true>{{&light, f.range_scale_q16}});
                 } else {
-                    fill_textured(target, face, polygon, DirectionalPhongLevels<false>{{{&light, f.range_scale_q16}, face.directional}});
+                    fill_textured(target, face, polygon,
+                                  DirectionalPhongLevels<false>{{{&light, f.range_scale_q16}, face.directional}});
                 }
             } else if (kWithRgb && rgb && face.uses_point) {
                 fill_surface_polygon(target, face, polygon, point);
@@ -207,7 +224,8 @@ void draw_surface_polygon(Target& target, const Frame& f, std::size_t i, const F
             } else if (face.uses_point) {
                 fill_surface_polygon(target, face, polygon, PhongShader<false>{&light, f.range_scale_q16});
             } else {
-                fill_surface_polygon(target, face, polygon, DirectionalPhongShader<false>{{&light, f.range_scale_q16}, face.directional});
+                fill_surface_polygon(target, face, polygon,
+                                     DirectionalPhongShader<false>{{&light, f.range_scale_q16}, face.directional});
             }
         }
         break;
@@ -267,7 +285,8 @@ FXR_FORCE_INLINE inline RowSpan row_span(const Frame& f, std::size_t i, const Fa
 struct BandSpan {
     std::uint32_t first, last;  // last < first: no row of the frame
 };
-inline BandSpan band_span(const Frame& f, std::size_t i, const FacePolygon& polygon, Verdict verdict, int height, int band_rows) {
+inline BandSpan band_span(const Frame& f, std::size_t i, const FacePolygon& polygon, Verdict verdict, int height,
+                          int band_rows) {
     const RowSpan rows = row_span(f, i, polygon, verdict);
     std::int32_t top = rows.top, bottom = rows.bottom;
     if (top < 0) top = 0;
@@ -282,10 +301,18 @@ inline bool built_for(const Scene& scene) {
     bool specular = false;
     for (const Q15 ks : l.specular_k) specular = specular || ks.raw != 0;
     switch (scene.mode) {
-    case ShadeMode::wire: if (!kWithWire) return false; break;
-    case ShadeMode::flat: if (!kWithFlat) return false; break;
-    case ShadeMode::gouraud: if (!kWithGouraud) return false; break;
-    case ShadeMode::phong: if (!kWithPhong) return false; break;
+    case ShadeMode::wire:
+        if (!kWithWire) return false;
+        break;
+    case ShadeMode::flat:
+        if (!kWithFlat) return false;
+        break;
+    case ShadeMode::gouraud:
+        if (!kWithGouraud) return false;
+        break;
+    case ShadeMode::phong:
+        if (!kWithPhong) return false;
+        break;
     }
     return (kWithPerspective || !scene.perspective_correct) && (kWithRgb || !l.rgb) && (kWithSpecular || !specular) &&
            (kWithDistance || !l.distance_k.has_value());
@@ -294,8 +321,9 @@ inline bool built_for(const Scene& scene) {
 // The target holds `rows` rows of `width` pixels, colour and depth.
 template <typename Target>
 bool holds_rows(const Target& target, int rows) {
-    return static_cast<std::size_t>(target.width) * static_cast<std::size_t>(rows > 0 ? rows : 0) <= target.pixels_held();
+    return static_cast<std::size_t>(target.width) * static_cast<std::size_t>(rows > 0 ? rows : 0) <=
+           target.pixels_held();
 }
 
-} // namespace detail::pipeline
+}  // namespace detail::pipeline
 FXR_END_NAMESPACE

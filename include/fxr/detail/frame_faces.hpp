@@ -32,15 +32,17 @@ inline void use_material_face(const Frame& f, const Material& m, Rgb888 tint, Fa
     face.texture = texture_of(f.body, f.scene, m);
     const ShadeMode mode = f.scene.mode;
     face.lighting_attributes = mode == ShadeMode::gouraud ? s.channels
-                             : mode == ShadeMode::phong   ? static_cast<int>(s.uses_point ? kPhongAttributes : kPhongNormalAttributes)
-                                                          : 0;
+                               : mode == ShadeMode::phong
+                                   ? static_cast<int>(s.uses_point ? kPhongAttributes : kPhongNormalAttributes)
+                                   : 0;
     face.attributes = face.lighting_attributes;
     face.plain_texels = false;
     face.perspective = false;
     if (face.texture != nullptr) {
         face.source = TexelSource::of(*face.texture);
         face.fetch = TexelSource::fetch_of(*face.texture);
-        face.plain_texels = s.unlit && grey(m.diffuse_k) && m.diffuse_k[0].raw == kOneQ15 && tint == Rgb888{255, 255, 255} && f.body.colors.empty();
+        face.plain_texels = s.unlit && grey(m.diffuse_k) && m.diffuse_k[0].raw == kOneQ15 &&
+                            tint == Rgb888{255, 255, 255} && f.body.colors.empty();
         // The texel alone: one modulation of 256 at every corner, through the Gouraud textured shader
         // (no shader of its own: a build's textured code stays one shader a lighting mode).
         if (face.plain_texels) face.lighting_attributes = 1;
@@ -57,7 +59,8 @@ inline const FaceSurface& face_surface(const Frame& f, std::size_t i) {
     const Material& m = material_of(body, i);
     const Rgb888 tint = face_tint(body, f.scene.mode, i);
     FaceSurface& face = f.surface->face;
-    if (use_material(f, body.face_materials.empty() ? 0 : body.face_materials[i], m, tint)) use_material_face(f, m, tint, face);
+    if (use_material(f, body.face_materials.empty() ? 0 : body.face_materials[i], m, tint))
+        use_material_face(f, m, tint, face);
     if (face.texture != nullptr) {
         const Triangle& t = body.triangles[i];
         face.texels = face_texels(*face.texture, body.uvs[t.a], body.uvs[t.b], body.uvs[t.c]);
@@ -75,7 +78,8 @@ inline Vec3q14 negated(const Vec3q14& n) {
 inline void phong_attributes(const Frame& f, std::uint32_t v, bool back, Attributes& a, bool uses_point) {
     const Vec3q14 n = back ? negated(f.body.vertex_normals[v]) : f.body.vertex_normals[v];
     const std::int32_t bias = uses_point ? 0 : kDirectionalNormalBias;
-    a[0] = n.x * (1 << kPhongNormalShift) + bias, a[1] = n.y * (1 << kPhongNormalShift) + bias, a[2] = n.z * (1 << kPhongNormalShift) + bias;
+    a[0] = n.x * (1 << kPhongNormalShift) + bias, a[1] = n.y * (1 << kPhongNormalShift) + bias,
+    a[2] = n.z * (1 << kPhongNormalShift) + bias;
     if (uses_point) {
         const Vec3q16& p = f.body.positions[v];
         a[3] = p.x, a[4] = p.y, a[5] = p.z;
@@ -138,11 +142,13 @@ FXR_FORCE_INLINE inline void vertex_attributes(const Frame& f, std::uint32_t v, 
             back_intensities<kSurface>(f, v, a, face);
         } else if constexpr (kSurface) {
             const auto channels = static_cast<std::size_t>(f.channels);
-            for (std::size_t c = 0; c < channels; ++c) a[c] = gouraud_attribute<true>(intensity[std::size_t{v} * channels + c], face);
+            for (std::size_t c = 0; c < channels; ++c)
+                a[c] = gouraud_attribute<true>(intensity[std::size_t{v} * channels + c], face);
         } else if (f.channels == 1) {
             a[0] = raster_intensity(intensity[v]);
         } else {
-            for (std::size_t c = 0; c < kChannels; ++c) a[c] = raster_intensity(intensity[std::size_t{v} * kChannels + c]);
+            for (std::size_t c = 0; c < kChannels; ++c)
+                a[c] = raster_intensity(intensity[std::size_t{v} * kChannels + c]);
         }
     } else if (f.scene.mode == ShadeMode::phong) {
         phong_attributes(f, v, back, a, kSurface ? face.uses_point : f.uses_point);
@@ -184,12 +190,14 @@ inline void weight_attributes(const Frame& f, const ScreenVertex& s, RasterVerte
 // shifted left so that the polygon's largest lies in [2^29, 2^30) (one shift for all: their
 // ratios, which are the perspective, stay; every corner 2^29 where the texture maps linearly on the
 // screen), held at kMaxWeight, and s q, t q (texture_sampling.hpp).
-inline void weight_texels(const Frame& f, const FaceSurface& face, const std::int32_t* depth_q30, int count, RasterVertex* corners) {
+inline void weight_texels(const Frame& f, const FaceSurface& face, const std::int32_t* depth_q30, int count,
+                          RasterVertex* corners) {
     const auto k = static_cast<std::size_t>(face.lighting_attributes);
     std::uint32_t w[kMaxClippedCorners];
     std::uint32_t largest = 1;
     for (int c = 0; c < count; ++c) {
-        w[c] = f.surface->perspective_texels ? static_cast<std::uint32_t>(weight_of_depth(f, depth_q30[c])) : 1u;  // in [0, 2^30]
+        w[c] = f.surface->perspective_texels ? static_cast<std::uint32_t>(weight_of_depth(f, depth_q30[c]))
+                                             : 1u;  // in [0, 2^30]
         largest = w[c] > largest ? w[c] : largest;
     }
     const int up = std::countl_zero(largest) - 2;  // -1 for w = 2^30 (a corner on the near plane)
@@ -221,7 +229,9 @@ struct FacePolygon {
 
 // Wire with shared edges: a face drawn whole (not clipped) is drawn from its screen vertices, edge
 // by edge, without a polygon; a bit each records those drawn so far.
-inline bool drawn_as_edges(const Frame& f, Verdict verdict) { return kWithWire && f.drawn_faces != nullptr && verdict == Verdict::drawn; }
+inline bool drawn_as_edges(const Frame& f, Verdict verdict) {
+    return kWithWire && f.drawn_faces != nullptr && verdict == Verdict::drawn;
+}
 inline void note_drawn_whole(const Frame& f, std::size_t i, Verdict verdict) {
     if (drawn_as_edges(f, verdict)) f.drawn_faces[i / 32] |= std::uint32_t{1} << (i % 32);
 }
@@ -233,14 +243,18 @@ inline bool two_sided(const Frame& f, std::size_t i) { return !f.body.two_sided.
 // pixel wider, meets the box of none of p's holes: the part's own front faces hide it
 // (docs/culling.md), so it is culled as a closed body's face is. Never with CullMode::none, which
 // draws every face, nor for a part without a hole in Body::holes.
-inline bool hidden_behind(const Frame& f, std::size_t i, const ScreenVertex& a, const ScreenVertex& b, const ScreenVertex& c) {
-    if (!f.holes_hide_backs || f.cull == CullMode::none || f.body.two_sided.empty() || f.body.two_sided[i] < kThroughHole) {
+inline bool hidden_behind(const Frame& f, std::size_t i, const ScreenVertex& a, const ScreenVertex& b,
+                          const ScreenVertex& c) {
+    if (!f.holes_hide_backs || f.cull == CullMode::none || f.body.two_sided.empty() ||
+        f.body.two_sided[i] < kThroughHole) {
         return false;
     }
     const std::uint32_t part = f.body.two_sided[i] - kThroughHole;
     constexpr std::int64_t kPixelQ8 = 256;
-    const std::int64_t x0 = min3_i32(a.x_q8, b.x_q8, c.x_q8) - kPixelQ8, x1 = max3_i32(a.x_q8, b.x_q8, c.x_q8) + kPixelQ8;
-    const std::int64_t y0 = min3_i32(a.y_q8, b.y_q8, c.y_q8) - kPixelQ8, y1 = max3_i32(a.y_q8, b.y_q8, c.y_q8) + kPixelQ8;
+    const std::int64_t x0 = min3_i32(a.x_q8, b.x_q8, c.x_q8) - kPixelQ8,
+                       x1 = max3_i32(a.x_q8, b.x_q8, c.x_q8) + kPixelQ8;
+    const std::int64_t y0 = min3_i32(a.y_q8, b.y_q8, c.y_q8) - kPixelQ8,
+                       y1 = max3_i32(a.y_q8, b.y_q8, c.y_q8) + kPixelQ8;
     bool has_hole = false;
     const std::size_t holes = f.body.holes.size() < kMaxHoles ? f.body.holes.size() : kMaxHoles;
     for (std::size_t h = 0; h < holes; ++h) {
@@ -294,7 +308,8 @@ inline bool draw_from_behind(const Frame& f, std::size_t i, bool seen_from_behin
 // leaves the guard band, or whose clipped part does, is `rejected`. `lit_back`: light the face from
 // behind (the scene test found a two-sided face facing away).
 template <bool kSurface = false>
-inline Verdict clip_face(const Frame& f, std::size_t i, bool lit_back, FacePolygon& polygon, const FaceSurface& face = kPlainFace) {
+inline Verdict clip_face(const Frame& f, std::size_t i, bool lit_back, FacePolygon& polygon,
+                         const FaceSurface& face = kPlainFace) {
     const Triangle& t = f.body.triangles[i];
     const auto corner = [&](std::uint32_t v, int k) {
         ViewCorner view_corner{to_view_space(f.view, f.body.positions[v]), {}};
@@ -350,7 +365,8 @@ inline void corner_attributes(const Frame& f, const std::uint32_t (&vertex)[3], 
     const int weighted = kSurface ? face.lighting_attributes : f.attributes;
     for (int k = 0; k < 3; ++k) {
         vertex_attributes<kSurface>(f, vertex[k], lit_back, polygon.corners[k].attribute, face);
-        if (kWithPerspective && perspective) weight_attributes(f, f.scratch.screen[vertex[k]], polygon.corners[k], weighted);
+        if (kWithPerspective && perspective)
+            weight_attributes(f, f.scratch.screen[vertex[k]], polygon.corners[k], weighted);
     }
     if constexpr (kSurface) {
         if (face.texture != nullptr) {
@@ -410,8 +426,9 @@ FXR_FORCE_INLINE inline Verdict classify(const Frame& f, std::size_t i, FacePoly
     if (kWithWire && f.drawn_faces != nullptr) {  // wire with shared edges: drawn from the screen vertices, no polygon
         const ScreenVertex* const s = f.scratch.screen.data();
         const bool back = !faces_viewer(s[t.a], s[t.b], s[t.c]) || behind;
-        return back && (!draw_from_behind(f, i, behind) || hidden_behind(f, i, s[t.a], s[t.b], s[t.c])) ? Verdict::culled
-                                                                                                          : Verdict::drawn;
+        return back && (!draw_from_behind(f, i, behind) || hidden_behind(f, i, s[t.a], s[t.b], s[t.c]))
+                   ? Verdict::culled
+                   : Verdict::drawn;
     }
     const std::uint32_t vertex[3] = {t.a, t.b, t.c};
     polygon.count = 3;
@@ -423,14 +440,16 @@ FXR_FORCE_INLINE inline Verdict classify(const Frame& f, std::size_t i, FacePoly
         return Verdict::culled;
     }
     if constexpr (kSurface) {
-        if (kAttributes && face.attributes > 0) corner_attributes<true>(f, vertex, polygon.back && two_sided(f, i), polygon, face);
+        if (kAttributes && face.attributes > 0)
+            corner_attributes<true>(f, vertex, polygon.back && two_sided(f, i), polygon, face);
     } else if (kAttributes && f.attributes > 0) {
         const bool lit_back = polygon.back && two_sided(f, i);
         if (f.intensity_attribute && !lit_back) {  // the common case inline: straight from the scratch
             const std::uint16_t* const intensity = f.scratch.intensity_q8.data();
             for (int k = 0; k < 3; ++k) polygon.corners[k].attribute[0] = raster_intensity(intensity[vertex[k]]);
         } else if (f.normal_attributes && !lit_back) {
-            for (int k = 0; k < 3; ++k) phong_attributes(f, vertex[k], false, polygon.corners[k].attribute, f.uses_point);
+            for (int k = 0; k < 3; ++k)
+                phong_attributes(f, vertex[k], false, polygon.corners[k].attribute, f.uses_point);
         } else {
             corner_attributes(f, vertex, lit_back, polygon);
         }
@@ -441,5 +460,5 @@ FXR_FORCE_INLINE inline Verdict classify(const Frame& f, std::size_t i, FacePoly
 
 inline bool is_drawn(Verdict verdict) { return verdict == Verdict::drawn || verdict == Verdict::clipped; }
 
-} // namespace detail::pipeline
+}  // namespace detail::pipeline
 FXR_END_NAMESPACE

@@ -58,10 +58,10 @@ inline constexpr FaceSurface kPlainFace{};
 // A body with a surface: the lighting of the material its faces use, made when a face's material
 // (or, flat and Phong with vertex colours, its colour) differs from the last face's.
 struct SurfaceFrame {
-    int channels;                    // 1, or 3 where a surface colour or the lighting differs by channel
-    bool textures;                   // Texturing::use is not off
-    bool unlit;                      // Texturing::use is unlit
-    bool perspective_texels;         // Texturing::perspective
+    int channels;             // 1, or 3 where a surface colour or the lighting differs by channel
+    bool textures;            // Texturing::use is not off
+    bool unlit;               // Texturing::use is unlit
+    bool perspective_texels;  // Texturing::perspective
     std::uint32_t material = 0xFFFFFFFFu;
     Rgb888 tint{255, 255, 255};
     LightTerms light{};              // material_light_terms of them
@@ -89,15 +89,15 @@ struct Frame {
     bool uses_point;               // the lighting depends on the point (lighting_uses_point)
     bool perspective;              // perspective-correct interpolation of the attributes
     std::int32_t one_minus_near_over_far_q30;  // for perspective-correct weights, Q2.30
-    std::uint32_t* drawn_faces;    // wire: the faces drawn whole (FrameScratch), or null
-    bool intensity_attribute;      // one-channel Gouraud, not perspective-correct: the one attribute
-                                   // of a corner lit from the front is the scratch's intensity
-    bool normal_attributes;        // Phong without the point, not perspective-correct: a corner lit
-                                   // from the front takes its vertex normal alone
-    DirectionalTerms directional;  // Phong without the point: directional_phong.hpp's constants
-    CullMode cull;                 // the scene's, but screen for scene under an orthographic view
-                                   // (the eye at infinity: the orientation on the screen is the test)
-    SurfaceFrame* surface = nullptr;  // a body with a surface (surface.hpp): its per-frame state
+    std::uint32_t* drawn_faces;                // wire: the faces drawn whole (FrameScratch), or null
+    bool intensity_attribute;                  // one-channel Gouraud, not perspective-correct: the one attribute
+                                               // of a corner lit from the front is the scratch's intensity
+    bool normal_attributes;                    // Phong without the point, not perspective-correct: a corner lit
+                                               // from the front takes its vertex normal alone
+    DirectionalTerms directional;              // Phong without the point: directional_phong.hpp's constants
+    CullMode cull;                             // the scene's, but screen for scene under an orthographic view
+                                               // (the eye at infinity: the orientation on the screen is the test)
+    SurfaceFrame* surface = nullptr;           // a body with a surface (surface.hpp): its per-frame state
     // The box on the screen of each hole's corners (Body::holes), 24.8 pixels, and whether a face of
     // a nearly closed part is hidden from behind where its box misses its hole's (docs/culling.md):
     // only in the filled modes while the body's sphere lies wholly in front of the near plane (the
@@ -110,7 +110,8 @@ struct Frame {
 // the near plane, or beyond the guard band) or not a vertex of the body.
 inline ScreenBox hole_box(const Body& body, const View& view, const HoleRef& hole) {
     constexpr ScreenBox kEverywhere{INT32_MIN, INT32_MIN, INT32_MAX, INT32_MAX};
-    if (hole.first > body.hole_vertices.size() || hole.count > body.hole_vertices.size() - hole.first) return kEverywhere;
+    if (hole.first > body.hole_vertices.size() || hole.count > body.hole_vertices.size() - hole.first)
+        return kEverywhere;
     ScreenBox box{INT32_MAX, INT32_MAX, INT32_MIN, INT32_MIN};
     for (const std::uint32_t v : body.hole_vertices.subspan(hole.first, hole.count)) {
         if (v >= body.positions.size()) return kEverywhere;
@@ -135,18 +136,32 @@ inline void see_holes(Frame& f) {
 }
 
 inline Frame make_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, const LightTerms& light,
-                 const View& view, std::int32_t scale_q16) {
+                        const View& view, std::int32_t scale_q16) {
     const int channels = kWithRgb && scene.lighting.rgb ? kChannels : 1;
     const bool uses_point = lighting_uses_point(light);
     const int phong_count = static_cast<int>(uses_point ? kPhongAttributes : kPhongNormalAttributes);
-    const int attributes = scene.mode == ShadeMode::gouraud ? channels : scene.mode == ShadeMode::phong ? phong_count : 0;
+    const int attributes = scene.mode == ShadeMode::gouraud ? channels
+                           : scene.mode == ShadeMode::phong ? phong_count
+                                                            : 0;
     // 1 - near / far, Q2.30: once a frame. An orthographic view's depth is linear in z, and so is
     // every attribute on the screen: w = 1 everywhere (0 here).
-    const std::int32_t one_minus = view.orthographic ? 0 : static_cast<std::int32_t>(
-        kOneQ30 - floor_div(std::int64_t{view.near_q16} << kQ30, std::int64_t{view.far_q16}));
+    const std::int32_t one_minus =
+        view.orthographic ? 0
+                          : static_cast<std::int32_t>(
+                                kOneQ30 - floor_div(std::int64_t{view.near_q16} << kQ30, std::int64_t{view.far_q16}));
     const bool shared_edges = scene.mode == ShadeMode::wire && !body.neighbours.empty() && !scratch.drawn_faces.empty();
-    Frame f{body,       scene, scratch, light, view, scale_q16, channels, attributes, uses_point, scene.perspective_correct && attributes > 0,
-            one_minus, shared_edges ? scratch.drawn_faces.data() : nullptr,
+    Frame f{body,
+            scene,
+            scratch,
+            light,
+            view,
+            scale_q16,
+            channels,
+            attributes,
+            uses_point,
+            scene.perspective_correct && attributes > 0,
+            one_minus,
+            shared_edges ? scratch.drawn_faces.data() : nullptr,
             scene.mode == ShadeMode::gouraud && channels == 1 && !(kWithPerspective && scene.perspective_correct),
             scene.mode == ShadeMode::phong && !uses_point && !(kWithPerspective && scene.perspective_correct),
             scene.mode == ShadeMode::phong && !uses_point ? directional_terms(light, scale_q16) : DirectionalTerms{},
@@ -165,10 +180,12 @@ inline std::int32_t peak_q8(const Body& body, const LightTerms& light, ShadeMode
     if (mode == ShadeMode::flat) {
         for (std::size_t i = 0; i < body.triangles.size(); ++i) {
             const Triangle& t = body.triangles[i];
-            take(shade_q8(light, body.face_normals[i], centroid(body.positions[t.a], body.positions[t.b], body.positions[t.c])));
+            take(shade_q8(light, body.face_normals[i],
+                          centroid(body.positions[t.a], body.positions[t.b], body.positions[t.c])));
         }
     } else {
-        for (std::size_t v = 0; v < body.positions.size(); ++v) take(shade_q8(light, body.vertex_normals[v], body.positions[v]));
+        for (std::size_t v = 0; v < body.positions.size(); ++v)
+            take(shade_q8(light, body.vertex_normals[v], body.positions[v]));
     }
     return peak;
 }
@@ -209,7 +226,8 @@ inline bool use_material(const Frame& f, std::uint32_t material, const Material&
     s.tint = tint;
     s.light = material_light_terms(f.light, f.scene.lighting, m, s.channels, tint, s.unlit);
     s.uses_point = lighting_uses_point(s.light);
-    if (f.scene.mode == ShadeMode::phong && !s.uses_point) s.directional = directional_terms(s.light, f.range_scale_q16);
+    if (f.scene.mode == ShadeMode::phong && !s.uses_point)
+        s.directional = directional_terms(s.light, f.range_scale_q16);
     return true;
 }
 
@@ -221,7 +239,8 @@ inline std::int32_t surface_peak_q8(const Frame& f) {
     const auto take = [&](const Shade& s, Rgb888 tint) {
         const std::uint8_t tints[kChannels] = {tint.r, tint.g, tint.b};
         for (std::size_t c = 0; c < f.surface->light.channels; ++c) {
-            const std::int32_t v = static_cast<std::int32_t>((static_cast<std::uint32_t>(s.q8[c]) * tints[c] + 127u) / 255u);
+            const std::int32_t v =
+                static_cast<std::int32_t>((static_cast<std::uint32_t>(s.q8[c]) * tints[c] + 127u) / 255u);
             peak = v > peak ? v : peak;
         }
     };
@@ -231,7 +250,9 @@ inline std::int32_t surface_peak_q8(const Frame& f) {
         use_material(f, index, material_of(body, i), face_tint(body, f.scene.mode, i));
         const LightTerms& light = f.surface->light;
         if (f.scene.mode == ShadeMode::flat) {
-            take(shade_q8(light, body.face_normals[i], centroid(body.positions[t.a], body.positions[t.b], body.positions[t.c])), {255, 255, 255});
+            take(shade_q8(light, body.face_normals[i],
+                          centroid(body.positions[t.a], body.positions[t.b], body.positions[t.c])),
+                 {255, 255, 255});
             continue;
         }
         for (const std::uint32_t v : {t.a, t.b, t.c}) {
@@ -246,7 +267,8 @@ inline std::int32_t surface_peak_q8(const Frame& f) {
 inline bool textures_valid(const Body& body, const Scene& scene) {
     if (scene.texturing.use == TextureUse::off) return true;
     for (const Material& m : body.materials) {
-        if (m.texture != kNoTexture && (m.texture >= body.textures.size() || !texture_valid(body.textures[m.texture]))) return false;
+        if (m.texture != kNoTexture && (m.texture >= body.textures.size() || !texture_valid(body.textures[m.texture])))
+            return false;
     }
     return true;
 }
@@ -254,7 +276,7 @@ inline bool textures_valid(const Body& body, const Scene& scene) {
 // Checks the inputs, builds the view, the lighting and its range policy's scale, and marks every
 // vertex unprojected (first_use projects it). `channels`: the intensities per vertex Gouraud keeps.
 inline Status prepare_frame(const Body& body, const Scene& scene, const FrameScratch& scratch, Viewport viewport,
-                     LightTerms& light, View& view, std::int32_t& scale_q16, std::size_t channels) {
+                            LightTerms& light, View& view, std::int32_t& scale_q16, std::size_t channels) {
     const std::size_t vertices = body.positions.size();
     const bool gouraud = scene.mode == ShadeMode::gouraud;
     if (scratch.screen.size() < vertices || (gouraud && scratch.intensity_q8.size() < vertices * channels)) {
@@ -282,7 +304,8 @@ inline Status prepare_frame(const Body& body, const Scene& scene, const FrameScr
 inline Status prepare_surface(const Body& body, const Scene& scene, SurfaceFrame& surface) {
     const std::size_t vertices = body.positions.size(), triangles = body.triangles.size();
     if ((!body.uvs.empty() && body.uvs.size() < vertices) || (!body.colors.empty() && body.colors.size() < vertices) ||
-        (!body.face_materials.empty() && body.face_materials.size() < triangles) || body.materials.size() > kMaxMaterials) {
+        (!body.face_materials.empty() && body.face_materials.size() < triangles) ||
+        body.materials.size() > kMaxMaterials) {
         return Status::storage_too_small;
     }
     for (std::size_t i = 0; i < body.face_materials.size() && i < triangles; ++i) {
@@ -292,10 +315,10 @@ inline Status prepare_surface(const Body& body, const Scene& scene, SurfaceFrame
         if (!material_in_range(m)) return Status::out_of_range;
     }
     if (!textures_valid(body, scene)) return Status::bad_texture;
-    surface = {lit_channels(body, scene), scene.texturing.use != TextureUse::off, scene.texturing.use == TextureUse::unlit,
-               scene.texturing.perspective};
+    surface = {lit_channels(body, scene), scene.texturing.use != TextureUse::off,
+               scene.texturing.use == TextureUse::unlit, scene.texturing.perspective};
     return Status::ok;
 }
 
-} // namespace detail::pipeline
+}  // namespace detail::pipeline
 FXR_END_NAMESPACE

@@ -42,7 +42,8 @@ void draw_line_px(Target& target, std::int64_t x0, std::int64_t y0, std::int64_t
     const std::int64_t d_minor = x_major ? y1 - y0 : (x1 > x0 ? x1 - x0 : x0 - x1);
     const std::int64_t major_size = x_major ? width : height, minor_size = x_major ? height : width;
     if (d_major == 0) {  // a single pixel
-        if (x0 >= 0 && x0 < width && y0 >= 0 && y0 < height) target.put(static_cast<std::size_t>(y0 * width + x0), level);
+        if (x0 >= 0 && x0 < width && y0 >= 0 && y0 < height)
+            target.put(static_cast<std::size_t>(y0 * width + x0), level);
         return;
     }
     // The range of t whose pixels are inside the frame: all of it when both ends are.

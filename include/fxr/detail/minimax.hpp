@@ -20,7 +20,6 @@ FXR_BEGIN_NAMESPACE
 
 // An axis-aligned box in the scene, Q16.16.
 
-
 // The smallest box holding `points`; all zero for none.
 Box3 bounding_box(std::span<const Vec3q16> points);
 
@@ -39,10 +38,10 @@ struct PixelRect {
 inline constexpr PixelRect kEverywhere{-0x7FFFFFFF, -0x7FFFFFFF, 0x7FFFFFFF, 0x7FFFFFFF};
 
 struct BodyExtent {
-    Vec3q16 corners[8];       // the box's corners in view space
-    PixelRect rect;           // holds every pixel the body can write
-    std::int32_t nearest_z;   // the smallest view depth of the corners, Q16.16 (< 0: behind the eye)
-    bool behind;              // the whole box lies behind the near plane (kNearMinQ16): nothing is drawn
+    Vec3q16 corners[8];      // the box's corners in view space
+    PixelRect rect;          // holds every pixel the body can write
+    std::int32_t nearest_z;  // the smallest view depth of the corners, Q16.16 (< 0: behind the eye)
+    bool behind;             // the whole box lies behind the near plane (kNearMinQ16): nothing is drawn
 };
 
 // The box's corners in view space and projected (exercise 5). The rectangle is theirs widened by a

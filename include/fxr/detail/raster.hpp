@@ -43,21 +43,22 @@ FXR_BEGIN_NAMESPACE
 // interpolated linearly on the screen (6.4's shading). `area2` must be signed_area2(v0, v1, v2)
 // (the caller's orientation test has it already).
 template <typename Shader, typename Target>
-[[gnu::noinline]] void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
-                   const Shader& shader, std::int64_t area2) {
+[[gnu::noinline]] void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1,
+                                     const RasterVertex& v2, const Shader& shader, std::int64_t area2) {
     using namespace detail;
     static_assert(Shader::kAttributes <= kMaxRasterAttributes);
     if (area2 <= 0) return;
 
     const RowRange rows = rows_held(target);
     PixelBox box{first_pixel(min3_i32(v0.x_q8, v1.x_q8, v2.x_q8)), first_pixel(max3_i32(v0.x_q8, v1.x_q8, v2.x_q8) + 1),
-                 first_pixel(min3_i32(v0.y_q8, v1.y_q8, v2.y_q8)), first_pixel(max3_i32(v0.y_q8, v1.y_q8, v2.y_q8) + 1)};
+                 first_pixel(min3_i32(v0.y_q8, v1.y_q8, v2.y_q8)),
+                 first_pixel(max3_i32(v0.y_q8, v1.y_q8, v2.y_q8) + 1)};
     // Decided on the unclipped box, so that a band takes the same path as the whole frame.
     const std::int32_t box_width = box.x_end - box.x_begin, box_height = box.y_end - box.y_begin;
     const bool small = box_width * box_height <= kSmallBoxPixels;
     // Medium: the box within the frame's columns, so no row's span needs clipping; 32-bit values.
-    const bool medium = !wants_wide_values<Shader>() && box_width <= kMediumBoxSide && box_height <= kMediumBoxSide && area2 >= kMediumMinArea2 &&
-                        box.x_begin >= 0 && box.x_end <= target.width;
+    const bool medium = !wants_wide_values<Shader>() && box_width <= kMediumBoxSide && box_height <= kMediumBoxSide &&
+                        area2 >= kMediumMinArea2 && box.x_begin >= 0 && box.x_end <= target.width;
     if (box.x_begin < 0) box.x_begin = 0;
     // The frame pixel the planes are anchored to, before the band's rows clip the box.
     const Pixel reference{box.x_begin, box.y_begin < 0 ? 0 : box.y_begin};
@@ -72,7 +73,9 @@ template <typename Shader, typename Target>
         return;
     }
     if constexpr (!wants_wide_values<Shader>()) {
-        if (medium && fill_medium_triangle(target, v0, v1, v2, shader, static_cast<std::uint32_t>(area2), box, reference, rows.begin)) return;
+        if (medium && fill_medium_triangle(target, v0, v1, v2, shader, static_cast<std::uint32_t>(area2), box,
+                                           reference, rows.begin))
+            return;
     }
     fill_large_triangle(target, v0, v1, v2, shader, area2, box, reference, rows.begin);
 }

@@ -17,7 +17,7 @@ FXR_BEGIN_NAMESPACE
 // the margins (at most a few 2^-30 of the range after rounding and stepping).
 // Intensities at the corners are at most level 255 (light.hpp's ranged_q8), half a level below
 // where rounding would give 256.
-inline constexpr std::int32_t kDepthMarginQ30 = 1 << 15;                // 2 steps of the Q0.16 buffer
+inline constexpr std::int32_t kDepthMarginQ30 = 1 << 15;  // 2 steps of the Q0.16 buffer
 
 // Attributes interpolated over a triangle besides depth: what the shader needs (Gouraud: one or
 // three intensities, Q8.22 in 0 .. 255 << 22, which round to 255 at most; Phong: the
@@ -27,8 +27,8 @@ inline constexpr std::int32_t kDepthMarginQ30 = 1 << 15;                // 2 ste
 inline constexpr int kMaxRasterAttributes = 9;
 
 struct RasterVertex {
-    std::int32_t x_q8, y_q8;     // 24.8
-    std::int32_t depth_q30;      // kDepthMarginQ30 (near) .. 2^30 - kDepthMarginQ30 (far), linear on the screen
+    std::int32_t x_q8, y_q8;  // 24.8
+    std::int32_t depth_q30;   // kDepthMarginQ30 (near) .. 2^30 - kDepthMarginQ30 (far), linear on the screen
     std::array<std::int32_t, kMaxRasterAttributes> attribute;
 };
 
@@ -105,12 +105,14 @@ struct CornersFromTop {
     const RasterVertex& q;
     const RasterVertex& r;
 };
-FXR_FORCE_INLINE constexpr CornersFromTop corners_from_top(const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2) {
+FXR_FORCE_INLINE constexpr CornersFromTop corners_from_top(const RasterVertex& v0, const RasterVertex& v1,
+                                                           const RasterVertex& v2) {
     const bool top_is_1 = v1.y_q8 < v0.y_q8 && v1.y_q8 <= v2.y_q8;
     const bool top_is_2 = !top_is_1 && v2.y_q8 < v0.y_q8 && v2.y_q8 < v1.y_q8;
-    return {top_is_1 ? v1 : (top_is_2 ? v2 : v0), top_is_1 ? v2 : (top_is_2 ? v0 : v1), top_is_1 ? v0 : (top_is_2 ? v1 : v2)};
+    return {top_is_1 ? v1 : (top_is_2 ? v2 : v0), top_is_1 ? v2 : (top_is_2 ? v0 : v1),
+            top_is_1 ? v0 : (top_is_2 ? v1 : v2)};
 }
 
-} // namespace detail
+}  // namespace detail
 
 FXR_END_NAMESPACE

@@ -38,15 +38,17 @@ struct EdgeCrossing {
     // (the same remainder); else N in 64 bits and the 64-bit floor division.
     FXR_FORCE_INLINE static constexpr EdgeCrossing make(const RasterVertex& a, const RasterVertex& b, std::int32_t y) {
         const std::int32_t dx = b.x_q8 - a.x_q8, dy = b.y_q8 - a.y_q8;  // |.| < 2^23
-        const std::int32_t near_x = a.x_q8 >> kSubpixelBits;  // its centre within 128 of a.x
+        const std::int32_t near_x = a.x_q8 >> kSubpixelBits;            // its centre within 128 of a.x
         const std::uint32_t abs_dx = abs_u32(dx), abs_dy = abs_u32(dy);
         const std::uint32_t den = abs_dy << kSubpixelBits;  // < 2^31
         std::int32_t quotient;
         std::uint32_t remainder;
         if ((abs_dx | abs_dy) < (1u << 15)) {
             constexpr std::int32_t kCentre = 1 << (kSubpixelBits - 1);
-            const std::int32_t e = (near_x * (1 << kSubpixelBits) + kCentre - a.x_q8) * dy - (y * (1 << kSubpixelBits) + kCentre - a.y_q8) * dx;
-            const FloorDivision32 first = floor_divmod32(is_top_left(dx, dy) ? e : e - 1, static_cast<std::int32_t>(den));
+            const std::int32_t e = (near_x * (1 << kSubpixelBits) + kCentre - a.x_q8) * dy -
+                                   (y * (1 << kSubpixelBits) + kCentre - a.y_q8) * dx;
+            const FloorDivision32 first =
+                floor_divmod32(is_top_left(dx, dy) ? e : e - 1, static_cast<std::int32_t>(den));
             quotient = first.quotient;
             remainder = static_cast<std::uint32_t>(first.remainder);
         } else {
@@ -101,7 +103,8 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
     const std::int32_t width = target.width;
     // The span [left, right) of row y (its pixels at row_index + x), clipped to the frame: the
     // exact span lies within the bounding box, so this is the clipped box's limit too.
-    const auto fill_row = [&](std::int32_t y, std::size_t row_index, std::int32_t left, std::int32_t right) FXR_FORCE_INLINE {
+    const auto fill_row = [&](std::int32_t y, std::size_t row_index, std::int32_t left,
+                              std::int32_t right) FXR_FORCE_INLINE {
         if (left < 0) left = 0;
         if (right > width) right = width;
         if (left < right) {
@@ -109,7 +112,8 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
             std::array<Word, kCount> values;
             if constexpr (kStepping) {
                 z = z_row + depth.step_x * static_cast<std::uint32_t>(left);
-                for (std::size_t k = 0; k < kCount; ++k) values[k] = static_cast<Word>(rows_start[k] + attributes[k].step_x * static_cast<Word>(left));
+                for (std::size_t k = 0; k < kCount; ++k)
+                    values[k] = static_cast<Word>(rows_start[k] + attributes[k].step_x * static_cast<Word>(left));
             } else {  // a sliver: exactly, from the weights
                 const std::int64_t w1 = edge_at(v2, v0, left, y), w2 = edge_at(v0, v1, left, y);
                 z = static_cast<std::uint32_t>(exact.value<kDepthExtraBits>(planes.depth, w1, w2));
@@ -127,12 +131,14 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
                     paint.shade(index, signed_values);
                 }
                 z += depth.step_x;
-                for (std::size_t k = 0; k < kCount; ++k) values[k] = static_cast<Word>(values[k] + attributes[k].step_x);
+                for (std::size_t k = 0; k < kCount; ++k)
+                    values[k] = static_cast<Word>(values[k] + attributes[k].step_x);
             } while (++index != end);
         }
         if constexpr (kStepping) {
             z_row += depth.step_y;
-            for (std::size_t k = 0; k < kCount; ++k) rows_start[k] = static_cast<Word>(rows_start[k] + attributes[k].step_y);
+            for (std::size_t k = 0; k < kCount; ++k)
+                rows_start[k] = static_cast<Word>(rows_start[k] + attributes[k].step_y);
         }
     };
 
@@ -144,9 +150,8 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
     // The rows' bounds: x >= left.left() and x < right.right(). The long edge (r p when the
     // middle corner is q, else p q) is sloped and bounds every row; the others only where used.
     // The crossings of the edge a -> b from row y on.
-    const auto crossing = [&y](const RasterVertex& a, const RasterVertex& b) FXR_FORCE_INLINE {
-        return EdgeCrossing::make(a, b, y);
-    };
+    const auto crossing = [&y](const RasterVertex& a, const RasterVertex& b)
+                              FXR_FORCE_INLINE { return EdgeCrossing::make(a, b, y); };
     EdgeCrossing left{}, right{};
     if constexpr (kMiddleIsQ) {
         right = crossing(r, p);
@@ -206,8 +211,9 @@ void fill_rows(Target& target, const RasterVertex& v0, const RasterVertex& v1, c
 
 // Triangles larger than the small ones: spans bounded by the edges' crossings, attributes stepped.
 template <typename Shader, typename Target>
-FXR_FORCE_INLINE inline void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
-                                                 const Shader& shader, std::int64_t area2, PixelBox box, Pixel reference, int first_row) {
+FXR_FORCE_INLINE inline void fill_large_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1,
+                                                 const RasterVertex& v2, const Shader& shader, std::int64_t area2,
+                                                 PixelBox box, Pixel reference, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
     const auto [p, q, r] = corners_from_top(v0, v1, v2);
 
@@ -243,6 +249,6 @@ FXR_FORCE_INLINE inline void fill_large_triangle(Target& target, const RasterVer
     }
 }
 
-} // namespace detail
+}  // namespace detail
 
 FXR_END_NAMESPACE

@@ -67,11 +67,11 @@ struct MediumEdgeOf {
 };
 template <>
 struct MediumEdgeOf<false> {
-    std::int32_t quotient;        // floor(numerator / den)
-    std::int32_t remainder;       // in [0, den)
-    std::int32_t den;             // in [1, 2^23)
-    std::int32_t row_quotient;    // floor(step / den)
-    std::int32_t row_remainder;   // in [0, den)
+    std::int32_t quotient;       // floor(numerator / den)
+    std::int32_t remainder;      // in [0, den)
+    std::int32_t den;            // in [1, 2^23)
+    std::int32_t row_quotient;   // floor(step / den)
+    std::int32_t row_remainder;  // in [0, den)
     FXR_FORCE_INLINE explicit constexpr MediumEdgeOf(MediumBound b) : den(b.den) {
         const FloorDivision32 first = floor_divmod32(b.numerator, b.den), row = floor_divmod32(b.step, b.den);
         quotient = first.quotient, remainder = first.remainder;
@@ -100,12 +100,13 @@ struct MediumEdgeOf<false> {
 // buffer's step across the 130 pixels a box's pixel may lie from p; at the smallest area (b = 17)
 // 2.6 steps, for a sliver of a pixel's area 64 pixels long.
 struct MediumPlanes {
-    std::int32_t c_y1, c_y2, c_x1, c_x2;  // the corners' coefficients
-    int shift;                            // b + 7
+    std::int32_t c_y1, c_y2, c_x1, c_x2;    // the corners' coefficients
+    int shift;                              // b + 7
     std::int32_t offset_x_q8, offset_y_q8;  // the reference pixel's centre minus p, 24.8, |.| < 2^15
 
-    FXR_FORCE_INLINE static constexpr MediumPlanes make(std::int32_t x1, std::int32_t y1, std::int32_t x2, std::int32_t y2,
-                                                        std::uint32_t area2, std::int32_t offset_x_q8, std::int32_t offset_y_q8) {
+    FXR_FORCE_INLINE static constexpr MediumPlanes make(std::int32_t x1, std::int32_t y1, std::int32_t x2,
+                                                        std::int32_t y2, std::uint32_t area2, std::int32_t offset_x_q8,
+                                                        std::int32_t offset_y_q8) {
         const int bits = bit_length(area2);
         // R in [2^31, 2^32): v R = v (R - 2^32) + v 2^32, the first a signed 32 x 32-bit product.
         const auto reciprocal_less_2_32 = static_cast<std::int32_t>(reciprocal_digits_estimate(area2 << (32 - bits)));
@@ -124,7 +125,8 @@ struct MediumPlanes {
     struct Plane {
         std::uint32_t at_box, step_x, step_y;
     };
-    FXR_FORCE_INLINE constexpr bool plane(std::int32_t a_p, std::int32_t a_q, std::int32_t a_r, int extra, Plane& out) const {
+    FXR_FORCE_INLINE constexpr bool plane(std::int32_t a_p, std::int32_t a_q, std::int32_t a_r, int extra,
+                                          Plane& out) const {
         const std::int32_t d1 = a_q - a_p, d2 = a_r - a_p;
         const int s = shift - extra;
         const std::int64_t step_x = (mul_wide(d2, c_y1) - mul_wide(d1, c_y2)) >> s;
@@ -132,7 +134,8 @@ struct MediumPlanes {
         const auto sx = static_cast<std::int32_t>(step_x), sy = static_cast<std::int32_t>(step_y);
         // |offset| < 2^15 (the reference pixel is one of the box's): the products below 2^46.
         const std::int64_t moved = mul_wide_short(sx, offset_x_q8) + mul_wide_short(sy, offset_y_q8);
-        out = {(static_cast<std::uint32_t>(a_p) << extra) + static_cast<std::uint32_t>((moved + (1 << (kSubpixelBits - 1))) >> kSubpixelBits),
+        out = {(static_cast<std::uint32_t>(a_p) << extra) +
+                   static_cast<std::uint32_t>((moved + (1 << (kSubpixelBits - 1))) >> kSubpixelBits),
                static_cast<std::uint32_t>(sx), static_cast<std::uint32_t>(sy)};
         return sx == step_x && sy == step_y;
     }
@@ -143,10 +146,11 @@ struct MediumPlanes {
 // on the right, below it q -> r on its side (kMiddleIsQ: the left); the row level with the middle
 // corner takes both edges that meet there.
 template <bool kMiddleIsQ, typename MediumEdge, typename Paint, typename Out, std::size_t kCount>
-FXR_FORCE_INLINE inline void fill_medium_rows(Out& out, const Paint& paint, MediumEdge upper, MediumEdge lower, MediumEdge along,
-                                              MediumPlanes::Plane depth, std::array<MediumPlanes::Plane, kCount> attributes,
-                                              std::size_t row_index, std::size_t row_step,
-                                              std::int32_t rows_above, std::int32_t rows, bool level_row) {
+FXR_FORCE_INLINE inline void fill_medium_rows(Out& out, const Paint& paint, MediumEdge upper, MediumEdge lower,
+                                              MediumEdge along, MediumPlanes::Plane depth,
+                                              std::array<MediumPlanes::Plane, kCount> attributes, std::size_t row_index,
+                                              std::size_t row_step, std::int32_t rows_above, std::int32_t rows,
+                                              bool level_row) {
     // The span [begin, end) of the current row, columns from the box's first, then the next row.
     const auto fill_row = [&](std::int32_t begin, std::int32_t end) FXR_FORCE_INLINE {
         if (begin < 0) begin = 0;
@@ -154,14 +158,16 @@ FXR_FORCE_INLINE inline void fill_medium_rows(Out& out, const Paint& paint, Medi
             std::uint32_t z = depth.at_box + depth.step_x * static_cast<std::uint32_t>(begin);
             std::array<std::int32_t, kCount> values;
             for (std::size_t k = 0; k < kCount; ++k) {
-                values[k] = static_cast<std::int32_t>(attributes[k].at_box + attributes[k].step_x * static_cast<std::uint32_t>(begin));
+                values[k] = static_cast<std::int32_t>(attributes[k].at_box +
+                                                      attributes[k].step_x * static_cast<std::uint32_t>(begin));
             }
             std::size_t index = row_index + static_cast<std::size_t>(begin);
             const std::size_t last = row_index + static_cast<std::size_t>(end);
             do {
                 if (out.depth_closer(index, depth16_of_q32(z))) paint.shade(index, values);
                 z += depth.step_x;
-                for (std::size_t k = 0; k < kCount; ++k) values[k] = static_cast<std::int32_t>(static_cast<std::uint32_t>(values[k]) + attributes[k].step_x);
+                for (std::size_t k = 0; k < kCount; ++k)
+                    values[k] = static_cast<std::int32_t>(static_cast<std::uint32_t>(values[k]) + attributes[k].step_x);
             } while (++index != last);
         }
         depth.at_box += depth.step_y;
@@ -175,7 +181,10 @@ FXR_FORCE_INLINE inline void fill_medium_rows(Out& out, const Paint& paint, Medi
         }
     };
     if (rows_above > 0) {
-        if constexpr (kMiddleIsQ) sweep(upper, along, rows_above); else sweep(along, upper, rows_above);
+        if constexpr (kMiddleIsQ)
+            sweep(upper, along, rows_above);
+        else
+            sweep(along, upper, rows_above);
         lower.skip_rows(rows_above);
         rows -= rows_above;
     }
@@ -189,31 +198,37 @@ FXR_FORCE_INLINE inline void fill_medium_rows(Out& out, const Paint& paint, Medi
         along.next_row(), lower.next_row();
         --rows;
     }
-    if constexpr (kMiddleIsQ) sweep(lower, along, rows); else sweep(along, lower, rows);
+    if constexpr (kMiddleIsQ)
+        sweep(lower, along, rows);
+    else
+        sweep(along, lower, rows);
 }
 
 // Fills a medium triangle (see kMediumBoxSide) in the box's rows, if its planes' gradients fit 32
 // bits; else returns false (a sliver: fill_large_triangle evaluates it exactly). kDivide: the bounds
 // by division (MediumEdgeOf); tests choose, the frame is the same.
 template <bool kDivide = kNativeDivision32, typename Shader, typename Target>
-FXR_FORCE_INLINE inline bool fill_medium_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1, const RasterVertex& v2,
-                                                  const Shader& shader, std::uint32_t area2, PixelBox box, Pixel reference,
-                                                  int first_row) {
+FXR_FORCE_INLINE inline bool fill_medium_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1,
+                                                  const RasterVertex& v2, const Shader& shader, std::uint32_t area2,
+                                                  PixelBox box, Pixel reference, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
     const auto [p, q, r] = corners_from_top(v0, v1, v2);
     const std::int32_t px = p.x_q8, py = p.y_q8, qx = q.x_q8, qy = q.y_q8, rx = r.x_q8, ry = r.y_q8;
 
     // The planes from the reference pixel (the same in every band), moved to the box's first pixel.
     constexpr std::int32_t kCentre = 1 << (kSubpixelBits - 1);
-    const MediumPlanes planes = MediumPlanes::make(qx - px, qy - py, rx - px, ry - py, area2, reference.x * (1 << kSubpixelBits) + kCentre - px,
+    const MediumPlanes planes = MediumPlanes::make(qx - px, qy - py, rx - px, ry - py, area2,
+                                                   reference.x * (1 << kSubpixelBits) + kCentre - px,
                                                    reference.y * (1 << kSubpixelBits) + kCentre - py);
     MediumPlanes::Plane depth;
     std::array<MediumPlanes::Plane, kCount> attributes;
     bool fits = planes.plane(p.depth_q30, q.depth_q30, r.depth_q30, kDepthExtraBits, depth);
-    for (std::size_t k = 0; k < kCount; ++k) fits &= planes.plane(p.attribute[k], q.attribute[k], r.attribute[k], 0, attributes[k]);
+    for (std::size_t k = 0; k < kCount; ++k)
+        fits &= planes.plane(p.attribute[k], q.attribute[k], r.attribute[k], 0, attributes[k]);
     if (!fits) return false;
     const auto to_box = [&](MediumPlanes::Plane& a) {
-        a.at_box += a.step_x * static_cast<std::uint32_t>(box.x_begin - reference.x) + a.step_y * static_cast<std::uint32_t>(box.y_begin - reference.y);
+        a.at_box += a.step_x * static_cast<std::uint32_t>(box.x_begin - reference.x) +
+                    a.step_y * static_cast<std::uint32_t>(box.y_begin - reference.y);
     };
     to_box(depth);
     for (std::size_t k = 0; k < kCount; ++k) to_box(attributes[k]);
@@ -240,17 +255,18 @@ FXR_FORCE_INLINE inline bool fill_medium_triangle(Target& target, const RasterVe
     const std::size_t row_step = static_cast<std::size_t>(target.width);
     const std::size_t row_index = static_cast<std::size_t>((box.y_begin - first_row) * target.width + box.x_begin);
     using MediumEdge = MediumEdgeOf<kDivide>;
-    const MediumEdge pq(medium_bound<true>(px, py, qx, qy, x_q8, y_q8)), rp(medium_bound<false>(rx, ry, px, py, x_q8, y_q8));
+    const MediumEdge pq(medium_bound<true>(px, py, qx, qy, x_q8, y_q8)),
+        rp(medium_bound<false>(rx, ry, px, py, x_q8, y_q8));
     if (middle_is_q) {
-        fill_medium_rows<true>(out, paint, pq, MediumEdge(medium_bound<true>(qx, qy, rx, ry, x_q8, y_q8)), rp, depth, attributes,
-                               row_index, row_step, rows_above, rows, level_row);
+        fill_medium_rows<true>(out, paint, pq, MediumEdge(medium_bound<true>(qx, qy, rx, ry, x_q8, y_q8)), rp, depth,
+                               attributes, row_index, row_step, rows_above, rows, level_row);
     } else {
-        fill_medium_rows<false>(out, paint, rp, MediumEdge(medium_bound<false>(qx, qy, rx, ry, x_q8, y_q8)), pq, depth, attributes,
-                                row_index, row_step, rows_above, rows, level_row);
+        fill_medium_rows<false>(out, paint, rp, MediumEdge(medium_bound<false>(qx, qy, rx, ry, x_q8, y_q8)), pq, depth,
+                                attributes, row_index, row_step, rows_above, rows, level_row);
     }
     return true;
 }
 
-} // namespace detail
+}  // namespace detail
 
 FXR_END_NAMESPACE

@@ -60,7 +60,8 @@ struct Attribute {
         const std::int32_t dx_q8 = x * (1 << kSubpixelBits) + half - x0_q8;  // |.| < 2^23
         const std::int32_t dy_q8 = y * (1 << kSubpixelBits) + half - y0_q8;
         return (std::int64_t{a0} << kAttributeExtraBits) +
-               ((mul_64_by_32(step_x, dx_q8) + mul_64_by_32(step_y, dy_q8) + (1 << (kSubpixelBits - 1))) >> kSubpixelBits);
+               ((mul_64_by_32(step_x, dx_q8) + mul_64_by_32(step_y, dy_q8) + (1 << (kSubpixelBits - 1))) >>
+                kSubpixelBits);
     }
 };
 
@@ -97,7 +98,8 @@ struct ValueFormat<true> {
 // spans of one pixel).
 template <typename Word>
 constexpr Word in_pixel_format(std::int64_t step, int extra_bits) {
-    const std::int64_t v = extra_bits == kAttributeExtraBits ? step : shift_round_bounded(step, kAttributeExtraBits - extra_bits);
+    const std::int64_t v =
+        extra_bits == kAttributeExtraBits ? step : shift_round_bounded(step, kAttributeExtraBits - extra_bits);
     return static_cast<Word>(static_cast<std::uint64_t>(v));
 }
 
@@ -115,13 +117,17 @@ struct SteppedPlane {
 
     FXR_FORCE_INLINE static constexpr SteppedPlane make(const Attribute& a, int extra_bits, Pixel reference,
                                                         std::int32_t x0_q8, std::int32_t y0_q8) {
-        const Word step_x = in_pixel_format<Word>(a.step_x, extra_bits), step_y = in_pixel_format<Word>(a.step_y, extra_bits);
+        const Word step_x = in_pixel_format<Word>(a.step_x, extra_bits),
+                   step_y = in_pixel_format<Word>(a.step_y, extra_bits);
         const Word at_reference = in_pixel_format<Word>(a.at_pixel(reference.x, reference.y, x0_q8, y0_q8), extra_bits);
-        return {static_cast<Word>(at_reference - step_x * static_cast<Word>(reference.x) - step_y * static_cast<Word>(reference.y)),
+        return {static_cast<Word>(at_reference - step_x * static_cast<Word>(reference.x) -
+                                  step_y * static_cast<Word>(reference.y)),
                 step_x, step_y};
     }
     // A span's steps only: a sliver's first pixels are evaluated exactly.
-    static constexpr SteppedPlane along_x(const Attribute& a, int extra_bits) { return {0, in_pixel_format<Word>(a.step_x, extra_bits), 0}; }
+    static constexpr SteppedPlane along_x(const Attribute& a, int extra_bits) {
+        return {0, in_pixel_format<Word>(a.step_x, extra_bits), 0};
+    }
     constexpr Word at_row(std::int32_t y) const { return static_cast<Word>(at_origin + step_y * static_cast<Word>(y)); }
 };
 
@@ -137,7 +143,8 @@ struct ExactAttributes {
     Reciprocal inverse{0, 0};
     constexpr ExactAttributes() = default;  // unused: the triangle steps its attributes
     explicit constexpr ExactAttributes(std::int64_t area2)
-        : shift(bit_length(static_cast<std::uint64_t>(area2)) > 31 ? bit_length(static_cast<std::uint64_t>(area2)) - 31 : 0),
+        : shift(bit_length(static_cast<std::uint64_t>(area2)) > 31 ? bit_length(static_cast<std::uint64_t>(area2)) - 31
+                                                                   : 0),
           inverse(reciprocal(static_cast<std::uint64_t>(area2 >> shift))) {}
     // For area2 below 2^31 (small triangles): no scaling.
     static constexpr ExactAttributes below_2_31(std::int64_t area2) {
@@ -192,11 +199,12 @@ struct SteppedPlanes {
         };
         SteppedPlanes out;
         out.depth = plane(planes.depth, kDepthExtraBits, std::uint32_t{});
-        for (std::size_t k = 0; k < Shader::kAttributes; ++k) out.attributes[k] = plane(planes.attributes[k], kExtraBits, Word{});
+        for (std::size_t k = 0; k < Shader::kAttributes; ++k)
+            out.attributes[k] = plane(planes.attributes[k], kExtraBits, Word{});
         return out;
     }
 };
 
-} // namespace detail
+}  // namespace detail
 
 FXR_END_NAMESPACE

@@ -26,7 +26,9 @@ struct FlatShader {
     static constexpr std::size_t kAttributes = 0;
     std::uint8_t level;
     template <typename Writer>
-    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, 0>&) const { out.put(index, level); }
+    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, 0>&) const {
+        out.put(index, level);
+    }
     template <typename Writer>
     auto bind(Writer& out) const {
         struct Painter {
@@ -64,7 +66,9 @@ struct BoundShader {
     const Shader& shader;
     Out& out;
     template <typename Values>
-    void shade(std::size_t index, const Values& values) const { shader.shade(out, index, values); }
+    void shade(std::size_t index, const Values& values) const {
+        shader.shade(out, index, values);
+    }
 };
 template <typename Shader, typename Out>
 constexpr auto bind_shader(const Shader& shader, Out& out) {
@@ -75,6 +79,6 @@ constexpr auto bind_shader(const Shader& shader, Out& out) {
     }
 }
 
-} // namespace detail
+}  // namespace detail
 
 FXR_END_NAMESPACE

@@ -40,8 +40,10 @@ void fill_small_triangle(Target& target, const RasterVertex& v0, const RasterVer
                          const Shader& shader, std::int64_t area2, const PixelBox& box, int first_row) {
     constexpr std::size_t kCount = Shader::kAttributes;
     using Format = ValueFormat<wants_wide_values<Shader>()>;
-    const std::int32_t x_q8 = static_cast<std::int32_t>(box.x_begin) * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1));
-    const std::int32_t y_q8 = static_cast<std::int32_t>(box.y_begin) * (1 << kSubpixelBits) + (1 << (kSubpixelBits - 1));
+    const std::int32_t x_q8 = static_cast<std::int32_t>(box.x_begin) * (1 << kSubpixelBits) +
+                              (1 << (kSubpixelBits - 1));
+    const std::int32_t y_q8 = static_cast<std::int32_t>(box.y_begin) * (1 << kSubpixelBits) +
+                              (1 << (kSubpixelBits - 1));
     const SmallEdge e0 = small_edge(v1, v2, x_q8, y_q8);  // w0: weight of v0
     const SmallEdge e1 = small_edge(v2, v0, x_q8, y_q8);  // w1: weight of v1
     const SmallEdge e2 = small_edge(v0, v1, x_q8, y_q8);  // w2: weight of v2
@@ -79,6 +81,6 @@ void fill_small_triangle(Target& target, const RasterVertex& v0, const RasterVer
     }
 }
 
-} // namespace detail
+}  // namespace detail
 
 FXR_END_NAMESPACE

@@ -21,8 +21,12 @@ namespace detail {
 template <std::size_t kCount>
 using Modulations = std::array<std::uint32_t, kCount>;
 
-FXR_FORCE_INLINE constexpr std::uint16_t modulated(std::uint16_t texel, const Modulations<1>& m) { return modulate(texel, m[0]); }
-FXR_FORCE_INLINE constexpr std::uint16_t modulated(std::uint16_t texel, const Modulations<3>& m) { return modulate(texel, m[0], m[1], m[2]); }
+FXR_FORCE_INLINE constexpr std::uint16_t modulated(std::uint16_t texel, const Modulations<1>& m) {
+    return modulate(texel, m[0]);
+}
+FXR_FORCE_INLINE constexpr std::uint16_t modulated(std::uint16_t texel, const Modulations<3>& m) {
+    return modulate(texel, m[0], m[1], m[2]);
+}
 
 // The lighting parts. Each has kAttributes, the attributes it reads from the front of a pixel's,
 // and bind(): an object whose at(attributes) gives the pixel's modulations.
@@ -34,7 +38,9 @@ struct ConstantLevels {
     Modulations<kCount> m;
     constexpr ConstantLevels bind() const { return *this; }
     template <typename Values>
-    FXR_FORCE_INLINE constexpr Modulations<kCount> at(const Values&) const { return m; }
+    FXR_FORCE_INLINE constexpr Modulations<kCount> at(const Values&) const {
+        return m;
+    }
 };
 
 // Gouraud: kCount interpolated modulations, scaled at the corners (gouraud_modulation_q22) so that
@@ -89,7 +95,8 @@ struct DirectionalPhongLevels {
         template <typename Values>
         FXR_FORCE_INLINE Modulations<kRgb ? 3 : 1> at(const Values& a) const {
             std::array<std::uint8_t, kChannels> level;
-            if (!directional_levels<kRgb ? kChannels : 1>(*shader->terms, first, a[0], a[1], a[2], level)) [[unlikely]] {
+            if (!directional_levels < kRgb ? kChannels : 1 > (*shader->terms, first, a[0], a[1], a[2], level))
+                [[unlikely]] {
                 level = shader->general_levels(a[0], a[1], a[2]);
             }
             if constexpr (kRgb) {
@@ -124,15 +131,20 @@ struct TexturedShader {
         FXR_PIXEL_INLINE void shade(std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
             const TexelPoint p = divide_by_weight(a[kLight], a[kLight + 1], a[kLight + 2]);
             const std::int32_t s = origin.s + p.s, t = origin.t + p.t;
-            const std::uint16_t texel = fetch == TexelFetch::masked ? source.masked_nearest(s, t) : source.sample(s, t, fetch);
+            const std::uint16_t texel = fetch == TexelFetch::masked ? source.masked_nearest(s, t)
+                                                                    : source.sample(s, t, fetch);
             put_rgb565_of(*out, index, modulated(texel, levels.at(a)));
         }
     };
     template <typename Writer>
-    Painter<Writer> bind(Writer& out) const { return {light.bind(), source, origin, fetch, &out}; }
+    Painter<Writer> bind(Writer& out) const {
+        return {light.bind(), source, origin, fetch, &out};
+    }
     template <typename Writer>
-    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const { bind(out).shade(index, a); }
+    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
+        bind(out).shade(index, a);
+    }
 };
 
-} // namespace detail
+}  // namespace detail
 FXR_END_NAMESPACE

@@ -42,8 +42,8 @@ void for_each_pixel(const Target& target, const PixelRect& area, F f) {
 // target holds: behind the eye, its rectangle missing them, or beyond a plane of their frustum), and
 // the order to draw them in.
 inline Status prepare_scene(std::span<const SceneBody> bodies, const Scene& scene, DrawOrder order,
-                     const SceneScratch& scratch, Viewport viewport, const PixelRect& frame, View& view,
-                     SceneStats& stats) {
+                            const SceneScratch& scratch, Viewport viewport, const PixelRect& frame, View& view,
+                            SceneStats& stats) {
     stats = {};
     if (scratch.bodies.size() < bodies.size() || scratch.order.size() < bodies.size()) return Status::storage_too_small;
     if (bodies.size() > kMaxSceneFaces) return Status::out_of_range;
@@ -70,7 +70,8 @@ inline Status prepare_scene(std::span<const SceneBody> bodies, const Scene& scen
         for (std::size_t n = 1; n < bodies.size(); ++n) {
             const std::uint32_t k = scratch.order[n];
             std::size_t m = n;
-            for (; m > 0 && scratch.bodies[scratch.order[m - 1]].extent.nearest_z > scratch.bodies[k].extent.nearest_z; --m) {
+            for (; m > 0 && scratch.bodies[scratch.order[m - 1]].extent.nearest_z > scratch.bodies[k].extent.nearest_z;
+                 --m) {
                 scratch.order[m] = scratch.order[m - 1];
             }
             scratch.order[m] = k;
@@ -115,7 +116,8 @@ Status draw_body(std::span<const SceneBody> bodies, std::size_t k, const Scene& 
     }
     if (status != Status::ok) return status;
     if (counting) {
-        for_each_pixel(target, area, [&](std::size_t i) { stats.pixels_won += depth[i] != scratch.depth_before[i] ? 1u : 0u; });
+        for_each_pixel(target, area,
+                       [&](std::size_t i) { stats.pixels_won += depth[i] != scratch.depth_before[i] ? 1u : 0u; });
     }
     return Status::ok;
 }
@@ -123,7 +125,8 @@ Status draw_body(std::span<const SceneBody> bodies, std::size_t k, const Scene& 
 // After the last body: of the pixels written, those
 // written again (the target's depth below far is each pixel written at least once).
 template <typename Target>
-void finish(const Scene& scene, const SceneScratch& scratch, Target& target, std::uint64_t won_before, SceneStats& stats) {
+void finish(const Scene& scene, const SceneScratch& scratch, Target& target, std::uint64_t won_before,
+            SceneStats& stats) {
     if (scratch.depth_before.empty() || scene.mode == ShadeMode::wire) return;
     std::uint64_t covered = 0;
     for (const std::uint16_t d : target.depth) covered += d != kDepthFar ? 1u : 0u;
@@ -137,7 +140,7 @@ inline Scene in_scene_bounds(const Scene& scene, std::span<const SceneBody> bodi
     return bounded;
 }
 
-} // namespace detail::scenes
+}  // namespace detail::scenes
 
 template <typename Target>
 Status render_scene(std::span<const SceneBody> bodies, const Scene& given, DrawOrder order, const SceneScratch& scratch,
@@ -158,7 +161,8 @@ Status render_scene(std::span<const SceneBody> bodies, const Scene& given, DrawO
         const SceneBodyState& state = scratch.bodies[k];
         if (state.outside) continue;
         RenderStats body_stats{};
-        status = draw_body(bodies, k, scene, scratch, target, intersection(state.extent.rect, frame), stats, body_stats);
+        status =
+            draw_body(bodies, k, scene, scratch, target, intersection(state.extent.rect, frame), stats, body_stats);
         if (status != Status::ok) return status;
         add(stats.faces, body_stats);
     }

@@ -44,21 +44,21 @@ static_assert(kMaxShadeQ8 < (1 << 24));
 struct LightTerm {
     Vec3q16 position;
     bool directional;
-    Vec3q14 direction;  // unit L of a directional light
+    Vec3q14 direction;                                // unit L of a directional light
     std::array<std::int32_t, kChannels> diffuse_q8;   // Ii kd, 0..255 in Q8.8
     std::array<std::int32_t, kChannels> specular_q8;  // Ii ks
 };
 struct LightTerms {
     std::array<LightTerm, kMaxLights> lights;
     int light_count;
-    std::size_t channels;                             // 1 or 3
-    std::array<std::int32_t, kChannels> ambient_q8;   // Ia ka
-    bool specular;                                    // some ks > 0
+    std::size_t channels;                            // 1 or 3
+    std::array<std::int32_t, kChannels> ambient_q8;  // Ia ka
+    bool specular;                                   // some ks > 0
     std::int32_t shininess;
     Vec3q16 eye;
-    bool distance;                                    // (6.10) on
-    std::int32_t distance_k_q16;                      // k
-    std::int32_t reference_q16;                       // r0 + k, > 0 when distance is on
+    bool distance;                // (6.10) on
+    std::int32_t distance_k_q16;  // k
+    std::int32_t reference_q16;   // r0 + k, > 0 when distance is on
     // The bench's case, which shade_q8 evaluates inline: one channel, no specular, no distance
     // term, every light directional with Ii kd below 2^16 (always, for lighting in range).
     bool directional_diffuse;
@@ -72,8 +72,8 @@ LightTerms light_terms(const Lighting& lighting, const Vec3q16& eye, const Vec3q
 // takes its channel-0 level on each channel. Each term then times tint / 255 per channel (a face's
 // colour; white: unchanged). Unlit: the surface colour alone, an ambient term of level 255 times Kd
 // and the tint, and no lights.
-LightTerms material_light_terms(const LightTerms& scene, const Lighting& lighting, const Material& material, int channels,
-                                Rgb888 tint, bool unlit);
+LightTerms material_light_terms(const LightTerms& scene, const Lighting& lighting, const Material& material,
+                                int channels, Rgb888 tint, bool unlit);
 
 // The model at `point` with unit normal `normal`: every channel in use, before the range policy.
 // A zero normal (a degenerate face) gives the ambient term alone, a light at the point none of its
@@ -89,7 +89,8 @@ inline std::int32_t directional_diffuse_q8(const LightTerm& light, const Vec3q14
     const std::int64_t cos_q28 = dot64(light.direction, normal);
     if (cos_q28 <= 0) return 0;
     const auto diffuse_q8 = static_cast<std::uint32_t>(light.diffuse_q8[0]);
-    if (cos_q28 >= (std::int64_t{1} << 29)) return static_cast<std::int32_t>((diffuse_q8 * cos_q28 + (std::int64_t{1} << 27)) >> 28);
+    if (cos_q28 >= (std::int64_t{1} << 29))
+        return static_cast<std::int32_t>((diffuse_q8 * cos_q28 + (std::int64_t{1} << 27)) >> 28);
     const auto cos = static_cast<std::uint32_t>(cos_q28);
     const std::uint32_t low = (diffuse_q8 * (cos & 0x3FFFu) + (1u << 27)) >> 14;
     return static_cast<std::int32_t>((diffuse_q8 * (cos >> 14) + low) >> 14);
@@ -100,7 +101,8 @@ inline std::int32_t directional_diffuse_q8(const LightTerm& light, const Vec3q14
 inline Shade shade_q8(const LightTerms& terms, const Vec3q14& normal, const Vec3q16& point) {
     if (!terms.directional_diffuse) return shade_q8_general(terms, normal, point);
     std::int32_t sum_q8 = terms.ambient_q8[0];
-    for (int i = 0; i < terms.light_count; ++i) sum_q8 += directional_diffuse_q8(terms.lights[static_cast<std::size_t>(i)], normal);
+    for (int i = 0; i < terms.light_count; ++i)
+        sum_q8 += directional_diffuse_q8(terms.lights[static_cast<std::size_t>(i)], normal);
     return {{sum_q8, 0, 0}};
 }
 

@@ -38,7 +38,9 @@ struct FlatColorShader {
     static constexpr std::size_t kAttributes = 0;
     Rgb888 color;
     template <typename Writer>
-    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, 0>&) const { out.put_color(index, color); }
+    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, 0>&) const {
+        out.put_color(index, color);
+    }
 };
 
 // Phong shading (6.5): the interpolated normal renormalised, the lighting model (light.hpp)
@@ -68,7 +70,8 @@ struct PhongShader {
         if constexpr (kPoint) point = {a[3], a[4], a[5]};
         const Shade s = shade_q8(*terms, normal, point);
         std::array<std::uint8_t, kChannels> level{};
-        for (std::size_t c = 0; c < (kRgb ? kChannels : 1); ++c) level[c] = level_of(ranged_q8(s.q8[c], range_scale_q16));
+        for (std::size_t c = 0; c < (kRgb ? kChannels : 1); ++c)
+            level[c] = level_of(ranged_q8(s.q8[c], range_scale_q16));
         return level;
     }
 };
@@ -84,7 +87,9 @@ struct DirectionalPhongShader {
     const DirectionalTerms* terms;
 
     template <typename Writer>
-    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const { bind(out).shade(index, a); }
+    void shade(Writer& out, std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
+        bind(out).shade(index, a);
+    }
 
     // One triangle's painter: light 0 copied into words of its own, the pixel inline in the
     // rasteriser's loops (FXR_PIXEL_INLINE), the rare general pixel a call that writes nothing
@@ -96,7 +101,8 @@ struct DirectionalPhongShader {
         DirectionalFirstLight first;
         FXR_PIXEL_INLINE void shade(std::size_t index, const std::array<std::int32_t, kAttributes>& a) const {
             std::array<std::uint8_t, kChannels> level;
-            if (!detail::directional_levels<kRgb ? kChannels : 1>(*shader->terms, first, a[0], a[1], a[2], level)) [[unlikely]] {
+            if (!detail::directional_levels < kRgb ? kChannels : 1 > (*shader->terms, first, a[0], a[1], a[2], level))
+                [[unlikely]] {
                 level = shader->general_levels(a[0], a[1], a[2]);
             }
             if constexpr (kRgb) {
@@ -107,17 +113,21 @@ struct DirectionalPhongShader {
         }
     };
     template <typename Writer>
-    Painter<Writer> bind(Writer& out) const { return {this, &out, first_light(*terms)}; }
+    Painter<Writer> bind(Writer& out) const {
+        return {this, &out, first_light(*terms)};
+    }
 
     // The levels of the general model (renormalize_q14, shade_q8, the range policy) at normal n
     // (biased).
-    [[gnu::noinline, gnu::pure]] std::array<std::uint8_t, kChannels> general_levels(std::int32_t nx_q29, std::int32_t ny_q29,
+    [[gnu::noinline, gnu::pure]] std::array<std::uint8_t, kChannels> general_levels(std::int32_t nx_q29,
+                                                                                    std::int32_t ny_q29,
                                                                                     std::int32_t nz_q29) const {
         constexpr std::int32_t kBias = kDirectionalNormalBias;
         const Vec3<std::int64_t, 29> n{nx_q29 - kBias, ny_q29 - kBias, nz_q29 - kBias};
         const Shade s = shade_q8(*general.terms, renormalize_q14(n), Vec3q16{0, 0, 0});
         std::array<std::uint8_t, kChannels> level{};
-        for (std::size_t c = 0; c < (kRgb ? kChannels : 1); ++c) level[c] = level_of(ranged_q8(s.q8[c], general.range_scale_q16));
+        for (std::size_t c = 0; c < (kRgb ? kChannels : 1); ++c)
+            level[c] = level_of(ranged_q8(s.q8[c], general.range_scale_q16));
         return level;
     }
 };

@@ -26,9 +26,9 @@
 FXR_BEGIN_NAMESPACE
 namespace detail {
 
-inline constexpr int kTexelBits = 16;                                    // 16.16 texel coordinates
-inline constexpr std::int32_t kMaxTexelCoordinate = (1 << 29) - 1;       // a face's s, t from its origin (2^13 texels)
-inline constexpr std::int32_t kMaxOriginTexels = 1 << 13;                // clamp: an origin beyond the texture
+inline constexpr int kTexelBits = 16;                               // 16.16 texel coordinates
+inline constexpr std::int32_t kMaxTexelCoordinate = (1 << 29) - 1;  // a face's s, t from its origin (2^13 texels)
+inline constexpr std::int32_t kMaxOriginTexels = 1 << 13;           // clamp: an origin beyond the texture
 // q at most (a polygon's nearest corner): below 2^30 by more than the planes' stepping error (raster_planes.hpp:
 // under 2^12 + 1 units), so that q < 2^30 at every pixel.
 inline constexpr std::int32_t kMaxWeight = (1 << 30) - (1 << 16);
@@ -71,32 +71,39 @@ struct AxisTexels {
     std::int32_t origin;     // 16.16 texels
     std::int32_t corner[3];  // 16.16 texels from the whole texel
 };
-constexpr AxisTexels axis_texels(std::int32_t k, std::uint32_t f, const std::uint32_t (&offset)[3], std::int32_t size, Wrap wrap) {
+constexpr AxisTexels axis_texels(std::int32_t k, std::uint32_t f, const std::uint32_t (&offset)[3], std::int32_t size,
+                                 Wrap wrap) {
     const std::uint32_t product = f * static_cast<std::uint32_t>(size);
     const std::uint32_t fraction = product & 0xFFFFu;
     const auto above_whole = static_cast<std::int32_t>(product >> kTexelBits);  // in [0, size)
     std::int32_t origin = above_whole;
     if (wrap == Wrap::clamp) {
         const std::int32_t whole = k * size + above_whole;
-        origin = whole < -kMaxOriginTexels ? -kMaxOriginTexels : (whole > size + kMaxOriginTexels ? size + kMaxOriginTexels : whole);
+        origin = whole < -kMaxOriginTexels ? -kMaxOriginTexels
+                                           : (whole > size + kMaxOriginTexels ? size + kMaxOriginTexels : whole);
     }
     return {origin * (1 << kTexelBits),
-            {corner_texel(offset[0], fraction, size), corner_texel(offset[1], fraction, size), corner_texel(offset[2], fraction, size)}};
+            {corner_texel(offset[0], fraction, size), corner_texel(offset[1], fraction, size),
+             corner_texel(offset[2], fraction, size)}};
 }
 
 // The texel frame of a face of texture coordinates a, b, c (its corners in that order).
 constexpr FaceTexels face_texels(const Texture& texture, const TexCoord& a, const TexCoord& b, const TexCoord& c) {
     // s: X = u, m the smallest u.
     const std::int32_t u_min = min3_i32(a.u.raw, b.u.raw, c.u.raw);
-    const auto from_u = [u_min](const TexCoord& uv) { return static_cast<std::uint32_t>(uv.u.raw) - static_cast<std::uint32_t>(u_min); };
-    const AxisTexels s = axis_texels(u_min >> kTexelBits, static_cast<std::uint32_t>(u_min) & 0xFFFFu, {from_u(a), from_u(b), from_u(c)},
-                                     texture.width, texture.wrap);
+    const auto from_u = [u_min](const TexCoord& uv) {
+        return static_cast<std::uint32_t>(uv.u.raw) - static_cast<std::uint32_t>(u_min);
+    };
+    const AxisTexels s = axis_texels(u_min >> kTexelBits, static_cast<std::uint32_t>(u_min) & 0xFFFFu,
+                                     {from_u(a), from_u(b), from_u(c)}, texture.width, texture.wrap);
     // t: X = 1 - v, m = 1 - V with V the largest v: k = 1 + floor(-V) and f = (-V) mod 2^16 (|V| <
     // 2^31, so -V is an int32 where 1 - V may not be).
     const std::int32_t v_max = max3_i32(a.v.raw, b.v.raw, c.v.raw);
-    const auto from_v = [v_max](const TexCoord& uv) { return static_cast<std::uint32_t>(v_max) - static_cast<std::uint32_t>(uv.v.raw); };
-    const AxisTexels t = axis_texels(1 + ((-v_max) >> kTexelBits), static_cast<std::uint32_t>(-v_max) & 0xFFFFu, {from_v(a), from_v(b), from_v(c)},
-                                     texture.height, texture.wrap);
+    const auto from_v = [v_max](const TexCoord& uv) {
+        return static_cast<std::uint32_t>(v_max) - static_cast<std::uint32_t>(uv.v.raw);
+    };
+    const AxisTexels t = axis_texels(1 + ((-v_max) >> kTexelBits), static_cast<std::uint32_t>(-v_max) & 0xFFFFu,
+                                     {from_v(a), from_v(b), from_v(c)}, texture.height, texture.wrap);
     return {{{s.corner[0], t.corner[0]}, {s.corner[1], t.corner[1]}, {s.corner[2], t.corner[2]}}, {s.origin, t.origin}};
 }
 
@@ -115,7 +122,8 @@ FXR_FORCE_INLINE constexpr TexelPoint divide_by_weight(std::int32_t sq, std::int
     const auto r = static_cast<std::int32_t>(all_ones_quotient(m));
     const int up = n - 2;
     const auto quotient = [&](std::int32_t v) {
-        return static_cast<std::int32_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(mul_wide(v, r) >> 16)) << up);
+        return static_cast<std::int32_t>(static_cast<std::uint32_t>(static_cast<std::int32_t>(mul_wide(v, r) >> 16))
+                                         << up);
     };
     return {quotient(sq), quotient(tq)};
 }
@@ -163,7 +171,8 @@ FXR_FORCE_INLINE constexpr std::uint16_t modulate(std::uint16_t c, std::uint32_t
     return pack_fields(rb >> 8, g >> 8);
 }
 // Per channel: red by mr, green by mg, blue by mb.
-FXR_FORCE_INLINE constexpr std::uint16_t modulate(std::uint16_t c, std::uint32_t mr, std::uint32_t mg, std::uint32_t mb) {
+FXR_FORCE_INLINE constexpr std::uint16_t modulate(std::uint16_t c, std::uint32_t mr, std::uint32_t mg,
+                                                  std::uint32_t mb) {
     const std::uint32_t r = (c >> 11) * mr + 0x80u, g = green(c) * mg + (0x80u << 5), b = (c & 0x1Fu) * mb + 0x80u;
     return static_cast<std::uint16_t>(((r >> 8) << 11) | ((g >> 8) & 0x07E0u) | (b >> 8));
 }
@@ -179,11 +188,13 @@ struct TexelSource {
     int row_shift;  // masked: log2 of the width
 
     static constexpr TexelSource of(const Texture& t) {
-        return {t.texels.data(), TexelAxis::make(t.width, t.wrap), TexelAxis::make(t.height, t.wrap), std::countr_zero(static_cast<std::uint32_t>(t.width))};
+        return {t.texels.data(), TexelAxis::make(t.width, t.wrap), TexelAxis::make(t.height, t.wrap),
+                std::countr_zero(static_cast<std::uint32_t>(t.width))};
     }
     static constexpr TexelFetch fetch_of(const Texture& t) {
         if (t.sampling == Sampling::bilinear) return TexelFetch::bilinear;
-        return t.wrap == Wrap::repeat && is_power_of_two(t.width) && is_power_of_two(t.height) ? TexelFetch::masked : TexelFetch::nearest;
+        return t.wrap == Wrap::repeat && is_power_of_two(t.width) && is_power_of_two(t.height) ? TexelFetch::masked
+                                                                                               : TexelFetch::nearest;
     }
     FXR_FORCE_INLINE constexpr std::uint16_t at(std::int32_t i, std::int32_t j) const {
         return texels[static_cast<std::size_t>(j) * static_cast<std::size_t>(x.size) + static_cast<std::size_t>(i)];
@@ -194,7 +205,8 @@ struct TexelSource {
     }
     // nearest() where both sides are powers of two under repeat (TexelFetch::masked).
     FXR_FORCE_INLINE constexpr std::uint16_t masked_nearest(std::int32_t s, std::int32_t t) const {
-        const std::uint32_t i = static_cast<std::uint32_t>(s >> kTexelBits) & x.mask, j = static_cast<std::uint32_t>(t >> kTexelBits) & y.mask;
+        const std::uint32_t i = static_cast<std::uint32_t>(s >> kTexelBits) & x.mask,
+                            j = static_cast<std::uint32_t>(t >> kTexelBits) & y.mask;
         return texels[(j << row_shift) + i];
     }
     // The texel at (s, t) as `fetch` reads it. Not inlined where a pixel calls it: the masked
@@ -210,15 +222,18 @@ struct TexelSource {
         constexpr int kFraction = 5;
         const std::int32_t sc = s - (1 << (kTexelBits - 1)), tc = t - (1 << (kTexelBits - 1));
         const std::int32_t i = sc >> kTexelBits, j = tc >> kTexelBits;
-        const auto fx = static_cast<std::uint32_t>((sc >> (kTexelBits - kFraction)) & 31), fy = static_cast<std::uint32_t>((tc >> (kTexelBits - kFraction)) & 31);
+        const auto fx = static_cast<std::uint32_t>((sc >> (kTexelBits - kFraction)) & 31),
+                   fy = static_cast<std::uint32_t>((tc >> (kTexelBits - kFraction)) & 31);
         const std::int32_t i0 = x.wrap(i), i1 = x.wrap(i + 1), j0 = y.wrap(j), j1 = y.wrap(j + 1);
         const std::uint32_t c00 = at(i0, j0), c10 = at(i1, j0), c01 = at(i0, j1), c11 = at(i1, j1);
         const std::uint32_t w00 = (32 - fx) * (32 - fy), w10 = fx * (32 - fy), w01 = (32 - fx) * fy, w11 = fx * fy;
-        const std::uint32_t rb = red_blue(c00) * w00 + red_blue(c10) * w10 + red_blue(c01) * w01 + red_blue(c11) * w11 + 0x02000200u;
-        const std::uint32_t g = green(c00) * w00 + green(c10) * w10 + green(c01) * w01 + green(c11) * w11 + (0x200u << 5);
+        const std::uint32_t rb = red_blue(c00) * w00 + red_blue(c10) * w10 + red_blue(c01) * w01 + red_blue(c11) * w11 +
+                                 0x02000200u;
+        const std::uint32_t g = green(c00) * w00 + green(c10) * w10 + green(c01) * w01 + green(c11) * w11 +
+                                (0x200u << 5);
         return pack_fields(rb >> 10, g >> 10);
     }
 };
 
-} // namespace detail
+}  // namespace detail
 FXR_END_NAMESPACE

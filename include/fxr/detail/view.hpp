@@ -29,7 +29,7 @@ struct View {
     bool orthographic;         // Projection::Kind::orthographic: x' = x f, depth linear in z
     std::int32_t centre_x_q8;  // viewport centre, 24.8 (pixel i covers [i, i+1); centres at i+0.5)
     std::int32_t centre_y_q8;
-    std::int32_t near_q16;     // depth range [near, far] of the depth buffer, Q16.16
+    std::int32_t near_q16;  // depth range [near, far] of the depth buffer, Q16.16
     std::int32_t far_q16;
     SmallQuotientDivisor depth_span;  // far - near: (z - near) / (far - near) per vertex, no division
 };

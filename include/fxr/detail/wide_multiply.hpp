@@ -38,7 +38,8 @@ constexpr std::uint64_t umul_wide_words(std::uint32_t a, std::uint32_t b) {
 constexpr std::int64_t mul_wide_words(std::int32_t a, std::int32_t b) {
     const auto a_unsigned = static_cast<std::uint32_t>(a), b_unsigned = static_cast<std::uint32_t>(b);
     const std::uint64_t product = umul_wide_words(a_unsigned, b_unsigned);
-    const std::uint32_t high = static_cast<std::uint32_t>(product >> 32) - (a < 0 ? b_unsigned : 0u) - (b < 0 ? a_unsigned : 0u);
+    const std::uint32_t high = static_cast<std::uint32_t>(product >> 32) - (a < 0 ? b_unsigned : 0u) -
+                               (b < 0 ? a_unsigned : 0u);
     return static_cast<std::int64_t>((std::uint64_t{high} << 32) | static_cast<std::uint32_t>(product));
 }
 
@@ -52,7 +53,8 @@ constexpr std::int64_t mul_wide(std::int32_t a, std::int32_t b) {
 // 2^16, |a_high| <= 2^15), a b = a_high b 2^16 + a_low b, two products that fit int32 (|.| <= 2^30,
 // |.| < 2^31). Two multiplications and a 64-bit add where the words take four and a call.
 constexpr std::int64_t mul_wide_short_words(std::int32_t a, std::int32_t b) {
-    const std::int32_t high = (a >> 16) * b, low = static_cast<std::int32_t>(static_cast<std::uint32_t>(a) & 0xFFFF) * b;
+    const std::int32_t high = (a >> 16) * b,
+                       low = static_cast<std::int32_t>(static_cast<std::uint32_t>(a) & 0xFFFF) * b;
     return std::int64_t{high} * 65536 + low;
 }
 
@@ -72,7 +74,8 @@ constexpr std::uint64_t umul_wide(std::uint32_t a, std::uint32_t b) {
 // a = a_high 2^32 + a_low and b = b_unsigned - 2^32 [b < 0]: a b = a_low b_unsigned - [b < 0]
 // a_low 2^32 + a_high b 2^32, one wide product and one 32-bit one; the exact product is that residue.
 constexpr std::int64_t mul_64_by_32_words(std::int64_t a, std::int32_t b) {
-    const auto a_low = static_cast<std::uint32_t>(a), a_high = static_cast<std::uint32_t>(static_cast<std::uint64_t>(a) >> 32);
+    const auto a_low = static_cast<std::uint32_t>(a),
+               a_high = static_cast<std::uint32_t>(static_cast<std::uint64_t>(a) >> 32);
     const auto b_unsigned = static_cast<std::uint32_t>(b);
     const std::uint64_t low = umul_wide_words(a_low, b_unsigned);
     const std::uint32_t high = static_cast<std::uint32_t>(low >> 32) + a_high * b_unsigned - (b < 0 ? a_low : 0u);

@@ -19,7 +19,8 @@ int main() {
     frame.clear();
     for (const fxr::ShadeMode mode : {fxr::ShadeMode::wire, fxr::ShadeMode::flat, fxr::ShadeMode::phong}) {
         scene.mode = mode;
-        if (fxr::render(teapot::body, scene, scratch, frame) != fxr::Status::not_built) return std::puts("a mode left out rendered"), 1;
+        if (fxr::render(teapot::body, scene, scratch, frame) != fxr::Status::not_built)
+            return std::puts("a mode left out rendered"), 1;
     }
     scene.mode = fxr::ShadeMode::gouraud;
     scene.lighting.rgb = true;

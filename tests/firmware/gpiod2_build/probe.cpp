@@ -15,6 +15,7 @@ int main() {
                 label_problem ? label_problem->c_str() : label.c_str());
     const std::string expected = "cannot open GPIO chip " + missing + ": No such file";
     const bool as_expected = std::string(fxr::panel::GpioLines::api()) == "libgpiod 2.x" && problem &&
-                             problem->rfind(expected, 0) == 0 && label_problem && label_problem->rfind(expected, 0) == 0;
+                             problem->rfind(expected, 0) == 0 && label_problem &&
+                             label_problem->rfind(expected, 0) == 0;
     return as_expected ? 0 : 1;
 }

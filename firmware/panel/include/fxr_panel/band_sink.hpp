@@ -33,4 +33,4 @@ private:
     PanelStatus status_ = PanelStatus::ok;
 };
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -71,4 +71,4 @@ struct PlanTotals {
 PanelStatus plan_changed_windows(const ChangedRows& rows, const ChangedSpanScratch& scratch, const WindowSink* sink,
                                  PlanTotals& totals);
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

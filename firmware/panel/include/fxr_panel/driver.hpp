@@ -28,7 +28,8 @@ inline constexpr std::size_t kWindowOpenBytes = 1 + 4 + 1 + 4 + 1;
 
 // Bytes on the bus for one window: opening it and its pixels.
 constexpr std::size_t window_bytes(const Window& w) {
-    return kWindowOpenBytes + kBytesPerPixel * static_cast<std::size_t>(w.width()) * static_cast<std::size_t>(w.height());
+    return kWindowOpenBytes +
+           kBytesPerPixel * static_cast<std::size_t>(w.width()) * static_cast<std::size_t>(w.height());
 }
 
 class PanelDriver {
@@ -82,4 +83,4 @@ private:
     std::size_t window_pixels_left_ = 0;  // of the open window
 };
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -65,12 +65,12 @@ private:
     int full_refresh_every_;
     SenderStorage storage_;
     int frames_to_refresh_ = 0;  // frames before the next refresh is due (0: this one)
-    bool shown_valid_ = false;  // storage_.shown holds what GRAM holds
+    bool shown_valid_ = false;   // storage_.shown holds what GRAM holds
     bool in_frame_ = false;
-    bool full_ = false;         // this frame goes whole
-    int next_row_ = 0;          // the frame's next band starts here
+    bool full_ = false;  // this frame goes whole
+    int next_row_ = 0;   // the frame's next band starts here
     SendStats stats_;
     const WindowSink* observer_ = nullptr;
 };
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -69,4 +69,4 @@ PanelStatus check_spec(const PanelSpec& spec);
 // GRAM's logical columns x rows as CASET / RASET address them in the spec's rotation (MV exchanges them).
 std::array<int, 2> gram_extent(const PanelSpec& spec);
 
-} // namespace fxr::panel
+}  // namespace fxr::panel

@@ -40,4 +40,4 @@ protected:
     ~Transport() = default;
 };
 
-} // namespace fxr::panel
+}  // namespace fxr::panel
