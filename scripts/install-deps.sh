@@ -27,6 +27,7 @@ host=(
     nlohmann-json3-dev                     # host: the JSON of fxr compare and fxr info --json
     libgpiod-dev                           # firmware: DC / RESET / backlight lines (libgpiod 1.6)
     clang-14 libclang-rt-14-dev            # tests: the libFuzzer build
+    clang-format-14                        # tests: the C++ sources as .clang-format writes them (format)
     valgrind                               # bench: instruction counts
     libtinyobjloader-dev                   # bench: fxr_prepare_bench measures the preparation against it
     debian-archive-keyring                 # scripts/fetch-gpiod2.sh: trixie's keys (2023.3+deb12u2 on)

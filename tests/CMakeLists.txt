@@ -218,6 +218,8 @@ add_test(NAME doc_snippets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/snippet
 # Every repository path a tracked file names exists (tests/docs/paths_test.sh): a moved or renamed
 # file leaves no stale reference behind in comments, docs or scripts.
 add_test(NAME doc_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/paths_test.sh ${PROJECT_SOURCE_DIR})
+# Every C++ source as .clang-format writes it (tests/format_test.sh, Debian's clang-format-14).
+add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${PROJECT_SOURCE_DIR})
 # Every relative link of the Markdown files leads to a file, and an anchor to a heading of it
 # (tests/docs/links_test.py): the README's pages moved to docs/ keep their links.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
