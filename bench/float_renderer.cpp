@@ -139,9 +139,9 @@ Status render_float(const FloatBody& body, const Scene& scene, const FloatScratc
         }
         switch (scene.mode) {
         case ShadeMode::wire:
-            draw_line(target, a.x_q8, a.y_q8, b.x_q8, b.y_q8, 255);
-            draw_line(target, b.x_q8, b.y_q8, c.x_q8, c.y_q8, 255);
-            draw_line(target, c.x_q8, c.y_q8, a.x_q8, a.y_q8, 255);
+            detail::draw_line(target, a.x_q8, a.y_q8, b.x_q8, b.y_q8, 255);
+            detail::draw_line(target, b.x_q8, b.y_q8, c.x_q8, c.y_q8, 255);
+            detail::draw_line(target, c.x_q8, c.y_q8, a.x_q8, a.y_q8, 255);
             break;
         case ShadeMode::flat: {
             const Float3 centre = centroid(body.positions[t.a], body.positions[t.b], body.positions[t.c]);

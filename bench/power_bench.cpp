@@ -31,7 +31,7 @@ void BM_power_q30(benchmark::State& state) {
     const std::vector<std::int64_t> xs = highlight_x_q30();
     const int n = static_cast<int>(state.range(0));
     for (auto _ : state) {
-        for (const std::int64_t x : xs) benchmark::DoNotOptimize(fxr::power_q30(x, n));
+        for (const std::int64_t x : xs) benchmark::DoNotOptimize(fxr::detail::power_q30(x, n));
     }
     set_rate(state, xs.size());
 }

@@ -487,13 +487,13 @@ double vertex_error_px(const LoadedBody& body, const Scene& scene, int width, in
     compared = 0;
     drawable_mismatch = 0;
     if (mean_px != nullptr) *mean_px = 0;
-    View view{};
-    if (make_view(scene.camera, {width, height}, scene.bounds.value_or(body.body().bounds), view) != Status::ok)
+    detail::View view{};
+    if (detail::make_view(scene.camera, {width, height}, scene.bounds.value_or(body.body().bounds), view) != Status::ok)
         return 0;
     double worst = 0, sum = 0;
     const std::span<const Vec3q16> positions = body.body().positions;
     for (std::size_t v = 0; v < positions.size() && v < frame.projected.size(); ++v) {
-        const ScreenVertex s = project(view, positions[v]);
+        const ScreenVertex s = detail::project(view, positions[v]);
         const glm::dvec2 r = frame.projected[v];
         const bool reference_drawable = !std::isnan(r.x) && !std::isnan(r.y);
         if (s.drawable != reference_drawable) ++drawable_mismatch;

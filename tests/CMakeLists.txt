@@ -125,6 +125,9 @@ add_subdirectory(bench)
 # The CLI as a user runs it: exit codes, messages, files written or not.
 # Every public header below C++20 stops at config.hpp's guard, and compiles alone as C++20.
 add_test(NAME cxx20_guard COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cxx20_guard_test.sh ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/include)
+# A target of your own lacking a member the pipeline needs fails at the call, naming it (fxr::Target).
+add_test(NAME target_concept COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/target_concept_test.sh ${CMAKE_CXX_COMPILER}
+                                     ${PROJECT_SOURCE_DIR}/include)
 # The library's FXR_LIBRARY_CONFIG, as fxr::core passes it to a program (src/CMakeLists.txt).
 set(_fxr_library_config "$<FILTER:$<TARGET_PROPERTY:fxr_core,INTERFACE_COMPILE_DEFINITIONS>,INCLUDE,^FXR_LIBRARY_CONFIG=>")
 add_test(NAME config_mismatch COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/config_mismatch_test.sh ${CMAKE_CXX_COMPILER}

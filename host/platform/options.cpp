@@ -47,7 +47,7 @@ std::string rounded_fraction(const std::string& exact, std::size_t digits, bool&
 std::optional<std::int32_t> parse_q16(std::string_view text) {
     const DecimalResult d = parse_decimal_q32(text);
     if (d.status != Status::ok || d.length != text.size()) return std::nullopt;
-    const std::int64_t q16 = shift_round(d.value_q32, kQ32 - kQ16);
+    const std::int64_t q16 = detail::shift_round(d.value_q32, kQ32 - kQ16);
     if (q16 <= -(std::int64_t{1} << 31) || q16 >= (std::int64_t{1} << 31)) return std::nullopt;
     return static_cast<std::int32_t>(q16);
 }
@@ -56,7 +56,7 @@ std::optional<Q15> parse_q15(std::string_view text) {
     const DecimalResult d = parse_decimal_q32(text);
     if (d.status != Status::ok || d.length != text.size() || d.value_q32 < 0 || d.value_q32 > kOneQ32)
         return std::nullopt;
-    return Q15{static_cast<std::int32_t>(shift_round(d.value_q32, kQ32 - kQ15))};
+    return Q15{static_cast<std::int32_t>(detail::shift_round(d.value_q32, kQ32 - kQ15))};
 }
 
 std::optional<std::pair<std::string_view, std::string_view>> split_pair(std::string_view text) {
@@ -132,7 +132,7 @@ std::string q15_decimal(Q15 k) {
 }
 
 std::string q32_decimal(std::int64_t raw) {
-    const std::uint64_t magnitude = abs_u64(raw);
+    const std::uint64_t magnitude = detail::abs_u64(raw);
     const std::uint64_t fraction_mask = (std::uint64_t{1} << kQ32) - 1;
     // The exact decimal digits of the fraction f / 2^32 (at most 32: 2^-32 = 5^32 / 10^32).
     std::string exact;

@@ -113,7 +113,7 @@ ReferenceVertex project_view_point(const ReferenceCamera& camera, const glm::dve
         out.screen = {(ndc.x + 1) * cx, (1 - ndc.y) * cy};
         out.depth = std::clamp((ndc.z + 1) / 2, 0.0, 1.0);  // glm's default depth range is [-1, 1]
     }
-    const double guard = static_cast<double>(kGuardPx);
+    const double guard = static_cast<double>(detail::kGuardPx);
     out.drawable = std::abs(out.screen.x - cx) <= guard && std::abs(out.screen.y - cy) <= guard;
     if (!out.drawable) out.screen = {kNaN, kNaN};
     return out;

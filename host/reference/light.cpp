@@ -73,7 +73,7 @@ double distance_factor(const ReferenceLighting& lighting, const glm::dvec3& poin
     if (!lighting.distance_k) return 1;
     const double k = *lighting.distance_k;
     // r + k = 0 (the eye on the point, k = 0) divides to infinity: the bound.
-    return std::min(static_cast<double>(kMaxDistanceFactor),
+    return std::min(static_cast<double>(detail::kMaxDistanceFactor),
                     (lighting.r0 + k) / (glm::length(lighting.eye - point) + k));
 }
 

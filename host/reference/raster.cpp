@@ -98,7 +98,7 @@ void draw_line(Canvas& canvas, std::uint32_t face, const glm::dvec2& p, const gl
         }
     } target{canvas, face, canvas.width, canvas.height};
     const auto pixel = [](double c) { return static_cast<std::int64_t>(std::floor(c)); };
-    draw_line_px(target, pixel(p.x), pixel(p.y), pixel(q.x), pixel(q.y), 255);
+    detail::draw_line_px(target, pixel(p.x), pixel(p.y), pixel(q.x), pixel(q.y), 255);
 }
 
 }  // namespace fxr::host

@@ -35,7 +35,7 @@ void arrange_reference(const ReferenceBody& placed, const Placement& placement, 
                        std::ldexp(static_cast<double>(placement.offset.z), -kQ16)};
     arranged = placed;
     for (glm::dvec3& p : arranged.positions) p = s * p + t;
-    arranged.bounds = bounding_sphere(q16_box(arranged.positions));
+    arranged.bounds = detail::bounding_sphere(q16_box(arranged.positions));
 }
 
 bool load_reference_scene(const std::vector<SceneFileBody>& lines, Rgb888 color, const BodyOptions& options,
@@ -61,8 +61,8 @@ Status render_reference_scene(const std::vector<ReferenceSceneBody>& bodies, con
     Scene scene = given;
     if (!scene.bounds) {
         Box3 box = q16_box(bodies[0].body.positions);
-        for (const ReferenceSceneBody& body : bodies) box = box_union(box, q16_box(body.body.positions));
-        scene.bounds = bounding_sphere(box);
+        for (const ReferenceSceneBody& body : bodies) box = detail::box_union(box, q16_box(body.body.positions));
+        scene.bounds = detail::bounding_sphere(box);
     }
     ReferenceFrame& composite = out.frame;
     composite = {};

@@ -16,8 +16,10 @@
 
 FXR_BEGIN_NAMESPACE
 
-// A vertex on the screen (per-frame scratch). render() projects a vertex when the first face it
-// keeps past the scene test (6.1) uses it; a vertex only faces turned away use stays kUnprojected.
+// A vertex on the screen: the element of FrameScratch::screen, which the caller sizes and the
+// pipeline alone reads and writes (a program has no use for its fields). render() projects a vertex
+// when the first face it keeps past the scene test (6.1) uses it; a vertex only faces turned away
+// use stays detail::kUnprojected.
 struct ScreenVertex {
     std::int32_t x_q8;       // 24.8 pixels, x to the right
     std::int32_t y_q8;       // 24.8 pixels, y down
@@ -25,9 +27,11 @@ struct ScreenVertex {
     bool drawable;           // in front of the near plane and inside the guard band
 };
 
+namespace detail {
 // Not projected this frame: not drawable, at a depth no projection gives.
 inline constexpr ScreenVertex kUnprojected{0, 0, -1, false};
 constexpr bool projected(const ScreenVertex& s) { return s.drawable || s.depth_q30 >= 0; }
+}  // namespace detail
 
 // Words of FrameScratch::drawn_faces a body of `triangles` triangles needs.
 constexpr std::size_t drawn_face_words(std::size_t triangles) { return (triangles + 31) / 32; }
@@ -95,11 +99,11 @@ struct RenderStats {
 // Body::materials), bad_texture (a texture a drawn material names missing or unusable),
 // storage_too_small (a buffer short: storage_shortfall says which), not_built (the scene asks for a
 // feature config.hpp left out).
-template <typename Target>
-Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target, RenderStats& stats);
+template <Target T>
+Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, T& target, RenderStats& stats);
 
-template <typename Target>
-Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target) {
+template <Target T>
+Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, T& target) {
     RenderStats stats;
     return render(body, scene, scratch, target, stats);
 }
@@ -130,9 +134,9 @@ struct BandSink {
     Status (*deliver)(void* context, const Target& band);
 };
 
-template <typename Target>
-Status render_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& band,
-                    const BandLayout& layout, const BandSink<Target>& sink, RenderStats& stats);
+template <BandTarget T>
+Status render_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, T& band,
+                    const BandLayout& layout, const BandSink<T>& sink, RenderStats& stats);
 
 // Which buffer Status::storage_too_small found short, with the entries it needs and has: what a
 // program prints beside status_text (render() and render_bands() check exactly these, in this

@@ -65,10 +65,12 @@ enum class DrawOrder : std::uint8_t {
     as_given,
 };
 
-// What a frame knows of each body: its extent (minimax.hpp), whether that lies outside the frame
-// (the body is skipped), whether it has been drawn (bands: its rectangle is then its vertices').
+// What a frame knows of each body (the element of SceneScratch::bodies, which the caller sizes and
+// the pipeline alone reads and writes): its extent (detail/minimax.hpp), whether that lies outside
+// the frame (the body is skipped), whether it has been drawn (bands: its rectangle is then its
+// vertices').
 struct SceneBodyState {
-    BodyExtent extent;
+    detail::BodyExtent extent;
     bool outside;
     bool drawn;
 };
@@ -110,9 +112,9 @@ Bounds scene_bounds(std::span<const SceneBody> bodies);
 // faces of body k follow those of bodies 0..k-1 as given (fewer than 2^31 - 1 faces in all).
 // Errors: render()'s (out_of_range for a scene sphere beyond 1024 units); out_of_range for 2^31 - 1
 // faces or more; storage_too_small.
-template <typename Target>
+template <Target T>
 Status render_scene(std::span<const SceneBody> bodies, const Scene& scene, DrawOrder order, const SceneScratch& scratch,
-                    Target& target, SceneStats& stats);
+                    T& target, SceneStats& stats);
 
 // Strip rendering of a scene (as render_bands for one body): the frame in bands of `band_rows` rows
 // in the band-sized `target` (cleared before each), drawn with the bodies whose rectangle meets the
@@ -120,9 +122,9 @@ Status render_scene(std::span<const SceneBody> bodies, const Scene& scene, DrawO
 // it is first drawn, then that of its projected vertices, so later bands skip it more often. Each
 // pass projects the body again: the cost of a body is its passes, and what the minimax check saves
 // is the rest.
-template <typename Target>
+template <BandTarget T>
 Status render_scene_bands(std::span<const SceneBody> bodies, const Scene& scene, DrawOrder order,
-                          const SceneScratch& scratch, Target& target, int band_rows, const BandSink<Target>& sink,
+                          const SceneScratch& scratch, T& target, int band_rows, const BandSink<T>& sink,
                           SceneStats& stats);
 
 #if FXR_TARGET_RGB565

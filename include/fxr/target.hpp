@@ -3,7 +3,7 @@
 // (strip rendering, render_bands). Three are built in (RGB565, 8-bit grey, 4-bit grey nearest or
 // dithered); custom_target.hpp says how to write your own.
 //
-// What render() needs of a target:
+// What render() needs of a target (the concept Target below says it to the compiler):
 //   width, height                   the frame in pixels (1 .. kMaxFrameSide each)
 //   band                            the frame rows held (optional; without it every row)
 //   depth                           the depth buffer, one entry per pixel held
@@ -23,6 +23,7 @@
 
 #include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
 
+#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -38,6 +39,28 @@ struct RowRange {
     int end;    // one past the last
 };
 inline constexpr RowRange kEveryRow{0, 0x7FFFFFFF};
+
+// The contract above, for the compiler: render() and render_scene() take a Target, render_bands()
+// and render_scene_bands() a BandTarget, so a type that lacks a member fails at the call, naming the
+// requirement it does not meet, not inside the pipeline. A target of your own can check itself:
+//   static_assert(fxr::BandTarget<MyTarget>);
+template <typename T>
+concept Target = requires(T& target, const T& held, std::size_t i, std::uint16_t depth16, std::uint8_t level,
+                          Rgb888 levels, std::uint32_t face) {
+    { held.width } -> std::convertible_to<int>;
+    { held.height } -> std::convertible_to<int>;
+    { held.pixels_held() } -> std::convertible_to<std::size_t>;
+    {std::span<std::uint16_t>(target.depth)};
+    { target.depth_closer(i, depth16) } -> std::same_as<bool>;
+    target.put(i, level);
+    target.put_color(i, levels);
+    target.begin_face(face);
+};
+template <typename T>
+concept BandTarget = Target<T> && requires(T& target) {
+    target.band = RowRange{0, 1};
+    target.clear();
+};
 
 // The frame rows `target` holds: its band, ending at the frame's last row at most.
 template <typename Target>

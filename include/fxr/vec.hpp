@@ -92,7 +92,7 @@ constexpr std::int64_t dot64(const Vec3<A, FA>& a, const Vec3<B, FB>& b) {
     if constexpr (sizeof(A) <= 2 && sizeof(B) <= 2) {  // each product within int32
         return std::int64_t{a.x * b.x} + std::int64_t{a.y * b.y} + std::int64_t{a.z * b.z};
     } else if constexpr (sizeof(A) <= 4 && sizeof(B) <= 4) {
-        return mul_wide(a.x, b.x) + mul_wide(a.y, b.y) + mul_wide(a.z, b.z);
+        return detail::mul_wide(a.x, b.x) + detail::mul_wide(a.y, b.y) + detail::mul_wide(a.z, b.z);
     } else {
         return std::int64_t{a.x} * b.x + std::int64_t{a.y} * b.y + std::int64_t{a.z} * b.z;
     }

@@ -9,6 +9,7 @@
 #include "view/trig.hpp"
 
 FXR_BEGIN_NAMESPACE
+using namespace detail;  // the core's own helpers (fxr/detail/, src/*.hpp)
 namespace {
 
 bool in_scene(std::int64_t v) { return v >= -kMaxSceneQ16 && v <= kMaxSceneQ16; }

@@ -4,6 +4,7 @@
 #include <fxr/detail/minimax.hpp>
 
 FXR_BEGIN_NAMESPACE
+using namespace detail;  // the core's own helpers (fxr/detail/, src/*.hpp)
 
 Bounds scene_bounds(std::span<const SceneBody> bodies) {
     if (bodies.empty()) return kWorkSpaceBounds;

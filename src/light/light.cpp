@@ -7,6 +7,7 @@
 #include "light/power.hpp"
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 namespace {
 
 // level (<= 255) * k (<= 2^15) >> 7: Q8.8, at most 255 * 256.
@@ -238,4 +239,5 @@ std::uint16_t intensity_q8(const LightTerms& terms, const Vec3q14& normal, const
     return ranged_q8(shade_q8(terms, normal, point).q8[0], kOneQ16);
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

@@ -10,6 +10,7 @@
 #include <fxr/detail/arithmetic.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // Q0.32   uint32   [0, 1)   2.3e-10   the running power inside power_q30: raw = value * 2^32; two
 //                                     more bits than Q2.30, and 1 itself (not representable) is
@@ -68,4 +69,5 @@ constexpr std::uint32_t power_q30(std::int64_t x_q30, int n) {
     return (power_q0_32 + (std::uint32_t{1} << (kDrop - 1))) >> kDrop;
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

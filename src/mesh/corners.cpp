@@ -9,6 +9,7 @@
 #include "view/trig.hpp"
 
 FXR_BEGIN_NAMESPACE
+using namespace detail;  // the core's own helpers (fxr/detail/, src/*.hpp)
 
 Status compute_corner_normals(const RawMesh& mesh, const CornerNormalRules& rules, const CornerNormalScratch& scratch,
                               std::span<Vec3q14> corner_normals) {

@@ -17,6 +17,7 @@
 #include "mesh/volume.hpp"
 
 FXR_BEGIN_NAMESPACE
+using namespace detail;  // the core's own helpers (fxr/detail/, src/*.hpp)
 namespace {
 
 // The face's corner that is vertex v, as a slot 3 * face + corner (vertex_at_slot's inverse).

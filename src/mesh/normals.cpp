@@ -4,6 +4,7 @@
 #include <fxr/detail/normalize.hpp>
 
 FXR_BEGIN_NAMESPACE
+using namespace detail;  // the core's own helpers (fxr/detail/, src/*.hpp)
 
 Vec3q30 face_normal_q30(std::span<const Vec3q32> raw, const Triangle& t) {
     // Both edges rescaled by one common shift keep their ratio; |edge| < 2^63 because |raw| < 2^62.

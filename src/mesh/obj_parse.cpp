@@ -25,6 +25,7 @@
 #include <fxr/detail/normalize.hpp>
 
 FXR_BEGIN_NAMESPACE
+using namespace detail;  // the core's own helpers (fxr/detail/, src/*.hpp)
 namespace {
 
 constexpr std::uint32_t kMaxCount = std::numeric_limits<std::uint32_t>::max();

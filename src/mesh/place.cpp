@@ -5,6 +5,7 @@
 #include <fxr/detail/arithmetic.hpp>
 
 FXR_BEGIN_NAMESPACE
+using namespace detail;  // the core's own helpers (fxr/detail/, src/*.hpp)
 
 Status place_in_work_space(std::span<const Vec3q32> raw, std::span<Vec3q16> placed) {
     if (raw.empty()) return Status::no_vertices;

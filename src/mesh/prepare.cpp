@@ -41,6 +41,7 @@
 #include "mesh/winding.hpp"
 
 FXR_BEGIN_NAMESPACE
+using namespace detail;  // the core's own helpers (fxr/detail/, src/*.hpp)
 namespace {
 
 // Coordinates whose largest is of this decimal order or below (|c| < 10^-4) are read again, shifted.

@@ -14,6 +14,7 @@
 #include <fxr/detail/arithmetic.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // Significant bits kept of a part's corners: |q| <= 2^19 after centring, so a cross product
 // component stays below 2^39 and det(a, b, c) below 3 * 2^58 < 2^60.
@@ -73,4 +74,5 @@ inline std::int64_t det3(const Vec3<std::int32_t>& a, const Vec3<std::int32_t>& 
     return dot64(a, cross64(b, c));
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

@@ -7,6 +7,7 @@
 #include <fxr/detail/arithmetic.hpp>
 
 FXR_BEGIN_NAMESPACE
+using namespace detail;  // the core's own helpers (fxr/detail/, src/*.hpp)
 namespace {
 
 bool repeats_index(const Triangle& t) { return t.a == t.b || t.b == t.c || t.c == t.a; }

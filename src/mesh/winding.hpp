@@ -73,7 +73,7 @@ inline constexpr std::uint8_t kNoHole = 0xFF;
 // an open part, what holes.hpp measures of its boundary.
 struct WindingPartSums {
     Vec3q32 lo, hi;
-    Volume128 volume;              // in the orientation of the part's first face (volume.hpp)
+    detail::Volume128 volume;      // in the orientation of the part's first face (volume.hpp)
     std::uint32_t reversed_faces;  // faces that run against the part's first face
     bool turn_over;                // the orientation chosen runs against the part's first face
     // holes.cpp: the boundary's corners counted, whether the part shares an edge with another, and

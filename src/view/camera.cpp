@@ -7,6 +7,7 @@
 #include "view/trig.hpp"
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 namespace {
 
 bool in_scene_range(const Vec3q16& v) {
@@ -225,4 +226,5 @@ ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
 
 ScreenVertex project(const View& view, const Vec3q16& p) { return project_view_point(view, to_view_space(view, p)); }
 
+}  // namespace detail
 FXR_END_NAMESPACE

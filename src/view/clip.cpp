@@ -5,6 +5,7 @@
 #include <fxr/detail/arithmetic.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 namespace {
 
 // p + (q - p) * num / den rounded to nearest, for |q - p| < 2^31 and 0 <= num <= den < 2^29: the
@@ -47,4 +48,5 @@ ClippedPolygon clip_to_near(const ViewCorner& a, const ViewCorner& b, const View
     return polygon;
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

@@ -5,6 +5,7 @@
 #include <fxr/detail/arithmetic.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 namespace {
 
 Vec3q16 corner(const Box3& box, int k) {
@@ -136,4 +137,5 @@ PixelRect vertex_rect(std::span<const ScreenVertex> screen) {
     return bounds.pixels(0);
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

@@ -6,6 +6,7 @@
 #include "view/trig.hpp"
 
 FXR_BEGIN_NAMESPACE
+using namespace detail;  // the core's own helpers (fxr/detail/, src/*.hpp)
 
 namespace {
 

@@ -7,6 +7,7 @@
 #include <fxr/detail/arithmetic.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 namespace {
 
 // Inside the rotation, angles are degrees with 32 fractional bits (|angle| <= 180 deg < 2^40) and
@@ -66,4 +67,5 @@ SinCos sin_cos_deg(std::int32_t degrees_q16) {
     return {static_cast<std::int32_t>(sin_q30), static_cast<std::int32_t>(negate_cos ? -cos_q30 : cos_q30)};
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

@@ -7,6 +7,7 @@
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 struct SinCos {
     std::int32_t sin_q30;  // Q2.30
@@ -27,4 +28,5 @@ inline TurnedXZ turned_xz(std::int64_t x, std::int64_t z, const SinCos& sc) {
     return {shift_round(x * sc.cos_q30 + z * sc.sin_q30, kQ30), shift_round(z * sc.cos_q30 - x * sc.sin_q30, kQ30)};
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

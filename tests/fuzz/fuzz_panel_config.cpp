@@ -90,9 +90,9 @@ CommandLine command_line_of(std::string_view text) {
 // The scene the options give is one the core renders (or refuses only for the camera's geometry).
 void check_scene(const fxr::host::SceneOptions& o) {
     if (o.width < 1 || o.height < 1 || o.width > fxr::kMaxFrameSide || o.height > fxr::kMaxFrameSide) std::abort();
-    if (!fxr::lighting_in_range(o.scene.lighting)) std::abort();
-    fxr::View view{};
-    const fxr::Status status = fxr::make_view(o.scene.camera, {o.width, o.height}, fxr::kWorkSpaceBounds, view);
+    if (!fxr::detail::lighting_in_range(o.scene.lighting)) std::abort();
+    fxr::detail::View view{};
+    const fxr::Status status = fxr::detail::make_view(o.scene.camera, {o.width, o.height}, fxr::kWorkSpaceBounds, view);
     if (status != fxr::Status::ok && status != fxr::Status::bad_camera) std::abort();
 }
 

@@ -352,7 +352,7 @@ bool all_far(const std::vector<std::uint16_t>& depth) {
 
 // A corner's depth (0 .. 2^30) on the depth buffer's scale: place_corner's margins, then Q0.16.
 std::uint16_t corner_depth16(std::int32_t depth_q30) {
-    return static_cast<std::uint16_t>((depth_q30 - (depth_q30 >> 14) + kDepthMarginQ30) >> 14);
+    return static_cast<std::uint16_t>((depth_q30 - (depth_q30 >> 14) + detail::kDepthMarginQ30) >> 14);
 }
 
 // floor(sqrt(n)).
@@ -375,7 +375,7 @@ bool sphere_in_front(const Camera& camera, const Bounds& bounds) {
     const Vec3q16 &e = camera.eye, &g = camera.target, &c = bounds.centre;
     const Wide ax = Wide{g.x} - e.x, ay = Wide{g.y} - e.y, az = Wide{g.z} - e.z;  // below 2^33 each
     const Wide dot = (Wide{c.x} - e.x) * ax + (Wide{c.y} - e.y) * ay + (Wide{c.z} - e.z) * az;
-    const Wide reach = Wide{bounds.radius_q16} + kNearMinQ16 + kOneQ16 / 64;
+    const Wide reach = Wide{bounds.radius_q16} + detail::kNearMinQ16 + kOneQ16 / 64;
     const Wide length = Wide{square_root(static_cast<unsigned __int128>(ax * ax + ay * ay + az * az))} + 1;
     return dot > reach * length;
 }

@@ -31,6 +31,7 @@
 
 namespace fxr::host {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 std::string scene_path(const std::string& name) { return std::string(FXR_TEST_DATA) + "/scenes/" + name; }
 

@@ -17,6 +17,7 @@
 
 namespace fxr {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 constexpr Vec3q16 q16(double x, double y, double z) {
     return {static_cast<std::int32_t>(x * 65536), static_cast<std::int32_t>(y * 65536),

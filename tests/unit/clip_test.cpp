@@ -9,6 +9,7 @@
 
 namespace fxr {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 constexpr std::int32_t kNear = kNearMinQ16;  // 1024 = 1/64 unit
 

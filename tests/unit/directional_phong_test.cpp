@@ -17,6 +17,7 @@
 
 namespace fxr {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 constexpr std::int32_t q16(double units) { return static_cast<std::int32_t>(units * kOneQ16); }
 Q15 k15(double k) { return {static_cast<std::int32_t>(std::lround(k * kOneQ15))}; }

@@ -24,6 +24,7 @@
 
 namespace fxr {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 constexpr std::int32_t q16(double units) { return static_cast<std::int32_t>(units * kOneQ16); }
 constexpr Vec3q14 kUp{0, 0, 16384};

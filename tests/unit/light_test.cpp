@@ -21,6 +21,7 @@
 
 namespace fxr {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 constexpr std::int32_t q16(std::int32_t units) { return units * kOneQ16; }
 

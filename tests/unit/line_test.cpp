@@ -9,6 +9,7 @@
 
 namespace fxr {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 struct PixelSet {
     int width, height;

@@ -15,6 +15,7 @@
 
 namespace fxr {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 using testing_helpers::t;
 

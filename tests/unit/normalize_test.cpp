@@ -19,6 +19,7 @@
 
 namespace fxr {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 using V64 = Vec3<std::int64_t>;
 

@@ -23,6 +23,7 @@
 
 namespace fxr {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 constexpr std::uint32_t kOne = std::uint32_t{1} << kQ30;  // 1 in Q2.30
 constexpr long double kReferenceSlack = 1e-6L;            // raw units, against the reference's own error

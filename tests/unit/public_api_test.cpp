@@ -56,7 +56,7 @@ TEST(Literals, AgreeWithTheDecimalReader) {
     for (const auto& c : cases) {
         const DecimalResult d = parse_decimal_q32(c.text);
         ASSERT_EQ(d.status, Status::ok) << c.text;
-        EXPECT_EQ(static_cast<std::int32_t>(shift_round(d.value_q32, kQ32 - kQ16)), c.literal) << c.text;
+        EXPECT_EQ(static_cast<std::int32_t>(detail::shift_round(d.value_q32, kQ32 - kQ16)), c.literal) << c.text;
     }
 }
 
@@ -89,12 +89,12 @@ TEST(Scene, DefaultsAreFxrRendersScene) {
 TEST(Scene, TheTwoProjectionsAreNamedAndAZeroFieldOfViewIsRefused) {
     EXPECT_EQ(Projection::lab().kind, Projection::Kind::lab);
     EXPECT_EQ(Projection::field_of_view(45_q16).vertical_degrees, 45_q16);
-    View view{};
+    detail::View view{};
     Camera camera;
     camera.projection = Projection::field_of_view(0_q16);  // once the magic value of the lab's projection
-    EXPECT_EQ(make_view(camera, {240, 240}, kWorkSpaceBounds, view), Status::out_of_range);
+    EXPECT_EQ(detail::make_view(camera, {240, 240}, kWorkSpaceBounds, view), Status::out_of_range);
     camera.projection = Projection::lab();
-    EXPECT_EQ(make_view(camera, {240, 240}, kWorkSpaceBounds, view), Status::ok);
+    EXPECT_EQ(detail::make_view(camera, {240, 240}, kWorkSpaceBounds, view), Status::ok);
 }
 
 TEST(Scene, BenchSceneIsThePresetOfTheCli) {

@@ -13,6 +13,7 @@
 
 namespace fxr {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 // Counts the writes per pixel and keeps the last level; every depth test passes.
 struct CountingTarget {

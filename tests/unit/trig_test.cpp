@@ -20,6 +20,7 @@
 
 namespace fxr {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 constexpr std::int64_t kFullTurnQ16 = std::int64_t{360} << 16;
 constexpr long double kBoundRaw = 4.0L;  // 2^-28 in Q2.30 units

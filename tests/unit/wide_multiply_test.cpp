@@ -14,6 +14,7 @@
 
 namespace fxr {
 namespace {
+using namespace fxr::detail;  // the core's internals under test
 
 std::vector<std::uint32_t> edge_operands() {
     std::vector<std::uint32_t> values;

@@ -14,6 +14,7 @@
 #include <fxr/detail/wide_multiply.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // Number of significant bits of v (0 for 0): the position of the highest set bit plus one.
 constexpr int bit_length(std::uint64_t v) { return static_cast<int>(std::bit_width(v)); }
@@ -218,14 +219,12 @@ inline constexpr bool kNativeDivision32 = true;
 // product fits 32 bits. q <= 2^32 / m, so a round never passes the floor: the first leaves q at
 // most 8 below it (e < 9 m), the second at most 1, which the last step takes. Exact: the test
 // runs every m.
-namespace detail {
 inline constexpr std::array<std::uint16_t, 128> kAllOnesQuotientSeeds = [] {
     std::array<std::uint16_t, 128> seeds{};
     for (std::uint32_t i = 0; i < seeds.size(); ++i)
         seeds[i] = static_cast<std::uint16_t>(0xFFFFFFFFu / ((1u << 15) + 256 * (i + 1)) - 0xFFFFu);
     return seeds;
 }();
-}  // namespace detail
 constexpr std::uint32_t all_ones_quotient_words(std::uint32_t m) {
     std::uint32_t q = 0xFFFFu + detail::kAllOnesQuotientSeeds[(m - (1u << 15) - 1) >> 8];
     std::uint32_t remainder = 0xFFFFFFFFu - m * q;  // below 1025 m < 2^27
@@ -400,4 +399,5 @@ constexpr std::uint32_t isqrt64(std::uint64_t v) {
     return static_cast<std::uint32_t>(root);
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

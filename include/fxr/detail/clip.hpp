@@ -20,6 +20,7 @@
 #include <fxr/vec.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // A triangle corner in view space (Q16.16, z forward) with the attributes the shading mode
 // interpolates (raster.hpp's RasterVertex::attribute, before any perspective weighting).
@@ -48,4 +49,5 @@ ClippedPolygon clip_to_near(const ViewCorner& a, const ViewCorner& b, const View
 
 // The clipped corners are projected by camera.hpp's project_view_point.
 
+}  // namespace detail
 FXR_END_NAMESPACE

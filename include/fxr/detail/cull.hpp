@@ -9,6 +9,7 @@
 #include <fxr/detail/wide_multiply.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // In the scene (6.1): the eye put into the face's plane equation A x + B y + C z + D, with
 // (A, B, C) the outward unit normal and D = -N.V1, i.e. N.(O - V1). Positive: the eye is on the
@@ -45,4 +46,5 @@ constexpr bool faces_viewer(const Point& a, const Point& b, const Point& c) {
     return signed_area2(a, b, c) > 0;
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

@@ -17,6 +17,7 @@
 #include <fxr/detail/shade.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // The per-frame constants. Formats: direction Q1.14 (light.hpp's unit L, |L| <= 1 + 2^-13);
 // diffuse Q8.8 (Ii kd s, at most 255 << 8 = 65280: 16 bits); ambient Q8.14 (Ia ka s, at most
@@ -80,8 +81,6 @@ constexpr DirectionalFirstLight first_light(const DirectionalTerms& d) {
     first.light_count = d.light_count;
     return first;
 }
-
-namespace detail {
 
 // First guesses of 1/sqrt(S) for S = s / 2^30 in [1/4, 2) (|n| in [1/2, sqrt 2)), by
 // i = s >> 23 in [32, 256): round(2^14 / sqrt((i + 1/2) / 128)) = round(sqrt(2^36 / (2 i + 1))),
@@ -181,5 +180,4 @@ constexpr bool directional_levels(const DirectionalTerms& d, std::int32_t nx_q29
 }
 
 }  // namespace detail
-
 FXR_END_NAMESPACE

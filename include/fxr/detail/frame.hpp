@@ -188,8 +188,9 @@ Status render_body_bands(const Body& body, const Scene& scene, const FrameScratc
 
 }  // namespace detail::pipeline
 
-template <typename Target>
-Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target, RenderStats& stats) {
+template <Target T>
+Status render(const Body& body, const Scene& scene, const FrameScratch& scratch, T& target, RenderStats& stats) {
+    using namespace detail;
     using namespace detail::pipeline;
     stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0, 0};
     if (!built_for(scene)) return Status::not_built;
@@ -197,9 +198,10 @@ Status render(const Body& body, const Scene& scene, const FrameScratch& scratch,
     return render_body<false>(body, scene, scratch, target, stats);
 }
 
-template <typename Target>
-Status render_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target,
-                    const BandLayout& layout, const BandSink<Target>& sink, RenderStats& stats) {
+template <BandTarget T>
+Status render_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, T& target,
+                    const BandLayout& layout, const BandSink<T>& sink, RenderStats& stats) {
+    using namespace detail;
     using namespace detail::pipeline;
     stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0, 0};
     if (!built_for(scene)) return Status::not_built;

@@ -10,6 +10,7 @@
 #include <fxr/detail/arithmetic.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // The pixels of the line from pixel (x0, y0) to pixel (x1, y1): along the major axis every pixel
 // from one end to the other; along the minor axis the pixel nearest to the exact line, ties to the
@@ -105,4 +106,5 @@ void draw_line(Target& target, std::int32_t x0, std::int32_t y0, std::int32_t x1
     draw_line_px(target, x0 >> kSubpixelBits, y0 >> kSubpixelBits, x1 >> kSubpixelBits, y1 >> kSubpixelBits, level);
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

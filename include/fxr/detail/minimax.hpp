@@ -17,6 +17,7 @@
 #include <fxr/vec.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // An axis-aligned box in the scene, Q16.16.
 
@@ -84,4 +85,5 @@ constexpr PixelRect intersection(const PixelRect& a, const PixelRect& b) {
     return {a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0, a.x1 < b.x1 ? a.x1 : b.x1, a.y1 < b.y1 ? a.y1 : b.y1};
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

@@ -9,6 +9,7 @@
 #include <fxr/vec.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // Rescales v so that its largest component has exactly 30 significant bits: enough for 2^-29
 // relative precision, and small enough that x^2 + y^2 + z^2 < 3 * 2^60 fits an unsigned int64.
@@ -80,4 +81,5 @@ constexpr Vec3q14 renormalize_q14(const Vec3<std::int64_t, F>& v) {
     return {unit(x), unit(y), unit(z)};
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

@@ -36,6 +36,7 @@
 #include <fxr/detail/writer.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // Fills the triangle v0 v1 v2 if its signed_area2 is positive (callers orient or cull first), in
 // the rows the target holds (target.hpp's rows_held): a band gets exactly the pixels of the whole frame's.
@@ -45,7 +46,6 @@ FXR_BEGIN_NAMESPACE
 template <typename Shader, typename Target>
 [[gnu::noinline]] void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v1,
                                      const RasterVertex& v2, const Shader& shader, std::int64_t area2) {
-    using namespace detail;
     static_assert(Shader::kAttributes <= kMaxRasterAttributes);
     if (area2 <= 0) return;
 
@@ -86,4 +86,5 @@ void fill_triangle(Target& target, const RasterVertex& v0, const RasterVertex& v
     fill_triangle(target, v0, v1, v2, shader, signed_area2(v0, v1, v2));
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

@@ -11,6 +11,7 @@
 #include <fxr/detail/wide_multiply.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // Margins that keep interpolated values inside their formats without a clamp per pixel: values at
 // pixels inside a triangle are convex combinations of its corners' values, off by far less than
@@ -52,8 +53,6 @@ constexpr std::int64_t signed_area2(const Point& a, const Point& b, const Point&
     if (!kNativeWideMultiply) return signed_area2_words(a, b, c);
     return mul_wide(c.x_q8 - a.x_q8, b.y_q8 - a.y_q8) - mul_wide(c.y_q8 - a.y_q8, b.x_q8 - a.x_q8);
 }
-
-namespace detail {
 
 // E(p) = (p.x - a.x)(b.y - a.y) - (p.y - a.y)(b.x - a.x) for the edge a -> b: positive inside a
 // triangle of positive signed_area2, zero on the edge.
@@ -114,5 +113,4 @@ FXR_FORCE_INLINE constexpr CornersFromTop corners_from_top(const RasterVertex& v
 }
 
 }  // namespace detail
-
 FXR_END_NAMESPACE

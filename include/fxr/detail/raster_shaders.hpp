@@ -12,6 +12,7 @@
 #include <fxr/detail/writer.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // Shaders: what each covered pixel that passes the depth test gets, from the triangle's
 // interpolated attributes (RasterVertex::attribute[0 .. kAttributes), in their formats there, as
@@ -58,8 +59,6 @@ struct GouraudRgbShader {
     }
 };
 
-namespace detail {
-
 // `shader` bound to `out` for one triangle: its bind() where it has one, else a forwarder.
 template <typename Shader, typename Out>
 struct BoundShader {
@@ -80,5 +79,4 @@ constexpr auto bind_shader(const Shader& shader, Out& out) {
 }
 
 }  // namespace detail
-
 FXR_END_NAMESPACE

@@ -142,9 +142,10 @@ inline Scene in_scene_bounds(const Scene& scene, std::span<const SceneBody> bodi
 
 }  // namespace detail::scenes
 
-template <typename Target>
+template <Target T>
 Status render_scene(std::span<const SceneBody> bodies, const Scene& given, DrawOrder order, const SceneScratch& scratch,
-                    Target& target, SceneStats& stats) {
+                    T& target, SceneStats& stats) {
+    using namespace detail;
     using namespace detail::scenes;
     const Scene scene = in_scene_bounds(given, bodies);
     const RowRange rows = rows_held(target);
@@ -170,10 +171,11 @@ Status render_scene(std::span<const SceneBody> bodies, const Scene& given, DrawO
     return Status::ok;
 }
 
-template <typename Target>
+template <BandTarget T>
 Status render_scene_bands(std::span<const SceneBody> bodies, const Scene& given, DrawOrder order,
-                          const SceneScratch& scratch, Target& target, int band_rows, const BandSink<Target>& sink,
+                          const SceneScratch& scratch, T& target, int band_rows, const BandSink<T>& sink,
                           SceneStats& stats) {
+    using namespace detail;
     using namespace detail::scenes;
     const Scene scene = in_scene_bounds(given, bodies);
     const int width = target.width, height = target.height;

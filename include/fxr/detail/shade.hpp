@@ -21,6 +21,7 @@
 #include <fxr/detail/wide_multiply.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // Whether every value lies in its range (levels 0-255, coefficients [0, 1], n, the light count,
 // positions within 1024 units, k within 1024 units).
@@ -126,4 +127,5 @@ constexpr std::uint8_t level_of(std::uint16_t intensity_q8) {
     return static_cast<std::uint8_t>(intensity_q8 >= 0xFF80 ? 255 : (intensity_q8 + 0x80) >> 8);
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

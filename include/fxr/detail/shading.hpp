@@ -15,6 +15,7 @@
 #include <fxr/detail/raster.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // Phong's raster attributes: the normal (Q1.14 << 15 = Q1.29, within +-2^29) and, where the
 // lighting depends on the point (a point light, a specular term, the distance term), the scene
@@ -159,4 +160,5 @@ struct PerspectiveShader {
     }
 };
 
+}  // namespace detail
 FXR_END_NAMESPACE

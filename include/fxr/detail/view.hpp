@@ -12,6 +12,7 @@
 #include <fxr/vec.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 struct Viewport {
     int width;
@@ -91,4 +92,5 @@ ScreenVertex project(const View& view, const Vec3q16& p);
 // The same of a point given in view space (the clipper's new corners, clip.hpp).
 ScreenVertex project_view_point(const View& view, const Vec3q16& v);
 
+}  // namespace detail
 FXR_END_NAMESPACE

@@ -12,6 +12,7 @@
 #include <fxr/config.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 #if defined(__ARM_ARCH_6M__) || defined(__ARM_ARCH_8M_BASE__)
 inline constexpr bool kNativeWideMultiply = false;
@@ -87,4 +88,5 @@ constexpr std::int64_t mul_64_by_32(std::int64_t a, std::int32_t b) {
     return mul_64_by_32_words(a, b);
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE

@@ -9,6 +9,7 @@
 #include <fxr/config.hpp>
 
 FXR_BEGIN_NAMESPACE
+namespace detail {
 
 // The target's writer() where it has one, else the target itself.
 template <typename Target>
@@ -48,4 +49,5 @@ FXR_FORCE_INLINE inline void put_rgb565_of(Out& out, std::size_t i, std::uint16_
     }
 }
 
+}  // namespace detail
 FXR_END_NAMESPACE
