@@ -105,9 +105,10 @@ add_library(fxr::core ALIAS fxr_core)
 # The files that compile the pipeline's templates for a target (here and in fxr_measure below) at
 # -Og in a sanitizer build: GCC 12 with ASan + UBSan takes 37 s of CPU for each at -O1, 19 s at -Og
 # (-Og keeps every sanitizer check; the whole fxr_tests run took 113 s of CPU against 109 s). The
-# rest of the core keeps the build's flags; Release builds (the cross tests, the bench) are untouched.
+# rest of the core keeps the build's flags; Release builds (the cross tests, the bench) are untouched,
+# and so is the fuzz build (-O0 throughout: its runs replay the corpora and mutate for seconds).
 function(fxr_pipeline_instances_flags)
-    if(FXR_SANITIZE)
+    if(FXR_SANITIZE AND NOT FXR_FUZZ)
         set_source_files_properties(${ARGN} DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} PROPERTIES COMPILE_OPTIONS -Og)
     endif()
 endfunction()

@@ -15,9 +15,16 @@ include(gtest_chunks.cmake)  # fxr_gtest_chunks: the gtest cases as CTest tests
 # The tests' own code at -Og in a sanitizer build (a third of the compile time of -O1 for
 # gtest-heavy files) and in the Arm cross builds (tests/cross: half of the -O3 of their Release, 2.4 s
 # against 4.6 s for raster_test.cpp); the code under test (the libraries) keeps the build's flags.
+# There too, a test program of several files has its gtest header precompiled once, not parsed by
+# each file (not at -O3: GCC 12 then reports false -Warray-bounds in std::string through the PCH).
 function(fxr_test_flags target)
     if(FXR_SANITIZE OR CMAKE_CROSSCOMPILING)
         target_compile_options(${target} PRIVATE -Og)
+        get_target_property(_fxr_sources ${target} SOURCES)
+        list(LENGTH _fxr_sources _fxr_source_count)
+        if(_fxr_source_count GREATER 2)
+            target_precompile_headers(${target} PRIVATE <gtest/gtest.h>)
+        endif()
     endif()
 endfunction()
 

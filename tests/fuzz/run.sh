@@ -21,7 +21,7 @@ if [ "$mode" = build ]; then
     fi
     # binutils' ar and ranlib, whether or not llvm-14 (which CMake would prefer beside clang) is there.
     CC=${clang/clang++/clang} CXX=$clang "$cmake" -S "$source_dir" -B "$work/build" -G Ninja -DFXR_FUZZ=ON -DFXR_SANITIZE=ON \
-        -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+        -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O0 -g1" \
         -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=ON -DCMAKE_AR="$(command -v ar)" \
         -DCMAKE_RANLIB="$(command -v ranlib)" >"$work.configure.log" 2>&1 ||
         { tail -n 30 "$work.configure.log" >&2; exit 1; }

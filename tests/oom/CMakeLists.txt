@@ -16,6 +16,7 @@ set(FXR_WITH_SPECULAR OFF)
 set(FXR_WITH_DISTANCE OFF)
 set(FXR_TARGET_GRAY8 OFF)
 set(FXR_TARGET_GRAY4 OFF)
+set(FXR_FORCED_INLINE OFF)  # the loader is what runs here, not the rasteriser
 add_subdirectory(${FXR_SOURCE} fxr)
 set(_fxr_platform ${FXR_SOURCE}/host/platform)
 add_executable(oom_probe probe.cpp ${_fxr_platform}/file_io.cpp ${_fxr_platform}/loaded_body.cpp ${_fxr_platform}/load_messages.cpp
