@@ -93,22 +93,22 @@ main() {
         return
     fi
     [ $# -ge 2 ] || { echo "usage: $0 SOURCE_DIR WORK_DIR [CMAKE_ARG...] | --objects FILE..." >&2; exit 2; }
-    local src=$1 work=$2 cmake=${CMAKE:-cmake} gen=()
+    local src=$1 work=$2 cmake=${CMAKE:-cmake}
     shift 2
     local toolchain=$src/toolchain/arm-none-eabi-cortex-m0plus.cmake
     [ -f "$toolchain" ] || die "missing toolchain file $toolchain"
     local tool
-    for tool in arm-none-eabi-g++ "$NM" "$AR"; do
+    for tool in arm-none-eabi-g++ "$NM" "$AR" ninja; do
         command -v "$tool" >/dev/null ||
-            die "$tool not found: apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev"
+            die "$tool not found: as root, bash scripts/install-deps.sh (gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev ninja-build)"
     done
-    command -v ninja >/dev/null && gen=(-G Ninja)
     # Target flags come from the toolchain file only, never from the caller's host environment.
     unset CFLAGS CXXFLAGS CPPFLAGS LDFLAGS
-    # The toolchain file alone: a bare-metal system configures the core and the bare-metal example
-    # by itself, and the example links without a C++ runtime.
-    "$cmake" -S "$src" -B "$work" "${gen[@]}" --toolchain "$toolchain" "$@" ||
-        die "configuring for Cortex-M0+ with the toolchain file alone failed"
+    # The preset m0plus (CMakePresets.json): the toolchain file and MinSizeRel, nothing else, so a
+    # bare-metal system configures the core and the bare-metal example by itself, and the example
+    # links without a C++ runtime.
+    "$cmake" -S "$src" --preset m0plus -B "$work" "$@" ||
+        die "configuring for Cortex-M0+ with the preset m0plus failed"
     "$cmake" --build "$work" || die "building the core, the panel drivers and the bare-metal examples for Cortex-M0+ failed"
     local elf
     for elf in bare_metal/fxr_bare_metal bare_metal/fxr_bare_metal_qemu bare_metal_panel/fxr_bare_metal_panel; do

@@ -77,9 +77,18 @@ for name in ${FXR_BODIES:-bunny teddy}; do
     fi
 done
 joined() { local IFS=';'; echo "$*"; }
-"$cmake" -S "$root/firmware/baremetal" -B "$build" -G Ninja --toolchain "$root/toolchain/arm-none-eabi-cortex-m3.cmake" \
-    -DCMAKE_BUILD_TYPE="${FXR_BUILD_TYPE:-Release}" ${FXR_RELEASE_FLAGS:+"-DCMAKE_CXX_FLAGS_RELEASE=$FXR_RELEASE_FLAGS"} -DFXR_ARM_CPU="${FXR_ARM_CPU:-cortex-m3}" -DFXR_ARM_FLOAT_ABI="${FXR_ARM_FLOAT_ABI:-soft}" -DFXR_FORCED_INLINE="${FXR_FORCED_INLINE:-ON}" -DFXR_WERROR=ON \
-    -DFXR_RECORD_LINK_INPUTS=ON -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_BODY_HEADERS="$(joined "${core_headers[@]}")" \
+# The CPU's preset (firmware/baremetal/CMakePresets.json: the toolchain file, the CPU and its
+# float ABI, Release, RGB565 alone), with the caller's choices and the bodies.
+case ${FXR_ARM_CPU:-cortex-m3}/${FXR_ARM_FLOAT_ABI:-soft} in
+    cortex-m0plus/soft) preset=m0plus ;;
+    cortex-m3/soft) preset=m3 ;;
+    cortex-m4/soft) preset=m4 ;;
+    cortex-m4/hard) preset=m4f ;;
+    *) echo "build_m3.sh: no preset for FXR_ARM_CPU=${FXR_ARM_CPU:-} FXR_ARM_FLOAT_ABI=${FXR_ARM_FLOAT_ABI:-soft}" >&2; exit 2 ;;
+esac
+"$cmake" -S "$root/firmware/baremetal" --preset "$preset" -B "$build" \
+    -DCMAKE_BUILD_TYPE="${FXR_BUILD_TYPE:-Release}" ${FXR_RELEASE_FLAGS:+"-DCMAKE_CXX_FLAGS_RELEASE=$FXR_RELEASE_FLAGS"} -DFXR_FORCED_INLINE="${FXR_FORCED_INLINE:-ON}" \
+    -DFXR_RECORD_LINK_INPUTS=ON -DFXR_BODY_HEADERS="$(joined "${core_headers[@]}")" \
     -DFXR_TWIN_HEADERS="$(joined "${twin_headers[@]}")" >"$build/configure.log" ||
     { tail -n 30 "$build/configure.log" >&2; exit 1; }
 # fxr_panel too: the panel drivers as this build compiles them, which cross_m3_panel_symbols checks.

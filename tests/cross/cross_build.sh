@@ -49,8 +49,10 @@ done
 # neither (integers only, UBSan-checked on the host), and the pipeline's one file
 # (src/frame/target_rgb565.cpp) takes 41 s (arm64) and 52 s (armhf) at -O3 on an idle core, 18-19 s
 # at -O1, less again without the forcing; bench/arm_counts.sh builds what users build.
-"$cmake" -S "$source_dir" -B "$build" -G Ninja --toolchain "$source_dir/toolchain/$triplet.cmake" \
-    -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DFXR_WERROR=ON -DFXR_FORCED_INLINE=OFF -DFXR_HOST_PROGRAMS=OFF -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_RECORD_LINK_INPUTS=ON \
+# The preset of the architecture (CMakePresets.json: its toolchain file, Release, warnings as errors),
+# with the check's own choices.
+"$cmake" -S "$source_dir" --preset "$arch" -B "$build" -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DFXR_FORCED_INLINE=OFF \
+    -DFXR_HOST_PROGRAMS=OFF -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=OFF -DFXR_RECORD_LINK_INPUTS=ON \
     >"$work/configure.log" 2>&1 || { tail -n 30 "$work/configure.log"; fail "configure failed (log: $work/configure.log)"; }
 # The unit tests on armhf alone: the 32-bit CPU is where the core's 32-bit word forms run; arm64 (a
 # 64-bit CPU as the host is) checks the frames and builds the board program, sparing the suite a

@@ -14,16 +14,9 @@ source_dir=$2
 work=$3
 cmake=${CMAKE:-cmake}
 if [ "$mode" = build ]; then
-    clang=$(command -v clang++-14 || command -v clang++ || true)
-    if [ -z "$clang" ]; then
-        echo "FAIL: clang++ not found: install clang-14 libclang-rt-14-dev" >&2
-        exit 1
-    fi
-    # binutils' ar and ranlib, whether or not llvm-14 (which CMake would prefer beside clang) is there.
-    CC=${clang/clang++/clang} CXX=$clang "$cmake" -S "$source_dir" -B "$work/build" -G Ninja -DFXR_FUZZ=ON -DFXR_SANITIZE=ON \
-        -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O0 -g1" \
-        -DFXR_TARGET_GRAY8=OFF -DFXR_TARGET_GRAY4=ON -DCMAKE_AR="$(command -v ar)" \
-        -DCMAKE_RANLIB="$(command -v ranlib)" >"$work.configure.log" 2>&1 ||
+    command -v clang++-14 >/dev/null || { echo "FAIL: clang++-14 not found: install clang-14 libclang-rt-14-dev" >&2; exit 1; }
+    # The preset `fuzz` (CMakePresets.json: clang-14, binutils' ar and ranlib, ASan + UBSan, -O0).
+    "$cmake" -S "$source_dir" --preset fuzz -B "$work/build" -DFXR_RECORD_LINK_INPUTS=ON >"$work.configure.log" 2>&1 ||
         { tail -n 30 "$work.configure.log" >&2; exit 1; }
     "$cmake" --build "$work/build" -j2 --target fuzz_obj_parse fuzz_mtl_parse fuzz_pipeline fuzz_scene_file \
         fuzz_panel_config fuzz_decimal fuzz_changed_spans fuzz_panel_emulator >"$work.build.log" 2>&1 || { grep -E 'error|FAILED' -A5 "$work.build.log" | head -n 40 >&2; exit 1; }
