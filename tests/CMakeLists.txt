@@ -200,7 +200,7 @@ add_test(NAME example_bare_metal_qemu
                  ${CMAKE_BINARY_DIR}/core-m0plus/build/examples/bare_metal/fxr_bare_metal_qemu.elf $<TARGET_FILE:fxr>
                  ${PROJECT_SOURCE_DIR}/tests/data)
 set_tests_properties(example_bare_metal_qemu PROPERTIES FIXTURES_REQUIRED core_m0plus TIMEOUT 180)
-add_executable(fxr_example_tests examples/gray4_target_test.cpp)
+add_executable(fxr_example_tests examples/mono_pages_target_test.cpp)
 target_link_libraries(fxr_example_tests PRIVATE fxr::core fxr_warnings GTest::gtest_main)
 target_include_directories(fxr_example_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/custom_target
                                                      ${PROJECT_SOURCE_DIR}/examples/smallest)

@@ -38,11 +38,11 @@ check "obj_text writes nothing for a bad file" test ! -e "$work/none.ppm"
 "$bin/example_obj_text" "$work/no-such.obj" "$work/none.ppm" 2>"$work/missing.err"
 check "obj_text refuses a missing file" grep -q "cannot read" "$work/missing.err"
 
-"$bin/example_custom_target" "$work/gray4.pgm"
+"$bin/example_custom_target" "$work/mono.pgm"
 check "custom_target exits 0" test $? -eq 0
-check "custom_target writes a 128x64 PGM" test "$(head -c 14 "$work/gray4.pgm" | tr '\n' ' ')" = "P5 128 64 255 "
-check "custom_target's PGM holds every pixel" test "$(stat -c %s "$work/gray4.pgm")" -eq $((14 + 128 * 64))
-check "custom_target draws the teapot" test "$(tail -c 8192 "$work/gray4.pgm" | tr -d '\0' | wc -c)" -gt 300
+check "custom_target writes a 128x64 PGM" test "$(head -c 14 "$work/mono.pgm" | tr '\n' ' ')" = "P5 128 64 255 "
+check "custom_target's PGM holds every pixel" test "$(stat -c %s "$work/mono.pgm")" -eq $((14 + 128 * 64))
+check "custom_target draws the teapot" test "$(tail -c 8192 "$work/mono.pgm" | tr -d '\0' | wc -c)" -gt 300
 
 (cd "$source_dir" && "$fxr" bake tests/data/models/real/teapot.obj -o "$work/teapot.hpp" --name teapot >/dev/null)
 check "examples/smallest/teapot.hpp is fxr bake's" cmp -s "$work/teapot.hpp" "$source_dir/examples/smallest/teapot.hpp"
