@@ -228,11 +228,13 @@ add_test(NAME doc_snippets COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/snippet
 # Every repository path a tracked file names exists (tests/docs/paths_test.sh): a moved or renamed
 # file leaves no stale reference behind in comments, docs or scripts.
 add_test(NAME doc_paths COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs/paths_test.sh ${PROJECT_SOURCE_DIR})
+find_package(Python3 REQUIRED COMPONENTS Interpreter)  # the checks of the tree below
+# No folder uses another that docs/architecture.md's layers do not allow (tests/layers_test.py).
+add_test(NAME layers COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layers_test.py ${PROJECT_SOURCE_DIR})
 # Every C++ source as .clang-format writes it (tests/format_test.sh, Debian's clang-format-14).
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format_test.sh ${PROJECT_SOURCE_DIR})
 # Every relative link of the Markdown files leads to a file, and an anchor to a heading of it
 # (tests/docs/links_test.py): the README's pages moved to docs/ keep their links.
-find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME doc_links COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/docs/links_test.py ${PROJECT_SOURCE_DIR})
 foreach(_fxr_kind find_package deb add_subdirectory fetch_content)
     add_test(NAME consumer_${_fxr_kind}

@@ -72,7 +72,7 @@ configure_file(baked_bodies.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/baked_bodies.hpp 
 function(fxr_baremetal_program target)
     add_executable(${target} startup.cpp semihosting.cpp frame_report.cpp ${ARGN})
     set_target_properties(${target} PROPERTIES SUFFIX .elf LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385.ld)
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${_fxr_root}/tests/integration)
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
     target_link_options(${target} PRIVATE -T ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385.ld
                         -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${target}.map -nodefaultlibs)
     target_compile_options(${target} PRIVATE ${FXR_WARNING_FLAGS})

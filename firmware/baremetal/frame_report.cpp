@@ -3,7 +3,7 @@
 #include <cstring>
 #include <span>
 
-#include "frame_hash.hpp"
+#include <fxr/frame_hash.hpp>
 #include "semihosting.hpp"
 
 extern "C" [[gnu::noinline, gnu::used]] void fxr_frame_begin() { asm volatile(""); }
@@ -79,7 +79,7 @@ void write_frame_name(const char* body, const FrameMode& mode, const char* failu
 
 void write_hash_and_drawn(const std::uint16_t* pixels, std::size_t count, std::uint32_t drawn) {
     char hash[17], drawn_text[11];
-    hex64(test::fnv1a64(std::span<const std::uint16_t>{pixels, count}), hash);
+    hex64(frame_hash(std::span<const std::uint16_t>{pixels, count}), hash);
     decimal(drawn, drawn_text);
     write0(" fnv1a64 ");
     write0(hash);

@@ -81,7 +81,7 @@ private:
 
 // Prints "BODY MODE" and, when `failure` is not null, ": cannot render: FAILURE\n".
 void write_frame_name(const char* body, const FrameMode& mode, const char* failure);
-// Prints " fnv1a64 HASH drawn N" of the RGB565 frame (tests/integration/frame_hash.hpp's hash).
+// Prints " fnv1a64 HASH drawn N" of the RGB565 frame (fxr::frame_hash, fxr/frame_hash.hpp).
 void write_hash_and_drawn(const std::uint16_t* pixels, std::size_t count, std::uint32_t drawn);
 
 }  // namespace fxr::baremetal

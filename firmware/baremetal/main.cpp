@@ -2,7 +2,7 @@
 // `fxr bake`) in each shading mode with the core's render() into an RGB565 frame and a depth buffer
 // in RAM, and prints over semihosting one line per frame:
 //   BODY MODE fnv1a64 HASH drawn N
-// with the same hash as the host's tests (tests/integration/frame_hash.hpp). The scene is the
+// with the same hash as the host's tests (fxr::frame_hash, include/fxr/frame_hash.hpp). The scene is the
 // host's reference scene, `fxr render --preset bench` (fxr::bench_scene); tests/cross/cross_run.sh
 // asserts that every hash equals the host's. The command line (frame_report.hpp) picks some
 // bodies and modes; bench/arm_counts.sh counts each render() between the frame markers.

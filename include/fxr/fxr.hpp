@@ -13,6 +13,7 @@
 #include <fxr/body.hpp>
 #include <fxr/color.hpp>
 #include <fxr/fixed.hpp>
+#include <fxr/frame_hash.hpp>
 #include <fxr/render.hpp>
 #include <fxr/scene.hpp>
 #include <fxr/scenes.hpp>

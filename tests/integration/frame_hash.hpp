@@ -1,4 +1,4 @@
-// FNV-1a (64-bit) of a frame's RGB565 pixels, little-endian: the golden images' fingerprint.
+// The golden images' fingerprint (fxr::frame_hash: FNV-1a of the RGB565 pixels), and as hex text.
 #pragma once
 
 #include <cstdint>
@@ -6,18 +6,12 @@
 #include <span>
 #include <string>
 
+#include <fxr/frame_hash.hpp>
+
 namespace fxr::test {
 
-inline std::uint64_t fnv1a64(std::span<const std::uint16_t> pixels) {
-    std::uint64_t hash = 0xcbf29ce484222325ull;
-    for (const std::uint16_t p : pixels) {
-        for (const std::uint16_t byte : {static_cast<std::uint16_t>(p & 0xFF), static_cast<std::uint16_t>(p >> 8)}) {
-            hash ^= byte;
-            hash *= 0x100000001b3ull;
-        }
-    }
-    return hash;
-}
+// fxr::frame_hash (fxr/frame_hash.hpp), under the name the tests have used.
+inline std::uint64_t fnv1a64(std::span<const std::uint16_t> pixels) { return frame_hash(pixels); }
 
 inline std::string hex64(std::uint64_t v) {
     char text[17];
