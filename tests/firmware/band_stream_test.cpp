@@ -17,16 +17,6 @@
 namespace fxr::panel {
 namespace {
 
-const host::LoadedBody& cow() {
-    static host::LoadedBody body;
-    static const bool loaded = [] {
-        std::string error;
-        return body.load(host::default_body_text(), "cow", error);
-    }();
-    EXPECT_TRUE(loaded);
-    return body;
-}
-
 // What a board holds to render in bands: a band's pixels and depth, the bins, the frame scratch.
 struct BandRenderer {
     BandRenderer(const host::LoadedBody& loaded, int frame_width, int frame_height, int rows)
@@ -70,8 +60,8 @@ void compare_paths(const PanelSpec& spec, int band_rows, bool changed_spans, int
     SenderBuffers whole_storage(g), band_storage(g);
     FrameSender whole_sender(whole_driver, refresh_every, whole_storage.storage());
     FrameSender band_sender(band_driver, refresh_every, changed_spans ? band_storage.storage() : SenderStorage{});
-    TurningBody frames(cow(), host::SceneOptions{}, g.width, g.height, 6 << 16);
-    BandRenderer bands(cow(), g.width, g.height, band_rows);
+    TurningBody frames(test::builtin_body(), host::SceneOptions{}, g.width, g.height, 6 << 16);
+    BandRenderer bands(test::builtin_body(), g.width, g.height, band_rows);
     ASSERT_EQ(whole_driver.start(), PanelStatus::ok);
     ASSERT_EQ(band_driver.start(), PanelStatus::ok);
     std::size_t partial_frames = 0;
@@ -152,8 +142,8 @@ TEST(BandStream, FailedBusStopsTheFrameAndTheNextGoesWhole) {
     ASSERT_EQ(driver.start(), PanelStatus::ok);
     ASSERT_EQ(driver.display_on(), PanelStatus::ok);
     const Geometry& g = driver.geometry();
-    TurningBody frames(cow(), host::SceneOptions{}, g.width, g.height, 6 << 16);
-    BandRenderer bands(cow(), g.width, g.height, 20);
+    TurningBody frames(test::builtin_body(), host::SceneOptions{}, g.width, g.height, 6 << 16);
+    BandRenderer bands(test::builtin_body(), g.width, g.height, 20);
     SenderBuffers storage(g);
     FrameSender sender(driver, 0, storage.storage());
     const auto send_in_bands = [&](std::uint64_t k, PanelBandSink& to_panel) {

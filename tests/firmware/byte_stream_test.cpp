@@ -94,16 +94,6 @@ private:
     std::size_t bus_bytes_;
 };
 
-const host::LoadedBody& cow() {
-    static host::LoadedBody body;
-    static const bool loaded = [] {
-        std::string error;
-        return body.load(host::default_body_text(), "cow", error);
-    }();
-    EXPECT_TRUE(loaded);
-    return body;
-}
-
 void expect_same_stream(const std::vector<BusEvent>& actual, const std::vector<BusEvent>& expected) {
     ASSERT_EQ(actual.size(), expected.size());
     for (std::size_t i = 0; i < actual.size(); ++i) ASSERT_EQ(actual[i], expected[i]) << "event " << i;
@@ -135,7 +125,7 @@ TEST(ByteStream, StartFirstFrameAndDisplayOnAreTheDatasheetSequence) {
         std::vector<std::uint8_t> bus(c.bus_bytes);
         PanelDriver driver(recorder, spec, bus);
         const Geometry& g = driver.geometry();
-        TurningBody frames(cow(), host::SceneOptions{}, g.width, g.height, 5 << 16);
+        TurningBody frames(test::builtin_body(), host::SceneOptions{}, g.width, g.height, 5 << 16);
         ASSERT_FALSE(frames.render(1));
         const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
         ASSERT_EQ(driver.start(), PanelStatus::ok);
@@ -166,7 +156,7 @@ TEST(ByteStream, LaterFramesAreThePlansWindowsOrTheWholeFrame) {
         PanelDriver driver(recorder, spec, bus);
         const Geometry& g = driver.geometry();
         const Window whole{0, 0, g.width - 1, g.height - 1};
-        TurningBody frames(cow(), host::SceneOptions{}, g.width, g.height, 7 << 16);
+        TurningBody frames(test::builtin_body(), host::SceneOptions{}, g.width, g.height, 7 << 16);
         SenderBuffers buffers(g);
         FrameSender sender(driver, refresh_every, buffers.storage());
         ASSERT_EQ(driver.start(), PanelStatus::ok);

@@ -20,12 +20,7 @@ struct RunOutcome {
 };
 
 RunOutcome run_with_failure(PanelEmulator& emulator, const PanelSpec& spec, int fail_at, bool stays_broken) {
-    static host::LoadedBody body;
-    static const bool loaded = [] {
-        std::string error;
-        return body.load(host::default_body_text(), "cow", error);
-    }();
-    EXPECT_TRUE(loaded);
+    const host::LoadedBody& body = test::builtin_body();
     test::FailingTransport failing(emulator, fail_at, stays_broken);
     CountingTransport counter(failing, kDefaultSpidevBufsiz);
     std::vector<std::uint8_t> bus(test::kBusBytes);

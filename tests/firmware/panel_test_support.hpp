@@ -1,5 +1,5 @@
-// Shared by the firmware tests: the panels under test, the expected glass image of a frame, a
-// transport that fails on purpose, one that records the stream, and a plan as a list.
+// Shared by the firmware tests: the panels under test, the built-in body, the expected glass image
+// of a frame, a transport that fails on purpose, one that records the stream, and a plan as a list.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +11,10 @@
 #include <fxr_panel/geometry.hpp>
 #include <fxr_panel/status.hpp>
 
+#include <gtest/gtest.h>
+
 #include "host_transport.hpp"
+#include "loaded_body.hpp"
 
 namespace fxr::panel {
 
@@ -21,6 +24,17 @@ inline void PrintTo(PanelStatus status, std::ostream* out) { *out << status_text
 }  // namespace fxr::panel
 
 namespace fxr::panel::test {
+
+// The built-in body (the cow `fxr render` draws without a model), loaded once per program.
+inline const host::LoadedBody& builtin_body() {
+    static host::LoadedBody body;
+    static const bool loaded = [] {
+        std::string error;
+        return body.load(host::default_body_text(), "cow", error);
+    }();
+    EXPECT_TRUE(loaded);
+    return body;
+}
 
 // The drivers' bus buffer in the tests: spidev's default bufsiz, as fxr-panel has it.
 inline constexpr std::size_t kBusBytes = 4096;
