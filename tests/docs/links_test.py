@@ -8,8 +8,11 @@ headings as GitHub spells the anchor (lower case, punctuation but '-' and '_' dr
 """
 import os
 import re
-import subprocess
 import sys
+
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir))
+from tree_files import tree_files  # noqa: E402 (tests/tree_files.py)
 
 LINK = re.compile(r'\]\(([^)\s]+)\)')
 
@@ -32,14 +35,7 @@ def headings(path):
 
 def main():
     os.chdir(sys.argv[1])
-    listed = subprocess.run(['git', 'ls-files', '*.md'], capture_output=True, text=True, check=False)
-    if listed.returncode == 0:
-        files = listed.stdout.split()
-    else:  # a tree without .git (git archive, the clean root): its files, the builds left out
-        files = []
-        for folder, subfolders, names in os.walk('.'):
-            subfolders[:] = [d for d in subfolders if d not in ('.git', 'build')]
-            files += [os.path.relpath(os.path.join(folder, name)) for name in names if name.endswith('.md')]
+    files = [f for f in tree_files() if f.endswith('.md')]
     files = [f for f in files if not f.startswith('tests/data/')]
     broken = checked = 0
     anchors = {}
