@@ -27,7 +27,9 @@ done
 "$fxr" bake "$root/tests/data/models/textured/numbered_cube.obj" -o "$build/bodies/dice.h" --name dice --texture-size 48 --edges off >/dev/null
 headers+=("$build/bodies/dice.h")
 header_list=$(IFS=';'; echo "${headers[*]}")
-"$cmake" -S "$root/firmware/lm3s6965" -B "$build" -G Ninja --toolchain "$root/toolchain/arm-none-eabi-cortex-m3.cmake" \
-    -DFXR_WERROR=ON -DFXR_RECORD_LINK_INPUTS=ON -DFXR_OLED_BAND_ROWS="${FXR_OLED_BAND_ROWS:-32}" -DFXR_BODY_HEADERS="$header_list" >"$build/configure.log" ||
+# The preset lm3s6965 (firmware/lm3s6965/CMakePresets.json: the M3 toolchain file, warnings as
+# errors), with the bodies and the band height.
+"$cmake" -S "$root/firmware/lm3s6965" --preset lm3s6965 -B "$build" \
+    -DFXR_RECORD_LINK_INPUTS=ON -DFXR_OLED_BAND_ROWS="${FXR_OLED_BAND_ROWS:-32}" -DFXR_BODY_HEADERS="$header_list" >"$build/configure.log" ||
     { tail -n 30 "$build/configure.log" >&2; exit 1; }
 "$cmake" --build "$build" -j2 >"$build/build.log" || { grep -E 'error|FAILED' -A5 "$build/build.log" | head -n 60 >&2; exit 1; }
