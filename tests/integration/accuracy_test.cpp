@@ -13,6 +13,7 @@
 #include <string>
 #include <tuple>
 
+#include "accuracy_bounds.hpp"
 #include "compare_command.hpp"
 #include "file_io.hpp"
 #include "test_bodies.hpp"
@@ -67,11 +68,11 @@ TEST_P(Accuracy, WithinBoundsOverSixteenEyes) {
             EXPECT_LE(static_cast<double>(s.coverage_mismatch_1px), 0.001 * covered) << what;
             continue;
         }
-        EXPECT_LE(static_cast<double>(s.coverage_mismatch), 0.001 * covered) << what;
+        EXPECT_LE(static_cast<double>(s.coverage_mismatch), test::kMaxCoverageMismatch * covered) << what;
         EXPECT_LE(s.max_abs_err_shading, 3) << what;
-        EXPECT_GE(s.within_1_shading, 0.999) << what;
-        EXPECT_LE(static_cast<double>(s.face_mismatch), 0.015 * covered) << what;
-        EXPECT_GE(s.within_565, 0.998) << what;
+        EXPECT_GE(s.within_1_shading, test::kMinShadingWithinOne) << what;
+        EXPECT_LE(static_cast<double>(s.face_mismatch), test::kMaxFaceMismatch * covered) << what;
+        EXPECT_GE(s.within_565, test::kMinWithinRgb565) << what;
     }
 }
 

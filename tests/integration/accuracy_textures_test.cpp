@@ -23,6 +23,7 @@
 #include <tuple>
 #include <vector>
 
+#include "accuracy_bounds.hpp"
 #include "compare_command.hpp"
 #include "test_bodies.hpp"
 #include "test_scenes.hpp"
@@ -44,8 +45,8 @@ const char* mode_name(ShadeMode mode) {
 void expect_geometry(const CompareSummary& s, const std::string& what) {
     const double covered = static_cast<double>(s.covered_int);
     EXPECT_GT(s.covered_int, 500u) << what;
-    EXPECT_LE(static_cast<double>(s.coverage_mismatch), 0.001 * covered) << what;
-    EXPECT_LE(static_cast<double>(s.face_mismatch), 0.015 * covered) << what;
+    EXPECT_LE(static_cast<double>(s.coverage_mismatch), test::kMaxCoverageMismatch * covered) << what;
+    EXPECT_LE(static_cast<double>(s.face_mismatch), test::kMaxFaceMismatch * covered) << what;
     EXPECT_LE(s.vertex_err_px, 1.0 / 64) << what;
     EXPECT_EQ(s.vertex_drawable_mismatch, 0u) << what;
 }
@@ -237,7 +238,7 @@ TEST_P(MaterialAccuracy, WithinBounds) {
         ASSERT_TRUE(s.surface) << what;
         EXPECT_FALSE(s.texels_measured) << what;
         EXPECT_LE(s.max_abs_err_shading, 1) << what;
-        EXPECT_GE(s.within_1_shading, 0.999) << what;
+        EXPECT_GE(s.within_1_shading, test::kMinShadingWithinOne) << what;
         EXPECT_LE(s.mean_abs_err_shading, scene.mean_abs_err_shading) << what;
         EXPECT_LE(s.fields.max_step, 0.75) << what;
         EXPECT_EQ(s.fields.within_1, 1.0) << what;

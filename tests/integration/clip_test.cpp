@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "accuracy_bounds.hpp"
 #include "compare_command.hpp"
 #include "file_io.hpp"
 #include <fxr/fixed.hpp>
@@ -61,10 +62,10 @@ void expect_within_bounds(const Bodies& bodies, const RenderOptions& render, con
         EXPECT_LE(static_cast<double>(s.coverage_mismatch_1px), 0.001 * covered) << what;
         return;
     }
-    EXPECT_LE(static_cast<double>(s.coverage_mismatch), 0.001 * covered) << what;
+    EXPECT_LE(static_cast<double>(s.coverage_mismatch), test::kMaxCoverageMismatch * covered) << what;
     EXPECT_LE(s.max_abs_err_shading, 3) << what;
-    EXPECT_GE(s.within_1_shading, 0.999) << what;
-    EXPECT_LE(static_cast<double>(s.face_mismatch), 0.015 * covered) << what;
+    EXPECT_GE(s.within_1_shading, test::kMinShadingWithinOne) << what;
+    EXPECT_LE(static_cast<double>(s.face_mismatch), test::kMaxFaceMismatch * covered) << what;
 }
 
 std::string name_of(ShadeMode mode, CullMode cull) {

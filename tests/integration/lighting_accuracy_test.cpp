@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "accuracy_bounds.hpp"
 #include "compare_command.hpp"
 #include "file_io.hpp"
 #include <fxr/fixed.hpp>
@@ -197,12 +198,12 @@ TEST_P(LightingAccuracy, WithinBounds) {
     if (!c.inside) {
         EXPECT_LE(s.vertex_err_px, 1.0 / 64) << what;
     }
-    EXPECT_LE(static_cast<double>(s.coverage_mismatch), 0.001 * covered) << what;
-    EXPECT_LE(static_cast<double>(s.face_mismatch), 0.015 * covered) << what;
+    EXPECT_LE(static_cast<double>(s.coverage_mismatch), test::kMaxCoverageMismatch * covered) << what;
+    EXPECT_LE(static_cast<double>(s.face_mismatch), test::kMaxFaceMismatch * covered) << what;
     EXPECT_LE(s.max_abs_err_shading, c.bounds.max_abs_err_shading) << what;
     EXPECT_GE(s.within_1_shading, c.bounds.within_1_shading) << what;
     EXPECT_LE(s.mean_abs_err_shading, c.bounds.mean_abs_err_shading) << what;
-    EXPECT_GE(s.within_565, 0.998) << what;
+    EXPECT_GE(s.within_565, test::kMinWithinRgb565) << what;
 }
 
 INSTANTIATE_TEST_SUITE_P(Lighting, LightingAccuracy,

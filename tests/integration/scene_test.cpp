@@ -5,6 +5,7 @@
 // tests/integration/accuracy_test.cpp, and golden frames.
 #include <gtest/gtest.h>
 
+#include "accuracy_bounds.hpp"
 #include "test_scenes.hpp"
 
 #include "measure/measure_targets.hpp"
@@ -632,16 +633,18 @@ TEST(SceneAccuracy, WithinTheBoundsOfOneBody) {
                     EXPECT_LE(static_cast<double>(m.coverage_mismatch_1px), 0.001 * covered) << what;
                     continue;
                 }
-                EXPECT_LE(static_cast<double>(m.coverage_mismatch), 0.001 * covered) << what;
+                EXPECT_LE(static_cast<double>(m.coverage_mismatch), test::kMaxCoverageMismatch * covered) << what;
                 EXPECT_LE(m.max_abs_err_shading, 3) << what;
-                EXPECT_GE(m.within_1_shading, 0.999) << what;
-                EXPECT_LE(static_cast<double>(m.face_mismatch), 0.015 * covered) << what;
+                EXPECT_GE(m.within_1_shading, test::kMinShadingWithinOne) << what;
+                EXPECT_LE(static_cast<double>(m.face_mismatch), test::kMaxFaceMismatch * covered) << what;
                 RenderOptions options;
                 options.scene = s;
                 host::Frame frame;
                 SceneStats stats{};
                 ASSERT_FALSE(render_scene_frame(scene, options, DrawOrder::nearest_first, false, frame, stats));
-                EXPECT_GE(compare_images(frame.pixels, ref.frame.rgb565, ref.frame.rgb888).within_565, 0.998) << what;
+                EXPECT_GE(compare_images(frame.pixels, ref.frame.rgb565, ref.frame.rgb888).within_565,
+                          test::kMinWithinRgb565)
+                    << what;
             }
         }
     }
