@@ -39,11 +39,18 @@ matches() { [[ $2 =~ $1 ]]; }
 # contains STRING TEXT: TEXT holds STRING (a fixed string).
 contains() { [[ $2 == *"$1"* ]]; }
 
+# entries_here ARRAY: the entries of the current directory, dot files too, in the array ARRAY.
+entries_here() {
+    local -n entries=$1
+    shopt -s nullglob dotglob
+    entries=(*)
+    shopt -u nullglob dotglob
+}
+
 # names_here NAME: the entries of the current directory, space-separated, in the variable NAME.
 names_here() {
-    shopt -s nullglob dotglob
-    local names=(*)
-    shopt -u nullglob dotglob
+    local names
+    entries_here names
     printf -v "$1" '%s ' "${names[@]}"
 }
 
@@ -61,9 +68,8 @@ run() {
 }
 
 no_files_but() {  # the directory holds exactly the named files (besides out/err)
-    shopt -s nullglob dotglob
-    local names=(*) name
-    shopt -u nullglob dotglob
+    local names name
+    entries_here names
     [ "${#names[@]}" -eq $(($# + 2)) ] || return 1
     for name in out err "$@"; do
         [ -e "$name" ] || [ -L "$name" ] || return 1

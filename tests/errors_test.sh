@@ -13,12 +13,11 @@ mkdir "$in" "$work/run"
 cd "$work/run" || exit 1
 
 clean() {  # removes whatever a run left, so that the next check starts from an empty directory
-    shopt -s nullglob dotglob
-    local name left=()
-    for name in *; do
+    local names name left=()
+    entries_here names
+    for name in "${names[@]}"; do
         [ "$name" = out ] || [ "$name" = err ] || left+=("$name")
     done
-    shopt -u nullglob dotglob
     [ "${#left[@]}" -eq 0 ] || rm -rf -- "${left[@]}"
 }
 

@@ -4,9 +4,7 @@
 A use is a path a CMake file names (a source, an include directory, a subdirectory: a path from
 ${PROJECT_SOURCE_DIR}, ${CMAKE_SOURCE_DIR}, the project's root variables or ../) or a C++ #include
 with a path from the repository's top (or ../). Each is sorted into the layer of the folder it lies
-in; the naming file's layer must be allowed to use it. The places the tree does not keep to the
-table yet are listed below, each by the use it makes; a new one fails, and so does a listed one that
-is gone (the list keeps to the tree). Comments are left out.
+in; the naming file's layer must be allowed to use it. Comments are left out.
 """
 import os
 import re
@@ -37,8 +35,6 @@ ALLOWED = {
 }
 for _uses in ALLOWED.values():
     _uses.add('data')
-# Known crossings, to be removed (docs/architecture.md): (naming file, path it names). None today.
-KNOWN = set()
 ROOT_VARIABLES = r'\$\{(?:PROJECT_SOURCE_DIR|CMAKE_SOURCE_DIR|_fxr_root|FXR_SOURCE|_fxr_source_dir)\}/'
 
 
@@ -70,7 +66,6 @@ def named_paths(path, text):
 def main():
     os.chdir(sys.argv[1])
     broken = checked = 0
-    seen_known = set()
     for path in tree_files():
         source = layer_of(path)
         if source in (None, 'data'):
@@ -86,17 +81,10 @@ def main():
             checked += 1
             if target in ALLOWED[source]:
                 continue
-            key = (path, next((k for p, k in KNOWN if p == path and target_path.startswith(k)), target_path))
-            if key in KNOWN:
-                seen_known.add(key)
-                continue
             print(f'FAIL: {path}:{number}: {source} uses {target_path} ({target}), '
                   f'which docs/architecture.md does not allow it')
             broken += 1
-    for path, named in sorted(KNOWN - seen_known):
-        print(f'FAIL: {path} no longer names {named}: take it off the list in tests/layers_test.py')
-        broken += 1
-    print(f'{checked} uses across folders, {broken} not allowed, {len(seen_known)} known (docs/architecture.md)')
+    print(f'{checked} uses across folders, {broken} not allowed (docs/architecture.md)')
     return 1 if broken else 0
 
 

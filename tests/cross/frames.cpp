@@ -27,7 +27,7 @@ bool report(const std::string& name, const host::LoadedBody& body, const host::S
         std::printf("%s %s\n", name.c_str(), problem->c_str());
         return true;  // a status the same on every CPU (a camera the core refuses)
     }
-    std::printf("%s fnv1a64 %s drawn %u\n", name.c_str(), test::hex64(test::fnv1a64(whole.pixels)).c_str(),
+    std::printf("%s fnv1a64 %s drawn %u\n", name.c_str(), test::hex64(frame_hash(whole.pixels)).c_str(),
                 whole.stats.drawn);
     bool same = true;
     for (const int rows : band_heights) {

@@ -58,6 +58,6 @@ int main(int argc, char** argv) {
         std::cerr << "fxr_ppm_hash: " << argv[1] << ": " << problem << "\n";
         return 1;
     }
-    std::cout << "fnv1a64 " << fxr::test::hex64(fxr::test::fnv1a64(pixels)) << "\n";
+    std::cout << "fnv1a64 " << fxr::test::hex64(fxr::frame_hash(pixels)) << "\n";
     return 0;
 }

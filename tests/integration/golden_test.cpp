@@ -39,7 +39,7 @@ class Golden : public testing::TestWithParam<test::GoldenCase> {};
 TEST_P(Golden, FrameMatchesReviewedImage) {
     test::CaseFrame frame;
     ASSERT_FALSE(test::render_case(GetParam(), test::model_path(""), 0, frame));
-    const std::string actual = "fnv1a64 " + test::hex64(test::fnv1a64(frame.pixels)) + "\n";
+    const std::string actual = "fnv1a64 " + test::hex64(frame_hash(frame.pixels)) + "\n";
     const std::string stem = std::string(FXR_GOLDEN_DIR) + "/" + GetParam().name;
     std::string error;
     if (std::getenv("FXR_UPDATE_GOLDEN") != nullptr) {

@@ -40,7 +40,7 @@ TEST_P(EveryModel, RendersInEveryModeAndSizeDeterministically) {
             host::Frame first, second;
             ASSERT_FALSE(host::render_frame(body, options, first));
             ASSERT_FALSE(host::render_frame(body, options, second));
-            EXPECT_EQ(test::fnv1a64(first.pixels), test::fnv1a64(second.pixels));
+            EXPECT_EQ(frame_hash(first.pixels), frame_hash(second.pixels));
             EXPECT_EQ(first.stats.rejected, 0u) << "the default scene sees every body whole";
             EXPECT_GT(first.stats.drawn, 0u);
             // A body fills at least 1% of the frame (wire: its lines at least 0.25%, the

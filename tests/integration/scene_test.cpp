@@ -676,7 +676,7 @@ TEST_P(SceneGolden, FrameMatchesReviewedImage) {
     host::Frame frame;
     SceneStats stats{};
     ASSERT_FALSE(render_scene_frame(scene, options, DrawOrder::nearest_first, false, frame, stats));
-    const std::string actual = "fnv1a64 " + test::hex64(test::fnv1a64(frame.pixels)) + "\n";
+    const std::string actual = "fnv1a64 " + test::hex64(frame_hash(frame.pixels)) + "\n";
     const std::string stem = std::string(FXR_GOLDEN_DIR) + "/" + g.name;
     std::string error;
     if (std::getenv("FXR_UPDATE_GOLDEN") != nullptr) {
