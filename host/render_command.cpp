@@ -263,8 +263,8 @@ std::optional<std::string> render_in_bands(const LoadedBody& body, const RenderO
                       kEveryRow,
                       pack_rgb565(options.background)};
     BandCopy copy{frame.pixels};
-    const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces}, band,
-                                       {band_rows, bins}, {&copy, &BandCopy::deliver}, frame.stats);
+    const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces, bins}, band,
+                                       band_rows, {&copy, &BandCopy::deliver}, frame.stats);
     if (status != Status::ok) return cannot_render(status, options.scene.camera);
     return std::nullopt;
 }
@@ -302,8 +302,8 @@ std::optional<std::string> render_gray4(const LoadedBody& body, const RenderOpti
         return Status::ok;
     };
     for (int k = 0; k < options.frames; ++k) {
-        const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces}, band,
-                                           {band_rows, bins}, {&frame, copy_rows}, frame.stats);
+        const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces, bins}, band,
+                                           band_rows, {&frame, copy_rows}, frame.stats);
         if (status != Status::ok) return cannot_render(status, options.scene.camera);
     }
     return std::nullopt;

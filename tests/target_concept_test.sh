@@ -24,7 +24,7 @@ try() {
             echo '    return fxr::render(body, fxr::Scene{}, scratch, target, stats);'
         else
             echo '    const fxr::BandSink<Mine> sink{nullptr, [](void*, const Mine&) { return fxr::Status::ok; }};'
-            echo '    return fxr::render_bands(body, fxr::Scene{}, scratch, target, fxr::BandLayout{1, {}}, sink, stats);'
+            echo '    return fxr::render_bands(body, fxr::Scene{}, scratch, target, 1, sink, stats);'
         fi
         echo '}'
     } >"$work/$name.cpp"

@@ -11,10 +11,10 @@
 namespace teapot = fxr::baked::teapot;
 constexpr int kWidth = 240, kHeight = 240, kBandRows = 16;
 
-// One band's buffers, and the bins that sort the triangles by band (4 bytes per entry).
+// One band's buffers; the per-vertex scratch with the bins that sort the triangles by band (4
+// bytes per entry).
 std::uint16_t band_pixels[kWidth * kBandRows], band_depth[kWidth * kBandRows];
-std::uint32_t bins[fxr::band_bin_entries(teapot::triangle_count, kHeight, kBandRows)];
-fxr::FrameScratchArrays<teapot::vertex_count, teapot::triangle_count> scratch;
+fxr::BandScratchArrays<teapot::vertex_count, teapot::triangle_count, kHeight, kBandRows> scratch;
 
 // The sink: the band's rows, top to bottom, as they arrive.
 fxr::Status send_band(void*, const fxr::Rgb565Target& band) {
@@ -31,8 +31,8 @@ int main() {
     std::printf("P6\n%d %d\n255\n", kWidth, kHeight);
     fxr::RenderStats stats;
     const fxr::Status status =
-        fxr::render_bands(teapot::body, fxr::Scene{}, scratch, band, {kBandRows, bins}, {nullptr, send_band}, stats);
+        fxr::render_bands(teapot::body, fxr::Scene{}, scratch, band, kBandRows, {nullptr, send_band}, stats);
     std::fprintf(stderr, "%u of %u faces drawn in %d-row bands: %zu bytes of band buffers, %zu of bins\n", stats.drawn,
-                 stats.triangles, kBandRows, sizeof band_pixels + sizeof band_depth, sizeof bins);
+                 stats.triangles, kBandRows, sizeof band_pixels + sizeof band_depth, sizeof scratch.band_bins);
     return status == fxr::Status::ok ? 0 : 1;
 }

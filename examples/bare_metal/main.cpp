@@ -24,8 +24,7 @@ constexpr int kWidth = 240, kHeight = 240, kBandRows = 16;
 
 // RAM: one band, the bins, the per-vertex scratch: 42 KB.
 std::uint16_t band_pixels[kWidth * kBandRows], band_depth[kWidth * kBandRows];
-std::uint32_t bins[fxr::band_bin_entries(teapot::triangle_count, kHeight, kBandRows)];
-fxr::FrameScratchArrays<teapot::vertex_count, teapot::triangle_count> scratch;
+fxr::BandScratchArrays<teapot::vertex_count, teapot::triangle_count, kHeight, kBandRows> scratch;
 
 #if !FXR_EXAMPLE_SEMIHOSTING
 // The display's data register (a real board's SPI or parallel bus FIFO).
@@ -67,8 +66,8 @@ int main() {
     std::int32_t file = semihosting::open_for_writing(kName, sizeof kName - 1);
     fxr::RenderStats stats;
     const bool written = file >= 0 && semihosting::write(file, kHeader, sizeof kHeader - 1) &&
-                         fxr::render_bands(teapot::body, start, scratch, band, {kBandRows, bins}, {&file, send_band},
-                                           stats) == fxr::Status::ok;
+                         fxr::render_bands(teapot::body, start, scratch, band, kBandRows, {&file, send_band}, stats) ==
+                             fxr::Status::ok;
     semihosting::exit(file >= 0 && semihosting::close(file) && written);
 #else
     for (std::int32_t frame = 0;; ++frame) {
@@ -76,7 +75,7 @@ int main() {
         // turned the other way: no storage for turned positions).
         const fxr::Scene scene = fxr::turned_body(start, fxr::Q16{(frame % 120) * (3 << 16)});
         fxr::RenderStats stats;
-        if (fxr::render_bands(teapot::body, scene, scratch, band, {kBandRows, bins}, {nullptr, send_band}, stats) !=
+        if (fxr::render_bands(teapot::body, scene, scratch, band, kBandRows, {nullptr, send_band}, stats) !=
             fxr::Status::ok) {
             return 1;
         }

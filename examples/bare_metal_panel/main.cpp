@@ -42,8 +42,7 @@ public:
 
 // RAM: one band, the bins, the per-vertex scratch, 64 bytes of bus buffer.
 std::uint16_t band_pixels[240 * kBandRows], band_depth[240 * kBandRows];
-std::uint32_t bins[fxr::band_bin_entries(teapot::triangle_count, 240, kBandRows)];
-fxr::FrameScratchArrays<teapot::vertex_count, teapot::triangle_count> scratch;
+fxr::BandScratchArrays<teapot::vertex_count, teapot::triangle_count, 240, kBandRows> scratch;
 std::uint8_t bus_buffer[64];
 BoardTransport board;
 
@@ -64,7 +63,7 @@ int main() {
         fxr::panel::SendStats sent;
         fxr::RenderStats stats;
         if (sender.begin_frame() != PanelStatus::ok ||
-            fxr::render_bands(teapot::body, scene, scratch, band, {kBandRows, bins}, to_panel.sink(), stats) !=
+            fxr::render_bands(teapot::body, scene, scratch, band, kBandRows, to_panel.sink(), stats) !=
                 fxr::Status::ok ||
             sender.end_frame(sent) != PanelStatus::ok) {
             panel.force_off();

@@ -1,6 +1,12 @@
 // One frame: the whole pipeline from a prepared body (body.hpp) and a scene (scene.hpp) to a target
 // (target.hpp), whole or in bands of rows. The caller provides every buffer: the target's pixels and
 // depth, and a little scratch per vertex (FrameScratch, or a FrameScratchArrays for static storage).
+//
+// Clearing, the one contract of every render function (here and in scenes.hpp): a target is cleared
+// by whoever owns its contents for the frame. render() and render_scene() draw over what the whole
+// target holds, so the caller clears it (target.clear()) before a new frame, or draws several calls
+// into one frame; render_bands() and render_scene_bands() own the one band buffer they reuse and clear
+// it before each band.
 #pragma once
 
 #include <fxr/config.hpp>  // first: below C++20 it stops with what fxr needs
@@ -16,22 +22,24 @@
 
 FXR_BEGIN_NAMESPACE
 
-// A vertex on the screen: the element of FrameScratch::screen, which the caller sizes and the
-// pipeline alone reads and writes (a program has no use for its fields). render() projects a vertex
-// when the first face it keeps past the scene test (6.1) uses it; a vertex only faces turned away
-// use stays detail::kUnprojected.
+namespace detail {
+// A vertex on the screen, as the pipeline keeps it between projection and rasterisation.
 struct ScreenVertex {
     std::int32_t x_q8;       // 24.8 pixels, x to the right
     std::int32_t y_q8;       // 24.8 pixels, y down
     std::int32_t depth_q30;  // 0 at near ... 2^30 at far, linear in 1/z (so linear on the screen)
     bool drawable;           // in front of the near plane and inside the guard band
 };
-
-namespace detail {
-// Not projected this frame: not drawable, at a depth no projection gives.
+// Not projected this frame: not drawable, at a depth no projection gives. render() projects a
+// vertex when the first face it keeps past the scene test (6.1) uses it; a vertex only faces turned
+// away use stays kUnprojected.
 inline constexpr ScreenVertex kUnprojected{0, 0, -1, false};
 constexpr bool projected(const ScreenVertex& s) { return s.drawable || s.depth_q30 >= 0; }
 }  // namespace detail
+
+// The element of FrameScratch::screen: opaque to a program, which only sizes a buffer of them (one
+// per vertex); its fields are the pipeline's own (detail::ScreenVertex).
+using ScreenVertex = detail::ScreenVertex;
 
 // Words of FrameScratch::drawn_faces a body of `triangles` triangles needs.
 constexpr std::size_t drawn_face_words(std::size_t triangles) { return (triangles + 31) / 32; }
@@ -73,6 +81,9 @@ struct FrameScratch {
     // Wire, with Body::neighbours: drawn_face_words(...) words, so that an edge two drawn faces share
     // is drawn once. Empty: every face draws each of its edges.
     std::span<std::uint32_t> drawn_faces = {};
+    // render_bands: band_bin_entries(triangles, height, band_rows) entries (the triangles binned by
+    // band); else may be empty.
+    std::span<std::uint32_t> band_bins = {};
 };
 
 // The scratch of FrameScratch as arrays, for static storage sized by a baked body's counts:
@@ -93,8 +104,8 @@ struct RenderStats {
     std::uint32_t clipped = 0;    // of the drawn, those cut at the near plane and drawn in part
 };
 
-// Renders `body` into `target`, which the caller has cleared (target.clear()). Filled modes test
-// and write the target's depth buffer; wire draws without it. Errors: bad_frame_size, bad_camera,
+// Renders `body` into `target`, over what it holds (the caller clears it: see the top of this file).
+// Filled modes test and write the target's depth buffer; wire draws without it. Errors: bad_frame_size, bad_camera,
 // out_of_range (a scene value or a material's beyond its range, a face's material past
 // Body::materials), bad_texture (a texture a drawn material names missing or unusable),
 // storage_too_small (a buffer short: storage_shortfall says which), not_built (the scene asks for a
@@ -108,22 +119,28 @@ Status render(const Body& body, const Scene& scene, const FrameScratch& scratch,
     return render(body, scene, scratch, target, stats);
 }
 
-// Strip rendering for small RAM: the frame in bands of `rows` rows, each drawn into the same
-// band-sized target (its pixels and depth hold width * rows entries; width and height are the
-// frame's), cleared before each band and handed to the sink when finished. Every band is
-// bit-identical to the same rows of the whole frame. Triangles are binned by band once per frame,
-// so each band draws only the triangles that touch it.
-struct BandLayout {
-    int rows;                       // rows per band, 1 .. height (the last band may be shorter)
-    std::span<std::uint32_t> bins;  // band_bin_entries(...) entries, 4 bytes each
-};
+// Strip rendering for small RAM: the frame in bands of `band_rows` rows (1 .. height; the last band
+// may be shorter), each drawn into the same band-sized target (its pixels and depth hold width *
+// band_rows entries; width and height are the frame's), cleared before each band and handed to the
+// sink when finished. Every band is bit-identical to the same rows of the whole frame. Triangles
+// are binned by band once per frame (in FrameScratch::band_bins), so each band draws only the
+// triangles that touch it.
 
-// Entries of BandLayout::bins for a body of `triangles` triangles: 3 per triangle plus one per band
-// and one (bucket offsets, buckets, two active lists).
+// Entries of FrameScratch::band_bins for a body of `triangles` triangles: 3 per triangle plus one per
+// band and one (bucket offsets, buckets, two active lists).
 constexpr std::size_t band_bin_entries(std::size_t triangles, int height, int band_rows) {
     const std::size_t bands = band_rows < 1 ? 0 : static_cast<std::size_t>((height + band_rows - 1) / band_rows);
     return 3 * triangles + bands + 1;
 }
+
+// FrameScratchArrays with the bins render_bands needs for a frame `kHeight` rows high in bands of
+// `kBandRows` rows, for static storage:
+//   static fxr::BandScratchArrays<teapot::vertex_count, teapot::triangle_count, 240, 16> scratch;
+template <std::size_t kVertices, std::size_t kTriangles, int kHeight, int kBandRows, bool kRgb = false>
+struct BandScratchArrays : FrameScratchArrays<kVertices, kTriangles, kRgb> {
+    std::uint32_t band_bins[band_bin_entries(kTriangles, kHeight, kBandRows)];
+    operator FrameScratch() { return {this->screen, this->intensity_q8, this->drawn_faces, band_bins}; }
+};
 
 // Receives each finished band: `band.band` says which frame rows it holds, row-major from its first
 // pixel. A status other than ok (sink_failed, say, where the display did not take it) stops the
@@ -135,8 +152,8 @@ struct BandSink {
 };
 
 template <BandTarget T>
-Status render_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, T& band,
-                    const BandLayout& layout, const BandSink<T>& sink, RenderStats& stats);
+Status render_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, T& band, int band_rows,
+                    const BandSink<T>& sink, RenderStats& stats);
 
 // Which buffer Status::storage_too_small found short, with the entries it needs and has: what a
 // program prints beside status_text (render() and render_bands() check exactly these, in this
@@ -149,7 +166,7 @@ enum class Storage : std::uint8_t {
     body_neighbours,    // Body::neighbours, where given: three a triangle
     scratch_drawn_faces,  // FrameScratch::drawn_faces, where given: drawn_face_words(triangles)
     target_pixels,        // the target's colour plane and depth: width times the rows it holds (a band's rows)
-    band_bins,            // BandLayout::bins: band_bin_entries(triangles, height, rows)
+    band_bins,            // FrameScratch::band_bins: band_bin_entries(triangles, height, band_rows)
 };
 struct StorageShortfall {
     Storage buffer = Storage::none;
@@ -159,11 +176,11 @@ struct StorageShortfall {
 // The buffer's name as a program's message gives it ("FrameScratch::intensity_q8").
 const char* storage_name(Storage buffer);
 
-// The first buffer render() (or, given `layout`, render_bands()) finds short for `body` under
+// The first buffer render() (or, given `band_rows` > 0, render_bands()) finds short for `body` under
 // `scene` with `scratch` and `target`; Storage::none where all suffice.
 template <typename Target>
 constexpr StorageShortfall storage_shortfall(const Body& body, const Scene& scene, const FrameScratch& scratch,
-                                             const Target& target, const BandLayout* layout = nullptr) {
+                                             const Target& target, int band_rows = 0) {
     const std::size_t vertices = body.positions.size(), triangles = body.triangles.size();
     const auto short_of = [](Storage buffer, std::size_t needed, std::size_t given) {
         return given < needed ? StorageShortfall{buffer, needed, given} : StorageShortfall{};
@@ -193,16 +210,17 @@ constexpr StorageShortfall storage_shortfall(const Body& body, const Scene& scen
         return {Storage::scratch_drawn_faces, drawn_face_words(triangles), scratch.drawn_faces.size()};
     }
     const RowRange rows = rows_held(target);
-    const int held_rows = layout != nullptr ? layout->rows : rows.end - rows.begin;
+    const bool bands = band_rows > 0;
+    const int held_rows = bands ? band_rows : rows.end - rows.begin;
     const std::size_t width = target.width > 0 ? static_cast<std::size_t>(target.width) : 0;
     const std::size_t pixels = width * static_cast<std::size_t>(held_rows > 0 ? held_rows : 0);
-    if (layout == nullptr && rows.begin < 0) return {Storage::target_pixels, pixels, 0};
+    if (!bands && rows.begin < 0) return {Storage::target_pixels, pixels, 0};
     if (const StorageShortfall s = short_of(Storage::target_pixels, pixels, target.pixels_held());
         s.buffer != Storage::none)
         return s;
-    if (layout != nullptr) {
-        return short_of(Storage::band_bins, band_bin_entries(triangles, target.height, layout->rows),
-                        layout->bins.size());
+    if (bands) {
+        return short_of(Storage::band_bins, band_bin_entries(triangles, target.height, band_rows),
+                        scratch.band_bins.size());
     }
     return {};
 }
@@ -210,17 +228,17 @@ constexpr StorageShortfall storage_shortfall(const Body& body, const Scene& scen
 // The built-in targets' renderers are compiled into the library (config.hpp says which).
 #if FXR_TARGET_RGB565
 extern template Status render(const Body&, const Scene&, const FrameScratch&, Rgb565Target&, RenderStats&);
-extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Rgb565Target&, const BandLayout&,
+extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Rgb565Target&, int,
                                     const BandSink<Rgb565Target>&, RenderStats&);
 #endif
 #if FXR_TARGET_GRAY8
 extern template Status render(const Body&, const Scene&, const FrameScratch&, Gray8Target&, RenderStats&);
-extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray8Target&, const BandLayout&,
+extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray8Target&, int,
                                     const BandSink<Gray8Target>&, RenderStats&);
 #endif
 #if FXR_TARGET_GRAY4
 extern template Status render(const Body&, const Scene&, const FrameScratch&, Gray4Target&, RenderStats&);
-extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray4Target&, const BandLayout&,
+extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray4Target&, int,
                                     const BandSink<Gray4Target>&, RenderStats&);
 #endif
 

@@ -65,15 +65,20 @@ enum class DrawOrder : std::uint8_t {
     as_given,
 };
 
-// What a frame knows of each body (the element of SceneScratch::bodies, which the caller sizes and
-// the pipeline alone reads and writes): its extent (detail/minimax.hpp), whether that lies outside
-// the frame (the body is skipped), whether it has been drawn (bands: its rectangle is then its
+namespace detail {
+// What a frame knows of each body: its extent (detail/minimax.hpp), whether that lies outside the
+// frame (the body is skipped), whether it has been drawn (bands: its rectangle is then its
 // vertices').
 struct SceneBodyState {
-    detail::BodyExtent extent;
+    BodyExtent extent;
     bool outside;
     bool drawn;
 };
+}  // namespace detail
+
+// The element of SceneScratch::bodies: opaque to a program, which only sizes a buffer of them (one
+// per body); its fields are the pipeline's own (detail::SceneBodyState).
+using SceneBodyState = detail::SceneBodyState;
 
 // Per-frame scratch from the caller.
 struct SceneScratch {
@@ -108,7 +113,8 @@ struct SceneStats {
 Bounds scene_bounds(std::span<const SceneBody> bodies);
 
 // Renders every body into `target` (Rgb565Target, Intensity8Target, Levels888Target or FaceIdTarget,
-// the whole frame or a band of it), which the caller has cleared. A FaceIdTarget gets scene-wide face numbers: the
+// the whole frame or a band of it), over what it holds (the caller clears it: render.hpp's clearing
+// contract). A FaceIdTarget gets scene-wide face numbers: the
 // faces of body k follow those of bodies 0..k-1 as given (fewer than 2^31 - 1 faces in all).
 // Errors: render()'s (out_of_range for a scene sphere beyond 1024 units); out_of_range for 2^31 - 1
 // faces or more; storage_too_small.

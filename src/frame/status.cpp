@@ -44,7 +44,7 @@ const char* storage_name(Storage buffer) {
     case Storage::body_neighbours: return "Body::neighbours";
     case Storage::scratch_drawn_faces: return "FrameScratch::drawn_faces";
     case Storage::target_pixels: return "the target's pixels or depth";
-    case Storage::band_bins: return "BandLayout::bins";
+    case Storage::band_bins: return "FrameScratch::band_bins";
     }
     return "unknown buffer";
 }

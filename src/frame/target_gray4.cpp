@@ -7,7 +7,7 @@
 FXR_BEGIN_NAMESPACE
 
 template Status render(const Body&, const Scene&, const FrameScratch&, Gray4Target&, RenderStats&);
-template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray4Target&, const BandLayout&,
+template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray4Target&, int,
                              const BandSink<Gray4Target>&, RenderStats&);
 template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&, Gray4Target&,
                              SceneStats&);

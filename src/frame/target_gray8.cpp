@@ -6,7 +6,7 @@
 FXR_BEGIN_NAMESPACE
 
 template Status render(const Body&, const Scene&, const FrameScratch&, Gray8Target&, RenderStats&);
-template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray8Target&, const BandLayout&,
+template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray8Target&, int,
                              const BandSink<Gray8Target>&, RenderStats&);
 template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&, Gray8Target&,
                              SceneStats&);

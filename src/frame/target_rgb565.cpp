@@ -6,7 +6,7 @@
 FXR_BEGIN_NAMESPACE
 
 template Status render(const Body&, const Scene&, const FrameScratch&, Rgb565Target&, RenderStats&);
-template Status render_bands(const Body&, const Scene&, const FrameScratch&, Rgb565Target&, const BandLayout&,
+template Status render_bands(const Body&, const Scene&, const FrameScratch&, Rgb565Target&, int,
                              const BandSink<Rgb565Target>&, RenderStats&);
 template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&, Rgb565Target&,
                              SceneStats&);

@@ -98,7 +98,7 @@ TEST(MonoPagesTarget, BandsOfWholePagesAreTheWholeFrame) {
         return Status::ok;
     };
     RenderStats stats;
-    ASSERT_EQ(render_bands(teapot::body, teapot_scene(ShadeMode::gouraud), {screen, intensities}, band, {kRows, bins},
+    ASSERT_EQ(render_bands(teapot::body, teapot_scene(ShadeMode::gouraud), {screen, intensities, {}, bins}, band, kRows,
                            {&frame, copy}, stats),
               Status::ok);
     EXPECT_EQ(frame, whole.pages);

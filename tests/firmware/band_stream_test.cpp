@@ -36,7 +36,7 @@ struct BandRenderer {
         const Palette palette = make_palette(options.color);
         Rgb565Target band{pixels, depth, width, height, &palette, kEveryRow, pack_rgb565(options.background)};
         RenderStats stats{};
-        return render_bands(body.body(), scene, {screen, intensities, drawn_faces}, band, {band_rows, bins},
+        return render_bands(body.body(), scene, {screen, intensities, drawn_faces, bins}, band, band_rows,
                             to_panel.sink(), stats);
     }
 

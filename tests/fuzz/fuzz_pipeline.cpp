@@ -436,8 +436,8 @@ void check_one_body(const Body& body, const PipelineOptions& o, const Palette& p
     Rgb565Target band{band_colour, band_depth, o.width, o.height, &palette, kEveryRow, background};
     BandFrame banded{std::vector<std::uint16_t>(pixels, background), std::vector<std::uint16_t>(pixels, kDepthFar)};
     RenderStats band_stats{};
-    const Status band_status =
-        render_bands(body, o.scene, scratch, band, {o.band_rows, bins}, {&banded, &BandFrame::deliver}, band_stats);
+    const Status band_status = render_bands(body, o.scene, {screen, intensities, drawn_faces, bins}, band, o.band_rows,
+                                            {&banded, &BandFrame::deliver}, band_stats);
     check(band_status == status);
     if (status != Status::ok) return;
     check_faces(stats);

@@ -86,7 +86,8 @@ inline std::optional<std::string> render_frame_of_body(const Body& body, const h
             for (std::size_t i = 0; i < count; ++i) out[first + i] = b.pixels[i];
             return Status::ok;
         };
-        status = render_bands(body, options.scene, scratch, band, {rows, bins}, {&frame.pixels, copy}, frame.stats);
+        status = render_bands(body, options.scene, {screen, intensities, drawn, bins}, band, rows,
+                              {&frame.pixels, copy}, frame.stats);
     }
     if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
     return std::nullopt;

@@ -59,7 +59,7 @@ std::vector<std::uint16_t> render_wire_bands(const Body& body, const Scene& scen
     } copy;
     RenderStats stats{};
     Rgb565Target band{pixels, depth, kSide, kSide, &palette, kEveryRow, 0};  // on black, as as_rgb565
-    EXPECT_EQ(render_bands(body, scene, {screen, {}, drawn}, band, {rows, bins}, {&copy, &Copy::deliver}, stats),
+    EXPECT_EQ(render_bands(body, scene, {screen, {}, drawn, bins}, band, rows, {&copy, &Copy::deliver}, stats),
               Status::ok);
     return copy.frame;
 }

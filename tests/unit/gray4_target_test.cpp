@@ -96,9 +96,9 @@ void render_both(const host::LoadedBody& body, const Scene& scene, Frames& frame
         return Status::ok;
     };
     RenderStats stats;
-    ASSERT_EQ(
-        render_bands(body.body(), scene, {screen, intensities}, band, {band_rows, bins}, {&frames.gray4, copy}, stats),
-        Status::ok);
+    ASSERT_EQ(render_bands(body.body(), scene, {screen, intensities, {}, bins}, band, band_rows, {&frames.gray4, copy},
+                           stats),
+              Status::ok);
 }
 
 int nibble(const std::vector<std::uint8_t>& gray4, std::size_t i) {

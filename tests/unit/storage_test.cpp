@@ -24,7 +24,7 @@ struct Buffers {
     std::vector<std::uint32_t> drawn_faces;
     std::vector<std::uint16_t> pixels, depth;
     std::vector<std::uint32_t> bins;
-    FrameScratch scratch() { return {screen, intensities, drawn_faces}; }
+    FrameScratch scratch() { return {screen, intensities, drawn_faces, bins}; }
 };
 
 TEST(Storage, ShortfallNamesTheBufferAndItsEntries) {
@@ -70,23 +70,20 @@ TEST(Storage, ShortfallNamesTheBufferAndItsEntries) {
     EXPECT_STREQ(storage_name(Storage::scratch_intensity), "FrameScratch::intensity_q8");
 
     // Bands: the target holds a band's rows, the bins their entries.
-    const BandLayout layout{16, b.bins};
     const auto band_status = [&] {
         Rgb565Target band = target(16);
         RenderStats counted;
-        return render_bands(body, scene, b.scratch(), band, layout, BandSink<Rgb565Target>{nullptr, no_band}, counted);
+        return render_bands(body, scene, b.scratch(), band, 16, BandSink<Rgb565Target>{nullptr, no_band}, counted);
     };
     b.pixels.resize(64 * 16), b.depth.resize(64 * 16);
     EXPECT_EQ(band_status(), Status::ok);
-    EXPECT_EQ(storage_shortfall(body, scene, b.scratch(), target(16), &layout).buffer, Storage::none);
+    EXPECT_EQ(storage_shortfall(body, scene, b.scratch(), target(16), 16).buffer, Storage::none);
     b.bins.pop_back();
-    const BandLayout short_layout{16, b.bins};
     Rgb565Target band = target(16);
     RenderStats stats;
-    EXPECT_EQ(
-        render_bands(body, scene, b.scratch(), band, short_layout, BandSink<Rgb565Target>{nullptr, no_band}, stats),
-        Status::storage_too_small);
-    const StorageShortfall bins = storage_shortfall(body, scene, b.scratch(), target(16), &short_layout);
+    EXPECT_EQ(render_bands(body, scene, b.scratch(), band, 16, BandSink<Rgb565Target>{nullptr, no_band}, stats),
+              Status::storage_too_small);
+    const StorageShortfall bins = storage_shortfall(body, scene, b.scratch(), target(16), 16);
     EXPECT_EQ(bins.buffer, Storage::band_bins);
     EXPECT_EQ(bins.needed, band_bin_entries(triangles, 48, 16));
 }
@@ -131,14 +128,13 @@ TEST(Storage, RenderAndShortfallAgreeOnEverySize) {
         const std::size_t pixels_needed = 40 * static_cast<std::size_t>(bands ? rows : 40);
         std::vector<std::uint16_t> pixels(around(pixels_needed)), depth(pixels_needed + 1);
         std::vector<std::uint32_t> bins(around(band_bin_entries(triangles, 40, rows)));
-        const FrameScratch scratch{screen, intensities, drawn};
+        const FrameScratch scratch{screen, intensities, drawn, bins};
         Rgb565Target target{pixels, depth, 40, 40};
-        const BandLayout layout{rows, bins};
         RenderStats stats;
         const Status status =
-            bands ? render_bands(body, scene, scratch, target, layout, BandSink<Rgb565Target>{nullptr, no_band}, stats)
+            bands ? render_bands(body, scene, scratch, target, rows, BandSink<Rgb565Target>{nullptr, no_band}, stats)
                   : (target.clear(), render(body, scene, scratch, target, stats));
-        const StorageShortfall s = storage_shortfall(body, scene, scratch, target, bands ? &layout : nullptr);
+        const StorageShortfall s = storage_shortfall(body, scene, scratch, target, bands ? rows : 0);
         ASSERT_EQ(status == Status::storage_too_small, s.buffer != Storage::none)
             << n << ": " << status_text(status) << " / " << storage_name(s.buffer) << (bands ? " (bands)" : "");
         if (s.buffer == Storage::none) {

@@ -100,15 +100,15 @@ Status render_body(const Body& body, const Scene& scene, const FrameScratch& scr
 
 template <bool kSurface, typename Target>
 Status render_body_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, Target& target,
-                         const BandLayout& layout, const BandSink<Target>& sink, RenderStats& stats) {
-    const int width = target.width, height = target.height, band_rows = layout.rows;
+                         int band_rows, const BandSink<Target>& sink, RenderStats& stats) {
+    const int width = target.width, height = target.height;
     if (band_rows < 1 || band_rows > height) return Status::bad_frame_size;
     SurfaceFrame surface{};
     FrameParts parts;
     Status status = set_up<kSurface>(body, scene, scratch, {width, height}, surface, parts);
     if (status != Status::ok) return status;
     const std::size_t triangles = body.triangles.size();
-    if (!holds_rows(target, band_rows) || layout.bins.size() < band_bin_entries(triangles, height, band_rows) ||
+    if (!holds_rows(target, band_rows) || scratch.band_bins.size() < band_bin_entries(triangles, height, band_rows) ||
         triangles > 0xFFFFFFFEu) {
         return Status::storage_too_small;
     }
@@ -119,10 +119,10 @@ Status render_body_bands(const Body& body, const Scene& scene, const FrameScratc
     // Binning: the drawn triangles by their first band (a counting sort, so each bucket keeps the
     // triangles in the body's order). The arena holds bands + 1 bucket offsets, the buckets, and two
     // lists of the triangles active in a band.
-    const std::span<std::uint32_t> offsets = layout.bins.first(bands + 1);
-    const std::span<std::uint32_t> buckets = layout.bins.subspan(bands + 1, triangles);
-    std::span<std::uint32_t> active = layout.bins.subspan(bands + 1 + triangles, triangles);
-    std::span<std::uint32_t> next_active = layout.bins.subspan(bands + 1 + 2 * triangles, triangles);
+    const std::span<std::uint32_t> offsets = scratch.band_bins.first(bands + 1);
+    const std::span<std::uint32_t> buckets = scratch.band_bins.subspan(bands + 1, triangles);
+    std::span<std::uint32_t> active = scratch.band_bins.subspan(bands + 1 + triangles, triangles);
+    std::span<std::uint32_t> next_active = scratch.band_bins.subspan(bands + 1 + 2 * triangles, triangles);
     // The first band of each triangle (kNotBinned: none) waits in the first active list.
     constexpr std::uint32_t kNotBinned = 0xFFFFFFFF;
     for (std::uint32_t& o : offsets) o = 0;
@@ -199,14 +199,14 @@ Status render(const Body& body, const Scene& scene, const FrameScratch& scratch,
 }
 
 template <BandTarget T>
-Status render_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, T& target,
-                    const BandLayout& layout, const BandSink<T>& sink, RenderStats& stats) {
+Status render_bands(const Body& body, const Scene& scene, const FrameScratch& scratch, T& target, int band_rows,
+                    const BandSink<T>& sink, RenderStats& stats) {
     using namespace detail;
     using namespace detail::pipeline;
     stats = {static_cast<std::uint32_t>(body.triangles.size()), 0, 0, 0, 0};
     if (!built_for(scene)) return Status::not_built;
-    if (draws_surface(body)) return render_body_bands<true>(body, scene, scratch, target, layout, sink, stats);
-    return render_body_bands<false>(body, scene, scratch, target, layout, sink, stats);
+    if (draws_surface(body)) return render_body_bands<true>(body, scene, scratch, target, band_rows, sink, stats);
+    return render_body_bands<false>(body, scene, scratch, target, band_rows, sink, stats);
 }
 
 FXR_END_NAMESPACE
