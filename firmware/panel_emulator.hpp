@@ -31,7 +31,7 @@ struct Module {
 };
 
 // The module a spec is right for: the spec's glass, colour order and inversion, mounted as the
-// controller's common modules are (fxr_panel/geometry.hpp, madctl_order).
+// controller's common modules are (fxr_panel/controller.hpp, ControllerDescriptor::madctl_order).
 Module module_for(const PanelSpec& spec);
 
 class PanelEmulator final : public HostTransport {

@@ -6,6 +6,7 @@
 add_library(fxr_panel STATIC
     src/band_sink.cpp
     src/changed_spans.cpp
+    src/dcs.cpp
     src/driver.cpp
     src/frame_sender.cpp
     src/geometry.cpp

@@ -3,28 +3,22 @@
 namespace fxr::panel {
 
 PanelSpec default_spec(Controller controller) {
+    const ControllerDescriptor& c = descriptor(controller);
     PanelSpec spec;
     spec.controller = controller;
-    if (controller == Controller::ili9341) {
-        spec.glass_width = 240;
-        spec.glass_height = 320;
-        spec.bgr = true;
-        spec.invert = false;
-    }
+    spec.glass_width = c.glass_width;
+    spec.glass_height = c.glass_height;
+    spec.bgr = c.bgr;
+    spec.invert = c.invert;
     return spec;
 }
 
-std::uint8_t madctl_order(Controller controller, int rotation) {
-    constexpr std::uint8_t kSt7789[4] = {0, kMadctlMX | kMadctlMV, kMadctlMX | kMadctlMY, kMadctlMY | kMadctlMV};
-    constexpr std::uint8_t kIli9341[4] = {kMadctlMX, kMadctlMV, kMadctlMY, kMadctlMX | kMadctlMY | kMadctlMV};
-    return (controller == Controller::ili9341 ? kIli9341 : kSt7789)[rotation & 3];
-}
-
 Geometry geometry(const PanelSpec& spec) {
-    const std::uint8_t order = madctl_order(spec.controller, spec.rotation);
+    const ControllerDescriptor& c = descriptor(spec.controller);
+    const std::uint8_t order = c.madctl_order[static_cast<std::size_t>(spec.rotation & 3)];
     const bool exchanged = (order & kMadctlMV) != 0;
-    const int spare_columns = kGramColumns - spec.glass_width;  // beyond the glass's right edge
-    const int spare_rows = kGramRows - spec.glass_height;       // below the glass's bottom edge
+    const int spare_columns = c.gram_columns - spec.glass_width;  // beyond the glass's right edge
+    const int spare_rows = c.gram_rows - spec.glass_height;       // below the glass's bottom edge
     // CASET addresses GRAM columns (rows after MV), RASET the other axis; a mirrored axis starts
     // counting at the far end of GRAM, past the spare part.
     const int column_axis_spare = (order & kMadctlMX) != 0 ? spare_columns : 0;
@@ -39,14 +33,16 @@ Geometry geometry(const PanelSpec& spec) {
 }
 
 std::array<int, 2> gram_extent(const PanelSpec& spec) {
+    const ControllerDescriptor& c = descriptor(spec.controller);
     const bool turned = (spec.rotation & 1) != 0;
-    return turned ? std::array{kGramRows, kGramColumns} : std::array{kGramColumns, kGramRows};
+    return turned ? std::array{c.gram_rows, c.gram_columns} : std::array{c.gram_columns, c.gram_rows};
 }
 
 PanelStatus check_spec(const PanelSpec& spec) {
+    const ControllerDescriptor& c = descriptor(spec.controller);
     if (spec.rotation < 0 || spec.rotation > 3) return PanelStatus::bad_rotation;
-    if (spec.glass_width < 1 || spec.glass_width > kGramColumns || spec.glass_height < 1 ||
-        spec.glass_height > kGramRows) {
+    if (spec.glass_width < 1 || spec.glass_width > c.gram_columns || spec.glass_height < 1 ||
+        spec.glass_height > c.gram_rows) {
         return PanelStatus::glass_too_large;
     }
     const Geometry g = geometry(spec);

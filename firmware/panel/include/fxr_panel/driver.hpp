@@ -1,5 +1,6 @@
-// The ST7789 / ILI9341 driver: reset and init sequence with the datasheet's delays, windows
-// (CASET, RASET, RAMWR, then RGB565 pixels high byte first), display on and off. It holds no frame:
+// The MIPI-DCS panel driver (ST7789, ILI9341: one descriptor each, controller.hpp): reset and init
+// sequence with the datasheet's delays, windows (CASET, RASET, RAMWR, then RGB565 pixels high byte
+// first), display on and off, all through the shared command layer (dcs.hpp). It holds no frame:
 // pixels come from the caller (a frame, a band of rows, or any run of pixels in window order) and
 // leave through a bus buffer the caller provides, in writes of its size.
 #pragma once
@@ -8,6 +9,7 @@
 #include <cstdint>
 #include <span>
 
+#include <fxr_panel/dcs.hpp>
 #include <fxr_panel/geometry.hpp>
 #include <fxr_panel/status.hpp>
 #include <fxr_panel/transport.hpp>
@@ -34,8 +36,9 @@ constexpr std::size_t window_bytes(const Window& w) {
 
 class PanelDriver {
 public:
-    // `bus_buffer` (at least 1 byte; the caller's, for the driver's lifetime) holds pixels in wire
-    // order until it is full or the window's last pixel is in; each fill is one Transport::write.
+    // `bus_buffer` (at least 1 byte; the caller's, for the driver's lifetime; the DcsBus's) holds
+    // pixels in wire order until it is full or the window's last pixel is in; each fill is one
+    // Transport::write.
     // Commands and their parameters are written as they come, after any pixels still held.
     // On Linux spidev's bufsiz makes each write one SPI transfer; on a board, any size (64 bytes
     // to a row's worth is typical).
@@ -43,9 +46,10 @@ public:
 
     const Geometry& geometry() const { return geometry_; }
 
-    // check_spec(), then: backlight off, NOP, reset pulse, SWRESET, (on the ILI9341 its power block,
-    // commands.hpp), SLPOUT, COLMOD, MADCTL, INVON/INVOFF, NORON. The display stays off (showing
-    // nothing of GRAM's power-on contents) until display_on(). storage_too_small: an empty bus buffer.
+    // check_spec(), then: backlight off, NOP, reset pulse, SWRESET, the controller's init writes
+    // (ControllerDescriptor::init: on the ILI9341 its power block), SLPOUT, COLMOD, MADCTL,
+    // INVON/INVOFF, NORON. The display stays off (showing nothing of GRAM's power-on contents)
+    // until display_on(). storage_too_small: an empty bus buffer.
     PanelStatus start();
 
     // Opens `window` (inside the frame, geometry().width x height: else window_outside_frame) for
@@ -70,16 +74,12 @@ public:
     void force_off();
 
 private:
+    // bus_.command, which also ends the open window's pixels.
     PanelStatus command(std::uint8_t code, std::span<const std::uint8_t> parameters = {});
-    PanelStatus address_range(std::uint8_t code, int first, int last);
-    PanelStatus set_line(Line line, bool high);
-    PanelStatus flush();
 
-    Transport& transport_;
+    DcsBus bus_;
     PanelSpec spec_;
     Geometry geometry_;
-    std::span<std::uint8_t> bus_buffer_;
-    std::size_t buffered_ = 0;            // bytes of bus_buffer_ waiting to be written
     std::size_t window_pixels_left_ = 0;  // of the open window
 };
 

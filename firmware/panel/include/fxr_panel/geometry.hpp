@@ -5,25 +5,11 @@
 #include <array>
 #include <cstdint>
 #include <optional>
-#include <string_view>
 
+#include <fxr_panel/controller.hpp>
 #include <fxr_panel/status.hpp>
 
 namespace fxr::panel {
-
-enum class Controller : std::uint8_t { st7789, ili9341 };
-inline constexpr std::array<std::string_view, 2> kControllerNames{"st7789", "ili9341"};
-
-// Both controllers hold a frame memory (GRAM) of 240 columns x 320 rows in their native portrait
-// orientation. A smaller glass (the 240x240 ST7789 modules) shows GRAM rows 0..239.
-inline constexpr int kGramColumns = 240;
-inline constexpr int kGramRows = 320;
-
-// MADCTL (0x36) bits, the same on both controllers.
-inline constexpr std::uint8_t kMadctlMY = 0x80;   // row address order: bottom to top
-inline constexpr std::uint8_t kMadctlMX = 0x40;   // column address order: right to left
-inline constexpr std::uint8_t kMadctlMV = 0x20;   // row/column exchange
-inline constexpr std::uint8_t kMadctlBGR = 0x08;  // colour filter order B,G,R
 
 struct PanelSpec {
     Controller controller = Controller::st7789;
@@ -37,8 +23,8 @@ struct PanelSpec {
     std::optional<std::array<int, 2>> offset;
 };
 
-// The usual module for each controller: a 240x240 IPS ST7789 (RGB, inverted) and a 240x320 TN
-// ILI9341 (BGR, not inverted).
+// The usual module for each controller (its descriptor's glass, bgr and invert): a 240x240 IPS
+// ST7789 (RGB, inverted) and a 240x320 TN ILI9341 (BGR, not inverted).
 PanelSpec default_spec(Controller controller);
 
 struct Geometry {
@@ -49,13 +35,7 @@ struct Geometry {
     std::uint8_t madctl;
 };
 
-// MADCTL's address order for rotation 0..3, as the drivers people run send it (the Linux kernel's
-// panel drivers, Adafruit's, TFT_eSPI). The modules mount their glass differently: an ST7789
-// module shows GRAM column 0 at the viewer's left (0, MX|MV, MX|MY, MY|MV), the common ILI9341
-// modules at the right, so their upright portrait has MX set (MX, MV, MY, MX|MY|MV).
-std::uint8_t madctl_order(Controller controller, int rotation);
-
-// The frame's size, offsets and MADCTL (madctl_order and BGR). The glass sits at GRAM columns
+// The frame's size, offsets and MADCTL (the controller's madctl_order and BGR). The glass sits at GRAM columns
 // 0..glass_width-1, rows 0..glass_height-1; a mirrored address (MX, MY) runs from the far end of
 // GRAM, so a mirrored axis needs the offset (GRAM extent - glass extent): on a 240x240 ST7789
 // glass 80 rows in rotation 2 and 80 columns in rotation 3, none for 240x320.
