@@ -69,7 +69,8 @@ configure_file(${_fxr_baremetal}/baked_bodies.hpp.in ${CMAKE_CURRENT_BINARY_DIR}
 
 add_executable(fxr-oled main.cpp ssi0_transport.cpp ${_fxr_baremetal}/startup.cpp ${_fxr_baremetal}/semihosting.cpp)
 set_target_properties(fxr-oled PROPERTIES SUFFIX .elf)
-target_include_directories(fxr-oled PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${_fxr_baremetal} ${_fxr_firmware_dir}/oled)
+target_include_directories(fxr-oled PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${_fxr_baremetal} ${_fxr_firmware_dir}/oled
+                           ${_fxr_firmware_dir}/panel/include)  # the bus layer's headers, <fxr_panel/...>
 target_link_options(fxr-oled PRIVATE -T ${CMAKE_CURRENT_SOURCE_DIR}/lm3s6965.ld
                     -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/fxr-oled.map)
 set_target_properties(fxr-oled PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm3s6965.ld)

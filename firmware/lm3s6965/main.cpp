@@ -153,8 +153,8 @@ bool parse_request(char* line, Request& request) {
         band.clear();
         const Status status = render(body, scene, scratch, band);
         if (status != Status::ok) return say("cannot render: ", status_text(status), "\n"), false;
-        const oled::Ssd0323Status sent = oled::send_band(display, ink, band);
-        if (sent != oled::Ssd0323Status::ok) return say("cannot send: ", oled::status_text(sent), "\n"), false;
+        const panel::PanelStatus sent = oled::send_band(display, ink, band);
+        if (sent != panel::PanelStatus::ok) return say("cannot send: ", panel::status_text(sent), "\n"), false;
     }
     return true;
 }
@@ -178,7 +178,7 @@ int main() {
     lm3s6965::Ssi0Transport transport;
     transport.begin();
     Display display(transport);
-    if (display.start() != oled::Ssd0323Status::ok) return say("cannot start the display\n"), 1;
+    if (display.start() != panel::PanelStatus::ok) return say("cannot start the display\n"), 1;
     oled::InkRows ink(shown_ink, kWidth / 2);
     const BodyView& view = view_of(baked->name);
     for (std::uint32_t frame = 1; frame <= request.frames; ++frame) {

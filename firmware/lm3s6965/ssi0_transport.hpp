@@ -3,11 +3,13 @@
 // (SSI0Clk) and PA5 (SSI0Tx); GPIO PC7 is the SSD0323's D/C. The display's select is GPIO PD0,
 // raised by the board at reset, which this program leaves as it is (driving PD0 as an output
 // would first drop it low, which selects the SD card sharing the bus).
-// An Ssd0323Transport (firmware/oled/ssd0323.hpp).
+// A BusTransport (<fxr_panel/transport.hpp>) for the SSD0323 driver (firmware/oled/ssd0323.hpp).
 #pragma once
 
 #include <cstdint>
 #include <span>
+
+#include <fxr_panel/transport.hpp>
 
 namespace fxr::lm3s6965 {
 
@@ -23,10 +25,18 @@ public:
     // change after write() returns. Never fails.
     bool write(std::span<const std::uint8_t> bytes);
 
-    void set_dc(bool data);
+    // D/C (PC7); the display's reset and power lines are the board's, so other lines are ignored.
+    // Inline: the driver's set_line(Line::dc, ...) is one call of set_dc, and never fails.
+    bool set_line(panel::Line line, bool high) {
+        if (line == panel::Line::dc) set_dc(high);
+        return true;
+    }
 
     // A busy loop of about 3 cycles an iteration, counted for 50 MHz.
     void delay_us(std::uint32_t microseconds);
+
+private:
+    void set_dc(bool data);
 };
 
 }  // namespace fxr::lm3s6965

@@ -15,13 +15,13 @@ namespace fxr::oled {
 
 // Sends the rows of `band` (frame width 128 or less, even; its frame rows within the panel's 64).
 // With `ink`, only each row's span of possible change; without, every row whole.
-template <Ssd0323Transport Transport>
-Ssd0323Status send_band(Ssd0323<Transport>& display, InkRows* ink, const Gray4Target& band) {
+template <panel::BusTransport Transport>
+PanelStatus send_band(Ssd0323<Transport>& display, InkRows* ink, const Gray4Target& band) {
     const std::size_t row_bytes = static_cast<std::size_t>(band.width) / 2;
     const int first = band.band.begin, end = band.band.end < band.height ? band.band.end : band.height;
     if (band.width % 2 != 0 || row_bytes > static_cast<std::size_t>(kSsd0323RowBytes) || first < 0 ||
         end > kSsd0323Height) {
-        return Ssd0323Status::bad_window;
+        return PanelStatus::window_outside_frame;
     }
     const std::uint8_t background_pair = static_cast<std::uint8_t>((band.background & 0x0Fu) * 0x11u);
     const auto row_of = [&](int y) {
@@ -39,12 +39,12 @@ Ssd0323Status send_band(Ssd0323<Transport>& display, InkRows* ink, const Gray4Ta
         ByteSpan next{};
         while (run_end < end && (next = span_of(run_end)) == span) ++run_end;
         if (!span.empty()) {
-            Ssd0323Status status = display.set_window({2 * span.begin, 2 * span.end, y, run_end});
-            for (int r = y; r < run_end && status == Ssd0323Status::ok; ++r) {
+            PanelStatus status = display.set_window({2 * span.begin, 2 * span.end, y, run_end});
+            for (int r = y; r < run_end && status == PanelStatus::ok; ++r) {
                 status = display.write_pixels(
                     row_of(r).subspan(span.begin, static_cast<std::size_t>(span.end - span.begin)));
             }
-            if (status != Ssd0323Status::ok) {
+            if (status != PanelStatus::ok) {
                 if (ink != nullptr) ink->forget();
                 return status;
             }
@@ -52,7 +52,7 @@ Ssd0323Status send_band(Ssd0323<Transport>& display, InkRows* ink, const Gray4Ta
         y = run_end;
         span = next;
     }
-    return Ssd0323Status::ok;
+    return PanelStatus::ok;
 }
 
 }  // namespace fxr::oled

@@ -1,51 +1,31 @@
 // A driver for the Solomon SSD0323 (128x64 pixels of 4-bit grey, the OLED of TI's Stellaris
 // LM3S6965 evaluation board): its start-up sequence, the window commands and the pixel stream,
-// over a transport the board provides. Portable as the core is: no heap, no exceptions, no OS;
-// the caller owns every buffer and errors are values. Header only, so a board program compiles it
-// with its own transport inlined.
+// over the bus layer the ST7789 / ILI9341 driver uses too (<fxr_panel/transport.hpp>: write,
+// set_line, delay_us; errors as <fxr_panel/status.hpp>'s PanelStatus). Portable as the core is:
+// no heap, no exceptions, no OS; the caller owns every buffer. A template over the transport
+// (panel::BusTransport), header only, so a board program compiles it with its own transport
+// inlined; fxr::panel::Transport, chosen at run time, fits it as well.
 //
 // The controller's memory: 64 columns of bytes x 80 rows, each byte two pixels, the left one in
 // the high nibble (Gray4Target's format: a 128-pixel row is 64 bytes). Commands go with D/C low,
-// pixel bytes with D/C high. `0x15 a b` sets the column window (bytes a..b), `0x75 a b` the row
-// window (a..b); pixel bytes then fill the window row by row (horizontal increment, set by the
-// start-up's remap 0x52), wrapping at its end.
-//
-// What the board provides (a type with these members):
-//   bool write(std::span<const std::uint8_t> bytes)  clocks the bytes out with the display selected;
-//                                                    returns when the last one is out (so D/C may
-//                                                    change), false if the bus failed
-//   void set_dc(bool data)                           the D/C line: false command, true data
-//   void delay_us(std::uint32_t microseconds)        waits at least that long
+// pixel bytes with D/C high (Line::dc). `0x15 a b` sets the column window (bytes a..b), `0x75 a b`
+// the row window (a..b); pixel bytes then fill the window row by row (horizontal increment, set by
+// the start-up's remap 0x52), wrapping at its end. The controller's reset input is the board's
+// (the driver sets no line but D/C). Errors: write_failed and line_failed (what the display holds
+// is then unknown), window_outside_frame (a window outside the 128x64 pixels, empty, or starting
+// or ending mid-byte).
 #pragma once
 
-#include <concepts>
 #include <cstddef>
 #include <cstdint>
 #include <span>
 
+#include <fxr_panel/status.hpp>
+#include <fxr_panel/transport.hpp>
+
 namespace fxr::oled {
 
-template <typename T>
-concept Ssd0323Transport = requires(T transport, std::span<const std::uint8_t> bytes, bool data, std::uint32_t us) {
-    { transport.write(bytes) } -> std::same_as<bool>;
-    transport.set_dc(data);
-    transport.delay_us(us);
-};
-
-enum class Ssd0323Status : std::uint8_t {
-    ok,
-    bus_failed,  // the transport's write returned false: what the display holds is unknown
-    bad_window,  // a window outside the 128x64 pixels, empty, or starting or ending mid-byte
-};
-
-constexpr const char* status_text(Ssd0323Status status) {
-    switch (status) {
-    case Ssd0323Status::ok: return "ok";
-    case Ssd0323Status::bus_failed: return "the SPI transport failed";
-    case Ssd0323Status::bad_window: return "window outside the display or not on byte bounds";
-    }
-    return "unknown status";
-}
+using panel::PanelStatus;
 
 inline constexpr int kSsd0323Width = 128;
 inline constexpr int kSsd0323Height = 64;
@@ -99,34 +79,34 @@ struct Ssd0323Counts {
     std::uint32_t data_bytes = 0;
 };
 
-template <Ssd0323Transport Transport>
+template <panel::BusTransport Transport>
 class Ssd0323 {
 public:
     explicit Ssd0323(Transport& transport) : transport_(transport) {}
 
     // The start-up sequence; afterwards the window is the whole panel. The panel's RAM is not
     // cleared: send a frame (or clear()) before it shows anything meaningful.
-    Ssd0323Status start() {
+    PanelStatus start() {
         transport_.delay_us(kPowerUpUs);
         return commands(kSsd0323Start);
     }
 
     // Pixel bytes into the window set last, row by row from its top left.
-    Ssd0323Status set_window(const Ssd0323Window& window) {
+    PanelStatus set_window(const Ssd0323Window& window) {
         std::uint8_t bytes[6];
-        if (!encode_window(window, bytes)) return Ssd0323Status::bad_window;
+        if (!encode_window(window, bytes)) return PanelStatus::window_outside_frame;
         return commands(bytes);
     }
 
     // Packed 4-bit pixels (two a byte, left one high) into the window.
-    Ssd0323Status write_pixels(std::span<const std::uint8_t> packed) { return send(true, packed, counts_.data_bytes); }
+    PanelStatus write_pixels(std::span<const std::uint8_t> packed) { return send(true, packed, counts_.data_bytes); }
 
     // Every pixel of the panel set to `nibble` (0-15), 64 bytes at a time from `row` storage the
     // caller gives (kSsd0323RowBytes bytes); the window is then the whole panel.
-    Ssd0323Status clear(std::uint8_t nibble, std::span<std::uint8_t, kSsd0323RowBytes> row) {
+    PanelStatus clear(std::uint8_t nibble, std::span<std::uint8_t, kSsd0323RowBytes> row) {
         for (std::uint8_t& b : row) b = static_cast<std::uint8_t>((nibble & 0x0Fu) * 0x11u);
-        Ssd0323Status status = set_window({0, kSsd0323Width, 0, kSsd0323Height});
-        for (int y = 0; y < kSsd0323Height && status == Ssd0323Status::ok; ++y) status = write_pixels(row);
+        PanelStatus status = set_window({0, kSsd0323Width, 0, kSsd0323Height});
+        for (int y = 0; y < kSsd0323Height && status == PanelStatus::ok; ++y) status = write_pixels(row);
         return status;
     }
 
@@ -137,21 +117,24 @@ private:
     // The data sheet's wait after VDD before the first command (the reset pulse is the board's).
     static constexpr std::uint32_t kPowerUpUs = 1000;
 
-    Ssd0323Status commands(std::span<const std::uint8_t> bytes) { return send(false, bytes, counts_.command_bytes); }
+    PanelStatus commands(std::span<const std::uint8_t> bytes) { return send(false, bytes, counts_.command_bytes); }
 
-    Ssd0323Status send(bool data, std::span<const std::uint8_t> bytes, std::uint32_t& counter) {
-        if (bytes.empty()) return Ssd0323Status::ok;
+    PanelStatus send(bool data, std::span<const std::uint8_t> bytes, std::uint32_t& counter) {
+        if (bytes.empty()) return PanelStatus::ok;
         if (data != data_mode_ || !dc_known_) {
-            transport_.set_dc(data);
+            if (!transport_.set_line(panel::Line::dc, data)) {
+                dc_known_ = false;
+                return PanelStatus::line_failed;
+            }
             data_mode_ = data;
             dc_known_ = true;
         }
         if (!transport_.write(bytes)) {
             dc_known_ = false;
-            return Ssd0323Status::bus_failed;
+            return PanelStatus::write_failed;
         }
         counter += static_cast<std::uint32_t>(bytes.size());
-        return Ssd0323Status::ok;
+        return PanelStatus::ok;
     }
 
     Transport& transport_;

@@ -10,7 +10,6 @@ add_library(fxr_panel STATIC
     src/driver.cpp
     src/frame_sender.cpp
     src/geometry.cpp
-    src/status.cpp
 )
 add_library(fxr::panel ALIAS fxr_panel)
 target_include_directories(fxr_panel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -25,7 +25,8 @@ struct RecordingTransport {
     std::vector<Sent> sent;
     bool dc = false;
     int dc_changes = 0;
-    int fail_after = -1;  // >= 0: write() fails once this many bytes have gone
+    int fail_after = -1;      // >= 0: write() fails once this many bytes have gone
+    bool line_fails = false;  // set_line() returns false
     std::uint32_t waited_us = 0;
 
     bool write(std::span<const std::uint8_t> bytes) {
@@ -35,13 +36,16 @@ struct RecordingTransport {
         }
         return true;
     }
-    void set_dc(bool data) {
-        dc = data;
+    bool set_line(panel::Line line, bool high) {
+        EXPECT_EQ(line, panel::Line::dc);  // the SSD0323 driver sets no other line
+        if (line_fails) return false;
+        dc = high;
         ++dc_changes;
+        return true;
     }
     void delay_us(std::uint32_t us) { waited_us += us; }
 };
-static_assert(Ssd0323Transport<RecordingTransport>);
+static_assert(panel::BusTransport<RecordingTransport>);
 
 // The controller's 64 x 64 bytes as the stream leaves them: 0x15 / 0x75 set the window, data fill
 // it row by row. Other commands are checked to be the start-up's.
@@ -74,7 +78,7 @@ struct ControllerModel {
 TEST(Ssd0323, StartSendsTheSequenceAsCommands) {
     RecordingTransport t;
     Ssd0323 display(t);
-    ASSERT_EQ(display.start(), Ssd0323Status::ok);
+    ASSERT_EQ(display.start(), PanelStatus::ok);
     ASSERT_EQ(t.sent.size(), sizeof kSsd0323Start);
     for (std::size_t i = 0; i < t.sent.size(); ++i) {
         EXPECT_FALSE(t.sent[i].data) << i;
@@ -84,6 +88,40 @@ TEST(Ssd0323, StartSendsTheSequenceAsCommands) {
     EXPECT_GE(t.waited_us, 1000u);
     EXPECT_EQ(display.counts().command_bytes, sizeof kSsd0323Start);
     EXPECT_EQ(display.counts().data_bytes, 0u);
+}
+
+// The bus layer's run-time form: the compiled drivers' Transport, a BusTransport as well.
+struct RunTimeTransport final : panel::Transport {
+    RecordingTransport recorded;
+    bool write(std::span<const std::uint8_t> bytes) override { return recorded.write(bytes); }
+    bool set_line(panel::Line line, bool high) override { return recorded.set_line(line, high); }
+    void delay_us(std::uint32_t us) override { recorded.delay_us(us); }
+};
+
+TEST(Ssd0323, RunsOnTheRunTimeTransportAsOnItsOwn) {
+    RecordingTransport direct;
+    RunTimeTransport run_time;
+    Ssd0323 display(direct);
+    Ssd0323<panel::Transport> through_table(run_time);
+    ASSERT_EQ(display.start(), PanelStatus::ok);
+    ASSERT_EQ(through_table.start(), PanelStatus::ok);
+    ASSERT_EQ(run_time.recorded.sent.size(), direct.sent.size());
+    for (std::size_t i = 0; i < direct.sent.size(); ++i) {
+        EXPECT_EQ(run_time.recorded.sent[i].byte, direct.sent[i].byte) << i;
+        EXPECT_EQ(run_time.recorded.sent[i].data, direct.sent[i].data) << i;
+    }
+    EXPECT_EQ(run_time.recorded.dc_changes, direct.dc_changes);
+}
+
+TEST(Ssd0323, ALineFailureIsReturnedAndNothingIsSent) {
+    RecordingTransport t;
+    t.line_fails = true;
+    Ssd0323 display(t);
+    EXPECT_EQ(display.start(), PanelStatus::line_failed);
+    EXPECT_TRUE(t.sent.empty());
+    t.line_fails = false;
+    ASSERT_EQ(display.set_window({0, 2, 0, 1}), PanelStatus::ok);
+    EXPECT_EQ(t.dc_changes, 1);  // set afresh: the failed attempt left it unknown
 }
 
 TEST(Ssd0323, WindowsAreInBytesAndRows) {
@@ -107,7 +145,8 @@ TEST(Ssd0323, RejectsWindowsOffTheBytesOrThePanel) {
                                   {0, 8, -1, 1},
                                   {8, 8, 0, 1},
                                   {0, 8, 3, 3}}) {
-        EXPECT_EQ(display.set_window(w), Ssd0323Status::bad_window) << w.x_begin << " " << w.x_end << " " << w.y_begin;
+        EXPECT_EQ(display.set_window(w), PanelStatus::window_outside_frame)
+            << w.x_begin << " " << w.x_end << " " << w.y_begin;
     }
     EXPECT_TRUE(t.sent.empty());
 }
@@ -116,9 +155,9 @@ TEST(Ssd0323, PixelsGoWithDcHighAndDcChangesOnlyWhenNeeded) {
     RecordingTransport t;
     Ssd0323 display(t);
     const std::uint8_t pixels[3] = {0x12, 0x34, 0x56};
-    ASSERT_EQ(display.set_window({0, 6, 0, 1}), Ssd0323Status::ok);
-    ASSERT_EQ(display.write_pixels(pixels), Ssd0323Status::ok);
-    ASSERT_EQ(display.write_pixels(pixels), Ssd0323Status::ok);
+    ASSERT_EQ(display.set_window({0, 6, 0, 1}), PanelStatus::ok);
+    ASSERT_EQ(display.write_pixels(pixels), PanelStatus::ok);
+    ASSERT_EQ(display.write_pixels(pixels), PanelStatus::ok);
     ASSERT_EQ(t.sent.size(), 12u);
     for (std::size_t i = 6; i < 12; ++i) EXPECT_TRUE(t.sent[i].data);
     EXPECT_EQ(t.dc_changes, 2);  // low for the window, high for both writes
@@ -129,10 +168,10 @@ TEST(Ssd0323, ABusFailureIsReturnedAndDcIsSetAgain) {
     RecordingTransport t;
     t.fail_after = 2;
     Ssd0323 display(t);
-    EXPECT_EQ(display.start(), Ssd0323Status::bus_failed);
+    EXPECT_EQ(display.start(), PanelStatus::write_failed);
     t.fail_after = -1;
     const int changes = t.dc_changes;
-    ASSERT_EQ(display.set_window({0, 2, 0, 1}), Ssd0323Status::ok);
+    ASSERT_EQ(display.set_window({0, 2, 0, 1}), PanelStatus::ok);
     EXPECT_EQ(t.dc_changes, changes + 1);  // the level after a failure is not trusted
 }
 
@@ -166,7 +205,7 @@ std::uint32_t send_frame(Ssd0323<RecordingTransport>& display, InkRows* ink, std
                          64,
                          {first, first + band_rows},
                          0};
-        EXPECT_EQ(send_band(display, ink, band), Ssd0323Status::ok);
+        EXPECT_EQ(send_band(display, ink, band), PanelStatus::ok);
     }
     return display.counts().command_bytes + display.counts().data_bytes;
 }
@@ -219,7 +258,7 @@ TEST(BandSender, RejectsABandWiderThanThePanel) {
     std::vector<std::uint8_t> bytes(65 * 4);
     std::vector<std::uint16_t> depth(130 * 4);
     Gray4Target band{bytes, depth, 130, 64, {0, 4}, 0};
-    EXPECT_EQ(send_band(display, nullptr, band), Ssd0323Status::bad_window);
+    EXPECT_EQ(send_band(display, nullptr, band), PanelStatus::window_outside_frame);
     EXPECT_TRUE(t.sent.empty());
 }
 

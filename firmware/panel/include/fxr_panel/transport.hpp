@@ -1,6 +1,10 @@
-// The transport a panel driver talks to, which the board provides: bytes on the SPI bus, the level
-// of the control lines and waiting. Implemented on Linux by spidev + libgpiod and by the panel
-// emulator (firmware/); on a microcontroller by its SPI peripheral and GPIO pins.
+// The bus layer every display driver of this library talks to, which the board provides: bytes on
+// the SPI bus, the level of the control lines and waiting. One contract in two forms: the concept
+// BusTransport, which a driver chosen at compile time takes as a template parameter (the SSD0323,
+// firmware/oled/ssd0323.hpp: the LM3S6965's SSI0 inlined, no call through a table), and the
+// virtual class Transport, which the compiled drivers take (the ST7789 / ILI9341, driver.hpp), so
+// that fxr-panel chooses spidev + libgpiod or the panel emulator (firmware/) at run time; a
+// Transport is a BusTransport too. On a microcontroller: its SPI peripheral and GPIO pins.
 //
 // The contract (what every driver of this library relies on, and all it asks of a board):
 // - write(bytes): clocks the bytes out on MOSI in order, most significant bit first, with the
@@ -15,8 +19,13 @@
 // - delay_us(us): waits at least `us` microseconds (a board with a millisecond tick rounds up; more
 //   is always allowed). The drivers wait 20 us to 120 ms.
 // A transport is used by one driver at a time, from one thread; calls never overlap.
+//
+// Writes that complete later (DMA into one of two band buffers) are not part of the contract yet:
+// they would add a call that waits until the bus is ready, which a driver makes before it changes
+// a line or refills the bytes it gave to write (DcsBus::flush and command in dcs.hpp, Ssd0323::send).
 #pragma once
 
+#include <concepts>
 #include <cstdint>
 #include <span>
 
@@ -26,6 +35,14 @@ enum class Line : std::uint8_t {
     dc,         // data/command: low while a command byte is on the bus, high for its parameters and pixels
     reset,      // the controller's reset input, active low: low holds it in reset
     backlight,  // high lights the backlight
+};
+
+template <typename T>
+concept BusTransport = requires(T& transport, std::span<const std::uint8_t> bytes, Line line, bool high,
+                                std::uint32_t microseconds) {
+    { transport.write(bytes) } -> std::same_as<bool>;
+    { transport.set_line(line, high) } -> std::same_as<bool>;
+    transport.delay_us(microseconds);
 };
 
 class Transport {
@@ -39,5 +56,6 @@ protected:
     // would need operator delete on a board without a heap).
     ~Transport() = default;
 };
+static_assert(BusTransport<Transport>);
 
 }  // namespace fxr::panel
