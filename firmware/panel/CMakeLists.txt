@@ -6,10 +6,10 @@
 add_library(fxr_panel STATIC
     src/band_sink.cpp
     src/changed_spans.cpp
+    src/dcs.cpp
     src/driver.cpp
     src/frame_sender.cpp
     src/geometry.cpp
-    src/status.cpp
 )
 add_library(fxr::panel ALIAS fxr_panel)
 target_include_directories(fxr_panel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
