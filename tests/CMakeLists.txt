@@ -1,6 +1,12 @@
 find_package(GTest REQUIRED)
 include(gtest_chunks.cmake)  # fxr_gtest_chunks: the gtest cases as CTest tests
 
+# The tests' shared helpers (tests/support/): the test bodies and scenes, the golden cases, the
+# accuracy bounds, the frame hash's text form, the panel tests' transports and glass images; the
+# scripts' checks (cli_checks.sh) and the tree walk (tree_files.py) sit beside them.
+add_library(fxr_test_support INTERFACE)
+target_include_directories(fxr_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+
 # Time limits: every limit is at least four times the longest time the test took with a second
 # suite running beside it on two cores (docs/testing.md: "How long the suite takes"). Tests without one of
 # their own get the ci test preset's 60 s (the longest of them took 12 s).
@@ -68,15 +74,13 @@ if(CMAKE_SIZEOF_VOID_P EQUAL 4)
     list(REMOVE_ITEM _fxr_test_sources unit/fixed_test.cpp unit/decimal_test.cpp unit/place_test.cpp)
     set_property(TARGET fxr_core_tests PROPERTY SOURCES ${_fxr_test_sources})
 endif()
-target_link_libraries(fxr_core_tests PRIVATE fxr_platform fxr::internals fxr_warnings GTest::gtest_main)
-target_include_directories(fxr_core_tests PRIVATE integration)
+target_link_libraries(fxr_core_tests PRIVATE fxr_platform fxr::internals fxr_test_support fxr_warnings GTest::gtest_main)
 target_compile_definitions(fxr_core_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 fxr_test_flags(fxr_core_tests)
 
 # The frames every CPU must draw bit for bit (the golden cases, random scenes), one line each.
 add_executable(fxr_frames cross/frames.cpp)
-target_link_libraries(fxr_frames PRIVATE fxr_platform fxr_warnings)
-target_include_directories(fxr_frames PRIVATE integration)
+target_link_libraries(fxr_frames PRIVATE fxr_platform fxr_test_support fxr_warnings)
 
 if(CMAKE_CROSSCOMPILING)
     return()  # a cross build (tests/cross) builds the two above and runs them under qemu itself
@@ -113,8 +117,8 @@ add_executable(fxr_tests
     integration/shared_edges_test.cpp
     integration/surface_render_test.cpp
 )
-target_link_libraries(fxr_tests PRIVATE fxr_host fxr::internals nlohmann_json::nlohmann_json fxr_warnings GTest::gtest_main)
-target_include_directories(fxr_tests PRIVATE integration)
+target_link_libraries(fxr_tests PRIVATE fxr_host fxr::internals nlohmann_json::nlohmann_json fxr_test_support fxr_warnings
+                                        GTest::gtest_main)
 target_compile_definitions(fxr_tests PRIVATE FXR_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
                                              FXR_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden")
 if(TARGET fxr_view_state)  # SDL2 found: fxr view's controls

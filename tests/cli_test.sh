@@ -2,8 +2,8 @@
 # The fxr CLI as a user runs it: exit codes, messages on stderr, and files written whole or not at
 # all. Usage: cli_test.sh PATH/TO/fxr TEST_DATA_DIR
 set -u
-# shellcheck source=cli_checks.sh
-source "$(dirname "$0")/cli_checks.sh"
+# shellcheck source=support/cli_checks.sh
+source "$(dirname "$0")/support/cli_checks.sh"
 start "$1" "$2"
 cd "$work" || exit 1
 

@@ -5,8 +5,8 @@
 # failure, and that no file is left behind (neither the output nor a temporary .fxr-XXXXXX).
 # Usage: errors_test.sh PATH/TO/fxr TEST_DATA_DIR
 set -u
-# shellcheck source=cli_checks.sh
-source "$(dirname "$0")/cli_checks.sh"
+# shellcheck source=support/cli_checks.sh
+source "$(dirname "$0")/support/cli_checks.sh"
 start "$1" "$2"
 in=$work/in    # the inputs; the commands run in $work/run, which must hold nothing but out and err
 mkdir "$in" "$work/run"

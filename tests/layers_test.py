@@ -11,7 +11,8 @@ import re
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-from tree_files import tree_files  # noqa: E402 (tests/tree_files.py)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), 'support'))
+from tree_files import tree_files  # noqa: E402 (tests/support/tree_files.py)
 
 # The layer of a repository path: the first prefix it starts with.
 LAYERS = [

@@ -2,8 +2,8 @@
 # fxr render --scene as a user runs it: scene files, their errors with file:line, exit codes, and no
 # file half-written. Usage: scene_cli_test.sh PATH/TO/fxr TEST_DATA_DIR
 set -u
-# shellcheck source=cli_checks.sh
-source "$(dirname "$0")/cli_checks.sh"
+# shellcheck source=support/cli_checks.sh
+source "$(dirname "$0")/support/cli_checks.sh"
 start "$1" "$2"
 cd "$work" || exit 1
 scenes=$data/scenes

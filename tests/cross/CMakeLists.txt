@@ -24,8 +24,7 @@ endif()
 
 # The RGB565 frame of an `fxr render` PPM, hashed as the golden tests and the M3 program do.
 add_executable(fxr_ppm_hash ppm_hash.cpp)
-target_link_libraries(fxr_ppm_hash PRIVATE fxr_host fxr_warnings)
-target_include_directories(fxr_ppm_hash PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../integration)
+target_link_libraries(fxr_ppm_hash PRIVATE fxr_host fxr_test_support fxr_warnings)
 
 # Bodies baked by this build's fxr, compiled into a test: teddy, the teapot and tsd00; and models
 # with texture coordinates, materials, textures and vertex colours (tests/data/models/textured),
@@ -61,8 +60,8 @@ fxr_bake(smoothing_groups textured/smoothing-group-two-squares)
 fxr_bake(spot textured/spot)
 fxr_bake(spot_grid textured/spot --texture ${PROJECT_SOURCE_DIR}/tests/data/models/textured/spot_grid.png)
 add_executable(fxr_bake_tests bake_test.cpp ${_fxr_baked_headers})
-target_link_libraries(fxr_bake_tests PRIVATE fxr_host fxr_warnings GTest::gtest_main)
-target_include_directories(fxr_bake_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../integration)
+target_link_libraries(fxr_bake_tests PRIVATE fxr_host fxr_test_support fxr_warnings GTest::gtest_main)
+target_include_directories(fxr_bake_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_compile_definitions(fxr_bake_tests PRIVATE FXR_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data"
                                                    FXR_BAKED_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 fxr_test_flags(fxr_bake_tests)

@@ -3,8 +3,8 @@
 # input refused with a message, the right exit status and no file left behind.
 # Usage: bake_cli_test.sh PATH/TO/fxr TEST_DATA_DIR
 set -u
-# shellcheck source=../cli_checks.sh
-source "$(dirname "$0")/../cli_checks.sh"
+# shellcheck source=../support/cli_checks.sh
+source "$(dirname "$0")/../support/cli_checks.sh"
 start "$1" "$2"
 cd "$work" || exit 1
 

@@ -5,8 +5,8 @@
 # backslash in it) stays inside the header's comment.
 # Usage: bake_names_test.sh PATH/TO/fxr TEST_DATA_DIR CXX INCLUDE_DIR
 set -u
-# shellcheck source=../cli_checks.sh
-source "$(dirname "$0")/../cli_checks.sh"
+# shellcheck source=../support/cli_checks.sh
+source "$(dirname "$0")/../support/cli_checks.sh"
 start "$1" "$2"
 cxx=$3
 include=$(realpath "$4")

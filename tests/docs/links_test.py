@@ -11,8 +11,8 @@ import re
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir))
-from tree_files import tree_files  # noqa: E402 (tests/tree_files.py)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), os.pardir, 'support'))
+from tree_files import tree_files  # noqa: E402 (tests/support/tree_files.py)
 
 LINK = re.compile(r'\]\(([^)\s]+)\)')
 

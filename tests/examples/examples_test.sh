@@ -10,8 +10,8 @@ bin=$2
 source_dir=$3
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# shellcheck source=../cli_checks.sh
-source "$(dirname "$0")/../cli_checks.sh"  # check, not, finish
+# shellcheck source=../support/cli_checks.sh
+source "$(dirname "$0")/../support/cli_checks.sh"  # check, not, finish
 teapot=$source_dir/tests/data/models/real/teapot.obj
 
 # The same defaults everywhere: a Scene{} and a target of defaults give fxr render's frame of no options.

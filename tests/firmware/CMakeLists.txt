@@ -12,7 +12,7 @@ add_executable(fxr_panel_tests
     spidev_test.cpp
     gpio_chip_test.cpp
 )
-target_link_libraries(fxr_panel_tests PRIVATE fxr_panel_lib fxr_warnings GTest::gtest_main)
+target_link_libraries(fxr_panel_tests PRIVATE fxr_panel_lib fxr_test_support fxr_warnings GTest::gtest_main)
 target_compile_definitions(fxr_panel_tests PRIVATE FXR_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 fxr_test_flags(fxr_panel_tests)
 fxr_gtest_chunks(fxr_panel_tests)

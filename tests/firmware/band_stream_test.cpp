@@ -52,40 +52,36 @@ struct BandRenderer {
 // One panel driven the whole-frame way (TurningBody, FrameSender::send), one in bands, both
 // recorded; each frame's glass and (for frames sent whole) bytes compared.
 void compare_paths(const PanelSpec& spec, int band_rows, bool changed_spans, int refresh_every) {
-    PanelEmulator whole_panel(module_for(spec)), band_panel(module_for(spec));
-    test::RecordingTransport whole_bus(whole_panel), band_bus(band_panel);
-    std::vector<std::uint8_t> whole_buffer(test::kBusBytes), band_buffer(64);  // a board's small buffer
-    PanelDriver whole_driver(whole_bus, spec, whole_buffer), band_driver(band_bus, spec, band_buffer);
-    const Geometry& g = whole_driver.geometry();
-    SenderBuffers whole_storage(g), band_storage(g);
-    FrameSender whole_sender(whole_driver, refresh_every, whole_storage.storage());
-    FrameSender band_sender(band_driver, refresh_every, changed_spans ? band_storage.storage() : SenderStorage{});
+    test::EmulatedPanel<test::RecordingTransport> whole(spec, refresh_every);
+    // A board's small bus buffer, and the changed spans or not.
+    test::EmulatedPanel<test::RecordingTransport> banded(spec, refresh_every, 64, changed_spans);
+    const Geometry& g = whole.geometry();
     TurningBody frames(test::builtin_body(), host::SceneOptions{}, g.width, g.height, 6 << 16);
     BandRenderer bands(test::builtin_body(), g.width, g.height, band_rows);
-    ASSERT_EQ(whole_driver.start(), PanelStatus::ok);
-    ASSERT_EQ(band_driver.start(), PanelStatus::ok);
+    ASSERT_EQ(whole.driver.start(), PanelStatus::ok);
+    ASSERT_EQ(banded.driver.start(), PanelStatus::ok);
     std::size_t partial_frames = 0;
     for (std::uint64_t k = 0; k < 6; ++k) {
         SCOPED_TRACE("frame " + std::to_string(k));
-        whole_bus.events.clear();
-        band_bus.events.clear();
+        whole.bus.events.clear();
+        banded.bus.events.clear();
         ASSERT_FALSE(frames.render(k));
         SendStats whole_sent, band_sent;
-        ASSERT_EQ(whole_sender.send(frames.pixels(), whole_sent), PanelStatus::ok);
+        ASSERT_EQ(whole.sender.send(frames.pixels(), whole_sent), PanelStatus::ok);
 
-        PanelBandSink to_panel(band_sender);
-        ASSERT_EQ(band_sender.begin_frame(), PanelStatus::ok);
+        PanelBandSink to_panel(banded.sender);
+        ASSERT_EQ(banded.sender.begin_frame(), PanelStatus::ok);
         ASSERT_EQ(bands.render(frames.scene_at(k), to_panel), Status::ok);
         ASSERT_EQ(to_panel.status(), PanelStatus::ok);
-        ASSERT_EQ(band_sender.end_frame(band_sent), PanelStatus::ok);
+        ASSERT_EQ(banded.sender.end_frame(band_sent), PanelStatus::ok);
         if (k == 0) {
-            ASSERT_EQ(whole_driver.display_on(), PanelStatus::ok);
-            ASSERT_EQ(band_driver.display_on(), PanelStatus::ok);
+            ASSERT_EQ(whole.driver.display_on(), PanelStatus::ok);
+            ASSERT_EQ(banded.driver.display_on(), PanelStatus::ok);
         }
         const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
-        ASSERT_EQ(band_panel.visible(),
+        ASSERT_EQ(banded.emulator.visible(),
                   test::expected_glass(frame, spec.glass_width, spec.glass_height, spec.rotation));
-        ASSERT_EQ(band_panel.visible(), whole_panel.visible());
+        ASSERT_EQ(banded.emulator.visible(), whole.emulator.visible());
         partial_frames += band_sent.full ? 0 : 1;
         if (whole_sent.full && band_sent.full) {
             // The same bytes in the same order; only the writes' lengths differ (the bus buffers').
@@ -94,12 +90,12 @@ void compare_paths(const PanelSpec& spec, int band_rows, bool changed_spans, int
                 for (const test::BusEvent& e : events) bytes.insert(bytes.end(), e.bytes.begin(), e.bytes.end());
                 return bytes;
             };
-            EXPECT_EQ(bytes_of(band_bus.events), bytes_of(whole_bus.events));
-            EXPECT_GT(band_bus.events.size(), whole_bus.events.size());
+            EXPECT_EQ(bytes_of(banded.bus.events), bytes_of(whole.bus.events));
+            EXPECT_GT(banded.bus.events.size(), whole.bus.events.size());
         }
     }
     EXPECT_EQ(partial_frames, changed_spans ? 5u - (refresh_every > 0 ? 1u : 0u) : 0u);
-    EXPECT_EQ(band_panel.violations(), std::vector<std::string>{});
+    EXPECT_EQ(banded.emulator.violations(), std::vector<std::string>{});
 }
 
 TEST(BandStream, EveryFrameWholeInBandsOf16Rows) { compare_paths(default_spec(Controller::st7789), 16, false, 0); }
@@ -135,41 +131,36 @@ private:
 // works again the next frame goes whole (what the panel holds is no longer known) and is right.
 TEST(BandStream, FailedBusStopsTheFrameAndTheNextGoesWhole) {
     const PanelSpec spec = default_spec(Controller::st7789);
-    PanelEmulator emulator(module_for(spec));
-    BreakableBus bus(emulator);
-    std::vector<std::uint8_t> buffer(64);
-    PanelDriver driver(bus, spec, buffer);
-    ASSERT_EQ(driver.start(), PanelStatus::ok);
-    ASSERT_EQ(driver.display_on(), PanelStatus::ok);
-    const Geometry& g = driver.geometry();
+    test::EmulatedPanel<BreakableBus> rig(spec, 0, 64);
+    ASSERT_EQ(rig.driver.start(), PanelStatus::ok);
+    ASSERT_EQ(rig.driver.display_on(), PanelStatus::ok);
+    const Geometry& g = rig.driver.geometry();
     TurningBody frames(test::builtin_body(), host::SceneOptions{}, g.width, g.height, 6 << 16);
     BandRenderer bands(test::builtin_body(), g.width, g.height, 20);
-    SenderBuffers storage(g);
-    FrameSender sender(driver, 0, storage.storage());
     const auto send_in_bands = [&](std::uint64_t k, PanelBandSink& to_panel) {
-        EXPECT_EQ(sender.begin_frame(), PanelStatus::ok);
+        EXPECT_EQ(rig.sender.begin_frame(), PanelStatus::ok);
         return bands.render(frames.scene_at(k), to_panel);
     };
     SendStats sent;
     for (std::uint64_t k = 0; k < 2; ++k) {
-        PanelBandSink to_panel(sender);
+        PanelBandSink to_panel(rig.sender);
         ASSERT_EQ(send_in_bands(k, to_panel), Status::ok);
-        ASSERT_EQ(sender.end_frame(sent), PanelStatus::ok);
+        ASSERT_EQ(rig.sender.end_frame(sent), PanelStatus::ok);
     }
     EXPECT_FALSE(sent.full);
-    bus.broken = true;
-    PanelBandSink failing(sender);
+    rig.bus.broken = true;
+    PanelBandSink failing(rig.sender);
     EXPECT_EQ(send_in_bands(2, failing), Status::sink_failed);
     EXPECT_EQ(failing.status(), PanelStatus::write_failed);
-    EXPECT_EQ(sender.end_frame(sent), PanelStatus::rows_out_of_order);  // the frame was abandoned
-    bus.broken = false;
-    PanelBandSink to_panel(sender);
+    EXPECT_EQ(rig.sender.end_frame(sent), PanelStatus::rows_out_of_order);  // the frame was abandoned
+    rig.bus.broken = false;
+    PanelBandSink to_panel(rig.sender);
     ASSERT_EQ(send_in_bands(3, to_panel), Status::ok);
-    ASSERT_EQ(sender.end_frame(sent), PanelStatus::ok);
+    ASSERT_EQ(rig.sender.end_frame(sent), PanelStatus::ok);
     EXPECT_TRUE(sent.full);
     ASSERT_FALSE(frames.render(3));
     const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
-    EXPECT_EQ(emulator.visible(), test::expected_glass(frame, spec.glass_width, spec.glass_height, 0));
+    EXPECT_EQ(rig.emulator.visible(), test::expected_glass(frame, spec.glass_width, spec.glass_height, 0));
 }
 
 // Bands must come in order, as whole rows, and all of them; the storage must be as long as it says.

@@ -150,16 +150,11 @@ TEST(ByteStream, LaterFramesAreThePlansWindowsOrTheWholeFrame) {
     for (const int refresh_every : {0, 4}) {
         PanelSpec spec = default_spec(Controller::st7789);
         spec.rotation = 2;
-        PanelEmulator emulator(module_for(spec));
-        test::RecordingTransport recorder(emulator);
-        std::vector<std::uint8_t> bus(test::kBusBytes);
-        PanelDriver driver(recorder, spec, bus);
-        const Geometry& g = driver.geometry();
+        test::EmulatedPanel<test::RecordingTransport> rig(spec, refresh_every);
+        const Geometry& g = rig.geometry();
         const Window whole{0, 0, g.width - 1, g.height - 1};
         TurningBody frames(test::builtin_body(), host::SceneOptions{}, g.width, g.height, 7 << 16);
-        SenderBuffers buffers(g);
-        FrameSender sender(driver, refresh_every, buffers.storage());
-        ASSERT_EQ(driver.start(), PanelStatus::ok);
+        ASSERT_EQ(rig.driver.start(), PanelStatus::ok);
         std::vector<std::uint16_t> shown;
         std::size_t changed_frames = 0;
         std::mt19937 noise(5);
@@ -169,9 +164,9 @@ TEST(ByteStream, LaterFramesAreThePlansWindowsOrTheWholeFrame) {
             if (k == 5) {
                 for (std::uint16_t& p : frame) p = static_cast<std::uint16_t>(noise());  // changed everywhere: whole
             }
-            recorder.events.clear();
+            rig.bus.events.clear();
             SendStats sent;
-            ASSERT_EQ(sender.send(frame, sent), PanelStatus::ok);
+            ASSERT_EQ(rig.sender.send(frame, sent), PanelStatus::ok);
             Expected expected(test::kBusBytes);
             const test::UpdatePlan plan = shown.empty() ? test::UpdatePlan{} : test::plan_of(shown, frame, g.width);
             const bool whole_frame = shown.empty() ||
@@ -180,7 +175,7 @@ TEST(ByteStream, LaterFramesAreThePlansWindowsOrTheWholeFrame) {
             for (const Window& w : whole_frame ? std::vector<Window>{whole} : plan.windows)
                 expected.window(w, 0, 80, frame, g.width);
             SCOPED_TRACE("refresh every " + std::to_string(refresh_every) + ", frame " + std::to_string(k));
-            expect_same_stream(recorder.events, expected.events);
+            expect_same_stream(rig.bus.events, expected.events);
             EXPECT_EQ(sent.full, whole_frame);
             EXPECT_EQ(sent.windows, whole_frame ? 1 : plan.windows.size());
             changed_frames += whole_frame ? 0 : 1;
@@ -188,7 +183,7 @@ TEST(ByteStream, LaterFramesAreThePlansWindowsOrTheWholeFrame) {
         }
         // Not the first, the noise, the frame after it (changed everywhere too) or a refresh.
         EXPECT_EQ(changed_frames, refresh_every == 0 ? 5u : 4u);
-        EXPECT_EQ(emulator.violations(), std::vector<std::string>{});
+        EXPECT_EQ(rig.emulator.violations(), std::vector<std::string>{});
     }
 }
 

@@ -92,30 +92,26 @@ TEST_P(TurningBunny, DisplayEqualsTheFrameAfterEveryUpdate) {
     const PanelSpec spec = test::spec_for(c, rotation);
     host::LoadedBody body;
     ASSERT_TRUE(load_bunny(body));
-    PanelEmulator emulator(module_for(spec));
-    std::vector<std::uint8_t> bus(test::kBusBytes);
-    PanelDriver driver(emulator, spec, bus);
-    const Geometry g = driver.geometry();
+    test::EmulatedPanel rig(spec, refresh_every);
+    const Geometry g = rig.driver.geometry();
     TurningBody frames(body, host::SceneOptions{}, g.width, g.height, 3 << 16);
-    SenderBuffers buffers(g);
-    FrameSender sender(driver, refresh_every, buffers.storage());
-    ASSERT_EQ(driver.start(), PanelStatus::ok);
+    ASSERT_EQ(rig.driver.start(), PanelStatus::ok);
     std::size_t partial_updates = 0;
     for (std::uint64_t k = 0; k < 40; ++k) {
         ASSERT_FALSE(frames.render(k));
         const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
         SendStats sent;
-        ASSERT_EQ(sender.send(frame, sent), PanelStatus::ok);
+        ASSERT_EQ(rig.sender.send(frame, sent), PanelStatus::ok);
         if (k == 0) {
-            ASSERT_EQ(driver.display_on(), PanelStatus::ok);
+            ASSERT_EQ(rig.driver.display_on(), PanelStatus::ok);
         }
         EXPECT_EQ(sent.full, k == 0 || (refresh_every > 0 && k % static_cast<std::uint64_t>(refresh_every) == 0)) << k;
         partial_updates += sent.full ? 0 : 1;
-        ASSERT_EQ(emulator.visible(), test::expected_glass(frame, c.glass_width, c.glass_height, rotation))
+        ASSERT_EQ(rig.emulator.visible(), test::expected_glass(frame, c.glass_width, c.glass_height, rotation))
             << "frame " << k;
     }
     EXPECT_GT(partial_updates, 30u);
-    EXPECT_EQ(emulator.violations(), std::vector<std::string>{});
+    EXPECT_EQ(rig.emulator.violations(), std::vector<std::string>{});
 }
 
 // The sender's window observer (fxr-panel --show-glass outlines what it hears): each frame's
@@ -125,27 +121,23 @@ TEST(FrameSenderObserver, HearsEveryWindowSent) {
     const PanelSpec spec = test::spec_for(test::kPanelCases[0], 0);
     host::LoadedBody body;
     ASSERT_TRUE(load_bunny(body));
-    PanelEmulator emulator(module_for(spec));
-    std::vector<std::uint8_t> bus(test::kBusBytes);
-    PanelDriver driver(emulator, spec, bus);
-    const Geometry g = driver.geometry();
+    test::EmulatedPanel rig(spec);
+    const Geometry g = rig.driver.geometry();
     TurningBody frames(body, host::SceneOptions{}, g.width, g.height, 3 << 16);
-    SenderBuffers buffers(g);
-    FrameSender sender(driver, 0, buffers.storage());
     std::vector<Window> heard;
     const WindowSink observer{&heard, [](void* context, const Window& w) {
                                   static_cast<std::vector<Window>*>(context)->push_back(w);
                                   return PanelStatus::ok;
                               }};
-    sender.observe_windows(&observer);
-    ASSERT_EQ(driver.start(), PanelStatus::ok);
+    rig.sender.observe_windows(&observer);
+    ASSERT_EQ(rig.driver.start(), PanelStatus::ok);
     std::vector<std::uint16_t> previous;
     for (std::uint64_t k = 0; k < 6; ++k) {
         ASSERT_FALSE(frames.render(k));
         const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
         heard.clear();
         SendStats sent;
-        ASSERT_EQ(sender.send(frame, sent), PanelStatus::ok);
+        ASSERT_EQ(rig.sender.send(frame, sent), PanelStatus::ok);
         ASSERT_EQ(heard.size(), sent.windows) << k;
         if (k == 0) {
             EXPECT_EQ(heard, (std::vector<Window>{{0, 0, g.width - 1, g.height - 1}}));

@@ -2,8 +2,8 @@
 # fxr-panel as a user runs it, against the emulator and against a missing device: exit codes,
 # messages, files written whole or not at all. Usage: panel_cli_test.sh PATH/TO/fxr-panel PATH/TO/fxr TEST_DATA_DIR
 set -u
-# shellcheck source=../cli_checks.sh
-source "$(dirname "$0")/../cli_checks.sh"
+# shellcheck source=../support/cli_checks.sh
+source "$(dirname "$0")/../support/cli_checks.sh"
 start "$1" "$3"  # $fxr: fxr-panel, the binary run() starts
 panel=$fxr
 render=$(realpath "$2")

@@ -8,8 +8,8 @@ fxr=$(realpath "$1") python=$2 data=$3
 images="$(dirname "$(realpath "$0")")/images.py"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# shellcheck source=../cli_checks.sh
-source "$(dirname "$0")/../cli_checks.sh"  # check, not, finish
+# shellcheck source=../support/cli_checks.sh
+source "$(dirname "$0")/../support/cli_checks.sh"  # check, not, finish
 cd "$work" || exit 1
 
 # turntable NAME N ARGS...: the animation and the stills of its frames 0, 1 and N-1, each from the

@@ -14,8 +14,8 @@ fi
 work=$(mktemp -d)
 # shellcheck source=xvfb.sh
 source "$(dirname "$0")/xvfb.sh"
-# shellcheck source=../cli_checks.sh
-source "$(dirname "$0")/../cli_checks.sh"  # check, not, finish
+# shellcheck source=../support/cli_checks.sh
+source "$(dirname "$0")/../support/cli_checks.sh"  # check, not, finish
 cd "$work" || exit 1
 
 # Without a display: a message and status 1, no window in memory.

@@ -1,13 +1,17 @@
 // Shared by the firmware tests: the panels under test, the built-in body, the expected glass image
-// of a frame, a transport that fails on purpose, one that records the stream, and a plan as a list.
+// of a frame, a transport that fails on purpose, one that records the stream, a plan as a list, and
+// the emulated panel with its driver and frame sender that the stream tests drive.
 #pragma once
 
 #include <cstdint>
 #include <ostream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <fxr_panel/changed_spans.hpp>
+#include <fxr_panel/driver.hpp>
+#include <fxr_panel/frame_sender.hpp>
 #include <fxr_panel/geometry.hpp>
 #include <fxr_panel/status.hpp>
 
@@ -15,6 +19,8 @@
 
 #include "host_transport.hpp"
 #include "loaded_body.hpp"
+#include "panel_emulator.hpp"
+#include "sender_buffers.hpp"
 
 namespace fxr::panel {
 
@@ -173,5 +179,42 @@ inline UpdatePlan plan_of(const std::vector<std::uint16_t>& shown, const std::ve
     plan.bytes = totals.bytes;
     return plan;
 }
+
+// A panel of `spec` on the emulator, as the stream tests drive it: the driver on `Bus` (the
+// emulator itself, or a transport over it: RecordingTransport, a bus that fails), with a bus buffer
+// of `bus_bytes`, and a frame sender that sends the whole frame every `refresh_every` frames (0:
+// only where that costs no more), with the changed-span storage or (`changed_spans` false) without.
+// Not copied or moved: the driver and the sender hold references to the members before them.
+template <typename Bus = PanelEmulator>
+struct EmulatedPanel {
+    static constexpr bool kOwnBus = !std::is_same_v<Bus, PanelEmulator>;
+    struct None {  // the stand-in for the bus where the emulator itself is the transport
+        explicit None(PanelEmulator&) {}
+    };
+
+    explicit EmulatedPanel(const PanelSpec& spec, int refresh_every = 0, std::size_t bus_bytes = kBusBytes,
+                           bool changed_spans = true)
+        : emulator(module_for(spec)),
+          bus(emulator),
+          bus_buffer(bus_bytes),
+          driver(transport(), spec, bus_buffer),
+          buffers(driver.geometry()),
+          sender(driver, refresh_every, changed_spans ? buffers.storage() : SenderStorage{}) {}
+    EmulatedPanel(const EmulatedPanel&) = delete;
+    EmulatedPanel& operator=(const EmulatedPanel&) = delete;
+
+    HostTransport& transport() {
+        if constexpr (kOwnBus) return bus;
+        return emulator;
+    }
+    const Geometry& geometry() const { return driver.geometry(); }
+
+    PanelEmulator emulator;
+    [[no_unique_address]] std::conditional_t<kOwnBus, Bus, None> bus;
+    std::vector<std::uint8_t> bus_buffer;
+    PanelDriver driver;
+    SenderBuffers buffers;
+    FrameSender sender;
+};
 
 }  // namespace fxr::panel::test

@@ -1,4 +1,4 @@
-"""The repository's files for the checks of the tree (layers_test.py, docs/links_test.py)."""
+"""The repository's files for the checks of the tree (tests/layers_test.py, tests/docs/links_test.py)."""
 import os
 import subprocess
 
