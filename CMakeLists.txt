@@ -24,7 +24,7 @@ option(FXR_WERROR "Treat warnings as errors" OFF)
 option(FXR_FUZZ "Build only the core and the libFuzzer targets (needs clang)" OFF)
 option(FXR_RECORD_LINK_INPUTS "Record every file each link reads in NAME.link.d (tests/deps)" OFF)
 option(FXR_HOST_PROGRAMS "The host programs (fxr: PNG and the GLM reference), the bench and the examples; off for the Arm cross-check build" ON)
-option(FXR_PANEL_DRIVERS "The ST7789 / ILI9341 drivers (fxr::panel, firmware/panel); fxr-panel needs them" ${PROJECT_IS_TOP_LEVEL})
+option(FXR_PANEL_DRIVERS "The ST7789 / ILI9341 drivers (fxr::panel, firmware/drivers/panel); fxr-panel needs them" ${PROJECT_IS_TOP_LEVEL})
 option(FXR_INSTALL "Install the core's library, headers, CMake package and pkg-config file" ${PROJECT_IS_TOP_LEVEL})
 
 if(FXR_RECORD_LINK_INPUTS)
@@ -47,7 +47,7 @@ endif()
 
 add_subdirectory(src)  # fxr::core (and its install rules), fxr::measure; FXR_WARNING_FLAGS
 if(FXR_PANEL_DRIVERS)
-    add_subdirectory(firmware/panel)  # fxr::panel: the core's rules, so bare metal too
+    add_subdirectory(firmware/drivers/panel)  # fxr::panel: the core's rules, so bare metal too
 endif()
 
 # The warnings for the project's own programs and tests (the core applies FXR_WARNING_FLAGS itself).
@@ -78,7 +78,7 @@ elseif(NOT FXR_CORE_ONLY)
     if(FXR_HOST_PROGRAMS)
         add_subdirectory(host)
     endif()
-    add_subdirectory(firmware)
+    add_subdirectory(firmware/fxr-panel)  # fxr-panel; the bare-metal programs in firmware/ are projects of their own
     include(CTest)
     if(BUILD_TESTING)
         add_subdirectory(tests)

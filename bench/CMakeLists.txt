@@ -15,7 +15,7 @@ target_link_libraries(fxr_bench_support PUBLIC fxr_host PRIVATE fxr_warnings)
 # As a float build for an MCU is compiled: sqrtf and lrintf become single instructions.
 target_compile_options(fxr_bench_support PRIVATE -fno-math-errno)
 
-# The twin's body as a header for firmware/baremetal's twin program (bench/arm_counts.sh bakes it).
+# The twin's body as a header for firmware/fxr-m3's twin program (bench/arm_counts.sh bakes it).
 add_executable(fxr_bake_twin bake_twin_body.cpp)
 target_link_libraries(fxr_bake_twin PRIVATE fxr_bench_support fxr_warnings)
 

@@ -43,10 +43,10 @@
 # (-singlestep; -accel tcg,one-insn-per-tb=on from qemu 8.1) and `-d exec,nochain`, which logs every
 # block executed, so one log line is one instruction executed, with the symbol its address lies in.
 # The log streams through a FIFO into awk (it would be gigabytes on disk). A frame is every line
-# from the first instruction of fxr_frame_begin to that of fxr_frame_end (firmware/baremetal: they
+# from the first instruction of fxr_frame_begin to that of fxr_frame_end (firmware/fxr-m3: they
 # bracket render() or render_float() and nothing else), less the lines in main and the markers:
 # what the render call and everything it calls execute; clearing and hashing the frame are not
-# counted. A helper call (firmware/baremetal/wide_helpers.txt) is a line at the first instruction of
+# counted. A helper call (firmware/boards/cortex-m/wide_helpers.txt) is a line at the first instruction of
 # one of the helpers (its symbol's address) reached from outside them; the line before it is the
 # `bl`, whose address addr2line turns into its chain of source lines (inlined functions included).
 # Each frame's hash is checked against the host's. The start-up and the hashing after each frame
@@ -55,7 +55,8 @@
 set -euo pipefail
 here=$(dirname "$0")
 root=$(realpath "$here/..")
-baremetal=$root/firmware/baremetal
+fxr_m3=$root/firmware/fxr-m3
+cortex_m=$root/firmware/boards/cortex-m
 usage() { sed -n '/^#   bench\/arm_counts.sh --all/,/^# FXR_COUNTS_OUT/p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 die() { echo "arm_counts.sh: $*" >&2; exit 1; }
 
@@ -99,13 +100,13 @@ twin_baker=${twin_baker:-$(dirname "$fxr")/bench/fxr_bake_twin}
 [ -x "$ppm_hash" ] || die "$ppm_hash is not fxr_ppm_hash (cmake --build build/release --target fxr_ppm_hash)"
 command -v qemu-system-arm >/dev/null || die "qemu-system-arm not found: as root, bash $root/scripts/install-deps.sh"
 
-# shellcheck source=firmware/baremetal/qemu_one_insn.sh
-source "$baremetal"/qemu_one_insn.sh
+# shellcheck source=firmware/boards/cortex-m/qemu_one_insn.sh
+source "$cortex_m"/qemu_one_insn.sh
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-helpers=$(awk '!/^#/ && NF == 2 { printf "%s%s", (n++ ? " " : ""), $1 }' "$baremetal/wide_helpers.txt")
-division_helpers=$(awk '$2 == "division" { printf "%s%s", (n++ ? " " : ""), $1 }' "$baremetal/wide_helpers.txt")
+helpers=$(awk '!/^#/ && NF == 2 { printf "%s%s", (n++ ? " " : ""), $1 }' "$cortex_m/wide_helpers.txt")
+division_helpers=$(awk '$2 == "division" { printf "%s%s", (n++ ? " " : ""), $1 }' "$cortex_m/wide_helpers.txt")
 selection="${body_list[*]} ${mode_list[*]}"
 
 # Builds (or reuses) the program PROGRAM (fxr-m3 or fxr-twin) for CPU with BODIES; prints the ELF's
@@ -117,7 +118,7 @@ build_program() {
     if [ "$program" = fxr-twin ]; then dir=$build_root/$1-twin-${bodies// /-}; fi
     if [ "$program" = fxr-twin ] && [ "$cpu" = m4 ]; then dir=$build_root/m4-fpu-twin-${bodies// /-} abi=hard; fi
     FXR_ARM_CPU=cortex-$cpu FXR_ARM_FLOAT_ABI=$abi FXR_PROGRAMS=$program FXR_TWIN_BAKER=$twin_baker \
-        FXR_BODIES="$bodies" nice -n 10 bash "$baremetal/build_m3.sh" "$fxr" "$dir" >&2 ||
+        FXR_BODIES="$bodies" nice -n 10 bash "$fxr_m3/build_m3.sh" "$fxr" "$dir" >&2 ||
         die "building $program for the $cpu failed (logs in $dir)"
     echo "$dir/$program.elf"
 }
@@ -166,7 +167,7 @@ count_program() {
             for (key in in_function) print "fn", key, in_function[key]
         }' <"$log" >"$work/$tag.counts" &
     local counter=$! status=0
-    FXR_QEMU_BOARD=$board TIMEOUT=3600 nice -n 10 bash "$baremetal/run_m3.sh" "$elf" "${one_insn[@]}" -d exec,nochain \
+    FXR_QEMU_BOARD=$board TIMEOUT=3600 nice -n 10 bash "$fxr_m3/run_m3.sh" "$elf" "${one_insn[@]}" -d exec,nochain \
         -dfilter "$keep" -D "$log" -append "$selection" >"$work/$tag.frames" || status=$?
     wait "$counter"
     [ "$status" -eq 0 ] || { cat "$work/$tag.frames" >&2; die "$elf failed under qemu (status $status; 124: timeout)"; }
@@ -187,7 +188,7 @@ measure() {
     if [ "$program" = fxr-twin ]; then
         # Untraced: each twin frame beside the core's (twin_main.cpp's `compare`).
         [ "$cpu" = m4 ] && board=mps2-an386
-        FXR_QEMU_BOARD=$board nice -n 10 bash "$baremetal/run_m3.sh" "$program_elf" -append "$selection compare" \
+        FXR_QEMU_BOARD=$board nice -n 10 bash "$fxr_m3/run_m3.sh" "$program_elf" -append "$selection compare" \
             >"$work/$tag.compare" || die "the twin's comparison run failed: $(cat "$work/$tag.compare")"
         awk 'FILENAME == ARGV[1] { same[FNR] = $8 " " $10; next } { print $0, same[FNR] }' \
             "$work/$tag.compare" "$work/$tag.records" >"$work/$tag.joined"

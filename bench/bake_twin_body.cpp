@@ -1,7 +1,7 @@
 // fxr_bake_twin MODEL.obj HEADER NAME [--texture FILE]: the float twin's body (float_body.hpp: the GLM reference's
 // placement and normals, rounded to float once, back faces one-sided as in the bench) written as a
 // C++ header of constexpr arrays, namespace fxr::baked_twin::NAME, with a bench::FloatBody `body`
-// over them, for firmware/baremetal's twin program (the same body the host's twin renders, on a
+// over them, for firmware/fxr-m3's twin program (the same body the host's twin renders, on a
 // board with no OBJ parser and no GLM); a textured body (its materials' texture, or --texture on its
 // vt) with its texture coordinates and its RGB565 texels. Floats are written in hexadecimal (%a): exact. Exit status
 // 0, 1 when the model cannot be read or prepared ("PATH:LINE: message") or the header cannot be

@@ -19,7 +19,7 @@
 #pragma once
 
 //
-// It needs no host library (no GLM, no heap): firmware/baremetal builds it for the Cortex-M too,
+// It needs no host library (no GLM, no heap): firmware/fxr-m3 builds it for the Cortex-M too,
 // with a body baked by bench/bake_twin_body.cpp; the host makes its bodies with float_body.hpp.
 #include <cstdint>
 #include <span>

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fetches Debian 13 (trixie)'s libgpiod 2.x (libgpiod-dev + libgpiod3) for this machine's
 # architecture and unpacks them into a build-only folder, so that the firmware's libgpiod 2.x
-# transport (firmware/gpio_lines_v2.cpp) can be compiled and linked on Debian 12, which ships 1.6.
+# transport (firmware/fxr-panel/gpio_lines_v2.cpp) can be compiled and linked on Debian 12, which ships 1.6.
 # Uses a private apt configuration (its own sources list, lists and cache under DEST/apt); the
 # system's sources and package state are never touched. Safe to re-run; exits non-zero with a
 # message when the download is impossible.

@@ -174,7 +174,7 @@ endforeach()
 # `fxr bake`: see cross/CMakeLists.txt.
 add_subdirectory(cross)
 
-# The board firmware fxr-panel: see firmware/CMakeLists.txt.
+# The board firmware fxr-panel: see firmware/fxr-panel/CMakeLists.txt.
 add_subdirectory(firmware)
 
 # fxr view, fxr-panel --show-glass under Xvfb, fxr render --turntable: see view/CMakeLists.txt.

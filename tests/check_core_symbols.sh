@@ -114,7 +114,7 @@ main() {
     for elf in bare_metal/fxr_bare_metal bare_metal/fxr_bare_metal_qemu bare_metal_panel/fxr_bare_metal_panel; do
         [ -f "$work/examples/$elf.elf" ] || die "no examples/$elf.elf was linked"
     done
-    check_objects "$work/src/libfxr.a" "$work/firmware/panel/libfxr_panel.a"
+    check_objects "$work/src/libfxr.a" "$work/firmware/drivers/panel/libfxr_panel.a"
 }
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then main "$@"; fi

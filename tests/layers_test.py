@@ -16,8 +16,8 @@ from tree_files import tree_files  # noqa: E402 (tests/tree_files.py)
 # The layer of a repository path: the first prefix it starts with.
 LAYERS = [
     ('include/', 'core'), ('src/', 'core'),
-    ('firmware/panel/', 'drivers'), ('firmware/oled/', 'drivers'),
-    ('firmware/baremetal/', 'boards'), ('firmware/lm3s6965/', 'boards'),
+    ('firmware/drivers/', 'drivers'), ('firmware/boards/', 'boards'),
+    ('firmware/fxr-m3/', 'board programs'), ('firmware/fxr-oled/', 'board programs'),
     ('host/platform/', 'platform'), ('host/', 'programs'), ('firmware/', 'programs'),
     ('bench/', 'bench'), ('examples/', 'examples'), ('tests/data/', 'data'), ('tests/', 'tests'),
 ]
@@ -26,12 +26,13 @@ LAYERS = [
 ALLOWED = {
     'core': {'core'},
     'drivers': {'core', 'drivers'},
-    'boards': {'core', 'drivers', 'boards', 'bench'},
+    'boards': {'core', 'drivers', 'boards'},
+    'board programs': {'core', 'drivers', 'boards', 'board programs', 'bench'},
     'platform': {'core', 'platform'},
     'programs': {'core', 'drivers', 'platform', 'programs'},
     'bench': {'core', 'platform', 'programs', 'bench'},
     'examples': {'core', 'drivers', 'examples'},
-    'tests': {'core', 'drivers', 'boards', 'platform', 'programs', 'bench', 'examples', 'tests'},
+    'tests': {'core', 'drivers', 'boards', 'board programs', 'platform', 'programs', 'bench', 'examples', 'tests'},
 }
 for _uses in ALLOWED.values():
     _uses.add('data')

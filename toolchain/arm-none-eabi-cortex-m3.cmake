@@ -1,12 +1,12 @@
 # Cross toolchain for an FPU-less Arm Cortex-M3 (ARMv7-M), bare metal: the firmware in
-# firmware/baremetal/, run under qemu-system-arm -M mps2-an385 (an FPGA image with a Cortex-M3).
+# firmware/fxr-m3/, run under qemu-system-arm -M mps2-an385 (an FPGA image with a Cortex-M3).
 # Uses Debian 12's packages: gcc-arm-none-eabi (arm-none-eabi-g++ 12.2), libnewlib-arm-none-eabi and
 # libstdc++-arm-none-eabi-dev.
 #
-#   cmake -S firmware/baremetal -B build/m3 -G Ninja --toolchain $PWD/toolchain/arm-none-eabi-cortex-m3.cmake \
+#   cmake -S firmware/fxr-m3 -B build/m3 -G Ninja --toolchain $PWD/toolchain/arm-none-eabi-cortex-m3.cmake \
 #         -DFXR_BODY_HEADERS="/tmp/bodies/bunny.h;/tmp/bodies/teddy.h"
 #
-# See firmware/baremetal/README.md.
+# See firmware/fxr-m3/README.md.
 
 # No operating system: CMake must not assume Linux headers, shared libraries or an rpath.
 set(CMAKE_SYSTEM_NAME Generic)
@@ -53,7 +53,7 @@ set(CMAKE_C_FLAGS_INIT "${_fxr_m3_flags}")
 #             everything is built with this compiler).
 set(CMAKE_CXX_FLAGS_INIT "${_fxr_m3_flags} -fno-exceptions -fno-rtti -fno-threadsafe-statics -Wno-psabi")
 set(CMAKE_ASM_FLAGS_INIT "-mcpu=${FXR_ARM_CPU} -mthumb ${_fxr_float_flags}")
-# No C library start files: firmware/baremetal/startup.cpp is the reset handler; newlib's libc is
+# No C library start files: firmware/boards/cortex-m/startup.cpp is the reset handler; newlib's libc is
 # linked only for memcpy/memset, libgcc for the 64-bit division helpers.
 set(CMAKE_EXE_LINKER_FLAGS_INIT "-nostartfiles -Wl,--gc-sections")
 

@@ -1,6 +1,6 @@
 // The panel drivers on a microcontroller (64 KB of RAM, no operating system, no heap): the baked
 // teapot turning, rendered in 16-row bands and streamed band by band to an ST7789 240x240 through
-// fxr::panel (firmware/panel), so the frame never exists in RAM. The board's part is the
+// fxr::panel (firmware/drivers/panel), so the frame never exists in RAM. The board's part is the
 // Transport below: an SPI data register and three GPIO outputs, stand-ins here for a real chip's
 // peripheral registers. Built by the top-level CMakeLists.txt on a bare-metal toolchain and linked
 // without a C++ runtime, which tests/check_core_symbols.sh requires.

@@ -30,7 +30,7 @@ if [ "$arch" = m3 ] || [ "$arch" = m0plus ]; then
     [ "$arch" = m0plus ] && cpu=cortex-m0plus build_type=MinSizeRel release_flags=""
     # The bench's bodies, and spot with its UV grid texture: a textured frame on the CPU as on the host.
     CMAKE=$cmake FXR_FORCED_INLINE=OFF FXR_ARM_CPU=$cpu FXR_BUILD_TYPE=$build_type FXR_RELEASE_FLAGS=$release_flags FXR_BODIES="bunny teddy spot" \
-        bash "$source_dir/firmware/baremetal/build_m3.sh" "$host_fxr" "$build" \
+        bash "$source_dir/firmware/fxr-m3/build_m3.sh" "$host_fxr" "$build" \
         >"$work/build_m3.log" 2>&1 || { cat "$work/build_m3.log"; fail "baking or building the $cpu program failed"; }
     echo "$arch: built $build/fxr-m3.elf ($cpu, $build_type)"
     exit 0

@@ -22,7 +22,7 @@ fail() { echo "FAIL: $arch $what: $*"; exit 1; }
 install_hint="install them (as root) with: bash $source_dir/scripts/install-deps.sh"
 
 if [ "$arch" = m3 ] && [ "$what" = panel_symbols ]; then
-    bash "$source_dir/tests/check_core_symbols.sh" --objects "$build/fxr/firmware/panel/libfxr_panel.a" ||
+    bash "$source_dir/tests/check_core_symbols.sh" --objects "$build/fxr/firmware/drivers/panel/libfxr_panel.a" ||
         fail "fxr::panel breaks the bare-metal rules on the Cortex-M3"
     exit 0
 fi
@@ -31,8 +31,8 @@ if [ "$arch" = m3 ] && [ "$what" = divisions ]; then
     command -v arm-none-eabi-objdump >/dev/null || fail "arm-none-eabi-objdump not found (binutils-arm-none-eabi); $install_hint"
     # Each function with a call to a helper: its name, once per call.
     arm-none-eabi-objdump -d -C "$build/fxr-m3.elf" >"$work/m3.dis" || fail "objdump of fxr-m3.elf failed"
-    # The division helpers of firmware/baremetal/wide_helpers.txt, as one alternation.
-    division_helpers=$(awk '$2 == "division" { printf "%s%s", (n++ ? "|" : ""), $1 }' "$source_dir/firmware/baremetal/wide_helpers.txt")
+    # The division helpers of firmware/boards/cortex-m/wide_helpers.txt, as one alternation.
+    division_helpers=$(awk '$2 == "division" { printf "%s%s", (n++ ? "|" : ""), $1 }' "$source_dir/firmware/boards/cortex-m/wide_helpers.txt")
     awk -v helpers="$division_helpers" '/^[0-9a-f]+ <.*>:$/ { fn = $0; sub(/^[0-9a-f]+ </, "", fn); sub(/\(.*$/, "", fn) }
          $0 ~ ("\tbl\t.*<(" helpers ")>") { print fn }' \
         "$work/m3.dis" | grep -v '^__' | sort | uniq -c >"$work/callers"
@@ -49,7 +49,7 @@ if [ "$arch" = m3 ] || [ "$arch" = m0plus ]; then
     host_fxr=$(realpath "$1")
     ppm_hash=$(realpath "$2")
     command -v qemu-system-arm >/dev/null || fail "qemu-system-arm not found (qemu-system-arm); $install_hint"
-    bash "$source_dir/firmware/baremetal/run_m3.sh" "$build/fxr-m3.elf" >"$work/m3.log" 2>"$work/qemu.log"
+    bash "$source_dir/firmware/fxr-m3/run_m3.sh" "$build/fxr-m3.elf" >"$work/m3.log" 2>"$work/qemu.log"
     status=$?
     [ "$status" -eq 0 ] || { cat "$work/m3.log" "$work/qemu.log"; fail "the $arch program exited with status $status (124: timeout)"; }
     checked=0

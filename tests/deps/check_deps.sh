@@ -22,13 +22,13 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 [ $# -ge 1 ] || fail "usage: check_deps.sh SOURCE_DIR BUILD_DIR..."
 command -v dpkg-query >/dev/null || fail "not a Debian system (no dpkg-query)"
 
-# Programs the test and build scripts run (tests/**/*.sh, firmware/baremetal/*.sh, scripts/).
+# Programs the test and build scripts run (tests/**/*.sh, firmware/*/*.sh, scripts/).
 script_programs=(
     bash awk sed grep cmp diff od mkfifo timeout realpath mktemp stat head tail cut tr sort wc
     readelf addr2line file                                # binutils, file: the cross tests
     qemu-aarch64 qemu-arm qemu-system-arm                 # the Arm runs
     arm-none-eabi-g++ arm-none-eabi-nm arm-none-eabi-ar arm-none-eabi-c++filt arm-none-eabi-addr2line
-    arm-none-eabi-size seq sleep paste                    # tests/oled, firmware/lm3s6965
+    arm-none-eabi-size seq sleep paste                    # tests/oled, firmware/fxr-oled
     clang++-14 clang-14                                   # the fuzz build
     valgrind                                              # bench/count_instructions.sh
     apt-get dpkg dpkg-deb                                 # scripts/fetch-gpiod2.sh

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Compiles and links the firmware's libgpiod 2.x path (firmware/gpio_lines_v2.cpp) against Debian 13's
+# Compiles and links the firmware's libgpiod 2.x path (firmware/fxr-panel/gpio_lines_v2.cpp) against Debian 13's
 # libgpiod-dev + libgpiod3, fetched by scripts/fetch-gpiod2.sh into a build-only folder, with the
 # same pkg-config detection as the real build, and runs the probe. Fails, saying why, when the
 # packages cannot be fetched.
@@ -19,7 +19,7 @@ pc_dir=$deps/root/usr/lib/$triplet/pkgconfig
 rm -rf "$work"
 export PKG_CONFIG_LIBDIR=$pc_dir PKG_CONFIG_SYSROOT_DIR=$deps/root PKG_CONFIG_PATH=
 cmake -S "$source_dir/tests/firmware/gpiod2_build" -B "$work" -G Ninja -DCMAKE_CXX_COMPILER="$cxx" \
-      -DFXR_FIRMWARE_DIR="$source_dir/firmware" >"$work.configure.log" 2>&1 ||
+      -DFXR_FIRMWARE_DIR="$source_dir/firmware/fxr-panel" >"$work.configure.log" 2>&1 ||
     { cat "$work.configure.log" >&2; echo "FAIL: configure against libgpiod 2.x" >&2; exit 1; }
 grep -q 'libgpiod 2\..*gpio_lines_v2.cpp' "$work.configure.log" ||
     { echo "FAIL: configure did not pick gpio_lines_v2.cpp" >&2; exit 1; }

@@ -7,7 +7,7 @@ set(targets fuzz_obj_parse fuzz_mtl_parse fuzz_pipeline fuzz_scene_file fuzz_pan
 
 # The panel program's parts that need neither spidev nor libgpiod (on the drivers, fxr::panel), and the scene-file parser; each
 # library one translation unit (a unity build), which halves the time they add to fuzz_build.
-set(firmware ${PROJECT_SOURCE_DIR}/firmware)
+set(firmware ${PROJECT_SOURCE_DIR}/firmware/fxr-panel)
 add_library(fuzz_parts STATIC ${firmware}/gpio_chip.cpp ${firmware}/panel_emulator.cpp ${firmware}/panel_options.cpp
                               ${PROJECT_SOURCE_DIR}/host/scene_file.cpp)
 target_include_directories(fuzz_parts PUBLIC ${firmware} ${PROJECT_SOURCE_DIR}/host)

@@ -1,4 +1,4 @@
-// libFuzzer target: fxr-panel's config file (firmware/panel_options.hpp, apply_config_text) on
+// libFuzzer target: fxr-panel's config file (firmware/fxr-panel/panel_options.hpp, apply_config_text) on
 // arbitrary text, and the command lines of fxr-panel (parse_panel_args) and fxr render
 // (parse_render_options) made from the same text. The config must fail with "SOURCE:LINE: ..."
 // (LINE within the text) or succeed with every setting inside the range its help states; the text

@@ -1,4 +1,4 @@
-// libFuzzer target: the panel emulator (firmware/panel_emulator.hpp) fed an arbitrary sequence of
+// libFuzzer target: the panel emulator (firmware/fxr-panel/panel_emulator.hpp) fed an arbitrary sequence of
 // line changes, delays and command/data bytes, then driven by fxr-panel's own driver and frame
 // sender. The module and the driver's settings are drawn from the input as fxr-panel's panel
 // options give them: the controller (--panel), any glass up to GRAM's (--panel-size), the rotation

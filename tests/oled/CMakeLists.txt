@@ -1,18 +1,18 @@
-# The SSD0323 OLED and the LM3S6965 program (firmware/oled/, firmware/lm3s6965/):
+# The SSD0323 OLED and the LM3S6965 program (firmware/drivers/oled/, firmware/fxr-oled/):
 #   fxr_oled_tests   the driver, its changed spans and the band sender on a recording transport
-#   oled_build       the program, baked and built once (a fixture; firmware/lm3s6965/build_oled.sh)
+#   oled_build       the program, baked and built once (a fixture; firmware/fxr-oled/build_oled.sh)
 #   oled_qemu        the program on qemu-system-arm -M lm3s6965evb: QMP screendumps of the OLED
 #                    model equal `fxr render --pixels gray4` in every pixel; RAM and flash fit
 add_executable(fxr_oled_tests ssd0323_test.cpp)
 target_link_libraries(fxr_oled_tests PRIVATE fxr::core fxr_warnings GTest::gtest_main)
-target_include_directories(fxr_oled_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/oled)
+target_include_directories(fxr_oled_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/drivers/oled)
 fxr_test_flags(fxr_oled_tests)
 fxr_gtest_chunks(fxr_oled_tests)
 
 # QMP's screendump, the pixel comparison (oled_test.sh's host side) and the dump as PNG.
 add_executable(fxr_oled_check oled_check.cpp)
 target_link_libraries(fxr_oled_check PRIVATE fxr_host fxr_warnings)
-target_include_directories(fxr_oled_check PRIVATE ${PROJECT_SOURCE_DIR}/firmware)
+target_include_directories(fxr_oled_check PRIVATE ${PROJECT_SOURCE_DIR}/firmware/fxr-panel)  # unique_fd.hpp
 
 set(_fxr_oled_dir ${CMAKE_BINARY_DIR}/oled)
 find_program(_fxr_oled_compiler arm-none-eabi-g++)
@@ -25,7 +25,7 @@ if(NOT _fxr_oled_compiler OR NOT _fxr_oled_qemu)
     return()
 endif()
 # Time limits: four times the longest measured beside a second suite (build 40 s, run 3 s).
-add_test(NAME oled_build COMMAND bash ${PROJECT_SOURCE_DIR}/firmware/lm3s6965/build_oled.sh $<TARGET_FILE:fxr>
+add_test(NAME oled_build COMMAND bash ${PROJECT_SOURCE_DIR}/firmware/fxr-oled/build_oled.sh $<TARGET_FILE:fxr>
                                  ${_fxr_oled_dir}/build)
 set_tests_properties(oled_build PROPERTIES FIXTURES_SETUP oled ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" COST 1000
                      TIMEOUT 200)

@@ -6,7 +6,7 @@
 //       (each display pixel a 4x4 block), HOST the 128x64 frame of `fxr render --pixels gray4`;
 //       every pixel of DUMP must equal its block's pixel of HOST, and every HOST pixel be a grey
 //       17 n. Prints the grey levels seen.
-//   fxr_oled_check png DUMP.ppm OUT.png          the dump as PNG (firmware/lm3s6965/README.md's).
+//   fxr_oled_check png DUMP.ppm OUT.png          the dump as PNG (firmware/fxr-oled/README.md's).
 #include <sys/socket.h>
 #include <sys/un.h>
 #include <unistd.h>

@@ -1,4 +1,4 @@
-// The SSD0323 driver (firmware/oled/) on a recording transport: the bytes and D/C levels it sends,
+// The SSD0323 driver (firmware/drivers/oled/) on a recording transport: the bytes and D/C levels it sends,
 // its errors, and the band sender's changed spans played into a model of the controller's memory
 // (the window commands and the pixel stream as the data sheet defines them): after any sequence of
 // frames the memory holds the last frame exactly, with fewer bytes than whole frames.

@@ -2,7 +2,7 @@
  * 0x00000000 and 64 KB of SRAM at 0x20000000 (the data sheet's memory map; qemu-system-arm
  * -M lm3s6965evb models the same, hw/arm/stellaris.c). The vector table and code run from flash;
  * .data is stored in flash after the constants and copied to SRAM by reset_handler
- * (firmware/baremetal/startup.cpp) and .bss is zeroed. The stack comes first in SRAM, below .data: one
+ * (firmware/boards/cortex-m/startup.cpp) and .bss is zeroed. The stack comes first in SRAM, below .data: one
  * that grows past its STACK_SIZE bytes leaves the SRAM and faults (fault_handler) instead of
  * overwriting .data. The link fails if the stack, .data and .bss do not fit the 64 KB, or the image
  * the 256 KB (the MEMORY regions' lengths).

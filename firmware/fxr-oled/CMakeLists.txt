@@ -1,9 +1,9 @@
 # The LM3S6965 program (fxr-oled.elf) for qemu-system-arm -M lm3s6965evb: the core, the SSD0323
-# driver (firmware/oled/), SSI0 and bodies baked by `fxr bake`, in the chip's 256 KB of flash and
-# 64 KB of SRAM. A project of its own, configured with the M3 toolchain; the start-up code and
-# semihosting are firmware/baremetal's. See README.md; build_oled.sh bakes and builds.
+# driver (firmware/drivers/oled/), SSI0 (firmware/boards/lm3s6965/) and bodies baked by `fxr bake`,
+# in the chip's 256 KB of flash and 64 KB of SRAM. A project of its own, configured with the M3 toolchain; the start-up code and
+# semihosting are firmware/boards/cortex-m/'s. See README.md; build_oled.sh bakes and builds.
 #
-#   cmake -S firmware/lm3s6965 -B build/oled -G Ninja --toolchain $PWD/toolchain/arm-none-eabi-cortex-m3.cmake \
+#   cmake -S firmware/fxr-oled -B build/oled -G Ninja --toolchain $PWD/toolchain/arm-none-eabi-cortex-m3.cmake \
 #         -DFXR_BODY_HEADERS="/tmp/bodies/teddy.h;/tmp/bodies/kocka.h"
 cmake_minimum_required(VERSION 3.21)
 project(fxr_lm3s6965 LANGUAGES CXX)
@@ -33,7 +33,8 @@ endif()
 
 cmake_path(GET CMAKE_CURRENT_SOURCE_DIR PARENT_PATH _fxr_firmware_dir)
 cmake_path(GET _fxr_firmware_dir PARENT_PATH _fxr_root)
-set(_fxr_baremetal ${_fxr_firmware_dir}/baremetal)
+set(_fxr_cortex_m ${_fxr_firmware_dir}/boards/cortex-m)
+set(_fxr_board ${_fxr_firmware_dir}/boards/lm3s6965)
 
 set(FXR_WARNING_FLAGS -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow $<$<BOOL:${FXR_WERROR}>:-Werror>)
 # -g: count_oled.sh names functions from the symbols; debug information changes no instruction.
@@ -49,7 +50,7 @@ set(FXR_TARGET_GRAY4 ON CACHE BOOL "" FORCE)
 set(FXR_MAX_LIGHTS 1 CACHE STRING "" FORCE)
 add_subdirectory(${_fxr_root} ${CMAKE_CURRENT_BINARY_DIR}/fxr)
 
-# baked_bodies.hpp: one #include and one table entry per baked header (firmware/baremetal's form).
+# baked_bodies.hpp: one #include and one table entry per baked header (firmware/fxr-m3's form).
 set(FXR_BAKED_INCLUDES "")
 set(FXR_BAKED_ENTRIES "")
 set(_fxr_counts "")
@@ -65,15 +66,16 @@ foreach(_fxr_header IN LISTS FXR_BODY_HEADERS)
 endforeach()
 list(JOIN _fxr_counts ", " FXR_BAKED_VERTEX_COUNTS)
 list(JOIN _fxr_triangle_counts ", " FXR_BAKED_TRIANGLE_COUNTS)
-configure_file(${_fxr_baremetal}/baked_bodies.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/baked_bodies.hpp @ONLY)
+configure_file(${_fxr_firmware_dir}/fxr-m3/baked_bodies.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/baked_bodies.hpp @ONLY)
 
-add_executable(fxr-oled main.cpp ssi0_transport.cpp ${_fxr_baremetal}/startup.cpp ${_fxr_baremetal}/semihosting.cpp)
+add_executable(fxr-oled main.cpp ${_fxr_board}/ssi0_transport.cpp ${_fxr_cortex_m}/startup.cpp ${_fxr_cortex_m}/semihosting.cpp)
 set_target_properties(fxr-oled PROPERTIES SUFFIX .elf)
-target_include_directories(fxr-oled PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${_fxr_baremetal} ${_fxr_firmware_dir}/oled)
-target_link_options(fxr-oled PRIVATE -T ${CMAKE_CURRENT_SOURCE_DIR}/lm3s6965.ld
+target_include_directories(fxr-oled PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${_fxr_cortex_m} ${_fxr_board}
+                           ${_fxr_firmware_dir}/drivers/oled)
+target_link_options(fxr-oled PRIVATE -T ${_fxr_board}/lm3s6965.ld
                     -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/fxr-oled.map)
-set_target_properties(fxr-oled PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lm3s6965.ld)
-# Linked without libstdc++ (firmware/baremetal/CMakeLists.txt says why): newlib's libc for
+set_target_properties(fxr-oled PROPERTIES LINK_DEPENDS ${_fxr_board}/lm3s6965.ld)
+# Linked without libstdc++ (firmware/fxr-m3/CMakeLists.txt says why): newlib's libc for
 # memcpy/memset/strcmp, libgcc for the 64-bit division helpers.
 target_link_options(fxr-oled PRIVATE -nodefaultlibs)
 target_compile_options(fxr-oled PRIVATE ${FXR_WARNING_FLAGS})

@@ -3,7 +3,7 @@
 # builds the Cortex-M programs with them (Release unless FXR_BUILD_TYPE, FXR_WERROR=ON): BUILD_DIR/fxr-m3.elf (the core)
 # and BUILD_DIR/fxr-twin.elf (the twin), the baked headers in BUILD_DIR/bodies/. A header is
 # replaced only when its text changes, so a second build with the same bodies compiles nothing.
-# Usage: firmware/baremetal/build_m3.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
+# Usage: firmware/fxr-m3/build_m3.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
 # build/m3). Environment:
 #   FXR_BODIES         bodies to bake, of kocka teddy bunny cow frog spot spot_plain (default
 #                      "bunny teddy"; spot: Keenan Crane's cow with a UV grid texture, nearest or bilinear)
@@ -77,7 +77,7 @@ for name in ${FXR_BODIES:-bunny teddy}; do
     fi
 done
 joined() { local IFS=';'; echo "$*"; }
-# The CPU's preset (firmware/baremetal/CMakePresets.json: the toolchain file, the CPU and its
+# The CPU's preset (firmware/fxr-m3/CMakePresets.json: the toolchain file, the CPU and its
 # float ABI, Release, RGB565 alone), with the caller's choices and the bodies.
 case ${FXR_ARM_CPU:-cortex-m3}/${FXR_ARM_FLOAT_ABI:-soft} in
     cortex-m0plus/soft) preset=m0plus ;;
@@ -86,7 +86,7 @@ case ${FXR_ARM_CPU:-cortex-m3}/${FXR_ARM_FLOAT_ABI:-soft} in
     cortex-m4/hard) preset=m4f ;;
     *) echo "build_m3.sh: no preset for FXR_ARM_CPU=${FXR_ARM_CPU:-} FXR_ARM_FLOAT_ABI=${FXR_ARM_FLOAT_ABI:-soft}" >&2; exit 2 ;;
 esac
-"$cmake" -S "$root/firmware/baremetal" --preset "$preset" -B "$build" \
+"$cmake" -S "$root/firmware/fxr-m3" --preset "$preset" -B "$build" \
     -DCMAKE_BUILD_TYPE="${FXR_BUILD_TYPE:-Release}" ${FXR_RELEASE_FLAGS:+"-DCMAKE_CXX_FLAGS_RELEASE=$FXR_RELEASE_FLAGS"} -DFXR_FORCED_INLINE="${FXR_FORCED_INLINE:-ON}" \
     -DFXR_RECORD_LINK_INPUTS=ON -DFXR_BODY_HEADERS="$(joined "${core_headers[@]}")" \
     -DFXR_TWIN_HEADERS="$(joined "${twin_headers[@]}")" >"$build/configure.log" ||

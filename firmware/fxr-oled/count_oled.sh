@@ -10,7 +10,7 @@
 # the markers; a line is the sending's when its function's name holds send_band, Ssd0323 or
 # Ssi0Transport.
 #
-# Usage: firmware/lm3s6965/count_oled.sh [PATH/TO/fxr] [BUILD_DIR] [FRAMES]   (defaults
+# Usage: firmware/fxr-oled/count_oled.sh [PATH/TO/fxr] [BUILD_DIR] [FRAMES]   (defaults
 # build/release/fxr, build/oled, 3; FXR_OLED_BAND_ROWS as build_oled.sh; FXR_OLED_BODIES: the
 # bodies, default "teddy kocka"; FXR_OLED_SPANS_ONLY=1: not the whole-frame runs); builds the
 # program first with build_oled.sh. About two minutes on an idle machine.
@@ -22,8 +22,8 @@ frames=${3:-3}
 bash "$here/build_oled.sh" "${1:-$root/build/release/fxr}" "$build"
 elf=$build/fxr-oled.elf
 command -v qemu-system-arm >/dev/null || { echo "count_oled.sh: qemu-system-arm not found" >&2; exit 1; }
-# shellcheck source=firmware/baremetal/qemu_one_insn.sh
-source "$here/../baremetal"/qemu_one_insn.sh
+# shellcheck source=firmware/boards/cortex-m/qemu_one_insn.sh
+source "$here/../boards/cortex-m"/qemu_one_insn.sh
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT

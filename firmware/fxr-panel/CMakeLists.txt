@@ -1,4 +1,4 @@
-# fxr-panel: the board program (spidev + libgpiod) on the portable drivers (panel/: fxr::panel),
+# fxr-panel: the board program (spidev + libgpiod) on the portable drivers (firmware/drivers/panel: fxr::panel),
 # the panel emulator.
 include(gpiod.cmake)
 

@@ -2,7 +2,7 @@
 # semihosting and bodies baked by `fxr bake`. A project of its own, configured with the M3
 # toolchain; see README.md.
 #
-#   cmake -S firmware/baremetal -B build/m3 -G Ninja --toolchain $PWD/toolchain/arm-none-eabi-cortex-m3.cmake \
+#   cmake -S firmware/fxr-m3 -B build/m3 -G Ninja --toolchain $PWD/toolchain/arm-none-eabi-cortex-m3.cmake \
 #         -DFXR_BODY_HEADERS="/tmp/bodies/bunny.h;/tmp/bodies/teddy.h"
 cmake_minimum_required(VERSION 3.21)
 project(fxr_baremetal LANGUAGES CXX)
@@ -31,6 +31,8 @@ endif()
 
 cmake_path(GET CMAKE_CURRENT_SOURCE_DIR PARENT_PATH _fxr_firmware_dir)
 cmake_path(GET _fxr_firmware_dir PARENT_PATH _fxr_root)
+set(_fxr_cortex_m ${_fxr_firmware_dir}/boards/cortex-m)
+set(_fxr_linker_script ${_fxr_firmware_dir}/boards/mps2-an385/mps2_an385.ld)
 
 # The warnings of the project's own code (the core applies them itself).
 set(FXR_WARNING_FLAGS -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow $<$<BOOL:${FXR_WERROR}>:-Werror>)
@@ -70,10 +72,10 @@ configure_file(baked_bodies.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/baked_bodies.hpp 
 # libstdc++.a is a package of its own (libstdc++-arm-none-eabi-newlib, 1.5 GB installed) that a
 # firmware build need not install.
 function(fxr_baremetal_program target)
-    add_executable(${target} startup.cpp semihosting.cpp frame_report.cpp ${ARGN})
-    set_target_properties(${target} PROPERTIES SUFFIX .elf LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385.ld)
-    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
-    target_link_options(${target} PRIVATE -T ${CMAKE_CURRENT_SOURCE_DIR}/mps2_an385.ld
+    add_executable(${target} ${_fxr_cortex_m}/startup.cpp ${_fxr_cortex_m}/semihosting.cpp frame_report.cpp ${ARGN})
+    set_target_properties(${target} PROPERTIES SUFFIX .elf LINK_DEPENDS ${_fxr_linker_script})
+    target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_BINARY_DIR} ${_fxr_cortex_m})
+    target_link_options(${target} PRIVATE -T ${_fxr_linker_script}
                         -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${target}.map -nodefaultlibs)
     target_compile_options(${target} PRIVATE ${FXR_WARNING_FLAGS})
 endfunction()

@@ -3,7 +3,7 @@
 // (SSI0Clk) and PA5 (SSI0Tx); GPIO PC7 is the SSD0323's D/C. The display's select is GPIO PD0,
 // raised by the board at reset, which this program leaves as it is (driving PD0 as an output
 // would first drop it low, which selects the SD card sharing the bus).
-// An Ssd0323Transport (firmware/oled/ssd0323.hpp).
+// An Ssd0323Transport (firmware/drivers/oled/ssd0323.hpp).
 #pragma once
 
 #include <cstdint>

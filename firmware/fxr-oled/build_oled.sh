@@ -3,7 +3,7 @@
 # with them (Release, FXR_WERROR=ON), each without its shared edges (`--edges off`: the program draws
 # no wireframe, and the teddy's would be 38 KB of flash): BUILD_DIR/fxr-oled.elf, its map BUILD_DIR/fxr-oled.map, the
 # baked headers in BUILD_DIR/bodies/.
-# Usage: firmware/lm3s6965/build_oled.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
+# Usage: firmware/fxr-oled/build_oled.sh [PATH/TO/fxr] [BUILD_DIR]   (defaults build/release/fxr,
 # build/oled; CMAKE: the cmake to use; FXR_OLED_BAND_ROWS: rows per band, default 32). Used by the
 # oled_build test fixture and count_oled.sh.
 set -euo pipefail
@@ -27,9 +27,9 @@ done
 "$fxr" bake "$root/tests/data/models/textured/numbered_cube.obj" -o "$build/bodies/dice.h" --name dice --texture-size 48 --edges off >/dev/null
 headers+=("$build/bodies/dice.h")
 header_list=$(IFS=';'; echo "${headers[*]}")
-# The preset lm3s6965 (firmware/lm3s6965/CMakePresets.json: the M3 toolchain file, warnings as
+# The preset lm3s6965 (firmware/fxr-oled/CMakePresets.json: the M3 toolchain file, warnings as
 # errors), with the bodies and the band height.
-"$cmake" -S "$root/firmware/lm3s6965" --preset lm3s6965 -B "$build" \
+"$cmake" -S "$root/firmware/fxr-oled" --preset lm3s6965 -B "$build" \
     -DFXR_RECORD_LINK_INPUTS=ON -DFXR_OLED_BAND_ROWS="${FXR_OLED_BAND_ROWS:-32}" -DFXR_BODY_HEADERS="$header_list" >"$build/configure.log" ||
     { tail -n 30 "$build/configure.log" >&2; exit 1; }
 "$cmake" --build "$build" -j2 >"$build/build.log" || { grep -E 'error|FAILED' -A5 "$build/build.log" | head -n 60 >&2; exit 1; }

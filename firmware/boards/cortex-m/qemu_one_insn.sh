@@ -1,4 +1,4 @@
-# Sourced by the instruction counters (bench/arm_counts.sh, firmware/lm3s6965/count_oled.sh): sets
+# Sourced by the instruction counters (bench/arm_counts.sh, firmware/fxr-oled/count_oled.sh): sets
 # one_insn to the qemu-system-arm options that make each translation block one guest instruction,
 # so that `-d exec,nochain` logs one line per instruction executed (-singlestep before qemu 8.1).
 version=$(qemu-system-arm --version | sed -nE '1s/.*version ([0-9]+)\.([0-9]+).*/\1 \2/p')
