@@ -25,6 +25,8 @@ option(FXR_FUZZ "Build only the core and the libFuzzer targets (needs clang)" OF
 option(FXR_RECORD_LINK_INPUTS "Record every file each link reads in NAME.link.d (tests/deps)" OFF)
 option(FXR_HOST_PROGRAMS "The host programs (fxr: PNG and the GLM reference), the bench and the examples; off for the Arm cross-check build" ON)
 option(FXR_PANEL_DRIVERS "The ST7789 / ILI9341 drivers (fxr::panel, firmware/drivers/panel); fxr-panel needs them" ${PROJECT_IS_TOP_LEVEL})
+option(FXR_BOARDS "The Cortex-M boards (firmware/boards: fxr::cortex_m, fxr::mps2_an385, fxr::lm3s6965), for firmware/'s bare-metal programs" OFF)
+option(FXR_FLOAT_TWIN "The bench's float twin alone (fxr::float_twin, bench/float_twin.cmake), for firmware/fxr-m3's fxr-twin.elf" OFF)
 option(FXR_INSTALL "Install the core's library, headers, CMake package and pkg-config file" ${PROJECT_IS_TOP_LEVEL})
 
 if(FXR_RECORD_LINK_INPUTS)
@@ -46,8 +48,15 @@ if(FXR_FUZZ)
 endif()
 
 add_subdirectory(src)  # fxr::core (and its install rules), fxr::measure; FXR_WARNING_FLAGS
-if(FXR_PANEL_DRIVERS)
-    add_subdirectory(firmware/drivers/panel)  # fxr::panel: the core's rules, so bare metal too
+add_subdirectory(firmware/drivers)  # fxr::panel (FXR_PANEL_DRIVERS), fxr::oled: the core's rules, so bare metal too
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+    include(cmake/fxr_firmware.cmake)  # fxr_add_firmware, fxr_bake_bodies
+endif()
+if(FXR_BOARDS)
+    add_subdirectory(firmware/boards)
+endif()
+if(FXR_FLOAT_TWIN)
+    include(bench/float_twin.cmake)
 endif()
 
 # The warnings for the project's own programs and tests (the core applies FXR_WARNING_FLAGS itself).

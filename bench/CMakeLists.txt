@@ -1,17 +1,17 @@
 find_package(benchmark REQUIRED)
 
+include(float_twin.cmake)  # fxr_float_twin
+
 # The float twin, the bench's bodies and cases: shared by the bench, the instruction counter and
 # the tests (tests/bench).
 add_library(fxr_bench_support STATIC
-    float_view.cpp
-    float_renderer.cpp
     float_body.cpp
     uv_sphere.cpp
     bench_body.cpp
     bench_frame.cpp
 )
 target_include_directories(fxr_bench_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fxr_bench_support PUBLIC fxr_host PRIVATE fxr_warnings)
+target_link_libraries(fxr_bench_support PUBLIC fxr_float_twin fxr_host PRIVATE fxr_warnings)
 # As a float build for an MCU is compiled: sqrtf and lrintf become single instructions.
 target_compile_options(fxr_bench_support PRIVATE -fno-math-errno)
 

@@ -20,9 +20,11 @@ LAYERS = [
     ('firmware/fxr-m3/', 'board programs'), ('firmware/fxr-oled/', 'board programs'),
     ('host/platform/', 'platform'), ('host/', 'programs'), ('firmware/', 'programs'),
     ('bench/', 'bench'), ('examples/', 'examples'), ('tests/data/', 'data'), ('tests/', 'tests'),
+    ('cmake/', 'cmake'),
 ]
 # What each layer may use (docs/architecture.md, "Layers"); every layer may read the models and
-# textures of tests/data (the built-in body, the bench's bodies).
+# textures of tests/data (the built-in body, the bench's bodies) and use the build's functions
+# (cmake/), which use nothing else.
 ALLOWED = {
     'core': {'core'},
     'drivers': {'core', 'drivers'},
@@ -33,9 +35,10 @@ ALLOWED = {
     'bench': {'core', 'platform', 'programs', 'bench'},
     'examples': {'core', 'drivers', 'examples'},
     'tests': {'core', 'drivers', 'boards', 'board programs', 'platform', 'programs', 'bench', 'examples', 'tests'},
+    'cmake': set(),
 }
 for _uses in ALLOWED.values():
-    _uses.add('data')
+    _uses.update({'data', 'cmake'})
 ROOT_VARIABLES = r'\$\{(?:PROJECT_SOURCE_DIR|CMAKE_SOURCE_DIR|_fxr_root|FXR_SOURCE|_fxr_source_dir)\}/'
 
 

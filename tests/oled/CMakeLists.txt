@@ -4,8 +4,7 @@
 #   oled_qemu        the program on qemu-system-arm -M lm3s6965evb: QMP screendumps of the OLED
 #                    model equal `fxr render --pixels gray4` in every pixel; RAM and flash fit
 add_executable(fxr_oled_tests ssd0323_test.cpp)
-target_link_libraries(fxr_oled_tests PRIVATE fxr::core fxr_warnings GTest::gtest_main)
-target_include_directories(fxr_oled_tests PRIVATE ${PROJECT_SOURCE_DIR}/firmware/drivers/oled)
+target_link_libraries(fxr_oled_tests PRIVATE fxr::oled fxr_warnings GTest::gtest_main)
 fxr_test_flags(fxr_oled_tests)
 fxr_gtest_chunks(fxr_oled_tests)
 

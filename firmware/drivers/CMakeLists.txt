@@ -1,0 +1,12 @@
+# The display drivers, with the core's rules (no heap, no exceptions, no OS), so bare metal too.
+# Added by the top-level CMakeLists.txt wherever the core is built.
+#   fxr::panel   the ST7789 / ILI9341 drivers (panel/), when FXR_PANEL_DRIVERS is on
+#   fxr::oled    the SSD0323 driver (oled/, header-only: ssd0323.hpp, ink_rows.hpp, band_sender.hpp)
+if(FXR_PANEL_DRIVERS)
+    add_subdirectory(panel)
+endif()
+
+add_library(fxr_oled INTERFACE)
+add_library(fxr::oled ALIAS fxr_oled)
+target_include_directories(fxr_oled INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/oled)
+target_link_libraries(fxr_oled INTERFACE fxr::core)  # band_sender.hpp: the core's Gray4Target
