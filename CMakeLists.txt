@@ -47,11 +47,13 @@ if(FXR_FUZZ)
     add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+    # What code without an OS is compiled with (before the core is added: it too), fxr_add_firmware,
+    # fxr_bake_bodies.
+    include(cmake/fxr_firmware.cmake)
+endif()
 add_subdirectory(src)  # fxr::core (and its install rules), fxr::measure; FXR_WARNING_FLAGS
 add_subdirectory(firmware/drivers)  # fxr::panel (FXR_PANEL_DRIVERS), fxr::oled: the core's rules, so bare metal too
-if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
-    include(cmake/fxr_firmware.cmake)  # fxr_add_firmware, fxr_bake_bodies
-endif()
 if(FXR_BOARDS)
     add_subdirectory(firmware/boards)
 endif()

@@ -1,6 +1,18 @@
-# The recipe of a bare-metal program, once: included by the top-level CMakeLists.txt on a Generic
-# (no-OS) toolchain, so by the bare-metal examples and by the programs of firmware/ (which add the
-# top level to their own project).
+# What the project asks of code without an OS, and the recipe of a bare-metal program, once:
+# included by the top-level CMakeLists.txt on a Generic (no-OS) toolchain (toolchain/arm-none-eabi-*),
+# and by the programs of firmware/ before they add the top level to their own project, so that their
+# code and the core's are compiled alike.
+include_guard(GLOBAL)
+
+# For every target of the including directory and those below it (the core, the drivers, the twin,
+# the programs):
+# -fno-exceptions -fno-rtti: no unwinder, no type_info, no __cxa_* runtime on the target.
+# -fno-threadsafe-statics: no guard calls for function-local statics (one thread, no RTOS).
+# -ffunction-sections -fdata-sections: one section per function/object, so the link with
+#                   --gc-sections (fxr_add_firmware) drops what the program does not use.
+add_compile_options(-ffunction-sections -fdata-sections
+                    $<$<COMPILE_LANGUAGE:CXX>:-fno-exceptions> $<$<COMPILE_LANGUAGE:CXX>:-fno-rtti>
+                    $<$<COMPILE_LANGUAGE:CXX>:-fno-threadsafe-statics>)
 
 # This folder, for fxr_bake_bodies's template wherever the functions are called from.
 set(FXR_CMAKE_DIR ${CMAKE_CURRENT_LIST_DIR} CACHE INTERNAL "fxr's cmake/ folder")

@@ -102,7 +102,8 @@ main() {
         command -v "$tool" >/dev/null ||
             die "$tool not found: as root, bash scripts/install-deps.sh (gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev ninja-build)"
     done
-    # Target flags come from the toolchain file only, never from the caller's host environment.
+    # Target flags come from the toolchain file (the CPU and ABI) and the project (cmake/fxr_firmware.cmake)
+    # only, never from the caller's host environment.
     unset CFLAGS CXXFLAGS CPPFLAGS LDFLAGS
     # The preset m0plus (CMakePresets.json): the toolchain file and MinSizeRel, nothing else, so a
     # bare-metal system configures the core and the bare-metal example by itself, and the example

@@ -16,7 +16,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 if(NOT CMAKE_SYSTEM_PROCESSOR STREQUAL "arm" OR NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
-    message(FATAL_ERROR "configure with --toolchain toolchain/arm-none-eabi-cortex-m3.cmake")
+    message(FATAL_ERROR "configure with a preset of CMakePresets.json here (a toolchain/arm-none-eabi-cortex-*.cmake)")
 endif()
 set(FXR_BODY_HEADERS "" CACHE STRING
     "Headers written by `fxr bake MODEL.obj -o NAME.h --name NAME`, separated by ';'")
@@ -41,10 +41,11 @@ if(FXR_TWIN_HEADERS)
 endif()
 cmake_path(GET CMAKE_CURRENT_SOURCE_DIR PARENT_PATH _fxr_firmware_dir)
 cmake_path(GET _fxr_firmware_dir PARENT_PATH _fxr_root)
+include(${_fxr_root}/cmake/fxr_firmware.cmake)  # the bare-metal compile options, for this program too
 add_subdirectory(${_fxr_root} ${CMAKE_CURRENT_BINARY_DIR}/fxr)
 
 # fxr-m3.elf, the core's program: its figures are the soft-float ABI's (the core has no float), so a
-# hard-float build (FXR_ARM_FLOAT_ABI=hard, for the twin) leaves it out.
+# hard-float build (the m4f preset: its toolchain file sets FXR_ARM_FLOAT_ABI to hard) leaves it out.
 if(NOT FXR_ARM_FLOAT_ABI STREQUAL "hard")
     fxr_add_firmware(fxr-m3 SOURCES frame_report.cpp main.cpp LIBRARIES fxr::mps2_an385 fxr::core
                      BODIES ${FXR_BODY_HEADERS})

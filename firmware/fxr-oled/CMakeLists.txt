@@ -17,7 +17,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 if(NOT CMAKE_SYSTEM_PROCESSOR STREQUAL "arm" OR NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
-    message(FATAL_ERROR "configure with --toolchain toolchain/arm-none-eabi-cortex-m3.cmake")
+    message(FATAL_ERROR "configure with a preset of CMakePresets.json here (a toolchain/arm-none-eabi-cortex-*.cmake)")
 endif()
 set(FXR_BODY_HEADERS "" CACHE STRING
     "Headers written by `fxr bake MODEL.obj -o NAME.h --name NAME`, separated by ';'")
@@ -43,6 +43,7 @@ set(FXR_MAX_LIGHTS 1 CACHE STRING "" FORCE)
 set(FXR_BOARDS ON)
 cmake_path(GET CMAKE_CURRENT_SOURCE_DIR PARENT_PATH _fxr_firmware_dir)
 cmake_path(GET _fxr_firmware_dir PARENT_PATH _fxr_root)
+include(${_fxr_root}/cmake/fxr_firmware.cmake)  # the bare-metal compile options, for this program too
 add_subdirectory(${_fxr_root} ${CMAKE_CURRENT_BINARY_DIR}/fxr)
 
 fxr_add_firmware(fxr-oled SOURCES main.cpp LIBRARIES fxr::lm3s6965 fxr::oled fxr::core BODIES ${FXR_BODY_HEADERS})
