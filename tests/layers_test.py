@@ -29,7 +29,7 @@ ALLOWED = {
     'core': {'core'},
     'drivers': {'core', 'drivers'},
     'boards': {'core', 'drivers', 'boards'},
-    'board programs': {'core', 'drivers', 'boards', 'board programs', 'bench'},
+    'board programs': {'core', 'drivers', 'boards', 'board programs'},  # the float twin: a target
     'platform': {'core', 'platform'},
     'programs': {'core', 'drivers', 'platform', 'programs'},
     'bench': {'core', 'platform', 'programs', 'bench'},
