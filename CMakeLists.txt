@@ -27,7 +27,7 @@ option(FXR_HOST_PROGRAMS "The host programs (fxr: PNG and the GLM reference), th
 option(FXR_PANEL_DRIVERS "The ST7789 / ILI9341 drivers (fxr::panel, firmware/drivers/panel); fxr-panel needs them" ${PROJECT_IS_TOP_LEVEL})
 option(FXR_BOARDS "The Cortex-M boards (firmware/boards: fxr::cortex_m, fxr::mps2_an385, fxr::lm3s6965), for firmware/'s bare-metal programs" OFF)
 option(FXR_FLOAT_TWIN "The bench's float twin alone (fxr::float_twin, bench/float_twin.cmake), for firmware/fxr-m3's fxr-twin.elf" OFF)
-option(FXR_INSTALL "Install the core's library, headers, CMake package and pkg-config file" ${PROJECT_IS_TOP_LEVEL})
+option(FXR_INSTALL "Install the core's library and headers (and the panel drivers'), the CMake package and pkg-config file" ${PROJECT_IS_TOP_LEVEL})
 
 if(FXR_RECORD_LINK_INPUTS)
     add_link_options("LINKER:--dependency-file=$<TARGET_PROPERTY:NAME>.link.d")

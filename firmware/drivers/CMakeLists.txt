@@ -4,6 +4,12 @@
 #   fxr::oled    the SSD0323 driver (oled/, header-only: ssd0323.hpp, ink_rows.hpp, band_sender.hpp)
 if(FXR_PANEL_DRIVERS)
     add_subdirectory(panel)
+    # Installed and exported with the core (find_package(fxr): fxr::panel; <fxr_panel/...>).
+    if(FXR_INSTALL)
+        set_target_properties(fxr_panel PROPERTIES EXPORT_NAME panel)
+        install(TARGETS fxr_panel EXPORT fxrTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+        install(DIRECTORY panel/include/fxr_panel DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+    endif()
 endif()
 
 add_library(fxr_oled INTERFACE)

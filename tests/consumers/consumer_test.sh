@@ -41,8 +41,9 @@ if [ "$kind" = find_package ] || [ "$kind" = deb ]; then
         "$cmake" --install "$build_dir" --prefix "$stage" >"$work/install.log" 2>&1 ||
             { cat "$work/install.log"; fail "cmake --install failed"; }
     fi
+    [ -d "$stage/include/fxr_panel" ] || fail "the install has no include/fxr_panel (the panel drivers' headers)"
     for f in include/fxr/fxr.hpp include/fxr/detail/frame.hpp lib/libfxr.a lib/cmake/fxr/fxrConfig.cmake \
-             lib/cmake/fxr/fxrConfigVersion.cmake lib/pkgconfig/fxr.pc bin/fxr bin/fxr-panel; do
+             lib/cmake/fxr/fxrConfigVersion.cmake lib/pkgconfig/fxr.pc bin/fxr bin/fxr-panel lib/libfxr_panel.a; do
         [ -f "$stage/$f" ] || fail "the install has no $f"
     done
     # The installed programs run: a firmware project bakes its body with the installed fxr.

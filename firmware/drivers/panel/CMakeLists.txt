@@ -12,6 +12,7 @@ add_library(fxr_panel STATIC
     src/status.cpp
 )
 add_library(fxr::panel ALIAS fxr_panel)
-target_include_directories(fxr_panel PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(fxr_panel PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(fxr_panel PUBLIC fxr::core)  # band_sink.hpp: the core's BandSink and Rgb565Target
 fxr_core_rules(fxr_panel)
