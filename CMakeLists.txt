@@ -24,8 +24,10 @@ option(FXR_WERROR "Treat warnings as errors" OFF)
 option(FXR_FUZZ "Build only the core and the libFuzzer targets (needs clang)" OFF)
 option(FXR_RECORD_LINK_INPUTS "Record every file each link reads in NAME.link.d (tests/deps)" OFF)
 option(FXR_HOST_PROGRAMS "The host programs (fxr: PNG and the GLM reference), the bench and the examples; off for the Arm cross-check build" ON)
-option(FXR_PANEL_DRIVERS "The ST7789 / ILI9341 drivers (fxr::panel, firmware/panel); fxr-panel needs them" ${PROJECT_IS_TOP_LEVEL})
-option(FXR_INSTALL "Install the core's library, headers, CMake package and pkg-config file" ${PROJECT_IS_TOP_LEVEL})
+option(FXR_PANEL_DRIVERS "The ST7789 / ILI9341 drivers (fxr::panel, firmware/drivers/panel); fxr-panel needs them" ${PROJECT_IS_TOP_LEVEL})
+option(FXR_BOARDS "The Cortex-M boards (firmware/boards: fxr::cortex_m, fxr::mps2_an385, fxr::lm3s6965), for firmware/'s bare-metal programs" OFF)
+option(FXR_FLOAT_TWIN "The bench's float twin alone (fxr::float_twin, bench/float_twin.cmake), for firmware/fxr-m3's fxr-twin.elf" OFF)
+option(FXR_INSTALL "Install the core's library and headers (and the panel drivers'), the CMake package and pkg-config file" ${PROJECT_IS_TOP_LEVEL})
 
 if(FXR_RECORD_LINK_INPUTS)
     add_link_options("LINKER:--dependency-file=$<TARGET_PROPERTY:NAME>.link.d")
@@ -45,9 +47,18 @@ if(FXR_FUZZ)
     add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
+if(CMAKE_SYSTEM_NAME STREQUAL "Generic")
+    # What code without an OS is compiled with (before the core is added: it too), fxr_add_firmware,
+    # fxr_bake_bodies.
+    include(cmake/fxr_firmware.cmake)
+endif()
 add_subdirectory(src)  # fxr::core (and its install rules), fxr::measure; FXR_WARNING_FLAGS
-if(FXR_PANEL_DRIVERS)
-    add_subdirectory(firmware/panel)  # fxr::panel: the core's rules, so bare metal too
+add_subdirectory(firmware/drivers)  # fxr::panel (FXR_PANEL_DRIVERS), fxr::oled: the core's rules, so bare metal too
+if(FXR_BOARDS)
+    add_subdirectory(firmware/boards)
+endif()
+if(FXR_FLOAT_TWIN)
+    include(bench/float_twin.cmake)
 endif()
 
 # The warnings for the project's own programs and tests (the core applies FXR_WARNING_FLAGS itself).
@@ -78,7 +89,7 @@ elseif(NOT FXR_CORE_ONLY)
     if(FXR_HOST_PROGRAMS)
         add_subdirectory(host)
     endif()
-    add_subdirectory(firmware)
+    add_subdirectory(firmware/fxr-panel)  # fxr-panel; the bare-metal programs in firmware/ are projects of their own
     include(CTest)
     if(BUILD_TESTING)
         add_subdirectory(tests)

@@ -1,4 +1,4 @@
-# fxr_platform: what the CLI (host/) and the panel program (firmware/) share: whole-file reading and
+# fxr_platform: what the CLI (host/) and the panel program (firmware/fxr-panel/) share: whole-file reading and
 # all-or-nothing writing, the command line (option tables, help, suggestions), command-line numbers,
 # the scene options, the body loaded from a file (or the built-in cow) with its materials and
 # textures (libpng reads PNG textures) and PPM images. No GLM.
