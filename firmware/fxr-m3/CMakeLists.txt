@@ -8,28 +8,9 @@
 cmake_minimum_required(VERSION 3.21)
 project(fxr_baremetal LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
-    set(CMAKE_BUILD_TYPE Release)
-endif()
-
-if(NOT CMAKE_SYSTEM_PROCESSOR STREQUAL "arm" OR NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
-    message(FATAL_ERROR "configure with a preset of CMakePresets.json here (a toolchain/arm-none-eabi-cortex-*.cmake)")
-endif()
-set(FXR_BODY_HEADERS "" CACHE STRING
-    "Headers written by `fxr bake MODEL.obj -o NAME.h --name NAME`, separated by ';'")
+include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fxr_program_project.cmake)
 set(FXR_TWIN_HEADERS "" CACHE STRING "Headers written by bench's `fxr_bake_twin MODEL.obj NAME.h NAME`, separated by ';'")
-option(FXR_WERROR "Treat warnings as errors" OFF)
-option(FXR_RECORD_LINK_INPUTS "Record every file each link reads in NAME.link.d (tests/deps)" OFF)
-if(FXR_RECORD_LINK_INPUTS)
-    add_link_options("LINKER:--dependency-file=$<TARGET_PROPERTY:NAME>.link.d")
-endif()
 
-# -g everywhere, core included: bench/arm_counts.sh names the source line of each 64-bit division call
-# (addr2line). Debug information changes no instruction.
-add_compile_options(-g)
 # The core as a program adds it: the repository's top level inside this project builds fxr::core
 # alone (not the top-level project, and a Generic system), with the board (fxr::mps2_an385), the
 # panel drivers (fxr::panel: tests/cross checks their symbols in this build), the float twin
@@ -39,9 +20,6 @@ set(FXR_BOARDS ON)
 if(FXR_TWIN_HEADERS)
     set(FXR_FLOAT_TWIN ON)
 endif()
-cmake_path(GET CMAKE_CURRENT_SOURCE_DIR PARENT_PATH _fxr_firmware_dir)
-cmake_path(GET _fxr_firmware_dir PARENT_PATH _fxr_root)
-include(${_fxr_root}/cmake/fxr_firmware.cmake)  # the bare-metal compile options, for this program too
 add_subdirectory(${_fxr_root} ${CMAKE_CURRENT_BINARY_DIR}/fxr)
 
 # fxr-m3.elf, the core's program: its figures are the soft-float ABI's (the core has no float), so a

@@ -9,27 +9,9 @@
 cmake_minimum_required(VERSION 3.21)
 project(fxr_lm3s6965 LANGUAGES CXX)
 
-set(CMAKE_CXX_STANDARD 20)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE)
-    set(CMAKE_BUILD_TYPE Release)
-endif()
-
-if(NOT CMAKE_SYSTEM_PROCESSOR STREQUAL "arm" OR NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
-    message(FATAL_ERROR "configure with a preset of CMakePresets.json here (a toolchain/arm-none-eabi-cortex-*.cmake)")
-endif()
-set(FXR_BODY_HEADERS "" CACHE STRING
-    "Headers written by `fxr bake MODEL.obj -o NAME.h --name NAME`, separated by ';'")
+include(${CMAKE_CURRENT_SOURCE_DIR}/../../cmake/fxr_program_project.cmake)
 set(FXR_OLED_BAND_ROWS 32 CACHE STRING "Rows per band, 1 to 64: RAM (320 bytes a row) against speed (the body projected once a band)")
-option(FXR_WERROR "Treat warnings as errors" OFF)
-option(FXR_RECORD_LINK_INPUTS "Record every file each link reads in NAME.link.d (tests/deps)" OFF)
-if(FXR_RECORD_LINK_INPUTS)
-    add_link_options("LINKER:--dependency-file=$<TARGET_PROPERTY:NAME>.link.d")
-endif()
 
-# -g: count_oled.sh names functions from the symbols; debug information changes no instruction.
-add_compile_options(-g)
 # The core as this program uses it (include/fxr/config.hpp): Gouraud shading, one-channel lighting
 # with one light and neither specular nor distance term, the one target it renders into (4-bit
 # grey). Everything on, the pipeline's templates alone would take 800 KB of the 256 KB of flash.
@@ -41,9 +23,6 @@ set(FXR_TARGET_GRAY4 ON CACHE BOOL "" FORCE)
 set(FXR_MAX_LIGHTS 1 CACHE STRING "" FORCE)
 # The board (fxr::lm3s6965) and fxr_add_firmware (cmake/fxr_firmware.cmake) with the core.
 set(FXR_BOARDS ON)
-cmake_path(GET CMAKE_CURRENT_SOURCE_DIR PARENT_PATH _fxr_firmware_dir)
-cmake_path(GET _fxr_firmware_dir PARENT_PATH _fxr_root)
-include(${_fxr_root}/cmake/fxr_firmware.cmake)  # the bare-metal compile options, for this program too
 add_subdirectory(${_fxr_root} ${CMAKE_CURRENT_BINARY_DIR}/fxr)
 
 fxr_add_firmware(fxr-oled SOURCES main.cpp LIBRARIES fxr::lm3s6965 fxr::oled fxr::core BODIES ${FXR_BODY_HEADERS})
