@@ -2,8 +2,13 @@
 # Added by the top-level CMakeLists.txt wherever the core is built.
 #   fxr::panel   the ST7789 / ILI9341 drivers (panel/), when FXR_PANEL_DRIVERS is on
 #   fxr::oled    the SSD0323 driver (oled/, header-only: ssd0323.hpp, ink_rows.hpp, band_sender.hpp) on
-#                the one bus layer, whose headers are the panel drivers' (<fxr_panel/transport.hpp>,
-#                <fxr_panel/status.hpp>: header-only too, so without FXR_PANEL_DRIVERS as well)
+#                the one bus layer (fxr::bus), so without FXR_PANEL_DRIVERS as well
+#   fxr::bus     the one bus layer's headers alone (<fxr_panel/transport.hpp>, <fxr_panel/status.hpp>):
+#                header-only, no core; what a board's or an OS's transport implements
+add_library(fxr_bus INTERFACE)
+add_library(fxr::bus ALIAS fxr_bus)
+target_include_directories(fxr_bus INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/panel/include)
+
 if(FXR_PANEL_DRIVERS)
     add_subdirectory(panel)
     # Installed and exported with the core (find_package(fxr): fxr::panel; <fxr_panel/...>).
@@ -16,5 +21,5 @@ endif()
 
 add_library(fxr_oled INTERFACE)
 add_library(fxr::oled ALIAS fxr_oled)
-target_include_directories(fxr_oled INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/oled ${CMAKE_CURRENT_SOURCE_DIR}/panel/include)
-target_link_libraries(fxr_oled INTERFACE fxr::core)  # band_sender.hpp: the core's Gray4Target
+target_include_directories(fxr_oled INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/oled)
+target_link_libraries(fxr_oled INTERFACE fxr::bus fxr::core)  # band_sender.hpp: the core's Gray4Target

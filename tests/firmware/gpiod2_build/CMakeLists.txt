@@ -8,6 +8,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_library(fxr_warnings INTERFACE)
 target_compile_options(fxr_warnings INTERFACE -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow -Werror)
 
+# The bus layer's headers, which firmware/drivers/CMakeLists.txt defines in the whole build.
+add_library(fxr_bus INTERFACE)
+add_library(fxr::bus ALIAS fxr_bus)
+target_include_directories(fxr_bus INTERFACE ${FXR_FIRMWARE_DIR}/../drivers/panel/include)
+
 include(${FXR_FIRMWARE_DIR}/gpiod.cmake)
 if(NOT fxr_gpio_source STREQUAL "gpio_lines_v2.cpp")
     message(FATAL_ERROR "pkg-config found libgpiod ${LIBGPIOD_VERSION}, not 2.x")
