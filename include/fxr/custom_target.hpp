@@ -18,3 +18,23 @@
 
 #include <fxr/detail/frame.hpp>
 #include <fxr/detail/scene_frame.hpp>
+
+// The pipeline compiled for TARGET in the one .cpp file of a library that ships it, beside the
+// `extern template` declarations its users see (src/frame/target_rgb565.cpp, src/measure/face_id.cpp),
+// between FXR_BEGIN_NAMESPACE and FXR_END_NAMESPACE: FXR_INSTANTIATE_RENDER(TARGET) instantiates
+// render() and render_scene() for it, FXR_INSTANTIATE_RENDER_BANDS(TARGET) those and render_bands()
+// and render_scene_bands(), in the order the compiler then lays them out and inlines across them (the
+// Arm instruction counts were measured with it). A program rendering into a target of its own needs
+// neither: its calls instantiate what they use.
+#define FXR_INSTANTIATE_RENDER(TARGET)                                                                              \
+    template Status render(const Body&, const Scene&, const FrameScratch&, TARGET&, RenderStats&);                  \
+    template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&, TARGET&, \
+                                 SceneStats&)
+#define FXR_INSTANTIATE_RENDER_BANDS(TARGET)                                                                        \
+    template Status render(const Body&, const Scene&, const FrameScratch&, TARGET&, RenderStats&);                  \
+    template Status render_bands(const Body&, const Scene&, const FrameScratch&, TARGET&, const BandLayout&,        \
+                                 const BandSink<TARGET>&, RenderStats&);                                            \
+    template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&, TARGET&, \
+                                 SceneStats&);                                                                      \
+    template Status render_scene_bands(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,    \
+                                       TARGET&, int, const BandSink<TARGET>&, SceneStats&)

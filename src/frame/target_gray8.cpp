@@ -5,13 +5,7 @@
 #if FXR_TARGET_GRAY8
 FXR_BEGIN_NAMESPACE
 
-template Status render(const Body&, const Scene&, const FrameScratch&, Gray8Target&, RenderStats&);
-template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray8Target&, const BandLayout&,
-                             const BandSink<Gray8Target>&, RenderStats&);
-template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&, Gray8Target&,
-                             SceneStats&);
-template Status render_scene_bands(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
-                                   Gray8Target&, int, const BandSink<Gray8Target>&, SceneStats&);
+FXR_INSTANTIATE_RENDER_BANDS(Gray8Target);
 
 FXR_END_NAMESPACE
 #endif

@@ -6,8 +6,6 @@
 
 FXR_BEGIN_NAMESPACE
 
-template Status render(const Body&, const Scene&, const FrameScratch&, FaceIdTarget&, RenderStats&);
-template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&, FaceIdTarget&,
-                             SceneStats&);
+FXR_INSTANTIATE_RENDER(FaceIdTarget);
 
 FXR_END_NAMESPACE

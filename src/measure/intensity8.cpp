@@ -6,8 +6,6 @@
 
 FXR_BEGIN_NAMESPACE
 
-template Status render(const Body&, const Scene&, const FrameScratch&, Intensity8Target&, RenderStats&);
-template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
-                             Intensity8Target&, SceneStats&);
+FXR_INSTANTIATE_RENDER(Intensity8Target);
 
 FXR_END_NAMESPACE

@@ -6,8 +6,6 @@
 
 FXR_BEGIN_NAMESPACE
 
-template Status render(const Body&, const Scene&, const FrameScratch&, Levels888Target&, RenderStats&);
-template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&, Levels888Target&,
-                             SceneStats&);
+FXR_INSTANTIATE_RENDER(Levels888Target);
 
 FXR_END_NAMESPACE
