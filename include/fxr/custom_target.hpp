@@ -1,5 +1,6 @@
 // Rendering into a target of your own: a pixel format the built-in targets (target.hpp) do not
-// write, such as 4-bit grey packed two pixels a byte, or a display's framebuffer itself. Write a
+// write, such as one bit a pixel, or a display's framebuffer itself. Write a pixel format and take
+// fxr::PixelTarget<YourFormat> (target.hpp: the format says how a shaded pixel is stored), or write a
 // struct with the members target.hpp lists (width, height, depth, depth_closer, put, put_color,
 // begin_face, pixels_held, and band and clear() for strip rendering: the concepts fxr::Target and
 // fxr::BandTarget, which a call with a type lacking one refuses, naming it), include this header in the

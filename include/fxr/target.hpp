@@ -1,7 +1,9 @@
 // Targets: where the rasteriser's pixels go. A target holds a colour plane and a 16-bit depth
 // buffer of width x rows, row-major, in the caller's storage: the whole frame, or a band of its rows
 // (strip rendering, render_bands). Three are built in (RGB565, 8-bit grey, 4-bit grey nearest or
-// dithered); custom_target.hpp says how to write your own.
+// dithered); for a pixel format of your own, PixelTarget<Format> below is a whole target once the
+// format says how a shaded pixel is stored (the concept PixelFormat); custom_target.hpp says how to
+// compile the pipeline for it, or for a target written out member by member.
 //
 // What render() needs of a target (the concept Target below says it to the compiler):
 //   width, height                   the frame in pixels (1 .. kMaxFrameSide each)
@@ -88,6 +90,90 @@ inline bool depth_test_and_write(std::uint16_t* depth, std::size_t i, std::uint1
 inline void clear_depth(std::span<std::uint16_t> depth) {
     for (std::uint16_t& d : depth) d = kDepthFar;
 }
+
+// A target over a pixel format of your own: PixelTarget<Format> has every member the concepts
+// Target and BandTarget name, written once; the format says only how a shaded pixel is stored.
+// A format (the concept PixelFormat) is a small struct with
+//   using Stored = ...;                          the colour plane's element (a pixel, a byte of
+//                                                several, one of several channels)
+//   static constexpr Stored kBackground          what clear() fills the plane with by default
+//   static constexpr std::size_t pixels_in(n)    the pixels n elements of the plane hold
+//   void put(Stored* plane, PlaneRows rows, std::size_t i, std::uint8_t level) const
+//                                                pixel i gets intensity 0-255 (one-channel lighting)
+//   void put_color(Stored* plane, PlaneRows rows, std::size_t i, Rgb888 levels) const
+//                                                ... gets per-channel levels (rgb lighting, textures)
+// and, if it keeps state per face, void begin_face(std::uint32_t face). Its data members are the
+// format's parameters, set through the target's `format`. examples/custom_target/ is one.
+
+// Where pixel i of a colour plane lies in the frame: row i / width of the plane, which is frame row
+// first_row + i / width, column i % width. A format whose stored value depends on the position (a
+// dither, a page layout) takes it from here.
+struct PlaneRows {
+    std::size_t width;      // pixels a row, >= 1
+    std::size_t first_row;  // frame row of the plane's first row, >= 0
+};
+
+template <typename F>
+concept PixelFormat = requires(const F& format, typename F::Stored* plane, PlaneRows rows, std::size_t i,
+                               std::uint8_t level, Rgb888 levels) {
+    { F::kBackground } -> std::convertible_to<typename F::Stored>;
+    { F::pixels_in(i) } -> std::convertible_to<std::size_t>;
+    format.put(plane, rows, i, level);
+    format.put_color(plane, rows, i, levels);
+};
+
+// What the rasteriser's inner loops write through (target.hpp's writer()): the plane and the depth
+// buffer as raw pointers, the format and the rows by value, so that they stay in registers.
+template <PixelFormat Format>
+struct PixelWriter {
+    typename Format::Stored* pixels;
+    std::uint16_t* depth;
+    Format format = {};
+    PlaneRows rows = {1, 0};
+
+    bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth, i, depth16); }
+    void put(std::size_t i, std::uint8_t level) { format.put(pixels, rows, i, level); }
+    void put_color(std::size_t i, Rgb888 levels) { format.put_color(pixels, rows, i, levels); }
+};
+
+// A frame (or a band of its rows) in the format `Format`, in the caller's storage. For example
+// (examples/custom_target/mono_pages_target.hpp)
+//   fxr::PixelTarget<MonoPages> frame{.pixels = pages, .depth = depth, .width = 128, .height = 64};
+template <PixelFormat Format>
+struct PixelTarget {
+    using Stored = typename Format::Stored;
+    std::span<Stored> pixels;        // the colour plane: Format::pixels_in(size) >= width * rows held
+    std::span<std::uint16_t> depth;  // width * rows held
+    int width = 0;
+    int height = 0;
+    RowRange band = kEveryRow;                // rows held (render_bands sets it)
+    Stored background = Format::kBackground;  // what clear() fills every element of the plane with
+    Format format = {};                       // the format's parameters and state
+
+    std::size_t pixels_held() const {
+        const std::size_t held = Format::pixels_in(pixels.size());
+        return held < depth.size() ? held : depth.size();
+    }
+    bool depth_closer(std::size_t i, std::uint16_t depth16) { return depth_test_and_write(depth.data(), i, depth16); }
+    void begin_face(std::uint32_t face) {
+        if constexpr (requires { format.begin_face(face); }) format.begin_face(face);
+    }
+    void put(std::size_t i, std::uint8_t level) { writer().put(i, level); }
+    void put_color(std::size_t i, Rgb888 levels) { writer().put_color(i, levels); }
+    void clear() {
+        for (Stored& p : pixels) p = background;
+        clear_depth(depth);
+    }
+
+    using Writer = PixelWriter<Format>;
+    Writer writer() const {
+        return {pixels.data(),
+                depth.data(),
+                format,
+                {static_cast<std::size_t>(width > 0 ? width : 1),
+                 static_cast<std::size_t>(band.begin > 0 ? band.begin : 0)}};
+    }
+};
 
 // The RGB565 frame: each level is looked up in the surface colour's palette (color.hpp), RGB
 // lighting packed directly. For example

@@ -105,7 +105,8 @@ Status draw_body(std::span<const SceneBody> bodies, std::size_t k, const Scene& 
     const std::span<std::uint16_t> depth = target.depth;
     if (counting) for_each_pixel(target, area, [&](std::size_t i) { scratch.depth_before[i] = depth[i]; });
     Status status;
-    if constexpr (requires { target.face_offset; }) target.face_offset = first_face(bodies, k);  // scene-wide numbers
+    // Scene-wide face numbers (FaceIdTarget: its format's face_offset).
+    if constexpr (requires { target.format.face_offset; }) target.format.face_offset = first_face(bodies, k);
     if constexpr (requires { target.palette; }) {
         const Palette* const own = target.palette;
         if (body.palette != nullptr) target.palette = body.palette;
