@@ -18,7 +18,7 @@ fxr::FrameScratchArrays<teapot::vertex_count, teapot::triangle_count> scratch;
 
 int main(int argc, char** argv) {
     if (argc != 2) return std::fprintf(stderr, "usage: custom_target OUT.pgm\n"), 2;
-    MonoPagesTarget frame{.pages = frame_pages, .depth = depth, .width = kWidth, .height = kHeight};
+    MonoPagesTarget frame{.pixels = frame_pages, .depth = depth, .width = kWidth, .height = kHeight};
     frame.clear();
     fxr::Scene scene;
     scene.camera.eye = {0.5_q16, 0.8_q16, 3_q16};

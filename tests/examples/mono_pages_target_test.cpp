@@ -58,7 +58,7 @@ TEST(MonoPagesTarget, LightsWhereGray8PassesTheDitherInEveryMode) {
         for (int y = 0; y < kHeight; ++y) {
             for (int x = 0; x < kWidth; ++x) {
                 const std::uint8_t level = frames.gray8[static_cast<std::size_t>(y * kWidth + x)];
-                ASSERT_EQ(bit_at(frames.pages, x, y), MonoPagesTarget::lit(level, x, y)) << x << "," << y;
+                ASSERT_EQ(bit_at(frames.pages, x, y), MonoPages::lit(level, x, y)) << x << "," << y;
                 lit += bit_at(frames.pages, x, y) ? 1 : 0;
                 grey += level > 8 && level < 248 ? 1 : 0;  // where the dither decides
             }
@@ -74,12 +74,12 @@ TEST(MonoPagesTarget, AFlatLevelKeepsItsBrightnessInEveryCell) {
     for (int level = 0; level < 256; ++level) {
         int lit = 0;
         for (int y = 0; y < 4; ++y)
-            for (int x = 0; x < 4; ++x) lit += MonoPagesTarget::lit(static_cast<std::uint8_t>(level), x, y) ? 1 : 0;
+            for (int x = 0; x < 4; ++x) lit += MonoPages::lit(static_cast<std::uint8_t>(level), x, y) ? 1 : 0;
         EXPECT_LE(std::abs(lit * 255 - level * 16), 255) << level;  // |lit - 16 level / 255| <= 1
     }
-    EXPECT_FALSE(MonoPagesTarget::lit(0, 0, 0));
+    EXPECT_FALSE(MonoPages::lit(0, 0, 0));
     for (int y = 0; y < 4; ++y)
-        for (int x = 0; x < 4; ++x) EXPECT_TRUE(MonoPagesTarget::lit(255, x, y)) << x << "," << y;
+        for (int x = 0; x < 4; ++x) EXPECT_TRUE(MonoPages::lit(255, x, y)) << x << "," << y;
 }
 
 TEST(MonoPagesTarget, BandsOfWholePagesAreTheWholeFrame) {
@@ -94,7 +94,7 @@ TEST(MonoPagesTarget, BandsOfWholePagesAreTheWholeFrame) {
     const auto copy = [](void* context, const MonoPagesTarget& b) {
         auto& out = *static_cast<std::vector<std::uint8_t>*>(context);
         const std::size_t first = static_cast<std::size_t>(b.band.begin / 8) * kWidth;
-        for (std::size_t i = 0; i < b.pages.size(); ++i) out[first + i] = b.pages[i];
+        for (std::size_t i = 0; i < b.pixels.size(); ++i) out[first + i] = b.pixels[i];
         return Status::ok;
     };
     RenderStats stats;
