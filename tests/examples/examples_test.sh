@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The examples as a user runs them: each writes the frame the CLI writes for the same scene (the
 # smallest and the banded one the default scene of the teapot, white on black; obj_text its own
-# scene, which it names as an fxr render command line), the custom target a 128x64 4-bit PGM, and
-# a bad file gets file:line and exit 1. examples/smallest/teapot.hpp is what `fxr bake` writes now.
+# scene, which it names as an fxr render command line), the custom target a 128x64 PGM of its
+# one-bit pixels, and a bad file gets file:line and exit 1. examples/smallest/teapot.hpp is what
+# `fxr bake` writes now.
 # Usage: examples_test.sh FXR EXAMPLES_BIN_DIR SOURCE_DIR
 set -u
 fxr=$1
