@@ -59,6 +59,7 @@ add_executable(fxr_core_tests
     unit/arrange_test.cpp
     unit/minimax_test.cpp
     unit/wide_multiply_test.cpp
+    unit/result_test.cpp
 )
 # These check the fixed-point helpers, the decimal reader and the placement against exact
 # 128-bit arithmetic, which 32-bit compilers lack. There the core's own paths are checked end to

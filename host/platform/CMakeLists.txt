@@ -1,7 +1,8 @@
 # fxr_platform: what the CLI (host/) and the panel program (firmware/) share: whole-file reading and
 # all-or-nothing writing, the command line (option tables, help, suggestions), command-line numbers,
 # the scene options, the body loaded from a file (or the built-in cow) with its materials and
-# textures (libpng reads PNG textures) and PPM images. No GLM.
+# textures (libpng reads PNG textures) and PPM images; result.hpp, what their fallible functions
+# return. No GLM.
 set(default_body ${PROJECT_SOURCE_DIR}/tests/data/models/real/cow.obj)
 add_custom_command(
     OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
