@@ -84,22 +84,26 @@ int main(int argc, char** argv) {
         return 2;
     }
     const std::string model = argv[1], header = argv[2], name = argv[3];
-    std::string text, error;
     fxr::host::ReferenceBody reference;
     // The bench's bodies cull every back face, open parts too (bench_body.cpp).
-    if (!fxr::host::read_file(model, text, error) ||
-        !fxr::host::load_reference_body(text, model, reference, error, {.open = fxr::OpenParts::one_sided}, textures)) {
-        std::cerr << "fxr_bake_twin: " << error << "\n";
+    const fxr::host::Result<std::string> text = fxr::host::read_file(model);
+    if (!text) {
+        std::cerr << "fxr_bake_twin: " << text.error() << "\n";
         return 1;
     }
-    if (auto over = fxr::host::overwrites_input(header, model, "model")) {
-        std::cerr << "fxr_bake_twin: " << *over << "\n";
+    if (auto r = fxr::host::load_reference_body(*text, model, reference, {.open = fxr::OpenParts::one_sided}, textures);
+        !r) {
+        std::cerr << "fxr_bake_twin: " << r.error() << "\n";
+        return 1;
+    }
+    if (auto r = fxr::host::check_not_input(header, model, "model"); !r) {
+        std::cerr << "fxr_bake_twin: " << r.error() << "\n";
         return 1;
     }
     const std::string out = twin_header(fxr::bench::make_float_body(reference), name, model);
     const std::span<const unsigned char> bytes{reinterpret_cast<const unsigned char*>(out.data()), out.size()};
-    if (!fxr::host::write_file_atomic(header, bytes, error)) {
-        std::cerr << "fxr_bake_twin: cannot write " << error << "\n";
+    if (auto r = fxr::host::write_file_atomic(header, bytes); !r) {
+        std::cerr << "fxr_bake_twin: cannot write " << r.error() << "\n";
         return 1;
     }
     return 0;

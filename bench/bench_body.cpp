@@ -5,7 +5,7 @@
 
 namespace fxr::bench {
 
-bool load_bench_body(std::string_view name, const std::string& models_dir, BenchBody& body, std::string& error) {
+host::Result<> load_bench_body(std::string_view name, const std::string& models_dir, BenchBody& body) {
     body.name = std::string(name);
     std::string text;
     std::string source;
@@ -17,16 +17,16 @@ bool load_bench_body(std::string_view name, const std::string& models_dir, Bench
     }
     if (source.empty()) {
         source = models_dir + "/" + body.name + ".obj";
-        if (!host::read_file(source, text, error)) return false;
+        host::Result<std::string> file = host::read_file(source);
+        if (!file) return host::fail(std::move(file).error());
+        text = std::move(file).value();
     }
     // The reference scene culls every back face (open parts too), as the renderers compared with do.
     const BodyOptions one_sided{.open = OpenParts::one_sided};
-    if (!body.core.load(text, source, error, one_sided)) return false;
-    if (!host::load_reference_body(text, source, body.reference, error, one_sided)) {
-        return false;
-    }
+    if (auto r = body.core.load(text, source, one_sided); !r) return r;
+    if (auto r = host::load_reference_body(text, source, body.reference, one_sided); !r) return r;
     body.twin = make_float_body(body.reference);
-    return true;
+    return {};
 }
 
 }  // namespace fxr::bench

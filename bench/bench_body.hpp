@@ -9,6 +9,7 @@
 #include "float_body.hpp"
 #include "loaded_body.hpp"
 #include "reference.hpp"
+#include "result.hpp"
 
 namespace fxr::bench {
 
@@ -31,8 +32,8 @@ struct BenchBody {
 };
 
 // `name` is a model under `models_dir` ("fer/kocka" reads MODELS_DIR/fer/kocka.obj) or the name of
-// one of kSlopeSpheres (uv_sphere.hpp), generated in memory. On failure returns false and sets
-// `error` ("PATH:LINE: message", or "PATH: message" when the file cannot be read).
-bool load_bench_body(std::string_view name, const std::string& models_dir, BenchBody& body, std::string& error);
+// one of kSlopeSpheres (uv_sphere.hpp), generated in memory. A failure's problem is "PATH:LINE:
+// message", or "PATH: message" when the file cannot be read.
+host::Result<> load_bench_body(std::string_view name, const std::string& models_dir, BenchBody& body);
 
 }  // namespace fxr::bench

@@ -58,9 +58,8 @@ int main(int argc, char** argv) {
     std::printf("# BODY SIZE MODE RENDERER TRIANGLES VERTICES DRAWN COVERED BUFFERS SCRATCH BODY_STORAGE\n");
     for (const std::string& name : names) {
         BenchBody body;
-        std::string error;
-        if (!fxr::bench::load_bench_body(name, FXR_MODELS, body, error)) {
-            std::fprintf(stderr, "fxr_count_frames: %s\n", error.c_str());
+        if (auto r = fxr::bench::load_bench_body(name, FXR_MODELS, body); !r) {
+            std::fprintf(stderr, "fxr_count_frames: %s\n", r.error().c_str());
             return 1;
         }
         for (const fxr::bench::FrameSize size : fxr::bench::kBenchSizes) {

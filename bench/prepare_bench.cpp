@@ -46,9 +46,8 @@ public:
 
 std::size_t fxr_prepare() {
     fxr::host::LoadedBody body;
-    std::string error;
-    if (!body.load(g_text, "bench", error)) {
-        std::fprintf(stderr, "fxr_prepare_bench: %s\n", error.c_str());
+    if (auto r = body.load(g_text, "bench"); !r) {
+        std::fprintf(stderr, "fxr_prepare_bench: %s\n", r.error().c_str());
         std::exit(1);
     }
     return body.body().triangles.size();

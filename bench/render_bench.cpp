@@ -124,11 +124,11 @@ void strip_overhead(benchmark::State& state, Case c) {
     for (auto _ : state) {
         const double start = thread_cpu_seconds();
         options.band_rows = 0;
-        const bool whole_ok = !fxr::host::render_frame(c.body->core, options, frame);
+        const bool whole_ok = fxr::host::render_frame(c.body->core, options, frame).has_value();
         benchmark::DoNotOptimize(frame.pixels.data());
         const double middle = thread_cpu_seconds();
         options.band_rows = 16;
-        const bool bands_ok = !fxr::host::render_frame(c.body->core, options, frame);
+        const bool bands_ok = fxr::host::render_frame(c.body->core, options, frame).has_value();
         benchmark::DoNotOptimize(frame.pixels.data());
         const double end = thread_cpu_seconds();
         if (!whole_ok || !bands_ok) {
@@ -178,9 +178,8 @@ std::vector<std::string> register_all(const std::deque<BenchBody>& bodies) {
 int main(int argc, char** argv) {
     std::deque<BenchBody> bodies;
     for (const std::string_view model : fxr::bench::kBenchModels) {
-        std::string error;
-        if (!fxr::bench::load_bench_body(model, FXR_MODELS, bodies.emplace_back(), error)) {
-            std::fprintf(stderr, "fxr_bench: %s\n", error.c_str());
+        if (auto r = fxr::bench::load_bench_body(model, FXR_MODELS, bodies.emplace_back()); !r) {
+            std::fprintf(stderr, "fxr_bench: %s\n", r.error().c_str());
             return 1;
         }
     }

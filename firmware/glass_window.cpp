@@ -18,7 +18,7 @@ Problem GlassWindow::open(const PanelEmulator& emulator, const PanelSpec& spec, 
                           std::optional<int> frames, std::unique_ptr<GlassWindow>& window) {
     std::unique_ptr<GlassWindow> w(new GlassWindow(emulator, spec, outline_updates, frames));
     const auto [width, height] = upright_size(spec);
-    if (auto problem = host::FrameWindow::open("fxr-panel: starting", width, height, zoom, w->window_)) return problem;
+    if (auto r = host::FrameWindow::open("fxr-panel: starting", width, height, zoom, w->window_); !r) return r.error();
     window = std::move(w);
     return std::nullopt;
 }
@@ -32,7 +32,7 @@ Problem GlassWindow::frame_shown(std::uint64_t index, const SendStats& sent, std
     if (outline_updates_ && index > 0) {  // the first frame is sent whole
         for (const Window& w : windows) outlines.push_back({w.x0, w.y0, w.x1, w.y1});
     }
-    if (auto problem = window_->show(upright, outlines)) return problem;
+    if (auto r = window_->show(upright, outlines); !r) return r.error();
     shown_ = index + 1;
     std::string title = "fxr-panel: frame " + std::to_string(shown_);
     if (frames_) title += " of " + std::to_string(*frames_);

@@ -210,18 +210,19 @@ Problem apply_config_text(std::string_view text, const std::string& source, Pane
 
 Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& options, host::SceneOptions& scene) {
     std::vector<host::Argument> arguments;
-    if (auto problem = host::read_arguments(args, {kPanelSettings, kPanelRunOptions, host::kSceneOptions}, arguments,
-                                            kRenderOnly)) {
-        return problem;
+    if (auto r =
+            host::read_arguments(args, {kPanelSettings, kPanelRunOptions, host::kSceneOptions}, arguments, kRenderOnly);
+        !r) {
+        return r.error();
     }
     // The files first, so that every command-line setting overrides them.
     for (const host::Argument& a : arguments) {
         if (!a.is("--config")) continue;
         const std::string path(a.value);
-        std::string text, error;
-        if (!host::read_file(path, text, error)) return "cannot read config: " + error;
+        const host::Result<std::string> text = host::read_file(path);
+        if (!text) return "cannot read config: " + text.error();
         options.config_files.push_back(path);
-        if (auto problem = apply_config_text(text, path, options)) return problem;
+        if (auto problem = apply_config_text(*text, path, options)) return problem;
     }
     for (const host::Argument& a : arguments) {
         if (a.is("--config")) continue;
@@ -246,8 +247,8 @@ Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& o
             options.frames = *n;
         } else if (a.in(kPanelSettings)) {
             if (auto problem = apply_setting(setting_name(*a.option), a.value, options)) return problem;
-        } else if (auto problem = host::apply_scene_argument(a, scene)) {
-            return problem;
+        } else if (auto r = host::apply_scene_argument(a, scene); !r) {
+            return r.error();
         }
     }
     if (!options.show_glass && (options.outline_updates || options.glass_zoom > 0)) {

@@ -142,10 +142,13 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     if (!usage_problem) usage_problem = spec_problem(spec);
     if (!usage_problem && options.emulate) {
         for (const std::string& input : options.config_files) {
-            if (!usage_problem) usage_problem = host::overwrites_input(*options.emulate, input, "config file");
+            if (usage_problem) break;
+            if (auto r = host::check_not_input(*options.emulate, input, "config file"); !r) usage_problem = r.error();
         }
-        if (!usage_problem && scene.model_path)
-            usage_problem = host::overwrites_input(*options.emulate, *scene.model_path, "model");
+        if (!usage_problem && scene.model_path) {
+            if (auto r = host::check_not_input(*options.emulate, *scene.model_path, "model"); !r)
+                usage_problem = r.error();
+        }
     }
 #ifndef FXR_HAVE_WINDOW
     if (!usage_problem && options.show_glass) {
@@ -154,15 +157,15 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
 #endif
     if (usage_problem) return host::usage_error(err, "fxr-panel", *usage_problem);
     if (options.emulate) {
-        if (auto problem = host::output_problem(*options.emulate)) {  // said before the first frame
-            err << "fxr-panel: cannot write " << *problem << "\n";
+        if (auto r = host::check_output(*options.emulate); !r) {  // said before the first frame
+            err << "fxr-panel: cannot write " << r.error() << "\n";
             return 1;
         }
     }
-    std::string source, error;
+    std::string source;
     host::LoadedBody body;
-    if (!host::load_model(scene.model_path, scene.body, body, source, error, scene.textures)) {
-        err << "fxr-panel: " << error << "\n";
+    if (auto r = host::load_model(scene.model_path, scene.body, body, source, scene.textures); !r) {
+        err << "fxr-panel: " << r.error() << "\n";
         return 1;
     }
     host::print_notes(err, "fxr-panel", source, body);
@@ -237,10 +240,11 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
             << (options.emulate ? ", no glass written)\n" : ")\n");
         return 1;
     }
-    if (options.emulate &&
-        !host::write_file_atomic(*options.emulate, host::encode_ppm(shown, g.width, g.height), error)) {
-        err << "fxr-panel: cannot write " << error << "\n";
-        return 1;
+    if (options.emulate) {
+        if (auto r = host::write_file_atomic(*options.emulate, host::encode_ppm(shown, g.width, g.height)); !r) {
+            err << "fxr-panel: cannot write " << r.error() << "\n";
+            return 1;
+        }
     }
     return 0;
 }

@@ -136,16 +136,16 @@ bool is_one_of(std::string_view name, const std::string_view (&names)[N]) {
 
 }  // namespace
 
-std::optional<std::string> namespace_name_problem(std::string_view name) {
-    if (!is_identifier(name)) return "not a C++ identifier: letters, digits, _, not a digit first";
-    if (is_one_of(name, kKeywords)) return "a C++ keyword";
-    if (is_one_of(name, kHeaderNames)) return "a name the header itself uses";
+Result<> check_namespace_name(std::string_view name) {
+    if (!is_identifier(name)) return fail("not a C++ identifier: letters, digits, _, not a digit first");
+    if (is_one_of(name, kKeywords)) return fail("a C++ keyword");
+    if (is_one_of(name, kHeaderNames)) return fail("a name the header itself uses");
     if (name.find("__") != std::string_view::npos ||
         (name.size() > 1 && name[0] == '_' && name[1] >= 'A' && name[1] <= 'Z')) {
-        return "reserved for the compiler (two underscores, or _ and a capital)";
+        return fail("reserved for the compiler (two underscores, or _ and a capital)");
     }
-    if (is_included_macro(name)) return "a macro of the headers the header includes";
-    return std::nullopt;
+    if (is_included_macro(name)) return fail("a macro of the headers the header includes");
+    return {};
 }
 
 namespace {
@@ -170,43 +170,44 @@ std::string stem_identifier(std::string_view path) {
 
 std::string identifier_from_path(std::string_view path) {
     std::string name = stem_identifier(path);
-    if (namespace_name_problem(name)) name += '_';  // "new" -> "new_", "std" -> "std_", "NULL" -> "NULL_"
+    if (!check_namespace_name(name)) name += '_';  // "new" -> "new_", "std" -> "std_", "NULL" -> "NULL_"
     return name;
 }
 
-std::optional<std::string> parse_bake_options(std::span<const std::string_view> args, BakeOptions& options) {
+Result<> parse_bake_options(std::span<const std::string_view> args, BakeOptions& options) {
     std::vector<Argument> arguments;
-    if (auto problem = read_arguments(args, {kBakeOptions}, arguments)) return problem;
+    if (auto r = read_arguments(args, {kBakeOptions}, arguments); !r) return r;
     for (const Argument& a : arguments) {
         if (a.option == nullptr) {
-            if (options.model_path) return "more than one model given: " + std::string(a.value);
+            if (options.model_path) return fail("more than one model given: " + std::string(a.value));
             options.model_path = std::string(a.value);
         } else if (a.is("--name")) {
-            if (auto problem = namespace_name_problem(a.value)) return a.bad_value() + " (" + *problem + ")";
+            if (auto r = check_namespace_name(a.value); !r) return fail(a.bad_value() + " (" + r.error() + ")");
             options.name = std::string(a.value);
         } else if (a.is("--winding")) {
-            if (a.value != kWindingNames[0] && a.value != kWindingNames[1]) return a.bad_value() + " (repair or trust)";
+            if (a.value != kWindingNames[0] && a.value != kWindingNames[1])
+                return fail(a.bad_value() + " (repair or trust)");
             options.body.winding = a.value == kWindingNames[0] ? Winding::repair : Winding::trust;
         } else if (a.is("--open")) {
             if (a.value != kOpenNames[0] && a.value != kOpenNames[1])
-                return a.bad_value() + " (two-sided or one-sided)";
+                return fail(a.bad_value() + " (two-sided or one-sided)");
             options.body.open = a.value == kOpenNames[0] ? OpenParts::two_sided : OpenParts::one_sided;
         } else if (a.is("--weld") || a.is("--no-weld")) {
             options.body.weld = a.is("--weld") ? Weld::always : Weld::never;
         } else if (a.is("--textures")) {
-            if (a.value != "on" && a.value != "off") return a.bad_value() + " (on or off)";
+            if (a.value != "on" && a.value != "off") return fail(a.bad_value() + " (on or off)");
             options.textures.load = a.value == "on";
         } else if (a.is("--edges")) {
-            if (a.value != "on" && a.value != "off") return a.bad_value() + " (on or off)";
+            if (a.value != "on" && a.value != "off") return fail(a.bad_value() + " (on or off)");
             options.body.shared_edges = a.value == "on";
         } else if (a.is("--texture-size")) {
             const auto side = parse_count(a.value);
-            if (!side || *side < 1 || *side > kMaxTextureSide) return a.bad_value() + " (texels a side, 1-4096)";
+            if (!side || *side < 1 || *side > kMaxTextureSide) return fail(a.bad_value() + " (texels a side, 1-4096)");
             options.texture_size = *side;
         } else if (a.is("--normals") || a.is("--crease") || a.is("--texture") || a.is("--sampling") || a.is("--wrap") ||
                    a.is("--up-axis")) {
             SceneOptions scene;  // fxr render's parser and messages for the options the two share
-            if (auto problem = apply_scene_argument(a, scene)) return problem;
+            if (auto r = apply_scene_argument(a, scene); !r) return r;
             if (a.is("--normals")) options.body.normals = scene.body.normals;
             if (a.is("--crease")) options.body.crease = scene.body.crease;
             if (a.is("--up-axis")) options.body.up = scene.body.up;
@@ -214,21 +215,21 @@ std::optional<std::string> parse_bake_options(std::span<const std::string_view> 
             if (a.is("--sampling")) options.textures.sampling = scene.textures.sampling;
             if (a.is("--wrap")) options.textures.wrap = scene.textures.wrap;
         } else {
-            if (a.value.empty()) return a.bad_value() + " (a file name)";
+            if (a.value.empty()) return fail(a.bad_value() + " (a file name)");
             options.output = std::string(a.value);
         }
     }
-    if (options.output.empty()) return "no output given (-o BODY.hpp)";
+    if (options.output.empty()) return fail("no output given (-o BODY.hpp)");
     if (options.name.empty() && options.model_path) {
         options.name = identifier_from_path(*options.model_path);
         const std::string stem = stem_identifier(*options.model_path);
-        if (const auto problem = namespace_name_problem(stem)) {
-            options.name_note = "the name '" + stem + "' is " + *problem + ": namespace fxr::baked::" + options.name +
+        if (auto r = check_namespace_name(stem); !r) {
+            options.name_note = "the name '" + stem + "' is " + r.error() + ": namespace fxr::baked::" + options.name +
                                 " (--name sets another)";
         }
     }
     if (options.name.empty()) options.name = "cow";
-    return std::nullopt;
+    return {};
 }
 
 namespace {
@@ -589,17 +590,17 @@ std::string surface_summary(const Body& body) {
 
 int run_bake(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     BakeOptions options;
-    if (const auto problem = parse_bake_options(args, options)) return usage_error(err, "fxr bake", *problem);
+    if (auto r = parse_bake_options(args, options); !r) return usage_error(err, "fxr bake", r.error());
     if (options.model_path) {
-        if (auto over = overwrites_input(options.output, *options.model_path, "model")) {
-            err << "fxr bake: " << *over << "\n";
+        if (auto r = check_not_input(options.output, *options.model_path, "model"); !r) {
+            err << "fxr bake: " << r.error() << "\n";
             return 2;
         }
     }
-    std::string source, error;
+    std::string source;
     LoadedBody body;  // the model prepared as fxr render draws it
-    if (!load_model(options.model_path, options.body, body, source, error, options.textures)) {
-        err << "fxr bake: " << error << "\n";
+    if (auto r = load_model(options.model_path, options.body, body, source, options.textures); !r) {
+        err << "fxr bake: " << r.error() << "\n";
         return 1;
     }
     print_notes(err, "fxr bake", source, body);

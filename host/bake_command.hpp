@@ -18,6 +18,7 @@
 #include <fxr/body.hpp>
 
 #include "loaded_body.hpp"
+#include "result.hpp"
 
 namespace fxr::host {
 
@@ -31,20 +32,20 @@ struct BakeOptions {
     std::optional<int> texture_size{};      // --texture-size: each texture resampled to at most N a side
 };
 
-// Parses the arguments after `bake`. Returns an error message, or nothing on success.
-std::optional<std::string> parse_bake_options(std::span<const std::string_view> args, BakeOptions& options);
+// Parses the arguments after `bake`; a failure's problem is the usage error.
+Result<> parse_bake_options(std::span<const std::string_view> args, BakeOptions& options);
 
 // Whether `name` can be a C++ namespace name: [A-Za-z_][A-Za-z0-9_]*.
 bool is_identifier(std::string_view name);
 
-// Why `name` cannot be NAME in the header's `namespace fxr::baked::NAME` (a C++ keyword, a name the
-// header itself uses such as std or Body, a reserved identifier, a macro of the headers it
-// includes), or nothing when it can.
-std::optional<std::string> namespace_name_problem(std::string_view name);
+// Whether `name` can be NAME in the header's `namespace fxr::baked::NAME`: a failure says why not (a
+// C++ keyword, a name the header itself uses such as std or Body, a reserved identifier, a macro of
+// the headers it includes).
+Result<> check_namespace_name(std::string_view name);
 
 // The default name for a model file: its stem, every character outside [A-Za-z0-9_] made '_' (a
 // run of them one), a leading '_' before a digit and an 'm' before "_X"; and a '_' after a name
-// namespace_name_problem refuses ("fer/tsd00.obj" -> "tsd00", "my-body.obj" -> "my_body",
+// check_namespace_name refuses ("fer/tsd00.obj" -> "tsd00", "my-body.obj" -> "my_body",
 // "new.obj" -> "new_"). Always a usable name.
 std::string identifier_from_path(std::string_view path);
 

@@ -110,7 +110,7 @@ std::string eye_text(const Vec3q16& v) { return q16_decimal(v.x) + "," + q16_dec
 
 // ---- the core's levels ----
 
-std::optional<std::string> render_levels(const LoadedBody& body, const RenderOptions& options, LevelFrame& frame) {
+Result<> render_levels(const LoadedBody& body, const RenderOptions& options, LevelFrame& frame) {
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
     frame.width = options.width;
     frame.height = options.height;
@@ -121,16 +121,16 @@ std::optional<std::string> render_levels(const LoadedBody& body, const RenderOpt
     FaceIdTarget faces{frame.faces, depth, options.width, options.height};
     faces.clear();
     RenderStats face_stats{};
-    if (auto problem = render_into(body, options.scene, faces, face_stats)) return problem;
+    if (auto r = render_into(body, options.scene, faces, face_stats); !r) return r;
     // The levels last, so that `depth` is theirs for the coverage below.
     if (frame.channels == kChannels) {
         Levels888Target target{frame.levels, depth, options.width, options.height};
         target.clear();
-        if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
+        if (auto r = render_into(body, options.scene, target, frame.stats); !r) return r;
     } else {
         Intensity8Target target{frame.levels, depth, options.width, options.height};
         target.clear();
-        if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
+        if (auto r = render_into(body, options.scene, target, frame.stats); !r) return r;
     }
     frame.covered.assign(pixels, 0);
     const bool wire = options.scene.mode == ShadeMode::wire;
@@ -139,7 +139,7 @@ std::optional<std::string> render_levels(const LoadedBody& body, const RenderOpt
         // Wire lines are level 255 in every channel.
         frame.covered[i] = (wire ? frame.levels[channels * i] != 0 : depth[i] != kDepthFar) ? 1 : 0;
     }
-    return std::nullopt;
+    return {};
 }
 
 bool three_channels(const LoadedBody& body, const RenderOptions& options) {
@@ -365,17 +365,15 @@ Scene texel_scene(const Scene& given) {
 
 }  // namespace
 
-std::optional<std::string> core_texels(const LoadedBody& body, const RenderOptions& options,
-                                       std::span<const std::uint32_t> faces, std::vector<std::int32_t>& texels,
-                                       bool& measured) {
+Result<> core_texels(const LoadedBody& body, const RenderOptions& options, std::span<const std::uint32_t> faces,
+                     std::vector<std::int32_t>& texels, bool& measured) {
     measured = false;
     texels.clear();
     const Body& core = body.body();
-    if (core.textures.empty() || core.uvs.empty() || options.scene.texturing.use == TextureUse::off)
-        return std::nullopt;
+    if (core.textures.empty() || core.uvs.empty() || options.scene.texturing.use == TextureUse::off) return {};
     std::vector<std::vector<std::uint16_t>> indices;
     std::vector<Texture> textures;
-    if (!index_textures(core, indices, textures)) return std::nullopt;
+    if (!index_textures(core, indices, textures)) return {};
     // The same faces, every material white with its texture, no vertex colours.
     std::vector<Material> white;
     for (const Material& m : core.materials) {
@@ -392,7 +390,7 @@ std::optional<std::string> core_texels(const LoadedBody& body, const RenderOptio
     Rgb565Target target{index, depth, options.width, options.height};
     target.clear();
     RenderStats stats{};
-    if (auto problem = render_into(index_body, texel_scene(options.scene), target, stats)) return problem;
+    if (auto r = render_into(index_body, texel_scene(options.scene), target, stats); !r) return r;
     // Each textured pixel's index, by the width of its face's texture.
     texels.assign(2 * pixels, -1);
     for (std::size_t i = 0; i < pixels && i < faces.size(); ++i) {
@@ -402,12 +400,12 @@ std::optional<std::string> core_texels(const LoadedBody& body, const RenderOptio
         if (m.texture == kNoTexture || m.texture >= core.textures.size()) continue;
         const Texture& texture = core.textures[m.texture];
         if (index[i] >= texture.width * texture.height)
-            return "the core's texel index " + std::to_string(index[i]) + " is beyond its texture";
+            return fail("the core's texel index " + std::to_string(index[i]) + " is beyond its texture");
         texels[2 * i] = index[i] % texture.width;
         texels[2 * i + 1] = index[i] / texture.width;
     }
     measured = true;
-    return std::nullopt;
+    return {};
 }
 
 TexelMetrics compare_texels(std::span<const std::int32_t> core_texels, std::span<const std::uint32_t> core_faces,
@@ -547,26 +545,24 @@ void label_panels(std::span<std::uint8_t> panels, int width, int height, Referen
     }
 }
 
-std::optional<std::string> reference_refusal(ReferenceKind kind, bool opengl_built, const ReferenceBody& body,
-                                             const Scene& scene) {
-    if (kind != ReferenceKind::opengl) return std::nullopt;
-    if (!opengl_built) return "--reference opengl: " + std::string(kNoOpenGLReference);
-    return opengl_unsupported(body, scene);
+Result<> check_reference(ReferenceKind kind, bool opengl_built, const ReferenceBody& body, const Scene& scene) {
+    if (kind != ReferenceKind::opengl) return {};
+    if (!opengl_built) return fail("--reference opengl: " + std::string(kNoOpenGLReference));
+    return check_opengl_support(body, scene);
 }
 
-std::optional<std::string> compare_scene(const LoadedBody& body, const ReferenceBody& reference,
-                                         const RenderOptions& options, CompareResult& result,
-                                         std::vector<std::uint8_t>* diff, bool panels, ReferenceKind against) {
+Result<> compare_scene(const LoadedBody& body, const ReferenceBody& reference, const RenderOptions& options,
+                       CompareResult& result, std::vector<std::uint8_t>* diff, bool panels, ReferenceKind against) {
     Frame frame;
-    if (const auto problem = render_frame(body, options, frame)) return problem;
+    if (auto r = render_frame(body, options, frame); !r) return r;
     LevelFrame levels;
-    if (const auto problem = render_levels(body, options, levels)) return problem;
+    if (auto r = render_levels(body, options, levels); !r) return r;
     ReferenceFrame float_frame, gl_frame;
     const Status status = render_reference(reference, options, float_frame);
-    if (status != Status::ok) return std::string("cannot render the reference: ") + status_text(status);
+    if (status != Status::ok) return fail(std::string("cannot render the reference: ") + status_text(status));
     result.renderer.clear();
     if (against == ReferenceKind::opengl) {
-        if (auto problem = render_opengl(reference, options, float_frame, gl_frame, &result.renderer)) return problem;
+        if (auto r = render_opengl(reference, options, float_frame, gl_frame, &result.renderer); !r) return r;
     }
     const ReferenceFrame& ref = against == ReferenceKind::opengl ? gl_frame : float_frame;
     std::vector<std::uint8_t> ref_levels, ref_covered;
@@ -591,16 +587,16 @@ std::optional<std::string> compare_scene(const LoadedBody& body, const Reference
     if (result.surface) {
         result.fields = compare_fields(frame.pixels, levels.faces, ref, left_out, FieldPixels::all);
         std::vector<std::int32_t> texels;
-        if (auto problem = core_texels(body, options, levels.faces, texels, result.texels_measured)) return problem;
+        if (auto r = core_texels(body, options, levels.faces, texels, result.texels_measured); !r) return r;
         if (result.texels_measured) result.texels = compare_texels(texels, levels.faces, ref, reference, thin);
         result.textured_fields =
             compare_fields(frame.pixels, levels.faces, ref, left_out, FieldPixels::textured, texels);
     }
-    if (diff == nullptr) return std::nullopt;
+    if (diff == nullptr) return {};
     const std::vector<std::uint8_t> heat = diff_image(levels.levels, levels.covered, ref_levels, ref_covered, channels);
     if (!panels) {
         *diff = heat;
-        return std::nullopt;
+        return {};
     }
     const std::vector<unsigned char> core_rgb = to_rgb888(frame.pixels);
     const std::size_t row = 3 * static_cast<std::size_t>(options.width);
@@ -613,7 +609,7 @@ std::optional<std::string> compare_scene(const LoadedBody& body, const Reference
         }
     }
     label_panels(*diff, options.width, options.height, against);
-    return std::nullopt;
+    return {};
 }
 
 std::vector<Vec3q16> grid_eyes(const Camera& camera, int n) {
@@ -642,10 +638,10 @@ std::vector<Vec3q16> grid_eyes(const Camera& camera, int n) {
     return eyes;
 }
 
-std::optional<std::string> parse_compare_options(std::span<const std::string_view> args, CompareOptions& options) {
+Result<> parse_compare_options(std::span<const std::string_view> args, CompareOptions& options) {
     std::vector<Argument> arguments;
-    if (auto problem = read_arguments(args, {kCompareOptions, kSizeOptions, kSceneOptions}, arguments, kFrameOptions)) {
-        return problem;
+    if (auto r = read_arguments(args, {kCompareOptions, kSizeOptions, kSceneOptions}, arguments, kFrameOptions); !r) {
+        return r;
     }
     for (const Argument& a : arguments) {
         if (a.is("--panels")) {
@@ -653,27 +649,27 @@ std::optional<std::string> parse_compare_options(std::span<const std::string_vie
         } else if (a.is("--diff")) {
             const auto format = image_format(a.value);
             if (!format || *format == ImageFormat::gif)
-                return a.bad_value() + " (an image name ending in .ppm or .png)";
+                return fail(a.bad_value() + " (an image name ending in .ppm or .png)");
             options.diff = std::string(a.value);
         } else if (a.is("--reference")) {
             const auto* name = std::find(std::begin(kReferenceNames), std::end(kReferenceNames), a.value);
-            if (name == std::end(kReferenceNames)) return a.bad_value() + " (float or opengl)";
+            if (name == std::end(kReferenceNames)) return fail(a.bad_value() + " (float or opengl)");
             options.reference = static_cast<ReferenceKind>(name - std::begin(kReferenceNames));
         } else if (a.is("--grid")) {
             const auto n = parse_count(a.value);
-            if (!n || *n < 1 || *n > kMaxGrid) return a.bad_value() + " (a count, 1.." + std::to_string(kMaxGrid) + ")";
+            if (!n || *n < 1 || *n > kMaxGrid)
+                return fail(a.bad_value() + " (a count, 1.." + std::to_string(kMaxGrid) + ")");
             options.grid = *n;
-        } else if (auto problem = apply_scene_argument(a, options.render)) {
-            return problem;
+        } else if (auto r = apply_scene_argument(a, options.render); !r) {
+            return r;
         }
     }
     finish_scene_options(options.render);
-    return std::nullopt;
+    return {};
 }
 
-std::optional<std::string> run_comparison(const LoadedBody& body, const ReferenceBody& reference,
-                                          const CompareOptions& options, CompareSummary& summary,
-                                          std::vector<std::uint8_t>* diff, std::ostream* progress) {
+Result<> run_comparison(const LoadedBody& body, const ReferenceBody& reference, const CompareOptions& options,
+                        CompareSummary& summary, std::vector<std::uint8_t>* diff, std::ostream* progress) {
     const std::vector<Vec3q16> eyes = options.grid > 0 ? grid_eyes(options.render.scene.camera, options.grid)
                                                        : std::vector<Vec3q16>{options.render.scene.camera.eye};
     std::optional<LongWork> work;
@@ -686,15 +682,16 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
     for (std::size_t k = 0; k < eyes.size(); ++k) {
         if (work && !work->step(k)) {
             work->clear_line();
-            return work->stopped_message();  // "stopped by signal ..."
+            return fail(work->stopped_message());  // "stopped by signal ..."
         }
         RenderOptions position = options.render;
         position.scene.camera.eye = eyes[k];
         CompareResult r;
         std::vector<std::uint8_t> heat;
-        if (const auto problem = compare_scene(body, reference, position, r, diff != nullptr ? &heat : nullptr,
-                                               options.panels, options.reference)) {
-            return options.grid > 0 ? "at eye " + eye_text(eyes[k]) + ": " + *problem : *problem;
+        if (auto compared = compare_scene(body, reference, position, r, diff != nullptr ? &heat : nullptr,
+                                          options.panels, options.reference);
+            !compared) {
+            return fail(options.grid > 0 ? "at eye " + eye_text(eyes[k]) + ": " + compared.error() : compared.error());
         }
         const bool first = k == 0;
         const Vec3q16& eye = eyes[k];
@@ -775,7 +772,7 @@ std::optional<std::string> run_comparison(const LoadedBody& body, const Referenc
     }
     if (psnr_levels < kInf) summary.psnr_levels_db = psnr_levels;
     if (psnr_rgb565 < kInf) summary.psnr_rgb565_db = psnr_rgb565;
-    return std::nullopt;
+    return {};
 }
 
 namespace {
@@ -914,24 +911,25 @@ const char* const kCompareFiguresNote =
 
 int run_compare(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     CompareOptions options;
-    if (const auto problem = parse_compare_options(args, options)) return usage_error(err, "fxr compare", *problem);
+    if (auto r = parse_compare_options(args, options); !r) return usage_error(err, "fxr compare", r.error());
     if (options.diff && options.render.model_path) {
-        if (auto over = overwrites_input(*options.diff, *options.render.model_path, "model")) {
-            err << "fxr compare: " << *over << "\n";
+        if (auto r = check_not_input(*options.diff, *options.render.model_path, "model"); !r) {
+            err << "fxr compare: " << r.error() << "\n";
             return 2;
         }
     }
     if (options.diff) {
-        if (auto problem = output_problem(*options.diff)) {  // said before the comparison, which can take long
-            err << "fxr compare: cannot write " << *problem << "\n";
+        if (auto r = check_output(*options.diff); !r) {  // said before the comparison, which can take long
+            err << "fxr compare: cannot write " << r.error() << "\n";
             return 1;
         }
     }
-    std::string source, error;
+    std::string source;
     LoadedBody body;
     ReferenceBody reference;
-    if (!load_model(options.render.model_path, options.render.body, body, source, error, options.render.textures)) {
-        err << "fxr compare: " << error << "\n";
+    if (auto r = load_model(options.render.model_path, options.render.body, body, source, options.render.textures);
+        !r) {
+        err << "fxr compare: " << r.error() << "\n";
         return 1;
     }
     print_notes(err, "fxr compare", source, body);
@@ -942,19 +940,18 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         return 1;
     }
     // One line, before the comparison: a build without OpenGL (1), a scene GL cannot draw so (2).
-    if (auto refusal =
-            reference_refusal(options.reference, opengl_reference_built(), reference, options.render.scene)) {
-        err << "fxr compare: " << *refusal << "\n";
+    if (auto r = check_reference(options.reference, opengl_reference_built(), reference, options.render.scene); !r) {
+        err << "fxr compare: " << r.error() << "\n";
         return opengl_reference_built() ? 2 : 1;
     }
     CompareSummary summary;
     std::vector<std::uint8_t> heat;
-    if (const auto problem = run_comparison(body, reference, options, summary, options.diff ? &heat : nullptr, &err)) {
-        if (problem->starts_with(kStoppedBySignal)) {
-            err << "fxr compare: " << *problem << "\n";
+    if (auto r = run_comparison(body, reference, options, summary, options.diff ? &heat : nullptr, &err); !r) {
+        if (r.error().starts_with(kStoppedBySignal)) {
+            err << "fxr compare: " << r.error() << "\n";
             return 130;
         }
-        err << "fxr compare: " << source << ": " << *problem << "\n";
+        err << "fxr compare: " << source << ": " << r.error() << "\n";
         return 1;
     }
     if (options.diff) {

@@ -37,6 +37,7 @@
 #include "options.hpp"  // q16_decimal
 #include "reference.hpp"
 #include "render_command.hpp"
+#include "result.hpp"
 
 namespace fxr::host {
 
@@ -55,8 +56,8 @@ struct LevelFrame {
 };
 
 // Renders the scene of `options` (size and scene; colours play no part) of `body` into `frame`.
-// Returns an error message ("cannot render: ..."), or nothing on success.
-std::optional<std::string> render_levels(const LoadedBody& body, const RenderOptions& options, LevelFrame& frame);
+// Fails with the message ("cannot render: ...").
+Result<> render_levels(const LoadedBody& body, const RenderOptions& options, LevelFrame& frame);
 
 // Whether `body` is lit on three channels under `options`: rgb lighting, or a surface (has_surface).
 bool three_channels(const LoadedBody& body, const RenderOptions& options);
@@ -169,10 +170,9 @@ FieldMetrics compare_fields(std::span<const std::uint16_t> core565, std::span<co
 // of at most 65536 texels), in the scene of `options` otherwise (the same faces, texture coordinates
 // and mapping): x, y, 2 a pixel, -1 where the core draws no textured face. `faces`: the faces the
 // core shows (LevelFrame::faces), whose textures decode the indices. `measured` false (and `texels`
-// empty) without textures, or where one is larger; an error message where the render fails.
-std::optional<std::string> core_texels(const LoadedBody& body, const RenderOptions& options,
-                                       std::span<const std::uint32_t> faces, std::vector<std::int32_t>& texels,
-                                       bool& measured);
+// empty) without textures, or where one is larger; a failure where the render fails.
+Result<> core_texels(const LoadedBody& body, const RenderOptions& options, std::span<const std::uint32_t> faces,
+                     std::vector<std::int32_t>& texels, bool& measured);
 
 // The texels of the pixels that show the same textured face in both (thin faces left out): how many
 // differ, and how many lie more than one texel step away on either axis (one step: across the
@@ -224,11 +224,10 @@ std::vector<std::uint8_t> diff_image(std::span<const std::uint8_t> int_levels,
 enum class ReferenceKind : std::uint8_t { float_glm, opengl };
 inline constexpr std::string_view kReferenceNames[] = {"float", "opengl"};
 
-// Why the scene cannot be compared against `kind`, one line; nothing when it can: an OpenGL
+// Whether the scene can be compared against `kind`: a failure says why not, one line: an OpenGL
 // reference this build lacks (`opengl_built`: opengl_reference_built()), then what fixed-function
-// OpenGL cannot draw as the core does (opengl_unsupported).
-std::optional<std::string> reference_refusal(ReferenceKind kind, bool opengl_built, const ReferenceBody& body,
-                                             const Scene& scene);
+// OpenGL cannot draw as the core does (check_opengl_support).
+Result<> check_reference(ReferenceKind kind, bool opengl_built, const ReferenceBody& body, const Scene& scene);
 
 struct CompareResult {
     LevelMetrics levels;                       // rgb: each pixel's worst channel
@@ -259,11 +258,10 @@ void label_panels(std::span<std::uint8_t> panels, int width, int height, Referen
 // `against` (the float reference; OpenGL: the float reference too, whose range scale it takes), and
 // measures. `diff`, when given, gets the heat map, or with `panels` three pictures side by side
 // (3 width x height): the core's frame | the reference's frame (the float reference's unquantised)
-// | the heat map, labelled (label_panels). Returns an error message, or nothing.
-std::optional<std::string> compare_scene(const LoadedBody& body, const ReferenceBody& reference,
-                                         const RenderOptions& options, CompareResult& result,
-                                         std::vector<std::uint8_t>* diff = nullptr, bool panels = false,
-                                         ReferenceKind against = ReferenceKind::float_glm);
+// | the heat map, labelled (label_panels). Fails with the message of what could not be rendered.
+Result<> compare_scene(const LoadedBody& body, const ReferenceBody& reference, const RenderOptions& options,
+                       CompareResult& result, std::vector<std::uint8_t>* diff = nullptr, bool panels = false,
+                       ReferenceKind against = ReferenceKind::float_glm);
 
 // `n` eyes orbiting camera.target at the distance |eye - target|: azimuths 360k/n degrees around
 // the up axis (k = 0 at the azimuth of camera.eye), and the sine of the elevation over the plane
@@ -280,8 +278,8 @@ struct CompareOptions {
     ReferenceKind reference = ReferenceKind::float_glm;  // --reference
 };
 
-// Parses the arguments after `compare`. Returns an error message, or nothing on success.
-std::optional<std::string> parse_compare_options(std::span<const std::string_view> args, CompareOptions& options);
+// Parses the arguments after `compare`; a failure's problem is the usage error.
+Result<> parse_compare_options(std::span<const std::string_view> args, CompareOptions& options);
 
 // The worst of each figure over the positions (one without --grid), and the eye where it occurred
 // (the first such position on ties).
@@ -344,9 +342,9 @@ struct CompareSummary {
 // positions done are shown there on a terminal (long_work.hpp), and SIGINT / SIGTERM stop the run
 // with a message that starts with kStoppedBySignal.
 inline constexpr std::string_view kStoppedBySignal = "stopped";
-std::optional<std::string> run_comparison(const LoadedBody& body, const ReferenceBody& reference,
-                                          const CompareOptions& options, CompareSummary& summary,
-                                          std::vector<std::uint8_t>* diff = nullptr, std::ostream* progress = nullptr);
+Result<> run_comparison(const LoadedBody& body, const ReferenceBody& reference, const CompareOptions& options,
+                        CompareSummary& summary, std::vector<std::uint8_t>* diff = nullptr,
+                        std::ostream* progress = nullptr);
 
 // The JSON object, one line without the newline (or indented by `indent` spaces a level: for a
 // terminal). Eyes are arrays [x, y, z]; wire mode leaves out face_mismatch (its lines are not

@@ -76,15 +76,14 @@ int GifAnimation::append(GifFileType* gif, const unsigned char* data, int length
     return length;
 }
 
-std::optional<std::string> GifAnimation::start(int width, int height, int delay_cs,
-                                               std::unique_ptr<GifAnimation>& animation) {
+Result<> GifAnimation::start(int width, int height, int delay_cs, std::unique_ptr<GifAnimation>& animation) {
     std::unique_ptr<GifAnimation> a(new GifAnimation(width, height, delay_cs));
     int code = 0;
     a->gif_ = EGifOpen(a.get(), &GifAnimation::append, &code);
-    if (a->gif_ == nullptr) return gif_problem("cannot start a GIF", code);
+    if (a->gif_ == nullptr) return fail(gif_problem("cannot start a GIF", code));
     EGifSetGifVersion(a->gif_, true);  // GIF89a: the delays and the loop
     if (EGifPutScreenDesc(a->gif_, width, height, 8, 0, nullptr) != GIF_OK)
-        return gif_problem("cannot start a GIF", a->gif_->Error);
+        return fail(gif_problem("cannot start a GIF", a->gif_->Error));
     // NETSCAPE2.0's loop count 0: for ever.
     const GifByteType netscape[] = {'N', 'E', 'T', 'S', 'C', 'A', 'P', 'E', '2', '.', '0'};
     const GifByteType loop_forever[] = {1, 0, 0};
@@ -92,19 +91,19 @@ std::optional<std::string> GifAnimation::start(int width, int height, int delay_
         EGifPutExtensionBlock(a->gif_, sizeof netscape, netscape) != GIF_OK ||
         EGifPutExtensionBlock(a->gif_, sizeof loop_forever, loop_forever) != GIF_OK ||
         EGifPutExtensionTrailer(a->gif_) != GIF_OK) {
-        return gif_problem("cannot start a GIF", a->gif_->Error);
+        return fail(gif_problem("cannot start a GIF", a->gif_->Error));
     }
     animation = std::move(a);
-    return std::nullopt;
+    return {};
 }
 
 GifAnimation::~GifAnimation() {
     if (gif_ != nullptr) EGifCloseFile(gif_, nullptr);
 }
 
-std::optional<std::string> GifAnimation::add_frame(std::span<const std::uint16_t> rgb565, bool& exact) {
+Result<> GifAnimation::add_frame(std::span<const std::uint16_t> rgb565, bool& exact) {
     const IndexedFrame frame = index_colors(rgb565, width_, height_);
-    if (frame.colors.empty()) return "cannot reduce a frame to 256 colours";
+    if (frame.colors.empty()) return fail("cannot reduce a frame to 256 colours");
     exact = frame.exact;
     GraphicsControlBlock control{DISPOSE_DO_NOT, false, delay_cs_, NO_TRANSPARENT_COLOR};
     GifByteType extension[4];
@@ -113,28 +112,28 @@ std::optional<std::string> GifAnimation::add_frame(std::span<const std::uint16_t
     std::vector<GifColorType> table(frame.colors);
     table.resize(std::size_t{1} << std::max(1, GifBitSize(static_cast<int>(table.size()))), GifColorType{0, 0, 0});
     const ColorMap map(GifMakeMapObject(static_cast<int>(table.size()), table.data()));
-    if (!map) return "out of memory for a GIF colour table";
+    if (!map) return fail("out of memory for a GIF colour table");
     if (EGifPutExtension(gif_, GRAPHICS_EXT_FUNC_CODE, sizeof extension, extension) != GIF_OK ||
         EGifPutImageDesc(gif_, 0, 0, width_, height_, false, map.get()) != GIF_OK) {
-        return gif_problem("cannot write a GIF frame", gif_->Error);
+        return fail(gif_problem("cannot write a GIF frame", gif_->Error));
     }
     std::vector<GifPixelType> row(static_cast<std::size_t>(width_));
     for (int y = 0; y < height_; ++y) {
         const auto first = frame.indices.begin() + static_cast<std::ptrdiff_t>(y) * width_;
         std::copy(first, first + width_, row.begin());
         if (EGifPutLine(gif_, row.data(), width_) != GIF_OK)
-            return gif_problem("cannot write a GIF frame", gif_->Error);
+            return fail(gif_problem("cannot write a GIF frame", gif_->Error));
     }
-    return std::nullopt;
+    return {};
 }
 
-std::optional<std::string> GifAnimation::finish(std::vector<unsigned char>& bytes) {
+Result<> GifAnimation::finish(std::vector<unsigned char>& bytes) {
     int code = 0;
     const int closed = EGifCloseFile(gif_, &code);
     gif_ = nullptr;
-    if (closed != GIF_OK) return gif_problem("cannot end the GIF", code);
+    if (closed != GIF_OK) return fail(gif_problem("cannot end the GIF", code));
     bytes = std::move(bytes_);
-    return std::nullopt;
+    return {};
 }
 
 }  // namespace fxr::host

@@ -9,10 +9,11 @@
 
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "result.hpp"
 
 struct GifFileType;
 
@@ -21,18 +22,17 @@ namespace fxr::host {
 class GifAnimation {
 public:
     // An animation of width x height frames (1..4096 each), each shown delay_cs hundredths of a
-    // second, looping for ever. Returns a message when giflib cannot start one.
-    static std::optional<std::string> start(int width, int height, int delay_cs,
-                                            std::unique_ptr<GifAnimation>& animation);
+    // second, looping for ever. Fails, with the message, when giflib cannot start one.
+    static Result<> start(int width, int height, int delay_cs, std::unique_ptr<GifAnimation>& animation);
     ~GifAnimation();
     GifAnimation(const GifAnimation&) = delete;
     GifAnimation& operator=(const GifAnimation&) = delete;
 
     // Appends a frame of width x height RGB565 pixels; `exact` false when it had more than 256
-    // colours and was quantised. Returns a message when giflib fails.
-    std::optional<std::string> add_frame(std::span<const std::uint16_t> rgb565, bool& exact);
+    // colours and was quantised. Fails, with the message, when giflib does.
+    Result<> add_frame(std::span<const std::uint16_t> rgb565, bool& exact);
     // Ends the file and hands over its bytes; the animation takes no frame after this.
-    std::optional<std::string> finish(std::vector<unsigned char>& bytes);
+    Result<> finish(std::vector<unsigned char>& bytes);
 
 private:
     GifAnimation(int width, int height, int delay_cs) : width_(width), height_(height), delay_cs_(delay_cs) {}

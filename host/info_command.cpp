@@ -52,9 +52,9 @@ std::string info_usage() {
            option_help(kInfoOptions);
 }
 
-std::optional<std::string> parse_info_options(std::span<const std::string_view> args, InfoOptions& options) {
+Result<> parse_info_options(std::span<const std::string_view> args, InfoOptions& options) {
     std::vector<Argument> arguments;
-    if (auto problem = read_arguments(args, {kInfoOptions}, arguments)) return problem;
+    if (auto r = read_arguments(args, {kInfoOptions}, arguments); !r) return r;
     for (const Argument& a : arguments) {
         if (a.is("--json")) {
             options.json = true;
@@ -62,16 +62,16 @@ std::optional<std::string> parse_info_options(std::span<const std::string_view> 
             options.body.weld = a.is("--weld") ? Weld::always : Weld::never;
         } else if (a.is("--normals") || a.is("--crease")) {
             SceneOptions scene;  // fxr render's parser and messages
-            if (auto problem = apply_scene_argument(a, scene)) return problem;
+            if (auto r = apply_scene_argument(a, scene); !r) return r;
             if (a.is("--normals")) options.body.normals = scene.body.normals;
             if (a.is("--crease")) options.body.crease = scene.body.crease;
         } else if (options.model_path) {
-            return "more than one model given: " + std::string(a.value);
+            return fail("more than one model given: " + std::string(a.value));
         } else {
             options.model_path = std::string(a.value);
         }
     }
-    return std::nullopt;
+    return {};
 }
 
 std::string part_winding_text(const WindingPart& part) {
@@ -179,14 +179,12 @@ std::vector<TextureCheck> check_textures(const LoadedBody& body) {
         c.wrap = refs[k].clamp ? Wrap::clamp : Wrap::repeat;
         std::error_code ec;
         c.missing = !std::filesystem::exists(c.path, ec);
-        TextureImage image;
-        std::string error;
-        if (read_texture_image(c.path, image, error)) {
-            c.width = image.width;
-            c.height = image.height;
-            c.transparent = image.alpha_ignored;
+        if (const Result<TextureImage> image = read_texture_image(c.path)) {
+            c.width = image->width;
+            c.height = image->height;
+            c.transparent = image->alpha_ignored;
         } else {
-            c.problem = reason_of(error, c.path);
+            c.problem = reason_of(image.error(), c.path);
         }
         checks.push_back(std::move(c));
     }
@@ -502,14 +500,14 @@ std::string info_json(const LoadedBody& body, const std::string& source) {
 
 int run_info(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     InfoOptions options;
-    if (const auto problem = parse_info_options(args, options)) return usage_error(err, "fxr info", *problem);
-    std::string source, error;
+    if (auto r = parse_info_options(args, options); !r) return usage_error(err, "fxr info", r.error());
+    std::string source;
     LoadedBody body;  // repaired, open parts two-sided (the defaults): info reports what repair changes
     const BodyOptions& body_options = options.body;
     TextureOptions textures;
     textures.decode = false;  // info checks each texture file itself: a missing one is reported, not fatal
-    if (!load_model(options.model_path, body_options, body, source, error, textures)) {
-        err << "fxr info: " << error << "\n";
+    if (auto r = load_model(options.model_path, body_options, body, source, textures); !r) {
+        err << "fxr info: " << r.error() << "\n";
         return 1;
     }
     constexpr std::size_t kListedParts = 20;

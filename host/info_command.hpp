@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "loaded_body.hpp"
+#include "result.hpp"
 
 namespace fxr::host {
 
@@ -19,8 +20,8 @@ struct InfoOptions {
     BodyOptions body{};  // --weld, --no-weld, --normals, --crease (repaired, open parts two-sided)
 };
 
-// Parses the arguments after `info`. Returns an error message, or nothing on success.
-std::optional<std::string> parse_info_options(std::span<const std::string_view> args, InfoOptions& options);
+// Parses the arguments after `info`; a failure's problem is the usage error.
+Result<> parse_info_options(std::span<const std::string_view> args, InfoOptions& options);
 
 // The winding of one part in words: "outward", "inward" or "zero" (closed), "consistent" (open),
 // "non-orientable", with ", mixed" when some faces of the file disagree with the rest.

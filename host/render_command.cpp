@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <memory>
-#include <optional>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -82,14 +81,13 @@ std::vector<std::string> output_names(const RenderOptions& options) {
 
 // A message when an output would be written over an input (the model, the scene file or a body it
 // names): the check is on the files themselves, whatever their names.
-std::optional<std::string> output_over_input(const RenderOptions& options, std::span<const std::string> inputs,
-                                             std::string_view role) {
+Result<> check_not_inputs(const RenderOptions& options, std::span<const std::string> inputs, std::string_view role) {
     for (const std::string& output : output_names(options)) {
         for (const std::string& input : inputs) {
-            if (auto problem = overwrites_input(output, input, role)) return problem;
+            if (auto r = check_not_input(output, input, role); !r) return r;
         }
     }
-    return std::nullopt;
+    return {};
 }
 
 // The frame as the options ask: OUTPUT as PPM or PNG by its name, and with --png a PNG beside it,
@@ -153,9 +151,9 @@ std::string written_names(const RenderOptions& options) {
 
 }  // namespace
 
-std::optional<std::string> parse_render_options(std::span<const std::string_view> args, RenderOptions& options) {
+Result<> parse_render_options(std::span<const std::string_view> args, RenderOptions& options) {
     std::vector<Argument> arguments;
-    if (auto problem = read_arguments(args, {kRenderOptions, kSizeOptions, kSceneOptions}, arguments)) return problem;
+    if (auto r = read_arguments(args, {kRenderOptions, kSizeOptions, kSceneOptions}, arguments); !r) return r;
     bool output_given = false;
     for (const Argument& a : arguments) {
         if (a.is("--png")) {
@@ -163,23 +161,23 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
         } else if (a.is("--stats")) {
             options.scene_stats = true;
         } else if (a.is("--output")) {
-            if (!image_format(a.value)) return a.bad_value() + " (an image name ending in .ppm, .png or .gif)";
+            if (!image_format(a.value)) return fail(a.bad_value() + " (an image name ending in .ppm, .png or .gif)");
             options.output = std::string(a.value);
             output_given = true;
         } else if (a.is("--turntable")) {
             const auto frames = parse_count(a.value);
             if (!frames || *frames < 2 || *frames > kMaxTurntableFrames) {
-                return a.bad_value() + " (2.." + std::to_string(kMaxTurntableFrames) + " frames)";
+                return fail(a.bad_value() + " (2.." + std::to_string(kMaxTurntableFrames) + " frames)");
             }
             options.turntable = *frames;
         } else if (a.is("--frames")) {
             const auto frames = parse_count(a.value);
-            if (!frames || *frames < 1 || *frames > 1000000) return a.bad_value() + " (1..1000000)";
+            if (!frames || *frames < 1 || *frames > 1000000) return fail(a.bad_value() + " (1..1000000)");
             options.frames = *frames;
         } else if (a.is("--band-rows")) {
             const auto rows = parse_count(a.value);
             if (!rows || *rows < 1 || *rows > kMaxFrameSide)
-                return a.bad_value() + " (1.." + std::to_string(kMaxFrameSide) + ")";
+                return fail(a.bad_value() + " (1.." + std::to_string(kMaxFrameSide) + ")");
             options.band_rows = *rows;
         } else if (a.is("--pixels")) {
             if (a.value == "rgb565")
@@ -189,46 +187,46 @@ std::optional<std::string> parse_render_options(std::span<const std::string_view
             else if (a.value == "gray4-bayer")
                 options.pixels = PixelFormat::gray4_bayer;
             else
-                return a.bad_value() + " (rgb565, gray4 or gray4-bayer)";
+                return fail(a.bad_value() + " (rgb565, gray4 or gray4-bayer)");
         } else if (a.is("--orbit") || a.is("--turn")) {
             const auto degrees = parse_q16(a.value);  // ten turns either way: a symmetric range
             if (!degrees || *degrees < -3600 * 65536 || *degrees > 3600 * 65536)
-                return a.bad_value() + " (degrees, -3600 to 3600)";
+                return fail(a.bad_value() + " (degrees, -3600 to 3600)");
             (a.is("--orbit") ? options.orbit_deg : options.turn_deg) = Q16{*degrees};
         } else if (a.is("--turntable-turns")) {
-            if (a.value != "body" && a.value != "eye") return a.bad_value() + " (body or eye)";
+            if (a.value != "body" && a.value != "eye") return fail(a.bad_value() + " (body or eye)");
             options.turntable_turns_eye = a.value == "eye";
         } else if (a.is("--scene")) {
-            if (options.scene_file) return "more than one --scene given";
-            if (a.value.empty()) return a.bad_value() + " (a file name)";
+            if (options.scene_file) return fail("more than one --scene given");
+            if (a.value.empty()) return fail(a.bad_value() + " (a file name)");
             options.scene_file = std::string(a.value);
-        } else if (auto problem = apply_scene_argument(a, options)) {
-            return problem;
+        } else if (auto r = apply_scene_argument(a, options); !r) {
+            return r;
         }
     }
-    if (options.scene_stats && !options.scene_file) return "--stats needs --scene";
+    if (options.scene_stats && !options.scene_file) return fail("--stats needs --scene");
     if (options.turntable > 0 && !output_given) options.output = "fxr.gif";
     const bool gif = image_format(options.output) == ImageFormat::gif;
 #ifndef FXR_HAVE_GIF
     if (options.turntable > 0)
-        return "--turntable needs giflib, and this fxr was built without it (Debian's libgif-dev)";
+        return fail("--turntable needs giflib, and this fxr was built without it (Debian's libgif-dev)");
 #endif
-    if (gif && options.turntable == 0) return "a .gif output is an animation: it needs --turntable N";
-    if (!gif && options.turntable > 0) return "--turntable writes an animated GIF: the output must end in .gif";
-    if (options.turntable > 0 && options.png_beside) return "--png is for a still image, not --turntable";
-    if (options.turntable > 0 && options.scene_stats) return "--stats is for a still image, not --turntable";
+    if (gif && options.turntable == 0) return fail("a .gif output is an animation: it needs --turntable N");
+    if (!gif && options.turntable > 0) return fail("--turntable writes an animated GIF: the output must end in .gif");
+    if (options.turntable > 0 && options.png_beside) return fail("--png is for a still image, not --turntable");
+    if (options.turntable > 0 && options.scene_stats) return fail("--stats is for a still image, not --turntable");
     if (options.turntable > 0 && options.pixels != PixelFormat::rgb565)
-        return "--turntable writes colour frames, not --pixels gray4";
+        return fail("--turntable writes colour frames, not --pixels gray4");
     if (options.pixels != PixelFormat::rgb565 && options.scene_file)
-        return "--pixels gray4 renders a model, not a --scene";
+        return fail("--pixels gray4 renders a model, not a --scene");
     if (options.pixels != PixelFormat::rgb565 && options.width % 2 != 0) {
-        return "--pixels gray4 needs an even width (two pixels a byte)";
+        return fail("--pixels gray4 needs an even width (two pixels a byte)");
     }
-    if (options.orbit_deg.raw != 0 && options.scene_file) return "--orbit turns a model's eye, not a --scene's";
+    if (options.orbit_deg.raw != 0 && options.scene_file) return fail("--orbit turns a model's eye, not a --scene's");
     finish_scene_options(options);
     if (options.orbit_deg.raw != 0) options.scene.camera = orbited(options.scene.camera, options.orbit_deg);
     if (options.turn_deg.raw != 0) options.scene = turned_body(options.scene, options.turn_deg);
-    return std::nullopt;
+    return {};
 }
 
 namespace {
@@ -246,8 +244,7 @@ struct BandCopy {
     }
 };
 
-std::optional<std::string> render_in_bands(const LoadedBody& body, const RenderOptions& options, const Palette& palette,
-                                           Frame& frame) {
+Result<> render_in_bands(const LoadedBody& body, const RenderOptions& options, const Palette& palette, Frame& frame) {
     const int band_rows = options.band_rows < options.height ? options.band_rows : options.height;
     const std::size_t band_pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(band_rows);
     std::vector<std::uint16_t> band_pixels_storage(band_pixels), band_depth(band_pixels);
@@ -265,12 +262,12 @@ std::optional<std::string> render_in_bands(const LoadedBody& body, const RenderO
     BandCopy copy{frame.pixels};
     const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces}, band,
                                        {band_rows, bins}, {&copy, &BandCopy::deliver}, frame.stats);
-    if (status != Status::ok) return cannot_render(status, options.scene.camera);
-    return std::nullopt;
+    if (status != Status::ok) return fail(cannot_render(status, options.scene.camera));
+    return {};
 }
 
 // The 4-bit grey frame (Gray4Target, dithered or not), whole or in bands copied into its rows.
-std::optional<std::string> render_gray4(const LoadedBody& body, const RenderOptions& options, Frame& frame) {
+Result<> render_gray4(const LoadedBody& body, const RenderOptions& options, Frame& frame) {
     const std::size_t width = static_cast<std::size_t>(options.width), row_bytes = width / 2;
     frame.gray4.assign(row_bytes * static_cast<std::size_t>(options.height), 0);
     const std::uint8_t background = gray4_nearest(luma(options.background));
@@ -280,9 +277,9 @@ std::optional<std::string> render_gray4(const LoadedBody& body, const RenderOpti
         Gray4Target target{frame.gray4, depth, options.width, options.height, kEveryRow, background, dither};
         for (int k = 0; k < options.frames; ++k) {
             target.clear();
-            if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
+            if (auto r = render_into(body, options.scene, target, frame.stats); !r) return r;
         }
-        return std::nullopt;
+        return {};
     }
     const int band_rows = options.band_rows < options.height ? options.band_rows : options.height;
     std::vector<std::uint8_t> band_bytes(row_bytes * static_cast<std::size_t>(band_rows));
@@ -304,14 +301,14 @@ std::optional<std::string> render_gray4(const LoadedBody& body, const RenderOpti
     for (int k = 0; k < options.frames; ++k) {
         const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces}, band,
                                            {band_rows, bins}, {&frame, copy_rows}, frame.stats);
-        if (status != Status::ok) return cannot_render(status, options.scene.camera);
+        if (status != Status::ok) return fail(cannot_render(status, options.scene.camera));
     }
-    return std::nullopt;
+    return {};
 }
 
 }  // namespace
 
-std::optional<std::string> render_frame(const LoadedBody& body, const RenderOptions& options, Frame& frame) {
+Result<> render_frame(const LoadedBody& body, const RenderOptions& options, Frame& frame) {
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
     frame.width = options.width;
     frame.height = options.height;
@@ -320,18 +317,18 @@ std::optional<std::string> render_frame(const LoadedBody& body, const RenderOpti
     const Palette palette = make_palette(options.color);
     if (options.band_rows > 0) {
         for (int k = 0; k < options.frames; ++k) {
-            if (auto problem = render_in_bands(body, options, palette, frame)) return problem;
+            if (auto r = render_in_bands(body, options, palette, frame); !r) return r;
         }
-        return std::nullopt;
+        return {};
     }
     std::vector<std::uint16_t> depth(pixels);
     Rgb565Target target{
         frame.pixels, depth, options.width, options.height, &palette, kEveryRow, pack_rgb565(options.background)};
     for (int k = 0; k < options.frames; ++k) {
         target.clear();
-        if (auto problem = render_into(body, options.scene, target, frame.stats)) return problem;
+        if (auto r = render_into(body, options.scene, target, frame.stats); !r) return r;
     }
-    return std::nullopt;
+    return {};
 }
 
 namespace {
@@ -357,8 +354,8 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
     return 2;
 #else
     std::unique_ptr<GifAnimation> gif;
-    if (auto problem = GifAnimation::start(options.width, options.height, kTurntableDelayCs, gif)) {
-        err << "fxr render: " << *problem << "\n";
+    if (auto r = GifAnimation::start(options.width, options.height, kTurntableDelayCs, gif); !r) {
+        err << "fxr render: " << r.error() << "\n";
         return 1;
     }
     std::string eyes;
@@ -379,12 +376,12 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
             turned.scene = turned_body(options.scene, degrees);
         }
         Frame frame;
-        auto problem = render_one(turned, frame);
+        Result<> drawn = render_one(turned, frame);
         bool exact = true;
-        if (!problem) problem = gif->add_frame(frame.pixels, exact);
-        if (problem) {
+        if (drawn) drawn = gif->add_frame(frame.pixels, exact);
+        if (!drawn) {
             work.clear_line();
-            err << "fxr render: " << name << ": frame " << k << ": " << *problem << "\n";
+            err << "fxr render: " << name << ": frame " << k << ": " << drawn.error() << "\n";
             return 1;
         }
         if (k == 0) first = frame.stats;
@@ -403,8 +400,8 @@ int run_turntable(const RenderOptions& options, RenderOne render_one, const std:
     }
     work.clear_line();
     std::vector<unsigned char> bytes;
-    if (auto problem = gif->finish(bytes)) {
-        err << "fxr render: " << *problem << "\n";
+    if (auto r = gif->finish(bytes); !r) {
+        err << "fxr render: " << r.error() << "\n";
         return 1;
     }
     std::ostringstream report;
@@ -430,32 +427,31 @@ namespace {
 
 // What the scene's options cannot be: a model beside the scene, or lighting that is per body where a
 // scene needs it per frame.
-std::optional<std::string> scene_option_problem(const RenderOptions& options) {
-    if (options.model_path) return "a model and --scene given: the scene file names its models";
+Result<> check_scene_options(const RenderOptions& options) {
+    if (options.model_path) return fail("a model and --scene given: the scene file names its models");
     if (options.scene.lighting.range == RangePolicy::frame_max) {
-        return "--scene with --range frame-max: the maximum would be each body's own, not the frame's";
+        return fail("--scene with --range frame-max: the maximum would be each body's own, not the frame's");
     }
-    return std::nullopt;
+    return {};
 }
 
 int run_render_scene(const RenderOptions& options, std::ostream& out, std::ostream& err) {
-    if (auto problem = scene_option_problem(options)) return usage_error(err, "fxr render", *problem);
+    if (auto r = check_scene_options(options); !r) return usage_error(err, "fxr render", r.error());
     const std::string& file = *options.scene_file;
-    if (auto over = output_over_input(options, {&file, 1}, "scene file")) {
-        err << "fxr render: " << *over << "\n";
+    if (auto r = check_not_inputs(options, {&file, 1}, "scene file"); !r) {
+        err << "fxr render: " << r.error() << "\n";
         return 2;
     }
-    std::string error;
     LoadedScene scene;
-    if (!scene.load(file, options.color, options.body, options.textures, options.scene.lighting.rgb, error)) {
-        err << "fxr render: " << error << "\n";
+    if (auto r = scene.load(file, options.color, options.body, options.textures, options.scene.lighting.rgb); !r) {
+        err << "fxr render: " << r.error() << "\n";
         return 1;
     }
     std::vector<std::string> paths;
     const std::vector<const LoadedBody*> prepared = scene.prepared_bodies(paths);
     for (std::size_t k = 0; k < prepared.size(); ++k) print_notes(err, "fxr render", paths[k], *prepared[k]);
-    if (auto over = output_over_input(options, scene.model_paths(), "model")) {
-        err << "fxr render: " << *over << "\n";
+    if (auto r = check_not_inputs(options, scene.model_paths(), "model"); !r) {
+        err << "fxr render: " << r.error() << "\n";
         return 2;
     }
     if (options.turntable > 0) {
@@ -469,16 +465,16 @@ int run_render_scene(const RenderOptions& options, std::ostream& out, std::ostre
     }
     Frame frame;
     SceneStats stats{}, as_given{};
-    auto problem = render_scene_frame(scene, options, DrawOrder::nearest_first, options.scene_stats, frame, stats);
-    if (!problem && options.scene_stats) {
+    Result<> drawn = render_scene_frame(scene, options, DrawOrder::nearest_first, options.scene_stats, frame, stats);
+    if (drawn && options.scene_stats) {
         // The same frame in the file's order, for the pixel writes only.
         RenderOptions once = options;
         once.frames = 1;
         Frame unused;
-        problem = render_scene_frame(scene, once, DrawOrder::as_given, true, unused, as_given);
+        drawn = render_scene_frame(scene, once, DrawOrder::as_given, true, unused, as_given);
     }
-    if (problem) {
-        err << "fxr render: " << file << ": " << *problem << "\n";
+    if (!drawn) {
+        err << "fxr render: " << file << ": " << drawn.error() << "\n";
         return 1;
     }
     const RenderStats& f = stats.faces;
@@ -507,25 +503,25 @@ int run_render_scene(const RenderOptions& options, std::ostream& out, std::ostre
 
 int run_render(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     RenderOptions options;
-    if (const auto problem = parse_render_options(args, options)) return usage_error(err, "fxr render", *problem);
+    if (auto r = parse_render_options(args, options); !r) return usage_error(err, "fxr render", r.error());
     // An output that cannot be written is said before the work (a turntable can take minutes).
     for (const std::string& output : output_names(options)) {
-        if (auto problem = output_problem(output)) {
-            err << "fxr render: cannot write " << *problem << "\n";
+        if (auto r = check_output(output); !r) {
+            err << "fxr render: cannot write " << r.error() << "\n";
             return 1;
         }
     }
     if (options.scene_file) return run_render_scene(options, out, err);
     if (options.model_path) {
-        if (auto over = output_over_input(options, {&*options.model_path, 1}, "model")) {
-            err << "fxr render: " << *over << "\n";
+        if (auto r = check_not_inputs(options, {&*options.model_path, 1}, "model"); !r) {
+            err << "fxr render: " << r.error() << "\n";
             return 2;
         }
     }
-    std::string source, error;
+    std::string source;
     LoadedBody body;
-    if (!load_model(options.model_path, options.body, body, source, error, options.textures)) {
-        err << "fxr render: " << error << "\n";
+    if (auto r = load_model(options.model_path, options.body, body, source, options.textures); !r) {
+        err << "fxr render: " << r.error() << "\n";
         return 1;
     }
     print_notes(err, "fxr render", source, body);
@@ -536,8 +532,8 @@ int run_render(std::span<const std::string_view> args, std::ostream& out, std::o
             source, out, err);
     }
     Frame frame;
-    if (const auto problem = render_frame(body, options, frame)) {
-        err << "fxr render: " << source << ": " << *problem << "\n";
+    if (auto r = render_frame(body, options, frame); !r) {
+        err << "fxr render: " << source << ": " << r.error() << "\n";
         return 1;
     }
     std::ostringstream report;

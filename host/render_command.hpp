@@ -13,6 +13,7 @@
 
 #include "loaded_body.hpp"
 #include "scene_options.hpp"
+#include "result.hpp"
 
 namespace fxr::host {
 
@@ -34,8 +35,8 @@ struct RenderOptions : SceneOptions {
     bool turntable_turns_eye = false;  // --turntable-turns eye: the eye goes round (orbited), else the body
 };
 
-// Parses the arguments after `render`. Returns an error message, or nothing on success.
-std::optional<std::string> parse_render_options(std::span<const std::string_view> args, RenderOptions& options);
+// Parses the arguments after `render`; a failure's problem is the usage error.
+Result<> parse_render_options(std::span<const std::string_view> args, RenderOptions& options);
 
 struct Frame {
     int width = 0;
@@ -45,25 +46,25 @@ struct Frame {
     RenderStats stats{};
 };
 
-// Renders `body` into `target` (cleared by the caller) with per-frame scratch of its own. Returns
-// an error message, or nothing on success.
+// Renders `body` into `target` (cleared by the caller) with per-frame scratch of its own. Fails with
+// the message ("cannot render: ...").
 template <typename Target>
-std::optional<std::string> render_into(const Body& body, const Scene& scene, Target& target, RenderStats& stats) {
+Result<> render_into(const Body& body, const Scene& scene, Target& target, RenderStats& stats) {
     std::vector<ScreenVertex> screen(body.positions.size());
     std::vector<std::uint16_t> intensities(intensity_entries(body, scene));
     std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.triangles.size()));
     const Status status = render(body, scene, {screen, intensities, drawn_faces}, target, stats);
-    if (status != Status::ok) return cannot_render(status, scene.camera);
-    return std::nullopt;
+    if (status != Status::ok) return fail(cannot_render(status, scene.camera));
+    return {};
 }
 template <typename Target>
-std::optional<std::string> render_into(const LoadedBody& body, const Scene& scene, Target& target, RenderStats& stats) {
+Result<> render_into(const LoadedBody& body, const Scene& scene, Target& target, RenderStats& stats) {
     return render_into(body.body(), scene, target, stats);
 }
 
-// Renders the scene of `options` (size, colours, scene) of `body` into `frame`. Returns an error
-// message, or nothing on success.
-std::optional<std::string> render_frame(const LoadedBody& body, const RenderOptions& options, Frame& frame);
+// Renders the scene of `options` (size, colours, scene) of `body` into `frame`. Fails with the
+// message ("cannot render: ...").
+Result<> render_frame(const LoadedBody& body, const RenderOptions& options, Frame& frame);
 
 // The whole command: exit status 0 on success, 1 on a runtime failure, 2 on bad usage.
 int run_render(std::span<const std::string_view> args, std::ostream& out, std::ostream& err);

@@ -17,8 +17,8 @@ constexpr const char* kLineForm = "body PATH [scale S] [at X,Y,Z] [turn DEG] [co
 
 bool in_scene(std::int32_t c) { return c >= -kMaxSceneQ16 && c <= kMaxSceneQ16; }
 
-// The settings after PATH on a body line. Returns an error message, or nothing.
-std::optional<std::string> parse_settings(std::span<const std::string_view> words, SceneFileBody& body) {
+// The settings after PATH on a body line; a failure's problem is the line's usage error.
+Result<> parse_settings(std::span<const std::string_view> words, SceneFileBody& body) {
     bool scale = false, at = false, turn = false, color = false;
     for (std::size_t i = 0; i < words.size(); i += 2) {
         const std::string_view key = words[i];
@@ -27,32 +27,33 @@ std::optional<std::string> parse_settings(std::span<const std::string_view> word
                            : key == "turn"  ? &turn
                            : key == "color" ? &color
                                             : nullptr;
-        if (seen == nullptr) return "unknown setting '" + std::string(key) + "' (a line is: " + kLineForm + ")";
-        if (*seen) return std::string(key) + " given twice";
+        if (seen == nullptr) return fail("unknown setting '" + std::string(key) + "' (a line is: " + kLineForm + ")");
+        if (*seen) return fail(std::string(key) + " given twice");
         *seen = true;
-        if (i + 1 == words.size()) return std::string(key) + " needs a value";
+        if (i + 1 == words.size()) return fail(std::string(key) + " needs a value");
         const std::string_view value = words[i + 1];
         const auto bad = [&] { return "bad value for " + std::string(key) + ": '" + std::string(value) + "'"; };
         if (key == "scale") {
             const auto s = parse_q16(value);
-            if (!s || *s <= 0 || *s > kMaxSceneQ16) return bad() + " (a decimal above 0, at most 1024)";
+            if (!s || *s <= 0 || *s > kMaxSceneQ16) return fail(bad() + " (a decimal above 0, at most 1024)");
             body.placement.scale = Q16{*s};
         } else if (key == "turn") {
             const auto degrees = parse_q16(value);
             if (!degrees || *degrees < -3600 * kOneQ16 || *degrees > 3600 * kOneQ16)
-                return bad() + " (degrees, -3600 to 3600)";
+                return fail(bad() + " (degrees, -3600 to 3600)");
             body.placement.turn = Q16{*degrees};
         } else if (key == "at") {
             const auto t = parse_vec3(value);
-            if (!t || !in_scene(t->x) || !in_scene(t->y) || !in_scene(t->z)) return bad() + " (X,Y,Z within +-1024)";
+            if (!t || !in_scene(t->x) || !in_scene(t->y) || !in_scene(t->z))
+                return fail(bad() + " (X,Y,Z within +-1024)");
             body.placement.offset = *t;
         } else {
             const auto c = parse_color(value);
-            if (!c) return bad() + " (RRGGBB in hexadecimal)";
+            if (!c) return fail(bad() + " (RRGGBB in hexadecimal)");
             body.color = *c;
         }
     }
-    return std::nullopt;
+    return {};
 }
 
 std::string located(const std::string& file, int line, const std::string& message) {
@@ -61,8 +62,7 @@ std::string located(const std::string& file, int line, const std::string& messag
 
 }  // namespace
 
-bool parse_scene(std::string_view text, const std::string& file, std::vector<SceneFileBody>& bodies,
-                 std::string& error) {
+Result<> parse_scene(std::string_view text, const std::string& file, std::vector<SceneFileBody>& bodies) {
     bodies.clear();
     const std::filesystem::path directory = std::filesystem::path(file).parent_path();
     for (const TextLine& line : text_lines(text)) {
@@ -70,34 +70,29 @@ bool parse_scene(std::string_view text, const std::string& file, std::vector<Sce
         const std::vector<std::string_view> words = words_of(line.text);
         if (words.empty()) continue;
         if (words[0] != "body") {
-            error = located(file, line_number,
-                            "unknown statement '" + std::string(words[0]) + "' (a line is: " + kLineForm + ")");
-            return false;
+            return fail(located(file, line_number,
+                                "unknown statement '" + std::string(words[0]) + "' (a line is: " + kLineForm + ")"));
         }
         if (words.size() < 2) {
-            error = located(file, line_number, std::string("body needs a model path (") + kLineForm + ")");
-            return false;
+            return fail(located(file, line_number, std::string("body needs a model path (") + kLineForm + ")"));
         }
         if (bodies.size() == kMaxSceneBodies) {
-            error = located(file, line_number, "more than " + std::to_string(kMaxSceneBodies) + " bodies");
-            return false;
+            return fail(located(file, line_number, "more than " + std::to_string(kMaxSceneBodies) + " bodies"));
         }
         SceneFileBody body;
         body.path = std::string(words[1]);
         const std::filesystem::path model(body.path);
         body.model = model.is_absolute() ? body.path : (directory / model).string();
         body.line = line_number;
-        if (auto problem = parse_settings(std::span(words).subspan(2), body)) {
-            error = located(file, line_number, *problem);
-            return false;
+        if (auto r = parse_settings(std::span(words).subspan(2), body); !r) {
+            return fail(located(file, line_number, r.error()));
         }
         bodies.push_back(std::move(body));
     }
     if (bodies.empty()) {
-        error = file + ": no body in the scene (a line is: " + kLineForm + ")";
-        return false;
+        return fail(file + ": no body in the scene (a line is: " + kLineForm + ")");
     }
-    return true;
+    return {};
 }
 
 namespace {
@@ -111,19 +106,20 @@ Material colour_material(Rgb888 c) {
 }
 
 // Reads and prepares one model; its text is freed on return.
-bool load_file(const std::string& path, const BodyOptions& options, const TextureOptions& textures, LoadedBody& body,
-               std::string& error) {
-    std::string text;
-    return read_file(path, text, error) && body.load(text, path, error, options, textures);
+Result<> load_file(const std::string& path, const BodyOptions& options, const TextureOptions& textures,
+                   LoadedBody& body) {
+    const Result<std::string> text = read_file(path);
+    if (!text) return fail(text.error());
+    return body.load(*text, path, options, textures);
 }
 
 }  // namespace
 
-bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions& options,
-                       const TextureOptions& textures, bool rgb, std::string& error) {
-    std::string text;
-    if (!read_file(file, text, error)) return false;
-    if (!parse_scene(text, file, lines_, error)) return false;
+Result<> LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions& options,
+                           const TextureOptions& textures, bool rgb) {
+    const Result<std::string> text = read_file(file);
+    if (!text) return fail(text.error());
+    if (Result<> r = parse_scene(*text, file, lines_); !r) return r;
     entries_.clear();
     bodies_.clear();
     prepared_.clear();
@@ -138,13 +134,13 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
         }
         if (!entry->placed) {
             auto loaded = std::make_shared<LoadedBody>();
-            if (!load_file(line.model, options, textures, *loaded, error)) {
+            if (Result<> r = load_file(line.model, options, textures, *loaded); !r) {
+                std::string error = std::move(r).error();
                 if (error.find(": out of memory") != std::string::npos && !prepared_.empty()) {
                     error += "; the scene's " + std::to_string(prepared_.size()) + " bodies before it hold " +
                              megabytes(held_bytes());
                 }
-                error = located(file, line.line, error);
-                return false;
+                return fail(located(file, line.line, error));
             }
             loaded->keep_body_only();  // the scene renders it; the preparation's scratch goes (the text is gone)
             prepared_.push_back({known ? info.st_dev : dev_t{}, known ? info.st_ino : ino_t{}, line.model, loaded});
@@ -159,8 +155,7 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
         Body arranged{};
         if (arrange_body(placed, line.placement, {entry->positions, entry->face_normals, entry->vertex_normals},
                          arranged) != Status::ok) {
-            error = located(file, line.line, "the body reaches beyond +-1024 units");
-            return false;
+            return fail(located(file, line.line, "the body reaches beyond +-1024 units"));
         }
         const Box3 box = bounding_box_of(arranged.positions);
         entry->palette = make_palette(line.color.value_or(color));
@@ -177,14 +172,13 @@ bool LoadedScene::load(const std::string& file, Rgb888 color, const BodyOptions&
         const std::int64_t tenths = (radius_q16 * 10 + 65535) / 65536;
         const std::string radius = std::to_string(tenths / 10) + "." + std::to_string(tenths % 10);
         const bool one = bodies_.size() == 1;
-        error = file +
-                (one ? ": the body is too large: the sphere about it"
-                     : ": the bodies lie too far apart or are too large: the sphere about them") +
-                " (which sets the depth range) has a radius of " + radius + " units, at most 1024 (" +
-                (one ? "a smaller scale)" : "smaller scales, or the bodies nearer each other)");
-        return false;
+        return fail(file +
+                    (one ? ": the body is too large: the sphere about it"
+                         : ": the bodies lie too far apart or are too large: the sphere about them") +
+                    " (which sets the depth range) has a radius of " + radius + " units, at most 1024 (" +
+                    (one ? "a smaller scale)" : "smaller scales, or the bodies nearer each other)"));
     }
-    return true;
+    return {};
 }
 
 std::size_t LoadedScene::held_bytes() const {
@@ -242,8 +236,8 @@ struct BandRows {
 
 }  // namespace
 
-std::optional<std::string> render_scene_frame(const LoadedScene& scene, const RenderOptions& options, DrawOrder order,
-                                              bool count_writes, Frame& frame, SceneStats& stats) {
+Result<> render_scene_frame(const LoadedScene& scene, const RenderOptions& options, DrawOrder order, bool count_writes,
+                            Frame& frame, SceneStats& stats) {
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
     frame.width = options.width;
     frame.height = options.height;
@@ -291,10 +285,10 @@ std::optional<std::string> render_scene_frame(const LoadedScene& scene, const Re
             target.clear();
             status = render_scene(scene.bodies(), lit, order, scratch, target, stats);
         }
-        if (status != Status::ok) return cannot_render(status, lit.camera);
+        if (status != Status::ok) return fail(cannot_render(status, lit.camera));
     }
     frame.stats = stats.faces;
-    return std::nullopt;
+    return {};
 }
 
 }  // namespace fxr::host

@@ -23,6 +23,7 @@
 
 #include "loaded_body.hpp"
 #include "render_command.hpp"
+#include "result.hpp"
 
 namespace fxr::host {
 
@@ -38,10 +39,9 @@ struct SceneFileBody {
 };
 
 // Parses the text of a scene file; `file` names it in messages and gives the directory of relative
-// model paths. On failure returns false and sets `error` to "FILE:LINE: message" ("FILE: message"
-// for a scene without bodies).
-bool parse_scene(std::string_view text, const std::string& file, std::vector<SceneFileBody>& bodies,
-                 std::string& error);
+// model paths. A failure's problem is "FILE:LINE: message" ("FILE: message" for a scene without
+// bodies).
+Result<> parse_scene(std::string_view text, const std::string& file, std::vector<SceneFileBody>& bodies);
 
 // The bodies of a scene file, loaded and arranged, owning the storage the core's spans point into.
 class LoadedScene {
@@ -50,10 +50,9 @@ public:
     // body without one: `color`) and arranges it. Under RGB lighting (`rgb`) a body without materials
     // of its own gets its colour as one (Ka = Kd = the colour: surface.hpp), so that the colour
     // tints its coefficients and no other body's; one-channel lighting colours it by its palette.
-    // On failure returns false and sets `error` ("FILE:LINE: message", a model's own error after
-    // the line).
-    bool load(const std::string& file, Rgb888 color, const BodyOptions& options, const TextureOptions& textures,
-              bool rgb, std::string& error);
+    // A failure's problem is "FILE:LINE: message" (a model's own problem after the line).
+    Result<> load(const std::string& file, Rgb888 color, const BodyOptions& options, const TextureOptions& textures,
+                  bool rgb);
 
     std::span<const SceneBody> bodies() const { return bodies_; }
     const std::vector<SceneFileBody>& lines() const { return lines_; }
@@ -90,9 +89,9 @@ private:
 
 // Renders the scene with the size, mode, camera and lighting of `options` (its --band-rows through
 // render_scene_bands, its --frames times) into `frame` (frame.stats: the faces of the bodies drawn).
-// `count_writes` gives SceneScratch::depth_before, for SceneStats' pixel writes. Returns an error
-// message, or nothing.
-std::optional<std::string> render_scene_frame(const LoadedScene& scene, const RenderOptions& options, DrawOrder order,
-                                              bool count_writes, Frame& frame, SceneStats& stats);
+// `count_writes` gives SceneScratch::depth_before, for SceneStats' pixel writes. Fails with the
+// message ("cannot render: ...").
+Result<> render_scene_frame(const LoadedScene& scene, const RenderOptions& options, DrawOrder order, bool count_writes,
+                            Frame& frame, SceneStats& stats);
 
 }  // namespace fxr::host

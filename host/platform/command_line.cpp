@@ -56,9 +56,8 @@ std::string_view without_dashes(std::string_view name) {
 
 }  // namespace
 
-std::optional<std::string> read_arguments(std::span<const std::string_view> args,
-                                          std::initializer_list<OptionTable> tables, std::vector<Argument>& arguments,
-                                          std::span<const RefusedOption> refused) {
+Result<> read_arguments(std::span<const std::string_view> args, std::initializer_list<OptionTable> tables,
+                        std::vector<Argument>& arguments, std::span<const RefusedOption> refused) {
     for (std::size_t i = 0; i < args.size(); ++i) {
         const std::string_view arg = args[i];
         if (arg.empty() || arg[0] != '-' || arg == "-") {  // "-": standard input, a file name
@@ -70,26 +69,26 @@ std::optional<std::string> read_arguments(std::span<const std::string_view> args
         const std::string_view name = arg.substr(0, equals);
         const OptionSpec* spec = find_option(name, tables);
         if (spec == nullptr && equals != std::string_view::npos && (name == "--help" || name == "--version")) {
-            return "option " + std::string(name) + " takes no value";  // the program reads them before any table
+            return fail("option " + std::string(name) + " takes no value");  // the program reads them before any table
         }
         if (spec == nullptr) {
             const auto no =
                 std::find_if(refused.begin(), refused.end(), [&](const RefusedOption& r) { return r.name == name; });
-            if (no != refused.end()) return "option " + std::string(name) + " " + std::string(no->reason);
-            return unknown_option(name, tables);
+            if (no != refused.end()) return fail("option " + std::string(name) + " " + std::string(no->reason));
+            return fail(unknown_option(name, tables));
         }
         if (spec->value_name.empty()) {
-            if (equals != std::string_view::npos) return "option " + std::string(name) + " takes no value";
+            if (equals != std::string_view::npos) return fail("option " + std::string(name) + " takes no value");
             arguments.push_back({spec, name, {}});
         } else if (equals != std::string_view::npos) {
             arguments.push_back({spec, name, arg.substr(equals + 1)});
         } else if (i + 1 == args.size()) {
-            return "option " + std::string(name) + " needs a value";
+            return fail("option " + std::string(name) + " needs a value");
         } else {
             arguments.push_back({spec, name, args[++i]});
         }
     }
-    return std::nullopt;
+    return {};
 }
 
 std::string option_help(OptionTable table, std::size_t column) {

@@ -14,6 +14,8 @@
 #include <string_view>
 #include <vector>
 
+#include "result.hpp"
+
 namespace fxr::host {
 
 struct OptionSpec {
@@ -45,12 +47,11 @@ struct RefusedOption {
 };
 
 // Reads `args` against the tables, in order: "--name VALUE", "--name=VALUE", "-o VALUE", flags,
-// and operands (anything not starting with '-'). Returns a message for an unknown option (with the
-// nearest known one when it is close: closest_name), a refused one, a missing value or a value
+// and operands (anything not starting with '-'). Fails, with its message, on an unknown option (with
+// the nearest known one when it is close: closest_name), a refused one, a missing value or a value
 // given to a flag; `arguments` then holds those read before it.
-std::optional<std::string> read_arguments(std::span<const std::string_view> args,
-                                          std::initializer_list<OptionTable> tables, std::vector<Argument>& arguments,
-                                          std::span<const RefusedOption> refused = {});
+Result<> read_arguments(std::span<const std::string_view> args, std::initializer_list<OptionTable> tables,
+                        std::vector<Argument>& arguments, std::span<const RefusedOption> refused = {});
 
 // The help lines of a table: "  -o, --output FILE     help", the help starting at `column` (or one
 // space after a longer name) and its further lines indented to it.

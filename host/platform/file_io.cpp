@@ -5,6 +5,7 @@
 #include <cstring>
 #include <new>
 #include <ostream>
+#include <utility>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -97,31 +98,21 @@ bool write_all(int fd, std::span<const unsigned char> bytes) {
 
 }  // namespace
 
-bool read_file(const std::string& path, std::string& text, std::string& error) {
+Result<std::string> read_file(const std::string& path) {
     // O_NONBLOCK: opening a FIFO must not wait for a writer; a regular file ignores the flag.
     Fd fd(::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK));
-    if (fd.get() < 0) {
-        error = reason(path);
-        return false;
-    }
+    if (fd.get() < 0) return fail(reason(path));
     struct stat info {};
-    if (::fstat(fd.get(), &info) != 0) {
-        error = reason(path);
-        return false;
-    }
-    if (!S_ISREG(info.st_mode)) {
-        error = path + ": not a regular file";
-        return false;
-    }
+    if (::fstat(fd.get(), &info) != 0) return fail(reason(path));
+    if (!S_ISREG(info.st_mode)) return fail(path + ": not a regular file");
     // The whole file in one allocation of its size (growing the string as it reads would need up to
     // twice that); a file that grows meanwhile is read to its end all the same.
+    std::string text;
     const auto size = static_cast<std::size_t>(info.st_size);
     try {
         text.assign(size, '\0');
     } catch (const std::bad_alloc&) {
-        text = std::string();
-        error = path + ": out of memory: reading it needs " + megabytes(size);
-        return false;
+        return fail(path + ": out of memory: reading it needs " + megabytes(size));
     }
     std::size_t filled = 0;
     for (;;) {
@@ -131,23 +122,21 @@ bool read_file(const std::string& path, std::string& text, std::string& error) {
                                  : ::read(fd.get(), beyond, sizeof beyond);
         if (n < 0) {
             if (errno == EINTR) continue;
-            error = reason(path);
-            return false;
+            return fail(reason(path));
         }
         if (n == 0) break;
         if (!within) {
             try {
                 text.append(beyond, static_cast<std::size_t>(n));
             } catch (const std::bad_alloc&) {
-                text = std::string();
-                error = path + ": out of memory: reading it needs more than " + megabytes(filled);
-                return false;
+                text = std::string();  // freed before the message is made
+                return fail(path + ": out of memory: reading it needs more than " + megabytes(filled));
             }
         }
         filled += static_cast<std::size_t>(n);
     }
     text.resize(filled);
-    return true;
+    return text;
 }
 
 std::string megabytes(std::size_t bytes) {
@@ -155,13 +144,11 @@ std::string megabytes(std::size_t bytes) {
     return std::to_string(tenths / 10) + "." + std::to_string(tenths % 10) + " MB";
 }
 
-bool write_files_atomic(std::span<const OutputFile> files, std::string& error, const ReportBeforeRename& report) {
+Result<> write_files_atomic(std::span<const OutputFile> files, const ReportBeforeRename& report) {
     for (const OutputFile& file : files) {
         struct stat info {};
-        if (::stat(file.path.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) {
-            error = file.path + ": not a regular file";
-            return false;
-        }
+        if (::stat(file.path.c_str(), &info) == 0 && !S_ISREG(info.st_mode))
+            return fail(file.path + ": not a regular file");
     }
     std::vector<std::string> temporaries;
     const auto discard = [&temporaries] {
@@ -172,46 +159,45 @@ bool write_files_atomic(std::span<const OutputFile> files, std::string& error, c
         if (temporary.fd < 0) {
             // The file is written beside its name and renamed: say that it is the directory that
             // refused a new file (/proc, a read-only mount, a missing directory).
-            error = create_refused(file.path);
+            std::string problem = create_refused(file.path);  // errno's, before the unlinks
             discard();
-            return false;
+            return fail(std::move(problem));
         }
         temporaries.push_back(temporary.name);
         Fd fd(temporary.fd);
         if (!write_all(fd.get(), file.bytes) || !fd.close()) {
-            error = reason(file.path);
+            std::string problem = reason(file.path);
             discard();
-            return false;
+            return fail(std::move(problem));
         }
     }
     if (report && !report()) {
-        error = std::string(kReportFailed);
         discard();
-        return false;
+        return fail(std::string(kReportFailed));
     }
     for (std::size_t i = 0; i < files.size(); ++i) {
         if (::rename(temporaries[i].c_str(), files[i].path.c_str()) != 0) {
-            error = reason(files[i].path);
+            std::string problem = reason(files[i].path);
             // The files renamed so far are whole; the rest are not written at all.
             for (std::size_t j = i; j < temporaries.size(); ++j) ::unlink(temporaries[j].c_str());
             for (std::size_t j = 0; j < i; ++j) ::unlink(files[j].path.c_str());
-            return false;
+            return fail(std::move(problem));
         }
     }
-    return true;
+    return {};
 }
 
-std::optional<std::string> output_problem(const std::string& path) {
+Result<> check_output(const std::string& path) {
     struct stat info {};
-    if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) return path + ": not a regular file";
+    if (::stat(path.c_str(), &info) == 0 && !S_ISREG(info.st_mode)) return fail(path + ": not a regular file");
     const std::string directory = directory_part(path);
-    if (::stat(directory.c_str(), &info) != 0) return create_refused(path);
+    if (::stat(directory.c_str(), &info) != 0) return fail(create_refused(path));
     if (!S_ISDIR(info.st_mode)) {
         errno = ENOTDIR;
-        return create_refused(path);
+        return fail(create_refused(path));
     }
-    if (::access(directory.c_str(), W_OK | X_OK) != 0) return create_refused(path);
-    return std::nullopt;
+    if (::access(directory.c_str(), W_OK | X_OK) != 0) return fail(create_refused(path));
+    return {};
 }
 
 bool same_existing_file(const std::string& output, const std::string& input) {
@@ -221,10 +207,9 @@ bool same_existing_file(const std::string& output, const std::string& input) {
            out.st_ino == in.st_ino;
 }
 
-std::optional<std::string> overwrites_input(const std::string& output, const std::string& input,
-                                            std::string_view role) {
-    if (!same_existing_file(output, input)) return std::nullopt;
-    return "refusing to write " + output + ": it is the " + std::string(role) + " " + input;
+Result<> check_not_input(const std::string& output, const std::string& input, std::string_view role) {
+    if (!same_existing_file(output, input)) return {};
+    return fail("refusing to write " + output + ": it is the " + std::string(role) + " " + input);
 }
 
 std::optional<ImageFormat> image_format(std::string_view path) {
@@ -241,19 +226,19 @@ std::optional<ImageFormat> image_format(std::string_view path) {
 
 bool write_files_reporting(std::span<const OutputFile> files, const std::string& report, std::ostream& out,
                            std::ostream& err, std::string_view program, std::string_view what) {
-    std::string error;
-    if (write_files_atomic(files, error, [&] { return static_cast<bool>((out << report).flush()); })) return true;
-    if (error == kReportFailed) {
+    const Result<> written = write_files_atomic(files, [&] { return static_cast<bool>((out << report).flush()); });
+    if (written) return true;
+    if (written.error() == kReportFailed) {
         err << program << ": cannot write to standard output (no " << what << " written)\n";
     } else {
-        err << program << ": cannot write " << error << "\n";
+        err << program << ": cannot write " << written.error() << "\n";
     }
     return false;
 }
 
-bool write_file_atomic(const std::string& path, std::span<const unsigned char> bytes, std::string& error) {
+Result<> write_file_atomic(const std::string& path, std::span<const unsigned char> bytes) {
     const OutputFile file{path, {bytes.begin(), bytes.end()}};
-    return write_files_atomic({&file, 1}, error);
+    return write_files_atomic({&file, 1});
 }
 
 }  // namespace fxr::host

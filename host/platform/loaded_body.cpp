@@ -51,8 +51,7 @@ static std::string beside(const std::string& file, std::string_view name) {
     return directory_of(file) + std::string(name);
 }
 
-bool LoadedBody::load_libraries(std::string_view text, const std::string& source, const TextureOptions& textures,
-                                std::string& error) {
+Result<> LoadedBody::load_libraries(std::string_view text, const std::string& source, const TextureOptions& textures) {
     std::vector<LibraryName> names(material_library_names(text, {}));
     material_library_names(text, names);
     library_names_.clear();
@@ -60,19 +59,19 @@ bool LoadedBody::load_libraries(std::string_view text, const std::string& source
     library_texts_.clear();
     library_views_.clear();
     for (const LibraryName& name : names) {
-        std::string path = beside(source, name.name), contents, problem;
-        const bool found = read_file(path, contents, problem);
+        std::string path = beside(source, name.name);
+        Result<std::string> contents = read_file(path);
+        const bool found = contents.has_value();
         if (!found && textures.load && textures.decode) {
-            error = with_line(source, name.line) + ": cannot read material library " + problem +
-                    " (--textures off renders without it)";
-            return false;
+            return fail(with_line(source, name.line) + ": cannot read material library " + contents.error() +
+                        " (--textures off renders without it)");
         }
         if (!found)
             notes_.push_back("material library " + path + " (named on line " + std::to_string(name.line) +
                              ") not found");
         library_names_.emplace_back(name.name);
         library_paths_.push_back(std::move(path));
-        library_texts_.push_back(std::move(contents));
+        library_texts_.push_back(found ? std::move(contents).value() : std::string());
         library_views_.push_back({{}, {}, found});
     }
     // Views into this object's copies: the OBJ text (load_model's) does not outlive the load.
@@ -80,20 +79,20 @@ bool LoadedBody::load_libraries(std::string_view text, const std::string& source
         library_views_[k].name = library_names_[k];
         library_views_[k].text = library_texts_[k];
     }
-    return true;
+    return {};
 }
 
-bool LoadedBody::load_textures(const std::string& source, const TextureOptions& options, std::string& error) {
+Result<> LoadedBody::load_textures(const std::string& source, const TextureOptions& options) {
     texture_paths_.clear();
     texels_.clear();
     textures_.clear();
-    const auto add = [&](const std::string& path, bool clamp, const std::string& named_by) {
-        TextureImage image;
-        std::string problem;
-        if (!read_texture_image(path, image, problem)) {
-            error = named_by + ": cannot read texture " + problem + " (--textures off renders without textures)";
-            return false;
+    const auto add = [&](const std::string& path, bool clamp, const std::string& named_by) -> Result<> {
+        Result<TextureImage> read = read_texture_image(path);
+        if (!read) {
+            return fail(named_by + ": cannot read texture " + read.error() +
+                        " (--textures off renders without textures)");
         }
+        TextureImage& image = *read;
         if (image.alpha_ignored) notes_.push_back("the transparency of texture " + path + " (drawn opaque)");
         if (options.max_side) image = downsampled(image, *options.max_side);
         texture_paths_.push_back(path);
@@ -101,19 +100,19 @@ bool LoadedBody::load_textures(const std::string& source, const TextureOptions& 
         const Wrap wrap = options.wrap.value_or(clamp ? Wrap::clamp : Wrap::repeat);
         textures_.push_back(
             {texels_.back(), image.width, image.height, options.sampling.value_or(Sampling::nearest), wrap});
-        return true;
+        return {};
     };
-    if (!options.load) return true;
+    if (!options.load) return {};
     if (!options.decode) {
         for (const TextureRef& ref : report_.textures)
             texture_paths_.push_back(beside(library_paths_[ref.library], ref.path));
-        return true;
+        return {};
     }
     if (options.texture) {
-        if (!add(*options.texture, false, "--texture")) return false;
+        if (Result<> r = add(*options.texture, false, "--texture"); !r) return r;
         if (body_.uvs.empty()) {
             notes_.push_back("--texture " + *options.texture + " (" + source + " has no texture coordinates, vt)");
-            return true;
+            return {};
         }
         materials_.assign(body_.materials.begin(), body_.materials.end());
         if (materials_.empty()) materials_.push_back(kDefaultMaterial);
@@ -122,12 +121,12 @@ bool LoadedBody::load_textures(const std::string& source, const TextureOptions& 
     } else {
         for (const TextureRef& ref : report_.textures) {
             const std::string& library = library_paths_[ref.library];
-            if (!add(beside(library, ref.path), ref.clamp, with_line(library, ref.line))) return false;
+            if (Result<> r = add(beside(library, ref.path), ref.clamp, with_line(library, ref.line)); !r) return r;
         }
     }
     for (std::size_t k = 0; k < textures_.size(); ++k) textures_[k].texels = texels_[k];
     body_.textures = textures_;
-    return true;
+    return {};
 }
 
 void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& textures) {
@@ -204,35 +203,30 @@ void LoadedBody::note_unused(const BodyOptions& options, const TextureOptions& t
     }
 }
 
-bool LoadedBody::load(std::string_view text, const std::string& source, std::string& error, const BodyOptions& options,
-                      const TextureOptions& textures) {
+Result<> LoadedBody::load(std::string_view text, const std::string& source, const BodyOptions& options,
+                          const TextureOptions& textures) {
     notes_.clear();
     materials_.clear();
-    if (options.surface && !load_libraries(text, source, textures, error)) return false;
+    if (options.surface) {
+        if (Result<> r = load_libraries(text, source, textures); !r) return r;
+    }
     const ObjInput input{text, library_views_};
     const BodyNeeds needs = body_needs(input, options);
-    if (needs.status != Status::ok) {
-        error = source + ": " + status_text(needs.status);
-        return false;
-    }
+    if (needs.status != Status::ok) return fail(source + ": " + status_text(needs.status));
     arena_.reset(new (std::nothrow) std::byte[needs.arena_bytes]);  // default-initialised: not cleared
     arena_bytes_ = arena_ ? needs.arena_bytes : 0;
     if (!arena_) {
-        error = source + ": out of memory: preparing " + std::to_string(needs.vertices) + " vertices and " +
-                std::to_string(needs.triangles) + " triangles needs " + megabytes(needs.arena_bytes);
-        return false;
+        return fail(source + ": out of memory: preparing " + std::to_string(needs.vertices) + " vertices and " +
+                    std::to_string(needs.triangles) + " triangles needs " + megabytes(needs.arena_bytes));
     }
     body_bytes_ = needs.body_bytes;
     report_ = prepare_body(input, {arena_.get(), arena_bytes_}, body_, options);
-    if (report_.status != Status::ok) {
-        error = load_error(text, source);
-        return false;
-    }
-    if (!load_textures(source, textures, error)) return false;
+    if (report_.status != Status::ok) return fail(load_error(text, source));
+    if (Result<> r = load_textures(source, textures); !r) return r;
     note_unused(options, textures);
     options_ = options;
     split_text_ = report_.corners.split ? std::string(text) : std::string();
-    return true;
+    return {};
 }
 
 namespace {
@@ -303,8 +297,8 @@ void print_notes(std::ostream& err, std::string_view program, const std::string&
     err << "\n";
 }
 
-bool load_model(const std::optional<std::string>& path, const BodyOptions& options, LoadedBody& body,
-                std::string& source, std::string& error, const TextureOptions& textures) {
+Result<> load_model(const std::optional<std::string>& path, const BodyOptions& options, LoadedBody& body,
+                    std::string& source, const TextureOptions& textures) {
     std::string storage;
     std::string_view text = default_body_text();
     source = kDefaultBodyName;
@@ -312,18 +306,17 @@ bool load_model(const std::optional<std::string>& path, const BodyOptions& optio
         // Standard input (a pipe: `gen_mesh | fxr render -`); material libraries beside the
         // current directory.
         storage.assign(std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>());
-        if (std::cin.bad()) {
-            error = std::string(kStdinName) + ": cannot read standard input";
-            return false;
-        }
+        if (std::cin.bad()) return fail(std::string(kStdinName) + ": cannot read standard input");
         text = storage;
         source = kStdinName;
     } else if (path) {
-        if (!read_file(*path, storage, error)) return false;
+        Result<std::string> file = read_file(*path);
+        if (!file) return fail(std::move(file).error());
+        storage = std::move(file).value();
         text = storage;
         source = *path;
     }
-    return body.load(text, source, error, options, textures);
+    return body.load(text, source, options, textures);
 }
 
 }  // namespace fxr::host

@@ -15,6 +15,8 @@
 #include <fxr/body.hpp>
 #include <fxr/surface.hpp>
 
+#include "result.hpp"
+
 namespace fxr::host {
 
 // How a model's textures are loaded (the scene options --textures, --sampling, --wrap, --texture).
@@ -41,12 +43,12 @@ public:
     LoadedBody& operator=(LoadedBody&&) = default;
 
     // Prepares the body of `text` with `options` in an arena of body_needs(text).arena_bytes, with
-    // its material libraries read beside `source` (their textures beside each library). On failure
-    // returns false and sets `error` to "SOURCE:LINE: message" (or "SOURCE: message" where no line
-    // applies; "SOURCE: out of memory: ... needs N MB" when the arena cannot be allocated; for a
-    // library or texture "LIBRARY:LINE: ..." of the line that names what failed).
-    bool load(std::string_view text, const std::string& source, std::string& error, const BodyOptions& options = {},
-              const TextureOptions& textures = {});
+    // its material libraries read beside `source` (their textures beside each library). A failure's
+    // problem is "SOURCE:LINE: message" (or "SOURCE: message" where no line applies; "SOURCE: out of
+    // memory: ... needs N MB" when the arena cannot be allocated; for a library or texture
+    // "LIBRARY:LINE: ..." of the line that names what failed).
+    Result<> load(std::string_view text, const std::string& source, const BodyOptions& options = {},
+                  const TextureOptions& textures = {});
 
     const Body& body() const { return body_; }
     // The bytes of the arena the body was prepared in (body_needs), which the body's spans view.
@@ -86,9 +88,8 @@ public:
     const BodyOptions& options() const { return options_; }
 
 private:
-    bool load_libraries(std::string_view text, const std::string& source, const TextureOptions& textures,
-                        std::string& error);
-    bool load_textures(const std::string& source, const TextureOptions& textures, std::string& error);
+    Result<> load_libraries(std::string_view text, const std::string& source, const TextureOptions& textures);
+    Result<> load_textures(const std::string& source, const TextureOptions& textures);
     void note_unused(const BodyOptions& options, const TextureOptions& textures);
     // "SOURCE:LINE: message" of a failed prepare_body (load_messages.hpp's words).
     std::string load_error(std::string_view text, const std::string& source) const;
@@ -119,10 +120,9 @@ inline constexpr const char* kStdinName = "<stdin>";
 
 // Reads and prepares the model at `path` (none: the built-in body; "-": standard input, named
 // <stdin>, its material libraries looked for in the current directory); `source` names it for
-// messages.
-// On failure returns false and sets `error` ("SOURCE:LINE: message" where a line applies).
-bool load_model(const std::optional<std::string>& path, const BodyOptions& options, LoadedBody& body,
-                std::string& source, std::string& error, const TextureOptions& textures = {});
+// messages. A failure's problem is "SOURCE:LINE: message" where a line applies (LoadedBody::load's).
+Result<> load_model(const std::optional<std::string>& path, const BodyOptions& options, LoadedBody& body,
+                    std::string& source, const TextureOptions& textures = {});
 
 // Writes the body's notes (LoadedBody::notes) as one line to `err`: "PROGRAM: SOURCE: read and
 // not used: NOTE; NOTE", or nothing where there are none.

@@ -166,11 +166,11 @@ std::string cannot_render(Status status, const Camera& camera) {
     return "cannot render: the view-up " + up + " is parallel to the view direction" + hint;
 }
 
-std::optional<std::string> apply_scene_argument(const Argument& argument, SceneOptions& options) {
+Result<> apply_scene_argument(const Argument& argument, SceneOptions& options) {
     if (argument.option == nullptr) {
-        if (options.model_path) return "more than one model given: " + std::string(argument.value);
+        if (options.model_path) return fail("more than one model given: " + std::string(argument.value));
         options.model_path = std::string(argument.value);
-        return std::nullopt;
+        return {};
     }
     const std::string_view arg = argument.option->name, value = argument.value;
     Scene& scene = options.scene;
@@ -182,43 +182,43 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
     } else if (arg == "--weld" || arg == "--no-weld") {
         options.body.weld = arg == "--weld" ? Weld::always : Weld::never;
     } else if (arg == "--preset") {
-        if (value != "bench") return argument.bad_value() + " (bench)";
+        if (value != "bench") return fail(argument.bad_value() + " (bench)");
         options.apply_bench_preset();
     } else if (arg == "--size") {
         const auto size = parse_size(value);
         if (!size || size->first < 1 || size->second < 1 || size->first > kMaxFrameSide ||
             size->second > kMaxFrameSide) {
-            return argument.bad_value() + " (WxH, each 1.." + std::to_string(kMaxFrameSide) + ")";
+            return fail(argument.bad_value() + " (WxH, each 1.." + std::to_string(kMaxFrameSide) + ")");
         }
         options.width = size->first;
         options.height = size->second;
     } else if (arg == "--mode") {
         const auto mode = named<ShadeMode>(kModeNames, value);
-        if (!mode) return argument.bad_value() + " (wire, flat, gouraud or phong)";
+        if (!mode) return fail(argument.bad_value() + " (wire, flat, gouraud or phong)");
         scene.mode = *mode;
     } else if (arg == "--up-axis") {
         const auto up = named<UpAxis>(kUpAxisNames, value);
-        if (!up) return argument.bad_value() + " (y, z, x, -y, -z or -x)";
+        if (!up) return fail(argument.bad_value() + " (y, z, x, -y, -z or -x)");
         options.body.up = *up;
     } else if (arg == "--winding") {
         const auto winding = named<Winding>(kWindingNames, value);
-        if (!winding) return argument.bad_value() + " (repair or trust)";
+        if (!winding) return fail(argument.bad_value() + " (repair or trust)");
         options.body.winding = *winding;
     } else if (arg == "--open") {
         const auto open = named<OpenParts>(kOpenNames, value);
-        if (!open) return argument.bad_value() + " (two-sided or one-sided)";
+        if (!open) return fail(argument.bad_value() + " (two-sided or one-sided)");
         options.body.open = *open;
     } else if (arg == "--cull") {
         const auto cull = named<CullMode>(kCullNames, value);
-        if (!cull) return argument.bad_value() + " (scene, screen or none)";
+        if (!cull) return fail(argument.bad_value() + " (scene, screen or none)");
         scene.cull = *cull;
     } else if (arg == "--light" || arg == "--sun") {
         const auto light = parse_light(value, arg == "--sun");
         if (!light)
-            return argument.bad_value() + " (X,Y,Z within +-1024, optionally :RRGGBB" +
-                   (arg == "--sun" ? "; not 0,0,0)" : ")");
+            return fail(argument.bad_value() + " (X,Y,Z within +-1024, optionally :RRGGBB" +
+                        (arg == "--sun" ? "; not 0,0,0)" : ")"));
         if (options.given.lights.size() == static_cast<std::size_t>(kMaxLights)) {
-            return "at most " + std::to_string(kMaxLights) + " lights (--light, --sun)";
+            return fail("at most " + std::to_string(kMaxLights) + " lights (--light, --sun)");
         }
         options.given.lights.push_back(*light);
     } else if (arg == "--specular") {
@@ -226,42 +226,42 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
         const auto ks = fields ? parse_q15(fields->first) : std::nullopt;
         const auto n = fields ? parse_q16(fields->second) : std::nullopt;
         if (!ks || !n || *n < 0 || *n > kMaxShininess * kOneQ16 || (*n & (kOneQ16 - 1)) != 0) {
-            return argument.bad_value() + " (KS,N: a coefficient 0-1 and an integer 0-" +
-                   std::to_string(kMaxShininess) + ")";
+            return fail(argument.bad_value() + " (KS,N: a coefficient 0-1 and an integer 0-" +
+                        std::to_string(kMaxShininess) + ")");
         }
         options.given.specular_k = *ks;
         l.shininess = *n >> kQ16;
     } else if (arg == "--distance") {
         const auto k = parse_q16(value);
-        if (!k || *k < 0 || *k > kMaxSceneQ16) return argument.bad_value() + " (K: a distance 0-1024)";
+        if (!k || *k < 0 || *k > kMaxSceneQ16) return fail(argument.bad_value() + " (K: a distance 0-1024)");
         l.distance_k = Q16{*k};
     } else if (arg == "--range") {
-        if (value != "clamp" && value != "frame-max") return argument.bad_value() + " (clamp or frame-max)";
+        if (value != "clamp" && value != "frame-max") return fail(argument.bad_value() + " (clamp or frame-max)");
         l.range = value == "clamp" ? RangePolicy::clamp : RangePolicy::frame_max;
     } else if (arg == "--eye" || arg == "--target" || arg == "--up") {
         const auto v = parse_vec3(value);
-        if (!v || !in_scene(*v)) return argument.bad_value() + " (X,Y,Z within +-1024)";
+        if (!v || !in_scene(*v)) return fail(argument.bad_value() + " (X,Y,Z within +-1024)");
         (arg == "--eye" ? scene.camera.eye : arg == "--target" ? scene.camera.target : scene.camera.up) = *v;
     } else if (arg == "--window") {
         const auto half = parse_q16(value);
         if (!half || *half <= 0 || *half > kMaxSceneQ16)
-            return argument.bad_value() + " (HALF: a size above 0, up to 1024)";
+            return fail(argument.bad_value() + " (HALF: a size above 0, up to 1024)");
         scene.camera.projection = Projection::lab_window(Q16{*half});
     } else if (arg == "--ortho") {
         const auto half = parse_q16(value);
         if (!half || *half < 0 || *half > kMaxSceneQ16)
-            return argument.bad_value() + " (HALF: a size 0-1024; 0 fits the body)";
+            return fail(argument.bad_value() + " (HALF: a size 0-1024; 0 fits the body)");
         scene.camera.projection = Projection::orthographic(Q16{*half});
     } else if (arg == "--fov") {
         const auto fov = parse_q16(value);
         if (!fov || *fov < kMinFovQ16 || *fov >= 180 * kOneQ16)
-            return argument.bad_value() + " (degrees, 0.0625 up to 180)";
+            return fail(argument.bad_value() + " (degrees, 0.0625 up to 180)");
         scene.camera.projection = Projection::field_of_view(Q16{*fov});
     } else if (arg == "--ambient" || arg == "--diffuse") {
         std::int32_t level = 0;
         Q15 k{};
         if (!parse_light_term(value, level, k))
-            return argument.bad_value() + " (LEVEL,K: an integer 0-255 and a coefficient 0-1)";
+            return fail(argument.bad_value() + " (LEVEL,K: an integer 0-255 and a coefficient 0-1)");
         if (arg == "--ambient") {
             l.ambient_level = same_level(level);
             l.ambient_k = same_k(k);
@@ -271,39 +271,41 @@ std::optional<std::string> apply_scene_argument(const Argument& argument, SceneO
         }
     } else if (arg == "--textures") {
         if (value != "lit" && value != "on" && value != "unlit" && value != "off")
-            return argument.bad_value() + " (lit, unlit or off)";
+            return fail(argument.bad_value() + " (lit, unlit or off)");
         scene.texturing.use = value == "off" ? TextureUse::off : value == "unlit" ? TextureUse::unlit : TextureUse::lit;
         options.textures.load = value != "off";
     } else if (arg == "--sampling") {
-        if (value != "nearest" && value != "bilinear") return argument.bad_value() + " (nearest or bilinear)";
+        if (value != "nearest" && value != "bilinear") return fail(argument.bad_value() + " (nearest or bilinear)");
         options.textures.sampling = value == "nearest" ? Sampling::nearest : Sampling::bilinear;
     } else if (arg == "--wrap") {
-        if (value != "repeat" && value != "clamp") return argument.bad_value() + " (repeat or clamp)";
+        if (value != "repeat" && value != "clamp") return fail(argument.bad_value() + " (repeat or clamp)");
         options.textures.wrap = value == "repeat" ? Wrap::repeat : Wrap::clamp;
     } else if (arg == "--texture") {
         options.textures.texture = std::string(value);
     } else if (arg == "--texture-size") {
         const auto side = parse_q16(value);
         if (!side || *side < kOneQ16 || *side > kMaxTextureSide * kOneQ16 || (*side & (kOneQ16 - 1)) != 0) {
-            return argument.bad_value() + " (N: a whole number of texels 1-" + std::to_string(kMaxTextureSide) + ")";
+            return fail(argument.bad_value() + " (N: a whole number of texels 1-" + std::to_string(kMaxTextureSide) +
+                        ")");
         }
         options.textures.max_side = *side >> kQ16;
     } else if (arg == "--texture-mapping") {
-        if (value != "perspective" && value != "linear") return argument.bad_value() + " (perspective or linear)";
+        if (value != "perspective" && value != "linear") return fail(argument.bad_value() + " (perspective or linear)");
         scene.texturing.perspective = value == "perspective";
     } else if (arg == "--normals") {
-        if (value != "computed" && value != "file") return argument.bad_value() + " (computed or file)";
+        if (value != "computed" && value != "file") return fail(argument.bad_value() + " (computed or file)");
         options.body.normals = value == "file" ? Normals::file : Normals::computed;
     } else if (arg == "--crease") {
         const auto degrees = parse_q16(value);
-        if (!degrees || *degrees < 0 || *degrees > 180 * kOneQ16) return argument.bad_value() + " (degrees, 0-180)";
+        if (!degrees || *degrees < 0 || *degrees > 180 * kOneQ16)
+            return fail(argument.bad_value() + " (degrees, 0-180)");
         options.body.crease = Q16{*degrees};
     } else if (arg == "--color" || arg == "--background") {
         const auto color = parse_color(value);
-        if (!color) return argument.bad_value() + " (RRGGBB in hexadecimal)";
+        if (!color) return fail(argument.bad_value() + " (RRGGBB in hexadecimal)");
         (arg == "--color" ? options.color : options.background) = *color;
     }
-    return std::nullopt;
+    return {};
 }
 
 void finish_scene_options(SceneOptions& options) {
@@ -341,14 +343,14 @@ void fit_scene_to_body(SceneOptions& options, const Body& body) {
     l.diffuse_k = same_k(options.given.diffuse_k);
 }
 
-std::optional<std::string> parse_scene_options(std::span<const std::string_view> args, SceneOptions& options) {
+Result<> parse_scene_options(std::span<const std::string_view> args, SceneOptions& options) {
     std::vector<Argument> arguments;
-    if (auto problem = read_arguments(args, {kSizeOptions, kSceneOptions}, arguments)) return problem;
+    if (auto r = read_arguments(args, {kSizeOptions, kSceneOptions}, arguments); !r) return r;
     for (const Argument& argument : arguments) {
-        if (auto problem = apply_scene_argument(argument, options)) return problem;
+        if (auto r = apply_scene_argument(argument, options); !r) return r;
     }
     finish_scene_options(options);
-    return std::nullopt;
+    return {};
 }
 
 }  // namespace fxr::host

@@ -17,6 +17,7 @@
 
 #include "command_line.hpp"
 #include "loaded_body.hpp"
+#include "result.hpp"
 
 namespace fxr::host {
 
@@ -65,8 +66,8 @@ std::string size_help();
 std::string scene_help();
 
 // Applies an argument read against kSizeOptions or kSceneOptions, or an operand (the model's
-// path). Returns an error message, or nothing.
-std::optional<std::string> apply_scene_argument(const Argument& argument, SceneOptions& options);
+// path). A failure's problem is the usage error ("bad value for --size: 'x' (WxH, ...)").
+Result<> apply_scene_argument(const Argument& argument, SceneOptions& options);
 
 // "cannot render: ..." for a failed render() of a scene with `camera`: status_text's words, and for
 // bad_camera the one of its two causes this camera has (the eye at the view point; the view-up
@@ -82,7 +83,7 @@ void finish_scene_options(SceneOptions& options);
 // them, not from --color, so under RGB lighting its ka and kd are the scene's untinted ones.
 void fit_scene_to_body(SceneOptions& options, const Body& body);
 
-// Parses `args` as size and scene options only. Returns an error message, or nothing on success.
-std::optional<std::string> parse_scene_options(std::span<const std::string_view> args, SceneOptions& options);
+// Parses `args` as size and scene options only; a failure's problem is the usage error.
+Result<> parse_scene_options(std::span<const std::string_view> args, SceneOptions& options);
 
 }  // namespace fxr::host

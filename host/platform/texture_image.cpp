@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cstring>
 #include <memory>
+#include <utility>
 
 #include <fxr/color.hpp>
 #include <fxr/surface.hpp>
@@ -23,26 +24,24 @@ bool size_ok(std::int64_t width, std::int64_t height) {
 }
 
 // libpng's simplified reader on the file's bytes, as 8-bit RGBA.
-bool decode_png(const std::string& path, const std::string& bytes, TextureImage& out, std::string& error) {
+Result<TextureImage> decode_png(const std::string& path, const std::string& bytes) {
     png_image image{};
     image.version = PNG_IMAGE_VERSION;
     if (png_image_begin_read_from_memory(&image, bytes.data(), bytes.size()) == 0) {
-        error = path + ": damaged PNG (" + image.message + ")";
-        png_image_free(&image);
-        return false;
+        png_image_free(&image);  // frees its opaque part only: image.message stays
+        return fail(path + ": damaged PNG (" + image.message + ")");
     }
     if (!size_ok(image.width, image.height)) {
-        error = path + ": " + size_problem(static_cast<int>(image.width), static_cast<int>(image.height));
         png_image_free(&image);
-        return false;
+        return fail(path + ": " + size_problem(static_cast<int>(image.width), static_cast<int>(image.height)));
     }
     image.format = PNG_FORMAT_RGBA;
     std::vector<unsigned char> rgba(PNG_IMAGE_SIZE(image));
     if (png_image_finish_read(&image, nullptr, rgba.data(), 0, nullptr) == 0) {
-        error = path + ": damaged or truncated PNG (" + image.message + ")";
-        png_image_free(&image);
-        return false;
+        png_image_free(&image);  // frees its opaque part only: image.message stays
+        return fail(path + ": damaged or truncated PNG (" + image.message + ")");
     }
+    TextureImage out;
     out.width = static_cast<int>(image.width);
     out.height = static_cast<int>(image.height);
     out.texels.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height));
@@ -51,11 +50,11 @@ bool decode_png(const std::string& path, const std::string& bytes, TextureImage&
         out.texels[i] = pack_rgb565({p[0], p[1], p[2]});
         out.alpha_ignored = out.alpha_ignored || p[3] != 255;
     }
-    return true;
+    return out;
 }
 
 // P6: "P6", width, height, maxval (blank-separated, '#' comments), one blank, then the samples.
-bool decode_ppm(const std::string& path, const std::string& bytes, TextureImage& out, std::string& error) {
+Result<TextureImage> decode_ppm(const std::string& path, const std::string& bytes) {
     std::size_t pos = 2;
     long fields[3] = {0, 0, 0};
     for (long& field : fields) {
@@ -73,56 +72,52 @@ bool decode_ppm(const std::string& path, const std::string& bytes, TextureImage&
             ++pos;
         }
         if (pos == start || pos >= bytes.size() || !std::isspace(static_cast<unsigned char>(bytes[pos]))) {
-            error = path + ": damaged PPM header";
-            return false;
+            return fail(path + ": damaged PPM header");
         }
     }
     ++pos;  // the one blank after maxval
     const long width = fields[0], height = fields[1], maxval = fields[2];
     if (maxval < 1 || maxval > 65535) {
-        error = path + ": damaged PPM header (maxval " + std::to_string(maxval) + ")";
-        return false;
+        return fail(path + ": damaged PPM header (maxval " + std::to_string(maxval) + ")");
     }
     if (!size_ok(width, height)) {
-        error = path + ": " + size_problem(static_cast<int>(width), static_cast<int>(height));
-        return false;
+        return fail(path + ": " + size_problem(static_cast<int>(width), static_cast<int>(height)));
     }
     const std::size_t sample = maxval > 255 ? 2 : 1;
     const std::size_t count = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
     if (bytes.size() - pos < count * 3 * sample) {
-        error = path + ": truncated PPM (" + std::to_string(bytes.size() - pos) + " of " +
-                std::to_string(count * 3 * sample) + " bytes of texels)";
-        return false;
+        return fail(path + ": truncated PPM (" + std::to_string(bytes.size() - pos) + " of " +
+                    std::to_string(count * 3 * sample) + " bytes of texels)");
     }
     const auto level = [&](std::size_t k) {
         const auto* p = reinterpret_cast<const unsigned char*>(bytes.data() + pos + k * sample);
         const long v = sample == 2 ? (p[0] << 8 | p[1]) : p[0];
         return static_cast<std::uint8_t>((v * 255 + maxval / 2) / maxval);
     };
+    TextureImage out;
     out.width = static_cast<int>(width);
     out.height = static_cast<int>(height);
     out.texels.resize(count);
     for (std::size_t i = 0; i < count; ++i)
         out.texels[i] = pack_rgb565({level(3 * i), level(3 * i + 1), level(3 * i + 2)});
-    return true;
+    return out;
 }
 
 constexpr unsigned char kPngSignature[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
 
 }  // namespace
 
-bool read_texture_image(const std::string& path, TextureImage& image, std::string& error) {
-    std::string bytes;
-    if (!read_file(path, bytes, error)) return false;
-    image = {};
+Result<TextureImage> read_texture_image(const std::string& path) {
+    const Result<std::string> file = read_file(path);
+    if (!file) return fail(file.error());
+    const std::string& bytes = *file;
     if (bytes.size() >= sizeof kPngSignature && std::memcmp(bytes.data(), kPngSignature, sizeof kPngSignature) == 0) {
-        return decode_png(path, bytes, image, error);
+        return decode_png(path, bytes);
     }
     if (bytes.size() >= 3 && bytes[0] == 'P' && bytes[1] == '6' && std::isspace(static_cast<unsigned char>(bytes[2]))) {
-        return decode_ppm(path, bytes, image, error);
+        return decode_ppm(path, bytes);
     }
-    error = path + ": not a PNG or binary PPM (P6) image";
-    return false;
+    return fail(path + ": not a PNG or binary PPM (P6) image");
 }
 
 TextureImage downsampled(const TextureImage& image, int side) {

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "result.hpp"
+
 namespace fxr::host {
 
 struct TextureImage {
@@ -16,9 +18,9 @@ struct TextureImage {
     bool alpha_ignored = false;         // the file has transparent texels: drawn opaque
 };
 
-// Reads the image at `path`. On failure returns false and sets `error` ("PATH: reason": not a PNG
-// or PPM image, a truncated or damaged file, a size beyond 4096 texels a side).
-bool read_texture_image(const std::string& path, TextureImage& image, std::string& error);
+// The image at `path`, or the problem ("PATH: reason": not a PNG or PPM image, a truncated or
+// damaged file, a size beyond 4096 texels a side).
+Result<TextureImage> read_texture_image(const std::string& path);
 
 // The image resampled to at most `side` texels each way (its aspect kept, each side at least 1): a
 // box filter over the texels each new one covers, per 8-bit channel. For `fxr bake --texture-size`.

@@ -150,8 +150,7 @@ Status reference_body_of(const LoadedBody& core, ReferenceBody& body) {
         plain_options.surface = false;
         plain_options.shared_edges = false;
         LoadedBody plain;
-        std::string error;
-        if (!plain.load(core.split_text(), "", error, plain_options)) return Status::bad_index;
+        if (!plain.load(core.split_text(), "", plain_options)) return Status::bad_index;
         ReferenceBody positions;
         status = make_reference_body(plain.raw_positions(), plain.body().triangles, positions);
         if (status == Status::ok)
@@ -166,14 +165,13 @@ Status reference_body_of(const LoadedBody& core, ReferenceBody& body) {
     return Status::ok;
 }
 
-bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
-                         const BodyOptions& options, const TextureOptions& textures) {
+Result<> load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body,
+                             const BodyOptions& options, const TextureOptions& textures) {
     LoadedBody core;  // the core's own preparation: the same triangles, wound and two-sided as it draws them
-    if (!core.load(text, source, error, options, textures)) return false;
+    if (Result<> r = core.load(text, source, options, textures); !r) return r;
     const Status status = reference_body_of(core, body);
-    if (status == Status::ok) return true;
-    error = source + ": " + status_text(status);
-    return false;
+    if (status == Status::ok) return {};
+    return fail(source + ": " + status_text(status));
 }
 
 }  // namespace fxr::host

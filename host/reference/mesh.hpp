@@ -18,6 +18,7 @@
 
 #include "loaded_body.hpp"
 #include "reference/texture.hpp"
+#include "result.hpp"
 
 namespace fxr::host {
 
@@ -60,9 +61,9 @@ class LoadedBody;
 Status reference_body_of(const LoadedBody& core, ReferenceBody& body);
 
 // Prepares OBJ text with the core (LoadedBody: the same triangles, wound and two-sided as the core
-// draws them), then reference_body_of it. On
-// failure `error` is "SOURCE:LINE: message" (or "SOURCE: message"), as LoadedBody::load writes it.
-bool load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body, std::string& error,
-                         const BodyOptions& options = {}, const TextureOptions& textures = {});
+// draws them), then reference_body_of it. A failure's problem is "SOURCE:LINE: message" (or
+// "SOURCE: message"), as LoadedBody::load gives it.
+Result<> load_reference_body(std::string_view text, const std::string& source, ReferenceBody& body,
+                             const BodyOptions& options = {}, const TextureOptions& textures = {});
 
 }  // namespace fxr::host

@@ -141,11 +141,11 @@ constexpr std::uint32_t kMaxFaceNumber = 0xFFFFFF;  // face + 1 in 24 bits of co
 
 }  // namespace
 
-std::optional<std::string> draw_opengl(const GlScene& scene, GlImage& image) {
+Result<> draw_opengl(const GlScene& scene, GlImage& image) {
     const int width = scene.camera.width, height = scene.camera.height;
-    if (scene.face_margin.size() >= kMaxFaceNumber) return "the OpenGL reference numbers at most 16777214 faces";
+    if (scene.face_margin.size() >= kMaxFaceNumber) return fail("the OpenGL reference numbers at most 16777214 faces");
     OffscreenContext context(width, height);
-    if (!context.current()) return "OSMesa gave no OpenGL context (OSMesaCreateContextExt / OSMesaMakeCurrent)";
+    if (!context.current()) return fail("OSMesa gave no OpenGL context (OSMesaCreateContextExt / OSMesaMakeCurrent)");
     image = GlImage{};
     image.width = width;
     image.height = height;
@@ -158,7 +158,7 @@ std::optional<std::string> draw_opengl(const GlScene& scene, GlImage& image) {
     glGetDoublev(GL_PROJECTION_MATRIX, projection);
     glGetIntegerv(GL_VIEWPORT, viewport);
     if (!same_matrix(model_view, scene.camera.view) || !same_matrix(projection, scene.camera.projection)) {
-        return "OpenGL's matrices are not the reference camera's (is GLU bound to another libGL than OSMesa's?)";
+        return fail("OpenGL's matrices are not the reference camera's (is GLU bound to another libGL than OSMesa's?)");
     }
 
     const bool wire = scene.mode == ShadeMode::wire;
@@ -191,7 +191,7 @@ std::optional<std::string> draw_opengl(const GlScene& scene, GlImage& image) {
     if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
         char text[64];
         std::snprintf(text, sizeof text, "OpenGL error 0x%04x while drawing", error);
-        return std::string(text);
+        return fail(std::string(text));
     }
 
     const std::size_t pixels = static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
@@ -203,7 +203,7 @@ std::optional<std::string> draw_opengl(const GlScene& scene, GlImage& image) {
                                 (std::uint32_t{numbers[4 * i + 2]} << 16);
         if (n == 0) continue;
         if (n > scene.face_margin.size())
-            return "OpenGL drew face number " + std::to_string(n) + ", which the body has not";
+            return fail("OpenGL drew face number " + std::to_string(n) + ", which the body has not");
         image.face[i] = n - 1;
     }
 
@@ -215,7 +215,7 @@ std::optional<std::string> draw_opengl(const GlScene& scene, GlImage& image) {
             image.projected[v] = {x, height - y};  // GL's window y runs up
         }
     }
-    return std::nullopt;
+    return {};
 }
 
 }  // namespace fxr::host

@@ -3,11 +3,11 @@
 // (host/CMakeLists.txt: FXR_HAVE_OSMESA). No GL header here.
 #pragma once
 
-#include <optional>
 #include <string>
 #include <string_view>
 
 #include "reference/opengl_scene.hpp"
+#include "result.hpp"
 
 namespace fxr::host {
 
@@ -24,6 +24,6 @@ bool opengl_reference_built();
 // each vertex through gluProject with the matrices GL holds. Fails, with a message, where OSMesa
 // gives no context or GL's matrices are not the camera's (a GLU bound to another libGL than
 // OSMesa's would leave them untouched).
-std::optional<std::string> draw_opengl(const GlScene& scene, GlImage& image);
+Result<> draw_opengl(const GlScene& scene, GlImage& image);
 
 }  // namespace fxr::host

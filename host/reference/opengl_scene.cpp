@@ -14,22 +14,25 @@
 
 namespace fxr::host {
 
-std::optional<std::string> opengl_unsupported(const ReferenceBody& body, const Scene& scene) {
+Result<> check_opengl_support(const ReferenceBody& body, const Scene& scene) {
     if (scene.mode == ShadeMode::phong) {
-        return "--reference opengl compares wire, flat and gouraud: fixed-function OpenGL lights vertices, not "
-               "each pixel (phong)";
+        return fail(
+            "--reference opengl compares wire, flat and gouraud: fixed-function OpenGL lights vertices, not "
+            "each pixel (phong)");
     }
     if (scene.camera.projection.kind == Projection::Kind::orthographic) {
-        return "--reference opengl takes the lab's camera or --fov's, not --ortho (the float reference, whose "
-               "matrices it uses, draws --ortho: compare with it)";
+        return fail(
+            "--reference opengl takes the lab's camera or --fov's, not --ortho (the float reference, whose "
+            "matrices it uses, draws --ortho: compare with it)");
     }
     for (std::size_t i = 0; i < body.triangles.size(); ++i) {
         if (texture_of(body, scene, material_of(body, i)) != nullptr) {
-            return "--reference opengl draws no textures (fixed-function OpenGL samples and modulates them its own "
-                   "way): add --textures off";
+            return fail(
+                "--reference opengl draws no textures (fixed-function OpenGL samples and modulates them its own "
+                "way): add --textures off");
         }
     }
-    return std::nullopt;
+    return {};
 }
 
 glm::dmat4 lab_projection(const ReferenceCamera& camera) {
@@ -206,21 +209,20 @@ void opengl_frame(const GlImage& image, const GlScene& scene, const ReferenceFra
     }
 }
 
-std::optional<std::string> render_opengl(const ReferenceBody& body, const RenderOptions& options,
-                                         const ReferenceFrame& float_frame, ReferenceFrame& frame,
-                                         std::string* renderer) {
-    if (!opengl_reference_built()) return std::string(kNoOpenGLReference);
-    if (auto problem = opengl_unsupported(body, options.scene)) return problem;
+Result<> render_opengl(const ReferenceBody& body, const RenderOptions& options, const ReferenceFrame& float_frame,
+                       ReferenceFrame& frame, std::string* renderer) {
+    if (!opengl_reference_built()) return fail(std::string(kNoOpenGLReference));
+    if (auto r = check_opengl_support(body, options.scene); !r) return r;
     GlScene scene;
     if (const Status status = make_gl_scene(body, options.scene, options.width, options.height, float_frame, scene);
         status != Status::ok) {
-        return std::string("cannot render the OpenGL reference: ") + status_text(status);
+        return fail(std::string("cannot render the OpenGL reference: ") + status_text(status));
     }
     GlImage image;
-    if (auto problem = draw_opengl(scene, image)) return problem;
+    if (auto r = draw_opengl(scene, image); !r) return r;
     opengl_frame(image, scene, float_frame, options.color, options.background, frame);
     if (renderer != nullptr) *renderer = image.renderer;
-    return std::nullopt;
+    return {};
 }
 
 }  // namespace fxr::host

@@ -21,7 +21,6 @@
 
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,15 +33,16 @@
 #include "reference/camera.hpp"
 #include "reference/frame.hpp"
 #include "reference/mesh.hpp"
+#include "result.hpp"
 
 namespace fxr::host {
 
 struct RenderOptions;
 
-// Why fixed-function OpenGL cannot draw the scene as the core does, one line; nothing when it can:
+// Whether fixed-function OpenGL can draw the scene as the core does: a failure says why not, one line:
 // Phong (GL lights vertices, not pixels), textured faces (GL samples and modulates its own way),
 // the orthographic projection (the float reference, whose matrices GL takes, has none).
-std::optional<std::string> opengl_unsupported(const ReferenceBody& body, const Scene& scene);
+Result<> check_opengl_support(const ReferenceBody& body, const Scene& scene);
 
 // The lab's projection (camera.hpp: x' = cx + f x / z, y' = cy - f y / z, the depth
 // (1/n - 1/z) / (1/n - 1/f)) as an OpenGL projection matrix on the lab's view space (x right, y up,
@@ -77,7 +77,7 @@ struct GlScene {
 
 // The scene of `scene` on `body` as OpenGL draws it, lit by the float reference's model under the
 // range scale of `float_frame` (the float reference's frame of the same scene). Errors as
-// make_reference_camera; opengl_unsupported scenes are the caller's to refuse first.
+// make_reference_camera; check_opengl_support scenes are the caller's to refuse first.
 Status make_gl_scene(const ReferenceBody& body, const Scene& scene, int width, int height,
                      const ReferenceFrame& float_frame, GlScene& gl);
 
@@ -101,11 +101,10 @@ struct GlImage {
 void opengl_frame(const GlImage& image, const GlScene& scene, const ReferenceFrame& float_frame, Rgb888 color,
                   Rgb888 background, ReferenceFrame& frame);
 
-// opengl_unsupported, make_gl_scene, draw_opengl (opengl.hpp) and opengl_frame: the OpenGL frame of
-// the scene of `options`. `renderer` gets GL_RENDERER and GL_VERSION. Returns an error message, or
-// nothing.
-std::optional<std::string> render_opengl(const ReferenceBody& body, const RenderOptions& options,
-                                         const ReferenceFrame& float_frame, ReferenceFrame& frame,
-                                         std::string* renderer = nullptr);
+// check_opengl_support, make_gl_scene, draw_opengl (opengl.hpp) and opengl_frame: the OpenGL frame of
+// the scene of `options`. `renderer` gets GL_RENDERER and GL_VERSION. Fails with the message of what
+// went wrong.
+Result<> render_opengl(const ReferenceBody& body, const RenderOptions& options, const ReferenceFrame& float_frame,
+                       ReferenceFrame& frame, std::string* renderer = nullptr);
 
 }  // namespace fxr::host

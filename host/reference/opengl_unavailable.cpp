@@ -5,6 +5,6 @@ namespace fxr::host {
 
 bool opengl_reference_built() { return false; }
 
-std::optional<std::string> draw_opengl(const GlScene&, GlImage&) { return std::string(kNoOpenGLReference); }
+Result<> draw_opengl(const GlScene&, GlImage&) { return fail(std::string(kNoOpenGLReference)); }
 
 }  // namespace fxr::host

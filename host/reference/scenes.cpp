@@ -38,20 +38,19 @@ void arrange_reference(const ReferenceBody& placed, const Placement& placement, 
     arranged.bounds = detail::bounding_sphere(q16_box(arranged.positions));
 }
 
-bool load_reference_scene(const std::vector<SceneFileBody>& lines, Rgb888 color, const BodyOptions& options,
-                          std::vector<ReferenceSceneBody>& bodies, std::string& error) {
+Result<> load_reference_scene(const std::vector<SceneFileBody>& lines, Rgb888 color, const BodyOptions& options,
+                              std::vector<ReferenceSceneBody>& bodies) {
     bodies.clear();
     for (const SceneFileBody& line : lines) {
-        std::string text;
+        const Result<std::string> text = read_file(line.model);
+        if (!text) return fail(text.error());
         ReferenceBody placed;
-        if (!read_file(line.model, text, error) || !load_reference_body(text, line.model, placed, error, options)) {
-            return false;
-        }
+        if (Result<> r = load_reference_body(*text, line.model, placed, options); !r) return r;
         ReferenceSceneBody body{{}, line.color.value_or(color)};
         arrange_reference(placed, line.placement, body.body);
         bodies.push_back(std::move(body));
     }
-    return true;
+    return {};
 }
 
 Status render_reference_scene(const std::vector<ReferenceSceneBody>& bodies, const Scene& given, int width, int height,

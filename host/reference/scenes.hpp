@@ -12,6 +12,7 @@
 #include "frame/arrange.hpp"
 #include <fxr/color.hpp>
 #include "reference.hpp"
+#include "result.hpp"
 #include "scene_file.hpp"
 
 namespace fxr::host {
@@ -26,9 +27,9 @@ void arrange_reference(const ReferenceBody& placed, const Placement& placement, 
 
 // The reference bodies of a parsed scene file: each model read and loaded as load_reference_body
 // does (under the winding policy) and arranged; colours as LoadedScene gives them (`color` where a
-// line has none). On failure returns false and sets `error` ("MODEL:LINE: message").
-bool load_reference_scene(const std::vector<SceneFileBody>& lines, Rgb888 color, const BodyOptions& options,
-                          std::vector<ReferenceSceneBody>& bodies, std::string& error);
+// line has none). A failure's problem is "MODEL:LINE: message".
+Result<> load_reference_scene(const std::vector<SceneFileBody>& lines, Rgb888 color, const BodyOptions& options,
+                              std::vector<ReferenceSceneBody>& bodies);
 
 struct ReferenceSceneFrame {
     // The composite: intensity, depth, rgb888, rgb565 and face of the pixel's body (faces numbered

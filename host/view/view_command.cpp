@@ -54,9 +54,9 @@ public:
     Viewer(const LoadedBody& body, ViewState state, FrameWindow& window, std::ostream& out)
         : body_(body), state_(std::move(state)), window_(window), out_(out) {}
 
-    // Shows frames until the window is closed. Returns a message on a failure.
-    std::optional<std::string> run() {
-        if (auto problem = draw()) return problem;
+    // Shows frames until the window is closed; a failure carries the message.
+    Result<> run() {
+        if (auto r = draw(); !r) return r;
         Clock::time_point next_tick = Clock::now() + kTickPeriod;
         for (;;) {
             SDL_Event e;
@@ -67,7 +67,7 @@ public:
                 got = SDL_WaitEventTimeout(&e, wait > 0 ? static_cast<int>(wait) : 0) != 0;
                 if (Clock::now() >= next_tick) {
                     next_tick = Clock::now() + kTickPeriod;
-                    if (auto problem = handle({ViewEvent::Kind::tick})) return problem;
+                    if (auto r = handle({ViewEvent::Kind::tick}); !r) return r;
                 }
             } else {
                 // A timeout, so that a window another client destroyed (lost) is seen without an event.
@@ -77,64 +77,63 @@ public:
             }
             // This event and every one already waiting, then one frame for all of them.
             while (got && !quit_) {
-                if (auto problem = handle_sdl(e)) return problem;
+                if (auto r = handle_sdl(e); !r) return r;
                 got = SDL_PollEvent(&e) != 0;
             }
-            if (quit_ || window_.lost()) return std::nullopt;  // closed, or destroyed by another client: exit 0
+            if (quit_ || window_.lost()) return {};  // closed, or destroyed by another client: exit 0
             if (dirty_) {
-                if (auto problem = draw()) return problem;
+                if (auto r = draw(); !r) return r;
             }
         }
     }
 
 private:
-    std::optional<std::string> handle_sdl(const SDL_Event& e) {
+    Result<> handle_sdl(const SDL_Event& e) {
         const ViewInput input = view_input_of(e, held_);
         switch (input.kind) {
-        case ViewInput::Kind::ignored: return std::nullopt;
+        case ViewInput::Kind::ignored: return {};
         case ViewInput::Kind::redraw: return window_.redraw();
-        case ViewInput::Kind::quit: quit_ = true; return std::nullopt;
+        case ViewInput::Kind::quit: quit_ = true; return {};
         case ViewInput::Kind::view_event: return handle(input.event);
         }
-        return std::nullopt;
+        return {};
     }
 
-    std::optional<std::string> handle(const ViewEvent& event) {
+    Result<> handle(const ViewEvent& event) {
         ViewUpdate update = apply_view_event(state_, event);
         state_ = std::move(update.state);
         dirty_ = dirty_ || update.changed;
-        if (update.action == ViewAction::none) return std::nullopt;
+        if (update.action == ViewAction::none) return {};
         if (update.action == ViewAction::quit) {
             quit_ = true;
-            return std::nullopt;
+            return {};
         }
         // Save and print act on what the window shows: the frame of the state so far.
         if (dirty_) {
-            if (auto problem = draw()) return problem;
+            if (auto r = draw(); !r) return r;
         }
         if (update.action == ViewAction::print) {
             out_ << render_command_line(state_, "fxr") << "\n" << std::flush;
         } else if (const auto name = free_png_name()) {
-            std::string error;
-            if (!write_file_atomic(*name, encode_png(frame_.pixels, frame_.width, frame_.height), error)) {
-                out_ << "cannot save " << error << "\n" << std::flush;
+            if (auto r = write_file_atomic(*name, encode_png(frame_.pixels, frame_.width, frame_.height)); !r) {
+                out_ << "cannot save " << r.error() << "\n" << std::flush;
             } else {
                 out_ << "saved " << *name << "\n" << std::flush;
             }
         } else {
             out_ << "cannot save: fxr-view-001.png to -" << kMaxSavedFiles << ".png all exist\n" << std::flush;
         }
-        return std::nullopt;
+        return {};
     }
 
-    std::optional<std::string> draw() {
+    Result<> draw() {
         const Clock::time_point begin = Clock::now();
-        if (auto problem = render_frame(body_, state_.options, frame_)) return problem;
+        if (auto r = render_frame(body_, state_.options, frame_); !r) return r;
         const Clock::duration took = Clock::now() - begin;
-        if (auto problem = window_.show(frame_.pixels)) return problem;
+        if (auto r = window_.show(frame_.pixels); !r) return r;
         window_.set_title(status_line(state_, frame_, took));
         dirty_ = false;
-        return std::nullopt;
+        return {};
     }
 
     const LoadedBody& body_;
@@ -151,23 +150,23 @@ private:
 int run_view(std::span<const std::string_view> args, std::ostream& out, std::ostream& err) {
     ViewState state;
     int zoom = 0;
-    if (auto problem = parse_view_args(args, state, zoom)) return usage_error(err, "fxr view", *problem);
-    std::string source, error;
+    if (auto r = parse_view_args(args, state, zoom); !r) return usage_error(err, "fxr view", r.error());
+    std::string source;
     LoadedBody body;
-    if (!load_model(state.options.model_path, state.options.body, body, source, error, state.options.textures)) {
-        err << "fxr view: " << error << "\n";
+    if (auto r = load_model(state.options.model_path, state.options.body, body, source, state.options.textures); !r) {
+        err << "fxr view: " << r.error() << "\n";
         return 1;
     }
     print_notes(err, "fxr view", source, body);
     fit_scene_to_body(state.options, body.body());
     std::unique_ptr<FrameWindow> window;
-    if (auto problem = FrameWindow::open("fxr view", state.options.width, state.options.height, zoom, window)) {
-        err << "fxr view: " << *problem << "\n";
+    if (auto r = FrameWindow::open("fxr view", state.options.width, state.options.height, zoom, window); !r) {
+        err << "fxr view: " << r.error() << "\n";
         return 1;
     }
     Viewer viewer(body, std::move(state), *window, out);
-    if (auto problem = viewer.run()) {
-        err << "fxr view: " << source << ": " << *problem << "\n";
+    if (auto r = viewer.run(); !r) {
+        err << "fxr view: " << source << ": " << r.error() << "\n";
         return 1;
     }
     return 0;

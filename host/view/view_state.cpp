@@ -122,26 +122,25 @@ std::string view_usage() {
            option_help(kViewOptions) + size_help() + scene_help();
 }
 
-std::optional<std::string> parse_view_args(std::span<const std::string_view> args, ViewState& state, int& zoom) {
+Result<> parse_view_args(std::span<const std::string_view> args, ViewState& state, int& zoom) {
     std::vector<Argument> arguments;
-    if (auto problem = read_arguments(args, {kViewOptions, kSizeOptions, kSceneOptions}, arguments, kRefused))
-        return problem;
+    if (auto r = read_arguments(args, {kViewOptions, kSizeOptions, kSceneOptions}, arguments, kRefused); !r) return r;
     zoom = 0;
     for (const Argument& a : arguments) {
         if (a.is("--zoom")) {
             const auto n = parse_count(a.value);
-            if (!n || *n < 1 || *n > kMaxZoom) return a.bad_value() + " (1.." + std::to_string(kMaxZoom) + ")";
+            if (!n || *n < 1 || *n > kMaxZoom) return fail(a.bad_value() + " (1.." + std::to_string(kMaxZoom) + ")");
             zoom = *n;
             continue;
         }
         if (a.is("--band-rows")) {
             const auto rows = parse_count(a.value);
             if (!rows || *rows < 1 || *rows > kMaxFrameSide)
-                return a.bad_value() + " (1.." + std::to_string(kMaxFrameSide) + ")";
+                return fail(a.bad_value() + " (1.." + std::to_string(kMaxFrameSide) + ")");
             state.options.band_rows = *rows;
             continue;
         }
-        if (auto problem = apply_scene_argument(a, state.options)) return problem;
+        if (auto r = apply_scene_argument(a, state.options); !r) return r;
         if (a.is("--light") || a.is("--sun")) {
             append_tokens(a, state.lights_given);
         } else if (!a.is("--eye") && !a.is("--mode") && !a.is("--cull")) {
@@ -150,7 +149,7 @@ std::optional<std::string> parse_view_args(std::span<const std::string_view> arg
     }
     finish_scene_options(state.options);
     state.home_camera = state.options.scene.camera;
-    return std::nullopt;
+    return {};
 }
 
 Vec3q16 orbit_point(const Vec3q16& point, const Vec3q16& centre, double azimuth, double elevation, double scale) {

@@ -9,13 +9,13 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "render_command.hpp"
+#include "result.hpp"
 
 namespace fxr::host {
 
@@ -74,8 +74,8 @@ struct ViewUpdate {
 };
 
 // The state of `fxr view ARGS`: parses them as fxr render's scene options (apply_scene_argument,
-// finish_scene_options), plus --zoom and --band-rows. Returns a message for bad usage.
-std::optional<std::string> parse_view_args(std::span<const std::string_view> args, ViewState& state, int& zoom);
+// finish_scene_options), plus --zoom and --band-rows. Fails with the message of bad usage.
+Result<> parse_view_args(std::span<const std::string_view> args, ViewState& state, int& zoom);
 
 ViewUpdate apply_view_event(const ViewState& state, const ViewEvent& event);
 

@@ -2,7 +2,7 @@
 # when SDL2 (Debian's libsdl2-dev) was found; the top-level CMakeLists says so when it was not.
 add_library(fxr_window STATIC frame_window.cpp)
 target_include_directories(fxr_window PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fxr_window PUBLIC fxr::core PRIVATE SDL2::SDL2 fxr_warnings)
+target_link_libraries(fxr_window PUBLIC fxr::core fxr_platform PRIVATE SDL2::SDL2 fxr_warnings)
 # Xlib (libx11-dev, SDL2's own dependency): a window another client destroys is a closed one.
 # libX11 alone (not find_package(X11), which looks for, and caches, every X library there is).
 find_path(FXR_XLIB_INCLUDE_DIR X11/Xlib.h)

@@ -44,48 +44,48 @@ FrameWindow::~FrameWindow() {
     video_.started = false;
 }
 
-std::optional<std::string> FrameWindow::open(const std::string& title, int width, int height, int zoom,
-                                             std::unique_ptr<FrameWindow>& window) {
+Result<> FrameWindow::open(const std::string& title, int width, int height, int zoom,
+                           std::unique_ptr<FrameWindow>& window) {
     std::unique_ptr<FrameWindow> w(new FrameWindow(width, height));
     // No display named: said before SDL starts, which would print lines of its own first (its
     // XDG_RUNTIME_DIR warning) and then fall back to a window in memory.
     const auto set = [](const char* name) { return SDL_getenv(name) != nullptr && *SDL_getenv(name) != '\0'; };
     if (!set("DISPLAY") && !set("WAYLAND_DISPLAY") && !set("SDL_VIDEODRIVER")) {
-        return "cannot open a window: no display (DISPLAY or WAYLAND_DISPLAY is not set to a running server)";
+        return fail("cannot open a window: no display (DISPLAY or WAYLAND_DISPLAY is not set to a running server)");
     }
     if (SDL_InitSubSystem(SDL_INIT_VIDEO) != 0) {
-        return sdl_problem("cannot open a window (is DISPLAY set to a running X server?)");
+        return fail(sdl_problem("cannot open a window (is DISPLAY set to a running X server?)"));
     }
     w->video_.started = true;
     // Without a display SDL falls back to a window in memory (its "offscreen" driver): no window
     // anyone sees, so refused unless SDL_VIDEODRIVER asked for it.
     const std::string driver = SDL_GetCurrentVideoDriver() != nullptr ? SDL_GetCurrentVideoDriver() : "";
     if ((driver == "offscreen" || driver == "dummy") && SDL_getenv("SDL_VIDEODRIVER") == nullptr) {
-        return "cannot open a window: no display (DISPLAY or WAYLAND_DISPLAY is not set to a running server)";
+        return fail("cannot open a window: no display (DISPLAY or WAYLAND_DISPLAY is not set to a running server)");
     }
     w->zoom_ = zoom > 0 ? zoom : fitting_zoom(width, height);
     const int window_width = width * w->zoom_, window_height = height * w->zoom_;
     w->window_.reset(SDL_CreateWindow(title.c_str(), SDL_WINDOWPOS_CENTERED, SDL_WINDOWPOS_CENTERED, window_width,
                                       window_height, SDL_WINDOW_SHOWN));
-    if (!w->window_) return sdl_problem("cannot open a window");
+    if (!w->window_) return fail(sdl_problem("cannot open a window"));
 #ifdef FXR_HAVE_X11
     if (driver == "x11") watch_x11_errors();  // after SDL's own handler: a destroyed window is closed
 #endif
     w->renderer_.reset(SDL_CreateRenderer(w->window_.get(), -1, 0));
-    if (!w->renderer_) return sdl_problem("cannot draw in the window");
+    if (!w->renderer_) return fail(sdl_problem("cannot draw in the window"));
     w->texture_.reset(
         SDL_CreateTexture(w->renderer_.get(), SDL_PIXELFORMAT_RGB24, SDL_TEXTUREACCESS_STREAMING, width, height));
-    if (!w->texture_) return sdl_problem("cannot make the frame's texture");
+    if (!w->texture_) return fail(sdl_problem("cannot make the frame's texture"));
     if (SDL_SetTextureScaleMode(w->texture_.get(), SDL_ScaleModeNearest) != 0)
-        return sdl_problem("cannot scale the frame");
+        return fail(sdl_problem("cannot scale the frame"));
     w->rgb_.resize(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
     window = std::move(w);
-    return std::nullopt;
+    return {};
 }
 
-std::optional<std::string> FrameWindow::show(std::span<const std::uint16_t> rgb565, std::span<const FrameRect> outlines,
-                                             std::uint32_t outline_rgb) {
-    if (rgb565.size() * 3 != rgb_.size()) return std::string("a frame of the wrong size for the window");
+Result<> FrameWindow::show(std::span<const std::uint16_t> rgb565, std::span<const FrameRect> outlines,
+                           std::uint32_t outline_rgb) {
+    if (rgb565.size() * 3 != rgb_.size()) return fail(std::string("a frame of the wrong size for the window"));
     for (std::size_t i = 0; i < rgb565.size(); ++i) {
         const Rgb888 c = expand_rgb565(rgb565[i]);
         rgb_[3 * i] = c.r;
@@ -93,16 +93,16 @@ std::optional<std::string> FrameWindow::show(std::span<const std::uint16_t> rgb5
         rgb_[3 * i + 2] = c.b;
     }
     if (SDL_UpdateTexture(texture_.get(), nullptr, rgb_.data(), width_ * 3) != 0)
-        return sdl_problem("cannot update the frame");
+        return fail(sdl_problem("cannot update the frame"));
     outlines_.assign(outlines.begin(), outlines.end());
     outline_rgb_ = outline_rgb;
     return redraw();
 }
 
-std::optional<std::string> FrameWindow::redraw() {
+Result<> FrameWindow::redraw() {
     SDL_Renderer* r = renderer_.get();
     const SDL_Rect whole{0, 0, width_ * zoom_, height_ * zoom_};
-    if (SDL_RenderCopy(r, texture_.get(), nullptr, &whole) != 0) return sdl_problem("cannot draw the frame");
+    if (SDL_RenderCopy(r, texture_.get(), nullptr, &whole) != 0) return fail(sdl_problem("cannot draw the frame"));
     SDL_SetRenderDrawColor(r, static_cast<Uint8>(outline_rgb_ >> 16), static_cast<Uint8>(outline_rgb_ >> 8),
                            static_cast<Uint8>(outline_rgb_), SDL_ALPHA_OPAQUE);
     for (const FrameRect& o : outlines_) {
@@ -110,7 +110,7 @@ std::optional<std::string> FrameWindow::redraw() {
         SDL_RenderDrawRect(r, &box);
     }
     SDL_RenderPresent(r);
-    return std::nullopt;
+    return {};
 }
 
 void FrameWindow::set_title(const std::string& title) { SDL_SetWindowTitle(window_.get(), title.c_str()); }
@@ -133,7 +133,8 @@ bool FrameWindow::closes(const void* sdl_event) {
     if (e.type == SDL_QUIT) return true;
     if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_CLOSE) return true;
     if (e.type == SDL_KEYDOWN && (e.key.keysym.sym == SDLK_q || e.key.keysym.sym == SDLK_ESCAPE)) return true;
-    if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_EXPOSED) redraw();
+    // Best effort: a redraw that fails here fails again, reported, in the next show().
+    if (e.type == SDL_WINDOWEVENT && e.window.event == SDL_WINDOWEVENT_EXPOSED) static_cast<void>(redraw());
     return false;
 }
 

@@ -10,10 +10,11 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
-#include <optional>
 #include <span>
 #include <string>
 #include <vector>
+
+#include "result.hpp"
 
 struct SDL_Window;
 struct SDL_Renderer;
@@ -30,19 +31,19 @@ class FrameWindow {
 public:
     // Opens a window `width` x `height` frame pixels (1..4096 each) times `zoom` (>= 1), or, with
     // zoom 0, times the largest factor that fits nine tenths of the screen's usable area (at least
-    // 1). Returns a message when there is no display (DISPLAY unset, no X server) or SDL fails.
-    static std::optional<std::string> open(const std::string& title, int width, int height, int zoom,
-                                           std::unique_ptr<FrameWindow>& window);
+    // 1). Fails, with the message, when there is no display (DISPLAY unset, no X server) or SDL fails.
+    static Result<> open(const std::string& title, int width, int height, int zoom,
+                         std::unique_ptr<FrameWindow>& window);
     ~FrameWindow();
     FrameWindow(const FrameWindow&) = delete;
     FrameWindow& operator=(const FrameWindow&) = delete;
 
     // Shows `rgb565` (width x height, row-major), then each of `outlines` one window pixel wide in
-    // `outline_rgb` (0xRRGGBB). Returns a message when SDL fails.
-    std::optional<std::string> show(std::span<const std::uint16_t> rgb565, std::span<const FrameRect> outlines = {},
-                                    std::uint32_t outline_rgb = 0xFF00FF);
+    // `outline_rgb` (0xRRGGBB). Fails, with the message, when SDL does.
+    Result<> show(std::span<const std::uint16_t> rgb565, std::span<const FrameRect> outlines = {},
+                  std::uint32_t outline_rgb = 0xFF00FF);
     // Draws the last frame and outlines again (after the window was exposed).
-    std::optional<std::string> redraw();
+    Result<> redraw();
     void set_title(const std::string& title);
     // Handles the events waiting, without blocking: true when the window was closed or q or
     // Escape was pressed in it; an exposed window is drawn again.

@@ -18,8 +18,8 @@ bool same_bits(const Float3& a, const Float3& b) { return std::memcmp(&a, &b, si
 
 TEST(BakedTwin, HoldsTheFloatsOfTheLoadedTwinBody) {
     BenchBody loaded;
-    std::string error;
-    ASSERT_TRUE(load_bench_body("fer/teddy", FXR_MODELS, loaded, error)) << error;
+    const auto r = load_bench_body("fer/teddy", FXR_MODELS, loaded);
+    ASSERT_TRUE(r) << r.error();
     const FloatBody baked = baked_twin::teddy::body;
     const FloatBody host = loaded.twin.view();
     ASSERT_EQ(baked.positions.size(), host.positions.size());
@@ -40,8 +40,8 @@ TEST(BakedTwin, HoldsTheFloatsOfTheLoadedTwinBody) {
 
 TEST(BakedTwin, RendersTheFrameOfTheLoadedTwinBody) {
     BenchBody loaded;
-    std::string error;
-    ASSERT_TRUE(load_bench_body("fer/teddy", FXR_MODELS, loaded, error)) << error;
+    const auto r = load_bench_body("fer/teddy", FXR_MODELS, loaded);
+    ASSERT_TRUE(r) << r.error();
     constexpr int kSide = 240;
     const Palette palette = make_palette(kBenchSurface);
     const auto render_frame = [&](const FloatBody& body, ShadeMode mode) {

@@ -13,8 +13,8 @@ namespace {
 
 TEST(BenchFrame, CoveredPixelsAreTheCoresCoverage) {
     BenchBody body;
-    std::string error;
-    ASSERT_TRUE(load_bench_body("fer/teddy", FXR_MODELS, body, error)) << error;
+    const auto loaded = load_bench_body("fer/teddy", FXR_MODELS, body);
+    ASSERT_TRUE(loaded) << loaded.error();
     for (const ShadeMode mode : {ShadeMode::wire, ShadeMode::flat, ShadeMode::gouraud}) {
         const host::RenderOptions options = bench_options(mode, kBenchSizes[1]);
         EXPECT_EQ(options.width, 320);
@@ -23,7 +23,7 @@ TEST(BenchFrame, CoveredPixelsAreTheCoresCoverage) {
         RenderStats stats{};
         ASSERT_EQ(frame.render_core(stats), Status::ok);
         host::LevelFrame levels;
-        ASSERT_FALSE(host::render_levels(body.core, options, levels).has_value());
+        ASSERT_TRUE(host::render_levels(body.core, options, levels));
         const auto expected = static_cast<std::size_t>(std::count(levels.covered.begin(), levels.covered.end(), 1));
         EXPECT_GT(expected, 1000u);
         EXPECT_EQ(frame.covered_pixels(), expected);

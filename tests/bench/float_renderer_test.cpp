@@ -49,8 +49,8 @@ const BenchBody& body_of(const std::string& name) {
         if (body->name == name) return *body;
     }
     auto body = std::make_unique<BenchBody>();
-    std::string error;
-    EXPECT_TRUE(load_bench_body(name, FXR_MODELS, *body, error)) << error;
+    const auto loaded = load_bench_body(name, FXR_MODELS, *body);
+    EXPECT_TRUE(loaded) << loaded.error();
     cache.push_back(std::move(body));
     return *cache.back();
 }
@@ -78,7 +78,7 @@ TEST_P(TwinAgreement, SameFacesNearlySamePixels) {
             SCOPED_TRACE(body.name + " " + std::to_string(size.width) + "x" + std::to_string(size.height) + " " +
                          std::string(host::kModeNames[static_cast<int>(mode)]));
             host::LevelFrame core;
-            ASSERT_FALSE(host::render_levels(body.core, options, core).has_value());
+            ASSERT_TRUE(host::render_levels(body.core, options, core));
             TwinLevels twin;
             ASSERT_EQ(render_twin_levels(body, options, twin), Status::ok);
 

@@ -17,9 +17,8 @@ TEST(UvSphere, CountsClosedAndOutward) {
     for (const SphereSpec& spec : kSlopeSpheres) {
         SCOPED_TRACE(std::string(spec.name));
         host::ReferenceBody body;
-        std::string error;
-        ASSERT_TRUE(host::load_reference_body(uv_sphere_obj(spec.rings, spec.segments), "sphere", body, error))
-            << error;
+        const auto loaded = host::load_reference_body(uv_sphere_obj(spec.rings, spec.segments), "sphere", body);
+        ASSERT_TRUE(loaded) << loaded.error();
         EXPECT_EQ(body.triangles.size(), static_cast<std::size_t>(spec.triangles()));
         EXPECT_EQ(body.positions.size(), static_cast<std::size_t>(2 + (spec.rings - 1) * spec.segments));
         // Closed and consistently wound: every directed edge once, and its reverse once.
@@ -49,8 +48,8 @@ TEST(UvSphere, SpheresCoverTheSamePixels) {
     std::size_t fewest = SIZE_MAX, most = 0;
     for (const SphereSpec& spec : kSlopeSpheres) {
         BenchBody body;
-        std::string error;
-        ASSERT_TRUE(load_bench_body(spec.name, FXR_MODELS, body, error)) << error;
+        const auto loaded = load_bench_body(spec.name, FXR_MODELS, body);
+        ASSERT_TRUE(loaded) << loaded.error();
         BenchFrame frame(body, bench_options(ShadeMode::flat, kBenchSizes[0]));
         frame.clear();
         RenderStats stats{};

@@ -239,10 +239,10 @@ class BakedTextured : public testing::TestWithParam<TexturedCase> {
 protected:
     // The model as fxr render loads it with the case's texture options (its libraries beside it).
     void SetUp() override {
-        std::string source, error;
-        ASSERT_TRUE(
-            host::load_model(test::model_path(GetParam().model), {}, loaded_, source, error, GetParam().textures))
-            << error;
+        std::string source;
+        const auto loaded =
+            host::load_model(test::model_path(GetParam().model), {}, loaded_, source, GetParam().textures);
+        ASSERT_TRUE(loaded) << loaded.error();
     }
     // The loaded body as the case's frames draw it: with --texture-size, its textures resampled as
     // downsampled() does (texture_image.hpp), independently of bake_body.
@@ -368,18 +368,19 @@ TEST(BakedTexturedCube, TooFewChannelsOfScratchAreRefused) {
 TEST(BakedTexturedCube, StatesTheScratchsBytes) {
     namespace cube = baked::numbered_cube;
     namespace prism = baked::three_materials;
-    std::string header, prism_header, error;
-    ASSERT_TRUE(host::read_file(FXR_BAKED_DIR "/baked_numbered_cube.hpp", header, error)) << error;
-    ASSERT_TRUE(host::read_file(FXR_BAKED_DIR "/baked_three_materials.hpp", prism_header, error)) << error;
+    const auto header = host::read_file(FXR_BAKED_DIR "/baked_numbered_cube.hpp");
+    ASSERT_TRUE(header) << header.error();
+    const auto prism_header = host::read_file(FXR_BAKED_DIR "/baked_three_materials.hpp");
+    ASSERT_TRUE(prism_header) << prism_header.error();
     const std::size_t one = sizeof(FrameScratchArrays<cube::vertex_count, cube::triangle_count, false>);
     const std::size_t three = sizeof(FrameScratchArrays<cube::vertex_count, cube::triangle_count, true>);
-    EXPECT_NE(header.find("// " + std::to_string(one) +
-                          " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles; " +
-                          std::to_string(three) + " in an RGB scene),"),
+    EXPECT_NE(header->find("// " + std::to_string(one) +
+                           " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles; " +
+                           std::to_string(three) + " in an RGB scene),"),
               std::string::npos);
     const std::size_t prism_three = sizeof(FrameScratchArrays<prism::vertex_count, prism::triangle_count, true>);
-    EXPECT_NE(prism_header.find("// " + std::to_string(prism_three) +
-                                " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles),"),
+    EXPECT_NE(prism_header->find("// " + std::to_string(prism_three) +
+                                 " bytes (16 a vertex, 2 a vertex and lit channel, 4 per 32 triangles),"),
               std::string::npos);
 }
 
@@ -395,19 +396,19 @@ TEST(BakeNames, IdentifierFromPath) {
     for (const std::string_view path :
          {"a/b-c.obj", "9.obj", "x y.obj", "", "__init__.obj", "Body.obj", "NULL.obj", "-_X.obj"}) {
         const std::string name = host::identifier_from_path(path);
-        EXPECT_FALSE(host::namespace_name_problem(name)) << path << " -> " << name;
+        EXPECT_TRUE(host::check_namespace_name(name)) << path << " -> " << name;
     }
 }
 
 TEST(BakeNames, NamespaceNameProblem) {
-    EXPECT_FALSE(host::namespace_name_problem("bunny"));
-    EXPECT_FALSE(host::namespace_name_problem("positions"));  // the array inside is found first
-    EXPECT_EQ(host::namespace_name_problem("class"), "a C++ keyword");
-    EXPECT_EQ(host::namespace_name_problem("Vec3q16"), "a name the header itself uses");
-    EXPECT_TRUE(host::namespace_name_problem("a__b"));
-    EXPECT_TRUE(host::namespace_name_problem("_X"));
-    EXPECT_TRUE(host::namespace_name_problem("UINT_LEAST16_MAX"));
-    EXPECT_TRUE(host::namespace_name_problem("2b"));
+    EXPECT_TRUE(host::check_namespace_name("bunny"));
+    EXPECT_TRUE(host::check_namespace_name("positions"));  // the array inside is found first
+    EXPECT_EQ(host::check_namespace_name("class").error(), "a C++ keyword");
+    EXPECT_EQ(host::check_namespace_name("Vec3q16").error(), "a name the header itself uses");
+    EXPECT_FALSE(host::check_namespace_name("a__b"));
+    EXPECT_FALSE(host::check_namespace_name("_X"));
+    EXPECT_FALSE(host::check_namespace_name("UINT_LEAST16_MAX"));
+    EXPECT_FALSE(host::check_namespace_name("2b"));
 }
 
 TEST(BakeNames, IsIdentifier) {

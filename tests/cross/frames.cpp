@@ -23,8 +23,8 @@ using namespace fxr;
 bool report(const std::string& name, const host::LoadedBody& body, const host::SceneOptions& options,
             std::initializer_list<int> band_heights) {
     test::CaseFrame whole;
-    if (auto problem = test::render_frame_of(body, options, 0, whole)) {
-        std::printf("%s %s\n", name.c_str(), problem->c_str());
+    if (auto r = test::render_frame_of(body, options, 0, whole); !r) {
+        std::printf("%s %s\n", name.c_str(), r.error().c_str());
         return true;  // a status the same on every CPU (a camera the core refuses)
     }
     std::printf("%s fnv1a64 %s drawn %u\n", name.c_str(), test::hex64(frame_hash(whole.pixels)).c_str(),
@@ -32,7 +32,7 @@ bool report(const std::string& name, const host::LoadedBody& body, const host::S
     bool same = true;
     for (const int rows : band_heights) {
         test::CaseFrame banded;
-        if (test::render_frame_of(body, options, rows, banded) || banded.pixels != whole.pixels) {
+        if (!test::render_frame_of(body, options, rows, banded) || banded.pixels != whole.pixels) {
             std::printf("%s bands differ (%d rows)\n", name.c_str(), rows);
             same = false;
         }
@@ -47,14 +47,13 @@ int main(int argc, char** argv) {
     if (!random_count) return std::fprintf(stderr, "usage: fxr_frames MODELS_DIR CASES_FILE RANDOM\n"), 2;
     const std::string models = argv[1];
     std::vector<test::GoldenCase> cases;
-    std::string error;
-    if (!test::read_golden_cases(argv[2], cases, error)) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
+    if (auto r = test::read_golden_cases(argv[2], cases); !r) return std::fprintf(stderr, "%s\n", r.error().c_str()), 1;
     bool ok = true;
     for (const test::GoldenCase& c : cases) {
         host::SceneOptions options;
         host::LoadedBody body;
-        if (const auto problem = test::load_case(c, models, options, body)) {
-            return std::fprintf(stderr, "%s: cannot prepare the case %s\n", problem->c_str(), c.name.c_str()), 1;
+        if (auto r = test::load_case(c, models, options, body); !r) {
+            return std::fprintf(stderr, "%s: cannot prepare the case %s\n", r.error().c_str(), c.name.c_str()), 1;
         }
         ok = report(c.name, body, options, {16, 7}) && ok;
     }
@@ -63,27 +62,27 @@ int main(int argc, char** argv) {
     for (const char* name :
          {"fer/kocka.obj", "real/icosahedron.obj", "fer/teddy.obj", "real/bunny.obj", "real/spider.obj",
           "textured/numbered_cube.obj", "textured/uv_sphere.obj", "textured/three_materials.obj"}) {
-        std::string text;
         bodies.emplace_back();
         const std::string path = models + "/" + name;
-        if (!host::read_file(path, text, error) || !bodies.back().load(text, path, error)) {
-            return std::fprintf(stderr, "%s\n", error.c_str()), 1;
-        }
+        const host::Result<std::string> text = host::read_file(path);
+        const host::Result<> loaded = text ? bodies.back().load(*text, path) : host::fail(text.error());
+        if (!loaded) return std::fprintf(stderr, "%s\n", loaded.error().c_str()), 1;
     }
     {  // the sphere's texture sampled bilinearly and clamped
-        std::string text;
         const std::string path = models + "/textured/uv_sphere.obj";
         bodies.emplace_back();
-        if (!host::read_file(path, text, error) ||
-            !bodies.back().load(text, path, error, {},
-                                {.sampling = Sampling::bilinear, .wrap = Wrap::clamp, .texture = {}, .decode = true})) {
-            return std::fprintf(stderr, "%s\n", error.c_str()), 1;
-        }
+        const host::Result<std::string> text = host::read_file(path);
+        const host::Result<> loaded =
+            text ? bodies.back().load(
+                       *text, path, {},
+                       {.sampling = Sampling::bilinear, .wrap = Wrap::clamp, .texture = {}, .decode = true})
+                 : host::fail(text.error());
+        if (!loaded) return std::fprintf(stderr, "%s\n", loaded.error().c_str()), 1;
     }
     std::mt19937_64 random(0x5eedc0de);
     while (bodies.size() < 25) {  // generated soups; one whose points coincide is refused and replaced
         host::LoadedBody body;
-        if (body.load(host::generated_body(random), "generated", error)) bodies.push_back(std::move(body));
+        if (body.load(host::generated_body(random), "generated")) bodies.push_back(std::move(body));
     }
     for (int k = 0; k < *random_count; ++k) {
         host::SceneOptions options;

@@ -48,11 +48,12 @@ int main(int argc, char** argv) {
         std::cerr << "usage: fxr_ppm_hash IMAGE.ppm\n";
         return 2;
     }
-    std::string bytes, error;
-    if (!fxr::host::read_file(argv[1], bytes, error)) {
-        std::cerr << "fxr_ppm_hash: " << error << "\n";
+    const fxr::host::Result<std::string> file = fxr::host::read_file(argv[1]);
+    if (!file) {
+        std::cerr << "fxr_ppm_hash: " << file.error() << "\n";
         return 1;
     }
+    const std::string& bytes = *file;
     std::vector<std::uint16_t> pixels;
     if (const std::string problem = rgb565_of_ppm(bytes, pixels); !problem.empty()) {
         std::cerr << "fxr_ppm_hash: " << argv[1] << ": " << problem << "\n";

@@ -76,10 +76,9 @@ TEST(ChangedSpans, PlanCoversEveryChangedPixel) {
 }
 
 ::testing::AssertionResult load_bunny(host::LoadedBody& body) {
-    std::string text, error;
-    if (!host::read_file(FXR_TEST_DATA "/models/real/bunny.obj", text, error) || !body.load(text, "bunny", error)) {
-        return ::testing::AssertionFailure() << error;
-    }
+    const host::Result<std::string> text = host::read_file(FXR_TEST_DATA "/models/real/bunny.obj");
+    const host::Result<> loaded = text ? body.load(*text, "bunny") : host::fail(text.error());
+    if (!loaded) return ::testing::AssertionFailure() << loaded.error();
     return ::testing::AssertionSuccess();
 }
 

@@ -35,8 +35,8 @@ TEST_P(EveryPanel, RenderedFrameIsBitIdenticalOnTheGlass) {
     ASSERT_EQ(check_spec(spec), PanelStatus::ok);
     const Geometry g = geometry(spec);
     host::LoadedBody body;
-    std::string error;
-    ASSERT_TRUE(body.load(host::default_body_text(), "cow", error)) << error;
+    const auto loaded = body.load(host::default_body_text(), "cow");
+    ASSERT_TRUE(loaded) << loaded.error();
     TurningBody frames(body, host::SceneOptions{}, g.width, g.height, 7 << 16);
     ASSERT_FALSE(frames.render(3));
     const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());

@@ -28,11 +28,8 @@ namespace fxr::panel::test {
 // The built-in body (the cow `fxr render` draws without a model), loaded once per program.
 inline const host::LoadedBody& builtin_body() {
     static host::LoadedBody body;
-    static const bool loaded = [] {
-        std::string error;
-        return body.load(host::default_body_text(), "cow", error);
-    }();
-    EXPECT_TRUE(loaded);
+    static const host::Result<> loaded = body.load(host::default_body_text(), "cow");
+    EXPECT_TRUE(loaded) << loaded.error();
     return body;
 }
 

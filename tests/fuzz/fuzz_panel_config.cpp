@@ -116,7 +116,7 @@ void check_command_lines(std::string_view text, const fxr::panel::Problem& confi
         check_scene(scene);
     }
     fxr::host::RenderOptions render;
-    if (!fxr::host::parse_render_options(args, render)) {
+    if (fxr::host::parse_render_options(args, render)) {
         if (render.frames < 1 || render.frames > 1000000 || render.band_rows < 0 ||
             render.band_rows > fxr::kMaxFrameSide)
             std::abort();

@@ -37,8 +37,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     const int lines = lines_of(text);
     std::vector<fxr::host::SceneFileBody> bodies;
-    std::string error;
-    if (!fxr::host::parse_scene(text, kFile, bodies, error)) {
+    if (const auto parsed = fxr::host::parse_scene(text, kFile, bodies); !parsed) {
+        const std::string& error = parsed.error();
         if (error.rfind(kFile + ": ", 0) == 0) return 0;  // no body
         if (error.rfind(kFile + ":", 0) != 0) std::abort();
         const int line = std::atoi(error.c_str() + kFile.size() + 1);

@@ -35,10 +35,11 @@ TEST_P(Accuracy, WithinBoundsOverSixteenEyes) {
     const auto& [name, size] = GetParam();
     LoadedBody core;
     test::load_body(name, core);
-    std::string text, error;
-    ASSERT_TRUE(read_file(test::model_path(name), text, error)) << error;
+    const auto text = read_file(test::model_path(name));
+    ASSERT_TRUE(text) << text.error();
     ReferenceBody reference;
-    ASSERT_TRUE(load_reference_body(text, name, reference, error)) << error;
+    const auto loaded = load_reference_body(*text, name, reference);
+    ASSERT_TRUE(loaded) << loaded.error();
     for (const ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::wire}) {
         CompareOptions options;
         options.render.width = size.first;
@@ -51,7 +52,7 @@ TEST_P(Accuracy, WithinBoundsOverSixteenEyes) {
         options.render.scene.camera.projection = Projection::lab();
         options.grid = 16;
         CompareSummary s;
-        ASSERT_FALSE(run_comparison(core, reference, options, s));
+        ASSERT_TRUE(run_comparison(core, reference, options, s));
         const std::string what = std::string(name) + " " + std::to_string(size.first) + "x" +
                                  std::to_string(size.second) +
                                  (mode == ShadeMode::flat      ? " flat"
@@ -82,10 +83,11 @@ class VertexNormals : public testing::TestWithParam<const char*> {};
 TEST_P(VertexNormals, WithinTwoToTheMinusTwelvePerComponent) {
     LoadedBody core;
     test::load_body(GetParam(), core);
-    std::string text, error;
-    ASSERT_TRUE(read_file(test::model_path(GetParam()), text, error)) << error;
+    const auto text = read_file(test::model_path(GetParam()));
+    ASSERT_TRUE(text) << text.error();
     ReferenceBody reference;
-    ASSERT_TRUE(load_reference_body(text, GetParam(), reference, error)) << error;
+    const auto loaded = load_reference_body(*text, GetParam(), reference);
+    ASSERT_TRUE(loaded) << loaded.error();
     const auto normals = core.body().vertex_normals;
     ASSERT_EQ(normals.size(), reference.vertex_normals.size());
     double worst = 0;

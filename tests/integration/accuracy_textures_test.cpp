@@ -113,7 +113,7 @@ TEST_P(TexturedAccuracy, WithinBounds) {
     for (const Vec3q16& eye : eyes) {
         options.render.scene.camera.eye = eye;
         CompareSummary s;
-        ASSERT_FALSE(run_comparison(core, reference, options, s));
+        ASSERT_TRUE(run_comparison(core, reference, options, s));
         std::cout << what << " at " << eye.x / 65536.0 << "," << eye.y / 65536.0 << "," << eye.z / 65536.0
                   << ": covered " << s.covered_int << ", texels " << s.texel_pixels << " other " << s.texel_other_ratio
                   << " far " << s.texel_far_ratio << ", same texel fields max " << s.textured_fields.max_step
@@ -227,7 +227,7 @@ TEST_P(MaterialAccuracy, WithinBounds) {
     for (const Vec3q16& eye : eyes) {
         options.render.scene.camera.eye = eye;
         CompareSummary s;
-        ASSERT_FALSE(run_comparison(core, reference, options, s));
+        ASSERT_TRUE(run_comparison(core, reference, options, s));
         std::cout << what << " at " << eye.x / 65536.0 << "," << eye.y / 65536.0 << "," << eye.z / 65536.0
                   << ": covered " << s.covered_int << ", faces " << s.face_mismatch << ", shading max "
                   << s.max_abs_err_shading << " within_1 " << s.within_1_shading << " mean " << s.mean_abs_err_shading
@@ -266,7 +266,7 @@ TEST(TexturedAccuracy, PhongUnlitDrawsTheTexels) {
     options.render.scene.mode = ShadeMode::phong;
     options.render.scene.texturing.use = TextureUse::unlit;
     CompareSummary s;
-    ASSERT_FALSE(run_comparison(core, reference, options, s));
+    ASSERT_TRUE(run_comparison(core, reference, options, s));
     EXPECT_LE(s.textured_fields.max_step, 0.75);
     EXPECT_GE(s.fields.within_1, 0.95);  // measured 0.13 before the mend
 }

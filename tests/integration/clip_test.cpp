@@ -44,9 +44,10 @@ struct Bodies {
 
 void load(const char* name, Bodies& bodies) {
     test::load_body(name, bodies.core);
-    std::string text, error;
-    ASSERT_TRUE(read_file(test::model_path(name), text, error)) << error;
-    ASSERT_TRUE(load_reference_body(text, name, bodies.reference, error)) << error;
+    const auto text = read_file(test::model_path(name));
+    ASSERT_TRUE(text) << text.error();
+    const auto loaded = load_reference_body(*text, name, bodies.reference);
+    ASSERT_TRUE(loaded) << loaded.error();
 }
 
 // The accuracy bounds of accuracy_test.cpp on one scene; projected vertices aside (a vertex a few
@@ -55,7 +56,7 @@ void expect_within_bounds(const Bodies& bodies, const RenderOptions& render, con
     CompareOptions options;
     options.render = render;
     CompareSummary s;
-    ASSERT_FALSE(run_comparison(bodies.core, bodies.reference, options, s));
+    ASSERT_TRUE(run_comparison(bodies.core, bodies.reference, options, s));
     const double covered = static_cast<double>(s.covered_int);
     EXPECT_GT(s.covered_int, 100u) << what;
     if (render.scene.mode == ShadeMode::wire) {
@@ -81,7 +82,7 @@ TEST(NearClipping, EyeInsideTeddyDrawsEveryFaceInFront) {
             const RenderOptions options = inside_teddy(mode, cull);
             const std::string what = name_of(mode, cull);
             Frame frame;
-            ASSERT_FALSE(render_frame(bodies.core, options, frame)) << what;
+            ASSERT_TRUE(render_frame(bodies.core, options, frame)) << what;
             const RenderStats& s = frame.stats;
             EXPECT_EQ(s.rejected, 0u) << what;
             EXPECT_GT(s.clipped, 0u) << what << ": faces crossing the near plane, rejected before clipping";
@@ -99,7 +100,7 @@ TEST(NearClipping, FromInsideWithoutCullingEveryPixelShowsTheBody) {
     Bodies bodies;
     load(kTeddy, bodies);
     LevelFrame levels;
-    ASSERT_FALSE(render_levels(bodies.core, inside_teddy(ShadeMode::flat, CullMode::none), levels));
+    ASSERT_TRUE(render_levels(bodies.core, inside_teddy(ShadeMode::flat, CullMode::none), levels));
     std::size_t covered = 0;
     for (const std::uint8_t c : levels.covered) covered += c;
     EXPECT_EQ(covered, levels.covered.size()) << "a closed body around the eye leaves no hole";
@@ -134,7 +135,7 @@ TEST(NearClipping, EyeJustOutsideAFace) {
             const RenderOptions options = near_face(bodies.core, face, 0.05, mode);
             const std::string what = "face " + std::to_string(face) + " " + name_of(mode, options.scene.cull);
             Frame frame;
-            ASSERT_FALSE(render_frame(bodies.core, options, frame)) << what;
+            ASSERT_TRUE(render_frame(bodies.core, options, frame)) << what;
             EXPECT_EQ(frame.stats.rejected, 0u) << what;
             EXPECT_EQ(frame.stats.culled + frame.stats.rejected + frame.stats.drawn, frame.stats.triangles) << what;
             expect_within_bounds(bodies, options, what);
@@ -154,7 +155,7 @@ TEST(NearClipping, EyeExactlyOnAFacePlane) {
         options.scene.mode = ShadeMode::flat;
         options.scene.cull = cull;
         Frame frame;
-        ASSERT_FALSE(render_frame(bodies.core, options, frame));
+        ASSERT_TRUE(render_frame(bodies.core, options, frame));
         EXPECT_EQ(frame.stats.culled + frame.stats.rejected + frame.stats.drawn, frame.stats.triangles);
         EXPECT_GT(frame.stats.drawn, 0u);
         expect_within_bounds(bodies, options, "eye on a vertex, " + name_of(options.scene.mode, cull));
@@ -168,11 +169,11 @@ TEST(NearClipping, BandsAreBitIdenticalWithTheEyeInside) {
         for (const ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::wire}) {
             RenderOptions options = inside_teddy(mode, cull);
             Frame whole;
-            ASSERT_FALSE(render_frame(bodies.core, options, whole));
+            ASSERT_TRUE(render_frame(bodies.core, options, whole));
             for (const int rows : {16, 7, 1}) {
                 options.band_rows = rows;
                 Frame banded;
-                ASSERT_FALSE(render_frame(bodies.core, options, banded));
+                ASSERT_TRUE(render_frame(bodies.core, options, banded));
                 ASSERT_EQ(banded.pixels, whole.pixels) << name_of(mode, cull) << ", " << rows << "-row bands";
                 EXPECT_EQ(banded.stats.drawn, whole.stats.drawn);
                 EXPECT_EQ(banded.stats.clipped, whole.stats.clipped);

@@ -299,7 +299,7 @@ TEST(CompareOptions, ParsesSceneAndCompareOptions) {
     CompareOptions options;
     const std::vector<std::string> args{"--mode", "flat", "--grid", "4", "--eye", "-1,2,3", "--diff", "d.png", "m.obj"};
     const auto argv = views(args);
-    ASSERT_FALSE(parse_compare_options(argv, options));
+    ASSERT_TRUE(parse_compare_options(argv, options));
     EXPECT_EQ(options.render.scene.mode, ShadeMode::flat);
     EXPECT_EQ(options.grid, 4);
     EXPECT_EQ(options.render.scene.camera.eye, (Vec3q16{-kOneQ16, 2 * kOneQ16, 3 * kOneQ16}));
@@ -320,7 +320,7 @@ TEST(CompareOptions, RefusesBadValuesAndFrameOutput) {
                                                                                       {"--bogus", "1"}}) {
         CompareOptions options;
         const auto argv = views(args);
-        EXPECT_TRUE(parse_compare_options(argv, options)) << args[0];
+        EXPECT_FALSE(parse_compare_options(argv, options)) << args[0];
     }
 }
 
@@ -328,7 +328,7 @@ TEST(CompareOptions, SceneFlagsTakeNoValue) {
     CompareOptions options;
     const std::vector<std::string> args{"--rgb", "--grid", "4", "--perspective", "--mode", "phong", "--panels"};
     const auto argv = views(args);
-    ASSERT_FALSE(parse_compare_options(argv, options));
+    ASSERT_TRUE(parse_compare_options(argv, options));
     EXPECT_TRUE(options.render.scene.lighting.rgb);
     EXPECT_TRUE(options.render.scene.perspective_correct);
     EXPECT_EQ(options.render.scene.mode, ShadeMode::phong);
@@ -474,9 +474,10 @@ TEST(CompareCommand, UsageAndModelErrors) {
 
 void load_both(const std::string& name, LoadedBody& core, ReferenceBody& reference) {
     test::load_body(name, core);
-    std::string text, error;
-    ASSERT_TRUE(read_file(test::model_path(name), text, error)) << error;
-    ASSERT_TRUE(load_reference_body(text, name, reference, error)) << error;
+    const auto text = read_file(test::model_path(name));
+    ASSERT_TRUE(text) << text.error();
+    const auto loaded = load_reference_body(*text, name, reference);
+    ASSERT_TRUE(loaded) << loaded.error();
 }
 
 // The bounds the core promises against the reference in filled modes: coverage and the shading of
@@ -514,7 +515,7 @@ TEST_P(CompareModels, DefaultSceneWithinBounds) {
     options.render.scene.mode = mode;
     CompareSummary summary;
     std::vector<std::uint8_t> heat;
-    ASSERT_FALSE(run_comparison(core, reference, options, summary, &heat));
+    ASSERT_TRUE(run_comparison(core, reference, options, summary, &heat));
     EXPECT_EQ(summary.positions, 1);
     EXPECT_EQ(heat.size(), 240u * 240u * 3u);
     expect_within_bounds(summary, std::string(name) + (mode == ShadeMode::flat ? " flat" : " gouraud"));
@@ -537,7 +538,7 @@ TEST(CompareModels, BunnyGouraudGridOf16WithinBounds) {
     CompareOptions options;
     options.grid = 16;
     CompareSummary summary;
-    ASSERT_FALSE(run_comparison(core, reference, options, summary));
+    ASSERT_TRUE(run_comparison(core, reference, options, summary));
     EXPECT_EQ(summary.positions, 16);
     expect_within_bounds(summary, "real/bunny.obj gouraud, grid 16");
 }
@@ -558,7 +559,7 @@ TEST(CompareModels, OrthographicWithinBounds) {
                 options.render.scene.mode = mode;
                 options.grid = 8;
                 CompareSummary summary;
-                ASSERT_FALSE(run_comparison(core, reference, options, summary));
+                ASSERT_TRUE(run_comparison(core, reference, options, summary));
                 EXPECT_GE(summary.coverage_iou, 0.99) << name;
                 EXPECT_LT(summary.vertex_err_px, 1.0 / 16) << name;
                 expect_within_bounds(summary, std::string(name) + " --ortho, grid 8", false);
@@ -574,7 +575,7 @@ TEST(CompareModels, AnotherSceneIsFarOff) {
     ASSERT_NO_FATAL_FAILURE(load_both("fer/teddy.obj", core, reference));
     RenderOptions options;
     LevelFrame levels;
-    ASSERT_FALSE(render_levels(core, options, levels));
+    ASSERT_TRUE(render_levels(core, options, levels));
     RenderOptions moved = options;
     moved.scene.camera.eye.x += kOneQ16 / 4;
     ReferenceFrame frame;
@@ -607,7 +608,7 @@ TEST(CompareModels, RgbPhongWithinBoundsOnEveryChannel) {
     options.render.scene.lighting = two_coloured_lights();
     CompareSummary summary;
     std::vector<std::uint8_t> heat;
-    ASSERT_FALSE(run_comparison(core, reference, options, summary, &heat));
+    ASSERT_TRUE(run_comparison(core, reference, options, summary, &heat));
     EXPECT_EQ(summary.channels, 3);
     EXPECT_EQ(heat.size(), 240u * 240u * 3u);
     expect_within_bounds(summary, "fer/teddy.obj phong, two coloured lights");
@@ -628,7 +629,7 @@ TEST(CompareModels, SwappedChannelsAreFarOff) {
     options.scene.mode = ShadeMode::flat;
     options.scene.lighting = two_coloured_lights();
     LevelFrame levels;
-    ASSERT_FALSE(render_levels(core, options, levels));
+    ASSERT_TRUE(render_levels(core, options, levels));
     ASSERT_EQ(levels.channels, 3);
     RenderOptions swapped = options;
     for (int l = 0; l < 2; ++l)
@@ -723,12 +724,12 @@ TEST(CompareSurface, CoreTexelsAreTheTexelsTheCoreSamples) {
         options.scene.lighting.ambient_k = same_k(Q15{kOneQ15});
         options.scene.lighting.light_count = 0;
         LevelFrame levels;
-        ASSERT_FALSE(render_levels(core, options, levels));
+        ASSERT_TRUE(render_levels(core, options, levels));
         Frame frame;
-        ASSERT_FALSE(render_frame(core, options, frame));
+        ASSERT_TRUE(render_frame(core, options, frame));
         std::vector<std::int32_t> texels;
         bool measured = false;
-        ASSERT_FALSE(core_texels(core, options, levels.faces, texels, measured));
+        ASSERT_TRUE(core_texels(core, options, levels.faces, texels, measured));
         ASSERT_TRUE(measured);
         const Texture& texture = core.body().textures[0];
         std::size_t textured = 0;
@@ -761,14 +762,14 @@ TEST(CompareSurface, AnUpsideDownTextureOrSwappedMaterialsAreFarOff) {
     }
     CompareOptions options;
     CompareSummary s;
-    ASSERT_FALSE(run_comparison(core, reference, options, s));
+    ASSERT_TRUE(run_comparison(core, reference, options, s));
     EXPECT_LT(s.textured_fields.within_1, 0.7);  // the texel indices agree; the colours do not
     LoadedBody materials;
     ASSERT_NO_FATAL_FAILURE(test::load_with_surface("textured/three_materials.obj", materials));
     ASSERT_EQ(reference_body_of(materials, reference), Status::ok);
     ASSERT_GE(reference.materials.size(), 2u);
     std::swap(reference.materials[0], reference.materials[1]);
-    ASSERT_FALSE(run_comparison(materials, reference, options, s));
+    ASSERT_TRUE(run_comparison(materials, reference, options, s));
     EXPECT_LT(s.fields.within_1, 0.8);
     EXPECT_GT(s.max_abs_err_shading, 50);
 }

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <cstdint>
-#include <optional>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -15,6 +14,7 @@
 
 #include "file_io.hpp"
 #include "loaded_body.hpp"
+#include "result.hpp"
 #include "scene_options.hpp"
 
 namespace fxr::test {
@@ -25,25 +25,24 @@ struct GoldenCase {
     std::vector<std::string> options;
 };
 
-// The cases of `path` (cases.txt: NAME MODEL [OPTIONS], '#' comments); false with `error`.
-inline bool read_golden_cases(const std::string& path, std::vector<GoldenCase>& cases, std::string& error) {
-    std::string text;
-    if (!host::read_file(path, text, error)) return false;
-    std::istringstream lines(text);
+// The cases of `path` (cases.txt: NAME MODEL [OPTIONS], '#' comments) into `cases`; a failure says
+// why not (`cases` then holds those before the line at fault).
+inline host::Result<> read_golden_cases(const std::string& path, std::vector<GoldenCase>& cases) {
+    const host::Result<std::string> text = host::read_file(path);
+    if (!text) return host::fail(text.error());
+    std::istringstream lines(*text);
     int number = 0;
     for (std::string line; std::getline(lines, line);) {
         ++number;
         if (line.empty() || line[0] == '#') continue;
         std::istringstream words(line);
         GoldenCase c;
-        if (!(words >> c.name >> c.model)) {
-            error = path + ":" + std::to_string(number) + ": expected NAME MODEL [OPTIONS]";
-            return false;
-        }
+        if (!(words >> c.name >> c.model))
+            return host::fail(path + ":" + std::to_string(number) + ": expected NAME MODEL [OPTIONS]");
         for (std::string word; words >> word;) c.options.push_back(word);
         cases.push_back(std::move(c));
     }
-    return true;
+    return {};
 }
 
 struct CaseFrame {
@@ -52,10 +51,10 @@ struct CaseFrame {
     RenderStats stats{};
 };
 
-// The frame of `body` under `options` (band_rows 0: whole), rendered as fxr render draws it; an
-// error message, or none.
-inline std::optional<std::string> render_frame_of_body(const Body& body, const host::SceneOptions& options,
-                                                       int band_rows, CaseFrame& frame) {
+// The frame of `body` under `options` (band_rows 0: whole), rendered as fxr render draws it; a
+// failure says why not ("cannot render: ...").
+inline host::Result<> render_frame_of_body(const Body& body, const host::SceneOptions& options, int band_rows,
+                                           CaseFrame& frame) {
     frame.width = options.width;
     frame.height = options.height;
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
@@ -88,39 +87,38 @@ inline std::optional<std::string> render_frame_of_body(const Body& body, const h
         };
         status = render_bands(body, options.scene, scratch, band, {rows, bins}, {&frame.pixels, copy}, frame.stats);
     }
-    if (status != Status::ok) return std::string("cannot render: ") + status_text(status);
-    return std::nullopt;
+    if (status != Status::ok) return host::fail(std::string("cannot render: ") + status_text(status));
+    return {};
 }
 
-inline std::optional<std::string> render_frame_of(const host::LoadedBody& body, const host::SceneOptions& options,
-                                                  int band_rows, CaseFrame& frame) {
+inline host::Result<> render_frame_of(const host::LoadedBody& body, const host::SceneOptions& options, int band_rows,
+                                      CaseFrame& frame) {
     return render_frame_of_body(body.body(), options, band_rows, frame);
 }
 
 // The case's options (a --texture file named from models_dir) and its body, prepared as fxr render
-// prepares the model: its material libraries and their textures read beside it. An error message,
-// or none.
-inline std::optional<std::string> load_case(const GoldenCase& c, const std::string& models_dir,
-                                            host::SceneOptions& options, host::LoadedBody& body) {
+// prepares the model: its material libraries and their textures read beside it. A failure says
+// why not.
+inline host::Result<> load_case(const GoldenCase& c, const std::string& models_dir, host::SceneOptions& options,
+                                host::LoadedBody& body) {
     const std::vector<std::string_view> args(c.options.begin(), c.options.end());
-    if (auto problem = host::parse_scene_options(args, options)) return c.name + ": " + *problem;
+    if (auto r = host::parse_scene_options(args, options); !r) return host::fail(c.name + ": " + r.error());
     if (options.textures.texture) options.textures.texture = models_dir + "/" + *options.textures.texture;
-    std::string text, error;
     const std::string path = models_dir + "/" + c.model;
-    if (!host::read_file(path, text, error) || !body.load(text, path, error, options.body, options.textures))
-        return error;
+    const host::Result<std::string> text = host::read_file(path);
+    if (!text) return host::fail(text.error());
+    if (auto r = body.load(*text, path, options.body, options.textures); !r) return r;
     host::fit_scene_to_body(options, body.body());
-    return std::nullopt;
+    return {};
 }
 
 // The case's frame (band_rows 0: whole).
-inline std::optional<std::string> render_case(const GoldenCase& c, const std::string& models_dir, int band_rows,
-                                              CaseFrame& frame) {
+inline host::Result<> render_case(const GoldenCase& c, const std::string& models_dir, int band_rows, CaseFrame& frame) {
     host::SceneOptions options;
     host::LoadedBody body;
-    if (auto problem = load_case(c, models_dir, options, body)) return problem;
-    if (auto problem = render_frame_of(body, options, band_rows, frame)) return c.name + ": " + *problem;
-    return std::nullopt;
+    if (auto r = load_case(c, models_dir, options, body); !r) return r;
+    if (auto r = render_frame_of(body, options, band_rows, frame); !r) return host::fail(c.name + ": " + r.error());
+    return {};
 }
 
 }  // namespace fxr::test

@@ -27,8 +27,8 @@ namespace {
 
 std::vector<test::GoldenCase> cases() {
     std::vector<test::GoldenCase> all;
-    std::string error;
-    if (!test::read_golden_cases(std::string(FXR_GOLDEN_DIR) + "/cases.txt", all, error)) ADD_FAILURE() << error;
+    if (auto r = test::read_golden_cases(std::string(FXR_GOLDEN_DIR) + "/cases.txt", all); !r)
+        ADD_FAILURE() << r.error();
     return all;
 }
 
@@ -38,24 +38,24 @@ class Golden : public testing::TestWithParam<test::GoldenCase> {};
 // NAME.png); on a mismatch the new frame is left in the test's temporary directory for review.
 TEST_P(Golden, FrameMatchesReviewedImage) {
     test::CaseFrame frame;
-    ASSERT_FALSE(test::render_case(GetParam(), test::model_path(""), 0, frame));
+    ASSERT_TRUE(test::render_case(GetParam(), test::model_path(""), 0, frame));
     const std::string actual = "fnv1a64 " + test::hex64(frame_hash(frame.pixels)) + "\n";
     const std::string stem = std::string(FXR_GOLDEN_DIR) + "/" + GetParam().name;
-    std::string error;
     if (std::getenv("FXR_UPDATE_GOLDEN") != nullptr) {
         const auto png = host::encode_png(frame.pixels, frame.width, frame.height);
-        ASSERT_TRUE(host::write_file_atomic(stem + ".png", png, error)) << error;
-        ASSERT_TRUE(host::write_file_atomic(
-            stem + ".txt", {reinterpret_cast<const unsigned char*>(actual.data()), actual.size()}, error))
-            << error;
+        const auto image = host::write_file_atomic(stem + ".png", png);
+        ASSERT_TRUE(image) << image.error();
+        const auto hash = host::write_file_atomic(
+            stem + ".txt", {reinterpret_cast<const unsigned char*>(actual.data()), actual.size()});
+        ASSERT_TRUE(hash) << hash.error();
         return;
     }
-    std::string expected;
-    ASSERT_TRUE(host::read_file(stem + ".txt", expected, error)) << error;
-    if (expected != actual) {
+    const auto expected = host::read_file(stem + ".txt");
+    ASSERT_TRUE(expected) << expected.error();
+    if (*expected != actual) {
         const std::string review = testing::TempDir() + GetParam().name + ".actual.png";
-        host::write_file_atomic(review, host::encode_png(frame.pixels, frame.width, frame.height), error);
-        FAIL() << GetParam().name << ": frame " << actual << "differs from the reviewed " << expected
+        static_cast<void>(host::write_file_atomic(review, host::encode_png(frame.pixels, frame.width, frame.height)));
+        FAIL() << GetParam().name << ": frame " << actual << "differs from the reviewed " << *expected
                << "the new frame is in " << review;
     }
 }
@@ -64,15 +64,15 @@ TEST_P(Golden, FrameMatchesReviewedImage) {
 TEST_P(Golden, IsWhatFxrRenderDraws) {
     host::RenderOptions options;
     const std::vector<std::string_view> args(GetParam().options.begin(), GetParam().options.end());
-    ASSERT_FALSE(host::parse_render_options(args, options));
+    ASSERT_TRUE(host::parse_render_options(args, options));
     if (options.textures.texture) options.textures.texture = test::model_path(*options.textures.texture);
     host::LoadedBody body;
     test::load_body(GetParam().model, body, options.body, options.textures);
     host::fit_scene_to_body(options, body.body());
     host::Frame cli;
-    ASSERT_FALSE(host::render_frame(body, options, cli));
+    ASSERT_TRUE(host::render_frame(body, options, cli));
     test::CaseFrame frame;
-    ASSERT_FALSE(test::render_case(GetParam(), test::model_path(""), 0, frame));
+    ASSERT_TRUE(test::render_case(GetParam(), test::model_path(""), 0, frame));
     EXPECT_EQ(cli.pixels, frame.pixels);
 }
 
@@ -80,10 +80,10 @@ TEST_P(Golden, IsWhatFxrRenderDraws) {
 // (bands that do not divide the height) and of one row.
 TEST_P(Golden, BandsAreBitIdenticalToTheWholeFrame) {
     test::CaseFrame whole;
-    ASSERT_FALSE(test::render_case(GetParam(), test::model_path(""), 0, whole));
+    ASSERT_TRUE(test::render_case(GetParam(), test::model_path(""), 0, whole));
     for (const int rows : {16, 7, 1}) {
         test::CaseFrame banded;
-        ASSERT_FALSE(test::render_case(GetParam(), test::model_path(""), rows, banded));
+        ASSERT_TRUE(test::render_case(GetParam(), test::model_path(""), rows, banded));
         ASSERT_EQ(banded.pixels, whole.pixels) << rows << "-row bands";
         EXPECT_EQ(banded.stats.drawn, whole.stats.drawn);
         EXPECT_EQ(banded.stats.culled, whole.stats.culled);
@@ -98,10 +98,11 @@ INSTANTIATE_TEST_SUITE_P(Cases, Golden, testing::ValuesIn(cases()),
 // The two teapots differ where the open patches are seen from behind: the golden images could not
 // tell a renderer that ignores --open from one that does not.
 TEST(OpenPartsGolden, OneSidedAndTwoSidedFramesDiffer) {
-    std::string one, two, error;
-    ASSERT_TRUE(host::read_file(std::string(FXR_GOLDEN_DIR) + "/teapot_one_sided.txt", one, error)) << error;
-    ASSERT_TRUE(host::read_file(std::string(FXR_GOLDEN_DIR) + "/teapot_two_sided.txt", two, error)) << error;
-    EXPECT_NE(one, two);
+    const auto one = host::read_file(std::string(FXR_GOLDEN_DIR) + "/teapot_one_sided.txt");
+    ASSERT_TRUE(one) << one.error();
+    const auto two = host::read_file(std::string(FXR_GOLDEN_DIR) + "/teapot_two_sided.txt");
+    ASSERT_TRUE(two) << two.error();
+    EXPECT_NE(*one, *two);
 }
 
 // Every hash in tests/golden/ belongs to a case or to a scene golden (scene_test.cpp), and every

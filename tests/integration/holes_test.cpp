@@ -69,12 +69,13 @@ std::string without_faces(const std::string& text, const std::set<int>& dropped)
 // The lab's bunny with five small holes in its base, as the Stanford scan has: of the faces whose
 // centroid lies in the lowest 1% of its height, five spread along x (each its own hole).
 std::string holed_bunny() {
-    std::string text, error;
-    EXPECT_TRUE(host::read_file(test::model_path("real/bunny.obj"), text, error)) << error;
+    const auto text = host::read_file(test::model_path("real/bunny.obj"));
+    EXPECT_TRUE(text) << text.error();
+    if (!text) return {};
     std::vector<std::array<double, 3>> vertices;
     std::vector<std::array<double, 2>> base;  // {x, ordinal} of the lowest faces
     std::vector<std::array<int, 3>> faces;
-    std::istringstream in(text);
+    std::istringstream in(*text);
     for (std::string line; std::getline(in, line);) {
         std::istringstream words(line);
         std::string key;
@@ -103,13 +104,13 @@ std::string holed_bunny() {
     std::sort(base.begin(), base.end());
     std::set<int> dropped;
     for (std::size_t k = 0; k < 5; ++k) dropped.insert(static_cast<int>(base[(2 * k + 1) * base.size() / 10][1]));
-    return without_faces(text, dropped);
+    return without_faces(*text, dropped);
 }
 
 host::LoadedBody loaded(const std::string& text, const BodyOptions& options = {}) {
     host::LoadedBody body;
-    std::string error;
-    EXPECT_TRUE(body.load(text, "test.obj", error, options)) << error;
+    const auto loaded = body.load(text, "test.obj", options);
+    EXPECT_TRUE(loaded) << loaded.error();
     return body;
 }
 
@@ -252,9 +253,9 @@ TEST(Holes, FramesAreThoseOfEveryOpenFaceTwoSided) {
     EXPECT_LE(bowl.first, bowl.second);
     const auto bunny = same_frames("holed bunny", holed_bunny());
     EXPECT_LT(bunny.first * 10, bunny.second * 7);
-    std::string teapot, error;
-    ASSERT_TRUE(host::read_file(test::model_path("fer/teapot.obj"), teapot, error)) << error;
-    same_frames("teapot", teapot);
+    const auto teapot = host::read_file(test::model_path("fer/teapot.obj"));
+    ASSERT_TRUE(teapot) << teapot.error();
+    same_frames("teapot", *teapot);
 }
 
 // The rule is off while the body's sphere reaches the near plane: from inside, every inside face

@@ -160,10 +160,11 @@ TEST_P(LightingAccuracy, WithinBounds) {
     const auto& [model, c] = GetParam();
     LoadedBody core;
     test::load_body(model, core);
-    std::string text, error;
-    ASSERT_TRUE(read_file(test::model_path(model), text, error)) << error;
+    const auto text = read_file(test::model_path(model));
+    ASSERT_TRUE(text) << text.error();
     ReferenceBody reference;
-    ASSERT_TRUE(load_reference_body(text, model, reference, error)) << error;
+    const auto loaded = load_reference_body(*text, model, reference);
+    ASSERT_TRUE(loaded) << loaded.error();
     CompareOptions options;
     options.render.scene.mode = c.mode;
     options.render.scene.lighting = c.lighting;
@@ -176,7 +177,7 @@ TEST_P(LightingAccuracy, WithinBounds) {
         options.grid = 0;
     }
     CompareSummary s;
-    ASSERT_FALSE(run_comparison(core, reference, options, s));
+    ASSERT_TRUE(run_comparison(core, reference, options, s));
     const std::string what = std::string(model) + " " + c.name;
     const double covered = static_cast<double>(s.covered_int);
     std::cout << what << ": covered " << s.covered_int << ", coverage mismatch " << s.coverage_mismatch

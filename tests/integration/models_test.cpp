@@ -38,8 +38,8 @@ TEST_P(EveryModel, RendersInEveryModeAndSizeDeterministically) {
             options.width = w;
             options.height = h;
             host::Frame first, second;
-            ASSERT_FALSE(host::render_frame(body, options, first));
-            ASSERT_FALSE(host::render_frame(body, options, second));
+            ASSERT_TRUE(host::render_frame(body, options, first));
+            ASSERT_TRUE(host::render_frame(body, options, second));
             EXPECT_EQ(frame_hash(first.pixels), frame_hash(second.pixels));
             EXPECT_EQ(first.stats.rejected, 0u) << "the default scene sees every body whole";
             EXPECT_GT(first.stats.drawn, 0u);
@@ -66,7 +66,7 @@ TEST(Scenes, EyeInsideTheBodyDrawsWhatIsInFront) {
     options.scene.camera.eye = {0, 0, 0};
     options.scene.camera.target = {0, 0, -kOneQ16};
     host::Frame frame;
-    ASSERT_FALSE(host::render_frame(body, options, frame));
+    ASSERT_TRUE(host::render_frame(body, options, frame));
     EXPECT_EQ(frame.stats.rejected, 0u);
     EXPECT_GT(frame.stats.clipped, 0u);  // the faces around the eye, cut at the near plane
 }
@@ -79,7 +79,7 @@ TEST(Scenes, BodyBehindTheEyeDrawsNothing) {
     options.scene.camera.target = {0, 0, 6 * kOneQ16};
     options.scene.cull = CullMode::none;
     host::Frame frame;
-    ASSERT_FALSE(host::render_frame(body, options, frame));
+    ASSERT_TRUE(host::render_frame(body, options, frame));
     EXPECT_EQ(frame.stats.drawn, 0u);
     EXPECT_EQ(covered(frame, pack_rgb565(options.background)), 0u);
 }
@@ -92,11 +92,11 @@ TEST(Scenes, CullingMethodsDrawTheSameClosedBody) {
     host::RenderOptions options;
     options.scene.mode = ShadeMode::flat;
     host::Frame by_scene, by_screen, by_none;
-    ASSERT_FALSE(host::render_frame(body, options, by_scene));
+    ASSERT_TRUE(host::render_frame(body, options, by_scene));
     options.scene.cull = CullMode::screen;
-    ASSERT_FALSE(host::render_frame(body, options, by_screen));
+    ASSERT_TRUE(host::render_frame(body, options, by_screen));
     options.scene.cull = CullMode::none;
-    ASSERT_FALSE(host::render_frame(body, options, by_none));
+    ASSERT_TRUE(host::render_frame(body, options, by_none));
     std::size_t differ_screen = 0, differ_none = 0;
     for (std::size_t i = 0; i < by_scene.pixels.size(); ++i) {
         differ_screen += by_scene.pixels[i] != by_screen.pixels[i] ? 1u : 0u;

@@ -49,13 +49,13 @@ TEST(OpenGLReference, ParsesTheReference) {
         bad{"--reference", "vulkan"};
     CompareOptions options;
     EXPECT_EQ(options.reference, ReferenceKind::float_glm);  // the default
-    ASSERT_FALSE(parse_compare_options(views(opengl), options));
+    ASSERT_TRUE(parse_compare_options(views(opengl), options));
     EXPECT_EQ(options.reference, ReferenceKind::opengl);
-    ASSERT_FALSE(parse_compare_options(views(float_glm), options));
+    ASSERT_TRUE(parse_compare_options(views(float_glm), options));
     EXPECT_EQ(options.reference, ReferenceKind::float_glm);
-    const auto problem = parse_compare_options(views(bad), options);
-    ASSERT_TRUE(problem);
-    EXPECT_NE(problem->find("float or opengl"), std::string::npos) << *problem;
+    const auto refused = parse_compare_options(views(bad), options);
+    ASSERT_FALSE(refused);
+    EXPECT_NE(refused.error().find("float or opengl"), std::string::npos) << refused.error();
 }
 
 // A build without OSMesa and GLU says so in one line naming the packages; the float reference
@@ -65,14 +65,14 @@ TEST(OpenGLReference, ABuildWithoutOSMesaNamesThePackages) {
     ReferenceBody reference;
     ASSERT_NO_FATAL_FAILURE(load_both("fer/kocka.obj", core, reference));
     const Scene scene;
-    const auto refusal = reference_refusal(ReferenceKind::opengl, false, reference, scene);
-    ASSERT_TRUE(refusal);
-    EXPECT_EQ(*refusal, "--reference opengl: " + std::string(kNoOpenGLReference));
-    EXPECT_EQ(refusal->find('\n'), std::string::npos);
-    EXPECT_NE(refusal->find("libosmesa6-dev"), std::string::npos);
-    EXPECT_NE(refusal->find("libglu1-mesa-dev"), std::string::npos);
-    EXPECT_FALSE(reference_refusal(ReferenceKind::float_glm, false, reference, scene));
-    EXPECT_FALSE(reference_refusal(ReferenceKind::opengl, true, reference, scene));
+    const auto refusal = check_reference(ReferenceKind::opengl, false, reference, scene);
+    ASSERT_FALSE(refusal);
+    EXPECT_EQ(refusal.error(), "--reference opengl: " + std::string(kNoOpenGLReference));
+    EXPECT_EQ(refusal.error().find('\n'), std::string::npos);
+    EXPECT_NE(refusal.error().find("libosmesa6-dev"), std::string::npos);
+    EXPECT_NE(refusal.error().find("libglu1-mesa-dev"), std::string::npos);
+    EXPECT_TRUE(check_reference(ReferenceKind::float_glm, false, reference, scene));
+    EXPECT_TRUE(check_reference(ReferenceKind::opengl, true, reference, scene));
     EXPECT_EQ(opengl_reference_built(), kConfiguredWithOSMesa);
 }
 
@@ -93,13 +93,13 @@ TEST(OpenGLReference, RefusesWhatFixedFunctionGLCannotDrawSo) {
         const char* named;
     } refused[] = {{reference, phong, "phong"}, {reference, ortho, "--ortho"}, {textured, Scene{}, "--textures off"}};
     for (const auto& r : refused) {
-        const auto problem = opengl_unsupported(r.body, r.scene);
-        ASSERT_TRUE(problem) << r.named;
-        EXPECT_NE(problem->find(r.named), std::string::npos) << *problem;
-        EXPECT_EQ(problem->find('\n'), std::string::npos) << *problem;
+        const auto refusal = check_opengl_support(r.body, r.scene);
+        ASSERT_FALSE(refusal) << r.named;
+        EXPECT_NE(refusal.error().find(r.named), std::string::npos) << refusal.error();
+        EXPECT_EQ(refusal.error().find('\n'), std::string::npos) << refusal.error();
     }
-    EXPECT_FALSE(opengl_unsupported(textured, no_textures));
-    EXPECT_FALSE(opengl_unsupported(reference, fov_scene(40)));
+    EXPECT_TRUE(check_opengl_support(textured, no_textures));
+    EXPECT_TRUE(check_opengl_support(reference, fov_scene(40)));
 }
 
 // The lab's projection as GL's matrix puts every point where the float reference's camera does,
@@ -142,7 +142,7 @@ TEST_P(OpenGLCompare, CoreMatchesOpenGL) {
     if (fov != 0) options.render.scene = fov_scene(fov);
     options.render.scene.mode = mode;
     CompareSummary summary;
-    ASSERT_FALSE(run_comparison(core, reference, options, summary));
+    ASSERT_TRUE(run_comparison(core, reference, options, summary));
     EXPECT_NE(summary.renderer.find("OpenGL"), std::string::npos) << summary.renderer;
     EXPECT_GT(summary.covered_int, 3000u);
     EXPECT_GE(summary.coverage_iou, 0.99);
@@ -181,7 +181,7 @@ TEST(OpenGLReference, MaterialsAndVertexColoursMatch) {
         options.render.scene.mode = mode;
         options.render.scene.perspective_correct = true;
         CompareSummary summary;
-        ASSERT_FALSE(run_comparison(core, reference, options, summary)) << name;
+        ASSERT_TRUE(run_comparison(core, reference, options, summary)) << name;
         EXPECT_TRUE(summary.surface) << name;
         EXPECT_EQ(summary.channels, 3) << name;
         EXPECT_GE(summary.coverage_iou, 0.999) << name;
@@ -205,7 +205,7 @@ TEST(OpenGLReference, GluProjectIsTheFloatReferencesProjection) {
         if (fov != 0) options.scene = fov_scene(fov);
         ReferenceFrame float_frame, gl_frame;
         ASSERT_EQ(render_reference(reference, options, float_frame), Status::ok);
-        ASSERT_FALSE(render_opengl(reference, options, float_frame, gl_frame));
+        ASSERT_TRUE(render_opengl(reference, options, float_frame, gl_frame));
         ASSERT_EQ(gl_frame.projected.size(), float_frame.projected.size());
         double worst = 0;
         for (std::size_t v = 0; v < gl_frame.projected.size(); ++v) {
@@ -227,12 +227,12 @@ TEST(OpenGLReference, AnotherSceneIsFarOff) {
     RenderOptions options;
     options.scene.mode = ShadeMode::flat;
     LevelFrame levels;
-    ASSERT_FALSE(render_levels(core, options, levels));
+    ASSERT_TRUE(render_levels(core, options, levels));
     RenderOptions moved = options;
     moved.scene.camera.eye.x += kOneQ16 / 4;
     ReferenceFrame float_frame, gl_frame;
     ASSERT_EQ(render_reference(reference, moved, float_frame), Status::ok);
-    ASSERT_FALSE(render_opengl(reference, moved, float_frame, gl_frame));
+    ASSERT_TRUE(render_opengl(reference, moved, float_frame, gl_frame));
     std::vector<std::uint8_t> gl_levels, gl_covered;
     reference_levels(gl_frame, gl_levels, gl_covered);
     const LevelMetrics m =
@@ -252,9 +252,9 @@ TEST(OpenGLReference, GouraudColoursArePerspectiveCorrectInOpenGL) {
     options.reference = ReferenceKind::opengl;
     options.render.scene.camera.eye = {kOneQ16, kOneQ16, 3 * kOneQ16};
     CompareSummary on_the_screen, perspective;
-    ASSERT_FALSE(run_comparison(core, reference, options, on_the_screen));
+    ASSERT_TRUE(run_comparison(core, reference, options, on_the_screen));
     options.render.scene.perspective_correct = true;
-    ASSERT_FALSE(run_comparison(core, reference, options, perspective));
+    ASSERT_TRUE(run_comparison(core, reference, options, perspective));
     EXPECT_GT(on_the_screen.max_abs_err_shading, 10);
     EXPECT_LT(on_the_screen.within_1_shading, 0.5);
     EXPECT_LE(perspective.max_abs_err_shading, 1);
@@ -271,7 +271,7 @@ TEST(OpenGLReference, WireLinesWithinAPixel) {
     options.reference = ReferenceKind::opengl;
     options.render.scene.mode = ShadeMode::wire;
     CompareSummary summary;
-    ASSERT_FALSE(run_comparison(core, reference, options, summary));
+    ASSERT_TRUE(run_comparison(core, reference, options, summary));
     EXPECT_GT(summary.covered_int, 500u);
     EXPECT_EQ(summary.coverage_mismatch_1px, 0u);
     EXPECT_GE(summary.coverage_iou, 0.5);

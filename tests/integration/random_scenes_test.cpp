@@ -33,11 +33,12 @@ struct Bodies {
 };
 
 void add_body(Bodies& bodies, const std::string& text, const std::string& name) {
-    std::string error;
     LoadedBody core;
     ReferenceBody reference;
-    ASSERT_TRUE(core.load(text, name, error)) << error;
-    ASSERT_TRUE(load_reference_body(text, name, reference, error)) << error;
+    const auto loaded = core.load(text, name);
+    ASSERT_TRUE(loaded) << loaded.error();
+    const auto referenced = load_reference_body(text, name, reference);
+    ASSERT_TRUE(referenced) << referenced.error();
     bodies.core.push_back(std::move(core));
     bodies.reference.push_back(std::move(reference));
     bodies.texts.push_back(text);
@@ -54,9 +55,9 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
     Bodies bodies;
     for (const char* name : {"fer/kocka.obj", "fer/tetrahedron.obj", "real/icosahedron.obj", "fer/teddy.obj",
                              "real/bunny.obj", "real/spider.obj"}) {
-        std::string text, error;
-        ASSERT_TRUE(read_file(test::model_path(name), text, error)) << error;
-        ASSERT_NO_FATAL_FAILURE(add_body(bodies, text, name));
+        const auto text = read_file(test::model_path(name));
+        ASSERT_TRUE(text) << text.error();
+        ASSERT_NO_FATAL_FAILURE(add_body(bodies, *text, name));
     }
     const int chunk = GetParam();
     std::mt19937_64 random(0x5eed0000u + static_cast<std::uint64_t>(chunk));
@@ -93,10 +94,10 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
                             options.width, options.height, &palette};
         target.clear();
         RenderStats stats{};
-        const auto problem = render_into(bodies.core[b], scene, target, stats);
-        if (problem) {
+        const auto rendered = render_into(bodies.core[b], scene, target, stats);
+        if (!rendered) {
             // Only a camera the core refuses (view-up parallel to the view, eye at the view point).
-            ASSERT_NE(problem->find("view"), std::string::npos) << *problem;
+            ASSERT_NE(rendered.error().find("view"), std::string::npos) << rendered.error();
             continue;
         }
         ASSERT_EQ(stats.culled + stats.rejected + stats.drawn, stats.triangles);
@@ -105,12 +106,12 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
         }
         // The same bits again, and in bands of any height.
         Frame whole, again, banded;
-        ASSERT_FALSE(render_frame(bodies.core[b], options, whole));
-        ASSERT_FALSE(render_frame(bodies.core[b], options, again));
+        ASSERT_TRUE(render_frame(bodies.core[b], options, whole));
+        ASSERT_TRUE(render_frame(bodies.core[b], options, again));
         ASSERT_EQ(whole.pixels, again.pixels);
         RenderOptions in_bands = options;
         in_bands.band_rows = 1 + static_cast<int>(random() % static_cast<std::uint64_t>(options.height));
-        ASSERT_FALSE(render_frame(bodies.core[b], in_bands, banded));
+        ASSERT_TRUE(render_frame(bodies.core[b], in_bands, banded));
         ASSERT_EQ(banded.pixels, whole.pixels) << in_bands.band_rows << "-row bands";
         ASSERT_EQ(banded.stats.drawn, whole.stats.drawn);
         for (std::size_t i = 0; i < kCanary; ++i) {
@@ -125,7 +126,7 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
         if (eye_distance < std::sqrt(3.0) + 0.25) continue;
         ++in_range;
         CompareResult result;
-        ASSERT_FALSE(compare_scene(bodies.core[b], bodies.reference[b], options, result));
+        ASSERT_TRUE(compare_scene(bodies.core[b], bodies.reference[b], options, result));
         const LevelMetrics& m = result.levels;
         // A face seen edge-on may be kept by one cull decision and not the other (a few pixels).
         const double slack = 4 + 0.002 * static_cast<double>(m.covered_int);
@@ -149,10 +150,9 @@ TEST_P(RandomScenes, KeepInvariantsAndStayCloseToFloat) {
         if (HasFailure()) {
             // Keep the body, so that the scene can be rerun with fxr compare.
             const std::string path = testing::TempDir() + "random_scene_body.obj";
-            std::string error;
-            write_file_atomic(
-                path, {reinterpret_cast<const unsigned char*>(bodies.texts[b].data()), bodies.texts[b].size()}, error);
-            ADD_FAILURE() << "body written to " << path;
+            const auto written = write_file_atomic(
+                path, {reinterpret_cast<const unsigned char*>(bodies.texts[b].data()), bodies.texts[b].size()});
+            ADD_FAILURE() << (written ? "body written to " + path : written.error());
             return;
         }
     }

@@ -37,8 +37,8 @@ using namespace fxr::detail;  // the core's internals under test
 std::string scene_path(const std::string& name) { return std::string(FXR_TEST_DATA) + "/scenes/" + name; }
 
 void load_scene(const std::string& name, LoadedScene& scene) {
-    std::string error;
-    ASSERT_TRUE(scene.load(scene_path(name), RenderOptions{}.color, BodyOptions{}, {}, false, error)) << error;
+    const auto loaded = scene.load(scene_path(name), RenderOptions{}.color, BodyOptions{}, {}, false);
+    ASSERT_TRUE(loaded) << loaded.error();
 }
 
 std::int32_t q16(std::string_view decimal) { return *parse_q16(decimal); }
@@ -50,8 +50,8 @@ TEST(SceneFile, BodiesDefaultsAndComments) {
         "# a scene\n\nbody a.obj\r\n  body sub/b.obj scale 0.5 at 1,-2,0.25 color 00ff80  # note\n"
         "\tbody /abs/c.obj color FFFFFF scale 2\n";
     std::vector<SceneFileBody> bodies;
-    std::string error;
-    ASSERT_TRUE(parse_scene(text, "dir/x.scene", bodies, error)) << error;
+    const auto parsed = parse_scene(text, "dir/x.scene", bodies);
+    ASSERT_TRUE(parsed) << parsed.error();
     ASSERT_EQ(bodies.size(), 3u);
     EXPECT_EQ(bodies[0].model, "dir/a.obj");
     EXPECT_EQ(bodies[0].line, 3);
@@ -86,16 +86,16 @@ TEST(SceneFile, ErrorsNameTheFileAndLine) {
     };
     for (const auto& [text, message] : cases) {
         std::vector<SceneFileBody> bodies;
-        std::string error;
-        EXPECT_FALSE(parse_scene(text, "x.scene", bodies, error)) << text;
-        EXPECT_EQ(error.find(message), 0u) << "'" << text << "' gave: " << error;
+        const auto parsed = parse_scene(text, "x.scene", bodies);
+        ASSERT_FALSE(parsed) << text;
+        EXPECT_EQ(parsed.error().find(message), 0u) << "'" << text << "' gave: " << parsed.error();
     }
     std::string many;
     for (std::size_t i = 0; i <= kMaxSceneBodies; ++i) many += "body a.obj\n";
     std::vector<SceneFileBody> bodies;
-    std::string error;
-    EXPECT_FALSE(parse_scene(many, "x.scene", bodies, error));
-    EXPECT_EQ(error.find("x.scene:257: more than 256 bodies"), 0u) << error;
+    const auto parsed = parse_scene(many, "x.scene", bodies);
+    ASSERT_FALSE(parsed);
+    EXPECT_EQ(parsed.error().find("x.scene:257: more than 256 bodies"), 0u) << parsed.error();
 }
 
 void write_text(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
@@ -112,14 +112,14 @@ TEST(SceneFile, LoadErrorsCarryTheSceneLine) {
     for (const auto& [text, message] : cases) {
         write_text(dir + "load.scene", text);
         LoadedScene scene;
-        std::string error;
-        EXPECT_FALSE(scene.load(dir + "load.scene", {255, 255, 255}, BodyOptions{}, {}, false, error));
-        EXPECT_EQ(error.find(dir + message), 0u) << error;
+        const auto loaded = scene.load(dir + "load.scene", {255, 255, 255}, BodyOptions{}, {}, false);
+        ASSERT_FALSE(loaded);
+        EXPECT_EQ(loaded.error().find(dir + message), 0u) << loaded.error();
     }
     LoadedScene scene;
-    std::string error;
-    EXPECT_FALSE(scene.load(dir + "no-such.scene", {255, 255, 255}, BodyOptions{}, {}, false, error));
-    EXPECT_NE(error.find("no-such.scene"), std::string::npos) << error;
+    const auto loaded = scene.load(dir + "no-such.scene", {255, 255, 255}, BodyOptions{}, {}, false);
+    ASSERT_FALSE(loaded);
+    EXPECT_NE(loaded.error().find("no-such.scene"), std::string::npos) << loaded.error();
 }
 
 // A file named on several lines (by two paths) is prepared once: one body shared, its arrays the
@@ -130,8 +130,8 @@ TEST(SceneFile, OneFileNamedTwiceIsPreparedOnce) {
     write_text(dir + "twice.scene",
                "body " + bunny + " at -1,0,0\nbody " + test::model_path("real/../real/bunny.obj") + " at 1,0,0\n");
     LoadedScene scene;
-    std::string error;
-    ASSERT_TRUE(scene.load(dir + "twice.scene", {255, 255, 255}, BodyOptions{}, {}, false, error)) << error;
+    const auto loaded = scene.load(dir + "twice.scene", {255, 255, 255}, BodyOptions{}, {}, false);
+    ASSERT_TRUE(loaded) << loaded.error();
     ASSERT_EQ(scene.bodies().size(), 2u);
     std::vector<std::string> paths;
     const std::vector<const LoadedBody*> prepared = scene.prepared_bodies(paths);
@@ -139,9 +139,10 @@ TEST(SceneFile, OneFileNamedTwiceIsPreparedOnce) {
     EXPECT_EQ(paths[0], bunny);
     // The body's arrays alone: below half of the arena body_needs asked for.
     LoadedBody whole;
-    std::string text;
-    ASSERT_TRUE(read_file(bunny, text, error)) << error;
-    ASSERT_TRUE(whole.load(text, bunny, error)) << error;
+    const auto text = read_file(bunny);
+    ASSERT_TRUE(text) << text.error();
+    const auto whole_loaded = whole.load(*text, bunny);
+    ASSERT_TRUE(whole_loaded) << whole_loaded.error();
     EXPECT_LT(prepared[0]->arena_bytes(), whole.arena_bytes() / 2);
     const std::size_t vertices = prepared[0]->vertex_count();
     EXPECT_EQ(scene.held_bytes(), prepared[0]->arena_bytes() + 2 * vertices * sizeof(Vec3q16));
@@ -173,19 +174,19 @@ TEST(SceneFile, LoadArrangesEachBody) {
 // material's terms from the coefficients), and a body's colour tints no other body.
 TEST(SceneFile, RgbLightingTintsEachBodyByItsColour) {
     LoadedScene palette, rgb;
-    std::string error;
-    ASSERT_TRUE(palette.load(scene_path("four.scene"), RenderOptions{}.color, BodyOptions{}, {}, false, error))
-        << error;
-    ASSERT_TRUE(rgb.load(scene_path("four.scene"), RenderOptions{}.color, BodyOptions{}, {}, true, error)) << error;
+    const auto one_channel = palette.load(scene_path("four.scene"), RenderOptions{}.color, BodyOptions{}, {}, false);
+    ASSERT_TRUE(one_channel) << one_channel.error();
+    const auto three_channels = rgb.load(scene_path("four.scene"), RenderOptions{}.color, BodyOptions{}, {}, true);
+    ASSERT_TRUE(three_channels) << three_channels.error();
     ASSERT_EQ(rgb.bodies()[1].body.materials.size(), 1u);
     EXPECT_EQ(rgb.bodies()[1].body.materials[0].diffuse_k[1], Q15{(0xc9 * kOneQ15 + 127) / 255});
     RenderOptions one, three;
     one.width = three.width = one.height = three.height = 120;
-    ASSERT_FALSE(parse_render_options(std::vector<std::string_view>{"--rgb"}, three));
+    ASSERT_TRUE(parse_render_options(std::vector<std::string_view>{"--rgb"}, three));
     Frame a, b;
     SceneStats stats;
-    ASSERT_FALSE(render_scene_frame(palette, one, DrawOrder::nearest_first, false, a, stats));
-    ASSERT_FALSE(render_scene_frame(rgb, three, DrawOrder::nearest_first, false, b, stats));
+    ASSERT_TRUE(render_scene_frame(palette, one, DrawOrder::nearest_first, false, a, stats));
+    ASSERT_TRUE(render_scene_frame(rgb, three, DrawOrder::nearest_first, false, b, stats));
     std::size_t covered = 0, far = 0;
     for (std::size_t i = 0; i < a.pixels.size(); ++i) {
         if (a.pixels[i] == pack_rgb565(RenderOptions{}.background)) continue;
@@ -580,8 +581,8 @@ TEST(SceneAccuracy, WithinTheBoundsOfOneBody) {
         load_scene(c.file, scene);
         const RenderOptions defaults;
         std::vector<ReferenceSceneBody> reference;
-        std::string error;
-        ASSERT_TRUE(load_reference_scene(scene.lines(), defaults.color, BodyOptions{}, reference, error)) << error;
+        const auto loaded = load_reference_scene(scene.lines(), defaults.color, BodyOptions{}, reference);
+        ASSERT_TRUE(loaded) << loaded.error();
         // The reference maps depth over the work space's sphere (host/reference/camera.cpp), the core over the
         // scene's: the same order of depths wherever both hold the scene.
         for (const SceneBody& body : scene.bodies()) {
@@ -641,7 +642,7 @@ TEST(SceneAccuracy, WithinTheBoundsOfOneBody) {
                 options.scene = s;
                 host::Frame frame;
                 SceneStats stats{};
-                ASSERT_FALSE(render_scene_frame(scene, options, DrawOrder::nearest_first, false, frame, stats));
+                ASSERT_TRUE(render_scene_frame(scene, options, DrawOrder::nearest_first, false, frame, stats));
                 EXPECT_GE(compare_images(frame.pixels, ref.frame.rgb565, ref.frame.rgb888).within_565,
                           test::kMinWithinRgb565)
                     << what;
@@ -675,24 +676,23 @@ TEST_P(SceneGolden, FrameMatchesReviewedImage) {
     options.height = g.height;
     host::Frame frame;
     SceneStats stats{};
-    ASSERT_FALSE(render_scene_frame(scene, options, DrawOrder::nearest_first, false, frame, stats));
+    ASSERT_TRUE(render_scene_frame(scene, options, DrawOrder::nearest_first, false, frame, stats));
     const std::string actual = "fnv1a64 " + test::hex64(frame_hash(frame.pixels)) + "\n";
     const std::string stem = std::string(FXR_GOLDEN_DIR) + "/" + g.name;
-    std::string error;
     if (std::getenv("FXR_UPDATE_GOLDEN") != nullptr) {
-        ASSERT_TRUE(write_file_atomic(stem + ".png", encode_png(frame.pixels, frame.width, frame.height), error))
-            << error;
-        ASSERT_TRUE(write_file_atomic(stem + ".txt",
-                                      {reinterpret_cast<const unsigned char*>(actual.data()), actual.size()}, error))
-            << error;
+        const auto image = write_file_atomic(stem + ".png", encode_png(frame.pixels, frame.width, frame.height));
+        ASSERT_TRUE(image) << image.error();
+        const auto hash =
+            write_file_atomic(stem + ".txt", {reinterpret_cast<const unsigned char*>(actual.data()), actual.size()});
+        ASSERT_TRUE(hash) << hash.error();
         return;
     }
-    std::string expected;
-    ASSERT_TRUE(read_file(stem + ".txt", expected, error)) << error;
-    if (expected != actual) {
+    const auto expected = read_file(stem + ".txt");
+    ASSERT_TRUE(expected) << expected.error();
+    if (*expected != actual) {
         const std::string review = testing::TempDir() + g.name + ".actual.png";
-        write_file_atomic(review, encode_png(frame.pixels, frame.width, frame.height), error);
-        FAIL() << g.name << ": frame " << actual << "differs from the reviewed " << expected << "the new frame is in "
+        static_cast<void>(write_file_atomic(review, encode_png(frame.pixels, frame.width, frame.height)));
+        FAIL() << g.name << ": frame " << actual << "differs from the reviewed " << *expected << "the new frame is in "
                << review;
     }
 }

@@ -62,11 +62,9 @@ TEST(SurfaceRender, AnUnlitNearestTexelIsTheTextureItself) {
     // A quad facing the eye whose texture coordinates span one texture of 8x8 distinct texels:
     // each pixel shows a texel of the texture, and every texel shows.
     host::LoadedBody quad;
-    ASSERT_TRUE([&] {
-        std::string error;
-        return quad.load("v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n",
-                         "quad", error);
-    }());
+    const auto loaded = quad.load(
+        "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3 4/4\n", "quad");
+    ASSERT_TRUE(loaded) << loaded.error();
     std::vector<std::uint16_t> texels(64);
     for (std::uint16_t k = 0; k < 64; ++k) texels[k] = static_cast<std::uint16_t>(k * 1021 + 7);
     const Material textured{same_k(Q15{kOneQ15}), same_k(Q15{kOneQ15}), {}, 1, false, 0};
@@ -201,8 +199,8 @@ TEST(SurfaceRender, ExtremeTextureCoordinatesAndSizesRenderAndBandsAgree) {
     const std::array<Texture, 3> textures{Texture{big, 4096, 4096}, Texture{one, 1, 1}, Texture{odd, 3, 5}};
     for (const std::string& mesh : meshes) {
         host::LoadedBody quad;
-        std::string error;
-        ASSERT_TRUE(quad.load(mesh, "quad", error)) << error;
+        const auto loaded = quad.load(mesh, "quad");
+        ASSERT_TRUE(loaded) << loaded.error();
         for (const Texture& base : textures) {
             for (const Sampling sampling : {Sampling::nearest, Sampling::bilinear}) {
                 for (const Wrap wrap : {Wrap::repeat, Wrap::clamp}) {
@@ -222,8 +220,8 @@ TEST(SurfaceRender, ExtremeTextureCoordinatesAndSizesRenderAndBandsAgree) {
                         options.width = options.height = 40;
                         options.scene = scene;
                         test::CaseFrame whole, banded;
-                        ASSERT_FALSE(test::render_frame_of_body(body, options, 0, whole));
-                        ASSERT_FALSE(test::render_frame_of_body(body, options, 7, banded));
+                        ASSERT_TRUE(test::render_frame_of_body(body, options, 0, whole));
+                        ASSERT_TRUE(test::render_frame_of_body(body, options, 7, banded));
                         ASSERT_EQ(whole.pixels, banded.pixels);
                         EXPECT_GT(whole.stats.drawn, 0u);
                     }

@@ -16,20 +16,22 @@ inline std::string model_path(const std::string& name) { return std::string(FXR_
 // The model `name` (under tests/data/models/), with its material libraries and textures.
 inline void load_body(const std::string& name, host::LoadedBody& body, const BodyOptions& options = {},
                       const host::TextureOptions& textures = {}) {
-    std::string text, error;
-    ASSERT_TRUE(host::read_file(model_path(name), text, error)) << error;
-    ASSERT_TRUE(body.load(text, model_path(name), error, options, textures)) << error;
+    const auto text = host::read_file(model_path(name));
+    ASSERT_TRUE(text) << text.error();
+    const auto loaded = body.load(*text, model_path(name), options, textures);
+    ASSERT_TRUE(loaded) << loaded.error();
 }
 
 // Loads tests/data/models/NAME with the material libraries and textures its files name, looked up
 // beside it (a texture file of `textures`' own under tests/data/models too); fails the test on any error.
 inline void load_with_surface(const std::string& name, host::LoadedBody& body, host::TextureOptions textures = {},
                               const BodyOptions& options = {}) {
-    std::string text, error;
     const std::string path = model_path(name);
-    ASSERT_TRUE(host::read_file(path, text, error)) << error;
+    const auto text = host::read_file(path);
+    ASSERT_TRUE(text) << text.error();
     if (textures.texture) textures.texture = model_path(*textures.texture);
-    ASSERT_TRUE(body.load(text, path, error, options, textures)) << error;
+    const auto loaded = body.load(*text, path, options, textures);
+    ASSERT_TRUE(loaded) << loaded.error();
 }
 
 }  // namespace fxr::test

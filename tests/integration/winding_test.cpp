@@ -29,9 +29,10 @@ const char* const kAllBodies[] = {"fer/all.obj",      "fer/bird.obj",    "fer/bu
                                   "real/snowden.obj", "real/spider.obj", "real/teapot.obj"};
 
 void load(const std::string& name, host::LoadedBody& body, Winding winding) {
-    std::string text, error;
-    ASSERT_TRUE(host::read_file(test::model_path(name), text, error)) << error;
-    ASSERT_TRUE(body.load(text, name, error, {.winding = winding})) << error;
+    const auto text = host::read_file(test::model_path(name));
+    ASSERT_TRUE(text) << text.error();
+    const auto loaded = body.load(*text, name, {.winding = winding});
+    ASSERT_TRUE(loaded) << loaded.error();
 }
 
 // The core's winding stage on its own: analysed and, with `repair`, repaired in place.
@@ -119,7 +120,7 @@ std::vector<std::uint32_t> faces_shown(const host::LoadedBody& body, CullMode cu
     options.scene.mode = ShadeMode::flat;
     options.scene.cull = cull;
     host::LevelFrame frame;
-    EXPECT_FALSE(host::render_levels(body, options, frame));
+    EXPECT_TRUE(host::render_levels(body, options, frame));
     return frame.faces;
 }
 

@@ -24,6 +24,7 @@
 
 #include "file_io.hpp"
 #include "png.hpp"
+#include "result.hpp"
 #include "unique_fd.hpp"
 
 namespace {
@@ -55,15 +56,14 @@ bool send_all(int fd, const std::string& text) {
 }
 
 // Sends a command, then reads lines until its answer ("return" or "error"; events are skipped).
-bool execute(int fd, const std::string& command, std::string& error) {
-    if (!send_all(fd, command + "\r\n")) return error = "cannot send " + command, false;
+fxr::host::Result<> execute(int fd, const std::string& command) {
+    if (!send_all(fd, command + "\r\n")) return fxr::host::fail("cannot send " + command);
     std::string line;
     while (read_line(fd, line)) {
-        if (line.find("\"return\"") != std::string::npos) return true;
-        if (line.find("\"error\"") != std::string::npos) return error = command + ": " + line, false;
+        if (line.find("\"return\"") != std::string::npos) return {};
+        if (line.find("\"error\"") != std::string::npos) return fxr::host::fail(command + ": " + line);
     }
-    error = "the connection closed before the answer to " + command;
-    return false;
+    return fxr::host::fail("the connection closed before the answer to " + command);
 }
 
 int screendump(const std::string& socket_path, const std::string& out) {
@@ -82,17 +82,16 @@ int screendump(const std::string& socket_path, const std::string& out) {
         }
     }
     if (!fd) return std::cerr << "fxr_oled_check: cannot connect to " << socket_path << " within 10 s\n", 1;
-    std::string greeting, error;
+    std::string greeting;
     if (!read_line(fd.get(), greeting) || greeting.find("\"QMP\"") == std::string::npos) {
         return std::cerr << "fxr_oled_check: no QMP greeting on " << socket_path << "\n", 1;
     }
     // The file name goes into JSON as it is: refuse what would need escaping.
     if (out.find_first_of("\"\\") != std::string::npos) return std::cerr << "fxr_oled_check: bad file name\n", 2;
-    if (!execute(fd.get(), R"({"execute":"qmp_capabilities"})", error) ||
-        !execute(fd.get(), R"({"execute":"screendump","arguments":{"filename":")" + out + "\"}}", error)) {
-        return std::cerr << "fxr_oled_check: " << error << "\n", 1;
-    }
-    execute(fd.get(), R"({"execute":"quit"})", error);  // qemu may close before it answers
+    fxr::host::Result<> done = execute(fd.get(), R"({"execute":"qmp_capabilities"})");
+    if (done) done = execute(fd.get(), R"({"execute":"screendump","arguments":{"filename":")" + out + "\"}}");
+    if (!done) return std::cerr << "fxr_oled_check: " << done.error() << "\n", 1;
+    static_cast<void>(execute(fd.get(), R"({"execute":"quit"})"));  // qemu may close before it answers
     return 0;
 }
 
@@ -104,9 +103,10 @@ struct Image {
 };
 
 // A binary PPM with maxval 255 (what qemu's screendump and fxr render write).
-bool read_ppm(const std::string& path, Image& image, std::string& error) {
-    std::string bytes;
-    if (!fxr::host::read_file(path, bytes, error)) return false;
+fxr::host::Result<> read_ppm(const std::string& path, Image& image) {
+    const fxr::host::Result<std::string> file = fxr::host::read_file(path);
+    if (!file) return fxr::host::fail(file.error());
+    const std::string& bytes = *file;
     std::size_t at = 0;
     std::string fields[4];
     for (std::string& field : fields) {
@@ -118,23 +118,22 @@ bool read_ppm(const std::string& path, Image& image, std::string& error) {
         return !f.empty() && f.size() <= 4 && f.find_first_not_of("0123456789") == std::string::npos;
     };
     if (fields[0] != "P6" || !is_size(fields[1]) || !is_size(fields[2]) || fields[3] != "255") {
-        return error = path + ": not a binary PPM with maxval 255", false;
+        return fxr::host::fail(path + ": not a binary PPM with maxval 255");
     }
     image.width = std::stoi(fields[1]);
     image.height = std::stoi(fields[2]);
     const std::size_t size = 3 * static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
-    if (bytes.size() != at + size) return error = path + ": raster size does not match the header", false;
+    if (bytes.size() != at + size) return fxr::host::fail(path + ": raster size does not match the header");
     image.rgb.assign(bytes.begin() + static_cast<std::ptrdiff_t>(at), bytes.end());
-    return true;
+    return {};
 }
 
 int compare(const std::string& dump_path, const std::string& host_path) {
     constexpr int kBlock = 4;  // the model's MAGNIFY
     Image dump, host;
-    std::string error;
-    if (!read_ppm(dump_path, dump, error) || !read_ppm(host_path, host, error)) {
-        return std::cerr << "fxr_oled_check: " << error << "\n", 1;
-    }
+    fxr::host::Result<> read = read_ppm(dump_path, dump);
+    if (read) read = read_ppm(host_path, host);
+    if (!read) return std::cerr << "fxr_oled_check: " << read.error() << "\n", 1;
     if (host.width != 128 || host.height != 64 || dump.width != kBlock * host.width ||
         dump.height != kBlock * host.height) {
         std::cerr << "fxr_oled_check: the dump is " << dump.width << "x" << dump.height << ", the host frame "
@@ -175,11 +174,9 @@ int compare(const std::string& dump_path, const std::string& host_path) {
 
 int to_png(const std::string& dump_path, const std::string& out) {
     Image dump;
-    std::string error;
-    if (!read_ppm(dump_path, dump, error) ||
-        !fxr::host::write_file_atomic(out, fxr::host::encode_png_rgb888(dump.rgb, dump.width, dump.height), error)) {
-        return std::cerr << "fxr_oled_check: " << error << "\n", 1;
-    }
+    fxr::host::Result<> done = read_ppm(dump_path, dump);
+    if (done) done = fxr::host::write_file_atomic(out, fxr::host::encode_png_rgb888(dump.rgb, dump.width, dump.height));
+    if (!done) return std::cerr << "fxr_oled_check: " << done.error() << "\n", 1;
     return 0;
 }
 

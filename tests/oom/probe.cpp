@@ -35,9 +35,9 @@ int main(int argc, char** argv) {
     const rlimit address_space{limit, limit};
     if (::setrlimit(RLIMIT_AS, &address_space) != 0) return std::perror("setrlimit"), 2;
     fxr::host::LoadedBody body;
-    std::string source, error;
-    if (!fxr::host::load_model(std::string(argv[1]), {}, body, source, error)) {
-        std::printf("%s\n", error.c_str());
+    std::string source;
+    if (auto r = fxr::host::load_model(std::string(argv[1]), {}, body, source); !r) {
+        std::printf("%s\n", r.error().c_str());
         return 1;
     }
     std::printf("loaded %zu vertices\n", body.vertex_count());

@@ -100,10 +100,10 @@ TEST(PanelLabels, ComparePanelsCarryTheirLabels) {
     options.background = {250, 250, 250};  // a light background: the box must still stand out
     CompareResult result;
     std::vector<std::uint8_t> panels, heat;
-    ASSERT_FALSE(compare_scene(core, reference, options, result, &panels, true));
-    ASSERT_FALSE(compare_scene(core, reference, options, result, &heat, false));
+    ASSERT_TRUE(compare_scene(core, reference, options, result, &panels, true));
+    ASSERT_TRUE(compare_scene(core, reference, options, result, &heat, false));
     Frame frame;
-    ASSERT_FALSE(render_frame(core, options, frame));
+    ASSERT_TRUE(render_frame(core, options, frame));
     const std::vector<unsigned char> core_rgb = to_rgb888(frame.pixels);
     const int w = options.width, h = options.height, scale = panel_label_scale(h);
     ASSERT_EQ(scale, 1);
@@ -146,7 +146,7 @@ TEST(PanelLabels, TheOpenGLPanelSaysOpenGL) {
     options.width = options.height = 200;
     CompareResult result;
     std::vector<std::uint8_t> panels;
-    ASSERT_FALSE(compare_scene(core, reference, options, result, &panels, true, ReferenceKind::opengl));
+    ASSERT_TRUE(compare_scene(core, reference, options, result, &panels, true, ReferenceKind::opengl));
     const int scale = panel_label_scale(options.height);
     ASSERT_EQ(scale, 2);
     const int box_width = (6 * kGlyphAdvance + 1) * scale, box_height = (kGlyphHeight + 2) * scale;

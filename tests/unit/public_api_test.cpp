@@ -74,14 +74,14 @@ TEST(Scene, DefaultsAreFxrRendersScene) {
     EXPECT_EQ(scene.cull, CullMode::scene);
     // And `fxr render` with no options renders exactly it.
     host::RenderOptions options;
-    ASSERT_FALSE(host::parse_render_options({}, options));
+    ASSERT_TRUE(host::parse_render_options({}, options));
     host::LoadedBody body;
     test::load_body("fer/teddy.obj", body);
     host::Frame cli, plain;
-    ASSERT_FALSE(host::render_frame(body, options, cli));
+    ASSERT_TRUE(host::render_frame(body, options, cli));
     host::RenderOptions defaults;
     defaults.scene = Scene{};
-    ASSERT_FALSE(host::render_frame(body, defaults, plain));
+    ASSERT_TRUE(host::render_frame(body, defaults, plain));
     EXPECT_EQ(cli.pixels, plain.pixels);
     EXPECT_GT(cli.stats.drawn, 1000u);
 }
@@ -103,7 +103,7 @@ TEST(Scene, BenchSceneIsThePresetOfTheCli) {
     EXPECT_EQ(bench.lighting.lights[0].kind, LightSource::Kind::directional);
     EXPECT_EQ(bench.mode, ShadeMode::flat);
     host::RenderOptions options;
-    ASSERT_FALSE(
+    ASSERT_TRUE(
         host::parse_render_options(std::vector<std::string_view>{"--preset", "bench", "--mode", "flat"}, options));
     EXPECT_EQ(options.scene.camera.eye, bench.camera.eye);
     EXPECT_EQ(options.scene.camera.projection, bench.camera.projection);
@@ -117,7 +117,7 @@ TEST(Scene, BenchSceneIsThePresetOfTheCli) {
 // (0.3 went to 19661 in Q16.16 and 9831 in Q1.15, where 0.3_q15 is 9830).
 TEST(Scene, CliCoefficientsAreTheLiterals) {
     host::RenderOptions options;
-    ASSERT_FALSE(host::parse_render_options(
+    ASSERT_TRUE(host::parse_render_options(
         std::vector<std::string_view>{"--ambient", "255,0.3", "--diffuse", "255,0.7", "--specular", "0.3,8"}, options));
     EXPECT_EQ(options.scene.lighting.ambient_k[0], 0.3_q15);
     EXPECT_EQ(options.scene.lighting.diffuse_k[1], 0.7_q15);

@@ -204,8 +204,8 @@ const glm::dvec3 kFloorEye{0.3125, 1.25, -2.5};  // exact in Q16.16, as the scen
 
 ReferenceBody textured_floor(Sampling sampling) {
     ReferenceBody floor;
-    std::string error;
-    EXPECT_TRUE(load_reference_body(kFloor, "floor", floor, error)) << error;
+    const auto loaded = load_reference_body(kFloor, "floor", floor);
+    EXPECT_TRUE(loaded) << loaded.error();
     for (const glm::dvec3& p : floor.positions) floor.uvs.emplace_back((p.x + 1) / 2, (p.z + 1) / 2);
     Material m;
     m.texture = 0;

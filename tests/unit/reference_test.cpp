@@ -226,9 +226,10 @@ TEST(ReferenceCamera, CoreProjectsWithinOneSixteenthPixel) {
 
 void load_both(const std::string& name, LoadedBody& core, ReferenceBody& reference) {
     test::load_body(name, core);
-    std::string text, error;
-    ASSERT_TRUE(read_file(test::model_path(name), text, error)) << error;
-    ASSERT_TRUE(load_reference_body(text, name, reference, error)) << error;
+    const auto text = read_file(test::model_path(name));
+    ASSERT_TRUE(text) << text.error();
+    const auto loaded = load_reference_body(*text, name, reference);
+    ASSERT_TRUE(loaded) << loaded.error();
     ASSERT_EQ(reference.positions.size(), core.vertex_count());
     ASSERT_EQ(reference.triangles.size(), core.body().triangles.size());
 }
@@ -281,23 +282,24 @@ INSTANTIATE_TEST_SUITE_P(Models, ReferenceModels,
 TEST(ReferenceBody, PlacementAndNormalsByHand) {
     // A 2 x 1 x 0 rectangle at (10, 20, 30): centred and scaled by 2/2, normal +z.
     ReferenceBody body;
-    std::string error;
-    ASSERT_TRUE(
-        load_reference_body("v 9 19.5 30\nv 11 19.5 30\nv 11 20.5 30\nv 9 20.5 30\nf 1 2 3 4\n", "r", body, error))
-        << error;
+    const auto rectangle =
+        load_reference_body("v 9 19.5 30\nv 11 19.5 30\nv 11 20.5 30\nv 9 20.5 30\nf 1 2 3 4\n", "r", body);
+    ASSERT_TRUE(rectangle) << rectangle.error();
     EXPECT_EQ(body.positions[0], glm::dvec3(-1, -0.5, 0));
     EXPECT_EQ(body.positions[2], glm::dvec3(1, 0.5, 0));
     EXPECT_EQ(body.face_normals[0], glm::dvec3(0, 0, 1));
     EXPECT_EQ(body.vertex_normals[3], glm::dvec3(0, 0, 1));
     // Two faces at a right angle: the shared vertices get the normalised sum (1, 0, 1) / sqrt 2.
-    ASSERT_TRUE(load_reference_body("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 4 3\n", "r", body, error))
-        << error;
+    const auto corner = load_reference_body("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 4 3\n", "r", body);
+    ASSERT_TRUE(corner) << corner.error();
     EXPECT_NEAR(body.vertex_normals[0].x, -std::sqrt(0.5), 1e-15);
     EXPECT_NEAR(body.vertex_normals[0].z, -std::sqrt(0.5), 1e-15);
-    EXPECT_FALSE(load_reference_body("v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n", "same", body, error));
-    EXPECT_EQ(error, "same: " + std::string(status_text(Status::zero_extent)));
-    EXPECT_FALSE(load_reference_body("v 1 1 1\nf 1 2 3\n", "bad", body, error));
-    EXPECT_EQ(error.rfind("bad:2: ", 0), 0u) << error;
+    const auto same = load_reference_body("v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n", "same", body);
+    ASSERT_FALSE(same);
+    EXPECT_EQ(same.error(), "same: " + std::string(status_text(Status::zero_extent)));
+    const auto bad = load_reference_body("v 1 1 1\nf 1 2 3\n", "bad", body);
+    ASSERT_FALSE(bad);
+    EXPECT_EQ(bad.error().rfind("bad:2: ", 0), 0u) << bad.error();
 }
 
 // ---- frames ----
@@ -331,9 +333,10 @@ double ray_cast_cube(const ReferenceCameraSpec& c, double focal, int size, int p
 
 TEST(ReferenceRender, CubeFromACornerByRayCasting) {
     ReferenceBody cube;
-    std::string text, error;
-    ASSERT_TRUE(read_file(test::model_path("fer/kocka.obj"), text, error)) << error;
-    ASSERT_TRUE(load_reference_body(text, "kocka", cube, error)) << error;
+    const auto text = read_file(test::model_path("fer/kocka.obj"));
+    ASSERT_TRUE(text) << text.error();
+    const auto loaded = load_reference_body(*text, "kocka", cube);
+    ASSERT_TRUE(loaded) << loaded.error();
     const ReferenceCameraSpec corner{{3, 2.5, 2}, {0, 0, 0}, {0, 1, 0}, 0};
     ReferenceFrame frame;
     for (CullMode cull : {CullMode::scene, CullMode::screen}) {
@@ -380,8 +383,8 @@ const Lighting kSquareLighting = test::lab_light(q16(-1, 1, -2), false, 200, kOn
 
 ReferenceFrame render_square(ShadeMode mode, const Lighting& lighting = kSquareLighting) {
     ReferenceBody body;
-    std::string error;
-    EXPECT_TRUE(load_reference_body(kSquare, "square", body, error)) << error;
+    const auto loaded = load_reference_body(kSquare, "square", body);
+    EXPECT_TRUE(loaded) << loaded.error();
     ReferenceFrame frame;
     EXPECT_EQ(render_reference(body, scene_of(kSquareCamera, mode, CullMode::scene, lighting), 240, 240, kColor,
                                kBackground, frame),
@@ -455,8 +458,8 @@ TEST(ReferenceRender, SquareWire) {
 
 TEST(ReferenceRender, CoreMatchesTheSquareWithinOneLevel) {
     LoadedBody core;
-    std::string error;
-    ASSERT_TRUE(core.load(kSquare, "square", error)) << error;
+    const auto loaded = core.load(kSquare, "square");
+    ASSERT_TRUE(loaded) << loaded.error();
     for (ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud}) {
         const Scene scene = scene_of(kSquareCamera, mode, CullMode::scene, kSquareLighting);
         std::vector<std::uint8_t> levels(240 * 240);
@@ -651,8 +654,8 @@ TEST(ReferenceRender, SquarePhongByHand) {
     // one depth, so perspective-correct interpolation changes nothing.
     for (const bool perspective : {false, true}) {
         ReferenceBody body;
-        std::string error;
-        ASSERT_TRUE(load_reference_body(kSquare, "square", body, error)) << error;
+        const auto loaded = load_reference_body(kSquare, "square", body);
+        ASSERT_TRUE(loaded) << loaded.error();
         Scene scene = scene_of(kSquareCamera, ShadeMode::phong, CullMode::scene, kSquareLighting);
         scene.perspective_correct = perspective;
         ReferenceFrame frame;
@@ -724,8 +727,8 @@ glm::dvec3 weights_in(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3
 
 TEST(ReferenceRender, PerspectiveCorrectInterpolationFollowsTheSurface) {
     ReferenceBody floor;
-    std::string error;
-    ASSERT_TRUE(load_reference_body(kFloor, "floor", floor, error)) << error;
+    const auto loaded = load_reference_body(kFloor, "floor", floor);
+    ASSERT_TRUE(loaded) << loaded.error();
     ASSERT_EQ(floor.vertex_normals[0], glm::dvec3(0, 1, 0));
     Lighting lighting = test::lab_light(q16(0.4, 0.6, 0.2), false, 255, kOneQ15 / 10, 255, kOneQ15 * 6 / 10);
     lighting.specular_k = {k15(0.3), k15(0.3), k15(0.3)};

@@ -15,8 +15,8 @@ namespace {
 ViewState parsed(std::vector<std::string_view> args, int* zoom_out = nullptr) {
     ViewState state;
     int zoom = -1;
-    const auto problem = parse_view_args(args, state, zoom);
-    EXPECT_FALSE(problem) << *problem;
+    const auto read = parse_view_args(args, state, zoom);
+    EXPECT_TRUE(read) << read.error();
     if (zoom_out != nullptr) *zoom_out = zoom;
     return state;
 }
@@ -71,14 +71,15 @@ void expect_command_line_renders_view(const ViewState& state) {
     ASSERT_EQ(words[1], "render");
     const std::vector<std::string_view> args(words.begin() + 2, words.end());
     RenderOptions render;
-    const auto problem = parse_render_options(args, render);
-    ASSERT_FALSE(problem) << *problem << " in " << line;
+    const auto read = parse_render_options(args, render);
+    ASSERT_TRUE(read) << read.error() << " in " << line;
     LoadedBody body;
-    std::string source, error;
-    ASSERT_TRUE(load_model(std::nullopt, render.body, body, source, error)) << error;
+    std::string source;
+    const auto loaded = load_model(std::nullopt, render.body, body, source);
+    ASSERT_TRUE(loaded) << loaded.error();
     Frame from_line, shown;
-    ASSERT_FALSE(render_frame(body, render, from_line));
-    ASSERT_FALSE(render_frame(body, state.options, shown));
+    ASSERT_TRUE(render_frame(body, render, from_line));
+    ASSERT_TRUE(render_frame(body, state.options, shown));
     EXPECT_EQ(render.band_rows, state.options.band_rows) << line;
     EXPECT_EQ(from_line.width, shown.width);
     EXPECT_TRUE(from_line.pixels == shown.pixels) << line;
@@ -110,11 +111,13 @@ TEST(ViewState, RefusesTheOptionsOfAStillAndBadZoom) {
                                                       {"--mode", "gouraudd"}}) {
         ViewState s;
         int zoom = 0;
-        EXPECT_TRUE(parse_view_args(args, s, zoom)) << args[0];
+        EXPECT_FALSE(parse_view_args(args, s, zoom)) << args[0];
     }
     ViewState s;
     int zoom = 0;
-    EXPECT_EQ(parse_view_args(std::vector<std::string_view>{"--output", "x.png"}, s, zoom).value_or(""),
+    const auto refused = parse_view_args(std::vector<std::string_view>{"--output", "x.png"}, s, zoom);
+    ASSERT_FALSE(refused);
+    EXPECT_EQ(refused.error(),
               "option --output is not for fxr view: `s` saves the frame shown, `p` prints its fxr render command");
 }
 
