@@ -14,17 +14,17 @@ std::pair<int, int> upright_size(const PanelSpec& spec) {
 
 }  // namespace
 
-Problem GlassWindow::open(const PanelEmulator& emulator, const PanelSpec& spec, int zoom, bool outline_updates,
-                          std::optional<int> frames, std::unique_ptr<GlassWindow>& window) {
+host::Result<> GlassWindow::open(const PanelEmulator& emulator, const PanelSpec& spec, int zoom, bool outline_updates,
+                                 std::optional<int> frames, std::unique_ptr<GlassWindow>& window) {
     std::unique_ptr<GlassWindow> w(new GlassWindow(emulator, spec, outline_updates, frames));
     const auto [width, height] = upright_size(spec);
-    if (auto r = host::FrameWindow::open("fxr-panel: starting", width, height, zoom, w->window_); !r) return r.error();
+    if (auto r = host::FrameWindow::open("fxr-panel: starting", width, height, zoom, w->window_); !r) return r;
     window = std::move(w);
-    return std::nullopt;
+    return {};
 }
 
-Problem GlassWindow::frame_shown(std::uint64_t index, const SendStats& sent, std::span<const Window> windows,
-                                 bool& stop) {
+host::Result<> GlassWindow::frame_shown(std::uint64_t index, const SendStats& sent, std::span<const Window> windows,
+                                        bool& stop) {
     // What the viewer sees, upright: the image --emulate writes.
     const std::vector<std::uint16_t> upright =
         turn_clockwise(emulator_.visible(), spec_.glass_width, spec_.glass_height, 4 - spec_.rotation);
@@ -32,7 +32,7 @@ Problem GlassWindow::frame_shown(std::uint64_t index, const SendStats& sent, std
     if (outline_updates_ && index > 0) {  // the first frame is sent whole
         for (const Window& w : windows) outlines.push_back({w.x0, w.y0, w.x1, w.y1});
     }
-    if (auto r = window_->show(upright, outlines); !r) return r.error();
+    if (auto r = window_->show(upright, outlines); !r) return r;
     shown_ = index + 1;
     std::string title = "fxr-panel: frame " + std::to_string(shown_);
     if (frames_) title += " of " + std::to_string(*frames_);
@@ -40,7 +40,7 @@ Problem GlassWindow::frame_shown(std::uint64_t index, const SendStats& sent, std
     window_->set_title(title);
     closed_ = window_->close_requested();
     stop = closed_;
-    return std::nullopt;
+    return {};
 }
 
 void GlassWindow::hold(const std::atomic<bool>& stop) {

@@ -19,12 +19,12 @@ class GlassWindow final : public FrameObserver {
 public:
     // A window on `emulator`'s glass (the module of `spec`), `zoom` window pixels a panel pixel
     // (0: fit the screen); `frames` the run's length, if set, for the title.
-    static Problem open(const PanelEmulator& emulator, const PanelSpec& spec, int zoom, bool outline_updates,
-                        std::optional<int> frames, std::unique_ptr<GlassWindow>& window);
+    static host::Result<> open(const PanelEmulator& emulator, const PanelSpec& spec, int zoom, bool outline_updates,
+                               std::optional<int> frames, std::unique_ptr<GlassWindow>& window);
 
     // Shows the glass; stops the run when the window was closed (or q / Escape).
-    Problem frame_shown(std::uint64_t index, const SendStats& sent, std::span<const Window> windows,
-                        bool& stop) override;
+    host::Result<> frame_shown(std::uint64_t index, const SendStats& sent, std::span<const Window> windows,
+                               bool& stop) override;
     // After the last frame: keeps the glass on screen until the window is closed or `stop` is set
     // (at once when it was closed during the run).
     void hold(const std::atomic<bool>& stop);

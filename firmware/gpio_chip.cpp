@@ -52,8 +52,8 @@ std::vector<FoundChip> list_gpio_chips(const std::string& dev_dir, const LabelRe
     for (const auto& [number, path] : numbered) {
         FoundChip chip{path, std::nullopt, ""};
         std::string label;
-        if (auto problem = read_label(path, label)) {
-            chip.error = *problem;
+        if (auto r = read_label(path, label); !r) {
+            chip.error = r.error();
         } else {
             chip.label = label;
         }
@@ -62,20 +62,20 @@ std::vector<FoundChip> list_gpio_chips(const std::string& dev_dir, const LabelRe
     return chips;
 }
 
-Problem choose_gpio_chip(std::span<const FoundChip> chips, const ChipRequest& request, std::string& path) {
+host::Result<> choose_gpio_chip(std::span<const FoundChip> chips, const ChipRequest& request, std::string& path) {
     const std::string wanted = "'" + request.label + "'";
     if (request.device) {
         const auto it =
             std::find_if(chips.begin(), chips.end(), [&](const FoundChip& c) { return c.path == *request.device; });
         if (it == chips.end() || !it->label || label_matches(*it, request.label)) {
             path = *request.device;  // absent or unreadable: opening it reports why
-            return std::nullopt;
+            return {};
         }
-        return "GPIO chip " + it->path + " is '" + *it->label + "', not the header's chip " + wanted +
-               " (chips: " + describe(chips) +
-               "). On a Raspberry Pi 5 with a kernel before 6.6.45 the header is "
-               "pinctrl-rp1 (gpiochip4): leave --gpiochip out to find the chip by its label, or give "
-               "--gpiochip-label with this chip's label ('any' checks none)";
+        return host::fail("GPIO chip " + it->path + " is '" + *it->label + "', not the header's chip " + wanted +
+                          " (chips: " + describe(chips) +
+                          "). On a Raspberry Pi 5 with a kernel before 6.6.45 the header is "
+                          "pinctrl-rp1 (gpiochip4): leave --gpiochip out to find the chip by its label, or give "
+                          "--gpiochip-label with this chip's label ('any' checks none)");
     }
     std::vector<const FoundChip*> matching;
     for (const FoundChip& chip : chips) {
@@ -83,16 +83,18 @@ Problem choose_gpio_chip(std::span<const FoundChip> chips, const ChipRequest& re
     }
     if (matching.size() == 1) {
         path = matching.front()->path;
-        return std::nullopt;
+        return {};
     }
     if (matching.empty()) {
-        return "no GPIO chip is labelled " + wanted + " (chips: " + describe(chips) +
-               "): give --gpiochip /dev/gpiochipN, and --gpiochip-label with its label on a board other than a "
-               "Raspberry Pi";
+        return host::fail(
+            "no GPIO chip is labelled " + wanted + " (chips: " + describe(chips) +
+            "): give --gpiochip /dev/gpiochipN, and --gpiochip-label with its label on a board other than a "
+            "Raspberry Pi");
     }
     std::string names;
     for (const FoundChip* chip : matching) names += (names.empty() ? "" : ", ") + chip->path;
-    return "several GPIO chips are labelled " + wanted + " (" + names + "): give --gpiochip with the one on the header";
+    return host::fail("several GPIO chips are labelled " + wanted + " (" + names +
+                      "): give --gpiochip with the one on the header");
 }
 
 }  // namespace fxr::panel

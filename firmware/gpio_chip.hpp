@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "problem.hpp"
+#include "result.hpp"
 
 namespace fxr::panel {
 
@@ -31,7 +31,7 @@ struct FoundChip {
 };
 
 // Reads a chip's label (GpioLines::read_label, or a stand-in in the tests).
-using LabelReader = std::function<Problem(const std::string& path, std::string& label)>;
+using LabelReader = std::function<host::Result<>(const std::string& path, std::string& label)>;
 
 // The chips in `dev_dir` (entries named gpiochipN), in the order of N, with their labels.
 std::vector<FoundChip> list_gpio_chips(const std::string& dev_dir, const LabelReader& read_label);
@@ -39,7 +39,7 @@ std::vector<FoundChip> list_gpio_chips(const std::string& dev_dir, const LabelRe
 // The path to open: the requested device if its label matches (or the label is "any", or the
 // label cannot be read: opening it will say why), else the one chip whose label matches. Fails
 // naming the chip asked for, its label and the chips present.
-Problem choose_gpio_chip(std::span<const FoundChip> chips, const ChipRequest& request, std::string& path);
+host::Result<> choose_gpio_chip(std::span<const FoundChip> chips, const ChipRequest& request, std::string& path);
 
 // "gpiochip0", "0" or "/dev/gpiochip0" -> "/dev/gpiochip0".
 std::string gpiochip_path(std::string_view name);

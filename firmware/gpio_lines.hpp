@@ -9,7 +9,7 @@
 
 #include <fxr_panel/transport.hpp>
 
-#include "problem.hpp"
+#include "result.hpp"
 
 namespace fxr::panel {
 
@@ -25,15 +25,16 @@ public:
 
     // Opens `chip_path` (/dev/gpiochipN) and requests the lines as outputs, consumer "fxr-panel":
     // DC high, RESET high (running), backlight low (off). The chip and every request are released
-    // by the destructor. On failure returns a message naming the chip or line and the reason.
-    static Problem open(const std::string& chip_path, const LineOffsets& offsets, std::unique_ptr<GpioLines>& lines);
+    // by the destructor. A failure's message names the chip or line and the reason.
+    static host::Result<> open(const std::string& chip_path, const LineOffsets& offsets,
+                               std::unique_ptr<GpioLines>& lines);
     // The chip's label (gpiodetect's middle column), for finding the header's chip (gpio_chip.hpp).
-    static Problem read_label(const std::string& chip_path, std::string& label);
+    static host::Result<> read_label(const std::string& chip_path, std::string& label);
     // "libgpiod 1.x" or "libgpiod 2.x": the API this build uses.
     static const char* api();
 
     // Drives a line; a line that is not wired is ignored.
-    virtual Problem set(Line line, bool high) = 0;
+    virtual host::Result<> set(Line line, bool high) = 0;
 };
 
 // "cannot open GPIO chip PATH: reason", with a hint for a missing device or a missing permission.

@@ -31,14 +31,14 @@ public:
           chip_path_(std::move(chip_path)),
           offsets_{offsets.dc, offsets.reset, offsets.backlight} {}
 
-    Problem set(Line line, bool high) override {
+    host::Result<> set(Line line, bool high) override {
         const std::optional<unsigned>& offset = offsets_[static_cast<int>(line)];
-        if (!offset) return std::nullopt;
+        if (!offset) return {};
         if (gpiod_line_request_set_value(request_.get(), *offset,
                                          high ? GPIOD_LINE_VALUE_ACTIVE : GPIOD_LINE_VALUE_INACTIVE) != 0) {
-            return gpio_error("cannot set line " + std::to_string(*offset) + " of " + chip_path_, errno);
+            return host::fail(gpio_error("cannot set line " + std::to_string(*offset) + " of " + chip_path_, errno));
         }
-        return std::nullopt;
+        return {};
     }
 
 private:
@@ -64,18 +64,19 @@ bool add_output(gpiod_line_config* config, std::optional<unsigned> offset, bool 
 
 const char* GpioLines::api() { return "libgpiod 2.x"; }
 
-Problem GpioLines::read_label(const std::string& chip_path, std::string& label) {
+host::Result<> GpioLines::read_label(const std::string& chip_path, std::string& label) {
     const ChipHandle chip(gpiod_chip_open(chip_path.c_str()));
-    if (!chip) return gpio_error("cannot open GPIO chip " + chip_path, errno);
+    if (!chip) return host::fail(gpio_error("cannot open GPIO chip " + chip_path, errno));
     const ChipInfoHandle info(gpiod_chip_get_info(chip.get()));
-    if (!info) return gpio_error("cannot read the label of GPIO chip " + chip_path, errno);
+    if (!info) return host::fail(gpio_error("cannot read the label of GPIO chip " + chip_path, errno));
     label = gpiod_chip_info_get_label(info.get());
-    return std::nullopt;
+    return {};
 }
 
-Problem GpioLines::open(const std::string& chip_path, const LineOffsets& offsets, std::unique_ptr<GpioLines>& lines) {
+host::Result<> GpioLines::open(const std::string& chip_path, const LineOffsets& offsets,
+                               std::unique_ptr<GpioLines>& lines) {
     ChipHandle chip(gpiod_chip_open(chip_path.c_str()));
-    if (!chip) return gpio_error("cannot open GPIO chip " + chip_path, errno);
+    if (!chip) return host::fail(gpio_error("cannot open GPIO chip " + chip_path, errno));
     std::string names = std::to_string(offsets.dc);
     if (offsets.reset) names += ", " + std::to_string(*offsets.reset);
     if (offsets.backlight) names += ", " + std::to_string(*offsets.backlight);
@@ -85,13 +86,13 @@ Problem GpioLines::open(const std::string& chip_path, const LineOffsets& offsets
     if (!line_config || !request_config || !add_output(line_config.get(), offsets.dc, true) ||
         !add_output(line_config.get(), offsets.reset, true) ||
         !add_output(line_config.get(), offsets.backlight, false)) {
-        return gpio_error(what, errno);
+        return host::fail(gpio_error(what, errno));
     }
     gpiod_request_config_set_consumer(request_config.get(), "fxr-panel");
     RequestHandle request(gpiod_chip_request_lines(chip.get(), request_config.get(), line_config.get()));
-    if (!request) return gpio_error(what, errno);
+    if (!request) return host::fail(gpio_error(what, errno));
     lines = std::make_unique<GpioLinesV2>(std::move(chip), std::move(request), chip_path, offsets);
-    return std::nullopt;
+    return {};
 }
 
 }  // namespace fxr::panel

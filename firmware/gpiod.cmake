@@ -13,6 +13,8 @@ message(STATUS "fxr-panel: libgpiod ${LIBGPIOD_VERSION}, using ${fxr_gpio_source
 
 add_library(fxr_gpio_lines STATIC ${CMAKE_CURRENT_LIST_DIR}/${fxr_gpio_source} ${CMAKE_CURRENT_LIST_DIR}/gpio_error.cpp
                            ${CMAKE_CURRENT_LIST_DIR}/gpio_chip.cpp)
-# panel/include: the Line the drivers name (fxr_panel/transport.hpp, header only).
-target_include_directories(fxr_gpio_lines PUBLIC ${CMAKE_CURRENT_LIST_DIR} ${CMAKE_CURRENT_LIST_DIR}/panel/include)
+# panel/include: the Line the drivers name (fxr_panel/transport.hpp, header only); host/platform:
+# result.hpp (header only), which its functions return (gpiod2_build has no fxr_platform to link).
+target_include_directories(fxr_gpio_lines PUBLIC ${CMAKE_CURRENT_LIST_DIR} ${CMAKE_CURRENT_LIST_DIR}/panel/include
+                                                 ${CMAKE_CURRENT_LIST_DIR}/../host/platform)
 target_link_libraries(fxr_gpio_lines PUBLIC PkgConfig::LIBGPIOD PRIVATE fxr_warnings)

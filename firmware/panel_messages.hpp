@@ -5,14 +5,15 @@
 #include <fxr_panel/status.hpp>
 
 #include "host_transport.hpp"
-#include "problem.hpp"
+#include "result.hpp"
 
 namespace fxr::panel {
 
-// nullopt for ok; the transport's own message for a failed write or line; else status_text().
-Problem problem_of(PanelStatus status, const HostTransport& transport);
+// A success for ok; a failure with the transport's own message for a failed write or line, else
+// with status_text().
+host::Result<> result_of(PanelStatus status, const HostTransport& transport);
 
 // check_spec()'s verdict, with the spec's numbers and a hint.
-Problem spec_problem(const PanelSpec& spec);
+host::Result<> check_panel_spec(const PanelSpec& spec);
 
 }  // namespace fxr::panel

@@ -126,103 +126,105 @@ std::string_view setting_name(const host::OptionSpec& option) { return option.na
 
 }  // namespace
 
-Problem apply_setting(std::string_view name, std::string_view value, PanelOptions& o) {
+host::Result<> apply_setting(std::string_view name, std::string_view value, PanelOptions& o) {
     const auto bad = [&](const char* expected) {
         return "bad value for " + std::string(name) + ": '" + std::string(value) + "' (" + expected + ")";
     };
     if (name == "panel") {
         const auto it = std::find(kControllerNames.begin(), kControllerNames.end(), value);
-        if (it == kControllerNames.end()) return bad("st7789 or ili9341");
+        if (it == kControllerNames.end()) return host::fail(bad("st7789 or ili9341"));
         o.controller = static_cast<Controller>(it - kControllerNames.begin());
     } else if (name == "panel-size") {
         const auto size = parse_two(value, 'x');
-        if (!size || (*size)[0] < 1 || (*size)[1] < 1) return bad("WxH, e.g. 240x240");
+        if (!size || (*size)[0] < 1 || (*size)[1] < 1) return host::fail(bad("WxH, e.g. 240x240"));
         o.panel_size = size;
     } else if (name == "rotation") {
         const auto r = parse_unsigned(value, 3);
-        if (!r) return bad("0, 1, 2 or 3");
+        if (!r) return host::fail(bad("0, 1, 2 or 3"));
         o.rotation = static_cast<int>(*r);
     } else if (name == "bgr" || name == "invert") {
         const auto yes = parse_yes_no(value);
-        if (!yes) return bad("yes or no");
+        if (!yes) return host::fail(bad("yes or no"));
         (name == "bgr" ? o.bgr : o.invert) = yes;
     } else if (name == "offset") {
         const auto offset = parse_two(value, ',');
-        if (!offset) return bad("X,Y, non-negative");
+        if (!offset) return host::fail(bad("X,Y, non-negative"));
         o.offset = offset;
     } else if (name == "spidev") {
-        if (value.empty()) return bad("a device path such as /dev/spidev0.0");
+        if (value.empty()) return host::fail(bad("a device path such as /dev/spidev0.0"));
         o.spidev = std::string(value);
     } else if (name == "speed") {
         const auto hz = parse_hz(value);
-        if (!hz) return bad("1000 to 125000000 Hz, e.g. 32000000 or 62.5M");
+        if (!hz) return host::fail(bad("1000 to 125000000 Hz, e.g. 32000000 or 62.5M"));
         o.speed_hz = *hz;
     } else if (name == "spi-mode") {
         const auto mode = parse_unsigned(value, 3);
-        if (!mode) return bad("0, 1, 2 or 3");
+        if (!mode) return host::fail(bad("0, 1, 2 or 3"));
         o.spi_mode = static_cast<std::uint8_t>(*mode);
     } else if (name == "gpiochip") {
-        if (value.empty()) return bad("a chip such as gpiochip0, or auto");
+        if (value.empty()) return host::fail(bad("a chip such as gpiochip0, or auto"));
         o.gpiochip.device = value == "auto" ? std::nullopt : std::optional(gpiochip_path(value));
     } else if (name == "gpiochip-label") {
-        if (value.empty()) return bad("a label pattern such as pinctrl-*, or any");
+        if (value.empty()) return host::fail(bad("a label pattern such as pinctrl-*, or any"));
         o.gpiochip.label = std::string(value);
     } else if (name == "dc" || name == "reset" || name == "backlight") {
         const auto line = parse_unsigned(value, 1023);
         if (name == "dc") {
-            if (!line) return bad("a line offset 0-1023");
+            if (!line) return host::fail(bad("a line offset 0-1023"));
             o.dc_line = *line;
         } else {
-            if (!line && value != "none") return bad("a line offset 0-1023 or none");
+            if (!line && value != "none") return host::fail(bad("a line offset 0-1023 or none"));
             (name == "reset" ? o.reset_line : o.backlight_line) = line;
         }
     } else if (name == "full-refresh-every") {
         const auto k = parse_unsigned(value, 1'000'000);
-        if (!k) return bad("0 to 1000000 frames");
+        if (!k) return host::fail(bad("0 to 1000000 frames"));
         o.full_refresh_every = static_cast<int>(*k);
     } else if (name == "turn") {
         const auto deg = host::parse_q16(value);
-        if (!deg || *deg < -360 * (1 << 16) || *deg > 360 * (1 << 16)) return bad("degrees, -360 to 360");
+        if (!deg || *deg < -360 * (1 << 16) || *deg > 360 * (1 << 16)) return host::fail(bad("degrees, -360 to 360"));
         o.turn_deg_q16 = *deg;
     } else {
         std::vector<std::string_view> names;
         for (const host::OptionSpec& setting : kPanelSettings) names.push_back(setting_name(setting));
-        return "unknown setting '" + std::string(name) + "'" + host::did_you_mean(name, names);
+        return host::fail("unknown setting '" + std::string(name) + "'" + host::did_you_mean(name, names));
     }
-    return std::nullopt;
+    return {};
 }
 
-Problem apply_config_text(std::string_view text, const std::string& source, PanelOptions& options) {
+host::Result<> apply_config_text(std::string_view text, const std::string& source, PanelOptions& options) {
     for (const host::TextLine& text_line : host::text_lines(text)) {
         const std::uint32_t line_number = text_line.number;
         const std::string_view line = host::trimmed(text_line.text);
         if (line.empty()) continue;
         const auto where = source + ":" + std::to_string(line_number) + ": ";
         const std::size_t equals = line.find('=');
-        if (equals == std::string_view::npos) return where + "expected NAME = VALUE";
-        if (auto problem =
-                apply_setting(host::trimmed(line.substr(0, equals)), host::trimmed(line.substr(equals + 1)), options)) {
-            return where + *problem;
+        if (equals == std::string_view::npos) return host::fail(where + "expected NAME = VALUE");
+        if (auto r =
+                apply_setting(host::trimmed(line.substr(0, equals)), host::trimmed(line.substr(equals + 1)), options);
+            !r) {
+            return host::fail(where + r.error());
         }
     }
-    return std::nullopt;
+    return {};
 }
 
-Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& options, host::SceneOptions& scene) {
+host::Result<> parse_panel_args(std::span<const std::string_view> args, PanelOptions& options,
+                                host::SceneOptions& scene) {
     std::vector<host::Argument> arguments;
     if (auto r =
             host::read_arguments(args, {kPanelSettings, kPanelRunOptions, host::kSceneOptions}, arguments, kRenderOnly);
         !r) {
-        return r.error();
+        return r;
     }
     // The files first, so that every command-line setting overrides them.
     for (const host::Argument& a : arguments) {
         if (!a.is("--config")) continue;
         const std::string path(a.value);
         const host::Result<std::string> text = host::read_file(path);
-        if (!text) return "cannot read config: " + text.error();
+        if (!text) return host::fail("cannot read config: " + text.error());
         options.config_files.push_back(path);
-        if (auto problem = apply_config_text(*text, path, options)) return problem;
+        if (auto r = apply_config_text(*text, path, options); !r) return r;
     }
     for (const host::Argument& a : arguments) {
         if (a.is("--config")) continue;
@@ -234,28 +236,31 @@ Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& o
             options.outline_updates = true;
         } else if (a.is("--zoom")) {
             const auto n = host::parse_count(a.value);
-            if (!n || *n < 1 || *n > kMaxZoom) return a.bad_value() + " (1.." + std::to_string(kMaxZoom) + ")";
+            if (!n || *n < 1 || *n > kMaxZoom)
+                return host::fail(a.bad_value() + " (1.." + std::to_string(kMaxZoom) + ")");
             options.glass_zoom = *n;
         } else if (a.is("--emulate")) {
             if (host::image_format(a.value) != host::ImageFormat::ppm) {
-                return "bad value for --emulate: '" + std::string(a.value) + "' (a PPM file name, ending in .ppm)";
+                return host::fail("bad value for --emulate: '" + std::string(a.value) +
+                                  "' (a PPM file name, ending in .ppm)");
             }
             options.emulate = std::string(a.value);
         } else if (a.is("--frames")) {
             const auto n = host::parse_count(a.value);
-            if (!n || *n < 1) return "bad value for --frames: '" + std::string(a.value) + "' (1 or more)";
+            if (!n || *n < 1) return host::fail("bad value for --frames: '" + std::string(a.value) + "' (1 or more)");
             options.frames = *n;
         } else if (a.in(kPanelSettings)) {
-            if (auto problem = apply_setting(setting_name(*a.option), a.value, options)) return problem;
+            if (auto r = apply_setting(setting_name(*a.option), a.value, options); !r) return r;
         } else if (auto r = host::apply_scene_argument(a, scene); !r) {
-            return r.error();
+            return r;
         }
     }
     if (!options.show_glass && (options.outline_updates || options.glass_zoom > 0)) {
-        return std::string(options.outline_updates ? "--outline-updates" : "--zoom") + " needs --show-glass";
+        return host::fail(std::string(options.outline_updates ? "--outline-updates" : "--zoom") +
+                          " needs --show-glass");
     }
     host::finish_scene_options(scene);
-    return std::nullopt;
+    return {};
 }
 
 }  // namespace fxr::panel

@@ -15,7 +15,7 @@
 #include "command_line.hpp"
 #include "gpio_chip.hpp"
 #include "scene_options.hpp"
-#include "problem.hpp"
+#include "result.hpp"
 
 namespace fxr::panel {
 
@@ -48,11 +48,11 @@ struct PanelOptions {
     PanelSpec spec() const;
 };
 
-// Applies one setting. Returns a message for an unknown name or a bad value.
-Problem apply_setting(std::string_view name, std::string_view value, PanelOptions& options);
+// Applies one setting; fails, with the message, on an unknown name or a bad value.
+host::Result<> apply_setting(std::string_view name, std::string_view value, PanelOptions& options);
 
-// Applies the settings of a config file's text; messages are "SOURCE:LINE: ...".
-Problem apply_config_text(std::string_view text, const std::string& source, PanelOptions& options);
+// Applies the settings of a config file's text; a failure's message is "SOURCE:LINE: ...".
+host::Result<> apply_config_text(std::string_view text, const std::string& source, PanelOptions& options);
 
 // The help of the settings (as options: --NAME) and of the run's options (--config, --emulate,
 // --frames, --stats).
@@ -60,7 +60,8 @@ std::string panel_options_help();
 
 // Reads fxr-panel's arguments: panel settings, --config FILE (read first, whatever its position),
 // --emulate, --frames, --stats, --show-glass, --outline-updates, --zoom go into `options`; the model and the scene options into `scene`
-// (finished: finish_scene_options). Returns a message for bad usage.
-Problem parse_panel_args(std::span<const std::string_view> args, PanelOptions& options, host::SceneOptions& scene);
+// (finished: finish_scene_options). Fails with the message of bad usage.
+host::Result<> parse_panel_args(std::span<const std::string_view> args, PanelOptions& options,
+                                host::SceneOptions& scene);
 
 }  // namespace fxr::panel

@@ -70,14 +70,14 @@ std::string panel_usage() {
            host::scene_help() + panel_options_help();
 }
 
-Problem show_frames(PanelDriver& driver, const CountingTransport& counter, TurningBody& body,
-                    const PanelOptions& options, const std::atomic<bool>& stop, std::ostream& progress,
-                    RunTotals& totals, FrameObserver* observer) {
+host::Result<> show_frames(PanelDriver& driver, const CountingTransport& counter, TurningBody& body,
+                           const PanelOptions& options, const std::atomic<bool>& stop, std::ostream& progress,
+                           RunTotals& totals, FrameObserver* observer) {
     const auto fail = [&driver](std::string message) {
         driver.force_off();
-        return Problem(std::move(message));
+        return host::Result<>(host::fail(std::move(message)));
     };
-    if (auto problem = problem_of(driver.start(), counter)) return fail(*problem);
+    if (auto r = result_of(driver.start(), counter); !r) return fail(r.error());
     SenderBuffers buffers(driver.geometry());
     FrameSender sender(driver, options.full_refresh_every, buffers.storage());
     // Each frame's windows, for the observer.
@@ -93,14 +93,14 @@ Problem show_frames(PanelDriver& driver, const CountingTransport& counter, Turni
     for (std::uint64_t k = 0; !options.frames || k < static_cast<std::uint64_t>(*options.frames); ++k) {
         if (stop.load()) break;
         const Clock::time_point begin = Clock::now();
-        if (auto problem = body.render(k)) return fail(*problem);
+        if (auto r = body.render(k); !r) return fail(r.error());
         const Clock::time_point rendered = Clock::now();
         const BusCounts before = counter.counts();
         SendStats sent;
         windows.clear();
-        if (auto problem = problem_of(sender.send(body.pixels(), sent), counter)) return fail(*problem);
+        if (auto r = result_of(sender.send(body.pixels(), sent), counter); !r) return fail(r.error());
         if (k == 0) {
-            if (auto problem = problem_of(driver.display_on(), counter)) return fail(*problem);
+            if (auto r = result_of(driver.display_on(), counter); !r) return fail(r.error());
         }
         const Clock::time_point done = Clock::now();
         const BusCounts frame{counter.counts().bytes - before.bytes, counter.counts().transfers - before.transfers};
@@ -126,36 +126,32 @@ Problem show_frames(PanelDriver& driver, const CountingTransport& counter, Turni
         }
         bool observer_stops = false;
         if (observer != nullptr) {
-            if (auto problem = observer->frame_shown(k, sent, windows, observer_stops)) return fail(*problem);
+            if (auto r = observer->frame_shown(k, sent, windows, observer_stops); !r) return fail(r.error());
         }
         if (observer_stops) break;
     }
-    return std::nullopt;
+    return {};
 }
 
 int run_panel(std::span<const std::string_view> args, std::ostream& out, std::ostream& err,
               const std::atomic<bool>& stop) {
     PanelOptions options;
     host::SceneOptions scene;
-    Problem usage_problem = parse_panel_args(args, options, scene);
+    host::Result<> usage = parse_panel_args(args, options, scene);
     const PanelSpec spec = options.spec();
-    if (!usage_problem) usage_problem = spec_problem(spec);
-    if (!usage_problem && options.emulate) {
+    if (usage) usage = check_panel_spec(spec);
+    if (usage && options.emulate) {
         for (const std::string& input : options.config_files) {
-            if (usage_problem) break;
-            if (auto r = host::check_not_input(*options.emulate, input, "config file"); !r) usage_problem = r.error();
+            if (usage) usage = host::check_not_input(*options.emulate, input, "config file");
         }
-        if (!usage_problem && scene.model_path) {
-            if (auto r = host::check_not_input(*options.emulate, *scene.model_path, "model"); !r)
-                usage_problem = r.error();
-        }
+        if (usage && scene.model_path) usage = host::check_not_input(*options.emulate, *scene.model_path, "model");
     }
 #ifndef FXR_HAVE_WINDOW
-    if (!usage_problem && options.show_glass) {
-        usage_problem = "--show-glass needs SDL2, and this fxr-panel was built without it (Debian's libsdl2-dev)";
+    if (usage && options.show_glass) {
+        usage = host::fail("--show-glass needs SDL2, and this fxr-panel was built without it (Debian's libsdl2-dev)");
     }
 #endif
-    if (usage_problem) return host::usage_error(err, "fxr-panel", *usage_problem);
+    if (!usage) return host::usage_error(err, "fxr-panel", usage.error());
     if (options.emulate) {
         if (auto r = host::check_output(*options.emulate); !r) {  // said before the first frame
             err << "fxr-panel: cannot write " << r.error() << "\n";
@@ -184,8 +180,8 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
                                       options.spi_mode,
                                       options.gpiochip,
                                       {options.dc_line, options.reset_line, options.backlight_line}};
-        if (auto problem = SpidevTransport::open(settings, spidev)) {
-            err << "fxr-panel: " << *problem << "\n";
+        if (auto r = SpidevTransport::open(settings, spidev); !r) {
+            err << "fxr-panel: " << r.error() << "\n";
             return 1;
         }
         transport = spidev.get();
@@ -201,23 +197,24 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
 #ifdef FXR_HAVE_WINDOW
     std::unique_ptr<GlassWindow> glass;
     if (options.show_glass) {
-        if (auto problem = GlassWindow::open(*emulator, spec, options.glass_zoom, options.outline_updates,
-                                             options.frames, glass)) {
-            err << "fxr-panel: " << *problem << "\n";
+        if (auto r =
+                GlassWindow::open(*emulator, spec, options.glass_zoom, options.outline_updates, options.frames, glass);
+            !r) {
+            err << "fxr-panel: " << r.error() << "\n";
             return 1;
         }
         observer = glass.get();
     }
 #endif
-    Problem shown_problem;
+    host::Result<> streamed;
     try {
-        shown_problem = show_frames(driver, counter, frames, options, stop, out, totals, observer);
+        streamed = show_frames(driver, counter, frames, options, stop, out, totals, observer);
     } catch (const std::bad_alloc&) {
         driver.force_off();
-        shown_problem = "out of memory";
+        streamed = host::fail("out of memory");
     }
-    if (auto problem = shown_problem) {
-        err << "fxr-panel: " << source << ": " << *problem << "\n";
+    if (!streamed) {
+        err << "fxr-panel: " << source << ": " << streamed.error() << "\n";
         return 1;
     }
 #ifdef FXR_HAVE_WINDOW
@@ -227,9 +224,9 @@ int run_panel(std::span<const std::string_view> args, std::ostream& out, std::os
     std::vector<std::uint16_t> shown;
     if (options.emulate)
         shown = turn_clockwise(emulator->visible(), spec.glass_width, spec.glass_height, 4 - spec.rotation);
-    if (auto problem = problem_of(driver.stop(), counter)) {
+    if (auto r = result_of(driver.stop(), counter); !r) {
         driver.force_off();
-        err << "fxr-panel: " << *problem << "\n";
+        err << "fxr-panel: " << r.error() << "\n";
         return 1;
     }
     // The report before the glass: a run whose standard output fails leaves no file behind.

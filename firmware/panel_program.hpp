@@ -29,18 +29,18 @@ class FrameObserver {
 public:
     virtual ~FrameObserver() = default;
     // Frame `index` was sent as `sent` says, in `windows` (in the order sent). Sets `stop` to end
-    // the run there; a message on failure.
-    virtual Problem frame_shown(std::uint64_t index, const SendStats& sent, std::span<const Window> windows,
-                                bool& stop) = 0;
+    // the run there; a failure carries the message.
+    virtual host::Result<> frame_shown(std::uint64_t index, const SendStats& sent, std::span<const Window> windows,
+                                       bool& stop) = 0;
 };
 
 // Starts the panel, sends frames of `body` until options.frames are shown or `stop` is set (or
 // `observer`, if any, stops it), and leaves the panel showing the last one. `counter` must be the
 // driver's transport. On failure the panel is forced off (PanelDriver::force_off) and the message
 // returned.
-Problem show_frames(PanelDriver& driver, const CountingTransport& counter, TurningBody& body,
-                    const PanelOptions& options, const std::atomic<bool>& stop, std::ostream& progress,
-                    RunTotals& totals, FrameObserver* observer = nullptr);
+host::Result<> show_frames(PanelDriver& driver, const CountingTransport& counter, TurningBody& body,
+                           const PanelOptions& options, const std::atomic<bool>& stop, std::ostream& progress,
+                           RunTotals& totals, FrameObserver* observer = nullptr);
 
 // The whole program: exit status 0 on success (also when stopped by `stop`), 1 on a runtime
 // failure, 2 on bad usage.

@@ -30,33 +30,33 @@ std::size_t read_spidev_bufsiz(const char* path) {
     return kDefaultSpidevBufsiz;
 }
 
-Problem open_spidev(const std::string& device, std::uint32_t speed_hz, std::uint8_t mode, UniqueFd& fd) {
+host::Result<> open_spidev(const std::string& device, std::uint32_t speed_hz, std::uint8_t mode, UniqueFd& fd) {
     UniqueFd opened(::open(device.c_str(), O_RDWR | O_CLOEXEC));
-    if (!opened) return device_error("cannot open " + device, errno);
+    if (!opened) return host::fail(device_error("cannot open " + device, errno));
     std::uint8_t bits = 8;
     if (::ioctl(opened.get(), SPI_IOC_WR_MODE, &mode) != 0)
-        return device_error("cannot set SPI mode on " + device, errno);
+        return host::fail(device_error("cannot set SPI mode on " + device, errno));
     if (::ioctl(opened.get(), SPI_IOC_WR_BITS_PER_WORD, &bits) != 0) {
-        return device_error("cannot set 8 bits per word on " + device, errno);
+        return host::fail(device_error("cannot set 8 bits per word on " + device, errno));
     }
     if (::ioctl(opened.get(), SPI_IOC_WR_MAX_SPEED_HZ, &speed_hz) != 0) {
-        return device_error("cannot set " + std::to_string(speed_hz) + " Hz on " + device, errno);
+        return host::fail(device_error("cannot set " + std::to_string(speed_hz) + " Hz on " + device, errno));
     }
     fd = std::move(opened);
-    return std::nullopt;
+    return {};
 }
 
-Problem SpidevTransport::open(const SpidevSettings& settings, std::unique_ptr<SpidevTransport>& transport) {
+host::Result<> SpidevTransport::open(const SpidevSettings& settings, std::unique_ptr<SpidevTransport>& transport) {
     UniqueFd fd;
-    if (auto problem = open_spidev(settings.device, settings.speed_hz, settings.mode, fd)) return problem;
+    if (auto r = open_spidev(settings.device, settings.speed_hz, settings.mode, fd); !r) return r;
     std::unique_ptr<SpidevTransport> opened(
         new SpidevTransport(std::move(fd), settings.device, settings.speed_hz, read_spidev_bufsiz()));
     const std::vector<FoundChip> chips = list_gpio_chips("/dev", GpioLines::read_label);
     std::string chip_path;
-    if (auto problem = choose_gpio_chip(chips, settings.gpiochip, chip_path)) return problem;
-    if (auto problem = GpioLines::open(chip_path, settings.lines, opened->lines_)) return problem;
+    if (auto r = choose_gpio_chip(chips, settings.gpiochip, chip_path); !r) return r;
+    if (auto r = GpioLines::open(chip_path, settings.lines, opened->lines_); !r) return r;
     transport = std::move(opened);
-    return std::nullopt;
+    return {};
 }
 
 bool SpidevTransport::write(std::span<const std::uint8_t> bytes) {
@@ -78,8 +78,8 @@ bool SpidevTransport::write(std::span<const std::uint8_t> bytes) {
 }
 
 bool SpidevTransport::set_line(Line line, bool high) {
-    if (Problem problem = lines_->set(line, high)) {
-        failure_ = std::move(*problem);
+    if (host::Result<> r = lines_->set(line, high); !r) {
+        failure_ = std::move(r).error();
         return false;
     }
     return true;

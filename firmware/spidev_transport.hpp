@@ -10,7 +10,7 @@
 #include "gpio_chip.hpp"
 #include "gpio_lines.hpp"
 #include "host_transport.hpp"
-#include "problem.hpp"
+#include "result.hpp"
 #include "unique_fd.hpp"
 
 namespace fxr::panel {
@@ -30,10 +30,10 @@ std::size_t read_spidev_bufsiz(const char* path = "/sys/module/spidev/parameters
 class SpidevTransport final : public HostTransport {
 public:
     // Opens the device (mode, 8 bits per word, max speed set by ioctl), finds the GPIO chip
-    // (choose_gpio_chip over /dev's chips) and requests the lines. On
-    // failure returns a message naming the device and the reason, with a hint for a missing device
+    // (choose_gpio_chip over /dev's chips) and requests the lines. A
+    // failure's message names the device and the reason, with a hint for a missing device
     // (SPI not enabled) or a missing permission; everything opened so far is closed again.
-    static Problem open(const SpidevSettings& settings, std::unique_ptr<SpidevTransport>& transport);
+    static host::Result<> open(const SpidevSettings& settings, std::unique_ptr<SpidevTransport>& transport);
 
     // One SPI_IOC_MESSAGE per bufsiz bytes.
     bool write(std::span<const std::uint8_t> bytes) override;
@@ -56,6 +56,6 @@ private:
 };
 
 // Opens and configures the spidev device alone (for SpidevTransport::open and its tests).
-Problem open_spidev(const std::string& device, std::uint32_t speed_hz, std::uint8_t mode, UniqueFd& fd);
+host::Result<> open_spidev(const std::string& device, std::uint32_t speed_hz, std::uint8_t mode, UniqueFd& fd);
 
 }  // namespace fxr::panel

@@ -27,15 +27,16 @@ Scene TurningBody::scene_at(std::uint64_t frame_index) const {
     return turned_body(scene_, Q16{static_cast<std::int32_t>(angle)});  // the lights stay
 }
 
-Problem TurningBody::render(std::uint64_t frame_index) {
+host::Result<> TurningBody::render(std::uint64_t frame_index) {
     const Scene scene = scene_at(frame_index);
     Rgb565Target target{pixels_, depth_, width_, height_, &palette_, kEveryRow, background_};
     target.clear();
     RenderStats stats{};
     const Status status = fxr::render(body_.body(), scene, {screen_, intensities_, drawn_faces_}, target, stats);
     if (status != Status::ok)
-        return std::string("cannot render frame ") + std::to_string(frame_index) + ": " + status_text(status);
-    return std::nullopt;
+        return host::fail(std::string("cannot render frame ") + std::to_string(frame_index) + ": " +
+                          status_text(status));
+    return {};
 }
 
 }  // namespace fxr::panel

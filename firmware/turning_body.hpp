@@ -11,7 +11,7 @@
 
 #include "loaded_body.hpp"
 #include "scene_options.hpp"
-#include "problem.hpp"
+#include "result.hpp"
 
 namespace fxr::panel {
 
@@ -21,7 +21,7 @@ public:
     TurningBody(const host::LoadedBody& body, const host::SceneOptions& scene, int width, int height,
                 std::int32_t turn_deg_q16);
 
-    Problem render(std::uint64_t frame_index);
+    host::Result<> render(std::uint64_t frame_index);
     // Frame k's scene: the body turned by k times the turn step (turned_body).
     Scene scene_at(std::uint64_t frame_index) const;
     std::span<const std::uint16_t> pixels() const { return pixels_; }

@@ -69,7 +69,7 @@ void compare_paths(const PanelSpec& spec, int band_rows, bool changed_spans, int
         SCOPED_TRACE("frame " + std::to_string(k));
         whole_bus.events.clear();
         band_bus.events.clear();
-        ASSERT_FALSE(frames.render(k));
+        ASSERT_TRUE(frames.render(k));
         SendStats whole_sent, band_sent;
         ASSERT_EQ(whole_sender.send(frames.pixels(), whole_sent), PanelStatus::ok);
 
@@ -167,7 +167,7 @@ TEST(BandStream, FailedBusStopsTheFrameAndTheNextGoesWhole) {
     ASSERT_EQ(send_in_bands(3, to_panel), Status::ok);
     ASSERT_EQ(sender.end_frame(sent), PanelStatus::ok);
     EXPECT_TRUE(sent.full);
-    ASSERT_FALSE(frames.render(3));
+    ASSERT_TRUE(frames.render(3));
     const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
     EXPECT_EQ(emulator.visible(), test::expected_glass(frame, spec.glass_width, spec.glass_height, 0));
 }

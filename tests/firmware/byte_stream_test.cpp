@@ -126,7 +126,7 @@ TEST(ByteStream, StartFirstFrameAndDisplayOnAreTheDatasheetSequence) {
         PanelDriver driver(recorder, spec, bus);
         const Geometry& g = driver.geometry();
         TurningBody frames(test::builtin_body(), host::SceneOptions{}, g.width, g.height, 5 << 16);
-        ASSERT_FALSE(frames.render(1));
+        ASSERT_TRUE(frames.render(1));
         const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
         ASSERT_EQ(driver.start(), PanelStatus::ok);
         ASSERT_EQ(driver.write_window({0, 0, g.width - 1, g.height - 1}, frame), PanelStatus::ok);
@@ -164,7 +164,7 @@ TEST(ByteStream, LaterFramesAreThePlansWindowsOrTheWholeFrame) {
         std::size_t changed_frames = 0;
         std::mt19937 noise(5);
         for (std::uint64_t k = 0; k < 8; ++k) {
-            ASSERT_FALSE(frames.render(k));
+            ASSERT_TRUE(frames.render(k));
             std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
             if (k == 5) {
                 for (std::uint16_t& p : frame) p = static_cast<std::uint16_t>(noise());  // changed everywhere: whole

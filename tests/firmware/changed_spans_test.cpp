@@ -101,7 +101,7 @@ TEST_P(TurningBunny, DisplayEqualsTheFrameAfterEveryUpdate) {
     ASSERT_EQ(driver.start(), PanelStatus::ok);
     std::size_t partial_updates = 0;
     for (std::uint64_t k = 0; k < 40; ++k) {
-        ASSERT_FALSE(frames.render(k));
+        ASSERT_TRUE(frames.render(k));
         const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
         SendStats sent;
         ASSERT_EQ(sender.send(frame, sent), PanelStatus::ok);
@@ -140,7 +140,7 @@ TEST(FrameSenderObserver, HearsEveryWindowSent) {
     ASSERT_EQ(driver.start(), PanelStatus::ok);
     std::vector<std::uint16_t> previous;
     for (std::uint64_t k = 0; k < 6; ++k) {
-        ASSERT_FALSE(frames.render(k));
+        ASSERT_TRUE(frames.render(k));
         const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
         heard.clear();
         SendStats sent;

@@ -13,13 +13,13 @@
 namespace fxr::panel {
 namespace {
 
-Problem parse(std::vector<std::string_view> args, PanelOptions& options, host::SceneOptions& scene) {
+host::Result<> parse(std::vector<std::string_view> args, PanelOptions& options, host::SceneOptions& scene) {
     return parse_panel_args(args, options, scene);
 }
 
 TEST(PanelConfig, FileSettingsAndComments) {
     PanelOptions o;
-    const Problem p = apply_config_text(
+    const host::Result<> p = apply_config_text(
         "# a module on SPI1\n"
         "panel = ili9341\n"
         "  rotation=1   # landscape\n"
@@ -31,7 +31,7 @@ TEST(PanelConfig, FileSettingsAndComments) {
         "bgr = no\ninvert = yes\noffset = 0,0\nspi-mode = 3\n"
         "full-refresh-every = 30\nturn = -1.5\n",
         "panel.conf", o);
-    ASSERT_FALSE(p) << *p;
+    ASSERT_TRUE(p) << p.error();
     EXPECT_EQ(o.controller, Controller::ili9341);
     EXPECT_EQ(o.rotation, 1);
     EXPECT_EQ(o.spidev, "/dev/spidev1.0");
@@ -57,30 +57,30 @@ TEST(PanelConfig, ByteOrderMarkAndLineEnds) {
          {"\xEF\xBB\xBFpanel = ili9341\nrotation = 1\n", "\xEF\xBB\xBF\xEF\xBB\xBFpanel = ili9341\nrotation = 1\n",
           "panel = ili9341\rrotation = 1\r", "panel = ili9341\r\nrotation = 1\r\n"}) {
         PanelOptions o;
-        const Problem p = apply_config_text(text, "p.conf", o);
-        ASSERT_FALSE(p) << *p;
+        const host::Result<> p = apply_config_text(text, "p.conf", o);
+        ASSERT_TRUE(p) << p.error();
         EXPECT_EQ(o.controller, Controller::ili9341);
         EXPECT_EQ(o.rotation, 1);
     }
     PanelOptions o;
-    EXPECT_EQ(apply_config_text("\xEF\xBB\xBFpanel = st7789\rrotation = 4\r", "p.conf", o),
+    EXPECT_EQ(apply_config_text("\xEF\xBB\xBFpanel = st7789\rrotation = 4\r", "p.conf", o).error(),
               "p.conf:2: bad value for rotation: '4' (0, 1, 2 or 3)");
 }
 
 TEST(PanelConfig, FileErrorsNameFileAndLine) {
     PanelOptions o;
-    EXPECT_EQ(apply_config_text("panel = st7789\nrotation = 4\n", "p.conf", o),
+    EXPECT_EQ(apply_config_text("panel = st7789\nrotation = 4\n", "p.conf", o).error(),
               "p.conf:2: bad value for rotation: '4' (0, 1, 2 or 3)");
-    EXPECT_EQ(apply_config_text("\n\ncolour = red\n", "p.conf", o), "p.conf:3: unknown setting 'colour'");
-    EXPECT_EQ(apply_config_text("rotaton = 1\n", "p.conf", o),
+    EXPECT_EQ(apply_config_text("\n\ncolour = red\n", "p.conf", o).error(), "p.conf:3: unknown setting 'colour'");
+    EXPECT_EQ(apply_config_text("rotaton = 1\n", "p.conf", o).error(),
               "p.conf:1: unknown setting 'rotaton' (did you mean rotation?)");
-    EXPECT_EQ(apply_config_text("speed 32M\n", "p.conf", o), "p.conf:1: expected NAME = VALUE");
-    EXPECT_EQ(apply_config_text("speed = 200M\n", "p.conf", o),
+    EXPECT_EQ(apply_config_text("speed 32M\n", "p.conf", o).error(), "p.conf:1: expected NAME = VALUE");
+    EXPECT_EQ(apply_config_text("speed = 200M\n", "p.conf", o).error(),
               "p.conf:1: bad value for speed: '200M' (1000 to 125000000 Hz, e.g. 32000000 or 62.5M)");
-    EXPECT_TRUE(apply_config_text("dc = none\n", "p.conf", o));
-    EXPECT_TRUE(apply_config_text("bgr = maybe\n", "p.conf", o));
-    EXPECT_TRUE(apply_config_text("panel-size = 240\n", "p.conf", o));
-    EXPECT_TRUE(apply_config_text("speed = 1.2345M\n", "p.conf", o));
+    EXPECT_FALSE(apply_config_text("dc = none\n", "p.conf", o));
+    EXPECT_FALSE(apply_config_text("bgr = maybe\n", "p.conf", o));
+    EXPECT_FALSE(apply_config_text("panel-size = 240\n", "p.conf", o));
+    EXPECT_FALSE(apply_config_text("speed = 1.2345M\n", "p.conf", o));
 }
 
 TEST(PanelConfig, CommandLineOverridesTheFileWhereverConfigStands) {
@@ -91,9 +91,10 @@ TEST(PanelConfig, CommandLineOverridesTheFileWhereverConfigStands) {
     std::ofstream(path) << "rotation = 2\nspeed = 16M\ndc = 5\n";
     PanelOptions o;
     host::SceneOptions scene;
-    const Problem p = parse({"--rotation", "1", "model.obj", "--config", path, "--mode", "flat", "--stats"}, o, scene);
+    const host::Result<> p =
+        parse({"--rotation", "1", "model.obj", "--config", path, "--mode", "flat", "--stats"}, o, scene);
     std::remove(path);
-    ASSERT_FALSE(p) << *p;
+    ASSERT_TRUE(p) << p.error();
     EXPECT_EQ(o.rotation, 1);
     EXPECT_EQ(o.speed_hz, 16'000'000u);
     EXPECT_EQ(o.dc_line, 5u);
@@ -105,22 +106,21 @@ TEST(PanelConfig, CommandLineOverridesTheFileWhereverConfigStands) {
 TEST(PanelConfig, CommandLineErrors) {
     host::SceneOptions scene;
     PanelOptions o;
-    EXPECT_EQ(parse({"--config", "/nonexistent/panel.conf"}, o, scene).value_or("").rfind("cannot read config: ", 0),
-              0u);
-    EXPECT_EQ(parse({"--frames", "0"}, o, scene), "bad value for --frames: '0' (1 or more)");
-    EXPECT_EQ(parse({"--rotation"}, o, scene), "option --rotation needs a value");
-    EXPECT_NE(parse({"--size", "100x100"}, o, scene).value_or("").find("not for fxr-panel"), std::string::npos);
-    EXPECT_EQ(parse({"--panel", "ssd1306"}, o, scene), "bad value for panel: 'ssd1306' (st7789 or ili9341)");
-    EXPECT_EQ(parse({"--rotaton", "1"}, o, scene), "unknown option --rotaton (did you mean --rotation?)");
-    EXPECT_EQ(parse({"--stats=yes"}, o, scene), "option --stats takes no value");
+    EXPECT_EQ(parse({"--config", "/nonexistent/panel.conf"}, o, scene).error().rfind("cannot read config: ", 0), 0u);
+    EXPECT_EQ(parse({"--frames", "0"}, o, scene).error(), "bad value for --frames: '0' (1 or more)");
+    EXPECT_EQ(parse({"--rotation"}, o, scene).error(), "option --rotation needs a value");
+    EXPECT_NE(parse({"--size", "100x100"}, o, scene).error().find("not for fxr-panel"), std::string::npos);
+    EXPECT_EQ(parse({"--panel", "ssd1306"}, o, scene).error(), "bad value for panel: 'ssd1306' (st7789 or ili9341)");
+    EXPECT_EQ(parse({"--rotaton", "1"}, o, scene).error(), "unknown option --rotaton (did you mean --rotation?)");
+    EXPECT_EQ(parse({"--stats=yes"}, o, scene).error(), "option --stats takes no value");
 }
 
 TEST(PanelConfig, OptionEqualsValue) {
     PanelOptions o;
     host::SceneOptions scene;
-    const Problem p =
+    const host::Result<> p =
         parse({"--rotation=1", "--speed=62.5M", "--mode=flat", "--emulate=x.ppm", "--frames=3"}, o, scene);
-    ASSERT_FALSE(p) << *p;
+    ASSERT_TRUE(p) << p.error();
     EXPECT_EQ(o.rotation, 1);
     EXPECT_EQ(o.speed_hz, 62'500'000u);
     EXPECT_EQ(scene.scene.mode, ShadeMode::flat);
@@ -157,9 +157,9 @@ TEST(PanelConfig, GpiochipNames) {
     PanelOptions o;
     EXPECT_EQ(o.gpiochip.device, std::nullopt);  // by default found by its label
     EXPECT_EQ(o.gpiochip.label, "pinctrl-*");
-    ASSERT_FALSE(apply_setting("gpiochip", "0", o));
+    ASSERT_TRUE(apply_setting("gpiochip", "0", o));
     EXPECT_EQ(o.gpiochip.device, "/dev/gpiochip0");
-    ASSERT_FALSE(apply_setting("gpiochip", "auto", o));
+    ASSERT_TRUE(apply_setting("gpiochip", "auto", o));
     EXPECT_EQ(o.gpiochip.device, std::nullopt);
 }
 

@@ -38,7 +38,7 @@ TEST_P(EveryPanel, RenderedFrameIsBitIdenticalOnTheGlass) {
     const auto loaded = body.load(host::default_body_text(), "cow");
     ASSERT_TRUE(loaded) << loaded.error();
     TurningBody frames(body, host::SceneOptions{}, g.width, g.height, 7 << 16);
-    ASSERT_FALSE(frames.render(3));
+    ASSERT_TRUE(frames.render(3));
     const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
 
     PanelEmulator emulator(module_for(spec));
@@ -82,19 +82,19 @@ TEST(PanelGeometry, OffsetsOf240x240GlassInRotations2And3) {
 TEST(PanelGeometry, SpecsThatCannotWorkAreNamed) {
     PanelSpec spec = default_spec(Controller::st7789);
     EXPECT_EQ(check_spec(spec), PanelStatus::ok);
-    EXPECT_EQ(spec_problem(spec), std::nullopt);
+    EXPECT_TRUE(check_panel_spec(spec));
     spec.rotation = 4;
     EXPECT_EQ(check_spec(spec), PanelStatus::bad_rotation);
     spec.rotation = 2;
     spec.offset = std::array{0, 81};  // 81 + 240 rows > GRAM's 320
     EXPECT_EQ(check_spec(spec), PanelStatus::offset_outside_memory);
-    EXPECT_EQ(spec_problem(spec),
+    EXPECT_EQ(check_panel_spec(spec).error(),
               "offset 0,81 puts the 240x240 frame outside the controller's memory (240x320 in this rotation)");
     spec.offset = std::array{0, 80};
     EXPECT_EQ(check_spec(spec), PanelStatus::ok);
     spec.glass_width = 241;
     EXPECT_EQ(check_spec(spec), PanelStatus::glass_too_large);
-    EXPECT_NE(spec_problem(spec)->find("panel size 241x240 does not fit"), std::string::npos);
+    EXPECT_NE(check_panel_spec(spec).error().find("panel size 241x240 does not fit"), std::string::npos);
     spec.glass_width = 0;
     EXPECT_EQ(check_spec(spec), PanelStatus::glass_too_large);
     for (int s = 0; s <= static_cast<int>(PanelStatus::rows_out_of_order); ++s) {

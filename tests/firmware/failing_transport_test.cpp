@@ -15,7 +15,7 @@ namespace fxr::panel {
 namespace {
 
 struct RunOutcome {
-    Problem problem;
+    host::Result<> shown;
     int calls = 0;
 };
 
@@ -32,7 +32,7 @@ RunOutcome run_with_failure(PanelEmulator& emulator, const PanelSpec& spec, int 
     std::ostringstream progress;
     RunTotals totals;
     RunOutcome run;
-    run.problem = show_frames(driver, counter, frames, options, stop, progress, totals);
+    run.shown = show_frames(driver, counter, frames, options, stop, progress, totals);
     run.calls = failing.calls();
     return run;
 }
@@ -43,7 +43,7 @@ TEST(FailingTransport, EveryStepFailsCleanlyAndLeavesThePanelDark) {
     const PanelSpec spec = default_spec(Controller::st7789);
     PanelEmulator healthy(module_for(spec));
     const RunOutcome clean = run_with_failure(healthy, spec, 0, false);
-    ASSERT_FALSE(clean.problem);
+    ASSERT_TRUE(clean.shown) << clean.shown.error();
     ASSERT_TRUE(healthy.lit());
     ASSERT_GT(clean.calls, kEveryStepUpTo);
     for (const bool stays_broken : {true, false}) {
@@ -52,8 +52,9 @@ TEST(FailingTransport, EveryStepFailsCleanlyAndLeavesThePanelDark) {
         for (int step = 1; step <= clean.calls; step += step < kEveryStepUpTo ? 1 : 37) {
             PanelEmulator emulator(module_for(spec));
             const RunOutcome run = run_with_failure(emulator, spec, step, stays_broken);
-            ASSERT_TRUE(run.problem) << "step " << step;
-            EXPECT_NE(run.problem->find("injected at call " + std::to_string(step)), std::string::npos) << *run.problem;
+            ASSERT_FALSE(run.shown) << "step " << step;
+            EXPECT_NE(run.shown.error().find("injected at call " + std::to_string(step)), std::string::npos)
+                << run.shown.error();
             EXPECT_FALSE(emulator.lit()) << "step " << step << (stays_broken ? " (broken bus)" : " (one failure)");
             EXPECT_FALSE(emulator.backlight_on()) << "step " << step;
             EXPECT_TRUE(emulator.in_reset() || !emulator.display_on()) << "step " << step;

@@ -24,59 +24,59 @@ const std::vector<FoundChip> kPi4 = {{"/dev/gpiochip0", "pinctrl-bcm2711", ""},
 
 TEST(GpioChip, FoundByItsLabelOnEveryPi) {
     std::string path;
-    ASSERT_FALSE(choose_gpio_chip(kPi5OldKernel, {}, path));
+    ASSERT_TRUE(choose_gpio_chip(kPi5OldKernel, {}, path));
     EXPECT_EQ(path, "/dev/gpiochip4");
-    ASSERT_FALSE(choose_gpio_chip(kPi4, {}, path));
+    ASSERT_TRUE(choose_gpio_chip(kPi4, {}, path));
     EXPECT_EQ(path, "/dev/gpiochip0");
 }
 
 TEST(GpioChip, NamedChipWithAnotherLabelIsRefusedNamingBoth) {
     std::string path = "unchanged";
-    const Problem p = choose_gpio_chip(kPi5OldKernel, {"/dev/gpiochip0"}, path);
-    ASSERT_TRUE(p);
-    EXPECT_NE(p->find("/dev/gpiochip0 is 'gpio-brcmstb@107d508500', not the header's chip 'pinctrl-*'"),
+    const host::Result<> p = choose_gpio_chip(kPi5OldKernel, {"/dev/gpiochip0"}, path);
+    ASSERT_FALSE(p);
+    EXPECT_NE(p.error().find("/dev/gpiochip0 is 'gpio-brcmstb@107d508500', not the header's chip 'pinctrl-*'"),
               std::string::npos)
-        << *p;
-    EXPECT_NE(p->find("/dev/gpiochip4 'pinctrl-rp1'"), std::string::npos) << *p;
+        << p.error();
+    EXPECT_NE(p.error().find("/dev/gpiochip4 'pinctrl-rp1'"), std::string::npos) << p.error();
     EXPECT_EQ(path, "unchanged");
     // The same chip passes with its own label, or with none checked; the header's chip as it is.
-    ASSERT_FALSE(choose_gpio_chip(kPi5OldKernel, {"/dev/gpiochip0", "gpio-brcmstb@*"}, path));
+    ASSERT_TRUE(choose_gpio_chip(kPi5OldKernel, {"/dev/gpiochip0", "gpio-brcmstb@*"}, path));
     EXPECT_EQ(path, "/dev/gpiochip0");
-    ASSERT_FALSE(choose_gpio_chip(kPi5OldKernel, {"/dev/gpiochip1", "any"}, path));
+    ASSERT_TRUE(choose_gpio_chip(kPi5OldKernel, {"/dev/gpiochip1", "any"}, path));
     EXPECT_EQ(path, "/dev/gpiochip1");
-    ASSERT_FALSE(choose_gpio_chip(kPi5OldKernel, {"/dev/gpiochip4"}, path));
+    ASSERT_TRUE(choose_gpio_chip(kPi5OldKernel, {"/dev/gpiochip4"}, path));
     EXPECT_EQ(path, "/dev/gpiochip4");
 }
 
 TEST(GpioChip, NoneOrSeveralMatchingSaySo) {
     std::string path;
     const std::vector<FoundChip> other_board = {{"/dev/gpiochip0", "gpio0", ""}, {"/dev/gpiochip1", "gpio1", ""}};
-    const Problem none = choose_gpio_chip(other_board, {}, path);
-    ASSERT_TRUE(none);
-    EXPECT_NE(
-        none->find("no GPIO chip is labelled 'pinctrl-*' (chips: /dev/gpiochip0 'gpio0', /dev/gpiochip1 'gpio1')"),
-        std::string::npos)
-        << *none;
-    const Problem several = choose_gpio_chip(other_board, {std::nullopt, "gpio*"}, path);
-    ASSERT_TRUE(several);
-    EXPECT_NE(several->find("several GPIO chips are labelled 'gpio*' (/dev/gpiochip0, /dev/gpiochip1)"),
+    const host::Result<> none = choose_gpio_chip(other_board, {}, path);
+    ASSERT_FALSE(none);
+    EXPECT_NE(none.error().find(
+                  "no GPIO chip is labelled 'pinctrl-*' (chips: /dev/gpiochip0 'gpio0', /dev/gpiochip1 'gpio1')"),
               std::string::npos)
-        << *several;
-    ASSERT_FALSE(choose_gpio_chip(other_board, {std::nullopt, "gpio1"}, path));
+        << none.error();
+    const host::Result<> several = choose_gpio_chip(other_board, {std::nullopt, "gpio*"}, path);
+    ASSERT_FALSE(several);
+    EXPECT_NE(several.error().find("several GPIO chips are labelled 'gpio*' (/dev/gpiochip0, /dev/gpiochip1)"),
+              std::string::npos)
+        << several.error();
+    ASSERT_TRUE(choose_gpio_chip(other_board, {std::nullopt, "gpio1"}, path));
     EXPECT_EQ(path, "/dev/gpiochip1");
-    EXPECT_TRUE(choose_gpio_chip({}, {}, path));  // no chips at all
+    EXPECT_FALSE(choose_gpio_chip({}, {}, path));  // no chips at all
 }
 
 TEST(GpioChip, UnreadableOrAbsentNamedChipIsLeftToTheOpen) {
     std::string path;
     const std::vector<FoundChip> unreadable = {{"/dev/gpiochip0", std::nullopt, "Permission denied"}};
-    ASSERT_FALSE(choose_gpio_chip(unreadable, {"/dev/gpiochip0"}, path));
+    ASSERT_TRUE(choose_gpio_chip(unreadable, {"/dev/gpiochip0"}, path));
     EXPECT_EQ(path, "/dev/gpiochip0");
-    ASSERT_FALSE(choose_gpio_chip(unreadable, {"/dev/gpiochip7"}, path));
+    ASSERT_TRUE(choose_gpio_chip(unreadable, {"/dev/gpiochip7"}, path));
     EXPECT_EQ(path, "/dev/gpiochip7");
-    const Problem p = choose_gpio_chip(unreadable, {}, path);
-    ASSERT_TRUE(p);
-    EXPECT_NE(p->find("/dev/gpiochip0 (Permission denied)"), std::string::npos) << *p;
+    const host::Result<> p = choose_gpio_chip(unreadable, {}, path);
+    ASSERT_FALSE(p);
+    EXPECT_NE(p.error().find("/dev/gpiochip0 (Permission denied)"), std::string::npos) << p.error();
 }
 
 TEST(GpioChip, ListsGpiochipEntriesInNumberOrder) {
@@ -85,10 +85,10 @@ TEST(GpioChip, ListsGpiochipEntriesInNumberOrder) {
     std::filesystem::create_directories(dir);
     for (const char* name : {"gpiochip10", "gpiochip2", "gpiochipX", "spidev0.0", "gpiochip0"})
         std::ofstream(dir / name) << "";
-    const auto chips = list_gpio_chips(dir.string(), [](const std::string& path, std::string& label) -> Problem {
-        if (path.ends_with("gpiochip2")) return "cannot open GPIO chip " + path + ": Permission denied";
+    const auto chips = list_gpio_chips(dir.string(), [](const std::string& path, std::string& label) -> host::Result<> {
+        if (path.ends_with("gpiochip2")) return host::fail("cannot open GPIO chip " + path + ": Permission denied");
         label = "label of " + std::filesystem::path(path).filename().string();
-        return std::nullopt;
+        return {};
     });
     std::filesystem::remove_all(dir);
     ASSERT_EQ(chips.size(), 3u);

@@ -27,9 +27,9 @@ std::string temp_file(const char* content) {
 
 TEST(Spidev, MissingDeviceNamesItAndHintsAtSpiOn) {
     UniqueFd fd;
-    const Problem p = open_spidev("/dev/spidev9.9", 32'000'000, 0, fd);
-    ASSERT_TRUE(p);
-    EXPECT_EQ(*p,
+    const host::Result<> p = open_spidev("/dev/spidev9.9", 32'000'000, 0, fd);
+    ASSERT_FALSE(p);
+    EXPECT_EQ(p.error(),
               "cannot open /dev/spidev9.9: No such file or directory (is SPI enabled? dtparam=spi=on in "
               "config.txt, then reboot)");
     EXPECT_FALSE(fd);
@@ -38,10 +38,10 @@ TEST(Spidev, MissingDeviceNamesItAndHintsAtSpiOn) {
 TEST(Spidev, ARegularFileIsNotASpidevDevice) {
     const std::string path = temp_file("x");
     UniqueFd fd;
-    const Problem p = open_spidev(path, 32'000'000, 0, fd);
+    const host::Result<> p = open_spidev(path, 32'000'000, 0, fd);
     std::remove(path.c_str());
-    ASSERT_TRUE(p);
-    EXPECT_EQ(*p, "cannot set SPI mode on " + path + ": Inappropriate ioctl for device (not a spidev device)");
+    ASSERT_FALSE(p);
+    EXPECT_EQ(p.error(), "cannot set SPI mode on " + path + ": Inappropriate ioctl for device (not a spidev device)");
     EXPECT_FALSE(fd);
 }
 
@@ -54,14 +54,14 @@ TEST(Spidev, MissingPermissionSaysSo) {
     if (geteuid() != 0) {
         ASSERT_EQ(chmod(path.c_str(), 0000), 0);
         UniqueFd fd;
-        EXPECT_EQ(open_spidev(path, 32'000'000, 0, fd), expected);
+        EXPECT_EQ(open_spidev(path, 32'000'000, 0, fd).error(), expected);
     } else {
         const pid_t child = fork();
         ASSERT_GE(child, 0);
         if (child == 0) {
             if (setgid(65534) != 0 || setuid(65534) != 0) _exit(3);
             UniqueFd fd;
-            _exit(open_spidev(path, 32'000'000, 0, fd) == expected ? 0 : 1);
+            _exit(open_spidev(path, 32'000'000, 0, fd).error() == expected ? 0 : 1);
         }
         int status = 0;
         ASSERT_EQ(waitpid(child, &status, 0), child);
@@ -73,9 +73,9 @@ TEST(Spidev, MissingPermissionSaysSo) {
 
 TEST(Spidev, TransportOpenFailsBeforeTouchingTheLines) {
     std::unique_ptr<SpidevTransport> transport;
-    const Problem p = SpidevTransport::open({"/dev/spidev9.9", 32'000'000, 0, {}, {25, 27, 24}}, transport);
-    ASSERT_TRUE(p);
-    EXPECT_EQ(p->rfind("cannot open /dev/spidev9.9: ", 0), 0u);
+    const host::Result<> p = SpidevTransport::open({"/dev/spidev9.9", 32'000'000, 0, {}, {25, 27, 24}}, transport);
+    ASSERT_FALSE(p);
+    EXPECT_EQ(p.error().rfind("cannot open /dev/spidev9.9: ", 0), 0u);
     EXPECT_EQ(transport, nullptr);
 }
 
@@ -88,15 +88,16 @@ TEST(Spidev, BufsizFromSysfsOrTheDefault) {
 
 TEST(GpioLines, MissingChipNamesIt) {
     std::unique_ptr<GpioLines> lines;
-    const Problem p = GpioLines::open("/dev/gpiochip-fxr-missing", {25, 27, 24}, lines);
-    ASSERT_TRUE(p);
-    EXPECT_EQ(p->rfind("cannot open GPIO chip /dev/gpiochip-fxr-missing: No such file or directory", 0), 0u) << *p;
+    const host::Result<> p = GpioLines::open("/dev/gpiochip-fxr-missing", {25, 27, 24}, lines);
+    ASSERT_FALSE(p);
+    EXPECT_EQ(p.error().rfind("cannot open GPIO chip /dev/gpiochip-fxr-missing: No such file or directory", 0), 0u)
+        << p.error();
     EXPECT_EQ(lines, nullptr);
     std::string label;
-    const Problem label_problem = GpioLines::read_label("/dev/gpiochip-fxr-missing", label);
-    ASSERT_TRUE(label_problem);
-    EXPECT_EQ(label_problem->rfind("cannot open GPIO chip /dev/gpiochip-fxr-missing: No such file", 0), 0u)
-        << *label_problem;
+    const host::Result<> labelled = GpioLines::read_label("/dev/gpiochip-fxr-missing", label);
+    ASSERT_FALSE(labelled);
+    EXPECT_EQ(labelled.error().rfind("cannot open GPIO chip /dev/gpiochip-fxr-missing: No such file", 0), 0u)
+        << labelled.error();
 }
 
 }  // namespace

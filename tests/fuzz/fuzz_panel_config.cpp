@@ -96,7 +96,7 @@ void check_scene(const fxr::host::SceneOptions& o) {
     if (status != fxr::Status::ok && status != fxr::Status::bad_camera) std::abort();
 }
 
-void check_command_lines(std::string_view text, const fxr::panel::Problem& config_problem,
+void check_command_lines(std::string_view text, const fxr::host::Result<>& config_read,
                          const fxr::panel::PanelOptions& config) {
     const CommandLine line = command_line_of(text);
     std::vector<std::string_view> args;
@@ -108,9 +108,9 @@ void check_command_lines(std::string_view text, const fxr::panel::Problem& confi
     }
     fxr::panel::PanelOptions panel;
     fxr::host::SceneOptions scene;
-    const fxr::panel::Problem panel_problem = fxr::panel::parse_panel_args(args, panel, scene);
-    if (!config_problem && !line.raw && (panel_problem || !same(panel, config))) std::abort();
-    if (!panel_problem) {
+    const fxr::host::Result<> panel_read = fxr::panel::parse_panel_args(args, panel, scene);
+    if (config_read && !line.raw && (!panel_read || !same(panel, config))) std::abort();
+    if (panel_read) {
         check_ranges(panel);
         if (panel.frames && *panel.frames < 1) std::abort();
         check_scene(scene);
@@ -130,34 +130,35 @@ void check_command_lines(std::string_view text, const fxr::panel::Problem& confi
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     fxr::panel::PanelOptions whole;
-    const fxr::panel::Problem problem = fxr::panel::apply_config_text(text, kSource, whole);
+    const fxr::host::Result<> read = fxr::panel::apply_config_text(text, kSource, whole);
     // Each logical line (text_lines: LF, CRLF or CR; a continuation joins two) applied on its own:
     // after a blank line where it is not the first, so that a byte-order mark starting it stays
     // part of it (the reader skips marks at the text's start alone), and it is line 2 there.
     std::uint32_t bad_line = 0, alone_line = 1;
     fxr::panel::PanelOptions by_line;
-    fxr::panel::Problem line_problem;
+    fxr::host::Result<> line_read;
     for (const fxr::host::TextLine& line : fxr::host::text_lines(text)) {
         alone_line = line.number == 1 ? 1 : 2;
         const std::string alone = (alone_line == 1 ? "" : "\n") + std::string(line.text);
-        line_problem = fxr::panel::apply_config_text(alone, kSource, by_line);
-        if (line_problem) {
+        line_read = fxr::panel::apply_config_text(alone, kSource, by_line);
+        if (!line_read) {
             bad_line = line.number;
             break;
         }
     }
-    if (problem) {
+    if (!read) {
         // The first bad line, found again on its own (there as line alone_line).
-        if (!line_problem || problem->rfind(kSource + ":", 0) != 0) std::abort();
-        const long line = std::atol(problem->c_str() + kSource.size() + 1);
+        const std::string& problem = read.error();
+        if (line_read || problem.rfind(kSource + ":", 0) != 0) std::abort();
+        const long line = std::atol(problem.c_str() + kSource.size() + 1);
         if (line != static_cast<long>(bad_line)) std::abort();
-        const std::string message = problem->substr(problem->find(": ") + 2);
-        if (*line_problem != kSource + ":" + std::to_string(alone_line) + ": " + message) std::abort();
-        check_command_lines(text, problem, whole);
+        const std::string message = problem.substr(problem.find(": ") + 2);
+        if (line_read.error() != kSource + ":" + std::to_string(alone_line) + ": " + message) std::abort();
+        check_command_lines(text, read, whole);
         return 0;
     }
-    if (line_problem || !same(whole, by_line)) std::abort();
+    if (!line_read || !same(whole, by_line)) std::abort();
     check_ranges(whole);
-    check_command_lines(text, problem, whole);
+    check_command_lines(text, read, whole);
     return 0;
 }
