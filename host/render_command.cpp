@@ -260,8 +260,8 @@ Result<> render_in_bands(const LoadedBody& body, const RenderOptions& options, c
                       kEveryRow,
                       pack_rgb565(options.background)};
     BandCopy copy{frame.pixels};
-    const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces}, band,
-                                       {band_rows, bins}, {&copy, &BandCopy::deliver}, frame.stats);
+    const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces, bins}, band,
+                                       band_rows, {&copy, &BandCopy::deliver}, frame.stats);
     if (status != Status::ok) return fail(cannot_render(status, options.scene.camera));
     return {};
 }
@@ -299,8 +299,8 @@ Result<> render_gray4(const LoadedBody& body, const RenderOptions& options, Fram
         return Status::ok;
     };
     for (int k = 0; k < options.frames; ++k) {
-        const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces}, band,
-                                           {band_rows, bins}, {&frame, copy_rows}, frame.stats);
+        const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces, bins}, band,
+                                           band_rows, {&frame, copy_rows}, frame.stats);
         if (status != Status::ok) return fail(cannot_render(status, options.scene.camera));
     }
     return {};

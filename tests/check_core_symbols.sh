@@ -102,7 +102,8 @@ main() {
         command -v "$tool" >/dev/null ||
             die "$tool not found: as root, bash scripts/install-deps.sh (gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev ninja-build)"
     done
-    # Target flags come from the toolchain file only, never from the caller's host environment.
+    # Target flags come from the toolchain file (the CPU and ABI) and the project (cmake/fxr_firmware.cmake)
+    # only, never from the caller's host environment.
     unset CFLAGS CXXFLAGS CPPFLAGS LDFLAGS
     # The preset m0plus (CMakePresets.json): the toolchain file and MinSizeRel, nothing else, so a
     # bare-metal system configures the core and the bare-metal example by itself, and the example
@@ -114,7 +115,7 @@ main() {
     for elf in bare_metal/fxr_bare_metal bare_metal/fxr_bare_metal_qemu bare_metal_panel/fxr_bare_metal_panel; do
         [ -f "$work/examples/$elf.elf" ] || die "no examples/$elf.elf was linked"
     done
-    check_objects "$work/src/libfxr.a" "$work/firmware/panel/libfxr_panel.a"
+    check_objects "$work/src/libfxr.a" "$work/firmware/drivers/panel/libfxr_panel.a"
 }
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then main "$@"; fi

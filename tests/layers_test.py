@@ -11,30 +11,35 @@ import re
 import sys
 
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
-from tree_files import tree_files  # noqa: E402 (tests/tree_files.py)
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), 'support'))
+from tree_files import tree_files  # noqa: E402 (tests/support/tree_files.py)
 
 # The layer of a repository path: the first prefix it starts with.
 LAYERS = [
     ('include/', 'core'), ('src/', 'core'),
-    ('firmware/panel/', 'drivers'), ('firmware/oled/', 'drivers'),
-    ('firmware/baremetal/', 'boards'), ('firmware/lm3s6965/', 'boards'),
+    ('firmware/drivers/', 'drivers'), ('firmware/boards/', 'boards'),
+    ('firmware/fxr-m3/', 'board programs'), ('firmware/fxr-oled/', 'board programs'),
     ('host/platform/', 'platform'), ('host/', 'programs'), ('firmware/', 'programs'),
     ('bench/', 'bench'), ('examples/', 'examples'), ('tests/data/', 'data'), ('tests/', 'tests'),
+    ('cmake/', 'cmake'),
 ]
 # What each layer may use (docs/architecture.md, "Layers"); every layer may read the models and
-# textures of tests/data (the built-in body, the bench's bodies).
+# textures of tests/data (the built-in body, the bench's bodies) and use the build's functions
+# (cmake/), which use nothing else.
 ALLOWED = {
     'core': {'core'},
     'drivers': {'core', 'drivers'},
-    'boards': {'core', 'drivers', 'boards', 'bench'},
+    'boards': {'core', 'drivers', 'boards'},
+    'board programs': {'core', 'drivers', 'boards', 'board programs'},  # the float twin: a target
     'platform': {'core', 'platform'},
     'programs': {'core', 'drivers', 'platform', 'programs'},
     'bench': {'core', 'platform', 'programs', 'bench'},
     'examples': {'core', 'drivers', 'examples'},
-    'tests': {'core', 'drivers', 'boards', 'platform', 'programs', 'bench', 'examples', 'tests'},
+    'tests': {'core', 'drivers', 'boards', 'board programs', 'platform', 'programs', 'bench', 'examples', 'tests'},
+    'cmake': set(),
 }
 for _uses in ALLOWED.values():
-    _uses.add('data')
+    _uses.update({'data', 'cmake'})
 ROOT_VARIABLES = r'\$\{(?:PROJECT_SOURCE_DIR|CMAKE_SOURCE_DIR|_fxr_root|FXR_SOURCE|_fxr_source_dir)\}/'
 
 

@@ -1,6 +1,6 @@
 // The panel drivers on a microcontroller (64 KB of RAM, no operating system, no heap): the baked
 // teapot turning, rendered in 16-row bands and streamed band by band to an ST7789 240x240 through
-// fxr::panel (firmware/panel), so the frame never exists in RAM. The board's part is the
+// fxr::panel (firmware/drivers/panel), so the frame never exists in RAM. The board's part is the
 // Transport below: an SPI data register and three GPIO outputs, stand-ins here for a real chip's
 // peripheral registers. Built by the top-level CMakeLists.txt on a bare-metal toolchain and linked
 // without a C++ runtime, which tests/check_core_symbols.sh requires.
@@ -42,8 +42,7 @@ public:
 
 // RAM: one band, the bins, the per-vertex scratch, 64 bytes of bus buffer.
 std::uint16_t band_pixels[240 * kBandRows], band_depth[240 * kBandRows];
-std::uint32_t bins[fxr::band_bin_entries(teapot::triangle_count, 240, kBandRows)];
-fxr::FrameScratchArrays<teapot::vertex_count, teapot::triangle_count> scratch;
+fxr::BandScratchArrays<teapot::vertex_count, teapot::triangle_count, 240, kBandRows> scratch;
 std::uint8_t bus_buffer[64];
 BoardTransport board;
 
@@ -64,7 +63,7 @@ int main() {
         fxr::panel::SendStats sent;
         fxr::RenderStats stats;
         if (sender.begin_frame() != PanelStatus::ok ||
-            fxr::render_bands(teapot::body, scene, scratch, band, {kBandRows, bins}, to_panel.sink(), stats) !=
+            fxr::render_bands(teapot::body, scene, scratch, band, kBandRows, to_panel.sink(), stats) !=
                 fxr::Status::ok ||
             sender.end_frame(sent) != PanelStatus::ok) {
             panel.force_off();
