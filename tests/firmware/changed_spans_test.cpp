@@ -76,10 +76,9 @@ TEST(ChangedSpans, PlanCoversEveryChangedPixel) {
 }
 
 ::testing::AssertionResult load_bunny(host::LoadedBody& body) {
-    std::string text, error;
-    if (!host::read_file(FXR_TEST_DATA "/models/real/bunny.obj", text, error) || !body.load(text, "bunny", error)) {
-        return ::testing::AssertionFailure() << error;
-    }
+    const host::Result<std::string> text = host::read_file(FXR_TEST_DATA "/models/real/bunny.obj");
+    const host::Result<> loaded = text ? body.load(*text, "bunny") : host::fail(text.error());
+    if (!loaded) return ::testing::AssertionFailure() << loaded.error();
     return ::testing::AssertionSuccess();
 }
 
@@ -98,7 +97,7 @@ TEST_P(TurningBunny, DisplayEqualsTheFrameAfterEveryUpdate) {
     ASSERT_EQ(rig.driver.start(), PanelStatus::ok);
     std::size_t partial_updates = 0;
     for (std::uint64_t k = 0; k < 40; ++k) {
-        ASSERT_FALSE(frames.render(k));
+        ASSERT_TRUE(frames.render(k));
         const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
         SendStats sent;
         ASSERT_EQ(rig.sender.send(frame, sent), PanelStatus::ok);
@@ -133,7 +132,7 @@ TEST(FrameSenderObserver, HearsEveryWindowSent) {
     ASSERT_EQ(rig.driver.start(), PanelStatus::ok);
     std::vector<std::uint16_t> previous;
     for (std::uint64_t k = 0; k < 6; ++k) {
-        ASSERT_FALSE(frames.render(k));
+        ASSERT_TRUE(frames.render(k));
         const std::vector<std::uint16_t> frame(frames.pixels().begin(), frames.pixels().end());
         heard.clear();
         SendStats sent;

@@ -8,10 +8,13 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_library(fxr_warnings INTERFACE)
 target_compile_options(fxr_warnings INTERFACE -Wall -Wextra -Wconversion -Wsign-conversion -Wshadow -Werror)
 
-# The bus layer's headers, which firmware/drivers/CMakeLists.txt defines in the whole build.
+# The bus layer's headers and the host's result type, which firmware/drivers/CMakeLists.txt and
+# host/platform/CMakeLists.txt define in the whole build.
 add_library(fxr_bus INTERFACE)
 add_library(fxr::bus ALIAS fxr_bus)
 target_include_directories(fxr_bus INTERFACE ${FXR_FIRMWARE_DIR}/../drivers/panel/include)
+add_library(fxr_result INTERFACE)
+target_include_directories(fxr_result INTERFACE ${FXR_FIRMWARE_DIR}/../../host/platform)
 
 include(${FXR_FIRMWARE_DIR}/gpiod.cmake)
 if(NOT fxr_gpio_source STREQUAL "gpio_lines_v2.cpp")
