@@ -37,6 +37,8 @@ add_library(fxr_host STATIC
     bitmap_font.cpp
     render_command.cpp
     compare_command.cpp
+    compare_json.cpp
+    compare_metrics.cpp
     info_command.cpp
     bake_command.cpp
     scene_file.cpp

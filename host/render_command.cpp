@@ -90,8 +90,6 @@ Result<> check_not_inputs(const RenderOptions& options, std::span<const std::str
     return {};
 }
 
-// The frame as the options ask: OUTPUT as PPM or PNG by its name, and with --png a PNG beside it,
-// all or nothing (write_files_atomic). False with `error` naming the file on failure.
 // Packed 4-bit grey as 8-bit RGB: grey 17 n for nibble n (what the SSD0323 model shows).
 std::vector<unsigned char> gray4_to_rgb888(std::span<const std::uint8_t> gray4, std::size_t pixels) {
     std::vector<unsigned char> rgb(3 * pixels);
