@@ -158,20 +158,19 @@ struct PixelTarget {
     void begin_face(std::uint32_t face) {
         if constexpr (requires { format.begin_face(face); }) format.begin_face(face);
     }
-    void put(std::size_t i, std::uint8_t level) { writer().put(i, level); }
-    void put_color(std::size_t i, Rgb888 levels) { writer().put_color(i, levels); }
+    void put(std::size_t i, std::uint8_t level) { format.put(pixels.data(), plane_rows(), i, level); }
+    void put_color(std::size_t i, Rgb888 levels) { format.put_color(pixels.data(), plane_rows(), i, levels); }
     void clear() {
         for (Stored& p : pixels) p = background;
         clear_depth(depth);
     }
 
     using Writer = PixelWriter<Format>;
-    Writer writer() const {
-        return {pixels.data(),
-                depth.data(),
-                format,
-                {static_cast<std::size_t>(width > 0 ? width : 1),
-                 static_cast<std::size_t>(band.begin > 0 ? band.begin : 0)}};
+    Writer writer() const { return {pixels.data(), depth.data(), format, plane_rows()}; }
+    // Where the plane's pixels lie in the frame (PlaneRows), for the format.
+    PlaneRows plane_rows() const {
+        return {static_cast<std::size_t>(width > 0 ? width : 1),
+                static_cast<std::size_t>(band.begin > 0 ? band.begin : 0)};
     }
 };
 
