@@ -35,8 +35,11 @@ endif()
 if(FXR_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
     add_link_options(-fsanitize=address,undefined)
-    # A position-dependent executable: the sanitizers' 1.3 million relative relocations (fxr, at
-    # -O1 -g1) cost each start 55 ms as PIE, and the suite starts ~2,000 sanitized processes.
+    # The ci preset compiles it at -Og -g1 (CMakePresets.json): GCC 12 with ASan + UBSan takes a
+    # third less CPU than at -O1 for the host's files and half for the pipeline's templates
+    # (info_command.cpp 11.5 s -> 7.5 s, src/frame/target_*.cpp 37 s -> 19 s), every sanitizer
+    # check kept. A position-dependent executable: the sanitizers' 1.3 million relative
+    # relocations (fxr) cost each start 55 ms as PIE, and the suite starts ~2,000 sanitized processes.
     add_link_options(-no-pie)
     # The rasteriser's paths inlined as the compiler sees fit (src/CMakeLists.txt): the pipeline's
     # templates compile in 11 s instead of 27 s each; the release build forces it.
@@ -73,6 +76,11 @@ elseif(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND PROJECT_IS_TOP_LEVEL)
     add_subdirectory(examples/bare_metal)  # the core and a whole bare-metal program
     if(FXR_PANEL_DRIVERS)
         add_subdirectory(examples/bare_metal_panel)  # the same with the panel drivers
+    endif()
+    # Given baked bodies and the boards, firmware/fxr-m3's program beside them (the suite's Cortex-M0+
+    # build: the integer rule, the examples and the program's frames from one build of the core).
+    if(FXR_BODY_HEADERS AND FXR_BOARDS)
+        include(firmware/fxr-m3/fxr_m3_program.cmake)
     endif()
 elseif(NOT FXR_CORE_ONLY)
     add_subdirectory(host/platform)  # fxr_platform: what the CLI and the panel program share

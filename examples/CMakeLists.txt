@@ -6,8 +6,13 @@ foreach(_fxr_example smallest obj_text bands custom_target)
     target_link_libraries(example_${_fxr_example} PRIVATE fxr::core fxr_warnings)
     target_include_directories(example_${_fxr_example} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/smallest)
 endforeach()
-# The custom target's program compiles the pipeline's templates and draws one 128x64 frame: at -O0 in
-# a sanitizer build (GCC 12 with ASan + UBSan: 13 s of CPU against 24 s at -Og, 38 s at -O1).
+# The custom target's pipeline (mono_pages_target.cpp), compiled once for the example and its test
+# (tests/examples/): at -O0 in a sanitizer build (GCC 12 with ASan + UBSan: 13 s of CPU against
+# 24 s at -Og, 38 s at -O1); it draws a few 128x64 frames.
+add_library(example_mono_pages_target OBJECT custom_target/mono_pages_target.cpp)
+target_link_libraries(example_mono_pages_target PUBLIC fxr::core PRIVATE fxr_warnings)
+target_include_directories(example_mono_pages_target PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/custom_target)
 if(FXR_SANITIZE)
-    target_compile_options(example_custom_target PRIVATE -O0)
+    target_compile_options(example_mono_pages_target PRIVATE -O0)
 endif()
+target_link_libraries(example_custom_target PRIVATE example_mono_pages_target)

@@ -102,17 +102,6 @@ add_library(fxr_core STATIC
     frame/target_gray4.cpp
 )
 add_library(fxr::core ALIAS fxr_core)
-# The files that compile the pipeline's templates for a target (here and in fxr_measure below) at
-# -Og in a sanitizer build: GCC 12 with ASan + UBSan takes 37 s of CPU for each at -O1, 19 s at -Og
-# (-Og keeps every sanitizer check; the whole fxr_tests run took 113 s of CPU against 109 s). The
-# rest of the core keeps the build's flags; Release builds (the cross tests, the bench) are untouched,
-# and so is the fuzz build (-O0 throughout: its runs replay the corpora and mutate for seconds).
-function(fxr_pipeline_instances_flags)
-    if(FXR_SANITIZE AND NOT FXR_FUZZ)
-        set_source_files_properties(${ARGN} DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR} PROPERTIES COMPILE_OPTIONS -Og)
-    endif()
-endfunction()
-fxr_pipeline_instances_flags(frame/target_rgb565.cpp frame/target_gray8.cpp frame/target_gray4.cpp)
 set_target_properties(fxr_core PROPERTIES EXPORT_NAME core OUTPUT_NAME fxr)
 target_include_directories(fxr_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/../include>
                                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -127,7 +116,6 @@ if(NOT FXR_CORE_ONLY)
     target_link_libraries(fxr_measure PUBLIC fxr_core)
     target_include_directories(fxr_measure PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
     fxr_core_rules(fxr_measure)
-    fxr_pipeline_instances_flags(measure/intensity8.cpp measure/levels888.cpp measure/face_id.cpp)
 endif()
 
 # The stages' own headers, for the unit tests, the bench and fxr info (not part of the interface).

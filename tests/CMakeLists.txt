@@ -191,30 +191,25 @@ add_subdirectory(oled)
 # Every header, library and program the builds above used comes from a package that
 # scripts/install-deps.sh names (or one it pulls in): runs after the builds it reads.
 set(_fxr_deps_builds ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/cross/arm64/build ${CMAKE_BINARY_DIR}/cross/armhf/build
-                     ${CMAKE_BINARY_DIR}/cross/m3/build ${CMAKE_BINARY_DIR}/core-m0plus/build ${CMAKE_BINARY_DIR}/fuzz/build
+                     ${CMAKE_BINARY_DIR}/cross/m3/build ${CMAKE_BINARY_DIR}/cross/m0plus/build ${CMAKE_BINARY_DIR}/fuzz/build
                      ${CMAKE_BINARY_DIR}/oled/build)
 add_test(NAME deps_named COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deps/check_deps.sh ${PROJECT_SOURCE_DIR} ${_fxr_deps_builds})
-set_tests_properties(deps_named PROPERTIES FIXTURES_REQUIRED "cross_arm64;cross_armhf;cross_m3;core_m0plus;fuzz;oled" TIMEOUT 60)
+set_tests_properties(deps_named PROPERTIES FIXTURES_REQUIRED "cross_arm64;cross_armhf;cross_m3;cross_m0plus;fuzz;oled" TIMEOUT 60)
 
 # The examples (examples/): run as a user runs them, and the custom target through the templates.
 add_test(NAME examples COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/examples/examples_test.sh $<TARGET_FILE:fxr>
                                $<TARGET_FILE_DIR:example_smallest> ${PROJECT_SOURCE_DIR})
-# examples/bare_metal under qemu, as its README runs it: the M0+ build of the integer rule made the ELF.
+# examples/bare_metal under qemu, as its README runs it: the suite's M0+ build (cross_build_m0plus) made the ELF.
 add_test(NAME example_bare_metal_qemu
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/examples/bare_metal_qemu_test.sh
-                 ${CMAKE_BINARY_DIR}/core-m0plus/build/examples/bare_metal/fxr_bare_metal_qemu.elf $<TARGET_FILE:fxr>
+                 ${CMAKE_BINARY_DIR}/cross/m0plus/build/examples/bare_metal/fxr_bare_metal_qemu.elf $<TARGET_FILE:fxr>
                  ${PROJECT_SOURCE_DIR}/tests/data)
-set_tests_properties(example_bare_metal_qemu PROPERTIES FIXTURES_REQUIRED core_m0plus TIMEOUT 180)
+set_tests_properties(example_bare_metal_qemu PROPERTIES FIXTURES_REQUIRED cross_m0plus TIMEOUT 180)
 add_executable(fxr_example_tests examples/mono_pages_target_test.cpp)
-target_link_libraries(fxr_example_tests PRIVATE fxr::core fxr_warnings GTest::gtest_main)
-target_include_directories(fxr_example_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/custom_target
-                                                     ${PROJECT_SOURCE_DIR}/examples/smallest)
+# The example's target and its pipeline, as examples/CMakeLists.txt compiles them for the example.
+target_link_libraries(fxr_example_tests PRIVATE example_mono_pages_target fxr_warnings GTest::gtest_main)
+target_include_directories(fxr_example_tests PRIVATE ${PROJECT_SOURCE_DIR}/examples/smallest)
 fxr_test_flags(fxr_example_tests)
-if(FXR_SANITIZE)
-    # The pipeline's templates for the example's target, and three 96x64 frames (24 ms): -O0 compiles
-    # in 13 s of CPU against 24 s at -Og.
-    target_compile_options(fxr_example_tests PRIVATE -O0)
-endif()
 fxr_gtest_chunks(fxr_example_tests)
 
 # fxr as other projects take it (tests/consumers/): find_package against a prefix this build installs

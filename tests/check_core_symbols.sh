@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
-# The integer rule, checked on the real target: builds fxr_core and the panel drivers (fxr::panel)
-# for an FPU-less Cortex-M0+ and fails if either library needs any soft-float helper, heap function
-# or exception/RTTI runtime, or if a bare-metal example does not link without a C++ runtime.
+# The integer rule, checked on the real target: fails if fxr_core or the panel drivers (fxr::panel),
+# as the suite's Cortex-M0+ build compiled them (tests/cross/cross_build.sh m0plus: an FPU-less CPU,
+# the core's three targets), need any soft-float helper, heap function or exception/RTTI runtime, or
+# if a bare-metal example was not linked without a C++ runtime.
 #
-#   check_core_symbols.sh SOURCE_DIR WORK_DIR [CMAKE_ARG...]   build the core into WORK_DIR, check it
-#   check_core_symbols.sh --objects FILE...                    check given objects/archives only
+#   check_core_symbols.sh BUILD_DIR          check that build's libraries and examples
+#   check_core_symbols.sh --objects FILE...  check given objects/archives only
 #
 # Only UNDEFINED symbols are inspected: they are what the objects ask the final link to supply.
-# Tools can be overridden with CMAKE, NM, AR, CXXFILT. Sourcing this file only defines the functions
+# Tools can be overridden with NM, AR, CXXFILT. Sourcing this file only defines the functions
 # (check_core_symbols_selftest.sh uses that).
 set -euo pipefail
 
@@ -92,30 +93,23 @@ main() {
         check_objects "$@"
         return
     fi
-    [ $# -ge 2 ] || { echo "usage: $0 SOURCE_DIR WORK_DIR [CMAKE_ARG...] | --objects FILE..." >&2; exit 2; }
-    local src=$1 work=$2 cmake=${CMAKE:-cmake}
-    shift 2
-    local toolchain=$src/toolchain/arm-none-eabi-cortex-m0plus.cmake
-    [ -f "$toolchain" ] || die "missing toolchain file $toolchain"
-    local tool
-    for tool in arm-none-eabi-g++ "$NM" "$AR" ninja; do
+    [ $# -eq 1 ] || { echo "usage: $0 BUILD_DIR | --objects FILE..." >&2; exit 2; }
+    local build=$1 tool setting
+    for tool in "$NM" "$AR"; do
         command -v "$tool" >/dev/null ||
-            die "$tool not found: as root, bash scripts/install-deps.sh (gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-dev ninja-build)"
+            die "$tool not found: as root, bash scripts/install-deps.sh (binutils-arm-none-eabi)"
     done
-    # Target flags come from the toolchain file (the CPU and ABI) and the project (cmake/fxr_firmware.cmake)
-    # only, never from the caller's host environment.
-    unset CFLAGS CXXFLAGS CPPFLAGS LDFLAGS
-    # The preset m0plus (CMakePresets.json): the toolchain file and MinSizeRel, nothing else, so a
-    # bare-metal system configures the core and the bare-metal example by itself, and the example
-    # links without a C++ runtime.
-    "$cmake" -S "$src" --preset m0plus -B "$work" "$@" ||
-        die "configuring for Cortex-M0+ with the preset m0plus failed"
-    "$cmake" --build "$work" || die "building the core, the panel drivers and the bare-metal examples for Cortex-M0+ failed"
+    # The build the rule is about: the FPU-less CPU's toolchain and every built-in target compiled.
+    for setting in 'CMAKE_TOOLCHAIN_FILE:.*arm-none-eabi-cortex-m0plus\.cmake$' 'FXR_TARGET_RGB565:BOOL=ON$' \
+                   'FXR_TARGET_GRAY8:BOOL=ON$' 'FXR_TARGET_GRAY4:BOOL=ON$'; do
+        grep -Eq "^$setting" "$build/CMakeCache.txt" 2>/dev/null ||
+            die "$build is not the Cortex-M0+ build of every target (CMakeCache.txt lacks ${setting%%\$})"
+    done
     local elf
     for elf in bare_metal/fxr_bare_metal bare_metal/fxr_bare_metal_qemu bare_metal_panel/fxr_bare_metal_panel; do
-        [ -f "$work/examples/$elf.elf" ] || die "no examples/$elf.elf was linked"
+        [ -f "$build/examples/$elf.elf" ] || die "no examples/$elf.elf was linked"
     done
-    check_objects "$work/src/libfxr.a" "$work/firmware/drivers/panel/libfxr_panel.a"
+    check_objects "$build/src/libfxr.a" "$build/firmware/drivers/panel/libfxr_panel.a"
 }
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then main "$@"; fi

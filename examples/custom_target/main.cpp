@@ -3,10 +3,9 @@
 //   custom_target OUT.pgm
 #include <cstdio>
 
-#include <fxr/custom_target.hpp>  // the pipeline's templates, compiled here for MonoPagesTarget
 #include <fxr/fxr.hpp>
 
-#include "mono_pages_target.hpp"
+#include "mono_pages_target.hpp"  // fxr::render for it: compiled in mono_pages_target.cpp
 #include "teapot.hpp"  // examples/smallest/teapot.hpp
 
 using namespace fxr::literals;

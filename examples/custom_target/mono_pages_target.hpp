@@ -4,8 +4,8 @@
 // pixel where it passes the 4x4 ordered dither's threshold there (fxr::kBayer4), so a shaded surface
 // keeps its brightness as the density of lit pixels. MonoPages is the format (fxr::PixelFormat,
 // fxr/target.hpp): how a shaded pixel is stored; fxr::PixelTarget<MonoPages> is the target, with
-// every member fxr::BandTarget names. render() is compiled for it in the .cpp file that includes
-// <fxr/custom_target.hpp>.
+// every member fxr::BandTarget names. render() and render_bands() are compiled for it in
+// mono_pages_target.cpp, the file that includes <fxr/custom_target.hpp>.
 #pragma once
 
 #include <cstddef>

@@ -25,8 +25,7 @@ add_subdirectory(${_fxr_root} ${CMAKE_CURRENT_BINARY_DIR}/fxr)
 # fxr-m3.elf, the core's program: its figures are the soft-float ABI's (the core has no float), so a
 # hard-float build (the m4f preset: its toolchain file sets FXR_ARM_FLOAT_ABI to hard) leaves it out.
 if(NOT FXR_ARM_FLOAT_ABI STREQUAL "hard")
-    fxr_add_firmware(fxr-m3 SOURCES frame_report.cpp main.cpp LIBRARIES fxr::mps2_an385 fxr::core
-                     BODIES ${FXR_BODY_HEADERS})
+    include(fxr_m3_program.cmake)
 endif()
 
 # fxr-twin.elf, the bench's float twin (bench/float_renderer.hpp) on the same board, when

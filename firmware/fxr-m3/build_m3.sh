@@ -12,9 +12,11 @@
 #   FXR_ARM_CPU        cortex-m3 (default), cortex-m0plus or cortex-m4
 #   FXR_ARM_FLOAT_ABI  soft (default), or hard (cortex-m4 with its FPU; fxr-twin only)
 #   FXR_BUILD_TYPE     Release (default: -O3, what the counts measure) or MinSizeRel (-Os)
-#   FXR_RELEASE_FLAGS  Release's flags instead of -O3 -DNDEBUG (the suite's frames check: -O1)
+#   FXR_RELEASE_FLAGS  Release's flags instead of -O3 -DNDEBUG (the suite's frames check: -Og)
 #   FXR_FORCED_INLINE  ON (default, what the counts measure) or OFF (the suite's frames check)
 #   CMAKE              the cmake to use
+#   FXR_BAKE_ONLY      1: bake the core's bodies into BUILD_DIR/bodies/core and stop, their paths
+#                      on stdout separated by ';' (the suite's M0+ build: tests/cross/cross_build.sh)
 # Used by bench/arm_counts.sh and tests/cross/cross_build.sh.
 set -euo pipefail
 root=$(realpath "$(dirname "$0")/../..")
@@ -77,6 +79,10 @@ for name in ${FXR_BODIES:-bunny teddy}; do
     fi
 done
 joined() { local IFS=';'; echo "$*"; }
+if [ "${FXR_BAKE_ONLY:-}" = 1 ]; then
+    joined "${core_headers[@]}"
+    exit 0
+fi
 # The CPU's preset (firmware/fxr-m3/CMakePresets.json: the toolchain file, the CPU and its
 # float ABI, Release, RGB565 alone), with the caller's choices and the bodies.
 case ${FXR_ARM_CPU:-cortex-m3}/${FXR_ARM_FLOAT_ABI:-soft} in

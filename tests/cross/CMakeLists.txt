@@ -14,8 +14,11 @@
 #   cross_m3_render_count                  bunny Gouraud counted under qemu (bench/arm_counts.sh
 #                                          --check): no 64-bit division executed in render()
 #   cross_build_m0plus, cross_m0plus_frames  the same program for the Cortex-M0+ at -Os (the core's
-#                                          32-bit word forms, a bare-metal build's default): its
-#                                          frames' hashes against the host's
+#                                          32-bit word forms, a bare-metal build's default), in the
+#                                          one M0+ build that also makes what
+#                                          core_integer_rule_cortex_m0plus checks and
+#                                          example_bare_metal_qemu runs: its frames' hashes
+#                                          against the host's
 #   bake_cli, bake_names, Baked.* ...      `fxr bake`: the CLI, hostile names, and baked headers compiled in
 # A missing cross compiler or qemu makes the cross tests FAIL with what to install, not pass.
 if(CMAKE_CROSSCOMPILING)
@@ -124,7 +127,7 @@ add_test(NAME cross_m3_render_count
                  --body bunny --mode gouraud --fxr $<TARGET_FILE:fxr> --ppm-hash $<TARGET_FILE:fxr_ppm_hash>)
 set_tests_properties(cross_m3_render_count PROPERTIES FIXTURES_REQUIRED cross_m3 TIMEOUT 300 COST 800)
 # docs/boards.md's cross build for a board, configured as written there (a few seconds: the board's
-# programs are built by cross_build_arm64 above, at -O1 and without the CLI).
+# programs are built by cross_build_arm64 above, at -Og and without the CLI).
 add_test(NAME cross_readme_arm64 COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_cross_test.sh ${PROJECT_SOURCE_DIR}
                                          ${_fxr_cross_dir}/readme_arm64)
 set_tests_properties(cross_readme_arm64 PROPERTIES ENVIRONMENT "${_fxr_cross_env}" TIMEOUT 120)

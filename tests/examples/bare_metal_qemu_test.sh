@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # examples/bare_metal as its README runs it: fxr_bare_metal_qemu.elf (built for the Cortex-M0+ by the
-# integer-rule build, the fixture core_m0plus) under qemu's mps2-an385 (a Cortex-M3, which runs
+# M0+ build, the fixture cross_m0plus) under qemu's mps2-an385 (a Cortex-M3, which runs
 # ARMv6-M code) with semihosting writes its first frame to teapot.ppm and ends with status 0; the
 # frame is fxr render's of the same teapot, byte for byte.
 # Usage: bare_metal_qemu_test.sh ELF PATH/TO/fxr TEST_DATA_DIR
@@ -11,7 +11,7 @@ trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
 fail() { echo "FAIL: $*"; exit 1; }
 command -v qemu-system-arm >/dev/null || fail "qemu-system-arm not found (scripts/install-deps.sh)"
-[ -f "$elf" ] || fail "no $elf (the core_integer_rule_cortex_m0plus build makes it)"
+[ -f "$elf" ] || fail "no $elf (the cross_build_m0plus build makes it)"
 timeout 120 qemu-system-arm -M mps2-an385 -nographic -monitor none -serial none \
     -semihosting-config enable=on,target=native -kernel "$elf" >qemu.out 2>&1
 status=$?

@@ -1,6 +1,6 @@
 // A target of a user's own (examples/custom_target/mono_pages_target.hpp: one bit a pixel in an
 // SSD1306's pages, a format the library does not ship) through the pipeline's templates
-// (fxr/custom_target.hpp): every pixel is lit exactly where the built-in Gray8Target's level passes
+// (fxr/custom_target.hpp, compiled for it in the example's mono_pages_target.cpp): every pixel is lit exactly where the built-in Gray8Target's level passes
 // the dither there, in every mode, and its bands of whole pages are the whole frame's.
 #include <gtest/gtest.h>
 
@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <vector>
 
-#include <fxr/custom_target.hpp>
 #include <fxr/fxr.hpp>
 
 #include "mono_pages_target.hpp"

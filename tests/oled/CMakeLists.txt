@@ -23,10 +23,12 @@ if(NOT _fxr_oled_compiler OR NOT _fxr_oled_qemu)
     set_tests_properties(oled_build PROPERTIES FAIL_REGULAR_EXPRESSION "FAIL: ")
     return()
 endif()
-# Time limits: four times the longest measured beside a second suite (build 40 s, run 3 s).
+# Time limits: four times the longest measured beside a second suite (build 40 s, run 3 s). The
+# program at -Og without the forced inlining, as the M3 frames' check builds its program
+# (tests/cross/cross_build.sh): the pixels depend on neither; count_oled.sh counts the -O3 build.
 add_test(NAME oled_build COMMAND bash ${PROJECT_SOURCE_DIR}/firmware/fxr-oled/build_oled.sh $<TARGET_FILE:fxr>
                                  ${_fxr_oled_dir}/build)
-set_tests_properties(oled_build PROPERTIES FIXTURES_SETUP oled ENVIRONMENT "CMAKE=${CMAKE_COMMAND}" COST 1000
+set_tests_properties(oled_build PROPERTIES FIXTURES_SETUP oled ENVIRONMENT "CMAKE=${CMAKE_COMMAND};FXR_RELEASE_FLAGS=-Og -DNDEBUG;FXR_FORCED_INLINE=OFF" COST 1000
                      TIMEOUT 200)
 add_test(NAME oled_qemu COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/oled_test.sh ${PROJECT_SOURCE_DIR} ${_fxr_oled_dir}/build
                                 $<TARGET_FILE:fxr> $<TARGET_FILE:fxr_oled_check> ${_fxr_oled_dir}/run)

@@ -11,7 +11,7 @@ cmake=${CMAKE:-cmake}
 fail() { echo "FAIL: $*"; exit 1; }
 rm -rf "$work"
 mkdir -p "$work"
-"$cmake" -S "$source_dir/tests/oom" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DFXR_SOURCE="$source_dir" \
+"$cmake" -S "$source_dir/tests/oom" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-Og -DNDEBUG" -DFXR_SOURCE="$source_dir" \
     >"$work/configure.log" 2>&1 || { tail -n 30 "$work/configure.log"; fail "configure failed"; }
 "$cmake" --build "$work/build" -j2 >"$work/build.log" 2>&1 ||
     { grep -E 'error|FAILED' -A5 "$work/build.log" | head -n 40; fail "build failed"; }
