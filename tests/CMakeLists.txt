@@ -1,8 +1,8 @@
 find_package(GTest REQUIRED)
 include(gtest_chunks.cmake)  # fxr_gtest_chunks: the gtest cases as CTest tests
 
-# The tests' shared helpers (tests/support/): the test bodies and scenes, the golden cases, the
-# accuracy bounds, the frame hash's text form, the panel tests' transports and glass images; the
+# The tests' shared helpers (tests/support/): the test bodies (also in the float reference) and
+# scenes, the golden cases, the accuracy bounds, the frame hash's text form, the panel tests' transports and glass images; the
 # scripts' checks (cli_checks.sh) and the tree walk (tree_files.py) sit beside them.
 add_library(fxr_test_support INTERFACE)
 target_include_directories(fxr_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)

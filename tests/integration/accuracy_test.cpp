@@ -15,7 +15,7 @@
 
 #include "accuracy_bounds.hpp"
 #include "compare_command.hpp"
-#include "file_io.hpp"
+#include "reference_bodies.hpp"
 #include "test_bodies.hpp"
 
 namespace fxr::host {
@@ -34,12 +34,8 @@ class Accuracy : public testing::TestWithParam<Case> {};
 TEST_P(Accuracy, WithinBoundsOverSixteenEyes) {
     const auto& [name, size] = GetParam();
     LoadedBody core;
-    test::load_body(name, core);
-    const auto text = read_file(test::model_path(name));
-    ASSERT_TRUE(text) << text.error();
     ReferenceBody reference;
-    const auto loaded = load_reference_body(*text, name, reference);
-    ASSERT_TRUE(loaded) << loaded.error();
+    ASSERT_NO_FATAL_FAILURE(test::load_both(name, core, reference));
     for (const ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud, ShadeMode::wire}) {
         CompareOptions options;
         options.render.width = size.first;
@@ -62,18 +58,10 @@ TEST_P(Accuracy, WithinBoundsOverSixteenEyes) {
         EXPECT_GT(s.covered_int, 100u) << what;
         EXPECT_LE(s.vertex_err_px, 1.0 / 64) << what;
         EXPECT_EQ(s.vertex_drawable_mismatch, 0u) << what;
-        if (mode == ShadeMode::wire) {
-            // A line one pixel over (an end point on the other side of a pixel border) is no error
-            // of the line. Further off are only the lines of faces seen edge-on, which the two cull
-            // decisions may take either way (snowden: 1 pixel).
-            EXPECT_LE(static_cast<double>(s.coverage_mismatch_1px), 0.001 * covered) << what;
-            continue;
+        test::expect_within_pixel_bounds(s, mode, covered, what);
+        if (mode != ShadeMode::wire) {
+            EXPECT_GE(s.within_565, test::kMinWithinRgb565) << what;
         }
-        EXPECT_LE(static_cast<double>(s.coverage_mismatch), test::kMaxCoverageMismatch * covered) << what;
-        EXPECT_LE(s.max_abs_err_shading, 3) << what;
-        EXPECT_GE(s.within_1_shading, test::kMinShadingWithinOne) << what;
-        EXPECT_LE(static_cast<double>(s.face_mismatch), test::kMaxFaceMismatch * covered) << what;
-        EXPECT_GE(s.within_565, test::kMinWithinRgb565) << what;
     }
 }
 
@@ -82,12 +70,8 @@ class VertexNormals : public testing::TestWithParam<const char*> {};
 
 TEST_P(VertexNormals, WithinTwoToTheMinusTwelvePerComponent) {
     LoadedBody core;
-    test::load_body(GetParam(), core);
-    const auto text = read_file(test::model_path(GetParam()));
-    ASSERT_TRUE(text) << text.error();
     ReferenceBody reference;
-    const auto loaded = load_reference_body(*text, GetParam(), reference);
-    ASSERT_TRUE(loaded) << loaded.error();
+    ASSERT_NO_FATAL_FAILURE(test::load_both(GetParam(), core, reference));
     const auto normals = core.body().vertex_normals;
     ASSERT_EQ(normals.size(), reference.vertex_normals.size());
     double worst = 0;
@@ -99,22 +83,14 @@ TEST_P(VertexNormals, WithinTwoToTheMinusTwelvePerComponent) {
     EXPECT_LE(worst, 1.0 / 4096) << GetParam();
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, VertexNormals, testing::ValuesIn(kModels),
-                         [](const testing::TestParamInfo<const char*>& param_info) {
-                             std::string name = param_info.param;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Shipped, VertexNormals, testing::ValuesIn(kModels), test::model_test_name);
 
 INSTANTIATE_TEST_SUITE_P(Shipped, Accuracy,
                          testing::Combine(testing::ValuesIn(kModels),
                                           testing::Values(std::pair{240, 240}, std::pair{320, 240})),
                          [](const testing::TestParamInfo<Case>& param_info) {
-                             std::string name = std::get<0>(param_info.param);
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name + "_" + std::to_string(std::get<1>(param_info.param).first) + "x" +
+                             return test::test_name_of(std::get<0>(param_info.param)) + "_" +
+                                    std::to_string(std::get<1>(param_info.param).first) + "x" +
                                     std::to_string(std::get<1>(param_info.param).second);
                          });
 

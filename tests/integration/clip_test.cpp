@@ -9,12 +9,12 @@
 
 #include "accuracy_bounds.hpp"
 #include "compare_command.hpp"
-#include "file_io.hpp"
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
 #include "frame_hash.hpp"
 #include "png.hpp"
 #include "render_command.hpp"
+#include "reference_bodies.hpp"
 #include "test_bodies.hpp"
 
 namespace fxr::host {
@@ -42,13 +42,7 @@ struct Bodies {
     ReferenceBody reference;
 };
 
-void load(const char* name, Bodies& bodies) {
-    test::load_body(name, bodies.core);
-    const auto text = read_file(test::model_path(name));
-    ASSERT_TRUE(text) << text.error();
-    const auto loaded = load_reference_body(*text, name, bodies.reference);
-    ASSERT_TRUE(loaded) << loaded.error();
-}
+void load(const char* name, Bodies& bodies) { test::load_both(name, bodies.core, bodies.reference); }
 
 // The accuracy bounds of accuracy_test.cpp on one scene; projected vertices aside (a vertex a few
 // 1/64 unit from the eye moves by pixels for 2^-16 of view space, in both renderers alike).
@@ -57,16 +51,8 @@ void expect_within_bounds(const Bodies& bodies, const RenderOptions& render, con
     options.render = render;
     CompareSummary s;
     ASSERT_TRUE(run_comparison(bodies.core, bodies.reference, options, s));
-    const double covered = static_cast<double>(s.covered_int);
     EXPECT_GT(s.covered_int, 100u) << what;
-    if (render.scene.mode == ShadeMode::wire) {
-        EXPECT_LE(static_cast<double>(s.coverage_mismatch_1px), 0.001 * covered) << what;
-        return;
-    }
-    EXPECT_LE(static_cast<double>(s.coverage_mismatch), test::kMaxCoverageMismatch * covered) << what;
-    EXPECT_LE(s.max_abs_err_shading, 3) << what;
-    EXPECT_GE(s.within_1_shading, test::kMinShadingWithinOne) << what;
-    EXPECT_LE(static_cast<double>(s.face_mismatch), test::kMaxFaceMismatch * covered) << what;
+    test::expect_within_pixel_bounds(s, render.scene.mode, static_cast<double>(s.covered_int), what);
 }
 
 std::string name_of(ShadeMode mode, CullMode cull) {

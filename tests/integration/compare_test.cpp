@@ -16,10 +16,10 @@
 #include <algorithm>
 
 #include "compare_command.hpp"
-#include "file_io.hpp"
 #include "json.hpp"
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
+#include "reference_bodies.hpp"
 #include "test_bodies.hpp"
 
 namespace fxr::host {
@@ -472,14 +472,6 @@ TEST(CompareCommand, UsageAndModelErrors) {
 
 // ---- the core against the reference on shipped bodies ----
 
-void load_both(const std::string& name, LoadedBody& core, ReferenceBody& reference) {
-    test::load_body(name, core);
-    const auto text = read_file(test::model_path(name));
-    ASSERT_TRUE(text) << text.error();
-    const auto loaded = load_reference_body(*text, name, reference);
-    ASSERT_TRUE(loaded) << loaded.error();
-}
-
 // The bounds the core promises against the reference in filled modes: coverage and the shading of
 // pixels that show the same face; pixels that show another face (an edge on the other side of a
 // pixel centre) are bounded by count. The all-pixel figures are bounded as the accuracy issue
@@ -510,7 +502,7 @@ TEST_P(CompareModels, DefaultSceneWithinBounds) {
     const auto [name, mode] = GetParam();
     LoadedBody core;
     ReferenceBody reference;
-    ASSERT_NO_FATAL_FAILURE(load_both(name, core, reference));
+    ASSERT_NO_FATAL_FAILURE(test::load_both(name, core, reference));
     CompareOptions options;
     options.render.scene.mode = mode;
     CompareSummary summary;
@@ -525,16 +517,14 @@ INSTANTIATE_TEST_SUITE_P(Fer, CompareModels,
                          testing::Combine(testing::Values("fer/kocka.obj", "fer/teddy.obj"),
                                           testing::Values(ShadeMode::flat, ShadeMode::gouraud)),
                          [](const testing::TestParamInfo<CompareModels::ParamType>& param_info) {
-                             std::string name = std::get<0>(param_info.param);
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name + (std::get<1>(param_info.param) == ShadeMode::flat ? "_flat" : "_gouraud");
+                             return test::test_name_of(std::get<0>(param_info.param)) +
+                                    (std::get<1>(param_info.param) == ShadeMode::flat ? "_flat" : "_gouraud");
                          });
 
 TEST(CompareModels, BunnyGouraudGridOf16WithinBounds) {
     LoadedBody core;
     ReferenceBody reference;
-    ASSERT_NO_FATAL_FAILURE(load_both("real/bunny.obj", core, reference));
+    ASSERT_NO_FATAL_FAILURE(test::load_both("real/bunny.obj", core, reference));
     CompareOptions options;
     options.grid = 16;
     CompareSummary summary;
@@ -551,7 +541,7 @@ TEST(CompareModels, OrthographicWithinBounds) {
     for (const char* name : {"real/cow.obj", "fer/teddy.obj"}) {
         LoadedBody core;
         ReferenceBody reference;
-        ASSERT_NO_FATAL_FAILURE(load_both(name, core, reference));
+        ASSERT_NO_FATAL_FAILURE(test::load_both(name, core, reference));
         for (const std::int32_t half_q16 : {0, 3 * kOneQ16 / 2}) {
             for (const ShadeMode mode : {ShadeMode::flat, ShadeMode::gouraud}) {
                 CompareOptions options;
@@ -572,7 +562,7 @@ TEST(CompareModels, OrthographicWithinBounds) {
 TEST(CompareModels, AnotherSceneIsFarOff) {
     LoadedBody core;
     ReferenceBody reference;
-    ASSERT_NO_FATAL_FAILURE(load_both("fer/teddy.obj", core, reference));
+    ASSERT_NO_FATAL_FAILURE(test::load_both("fer/teddy.obj", core, reference));
     RenderOptions options;
     LevelFrame levels;
     ASSERT_TRUE(render_levels(core, options, levels));
@@ -602,7 +592,7 @@ Lighting two_coloured_lights() {
 TEST(CompareModels, RgbPhongWithinBoundsOnEveryChannel) {
     LoadedBody core;
     ReferenceBody reference;
-    ASSERT_NO_FATAL_FAILURE(load_both("fer/teddy.obj", core, reference));
+    ASSERT_NO_FATAL_FAILURE(test::load_both("fer/teddy.obj", core, reference));
     CompareOptions options;
     options.render.scene.mode = ShadeMode::phong;
     options.render.scene.lighting = two_coloured_lights();
@@ -624,7 +614,7 @@ TEST(CompareModels, RgbPhongWithinBoundsOnEveryChannel) {
 TEST(CompareModels, SwappedChannelsAreFarOff) {
     LoadedBody core;
     ReferenceBody reference;
-    ASSERT_NO_FATAL_FAILURE(load_both("fer/teddy.obj", core, reference));
+    ASSERT_NO_FATAL_FAILURE(test::load_both("fer/teddy.obj", core, reference));
     RenderOptions options;
     options.scene.mode = ShadeMode::flat;
     options.scene.lighting = two_coloured_lights();

@@ -142,12 +142,7 @@ TEST_P(CullAgreement, SceneAndScreenTestsAgreeOnClosedBodies) {
 INSTANTIATE_TEST_SUITE_P(Bodies, CullAgreement,
                          testing::Values("fer/kocka.obj", "fer/tetrahedron.obj", "fer/teddy.obj", "fer/bird.obj",
                                          "fer/frog.obj", "real/bunny.obj", "real/cow.obj", "real/icosahedron.obj"),
-                         [](const testing::TestParamInfo<const char*>& param_info) {
-                             std::string name = param_info.param;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
-                         });
+                         test::model_test_name);
 
 // render() projects (and lights) a vertex on its first use by a face the scene test keeps: after a
 // frame, exactly the vertices of those faces hold their projection and Gouraud intensity, the

@@ -19,9 +19,9 @@
 
 #include "accuracy_bounds.hpp"
 #include "compare_command.hpp"
-#include "file_io.hpp"
 #include <fxr/fixed.hpp>
 #include <fxr/detail/arithmetic.hpp>
+#include "reference_bodies.hpp"
 #include "test_bodies.hpp"
 #include "test_scenes.hpp"
 
@@ -159,12 +159,8 @@ class LightingAccuracy : public testing::TestWithParam<Param> {};
 TEST_P(LightingAccuracy, WithinBounds) {
     const auto& [model, c] = GetParam();
     LoadedBody core;
-    test::load_body(model, core);
-    const auto text = read_file(test::model_path(model));
-    ASSERT_TRUE(text) << text.error();
     ReferenceBody reference;
-    const auto loaded = load_reference_body(*text, model, reference);
-    ASSERT_TRUE(loaded) << loaded.error();
+    ASSERT_NO_FATAL_FAILURE(test::load_both(model, core, reference));
     CompareOptions options;
     options.render.scene.mode = c.mode;
     options.render.scene.lighting = c.lighting;
@@ -211,10 +207,8 @@ INSTANTIATE_TEST_SUITE_P(Lighting, LightingAccuracy,
                          testing::Combine(testing::Values("real/bunny.obj", "fer/teddy.obj"),
                                           testing::ValuesIn(cases())),
                          [](const testing::TestParamInfo<Param>& param_info) {
-                             std::string name = std::get<0>(param_info.param);
-                             for (char& ch : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                             return name + "_" + std::get<1>(param_info.param).name;
+                             return test::test_name_of(std::get<0>(param_info.param)) + "_" +
+                                    std::get<1>(param_info.param).name;
                          });
 
 // Open parts drawn from both sides (Body::two_sided): the course's teapot is 19 open patches, seen

@@ -51,13 +51,7 @@ TEST_P(EveryModel, RendersInEveryModeAndSizeDeterministically) {
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Shipped, EveryModel, testing::ValuesIn(kAllModels),
-                         [](const testing::TestParamInfo<const char*>& param_info) {
-                             std::string name = param_info.param;
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(Shipped, EveryModel, testing::ValuesIn(kAllModels), test::model_test_name);
 
 TEST(Scenes, EyeInsideTheBodyDrawsWhatIsInFront) {
     host::LoadedBody body;

@@ -160,10 +160,8 @@ INSTANTIATE_TEST_SUITE_P(Bodies, OpenGLCompare,
                          testing::Combine(testing::Values("real/cow.obj", "fer/teddy.obj"), testing::Values(0, 40),
                                           testing::Values(ShadeMode::flat, ShadeMode::gouraud)),
                          [](const testing::TestParamInfo<OpenGLCompare::ParamType>& param_info) {
-                             std::string name = std::get<0>(param_info.param);
-                             for (char& c : name)
-                                 if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
-                             return name + (std::get<1>(param_info.param) == 0 ? "_lab" : "_fov") +
+                             return test::test_name_of(std::get<0>(param_info.param)) +
+                                    (std::get<1>(param_info.param) == 0 ? "_lab" : "_fov") +
                                     (std::get<2>(param_info.param) == ShadeMode::flat ? "_flat" : "_gouraud");
                          });
 

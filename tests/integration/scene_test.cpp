@@ -630,14 +630,8 @@ TEST(SceneAccuracy, WithinTheBoundsOfOneBody) {
                     EXPECT_LE(worst_px, 1.0 / 64) << what;
                     EXPECT_EQ(drawable_mismatch, 0u) << what;
                 }
-                if (mode == ShadeMode::wire) {
-                    EXPECT_LE(static_cast<double>(m.coverage_mismatch_1px), 0.001 * covered) << what;
-                    continue;
-                }
-                EXPECT_LE(static_cast<double>(m.coverage_mismatch), test::kMaxCoverageMismatch * covered) << what;
-                EXPECT_LE(m.max_abs_err_shading, 3) << what;
-                EXPECT_GE(m.within_1_shading, test::kMinShadingWithinOne) << what;
-                EXPECT_LE(static_cast<double>(m.face_mismatch), test::kMaxFaceMismatch * covered) << what;
+                test::expect_within_pixel_bounds(m, mode, covered, what);
+                if (mode == ShadeMode::wire) continue;
                 RenderOptions options;
                 options.scene = s;
                 host::Frame frame;

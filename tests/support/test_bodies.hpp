@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <string>
 
 #include "file_io.hpp"
@@ -32,6 +33,19 @@ inline void load_with_surface(const std::string& name, host::LoadedBody& body, h
     if (textures.texture) textures.texture = model_path(*textures.texture);
     const auto loaded = body.load(*text, path, options, textures);
     ASSERT_TRUE(loaded) << loaded.error();
+}
+
+// A model's name as a test's name, which gtest allows only letters, digits and '_' in: every other
+// character made '_' ("fer/teddy.obj": fer_teddy_obj).
+inline std::string test_name_of(std::string model) {
+    for (char& c : model)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+    return model;
+}
+
+// The names of a suite of tests with a model each (INSTANTIATE_TEST_SUITE_P's last argument).
+inline std::string model_test_name(const testing::TestParamInfo<const char*>& param_info) {
+    return test_name_of(param_info.param);
 }
 
 }  // namespace fxr::test

@@ -25,6 +25,7 @@
 #include "reference.hpp"
 #include "render_command.hpp"
 #include <fxr/target.hpp>
+#include "reference_bodies.hpp"
 #include "test_bodies.hpp"
 
 namespace fxr::host {
@@ -224,16 +225,6 @@ TEST(ReferenceCamera, CoreProjectsWithinOneSixteenthPixel) {
 
 // ---- the body ----
 
-void load_both(const std::string& name, LoadedBody& core, ReferenceBody& reference) {
-    test::load_body(name, core);
-    const auto text = read_file(test::model_path(name));
-    ASSERT_TRUE(text) << text.error();
-    const auto loaded = load_reference_body(*text, name, reference);
-    ASSERT_TRUE(loaded) << loaded.error();
-    ASSERT_EQ(reference.positions.size(), core.vertex_count());
-    ASSERT_EQ(reference.triangles.size(), core.body().triangles.size());
-}
-
 double worst_component_error(std::span<const Vec3q14> core, const std::vector<glm::dvec3>& reference) {
     double worst = 0;
     for (std::size_t i = 0; i < core.size(); ++i) {
@@ -249,7 +240,9 @@ class ReferenceModels : public testing::TestWithParam<const char*> {};
 TEST_P(ReferenceModels, CoreNormalsPositionsAndProjectionMatch) {
     LoadedBody core;
     ReferenceBody reference;
-    ASSERT_NO_FATAL_FAILURE(load_both(GetParam(), core, reference));
+    ASSERT_NO_FATAL_FAILURE(test::load_both(GetParam(), core, reference));
+    ASSERT_EQ(reference.positions.size(), core.vertex_count());
+    ASSERT_EQ(reference.triangles.size(), core.body().triangles.size());
     const double vertex_normals = worst_component_error(core.body().vertex_normals, reference.vertex_normals);
     const double face_normals = worst_component_error(core.body().face_normals, reference.face_normals);
     double positions = 0;
