@@ -128,21 +128,27 @@ TEST(OpenGLReference, LabProjectionMatrixIsTheLabsTransform) {
 #define SKIP_WITHOUT_OPENGL() \
     if (!opengl_reference_built()) GTEST_SKIP() << "this build has no OpenGL reference"
 
+// The model `name` compared with OpenGL's frame of it (fxr compare --reference opengl) under the
+// rest of `options`.
+void compare_with_opengl(const std::string& name, CompareOptions options, CompareSummary& summary) {
+    LoadedBody core;
+    ReferenceBody reference;
+    ASSERT_NO_FATAL_FAILURE(load_both(name, core, reference));
+    options.reference = ReferenceKind::opengl;
+    ASSERT_TRUE(run_comparison(core, reference, options, summary)) << name;
+}
+
 // Body, camera (0: the lab's; else the --fov degrees), mode.
 class OpenGLCompare : public testing::TestWithParam<std::tuple<const char*, int, ShadeMode>> {};
 
 TEST_P(OpenGLCompare, CoreMatchesOpenGL) {
     SKIP_WITHOUT_OPENGL();
     const auto [name, fov, mode] = GetParam();
-    LoadedBody core;
-    ReferenceBody reference;
-    ASSERT_NO_FATAL_FAILURE(load_both(name, core, reference));
     CompareOptions options;
-    options.reference = ReferenceKind::opengl;
     if (fov != 0) options.render.scene = fov_scene(fov);
     options.render.scene.mode = mode;
     CompareSummary summary;
-    ASSERT_TRUE(run_comparison(core, reference, options, summary));
+    ASSERT_NO_FATAL_FAILURE(compare_with_opengl(name, options, summary));
     EXPECT_NE(summary.renderer.find("OpenGL"), std::string::npos) << summary.renderer;
     EXPECT_GT(summary.covered_int, 3000u);
     EXPECT_GE(summary.coverage_iou, 0.99);
@@ -171,15 +177,11 @@ TEST(OpenGLReference, MaterialsAndVertexColoursMatch) {
     SKIP_WITHOUT_OPENGL();
     for (const auto& [name, mode] : {std::pair{"textured/cornell_box.obj", ShadeMode::flat},
                                      std::pair{"textured/cube-vertexcol.obj", ShadeMode::gouraud}}) {
-        LoadedBody core;
-        ReferenceBody reference;
-        ASSERT_NO_FATAL_FAILURE(load_both(name, core, reference));
         CompareOptions options;
-        options.reference = ReferenceKind::opengl;
         options.render.scene.mode = mode;
         options.render.scene.perspective_correct = true;
         CompareSummary summary;
-        ASSERT_TRUE(run_comparison(core, reference, options, summary)) << name;
+        ASSERT_NO_FATAL_FAILURE(compare_with_opengl(name, options, summary));
         EXPECT_TRUE(summary.surface) << name;
         EXPECT_EQ(summary.channels, 3) << name;
         EXPECT_GE(summary.coverage_iou, 0.999) << name;
@@ -243,16 +245,12 @@ TEST(OpenGLReference, AnotherSceneIsFarOff) {
 // screen-linear Gouraud is many levels off it, and with --perspective within one.
 TEST(OpenGLReference, GouraudColoursArePerspectiveCorrectInOpenGL) {
     SKIP_WITHOUT_OPENGL();
-    LoadedBody core;
-    ReferenceBody reference;
-    ASSERT_NO_FATAL_FAILURE(load_both("fer/kocka.obj", core, reference));
     CompareOptions options;
-    options.reference = ReferenceKind::opengl;
     options.render.scene.camera.eye = {kOneQ16, kOneQ16, 3 * kOneQ16};
     CompareSummary on_the_screen, perspective;
-    ASSERT_TRUE(run_comparison(core, reference, options, on_the_screen));
+    ASSERT_NO_FATAL_FAILURE(compare_with_opengl("fer/kocka.obj", options, on_the_screen));
     options.render.scene.perspective_correct = true;
-    ASSERT_TRUE(run_comparison(core, reference, options, perspective));
+    ASSERT_NO_FATAL_FAILURE(compare_with_opengl("fer/kocka.obj", options, perspective));
     EXPECT_GT(on_the_screen.max_abs_err_shading, 10);
     EXPECT_LT(on_the_screen.within_1_shading, 0.5);
     EXPECT_LE(perspective.max_abs_err_shading, 1);
@@ -262,14 +260,10 @@ TEST(OpenGLReference, GouraudColoursArePerspectiveCorrectInOpenGL) {
 // Wire: GL walks lines by its own rule, but every line pixel has the other's within a pixel.
 TEST(OpenGLReference, WireLinesWithinAPixel) {
     SKIP_WITHOUT_OPENGL();
-    LoadedBody core;
-    ReferenceBody reference;
-    ASSERT_NO_FATAL_FAILURE(load_both("fer/kocka.obj", core, reference));
     CompareOptions options;
-    options.reference = ReferenceKind::opengl;
     options.render.scene.mode = ShadeMode::wire;
     CompareSummary summary;
-    ASSERT_TRUE(run_comparison(core, reference, options, summary));
+    ASSERT_NO_FATAL_FAILURE(compare_with_opengl("fer/kocka.obj", options, summary));
     EXPECT_GT(summary.covered_int, 500u);
     EXPECT_EQ(summary.coverage_mismatch_1px, 0u);
     EXPECT_GE(summary.coverage_iou, 0.5);
