@@ -464,8 +464,7 @@ TEST(SceneRender, TurnedBodyIsTheBodyTurnedUnderFixedLights) {
     host::LoadedBody teddy;
     test::load_body("fer/teddy.obj", teddy);
     const Body& placed = teddy.body();
-    std::vector<Vec3q16> positions(placed.positions.size());
-    std::vector<Vec3q14> face_normals(placed.face_normals.size()), vertex_normals(placed.vertex_normals.size());
+    test::ArrangedBuffers arranged(placed);
     constexpr int kSide = 96;
     const auto frame_of = [&](const Body& body, const Scene& scene) {
         std::vector<std::uint16_t> pixels(kSide * kSide), depth(kSide * kSide);
@@ -494,8 +493,7 @@ TEST(SceneRender, TurnedBodyIsTheBodyTurnedUnderFixedLights) {
         scene.lighting.shininess = 8;
         for (const Q16 degrees : {Q16{30 << 16}, Q16{135 << 16}, Q16{-100 << 16}}) {
             Body turned{};
-            ASSERT_EQ(arrange_body(placed, {1_q16, {}, degrees}, {positions, face_normals, vertex_normals}, turned),
-                      Status::ok);
+            ASSERT_EQ(arrange_body(placed, {1_q16, {}, degrees}, arranged.storage(), turned), Status::ok);
             const std::vector<std::uint16_t> body_turned = frame_of(turned, scene);
             const std::vector<std::uint16_t> scene_turned = frame_of(placed, turned_body(scene, degrees));
             Scene eye_only = scene;

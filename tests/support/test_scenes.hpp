@@ -1,12 +1,15 @@
 // Scenes for tests written with raw fixed-point values: a camera with a field of view in Q16.16
 // degrees (0: the lab's projection) and the lab's single light with raw Q1.15 coefficients; values
-// from decimals as fxr's options read them, and the accuracy tests' four coloured lights.
+// from decimals as fxr's options read them, the accuracy tests' four coloured lights, and room for
+// a body arranged into a scene.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
+#include <vector>
 
 #include <fxr/scene.hpp>
+#include <fxr/scenes.hpp>
 
 namespace fxr::test {
 
@@ -39,5 +42,17 @@ inline void four_coloured_lights(Lighting& lighting) {
     lighting.lights[3] = directional_light(q16(-1, -0.5, 2), {120, 120, 120});
     lighting.light_count = 4;
 }
+
+// Room for `placed` arranged into a scene, its normals turned with it (arrange_body's storage).
+struct ArrangedBuffers {
+    explicit ArrangedBuffers(const Body& placed)
+        : positions(placed.positions.size()),
+          face_normals(placed.face_normals.size()),
+          vertex_normals(placed.vertex_normals.size()) {}
+    ArrangedStorage storage() { return {positions, face_normals, vertex_normals}; }
+
+    std::vector<Vec3q16> positions;
+    std::vector<Vec3q14> face_normals, vertex_normals;
+};
 
 }  // namespace fxr::test

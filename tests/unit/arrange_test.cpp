@@ -14,6 +14,7 @@
 #include <fxr/detail/arithmetic.hpp>
 #include "mesh/normals.hpp"
 #include "test_bodies.hpp"
+#include "test_scenes.hpp"
 #include "vector_testing.hpp"
 
 namespace fxr {
@@ -116,14 +117,13 @@ TEST(Arrange, TurnRotatesPositionsAndNormalsAboutTheVertical) {
     host::LoadedBody teddy;
     test::load_body("fer/teddy.obj", teddy);
     const Body& placed = teddy.body();
-    std::vector<Vec3q16> positions(placed.positions.size());
-    std::vector<Vec3q14> face_normals(placed.face_normals.size()), vertex_normals(placed.vertex_normals.size());
-    const ArrangedStorage storage{positions, face_normals, vertex_normals};
+    test::ArrangedBuffers buffers(placed);
+    const ArrangedStorage storage = buffers.storage();
     Body arranged{};
     for (const double degrees : {30.0, 90.0, -135.5, 720.25}) {
         const Placement turn{q16(0.5), {q16(1), 0, 0}, Q16{q16(degrees)}};
         ASSERT_EQ(arrange_body(placed, turn, storage, arranged), Status::ok) << degrees;
-        EXPECT_EQ(arranged.face_normals.data(), face_normals.data());
+        EXPECT_EQ(arranged.face_normals.data(), buffers.face_normals.data());
         const double a = degrees * M_PI / 180, c = std::cos(a), sn = std::sin(a);
         for (std::size_t v = 0; v < placed.positions.size(); ++v) {
             const Vec3q16 p = placed.positions[v], q = arranged.positions[v];
@@ -149,9 +149,10 @@ TEST(Arrange, TurnRotatesPositionsAndNormalsAboutTheVertical) {
     EXPECT_EQ(arranged.face_normals.data(), placed.face_normals.data());
     std::vector<Vec3q16> unturned(placed.positions.size());
     ASSERT_EQ(arrange_positions(placed.positions, {q16(0.5), {}}, unturned), Status::ok);
-    EXPECT_TRUE(std::equal(unturned.begin(), unturned.end(), positions.begin()));
+    EXPECT_TRUE(std::equal(unturned.begin(), unturned.end(), buffers.positions.begin()));
     // A turn needs the normals' storage.
-    EXPECT_EQ(arrange_body(placed, {q16(0.5), {}, Q16{q16(10)}}, positions, arranged), Status::storage_too_small);
+    EXPECT_EQ(arrange_body(placed, {q16(0.5), {}, Q16{q16(10)}}, buffers.positions, arranged),
+              Status::storage_too_small);
 }
 
 // An open body keeps its two-sided faces in the scene (render_scene drew them one-sided before).
