@@ -131,22 +131,14 @@ TEST(PanelGeometry, MadctlIsWhatTheKnownDriversSend) {
 TEST(PanelEmulator, Ili9341ModulesShowGramColumnZeroAtTheRight) {
     for (const Controller controller : {Controller::st7789, Controller::ili9341}) {
         const PanelSpec spec = default_spec(controller);
-        PanelEmulator emulator(module_for(spec));
-        std::vector<std::uint8_t> bus(test::kBusBytes);
-        PanelDriver driver(emulator, spec, bus);
-        ASSERT_EQ(driver.start(), PanelStatus::ok);
-        ASSERT_EQ(driver.display_on(), PanelStatus::ok);
-        const auto send = [&](std::uint8_t code, std::vector<std::uint8_t> bytes) {
-            ASSERT_TRUE(emulator.set_line(Line::dc, false));
-            ASSERT_TRUE(emulator.write(std::vector<std::uint8_t>{code}));
-            ASSERT_TRUE(emulator.set_line(Line::dc, true));
-            ASSERT_TRUE(emulator.write(bytes));
-        };
-        send(cmd::kMadctl, {spec.bgr ? kMadctlBGR : std::uint8_t{0}});
-        send(cmd::kColumnSet, {0, 0, 0, 0});
-        send(cmd::kRowSet, {0, 0, 0, 0});
-        send(cmd::kMemoryWrite, {0x12, 0x34});
-        const auto glass = emulator.visible();
+        test::DrivenPanel panel(spec);
+        ASSERT_EQ(panel.driver.start(), PanelStatus::ok);
+        ASSERT_EQ(panel.driver.display_on(), PanelStatus::ok);
+        test::send_command(panel.emulator, cmd::kMadctl, {spec.bgr ? kMadctlBGR : std::uint8_t{0}});
+        test::send_command(panel.emulator, cmd::kColumnSet, {0, 0, 0, 0});
+        test::send_command(panel.emulator, cmd::kRowSet, {0, 0, 0, 0});
+        test::send_command(panel.emulator, cmd::kMemoryWrite, {0x12, 0x34});
+        const auto glass = panel.emulator.visible();
         const std::size_t top_right = static_cast<std::size_t>(spec.glass_width - 1);
         const std::uint16_t shown = 0x1234;  // the colour order and inversion the module needs
         EXPECT_EQ(controller == Controller::ili9341 ? glass[top_right] : glass[0], shown);
@@ -209,22 +201,14 @@ TEST(PanelEmulator, WrongColourOrderOrInversionShowsOnTheGlass) {
 
 TEST(PanelEmulator, MemoryWriteWrapsInsideTheWindow) {
     PanelSpec spec = default_spec(Controller::st7789);
-    PanelEmulator emulator(module_for(spec));
-    std::vector<std::uint8_t> bus(test::kBusBytes);
-    PanelDriver driver(emulator, spec, bus);
-    ASSERT_EQ(driver.start(), PanelStatus::ok);
-    ASSERT_EQ(driver.display_on(), PanelStatus::ok);
+    test::DrivenPanel panel(spec);
+    ASSERT_EQ(panel.driver.start(), PanelStatus::ok);
+    ASSERT_EQ(panel.driver.display_on(), PanelStatus::ok);
     // A 2x2 window at (10, 20) gets 5 pixels: the fifth wraps to the window's first pixel.
-    const auto send = [&](std::uint8_t code, std::vector<std::uint8_t> bytes) {
-        ASSERT_TRUE(emulator.set_line(Line::dc, false));
-        ASSERT_TRUE(emulator.write(std::vector<std::uint8_t>{code}));
-        ASSERT_TRUE(emulator.set_line(Line::dc, true));
-        ASSERT_TRUE(emulator.write(bytes));
-    };
-    send(cmd::kColumnSet, {0, 10, 0, 11});
-    send(cmd::kRowSet, {0, 20, 0, 21});
-    send(cmd::kMemoryWrite, {0x11, 0x11, 0x22, 0x22, 0x33, 0x33, 0x44, 0x44, 0x55, 0x55});
-    const auto glass = emulator.visible();
+    test::send_command(panel.emulator, cmd::kColumnSet, {0, 10, 0, 11});
+    test::send_command(panel.emulator, cmd::kRowSet, {0, 20, 0, 21});
+    test::send_command(panel.emulator, cmd::kMemoryWrite, {0x11, 0x11, 0x22, 0x22, 0x33, 0x33, 0x44, 0x44, 0x55, 0x55});
+    const auto glass = panel.emulator.visible();
     // INVON on inverted glass: levels as sent.
     EXPECT_EQ(glass[20 * 240 + 10], 0x5555);
     EXPECT_EQ(glass[20 * 240 + 11], 0x2222);

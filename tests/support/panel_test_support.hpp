@@ -1,6 +1,7 @@
 // Shared by the firmware tests: the panels under test, the built-in body, the expected glass image
-// of a frame, a transport that fails on purpose, one that records the stream, a plan as a list, and
-// the emulated panel with its driver and frame sender that the stream tests drive.
+// of a frame, a transport that fails on purpose, one that records the stream, a plan as a list, a
+// driver on an emulated panel, and the emulated panel with its driver and frame sender that the
+// stream tests drive.
 #pragma once
 
 #include <cstdint>
@@ -175,6 +176,30 @@ inline UpdatePlan plan_of(const std::vector<std::uint16_t>& shown, const std::ve
     if (status != PanelStatus::ok || totals.windows != plan.windows.size()) plan.windows.clear();
     plan.bytes = totals.bytes;
     return plan;
+}
+
+// A driver of `spec` on the emulator with a bus buffer of kBusBytes, not yet started: for the tests
+// of the init sequence and of the emulator itself. Not copied or moved: the driver holds
+// references to the members before it.
+struct DrivenPanel {
+    explicit DrivenPanel(const PanelSpec& spec)
+        : emulator(module_for(spec)), bus(kBusBytes), driver(emulator, spec, bus) {}
+    DrivenPanel(const DrivenPanel&) = delete;
+    DrivenPanel& operator=(const DrivenPanel&) = delete;
+
+    PanelEmulator emulator;
+    std::vector<std::uint8_t> bus;
+    PanelDriver driver;
+};
+
+// Command `code` and its parameters (none: the command alone) written straight to the emulator,
+// past the driver: DC low for the code, high for the parameters.
+inline void send_command(PanelEmulator& emulator, std::uint8_t code, const std::vector<std::uint8_t>& parameters = {}) {
+    ASSERT_TRUE(emulator.set_line(Line::dc, false));
+    ASSERT_TRUE(emulator.write(std::vector<std::uint8_t>{code}));
+    if (parameters.empty()) return;
+    ASSERT_TRUE(emulator.set_line(Line::dc, true));
+    ASSERT_TRUE(emulator.write(parameters));
 }
 
 // A panel of `spec` on the emulator, as the stream tests drive it: the driver on `Bus` (the
