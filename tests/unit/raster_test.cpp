@@ -243,6 +243,12 @@ struct BandCounting : CountingTarget {
     BandCounting(int w, int h, RowRange rows) : CountingTarget(w, rows.end - rows.begin), band(rows) { height = h; }
 };
 
+// The edge functions' verdict on pixel (x, y): inside triangle a b c where all three are
+// non-negative (the top-left rule is in their bias).
+bool covers(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c, int x, int y) {
+    return (detail::edge_at(b, c, x, y) | detail::edge_at(c, a, x, y) | detail::edge_at(a, b, x, y)) >= 0;
+}
+
 TEST(Raster, SpansAreExactlyTheEdgeFunctionTest) {
     std::mt19937 random(11);
     const int width = 48, height = 40;
@@ -264,12 +270,25 @@ TEST(Raster, SpansAreExactlyTheEdgeFunctionTest) {
         fill_triangle(t, a, b, c, FlatShader{1});
         for (int y = rows.begin; y < rows.end; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside =
-                    (detail::edge_at(b, c, x, y) | detail::edge_at(c, a, x, y) | detail::edge_at(a, b, x, y)) >= 0;
+                const bool inside = covers(a, b, c, x, y);
                 ASSERT_EQ(t.at(x, y - rows.begin), inside ? 1 : 0) << trial << ": " << x << "," << y;
             }
         }
     }
+}
+
+// The case of the row walk a triangle takes: its middle corner (in y) after the top one or before
+// it, going round, and whether that corner is level with a row's pixel centres.
+struct RowCase {
+    bool middle_after_top;
+    bool middle_level_with_a_row;
+};
+RowCase row_case(const RasterVertex v[3]) {
+    const int top =
+        v[1].y_q8 < v[0].y_q8 && v[1].y_q8 <= v[2].y_q8 ? 1 : (v[2].y_q8 < v[0].y_q8 && v[2].y_q8 < v[1].y_q8 ? 2 : 0);
+    const bool after = v[(top + 1) % 3].y_q8 <= v[(top + 2) % 3].y_q8;
+    const std::int32_t middle_y = after ? v[(top + 1) % 3].y_q8 : v[(top + 2) % 3].y_q8;
+    return {after, (middle_y & 255) == 128};
 }
 
 // Every case of the row walk (the middle corner after the top one or before it, a row level with
@@ -316,13 +335,9 @@ TEST(Raster, EveryRowCaseIsExactAndInterpolatesDepth) {
         const double gx = (da * by - db * ay) / det * kSub, gy = (db * ax - da * bx) / det * kSub;
         const bool sliver = std::abs(gx) >= std::ldexp(1.0, 31) || std::abs(gy) >= std::ldexp(1.0, 31);
         slivers += sliver ? 1 : 0;
-        const int top = v[1].y_q8 < v[0].y_q8 && v[1].y_q8 <= v[2].y_q8
-                            ? 1
-                            : (v[2].y_q8 < v[0].y_q8 && v[2].y_q8 < v[1].y_q8 ? 2 : 0);
-        const bool after = v[(top + 1) % 3].y_q8 <= v[(top + 2) % 3].y_q8;
-        (after ? middle_after_top : middle_before_top) += 1;
-        const std::int32_t middle_y = after ? v[(top + 1) % 3].y_q8 : v[(top + 2) % 3].y_q8;
-        level_rows += (middle_y & 255) == 128 ? 1 : 0;
+        const RowCase row_walk = row_case(v);
+        (row_walk.middle_after_top ? middle_after_top : middle_before_top) += 1;
+        level_rows += row_walk.middle_level_with_a_row ? 1 : 0;
 
         std::uniform_int_distribution<int> row(0, height - 1);
         const int first = trial % 4 == 0 ? row(random) : 0;
@@ -331,8 +346,7 @@ TEST(Raster, EveryRowCaseIsExactAndInterpolatesDepth) {
         fill_triangle(t, v[0], v[1], v[2], FlatShader{1});
         for (int y = rows.begin; y < rows.end; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) |
-                                     detail::edge_at(v[0], v[1], x, y)) >= 0;
+                const bool inside = covers(v[0], v[1], v[2], x, y);
                 const std::size_t i = static_cast<std::size_t>((y - rows.begin) * width + x);
                 ASSERT_EQ(t.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
                 if (!inside || sliver) continue;
@@ -399,8 +413,7 @@ TEST(Raster, SteepestSliversStayInTheirFormats) {
         fill_triangle(t, v[0], v[1], v[2], FlatShader{1});
         for (int y = 0; y < height; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) |
-                                     detail::edge_at(v[0], v[1], x, y)) >= 0;
+                const bool inside = covers(v[0], v[1], v[2], x, y);
                 const std::size_t i = static_cast<std::size_t>(y * width + x);
                 ASSERT_EQ(t.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
                 if (!inside) continue;
@@ -471,17 +484,13 @@ TEST(Raster, MediumTrianglesByDivisionAndBySteppingAreExact) {
             << trial;
         if (!fits) continue;  // a sliver: its gradients pass 2^31, fill_large_triangle takes it
         ++filled;
-        const int top = v[1].y_q8 < v[0].y_q8 && v[1].y_q8 <= v[2].y_q8
-                            ? 1
-                            : (v[2].y_q8 < v[0].y_q8 && v[2].y_q8 < v[1].y_q8 ? 2 : 0);
-        const bool after = v[(top + 1) % 3].y_q8 <= v[(top + 2) % 3].y_q8;
-        (after ? middle_after_top : middle_before_top) += 1;
-        level_rows += ((after ? v[(top + 1) % 3].y_q8 : v[(top + 2) % 3].y_q8) & 255) == 128 ? 1 : 0;
+        const RowCase row_walk = row_case(v);
+        (row_walk.middle_after_top ? middle_after_top : middle_before_top) += 1;
+        level_rows += row_walk.middle_level_with_a_row ? 1 : 0;
         horizontal += v[0].y_q8 == v[1].y_q8 || v[1].y_q8 == v[2].y_q8 || v[2].y_q8 == v[0].y_q8 ? 1 : 0;
         for (int y = rows.begin; y < rows.end; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) |
-                                     detail::edge_at(v[0], v[1], x, y)) >= 0;
+                const bool inside = covers(v[0], v[1], v[2], x, y);
                 const std::size_t i = static_cast<std::size_t>((y - rows.begin) * width + x);
                 ASSERT_EQ(by_division.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
                 ASSERT_EQ(by_stepping.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
