@@ -11,18 +11,14 @@ work=$2
 target=$3
 seconds=$4
 runs=${5:-10000000}
-corpus_name=${target%_parse}
-case $target in
-    obj_parse | pipeline) dictionary=(-dict="$source_dir/tests/fuzz/obj.dict") ;;
-    mtl_parse) dictionary=(-dict="$source_dir/tests/fuzz/mtl.dict") ;;
-    scene_file) dictionary=(-dict="$source_dir/tests/fuzz/scene.dict") ;;
-    *) dictionary=() ;;
-esac
+# shellcheck source=target_inputs.sh
+source "$source_dir/tests/fuzz/target_inputs.sh"
+fuzz_inputs "$source_dir" "$target"  # seed_corpus, dictionary
 corpus="$work/long-corpus-$target"
 findings="$work/long-findings-$target"
 rm -rf "$corpus" "$findings"
 mkdir -p "$findings"
-cp -r "$source_dir/tests/fuzz/corpus/$corpus_name" "$corpus"
+cp -r "$seed_corpus" "$corpus"
 log="$work/long_$target.log"
 start=$(date +%s)
 status=0

@@ -25,15 +25,11 @@ if [ "$mode" = build ]; then
 fi
 target=$4
 seconds=$5
-corpus_name=${target%_parse}
-case $target in
-    obj_parse | pipeline) dictionary=(-dict="$source_dir/tests/fuzz/obj.dict") ;;
-    mtl_parse) dictionary=(-dict="$source_dir/tests/fuzz/mtl.dict") ;;
-    scene_file) dictionary=(-dict="$source_dir/tests/fuzz/scene.dict") ;;
-    *) dictionary=() ;;
-esac
+# shellcheck source=target_inputs.sh
+source "$source_dir/tests/fuzz/target_inputs.sh"
+fuzz_inputs "$source_dir" "$target"  # seed_corpus, dictionary
 rm -rf "$work/corpus-$target"
-cp -r "$source_dir/tests/fuzz/corpus/$corpus_name" "$work/corpus-$target"
+cp -r "$seed_corpus" "$work/corpus-$target"
 echo "== fuzz_$target for $seconds s"
 # A finding (crash-*, leak-*, timeout-*, oom-*) lands in the work dir and makes libFuzzer exit
 # non-zero; its report is printed.
