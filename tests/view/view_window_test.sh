@@ -6,17 +6,11 @@
 # Usage: view_window_test.sh FXR HAVE_WINDOW(0|1) XVFB XDOTOOL XWD PYTHON3
 set -u
 fxr=$(realpath "$1") have_window=$2 xvfb=$3 xdotool=$4 xwd=$5 python=$6
-images="$(dirname "$(realpath "$0")")/images.py"
-if [ "$have_window" != 1 ]; then
-    echo "SKIP: fxr was configured without SDL2: no fxr view"
-    exit 77
-fi
-work=$(mktemp -d)
 # shellcheck source=xvfb.sh
-source "$(dirname "$0")/xvfb.sh"
+source "$(dirname "$0")/xvfb.sh"  # start_window_test, start_xvfb, track, watch_window, window_id
 # shellcheck source=../support/cli_checks.sh
 source "$(dirname "$0")/../support/cli_checks.sh"  # check, not, finish
-cd "$work" || exit 1
+start_window_test "$have_window" "fxr was configured without SDL2: no fxr view"  # work, images
 
 # Without a display: a message and status 1, no window in memory.
 env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER "$fxr" view >out 2>err

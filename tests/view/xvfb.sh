@@ -1,4 +1,8 @@
 # Sourced by the window tests: a virtual X server of their own for the test's length.
+#   start_window_test HAVE_WINDOW WHAT  the test's start: skipped (77, "SKIP: WHAT") unless
+#                          HAVE_WINDOW is 1 (the program built with SDL2); else a fresh work
+#                          directory $work, the current one, removed at exit, and $images, the
+#                          window dumps' checker (images.py)
 #   start_xvfb XVFB WORK   starts it on a display it picks free itself (-displayfd), exports
 #                          DISPLAY, and stops it (and the programs started with track) at exit
 #   track PID              a program to end at exit if the test has not
@@ -13,7 +17,18 @@ _fxr_stop_all() {
     for pid in "${_fxr_pids[@]}"; do kill "$pid" 2>/dev/null; done
     rm -rf "$work"
 }
-trap _fxr_stop_all EXIT
+
+start_window_test() {
+    if [ "$1" != 1 ]; then
+        echo "SKIP: $2"
+        exit 77
+    fi
+    # shellcheck disable=SC2034  # for the test that sources this
+    images="$(dirname "$(realpath "${BASH_SOURCE[0]}")")/images.py"
+    work=$(mktemp -d)
+    trap _fxr_stop_all EXIT
+    cd "$work" || exit 1
+}
 
 track() { _fxr_pids=("$1" "${_fxr_pids[@]}"); }
 
