@@ -227,20 +227,21 @@ Result<> parse_render_options(std::span<const std::string_view> args, RenderOpti
     return {};
 }
 
-namespace {
+Rgb565Target rgb565_target(const RenderOptions& options, const Palette& palette, std::span<std::uint16_t> pixels,
+                           std::span<std::uint16_t> depth) {
+    return {pixels, depth, options.width, options.height, &palette, kEveryRow, pack_rgb565(options.background)};
+}
 
-// Strip rendering: each finished band is copied into its rows of the whole frame.
-struct BandCopy {
-    std::vector<std::uint16_t>& frame;
-    static Status deliver(void* context, const Rgb565Target& band) {
-        auto& self = *static_cast<BandCopy*>(context);
-        const std::size_t first = static_cast<std::size_t>(band.band.begin) * static_cast<std::size_t>(band.width);
-        const std::size_t count = static_cast<std::size_t>(band.band.end - band.band.begin) *
-                                  static_cast<std::size_t>(band.width);
-        std::copy_n(band.pixels.begin(), count, self.frame.begin() + static_cast<std::ptrdiff_t>(first));
-        return Status::ok;
-    }
-};
+Status BandCopy::deliver(void* context, const Rgb565Target& band) {
+    auto& self = *static_cast<BandCopy*>(context);
+    const std::size_t first = static_cast<std::size_t>(band.band.begin) * static_cast<std::size_t>(band.width);
+    const std::size_t count = static_cast<std::size_t>(band.band.end - band.band.begin) *
+                              static_cast<std::size_t>(band.width);
+    std::copy_n(band.pixels.begin(), count, self.frame.begin() + static_cast<std::ptrdiff_t>(first));
+    return Status::ok;
+}
+
+namespace {
 
 Result<> render_in_bands(const LoadedBody& body, const RenderOptions& options, const Palette& palette, Frame& frame) {
     const int band_rows = options.band_rows < options.height ? options.band_rows : options.height;
@@ -250,13 +251,7 @@ Result<> render_in_bands(const LoadedBody& body, const RenderOptions& options, c
     std::vector<ScreenVertex> screen(body.vertex_count());
     std::vector<std::uint16_t> intensities(intensity_entries(body.body(), options.scene));
     std::vector<std::uint32_t> drawn_faces(drawn_face_words(body.body().triangles.size()));
-    Rgb565Target band{band_pixels_storage,
-                      band_depth,
-                      options.width,
-                      options.height,
-                      &palette,
-                      kEveryRow,
-                      pack_rgb565(options.background)};
+    Rgb565Target band = rgb565_target(options, palette, band_pixels_storage, band_depth);
     BandCopy copy{frame.pixels};
     const Status status = render_bands(body.body(), options.scene, {screen, intensities, drawn_faces, bins}, band,
                                        band_rows, {&copy, &BandCopy::deliver}, frame.stats);
@@ -320,8 +315,7 @@ Result<> render_frame(const LoadedBody& body, const RenderOptions& options, Fram
         return {};
     }
     std::vector<std::uint16_t> depth(pixels);
-    Rgb565Target target{
-        frame.pixels, depth, options.width, options.height, &palette, kEveryRow, pack_rgb565(options.background)};
+    Rgb565Target target = rgb565_target(options, palette, frame.pixels, depth);
     for (int k = 0; k < options.frames; ++k) {
         target.clear();
         if (auto r = render_into(body, options.scene, target, frame.stats); !r) return r;

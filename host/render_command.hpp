@@ -62,6 +62,18 @@ Result<> render_into(const LoadedBody& body, const Scene& scene, Target& target,
     return render_into(body.body(), scene, target, stats);
 }
 
+// The RGB565 target of the frame `options` describe (its size, --background; `palette`, made from
+// --color, outlives it) over `pixels` and `depth`: the whole frame's, or a band's for render_bands.
+Rgb565Target rgb565_target(const RenderOptions& options, const Palette& palette, std::span<std::uint16_t> pixels,
+                           std::span<std::uint16_t> depth);
+
+// Strip rendering: the band sink that copies each finished band into its rows of the whole frame
+// ({&copy, &BandCopy::deliver}).
+struct BandCopy {
+    std::vector<std::uint16_t>& frame;
+    static Status deliver(void* context, const Rgb565Target& band);
+};
+
 // Renders the scene of `options` (size, colours, scene) of `body` into `frame`. Fails with the
 // message ("cannot render: ...").
 Result<> render_frame(const LoadedBody& body, const RenderOptions& options, Frame& frame);

@@ -219,23 +219,6 @@ std::size_t LoadedScene::triangles() const {
     return sum;
 }
 
-namespace {
-
-// Strip rendering: each finished band copied into its rows of the whole frame.
-struct BandRows {
-    std::vector<std::uint16_t>& frame;
-    static Status deliver(void* context, const Rgb565Target& band) {
-        auto& self = *static_cast<BandRows*>(context);
-        const std::size_t width = static_cast<std::size_t>(band.width);
-        const std::size_t first = static_cast<std::size_t>(band.band.begin) * width;
-        const std::size_t count = static_cast<std::size_t>(band.band.end - band.band.begin) * width;
-        std::copy_n(band.pixels.begin(), count, self.frame.begin() + static_cast<std::ptrdiff_t>(first));
-        return Status::ok;
-    }
-};
-
-}  // namespace
-
 Result<> render_scene_frame(const LoadedScene& scene, const RenderOptions& options, DrawOrder order, bool count_writes,
                             Frame& frame, SceneStats& stats) {
     const std::size_t pixels = static_cast<std::size_t>(options.width) * static_cast<std::size_t>(options.height);
@@ -264,24 +247,12 @@ Result<> render_scene_frame(const LoadedScene& scene, const RenderOptions& optio
         Status status;
         if (options.band_rows > 0) {
             std::vector<std::uint16_t> band_pixels(target_pixels);
-            Rgb565Target band{band_pixels,
-                              depth,
-                              options.width,
-                              options.height,
-                              &palette,
-                              kEveryRow,
-                              pack_rgb565(options.background)};
-            BandRows copy{frame.pixels};
+            Rgb565Target band = rgb565_target(options, palette, band_pixels, depth);
+            BandCopy copy{frame.pixels};
             status = render_scene_bands(scene.bodies(), lit, order, scratch, band, band_rows,
-                                        {&copy, &BandRows::deliver}, stats);
+                                        {&copy, &BandCopy::deliver}, stats);
         } else {
-            Rgb565Target target{frame.pixels,
-                                depth,
-                                options.width,
-                                options.height,
-                                &palette,
-                                kEveryRow,
-                                pack_rgb565(options.background)};
+            Rgb565Target target = rgb565_target(options, palette, frame.pixels, depth);
             target.clear();
             status = render_scene(scene.bodies(), lit, order, scratch, target, stats);
         }
