@@ -134,6 +134,25 @@ Vec3q16 to_view_space(const View& view, const Vec3q16& p) {
 
 namespace {
 
+// The depth's steps that both projections take, inlined into each as they were written there (at
+// -Os too: they run for every vertex).
+// z clamped to the view's depth range [n, f].
+FXR_FORCE_INLINE inline std::int32_t clamped_to_depth_range(const View& view, std::int32_t z) {
+    return z < view.near_q16 ? view.near_q16 : (z > view.far_q16 ? view.far_q16 : z);
+}
+
+// (z - n) / (f - n) in Q2.30 (0 to 2^30) for z clamped to [n, f], exact, through the view's divisor
+// of the span: (z - n) 2^30 / (f - n) <= 2^30, since z - n <= f - n < 2^bits: its top bits for the
+// divisor, (z - n) 2^30 / 2^(bits - 1), are (z - n) 2^(31 - bits), and its low word (z - n) 2^30.
+FXR_FORCE_INLINE inline std::uint32_t depth_span_fraction_q30(const View& view, std::int32_t z) {
+    const auto along = static_cast<std::uint32_t>(clamped_to_depth_range(view, z) - view.near_q16);
+    const SmallQuotientDivisor& span = view.depth_span;
+    auto along_q30 = static_cast<std::uint32_t>(umul_wide(along << (31 - span.bits), span.reciprocal) >> 32);
+    for (std::uint32_t remainder = (along << kQ30) - along_q30 * span.d; remainder >= span.d; remainder -= span.d)
+        ++along_q30;
+    return along_q30;
+}
+
 // The orthographic projection of a view-space point: x' = x f in 24.8, rounded half away from
 // zero, within the guard band (|x| f <= kGuardPx); the depth (z - n) / (f - n), linear in z.
 ScreenVertex project_orthographic(const View& view, const Vec3q16& v) {
@@ -155,13 +174,7 @@ ScreenVertex project_orthographic(const View& view, const Vec3q16& v) {
     if (!inside) return out;
     out.x_q8 = view.centre_x_q8 + x;
     out.y_q8 = view.centre_y_q8 - y;
-    const std::int32_t clamped = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
-    const auto along = static_cast<std::uint32_t>(clamped - view.near_q16);
-    const SmallQuotientDivisor& span = view.depth_span;
-    auto along_q30 = static_cast<std::uint32_t>(umul_wide(along << (31 - span.bits), span.reciprocal) >> 32);
-    for (std::uint32_t remainder = (along << kQ30) - along_q30 * span.d; remainder >= span.d; remainder -= span.d)
-        ++along_q30;
-    out.depth_q30 = static_cast<std::int32_t>(along_q30);
+    out.depth_q30 = static_cast<std::int32_t>(depth_span_fraction_q30(view, v.z));
     out.drawable = true;
     return out;
 }
@@ -207,14 +220,8 @@ ScreenVertex project_view_point(const View& view, const Vec3q16& v) {
     out.x_q8 = view.centre_x_q8 + screen_q8(x_scaled, v.x);
     out.y_q8 = view.centre_y_q8 - screen_q8(y_scaled, v.y);
     // depth = (1/n - 1/z) / (1/n - 1/f) = (z - n)/(f - n) * f/z, each factor in [0, 1].
-    const std::int32_t clamped = v.z < view.near_q16 ? view.near_q16 : (v.z > view.far_q16 ? view.far_q16 : v.z);
-    // (z - n) 2^30 / (f - n) <= 2^30, since z - n <= f - n < 2^bits: its top bits for the divisor,
-    // (z - n) 2^30 / 2^(bits - 1), are (z - n) 2^(31 - bits), and its low word (z - n) 2^30.
-    const auto along = static_cast<std::uint32_t>(clamped - view.near_q16);
-    const SmallQuotientDivisor& span = view.depth_span;
-    auto along_q30 = static_cast<std::uint32_t>(umul_wide(along << (31 - span.bits), span.reciprocal) >> 32);
-    for (std::uint32_t remainder = (along << kQ30) - along_q30 * span.d; remainder >= span.d; remainder -= span.d)
-        ++along_q30;
+    const std::int32_t clamped = clamped_to_depth_range(view, v.z);
+    const std::uint32_t along_q30 = depth_span_fraction_q30(view, v.z);
     const std::uint64_t along_far =
         umul_wide(along_q30, static_cast<std::uint32_t>(view.far_q16));  // < 2^59, / z <= 2^30
     const auto clamped_z = static_cast<std::uint32_t>(clamped);
