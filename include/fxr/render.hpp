@@ -226,20 +226,19 @@ constexpr StorageShortfall storage_shortfall(const Body& body, const Scene& scen
 }
 
 // The built-in targets' renderers are compiled into the library (config.hpp says which).
+#define FXR_DETAIL_EXTERN_RENDER_BANDS(TARGET)                                                            \
+    extern template Status render(const Body&, const Scene&, const FrameScratch&, TARGET&, RenderStats&); \
+    extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, TARGET&, int,     \
+                                        const BandSink<TARGET>&, RenderStats&)
 #if FXR_TARGET_RGB565
-extern template Status render(const Body&, const Scene&, const FrameScratch&, Rgb565Target&, RenderStats&);
-extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Rgb565Target&, int,
-                                    const BandSink<Rgb565Target>&, RenderStats&);
+FXR_DETAIL_EXTERN_RENDER_BANDS(Rgb565Target);
 #endif
 #if FXR_TARGET_GRAY8
-extern template Status render(const Body&, const Scene&, const FrameScratch&, Gray8Target&, RenderStats&);
-extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray8Target&, int,
-                                    const BandSink<Gray8Target>&, RenderStats&);
+FXR_DETAIL_EXTERN_RENDER_BANDS(Gray8Target);
 #endif
 #if FXR_TARGET_GRAY4
-extern template Status render(const Body&, const Scene&, const FrameScratch&, Gray4Target&, RenderStats&);
-extern template Status render_bands(const Body&, const Scene&, const FrameScratch&, Gray4Target&, int,
-                                    const BandSink<Gray4Target>&, RenderStats&);
+FXR_DETAIL_EXTERN_RENDER_BANDS(Gray4Target);
 #endif
+#undef FXR_DETAIL_EXTERN_RENDER_BANDS
 
 FXR_END_NAMESPACE

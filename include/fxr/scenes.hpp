@@ -133,23 +133,21 @@ Status render_scene_bands(std::span<const SceneBody> bodies, const Scene& scene,
                           const SceneScratch& scratch, T& target, int band_rows, const BandSink<T>& sink,
                           SceneStats& stats);
 
+// The built-in targets' scene renderers are compiled into the library (config.hpp says which).
+#define FXR_DETAIL_EXTERN_RENDER_SCENE_BANDS(TARGET)                                                              \
+    extern template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&, \
+                                        TARGET&, SceneStats&);                                                    \
+    extern template Status render_scene_bands(std::span<const SceneBody>, const Scene&, DrawOrder,                \
+                                              const SceneScratch&, TARGET&, int, const BandSink<TARGET>&, SceneStats&)
 #if FXR_TARGET_RGB565
-extern template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
-                                    Rgb565Target&, SceneStats&);
-extern template Status render_scene_bands(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
-                                          Rgb565Target&, int, const BandSink<Rgb565Target>&, SceneStats&);
+FXR_DETAIL_EXTERN_RENDER_SCENE_BANDS(Rgb565Target);
 #endif
 #if FXR_TARGET_GRAY8
-extern template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
-                                    Gray8Target&, SceneStats&);
-extern template Status render_scene_bands(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
-                                          Gray8Target&, int, const BandSink<Gray8Target>&, SceneStats&);
+FXR_DETAIL_EXTERN_RENDER_SCENE_BANDS(Gray8Target);
 #endif
 #if FXR_TARGET_GRAY4
-extern template Status render_scene(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
-                                    Gray4Target&, SceneStats&);
-extern template Status render_scene_bands(std::span<const SceneBody>, const Scene&, DrawOrder, const SceneScratch&,
-                                          Gray4Target&, int, const BandSink<Gray4Target>&, SceneStats&);
+FXR_DETAIL_EXTERN_RENDER_SCENE_BANDS(Gray4Target);
 #endif
+#undef FXR_DETAIL_EXTERN_RENDER_SCENE_BANDS
 
 FXR_END_NAMESPACE
