@@ -89,11 +89,7 @@ NumberText failed_at(std::size_t pos) { return {false, false, {}, {}, 0, pos}; }
 // Scans [+-](digits[.[digits]] | .digits)[(e|E)[+-]digits] followed by a terminator.
 NumberText scan_number(std::string_view text) {
     NumberText number{};
-    std::size_t pos = 0;
-    if (pos < text.size() && (text[pos] == '+' || text[pos] == '-')) {
-        number.negative = text[pos] == '-';
-        ++pos;
-    }
+    std::size_t pos = sign_length(text, 0, number.negative);
     const std::size_t integer_end = skip_digits(text, pos);
     number.integer_digits = chars_between(text, pos, integer_end);
     pos = integer_end;
@@ -105,8 +101,8 @@ NumberText scan_number(std::string_view text) {
     if (number.integer_digits.empty() && number.fraction_digits.empty()) return failed_at(pos);
     if (pos < text.size() && (text[pos] == 'e' || text[pos] == 'E')) {
         ++pos;
-        const bool negative_exponent = pos < text.size() && text[pos] == '-';
-        if (pos < text.size() && (text[pos] == '+' || text[pos] == '-')) ++pos;
+        bool negative_exponent = false;
+        pos += sign_length(text, pos, negative_exponent);
         const std::size_t exponent_end = skip_digits(text, pos);
         if (exponent_end == pos) return failed_at(pos);
         const std::int64_t magnitude = saturated_exponent(chars_between(text, pos, exponent_end));

@@ -50,4 +50,12 @@ inline bool is_blank_at(std::string_view text, std::size_t pos) {
     return c == ' ' || c == '\t' || c == '\v' || c == '\f' || line_end(c);
 }
 
+// The optional sign of a number at text[pos]: its length (1 for '+' or '-', 0 for none), and in
+// `negative` whether it is '-'. The number scan and the OBJ corner scan read signs with it.
+inline std::size_t sign_length(std::string_view text, std::size_t pos, bool& negative) {
+    const bool sign = pos < text.size() && (text[pos] == '+' || text[pos] == '-');
+    negative = sign && text[pos] == '-';
+    return sign ? 1 : 0;
+}
+
 FXR_END_NAMESPACE

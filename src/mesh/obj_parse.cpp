@@ -83,11 +83,7 @@ struct SignedInteger {
 
 SignedInteger scan_integer(std::string_view s) {
     SignedInteger n{};
-    std::size_t pos = 0;
-    if (pos < s.size() && (s[pos] == '+' || s[pos] == '-')) {
-        n.negative = s[pos] == '-';
-        ++pos;
-    }
+    std::size_t pos = sign_length(s, 0, n.negative);
     const std::size_t digits_start = pos;
     for (; pos < s.size() && is_digit(s[pos]); ++pos) {
         n.magnitude = n.magnitude * 10 + static_cast<std::uint64_t>(s[pos] - '0');
