@@ -24,31 +24,30 @@ std::vector<std::uint32_t> edge_operands() {
     return values;
 }
 
-TEST(WideMultiply, UnsignedWordsAreTheNativeProduct) {
-    const std::vector<std::uint32_t> edges = edge_operands();
-    for (const std::uint32_t a : edges) {
-        for (const std::uint32_t b : edges) ASSERT_EQ(umul_wide_words(a, b), std::uint64_t{a} * b) << a << " " << b;
-    }
-    std::mt19937 random(16);
-    for (int i = 0; i < 500000; ++i) {
-        const auto a = static_cast<std::uint32_t>(random()), b = static_cast<std::uint32_t>(random());
-        ASSERT_EQ(umul_wide_words(a, b), std::uint64_t{a} * b) << a << " " << b;
-    }
-}
-
-TEST(WideMultiply, SignedWordsAreTheNativeProduct) {
+// multiply(a, b) against the native product, Word a times Word b widened to Wide, for every pair of
+// edge operands and for 500,000 pairs of random words from `seed` (the operands' bits as Word).
+template <typename Word, typename Wide, typename Multiply>
+void expect_native_products(Multiply multiply, std::mt19937::result_type seed) {
     const std::vector<std::uint32_t> edges = edge_operands();
     for (const std::uint32_t a_bits : edges) {
         for (const std::uint32_t b_bits : edges) {
-            const auto a = static_cast<std::int32_t>(a_bits), b = static_cast<std::int32_t>(b_bits);
-            ASSERT_EQ(mul_wide_words(a, b), std::int64_t{a} * b) << a << " " << b;
+            const auto a = static_cast<Word>(a_bits), b = static_cast<Word>(b_bits);
+            ASSERT_EQ(multiply(a, b), Wide{a} * b) << a << " " << b;
         }
     }
-    std::mt19937 random(61);
+    std::mt19937 random(seed);
     for (int i = 0; i < 500000; ++i) {
-        const auto a = static_cast<std::int32_t>(random()), b = static_cast<std::int32_t>(random());
-        ASSERT_EQ(mul_wide_words(a, b), std::int64_t{a} * b) << a << " " << b;
+        const auto a = static_cast<Word>(random()), b = static_cast<Word>(random());
+        ASSERT_EQ(multiply(a, b), Wide{a} * b) << a << " " << b;
     }
+}
+
+TEST(WideMultiply, UnsignedWordsAreTheNativeProduct) {
+    expect_native_products<std::uint32_t, std::uint64_t>(umul_wide_words, 16);
+}
+
+TEST(WideMultiply, SignedWordsAreTheNativeProduct) {
+    expect_native_products<std::int32_t, std::int64_t>(mul_wide_words, 61);
 }
 
 // b in [-2^15, 2^15]: its ends and every boundary of a's 16-bit halves, then random operands.
