@@ -52,24 +52,31 @@ std::string summary_json(const std::string& model, const CompareOptions& options
     j["positions"] = s.positions;
     j["covered_int"] = s.covered_int;
     j["covered_float"] = s.covered_float;
-    j["coverage_mismatch"] = s.coverage_mismatch;
-    j["mismatch_ratio"] = figure(s.mismatch_ratio);
-    j["coverage_iou"] = figure(s.coverage_iou);
-    j["max_abs_err"] = s.max_abs_err;
-    j["mean_abs_err"] = figure(s.mean_abs_err);
-    j["within_1"] = figure(s.within_1);
-    if (!wire) j["face_mismatch"] = s.face_mismatch;
-    j["max_abs_err_same_face"] = s.max_abs_err_same_face;
-    j["max_abs_err_shading"] = s.max_abs_err_shading;
-    j["within_1_same_face"] = figure(s.within_1_same_face);
-    j["within_1_shading"] = figure(s.within_1_shading);
-    j["mean_abs_err_shading"] = figure(s.mean_abs_err_shading);
-    j["coverage_mismatch_1px"] = s.coverage_mismatch_1px;
-    j["bad_pixels"] = s.bad_pixels;
-    j["within_565"] = figure(s.within_565);
-    j["psnr_levels_db"] = figure(s.psnr_levels_db);
-    j["psnr_rgb565_db"] = figure(s.psnr_rgb565_db);
-    j["vertex_err_px"] = figure(s.vertex_err_px);
+    // Each figure, and with a grid the eye where it was worst, under the same name in worst_eye.
+    Json eyes;
+    const auto worst = [&](const std::string& name, Json value, const Vec3q16& eye) {
+        j[name] = std::move(value);
+        if (options.grid > 0) eyes[name] = eye_array(eye);
+    };
+    const CompareSummary::Eyes& e = s.worst_eye;
+    worst("coverage_mismatch", s.coverage_mismatch, e.coverage_mismatch);
+    worst("mismatch_ratio", figure(s.mismatch_ratio), e.mismatch_ratio);
+    worst("coverage_iou", figure(s.coverage_iou), e.coverage_iou);
+    worst("max_abs_err", s.max_abs_err, e.max_abs_err);
+    worst("mean_abs_err", figure(s.mean_abs_err), e.mean_abs_err);
+    worst("within_1", figure(s.within_1), e.within_1);
+    if (!wire) worst("face_mismatch", s.face_mismatch, e.face_mismatch);
+    worst("max_abs_err_same_face", s.max_abs_err_same_face, e.max_abs_err_same_face);
+    worst("max_abs_err_shading", s.max_abs_err_shading, e.max_abs_err_shading);
+    worst("within_1_same_face", figure(s.within_1_same_face), e.within_1_same_face);
+    worst("within_1_shading", figure(s.within_1_shading), e.within_1_shading);
+    worst("mean_abs_err_shading", figure(s.mean_abs_err_shading), e.mean_abs_err_shading);
+    worst("coverage_mismatch_1px", s.coverage_mismatch_1px, e.coverage_mismatch_1px);
+    worst("bad_pixels", s.bad_pixels, e.bad_pixels);
+    worst("within_565", figure(s.within_565), e.within_565);
+    worst("psnr_levels_db", figure(s.psnr_levels_db), e.psnr_levels_db);
+    worst("psnr_rgb565_db", figure(s.psnr_rgb565_db), e.psnr_rgb565_db);
+    worst("vertex_err_px", figure(s.vertex_err_px), e.vertex_err_px);
     j["vertex_err_mean_px"] = figure(s.vertex_err_mean_px);
     j["vertex_drawable_mismatch"] = s.vertex_drawable_mismatch;
     if (s.channels > 1) {
@@ -86,54 +93,30 @@ std::string summary_json(const std::string& model, const CompareOptions& options
     }
     if (s.surface) {
         j["surface"] = true;
-        const auto fields = [](const CompareSummary::Fields& f) {
-            return Json{{"pixels", f.pixels},
-                        {"max_step", figure(f.max_step)},
-                        {"mean_step", figure(f.mean_step)},
-                        {"within_1", figure(f.within_1)}};
+        // The fields' figures under `name`; their worst eyes as NAME_max_step and so on.
+        const auto fields = [&](const std::string& name, const CompareSummary::Fields& f) {
+            j[name] = {{"pixels", f.pixels},
+                       {"max_step", figure(f.max_step)},
+                       {"mean_step", figure(f.mean_step)},
+                       {"within_1", figure(f.within_1)}};
+            if (options.grid == 0) return;
+            eyes[name + "_max_step"] = eye_array(f.max_step_eye);
+            eyes[name + "_mean_step"] = eye_array(f.mean_step_eye);
+            eyes[name + "_within_1"] = eye_array(f.within_1_eye);
         };
-        j["fields"] = fields(s.fields);
-        j["textured_fields"] = fields(s.textured_fields);
+        fields("fields", s.fields);
+        fields("textured_fields", s.textured_fields);
         if (s.texels_measured) {
             j["texels"] = {{"pixels", s.texel_pixels},
                            {"other_ratio", figure(s.texel_other_ratio)},
                            {"far_ratio", figure(s.texel_far_ratio)}};
-        }
-    }
-    if (options.grid > 0) {
-        const CompareSummary::Eyes& e = s.worst_eye;
-        Json& eyes = j["worst_eye"];
-        eyes["coverage_mismatch"] = eye_array(e.coverage_mismatch);
-        eyes["mismatch_ratio"] = eye_array(e.mismatch_ratio);
-        eyes["coverage_iou"] = eye_array(e.coverage_iou);
-        eyes["max_abs_err"] = eye_array(e.max_abs_err);
-        eyes["mean_abs_err"] = eye_array(e.mean_abs_err);
-        eyes["within_1"] = eye_array(e.within_1);
-        if (!wire) eyes["face_mismatch"] = eye_array(e.face_mismatch);
-        eyes["max_abs_err_same_face"] = eye_array(e.max_abs_err_same_face);
-        eyes["max_abs_err_shading"] = eye_array(e.max_abs_err_shading);
-        eyes["within_1_same_face"] = eye_array(e.within_1_same_face);
-        eyes["within_1_shading"] = eye_array(e.within_1_shading);
-        eyes["mean_abs_err_shading"] = eye_array(e.mean_abs_err_shading);
-        eyes["coverage_mismatch_1px"] = eye_array(e.coverage_mismatch_1px);
-        eyes["bad_pixels"] = eye_array(e.bad_pixels);
-        eyes["within_565"] = eye_array(e.within_565);
-        eyes["psnr_levels_db"] = eye_array(e.psnr_levels_db);
-        eyes["psnr_rgb565_db"] = eye_array(e.psnr_rgb565_db);
-        eyes["vertex_err_px"] = eye_array(e.vertex_err_px);
-        if (s.surface) {
-            eyes["fields_max_step"] = eye_array(s.fields.max_step_eye);
-            eyes["fields_mean_step"] = eye_array(s.fields.mean_step_eye);
-            eyes["fields_within_1"] = eye_array(s.fields.within_1_eye);
-            eyes["textured_fields_max_step"] = eye_array(s.textured_fields.max_step_eye);
-            eyes["textured_fields_mean_step"] = eye_array(s.textured_fields.mean_step_eye);
-            eyes["textured_fields_within_1"] = eye_array(s.textured_fields.within_1_eye);
-            if (s.texels_measured) {
+            if (options.grid > 0) {
                 eyes["texels_other_ratio"] = eye_array(s.texel_other_eye);
                 eyes["texels_far_ratio"] = eye_array(s.texel_far_eye);
             }
         }
     }
+    if (options.grid > 0) j["worst_eye"] = std::move(eyes);
     return dump_json(j, indent);
 }
 
