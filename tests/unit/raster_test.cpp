@@ -446,20 +446,39 @@ Medium medium_box(const RasterVertex v[3], RowRange rows) {
     return {box, reference};
 }
 
+// Whether a triangle of `area2` whose box is `box` is medium: fill_triangle's medium path takes it.
+bool is_medium(std::int64_t area2, const detail::PixelBox& box) {
+    return area2 >= detail::kMediumMinArea2 && box.x_end - box.x_begin <= detail::kMediumBoxSide &&
+           box.y_end - box.y_begin <= detail::kMediumBoxSide;
+}
+
+// Random triangles for the medium-triangle tests in a kMediumFrame x kMediumFrame frame: the
+// corners within 40 pixels of a point in [8, 72)^2, clamped into the frame, each corner's depth and
+// attributes set by depth_and_attributes(corner) after its position is drawn.
+constexpr int kMediumFrame = 80;
+struct MediumCorners {
+    std::uniform_int_distribution<int> centre{8 * 256, 72 * 256}, offset{-40 * 256, 40 * 256};
+    template <typename DepthAndAttributes>
+    void draw(std::mt19937& random, RasterVertex (&v)[3], DepthAndAttributes depth_and_attributes) {
+        const int cx = centre(random), cy = centre(random);
+        for (RasterVertex& c : v) {
+            const int x = std::clamp(cx + offset(random), 0, kMediumFrame * 256 - 1);
+            const int y = std::clamp(cy + offset(random), 0, kMediumFrame * 256 - 1);
+            c = {x, y, 0, {}};
+            depth_and_attributes(c);
+        }
+    }
+};
+
 TEST(Raster, MediumTrianglesByDivisionAndBySteppingAreExact) {
     std::mt19937 random(64);
-    const int width = 80, height = 80;
+    const int width = kMediumFrame, height = kMediumFrame;
     std::uniform_int_distribution<std::int32_t> depth_q30(kDepthMarginQ30, (1 << 30) - kDepthMarginQ30);
-    std::uniform_int_distribution<int> corner(8 * 256, 72 * 256), offset(-40 * 256, 40 * 256);
+    MediumCorners corners;
     int filled = 0, level_rows = 0, horizontal = 0, middle_after_top = 0, middle_before_top = 0;
     for (int trial = 0; trial < 4000; ++trial) {
         RasterVertex v[3];
-        const int cx = corner(random), cy = corner(random);
-        for (RasterVertex& c : v)
-            c = {std::clamp(cx + offset(random), 0, width * 256 - 1),
-                 std::clamp(cy + offset(random), 0, height * 256 - 1),
-                 depth_q30(random),
-                 {}};
+        corners.draw(random, v, [&](RasterVertex& c) { c.depth_q30 = depth_q30(random); });
         if (trial % 5 == 0) v[1].y_q8 = (v[1].y_q8 & ~255) + 128;  // corner 1 level with a row
         if (trial % 7 == 0) v[2].y_q8 = v[0].y_q8;                 // a horizontal edge
         if (signed_area2(v[0], v[1], v[2]) < 0) std::swap(v[1], v[2]);
@@ -469,10 +488,7 @@ TEST(Raster, MediumTrianglesByDivisionAndBySteppingAreExact) {
         const RowRange rows{first, trial % 3 == 0 ? first + 1 + row(random) % (height - first) : height};
         const Medium m = medium_box(v, rows);
         const detail::PixelBox whole = medium_box(v, {0, height}).box;
-        if (area2 < detail::kMediumMinArea2 || whole.x_end - whole.x_begin > detail::kMediumBoxSide ||
-            whole.y_end - whole.y_begin > detail::kMediumBoxSide || m.box.y_begin >= m.box.y_end) {
-            continue;
-        }
+        if (!is_medium(area2, whole) || m.box.y_begin >= m.box.y_end) continue;
         DepthRecording by_division(width, height, rows), by_stepping(width, height, rows);
         const bool fits = detail::fill_medium_triangle<true>(by_division, v[0], v[1], v[2], FlatShader{1},
                                                              static_cast<std::uint32_t>(area2), m.box, m.reference,
@@ -524,26 +540,21 @@ struct RecordingShader {
 
 TEST(Raster, MediumPlanesStayWithinTheirErrorBound) {
     std::mt19937 random(65);
-    const int width = 80, height = 80;
+    const int width = kMediumFrame, height = kMediumFrame;
     std::uniform_int_distribution<std::int32_t> intensity_q22(0, 255 << 22);
-    std::uniform_int_distribution<int> corner(8 * 256, 72 * 256), offset(-40 * 256, 40 * 256);
+    MediumCorners corners;
     int checked = 0;
     double worst = 0;
     for (int trial = 0; trial < 3000; ++trial) {
         RasterVertex v[3];
-        const int cx = corner(random), cy = corner(random);
-        for (RasterVertex& c : v)
-            c = {std::clamp(cx + offset(random), 0, width * 256 - 1),
-                 std::clamp(cy + offset(random), 0, height * 256 - 1),
-                 1 << 29,
-                 {intensity_q22(random)}};
+        corners.draw(random, v, [&](RasterVertex& c) {
+            c.depth_q30 = 1 << 29;
+            c.attribute = {intensity_q22(random)};
+        });
         if (signed_area2(v[0], v[1], v[2]) < 0) std::swap(v[1], v[2]);
         const std::int64_t area2 = signed_area2(v[0], v[1], v[2]);
         const Medium m = medium_box(v, {0, height});
-        if (area2 < detail::kMediumMinArea2 || m.box.x_end - m.box.x_begin > detail::kMediumBoxSide ||
-            m.box.y_end - m.box.y_begin > detail::kMediumBoxSide) {
-            continue;
-        }
+        if (!is_medium(area2, m.box)) continue;
         ValueRecording t(width, height, {0, height});
         if (!detail::fill_medium_triangle(t, v[0], v[1], v[2], RecordingShader{}, static_cast<std::uint32_t>(area2),
                                           m.box, m.reference, 0))
