@@ -464,8 +464,7 @@ TEST(SceneRender, TurnedBodyIsTheBodyTurnedUnderFixedLights) {
     host::LoadedBody teddy;
     test::load_body("fer/teddy.obj", teddy);
     const Body& placed = teddy.body();
-    std::vector<Vec3q16> positions(placed.positions.size());
-    std::vector<Vec3q14> face_normals(placed.face_normals.size()), vertex_normals(placed.vertex_normals.size());
+    test::ArrangedBuffers arranged(placed);
     constexpr int kSide = 96;
     const auto frame_of = [&](const Body& body, const Scene& scene) {
         std::vector<std::uint16_t> pixels(kSide * kSide), depth(kSide * kSide);
@@ -494,8 +493,7 @@ TEST(SceneRender, TurnedBodyIsTheBodyTurnedUnderFixedLights) {
         scene.lighting.shininess = 8;
         for (const Q16 degrees : {Q16{30 << 16}, Q16{135 << 16}, Q16{-100 << 16}}) {
             Body turned{};
-            ASSERT_EQ(arrange_body(placed, {1_q16, {}, degrees}, {positions, face_normals, vertex_normals}, turned),
-                      Status::ok);
+            ASSERT_EQ(arrange_body(placed, {1_q16, {}, degrees}, arranged.storage(), turned), Status::ok);
             const std::vector<std::uint16_t> body_turned = frame_of(turned, scene);
             const std::vector<std::uint16_t> scene_turned = frame_of(placed, turned_body(scene, degrees));
             Scene eye_only = scene;
@@ -630,14 +628,8 @@ TEST(SceneAccuracy, WithinTheBoundsOfOneBody) {
                     EXPECT_LE(worst_px, 1.0 / 64) << what;
                     EXPECT_EQ(drawable_mismatch, 0u) << what;
                 }
-                if (mode == ShadeMode::wire) {
-                    EXPECT_LE(static_cast<double>(m.coverage_mismatch_1px), 0.001 * covered) << what;
-                    continue;
-                }
-                EXPECT_LE(static_cast<double>(m.coverage_mismatch), test::kMaxCoverageMismatch * covered) << what;
-                EXPECT_LE(m.max_abs_err_shading, 3) << what;
-                EXPECT_GE(m.within_1_shading, test::kMinShadingWithinOne) << what;
-                EXPECT_LE(static_cast<double>(m.face_mismatch), test::kMaxFaceMismatch * covered) << what;
+                test::expect_within_pixel_bounds(m, mode, covered, what);
+                if (mode == ShadeMode::wire) continue;
                 RenderOptions options;
                 options.scene = s;
                 host::Frame frame;

@@ -243,6 +243,12 @@ struct BandCounting : CountingTarget {
     BandCounting(int w, int h, RowRange rows) : CountingTarget(w, rows.end - rows.begin), band(rows) { height = h; }
 };
 
+// The edge functions' verdict on pixel (x, y): inside triangle a b c where all three are
+// non-negative (the top-left rule is in their bias).
+bool covers(const RasterVertex& a, const RasterVertex& b, const RasterVertex& c, int x, int y) {
+    return (detail::edge_at(b, c, x, y) | detail::edge_at(c, a, x, y) | detail::edge_at(a, b, x, y)) >= 0;
+}
+
 TEST(Raster, SpansAreExactlyTheEdgeFunctionTest) {
     std::mt19937 random(11);
     const int width = 48, height = 40;
@@ -264,12 +270,25 @@ TEST(Raster, SpansAreExactlyTheEdgeFunctionTest) {
         fill_triangle(t, a, b, c, FlatShader{1});
         for (int y = rows.begin; y < rows.end; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside =
-                    (detail::edge_at(b, c, x, y) | detail::edge_at(c, a, x, y) | detail::edge_at(a, b, x, y)) >= 0;
+                const bool inside = covers(a, b, c, x, y);
                 ASSERT_EQ(t.at(x, y - rows.begin), inside ? 1 : 0) << trial << ": " << x << "," << y;
             }
         }
     }
+}
+
+// The case of the row walk a triangle takes: its middle corner (in y) after the top one or before
+// it, going round, and whether that corner is level with a row's pixel centres.
+struct RowCase {
+    bool middle_after_top;
+    bool middle_level_with_a_row;
+};
+RowCase row_case(const RasterVertex v[3]) {
+    const int top =
+        v[1].y_q8 < v[0].y_q8 && v[1].y_q8 <= v[2].y_q8 ? 1 : (v[2].y_q8 < v[0].y_q8 && v[2].y_q8 < v[1].y_q8 ? 2 : 0);
+    const bool after = v[(top + 1) % 3].y_q8 <= v[(top + 2) % 3].y_q8;
+    const std::int32_t middle_y = after ? v[(top + 1) % 3].y_q8 : v[(top + 2) % 3].y_q8;
+    return {after, (middle_y & 255) == 128};
 }
 
 // Every case of the row walk (the middle corner after the top one or before it, a row level with
@@ -316,13 +335,9 @@ TEST(Raster, EveryRowCaseIsExactAndInterpolatesDepth) {
         const double gx = (da * by - db * ay) / det * kSub, gy = (db * ax - da * bx) / det * kSub;
         const bool sliver = std::abs(gx) >= std::ldexp(1.0, 31) || std::abs(gy) >= std::ldexp(1.0, 31);
         slivers += sliver ? 1 : 0;
-        const int top = v[1].y_q8 < v[0].y_q8 && v[1].y_q8 <= v[2].y_q8
-                            ? 1
-                            : (v[2].y_q8 < v[0].y_q8 && v[2].y_q8 < v[1].y_q8 ? 2 : 0);
-        const bool after = v[(top + 1) % 3].y_q8 <= v[(top + 2) % 3].y_q8;
-        (after ? middle_after_top : middle_before_top) += 1;
-        const std::int32_t middle_y = after ? v[(top + 1) % 3].y_q8 : v[(top + 2) % 3].y_q8;
-        level_rows += (middle_y & 255) == 128 ? 1 : 0;
+        const RowCase row_walk = row_case(v);
+        (row_walk.middle_after_top ? middle_after_top : middle_before_top) += 1;
+        level_rows += row_walk.middle_level_with_a_row ? 1 : 0;
 
         std::uniform_int_distribution<int> row(0, height - 1);
         const int first = trial % 4 == 0 ? row(random) : 0;
@@ -331,8 +346,7 @@ TEST(Raster, EveryRowCaseIsExactAndInterpolatesDepth) {
         fill_triangle(t, v[0], v[1], v[2], FlatShader{1});
         for (int y = rows.begin; y < rows.end; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) |
-                                     detail::edge_at(v[0], v[1], x, y)) >= 0;
+                const bool inside = covers(v[0], v[1], v[2], x, y);
                 const std::size_t i = static_cast<std::size_t>((y - rows.begin) * width + x);
                 ASSERT_EQ(t.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
                 if (!inside || sliver) continue;
@@ -399,8 +413,7 @@ TEST(Raster, SteepestSliversStayInTheirFormats) {
         fill_triangle(t, v[0], v[1], v[2], FlatShader{1});
         for (int y = 0; y < height; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) |
-                                     detail::edge_at(v[0], v[1], x, y)) >= 0;
+                const bool inside = covers(v[0], v[1], v[2], x, y);
                 const std::size_t i = static_cast<std::size_t>(y * width + x);
                 ASSERT_EQ(t.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
                 if (!inside) continue;
@@ -433,20 +446,39 @@ Medium medium_box(const RasterVertex v[3], RowRange rows) {
     return {box, reference};
 }
 
+// Whether a triangle of `area2` whose box is `box` is medium: fill_triangle's medium path takes it.
+bool is_medium(std::int64_t area2, const detail::PixelBox& box) {
+    return area2 >= detail::kMediumMinArea2 && box.x_end - box.x_begin <= detail::kMediumBoxSide &&
+           box.y_end - box.y_begin <= detail::kMediumBoxSide;
+}
+
+// Random triangles for the medium-triangle tests in a kMediumFrame x kMediumFrame frame: the
+// corners within 40 pixels of a point in [8, 72)^2, clamped into the frame, each corner's depth and
+// attributes set by depth_and_attributes(corner) after its position is drawn.
+constexpr int kMediumFrame = 80;
+struct MediumCorners {
+    std::uniform_int_distribution<int> centre{8 * 256, 72 * 256}, offset{-40 * 256, 40 * 256};
+    template <typename DepthAndAttributes>
+    void draw(std::mt19937& random, RasterVertex (&v)[3], DepthAndAttributes depth_and_attributes) {
+        const int cx = centre(random), cy = centre(random);
+        for (RasterVertex& c : v) {
+            const int x = std::clamp(cx + offset(random), 0, kMediumFrame * 256 - 1);
+            const int y = std::clamp(cy + offset(random), 0, kMediumFrame * 256 - 1);
+            c = {x, y, 0, {}};
+            depth_and_attributes(c);
+        }
+    }
+};
+
 TEST(Raster, MediumTrianglesByDivisionAndBySteppingAreExact) {
     std::mt19937 random(64);
-    const int width = 80, height = 80;
+    const int width = kMediumFrame, height = kMediumFrame;
     std::uniform_int_distribution<std::int32_t> depth_q30(kDepthMarginQ30, (1 << 30) - kDepthMarginQ30);
-    std::uniform_int_distribution<int> corner(8 * 256, 72 * 256), offset(-40 * 256, 40 * 256);
+    MediumCorners corners;
     int filled = 0, level_rows = 0, horizontal = 0, middle_after_top = 0, middle_before_top = 0;
     for (int trial = 0; trial < 4000; ++trial) {
         RasterVertex v[3];
-        const int cx = corner(random), cy = corner(random);
-        for (RasterVertex& c : v)
-            c = {std::clamp(cx + offset(random), 0, width * 256 - 1),
-                 std::clamp(cy + offset(random), 0, height * 256 - 1),
-                 depth_q30(random),
-                 {}};
+        corners.draw(random, v, [&](RasterVertex& c) { c.depth_q30 = depth_q30(random); });
         if (trial % 5 == 0) v[1].y_q8 = (v[1].y_q8 & ~255) + 128;  // corner 1 level with a row
         if (trial % 7 == 0) v[2].y_q8 = v[0].y_q8;                 // a horizontal edge
         if (signed_area2(v[0], v[1], v[2]) < 0) std::swap(v[1], v[2]);
@@ -456,10 +488,7 @@ TEST(Raster, MediumTrianglesByDivisionAndBySteppingAreExact) {
         const RowRange rows{first, trial % 3 == 0 ? first + 1 + row(random) % (height - first) : height};
         const Medium m = medium_box(v, rows);
         const detail::PixelBox whole = medium_box(v, {0, height}).box;
-        if (area2 < detail::kMediumMinArea2 || whole.x_end - whole.x_begin > detail::kMediumBoxSide ||
-            whole.y_end - whole.y_begin > detail::kMediumBoxSide || m.box.y_begin >= m.box.y_end) {
-            continue;
-        }
+        if (!is_medium(area2, whole) || m.box.y_begin >= m.box.y_end) continue;
         DepthRecording by_division(width, height, rows), by_stepping(width, height, rows);
         const bool fits = detail::fill_medium_triangle<true>(by_division, v[0], v[1], v[2], FlatShader{1},
                                                              static_cast<std::uint32_t>(area2), m.box, m.reference,
@@ -471,17 +500,13 @@ TEST(Raster, MediumTrianglesByDivisionAndBySteppingAreExact) {
             << trial;
         if (!fits) continue;  // a sliver: its gradients pass 2^31, fill_large_triangle takes it
         ++filled;
-        const int top = v[1].y_q8 < v[0].y_q8 && v[1].y_q8 <= v[2].y_q8
-                            ? 1
-                            : (v[2].y_q8 < v[0].y_q8 && v[2].y_q8 < v[1].y_q8 ? 2 : 0);
-        const bool after = v[(top + 1) % 3].y_q8 <= v[(top + 2) % 3].y_q8;
-        (after ? middle_after_top : middle_before_top) += 1;
-        level_rows += ((after ? v[(top + 1) % 3].y_q8 : v[(top + 2) % 3].y_q8) & 255) == 128 ? 1 : 0;
+        const RowCase row_walk = row_case(v);
+        (row_walk.middle_after_top ? middle_after_top : middle_before_top) += 1;
+        level_rows += row_walk.middle_level_with_a_row ? 1 : 0;
         horizontal += v[0].y_q8 == v[1].y_q8 || v[1].y_q8 == v[2].y_q8 || v[2].y_q8 == v[0].y_q8 ? 1 : 0;
         for (int y = rows.begin; y < rows.end; ++y) {
             for (int x = 0; x < width; ++x) {
-                const bool inside = (detail::edge_at(v[1], v[2], x, y) | detail::edge_at(v[2], v[0], x, y) |
-                                     detail::edge_at(v[0], v[1], x, y)) >= 0;
+                const bool inside = covers(v[0], v[1], v[2], x, y);
                 const std::size_t i = static_cast<std::size_t>((y - rows.begin) * width + x);
                 ASSERT_EQ(by_division.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
                 ASSERT_EQ(by_stepping.writes[i], inside ? 1 : 0) << trial << ": " << x << "," << y;
@@ -515,26 +540,21 @@ struct RecordingShader {
 
 TEST(Raster, MediumPlanesStayWithinTheirErrorBound) {
     std::mt19937 random(65);
-    const int width = 80, height = 80;
+    const int width = kMediumFrame, height = kMediumFrame;
     std::uniform_int_distribution<std::int32_t> intensity_q22(0, 255 << 22);
-    std::uniform_int_distribution<int> corner(8 * 256, 72 * 256), offset(-40 * 256, 40 * 256);
+    MediumCorners corners;
     int checked = 0;
     double worst = 0;
     for (int trial = 0; trial < 3000; ++trial) {
         RasterVertex v[3];
-        const int cx = corner(random), cy = corner(random);
-        for (RasterVertex& c : v)
-            c = {std::clamp(cx + offset(random), 0, width * 256 - 1),
-                 std::clamp(cy + offset(random), 0, height * 256 - 1),
-                 1 << 29,
-                 {intensity_q22(random)}};
+        corners.draw(random, v, [&](RasterVertex& c) {
+            c.depth_q30 = 1 << 29;
+            c.attribute = {intensity_q22(random)};
+        });
         if (signed_area2(v[0], v[1], v[2]) < 0) std::swap(v[1], v[2]);
         const std::int64_t area2 = signed_area2(v[0], v[1], v[2]);
         const Medium m = medium_box(v, {0, height});
-        if (area2 < detail::kMediumMinArea2 || m.box.x_end - m.box.x_begin > detail::kMediumBoxSide ||
-            m.box.y_end - m.box.y_begin > detail::kMediumBoxSide) {
-            continue;
-        }
+        if (!is_medium(area2, m.box)) continue;
         ValueRecording t(width, height, {0, height});
         if (!detail::fill_medium_triangle(t, v[0], v[1], v[2], RecordingShader{}, static_cast<std::uint32_t>(area2),
                                           m.box, m.reference, 0))
