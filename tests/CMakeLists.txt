@@ -101,6 +101,7 @@ add_executable(fxr_tests
     unit/reference_test.cpp
     unit/reference_surface_test.cpp
     unit/panel_labels_test.cpp
+    unit/shared_library_test.cpp
     integration/cull_test.cpp
     integration/holes_test.cpp
     integration/winding_test.cpp

@@ -2,7 +2,8 @@
 # all-or-nothing writing, the command line (option tables, help, suggestions), command-line numbers,
 # the scene options, the body loaded from a file (or the built-in cow) with its materials and
 # textures (libpng reads PNG textures) and PPM images; result.hpp, what their fallible functions
-# return. No GLM.
+# return; the shared libraries some commands open when they need them (shared_library.hpp: dlopen,
+# hence CMAKE_DL_LIBS). No GLM.
 set(default_body ${PROJECT_SOURCE_DIR}/tests/data/models/real/cow.obj)
 add_custom_command(
     OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
@@ -27,9 +28,10 @@ add_library(fxr_platform STATIC
     long_work.cpp
     texture_image.cpp
     ppm.cpp
+    shared_library.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/default_body.cpp
 )
 target_include_directories(fxr_platform PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(PNG REQUIRED)
-target_link_libraries(fxr_platform PUBLIC fxr::core PRIVATE fxr::internals PNG::PNG)
+target_link_libraries(fxr_platform PUBLIC fxr::core PRIVATE fxr::internals PNG::PNG ${CMAKE_DL_LIBS})
 target_link_libraries(fxr_platform PRIVATE fxr_warnings)
