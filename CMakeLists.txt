@@ -105,7 +105,13 @@ endif()
 # The Debian package (cpack -G DEB in a build directory): what cmake --install installs, the
 # programs (fxr: render, compare, info, bake, view; fxr-panel), the core's headers and static
 # library, the CMake package and fxr.pc; its run-time dependencies from the programs' links
-# (dpkg-shlibdeps: libpng16-16, libgif7, libgpiod2, SDL2 where built).
+# (dpkg-shlibdeps: libpng16-16, libgif7, libgpiod2). The libraries the programs load only when a
+# command needs them (dlopen: OSMesa and GLU for fxr compare --reference opengl, SDL2 and Xlib for
+# fxr view and fxr-panel --show-glass, where built; host/platform/shared_library.hpp), which
+# dpkg-shlibdeps cannot see, are Recommends, not Depends: apt installs them by default, so that a
+# plain install has every command, and --no-install-recommends leaves them out for a machine that
+# only renders or bakes (a firmware project's build: OSMesa alone brings LLVM), where the command
+# that needs one says which package to install.
 if(FXR_INSTALL AND PROJECT_IS_TOP_LEVEL AND NOT CMAKE_SYSTEM_NAME STREQUAL "Generic")
     set(CPACK_GENERATOR DEB)
     set(CPACK_PACKAGE_NAME fxr)
@@ -114,6 +120,8 @@ if(FXR_INSTALL AND PROJECT_IS_TOP_LEVEL AND NOT CMAKE_SYSTEM_NAME STREQUAL "Gene
     set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # fxr_VERSION_ARCH.deb
     set(CPACK_DEBIAN_PACKAGE_SECTION devel)
     set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+    get_property(_fxr_recommends GLOBAL PROPERTY FXR_DEBIAN_RECOMMENDS)
+    list(JOIN _fxr_recommends ", " CPACK_DEBIAN_PACKAGE_RECOMMENDS)
     set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
     include(CPack)
 endif()

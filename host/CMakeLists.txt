@@ -10,8 +10,12 @@ if(NOT GIF_FOUND)
 endif()
 # OSMesa (Mesa's off-screen OpenGL, no display) and GLU: fxr compare --reference opengl, the scene
 # drawn by a real OpenGL. Optional, as giflib is: a build without them says so to --reference opengl.
-# The libraries alone (find_path + find_library), OSMesa's before GLU's on the link line: GLU's
-# gluLookAt and gluPerspective call glMultMatrix, which must reach OSMesa's GL, not libOpenGL's.
+# Neither is linked: reference/opengl_library.cpp loads both (dlopen) the first time the reference
+# draws, so that every other command starts without them and the 17 libraries they bring (LLVM,
+# ICU, libxml2, z3 among them), and a machine without them gets one line naming the package (the Debian package
+# recommends them: the top-level CMakeLists). The headers give the types; the libraries are looked
+# for only so that a build has the reference where the target's packages are (a cross build would
+# find the host's headers, /usr/include/GL being shared).
 # FXR_OPENGL_REFERENCE=OFF leaves it out even where they are installed (a build as a machine
 # without them has it).
 option(FXR_OPENGL_REFERENCE "fxr compare --reference opengl, where OSMesa and GLU are found" ON)
@@ -23,6 +27,7 @@ if(FXR_OPENGL_REFERENCE)
     find_library(FXR_GLU_LIBRARY GLU)
     if(FXR_OSMESA_INCLUDE_DIR AND FXR_OSMESA_LIBRARY AND FXR_GLU_INCLUDE_DIR AND FXR_GLU_LIBRARY)
         set(FXR_OSMESA_FOUND TRUE)
+        set_property(GLOBAL APPEND PROPERTY FXR_DEBIAN_RECOMMENDS "libosmesa6 (>= 10.2~)" "libglu1-mesa | libglu1")
     else()
         message(STATUS "OSMesa or GLU not found: fxr compare --reference opengl is left out (Debian's "
                        "libosmesa6-dev and libglu1-mesa-dev; scripts/install-deps.sh installs them)")
@@ -62,9 +67,9 @@ if(GIF_FOUND)
     target_compile_definitions(fxr_host PUBLIC FXR_HAVE_GIF=1)
 endif()
 if(FXR_OSMESA_FOUND)
-    target_sources(fxr_host PRIVATE reference/opengl.cpp)
-    target_include_directories(fxr_host PRIVATE ${FXR_OSMESA_INCLUDE_DIR} ${FXR_GLU_INCLUDE_DIR})  # opengl.cpp's alone
-    target_link_libraries(fxr_host PUBLIC ${FXR_OSMESA_LIBRARY} ${FXR_GLU_LIBRARY})
+    target_sources(fxr_host PRIVATE reference/opengl.cpp reference/opengl_library.cpp)
+    # Those two files' alone.
+    target_include_directories(fxr_host PRIVATE ${FXR_OSMESA_INCLUDE_DIR} ${FXR_GLU_INCLUDE_DIR})
     target_compile_definitions(fxr_host PUBLIC FXR_HAVE_OSMESA=1)
 else()
     target_sources(fxr_host PRIVATE reference/opengl_unavailable.cpp)

@@ -437,10 +437,17 @@ int run_compare(std::span<const std::string_view> args, std::ostream& out, std::
         err << "fxr compare: " << source << ": " << status_text(status) << "\n";
         return 1;
     }
-    // One line, before the comparison: a build without OpenGL (1), a scene GL cannot draw so (2).
+    // One line, before the comparison: a build without OpenGL (1), a scene GL cannot draw so (2),
+    // a machine without OSMesa or GLU (1; loaded here, the first command that needs them).
     if (auto r = check_reference(options.reference, opengl_reference_built(), reference, options.render.scene); !r) {
         err << "fxr compare: " << r.error() << "\n";
         return opengl_reference_built() ? 2 : 1;
+    }
+    if (options.reference == ReferenceKind::opengl) {
+        if (auto r = load_opengl(); !r) {
+            err << "fxr compare: --reference opengl: " << r.error() << "\n";
+            return 1;
+        }
     }
     CompareSummary summary;
     std::vector<std::uint8_t> heat;

@@ -149,6 +149,13 @@ add_test(NAME cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh $<TARGET_FILE:
 set_tests_properties(cli PROPERTIES COST 900)
 add_test(NAME errors COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/errors_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 set_tests_properties(errors PROPERTIES TIMEOUT 300 COST 900)  # 47 s beside a second suite, 75 s beside builds at load 10
+# fxr and fxr-panel start without OSMesa, GLU, SDL2 and Xlib, and load them only when a command
+# needs them (tests/deps/lazy_libraries_test.sh; the third argument: the build has the OpenGL reference).
+add_test(NAME lazy_libraries
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/deps/lazy_libraries_test.sh $<TARGET_FILE:fxr>
+                 $<TARGET_FILE:fxr-panel>
+                 $<IN_LIST:FXR_HAVE_OSMESA=1,$<TARGET_PROPERTY:fxr_host,INTERFACE_COMPILE_DEFINITIONS>>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/data)
 add_test(NAME scene_cli COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scene_cli_test.sh $<TARGET_FILE:fxr> ${CMAKE_CURRENT_SOURCE_DIR}/data)
 include(integer_rule.cmake)
 

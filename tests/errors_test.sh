@@ -773,6 +773,12 @@ if "$fxr" compare --reference opengl --size 1x1 >/dev/null 2>&1; then  # a build
         compare --reference opengl --mode phong --diff h.ppm
     fails 2 "fxr compare: --reference opengl takes the lab's camera or --fov's, not --ortho" compare --reference opengl --ortho 0.5 --diff h.ppm
     fails 2 "fxr compare: --reference opengl draws no textures" compare "$data/models/textured/checker_plane.obj" --reference opengl --diff h.ppm
+    # OSMesa or GLU missing at run time (FXR_LOAD_OSMESA, FXR_LOAD_GLU name a file that is not there).
+    missing="cannot load libfxr-missing.so.0 (install %s): cannot open shared object file: No such file or directory"
+    printf -v message "fxr compare: --reference opengl: $missing" libosmesa6
+    FXR_LOAD_OSMESA=libfxr-missing.so.0 fails 1 "$message" compare --reference opengl --diff h.ppm
+    printf -v message "fxr compare: --reference opengl: $missing" libglu1-mesa
+    FXR_LOAD_GLU=libfxr-missing.so.0 fails 1 "$message" compare --reference opengl --diff h.ppm
 else
     fails 1 "fxr compare: --reference opengl: this build has no OpenGL reference" compare --reference opengl --diff h.ppm
 fi

@@ -64,7 +64,7 @@ public:
             if (state_.turning) {
                 const auto wait =
                     std::chrono::duration_cast<std::chrono::milliseconds>(next_tick - Clock::now()).count();
-                got = SDL_WaitEventTimeout(&e, wait > 0 ? static_cast<int>(wait) : 0) != 0;
+                got = window_.wait_event(e, wait > 0 ? static_cast<int>(wait) : 0);
                 if (Clock::now() >= next_tick) {
                     next_tick = Clock::now() + kTickPeriod;
                     if (auto r = handle({ViewEvent::Kind::tick}); !r) return r;
@@ -72,13 +72,13 @@ public:
             } else {
                 // A timeout, so that a window another client destroyed (lost) is seen without an event.
                 constexpr int kLostCheckMs = 200;
-                got = SDL_WaitEventTimeout(&e, kLostCheckMs) != 0;
+                got = window_.wait_event(e, kLostCheckMs);
                 if (got) next_tick = Clock::now() + kTickPeriod;
             }
             // This event and every one already waiting, then one frame for all of them.
             while (got && !quit_) {
                 if (auto r = handle_sdl(e); !r) return r;
-                got = SDL_PollEvent(&e) != 0;
+                got = window_.poll_event(e);
             }
             if (quit_ || window_.lost()) return {};  // closed, or destroyed by another client: exit 0
             if (dirty_) {

@@ -5,6 +5,8 @@
 //
 // One FrameWindow owns SDL's video subsystem, the window, its renderer and the frame's texture,
 // and releases them in that order's reverse. Only one thread may use it (SDL's rule for video).
+// SDL itself is loaded when the first window opens (sdl_library.hpp): a program that opens none
+// never loads it.
 #pragma once
 
 #include <atomic>
@@ -19,8 +21,19 @@
 struct SDL_Window;
 struct SDL_Renderer;
 struct SDL_Texture;
+union SDL_Event;
 
 namespace fxr::host {
+
+struct SdlFunctions;
+
+// Destroys an SDL object with SDL's function for it (SDL_DestroyWindow, ...), for FrameWindow's
+// unique_ptrs (here, not inside the class, so that it is default-constructible there).
+template <typename T>
+struct SdlDestroy {
+    void (*destroy)(T*) = nullptr;
+    void operator()(T* object) const { destroy(object); }
+};
 
 // A rectangle of the frame's pixels, corners inclusive, drawn as an outline over the frame.
 struct FrameRect {
@@ -31,7 +44,8 @@ class FrameWindow {
 public:
     // Opens a window `width` x `height` frame pixels (1..4096 each) times `zoom` (>= 1), or, with
     // zoom 0, times the largest factor that fits nine tenths of the screen's usable area (at least
-    // 1). Fails, with the message, when there is no display (DISPLAY unset, no X server) or SDL fails.
+    // 1). Fails, with the message, when there is no display (DISPLAY unset, no X server), SDL does
+    // not load (the line names the package to install) or SDL fails.
     static Result<> open(const std::string& title, int width, int height, int zoom,
                          std::unique_ptr<FrameWindow>& window);
     ~FrameWindow();
@@ -50,6 +64,10 @@ public:
     bool close_requested();
     // Blocks until the window is closed (or q / Escape), or `stop` is set (checked every 100 ms).
     void wait_for_close(const std::atomic<bool>& stop);
+    // The next of SDL's events into `event`, waiting up to `timeout_ms` for one (SDL_WaitEventTimeout),
+    // or not at all (SDL_PollEvent): whether one came.
+    bool wait_event(SDL_Event& event, int timeout_ms);
+    bool poll_event(SDL_Event& event);
     int zoom() const { return zoom_; }
     // Whether another client destroyed the window (X11: a BadWindow since it opened): closed.
     bool lost() const;
@@ -60,24 +78,15 @@ private:
         VideoSubsystem(const VideoSubsystem&) = delete;
         VideoSubsystem& operator=(const VideoSubsystem&) = delete;
         ~VideoSubsystem();
-        bool started = false;
+        const SdlFunctions* started = nullptr;  // SDL's functions, once it started
     };
-    struct WindowDeleter {
-        void operator()(SDL_Window* w) const;
-    };
-    struct RendererDeleter {
-        void operator()(SDL_Renderer* r) const;
-    };
-    struct TextureDeleter {
-        void operator()(SDL_Texture* t) const;
-    };
+    FrameWindow(const SdlFunctions& sdl, int width, int height) : sdl_(sdl), width_(width), height_(height) {}
 
-    FrameWindow(int width, int height) : width_(width), height_(height) {}
-
+    const SdlFunctions& sdl_;
     VideoSubsystem video_;
-    std::unique_ptr<SDL_Window, WindowDeleter> window_;
-    std::unique_ptr<SDL_Renderer, RendererDeleter> renderer_;
-    std::unique_ptr<SDL_Texture, TextureDeleter> texture_;
+    std::unique_ptr<SDL_Window, SdlDestroy<SDL_Window>> window_;
+    std::unique_ptr<SDL_Renderer, SdlDestroy<SDL_Renderer>> renderer_;
+    std::unique_ptr<SDL_Texture, SdlDestroy<SDL_Texture>> texture_;
     int width_, height_, zoom_ = 1;
     // One event: true when it asks to close the window.
     bool closes(const void* sdl_event);

@@ -4,11 +4,16 @@
 // Its own file: <X11/Xlib.h> defines macros (Status, None, Bool) that the core's names would meet.
 #pragma once
 
+#include "result.hpp"
+
 namespace fxr::host {
 
 // Puts the handler in place of the one SDL installed (call after the window is open, on X11): a
 // BadWindow or BadDrawable error marks the window lost; any other goes to the previous handler.
-void watch_x11_errors();
+// Xlib's XSetErrorHandler is taken from libX11.so.6 (SDL's X11 driver has it loaded already; fxr
+// links no Xlib), kept for the process; a failure is the user's line naming the package to
+// install, and FXR_LOAD_X11 names another file to load.
+Result<> watch_x11_errors();
 // Whether a BadWindow / BadDrawable error came since watch_x11_errors.
 bool x11_window_lost();
 

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # fxr-panel --show-glass under a virtual X server: after --frames N the window shows what the
 # emulated panel shows (the --emulate image) bit for bit, also on a landscape ILI9341 with a wrong
-# colour order; --outline-updates draws the changed-span windows over it and nothing else.
-# Skipped (77) only when fxr-panel was built without SDL2.
+# colour order; --outline-updates draws the changed-span windows over it and nothing else; without
+# SDL2 at run time it fails with a message. Skipped (77) only when fxr-panel was built without SDL2.
 # Usage: panel_window_test.sh FXR_PANEL HAVE_WINDOW(0|1) XVFB XDOTOOL XWD PYTHON3
 set -u
 panel=$(realpath "$1") have_window=$2 xvfb=$3 xdotool=$4 xwd=$5 python=$6
@@ -17,6 +17,16 @@ source "$(dirname "$0")/xvfb.sh"
 # shellcheck source=../support/cli_checks.sh
 source "$(dirname "$0")/../support/cli_checks.sh"  # check, not, finish
 cd "$work" || exit 1
+
+# Without SDL2 at run time (FXR_LOAD_SDL2 names a file that is not there): one line naming the
+# package, status 1, before any frame.
+FXR_LOAD_SDL2=libfxr-missing.so.0 SDL_VIDEODRIVER=x11 "$panel" --show-glass --frames 1 >out 2>err
+check "no SDL2: exit 1" test $? -eq 1
+missing="cannot load libfxr-missing.so.0 (install libsdl2-2.0-0): cannot open shared object file: No such file"
+missing+=" or directory"
+check "no SDL2: one line, naming the package ($(cat err))" test "$(cat err)" = "fxr-panel: $missing"
+check "no SDL2: no frame sent" test ! -s out
+rm -f out err
 start_xvfb "$xvfb" "$work"
 
 # glass NAME ZOOM ARGS...: runs fxr-panel --show-glass --frames 4 with ARGS, dumps the window once

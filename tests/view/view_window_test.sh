@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # fxr view under a virtual X server: the window shows fxr render's frame scaled by --zoom, bit for
 # bit; after a drag and keys the window shows the frame of the command line `p` prints; Ctrl-C and
-# q end it with 0; without a display it fails with a message. Skipped (77) only when fxr was built
-# without SDL2.
+# q end it with 0; without a display, or without SDL2 at run time, it fails with a message.
+# Skipped (77) only when fxr was built without SDL2.
 # Usage: view_window_test.sh FXR HAVE_WINDOW(0|1) XVFB XDOTOOL XWD PYTHON3
 set -u
 fxr=$(realpath "$1") have_window=$2 xvfb=$3 xdotool=$4 xwd=$5 python=$6
@@ -25,6 +25,14 @@ check "no display: says so" grep -q "fxr view: cannot open a window: no display"
 check "no display: its own message alone, first (not SDL's XDG_RUNTIME_DIR line)" test "$(wc -l <err)" -eq 1
 env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER -u XDG_RUNTIME_DIR "$fxr" view >out 2>err
 check "no display, no XDG_RUNTIME_DIR: one line, fxr's" test "$(cat err)" = "fxr view: cannot open a window: no display (DISPLAY or WAYLAND_DISPLAY is not set to a running server)"
+
+# Without SDL2 at run time (FXR_LOAD_SDL2 names a file that is not there; a display named, so
+# that SDL is loaded): one line naming the package, status 1.
+FXR_LOAD_SDL2=libfxr-missing.so.0 SDL_VIDEODRIVER=x11 "$fxr" view >out 2>err
+check "no SDL2: exit 1" test $? -eq 1
+missing="cannot load libfxr-missing.so.0 (install libsdl2-2.0-0): cannot open shared object file: No such file"
+missing+=" or directory"
+check "no SDL2: one line, naming the package ($(cat err))" test "$(cat err)" = "fxr view: $missing"
 
 start_xvfb "$xvfb" "$work"
 scene=(--size 64x48 --mode flat --light 1,3,4:ffe0c0 --background 203040)
