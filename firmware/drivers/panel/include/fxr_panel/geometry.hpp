@@ -11,13 +11,18 @@
 
 namespace fxr::panel {
 
+// Unset, the usual ST7789 module: its descriptor's glass, colour order and inversion, as
+// default_spec(Controller::st7789) gives them.
 struct PanelSpec {
     Controller controller = Controller::st7789;
-    int glass_width = 240;   // visible columns in the native orientation (rotation 0)
-    int glass_height = 240;  // visible rows in the native orientation
-    int rotation = 0;        // quarter turns: the frame appears turned this many times clockwise on the glass
-    bool bgr = false;        // set MADCTL BGR: the module's colour filter is B,G,R
-    bool invert = true;      // send INVON: the glass shows inverted levels (normally-black IPS)
+    // The visible columns and rows in the native orientation (rotation 0).
+    int glass_width = descriptor(Controller::st7789).glass_width;
+    int glass_height = descriptor(Controller::st7789).glass_height;
+    int rotation = 0;  // quarter turns: the frame appears turned this many times clockwise on the glass
+    // Set MADCTL BGR: the module's colour filter is B,G,R.
+    bool bgr = descriptor(Controller::st7789).bgr;
+    // Send INVON: the glass shows inverted levels (normally-black IPS).
+    bool invert = descriptor(Controller::st7789).invert;
     // Column and row added to every CASET / RASET address; none: where the glass sits in GRAM for
     // this rotation (see geometry()).
     std::optional<std::array<int, 2>> offset;
