@@ -41,6 +41,7 @@ add_library(fxr_host STATIC
     png.cpp
     bitmap_font.cpp
     render_command.cpp
+    render_target.cpp
     compare_command.cpp
     compare_json.cpp
     compare_metrics.cpp

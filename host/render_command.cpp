@@ -227,20 +227,6 @@ Result<> parse_render_options(std::span<const std::string_view> args, RenderOpti
     return {};
 }
 
-Rgb565Target rgb565_target(const RenderOptions& options, const Palette& palette, std::span<std::uint16_t> pixels,
-                           std::span<std::uint16_t> depth) {
-    return {pixels, depth, options.width, options.height, &palette, kEveryRow, pack_rgb565(options.background)};
-}
-
-Status BandCopy::deliver(void* context, const Rgb565Target& band) {
-    auto& self = *static_cast<BandCopy*>(context);
-    const std::size_t first = static_cast<std::size_t>(band.band.begin) * static_cast<std::size_t>(band.width);
-    const std::size_t count = static_cast<std::size_t>(band.band.end - band.band.begin) *
-                              static_cast<std::size_t>(band.width);
-    std::copy_n(band.pixels.begin(), count, self.frame.begin() + static_cast<std::ptrdiff_t>(first));
-    return Status::ok;
-}
-
 namespace {
 
 Result<> render_in_bands(const LoadedBody& body, const RenderOptions& options, const Palette& palette, Frame& frame) {

@@ -6,7 +6,7 @@
 #include <fxr/fxr.hpp>
 
 #include "mono_pages_target.hpp"  // fxr::render for it: compiled in mono_pages_target.cpp
-#include "teapot.hpp"  // examples/smallest/teapot.hpp
+#include "teapot.hpp"             // examples/smallest/teapot.hpp
 
 using namespace fxr::literals;
 namespace teapot = fxr::baked::teapot;

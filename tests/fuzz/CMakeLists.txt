@@ -5,11 +5,12 @@
 set(targets fuzz_obj_parse fuzz_mtl_parse fuzz_pipeline fuzz_scene_file fuzz_panel_config fuzz_decimal fuzz_changed_spans
             fuzz_panel_emulator)
 
-# The panel program's parts that need neither spidev nor libgpiod (on the drivers, fxr::panel), and the scene-file parser; each
+# The panel program's parts that need neither spidev nor libgpiod (on the drivers, fxr::panel), and the scene-file parser
+# with the render target it draws into (host/render_target.cpp); each
 # library one translation unit (a unity build), which halves the time they add to fuzz_build.
 set(firmware ${PROJECT_SOURCE_DIR}/firmware/fxr-panel)
 add_library(fuzz_parts STATIC ${firmware}/gpio_chip.cpp ${firmware}/panel_emulator.cpp ${firmware}/panel_options.cpp
-                              ${PROJECT_SOURCE_DIR}/host/scene_file.cpp)
+                              ${PROJECT_SOURCE_DIR}/host/scene_file.cpp ${PROJECT_SOURCE_DIR}/host/render_target.cpp)
 target_include_directories(fuzz_parts PUBLIC ${firmware} ${PROJECT_SOURCE_DIR}/host)
 target_link_libraries(fuzz_parts PUBLIC fxr::panel fxr_platform PRIVATE fxr::internals fxr_warnings)
 set_target_properties(fuzz_parts fxr_platform fxr_panel PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
