@@ -81,6 +81,9 @@ elseif(CMAKE_SYSTEM_NAME STREQUAL "Generic" AND PROJECT_IS_TOP_LEVEL)
     # build: the integer rule, the examples and the program's frames from one build of the core).
     if(FXR_BODY_HEADERS AND FXR_BOARDS)
         include(firmware/fxr-m3/fxr_m3_program.cmake)
+    elseif(FXR_BODY_HEADERS)
+        message(FATAL_ERROR "FXR_BODY_HEADERS given without FXR_BOARDS=ON: the program they are for "
+                            "(firmware/fxr-m3) runs on a board of firmware/boards")
     endif()
 elseif(NOT FXR_CORE_ONLY)
     add_subdirectory(host/platform)  # fxr_platform: what the CLI and the panel program share
